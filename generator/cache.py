@@ -1,0 +1,56 @@
+"""On-disk cache of derived symbolic models.
+
+Derivation is deterministic given the robot file's bytes and the generator
+version, so a pickle keyed by (kind, sha256 of the file, version) can be
+reused. A missing, stale or unreadable cache entry is never an error: the
+model is simply derived again. Set ``ROBOGEN_CACHE`` to choose the folder
+(``off`` disables caching).
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import TypeVar
+
+import sympy as sp
+
+from . import __version__
+
+T = TypeVar("T")
+
+_DEFAULT = Path(__file__).resolve().parent.parent / "build" / "cache"
+
+
+def cache_dir() -> Path | None:
+    """The cache folder, or None when caching is off."""
+    setting = os.environ.get("ROBOGEN_CACHE", "")
+    if setting.lower() == "off":
+        return None
+    return Path(setting) if setting else _DEFAULT
+
+
+def cached(kind: str, sha256: str, compute: Callable[[], T]) -> T:
+    """Return the cached value for (kind, sha256, version) or compute and store it."""
+    folder = cache_dir()
+    if folder is None:
+        return compute()
+    path = folder / f"{kind}-{sha256[:24]}-{__version__}-sympy{sp.__version__}.pickle"
+    if path.is_file():
+        try:
+            with path.open("rb") as handle:
+                return pickle.load(handle)  # noqa: S301 - our own files, keyed by content hash
+        except Exception:  # a corrupt or incompatible entry: derive again
+            pass
+    value = compute()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=folder, delete=False, suffix=".tmp") as handle:
+            pickle.dump(value, handle, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(handle.name, path)
+    except OSError:
+        pass
+    return value

@@ -1,0 +1,279 @@
+"""Command-line interface: ``python -m generator <verb> ...`` (also ``robogen``).
+
+Verbs:
+    describe ROBOT.yaml                 DH table, parameters, derived summary
+    eval ROBOT.yaml QUANTITY --q ...    one quantity at one state (JSON)
+    ik ROBOT.yaml --xyz x,y,z           inverse kinematics with status
+
+Every error is printed as one line on stderr and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from typing import Any, NoReturn
+
+import numpy as np
+import sympy as sp
+
+from . import __version__
+from .description import RobotDescription, load_description
+from .errors import GeneratorError, UsageError
+from .ik import closed_form_for, nearest_solution, numeric_ik
+from .kinematics import TASK_ROWS, singular_configurations
+from .model import NumericModel, derive_model
+from .quantities import QUANTITIES, QUANTITY_BY_NAME
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (exit status 2, no usage dump)."""
+
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def _vector(text: str | None, length: int, option: str) -> np.ndarray | None:
+    if text is None:
+        return None
+    try:
+        values = [float(v) for v in text.replace(" ", "").split(",") if v != ""]
+    except ValueError:
+        raise UsageError(f"{option}: expected comma-separated numbers, got {text!r}") from None
+    if len(values) != length:
+        raise UsageError(f"{option}: expected {length} values, got {len(values)}")
+    if not all(math.isfinite(v) for v in values):
+        raise UsageError(f"{option}: values must be finite")
+    return np.array(values)
+
+
+def _parameters(desc: RobotDescription, assignments: Sequence[str] | None) -> np.ndarray:
+    overrides: dict[str, float] = {}
+    for item in assignments or []:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise UsageError(f"--param: expected name=value, got {item!r}")
+        if name not in desc.parameter_defaults:
+            known = ", ".join(p.name for p in desc.parameters) or "none"
+            raise UsageError(f"--param: {desc.name} has no parameter {name!r} (parameters: {known})")
+        try:
+            number = float(value)
+        except ValueError:
+            raise UsageError(f"--param {name}: expected a number, got {value!r}") from None
+        if not math.isfinite(number):
+            raise UsageError(f"--param {name}: value must be finite")
+        overrides[name] = number
+    return desc.parameter_vector(overrides)
+
+
+def _jsonable(array: np.ndarray) -> Any:
+    """Scalars as numbers, vectors as lists, matrices as lists of rows."""
+    a = np.asarray(array, dtype=float)
+    if a.size == 1:
+        return float(a.reshape(-1)[0])
+    if a.ndim == 2 and 1 in a.shape:
+        return [float(v) for v in a.reshape(-1)]
+    return [[float(v) for v in row] for row in a]
+
+
+def _print_json(obj: Any) -> None:
+    print(json.dumps(obj, indent=None, sort_keys=True, allow_nan=False))
+
+
+# --------------------------------------------------------------------------
+# verbs
+
+
+def cmd_describe(args: argparse.Namespace) -> int:
+    desc = load_description(args.robot)
+    model = derive_model(desc)
+    kin = model.kin
+    if args.json:
+        _print_json({
+            "name": desc.name,
+            "title": desc.title,
+            "dof": desc.dof,
+            "dh_convention": desc.convention,
+            "joints": [
+                {"name": j.name, "type": j.type, "a": str(j.dh.a), "alpha": str(j.dh.alpha),
+                 "d": str(j.dh.d), "theta": str(j.dh.theta),
+                 "limits": [j.limits.lower, j.limits.upper]}
+                for j in desc.joints
+            ],
+            "parameters": {p.name: p.default for p in desc.parameters},
+            "position": [str(e) for e in kin.position],
+            "jacobian_det": None if kin.jacobian_det is None else str(kin.jacobian_det),
+            "task_space": [TASK_ROWS[i] for i in kin.task_rows],
+        })
+        return 0
+    a_name, alpha_name = ("a_{i-1}", "alpha_{i-1}") if desc.convention == "modified" else ("a_i", "alpha_i")
+    print(f"{desc.name}: {desc.title}")
+    print(f"  source {desc.source} (sha256 {desc.sha256[:16]}), {desc.dof} joints, "
+          f"{desc.convention} DH, generator {__version__}")
+    print(f"  {'i':>2} {'joint':<10} {'type':<9} {a_name:>12} {alpha_name:>12} {'d_i':>12} {'theta_i':>12}")
+    for i, j in enumerate(desc.joints, start=1):
+        print(f"  {i:>2} {j.name:<10} {j.type:<9} {str(j.dh.a):>12} {str(j.dh.alpha):>12} "
+              f"{str(j.dh.d):>12} {str(j.dh.theta):>12}")
+    if desc.parameters:
+        print("  parameters (order of p[]):")
+        for k, p in enumerate(desc.parameters):
+            unit = f" {p.unit}" if p.unit else ""
+            doc = f"  {p.doc}" if p.doc else ""
+            print(f"    p[{k}] {p.name} = {p.default:g}{unit}{doc}")
+    print("  tool position r(q):")
+    for axis, e in zip("xyz", kin.position):
+        print(f"    r{axis} = {e}")
+    print(f"  task space: {', '.join(TASK_ROWS[i] for i in kin.task_rows)}")
+    if kin.jacobian_det is not None:
+        print(f"  det J = {kin.jacobian_det}")
+        for factor in singular_configurations(kin):
+            sols = ", ".join(f"{v} = {s}" for v, s in factor.solutions)
+            print(f"    singular where {factor.factor} = 0" + (f"  ({sols})" if sols else ""))
+    closed = closed_form_for(desc)
+    print(f"  inverse kinematics: {'closed form ' + closed.name + ' (' + ', '.join(closed.branches) + ')' if closed else 'numeric (damped least squares)'}")
+    return 0
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    desc = load_description(args.robot)
+    if args.quantity not in QUANTITY_BY_NAME:
+        raise UsageError(
+            f"unknown quantity {args.quantity!r} (known: {', '.join(q.name for q in QUANTITIES)})"
+        )
+    quantity = QUANTITY_BY_NAME[args.quantity]
+    n = desc.dof
+    q = _vector(args.q, n, "--q")
+    dq = _vector(args.dq, n, "--dq")
+    ddq = _vector(args.ddq, n, "--ddq")
+    p = _parameters(desc, args.param)
+    for name, value in (("q", q), ("dq", dq), ("ddq", ddq)):
+        if name in quantity.inputs and value is None:
+            raise UsageError(f"{quantity.name} needs --{name} ({n} values)")
+    numeric = NumericModel(derive_model(desc))
+    try:
+        value = numeric.evaluate(quantity.name, q=q, dq=dq, ddq=ddq, p=p)
+    except ValueError as exc:
+        raise UsageError(f"{quantity.name}: {exc}") from None
+    if not np.all(np.isfinite(value)):
+        raise GeneratorError(f"{quantity.name}: the result is not finite at this state")
+    if args.json:
+        _print_json({"quantity": quantity.name, "robot": desc.name, "value": _jsonable(value)})
+    else:
+        print(f"{quantity.name} ({quantity.doc}):")
+        print(np.array2string(value, precision=10, suppress_small=False))
+    return 0
+
+
+def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np.ndarray,
+                       p: np.ndarray, near: np.ndarray, want_all: bool) -> list[dict[str, Any]]:
+    lower = [j.limits.lower for j in desc.joints]
+    upper = [j.limits.upper for j in desc.joints]
+    rng = np.random.default_rng(0)
+    starts = [near] + [rng.uniform(lower, upper) for _ in range(24 if want_all else 8)]
+    found: list[dict[str, Any]] = []
+    for start in starts:
+        result = numeric_ik(
+            lambda qv: numeric.evaluate("tool_pose", q=qv, p=p),
+            lambda qv: numeric.evaluate("jacobian", q=qv, p=p),
+            target, start, lower=lower, upper=upper, mode="position",
+        )
+        if result.status != "ok":
+            continue
+        if all(np.linalg.norm(np.subtract(result.q, s["q"])) > 1e-6 for s in found):
+            found.append({"branch": "numeric", "status": "ok", "q": list(result.q),
+                          "iterations": result.iterations, "error": result.error})
+        if not want_all:
+            break
+    return found
+
+
+def cmd_ik(args: argparse.Namespace) -> int:
+    desc = load_description(args.robot)
+    n = desc.dof
+    target = _vector(args.xyz, 3, "--xyz")
+    near = _vector(args.near, n, "--near")
+    near = np.zeros(n) if near is None else near
+    p = _parameters(desc, args.param)
+    closed = None if args.method == "numeric" else closed_form_for(desc)
+    if args.method == "closed-form" and closed is None:
+        raise UsageError(f"{desc.name} has no closed-form inverse kinematics; use --method numeric")
+    solutions: list[dict[str, Any]]
+    if closed is not None:
+        branches = closed.solve(target, p)
+        if args.all:
+            solutions = [{"branch": s.branch, "status": s.status, "q": None if s.q is None else list(s.q)}
+                         for s in branches]
+        else:
+            best = nearest_solution(desc, branches, near)
+            solutions = [{"branch": best.branch, "status": best.status,
+                          "q": None if best.q is None else list(best.q)}]
+        method = f"closed form ({closed.name})"
+    else:
+        numeric = NumericModel(derive_model(desc))
+        solutions = _numeric_solutions(desc, numeric, target, p, near, args.all)
+        if not solutions:
+            solutions = [{"branch": "numeric", "status": "not_converged", "q": None}]
+        method = "numeric (damped least squares)"
+    ok = [s for s in solutions if s["status"] in ("ok", "singular")]
+    status = ok[0]["status"] if ok else solutions[0]["status"]
+    if args.json:
+        _print_json({"robot": desc.name, "target": list(target), "method": method,
+                     "status": status, "solutions": solutions})
+    else:
+        print(f"{desc.name}: IK of {tuple(float(v) for v in target)} by {method}: {status}")
+        for s in solutions:
+            qtext = "-" if s["q"] is None else ", ".join(f"{v:.10f}" for v in s["q"])
+            print(f"  {s['branch']:<22} {s['status']:<12} q = [{qtext}]")
+    return 0 if ok else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"robogen {__version__}")
+    sub = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
+
+    p_desc = sub.add_parser("describe", help="show the DH table, parameters and derived summary")
+    p_desc.add_argument("robot")
+    p_desc.add_argument("--json", action="store_true")
+    p_desc.set_defaults(func=cmd_describe)
+
+    p_eval = sub.add_parser("eval", help="evaluate one quantity at one state")
+    p_eval.add_argument("robot")
+    p_eval.add_argument("quantity", help=", ".join(q.name for q in QUANTITIES))
+    p_eval.add_argument("--q")
+    p_eval.add_argument("--dq")
+    p_eval.add_argument("--ddq")
+    p_eval.add_argument("--param", action="append", metavar="NAME=VALUE")
+    p_eval.add_argument("--json", action="store_true")
+    p_eval.set_defaults(func=cmd_eval)
+
+    p_ik = sub.add_parser("ik", help="inverse kinematics of a tool position")
+    p_ik.add_argument("robot")
+    p_ik.add_argument("--xyz", required=True)
+    p_ik.add_argument("--all", action="store_true", help="every branch, not only the nearest")
+    p_ik.add_argument("--near", help="previous configuration: pick the nearest branch")
+    p_ik.add_argument("--method", choices=("auto", "closed-form", "numeric"), default="auto")
+    p_ik.add_argument("--param", action="append", metavar="NAME=VALUE")
+    p_ik.add_argument("--json", action="store_true")
+    p_ik.set_defaults(func=cmd_ik)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; returns the process exit status."""
+    try:
+        args = build_parser().parse_args(argv)
+        return int(args.func(args))
+    except GeneratorError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

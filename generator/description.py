@@ -1,0 +1,659 @@
+"""Robot descriptions: load a YAML file into a frozen, validated record.
+
+The schema is documented in ``robots/README.md``. Units are SI and radians.
+Every problem is reported as a :class:`DescriptionError` naming the file,
+the dotted key and what is wrong.
+
+Symbolic fields (DH entries, centres of mass, inertias, drive data) are
+SymPy expressions over the robot's named parameters; the joint variable of
+joint ``i`` is the symbol ``q<i>`` (1-based, as in DH tables).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import sympy as sp
+import yaml
+
+from .errors import DescriptionError
+from .expressions import parse_expression
+from .names import identifier_problem, robot_name_problem
+
+Convention = Literal["modified", "standard"]
+JointType = Literal["revolute", "prismatic"]
+
+#: Symbol marking the joint variable in a DH row of the robot file.
+JOINT_MARKER = "q"
+
+
+def joint_symbol(index: int) -> sp.Symbol:
+    """Joint variable of joint ``index`` (1-based): ``q1``, ``q2``, ..."""
+    return sp.Symbol(f"q{index}", real=True)
+
+
+def parameter_symbol(name: str) -> sp.Symbol:
+    """The SymPy symbol of a named robot parameter."""
+    return sp.Symbol(name, real=True)
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A named robot parameter: one slot of the runtime vector ``p[]``."""
+
+    name: str
+    default: float
+    unit: str = ""
+    doc: str = ""
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return parameter_symbol(self.name)
+
+
+@dataclass(frozen=True)
+class DHRow:
+    """One Denavit-Hartenberg row. In the modified (Craig) convention ``a`` and
+    ``alpha`` are a_{i-1}, alpha_{i-1}; in the standard (Paul) one a_i, alpha_i."""
+
+    a: sp.Expr
+    alpha: sp.Expr
+    d: sp.Expr
+    theta: sp.Expr
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Joint limits (rad or m, rad/s or m/s, N m or N). None: not given."""
+
+    lower: float
+    upper: float
+    velocity: float | None = None
+    effort: float | None = None
+
+
+@dataclass(frozen=True)
+class Inertial:
+    """Mass, centre of mass in the link frame, inertia about the COM in the
+    link frame's orientation, as (xx, yy, zz, xy, xz, yz)."""
+
+    mass: sp.Expr
+    com: tuple[sp.Expr, sp.Expr, sp.Expr]
+    inertia: tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr, sp.Expr, sp.Expr]
+
+    def inertia_matrix(self) -> sp.Matrix:
+        """The symmetric 3x3 inertia tensor about the COM."""
+        xx, yy, zz, xy, xz, yz = self.inertia
+        return sp.Matrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+
+
+@dataclass(frozen=True)
+class Friction:
+    """Joint-side friction: tau_f = viscous*dq + coulomb*sign(dq), with separate
+    Coulomb levels for positive and negative velocity (both >= 0)."""
+
+    viscous: sp.Expr = sp.Integer(0)
+    coulomb_positive: sp.Expr = sp.Integer(0)
+    coulomb_negative: sp.Expr = sp.Integer(0)
+
+
+@dataclass(frozen=True)
+class Drive:
+    """A DC motor and gearbox on a joint (thesis I-72..I-75, III-29..III-39).
+
+    Gear ratio Gr = motor angle / joint angle (> 0). Rotor inertia and
+    damping are on the motor side; they reflect to the joint as Gr^2 * value.
+    The electrical data (Kt, Kb, R, L) are optional: a drive without them can
+    only be used as an ideal torque source with reflected inertia.
+    """
+
+    rotor_inertia: sp.Expr
+    gear_ratio: sp.Expr
+    rotor_damping: sp.Expr = sp.Integer(0)
+    torque_constant: sp.Expr | None = None
+    back_emf_constant: sp.Expr | None = None
+    resistance: sp.Expr | None = None
+    inductance: sp.Expr | None = None
+    current_limit: float | None = None
+    voltage_limit: float | None = None
+
+    @property
+    def has_electrical(self) -> bool:
+        return self.torque_constant is not None and self.resistance is not None
+
+
+@dataclass(frozen=True)
+class Joint:
+    """A joint and the link it moves."""
+
+    name: str
+    type: JointType
+    dh: DHRow
+    limits: Limits
+    inertial: Inertial
+    friction: Friction
+    drive: Drive | None
+
+
+@dataclass(frozen=True)
+class RobotDescription:
+    """A validated robot: kinematics, inertial data, drives and parameters."""
+
+    name: str
+    title: str
+    convention: Convention
+    parameters: tuple[Parameter, ...]
+    joints: tuple[Joint, ...]
+    gravity: tuple[sp.Expr, sp.Expr, sp.Expr]
+    base: sp.ImmutableMatrix
+    tool: sp.ImmutableMatrix
+    source: str
+    sha256: str
+    notes: str = ""
+    references: tuple[str, ...] = field(default=())
+    task_space: tuple[str, ...] = field(default=())
+
+    @property
+    def dof(self) -> int:
+        return len(self.joints)
+
+    @property
+    def parameter_symbols(self) -> tuple[sp.Symbol, ...]:
+        return tuple(p.symbol for p in self.parameters)
+
+    @property
+    def parameter_defaults(self) -> dict[str, float]:
+        return {p.name: p.default for p in self.parameters}
+
+    @property
+    def joint_symbols(self) -> tuple[sp.Symbol, ...]:
+        return tuple(joint_symbol(i + 1) for i in range(self.dof))
+
+    def default_substitutions(self) -> dict[sp.Symbol, sp.Expr]:
+        """Parameter symbol -> exact default value, for numeric evaluation."""
+        return {p.symbol: sp.nsimplify(p.default, rational=True) for p in self.parameters}
+
+    def parameter_vector(self, overrides: Mapping[str, float] | None = None) -> np.ndarray:
+        """The parameter vector p in declaration order, defaults unless overridden.
+
+        Raises:
+            KeyError: an override names no parameter of this robot.
+        """
+        values = dict(self.parameter_defaults)
+        for key, value in (overrides or {}).items():
+            if key not in values:
+                raise KeyError(key)
+            values[key] = float(value)
+        return np.array([values[p.name] for p in self.parameters], dtype=float)
+
+
+# --------------------------------------------------------------------------
+# loading
+
+_TOP_KEYS = {
+    "name": True,
+    "dh_convention": True,
+    "joints": True,
+    "title": False,
+    "notes": False,
+    "references": False,
+    "units": False,
+    "parameters": False,
+    "gravity": False,
+    "base": False,
+    "tool": False,
+    "task_space": False,
+}
+_JOINT_KEYS = {"type", "dh", "name", "limits", "inertial", "friction", "drive"}
+_DH_KEYS = ("a", "alpha", "d", "theta")
+_INERTIA_KEYS = ("xx", "yy", "zz", "xy", "xz", "yz")
+_DRIVE_KEYS = {
+    "rotor_inertia": True,
+    "gear_ratio": True,
+    "rotor_damping": False,
+    "torque_constant": False,
+    "back_emf_constant": False,
+    "resistance": False,
+    "inductance": False,
+    "current_limit": False,
+    "voltage_limit": False,
+}
+_SI_UNITS = {"length": "m", "angle": "rad", "mass": "kg", "time": "s"}
+
+
+class _Reader:
+    """Helpers bound to one file, so that every error names it."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, key: str, message: str) -> DescriptionError:
+        return DescriptionError(self.source, key, message)
+
+    def mapping(self, value: Any, key: str) -> dict[str, Any]:
+        if not isinstance(value, dict):
+            raise self.fail(key, f"expected a mapping, got {_kind(value)}")
+        for k in value:
+            if not isinstance(k, str):
+                raise self.fail(key, f"keys must be names, got {k!r}")
+        return value
+
+    def sequence(self, value: Any, key: str, length: int | None = None) -> list[Any]:
+        if not isinstance(value, list):
+            raise self.fail(key, f"expected a list, got {_kind(value)}")
+        if length is not None and len(value) != length:
+            raise self.fail(key, f"expected a list of {length} entries, got {len(value)}")
+        return value
+
+    def keys(self, value: dict[str, Any], key: str, allowed: set[str], required: set[str]) -> None:
+        for k in value:
+            if k not in allowed:
+                raise self.fail(
+                    _join(key, k), f"unknown key (allowed: {', '.join(sorted(allowed))})"
+                )
+        for k in sorted(required):
+            if k not in value:
+                raise self.fail(_join(key, k), "missing required key")
+
+    def text(self, value: Any, key: str) -> str:
+        if not isinstance(value, str):
+            raise self.fail(key, f"expected text, got {_kind(value)}")
+        return value
+
+    def number(self, value: Any, key: str) -> float:
+        """A plain finite number (constants such as pi allowed)."""
+        expr = parse_expression(value, {}, source=self.source, key=key)
+        number = float(expr)
+        if not math.isfinite(number):
+            raise self.fail(key, "number must be finite")
+        return number
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing (null)"
+    return {dict: "a mapping", list: "a list", str: "text", bool: "a boolean"}.get(
+        type(value), type(value).__name__
+    )
+
+
+def _join(key: str, sub: str | int) -> str:
+    if isinstance(sub, int):
+        return f"{key}[{sub}]"
+    return f"{key}.{sub}" if key else sub
+
+
+def load_description(path: str | Path) -> RobotDescription:
+    """Read, validate and freeze a robot description.
+
+    Args:
+        path: the YAML file.
+
+    Returns:
+        The validated :class:`RobotDescription`.
+
+    Raises:
+        DescriptionError: the file is missing, not YAML, or not a valid robot.
+    """
+    source = str(path)
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as exc:
+        raise DescriptionError(source, "", f"cannot read file: {exc.strerror}") from None
+    return parse_description(raw, source=source)
+
+
+def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
+    """Validate a robot description given as YAML text (see :func:`load_description`)."""
+    data_bytes = raw.encode() if isinstance(raw, str) else raw
+    sha = hashlib.sha256(data_bytes).hexdigest()
+    try:
+        data = yaml.safe_load(data_bytes)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise DescriptionError(source, "", f"not valid YAML{where}") from None
+    rd = _Reader(source)
+    top = rd.mapping(data, "")
+    rd.keys(top, "", set(_TOP_KEYS), {k for k, req in _TOP_KEYS.items() if req})
+
+    name = top["name"]
+    problem = robot_name_problem(name)
+    if problem:
+        raise rd.fail("name", problem)
+
+    convention = top["dh_convention"]
+    if convention not in ("modified", "standard"):
+        raise rd.fail(
+            "dh_convention",
+            f"must be 'modified' (Craig) or 'standard' (Paul), got {convention!r}",
+        )
+
+    if "units" in top:
+        units = rd.mapping(top["units"], "units")
+        for unit_key, unit in units.items():
+            if unit_key not in _SI_UNITS:
+                raise rd.fail(f"units.{unit_key}", f"unknown quantity (allowed: {', '.join(_SI_UNITS)})")
+            if unit != _SI_UNITS[unit_key]:
+                raise rd.fail(
+                    f"units.{unit_key}", f"only SI units are supported: use {_SI_UNITS[unit_key]!r}"
+                )
+
+    parameters = _read_parameters(rd, top.get("parameters", {}) or {})
+    symbols = {p.name: p.symbol for p in parameters}
+    defaults = {p.symbol: p.default for p in parameters}
+    used: set[sp.Symbol] = set()
+
+    def expr(value: Any, key: str) -> sp.Expr:
+        result = parse_expression(value, symbols, source=source, key=key)
+        used.update(result.free_symbols)
+        return result
+
+    gravity_raw = rd.sequence(top.get("gravity", [0, 0, -9.81]), "gravity", 3)
+    gravity = tuple(expr(v, f"gravity[{i}]") for i, v in enumerate(gravity_raw))
+
+    base = _read_frame(rd, top.get("base"), "base", expr)
+    tool = _read_frame(rd, top.get("tool"), "tool", expr)
+
+    joints_raw = rd.sequence(top["joints"], "joints")
+    if not joints_raw:
+        raise rd.fail("joints", "a robot needs at least one joint")
+    if len(joints_raw) > 12:
+        raise rd.fail("joints", f"at most 12 joints are supported, got {len(joints_raw)}")
+    joints = tuple(
+        _read_joint(rd, j_raw, index, symbols, expr, defaults)
+        for index, j_raw in enumerate(joints_raw)
+    )
+    seen: dict[str, int] = {}
+    for index, joint in enumerate(joints):
+        if joint.name in seen:
+            raise rd.fail(f"joints[{index}].name", f"duplicate joint name {joint.name!r}")
+        if joint.name in symbols:
+            raise rd.fail(f"joints[{index}].name", f"{joint.name!r} is also a parameter name")
+        seen[joint.name] = index
+
+    for joint in joints:
+        for value in (joint.dh.a, joint.dh.alpha, joint.dh.d, joint.dh.theta):
+            used.update(value.free_symbols)
+    unused = [p.name for p in parameters if p.symbol not in used]
+    if unused:
+        raise rd.fail("parameters", f"defined but never used: {', '.join(unused)}")
+
+    task_space: tuple[str, ...] = ()
+    if "task_space" in top:
+        rows = rd.sequence(top["task_space"], "task_space")
+        allowed = ("x", "y", "z", "rx", "ry", "rz")
+        for i, row in enumerate(rows):
+            if row not in allowed:
+                raise rd.fail(f"task_space[{i}]", f"must be one of {', '.join(allowed)}, got {row!r}")
+        if len(set(rows)) != len(rows) or not rows:
+            raise rd.fail("task_space", "list each task coordinate once, at least one")
+        task_space = tuple(sorted(rows, key=allowed.index))
+
+    references = tuple(
+        rd.text(r, f"references[{i}]")
+        for i, r in enumerate(rd.sequence(top.get("references", []) or [], "references"))
+    )
+    return RobotDescription(
+        name=name,
+        title=rd.text(top.get("title", name), "title"),
+        convention=convention,
+        parameters=parameters,
+        joints=joints,
+        gravity=gravity,  # type: ignore[arg-type]
+        base=base,
+        tool=tool,
+        source=source,
+        sha256=sha,
+        notes=rd.text(top.get("notes", ""), "notes"),
+        references=references,
+        task_space=task_space,
+    )
+
+
+def _read_parameters(rd: _Reader, raw: Any) -> tuple[Parameter, ...]:
+    table = rd.mapping(raw, "parameters")
+    result = []
+    for name, value in table.items():
+        key = f"parameters.{name}"
+        problem = identifier_problem(name)
+        if problem:
+            raise rd.fail(key, problem)
+        if name == JOINT_MARKER or name == "pi":
+            raise rd.fail(key, f"{name!r} is reserved in robot files")
+        unit = doc = ""
+        if isinstance(value, dict):
+            rd.keys(value, key, {"value", "unit", "doc"}, {"value"})
+            unit = rd.text(value.get("unit", ""), f"{key}.unit")
+            doc = rd.text(value.get("doc", ""), f"{key}.doc")
+            if "*/" in doc or "*/" in unit:
+                raise rd.fail(key, "'*/' is not allowed in documentation text")
+            value = value["value"]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise rd.fail(key, f"a parameter default must be a number, got {_kind(value)}")
+        if not math.isfinite(float(value)):
+            raise rd.fail(key, f"a parameter default must be finite, got {value!r}")
+        result.append(Parameter(name=name, default=float(value), unit=unit, doc=doc))
+    return tuple(result)
+
+
+def _rotation_rpy(roll: sp.Expr, pitch: sp.Expr, yaw: sp.Expr) -> sp.Matrix:
+    """R = Rz(yaw) Ry(pitch) Rx(roll) (fixed-axis X-Y-Z roll, pitch, yaw)."""
+    return sp.rot_axis3(yaw).T * sp.rot_axis2(pitch).T * sp.rot_axis1(roll).T
+
+
+def _read_frame(rd: _Reader, raw: Any, key: str, expr: Any) -> sp.ImmutableMatrix:
+    if raw is None:
+        return sp.ImmutableMatrix(sp.eye(4))
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, {"xyz", "rpy"}, set())
+    xyz = [expr(v, f"{key}.xyz[{i}]") for i, v in enumerate(rd.sequence(table.get("xyz", [0, 0, 0]), f"{key}.xyz", 3))]
+    rpy = [expr(v, f"{key}.rpy[{i}]") for i, v in enumerate(rd.sequence(table.get("rpy", [0, 0, 0]), f"{key}.rpy", 3))]
+    frame = sp.eye(4)
+    frame[:3, :3] = _rotation_rpy(*rpy)
+    frame[:3, 3] = sp.Matrix(xyz)
+    return sp.ImmutableMatrix(frame)
+
+
+def _read_joint(
+    rd: _Reader,
+    raw: Any,
+    index: int,
+    symbols: Mapping[str, sp.Symbol],
+    expr: Any,
+    defaults: Mapping[sp.Symbol, float],
+) -> Joint:
+    key = f"joints[{index}]"
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, _JOINT_KEYS, {"type", "dh"})
+    jtype = table["type"]
+    if jtype not in ("revolute", "prismatic"):
+        raise rd.fail(f"{key}.type", f"must be 'revolute' or 'prismatic', got {jtype!r}")
+    name = table.get("name", f"joint{index + 1}")
+    problem = identifier_problem(name)
+    if problem:
+        raise rd.fail(f"{key}.name", problem)
+
+    dh = _read_dh(rd, table["dh"], f"{key}.dh", index, jtype, symbols)
+    limits = _read_limits(rd, table.get("limits"), f"{key}.limits", jtype)
+    inertial = _read_inertial(rd, table.get("inertial"), f"{key}.inertial", expr, defaults)
+    friction = _read_friction(rd, table.get("friction"), f"{key}.friction", expr, defaults)
+    drive = _read_drive(rd, table.get("drive"), f"{key}.drive", expr, defaults)
+    return Joint(name=name, type=jtype, dh=dh, limits=limits, inertial=inertial,
+                 friction=friction, drive=drive)
+
+
+def _read_dh(
+    rd: _Reader, raw: Any, key: str, index: int, jtype: str, symbols: Mapping[str, sp.Symbol]
+) -> DHRow:
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, set(_DH_KEYS), set(_DH_KEYS))
+    marker = sp.Symbol(JOINT_MARKER, real=True)
+    with_marker = dict(symbols)
+    with_marker[JOINT_MARKER] = marker
+    variable_field = "theta" if jtype == "revolute" else "d"
+    values: dict[str, sp.Expr] = {}
+    for field_name in _DH_KEYS:
+        sub = f"{key}.{field_name}"
+        value = parse_expression(table[field_name], with_marker, source=rd.source, key=sub)
+        has_marker = marker in value.free_symbols
+        if field_name == variable_field:
+            if not has_marker:
+                raise rd.fail(
+                    sub, f"the joint variable of a {jtype} joint goes here: write 'q' (or 'q + offset')"
+                )
+            if sp.diff(value, marker) != 1:
+                raise rd.fail(sub, "the joint variable must enter as 'q + offset' with a constant offset")
+        elif has_marker:
+            raise rd.fail(
+                sub, f"'q' marks the joint variable, which for a {jtype} joint is {variable_field}"
+            )
+        values[field_name] = value.subs(marker, joint_symbol(index + 1))
+    return DHRow(**values)
+
+
+def _read_limits(rd: _Reader, raw: Any, key: str, jtype: str) -> Limits:
+    if raw is None:
+        if jtype == "prismatic":
+            raise rd.fail(key, "a prismatic joint needs position limits")
+        return Limits(lower=-math.pi, upper=math.pi)
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, {"position", "velocity", "effort"}, {"position"})
+    pos = rd.sequence(table["position"], f"{key}.position", 2)
+    lower = rd.number(pos[0], f"{key}.position[0]")
+    upper = rd.number(pos[1], f"{key}.position[1]")
+    if not lower < upper:
+        raise rd.fail(f"{key}.position", f"lower limit {lower} must be below upper limit {upper}")
+    velocity = effort = None
+    if "velocity" in table:
+        velocity = rd.number(table["velocity"], f"{key}.velocity")
+        if velocity <= 0:
+            raise rd.fail(f"{key}.velocity", "must be positive")
+    if "effort" in table:
+        effort = rd.number(table["effort"], f"{key}.effort")
+        if effort <= 0:
+            raise rd.fail(f"{key}.effort", "must be positive")
+    return Limits(lower=lower, upper=upper, velocity=velocity, effort=effort)
+
+
+def _default_value(rd: _Reader, value: sp.Expr, key: str, defaults: Mapping[sp.Symbol, float]) -> float:
+    number = float(value.subs(defaults)) if value.free_symbols else float(value)
+    if not math.isfinite(number):
+        raise rd.fail(key, "evaluates to a non-finite number with the default parameters")
+    return number
+
+
+def _read_inertial(
+    rd: _Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+) -> Inertial:
+    zero = sp.Integer(0)
+    if raw is None:
+        return Inertial(mass=zero, com=(zero, zero, zero), inertia=(zero,) * 6)  # type: ignore[arg-type]
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, {"mass", "com", "inertia"}, {"mass"})
+    mass = expr(table["mass"], f"{key}.mass")
+    mass_value = _default_value(rd, mass, f"{key}.mass", defaults)
+    if mass_value < 0:
+        raise rd.fail(f"{key}.mass", f"mass must not be negative, got {mass_value:g} kg")
+    com_raw = rd.sequence(table.get("com", [0, 0, 0]), f"{key}.com", 3)
+    com = tuple(expr(v, f"{key}.com[{i}]") for i, v in enumerate(com_raw))
+    inertia_raw = rd.mapping(table.get("inertia", {}) or {}, f"{key}.inertia")
+    rd.keys(inertia_raw, f"{key}.inertia", set(_INERTIA_KEYS), set())
+    inertia = tuple(expr(inertia_raw.get(k, 0), f"{key}.inertia.{k}") for k in _INERTIA_KEYS)
+    values = [_default_value(rd, v, f"{key}.inertia.{k}", defaults) for k, v in zip(_INERTIA_KEYS, inertia)]
+    _check_inertia(rd, f"{key}.inertia", values)
+    return Inertial(mass=mass, com=com, inertia=inertia)  # type: ignore[arg-type]
+
+
+def _check_inertia(rd: _Reader, key: str, values: Sequence[float]) -> None:
+    """Physical consistency of an inertia tensor about the COM: positive
+    semi-definite and its principal moments obey the triangle inequality."""
+    xx, yy, zz, xy, xz, yz = values
+    tensor = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+    scale = max(1e-300, float(np.max(np.abs(tensor))))
+    tol = 1e-9 * scale
+    moments = np.linalg.eigvalsh(tensor)
+    if moments[0] < -tol:
+        raise rd.fail(
+            key,
+            "inertia tensor is not positive semi-definite"
+            f" (principal moments {', '.join(f'{m:.6g}' for m in moments)})",
+        )
+    a, b, c = moments
+    for first, second, third in ((a, b, c), (b, c, a), (c, a, b)):
+        if first + second < third - tol:
+            raise rd.fail(
+                key,
+                "principal moments violate the triangle inequality"
+                f" ({first:.6g} + {second:.6g} < {third:.6g}): no rigid body has this inertia",
+            )
+
+
+def _read_friction(
+    rd: _Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+) -> Friction:
+    if raw is None:
+        return Friction()
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, {"viscous", "coulomb"}, set())
+    viscous = expr(table.get("viscous", 0), f"{key}.viscous")
+    if _default_value(rd, viscous, f"{key}.viscous", defaults) < 0:
+        raise rd.fail(f"{key}.viscous", "viscous friction coefficient must not be negative")
+    coulomb_raw = table.get("coulomb", 0)
+    if isinstance(coulomb_raw, list):
+        pair = rd.sequence(coulomb_raw, f"{key}.coulomb", 2)
+        positive = expr(pair[0], f"{key}.coulomb[0]")
+        negative = expr(pair[1], f"{key}.coulomb[1]")
+    else:
+        positive = negative = expr(coulomb_raw, f"{key}.coulomb")
+    for level, sub in ((positive, "coulomb[0]"), (negative, "coulomb[1]")):
+        if _default_value(rd, level, f"{key}.{sub}", defaults) < 0:
+            raise rd.fail(
+                f"{key}.coulomb",
+                "Coulomb friction levels are magnitudes and must not be negative",
+            )
+    return Friction(viscous=viscous, coulomb_positive=positive, coulomb_negative=negative)
+
+
+def _read_drive(
+    rd: _Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+) -> Drive | None:
+    if raw is None:
+        return None
+    table = rd.mapping(raw, key)
+    rd.keys(table, key, set(_DRIVE_KEYS), {k for k, req in _DRIVE_KEYS.items() if req})
+    values: dict[str, Any] = {}
+    checks = {
+        "rotor_inertia": ("must not be negative", lambda v: v >= 0),
+        "gear_ratio": ("must be positive (motor turns per joint turn)", lambda v: v > 0),
+        "rotor_damping": ("must not be negative", lambda v: v >= 0),
+        "torque_constant": ("must be positive", lambda v: v > 0),
+        "back_emf_constant": ("must be positive", lambda v: v > 0),
+        "resistance": ("must be positive", lambda v: v > 0),
+        "inductance": ("must not be negative", lambda v: v >= 0),
+    }
+    for name, (message, ok) in checks.items():
+        if name not in table:
+            continue
+        values[name] = expr(table[name], f"{key}.{name}")
+        if not ok(_default_value(rd, values[name], f"{key}.{name}", defaults)):
+            raise rd.fail(f"{key}.{name}", message)
+    if "torque_constant" in values and "back_emf_constant" not in values:
+        values["back_emf_constant"] = values["torque_constant"]
+    electrical = [k for k in ("torque_constant", "resistance") if k in values]
+    if len(electrical) == 1:
+        missing = {"torque_constant", "resistance"} - set(electrical)
+        raise rd.fail(f"{key}.{missing.pop()}", "the electrical model needs both torque_constant and resistance")
+    for name in ("current_limit", "voltage_limit"):
+        if name in table:
+            limit = rd.number(table[name], f"{key}.{name}")
+            if limit <= 0:
+                raise rd.fail(f"{key}.{name}", "must be positive")
+            values[name] = limit
+    return Drive(**values)

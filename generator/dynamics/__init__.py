@@ -1,0 +1,1 @@
+"""Equations of motion: Lagrange (trace form) and recursive Newton-Euler."""

@@ -1,0 +1,76 @@
+"""Rules for names that end up in generated C code.
+
+A name from a robot file (robot, joint, parameter) is pasted into C source,
+so it must be a plain identifier that cannot change the meaning of the
+code around it: no keywords, no names of ``<math.h>``, no names the
+generator itself uses, nothing reserved to the implementation.
+"""
+
+from __future__ import annotations
+
+import re
+
+_IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+_ROBOT_NAME = re.compile(r"[a-z][a-z0-9_]*\Z")
+
+#: The C99 keywords (ISO/IEC 9899:1999 6.4.1) and a few C++ ones, since the
+#: generated headers may be included from C++.
+C_KEYWORDS = frozenset(
+    """auto break case char const continue default do double else enum extern
+    float for goto if inline int long register restrict return short signed
+    sizeof static struct switch typedef union unsigned void volatile while
+    _Bool _Complex _Imaginary bool true false class namespace template this
+    new delete operator private public protected virtual friend typename
+    try catch throw asm""".split()
+)
+
+#: Names of <math.h> functions and macros, and of the standard library
+#: identifiers a generated file may use.
+C_LIBRARY = frozenset(
+    """sin cos tan asin acos atan atan2 sinh cosh tanh exp log log10 pow sqrt
+    fabs floor ceil fmod hypot cbrt fmin fmax copysign isnan isinf isfinite
+    M_PI NAN INFINITY HUGE_VAL NULL main errno assert abs signbit round trunc
+    printf malloc free memcpy memset size_t""".split()
+)
+
+#: Names the generator uses for its own symbols and kernel arguments.
+#: (Parameters reach C only as prefixed macros and as ``p[k]``, so other
+#: short names such as the thesis' ``h`` are fine.)
+GENERATED_NAMES = frozenset("q dq ddq tau p t out work status branch".split())
+_STATE_SYMBOL = re.compile(r"(q|dq|ddq|tau)[0-9]+\Z")
+
+MAX_LENGTH = 31
+
+
+def identifier_problem(name: object) -> str | None:
+    """Why ``name`` may not be used as a C identifier, or None if it may."""
+    if not isinstance(name, str):
+        return f"expected a name (text), got {type(name).__name__}"
+    if not _IDENTIFIER.match(name):
+        return (
+            f"{name!r} is not a valid identifier: use letters, digits and '_',"
+            " starting with a letter"
+        )
+    if len(name) > MAX_LENGTH:
+        return f"{name!r} is longer than {MAX_LENGTH} characters"
+    if name in C_KEYWORDS:
+        return f"{name!r} is a C/C++ keyword"
+    if name in C_LIBRARY:
+        return f"{name!r} collides with a C library name"
+    if name in GENERATED_NAMES or _STATE_SYMBOL.match(name):
+        return f"{name!r} is reserved for generated code (joint variables and kernel arguments)"
+    if "__" in name:
+        return f"{name!r} contains '__', which C reserves for the implementation"
+    return None
+
+
+def robot_name_problem(name: object) -> str | None:
+    """Why ``name`` may not be a robot name (C prefix and folder name)."""
+    problem = identifier_problem(name)
+    if problem is not None:
+        return problem
+    if not isinstance(name, str) or not _ROBOT_NAME.match(name):
+        return f"{name!r}: a robot name is lower case: letters, digits and '_'"
+    if len(name) > 20:
+        return f"{name!r}: a robot name is at most 20 characters (it prefixes C symbols)"
+    return None

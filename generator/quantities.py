@@ -1,0 +1,83 @@
+"""The registry of quantities: one table that the CLI, the numeric reference,
+the code generator, the tests and the docs all iterate over.
+
+A quantity has a name (also the C kernel suffix), ordered inputs, an output
+shape in terms of ``n`` (number of joints), units and a description.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+#: The inputs a quantity may take, in this canonical order.
+INPUT_ORDER = ("q", "dq", "ddq", "tau", "p")
+
+INPUT_DOC = {
+    "q": "joint positions (rad or m), length n",
+    "dq": "joint velocities (rad/s or m/s), length n",
+    "ddq": "joint accelerations (rad/s^2 or m/s^2), length n",
+    "tau": "joint torques or forces (N m or N), length n",
+    "p": "robot parameters in declaration order, length np",
+}
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One computable quantity of a robot model.
+
+    Attributes:
+        name: identifier (CLI name, C kernel suffix).
+        inputs: ordered subset of :data:`INPUT_ORDER`.
+        rows, cols: output shape; the string ``"n"`` means the joint count.
+        unit: unit of the output entries.
+        doc: one-line description (thesis equation where there is one).
+        family: ``kinematics`` or ``dynamics``.
+    """
+
+    name: str
+    inputs: tuple[str, ...]
+    rows: int | str
+    cols: int | str
+    unit: str
+    doc: str
+    family: str = "kinematics"
+
+    def shape(self, dof: int, task_dim: int = 0) -> tuple[int, int]:
+        """Numeric output shape for a robot with ``dof`` joints."""
+
+        def size(value: int | str) -> int:
+            if value == "n":
+                return dof
+            if value == "m":
+                return task_dim
+            return int(value)
+
+        return size(self.rows), size(self.cols)
+
+
+QUANTITIES: tuple[Quantity, ...] = (
+    Quantity("tool_pose", ("q", "p"), 4, 4, "m (translation), 1 (rotation)",
+             "tool pose R T_E = base * 0T_n * tool (I-12)"),
+    Quantity("position", ("q", "p"), 3, 1, "m", "tool position r = f_r(q) (I-8)"),
+    Quantity("jacobian", ("q", "p"), 6, "n", "m/rad or 1",
+             "geometric Jacobian [J_v; J_w] by cross products (I-31..I-35)"),
+    Quantity("analytic_jacobian", ("q", "p"), 3, "n", "m/rad or 1",
+             "analytic Jacobian J_r = d r / d q^T of the position (I-17)"),
+    Quantity("jacobian_dot_dq", ("q", "dq", "p"), 6, 1, "m/s^2, rad/s^2",
+             "d/dt(J) * dq, the velocity-product acceleration term of I-83"),
+    Quantity("jacobian_det", ("q", "p"), 1, 1, "depends on the task space",
+             "determinant of the square task Jacobian (I-38)"),
+    Quantity("manipulability", ("q", "p"), 1, 1, "depends on the task space",
+             "manipulability w = sqrt(det(J J^T)) of the task Jacobian (I-47)"),
+)
+
+QUANTITY_BY_NAME = {q.name: q for q in QUANTITIES}
+
+
+def quantity(name: str) -> Quantity:
+    """Look a quantity up by name.
+
+    Raises:
+        KeyError: no such quantity.
+    """
+    return QUANTITY_BY_NAME[name]
