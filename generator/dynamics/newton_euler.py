@@ -1,0 +1,218 @@
+"""Recursive Newton-Euler equations of motion (thesis I-55..I-64).
+
+The recursion runs on the joint frames of :mod:`.chain` (z = joint axis,
+origin on the axis), which is the thesis' own setting for the modified DH
+convention and a constant re-expression of the link data for the standard
+one. All vectors of link i are expressed in its joint frame.
+
+Forward (base to tip), with R = {i-1}R_i and p^ = {i-1}p^_i:
+
+    w_i   = R^T w_{i-1} + e_z dq_i                                   (I-55, R)
+    dw_i  = R^T dw_{i-1} + e_z ddq_i + (R^T w_{i-1}) x e_z dq_i       (I-56, R)
+    ddp_i = R^T [ddp_{i-1} + dw_{i-1} x p^ + w_{i-1} x (w_{i-1} x p^)]
+            (+ 2 (R^T w_{i-1}) x e_z dq_i + e_z ddq_i for prismatic)  (I-57)
+    dds_i = ddp_i + dw_i x s_i + w_i x (w_i x s_i)                   (I-58)
+    f^_i = m_i dds_i,  n^_i = I_i dw_i + w_i x (I_i w_i)               (I-59, I-60)
+
+Backward (tip to base), with the load (f_load, n_load) exerted by the tool
+on its environment, in the tool frame, as boundary condition:
+
+    f_i = R_{i+1} f_{i+1} + f^_i                                      (I-61)
+    n_i = R_{i+1} n_{i+1} + n^_i + s_i x f^_i + p^_{i+1} x (R_{i+1} f_{i+1})  (I-62)
+    tau_i = e_z . n_i (revolute) or e_z . f_i (prismatic)              (I-63)
+
+Gravity enters as the base acceleration ddp_0 = -g~. Friction (I-64) and
+the drives are added by :class:`DynamicModel`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..description import RobotDescription
+from ..kinematics import KinematicModel, acceleration_symbol
+from ..simplify import trig_tidy
+from .chain import JointFrame, joint_frames, tool_from_last_joint
+from .model import DynamicModel, christoffel_matrix, coulomb_terms, drive_terms
+
+E_Z = sp.Matrix([0, 0, 1])
+
+
+@dataclass(frozen=True)
+class RecursionResult:
+    """Output of one Newton-Euler pass."""
+
+    tau: sp.Matrix
+    omega: tuple[sp.Matrix, ...]
+    com_velocity: tuple[sp.Matrix, ...]
+
+
+def _zero_aware_cross(a: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
+    if a.is_zero_matrix or b.is_zero_matrix:
+        return sp.zeros(3, 1)
+    return a.cross(b)
+
+
+def newton_euler(
+    frames: Sequence[JointFrame],
+    q: Sequence[sp.Expr],
+    dq: Sequence[sp.Expr],
+    ddq: Sequence[sp.Expr],
+    gravity: sp.Matrix,
+    *,
+    tool: sp.Matrix | None = None,
+    f_load: sp.Matrix | None = None,
+    n_load: sp.Matrix | None = None,
+) -> RecursionResult:
+    """One recursive Newton-Euler pass (I-55..I-63).
+
+    Args:
+        frames: the chain in joint-frame form.
+        q, dq, ddq: joint positions, velocities, accelerations (symbols or
+            numbers; zeros prune terms as the expressions are built).
+        gravity: g~ in the reference frame, (3, 1).
+        tool: transform from the last joint frame to the tool frame (needed
+            with a load).
+        f_load, n_load: force and moment exerted by the tool on the
+            environment, in the tool frame, moment about the tool origin.
+
+    Returns:
+        Joint torques/forces, and link angular and COM velocities (in the
+        joint frames) for the kinetic energy.
+    """
+    n = len(frames)
+    omega = sp.zeros(3, 1)
+    domega = sp.zeros(3, 1)
+    ddp = -sp.Matrix(gravity)
+    velocity = sp.zeros(3, 1)
+    rotations, offsets, f_hat, n_hat = [], [], [], []
+    omegas, com_velocities = [], []
+    for i, frame in enumerate(frames):
+        transform = frame.pre * frame.motion
+        R = transform[:3, :3]
+        p_hat = transform[:3, 3]
+        Rt = R.T
+        omega_in = Rt * omega
+        if frame.type == "revolute":
+            new_omega = omega_in + E_Z * dq[i]
+            new_domega = Rt * domega + E_Z * ddq[i] + _zero_aware_cross(omega_in, E_Z * dq[i])
+            new_ddp = Rt * (ddp + _zero_aware_cross(domega, p_hat)
+                            + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
+            new_velocity = Rt * (velocity + _zero_aware_cross(omega, p_hat))
+        else:
+            new_omega = omega_in
+            new_domega = Rt * domega
+            new_ddp = (Rt * (ddp + _zero_aware_cross(domega, p_hat)
+                             + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
+                       + 2 * _zero_aware_cross(omega_in, E_Z * dq[i]) + E_Z * ddq[i])
+            new_velocity = Rt * (velocity + _zero_aware_cross(omega, p_hat)) + E_Z * dq[i]
+        omega, domega, ddp, velocity = new_omega, new_domega, new_ddp, new_velocity
+        s = frame.com
+        dds = ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
+        f_hat.append(frame.mass * dds)
+        n_hat.append(frame.inertia * domega + _zero_aware_cross(omega, frame.inertia * omega))
+        rotations.append(R)
+        offsets.append(p_hat)
+        omegas.append(omega)
+        com_velocities.append(velocity + _zero_aware_cross(omega, s))
+
+    if f_load is not None or n_load is not None:
+        if tool is None:
+            raise ValueError("a load needs the tool transform")
+        R_next, p_next = tool[:3, :3], tool[:3, 3]
+        force_next = sp.Matrix(f_load) if f_load is not None else sp.zeros(3, 1)
+        moment_next = sp.Matrix(n_load) if n_load is not None else sp.zeros(3, 1)
+    else:
+        R_next, p_next = sp.eye(3), sp.zeros(3, 1)
+        force_next, moment_next = sp.zeros(3, 1), sp.zeros(3, 1)
+    tau = sp.zeros(n, 1)
+    for i in reversed(range(n)):
+        transmitted = R_next * force_next
+        force = transmitted + f_hat[i]
+        moment = (R_next * moment_next + n_hat[i] + _zero_aware_cross(frames[i].com, f_hat[i])
+                  + _zero_aware_cross(p_next, transmitted))
+        tau[i, 0] = moment[2, 0] if frames[i].type == "revolute" else force[2, 0]
+        force_next, moment_next = force, moment
+        R_next, p_next = rotations[i], offsets[i]
+    return RecursionResult(tau=tau, omega=tuple(omegas), com_velocity=tuple(com_velocities))
+
+
+def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify: bool | None = None) -> DynamicModel:
+    """Equations of motion by recursive Newton-Euler.
+
+    M is rebuilt column by column from passes with unit accelerations and no
+    gravity or velocity (ddq = e_j), g from a pass at rest, h from a pass
+    with velocities and no acceleration minus g (SymPyBotics/Pinocchio style).
+
+    Args:
+        desc: the robot.
+        kin: its kinematics (for the joint symbols).
+        simplify: Fourier-form tidying of every entry; default on for up to
+            3 joints.
+
+    Returns:
+        The :class:`DynamicModel` with method ``newton-euler``.
+    """
+    n = desc.dof
+    do_simplify = (n <= 3) if simplify is None else simplify
+    q, dq = kin.q, kin.dq
+    ddq = tuple(acceleration_symbol(i + 1) for i in range(n))
+    frames = joint_frames(desc)
+    zeros = [sp.Integer(0)] * n
+    no_gravity = sp.zeros(3, 1)
+    gravity = sp.Matrix(desc.gravity)
+    generators = [*desc.parameter_symbols, *dq]
+    tidy = (lambda e: trig_tidy(e, generators)) if do_simplify else (lambda e: e)
+
+    M = sp.zeros(n, n)
+    for j in range(n):
+        unit = [sp.Integer(1) if k == j else sp.Integer(0) for k in range(n)]
+        column = newton_euler(frames, q, zeros, unit, no_gravity).tau
+        for i in range(n):
+            M[i, j] = tidy(column[i, 0])
+    g = newton_euler(frames, q, zeros, zeros, gravity).tau.applyfunc(tidy)
+    moving = newton_euler(frames, q, dq, zeros, no_gravity)
+    h = moving.tau.applyfunc(tidy)
+
+    kinetic = sp.Integer(0)
+    for frame, w, v in zip(frames, moving.omega, moving.com_velocity):
+        kinetic += (frame.mass * (v.T * v)[0, 0] + (w.T * frame.inertia * w)[0, 0]) / 2
+    potential = sp.Integer(0)
+    for k, joint in enumerate(desc.joints):
+        com_world = sp.Matrix(kin.frames[k + 1]) * sp.Matrix([*joint.inertial.com, 1])
+        potential += -joint.inertial.mass * (gravity.T * com_world[:3, 0])[0, 0]
+    C = christoffel_matrix(M, q, dq)
+    if do_simplify:
+        C = C.applyfunc(tidy)
+        kinetic, potential = tidy(kinetic), tidy(potential)
+    armature, viscous = drive_terms(desc)
+    return DynamicModel(
+        method="newton-euler", q=q, dq=dq, ddq=ddq,
+        M=sp.ImmutableMatrix(M), h=sp.ImmutableMatrix(h), C=sp.ImmutableMatrix(C),
+        g=sp.ImmutableMatrix(g), armature=sp.ImmutableMatrix(armature),
+        viscous=sp.ImmutableMatrix(viscous), coulomb=sp.ImmutableMatrix(coulomb_terms(desc, dq)),
+        kinetic=kinetic, potential=potential,
+    )
+
+
+def inverse_dynamics_with_load(
+    desc: RobotDescription,
+    kin: KinematicModel,
+    f_load: sp.Matrix,
+    n_load: sp.Matrix,
+) -> sp.Matrix:
+    """Rigid-body tau(q, dq, ddq) with a tool load (I-61, I-62 boundary
+    condition), gravity included, friction and drives excluded.
+
+    Args:
+        f_load, n_load: force and moment (about the tool origin) exerted by
+            the tool on its environment, in the tool frame, (3, 1) each.
+    """
+    n = desc.dof
+    frames = joint_frames(desc)
+    ddq = tuple(acceleration_symbol(i + 1) for i in range(n))
+    return newton_euler(frames, kin.q, kin.dq, ddq, sp.Matrix(desc.gravity),
+                        tool=tool_from_last_joint(desc, frames), f_load=f_load, n_load=n_load).tau

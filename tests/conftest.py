@@ -1,0 +1,143 @@
+"""Shared fixtures of the robogen test suite.
+
+* Every symbolic model is derived at most once per session (derivation is
+  the slow part) and lazily, so that a test run that needs only one robot
+  pays only for that one.
+* ``ROBOGEN_CACHE`` points at a session temporary folder before anything is
+  derived: the suite never reads or writes the developer's ``build/cache``
+  and never sees a stale pickle from an older generator.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+import sympy as sp
+import yaml
+
+from generator.description import RobotDescription, load_description
+
+ROOT = Path(__file__).resolve().parents[1]
+ROBOTS_DIR = ROOT / "robots"
+ROBOT_NAMES = tuple(sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml")))
+SHIPPED = ("enp3dof", "planar2r", "puma560", "scara")
+
+
+@pytest.fixture(scope="session", autouse=True)
+def robogen_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Session cache folder for derived models (set before any derivation)."""
+    folder = tmp_path_factory.mktemp("robogen_cache")
+    previous = os.environ.get("ROBOGEN_CACHE")
+    os.environ["ROBOGEN_CACHE"] = str(folder)
+    yield folder
+    if previous is None:
+        os.environ.pop("ROBOGEN_CACHE", None)
+    else:
+        os.environ["ROBOGEN_CACHE"] = previous
+
+
+@pytest.fixture(scope="session")
+def robot_paths() -> list[Path]:
+    """Every shipped robot file."""
+    paths = sorted(ROBOTS_DIR.glob("*.yaml"))
+    assert paths, f"no robot files in {ROBOTS_DIR}"
+    return paths
+
+
+@pytest.fixture(params=ROBOT_NAMES)
+def robot_name(request: pytest.FixtureRequest) -> str:
+    """Parametrizes a test over every shipped robot."""
+    return request.param
+
+
+@pytest.fixture(scope="session")
+def desc() -> Callable[[str], RobotDescription]:
+    """``desc(name)``: the loaded description of ``robots/<name>.yaml``."""
+    loaded: dict[str, RobotDescription] = {}
+
+    def load(name: str) -> RobotDescription:
+        if name not in loaded:
+            loaded[name] = load_description(ROBOTS_DIR / f"{name}.yaml")
+        return loaded[name]
+
+    return load
+
+
+class _Lazy(dict):
+    """A dict that computes a missing entry once, on first access."""
+
+    def __init__(self, make: Callable[[str], Any]) -> None:
+        super().__init__()
+        self._make = make
+
+    def __missing__(self, key: str) -> Any:
+        value = self._make(key)
+        self[key] = value
+        return value
+
+
+@pytest.fixture(scope="session")
+def models(robogen_cache: Path, desc: Callable[[str], RobotDescription]) -> dict:
+    """name -> RobotModel (generator.model.derive_model), derived once."""
+    from generator.model import derive_model
+
+    return _Lazy(lambda name: derive_model(desc(name)))
+
+
+@pytest.fixture(scope="session")
+def numeric(models: dict) -> dict:
+    """name -> NumericModel (lambdified reference evaluation), built once."""
+    from generator.model import NumericModel
+
+    return _Lazy(lambda name: NumericModel(models[name]))
+
+
+def load_robot_dict(name: str = "enp3dof") -> dict[str, Any]:
+    """The parsed YAML of a shipped robot, as plain Python data."""
+    return yaml.safe_load((ROBOTS_DIR / f"{name}.yaml").read_text())
+
+
+@pytest.fixture
+def robot_variant(tmp_path: Path) -> Callable[..., Path]:
+    """``robot_variant(mutate, base="enp3dof", filename="robot.yaml")``:
+    writes a modified copy of a shipped robot file to ``tmp_path``.
+
+    ``mutate`` receives the parsed YAML dict and changes it in place (or
+    returns a replacement). ``None`` writes an unmodified copy.
+    """
+    counter = {"n": 0}
+
+    def write(
+        mutate: Callable[[dict[str, Any]], Any] | None = None,
+        base: str = "enp3dof",
+        filename: str | None = None,
+    ) -> Path:
+        data = copy.deepcopy(load_robot_dict(base))
+        if mutate is not None:
+            replaced = mutate(data)
+            if replaced is not None:
+                data = replaced
+        counter["n"] += 1
+        path = tmp_path / (filename or f"variant{counter['n']}.yaml")
+        path.write_text(yaml.safe_dump(data, sort_keys=False))
+        return path
+
+    return write
+
+
+def assert_sym_zero(expr: sp.Expr, what: str = "") -> None:
+    """Assert that a trigonometric-polynomial expression is identically zero.
+
+    Expanding every sine/cosine of a sum into products of sines and cosines
+    of the single joint variables gives a canonical polynomial up to the
+    identity sin^2 + cos^2 = 1, which ``simplify`` then removes.
+    """
+    expanded = sp.expand(sp.expand_trig(sp.expand(expr)))
+    if expanded != 0:
+        expanded = sp.simplify(expanded)
+    assert expanded == 0, f"{what}: difference does not simplify to zero: {expanded}"
