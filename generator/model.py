@@ -16,6 +16,9 @@ import sympy as sp
 
 from .cache import cached
 from .description import RobotDescription
+from .dynamics.lagrange import derive_lagrange
+from .dynamics.model import DynamicModel
+from .dynamics.newton_euler import derive_newton_euler
 from .kinematics import KinematicModel, acceleration_symbol, derive_kinematics
 from .numeric import NumericFunction, lambdify_matrix
 from .quantities import QUANTITY_BY_NAME, Quantity
@@ -27,6 +30,21 @@ class RobotModel:
 
     desc: RobotDescription
     kin: KinematicModel
+    lagrange: DynamicModel | None = None
+    newton_euler: DynamicModel | None = None
+
+    def dynamics(self, method: str = "newton-euler") -> DynamicModel:
+        """The dynamic model of one formulation.
+
+        Raises:
+            ValueError: unknown method, or the model was derived without it.
+        """
+        found = {"lagrange": self.lagrange, "newton-euler": self.newton_euler}.get(method)
+        if method not in ("lagrange", "newton-euler"):
+            raise ValueError(f"unknown method {method!r} (lagrange or newton-euler)")
+        if found is None:
+            raise ValueError(f"the {method} model was not derived")
+        return found
 
     @property
     def q(self) -> tuple[sp.Symbol, ...]:
@@ -45,16 +63,34 @@ class RobotModel:
         return self.desc.parameter_symbols
 
 
-def derive_model(desc: RobotDescription) -> RobotModel:
-    """Derive (or load from the cache) the symbolic models of ``desc``."""
+def derive_model(desc: RobotDescription, *, dynamics: bool = True) -> RobotModel:
+    """Derive (or load from the cache) the symbolic models of ``desc``.
+
+    Args:
+        desc: the robot.
+        dynamics: also derive both dynamic formulations.
+    """
     kin = cached("kinematics", desc.sha256, lambda: derive_kinematics(desc))
-    return RobotModel(desc=desc, kin=kin)
+    if not dynamics:
+        return RobotModel(desc=desc, kin=kin)
+    lagrange = cached("lagrange", desc.sha256, lambda: derive_lagrange(desc, kin))
+    newton_euler = cached("newton-euler", desc.sha256, lambda: derive_newton_euler(desc, kin))
+    return RobotModel(desc=desc, kin=kin, lagrange=lagrange, newton_euler=newton_euler)
 
 
-def symbolic_quantity(model: RobotModel, name: str) -> sp.Matrix | None:
+def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler") -> sp.Matrix | None:
     """The SymPy matrix of a quantity, or None when it only exists numerically
-    (e.g. det J of a 6x6 Jacobian, which is not expanded symbolically)."""
+    (det J of a large Jacobian, manipulability, forward dynamics)."""
     kin = model.kin
+
+    def dyn() -> DynamicModel:
+        return model.dynamics(method)
+
+    def kinetic() -> sp.Matrix:
+        d = dyn()
+        rotors = sum((a * v**2 for a, v in zip(d.armature, d.dq)), sp.Integer(0)) / 2
+        return sp.Matrix([[d.kinetic + rotors]])
+
     table: dict[str, Callable[[], sp.Matrix | None]] = {
         "tool_pose": lambda: sp.Matrix(kin.tool_pose),
         "position": lambda: sp.Matrix(kin.position),
@@ -63,6 +99,15 @@ def symbolic_quantity(model: RobotModel, name: str) -> sp.Matrix | None:
         "jacobian_dot_dq": lambda: sp.Matrix(kin.jacobian_dot_dq),
         "jacobian_det": lambda: None if kin.jacobian_det is None else sp.Matrix([[kin.jacobian_det]]),
         "manipulability": lambda: None,
+        "mass_matrix": lambda: dyn().mass_matrix,
+        "coriolis": lambda: sp.Matrix(dyn().h),
+        "coriolis_matrix": lambda: sp.Matrix(dyn().C),
+        "gravity": lambda: sp.Matrix(dyn().g),
+        "friction": lambda: dyn().friction,
+        "inverse_dynamics": lambda: dyn().inverse_dynamics,
+        "forward_dynamics": lambda: None,
+        "kinetic_energy": kinetic,
+        "potential_energy": lambda: sp.Matrix([[dyn().potential]]),
     }
     return table[name]()
 
@@ -70,18 +115,19 @@ def symbolic_quantity(model: RobotModel, name: str) -> sp.Matrix | None:
 class NumericModel:
     """Numeric reference evaluation (lambdify) of every quantity."""
 
-    def __init__(self, model: RobotModel) -> None:
+    def __init__(self, model: RobotModel, method: str = "newton-euler") -> None:
         self.model = model
+        self.method = method
         self._compiled: dict[str, NumericFunction] = {}
 
     def _groups(self, quantity: Quantity) -> list[tuple[sp.Symbol, ...]]:
         m = self.model
-        symbols = {"q": m.q, "dq": m.dq, "ddq": m.ddq, "p": m.p}
+        symbols = {"q": m.q, "dq": m.dq, "ddq": m.ddq, "p": m.p, "tau": ()}
         return [symbols[name] for name in quantity.inputs]
 
     def _function(self, name: str) -> NumericFunction | None:
         if name not in self._compiled:
-            matrix = symbolic_quantity(self.model, name)
+            matrix = symbolic_quantity(self.model, name, self.method)
             if matrix is None:
                 return None
             self._compiled[name] = lambdify_matrix(self._groups(QUANTITY_BY_NAME[name]), matrix)
@@ -97,6 +143,7 @@ class NumericModel:
         dq: Sequence[float] | None = None,
         ddq: Sequence[float] | None = None,
         p: Sequence[float] | None = None,
+        tau: Sequence[float] | None = None,
     ) -> np.ndarray:
         """Evaluate quantity ``name``; missing inputs default to zeros (and the
         default parameters for ``p``). Returns a 2-D array of its shape."""
@@ -106,8 +153,11 @@ class NumericModel:
             "q": np.zeros(n) if q is None else np.asarray(q, float),
             "dq": np.zeros(n) if dq is None else np.asarray(dq, float),
             "ddq": np.zeros(n) if ddq is None else np.asarray(ddq, float),
+            "tau": np.zeros(n) if tau is None else np.asarray(tau, float),
             "p": self.default_p() if p is None else np.asarray(p, float),
         }
+        if name == "forward_dynamics":
+            return self._forward_dynamics(values)
         if name in ("jacobian_det", "manipulability"):
             return self._task_measure(name, values["q"], values["p"])
         fn = self._function(name)
@@ -115,6 +165,18 @@ class NumericModel:
             raise KeyError(name)
         result = fn(*(values[i] for i in quantity.inputs))
         return np.atleast_2d(result) if np.ndim(result) < 2 else result
+
+    def _forward_dynamics(self, v: dict[str, np.ndarray]) -> np.ndarray:
+        mass = self.evaluate("mass_matrix", q=v["q"], p=v["p"])
+        bias = (self.evaluate("coriolis", q=v["q"], dq=v["dq"], p=v["p"])
+                + self.evaluate("gravity", q=v["q"], p=v["p"])
+                + self.evaluate("friction", dq=v["dq"], p=v["p"]))
+        rhs = v["tau"].reshape(-1, 1) - bias
+        try:
+            factor = np.linalg.cholesky(mass)
+        except np.linalg.LinAlgError:
+            raise ValueError("the mass matrix is not positive definite at this state") from None
+        return np.linalg.solve(factor.T, np.linalg.solve(factor, rhs))
 
     def task_jacobian(self, q: Sequence[float], p: Sequence[float] | None = None) -> np.ndarray:
         jac = self.evaluate("jacobian", q=q, p=p)

@@ -69,6 +69,22 @@ QUANTITIES: tuple[Quantity, ...] = (
              "determinant of the square task Jacobian (I-38)"),
     Quantity("manipulability", ("q", "p"), 1, 1, "depends on the task space",
              "manipulability w = sqrt(det(J J^T)) of the task Jacobian (I-47)"),
+    Quantity("mass_matrix", ("q", "p"), "n", "n", "kg m^2, kg",
+             "joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75)", "dynamics"),
+    Quantity("coriolis", ("q", "dq", "p"), "n", 1, "N m, N",
+             "Coriolis and centrifugal vector h(q, dq) (I-53)", "dynamics"),
+    Quantity("coriolis_matrix", ("q", "dq", "p"), "n", "n", "N m s, N s",
+             "Christoffel Coriolis matrix C(q, dq), C dq = h", "dynamics"),
+    Quantity("gravity", ("q", "p"), "n", 1, "N m, N", "gravity vector g(q) (I-54)", "dynamics"),
+    Quantity("friction", ("dq", "p"), "n", 1, "N m, N",
+             "joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75)", "dynamics"),
+    Quantity("inverse_dynamics", ("q", "dq", "ddq", "p"), "n", 1, "N m, N",
+             "joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75)", "dynamics"),
+    Quantity("forward_dynamics", ("q", "dq", "tau", "p"), "n", 1, "rad/s^2, m/s^2",
+             "joint accelerations ddq solving (M + Gr^2 Ma) ddq = tau - h - g - friction", "dynamics"),
+    Quantity("kinetic_energy", ("q", "dq", "p"), 1, 1, "J",
+             "kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2", "dynamics"),
+    Quantity("potential_energy", ("q", "p"), 1, 1, "J", "gravitational potential energy", "dynamics"),
 )
 
 QUANTITY_BY_NAME = {q.name: q for q in QUANTITIES}

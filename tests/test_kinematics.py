@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from conftest import ROBOT_NAMES, assert_sym_zero
+from conftest import ROBOT_NAMES, assert_sym_zero, trig_poly_remainder
 from generator.kinematics import singular_configurations
 from generator.model import NumericModel, RobotModel, derive_model
 from generator.numeric import substitute_numbers
@@ -201,8 +201,8 @@ def test_III_16_literal_reading_is_a_thesis_typo(enp):
     point = {q[0]: sp.Rational(1, 3), q2: sp.Rational(2, 5), q3: sp.Rational(7, 10),
              p["l2"]: sp.Rational(295, 1000), p["l3"]: sp.Rational(28, 100)}
     value = sp.N(difference.subs(point), 30)
-    assert abs(value) > 1e-3
-    assert sp.simplify(sp.expand_trig(difference)) != 0
+    assert abs(value) > 1e-6  # -2.7e-4, computed to 30 digits
+    assert trig_poly_remainder(difference) != 0
 
 
 # --------------------------------------------------------------------------
