@@ -4,6 +4,8 @@ Verbs:
     describe ROBOT.yaml                 DH table, parameters, derived summary
     eval ROBOT.yaml QUANTITY --q ...    one quantity at one state (JSON)
     ik ROBOT.yaml --xyz x,y,z           inverse kinematics with status
+    check ROBOT.yaml                    all model checks; exit 0 iff all pass
+    gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
 
 Every error is printed as one line on stderr and exits with status 2.
 """
@@ -22,7 +24,9 @@ import sympy as sp
 
 from . import __version__
 from .description import RobotDescription, load_description
+from .checks import run_checks
 from .errors import GeneratorError, UsageError
+from .gains import controller_gains
 from .ik import closed_form_for, nearest_solution, numeric_ik
 from .kinematics import TASK_ROWS, singular_configurations
 from .model import NumericModel, derive_model
@@ -148,19 +152,24 @@ def cmd_eval(args: argparse.Namespace) -> int:
     q = _vector(args.q, n, "--q")
     dq = _vector(args.dq, n, "--dq")
     ddq = _vector(args.ddq, n, "--ddq")
+    tau = _vector(args.tau, n, "--tau")
     p = _parameters(desc, args.param)
-    for name, value in (("q", q), ("dq", dq), ("ddq", ddq)):
+    for name, value in (("q", q), ("dq", dq), ("ddq", ddq), ("tau", tau)):
         if name in quantity.inputs and value is None:
             raise UsageError(f"{quantity.name} needs --{name} ({n} values)")
-    numeric = NumericModel(derive_model(desc))
+    model = derive_model(desc, dynamics=quantity.family == "dynamics")
+    numeric = NumericModel(model, method=args.method)
     try:
-        value = numeric.evaluate(quantity.name, q=q, dq=dq, ddq=ddq, p=p)
+        value = numeric.evaluate(quantity.name, q=q, dq=dq, ddq=ddq, p=p, tau=tau)
     except ValueError as exc:
         raise UsageError(f"{quantity.name}: {exc}") from None
     if not np.all(np.isfinite(value)):
         raise GeneratorError(f"{quantity.name}: the result is not finite at this state")
     if args.json:
-        _print_json({"quantity": quantity.name, "robot": desc.name, "value": _jsonable(value)})
+        payload = {"quantity": quantity.name, "robot": desc.name, "value": _jsonable(value)}
+        if quantity.family == "dynamics":
+            payload["method"] = args.method
+        _print_json(payload)
     else:
         print(f"{quantity.name} ({quantity.doc}):")
         print(np.array2string(value, precision=10, suppress_small=False))
@@ -230,6 +239,39 @@ def cmd_ik(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+def cmd_check(args: argparse.Namespace) -> int:
+    desc = load_description(args.robot)
+    report = run_checks(derive_model(desc), samples=args.samples, seed=args.seed)
+    if args.json:
+        _print_json({"robot": desc.name, "passed": report.passed,
+                     "checks": [{"name": r.name, "passed": r.passed, "detail": r.detail}
+                                for r in report.results]})
+    else:
+        print(report.format())
+    return 0 if report.passed else 1
+
+
+def cmd_gains(args: argparse.Namespace) -> int:
+    desc = load_description(args.robot)
+    if not (math.isfinite(args.omega) and args.omega > 0):
+        raise UsageError("--omega must be a positive number (rad/s)")
+    if not (math.isfinite(args.zeta) and args.zeta > 0):
+        raise UsageError("--zeta must be a positive number")
+    gains = controller_gains(derive_model(desc), args.controller, args.omega, args.zeta)
+    rows = [{"joint": g.joint, "kp": g.kp, "ki": g.ki, "kd": g.kd, "a": g.a,
+             "inertia": g.inertia, "q_at_max": list(g.q_at_max)} for g in gains]
+    if args.json:
+        _print_json({"robot": desc.name, "controller": args.controller, "omega": args.omega,
+                     "zeta": args.zeta, "gains": rows})
+        return 0
+    print(f"{desc.name}: {args.controller} gains for omega = {args.omega:g} rad/s, zeta = {args.zeta:g}")
+    print(f"  {'joint':>5} {'a_j = max M_jj':>15} {'Gr^2 Ma + a_j':>14} {'Kp':>12} {'Ki':>12} {'Kd':>10}  q at max")
+    for g in gains:
+        where = ", ".join(f"{v:.4f}" for v in g.q_at_max)
+        print(f"  {g.joint:>5} {g.a:>15.7g} {g.inertia:>14.7g} {g.kp:>12.6g} {g.ki:>12.6g} {g.kd:>10.6g}  [{where}]")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
@@ -246,6 +288,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_eval.add_argument("--q")
     p_eval.add_argument("--dq")
     p_eval.add_argument("--ddq")
+    p_eval.add_argument("--tau")
+    p_eval.add_argument("--method", choices=("lagrange", "newton-euler"), default="newton-euler")
     p_eval.add_argument("--param", action="append", metavar="NAME=VALUE")
     p_eval.add_argument("--json", action="store_true")
     p_eval.set_defaults(func=cmd_eval)
@@ -259,6 +303,21 @@ def build_parser() -> argparse.ArgumentParser:
     p_ik.add_argument("--param", action="append", metavar="NAME=VALUE")
     p_ik.add_argument("--json", action="store_true")
     p_ik.set_defaults(func=cmd_ik)
+
+    p_check = sub.add_parser("check", help="run every model check and print the report")
+    p_check.add_argument("robot")
+    p_check.add_argument("--samples", type=int, default=50)
+    p_check.add_argument("--seed", type=int, default=0)
+    p_check.add_argument("--json", action="store_true")
+    p_check.set_defaults(func=cmd_check)
+
+    p_gains = sub.add_parser("gains", help="model-based controller gains")
+    p_gains.add_argument("robot")
+    p_gains.add_argument("--controller", choices=("pd", "pid", "ctc"), required=True)
+    p_gains.add_argument("--omega", type=float, required=True, help="closed-loop pole, rad/s")
+    p_gains.add_argument("--zeta", type=float, default=1.0)
+    p_gains.add_argument("--json", action="store_true")
+    p_gains.set_defaults(func=cmd_gains)
     return parser
 
 

@@ -88,12 +88,17 @@ def models(robogen_cache: Path, desc: Callable[[str], RobotDescription]) -> dict
     These tests cover the kinematic foundation: when ``derive_model`` can
     skip the (slow) dynamic formulations, it is asked to.
     """
+    return _Lazy(lambda name: derive_kinematic_model(desc(name)))
+
+
+def derive_kinematic_model(description: RobotDescription):
+    """``derive_model`` without the dynamic formulations where it allows that."""
     import inspect
 
     from generator.model import derive_model
 
     options = {"dynamics": False} if "dynamics" in inspect.signature(derive_model).parameters else {}
-    return _Lazy(lambda name: derive_model(desc(name), **options))
+    return derive_model(description, **options)
 
 
 @pytest.fixture(scope="session")

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from conftest import ROBOT_NAMES, assert_sym_zero, trig_poly_remainder
+from conftest import ROBOT_NAMES, derive_kinematic_model, assert_sym_zero, trig_poly_remainder
 from generator.kinematics import singular_configurations
-from generator.model import NumericModel, RobotModel, derive_model
+from generator.model import NumericModel, RobotModel
 from generator.numeric import substitute_numbers
 
 HALF = sp.Rational(1, 2)
@@ -440,6 +440,6 @@ def test_derive_model_uses_cache(desc, models, robogen_cache):
     model = models["planar2r"]
     entries = list(robogen_cache.glob("kinematics-*.pickle"))
     assert any(desc("planar2r").sha256[:24] in e.name for e in entries)
-    again = derive_model(desc("planar2r"))
+    again = derive_kinematic_model(desc("planar2r"))
     assert again.kin == model.kin
     assert sp.Matrix(again.kin.position) == sp.Matrix(model.kin.position)

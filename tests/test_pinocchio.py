@@ -1,0 +1,86 @@
+"""Our dynamics against Pinocchio, an independent implementation, on every
+shipped robot: M (CRBA), tau (RNEA), h + g (non-linear effects), g, and the
+kinetic energy, at seeded random states and perturbed parameters, 1e-10."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import sympy as sp
+
+from generator.description import load_description
+from generator.dynamics.chain import joint_frames, tool_from_last_joint
+from generator.model import NumericModel, derive_model
+
+from .pinocchio_oracle import build_pinocchio_model
+
+ROBOTS = Path(__file__).resolve().parents[1] / "robots"
+NAMES = sorted(p.stem for p in ROBOTS.glob("*.yaml"))
+TOL = 1e-10
+
+
+def _states(desc, rng, count):
+    lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
+    upper = np.array([min(j.limits.upper, np.pi) for j in desc.joints])
+    for _ in range(count):
+        yield rng.uniform(lower, upper), rng.uniform(-2, 2, desc.dof), rng.uniform(-3, 3, desc.dof)
+
+
+def _close(a, b):
+    scale = max(1.0, float(np.max(np.abs(b))))
+    return float(np.max(np.abs(np.asarray(a) - np.asarray(b)))) <= TOL * scale
+
+
+@pytest.fixture(scope="module", params=NAMES)
+def setup(request):
+    desc = load_description(ROBOTS / f"{request.param}.yaml")
+    return desc, NumericModel(derive_model(desc))
+
+
+@pytest.mark.parametrize("perturb", [False, True], ids=["defaults", "perturbed-params"])
+def test_against_pinocchio(setup, perturb):
+    desc, nm = setup
+    rng = np.random.default_rng(11 if perturb else 10)
+    p = desc.parameter_vector()
+    if perturb:
+        p = p * rng.uniform(0.9, 1.1, p.size)
+    model = build_pinocchio_model(desc, p)
+    data = model.createData()
+    subs = {s: sp.Float(v, 30) for s, v in zip(desc.parameter_symbols, p)}
+    tool = np.array(tool_from_last_joint(desc, joint_frames(desc)).xreplace(subs).evalf().tolist(), float)
+    for q, dq, ddq in _states(desc, rng, 25):
+        mass = pin.crba(model, data, q)
+        mass = np.triu(mass) + np.triu(mass, 1).T
+        assert _close(nm.evaluate("mass_matrix", q=q, p=p), mass)
+        tau = pin.rnea(model, data, q, dq, ddq)
+        ours = nm.evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq, p=p) - nm.evaluate("friction", dq=dq, p=p)
+        assert _close(ours.ravel(), tau)
+        nle = pin.nonLinearEffects(model, data, q, dq)
+        h_plus_g = nm.evaluate("coriolis", q=q, dq=dq, p=p) + nm.evaluate("gravity", q=q, p=p)
+        assert _close(h_plus_g.ravel(), nle)
+        grav = pin.computeGeneralizedGravity(model, data, q)
+        assert _close(nm.evaluate("gravity", q=q, p=p).ravel(), grav)
+        kinetic = pin.computeKineticEnergy(model, data, q, dq)  # includes the armature
+        assert _close(nm.evaluate("kinetic_energy", q=q, dq=dq, p=p).ravel(), [kinetic])
+        fk = nm.evaluate("tool_pose", q=q, p=p)
+        pin.forwardKinematics(model, data, q)
+        last = data.oMi[model.njoints - 1].homogeneous
+        # Pinocchio's last joint frame times the constant joint-to-tool transform
+        assert _close(last @ tool, fk)
+
+
+def test_both_methods_agree_with_pinocchio_on_thesis_arm():
+    desc = load_description(ROBOTS / "enp3dof.yaml")
+    model = build_pinocchio_model(desc)
+    data = model.createData()
+    rng = np.random.default_rng(5)
+    lag = NumericModel(derive_model(desc), method="lagrange")
+    ne = NumericModel(derive_model(desc), method="newton-euler")
+    for q, dq, ddq in _states(desc, rng, 20):
+        tau = pin.rnea(model, data, q, dq, ddq)
+        for nm in (lag, ne):
+            ours = nm.evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq) - nm.evaluate("friction", dq=dq)
+            assert _close(ours.ravel(), tau)
