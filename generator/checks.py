@@ -300,3 +300,22 @@ def require_checked(report: CheckReport) -> None:
     """Raise :class:`ModelCheckError` unless every check passed."""
     if not report.passed:
         raise ModelCheckError(report.robot, report.failures)
+
+
+@dataclass(frozen=True)
+class CheckedModel:
+    """A model that passed every check: the only input code emission accepts."""
+
+    model: RobotModel
+    report: CheckReport
+
+
+def check_model(model: RobotModel, *, samples: int = 50, seed: int = 0) -> CheckedModel:
+    """Run all checks and wrap the model.
+
+    Raises:
+        ModelCheckError: any check failed (the message lists them).
+    """
+    report = run_checks(model, samples=samples, seed=seed)
+    require_checked(report)
+    return CheckedModel(model=model, report=report)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any, NoReturn
@@ -226,7 +227,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
         if not solutions:
             solutions = [{"branch": "numeric", "status": "not_converged", "q": None}]
         method = "numeric (damped least squares)"
-    ok = [s for s in solutions if s["status"] in ("ok", "singular")]
+    ok = [s for s in solutions if s["status"] in ("ok", "singular", "branch_switch")]
     status = ok[0]["status"] if ok else solutions[0]["status"]
     if args.json:
         _print_json({"robot": desc.name, "target": list(target), "method": method,
@@ -332,6 +333,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `describe ... | head`: the reader left
+        try:
+            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - silence the final flush
+        except OSError:
+            pass
+        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -227,6 +227,26 @@ _DRIVE_KEYS = {
 _SI_UNITS = {"length": "m", "angle": "rad", "mass": "kg", "time": "s"}
 
 
+class _DuplicateKey(Exception):
+    def __init__(self, key: str, line: int) -> None:
+        super().__init__(key)
+        self.key, self.line = key, line
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that rejects duplicate mapping keys (YAML says they are an
+    error; PyYAML silently keeps the last one)."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if isinstance(key, (str, int, float)) and key in seen:
+                raise _DuplicateKey(str(key), key_node.start_mark.line + 1)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
 class _Reader:
     """Helpers bound to one file, so that every error names it."""
 
@@ -314,7 +334,9 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     data_bytes = raw.encode() if isinstance(raw, str) else raw
     sha = hashlib.sha256(data_bytes).hexdigest()
     try:
-        data = yaml.safe_load(data_bytes)
+        data = yaml.load(data_bytes, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+    except _DuplicateKey as exc:
+        raise DescriptionError(source, exc.key, f"duplicate key (line {exc.line})") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
@@ -378,9 +400,12 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
             raise rd.fail(f"joints[{index}].name", f"{joint.name!r} is also a parameter name")
         seen[joint.name] = index
 
-    for joint in joints:
-        for value in (joint.dh.a, joint.dh.alpha, joint.dh.d, joint.dh.theta):
+    at_rest = {q: sp.Integer(0) for q in (joint_symbol(i + 1) for i in range(len(joints)))}
+    for index, joint in enumerate(joints):
+        for field_name in _DH_KEYS:
+            value = getattr(joint.dh, field_name)
             used.update(value.free_symbols)
+            _default_value(rd, value.subs(at_rest), f"joints[{index}].dh.{field_name}", defaults)
     unused = [p.name for p in parameters if p.symbol not in used]
     if unused:
         raise rd.fail("parameters", f"defined but never used: {', '.join(unused)}")
@@ -543,7 +568,11 @@ def _read_limits(rd: _Reader, raw: Any, key: str, jtype: str) -> Limits:
 
 
 def _default_value(rd: _Reader, value: sp.Expr, key: str, defaults: Mapping[sp.Symbol, float]) -> float:
-    number = float(value.subs(defaults)) if value.free_symbols else float(value)
+    evaluated = value.subs(defaults) if value.free_symbols else value
+    try:
+        number = float(evaluated)
+    except (TypeError, ValueError):
+        number = math.inf
     if not math.isfinite(number):
         raise rd.fail(key, "evaluates to a non-finite number with the default parameters")
     return number

@@ -89,7 +89,7 @@ def _convert(
         value = node.value
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise DescriptionError(source, key, f"{text!r}: only numbers may be literals")
-        if not math.isfinite(float(value)):
+        if not math.isfinite(float(value)) or abs(float(value)) > 1e300:
             raise DescriptionError(source, key, f"{text!r}: number must be finite")
         return to_sympy_number(value)
     if isinstance(node, ast.Name):
@@ -97,7 +97,7 @@ def _convert(
             return symbols[node.id]
         if node.id in CONSTANTS:
             return CONSTANTS[node.id]
-        known = ", ".join(sorted(symbols)) or "none"
+        known = ", ".join(sorted(name for name in symbols if name != "q")) or "none"
         raise DescriptionError(
             source, key, f"{text!r}: unknown name {node.id!r} (defined parameters: {known})"
         )
@@ -120,6 +120,8 @@ def _convert(
             raise DescriptionError(
                 source, key, f"{text!r}: only small integer powers are allowed"
             )
+        if left.is_number and abs(int(right)) * math.log10(max(abs(float(left)), 1e-300) + 1.0) > 300:
+            raise DescriptionError(source, key, f"{text!r}: the number is too large")
         return left**right
     raise DescriptionError(
         source,

@@ -9,6 +9,9 @@ Every solver returns a status instead of NaN:
   previous value);
 * ``unreachable``: the target lies outside the workspace; ``q`` is None;
 * ``limits``: a solution exists but violates the joint limits;
+* ``branch_switch``: (path following) the branch nearest the previous
+  configuration violates the joint limits, so another branch was chosen:
+  the returned solution is valid but the motion jumps;
 * ``not_converged``: the numeric solver did not meet its tolerance.
 
 Closed forms:
@@ -90,8 +93,10 @@ def enp3dof_ik(
     s = math.sqrt(max(s_sq, 0.0))
     k = math.sqrt(max(k_sq, 0.0))
     phi = math.atan2(-rx, ry)
-    singular_shoulder = s <= 1e-9 * max(1.0, abs(d2))
-    singular_elbow = k <= 1e-9 * max(1.0, two_l2l3)
+    # singular where a square root vanishes; sqrt amplifies rounding of its
+    # argument to ~1e-8, so compare the arguments (relative 1e-12) instead
+    singular_shoulder = s_sq <= 1e-12 * scale
+    singular_elbow = k_sq <= 1e-12 * max(1.0, two_l2l3 * two_l2l3) * scale
     out = []
     for sign1 in (1.0, -1.0):
         q1 = phi + sign1 * math.atan2(s, d2)  # III-7
@@ -124,7 +129,7 @@ def planar2r_ik(target: Sequence[float], l1: float, l2: float) -> list[IKSolutio
     for sign, label in ((1.0, labels[0]), (-1.0, labels[1])):
         q2 = sign * math.atan2(k, c2_num)
         q1 = math.atan2(y, x) - math.atan2(l2 * math.sin(q2), l1 + l2 * math.cos(q2))
-        status = "singular" if k <= 1e-9 * two else "ok"
+        status = "singular" if k_sq <= 1e-12 * max(1.0, two * two) else "ok"
         if x * x + y * y <= 1e-18:
             status = "singular"
         out.append(IKSolution(label, status, (_wrap(q1), _wrap(q2))))
@@ -249,10 +254,15 @@ def nearest_solution(
     best: IKSolution | None = None
     best_distance = math.inf
     any_reachable = False
+    free_best, free_distance = None, math.inf
     for sol in solutions:
         if sol.q is None:
             continue
         any_reachable = True
+        free = [v + TWO_PI * round((r - v) / TWO_PI) if j.type == "revolute" else v
+                for j, v, r in zip(desc.joints, sol.q, reference)]
+        if math.dist(free, reference) < free_distance:
+            free_best, free_distance = sol.branch, math.dist(free, reference)
         shifted = unwrap_near(desc, sol.q, reference)
         if shifted is None:
             continue
@@ -260,6 +270,8 @@ def nearest_solution(
         if distance < best_distance:
             best, best_distance = IKSolution(sol.branch, sol.status, shifted), distance
     if best is not None:
+        if best.branch != free_best and best_distance > free_distance + 1e-9:
+            return IKSolution(best.branch, "branch_switch", best.q)
         return best
     status = "limits" if any_reachable else "unreachable"
     return IKSolution("none", status, None)
@@ -282,6 +294,8 @@ def rotation_error(current: np.ndarray, desired: np.ndarray) -> np.ndarray:
         sym = (error + np.eye(3)) / 2.0
         axis = sym[:, int(np.argmax(np.diag(sym)))]
         axis = axis / np.linalg.norm(axis)
+        if float(axis @ vee) < 0.0:  # the symmetric part fixes the axis up to sign
+            axis = -axis
         return angle * axis
     return angle / (2.0 * math.sin(angle)) * vee
 

@@ -104,6 +104,7 @@ def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler"
         "coriolis_matrix": lambda: sp.Matrix(dyn().C),
         "gravity": lambda: sp.Matrix(dyn().g),
         "friction": lambda: dyn().friction,
+        "bias": lambda: sp.Matrix(dyn().h) + sp.Matrix(dyn().g) + dyn().friction,
         "inverse_dynamics": lambda: dyn().inverse_dynamics,
         "forward_dynamics": lambda: None,
         "kinetic_energy": kinetic,
@@ -191,6 +192,6 @@ class NumericModel:
                 )
             fn = self._function("jacobian_det")
             value = fn(q, p) if fn is not None else np.linalg.det(jt)
-            return np.array([[float(value)]])
+            return np.array([[float(np.asarray(value).reshape(-1)[0])]])
         gram = jt @ jt.T
         return np.array([[math.sqrt(max(float(np.linalg.det(gram)), 0.0))]])

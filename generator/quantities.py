@@ -78,6 +78,8 @@ QUANTITIES: tuple[Quantity, ...] = (
     Quantity("gravity", ("q", "p"), "n", 1, "N m, N", "gravity vector g(q) (I-54)", "dynamics"),
     Quantity("friction", ("dq", "p"), "n", 1, "N m, N",
              "joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75)", "dynamics"),
+    Quantity("bias", ("q", "dq", "p"), "n", 1, "N m, N",
+             "non-linear effects h + g + friction: tau at ddq = 0", "dynamics"),
     Quantity("inverse_dynamics", ("q", "dq", "ddq", "p"), "n", 1, "N m, N",
              "joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75)", "dynamics"),
     Quantity("forward_dynamics", ("q", "dq", "tau", "p"), "n", 1, "rad/s^2, m/s^2",

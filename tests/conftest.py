@@ -154,29 +154,22 @@ def trig_poly_remainder(expr: sp.Expr) -> sp.Expr:
     identically (for a polynomial in sines and cosines).
     """
     expanded = sp.expand(sp.expand_trig(sp.expand(expr)))
-    replace: dict[sp.Expr, sp.Symbol] = {}
-    relations = []
-    gens_s, gens_c = [], []
-    for atom in sorted(expanded.atoms(sp.sin, sp.cos), key=sp.default_sort_key):
-        arg = atom.args[0]
-        if not arg.is_Symbol:
-            return sp.simplify(expanded)  # not a trigonometric polynomial: best effort
-        if arg in {g for g in replace.values()}:
-            continue
-        s_sym, c_sym = sp.Dummy(f"s_{arg}"), sp.Dummy(f"c_{arg}")
-        if sp.sin(arg) not in replace:
-            replace[sp.sin(arg)] = s_sym
-            replace[sp.cos(arg)] = c_sym
-            relations.append(s_sym**2 + c_sym**2 - 1)
-            gens_s.append(s_sym)
-            gens_c.append(c_sym)
-    if not replace:
-        return sp.simplify(expanded)
+    atoms = expanded.atoms(sp.sin, sp.cos)
+    if not atoms or any(not atom.args[0].is_Symbol for atom in atoms):
+        return sp.simplify(expanded)  # not a polynomial in sin/cos of symbols
+    angles = sorted({atom.args[0] for atom in atoms}, key=sp.default_sort_key)
+    sines = [sp.Dummy(f"s_{x}") for x in angles]
+    cosines = [sp.Dummy(f"c_{x}") for x in angles]
+    replace = {}
+    for x, s_x, c_x in zip(angles, sines, cosines):
+        replace[sp.sin(x)] = s_x
+        replace[sp.cos(x)] = c_x
     poly = sp.expand(expanded.xreplace(replace))
     if poly.has(sp.sin, sp.cos, sp.tan):
         return sp.simplify(expanded)
-    others = sorted(poly.free_symbols - set(gens_s) - set(gens_c), key=sp.default_sort_key)
-    _, remainder = sp.reduced(poly, relations, *gens_s, *gens_c, *others, order="lex")
+    relations = [s_x**2 + c_x**2 - 1 for s_x, c_x in zip(sines, cosines)]
+    others = sorted(poly.free_symbols - set(sines) - set(cosines), key=sp.default_sort_key)
+    _, remainder = sp.reduced(poly, relations, *sines, *cosines, *others, order="lex")
     return sp.expand(remainder)
 
 

@@ -40,7 +40,7 @@ def _command_table(tmp: Path) -> dict[str, tuple[str, ...]]:
         "manipulability": ("eval", ENP, "manipulability", *q, "--json"),
         "tool_pose_text": ("eval", ENP, "tool_pose", "--q", "0,0,0"),
         "ik_all": ("ik", ENP, "--xyz=0.2,0.4,0.7", "--all", "--json"),
-        "ik_near": ("ik", ENP, "--xyz=0.2,0.4,0.7", "--near", NEAR_SHOULDER_MINUS, "--json"),
+        "ik_near": ("ik", ENP, "--xyz=0.2,0.4,0.7", f"--near={NEAR_SHOULDER_MINUS}", "--json"),
         "ik_unreachable": ("ik", ENP, "--xyz=5,5,5", "--json"),
         "ik_unreachable_all": ("ik", ENP, "--xyz=5,5,5", "--all"),
         "ik_far": ("ik", ENP, "--xyz=1.1,0.1,0.666", "--json"),
@@ -132,12 +132,6 @@ def test_eval_text_output(cli):
     assert "[[" in result.stdout
 
 
-@pytest.mark.xfail(
-    reason="BUG: 'eval ... jacobian_det' crashes with a traceback: model.NumericModel."
-    "_task_measure calls float() on a (1, 1) NumPy array (TypeError under NumPy 2)",
-    raises=AssertionError,
-    strict=True,
-)
 def test_eval_jacobian_det(cli):
     out = ok_json(cli["jacobian_det"])
     l2, l3 = 0.295, 0.28

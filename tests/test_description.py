@@ -16,7 +16,7 @@ import pytest
 import sympy as sp
 import yaml
 
-from conftest import ROBOTS_DIR, SHIPPED, load_robot_dict
+from .conftest import ROBOTS_DIR, SHIPPED, load_robot_dict
 from generator.description import load_description, parse_description
 from generator.errors import DescriptionError
 from generator.expressions import parse_expression
@@ -517,13 +517,6 @@ def test_allowed_expressions():
     assert parse_expression(3, s, source="f", key="k") == sp.Integer(3)
 
 
-@pytest.mark.xfail(
-    reason="BUG: expressions._convert bounds each exponent (<= 8) but not nested powers: "
-    "'(((((((9**8)**8)**8)**8)**8)**8)**8)' (36 characters) builds a 250,000-digit integer "
-    "and two more levels take minutes and gigabytes (resource exhaustion from a robot file)",
-    raises=pytest.fail.Exception,
-    strict=True,
-)
 def test_nested_integer_powers_are_bounded():
     text = "(" * 7 + "9" + "**8)" * 7
     assert len(text) < 200
@@ -682,14 +675,6 @@ def test_too_many_joints(robot_variant):
     expect_error(robot_variant(mutate), "joints", "at most 12 joints")
 
 
-@pytest.mark.xfail(
-    reason="BUG: description._default_value calls float() on value.subs(defaults); an "
-    "expression that is infinite at the default parameters (e.g. mass 1/zz with zz = 0) "
-    "gives sympy zoo and float(zoo) raises TypeError instead of the intended "
-    "DescriptionError 'evaluates to a non-finite number with the default parameters'",
-    raises=TypeError,
-    strict=True,
-)
 @pytest.mark.parametrize(
     ("dotted", "value", "key"),
     [
@@ -703,3 +688,19 @@ def test_infinite_at_default_parameters(robot_variant, dotted, value, key):
         set_at(d, dotted, value)
 
     expect_error(robot_variant(mutate), key, "non-finite")
+
+
+def test_dh_entry_infinite_at_defaults(robot_variant):
+    def mutate(d):
+        d["parameters"]["zz"] = 0.0
+        d["joints"][1]["dh"]["d"] = "d2 + 1/zz"
+
+    expect_error(robot_variant(mutate), "joints[1].dh.d", "non-finite")
+
+
+def test_duplicate_yaml_key(tmp_path):
+    text = (ROBOTS_DIR / "planar2r.yaml").read_text().replace("  m2: {value: 1.0, unit: kg}\n",
+                                                              "  m2: {value: 1.0, unit: kg}\n  m2: 2.0\n")
+    path = tmp_path / "dup.yaml"
+    path.write_text(text)
+    expect_error(path, "m2", "duplicate key", "line")

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import ROBOT_NAMES
+from .conftest import ROBOT_NAMES
 from generator.description import load_description
 from generator.ik import (
     IKSolution,
@@ -193,19 +193,25 @@ def test_enp3dof_full_stretch_is_solved(desc, numeric):
         assert angle_distance(branches[2].q, branches[3].q) < 1e-6
 
 
-@pytest.mark.xfail(
-    reason="BUG: ik.enp3dof_ik flags the elbow singularity only when k <= 1e-9 * max(1, 2 l2 l3), "
-    "but k = sqrt(k_sq) carries sqrt(eps) ~ 1e-8 rounding noise, so about 30% of exactly "
-    "stretched targets (FK at q3 = 0) are reported 'ok' with q3 = +-1e-8 instead of 'singular'",
-    raises=AssertionError,
-    strict=True,
-)
-def test_enp3dof_full_stretch_is_reported_singular(desc, numeric):
+def cylinder_targets(num, count, seed, l2=0.295, l3=0.28):
+    """Targets whose wrist lies on the cylinder rx^2 + ry^2 = d2^2
+    (l2 C2 + l3 C23 = 0: the shoulder branches coincide)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(count):
+        q2 = rng.uniform(0.4, 1.5)
+        q3 = math.acos(-l2 * math.cos(q2) / l3) - q2
+        out.append(fk(num, [rng.uniform(-3, 3), q2, q3]))
+    return out
+
+
+@pytest.mark.parametrize("kind", ["stretched", "cylinder"])
+def test_enp3dof_boundaries_are_reported_singular(desc, numeric, kind):
     d = desc("enp3dof")
     num = numeric["enp3dof"]
     solver = closed_form_for(d)
-    statuses = {b.status for t in stretched_targets(num, 50, seed=29)
-                for b in solver.solve(t, d.parameter_vector())}
+    targets = stretched_targets(num, 50, seed=29) if kind == "stretched" else cylinder_targets(num, 50, seed=31)
+    statuses = {b.status for t in targets for b in solver.solve(t, d.parameter_vector())}
     assert statuses == {"singular"}
 
 
@@ -289,12 +295,6 @@ def test_planar2r_unreachable(target):
         assert b.status == "unreachable" and b.q is None
 
 
-@pytest.mark.xfail(
-    reason="BUG: ik.planar2r_ik flags the singularity only when k <= 1e-9 * 2 l1 l2, below the "
-    "sqrt(eps) noise of k = sqrt(k_sq): about 20% of exactly stretched targets are reported 'ok'",
-    raises=AssertionError,
-    strict=True,
-)
 def test_planar2r_full_stretch_is_reported_singular():
     rng = np.random.default_rng(30)
     statuses = set()
@@ -362,29 +362,33 @@ def test_path_through_q1_pi_is_continuous(robot_variant, numeric):
 def test_path_through_q1_pi_at_the_limit(desc, numeric):
     """With the shipped limits q1 in [-pi, pi] the path cannot continue past
     pi: every step is either reported ('limits') or a valid configuration
-    inside the limits that reaches the target (the solver then switches to
-    the other shoulder branch; see the report)."""
+    inside the limits that reaches the target; up to pi it follows the path
+    continuously; past pi the only solutions inside the limits are on the
+    other shoulder branch, and the first such step says so ('branch_switch')."""
     d = desc("enp3dof")
     solver = closed_form_for(d)
     num = numeric["enp3dof"]
     q1_values = np.linspace(2.9, 3.4, 51)
     previous = np.array([2.9, 0.4, 0.8])
-    continuous = True
+    switches = 0
     for q1, target in zip(q1_values, path_targets(num, q1_values)):
         best = nearest_solution(d, solver.solve(target, d.parameter_vector()), previous)
         if best.status == "limits":
             assert best.q is None
+            assert q1 > math.pi
             continue
-        assert best.status == "ok"
+        if best.status == "branch_switch":
+            assert q1 > math.pi
+            switches += 1
+        else:
+            assert best.status == "ok"
         assert within_limits(d, best.q)
         np.testing.assert_allclose(fk(num, best.q), target, atol=1e-10)
         if q1 <= math.pi:
             assert best.q[0] == pytest.approx(q1, abs=1e-9)
-        continuous &= bool(np.max(np.abs(np.subtract(best.q, previous))) < 0.02)
+            assert np.max(np.abs(np.subtract(best.q, previous))) < 0.02
         previous = np.array(best.q)
-    # documents today's behaviour: past the limit the reported solution is
-    # not continuous with the path (a silent branch switch)
-    assert not continuous
+    assert switches == 1  # reported once; then the new branch is followed continuously
 
 
 # --------------------------------------------------------------------------
@@ -481,20 +485,10 @@ def test_rotation_error_at_pi(axis):
     assert min(np.linalg.norm(err - math.pi * a), np.linalg.norm(err + math.pi * a)) < 1e-7
 
 
-_NEAR_PI_BUG = pytest.mark.xfail(
-    reason="BUG: ik.rotation_error, branch pi - angle < 1e-6, takes the axis from a column of "
-    "(E + I)/2 without fixing its sign from vee(E); for an axis whose largest component is "
-    "negative it returns -angle*axis (error of norm ~2 pi instead of ~1e-7)",
-    raises=AssertionError,
-    strict=True,
-)
-
-
 @pytest.mark.parametrize(
     "axis",
     [(0, 0, 1), (1, 2, 3),
-     pytest.param((0, 0, -1), marks=_NEAR_PI_BUG),
-     pytest.param((0.3, -0.9, 0.2), marks=_NEAR_PI_BUG)],
+     (0, 0, -1), (0.3, -0.9, 0.2)],
 )
 def test_rotation_error_near_pi(axis):
     angle = math.pi - 1e-7

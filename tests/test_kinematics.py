@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from conftest import ROBOT_NAMES, derive_kinematic_model, assert_sym_zero, trig_poly_remainder
+from .conftest import ROBOT_NAMES, assert_sym_zero, derive_kinematic_model, trig_poly_remainder
 from generator.kinematics import singular_configurations
 from generator.model import NumericModel, RobotModel
 from generator.numeric import substitute_numbers
@@ -373,18 +373,9 @@ def test_manipulability_non_square_task(models):
         num.evaluate("jacobian_det", q=states[0])
 
 
-_DET_BUG = pytest.mark.xfail(
-    reason="BUG: model.NumericModel._task_measure calls float() on the (1, 1) array returned "
-    "by the lambdified det J; NumPy 2 raises TypeError 'only 0-dimensional arrays can be "
-    "converted to Python scalars' (every robot whose det J is symbolic)",
-    raises=TypeError,
-    strict=True,
-)
-
-
 @pytest.mark.parametrize(
     "name",
-    [pytest.param(n, marks=_DET_BUG) if n != "puma560" else n for n in ROBOT_NAMES],
+    ROBOT_NAMES,
 )
 def test_jacobian_det_numeric_equals_numpy_det(numeric, name):
     num = numeric[name]

@@ -36,7 +36,7 @@ from ..description import RobotDescription
 from ..kinematics import KinematicModel, acceleration_symbol
 from ..simplify import trig_tidy
 from .chain import JointFrame, joint_frames, tool_from_last_joint
-from .model import DynamicModel, christoffel_matrix, coulomb_terms, drive_terms
+from .model import DynamicModel, coulomb_terms, drive_terms
 
 E_Z = sp.Matrix([0, 0, 1])
 
@@ -145,7 +145,8 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
 
     M is rebuilt column by column from passes with unit accelerations and no
     gravity or velocity (ddq = e_j), g from a pass at rest, h from a pass
-    with velocities and no acceleration minus g (SymPyBotics/Pinocchio style).
+    with velocities, no acceleration and no gravity (SymPyBotics/Pinocchio
+    style), and the Christoffel matrix as C = 1/2 dh/d(dq).
 
     Args:
         desc: the robot.
@@ -184,7 +185,10 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
     for k, joint in enumerate(desc.joints):
         com_world = sp.Matrix(kin.frames[k + 1]) * sp.Matrix([*joint.inertial.com, 1])
         potential += -joint.inertial.mass * (gravity.T * com_world[:3, 0])[0, 0]
-    C = christoffel_matrix(M, q, dq)
+    # h_i = sum_jk Gamma_ijk dq_j dq_k with Gamma symmetric in (j, k), hence
+    # dh_i/ddq_j = 2 sum_k Gamma_ijk dq_k = 2 C_ij: the Christoffel matrix
+    # from the compact recursive h, no derivative of M needed.
+    C = moving.tau.jacobian(sp.Matrix(dq)) / 2
     if do_simplify:
         C = C.applyfunc(tidy)
         kinetic, potential = tidy(kinetic), tidy(potential)

@@ -1,0 +1,790 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     enp3dof: ENP 3-DOF PUMA-type arm (Oubbati thesis, Table 3.1, Tables 4.1-4.2)
+ * source:    robots/enp3dof.yaml (sha256 e1eeddf26a971fcc42f56f39d86363fae114e2e6b1ebbd598564313a1451994f)
+ * template:  templates/model/ROBOT_model.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+#include <math.h>
+
+#include "enp3dof_model.h"
+
+const double enp3dof_default_params[ENP3DOF_NP] = {
+    0.168,  /* l0 */
+    0.498,  /* l1 */
+    0.295,  /* l2 */
+    0.28,  /* l3 */
+    0.1,  /* d2 */
+    0.03,  /* h */
+    2.0,  /* m1 */
+    1.37,  /* m2 */
+    0.425,  /* m3 */
+    0.249,  /* lg1 */
+    0.1475,  /* lg2 */
+    0.14,  /* lg3 */
+    0.041334,  /* I1 */
+    0.009935354166666667,  /* I2 */
+    0.002776666666666667,  /* I3 */
+    9.81,  /* g0 */
+    7.1e-06,  /* Jm */
+    3.5e-06,  /* Bm */
+    0.0458,  /* Kt */
+    2.49,  /* Ra */
+    0.00263,  /* La */
+    65.5  /* Gr */
+};
+
+const char *const enp3dof_param_names[ENP3DOF_NP] = {
+    "l0",
+    "l1",
+    "l2",
+    "l3",
+    "d2",
+    "h",
+    "m1",
+    "m2",
+    "m3",
+    "lg1",
+    "lg2",
+    "lg3",
+    "I1",
+    "I2",
+    "I3",
+    "g0",
+    "Jm",
+    "Bm",
+    "Kt",
+    "Ra",
+    "La",
+    "Gr"
+};
+
+const double enp3dof_q_lower[ENP3DOF_NQ] = { -3.141592653589793, -3.141592653589793, -3.141592653589793 };
+const double enp3dof_q_upper[ENP3DOF_NQ] = { 3.141592653589793, 3.141592653589793, 3.141592653589793 };
+
+/* In-place Cholesky factorisation of the symmetric n x n column-major
+ * matrix a (lower triangle used and overwritten by L). Returns 0, or -1
+ * if a is not positive definite. */
+static int enp3dof_cholesky(int n, double *a)
+{
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        double d = a[j + n * j];
+        for (k = 0; k < j; ++k) {
+            d -= a[j + n * k] * a[j + n * k];
+        }
+        if (!(d > 0.0)) {
+            return -1;
+        }
+        d = sqrt(d);
+        a[j + n * j] = d;
+        for (i = j + 1; i < n; ++i) {
+            double s = a[i + n * j];
+            for (k = 0; k < j; ++k) {
+                s -= a[i + n * k] * a[j + n * k];
+            }
+            a[i + n * j] = s / d;
+        }
+    }
+    return 0;
+}
+
+/* Solve L L^T x = b in place (b becomes x), L from enp3dof_cholesky. */
+static void enp3dof_cholesky_solve(int n, const double *l, double *b)
+{
+    int i, k;
+    for (i = 0; i < n; ++i) {
+        double s = b[i];
+        for (k = 0; k < i; ++k) {
+            s -= l[i + n * k] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+    for (i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (k = i + 1; k < n; ++k) {
+            s -= l[k + n * i] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+}
+
+static int enp3dof_all_finite(int n, const double *v)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 27 (add 8, mul 13, div 0, calls 6)
+ */
+void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[16])
+{
+    const double x0 = cos(q[0]);
+    const double x1 = q[1] + q[2];
+    const double x2 = cos(x1);
+    const double x3 = x0*x2;
+    const double x4 = sin(q[0]);
+    const double x5 = x2*x4;
+    const double x6 = sin(x1);
+    const double x7 = p[2]*cos(q[1]);
+    out[0] = x3;
+    out[1] = x5;
+    out[2] = -x6;
+    out[3] = 0.0;
+    out[4] = -x0*x6;
+    out[5] = -x4*x6;
+    out[6] = -x2;
+    out[7] = 0.0;
+    out[8] = -x4;
+    out[9] = x0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = -p[4]*x4 + p[3]*x3 + x0*x7;
+    out[13] = p[4]*x0 + p[3]*x5 + x4*x7;
+    out[14] = p[0] + p[1] - p[2]*sin(q[1]) - p[3]*x6;
+    out[15] = 1.0;
+}
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 24 (add 8, mul 10, div 0, calls 6)
+ */
+void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3])
+{
+    const double x0 = sin(q[0]);
+    const double x1 = cos(q[0]);
+    const double x2 = p[2]*cos(q[1]);
+    const double x3 = q[1] + q[2];
+    const double x4 = p[3]*cos(x3);
+    out[0] = -p[4]*x0 + x1*x2 + x1*x4;
+    out[1] = p[4]*x1 + x0*x2 + x0*x4;
+    out[2] = p[0] + p[1] - p[2]*sin(q[1]) - p[3]*sin(x3);
+}
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 27 (add 7, mul 14, div 0, calls 6)
+ */
+void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ])
+{
+    const double x0 = cos(q[0]);
+    const double x1 = sin(q[0]);
+    const double x2 = p[2]*cos(q[1]);
+    const double x3 = q[1] + q[2];
+    const double x4 = p[3]*cos(x3);
+    const double x5 = p[3]*sin(x3);
+    const double x6 = p[2]*sin(q[1]) + x5;
+    const double x7 = -x1;
+    out[0] = -p[4]*x0 - x1*x2 - x1*x4;
+    out[1] = -p[4]*x1 + x0*x2 + x0*x4;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 1.0;
+    out[6] = -x0*x6;
+    out[7] = -x1*x6;
+    out[8] = -x2 - x4;
+    out[9] = x7;
+    out[10] = x0;
+    out[11] = 0.0;
+    out[12] = -x0*x5;
+    out[13] = -x1*x5;
+    out[14] = -x4;
+    out[15] = x7;
+    out[16] = x0;
+    out[17] = 0.0;
+}
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 27 (add 7, mul 14, div 0, calls 6)
+ */
+void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ])
+{
+    const double x0 = cos(q[0]);
+    const double x1 = sin(q[0]);
+    const double x2 = p[2]*cos(q[1]);
+    const double x3 = q[1] + q[2];
+    const double x4 = p[3]*cos(x3);
+    const double x5 = p[3]*sin(x3);
+    const double x6 = p[2]*sin(q[1]) + x5;
+    out[0] = -p[4]*x0 - x1*x2 - x1*x4;
+    out[1] = -p[4]*x1 + x0*x2 + x0*x4;
+    out[2] = 0.0;
+    out[3] = -x0*x6;
+    out[4] = -x1*x6;
+    out[5] = -x2 - x4;
+    out[6] = -x0*x5;
+    out[7] = -x1*x5;
+    out[8] = -x4;
+}
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 89 (add 23, mul 60, div 0, calls 6)
+ */
+void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6])
+{
+    const double x0 = sin(q[0]);
+    const double x1 = dq[0]*dq[0];
+    const double x2 = cos(q[0]);
+    const double x3 = x1*x2;
+    const double x4 = p[2]*cos(q[1]);
+    const double x5 = dq[1]*dq[1];
+    const double x6 = x2*x5;
+    const double x7 = sin(q[1]);
+    const double x8 = q[1] + q[2];
+    const double x9 = p[3]*cos(x8);
+    const double x10 = dq[2]*dq[2]*x9;
+    const double x11 = sin(x8);
+    const double x12 = 2.0*dq[1];
+    const double x13 = x12*x2;
+    const double x14 = x0*x4;
+    const double x15 = p[2]*x7;
+    const double x16 = dq[0]*x13;
+    const double x17 = x0*x9;
+    const double x18 = p[3]*x11;
+    const double x19 = dq[2]*x18;
+    const double x20 = dq[1] + dq[2];
+    const double x21 = dq[0]*x20;
+    out[0] = p[4]*x0*x1 + 2.0*dq[0]*dq[1]*p[2]*x0*x7 + 2.0*dq[0]*dq[1]*p[3]*x0*x11 + 2.0*dq[0]*dq[2]*p[3]*x0*x11 - dq[2]*x13*x9 - x10*x2 - x3*x4 - x3*x9 - x4*x6 - x6*x9;
+    out[1] = -p[4]*x1*x2 - 2.0*dq[0]*x19*x2 - dq[2]*x12*x17 - x0*x10 - x1*x14 - x1*x17 - x14*x5 - x15*x16 - x16*x18 - x17*x5;
+    out[2] = dq[1]*(dq[1]*(x15 + x18) + x19) + x19*x20;
+    out[3] = -x2*x21;
+    out[4] = -x0*x21;
+    out[5] = 0.0;
+}
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 18 (add 6, mul 8, div 0, calls 4)
+ */
+void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
+{
+    out[0] = -(1.0/2.0)*p[2]*p[3]*(p[2]*sin(q[1] - q[2]) - p[2]*sin(q[1] + q[2]) + p[3]*sin(q[1]) - p[3]*sin(q[1] + 2.0*q[2]));
+}
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 71 (add 26, mul 39, div 0, calls 6)
+ */
+void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
+{
+    const double x0 = p[21]*p[21]*p[16];
+    const double x1 = p[4]*p[4];
+    const double x2 = p[4]*p[7];
+    const double x3 = 2.0*q[1];
+    const double x4 = ((1.0/2.0))*cos(x3) + (1.0/2.0);
+    const double x5 = q[1] + q[2];
+    const double x6 = ((1.0/2.0))*cos(2.0*x5) + (1.0/2.0);
+    const double x7 = p[2]*p[2]*p[8];
+    const double x8 = p[10]*p[10]*p[7];
+    const double x9 = cos(q[2]);
+    const double x10 = p[2]*p[8];
+    const double x11 = p[11]*x10;
+    const double x12 = p[11]*p[11]*p[8];
+    const double x13 = sin(q[1]);
+    const double x14 = p[10]*x13;
+    const double x15 = p[4]*p[11]*p[8]*sin(x5);
+    const double x16 = p[4]*x10*x13 + p[5]*p[7]*x14 + x14*x2 + x15;
+    const double x17 = x11*x9;
+    const double x18 = p[14] + x12;
+    const double x19 = x0 + x18;
+    const double x20 = x17 + x18;
+    out[0] = p[12] + p[13]*x4 + p[14]*x6 + p[5]*p[5]*p[7] + 2.0*p[5]*x2 + p[7]*x1 + p[8]*x1 + x0 + x11*(x9 + cos(q[2] + x3)) + x12*x6 + x4*x7 + x4*x8;
+    out[1] = x16;
+    out[2] = x15;
+    out[3] = x16;
+    out[4] = p[13] + 2.0*x17 + x19 + x7 + x8;
+    out[5] = x20;
+    out[6] = x15;
+    out[7] = x20;
+    out[8] = x19;
+}
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 110 (add 26, mul 78, div 0, calls 6)
+ */
+void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+{
+    const double x0 = dq[0]*dq[1];
+    const double x1 = 2.0*q[1];
+    const double x2 = sin(x1);
+    const double x3 = p[13]*x2;
+    const double x4 = q[1] + q[2];
+    const double x5 = sin(2.0*x4);
+    const double x6 = p[14]*x5;
+    const double x7 = dq[0]*dq[2];
+    const double x8 = cos(q[1]);
+    const double x9 = dq[1]*dq[1];
+    const double x10 = x0*x2;
+    const double x11 = p[2]*p[2]*p[8];
+    const double x12 = p[10]*p[10]*p[7];
+    const double x13 = cos(x4);
+    const double x14 = dq[2]*dq[2];
+    const double x15 = p[8]*x0;
+    const double x16 = p[11]*p[11]*x5;
+    const double x17 = p[8]*x16;
+    const double x18 = sin(q[2] + x1);
+    const double x19 = sin(q[2]);
+    const double x20 = p[2]*p[8];
+    const double x21 = p[11]*x20;
+    const double x22 = x21*(x18 + x19);
+    const double x23 = dq[0]*dq[0];
+    const double x24 = ((1.0/2.0))*x23;
+    const double x25 = x2*x24;
+    const double x26 = x19*x20;
+    const double x27 = x17*x24 + x24*x6;
+    out[0] = 2.0*p[4]*dq[1]*dq[2]*p[11]*p[8]*x13 + p[4]*p[2]*p[8]*x8*x9 + p[4]*p[10]*p[7]*x8*x9 + p[4]*p[11]*p[8]*x13*x14 + p[4]*p[11]*p[8]*x13*x9 + p[5]*p[10]*p[7]*x8*x9 - 2.0*p[2]*p[11]*x15*x18 - x0*x3 - x0*x6 - x10*x11 - x10*x12 - x15*x16 - x17*x7 - x22*x7 - x6*x7;
+    out[1] = -2.0*dq[1]*dq[2]*x19*x21 - p[11]*x14*x26 + x11*x25 + x12*x25 + x18*x21*x23 + x24*x3 + x27;
+    out[2] = p[11]*x26*x9 + x22*x24 + x27;
+}
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 100 (add 30, mul 64, div 0, calls 6)
+ */
+void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
+{
+    const double x0 = 2.0*q[1];
+    const double x1 = ((1.0/2.0))*sin(x0);
+    const double x2 = p[13]*x1;
+    const double x3 = q[1] + q[2];
+    const double x4 = sin(2.0*x3);
+    const double x5 = p[14]*x4;
+    const double x6 = ((1.0/2.0))*x5;
+    const double x7 = p[2]*p[2]*p[8]*x1;
+    const double x8 = p[10]*p[10]*p[7]*x1;
+    const double x9 = sin(q[2] + x0);
+    const double x10 = p[2]*p[11]*p[8];
+    const double x11 = x10*x9;
+    const double x12 = p[11]*p[11]*p[8]*x4;
+    const double x13 = ((1.0/2.0))*x12;
+    const double x14 = sin(q[2]);
+    const double x15 = x10*(x14 + x9);
+    const double x16 = ((1.0/2.0))*dq[0];
+    const double x17 = cos(q[1]);
+    const double x18 = cos(x3);
+    const double x19 = -p[4]*dq[1]*p[11]*p[8]*x18 - p[4]*dq[2]*p[11]*p[8]*x18 + dq[0]*x6 + x12*x16;
+    const double x20 = x10*x14;
+    out[0] = -dq[1]*x11 - dq[1]*x13 - dq[1]*x2 - dq[1]*x6 - dq[1]*x7 - dq[1]*x8 - dq[2]*x13 - (1.0/2.0)*dq[2]*x15 - dq[2]*x6;
+    out[1] = dq[0]*(x11 + x13 + x2 + x6 + x7 + x8);
+    out[2] = x16*(x12 + x15 + x5);
+    out[3] = p[4]*dq[1]*p[2]*p[8]*x17 + p[4]*dq[1]*p[10]*p[7]*x17 - dq[0]*x11 - dq[0]*x2 - dq[0]*x7 - dq[0]*x8 + dq[1]*p[5]*p[10]*p[7]*x17 - x19;
+    out[4] = -dq[2]*x20;
+    out[5] = dq[1]*x20;
+    out[6] = -x15*x16 - x19;
+    out[7] = -x20*(dq[1] + dq[2]);
+    out[8] = 0.0;
+}
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ */
+void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+{
+    const double x0 = cos(q[1]);
+    const double x1 = p[11]*p[8]*cos(q[1] + q[2]);
+    out[0] = 0.0;
+    out[1] = -p[15]*(p[2]*p[8]*x0 + p[10]*p[7]*x0 + x1);
+    out[2] = -p[15]*x1;
+}
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 5 (add 0, mul 5, div 0, calls 0)
+ */
+void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+{
+    const double x0 = p[17]*p[21]*p[21];
+    out[0] = dq[0]*x0;
+    out[1] = dq[1]*x0;
+    out[2] = dq[2]*x0;
+}
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 143 (add 46, mul 93, div 0, calls 4)
+ */
+void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+{
+    const double x0 = p[17]*p[21]*p[21];
+    const double x1 = sin(q[1]);
+    const double x2 = cos(q[1]);
+    const double x3 = -p[15];
+    const double x4 = dq[0]*dq[0];
+    const double x5 = x1*x4;
+    const double x6 = p[7]*x2*(p[10]*x5 + x3);
+    const double x7 = sin(q[2]);
+    const double x8 = cos(q[2]);
+    const double x9 = x1*x8;
+    const double x10 = x2*x7;
+    const double x11 = x10 + x9;
+    const double x12 = dq[1] + dq[2];
+    const double x13 = x11*x12;
+    const double x14 = dq[1]*x10 + dq[1]*x9 + dq[2]*x11;
+    const double x15 = p[4]*dq[0];
+    const double x16 = 2.0*dq[1]*x1;
+    const double x17 = p[8]*(p[2]*x16 + p[11]*x13 + p[11]*x14 + x15);
+    const double x18 = dq[0]*(p[14]*x13 + p[14]*x14 + p[11]*x17);
+    const double x19 = dq[1]*p[10];
+    const double x20 = x2*x2;
+    const double x21 = dq[0]*p[5];
+    const double x22 = x1*x21 + x19;
+    const double x23 = p[15]*x1;
+    const double x24 = x20*x4;
+    const double x25 = -dq[0]*dq[1]*p[5]*x1 + dq[1]*x22 + p[10]*x24 + x23;
+    const double x26 = p[2]*x5 + x3;
+    const double x27 = x2*x8;
+    const double x28 = dq[1]*dq[1]*p[2] + p[2]*x24 + x23;
+    const double x29 = p[11]*x4;
+    const double x30 = x1*x7 - x27;
+    const double x31 = x11*x30;
+    const double x32 = x26*x27 + x28*x7 - x29*x31;
+    const double x33 = x32*x8;
+    const double x34 = p[11]*x12*x12 - x2*x26*x7 + x28*x8 + x29*x30*x30;
+    const double x35 = -p[8]*x34;
+    const double x36 = p[8]*x32;
+    const double x37 = -p[14]*x31*x4 + p[11]*x36;
+    out[0] = p[4]*(x1*(p[8]*x33 + x35*x7 + x6) - x2*(-p[7]*x25 + x35*x8 - x36*x7)) + dq[0]*x0 + x1*(p[5]*x6 + x18*x7) - x2*(p[13]*dq[0]*x16 + dq[0]*p[2]*x17 + dq[0]*p[10]*p[7]*(x1*x19 + x1*x22 + x15 + x20*x21) - p[5]*p[7]*x25 + x18*x8);
+    out[1] = p[13]*x2*x5 + dq[1]*x0 + p[2]*p[8]*(x33 - x34*x7) + p[10]*x6 + x37;
+    out[2] = dq[2]*x0 + x37;
+}
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 181 (add 66, mul 111, div 0, calls 4)
+ */
+void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+{
+    const double x0 = p[21]*p[21];
+    const double x1 = p[17]*x0;
+    const double x2 = p[16]*x0;
+    const double x3 = sin(q[1]);
+    const double x4 = ddq[0]*x3;
+    const double x5 = cos(q[1]);
+    const double x6 = dq[0]*dq[1]*x5;
+    const double x7 = x4 + x6;
+    const double x8 = dq[0]*dq[0];
+    const double x9 = x3*x5*x8;
+    const double x10 = p[4]*x4 - p[15]*x5;
+    const double x11 = p[7]*(ddq[1]*p[10] - p[5]*x6 + p[5]*x7 + p[10]*x9 + x10);
+    const double x12 = sin(q[2]);
+    const double x13 = dq[1] + dq[2];
+    const double x14 = cos(q[2]);
+    const double x15 = x12*x5 + x14*x3;
+    const double x16 = dq[0]*x15;
+    const double x17 = x13*x16;
+    const double x18 = ddq[0]*x5;
+    const double x19 = -dq[0]*dq[1]*x3 + x18;
+    const double x20 = -x19;
+    const double x21 = dq[2]*x16 + x12*x7 + x14*x20;
+    const double x22 = p[4]*x8;
+    const double x23 = dq[0]*x3;
+    const double x24 = dq[1]*x23;
+    const double x25 = p[2]*x24 + p[11]*x17 + p[11]*x21 + x22;
+    const double x26 = p[14]*x17 + p[14]*x21 + p[11]*p[8]*(p[2]*x20 + x25);
+    const double x27 = x5*x5*x8;
+    const double x28 = dq[1]*p[10] + p[5]*x23;
+    const double x29 = p[4]*x18 + p[15]*x3;
+    const double x30 = dq[1]*x28 + p[10]*x27 + x29;
+    const double x31 = p[2]*p[8];
+    const double x32 = x12*x3 - x14*x5;
+    const double x33 = p[11]*x8;
+    const double x34 = ddq[1]*p[2] + p[2]*x9 + x10;
+    const double x35 = dq[1]*dq[1]*p[2] + p[2]*x27 + x29;
+    const double x36 = p[11]*x13*x13 - x12*x34 + x14*x35 + x32*x32*x33;
+    const double x37 = x12*x36;
+    const double x38 = ddq[1] + ddq[2];
+    const double x39 = x15*x32;
+    const double x40 = p[11]*x38 + x12*x35 + x14*x34 - x33*x39;
+    const double x41 = p[8]*x40;
+    const double x42 = p[14]*x38 - p[14]*x39*x8 + p[11]*x41;
+    out[0] = p[12]*ddq[0] + p[4]*(x3*(p[8]*x14*x40 - p[8]*x37 + x11) + x5*(p[7]*(-p[5]*x20 + x30) + p[8]*x14*x36 + x12*x41)) + ddq[0]*x2 + dq[0]*x1 + x3*(p[5]*x11 + x12*x26) - x5*(-p[13]*x19 + p[13]*x24 - p[5]*p[7]*(p[5]*x19 + x30) + p[10]*p[7]*(p[5]*x27 - p[10]*x19 + x22 + x23*x28) + x14*x26 + x31*(-p[2]*x19 + x25));
+    out[1] = p[13]*ddq[1] + p[13]*x9 + ddq[1]*x2 + dq[1]*x1 + p[10]*x11 + x31*(x14*x40 - x37) + x42;
+    out[2] = ddq[2]*x2 + dq[2]*x1 + x42;
+}
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 110 (add 34, mul 70, div 0, calls 6)
+ */
+void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
+{
+    const double x0 = dq[1]*dq[2];
+    const double x1 = dq[0]*dq[0];
+    const double x2 = ((1.0/2.0))*x1;
+    const double x3 = dq[1]*dq[1];
+    const double x4 = ((1.0/2.0))*x3;
+    const double x5 = ((1.0/2.0))*dq[2]*dq[2];
+    const double x6 = p[4]*p[7];
+    const double x7 = p[11]*p[11];
+    const double x8 = p[8]*x7;
+    const double x9 = dq[0]*dq[1]*sin(q[1]);
+    const double x10 = p[4]*p[8];
+    const double x11 = p[10]*x9;
+    const double x12 = cos(q[2]);
+    const double x13 = p[2]*p[11];
+    const double x14 = p[8]*x12*x13;
+    const double x15 = p[21]*p[21]*p[16];
+    const double x16 = p[4]*p[4];
+    const double x17 = p[7]*x2;
+    const double x18 = p[8]*x2;
+    const double x19 = p[2]*p[2];
+    const double x20 = p[8]*x4;
+    const double x21 = p[10]*p[10]*p[7];
+    const double x22 = q[1] + q[2];
+    const double x23 = dq[0]*p[11]*x10*sin(x22);
+    const double x24 = 2.0*q[1];
+    const double x25 = ((1.0/4.0))*x1;
+    const double x26 = x25*(cos(x24) + 1.0);
+    const double x27 = x25*(cos(2.0*x22) + 1.0);
+    out[0] = p[12]*x2 + p[13]*x26 + p[13]*x4 + p[14]*x0 + p[14]*x27 + p[14]*x4 + p[14]*x5 + dq[1]*x23 + dq[2]*x23 + p[5]*p[5]*x17 + p[5]*p[7]*x11 + p[5]*x1*x6 + p[2]*x10*x9 + p[8]*x19*x26 + x0*x14 + x0*x8 + x11*x6 + x13*x18*(x12 + cos(q[2] + x24)) + x14*x3 + x15*x2 + x15*x4 + x15*x5 + x16*x17 + x16*x18 + x19*x20 + x20*x7 + x21*x26 + x21*x4 + x27*x8 + x5*x8;
+}
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 26 (add 10, mul 14, div 0, calls 2)
+ */
+void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
+{
+    const double x0 = sin(q[1]);
+    out[0] = p[15]*(p[0]*p[6] + p[0]*p[7] + p[0]*p[8] + p[1]*p[6] + p[1]*p[7] + p[1]*p[8] - p[2]*p[8]*x0 - p[9]*p[6] - p[10]*p[7]*x0 - p[11]*p[8]*sin(q[1] + q[2]));
+}
+
+void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
+{
+    static const int rows[ENP3DOF_NTASK] = { 0, 1, 2 };
+    double jac[6 * ENP3DOF_NQ];
+    double gram[ENP3DOF_NTASK * ENP3DOF_NTASK];
+    double w = 1.0;
+    int i, j, k;
+    enp3dof_jacobian(q, p, jac);
+    for (i = 0; i < ENP3DOF_NTASK; ++i) {
+        for (j = 0; j < ENP3DOF_NTASK; ++j) {
+            double s = 0.0;
+            for (k = 0; k < ENP3DOF_NQ; ++k) {
+                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
+            }
+            gram[i + ENP3DOF_NTASK * j] = s;
+        }
+    }
+    if (enp3dof_cholesky(ENP3DOF_NTASK, gram) != 0) {
+        out[0] = 0.0;
+        return;
+    }
+    for (i = 0; i < ENP3DOF_NTASK; ++i) {
+        w *= gram[i + ENP3DOF_NTASK * i];
+    }
+    out[0] = w;
+}
+
+int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+{
+    double mass[ENP3DOF_NQ * ENP3DOF_NQ];
+    double bias[ENP3DOF_NQ];
+    int i;
+    if (!enp3dof_all_finite(ENP3DOF_NQ, q) || !enp3dof_all_finite(ENP3DOF_NQ, dq) || !enp3dof_all_finite(ENP3DOF_NQ, tau)) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            out[i] = 0.0;
+        }
+        return ENP3DOF_BAD_INPUT;
+    }
+    enp3dof_mass_matrix(q, p, mass);
+    enp3dof_bias(q, dq, p, bias);
+    if (enp3dof_cholesky(ENP3DOF_NQ, mass) != 0) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            out[i] = 0.0;
+        }
+        return ENP3DOF_NOT_POSITIVE;
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        out[i] = tau[i] - bias[i];
+    }
+    enp3dof_cholesky_solve(ENP3DOF_NQ, mass, out);
+    return ENP3DOF_OK;
+}
+
+static double enp3dof_clamp(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+static double enp3dof_position_error(const double target[3], const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double e[3])
+{
+    double r[3];
+    enp3dof_position(q, p, r);
+    e[0] = target[0] - r[0];
+    e[1] = target[1] - r[1];
+    e[2] = target[2] - r[2];
+    return sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+}
+
+int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], const double p[ENP3DOF_NP], int max_iterations, double tolerance, double q[ENP3DOF_NQ], double *residual)
+{
+    double e[3], e_new[3], y[3], a[9], cand[ENP3DOF_NQ];
+    double jac[6 * ENP3DOF_NQ];
+    double lambda = 1e-3;
+    double norm, norm_new;
+    int i, j, k, iteration;
+    if (!enp3dof_all_finite(3, target) || !enp3dof_all_finite(ENP3DOF_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+        *residual = INFINITY;
+        return ENP3DOF_BAD_INPUT;
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        q[i] = enp3dof_clamp(q0[i], enp3dof_q_lower[i], enp3dof_q_upper[i]);
+    }
+    norm = enp3dof_position_error(target, q, p, e);
+    for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
+        enp3dof_jacobian(q, p, jac);
+        for (i = 0; i < 3; ++i) {
+            for (j = 0; j < 3; ++j) {
+                double s = (i == j) ? lambda * lambda : 0.0;
+                for (k = 0; k < ENP3DOF_NQ; ++k) {
+                    s += jac[i + 6 * k] * jac[j + 6 * k];
+                }
+                a[i + 3 * j] = s;
+            }
+            y[i] = e[i];
+        }
+        if (enp3dof_cholesky(3, a) != 0) {
+            lambda = lambda * 4.0 + 1e-6;
+            continue;
+        }
+        enp3dof_cholesky_solve(3, a, y);
+        for (k = 0; k < ENP3DOF_NQ; ++k) {
+            double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
+            cand[k] = enp3dof_clamp(q[k] + step, enp3dof_q_lower[k], enp3dof_q_upper[k]);
+        }
+        norm_new = enp3dof_position_error(target, cand, p, e_new);
+        if (norm_new < norm) {
+            for (k = 0; k < ENP3DOF_NQ; ++k) {
+                q[k] = cand[k];
+            }
+            e[0] = e_new[0];
+            e[1] = e_new[1];
+            e[2] = e_new[2];
+            norm = norm_new;
+            lambda = lambda * 0.3 > 1e-9 ? lambda * 0.3 : 1e-9;
+        } else {
+            lambda = lambda * 4.0 < 1e3 ? lambda * 4.0 : 1e3;
+        }
+    }
+    *residual = norm;
+    return norm <= tolerance ? ENP3DOF_OK : ENP3DOF_NOT_CONVERGED;
+}
+
+static double enp3dof_wrap(double angle)
+{
+    double w = remainder(angle, 2.0 * 3.14159265358979323846);
+    return w == -3.14159265358979323846 ? 3.14159265358979323846 : w;
+}
+
+int enp3dof_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_NP], double q[3])
+{
+    const double l01 = p[0] + p[1];
+    const double d2 = p[4];
+    const double l2 = p[2];
+    const double l3 = p[3];
+    const double sign1 = (branch == 0 || branch == 1) ? 1.0 : -1.0;
+    const double sign3 = (branch == 0 || branch == 2) ? 1.0 : -1.0;
+    double rx, ry, rz, rho2, scale, s_sq, w, r2, two_l2l3, c3_num, k_sq, s, k;
+    double q1, q2, q3, u, a, b;
+    int singular;
+    if (branch < 0 || branch > 3 || !enp3dof_all_finite(3, target)) {
+        return ENP3DOF_BAD_INPUT;
+    }
+    rx = target[0];
+    ry = target[1];
+    rz = target[2];
+    rho2 = rx * rx + ry * ry;
+    scale = rho2 > 1.0 ? rho2 : 1.0;
+    scale = rz * rz > scale ? rz * rz : scale;
+    s_sq = rho2 - d2 * d2;
+    w = rz - l01;
+    r2 = s_sq + w * w;                            /* III-8 */
+    two_l2l3 = 2.0 * l2 * l3;
+    c3_num = r2 - l2 * l2 - l3 * l3;              /* = 2 l2 l3 C3 */
+    k_sq = (two_l2l3 - c3_num) * (two_l2l3 + c3_num); /* III-10, factored */
+    if (s_sq < -1e-12 * scale || k_sq < -1e-12 * scale * scale || two_l2l3 == 0.0) {
+        return ENP3DOF_UNREACHABLE;
+    }
+    s = sqrt(s_sq > 0.0 ? s_sq : 0.0);
+    k = sqrt(k_sq > 0.0 ? k_sq : 0.0);
+    singular = s <= 1e-9 * (fabs(d2) > 1.0 ? fabs(d2) : 1.0) || k <= 1e-9 * (two_l2l3 > 1.0 ? two_l2l3 : 1.0);
+    q1 = atan2(-rx, ry) + sign1 * atan2(s, d2);  /* III-7 */
+    q3 = sign3 * atan2(k, c3_num);                /* III-9 */
+    u = cos(q1) * rx + sin(q1) * ry;
+    a = l3 * cos(q3) + l2;
+    b = l3 * sin(q3);
+    if (a * a + b * b <= 1e-18 * (l2 * l2 > 1.0 ? l2 * l2 : 1.0)) {
+        q2 = 0.0;
+        singular = 1;
+    } else {
+        q2 = atan2(-w * a - u * b, u * a - w * b); /* III-11 */
+    }
+    q[0] = enp3dof_wrap(q1);
+    q[1] = enp3dof_wrap(q2);
+    q[2] = enp3dof_wrap(q3);
+    return singular ? ENP3DOF_SINGULAR : ENP3DOF_OK;
+}

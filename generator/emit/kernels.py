@@ -1,0 +1,255 @@
+"""Plan every model kernel of a checked robot model.
+
+The result, :class:`ModelPlan`, holds only strings, numbers and small
+records: it is what the model templates receive.
+
+Symbolic kernels (CSE + printing) are the quantities of the registry that
+have a SymPy form; inverse dynamics is emitted from one recursive
+Newton-Euler pass (the cheaper form; the Lagrange form's operation count is
+recorded beside it). Kernels that are algorithms rather than expressions
+(forward dynamics by Cholesky, manipulability, numeric IK, the closed-form
+IK) are written in the template and call the symbolic ones.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import jinja2
+import sympy as sp
+
+from .. import __version__
+from ..checks import CheckedModel
+from ..dynamics.chain import joint_frames
+from ..dynamics.newton_euler import newton_euler
+from ..ik import closed_form_for
+from ..kinematics import TASK_ROWS
+from ..model import RobotModel, symbolic_quantity
+from ..quantities import INPUT_DOC, QUANTITY_BY_NAME
+from .plan import KernelPlan, plan_kernel, slot_map
+from .printer import KernelPrinter
+
+#: Kernels emitted from a SymPy matrix, in header order.
+SYMBOLIC_KERNELS = (
+    "tool_pose", "position", "jacobian", "analytic_jacobian", "jacobian_dot_dq", "jacobian_det",
+    "mass_matrix", "coriolis", "coriolis_matrix", "gravity", "friction", "bias",
+    "inverse_dynamics", "kinetic_energy", "potential_energy",
+)
+
+
+@dataclass(frozen=True)
+class ParameterRecord:
+    index: int
+    name: str
+    macro: str
+    default: str
+    unit: str
+    doc: str
+
+
+@dataclass(frozen=True)
+class JointRecord:
+    index: int
+    name: str
+    type: str
+    lower: str
+    upper: str
+
+
+@dataclass(frozen=True)
+class KernelRecord:
+    """A kernel as the template lays it out."""
+
+    name: str
+    c_name: str
+    signature: str
+    arguments: tuple[tuple[str, str], ...]
+    output_doc: str
+    rows: int
+    cols: int
+    plan: KernelPlan | None
+
+
+@dataclass(frozen=True)
+class ClosedFormIK:
+    """Printed parameter expressions of the enp3dof-structure closed form."""
+
+    l01: str
+    d2: str
+    l2: str
+    l3: str
+    uses_p: bool
+
+
+@dataclass(frozen=True)
+class ModelPlan:
+    """Everything the model templates need (strings and small records)."""
+
+    robot: str
+    upper: str
+    title: str
+    source: str
+    sha256: str
+    versions: str
+    specialised: bool
+    nq: int
+    np_: int
+    ntask: int
+    task_rows: tuple[int, ...]
+    task_names: str
+    params: tuple[ParameterRecord, ...]
+    joints: tuple[JointRecord, ...]
+    kernels: tuple[KernelRecord, ...]
+    symbolic_det: bool
+    uses_sign: bool
+    closed_form: ClosedFormIK | None
+    lagrange_inverse_dynamics_ops: int
+
+    def kernel(self, name: str) -> KernelRecord:
+        return next(k for k in self.kernels if k.name == name)
+
+
+def versions_line() -> str:
+    return f"generator {__version__} (sympy {sp.__version__}, jinja2 {jinja2.__version__})"
+
+
+def c_double(value: float) -> str:
+    """A double literal that round-trips exactly."""
+    text = repr(float(value))
+    if text in ("inf", "-inf", "nan"):
+        raise ValueError("non-finite value cannot be emitted")
+    return text if ("e" in text or "." in text) else text + ".0"
+
+
+def _groups(model: RobotModel, inputs: Sequence[str]) -> dict[str, Sequence[sp.Symbol]]:
+    table = {"q": model.q, "dq": model.dq, "ddq": model.ddq, "p": model.p}
+    return {name: table[name] for name in inputs if name in table}
+
+
+def _argument_docs(desc_name: str, inputs: Sequence[str], upper: str) -> tuple[tuple[str, str], ...]:
+    sizes = {"q": f"{upper}_NQ", "dq": f"{upper}_NQ", "ddq": f"{upper}_NQ", "tau": f"{upper}_NQ",
+             "p": f"{upper}_NP"}
+    return tuple((f"const double {name}[{sizes[name]}]", INPUT_DOC[name]) for name in inputs)
+
+
+def _signature(c_name: str, inputs: Sequence[str], upper: str, out_size: str) -> str:
+    sizes = {"q": f"{upper}_NQ", "dq": f"{upper}_NQ", "ddq": f"{upper}_NQ", "tau": f"{upper}_NQ",
+             "p": f"{upper}_NP"}
+    args = [f"const double {name}[{sizes[name]}]" for name in inputs]
+    args.append(f"double out[{out_size}]")
+    return f"void {c_name}({', '.join(args)})"
+
+
+def newton_euler_inverse_dynamics(model: RobotModel) -> sp.Matrix:
+    """tau from one Newton-Euler pass plus reflected rotor inertia and friction."""
+    desc = model.desc
+    dyn = model.dynamics("newton-euler")
+    frames = joint_frames(desc)
+    rigid = newton_euler(frames, model.q, model.dq, model.ddq, sp.Matrix(desc.gravity)).tau
+    armature = sp.Matrix([a * d for a, d in zip(dyn.armature, model.ddq)])
+    return rigid + armature + dyn.friction
+
+
+def newton_euler_bias(model: RobotModel) -> sp.Matrix:
+    """h + g + friction from one Newton-Euler pass at zero acceleration."""
+    desc = model.desc
+    dyn = model.dynamics("newton-euler")
+    zeros = [sp.Integer(0)] * desc.dof
+    rigid = newton_euler(joint_frames(desc), model.q, model.dq, zeros, sp.Matrix(desc.gravity)).tau
+    return rigid + dyn.friction
+
+
+def _closed_form(model: RobotModel, prefix: str) -> ClosedFormIK | None:
+    found = closed_form_for(model.desc)
+    if found is None or found.name != "enp3dof":
+        return None
+    desc = model.desc
+    printer = KernelPrinter(slot_map({"p": model.p}), prefix)
+    r1, r2, r3 = (j.dh for j in desc.joints)
+    exprs = (r1.d, r2.d, r3.a, desc.tool[0, 3])
+    texts = [printer.doprint(e) for e in exprs]
+    uses_p = any(e.free_symbols for e in exprs)
+    return ClosedFormIK(*texts, uses_p=uses_p)
+
+
+def plan_model(
+    checked: CheckedModel,
+    *,
+    source: str,
+    specialise: bool = False,
+) -> ModelPlan:
+    """Plan all kernels of a checked model.
+
+    Args:
+        checked: the model and its passing check report.
+        source: the robot file path to record in provenance (relative).
+        specialise: fold the default parameters in as constants (the
+            kernels then ignore ``p``).
+    """
+    model = checked.model
+    desc = model.desc
+    prefix = desc.name
+    upper = prefix.upper()
+    substitutions: Mapping[sp.Symbol, sp.Expr] | None = None
+    if specialise:
+        substitutions = {p.symbol: sp.Float(p.default, 17) for p in desc.parameters}
+    kernels = []
+    symbolic_det = model.kin.jacobian_det is not None
+    ntask = len(model.kin.task_rows)
+    lagrange_ops = 0
+    for name in SYMBOLIC_KERNELS:
+        quantity = QUANTITY_BY_NAME[name]
+        if name == "inverse_dynamics":
+            matrix = newton_euler_inverse_dynamics(model)
+            lagrange = plan_kernel(name, symbolic_quantity(model, name, "lagrange"),
+                                   _groups(model, quantity.inputs), prefix=prefix, doc="", unit="",
+                                   substitutions=substitutions)
+            lagrange_ops = lagrange.operations.total
+        elif name == "bias":
+            matrix = newton_euler_bias(model)
+        else:
+            matrix = symbolic_quantity(model, name, "newton-euler")
+        if matrix is None:
+            continue
+        rows, cols = sp.Matrix(matrix).shape
+        plan = plan_kernel(name, matrix, _groups(model, quantity.inputs), prefix=prefix,
+                           doc=quantity.doc, unit=quantity.unit, substitutions=substitutions)
+        out_size = str(rows * cols) if "n" not in (quantity.rows, quantity.cols) else _size_expr(quantity.rows, quantity.cols, upper)
+        c_name = f"{prefix}_{name}"
+        kernels.append(KernelRecord(
+            name=name, c_name=c_name,
+            signature=_signature(c_name, quantity.inputs, upper, out_size),
+            arguments=_argument_docs(prefix, quantity.inputs, upper),
+            output_doc=f"{quantity.doc} [{quantity.unit}]", rows=rows, cols=cols, plan=plan,
+        ))
+    uses_sign = any(f"{prefix}_sign(" in a.expression
+                    for k in kernels if k.plan for a in (*k.plan.temporaries, *k.plan.outputs))
+    params = tuple(
+        ParameterRecord(i, p.name, f"{upper}_P_{p.name.upper()}", c_double(p.default), p.unit,
+                        p.doc.replace("*/", "* /"))
+        for i, p in enumerate(desc.parameters)
+    )
+    joints = tuple(JointRecord(i, j.name, j.type, c_double(j.limits.lower), c_double(j.limits.upper))
+                   for i, j in enumerate(desc.joints))
+    return ModelPlan(
+        robot=prefix, upper=upper, title=desc.title.replace("*/", "* /"), source=source,
+        sha256=desc.sha256, versions=versions_line(), specialised=specialise,
+        nq=desc.dof, np_=len(desc.parameters), ntask=ntask, task_rows=model.kin.task_rows,
+        task_names=", ".join(TASK_ROWS[i] for i in model.kin.task_rows),
+        params=params, joints=joints, kernels=tuple(kernels), symbolic_det=symbolic_det,
+        uses_sign=uses_sign, closed_form=_closed_form(model, prefix),
+        lagrange_inverse_dynamics_ops=lagrange_ops,
+    )
+
+
+def _size_expr(rows: int | str, cols: int | str, upper: str) -> str:
+    def one(v: int | str) -> str:
+        return f"{upper}_NQ" if v == "n" else str(v)
+
+    r, c = one(rows), one(cols)
+    if r == "1":
+        return c
+    if c == "1":
+        return r
+    return f"{r}*{c}"

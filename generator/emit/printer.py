@@ -1,0 +1,118 @@
+"""C99 expression printer for generated kernels.
+
+Turns a SymPy expression into a C expression string:
+
+* symbols map to array slots (``q1 -> q[0]``, parameter ``l2 -> p[2]``) or
+  to CSE temporaries (``x0``); any other symbol is an error (nothing
+  unexpected can leak into C code);
+* integer powers become products (``x**3 -> x*x*x``, ``x**-2 -> 1.0/(x*x)``),
+  ``x**(1/2)`` becomes ``sqrt(x)``;
+* ``pi`` becomes a literal (``M_PI`` is not in strict C99);
+* ``sign(x)`` becomes ``PREFIX_sign(x)``, a static inline helper of the
+  generated file;
+* floats print with 17 significant digits (round-trip exact).
+
+An operation counter that mirrors the printed form is included, so that the
+counts in headers and MANIFEST.json are the operations the C code performs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+PI_LITERAL = "3.14159265358979323846"
+
+
+class KernelPrinter(C99CodePrinter):
+    """C99 printer with a fixed symbol-to-slot mapping."""
+
+    def __init__(self, slots: Mapping[sp.Symbol, str], prefix: str) -> None:
+        super().__init__({"strict": False})
+        self._slots = dict(slots)
+        self._prefix = prefix
+
+    def _print_Symbol(self, expr: sp.Symbol) -> str:
+        if expr in self._slots:
+            return self._slots[expr]
+        raise ValueError(f"symbol {expr} has no slot in this kernel")
+
+    def _print_Pi(self, expr: sp.Expr) -> str:
+        return PI_LITERAL
+
+    def _print_Float(self, expr: sp.Float) -> str:
+        text = repr(float(expr))
+        return text if ("e" in text or "." in text) else text + ".0"
+
+    def _print_Integer(self, expr: sp.Integer) -> str:
+        return f"{int(expr)}.0" if abs(int(expr)) < 2**53 else repr(float(expr))
+
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"({int(expr.p)}.0/{int(expr.q)}.0)"
+
+    def _print_sign(self, expr: sp.Expr) -> str:
+        return f"{self._prefix}_sign({self._print(expr.args[0])})"
+
+    def _print_Pow(self, expr: sp.Pow) -> str:
+        base, exponent = expr.args
+        if exponent.is_Integer:
+            power = int(exponent)
+            if 1 <= abs(power) <= 8:
+                text = self.parenthesize(base, 50)  # higher than Mul: (a+b)*(a+b)
+                product = "*".join([text] * abs(power))
+                return product if power > 0 else f"1.0/({product})"
+        if exponent == sp.Rational(1, 2):
+            return f"sqrt({self._print(base)})"
+        if exponent == -sp.Rational(1, 2):
+            return f"1.0/sqrt({self._print(base)})"
+        return f"pow({self._print(base)}, {self._print(exponent)})"
+
+
+@dataclass(frozen=True)
+class OperationCount:
+    """Floating-point operations of printed code."""
+
+    add: int = 0
+    mul: int = 0
+    div: int = 0
+    call: int = 0
+
+    def __add__(self, other: "OperationCount") -> "OperationCount":
+        return OperationCount(self.add + other.add, self.mul + other.mul,
+                              self.div + other.div, self.call + other.call)
+
+    @property
+    def total(self) -> int:
+        return self.add + self.mul + self.div + self.call
+
+    def as_dict(self) -> dict[str, int]:
+        return {"add": self.add, "mul": self.mul, "div": self.div, "call": self.call,
+                "total": self.total}
+
+
+def count_operations(expr: sp.Expr) -> OperationCount:
+    """Operations of ``expr`` as :class:`KernelPrinter` prints it (a Mul
+    with a negative integer power counts as a division; negation is free)."""
+    if expr.is_Atom:
+        return OperationCount()
+    count = OperationCount()
+    for arg in expr.args:
+        count = count + count_operations(arg)
+    if expr.is_Add:
+        return count + OperationCount(add=len(expr.args) - 1)
+    if expr.is_Mul:
+        factors = [a for a in expr.args if a not in (sp.S.NegativeOne,)]
+        divisions = sum(1 for a in factors if a.is_Pow and a.exp.is_Integer and a.exp < 0)
+        return count + OperationCount(mul=max(len(factors) - 1 - divisions, 0), div=divisions)
+    if expr.is_Pow:
+        exponent = expr.exp
+        if exponent.is_Integer and 1 <= abs(int(exponent)) <= 8:
+            extra = OperationCount(mul=abs(int(exponent)) - 1, div=1 if exponent < 0 else 0)
+            return count + extra
+        return count + OperationCount(call=1)
+    if isinstance(expr, sp.Function):
+        return count + OperationCount(call=1)
+    return count

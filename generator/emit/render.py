@@ -1,0 +1,101 @@
+"""Rendering: plans -> files under ``generated/<robot>/``.
+
+Jinja runs with ``StrictUndefined`` (a typo in a template is an error, not
+an empty string), ``trim_blocks``/``lstrip_blocks`` and
+``keep_trailing_newline``. Files are written only when their bytes change,
+and files of the robot's folder that are no longer produced are removed,
+so ``generated/`` is always exactly the output of the current generator.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+
+from .kernels import ModelPlan
+
+ROOT = Path(__file__).resolve().parents[2]
+TEMPLATES = ROOT / "templates"
+
+
+def environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
+
+
+@dataclass(frozen=True)
+class RenderedFile:
+    """One output file: its name inside the robot folder and its text."""
+
+    name: str
+    text: str
+
+
+def render_template(template: str, **context: object) -> str:
+    """Render ``templates/<template>`` with ``context`` (strings and records)."""
+    env = environment()
+    return env.get_template(template).render(template=f"templates/{template}", **context)
+
+
+def render_model(plan: ModelPlan) -> list[RenderedFile]:
+    """The model header, source and manifest of one robot."""
+    files = [
+        RenderedFile(f"{plan.robot}_model.h", render_template("model/ROBOT_model.h.jinja", plan=plan)),
+        RenderedFile(f"{plan.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),
+    ]
+    return files
+
+
+def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str, object] | None = None) -> RenderedFile:
+    """MANIFEST.json: provenance, sizes and the operation count of every kernel."""
+    data = {
+        "robot": plan.robot,
+        "source": plan.source,
+        "source_sha256": plan.sha256,
+        "generator": plan.versions,
+        "nq": plan.nq,
+        "np": plan.np_,
+        "storage": "column-major",
+        "kernels": {
+            k.name: {"shape": [k.rows, k.cols], "inputs": list(k.plan.inputs) if k.plan else [],
+                     "operations": k.plan.operations.as_dict() if k.plan else None}
+            for k in plan.kernels
+        },
+        "inverse_dynamics_lagrange_form_operations": plan.lagrange_inverse_dynamics_ops,
+        "files": sorted(f.name for f in files),
+    }
+    if extra:
+        data.update(extra)
+    return RenderedFile("MANIFEST.json", json.dumps(data, indent=2, sort_keys=True) + "\n")
+
+
+def write_files(folder: Path, files: Iterable[RenderedFile]) -> list[Path]:
+    """Write files whose bytes changed; delete files no longer produced.
+
+    Returns:
+        The paths that were written or removed.
+    """
+    folder.mkdir(parents=True, exist_ok=True)
+    produced = {f.name for f in files}
+    touched = []
+    for f in files:
+        path = folder / f.name
+        data = f.text.encode("utf-8")
+        if not path.is_file() or path.read_bytes() != data:
+            path.write_bytes(data)
+            touched.append(path)
+    for path in sorted(folder.iterdir()):
+        if path.is_file() and path.name not in produced:
+            path.unlink()
+            touched.append(path)
+    return touched
