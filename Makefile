@@ -7,7 +7,9 @@ PY        := $(VENV)/bin/python
 STAMP     := $(VENV)/.installed
 export PYTHONHASHSEED := 0
 
-.PHONY: demo test test-fast venv clean
+ROBOTS    := $(sort $(wildcard robots/*.yaml))
+
+.PHONY: demo test test-fast venv clean regenerate check-generated bench
 
 venv: $(STAMP)
 
@@ -29,6 +31,16 @@ test: $(STAMP)  ## the whole test suite, slow symbolic checks included
 
 test-fast: $(STAMP)
 	$(PY) -m pytest -q tests -m "not slow"
+
+regenerate: $(STAMP)  ## derive, check and emit C for every robot into generated/
+	$(PY) -m generator regenerate $(ROBOTS) --out generated --prune
+
+check-generated: regenerate  ## fail if generated/ is not what the generator produces now
+	@test -z "$$(git status --porcelain -- generated/)" || \
+	  { git status --short -- generated/; echo "generated/ is stale: run 'make regenerate' and commit"; exit 1; }
+
+bench: $(STAMP)  ## benchmarks (derivation time; see benchmarks/)
+	$(PY) benchmarks/derivation.py
 
 clean:
 	rm -rf build results .pytest_cache

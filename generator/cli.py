@@ -5,6 +5,7 @@ Verbs:
     eval ROBOT.yaml QUANTITY --q ...    one quantity at one state (JSON)
     ik ROBOT.yaml --xyz x,y,z           inverse kinematics with status
     check ROBOT.yaml                    all model checks; exit 0 iff all pass
+    regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
 
 Every error is printed as one line on stderr and exits with status 2.
@@ -18,6 +19,7 @@ import math
 import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
@@ -273,6 +275,23 @@ def cmd_gains(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_regenerate(args: argparse.Namespace) -> int:
+    from .emit.pipeline import regenerate
+
+    out = Path(args.out)
+    for robot in args.robots:
+        result = regenerate(Path(robot), out, samples=args.samples)
+        changed = ", ".join(p.name for p in result.touched) or "unchanged"
+        print(f"{result.robot}: {len(result.files)} files in {out / result.robot} ({changed})")
+    if args.prune:
+        from .emit.pipeline import prune
+
+        names = {load_description(r).name for r in args.robots}
+        for removed in prune(out, names):
+            print(f"removed stale {removed}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
@@ -311,6 +330,13 @@ def build_parser() -> argparse.ArgumentParser:
     p_check.add_argument("--seed", type=int, default=0)
     p_check.add_argument("--json", action="store_true")
     p_check.set_defaults(func=cmd_check)
+
+    p_regen = sub.add_parser("regenerate", help="derive, check and emit C code")
+    p_regen.add_argument("robots", nargs="+")
+    p_regen.add_argument("--out", default="generated")
+    p_regen.add_argument("--samples", type=int, default=50, help="random states of the numeric checks")
+    p_regen.add_argument("--prune", action="store_true", help="remove folders of robots not listed")
+    p_regen.set_defaults(func=cmd_regenerate)
 
     p_gains = sub.add_parser("gains", help="model-based controller gains")
     p_gains.add_argument("robot")

@@ -282,11 +282,11 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 18 (add 6, mul 8, div 0, calls 4)
+ *   operations: 10 (add 2, mul 5, div 0, calls 3)
  */
 void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
-    out[0] = -(1.0/2.0)*p[2]*p[3]*(p[2]*sin(q[1] - q[2]) - p[2]*sin(q[1] + q[2]) + p[3]*sin(q[1]) - p[3]*sin(q[1] + 2.0*q[2]));
+    out[0] = p[2]*p[3]*(p[2]*cos(q[1]) + p[3]*cos(q[1] + q[2]))*sin(q[2]);
 }
 
 /**
@@ -294,7 +294,7 @@ void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP]
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 71 (add 26, mul 39, div 0, calls 6)
+ *   operations: 72 (add 27, mul 39, div 0, calls 6)
  */
 void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
 {
@@ -303,31 +303,30 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
     const double x2 = p[4]*p[7];
     const double x3 = 2.0*q[1];
     const double x4 = ((1.0/2.0))*cos(x3) + (1.0/2.0);
-    const double x5 = q[1] + q[2];
-    const double x6 = ((1.0/2.0))*cos(2.0*x5) + (1.0/2.0);
-    const double x7 = p[2]*p[2]*p[8];
-    const double x8 = p[10]*p[10]*p[7];
-    const double x9 = cos(q[2]);
-    const double x10 = p[2]*p[8];
-    const double x11 = p[11]*x10;
-    const double x12 = p[11]*p[11]*p[8];
-    const double x13 = sin(q[1]);
-    const double x14 = p[10]*x13;
-    const double x15 = p[4]*p[11]*p[8]*sin(x5);
-    const double x16 = p[4]*x10*x13 + p[5]*p[7]*x14 + x14*x2 + x15;
-    const double x17 = x11*x9;
-    const double x18 = p[14] + x12;
-    const double x19 = x0 + x18;
-    const double x20 = x17 + x18;
-    out[0] = p[12] + p[13]*x4 + p[14]*x6 + p[5]*p[5]*p[7] + 2.0*p[5]*x2 + p[7]*x1 + p[8]*x1 + x0 + x11*(x9 + cos(q[2] + x3)) + x12*x6 + x4*x7 + x4*x8;
-    out[1] = x16;
-    out[2] = x15;
-    out[3] = x16;
-    out[4] = p[13] + 2.0*x17 + x19 + x7 + x8;
-    out[5] = x20;
-    out[6] = x15;
-    out[7] = x20;
-    out[8] = x19;
+    const double x5 = p[2]*p[2]*p[8];
+    const double x6 = p[10]*p[10]*p[7];
+    const double x7 = cos(q[2]);
+    const double x8 = p[2]*p[8];
+    const double x9 = p[11]*x8;
+    const double x10 = ((1.0/2.0))*cos(2.0*q[2] + x3) + (1.0/2.0);
+    const double x11 = p[11]*p[11]*p[8];
+    const double x12 = sin(q[1]);
+    const double x13 = p[10]*x12;
+    const double x14 = p[4]*p[11]*p[8]*sin(q[1] + q[2]);
+    const double x15 = p[4]*x12*x8 + p[5]*p[7]*x13 + x13*x2 + x14;
+    const double x16 = x7*x9;
+    const double x17 = p[14] + x11;
+    const double x18 = x0 + x17;
+    const double x19 = x16 + x17;
+    out[0] = p[12] + p[13]*x4 + p[14]*x10 + p[5]*p[5]*p[7] + 2.0*p[5]*x2 + p[7]*x1 + p[8]*x1 + x0 + x10*x11 + x4*x5 + x4*x6 + x9*(x7 + cos(q[2] + x3));
+    out[1] = x15;
+    out[2] = x14;
+    out[3] = x15;
+    out[4] = p[13] + 2.0*x16 + x18 + x5 + x6;
+    out[5] = x19;
+    out[6] = x14;
+    out[7] = x19;
+    out[8] = x18;
 }
 
 /**
@@ -336,7 +335,7 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 110 (add 26, mul 78, div 0, calls 6)
+ *   operations: 117 (add 28, mul 83, div 0, calls 6)
  */
 void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
@@ -344,33 +343,32 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
     const double x1 = 2.0*q[1];
     const double x2 = sin(x1);
     const double x3 = p[13]*x2;
-    const double x4 = q[1] + q[2];
-    const double x5 = sin(2.0*x4);
-    const double x6 = p[14]*x5;
-    const double x7 = dq[0]*dq[2];
-    const double x8 = cos(q[1]);
-    const double x9 = dq[1]*dq[1];
-    const double x10 = x0*x2;
-    const double x11 = p[2]*p[2]*p[8];
-    const double x12 = p[10]*p[10]*p[7];
-    const double x13 = cos(x4);
-    const double x14 = dq[2]*dq[2];
+    const double x4 = cos(q[1]);
+    const double x5 = dq[1]*dq[1];
+    const double x6 = x0*x2;
+    const double x7 = p[2]*p[2]*p[8];
+    const double x8 = p[10]*p[10]*p[7];
+    const double x9 = cos(q[1] + q[2]);
+    const double x10 = sin(2.0*q[2] + x1);
+    const double x11 = p[14]*x10;
+    const double x12 = dq[0]*dq[2];
+    const double x13 = dq[2]*dq[2];
+    const double x14 = sin(q[2] + x1);
     const double x15 = p[8]*x0;
-    const double x16 = p[11]*p[11]*x5;
+    const double x16 = p[11]*p[11]*x10;
     const double x17 = p[8]*x16;
-    const double x18 = sin(q[2] + x1);
-    const double x19 = sin(q[2]);
-    const double x20 = p[2]*p[8];
-    const double x21 = p[11]*x20;
-    const double x22 = x21*(x18 + x19);
-    const double x23 = dq[0]*dq[0];
-    const double x24 = ((1.0/2.0))*x23;
-    const double x25 = x2*x24;
-    const double x26 = x19*x20;
-    const double x27 = x17*x24 + x24*x6;
-    out[0] = 2.0*p[4]*dq[1]*dq[2]*p[11]*p[8]*x13 + p[4]*p[2]*p[8]*x8*x9 + p[4]*p[10]*p[7]*x8*x9 + p[4]*p[11]*p[8]*x13*x14 + p[4]*p[11]*p[8]*x13*x9 + p[5]*p[10]*p[7]*x8*x9 - 2.0*p[2]*p[11]*x15*x18 - x0*x3 - x0*x6 - x10*x11 - x10*x12 - x15*x16 - x17*x7 - x22*x7 - x6*x7;
-    out[1] = -2.0*dq[1]*dq[2]*x19*x21 - p[11]*x14*x26 + x11*x25 + x12*x25 + x18*x21*x23 + x24*x3 + x27;
-    out[2] = p[11]*x26*x9 + x22*x24 + x27;
+    const double x18 = sin(q[2]);
+    const double x19 = dq[0]*dq[0];
+    const double x20 = ((1.0/2.0))*x19;
+    const double x21 = x2*x20;
+    const double x22 = p[2]*p[8];
+    const double x23 = p[11]*x22;
+    const double x24 = x19*x23;
+    const double x25 = x18*x22;
+    const double x26 = x11*x20 + x17*x20;
+    out[0] = 2.0*p[4]*dq[1]*dq[2]*p[11]*p[8]*x9 + p[4]*p[2]*p[8]*x4*x5 + p[4]*p[10]*p[7]*x4*x5 + p[4]*p[11]*p[8]*x13*x9 + p[4]*p[11]*p[8]*x5*x9 + dq[0]*dq[2]*p[2]*p[11]*p[8]*(-x14 - x18) + p[5]*p[10]*p[7]*x4*x5 - 2.0*p[2]*p[11]*x14*x15 - x0*x11 - x0*x3 - x11*x12 - x12*x17 - x15*x16 - x6*x7 - x6*x8;
+    out[1] = -2.0*dq[1]*dq[2]*x18*x23 - p[11]*x13*x25 + x14*x24 + x20*x3 + x21*x7 + x21*x8 + x26;
+    out[2] = p[11]*x25*x5 + x24*(((1.0/2.0))*x14 + ((1.0/2.0))*x18) + x26;
 }
 
 /**
@@ -379,39 +377,47 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 100 (add 30, mul 64, div 0, calls 6)
+ *   operations: 107 (add 28, mul 73, div 0, calls 6)
  */
 void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
 {
-    const double x0 = 2.0*q[1];
-    const double x1 = ((1.0/2.0))*sin(x0);
-    const double x2 = p[13]*x1;
-    const double x3 = q[1] + q[2];
-    const double x4 = sin(2.0*x3);
-    const double x5 = p[14]*x4;
-    const double x6 = ((1.0/2.0))*x5;
-    const double x7 = p[2]*p[2]*p[8]*x1;
-    const double x8 = p[10]*p[10]*p[7]*x1;
-    const double x9 = sin(q[2] + x0);
-    const double x10 = p[2]*p[11]*p[8];
-    const double x11 = x10*x9;
-    const double x12 = p[11]*p[11]*p[8]*x4;
-    const double x13 = ((1.0/2.0))*x12;
+    const double x0 = ((1.0/2.0))*dq[1];
+    const double x1 = 2.0*q[1];
+    const double x2 = sin(x1);
+    const double x3 = p[13]*x2;
+    const double x4 = x0*x2;
+    const double x5 = p[2]*p[2]*p[8];
+    const double x6 = p[10]*p[10]*p[7];
+    const double x7 = sin(q[2] + x1);
+    const double x8 = p[2]*p[11]*p[8];
+    const double x9 = x7*x8;
+    const double x10 = sin(2.0*q[2] + x1);
+    const double x11 = p[14]*x10;
+    const double x12 = ((1.0/2.0))*x11;
+    const double x13 = p[11]*p[11]*p[8]*x10;
     const double x14 = sin(q[2]);
-    const double x15 = x10*(x14 + x9);
-    const double x16 = ((1.0/2.0))*dq[0];
-    const double x17 = cos(q[1]);
-    const double x18 = cos(x3);
-    const double x19 = -p[4]*dq[1]*p[11]*p[8]*x18 - p[4]*dq[2]*p[11]*p[8]*x18 + dq[0]*x6 + x12*x16;
-    const double x20 = x10*x14;
-    out[0] = -dq[1]*x11 - dq[1]*x13 - dq[1]*x2 - dq[1]*x6 - dq[1]*x7 - dq[1]*x8 - dq[2]*x13 - (1.0/2.0)*dq[2]*x15 - dq[2]*x6;
-    out[1] = dq[0]*(x11 + x13 + x2 + x6 + x7 + x8);
-    out[2] = x16*(x12 + x15 + x5);
-    out[3] = p[4]*dq[1]*p[2]*p[8]*x17 + p[4]*dq[1]*p[10]*p[7]*x17 - dq[0]*x11 - dq[0]*x2 - dq[0]*x7 - dq[0]*x8 + dq[1]*p[5]*p[10]*p[7]*x17 - x19;
-    out[4] = -dq[2]*x20;
-    out[5] = dq[1]*x20;
-    out[6] = -x15*x16 - x19;
-    out[7] = -x20*(dq[1] + dq[2]);
+    const double x15 = ((1.0/2.0))*x14 + ((1.0/2.0))*x7;
+    const double x16 = -x15;
+    const double x17 = ((1.0/2.0))*dq[0];
+    const double x18 = x17*x2;
+    const double x19 = dq[0]*x12;
+    const double x20 = x13*x17;
+    const double x21 = x19 + x20;
+    const double x22 = dq[0]*x9 + x17*x3 + x18*x5 + x18*x6 + x21;
+    const double x23 = dq[0]*x8;
+    const double x24 = cos(q[1]);
+    const double x25 = cos(q[1] + q[2]);
+    const double x26 = dq[2]*x14*x8;
+    const double x27 = dq[1]*x14*x8;
+    const double x28 = p[11]*p[8]*x25;
+    out[0] = -dq[1]*x9 + dq[2]*p[2]*p[11]*p[8]*x16 - dq[2]*x12 - (1.0/2.0)*dq[2]*x13 - x0*x11 - x0*x13 - x0*x3 - x4*x5 - x4*x6;
+    out[1] = x22;
+    out[2] = x15*x23 + x21;
+    out[3] = p[4]*dq[1]*p[2]*p[8]*x24 + p[4]*dq[1]*p[10]*p[7]*x24 + p[4]*dq[1]*p[11]*p[8]*x25 + p[4]*dq[2]*p[11]*p[8]*x25 + dq[1]*p[5]*p[10]*p[7]*x24 - x22;
+    out[4] = -x26;
+    out[5] = x27;
+    out[6] = p[4]*dq[1]*x28 + p[4]*dq[2]*x28 + x16*x23 - x19 - x20;
+    out[7] = -x26 - x27;
     out[8] = 0.0;
 }
 
@@ -424,11 +430,11 @@ void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  */
 void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    const double x0 = cos(q[1]);
-    const double x1 = p[11]*p[8]*cos(q[1] + q[2]);
+    const double x0 = p[15]*cos(q[1]);
+    const double x1 = p[15]*p[11]*p[8]*cos(q[1] + q[2]);
     out[0] = 0.0;
-    out[1] = -p[15]*(p[2]*p[8]*x0 + p[10]*p[7]*x0 + x1);
-    out[2] = -p[15]*x1;
+    out[1] = -p[2]*p[8]*x0 - p[10]*p[7]*x0 - x1;
+    out[2] = -x1;
 }
 
 /**
@@ -452,51 +458,49 @@ void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 143 (add 46, mul 93, div 0, calls 4)
+ *   operations: 135 (add 45, mul 86, div 0, calls 4)
  */
 void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    const double x0 = p[17]*p[21]*p[21];
+    const double x0 = p[21]*p[21];
     const double x1 = sin(q[1]);
     const double x2 = cos(q[1]);
-    const double x3 = -p[15];
+    const double x3 = -p[15]*x2;
     const double x4 = dq[0]*dq[0];
-    const double x5 = x1*x4;
-    const double x6 = p[7]*x2*(p[10]*x5 + x3);
+    const double x5 = x1*x2*x4;
+    const double x6 = p[7]*(p[10]*x5 + x3);
     const double x7 = sin(q[2]);
-    const double x8 = cos(q[2]);
-    const double x9 = x1*x8;
-    const double x10 = x2*x7;
-    const double x11 = x10 + x9;
-    const double x12 = dq[1] + dq[2];
-    const double x13 = x11*x12;
-    const double x14 = dq[1]*x10 + dq[1]*x9 + dq[2]*x11;
-    const double x15 = p[4]*dq[0];
-    const double x16 = 2.0*dq[1]*x1;
-    const double x17 = p[8]*(p[2]*x16 + p[11]*x13 + p[11]*x14 + x15);
-    const double x18 = dq[0]*(p[14]*x13 + p[14]*x14 + p[11]*x17);
-    const double x19 = dq[1]*p[10];
-    const double x20 = x2*x2;
-    const double x21 = dq[0]*p[5];
-    const double x22 = x1*x21 + x19;
-    const double x23 = p[15]*x1;
-    const double x24 = x20*x4;
-    const double x25 = -dq[0]*dq[1]*p[5]*x1 + dq[1]*x22 + p[10]*x24 + x23;
-    const double x26 = p[2]*x5 + x3;
-    const double x27 = x2*x8;
-    const double x28 = dq[1]*dq[1]*p[2] + p[2]*x24 + x23;
-    const double x29 = p[11]*x4;
-    const double x30 = x1*x7 - x27;
-    const double x31 = x11*x30;
-    const double x32 = x26*x27 + x28*x7 - x29*x31;
-    const double x33 = x32*x8;
-    const double x34 = p[11]*x12*x12 - x2*x26*x7 + x28*x8 + x29*x30*x30;
-    const double x35 = -p[8]*x34;
-    const double x36 = p[8]*x32;
-    const double x37 = -p[14]*x31*x4 + p[11]*x36;
-    out[0] = p[4]*(x1*(p[8]*x33 + x35*x7 + x6) - x2*(-p[7]*x25 + x35*x8 - x36*x7)) + dq[0]*x0 + x1*(p[5]*x6 + x18*x7) - x2*(p[13]*dq[0]*x16 + dq[0]*p[2]*x17 + dq[0]*p[10]*p[7]*(x1*x19 + x1*x22 + x15 + x20*x21) - p[5]*p[7]*x25 + x18*x8);
-    out[1] = p[13]*x2*x5 + dq[1]*x0 + p[2]*p[8]*(x33 - x34*x7) + p[10]*x6 + x37;
-    out[2] = dq[2]*x0 + x37;
+    const double x8 = dq[1] + dq[2];
+    const double x9 = cos(q[2]);
+    const double x10 = dq[0]*x1;
+    const double x11 = x10*x9;
+    const double x12 = dq[0]*x2;
+    const double x13 = x12*x7;
+    const double x14 = -x11 - x13;
+    const double x15 = p[14]*x14;
+    const double x16 = dq[1]*x11 + dq[1]*x13 - dq[2]*x14;
+    const double x17 = p[4]*x4;
+    const double x18 = 2.0*dq[1]*x10;
+    const double x19 = p[8]*(-p[2]*x18 + p[11]*x14*x8 - p[11]*x16 - x17);
+    const double x20 = p[14]*x16 - p[11]*x19 - x15*x8;
+    const double x21 = p[15]*x1;
+    const double x22 = x2*x2*x4;
+    const double x23 = dq[1]*p[10];
+    const double x24 = p[5]*x10 + x23;
+    const double x25 = p[7]*(dq[0]*dq[1]*p[5]*x1 - dq[1]*x24 - p[10]*x22 - x21);
+    const double x26 = x10*x7 - x12*x9;
+    const double x27 = p[2]*x5 + x3;
+    const double x28 = -dq[1]*dq[1]*p[2] - p[2]*x22 - x21;
+    const double x29 = -p[11]*x26*x26 - p[11]*x8*x8 + x27*x7 + x28*x9;
+    const double x30 = p[8]*x7;
+    const double x31 = p[11]*x14*x26 + x27*x9 - x28*x7;
+    const double x32 = p[8]*x9;
+    const double x33 = x29*x30 + x31*x32;
+    const double x34 = p[17]*x0;
+    const double x35 = p[11]*p[8]*x31 + x15*x26;
+    out[0] = p[17]*dq[0]*x0 - p[4]*(-x1*(x33 + x6) + x2*(x25 + x29*x32 - x30*x31)) - x1*(-p[5]*x6 - x20*x7) - x2*(p[13]*x18 + p[5]*x25 - p[2]*x19 - p[10]*p[7]*(-p[5]*x22 - x10*x23 - x10*x24 - x17) + x20*x9);
+    out[1] = p[13]*x5 + dq[1]*x34 + p[2]*x33 + p[10]*x6 + x35;
+    out[2] = dq[2]*x34 + x35;
 }
 
 /**
@@ -506,7 +510,7 @@ void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const
  *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 181 (add 66, mul 111, div 0, calls 4)
+ *   operations: 170 (add 63, mul 103, div 0, calls 4)
  */
 void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
@@ -516,46 +520,43 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
     const double x3 = sin(q[1]);
     const double x4 = ddq[0]*x3;
     const double x5 = cos(q[1]);
-    const double x6 = dq[0]*dq[1]*x5;
-    const double x7 = x4 + x6;
-    const double x8 = dq[0]*dq[0];
-    const double x9 = x3*x5*x8;
-    const double x10 = p[4]*x4 - p[15]*x5;
-    const double x11 = p[7]*(ddq[1]*p[10] - p[5]*x6 + p[5]*x7 + p[10]*x9 + x10);
-    const double x12 = sin(q[2]);
-    const double x13 = dq[1] + dq[2];
-    const double x14 = cos(q[2]);
-    const double x15 = x12*x5 + x14*x3;
-    const double x16 = dq[0]*x15;
-    const double x17 = x13*x16;
-    const double x18 = ddq[0]*x5;
-    const double x19 = -dq[0]*dq[1]*x3 + x18;
-    const double x20 = -x19;
-    const double x21 = dq[2]*x16 + x12*x7 + x14*x20;
-    const double x22 = p[4]*x8;
-    const double x23 = dq[0]*x3;
-    const double x24 = dq[1]*x23;
-    const double x25 = p[2]*x24 + p[11]*x17 + p[11]*x21 + x22;
-    const double x26 = p[14]*x17 + p[14]*x21 + p[11]*p[8]*(p[2]*x20 + x25);
-    const double x27 = x5*x5*x8;
-    const double x28 = dq[1]*p[10] + p[5]*x23;
-    const double x29 = p[4]*x18 + p[15]*x3;
-    const double x30 = dq[1]*x28 + p[10]*x27 + x29;
-    const double x31 = p[2]*p[8];
-    const double x32 = x12*x3 - x14*x5;
-    const double x33 = p[11]*x8;
-    const double x34 = ddq[1]*p[2] + p[2]*x9 + x10;
-    const double x35 = dq[1]*dq[1]*p[2] + p[2]*x27 + x29;
-    const double x36 = p[11]*x13*x13 - x12*x34 + x14*x35 + x32*x32*x33;
-    const double x37 = x12*x36;
-    const double x38 = ddq[1] + ddq[2];
-    const double x39 = x15*x32;
-    const double x40 = p[11]*x38 + x12*x35 + x14*x34 - x33*x39;
-    const double x41 = p[8]*x40;
-    const double x42 = p[14]*x38 - p[14]*x39*x8 + p[11]*x41;
-    out[0] = p[12]*ddq[0] + p[4]*(x3*(p[8]*x14*x40 - p[8]*x37 + x11) + x5*(p[7]*(-p[5]*x20 + x30) + p[8]*x14*x36 + x12*x41)) + ddq[0]*x2 + dq[0]*x1 + x3*(p[5]*x11 + x12*x26) - x5*(-p[13]*x19 + p[13]*x24 - p[5]*p[7]*(p[5]*x19 + x30) + p[10]*p[7]*(p[5]*x27 - p[10]*x19 + x22 + x23*x28) + x14*x26 + x31*(-p[2]*x19 + x25));
-    out[1] = p[13]*ddq[1] + p[13]*x9 + ddq[1]*x2 + dq[1]*x1 + p[10]*x11 + x31*(x14*x40 - x37) + x42;
-    out[2] = ddq[2]*x2 + dq[2]*x1 + x42;
+    const double x6 = dq[0]*x5;
+    const double x7 = dq[1]*x6;
+    const double x8 = -x4 - x7;
+    const double x9 = dq[0]*dq[0];
+    const double x10 = x3*x5*x9;
+    const double x11 = p[4]*x4 - p[15]*x5;
+    const double x12 = p[7]*(ddq[1]*p[10] - p[5]*x7 - p[5]*x8 + p[10]*x10 + x11);
+    const double x13 = sin(q[2]);
+    const double x14 = dq[1] + dq[2];
+    const double x15 = cos(q[2]);
+    const double x16 = dq[0]*x3;
+    const double x17 = -x13*x6 - x15*x16;
+    const double x18 = p[14]*x17;
+    const double x19 = ddq[0]*x5;
+    const double x20 = dq[0]*dq[1]*x3 - x19;
+    const double x21 = -dq[2]*x17 - x13*x8 + x15*x20;
+    const double x22 = p[4]*x9;
+    const double x23 = dq[1]*x16;
+    const double x24 = p[8]*(-p[2]*x20 - p[2]*x23 + p[11]*x14*x17 - p[11]*x21 - x22);
+    const double x25 = p[14]*x21 - p[11]*x24 - x14*x18;
+    const double x26 = x5*x5*x9;
+    const double x27 = dq[1]*p[10] + p[5]*x16;
+    const double x28 = p[4]*x19 + p[15]*x3;
+    const double x29 = p[7]*(-dq[1]*x27 + p[5]*x20 - p[10]*x26 - x28);
+    const double x30 = x13*x16 - x15*x6;
+    const double x31 = ddq[1]*p[2] + p[2]*x10 + x11;
+    const double x32 = -dq[1]*dq[1]*p[2] - p[2]*x26 - x28;
+    const double x33 = -p[11]*x14*x14 - p[11]*x30*x30 + x13*x31 + x15*x32;
+    const double x34 = p[8]*x13;
+    const double x35 = ddq[1] + ddq[2];
+    const double x36 = p[11]*x17*x30 + p[11]*x35 - x13*x32 + x15*x31;
+    const double x37 = p[8]*x15;
+    const double x38 = x33*x34 + x36*x37;
+    const double x39 = p[14]*x35 + p[11]*p[8]*x36 + x18*x30;
+    out[0] = p[12]*ddq[0] - p[4]*(-x3*(x12 + x38) + x5*(x29 + x33*x37 - x34*x36)) + ddq[0]*x2 + dq[0]*x1 - x3*(-p[5]*x12 - x13*x25) - x5*(p[13]*x20 + p[13]*x23 + p[5]*x29 - p[2]*x24 - p[10]*p[7]*(-p[5]*x26 - p[10]*x20 - x16*x27 - x22) + x15*x25);
+    out[1] = p[13]*ddq[1] + p[13]*x10 + ddq[1]*x2 + dq[1]*x1 + p[2]*x38 + p[10]*x12 + x39;
+    out[2] = ddq[2]*x2 + dq[2]*x1 + x39;
 }
 
 /**
@@ -564,7 +565,7 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 110 (add 34, mul 70, div 0, calls 6)
+ *   operations: 114 (add 35, mul 73, div 0, calls 6)
  */
 void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
@@ -577,26 +578,24 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
     const double x6 = p[4]*p[7];
     const double x7 = p[11]*p[11];
     const double x8 = p[8]*x7;
-    const double x9 = dq[0]*dq[1]*sin(q[1]);
-    const double x10 = p[4]*p[8];
-    const double x11 = p[10]*x9;
-    const double x12 = cos(q[2]);
-    const double x13 = p[2]*p[11];
-    const double x14 = p[8]*x12*x13;
-    const double x15 = p[21]*p[21]*p[16];
-    const double x16 = p[4]*p[4];
-    const double x17 = p[7]*x2;
-    const double x18 = p[8]*x2;
+    const double x9 = p[2]*p[8];
+    const double x10 = p[4]*dq[0];
+    const double x11 = dq[1]*sin(q[1]);
+    const double x12 = dq[0]*p[10]*x11;
+    const double x13 = cos(q[2]);
+    const double x14 = p[11]*x9;
+    const double x15 = x13*x14;
+    const double x16 = p[21]*p[21]*p[16];
+    const double x17 = p[4]*p[4];
+    const double x18 = p[7]*x2;
     const double x19 = p[2]*p[2];
     const double x20 = p[8]*x4;
     const double x21 = p[10]*p[10]*p[7];
-    const double x22 = q[1] + q[2];
-    const double x23 = dq[0]*p[11]*x10*sin(x22);
-    const double x24 = 2.0*q[1];
-    const double x25 = ((1.0/4.0))*x1;
-    const double x26 = x25*(cos(x24) + 1.0);
-    const double x27 = x25*(cos(2.0*x22) + 1.0);
-    out[0] = p[12]*x2 + p[13]*x26 + p[13]*x4 + p[14]*x0 + p[14]*x27 + p[14]*x4 + p[14]*x5 + dq[1]*x23 + dq[2]*x23 + p[5]*p[5]*x17 + p[5]*p[7]*x11 + p[5]*x1*x6 + p[2]*x10*x9 + p[8]*x19*x26 + x0*x14 + x0*x8 + x11*x6 + x13*x18*(x12 + cos(q[2] + x24)) + x14*x3 + x15*x2 + x15*x4 + x15*x5 + x16*x17 + x16*x18 + x19*x20 + x20*x7 + x21*x26 + x21*x4 + x27*x8 + x5*x8;
+    const double x22 = p[11]*p[8]*x10*sin(q[1] + q[2]);
+    const double x23 = 2.0*q[1];
+    const double x24 = x1*(((1.0/4.0))*cos(x23) + (1.0/4.0));
+    const double x25 = x1*(((1.0/4.0))*cos(2.0*q[2] + x23) + (1.0/4.0));
+    out[0] = p[12]*x2 + p[13]*x24 + p[13]*x4 + p[14]*x0 + p[14]*x25 + p[14]*x4 + p[14]*x5 + dq[1]*x22 + dq[2]*x22 + p[5]*p[5]*x18 + p[5]*p[7]*x12 + p[5]*x1*x6 + p[8]*x17*x2 + p[8]*x19*x24 + x0*x15 + x0*x8 + x1*x14*(((1.0/2.0))*x13 + ((1.0/2.0))*cos(q[2] + x23)) + x10*x11*x9 + x12*x6 + x15*x3 + x16*x2 + x16*x4 + x16*x5 + x17*x18 + x19*x20 + x20*x7 + x21*x24 + x21*x4 + x25*x8 + x5*x8;
 }
 
 /**
@@ -604,12 +603,14 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 26 (add 10, mul 14, div 0, calls 2)
+ *   operations: 30 (add 10, mul 18, div 0, calls 2)
  */
 void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
-    const double x0 = sin(q[1]);
-    out[0] = p[15]*(p[0]*p[6] + p[0]*p[7] + p[0]*p[8] + p[1]*p[6] + p[1]*p[7] + p[1]*p[8] - p[2]*p[8]*x0 - p[9]*p[6] - p[10]*p[7]*x0 - p[11]*p[8]*sin(q[1] + q[2]));
+    const double x0 = p[15]*p[0];
+    const double x1 = p[15]*p[1];
+    const double x2 = p[15]*sin(q[1]);
+    out[0] = -p[15]*p[9]*p[6] - p[15]*p[11]*p[8]*sin(q[1] + q[2]) - p[2]*p[8]*x2 - p[10]*p[7]*x2 + p[6]*x0 + p[6]*x1 + p[7]*x0 + p[7]*x1 + p[8]*x0 + p[8]*x1;
 }
 
 void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
@@ -771,7 +772,7 @@ int enp3dof_ik_closed_form(const double target[3], int branch, const double p[EN
     }
     s = sqrt(s_sq > 0.0 ? s_sq : 0.0);
     k = sqrt(k_sq > 0.0 ? k_sq : 0.0);
-    singular = s <= 1e-9 * (fabs(d2) > 1.0 ? fabs(d2) : 1.0) || k <= 1e-9 * (two_l2l3 > 1.0 ? two_l2l3 : 1.0);
+    singular = s_sq <= 1e-12 * scale || k_sq <= 1e-12 * (two_l2l3 * two_l2l3 > 1.0 ? two_l2l3 * two_l2l3 : 1.0) * scale;
     q1 = atan2(-rx, ry) + sign1 * atan2(s, d2);  /* III-7 */
     q3 = sign3 * atan2(k, c3_num);                /* III-9 */
     u = cos(q1) * rx + sin(q1) * ry;

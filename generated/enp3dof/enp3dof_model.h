@@ -115,7 +115,7 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 18 (add 6, mul 8, div 0, calls 4)
+ *   operations: 10 (add 2, mul 5, div 0, calls 3)
  */
 void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
 
@@ -124,7 +124,7 @@ void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP]
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 71 (add 26, mul 39, div 0, calls 6)
+ *   operations: 72 (add 27, mul 39, div 0, calls 6)
  */
 void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
 
@@ -134,7 +134,7 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 110 (add 26, mul 78, div 0, calls 6)
+ *   operations: 117 (add 28, mul 83, div 0, calls 6)
  */
 void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
@@ -144,7 +144,7 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 100 (add 30, mul 64, div 0, calls 6)
+ *   operations: 107 (add 28, mul 73, div 0, calls 6)
  */
 void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
 
@@ -172,7 +172,7 @@ void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 143 (add 46, mul 93, div 0, calls 4)
+ *   operations: 135 (add 45, mul 86, div 0, calls 4)
  */
 void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
@@ -183,7 +183,7 @@ void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const
  *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 181 (add 66, mul 111, div 0, calls 4)
+ *   operations: 170 (add 63, mul 103, div 0, calls 4)
  */
 void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
@@ -193,7 +193,7 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 110 (add 34, mul 70, div 0, calls 6)
+ *   operations: 114 (add 35, mul 73, div 0, calls 6)
  */
 void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
 
@@ -202,7 +202,7 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 26 (add 10, mul 14, div 0, calls 2)
+ *   operations: 30 (add 10, mul 18, div 0, calls 2)
  */
 void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
 

@@ -250,12 +250,12 @@ void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_N
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 10 (add 1, mul 8, div 0, calls 1)
+ *   operations: 12 (add 1, mul 10, div 0, calls 1)
  */
 void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
     const double x0 = p[0]*p[3]*p[5]*sin(q[1]);
-    out[0] = -dq[1]*x0*(2.0*dq[0] + dq[1]);
+    out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
 }
 
@@ -265,14 +265,16 @@ void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ]
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
- *   operations: 8 (add 1, mul 6, div 0, calls 1)
+ *   operations: 7 (add 1, mul 5, div 0, calls 1)
  */
 void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ])
 {
     const double x0 = p[0]*p[3]*p[5]*sin(q[1]);
-    out[0] = -dq[1]*x0;
-    out[1] = dq[0]*x0;
-    out[2] = -x0*(dq[0] + dq[1]);
+    const double x1 = dq[1]*x0;
+    const double x2 = dq[0]*x0;
+    out[0] = -x1;
+    out[1] = x2;
+    out[2] = -x1 - x2;
     out[3] = 0.0;
 }
 
@@ -285,10 +287,10 @@ void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANA
  */
 void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double x0 = cos(q[0]);
-    const double x1 = p[3]*p[5]*cos(q[0] + q[1]);
-    out[0] = p[8]*(p[0]*p[5]*x0 + p[2]*p[4]*x0 + x1);
-    out[1] = p[8]*x1;
+    const double x0 = p[8]*cos(q[0]);
+    const double x1 = p[8]*p[3]*p[5]*cos(q[0] + q[1]);
+    out[0] = p[0]*p[5]*x0 + p[2]*p[4]*x0 + x1;
+    out[1] = x1;
 }
 
 /**
@@ -301,8 +303,8 @@ void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], 
 void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
     (void)p;
-    out[0] = ((1.0/20.0))*(dq[0] + 2.0*planar2r_sign(dq[0]));
-    out[1] = ((1.0/20.0))*(dq[1] + 2.0*planar2r_sign(dq[1]));
+    out[0] = ((1.0/20.0))*dq[0] + ((1.0/10.0))*planar2r_sign(dq[0]);
+    out[1] = ((1.0/20.0))*dq[1] + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
 /**
@@ -318,10 +320,10 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], co
     const double x0 = p[8]*cos(q[0]);
     const double x1 = cos(q[1]);
     const double x2 = sin(q[1]);
-    const double x3 = dq[0]*dq[0]*p[0] - p[8]*sin(q[0]);
-    const double x4 = x0*x1 + x2*x3;
-    const double x5 = p[3]*p[5]*x4;
-    out[0] = ((1.0/20.0))*dq[0] + p[0]*p[5]*(x1*x4 - x2*(p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) - x0*x2 + x1*x3)) + p[2]*p[4]*x0 + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    const double x3 = -dq[0]*dq[0]*p[0] + p[8]*sin(q[0]);
+    const double x4 = p[5]*(x0*x1 - x2*x3);
+    const double x5 = p[3]*x4;
+    out[0] = ((1.0/20.0))*dq[0] + p[0]*(p[5]*x2*(-p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x2 + x1*x3) + x1*x4) + p[2]*p[4]*x0 + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
     out[1] = ((1.0/20.0))*dq[1] + x5 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
@@ -341,10 +343,10 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
     const double x2 = p[8]*cos(q[0]);
     const double x3 = ddq[0]*p[0] + x2;
     const double x4 = sin(q[1]);
-    const double x5 = dq[0]*dq[0]*p[0] - p[8]*sin(q[0]);
-    const double x6 = p[3]*x1 + x0*x3 + x4*x5;
-    const double x7 = p[7]*x1 + p[3]*p[5]*x6;
-    out[0] = p[6]*ddq[0] + ((1.0/20.0))*dq[0] + p[0]*p[5]*(x0*x6 - x4*(p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x5 - x3*x4)) + p[2]*p[4]*(ddq[0]*p[2] + x2) + x7 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    const double x5 = -dq[0]*dq[0]*p[0] + p[8]*sin(q[0]);
+    const double x6 = p[5]*(p[3]*x1 + x0*x3 - x4*x5);
+    const double x7 = p[7]*x1 + p[3]*x6;
+    out[0] = p[6]*ddq[0] + ((1.0/20.0))*dq[0] + p[0]*(p[5]*x4*(-p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x5 + x3*x4) + x0*x6) + p[2]*p[4]*(ddq[0]*p[2] + x2) + x7 + ((1.0/10.0))*planar2r_sign(dq[0]);
     out[1] = ((1.0/20.0))*dq[1] + x7 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
@@ -374,12 +376,12 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 12 (add 3, mul 7, div 0, calls 2)
+ *   operations: 13 (add 3, mul 8, div 0, calls 2)
  */
 void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
 {
-    const double x0 = sin(q[0]);
-    out[0] = p[8]*(p[0]*p[5]*x0 + p[2]*p[4]*x0 + p[3]*p[5]*sin(q[0] + q[1]));
+    const double x0 = p[8]*sin(q[0]);
+    out[0] = p[8]*p[3]*p[5]*sin(q[0] + q[1]) + p[0]*p[5]*x0 + p[2]*p[4]*x0;
 }
 
 void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])

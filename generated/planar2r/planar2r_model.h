@@ -121,7 +121,7 @@ void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_N
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 10 (add 1, mul 8, div 0, calls 1)
+ *   operations: 12 (add 1, mul 10, div 0, calls 1)
  */
 void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
@@ -131,7 +131,7 @@ void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ]
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
- *   operations: 8 (add 1, mul 6, div 0, calls 1)
+ *   operations: 7 (add 1, mul 5, div 0, calls 1)
  */
 void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ]);
 
@@ -189,7 +189,7 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 12 (add 3, mul 7, div 0, calls 2)
+ *   operations: 13 (add 3, mul 8, div 0, calls 2)
  */
 void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
 

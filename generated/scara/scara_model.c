@@ -250,34 +250,34 @@ void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], doub
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 80 (add 27, mul 49, div 0, calls 4)
+ *   operations: 66 (add 23, mul 39, div 0, calls 4)
  */
 void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
 {
     const double x0 = sin(q[1]);
     const double x1 = p[1]*x0;
-    const double x2 = sin(q[3]);
-    const double x3 = cos(q[3]);
+    const double x2 = cos(q[3]);
+    const double x3 = sin(q[3]);
     const double x4 = cos(q[1]);
     const double x5 = p[1]*x4;
-    const double x6 = p[2] + x5;
+    const double x6 = -p[2] - x5;
     const double x7 = x1*x2 + x3*x6;
-    const double x8 = x1*x3 - x2*x6;
-    const double x9 = p[7]*x3;
-    const double x10 = p[5]*(p[2] + 2.0*x5);
-    const double x11 = p[6]*x6;
-    const double x12 = x7*x9;
-    const double x13 = p[2]*p[2];
-    const double x14 = p[5]*x13;
-    const double x15 = ((1.0/4.0))*p[2]*x10 - p[2]*(p[7]*x2*x8 - x11 - x12) + ((1.0/12.0))*x14 + (1.0/2500.0);
-    const double x16 = p[7]*x2*x2;
-    const double x17 = p[7]*x3*x3;
-    const double x18 = x13*(p[6] + x16 + x17) + ((1.0/3.0))*x14 + (1.0/2500.0);
-    out[0] = ((1.0/3.0))*p[1]*p[1]*p[4] - (1.0/2.0)*p[1]*(-2.0*x0*(p[5]*x1 + p[6]*x1 + p[7]*x2*x7 + x8*x9) + x4*(2.0*p[7]*x2*x8 - x10 - 2.0*x11 - 2.0*x12)) + x15;
+    const double x8 = p[7]*x2;
+    const double x9 = -x1*x3 + x2*x6;
+    const double x10 = p[7]*x3;
+    const double x11 = ((1.0/2.0))*p[2];
+    const double x12 = x11 + x5;
+    const double x13 = p[6]*x6 + x10*x7 + x8*x9;
+    const double x14 = p[2]*p[2]*p[5];
+    const double x15 = -p[2]*x13 + p[5]*x11*x12 + ((1.0/12.0))*x14 + (1.0/2500.0);
+    const double x16 = p[2]*p[7];
+    const double x17 = p[2]*p[6] + x16*x2*x2 + x16*x3*x3;
+    const double x18 = p[2]*x17 + ((1.0/3.0))*x14 + (1.0/2500.0);
+    out[0] = ((1.0/3.0))*p[1]*p[1]*p[4] + p[1]*(x0*(p[5]*x1 + p[6]*x1 - x10*x9 + x7*x8) + x4*(p[5]*x12 - x13)) + x15;
     out[1] = x15;
     out[2] = 0.0;
     out[3] = (-1.0/5000.0);
-    out[4] = ((1.0/2.0))*p[2]*x5*(p[5] + 2.0*p[6] + 2.0*x16 + 2.0*x17) + x18;
+    out[4] = x18 + x5*(p[5]*x11 + x17);
     out[5] = x18;
     out[6] = 0.0;
     out[7] = (-1.0/5000.0);
@@ -297,28 +297,28 @@ void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], doubl
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 52 (add 15, mul 33, div 0, calls 4)
+ *   operations: 50 (add 16, mul 30, div 0, calls 4)
  */
 void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
-    const double x0 = sin(q[1]);
-    const double x1 = p[1]*dq[0]*dq[0];
-    const double x2 = x0*x1;
-    const double x3 = p[5]*x2;
-    const double x4 = ((1.0/2.0))*x3;
-    const double x5 = sin(q[3]);
-    const double x6 = cos(q[3]);
-    const double x7 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x8 = cos(q[1]);
-    const double x9 = x1*x8;
-    const double x10 = x7 + x9;
-    const double x11 = x10*x6 + x2*x5;
-    const double x12 = p[7]*x5;
-    const double x13 = -x10*x5 + x2*x6;
-    const double x14 = p[7]*x6;
-    const double x15 = p[6]*x2 + x11*x12 + x13*x14;
-    out[0] = ((1.0/2.0))*p[1]*(-x0*(p[5]*(x7 + 2.0*x9) + 2.0*p[6]*x10 + 2.0*x11*x14 - 2.0*x12*x13) + 2.0*x8*(x15 + x3)) + p[2]*x15 + p[2]*x4;
-    out[1] = p[2]*(x15 + x4);
+    const double x0 = cos(q[1]);
+    const double x1 = sin(q[1]);
+    const double x2 = dq[0]*dq[0];
+    const double x3 = p[1]*x2;
+    const double x4 = x1*x3;
+    const double x5 = p[5]*x4;
+    const double x6 = sin(q[3]);
+    const double x7 = cos(q[3]);
+    const double x8 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x9 = x0*x3;
+    const double x10 = -x8 - x9;
+    const double x11 = p[7]*(x10*x7 - x4*x6);
+    const double x12 = x11*x6;
+    const double x13 = p[7]*(-x10*x6 - x4*x7);
+    const double x14 = x13*x7;
+    const double x15 = ((1.0/2.0))*p[2]*x5 + p[2]*(p[1]*p[6]*x1*x2 - x12 - x14);
+    out[0] = p[1]*(x0*(p[6]*x4 - x12 - x14 + x5) + x1*(p[5]*(-(1.0/2.0)*x8 - x9) + p[6]*x10 + x11*x7 - x13*x6)) + x15;
+    out[1] = x15;
     out[2] = 0.0;
     out[3] = 0.0;
 }
@@ -329,43 +329,34 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 101 (add 33, mul 64, div 0, calls 4)
+ *   operations: 66 (add 19, mul 43, div 0, calls 4)
  */
 void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
 {
-    const double x0 = sin(q[1]);
-    const double x1 = cos(q[1]);
-    const double x2 = p[1]*x1;
-    const double x3 = 2.0*x2;
-    const double x4 = p[2] + x2;
-    const double x5 = 2.0*p[6];
-    const double x6 = sin(q[3]);
-    const double x7 = x0*x6;
-    const double x8 = cos(q[3]);
-    const double x9 = p[1]*x7 + x4*x8;
-    const double x10 = p[7]*x8;
-    const double x11 = x0*x8;
-    const double x12 = p[1]*x11 - x4*x6;
-    const double x13 = p[5]*(p[2] + x3) - 2.0*p[7]*x12*x6 + 2.0*x10*x9 + x4*x5;
-    const double x14 = p[5]*x0;
-    const double x15 = p[6]*x0;
-    const double x16 = p[7]*x6;
-    const double x17 = x1*x8 + x7;
-    const double x18 = x16*x17;
-    const double x19 = -x1*x6 + x11;
-    const double x20 = x10*x19;
-    const double x21 = x15 + x18 + x20;
-    const double x22 = 2.0*p[2];
-    const double x23 = -2.0*p[1]*x0*(p[5]*x1 + p[6]*x1 + x10*x17 - x16*x19) + p[2]*x14 - 2.0*x1*(p[1]*x14 + p[1]*x15 + x10*x12 + x16*x9) + x21*x22 + x3*(x14 + x21);
-    const double x24 = x0*x13 + x23;
-    const double x25 = ((1.0/4.0))*p[1];
-    const double x26 = 2.0*p[7];
-    const double x27 = p[5] + x26*x6*x6 + x26*x8*x8 + x5;
-    out[0] = -dq[1]*x24*x25;
-    out[1] = x25*(p[2]*dq[1]*(x0*x27 - x14 - 2.0*x15 - 2.0*x18 - 2.0*x20) - dq[0]*(-x0*x13 - x23));
+    const double x0 = cos(q[1]);
+    const double x1 = sin(q[1]);
+    const double x2 = 2.0*dq[0];
+    const double x3 = p[1]*x2;
+    const double x4 = x1*x3;
+    const double x5 = sin(q[3]);
+    const double x6 = cos(q[3]);
+    const double x7 = x0*x3;
+    const double x8 = p[2]*(2.0*dq[1] + x2);
+    const double x9 = -x7 - x8;
+    const double x10 = p[7]*(-x4*x5 + x6*x9);
+    const double x11 = x10*x5;
+    const double x12 = p[7]*(-x4*x6 - x5*x9);
+    const double x13 = x12*x6;
+    const double x14 = ((1.0/2.0))*x8;
+    const double x15 = ((1.0/2.0))*p[1];
+    const double x16 = x1*x15;
+    const double x17 = p[2]*dq[0]*p[5]*x16 + ((1.0/2.0))*p[2]*(2.0*p[1]*dq[0]*p[6]*x1 - x11 - x13);
+    const double x18 = p[7]*x8;
+    out[0] = x15*(x0*(p[5]*x4 + p[6]*x4 - x11 - x13) + x1*(p[5]*(-x14 - x7) + p[6]*x9 + x10*x6 - x12*x5)) + x17;
+    out[1] = x17;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = x25*(-dq[0]*x24 - dq[1]*x0*x22*x27);
+    out[4] = x16*(-p[5]*x14 - p[6]*x8 - x18*x5*x5 - x18*x6*x6);
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -384,14 +375,14 @@ void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 2 (add 1, mul 1, div 0, calls 0)
+ *   operations: 3 (add 1, mul 2, div 0, calls 0)
  */
 void scara_gravity(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
     (void)q;
     out[0] = 0.0;
     out[1] = 0.0;
-    out[2] = -p[8]*(p[6] + p[7]);
+    out[2] = -p[8]*p[6] - p[8]*p[7];
     out[3] = 0.0;
 }
 
@@ -400,16 +391,16 @@ void scara_gravity(const double q[SCARA_NQ], const double p[SCARA_NP], double ou
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 20 (add 5, mul 11, div 0, calls 4)
+ *   operations: 19 (add 5, mul 10, div 0, calls 4)
  */
 void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
     (void)p;
     const double x0 = scara_sign(dq[0]);
     out[0] = ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0;
-    out[1] = ((1.0/10.0))*(2.0*dq[1] + 5.0*scara_sign(dq[1]));
+    out[1] = ((1.0/5.0))*dq[1] + ((1.0/2.0))*scara_sign(dq[1]);
     out[2] = 5.0*dq[2] + 2.0*scara_sign(dq[2]);
-    out[3] = ((1.0/100.0))*(dq[3] + 5.0*scara_sign(dq[3]));
+    out[3] = ((1.0/100.0))*dq[3] + ((1.0/20.0))*scara_sign(dq[3]);
 }
 
 /**
@@ -418,31 +409,31 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 75 (add 23, mul 44, div 0, calls 8)
+ *   operations: 75 (add 25, mul 42, div 0, calls 8)
  */
 void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
     const double x0 = scara_sign(dq[0]);
     const double x1 = cos(q[1]);
     const double x2 = sin(q[1]);
-    const double x3 = p[1]*dq[0]*dq[0];
-    const double x4 = x2*x3;
-    const double x5 = p[5]*x4;
-    const double x6 = sin(q[3]);
-    const double x7 = cos(q[3]);
-    const double x8 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x9 = x1*x3;
-    const double x10 = x8 + x9;
-    const double x11 = x10*x7 + x4*x6;
-    const double x12 = p[7]*x6;
-    const double x13 = -x10*x6 + x4*x7;
-    const double x14 = p[7]*x7;
-    const double x15 = p[6]*x4 + x11*x12 + x13*x14;
-    const double x16 = p[2]*x15 + ((1.0/2.0))*p[2]*x5;
-    out[0] = ((1.0/2.0))*p[1]*(2.0*x1*(x15 + x5) - x2*(p[5]*(x8 + 2.0*x9) + 2.0*p[6]*x10 + 2.0*x11*x14 - 2.0*x12*x13)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0 + x16;
+    const double x3 = dq[0]*dq[0];
+    const double x4 = p[1]*x3;
+    const double x5 = x2*x4;
+    const double x6 = p[5]*x5;
+    const double x7 = sin(q[3]);
+    const double x8 = cos(q[3]);
+    const double x9 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x10 = x1*x4;
+    const double x11 = -x10 - x9;
+    const double x12 = p[7]*(x11*x8 - x5*x7);
+    const double x13 = x12*x7;
+    const double x14 = p[7]*(-x11*x7 - x5*x8);
+    const double x15 = x14*x8;
+    const double x16 = ((1.0/2.0))*p[2]*x6 + p[2]*(p[1]*p[6]*x2*x3 - x13 - x15);
+    out[0] = p[1]*(x1*(p[6]*x5 - x13 - x15 + x6) + x2*(p[5]*(-x10 - (1.0/2.0)*x9) + p[6]*x11 + x12*x8 - x14*x7)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0 + x16;
     out[1] = ((1.0/5.0))*dq[1] + x16 + ((1.0/2.0))*scara_sign(dq[1]);
     out[2] = 5.0*dq[2] - p[8]*p[6] - p[8]*p[7] + 2.0*scara_sign(dq[2]);
-    out[3] = ((1.0/100.0))*(dq[3] + 5.0*scara_sign(dq[3]));
+    out[3] = ((1.0/100.0))*dq[3] + ((1.0/20.0))*scara_sign(dq[3]);
 }
 
 /**
@@ -452,7 +443,7 @@ void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const doubl
  *   const double ddq[SCARA_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 114 (add 41, mul 65, div 0, calls 8)
+ *   operations: 104 (add 37, mul 59, div 0, calls 8)
  */
 void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double ddq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
@@ -460,33 +451,26 @@ void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
     const double x1 = cos(q[1]);
     const double x2 = ddq[0] + ddq[1];
     const double x3 = p[2]*x2;
-    const double x4 = p[1]*x1;
-    const double x5 = ddq[0]*x4;
-    const double x6 = dq[0]*dq[0];
-    const double x7 = sin(q[1]);
-    const double x8 = p[1]*x7;
-    const double x9 = x6*x8;
-    const double x10 = x3 + x5 + x9;
-    const double x11 = p[6]*x10;
-    const double x12 = p[5]*(x3 + 2.0*x5 + 2.0*x9);
-    const double x13 = sin(q[3]);
-    const double x14 = cos(q[3]);
-    const double x15 = ddq[0]*x8;
-    const double x16 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x17 = x4*x6;
-    const double x18 = -x15 + x16 + x17;
-    const double x19 = x10*x13 + x14*x18;
-    const double x20 = p[7]*x13;
-    const double x21 = x19*x20;
-    const double x22 = x10*x14 - x13*x18;
-    const double x23 = p[7]*x14;
-    const double x24 = x22*x23;
-    const double x25 = ((1.0/12.0))*p[2]*p[2]*p[5]*x2 + ((1.0/4.0))*p[2]*x12 + p[2]*(x11 + x21 + x24) + ((1.0/2500.0))*ddq[0] + ((1.0/2500.0))*ddq[1] - (1.0/5000.0)*ddq[3];
-    const double x26 = ddq[2] - p[8];
-    out[0] = ((1.0/3.0))*p[1]*p[1]*ddq[0]*p[4] + ((1.0/2.0))*p[1]*(x1*(2.0*x11 + x12 + 2.0*x21 + 2.0*x24) - x7*(p[5]*(-2.0*x15 + x16 + 2.0*x17) + 2.0*p[6]*x18 + 2.0*x19*x23 - 2.0*x20*x22)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0 + x25;
-    out[1] = ((1.0/5.0))*dq[1] + x25 + ((1.0/2.0))*scara_sign(dq[1]);
-    out[2] = 5.0*dq[2] + p[6]*x26 + p[7]*x26 + 2.0*scara_sign(dq[2]);
-    out[3] = ((1.0/5000.0))*(-ddq[0] - ddq[1] + ddq[3] + 50.0*dq[3] + 250.0*scara_sign(dq[3]));
+    const double x4 = sin(q[1]);
+    const double x5 = p[1]*dq[0]*dq[0];
+    const double x6 = p[1]*ddq[0]*x1 + x4*x5;
+    const double x7 = ((1.0/2.0))*x3 + x6;
+    const double x8 = -x3 - x6;
+    const double x9 = sin(q[3]);
+    const double x10 = cos(q[3]);
+    const double x11 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x12 = -p[1]*ddq[0]*x4 + x1*x5;
+    const double x13 = -x11 - x12;
+    const double x14 = p[7]*(x10*x13 + x8*x9);
+    const double x15 = p[7]*(x10*x8 - x13*x9);
+    const double x16 = p[6]*x8 + x10*x15 + x14*x9;
+    const double x17 = ((1.0/5000.0))*ddq[3];
+    const double x18 = ((1.0/12.0))*p[2]*p[2]*p[5]*x2 + ((1.0/2.0))*p[2]*p[5]*x7 - p[2]*x16 + ((1.0/2500.0))*ddq[0] + ((1.0/2500.0))*ddq[1] - x17;
+    const double x19 = ddq[2] - p[8];
+    out[0] = ((1.0/3.0))*p[1]*p[1]*ddq[0]*p[4] + p[1]*(x1*(p[5]*x7 - x16) + x4*(p[5]*(-(1.0/2.0)*x11 - x12) + p[6]*x13 + x10*x14 - x15*x9)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0 + x18;
+    out[1] = ((1.0/5.0))*dq[1] + x18 + ((1.0/2.0))*scara_sign(dq[1]);
+    out[2] = 5.0*dq[2] + p[6]*x19 + p[7]*x19 + 2.0*scara_sign(dq[2]);
+    out[3] = -(1.0/5000.0)*ddq[0] - (1.0/5000.0)*ddq[1] + ((1.0/100.0))*dq[3] + x17 + ((1.0/20.0))*scara_sign(dq[3]);
 }
 
 /**
@@ -495,24 +479,24 @@ void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 57 (add 17, mul 36, div 0, calls 4)
+ *   operations: 62 (add 19, mul 39, div 0, calls 4)
  */
 void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
-    const double x0 = dq[0] + dq[1];
-    const double x1 = x0*x0;
-    const double x2 = p[1]*p[1]*dq[0]*dq[0];
+    const double x0 = p[1]*p[1]*dq[0]*dq[0];
+    const double x1 = dq[0] + dq[1];
+    const double x2 = ((1.0/5000.0))*dq[0] + ((1.0/5000.0))*dq[1];
     const double x3 = sin(q[1]);
-    const double x4 = x2*x3*x3;
-    const double x5 = p[2]*x0;
-    const double x6 = p[1]*dq[0];
-    const double x7 = x6*cos(q[1]);
+    const double x4 = x0*x3*x3;
+    const double x5 = p[1]*dq[0];
+    const double x6 = x5*cos(q[1]);
+    const double x7 = p[2]*x1;
     const double x8 = dq[2]*dq[2];
-    const double x9 = x5 + x7;
-    const double x10 = sin(q[3]);
-    const double x11 = x3*x6;
-    const double x12 = cos(q[3]);
-    out[0] = ((1.0/24.0))*p[2]*p[2]*p[5]*x1 + ((1.0/6.0))*p[4]*x2 + ((1.0/8.0))*p[5]*(4.0*x4 + (x5 + 2.0*x7)*(x5 + 2.0*x7)) + ((1.0/2.0))*p[6]*(x4 + x8 + x9*x9) + ((1.0/2.0))*p[7]*(x8 + (x10*x11 + x12*x9)*(x10*x11 + x12*x9) + (-x10*x9 + x11*x12)*(-x10*x9 + x11*x12)) + ((1.0/10000.0))*x1 + ((1.0/10000.0))*(-dq[3] + x0)*(-dq[3] + x0);
+    const double x9 = -x6 - x7;
+    const double x10 = cos(q[3]);
+    const double x11 = x3*x5;
+    const double x12 = sin(q[3]);
+    out[0] = ((1.0/24.0))*p[2]*p[2]*p[5]*x1*x1 + ((1.0/6.0))*p[4]*x0 + ((1.0/2.0))*p[5]*(x4 + (x6 + ((1.0/2.0))*x7)*(x6 + ((1.0/2.0))*x7)) + ((1.0/2.0))*p[6]*(x4 + x8 + x9*x9) + ((1.0/2.0))*p[7]*(x8 + (x10*x11 + x12*x9)*(x10*x11 + x12*x9) + (x10*x9 - x11*x12)*(x10*x9 - x11*x12)) + ((1.0/2.0))*x1*x2 + ((1.0/2.0))*(((1.0/5000.0))*dq[3] - x2)*(dq[3] - x1);
 }
 
 /**
@@ -520,11 +504,13 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 20 (add 8, mul 12, div 0, calls 0)
+ *   operations: 14 (add 7, mul 7, div 0, calls 0)
  */
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
-    out[0] = p[8]*(p[0]*p[4] + p[0]*p[5] + ((1.0/10.0))*p[6]*(10.0*p[0] - 10.0*q[2] + 1.0) + ((1.0/50.0))*p[7]*(50.0*p[0] - 50.0*p[3] - 50.0*q[2] + 1.0));
+    const double x0 = p[0]*p[8];
+    const double x1 = p[0] - q[2];
+    out[0] = p[8]*p[6]*(x1 + (1.0/10.0)) + p[8]*p[7]*(-p[3] + x1 + (1.0/50.0)) + p[4]*x0 + p[5]*x0;
 }
 
 void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])

@@ -111,7 +111,7 @@ void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], doub
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 80 (add 27, mul 49, div 0, calls 4)
+ *   operations: 66 (add 23, mul 39, div 0, calls 4)
  */
 void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
 
@@ -121,7 +121,7 @@ void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], doubl
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 52 (add 15, mul 33, div 0, calls 4)
+ *   operations: 50 (add 16, mul 30, div 0, calls 4)
  */
 void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
@@ -131,7 +131,7 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 101 (add 33, mul 64, div 0, calls 4)
+ *   operations: 66 (add 19, mul 43, div 0, calls 4)
  */
 void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
 
@@ -140,7 +140,7 @@ void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 2 (add 1, mul 1, div 0, calls 0)
+ *   operations: 3 (add 1, mul 2, div 0, calls 0)
  */
 void scara_gravity(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
@@ -149,7 +149,7 @@ void scara_gravity(const double q[SCARA_NQ], const double p[SCARA_NP], double ou
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 20 (add 5, mul 11, div 0, calls 4)
+ *   operations: 19 (add 5, mul 10, div 0, calls 4)
  */
 void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
@@ -159,7 +159,7 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 75 (add 23, mul 44, div 0, calls 8)
+ *   operations: 75 (add 25, mul 42, div 0, calls 8)
  */
 void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
@@ -170,7 +170,7 @@ void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const doubl
  *   const double ddq[SCARA_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 114 (add 41, mul 65, div 0, calls 8)
+ *   operations: 104 (add 37, mul 59, div 0, calls 8)
  */
 void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double ddq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
@@ -180,7 +180,7 @@ void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 57 (add 17, mul 36, div 0, calls 4)
+ *   operations: 62 (add 19, mul 39, div 0, calls 4)
  */
 void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[1]);
 
@@ -189,7 +189,7 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 20 (add 8, mul 12, div 0, calls 0)
+ *   operations: 14 (add 7, mul 7, div 0, calls 0)
  */
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1]);
 

@@ -1,0 +1,63 @@
+"""The regeneration pipeline: robot file -> checked model -> files.
+
+This is the only place where the layers meet: description, derivation,
+checks, planning, rendering and writing. Everything it calls is pure but
+the final write.
+"""
+
+from __future__ import annotations
+
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..checks import check_model
+from ..description import load_description
+from ..model import derive_model
+from .kernels import plan_model
+from .render import ROOT, RenderedFile, manifest, render_model, write_files
+
+
+@dataclass(frozen=True)
+class Regenerated:
+    robot: str
+    files: tuple[RenderedFile, ...]
+    touched: tuple[Path, ...]
+
+
+def provenance_path(path: Path) -> str:
+    """The robot file's path as recorded in generated headers: relative to
+    the repository when inside it, else its name (never an absolute path)."""
+    resolved = path.resolve()
+    try:
+        return resolved.relative_to(ROOT).as_posix()
+    except ValueError:
+        return resolved.name
+
+
+def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFile]]:
+    """Derive, check, plan and render one robot (no file is written)."""
+    desc = load_description(path)
+    checked = check_model(derive_model(desc), samples=samples)
+    plan = plan_model(checked, source=provenance_path(path))
+    files = render_model(plan)
+    files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}))
+    return desc.name, files
+
+
+def regenerate(path: Path, out: Path, *, samples: int = 50) -> Regenerated:
+    """Write ``out/<robot>/`` for the robot file ``path``."""
+    name, files = render_robot(path, samples=samples)
+    touched = write_files(out / name, files)
+    return Regenerated(robot=name, files=tuple(files), touched=tuple(touched))
+
+
+def prune(out: Path, keep: set[str]) -> list[Path]:
+    """Remove robot folders of ``out`` whose robot is not in ``keep``."""
+    removed = []
+    if out.is_dir():
+        for child in sorted(out.iterdir()):
+            if child.is_dir() and child.name not in keep:
+                shutil.rmtree(child)
+                removed.append(child)
+    return removed
