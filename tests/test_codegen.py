@@ -1,0 +1,333 @@
+"""Generated C: strict compilation, the numeric equivalence ladder
+(SymPy subs == lambdify == compiled C == Pinocchio), provenance,
+determinism, and that generated/ is exactly the generator's output."""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from generator.description import load_description
+from generator.emit.pipeline import regenerate, render_robot
+from generator.errors import DescriptionError
+from generator.model import NumericModel, derive_model, symbolic_quantity
+from generator.numeric import substitute_numbers
+from generator.quantities import QUANTITIES
+
+from .ckernels import STRICT, CompiledModel, compile_library, compilers
+from .pinocchio_oracle import build_pinocchio_model
+
+ROOT = Path(__file__).resolve().parents[1]
+ROBOTS = ROOT / "robots"
+GENERATED = ROOT / "generated"
+NAMES = sorted(p.stem for p in ROBOTS.glob("*.yaml"))
+RTOL = 1e-12
+
+
+@pytest.fixture(scope="module")
+def build(tmp_path_factory):
+    return tmp_path_factory.mktemp("cbuild")
+
+
+@pytest.fixture(scope="module")
+def robots(build):
+    cache = {}
+
+    def get(name):
+        if name not in cache:
+            desc = load_description(ROBOTS / f"{name}.yaml")
+            model = derive_model(desc)
+            cache[name] = (desc, NumericModel(model),
+                           CompiledModel(name, build, desc.dof, desc.parameter_vector()))
+        return cache[name]
+
+    return get
+
+
+def _states(desc, seed, count=20):
+    rng = np.random.default_rng(seed)
+    lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
+    upper = np.array([min(j.limits.upper, np.pi) for j in desc.joints])
+    for _ in range(count):
+        yield (rng.uniform(lower, upper), rng.uniform(-2, 2, desc.dof), rng.uniform(-3, 3, desc.dof),
+               rng.uniform(-5, 5, desc.dof))
+
+
+def _assert_close(ours, reference, what):
+    ours, reference = np.asarray(ours), np.asarray(reference)
+    scale = max(1.0, float(np.max(np.abs(reference))))
+    error = float(np.max(np.abs(ours - reference)))
+    assert error <= RTOL * scale, f"{what}: error {error:.3e} (scale {scale:.3e})"
+
+
+# ---------------------------------------------------------- compilation
+
+
+@pytest.mark.parametrize("compiler", compilers())
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_model_compiles_strictly(tmp_path, name, compiler):
+    folder = GENERATED / name
+    cmd = [compiler, *STRICT, "-O2", "-c", str(folder / f"{name}_model.c"), "-I", str(folder),
+           "-o", str(tmp_path / "model.o")]
+    result = subprocess.run(cmd, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == ""
+
+
+def test_clang_is_available_in_ci():
+    if os.environ.get("CI"):
+        assert "clang" in compilers(), "CI must install clang (see .ci/run)"
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_exported_symbols_are_prefixed(tmp_path, name):
+    folder = GENERATED / name
+    obj = tmp_path / "model.o"
+    subprocess.run(["gcc", *STRICT, "-c", str(folder / f"{name}_model.c"), "-I", str(folder), "-o", str(obj)],
+                   check=True)
+    symbols = subprocess.run(["nm", "-g", "--defined-only", str(obj)], capture_output=True, text=True,
+                             check=True).stdout.split()
+    exported = [s for s in symbols[2::3]]
+    assert exported, symbols
+    assert all(s.startswith(f"{name}_") for s in exported), exported
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_generated_files_are_self_contained(name):
+    for path in (GENERATED / name).glob("*.[ch]"):
+        text = path.read_text()
+        includes = re.findall(r"#include\s*(\S+)", text)
+        assert set(includes) <= {"<math.h>", f'"{name}_model.h"'}, includes
+        for banned in ("malloc", "calloc", "realloc", "free(", "printf", "M_PI"):
+            assert banned not in text, f"{banned} in {path.name}"
+
+
+# ----------------------------------------------------- equivalence ladder
+
+C_QUANTITIES = [q.name for q in QUANTITIES]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_compiled_c_equals_lambdify(robots, name):
+    desc, numeric, compiled = robots(name)
+    checked = 0
+    for quantity in C_QUANTITIES:
+        if desc.dof > 4 and quantity == "jacobian_det" and len(derive_model(desc).kin.task_rows) != desc.dof:
+            continue
+        assert compiled.has(quantity), f"{name}_{quantity} missing from the generated C"
+        for q, dq, ddq, tau in _states(desc, seed=4):
+            ref = numeric.evaluate(quantity, q=q, dq=dq, ddq=ddq, tau=tau)
+            ours = compiled.evaluate(quantity, q=q, dq=dq, ddq=ddq, tau=tau)
+            _assert_close(ours, ref, f"{name}_{quantity}")
+        checked += 1
+    assert checked == len(C_QUANTITIES)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_compiled_c_with_other_parameters(robots, name):
+    """The runtime parameter vector really is used: perturbed p, same agreement."""
+    desc, numeric, compiled = robots(name)
+    rng = np.random.default_rng(8)
+    p = desc.parameter_vector() * rng.uniform(0.9, 1.1, len(desc.parameters))
+    for q, dq, ddq, _ in _states(desc, seed=9, count=5):
+        for quantity in ("tool_pose", "mass_matrix", "inverse_dynamics", "bias"):
+            _assert_close(compiled.evaluate(quantity, q=q, dq=dq, ddq=ddq, p=p),
+                          numeric.evaluate(quantity, q=q, dq=dq, ddq=ddq, p=p), f"{name}_{quantity}")
+        if desc.parameters:
+            changed = compiled.evaluate("tool_pose", q=q, p=p) - compiled.evaluate("tool_pose", q=q)
+            assert np.max(np.abs(changed)) > 0 or name == "puma560"
+
+
+@pytest.mark.parametrize("name", ["planar2r", "enp3dof"])
+def test_subs_equals_lambdify_for_dynamics(robots, name):
+    """The slow exact rung: SymPy subs + evalf at two states."""
+    desc, numeric, _ = robots(name)
+    model = numeric.model
+    for q, dq, ddq, _ in _states(desc, seed=12, count=2):
+        values = dict(zip(model.q, q)) | dict(zip(model.dq, dq)) | dict(zip(model.ddq, ddq))
+        values |= dict(zip(model.p, desc.parameter_vector()))
+        for quantity in ("mass_matrix", "coriolis", "gravity", "inverse_dynamics"):
+            exact = substitute_numbers(symbolic_quantity(model, quantity), values)
+            _assert_close(numeric.evaluate(quantity, q=q, dq=dq, ddq=ddq), exact, quantity)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_compiled_c_equals_pinocchio(robots, name):
+    desc, _, compiled = robots(name)
+    model = build_pinocchio_model(desc)
+    data = model.createData()
+    for q, dq, ddq, tau in _states(desc, seed=21, count=10):
+        mass = pin.crba(model, data, q)
+        mass = np.triu(mass) + np.triu(mass, 1).T
+        _assert_close(compiled.evaluate("mass_matrix", q=q), mass, "M")
+        rigid = compiled.evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq) - compiled.evaluate("friction", dq=dq)
+        _assert_close(rigid.ravel(), pin.rnea(model, data, q, dq, ddq), "tau")
+        aba_tau = tau + compiled.evaluate("friction", dq=dq).ravel()  # Pinocchio has no friction
+        _assert_close(compiled.evaluate("forward_dynamics", q=q, dq=dq, tau=aba_tau).ravel(),
+                      pin.aba(model, data, q, dq, tau), "ddq")
+
+
+def test_forward_dynamics_rejects_non_finite_input(robots):
+    desc, _, compiled = robots("enp3dof")
+    q = (ctypes.c_double * 3)(0.1, float("nan"), 0.2)
+    zeros = (ctypes.c_double * 3)(0, 0, 0)
+    out = (ctypes.c_double * 3)(7, 7, 7)
+    p = (ctypes.c_double * len(desc.parameters))(*desc.parameter_vector())
+    status = compiled.call("forward_dynamics", q, zeros, zeros, p, out)
+    assert status == 6  # ENP3DOF_BAD_INPUT
+    assert list(out) == [0.0, 0.0, 0.0]
+
+
+# ------------------------------------------------------------------- IK in C
+
+
+def test_closed_form_ik_in_c_matches_python(robots):
+    from generator.ik import closed_form_for
+
+    desc, numeric, compiled = robots("enp3dof")
+    solver = closed_form_for(desc)
+    p = desc.parameter_vector()
+    c_p = (ctypes.c_double * len(p))(*p)
+    rng = np.random.default_rng(30)
+    for _ in range(100):
+        q = rng.uniform(-np.pi, np.pi, 3)
+        target = numeric.evaluate("position", q=q).ravel()
+        python = solver.solve(target, p)
+        for branch in range(4):
+            out = (ctypes.c_double * 3)()
+            status = compiled.call("ik_closed_form", (ctypes.c_double * 3)(*target), branch, c_p, out)
+            expected = python[branch]
+            assert status == {"ok": 0, "singular": 1}[expected.status]
+            np.testing.assert_allclose(list(out), expected.q, atol=1e-12)
+    out = (ctypes.c_double * 3)(9, 9, 9)
+    assert compiled.call("ik_closed_form", (ctypes.c_double * 3)(3.0, 3.0, 3.0), 0, c_p, out) == 2
+    assert list(out) == [9, 9, 9]
+    assert compiled.call("ik_closed_form", (ctypes.c_double * 3)(0.2, 0.4, 0.7), 4, c_p, out) == 6
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_numeric_ik_in_c_converges(robots, name):
+    desc, numeric, compiled = robots(name)
+    rng = np.random.default_rng(31)
+    p = desc.parameter_vector()
+    c_p = (ctypes.c_double * len(p))(*p)
+    lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
+    upper = np.array([min(j.limits.upper, np.pi) for j in desc.joints])
+    for _ in range(10):
+        q = rng.uniform(lower, upper)
+        target = numeric.evaluate("position", q=q).ravel()
+        q0 = np.clip(q + rng.uniform(-0.2, 0.2, desc.dof), lower, upper)
+        out = (ctypes.c_double * desc.dof)()
+        residual = ctypes.c_double()
+        status = compiled.call("ik_numeric", (ctypes.c_double * 3)(*target), (ctypes.c_double * desc.dof)(*q0),
+                               c_p, 200, ctypes.c_double(1e-10), out, ctypes.byref(residual))
+        assert status == 0, (name, q, residual.value)
+        np.testing.assert_allclose(numeric.evaluate("position", q=list(out)).ravel(), target, atol=1e-9)
+    far = (ctypes.c_double * 3)(10.0, 10.0, 10.0)
+    out = (ctypes.c_double * desc.dof)()
+    residual = ctypes.c_double()
+    status = compiled.call("ik_numeric", far, (ctypes.c_double * desc.dof)(*np.zeros(desc.dof)), c_p, 50,
+                           ctypes.c_double(1e-10), out, ctypes.byref(residual))
+    assert status == 4 and np.isfinite(residual.value) and residual.value > 1.0
+
+
+# -------------------------------------------------- provenance, determinism
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_provenance_header(name):
+    desc = load_description(ROBOTS / f"{name}.yaml")
+    for path in sorted((GENERATED / name).glob("*.[ch]")):
+        head = path.read_text().split("*/", 1)[0]
+        assert f"source:    robots/{name}.yaml (sha256 {desc.sha256})" in head
+        assert "template:  templates/model/ROBOT_model." in head
+        assert "generator: generator " in head and "sympy " in head
+        text = path.read_text()
+        assert not re.search(r"\b20\d\d-\d\d-\d\d\b|\b\d\d:\d\d:\d\d\b", text), "timestamp in output"
+        assert "/work/" not in text and "/home/" not in text and "/tmp/" not in text
+    manifest = json.loads((GENERATED / name / "MANIFEST.json").read_text())
+    assert manifest["source_sha256"] == hashlib.sha256((ROBOTS / f"{name}.yaml").read_bytes()).hexdigest()
+    for kernel in ("mass_matrix", "inverse_dynamics", "jacobian"):
+        assert manifest["kernels"][kernel]["operations"]["total"] > 0
+
+
+def test_newton_euler_inverse_dynamics_is_cheaper_than_lagrange():
+    manifest = json.loads((GENERATED / "puma560" / "MANIFEST.json").read_text())
+    ne = manifest["kernels"]["inverse_dynamics"]["operations"]["total"]
+    assert ne < manifest["inverse_dynamics_lagrange_form_operations"]
+
+
+@pytest.mark.parametrize("name", ["planar2r", "enp3dof", "scara"])
+def test_generated_folder_is_current(name):
+    """What the generator renders now is byte-identical to what is committed."""
+    robot, files = render_robot(ROBOTS / f"{name}.yaml", samples=50)
+    committed = {p.name: p.read_bytes() for p in (GENERATED / robot).iterdir()}
+    rendered = {f.name: f.text.encode() for f in files}
+    assert rendered.keys() == committed.keys()
+    for key in rendered:
+        assert rendered[key] == committed[key], f"generated/{robot}/{key} is stale: run make regenerate"
+
+
+@pytest.mark.slow
+def test_regeneration_is_deterministic_under_hash_seeds(tmp_path):
+    robots = [str(ROBOTS / f"{n}.yaml") for n in NAMES]
+    procs = []
+    for seed in ("1", "2"):
+        env = dict(os.environ, PYTHONHASHSEED=seed, ROBOGEN_CACHE="off")
+        procs.append(subprocess.Popen(
+            [sys.executable, "-m", "generator", "regenerate", *robots, "--out", str(tmp_path / seed),
+             "--samples", "5"],
+            cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE))
+    for proc in procs:
+        _, err = proc.communicate(timeout=900)
+        assert proc.returncode == 0, err.decode()
+    files_1 = sorted(p.relative_to(tmp_path / "1") for p in (tmp_path / "1").rglob("*") if p.is_file())
+    files_2 = sorted(p.relative_to(tmp_path / "2") for p in (tmp_path / "2").rglob("*") if p.is_file())
+    assert files_1 == files_2 and files_1
+    for rel in files_1:
+        assert (tmp_path / "1" / rel).read_bytes() == (tmp_path / "2" / rel).read_bytes(), rel
+        # and both equal the committed output (samples only change the MANIFEST's nothing)
+        assert (tmp_path / "1" / rel).read_bytes() == (GENERATED / rel).read_bytes(), rel
+
+
+@pytest.mark.parametrize(
+    "name_field",
+    ["x; } void evil(void) { ", "int", "p__x", "robot name with spaces"],
+)
+def test_injection_through_names_is_rejected_before_writing(tmp_path, name_field):
+    text = (ROBOTS / "planar2r.yaml").read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace("  lc1: {value: 0.5,", f"  {json.dumps(name_field)}: 1.0\n  lc1: {{value: 0.5,", 1))
+    out = tmp_path / "out"
+    with pytest.raises(DescriptionError, match="parameters"):
+        regenerate(bad, out, samples=5)
+    assert not out.exists()
+
+
+def test_injection_through_robot_name_and_doc_is_rejected(tmp_path):
+    text = (ROBOTS / "planar2r.yaml").read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace("name: planar2r", 'name: "planar2r_model_h */ #include <stdio.h> /*"'))
+    with pytest.raises(DescriptionError, match="name"):
+        regenerate(bad, tmp_path / "out", samples=5)
+    bad.write_text(text.replace("l1: {value: 1.0, unit: m}", 'l1: {value: 1.0, unit: m, doc: "x */ int evil; /*"}'))
+    with pytest.raises(DescriptionError, match=r"\*/"):
+        regenerate(bad, tmp_path / "out", samples=5)
+    assert not (tmp_path / "out").exists()
+
+
+def test_compile_library_reports_errors(tmp_path):
+    bad = tmp_path / "bad.c"
+    bad.write_text("int f(void) { return; }\n")
+    with pytest.raises(RuntimeError, match="bad.c"):
+        compile_library([bad], [tmp_path], tmp_path / "libbad.so")
