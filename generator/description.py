@@ -445,11 +445,16 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
 def _read_parameters(rd: _Reader, raw: Any) -> tuple[Parameter, ...]:
     table = rd.mapping(raw, "parameters")
     result = []
+    folded: dict[str, str] = {}
     for name, value in table.items():
         key = f"parameters.{name}"
         problem = identifier_problem(name)
         if problem:
             raise rd.fail(key, problem)
+        if name.upper() in folded:
+            raise rd.fail(key, f"differs from parameter {folded[name.upper()]!r} only in case"
+                               " (both would be the C macro of the same name)")
+        folded[name.upper()] = name
         if name == JOINT_MARKER or name == "pi":
             raise rd.fail(key, f"{name!r} is reserved in robot files")
         unit = doc = ""
@@ -460,6 +465,12 @@ def _read_parameters(rd: _Reader, raw: Any) -> tuple[Parameter, ...]:
             if "*/" in doc or "*/" in unit:
                 raise rd.fail(key, "'*/' is not allowed in documentation text")
             value = value["value"]
+        if isinstance(value, str):
+            # YAML 1.1 reads 1e-5 (no dot) as text: accept constant expressions
+            try:
+                value = float(parse_expression(value, {}, source=rd.source, key=key))
+            except DescriptionError:
+                raise rd.fail(key, f"a parameter default must be a number, got text {value!r}") from None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise rd.fail(key, f"a parameter default must be a number, got {_kind(value)}")
         if not math.isfinite(float(value)):

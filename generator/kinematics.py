@@ -119,7 +119,8 @@ def acceleration_symbol(index: int) -> sp.Symbol:
 def default_task_rows(dof: int) -> tuple[int, ...]:
     """The task space used for det J and manipulability when the robot file
     does not say: the plane for 2 joints, the position for 3, the full pose
-    for 6 or more; 4 and 5 joints: position plus rotation about z."""
+    for 6 or more; 4 joints: position and rotation about z (SCARA-like);
+    5 joints: position and rotations about x and z."""
     table = {1: (0,), 2: (0, 1), 3: (0, 1, 2), 4: (0, 1, 2, 5), 5: (0, 1, 2, 3, 5)}
     return table.get(dof, (0, 1, 2, 3, 4, 5))
 

@@ -13,8 +13,8 @@
 #
 # One change from the published table: AKB give link 1 only Izz = 0.35
 # (Ixx = Iyy = 0), which violates the triangle inequality. Link 1 turns only
-# about z_1, so Ixx and Iyy never enter the dynamics; we set them to 0.175,
-# the smallest values that make the tensor physical.
+# about z_1, so Ixx and Iyy never enter the dynamics; we set both to 0.175
+# (physical needs Ixx + Iyy >= Izz = 0.35).
 name: puma560
 title: Unimation PUMA 560 (Armstrong, Khatib, Burdick 1986)
 dh_convention: modified

@@ -2,8 +2,9 @@
 # example of M. W. Spong, S. Hutchinson, M. Vidyasagar, "Robot Modeling and
 # Control", 2006, Example 3.3.2 (alpha_2 = pi, prismatic joint 3 moving down).
 # Dimensions and masses are those of a typical 0.6 m reach SCARA (illustrative
-# values, not a particular product). Links 1 and 2 are uniform rods along x_i,
-# the quill (link 3) a rod along z_3, the tool flange a small cylinder.
+# values, not a particular product). Links 1 and 2 are bars along x_i
+# (Iyy = Izz = m a^2/12, a small Ixx for their width), the quill (link 3) a
+# rod along z_3, the tool flange a small cylinder.
 name: scara
 title: SCARA RRPR arm (Spong, Hutchinson, Vidyasagar 2006, Ex. 3.3.2)
 dh_convention: standard

@@ -285,7 +285,7 @@ def test_non_finite_parameter_default(tmp_path, literal, form):
     expect_error(path, "parameters.l0", "parameter default must be finite")
 
 
-@pytest.mark.parametrize(("value", "kind"), [("0.1", "text"), (True, "boolean"), ([1], "list")])
+@pytest.mark.parametrize(("value", "kind"), [("zero", "text"), (True, "boolean"), ([1], "list")])
 def test_parameter_default_not_a_number(robot_variant, value, kind):
     path = robot_variant(lambda d: set_at(d, ["parameters", "l0"], value))
     expect_error(path, "parameters.l0", "must be a number", kind)
@@ -704,3 +704,18 @@ def test_duplicate_yaml_key(tmp_path):
     path = tmp_path / "dup.yaml"
     path.write_text(text)
     expect_error(path, "m2", "duplicate key", "line")
+
+
+def test_parameter_names_differing_only_in_case(robot_variant):
+    def mutate(d):
+        d["parameters"]["M1"] = 1.0
+        d["joints"][0]["inertial"]["mass"] = "m1 + M1"
+
+    expect_error(robot_variant(mutate), "parameters.M1", "only in case")
+
+
+def test_parameter_default_in_exponent_notation_written_as_text(tmp_path):
+    text = (ROBOTS_DIR / "planar2r.yaml").read_text().replace("I1: {value: 0.125,", "I1: {value: 1.25e-1,")
+    path = tmp_path / "exp.yaml"
+    path.write_text(text)
+    assert load_description(path).parameter_defaults["I1"] == 0.125

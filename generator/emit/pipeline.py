@@ -14,8 +14,9 @@ from pathlib import Path
 from ..checks import check_model
 from ..description import load_description
 from ..model import derive_model
+from .blocks import plan_blocks
 from .kernels import plan_model
-from .render import ROOT, RenderedFile, manifest, render_model, write_files
+from .render import ROOT, RenderedFile, manifest, render_blocks, render_model, write_files
 
 
 @dataclass(frozen=True)
@@ -39,8 +40,10 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     """Derive, check, plan and render one robot (no file is written)."""
     desc = load_description(path)
     checked = check_model(derive_model(desc), samples=samples)
-    plan = plan_model(checked, source=provenance_path(path))
+    source = provenance_path(path)
+    plan = plan_model(checked, source=source)
     files = render_model(plan)
+    files += render_blocks(plan_blocks(checked, source=source))
     files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}))
     return desc.name, files
 

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import jinja2
 
+from .blocks import BlocksPlan
 from .kernels import ModelPlan
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -54,6 +55,14 @@ def render_model(plan: ModelPlan) -> list[RenderedFile]:
         RenderedFile(f"{plan.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),
     ]
     return files
+
+
+def render_blocks(plan: BlocksPlan) -> list[RenderedFile]:
+    """The controller and trajectory blocks of one robot."""
+    return [
+        RenderedFile(f"{plan.robot}_blocks.h", render_template("blocks/ROBOT_blocks.h.jinja", plan=plan)),
+        RenderedFile(f"{plan.robot}_blocks.c", render_template("blocks/ROBOT_blocks.c.jinja", plan=plan)),
+    ]
 
 
 def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str, object] | None = None) -> RenderedFile:

@@ -1,0 +1,101 @@
+"""Plan the controller and trajectory blocks of a checked robot model.
+
+The blocks are generic algorithms laid out per robot (fixed sizes, default
+gains from the model): :class:`BlocksPlan` carries the numbers as C literal
+strings for ``templates/blocks/``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..checks import CheckedModel
+from ..gains import controller_gains
+from ..ik import closed_form_for
+from ..model import NumericModel
+from .kernels import c_double, versions_line
+
+#: closed-loop pole of the model-based default gains (the thesis' omega_j, IV.5.1)
+DEFAULT_OMEGA = 50.0
+
+
+@dataclass(frozen=True)
+class BlocksPlan:
+    robot: str
+    upper: str
+    title: str
+    source: str
+    sha256: str
+    versions: str
+    specialised: bool
+    ntp: int
+    task_position_rows: str
+    task_position_names: str
+    redundant: bool
+    pd_kp: str
+    pd_kd: str
+    pid_kp: str
+    pid_ki: str
+    pid_kd: str
+    ctc_kp: str
+    ctc_kd: str
+    u_max: str
+    i_max: str
+    v_max: str
+    torque_per_amp: str
+    w0: str
+    lambda_max: str
+    closed_form: bool
+    gains_note: str
+
+
+def _join(values: list[float]) -> str:
+    return ", ".join(c_double(v) for v in values)
+
+
+def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
+    """Default gains, limits and task-space settings of one robot's blocks."""
+    model = checked.model
+    desc = model.desc
+    subs = desc.default_substitutions()
+    pd = controller_gains(model, "pd", DEFAULT_OMEGA)
+    pid = controller_gains(model, "pid", DEFAULT_OMEGA)
+    ctc = controller_gains(model, "ctc", DEFAULT_OMEGA)
+    i_max, v_max, per_amp, u_max = [], [], [], []
+    for joint in desc.joints:
+        drive = joint.drive
+        if drive is not None and drive.torque_constant is not None:
+            k = float((drive.gear_ratio * drive.torque_constant).subs(subs))
+        else:
+            k = 0.0
+        current = drive.current_limit if drive is not None and drive.current_limit else 0.0
+        voltage = drive.voltage_limit if drive is not None and drive.voltage_limit else 0.0
+        per_amp.append(k)
+        i_max.append(current)
+        v_max.append(voltage)
+        u_max.append(k * current)
+    rows = [r for r in model.kin.task_rows if r < 3] or [0, 1, 2]
+    numeric = NumericModel(model)
+    rng = np.random.default_rng(0)
+    lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
+    upper = np.array([min(j.limits.upper, np.pi) for j in desc.joints])
+    w_values = []
+    for _ in range(200):
+        jac = numeric.evaluate("jacobian", q=rng.uniform(lower, upper))[rows, :]
+        w_values.append(float(np.sqrt(max(np.linalg.det(jac @ jac.T), 0.0))))
+    w0 = 0.05 * max(w_values)
+    return BlocksPlan(
+        robot=desc.name, upper=desc.name.upper(), title=desc.title.replace("*/", "* /"), source=source,
+        sha256=desc.sha256, versions=versions_line(), specialised=False,
+        ntp=len(rows), task_position_rows=", ".join(str(r) for r in rows),
+        task_position_names=", ".join("xyz"[r] for r in rows), redundant=desc.dof > len(rows),
+        pd_kp=_join([g.kp for g in pd]), pd_kd=_join([g.kd for g in pd]),
+        pid_kp=_join([g.kp for g in pid]), pid_ki=_join([g.ki for g in pid]), pid_kd=_join([g.kd for g in pid]),
+        ctc_kp=c_double(ctc[0].kp), ctc_kd=c_double(ctc[0].kd),
+        u_max=_join(u_max), i_max=_join(i_max), v_max=_join(v_max), torque_per_amp=_join(per_amp),
+        w0=c_double(float(f"{w0:.6g}")), lambda_max="0.05",
+        closed_form=(lambda cf: cf is not None and cf.name == "enp3dof")(closed_form_for(desc)),
+        gains_note=f"IV.4 and Table 4.4 with omega = {DEFAULT_OMEGA:g} rad/s; computed torque I-82 with zeta = 1",
+    )
