@@ -1,0 +1,177 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     puma560: Unimation PUMA 560 (Armstrong, Khatib, Burdick 1986)
+ * source:    robots/puma560.yaml (sha256 23eb5af0e5ddccec2786bd540f396abe34b6324ffcd1d1a5397528eeba58314e)
+ * template:  templates/blocks/ROBOT_blocks.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/* Controller and trajectory blocks of puma560 (thesis Chapters I.4, I.5, IV).
+ * Plain C: no SimStruct here; the S-functions sfun_puma560_*.c wrap these.
+ * Every block keeps its state in a caller-owned struct (no allocation). All
+ * vectors are joint-ordered arrays of PUMA560_NQ doubles unless stated.
+ * Saturation: u_max[i] <= 0 means "no limit" for joint i. */
+#ifndef PUMA560_BLOCKS_H
+#define PUMA560_BLOCKS_H
+
+#include "puma560_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PUMA560_NTP 3          /* task-space position rows of the task-space blocks */
+#define PUMA560_MAX_VIA 16      /* via points of a via-point trajectory */
+
+/* Block status codes (besides the model's PUMA560_OK ... PUMA560_BAD_INPUT). */
+#define PUMA560_SATURATED 16    /* a controller output was clipped */
+#define PUMA560_DAMPED 17       /* task-space inverse damped near a singular configuration */
+#define PUMA560_BAD_TIMING 18   /* trajectory: duration, blend or sample time not usable */
+
+/* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
+extern const double puma560_default_pd_kp[PUMA560_NQ], puma560_default_pd_kd[PUMA560_NQ];
+extern const double puma560_default_pid_kp[PUMA560_NQ], puma560_default_pid_ki[PUMA560_NQ], puma560_default_pid_kd[PUMA560_NQ];
+extern const double puma560_default_ctc_kp, puma560_default_ctc_kd;
+/* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
+extern const double puma560_default_u_max[PUMA560_NQ];
+
+/* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
+typedef struct {
+    double kp[PUMA560_NQ], kd[PUMA560_NQ];  /* N m/rad, N m s/rad */
+    double u_max[PUMA560_NQ];
+    int predictive;      /* 1: u = Kp e + Kd (dqd - dq); 0: u = Kp e - Kd dq (IV.5.3) */
+    double filter_a;     /* low-pass a/(s+a) on the derivative term, rad/s; 0: none (IV.8) */
+    double ts;           /* sample time of the block, s */
+} puma560_pd_params;
+typedef struct { double d[PUMA560_NQ]; int started; } puma560_pd_state;
+void puma560_pd_defaults(puma560_pd_params *prm, double ts);
+void puma560_pd_reset(puma560_pd_state *st);
+/* returns PUMA560_OK or PUMA560_SATURATED */
+int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+
+/* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
+typedef struct {
+    double kp[PUMA560_NQ], ki[PUMA560_NQ], kd[PUMA560_NQ];
+    double u_max[PUMA560_NQ];
+    int predictive;      /* as for the PD */
+    double filter_a;     /* as for the PD */
+    double ts;           /* sample time, s: the integral advances by e * ts */
+} puma560_pid_params;
+typedef struct { double integral[PUMA560_NQ]; double d[PUMA560_NQ]; int started; } puma560_pid_state;
+void puma560_pid_defaults(puma560_pid_params *prm, double ts);
+void puma560_pid_reset(puma560_pid_state *st);
+/* Anti-windup by conditional integration: while the output is clipped the
+ * integral does not grow in the direction that deepens the saturation. */
+int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+
+/* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
+#define PUMA560_DPID_DIFFERENCE 0  /* u(k) = kp e(k) + ki Ts sum e(i) + kd/Ts (e(k) - e(k-1))  (IV.11) */
+#define PUMA560_DPID_TUSTIN 1      /* (b0 z^2 + b1 z + b2) / (z^2 - 1) of IV.17 */
+typedef struct {
+    double kp[PUMA560_NQ], ki[PUMA560_NQ], kd[PUMA560_NQ];  /* continuous-time gains */
+    double u_max[PUMA560_NQ];
+    double ts;           /* the controller's own sample time, s */
+    int form;
+} puma560_dpid_params;
+typedef struct { double e1[PUMA560_NQ], e2[PUMA560_NQ], u1[PUMA560_NQ], u2[PUMA560_NQ], sum[PUMA560_NQ]; } puma560_dpid_state;
+void puma560_dpid_reset(puma560_dpid_state *st);
+/* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
+void puma560_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
+/* e[] = qd - q; stores the clipped output in its history (anti-windup). */
+int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[], double u[]);
+
+/* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
+typedef struct {
+    double kp[PUMA560_NQ], kd[PUMA560_NQ];  /* 1/s^2, 1/s (I-82) */
+    double u_max[PUMA560_NQ];
+    double p[PUMA560_NP];         /* the controller's model parameters (may differ from the plant's) */
+} puma560_ctc_params;
+void puma560_ctc_defaults(puma560_ctc_params *prm);
+/* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
+int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+
+/* ----------------------------------------- computed torque, task space (I-83..I-86) */
+typedef struct {
+    double kp[PUMA560_NTP], kd[PUMA560_NTP];
+    double u_max[PUMA560_NQ];
+    double p[PUMA560_NP];
+    double w0;           /* manipulability below which the inverse is damped */
+    double lambda_max;   /* largest damping factor (at w = 0) */
+    double kd_null;      /* joint damping in the null space (redundant arms), 1/s */
+} puma560_ctc_task_params;
+void puma560_ctc_task_defaults(puma560_ctc_task_params *prm);
+/* rd, drd, ddrd: desired tool position, velocity, acceleration, 3 entries each
+ * (x, y, z; the rows x, y, z are controlled).
+ * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
+ * returns PUMA560_OK, PUMA560_DAMPED or PUMA560_SATURATED (DAMPED has priority). */
+int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+
+/* ----------------------------------------------- cascade: outer PID, inner current PI (IV.8.6) */
+typedef struct {
+    puma560_dpid_params outer;     /* position loop, output joint torque, e.g. ts = 1e-3 */
+    double gain;                /* extra loop gain k of IV.8.7.1 (1: none) */
+    double kp_i, ki_i;          /* current PI (thesis: 1 and 1000), V/A, V/(A s) */
+    double ts_inner;            /* inner sample time, e.g. 1e-4 */
+    double i_max[PUMA560_NQ];   /* current limit, A */
+    double v_max[PUMA560_NQ];   /* voltage limit, V */
+    double torque_per_amp[PUMA560_NQ]; /* Gr Kt, N m/A (joint torque per motor current) */
+} puma560_cascade_params;
+typedef struct { puma560_dpid_state outer; double i_ref[PUMA560_NQ]; double integral[PUMA560_NQ]; } puma560_cascade_state;
+void puma560_cascade_defaults(puma560_cascade_params *prm);
+void puma560_cascade_reset(puma560_cascade_state *st);
+/* at the outer rate: current references from the position error */
+int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double e[]);
+/* at the inner rate: voltages from the measured currents */
+int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double current[], double voltage[]);
+
+/* -------------------------------------------------------------- trajectories (I.4) */
+/* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
+void puma560_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void puma560_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
+
+/* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
+ * to rest at xf in tf, blend half-period delta (needs 0 < 4 delta <= tf). */
+typedef struct { double x0, xf, tf, delta, velocity; double start[6], end[6]; } puma560_blend;
+int puma560_blend_init(puma560_blend *b, double x0, double xf, double tf, double delta);
+void puma560_blend_eval(const puma560_blend *b, double t, double *x, double *v, double *a);
+
+/* Joint-space trajectory: one blend per joint, started at time t0 (holds before and after). */
+typedef struct { puma560_blend joint[PUMA560_NQ]; double t0; int status; } puma560_joint_traj;
+int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
+void puma560_joint_traj_eval(const puma560_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+
+/* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
+ * positions (branch as in puma560_ik_closed_form, or numeric IK from q_hint). */
+int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+
+/* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
+ * at inner points by the average-slope rule (0 where the slope changes sign), zero
+ * acceleration at every point: position, velocity and acceleration are continuous. */
+typedef struct { int count; double t[PUMA560_MAX_VIA]; double c[PUMA560_MAX_VIA][PUMA560_NQ][6]; double t0; } puma560_via_traj;
+int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[], const double q[]);
+void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+
+/* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
+ * the blend profile on its path parameter; IK at every sample, nearest to the previous
+ * solution, dq = J^-1 dr, ddq = J^-1 (ddr - dJ dq). */
+#define PUMA560_PATH_LINE 0
+#define PUMA560_PATH_CIRCLE 1
+typedef struct {
+    int kind;
+    double r0[3], rf[3];                 /* line end points */
+    double center[3], u[3], v[3];        /* circle: r = center + radius (cos a u + sin a v) */
+    double radius, angle0, sweep;
+    puma560_blend s;                      /* path parameter 0 -> 1 */
+    double t0;
+    double q_prev[PUMA560_NQ];
+    double p[PUMA560_NP];
+    int status;
+} puma560_task_traj;
+int puma560_line_traj_start(puma560_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
+int puma560_circle_traj_start(puma560_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+/* Advances the IK state; returns PUMA560_OK, PUMA560_DAMPED (near-singular inverse) or an IK status. */
+int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PUMA560_BLOCKS_H */

@@ -1,0 +1,711 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     scara: SCARA RRPR arm (Spong, Hutchinson, Vidyasagar 2006, Ex. 3.3.2)
+ * source:    robots/scara.yaml (sha256 cea49ea65e2f10f23939bbfbee75fe8782d28f1c7f5ea67a4332034a02ad3d31)
+ * template:  templates/blocks/ROBOT_blocks.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+#include <math.h>
+
+#include "scara_blocks.h"
+
+const double scara_default_pd_kp[SCARA_NQ] = { 4081.2083333333344, 536.6770833333336, 3750.0, 0.5000000000000002 };
+const double scara_default_pd_kd[SCARA_NQ] = { 163.24833333333336, 21.467083333333342, 150.0, 0.02000000000000001 };
+const double scara_default_pid_kp[SCARA_NQ] = { 12243.625000000002, 1610.031250000001, 11250.0, 1.5000000000000007 };
+const double scara_default_pid_ki[SCARA_NQ] = { 204060.41666666672, 26833.85416666668, 187500.0, 25.00000000000001 };
+const double scara_default_pid_kd[SCARA_NQ] = { 244.87250000000006, 32.20062500000002, 225.0, 0.030000000000000013 };
+const double scara_default_ctc_kp = 2500.0;
+const double scara_default_ctc_kd = 100.0;
+const double scara_default_u_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
+
+static const int scara_task_rows[SCARA_NTP] = { 0, 1, 2 };
+
+/* Drive data at the default parameters (0 where the robot file gives none). */
+static const double scara_drive_i_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
+static const double scara_drive_v_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
+static const double scara_drive_torque_per_amp[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
+
+static double scara_clip(double v, double limit, int *clipped)
+{
+    if (limit > 0.0 && v > limit) {
+        *clipped = 1;
+        return limit;
+    }
+    if (limit > 0.0 && v < -limit) {
+        *clipped = 1;
+        return -limit;
+    }
+    return v;
+}
+
+/* Solve the symmetric positive definite n x n system a x = b in place
+ * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
+static int scara_spd_solve(int n, double *a, double *b)
+{
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        double d = a[j + n * j];
+        for (k = 0; k < j; ++k) {
+            d -= a[j + n * k] * a[j + n * k];
+        }
+        if (!(d > 0.0)) {
+            return -1;
+        }
+        d = sqrt(d);
+        a[j + n * j] = d;
+        for (i = j + 1; i < n; ++i) {
+            double s = a[i + n * j];
+            for (k = 0; k < j; ++k) {
+                s -= a[i + n * k] * a[j + n * k];
+            }
+            a[i + n * j] = s / d;
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        double s = b[i];
+        for (k = 0; k < i; ++k) {
+            s -= a[i + n * k] * b[k];
+        }
+        b[i] = s / a[i + n * i];
+    }
+    for (i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (k = i + 1; k < n; ++k) {
+            s -= a[k + n * i] * b[k];
+        }
+        b[i] = s / a[i + n * i];
+    }
+    return 0;
+}
+
+/* Damped inverse of the position rows J_p of the geometric Jacobian:
+ * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
+ * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
+ * jac: the 6 x NQ geometric Jacobian at q. Returns w. */
+static double scara_task_inverse(const double jac[], const double rhs[], double w0, double lambda_max, double out[], int *damped)
+{
+    double gram[SCARA_NTP * SCARA_NTP], chol[SCARA_NTP * SCARA_NTP], y[SCARA_NTP];
+    double w = 1.0, lambda2 = 0.0;
+    int i, j, k;
+    for (i = 0; i < SCARA_NTP; ++i) {
+        for (j = 0; j < SCARA_NTP; ++j) {
+            double s = 0.0;
+            for (k = 0; k < SCARA_NQ; ++k) {
+                s += jac[scara_task_rows[i] + 6 * k] * jac[scara_task_rows[j] + 6 * k];
+            }
+            gram[i + SCARA_NTP * j] = s;
+            chol[i + SCARA_NTP * j] = s;
+        }
+        y[i] = rhs[i];
+    }
+    {
+        double det_probe[SCARA_NTP];
+        for (i = 0; i < SCARA_NTP; ++i) {
+            det_probe[i] = 0.0;
+        }
+        if (scara_spd_solve(SCARA_NTP, chol, det_probe) != 0) {
+            w = 0.0;
+        } else {
+            for (i = 0; i < SCARA_NTP; ++i) {
+                w *= chol[i + SCARA_NTP * i];
+            }
+        }
+    }
+    if (w < w0) {
+        double ratio = w / w0;
+        lambda2 = lambda_max * lambda_max * (1.0 - ratio * ratio);
+    }
+    if (lambda2 < 1e-12 && w == 0.0) {
+        lambda2 = 1e-12;
+    }
+    *damped = lambda2 > 0.0;
+    for (i = 0; i < SCARA_NTP; ++i) {
+        gram[i + SCARA_NTP * i] += lambda2;
+    }
+    if (scara_spd_solve(SCARA_NTP, gram, y) != 0) {
+        for (k = 0; k < SCARA_NQ; ++k) {
+            out[k] = 0.0;
+        }
+        *damped = 1;
+        return w;
+    }
+    for (k = 0; k < SCARA_NQ; ++k) {
+        double s = 0.0;
+        for (i = 0; i < SCARA_NTP; ++i) {
+            s += jac[scara_task_rows[i] + 6 * k] * y[i];
+        }
+        out[k] = s;
+    }
+    return w;
+}
+
+/* ---------------------------------------------------------------- PD */
+
+void scara_pd_defaults(scara_pd_params *prm, double ts)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        prm->kp[i] = scara_default_pd_kp[i];
+        prm->kd[i] = scara_default_pd_kd[i];
+        prm->u_max[i] = scara_default_u_max[i];
+    }
+    prm->predictive = 1;
+    prm->filter_a = 0.0;
+    prm->ts = ts;
+}
+
+void scara_pd_reset(scara_pd_state *st)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        st->d[i] = 0.0;
+    }
+    st->started = 0;
+}
+
+/* derivative term with the optional low-pass a/(s+a), discretised exactly */
+static double scara_derivative(double raw, double *state, int started, double a, double ts)
+{
+    if (a > 0.0 && started) {
+        *state += (1.0 - exp(-a * ts)) * (raw - *state);
+    } else {
+        *state = raw;
+    }
+    return *state;
+}
+
+int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+{
+    int i, clipped = 0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
+        double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        u[i] = scara_clip(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
+    }
+    st->started = 1;
+    return clipped ? SCARA_SATURATED : SCARA_OK;
+}
+
+/* ---------------------------------------------------------------- PID */
+
+void scara_pid_defaults(scara_pid_params *prm, double ts)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        prm->kp[i] = scara_default_pid_kp[i];
+        prm->ki[i] = scara_default_pid_ki[i];
+        prm->kd[i] = scara_default_pid_kd[i];
+        prm->u_max[i] = scara_default_u_max[i];
+    }
+    prm->predictive = 1;
+    prm->filter_a = 0.0;
+    prm->ts = ts;
+}
+
+void scara_pid_reset(scara_pid_state *st)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        st->integral[i] = 0.0;
+        st->d[i] = 0.0;
+    }
+    st->started = 0;
+}
+
+int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+{
+    int i, any = 0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        int clipped = 0;
+        double e = qd[i] - q[i];
+        double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
+        double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double trial = st->integral[i] + e * prm->ts;
+        double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
+        u[i] = scara_clip(raw, prm->u_max[i], &clipped);
+        if (!clipped || e * raw < 0.0) {
+            st->integral[i] = trial;  /* integrate unless it deepens the saturation */
+        }
+        any |= clipped;
+    }
+    st->started = 1;
+    return any ? SCARA_SATURATED : SCARA_OK;
+}
+
+/* ------------------------------------------------------- digital PID */
+
+void scara_dpid_reset(scara_dpid_state *st)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        st->e1[i] = st->e2[i] = st->u1[i] = st->u2[i] = st->sum[i] = 0.0;
+    }
+}
+
+void scara_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3])
+{
+    b[0] = kp + ki * ts / 2.0 + 2.0 * kd / ts;   /* IV.17 */
+    b[1] = ki * ts - 4.0 * kd / ts;
+    b[2] = -kp + ki * ts / 2.0 + 2.0 * kd / ts;
+}
+
+int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[], double u[])
+{
+    int i, any = 0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        int clipped = 0;
+        double raw;
+        if (prm->form == SCARA_DPID_TUSTIN) {
+            double b[3];
+            scara_tustin_pid_coefficients(prm->kp[i], prm->ki[i], prm->kd[i], prm->ts, b);
+            raw = st->u2[i] + b[0] * e[i] + b[1] * st->e1[i] + b[2] * st->e2[i];
+        } else {
+            double sum = st->sum[i] + e[i];
+            raw = prm->kp[i] * e[i] + prm->ki[i] * prm->ts * sum + prm->kd[i] / prm->ts * (e[i] - st->e1[i]);
+        }
+        u[i] = scara_clip(raw, prm->u_max[i], &clipped);
+        if (prm->form != SCARA_DPID_TUSTIN && (!clipped || e[i] * raw < 0.0)) {
+            st->sum[i] += e[i];
+        }
+        st->e2[i] = st->e1[i];
+        st->e1[i] = e[i];
+        st->u2[i] = st->u1[i];
+        st->u1[i] = u[i];
+        any |= clipped;
+    }
+    return any ? SCARA_SATURATED : SCARA_OK;
+}
+
+/* ------------------------------------------------- computed torque */
+
+void scara_ctc_defaults(scara_ctc_params *prm)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        prm->kp[i] = scara_default_ctc_kp;
+        prm->kd[i] = scara_default_ctc_kd;
+        prm->u_max[i] = scara_default_u_max[i];
+    }
+    for (i = 0; i < SCARA_NP; ++i) {
+        prm->p[i] = scara_default_params[i];
+    }
+}
+
+static int scara_clip_all(const double u_max[], double tau[])
+{
+    int i, clipped = 0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        tau[i] = scara_clip(tau[i], u_max[i], &clipped);
+    }
+    return clipped;
+}
+
+int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    double uq[SCARA_NQ];
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        uq[i] = ddqd[i] + prm->kd[i] * (dqd[i] - dq[i]) + prm->kp[i] * (qd[i] - q[i]);  /* I-81 */
+    }
+    scara_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
+    return scara_clip_all(prm->u_max, tau) ? SCARA_SATURATED : SCARA_OK;
+}
+
+void scara_ctc_task_defaults(scara_ctc_task_params *prm)
+{
+    int i;
+    for (i = 0; i < SCARA_NTP; ++i) {
+        prm->kp[i] = scara_default_ctc_kp;
+        prm->kd[i] = scara_default_ctc_kd;
+    }
+    for (i = 0; i < SCARA_NQ; ++i) {
+        prm->u_max[i] = scara_default_u_max[i];
+    }
+    for (i = 0; i < SCARA_NP; ++i) {
+        prm->p[i] = scara_default_params[i];
+    }
+    prm->w0 = 0.00446875;
+    prm->lambda_max = 0.05;
+    prm->kd_null = scara_default_ctc_kd;
+}
+
+int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+{
+    double jac[6 * SCARA_NQ], r[3], jdot[6], rhs[SCARA_NTP], ddq[SCARA_NQ];
+    int i, k, damped = 0;
+    scara_position(q, prm->p, r);
+    scara_jacobian(q, prm->p, jac);
+    scara_jacobian_dot_dq(q, dq, prm->p, jdot);
+    for (i = 0; i < SCARA_NTP; ++i) {
+        int row = scara_task_rows[i];
+        double rate = 0.0;
+        for (k = 0; k < SCARA_NQ; ++k) {
+            rate += jac[row + 6 * k] * dq[k];
+        }
+        /* I-86 servo, then I-84: u_r - dJ dq */
+        rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
+    }
+    scara_task_inverse(jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    {
+        /* null-space damping (I - J+ J)(-kd_null dq) for the redundant joints */
+        double jdq[SCARA_NTP], back[SCARA_NQ];
+        int flag = 0;
+        for (i = 0; i < SCARA_NTP; ++i) {
+            jdq[i] = 0.0;
+            for (k = 0; k < SCARA_NQ; ++k) {
+                jdq[i] += jac[scara_task_rows[i] + 6 * k] * dq[k];
+            }
+        }
+        scara_task_inverse(jac, jdq, prm->w0, prm->lambda_max, back, &flag);
+        for (k = 0; k < SCARA_NQ; ++k) {
+            ddq[k] += -prm->kd_null * (dq[k] - back[k]);
+        }
+    }
+    scara_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
+    if (scara_clip_all(prm->u_max, tau) && !damped) {
+        return SCARA_SATURATED;
+    }
+    return damped ? SCARA_DAMPED : SCARA_OK;
+}
+
+/* ------------------------------------------------------------ cascade */
+
+void scara_cascade_defaults(scara_cascade_params *prm)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        prm->outer.kp[i] = scara_default_pid_kp[i];
+        prm->outer.ki[i] = scara_default_pid_ki[i];
+        prm->outer.kd[i] = scara_default_pid_kd[i];
+        prm->outer.u_max[i] = 0.0;
+        prm->i_max[i] = scara_drive_i_max[i];
+        prm->v_max[i] = scara_drive_v_max[i];
+        prm->torque_per_amp[i] = scara_drive_torque_per_amp[i];
+    }
+    prm->outer.ts = 1e-3;
+    prm->outer.form = SCARA_DPID_TUSTIN;
+    prm->gain = 1.0;
+    prm->kp_i = 1.0;
+    prm->ki_i = 1000.0;
+    prm->ts_inner = 1e-4;
+}
+
+void scara_cascade_reset(scara_cascade_state *st)
+{
+    int i;
+    scara_dpid_reset(&st->outer);
+    for (i = 0; i < SCARA_NQ; ++i) {
+        st->i_ref[i] = 0.0;
+        st->integral[i] = 0.0;
+    }
+}
+
+int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_state *st, const double e[])
+{
+    double torque[SCARA_NQ];
+    int i, clipped = 0;
+    scara_dpid_step(&prm->outer, &st->outer, e, torque);
+    for (i = 0; i < SCARA_NQ; ++i) {
+        double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
+        st->i_ref[i] = scara_clip(amps, prm->i_max[i], &clipped);
+    }
+    return clipped ? SCARA_SATURATED : SCARA_OK;
+}
+
+int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st, const double current[], double voltage[])
+{
+    int i, any = 0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        int clipped = 0;
+        double e = st->i_ref[i] - current[i];
+        double trial = st->integral[i] + e * prm->ts_inner;
+        double raw = prm->kp_i * e + prm->ki_i * trial;
+        voltage[i] = scara_clip(raw, prm->v_max[i], &clipped);
+        if (!clipped || e * raw < 0.0) {
+            st->integral[i] = trial;
+        }
+        any |= clipped;
+    }
+    return any ? SCARA_SATURATED : SCARA_OK;
+}
+
+/* ------------------------------------------------------- trajectories */
+
+void scara_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+{
+    double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
+    c[0] = x0;                                                                         /* I-69a */
+    c[1] = v0;                                                                         /* I-69b */
+    c[2] = a0 / 2.0;                                                                   /* I-69c */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+}
+
+void scara_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
+{
+    *x = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+    *v = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
+    *a = 2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]));
+}
+
+int scara_blend_init(scara_blend *b, double x0, double xf, double tf, double delta)
+{
+    double x02, xf1;
+    if (!(tf > 0.0) || !(delta > 0.0) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
+        return SCARA_BAD_TIMING;
+    }
+    b->x0 = x0;
+    b->xf = xf;
+    b->tf = tf;
+    b->delta = delta;
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
+    xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
+    /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
+    scara_quintic_coefficients(x0, 0.0, 0.0, x02, b->velocity, 0.0, 2.0 * delta, b->start);
+    scara_quintic_coefficients(xf1, b->velocity, 0.0, xf, 0.0, 0.0, 2.0 * delta, b->end);
+    return SCARA_OK;
+}
+
+void scara_blend_eval(const scara_blend *b, double t, double *x, double *v, double *a)
+{
+    if (t <= 0.0) {
+        *x = b->x0;
+        *v = *a = 0.0;
+    } else if (t < 2.0 * b->delta) {
+        scara_polynomial_eval(b->start, t, x, v, a);
+    } else if (t <= b->tf - 2.0 * b->delta) {
+        *x = b->x0 + b->velocity * (t - b->delta);
+        *v = b->velocity;
+        *a = 0.0;
+    } else if (t < b->tf) {
+        scara_polynomial_eval(b->end, t - (b->tf - 2.0 * b->delta), x, v, a);
+    } else {
+        *x = b->xf;
+        *v = *a = 0.0;
+    }
+}
+
+int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        if (scara_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta) != SCARA_OK) {
+            tr->status = SCARA_BAD_TIMING;
+            return tr->status;
+        }
+    }
+    tr->t0 = t0;
+    tr->status = SCARA_OK;
+    return tr->status;
+}
+
+void scara_joint_traj_eval(const scara_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        scara_blend_eval(&tr->joint[i], t - tr->t0, &qd[i], &dqd[i], &ddqd[i]);
+    }
+}
+
+/* IK of one tool position nearest q_ref: the closed form's branches where the
+ * robot has one, else damped least squares from q_ref. */
+static int scara_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+{
+    double residual;
+    (void)branch;
+    return scara_ik_numeric(r, q_ref, p, 100, 1e-12, q, &residual) == SCARA_OK ? SCARA_OK : SCARA_UNREACHABLE;
+}
+
+int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+{
+    double qa[SCARA_NQ], qb[SCARA_NQ];
+    int s;
+    s = scara_ik_near(r_start, q_hint, p, branch, qa);
+    if (s == SCARA_OK || s == SCARA_SINGULAR) {
+        s = scara_ik_near(r_goal, qa, p, branch, qb);
+    }
+    if (s != SCARA_OK && s != SCARA_SINGULAR) {
+        tr->status = SCARA_UNREACHABLE;
+        return tr->status;
+    }
+    return scara_joint_traj_start(tr, t0, qa, qb, tf, delta);
+}
+
+int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double t[], const double q[])
+{
+    double vel[SCARA_MAX_VIA][SCARA_NQ];
+    int k, i;
+    if (count < 2 || count > SCARA_MAX_VIA) {
+        return SCARA_BAD_INPUT;
+    }
+    for (k = 1; k < count; ++k) {
+        if (!(t[k] > t[k - 1])) {
+            return SCARA_BAD_TIMING;
+        }
+    }
+    for (i = 0; i < SCARA_NQ; ++i) {
+        vel[0][i] = vel[count - 1][i] = 0.0;
+        for (k = 1; k < count - 1; ++k) {
+            double before = (q[k * SCARA_NQ + i] - q[(k - 1) * SCARA_NQ + i]) / (t[k] - t[k - 1]);
+            double after = (q[(k + 1) * SCARA_NQ + i] - q[k * SCARA_NQ + i]) / (t[k + 1] - t[k]);
+            vel[k][i] = (before * after > 0.0) ? 0.5 * (before + after) : 0.0;
+        }
+    }
+    tr->count = count;
+    tr->t0 = t0;
+    for (k = 0; k < count; ++k) {
+        tr->t[k] = t[k];
+    }
+    for (k = 0; k + 1 < count; ++k) {
+        for (i = 0; i < SCARA_NQ; ++i) {
+            scara_quintic_coefficients(q[k * SCARA_NQ + i], vel[k][i], 0.0, q[(k + 1) * SCARA_NQ + i], vel[k + 1][i], 0.0,
+                                       t[k + 1] - t[k], tr->c[k][i]);
+        }
+    }
+    return SCARA_OK;
+}
+
+void scara_via_traj_eval(const scara_via_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+{
+    double local = t - tr->t0;
+    int k = 0, i;
+    if (local <= tr->t[0]) {
+        local = tr->t[0];
+    }
+    if (local >= tr->t[tr->count - 1]) {
+        local = tr->t[tr->count - 1];
+    }
+    while (k < tr->count - 2 && local > tr->t[k + 1]) {
+        ++k;
+    }
+    for (i = 0; i < SCARA_NQ; ++i) {
+        scara_polynomial_eval(tr->c[k][i], local - tr->t[k], &qd[i], &dqd[i], &ddqd[i]);
+    }
+}
+
+static void scara_path_point(const scara_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+{
+    int i;
+    if (tr->kind == SCARA_PATH_LINE) {
+        for (i = 0; i < 3; ++i) {
+            double d = tr->rf[i] - tr->r0[i];
+            r[i] = tr->r0[i] + s * d;
+            dr[i] = ds * d;
+            ddr[i] = dds * d;
+        }
+    } else {
+        double a = tr->angle0 + s * tr->sweep;
+        double da = ds * tr->sweep, dda = dds * tr->sweep;
+        double c = cos(a), sn = sin(a);
+        for (i = 0; i < 3; ++i) {
+            double pos = c * tr->u[i] + sn * tr->v[i];
+            double tan_ = -sn * tr->u[i] + c * tr->v[i];
+            r[i] = tr->center[i] + tr->radius * pos;
+            dr[i] = tr->radius * tan_ * da;
+            ddr[i] = tr->radius * (tan_ * dda - pos * da * da);
+        }
+    }
+}
+
+static int scara_task_traj_common(scara_task_traj *tr, double t0, double tf, double delta, const double q_start[], const double p[])
+{
+    int i;
+    if (scara_blend_init(&tr->s, 0.0, 1.0, tf, delta) != SCARA_OK) {
+        tr->status = SCARA_BAD_TIMING;
+        return tr->status;
+    }
+    tr->t0 = t0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        tr->q_prev[i] = q_start[i];
+    }
+    for (i = 0; i < SCARA_NP; ++i) {
+        tr->p[i] = p[i];
+    }
+    tr->status = SCARA_OK;
+    return tr->status;
+}
+
+int scara_line_traj_start(scara_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+{
+    int i;
+    tr->kind = SCARA_PATH_LINE;
+    for (i = 0; i < 3; ++i) {
+        tr->r0[i] = r0[i];
+        tr->rf[i] = rf[i];
+    }
+    return scara_task_traj_common(tr, t0, tf, delta, q_start, p);
+}
+
+int scara_circle_traj_start(scara_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+{
+    double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
+    int i;
+    norm_n = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    if (!(norm_n > 0.0)) {
+        tr->status = SCARA_BAD_INPUT;
+        return tr->status;
+    }
+    for (i = 0; i < 3; ++i) {
+        n[i] = axis[i] / norm_n;
+        d[i] = r_start[i] - center[i];
+        dot += d[i] * n[i];
+    }
+    for (i = 0; i < 3; ++i) {
+        d[i] -= dot * n[i];  /* the start point projected on the circle's plane */
+        radius += d[i] * d[i];
+    }
+    radius = sqrt(radius);
+    if (!(radius > 0.0)) {
+        tr->status = SCARA_BAD_INPUT;
+        return tr->status;
+    }
+    tr->kind = SCARA_PATH_CIRCLE;
+    tr->radius = radius;
+    tr->angle0 = 0.0;
+    tr->sweep = sweep;
+    for (i = 0; i < 3; ++i) {
+        tr->center[i] = center[i] + dot * n[i];
+        tr->u[i] = d[i] / radius;
+    }
+    tr->v[0] = n[1] * tr->u[2] - n[2] * tr->u[1];
+    tr->v[1] = n[2] * tr->u[0] - n[0] * tr->u[2];
+    tr->v[2] = n[0] * tr->u[1] - n[1] * tr->u[0];
+    return scara_task_traj_common(tr, t0, tf, delta, q_start, p);
+}
+
+int scara_task_traj_step(scara_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+{
+    double s, ds, dds, jac[6 * SCARA_NQ], jdot[6], rhs[SCARA_NTP], q[SCARA_NQ];
+    int i, status, damped = 0, flag = 0;
+    if (tr->status == SCARA_BAD_TIMING || tr->status == SCARA_BAD_INPUT) {
+        return tr->status;
+    }
+    scara_blend_eval(&tr->s, t - tr->t0, &s, &ds, &dds);
+    scara_path_point(tr, s, ds, dds, rd, drd, ddrd);
+    status = scara_ik_near(rd, tr->q_prev, tr->p, -1, q);
+    if (status != SCARA_OK && status != SCARA_SINGULAR) {
+        tr->status = status;
+        for (i = 0; i < SCARA_NQ; ++i) {
+            qd[i] = tr->q_prev[i];
+            dqd[i] = ddqd[i] = 0.0;
+        }
+        return status;
+    }
+    scara_jacobian(q, tr->p, jac);
+    for (i = 0; i < SCARA_NTP; ++i) {
+        rhs[i] = drd[scara_task_rows[i]];
+    }
+    scara_task_inverse(jac, rhs, 0.00446875, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    scara_jacobian_dot_dq(q, dqd, tr->p, jdot);
+    for (i = 0; i < SCARA_NTP; ++i) {
+        rhs[i] = ddrd[scara_task_rows[i]] - jdot[scara_task_rows[i]];
+    }
+    scara_task_inverse(jac, rhs, 0.00446875, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    for (i = 0; i < SCARA_NQ; ++i) {
+        qd[i] = q[i];
+        tr->q_prev[i] = q[i];
+    }
+    tr->status = (damped || flag) ? SCARA_DAMPED : SCARA_OK;
+    return tr->status;
+}
