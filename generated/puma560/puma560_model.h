@@ -1,6 +1,6 @@
 /* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
  * robot:     puma560: Unimation PUMA 560 (Armstrong, Khatib, Burdick 1986)
- * source:    robots/puma560.yaml (sha256 23eb5af0e5ddccec2786bd540f396abe34b6324ffcd1d1a5397528eeba58314e)
+ * source:    robots/puma560.yaml (sha256 c3b70399de20b6d07792fbf305f6ffe044e166212c0327a54698d473154ab7a0)
  * template:  templates/model/ROBOT_model.h.jinja
  * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
  */

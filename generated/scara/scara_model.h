@@ -1,6 +1,6 @@
 /* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
  * robot:     scara: SCARA RRPR arm (Spong, Hutchinson, Vidyasagar 2006, Ex. 3.3.2)
- * source:    robots/scara.yaml (sha256 cea49ea65e2f10f23939bbfbee75fe8782d28f1c7f5ea67a4332034a02ad3d31)
+ * source:    robots/scara.yaml (sha256 ff4c192050439101e035f607c6fbe8170be36c6ae3adf7a169c78c72ff83dab9)
  * template:  templates/model/ROBOT_model.h.jinja
  * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
  */
