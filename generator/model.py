@@ -78,6 +78,25 @@ def derive_model(desc: RobotDescription, *, dynamics: bool = True) -> RobotModel
     return RobotModel(desc=desc, kin=kin, lagrange=lagrange, newton_euler=newton_euler)
 
 
+def drive_constants(desc: RobotDescription) -> sp.Matrix:
+    """Per joint: Gr, Kt, Kb, R, L, current limit (zeros where not given)."""
+    rows = []
+    for joint in desc.joints:
+        drive = joint.drive
+        if drive is None:
+            rows.append([0] * 6)
+            continue
+        rows.append([
+            drive.gear_ratio,
+            drive.torque_constant or 0,
+            drive.back_emf_constant or 0,
+            drive.resistance or 0,
+            drive.inductance or 0,
+            sp.nsimplify(drive.current_limit or 0, rational=True),
+        ])
+    return sp.Matrix(rows)
+
+
 def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler") -> sp.Matrix | None:
     """The SymPy matrix of a quantity, or None when it only exists numerically
     (det J of a large Jacobian, manipulability, forward dynamics)."""
@@ -109,6 +128,7 @@ def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler"
         "forward_dynamics": lambda: None,
         "kinetic_energy": kinetic,
         "potential_energy": lambda: sp.Matrix([[dyn().potential]]),
+        "drive_constants": lambda: drive_constants(model.desc),
     }
     return table[name]()
 

@@ -87,6 +87,8 @@ QUANTITIES: tuple[Quantity, ...] = (
     Quantity("kinetic_energy", ("q", "dq", "p"), 1, 1, "J",
              "kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2", "dynamics"),
     Quantity("potential_energy", ("q", "p"), 1, 1, "J", "gravitational potential energy", "dynamics"),
+    Quantity("drive_constants", ("p",), "n", 6, "1, N m/A, V s/rad, ohm, H, A",
+             "per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given)", "drive"),
 )
 
 QUANTITY_BY_NAME = {q.name: q for q in QUANTITIES}

@@ -126,7 +126,7 @@ static int enp3dof_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 27 (add 8, mul 13, div 0, calls 6)
  */
-void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[16])
+void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[4*4])
 {
     const double x0 = cos(q[0]);
     const double x1 = q[1] + q[2];
@@ -611,6 +611,34 @@ void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF
     const double x1 = p[15]*p[1];
     const double x2 = p[15]*sin(q[1]);
     out[0] = -p[15]*p[9]*p[6] - p[15]*p[11]*p[8]*sin(q[1] + q[2]) - p[2]*p[8]*x2 - p[10]*p[7]*x2 + p[6]*x0 + p[6]*x1 + p[7]*x0 + p[7]*x1 + p[8]*x0 + p[8]*x1;
+}
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void enp3dof_drive_constants(const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*6])
+{
+    out[0] = p[21];
+    out[1] = p[21];
+    out[2] = p[21];
+    out[3] = p[18];
+    out[4] = p[18];
+    out[5] = p[18];
+    out[6] = p[18];
+    out[7] = p[18];
+    out[8] = p[18];
+    out[9] = p[19];
+    out[10] = p[19];
+    out[11] = p[19];
+    out[12] = p[20];
+    out[13] = p[20];
+    out[14] = p[20];
+    out[15] = (3.0/2.0);
+    out[16] = (3.0/2.0);
+    out[17] = (3.0/2.0);
 }
 
 void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])

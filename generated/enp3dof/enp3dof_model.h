@@ -71,7 +71,7 @@ extern const double enp3dof_q_upper[ENP3DOF_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 27 (add 8, mul 13, div 0, calls 6)
  */
-void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[16]);
+void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -205,6 +205,14 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   operations: 30 (add 10, mul 18, div 0, calls 2)
  */
 void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void enp3dof_drive_constants(const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*6]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

@@ -105,7 +105,7 @@ static int planar2r_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 11 (add 3, mul 4, div 0, calls 4)
  */
-void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[16])
+void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[4*4])
 {
     const double x0 = q[0] + q[1];
     const double x1 = cos(x0);
@@ -382,6 +382,29 @@ void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANA
 {
     const double x0 = p[8]*sin(q[0]);
     out[0] = p[8]*p[3]*p[5]*sin(q[0] + q[1]) + p[0]*p[5]*x0 + p[2]*p[4]*x0;
+}
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void planar2r_drive_constants(const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*6])
+{
+    (void)p;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
 }
 
 void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])

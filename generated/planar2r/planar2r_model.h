@@ -58,7 +58,7 @@ extern const double planar2r_q_upper[PLANAR2R_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 11 (add 3, mul 4, div 0, calls 4)
  */
-void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[16]);
+void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -192,6 +192,14 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   operations: 13 (add 3, mul 8, div 0, calls 2)
  */
 void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void planar2r_drive_constants(const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*6]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

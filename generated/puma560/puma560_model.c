@@ -109,7 +109,7 @@ static int puma560_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 108 (add 32, mul 64, div 0, calls 12)
  */
-void puma560_tool_pose(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[16])
+void puma560_tool_pose(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[4*4])
 {
     const double x0 = sin(q[5]);
     const double x1 = sin(q[0]);
@@ -1796,6 +1796,53 @@ void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560
     const double x9 = -x0*x5 - x1*x3;
     const double x10 = -p[3]*x9 + x2 + x8;
     out[0] = p[10]*p[5]*(-(17.0/250.0)*x0 - (3.0/500.0)*x1) + p[10]*p[6]*(((7.0/100.0))*x1*x5 - x2 - (7.0/100.0)*x4) + p[10]*p[7]*(((19.0/1000.0))*x0*x3 - x10 - (19.0/1000.0)*x6) - p[10]*p[8]*x10 + p[10]*p[9]*(p[3]*x9 - x2 - (4.0/125.0)*x7*cos(q[4]) - x8 + ((4.0/125.0))*x9*sin(q[4])*cos(q[3]));
+}
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void puma560_drive_constants(const double p[PUMA560_NP], double out[PUMA560_NQ*6])
+{
+    (void)p;
+    out[0] = (626111.0/10000.0);
+    out[1] = (21563.0/200.0);
+    out[2] = (537063.0/10000.0);
+    out[3] = (190091.0/2500.0);
+    out[4] = (71923.0/1000.0);
+    out[5] = (38343.0/500.0);
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
 }
 
 void puma560_jacobian_det(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[1])

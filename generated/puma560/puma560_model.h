@@ -60,7 +60,7 @@ extern const double puma560_q_upper[PUMA560_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 108 (add 32, mul 64, div 0, calls 12)
  */
-void puma560_tool_pose(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[16]);
+void puma560_tool_pose(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -185,6 +185,14 @@ void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_
  *   operations: 55 (add 17, mul 31, div 0, calls 7)
  */
 void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void puma560_drive_constants(const double p[PUMA560_NP], double out[PUMA560_NQ*6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38), by LU with

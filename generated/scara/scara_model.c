@@ -105,7 +105,7 @@ static int scara_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 16 (add 6, mul 4, div 0, calls 6)
  */
-void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[16])
+void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[4*4])
 {
     const double x0 = q[0] + q[1];
     const double x1 = -q[3] + x0;
@@ -511,6 +511,41 @@ void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], 
     const double x0 = p[0]*p[8];
     const double x1 = p[0] - q[2];
     out[0] = p[8]*p[6]*(x1 + (1.0/10.0)) + p[8]*p[7]*(-p[3] + x1 + (1.0/50.0)) + p[4]*x0 + p[5]*x0;
+}
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[SCARA_NP]: robot parameters in declaration order, length np
+ *   out: 4x6, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void scara_drive_constants(const double p[SCARA_NP], double out[SCARA_NQ*6])
+{
+    (void)p;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
 }
 
 void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])

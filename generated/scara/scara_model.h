@@ -58,7 +58,7 @@ extern const double scara_q_upper[SCARA_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 16 (add 6, mul 4, div 0, calls 6)
  */
-void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[16]);
+void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -192,6 +192,14 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
  *   operations: 14 (add 7, mul 7, div 0, calls 0)
  */
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[SCARA_NP]: robot parameters in declaration order, length np
+ *   out: 4x6, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void scara_drive_constants(const double p[SCARA_NP], double out[SCARA_NQ*6]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

@@ -34,7 +34,7 @@ from .printer import KernelPrinter
 SYMBOLIC_KERNELS = (
     "tool_pose", "position", "jacobian", "analytic_jacobian", "jacobian_dot_dq", "jacobian_det",
     "mass_matrix", "coriolis", "coriolis_matrix", "gravity", "friction", "bias",
-    "inverse_dynamics", "kinetic_energy", "potential_energy",
+    "inverse_dynamics", "kinetic_energy", "potential_energy", "drive_constants",
 )
 
 
@@ -127,6 +127,10 @@ def _groups(model: RobotModel, inputs: Sequence[str]) -> dict[str, Sequence[sp.S
     return {name: table[name] for name in inputs if name in table}
 
 
+def _out_size(rows: int | str, cols: int | str, upper: str) -> str:
+    return _size_expr(rows, cols, upper)
+
+
 def _argument_docs(desc_name: str, inputs: Sequence[str], upper: str) -> tuple[tuple[str, str], ...]:
     sizes = {"q": f"{upper}_NQ", "dq": f"{upper}_NQ", "ddq": f"{upper}_NQ", "tau": f"{upper}_NQ",
              "p": f"{upper}_NP"}
@@ -215,7 +219,7 @@ def plan_model(
         rows, cols = sp.Matrix(matrix).shape
         plan = plan_kernel(name, matrix, _groups(model, quantity.inputs), prefix=prefix,
                            doc=quantity.doc, unit=quantity.unit, substitutions=substitutions)
-        out_size = str(rows * cols) if "n" not in (quantity.rows, quantity.cols) else _size_expr(quantity.rows, quantity.cols, upper)
+        out_size = _out_size(quantity.rows, quantity.cols, upper)
         c_name = f"{prefix}_{name}"
         kernels.append(KernelRecord(
             name=name, c_name=c_name,

@@ -16,7 +16,9 @@ from ..description import load_description
 from ..model import derive_model
 from .blocks import plan_blocks
 from .kernels import plan_model
-from .render import ROOT, RenderedFile, manifest, render_blocks, render_model, write_files
+from .render import (ROOT, RenderedFile, manifest, render_blocks, render_harness_binding, render_model,
+                     render_sfunctions, write_files)
+from .sfunctions import plan_sfunctions
 
 
 @dataclass(frozen=True)
@@ -44,6 +46,9 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     plan = plan_model(checked, source=source)
     files = render_model(plan)
     files += render_blocks(plan_blocks(checked, source=source))
+    sfunction_plans = plan_sfunctions(desc.name, desc.title, source, desc.sha256)
+    files += render_sfunctions(sfunction_plans)
+    files.append(render_harness_binding(sfunction_plans[0], [p.block.name for p in sfunction_plans]))
     files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}))
     return desc.name, files
 

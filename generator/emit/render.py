@@ -18,6 +18,7 @@ import jinja2
 
 from .blocks import BlocksPlan
 from .kernels import ModelPlan
+from .sfunctions import SFunctionPlan
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = ROOT / "templates"
@@ -63,6 +64,17 @@ def render_blocks(plan: BlocksPlan) -> list[RenderedFile]:
         RenderedFile(f"{plan.robot}_blocks.h", render_template("blocks/ROBOT_blocks.h.jinja", plan=plan)),
         RenderedFile(f"{plan.robot}_blocks.c", render_template("blocks/ROBOT_blocks.c.jinja", plan=plan)),
     ]
+
+
+def render_sfunctions(plans: Iterable[SFunctionPlan]) -> list[RenderedFile]:
+    """One ``sfun_<robot>_<block>.c`` per registered block."""
+    return [RenderedFile(f"{p.c_name}.c", render_template(p.block.template, plan=p)) for p in plans]
+
+
+def render_harness_binding(plan: SFunctionPlan, blocks: Iterable[str]) -> RenderedFile:
+    """``<robot>_harness.h``: maps the generic harness onto the robot's symbols."""
+    return RenderedFile(f"{plan.robot}_harness.h",
+                        render_template("harness/ROBOT_harness.h.jinja", plan=plan, blocks=list(blocks)))
 
 
 def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str, object] | None = None) -> RenderedFile:

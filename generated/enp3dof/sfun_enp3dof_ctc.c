@@ -1,0 +1,162 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     enp3dof: ENP 3-DOF PUMA-type arm (Oubbati thesis, Table 3.1, Tables 4.1-4.2)
+ * source:    robots/enp3dof.yaml (sha256 e1eeddf26a971fcc42f56f39d86363fae114e2e6b1ebbd598564313a1451994f)
+ * template:  templates/sfunction/ctc.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * S-function sfun_enp3dof_ctc: computed torque in joint space (I-80, I-81).
+ *
+ * Dialog parameters (in this order):
+ *   0 KP [ENP3DOF_NQ]: servo stiffness (1/s^2)
+ *   1 KD [ENP3DOF_NQ]: servo damping (1/s)
+ *   2 UMAX [ENP3DOF_NQ]: output limits (<= 0: none)
+ *   3 P [ENP3DOF_NP]: the controller's model parameters
+ *   4 TS [1]: sample time (s)
+ * Input ports:
+ *   0 qd [ENP3DOF_NQ]: desired joint positions (rad or m)
+ *   1 dqd [ENP3DOF_NQ]: desired joint velocities
+ *   2 q [ENP3DOF_NQ]: measured joint positions
+ *   3 dq [ENP3DOF_NQ]: measured joint velocities
+ *   4 ddqd [ENP3DOF_NQ]: desired joint accelerations
+ * Output ports:
+ *   0 u [ENP3DOF_NQ]: joint torque command (N m or N)
+ *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
+ * Sample time: discrete, parameter TS.
+ *
+ * The algorithm lives in enp3dof_blocks.c / enp3dof_model.c; this file only
+ * adapts it to the S-function interface. Build as a C-MEX S-function:
+ *   mex sfun_enp3dof_ctc.c enp3dof_blocks.c enp3dof_model.c
+ * or for the robogen harness: cc -DSL_LITE -I../../sfunctions ...
+ */
+#define S_FUNCTION_NAME sfun_enp3dof_ctc
+#define S_FUNCTION_LEVEL 2
+
+#ifdef SL_LITE
+#include "simstruc_lite.h"
+#else
+#include "simstruc.h"
+#endif
+#include "enp3dof_blocks.h"
+
+#define NUM_PARAMS 5
+#define PRM_KP 0
+#define PRM_KD 1
+#define PRM_UMAX 2
+#define PRM_P 3
+#define PRM_TS 4
+
+#define RWORK_SIZE 1
+
+static const real_T *prm(SimStruct *S, int_T index)
+{
+    return mxGetPr(ssGetSFcnParam(S, index));
+}
+
+static void mdlInitializeSizes(SimStruct *S)
+{
+    ssSetNumSFcnParams(S, NUM_PARAMS);
+    if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_ctc: expected 5 parameters (KP, KD, UMAX, P, TS)");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KP)) != (size_t)(ENP3DOF_NQ)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_ctc: parameter KP must have ENP3DOF_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KD)) != (size_t)(ENP3DOF_NQ)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_ctc: parameter KD must have ENP3DOF_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_UMAX)) != (size_t)(ENP3DOF_NQ)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_ctc: parameter UMAX must have ENP3DOF_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_P)) != (size_t)(ENP3DOF_NP)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_ctc: parameter P must have ENP3DOF_NP elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_ctc: parameter TS must have 1 elements");
+        return;
+    }
+    ssSetNumContStates(S, 0);
+    ssSetNumDiscStates(S, 0);
+    if (!ssSetNumInputPorts(S, 5)) {
+        return;
+    }
+    ssSetInputPortWidth(S, 0, ENP3DOF_NQ);
+    ssSetInputPortDirectFeedThrough(S, 0, 1);
+    ssSetInputPortWidth(S, 1, ENP3DOF_NQ);
+    ssSetInputPortDirectFeedThrough(S, 1, 1);
+    ssSetInputPortWidth(S, 2, ENP3DOF_NQ);
+    ssSetInputPortDirectFeedThrough(S, 2, 1);
+    ssSetInputPortWidth(S, 3, ENP3DOF_NQ);
+    ssSetInputPortDirectFeedThrough(S, 3, 1);
+    ssSetInputPortWidth(S, 4, ENP3DOF_NQ);
+    ssSetInputPortDirectFeedThrough(S, 4, 1);
+    if (!ssSetNumOutputPorts(S, 2)) {
+        return;
+    }
+    ssSetOutputPortWidth(S, 0, ENP3DOF_NQ);
+    ssSetOutputPortWidth(S, 1, 1);
+    ssSetNumSampleTimes(S, 1);
+    ssSetNumRWork(S, RWORK_SIZE);
+    ssSetNumIWork(S, 0);
+    ssSetNumPWork(S, 0);
+    ssSetNumModes(S, 0);
+    ssSetNumNonsampledZCs(S, 0);
+    ssSetOptions(S, SS_OPTION_EXCEPTION_FREE_CODE);
+}
+
+static void mdlInitializeSampleTimes(SimStruct *S)
+{
+    ssSetSampleTime(S, 0, prm(S, PRM_TS)[0]);
+    ssSetOffsetTime(S, 0, 0.0);
+}
+
+/* read input port `port` (width n) into a contiguous array */
+static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
+{
+    InputRealPtrsType u = ssGetInputPortRealSignalPtrs(S, port);
+    int_T i;
+    for (i = 0; i < n; ++i) {
+        out[i] = *u[i];
+    }
+}
+
+static void mdlOutputs(SimStruct *S, int_T tid)
+{
+    enp3dof_ctc_params parameters;
+    real_T qd[ENP3DOF_NQ], dqd[ENP3DOF_NQ], q[ENP3DOF_NQ], dq[ENP3DOF_NQ], ddqd[ENP3DOF_NQ];
+    int_T i;
+    UNUSED_ARG(tid);
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        parameters.kp[i] = prm(S, PRM_KP)[i];
+        parameters.kd[i] = prm(S, PRM_KD)[i];
+        parameters.u_max[i] = prm(S, PRM_UMAX)[i];
+    }
+    for (i = 0; i < ENP3DOF_NP; ++i) {
+        parameters.p[i] = prm(S, PRM_P)[i];
+    }
+    read_input(S, 0, ENP3DOF_NQ, qd);
+    read_input(S, 1, ENP3DOF_NQ, dqd);
+    read_input(S, 2, ENP3DOF_NQ, q);
+    read_input(S, 3, ENP3DOF_NQ, dq);
+    read_input(S, 4, ENP3DOF_NQ, ddqd);
+    ssGetOutputPortRealSignal(S, 1)[0] =
+        (real_T)enp3dof_ctc_joint_step(&parameters, qd, dqd, ddqd, q, dq, ssGetOutputPortRealSignal(S, 0));
+}
+
+static void mdlTerminate(SimStruct *S)
+{
+    UNUSED_ARG(S);
+}
+
+#ifdef MATLAB_MEX_FILE
+#include "simulink.c"    /* MEX-file interface mechanism */
+#elif defined(SL_LITE)
+#include "sl_register.h" /* robogen's fixed-step harness */
+#else
+#include "cg_sfun.h"     /* Simulink Coder generated code */
+#endif

@@ -1,0 +1,229 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     planar2r: Planar 2R arm (Spong, Hutchinson, Vidyasagar 2006, Sec. 7.4)
+ * source:    robots/planar2r.yaml (sha256 9cd56f915696410b4e58114bc941f4321e0a357ee13b8e145c46e66892e1c6ea)
+ * template:  templates/sfunction/traj_free.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * S-function sfun_planar2r_traj_free: free trajectory (IV.4 a): joint-space blends between the IK solutions of two tool positions.
+ *
+ * Dialog parameters (in this order):
+ *   0 START [3]: initial tool position (m)
+ *   1 GOAL [3]: first goal (m)
+ *   2 TF [1]: motion duration (s)
+ *   3 DELTA [1]: blend half-period (s), 4 DELTA <= TF (I.4.1)
+ *   4 BRANCH [1]: IK branch (closed form) or -1: nearest
+ *   5 P [PLANAR2R_NP]: model parameters for the IK
+ *   6 TS [1]: sample time (s)
+ * Input ports:
+ *   0 trigger [1]: a rising edge (crossing 0.5) starts a new motion from the current desired point
+ *   1 goal [3]: goal of the next motion (m)
+ *   2 duration [1]: duration of the next motion (s); <= 0: the TF parameter
+ * Output ports:
+ *   0 qd [PLANAR2R_NQ]: desired joint positions
+ *   1 dqd [PLANAR2R_NQ]: desired joint velocities
+ *   2 ddqd [PLANAR2R_NQ]: desired joint accelerations
+ *   3 rd [3]: desired tool position (m)
+ *   4 status [1]: 0 ok, 2 unreachable, 17 damped near a singularity, 18 bad timing
+ * Sample time: discrete, parameter TS.
+ *
+ * The algorithm lives in planar2r_blocks.c / planar2r_model.c; this file only
+ * adapts it to the S-function interface. Build as a C-MEX S-function:
+ *   mex sfun_planar2r_traj_free.c planar2r_blocks.c planar2r_model.c
+ * or for the robogen harness: cc -DSL_LITE -I../../sfunctions ...
+ */
+#define S_FUNCTION_NAME sfun_planar2r_traj_free
+#define S_FUNCTION_LEVEL 2
+
+#ifdef SL_LITE
+#include "simstruc_lite.h"
+#else
+#include "simstruc.h"
+#endif
+#include "planar2r_blocks.h"
+
+#define NUM_PARAMS 7
+#define PRM_START 0
+#define PRM_GOAL 1
+#define PRM_TF 2
+#define PRM_DELTA 3
+#define PRM_BRANCH 4
+#define PRM_P 5
+#define PRM_TS 6
+
+typedef struct {
+    planar2r_joint_traj traj;
+    real_T trigger_previous;
+    real_T current_goal[3];
+    real_T rd[3];
+    real_T status;
+} block_state;
+#define RWORK_SIZE ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+
+static const real_T *prm(SimStruct *S, int_T index)
+{
+    return mxGetPr(ssGetSFcnParam(S, index));
+}
+
+static void mdlInitializeSizes(SimStruct *S)
+{
+    ssSetNumSFcnParams(S, NUM_PARAMS);
+    if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: expected 7 parameters (START, GOAL, TF, DELTA, BRANCH, P, TS)");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_START)) != (size_t)(3)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter START must have 3 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_GOAL)) != (size_t)(3)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter GOAL must have 3 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TF)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter TF must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_DELTA)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter DELTA must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_BRANCH)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter BRANCH must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_P)) != (size_t)(PLANAR2R_NP)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter P must have PLANAR2R_NP elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_traj_free: parameter TS must have 1 elements");
+        return;
+    }
+    ssSetNumContStates(S, 0);
+    ssSetNumDiscStates(S, 0);
+    if (!ssSetNumInputPorts(S, 3)) {
+        return;
+    }
+    ssSetInputPortWidth(S, 0, 1);
+    ssSetInputPortDirectFeedThrough(S, 0, 1);
+    ssSetInputPortWidth(S, 1, 3);
+    ssSetInputPortDirectFeedThrough(S, 1, 1);
+    ssSetInputPortWidth(S, 2, 1);
+    ssSetInputPortDirectFeedThrough(S, 2, 1);
+    if (!ssSetNumOutputPorts(S, 5)) {
+        return;
+    }
+    ssSetOutputPortWidth(S, 0, PLANAR2R_NQ);
+    ssSetOutputPortWidth(S, 1, PLANAR2R_NQ);
+    ssSetOutputPortWidth(S, 2, PLANAR2R_NQ);
+    ssSetOutputPortWidth(S, 3, 3);
+    ssSetOutputPortWidth(S, 4, 1);
+    ssSetNumSampleTimes(S, 1);
+    ssSetNumRWork(S, RWORK_SIZE);
+    ssSetNumIWork(S, 0);
+    ssSetNumPWork(S, 0);
+    ssSetNumModes(S, 0);
+    ssSetNumNonsampledZCs(S, 0);
+    ssSetOptions(S, SS_OPTION_EXCEPTION_FREE_CODE);
+}
+
+static void mdlInitializeSampleTimes(SimStruct *S)
+{
+    ssSetSampleTime(S, 0, prm(S, PRM_TS)[0]);
+    ssSetOffsetTime(S, 0, 0.0);
+}
+
+/* read input port `port` (width n) into a contiguous array */
+static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
+{
+    InputRealPtrsType u = ssGetInputPortRealSignalPtrs(S, port);
+    int_T i;
+    for (i = 0; i < n; ++i) {
+        out[i] = *u[i];
+    }
+}
+
+static block_state *state_of(SimStruct *S)
+{
+    return (block_state *)(void *)ssGetRWork(S);
+}
+
+static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T *from, const real_T *to, real_T tf, int_T first)
+{
+    real_T hint[PLANAR2R_NQ], qd[PLANAR2R_NQ], dqd[PLANAR2R_NQ], ddqd[PLANAR2R_NQ];
+    int_T i;
+    if (first) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            hint[i] = 0.0;
+        }
+    } else {
+        planar2r_joint_traj_eval(&st->traj, t, qd, dqd, ddqd);
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            hint[i] = qd[i];
+        }
+    }
+    return planar2r_free_traj_start(&st->traj, t, from, to, tf, prm(S, PRM_DELTA)[0], (int_T)prm(S, PRM_BRANCH)[0], hint, prm(S, PRM_P));
+}
+
+#define MDL_START
+static void mdlStart(SimStruct *S)
+{
+    block_state *st = state_of(S);
+    int_T i;
+    st->trigger_previous = 0.0;
+    for (i = 0; i < 3; ++i) {
+        st->current_goal[i] = prm(S, PRM_GOAL)[i];
+        st->rd[i] = prm(S, PRM_START)[i];
+    }
+    st->status = (real_T)start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_GOAL), prm(S, PRM_TF)[0], 1);
+}
+
+static void evaluate(SimStruct *S, block_state *st, real_T t)
+{
+    real_T *qd = ssGetOutputPortRealSignal(S, 0), *dqd = ssGetOutputPortRealSignal(S, 1);
+    real_T *ddqd = ssGetOutputPortRealSignal(S, 2), *rd = ssGetOutputPortRealSignal(S, 3);
+    int_T i;
+    if (st->traj.status == PLANAR2R_OK) {
+        planar2r_joint_traj_eval(&st->traj, t, qd, dqd, ddqd);
+        planar2r_position(qd, prm(S, PRM_P), st->rd);
+    }
+    for (i = 0; i < 3; ++i) {
+        rd[i] = st->rd[i];
+    }
+    ssGetOutputPortRealSignal(S, 4)[0] = st->status;
+}
+
+static void mdlOutputs(SimStruct *S, int_T tid)
+{
+    block_state *st = state_of(S);
+    real_T trigger, duration, goal[3];
+    UNUSED_ARG(tid);
+    read_input(S, 0, 1, &trigger);
+    read_input(S, 1, 3, goal);
+    read_input(S, 2, 1, &duration);
+    if (trigger > 0.5 && st->trigger_previous <= 0.5) {
+        real_T from[3];
+        int_T i;
+        for (i = 0; i < 3; ++i) {
+            from[i] = st->rd[i];
+            st->current_goal[i] = goal[i];
+        }
+        st->status = (real_T)start_motion(S, st, ssGetT(S), from, goal, duration > 0.0 ? duration : prm(S, PRM_TF)[0], 0);
+    }
+    st->trigger_previous = trigger;
+    evaluate(S, st, ssGetT(S));
+}
+
+static void mdlTerminate(SimStruct *S)
+{
+    UNUSED_ARG(S);
+}
+
+#ifdef MATLAB_MEX_FILE
+#include "simulink.c"    /* MEX-file interface mechanism */
+#elif defined(SL_LITE)
+#include "sl_register.h" /* robogen's fixed-step harness */
+#else
+#include "cg_sfun.h"     /* Simulink Coder generated code */
+#endif

@@ -1,0 +1,170 @@
+"""The registry of S-function blocks and their ports and dialog parameters.
+
+One :class:`SFunctionBlock` per generated ``sfun_<robot>_<block>.c``. The
+port and parameter tables drive both the code (sizes, checks) and the
+documentation block at the top of each file, so they cannot disagree.
+Sizes are C expressions over the robot's macros (``NQ`` -> ``ROBOT_NQ``).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from .kernels import versions_line
+
+
+@dataclass(frozen=True)
+class Port:
+    name: str
+    width: str
+    doc: str
+    feedthrough: bool = True
+
+
+@dataclass(frozen=True)
+class DialogParameter:
+    name: str
+    size: str
+    doc: str
+
+
+@dataclass(frozen=True)
+class SFunctionBlock:
+    """One S-function: its template, ports, dialog parameters and rates."""
+
+    name: str
+    template: str
+    doc: str
+    params: tuple[DialogParameter, ...]
+    inputs: tuple[Port, ...]
+    outputs: tuple[Port, ...]
+    sample_times: str
+    continuous_states: str = "0"
+
+
+_CONTROLLER_INPUTS = (
+    Port("qd", "NQ", "desired joint positions (rad or m)"),
+    Port("dqd", "NQ", "desired joint velocities"),
+    Port("q", "NQ", "measured joint positions"),
+    Port("dq", "NQ", "measured joint velocities"),
+)
+_TORQUE_OUT = (
+    Port("u", "NQ", "joint torque command (N m or N)"),
+    Port("status", "1", "0 ok, 16 saturated (see ROBOT_blocks.h)"),
+)
+_TRAJ_OUT = (
+    Port("qd", "NQ", "desired joint positions"),
+    Port("dqd", "NQ", "desired joint velocities"),
+    Port("ddqd", "NQ", "desired joint accelerations"),
+    Port("rd", "3", "desired tool position (m)"),
+    Port("status", "1", "0 ok, 2 unreachable, 17 damped near a singularity, 18 bad timing"),
+)
+_TRAJ_IN = (
+    Port("trigger", "1", "a rising edge (crossing 0.5) starts a new motion from the current desired point"),
+    Port("duration", "1", "duration of the next motion (s); <= 0: the TF parameter"),
+)
+_TIMING = (
+    DialogParameter("TF", "1", "motion duration (s)"),
+    DialogParameter("DELTA", "1", "blend half-period (s), 4 DELTA <= TF (I.4.1)"),
+)
+
+BLOCKS: tuple[SFunctionBlock, ...] = (
+    SFunctionBlock(
+        "plant", "sfunction/plant.c.jinja",
+        "the robot with its DC drives: continuous states q, dq and motor currents (I-75, III-35)",
+        (DialogParameter("P", "NP", "plant parameters (may differ from the controller's model)"),
+         DialogParameter("MODE", "1", "drive: 0 joint torque in, 1 current amplifier (current in, clipped "
+                                     "at the limit), 2 voltage in (L di/dt = v - R i - Kb Gr dq)"),
+         DialogParameter("Q0", "NQ", "initial joint positions"),
+         DialogParameter("DQ0", "NQ", "initial joint velocities")),
+        (Port("command", "NQ", "torque (N m), current (A) or voltage (V) per MODE", feedthrough=False),
+         Port("disturbance", "NQ", "external joint torque (N m), added to the drive torque", feedthrough=False)),
+        (Port("q", "NQ", "joint positions", feedthrough=False),
+         Port("dq", "NQ", "joint velocities", feedthrough=False),
+         Port("current", "NQ", "motor currents (A): the state in MODE 2, the clipped command in MODE 1", feedthrough=False)),
+        "continuous", "3*NQ",
+    ),
+    SFunctionBlock(
+        "pd", "sfunction/pd.c.jinja", "PD controller (I-76, IV.4) with optional derivative filter (IV.8)",
+        (DialogParameter("KP", "NQ", "proportional gains"), DialogParameter("KD", "NQ", "derivative gains"),
+         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("PREDICTIVE", "1", "1: Kd (dqd - dq), 0: -Kd dq"),
+         DialogParameter("FILTER_A", "1", "derivative low-pass a/(s+a), rad/s (0: none)"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        _CONTROLLER_INPUTS, _TORQUE_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "pid", "sfunction/pid.c.jinja", "PID controller (IV.5..IV.7) with anti-windup",
+        (DialogParameter("KP", "NQ", "proportional gains"), DialogParameter("KI", "NQ", "integral gains"),
+         DialogParameter("KD", "NQ", "derivative gains"), DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("PREDICTIVE", "1", "1: Kd (dqd - dq), 0: -Kd dq"),
+         DialogParameter("FILTER_A", "1", "derivative low-pass a/(s+a), rad/s (0: none)"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        _CONTROLLER_INPUTS, _TORQUE_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "ctc", "sfunction/ctc.c.jinja", "computed torque in joint space (I-80, I-81)",
+        (DialogParameter("KP", "NQ", "servo stiffness (1/s^2)"), DialogParameter("KD", "NQ", "servo damping (1/s)"),
+         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("P", "NP", "the controller's model parameters"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        (*_CONTROLLER_INPUTS, Port("ddqd", "NQ", "desired joint accelerations")), _TORQUE_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "traj_free", "sfunction/traj_free.c.jinja",
+        "free trajectory (IV.4 a): joint-space blends between the IK solutions of two tool positions",
+        (DialogParameter("START", "3", "initial tool position (m)"), DialogParameter("GOAL", "3", "first goal (m)"),
+         *_TIMING, DialogParameter("BRANCH", "1", "IK branch (closed form) or -1: nearest"),
+         DialogParameter("P", "NP", "model parameters for the IK"), DialogParameter("TS", "1", "sample time (s)")),
+        (_TRAJ_IN[0], Port("goal", "3", "goal of the next motion (m)"), _TRAJ_IN[1]), _TRAJ_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "traj_line", "sfunction/traj_line.c.jinja",
+        "imposed straight-line trajectory (IV.4 b): IK at every sample, dq = J^-1 dr, ddq = J^-1 (ddr - dJ dq)",
+        (DialogParameter("START", "3", "initial tool position (m)"), DialogParameter("GOAL", "3", "first goal (m)"),
+         *_TIMING, DialogParameter("Q_START", "NQ", "configuration at START (selects the branch)"),
+         DialogParameter("P", "NP", "model parameters for the IK"), DialogParameter("TS", "1", "sample time (s)")),
+        (_TRAJ_IN[0], Port("goal", "3", "goal of the next motion (m)"), _TRAJ_IN[1]), _TRAJ_OUT, "TS",
+    ),
+)
+
+
+@dataclass(frozen=True)
+class SFunctionPlan:
+    """What an S-function template receives."""
+
+    robot: str
+    upper: str
+    title: str
+    source: str
+    sha256: str
+    versions: str
+    specialised: bool
+    block: SFunctionBlock
+    c_name: str
+
+
+def c_size(size: str, upper: str) -> str:
+    """``NQ``/``NP`` in a size expression -> the robot's macros."""
+    return re.sub(r"\b(NQ|NP)\b", lambda m: f"{upper}_{m.group(1)}", size)
+
+
+def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:
+    return SFunctionBlock(
+        name=block.name, template=block.template, doc=block.doc,
+        params=tuple(DialogParameter(p.name, c_size(p.size, upper), p.doc) for p in block.params),
+        inputs=tuple(Port(p.name, c_size(p.width, upper), p.doc, p.feedthrough) for p in block.inputs),
+        outputs=tuple(Port(p.name, c_size(p.width, upper), p.doc, p.feedthrough) for p in block.outputs),
+        sample_times=block.sample_times, continuous_states=c_size(block.continuous_states, upper),
+    )
+
+
+def plan_sfunctions(robot: str, title: str, source: str, sha256: str) -> list[SFunctionPlan]:
+    upper = robot.upper()
+    return [
+        SFunctionPlan(robot=robot, upper=upper, title=title.replace("*/", "* /"), source=source,
+                      sha256=sha256, versions=versions_line(), specialised=False, block=_resolve(block, upper),
+                      c_name=f"sfun_{robot}_{block.name}")
+        for block in BLOCKS
+    ]

@@ -1,0 +1,579 @@
+/* harness.c: robogen's fixed-step simulation harness.
+ *
+ * Runs a robot's generated S-functions (trajectory -> controller -> plant)
+ * through the SimStruct shim, like Simulink's fixed-step, single-tasking
+ * mode of the thesis (Table 2.1): a base step dt, every discrete block at
+ * an integer multiple of it with zero-order hold in between, and the plant
+ * integrated by ode1 (explicit Euler), ode2 (Heun) or ode4 (classical RK4).
+ *
+ * Between controller and plant sits the drive chain: saturation, the
+ * torque-to-current-to-voltage conversion of the amplifier, and an optional
+ * PWM stage (triangular carrier compared with the duty, H-bridge sign).
+ * Measurements pass through an optional encoder quantiser; velocities are
+ * then differences at the controller's rate.
+ *
+ * Usage: harness_<robot> CONFIG.txt  (written by `python -m generator sim`)
+ * The config is one "key values..." per line; see read_config(). Exit status:
+ * 0 done, 2 bad configuration, 3 the simulation diverged (log kept up to
+ * that point), 4 a block reported an error.
+ *
+ * Build: cc -std=c99 -DSL_LITE -DH_BINDING='"<robot>_harness.h"' -Isfunctions
+ *        -Igenerated/<robot> sfunctions/harness.c generated/<robot>/[s]*.c -lm
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include H_BINDING
+
+#define MAX_EVENTS 32
+#define MAX_LINE 4096
+
+typedef struct {
+    double t_on, t_off; /* the event acts for t_on <= t < t_off */
+    int joint;          /* -1: every joint */
+    double value;
+} torque_event;
+
+typedef struct {
+    double t;
+    int index;
+    double value;
+} param_event;
+
+typedef struct {
+    double dt, t_end;
+    int solver; /* 1, 2, 4 */
+    int log_every;
+    char log_path[1024];
+    char controller[32];
+    double ctrl_ts;
+    double kp[H_NQ], ki[H_NQ], kd[H_NQ], umax[H_NQ];
+    int predictive;
+    double filter_a;
+    double ctrl_p[H_NP];
+    char trajectory[32];
+    double traj_ts, tf, delta;
+    double start[3], goal[3];
+    int branch;
+    double q_start[H_NQ];
+    double plant_p[H_NP];
+    int drive; /* 0 ideal torque, 1 current amplifier, 2 voltage (+ PWM) */
+    double q0[H_NQ], dq0[H_NQ];
+    double pwm_frequency, pwm_voltage;
+    double encoder_counts, encoder_gear;
+    double max_abs_q, max_abs_dq;
+    torque_event torque[MAX_EVENTS];
+    int n_torque;
+    param_event params[MAX_EVENTS];
+    int n_params;
+} config;
+
+typedef struct {
+    const sl_methods *m;
+    SimStruct S;
+    mxArray arrays[SL_MAX_PARAMS];
+    int ratio; /* sample period in base steps (0: continuous) */
+} block;
+
+static void fail(int code, const char *message)
+{
+    fprintf(stderr, "harness: %s\n", message);
+    exit(code);
+}
+
+static int read_vector(char *rest, double *out, int n)
+{
+    int i;
+    char *token = strtok(rest, " \t\r\n");
+    for (i = 0; i < n; ++i) {
+        char *end;
+        if (token == NULL) {
+            return 0;
+        }
+        out[i] = strtod(token, &end);
+        if (*end != '\0' || !isfinite(out[i])) {
+            return 0;
+        }
+        token = strtok(NULL, " \t\r\n");
+    }
+    return token == NULL;
+}
+
+static void read_config(const char *path, config *c)
+{
+    char line[MAX_LINE];
+    FILE *f = fopen(path, "r");
+    int i, number = 0;
+    if (f == NULL) {
+        fail(2, "cannot open the configuration file");
+    }
+    memset(c, 0, sizeof(*c));
+    c->solver = 1;
+    c->log_every = 1;
+    c->branch = -1;
+    c->max_abs_q = 1e3;
+    c->max_abs_dq = 1e4;
+    strcpy(c->controller, "pid");
+    strcpy(c->trajectory, "free");
+    for (i = 0; i < H_NP; ++i) {
+        c->ctrl_p[i] = c->plant_p[i] = h_default_params[i];
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        char key[64], *rest;
+        int ok = 1;
+        double tmp[4];
+        ++number;
+        if (line[0] == '#' || line[0] == '\n') {
+            continue;
+        }
+        if (sscanf(line, "%63s", key) != 1) {
+            continue;
+        }
+        rest = line + strlen(key);
+        while (*rest == ' ' || *rest == '\t') {
+            ++rest;
+        }
+        if (!strcmp(key, "dt")) ok = read_vector(rest, &c->dt, 1);
+        else if (!strcmp(key, "t_end")) ok = read_vector(rest, &c->t_end, 1);
+        else if (!strcmp(key, "solver")) { ok = read_vector(rest, tmp, 1); c->solver = (int)tmp[0]; }
+        else if (!strcmp(key, "log_every")) { ok = read_vector(rest, tmp, 1); c->log_every = (int)tmp[0]; }
+        else if (!strcmp(key, "log")) { ok = sscanf(rest, "%1023s", c->log_path) == 1; }
+        else if (!strcmp(key, "controller")) { ok = sscanf(rest, "%31s", c->controller) == 1; }
+        else if (!strcmp(key, "ctrl_ts")) ok = read_vector(rest, &c->ctrl_ts, 1);
+        else if (!strcmp(key, "kp")) ok = read_vector(rest, c->kp, H_NQ);
+        else if (!strcmp(key, "ki")) ok = read_vector(rest, c->ki, H_NQ);
+        else if (!strcmp(key, "kd")) ok = read_vector(rest, c->kd, H_NQ);
+        else if (!strcmp(key, "umax")) ok = read_vector(rest, c->umax, H_NQ);
+        else if (!strcmp(key, "predictive")) { ok = read_vector(rest, tmp, 1); c->predictive = tmp[0] != 0.0; }
+        else if (!strcmp(key, "filter_a")) ok = read_vector(rest, &c->filter_a, 1);
+        else if (!strcmp(key, "ctrl_p")) ok = read_vector(rest, c->ctrl_p, H_NP);
+        else if (!strcmp(key, "trajectory")) { ok = sscanf(rest, "%31s", c->trajectory) == 1; }
+        else if (!strcmp(key, "traj_ts")) ok = read_vector(rest, &c->traj_ts, 1);
+        else if (!strcmp(key, "tf")) ok = read_vector(rest, &c->tf, 1);
+        else if (!strcmp(key, "delta")) ok = read_vector(rest, &c->delta, 1);
+        else if (!strcmp(key, "start")) ok = read_vector(rest, c->start, 3);
+        else if (!strcmp(key, "goal")) ok = read_vector(rest, c->goal, 3);
+        else if (!strcmp(key, "branch")) { ok = read_vector(rest, tmp, 1); c->branch = (int)tmp[0]; }
+        else if (!strcmp(key, "q_start")) ok = read_vector(rest, c->q_start, H_NQ);
+        else if (!strcmp(key, "plant_p")) ok = read_vector(rest, c->plant_p, H_NP);
+        else if (!strcmp(key, "drive")) { ok = read_vector(rest, tmp, 1); c->drive = (int)tmp[0]; }
+        else if (!strcmp(key, "q0")) ok = read_vector(rest, c->q0, H_NQ);
+        else if (!strcmp(key, "dq0")) ok = read_vector(rest, c->dq0, H_NQ);
+        else if (!strcmp(key, "pwm")) { ok = read_vector(rest, tmp, 2); c->pwm_frequency = tmp[0]; c->pwm_voltage = tmp[1]; }
+        else if (!strcmp(key, "encoder")) { ok = read_vector(rest, tmp, 2); c->encoder_counts = tmp[0]; c->encoder_gear = tmp[1]; }
+        else if (!strcmp(key, "bounds")) { ok = read_vector(rest, tmp, 2); c->max_abs_q = tmp[0]; c->max_abs_dq = tmp[1]; }
+        else if (!strcmp(key, "torque_event")) {
+            ok = c->n_torque < MAX_EVENTS && read_vector(rest, tmp, 4);
+            if (ok) {
+                torque_event *e = &c->torque[c->n_torque++];
+                e->t_on = tmp[0];
+                e->t_off = tmp[1];
+                e->joint = (int)tmp[2];
+                e->value = tmp[3];
+            }
+        } else if (!strcmp(key, "param_event")) {
+            ok = c->n_params < MAX_EVENTS && read_vector(rest, tmp, 3);
+            if (ok) {
+                param_event *e = &c->params[c->n_params++];
+                e->t = tmp[0];
+                e->index = (int)tmp[1];
+                e->value = tmp[2];
+                ok = e->index >= 0 && e->index < H_NP;
+            }
+        } else {
+            ok = 0;
+        }
+        if (!ok) {
+            fprintf(stderr, "harness: %s line %d: bad value for '%s'\n", path, number, key);
+            fclose(f);
+            exit(2);
+        }
+    }
+    fclose(f);
+    if (!(c->dt > 0.0) || !(c->t_end > 0.0) || (c->solver != 1 && c->solver != 2 && c->solver != 4)) {
+        fail(2, "dt and t_end must be positive and solver 1, 2 or 4");
+    }
+}
+
+static void set_param(block *b, int index, const double *values, size_t n)
+{
+    b->arrays[index].pr = values;
+    b->arrays[index].n = n;
+    b->S.params[index] = &b->arrays[index];
+}
+
+static int period_ratio(double period, double dt, const char *what)
+{
+    double r = period / dt;
+    int k = (int)floor(r + 0.5);
+    if (k < 1 || fabs(r - k) > 1e-9 * r) {
+        fprintf(stderr, "harness: the %s sample time %g is not a multiple of dt %g\n", what, period, dt);
+        exit(2);
+    }
+    return k;
+}
+
+static void init_block(block *b, const sl_methods *m, int nparams, double dt)
+{
+    b->m = m;
+    b->S.name = m->name;
+    b->S.num_params = nparams;
+    m->initialize_sizes(&b->S);
+    if (b->S.error == NULL) {
+        m->initialize_sample_times(&b->S);
+    }
+    if (b->S.error != NULL) {
+        fprintf(stderr, "harness: %s: %s\n", m->name, b->S.error);
+        exit(4);
+    }
+    b->ratio = b->S.period[0] > 0.0 ? period_ratio(b->S.period[0], dt, m->name) : 0;
+}
+
+static void connect(block *b, int port, const double *source)
+{
+    int i;
+    for (i = 0; i < b->S.in_width[port]; ++i) {
+        b->S.in_ptrs[port][i] = source + i;
+    }
+}
+
+static void check(const block *b)
+{
+    if (b->S.error != NULL) {
+        fprintf(stderr, "harness: %s at t = %.6f s: %s\n", b->m->name, b->S.t, b->S.error);
+        exit(b->S.error && strstr(b->S.error, "diverged") ? 3 : 4);
+    }
+}
+
+static void start(block *b)
+{
+    if (b->m->start != NULL) {
+        b->m->start(&b->S);
+    }
+    check(b);
+}
+
+static void outputs(block *b, double t)
+{
+    b->S.t = t;
+    b->m->outputs(&b->S, 0);
+    check(b);
+}
+
+static void update(block *b, double t)
+{
+    b->S.t = t;
+    if (b->m->update != NULL) {
+        b->m->update(&b->S, 0);
+    }
+    check(b);
+}
+
+/* plant derivative at state x (the inputs are held) */
+static void derivative(block *plant, const double *x, double *dx, int n)
+{
+    memcpy(plant->S.x, x, (size_t)n * sizeof(double));
+    plant->m->derivatives(&plant->S);
+    check(plant);
+    memcpy(dx, plant->S.dx, (size_t)n * sizeof(double));
+}
+
+static void integrate(block *plant, int solver, double dt)
+{
+    const int n = plant->S.num_cont;
+    double x0[SL_MAX_STATES], k1[SL_MAX_STATES], k2[SL_MAX_STATES], k3[SL_MAX_STATES], k4[SL_MAX_STATES];
+    double tmp[SL_MAX_STATES];
+    int i;
+    memcpy(x0, plant->S.x, (size_t)n * sizeof(double));
+    derivative(plant, x0, k1, n);
+    if (solver == 1) {
+        for (i = 0; i < n; ++i) {
+            plant->S.x[i] = x0[i] + dt * k1[i];
+        }
+        return;
+    }
+    if (solver == 2) {
+        for (i = 0; i < n; ++i) {
+            tmp[i] = x0[i] + dt * k1[i];
+        }
+        derivative(plant, tmp, k2, n);
+        for (i = 0; i < n; ++i) {
+            plant->S.x[i] = x0[i] + 0.5 * dt * (k1[i] + k2[i]);
+        }
+        return;
+    }
+    for (i = 0; i < n; ++i) {
+        tmp[i] = x0[i] + 0.5 * dt * k1[i];
+    }
+    derivative(plant, tmp, k2, n);
+    for (i = 0; i < n; ++i) {
+        tmp[i] = x0[i] + 0.5 * dt * k2[i];
+    }
+    derivative(plant, tmp, k3, n);
+    for (i = 0; i < n; ++i) {
+        tmp[i] = x0[i] + dt * k3[i];
+    }
+    derivative(plant, tmp, k4, n);
+    for (i = 0; i < n; ++i) {
+        plant->S.x[i] = x0[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+}
+
+static double quantise(double value, double quantum)
+{
+    return quantum > 0.0 ? quantum * floor(value / quantum + 0.5) : value;
+}
+
+/* triangular carrier in [0, 1] with the PWM frequency */
+static double carrier(double t, double frequency)
+{
+    double phase = t * frequency - floor(t * frequency);
+    return phase < 0.5 ? 2.0 * phase : 2.0 - 2.0 * phase;
+}
+
+int main(int argc, char **argv)
+{
+    static config c;
+    static block plant, ctrl, traj;
+    double q_meas[H_NQ], dq_meas[H_NQ], q_prev_meas[H_NQ];
+    double command[H_NQ], disturbance[H_NQ], torque_cmd[H_NQ];
+    double trigger = 0.0, goal[3], duration = 0.0;
+    double mode_value, branch_value, traj_ts_value, ctrl_ts_value, predictive_value;
+    double quantum = 0.0, constants[H_NQ * 6];
+    long step, steps;
+    int i, ctrl_ratio = 1, controller_none = 0;
+    FILE *log;
+    clock_t wall_start;
+    if (argc != 2) {
+        fail(2, "usage: harness CONFIG");
+    }
+    read_config(argv[1], &c);
+    for (i = 0; i < 3; ++i) {
+        goal[i] = c.goal[i];
+    }
+    for (i = 0; i < H_NQ; ++i) {
+        command[i] = disturbance[i] = torque_cmd[i] = 0.0;
+    }
+
+    /* plant */
+    mode_value = (double)c.drive;
+    set_param(&plant, 0, c.plant_p, H_NP);
+    set_param(&plant, 1, &mode_value, 1);
+    set_param(&plant, 2, c.q0, H_NQ);
+    set_param(&plant, 3, c.dq0, H_NQ);
+    init_block(&plant, &h_plant_methods, 4, c.dt);
+    connect(&plant, 0, command);
+    connect(&plant, 1, disturbance);
+
+    /* trajectory */
+    branch_value = (double)c.branch;
+    traj_ts_value = c.traj_ts > 0.0 ? c.traj_ts : c.dt;
+    if (!strcmp(c.trajectory, "free")) {
+        set_param(&traj, 0, c.start, 3);
+        set_param(&traj, 1, c.goal, 3);
+        set_param(&traj, 2, &c.tf, 1);
+        set_param(&traj, 3, &c.delta, 1);
+        set_param(&traj, 4, &branch_value, 1);
+        set_param(&traj, 5, c.ctrl_p, H_NP);
+        set_param(&traj, 6, &traj_ts_value, 1);
+        init_block(&traj, &h_traj_free_methods, 7, c.dt);
+    } else if (!strcmp(c.trajectory, "line")) {
+        set_param(&traj, 0, c.start, 3);
+        set_param(&traj, 1, c.goal, 3);
+        set_param(&traj, 2, &c.tf, 1);
+        set_param(&traj, 3, &c.delta, 1);
+        set_param(&traj, 4, c.q_start, H_NQ);
+        set_param(&traj, 5, c.ctrl_p, H_NP);
+        set_param(&traj, 6, &traj_ts_value, 1);
+        init_block(&traj, &h_traj_line_methods, 7, c.dt);
+    } else {
+        fail(2, "trajectory must be free or line");
+    }
+    connect(&traj, 0, &trigger);
+    connect(&traj, 1, goal);
+    connect(&traj, 2, &duration);
+
+    /* controller */
+    ctrl_ts_value = c.ctrl_ts > 0.0 ? c.ctrl_ts : c.dt;
+    predictive_value = (double)c.predictive;
+    if (!strcmp(c.controller, "pd")) {
+        set_param(&ctrl, 0, c.kp, H_NQ);
+        set_param(&ctrl, 1, c.kd, H_NQ);
+        set_param(&ctrl, 2, c.umax, H_NQ);
+        set_param(&ctrl, 3, &predictive_value, 1);
+        set_param(&ctrl, 4, &c.filter_a, 1);
+        set_param(&ctrl, 5, &ctrl_ts_value, 1);
+        init_block(&ctrl, &h_pd_methods, 6, c.dt);
+    } else if (!strcmp(c.controller, "pid")) {
+        set_param(&ctrl, 0, c.kp, H_NQ);
+        set_param(&ctrl, 1, c.ki, H_NQ);
+        set_param(&ctrl, 2, c.kd, H_NQ);
+        set_param(&ctrl, 3, c.umax, H_NQ);
+        set_param(&ctrl, 4, &predictive_value, 1);
+        set_param(&ctrl, 5, &c.filter_a, 1);
+        set_param(&ctrl, 6, &ctrl_ts_value, 1);
+        init_block(&ctrl, &h_pid_methods, 7, c.dt);
+    } else if (!strcmp(c.controller, "ctc")) {
+        set_param(&ctrl, 0, c.kp, H_NQ);
+        set_param(&ctrl, 1, c.kd, H_NQ);
+        set_param(&ctrl, 2, c.umax, H_NQ);
+        set_param(&ctrl, 3, c.ctrl_p, H_NP);
+        set_param(&ctrl, 4, &ctrl_ts_value, 1);
+        init_block(&ctrl, &h_ctc_methods, 5, c.dt);
+    } else if (!strcmp(c.controller, "none")) {
+        controller_none = 1;
+    } else {
+        fail(2, "controller must be pd, pid, ctc or none");
+    }
+    if (!controller_none) {
+        ctrl_ratio = ctrl.ratio;
+        connect(&ctrl, 0, traj.S.out[0]);
+        connect(&ctrl, 1, traj.S.out[1]);
+        connect(&ctrl, 2, q_meas);
+        connect(&ctrl, 3, dq_meas);
+        if (!strcmp(c.controller, "ctc")) {
+            connect(&ctrl, 4, traj.S.out[2]);
+        }
+    }
+    h_drive_constants(c.plant_p, constants);
+    if (c.encoder_counts > 0.0) {
+        quantum = 2.0 * 3.14159265358979323846 / (c.encoder_counts * c.encoder_gear);
+    }
+
+    log = fopen(c.log_path, "w");
+    if (log == NULL) {
+        fail(2, "cannot write the log file");
+    }
+    fprintf(log, "t");
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",qd%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",q%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",dqd%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",dq%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",u%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",i%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",v%d", i + 1);
+    fprintf(log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status\n");
+
+    start(&plant);
+    start(&traj);
+    if (!controller_none) {
+        start(&ctrl);
+    }
+    steps = (long)floor(c.t_end / c.dt + 0.5);
+    wall_start = clock();
+    for (step = 0; step <= steps; ++step) {
+        const double t = step * c.dt;
+        const int ctrl_hit = controller_none || (step % ctrl_ratio) == 0;
+        const int traj_hit = (step % traj.ratio) == 0;
+        int k;
+        double voltage[H_NQ];
+        for (k = 0; k < c.n_params; ++k) {
+            if (fabs(t - c.params[k].t) < 0.5 * c.dt) {
+                c.plant_p[c.params[k].index] = c.params[k].value;
+            }
+        }
+        for (i = 0; i < H_NQ; ++i) {
+            disturbance[i] = 0.0;
+            for (k = 0; k < c.n_torque; ++k) {
+                const torque_event *e = &c.torque[k];
+                if (t >= e->t_on && t < e->t_off && (e->joint < 0 || e->joint == i)) {
+                    disturbance[i] += e->value;
+                }
+            }
+        }
+        outputs(&plant, t);
+        if (ctrl_hit) {
+            const double ts = controller_none ? c.dt : ctrl_ts_value;
+            for (i = 0; i < H_NQ; ++i) {
+                double qm = quantise(plant.S.out[0][i], quantum);
+                if (quantum > 0.0) {
+                    dq_meas[i] = step == 0 ? 0.0 : (qm - q_prev_meas[i]) / ts;
+                } else {
+                    dq_meas[i] = plant.S.out[1][i];
+                }
+                q_prev_meas[i] = qm;
+                q_meas[i] = qm;
+            }
+        }
+        if (traj_hit) {
+            outputs(&traj, t);
+        }
+        if (!controller_none && ctrl_hit) {
+            outputs(&ctrl, t);
+            for (i = 0; i < H_NQ; ++i) {
+                torque_cmd[i] = ctrl.S.out[0][i];
+            }
+        }
+        /* the drive chain: joint torque -> current -> voltage -> PWM */
+        for (i = 0; i < H_NQ; ++i) {
+            const double gr = constants[i], kt = constants[H_NQ + i], kb = constants[2 * H_NQ + i];
+            const double r = constants[3 * H_NQ + i], i_max = constants[5 * H_NQ + i];
+            double amps = gr * kt > 0.0 ? torque_cmd[i] / (gr * kt) : 0.0;
+            if (i_max > 0.0 && amps > i_max) amps = i_max;
+            if (i_max > 0.0 && amps < -i_max) amps = -i_max;
+            voltage[i] = r * amps + kb * gr * plant.S.out[1][i];
+            if (c.drive == 0) {
+                command[i] = torque_cmd[i];
+            } else if (c.drive == 1) {
+                command[i] = amps;
+            } else {
+                double v = voltage[i];
+                if (c.pwm_voltage > 0.0) {
+                    double duty = fabs(v) / c.pwm_voltage;
+                    if (duty > 1.0) duty = 1.0;
+                    if (c.pwm_frequency > 0.0) {
+                        v = (duty > carrier(t, c.pwm_frequency) ? c.pwm_voltage : 0.0) * (v >= 0.0 ? 1.0 : -1.0);
+                    } else {
+                        v = duty * c.pwm_voltage * (v >= 0.0 ? 1.0 : -1.0);
+                    }
+                }
+                command[i] = v;
+                voltage[i] = v;
+            }
+        }
+        if (step % c.log_every == 0) {
+            double r[3], w, kin, pot;
+            h_position(plant.S.out[0], c.plant_p, r);
+            h_manipulability(plant.S.out[0], c.plant_p, &w);
+            h_kinetic_energy(plant.S.out[0], plant.S.out[1], c.plant_p, &kin);
+            h_potential_energy(plant.S.out[0], c.plant_p, &pot);
+            fprintf(log, "%.9g", t);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj.S.out[0][i]);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant.S.out[0][i]);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj.S.out[1][i]);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant.S.out[1][i]);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", torque_cmd[i]);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", plant.S.out[2][i]);
+            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", voltage[i]);
+            fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d\n", traj.S.out[3][0], traj.S.out[3][1],
+                    traj.S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj.S.out[4][0],
+                    controller_none ? 0 : (int)ctrl.S.out[1][0]);
+        }
+        if (step == steps) {
+            break;
+        }
+        if (traj_hit) {
+            update(&traj, t);
+        }
+        if (!controller_none && ctrl_hit) {
+            update(&ctrl, t);
+        }
+        integrate(&plant, c.solver, c.dt);
+        for (i = 0; i < plant.S.num_cont; ++i) {
+            const double bound = i < H_NQ ? c.max_abs_q : (i < 2 * H_NQ ? c.max_abs_dq : 1e6);
+            if (!isfinite(plant.S.x[i]) || fabs(plant.S.x[i]) > bound) {
+                fclose(log);
+                fprintf(stderr, "harness: the simulation diverged at t = %.6f s (state %d = %g)\n", t + c.dt, i,
+                        plant.S.x[i]);
+                return 3;
+            }
+        }
+    }
+    fclose(log);
+    printf("{\"robot\": \"%s\", \"steps\": %ld, \"simulated_s\": %.9g, \"wall_s\": %.6f}\n", H_ROBOT, steps,
+           steps * c.dt, (double)(clock() - wall_start) / CLOCKS_PER_SEC);
+    return 0;
+}
