@@ -9,7 +9,9 @@ export PYTHONHASHSEED := 0
 
 ROBOTS    := $(sort $(wildcard robots/*.yaml))
 
-.PHONY: demo test test-fast venv clean regenerate check-generated bench
+SCENARIOS := $(sort $(wildcard scenarios/thesis/*.yaml))
+
+.PHONY: demo test test-fast venv clean regenerate check-generated bench sim
 
 venv: $(STAMP)
 
@@ -19,12 +21,16 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-demo: $(STAMP)  ## describe the thesis arm, evaluate FK/J/IK at the thesis points
+demo: $(STAMP)  ## regenerate the thesis arm, build the harness, run the long free PID scenario
 	$(PY) -m generator describe robots/enp3dof.yaml
 	$(PY) -m generator ik robots/enp3dof.yaml --xyz=0.2,0.4,0.7 --all
-	$(PY) -m generator ik robots/enp3dof.yaml --xyz=0.4,0.2,1 --all
-	$(PY) -m generator ik robots/enp3dof.yaml --xyz=-0.4,-0.1,1 --all
-	$(PY) -m generator ik robots/enp3dof.yaml --xyz=-0.5,0.1,0.7 --all
+	$(PY) -m generator gains robots/enp3dof.yaml --controller pid --omega 50
+	$(PY) -m generator regenerate robots/enp3dof.yaml --out generated
+	$(PY) -m generator sim scenarios/thesis/pid_long_free.yaml --out results/demo
+	@echo "figures and summary.json in results/demo/"
+
+sim: $(STAMP)  ## every thesis scenario; results/summary.md lists them with their figures
+	$(PY) -m generator sim $(SCENARIOS) --out results --table
 
 test: $(STAMP)  ## the whole test suite, slow symbolic checks included
 	$(PY) -m pytest -q tests

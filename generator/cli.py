@@ -6,6 +6,7 @@ Verbs:
     ik ROBOT.yaml --xyz x,y,z           inverse kinematics with status
     check ROBOT.yaml                    all model checks; exit 0 iff all pass
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
+    sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
 
 Every error is printed as one line on stderr and exits with status 2.
@@ -292,6 +293,32 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sim(args: argparse.Namespace) -> int:
+    from .sim import load_scenario, run_scenario
+
+    status = 0
+    for index, path in enumerate(args.scenarios, start=1):
+        scenario = load_scenario(path)
+        out = Path(args.out) if len(args.scenarios) == 1 else Path(args.out) / scenario.name
+        if len(args.scenarios) > 1:
+            print(f"[{index}/{len(args.scenarios)}] {scenario.name} ...", flush=True)
+        result = run_scenario(scenario, out, plots=not args.no_plots)
+        summary = result.summary
+        worst = max(j["max_abs_error"] for j in summary["joints"])
+        state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
+        speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
+        print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad; "
+              f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
+        if not summary["completed"]:
+            status = 3
+    if args.table:
+        from .report import write_summary_table
+
+        table = write_summary_table(Path(args.out), args.scenarios)
+        print(f"summary table: {table}")
+    return status
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
@@ -337,6 +364,13 @@ def build_parser() -> argparse.ArgumentParser:
     p_regen.add_argument("--samples", type=int, default=50, help="random states of the numeric checks")
     p_regen.add_argument("--prune", action="store_true", help="remove folders of robots not listed")
     p_regen.set_defaults(func=cmd_regenerate)
+
+    p_sim = sub.add_parser("sim", help="run scenarios in the fixed-step C harness")
+    p_sim.add_argument("scenarios", nargs="+")
+    p_sim.add_argument("--out", required=True)
+    p_sim.add_argument("--no-plots", action="store_true")
+    p_sim.add_argument("--table", action="store_true", help="also write OUT/summary.md")
+    p_sim.set_defaults(func=cmd_sim)
 
     p_gains = sub.add_parser("gains", help="model-based controller gains")
     p_gains.add_argument("robot")

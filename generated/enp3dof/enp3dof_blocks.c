@@ -37,6 +37,22 @@ static double enp3dof_clip(double v, double limit, int *clipped)
     return v;
 }
 
+/* A sample time the discrete blocks can use: positive and finite. */
+static int enp3dof_ts_ok(double ts)
+{
+    return ts > 0.0 && isfinite(ts);
+}
+
+/* Unusable sample time: zero output, state untouched. */
+static int enp3dof_bad_timing(double u[])
+{
+    int i;
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        u[i] = 0.0;
+    }
+    return ENP3DOF_BAD_TIMING;
+}
+
 /* Solve the symmetric positive definite n x n system a x = b in place
  * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
 static int enp3dof_spd_solve(int n, double *a, double *b)
@@ -176,6 +192,9 @@ static double enp3dof_derivative(double raw, double *state, int started, double 
 int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
+    if (prm->filter_a > 0.0 && !enp3dof_ts_ok(prm->ts)) {
+        return enp3dof_bad_timing(u);
+    }
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
@@ -214,6 +233,9 @@ void enp3dof_pid_reset(enp3dof_pid_state *st)
 int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
+    if (!enp3dof_ts_ok(prm->ts)) {
+        return enp3dof_bad_timing(u);
+    }
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         int clipped = 0;
         double e = qd[i] - q[i];
@@ -251,6 +273,9 @@ void enp3dof_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
 int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, const double e[], double u[])
 {
     int i, any = 0;
+    if (!enp3dof_ts_ok(prm->ts)) {
+        return enp3dof_bad_timing(u);
+    }
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         int clipped = 0;
         double raw;
@@ -388,7 +413,12 @@ int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascad
 {
     double torque[ENP3DOF_NQ];
     int i, clipped = 0;
-    enp3dof_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (enp3dof_dpid_step(&prm->outer, &st->outer, e, torque) == ENP3DOF_BAD_TIMING) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            st->i_ref[i] = 0.0;
+        }
+        return ENP3DOF_BAD_TIMING;
+    }
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = enp3dof_clip(amps, prm->i_max[i], &clipped);
@@ -399,6 +429,9 @@ int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascad
 int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double current[], double voltage[])
 {
     int i, any = 0;
+    if (!enp3dof_ts_ok(prm->ts_inner)) {
+        return enp3dof_bad_timing(voltage);
+    }
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         int clipped = 0;
         double e = st->i_ref[i] - current[i];
@@ -436,7 +469,7 @@ void enp3dof_polynomial_eval(const double c[6], double t, double *x, double *v, 
 int enp3dof_blend_init(enp3dof_blend *b, double x0, double xf, double tf, double delta)
 {
     double x02, xf1;
-    if (!(tf > 0.0) || !(delta > 0.0) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
+    if (!(tf > 0.0) || !(delta > 0.0) || !isfinite(tf) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
         return ENP3DOF_BAD_TIMING;
     }
     b->x0 = x0;
@@ -547,9 +580,14 @@ int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const dou
     if (count < 2 || count > ENP3DOF_MAX_VIA) {
         return ENP3DOF_BAD_INPUT;
     }
-    for (k = 1; k < count; ++k) {
-        if (!(t[k] > t[k - 1])) {
+    for (k = 0; k < count; ++k) {
+        if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
             return ENP3DOF_BAD_TIMING;
+        }
+    }
+    for (k = 0; k < count * ENP3DOF_NQ; ++k) {
+        if (!isfinite(q[k])) {
+            return ENP3DOF_BAD_INPUT;
         }
     }
     for (i = 0; i < ENP3DOF_NQ; ++i) {

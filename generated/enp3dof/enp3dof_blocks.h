@@ -44,7 +44,8 @@ typedef struct {
 typedef struct { double d[ENP3DOF_NQ]; int started; } enp3dof_pd_state;
 void enp3dof_pd_defaults(enp3dof_pd_params *prm, double ts);
 void enp3dof_pd_reset(enp3dof_pd_state *st);
-/* returns ENP3DOF_OK or ENP3DOF_SATURATED */
+/* returns ENP3DOF_OK or ENP3DOF_SATURATED; ENP3DOF_BAD_TIMING (u = 0, state unchanged)
+ * when the filter is on and ts is not positive and finite */
 int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
@@ -59,7 +60,9 @@ typedef struct { double integral[ENP3DOF_NQ]; double d[ENP3DOF_NQ]; int started;
 void enp3dof_pid_defaults(enp3dof_pid_params *prm, double ts);
 void enp3dof_pid_reset(enp3dof_pid_state *st);
 /* Anti-windup by conditional integration: while the output is clipped the
- * integral does not grow in the direction that deepens the saturation. */
+ * integral does not grow in the direction that deepens the saturation.
+ * returns ENP3DOF_OK, ENP3DOF_SATURATED, or ENP3DOF_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
@@ -75,7 +78,9 @@ typedef struct { double e1[ENP3DOF_NQ], e2[ENP3DOF_NQ], u1[ENP3DOF_NQ], u2[ENP3D
 void enp3dof_dpid_reset(enp3dof_dpid_state *st);
 /* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
 void enp3dof_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
-/* e[] = qd - q; stores the clipped output in its history (anti-windup). */
+/* e[] = qd - q; stores the clipped output in its history (anti-windup).
+ * returns ENP3DOF_OK, ENP3DOF_SATURATED, or ENP3DOF_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, const double e[], double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
@@ -117,9 +122,11 @@ typedef struct {
 typedef struct { enp3dof_dpid_state outer; double i_ref[ENP3DOF_NQ]; double integral[ENP3DOF_NQ]; } enp3dof_cascade_state;
 void enp3dof_cascade_defaults(enp3dof_cascade_params *prm);
 void enp3dof_cascade_reset(enp3dof_cascade_state *st);
-/* at the outer rate: current references from the position error */
+/* at the outer rate: current references from the position error
+ * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
 int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double e[]);
-/* at the inner rate: voltages from the measured currents */
+/* at the inner rate: voltages from the measured currents
+ * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
 int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
@@ -146,6 +153,8 @@ int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_st
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
  * acceleration at every point: position, velocity and acceleration are continuous. */
 typedef struct { int count; double t[ENP3DOF_MAX_VIA]; double c[ENP3DOF_MAX_VIA][ENP3DOF_NQ][6]; double t0; } enp3dof_via_traj;
+/* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
+ * BAD_TIMING (times not finite and strictly increasing). */
 int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const double t[], const double q[]);
 void enp3dof_via_traj_eval(const enp3dof_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
 

@@ -37,6 +37,22 @@ static double planar2r_clip(double v, double limit, int *clipped)
     return v;
 }
 
+/* A sample time the discrete blocks can use: positive and finite. */
+static int planar2r_ts_ok(double ts)
+{
+    return ts > 0.0 && isfinite(ts);
+}
+
+/* Unusable sample time: zero output, state untouched. */
+static int planar2r_bad_timing(double u[])
+{
+    int i;
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        u[i] = 0.0;
+    }
+    return PLANAR2R_BAD_TIMING;
+}
+
 /* Solve the symmetric positive definite n x n system a x = b in place
  * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
 static int planar2r_spd_solve(int n, double *a, double *b)
@@ -176,6 +192,9 @@ static double planar2r_derivative(double raw, double *state, int started, double
 int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
+    if (prm->filter_a > 0.0 && !planar2r_ts_ok(prm->ts)) {
+        return planar2r_bad_timing(u);
+    }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = planar2r_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
@@ -214,6 +233,9 @@ void planar2r_pid_reset(planar2r_pid_state *st)
 int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
+    if (!planar2r_ts_ok(prm->ts)) {
+        return planar2r_bad_timing(u);
+    }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         int clipped = 0;
         double e = qd[i] - q[i];
@@ -251,6 +273,9 @@ void planar2r_tustin_pid_coefficients(double kp, double ki, double kd, double ts
 int planar2r_dpid_step(const planar2r_dpid_params *prm, planar2r_dpid_state *st, const double e[], double u[])
 {
     int i, any = 0;
+    if (!planar2r_ts_ok(prm->ts)) {
+        return planar2r_bad_timing(u);
+    }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         int clipped = 0;
         double raw;
@@ -388,7 +413,12 @@ int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cas
 {
     double torque[PLANAR2R_NQ];
     int i, clipped = 0;
-    planar2r_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (planar2r_dpid_step(&prm->outer, &st->outer, e, torque) == PLANAR2R_BAD_TIMING) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            st->i_ref[i] = 0.0;
+        }
+        return PLANAR2R_BAD_TIMING;
+    }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = planar2r_clip(amps, prm->i_max[i], &clipped);
@@ -399,6 +429,9 @@ int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cas
 int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double current[], double voltage[])
 {
     int i, any = 0;
+    if (!planar2r_ts_ok(prm->ts_inner)) {
+        return planar2r_bad_timing(voltage);
+    }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         int clipped = 0;
         double e = st->i_ref[i] - current[i];
@@ -436,7 +469,7 @@ void planar2r_polynomial_eval(const double c[6], double t, double *x, double *v,
 int planar2r_blend_init(planar2r_blend *b, double x0, double xf, double tf, double delta)
 {
     double x02, xf1;
-    if (!(tf > 0.0) || !(delta > 0.0) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
+    if (!(tf > 0.0) || !(delta > 0.0) || !isfinite(tf) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
         return PLANAR2R_BAD_TIMING;
     }
     b->x0 = x0;
@@ -524,9 +557,14 @@ int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const d
     if (count < 2 || count > PLANAR2R_MAX_VIA) {
         return PLANAR2R_BAD_INPUT;
     }
-    for (k = 1; k < count; ++k) {
-        if (!(t[k] > t[k - 1])) {
+    for (k = 0; k < count; ++k) {
+        if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
             return PLANAR2R_BAD_TIMING;
+        }
+    }
+    for (k = 0; k < count * PLANAR2R_NQ; ++k) {
+        if (!isfinite(q[k])) {
+            return PLANAR2R_BAD_INPUT;
         }
     }
     for (i = 0; i < PLANAR2R_NQ; ++i) {

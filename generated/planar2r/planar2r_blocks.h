@@ -44,7 +44,8 @@ typedef struct {
 typedef struct { double d[PLANAR2R_NQ]; int started; } planar2r_pd_state;
 void planar2r_pd_defaults(planar2r_pd_params *prm, double ts);
 void planar2r_pd_reset(planar2r_pd_state *st);
-/* returns PLANAR2R_OK or PLANAR2R_SATURATED */
+/* returns PLANAR2R_OK or PLANAR2R_SATURATED; PLANAR2R_BAD_TIMING (u = 0, state unchanged)
+ * when the filter is on and ts is not positive and finite */
 int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
@@ -59,7 +60,9 @@ typedef struct { double integral[PLANAR2R_NQ]; double d[PLANAR2R_NQ]; int starte
 void planar2r_pid_defaults(planar2r_pid_params *prm, double ts);
 void planar2r_pid_reset(planar2r_pid_state *st);
 /* Anti-windup by conditional integration: while the output is clipped the
- * integral does not grow in the direction that deepens the saturation. */
+ * integral does not grow in the direction that deepens the saturation.
+ * returns PLANAR2R_OK, PLANAR2R_SATURATED, or PLANAR2R_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
@@ -75,7 +78,9 @@ typedef struct { double e1[PLANAR2R_NQ], e2[PLANAR2R_NQ], u1[PLANAR2R_NQ], u2[PL
 void planar2r_dpid_reset(planar2r_dpid_state *st);
 /* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
 void planar2r_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
-/* e[] = qd - q; stores the clipped output in its history (anti-windup). */
+/* e[] = qd - q; stores the clipped output in its history (anti-windup).
+ * returns PLANAR2R_OK, PLANAR2R_SATURATED, or PLANAR2R_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int planar2r_dpid_step(const planar2r_dpid_params *prm, planar2r_dpid_state *st, const double e[], double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
@@ -117,9 +122,11 @@ typedef struct {
 typedef struct { planar2r_dpid_state outer; double i_ref[PLANAR2R_NQ]; double integral[PLANAR2R_NQ]; } planar2r_cascade_state;
 void planar2r_cascade_defaults(planar2r_cascade_params *prm);
 void planar2r_cascade_reset(planar2r_cascade_state *st);
-/* at the outer rate: current references from the position error */
+/* at the outer rate: current references from the position error
+ * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
 int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double e[]);
-/* at the inner rate: voltages from the measured currents */
+/* at the inner rate: voltages from the measured currents
+ * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
 int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
@@ -146,6 +153,8 @@ int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
  * acceleration at every point: position, velocity and acceleration are continuous. */
 typedef struct { int count; double t[PLANAR2R_MAX_VIA]; double c[PLANAR2R_MAX_VIA][PLANAR2R_NQ][6]; double t0; } planar2r_via_traj;
+/* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
+ * BAD_TIMING (times not finite and strictly increasing). */
 int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const double t[], const double q[]);
 void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
 

@@ -1,0 +1,96 @@
+"""Figures of a simulation run, in the thesis' style (Figures 4.6 to 4.43):
+desired and actual joint angles, tracking errors, control signals and
+currents, the end-effector path in 3D, and the manipulability along the
+path (the measure the thesis' trajectory tool plots, Fig. 4.1)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+if TYPE_CHECKING:
+    from .sim import Scenario
+
+
+def _joint_grid(n: int, title: str):
+    fig, axes = plt.subplots(n, 1, figsize=(7, 1.9 * n + 0.8), sharex=True, squeeze=False)
+    fig.suptitle(title, fontsize=10)
+    return fig, axes[:, 0]
+
+
+def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -> list[str]:
+    """Write the PNG figures; return their file names."""
+    n = scenario.robot.dof
+    t = log["t"]
+    label = f"{scenario.name} ({scenario.figure})" if scenario.figure else scenario.name
+    names = []
+
+    fig, axes = _joint_grid(n, f"{label}: desired and actual joint positions")
+    for i, ax in enumerate(axes, start=1):
+        ax.plot(t, log[f"qd{i}"], "--", label="desired")
+        ax.plot(t, log[f"q{i}"], label="actual")
+        ax.set_ylabel(f"q{i} (rad)")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(out / "joints.png", dpi=90)
+    plt.close(fig)
+    names.append("joints.png")
+
+    fig, axes = _joint_grid(n, f"{label}: tracking errors qd - q")
+    for i, ax in enumerate(axes, start=1):
+        ax.plot(t, log[f"qd{i}"] - log[f"q{i}"])
+        ax.set_ylabel(f"e{i} (rad)")
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(out / "errors.png", dpi=90)
+    plt.close(fig)
+    names.append("errors.png")
+
+    fig, axes = _joint_grid(n, f"{label}: control torque and motor current")
+    for i, ax in enumerate(axes, start=1):
+        ax.plot(t, log[f"u{i}"], label="torque command (N m)")
+        if np.any(log[f"i{i}"]):
+            ax.plot(t, log[f"i{i}"], label="current (A)")
+        ax.set_ylabel(f"joint {i}")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(out / "control.png", dpi=90)
+    plt.close(fig)
+    names.append("control.png")
+
+    fig = plt.figure(figsize=(6, 5))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(log["rdx"], log["rdy"], log["rdz"], "--", label="desired")
+    ax.plot(log["rx"], log["ry"], log["rz"], label="actual")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    ax.legend(fontsize=8)
+    ax.set_title(f"{label}: end-effector path", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "path.png", dpi=90)
+    plt.close(fig)
+    names.append("path.png")
+
+    fig, ax = plt.subplots(figsize=(7, 2.6))
+    ax.plot(t, log["w"])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("w")
+    ax.set_title(f"{label}: manipulability w = sqrt(det(J J^T)) along the path", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "manipulability.png", dpi=90)
+    plt.close(fig)
+    names.append("manipulability.png")
+    return names

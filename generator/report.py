@@ -1,0 +1,27 @@
+"""results/summary.md: one row per scenario with its key numbers and figures."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+
+
+def write_summary_table(out: Path, scenario_paths: Sequence[str]) -> Path:
+    """Collect OUT/<scenario>/summary.json into OUT/summary.md."""
+    rows = ["| scenario | figure | controller | completed | max abs error (rad) per joint | "
+            "RMS error (rad) per joint | peak torque (N m) | saturated | steps/s | figures |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
+    for folder in sorted(p for p in out.iterdir() if (p / "summary.json").is_file()):
+        s = json.loads((folder / "summary.json").read_text())
+        errors = ", ".join(f"{j['max_abs_error']:.2e}" for j in s["joints"])
+        rms = ", ".join(f"{j['rms_error']:.2e}" for j in s["joints"])
+        torque = ", ".join(f"{j['peak_torque']:.3g}" for j in s["joints"])
+        figures = " ".join(f"[{name.split('.')[0]}]({folder.name}/{name})" for name in s.get("figures", []))
+        speed = f"{s['steps_per_second']:.3g}" if s.get("steps_per_second") else "-"
+        rows.append(f"| {s['scenario']} | {s['figure']} | {s['controller']} | "
+                    f"{'yes' if s['completed'] else 'no: ' + s['message']} | {errors} | {rms} | {torque} | "
+                    f"{'yes' if s['saturation_engaged'] else 'no'} | {speed} | {figures} |")
+    path = out / "summary.md"
+    path.write_text("# Simulation results\n\n" + "\n".join(rows) + "\n")
+    return path

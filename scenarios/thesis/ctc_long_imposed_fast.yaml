@@ -1,0 +1,12 @@
+# Thesis Fig. 4.24: computed torque, scheme 1 (I-80, I-81), Kp = 2500, Kd = 100 (IV.6);
+# long imposed straight-line trajectory in 0.7 s.
+# Fixed-step ode1 at 0.1 ms (thesis Table 2.1), controller and trajectory at 1 ms.
+name: ctc_long_imposed_fast
+title: CTC, long imposed straight-line trajectory, 0.7 s
+figure: Fig. 4.24
+robot: ../../robots/enp3dof.yaml
+trajectory: {kind: line, start: [0.2, 0.4, 0.7], goal: [-0.5, 0.1, 0.7], duration: 0.7, delta: 0.125, sample_time: 1.0e-3}
+controller: {kind: ctc, omega: 50, sample_time: 1.0e-3, saturation: false}
+drive: {mode: torque}
+solver: {method: ode1, step: 1.0e-4}
+duration: 1.0

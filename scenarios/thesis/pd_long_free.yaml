@@ -1,0 +1,12 @@
+# Thesis Fig. 4.6: PD with the model-based gains of IV.4 (Table 4.3);
+# long free trajectory in 3 s.
+# Fixed-step ode1 at 0.1 ms (thesis Table 2.1), controller and trajectory at 1 ms.
+name: pd_long_free
+title: PD, long free trajectory, 3 s
+figure: Fig. 4.6
+robot: ../../robots/enp3dof.yaml
+trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [-0.4, -0.1, 1.0], duration: 3.0, delta: 0.25, sample_time: 1.0e-3}
+controller: {kind: pd, omega: 50, sample_time: 1.0e-3, saturation: false}
+drive: {mode: torque}
+solver: {method: ode1, step: 1.0e-4}
+duration: 3.5

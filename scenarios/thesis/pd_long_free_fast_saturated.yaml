@@ -1,0 +1,12 @@
+# Thesis Fig. 4.11: PD with the model-based gains of IV.4 (Table 4.3);
+# long free trajectory in 0.7 s, current limited to 1.5 A (torque Gr Kt 1.5 A).
+# Fixed-step ode1 at 0.1 ms (thesis Table 2.1), controller and trajectory at 1 ms.
+name: pd_long_free_fast_saturated
+title: PD, long free trajectory, 0.7 s, saturated
+figure: Fig. 4.11
+robot: ../../robots/enp3dof.yaml
+trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [-0.4, -0.1, 1.0], duration: 0.7, delta: 0.05, sample_time: 1.0e-3}
+controller: {kind: pd, omega: 50, sample_time: 1.0e-3, saturation: true}
+drive: {mode: torque}
+solver: {method: ode1, step: 1.0e-4}
+duration: 1.0

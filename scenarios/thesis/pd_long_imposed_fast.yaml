@@ -1,0 +1,12 @@
+# Thesis Fig. 4.10: PD with the model-based gains of IV.4 (Table 4.3);
+# long imposed straight-line trajectory in 0.7 s.
+# Fixed-step ode1 at 0.1 ms (thesis Table 2.1), controller and trajectory at 1 ms.
+name: pd_long_imposed_fast
+title: PD, long imposed straight-line trajectory, 0.7 s
+figure: Fig. 4.10
+robot: ../../robots/enp3dof.yaml
+trajectory: {kind: line, start: [0.2, 0.4, 0.7], goal: [-0.5, 0.1, 0.7], duration: 0.7, delta: 0.05, sample_time: 1.0e-3}
+controller: {kind: pd, omega: 50, sample_time: 1.0e-3, saturation: false}
+drive: {mode: torque}
+solver: {method: ode1, step: 1.0e-4}
+duration: 1.0

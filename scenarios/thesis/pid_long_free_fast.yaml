@@ -1,0 +1,12 @@
+# Thesis Fig. 4.16: PID with the model-based gains of IV.7 corrected (Table 4.4);
+# long free trajectory in 0.7 s.
+# Fixed-step ode1 at 0.1 ms (thesis Table 2.1), controller and trajectory at 1 ms.
+name: pid_long_free_fast
+title: PID, long free trajectory, 0.7 s
+figure: Fig. 4.16
+robot: ../../robots/enp3dof.yaml
+trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [-0.4, -0.1, 1.0], duration: 0.7, delta: 0.125, sample_time: 1.0e-3}
+controller: {kind: pid, omega: 50, sample_time: 1.0e-3, saturation: false}
+drive: {mode: torque}
+solver: {method: ode1, step: 1.0e-4}
+duration: 1.0
