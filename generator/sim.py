@@ -77,6 +77,11 @@ class _Fields:
         return value
 
     def number(self, value: Any, key: str, *, positive: bool = False, nonnegative: bool = False) -> float:
+        if isinstance(value, str):  # YAML 1.1 reads 1e-4 (no dot) as text
+            try:
+                value = float(value)
+            except ValueError:
+                raise self.fail(key, f"expected a number, got {value!r}") from None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(key, f"expected a number, got {value!r}")
         number = float(value)

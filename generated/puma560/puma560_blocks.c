@@ -37,6 +37,22 @@ static double puma560_clip(double v, double limit, int *clipped)
     return v;
 }
 
+/* A sample time the discrete blocks can use: positive and finite. */
+static int puma560_ts_ok(double ts)
+{
+    return ts > 0.0 && isfinite(ts);
+}
+
+/* Unusable sample time: zero output, state untouched. */
+static int puma560_bad_timing(double u[])
+{
+    int i;
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        u[i] = 0.0;
+    }
+    return PUMA560_BAD_TIMING;
+}
+
 /* Solve the symmetric positive definite n x n system a x = b in place
  * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
 static int puma560_spd_solve(int n, double *a, double *b)
@@ -176,6 +192,9 @@ static double puma560_derivative(double raw, double *state, int started, double 
 int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
+    if (prm->filter_a > 0.0 && !puma560_ts_ok(prm->ts)) {
+        return puma560_bad_timing(u);
+    }
     for (i = 0; i < PUMA560_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
@@ -214,6 +233,9 @@ void puma560_pid_reset(puma560_pid_state *st)
 int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
+    if (!puma560_ts_ok(prm->ts)) {
+        return puma560_bad_timing(u);
+    }
     for (i = 0; i < PUMA560_NQ; ++i) {
         int clipped = 0;
         double e = qd[i] - q[i];
@@ -251,6 +273,9 @@ void puma560_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
 int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[], double u[])
 {
     int i, any = 0;
+    if (!puma560_ts_ok(prm->ts)) {
+        return puma560_bad_timing(u);
+    }
     for (i = 0; i < PUMA560_NQ; ++i) {
         int clipped = 0;
         double raw;
@@ -403,7 +428,12 @@ int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascad
 {
     double torque[PUMA560_NQ];
     int i, clipped = 0;
-    puma560_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (puma560_dpid_step(&prm->outer, &st->outer, e, torque) == PUMA560_BAD_TIMING) {
+        for (i = 0; i < PUMA560_NQ; ++i) {
+            st->i_ref[i] = 0.0;
+        }
+        return PUMA560_BAD_TIMING;
+    }
     for (i = 0; i < PUMA560_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = puma560_clip(amps, prm->i_max[i], &clipped);
@@ -414,6 +444,9 @@ int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascad
 int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double current[], double voltage[])
 {
     int i, any = 0;
+    if (!puma560_ts_ok(prm->ts_inner)) {
+        return puma560_bad_timing(voltage);
+    }
     for (i = 0; i < PUMA560_NQ; ++i) {
         int clipped = 0;
         double e = st->i_ref[i] - current[i];
@@ -451,7 +484,7 @@ void puma560_polynomial_eval(const double c[6], double t, double *x, double *v, 
 int puma560_blend_init(puma560_blend *b, double x0, double xf, double tf, double delta)
 {
     double x02, xf1;
-    if (!(tf > 0.0) || !(delta > 0.0) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
+    if (!(tf > 0.0) || !(delta > 0.0) || !isfinite(tf) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
         return PUMA560_BAD_TIMING;
     }
     b->x0 = x0;
@@ -539,9 +572,14 @@ int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const dou
     if (count < 2 || count > PUMA560_MAX_VIA) {
         return PUMA560_BAD_INPUT;
     }
-    for (k = 1; k < count; ++k) {
-        if (!(t[k] > t[k - 1])) {
+    for (k = 0; k < count; ++k) {
+        if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
             return PUMA560_BAD_TIMING;
+        }
+    }
+    for (k = 0; k < count * PUMA560_NQ; ++k) {
+        if (!isfinite(q[k])) {
+            return PUMA560_BAD_INPUT;
         }
     }
     for (i = 0; i < PUMA560_NQ; ++i) {

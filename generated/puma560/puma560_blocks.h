@@ -44,7 +44,8 @@ typedef struct {
 typedef struct { double d[PUMA560_NQ]; int started; } puma560_pd_state;
 void puma560_pd_defaults(puma560_pd_params *prm, double ts);
 void puma560_pd_reset(puma560_pd_state *st);
-/* returns PUMA560_OK or PUMA560_SATURATED */
+/* returns PUMA560_OK or PUMA560_SATURATED; PUMA560_BAD_TIMING (u = 0, state unchanged)
+ * when the filter is on and ts is not positive and finite */
 int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
@@ -59,7 +60,9 @@ typedef struct { double integral[PUMA560_NQ]; double d[PUMA560_NQ]; int started;
 void puma560_pid_defaults(puma560_pid_params *prm, double ts);
 void puma560_pid_reset(puma560_pid_state *st);
 /* Anti-windup by conditional integration: while the output is clipped the
- * integral does not grow in the direction that deepens the saturation. */
+ * integral does not grow in the direction that deepens the saturation.
+ * returns PUMA560_OK, PUMA560_SATURATED, or PUMA560_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
@@ -75,7 +78,9 @@ typedef struct { double e1[PUMA560_NQ], e2[PUMA560_NQ], u1[PUMA560_NQ], u2[PUMA5
 void puma560_dpid_reset(puma560_dpid_state *st);
 /* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
 void puma560_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
-/* e[] = qd - q; stores the clipped output in its history (anti-windup). */
+/* e[] = qd - q; stores the clipped output in its history (anti-windup).
+ * returns PUMA560_OK, PUMA560_SATURATED, or PUMA560_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[], double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
@@ -117,9 +122,11 @@ typedef struct {
 typedef struct { puma560_dpid_state outer; double i_ref[PUMA560_NQ]; double integral[PUMA560_NQ]; } puma560_cascade_state;
 void puma560_cascade_defaults(puma560_cascade_params *prm);
 void puma560_cascade_reset(puma560_cascade_state *st);
-/* at the outer rate: current references from the position error */
+/* at the outer rate: current references from the position error
+ * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
 int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double e[]);
-/* at the inner rate: voltages from the measured currents */
+/* at the inner rate: voltages from the measured currents
+ * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
 int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
@@ -146,6 +153,8 @@ int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_st
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
  * acceleration at every point: position, velocity and acceleration are continuous. */
 typedef struct { int count; double t[PUMA560_MAX_VIA]; double c[PUMA560_MAX_VIA][PUMA560_NQ][6]; double t0; } puma560_via_traj;
+/* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
+ * BAD_TIMING (times not finite and strictly increasing). */
 int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[], const double q[]);
 void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
 

@@ -37,6 +37,22 @@ static double scara_clip(double v, double limit, int *clipped)
     return v;
 }
 
+/* A sample time the discrete blocks can use: positive and finite. */
+static int scara_ts_ok(double ts)
+{
+    return ts > 0.0 && isfinite(ts);
+}
+
+/* Unusable sample time: zero output, state untouched. */
+static int scara_bad_timing(double u[])
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        u[i] = 0.0;
+    }
+    return SCARA_BAD_TIMING;
+}
+
 /* Solve the symmetric positive definite n x n system a x = b in place
  * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
 static int scara_spd_solve(int n, double *a, double *b)
@@ -176,6 +192,9 @@ static double scara_derivative(double raw, double *state, int started, double a,
 int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
+    if (prm->filter_a > 0.0 && !scara_ts_ok(prm->ts)) {
+        return scara_bad_timing(u);
+    }
     for (i = 0; i < SCARA_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
@@ -214,6 +233,9 @@ void scara_pid_reset(scara_pid_state *st)
 int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
+    if (!scara_ts_ok(prm->ts)) {
+        return scara_bad_timing(u);
+    }
     for (i = 0; i < SCARA_NQ; ++i) {
         int clipped = 0;
         double e = qd[i] - q[i];
@@ -251,6 +273,9 @@ void scara_tustin_pid_coefficients(double kp, double ki, double kd, double ts, d
 int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[], double u[])
 {
     int i, any = 0;
+    if (!scara_ts_ok(prm->ts)) {
+        return scara_bad_timing(u);
+    }
     for (i = 0; i < SCARA_NQ; ++i) {
         int clipped = 0;
         double raw;
@@ -403,7 +428,12 @@ int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_stat
 {
     double torque[SCARA_NQ];
     int i, clipped = 0;
-    scara_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (scara_dpid_step(&prm->outer, &st->outer, e, torque) == SCARA_BAD_TIMING) {
+        for (i = 0; i < SCARA_NQ; ++i) {
+            st->i_ref[i] = 0.0;
+        }
+        return SCARA_BAD_TIMING;
+    }
     for (i = 0; i < SCARA_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = scara_clip(amps, prm->i_max[i], &clipped);
@@ -414,6 +444,9 @@ int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_stat
 int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st, const double current[], double voltage[])
 {
     int i, any = 0;
+    if (!scara_ts_ok(prm->ts_inner)) {
+        return scara_bad_timing(voltage);
+    }
     for (i = 0; i < SCARA_NQ; ++i) {
         int clipped = 0;
         double e = st->i_ref[i] - current[i];
@@ -451,7 +484,7 @@ void scara_polynomial_eval(const double c[6], double t, double *x, double *v, do
 int scara_blend_init(scara_blend *b, double x0, double xf, double tf, double delta)
 {
     double x02, xf1;
-    if (!(tf > 0.0) || !(delta > 0.0) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
+    if (!(tf > 0.0) || !(delta > 0.0) || !isfinite(tf) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
         return SCARA_BAD_TIMING;
     }
     b->x0 = x0;
@@ -539,9 +572,14 @@ int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double 
     if (count < 2 || count > SCARA_MAX_VIA) {
         return SCARA_BAD_INPUT;
     }
-    for (k = 1; k < count; ++k) {
-        if (!(t[k] > t[k - 1])) {
+    for (k = 0; k < count; ++k) {
+        if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
             return SCARA_BAD_TIMING;
+        }
+    }
+    for (k = 0; k < count * SCARA_NQ; ++k) {
+        if (!isfinite(q[k])) {
+            return SCARA_BAD_INPUT;
         }
     }
     for (i = 0; i < SCARA_NQ; ++i) {

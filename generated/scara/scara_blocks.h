@@ -44,7 +44,8 @@ typedef struct {
 typedef struct { double d[SCARA_NQ]; int started; } scara_pd_state;
 void scara_pd_defaults(scara_pd_params *prm, double ts);
 void scara_pd_reset(scara_pd_state *st);
-/* returns SCARA_OK or SCARA_SATURATED */
+/* returns SCARA_OK or SCARA_SATURATED; SCARA_BAD_TIMING (u = 0, state unchanged)
+ * when the filter is on and ts is not positive and finite */
 int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
@@ -59,7 +60,9 @@ typedef struct { double integral[SCARA_NQ]; double d[SCARA_NQ]; int started; } s
 void scara_pid_defaults(scara_pid_params *prm, double ts);
 void scara_pid_reset(scara_pid_state *st);
 /* Anti-windup by conditional integration: while the output is clipped the
- * integral does not grow in the direction that deepens the saturation. */
+ * integral does not grow in the direction that deepens the saturation.
+ * returns SCARA_OK, SCARA_SATURATED, or SCARA_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
@@ -75,7 +78,9 @@ typedef struct { double e1[SCARA_NQ], e2[SCARA_NQ], u1[SCARA_NQ], u2[SCARA_NQ], 
 void scara_dpid_reset(scara_dpid_state *st);
 /* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
 void scara_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
-/* e[] = qd - q; stores the clipped output in its history (anti-windup). */
+/* e[] = qd - q; stores the clipped output in its history (anti-windup).
+ * returns SCARA_OK, SCARA_SATURATED, or SCARA_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
 int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[], double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
@@ -117,9 +122,11 @@ typedef struct {
 typedef struct { scara_dpid_state outer; double i_ref[SCARA_NQ]; double integral[SCARA_NQ]; } scara_cascade_state;
 void scara_cascade_defaults(scara_cascade_params *prm);
 void scara_cascade_reset(scara_cascade_state *st);
-/* at the outer rate: current references from the position error */
+/* at the outer rate: current references from the position error
+ * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
 int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_state *st, const double e[]);
-/* at the inner rate: voltages from the measured currents */
+/* at the inner rate: voltages from the measured currents
+ * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
 int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st, const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
@@ -146,6 +153,8 @@ int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
  * acceleration at every point: position, velocity and acceleration are continuous. */
 typedef struct { int count; double t[SCARA_MAX_VIA]; double c[SCARA_MAX_VIA][SCARA_NQ][6]; double t0; } scara_via_traj;
+/* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
+ * BAD_TIMING (times not finite and strictly increasing). */
 int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double t[], const double q[]);
 void scara_via_traj_eval(const scara_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
 

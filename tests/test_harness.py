@@ -1,0 +1,262 @@
+"""The fixed-step C harness: integrator orders, energy conservation, an
+independent integrator (SciPy), physics of the controllers, divergence
+handling, scenario validation, and the thesis' conclusions."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from generator.description import load_description
+from generator.errors import DescriptionError
+from generator.model import NumericModel, derive_model
+from generator.sim import load_scenario, read_log, run_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+ROBOT = ROOT / "robots" / "enp3dof.yaml"
+THESIS = ROOT / "scenarios" / "thesis"
+START = [0.2, 0.4, 0.7]
+
+
+def scenario_file(tmp_path: Path, name: str, body: str) -> Path:
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(f"name: {name}\nrobot: {ROBOT}\n" + body)
+    return path
+
+
+def free_run(tmp_path, name, method, step, duration, extra=""):
+    """Unactuated arm from a moving initial state (controller none)."""
+    body = f"""trajectory: {{kind: free, start: {START}, goal: {START}, duration: 1.0, delta: 0.1, sample_time: {step}}}
+controller: {{kind: none, sample_time: {step}}}
+solver: {{method: {method}, step: {step}}}
+duration: {duration}
+log_every: 1
+initial: {{q: [0.3, -0.4, 0.9], dq: [1.0, -0.5, 0.8]}}
+{extra}"""
+    scenario = load_scenario(scenario_file(tmp_path, name, body))
+    result = run_scenario(scenario, tmp_path / name, plots=False)
+    assert result.returncode == 0, result.message
+    return read_log(result.log)
+
+
+def final_state(log):
+    return np.array([log[f"q{i}"][-1] for i in (1, 2, 3)] + [log[f"dq{i}"][-1] for i in (1, 2, 3)])
+
+
+def reference_solution(p_overrides, q0, dq0, duration):
+    desc = load_description(ROBOT)
+    numeric = NumericModel(derive_model(desc))
+    p = desc.parameter_vector(p_overrides)
+
+    def rhs(_t, x):
+        ddq = numeric.evaluate("forward_dynamics", q=x[:3], dq=x[3:], tau=np.zeros(3), p=p).ravel()
+        return np.concatenate([x[3:], ddq])
+
+    sol = solve_ivp(rhs, (0.0, duration), np.concatenate([q0, dq0]), method="DOP853", rtol=1e-12, atol=1e-12)
+    return sol.y[:, -1]
+
+
+# ------------------------------------------------------------ integrators
+
+
+def test_harness_matches_scipy(tmp_path):
+    log = free_run(tmp_path, "vs_scipy", "ode4", 1e-3, 0.5)
+    reference = reference_solution({}, [0.3, -0.4, 0.9], [1.0, -0.5, 0.8], 0.5)
+    np.testing.assert_allclose(final_state(log), reference, atol=1e-9)
+
+
+@pytest.mark.parametrize(("method", "steps", "order"), [
+    ("ode1", (2e-3, 1e-3, 5e-4), 1.0),
+    ("ode2", (4e-3, 2e-3, 1e-3), 2.0),
+    ("ode4", (2e-2, 1e-2, 5e-3), 4.0),
+])
+def test_measured_convergence_order(tmp_path, method, steps, order):
+    reference = reference_solution({}, [0.3, -0.4, 0.9], [1.0, -0.5, 0.8], 0.4)
+    errors = []
+    for k, h in enumerate(steps):
+        log = free_run(tmp_path, f"{method}_{k}", method, h, 0.4)
+        assert log["t"][-1] == pytest.approx(0.4)
+        errors.append(float(np.max(np.abs(final_state(log) - reference))))
+    measured = [math.log2(errors[i] / errors[i + 1]) for i in range(2)]
+    for m in measured:
+        assert m == pytest.approx(order, abs=0.35), (errors, measured)
+
+
+def test_energy_is_conserved_without_friction(tmp_path):
+    log = free_run(tmp_path, "energy", "ode4", 1e-3, 2.0, "plant_parameters: {Bm: 0.0}\n")
+    energy = log["energy"]
+    drift = float(np.max(np.abs(energy - energy[0])))
+    assert drift <= 1e-7 * abs(energy[0]), drift
+    # and with the rotor damping the energy decays monotonically
+    damped = free_run(tmp_path, "energy_damped", "ode4", 1e-3, 2.0)["energy"]
+    assert damped[-1] < damped[0] - 1e-4
+    assert np.all(np.diff(damped) <= 1e-12)
+
+
+# ------------------------------------------------------------ controllers
+
+
+def test_pd_steady_state_error_is_the_gravity_offset(tmp_path):
+    """At rest Kp (qd - q) = g(q): the PD's offset predicted by the model."""
+    body = f"""trajectory: {{kind: free, start: {START}, goal: {START}, duration: 1.0, delta: 0.1}}
+controller: {{kind: pd, omega: 20}}
+solver: {{method: ode4, step: 1.0e-4}}
+duration: 4.0
+"""
+    scenario = load_scenario(scenario_file(tmp_path, "pd_gravity", body))
+    log = read_log(run_scenario(scenario, tmp_path / "pd_gravity", plots=False).log)
+    desc = load_description(ROBOT)
+    numeric = NumericModel(derive_model(desc))
+    q = np.array([log[f"q{i}"][-1] for i in (1, 2, 3)])
+    qd = np.array([log[f"qd{i}"][-1] for i in (1, 2, 3)])
+    kp = np.array(scenario.notes["gains"]["kp"])
+    gravity = numeric.evaluate("gravity", q=q).ravel()
+    np.testing.assert_allclose(kp * (qd - q), gravity, rtol=1e-6, atol=1e-9)
+    assert np.max(np.abs(qd - q)) > 1e-3  # the offset is real, not zero
+
+
+def test_computed_torque_tracks_within_discretisation_error(tmp_path):
+    results = {}
+    for step in (1e-3, 5e-4):
+        body = f"""trajectory: {{kind: free, start: {START}, goal: [-0.4, -0.1, 1.0], duration: 0.7, delta: 0.125, sample_time: {step}}}
+controller: {{kind: ctc, omega: 50, sample_time: {step}}}
+solver: {{method: ode4, step: {step / 10}}}
+duration: 1.0
+"""
+        scenario = load_scenario(scenario_file(tmp_path, f"ctc_{int(step * 1e5)}", body))
+        summary = run_scenario(scenario, tmp_path / scenario.name, plots=False).summary
+        results[step] = max(j["max_abs_error"] for j in summary["joints"])
+    assert results[1e-3] < 1e-3
+    assert results[5e-4] < results[1e-3] * 0.7  # shrinks with the sample time
+
+
+def test_payload_changes_the_plant_not_the_controller(tmp_path):
+    base = (THESIS / "pid_long_imposed.yaml").read_text()
+    plain = load_scenario(THESIS / "pid_long_imposed.yaml")
+    loaded = load_scenario(THESIS / "pid_payload.yaml")
+    assert base
+    events = [line for line in loaded.lines if line.startswith("param_event")]
+    assert len(events) == 3  # m3, lg3, I3 of the last link
+    desc = load_description(ROBOT)
+    p = desc.parameter_defaults
+    mass = p["m3"] + 0.4
+    assert float(events[0].split()[3]) == pytest.approx(mass)
+    lg3 = (p["m3"] * p["lg3"] + 0.4 * p["l3"]) / mass
+    assert float(events[1].split()[3]) == pytest.approx(lg3)
+    i3 = p["I3"] + p["m3"] * (p["lg3"] - lg3) ** 2 + 0.4 * (p["l3"] - lg3) ** 2
+    assert float(events[2].split()[3]) == pytest.approx(i3)
+    after = []
+    for scenario in (plain, loaded):
+        log = read_log(run_scenario(scenario, tmp_path / scenario.name, plots=False).log)
+        mask = log["t"] > 1.0
+        after.append(float(np.max(np.abs(log["qd2"][mask] - log["q2"][mask]))))
+    assert after[1] > 3 * after[0]
+
+
+# --------------------------------------------------- divergence, validation
+
+
+def test_diverging_simulation_stops_with_a_message(tmp_path):
+    body = f"""trajectory: {{kind: free, start: {START}, goal: [-0.4, -0.1, 1.0], duration: 3.0, delta: 0.25}}
+controller: {{kind: pd, kp: [-500.0, -500.0, -500.0], kd: [0.0, 0.0, 0.0]}}
+solver: {{method: ode1, step: 1.0e-4}}
+duration: 3.0
+"""
+    path = scenario_file(tmp_path, "diverge", body)
+    result = run_scenario(load_scenario(path), tmp_path / "diverge", plots=False)
+    assert result.returncode == 3
+    assert not result.summary["completed"]
+    assert "diverged" in result.summary["message"]
+    assert result.summary["simulated_s"] < 3.0
+    assert (tmp_path / "diverge" / "log.csv").stat().st_size > 0
+    cli = subprocess.run([sys.executable, "-m", "generator", "sim", str(path), "--out", str(tmp_path / "cli"),
+                          "--no-plots"], cwd=ROOT, capture_output=True, text=True)
+    assert cli.returncode == 3
+    assert "STOPPED" in cli.stdout and "Traceback" not in cli.stderr
+
+
+@pytest.mark.parametrize(("body", "key", "fragment"), [
+    ("trajectory: {kind: spiral, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid}\nduration: 1\n", "trajectory.kind", "must be one of"),
+    ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.3}\n"
+     "controller: {kind: pid}\nduration: 1\n", "trajectory.delta", "exceeds"),
+    ("trajectory: {kind: free, start: [3, 3, 3], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid}\nduration: 1\n", "trajectory.start", "not reachable"),
+    ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid}\nduration: 1\nsolver: {method: ode45}\n", "solver.method", "must be one of"),
+    ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid}\nduration: 1\ndrive: {mode: torque, pwm: {frequency: 1000, voltage: 18}}\n",
+     "drive.pwm", "voltage"),
+    ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid, gain: 3}\nduration: 1\n", "controller.gain", "unknown key"),
+    ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid}\nduration: -1\n", "duration", "positive"),
+    ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
+     "controller: {kind: pid}\nduration: 1\nplant_parameters: {mass: 2}\n", "plant_parameters.mass", "no such"),
+])
+def test_invalid_scenarios_name_file_and_key(tmp_path, body, key, fragment):
+    path = scenario_file(tmp_path, "bad", body)
+    with pytest.raises(DescriptionError) as info:
+        load_scenario(path)
+    assert info.value.key == key
+    assert str(path) in str(info.value) and fragment in str(info.value)
+
+
+# ------------------------------------------------------ thesis conclusions
+
+
+@pytest.fixture(scope="module")
+def thesis_runs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("thesis")
+    names = ["pd_long_free", "pid_long_free", "pd_long_free_fast", "pid_long_free_fast",
+             "pd_long_free_fast_saturated", "pid_long_free_fast_saturated", "ctc_long_free_fast",
+             "pd_long_imposed", "pid_long_imposed", "ctc_long_imposed_fast", "pd_long_imposed_fast",
+             "pid_long_imposed_fast"]
+    summaries = {}
+    for name in names:
+        summary = run_scenario(load_scenario(THESIS / f"{name}.yaml"), out / name, plots=False).summary
+        assert summary["completed"], summary["message"]
+        summaries[name] = summary
+    return summaries
+
+
+def _worst(summary, field="max_abs_error"):
+    return max(j[field] for j in summary["joints"])
+
+
+def test_pid_tracks_better_than_pd(thesis_runs):
+    for kind in ("long_free", "long_imposed"):
+        assert _worst(thesis_runs[f"pid_{kind}"], "rms_error") < _worst(thesis_runs[f"pd_{kind}"], "rms_error")
+        pid_final = max(abs(j["final_error"]) for j in thesis_runs[f"pid_{kind}"]["joints"])
+        pd_final = max(abs(j["final_error"]) for j in thesis_runs[f"pd_{kind}"]["joints"])
+        assert pid_final < pd_final  # the integral removes the steady-state error
+
+
+def test_computed_torque_beats_pd_and_pid_on_short_trajectories(thesis_runs):
+    for kind in ("long_free_fast", "long_imposed_fast"):
+        ctc = _worst(thesis_runs[f"ctc_{kind}"])
+        assert ctc < _worst(thesis_runs[f"pd_{kind}"])
+        assert ctc < _worst(thesis_runs[f"pid_{kind}"])
+
+
+def test_short_trajectories_and_saturation_degrade_pd_and_pid(thesis_runs):
+    for ctl in ("pd", "pid"):
+        slow = _worst(thesis_runs[f"{ctl}_long_free"])
+        fast = _worst(thesis_runs[f"{ctl}_long_free_fast"])
+        saturated = _worst(thesis_runs[f"{ctl}_long_free_fast_saturated"])
+        assert slow < fast < saturated
+        assert thesis_runs[f"{ctl}_long_free_fast_saturated"]["saturation_engaged"]
+
+
+def test_every_thesis_scenario_loads():
+    files = sorted(THESIS.glob("*.yaml"))
+    assert len(files) >= 20
+    for path in files:
+        scenario = load_scenario(path)
+        assert scenario.name == path.stem
