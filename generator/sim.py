@@ -34,7 +34,7 @@ from .model import NumericModel, derive_model
 ROOT = Path(__file__).resolve().parent.parent
 SOLVERS = {"ode1": 1, "ode2": 2, "ode4": 4}
 DRIVES = {"torque": 0, "current": 1, "voltage": 2}
-CONTROLLERS = ("pd", "pid", "ctc", "none")
+CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "cascade", "none")
 TRAJECTORIES = ("free", "line")
 
 
@@ -244,7 +244,7 @@ def load_scenario(path: str | Path) -> Scenario:
 
     ctrl = f.mapping(top["controller"], "controller",
                      {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time",
-                      "saturation"}, {"kind"})
+                      "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time"}, {"kind"})
     kind = ctrl["kind"]
     if kind not in CONTROLLERS:
         raise f.fail("controller.kind", f"must be one of {', '.join(CONTROLLERS)}")
@@ -252,8 +252,8 @@ def load_scenario(path: str | Path) -> Scenario:
     zeta = f.number(ctrl.get("zeta", 1.0), "controller.zeta", positive=True)
     notes: dict[str, Any] = {}
     if kind != "none":
-        gains = controller_gains(derive_model(desc), "pd" if kind == "pd" else ("ctc" if kind == "ctc" else "pid"),
-                                 omega, zeta)
+        family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc"}.get(kind, "pid")
+        gains = controller_gains(derive_model(desc), family, omega, zeta)
         kp = [g.kp for g in gains]
         ki = [g.ki for g in gains]
         kd = [g.kd for g in gains]
@@ -277,6 +277,24 @@ def load_scenario(path: str | Path) -> Scenario:
     else:
         u_max = f.vector(saturation, "controller.saturation", n)
     notes["u_max"] = u_max
+    if kind in ("dpid", "cascade"):
+        form = ctrl.get("form", "tustin" if kind == "dpid" else "difference")
+        if form not in ("difference", "tustin"):
+            raise f.fail("controller.form", "must be 'difference' (IV.11) or 'tustin' (IV.17)")
+        lines.append(f"dpid_form {1 if form == 'tustin' else 0}")
+    if kind == "ctc_task":
+        from .emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
+
+        model = derive_model(desc)
+        lines.append(f"ctc_task {manipulability_threshold(model)!r} {TASK_LAMBDA_MAX!r} {gains[0].kd!r}")
+    if kind == "cascade":
+        if top.get("drive", {}).get("mode") != "voltage":
+            raise f.fail("controller.kind", "the cascade drives the motor voltage: set drive.mode to voltage")
+        lines.append(
+            f"cascade {f.number(ctrl.get('gain', 1.0), 'controller.gain', positive=True)!r} "
+            f"{f.number(ctrl.get('kp_i', 1.0), 'controller.kp_i', nonnegative=True)!r} "
+            f"{f.number(ctrl.get('ki_i', 1000.0), 'controller.ki_i', nonnegative=True)!r} "
+            f"{f.number(ctrl.get('inner_sample_time', 1e-4), 'controller.inner_sample_time', positive=True)!r}")
     lines += [f"umax {_fmt(u_max)}", f"predictive {1 if ctrl.get('predictive', True) else 0}",
               f"filter_a {f.number(ctrl.get('filter_a', 0.0), 'controller.filter_a', nonnegative=True)!r}",
               f"ctrl_ts {f.number(ctrl.get('sample_time', 1e-3), 'controller.sample_time', positive=True)!r}"]

@@ -65,6 +65,9 @@ typedef struct {
     double pwm_frequency, pwm_voltage;
     double encoder_counts, encoder_gear;
     double max_abs_q, max_abs_dq;
+    double dpid_form;
+    double ctc_w0, ctc_lambda, ctc_kd_null;
+    double cascade_gain, cascade_kp_i, cascade_ki_i, cascade_ts_in;
     torque_event torque[MAX_EVENTS];
     int n_torque;
     param_event params[MAX_EVENTS];
@@ -75,7 +78,7 @@ typedef struct {
     const sl_methods *m;
     SimStruct S;
     mxArray arrays[SL_MAX_PARAMS];
-    int ratio; /* sample period in base steps (0: continuous) */
+    int ratio[SL_MAX_SAMPLE_TIMES]; /* sample periods in base steps (0: continuous) */
 } block;
 
 static void fail(int code, const char *message)
@@ -164,6 +167,9 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "dq0")) ok = read_vector(rest, c->dq0, H_NQ);
         else if (!strcmp(key, "pwm")) { ok = read_vector(rest, tmp, 2); c->pwm_frequency = tmp[0]; c->pwm_voltage = tmp[1]; }
         else if (!strcmp(key, "encoder")) { ok = read_vector(rest, tmp, 2); c->encoder_counts = tmp[0]; c->encoder_gear = tmp[1]; }
+        else if (!strcmp(key, "dpid_form")) ok = read_vector(rest, &c->dpid_form, 1);
+        else if (!strcmp(key, "ctc_task")) { ok = read_vector(rest, tmp, 3); c->ctc_w0 = tmp[0]; c->ctc_lambda = tmp[1]; c->ctc_kd_null = tmp[2]; }
+        else if (!strcmp(key, "cascade")) { ok = read_vector(rest, tmp, 4); c->cascade_gain = tmp[0]; c->cascade_kp_i = tmp[1]; c->cascade_ki_i = tmp[2]; c->cascade_ts_in = tmp[3]; }
         else if (!strcmp(key, "bounds")) { ok = read_vector(rest, tmp, 2); c->max_abs_q = tmp[0]; c->max_abs_dq = tmp[1]; }
         else if (!strcmp(key, "torque_event")) {
             ok = c->n_torque < MAX_EVENTS && read_vector(rest, tmp, 4);
@@ -229,7 +235,23 @@ static void init_block(block *b, const sl_methods *m, int nparams, double dt)
         fprintf(stderr, "harness: %s: %s\n", m->name, b->S.error);
         exit(4);
     }
-    b->ratio = b->S.period[0] > 0.0 ? period_ratio(b->S.period[0], dt, m->name) : 0;
+    {
+        int k;
+        for (k = 0; k < b->S.num_sample_times; ++k) {
+            b->ratio[k] = b->S.period[k] > 0.0 ? period_ratio(b->S.period[k], dt, m->name) : 0;
+        }
+    }
+}
+
+/* mark the sample hits of a block at a base step; returns whether any */
+static int hits(block *b, long step)
+{
+    int k, any = 0;
+    for (k = 0; k < b->S.num_sample_times; ++k) {
+        b->S.hit[k] = b->ratio[k] == 0 || step % b->ratio[k] == 0;
+        any |= b->S.hit[k];
+    }
+    return any;
 }
 
 static void connect(block *b, int port, const double *source)
@@ -343,14 +365,16 @@ int main(int argc, char **argv)
     double trigger = 0.0, goal[3], duration = 0.0;
     double mode_value, branch_value, traj_ts_value, ctrl_ts_value, predictive_value;
     double quantum = 0.0, constants[H_NQ * 6];
+    double cascade_imax[H_NQ], cascade_vmax[H_NQ], cascade_tpa[H_NQ];
     long step, steps;
-    int i, ctrl_ratio = 1, controller_none = 0;
+    int i, controller_none = 0, cascade;
     FILE *log;
     clock_t wall_start;
     if (argc != 2) {
         fail(2, "usage: harness CONFIG");
     }
     read_config(argv[1], &c);
+    h_drive_constants(c.plant_p, constants);
     for (i = 0; i < 3; ++i) {
         goal[i] = c.goal[i];
     }
@@ -423,22 +447,75 @@ int main(int argc, char **argv)
         set_param(&ctrl, 3, c.ctrl_p, H_NP);
         set_param(&ctrl, 4, &ctrl_ts_value, 1);
         init_block(&ctrl, &h_ctc_methods, 5, c.dt);
+    } else if (!strcmp(c.controller, "dpid")) {
+        set_param(&ctrl, 0, c.kp, H_NQ);
+        set_param(&ctrl, 1, c.ki, H_NQ);
+        set_param(&ctrl, 2, c.kd, H_NQ);
+        set_param(&ctrl, 3, c.umax, H_NQ);
+        set_param(&ctrl, 4, &c.dpid_form, 1);
+        set_param(&ctrl, 5, &ctrl_ts_value, 1);
+        init_block(&ctrl, &h_dpid_methods, 6, c.dt);
+    } else if (!strcmp(c.controller, "ctc_task")) {
+        set_param(&ctrl, 0, c.kp, H_NTP);
+        set_param(&ctrl, 1, c.kd, H_NTP);
+        set_param(&ctrl, 2, c.umax, H_NQ);
+        set_param(&ctrl, 3, c.ctrl_p, H_NP);
+        set_param(&ctrl, 4, &c.ctc_w0, 1);
+        set_param(&ctrl, 5, &c.ctc_lambda, 1);
+        set_param(&ctrl, 6, &c.ctc_kd_null, 1);
+        set_param(&ctrl, 7, &ctrl_ts_value, 1);
+        init_block(&ctrl, &h_ctc_task_methods, 8, c.dt);
+    } else if (!strcmp(c.controller, "cascade")) {
+        for (i = 0; i < H_NQ; ++i) {
+            cascade_imax[i] = constants[5 * H_NQ + i];
+            cascade_vmax[i] = c.pwm_voltage > 0.0 ? c.pwm_voltage : 1e9;
+            cascade_tpa[i] = constants[i] * constants[H_NQ + i];
+        }
+        set_param(&ctrl, 0, c.kp, H_NQ);
+        set_param(&ctrl, 1, c.ki, H_NQ);
+        set_param(&ctrl, 2, c.kd, H_NQ);
+        set_param(&ctrl, 3, &c.cascade_gain, 1);
+        set_param(&ctrl, 4, &c.cascade_kp_i, 1);
+        set_param(&ctrl, 5, &c.cascade_ki_i, 1);
+        set_param(&ctrl, 6, cascade_imax, H_NQ);
+        set_param(&ctrl, 7, cascade_vmax, H_NQ);
+        set_param(&ctrl, 8, cascade_tpa, H_NQ);
+        set_param(&ctrl, 9, &c.dpid_form, 1);
+        set_param(&ctrl, 10, &ctrl_ts_value, 1);
+        set_param(&ctrl, 11, &c.cascade_ts_in, 1);
+        init_block(&ctrl, &h_cascade_methods, 12, c.dt);
+        if (c.drive != 2) {
+            fail(2, "the cascade controller drives the motor voltage: use drive 2");
+        }
     } else if (!strcmp(c.controller, "none")) {
         controller_none = 1;
     } else {
-        fail(2, "controller must be pd, pid, ctc or none");
+        fail(2, "controller must be pd, pid, dpid, ctc, ctc_task, cascade or none");
     }
     if (!controller_none) {
-        ctrl_ratio = ctrl.ratio;
-        connect(&ctrl, 0, traj.S.out[0]);
-        connect(&ctrl, 1, traj.S.out[1]);
-        connect(&ctrl, 2, q_meas);
-        connect(&ctrl, 3, dq_meas);
-        if (!strcmp(c.controller, "ctc")) {
-            connect(&ctrl, 4, traj.S.out[2]);
+        if (!strcmp(c.controller, "dpid")) {
+            connect(&ctrl, 0, traj.S.out[0]);
+            connect(&ctrl, 1, q_meas);
+        } else if (!strcmp(c.controller, "cascade")) {
+            connect(&ctrl, 0, traj.S.out[0]);
+            connect(&ctrl, 1, q_meas);
+            connect(&ctrl, 2, plant.S.out[2]);
+        } else if (!strcmp(c.controller, "ctc_task")) {
+            connect(&ctrl, 0, traj.S.out[3]);
+            connect(&ctrl, 1, traj.S.out[5]);
+            connect(&ctrl, 2, traj.S.out[6]);
+            connect(&ctrl, 3, q_meas);
+            connect(&ctrl, 4, dq_meas);
+        } else {
+            connect(&ctrl, 0, traj.S.out[0]);
+            connect(&ctrl, 1, traj.S.out[1]);
+            connect(&ctrl, 2, q_meas);
+            connect(&ctrl, 3, dq_meas);
+            if (!strcmp(c.controller, "ctc")) {
+                connect(&ctrl, 4, traj.S.out[2]);
+            }
         }
     }
-    h_drive_constants(c.plant_p, constants);
     if (c.encoder_counts > 0.0) {
         quantum = 2.0 * 3.14159265358979323846 / (c.encoder_counts * c.encoder_gear);
     }
@@ -462,12 +539,13 @@ int main(int argc, char **argv)
     if (!controller_none) {
         start(&ctrl);
     }
+    cascade = !strcmp(c.controller, "cascade");
     steps = (long)floor(c.t_end / c.dt + 0.5);
     wall_start = clock();
     for (step = 0; step <= steps; ++step) {
         const double t = step * c.dt;
-        const int ctrl_hit = controller_none || (step % ctrl_ratio) == 0;
-        const int traj_hit = (step % traj.ratio) == 0;
+        const int ctrl_hit = controller_none ? 1 : hits(&ctrl, step);
+        const int traj_hit = hits(&traj, step);
         int k;
         double voltage[H_NQ];
         for (k = 0; k < c.n_params; ++k) {
@@ -486,7 +564,8 @@ int main(int argc, char **argv)
         }
         outputs(&plant, t);
         if (ctrl_hit) {
-            const double ts = controller_none ? c.dt : ctrl_ts_value;
+            const double ts = controller_none ? c.dt
+                              : (cascade ? c.cascade_ts_in : ctrl_ts_value);
             for (i = 0; i < H_NQ; ++i) {
                 double qm = quantise(plant.S.out[0][i], quantum);
                 if (quantum > 0.0) {
@@ -504,7 +583,7 @@ int main(int argc, char **argv)
         if (!controller_none && ctrl_hit) {
             outputs(&ctrl, t);
             for (i = 0; i < H_NQ; ++i) {
-                torque_cmd[i] = ctrl.S.out[0][i];
+                torque_cmd[i] = cascade ? ctrl.S.out[1][i] * cascade_tpa[i] : ctrl.S.out[0][i];
             }
         }
         /* the drive chain: joint torque -> current -> voltage -> PWM */
@@ -514,7 +593,7 @@ int main(int argc, char **argv)
             double amps = gr * kt > 0.0 ? torque_cmd[i] / (gr * kt) : 0.0;
             if (i_max > 0.0 && amps > i_max) amps = i_max;
             if (i_max > 0.0 && amps < -i_max) amps = -i_max;
-            voltage[i] = r * amps + kb * gr * plant.S.out[1][i];
+            voltage[i] = cascade ? ctrl.S.out[0][i] : r * amps + kb * gr * plant.S.out[1][i];
             if (c.drive == 0) {
                 command[i] = torque_cmd[i];
             } else if (c.drive == 1) {
@@ -550,7 +629,7 @@ int main(int argc, char **argv)
             for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", voltage[i]);
             fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d\n", traj.S.out[3][0], traj.S.out[3][1],
                     traj.S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj.S.out[4][0],
-                    controller_none ? 0 : (int)ctrl.S.out[1][0]);
+                    controller_none ? 0 : (int)ctrl.S.out[cascade ? 2 : 1][0]);
         }
         if (step == steps) {
             break;

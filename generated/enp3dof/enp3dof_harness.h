@@ -14,6 +14,7 @@
 #define H_ROBOT "enp3dof"
 #define H_NQ ENP3DOF_NQ
 #define H_NP ENP3DOF_NP
+#define H_NTP ENP3DOF_NTP
 #define H_OK ENP3DOF_OK
 #define h_default_params enp3dof_default_params
 #define h_position enp3dof_position
@@ -22,11 +23,14 @@
 #define h_drive_constants enp3dof_drive_constants
 #define h_manipulability enp3dof_manipulability
 
-extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_line_methods;
+extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_line_methods;
 #define h_plant_methods sfun_enp3dof_plant_methods
 #define h_pd_methods sfun_enp3dof_pd_methods
 #define h_pid_methods sfun_enp3dof_pid_methods
 #define h_ctc_methods sfun_enp3dof_ctc_methods
+#define h_dpid_methods sfun_enp3dof_dpid_methods
+#define h_ctc_task_methods sfun_enp3dof_ctc_task_methods
+#define h_cascade_methods sfun_enp3dof_cascade_methods
 #define h_traj_free_methods sfun_enp3dof_traj_free_methods
 #define h_traj_line_methods sfun_enp3dof_traj_line_methods
 

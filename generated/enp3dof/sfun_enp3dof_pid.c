@@ -23,7 +23,7 @@
  * Output ports:
  *   0 u [ENP3DOF_NQ]: joint torque command (N m or N)
  *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
- * Sample time: discrete, parameter TS.
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in enp3dof_blocks.c / enp3dof_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:
@@ -165,8 +165,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
 {
     enp3dof_pid_params parameters;
     enp3dof_pid_state *pending = state_of(S, 1);
-    real_T qd[ENP3DOF_NQ], dqd[ENP3DOF_NQ], q[ENP3DOF_NQ], dq[ENP3DOF_NQ];
     real_T *u = ssGetOutputPortRealSignal(S, 0);
+    real_T qd[ENP3DOF_NQ], dqd[ENP3DOF_NQ], q[ENP3DOF_NQ], dq[ENP3DOF_NQ];
     UNUSED_ARG(tid);
     read_parameters(S, &parameters);
     read_input(S, 0, ENP3DOF_NQ, qd);

@@ -14,6 +14,7 @@
 #define H_ROBOT "planar2r"
 #define H_NQ PLANAR2R_NQ
 #define H_NP PLANAR2R_NP
+#define H_NTP PLANAR2R_NTP
 #define H_OK PLANAR2R_OK
 #define h_default_params planar2r_default_params
 #define h_position planar2r_position
@@ -22,11 +23,14 @@
 #define h_drive_constants planar2r_drive_constants
 #define h_manipulability planar2r_manipulability
 
-extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_line_methods;
+extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_line_methods;
 #define h_plant_methods sfun_planar2r_plant_methods
 #define h_pd_methods sfun_planar2r_pd_methods
 #define h_pid_methods sfun_planar2r_pid_methods
 #define h_ctc_methods sfun_planar2r_ctc_methods
+#define h_dpid_methods sfun_planar2r_dpid_methods
+#define h_ctc_task_methods sfun_planar2r_ctc_task_methods
+#define h_cascade_methods sfun_planar2r_cascade_methods
 #define h_traj_free_methods sfun_planar2r_traj_free_methods
 #define h_traj_line_methods sfun_planar2r_traj_line_methods
 

@@ -22,7 +22,7 @@
  * Output ports:
  *   0 u [PLANAR2R_NQ]: joint torque command (N m or N)
  *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
- * Sample time: discrete, parameter TS.
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in planar2r_blocks.c / planar2r_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:

@@ -23,7 +23,7 @@
  * Output ports:
  *   0 u [PLANAR2R_NQ]: joint torque command (N m or N)
  *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
- * Sample time: discrete, parameter TS.
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in planar2r_blocks.c / planar2r_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:
@@ -165,8 +165,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
 {
     planar2r_pid_params parameters;
     planar2r_pid_state *pending = state_of(S, 1);
-    real_T qd[PLANAR2R_NQ], dqd[PLANAR2R_NQ], q[PLANAR2R_NQ], dq[PLANAR2R_NQ];
     real_T *u = ssGetOutputPortRealSignal(S, 0);
+    real_T qd[PLANAR2R_NQ], dqd[PLANAR2R_NQ], q[PLANAR2R_NQ], dq[PLANAR2R_NQ];
     UNUSED_ARG(tid);
     read_parameters(S, &parameters);
     read_input(S, 0, PLANAR2R_NQ, qd);

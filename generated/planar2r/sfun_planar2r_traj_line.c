@@ -25,7 +25,9 @@
  *   2 ddqd [PLANAR2R_NQ]: desired joint accelerations
  *   3 rd [3]: desired tool position (m)
  *   4 status [1]: 0 ok, 2 unreachable, 17 damped near a singularity, 18 bad timing
- * Sample time: discrete, parameter TS.
+ *   5 drd [3]: desired tool velocity (m/s)
+ *   6 ddrd [3]: desired tool acceleration (m/s^2)
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in planar2r_blocks.c / planar2r_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:
@@ -111,7 +113,7 @@ static void mdlInitializeSizes(SimStruct *S)
     ssSetInputPortDirectFeedThrough(S, 1, 1);
     ssSetInputPortWidth(S, 2, 1);
     ssSetInputPortDirectFeedThrough(S, 2, 1);
-    if (!ssSetNumOutputPorts(S, 5)) {
+    if (!ssSetNumOutputPorts(S, 7)) {
         return;
     }
     ssSetOutputPortWidth(S, 0, PLANAR2R_NQ);
@@ -119,6 +121,8 @@ static void mdlInitializeSizes(SimStruct *S)
     ssSetOutputPortWidth(S, 2, PLANAR2R_NQ);
     ssSetOutputPortWidth(S, 3, 3);
     ssSetOutputPortWidth(S, 4, 1);
+    ssSetOutputPortWidth(S, 5, 3);
+    ssSetOutputPortWidth(S, 6, 3);
     ssSetNumSampleTimes(S, 1);
     ssSetNumRWork(S, RWORK_SIZE);
     ssSetNumIWork(S, 0);
@@ -174,7 +178,7 @@ static void mdlStart(SimStruct *S)
 
 static void evaluate(SimStruct *S, block_state *st, real_T t)
 {
-    real_T drd[3], ddrd[3];
+    real_T *drd = ssGetOutputPortRealSignal(S, 5), *ddrd = ssGetOutputPortRealSignal(S, 6);
     real_T *rd = ssGetOutputPortRealSignal(S, 3);
     int_T i, status;
     status = planar2r_task_traj_step(&st->traj, t, ssGetOutputPortRealSignal(S, 0), ssGetOutputPortRealSignal(S, 1),

@@ -14,6 +14,7 @@
 #define H_ROBOT "puma560"
 #define H_NQ PUMA560_NQ
 #define H_NP PUMA560_NP
+#define H_NTP PUMA560_NTP
 #define H_OK PUMA560_OK
 #define h_default_params puma560_default_params
 #define h_position puma560_position
@@ -22,11 +23,14 @@
 #define h_drive_constants puma560_drive_constants
 #define h_manipulability puma560_manipulability
 
-extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_line_methods;
+extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods, sfun_puma560_cascade_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_line_methods;
 #define h_plant_methods sfun_puma560_plant_methods
 #define h_pd_methods sfun_puma560_pd_methods
 #define h_pid_methods sfun_puma560_pid_methods
 #define h_ctc_methods sfun_puma560_ctc_methods
+#define h_dpid_methods sfun_puma560_dpid_methods
+#define h_ctc_task_methods sfun_puma560_ctc_task_methods
+#define h_cascade_methods sfun_puma560_cascade_methods
 #define h_traj_free_methods sfun_puma560_traj_free_methods
 #define h_traj_line_methods sfun_puma560_traj_line_methods
 

@@ -22,7 +22,7 @@
  * Output ports:
  *   0 u [PUMA560_NQ]: joint torque command (N m or N)
  *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
- * Sample time: discrete, parameter TS.
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in puma560_blocks.c / puma560_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:
@@ -158,8 +158,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
 {
     puma560_pd_params parameters;
     puma560_pd_state *pending = state_of(S, 1);
-    real_T qd[PUMA560_NQ], dqd[PUMA560_NQ], q[PUMA560_NQ], dq[PUMA560_NQ];
     real_T *u = ssGetOutputPortRealSignal(S, 0);
+    real_T qd[PUMA560_NQ], dqd[PUMA560_NQ], q[PUMA560_NQ], dq[PUMA560_NQ];
     UNUSED_ARG(tid);
     read_parameters(S, &parameters);
     read_input(S, 0, PUMA560_NQ, qd);

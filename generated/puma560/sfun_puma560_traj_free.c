@@ -25,7 +25,9 @@
  *   2 ddqd [PUMA560_NQ]: desired joint accelerations
  *   3 rd [3]: desired tool position (m)
  *   4 status [1]: 0 ok, 2 unreachable, 17 damped near a singularity, 18 bad timing
- * Sample time: discrete, parameter TS.
+ *   5 drd [3]: desired tool velocity (m/s)
+ *   6 ddrd [3]: desired tool acceleration (m/s^2)
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in puma560_blocks.c / puma560_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:
@@ -111,7 +113,7 @@ static void mdlInitializeSizes(SimStruct *S)
     ssSetInputPortDirectFeedThrough(S, 1, 1);
     ssSetInputPortWidth(S, 2, 1);
     ssSetInputPortDirectFeedThrough(S, 2, 1);
-    if (!ssSetNumOutputPorts(S, 5)) {
+    if (!ssSetNumOutputPorts(S, 7)) {
         return;
     }
     ssSetOutputPortWidth(S, 0, PUMA560_NQ);
@@ -119,6 +121,8 @@ static void mdlInitializeSizes(SimStruct *S)
     ssSetOutputPortWidth(S, 2, PUMA560_NQ);
     ssSetOutputPortWidth(S, 3, 3);
     ssSetOutputPortWidth(S, 4, 1);
+    ssSetOutputPortWidth(S, 5, 3);
+    ssSetOutputPortWidth(S, 6, 3);
     ssSetNumSampleTimes(S, 1);
     ssSetNumRWork(S, RWORK_SIZE);
     ssSetNumIWork(S, 0);
@@ -192,6 +196,22 @@ static void evaluate(SimStruct *S, block_state *st, real_T t)
         rd[i] = st->rd[i];
     }
     ssGetOutputPortRealSignal(S, 4)[0] = st->status;
+    {
+        /* task-space velocity and acceleration: J dq and J ddq + dJ dq */
+        real_T jac[6 * PUMA560_NQ], jdot[6];
+        real_T *drd = ssGetOutputPortRealSignal(S, 5), *ddrd = ssGetOutputPortRealSignal(S, 6);
+        int_T k;
+        puma560_jacobian(qd, prm(S, PRM_P), jac);
+        puma560_jacobian_dot_dq(qd, dqd, prm(S, PRM_P), jdot);
+        for (i = 0; i < 3; ++i) {
+            drd[i] = 0.0;
+            ddrd[i] = jdot[i];
+            for (k = 0; k < PUMA560_NQ; ++k) {
+                drd[i] += jac[i + 6 * k] * dqd[k];
+                ddrd[i] += jac[i + 6 * k] * ddqd[k];
+            }
+        }
+    }
 }
 
 static void mdlOutputs(SimStruct *S, int_T tid)

@@ -14,6 +14,7 @@
 #define H_ROBOT "scara"
 #define H_NQ SCARA_NQ
 #define H_NP SCARA_NP
+#define H_NTP SCARA_NTP
 #define H_OK SCARA_OK
 #define h_default_params scara_default_params
 #define h_position scara_position
@@ -22,11 +23,14 @@
 #define h_drive_constants scara_drive_constants
 #define h_manipulability scara_manipulability
 
-extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_traj_free_methods, sfun_scara_traj_line_methods;
+extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_dpid_methods, sfun_scara_ctc_task_methods, sfun_scara_cascade_methods, sfun_scara_traj_free_methods, sfun_scara_traj_line_methods;
 #define h_plant_methods sfun_scara_plant_methods
 #define h_pd_methods sfun_scara_pd_methods
 #define h_pid_methods sfun_scara_pid_methods
 #define h_ctc_methods sfun_scara_ctc_methods
+#define h_dpid_methods sfun_scara_dpid_methods
+#define h_ctc_task_methods sfun_scara_ctc_task_methods
+#define h_cascade_methods sfun_scara_cascade_methods
 #define h_traj_free_methods sfun_scara_traj_free_methods
 #define h_traj_line_methods sfun_scara_traj_line_methods
 

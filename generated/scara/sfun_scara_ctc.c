@@ -22,7 +22,7 @@
  * Output ports:
  *   0 u [SCARA_NQ]: joint torque command (N m or N)
  *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
- * Sample time: discrete, parameter TS.
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in scara_blocks.c / scara_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:

@@ -22,7 +22,7 @@
  * Output ports:
  *   0 u [SCARA_NQ]: joint torque command (N m or N)
  *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
- * Sample time: discrete, parameter TS.
+ * Sample time: discrete, parameter(s) TS.
  *
  * The algorithm lives in scara_blocks.c / scara_model.c; this file only
  * adapts it to the S-function interface. Build as a C-MEX S-function:
@@ -158,8 +158,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
 {
     scara_pd_params parameters;
     scara_pd_state *pending = state_of(S, 1);
-    real_T qd[SCARA_NQ], dqd[SCARA_NQ], q[SCARA_NQ], dq[SCARA_NQ];
     real_T *u = ssGetOutputPortRealSignal(S, 0);
+    real_T qd[SCARA_NQ], dqd[SCARA_NQ], q[SCARA_NQ], dq[SCARA_NQ];
     UNUSED_ARG(tid);
     read_parameters(S, &parameters);
     read_input(S, 0, SCARA_NQ, qd);

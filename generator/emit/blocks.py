@@ -19,6 +19,8 @@ from .kernels import c_double, versions_line
 
 #: closed-loop pole of the model-based default gains (the thesis' omega_j, IV.5.1)
 DEFAULT_OMEGA = 50.0
+#: largest damping factor of the task-space inverse (m)
+TASK_LAMBDA_MAX = 0.05
 
 
 @dataclass(frozen=True)
@@ -51,6 +53,27 @@ class BlocksPlan:
     gains_note: str
 
 
+def task_position_rows(model) -> list[int]:
+    """Rows (0..2 = x, y, z) of the position task of the task-space blocks."""
+    return [r for r in model.kin.task_rows if r < 3] or [0, 1, 2]
+
+
+def manipulability_threshold(model, samples: int = 200) -> float:
+    """Default w0 of the damped task-space inverse: 5 % of the largest
+    position manipulability found at seeded random configurations."""
+    desc = model.desc
+    rows = task_position_rows(model)
+    numeric = NumericModel(model)
+    rng = np.random.default_rng(0)
+    lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
+    upper = np.array([min(j.limits.upper, np.pi) for j in desc.joints])
+    best = 0.0
+    for _ in range(samples):
+        jac = numeric.evaluate("jacobian", q=rng.uniform(lower, upper))[rows, :]
+        best = max(best, float(np.sqrt(max(np.linalg.det(jac @ jac.T), 0.0))))
+    return float(f"{0.05 * best:.6g}")
+
+
 def _join(values: list[float]) -> str:
     return ", ".join(c_double(v) for v in values)
 
@@ -76,16 +99,8 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         i_max.append(current)
         v_max.append(voltage)
         u_max.append(k * current)
-    rows = [r for r in model.kin.task_rows if r < 3] or [0, 1, 2]
-    numeric = NumericModel(model)
-    rng = np.random.default_rng(0)
-    lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
-    upper = np.array([min(j.limits.upper, np.pi) for j in desc.joints])
-    w_values = []
-    for _ in range(200):
-        jac = numeric.evaluate("jacobian", q=rng.uniform(lower, upper))[rows, :]
-        w_values.append(float(np.sqrt(max(np.linalg.det(jac @ jac.T), 0.0))))
-    w0 = 0.05 * max(w_values)
+    rows = task_position_rows(model)
+    w0 = manipulability_threshold(model)
     return BlocksPlan(
         robot=desc.name, upper=desc.name.upper(), title=desc.title.replace("*/", "* /"), source=source,
         sha256=desc.sha256, versions=versions_line(), specialised=False,
@@ -95,7 +110,7 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         pid_kp=_join([g.kp for g in pid]), pid_ki=_join([g.ki for g in pid]), pid_kd=_join([g.kd for g in pid]),
         ctc_kp=c_double(ctc[0].kp), ctc_kd=c_double(ctc[0].kd),
         u_max=_join(u_max), i_max=_join(i_max), v_max=_join(v_max), torque_per_amp=_join(per_amp),
-        w0=c_double(float(f"{w0:.6g}")), lambda_max="0.05",
+        w0=c_double(w0), lambda_max=c_double(TASK_LAMBDA_MAX),
         closed_form=(lambda cf: cf is not None and cf.name == "enp3dof")(closed_form_for(desc)),
         gains_note=f"IV.4 and Table 4.4 with omega = {DEFAULT_OMEGA:g} rad/s; computed torque I-82 with zeta = 1",
     )

@@ -59,6 +59,8 @@ _TRAJ_OUT = (
     Port("ddqd", "NQ", "desired joint accelerations"),
     Port("rd", "3", "desired tool position (m)"),
     Port("status", "1", "0 ok, 2 unreachable, 17 damped near a singularity, 18 bad timing"),
+    Port("drd", "3", "desired tool velocity (m/s)"),
+    Port("ddrd", "3", "desired tool acceleration (m/s^2)"),
 )
 _TRAJ_IN = (
     Port("trigger", "1", "a rising edge (crossing 0.5) starts a new motion from the current desired point"),
@@ -112,6 +114,50 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         (*_CONTROLLER_INPUTS, Port("ddqd", "NQ", "desired joint accelerations")), _TORQUE_OUT, "TS",
     ),
     SFunctionBlock(
+        "dpid", "sfunction/dpid.c.jinja", "digital PID: difference equation (IV.11) or Tustin form (IV.17)",
+        (DialogParameter("KP", "NQ", "proportional gains"), DialogParameter("KI", "NQ", "integral gains"),
+         DialogParameter("KD", "NQ", "derivative gains"), DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("FORM", "1", "0: difference equation IV.11, 1: Tustin IV.17"),
+         DialogParameter("TS", "1", "the controller's own sample time (s)")),
+        (Port("qd", "NQ", "desired joint positions"), Port("q", "NQ", "measured joint positions")),
+        _TORQUE_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "ctc_task", "sfunction/ctc_task.c.jinja",
+        "computed torque in task space (I-83..I-86), damped inverse near singular configurations",
+        (DialogParameter("KP", "NTP", "servo stiffness per task row (1/s^2)"),
+         DialogParameter("KD", "NTP", "servo damping per task row (1/s)"),
+         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("P", "NP", "the controller's model parameters"),
+         DialogParameter("W0", "1", "manipulability below which the inverse is damped"),
+         DialogParameter("LAMBDA_MAX", "1", "largest damping factor"),
+         DialogParameter("KD_NULL", "1", "null-space joint damping (redundant arms), 1/s"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        (Port("rd", "3", "desired tool position (m)"), Port("drd", "3", "desired tool velocity"),
+         Port("ddrd", "3", "desired tool acceleration"), Port("q", "NQ", "measured joint positions"),
+         Port("dq", "NQ", "measured joint velocities")),
+        (Port("u", "NQ", "joint torque command (N m or N)"),
+         Port("status", "1", "0 ok, 16 saturated, 17 damped near a singular configuration")), "TS",
+    ),
+    SFunctionBlock(
+        "cascade", "sfunction/cascade.c.jinja",
+        "cascade regulation (IV.8.6, IV.8.7): outer digital PID on position, inner PI on motor current",
+        (DialogParameter("KP", "NQ", "outer proportional gains (N m/rad)"),
+         DialogParameter("KI", "NQ", "outer integral gains"), DialogParameter("KD", "NQ", "outer derivative gains"),
+         DialogParameter("GAIN", "1", "extra outer loop gain k (IV.8.7.1)"),
+         DialogParameter("KP_I", "1", "inner proportional gain (V/A); thesis 1"),
+         DialogParameter("KI_I", "1", "inner integral gain (V/(A s)); thesis 1000"),
+         DialogParameter("I_MAX", "NQ", "current limits (A)"), DialogParameter("V_MAX", "NQ", "voltage limits (V)"),
+         DialogParameter("TORQUE_PER_AMP", "NQ", "Gr Kt per joint (N m/A)"),
+         DialogParameter("FORM", "1", "outer PID form: 0 difference equation IV.11, 1 Tustin IV.17"),
+         DialogParameter("TS_OUT", "1", "outer sample time (s); thesis 1e-3"),
+         DialogParameter("TS_IN", "1", "inner sample time (s); thesis 1e-4")),
+        (Port("qd", "NQ", "desired joint positions"), Port("q", "NQ", "measured joint positions"),
+         Port("current", "NQ", "measured motor currents (A)")),
+        (Port("voltage", "NQ", "motor voltage command (V)"), Port("i_ref", "NQ", "current references (A)"),
+         Port("status", "1", "0 ok, 16 a limit engaged")), "TS_IN,TS_OUT",
+    ),
+    SFunctionBlock(
         "traj_free", "sfunction/traj_free.c.jinja",
         "free trajectory (IV.4 a): joint-space blends between the IK solutions of two tool positions",
         (DialogParameter("START", "3", "initial tool position (m)"), DialogParameter("GOAL", "3", "first goal (m)"),
@@ -147,7 +193,7 @@ class SFunctionPlan:
 
 def c_size(size: str, upper: str) -> str:
     """``NQ``/``NP`` in a size expression -> the robot's macros."""
-    return re.sub(r"\b(NQ|NP)\b", lambda m: f"{upper}_{m.group(1)}", size)
+    return re.sub(r"\b(NQ|NP|NTP)\b", lambda m: f"{upper}_{m.group(1)}", size)
 
 
 def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:

@@ -1,0 +1,242 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     planar2r: Planar 2R arm (Spong, Hutchinson, Vidyasagar 2006, Sec. 7.4)
+ * source:    robots/planar2r.yaml (sha256 9cd56f915696410b4e58114bc941f4321e0a357ee13b8e145c46e66892e1c6ea)
+ * template:  templates/sfunction/cascade.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * S-function sfun_planar2r_cascade: cascade regulation (IV.8.6, IV.8.7): outer digital PID on position, inner PI on motor current.
+ *
+ * Dialog parameters (in this order):
+ *   0 KP [PLANAR2R_NQ]: outer proportional gains (N m/rad)
+ *   1 KI [PLANAR2R_NQ]: outer integral gains
+ *   2 KD [PLANAR2R_NQ]: outer derivative gains
+ *   3 GAIN [1]: extra outer loop gain k (IV.8.7.1)
+ *   4 KP_I [1]: inner proportional gain (V/A); thesis 1
+ *   5 KI_I [1]: inner integral gain (V/(A s)); thesis 1000
+ *   6 I_MAX [PLANAR2R_NQ]: current limits (A)
+ *   7 V_MAX [PLANAR2R_NQ]: voltage limits (V)
+ *   8 TORQUE_PER_AMP [PLANAR2R_NQ]: Gr Kt per joint (N m/A)
+ *   9 TS_OUT [1]: outer sample time (s); thesis 1e-3
+ *   10 TS_IN [1]: inner sample time (s); thesis 1e-4
+ * Input ports:
+ *   0 qd [PLANAR2R_NQ]: desired joint positions
+ *   1 q [PLANAR2R_NQ]: measured joint positions
+ *   2 current [PLANAR2R_NQ]: measured motor currents (A)
+ * Output ports:
+ *   0 voltage [PLANAR2R_NQ]: motor voltage command (V)
+ *   1 i_ref [PLANAR2R_NQ]: current references (A)
+ *   2 status [1]: 0 ok, 16 a limit engaged
+ * Sample time: discrete, parameter(s) TS_IN,TS_OUT.
+ *
+ * The algorithm lives in planar2r_blocks.c / planar2r_model.c; this file only
+ * adapts it to the S-function interface. Build as a C-MEX S-function:
+ *   mex sfun_planar2r_cascade.c planar2r_blocks.c planar2r_model.c
+ * or for the robogen harness: cc -DSL_LITE -I../../sfunctions ...
+ */
+#define S_FUNCTION_NAME sfun_planar2r_cascade
+#define S_FUNCTION_LEVEL 2
+
+#ifdef SL_LITE
+#include "simstruc_lite.h"
+#else
+#include "simstruc.h"
+#endif
+#include "planar2r_blocks.h"
+
+#define NUM_PARAMS 11
+#define PRM_KP 0
+#define PRM_KI 1
+#define PRM_KD 2
+#define PRM_GAIN 3
+#define PRM_KP_I 4
+#define PRM_KI_I 5
+#define PRM_I_MAX 6
+#define PRM_V_MAX 7
+#define PRM_TORQUE_PER_AMP 8
+#define PRM_TS_OUT 9
+#define PRM_TS_IN 10
+
+#define STATE_DOUBLES ((int_T)((sizeof(planar2r_cascade_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define RWORK_SIZE (2 * STATE_DOUBLES)
+
+static const real_T *prm(SimStruct *S, int_T index)
+{
+    return mxGetPr(ssGetSFcnParam(S, index));
+}
+
+static void mdlInitializeSizes(SimStruct *S)
+{
+    ssSetNumSFcnParams(S, NUM_PARAMS);
+    if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: expected 11 parameters (KP, KI, KD, GAIN, KP_I, KI_I, I_MAX, V_MAX, TORQUE_PER_AMP, TS_OUT, TS_IN)");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KP)) != (size_t)(PLANAR2R_NQ)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter KP must have PLANAR2R_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KI)) != (size_t)(PLANAR2R_NQ)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter KI must have PLANAR2R_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KD)) != (size_t)(PLANAR2R_NQ)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter KD must have PLANAR2R_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_GAIN)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter GAIN must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KP_I)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter KP_I must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KI_I)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter KI_I must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_I_MAX)) != (size_t)(PLANAR2R_NQ)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter I_MAX must have PLANAR2R_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_V_MAX)) != (size_t)(PLANAR2R_NQ)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter V_MAX must have PLANAR2R_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TORQUE_PER_AMP)) != (size_t)(PLANAR2R_NQ)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter TORQUE_PER_AMP must have PLANAR2R_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS_OUT)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter TS_OUT must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS_IN)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_cascade: parameter TS_IN must have 1 elements");
+        return;
+    }
+    ssSetNumContStates(S, 0);
+    ssSetNumDiscStates(S, 0);
+    if (!ssSetNumInputPorts(S, 3)) {
+        return;
+    }
+    ssSetInputPortWidth(S, 0, PLANAR2R_NQ);
+    ssSetInputPortDirectFeedThrough(S, 0, 1);
+    ssSetInputPortWidth(S, 1, PLANAR2R_NQ);
+    ssSetInputPortDirectFeedThrough(S, 1, 1);
+    ssSetInputPortWidth(S, 2, PLANAR2R_NQ);
+    ssSetInputPortDirectFeedThrough(S, 2, 1);
+    if (!ssSetNumOutputPorts(S, 3)) {
+        return;
+    }
+    ssSetOutputPortWidth(S, 0, PLANAR2R_NQ);
+    ssSetOutputPortWidth(S, 1, PLANAR2R_NQ);
+    ssSetOutputPortWidth(S, 2, 1);
+    ssSetNumSampleTimes(S, 2);
+    ssSetNumRWork(S, RWORK_SIZE);
+    ssSetNumIWork(S, 0);
+    ssSetNumPWork(S, 0);
+    ssSetNumModes(S, 0);
+    ssSetNumNonsampledZCs(S, 0);
+    ssSetOptions(S, SS_OPTION_EXCEPTION_FREE_CODE);
+}
+
+static void mdlInitializeSampleTimes(SimStruct *S)
+{
+    ssSetSampleTime(S, 0, prm(S, PRM_TS_IN)[0]);
+    ssSetOffsetTime(S, 0, 0.0);
+    ssSetSampleTime(S, 1, prm(S, PRM_TS_OUT)[0]);
+    ssSetOffsetTime(S, 1, 0.0);
+}
+
+/* read input port `port` (width n) into a contiguous array */
+static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
+{
+    InputRealPtrsType u = ssGetInputPortRealSignalPtrs(S, port);
+    int_T i;
+    for (i = 0; i < n; ++i) {
+        out[i] = *u[i];
+    }
+}
+
+static planar2r_cascade_state *state_of(SimStruct *S, int_T which)
+{
+    return (planar2r_cascade_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
+}
+
+static void read_parameters(SimStruct *S, planar2r_cascade_params *out)
+{
+    int_T i;
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        out->outer.kp[i] = prm(S, PRM_KP)[i];
+        out->outer.ki[i] = prm(S, PRM_KI)[i];
+        out->outer.kd[i] = prm(S, PRM_KD)[i];
+        out->outer.u_max[i] = 0.0;
+        out->i_max[i] = prm(S, PRM_I_MAX)[i];
+        out->v_max[i] = prm(S, PRM_V_MAX)[i];
+        out->torque_per_amp[i] = prm(S, PRM_TORQUE_PER_AMP)[i];
+    }
+    out->outer.ts = prm(S, PRM_TS_OUT)[0];
+    out->outer.form = PLANAR2R_DPID_TUSTIN;
+    out->gain = prm(S, PRM_GAIN)[0];
+    out->kp_i = prm(S, PRM_KP_I)[0];
+    out->ki_i = prm(S, PRM_KI_I)[0];
+    out->ts_inner = prm(S, PRM_TS_IN)[0];
+}
+
+#define MDL_START
+static void mdlStart(SimStruct *S)
+{
+    planar2r_cascade_reset(state_of(S, 0));
+    planar2r_cascade_reset(state_of(S, 1));
+}
+
+static void mdlOutputs(SimStruct *S, int_T tid)
+{
+    planar2r_cascade_params parameters;
+    planar2r_cascade_state *pending = state_of(S, 1);
+    real_T qd[PLANAR2R_NQ], q[PLANAR2R_NQ], e[PLANAR2R_NQ], current[PLANAR2R_NQ];
+    real_T *i_ref = ssGetOutputPortRealSignal(S, 1);
+    int_T i, status = PLANAR2R_OK;
+    read_parameters(S, &parameters);
+    *pending = *state_of(S, 0);
+    if (ssIsSampleHit(S, 1, tid)) {
+        read_input(S, 0, PLANAR2R_NQ, qd);
+        read_input(S, 1, PLANAR2R_NQ, q);
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            e[i] = qd[i] - q[i];
+        }
+        status = planar2r_cascade_outer_step(&parameters, pending, e);
+    }
+    if (ssIsSampleHit(S, 0, tid)) {
+        read_input(S, 2, PLANAR2R_NQ, current);
+        if (planar2r_cascade_inner_step(&parameters, pending, current, ssGetOutputPortRealSignal(S, 0)) != PLANAR2R_OK) {
+            status = PLANAR2R_SATURATED;
+        }
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        i_ref[i] = pending->i_ref[i];
+    }
+    ssGetOutputPortRealSignal(S, 2)[0] = (real_T)status;
+}
+
+#define MDL_UPDATE
+static void mdlUpdate(SimStruct *S, int_T tid)
+{
+    UNUSED_ARG(tid);
+    *state_of(S, 0) = *state_of(S, 1);
+}
+
+static void mdlTerminate(SimStruct *S)
+{
+    UNUSED_ARG(S);
+}
+
+#ifdef MATLAB_MEX_FILE
+#include "simulink.c"    /* MEX-file interface mechanism */
+#elif defined(SL_LITE)
+#include "sl_register.h" /* robogen's fixed-step harness */
+#else
+#include "cg_sfun.h"     /* Simulink Coder generated code */
+#endif

@@ -1,0 +1,23 @@
+# Thesis IV.8.7.2, Figure 4.39: cascade regulation (outer digital PID in
+# Tustin form at 1 ms with the Table 4.4 gains, inner current PI Kp = 1,
+# Ki = 1000 at 0.1 ms), PWM at 10 kHz and 18 V, current limited to 1.5 A,
+# under a uniform 7 N m joint torque perturbation from t = 2 s.
+#
+# Finding: with the current limited to 1.5 A the drives deliver at most
+# Gr Kt 1.5 A = 65.5 * 0.0458 * 1.5 = 4.50 N m per joint (the thesis says
+# 4.72 N m), less than the 7 N m perturbation: after t = 2 s no controller
+# can hold the arm, and this run shows it drifting away. The thesis' result
+# (Fig. 4.39) implies the perturbation acts elsewhere (on the control
+# signal, Fig. 4.36) or a larger current; which one is an open question.
+name: cascade_torque_step
+title: Cascade under a 7 N m torque step at t = 2 s
+figure: Fig. 4.39
+robot: ../../robots/enp3dof.yaml
+trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [-0.4, -0.1, 1.0], duration: 3.0, delta: 0.25, sample_time: 1.0e-3}
+controller: {kind: cascade, omega: 50, sample_time: 1.0e-3, inner_sample_time: 1.0e-4, kp_i: 1.0, ki_i: 1000.0}
+drive: {mode: voltage, pwm: {frequency: 10000, voltage: 18}}
+solver: {method: ode1, step: 2.0e-6}
+duration: 3.5
+log_every: 200
+perturbations:
+  - {kind: torque, start: 2.0, value: 7.0}
