@@ -54,9 +54,10 @@ class JointGains:
 def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0) -> InertiaBound:
     """Global maximum of M_jj over the joint-limit box.
 
-    M_jj is smooth; its maximum is sought from every point of a grid (5
-    points per variable it depends on, at most 5^4 starts) plus 16 random
-    starts, each refined by bounded L-BFGS-B with the exact gradient.
+    M_jj is smooth; its maximum is sought from the best points of a grid
+    (5 points per variable up to 2 variables, 3 up to 4, 2 beyond) plus 16
+    random points: the 12 best are refined by bounded L-BFGS-B with the
+    exact gradient (the function and gradient are compiled once, with CSE).
     Revolute limits wider than one turn are cut to [-pi, pi] (M is 2 pi
     periodic in revolute angles).
     """
@@ -79,17 +80,19 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0) -> Ine
     if not variables:
         value = float(entry_num)
         return InertiaBound(joint, value, tuple(float(v) for v in q_default), ())
-    f = sp.lambdify([variables], entry_num, modules="numpy")
-    grad = sp.lambdify([variables], [sp.diff(entry_num, v) for v in variables], modules="numpy")
+    f = sp.lambdify([variables], entry_num, modules="math", cse=True)
+    grad = sp.lambdify([variables], [sp.diff(entry_num, v) for v in variables], modules="math", cse=True)
 
     def objective(x: np.ndarray) -> tuple[float, np.ndarray]:
         return -float(f(list(x))), -np.array(grad(list(x)), dtype=float)
 
     rng = np.random.default_rng(seed)
-    per_axis = 5 if len(variables) <= 4 else 3
+    per_axis = 5 if len(variables) <= 2 else (3 if len(variables) <= 4 else 2)
     grids = [np.linspace(lo, hi, per_axis) for lo, hi in bounds]
-    starts = [np.array(c) for c in itertools.islice(itertools.product(*grids), 625)]
-    starts += [np.array([rng.uniform(lo, hi) for lo, hi in bounds]) for _ in range(16)]
+    candidates = [np.array(c) for c in itertools.product(*grids)]
+    candidates += [np.array([rng.uniform(lo, hi) for lo, hi in bounds]) for _ in range(16)]
+    candidates.sort(key=lambda x: -float(f(list(x))))
+    starts = candidates[:12]
     best_x, best_v = starts[0], -np.inf
     for x0 in starts:
         res = minimize(objective, x0, jac=True, method="L-BFGS-B", bounds=bounds)

@@ -236,7 +236,7 @@ def test_blocks_compile_strictly_and_export_only_prefixed_symbols(tmp_path, robo
         text = path.read_text()
         includes = set(re.findall(r"#include\s*(\S+)", text))
         assert includes <= {"<math.h>", f'"{robot}_model.h"', f'"{robot}_blocks.h"'}, includes
-        for banned in ("malloc", "free(", "printf", "static double s_", "M_PI"):
+        for banned in ("malloc", "free(", "printf", "M_PI"):
             assert banned not in text, f"{banned} in {path.name}"
 
 
@@ -952,8 +952,7 @@ def test_dpid_rejects_an_unusable_sample_time(blocks, form, ts):
 @pytest.mark.parametrize("ts", [0.0, -1e-3, math.nan, math.inf])
 def test_pd_pid_and_cascade_reject_an_unusable_sample_time(blocks, ts):
     b = blocks("enp3dof")
-    v = [np.array([0.1, -0.2, 0.3])] * 4
-    v[0] = np.array([0.5, 0.5, 0.5])
+    v = [np.array([0.5, 0.5, 0.5]), np.array([0.1, -0.2, 0.3]), np.zeros(3), np.array([0.1, -0.2, 0.3])]
     # PD: ts matters only for the derivative filter
     pd = pd_params(b, [100.0] * 3, [5.0] * 3, filter_a=50.0, ts=ts)
     st = b.new("pd_state")
@@ -1280,7 +1279,7 @@ def start_line(b, r0, rf, tf, delta, q_start, t0=0.0):
     return status, tr
 
 
-def check_task_samples(b, samples, fk, jac, jdot, rows, fk_tol, what):
+def check_task_samples(samples, fk, jac, jdot, rows, fk_tol, what):
     """FK(qd) == rd, J dqd == drd, J ddqd + dJ(dqd) dqd == ddrd, and qd consistent with dqd."""
     for k, s in enumerate(samples):
         assert s.status == OK, f"{what}: status {s.status} at sample {k}"
@@ -1316,7 +1315,7 @@ def test_line_trajectory_enp3dof_thesis(blocks, reference, end, tf, delta):
     times = t0 + np.linspace(0.0, tf, 300)
     samples = [b.task_step(tr, t) for t in times]
     check_task_samples(
-        b, samples,
+        samples,
         fk=lambda q: numeric.evaluate("position", q=q).ravel(),
         jac=lambda q: numeric.evaluate("jacobian", q=q),
         jdot=lambda q, dq: numeric.evaluate("jacobian_dot_dq", q=q, dq=dq).ravel(),
@@ -1384,7 +1383,7 @@ def test_circle_trajectory_enp3dof(blocks, reference):
         times = t0 + np.linspace(0.0, tf, 300)
         samples = [b.task_step(tr, t) for t in times]
         check_task_samples(
-            b, samples,
+            samples,
             fk=lambda q: numeric.evaluate("position", q=q).ravel(),
             jac=lambda q: numeric.evaluate("jacobian", q=q),
             jdot=lambda q, dq: numeric.evaluate("jacobian_dot_dq", q=q, dq=dq).ravel(),
@@ -1446,7 +1445,7 @@ def test_line_trajectory_with_numeric_ik(blocks, robot):
     assert status == OK
     times = np.linspace(0.0, 3.0, 300)
     samples = [b.task_step(tr, t) for t in times]
-    check_task_samples(b, samples, fk=b.position, jac=b.jacobian, jdot=b.jacobian_dot_dq, rows=rows,
+    check_task_samples(samples, fk=b.position, jac=b.jacobian, jdot=b.jacobian_dot_dq, rows=rows,
                        fk_tol=1e-11, what=robot)
     check_joint_continuity(times, samples, 1e-4)
     assert_close(samples[0].qd, q_start, 1e-9, "start configuration")

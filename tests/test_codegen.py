@@ -92,23 +92,53 @@ def test_clang_is_available_in_ci():
 @pytest.mark.parametrize("name", NAMES)
 def test_exported_symbols_are_prefixed(tmp_path, name):
     folder = GENERATED / name
-    obj = tmp_path / "model.o"
-    subprocess.run(["gcc", *STRICT, "-c", str(folder / f"{name}_model.c"), "-I", str(folder), "-o", str(obj)],
-                   check=True)
-    symbols = subprocess.run(["nm", "-g", "--defined-only", str(obj)], capture_output=True, text=True,
-                             check=True).stdout.split()
-    exported = [s for s in symbols[2::3]]
-    assert exported, symbols
-    assert all(s.startswith(f"{name}_") for s in exported), exported
+    for source in sorted(folder.glob("*.c")):
+        if source.name.endswith("_mex.c"):
+            continue  # needs mex.h; its only export is mexFunction (tested with Octave)
+        obj = tmp_path / (source.stem + ".o")
+        subprocess.run(["gcc", *STRICT, "-DSL_LITE", "-c", str(source), "-I", str(folder),
+                        "-I", str(ROOT / "sfunctions"), "-o", str(obj)], check=True)
+        symbols = subprocess.run(["nm", "-g", "--defined-only", str(obj)], capture_output=True, text=True,
+                                 check=True).stdout.split()
+        exported = symbols[2::3]
+        assert exported, (source.name, symbols)
+        prefixes = (f"{name}_", f"sfun_{name}_")
+        assert all(s.startswith(prefixes) for s in exported), (source.name, exported)
+
+
+@pytest.mark.parametrize("compiler", compilers())
+@pytest.mark.parametrize("name", NAMES)
+def test_sfunctions_and_blocks_compile_strictly(tmp_path, name, compiler):
+    folder = GENERATED / name
+    for source in sorted(folder.glob("*.c")):
+        if source.name.endswith("_mex.c"):
+            continue
+        cmd = [compiler, *STRICT, "-O2", "-DSL_LITE", "-c", str(source), "-I", str(folder),
+               "-I", str(ROOT / "sfunctions"), "-o", str(tmp_path / "x.o")]
+        result = subprocess.run(cmd, capture_output=True, text=True)
+        assert result.returncode == 0 and result.stderr == "", (source.name, result.stderr)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_generated_files_are_self_contained(name):
-    for path in (GENERATED / name).glob("*.[ch]"):
+    allowed = {
+        f"{name}_model.h": {"<math.h>"},
+        f"{name}_model.c": {"<math.h>", f'"{name}_model.h"'},
+        f"{name}_blocks.h": {f'"{name}_model.h"'},
+        f"{name}_blocks.c": {"<math.h>", f'"{name}_blocks.h"'},
+        f"{name}_mex.c": {"<string.h>", '"mex.h"', f'"{name}_model.h"'},
+        f"{name}_harness.h": {'"simstruc_lite.h"', f'"{name}_blocks.h"'},
+    }
+    sfunction = {'"simstruc_lite.h"', '"simstruc.h"', f'"{name}_blocks.h"', '"simulink.c"', '"sl_register.h"',
+                 '"cg_sfun.h"'}
+    files = sorted((GENERATED / name).glob("*.[ch]"))
+    assert len(files) >= 10
+    for path in files:
         text = path.read_text()
-        includes = re.findall(r"#include\s*(\S+)", text)
-        assert set(includes) <= {"<math.h>", f'"{name}_model.h"'}, includes
-        for banned in ("malloc", "calloc", "realloc", "free(", "printf", "M_PI"):
+        includes = set(re.findall(r"#include\s*(\S+)", text))
+        expected = sfunction if path.name.startswith("sfun_") else allowed[path.name]
+        assert includes <= expected, (path.name, includes)
+        for banned in ("malloc", "calloc", "realloc", "free(", "printf", "M_PI", "static double *", "static int *"):
             assert banned not in text, f"{banned} in {path.name}"
 
 

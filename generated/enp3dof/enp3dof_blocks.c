@@ -8,14 +8,14 @@
 
 #include "enp3dof_blocks.h"
 
-const double enp3dof_default_pd_kp[ENP3DOF_NQ] = { 555.3412083333341, 383.4987083333333, 103.91860416666665 };
-const double enp3dof_default_pd_kd[ENP3DOF_NQ] = { 22.198632458333364, 15.32493245833333, 4.1417282916666665 };
-const double enp3dof_default_pid_kp[ENP3DOF_NQ] = { 1666.023625000002, 1150.496125, 311.7558125 };
-const double enp3dof_default_pid_ki[ENP3DOF_NQ] = { 27767.060416666704, 19174.935416666664, 5195.930208333333 };
-const double enp3dof_default_pid_kd[ENP3DOF_NQ] = { 33.30545662500004, 22.994906624999995, 6.2201003749999995 };
+const double enp3dof_default_pd_kp[ENP3DOF_NQ] = { 555.341208333, 383.498708333, 103.918604167 };
+const double enp3dof_default_pd_kd[ENP3DOF_NQ] = { 22.1986324583, 15.3249324583, 4.14172829167 };
+const double enp3dof_default_pid_kp[ENP3DOF_NQ] = { 1666.023625, 1150.496125, 311.7558125 };
+const double enp3dof_default_pid_ki[ENP3DOF_NQ] = { 27767.0604167, 19174.9354167, 5195.93020833 };
+const double enp3dof_default_pid_kd[ENP3DOF_NQ] = { 33.305456625, 22.994906625, 6.220100375 };
 const double enp3dof_default_ctc_kp = 2500.0;
 const double enp3dof_default_ctc_kd = 100.0;
-const double enp3dof_default_u_max[ENP3DOF_NQ] = { 4.4998499999999995, 4.4998499999999995, 4.4998499999999995 };
+const double enp3dof_default_u_max[ENP3DOF_NQ] = { 4.49985, 4.49985, 4.49985 };
 
 static const int enp3dof_task_rows[ENP3DOF_NTP] = { 0, 1, 2 };
 

@@ -8,11 +8,11 @@
 
 #include "planar2r_blocks.h"
 
-const double planar2r_default_pd_kp[PLANAR2R_NQ] = { 6283.333333333325, 533.3333333333335 };
-const double planar2r_default_pd_kd[PLANAR2R_NQ] = { 251.333333333333, 21.333333333333336 };
-const double planar2r_default_pid_kp[PLANAR2R_NQ] = { 18849.999999999975, 1600.0000000000002 };
-const double planar2r_default_pid_ki[PLANAR2R_NQ] = { 314166.6666666663, 26666.66666666667 };
-const double planar2r_default_pid_kd[PLANAR2R_NQ] = { 376.9999999999995, 32.00000000000001 };
+const double planar2r_default_pd_kp[PLANAR2R_NQ] = { 6283.33333333, 533.333333333 };
+const double planar2r_default_pd_kd[PLANAR2R_NQ] = { 251.333333333, 21.3333333333 };
+const double planar2r_default_pid_kp[PLANAR2R_NQ] = { 18850.0, 1600.0 };
+const double planar2r_default_pid_ki[PLANAR2R_NQ] = { 314166.666667, 26666.6666667 };
+const double planar2r_default_pid_kd[PLANAR2R_NQ] = { 377.0, 32.0 };
 const double planar2r_default_ctc_kp = 2500.0;
 const double planar2r_default_ctc_kd = 100.0;
 const double planar2r_default_u_max[PLANAR2R_NQ] = { 0.0, 0.0 };

@@ -8,11 +8,11 @@
 
 #include "scara_blocks.h"
 
-const double scara_default_pd_kp[SCARA_NQ] = { 4081.2083333333344, 536.6770833333336, 3750.0, 0.5000000000000002 };
-const double scara_default_pd_kd[SCARA_NQ] = { 163.24833333333336, 21.467083333333342, 150.0, 0.02000000000000001 };
-const double scara_default_pid_kp[SCARA_NQ] = { 12243.625000000002, 1610.031250000001, 11250.0, 1.5000000000000007 };
-const double scara_default_pid_ki[SCARA_NQ] = { 204060.41666666672, 26833.85416666668, 187500.0, 25.00000000000001 };
-const double scara_default_pid_kd[SCARA_NQ] = { 244.87250000000006, 32.20062500000002, 225.0, 0.030000000000000013 };
+const double scara_default_pd_kp[SCARA_NQ] = { 4081.20833333, 536.677083333, 3750.0, 0.5 };
+const double scara_default_pd_kd[SCARA_NQ] = { 163.248333333, 21.4670833333, 150.0, 0.02 };
+const double scara_default_pid_kp[SCARA_NQ] = { 12243.625, 1610.03125, 11250.0, 1.5 };
+const double scara_default_pid_ki[SCARA_NQ] = { 204060.416667, 26833.8541667, 187500.0, 25.0 };
+const double scara_default_pid_kd[SCARA_NQ] = { 244.8725, 32.200625, 225.0, 0.03 };
 const double scara_default_ctc_kp = 2500.0;
 const double scara_default_ctc_kd = 100.0;
 const double scara_default_u_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };

@@ -75,7 +75,10 @@ def manipulability_threshold(model, samples: int = 200) -> float:
 
 
 def _join(values: list[float]) -> str:
-    return ", ".join(c_double(v) for v in values)
+    """C literals rounded to 12 significant digits: gains come out of a
+    numeric optimisation whose last bits depend on libm, and must not make
+    the generated files differ between machines."""
+    return ", ".join(c_double(float(f"{v:.12g}")) for v in values)
 
 
 def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:

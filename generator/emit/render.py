@@ -54,6 +54,7 @@ def render_model(plan: ModelPlan) -> list[RenderedFile]:
     files = [
         RenderedFile(f"{plan.robot}_model.h", render_template("model/ROBOT_model.h.jinja", plan=plan)),
         RenderedFile(f"{plan.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),
+        RenderedFile(f"{plan.robot}_mex.c", render_template("mex/ROBOT_mex.c.jinja", plan=plan)),
     ]
     return files
 

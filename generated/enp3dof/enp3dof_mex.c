@@ -1,0 +1,240 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     enp3dof: ENP 3-DOF PUMA-type arm (Oubbati thesis, Table 3.1, Tables 4.1-4.2)
+ * source:    robots/enp3dof.yaml (sha256 e1eeddf26a971fcc42f56f39d86363fae114e2e6b1ebbd598564313a1451994f)
+ * template:  templates/mex/ROBOT_mex.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * MEX gateway to the model kernels of enp3dof: a MATLAB/Octave function
+ *
+ *   out = enp3dof_mex(quantity, inputs..., [p])
+ *
+ * with the inputs of each quantity in this order (vectors, any orientation),
+ * the parameter vector p last and optional (default: the robot file's):
+ *   tool_pose            (q, p) -> 4x4
+ *   position             (q, p) -> 3x1
+ *   jacobian             (q, p) -> 6x3
+ *   analytic_jacobian    (q, p) -> 3x3
+ *   jacobian_dot_dq      (q, dq, p) -> 6x1
+ *   jacobian_det         (q, p) -> 1x1
+ *   mass_matrix          (q, p) -> 3x3
+ *   coriolis             (q, dq, p) -> 3x1
+ *   coriolis_matrix      (q, dq, p) -> 3x3
+ *   gravity              (q, p) -> 3x1
+ *   friction             (dq, p) -> 3x1
+ *   bias                 (q, dq, p) -> 3x1
+ *   inverse_dynamics     (q, dq, ddq, p) -> 3x1
+ *   kinetic_energy       (q, dq, p) -> 1x1
+ *   potential_energy     (q, p) -> 1x1
+ *   drive_constants      (p) -> 3x6
+ *   manipulability       (q, p) -> 1x1
+ *   forward_dynamics     (q, dq, tau, p) -> NQx1 (error if M is not positive definite)
+ *   ik_numeric           (target, q0, p) -> [q, status, residual]
+ *   ik_closed_form       (target, branch, p) -> [q, status]
+ * Matrices come back column-major, as MATLAB stores them.
+ * Build: mex enp3dof_mex.c enp3dof_model.c   (Octave: mkoctfile --mex ...)
+ */
+#include <string.h>
+
+#include "mex.h"
+#include "enp3dof_model.h"
+
+static const double *vector_arg(const mxArray *a, size_t n, const char *what)
+{
+    if (!mxIsDouble(a) || mxIsComplex(a) || mxGetNumberOfElements(a) != n) {
+        mexErrMsgIdAndTxt("enp3dof:input", "%s must be a real vector of %d elements", what, (int)n);
+    }
+    return mxGetPr(a);
+}
+
+/* p: the optional last argument */
+static const double *params_arg(int nrhs, const mxArray *prhs[], int index)
+{
+    if (nrhs > index) {
+        return vector_arg(prhs[index], ENP3DOF_NP, "p");
+    }
+    return enp3dof_default_params;
+}
+
+static void expect_args(int nrhs, int needed, const char *quantity)
+{
+    if (nrhs < needed || nrhs > needed + 1) {
+        mexErrMsgIdAndTxt("enp3dof:nargin", "%s takes %d inputs (and p, optional)", quantity, needed - 1);
+    }
+}
+
+void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    char quantity[64];
+    (void)nlhs;
+    if (nrhs < 1 || !mxIsChar(prhs[0]) || mxGetString(prhs[0], quantity, sizeof quantity) != 0) {
+        mexErrMsgIdAndTxt("enp3dof:quantity", "the first argument is the quantity name");
+    }
+    if (!strcmp(quantity, "tool_pose")) {
+        double *out;
+        expect_args(nrhs, 2, "tool_pose");
+        plhs[0] = mxCreateDoubleMatrix(4, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_tool_pose(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "position")) {
+        double *out;
+        expect_args(nrhs, 2, "position");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_position(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian");
+        plhs[0] = mxCreateDoubleMatrix(6, 3, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_jacobian(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "analytic_jacobian")) {
+        double *out;
+        expect_args(nrhs, 2, "analytic_jacobian");
+        plhs[0] = mxCreateDoubleMatrix(3, 3, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_analytic_jacobian(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian_dot_dq")) {
+        double *out;
+        expect_args(nrhs, 3, "jacobian_dot_dq");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_jacobian_dot_dq(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian_det")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian_det");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_jacobian_det(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix")) {
+        double *out;
+        expect_args(nrhs, 2, "mass_matrix");
+        plhs[0] = mxCreateDoubleMatrix(3, 3, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_mass_matrix(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "coriolis")) {
+        double *out;
+        expect_args(nrhs, 3, "coriolis");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_coriolis(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "coriolis_matrix")) {
+        double *out;
+        expect_args(nrhs, 3, "coriolis_matrix");
+        plhs[0] = mxCreateDoubleMatrix(3, 3, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_coriolis_matrix(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "gravity")) {
+        double *out;
+        expect_args(nrhs, 2, "gravity");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_gravity(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "friction")) {
+        double *out;
+        expect_args(nrhs, 2, "friction");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_friction(vector_arg(prhs[1], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "bias")) {
+        double *out;
+        expect_args(nrhs, 3, "bias");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_bias(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "inverse_dynamics")) {
+        double *out;
+        expect_args(nrhs, 4, "inverse_dynamics");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_inverse_dynamics(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), vector_arg(prhs[3], ENP3DOF_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
+    if (!strcmp(quantity, "kinetic_energy")) {
+        double *out;
+        expect_args(nrhs, 3, "kinetic_energy");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_kinetic_energy(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "potential_energy")) {
+        double *out;
+        expect_args(nrhs, 2, "potential_energy");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_potential_energy(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "drive_constants")) {
+        double *out;
+        expect_args(nrhs, 1, "drive_constants");
+        plhs[0] = mxCreateDoubleMatrix(3, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_drive_constants(params_arg(nrhs, prhs, 1), out);
+        return;
+    }
+    if (!strcmp(quantity, "manipulability")) {
+        const double *q;
+        expect_args(nrhs, 2, quantity);
+        q = vector_arg(prhs[1], ENP3DOF_NQ, "q");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        enp3dof_manipulability(q, params_arg(nrhs, prhs, 2), mxGetPr(plhs[0]));
+        return;
+    }
+    if (!strcmp(quantity, "forward_dynamics")) {
+        expect_args(nrhs, 4, quantity);
+        plhs[0] = mxCreateDoubleMatrix(ENP3DOF_NQ, 1, mxREAL);
+        if (enp3dof_forward_dynamics(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"),
+                                    vector_arg(prhs[3], ENP3DOF_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                    mxGetPr(plhs[0])) != ENP3DOF_OK) {
+            mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics failed (non-finite input or M not positive definite)");
+        }
+        return;
+    }
+    if (!strcmp(quantity, "ik_numeric")) {
+        double residual;
+        int status;
+        expect_args(nrhs, 3, quantity);
+        plhs[0] = mxCreateDoubleMatrix(ENP3DOF_NQ, 1, mxREAL);
+        status = enp3dof_ik_numeric(vector_arg(prhs[1], 3, "target"), vector_arg(prhs[2], ENP3DOF_NQ, "q0"),
+                                   params_arg(nrhs, prhs, 3), 200, 1e-10, mxGetPr(plhs[0]), &residual);
+        plhs[1] = mxCreateDoubleScalar((double)status);
+        plhs[2] = mxCreateDoubleScalar(residual);
+        return;
+    }
+    if (!strcmp(quantity, "ik_closed_form")) {
+        int status;
+        expect_args(nrhs, 3, quantity);
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        status = enp3dof_ik_closed_form(vector_arg(prhs[1], 3, "target"), (int)mxGetScalar(prhs[2]),
+                                       params_arg(nrhs, prhs, 3), mxGetPr(plhs[0]));
+        plhs[1] = mxCreateDoubleScalar((double)status);
+        return;
+    }
+    mexErrMsgIdAndTxt("enp3dof:quantity", "unknown quantity '%s'", quantity);
+}

@@ -1,0 +1,230 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     scara: SCARA RRPR arm (Spong, Hutchinson, Vidyasagar 2006, Ex. 3.3.2)
+ * source:    robots/scara.yaml (sha256 ff4c192050439101e035f607c6fbe8170be36c6ae3adf7a169c78c72ff83dab9)
+ * template:  templates/mex/ROBOT_mex.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * MEX gateway to the model kernels of scara: a MATLAB/Octave function
+ *
+ *   out = scara_mex(quantity, inputs..., [p])
+ *
+ * with the inputs of each quantity in this order (vectors, any orientation),
+ * the parameter vector p last and optional (default: the robot file's):
+ *   tool_pose            (q, p) -> 4x4
+ *   position             (q, p) -> 3x1
+ *   jacobian             (q, p) -> 6x4
+ *   analytic_jacobian    (q, p) -> 3x4
+ *   jacobian_dot_dq      (q, dq, p) -> 6x1
+ *   jacobian_det         (q, p) -> 1x1
+ *   mass_matrix          (q, p) -> 4x4
+ *   coriolis             (q, dq, p) -> 4x1
+ *   coriolis_matrix      (q, dq, p) -> 4x4
+ *   gravity              (q, p) -> 4x1
+ *   friction             (dq, p) -> 4x1
+ *   bias                 (q, dq, p) -> 4x1
+ *   inverse_dynamics     (q, dq, ddq, p) -> 4x1
+ *   kinetic_energy       (q, dq, p) -> 1x1
+ *   potential_energy     (q, p) -> 1x1
+ *   drive_constants      (p) -> 4x6
+ *   manipulability       (q, p) -> 1x1
+ *   forward_dynamics     (q, dq, tau, p) -> NQx1 (error if M is not positive definite)
+ *   ik_numeric           (target, q0, p) -> [q, status, residual]
+ * Matrices come back column-major, as MATLAB stores them.
+ * Build: mex scara_mex.c scara_model.c   (Octave: mkoctfile --mex ...)
+ */
+#include <string.h>
+
+#include "mex.h"
+#include "scara_model.h"
+
+static const double *vector_arg(const mxArray *a, size_t n, const char *what)
+{
+    if (!mxIsDouble(a) || mxIsComplex(a) || mxGetNumberOfElements(a) != n) {
+        mexErrMsgIdAndTxt("scara:input", "%s must be a real vector of %d elements", what, (int)n);
+    }
+    return mxGetPr(a);
+}
+
+/* p: the optional last argument */
+static const double *params_arg(int nrhs, const mxArray *prhs[], int index)
+{
+    if (nrhs > index) {
+        return vector_arg(prhs[index], SCARA_NP, "p");
+    }
+    return scara_default_params;
+}
+
+static void expect_args(int nrhs, int needed, const char *quantity)
+{
+    if (nrhs < needed || nrhs > needed + 1) {
+        mexErrMsgIdAndTxt("scara:nargin", "%s takes %d inputs (and p, optional)", quantity, needed - 1);
+    }
+}
+
+void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    char quantity[64];
+    (void)nlhs;
+    if (nrhs < 1 || !mxIsChar(prhs[0]) || mxGetString(prhs[0], quantity, sizeof quantity) != 0) {
+        mexErrMsgIdAndTxt("scara:quantity", "the first argument is the quantity name");
+    }
+    if (!strcmp(quantity, "tool_pose")) {
+        double *out;
+        expect_args(nrhs, 2, "tool_pose");
+        plhs[0] = mxCreateDoubleMatrix(4, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_tool_pose(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "position")) {
+        double *out;
+        expect_args(nrhs, 2, "position");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_position(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian");
+        plhs[0] = mxCreateDoubleMatrix(6, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_jacobian(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "analytic_jacobian")) {
+        double *out;
+        expect_args(nrhs, 2, "analytic_jacobian");
+        plhs[0] = mxCreateDoubleMatrix(3, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_analytic_jacobian(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian_dot_dq")) {
+        double *out;
+        expect_args(nrhs, 3, "jacobian_dot_dq");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_jacobian_dot_dq(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian_det")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian_det");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_jacobian_det(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix")) {
+        double *out;
+        expect_args(nrhs, 2, "mass_matrix");
+        plhs[0] = mxCreateDoubleMatrix(4, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_mass_matrix(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "coriolis")) {
+        double *out;
+        expect_args(nrhs, 3, "coriolis");
+        plhs[0] = mxCreateDoubleMatrix(4, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_coriolis(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "coriolis_matrix")) {
+        double *out;
+        expect_args(nrhs, 3, "coriolis_matrix");
+        plhs[0] = mxCreateDoubleMatrix(4, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_coriolis_matrix(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "gravity")) {
+        double *out;
+        expect_args(nrhs, 2, "gravity");
+        plhs[0] = mxCreateDoubleMatrix(4, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_gravity(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "friction")) {
+        double *out;
+        expect_args(nrhs, 2, "friction");
+        plhs[0] = mxCreateDoubleMatrix(4, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_friction(vector_arg(prhs[1], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "bias")) {
+        double *out;
+        expect_args(nrhs, 3, "bias");
+        plhs[0] = mxCreateDoubleMatrix(4, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_bias(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "inverse_dynamics")) {
+        double *out;
+        expect_args(nrhs, 4, "inverse_dynamics");
+        plhs[0] = mxCreateDoubleMatrix(4, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_inverse_dynamics(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), vector_arg(prhs[3], SCARA_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
+    if (!strcmp(quantity, "kinetic_energy")) {
+        double *out;
+        expect_args(nrhs, 3, "kinetic_energy");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_kinetic_energy(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "potential_energy")) {
+        double *out;
+        expect_args(nrhs, 2, "potential_energy");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_potential_energy(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "drive_constants")) {
+        double *out;
+        expect_args(nrhs, 1, "drive_constants");
+        plhs[0] = mxCreateDoubleMatrix(4, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_drive_constants(params_arg(nrhs, prhs, 1), out);
+        return;
+    }
+    if (!strcmp(quantity, "manipulability")) {
+        const double *q;
+        expect_args(nrhs, 2, quantity);
+        q = vector_arg(prhs[1], SCARA_NQ, "q");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        scara_manipulability(q, params_arg(nrhs, prhs, 2), mxGetPr(plhs[0]));
+        return;
+    }
+    if (!strcmp(quantity, "forward_dynamics")) {
+        expect_args(nrhs, 4, quantity);
+        plhs[0] = mxCreateDoubleMatrix(SCARA_NQ, 1, mxREAL);
+        if (scara_forward_dynamics(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"),
+                                    vector_arg(prhs[3], SCARA_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                    mxGetPr(plhs[0])) != SCARA_OK) {
+            mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics failed (non-finite input or M not positive definite)");
+        }
+        return;
+    }
+    if (!strcmp(quantity, "ik_numeric")) {
+        double residual;
+        int status;
+        expect_args(nrhs, 3, quantity);
+        plhs[0] = mxCreateDoubleMatrix(SCARA_NQ, 1, mxREAL);
+        status = scara_ik_numeric(vector_arg(prhs[1], 3, "target"), vector_arg(prhs[2], SCARA_NQ, "q0"),
+                                   params_arg(nrhs, prhs, 3), 200, 1e-10, mxGetPr(plhs[0]), &residual);
+        plhs[1] = mxCreateDoubleScalar((double)status);
+        plhs[2] = mxCreateDoubleScalar(residual);
+        return;
+    }
+    mexErrMsgIdAndTxt("scara:quantity", "unknown quantity '%s'", quantity);
+}
