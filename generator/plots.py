@@ -73,6 +73,13 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
     ax = fig.add_subplot(projection="3d")
     ax.plot(log["rdx"], log["rdy"], log["rdz"], "--", label="desired")
     ax.plot(log["rx"], log["ry"], log["rz"], label="actual")
+    points = np.concatenate([np.stack([log["rdx"], log["rdy"], log["rdz"]]),
+                             np.stack([log["rx"], log["ry"], log["rz"]])], axis=1)
+    middle = (points.max(axis=1) + points.min(axis=1)) / 2
+    half = max(float(np.max(points.max(axis=1) - points.min(axis=1))) / 2, 0.05)
+    ax.set_xlim(middle[0] - half, middle[0] + half)
+    ax.set_ylim(middle[1] - half, middle[1] + half)
+    ax.set_zlim(middle[2] - half, middle[2] + half)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")

@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SOLVERS = {"ode1": 1, "ode2": 2, "ode4": 4}
 DRIVES = {"torque": 0, "current": 1, "voltage": 2}
 CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "cascade", "none")
-TRAJECTORIES = ("free", "line")
+TRAJECTORIES = ("free", "line", "circle", "via")
 
 
 class SimulationError(GeneratorError):
@@ -202,10 +202,42 @@ def load_scenario(path: str | Path) -> Scenario:
     lines.append(f"log_every {int(f.number(top.get('log_every', 10), 'log_every', positive=True))}")
 
     traj = f.mapping(top["trajectory"], "trajectory",
-                     {"kind", "start", "goal", "duration", "delta", "branch", "sample_time"},
-                     {"kind", "start", "goal", "duration", "delta"})
+                     {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
+                      "sweep", "times", "points"},
+                     {"kind"})
     if traj["kind"] not in TRAJECTORIES:
         raise f.fail("trajectory.kind", f"must be one of {', '.join(TRAJECTORIES)}")
+    via_lines: list[str] = []
+    if traj["kind"] == "via":
+        times = traj.get("times")
+        points = traj.get("points")
+        if not isinstance(times, list) or not 2 <= len(times) <= 16:
+            raise f.fail("trajectory.times", "a list of 2 to 16 increasing times")
+        t_values = [f.number(v, f"trajectory.times[{i}]", nonnegative=True) for i, v in enumerate(times)]
+        if any(b <= a for a, b in zip(t_values, t_values[1:])):
+            raise f.fail("trajectory.times", "times must increase")
+        if not isinstance(points, list) or len(points) != len(times):
+            raise f.fail("trajectory.points", "one joint vector per time")
+        q_points = [f.vector(v, f"trajectory.points[{i}]", n) for i, v in enumerate(points)]
+        flat = [x for qv in q_points for x in qv] + [0.0] * (16 - len(q_points)) * n
+        via_lines = [f"via_count {len(t_values)}", f"via_times {_fmt(t_values + [0.0] * (16 - len(t_values)))}",
+                     f"via_points {_fmt(flat)}"]
+        first = numeric.evaluate("position", q=q_points[0]).ravel()
+        traj = {**traj, "start": [float(v) for v in first], "goal": [float(v) for v in first],
+                "duration": t_values[-1] or 1.0, "delta": (t_values[-1] or 1.0) / 4}
+    for required in ("start", "duration", "delta"):
+        if required not in traj:
+            raise f.fail(f"trajectory.{required}", "missing required key")
+    if traj["kind"] == "circle":
+        for required in ("center", "axis", "sweep"):
+            if required not in traj:
+                raise f.fail(f"trajectory.{required}", "missing required key for a circle")
+        via_lines = [f"center {_fmt(f.vector(traj['center'], 'trajectory.center', 3))}",
+                     f"axis {_fmt(f.vector(traj['axis'], 'trajectory.axis', 3))}",
+                     f"sweep {f.number(traj['sweep'], 'trajectory.sweep')!r}"]
+        traj = {**traj, "goal": traj["start"]}
+    elif "goal" not in traj:
+        raise f.fail("trajectory.goal", "missing required key")
     start = f.vector(traj["start"], "trajectory.start", 3)
     goal = f.vector(traj["goal"], "trajectory.goal", 3)
     tf = f.number(traj["duration"], "trajectory.duration", positive=True)
@@ -215,9 +247,11 @@ def load_scenario(path: str | Path) -> Scenario:
     branch = int(f.number(traj.get("branch", -1), "trajectory.branch"))
     traj_ts = f.number(traj.get("sample_time", 1e-3), "trajectory.sample_time", positive=True)
     try:
-        q0 = _initial_configuration(desc, numeric, start, branch, p)
+        q0 = (np.array(q_points[0]) if traj["kind"] == "via"
+              else _initial_configuration(desc, numeric, start, branch, p))
     except GeneratorError as exc:
         raise f.fail("trajectory.start", str(exc)) from None
+    lines += via_lines
     dq0 = np.zeros(n)
     q_init = q0
     if "initial" in top:
@@ -366,7 +400,8 @@ def _generated_folder(desc: RobotDescription) -> Path:
 def build_harness(desc: RobotDescription) -> Path:
     """Compile the harness for a robot (cached by the hash of its sources)."""
     folder = _generated_folder(desc)
-    sources = sorted(folder.glob("*.c")) + [ROOT / "sfunctions" / "harness.c"]
+    sources = sorted(p for p in folder.glob("*.c") if not p.name.endswith("_mex.c"))
+    sources.append(ROOT / "sfunctions" / "harness.c")
     headers = sorted(folder.glob("*.h")) + sorted((ROOT / "sfunctions").glob("*.h"))
     digest = hashlib.sha256()
     for path in sources + headers:

@@ -57,6 +57,8 @@ typedef struct {
     char trajectory[32];
     double traj_ts, tf, delta;
     double start[3], goal[3];
+    double center[3], axis[3], sweep;
+    double via_count, via_times[16], via_points[16 * H_NQ];
     int branch;
     double q_start[H_NQ];
     double plant_p[H_NP];
@@ -159,6 +161,12 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "delta")) ok = read_vector(rest, &c->delta, 1);
         else if (!strcmp(key, "start")) ok = read_vector(rest, c->start, 3);
         else if (!strcmp(key, "goal")) ok = read_vector(rest, c->goal, 3);
+        else if (!strcmp(key, "center")) ok = read_vector(rest, c->center, 3);
+        else if (!strcmp(key, "axis")) ok = read_vector(rest, c->axis, 3);
+        else if (!strcmp(key, "sweep")) ok = read_vector(rest, &c->sweep, 1);
+        else if (!strcmp(key, "via_count")) ok = read_vector(rest, &c->via_count, 1);
+        else if (!strcmp(key, "via_times")) ok = read_vector(rest, c->via_times, 16);
+        else if (!strcmp(key, "via_points")) ok = read_vector(rest, c->via_points, 16 * H_NQ);
         else if (!strcmp(key, "branch")) { ok = read_vector(rest, tmp, 1); c->branch = (int)tmp[0]; }
         else if (!strcmp(key, "q_start")) ok = read_vector(rest, c->q_start, H_NQ);
         else if (!strcmp(key, "plant_p")) ok = read_vector(rest, c->plant_p, H_NP);
@@ -413,12 +421,34 @@ int main(int argc, char **argv)
         set_param(&traj, 5, c.ctrl_p, H_NP);
         set_param(&traj, 6, &traj_ts_value, 1);
         init_block(&traj, &h_traj_line_methods, 7, c.dt);
+    } else if (!strcmp(c.trajectory, "circle")) {
+        set_param(&traj, 0, c.center, 3);
+        set_param(&traj, 1, c.axis, 3);
+        set_param(&traj, 2, c.start, 3);
+        set_param(&traj, 3, &c.sweep, 1);
+        set_param(&traj, 4, &c.tf, 1);
+        set_param(&traj, 5, &c.delta, 1);
+        set_param(&traj, 6, c.q_start, H_NQ);
+        set_param(&traj, 7, c.ctrl_p, H_NP);
+        set_param(&traj, 8, &traj_ts_value, 1);
+        init_block(&traj, &h_traj_circle_methods, 9, c.dt);
+    } else if (!strcmp(c.trajectory, "via")) {
+        set_param(&traj, 0, &c.via_count, 1);
+        set_param(&traj, 1, c.via_times, 16);
+        set_param(&traj, 2, c.via_points, 16 * H_NQ);
+        set_param(&traj, 3, c.ctrl_p, H_NP);
+        set_param(&traj, 4, &traj_ts_value, 1);
+        init_block(&traj, &h_traj_via_methods, 5, c.dt);
     } else {
-        fail(2, "trajectory must be free or line");
+        fail(2, "trajectory must be free, line, circle or via");
     }
     connect(&traj, 0, &trigger);
-    connect(&traj, 1, goal);
-    connect(&traj, 2, &duration);
+    if (!strcmp(c.trajectory, "circle") || !strcmp(c.trajectory, "via")) {
+        connect(&traj, 1, &duration);
+    } else {
+        connect(&traj, 1, goal);
+        connect(&traj, 2, &duration);
+    }
 
     /* controller */
     ctrl_ts_value = c.ctrl_ts > 0.0 ? c.ctrl_ts : c.dt;

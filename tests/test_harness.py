@@ -260,3 +260,28 @@ def test_every_thesis_scenario_loads():
     for path in files:
         scenario = load_scenario(path)
         assert scenario.name == path.stem
+
+
+def test_imposed_circle_is_followed(tmp_path):
+    scenario = load_scenario(THESIS / "ctc_circle.yaml")
+    log = read_log(run_scenario(scenario, tmp_path / "circle", plots=False).log)
+    rd = np.stack([log["rdx"], log["rdy"], log["rdz"]], axis=1)
+    radius = np.linalg.norm(rd[:, :2] - np.array([0.25, 0.3]), axis=1)
+    np.testing.assert_allclose(radius, 0.1, atol=1e-12)
+    np.testing.assert_allclose(rd[:, 2], 0.8, atol=1e-12)
+    np.testing.assert_allclose(rd[-1], [0.15, 0.3, 0.8], atol=1e-9)  # half a turn
+    actual = np.stack([log["rx"], log["ry"], log["rz"]], axis=1)
+    assert np.max(np.linalg.norm(actual - rd, axis=1)) < 1e-5
+    assert int(np.max(log["traj_status"])) in (0, 17)
+
+
+def test_via_points_are_passed(tmp_path):
+    scenario = load_scenario(THESIS / "pid_via_points.yaml")
+    log = read_log(run_scenario(scenario, tmp_path / "via", plots=False).log)
+    points = [[0.88, -0.76, 1.41], [1.5, -0.5, 1.0], [2.2, -0.9, 1.2], [3.0, -1.1, 0.9]]
+    for t_k, q_k in zip([0.0, 1.0, 2.0, 3.0], points):
+        k = int(np.argmin(np.abs(log["t"] - t_k)))
+        assert log["t"][k] == pytest.approx(t_k, abs=1e-9)
+        np.testing.assert_allclose([log[f"qd{i}"][k] for i in (1, 2, 3)], q_k, atol=1e-9)
+    dqd = np.stack([log[f"dqd{i}"] for i in (1, 2, 3)], axis=1)
+    assert np.max(np.abs(np.diff(dqd, axis=0))) < 0.05  # velocity continuous through the points

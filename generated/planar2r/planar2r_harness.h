@@ -23,7 +23,7 @@
 #define h_drive_constants planar2r_drive_constants
 #define h_manipulability planar2r_manipulability
 
-extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_line_methods;
+extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_circle_methods, sfun_planar2r_traj_via_methods, sfun_planar2r_traj_line_methods;
 #define h_plant_methods sfun_planar2r_plant_methods
 #define h_pd_methods sfun_planar2r_pd_methods
 #define h_pid_methods sfun_planar2r_pid_methods
@@ -32,6 +32,8 @@ extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, s
 #define h_ctc_task_methods sfun_planar2r_ctc_task_methods
 #define h_cascade_methods sfun_planar2r_cascade_methods
 #define h_traj_free_methods sfun_planar2r_traj_free_methods
+#define h_traj_circle_methods sfun_planar2r_traj_circle_methods
+#define h_traj_via_methods sfun_planar2r_traj_via_methods
 #define h_traj_line_methods sfun_planar2r_traj_line_methods
 
 #endif

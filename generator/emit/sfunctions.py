@@ -71,6 +71,11 @@ _TIMING = (
     DialogParameter("DELTA", "1", "blend half-period (s), 4 DELTA <= TF (I.4.1)"),
 )
 
+_RESTART_IN = (
+    Port("trigger", "1", "a rising edge (crossing 0.5) restarts the motion from the current point"),
+    Port("duration", "1", "duration of the restarted motion (s); <= 0: the TF parameter"),
+)
+
 BLOCKS: tuple[SFunctionBlock, ...] = (
     SFunctionBlock(
         "plant", "sfunction/plant.c.jinja",
@@ -164,6 +169,27 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
          *_TIMING, DialogParameter("BRANCH", "1", "IK branch (closed form) or -1: nearest"),
          DialogParameter("P", "NP", "model parameters for the IK"), DialogParameter("TS", "1", "sample time (s)")),
         (_TRAJ_IN[0], Port("goal", "3", "goal of the next motion (m)"), _TRAJ_IN[1]), _TRAJ_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "traj_circle", "sfunction/traj_circle.c.jinja",
+        "imposed circular-arc trajectory: the tool turns about AXIS through CENTER by SWEEP, IK at every sample",
+        (DialogParameter("CENTER", "3", "a point on the circle's axis (m)"),
+         DialogParameter("AXIS", "3", "axis direction (right-hand rule gives the sense of SWEEP)"),
+         DialogParameter("START", "3", "start point (projected on the circle's plane)"),
+         DialogParameter("SWEEP", "1", "swept angle (rad)"), *_TIMING,
+         DialogParameter("Q_START", "NQ", "configuration at START (selects the branch)"),
+         DialogParameter("P", "NP", "model parameters for the IK"), DialogParameter("TS", "1", "sample time (s)")),
+        _RESTART_IN, _TRAJ_OUT, "TS",
+    ),
+    SFunctionBlock(
+        "traj_via", "sfunction/traj_via.c.jinja",
+        "joint-space trajectory through via points: quintic segments, continuous up to acceleration",
+        (DialogParameter("COUNT", "1", "number of via points (2..16)"),
+         DialogParameter("TIMES", "16", "times of the via points (s, increasing; the first COUNT are used)"),
+         DialogParameter("POINTS", "16*NQ", "joint positions of the via points, point after point"),
+         DialogParameter("P", "NP", "model parameters (for the task-space outputs)"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        _RESTART_IN, _TRAJ_OUT, "TS",
     ),
     SFunctionBlock(
         "traj_line", "sfunction/traj_line.c.jinja",
