@@ -47,6 +47,7 @@ check-generated: regenerate  ## fail if generated/ is not what the generator pro
 
 bench: $(STAMP)  ## benchmarks (derivation time; see benchmarks/)
 	$(PY) benchmarks/derivation.py
+	$(PY) benchmarks/harness_speed.py
 
 clean:
 	rm -rf build results .pytest_cache

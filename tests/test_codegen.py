@@ -277,10 +277,12 @@ def test_numeric_ik_in_c_converges(robots, name):
 @pytest.mark.parametrize("name", NAMES)
 def test_provenance_header(name):
     desc = load_description(ROBOTS / f"{name}.yaml")
-    for path in sorted((GENERATED / name).glob("*.[ch]")):
+    files = sorted((GENERATED / name).glob("*.[ch]"))
+    assert len(files) >= 10
+    for path in files:
         head = path.read_text().split("*/", 1)[0]
         assert f"source:    robots/{name}.yaml (sha256 {desc.sha256})" in head
-        assert "template:  templates/model/ROBOT_model." in head
+        assert re.search(r"template:  templates/(model|blocks|sfunction|mex|harness)/\S+\.jinja", head), head
         assert "generator: generator " in head and "sympy " in head
         text = path.read_text()
         assert not re.search(r"\b20\d\d-\d\d-\d\d\b|\b\d\d:\d\d:\d\d\b", text), "timestamp in output"

@@ -194,7 +194,7 @@ duration: 3.0
      "controller: {kind: pid}\nduration: 1\ndrive: {mode: torque, pwm: {frequency: 1000, voltage: 18}}\n",
      "drive.pwm", "voltage"),
     ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
-     "controller: {kind: pid, gain: 3}\nduration: 1\n", "controller.gain", "unknown key"),
+     "controller: {kind: pid, gains: 3}\nduration: 1\n", "controller.gains", "unknown key"),
     ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
      "controller: {kind: pid}\nduration: -1\n", "duration", "positive"),
     ("trajectory: {kind: free, start: [0.2, 0.4, 0.7], goal: [0.4, 0.2, 1], duration: 1, delta: 0.1}\n"
