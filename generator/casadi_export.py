@@ -1,0 +1,100 @@
+"""Hand a checked model to CasADi, for MPC and trajectory optimisation.
+
+Each quantity becomes a ``casadi.Function`` over SX symbols with the same
+ordered inputs as the C kernels (``q``, ``dq``, ``ddq``, ``tau``, ``p``).
+The SymPy expressions are translated operation by operation (no numeric
+approximation), inverse dynamics comes from one recursive Newton-Euler pass
+(the compact form), and forward dynamics solves ``M ddq = tau - bias`` with
+CasADi's linear solver rather than inverting M symbolically.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import casadi as ca
+import sympy as sp
+
+from .model import RobotModel, symbolic_quantity
+
+_FUNCTIONS = {
+    "sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "sqrt": ca.sqrt, "casadi_sign": ca.sign,
+    "casadi_fabs": ca.fabs, "atan2": ca.atan2, "asin": ca.asin, "acos": ca.acos, "atan": ca.atan,
+    "exp": ca.exp, "log": ca.log,
+}
+# the Python printer writes sign(x) and Abs(x) as branches on x, which a
+# symbolic SX cannot take: route them to CasADi's own functions instead
+_OPAQUE = {sp.sign: sp.Function("casadi_sign"), sp.Abs: sp.Function("casadi_fabs")}
+
+#: quantities exported, with their inputs
+EXPORTED = {
+    "tool_pose": ("q", "p"),
+    "position": ("q", "p"),
+    "jacobian": ("q", "p"),
+    "mass_matrix": ("q", "p"),
+    "coriolis": ("q", "dq", "p"),
+    "gravity": ("q", "p"),
+    "bias": ("q", "dq", "p"),
+    "inverse_dynamics": ("q", "dq", "ddq", "p"),
+    "forward_dynamics": ("q", "dq", "tau", "p"),
+}
+
+
+def _translate(expressions: Sequence[sp.Expr], groups: Sequence[Sequence[sp.Symbol]],
+               symbols: Sequence[ca.SX]) -> list[ca.SX]:
+    """SymPy expressions -> CasADi SX over the given symbol groups."""
+    opaque = [e.replace(sp.sign, _OPAQUE[sp.sign]).replace(sp.Abs, _OPAQUE[sp.Abs]) for e in expressions]
+    fn = sp.lambdify([tuple(g) for g in groups], opaque, modules=[_FUNCTIONS, "math"], cse=True)
+    values = fn(*[[sym[i] for i in range(sym.numel())] for sym in symbols])
+    return [ca.SX(v) if not isinstance(v, ca.SX) else v for v in values]
+
+
+def _matrix(values: list[ca.SX], rows: int, cols: int) -> ca.SX:
+    """Column-major list -> rows x cols SX (CasADi stores column-major too)."""
+    return ca.reshape(ca.vertcat(*values), rows, cols)
+
+
+def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
+    """``casadi.Function`` s of the model's kinematics and dynamics.
+
+    Args:
+        model: a model with both dynamic formulations derived (checked by
+            the caller; the generator's pipeline only exports checked ones).
+
+    Returns:
+        name -> Function, inputs named as the C kernels' arguments.
+    """
+    from .emit.kernels import newton_euler_bias, newton_euler_inverse_dynamics
+
+    desc = model.desc
+    n = desc.dof
+    sym = {
+        "q": ca.SX.sym("q", n), "dq": ca.SX.sym("dq", n), "ddq": ca.SX.sym("ddq", n),
+        "tau": ca.SX.sym("tau", n), "p": ca.SX.sym("p", len(desc.parameters)),
+    }
+    groups = {"q": model.q, "dq": model.dq, "ddq": model.ddq, "p": model.p}
+    functions: dict[str, ca.Function] = {}
+    matrices = {
+        "inverse_dynamics": newton_euler_inverse_dynamics(model),
+        "bias": newton_euler_bias(model),
+    }
+    for name, inputs in EXPORTED.items():
+        if name == "forward_dynamics":
+            continue
+        matrix = matrices.get(name)
+        if matrix is None:
+            matrix = symbolic_quantity(model, name, "newton-euler")
+        matrix = sp.Matrix(matrix)
+        rows, cols = matrix.shape
+        flat = [matrix[i, j] for j in range(cols) for i in range(rows)]
+        used = [i for i in inputs]
+        values = _translate(flat, [groups[i] for i in used], [sym[i] for i in used])
+        functions[name] = ca.Function(f"{desc.name}_{name}", [sym[i] for i in used],
+                                      [_matrix(values, rows, cols)], list(used), ["out"])
+    mass = functions["mass_matrix"](sym["q"], sym["p"])
+    bias = functions["bias"](sym["q"], sym["dq"], sym["p"])
+    ddq = ca.solve(mass, sym["tau"] - bias)
+    functions["forward_dynamics"] = ca.Function(
+        f"{desc.name}_forward_dynamics", [sym["q"], sym["dq"], sym["tau"], sym["p"]], [ddq],
+        ["q", "dq", "tau", "p"], ["out"])
+    return functions
