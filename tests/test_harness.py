@@ -285,3 +285,46 @@ def test_via_points_are_passed(tmp_path):
         np.testing.assert_allclose([log[f"qd{i}"][k] for i in (1, 2, 3)], q_k, atol=1e-9)
     dqd = np.stack([log[f"dqd{i}"] for i in (1, 2, 3)], axis=1)
     assert np.max(np.abs(np.diff(dqd, axis=0))) < 0.05  # velocity continuous through the points
+
+
+def _hold_scenario(tmp_path, name, drive, extra=""):
+    body = f"""trajectory: {{kind: free, start: {START}, goal: {START}, duration: 1.0, delta: 0.1}}
+controller: {{kind: pid, omega: 50, sample_time: 1.0e-4}}
+drive: {drive}
+solver: {{method: ode1, step: 2.0e-6}}
+duration: 0.6
+log_every: 1
+{extra}"""
+    scenario = load_scenario(scenario_file(tmp_path, name, body))
+    result = run_scenario(scenario, tmp_path / name, plots=False)
+    assert result.returncode == 0, result.message
+    return read_log(result.log)
+
+
+def test_pwm_averages_to_duty_times_rating_voltage(tmp_path):
+    """Holding the arm against gravity: the PWM voltage averaged over whole
+    carrier periods equals the continuous command (duty x 18 V)."""
+    smooth = _hold_scenario(tmp_path, "hold_smooth", "{mode: voltage}")
+    pwm = _hold_scenario(tmp_path, "hold_pwm", "{mode: voltage, pwm: {frequency: 10000, voltage: 18}}")
+    window = (pwm["t"] >= 0.4) & (pwm["t"] < 0.6)  # 2000 carrier periods
+    assert set(np.unique(np.abs(pwm["v2"][window]))) <= {0.0, 18.0}  # a switched signal
+    mean_pwm = float(np.mean(pwm["v2"][window]))
+    mean_smooth = float(np.mean(smooth["v2"][window]))
+    assert abs(mean_smooth) > 0.5  # gravity needs a real voltage on joint 2
+    assert mean_pwm == pytest.approx(mean_smooth, rel=0.02)
+    # and the arm is held as well as with the smooth voltage
+    for log in (smooth, pwm):
+        assert abs(log["qd2"][-1] - log["q2"][-1]) < 1e-3
+
+
+def test_encoder_quantisation_reaches_the_controller(tmp_path):
+    plain = _hold_scenario(tmp_path, "enc_off", "{mode: torque}")
+    coarse = _hold_scenario(tmp_path, "enc_on", "{mode: torque}", "encoder: {counts: 500, gear: 65.5}\n")
+    quantum = 2 * np.pi / (500 * 65.5)
+    # the controller acts on the quantised angle: its torque jumps by about Kp * quantum
+    jumps_plain = float(np.max(np.abs(np.diff(plain["u2"][plain["t"] > 0.3]))))
+    jumps_coarse = float(np.max(np.abs(np.diff(coarse["u2"][coarse["t"] > 0.3]))))
+    assert jumps_coarse > 10 * jumps_plain
+    assert jumps_coarse > 0.1 * quantum * 1000
+    # the hold is still within a few quanta
+    assert abs(coarse["qd2"][-1] - coarse["q2"][-1]) < 10 * quantum

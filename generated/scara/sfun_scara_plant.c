@@ -18,7 +18,7 @@
  * Output ports:
  *   0 q [SCARA_NQ]: joint positions
  *   1 dq [SCARA_NQ]: joint velocities
- *   2 current [SCARA_NQ]: motor currents (A): the state in MODE 2, the clipped command in MODE 1
+ *   2 current [SCARA_NQ]: motor currents (A): the state in MODE 2, the clipped command in MODE 1, torque / (Gr Kt) in MODE 0
  * Sample time: continuous (the solver's step).
  *
  * The algorithm lives in scara_blocks.c / scara_model.c; this file only
@@ -150,7 +150,7 @@ static void drive_torque(SimStruct *S, const real_T *x, const real_T *command, r
         di[i] = 0.0;
         if (mode == 0) {
             tau[i] = command[i];
-            current[i] = 0.0;
+            current[i] = gr * kt > 0.0 ? command[i] / (gr * kt) : 0.0;  /* the equivalent motor current */
         } else if (mode == 1) {
             real_T amps = command[i];
             if (i_max > 0.0 && amps > i_max) {

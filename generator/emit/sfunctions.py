@@ -89,7 +89,7 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
          Port("disturbance", "NQ", "external joint torque (N m), added to the drive torque", feedthrough=False)),
         (Port("q", "NQ", "joint positions", feedthrough=False),
          Port("dq", "NQ", "joint velocities", feedthrough=False),
-         Port("current", "NQ", "motor currents (A): the state in MODE 2, the clipped command in MODE 1", feedthrough=False)),
+         Port("current", "NQ", "motor currents (A): the state in MODE 2, the clipped command in MODE 1, torque / (Gr Kt) in MODE 0", feedthrough=False)),
         "continuous", "3*NQ",
     ),
     SFunctionBlock(
