@@ -719,3 +719,11 @@ def test_parameter_default_in_exponent_notation_written_as_text(tmp_path):
     path = tmp_path / "exp.yaml"
     path.write_text(text)
     assert load_description(path).parameter_defaults["I1"] == 0.125
+
+
+def test_benchmark_panda_description_loads():
+    """The 7-DOF benchmark robot (kept out of robots/ until its derivation
+    fits the CI budget) is a valid description with physical inertias."""
+    desc = load_description(ROBOTS_DIR.parent / "benchmarks" / "robots" / "panda.yaml")
+    assert desc.dof == 7 and desc.convention == "modified"
+    assert desc.joints[6].inertial.mass == pytest.approx(0.735522)
