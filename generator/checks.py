@@ -13,7 +13,8 @@ Checks:
     mass_matrix_symmetric                   M = M^T
     mass_matrix_positive_definite           Cholesky at every sample
     christoffel_reproduces_h                C dq = h
-    skew_symmetry                           dM/dt - 2C skew-symmetric
+    skew_symmetry                           dM/dt - 2C skew-symmetric (dM/dt by
+                                            complex-step differentiation)
     gravity_is_potential_gradient           g = dV/dq
     kinetic_energy_is_quadratic_form        K = dq^T M dq / 2
     tool_load_is_jacobian_transpose         NE with a tool load = J^T F
@@ -32,7 +33,6 @@ from .dynamics.chain import joint_frames
 from .dynamics.model import DynamicModel
 from .dynamics.newton_euler import inverse_dynamics_with_load, newton_euler
 from .errors import ModelCheckError
-from .kinematics import time_derivative
 from .model import RobotModel
 from .numeric import lambdify_matrix
 from .simplify import is_trig_zero
@@ -104,6 +104,36 @@ def make_samples(model: RobotModel, count: int, seed: int) -> Samples:
     )
 
 
+class _Compiled:
+    """Numeric functions of the model's matrices, compiled once per run and
+    shared by the checks (lambdify of the large expressions is the slow part)."""
+
+    def __init__(self, model: RobotModel) -> None:
+        self.model = model
+        self._cache: dict[str, object] = {}
+        self.groups = [model.q, model.dq, model.ddq, model.p]
+
+    def get(self, label: str, build: Callable[[], sp.MatrixBase | sp.Expr]):
+        if label not in self._cache:
+            self._cache[label] = lambdify_matrix(self.groups, build())
+        return self._cache[label]
+
+    def matrix(self, method: str, name: str):
+        dyn = self.model.dynamics(method)
+        return self.get(f"{method}.{name}", lambda: getattr(dyn, name))
+
+
+_COMPILED: dict[int, _Compiled] = {}
+
+
+def _compiled(model: RobotModel) -> _Compiled:
+    key = id(model)
+    if key not in _COMPILED or _COMPILED[key].model is not model:
+        _COMPILED.clear()
+        _COMPILED[key] = _Compiled(model)
+    return _COMPILED[key]
+
+
 def _relative_error(a: np.ndarray, b: np.ndarray) -> float:
     scale = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))), 1e-300)
     return float(np.max(np.abs(a - b))) / scale
@@ -143,12 +173,13 @@ def check_symbolic_equality(model: RobotModel) -> tuple[bool, str]:
 
 def check_numeric_equality(model: RobotModel, samples: Samples) -> tuple[bool, str]:
     lag, ne = model.dynamics("lagrange"), model.dynamics("newton-euler")
-    groups = [model.q, model.dq, model.ddq, model.p]
+    compiled = _compiled(model)
     pairs = _pairs(lag, ne)
     pairs["tau"] = (lag.inverse_dynamics, ne.inverse_dynamics)
     worst: dict[str, float] = {}
     for name, (a, b) in pairs.items():
-        fa, fb = lambdify_matrix(groups, a), lambdify_matrix(groups, b)
+        fa = compiled.get(f"lagrange.pair.{name}", lambda a=a: a)
+        fb = compiled.get(f"newton-euler.pair.{name}", lambda b=b: b)
         errors = [
             _relative_error(np.atleast_1d(fa(q, dq, ddq, p)), np.atleast_1d(fb(q, dq, ddq, p)))
             for q, dq, ddq, p in zip(samples.q, samples.dq, samples.ddq, samples.p_perturbed)
@@ -201,22 +232,30 @@ def check_positive_definite(model: RobotModel, samples: Samples) -> tuple[bool, 
 
 def check_christoffel(model: RobotModel, samples: Samples) -> tuple[bool, str]:
     worst = 0.0
-    for dyn in (model.dynamics("lagrange"), model.dynamics("newton-euler")):
-        lhs = sp.Matrix(dyn.C) * sp.Matrix(dyn.dq)
-        f_lhs = lambdify_matrix([model.q, model.dq, model.p], lhs)
-        f_h = lambdify_matrix([model.q, model.dq, model.p], dyn.h)
+    compiled = _compiled(model)
+    zeros = np.zeros(model.desc.dof)
+    for method in ("lagrange", "newton-euler"):
+        dyn = model.dynamics(method)
+        f_c = compiled.get(f"{method}.pair.C", lambda dyn=dyn: sp.Matrix(dyn.C))
+        f_h = compiled.get(f"{method}.pair.h", lambda dyn=dyn: sp.Matrix(dyn.h))
         for q, dq, p in zip(samples.q, samples.dq, samples.p):
-            worst = max(worst, _relative_error(f_lhs(q, dq, p), f_h(q, dq, p)))
+            lhs = f_c(q, dq, zeros, p) @ dq
+            worst = max(worst, _relative_error(lhs, f_h(q, dq, zeros, p).ravel()))
     return worst <= RELATIVE_TOLERANCE, f"worst relative error of C dq - h: {worst:.1e}"
 
 
 def check_skew(model: RobotModel, samples: Samples) -> tuple[bool, str]:
     dyn = model.dynamics("lagrange")
-    mdot = time_derivative(sp.Matrix(dyn.M), model.q, model.dq)
-    f_n = lambdify_matrix([model.q, model.dq, model.p], mdot - 2 * sp.Matrix(dyn.C))
+    compiled = _compiled(model)
+    f_m = compiled.get("lagrange.pair.M", lambda: sp.Matrix(dyn.M))
+    f_c = compiled.get("lagrange.pair.C", lambda: sp.Matrix(dyn.C))
+    zeros = np.zeros(model.desc.dof)
     worst = 0.0
+    step = 1e-30
     for q, dq, p in zip(samples.q, samples.dq, samples.p):
-        n_mat = f_n(q, dq, p)
+        # dM/dt along dq by the complex step: exact to rounding, independent of C
+        mdot = np.imag(f_m(q + 1j * step * dq, dq, zeros, p)) / step
+        n_mat = mdot - 2 * f_c(q, dq, zeros, p)
         scale = max(float(np.max(np.abs(n_mat))), 1e-300)
         worst = max(worst, float(np.max(np.abs(n_mat + n_mat.T))) / scale)
     return worst <= RELATIVE_TOLERANCE, f"worst |N + N^T| / |N| = {worst:.1e}"

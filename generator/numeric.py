@@ -36,13 +36,19 @@ def lambdify_matrix(
         if len(vectors) != len(groups):
             raise TypeError(f"expected {len(groups)} argument vectors, got {len(vectors)}")
         arrays = []
+        complex_input = False
         for group, vec in zip(groups, vectors):
-            arr = np.asarray(vec, dtype=float).reshape(-1)
+            arr = np.asarray(vec)
+            complex_input |= np.iscomplexobj(arr)
+            arr = arr.astype(complex if np.iscomplexobj(arr) else float).reshape(-1)
             if arr.size != len(group):
                 raise ValueError(f"expected a vector of {len(group)} values, got {arr.size}")
             arrays.append(arr)
         values = raw(*arrays)
-        out = np.array([float(v) for v in values], dtype=float)
+        if complex_input:  # complex-step differentiation: keep the imaginary parts
+            out = np.array([complex(v) for v in values], dtype=complex)
+        else:
+            out = np.array([float(v) for v in values], dtype=float)
         return out.reshape(shape) if shape else out[0]
 
     return evaluate

@@ -326,3 +326,34 @@ def test_gains_ctc_and_formulas(models):
         controller_gains(model, "lqr", 50.0)
     with pytest.raises(ValueError):
         controller_gains(model, "pd", -1.0)
+
+
+@pytest.mark.parametrize("name", ["planar2r", "enp3dof", "scara"])
+def test_trace_form_christoffel_equals_the_definition(models, name):
+    """C from the trace form (Lagrange) and by polarisation (Newton-Euler)
+    equal the Christoffel symbols of the first kind computed from M."""
+    from generator.dynamics.model import christoffel_matrix
+
+    model = models(name)
+    for method in ("lagrange", "newton-euler"):
+        dyn = model.dynamics(method)
+        reference = christoffel_matrix(sp.Matrix(dyn.M), model.q, model.dq)
+        for got, want in zip(dyn.C, reference):
+            assert is_trig_zero(got - want, model.q)
+
+
+def test_trace_form_christoffel_equals_the_definition_numerically_on_puma(models):
+    from generator.dynamics.model import christoffel_matrix
+    from generator.numeric import lambdify_matrix
+
+    model = models("puma560")
+    dyn = model.dynamics("newton-euler")
+    reference = lambdify_matrix([model.q, model.dq, model.p], christoffel_matrix(sp.Matrix(dyn.M), model.q, model.dq))
+    ours = [lambdify_matrix([model.q, model.dq, model.p], model.dynamics(m).C) for m in ("lagrange", "newton-euler")]
+    rng = np.random.default_rng(60)
+    p = model.desc.parameter_vector()
+    for _ in range(5):
+        q, dq = rng.uniform(-2, 2, 6), rng.uniform(-2, 2, 6)
+        ref = reference(q, dq, p)
+        for f in ours:
+            np.testing.assert_allclose(f(q, dq, p), ref, rtol=1e-11, atol=1e-11)

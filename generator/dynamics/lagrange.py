@@ -16,7 +16,10 @@ of d2T_k/dt2, by the Leibniz recursion
     W_k = W_{k-1} A_k + 2 Tdot_{k-1} dA_k dq_k + T_{k-1} d2A_k dq_k^2,
 
 which equals the double sum of I-53 exactly (a test expands I-53 literally
-for the thesis arm and compares). Only the top three rows of a derivative
+for the thesis arm and compares). The Christoffel matrix is also taken in
+trace form, C_ij = sum_k tr(V_kj H_k dT_k/dq_i^T) with V_kj the time
+derivative of dT_k/dq_j (derivation in the code), instead of
+differentiating M: a test checks it against the definition from M. Only the top three rows of a derivative
 of a homogeneous transform are non-zero, so traces are taken over them.
 """
 
@@ -28,7 +31,7 @@ from ..description import RobotDescription
 from ..kinematics import KinematicModel, acceleration_symbol, dh_transform
 from ..simplify import trig_tidy
 from .chain import pseudo_inertia
-from .model import DynamicModel, christoffel_matrix, coulomb_terms, drive_terms
+from .model import DynamicModel, coulomb_terms, drive_terms
 
 
 def _trace_product(a: sp.Matrix, h: sp.Matrix, b: sp.Matrix) -> sp.Expr:
@@ -75,14 +78,19 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
     frames = [sp.Matrix(f) for f in kin.frames]  # T_0 (base) .. T_n
     zero = sp.zeros(4, 4)
     U: list[list[sp.Matrix]] = []  # U[k][j] = dT_{k+1}/dq_{j+1}
+    V: list[list[sp.Matrix]] = []  # V[k][j] = d/dt U[k][j]
     Tdot = [zero]  # Tdot[k] for frame k (0 = base)
     W = [zero]
     for k in range(n):
+        a_dot = d_links[k] * dq[k]
         row = [U[k - 1][j] * links[k] for j in range(k)] if k > 0 else []
         row.append(frames[k] * d_links[k])
+        rate = [V[k - 1][j] * links[k] + U[k - 1][j] * a_dot for j in range(k)] if k > 0 else []
+        rate.append(Tdot[k] * d_links[k] + frames[k] * dd_links[k] * dq[k])
         U.append(row)
-        Tdot.append(Tdot[k] * links[k] + frames[k] * d_links[k] * dq[k])
-        W.append(W[k] * links[k] + 2 * Tdot[k] * d_links[k] * dq[k] + frames[k] * dd_links[k] * dq[k] ** 2)
+        V.append(rate)
+        Tdot.append(Tdot[k] * links[k] + frames[k] * a_dot)
+        W.append(W[k] * links[k] + 2 * Tdot[k] * a_dot + frames[k] * dd_links[k] * dq[k] ** 2)
 
     generators = [*desc.parameter_symbols, *dq]
     tidy = (lambda e: trig_tidy(e, generators)) if do_simplify else (lambda e: e)
@@ -110,7 +118,14 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
     for k in range(n):
         com = sp.Matrix([*desc.joints[k].inertial.com, 1])
         potential += -desc.joints[k].inertial.mass * (gravity.T * frames[k + 1] * com)[0, 0]
-    C = christoffel_matrix(M, q, dq)
+    # Christoffel matrix in trace form: with M_ij = sum_l tr(U_lj H_l U_li^T),
+    # Gamma_i,jk = 1/2 (d_k M_ij + d_j M_ik - d_i M_jk) = sum_l tr(U_ljk H_l U_li^T)
+    # (the other terms cancel pairwise), so C_ij = sum_l tr(V_lj H_l U_li^T)
+    # with V_lj = d/dt dT_l/dq_j: no derivative of M's expressions needed.
+    C = sp.zeros(n, n)
+    for i in range(n):
+        for j in range(n):
+            C[i, j] = sum((_trace_product(V[k][j], H[k], U[k][i]) for k in range(max(i, j), n)), sp.Integer(0))
     if do_simplify:
         C = C.applyfunc(tidy)
         kinetic, potential = tidy(kinetic), tidy(potential)

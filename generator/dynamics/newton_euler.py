@@ -146,7 +146,8 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
     M is rebuilt column by column from passes with unit accelerations and no
     gravity or velocity (ddq = e_j), g from a pass at rest, h from a pass
     with velocities, no acceleration and no gravity (SymPyBotics/Pinocchio
-    style), and the Christoffel matrix as C = 1/2 dh/d(dq).
+    style), and the Christoffel matrix C_ij = 1/2 dh_i/d(dq_j) by
+    polarisation of the quadratic form h (two passes per column).
 
     Args:
         desc: the robot.
@@ -185,10 +186,17 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
     for k, joint in enumerate(desc.joints):
         com_world = sp.Matrix(kin.frames[k + 1]) * sp.Matrix([*joint.inertial.com, 1])
         potential += -joint.inertial.mass * (gravity.T * com_world[:3, 0])[0, 0]
-    # h_i = sum_jk Gamma_ijk dq_j dq_k with Gamma symmetric in (j, k), hence
-    # dh_i/ddq_j = 2 sum_k Gamma_ijk dq_k = 2 C_ij: the Christoffel matrix
-    # from the compact recursive h, no derivative of M needed.
-    C = moving.tau.jacobian(sp.Matrix(dq)) / 2
+    # h_i = sum_jk Gamma_ijk dq_j dq_k = B_i(dq, dq) with B symmetric
+    # bilinear, hence C_ij = 1/2 dh_i/ddq_j = B_i(dq, e_j), and by
+    # polarisation B(x, y) = (h(x + y) - h(x - y)) / 4: two more recursive
+    # passes per column give the Christoffel matrix, no differentiation.
+    C = sp.zeros(n, n)
+    for j in range(n):
+        plus = [d + (1 if k == j else 0) for k, d in enumerate(dq)]
+        minus = [d - (1 if k == j else 0) for k, d in enumerate(dq)]
+        column = (newton_euler(frames, q, plus, zeros, no_gravity).tau
+                  - newton_euler(frames, q, minus, zeros, no_gravity).tau) / 4
+        C[:, j] = column
     if do_simplify:
         C = C.applyfunc(tidy)
         kinetic, potential = tidy(kinetic), tidy(potential)
