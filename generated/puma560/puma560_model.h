@@ -124,7 +124,7 @@ void puma560_coriolis(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], c
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 4108 (add 1788, mul 2310, div 0, calls 10)
+ *   operations: 1714 (add 643, mul 1061, div 0, calls 10)
  */
 void puma560_coriolis_matrix(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*PUMA560_NQ]);
 

@@ -329,66 +329,33 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 174 (add 63, mul 107, div 0, calls 4)
+ *   operations: 60 (add 19, mul 37, div 0, calls 4)
  */
 void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
 {
     const double x0 = cos(q[1]);
-    const double x1 = dq[0] + 1.0;
-    const double x2 = x1*x1;
-    const double x3 = sin(q[1]);
-    const double x4 = p[1]*x3;
-    const double x5 = x2*x4;
-    const double x6 = sin(q[3]);
-    const double x7 = cos(q[3]);
-    const double x8 = p[2]*(dq[1] + x1)*(dq[1] + x1);
-    const double x9 = p[1]*x0;
-    const double x10 = x2*x9;
-    const double x11 = -x10 - x8;
-    const double x12 = p[7]*(x11*x7 - x5*x6);
+    const double x1 = sin(q[1]);
+    const double x2 = p[1]*dq[0];
+    const double x3 = x1*x2;
+    const double x4 = p[5]*x3;
+    const double x5 = sin(q[3]);
+    const double x6 = cos(q[3]);
+    const double x7 = p[2]*(dq[0] + dq[1]);
+    const double x8 = x0*x2;
+    const double x9 = -x7 - x8;
+    const double x10 = p[7]*(-x3*x5 + x6*x9);
+    const double x11 = x10*x5;
+    const double x12 = p[7]*(-x3*x6 - x5*x9);
     const double x13 = x12*x6;
-    const double x14 = p[7]*(-x11*x6 - x5*x7);
-    const double x15 = x14*x7;
-    const double x16 = ((1.0/2.0))*x8;
-    const double x17 = dq[0] - 1.0;
-    const double x18 = x17*x17;
-    const double x19 = x18*x4;
-    const double x20 = p[5]*x19;
-    const double x21 = p[2]*(dq[1] + x17)*(dq[1] + x17);
-    const double x22 = x18*x9;
-    const double x23 = -x21 - x22;
-    const double x24 = p[7]*(-x19*x6 + x23*x7);
-    const double x25 = x24*x6;
-    const double x26 = p[7]*(-x19*x7 - x23*x6);
-    const double x27 = x26*x7;
-    const double x28 = ((1.0/2.0))*x21;
-    const double x29 = ((1.0/4.0))*p[1];
-    const double x30 = ((1.0/4.0))*p[2];
-    const double x31 = -(1.0/8.0)*p[1]*p[2]*p[5]*x2*x3 + ((1.0/8.0))*p[2]*x20 - (1.0/4.0)*p[2]*(p[1]*p[6]*x2*x3 - x13 - x15) + x30*(p[1]*p[6]*x18*x3 - x25 - x27);
-    const double x32 = dq[0]*dq[0];
-    const double x33 = x32*x4;
-    const double x34 = x33*x6;
-    const double x35 = x32*x9;
-    const double x36 = -x35 - x8;
-    const double x37 = p[7]*(-x34 + x36*x7);
-    const double x38 = x37*x6;
-    const double x39 = x33*x7;
-    const double x40 = p[7]*(-x36*x6 - x39);
-    const double x41 = x40*x7;
-    const double x42 = p[5]*x33 + p[6]*x33;
-    const double x43 = -x21 - x35;
-    const double x44 = p[7]*(-x34 + x43*x7);
-    const double x45 = x44*x6;
-    const double x46 = p[7]*(-x39 - x43*x6);
-    const double x47 = x46*x7;
-    const double x48 = -p[1]*p[6]*x3*x32;
-    const double x49 = -(1.0/4.0)*p[2]*(-x38 - x41 - x48) + x30*(-x45 - x47 - x48);
-    out[0] = ((1.0/4.0))*p[1]*(x0*(p[5]*x5 + p[6]*x5 - x13 - x15) + x3*(p[5]*(-x10 - x16) + p[6]*x11 + x12*x7 - x14*x6)) - x29*(x0*(p[6]*x19 + x20 - x25 - x27) + x3*(p[5]*(-x22 - x28) + p[6]*x23 + x24*x7 - x26*x6)) - x31;
-    out[1] = -x31;
+    const double x14 = ((1.0/2.0))*x7;
+    const double x15 = ((1.0/2.0))*p[2]*x4 + p[2]*(p[1]*dq[0]*p[6]*x1 - x11 - x13);
+    const double x16 = p[7]*x7;
+    out[0] = p[1]*(x0*(p[6]*x3 - x11 - x13 + x4) + x1*(p[5]*(-x14 - x8) + p[6]*x9 + x10*x6 - x12*x5)) + x15;
+    out[1] = x15;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = ((1.0/4.0))*p[1]*(x0*(-x38 - x41 + x42) + x3*(p[5]*(-x16 - x35) + p[6]*x36 + x37*x7 - x40*x6)) - x29*(x0*(x42 - x45 - x47) + x3*(p[5]*(-x28 - x35) + p[6]*x43 + x44*x7 - x46*x6)) - x49;
-    out[5] = -x49;
+    out[4] = p[1]*x1*(-p[5]*x14 - p[6]*x7 - x16*x5*x5 - x16*x6*x6);
+    out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;

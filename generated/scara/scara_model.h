@@ -131,7 +131,7 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 174 (add 63, mul 107, div 0, calls 4)
+ *   operations: 60 (add 19, mul 37, div 0, calls 4)
  */
 void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
 

@@ -140,14 +140,71 @@ def newton_euler(
     return RecursionResult(tau=tau, omega=tuple(omegas), com_velocity=tuple(com_velocities))
 
 
+def newton_euler_bilinear(
+    frames: Sequence[JointFrame], x: Sequence[sp.Expr], y: Sequence[sp.Expr]
+) -> sp.Matrix:
+    """The symmetric bilinear form B(x, y) of the velocity terms: B(dq, dq) = h.
+
+    A Newton-Euler pass without gravity and acceleration in which every
+    product of two velocities (the centripetal, Coriolis and gyroscopic terms
+    of I-56..I-60) is replaced by its symmetrised product of the velocities
+    of x and of y. Then C_ij = 1/2 dh_i/d(dq_j) = B_i(dq, e_j) is the
+    Christoffel matrix, one compact pass per column.
+    """
+
+    def sym(a1: sp.Matrix, b1: sp.Matrix, a2: sp.Matrix, b2: sp.Matrix) -> sp.Matrix:
+        return (_zero_aware_cross(a1, b1) + _zero_aware_cross(a2, b2)) / 2
+
+    n = len(frames)
+    w_x = sp.zeros(3, 1)
+    w_y = sp.zeros(3, 1)
+    dw = sp.zeros(3, 1)
+    ddp = sp.zeros(3, 1)
+    rotations, offsets, f_hat, n_hat = [], [], [], []
+    for i, frame in enumerate(frames):
+        transform = frame.pre * frame.motion
+        R, p_hat = transform[:3, :3], transform[:3, 3]
+        Rt = R.T
+        in_x, in_y = Rt * w_x, Rt * w_y
+        centripetal = sym(w_x, _zero_aware_cross(w_y, p_hat), w_y, _zero_aware_cross(w_x, p_hat))
+        base = Rt * (ddp + _zero_aware_cross(dw, p_hat) + centripetal)
+        if frame.type == "revolute":
+            new_wx, new_wy = in_x + E_Z * x[i], in_y + E_Z * y[i]
+            new_dw = Rt * dw + sym(in_x, E_Z * y[i], in_y, E_Z * x[i])
+            new_ddp = base
+        else:
+            new_wx, new_wy = in_x, in_y
+            new_dw = Rt * dw
+            new_ddp = base + 2 * sym(in_x, E_Z * y[i], in_y, E_Z * x[i])
+        w_x, w_y, dw, ddp = new_wx, new_wy, new_dw, new_ddp
+        s = frame.com
+        dds = ddp + _zero_aware_cross(dw, s) + sym(w_x, _zero_aware_cross(w_y, s), w_y, _zero_aware_cross(w_x, s))
+        f_hat.append(frame.mass * dds)
+        n_hat.append(frame.inertia * dw + sym(w_x, frame.inertia * w_y, w_y, frame.inertia * w_x))
+        rotations.append(R)
+        offsets.append(p_hat)
+    R_next, p_next = sp.eye(3), sp.zeros(3, 1)
+    force_next, moment_next = sp.zeros(3, 1), sp.zeros(3, 1)
+    out = sp.zeros(n, 1)
+    for i in reversed(range(n)):
+        transmitted = R_next * force_next
+        force = transmitted + f_hat[i]
+        moment = (R_next * moment_next + n_hat[i] + _zero_aware_cross(frames[i].com, f_hat[i])
+                  + _zero_aware_cross(p_next, transmitted))
+        out[i, 0] = moment[2, 0] if frames[i].type == "revolute" else force[2, 0]
+        force_next, moment_next = force, moment
+        R_next, p_next = rotations[i], offsets[i]
+    return out
+
+
 def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify: bool | None = None) -> DynamicModel:
     """Equations of motion by recursive Newton-Euler.
 
     M is rebuilt column by column from passes with unit accelerations and no
     gravity or velocity (ddq = e_j), g from a pass at rest, h from a pass
     with velocities, no acceleration and no gravity (SymPyBotics/Pinocchio
-    style), and the Christoffel matrix C_ij = 1/2 dh_i/d(dq_j) by
-    polarisation of the quadratic form h (two passes per column).
+    style), and the Christoffel matrix C_ij = 1/2 dh_i/d(dq_j) from one
+    bilinear pass per column (:func:`newton_euler_bilinear`).
 
     Args:
         desc: the robot.
@@ -187,16 +244,12 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
         com_world = sp.Matrix(kin.frames[k + 1]) * sp.Matrix([*joint.inertial.com, 1])
         potential += -joint.inertial.mass * (gravity.T * com_world[:3, 0])[0, 0]
     # h_i = sum_jk Gamma_ijk dq_j dq_k = B_i(dq, dq) with B symmetric
-    # bilinear, hence C_ij = 1/2 dh_i/ddq_j = B_i(dq, e_j), and by
-    # polarisation B(x, y) = (h(x + y) - h(x - y)) / 4: two more recursive
-    # passes per column give the Christoffel matrix, no differentiation.
+    # bilinear, hence C_ij = 1/2 dh_i/ddq_j = B_i(dq, e_j): one bilinear
+    # recursive pass per column, no differentiation of expressions.
     C = sp.zeros(n, n)
     for j in range(n):
-        plus = [d + (1 if k == j else 0) for k, d in enumerate(dq)]
-        minus = [d - (1 if k == j else 0) for k, d in enumerate(dq)]
-        column = (newton_euler(frames, q, plus, zeros, no_gravity).tau
-                  - newton_euler(frames, q, minus, zeros, no_gravity).tau) / 4
-        C[:, j] = column
+        unit = [sp.Integer(1) if k == j else sp.Integer(0) for k in range(n)]
+        C[:, j] = newton_euler_bilinear(frames, dq, unit)
     if do_simplify:
         C = C.applyfunc(tidy)
         kinetic, potential = tidy(kinetic), tidy(potential)
