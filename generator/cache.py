@@ -1,14 +1,16 @@
 """On-disk cache of derived symbolic models.
 
 Derivation is deterministic given the robot file's bytes and the generator
-version, so a pickle keyed by (kind, sha256 of the file, version) can be
-reused. A missing, stale or unreadable cache entry is never an error: the
+itself, so a pickle keyed by (kind, sha256 of the file, sha256 of the
+generator's Python sources, SymPy version) can be reused; editing any
+derivation code invalidates every entry. A missing, stale or unreadable cache entry is never an error: the
 model is simply derived again. Set ``ROBOGEN_CACHE`` to choose the folder
 (``off`` disables caching).
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
 import pickle
 import tempfile
@@ -25,6 +27,22 @@ T = TypeVar("T")
 _DEFAULT = Path(__file__).resolve().parent.parent / "build" / "cache"
 
 
+def _source_digest() -> str:
+    """Hash of the generator package's Python sources (computed once)."""
+    global _SOURCE_DIGEST
+    if _SOURCE_DIGEST is None:
+        digest = hashlib.sha256(__version__.encode())
+        package = Path(__file__).resolve().parent
+        for path in sorted(package.rglob("*.py")):
+            digest.update(path.relative_to(package).as_posix().encode())
+            digest.update(path.read_bytes())
+        _SOURCE_DIGEST = digest.hexdigest()[:16]
+    return _SOURCE_DIGEST
+
+
+_SOURCE_DIGEST: str | None = None
+
+
 def cache_dir() -> Path | None:
     """The cache folder, or None when caching is off."""
     setting = os.environ.get("ROBOGEN_CACHE", "")
@@ -38,7 +56,7 @@ def cached(kind: str, sha256: str, compute: Callable[[], T]) -> T:
     folder = cache_dir()
     if folder is None:
         return compute()
-    path = folder / f"{kind}-{sha256[:24]}-{__version__}-sympy{sp.__version__}.pickle"
+    path = folder / f"{kind}-{sha256[:24]}-{_source_digest()}-sympy{sp.__version__}.pickle"
     if path.is_file():
         try:
             with path.open("rb") as handle:

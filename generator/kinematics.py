@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .description import DHRow, RobotDescription
+from .simplify import grouped_trigsimp
 
 TASK_ROWS = ("x", "y", "z", "rx", "ry", "rz")
 
@@ -193,7 +194,8 @@ def derive_kinematics(
     """
     n = desc.dof
     do_simplify = (n <= 4) if simplify is None else simplify
-    tidy_fn = tidy if do_simplify else _cheap_tidy
+    generators = [*desc.parameter_symbols, *(velocity_symbol(i + 1) for i in range(n))]
+    tidy_fn = (lambda e: grouped_trigsimp(e, generators)) if do_simplify else _cheap_tidy
     q = desc.joint_symbols
     dq = tuple(velocity_symbol(i + 1) for i in range(n))
     if task_rows is not None:

@@ -58,6 +58,32 @@ def trig_tidy(expr: sp.Expr, generators: Sequence[sp.Symbol]) -> sp.Expr:
     return sp.Add(*[term * _fourier(sp.Add(*coeffs)) for term, coeffs in groups.items()])
 
 
+@lru_cache(maxsize=65536)
+def _trigsimp(expr: sp.Expr) -> sp.Expr:
+    return sp.trigsimp(expr)
+
+
+def grouped_trigsimp(expr: sp.Expr, generators: Sequence[sp.Symbol]) -> sp.Expr:
+    """``trigsimp`` applied to each trigonometric coefficient of the monomials
+    of ``generators`` separately (memoised): the compact sum-of-angles form
+    of kinematic expressions at a fraction of trigsimp's cost on the whole."""
+    expanded = sp.expand(expr)
+    if expanded == 0 or not expanded.has(sp.sin, sp.cos):
+        return expanded
+    gens = [g for g in generators if expanded.has(g)]
+    if not gens:
+        return _trigsimp(expanded)
+    try:
+        poly = sp.Poly(expanded, *gens)
+    except sp.PolynomialError:
+        return _trigsimp(expanded)
+    groups: dict[sp.Expr, list[sp.Expr]] = {}
+    for monom, coeff in poly.terms():
+        term = sp.Mul(*[g**k for g, k in zip(gens, monom)])
+        groups.setdefault(term, []).append(coeff)
+    return sp.Add(*[term * _trigsimp(sp.Add(*coeffs)) for term, coeffs in groups.items()])
+
+
 def trig_polynomial(expr: sp.Expr, angles: Sequence[sp.Symbol]) -> tuple[sp.Expr, list[sp.Symbol], list[sp.Expr]]:
     """Rewrite ``expr`` as a polynomial in s_i, c_i (sin and cos of ``angles``).
 

@@ -178,7 +178,7 @@ void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
- *   operations: 27 (add 7, mul 14, div 0, calls 6)
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
 void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ])
 {
@@ -187,25 +187,27 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
     const double x2 = p[2]*cos(q[1]);
     const double x3 = q[1] + q[2];
     const double x4 = p[3]*cos(x3);
-    const double x5 = p[3]*sin(x3);
-    const double x6 = p[2]*sin(q[1]) + x5;
-    const double x7 = -x1;
+    const double x5 = p[2]*sin(q[1]);
+    const double x6 = p[3]*sin(x3);
+    const double x7 = x0*x6;
+    const double x8 = x1*x6;
+    const double x9 = -x1;
     out[0] = -p[4]*x0 - x1*x2 - x1*x4;
     out[1] = -p[4]*x1 + x0*x2 + x0*x4;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = -x0*x6;
-    out[7] = -x1*x6;
+    out[6] = -x0*x5 - x7;
+    out[7] = -x1*x5 - x8;
     out[8] = -x2 - x4;
-    out[9] = x7;
+    out[9] = x9;
     out[10] = x0;
     out[11] = 0.0;
-    out[12] = -x0*x5;
-    out[13] = -x1*x5;
+    out[12] = -x7;
+    out[13] = -x8;
     out[14] = -x4;
-    out[15] = x7;
+    out[15] = x9;
     out[16] = x0;
     out[17] = 0.0;
 }
@@ -215,7 +217,7 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 27 (add 7, mul 14, div 0, calls 6)
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
 void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ])
 {
@@ -224,16 +226,18 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
     const double x2 = p[2]*cos(q[1]);
     const double x3 = q[1] + q[2];
     const double x4 = p[3]*cos(x3);
-    const double x5 = p[3]*sin(x3);
-    const double x6 = p[2]*sin(q[1]) + x5;
+    const double x5 = p[2]*sin(q[1]);
+    const double x6 = p[3]*sin(x3);
+    const double x7 = x0*x6;
+    const double x8 = x1*x6;
     out[0] = -p[4]*x0 - x1*x2 - x1*x4;
     out[1] = -p[4]*x1 + x0*x2 + x0*x4;
     out[2] = 0.0;
-    out[3] = -x0*x6;
-    out[4] = -x1*x6;
+    out[3] = -x0*x5 - x7;
+    out[4] = -x1*x5 - x8;
     out[5] = -x2 - x4;
-    out[6] = -x0*x5;
-    out[7] = -x1*x5;
+    out[6] = -x7;
+    out[7] = -x8;
     out[8] = -x4;
 }
 
@@ -243,37 +247,39 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 89 (add 23, mul 60, div 0, calls 6)
+ *   operations: 90 (add 24, mul 60, div 0, calls 6)
  */
 void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6])
 {
     const double x0 = sin(q[0]);
     const double x1 = dq[0]*dq[0];
     const double x2 = cos(q[0]);
-    const double x3 = x1*x2;
-    const double x4 = p[2]*cos(q[1]);
-    const double x5 = dq[1]*dq[1];
-    const double x6 = x2*x5;
-    const double x7 = sin(q[1]);
-    const double x8 = q[1] + q[2];
-    const double x9 = p[3]*cos(x8);
-    const double x10 = dq[2]*dq[2]*x9;
-    const double x11 = sin(x8);
-    const double x12 = 2.0*dq[1];
-    const double x13 = x12*x2;
-    const double x14 = x0*x4;
-    const double x15 = p[2]*x7;
-    const double x16 = dq[0]*x13;
-    const double x17 = x0*x9;
-    const double x18 = p[3]*x11;
-    const double x19 = dq[2]*x18;
-    const double x20 = dq[1] + dq[2];
-    const double x21 = dq[0]*x20;
-    out[0] = p[4]*x0*x1 + 2.0*dq[0]*dq[1]*p[2]*x0*x7 + 2.0*dq[0]*dq[1]*p[3]*x0*x11 + 2.0*dq[0]*dq[2]*p[3]*x0*x11 - dq[2]*x13*x9 - x10*x2 - x3*x4 - x3*x9 - x4*x6 - x6*x9;
-    out[1] = -p[4]*x1*x2 - 2.0*dq[0]*x19*x2 - dq[2]*x12*x17 - x0*x10 - x1*x14 - x1*x17 - x14*x5 - x15*x16 - x16*x18 - x17*x5;
-    out[2] = dq[1]*(dq[1]*(x15 + x18) + x19) + x19*x20;
-    out[3] = -x2*x21;
-    out[4] = -x0*x21;
+    const double x3 = cos(q[1]);
+    const double x4 = x2*x3;
+    const double x5 = p[2]*x1;
+    const double x6 = dq[1]*dq[1];
+    const double x7 = p[2]*x6;
+    const double x8 = sin(q[1]);
+    const double x9 = q[1] + q[2];
+    const double x10 = p[3]*cos(x9);
+    const double x11 = x10*x2;
+    const double x12 = dq[2]*dq[2];
+    const double x13 = sin(x9);
+    const double x14 = dq[1]*dq[2];
+    const double x15 = 2.0*x14;
+    const double x16 = x0*x3;
+    const double x17 = dq[0]*x2;
+    const double x18 = dq[1]*x17;
+    const double x19 = x0*x10;
+    const double x20 = p[3]*x13;
+    const double x21 = 2.0*x20;
+    const double x22 = dq[2]*x17;
+    const double x23 = dq[0]*x0;
+    out[0] = p[4]*x0*x1 + 2.0*dq[0]*dq[1]*p[2]*x0*x8 + 2.0*dq[0]*dq[1]*p[3]*x0*x13 + 2.0*dq[0]*dq[2]*p[3]*x0*x13 - x1*x11 - x11*x12 - x11*x15 - x11*x6 - x4*x5 - x4*x7;
+    out[1] = -p[4]*x1*x2 - 2.0*p[2]*x18*x8 - x1*x19 - x12*x19 - x15*x19 - x16*x5 - x16*x7 - x18*x21 - x19*x6 - x21*x22;
+    out[2] = x12*x20 + x14*x21 + x20*x6 + x7*x8;
+    out[3] = -x18 - x22;
+    out[4] = -dq[1]*x23 - dq[2]*x23;
     out[5] = 0.0;
 }
 

@@ -87,7 +87,7 @@ void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
- *   operations: 27 (add 7, mul 14, div 0, calls 6)
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
 void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ]);
 
@@ -96,7 +96,7 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 27 (add 7, mul 14, div 0, calls 6)
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
 void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ]);
 
@@ -106,7 +106,7 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 89 (add 23, mul 60, div 0, calls 6)
+ *   operations: 90 (add 24, mul 60, div 0, calls 6)
  */
 void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6]);
 
