@@ -333,7 +333,9 @@ def load_scenario(path: str | Path) -> Scenario:
               f"filter_a {f.number(ctrl.get('filter_a', 0.0), 'controller.filter_a', nonnegative=True)!r}",
               f"ctrl_ts {f.number(ctrl.get('sample_time', 1e-3), 'controller.sample_time', positive=True)!r}"]
 
-    drive = f.mapping(top.get("drive", {}), "drive", {"mode", "pwm"})
+    drive = f.mapping(top.get("drive", {}), "drive", {"mode", "pwm", "current_limit"})
+    if "current_limit" in drive:
+        lines.append(f"current_limit {f.number(drive['current_limit'], 'drive.current_limit', positive=True)!r}")
     mode = drive.get("mode", "torque")
     if mode not in DRIVES:
         raise f.fail("drive.mode", f"must be one of {', '.join(DRIVES)}")
@@ -352,7 +354,9 @@ def load_scenario(path: str | Path) -> Scenario:
     for k, item in enumerate(top.get("perturbations", []) or []):
         key = f"perturbations[{k}]"
         entry = f.mapping(item, key, {"kind", "start", "end", "joint", "value", "time", "mass"}, {"kind"})
-        if entry["kind"] == "torque":
+        if entry["kind"] in ("torque", "voltage"):
+            if entry["kind"] == "voltage" and top.get("drive", {}).get("mode") != "voltage":
+                raise f.fail(f"{key}.kind", "a voltage perturbation needs drive mode 'voltage'")
             t_on = f.number(entry.get("start", 0.0), f"{key}.start", nonnegative=True)
             t_off = f.number(entry.get("end", 1e30), f"{key}.end")
             if not t_off > t_on:
@@ -364,7 +368,8 @@ def load_scenario(path: str | Path) -> Scenario:
                 index = joint - 1
             else:
                 raise f.fail(f"{key}.joint", f"'all' or a joint number 1..{n}")
-            lines.append(f"torque_event {t_on!r} {t_off!r} {index} {f.number(entry.get('value'), f'{key}.value')!r}")
+            event = "torque_event" if entry["kind"] == "torque" else "voltage_event"
+            lines.append(f"{event} {t_on!r} {t_off!r} {index} {f.number(entry.get('value'), f'{key}.value')!r}")
         elif entry["kind"] == "payload":
             t = f.number(entry.get("time", 0.0), f"{key}.time", nonnegative=True)
             mass = f.number(entry.get("mass"), f"{key}.mass", nonnegative=True)
@@ -374,7 +379,7 @@ def load_scenario(path: str | Path) -> Scenario:
                 raise f.fail(key, str(exc)) from None
             lines += [f"param_event {t!r} {i} {v!r}" for i, v in sorted(changes.items())]
         else:
-            raise f.fail(f"{key}.kind", "must be 'torque' or 'payload'")
+            raise f.fail(f"{key}.kind", "must be 'torque', 'voltage' or 'payload'")
     return Scenario(name=top["name"], source=source, title=str(top.get("title", top["name"])),
                     figure=str(top.get("figure", "")), robot=desc, lines=tuple(lines), duration=duration,
                     step=step, controller=kind, notes=notes)

@@ -35,6 +35,7 @@ typedef struct {
     double t_on, t_off; /* the event acts for t_on <= t < t_off */
     int joint;          /* -1: every joint */
     double value;
+    int voltage;        /* 0: joint torque (N m), 1: motor voltage (V) */
 } torque_event;
 
 typedef struct {
@@ -70,6 +71,7 @@ typedef struct {
     double dpid_form;
     double ctc_w0, ctc_lambda, ctc_kd_null;
     double cascade_gain, cascade_kp_i, cascade_ki_i, cascade_ts_in;
+    double i_max_override; /* > 0: replaces the drives' current limit */
     torque_event torque[MAX_EVENTS];
     int n_torque;
     param_event params[MAX_EVENTS];
@@ -178,6 +180,7 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "dpid_form")) ok = read_vector(rest, &c->dpid_form, 1);
         else if (!strcmp(key, "ctc_task")) { ok = read_vector(rest, tmp, 3); c->ctc_w0 = tmp[0]; c->ctc_lambda = tmp[1]; c->ctc_kd_null = tmp[2]; }
         else if (!strcmp(key, "cascade")) { ok = read_vector(rest, tmp, 4); c->cascade_gain = tmp[0]; c->cascade_kp_i = tmp[1]; c->cascade_ki_i = tmp[2]; c->cascade_ts_in = tmp[3]; }
+        else if (!strcmp(key, "current_limit")) ok = read_vector(rest, &c->i_max_override, 1);
         else if (!strcmp(key, "bounds")) { ok = read_vector(rest, tmp, 2); c->max_abs_q = tmp[0]; c->max_abs_dq = tmp[1]; }
         else if (!strcmp(key, "torque_event")) {
             ok = c->n_torque < MAX_EVENTS && read_vector(rest, tmp, 4);
@@ -187,6 +190,16 @@ static void read_config(const char *path, config *c)
                 e->t_off = tmp[1];
                 e->joint = (int)tmp[2];
                 e->value = tmp[3];
+            }
+        } else if (!strcmp(key, "voltage_event")) {
+            ok = c->n_torque < MAX_EVENTS && read_vector(rest, tmp, 4);
+            if (ok) {
+                torque_event *e = &c->torque[c->n_torque++];
+                e->t_on = tmp[0];
+                e->t_off = tmp[1];
+                e->joint = (int)tmp[2];
+                e->value = tmp[3];
+                e->voltage = 1;
             }
         } else if (!strcmp(key, "param_event")) {
             ok = c->n_params < MAX_EVENTS && read_vector(rest, tmp, 3);
@@ -369,7 +382,7 @@ int main(int argc, char **argv)
     static config c;
     static block plant, ctrl, traj;
     double q_meas[H_NQ], dq_meas[H_NQ], q_prev_meas[H_NQ];
-    double command[H_NQ], disturbance[H_NQ], torque_cmd[H_NQ];
+    double command[H_NQ], disturbance[H_NQ], v_disturbance[H_NQ], torque_cmd[H_NQ];
     double trigger = 0.0, goal[3], duration = 0.0;
     double mode_value, branch_value, traj_ts_value, ctrl_ts_value, predictive_value;
     double quantum = 0.0, constants[H_NQ * 6];
@@ -383,6 +396,11 @@ int main(int argc, char **argv)
     }
     read_config(argv[1], &c);
     h_drive_constants(c.plant_p, constants);
+    if (c.i_max_override > 0.0) {
+        for (i = 0; i < H_NQ; ++i) {
+            constants[5 * H_NQ + i] = c.i_max_override;
+        }
+    }
     for (i = 0; i < 3; ++i) {
         goal[i] = c.goal[i];
     }
@@ -585,10 +603,15 @@ int main(int argc, char **argv)
         }
         for (i = 0; i < H_NQ; ++i) {
             disturbance[i] = 0.0;
+            v_disturbance[i] = 0.0;
             for (k = 0; k < c.n_torque; ++k) {
                 const torque_event *e = &c.torque[k];
                 if (t >= e->t_on && t < e->t_off && (e->joint < 0 || e->joint == i)) {
-                    disturbance[i] += e->value;
+                    if (e->voltage) {
+                        v_disturbance[i] += e->value;
+                    } else {
+                        disturbance[i] += e->value;
+                    }
                 }
             }
         }
@@ -639,6 +662,7 @@ int main(int argc, char **argv)
                         v = duty * c.pwm_voltage * (v >= 0.0 ? 1.0 : -1.0);
                     }
                 }
+                v += v_disturbance[i];  /* e.g. a supply perturbation, inside the current loop */
                 command[i] = v;
                 voltage[i] = v;
             }

@@ -328,3 +328,25 @@ def test_encoder_quantisation_reaches_the_controller(tmp_path):
     assert jumps_coarse > 0.1 * quantum * 1000
     # the hold is still within a few quanta
     assert abs(coarse["qd2"][-1] - coarse["q2"][-1]) < 10 * quantum
+
+
+def test_cascade_rejects_a_perturbation_inside_its_current_loop(tmp_path):
+    """IV.8.6: the inner current PI compensates a motor-voltage perturbation
+    before it reaches the joints; the single PID (open-loop amplifier) cannot."""
+    errors = {}
+    for kind in ("pid", "cascade"):
+        scenario = load_scenario(THESIS / f"{kind}_voltage_pulse.yaml")
+        log = read_log(run_scenario(scenario, tmp_path / kind, plots=False).log)
+        window = (log["t"] >= 1.5) & (log["t"] < 3.0)
+        errors[kind] = max(float(np.max(np.abs(log[f"qd{i}"][window] - log[f"q{i}"][window]))) for i in (1, 2, 3))
+    assert errors["cascade"] < 0.5 * errors["pid"], errors
+
+
+def test_cascade_and_pid_under_a_joint_torque_beyond_the_drive_capacity(tmp_path):
+    """The thesis' 7 N m joint perturbation exceeds Gr Kt 1.5 A = 4.5 N m:
+    with the current limit neither loop can hold the arm (a recorded finding)."""
+    scenario = load_scenario(THESIS / "cascade_torque_step.yaml")
+    log = read_log(run_scenario(scenario, tmp_path / "casc", plots=False).log)
+    assert abs(log["qd2"][-1] - log["q2"][-1]) > 0.1
+    # the current reference sits at its limit: Gr Kt 1.5 A = 4.5 N m of joint torque
+    assert float(np.max(np.abs(log["u2"][log["t"] > 2.1]))) == pytest.approx(65.5 * 0.0458 * 1.5, rel=1e-6)
