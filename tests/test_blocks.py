@@ -1221,11 +1221,11 @@ def test_cascade_outer_step_gives_clipped_current_references(blocks, gain):
     for k in range(60):
         e = rng.normal(0.0, 2e-5 if k < 30 else 2e-3, 3) / gain
         status = b.fn("cascade_outer_step")(prm, st, dvec(e))
-        _, torque = dpid_step(b, prm.outer, reference_pid, e)
+        outer_status, torque = dpid_step(b, prm.outer, reference_pid, e)
         amps = gain * torque / per_amp
         expected = np.clip(amps, -ENP_IMAX, ENP_IMAX)
         assert_close(arr(st.i_ref), expected, 1e-13, f"i_ref at {k}")
-        clipped = bool(np.any(np.abs(amps) > ENP_IMAX))
+        clipped = bool(np.any(np.abs(amps) > ENP_IMAX)) or outer_status == SATURATED
         assert status == (SATURATED if clipped else OK)
         clipped_seen += clipped
         inside_seen += not clipped

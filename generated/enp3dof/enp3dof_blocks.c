@@ -386,7 +386,7 @@ void enp3dof_cascade_defaults(enp3dof_cascade_params *prm)
         prm->outer.kp[i] = enp3dof_default_pid_kp[i];
         prm->outer.ki[i] = enp3dof_default_pid_ki[i];
         prm->outer.kd[i] = enp3dof_default_pid_kd[i];
-        prm->outer.u_max[i] = 0.0;
+        prm->outer.u_max[i] = enp3dof_drive_i_max[i] * enp3dof_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
         prm->i_max[i] = enp3dof_drive_i_max[i];
         prm->v_max[i] = enp3dof_drive_v_max[i];
         prm->torque_per_amp[i] = enp3dof_drive_torque_per_amp[i];
@@ -413,12 +413,14 @@ int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascad
 {
     double torque[ENP3DOF_NQ];
     int i, clipped = 0;
-    if (enp3dof_dpid_step(&prm->outer, &st->outer, e, torque) == ENP3DOF_BAD_TIMING) {
+    const int outer = enp3dof_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (outer == ENP3DOF_BAD_TIMING) {
         for (i = 0; i < ENP3DOF_NQ; ++i) {
             st->i_ref[i] = 0.0;
         }
         return ENP3DOF_BAD_TIMING;
     }
+    clipped = outer == ENP3DOF_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = enp3dof_clip(amps, prm->i_max[i], &clipped);

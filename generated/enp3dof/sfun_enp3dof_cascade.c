@@ -178,10 +178,16 @@ static void read_parameters(SimStruct *S, enp3dof_cascade_params *out)
         out->outer.kp[i] = prm(S, PRM_KP)[i];
         out->outer.ki[i] = prm(S, PRM_KI)[i];
         out->outer.kd[i] = prm(S, PRM_KD)[i];
-        out->outer.u_max[i] = 0.0;
         out->i_max[i] = prm(S, PRM_I_MAX)[i];
         out->v_max[i] = prm(S, PRM_V_MAX)[i];
         out->torque_per_amp[i] = prm(S, PRM_TORQUE_PER_AMP)[i];
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        /* clip the outer PID at the torque the current limit allows, so that
+           its anti-windup engages while the current reference saturates */
+        const double per_amp = out->torque_per_amp[i];
+        out->outer.u_max[i] = (per_amp > 0.0 && out->i_max[i] > 0.0 && prm(S, PRM_GAIN)[0] > 0.0)
+                                  ? out->i_max[i] * per_amp / prm(S, PRM_GAIN)[0] : 0.0;
     }
     out->outer.ts = prm(S, PRM_TS_OUT)[0];
     out->outer.form = prm(S, PRM_FORM)[0] != 0.0 ? ENP3DOF_DPID_TUSTIN : ENP3DOF_DPID_DIFFERENCE;

@@ -386,7 +386,7 @@ void planar2r_cascade_defaults(planar2r_cascade_params *prm)
         prm->outer.kp[i] = planar2r_default_pid_kp[i];
         prm->outer.ki[i] = planar2r_default_pid_ki[i];
         prm->outer.kd[i] = planar2r_default_pid_kd[i];
-        prm->outer.u_max[i] = 0.0;
+        prm->outer.u_max[i] = planar2r_drive_i_max[i] * planar2r_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
         prm->i_max[i] = planar2r_drive_i_max[i];
         prm->v_max[i] = planar2r_drive_v_max[i];
         prm->torque_per_amp[i] = planar2r_drive_torque_per_amp[i];
@@ -413,12 +413,14 @@ int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cas
 {
     double torque[PLANAR2R_NQ];
     int i, clipped = 0;
-    if (planar2r_dpid_step(&prm->outer, &st->outer, e, torque) == PLANAR2R_BAD_TIMING) {
+    const int outer = planar2r_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (outer == PLANAR2R_BAD_TIMING) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
             st->i_ref[i] = 0.0;
         }
         return PLANAR2R_BAD_TIMING;
     }
+    clipped = outer == PLANAR2R_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = planar2r_clip(amps, prm->i_max[i], &clipped);

@@ -401,7 +401,7 @@ void puma560_cascade_defaults(puma560_cascade_params *prm)
         prm->outer.kp[i] = puma560_default_pid_kp[i];
         prm->outer.ki[i] = puma560_default_pid_ki[i];
         prm->outer.kd[i] = puma560_default_pid_kd[i];
-        prm->outer.u_max[i] = 0.0;
+        prm->outer.u_max[i] = puma560_drive_i_max[i] * puma560_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
         prm->i_max[i] = puma560_drive_i_max[i];
         prm->v_max[i] = puma560_drive_v_max[i];
         prm->torque_per_amp[i] = puma560_drive_torque_per_amp[i];
@@ -428,12 +428,14 @@ int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascad
 {
     double torque[PUMA560_NQ];
     int i, clipped = 0;
-    if (puma560_dpid_step(&prm->outer, &st->outer, e, torque) == PUMA560_BAD_TIMING) {
+    const int outer = puma560_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (outer == PUMA560_BAD_TIMING) {
         for (i = 0; i < PUMA560_NQ; ++i) {
             st->i_ref[i] = 0.0;
         }
         return PUMA560_BAD_TIMING;
     }
+    clipped = outer == PUMA560_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < PUMA560_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = puma560_clip(amps, prm->i_max[i], &clipped);

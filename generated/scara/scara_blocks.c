@@ -401,7 +401,7 @@ void scara_cascade_defaults(scara_cascade_params *prm)
         prm->outer.kp[i] = scara_default_pid_kp[i];
         prm->outer.ki[i] = scara_default_pid_ki[i];
         prm->outer.kd[i] = scara_default_pid_kd[i];
-        prm->outer.u_max[i] = 0.0;
+        prm->outer.u_max[i] = scara_drive_i_max[i] * scara_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
         prm->i_max[i] = scara_drive_i_max[i];
         prm->v_max[i] = scara_drive_v_max[i];
         prm->torque_per_amp[i] = scara_drive_torque_per_amp[i];
@@ -428,12 +428,14 @@ int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_stat
 {
     double torque[SCARA_NQ];
     int i, clipped = 0;
-    if (scara_dpid_step(&prm->outer, &st->outer, e, torque) == SCARA_BAD_TIMING) {
+    const int outer = scara_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (outer == SCARA_BAD_TIMING) {
         for (i = 0; i < SCARA_NQ; ++i) {
             st->i_ref[i] = 0.0;
         }
         return SCARA_BAD_TIMING;
     }
+    clipped = outer == SCARA_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < SCARA_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = scara_clip(amps, prm->i_max[i], &clipped);
