@@ -26,14 +26,20 @@ from generator.sim import load_scenario, run_scenario  # noqa: E402
 SCENARIO = ROOT / "scenarios" / "thesis" / "pid_long_free.yaml"
 
 
+Q0 = np.array([0.8816353119, -0.7627530318, 1.4144029123])  # IK of the scenario's start
+
+
+def python_model():
+    """The thesis arm's lambdified model and the scenario's PID gains."""
+    numeric = NumericModel(derive_model(load_description(ROOT / "robots" / "enp3dof.yaml")))
+    gains = load_scenario(SCENARIO).notes["gains"]
+    return numeric, tuple(np.array(gains[k]) for k in ("kp", "ki", "kd"))
+
+
 def numpy_loop(steps: int, dt: float) -> float:
     """ode1 with the lambdified model and the same PID law, in Python."""
-    desc = load_description(ROOT / "robots" / "enp3dof.yaml")
-    numeric = NumericModel(derive_model(desc))
-    scenario = load_scenario(SCENARIO)
-    gains = scenario.notes["gains"]
-    kp, ki, kd = (np.array(gains[k]) for k in ("kp", "ki", "kd"))
-    q = np.array([0.8816353119, -0.7627530318, 1.4144029123])
+    numeric, (kp, ki, kd) = python_model()
+    q = Q0.copy()
     dq = np.zeros(3)
     integral = np.zeros(3)
     target = q + 0.1
@@ -48,12 +54,8 @@ def numpy_loop(steps: int, dt: float) -> float:
 
 
 def scipy_run(duration: float) -> float:
-    desc = load_description(ROOT / "robots" / "enp3dof.yaml")
-    numeric = NumericModel(derive_model(desc))
-    scenario = load_scenario(SCENARIO)
-    gains = scenario.notes["gains"]
-    kp, ki, kd = (np.array(gains[k]) for k in ("kp", "ki", "kd"))
-    q0 = np.array([0.8816353119, -0.7627530318, 1.4144029123])
+    numeric, (kp, ki, kd) = python_model()
+    q0 = Q0
     target = q0 + 0.1
 
     def rhs(_t, x):

@@ -118,20 +118,6 @@ class _Compiled:
             self._cache[label] = lambdify_matrix(self.groups, build())
         return self._cache[label]
 
-    def matrix(self, method: str, name: str):
-        dyn = self.model.dynamics(method)
-        return self.get(f"{method}.{name}", lambda: getattr(dyn, name))
-
-
-_COMPILED: dict[int, _Compiled] = {}
-
-
-def _compiled(model: RobotModel) -> _Compiled:
-    key = id(model)
-    if key not in _COMPILED or _COMPILED[key].model is not model:
-        _COMPILED.clear()
-        _COMPILED[key] = _Compiled(model)
-    return _COMPILED[key]
 
 
 def _relative_error(a: np.ndarray, b: np.ndarray) -> float:
@@ -171,9 +157,9 @@ def check_symbolic_equality(model: RobotModel) -> tuple[bool, str]:
     return True, "M, h, g, C, K, V: the difference simplifies to exactly zero"
 
 
-def check_numeric_equality(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_numeric_equality(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
     lag, ne = model.dynamics("lagrange"), model.dynamics("newton-euler")
-    compiled = _compiled(model)
+    compiled = compiled or _Compiled(model)
     pairs = _pairs(lag, ne)
     pairs["tau"] = (lag.inverse_dynamics, ne.inverse_dynamics)
     worst: dict[str, float] = {}
@@ -230,9 +216,9 @@ def check_positive_definite(model: RobotModel, samples: Samples) -> tuple[bool, 
     return True, f"Cholesky succeeds at every state; smallest eigenvalue {smallest:.4g}"
 
 
-def check_christoffel(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_christoffel(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
     worst = 0.0
-    compiled = _compiled(model)
+    compiled = compiled or _Compiled(model)
     zeros = np.zeros(model.desc.dof)
     for method in ("lagrange", "newton-euler"):
         dyn = model.dynamics(method)
@@ -244,9 +230,9 @@ def check_christoffel(model: RobotModel, samples: Samples) -> tuple[bool, str]:
     return worst <= RELATIVE_TOLERANCE, f"worst relative error of C dq - h: {worst:.1e}"
 
 
-def check_skew(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_skew(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
     dyn = model.dynamics("lagrange")
-    compiled = _compiled(model)
+    compiled = compiled or _Compiled(model)
     f_m = compiled.get("lagrange.pair.M", lambda: sp.Matrix(dyn.M))
     f_c = compiled.get("lagrange.pair.C", lambda: sp.Matrix(dyn.C))
     zeros = np.zeros(model.desc.dof)
@@ -330,8 +316,14 @@ def run_checks(
         ("kinetic_energy_is_quadratic_form", check_kinetic),
         ("tool_load_is_jacobian_transpose", check_tool_load),
     ]
+    # the large matrices are compiled once and shared by the checks that use them
+    compiled = _Compiled(model)
+    shared = {check_numeric_equality, check_christoffel, check_skew}
     for name, fn in checks:
-        results.append(_timed(name, lambda fn=fn: fn(model, s)))
+        if fn in shared:
+            results.append(_timed(name, lambda fn=fn: fn(model, s, compiled)))
+        else:
+            results.append(_timed(name, lambda fn=fn: fn(model, s)))
     return CheckReport(robot=model.desc.name, results=tuple(results))
 
 

@@ -24,7 +24,6 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
-import sympy as sp
 
 from . import __version__
 from .description import RobotDescription, load_description

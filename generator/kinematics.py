@@ -57,14 +57,6 @@ def _cheap_tidy(expr: sp.Expr) -> sp.Expr:
     return expr
 
 
-def tidy(expr: sp.Expr) -> sp.Expr:
-    """Readable form of a kinematic expression: trigonometric simplification
-    (products of sines and cosines folded into sums of angles)."""
-    if expr.is_number or not expr.has(sp.sin, sp.cos):
-        return sp.expand(expr)
-    return sp.trigsimp(expr)
-
-
 def _tidy_matrix(matrix: sp.Matrix, tidy_fn: Callable[[sp.Expr], sp.Expr]) -> sp.Matrix:
     return matrix.applyfunc(tidy_fn)
 

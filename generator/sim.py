@@ -189,7 +189,8 @@ def load_scenario(path: str | Path) -> Scenario:
     desc = load_description(robot_path)
     n = desc.dof
     p = desc.parameter_vector()
-    numeric = NumericModel(derive_model(desc))
+    model = derive_model(desc)
+    numeric = NumericModel(model)
     lines: list[str] = []
     duration = f.number(top["duration"], "duration", positive=True)
 
@@ -287,7 +288,7 @@ def load_scenario(path: str | Path) -> Scenario:
     notes: dict[str, Any] = {}
     if kind != "none":
         family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc"}.get(kind, "pid")
-        gains = controller_gains(derive_model(desc), family, omega, zeta)
+        gains = controller_gains(model, family, omega, zeta)
         kp = [g.kp for g in gains]
         ki = [g.ki for g in gains]
         kd = [g.kd for g in gains]
@@ -319,7 +320,6 @@ def load_scenario(path: str | Path) -> Scenario:
     if kind == "ctc_task":
         from .emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
 
-        model = derive_model(desc)
         lines.append(f"ctc_task {manipulability_threshold(model)!r} {TASK_LAMBDA_MAX!r} {gains[0].kd!r}")
     if kind == "cascade":
         if top.get("drive", {}).get("mode") != "voltage":

@@ -19,7 +19,7 @@ Two tools exploit that structure:
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
 
 import sympy as sp
@@ -33,6 +33,28 @@ def _fourier(expr: sp.Expr) -> sp.Expr:
     return sp.expand(TR8(sp.expand(expr)))
 
 
+def _by_monomial(
+    expr: sp.Expr, generators: Sequence[sp.Symbol], simplify: Callable[[sp.Expr], sp.Expr]
+) -> sp.Expr:
+    """Group ``expr`` by monomials of ``generators`` and apply ``simplify``
+    to each (small, trigonometric) coefficient on its own."""
+    expanded = sp.expand(expr)
+    if expanded == 0 or not expanded.has(sp.sin, sp.cos):
+        return expanded
+    gens = [g for g in generators if expanded.has(g)]
+    if not gens:
+        return simplify(expanded)
+    try:
+        poly = sp.Poly(expanded, *gens)
+    except sp.PolynomialError:
+        return simplify(expanded)
+    groups: dict[sp.Expr, list[sp.Expr]] = {}
+    for monom, coeff in poly.terms():
+        term = sp.Mul(*[g**k for g, k in zip(gens, monom)])
+        groups.setdefault(term, []).append(coeff)
+    return sp.Add(*[term * simplify(sp.Add(*coeffs)) for term, coeffs in groups.items()])
+
+
 def trig_tidy(expr: sp.Expr, generators: Sequence[sp.Symbol]) -> sp.Expr:
     """Readable form: group by monomials of ``generators`` (parameters and
     joint rates), Fourier form of each trigonometric coefficient.
@@ -41,21 +63,7 @@ def trig_tidy(expr: sp.Expr, generators: Sequence[sp.Symbol]) -> sp.Expr:
         expr: the expression.
         generators: symbols the expression is polynomial in.
     """
-    expanded = sp.expand(expr)
-    if expanded == 0 or not expanded.has(sp.sin, sp.cos):
-        return expanded
-    gens = [g for g in generators if expanded.has(g)]
-    if not gens:
-        return _fourier(expanded)
-    try:
-        poly = sp.Poly(expanded, *gens)
-    except sp.PolynomialError:
-        return _fourier(expanded)
-    groups: dict[sp.Expr, list[sp.Expr]] = {}
-    for monom, coeff in poly.terms():
-        term = sp.Mul(*[g**k for g, k in zip(gens, monom)])
-        groups.setdefault(term, []).append(coeff)
-    return sp.Add(*[term * _fourier(sp.Add(*coeffs)) for term, coeffs in groups.items()])
+    return _by_monomial(expr, generators, _fourier)
 
 
 @lru_cache(maxsize=65536)
@@ -67,21 +75,7 @@ def grouped_trigsimp(expr: sp.Expr, generators: Sequence[sp.Symbol]) -> sp.Expr:
     """``trigsimp`` applied to each trigonometric coefficient of the monomials
     of ``generators`` separately (memoised): the compact sum-of-angles form
     of kinematic expressions at a fraction of trigsimp's cost on the whole."""
-    expanded = sp.expand(expr)
-    if expanded == 0 or not expanded.has(sp.sin, sp.cos):
-        return expanded
-    gens = [g for g in generators if expanded.has(g)]
-    if not gens:
-        return _trigsimp(expanded)
-    try:
-        poly = sp.Poly(expanded, *gens)
-    except sp.PolynomialError:
-        return _trigsimp(expanded)
-    groups: dict[sp.Expr, list[sp.Expr]] = {}
-    for monom, coeff in poly.terms():
-        term = sp.Mul(*[g**k for g, k in zip(gens, monom)])
-        groups.setdefault(term, []).append(coeff)
-    return sp.Add(*[term * _trigsimp(sp.Add(*coeffs)) for term, coeffs in groups.items()])
+    return _by_monomial(expr, generators, _trigsimp)
 
 
 def trig_polynomial(expr: sp.Expr, angles: Sequence[sp.Symbol]) -> tuple[sp.Expr, list[sp.Symbol], list[sp.Expr]]:

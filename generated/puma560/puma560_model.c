@@ -1779,7 +1779,7 @@ void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 55 (add 17, mul 31, div 0, calls 7)
+ *   operations: 48 (add 13, mul 28, div 0, calls 7)
  */
 void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[1])
 {
@@ -1787,14 +1787,13 @@ void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560
     const double x1 = cos(q[1]);
     const double x2 = p[2]*x0;
     const double x3 = sin(q[2]);
-    const double x4 = x0*x3;
-    const double x5 = cos(q[2]);
-    const double x6 = x1*x5;
-    const double x7 = x4 - x6;
-    const double x8 = p[4]*x7;
-    const double x9 = -x0*x5 - x1*x3;
-    const double x10 = -p[3]*x9 + x2 + x8;
-    out[0] = p[10]*p[5]*(-(17.0/250.0)*x0 - (3.0/500.0)*x1) + p[10]*p[6]*(((7.0/100.0))*x1*x5 - x2 - (7.0/100.0)*x4) + p[10]*p[7]*(((19.0/1000.0))*x0*x3 - x10 - (19.0/1000.0)*x6) - p[10]*p[8]*x10 + p[10]*p[9]*(p[3]*x9 - x2 - (4.0/125.0)*x7*cos(q[4]) - x8 + ((4.0/125.0))*x9*sin(q[4])*cos(q[3]));
+    const double x4 = cos(q[2]);
+    const double x5 = x0*x3 - x1*x4;
+    const double x6 = -x0*x4 - x1*x3;
+    const double x7 = p[3]*x6 - p[4]*x5 - x2;
+    const double x8 = -x5;
+    const double x9 = p[10]*x7;
+    out[0] = p[10]*p[8]*x7 - p[5]*(((17.0/250.0))*p[10]*x0 + ((3.0/500.0))*p[10]*x1) - p[6]*(p[10]*x2 + ((7.0/100.0))*p[10]*x5) - p[7]*(((19.0/1000.0))*p[10]*x8 - x9) - p[9]*(-(4.0/125.0)*p[10]*(x6*sin(q[4])*cos(q[3]) + x8*cos(q[4])) - x9);
 }
 
 /**

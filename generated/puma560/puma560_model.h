@@ -182,7 +182,7 @@ void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 55 (add 17, mul 31, div 0, calls 7)
+ *   operations: 48 (add 13, mul 28, div 0, calls 7)
  */
 void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[1]);
 

@@ -502,13 +502,12 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 14 (add 7, mul 7, div 0, calls 0)
+ *   operations: 17 (add 8, mul 9, div 0, calls 0)
  */
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
     const double x0 = p[0]*p[8];
-    const double x1 = p[0] - q[2];
-    out[0] = p[8]*p[6]*(x1 + (1.0/10.0)) + p[8]*p[7]*(-p[3] + x1 + (1.0/50.0)) + p[4]*x0 + p[5]*x0;
+    out[0] = p[4]*x0 + p[5]*x0 - p[6]*(-p[8]*(p[0] - q[2]) - (1.0/10.0)*p[8]) - p[7]*(-p[8]*(p[0] - p[3] - q[2]) - (1.0/50.0)*p[8]);
 }
 
 /**

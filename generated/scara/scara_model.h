@@ -189,7 +189,7 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 14 (add 7, mul 7, div 0, calls 0)
+ *   operations: 17 (add 8, mul 9, div 0, calls 0)
  */
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1]);
 

@@ -31,7 +31,7 @@ from ..description import RobotDescription
 from ..kinematics import KinematicModel, acceleration_symbol, dh_transform
 from ..simplify import trig_tidy
 from .chain import pseudo_inertia
-from .model import DynamicModel, coulomb_terms, drive_terms
+from .model import DynamicModel, assemble, potential_energy
 
 
 def _trace_product(a: sp.Matrix, h: sp.Matrix, b: sp.Matrix) -> sp.Expr:
@@ -114,10 +114,7 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
     kinetic = sum(
         (_trace_product(Tdot[k + 1], H[k], Tdot[k + 1]) for k in range(n)), sp.Integer(0)
     ) / 2
-    potential = sp.Integer(0)
-    for k in range(n):
-        com = sp.Matrix([*desc.joints[k].inertial.com, 1])
-        potential += -desc.joints[k].inertial.mass * (gravity.T * frames[k + 1] * com)[0, 0]
+    potential = potential_energy(desc, frames)
     # Christoffel matrix in trace form: with M_ij = sum_l tr(U_lj H_l U_li^T),
     # Gamma_i,jk = 1/2 (d_k M_ij + d_j M_ik - d_i M_jk) = sum_l tr(U_ljk H_l U_li^T)
     # (the other terms cancel pairwise), so C_ij = sum_l tr(V_lj H_l U_li^T)
@@ -129,11 +126,4 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
     if do_simplify:
         C = C.applyfunc(tidy)
         kinetic, potential = tidy(kinetic), tidy(potential)
-    armature, viscous = drive_terms(desc)
-    return DynamicModel(
-        method="lagrange", q=q, dq=dq, ddq=ddq,
-        M=sp.ImmutableMatrix(M), h=sp.ImmutableMatrix(h), C=sp.ImmutableMatrix(C),
-        g=sp.ImmutableMatrix(g), armature=sp.ImmutableMatrix(armature),
-        viscous=sp.ImmutableMatrix(viscous), coulomb=sp.ImmutableMatrix(coulomb_terms(desc, dq)),
-        kinetic=kinetic, potential=potential,
-    )
+    return assemble(desc, "lagrange", q, dq, ddq, M=M, h=h, C=C, g=g, kinetic=kinetic, potential=potential)

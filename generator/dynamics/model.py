@@ -78,6 +78,42 @@ class DynamicModel:
         return sp.Matrix(self.M) * sp.Matrix(self.ddq) + sp.Matrix(self.h) + sp.Matrix(self.g)
 
 
+def assemble(
+    desc: RobotDescription,
+    method: str,
+    q: Sequence[sp.Symbol],
+    dq: Sequence[sp.Symbol],
+    ddq: Sequence[sp.Symbol],
+    *,
+    M: sp.Matrix,
+    h: sp.Matrix,
+    C: sp.Matrix,
+    g: sp.Matrix,
+    kinetic: sp.Expr,
+    potential: sp.Expr,
+) -> DynamicModel:
+    """The record of one formulation: its rigid-body terms plus the drive and
+    friction terms, which do not depend on the formulation."""
+    armature, viscous = drive_terms(desc)
+    return DynamicModel(
+        method=method, q=tuple(q), dq=tuple(dq), ddq=tuple(ddq),
+        M=sp.ImmutableMatrix(M), h=sp.ImmutableMatrix(h), C=sp.ImmutableMatrix(C),
+        g=sp.ImmutableMatrix(g), armature=sp.ImmutableMatrix(armature),
+        viscous=sp.ImmutableMatrix(viscous), coulomb=sp.ImmutableMatrix(coulomb_terms(desc, dq)),
+        kinetic=kinetic, potential=potential,
+    )
+
+
+def potential_energy(desc: RobotDescription, frames: Sequence[sp.MatrixBase]) -> sp.Expr:
+    """V = -sum_k m_k g~^T (R T_k s^_k), with frames[k] = R T_k (k = 0 the base)."""
+    gravity = sp.Matrix([*desc.gravity, 0])
+    total = sp.Integer(0)
+    for k, joint in enumerate(desc.joints):
+        com = sp.Matrix([*joint.inertial.com, 1])
+        total += -joint.inertial.mass * (gravity.T * sp.Matrix(frames[k + 1]) * com)[0, 0]
+    return total
+
+
 def drive_terms(desc: RobotDescription) -> tuple[sp.Matrix, sp.Matrix]:
     """Reflected rotor inertia Gr^2 Ma and total viscous coefficient V + Gr^2 Va."""
     armature, viscous = [], []

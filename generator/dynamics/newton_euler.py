@@ -36,7 +36,7 @@ from ..description import RobotDescription
 from ..kinematics import KinematicModel, acceleration_symbol
 from ..simplify import trig_tidy
 from .chain import JointFrame, joint_frames, tool_from_last_joint
-from .model import DynamicModel, coulomb_terms, drive_terms
+from .model import DynamicModel, assemble, potential_energy
 
 E_Z = sp.Matrix([0, 0, 1])
 
@@ -83,7 +83,6 @@ def newton_euler(
         Joint torques/forces, and link angular and COM velocities (in the
         joint frames) for the kinetic energy.
     """
-    n = len(frames)
     omega = sp.zeros(3, 1)
     domega = sp.zeros(3, 1)
     ddp = -sp.Matrix(gravity)
@@ -122,14 +121,32 @@ def newton_euler(
     if f_load is not None or n_load is not None:
         if tool is None:
             raise ValueError("a load needs the tool transform")
+        load = (tool, sp.Matrix(f_load) if f_load is not None else sp.zeros(3, 1),
+                sp.Matrix(n_load) if n_load is not None else sp.zeros(3, 1))
+    else:
+        load = None
+    tau = _backward(frames, rotations, offsets, f_hat, n_hat, load)
+    return RecursionResult(tau=tau, omega=tuple(omegas), com_velocity=tuple(com_velocities))
+
+
+def _backward(
+    frames: Sequence[JointFrame],
+    rotations: Sequence[sp.Matrix],
+    offsets: Sequence[sp.Matrix],
+    f_hat: Sequence[sp.Matrix],
+    n_hat: Sequence[sp.Matrix],
+    load: tuple[sp.Matrix, sp.Matrix, sp.Matrix] | None = None,
+) -> sp.Matrix:
+    """The tip-to-base recursion I-61..I-63: joint torques/forces from the
+    link forces f^_i, moments n^_i and an optional (tool, f_load, n_load)."""
+    if load is not None:
+        tool, force_next, moment_next = load
         R_next, p_next = tool[:3, :3], tool[:3, 3]
-        force_next = sp.Matrix(f_load) if f_load is not None else sp.zeros(3, 1)
-        moment_next = sp.Matrix(n_load) if n_load is not None else sp.zeros(3, 1)
     else:
         R_next, p_next = sp.eye(3), sp.zeros(3, 1)
         force_next, moment_next = sp.zeros(3, 1), sp.zeros(3, 1)
-    tau = sp.zeros(n, 1)
-    for i in reversed(range(n)):
+    tau = sp.zeros(len(frames), 1)
+    for i in reversed(range(len(frames))):
         transmitted = R_next * force_next
         force = transmitted + f_hat[i]
         moment = (R_next * moment_next + n_hat[i] + _zero_aware_cross(frames[i].com, f_hat[i])
@@ -137,7 +154,7 @@ def newton_euler(
         tau[i, 0] = moment[2, 0] if frames[i].type == "revolute" else force[2, 0]
         force_next, moment_next = force, moment
         R_next, p_next = rotations[i], offsets[i]
-    return RecursionResult(tau=tau, omega=tuple(omegas), com_velocity=tuple(com_velocities))
+    return tau
 
 
 def newton_euler_bilinear(
@@ -155,7 +172,6 @@ def newton_euler_bilinear(
     def sym(a1: sp.Matrix, b1: sp.Matrix, a2: sp.Matrix, b2: sp.Matrix) -> sp.Matrix:
         return (_zero_aware_cross(a1, b1) + _zero_aware_cross(a2, b2)) / 2
 
-    n = len(frames)
     w_x = sp.zeros(3, 1)
     w_y = sp.zeros(3, 1)
     dw = sp.zeros(3, 1)
@@ -183,18 +199,7 @@ def newton_euler_bilinear(
         n_hat.append(frame.inertia * dw + sym(w_x, frame.inertia * w_y, w_y, frame.inertia * w_x))
         rotations.append(R)
         offsets.append(p_hat)
-    R_next, p_next = sp.eye(3), sp.zeros(3, 1)
-    force_next, moment_next = sp.zeros(3, 1), sp.zeros(3, 1)
-    out = sp.zeros(n, 1)
-    for i in reversed(range(n)):
-        transmitted = R_next * force_next
-        force = transmitted + f_hat[i]
-        moment = (R_next * moment_next + n_hat[i] + _zero_aware_cross(frames[i].com, f_hat[i])
-                  + _zero_aware_cross(p_next, transmitted))
-        out[i, 0] = moment[2, 0] if frames[i].type == "revolute" else force[2, 0]
-        force_next, moment_next = force, moment
-        R_next, p_next = rotations[i], offsets[i]
-    return out
+    return _backward(frames, rotations, offsets, f_hat, n_hat)
 
 
 def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify: bool | None = None) -> DynamicModel:
@@ -239,10 +244,7 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
     kinetic = sp.Integer(0)
     for frame, w, v in zip(frames, moving.omega, moving.com_velocity):
         kinetic += (frame.mass * (v.T * v)[0, 0] + (w.T * frame.inertia * w)[0, 0]) / 2
-    potential = sp.Integer(0)
-    for k, joint in enumerate(desc.joints):
-        com_world = sp.Matrix(kin.frames[k + 1]) * sp.Matrix([*joint.inertial.com, 1])
-        potential += -joint.inertial.mass * (gravity.T * com_world[:3, 0])[0, 0]
+    potential = potential_energy(desc, kin.frames)
     # h_i = sum_jk Gamma_ijk dq_j dq_k = B_i(dq, dq) with B symmetric
     # bilinear, hence C_ij = 1/2 dh_i/ddq_j = B_i(dq, e_j): one bilinear
     # recursive pass per column, no differentiation of expressions.
@@ -253,14 +255,7 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
     if do_simplify:
         C = C.applyfunc(tidy)
         kinetic, potential = tidy(kinetic), tidy(potential)
-    armature, viscous = drive_terms(desc)
-    return DynamicModel(
-        method="newton-euler", q=q, dq=dq, ddq=ddq,
-        M=sp.ImmutableMatrix(M), h=sp.ImmutableMatrix(h), C=sp.ImmutableMatrix(C),
-        g=sp.ImmutableMatrix(g), armature=sp.ImmutableMatrix(armature),
-        viscous=sp.ImmutableMatrix(viscous), coulomb=sp.ImmutableMatrix(coulomb_terms(desc, dq)),
-        kinetic=kinetic, potential=potential,
-    )
+    return assemble(desc, "newton-euler", q, dq, ddq, M=M, h=h, C=C, g=g, kinetic=kinetic, potential=potential)
 
 
 def inverse_dynamics_with_load(

@@ -127,21 +127,20 @@ def _groups(model: RobotModel, inputs: Sequence[str]) -> dict[str, Sequence[sp.S
     return {name: table[name] for name in inputs if name in table}
 
 
-def _out_size(rows: int | str, cols: int | str, upper: str) -> str:
-    return _size_expr(rows, cols, upper)
 
-
-def _argument_docs(desc_name: str, inputs: Sequence[str], upper: str) -> tuple[tuple[str, str], ...]:
+def _declarations(inputs: Sequence[str], upper: str) -> list[str]:
+    """C parameter declarations of a kernel's inputs, sized by the robot's macros."""
     sizes = {"q": f"{upper}_NQ", "dq": f"{upper}_NQ", "ddq": f"{upper}_NQ", "tau": f"{upper}_NQ",
              "p": f"{upper}_NP"}
-    return tuple((f"const double {name}[{sizes[name]}]", INPUT_DOC[name]) for name in inputs)
+    return [f"const double {name}[{sizes[name]}]" for name in inputs]
+
+
+def _argument_docs(inputs: Sequence[str], upper: str) -> tuple[tuple[str, str], ...]:
+    return tuple((decl, INPUT_DOC[name]) for decl, name in zip(_declarations(inputs, upper), inputs))
 
 
 def _signature(c_name: str, inputs: Sequence[str], upper: str, out_size: str) -> str:
-    sizes = {"q": f"{upper}_NQ", "dq": f"{upper}_NQ", "ddq": f"{upper}_NQ", "tau": f"{upper}_NQ",
-             "p": f"{upper}_NP"}
-    args = [f"const double {name}[{sizes[name]}]" for name in inputs]
-    args.append(f"double out[{out_size}]")
+    args = [*_declarations(inputs, upper), f"double out[{out_size}]"]
     return f"void {c_name}({', '.join(args)})"
 
 
@@ -219,12 +218,12 @@ def plan_model(
         rows, cols = sp.Matrix(matrix).shape
         plan = plan_kernel(name, matrix, _groups(model, quantity.inputs), prefix=prefix,
                            doc=quantity.doc, unit=quantity.unit, substitutions=substitutions)
-        out_size = _out_size(quantity.rows, quantity.cols, upper)
+        out_size = _size_expr(quantity.rows, quantity.cols, upper)
         c_name = f"{prefix}_{name}"
         kernels.append(KernelRecord(
             name=name, c_name=c_name,
             signature=_signature(c_name, quantity.inputs, upper, out_size),
-            arguments=_argument_docs(prefix, quantity.inputs, upper),
+            arguments=_argument_docs(quantity.inputs, upper),
             output_doc=f"{quantity.doc} [{quantity.unit}]", rows=rows, cols=cols, plan=plan,
         ))
     uses_sign = any(f"{prefix}_sign(" in a.expression
