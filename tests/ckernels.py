@@ -46,13 +46,16 @@ def _array(values: np.ndarray) -> ctypes.Array:
 class CompiledModel:
     """ctypes view of ``generated/<robot>/<robot>_model.c``."""
 
-    def __init__(self, robot: str, build_dir: Path, nq: int, default_p: np.ndarray, compiler: str = "gcc") -> None:
+    def __init__(self, robot: str, build_dir: Path, nq: int, default_p: np.ndarray, compiler: str = "gcc",
+                 prefix: str | None = None) -> None:
+        """``prefix`` selects a model variant of the robot's folder (e.g. the
+        specialised ``<robot>_fixed``); default: the robot's own."""
         folder = ROOT / "generated" / robot
-        self.robot = robot
+        self.robot = prefix or robot
         self.nq = nq
         self.default_p = np.asarray(default_p, dtype=float)
-        lib = build_dir / f"lib{robot}_{compiler}.so"
-        compile_library([folder / f"{robot}_model.c"], [folder], lib, compiler)
+        lib = build_dir / f"lib{self.robot}_{compiler}.so"
+        compile_library([folder / f"{self.robot}_model.c"], [folder], lib, compiler)
         self.lib = ctypes.CDLL(str(lib))
 
     def has(self, name: str) -> bool:

@@ -16,9 +16,10 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
+import sympy as sp
 
 from generator.description import load_description
-from generator.emit.pipeline import regenerate, render_robot
+from generator.emit.pipeline import regenerate, render_robot, specialised_prefix
 from generator.errors import DescriptionError
 from generator.model import NumericModel, derive_model, symbolic_quantity
 from generator.numeric import substitute_numbers
@@ -77,11 +78,12 @@ def _assert_close(ours, reference, what):
 @pytest.mark.parametrize("name", NAMES)
 def test_generated_model_compiles_strictly(tmp_path, name, compiler):
     folder = GENERATED / name
-    cmd = [compiler, *STRICT, "-O2", "-c", str(folder / f"{name}_model.c"), "-I", str(folder),
-           "-o", str(tmp_path / "model.o")]
-    result = subprocess.run(cmd, capture_output=True, text=True)
-    assert result.returncode == 0, result.stderr
-    assert result.stderr == ""
+    for prefix in (name, specialised_prefix(name)):
+        cmd = [compiler, *STRICT, "-O2", "-c", str(folder / f"{prefix}_model.c"), "-I", str(folder),
+               "-o", str(tmp_path / "model.o")]
+        result = subprocess.run(cmd, capture_output=True, text=True)
+        assert result.returncode == 0, result.stderr
+        assert result.stderr == ""
 
 
 def test_clang_is_available_in_ci():
@@ -124,6 +126,8 @@ def test_generated_files_are_self_contained(name):
     allowed = {
         f"{name}_model.h": {"<math.h>"},
         f"{name}_model.c": {"<math.h>", f'"{name}_model.h"'},
+        f"{name}_fixed_model.h": {"<math.h>"},
+        f"{name}_fixed_model.c": {"<math.h>", f'"{name}_fixed_model.h"'},
         f"{name}_blocks.h": {f'"{name}_model.h"'},
         f"{name}_blocks.c": {"<math.h>", f'"{name}_blocks.h"'},
         f"{name}_mex.c": {"<string.h>", '"mex.h"', f'"{name}_model.h"'},
@@ -176,6 +180,36 @@ def test_compiled_c_with_other_parameters(robots, name):
         if desc.parameters:
             changed = compiled.evaluate("tool_pose", q=q, p=p) - compiled.evaluate("tool_pose", q=q)
             assert np.max(np.abs(changed)) > 0 or name == "puma560"
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_specialised_variant_equals_the_default_and_ignores_p(robots, build, name):
+    """``<robot>_fixed``: parameters folded in; equal to the model at the
+    default parameters, whatever p[] it is handed."""
+    desc, numeric, _ = robots(name)
+    fixed = CompiledModel(name, build, desc.dof, desc.parameter_vector(), prefix=specialised_prefix(name))
+    rng = np.random.default_rng(12)
+    other_p = desc.parameter_vector() * rng.uniform(0.5, 1.5, len(desc.parameters))
+    for quantity in C_QUANTITIES:
+        if desc.dof > 4 and quantity == "jacobian_det" and len(derive_model(desc).kin.task_rows) != desc.dof:
+            continue
+        for q, dq, ddq, tau in _states(desc, seed=13, count=10):
+            ref = numeric.evaluate(quantity, q=q, dq=dq, ddq=ddq, tau=tau)
+            _assert_close(fixed.evaluate(quantity, q=q, dq=dq, ddq=ddq, tau=tau), ref, f"{name}_fixed_{quantity}")
+            _assert_close(fixed.evaluate(quantity, q=q, dq=dq, ddq=ddq, tau=tau, p=other_p), ref,
+                          f"{name}_fixed_{quantity} with another p")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_specialised_variant_never_costs_more_operations(name):
+    manifest = json.loads((GENERATED / name / "MANIFEST.json").read_text())
+    fixed = manifest["specialised"]["kernels"]
+    assert manifest["specialised"]["prefix"] == specialised_prefix(name)
+    for kernel, record in manifest["kernels"].items():
+        assert fixed[kernel]["operations"]["total"] <= record["operations"]["total"], kernel
+    # folding must pay off where the parameters are symbols in the robot file
+    if name == "enp3dof":
+        assert fixed["mass_matrix"]["operations"]["total"] < 0.6 * manifest["kernels"]["mass_matrix"]["operations"]["total"]
 
 
 @pytest.mark.parametrize("name", ["planar2r", "enp3dof"])
@@ -363,3 +397,50 @@ def test_compile_library_reports_errors(tmp_path):
     bad.write_text("int f(void) { return; }\n")
     with pytest.raises(RuntimeError, match="bad.c"):
         compile_library([bad], [tmp_path], tmp_path / "libbad.so")
+
+
+# ------------------------------------------------- specialised constants
+
+
+def test_folding_combines_constants_without_distributing():
+    from generator.emit.plan import plan_kernel
+
+    m, l, x, y = sp.symbols("m l x y")
+    matrix = sp.Matrix([m * l * x + 2 * m * x, m * (l + x), -m * (x + y), m * l])
+    plan = plan_kernel("k", matrix, {"q": [x, y], "p": [m, l]}, prefix="r", doc="", unit="",
+                       constants={m: 3.0, l: 0.5})
+    printed = [a.expression for a in plan.outputs]
+    assert printed[0] == "7.5*q[0]"  # (3*0.5 + 2*3) x: one multiplication
+    assert printed[3] == "1.5"
+    assert plan.unused_inputs == ("p",)
+    runtime = plan_kernel("k", matrix, {"q": [x, y], "p": [m, l]}, prefix="r", doc="", unit="")
+    assert plan.operations.total < runtime.operations.total
+    # m (l + x) stays a product of a constant and a sum, not 1.5 + 3 x
+    assert plan_kernel("k", sp.Matrix([m * (l + x) * y]), {"q": [x, y]}, prefix="r", doc="", unit="",
+                       constants={m: 3.0, l: 0.5}).operations.total == 3
+
+
+def test_negative_constants_print_as_valid_c(tmp_path):
+    from generator.emit.plan import plan_kernel
+
+    m, x = sp.symbols("m x")
+    plan = plan_kernel("k", sp.Matrix([x - m, -m * x + sp.sin(m * x)]), {"q": [x]}, prefix="r", doc="",
+                       unit="", constants={m: -0.25})
+    body = "\n".join(f"    const double {a.target} = {a.expression};" for a in plan.temporaries)
+    body += "\n" + "\n".join(f"    {a.target} = {a.expression};" for a in plan.outputs)
+    source = tmp_path / "k.c"
+    source.write_text("#include <math.h>\nvoid k(const double q[1], double out[2]);\n"
+                      f"void k(const double q[1], double out[2])\n{{\n{body}\n}}\n")
+    lib = compile_library([source], [], tmp_path / "libk.so")
+    out = (ctypes.c_double * 2)()
+    ctypes.CDLL(str(lib)).k((ctypes.c_double * 1)(0.7), out)
+    assert out[0] == pytest.approx(0.95, abs=1e-15)
+    assert out[1] == pytest.approx(0.25 * 0.7 + np.sin(-0.175), abs=1e-15)
+
+
+def test_folding_rejects_non_finite_constants():
+    from generator.emit.plan import plan_kernel
+
+    m, x = sp.symbols("m x")
+    with pytest.raises(ValueError, match="non-finite"):
+        plan_kernel("k", sp.Matrix([x / m + 1 / m]), {"q": [x]}, prefix="r", doc="", unit="", constants={m: 0.0})

@@ -26,6 +26,7 @@ from ..dynamics.newton_euler import newton_euler
 from ..ik import closed_form_for
 from ..kinematics import TASK_ROWS
 from ..model import RobotModel, symbolic_quantity
+from ..names import identifier_problem
 from ..quantities import INPUT_DOC, QUANTITY_BY_NAME
 from .plan import KernelPlan, plan_kernel, slot_map
 from .printer import KernelPrinter
@@ -163,14 +164,16 @@ def newton_euler_bias(model: RobotModel) -> sp.Matrix:
     return rigid + dyn.friction
 
 
-def _closed_form(model: RobotModel, prefix: str) -> ClosedFormIK | None:
+def _closed_form(model: RobotModel, prefix: str,
+                 constants: Mapping[sp.Symbol, float] | None) -> ClosedFormIK | None:
     found = closed_form_for(model.desc)
     if found is None or found.name != "enp3dof":
         return None
     desc = model.desc
     printer = KernelPrinter(slot_map({"p": model.p}), prefix)
     r1, r2, r3 = (j.dh for j in desc.joints)
-    exprs = (r1.d, r2.d, r3.a, desc.tool[0, 3])
+    values = {s: sp.Float(v, 30) for s, v in (constants or {}).items()}
+    exprs = tuple(sp.sympify(e).xreplace(values) for e in (r1.d, r2.d, r3.a, desc.tool[0, 3]))
     texts = [printer.doprint(e) for e in exprs]
     uses_p = any(e.free_symbols for e in exprs)
     return ClosedFormIK(*texts, uses_p=uses_p)
@@ -181,6 +184,7 @@ def plan_model(
     *,
     source: str,
     specialise: bool = False,
+    prefix: str | None = None,
 ) -> ModelPlan:
     """Plan all kernels of a checked model.
 
@@ -189,14 +193,20 @@ def plan_model(
         source: the robot file path to record in provenance (relative).
         specialise: fold the default parameters in as constants (the
             kernels then ignore ``p``).
+        prefix: C symbol prefix (default: the robot name); a specialised
+            variant takes its own (e.g. ``<robot>_fixed``) so that both
+            variants link into one program.
     """
     model = checked.model
     desc = model.desc
-    prefix = desc.name
+    prefix = prefix or desc.name
+    problem = identifier_problem(prefix)
+    if problem is not None:
+        raise ValueError(f"symbol prefix: {problem}")
     upper = prefix.upper()
-    substitutions: Mapping[sp.Symbol, sp.Expr] | None = None
+    constants: dict[sp.Symbol, float] | None = None
     if specialise:
-        substitutions = {p.symbol: sp.Float(p.default, 17) for p in desc.parameters}
+        constants = {p.symbol: float(p.default) for p in desc.parameters}
     kernels = []
     symbolic_det = model.kin.jacobian_det is not None
     ntask = len(model.kin.task_rows)
@@ -205,10 +215,10 @@ def plan_model(
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
             matrix = newton_euler_inverse_dynamics(model)
-            lagrange = plan_kernel(name, symbolic_quantity(model, name, "lagrange"),
-                                   _groups(model, quantity.inputs), prefix=prefix, doc="", unit="",
-                                   substitutions=substitutions)
-            lagrange_ops = lagrange.operations.total
+            if not specialise:  # the Lagrange form's count, for the record
+                lagrange = plan_kernel(name, symbolic_quantity(model, name, "lagrange"),
+                                       _groups(model, quantity.inputs), prefix=prefix, doc="", unit="")
+                lagrange_ops = lagrange.operations.total
         elif name == "bias":
             matrix = newton_euler_bias(model)
         else:
@@ -217,7 +227,7 @@ def plan_model(
             continue
         rows, cols = sp.Matrix(matrix).shape
         plan = plan_kernel(name, matrix, _groups(model, quantity.inputs), prefix=prefix,
-                           doc=quantity.doc, unit=quantity.unit, substitutions=substitutions)
+                           doc=quantity.doc, unit=quantity.unit, constants=constants)
         out_size = _size_expr(quantity.rows, quantity.cols, upper)
         c_name = f"{prefix}_{name}"
         kernels.append(KernelRecord(
@@ -241,7 +251,7 @@ def plan_model(
         nq=desc.dof, np_=len(desc.parameters), ntask=ntask, task_rows=model.kin.task_rows,
         task_names=", ".join(TASK_ROWS[i] for i in model.kin.task_rows),
         params=params, joints=joints, kernels=tuple(kernels), symbolic_det=symbolic_det,
-        uses_sign=uses_sign, closed_form=_closed_form(model, prefix),
+        uses_sign=uses_sign, closed_form=_closed_form(model, prefix, constants),
         lagrange_inverse_dynamics_ops=lagrange_ops,
     )
 

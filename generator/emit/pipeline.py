@@ -38,18 +38,25 @@ def provenance_path(path: Path) -> str:
         return resolved.name
 
 
+def specialised_prefix(robot: str) -> str:
+    """C prefix of the specialised (parameters folded in) model variant."""
+    return f"{robot}_fixed"
+
+
 def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFile]]:
     """Derive, check, plan and render one robot (no file is written)."""
     desc = load_description(path)
     checked = check_model(derive_model(desc), samples=samples)
     source = provenance_path(path)
     plan = plan_model(checked, source=source)
+    fixed = plan_model(checked, source=source, specialise=True, prefix=specialised_prefix(desc.name))
     files = render_model(plan)
+    files += render_model(fixed)
     files += render_blocks(plan_blocks(checked, source=source))
     sfunction_plans = plan_sfunctions(desc.name, desc.title, source, desc.sha256)
     files += render_sfunctions(sfunction_plans)
     files.append(render_harness_binding(sfunction_plans[0], [p.block.name for p in sfunction_plans]))
-    files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}))
+    files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}, specialised=fixed))
     return desc.name, files
 
 

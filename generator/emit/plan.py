@@ -60,6 +60,104 @@ def slot_map(groups: InputGroups) -> dict[sp.Symbol, str]:
     return slots
 
 
+def _literal(value: float) -> str:
+    """A C double literal (parenthesised when negative, so that ``-p`` and
+    ``a - p`` stay well-formed after substitution)."""
+    if not sp.Float(value).is_finite:
+        raise ValueError("a folded constant is not finite")
+    text = repr(float(value))
+    text = text if ("e" in text or "." in text) else text + ".0"
+    return f"({text})" if text.startswith("-") else text
+
+
+class _Folder:
+    """Constant folding of CSE output for the specialised form.
+
+    Symbols with known values (parameters, and temporaries that depend on
+    them only) are evaluated at generation time (30 digits, rounded once to
+    double). Inside a sum or product, the constant operands are combined
+    into one placeholder symbol printed as a literal, so ``m3*l3*x5`` costs
+    one multiplication, not two, and SymPy never sees a bare number times a
+    sum (which it would distribute, adding operations).
+    """
+
+    def __init__(self, constants: Mapping[sp.Symbol, float]) -> None:
+        self.values: dict[sp.Symbol, sp.Float] = {s: sp.Float(v, 30) for s, v in constants.items()}
+        self.literals: dict[sp.Symbol, float] = {}
+        self._by_value: dict[float, sp.Symbol] = {}
+
+    def _constant(self, expr: sp.Expr) -> bool:
+        return expr.free_symbols <= self.values.keys()
+
+    def _evaluate(self, expr: sp.Expr, what: str) -> sp.Float:
+        value = sp.sympify(expr).xreplace(self.values).evalf(30)
+        if not (value.is_real and value.is_finite):
+            raise ValueError(f"folding the parameters gives a non-finite value in {what}")
+        return sp.Float(value, 30)
+
+    def placeholder(self, value: sp.Float) -> sp.Expr:
+        """A symbol standing for ``value`` (0 and +-1 stay numbers: they cost
+        no multiplication, while any other number SymPy would distribute
+        over a sum)."""
+        number = float(value)
+        if number in (0.0, 1.0, -1.0):
+            return sp.Integer(int(number))
+        if number < 0:
+            return -self.placeholder(sp.Float(-value, 30))
+        if number not in self._by_value:
+            symbol = sp.Symbol(f"_k{len(self.literals)}")
+            self.literals[symbol] = number
+            self.values[symbol] = sp.Float(number, 30)
+            self._by_value[number] = symbol
+        return self._by_value[number]
+
+    def fold(self, expr: sp.Expr, what: str) -> sp.Expr:
+        """``expr`` with its constant parts evaluated."""
+        expr = sp.sympify(expr)
+        if expr.is_Atom:
+            return expr if expr.is_Number or not self._constant(expr) else self.placeholder(self.values[expr])
+        if self._constant(expr):
+            return self.placeholder(self._evaluate(expr, what))
+        if isinstance(expr, sp.Add):
+            return self._fold_sum(expr, what)
+        args = [self.fold(a, what) for a in expr.args]
+        if isinstance(expr, sp.Mul):
+            const = [a for a in args if self._constant(a)]
+            rest = [a for a in args if not self._constant(a)]
+            if len(const) > 1:
+                const = [self.placeholder(self._evaluate(sp.Mul(*const), what))]
+            return sp.Mul(*const, *rest)
+        return expr.func(*args)
+
+    def _fold_sum(self, expr: sp.Add, what: str) -> sp.Expr:
+        """A sum with the coefficients of equal terms added (``a*x + b*x -> (a+b)*x``)."""
+        coefficients: dict[sp.Expr, sp.Float] = {}
+        order: list[sp.Expr] = []
+        for term in expr.args:
+            const = [f for f in sp.Mul.make_args(term) if self._constant(f)]
+            rest = sp.Mul(*[f for f in sp.Mul.make_args(term) if not self._constant(f)])
+            value = self._evaluate(sp.Mul(*const), what) if const else sp.Float(1, 30)
+            if rest not in coefficients:
+                coefficients[rest] = sp.Float(0, 30)
+                order.append(rest)
+            coefficients[rest] = sp.Float(coefficients[rest] + value, 30)
+        terms = []
+        for rest in order:
+            value = coefficients[rest]
+            if float(value) == 0.0:
+                continue
+            body = sp.Integer(1) if rest == 1 else self.fold(rest, what)
+            terms.append(self.placeholder(value) * body)
+        return sp.Add(*terms)
+
+    def temporary(self, tmp: sp.Symbol, rhs: sp.Expr) -> sp.Expr | None:
+        """Fold one temporary; None when it is a constant (then known)."""
+        if self._constant(rhs):
+            self.values[tmp] = self._evaluate(rhs, str(tmp))
+            return None
+        return self.fold(rhs, str(tmp))
+
+
 def plan_kernel(
     name: str,
     matrix: sp.MatrixBase,
@@ -69,7 +167,7 @@ def plan_kernel(
     doc: str,
     unit: str,
     output: str = "out",
-    substitutions: Mapping[sp.Symbol, sp.Expr] | None = None,
+    constants: Mapping[sp.Symbol, float] | None = None,
 ) -> KernelPlan:
     """CSE and print one matrix-valued kernel.
 
@@ -80,18 +178,35 @@ def plan_kernel(
         prefix: robot name (prefix of helper functions).
         doc, unit: documentation of the output.
         output: name of the output array.
-        substitutions: symbol -> value applied first (e.g. parameters
-            folded in as constants for the specialised form).
+        constants: symbol -> value folded in (the specialised form).
+            Zero values are substituted exactly before CSE (their terms
+            vanish); the others stay symbols through CSE, so that SymPy
+            does not distribute numeric factors over sums, and are then
+            printed as literals, with the temporaries that depend on
+            constants only evaluated at generation time. The folded kernel
+            therefore never has more operations than the runtime one.
     """
+    constants = dict(constants or {})
     entries = _flatten_column_major(sp.Matrix(matrix))
-    if substitutions:
-        entries = [sp.sympify(e).xreplace(dict(substitutions)) for e in entries]
+    zeros = {s: sp.Integer(0) for s, v in constants.items() if v == 0.0}
+    if zeros:
+        entries = [sp.sympify(e).xreplace(zeros) for e in entries]
     replacements, reduced = sp.cse(
         entries, symbols=sp.numbered_symbols("x"), order="canonical", optimizations=None
     )
+    if constants:
+        folder = _Folder(constants)
+        replacements = [(tmp, folded) for tmp, rhs in replacements
+                        if (folded := folder.temporary(tmp, rhs)) is not None]
+        reduced = [folder.fold(e, f"{name} entry {k}") for k, e in enumerate(reduced)]
+        literals = folder.literals
+    else:
+        literals = {}
     slots = slot_map(groups)
     for tmp, _ in replacements:
         slots[tmp] = str(tmp)
+    for symbol, value in literals.items():
+        slots[symbol] = _literal(value)
     printer = KernelPrinter(slots, prefix)
     temporaries = tuple(Assignment(str(tmp), printer.doprint(rhs)) for tmp, rhs in replacements)
     outputs = tuple(Assignment(f"{output}[{k}]", printer.doprint(e)) for k, e in enumerate(reduced))
@@ -105,6 +220,7 @@ def plan_kernel(
         used |= rhs.free_symbols
     for e in reduced:
         used |= sp.sympify(e).free_symbols
+    used -= literals.keys()
     unused = tuple(array for array, symbols in groups.items() if not (set(symbols) & used))
     rows, cols = sp.Matrix(matrix).shape
     return KernelPlan(name=name, inputs=tuple(groups), unused_inputs=unused, rows=rows, cols=cols,

@@ -50,12 +50,14 @@ def render_template(template: str, **context: object) -> str:
 
 
 def render_model(plan: ModelPlan) -> list[RenderedFile]:
-    """The model header, source and manifest of one robot."""
+    """The model header and source of one robot, and its MEX gateway
+    (the gateway only for the default, runtime-parameter variant)."""
     files = [
         RenderedFile(f"{plan.robot}_model.h", render_template("model/ROBOT_model.h.jinja", plan=plan)),
         RenderedFile(f"{plan.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),
-        RenderedFile(f"{plan.robot}_mex.c", render_template("mex/ROBOT_mex.c.jinja", plan=plan)),
     ]
+    if not plan.specialised:
+        files.append(RenderedFile(f"{plan.robot}_mex.c", render_template("mex/ROBOT_mex.c.jinja", plan=plan)))
     return files
 
 
@@ -78,9 +80,17 @@ def render_harness_binding(plan: SFunctionPlan, blocks: Iterable[str]) -> Render
                         render_template("harness/ROBOT_harness.h.jinja", plan=plan, blocks=list(blocks)))
 
 
-def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str, object] | None = None) -> RenderedFile:
-    """MANIFEST.json: provenance, sizes and the operation count of every kernel."""
-    data = {
+def _operations(plan: ModelPlan) -> dict[str, object]:
+    return {k.name: {"shape": [k.rows, k.cols], "inputs": list(k.plan.inputs) if k.plan else [],
+                     "operations": k.plan.operations.as_dict() if k.plan else None}
+            for k in plan.kernels}
+
+
+def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str, object] | None = None,
+             specialised: ModelPlan | None = None) -> RenderedFile:
+    """MANIFEST.json: provenance, sizes and the operation count of every
+    kernel (of the specialised variant too, when given)."""
+    data: dict[str, object] = {
         "robot": plan.robot,
         "source": plan.source,
         "source_sha256": plan.sha256,
@@ -88,14 +98,12 @@ def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str,
         "nq": plan.nq,
         "np": plan.np_,
         "storage": "column-major",
-        "kernels": {
-            k.name: {"shape": [k.rows, k.cols], "inputs": list(k.plan.inputs) if k.plan else [],
-                     "operations": k.plan.operations.as_dict() if k.plan else None}
-            for k in plan.kernels
-        },
+        "kernels": _operations(plan),
         "inverse_dynamics_lagrange_form_operations": plan.lagrange_inverse_dynamics_ops,
         "files": sorted(f.name for f in files),
     }
+    if specialised is not None:
+        data["specialised"] = {"prefix": specialised.robot, "kernels": _operations(specialised)}
     if extra:
         data.update(extra)
     return RenderedFile("MANIFEST.json", json.dumps(data, indent=2, sort_keys=True) + "\n")

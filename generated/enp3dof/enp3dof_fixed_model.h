@@ -1,0 +1,262 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     enp3dof_fixed: ENP 3-DOF PUMA-type arm (Oubbati thesis, Table 3.1, Tables 4.1-4.2)
+ * source:    robots/enp3dof.yaml (sha256 e1eeddf26a971fcc42f56f39d86363fae114e2e6b1ebbd598564313a1451994f)
+ * template:  templates/model/ROBOT_model.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ * variant:   specialised: the default parameters are folded in as constants;
+ *            the p[] argument is accepted for a uniform interface and ignored.
+ */
+#ifndef ENP3DOF_FIXED_MODEL_H
+#define ENP3DOF_FIXED_MODEL_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sizes. */
+#define ENP3DOF_FIXED_NQ 3      /* joints */
+#define ENP3DOF_FIXED_NP 22     /* entries of the parameter vector p[] */
+#define ENP3DOF_FIXED_NTASK 3   /* task-space rows (x, y, z) for det J and manipulability */
+
+/* Storage order: every matrix is column-major (as MATLAB/Simulink):
+ * element (i, j) of a matrix with R rows is stored at out[ENP3DOF_FIXED_IDX(i, j, R)]. */
+#define ENP3DOF_FIXED_IDX(i, j, rows) ((i) + (rows) * (j))
+
+/* Units: SI throughout; angles in rad, revolute joint rates in rad/s,
+ * prismatic joints in m and m/s, torques in N m, forces in N. */
+
+/* Indices of the robot parameters in p[] (defaults in enp3dof_fixed_default_params). */
+#define ENP3DOF_FIXED_P_L0 0  /* l0 [m]: height of the base (Table 4.1) */
+#define ENP3DOF_FIXED_P_L1 1  /* l1 [m]: length of link 1 (Table 4.1) */
+#define ENP3DOF_FIXED_P_L2 2  /* l2 [m]: length of link 2 (Table 4.1) */
+#define ENP3DOF_FIXED_P_L3 3  /* l3 [m]: length of link 3 (Table 4.1) */
+#define ENP3DOF_FIXED_P_D2 4  /* d2 [m]: shoulder offset (Table 4.1) */
+#define ENP3DOF_FIXED_P_H 5  /* h [m]: COM offset of link 2 along z2 (Table 4.1, III-26b) */
+#define ENP3DOF_FIXED_P_M1 6  /* m1 [kg]: mass of link 1 (Table 4.1) */
+#define ENP3DOF_FIXED_P_M2 7  /* m2 [kg]: mass of link 2 (Table 4.1) */
+#define ENP3DOF_FIXED_P_M3 8  /* m3 [kg]: mass of link 3 (Table 4.1) */
+#define ENP3DOF_FIXED_P_LG1 9  /* lg1 [m]: joint 1 to COM of link 1 (uniform rod: l1/2) */
+#define ENP3DOF_FIXED_P_LG2 10  /* lg2 [m]: joint 2 to COM of link 2 (uniform rod: l2/2) */
+#define ENP3DOF_FIXED_P_LG3 11  /* lg3 [m]: joint 3 to COM of link 3 (uniform rod: l3/2) */
+#define ENP3DOF_FIXED_P_I1 12  /* I1 [kg m^2]: link 1 inertia about its COM z axis (m1 l1^2/12) */
+#define ENP3DOF_FIXED_P_I2 13  /* I2 [kg m^2]: link 2 inertia about its COM z axis (m2 l2^2/12) */
+#define ENP3DOF_FIXED_P_I3 14  /* I3 [kg m^2]: link 3 inertia about its COM z axis (m3 l3^2/12) */
+#define ENP3DOF_FIXED_P_G0 15  /* g0 [m/s^2]: gravitational acceleration (III-24) */
+#define ENP3DOF_FIXED_P_JM 16  /* Jm [kg m^2]: rotor inertia (Table 4.2) */
+#define ENP3DOF_FIXED_P_BM 17  /* Bm [N m s/rad]: rotor viscous damping (Table 4.2) */
+#define ENP3DOF_FIXED_P_KT 18  /* Kt [N m/A]: torque constant = back-emf constant (Table 4.2) */
+#define ENP3DOF_FIXED_P_RA 19  /* Ra [ohm]: armature resistance (Table 4.2) */
+#define ENP3DOF_FIXED_P_LA 20  /* La [H]: armature inductance (Table 4.2) */
+#define ENP3DOF_FIXED_P_GR 21  /* Gr [1]: gear reduction ratio (Table 4.2) */
+
+/* Default parameter values (the robot file's), and their names. */
+extern const double enp3dof_fixed_default_params[ENP3DOF_FIXED_NP];
+extern const char *const enp3dof_fixed_param_names[ENP3DOF_FIXED_NP];
+
+/* Joint position limits [rad or m]. */
+extern const double enp3dof_fixed_q_lower[ENP3DOF_FIXED_NQ];
+extern const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ];
+
+/* Status codes of the inverse kinematics and forward dynamics. */
+#define ENP3DOF_FIXED_OK 0            /* success */
+#define ENP3DOF_FIXED_SINGULAR 1      /* solution at a singular configuration */
+#define ENP3DOF_FIXED_UNREACHABLE 2   /* target outside the workspace */
+#define ENP3DOF_FIXED_LIMITS 3        /* solution violates the joint limits */
+#define ENP3DOF_FIXED_NOT_CONVERGED 4 /* numeric solver did not meet its tolerance */
+#define ENP3DOF_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
+#define ENP3DOF_FIXED_BAD_INPUT 6     /* an input is NaN or infinite, or a branch is out of range */
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 26 (add 7, mul 13, div 0, calls 6)
+ */
+void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[4*4]);
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 23 (add 7, mul 10, div 0, calls 6)
+ */
+void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3]);
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ */
+void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6*ENP3DOF_FIXED_NQ]);
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ */
+void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ]);
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 86 (add 24, mul 56, div 0, calls 6)
+ */
+void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6]);
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 9 (add 2, mul 4, div 0, calls 3)
+ */
+void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 32 (add 13, mul 13, div 0, calls 6)
+ */
+void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 82 (add 24, mul 52, div 0, calls 6)
+ */
+void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 76 (add 24, mul 46, div 0, calls 6)
+ */
+void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ */
+void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 3 (add 0, mul 3, div 0, calls 0)
+ */
+void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 130 (add 45, mul 81, div 0, calls 4)
+ */
+void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 161 (add 61, mul 96, div 0, calls 4)
+ */
+void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double ddq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 69 (add 21, mul 42, div 0, calls 6)
+ */
+void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 8 (add 3, mul 3, div 0, calls 2)
+ */
+void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*6]);
+
+/**
+ * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
+ * (x, y, z), computed as the product of the diagonal of the Cholesky
+ * factor of J J^T; 0 at a singular configuration.
+ *   out: 1x1
+ */
+void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+
+/**
+ * forward_dynamics: joint accelerations solving
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ *   tau[ENP3DOF_FIXED_NQ]: joint torques/forces (N m or N)
+ *   out[ENP3DOF_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
+ *   returns ENP3DOF_FIXED_OK, ENP3DOF_FIXED_NOT_POSITIVE or ENP3DOF_FIXED_BAD_INPUT (out is then zero).
+ */
+int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+
+/**
+ * ik_numeric: position inverse kinematics by damped least squares from q0,
+ * kept inside the joint limits.
+ *   target[3]: tool position (m) in the reference frame
+ *   q0[ENP3DOF_FIXED_NQ]: initial guess
+ *   max_iterations, tolerance: iteration limit, tolerance on |error| (m)
+ *   q[ENP3DOF_FIXED_NQ]: solution (the best iterate if not converged)
+ *   residual: final |error| (m)
+ *   returns ENP3DOF_FIXED_OK, ENP3DOF_FIXED_NOT_CONVERGED or ENP3DOF_FIXED_BAD_INPUT.
+ */
+int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], int max_iterations, double tolerance, double q[ENP3DOF_FIXED_NQ], double *residual);
+
+/**
+ * ik_closed_form: the thesis' closed-form IK (III-7, III-9, III-10, III-11).
+ *   target[3]: tool position (m) in Sigma_0
+ *   branch: 0..3 = (shoulder +, elbow +), (+, -), (-, +), (-, -): the signs of III-7 and III-9
+ *   q[3]: solution in (-pi, pi]
+ *   returns ENP3DOF_FIXED_OK, ENP3DOF_FIXED_SINGULAR, ENP3DOF_FIXED_UNREACHABLE (q untouched)
+ *   or ENP3DOF_FIXED_BAD_INPUT.
+ */
+int enp3dof_fixed_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_FIXED_NP], double q[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ENP3DOF_FIXED_MODEL_H */

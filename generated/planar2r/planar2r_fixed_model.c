@@ -1,0 +1,543 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     planar2r_fixed: Planar 2R arm (Spong, Hutchinson, Vidyasagar 2006, Sec. 7.4)
+ * source:    robots/planar2r.yaml (sha256 9cd56f915696410b4e58114bc941f4321e0a357ee13b8e145c46e66892e1c6ea)
+ * template:  templates/model/ROBOT_model.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ * variant:   specialised: the default parameters are folded in as constants;
+ *            the p[] argument is accepted for a uniform interface and ignored.
+ */
+#include <math.h>
+
+#include "planar2r_fixed_model.h"
+
+const double planar2r_fixed_default_params[PLANAR2R_FIXED_NP] = {
+    1.0,  /* l1 */
+    0.8,  /* l2 */
+    0.5,  /* lc1 */
+    0.4,  /* lc2 */
+    1.5,  /* m1 */
+    1.0,  /* m2 */
+    0.125,  /* I1 */
+    0.05333333333333334,  /* I2 */
+    9.81  /* g0 */
+};
+
+const char *const planar2r_fixed_param_names[PLANAR2R_FIXED_NP] = {
+    "l1",
+    "l2",
+    "lc1",
+    "lc2",
+    "m1",
+    "m2",
+    "I1",
+    "I2",
+    "g0"
+};
+
+const double planar2r_fixed_q_lower[PLANAR2R_FIXED_NQ] = { -3.141592653589793, -3.141592653589793 };
+const double planar2r_fixed_q_upper[PLANAR2R_FIXED_NQ] = { 3.141592653589793, 3.141592653589793 };
+
+static double planar2r_fixed_sign(double x)
+{
+    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
+
+/* In-place Cholesky factorisation of the symmetric n x n column-major
+ * matrix a (lower triangle used and overwritten by L). Returns 0, or -1
+ * if a is not positive definite. */
+static int planar2r_fixed_cholesky(int n, double *a)
+{
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        double d = a[j + n * j];
+        for (k = 0; k < j; ++k) {
+            d -= a[j + n * k] * a[j + n * k];
+        }
+        if (!(d > 0.0)) {
+            return -1;
+        }
+        d = sqrt(d);
+        a[j + n * j] = d;
+        for (i = j + 1; i < n; ++i) {
+            double s = a[i + n * j];
+            for (k = 0; k < j; ++k) {
+                s -= a[i + n * k] * a[j + n * k];
+            }
+            a[i + n * j] = s / d;
+        }
+    }
+    return 0;
+}
+
+/* Solve L L^T x = b in place (b becomes x), L from planar2r_fixed_cholesky. */
+static void planar2r_fixed_cholesky_solve(int n, const double *l, double *b)
+{
+    int i, k;
+    for (i = 0; i < n; ++i) {
+        double s = b[i];
+        for (k = 0; k < i; ++k) {
+            s -= l[i + n * k] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+    for (i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (k = i + 1; k < n; ++k) {
+            s -= l[k + n * i] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+}
+
+static int planar2r_fixed_all_finite(int n, const double *v)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[4*4])
+{
+    (void)p;
+    const double x0 = q[0] + q[1];
+    const double x1 = cos(x0);
+    const double x2 = sin(x0);
+    out[0] = x1;
+    out[1] = x2;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = -x2;
+    out[5] = x1;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 1.0;
+    out[11] = 0.0;
+    out[12] = 0.8*x1 + cos(q[0]);
+    out[13] = 0.8*x2 + sin(q[0]);
+    out[14] = 0.0;
+    out[15] = 1.0;
+}
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3])
+{
+    (void)p;
+    const double x0 = q[0] + q[1];
+    out[0] = 0.8*cos(x0) + cos(q[0]);
+    out[1] = 0.8*sin(x0) + sin(q[0]);
+    out[2] = 0.0;
+}
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6*PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = q[0] + q[1];
+    const double x1 = 0.8*sin(x0);
+    const double x2 = 0.8*cos(x0);
+    out[0] = -x1 - sin(q[0]);
+    out[1] = x2 + cos(q[0]);
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 1.0;
+    out[6] = -x1;
+    out[7] = x2;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 1.0;
+}
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = q[0] + q[1];
+    const double x1 = 0.8*sin(x0);
+    const double x2 = 0.8*cos(x0);
+    out[0] = -x1 - sin(q[0]);
+    out[1] = x2 + cos(q[0]);
+    out[2] = 0.0;
+    out[3] = -x1;
+    out[4] = x2;
+    out[5] = 0.0;
+}
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 25 (add 7, mul 14, div 0, calls 4)
+ */
+void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6])
+{
+    (void)p;
+    const double x0 = dq[0]*dq[0];
+    const double x1 = x0;
+    const double x2 = q[0] + q[1];
+    const double x3 = 0.8*cos(x2);
+    const double x4 = dq[1]*dq[1];
+    const double x5 = 2.0*dq[0]*dq[1];
+    const double x6 = 0.8*sin(x2);
+    out[0] = -x0*x3 - x1*cos(q[0]) - x3*x4 - x3*x5;
+    out[1] = -x0*x6 - x1*sin(q[0]) - x4*x6 - x5*x6;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+}
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 2 (add 0, mul 1, div 0, calls 1)
+ */
+void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+{
+    (void)p;
+    out[0] = 0.8*sin(q[1]);
+}
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 5 (add 2, mul 2, div 0, calls 1)
+ */
+void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = 0.4*cos(q[1]);
+    const double x2 = 0.21333333333333335 + x0;
+    out[0] = 1.7133333333333334 + 2.0*x0;
+    out[1] = x2;
+    out[2] = x2;
+    out[3] = 0.21333333333333335;
+}
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 10 (add 1, mul 8, div 0, calls 1)
+ */
+void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = 0.4*sin(q[1]);
+    out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
+    out[1] = dq[0]*dq[0]*x0;
+}
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 5 (add 1, mul 3, div 0, calls 1)
+ */
+void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = 0.4*sin(q[1]);
+    const double x1 = dq[1]*x0;
+    const double x2 = dq[0]*x0;
+    out[0] = -x1;
+    out[1] = x2;
+    out[2] = -x1 - x2;
+    out[3] = 0.0;
+}
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ */
+void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = 9.81*cos(q[0]);
+    const double x1 = 3.9240000000000004*cos(q[0] + q[1]);
+    out[0] = 1.75*x0 + x1;
+    out[1] = x1;
+}
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 8 (add 2, mul 4, div 0, calls 2)
+ */
+void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0];
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1];
+}
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 35 (add 12, mul 17, div 0, calls 6)
+ */
+void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = 9.81*cos(q[0]);
+    const double x1 = cos(q[1]);
+    const double x2 = sin(q[1]);
+    const double x3 = 9.81*sin(q[0]) - dq[0]*dq[0];
+    const double x4 = x0*x1 - x2*x3;
+    const double x5 = 0.4*x4;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x0 + x1*x4 + x2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x2 + x1*x3) + x5;
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x5;
+}
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 45 (add 18, mul 21, div 0, calls 6)
+ */
+void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double ddq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double x0 = cos(q[1]);
+    const double x1 = ddq[0] + ddq[1];
+    const double x2 = 9.81*cos(q[0]);
+    const double x3 = ddq[0] + x2;
+    const double x4 = sin(q[1]);
+    const double x5 = 9.81*sin(q[0]) - dq[0]*dq[0];
+    const double x6 = 0.4*x1 + x0*x3 - x4*x5;
+    const double x7 = 0.4*x6 + 0.05333333333333334*x1;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x2) + x0*x6 + x4*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x5 + x3*x4) + x7;
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x7;
+}
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 18 (add 5, mul 12, div 0, calls 1)
+ */
+void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+{
+    (void)p;
+    const double x0 = dq[0]*dq[1];
+    const double x1 = dq[0]*dq[0];
+    const double x2 = ((1.0/2.0))*x1;
+    const double x3 = ((1.0/2.0))*dq[1]*dq[1];
+    const double x6 = 0.4*cos(q[1]);
+    const double x7 = x2;
+    out[0] = 0.21333333333333335*x0 + 0.21333333333333335*x3 + 0.5533333333333333*x2 + 1.16*x7 + x0*x6 + x1*x6;
+}
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ */
+void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+{
+    (void)p;
+    const double x0 = 9.81*sin(q[0]);
+    out[0] = 1.75*x0 + 3.9240000000000004*sin(q[0] + q[1]);
+}
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*6])
+{
+    (void)p;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+}
+
+void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+{
+    static const int rows[PLANAR2R_FIXED_NTASK] = { 0, 1 };
+    double jac[6 * PLANAR2R_FIXED_NQ];
+    double gram[PLANAR2R_FIXED_NTASK * PLANAR2R_FIXED_NTASK];
+    double w = 1.0;
+    int i, j, k;
+    planar2r_fixed_jacobian(q, p, jac);
+    for (i = 0; i < PLANAR2R_FIXED_NTASK; ++i) {
+        for (j = 0; j < PLANAR2R_FIXED_NTASK; ++j) {
+            double s = 0.0;
+            for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
+                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
+            }
+            gram[i + PLANAR2R_FIXED_NTASK * j] = s;
+        }
+    }
+    if (planar2r_fixed_cholesky(PLANAR2R_FIXED_NTASK, gram) != 0) {
+        out[0] = 0.0;
+        return;
+    }
+    for (i = 0; i < PLANAR2R_FIXED_NTASK; ++i) {
+        w *= gram[i + PLANAR2R_FIXED_NTASK * i];
+    }
+    out[0] = w;
+}
+
+int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+{
+    double mass[PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ];
+    double bias[PLANAR2R_FIXED_NQ];
+    int i;
+    if (!planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, q) || !planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, dq) || !planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, tau)) {
+        for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+        return PLANAR2R_FIXED_BAD_INPUT;
+    }
+    planar2r_fixed_mass_matrix(q, p, mass);
+    planar2r_fixed_bias(q, dq, p, bias);
+    if (planar2r_fixed_cholesky(PLANAR2R_FIXED_NQ, mass) != 0) {
+        for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+        return PLANAR2R_FIXED_NOT_POSITIVE;
+    }
+    for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
+        out[i] = tau[i] - bias[i];
+    }
+    planar2r_fixed_cholesky_solve(PLANAR2R_FIXED_NQ, mass, out);
+    return PLANAR2R_FIXED_OK;
+}
+
+static double planar2r_fixed_clamp(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+static double planar2r_fixed_position_error(const double target[3], const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double e[3])
+{
+    double r[3];
+    planar2r_fixed_position(q, p, r);
+    e[0] = target[0] - r[0];
+    e[1] = target[1] - r[1];
+    e[2] = target[2] - r[2];
+    return sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+}
+
+int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], int max_iterations, double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual)
+{
+    double e[3], e_new[3], y[3], a[9], cand[PLANAR2R_FIXED_NQ];
+    double jac[6 * PLANAR2R_FIXED_NQ];
+    double lambda = 1e-3;
+    double norm, norm_new;
+    int i, j, k, iteration;
+    if (!planar2r_fixed_all_finite(3, target) || !planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+        *residual = INFINITY;
+        return PLANAR2R_FIXED_BAD_INPUT;
+    }
+    for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
+        q[i] = planar2r_fixed_clamp(q0[i], planar2r_fixed_q_lower[i], planar2r_fixed_q_upper[i]);
+    }
+    norm = planar2r_fixed_position_error(target, q, p, e);
+    for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
+        planar2r_fixed_jacobian(q, p, jac);
+        for (i = 0; i < 3; ++i) {
+            for (j = 0; j < 3; ++j) {
+                double s = (i == j) ? lambda * lambda : 0.0;
+                for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
+                    s += jac[i + 6 * k] * jac[j + 6 * k];
+                }
+                a[i + 3 * j] = s;
+            }
+            y[i] = e[i];
+        }
+        if (planar2r_fixed_cholesky(3, a) != 0) {
+            lambda = lambda * 4.0 + 1e-6;
+            continue;
+        }
+        planar2r_fixed_cholesky_solve(3, a, y);
+        for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
+            double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
+            cand[k] = planar2r_fixed_clamp(q[k] + step, planar2r_fixed_q_lower[k], planar2r_fixed_q_upper[k]);
+        }
+        norm_new = planar2r_fixed_position_error(target, cand, p, e_new);
+        if (norm_new < norm) {
+            for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
+                q[k] = cand[k];
+            }
+            e[0] = e_new[0];
+            e[1] = e_new[1];
+            e[2] = e_new[2];
+            norm = norm_new;
+            lambda = lambda * 0.3 > 1e-9 ? lambda * 0.3 : 1e-9;
+        } else {
+            lambda = lambda * 4.0 < 1e3 ? lambda * 4.0 : 1e3;
+        }
+    }
+    *residual = norm;
+    return norm <= tolerance ? PLANAR2R_FIXED_OK : PLANAR2R_FIXED_NOT_CONVERGED;
+}

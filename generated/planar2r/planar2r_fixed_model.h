@@ -1,0 +1,239 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     planar2r_fixed: Planar 2R arm (Spong, Hutchinson, Vidyasagar 2006, Sec. 7.4)
+ * source:    robots/planar2r.yaml (sha256 9cd56f915696410b4e58114bc941f4321e0a357ee13b8e145c46e66892e1c6ea)
+ * template:  templates/model/ROBOT_model.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ * variant:   specialised: the default parameters are folded in as constants;
+ *            the p[] argument is accepted for a uniform interface and ignored.
+ */
+#ifndef PLANAR2R_FIXED_MODEL_H
+#define PLANAR2R_FIXED_MODEL_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sizes. */
+#define PLANAR2R_FIXED_NQ 2      /* joints */
+#define PLANAR2R_FIXED_NP 9     /* entries of the parameter vector p[] */
+#define PLANAR2R_FIXED_NTASK 2   /* task-space rows (x, y) for det J and manipulability */
+
+/* Storage order: every matrix is column-major (as MATLAB/Simulink):
+ * element (i, j) of a matrix with R rows is stored at out[PLANAR2R_FIXED_IDX(i, j, R)]. */
+#define PLANAR2R_FIXED_IDX(i, j, rows) ((i) + (rows) * (j))
+
+/* Units: SI throughout; angles in rad, revolute joint rates in rad/s,
+ * prismatic joints in m and m/s, torques in N m, forces in N. */
+
+/* Indices of the robot parameters in p[] (defaults in planar2r_fixed_default_params). */
+#define PLANAR2R_FIXED_P_L1 0  /* l1 [m] */
+#define PLANAR2R_FIXED_P_L2 1  /* l2 [m] */
+#define PLANAR2R_FIXED_P_LC1 2  /* lc1 [m]: joint 1 to COM of link 1 */
+#define PLANAR2R_FIXED_P_LC2 3  /* lc2 [m]: joint 2 to COM of link 2 */
+#define PLANAR2R_FIXED_P_M1 4  /* m1 [kg] */
+#define PLANAR2R_FIXED_P_M2 5  /* m2 [kg] */
+#define PLANAR2R_FIXED_P_I1 6  /* I1 [kg m^2]: link 1 inertia about its COM (m1 l1^2/12) */
+#define PLANAR2R_FIXED_P_I2 7  /* I2 [kg m^2]: link 2 inertia about its COM (m2 l2^2/12) */
+#define PLANAR2R_FIXED_P_G0 8  /* g0 [m/s^2] */
+
+/* Default parameter values (the robot file's), and their names. */
+extern const double planar2r_fixed_default_params[PLANAR2R_FIXED_NP];
+extern const char *const planar2r_fixed_param_names[PLANAR2R_FIXED_NP];
+
+/* Joint position limits [rad or m]. */
+extern const double planar2r_fixed_q_lower[PLANAR2R_FIXED_NQ];
+extern const double planar2r_fixed_q_upper[PLANAR2R_FIXED_NQ];
+
+/* Status codes of the inverse kinematics and forward dynamics. */
+#define PLANAR2R_FIXED_OK 0            /* success */
+#define PLANAR2R_FIXED_SINGULAR 1      /* solution at a singular configuration */
+#define PLANAR2R_FIXED_UNREACHABLE 2   /* target outside the workspace */
+#define PLANAR2R_FIXED_LIMITS 3        /* solution violates the joint limits */
+#define PLANAR2R_FIXED_NOT_CONVERGED 4 /* numeric solver did not meet its tolerance */
+#define PLANAR2R_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
+#define PLANAR2R_FIXED_BAD_INPUT 6     /* an input is NaN or infinite, or a branch is out of range */
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[4*4]);
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3]);
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6*PLANAR2R_FIXED_NQ]);
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ */
+void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ]);
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 25 (add 7, mul 14, div 0, calls 4)
+ */
+void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6]);
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 2 (add 0, mul 1, div 0, calls 1)
+ */
+void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 5 (add 2, mul 2, div 0, calls 1)
+ */
+void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 10 (add 1, mul 8, div 0, calls 1)
+ */
+void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 5 (add 1, mul 3, div 0, calls 1)
+ */
+void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ */
+void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 8 (add 2, mul 4, div 0, calls 2)
+ */
+void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 35 (add 12, mul 17, div 0, calls 6)
+ */
+void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x1
+ *   operations: 45 (add 18, mul 21, div 0, calls 6)
+ */
+void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double ddq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 18 (add 5, mul 12, div 0, calls 1)
+ */
+void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ */
+void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*6]);
+
+/**
+ * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
+ * (x, y), computed as the product of the diagonal of the Cholesky
+ * factor of J J^T; 0 at a singular configuration.
+ *   out: 1x1
+ */
+void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+
+/**
+ * forward_dynamics: joint accelerations solving
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ *   tau[PLANAR2R_FIXED_NQ]: joint torques/forces (N m or N)
+ *   out[PLANAR2R_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
+ *   returns PLANAR2R_FIXED_OK, PLANAR2R_FIXED_NOT_POSITIVE or PLANAR2R_FIXED_BAD_INPUT (out is then zero).
+ */
+int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+
+/**
+ * ik_numeric: position inverse kinematics by damped least squares from q0,
+ * kept inside the joint limits.
+ *   target[3]: tool position (m) in the reference frame
+ *   q0[PLANAR2R_FIXED_NQ]: initial guess
+ *   max_iterations, tolerance: iteration limit, tolerance on |error| (m)
+ *   q[PLANAR2R_FIXED_NQ]: solution (the best iterate if not converged)
+ *   residual: final |error| (m)
+ *   returns PLANAR2R_FIXED_OK, PLANAR2R_FIXED_NOT_CONVERGED or PLANAR2R_FIXED_BAD_INPUT.
+ */
+int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], int max_iterations, double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PLANAR2R_FIXED_MODEL_H */

@@ -1,0 +1,239 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     puma560_fixed: Unimation PUMA 560 (Armstrong, Khatib, Burdick 1986)
+ * source:    robots/puma560.yaml (sha256 c3b70399de20b6d07792fbf305f6ffe044e166212c0327a54698d473154ab7a0)
+ * template:  templates/model/ROBOT_model.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ * variant:   specialised: the default parameters are folded in as constants;
+ *            the p[] argument is accepted for a uniform interface and ignored.
+ */
+#ifndef PUMA560_FIXED_MODEL_H
+#define PUMA560_FIXED_MODEL_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sizes. */
+#define PUMA560_FIXED_NQ 6      /* joints */
+#define PUMA560_FIXED_NP 11     /* entries of the parameter vector p[] */
+#define PUMA560_FIXED_NTASK 6   /* task-space rows (x, y, z, rx, ry, rz) for det J and manipulability */
+
+/* Storage order: every matrix is column-major (as MATLAB/Simulink):
+ * element (i, j) of a matrix with R rows is stored at out[PUMA560_FIXED_IDX(i, j, R)]. */
+#define PUMA560_FIXED_IDX(i, j, rows) ((i) + (rows) * (j))
+
+/* Units: SI throughout; angles in rad, revolute joint rates in rad/s,
+ * prismatic joints in m and m/s, torques in N m, forces in N. */
+
+/* Indices of the robot parameters in p[] (defaults in puma560_fixed_default_params). */
+#define PUMA560_FIXED_P_D2 0  /* d2 [m] */
+#define PUMA560_FIXED_P_D3 1  /* d3 [m] */
+#define PUMA560_FIXED_P_A2 2  /* a2 [m] */
+#define PUMA560_FIXED_P_A3 3  /* a3 [m] */
+#define PUMA560_FIXED_P_D4 4  /* d4 [m] */
+#define PUMA560_FIXED_P_M2 5  /* m2 [kg] */
+#define PUMA560_FIXED_P_M3 6  /* m3 [kg] */
+#define PUMA560_FIXED_P_M4 7  /* m4 [kg] */
+#define PUMA560_FIXED_P_M5 8  /* m5 [kg] */
+#define PUMA560_FIXED_P_M6 9  /* m6 [kg] */
+#define PUMA560_FIXED_P_G0 10  /* g0 [m/s^2] */
+
+/* Default parameter values (the robot file's), and their names. */
+extern const double puma560_fixed_default_params[PUMA560_FIXED_NP];
+extern const char *const puma560_fixed_param_names[PUMA560_FIXED_NP];
+
+/* Joint position limits [rad or m]. */
+extern const double puma560_fixed_q_lower[PUMA560_FIXED_NQ];
+extern const double puma560_fixed_q_upper[PUMA560_FIXED_NQ];
+
+/* Status codes of the inverse kinematics and forward dynamics. */
+#define PUMA560_FIXED_OK 0            /* success */
+#define PUMA560_FIXED_SINGULAR 1      /* solution at a singular configuration */
+#define PUMA560_FIXED_UNREACHABLE 2   /* target outside the workspace */
+#define PUMA560_FIXED_LIMITS 3        /* solution violates the joint limits */
+#define PUMA560_FIXED_NOT_CONVERGED 4 /* numeric solver did not meet its tolerance */
+#define PUMA560_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
+#define PUMA560_FIXED_BAD_INPUT 6     /* an input is NaN or infinite, or a branch is out of range */
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 104 (add 30, mul 62, div 0, calls 12)
+ */
+void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[4*4]);
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 47 (add 14, mul 27, div 0, calls 6)
+ */
+void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3]);
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 95 (add 29, mul 56, div 0, calls 10)
+ */
+void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6*PUMA560_FIXED_NQ]);
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 62 (add 21, mul 35, div 0, calls 6)
+ */
+void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3*PUMA560_FIXED_NQ]);
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 255 (add 95, mul 150, div 0, calls 10)
+ */
+void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6]);
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 696 (add 275, mul 411, div 0, calls 10)
+ */
+void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 560 (add 220, mul 330, div 0, calls 10)
+ */
+void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1701 (add 643, mul 1048, div 0, calls 10)
+ */
+void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 148 (add 50, mul 88, div 0, calls 10)
+ */
+void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 42 (add 12, mul 24, div 0, calls 6)
+ */
+void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 621 (add 245, mul 360, div 0, calls 16)
+ */
+void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 687 (add 282, mul 389, div 0, calls 16)
+ */
+void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double ddq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 271 (add 99, mul 162, div 0, calls 10)
+ */
+void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 42 (add 13, mul 22, div 0, calls 7)
+ */
+void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*6]);
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38), by LU with
+ * partial pivoting of rows (x, y, z, rx, ry, rz) of the geometric Jacobian.
+ *   out: 1x1
+ */
+void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+
+/**
+ * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
+ * (x, y, z, rx, ry, rz), computed as the product of the diagonal of the Cholesky
+ * factor of J J^T; 0 at a singular configuration.
+ *   out: 1x1
+ */
+void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+
+/**
+ * forward_dynamics: joint accelerations solving
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ *   tau[PUMA560_FIXED_NQ]: joint torques/forces (N m or N)
+ *   out[PUMA560_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
+ *   returns PUMA560_FIXED_OK, PUMA560_FIXED_NOT_POSITIVE or PUMA560_FIXED_BAD_INPUT (out is then zero).
+ */
+int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double tau[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+
+/**
+ * ik_numeric: position inverse kinematics by damped least squares from q0,
+ * kept inside the joint limits.
+ *   target[3]: tool position (m) in the reference frame
+ *   q0[PUMA560_FIXED_NQ]: initial guess
+ *   max_iterations, tolerance: iteration limit, tolerance on |error| (m)
+ *   q[PUMA560_FIXED_NQ]: solution (the best iterate if not converged)
+ *   residual: final |error| (m)
+ *   returns PUMA560_FIXED_OK, PUMA560_FIXED_NOT_CONVERGED or PUMA560_FIXED_BAD_INPUT.
+ */
+int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], int max_iterations, double tolerance, double q[PUMA560_FIXED_NQ], double *residual);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PUMA560_FIXED_MODEL_H */

@@ -1,0 +1,239 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     scara_fixed: SCARA RRPR arm (Spong, Hutchinson, Vidyasagar 2006, Ex. 3.3.2)
+ * source:    robots/scara.yaml (sha256 ff4c192050439101e035f607c6fbe8170be36c6ae3adf7a169c78c72ff83dab9)
+ * template:  templates/model/ROBOT_model.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ * variant:   specialised: the default parameters are folded in as constants;
+ *            the p[] argument is accepted for a uniform interface and ignored.
+ */
+#ifndef SCARA_FIXED_MODEL_H
+#define SCARA_FIXED_MODEL_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sizes. */
+#define SCARA_FIXED_NQ 4      /* joints */
+#define SCARA_FIXED_NP 9     /* entries of the parameter vector p[] */
+#define SCARA_FIXED_NTASK 4   /* task-space rows (x, y, z, rz) for det J and manipulability */
+
+/* Storage order: every matrix is column-major (as MATLAB/Simulink):
+ * element (i, j) of a matrix with R rows is stored at out[SCARA_FIXED_IDX(i, j, R)]. */
+#define SCARA_FIXED_IDX(i, j, rows) ((i) + (rows) * (j))
+
+/* Units: SI throughout; angles in rad, revolute joint rates in rad/s,
+ * prismatic joints in m and m/s, torques in N m, forces in N. */
+
+/* Indices of the robot parameters in p[] (defaults in scara_fixed_default_params). */
+#define SCARA_FIXED_P_D1 0  /* d1 [m]: height of joint 2's plane */
+#define SCARA_FIXED_P_A1 1  /* a1 [m] */
+#define SCARA_FIXED_P_A2 2  /* a2 [m] */
+#define SCARA_FIXED_P_D4 3  /* d4 [m]: flange offset below the quill */
+#define SCARA_FIXED_P_M1 4  /* m1 [kg] */
+#define SCARA_FIXED_P_M2 5  /* m2 [kg] */
+#define SCARA_FIXED_P_M3 6  /* m3 [kg] */
+#define SCARA_FIXED_P_M4 7  /* m4 [kg] */
+#define SCARA_FIXED_P_G0 8  /* g0 [m/s^2] */
+
+/* Default parameter values (the robot file's), and their names. */
+extern const double scara_fixed_default_params[SCARA_FIXED_NP];
+extern const char *const scara_fixed_param_names[SCARA_FIXED_NP];
+
+/* Joint position limits [rad or m]. */
+extern const double scara_fixed_q_lower[SCARA_FIXED_NQ];
+extern const double scara_fixed_q_upper[SCARA_FIXED_NQ];
+
+/* Status codes of the inverse kinematics and forward dynamics. */
+#define SCARA_FIXED_OK 0            /* success */
+#define SCARA_FIXED_SINGULAR 1      /* solution at a singular configuration */
+#define SCARA_FIXED_UNREACHABLE 2   /* target outside the workspace */
+#define SCARA_FIXED_LIMITS 3        /* solution violates the joint limits */
+#define SCARA_FIXED_NOT_CONVERGED 4 /* numeric solver did not meet its tolerance */
+#define SCARA_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
+#define SCARA_FIXED_BAD_INPUT 6     /* an input is NaN or infinite, or a branch is out of range */
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 15 (add 5, mul 4, div 0, calls 6)
+ */
+void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[4*4]);
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 12 (add 4, mul 4, div 0, calls 4)
+ */
+void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3]);
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ */
+void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6*SCARA_FIXED_NQ]);
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ */
+void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ]);
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ */
+void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6]);
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 2 (add 0, mul 1, div 0, calls 1)
+ */
+void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 48 (add 19, mul 25, div 0, calls 4)
+ */
+void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x1
+ *   operations: 46 (add 16, mul 26, div 0, calls 4)
+ */
+void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 55 (add 19, mul 32, div 0, calls 4)
+ */
+void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x1
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x1
+ *   operations: 19 (add 5, mul 10, div 0, calls 4)
+ */
+void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x1
+ *   operations: 68 (add 24, mul 36, div 0, calls 8)
+ */
+void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x1
+ *   operations: 92 (add 36, mul 48, div 0, calls 8)
+ */
+void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 53 (add 19, mul 30, div 0, calls 4)
+ */
+void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 9 (add 6, mul 3, div 0, calls 0)
+ */
+void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x6, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void scara_fixed_drive_constants(const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*6]);
+
+/**
+ * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
+ * (x, y, z, rz), computed as the product of the diagonal of the Cholesky
+ * factor of J J^T; 0 at a singular configuration.
+ *   out: 1x1
+ */
+void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+
+/**
+ * forward_dynamics: joint accelerations solving
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ *   tau[SCARA_FIXED_NQ]: joint torques/forces (N m or N)
+ *   out[SCARA_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
+ *   returns SCARA_FIXED_OK, SCARA_FIXED_NOT_POSITIVE or SCARA_FIXED_BAD_INPUT (out is then zero).
+ */
+int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * ik_numeric: position inverse kinematics by damped least squares from q0,
+ * kept inside the joint limits.
+ *   target[3]: tool position (m) in the reference frame
+ *   q0[SCARA_FIXED_NQ]: initial guess
+ *   max_iterations, tolerance: iteration limit, tolerance on |error| (m)
+ *   q[SCARA_FIXED_NQ]: solution (the best iterate if not converged)
+ *   residual: final |error| (m)
+ *   returns SCARA_FIXED_OK, SCARA_FIXED_NOT_CONVERGED or SCARA_FIXED_BAD_INPUT.
+ */
+int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], int max_iterations, double tolerance, double q[SCARA_FIXED_NQ], double *residual);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SCARA_FIXED_MODEL_H */
