@@ -124,6 +124,7 @@ def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler"
         "gravity": lambda: sp.Matrix(dyn().g),
         "friction": lambda: dyn().friction,
         "bias": lambda: sp.Matrix(dyn().h) + sp.Matrix(dyn().g) + dyn().friction,
+        "mass_matrix_bias": lambda: dyn().mass_matrix.row_join(sp.Matrix(dyn().h) + sp.Matrix(dyn().g) + dyn().friction),
         "inverse_dynamics": lambda: dyn().inverse_dynamics,
         "forward_dynamics": lambda: None,
         "kinetic_energy": kinetic,

@@ -28,7 +28,8 @@ class Quantity:
     Attributes:
         name: identifier (CLI name, C kernel suffix).
         inputs: ordered subset of :data:`INPUT_ORDER`.
-        rows, cols: output shape; the string ``"n"`` means the joint count.
+        rows, cols: output shape; the string ``"n"`` means the joint count
+            (``"n+1"`` one more).
         unit: unit of the output entries.
         doc: one-line description (thesis equation where there is one).
         family: ``kinematics`` or ``dynamics``.
@@ -48,6 +49,8 @@ class Quantity:
         def size(value: int | str) -> int:
             if value == "n":
                 return dof
+            if value == "n+1":
+                return dof + 1
             if value == "m":
                 return task_dim
             return int(value)
@@ -80,6 +83,9 @@ QUANTITIES: tuple[Quantity, ...] = (
              "joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75)", "dynamics"),
     Quantity("bias", ("q", "dq", "p"), "n", 1, "N m, N",
              "non-linear effects h + g + friction: tau at ddq = 0", "dynamics"),
+    Quantity("mass_matrix_bias", ("q", "dq", "p"), "n", "n+1", "kg m^2 (columns 1..n), N m (column n+1)",
+             "[M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need",
+             "dynamics"),
     Quantity("inverse_dynamics", ("q", "dq", "ddq", "p"), "n", 1, "N m, N",
              "joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75)", "dynamics"),
     Quantity("forward_dynamics", ("q", "dq", "tau", "p"), "n", 1, "rad/s^2, m/s^2",

@@ -504,6 +504,73 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
 }
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 160 (add 58, mul 94, div 0, calls 8)
+ */
+void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)])
+{
+    (void)p;
+    const double x3 = 2.0*q[1];
+    const double x4 = 0.5*cos(x3) + 0.5;
+    const double x7 = cos(q[2]);
+    const double x9 = 0.5*cos(2.0*q[2] + x3) + 0.5;
+    const double x11 = sin(q[1]);
+    const double x12 = 0.1*x11;
+    const double x14 = 0.00595*sin(q[1] + q[2]);
+    const double x15 = 0.32745*x12 + 0.00606225*x11 + x14;
+    const double x16 = 0.425*x7;
+    const double x17 = 0.0413*x16;
+    const double x20 = 0.011106666666666667 + x17;
+    const double x21 = cos(q[1]);
+    const double x22 = -9.81*x21;
+    const double x23 = dq[0]*dq[0];
+    const double x24 = x11*x21*x23;
+    const double x25 = 1.37*(0.1475*x24 + x22);
+    const double x26 = sin(q[2]);
+    const double x27 = dq[1] + dq[2];
+    const double x28 = dq[0]*x11;
+    const double x29 = x28*x7;
+    const double x30 = dq[0]*x21;
+    const double x31 = x26*x30;
+    const double x32 = -x29 - x31;
+    const double x33 = 0.002776666666666667*x32;
+    const double x34 = dq[1]*x29 + dq[1]*x31 - dq[2]*x32;
+    const double x35 = 0.1*x23;
+    const double x36 = 2.0*dq[1]*x28;
+    const double x37 = 0.425*(-0.295*x36 + 0.14*x27*x32 - 0.14*x34 - x35);
+    const double x38 = 0.002776666666666667*x34 - 0.14*x37 - x27*x33;
+    const double x39 = 9.81*x11;
+    const double x40 = x21*x21*x23;
+    const double x41 = 0.1475*dq[1];
+    const double x42 = 0.03*x28 + x41;
+    const double x43 = 1.37*(-0.1475*x40 + 0.03*dq[0]*dq[1]*x11 - dq[1]*x42 - x39);
+    const double x44 = x26*x28 - x30*x7;
+    const double x45 = 0.295*x24 + x22;
+    const double x46 = -0.295*dq[1]*dq[1] - 0.295*x40 - x39;
+    const double x47 = -0.14*x27*x27 - 0.14*x44*x44 + x26*x45 + x46*x7;
+    const double x48 = 0.425*x26;
+    const double x49 = 0.14*x32*x44 - x26*x46 + x45*x7;
+    const double x50 = x16*x49 + x47*x48;
+    const double x52 = 0.059500000000000004*x49 + x33*x44;
+    out[0] = 0.011106666666666667*x9 + 0.099197775 + 0.07672704166666666*x4 + 0.0175525*(x7 + cos(q[2] + x3));
+    out[1] = x15;
+    out[2] = x14;
+    out[3] = x15;
+    out[4] = 2.0*x17 + 0.11829448333333333;
+    out[5] = x20;
+    out[6] = x14;
+    out[7] = x20;
+    out[8] = 0.04156744166666667;
+    out[9] = -0.1*(-x11*(x25 + x50) + x21*(x16*x47 + x43 - x48*x49)) + 0.015015875*dq[0] - x11*(-0.03*x25 - x26*x38) - x21*(0.03*x43 + 0.009935354166666667*x36 - 0.202075*(-0.03*x40 - x28*x41 - x28*x42 - x35) - 0.295*x37 + x38*x7);
+    out[10] = 0.1475*x25 + 0.009935354166666667*x24 + 0.015015875*dq[1] + 0.295*x50 + x52;
+    out[11] = 0.015015875*dq[2] + x52;
+}
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
@@ -660,8 +727,9 @@ void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double
 
 int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
-    double mass[ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ];
-    double bias[ENP3DOF_FIXED_NQ];
+    double mass_bias[ENP3DOF_FIXED_NQ * (ENP3DOF_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ;
     int i;
     if (!enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, q) || !enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, dq) || !enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, tau)) {
         for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
@@ -669,8 +737,7 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
         }
         return ENP3DOF_FIXED_BAD_INPUT;
     }
-    enp3dof_fixed_mass_matrix(q, p, mass);
-    enp3dof_fixed_bias(q, dq, p, bias);
+    enp3dof_fixed_mass_matrix_bias(q, dq, p, mass_bias);
     if (enp3dof_fixed_cholesky(ENP3DOF_FIXED_NQ, mass) != 0) {
         for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
             out[i] = 0.0;

@@ -179,6 +179,16 @@ void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[EN
 void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 160 (add 58, mul 94, div 0, calls 8)
+ */
+void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)]);
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n

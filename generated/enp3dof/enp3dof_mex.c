@@ -23,6 +23,7 @@
  *   gravity              (q, p) -> 3x1
  *   friction             (dq, p) -> 3x1
  *   bias                 (q, dq, p) -> 3x1
+ *   mass_matrix_bias     (q, dq, p) -> 3x4
  *   inverse_dynamics     (q, dq, ddq, p) -> 3x1
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
@@ -164,6 +165,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
         out = mxGetPr(plhs[0]);
         enp3dof_bias(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix_bias")) {
+        double *out;
+        expect_args(nrhs, 3, "mass_matrix_bias");
+        plhs[0] = mxCreateDoubleMatrix(3, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_mass_matrix_bias(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
     if (!strcmp(quantity, "inverse_dynamics")) {

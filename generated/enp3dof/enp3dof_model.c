@@ -510,6 +510,83 @@ void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const
 }
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 203 (add 72, mul 123, div 0, calls 8)
+ */
+void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)])
+{
+    const double x0 = p[21]*p[21];
+    const double x1 = p[16]*x0;
+    const double x2 = p[4]*p[4];
+    const double x3 = 2.0*q[1];
+    const double x4 = ((1.0/2.0))*cos(x3) + (1.0/2.0);
+    const double x5 = p[2]*p[2]*p[8];
+    const double x6 = p[10]*p[10]*p[7];
+    const double x7 = cos(q[2]);
+    const double x8 = p[11]*p[8];
+    const double x9 = ((1.0/2.0))*cos(2.0*q[2] + x3) + (1.0/2.0);
+    const double x10 = p[11]*p[11]*p[8];
+    const double x11 = sin(q[1]);
+    const double x12 = p[4]*x11;
+    const double x13 = p[10]*p[7];
+    const double x14 = p[4]*x8*sin(q[1] + q[2]);
+    const double x15 = p[5]*x11*x13 + p[2]*p[8]*x12 + x12*x13 + x14;
+    const double x16 = p[8]*x7;
+    const double x17 = p[2]*p[11]*x16;
+    const double x18 = p[14] + x10;
+    const double x19 = x1 + x18;
+    const double x20 = x17 + x18;
+    const double x21 = cos(q[1]);
+    const double x22 = -p[15]*x21;
+    const double x23 = dq[0]*dq[0];
+    const double x24 = x11*x21*x23;
+    const double x25 = p[7]*(p[10]*x24 + x22);
+    const double x26 = sin(q[2]);
+    const double x27 = dq[1] + dq[2];
+    const double x28 = dq[0]*x11;
+    const double x29 = x28*x7;
+    const double x30 = dq[0]*x21;
+    const double x31 = x26*x30;
+    const double x32 = -x29 - x31;
+    const double x33 = p[14]*x32;
+    const double x34 = dq[1]*x29 + dq[1]*x31 - dq[2]*x32;
+    const double x35 = p[4]*x23;
+    const double x36 = 2.0*dq[1]*x28;
+    const double x37 = p[8]*(-p[2]*x36 + p[11]*x27*x32 - p[11]*x34 - x35);
+    const double x38 = p[14]*x34 - p[11]*x37 - x27*x33;
+    const double x39 = p[15]*x11;
+    const double x40 = x21*x21*x23;
+    const double x41 = dq[1]*p[10];
+    const double x42 = p[5]*x28 + x41;
+    const double x43 = p[7]*(dq[0]*dq[1]*p[5]*x11 - dq[1]*x42 - p[10]*x40 - x39);
+    const double x44 = x26*x28 - x30*x7;
+    const double x45 = p[2]*x24 + x22;
+    const double x46 = -dq[1]*dq[1]*p[2] - p[2]*x40 - x39;
+    const double x47 = -p[11]*x27*x27 - p[11]*x44*x44 + x26*x45 + x46*x7;
+    const double x48 = p[8]*x26;
+    const double x49 = p[11]*x32*x44 - x26*x46 + x45*x7;
+    const double x50 = x16*x49 + x47*x48;
+    const double x51 = p[17]*x0;
+    const double x52 = x33*x44 + x49*x8;
+    out[0] = p[12] + p[13]*x4 + p[14]*x9 + 2.0*p[4]*p[5]*p[7] + p[5]*p[5]*p[7] + p[2]*x8*(x7 + cos(q[2] + x3)) + p[7]*x2 + p[8]*x2 + x1 + x10*x9 + x4*x5 + x4*x6;
+    out[1] = x15;
+    out[2] = x14;
+    out[3] = x15;
+    out[4] = p[13] + 2.0*x17 + x19 + x5 + x6;
+    out[5] = x20;
+    out[6] = x14;
+    out[7] = x20;
+    out[8] = x19;
+    out[9] = p[17]*dq[0]*x0 - p[4]*(-x11*(x25 + x50) + x21*(x16*x47 + x43 - x48*x49)) - x11*(-p[5]*x25 - x26*x38) - x21*(p[13]*x36 + p[5]*x43 - p[2]*x37 - x13*(-p[5]*x40 - x28*x41 - x28*x42 - x35) + x38*x7);
+    out[10] = p[13]*x24 + dq[1]*x51 + p[2]*x50 + p[10]*x25 + x52;
+    out[11] = dq[2]*x51 + x52;
+}
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
@@ -676,8 +753,9 @@ void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_N
 
 int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    double mass[ENP3DOF_NQ * ENP3DOF_NQ];
-    double bias[ENP3DOF_NQ];
+    double mass_bias[ENP3DOF_NQ * (ENP3DOF_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + ENP3DOF_NQ * ENP3DOF_NQ;
     int i;
     if (!enp3dof_all_finite(ENP3DOF_NQ, q) || !enp3dof_all_finite(ENP3DOF_NQ, dq) || !enp3dof_all_finite(ENP3DOF_NQ, tau)) {
         for (i = 0; i < ENP3DOF_NQ; ++i) {
@@ -685,8 +763,7 @@ int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
         }
         return ENP3DOF_BAD_INPUT;
     }
-    enp3dof_mass_matrix(q, p, mass);
-    enp3dof_bias(q, dq, p, bias);
+    enp3dof_mass_matrix_bias(q, dq, p, mass_bias);
     if (enp3dof_cholesky(ENP3DOF_NQ, mass) != 0) {
         for (i = 0; i < ENP3DOF_NQ; ++i) {
             out[i] = 0.0;

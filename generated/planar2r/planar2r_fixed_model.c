@@ -340,6 +340,33 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
 }
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 39 (add 14, mul 19, div 0, calls 6)
+ */
+void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)])
+{
+    (void)p;
+    const double x0 = cos(q[1]);
+    const double x1 = 0.4*x0;
+    const double x3 = 0.21333333333333335 + x1;
+    const double x4 = 9.81*cos(q[0]);
+    const double x5 = sin(q[1]);
+    const double x6 = 9.81*sin(q[0]) - dq[0]*dq[0];
+    const double x7 = x0*x4 - x5*x6;
+    const double x8 = 0.4*x7;
+    out[0] = 1.7133333333333334 + 2.0*x1;
+    out[1] = x3;
+    out[2] = x3;
+    out[3] = 0.21333333333333335;
+    out[4] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x4 + x0*x7 + x5*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x6 + x4*x5) + x8;
+    out[5] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x8;
+}
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
@@ -449,8 +476,9 @@ void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const doub
 
 int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
-    double mass[PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ];
-    double bias[PLANAR2R_FIXED_NQ];
+    double mass_bias[PLANAR2R_FIXED_NQ * (PLANAR2R_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ;
     int i;
     if (!planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, q) || !planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, dq) || !planar2r_fixed_all_finite(PLANAR2R_FIXED_NQ, tau)) {
         for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
@@ -458,8 +486,7 @@ int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const dou
         }
         return PLANAR2R_FIXED_BAD_INPUT;
     }
-    planar2r_fixed_mass_matrix(q, p, mass);
-    planar2r_fixed_bias(q, dq, p, bias);
+    planar2r_fixed_mass_matrix_bias(q, dq, p, mass_bias);
     if (planar2r_fixed_cholesky(PLANAR2R_FIXED_NQ, mass) != 0) {
         for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
             out[i] = 0.0;

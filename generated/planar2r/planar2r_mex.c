@@ -23,6 +23,7 @@
  *   gravity              (q, p) -> 2x1
  *   friction             (dq, p) -> 2x1
  *   bias                 (q, dq, p) -> 2x1
+ *   mass_matrix_bias     (q, dq, p) -> 2x3
  *   inverse_dynamics     (q, dq, ddq, p) -> 2x1
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
@@ -163,6 +164,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(2, 1, mxREAL);
         out = mxGetPr(plhs[0]);
         planar2r_bias(vector_arg(prhs[1], PLANAR2R_NQ, "q"), vector_arg(prhs[2], PLANAR2R_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix_bias")) {
+        double *out;
+        expect_args(nrhs, 3, "mass_matrix_bias");
+        plhs[0] = mxCreateDoubleMatrix(2, 3, mxREAL);
+        out = mxGetPr(plhs[0]);
+        planar2r_mass_matrix_bias(vector_arg(prhs[1], PLANAR2R_NQ, "q"), vector_arg(prhs[2], PLANAR2R_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
     if (!strcmp(quantity, "inverse_dynamics")) {

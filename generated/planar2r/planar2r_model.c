@@ -328,6 +328,33 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], co
 }
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 56 (add 18, mul 32, div 0, calls 6)
+ */
+void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)])
+{
+    const double x0 = cos(q[1]);
+    const double x1 = p[0]*p[3]*p[5]*x0;
+    const double x2 = p[7] + p[3]*p[3]*p[5];
+    const double x3 = x1 + x2;
+    const double x4 = p[8]*cos(q[0]);
+    const double x5 = sin(q[1]);
+    const double x6 = -dq[0]*dq[0]*p[0] + p[8]*sin(q[0]);
+    const double x7 = p[5]*(x0*x4 - x5*x6);
+    const double x8 = p[3]*x7;
+    out[0] = p[6] + p[0]*p[0]*p[5] + p[2]*p[2]*p[4] + 2.0*x1 + x2;
+    out[1] = x3;
+    out[2] = x3;
+    out[3] = x2;
+    out[4] = ((1.0/20.0))*dq[0] + p[0]*(p[5]*x5*(-p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x6 + x4*x5) + x0*x7) + p[2]*p[4]*x4 + x8 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    out[5] = ((1.0/20.0))*dq[1] + x8 + ((1.0/10.0))*planar2r_sign(dq[1]);
+}
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
@@ -436,8 +463,9 @@ void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2
 
 int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    double mass[PLANAR2R_NQ * PLANAR2R_NQ];
-    double bias[PLANAR2R_NQ];
+    double mass_bias[PLANAR2R_NQ * (PLANAR2R_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + PLANAR2R_NQ * PLANAR2R_NQ;
     int i;
     if (!planar2r_all_finite(PLANAR2R_NQ, q) || !planar2r_all_finite(PLANAR2R_NQ, dq) || !planar2r_all_finite(PLANAR2R_NQ, tau)) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
@@ -445,8 +473,7 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
         }
         return PLANAR2R_BAD_INPUT;
     }
-    planar2r_mass_matrix(q, p, mass);
-    planar2r_bias(q, dq, p, bias);
+    planar2r_mass_matrix_bias(q, dq, p, mass_bias);
     if (planar2r_cholesky(PLANAR2R_NQ, mass) != 0) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
             out[i] = 0.0;

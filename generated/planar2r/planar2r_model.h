@@ -164,6 +164,16 @@ void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP]
 void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 56 (add 18, mul 32, div 0, calls 6)
+ */
+void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)]);
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n

@@ -159,6 +159,16 @@ void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PU
 void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1304 (add 520, mul 768, div 0, calls 16)
+ */
+void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)]);
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n

@@ -22,6 +22,7 @@
  *   gravity              (q, p) -> 6x1
  *   friction             (dq, p) -> 6x1
  *   bias                 (q, dq, p) -> 6x1
+ *   mass_matrix_bias     (q, dq, p) -> 6x7
  *   inverse_dynamics     (q, dq, ddq, p) -> 6x1
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
@@ -155,6 +156,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
         out = mxGetPr(plhs[0]);
         puma560_bias(vector_arg(prhs[1], PUMA560_NQ, "q"), vector_arg(prhs[2], PUMA560_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix_bias")) {
+        double *out;
+        expect_args(nrhs, 3, "mass_matrix_bias");
+        plhs[0] = mxCreateDoubleMatrix(6, 7, mxREAL);
+        out = mxGetPr(plhs[0]);
+        puma560_mass_matrix_bias(vector_arg(prhs[1], PUMA560_NQ, "q"), vector_arg(prhs[2], PUMA560_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
     if (!strcmp(quantity, "inverse_dynamics")) {

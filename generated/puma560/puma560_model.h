@@ -157,6 +157,16 @@ void puma560_friction(const double dq[PUMA560_NQ], const double p[PUMA560_NP], d
 void puma560_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
+ *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1329 (add 524, mul 789, div 0, calls 16)
+ */
+void puma560_mass_matrix_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*(PUMA560_NQ+1)]);
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n

@@ -445,6 +445,70 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
 }
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 110 (add 44, mul 58, div 0, calls 8)
+ */
+void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)])
+{
+    (void)p;
+    const double x0 = sin(q[1]);
+    const double x1 = 0.325*x0;
+    const double x2 = 4.0*x1;
+    const double x3 = x1;
+    const double x4 = cos(q[3]);
+    const double x5 = x1*x4;
+    const double x6 = sin(q[3]);
+    const double x7 = cos(q[1]);
+    const double x8 = 0.325*x7;
+    const double x9 = -0.275 - x8;
+    const double x10 = x5 + x6*x9;
+    const double x11 = 0.5*x4;
+    const double x12 = x1*x6;
+    const double x13 = -x12 + x4*x9;
+    const double x14 = 0.5*x6;
+    const double x16 = 0.1375 + x8;
+    const double x17 = x10*x14 + x11*x13 + x9;
+    const double x19 = -0.275*x17 + 0.025608333333333337 + 0.55*x16;
+    const double x21 = 0.275 + 0.1375*x4*x4 + 0.1375*x6*x6;
+    const double x22 = 0.275*x21 + 0.10123333333333336;
+    const double x23 = scara_fixed_sign(dq[0]);
+    const double x24 = dq[0]*dq[0];
+    const double x25 = x2*x24;
+    const double x26 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x27 = x24*x8;
+    const double x28 = -0.275*x26 - x27;
+    const double x29 = -x12*x24 + x28*x4;
+    const double x30 = x14*x29;
+    const double x31 = -x24*x5 - x28*x6;
+    const double x32 = x11*x31;
+    const double x33 = 0.275*(0.325*x0*x24 - x30 - x32) + 0.1375*x25;
+    out[0] = 0.325*(x0*(x10*x11 - x13*x14 + x2 + x3) + x7*(4.0*x16 - x17)) + 0.21125000000000002 + x19;
+    out[1] = x19;
+    out[2] = 0.0;
+    out[3] = (-1.0/5000.0);
+    out[4] = x22 + x8*(0.55 + x21);
+    out[5] = x22;
+    out[6] = 0.0;
+    out[7] = (-1.0/5000.0);
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 1.5;
+    out[11] = 0.0;
+    out[12] = (-1.0/5000.0);
+    out[13] = (-1.0/5000.0);
+    out[14] = 0.0;
+    out[15] = (1.0/5000.0);
+    out[16] = 0.325*(x0*(4.0*(-0.1375*x26 - x27) + x11*x29 - x14*x31 + x28) + x7*(x24*x3 + x25 - x30 - x32)) - 0.05*x23*x23 + 0.3*dq[0] + 0.85*x23 + x33;
+    out[17] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x33;
+    out[18] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] - 14.715;
+    out[19] = 0.05*scara_fixed_sign(dq[3]) + 0.01*dq[3];
+}
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
@@ -586,8 +650,9 @@ void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[S
 
 int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
-    double mass[SCARA_FIXED_NQ * SCARA_FIXED_NQ];
-    double bias[SCARA_FIXED_NQ];
+    double mass_bias[SCARA_FIXED_NQ * (SCARA_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + SCARA_FIXED_NQ * SCARA_FIXED_NQ;
     int i;
     if (!scara_fixed_all_finite(SCARA_FIXED_NQ, q) || !scara_fixed_all_finite(SCARA_FIXED_NQ, dq) || !scara_fixed_all_finite(SCARA_FIXED_NQ, tau)) {
         for (i = 0; i < SCARA_FIXED_NQ; ++i) {
@@ -595,8 +660,7 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
         }
         return SCARA_FIXED_BAD_INPUT;
     }
-    scara_fixed_mass_matrix(q, p, mass);
-    scara_fixed_bias(q, dq, p, bias);
+    scara_fixed_mass_matrix_bias(q, dq, p, mass_bias);
     if (scara_fixed_cholesky(SCARA_FIXED_NQ, mass) != 0) {
         for (i = 0; i < SCARA_FIXED_NQ; ++i) {
             out[i] = 0.0;

@@ -166,6 +166,16 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
 void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 110 (add 44, mul 58, div 0, calls 8)
+ */
+void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)]);
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n

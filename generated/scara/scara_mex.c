@@ -23,6 +23,7 @@
  *   gravity              (q, p) -> 4x1
  *   friction             (dq, p) -> 4x1
  *   bias                 (q, dq, p) -> 4x1
+ *   mass_matrix_bias     (q, dq, p) -> 4x5
  *   inverse_dynamics     (q, dq, ddq, p) -> 4x1
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
@@ -163,6 +164,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(4, 1, mxREAL);
         out = mxGetPr(plhs[0]);
         scara_bias(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix_bias")) {
+        double *out;
+        expect_args(nrhs, 3, "mass_matrix_bias");
+        plhs[0] = mxCreateDoubleMatrix(4, 5, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_mass_matrix_bias(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
     if (!strcmp(quantity, "inverse_dynamics")) {

@@ -435,6 +435,72 @@ void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const doubl
 }
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[SCARA_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_NP]: robot parameters in declaration order, length np
+ *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 132 (add 48, mul 76, div 0, calls 8)
+ */
+void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)])
+{
+    const double x0 = sin(q[1]);
+    const double x1 = p[1]*x0;
+    const double x2 = p[5]*x1;
+    const double x3 = p[6]*x1;
+    const double x4 = cos(q[3]);
+    const double x5 = x1*x4;
+    const double x6 = sin(q[3]);
+    const double x7 = cos(q[1]);
+    const double x8 = p[1]*x7;
+    const double x9 = -p[2] - x8;
+    const double x10 = x5 + x6*x9;
+    const double x11 = p[7]*x4;
+    const double x12 = x1*x6;
+    const double x13 = -x12 + x4*x9;
+    const double x14 = p[7]*x6;
+    const double x15 = ((1.0/2.0))*p[2];
+    const double x16 = x15 + x8;
+    const double x17 = p[6]*x9 + x10*x14 + x11*x13;
+    const double x18 = p[2]*p[2]*p[5];
+    const double x19 = -p[2]*x17 + p[5]*x15*x16 + ((1.0/12.0))*x18 + (1.0/2500.0);
+    const double x20 = p[2]*p[7];
+    const double x21 = p[2]*p[6] + x20*x4*x4 + x20*x6*x6;
+    const double x22 = p[2]*x21 + ((1.0/3.0))*x18 + (1.0/2500.0);
+    const double x23 = scara_sign(dq[0]);
+    const double x24 = dq[0]*dq[0];
+    const double x25 = x2*x24;
+    const double x26 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x27 = x24*x8;
+    const double x28 = -p[2]*x26 - x27;
+    const double x29 = -x12*x24 + x28*x4;
+    const double x30 = x14*x29;
+    const double x31 = -x24*x5 - x28*x6;
+    const double x32 = x11*x31;
+    const double x33 = p[2]*(p[1]*p[6]*x0*x24 - x30 - x32) + x15*x25;
+    out[0] = ((1.0/3.0))*p[1]*p[1]*p[4] + p[1]*(x0*(x10*x11 - x13*x14 + x2 + x3) + x7*(p[5]*x16 - x17)) + x19;
+    out[1] = x19;
+    out[2] = 0.0;
+    out[3] = (-1.0/5000.0);
+    out[4] = x22 + x8*(p[5]*x15 + x21);
+    out[5] = x22;
+    out[6] = 0.0;
+    out[7] = (-1.0/5000.0);
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = p[6] + p[7];
+    out[11] = 0.0;
+    out[12] = (-1.0/5000.0);
+    out[13] = (-1.0/5000.0);
+    out[14] = 0.0;
+    out[15] = (1.0/5000.0);
+    out[16] = p[1]*(x0*(p[5]*(-x15*x26 - x27) + p[6]*x28 + x11*x29 - x14*x31) + x7*(x24*x3 + x25 - x30 - x32)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x23*x23 + ((17.0/20.0))*x23 + x33;
+    out[17] = ((1.0/5.0))*dq[1] + x33 + ((1.0/2.0))*scara_sign(dq[1]);
+    out[18] = 5.0*dq[2] - p[8]*p[6] - p[8]*p[7] + 2.0*scara_sign(dq[2]);
+    out[19] = ((1.0/100.0))*dq[3] + ((1.0/20.0))*scara_sign(dq[3]);
+}
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
@@ -574,8 +640,9 @@ void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], do
 
 int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double tau[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
-    double mass[SCARA_NQ * SCARA_NQ];
-    double bias[SCARA_NQ];
+    double mass_bias[SCARA_NQ * (SCARA_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + SCARA_NQ * SCARA_NQ;
     int i;
     if (!scara_all_finite(SCARA_NQ, q) || !scara_all_finite(SCARA_NQ, dq) || !scara_all_finite(SCARA_NQ, tau)) {
         for (i = 0; i < SCARA_NQ; ++i) {
@@ -583,8 +650,7 @@ int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
         }
         return SCARA_BAD_INPUT;
     }
-    scara_mass_matrix(q, p, mass);
-    scara_bias(q, dq, p, bias);
+    scara_mass_matrix_bias(q, dq, p, mass_bias);
     if (scara_cholesky(SCARA_NQ, mass) != 0) {
         for (i = 0; i < SCARA_NQ; ++i) {
             out[i] = 0.0;

@@ -164,6 +164,16 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
 void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
 /**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ *   const double q[SCARA_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[SCARA_NP]: robot parameters in declaration order, length np
+ *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 132 (add 48, mul 76, div 0, calls 8)
+ */
+void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)]);
+
+/**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n

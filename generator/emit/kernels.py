@@ -35,7 +35,7 @@ from .printer import KernelPrinter
 SYMBOLIC_KERNELS = (
     "tool_pose", "position", "jacobian", "analytic_jacobian", "jacobian_dot_dq", "jacobian_det",
     "mass_matrix", "coriolis", "coriolis_matrix", "gravity", "friction", "bias",
-    "inverse_dynamics", "kinetic_energy", "potential_energy", "drive_constants",
+    "mass_matrix_bias", "inverse_dynamics", "kinetic_energy", "potential_energy", "drive_constants",
 )
 
 
@@ -221,6 +221,8 @@ def plan_model(
                 lagrange_ops = lagrange.operations.total
         elif name == "bias":
             matrix = newton_euler_bias(model)
+        elif name == "mass_matrix_bias":
+            matrix = symbolic_quantity(model, "mass_matrix", "newton-euler").row_join(newton_euler_bias(model))
         else:
             matrix = symbolic_quantity(model, name, "newton-euler")
         if matrix is None:
@@ -258,7 +260,7 @@ def plan_model(
 
 def _size_expr(rows: int | str, cols: int | str, upper: str) -> str:
     def one(v: int | str) -> str:
-        return f"{upper}_NQ" if v == "n" else str(v)
+        return {"n": f"{upper}_NQ", "n+1": f"({upper}_NQ+1)"}.get(str(v), str(v))
 
     r, c = one(rows), one(cols)
     if r == "1":
