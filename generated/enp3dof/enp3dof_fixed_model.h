@@ -71,7 +71,7 @@ extern const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ];
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 26 (add 7, mul 13, div 0, calls 6)
+ *   operations: 31 (add 8, mul 17, div 0, calls 6)
  */
 void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[4*4]);
 
@@ -80,7 +80,7 @@ void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[EN
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 23 (add 7, mul 10, div 0, calls 6)
+ *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
 void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3]);
 
@@ -89,7 +89,7 @@ void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
- *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
 void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6*ENP3DOF_FIXED_NQ]);
 
@@ -98,7 +98,7 @@ void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
 void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ]);
 
@@ -108,7 +108,7 @@ void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const dou
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 86 (add 24, mul 56, div 0, calls 6)
+ *   operations: 91 (add 25, mul 60, div 0, calls 6)
  */
 void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6]);
 
@@ -117,16 +117,16 @@ void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 9 (add 2, mul 4, div 0, calls 3)
+ *   operations: 12 (add 2, mul 6, div 0, calls 4)
  */
 void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 32 (add 13, mul 13, div 0, calls 6)
+ *   operations: 42 (add 15, mul 23, div 0, calls 4)
  */
 void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
 
@@ -136,7 +136,7 @@ void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 82 (add 24, mul 52, div 0, calls 6)
+ *   operations: 100 (add 28, mul 68, div 0, calls 4)
  */
 void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
@@ -146,7 +146,7 @@ void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[EN
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 76 (add 24, mul 46, div 0, calls 6)
+ *   operations: 92 (add 28, mul 60, div 0, calls 4)
  */
 void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
 
@@ -155,7 +155,7 @@ void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
 void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
@@ -174,17 +174,17 @@ void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[EN
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 130 (add 45, mul 81, div 0, calls 4)
+ *   operations: 131 (add 45, mul 82, div 0, calls 4)
  */
 void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 160 (add 58, mul 94, div 0, calls 8)
+ *   operations: 168 (add 60, mul 104, div 0, calls 4)
  */
 void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)]);
 
@@ -195,7 +195,7 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const doub
  *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 161 (add 61, mul 96, div 0, calls 4)
+ *   operations: 163 (add 61, mul 98, div 0, calls 4)
  */
 void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double ddq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
@@ -205,7 +205,7 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const doub
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 69 (add 21, mul 42, div 0, calls 6)
+ *   operations: 88 (add 26, mul 58, div 0, calls 4)
  */
 void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
 
@@ -214,7 +214,7 @@ void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 8 (add 3, mul 3, div 0, calls 2)
+ *   operations: 12 (add 3, mul 5, div 0, calls 4)
  */
 void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
 

@@ -124,33 +124,36 @@ static int enp3dof_all_finite(int n, const double *v)
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 27 (add 8, mul 13, div 0, calls 6)
+ *   operations: 32 (add 9, mul 17, div 0, calls 6)
  */
 void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[4*4])
 {
-    const double x0 = cos(q[0]);
-    const double x1 = q[1] + q[2];
-    const double x2 = cos(x1);
-    const double x3 = x0*x2;
-    const double x4 = sin(q[0]);
-    const double x5 = x2*x4;
-    const double x6 = sin(x1);
-    const double x7 = p[2]*cos(q[1]);
-    out[0] = x3;
-    out[1] = x5;
-    out[2] = -x6;
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[2]);
+    const double c2 = cos(q[2]);
+    const double s3 = c0*s2 + c2*s0;
+    const double c3 = c0*c2 - s0*s2;
+    const double x0 = c1*c3;
+    const double x1 = c3*s1;
+    const double x2 = c0*p[2];
+    out[0] = x0;
+    out[1] = x1;
+    out[2] = -s3;
     out[3] = 0.0;
-    out[4] = -x0*x6;
-    out[5] = -x4*x6;
-    out[6] = -x2;
+    out[4] = -c1*s3;
+    out[5] = -s1*s3;
+    out[6] = -c3;
     out[7] = 0.0;
-    out[8] = -x4;
-    out[9] = x0;
+    out[8] = -s1;
+    out[9] = c1;
     out[10] = 0.0;
     out[11] = 0.0;
-    out[12] = -p[4]*x4 + p[3]*x3 + x0*x7;
-    out[13] = p[4]*x0 + p[3]*x5 + x4*x7;
-    out[14] = p[0] + p[1] - p[2]*sin(q[1]) - p[3]*x6;
+    out[12] = c1*x2 - p[4]*s1 + p[3]*x0;
+    out[13] = c1*p[4] + p[3]*x1 + s1*x2;
+    out[14] = p[0] + p[1] - p[2]*s0 - p[3]*s3;
     out[15] = 1.0;
 }
 
@@ -159,18 +162,23 @@ void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 24 (add 8, mul 10, div 0, calls 6)
+ *   operations: 29 (add 9, mul 14, div 0, calls 6)
  */
 void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3])
 {
-    const double x0 = sin(q[0]);
-    const double x1 = cos(q[0]);
-    const double x2 = p[2]*cos(q[1]);
-    const double x3 = q[1] + q[2];
-    const double x4 = p[3]*cos(x3);
-    out[0] = -p[4]*x0 + x1*x2 + x1*x4;
-    out[1] = p[4]*x1 + x0*x2 + x0*x4;
-    out[2] = p[0] + p[1] - p[2]*sin(q[1]) - p[3]*sin(x3);
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[2]);
+    const double c2 = cos(q[2]);
+    const double s3 = c0*s2 + c2*s0;
+    const double c3 = c0*c2 - s0*s2;
+    const double x0 = c0*p[2];
+    const double x1 = c3*p[3];
+    out[0] = c1*x0 + c1*x1 - p[4]*s1;
+    out[1] = c1*p[4] + s1*x0 + s1*x1;
+    out[2] = p[0] + p[1] - p[2]*s0 - p[3]*s3;
 }
 
 /**
@@ -178,37 +186,42 @@ void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
- *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
 void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ])
 {
-    const double x0 = cos(q[0]);
-    const double x1 = sin(q[0]);
-    const double x2 = p[2]*cos(q[1]);
-    const double x3 = q[1] + q[2];
-    const double x4 = p[3]*cos(x3);
-    const double x5 = p[2]*sin(q[1]);
-    const double x6 = p[3]*sin(x3);
-    const double x7 = x0*x6;
-    const double x8 = x1*x6;
-    const double x9 = -x1;
-    out[0] = -p[4]*x0 - x1*x2 - x1*x4;
-    out[1] = -p[4]*x1 + x0*x2 + x0*x4;
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[2]);
+    const double c2 = cos(q[2]);
+    const double s3 = c0*s2 + c2*s0;
+    const double c3 = c0*c2 - s0*s2;
+    const double x0 = c0*p[2];
+    const double x1 = c3*p[3];
+    const double x2 = p[2]*s0;
+    const double x3 = p[3]*s3;
+    const double x4 = c1*x3;
+    const double x5 = s1*x3;
+    const double x6 = -s1;
+    out[0] = -c1*p[4] - s1*x0 - s1*x1;
+    out[1] = c1*x0 + c1*x1 - p[4]*s1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = -x0*x5 - x7;
-    out[7] = -x1*x5 - x8;
-    out[8] = -x2 - x4;
-    out[9] = x9;
-    out[10] = x0;
+    out[6] = -c1*x2 - x4;
+    out[7] = -s1*x2 - x5;
+    out[8] = -x0 - x1;
+    out[9] = x6;
+    out[10] = c1;
     out[11] = 0.0;
-    out[12] = -x7;
-    out[13] = -x8;
-    out[14] = -x4;
-    out[15] = x9;
-    out[16] = x0;
+    out[12] = -x4;
+    out[13] = -x5;
+    out[14] = -x1;
+    out[15] = x6;
+    out[16] = c1;
     out[17] = 0.0;
 }
 
@@ -217,28 +230,33 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
 void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ])
 {
-    const double x0 = cos(q[0]);
-    const double x1 = sin(q[0]);
-    const double x2 = p[2]*cos(q[1]);
-    const double x3 = q[1] + q[2];
-    const double x4 = p[3]*cos(x3);
-    const double x5 = p[2]*sin(q[1]);
-    const double x6 = p[3]*sin(x3);
-    const double x7 = x0*x6;
-    const double x8 = x1*x6;
-    out[0] = -p[4]*x0 - x1*x2 - x1*x4;
-    out[1] = -p[4]*x1 + x0*x2 + x0*x4;
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[2]);
+    const double c2 = cos(q[2]);
+    const double s3 = c0*s2 + c2*s0;
+    const double c3 = c0*c2 - s0*s2;
+    const double x0 = c0*p[2];
+    const double x1 = c3*p[3];
+    const double x2 = p[2]*s0;
+    const double x3 = p[3]*s3;
+    const double x4 = c1*x3;
+    const double x5 = s1*x3;
+    out[0] = -c1*p[4] - s1*x0 - s1*x1;
+    out[1] = c1*x0 + c1*x1 - p[4]*s1;
     out[2] = 0.0;
-    out[3] = -x0*x5 - x7;
-    out[4] = -x1*x5 - x8;
-    out[5] = -x2 - x4;
-    out[6] = -x7;
-    out[7] = -x8;
-    out[8] = -x4;
+    out[3] = -c1*x2 - x4;
+    out[4] = -s1*x2 - x5;
+    out[5] = -x0 - x1;
+    out[6] = -x4;
+    out[7] = -x5;
+    out[8] = -x1;
 }
 
 /**
@@ -247,39 +265,41 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 90 (add 24, mul 60, div 0, calls 6)
+ *   operations: 95 (add 25, mul 64, div 0, calls 6)
  */
 void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6])
 {
-    const double x0 = sin(q[0]);
-    const double x1 = dq[0]*dq[0];
-    const double x2 = cos(q[0]);
-    const double x3 = cos(q[1]);
-    const double x4 = x2*x3;
-    const double x5 = p[2]*x1;
-    const double x6 = dq[1]*dq[1];
-    const double x7 = p[2]*x6;
-    const double x8 = sin(q[1]);
-    const double x9 = q[1] + q[2];
-    const double x10 = p[3]*cos(x9);
-    const double x11 = x10*x2;
-    const double x12 = dq[2]*dq[2];
-    const double x13 = sin(x9);
-    const double x14 = dq[1]*dq[2];
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[2]);
+    const double c2 = cos(q[2]);
+    const double s3 = c0*s2 + c2*s0;
+    const double c3 = c0*c2 - s0*s2;
+    const double x0 = dq[0]*dq[0];
+    const double x1 = c0*c1;
+    const double x2 = p[2]*x0;
+    const double x3 = dq[1]*dq[1];
+    const double x4 = p[2]*x3;
+    const double x5 = c3*p[3];
+    const double x6 = c1*x5;
+    const double x7 = dq[2]*dq[2];
+    const double x8 = dq[1]*dq[2];
+    const double x9 = 2.0*x8;
+    const double x10 = c0*s1;
+    const double x11 = s1*x5;
+    const double x12 = c1*dq[0];
+    const double x13 = dq[1]*x12;
+    const double x14 = p[3]*s3;
     const double x15 = 2.0*x14;
-    const double x16 = x0*x3;
-    const double x17 = dq[0]*x2;
-    const double x18 = dq[1]*x17;
-    const double x19 = x0*x10;
-    const double x20 = p[3]*x13;
-    const double x21 = 2.0*x20;
-    const double x22 = dq[2]*x17;
-    const double x23 = dq[0]*x0;
-    out[0] = p[4]*x0*x1 + 2.0*dq[0]*dq[1]*p[2]*x0*x8 + 2.0*dq[0]*dq[1]*p[3]*x0*x13 + 2.0*dq[0]*dq[2]*p[3]*x0*x13 - x1*x11 - x11*x12 - x11*x15 - x11*x6 - x4*x5 - x4*x7;
-    out[1] = -p[4]*x1*x2 - 2.0*p[2]*x18*x8 - x1*x19 - x12*x19 - x15*x19 - x16*x5 - x16*x7 - x18*x21 - x19*x6 - x21*x22;
-    out[2] = x12*x20 + x14*x21 + x20*x6 + x7*x8;
-    out[3] = -x18 - x22;
-    out[4] = -dq[1]*x23 - dq[2]*x23;
+    const double x16 = dq[2]*x12;
+    const double x17 = dq[0]*s1;
+    out[0] = p[4]*s1*x0 + 2.0*dq[0]*dq[1]*p[2]*s0*s1 + 2.0*dq[0]*dq[1]*p[3]*s1*s3 + 2.0*dq[0]*dq[2]*p[3]*s1*s3 - x0*x6 - x1*x2 - x1*x4 - x3*x6 - x6*x7 - x6*x9;
+    out[1] = -c1*p[4]*x0 - 2.0*p[2]*s0*x13 - x0*x11 - x10*x2 - x10*x4 - x11*x3 - x11*x7 - x11*x9 - x13*x15 - x15*x16;
+    out[2] = s0*x4 + x14*x3 + x14*x7 + x15*x8;
+    out[3] = -x13 - x16;
+    out[4] = -dq[1]*x17 - dq[2]*x17;
     out[5] = 0.0;
 }
 
@@ -288,51 +308,56 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 10 (add 2, mul 5, div 0, calls 3)
+ *   operations: 13 (add 2, mul 7, div 0, calls 4)
  */
 void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
-    out[0] = p[2]*p[3]*(p[2]*cos(q[1]) + p[3]*cos(q[1] + q[2]))*sin(q[2]);
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = p[2]*p[3]*s0*(c1*p[2] + c2*p[3]);
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 72 (add 27, mul 39, div 0, calls 6)
+ *   operations: 74 (add 25, mul 45, div 0, calls 4)
  */
 void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = p[21]*p[21]*p[16];
-    const double x1 = p[4]*p[4];
-    const double x2 = p[4]*p[7];
-    const double x3 = 2.0*q[1];
-    const double x4 = ((1.0/2.0))*cos(x3) + (1.0/2.0);
-    const double x5 = p[2]*p[2]*p[8];
-    const double x6 = p[10]*p[10]*p[7];
-    const double x7 = cos(q[2]);
-    const double x8 = p[2]*p[8];
-    const double x9 = p[11]*x8;
-    const double x10 = ((1.0/2.0))*cos(2.0*q[2] + x3) + (1.0/2.0);
-    const double x11 = p[11]*p[11]*p[8];
-    const double x12 = sin(q[1]);
-    const double x13 = p[10]*x12;
-    const double x14 = p[4]*p[11]*p[8]*sin(q[1] + q[2]);
-    const double x15 = p[4]*x12*x8 + p[5]*p[7]*x13 + x13*x2 + x14;
-    const double x16 = x7*x9;
-    const double x17 = p[14] + x11;
-    const double x18 = x0 + x17;
-    const double x19 = x16 + x17;
-    out[0] = p[12] + p[13]*x4 + p[14]*x10 + p[5]*p[5]*p[7] + 2.0*p[5]*x2 + p[7]*x1 + p[8]*x1 + x0 + x10*x11 + x4*x5 + x4*x6 + x9*(x7 + cos(q[2] + x3));
-    out[1] = x15;
-    out[2] = x14;
-    out[3] = x15;
-    out[4] = p[13] + 2.0*x16 + x18 + x5 + x6;
-    out[5] = x19;
-    out[6] = x14;
-    out[7] = x19;
-    out[8] = x18;
+    const double x1 = p[5]*p[5];
+    const double x2 = p[14] + p[11]*p[11]*p[8];
+    const double x3 = p[2]*p[8];
+    const double x4 = p[11]*x3;
+    const double x5 = -c0*s0*x2 - s0*x4;
+    const double x6 = p[10]*p[10];
+    const double x7 = c0*x4;
+    const double x8 = p[13] + p[2]*p[2]*p[8] + 2.0*x7;
+    const double x9 = p[11]*p[8];
+    const double x10 = c1*s0*x9;
+    const double x11 = c0*x9;
+    const double x12 = -p[4]*(-s1*(p[10]*p[7] + x11 + x3) - x10) + p[5]*p[10]*p[7]*s1;
+    const double x13 = -p[4]*(-s1*x11 - x10);
+    const double x14 = x0 + x2;
+    const double x15 = x2 + x7;
+    out[0] = p[12] - c1*(-c1*(c0*c0*x2 - p[7]*(-x1 - x6) + x8) - s1*x5) + p[4]*p[4]*(p[7] + p[8]) + 2.0*p[4]*p[5]*p[7] - s1*(-c1*x5 - s1*(p[7]*x1 + s0*s0*x2)) + x0;
+    out[1] = x12;
+    out[2] = x13;
+    out[3] = x12;
+    out[4] = p[7]*x6 + x14 + x8;
+    out[5] = x15;
+    out[6] = x13;
+    out[7] = x15;
+    out[8] = x14;
 }
 
 /**
@@ -341,40 +366,46 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 117 (add 28, mul 83, div 0, calls 6)
+ *   operations: 135 (add 32, mul 99, div 0, calls 4)
  */
 void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double s3 = 2.0*c1*s1;
+    const double s4 = c1*s2 + c2*s1;
+    const double s5 = 2.0*c0*s0;
+    const double c5 = c0*c0 - s0*s0;
+    const double s6 = c1*s5 + c5*s1;
+    const double c6 = c1*c5 - s1*s5;
+    const double s7 = c1*s6 + c6*s1;
     const double x0 = dq[0]*dq[1];
-    const double x1 = 2.0*q[1];
-    const double x2 = sin(x1);
-    const double x3 = p[13]*x2;
-    const double x4 = cos(q[1]);
-    const double x5 = dq[1]*dq[1];
-    const double x6 = x0*x2;
-    const double x7 = p[2]*p[2]*p[8];
-    const double x8 = p[10]*p[10]*p[7];
-    const double x9 = cos(q[1] + q[2]);
-    const double x10 = sin(2.0*q[2] + x1);
-    const double x11 = p[14]*x10;
-    const double x12 = dq[0]*dq[2];
-    const double x13 = dq[2]*dq[2];
-    const double x14 = sin(q[2] + x1);
-    const double x15 = p[8]*x0;
-    const double x16 = p[11]*p[11]*x10;
-    const double x17 = p[8]*x16;
-    const double x18 = sin(q[2]);
-    const double x19 = dq[0]*dq[0];
-    const double x20 = ((1.0/2.0))*x19;
-    const double x21 = x2*x20;
-    const double x22 = p[2]*p[8];
-    const double x23 = p[11]*x22;
-    const double x24 = x19*x23;
-    const double x25 = x18*x22;
-    const double x26 = x11*x20 + x17*x20;
-    out[0] = 2.0*p[4]*dq[1]*dq[2]*p[11]*p[8]*x9 + p[4]*p[2]*p[8]*x4*x5 + p[4]*p[10]*p[7]*x4*x5 + p[4]*p[11]*p[8]*x13*x9 + p[4]*p[11]*p[8]*x5*x9 + dq[0]*dq[2]*p[2]*p[11]*p[8]*(-x14 - x18) + p[5]*p[10]*p[7]*x4*x5 - 2.0*p[2]*p[11]*x14*x15 - x0*x11 - x0*x3 - x11*x12 - x12*x17 - x15*x16 - x6*x7 - x6*x8;
-    out[1] = -2.0*dq[1]*dq[2]*x18*x23 - p[11]*x13*x25 + x14*x24 + x20*x3 + x21*x7 + x21*x8 + x26;
-    out[2] = p[11]*x25*x5 + x24*(((1.0/2.0))*x14 + ((1.0/2.0))*x18) + x26;
+    const double x1 = p[13]*s3;
+    const double x2 = p[14]*s7;
+    const double x3 = dq[0]*dq[2];
+    const double x4 = s3*x0;
+    const double x5 = p[2]*p[2]*p[8];
+    const double x6 = p[10]*p[10]*p[7];
+    const double x7 = p[8]*x0;
+    const double x8 = p[11]*p[11]*s7;
+    const double x9 = p[8]*x8;
+    const double x10 = dq[1]*dq[1];
+    const double x11 = dq[2]*dq[2];
+    const double x12 = dq[0]*dq[0];
+    const double x13 = ((1.0/2.0))*x12;
+    const double x14 = s3*x13;
+    const double x15 = p[2]*p[8];
+    const double x16 = p[11]*x15;
+    const double x17 = x12*x16;
+    const double x18 = s0*x15;
+    const double x19 = x13*x2 + x13*x9;
+    out[0] = c1*p[4]*p[2]*p[8]*x10 + c1*p[4]*p[10]*p[7]*x10 + c1*p[5]*p[10]*p[7]*x10 + 2.0*c2*p[4]*dq[1]*dq[2]*p[11]*p[8] + c2*p[4]*p[11]*p[8]*x10 + c2*p[4]*p[11]*p[8]*x11 + dq[0]*dq[2]*p[2]*p[11]*p[8]*(-s0 - s4) - 2.0*p[2]*p[11]*s4*x7 - x0*x1 - x0*x2 - x2*x3 - x3*x9 - x4*x5 - x4*x6 - x7*x8;
+    out[1] = -2.0*dq[1]*dq[2]*s0*x16 - p[11]*x11*x18 + s4*x17 + x1*x13 + x14*x5 + x14*x6 + x19;
+    out[2] = p[11]*x10*x18 + x17*(((1.0/2.0))*s0 + ((1.0/2.0))*s4) + x19;
 }
 
 /**
@@ -383,47 +414,53 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 107 (add 28, mul 73, div 0, calls 6)
+ *   operations: 124 (add 32, mul 88, div 0, calls 4)
  */
 void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double s3 = 2.0*c1*s1;
+    const double s4 = c1*s2 + c2*s1;
+    const double s5 = 2.0*c0*s0;
+    const double c5 = c0*c0 - s0*s0;
+    const double s6 = c1*s5 + c5*s1;
+    const double c6 = c1*c5 - s1*s5;
+    const double s7 = c1*s6 + c6*s1;
     const double x0 = ((1.0/2.0))*dq[1];
-    const double x1 = 2.0*q[1];
-    const double x2 = sin(x1);
-    const double x3 = p[13]*x2;
-    const double x4 = x0*x2;
-    const double x5 = p[2]*p[2]*p[8];
-    const double x6 = p[10]*p[10]*p[7];
-    const double x7 = sin(q[2] + x1);
-    const double x8 = p[2]*p[11]*p[8];
-    const double x9 = x7*x8;
-    const double x10 = sin(2.0*q[2] + x1);
-    const double x11 = p[14]*x10;
-    const double x12 = ((1.0/2.0))*x11;
-    const double x13 = p[11]*p[11]*p[8]*x10;
-    const double x14 = sin(q[2]);
-    const double x15 = ((1.0/2.0))*x14 + ((1.0/2.0))*x7;
-    const double x16 = -x15;
-    const double x17 = ((1.0/2.0))*dq[0];
-    const double x18 = x17*x2;
-    const double x19 = dq[0]*x12;
-    const double x20 = x13*x17;
-    const double x21 = x19 + x20;
-    const double x22 = dq[0]*x9 + x17*x3 + x18*x5 + x18*x6 + x21;
-    const double x23 = dq[0]*x8;
-    const double x24 = cos(q[1]);
-    const double x25 = cos(q[1] + q[2]);
-    const double x26 = dq[2]*x14*x8;
-    const double x27 = dq[1]*x14*x8;
-    const double x28 = p[11]*p[8]*x25;
-    out[0] = -dq[1]*x9 + dq[2]*p[2]*p[11]*p[8]*x16 - dq[2]*x12 - (1.0/2.0)*dq[2]*x13 - x0*x11 - x0*x13 - x0*x3 - x4*x5 - x4*x6;
-    out[1] = x22;
-    out[2] = x15*x23 + x21;
-    out[3] = p[4]*dq[1]*p[2]*p[8]*x24 + p[4]*dq[1]*p[10]*p[7]*x24 + p[4]*dq[1]*p[11]*p[8]*x25 + p[4]*dq[2]*p[11]*p[8]*x25 + dq[1]*p[5]*p[10]*p[7]*x24 - x22;
-    out[4] = -x26;
-    out[5] = x27;
-    out[6] = p[4]*dq[1]*x28 + p[4]*dq[2]*x28 + x16*x23 - x19 - x20;
-    out[7] = -x26 - x27;
+    const double x1 = p[13]*s3;
+    const double x2 = p[14]*s7;
+    const double x3 = ((1.0/2.0))*x2;
+    const double x4 = p[2]*p[11]*p[8];
+    const double x5 = s4*x4;
+    const double x6 = s3*x0;
+    const double x7 = p[2]*p[2]*p[8];
+    const double x8 = p[10]*p[10]*p[7];
+    const double x9 = p[11]*p[11]*p[8]*s7;
+    const double x10 = ((1.0/2.0))*s0 + ((1.0/2.0))*s4;
+    const double x11 = -x10;
+    const double x12 = ((1.0/2.0))*dq[0];
+    const double x13 = s3*x12;
+    const double x14 = dq[0]*x3;
+    const double x15 = x12*x9;
+    const double x16 = x14 + x15;
+    const double x17 = dq[0]*x5 + x1*x12 + x13*x7 + x13*x8 + x16;
+    const double x18 = dq[0]*x4;
+    const double x19 = dq[2]*s0*x4;
+    const double x20 = dq[1]*s0*x4;
+    const double x21 = c2*p[4]*p[11]*p[8];
+    out[0] = -dq[1]*x5 + dq[2]*p[2]*p[11]*p[8]*x11 - dq[2]*x3 - (1.0/2.0)*dq[2]*x9 - x0*x1 - x0*x2 - x0*x9 - x6*x7 - x6*x8;
+    out[1] = x17;
+    out[2] = x10*x18 + x16;
+    out[3] = c1*p[4]*dq[1]*p[2]*p[8] + c1*p[4]*dq[1]*p[10]*p[7] + c1*dq[1]*p[5]*p[10]*p[7] + c2*p[4]*dq[1]*p[11]*p[8] + c2*p[4]*dq[2]*p[11]*p[8] - x17;
+    out[4] = -x19;
+    out[5] = x20;
+    out[6] = dq[1]*x21 + dq[2]*x21 + x11*x18 - x14 - x15;
+    out[7] = -x19 - x20;
     out[8] = 0.0;
 }
 
@@ -432,12 +469,17 @@ void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
 void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    const double x0 = p[15]*cos(q[1]);
-    const double x1 = p[15]*p[11]*p[8]*cos(q[1] + q[2]);
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[2]);
+    const double c1 = cos(q[2]);
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = c0*p[15];
+    const double x1 = c2*p[15]*p[11]*p[8];
     out[0] = 0.0;
     out[1] = -p[2]*p[8]*x0 - p[10]*p[7]*x0 - x1;
     out[2] = -x1;
@@ -464,126 +506,127 @@ void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 135 (add 45, mul 86, div 0, calls 4)
+ *   operations: 136 (add 45, mul 87, div 0, calls 4)
  */
 void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = p[21]*p[21];
-    const double x1 = sin(q[1]);
-    const double x2 = cos(q[1]);
-    const double x3 = -p[15]*x2;
-    const double x4 = dq[0]*dq[0];
-    const double x5 = x1*x2*x4;
-    const double x6 = p[7]*(p[10]*x5 + x3);
-    const double x7 = sin(q[2]);
-    const double x8 = dq[1] + dq[2];
-    const double x9 = cos(q[2]);
-    const double x10 = dq[0]*x1;
-    const double x11 = x10*x9;
-    const double x12 = dq[0]*x2;
-    const double x13 = x12*x7;
-    const double x14 = -x11 - x13;
-    const double x15 = p[14]*x14;
-    const double x16 = dq[1]*x11 + dq[1]*x13 - dq[2]*x14;
-    const double x17 = p[4]*x4;
-    const double x18 = 2.0*dq[1]*x10;
-    const double x19 = p[8]*(-p[2]*x18 + p[11]*x14*x8 - p[11]*x16 - x17);
-    const double x20 = p[14]*x16 - p[11]*x19 - x15*x8;
-    const double x21 = p[15]*x1;
-    const double x22 = x2*x2*x4;
-    const double x23 = dq[1]*p[10];
-    const double x24 = p[5]*x10 + x23;
-    const double x25 = p[7]*(dq[0]*dq[1]*p[5]*x1 - dq[1]*x24 - p[10]*x22 - x21);
-    const double x26 = x10*x7 - x12*x9;
-    const double x27 = p[2]*x5 + x3;
-    const double x28 = -dq[1]*dq[1]*p[2] - p[2]*x22 - x21;
-    const double x29 = -p[11]*x26*x26 - p[11]*x8*x8 + x27*x7 + x28*x9;
-    const double x30 = p[8]*x7;
-    const double x31 = p[11]*x14*x26 + x27*x9 - x28*x7;
-    const double x32 = p[8]*x9;
-    const double x33 = x29*x30 + x31*x32;
-    const double x34 = p[17]*x0;
-    const double x35 = p[11]*p[8]*x31 + x15*x26;
-    out[0] = p[17]*dq[0]*x0 - p[4]*(-x1*(x33 + x6) + x2*(x25 + x29*x32 - x30*x31)) - x1*(-p[5]*x6 - x20*x7) - x2*(p[13]*x18 + p[5]*x25 - p[2]*x19 - p[10]*p[7]*(-p[5]*x22 - x10*x23 - x10*x24 - x17) + x20*x9);
-    out[1] = p[13]*x5 + dq[1]*x34 + p[2]*x33 + p[10]*x6 + x35;
-    out[2] = dq[2]*x34 + x35;
+    const double x1 = -c1*p[15];
+    const double x2 = dq[0]*dq[0];
+    const double x3 = c1*s1*x2;
+    const double x4 = p[7]*(p[10]*x3 + x1);
+    const double x5 = dq[0]*s1;
+    const double x6 = c0*x5;
+    const double x7 = c1*dq[0];
+    const double x8 = s0*x7;
+    const double x9 = -x6 - x8;
+    const double x10 = dq[1] + dq[2];
+    const double x11 = dq[1]*x6 + dq[1]*x8 - dq[2]*x9;
+    const double x12 = p[4]*x2;
+    const double x13 = 2.0*dq[1]*x5;
+    const double x14 = p[8]*(-p[2]*x13 + p[11]*x10*x9 - p[11]*x11 - x12);
+    const double x15 = -p[14]*x10*x9 + p[14]*x11 - p[11]*x14;
+    const double x16 = p[15]*s1;
+    const double x17 = c1*c1*x2;
+    const double x18 = dq[1]*p[10];
+    const double x19 = p[5]*x5 + x18;
+    const double x20 = p[7]*(dq[0]*dq[1]*p[5]*s1 - dq[1]*x19 - p[10]*x17 - x16);
+    const double x21 = p[2]*x3 + x1;
+    const double x22 = -c0*x7 + dq[0]*s0*s1;
+    const double x23 = -dq[1]*dq[1]*p[2] - p[2]*x17 - x16;
+    const double x24 = c0*x23 - p[11]*x10*x10 - p[11]*x22*x22 + s0*x21;
+    const double x25 = p[8]*s0;
+    const double x26 = x22*x9;
+    const double x27 = c0*x21 + p[11]*x26 - s0*x23;
+    const double x28 = c0*p[8];
+    const double x29 = x24*x25 + x27*x28;
+    const double x30 = p[17]*x0;
+    const double x31 = p[14]*x26 + p[11]*p[8]*x27;
+    out[0] = p[17]*dq[0]*x0 - c1*(p[13]*x13 + c0*x15 + p[5]*x20 - p[2]*x14 - p[10]*p[7]*(-p[5]*x17 - x12 - x18*x5 - x19*x5)) - p[4]*(c1*(x20 + x24*x28 - x25*x27) - s1*(x29 + x4)) - s1*(-p[5]*x4 - s0*x15);
+    out[1] = p[13]*x3 + dq[1]*x30 + p[2]*x29 + p[10]*x4 + x31;
+    out[2] = dq[2]*x30 + x31;
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 203 (add 72, mul 123, div 0, calls 8)
+ *   operations: 202 (add 70, mul 128, div 0, calls 4)
  */
 void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = p[21]*p[21];
     const double x1 = p[16]*x0;
-    const double x2 = p[4]*p[4];
-    const double x3 = 2.0*q[1];
-    const double x4 = ((1.0/2.0))*cos(x3) + (1.0/2.0);
-    const double x5 = p[2]*p[2]*p[8];
-    const double x6 = p[10]*p[10]*p[7];
-    const double x7 = cos(q[2]);
-    const double x8 = p[11]*p[8];
-    const double x9 = ((1.0/2.0))*cos(2.0*q[2] + x3) + (1.0/2.0);
-    const double x10 = p[11]*p[11]*p[8];
-    const double x11 = sin(q[1]);
-    const double x12 = p[4]*x11;
-    const double x13 = p[10]*p[7];
-    const double x14 = p[4]*x8*sin(q[1] + q[2]);
-    const double x15 = p[5]*x11*x13 + p[2]*p[8]*x12 + x12*x13 + x14;
-    const double x16 = p[8]*x7;
-    const double x17 = p[2]*p[11]*x16;
-    const double x18 = p[14] + x10;
-    const double x19 = x1 + x18;
-    const double x20 = x17 + x18;
-    const double x21 = cos(q[1]);
-    const double x22 = -p[15]*x21;
-    const double x23 = dq[0]*dq[0];
-    const double x24 = x11*x21*x23;
-    const double x25 = p[7]*(p[10]*x24 + x22);
-    const double x26 = sin(q[2]);
-    const double x27 = dq[1] + dq[2];
-    const double x28 = dq[0]*x11;
-    const double x29 = x28*x7;
-    const double x30 = dq[0]*x21;
-    const double x31 = x26*x30;
-    const double x32 = -x29 - x31;
-    const double x33 = p[14]*x32;
-    const double x34 = dq[1]*x29 + dq[1]*x31 - dq[2]*x32;
-    const double x35 = p[4]*x23;
-    const double x36 = 2.0*dq[1]*x28;
-    const double x37 = p[8]*(-p[2]*x36 + p[11]*x27*x32 - p[11]*x34 - x35);
-    const double x38 = p[14]*x34 - p[11]*x37 - x27*x33;
-    const double x39 = p[15]*x11;
-    const double x40 = x21*x21*x23;
-    const double x41 = dq[1]*p[10];
-    const double x42 = p[5]*x28 + x41;
-    const double x43 = p[7]*(dq[0]*dq[1]*p[5]*x11 - dq[1]*x42 - p[10]*x40 - x39);
-    const double x44 = x26*x28 - x30*x7;
-    const double x45 = p[2]*x24 + x22;
-    const double x46 = -dq[1]*dq[1]*p[2] - p[2]*x40 - x39;
-    const double x47 = -p[11]*x27*x27 - p[11]*x44*x44 + x26*x45 + x46*x7;
-    const double x48 = p[8]*x26;
-    const double x49 = p[11]*x32*x44 - x26*x46 + x45*x7;
-    const double x50 = x16*x49 + x47*x48;
-    const double x51 = p[17]*x0;
-    const double x52 = x33*x44 + x49*x8;
-    out[0] = p[12] + p[13]*x4 + p[14]*x9 + 2.0*p[4]*p[5]*p[7] + p[5]*p[5]*p[7] + p[2]*x8*(x7 + cos(q[2] + x3)) + p[7]*x2 + p[8]*x2 + x1 + x10*x9 + x4*x5 + x4*x6;
-    out[1] = x15;
-    out[2] = x14;
-    out[3] = x15;
-    out[4] = p[13] + 2.0*x17 + x19 + x5 + x6;
-    out[5] = x20;
-    out[6] = x14;
-    out[7] = x20;
-    out[8] = x19;
-    out[9] = p[17]*dq[0]*x0 - p[4]*(-x11*(x25 + x50) + x21*(x16*x47 + x43 - x48*x49)) - x11*(-p[5]*x25 - x26*x38) - x21*(p[13]*x36 + p[5]*x43 - p[2]*x37 - x13*(-p[5]*x40 - x28*x41 - x28*x42 - x35) + x38*x7);
-    out[10] = p[13]*x24 + dq[1]*x51 + p[2]*x50 + p[10]*x25 + x52;
-    out[11] = dq[2]*x51 + x52;
+    const double x2 = p[5]*p[5];
+    const double x3 = p[14] + p[11]*p[11]*p[8];
+    const double x4 = p[2]*p[8];
+    const double x5 = p[11]*x4;
+    const double x6 = -c0*s0*x3 - s0*x5;
+    const double x7 = p[10]*p[10];
+    const double x8 = c0*x5;
+    const double x9 = p[13] + p[2]*p[2]*p[8] + 2.0*x8;
+    const double x10 = p[11]*p[8];
+    const double x11 = c1*s0*x10;
+    const double x12 = p[10]*p[7];
+    const double x13 = c0*x10;
+    const double x14 = -p[4]*(-s1*(x12 + x13 + x4) - x11) + p[5]*p[10]*p[7]*s1;
+    const double x15 = -p[4]*(-s1*x13 - x11);
+    const double x16 = x1 + x3;
+    const double x17 = x3 + x8;
+    const double x18 = -c1*p[15];
+    const double x19 = dq[0]*dq[0];
+    const double x20 = c1*s1*x19;
+    const double x21 = p[10]*x20 + x18;
+    const double x22 = p[7]*x21;
+    const double x23 = dq[0]*s1;
+    const double x24 = c0*x23;
+    const double x25 = c1*dq[0];
+    const double x26 = s0*x25;
+    const double x27 = -x24 - x26;
+    const double x28 = dq[1] + dq[2];
+    const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
+    const double x30 = p[4]*x19;
+    const double x31 = 2.0*dq[1]*x23;
+    const double x32 = -p[2]*x31 + p[11]*x27*x28 - p[11]*x29 - x30;
+    const double x33 = -p[14]*x27*x28 + p[14]*x29 - x10*x32;
+    const double x34 = p[15]*s1;
+    const double x35 = c1*c1*x19;
+    const double x36 = dq[1]*p[10];
+    const double x37 = p[5]*x23 + x36;
+    const double x38 = p[7]*(dq[0]*dq[1]*p[5]*s1 - dq[1]*x37 - p[10]*x35 - x34);
+    const double x39 = p[2]*x20 + x18;
+    const double x40 = -c0*x25 + dq[0]*s0*s1;
+    const double x41 = -dq[1]*dq[1]*p[2] - p[2]*x35 - x34;
+    const double x42 = c0*x41 - p[11]*x28*x28 - p[11]*x40*x40 + s0*x39;
+    const double x43 = p[8]*s0;
+    const double x44 = x27*x40;
+    const double x45 = c0*x39 + p[11]*x44 - s0*x41;
+    const double x46 = c0*p[8];
+    const double x47 = x42*x43 + x45*x46;
+    const double x48 = p[17]*x0;
+    const double x49 = p[14]*x44 + x10*x45;
+    out[0] = p[12] - c1*(-c1*(c0*c0*x3 - p[7]*(-x2 - x7) + x9) - s1*x6) + p[4]*p[4]*(p[7] + p[8]) + 2.0*p[4]*p[5]*p[7] - s1*(-c1*x6 - s1*(p[7]*x2 + s0*s0*x3)) + x1;
+    out[1] = x14;
+    out[2] = x15;
+    out[3] = x14;
+    out[4] = p[7]*x7 + x16 + x9;
+    out[5] = x17;
+    out[6] = x15;
+    out[7] = x17;
+    out[8] = x16;
+    out[9] = p[17]*dq[0]*x0 - c1*(p[13]*x31 + c0*x33 + p[5]*x38 - x12*(-p[5]*x35 - x23*x36 - x23*x37 - x30) - x32*x4) - p[4]*(c1*(x38 + x42*x46 - x43*x45) - s1*(x22 + x47)) - s1*(-p[5]*x22 - s0*x33);
+    out[10] = p[13]*x20 + dq[1]*x48 + p[2]*x47 + x12*x21 + x49;
+    out[11] = dq[2]*x48 + x49;
 }
 
 /**
@@ -593,53 +636,54 @@ void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 170 (add 63, mul 103, div 0, calls 4)
+ *   operations: 172 (add 63, mul 105, div 0, calls 4)
  */
 void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = p[21]*p[21];
     const double x1 = p[17]*x0;
     const double x2 = p[16]*x0;
-    const double x3 = sin(q[1]);
-    const double x4 = ddq[0]*x3;
-    const double x5 = cos(q[1]);
-    const double x6 = dq[0]*x5;
-    const double x7 = dq[1]*x6;
-    const double x8 = -x4 - x7;
-    const double x9 = dq[0]*dq[0];
-    const double x10 = x3*x5*x9;
-    const double x11 = p[4]*x4 - p[15]*x5;
-    const double x12 = p[7]*(ddq[1]*p[10] - p[5]*x7 - p[5]*x8 + p[10]*x10 + x11);
-    const double x13 = sin(q[2]);
+    const double x3 = ddq[0]*s1;
+    const double x4 = dq[0]*dq[1];
+    const double x5 = c1*x4;
+    const double x6 = -x3 - x5;
+    const double x7 = dq[0]*dq[0];
+    const double x8 = c1*s1*x7;
+    const double x9 = -c1*p[15] + p[4]*x3;
+    const double x10 = p[7]*(ddq[1]*p[10] - p[5]*x5 - p[5]*x6 + p[10]*x8 + x9);
+    const double x11 = dq[0]*s1;
+    const double x12 = c1*dq[0];
+    const double x13 = -c0*x11 - s0*x12;
     const double x14 = dq[1] + dq[2];
-    const double x15 = cos(q[2]);
-    const double x16 = dq[0]*x3;
-    const double x17 = -x13*x6 - x15*x16;
-    const double x18 = p[14]*x17;
-    const double x19 = ddq[0]*x5;
-    const double x20 = dq[0]*dq[1]*x3 - x19;
-    const double x21 = -dq[2]*x17 - x13*x8 + x15*x20;
-    const double x22 = p[4]*x9;
-    const double x23 = dq[1]*x16;
-    const double x24 = p[8]*(-p[2]*x20 - p[2]*x23 + p[11]*x14*x17 - p[11]*x21 - x22);
-    const double x25 = p[14]*x21 - p[11]*x24 - x14*x18;
-    const double x26 = x5*x5*x9;
-    const double x27 = dq[1]*p[10] + p[5]*x16;
-    const double x28 = p[4]*x19 + p[15]*x3;
-    const double x29 = p[7]*(-dq[1]*x27 + p[5]*x20 - p[10]*x26 - x28);
-    const double x30 = x13*x16 - x15*x6;
-    const double x31 = ddq[1]*p[2] + p[2]*x10 + x11;
-    const double x32 = -dq[1]*dq[1]*p[2] - p[2]*x26 - x28;
-    const double x33 = -p[11]*x14*x14 - p[11]*x30*x30 + x13*x31 + x15*x32;
-    const double x34 = p[8]*x13;
-    const double x35 = ddq[1] + ddq[2];
-    const double x36 = p[11]*x17*x30 + p[11]*x35 - x13*x32 + x15*x31;
-    const double x37 = p[8]*x15;
-    const double x38 = x33*x34 + x36*x37;
-    const double x39 = p[14]*x35 + p[11]*p[8]*x36 + x18*x30;
-    out[0] = p[12]*ddq[0] - p[4]*(-x3*(x12 + x38) + x5*(x29 + x33*x37 - x34*x36)) + ddq[0]*x2 + dq[0]*x1 - x3*(-p[5]*x12 - x13*x25) - x5*(p[13]*x20 + p[13]*x23 + p[5]*x29 - p[2]*x24 - p[10]*p[7]*(-p[5]*x26 - p[10]*x20 - x16*x27 - x22) + x15*x25);
-    out[1] = p[13]*ddq[1] + p[13]*x10 + ddq[1]*x2 + dq[1]*x1 + p[2]*x38 + p[10]*x12 + x39;
-    out[2] = ddq[2]*x2 + dq[2]*x1 + x39;
+    const double x15 = c1*ddq[0];
+    const double x16 = dq[0]*dq[1]*s1 - x15;
+    const double x17 = c0*x16 - dq[2]*x13 - s0*x6;
+    const double x18 = p[4]*x7;
+    const double x19 = s1*x4;
+    const double x20 = p[8]*(-p[2]*x16 - p[2]*x19 + p[11]*x13*x14 - p[11]*x17 - x18);
+    const double x21 = -p[14]*x13*x14 + p[14]*x17 - p[11]*x20;
+    const double x22 = dq[1]*p[10] + p[5]*x11;
+    const double x23 = c1*c1*x7;
+    const double x24 = p[4]*x15 + p[15]*s1;
+    const double x25 = p[7]*(-dq[1]*x22 + p[5]*x16 - p[10]*x23 - x24);
+    const double x26 = -c0*x12 + dq[0]*s0*s1;
+    const double x27 = ddq[1]*p[2] + p[2]*x8 + x9;
+    const double x28 = -dq[1]*dq[1]*p[2] - p[2]*x23 - x24;
+    const double x29 = c0*x28 - p[11]*x14*x14 - p[11]*x26*x26 + s0*x27;
+    const double x30 = p[8]*s0;
+    const double x31 = ddq[1] + ddq[2];
+    const double x32 = x13*x26;
+    const double x33 = c0*x27 + p[11]*x31 + p[11]*x32 - s0*x28;
+    const double x34 = c0*p[8];
+    const double x35 = x29*x30 + x33*x34;
+    const double x36 = p[14]*x31 + p[14]*x32 + p[11]*p[8]*x33;
+    out[0] = p[12]*ddq[0] - c1*(p[13]*x16 + p[13]*x19 + c0*x21 + p[5]*x25 - p[2]*x20 - p[10]*p[7]*(-p[5]*x23 - p[10]*x16 - x11*x22 - x18)) - p[4]*(c1*(x25 + x29*x34 - x30*x33) - s1*(x10 + x35)) + ddq[0]*x2 + dq[0]*x1 - s1*(-p[5]*x10 - s0*x21);
+    out[1] = p[13]*ddq[1] + p[13]*x8 + ddq[1]*x2 + dq[1]*x1 + p[2]*x35 + p[10]*x10 + x36;
+    out[2] = ddq[2]*x2 + dq[2]*x1 + x36;
 }
 
 /**
@@ -648,10 +692,23 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 114 (add 35, mul 73, div 0, calls 6)
+ *   operations: 133 (add 40, mul 89, div 0, calls 4)
  */
 void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
+    const double s0 = sin(q[2]);
+    const double c0 = cos(q[2]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double c3 = c1*c1 - s1*s1;
+    const double c4 = c1*c2 - s1*s2;
+    const double s5 = 2.0*c0*s0;
+    const double c5 = c0*c0 - s0*s0;
+    const double s6 = c1*s5 + c5*s1;
+    const double c6 = c1*c5 - s1*s5;
+    const double c7 = c1*c6 - s1*s6;
     const double x0 = dq[1]*dq[2];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
@@ -662,23 +719,21 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
     const double x7 = p[11]*p[11];
     const double x8 = p[8]*x7;
     const double x9 = p[2]*p[8];
-    const double x10 = p[4]*dq[0];
-    const double x11 = dq[1]*sin(q[1]);
-    const double x12 = dq[0]*p[10]*x11;
-    const double x13 = cos(q[2]);
-    const double x14 = p[11]*x9;
-    const double x15 = x13*x14;
+    const double x10 = p[11]*x9;
+    const double x11 = c0*x10;
+    const double x12 = p[4]*dq[0];
+    const double x13 = dq[1]*s1;
+    const double x14 = dq[0]*p[10]*x13;
+    const double x15 = p[11]*p[8]*s2*x12;
     const double x16 = p[21]*p[21]*p[16];
     const double x17 = p[4]*p[4];
     const double x18 = p[7]*x2;
     const double x19 = p[2]*p[2];
     const double x20 = p[8]*x4;
     const double x21 = p[10]*p[10]*p[7];
-    const double x22 = p[11]*p[8]*x10*sin(q[1] + q[2]);
-    const double x23 = 2.0*q[1];
-    const double x24 = x1*(((1.0/4.0))*cos(x23) + (1.0/4.0));
-    const double x25 = x1*(((1.0/4.0))*cos(2.0*q[2] + x23) + (1.0/4.0));
-    out[0] = p[12]*x2 + p[13]*x24 + p[13]*x4 + p[14]*x0 + p[14]*x25 + p[14]*x4 + p[14]*x5 + dq[1]*x22 + dq[2]*x22 + p[5]*p[5]*x18 + p[5]*p[7]*x12 + p[5]*x1*x6 + p[8]*x17*x2 + p[8]*x19*x24 + x0*x15 + x0*x8 + x1*x14*(((1.0/2.0))*x13 + ((1.0/2.0))*cos(q[2] + x23)) + x10*x11*x9 + x12*x6 + x15*x3 + x16*x2 + x16*x4 + x16*x5 + x17*x18 + x19*x20 + x20*x7 + x21*x24 + x21*x4 + x25*x8 + x5*x8;
+    const double x22 = x1*(((1.0/4.0))*c3 + (1.0/4.0));
+    const double x23 = x1*(((1.0/4.0))*c7 + (1.0/4.0));
+    out[0] = p[12]*x2 + p[13]*x22 + p[13]*x4 + p[14]*x0 + p[14]*x23 + p[14]*x4 + p[14]*x5 + dq[1]*x15 + dq[2]*x15 + p[5]*p[5]*x18 + p[5]*p[7]*x14 + p[5]*x1*x6 + p[8]*x17*x2 + p[8]*x19*x22 + x0*x11 + x0*x8 + x1*x10*(((1.0/2.0))*c0 + ((1.0/2.0))*c4) + x11*x3 + x12*x13*x9 + x14*x6 + x16*x2 + x16*x4 + x16*x5 + x17*x18 + x19*x20 + x20*x7 + x21*x22 + x21*x4 + x23*x8 + x5*x8;
 }
 
 /**
@@ -686,14 +741,19 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 30 (add 10, mul 18, div 0, calls 2)
+ *   operations: 34 (add 10, mul 20, div 0, calls 4)
  */
 void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[2]);
+    const double c1 = cos(q[2]);
+    const double s2 = c0*s1 + c1*s0;
     const double x0 = p[15]*p[0];
     const double x1 = p[15]*p[1];
-    const double x2 = p[15]*sin(q[1]);
-    out[0] = -p[15]*p[9]*p[6] - p[15]*p[11]*p[8]*sin(q[1] + q[2]) - p[2]*p[8]*x2 - p[10]*p[7]*x2 + p[6]*x0 + p[6]*x1 + p[7]*x0 + p[7]*x1 + p[8]*x0 + p[8]*x1;
+    const double x2 = p[15]*s0;
+    out[0] = -p[15]*p[9]*p[6] - p[15]*p[11]*p[8]*s2 - p[2]*p[8]*x2 - p[10]*p[7]*x2 + p[6]*x0 + p[6]*x1 + p[7]*x0 + p[7]*x1 + p[8]*x0 + p[8]*x1;
 }
 
 /**

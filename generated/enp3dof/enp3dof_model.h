@@ -69,7 +69,7 @@ extern const double enp3dof_q_upper[ENP3DOF_NQ];
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 27 (add 8, mul 13, div 0, calls 6)
+ *   operations: 32 (add 9, mul 17, div 0, calls 6)
  */
 void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[4*4]);
 
@@ -78,7 +78,7 @@ void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 24 (add 8, mul 10, div 0, calls 6)
+ *   operations: 29 (add 9, mul 14, div 0, calls 6)
  */
 void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3]);
 
@@ -87,7 +87,7 @@ void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
- *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
 void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ]);
 
@@ -96,7 +96,7 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 28 (add 8, mul 14, div 0, calls 6)
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
 void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ]);
 
@@ -106,7 +106,7 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 90 (add 24, mul 60, div 0, calls 6)
+ *   operations: 95 (add 25, mul 64, div 0, calls 6)
  */
 void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6]);
 
@@ -115,16 +115,16 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 10 (add 2, mul 5, div 0, calls 3)
+ *   operations: 13 (add 2, mul 7, div 0, calls 4)
  */
 void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 72 (add 27, mul 39, div 0, calls 6)
+ *   operations: 74 (add 25, mul 45, div 0, calls 4)
  */
 void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
 
@@ -134,7 +134,7 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 117 (add 28, mul 83, div 0, calls 6)
+ *   operations: 135 (add 32, mul 99, div 0, calls 4)
  */
 void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
@@ -144,7 +144,7 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 107 (add 28, mul 73, div 0, calls 6)
+ *   operations: 124 (add 32, mul 88, div 0, calls 4)
  */
 void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
 
@@ -153,7 +153,7 @@ void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
 void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
@@ -172,17 +172,17 @@ void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 135 (add 45, mul 86, div 0, calls 4)
+ *   operations: 136 (add 45, mul 87, div 0, calls 4)
  */
 void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 203 (add 72, mul 123, div 0, calls 8)
+ *   operations: 202 (add 70, mul 128, div 0, calls 4)
  */
 void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)]);
 
@@ -193,7 +193,7 @@ void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 170 (add 63, mul 103, div 0, calls 4)
+ *   operations: 172 (add 63, mul 105, div 0, calls 4)
  */
 void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
@@ -203,7 +203,7 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 114 (add 35, mul 73, div 0, calls 6)
+ *   operations: 133 (add 40, mul 89, div 0, calls 4)
  */
 void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
 
@@ -212,7 +212,7 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 30 (add 10, mul 18, div 0, calls 2)
+ *   operations: 34 (add 10, mul 20, div 0, calls 4)
  */
 void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
 

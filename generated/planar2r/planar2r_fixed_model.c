@@ -105,28 +105,31 @@ static int planar2r_fixed_all_finite(int n, const double *v)
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[4*4])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    const double x1 = cos(x0);
-    const double x2 = sin(x0);
-    out[0] = x1;
-    out[1] = x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = c2;
+    out[1] = s2;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = -x2;
-    out[5] = x1;
+    out[4] = -s2;
+    out[5] = c2;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 1.0;
     out[11] = 0.0;
-    out[12] = 0.8*x1 + cos(q[0]);
-    out[13] = 0.8*x2 + sin(q[0]);
+    out[12] = 0.8*c2 + c0;
+    out[13] = 0.8*s2 + s0;
     out[14] = 0.0;
     out[15] = 1.0;
 }
@@ -136,14 +139,19 @@ void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    out[0] = 0.8*cos(x0) + cos(q[0]);
-    out[1] = 0.8*sin(x0) + sin(q[0]);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = 0.8*c2 + c0;
+    out[1] = 0.8*s2 + s0;
     out[2] = 0.0;
 }
 
@@ -152,22 +160,27 @@ void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    const double x1 = 0.8*sin(x0);
-    const double x2 = 0.8*cos(x0);
-    out[0] = -x1 - sin(q[0]);
-    out[1] = x2 + cos(q[0]);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = 0.8*s2;
+    const double x1 = 0.8*c2;
+    out[0] = -s0 - x0;
+    out[1] = c0 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = -x1;
-    out[7] = x2;
+    out[6] = -x0;
+    out[7] = x1;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 0.0;
@@ -179,19 +192,24 @@ void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    const double x1 = 0.8*sin(x0);
-    const double x2 = 0.8*cos(x0);
-    out[0] = -x1 - sin(q[0]);
-    out[1] = x2 + cos(q[0]);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = 0.8*s2;
+    const double x1 = 0.8*c2;
+    out[0] = -s0 - x0;
+    out[1] = c0 + x1;
     out[2] = 0.0;
-    out[3] = -x1;
-    out[4] = x2;
+    out[3] = -x0;
+    out[4] = x1;
     out[5] = 0.0;
 }
 
@@ -201,20 +219,25 @@ void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const d
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 25 (add 7, mul 14, div 0, calls 4)
+ *   operations: 30 (add 8, mul 18, div 0, calls 4)
  */
 void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6])
 {
     (void)p;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
     const double x0 = dq[0]*dq[0];
     const double x1 = x0;
-    const double x2 = q[0] + q[1];
-    const double x3 = 0.8*cos(x2);
-    const double x4 = dq[1]*dq[1];
-    const double x5 = 2.0*dq[0]*dq[1];
-    const double x6 = 0.8*sin(x2);
-    out[0] = -x0*x3 - x1*cos(q[0]) - x3*x4 - x3*x5;
-    out[1] = -x0*x6 - x1*sin(q[0]) - x4*x6 - x5*x6;
+    const double x2 = 0.8*c2;
+    const double x3 = dq[1]*dq[1];
+    const double x4 = 2.0*dq[0]*dq[1];
+    const double x5 = 0.8*s2;
+    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -231,11 +254,12 @@ void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const dou
 void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    out[0] = 0.8*sin(q[1]);
+    const double s0 = sin(q[1]);
+    out[0] = 0.8*s0;
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived model
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
@@ -244,7 +268,8 @@ void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double
 void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = 0.4*cos(q[1]);
+    const double c0 = cos(q[1]);
+    const double x0 = 0.4*c0;
     const double x2 = 0.21333333333333335 + x0;
     out[0] = 1.7133333333333334 + 2.0*x0;
     out[1] = x2;
@@ -263,7 +288,8 @@ void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double 
 void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = 0.4*sin(q[1]);
+    const double s0 = sin(q[1]);
+    const double x0 = 0.4*s0;
     out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
 }
@@ -279,7 +305,8 @@ void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[
 void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = 0.4*sin(q[1]);
+    const double s0 = sin(q[1]);
+    const double x0 = 0.4*s0;
     const double x1 = dq[1]*x0;
     const double x2 = dq[0]*x0;
     out[0] = -x1;
@@ -293,13 +320,18 @@ void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const dou
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
 void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = 9.81*cos(q[0]);
-    const double x1 = 3.9240000000000004*cos(q[0] + q[1]);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = 9.81*c0;
+    const double x1 = 3.9240000000000004*c2;
     out[0] = 1.75*x0 + x1;
     out[1] = x1;
 }
@@ -329,18 +361,20 @@ void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[
 void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = 9.81*cos(q[0]);
-    const double x1 = cos(q[1]);
-    const double x2 = sin(q[1]);
-    const double x3 = 9.81*sin(q[0]) - dq[0]*dq[0];
-    const double x4 = x0*x1 - x2*x3;
-    const double x5 = 0.4*x4;
-    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x0 + x1*x4 + x2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x2 + x1*x3) + x5;
-    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x5;
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 9.81*c1;
+    const double x1 = 9.81*s1 - dq[0]*dq[0];
+    const double x2 = c0*x0 - s0*x1;
+    const double x3 = 0.4*x2;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x0 + c0*x2 + s0*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c0*x1 + s0*x0) + x3;
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x3;
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
@@ -350,20 +384,22 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
 void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)])
 {
     (void)p;
-    const double x0 = cos(q[1]);
-    const double x1 = 0.4*x0;
-    const double x3 = 0.21333333333333335 + x1;
-    const double x4 = 9.81*cos(q[0]);
-    const double x5 = sin(q[1]);
-    const double x6 = 9.81*sin(q[0]) - dq[0]*dq[0];
-    const double x7 = x0*x4 - x5*x6;
-    const double x8 = 0.4*x7;
-    out[0] = 1.7133333333333334 + 2.0*x1;
-    out[1] = x3;
-    out[2] = x3;
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.4*c0;
+    const double x2 = 0.21333333333333335 + x0;
+    const double x3 = 9.81*c1;
+    const double x4 = 9.81*s1 - dq[0]*dq[0];
+    const double x5 = c0*x3 - s0*x4;
+    const double x6 = 0.4*x5;
+    out[0] = 1.7133333333333334 + 2.0*x0;
+    out[1] = x2;
+    out[2] = x2;
     out[3] = 0.21333333333333335;
-    out[4] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x4 + x0*x7 + x5*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x6 + x4*x5) + x8;
-    out[5] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x8;
+    out[4] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x3 + c0*x5 + s0*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c0*x4 + s0*x3) + x6;
+    out[5] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x6;
 }
 
 /**
@@ -378,16 +414,18 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const do
 void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double ddq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double x0 = cos(q[1]);
-    const double x1 = ddq[0] + ddq[1];
-    const double x2 = 9.81*cos(q[0]);
-    const double x3 = ddq[0] + x2;
-    const double x4 = sin(q[1]);
-    const double x5 = 9.81*sin(q[0]) - dq[0]*dq[0];
-    const double x6 = 0.4*x1 + x0*x3 - x4*x5;
-    const double x7 = 0.4*x6 + 0.05333333333333334*x1;
-    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x2) + x0*x6 + x4*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x5 + x3*x4) + x7;
-    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x7;
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = ddq[0] + ddq[1];
+    const double x1 = 9.81*c1;
+    const double x2 = ddq[0] + x1;
+    const double x3 = 9.81*s1 - dq[0]*dq[0];
+    const double x4 = 0.4*x0 + c0*x2 - s0*x3;
+    const double x5 = 0.4*x4 + 0.05333333333333334*x0;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x1) + c0*x4 + s0*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c0*x3 + s0*x2) + x5;
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x5;
 }
 
 /**
@@ -401,11 +439,12 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const do
 void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
+    const double c0 = cos(q[1]);
     const double x0 = dq[0]*dq[1];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
     const double x3 = ((1.0/2.0))*dq[1]*dq[1];
-    const double x6 = 0.4*cos(q[1]);
+    const double x6 = 0.4*c0;
     const double x7 = x2;
     out[0] = 0.21333333333333335*x0 + 0.21333333333333335*x3 + 0.5533333333333333*x2 + 1.16*x7 + x0*x6 + x1*x6;
 }
@@ -415,13 +454,18 @@ void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const doub
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
 void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double x0 = 9.81*sin(q[0]);
-    out[0] = 1.75*x0 + 3.9240000000000004*sin(q[0] + q[1]);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double x0 = 9.81*s0;
+    out[0] = 1.75*x0 + 3.9240000000000004*s2;
 }
 
 /**

@@ -58,7 +58,7 @@ extern const double planar2r_fixed_q_upper[PLANAR2R_FIXED_NQ];
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[4*4]);
 
@@ -67,7 +67,7 @@ void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3]);
 
@@ -76,7 +76,7 @@ void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6*PLANAR2R_FIXED_NQ]);
 
@@ -85,7 +85,7 @@ void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
- *   operations: 9 (add 3, mul 2, div 0, calls 4)
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
 void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ]);
 
@@ -95,7 +95,7 @@ void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const d
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 25 (add 7, mul 14, div 0, calls 4)
+ *   operations: 30 (add 8, mul 18, div 0, calls 4)
  */
 void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6]);
 
@@ -109,7 +109,7 @@ void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const dou
 void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived model
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
@@ -142,7 +142,7 @@ void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const dou
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
 void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
 
@@ -166,7 +166,7 @@ void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[
 void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
@@ -201,7 +201,7 @@ void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const doub
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 7 (add 2, mul 3, div 0, calls 2)
+ *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
 void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
 

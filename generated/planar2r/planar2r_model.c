@@ -103,27 +103,30 @@ static int planar2r_all_finite(int n, const double *v)
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[4*4])
 {
-    const double x0 = q[0] + q[1];
-    const double x1 = cos(x0);
-    const double x2 = sin(x0);
-    out[0] = x1;
-    out[1] = x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = c2;
+    out[1] = s2;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = -x2;
-    out[5] = x1;
+    out[4] = -s2;
+    out[5] = c2;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 1.0;
     out[11] = 0.0;
-    out[12] = p[0]*cos(q[0]) + p[1]*x1;
-    out[13] = p[0]*sin(q[0]) + p[1]*x2;
+    out[12] = c0*p[0] + c2*p[1];
+    out[13] = p[0]*s0 + p[1]*s2;
     out[14] = 0.0;
     out[15] = 1.0;
 }
@@ -133,13 +136,18 @@ void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3])
 {
-    const double x0 = q[0] + q[1];
-    out[0] = p[0]*cos(q[0]) + p[1]*cos(x0);
-    out[1] = p[0]*sin(q[0]) + p[1]*sin(x0);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = c0*p[0] + c2*p[1];
+    out[1] = p[0]*s0 + p[1]*s2;
     out[2] = 0.0;
 }
 
@@ -148,21 +156,26 @@ void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6*PLANAR2R_NQ])
 {
-    const double x0 = q[0] + q[1];
-    const double x1 = p[1]*sin(x0);
-    const double x2 = p[1]*cos(x0);
-    out[0] = -p[0]*sin(q[0]) - x1;
-    out[1] = p[0]*cos(q[0]) + x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = p[1]*s2;
+    const double x1 = c2*p[1];
+    out[0] = -p[0]*s0 - x0;
+    out[1] = c0*p[0] + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = -x1;
-    out[7] = x2;
+    out[6] = -x0;
+    out[7] = x1;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 0.0;
@@ -174,18 +187,23 @@ void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ])
 {
-    const double x0 = q[0] + q[1];
-    const double x1 = p[1]*sin(x0);
-    const double x2 = p[1]*cos(x0);
-    out[0] = -p[0]*sin(q[0]) - x1;
-    out[1] = p[0]*cos(q[0]) + x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = p[1]*s2;
+    const double x1 = c2*p[1];
+    out[0] = -p[0]*s0 - x0;
+    out[1] = c0*p[0] + x1;
     out[2] = 0.0;
-    out[3] = -x1;
-    out[4] = x2;
+    out[3] = -x0;
+    out[4] = x1;
     out[5] = 0.0;
 }
 
@@ -195,19 +213,24 @@ void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLAN
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
 void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6])
 {
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
     const double x0 = dq[0]*dq[0];
     const double x1 = p[0]*x0;
-    const double x2 = q[0] + q[1];
-    const double x3 = p[1]*cos(x2);
-    const double x4 = dq[1]*dq[1];
-    const double x5 = 2.0*dq[0]*dq[1];
-    const double x6 = p[1]*sin(x2);
-    out[0] = -x0*x3 - x1*cos(q[0]) - x3*x4 - x3*x5;
-    out[1] = -x0*x6 - x1*sin(q[0]) - x4*x6 - x5*x6;
+    const double x2 = c2*p[1];
+    const double x3 = dq[1]*dq[1];
+    const double x4 = 2.0*dq[0]*dq[1];
+    const double x5 = p[1]*s2;
+    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -223,11 +246,12 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
  */
 void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
 {
-    out[0] = p[0]*p[1]*sin(q[1]);
+    const double s0 = sin(q[1]);
+    out[0] = p[0]*p[1]*s0;
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived model
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
@@ -235,7 +259,8 @@ void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_
  */
 void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ])
 {
-    const double x0 = p[0]*p[3]*p[5]*cos(q[1]);
+    const double c0 = cos(q[1]);
+    const double x0 = c0*p[0]*p[3]*p[5];
     const double x1 = p[7] + p[3]*p[3]*p[5];
     const double x2 = x0 + x1;
     out[0] = p[6] + p[0]*p[0]*p[5] + p[2]*p[2]*p[4] + 2.0*x0 + x1;
@@ -254,7 +279,8 @@ void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_N
  */
 void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double x0 = p[0]*p[3]*p[5]*sin(q[1]);
+    const double s0 = sin(q[1]);
+    const double x0 = p[0]*p[3]*p[5]*s0;
     out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
 }
@@ -269,7 +295,8 @@ void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ]
  */
 void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ])
 {
-    const double x0 = p[0]*p[3]*p[5]*sin(q[1]);
+    const double s0 = sin(q[1]);
+    const double x0 = p[0]*p[3]*p[5]*s0;
     const double x1 = dq[1]*x0;
     const double x2 = dq[0]*x0;
     out[0] = -x1;
@@ -283,12 +310,17 @@ void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANA
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
 void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double x0 = p[8]*cos(q[0]);
-    const double x1 = p[8]*p[3]*p[5]*cos(q[0] + q[1]);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = c0*p[8];
+    const double x1 = c2*p[8]*p[3]*p[5];
     out[0] = p[0]*p[5]*x0 + p[2]*p[4]*x0 + x1;
     out[1] = x1;
 }
@@ -317,18 +349,20 @@ void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP]
  */
 void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double x0 = p[8]*cos(q[0]);
-    const double x1 = cos(q[1]);
-    const double x2 = sin(q[1]);
-    const double x3 = -dq[0]*dq[0]*p[0] + p[8]*sin(q[0]);
-    const double x4 = p[5]*(x0*x1 - x2*x3);
-    const double x5 = p[3]*x4;
-    out[0] = ((1.0/20.0))*dq[0] + p[0]*(p[5]*x2*(-p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x2 + x1*x3) + x1*x4) + p[2]*p[4]*x0 + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
-    out[1] = ((1.0/20.0))*dq[1] + x5 + ((1.0/10.0))*planar2r_sign(dq[1]);
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c1*p[8];
+    const double x1 = -dq[0]*dq[0]*p[0] + p[8]*s1;
+    const double x2 = p[5]*(c0*x0 - s0*x1);
+    const double x3 = p[3]*x2;
+    out[0] = ((1.0/20.0))*dq[0] + p[0]*(c0*x2 + p[5]*s0*(c0*x1 - p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + s0*x0)) + p[2]*p[4]*x0 + x3 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    out[1] = ((1.0/20.0))*dq[1] + x3 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
@@ -337,21 +371,23 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], co
  */
 void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)])
 {
-    const double x0 = cos(q[1]);
-    const double x1 = p[0]*p[3]*p[5]*x0;
-    const double x2 = p[7] + p[3]*p[3]*p[5];
-    const double x3 = x1 + x2;
-    const double x4 = p[8]*cos(q[0]);
-    const double x5 = sin(q[1]);
-    const double x6 = -dq[0]*dq[0]*p[0] + p[8]*sin(q[0]);
-    const double x7 = p[5]*(x0*x4 - x5*x6);
-    const double x8 = p[3]*x7;
-    out[0] = p[6] + p[0]*p[0]*p[5] + p[2]*p[2]*p[4] + 2.0*x1 + x2;
-    out[1] = x3;
-    out[2] = x3;
-    out[3] = x2;
-    out[4] = ((1.0/20.0))*dq[0] + p[0]*(p[5]*x5*(-p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x6 + x4*x5) + x0*x7) + p[2]*p[4]*x4 + x8 + ((1.0/10.0))*planar2r_sign(dq[0]);
-    out[5] = ((1.0/20.0))*dq[1] + x8 + ((1.0/10.0))*planar2r_sign(dq[1]);
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c0*p[0]*p[3]*p[5];
+    const double x1 = p[7] + p[3]*p[3]*p[5];
+    const double x2 = x0 + x1;
+    const double x3 = c1*p[8];
+    const double x4 = -dq[0]*dq[0]*p[0] + p[8]*s1;
+    const double x5 = p[5]*(c0*x3 - s0*x4);
+    const double x6 = p[3]*x5;
+    out[0] = p[6] + p[0]*p[0]*p[5] + p[2]*p[2]*p[4] + 2.0*x0 + x1;
+    out[1] = x2;
+    out[2] = x2;
+    out[3] = x1;
+    out[4] = ((1.0/20.0))*dq[0] + p[0]*(c0*x5 + p[5]*s0*(c0*x4 - p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + s0*x3)) + p[2]*p[4]*x3 + x6 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    out[5] = ((1.0/20.0))*dq[1] + x6 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
 /**
@@ -365,16 +401,18 @@ void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLAN
  */
 void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double x0 = cos(q[1]);
-    const double x1 = ddq[0] + ddq[1];
-    const double x2 = p[8]*cos(q[0]);
-    const double x3 = ddq[0]*p[0] + x2;
-    const double x4 = sin(q[1]);
-    const double x5 = -dq[0]*dq[0]*p[0] + p[8]*sin(q[0]);
-    const double x6 = p[5]*(p[3]*x1 + x0*x3 - x4*x5);
-    const double x7 = p[7]*x1 + p[3]*x6;
-    out[0] = p[6]*ddq[0] + ((1.0/20.0))*dq[0] + p[0]*(p[5]*x4*(-p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + x0*x5 + x3*x4) + x0*x6) + p[2]*p[4]*(ddq[0]*p[2] + x2) + x7 + ((1.0/10.0))*planar2r_sign(dq[0]);
-    out[1] = ((1.0/20.0))*dq[1] + x7 + ((1.0/10.0))*planar2r_sign(dq[1]);
+    const double s0 = sin(q[1]);
+    const double c0 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = ddq[0] + ddq[1];
+    const double x1 = c1*p[8];
+    const double x2 = ddq[0]*p[0] + x1;
+    const double x3 = -dq[0]*dq[0]*p[0] + p[8]*s1;
+    const double x4 = p[5]*(c0*x2 + p[3]*x0 - s0*x3);
+    const double x5 = p[7]*x0 + p[3]*x4;
+    out[0] = p[6]*ddq[0] + ((1.0/20.0))*dq[0] + p[0]*(c0*x4 + p[5]*s0*(c0*x3 - p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + s0*x2)) + p[2]*p[4]*(ddq[0]*p[2] + x1) + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    out[1] = ((1.0/20.0))*dq[1] + x5 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
 /**
@@ -387,13 +425,14 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
  */
 void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
 {
+    const double c0 = cos(q[1]);
     const double x0 = dq[0]*dq[1];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
     const double x3 = ((1.0/2.0))*dq[1]*dq[1];
     const double x4 = p[3]*p[3];
     const double x5 = p[5]*x4;
-    const double x6 = p[0]*p[3]*p[5]*cos(q[1]);
+    const double x6 = c0*p[0]*p[3]*p[5];
     const double x7 = p[5]*x2;
     out[0] = p[6]*x2 + p[7]*x0 + p[7]*x2 + p[7]*x3 + p[0]*p[0]*x7 + p[2]*p[2]*p[4]*x2 + x0*x5 + x0*x6 + x1*x6 + x3*x5 + x4*x7;
 }
@@ -403,12 +442,17 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
 void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
 {
-    const double x0 = p[8]*sin(q[0]);
-    out[0] = p[8]*p[3]*p[5]*sin(q[0] + q[1]) + p[0]*p[5]*x0 + p[2]*p[4]*x0;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double x0 = p[8]*s0;
+    out[0] = p[8]*p[3]*p[5]*s2 + p[0]*p[5]*x0 + p[2]*p[4]*x0;
 }
 
 /**

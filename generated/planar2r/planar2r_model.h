@@ -56,7 +56,7 @@ extern const double planar2r_q_upper[PLANAR2R_NQ];
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[4*4]);
 
@@ -65,7 +65,7 @@ void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3]);
 
@@ -74,7 +74,7 @@ void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6*PLANAR2R_NQ]);
 
@@ -83,7 +83,7 @@ void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ]);
 
@@ -93,7 +93,7 @@ void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLAN
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
 void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6]);
 
@@ -107,7 +107,7 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
 void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived model
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
@@ -140,7 +140,7 @@ void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANA
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
 void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
@@ -164,7 +164,7 @@ void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP]
 void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
@@ -199,7 +199,7 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 13 (add 3, mul 8, div 0, calls 2)
+ *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
 void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
 

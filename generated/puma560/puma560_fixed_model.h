@@ -60,7 +60,7 @@ extern const double puma560_fixed_q_upper[PUMA560_FIXED_NQ];
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 104 (add 30, mul 62, div 0, calls 12)
+ *   operations: 101 (add 30, mul 59, div 0, calls 12)
  */
 void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[4*4]);
 
@@ -69,7 +69,7 @@ void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PU
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 47 (add 14, mul 27, div 0, calls 6)
+ *   operations: 46 (add 14, mul 26, div 0, calls 6)
  */
 void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3]);
 
@@ -78,7 +78,7 @@ void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUM
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 95 (add 29, mul 56, div 0, calls 10)
+ *   operations: 94 (add 29, mul 55, div 0, calls 10)
  */
 void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6*PUMA560_FIXED_NQ]);
 
@@ -87,7 +87,7 @@ void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUM
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
- *   operations: 62 (add 21, mul 35, div 0, calls 6)
+ *   operations: 63 (add 21, mul 36, div 0, calls 6)
  */
 void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3*PUMA560_FIXED_NQ]);
 
@@ -102,11 +102,11 @@ void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const dou
 void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 696 (add 275, mul 411, div 0, calls 10)
+ *   operations: 261 (add 106, mul 145, div 0, calls 10)
  */
 void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
 
@@ -116,7 +116,7 @@ void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 560 (add 220, mul 330, div 0, calls 10)
+ *   operations: 564 (add 221, mul 333, div 0, calls 10)
  */
 void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
@@ -126,7 +126,7 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 1701 (add 643, mul 1048, div 0, calls 10)
+ *   operations: 1712 (add 651, mul 1051, div 0, calls 10)
  */
 void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
 
@@ -135,7 +135,7 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 148 (add 50, mul 88, div 0, calls 10)
+ *   operations: 144 (add 51, mul 83, div 0, calls 10)
  */
 void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
@@ -154,17 +154,17 @@ void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PU
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 621 (add 245, mul 360, div 0, calls 16)
+ *   operations: 467 (add 181, mul 270, div 0, calls 16)
  */
 void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
- *   operations: 1304 (add 520, mul 768, div 0, calls 16)
+ *   operations: 718 (add 287, mul 415, div 0, calls 16)
  */
 void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)]);
 
@@ -175,7 +175,7 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
  *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 687 (add 282, mul 389, div 0, calls 16)
+ *   operations: 516 (add 209, mul 291, div 0, calls 16)
  */
 void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double ddq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
@@ -185,7 +185,7 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const doub
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 271 (add 99, mul 162, div 0, calls 10)
+ *   operations: 267 (add 97, mul 160, div 0, calls 10)
  */
 void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
 

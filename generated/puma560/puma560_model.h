@@ -58,7 +58,7 @@ extern const double puma560_q_upper[PUMA560_NQ];
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 108 (add 32, mul 64, div 0, calls 12)
+ *   operations: 105 (add 32, mul 61, div 0, calls 12)
  */
 void puma560_tool_pose(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[4*4]);
 
@@ -67,7 +67,7 @@ void puma560_tool_pose(const double q[PUMA560_NQ], const double p[PUMA560_NP], d
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 51 (add 16, mul 29, div 0, calls 6)
+ *   operations: 50 (add 16, mul 28, div 0, calls 6)
  */
 void puma560_position(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[3]);
 
@@ -76,7 +76,7 @@ void puma560_position(const double q[PUMA560_NQ], const double p[PUMA560_NP], do
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 95 (add 29, mul 56, div 0, calls 10)
+ *   operations: 94 (add 29, mul 55, div 0, calls 10)
  */
 void puma560_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[6*PUMA560_NQ]);
 
@@ -85,7 +85,7 @@ void puma560_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP], do
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
- *   operations: 66 (add 23, mul 37, div 0, calls 6)
+ *   operations: 67 (add 23, mul 38, div 0, calls 6)
  */
 void puma560_analytic_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[3*PUMA560_NQ]);
 
@@ -100,11 +100,11 @@ void puma560_analytic_jacobian(const double q[PUMA560_NQ], const double p[PUMA56
 void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[6]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 718 (add 279, mul 429, div 0, calls 10)
+ *   operations: 326 (add 129, mul 187, div 0, calls 10)
  */
 void puma560_mass_matrix(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*PUMA560_NQ]);
 
@@ -114,7 +114,7 @@ void puma560_mass_matrix(const double q[PUMA560_NQ], const double p[PUMA560_NP],
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 564 (add 220, mul 334, div 0, calls 10)
+ *   operations: 565 (add 221, mul 334, div 0, calls 10)
  */
 void puma560_coriolis(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
@@ -124,7 +124,7 @@ void puma560_coriolis(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], c
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 1714 (add 643, mul 1061, div 0, calls 10)
+ *   operations: 1719 (add 651, mul 1058, div 0, calls 10)
  */
 void puma560_coriolis_matrix(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*PUMA560_NQ]);
 
@@ -133,7 +133,7 @@ void puma560_coriolis_matrix(const double q[PUMA560_NQ], const double dq[PUMA560
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 151 (add 51, mul 90, div 0, calls 10)
+ *   operations: 148 (add 52, mul 86, div 0, calls 10)
  */
 void puma560_gravity(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
@@ -152,17 +152,17 @@ void puma560_friction(const double dq[PUMA560_NQ], const double p[PUMA560_NP], d
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 625 (add 245, mul 364, div 0, calls 16)
+ *   operations: 470 (add 181, mul 273, div 0, calls 16)
  */
 void puma560_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
- *   operations: 1329 (add 524, mul 789, div 0, calls 16)
+ *   operations: 785 (add 310, mul 459, div 0, calls 16)
  */
 void puma560_mass_matrix_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*(PUMA560_NQ+1)]);
 
@@ -173,7 +173,7 @@ void puma560_mass_matrix_bias(const double q[PUMA560_NQ], const double dq[PUMA56
  *   const double ddq[PUMA560_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 692 (add 282, mul 394, div 0, calls 16)
+ *   operations: 517 (add 209, mul 292, div 0, calls 16)
  */
 void puma560_inverse_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double ddq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
@@ -183,7 +183,7 @@ void puma560_inverse_dynamics(const double q[PUMA560_NQ], const double dq[PUMA56
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 1x1
- *   operations: 276 (add 99, mul 167, div 0, calls 10)
+ *   operations: 272 (add 97, mul 165, div 0, calls 10)
  */
 void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[1]);
 

@@ -105,29 +105,37 @@ static int scara_fixed_all_finite(int n, const double *v)
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 15 (add 5, mul 4, div 0, calls 6)
+ *   operations: 31 (add 9, mul 16, div 0, calls 6)
  */
 void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[4*4])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    const double x1 = -q[3] + x0;
-    const double x2 = cos(x1);
-    const double x3 = sin(x1);
-    out[0] = x2;
-    out[1] = x3;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double s3 = sin(q[3]);
+    const double c3 = cos(q[3]);
+    const double s4 = -c1*s3 + c3*s1;
+    const double c4 = c1*c3 + s1*s3;
+    const double s5 = c0*s4 + c4*s0;
+    const double c5 = c0*c4 - s0*s4;
+    out[0] = c5;
+    out[1] = s5;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = x3;
-    out[5] = -x2;
+    out[4] = s5;
+    out[5] = -c5;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = -1.0;
     out[11] = 0.0;
-    out[12] = 0.325*cos(q[0]) + 0.275*cos(x0);
-    out[13] = 0.325*sin(q[0]) + 0.275*sin(x0);
+    out[12] = 0.325*c0 + 0.275*c2;
+    out[13] = 0.325*s0 + 0.275*s2;
     out[14] = 0.35000000000000003 - q[2];
     out[15] = 1.0;
 }
@@ -137,14 +145,19 @@ void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 12 (add 4, mul 4, div 0, calls 4)
+ *   operations: 17 (add 5, mul 8, div 0, calls 4)
  */
 void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    out[0] = 0.325*cos(q[0]) + 0.275*cos(x0);
-    out[1] = 0.325*sin(q[0]) + 0.275*sin(x0);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = 0.325*c0 + 0.275*c2;
+    out[1] = 0.325*s0 + 0.275*s2;
     out[2] = 0.35000000000000003 - q[2];
 }
 
@@ -153,22 +166,27 @@ void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    const double x1 = 0.275*sin(x0);
-    const double x2 = 0.275*cos(x0);
-    out[0] = -0.325*sin(q[0]) - x1;
-    out[1] = 0.325*cos(q[0]) + x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = 0.275*s2;
+    const double x1 = 0.275*c2;
+    out[0] = -0.325*s0 - x0;
+    out[1] = 0.325*c0 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = -x1;
-    out[7] = x2;
+    out[6] = -x0;
+    out[7] = x1;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 0.0;
@@ -192,19 +210,24 @@ void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double x0 = q[0] + q[1];
-    const double x1 = 0.275*sin(x0);
-    const double x2 = 0.275*cos(x0);
-    out[0] = -0.325*sin(q[0]) - x1;
-    out[1] = 0.325*cos(q[0]) + x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = 0.275*s2;
+    const double x1 = 0.275*c2;
+    out[0] = -0.325*s0 - x0;
+    out[1] = 0.325*c0 + x1;
     out[2] = 0.0;
-    out[3] = -x1;
-    out[4] = x2;
+    out[3] = -x0;
+    out[4] = x1;
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -220,20 +243,25 @@ void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double 
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
 void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6])
 {
     (void)p;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.325*x0;
-    const double x2 = q[0] + q[1];
-    const double x3 = 0.275*cos(x2);
-    const double x4 = dq[1]*dq[1];
-    const double x5 = 2.0*dq[0]*dq[1];
-    const double x6 = 0.275*sin(x2);
-    out[0] = -x0*x3 - x1*cos(q[0]) - x3*x4 - x3*x5;
-    out[1] = -x0*x6 - x1*sin(q[0]) - x4*x6 - x5*x6;
+    const double x2 = 0.275*c2;
+    const double x3 = dq[1]*dq[1];
+    const double x4 = 2.0*dq[0]*dq[1];
+    const double x5 = 0.275*s2;
+    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -250,51 +278,39 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
 void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1])
 {
     (void)p;
-    out[0] = 0.08937500000000001*sin(q[1]);
+    const double s0 = sin(q[1]);
+    out[0] = 0.08937500000000001*s0;
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 48 (add 19, mul 25, div 0, calls 4)
+ *   operations: 5 (add 2, mul 2, div 0, calls 1)
  */
 void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double x0 = sin(q[1]);
-    const double x1 = 0.325*x0;
-    const double x2 = cos(q[3]);
-    const double x3 = sin(q[3]);
-    const double x4 = cos(q[1]);
-    const double x5 = 0.325*x4;
-    const double x6 = -0.275 - x5;
-    const double x7 = x1*x2 + x3*x6;
-    const double x8 = 0.5*x2;
-    const double x9 = -x1*x3 + x2*x6;
-    const double x10 = 0.5*x3;
-    const double x12 = 0.1375 + x5;
-    const double x13 = x10*x7 + x6 + x8*x9;
-    const double x15 = -0.275*x13 + 0.025608333333333337 + 0.55*x12;
-    const double x17 = 0.275 + 0.1375*x2*x2 + 0.1375*x3*x3;
-    const double x18 = 0.275*x17 + 0.10123333333333336;
-    out[0] = 0.325*(x0*(5.0*x1 - x10*x9 + x7*x8) + x4*(4.0*x12 - x13)) + 0.21125000000000002 + x15;
-    out[1] = x15;
+    const double c0 = cos(q[1]);
+    const double x2 = 0.31281250000000005*c0;
+    const double x5 = 0.21467083333333337 + x2;
+    out[0] = 1.0068583333333334 + 2.0*x2;
+    out[1] = x5;
     out[2] = 0.0;
-    out[3] = (-1.0/5000.0);
-    out[4] = x18 + x5*(0.55 + x17);
-    out[5] = x18;
+    out[3] = -0.0002;
+    out[4] = x5;
+    out[5] = 0.21467083333333337;
     out[6] = 0.0;
-    out[7] = (-1.0/5000.0);
+    out[7] = -0.0002;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 1.5;
     out[11] = 0.0;
-    out[12] = (-1.0/5000.0);
-    out[13] = (-1.0/5000.0);
+    out[12] = -0.0002;
+    out[13] = -0.0002;
     out[14] = 0.0;
-    out[15] = (1.0/5000.0);
+    out[15] = 0.0002;
 }
 
 /**
@@ -308,24 +324,26 @@ void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCAR
 void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double x0 = cos(q[1]);
-    const double x1 = sin(q[1]);
-    const double x2 = dq[0]*dq[0];
-    const double x3 = 0.325*x2;
-    const double x4 = x1*x3;
-    const double x5 = 4.0*x4;
-    const double x6 = sin(q[3]);
-    const double x7 = cos(q[3]);
-    const double x8 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x9 = x0*x3;
-    const double x10 = -x8 - x9;
-    const double x11 = 0.5*(x10*x7 - x4*x6);
-    const double x12 = x11*x6;
-    const double x13 = 0.5*(-x10*x6 - x4*x7);
-    const double x14 = x13*x7;
-    const double x15 = 0.275*(0.325*x1*x2 - x12 - x14) + 0.1375*x5;
-    out[0] = 0.325*(x0*(-x12 - x14 + x4 + x5) + x1*(4.0*(-0.5*x8 - x9) + x10 + x11*x7 - x13*x6)) + x15;
-    out[1] = x15;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = 0.325*x0;
+    const double x2 = s1*x1;
+    const double x3 = 4.0*x2;
+    const double x4 = c1*x1;
+    const double x5 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x6 = -x4 - x5;
+    const double x7 = c0*x6 - s0*x2;
+    const double x8 = 0.5*s0;
+    const double x9 = x7*x8;
+    const double x10 = -c0*x2 - s0*x6;
+    const double x11 = 0.5*c0;
+    const double x12 = x10*x11;
+    const double x13 = 0.275*(0.325*s1*x0 - x12 - x9) + 0.1375*x3;
+    out[0] = 0.325*(c1*(-x12 + x2 + x3 - x9) + s1*(4.0*(-0.5*x5 - x4) - x10*x8 + x11*x7 + x6)) + x13;
+    out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
 }
@@ -341,28 +359,30 @@ void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_
 void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double x0 = cos(q[1]);
-    const double x1 = sin(q[1]);
-    const double x2 = 0.325*dq[0];
-    const double x3 = x1*x2;
-    const double x4 = 4.0*x3;
-    const double x5 = sin(q[3]);
-    const double x6 = cos(q[3]);
-    const double x7 = 0.275*(dq[0] + dq[1]);
-    const double x8 = x0*x2;
-    const double x9 = -x7 - x8;
-    const double x10 = 0.5*(-x3*x5 + x6*x9);
-    const double x11 = x10*x5;
-    const double x12 = 0.5*(-x3*x6 - x5*x9);
-    const double x13 = x12*x6;
-    const double x14 = ((1.0/2.0))*x7;
-    const double x15 = 0.275*(0.325*dq[0]*x1 - x11 - x13) + 0.1375*x4;
-    const double x16 = 0.5*x7;
-    out[0] = 0.325*(x0*(-x11 - x13 + x3 + x4) + x1*(4.0*(-x14 - x8) + x10*x6 - x12*x5 + x9)) + x15;
-    out[1] = x15;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double x0 = 0.325*dq[0];
+    const double x1 = s1*x0;
+    const double x2 = 4.0*x1;
+    const double x3 = c1*x0;
+    const double x4 = 0.275*(dq[0] + dq[1]);
+    const double x5 = -x3 - x4;
+    const double x6 = c0*x5 - s0*x1;
+    const double x7 = 0.5*s0;
+    const double x8 = x6*x7;
+    const double x9 = -c0*x1 - s0*x5;
+    const double x10 = 0.5*c0;
+    const double x11 = x10*x9;
+    const double x12 = ((1.0/2.0))*x4;
+    const double x13 = 0.275*(0.325*dq[0]*s1 - x11 - x8) + 0.1375*x2;
+    const double x14 = 0.5*x4;
+    out[0] = 0.325*(c1*(x1 - x11 + x2 - x8) + s1*(4.0*(-x12 - x3) + x10*x6 + x5 - x7*x9)) + x13;
+    out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = 0.325*x1*(-4.0*x14 - x16*x5*x5 - x16*x6*x6 - x7);
+    out[4] = 0.325*s1*(-4.0*x12 - c0*c0*x14 - s0*s0*x14 - x4);
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -421,90 +441,81 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
 void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = scara_fixed_sign(dq[0]);
-    const double x1 = cos(q[1]);
-    const double x2 = sin(q[1]);
-    const double x3 = dq[0]*dq[0];
-    const double x4 = 0.325*x3;
-    const double x5 = x2*x4;
-    const double x6 = 4.0*x5;
-    const double x7 = sin(q[3]);
-    const double x8 = cos(q[3]);
-    const double x9 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x10 = x1*x4;
-    const double x11 = -x10 - x9;
-    const double x12 = 0.5*(x11*x8 - x5*x7);
-    const double x13 = x12*x7;
-    const double x14 = 0.5*(-x11*x7 - x5*x8);
-    const double x15 = x14*x8;
-    const double x16 = 0.275*(0.325*x2*x3 - x13 - x15) + 0.1375*x6;
-    out[0] = 0.325*(x1*(-x13 - x15 + x5 + x6) + x2*(4.0*(-0.5*x9 - x10) + x11 + x12*x8 - x14*x7)) - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x16;
-    out[1] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x16;
+    const double x1 = dq[0]*dq[0];
+    const double x2 = 0.325*x1;
+    const double x3 = s1*x2;
+    const double x4 = 4.0*x3;
+    const double x5 = c1*x2;
+    const double x6 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x7 = -x5 - x6;
+    const double x8 = c0*x7 - s0*x3;
+    const double x9 = 0.5*s0;
+    const double x10 = x8*x9;
+    const double x11 = -c0*x3 - s0*x7;
+    const double x12 = 0.5*c0;
+    const double x13 = x11*x12;
+    const double x14 = 0.275*(0.325*s1*x1 - x10 - x13) + 0.1375*x4;
+    out[0] = 0.325*(c1*(-x10 - x13 + x3 + x4) + s1*(4.0*(-0.5*x6 - x5) - x11*x9 + x12*x8 + x7)) - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x14;
+    out[1] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x14;
     out[2] = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
     out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]);
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
- *   operations: 110 (add 44, mul 58, div 0, calls 8)
+ *   operations: 72 (add 25, mul 39, div 0, calls 8)
  */
 void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)])
 {
     (void)p;
-    const double x0 = sin(q[1]);
-    const double x1 = 0.325*x0;
-    const double x2 = 4.0*x1;
-    const double x3 = x1;
-    const double x4 = cos(q[3]);
-    const double x5 = x1*x4;
-    const double x6 = sin(q[3]);
-    const double x7 = cos(q[1]);
-    const double x8 = 0.325*x7;
-    const double x9 = -0.275 - x8;
-    const double x10 = x5 + x6*x9;
-    const double x11 = 0.5*x4;
-    const double x12 = x1*x6;
-    const double x13 = -x12 + x4*x9;
-    const double x14 = 0.5*x6;
-    const double x16 = 0.1375 + x8;
-    const double x17 = x10*x14 + x11*x13 + x9;
-    const double x19 = -0.275*x17 + 0.025608333333333337 + 0.55*x16;
-    const double x21 = 0.275 + 0.1375*x4*x4 + 0.1375*x6*x6;
-    const double x22 = 0.275*x21 + 0.10123333333333336;
-    const double x23 = scara_fixed_sign(dq[0]);
-    const double x24 = dq[0]*dq[0];
-    const double x25 = x2*x24;
-    const double x26 = (dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x27 = x24*x8;
-    const double x28 = -0.275*x26 - x27;
-    const double x29 = -x12*x24 + x28*x4;
-    const double x30 = x14*x29;
-    const double x31 = -x24*x5 - x28*x6;
-    const double x32 = x11*x31;
-    const double x33 = 0.275*(0.325*x0*x24 - x30 - x32) + 0.1375*x25;
-    out[0] = 0.325*(x0*(x10*x11 - x13*x14 + x2 + x3) + x7*(4.0*x16 - x17)) + 0.21125000000000002 + x19;
-    out[1] = x19;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double x3 = 0.325*c1;
+    const double x4 = 0.9625000000000001*x3;
+    const double x7 = 0.21467083333333337 + x4;
+    const double x9 = scara_fixed_sign(dq[0]);
+    const double x10 = dq[0]*dq[0];
+    const double x11 = 0.325*s1*x10;
+    const double x12 = x10*x3;
+    const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x14 = -x12 - x13;
+    const double x15 = c0*x14 - s0*x11;
+    const double x16 = 0.5*s0;
+    const double x17 = x15*x16;
+    const double x18 = -c0*x11 - s0*x14;
+    const double x19 = 0.5*c0;
+    const double x20 = x18*x19;
+    const double x21 = 0.275*(0.325*s1*x10 - x17 - x20) + 0.55*x11;
+    out[0] = 1.0068583333333334 + 2.0*x4;
+    out[1] = x7;
     out[2] = 0.0;
-    out[3] = (-1.0/5000.0);
-    out[4] = x22 + x8*(0.55 + x21);
-    out[5] = x22;
+    out[3] = -0.0002;
+    out[4] = x7;
+    out[5] = 0.21467083333333337;
     out[6] = 0.0;
-    out[7] = (-1.0/5000.0);
+    out[7] = -0.0002;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 1.5;
     out[11] = 0.0;
-    out[12] = (-1.0/5000.0);
-    out[13] = (-1.0/5000.0);
+    out[12] = -0.0002;
+    out[13] = -0.0002;
     out[14] = 0.0;
-    out[15] = (1.0/5000.0);
-    out[16] = 0.325*(x0*(4.0*(-0.1375*x26 - x27) + x11*x29 - x14*x31 + x28) + x7*(x24*x3 + x25 - x30 - x32)) - 0.05*x23*x23 + 0.3*dq[0] + 0.85*x23 + x33;
-    out[17] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x33;
-    out[18] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] - 14.715;
+    out[15] = 0.0002;
+    out[16] = 0.325*(c1*(5.0*x11 - x17 - x20) + s1*(4.0*(-0.5*x13 - x12) + x14 + x15*x19 - x16*x18)) - 0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + x21;
+    out[17] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x21;
+    out[18] = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
     out[19] = 0.05*scara_fixed_sign(dq[3]) + 0.01*dq[3];
 }
 
@@ -515,35 +526,37 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
  *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 92 (add 36, mul 48, div 0, calls 8)
+ *   operations: 85 (add 33, mul 44, div 0, calls 8)
  */
 void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = scara_fixed_sign(dq[0]);
-    const double x1 = cos(q[1]);
-    const double x2 = ddq[0] + ddq[1];
-    const double x3 = 0.275*x2;
-    const double x4 = sin(q[1]);
-    const double x5 = 0.325*dq[0]*dq[0];
-    const double x6 = 0.325*ddq[0]*x1 + x4*x5;
-    const double x7 = 0.5*x3 + x6;
-    const double x8 = -x3 - x6;
-    const double x9 = sin(q[3]);
-    const double x10 = cos(q[3]);
-    const double x11 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x12 = -0.325*ddq[0]*x4 + x1*x5;
-    const double x13 = -x11 - x12;
-    const double x14 = 0.5*(x10*x13 + x8*x9);
-    const double x15 = 0.5*(x10*x8 - x13*x9);
-    const double x16 = x10*x15 + x14*x9 + x8;
-    const double x17 = ((1.0/5000.0))*ddq[3];
-    const double x18 = -0.275*x16 + 0.0004*ddq[0] + 0.0004*ddq[1] + 0.55*x7 + 0.025208333333333336*x2 - x17;
-    const double x19 = -9.81 + ddq[2];
-    out[0] = 0.325*(x1*(4.0*x7 - x16) + x4*(4.0*(-0.5*x11 - x12) + x10*x14 + x13 - x15*x9)) + 0.21125000000000002*ddq[0] - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x18;
-    out[1] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x18;
-    out[2] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] + 1.5*x19;
-    out[3] = -0.0002*ddq[0] - 0.0002*ddq[1] + 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]) + x17;
+    const double x1 = ddq[0] + ddq[1];
+    const double x2 = 0.275*x1;
+    const double x3 = 0.325*dq[0]*dq[0];
+    const double x4 = 0.325*c1*ddq[0] + s1*x3;
+    const double x5 = 0.5*x2 + x4;
+    const double x6 = -x2 - x4;
+    const double x7 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x8 = -0.325*ddq[0]*s1 + c1*x3;
+    const double x9 = -x7 - x8;
+    const double x10 = c0*x9 + s0*x6;
+    const double x11 = 0.5*s0;
+    const double x12 = c0*x6 - s0*x9;
+    const double x13 = 0.5*c0;
+    const double x14 = x10*x11 + x12*x13 + x6;
+    const double x15 = 0.0002*(ddq[3] - x1);
+    const double x16 = -0.275*x14 + 0.02540833333333334*x1 + 0.55*x5 - x15;
+    const double x17 = -9.81 + ddq[2];
+    out[0] = 0.325*(c1*(4.0*x5 - x14) + s1*(4.0*(-0.5*x7 - x8) + x10*x13 - x11*x12 + x9)) + 0.21125000000000002*ddq[0] - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x16;
+    out[1] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x16;
+    out[2] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] + 1.5*x17;
+    out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]) + x15;
 }
 
 /**
@@ -557,20 +570,21 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
 void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1])
 {
     (void)p;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = 0.10562500000000001*dq[0]*dq[0];
     const double x1 = dq[0] + dq[1];
     const double x2 = 0.0002*dq[0] + 0.0002*dq[1];
-    const double x3 = sin(q[1]);
-    const double x4 = x0*x3*x3;
-    const double x5 = 0.325*dq[0];
-    const double x6 = x5*cos(q[1]);
-    const double x7 = 0.275*x1;
-    const double x8 = dq[2]*dq[2];
-    const double x9 = -x6 - x7;
-    const double x10 = cos(q[3]);
-    const double x11 = x3*x5;
-    const double x12 = sin(q[3]);
-    out[0] = 0.5*x1*x2 + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.5*(x4 + x8 + x9*x9) + 2.0*(x4 + (0.5*x7 + x6)*(0.5*x7 + x6)) + 0.25*(x8 + (x10*x11 + x12*x9)*(x10*x11 + x12*x9) + (x10*x9 - x11*x12)*(x10*x9 - x11*x12)) + 0.012604166666666668*x1*x1 + x0;
+    const double x3 = s1*s1*x0;
+    const double x4 = 0.325*dq[0];
+    const double x5 = c1*x4;
+    const double x6 = 0.275*x1;
+    const double x7 = dq[2]*dq[2];
+    const double x8 = -x5 - x6;
+    const double x9 = s1*x4;
+    out[0] = 0.5*x1*x2 + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.5*(x3 + x7 + x8*x8) + 2.0*(x3 + (0.5*x6 + x5)*(0.5*x6 + x5)) + 0.25*(x7 + (c0*x8 - s0*x9)*(c0*x8 - s0*x9) + (c0*x9 + s0*x8)*(c0*x9 + s0*x8)) + 0.012604166666666668*x1*x1 + x0;
 }
 
 /**

@@ -58,7 +58,7 @@ extern const double scara_fixed_q_upper[SCARA_FIXED_NQ];
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 15 (add 5, mul 4, div 0, calls 6)
+ *   operations: 31 (add 9, mul 16, div 0, calls 6)
  */
 void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[4*4]);
 
@@ -67,7 +67,7 @@ void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 12 (add 4, mul 4, div 0, calls 4)
+ *   operations: 17 (add 5, mul 8, div 0, calls 4)
  */
 void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3]);
 
@@ -76,7 +76,7 @@ void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6*SCARA_FIXED_NQ]);
 
@@ -85,7 +85,7 @@ void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ]);
 
@@ -95,7 +95,7 @@ void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double 
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
 void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6]);
 
@@ -109,11 +109,11 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
 void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 48 (add 19, mul 25, div 0, calls 4)
+ *   operations: 5 (add 2, mul 2, div 0, calls 1)
  */
 void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
 
@@ -166,12 +166,12 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
 void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
- *   operations: 110 (add 44, mul 58, div 0, calls 8)
+ *   operations: 72 (add 25, mul 39, div 0, calls 8)
  */
 void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)]);
 
@@ -182,7 +182,7 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
  *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 92 (add 36, mul 48, div 0, calls 8)
+ *   operations: 85 (add 33, mul 44, div 0, calls 8)
  */
 void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
 

@@ -103,28 +103,36 @@ static int scara_all_finite(int n, const double *v)
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 16 (add 6, mul 4, div 0, calls 6)
+ *   operations: 32 (add 10, mul 16, div 0, calls 6)
  */
 void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[4*4])
 {
-    const double x0 = q[0] + q[1];
-    const double x1 = -q[3] + x0;
-    const double x2 = cos(x1);
-    const double x3 = sin(x1);
-    out[0] = x2;
-    out[1] = x3;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double s3 = sin(q[3]);
+    const double c3 = cos(q[3]);
+    const double s4 = -c1*s3 + c3*s1;
+    const double c4 = c1*c3 + s1*s3;
+    const double s5 = c0*s4 + c4*s0;
+    const double c5 = c0*c4 - s0*s4;
+    out[0] = c5;
+    out[1] = s5;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = x3;
-    out[5] = -x2;
+    out[4] = s5;
+    out[5] = -c5;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = -1.0;
     out[11] = 0.0;
-    out[12] = p[1]*cos(q[0]) + p[2]*cos(x0);
-    out[13] = p[1]*sin(q[0]) + p[2]*sin(x0);
+    out[12] = p[1]*c0 + p[2]*c2;
+    out[13] = p[1]*s0 + p[2]*s2;
     out[14] = p[0] - p[3] - q[2];
     out[15] = 1.0;
 }
@@ -134,13 +142,18 @@ void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double 
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 13 (add 5, mul 4, div 0, calls 4)
+ *   operations: 18 (add 6, mul 8, div 0, calls 4)
  */
 void scara_position(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3])
 {
-    const double x0 = q[0] + q[1];
-    out[0] = p[1]*cos(q[0]) + p[2]*cos(x0);
-    out[1] = p[1]*sin(q[0]) + p[2]*sin(x0);
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    out[0] = p[1]*c0 + p[2]*c2;
+    out[1] = p[1]*s0 + p[2]*s2;
     out[2] = p[0] - p[3] - q[2];
 }
 
@@ -149,21 +162,26 @@ void scara_position(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[6*SCARA_NQ])
 {
-    const double x0 = q[0] + q[1];
-    const double x1 = p[2]*sin(x0);
-    const double x2 = p[2]*cos(x0);
-    out[0] = -p[1]*sin(q[0]) - x1;
-    out[1] = p[1]*cos(q[0]) + x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = p[2]*s2;
+    const double x1 = p[2]*c2;
+    out[0] = -p[1]*s0 - x0;
+    out[1] = p[1]*c0 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = -x1;
-    out[7] = x2;
+    out[6] = -x0;
+    out[7] = x1;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 0.0;
@@ -187,18 +205,23 @@ void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3*SCARA_NQ])
 {
-    const double x0 = q[0] + q[1];
-    const double x1 = p[2]*sin(x0);
-    const double x2 = p[2]*cos(x0);
-    out[0] = -p[1]*sin(q[0]) - x1;
-    out[1] = p[1]*cos(q[0]) + x2;
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
+    const double x0 = p[2]*s2;
+    const double x1 = p[2]*c2;
+    out[0] = -p[1]*s0 - x0;
+    out[1] = p[1]*c0 + x1;
     out[2] = 0.0;
-    out[3] = -x1;
-    out[4] = x2;
+    out[3] = -x0;
+    out[4] = x1;
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -214,19 +237,24 @@ void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP],
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
 void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[6])
 {
+    const double s0 = sin(q[0]);
+    const double c0 = cos(q[0]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double s2 = c0*s1 + c1*s0;
+    const double c2 = c0*c1 - s0*s1;
     const double x0 = dq[0]*dq[0];
     const double x1 = p[1]*x0;
-    const double x2 = q[0] + q[1];
-    const double x3 = p[2]*cos(x2);
-    const double x4 = dq[1]*dq[1];
-    const double x5 = 2.0*dq[0]*dq[1];
-    const double x6 = p[2]*sin(x2);
-    out[0] = -x0*x3 - x1*cos(q[0]) - x3*x4 - x3*x5;
-    out[1] = -x0*x6 - x1*sin(q[0]) - x4*x6 - x5*x6;
+    const double x2 = p[2]*c2;
+    const double x3 = dq[1]*dq[1];
+    const double x4 = 2.0*dq[0]*dq[1];
+    const double x5 = p[2]*s2;
+    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -242,53 +270,42 @@ void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
  */
 void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
-    out[0] = p[1]*p[2]*sin(q[1]);
+    const double s0 = sin(q[1]);
+    out[0] = p[1]*p[2]*s0;
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 66 (add 23, mul 39, div 0, calls 4)
+ *   operations: 24 (add 9, mul 14, div 0, calls 1)
  */
 void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
 {
-    const double x0 = sin(q[1]);
-    const double x1 = p[1]*x0;
-    const double x2 = cos(q[3]);
-    const double x3 = sin(q[3]);
-    const double x4 = cos(q[1]);
-    const double x5 = p[1]*x4;
-    const double x6 = -p[2] - x5;
-    const double x7 = x1*x2 + x3*x6;
-    const double x8 = p[7]*x2;
-    const double x9 = -x1*x3 + x2*x6;
-    const double x10 = p[7]*x3;
-    const double x11 = ((1.0/2.0))*p[2];
-    const double x12 = x11 + x5;
-    const double x13 = p[6]*x6 + x10*x7 + x8*x9;
-    const double x14 = p[2]*p[2]*p[5];
-    const double x15 = -p[2]*x13 + p[5]*x11*x12 + ((1.0/12.0))*x14 + (1.0/2500.0);
-    const double x16 = p[2]*p[7];
-    const double x17 = p[2]*p[6] + x16*x2*x2 + x16*x3*x3;
-    const double x18 = p[2]*x17 + ((1.0/3.0))*x14 + (1.0/2500.0);
-    out[0] = ((1.0/3.0))*p[1]*p[1]*p[4] + p[1]*(x0*(p[5]*x1 + p[6]*x1 - x10*x9 + x7*x8) + x4*(p[5]*x12 - x13)) + x15;
-    out[1] = x15;
+    const double c0 = cos(q[1]);
+    const double x0 = p[1]*p[1];
+    const double x1 = p[6] + p[7];
+    const double x2 = p[1]*c0*(0.5*p[2]*p[5] + p[2]*x1);
+    const double x3 = p[2]*p[2];
+    const double x4 = 0.0004 + 0.3333333333333333*p[5]*x3 + x1*x3;
+    const double x5 = x2 + x4;
+    out[0] = 0.3333333333333333*p[4]*x0 + 2.0*x2 + x0*(p[5] + x1) + x4;
+    out[1] = x5;
     out[2] = 0.0;
-    out[3] = (-1.0/5000.0);
-    out[4] = x18 + x5*(p[5]*x11 + x17);
-    out[5] = x18;
+    out[3] = -0.0002;
+    out[4] = x5;
+    out[5] = x4;
     out[6] = 0.0;
-    out[7] = (-1.0/5000.0);
+    out[7] = -0.0002;
     out[8] = 0.0;
     out[9] = 0.0;
-    out[10] = p[6] + p[7];
+    out[10] = x1;
     out[11] = 0.0;
-    out[12] = (-1.0/5000.0);
-    out[13] = (-1.0/5000.0);
+    out[12] = -0.0002;
+    out[13] = -0.0002;
     out[14] = 0.0;
-    out[15] = (1.0/5000.0);
+    out[15] = 0.0002;
 }
 
 /**
@@ -301,24 +318,26 @@ void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], doubl
  */
 void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
-    const double x0 = cos(q[1]);
-    const double x1 = sin(q[1]);
-    const double x2 = dq[0]*dq[0];
-    const double x3 = p[1]*x2;
-    const double x4 = x1*x3;
-    const double x5 = p[5]*x4;
-    const double x6 = sin(q[3]);
-    const double x7 = cos(q[3]);
-    const double x8 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x9 = x0*x3;
-    const double x10 = -x8 - x9;
-    const double x11 = p[7]*(x10*x7 - x4*x6);
-    const double x12 = x11*x6;
-    const double x13 = p[7]*(-x10*x6 - x4*x7);
-    const double x14 = x13*x7;
-    const double x15 = ((1.0/2.0))*p[2]*x5 + p[2]*(p[1]*p[6]*x1*x2 - x12 - x14);
-    out[0] = p[1]*(x0*(p[6]*x4 - x12 - x14 + x5) + x1*(p[5]*(-(1.0/2.0)*x8 - x9) + p[6]*x10 + x11*x7 - x13*x6)) + x15;
-    out[1] = x15;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = p[1]*x0;
+    const double x2 = s1*x1;
+    const double x3 = p[5]*x2;
+    const double x4 = c1*x1;
+    const double x5 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x6 = -x4 - x5;
+    const double x7 = c0*x6 - s0*x2;
+    const double x8 = p[7]*s0;
+    const double x9 = x7*x8;
+    const double x10 = -c0*x2 - s0*x6;
+    const double x11 = c0*p[7];
+    const double x12 = x10*x11;
+    const double x13 = 0.5*p[2]*x3 + p[2]*(p[1]*p[6]*s1*x0 - x12 - x9);
+    out[0] = p[1]*(c1*(p[6]*x2 - x12 + x3 - x9) + s1*(p[5]*(-0.5*x5 - x4) + p[6]*x6 - x10*x8 + x11*x7)) + x13;
+    out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
 }
@@ -333,28 +352,30 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  */
 void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
 {
-    const double x0 = cos(q[1]);
-    const double x1 = sin(q[1]);
-    const double x2 = p[1]*dq[0];
-    const double x3 = x1*x2;
-    const double x4 = p[5]*x3;
-    const double x5 = sin(q[3]);
-    const double x6 = cos(q[3]);
-    const double x7 = p[2]*(dq[0] + dq[1]);
-    const double x8 = x0*x2;
-    const double x9 = -x7 - x8;
-    const double x10 = p[7]*(-x3*x5 + x6*x9);
-    const double x11 = x10*x5;
-    const double x12 = p[7]*(-x3*x6 - x5*x9);
-    const double x13 = x12*x6;
-    const double x14 = ((1.0/2.0))*x7;
-    const double x15 = ((1.0/2.0))*p[2]*x4 + p[2]*(p[1]*dq[0]*p[6]*x1 - x11 - x13);
-    const double x16 = p[7]*x7;
-    out[0] = p[1]*(x0*(p[6]*x3 - x11 - x13 + x4) + x1*(p[5]*(-x14 - x8) + p[6]*x9 + x10*x6 - x12*x5)) + x15;
-    out[1] = x15;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double x0 = p[1]*dq[0];
+    const double x1 = s1*x0;
+    const double x2 = p[5]*x1;
+    const double x3 = c1*x0;
+    const double x4 = p[2]*(dq[0] + dq[1]);
+    const double x5 = -x3 - x4;
+    const double x6 = c0*x5 - s0*x1;
+    const double x7 = p[7]*s0;
+    const double x8 = x6*x7;
+    const double x9 = -c0*x1 - s0*x5;
+    const double x10 = c0*p[7];
+    const double x11 = x10*x9;
+    const double x12 = ((1.0/2.0))*x4;
+    const double x13 = 0.5*p[2]*x2 + p[2]*(p[1]*dq[0]*p[6]*s1 - x11 - x8);
+    const double x14 = p[7]*x4;
+    out[0] = p[1]*(c1*(p[6]*x1 - x11 + x2 - x8) + s1*(p[5]*(-x12 - x3) + p[6]*x5 + x10*x6 - x7*x9)) + x13;
+    out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = p[1]*x1*(-p[5]*x14 - p[6]*x7 - x16*x5*x5 - x16*x6*x6);
+    out[4] = p[1]*s1*(-c0*c0*x14 - p[5]*x12 - p[6]*x4 - s0*s0*x14);
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -395,10 +416,10 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
 {
     (void)p;
     const double x0 = scara_sign(dq[0]);
-    out[0] = ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0;
-    out[1] = ((1.0/5.0))*dq[1] + ((1.0/2.0))*scara_sign(dq[1]);
-    out[2] = 5.0*dq[2] + 2.0*scara_sign(dq[2]);
-    out[3] = ((1.0/100.0))*dq[3] + ((1.0/20.0))*scara_sign(dq[3]);
+    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0;
+    out[1] = 0.5*scara_sign(dq[1]) + 0.2*dq[1];
+    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2];
+    out[3] = 0.05*scara_sign(dq[3]) + 0.01*dq[3];
 }
 
 /**
@@ -411,93 +432,86 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
  */
 void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = scara_sign(dq[0]);
-    const double x1 = cos(q[1]);
-    const double x2 = sin(q[1]);
-    const double x3 = dq[0]*dq[0];
-    const double x4 = p[1]*x3;
-    const double x5 = x2*x4;
-    const double x6 = p[5]*x5;
-    const double x7 = sin(q[3]);
-    const double x8 = cos(q[3]);
-    const double x9 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x10 = x1*x4;
-    const double x11 = -x10 - x9;
-    const double x12 = p[7]*(x11*x8 - x5*x7);
-    const double x13 = x12*x7;
-    const double x14 = p[7]*(-x11*x7 - x5*x8);
-    const double x15 = x14*x8;
-    const double x16 = ((1.0/2.0))*p[2]*x6 + p[2]*(p[1]*p[6]*x2*x3 - x13 - x15);
-    out[0] = p[1]*(x1*(p[6]*x5 - x13 - x15 + x6) + x2*(p[5]*(-x10 - (1.0/2.0)*x9) + p[6]*x11 + x12*x8 - x14*x7)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0 + x16;
-    out[1] = ((1.0/5.0))*dq[1] + x16 + ((1.0/2.0))*scara_sign(dq[1]);
-    out[2] = 5.0*dq[2] - p[8]*p[6] - p[8]*p[7] + 2.0*scara_sign(dq[2]);
-    out[3] = ((1.0/100.0))*dq[3] + ((1.0/20.0))*scara_sign(dq[3]);
+    const double x1 = dq[0]*dq[0];
+    const double x2 = p[1]*x1;
+    const double x3 = s1*x2;
+    const double x4 = p[5]*x3;
+    const double x5 = c1*x2;
+    const double x6 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x7 = -x5 - x6;
+    const double x8 = c0*x7 - s0*x3;
+    const double x9 = p[7]*s0;
+    const double x10 = x8*x9;
+    const double x11 = -c0*x3 - s0*x7;
+    const double x12 = c0*p[7];
+    const double x13 = x11*x12;
+    const double x14 = 0.5*p[2]*x4 + p[2]*(p[1]*p[6]*s1*x1 - x10 - x13);
+    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + p[1]*(c1*(p[6]*x3 - x10 - x13 + x4) + s1*(p[5]*(-0.5*x6 - x5) + p[6]*x7 - x11*x9 + x12*x8)) + x14;
+    out[1] = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x14;
+    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - p[8]*p[6] - p[8]*p[7];
+    out[3] = 0.05*scara_sign(dq[3]) + 0.01*dq[3];
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
- *   operations: 132 (add 48, mul 76, div 0, calls 8)
+ *   operations: 97 (add 34, mul 55, div 0, calls 8)
  */
 void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)])
 {
-    const double x0 = sin(q[1]);
-    const double x1 = p[1]*x0;
-    const double x2 = p[5]*x1;
-    const double x3 = p[6]*x1;
-    const double x4 = cos(q[3]);
-    const double x5 = x1*x4;
-    const double x6 = sin(q[3]);
-    const double x7 = cos(q[1]);
-    const double x8 = p[1]*x7;
-    const double x9 = -p[2] - x8;
-    const double x10 = x5 + x6*x9;
-    const double x11 = p[7]*x4;
-    const double x12 = x1*x6;
-    const double x13 = -x12 + x4*x9;
-    const double x14 = p[7]*x6;
-    const double x15 = ((1.0/2.0))*p[2];
-    const double x16 = x15 + x8;
-    const double x17 = p[6]*x9 + x10*x14 + x11*x13;
-    const double x18 = p[2]*p[2]*p[5];
-    const double x19 = -p[2]*x17 + p[5]*x15*x16 + ((1.0/12.0))*x18 + (1.0/2500.0);
-    const double x20 = p[2]*p[7];
-    const double x21 = p[2]*p[6] + x20*x4*x4 + x20*x6*x6;
-    const double x22 = p[2]*x21 + ((1.0/3.0))*x18 + (1.0/2500.0);
-    const double x23 = scara_sign(dq[0]);
-    const double x24 = dq[0]*dq[0];
-    const double x25 = x2*x24;
-    const double x26 = (dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x27 = x24*x8;
-    const double x28 = -p[2]*x26 - x27;
-    const double x29 = -x12*x24 + x28*x4;
-    const double x30 = x14*x29;
-    const double x31 = -x24*x5 - x28*x6;
-    const double x32 = x11*x31;
-    const double x33 = p[2]*(p[1]*p[6]*x0*x24 - x30 - x32) + x15*x25;
-    out[0] = ((1.0/3.0))*p[1]*p[1]*p[4] + p[1]*(x0*(x10*x11 - x13*x14 + x2 + x3) + x7*(p[5]*x16 - x17)) + x19;
-    out[1] = x19;
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
+    const double x0 = p[1]*p[1];
+    const double x1 = p[6] + p[7];
+    const double x2 = ((1.0/2.0))*p[2]*p[5];
+    const double x3 = p[1]*c1;
+    const double x4 = x3*(p[2]*x1 + x2);
+    const double x5 = p[2]*p[2];
+    const double x6 = 0.0004 + 0.3333333333333333*p[5]*x5 + x1*x5;
+    const double x7 = x4 + x6;
+    const double x9 = scara_sign(dq[0]);
+    const double x10 = dq[0]*dq[0];
+    const double x11 = p[1]*s1*x10;
+    const double x12 = x10*x3;
+    const double x13 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x14 = -x12 - x13;
+    const double x15 = c0*x14 - s0*x11;
+    const double x16 = p[7]*s0;
+    const double x17 = x15*x16;
+    const double x18 = -c0*x11 - s0*x14;
+    const double x19 = c0*p[7];
+    const double x20 = x18*x19;
+    const double x21 = p[2]*(p[1]*p[6]*s1*x10 - x17 - x20) + x11*x2;
+    out[0] = 0.3333333333333333*p[4]*x0 + 2.0*x4 + x0*(p[5] + x1) + x6;
+    out[1] = x7;
     out[2] = 0.0;
-    out[3] = (-1.0/5000.0);
-    out[4] = x22 + x8*(p[5]*x15 + x21);
-    out[5] = x22;
+    out[3] = -0.0002;
+    out[4] = x7;
+    out[5] = x6;
     out[6] = 0.0;
-    out[7] = (-1.0/5000.0);
+    out[7] = -0.0002;
     out[8] = 0.0;
     out[9] = 0.0;
-    out[10] = p[6] + p[7];
+    out[10] = x1;
     out[11] = 0.0;
-    out[12] = (-1.0/5000.0);
-    out[13] = (-1.0/5000.0);
+    out[12] = -0.0002;
+    out[13] = -0.0002;
     out[14] = 0.0;
-    out[15] = (1.0/5000.0);
-    out[16] = p[1]*(x0*(p[5]*(-x15*x26 - x27) + p[6]*x28 + x11*x29 - x14*x31) + x7*(x24*x3 + x25 - x30 - x32)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x23*x23 + ((17.0/20.0))*x23 + x33;
-    out[17] = ((1.0/5.0))*dq[1] + x33 + ((1.0/2.0))*scara_sign(dq[1]);
-    out[18] = 5.0*dq[2] - p[8]*p[6] - p[8]*p[7] + 2.0*scara_sign(dq[2]);
-    out[19] = ((1.0/100.0))*dq[3] + ((1.0/20.0))*scara_sign(dq[3]);
+    out[15] = 0.0002;
+    out[16] = -0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + p[1]*(c1*(p[5]*x11 + p[6]*x11 - x17 - x20) + s1*(p[5]*(-0.5*x13 - x12) + p[6]*x14 + x15*x19 - x16*x18)) + x21;
+    out[17] = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x21;
+    out[18] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - p[8]*p[6] - p[8]*p[7];
+    out[19] = 0.01*dq[3] + 0.05*scara_sign(dq[3]);
 }
 
 /**
@@ -507,34 +521,36 @@ void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   const double ddq[SCARA_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 104 (add 37, mul 59, div 0, calls 8)
+ *   operations: 99 (add 35, mul 56, div 0, calls 8)
  */
 void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double ddq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = scara_sign(dq[0]);
-    const double x1 = cos(q[1]);
-    const double x2 = ddq[0] + ddq[1];
-    const double x3 = p[2]*x2;
-    const double x4 = sin(q[1]);
-    const double x5 = p[1]*dq[0]*dq[0];
-    const double x6 = p[1]*ddq[0]*x1 + x4*x5;
-    const double x7 = ((1.0/2.0))*x3 + x6;
-    const double x8 = -x3 - x6;
-    const double x9 = sin(q[3]);
-    const double x10 = cos(q[3]);
-    const double x11 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x12 = -p[1]*ddq[0]*x4 + x1*x5;
-    const double x13 = -x11 - x12;
-    const double x14 = p[7]*(x10*x13 + x8*x9);
-    const double x15 = p[7]*(x10*x8 - x13*x9);
-    const double x16 = p[6]*x8 + x10*x15 + x14*x9;
-    const double x17 = ((1.0/5000.0))*ddq[3];
-    const double x18 = ((1.0/12.0))*p[2]*p[2]*p[5]*x2 + ((1.0/2.0))*p[2]*p[5]*x7 - p[2]*x16 + ((1.0/2500.0))*ddq[0] + ((1.0/2500.0))*ddq[1] - x17;
-    const double x19 = ddq[2] - p[8];
-    out[0] = ((1.0/3.0))*p[1]*p[1]*ddq[0]*p[4] + p[1]*(x1*(p[5]*x7 - x16) + x4*(p[5]*(-(1.0/2.0)*x11 - x12) + p[6]*x13 + x10*x14 - x15*x9)) + ((3.0/10.0))*dq[0] - (1.0/20.0)*x0*x0 + ((17.0/20.0))*x0 + x18;
-    out[1] = ((1.0/5.0))*dq[1] + x18 + ((1.0/2.0))*scara_sign(dq[1]);
-    out[2] = 5.0*dq[2] + p[6]*x19 + p[7]*x19 + 2.0*scara_sign(dq[2]);
-    out[3] = -(1.0/5000.0)*ddq[0] - (1.0/5000.0)*ddq[1] + ((1.0/100.0))*dq[3] + x17 + ((1.0/20.0))*scara_sign(dq[3]);
+    const double x1 = ddq[0] + ddq[1];
+    const double x2 = p[2]*x1;
+    const double x3 = p[1]*dq[0]*dq[0];
+    const double x4 = p[1]*c1*ddq[0] + s1*x3;
+    const double x5 = 0.5*x2 + x4;
+    const double x6 = -x2 - x4;
+    const double x7 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x8 = -p[1]*ddq[0]*s1 + c1*x3;
+    const double x9 = -x7 - x8;
+    const double x10 = c0*x9 + s0*x6;
+    const double x11 = p[7]*s0;
+    const double x12 = c0*x6 - s0*x9;
+    const double x13 = c0*p[7];
+    const double x14 = p[6]*x6 + x10*x11 + x12*x13;
+    const double x15 = 0.0002*(ddq[3] - x1);
+    const double x16 = 0.5*p[2]*p[5]*x5 + 0.0002*x1 + 0.08333333333333333*p[2]*p[2]*p[5]*x1 - p[2]*x14 - x15;
+    const double x17 = ddq[2] - p[8];
+    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + 0.3333333333333333*p[1]*p[1]*ddq[0]*p[4] + p[1]*(c1*(p[5]*x5 - x14) + s1*(p[5]*(-0.5*x7 - x8) + p[6]*x9 + x10*x13 - x11*x12)) + x16;
+    out[1] = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x16;
+    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] + p[6]*x17 + p[7]*x17;
+    out[3] = 0.01*dq[3] + 0.05*scara_sign(dq[3]) + x15;
 }
 
 /**
@@ -547,20 +563,21 @@ void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  */
 void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
+    const double s0 = sin(q[3]);
+    const double c0 = cos(q[3]);
+    const double s1 = sin(q[1]);
+    const double c1 = cos(q[1]);
     const double x0 = p[1]*p[1]*dq[0]*dq[0];
     const double x1 = dq[0] + dq[1];
-    const double x2 = ((1.0/5000.0))*dq[0] + ((1.0/5000.0))*dq[1];
-    const double x3 = sin(q[1]);
-    const double x4 = x0*x3*x3;
-    const double x5 = p[1]*dq[0];
-    const double x6 = x5*cos(q[1]);
-    const double x7 = p[2]*x1;
-    const double x8 = dq[2]*dq[2];
-    const double x9 = -x6 - x7;
-    const double x10 = cos(q[3]);
-    const double x11 = x3*x5;
-    const double x12 = sin(q[3]);
-    out[0] = ((1.0/24.0))*p[2]*p[2]*p[5]*x1*x1 + ((1.0/6.0))*p[4]*x0 + ((1.0/2.0))*p[5]*(x4 + (x6 + ((1.0/2.0))*x7)*(x6 + ((1.0/2.0))*x7)) + ((1.0/2.0))*p[6]*(x4 + x8 + x9*x9) + ((1.0/2.0))*p[7]*(x8 + (x10*x11 + x12*x9)*(x10*x11 + x12*x9) + (x10*x9 - x11*x12)*(x10*x9 - x11*x12)) + ((1.0/2.0))*x1*x2 + ((1.0/2.0))*(((1.0/5000.0))*dq[3] - x2)*(dq[3] - x1);
+    const double x2 = 0.0002*dq[0] + 0.0002*dq[1];
+    const double x3 = s1*s1*x0;
+    const double x4 = p[1]*dq[0];
+    const double x5 = c1*x4;
+    const double x6 = p[2]*x1;
+    const double x7 = dq[2]*dq[2];
+    const double x8 = -x5 - x6;
+    const double x9 = s1*x4;
+    out[0] = 0.5*p[5]*(x3 + (0.5*x6 + x5)*(0.5*x6 + x5)) + 0.5*p[6]*(x3 + x7 + x8*x8) + 0.5*p[7]*(x7 + (c0*x8 - s0*x9)*(c0*x8 - s0*x9) + (c0*x9 + s0*x8)*(c0*x9 + s0*x8)) + 0.5*x1*x2 + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.16666666666666666*p[4]*x0 + 0.041666666666666664*p[2]*p[2]*p[5]*x1*x1;
 }
 
 /**
@@ -573,7 +590,7 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
     const double x0 = p[0]*p[8];
-    out[0] = p[4]*x0 + p[5]*x0 - p[6]*(-p[8]*(p[0] - q[2]) - (1.0/10.0)*p[8]) - p[7]*(-p[8]*(p[0] - p[3] - q[2]) - (1.0/50.0)*p[8]);
+    out[0] = p[4]*x0 + p[5]*x0 - p[6]*(-0.1*p[8] - p[8]*(p[0] - q[2])) - p[7]*(-0.02*p[8] - p[8]*(p[0] - p[3] - q[2]));
 }
 
 /**

@@ -56,7 +56,7 @@ extern const double scara_q_upper[SCARA_NQ];
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 16 (add 6, mul 4, div 0, calls 6)
+ *   operations: 32 (add 10, mul 16, div 0, calls 6)
  */
 void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[4*4]);
 
@@ -65,7 +65,7 @@ void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double 
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 13 (add 5, mul 4, div 0, calls 4)
+ *   operations: 18 (add 6, mul 8, div 0, calls 4)
  */
 void scara_position(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3]);
 
@@ -74,7 +74,7 @@ void scara_position(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[6*SCARA_NQ]);
 
@@ -83,7 +83,7 @@ void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 11 (add 3, mul 4, div 0, calls 4)
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
 void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3*SCARA_NQ]);
 
@@ -93,7 +93,7 @@ void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP],
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 26 (add 7, mul 15, div 0, calls 4)
+ *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
 void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[6]);
 
@@ -107,11 +107,11 @@ void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
 void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
- *   operations: 66 (add 23, mul 39, div 0, calls 4)
+ *   operations: 24 (add 9, mul 14, div 0, calls 1)
  */
 void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
 
@@ -164,12 +164,12 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
 void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
- *   operations: 132 (add 48, mul 76, div 0, calls 8)
+ *   operations: 97 (add 34, mul 55, div 0, calls 8)
  */
 void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)]);
 
@@ -180,7 +180,7 @@ void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   const double ddq[SCARA_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 104 (add 37, mul 59, div 0, calls 8)
+ *   operations: 99 (add 35, mul 56, div 0, calls 8)
  */
 void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double ddq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
 

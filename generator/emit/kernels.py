@@ -13,15 +13,17 @@ IK) are written in the template and call the symbolic ones.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, replace
 
 import jinja2
 import sympy as sp
 
 from .. import __version__
 from ..checks import CheckedModel
-from ..dynamics.chain import joint_frames
+from ..description import RobotDescription
+from ..dynamics.chain import JointFrame, joint_frames
+from ..dynamics.crba import crba_mass_matrix
 from ..dynamics.newton_euler import newton_euler
 from ..ik import closed_form_for
 from ..kinematics import TASK_ROWS
@@ -145,23 +147,78 @@ def _signature(c_name: str, inputs: Sequence[str], upper: str, out_size: str) ->
     return f"void {c_name}({', '.join(args)})"
 
 
-def newton_euler_inverse_dynamics(model: RobotModel) -> sp.Matrix:
+@dataclass(frozen=True)
+class DynamicsChain:
+    """The joint frames and gravity with every numeric constant (other than
+    0 and +-1) replaced by a symbol, and the symbols' values.
+
+    SymPy distributes a number over a sum (``0.5*(a + b) -> 0.5*a + 0.5*b``),
+    which, through the recursions, splits shared subexpressions apart and
+    hides them from CSE (7-DOF Panda: 1840 operations for inverse dynamics
+    instead of about 1000). As symbols the constants stay factors; the
+    planner folds them back in as literals (``plan_kernel(constants=...)``).
+    """
+
+    frames: tuple[JointFrame, ...]
+    gravity: sp.Matrix
+    constants: dict[sp.Symbol, float]
+
+
+def dynamics_chain(desc: RobotDescription) -> DynamicsChain:
+    constants: dict[sp.Symbol, float] = {}
+    by_value: dict[sp.Expr, sp.Symbol] = {}
+
+    def hide(entry: sp.Expr) -> sp.Expr:
+        entry = sp.sympify(entry)
+        if not entry.is_Number or entry in (0, 1, -1):
+            return entry
+        if entry not in by_value:
+            symbol = sp.Symbol(f"_n{len(constants)}")
+            by_value[entry] = symbol
+            constants[symbol] = float(entry)
+        return by_value[entry]
+
+    def hide_all(matrix: sp.Matrix) -> sp.Matrix:
+        return sp.Matrix(matrix).applyfunc(hide)
+
+    frames = tuple(
+        replace(f, pre=hide_all(f.pre), motion=hide_all(f.motion), mass=hide(f.mass), com=hide_all(f.com),
+                inertia=hide_all(f.inertia))
+        for f in joint_frames(desc))
+    return DynamicsChain(frames, hide_all(sp.Matrix(desc.gravity)), constants)
+
+
+def newton_euler_inverse_dynamics(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
     """tau from one Newton-Euler pass plus reflected rotor inertia and friction."""
-    desc = model.desc
     dyn = model.dynamics("newton-euler")
-    frames = joint_frames(desc)
-    rigid = newton_euler(frames, model.q, model.dq, model.ddq, sp.Matrix(desc.gravity)).tau
+    rigid = newton_euler(chain.frames, model.q, model.dq, model.ddq, chain.gravity).tau
     armature = sp.Matrix([a * d for a, d in zip(dyn.armature, model.ddq)])
     return rigid + armature + dyn.friction
 
 
-def newton_euler_bias(model: RobotModel) -> sp.Matrix:
+def newton_euler_bias(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
     """h + g + friction from one Newton-Euler pass at zero acceleration."""
-    desc = model.desc
     dyn = model.dynamics("newton-euler")
-    zeros = [sp.Integer(0)] * desc.dof
-    rigid = newton_euler(joint_frames(desc), model.q, model.dq, zeros, sp.Matrix(desc.gravity)).tau
+    zeros = [sp.Integer(0)] * model.desc.dof
+    rigid = newton_euler(chain.frames, model.q, model.dq, zeros, chain.gravity).tau
     return rigid + dyn.friction
+
+
+def crba_mass_matrix_of(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
+    """M + Gr^2 Ma by the composite rigid body algorithm."""
+    return crba_mass_matrix(chain.frames, model.dynamics("newton-euler").armature)
+
+
+def _mass_matrix_form(model: RobotModel, chain: DynamicsChain,
+                      plan: Callable[[sp.Matrix], KernelPlan]) -> tuple[str, sp.Matrix]:
+    """The cheaper of the two mass-matrix forms, after CSE: the derived
+    model's own M (Fourier-tidied for small arms) or the CRBA's. A function
+    call (sin, cos, sqrt) weighs as much as 50 arithmetic operations, about
+    its cost in instructions."""
+    forms = [("the derived model", symbolic_quantity(model, "mass_matrix", "newton-euler")),
+             ("the composite rigid body algorithm", crba_mass_matrix_of(model, chain))]
+    costs = [(ops := plan(matrix).operations).total + 50 * ops.call for _, matrix in forms]
+    return forms[costs.index(min(costs))]
 
 
 def _closed_form(model: RobotModel, prefix: str,
@@ -211,18 +268,26 @@ def plan_model(
     symbolic_det = model.kin.jacobian_det is not None
     ntask = len(model.kin.task_rows)
     lagrange_ops = 0
+    chain = dynamics_chain(desc)
+    constants = {**chain.constants, **(constants or {})}
+    mass_groups = _groups(model, QUANTITY_BY_NAME["mass_matrix"].inputs)
+    mass_form, mass_matrix = _mass_matrix_form(
+        model, chain, lambda m: plan_kernel("mass_matrix", m, mass_groups, prefix=prefix, doc="", unit="",
+                                            constants=constants))
     for name in SYMBOLIC_KERNELS:
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
-            matrix = newton_euler_inverse_dynamics(model)
+            matrix = newton_euler_inverse_dynamics(model, chain)
             if not specialise:  # the Lagrange form's count, for the record
                 lagrange = plan_kernel(name, symbolic_quantity(model, name, "lagrange"),
                                        _groups(model, quantity.inputs), prefix=prefix, doc="", unit="")
                 lagrange_ops = lagrange.operations.total
         elif name == "bias":
-            matrix = newton_euler_bias(model)
+            matrix = newton_euler_bias(model, chain)
+        elif name == "mass_matrix":
+            matrix = mass_matrix
         elif name == "mass_matrix_bias":
-            matrix = symbolic_quantity(model, "mass_matrix", "newton-euler").row_join(newton_euler_bias(model))
+            matrix = mass_matrix.row_join(newton_euler_bias(model, chain))
         else:
             matrix = symbolic_quantity(model, name, "newton-euler")
         if matrix is None:
@@ -236,7 +301,9 @@ def plan_model(
             name=name, c_name=c_name,
             signature=_signature(c_name, quantity.inputs, upper, out_size),
             arguments=_argument_docs(quantity.inputs, upper),
-            output_doc=f"{quantity.doc} [{quantity.unit}]", rows=rows, cols=cols, plan=plan,
+            output_doc=f"{quantity.doc} [{quantity.unit}]"
+            + (f"; M by {mass_form}" if name.startswith("mass_matrix") else ""),
+            rows=rows, cols=cols, plan=plan,
         ))
     uses_sign = any(f"{prefix}_sign(" in a.expression
                     for k in kernels if k.plan for a in (*k.plan.temporaries, *k.plan.outputs))

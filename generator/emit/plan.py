@@ -16,7 +16,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..fastsym import memoised_node_count
 from .printer import KernelPrinter, OperationCount, count_operations
+from .trig import reduce_trig
 
 #: C array name and SymPy symbols of each kernel input.
 InputGroups = Mapping[str, Sequence[sp.Symbol]]
@@ -158,6 +160,21 @@ class _Folder:
         return self.fold(rhs, str(tmp))
 
 
+def _live(replacements: Sequence[tuple[sp.Symbol, sp.Expr]], outputs: Sequence[sp.Expr]
+          ) -> list[tuple[sp.Symbol, sp.Expr]]:
+    """The temporaries the outputs need, directly or through others (the
+    trigonometric prelude defines sine and cosine pairs, not all used)."""
+    needed: set[sp.Symbol] = set()
+    for e in outputs:
+        needed |= sp.sympify(e).free_symbols
+    kept = []
+    for tmp, rhs in reversed(replacements):
+        if tmp in needed:
+            kept.append((tmp, rhs))
+            needed |= rhs.free_symbols
+    return kept[::-1]
+
+
 def plan_kernel(
     name: str,
     matrix: sp.MatrixBase,
@@ -191,9 +208,14 @@ def plan_kernel(
     zeros = {s: sp.Integer(0) for s, v in constants.items() if v == 0.0}
     if zeros:
         entries = [sp.sympify(e).xreplace(zeros) for e in entries]
-    replacements, reduced = sp.cse(
-        entries, symbols=sp.numbered_symbols("x"), order="canonical", optimizations=None
-    )
+    prelude, entries = reduce_trig(entries, groups.get("q", ()))
+    # SymPy's canonical ordering recounts subtrees at every level; the
+    # memoised count is the same number (fastsym), so the CSE is unchanged
+    with memoised_node_count():
+        replacements, reduced = sp.cse(
+            entries, symbols=sp.numbered_symbols("x"), order="canonical", optimizations=None
+        )
+    replacements = [*prelude, *replacements]
     if constants:
         folder = _Folder(constants)
         replacements = [(tmp, folded) for tmp, rhs in replacements
@@ -202,6 +224,7 @@ def plan_kernel(
         literals = folder.literals
     else:
         literals = {}
+    replacements = _live(replacements, reduced)
     slots = slot_map(groups)
     for tmp, _ in replacements:
         slots[tmp] = str(tmp)

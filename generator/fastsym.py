@@ -1,0 +1,136 @@
+"""Faster SymPy primitives that build exactly the same expressions.
+
+Matrix products and cross products:
+
+``A * B`` on SymPy matrices of expressions (the EXRAW domain) multiplies
+every pair of non-zero entries and adds them with ``Add(*terms)``, but it
+first asks, for every non-zero entry of A and of B, whether ``0 * entry``
+is zero: a query of the assumption system (is the entry finite?) that
+walks the whole expression and, on the large trees of a 6- or 7-DOF
+recursion, costs far more than the product itself. Robot expressions are
+finite, so that query always answers yes; :func:`matmul` builds the same
+terms in the same way and skips it, so the products are the same
+expressions as SymPy's, only cheaper to make. The derivation tests compare
+the derived models entry by entry with SymPy's products.
+
+Memoised pure functions (context managers, for the duration of one call):
+
+* :func:`memoised_node_count`: SymPy's ``_node_count``, the first sort key
+  of ``ordered``, with which ``cse(order='canonical')`` sorts the arguments
+  of every Add and Mul it rebuilds. SymPy recounts the whole subtree at
+  each level, which is quadratic in the depth of the recursive
+  Newton-Euler trees.
+* :func:`memoised_diff`: ``Expr.diff``. The unsimplified expressions of a
+  6- or 7-DOF model are trees with much repetition; SymPy differentiates
+  every repeated subtree again.
+
+Both functions depend only on the structure of the expression, so the
+memoised versions return the same values (the same numbers, the same
+derivative expressions) and everything computed from them is unchanged.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import sympy as sp
+import sympy.core.sorting as _sorting
+
+
+def _nonzero(entry: sp.Expr) -> bool:
+    """SymPy's sparsity rule for matrix storage (``entry != 0``)."""
+    return entry != 0
+
+
+def matmul(a: sp.MatrixBase, b: sp.MatrixBase) -> sp.Matrix:
+    """``a * b`` for finite symbolic matrices (see the module docstring).
+
+    Raises:
+        ValueError: the shapes do not match.
+    """
+    rows, inner = a.shape
+    inner_b, cols = b.shape
+    if inner != inner_b:
+        raise ValueError(f"cannot multiply {a.shape} by {b.shape}")
+    a_rows = [[(k, e) for k, e in enumerate(a.row(i)) if _nonzero(e)] for i in range(rows)]
+    b_rows = [[(j, e) for j, e in enumerate(b.row(k)) if _nonzero(e)] for k in range(inner)]
+    out = []
+    for i in range(rows):
+        terms: list[list[sp.Expr]] = [[] for _ in range(cols)]
+        for k, a_ik in a_rows[i]:
+            for j, b_kj in b_rows[k]:
+                terms[j].append(a_ik * b_kj)
+        out.extend(sp.Add(*t) if t else sp.S.Zero for t in terms)
+    return sp.Matrix(rows, cols, out)
+
+
+def cross(a: sp.MatrixBase, b: sp.MatrixBase) -> sp.Matrix:
+    """``a.cross(b)`` of two 3-vectors (same entries as SymPy's, which are
+    ``a1 b2 - a2 b1`` etc.), with products by a zero entry taken as zero
+    instead of multiplied out (0 * x queries whether x is finite)."""
+
+    def product(x: sp.Expr, y: sp.Expr) -> sp.Expr:
+        return x * y if _nonzero(x) and _nonzero(y) else sp.S.Zero
+
+    a0, a1, a2 = a
+    b0, b1, b2 = b
+    entries = (product(a1, b2) - product(a2, b1),
+               product(a2, b0) - product(a0, b2),
+               product(a0, b1) - product(a1, b0))
+    return sp.Matrix(a.rows, a.cols, entries)
+
+
+def is_zero_vector(v: sp.MatrixBase) -> bool:
+    """Every entry is the number zero (structurally, no assumption query)."""
+    return all(not _nonzero(e) for e in v)
+
+
+@contextmanager
+def memoised_node_count() -> Iterator[None]:
+    """Memoise ``sympy.core.sorting._node_count`` inside the block."""
+    original = _sorting._node_count
+    memo: dict[sp.Basic, float] = {}
+
+    def node_count(e: sp.Basic) -> float:
+        try:
+            return memo[e]
+        except KeyError:
+            pass
+        except TypeError:  # unhashable: count without the memo
+            return 0.5 if e.is_Float else 1 + sum(map(node_count, e.args))
+        value = 0.5 if e.is_Float else 1 + sum(map(node_count, e.args))
+        memo[e] = value
+        return value
+
+    _sorting._node_count = node_count
+    try:
+        yield
+    finally:
+        _sorting._node_count = original
+
+
+@contextmanager
+def memoised_diff() -> Iterator[None]:
+    """Memoise ``Expr.diff`` (keyed by expression, variables and options)
+    inside the block."""
+    original = sp.Expr.diff
+    memo: dict[tuple, sp.Expr] = {}
+
+    def diff(self: sp.Expr, *symbols: object, **assumptions: object) -> sp.Expr:
+        try:
+            key = (self, symbols, tuple(sorted(assumptions.items())))
+            return memo[key]
+        except KeyError:
+            pass
+        except TypeError:  # unhashable argument: no memo
+            return original(self, *symbols, **assumptions)
+        value = original(self, *symbols, **assumptions)
+        memo[key] = value
+        return value
+
+    sp.Expr.diff = diff
+    try:
+        yield
+    finally:
+        sp.Expr.diff = original
