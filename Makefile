@@ -45,9 +45,14 @@ check-generated: regenerate  ## fail if generated/ is not what the generator pro
 	@test -z "$$(git status --porcelain -- generated/)" || \
 	  { git status --short -- generated/; echo "generated/ is stale: run 'make regenerate' and commit"; exit 1; }
 
-bench: $(STAMP)  ## benchmarks (derivation time; see benchmarks/)
-	$(PY) benchmarks/derivation.py
-	$(PY) benchmarks/harness_speed.py
+BENCH_STAMP := $(VENV)/.bench-installed
+
+$(BENCH_STAMP): $(STAMP) pyproject.toml
+	$(PY) -m pip install --quiet -e '.[test,bench]'
+	touch $(BENCH_STAMP)
+
+bench: $(BENCH_STAMP)  ## all benchmarks, printed and written to benchmarks/RESULTS.md (see benchmarks/)
+	$(PY) benchmarks/run_all.py
 
 clean:
 	rm -rf build results .pytest_cache

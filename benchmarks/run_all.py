@@ -1,0 +1,119 @@
+"""Run every benchmark, print it, and write ``benchmarks/RESULTS.md``.
+
+``make bench`` calls this. Each benchmark is its own script (run it alone
+for details); this one runs them in sequence in fresh processes, echoes
+their output and collects it, with the machine, the compilers and the
+package versions, into RESULTS.md.
+"""
+
+from __future__ import annotations
+
+import datetime
+import importlib.metadata
+import os
+import platform
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BENCH = ROOT / "benchmarks"
+
+#: (title, script and arguments, what it measures)
+SECTIONS = (
+    ("Kernel speed against the peers", ["kernels.py", "--markdown"],
+     "Inverse dynamics (RNEA), mass matrix (CRBA) and forward dynamics (ABA): one driver "
+     "(`benchmarks/driver/bench.c`), 1000 seeded states, every variant verified against Pinocchio (1e-10) "
+     "first, 31 interleaved timing rounds (median [min-max] ns per call), callgrind instructions per call. "
+     "`ours` takes the runtime parameter vector, `ours_fixed` has the parameters folded in, `ours_fixed_nf` "
+     "is generated from the robot file without friction (the peers' semantics; our kernels otherwise also "
+     "compute friction). Ratios are peer / ours."),
+    ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10",
+                                         "--plot", "benchmarks/scaling.png", "--markdown"],
+     "Derive (kinematics, Lagrange, Newton-Euler), check, emit (plan and render every file) and compile, "
+     "each robot in a fresh process, cache off; peak memory is that process' maximum RSS. "
+     "Plot: `benchmarks/scaling.png`."),
+    ("Derivation (cache off): seconds per stage, peak memory", ["derivation.py"], ""),
+    ("Simulation speed", ["harness_speed.py"], ""),
+)
+
+
+def versions() -> str:
+    names = ("sympy", "numpy", "casadi", "pin", "symforce", "cmeel-eigen", "jinja2")
+    found = []
+    for name in names:
+        try:
+            found.append(f"{name} {importlib.metadata.version(name)}")
+        except importlib.metadata.PackageNotFoundError:
+            found.append(f"{name} (not installed)")
+    return ", ".join(found)
+
+
+def first_line(command: list[str]) -> str:
+    try:
+        return subprocess.run(command, capture_output=True, text=True, check=True).stdout.splitlines()[0]
+    except (OSError, subprocess.CalledProcessError, IndexError):
+        return f"{command[0]} (not found)"
+
+
+def cpu() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.machine()
+
+
+def run(arguments: list[str]) -> str:
+    """Run one benchmark script, echoing its output; raise if it fails."""
+    command = [sys.executable, str(BENCH / arguments[0]), *arguments[1:]]
+    print(f"\n$ {' '.join(command[1:])}", flush=True)
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    lines = []
+    assert process.stdout is not None
+    for line in process.stdout:
+        print(line, end="", flush=True)
+        lines.append(line)
+    if process.wait() != 0:
+        raise SystemExit(f"benchmark {arguments[0]} failed (exit {process.returncode})")
+    return "".join(lines)
+
+
+def split_markdown(output: str) -> tuple[str, str]:
+    """Plain-text part and trailing markdown tables (lines starting with '|')."""
+    lines = output.rstrip("\n").splitlines()
+    text, tables = [], []
+    for line in lines:
+        (tables if line.startswith("|") or (tables and not line.strip()) else text).append(line)
+    return "\n".join(text).rstrip(), "\n".join(tables).strip()
+
+
+def main() -> int:
+    date = datetime.date.today().isoformat()
+    header = [
+        "# Benchmark results",
+        "",
+        f"Measured on {date} by `make bench` on this project's machine: {cpu()}, {os.cpu_count()} cores; "
+        f"{first_line(['gcc', '--version'])}; {first_line(['valgrind', '--version'])}; "
+        f"Python {platform.python_version()}; {versions()}. All C/C++ is compiled with -O3 and without "
+        "-march=native. Wall-clock numbers come from a small shared machine: read the ratios and the "
+        "instruction counts (deterministic).",
+    ]
+    body = []
+    for title, arguments, about in SECTIONS:
+        text, tables = split_markdown(run(arguments))
+        body += ["", f"## {title}", ""]
+        if about:
+            body += [about, ""]
+        if tables:
+            body += [tables, ""]
+        body += ["```", text, "```"]
+    (BENCH / "RESULTS.md").write_text("\n".join(header + body) + "\n")
+    print(f"\nwrote {BENCH / 'RESULTS.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
