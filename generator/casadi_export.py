@@ -64,7 +64,7 @@ def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
     Returns:
         name -> Function, inputs named as the C kernels' arguments.
     """
-    from .emit.kernels import newton_euler_bias, newton_euler_inverse_dynamics
+    from .emit.kernels import dynamics_chain, newton_euler_bias, newton_euler_inverse_dynamics
 
     desc = model.desc
     n = desc.dof
@@ -74,9 +74,11 @@ def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
     }
     groups = {"q": model.q, "dq": model.dq, "ddq": model.ddq, "p": model.p}
     functions: dict[str, ca.Function] = {}
+    chain = dynamics_chain(desc)
+    values = {symbol: sp.Float(value, 17) for symbol, value in chain.constants.items()}
     matrices = {
-        "inverse_dynamics": newton_euler_inverse_dynamics(model),
-        "bias": newton_euler_bias(model),
+        "inverse_dynamics": newton_euler_inverse_dynamics(model, chain).xreplace(values),
+        "bias": newton_euler_bias(model, chain).xreplace(values),
     }
     for name, inputs in EXPORTED.items():
         if name == "forward_dynamics":
