@@ -5,6 +5,12 @@ Each check is a small function returning a :class:`CheckResult`; none uses
 :class:`ModelCheckError` listing every failure (the emitter accepts only
 models that pass).
 
+The numeric checks evaluate every seeded state in one vectorised pass of
+the compiled expressions (:mod:`generator.numeric`); where a check compares
+an expression with a product of model terms (M ddq + h + g, dq^T M dq / 2,
+J^T F), the product is formed from the terms evaluated at each state, which
+is the same function of the state as the symbolic product.
+
 Checks:
     lagrange_equals_newton_euler_symbolic   exact: L - NE simplifies to zero
     lagrange_equals_newton_euler_numeric    seeded states, rel. tol 1e-12
@@ -34,7 +40,7 @@ from .dynamics.model import DynamicModel
 from .dynamics.newton_euler import inverse_dynamics_with_load, newton_euler
 from .errors import ModelCheckError
 from .model import RobotModel
-from .numeric import lambdify_matrix
+from .numeric import CompiledMatrix, lambdify_matrix
 from .simplify import is_trig_zero
 
 RELATIVE_TOLERANCE = 1e-12
@@ -106,18 +112,40 @@ def make_samples(model: RobotModel, count: int, seed: int) -> Samples:
 
 class _Compiled:
     """Numeric functions of the model's matrices, compiled once per run and
-    shared by the checks (lambdify of the large expressions is the slow part)."""
+    shared by the checks. Every function takes the four groups
+    (q, dq, ddq, p) and is evaluated at all seeded states at once
+    (``f.batch``)."""
 
     def __init__(self, model: RobotModel) -> None:
         self.model = model
-        self._cache: dict[str, object] = {}
+        self._cache: dict[str, CompiledMatrix] = {}
         self.groups = [model.q, model.dq, model.ddq, model.p]
 
-    def get(self, label: str, build: Callable[[], sp.MatrixBase | sp.Expr]):
+    def get(self, label: str, build: Callable[[], sp.MatrixBase | sp.Expr]) -> CompiledMatrix:
         if label not in self._cache:
             self._cache[label] = lambdify_matrix(self.groups, build())
         return self._cache[label]
 
+    def pair(self, method: str, name: str) -> CompiledMatrix:
+        """One of M, h, g, C, K, V, tau of a formulation."""
+        return self.get(f"{method}.pair.{name}", lambda: _term(self.model.dynamics(method), name))
+
+
+def _term(dyn: DynamicModel, name: str) -> sp.MatrixBase:
+    """M, h, g, C, K (kinetic energy), V (potential) or tau (inverse dynamics)."""
+    if name == "tau":
+        return dyn.inverse_dynamics
+    if name in ("K", "V"):
+        return sp.Matrix([[dyn.kinetic if name == "K" else dyn.potential]])
+    return sp.Matrix(getattr(dyn, name))
+
+
+def _states(samples: Samples, *, perturbed: bool = False, moving: bool = True,
+            accelerating: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(Q, DQ, DDQ, P) arrays, one row per seeded state (zeros where not used)."""
+    zeros = np.zeros_like(samples.q)
+    return (samples.q, samples.dq if moving else zeros, samples.ddq if accelerating else zeros,
+            samples.p_perturbed if perturbed else samples.p)
 
 
 def _relative_error(a: np.ndarray, b: np.ndarray) -> float:
@@ -135,14 +163,7 @@ def _timed(name: str, fn: Callable[[], tuple[bool, str]]) -> CheckResult:
 
 
 def _pairs(lag: DynamicModel, ne: DynamicModel) -> dict[str, tuple[sp.Matrix, sp.Matrix]]:
-    return {
-        "M": (sp.Matrix(lag.M), sp.Matrix(ne.M)),
-        "h": (sp.Matrix(lag.h), sp.Matrix(ne.h)),
-        "g": (sp.Matrix(lag.g), sp.Matrix(ne.g)),
-        "C": (sp.Matrix(lag.C), sp.Matrix(ne.C)),
-        "K": (sp.Matrix([[lag.kinetic]]), sp.Matrix([[ne.kinetic]])),
-        "V": (sp.Matrix([[lag.potential]]), sp.Matrix([[ne.potential]])),
-    }
+    return {name: (_term(lag, name), _term(ne, name)) for name in ("M", "h", "g", "C", "K", "V")}
 
 
 def check_symbolic_equality(model: RobotModel) -> tuple[bool, str]:
@@ -158,19 +179,13 @@ def check_symbolic_equality(model: RobotModel) -> tuple[bool, str]:
 
 
 def check_numeric_equality(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
-    lag, ne = model.dynamics("lagrange"), model.dynamics("newton-euler")
     compiled = compiled or _Compiled(model)
-    pairs = _pairs(lag, ne)
-    pairs["tau"] = (lag.inverse_dynamics, ne.inverse_dynamics)
+    states = _states(samples, perturbed=True)
     worst: dict[str, float] = {}
-    for name, (a, b) in pairs.items():
-        fa = compiled.get(f"lagrange.pair.{name}", lambda a=a: a)
-        fb = compiled.get(f"newton-euler.pair.{name}", lambda b=b: b)
-        errors = [
-            _relative_error(np.atleast_1d(fa(q, dq, ddq, p)), np.atleast_1d(fb(q, dq, ddq, p)))
-            for q, dq, ddq, p in zip(samples.q, samples.dq, samples.ddq, samples.p_perturbed)
-        ]
-        worst[name] = max(errors)
+    for name in ("M", "h", "g", "C", "K", "V", "tau"):
+        a = compiled.pair("lagrange", name).batch(*states)
+        b = compiled.pair("newton-euler", name).batch(*states)
+        worst[name] = max(_relative_error(np.atleast_1d(x), np.atleast_1d(y)) for x, y in zip(a, b))
     failed = {k: v for k, v in worst.items() if not v <= RELATIVE_TOLERANCE}
     summary = ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
     count = len(samples.q)
@@ -179,35 +194,43 @@ def check_numeric_equality(model: RobotModel, samples: Samples, compiled: _Compi
     return True, f"worst relative error over {count} states: {summary}"
 
 
-def check_single_pass(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def _rigid_inverse_dynamics(compiled: _Compiled, states: tuple[np.ndarray, ...]) -> np.ndarray:
+    """M ddq + h + g of the Lagrange model (``rigid_inverse_dynamics``) at
+    every state, composed from its evaluated terms: (states, n, 1)."""
+    ddq = states[2]
+    mass = compiled.pair("lagrange", "M").batch(*states)
+    h = compiled.pair("lagrange", "h").batch(*states)
+    g = compiled.pair("lagrange", "g").batch(*states)
+    return np.einsum("kij,kj->ki", mass, ddq)[:, :, None] + h + g
+
+
+def check_single_pass(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
     desc = model.desc
+    compiled = compiled or _Compiled(model)
     frames = joint_frames(desc)
     tau = newton_euler(frames, model.q, model.dq, model.ddq, sp.Matrix(desc.gravity)).tau
-    lag = model.dynamics("lagrange")
-    groups = [model.q, model.dq, model.ddq, model.p]
-    f_ne, f_lag = lambdify_matrix(groups, tau), lambdify_matrix(groups, lag.rigid_inverse_dynamics)
-    worst = max(
-        _relative_error(f_ne(q, dq, ddq, p), f_lag(q, dq, ddq, p))
-        for q, dq, ddq, p in zip(samples.q, samples.dq, samples.ddq, samples.p_perturbed)
-    )
+    states = _states(samples, perturbed=True)
+    single = compiled.get("newton-euler.single_pass", lambda: tau).batch(*states)
+    rigid = _rigid_inverse_dynamics(compiled, states)
+    worst = max(_relative_error(a, b) for a, b in zip(single, rigid))
     return worst <= RELATIVE_TOLERANCE, f"worst relative error {worst:.1e}"
 
 
-def check_symmetric(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_symmetric(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
+    compiled = compiled or _Compiled(model)
+    states = _states(samples, moving=False, accelerating=False)
     worst = 0.0
-    for dyn in (model.dynamics("lagrange"), model.dynamics("newton-euler")):
-        f = lambdify_matrix([model.q, model.p], dyn.M)
-        for q, p in zip(samples.q, samples.p):
-            m = f(q, p)
+    for method in ("lagrange", "newton-euler"):
+        for m in compiled.pair(method, "M").batch(*states):
             worst = max(worst, _relative_error(m, m.T))
     return worst <= RELATIVE_TOLERANCE, f"worst asymmetry {worst:.1e} (both formulations)"
 
 
-def check_positive_definite(model: RobotModel, samples: Samples) -> tuple[bool, str]:
-    f = lambdify_matrix([model.q, model.p], model.dynamics("lagrange").M)
+def check_positive_definite(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
+    compiled = compiled or _Compiled(model)
+    masses = compiled.pair("lagrange", "M").batch(*_states(samples, moving=False, accelerating=False))
     smallest = np.inf
-    for q, p in zip(samples.q, samples.p):
-        m = f(q, p)
+    for q, m in zip(samples.q, masses):
         try:
             np.linalg.cholesky(m)
         except np.linalg.LinAlgError:
@@ -219,73 +242,76 @@ def check_positive_definite(model: RobotModel, samples: Samples) -> tuple[bool, 
 def check_christoffel(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
     worst = 0.0
     compiled = compiled or _Compiled(model)
-    zeros = np.zeros(model.desc.dof)
+    states = _states(samples, accelerating=False)
     for method in ("lagrange", "newton-euler"):
-        dyn = model.dynamics(method)
-        f_c = compiled.get(f"{method}.pair.C", lambda dyn=dyn: sp.Matrix(dyn.C))
-        f_h = compiled.get(f"{method}.pair.h", lambda dyn=dyn: sp.Matrix(dyn.h))
-        for q, dq, p in zip(samples.q, samples.dq, samples.p):
-            lhs = f_c(q, dq, zeros, p) @ dq
-            worst = max(worst, _relative_error(lhs, f_h(q, dq, zeros, p).ravel()))
+        c = compiled.pair(method, "C").batch(*states)
+        h = compiled.pair(method, "h").batch(*states)
+        for c_k, h_k, dq in zip(c, h, samples.dq):
+            worst = max(worst, _relative_error(c_k @ dq, h_k.ravel()))
     return worst <= RELATIVE_TOLERANCE, f"worst relative error of C dq - h: {worst:.1e}"
 
 
 def check_skew(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
-    dyn = model.dynamics("lagrange")
     compiled = compiled or _Compiled(model)
-    f_m = compiled.get("lagrange.pair.M", lambda: sp.Matrix(dyn.M))
-    f_c = compiled.get("lagrange.pair.C", lambda: sp.Matrix(dyn.C))
-    zeros = np.zeros(model.desc.dof)
-    worst = 0.0
+    f_m = compiled.pair("lagrange", "M")
+    f_c = compiled.pair("lagrange", "C")
+    q, dq, ddq, p = _states(samples, accelerating=False)
     step = 1e-30
-    for q, dq, p in zip(samples.q, samples.dq, samples.p):
-        # dM/dt along dq by the complex step: exact to rounding, independent of C
-        mdot = np.imag(f_m(q + 1j * step * dq, dq, zeros, p)) / step
-        n_mat = mdot - 2 * f_c(q, dq, zeros, p)
+    # dM/dt along dq by the complex step: exact to rounding, independent of C
+    mdot = np.imag(f_m.batch(q + 1j * step * dq, dq, ddq, p)) / step
+    worst = 0.0
+    for n_mat in mdot - 2 * f_c.batch(q, dq, ddq, p):
         scale = max(float(np.max(np.abs(n_mat))), 1e-300)
         worst = max(worst, float(np.max(np.abs(n_mat + n_mat.T))) / scale)
     return worst <= RELATIVE_TOLERANCE, f"worst |N + N^T| / |N| = {worst:.1e}"
 
 
-def check_potential(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_potential(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
+    compiled = compiled or _Compiled(model)
+    states = _states(samples, moving=False, accelerating=False)
     worst = 0.0
-    for dyn in (model.dynamics("lagrange"), model.dynamics("newton-euler")):
-        grad = sp.Matrix([dyn.potential]).jacobian(sp.Matrix(model.q)).T
-        f_grad = lambdify_matrix([model.q, model.p], grad)
-        f_g = lambdify_matrix([model.q, model.p], dyn.g)
-        for q, p in zip(samples.q, samples.p):
-            a, b = f_grad(q, p), f_g(q, p)
+    for method in ("lagrange", "newton-euler"):
+        dyn = model.dynamics(method)
+        grad = compiled.get(f"{method}.grad_V",
+                            lambda dyn=dyn: sp.Matrix([dyn.potential]).jacobian(sp.Matrix(model.q)).T)
+        for a, b in zip(grad.batch(*states), compiled.pair(method, "g").batch(*states)):
             worst = max(worst, float(np.max(np.abs(a - b))) / max(float(np.max(np.abs(a))), 1.0))
     return worst <= RELATIVE_TOLERANCE, f"worst error of dV/dq - g: {worst:.1e}"
 
 
-def check_kinetic(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_kinetic(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
+    compiled = compiled or _Compiled(model)
+    states = _states(samples, accelerating=False)
     worst = 0.0
-    for dyn in (model.dynamics("lagrange"), model.dynamics("newton-euler")):
-        dqv = sp.Matrix(model.dq)
-        quad = (dqv.T * sp.Matrix(dyn.M) * dqv)[0, 0] / 2
-        f_a = lambdify_matrix([model.q, model.dq, model.p], quad)
-        f_b = lambdify_matrix([model.q, model.dq, model.p], dyn.kinetic)
-        for q, dq, p in zip(samples.q, samples.dq, samples.p):
-            worst = max(worst, _relative_error(np.atleast_1d(f_a(q, dq, p)), np.atleast_1d(f_b(q, dq, p))))
+    for method in ("lagrange", "newton-euler"):
+        # dq^T M dq / 2 from the evaluated M, against the kinetic energy expression
+        mass = compiled.pair(method, "M").batch(*states)
+        quad = np.einsum("ki,kij,kj->k", samples.dq, mass, samples.dq) / 2
+        kinetic = compiled.pair(method, "K").batch(*states)
+        for a, b in zip(quad, kinetic):
+            worst = max(worst, _relative_error(np.atleast_1d(a), np.atleast_1d(b)))
     return worst <= RELATIVE_TOLERANCE, f"worst relative error {worst:.1e}"
 
 
-def check_tool_load(model: RobotModel, samples: Samples) -> tuple[bool, str]:
+def check_tool_load(model: RobotModel, samples: Samples, compiled: _Compiled | None = None) -> tuple[bool, str]:
+    compiled = compiled or _Compiled(model)
     f_sym = sp.Matrix(sp.symbols("f_load_x f_load_y f_load_z", real=True))
     n_sym = sp.Matrix(sp.symbols("n_load_x n_load_y n_load_z", real=True))
     loaded = inverse_dynamics_with_load(model.desc, model.kin, f_sym, n_sym)
-    free = model.dynamics("lagrange").rigid_inverse_dynamics
-    rot = sp.Matrix(model.kin.tool_pose)[:3, :3]
-    wrench = sp.Matrix.vstack(rot * f_sym, rot * n_sym)
-    expected = free + sp.Matrix(model.kin.jacobian).T * wrench
     groups = [model.q, model.dq, model.ddq, model.p, list(f_sym) + list(n_sym)]
-    f_a, f_b = lambdify_matrix(groups, loaded), lambdify_matrix(groups, expected)
+    f_loaded = lambdify_matrix(groups, loaded)
     rng = np.random.default_rng(7)
+    wrenches = np.array([rng.uniform(-5, 5, 6) for _ in samples.q])
+    states = _states(samples)
+    # expected: the free inverse dynamics plus J^T [R f; R n], R the tool orientation
+    free = _rigid_inverse_dynamics(compiled, states)
+    jac = compiled.get("kinematics.jacobian", lambda: sp.Matrix(model.kin.jacobian)).batch(*states)
+    rot = compiled.get("kinematics.tool_rotation", lambda: sp.Matrix(model.kin.tool_pose)[:3, :3]).batch(*states)
     worst = 0.0
-    for q, dq, ddq, p in zip(samples.q, samples.dq, samples.ddq, samples.p):
-        w = rng.uniform(-5, 5, 6)
-        worst = max(worst, _relative_error(f_a(q, dq, ddq, p, w), f_b(q, dq, ddq, p, w)))
+    for a, free_k, jac_k, rot_k, w in zip(f_loaded.batch(*states, wrenches), free, jac, rot, wrenches):
+        wrench = np.concatenate([rot_k @ w[:3], rot_k @ w[3:]])
+        expected = free_k + (jac_k.T @ wrench)[:, None]
+        worst = max(worst, _relative_error(a, expected))
     return worst <= RELATIVE_TOLERANCE, f"worst relative error {worst:.1e}"
 
 
@@ -305,7 +331,7 @@ def run_checks(
     results = []
     if do_symbolic:
         results.append(_timed("lagrange_equals_newton_euler_symbolic", lambda: check_symbolic_equality(model)))
-    checks: list[tuple[str, Callable[[RobotModel, Samples], tuple[bool, str]]]] = [
+    checks: list[tuple[str, Callable[[RobotModel, Samples, _Compiled], tuple[bool, str]]]] = [
         ("lagrange_equals_newton_euler_numeric", check_numeric_equality),
         ("single_pass_newton_euler", check_single_pass),
         ("mass_matrix_symmetric", check_symmetric),
@@ -316,14 +342,10 @@ def run_checks(
         ("kinetic_energy_is_quadratic_form", check_kinetic),
         ("tool_load_is_jacobian_transpose", check_tool_load),
     ]
-    # the large matrices are compiled once and shared by the checks that use them
+    # the matrices are compiled once and shared by the checks that use them
     compiled = _Compiled(model)
-    shared = {check_numeric_equality, check_christoffel, check_skew}
     for name, fn in checks:
-        if fn in shared:
-            results.append(_timed(name, lambda fn=fn: fn(model, s, compiled)))
-        else:
-            results.append(_timed(name, lambda fn=fn: fn(model, s)))
+        results.append(_timed(name, lambda fn=fn: fn(model, s, compiled)))
     return CheckReport(robot=model.desc.name, results=tuple(results))
 
 

@@ -27,11 +27,16 @@ Memoised pure functions (context managers, for the duration of one call):
 Both functions depend only on the structure of the expression, so the
 memoised versions return the same values (the same numbers, the same
 derivative expressions) and everything computed from them is unchanged.
+
+DAG walks: :func:`atoms` and :func:`xreplace` are ``Basic.atoms`` and
+``Basic.xreplace`` visiting each distinct subexpression once, where SymPy
+walks the tree (exponential in the depth of a recursive formulation whose
+subexpressions are shared).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 
 import sympy as sp
@@ -134,3 +139,49 @@ def memoised_diff() -> Iterator[None]:
         yield
     finally:
         sp.Expr.diff = original
+
+
+def atoms(exprs: Sequence[sp.Basic], *types: type) -> set[sp.Basic]:
+    """``set().union(*(e.atoms(*types) for e in exprs))``, walking each
+    distinct subexpression once (``atoms`` walks the tree, every repeated
+    subtree again)."""
+    found: set[sp.Basic] = set()
+    seen: set[sp.Basic] = set()
+    stack = [sp.sympify(e) for e in exprs]
+    while stack:
+        node = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        if isinstance(node, types):
+            found.add(node)
+        stack.extend(node.args)
+    return found
+
+
+def xreplace(expr: sp.Basic, rule: Mapping[sp.Basic, sp.Basic],
+             memo: dict[sp.Basic, tuple[sp.Basic, bool]] | None = None) -> sp.Basic:
+    """``expr.xreplace(rule)`` rebuilding each distinct subexpression once
+    (pass one ``memo`` dict to share the work between expressions)."""
+    memo = {} if memo is None else memo
+
+    def walk(node: sp.Basic) -> tuple[sp.Basic, bool]:
+        if node in rule:
+            return rule[node], True
+        if node in memo:
+            return memo[node]
+        args, changed = [], False
+        for a in node.args:
+            if hasattr(a, "_xreplace"):
+                value, c = walk(a)
+                args.append(value)
+                changed |= c
+            else:
+                args.append(a)
+        result = (node.func(*args), True) if changed else (node, False)
+        memo[node] = result
+        return result
+
+    if not rule:
+        return expr
+    return walk(sp.sympify(expr))[0]

@@ -19,12 +19,14 @@ Ki, Kd act on the joint torque G_r tau_m.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
 from scipy.optimize import minimize
 
+from .fastsym import memoised_diff
 from .model import RobotModel
 
 
@@ -81,7 +83,9 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0) -> Ine
         value = float(entry_num)
         return InertiaBound(joint, value, tuple(float(v) for v in q_default), ())
     f = sp.lambdify([variables], entry_num, modules="math", cse=True)
-    grad = sp.lambdify([variables], [sp.diff(entry_num, v) for v in variables], modules="math", cse=True)
+    with memoised_diff():  # the same derivatives; repeated subtrees differentiated once
+        gradient = [sp.diff(entry_num, v) for v in variables]
+    grad = sp.lambdify([variables], gradient, modules="math", cse=True)
 
     def objective(x: np.ndarray) -> tuple[float, np.ndarray]:
         return -float(f(list(x))), -np.array(grad(list(x)), dtype=float)
@@ -104,6 +108,12 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0) -> Ine
     return InertiaBound(joint, best_v, tuple(float(v) for v in q_best), tuple(str(v) for v in variables))
 
 
+def inertia_bounds(model: RobotModel) -> list[InertiaBound]:
+    """:func:`max_diagonal_inertia` of every joint (what the PD and PID gains
+    share: compute it once and pass it to :func:`controller_gains`)."""
+    return [max_diagonal_inertia(model, j) for j in range(model.desc.dof)]
+
+
 def _drive_numbers(model: RobotModel, joint: int) -> tuple[float, float]:
     """(Gr^2 Ma, Gr^2 Va) of a joint at the default parameters (0 without a drive)."""
     drive = model.desc.joints[joint].drive
@@ -115,9 +125,14 @@ def _drive_numbers(model: RobotModel, joint: int) -> tuple[float, float]:
 
 
 def controller_gains(
-    model: RobotModel, controller: str, omega: float, zeta: float = 1.0
+    model: RobotModel, controller: str, omega: float, zeta: float = 1.0,
+    *, bounds: Sequence[InertiaBound] | None = None,
 ) -> list[JointGains]:
     """Gains of every joint for ``pd``, ``pid`` or ``ctc`` (computed torque).
+
+    Args:
+        bounds: the joints' inertia bounds from :func:`inertia_bounds`
+            (computed here when not given).
 
     Raises:
         ValueError: unknown controller, or omega/zeta not positive.
@@ -131,7 +146,7 @@ def controller_gains(
         if controller == "ctc":
             result.append(JointGains(j + 1, 0.0, 1.0, omega**2, 0.0, 2 * zeta * omega, ()))
             continue
-        bound = max_diagonal_inertia(model, j)
+        bound = bounds[j] if bounds is not None else max_diagonal_inertia(model, j)
         armature, damping = _drive_numbers(model, j)
         inertia = armature + bound.value
         if controller == "pd":

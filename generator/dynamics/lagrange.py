@@ -28,6 +28,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..description import RobotDescription
+from ..fastsym import matmul
 from ..kinematics import KinematicModel, acceleration_symbol, dh_transform
 from ..simplify import trig_tidy
 from .chain import pseudo_inertia
@@ -36,7 +37,7 @@ from .model import DynamicModel, assemble, potential_energy
 
 def _trace_product(a: sp.Matrix, h: sp.Matrix, b: sp.Matrix) -> sp.Expr:
     """tr(a h b^T) for 4x4 matrices whose last row is zero (derivatives)."""
-    ah = a[:3, :] * h
+    ah = matmul(a[:3, :], h)
     total = sp.Integer(0)
     for r in range(3):
         for c in range(4):
@@ -83,14 +84,14 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
     W = [zero]
     for k in range(n):
         a_dot = d_links[k] * dq[k]
-        row = [U[k - 1][j] * links[k] for j in range(k)] if k > 0 else []
-        row.append(frames[k] * d_links[k])
-        rate = [V[k - 1][j] * links[k] + U[k - 1][j] * a_dot for j in range(k)] if k > 0 else []
-        rate.append(Tdot[k] * d_links[k] + frames[k] * dd_links[k] * dq[k])
+        row = [matmul(U[k - 1][j], links[k]) for j in range(k)] if k > 0 else []
+        row.append(matmul(frames[k], d_links[k]))
+        rate = [matmul(V[k - 1][j], links[k]) + matmul(U[k - 1][j], a_dot) for j in range(k)] if k > 0 else []
+        rate.append(matmul(Tdot[k], d_links[k]) + matmul(frames[k], dd_links[k]) * dq[k])
         U.append(row)
         V.append(rate)
-        Tdot.append(Tdot[k] * links[k] + frames[k] * a_dot)
-        W.append(W[k] * links[k] + 2 * Tdot[k] * a_dot + frames[k] * dd_links[k] * dq[k] ** 2)
+        Tdot.append(matmul(Tdot[k], links[k]) + matmul(frames[k], a_dot))
+        W.append(matmul(W[k], links[k]) + matmul(2 * Tdot[k], a_dot) + matmul(frames[k], dd_links[k]) * dq[k] ** 2)
 
     generators = [*desc.parameter_symbols, *dq]
     tidy = (lambda e: trig_tidy(e, generators)) if do_simplify else (lambda e: e)
@@ -108,7 +109,7 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
         total = sp.Integer(0)
         for j in range(i, n):
             com = sp.Matrix([*desc.joints[j].inertial.com, 1])
-            total += -desc.joints[j].inertial.mass * (gravity.T * U[j][i] * com)[0, 0]
+            total += -desc.joints[j].inertial.mass * matmul(matmul(gravity.T, U[j][i]), com)[0, 0]
         g[i, 0] = tidy(total)
 
     kinetic = sum(

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..description import RobotDescription
+from ..fastsym import matmul
 
 
 @dataclass(frozen=True)
@@ -70,12 +71,12 @@ class DynamicModel:
     @property
     def inverse_dynamics(self) -> sp.Matrix:
         """tau(q, dq, ddq) of I-75 (drives and friction included)."""
-        return self.mass_matrix * sp.Matrix(self.ddq) + sp.Matrix(self.h) + sp.Matrix(self.g) + self.friction
+        return matmul(self.mass_matrix, sp.Matrix(self.ddq)) + sp.Matrix(self.h) + sp.Matrix(self.g) + self.friction
 
     @property
     def rigid_inverse_dynamics(self) -> sp.Matrix:
         """tau = M ddq + h + g of the links alone (I-51), as Pinocchio's RNEA."""
-        return sp.Matrix(self.M) * sp.Matrix(self.ddq) + sp.Matrix(self.h) + sp.Matrix(self.g)
+        return matmul(sp.Matrix(self.M), sp.Matrix(self.ddq)) + sp.Matrix(self.h) + sp.Matrix(self.g)
 
 
 def assemble(
@@ -110,7 +111,7 @@ def potential_energy(desc: RobotDescription, frames: Sequence[sp.MatrixBase]) ->
     total = sp.Integer(0)
     for k, joint in enumerate(desc.joints):
         com = sp.Matrix([*joint.inertial.com, 1])
-        total += -joint.inertial.mass * (gravity.T * sp.Matrix(frames[k + 1]) * com)[0, 0]
+        total += -joint.inertial.mass * matmul(matmul(gravity.T, sp.Matrix(frames[k + 1])), com)[0, 0]
     return total
 
 

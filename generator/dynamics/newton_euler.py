@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..description import RobotDescription
+from ..fastsym import cross, is_zero_vector, matmul
 from ..kinematics import KinematicModel, acceleration_symbol
 from ..simplify import trig_tidy
 from .chain import JointFrame, joint_frames, tool_from_last_joint
@@ -51,9 +52,9 @@ class RecursionResult:
 
 
 def _zero_aware_cross(a: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
-    if a.is_zero_matrix or b.is_zero_matrix:
+    if is_zero_vector(a) or is_zero_vector(b):
         return sp.zeros(3, 1)
-    return a.cross(b)
+    return cross(a, b)
 
 
 def newton_euler(
@@ -90,29 +91,29 @@ def newton_euler(
     rotations, offsets, f_hat, n_hat = [], [], [], []
     omegas, com_velocities = [], []
     for i, frame in enumerate(frames):
-        transform = frame.pre * frame.motion
+        transform = matmul(frame.pre, frame.motion)
         R = transform[:3, :3]
         p_hat = transform[:3, 3]
         Rt = R.T
-        omega_in = Rt * omega
+        omega_in = matmul(Rt, omega)
         if frame.type == "revolute":
             new_omega = omega_in + E_Z * dq[i]
-            new_domega = Rt * domega + E_Z * ddq[i] + _zero_aware_cross(omega_in, E_Z * dq[i])
-            new_ddp = Rt * (ddp + _zero_aware_cross(domega, p_hat)
-                            + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
-            new_velocity = Rt * (velocity + _zero_aware_cross(omega, p_hat))
+            new_domega = matmul(Rt, domega) + E_Z * ddq[i] + _zero_aware_cross(omega_in, E_Z * dq[i])
+            new_ddp = matmul(Rt, ddp + _zero_aware_cross(domega, p_hat)
+                             + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
+            new_velocity = matmul(Rt, velocity + _zero_aware_cross(omega, p_hat))
         else:
             new_omega = omega_in
-            new_domega = Rt * domega
-            new_ddp = (Rt * (ddp + _zero_aware_cross(domega, p_hat)
-                             + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
+            new_domega = matmul(Rt, domega)
+            new_ddp = (matmul(Rt, ddp + _zero_aware_cross(domega, p_hat)
+                              + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
                        + 2 * _zero_aware_cross(omega_in, E_Z * dq[i]) + E_Z * ddq[i])
-            new_velocity = Rt * (velocity + _zero_aware_cross(omega, p_hat)) + E_Z * dq[i]
+            new_velocity = matmul(Rt, velocity + _zero_aware_cross(omega, p_hat)) + E_Z * dq[i]
         omega, domega, ddp, velocity = new_omega, new_domega, new_ddp, new_velocity
         s = frame.com
         dds = ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
         f_hat.append(frame.mass * dds)
-        n_hat.append(frame.inertia * domega + _zero_aware_cross(omega, frame.inertia * omega))
+        n_hat.append(matmul(frame.inertia, domega) + _zero_aware_cross(omega, matmul(frame.inertia, omega)))
         rotations.append(R)
         offsets.append(p_hat)
         omegas.append(omega)
@@ -147,9 +148,9 @@ def _backward(
         force_next, moment_next = sp.zeros(3, 1), sp.zeros(3, 1)
     tau = sp.zeros(len(frames), 1)
     for i in reversed(range(len(frames))):
-        transmitted = R_next * force_next
+        transmitted = matmul(R_next, force_next)
         force = transmitted + f_hat[i]
-        moment = (R_next * moment_next + n_hat[i] + _zero_aware_cross(frames[i].com, f_hat[i])
+        moment = (matmul(R_next, moment_next) + n_hat[i] + _zero_aware_cross(frames[i].com, f_hat[i])
                   + _zero_aware_cross(p_next, transmitted))
         tau[i, 0] = moment[2, 0] if frames[i].type == "revolute" else force[2, 0]
         force_next, moment_next = force, moment
@@ -178,25 +179,25 @@ def newton_euler_bilinear(
     ddp = sp.zeros(3, 1)
     rotations, offsets, f_hat, n_hat = [], [], [], []
     for i, frame in enumerate(frames):
-        transform = frame.pre * frame.motion
+        transform = matmul(frame.pre, frame.motion)
         R, p_hat = transform[:3, :3], transform[:3, 3]
         Rt = R.T
-        in_x, in_y = Rt * w_x, Rt * w_y
+        in_x, in_y = matmul(Rt, w_x), matmul(Rt, w_y)
         centripetal = sym(w_x, _zero_aware_cross(w_y, p_hat), w_y, _zero_aware_cross(w_x, p_hat))
-        base = Rt * (ddp + _zero_aware_cross(dw, p_hat) + centripetal)
+        base = matmul(Rt, ddp + _zero_aware_cross(dw, p_hat) + centripetal)
         if frame.type == "revolute":
             new_wx, new_wy = in_x + E_Z * x[i], in_y + E_Z * y[i]
-            new_dw = Rt * dw + sym(in_x, E_Z * y[i], in_y, E_Z * x[i])
+            new_dw = matmul(Rt, dw) + sym(in_x, E_Z * y[i], in_y, E_Z * x[i])
             new_ddp = base
         else:
             new_wx, new_wy = in_x, in_y
-            new_dw = Rt * dw
+            new_dw = matmul(Rt, dw)
             new_ddp = base + 2 * sym(in_x, E_Z * y[i], in_y, E_Z * x[i])
         w_x, w_y, dw, ddp = new_wx, new_wy, new_dw, new_ddp
         s = frame.com
         dds = ddp + _zero_aware_cross(dw, s) + sym(w_x, _zero_aware_cross(w_y, s), w_y, _zero_aware_cross(w_x, s))
         f_hat.append(frame.mass * dds)
-        n_hat.append(frame.inertia * dw + sym(w_x, frame.inertia * w_y, w_y, frame.inertia * w_x))
+        n_hat.append(matmul(frame.inertia, dw) + sym(w_x, matmul(frame.inertia, w_y), w_y, matmul(frame.inertia, w_x)))
         rotations.append(R)
         offsets.append(p_hat)
     return _backward(frames, rotations, offsets, f_hat, n_hat)
@@ -243,7 +244,7 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
 
     kinetic = sp.Integer(0)
     for frame, w, v in zip(frames, moving.omega, moving.com_velocity):
-        kinetic += (frame.mass * (v.T * v)[0, 0] + (w.T * frame.inertia * w)[0, 0]) / 2
+        kinetic += (frame.mass * matmul(v.T, v)[0, 0] + matmul(matmul(w.T, frame.inertia), w)[0, 0]) / 2
     potential = potential_energy(desc, kin.frames)
     # h_i = sum_jk Gamma_ijk dq_j dq_k = B_i(dq, dq) with B symmetric
     # bilinear, hence C_ij = 1/2 dh_i/ddq_j = B_i(dq, e_j): one bilinear

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..checks import CheckedModel
-from ..gains import controller_gains
+from ..gains import controller_gains, inertia_bounds
 from ..ik import closed_form_for
 from ..model import NumericModel
 from .kernels import c_double, versions_line
@@ -86,8 +86,9 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
     model = checked.model
     desc = model.desc
     subs = desc.default_substitutions()
-    pd = controller_gains(model, "pd", DEFAULT_OMEGA)
-    pid = controller_gains(model, "pid", DEFAULT_OMEGA)
+    bounds = inertia_bounds(model)  # shared by the PD and PID gains
+    pd = controller_gains(model, "pd", DEFAULT_OMEGA, bounds=bounds)
+    pid = controller_gains(model, "pid", DEFAULT_OMEGA, bounds=bounds)
     ctc = controller_gains(model, "ctc", DEFAULT_OMEGA)
     i_max, v_max, per_amp, u_max = [], [], [], []
     for joint in desc.joints:
