@@ -217,6 +217,7 @@ def run_worker(path: Path, progress_file: Path, workdir: Path, calls: int, use_c
     def kinematics():
         nonlocal desc
         desc = load_description(path)
+        emit(event="meta", robot=desc.name, dof=desc.dof)
         return derive_kinematics(desc)
 
     kin = stage("kinematics", kinematics)
@@ -283,43 +284,50 @@ def measure(path: Path, *, timeout: float, calls: int, use_callgrind: bool) -> d
         if not use_callgrind:
             command.append("--no-callgrind")
         wall = time.perf_counter()
-        proc = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        stderr_file = Path(tmp) / "stderr.txt"
+        with stderr_file.open("w") as stderr_handle:
+            proc = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=stderr_handle)
         result: dict = {"robot": path.stem, "seconds": {}}
-        current, started, offset, exceeded = None, time.perf_counter(), 0, None
-        while proc.poll() is None:
-            time.sleep(0.2)
+        state = {"current": None, "started": time.perf_counter(), "offset": 0}
+
+        def read_events(complete_only: bool = True) -> None:
             with progress.open() as handle:
-                handle.seek(offset)
+                handle.seek(state["offset"])
                 for line in handle:
-                    if not line.endswith("\n"):
+                    if complete_only and not line.endswith("\n"):
                         break
-                    offset += len(line)
+                    state["offset"] += len(line)
                     event = json.loads(line)
                     if event["event"] == "start":
-                        current, started = event["stage"], time.perf_counter()
+                        state["current"], state["started"] = event["stage"], time.perf_counter()
                     elif event["event"] == "done":
-                        current = None
+                        state["current"] = None
                         if event["stage"] in STAGES:
                             result["seconds"][event["stage"]] = event["seconds"]
+                    elif event["event"] == "meta":
+                        result.update(robot=event["robot"], dof=event["dof"])
                     elif event["event"] == "result":
                         result.update(event["result"])
-            if current is not None and time.perf_counter() - started > timeout:
-                exceeded = current
+
+        exceeded, status, usage = None, None, None
+        while status is None:
+            time.sleep(0.2)
+            pid, wait_status, wait_usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                status, usage = wait_status, wait_usage
+            read_events()
+            if status is None and state["current"] is not None and time.perf_counter() - state["started"] > timeout:
+                exceeded = state["current"]
                 proc.kill()  # our own child
-                proc.wait()
-                break
-        stderr = proc.stderr.read() if proc.stderr else ""
-        with progress.open() as handle:
-            handle.seek(offset)
-            for line in handle:
-                event = json.loads(line)
-                if event["event"] == "result":
-                    result.update(event["result"])
-                elif event["event"] == "done" and event["stage"] in STAGES:
-                    result["seconds"][event["stage"]] = event["seconds"]
+                _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        read_events(complete_only=False)
+        stderr = stderr_file.read_text()
         result["wall_seconds"] = time.perf_counter() - wall
         if exceeded:
             result["exceeded"] = {"stage": exceeded, "after_seconds": timeout}
+            # the stopped process' own peak (no gcc had run yet, or its peak is included)
+            result.setdefault("peak_mib", usage.ru_maxrss / 1024.0)
         elif proc.returncode != 0:
             result["error"] = stderr.strip().splitlines()[-1] if stderr.strip() else f"exit {proc.returncode}"
         if set(STAGES) <= set(result["seconds"]):
@@ -421,10 +429,14 @@ def plot(results: list[dict], path: Path) -> None:
         heights = [part(r) for r in chains]
         ax.bar(dofs, heights, bottom=bottom, label=label)
         bottom = [b + h for b, h in zip(bottom, heights)]
-    for r in chains:
-        if r.get("exceeded"):
-            ax.annotate(f"{r['exceeded']['stage']}\n> {r['exceeded']['after_seconds']:.0f} s",
-                        (r["dof"], bottom[dofs.index(r["dof"])]), ha="center", va="bottom", fontsize=7)
+    stopped = [r for r in chains if r.get("exceeded")]
+    for k, r in enumerate(stopped):
+        base = bottom[dofs.index(r["dof"])]
+        limit = r["exceeded"]["after_seconds"]
+        ax.bar([r["dof"]], [limit], bottom=[base], facecolor="none", edgecolor="0.3", hatch="//",
+               label="stopped at the stage limit" if k == 0 else None)
+        ax.annotate(f"{r['exceeded']['stage']}\n> {limit:.0f} s", (r["dof"], base + limit), ha="center",
+                    va="bottom", fontsize=7)
     for r in named:
         if "total" in r["seconds"]:
             ax.plot(r["dof"], r["seconds"]["total"], "k*", markersize=10)

@@ -8,6 +8,7 @@ package versions, into RESULTS.md.
 
 from __future__ import annotations
 
+import argparse
 import datetime
 import importlib.metadata
 import os
@@ -28,10 +29,11 @@ SECTIONS = (
      "`ours` takes the runtime parameter vector, `ours_fixed` has the parameters folded in, `ours_fixed_nf` "
      "is generated from the robot file without friction (the peers' semantics; our kernels otherwise also "
      "compute friction). Ratios are peer / ours."),
-    ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10",
+    ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10", "--timeout", "180",
                                          "--plot", "benchmarks/scaling.png", "--markdown"],
      "Derive (kinematics, Lagrange, Newton-Euler), check, emit (plan and render every file) and compile, "
-     "each robot in a fresh process, cache off; peak memory is that process' maximum RSS. "
+     "each robot in a fresh process, cache off; peak memory is that process' maximum RSS; a robot whose "
+     "stage runs past 180 s is stopped and marked exceeded. "
      "Plot: `benchmarks/scaling.png`."),
     ("Derivation (cache off): seconds per stage, peak memory", ["derivation.py"], ""),
     ("Simulation speed", ["harness_speed.py"], ""),
@@ -90,7 +92,12 @@ def split_markdown(output: str) -> tuple[str, str]:
     return "\n".join(text).rstrip(), "\n".join(tables).strip()
 
 
-def main() -> int:
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--reuse-generation", type=Path, metavar="JSON",
+                        help="report this earlier `generation.py --json` run instead of measuring the "
+                             "generation again (it takes about 20 minutes)")
+    args = parser.parse_args(argv)
     date = datetime.date.today().isoformat()
     header = [
         "# Benchmark results",
@@ -103,6 +110,12 @@ def main() -> int:
     ]
     body = []
     for title, arguments, about in SECTIONS:
+        if arguments[0] == "generation.py":
+            arguments = [*arguments, "--json", "benchmarks/generation.json"]
+            if args.reuse_generation:
+                arguments = ["generation.py", "--robots", "--load", str(args.reuse_generation),
+                             "--plot", "benchmarks/scaling.png", "--markdown"]
+                about += f" (Reported from the recorded run `{args.reuse_generation.name}`.)"
         text, tables = split_markdown(run(arguments))
         body += ["", f"## {title}", ""]
         if about:
@@ -116,4 +129,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
