@@ -32,8 +32,8 @@ SECTIONS = (
     ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10", "--timeout", "180",
                                          "--plot", "benchmarks/scaling.png", "--markdown"],
      "Derive (kinematics, Lagrange, Newton-Euler), check, emit (plan and render every file) and compile, "
-     "each robot in a fresh process, cache off; peak memory is that process' maximum RSS; a robot whose "
-     "stage runs past 180 s is stopped and marked exceeded. "
+     "each robot in a fresh process, cache off; peak memory is that process' maximum RSS; a robot with a "
+     "stage past the time limit (`--timeout`, 180 s here) is stopped and marked exceeded. "
      "Plot: `benchmarks/scaling.png`."),
     ("Derivation (cache off): seconds per stage, peak memory", ["derivation.py"], ""),
     ("Simulation speed", ["harness_speed.py"], ""),
