@@ -23,6 +23,8 @@ from collections.abc import Sequence
 
 import sympy as sp
 
+from ..fastsym import atoms, xreplace
+
 Key = tuple[tuple[int, ...], sp.Expr]  # integer coefficients per angle, numeric offset
 
 
@@ -98,9 +100,7 @@ def reduce_trig(entries: Sequence[sp.Expr], angles: Sequence[sp.Symbol]
     if not angles:
         return [], list(entries)
     pairs = _Pairs(angles)
-    calls = set()
-    for e in entries:
-        calls |= sp.sympify(e).atoms(sp.sin, sp.cos)
+    calls = atoms(entries, sp.sin, sp.cos)
     keyed = [(call, pairs.key(call.args[0])) for call in calls]
     keyed = [(call, key) for call, key in keyed if key is not None]
     # build in a canonical order, so that the output never depends on set order
@@ -110,4 +110,5 @@ def reduce_trig(entries: Sequence[sp.Expr], angles: Sequence[sp.Symbol]
     for call, key in keyed:
         s, c = pairs.pair(key)
         mapping[call] = s if isinstance(call, sp.sin) else c
-    return pairs.prelude, [sp.sympify(e).xreplace(mapping) for e in entries]
+    memo: dict = {}
+    return pairs.prelude, [xreplace(e, mapping, memo) for e in entries]
