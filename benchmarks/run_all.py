@@ -29,11 +29,11 @@ SECTIONS = (
      "`ours` takes the runtime parameter vector, `ours_fixed` has the parameters folded in, `ours_fixed_nf` "
      "is generated from the robot file without friction (the peers' semantics; our kernels otherwise also "
      "compute friction). Ratios are peer / ours."),
-    ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10", "--timeout", "180",
+    ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10", "--timeout", "300",
                                          "--plot", "benchmarks/scaling.png", "--markdown"],
      "Derive (kinematics, Lagrange, Newton-Euler), check, emit (plan and render every file) and compile, "
      "each robot in a fresh process, cache off; peak memory is that process' maximum RSS; a robot with a "
-     "stage past the time limit (`--timeout`, 180 s here) is stopped and marked exceeded. "
+     "stage past the time limit (`--timeout`, 300 s here) is stopped and marked exceeded. "
      "Plot: `benchmarks/scaling.png`."),
     ("Derivation (cache off): seconds per stage, peak memory", ["derivation.py"], ""),
     ("Simulation speed", ["harness_speed.py"], ""),
