@@ -30,8 +30,7 @@ import sympy as sp
 
 from ..fastsym import cross, matmul
 from .chain import JointFrame
-
-E_Z = sp.Matrix([0, 0, 1])
+from .newton_euler import E_Z
 
 
 @dataclass(frozen=True)

@@ -31,7 +31,7 @@ from ..model import RobotModel, symbolic_quantity
 from ..names import identifier_problem
 from ..quantities import INPUT_DOC, QUANTITY_BY_NAME
 from .plan import KernelPlan, plan_kernel, slot_map
-from .printer import KernelPrinter
+from .printer import KernelPrinter, c_double
 
 #: Kernels emitted from a SymPy matrix, in header order.
 SYMBOLIC_KERNELS = (
@@ -115,14 +115,6 @@ class ModelPlan:
 
 def versions_line() -> str:
     return f"generator {__version__} (sympy {sp.__version__}, jinja2 {jinja2.__version__})"
-
-
-def c_double(value: float) -> str:
-    """A double literal that round-trips exactly."""
-    text = repr(float(value))
-    if text in ("inf", "-inf", "nan"):
-        raise ValueError("non-finite value cannot be emitted")
-    return text if ("e" in text or "." in text) else text + ".0"
 
 
 def _groups(model: RobotModel, inputs: Sequence[str]) -> dict[str, Sequence[sp.Symbol]]:
@@ -210,15 +202,17 @@ def crba_mass_matrix_of(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
 
 
 def _mass_matrix_form(model: RobotModel, chain: DynamicsChain,
-                      plan: Callable[[sp.Matrix], KernelPlan]) -> tuple[str, sp.Matrix]:
+                      plan: Callable[[sp.Matrix], KernelPlan]) -> tuple[str, sp.Matrix, KernelPlan]:
     """The cheaper of the two mass-matrix forms, after CSE: the derived
     model's own M (Fourier-tidied for small arms) or the CRBA's. A function
     call (sin, cos, sqrt) weighs as much as 50 arithmetic operations, about
     its cost in instructions."""
     forms = [("the derived model", symbolic_quantity(model, "mass_matrix", "newton-euler")),
              ("the composite rigid body algorithm", crba_mass_matrix_of(model, chain))]
-    costs = [(ops := plan(matrix).operations).total + 50 * ops.call for _, matrix in forms]
-    return forms[costs.index(min(costs))]
+    plans = [plan(matrix) for _, matrix in forms]
+    costs = [p.operations.total + 50 * p.operations.call for p in plans]
+    best = costs.index(min(costs))
+    return (*forms[best], plans[best])
 
 
 def _closed_form(model: RobotModel, prefix: str,
@@ -271,9 +265,10 @@ def plan_model(
     chain = dynamics_chain(desc)
     constants = {**chain.constants, **(constants or {})}
     mass_groups = _groups(model, QUANTITY_BY_NAME["mass_matrix"].inputs)
-    mass_form, mass_matrix = _mass_matrix_form(
-        model, chain, lambda m: plan_kernel("mass_matrix", m, mass_groups, prefix=prefix, doc="", unit="",
-                                            constants=constants))
+    mass_quantity = QUANTITY_BY_NAME["mass_matrix"]
+    mass_form, mass_matrix, mass_plan = _mass_matrix_form(
+        model, chain, lambda m: plan_kernel("mass_matrix", m, mass_groups, prefix=prefix, doc=mass_quantity.doc,
+                                            unit=mass_quantity.unit, constants=constants))
     for name in SYMBOLIC_KERNELS:
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
@@ -293,8 +288,9 @@ def plan_model(
         if matrix is None:
             continue
         rows, cols = sp.Matrix(matrix).shape
-        plan = plan_kernel(name, matrix, _groups(model, quantity.inputs), prefix=prefix,
-                           doc=quantity.doc, unit=quantity.unit, constants=constants)
+        plan = mass_plan if name == "mass_matrix" else plan_kernel(
+            name, matrix, _groups(model, quantity.inputs), prefix=prefix, doc=quantity.doc, unit=quantity.unit,
+            constants=constants)
         out_size = _size_expr(quantity.rows, quantity.cols, upper)
         c_name = f"{prefix}_{name}"
         kernels.append(KernelRecord(

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..fastsym import memoised_node_count
-from .printer import KernelPrinter, OperationCount, count_operations
+from .printer import KernelPrinter, OperationCount, c_double, count_operations
 from .trig import reduce_trig
 
 #: C array name and SymPy symbols of each kernel input.
@@ -65,10 +65,7 @@ def slot_map(groups: InputGroups) -> dict[sp.Symbol, str]:
 def _literal(value: float) -> str:
     """A C double literal (parenthesised when negative, so that ``-p`` and
     ``a - p`` stay well-formed after substitution)."""
-    if not sp.Float(value).is_finite:
-        raise ValueError("a folded constant is not finite")
-    text = repr(float(value))
-    text = text if ("e" in text or "." in text) else text + ".0"
+    text = c_double(value)
     return f"({text})" if text.startswith("-") else text
 
 

@@ -27,6 +27,14 @@ from sympy.printing.c import C99CodePrinter
 PI_LITERAL = "3.14159265358979323846"
 
 
+def c_double(value: float) -> str:
+    """A double literal that round-trips exactly."""
+    text = repr(float(value))
+    if text in ("inf", "-inf", "nan"):
+        raise ValueError("non-finite value cannot be emitted")
+    return text if ("e" in text or "." in text) else text + ".0"
+
+
 class KernelPrinter(C99CodePrinter):
     """C99 printer with a fixed symbol-to-slot mapping."""
 
