@@ -27,7 +27,6 @@ import argparse
 import hashlib
 import json
 import os
-import platform
 import subprocess
 import sys
 from dataclasses import dataclass, field
@@ -358,16 +357,9 @@ def targets(results: list[Result]) -> str:
 
 
 def machine_line() -> str:
-    gcc = subprocess.run(["gcc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
-    cpu = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{cpu}, {os.cpu_count()} cores; {gcc}; -O3, no -march=native"
+    from benchmarks.run_all import cpu, first_line
+
+    return f"{cpu()}, {os.cpu_count()} cores; {first_line(['gcc', '--version'])}; -O3, no -march=native"
 
 
 def main(argv: list[str]) -> int:
