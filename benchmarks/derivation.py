@@ -18,12 +18,12 @@ os.environ["ROBOGEN_CACHE"] = "off"
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from generator.checks import run_checks  # noqa: E402
-from generator.description import load_description  # noqa: E402
-from generator.dynamics.lagrange import derive_lagrange  # noqa: E402
-from generator.dynamics.newton_euler import derive_newton_euler  # noqa: E402
-from generator.kinematics import derive_kinematics  # noqa: E402
-from generator.model import RobotModel  # noqa: E402
+from generator.verify.checks import run_checks  # noqa: E402
+from generator.describe.description import load_description  # noqa: E402
+from generator.derive.dynamics.lagrange import derive_lagrange  # noqa: E402
+from generator.derive.dynamics.newton_euler import derive_newton_euler  # noqa: E402
+from generator.derive.kinematics import derive_kinematics  # noqa: E402
+from generator.derive.model import RobotModel  # noqa: E402
 
 
 def bench(name: str) -> dict[str, float]:

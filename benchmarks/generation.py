@@ -194,12 +194,12 @@ def _callgrind(robot: str, folder: Path, model_object: Path, calls: int) -> dict
 
 def run_worker(path: Path, progress_file: Path, workdir: Path, calls: int, use_callgrind: bool) -> int:
     os.environ["ROBOGEN_CACHE"] = "off"
-    from generator.checks import check_model
-    from generator.description import load_description
-    from generator.dynamics.lagrange import derive_lagrange
-    from generator.dynamics.newton_euler import derive_newton_euler
-    from generator.kinematics import derive_kinematics
-    from generator.model import RobotModel
+    from generator.verify.checks import check_model
+    from generator.describe.description import load_description
+    from generator.derive.dynamics.lagrange import derive_lagrange
+    from generator.derive.dynamics.newton_euler import derive_newton_euler
+    from generator.derive.kinematics import derive_kinematics
+    from generator.derive.model import RobotModel
 
     emit = _Progress(progress_file)
     seconds: dict[str, float] = {}

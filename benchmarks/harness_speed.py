@@ -19,9 +19,9 @@ sys.path.insert(0, str(ROOT))
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from generator.description import load_description  # noqa: E402
-from generator.model import NumericModel, derive_model  # noqa: E402
-from generator.sim import load_scenario, run_scenario  # noqa: E402
+from generator.describe.description import load_description  # noqa: E402
+from generator.derive.model import NumericModel, derive_model  # noqa: E402
+from generator.simulate.sim import load_scenario, run_scenario  # noqa: E402
 
 SCENARIO = ROOT / "scenarios" / "thesis" / "pid_long_free.yaml"
 

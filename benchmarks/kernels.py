@@ -39,13 +39,13 @@ from benchmarks import callgrind  # noqa: E402
 
 import yaml  # noqa: E402
 
-from generator.checks import check_model  # noqa: E402
-from generator.description import load_description  # noqa: E402
+from generator.verify.checks import check_model  # noqa: E402
+from generator.describe.description import load_description  # noqa: E402
 from generator.errors import DescriptionError  # noqa: E402
 from generator.emit.kernels import plan_model  # noqa: E402
 from generator.emit.pipeline import regenerate, specialised_prefix  # noqa: E402
 from generator.emit.render import render_model, write_files  # noqa: E402
-from generator.model import derive_model  # noqa: E402
+from generator.derive.model import derive_model  # noqa: E402
 
 BUILD = ROOT / "build" / "kernels"
 DRIVER = ROOT / "benchmarks" / "driver" / "bench.c"

@@ -26,14 +26,14 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import __version__
-from .description import RobotDescription, load_description
-from .checks import run_checks
+from .describe.description import RobotDescription, load_description
+from .verify.checks import run_checks
 from .errors import GeneratorError, UsageError
-from .gains import controller_gains
-from .ik import closed_form_for, nearest_solution, numeric_ik
-from .kinematics import TASK_ROWS, singular_configurations
-from .model import NumericModel, derive_model
-from .quantities import QUANTITIES, QUANTITY_BY_NAME
+from .control.gains import controller_gains
+from .derive.ik import closed_form_for, nearest_solution, numeric_ik
+from .derive.kinematics import TASK_ROWS, singular_configurations
+from .derive.model import NumericModel, derive_model
+from .derive.quantities import QUANTITIES, QUANTITY_BY_NAME
 
 
 class _Parser(argparse.ArgumentParser):
@@ -293,7 +293,7 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
-    from .sim import load_scenario, run_scenario
+    from .simulate.sim import load_scenario, run_scenario
 
     status = 0
     for index, path in enumerate(args.scenarios, start=1):
@@ -311,7 +311,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
         if not summary["completed"]:
             status = 3
     if args.table:
-        from .report import write_summary_table
+        from .simulate.report import write_summary_table
 
         table = write_summary_table(Path(args.out), args.scenarios)
         print(f"summary table: {table}")

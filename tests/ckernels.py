@@ -1,7 +1,7 @@
 """Compile a robot's generated C into a shared library and call it via ctypes.
 
 :class:`CompiledModel` offers ``evaluate(name, q=..., dq=..., ddq=..., tau=...,
-p=...)`` with the same signature as :class:`generator.model.NumericModel`,
+p=...)`` with the same signature as :class:`generator.derive.model.NumericModel`,
 so every numeric test is one comparison of two objects.
 """
 
@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from generator.quantities import QUANTITY_BY_NAME
+from generator.derive.quantities import QUANTITY_BY_NAME
 
 ROOT = Path(__file__).resolve().parents[1]
 STRICT = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror"]

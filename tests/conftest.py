@@ -20,7 +20,7 @@ import pytest
 import sympy as sp
 import yaml
 
-from generator.description import RobotDescription, load_description
+from generator.describe.description import RobotDescription, load_description
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOTS_DIR = ROOT / "robots"
@@ -83,7 +83,7 @@ class _Lazy(dict):
 
 @pytest.fixture(scope="session")
 def models(robogen_cache: Path, desc: Callable[[str], RobotDescription]) -> dict:
-    """name -> RobotModel (generator.model.derive_model), derived once.
+    """name -> RobotModel (generator.derive.model.derive_model), derived once.
 
     These tests cover the kinematic foundation: when ``derive_model`` can
     skip the (slow) dynamic formulations, it is asked to.
@@ -95,7 +95,7 @@ def derive_kinematic_model(description: RobotDescription):
     """``derive_model`` without the dynamic formulations where it allows that."""
     import inspect
 
-    from generator.model import derive_model
+    from generator.derive.model import derive_model
 
     options = {"dynamics": False} if "dynamics" in inspect.signature(derive_model).parameters else {}
     return derive_model(description, **options)
@@ -104,7 +104,7 @@ def derive_kinematic_model(description: RobotDescription):
 @pytest.fixture(scope="session")
 def numeric(models: dict) -> dict:
     """name -> NumericModel (lambdified reference evaluation), built once."""
-    from generator.model import NumericModel
+    from generator.derive.model import NumericModel
 
     return _Lazy(lambda name: NumericModel(models[name]))
 

@@ -16,9 +16,9 @@ import numpy as np
 import pinocchio as pin
 import sympy as sp
 
-from generator.description import RobotDescription
-from generator.dynamics.chain import joint_frames
-from generator.dynamics.model import drive_terms
+from generator.describe.description import RobotDescription
+from generator.derive.dynamics.chain import joint_frames
+from generator.derive.dynamics.model import drive_terms
 
 
 def _numeric(matrix: sp.Matrix, subs: dict) -> np.ndarray:

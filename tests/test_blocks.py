@@ -28,9 +28,9 @@ import pytest
 import scipy.signal
 import sympy as sp
 
-from generator.description import load_description
-from generator.gains import controller_gains
-from generator.model import NumericModel, derive_model
+from generator.describe.description import load_description
+from generator.control.gains import controller_gains
+from generator.derive.model import NumericModel, derive_model
 
 from .cblocks import GENERATED, CompiledBlocks, arr, dvec, layout_entries, layout_probe_source
 from .ckernels import ROOT, STRICT, compile_library, compilers
@@ -90,7 +90,7 @@ def reference():
 
 @pytest.fixture(scope="module")
 def gains(reference):
-    """``gains(robot, controller)``: generator.gains.controller_gains(model, controller, 50)."""
+    """``gains(robot, controller)``: generator.control.gains.controller_gains(model, controller, 50)."""
     cache = {}
 
     def get(robot: str, controller: str):

@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from generator.casadi_export import EXPORTED, casadi_functions
-from generator.description import load_description
-from generator.model import NumericModel, derive_model
+from generator.export.casadi import EXPORTED, casadi_functions
+from generator.describe.description import load_description
+from generator.derive.model import NumericModel, derive_model
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 NAMES = sorted(p.stem for p in ROBOTS.glob("*.yaml"))

@@ -18,12 +18,12 @@ import pinocchio as pin
 import pytest
 import sympy as sp
 
-from generator.description import load_description
+from generator.describe.description import load_description
 from generator.emit.pipeline import regenerate, render_robot, specialised_prefix
 from generator.errors import DescriptionError
-from generator.model import NumericModel, derive_model, symbolic_quantity
-from generator.numeric import substitute_numbers
-from generator.quantities import QUANTITIES
+from generator.derive.model import NumericModel, derive_model, symbolic_quantity
+from generator.derive.numeric import substitute_numbers
+from generator.derive.quantities import QUANTITIES
 
 from .ckernels import STRICT, CompiledModel, compile_library, compilers
 from .pinocchio_oracle import build_pinocchio_model
@@ -256,7 +256,7 @@ def test_forward_dynamics_rejects_non_finite_input(robots):
 
 
 def test_closed_form_ik_in_c_matches_python(robots):
-    from generator.ik import closed_form_for
+    from generator.derive.ik import closed_form_for
 
     desc, numeric, compiled = robots("enp3dof")
     solver = closed_form_for(desc)

@@ -1,4 +1,4 @@
-"""Loading and validating robot descriptions (generator.description).
+"""Loading and validating robot descriptions (generator.describe.description).
 
 Every validation error must name the file, the dotted key and what is
 wrong; every rejected file must raise DescriptionError (never another
@@ -17,9 +17,9 @@ import sympy as sp
 import yaml
 
 from .conftest import ROBOTS_DIR, SHIPPED, load_robot_dict
-from generator.description import load_description, parse_description
+from generator.describe.description import load_description, parse_description
 from generator.errors import DescriptionError
-from generator.expressions import parse_expression
+from generator.describe.expressions import parse_expression
 
 
 def expect_error(path: Path, key: str, *fragments: str) -> DescriptionError:

@@ -1,6 +1,6 @@
 """Dynamics: thesis formulas, both formulations, named checks, gains.
 
-Exact symbolic comparisons use :func:`generator.simplify.is_trig_zero`
+Exact symbolic comparisons use :func:`generator.derive.simplify.is_trig_zero`
 (remainder modulo sin^2 + cos^2 - 1: a decision procedure, not a heuristic).
 """
 
@@ -12,15 +12,15 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from generator.checks import CheckReport, require_checked, run_checks
-from generator.description import load_description, parse_description
-from generator.dynamics.chain import pseudo_inertia
-from generator.dynamics.lagrange import derive_lagrange
-from generator.dynamics.newton_euler import derive_newton_euler
+from generator.verify.checks import CheckReport, require_checked, run_checks
+from generator.describe.description import load_description, parse_description
+from generator.derive.dynamics.chain import pseudo_inertia
+from generator.derive.dynamics.lagrange import derive_lagrange
+from generator.derive.dynamics.newton_euler import derive_newton_euler
 from generator.errors import DescriptionError, ModelCheckError
-from generator.gains import controller_gains, max_diagonal_inertia
-from generator.model import NumericModel, derive_model
-from generator.simplify import is_trig_zero
+from generator.control.gains import controller_gains, max_diagonal_inertia
+from generator.derive.model import NumericModel, derive_model
+from generator.derive.simplify import is_trig_zero
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 ALL = ("planar2r", "enp3dof", "scara", "puma560")
@@ -104,7 +104,7 @@ def test_thesis_h_equals_literal_triple_sum_I_53(thesis):
     """Our recursive W_k equals the literal double derivative sum of I-53."""
     model, _ = thesis
     desc, kin = model.desc, model.kin
-    from generator.dynamics.lagrange import link_pseudo_inertias
+    from generator.derive.dynamics.lagrange import link_pseudo_inertias
 
     H = link_pseudo_inertias(desc)
     n = desc.dof
@@ -127,7 +127,7 @@ def test_thesis_h_equals_literal_triple_sum_I_53(thesis):
 def test_literal_I_52_mass_matrix(thesis):
     """M_ij by the literal trace formula I-52 with sympy derivatives."""
     model, _ = thesis
-    from generator.dynamics.lagrange import link_pseudo_inertias
+    from generator.derive.dynamics.lagrange import link_pseudo_inertias
 
     H = link_pseudo_inertias(model.desc)
     T = [sp.Matrix(f) for f in model.kin.frames]
@@ -212,7 +212,7 @@ def test_a_wrong_model_fails_the_checks(models):
 
 
 def test_check_report_counts():
-    from generator.checks import CheckResult
+    from generator.verify.checks import CheckResult
 
     report = CheckReport("x", (CheckResult("a", True, "ok"), CheckResult("b", False, "bad")))
     assert not report.passed
@@ -332,7 +332,7 @@ def test_gains_ctc_and_formulas(models):
 def test_trace_form_christoffel_equals_the_definition(models, name):
     """C from the trace form (Lagrange) and by polarisation (Newton-Euler)
     equal the Christoffel symbols of the first kind computed from M."""
-    from generator.dynamics.model import christoffel_matrix
+    from generator.derive.dynamics.model import christoffel_matrix
 
     model = models(name)
     for method in ("lagrange", "newton-euler"):
@@ -343,8 +343,8 @@ def test_trace_form_christoffel_equals_the_definition(models, name):
 
 
 def test_trace_form_christoffel_equals_the_definition_numerically_on_puma(models):
-    from generator.dynamics.model import christoffel_matrix
-    from generator.numeric import lambdify_matrix
+    from generator.derive.dynamics.model import christoffel_matrix
+    from generator.derive.numeric import lambdify_matrix
 
     model = models("puma560")
     dyn = model.dynamics("newton-euler")

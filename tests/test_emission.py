@@ -11,14 +11,14 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from generator.description import load_description
-from generator.dynamics.chain import joint_frames
-from generator.dynamics.crba import crba_mass_matrix
+from generator.describe.description import load_description
+from generator.derive.dynamics.chain import joint_frames
+from generator.derive.dynamics.crba import crba_mass_matrix
 from generator.emit.kernels import dynamics_chain
 from generator.emit.trig import reduce_trig
-from generator.model import NumericModel, derive_model
-from generator.numeric import lambdify_matrix
-from generator.simplify import is_trig_zero
+from generator.derive.model import NumericModel, derive_model
+from generator.derive.numeric import lambdify_matrix
+from generator.derive.simplify import is_trig_zero
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 NAMES = sorted(p.stem for p in ROBOTS.glob("*.yaml"))

@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from generator import fastsym
-from generator.description import load_description
-from generator.dynamics.lagrange import derive_lagrange
-from generator.dynamics.newton_euler import derive_newton_euler
-from generator.fastsym import atoms, cross, matmul, memoised_diff, memoised_node_count, xreplace
-from generator.kinematics import derive_kinematics
-from generator.numeric import lambdify_matrix
+from generator.derive import fastsym
+from generator.describe.description import load_description
+from generator.derive.dynamics.lagrange import derive_lagrange
+from generator.derive.dynamics.newton_euler import derive_newton_euler
+from generator.derive.fastsym import atoms, cross, matmul, memoised_diff, memoised_node_count, xreplace
+from generator.derive.kinematics import derive_kinematics
+from generator.derive.numeric import lambdify_matrix
 
 from .conftest import ROBOTS_DIR
 
@@ -87,9 +87,9 @@ def test_derivations_equal_those_with_sympys_products(monkeypatch, name):
     desc = load_description(ROBOTS_DIR / f"{name}.yaml")
     kin = derive_kinematics(desc)
     fast = (derive_lagrange(desc, kin), derive_newton_euler(desc, kin))
-    import generator.dynamics.lagrange as lagrange_module
-    import generator.dynamics.model as model_module
-    import generator.dynamics.newton_euler as ne_module
+    import generator.derive.dynamics.lagrange as lagrange_module
+    import generator.derive.dynamics.model as model_module
+    import generator.derive.dynamics.newton_euler as ne_module
 
     for module in (lagrange_module, model_module, ne_module):
         monkeypatch.setattr(module, "matmul", lambda a, b: a * b, raising=False)

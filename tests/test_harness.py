@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from generator.description import load_description
+from generator.describe.description import load_description
 from generator.errors import DescriptionError
-from generator.model import NumericModel, derive_model
-from generator.sim import load_scenario, read_log, run_scenario
+from generator.derive.model import NumericModel, derive_model
+from generator.simulate.sim import load_scenario, read_log, run_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = ROOT / "robots" / "enp3dof.yaml"

@@ -1,4 +1,4 @@
-"""Inverse kinematics (generator.ik): the closed forms of the thesis arm
+"""Inverse kinematics (generator.derive.ik): the closed forms of the thesis arm
 (III-7 .. III-11) and of the planar 2R arm, branch selection along a path,
 and the damped-least-squares solver on every shipped robot."""
 
@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from .conftest import ROBOT_NAMES
-from generator.description import load_description
-from generator.ik import (
+from generator.describe.description import load_description
+from generator.derive.ik import (
     IKSolution,
     closed_form_for,
     enp3dof_ik,

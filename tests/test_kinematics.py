@@ -14,9 +14,9 @@ import pytest
 import sympy as sp
 
 from .conftest import ROBOT_NAMES, assert_sym_zero, derive_kinematic_model, trig_poly_remainder
-from generator.kinematics import singular_configurations
-from generator.model import NumericModel, RobotModel
-from generator.numeric import substitute_numbers
+from generator.derive.kinematics import singular_configurations
+from generator.derive.model import NumericModel, RobotModel
+from generator.derive.numeric import substitute_numbers
 
 HALF = sp.Rational(1, 2)
 

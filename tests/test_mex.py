@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from generator.description import load_description
-from generator.model import NumericModel, derive_model
+from generator.describe.description import load_description
+from generator.derive.model import NumericModel, derive_model
 
 ROOT = Path(__file__).resolve().parents[1]
 NAMES = ["enp3dof", "puma560"]

@@ -11,9 +11,9 @@ import pinocchio as pin
 import pytest
 import sympy as sp
 
-from generator.description import load_description
-from generator.dynamics.chain import joint_frames, tool_from_last_joint
-from generator.model import NumericModel, derive_model
+from generator.describe.description import load_description
+from generator.derive.dynamics.chain import joint_frames, tool_from_last_joint
+from generator.derive.model import NumericModel, derive_model
 
 from .pinocchio_oracle import build_pinocchio_model
 

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from generator.description import load_description  # noqa: E402
+from generator.describe.description import load_description  # noqa: E402
 from tests.pinocchio_oracle import build_pinocchio_model  # noqa: E402
 
 from .spatial import Chain, make_joint  # noqa: E402

@@ -11,10 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..checks import CheckedModel
-from ..gains import controller_gains, inertia_bounds
-from ..ik import closed_form_for
-from ..model import NumericModel
+from ..verify.checks import CheckedModel
+from ..control.gains import controller_gains, inertia_bounds
+from ..derive.ik import closed_form_for
+from ..derive.model import NumericModel
 from .kernels import c_double, versions_line
 
 #: closed-loop pole of the model-based default gains (the thesis' omega_j, IV.5.1)

@@ -20,16 +20,16 @@ import jinja2
 import sympy as sp
 
 from .. import __version__
-from ..checks import CheckedModel
-from ..description import RobotDescription
-from ..dynamics.chain import JointFrame, joint_frames
-from ..dynamics.crba import crba_mass_matrix
-from ..dynamics.newton_euler import newton_euler
-from ..ik import closed_form_for
-from ..kinematics import TASK_ROWS
-from ..model import RobotModel, symbolic_quantity
-from ..names import identifier_problem
-from ..quantities import INPUT_DOC, QUANTITY_BY_NAME
+from ..verify.checks import CheckedModel
+from ..describe.description import RobotDescription
+from ..derive.dynamics.chain import JointFrame, joint_frames
+from ..derive.dynamics.crba import crba_mass_matrix
+from ..derive.dynamics.newton_euler import newton_euler
+from ..derive.ik import closed_form_for
+from ..derive.kinematics import TASK_ROWS
+from ..derive.model import RobotModel, symbolic_quantity
+from ..describe.names import identifier_problem
+from ..derive.quantities import INPUT_DOC, QUANTITY_BY_NAME
 from .plan import KernelPlan, plan_kernel, slot_map
 from .printer import KernelPrinter, c_double
 

@@ -11,9 +11,9 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..checks import check_model
-from ..description import load_description
-from ..model import derive_model
+from ..verify.checks import check_model
+from ..describe.description import load_description
+from ..derive.model import derive_model
 from .blocks import plan_blocks
 from .kernels import plan_model
 from .render import (ROOT, RenderedFile, manifest, render_blocks, render_harness_binding, render_model,

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..fastsym import memoised_node_count
+from ..derive.fastsym import memoised_node_count
 from .printer import KernelPrinter, OperationCount, c_double, count_operations
 from .trig import reduce_trig
 

@@ -23,7 +23,7 @@ from collections.abc import Sequence
 
 import sympy as sp
 
-from ..fastsym import atoms, xreplace
+from ..derive.fastsym import atoms, xreplace
 
 Key = tuple[tuple[int, ...], sp.Expr]  # integer coefficients per angle, numeric offset
 

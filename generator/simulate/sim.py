@@ -25,13 +25,13 @@ import numpy as np
 import sympy as sp
 import yaml
 
-from .description import RobotDescription, load_description
-from .errors import DescriptionError, GeneratorError
-from .gains import controller_gains
-from .ik import closed_form_for, nearest_solution, numeric_ik
-from .model import NumericModel, derive_model
+from ..describe.description import RobotDescription, load_description
+from ..errors import DescriptionError, GeneratorError
+from ..control.gains import controller_gains
+from ..derive.ik import closed_form_for, nearest_solution, numeric_ik
+from ..derive.model import NumericModel, derive_model
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SOLVERS = {"ode1": 1, "ode2": 2, "ode4": 4}
 DRIVES = {"torque": 0, "current": 1, "voltage": 2}
 CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "cascade", "none")
@@ -318,7 +318,7 @@ def load_scenario(path: str | Path) -> Scenario:
             raise f.fail("controller.form", "must be 'difference' (IV.11) or 'tustin' (IV.17)")
         lines.append(f"dpid_form {1 if form == 'tustin' else 0}")
     if kind == "ctc_task":
-        from .emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
+        from ..emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
 
         lines.append(f"ctc_task {manipulability_threshold(model)!r} {TASK_LAMBDA_MAX!r} {gains[0].kd!r}")
     if kind == "cascade":
@@ -395,7 +395,7 @@ def _generated_folder(desc: RobotDescription) -> Path:
     manifest = committed / "MANIFEST.json"
     if manifest.is_file() and json.loads(manifest.read_text()).get("source_sha256") == desc.sha256:
         return committed
-    from .emit.pipeline import regenerate
+    from ..emit.pipeline import regenerate
 
     out = ROOT / "build" / "generated"
     regenerate(Path(desc.source), out, samples=10)

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import casadi as ca
 import sympy as sp
 
-from .model import RobotModel, symbolic_quantity
+from ..derive.model import RobotModel, symbolic_quantity
 
 _FUNCTIONS = {
     "sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "sqrt": ca.sqrt, "casadi_sign": ca.sign,
@@ -64,7 +64,7 @@ def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
     Returns:
         name -> Function, inputs named as the C kernels' arguments.
     """
-    from .emit.kernels import dynamics_chain, newton_euler_bias, newton_euler_inverse_dynamics
+    from ..emit.kernels import dynamics_chain, newton_euler_bias, newton_euler_inverse_dynamics
 
     desc = model.desc
     n = desc.dof

@@ -26,8 +26,8 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import minimize
 
-from .fastsym import memoised_diff
-from .model import RobotModel
+from ..derive.fastsym import memoised_diff
+from ..derive.model import RobotModel
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from collections.abc import Mapping
 
 import sympy as sp
 
-from .errors import DescriptionError
+from ..errors import DescriptionError
 
 #: Reserved names that may appear in expressions besides the parameters.
 CONSTANTS: Mapping[str, sp.Expr] = {"pi": sp.pi}

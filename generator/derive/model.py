@@ -2,7 +2,7 @@
 
 :func:`derive_model` is the one entry point that turns a description into
 symbolic models (cached on disk); :class:`NumericModel` evaluates every
-quantity of :mod:`generator.quantities` from them with NumPy.
+quantity of :mod:`generator.derive.quantities` from them with NumPy.
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from .cache import cached
-from .description import RobotDescription
+from ..cache import cached
+from ..describe.description import RobotDescription
 from .dynamics.lagrange import derive_lagrange
 from .dynamics.model import DynamicModel
 from .dynamics.newton_euler import derive_newton_euler

@@ -6,7 +6,7 @@ Each check is a small function returning a :class:`CheckResult`; none uses
 models that pass).
 
 The numeric checks evaluate every seeded state in one vectorised pass of
-the compiled expressions (:mod:`generator.numeric`); where a check compares
+the compiled expressions (:mod:`generator.derive.numeric`); where a check compares
 an expression with a product of model terms (M ddq + h + g, dq^T M dq / 2,
 J^T F), the product is formed from the terms evaluated at each state, which
 is the same function of the state as the symbolic product.
@@ -35,13 +35,13 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from .dynamics.chain import joint_frames
-from .dynamics.model import DynamicModel
-from .dynamics.newton_euler import inverse_dynamics_with_load, newton_euler
-from .errors import ModelCheckError
-from .model import RobotModel
-from .numeric import CompiledMatrix, lambdify_matrix
-from .simplify import is_trig_zero
+from ..derive.dynamics.chain import joint_frames
+from ..derive.dynamics.model import DynamicModel
+from ..derive.dynamics.newton_euler import inverse_dynamics_with_load, newton_euler
+from ..errors import ModelCheckError
+from ..derive.model import RobotModel
+from ..derive.numeric import CompiledMatrix, lambdify_matrix
+from ..derive.simplify import is_trig_zero
 
 RELATIVE_TOLERANCE = 1e-12
 
@@ -321,7 +321,7 @@ def run_checks(
     """Run every named check on a model with both formulations derived.
 
     Args:
-        model: from :func:`generator.model.derive_model` with dynamics.
+        model: from :func:`generator.derive.model.derive_model` with dynamics.
         samples: number of seeded random states for numeric checks.
         seed: RNG seed.
         symbolic: run the exact symbolic comparison; default for up to 4 joints.

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..description import RobotDescription
+from ...describe.description import RobotDescription
 from ..fastsym import matmul
 from ..kinematics import KinematicModel, acceleration_symbol, dh_transform
 from ..simplify import trig_tidy

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .description import DHRow, RobotDescription
+from ..describe.description import DHRow, RobotDescription
 from .simplify import grouped_trigsimp
 
 TASK_ROWS = ("x", "y", "z", "rx", "ry", "rz")

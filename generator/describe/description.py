@@ -22,7 +22,7 @@ import numpy as np
 import sympy as sp
 import yaml
 
-from .errors import DescriptionError
+from ..errors import DescriptionError
 from .expressions import parse_expression
 from .names import identifier_problem, robot_name_problem
 
