@@ -26,7 +26,8 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import __version__
-from .describe.description import RobotDescription, load_description
+from .describe.robot import RobotDescription
+from .describe.loader import load_description
 from .verify.checks import run_checks
 from .errors import GeneratorError, UsageError
 from .control.gains import controller_gains
@@ -293,7 +294,8 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
-    from .simulate.sim import load_scenario, run_scenario
+    from .simulate.runner import run_scenario
+    from .simulate.scenario import load_scenario
 
     status = 0
     for index, path in enumerate(args.scenarios, start=1):
@@ -313,7 +315,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
     if args.table:
         from .simulate.report import write_summary_table
 
-        table = write_summary_table(Path(args.out), args.scenarios)
+        table = write_summary_table(Path(args.out))
         print(f"summary table: {table}")
     return status
 

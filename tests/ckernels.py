@@ -15,9 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from generator.derive.quantities import QUANTITY_BY_NAME
+from generator.emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS
 
 ROOT = Path(__file__).resolve().parents[1]
-STRICT = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror"]
+STRICT = STRICT_FLAGS
 
 _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
 
@@ -30,7 +31,7 @@ def compilers() -> list[str]:
 def compile_library(sources: list[Path], include: list[Path], out: Path, compiler: str = "gcc") -> Path:
     """Build a shared library with the strict flags; raise with the compiler's
     message on failure."""
-    cmd = [compiler, *STRICT, "-O2", "-fPIC", "-shared",
+    cmd = [compiler, *STRICT, *OPTIMISE_FLAGS, "-fPIC", "-shared",
            *[f"-I{d}" for d in include], *map(str, sources), "-o", str(out), "-lm"]
     result = subprocess.run(cmd, capture_output=True, text=True)
     if result.returncode != 0:

@@ -20,7 +20,7 @@ import pytest
 import sympy as sp
 import yaml
 
-from generator.describe.description import RobotDescription, load_description
+from generator.describe import RobotDescription, load_description
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOTS_DIR = ROOT / "robots"

@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 import sympy as sp
 
-from generator.describe.description import RobotDescription
+from generator.describe import RobotDescription
 from generator.derive.dynamics.chain import joint_frames
 from generator.derive.dynamics.model import drive_terms
 

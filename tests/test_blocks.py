@@ -28,7 +28,7 @@ import pytest
 import scipy.signal
 import sympy as sp
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.control.gains import controller_gains
 from generator.derive.model import NumericModel, derive_model
 

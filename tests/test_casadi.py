@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from generator.export.casadi import EXPORTED, casadi_functions
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.derive.model import NumericModel, derive_model
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"

@@ -7,7 +7,7 @@ import importlib.util
 import pytest
 import sympy as sp
 
-from generator.describe.description import parse_description
+from generator.describe import parse_description
 
 from .conftest import ROOT
 

@@ -18,7 +18,7 @@ import pinocchio as pin
 import pytest
 import sympy as sp
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.emit.pipeline import regenerate, render_robot, specialised_prefix
 from generator.errors import DescriptionError
 from generator.derive.model import NumericModel, derive_model, symbolic_quantity

@@ -17,7 +17,7 @@ import sympy as sp
 import yaml
 
 from .conftest import ROBOTS_DIR, SHIPPED, load_robot_dict
-from generator.describe.description import load_description, parse_description
+from generator.describe import load_description, parse_description
 from generator.errors import DescriptionError
 from generator.describe.expressions import parse_expression
 

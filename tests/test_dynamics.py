@@ -13,7 +13,7 @@ import pytest
 import sympy as sp
 
 from generator.verify.checks import CheckReport, require_checked, run_checks
-from generator.describe.description import load_description, parse_description
+from generator.describe import load_description, parse_description
 from generator.derive.dynamics.chain import pseudo_inertia
 from generator.derive.dynamics.lagrange import derive_lagrange
 from generator.derive.dynamics.newton_euler import derive_newton_euler

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.derive.dynamics.chain import joint_frames
 from generator.derive.dynamics.crba import crba_mass_matrix
 from generator.emit.kernels import dynamics_chain

@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from generator.derive import fastsym
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.derive.dynamics.lagrange import derive_lagrange
 from generator.derive.dynamics.newton_euler import derive_newton_euler
 from generator.derive.fastsym import atoms, cross, matmul, memoised_diff, memoised_node_count, xreplace

@@ -13,10 +13,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.errors import DescriptionError
 from generator.derive.model import NumericModel, derive_model
-from generator.simulate.sim import load_scenario, read_log, run_scenario
+from generator.simulate.config import harness_config
+from generator.simulate.runner import read_log, run_scenario
+from generator.simulate.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = ROOT / "robots" / "enp3dof.yaml"
@@ -115,7 +117,7 @@ duration: 4.0
     numeric = NumericModel(derive_model(desc))
     q = np.array([log[f"q{i}"][-1] for i in (1, 2, 3)])
     qd = np.array([log[f"qd{i}"][-1] for i in (1, 2, 3)])
-    kp = np.array(scenario.notes["gains"]["kp"])
+    kp = np.array(scenario.controller.kp)
     gravity = numeric.evaluate("gravity", q=q).ravel()
     np.testing.assert_allclose(kp * (qd - q), gravity, rtol=1e-6, atol=1e-9)
     assert np.max(np.abs(qd - q)) > 1e-3  # the offset is real, not zero
@@ -141,16 +143,19 @@ def test_payload_changes_the_plant_not_the_controller(tmp_path):
     plain = load_scenario(THESIS / "pid_long_imposed.yaml")
     loaded = load_scenario(THESIS / "pid_payload.yaml")
     assert base
-    events = [line for line in loaded.lines if line.startswith("param_event")]
+    events = loaded.parameter_events
     assert len(events) == 3  # m3, lg3, I3 of the last link
+    assert len([line for line in harness_config(loaded) if line.startswith("param_event")]) == 3
     desc = load_description(ROBOT)
+    names = [q.name for q in desc.parameters]
+    assert [names[e.index] for e in events] == ["m3", "lg3", "I3"]
     p = desc.parameter_defaults
     mass = p["m3"] + 0.4
-    assert float(events[0].split()[3]) == pytest.approx(mass)
+    assert events[0].value == pytest.approx(mass)
     lg3 = (p["m3"] * p["lg3"] + 0.4 * p["l3"]) / mass
-    assert float(events[1].split()[3]) == pytest.approx(lg3)
+    assert events[1].value == pytest.approx(lg3)
     i3 = p["I3"] + p["m3"] * (p["lg3"] - lg3) ** 2 + 0.4 * (p["l3"] - lg3) ** 2
-    assert float(events[2].split()[3]) == pytest.approx(i3)
+    assert events[2].value == pytest.approx(i3)
     after = []
     for scenario in (plain, loaded):
         log = read_log(run_scenario(scenario, tmp_path / scenario.name, plots=False).log)

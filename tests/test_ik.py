@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from .conftest import ROBOT_NAMES
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.derive.ik import (
     IKSolution,
     closed_form_for,

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.derive.model import NumericModel, derive_model
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -11,7 +11,7 @@ import pinocchio as pin
 import pytest
 import sympy as sp
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.derive.dynamics.chain import joint_frames, tool_from_last_joint
 from generator.derive.model import NumericModel, derive_model
 

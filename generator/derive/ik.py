@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from ..describe.description import RobotDescription
+from ..describe.robot import RobotDescription
 
 TWO_PI = 2.0 * math.pi
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..describe.description import DHRow, RobotDescription
+from ..describe.robot import DHRow, RobotDescription
 from .simplify import grouped_trigsimp
 
 TASK_ROWS = ("x", "y", "z", "rx", "ry", "rz")

@@ -15,7 +15,7 @@ import numpy as np
 import sympy as sp
 
 from ..cache import cached
-from ..describe.description import RobotDescription
+from ..describe.robot import RobotDescription
 from .dynamics.lagrange import derive_lagrange
 from .dynamics.model import DynamicModel
 from .dynamics.newton_euler import derive_newton_euler

@@ -21,7 +21,7 @@ import sympy as sp
 
 from .. import __version__
 from ..verify.checks import CheckedModel
-from ..describe.description import RobotDescription
+from ..describe.robot import RobotDescription
 from ..derive.dynamics.chain import JointFrame, joint_frames
 from ..derive.dynamics.crba import crba_mass_matrix
 from ..derive.dynamics.newton_euler import newton_euler

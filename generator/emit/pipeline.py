@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..verify.checks import check_model
-from ..describe.description import load_description
+from ..describe.loader import load_description
 from ..derive.model import derive_model
 from .blocks import plan_blocks
 from .kernels import plan_model

@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 if TYPE_CHECKING:
-    from .sim import Scenario
+    from .scenario import Scenario
 
 
 def _joint_grid(n: int, title: str):

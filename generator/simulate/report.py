@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
 from pathlib import Path
 
 
-def write_summary_table(out: Path, scenario_paths: Sequence[str]) -> Path:
+def write_summary_table(out: Path) -> Path:
     """Collect OUT/<scenario>/summary.json into OUT/summary.md."""
     rows = ["| scenario | figure | controller | completed | max abs error (rad) per joint | "
             "RMS error (rad) per joint | peak torque (N m) | saturated | steps/s | figures |",

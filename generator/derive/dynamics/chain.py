@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...describe.description import RobotDescription
+from ...describe.robot import RobotDescription
 from ..kinematics import rot_x, rot_z, trans
 
 

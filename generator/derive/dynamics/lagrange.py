@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...describe.description import RobotDescription
+from ...describe.robot import RobotDescription
 from ..fastsym import matmul
 from ..kinematics import KinematicModel, acceleration_symbol, dh_transform
 from ..simplify import trig_tidy

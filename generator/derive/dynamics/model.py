@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...describe.description import RobotDescription
+from ...describe.robot import RobotDescription
 from ..fastsym import matmul
 
 

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...describe.description import RobotDescription
+from ...describe.robot import RobotDescription
 from ..fastsym import cross, is_zero_vector, matmul
 from ..kinematics import KinematicModel, acceleration_symbol
 from ..simplify import trig_tidy

@@ -1,12 +1,7 @@
-"""Robot descriptions: load a YAML file into a frozen, validated record.
+"""Load a robot file into a validated :class:`~generator.describe.robot.RobotDescription`.
 
-The schema is documented in ``robots/README.md``. Units are SI and radians.
-Every problem is reported as a :class:`DescriptionError` naming the file,
-the dotted key and what is wrong.
-
-Symbolic fields (DH entries, centres of mass, inertias, drive data) are
-SymPy expressions over the robot's named parameters; the joint variable of
-joint ``i`` is the symbol ``q<i>`` (1-based, as in DH tables).
+Every problem is a :class:`~generator.errors.DescriptionError` naming the
+file, the dotted key and what is wrong (see :mod:`generator.describe.reader`).
 """
 
 from __future__ import annotations
@@ -14,188 +9,18 @@ from __future__ import annotations
 import hashlib
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import sympy as sp
-import yaml
 
 from ..errors import DescriptionError
 from .expressions import parse_expression
 from .names import identifier_problem, robot_name_problem
-
-Convention = Literal["modified", "standard"]
-JointType = Literal["revolute", "prismatic"]
-
-#: Symbol marking the joint variable in a DH row of the robot file.
-JOINT_MARKER = "q"
-
-
-def joint_symbol(index: int) -> sp.Symbol:
-    """Joint variable of joint ``index`` (1-based): ``q1``, ``q2``, ..."""
-    return sp.Symbol(f"q{index}", real=True)
-
-
-def parameter_symbol(name: str) -> sp.Symbol:
-    """The SymPy symbol of a named robot parameter."""
-    return sp.Symbol(name, real=True)
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """A named robot parameter: one slot of the runtime vector ``p[]``."""
-
-    name: str
-    default: float
-    unit: str = ""
-    doc: str = ""
-
-    @property
-    def symbol(self) -> sp.Symbol:
-        return parameter_symbol(self.name)
-
-
-@dataclass(frozen=True)
-class DHRow:
-    """One Denavit-Hartenberg row. In the modified (Craig) convention ``a`` and
-    ``alpha`` are a_{i-1}, alpha_{i-1}; in the standard (Paul) one a_i, alpha_i."""
-
-    a: sp.Expr
-    alpha: sp.Expr
-    d: sp.Expr
-    theta: sp.Expr
-
-
-@dataclass(frozen=True)
-class Limits:
-    """Joint limits (rad or m, rad/s or m/s, N m or N). None: not given."""
-
-    lower: float
-    upper: float
-    velocity: float | None = None
-    effort: float | None = None
-
-
-@dataclass(frozen=True)
-class Inertial:
-    """Mass, centre of mass in the link frame, inertia about the COM in the
-    link frame's orientation, as (xx, yy, zz, xy, xz, yz)."""
-
-    mass: sp.Expr
-    com: tuple[sp.Expr, sp.Expr, sp.Expr]
-    inertia: tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr, sp.Expr, sp.Expr]
-
-    def inertia_matrix(self) -> sp.Matrix:
-        """The symmetric 3x3 inertia tensor about the COM."""
-        xx, yy, zz, xy, xz, yz = self.inertia
-        return sp.Matrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
-
-
-@dataclass(frozen=True)
-class Friction:
-    """Joint-side friction: tau_f = viscous*dq + coulomb*sign(dq), with separate
-    Coulomb levels for positive and negative velocity (both >= 0)."""
-
-    viscous: sp.Expr = sp.Integer(0)
-    coulomb_positive: sp.Expr = sp.Integer(0)
-    coulomb_negative: sp.Expr = sp.Integer(0)
-
-
-@dataclass(frozen=True)
-class Drive:
-    """A DC motor and gearbox on a joint (thesis I-72..I-75, III-29..III-39).
-
-    Gear ratio Gr = motor angle / joint angle (> 0). Rotor inertia and
-    damping are on the motor side; they reflect to the joint as Gr^2 * value.
-    The electrical data (Kt, Kb, R, L) are optional: a drive without them can
-    only be used as an ideal torque source with reflected inertia.
-    """
-
-    rotor_inertia: sp.Expr
-    gear_ratio: sp.Expr
-    rotor_damping: sp.Expr = sp.Integer(0)
-    torque_constant: sp.Expr | None = None
-    back_emf_constant: sp.Expr | None = None
-    resistance: sp.Expr | None = None
-    inductance: sp.Expr | None = None
-    current_limit: float | None = None
-    voltage_limit: float | None = None
-
-    @property
-    def has_electrical(self) -> bool:
-        return self.torque_constant is not None and self.resistance is not None
-
-
-@dataclass(frozen=True)
-class Joint:
-    """A joint and the link it moves."""
-
-    name: str
-    type: JointType
-    dh: DHRow
-    limits: Limits
-    inertial: Inertial
-    friction: Friction
-    drive: Drive | None
-
-
-@dataclass(frozen=True)
-class RobotDescription:
-    """A validated robot: kinematics, inertial data, drives and parameters."""
-
-    name: str
-    title: str
-    convention: Convention
-    parameters: tuple[Parameter, ...]
-    joints: tuple[Joint, ...]
-    gravity: tuple[sp.Expr, sp.Expr, sp.Expr]
-    base: sp.ImmutableMatrix
-    tool: sp.ImmutableMatrix
-    source: str
-    sha256: str
-    notes: str = ""
-    references: tuple[str, ...] = field(default=())
-    task_space: tuple[str, ...] = field(default=())
-
-    @property
-    def dof(self) -> int:
-        return len(self.joints)
-
-    @property
-    def parameter_symbols(self) -> tuple[sp.Symbol, ...]:
-        return tuple(p.symbol for p in self.parameters)
-
-    @property
-    def parameter_defaults(self) -> dict[str, float]:
-        return {p.name: p.default for p in self.parameters}
-
-    @property
-    def joint_symbols(self) -> tuple[sp.Symbol, ...]:
-        return tuple(joint_symbol(i + 1) for i in range(self.dof))
-
-    def default_substitutions(self) -> dict[sp.Symbol, sp.Expr]:
-        """Parameter symbol -> exact default value, for numeric evaluation."""
-        return {p.symbol: sp.nsimplify(p.default, rational=True) for p in self.parameters}
-
-    def parameter_vector(self, overrides: Mapping[str, float] | None = None) -> np.ndarray:
-        """The parameter vector p in declaration order, defaults unless overridden.
-
-        Raises:
-            KeyError: an override names no parameter of this robot.
-        """
-        values = dict(self.parameter_defaults)
-        for key, value in (overrides or {}).items():
-            if key not in values:
-                raise KeyError(key)
-            values[key] = float(value)
-        return np.array([values[p.name] for p in self.parameters], dtype=float)
-
-
-# --------------------------------------------------------------------------
-# loading
-
+from .reader import Reader, kind_of, parse_yaml, read_bytes
+from .robot import (JOINT_MARKER, DHRow, Drive, Friction, Inertial, Joint, Limits, Parameter,
+                    RobotDescription, joint_symbol)
 _TOP_KEYS = {
     "name": True,
     "dh_convention": True,
@@ -227,88 +52,6 @@ _DRIVE_KEYS = {
 _SI_UNITS = {"length": "m", "angle": "rad", "mass": "kg", "time": "s"}
 
 
-class _DuplicateKey(Exception):
-    def __init__(self, key: str, line: int) -> None:
-        super().__init__(key)
-        self.key, self.line = key, line
-
-
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate mapping keys (YAML says they are an
-    error; PyYAML silently keeps the last one)."""
-
-    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
-        seen: set[Any] = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            if isinstance(key, (str, int, float)) and key in seen:
-                raise _DuplicateKey(str(key), key_node.start_mark.line + 1)
-            seen.add(key)
-        return super().construct_mapping(node, deep=deep)
-
-
-class _Reader:
-    """Helpers bound to one file, so that every error names it."""
-
-    def __init__(self, source: str) -> None:
-        self.source = source
-
-    def fail(self, key: str, message: str) -> DescriptionError:
-        return DescriptionError(self.source, key, message)
-
-    def mapping(self, value: Any, key: str) -> dict[str, Any]:
-        if not isinstance(value, dict):
-            raise self.fail(key, f"expected a mapping, got {_kind(value)}")
-        for k in value:
-            if not isinstance(k, str):
-                raise self.fail(key, f"keys must be names, got {k!r}")
-        return value
-
-    def sequence(self, value: Any, key: str, length: int | None = None) -> list[Any]:
-        if not isinstance(value, list):
-            raise self.fail(key, f"expected a list, got {_kind(value)}")
-        if length is not None and len(value) != length:
-            raise self.fail(key, f"expected a list of {length} entries, got {len(value)}")
-        return value
-
-    def keys(self, value: dict[str, Any], key: str, allowed: set[str], required: set[str]) -> None:
-        for k in value:
-            if k not in allowed:
-                raise self.fail(
-                    _join(key, k), f"unknown key (allowed: {', '.join(sorted(allowed))})"
-                )
-        for k in sorted(required):
-            if k not in value:
-                raise self.fail(_join(key, k), "missing required key")
-
-    def text(self, value: Any, key: str) -> str:
-        if not isinstance(value, str):
-            raise self.fail(key, f"expected text, got {_kind(value)}")
-        return value
-
-    def number(self, value: Any, key: str) -> float:
-        """A plain finite number (constants such as pi allowed)."""
-        expr = parse_expression(value, {}, source=self.source, key=key)
-        number = float(expr)
-        if not math.isfinite(number):
-            raise self.fail(key, "number must be finite")
-        return number
-
-
-def _kind(value: Any) -> str:
-    if value is None:
-        return "nothing (null)"
-    return {dict: "a mapping", list: "a list", str: "text", bool: "a boolean"}.get(
-        type(value), type(value).__name__
-    )
-
-
-def _join(key: str, sub: str | int) -> str:
-    if isinstance(sub, int):
-        return f"{key}[{sub}]"
-    return f"{key}.{sub}" if key else sub
-
-
 def load_description(path: str | Path) -> RobotDescription:
     """Read, validate and freeze a robot description.
 
@@ -319,29 +62,17 @@ def load_description(path: str | Path) -> RobotDescription:
         The validated :class:`RobotDescription`.
 
     Raises:
-        DescriptionError: the file is missing, not YAML, or not a valid robot.
+        DescriptionError: the file is missing, too large, not YAML, or not a valid robot.
     """
-    source = str(path)
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as exc:
-        raise DescriptionError(source, "", f"cannot read file: {exc.strerror}") from None
-    return parse_description(raw, source=source)
+    return parse_description(read_bytes(path), source=str(path))
 
 
 def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     """Validate a robot description given as YAML text (see :func:`load_description`)."""
     data_bytes = raw.encode() if isinstance(raw, str) else raw
     sha = hashlib.sha256(data_bytes).hexdigest()
-    try:
-        data = yaml.load(data_bytes, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
-    except _DuplicateKey as exc:
-        raise DescriptionError(source, exc.key, f"duplicate key (line {exc.line})") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise DescriptionError(source, "", f"not valid YAML{where}") from None
-    rd = _Reader(source)
+    data = parse_yaml(data_bytes, source)
+    rd = Reader(source)
     top = rd.mapping(data, "")
     rd.keys(top, "", set(_TOP_KEYS), {k for k, req in _TOP_KEYS.items() if req})
 
@@ -442,7 +173,7 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     )
 
 
-def _read_parameters(rd: _Reader, raw: Any) -> tuple[Parameter, ...]:
+def _read_parameters(rd: Reader, raw: Any) -> tuple[Parameter, ...]:
     table = rd.mapping(raw, "parameters")
     result = []
     folded: dict[str, str] = {}
@@ -472,7 +203,7 @@ def _read_parameters(rd: _Reader, raw: Any) -> tuple[Parameter, ...]:
             except DescriptionError:
                 raise rd.fail(key, f"a parameter default must be a number, got text {value!r}") from None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise rd.fail(key, f"a parameter default must be a number, got {_kind(value)}")
+            raise rd.fail(key, f"a parameter default must be a number, got {kind_of(value)}")
         if not math.isfinite(float(value)):
             raise rd.fail(key, f"a parameter default must be finite, got {value!r}")
         result.append(Parameter(name=name, default=float(value), unit=unit, doc=doc))
@@ -484,7 +215,7 @@ def _rotation_rpy(roll: sp.Expr, pitch: sp.Expr, yaw: sp.Expr) -> sp.Matrix:
     return sp.rot_axis3(yaw).T * sp.rot_axis2(pitch).T * sp.rot_axis1(roll).T
 
 
-def _read_frame(rd: _Reader, raw: Any, key: str, expr: Any) -> sp.ImmutableMatrix:
+def _read_frame(rd: Reader, raw: Any, key: str, expr: Any) -> sp.ImmutableMatrix:
     if raw is None:
         return sp.ImmutableMatrix(sp.eye(4))
     table = rd.mapping(raw, key)
@@ -498,7 +229,7 @@ def _read_frame(rd: _Reader, raw: Any, key: str, expr: Any) -> sp.ImmutableMatri
 
 
 def _read_joint(
-    rd: _Reader,
+    rd: Reader,
     raw: Any,
     index: int,
     symbols: Mapping[str, sp.Symbol],
@@ -526,7 +257,7 @@ def _read_joint(
 
 
 def _read_dh(
-    rd: _Reader, raw: Any, key: str, index: int, jtype: str, symbols: Mapping[str, sp.Symbol]
+    rd: Reader, raw: Any, key: str, index: int, jtype: str, symbols: Mapping[str, sp.Symbol]
 ) -> DHRow:
     table = rd.mapping(raw, key)
     rd.keys(table, key, set(_DH_KEYS), set(_DH_KEYS))
@@ -554,7 +285,7 @@ def _read_dh(
     return DHRow(**values)
 
 
-def _read_limits(rd: _Reader, raw: Any, key: str, jtype: str) -> Limits:
+def _read_limits(rd: Reader, raw: Any, key: str, jtype: str) -> Limits:
     if raw is None:
         if jtype == "prismatic":
             raise rd.fail(key, "a prismatic joint needs position limits")
@@ -578,7 +309,7 @@ def _read_limits(rd: _Reader, raw: Any, key: str, jtype: str) -> Limits:
     return Limits(lower=lower, upper=upper, velocity=velocity, effort=effort)
 
 
-def _default_value(rd: _Reader, value: sp.Expr, key: str, defaults: Mapping[sp.Symbol, float]) -> float:
+def _default_value(rd: Reader, value: sp.Expr, key: str, defaults: Mapping[sp.Symbol, float]) -> float:
     evaluated = value.subs(defaults) if value.free_symbols else value
     try:
         number = float(evaluated)
@@ -590,7 +321,7 @@ def _default_value(rd: _Reader, value: sp.Expr, key: str, defaults: Mapping[sp.S
 
 
 def _read_inertial(
-    rd: _Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+    rd: Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
 ) -> Inertial:
     zero = sp.Integer(0)
     if raw is None:
@@ -611,7 +342,7 @@ def _read_inertial(
     return Inertial(mass=mass, com=com, inertia=inertia)  # type: ignore[arg-type]
 
 
-def _check_inertia(rd: _Reader, key: str, values: Sequence[float]) -> None:
+def _check_inertia(rd: Reader, key: str, values: Sequence[float]) -> None:
     """Physical consistency of an inertia tensor about the COM: positive
     semi-definite and its principal moments obey the triangle inequality."""
     xx, yy, zz, xy, xz, yz = values
@@ -636,7 +367,7 @@ def _check_inertia(rd: _Reader, key: str, values: Sequence[float]) -> None:
 
 
 def _read_friction(
-    rd: _Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+    rd: Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
 ) -> Friction:
     if raw is None:
         return Friction()
@@ -662,7 +393,7 @@ def _read_friction(
 
 
 def _read_drive(
-    rd: _Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+    rd: Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
 ) -> Drive | None:
     if raw is None:
         return None

@@ -1,0 +1,21 @@
+"""The C compiler and flags that every build of generated C uses.
+
+The generated code is a product: it must compile cleanly under these flags
+with gcc and clang. The harness build, the tests and the MEX build take the
+flags from here, so there is one definition.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+
+#: Strict ISO C99: generated code compiles without a single warning.
+STRICT_FLAGS = ("-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror")
+#: Optimisation of the harness and test builds.
+OPTIMISE_FLAGS = ("-O2",)
+
+
+def c_compiler() -> str | None:
+    """The C compiler to use: ``$CC``, else gcc, else cc; None when there is none."""
+    return os.environ.get("CC") or shutil.which("gcc") or shutil.which("cc")

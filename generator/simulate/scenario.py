@@ -1,0 +1,513 @@
+"""Scenarios: a YAML file of one simulation, validated into typed records.
+
+A scenario file (``scenarios/thesis/*.yaml``) names the robot, the
+trajectory, the controller, the drive, the solver and the perturbations of
+one simulation of the thesis' Chapter IV. :func:`load_scenario` validates it
+with the shared reader (every error names the file and the key), resolves
+the model-based gains and the initial configuration, and returns a
+:class:`Scenario` made of one record per section. Turning it into the
+harness' configuration is :func:`generator.simulate.config.harness_config`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from ..control.gains import controller_gains
+from ..derive.ik import closed_form_for, nearest_solution, numeric_ik
+from ..derive.model import NumericModel, RobotModel, derive_model
+from ..describe.loader import load_description
+from ..describe.reader import Reader, join_key, parse_yaml, read_bytes
+from ..describe.robot import RobotDescription
+from ..errors import GeneratorError
+
+SOLVERS = ("ode1", "ode2", "ode4")
+DRIVES = ("torque", "current", "voltage")
+CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "cascade", "none")
+TRAJECTORIES = ("free", "line", "circle", "via")
+DERIVATIVE_FORMS = ("difference", "tustin")
+#: Most via points of one trajectory (the size of the block's tables).
+MAX_VIA_POINTS = 16
+
+_TOP_KEYS = {"name", "title", "figure", "robot", "trajectory", "controller", "drive", "encoder", "solver",
+             "duration", "perturbations", "log_every", "notes", "plant_parameters", "initial"}
+_TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
+_TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
+                    "sweep", "times", "points"}
+_CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time",
+                    "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time"}
+_PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
+
+Vector = tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class Solver:
+    """Fixed-step integration of the plant."""
+
+    method: str  #: ode1, ode2 or ode4
+    step: float  #: s
+    log_every: int  #: log one row every this many steps
+
+
+@dataclass(frozen=True)
+class Circle:
+    """A circular task path: centre (m), axis (unit after normalising), swept angle (rad)."""
+
+    center: Vector
+    axis: Vector
+    sweep: float
+
+
+@dataclass(frozen=True)
+class ViaPoints:
+    """Joint-space via points reached at increasing times (s)."""
+
+    times: Vector
+    points: tuple[Vector, ...]
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """The reference: task-space start and goal, timing, and the IK branch."""
+
+    kind: str
+    start: Vector  #: m, tool position
+    goal: Vector  #: m
+    duration: float  #: s
+    delta: float  #: s, blend time (I.4.1)
+    branch: int  #: closed-form IK branch, -1: nearest
+    sample_time: float  #: s
+    q_start: Vector  #: rad, joint configuration of the start
+    circle: Circle | None = None
+    via: ViaPoints | None = None
+
+
+@dataclass(frozen=True)
+class InitialState:
+    q: Vector
+    dq: Vector
+
+
+@dataclass(frozen=True)
+class TaskSettings:
+    """Task-space computed torque: damping near singularities, null-space damping."""
+
+    manipulability_threshold: float
+    lambda_max: float
+    kd_null: float
+
+
+@dataclass(frozen=True)
+class CascadeSettings:
+    """The inner current loop of the cascade."""
+
+    gain: float
+    kp_i: float
+    ki_i: float
+    inner_sample_time: float  #: s
+
+
+@dataclass(frozen=True)
+class Controller:
+    kind: str
+    kp: Vector
+    ki: Vector
+    kd: Vector
+    u_max: Vector  #: N m per joint; 0: no saturation
+    predictive: bool
+    filter_a: float
+    sample_time: float  #: s
+    derivative_form: str | None = None  #: dpid and cascade: difference (IV.11) or tustin (IV.17)
+    task: TaskSettings | None = None
+    cascade: CascadeSettings | None = None
+
+
+@dataclass(frozen=True)
+class Pwm:
+    frequency: float  #: Hz; 0: ideal averaging
+    voltage: float  #: V, supply
+
+
+@dataclass(frozen=True)
+class Drive:
+    mode: str  #: torque, current or voltage
+    current_limit: float | None = None  #: A, overrides the robot file's
+    pwm: Pwm | None = None
+
+
+@dataclass(frozen=True)
+class Encoder:
+    counts: float  #: per motor turn
+    gear: float  #: motor turns per joint turn
+
+
+@dataclass(frozen=True)
+class JointEvent:
+    """A joint-torque (N m) or motor-voltage (V) perturbation on [start, end)."""
+
+    kind: str  #: torque or voltage
+    start: float
+    end: float
+    joint: int  #: 0-based; -1: every joint
+    value: float
+
+
+@dataclass(frozen=True)
+class ParameterEvent:
+    """A plant parameter changes at ``time`` (a payload is picked up)."""
+
+    time: float
+    index: int
+    value: float
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario: numbers resolved, gains computed, one record per section."""
+
+    name: str
+    source: str
+    title: str
+    figure: str
+    robot: RobotDescription
+    duration: float
+    solver: Solver
+    trajectory: Trajectory
+    initial: InitialState
+    plant_parameters: Vector
+    controller_parameters: Vector
+    controller: Controller
+    drive: Drive
+    encoder: Encoder | None
+    joint_events: tuple[JointEvent, ...]
+    parameter_events: tuple[ParameterEvent, ...]
+
+    @property
+    def step(self) -> float:
+        return self.solver.step
+
+    @property
+    def gains(self) -> dict[str, list[float]] | None:
+        c = self.controller
+        if c.kind == "none":
+            return None
+        return {"kp": list(c.kp), "ki": list(c.ki), "kd": list(c.kd)}
+
+
+# ------------------------------------------------------------------ loading
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario; resolve gains and initial state.
+
+    Raises:
+        DescriptionError: invalid scenario (file, key and problem named).
+    """
+    source = str(path)
+    r = Reader(source)
+    top = r.mapping(parse_yaml(read_bytes(path), source), "", _TOP_KEYS, _TOP_REQUIRED)
+    name = top["name"]
+    if not isinstance(name, str) or not name.replace("_", "").isalnum() or not name.isascii():
+        raise r.fail("name", "a scenario name is letters, digits and '_'")
+    robot_text = r.text(top["robot"], "robot")
+    desc = load_description((Path(path).parent / robot_text).resolve())
+    model = derive_model(desc)
+    numeric = NumericModel(model)
+    duration = r.number(top["duration"], "duration", positive=True)
+    solver = _read_solver(r, top)
+    drive_raw = r.optional_mapping(top, "drive", "drive", {"mode", "pwm", "current_limit"})
+    drive_mode = r.choice(drive_raw.get("mode", "torque"), "drive.mode", DRIVES)
+    trajectory = _read_trajectory(r, r.mapping(top["trajectory"], "trajectory", _TRAJECTORY_KEYS, {"kind"}),
+                                  desc, numeric)
+    initial = _read_initial(r, top, trajectory)
+    nominal = desc.parameter_vector()
+    plant = _read_plant_parameters(r, top, desc, nominal)
+    controller = _read_controller(r, r.mapping(top["controller"], "controller", _CONTROLLER_KEYS, {"kind"}),
+                                  model, drive_mode)
+    drive = _read_drive(r, drive_raw, drive_mode)
+    encoder = None
+    if "encoder" in top:
+        enc = r.mapping(top["encoder"], "encoder", {"counts", "gear"}, {"counts", "gear"})
+        encoder = Encoder(r.number(enc["counts"], "encoder.counts", positive=True),
+                          r.number(enc["gear"], "encoder.gear", positive=True))
+    joint_events, parameter_events = _read_perturbations(r, top, desc, drive_mode, plant)
+    return Scenario(
+        name=name, source=source, title=str(top.get("title", name)), figure=str(top.get("figure", "")),
+        robot=desc, duration=duration, solver=solver, trajectory=trajectory, initial=initial,
+        plant_parameters=tuple(float(v) for v in plant), controller_parameters=tuple(float(v) for v in nominal),
+        controller=controller, drive=drive, encoder=encoder, joint_events=joint_events,
+        parameter_events=parameter_events)
+
+
+def _read_solver(r: Reader, top: dict[str, Any]) -> Solver:
+    raw = r.optional_mapping(top, "solver", "solver", {"method", "step"})
+    return Solver(method=r.choice(raw.get("method", "ode1"), "solver.method", SOLVERS),
+                  step=r.number(raw.get("step", 1e-4), "solver.step", positive=True),
+                  log_every=r.integer(top.get("log_every", 10), "log_every", 1, 10**9))
+
+
+def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
+                     numeric: NumericModel) -> Trajectory:
+    kind = r.choice(traj["kind"], "trajectory.kind", TRAJECTORIES)
+    n = desc.dof
+    via = circle = None
+    if kind == "via":
+        via = _read_via(r, traj, n)
+        first = tuple(float(v) for v in numeric.evaluate("position", q=np.array(via.points[0])).ravel())
+        span = via.times[-1] or 1.0
+        start, goal, duration, delta = first, first, span, span / 4
+    else:
+        for required in ("start", "duration", "delta"):
+            if required not in traj:
+                raise r.fail(f"trajectory.{required}", "missing required key")
+        start = r.vector(traj["start"], "trajectory.start", 3)
+        if kind == "circle":
+            for required in ("center", "axis", "sweep"):
+                if required not in traj:
+                    raise r.fail(f"trajectory.{required}", "missing required key for a circle")
+            circle = Circle(center=r.vector(traj["center"], "trajectory.center", 3),
+                            axis=r.vector(traj["axis"], "trajectory.axis", 3),
+                            sweep=r.number(traj["sweep"], "trajectory.sweep"))
+            goal = start
+        elif "goal" not in traj:
+            raise r.fail("trajectory.goal", "missing required key")
+        else:
+            goal = r.vector(traj["goal"], "trajectory.goal", 3)
+        duration = r.number(traj["duration"], "trajectory.duration", positive=True)
+        delta = r.number(traj["delta"], "trajectory.delta", positive=True)
+    if 4 * delta > duration:
+        raise r.fail("trajectory.delta", f"4 delta = {4 * delta:g} s exceeds the duration {duration:g} s (I.4.1)")
+    branch = int(r.number(traj.get("branch", -1), "trajectory.branch"))
+    sample_time = r.number(traj.get("sample_time", 1e-3), "trajectory.sample_time", positive=True)
+    if via is not None:
+        q_start = via.points[0]
+    else:
+        try:
+            q_start = _initial_configuration(desc, numeric, start, branch)
+        except GeneratorError as exc:
+            raise r.fail("trajectory.start", str(exc)) from None
+    return Trajectory(kind=kind, start=start, goal=goal, duration=duration, delta=delta, branch=branch,
+                      sample_time=sample_time, q_start=q_start, circle=circle, via=via)
+
+
+def _read_via(r: Reader, traj: dict[str, Any], n: int) -> ViaPoints:
+    times = traj.get("times")
+    points = traj.get("points")
+    if not isinstance(times, list) or not 2 <= len(times) <= MAX_VIA_POINTS:
+        raise r.fail("trajectory.times", f"a list of 2 to {MAX_VIA_POINTS} increasing times")
+    t_values = tuple(r.number(v, f"trajectory.times[{i}]", nonnegative=True) for i, v in enumerate(times))
+    if any(b <= a for a, b in zip(t_values, t_values[1:])):
+        raise r.fail("trajectory.times", "times must increase")
+    if not isinstance(points, list) or len(points) != len(times):
+        raise r.fail("trajectory.points", "one joint vector per time")
+    q_points = tuple(r.vector(v, f"trajectory.points[{i}]", n) for i, v in enumerate(points))
+    return ViaPoints(times=t_values, points=q_points)
+
+
+def _initial_configuration(desc: RobotDescription, numeric: NumericModel, start: Vector, branch: int) -> Vector:
+    p = desc.parameter_vector()
+    closed = closed_form_for(desc)
+    if closed is not None:
+        solutions = closed.solve(list(start), p)
+        if branch >= 0:
+            if branch >= len(solutions):
+                raise GeneratorError(f"branch {branch} does not exist (0..{len(solutions) - 1})")
+            chosen = solutions[branch]
+        else:
+            chosen = nearest_solution(desc, solutions, np.zeros(desc.dof))
+        if chosen.q is None:
+            raise GeneratorError(f"trajectory start {list(start)} is not reachable ({chosen.status})")
+        return tuple(float(v) for v in chosen.q)
+    lower = [j.limits.lower for j in desc.joints]
+    upper = [j.limits.upper for j in desc.joints]
+    result = numeric_ik(lambda q: numeric.evaluate("tool_pose", q=q, p=p),
+                        lambda q: numeric.evaluate("jacobian", q=q, p=p),
+                        np.array(start), np.zeros(desc.dof), lower=lower, upper=upper)
+    if result.status != "ok":
+        raise GeneratorError(f"trajectory start {list(start)} is not reachable (numeric IK did not converge)")
+    return tuple(float(v) for v in result.q)
+
+
+def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> InitialState:
+    n = len(trajectory.q_start)
+    q, dq = trajectory.q_start, (0.0,) * n
+    if "initial" in top:
+        init = r.mapping(top["initial"], "initial", {"q", "dq"})
+        if "q" in init:
+            q = r.vector(init["q"], "initial.q", n)
+        if "dq" in init:
+            dq = r.vector(init["dq"], "initial.dq", n)
+    return InitialState(q=q, dq=dq)
+
+
+def _read_plant_parameters(r: Reader, top: dict[str, Any], desc: RobotDescription,
+                           nominal: np.ndarray) -> np.ndarray:
+    plant = nominal.copy()
+    overrides = top.get("plant_parameters", {}) or {}
+    if not isinstance(overrides, dict):
+        raise r.fail("plant_parameters", "expected a mapping name: value")
+    names = [q.name for q in desc.parameters]
+    for name, value in overrides.items():
+        key = f"plant_parameters.{name}"
+        if name not in names:
+            raise r.fail(key, f"{desc.name} has no such parameter")
+        plant[names.index(name)] = r.number(value, key)
+    return plant
+
+
+def _saturation(r: Reader, value: Any, desc: RobotDescription) -> Vector:
+    if value is True:
+        limits = []
+        for joint in desc.joints:
+            d = joint.drive
+            if d is None or d.torque_constant is None or d.current_limit is None:
+                raise r.fail("controller.saturation", f"joint {joint.name} has no torque constant and current limit")
+            torque_per_amp = float((d.gear_ratio * d.torque_constant).subs(desc.default_substitutions()))
+            limits.append(torque_per_amp * d.current_limit)
+        return tuple(limits)
+    if value is False:
+        return (0.0,) * desc.dof
+    return r.vector(value, "controller.saturation", desc.dof)
+
+
+def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_mode: str) -> Controller:
+    desc = model.desc
+    n = desc.dof
+    kind = r.choice(ctrl["kind"], "controller.kind", CONTROLLERS)
+    omega = r.number(ctrl.get("omega", 50.0), "controller.omega", positive=True)
+    zeta = r.number(ctrl.get("zeta", 1.0), "controller.zeta", positive=True)
+    kp: Vector = ()
+    ki: Vector = ()
+    kd: Vector = ()
+    if kind != "none":
+        family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc"}.get(kind, "pid")
+        gains = controller_gains(model, family, omega, zeta)
+        chosen = {"kp": tuple(g.kp for g in gains), "ki": tuple(g.ki for g in gains),
+                  "kd": tuple(g.kd for g in gains)}
+        for name in chosen:
+            if name in ctrl:
+                chosen[name] = r.vector(ctrl[name], f"controller.{name}", n)
+        kp, ki, kd = chosen["kp"], chosen["ki"], chosen["kd"]
+    u_max = _saturation(r, ctrl.get("saturation", False), desc)
+    form = task = cascade = None
+    if kind in ("dpid", "cascade"):
+        form = ctrl.get("form", "tustin" if kind == "dpid" else "difference")
+        if form not in DERIVATIVE_FORMS:
+            raise r.fail("controller.form", "must be 'difference' (IV.11) or 'tustin' (IV.17)")
+    if kind == "ctc_task":
+        from ..emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
+
+        task = TaskSettings(manipulability_threshold(model), TASK_LAMBDA_MAX, gains[0].kd)
+    if kind == "cascade":
+        if drive_mode != "voltage":
+            raise r.fail("controller.kind", "the cascade drives the motor voltage: set drive.mode to voltage")
+        cascade = CascadeSettings(
+            gain=r.number(ctrl.get("gain", 1.0), "controller.gain", positive=True),
+            kp_i=r.number(ctrl.get("kp_i", 1.0), "controller.kp_i", nonnegative=True),
+            ki_i=r.number(ctrl.get("ki_i", 1000.0), "controller.ki_i", nonnegative=True),
+            inner_sample_time=r.number(ctrl.get("inner_sample_time", 1e-4), "controller.inner_sample_time",
+                                       positive=True))
+    return Controller(
+        kind=kind, kp=kp, ki=ki, kd=kd, u_max=u_max,
+        predictive=r.flag(ctrl.get("predictive", True), "controller.predictive"),
+        filter_a=r.number(ctrl.get("filter_a", 0.0), "controller.filter_a", nonnegative=True),
+        sample_time=r.number(ctrl.get("sample_time", 1e-3), "controller.sample_time", positive=True),
+        derivative_form=form, task=task, cascade=cascade)
+
+
+def _read_drive(r: Reader, drive: dict[str, Any], mode: str) -> Drive:
+    current_limit = None
+    if "current_limit" in drive:
+        current_limit = r.number(drive["current_limit"], "drive.current_limit", positive=True)
+    pwm = None
+    if "pwm" in drive:
+        if mode != "voltage":
+            raise r.fail("drive.pwm", "PWM needs drive mode 'voltage'")
+        raw = r.mapping(drive["pwm"], "drive.pwm", {"frequency", "voltage"}, {"frequency", "voltage"})
+        pwm = Pwm(frequency=r.number(raw["frequency"], "drive.pwm.frequency", nonnegative=True),
+                  voltage=r.number(raw["voltage"], "drive.pwm.voltage", positive=True))
+    return Drive(mode=mode, current_limit=current_limit, pwm=pwm)
+
+
+def _read_perturbations(r: Reader, top: dict[str, Any], desc: RobotDescription, drive_mode: str,
+                        plant: np.ndarray) -> tuple[tuple[JointEvent, ...], tuple[ParameterEvent, ...]]:
+    n = desc.dof
+    joint_events: list[JointEvent] = []
+    parameter_events: list[ParameterEvent] = []
+    for k, item in enumerate(r.sequence(top.get("perturbations", []) or [], "perturbations")):
+        key = join_key("perturbations", k)
+        entry = r.mapping(item, key, _PERTURBATION_KEYS, {"kind"})
+        kind = entry["kind"]
+        if kind in ("torque", "voltage"):
+            if kind == "voltage" and drive_mode != "voltage":
+                raise r.fail(f"{key}.kind", "a voltage perturbation needs drive mode 'voltage'")
+            t_on = r.number(entry.get("start", 0.0), f"{key}.start", nonnegative=True)
+            t_off = r.number(entry.get("end", 1e30), f"{key}.end")
+            if not t_off > t_on:
+                raise r.fail(f"{key}.end", "must be after start")
+            joint = entry.get("joint", "all")
+            if joint == "all":
+                index = -1
+            elif isinstance(joint, int) and not isinstance(joint, bool) and 1 <= joint <= n:
+                index = joint - 1
+            else:
+                raise r.fail(f"{key}.joint", f"'all' or a joint number 1..{n}")
+            joint_events.append(JointEvent(kind, t_on, t_off, index, r.number(entry.get("value"), f"{key}.value")))
+        elif kind == "payload":
+            t = r.number(entry.get("time", 0.0), f"{key}.time", nonnegative=True)
+            mass = r.number(entry.get("mass"), f"{key}.mass", nonnegative=True)
+            try:
+                changes = payload_parameters(desc, mass, plant)
+            except GeneratorError as exc:
+                raise r.fail(key, str(exc)) from None
+            parameter_events += [ParameterEvent(t, i, v) for i, v in sorted(changes.items())]
+        else:
+            raise r.fail(f"{key}.kind", "must be 'torque', 'voltage' or 'payload'")
+    return tuple(joint_events), tuple(parameter_events)
+
+
+def payload_parameters(desc: RobotDescription, mass: float, p: np.ndarray) -> dict[int, float]:
+    """New parameter values of the last link carrying a point mass at the
+    tool origin: mass, centre of mass and inertia about the new COM.
+
+    Raises:
+        GeneratorError: the last link's inertial entries are not plain
+            parameters (or constants the payload leaves unchanged).
+    """
+    subs = dict(zip(desc.parameter_symbols, p))
+    link = desc.joints[-1].inertial
+    tool = desc.tool  # relative to link n's frame, as the inertial data
+    m = float(link.mass.subs(subs))
+    c = np.array([float(v.subs(subs)) for v in link.com])
+    tensor = np.array(link.inertia_matrix().subs(subs).tolist(), dtype=float)
+    tool_point = np.array([float(v.subs(subs)) for v in tool[:3, 3]])
+    total = m + mass
+    c_new = (m * c + mass * tool_point) / total
+
+    def shift(weight: float, d: np.ndarray) -> np.ndarray:
+        return weight * (float(d @ d) * np.eye(3) - np.outer(d, d))
+
+    tensor_new = tensor + shift(m, c - c_new) + shift(mass, tool_point - c_new)
+    targets = [(link.mass, total)]
+    targets += [(expr, value) for expr, value in zip(link.com, c_new)]
+    keys = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]
+    targets += [(expr, tensor_new[i, j]) for expr, (i, j) in zip(link.inertia, keys)]
+    result: dict[int, float] = {}
+    index = {s: k for k, s in enumerate(desc.parameter_symbols)}
+    for expr, value in targets:
+        if isinstance(expr, sp.Symbol) and expr in index:
+            k = index[expr]
+            if k in result and not math.isclose(result[k], value, rel_tol=1e-9, abs_tol=1e-12):
+                raise GeneratorError(f"{desc.name}: parameter {expr} would need two values for the payload")
+            result[k] = float(value)
+        elif not math.isclose(float(expr.subs(subs)), value, rel_tol=1e-9, abs_tol=1e-12):
+            raise GeneratorError(
+                f"{desc.name}: the last link's {expr} is not a plain parameter; cannot add a payload")
+    return result
