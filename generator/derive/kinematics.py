@@ -16,7 +16,7 @@ Conventions:
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import sympy as sp
@@ -51,14 +51,6 @@ def dh_transform(row: DHRow, convention: str) -> sp.Matrix:
     if convention == "standard":
         return rot_z(row.theta) * trans(0, 0, row.d) * trans(row.a, 0, 0) * rot_x(row.alpha)
     raise ValueError(f"unknown DH convention {convention!r}")
-
-
-def _cheap_tidy(expr: sp.Expr) -> sp.Expr:
-    return expr
-
-
-def _tidy_matrix(matrix: sp.Matrix, tidy_fn: Callable[[sp.Expr], sp.Expr]) -> sp.Matrix:
-    return matrix.applyfunc(tidy_fn)
 
 
 @dataclass(frozen=True)
@@ -187,7 +179,11 @@ def derive_kinematics(
     n = desc.dof
     do_simplify = (n <= 4) if simplify is None else simplify
     generators = [*desc.parameter_symbols, *(velocity_symbol(i + 1) for i in range(n))]
-    tidy_fn = (lambda e: grouped_trigsimp(e, generators)) if do_simplify else _cheap_tidy
+
+    def tidy(matrix: sp.Matrix) -> sp.Matrix:
+        """Each entry trig-simplified, or the matrix itself when simplification is off."""
+        return matrix.applyfunc(lambda e: grouped_trigsimp(e, generators)) if do_simplify else matrix
+
     q = desc.joint_symbols
     dq = tuple(velocity_symbol(i + 1) for i in range(n))
     if task_rows is not None:
@@ -198,14 +194,14 @@ def derive_kinematics(
         rows = default_task_rows(n)
 
     links, frames = chain_frames(desc)
-    frames = [_tidy_matrix(f, tidy_fn) for f in frames]
-    tool_pose = _tidy_matrix(frames[-1] * sp.Matrix(desc.tool), tidy_fn)
+    frames = [tidy(f) for f in frames]
+    tool_pose = tidy(frames[-1] * sp.Matrix(desc.tool))
     position = tool_pose[:3, 3]
     axes, points = joint_axes(desc, frames)
 
-    jac = _tidy_matrix(geometric_jacobian(desc, axes, points, position), tidy_fn)
-    analytic = _tidy_matrix(position.jacobian(sp.Matrix(q)), tidy_fn)
-    jdot_dq = _tidy_matrix(time_derivative(jac * sp.Matrix(dq), q, dq), tidy_fn)
+    jac = tidy(geometric_jacobian(desc, axes, points, position))
+    analytic = tidy(position.jacobian(sp.Matrix(q)))
+    jdot_dq = tidy(time_derivative(jac * sp.Matrix(dq), q, dq))
     task_jac = jac.extract(list(rows), list(range(n)))
     det = None
     if task_jac.rows == task_jac.cols and n <= 4:
