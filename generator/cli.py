@@ -8,6 +8,7 @@ Verbs:
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
+    export-casadi ROBOT.yaml --out F    serialised casadi.Functions of the checked model
 
 Every error is printed as one line on stderr and exits with status 2.
 """
@@ -19,6 +20,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn
@@ -318,6 +320,62 @@ def cmd_sim(args: argparse.Namespace) -> int:
     return status
 
 
+def _writable_file(text: str) -> Path:
+    """``--out`` of a verb that writes one file, checked before any work: not
+    a folder, and its nearest existing ancestor a writable folder (missing
+    folders are created when the file is written)."""
+    out = Path(text)
+    if out.is_dir():
+        raise UsageError(f"--out {text}: is a folder; give a file name, e.g. {out / 'model.casadi'}")
+    folder = out.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise UsageError(f"--out {text}: {folder} is not a folder")
+    if not os.access(folder, os.W_OK):
+        raise UsageError(f"--out {text}: folder {folder} is not writable")
+    return out
+
+
+def _write_atomically(out: Path, text: str) -> None:
+    """Write ``text`` to a temporary file beside ``out``, then rename it over ``out``."""
+    temp = None
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fd, temp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp")
+        with os.fdopen(fd, "w", encoding="ascii") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temp, 0o666 & ~umask)  # mkstemp's 0600 -> what open() would have given
+        os.replace(temp, out)
+    except OSError as exc:
+        if temp is not None and os.path.exists(temp):
+            os.unlink(temp)
+        raise UsageError(f"--out {out}: cannot write ({exc.strerror or exc})") from None
+
+
+def cmd_export_casadi(args: argparse.Namespace) -> int:
+    from .export.casadi import EXPORTED, casadi_functions, serialise
+    from .verify.checks import check_model
+
+    out = _writable_file(args.out)
+    if args.quantity is not None and args.quantity not in EXPORTED:
+        raise UsageError(f"--quantity: unknown {args.quantity!r} (exported: {', '.join(EXPORTED)})")
+    desc = load_description(args.robot)
+    checked = check_model(derive_model(desc), samples=args.samples)
+    functions = casadi_functions(checked.model)
+    names = list(EXPORTED) if args.quantity is None else [args.quantity]
+    _write_atomically(out, serialise([functions[name] for name in names], single=args.quantity is not None))
+    loader = (f"casadi.Function.load({str(out)!r})" if args.quantity is not None
+              else f"casadi.FileDeserializer({str(out)!r}).unpack()")
+    print(f"{desc.name}: {len(names)} casadi.Function{'s' if len(names) > 1 else ''} "
+          f"({', '.join(functions[n].name() for n in names)}) in {out}; load with {loader}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
@@ -378,6 +436,13 @@ def build_parser() -> argparse.ArgumentParser:
     p_gains.add_argument("--zeta", type=float, default=1.0)
     p_gains.add_argument("--json", action="store_true")
     p_gains.set_defaults(func=cmd_gains)
+
+    p_casadi = sub.add_parser("export-casadi", help="serialised casadi.Functions of the kinematics and dynamics")
+    p_casadi.add_argument("robot")
+    p_casadi.add_argument("--out", required=True, help="file to write, e.g. enp3dof.casadi")
+    p_casadi.add_argument("--quantity", help="only this Function, loadable with casadi.Function.load")
+    p_casadi.add_argument("--samples", type=int, default=50, help="random states of the numeric checks")
+    p_casadi.set_defaults(func=cmd_export_casadi)
     return parser
 
 

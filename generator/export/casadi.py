@@ -100,3 +100,18 @@ def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
         f"{desc.name}_forward_dynamics", [sym["q"], sym["dq"], sym["tau"], sym["p"]], [ddq],
         ["q", "dq", "tau", "p"], ["out"])
     return functions
+
+
+def serialise(functions: Sequence[ca.Function], *, single: bool = False) -> str:
+    """The text of a ``.casadi`` file holding ``functions``.
+
+    With ``single`` (exactly one Function) the file is the one
+    ``Function.save`` writes, read back by ``casadi.Function.load(path)``;
+    otherwise it holds the list, read back in order by
+    ``casadi.FileDeserializer(path).unpack()``.
+    """
+    if single and len(functions) != 1:
+        raise ValueError(f"single needs exactly one Function, got {len(functions)}")
+    serializer = ca.StringSerializer()
+    serializer.pack(functions[0] if single else list(functions))
+    return serializer.encode()
