@@ -109,6 +109,57 @@ def numeric(models: dict) -> dict:
     return _Lazy(lambda name: NumericModel(models[name]))
 
 
+# the generated blocks (tests/test_blocks_*.py)
+
+
+@pytest.fixture(scope="session")
+def blocks(tmp_path_factory: pytest.TempPathFactory) -> Callable[..., Any]:
+    """``blocks(robot, compiler="gcc")``: the compiled blocks of a robot
+    (tests.cblocks.CompiledBlocks), built once per session."""
+    from .cblocks import CompiledBlocks
+
+    build = tmp_path_factory.mktemp("cblocks")
+    cache: dict[tuple[str, str], CompiledBlocks] = {}
+
+    def get(robot: str, compiler: str = "gcc") -> CompiledBlocks:
+        if (robot, compiler) not in cache:
+            cache[robot, compiler] = CompiledBlocks(robot, build, compiler)
+        return cache[robot, compiler]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def reference(robogen_cache: Path, desc: Callable[[str], RobotDescription]) -> Callable[[str], tuple]:
+    """``reference(robot)``: (RobotModel with dynamics, NumericModel), derived once."""
+    from generator.derive.model import NumericModel, derive_model
+
+    cache: dict[str, tuple] = {}
+
+    def get(robot: str) -> tuple:
+        if robot not in cache:
+            model = derive_model(desc(robot))
+            cache[robot] = (model, NumericModel(model))
+        return cache[robot]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def gains(reference: Callable[[str], tuple]) -> Callable[[str, str], Any]:
+    """``gains(robot, controller)``: generator.control.gains.controller_gains(model, controller, 50)."""
+    from generator.control.gains import controller_gains
+
+    cache: dict[tuple[str, str], Any] = {}
+
+    def get(robot: str, controller: str) -> Any:
+        if (robot, controller) not in cache:
+            cache[robot, controller] = controller_gains(reference(robot)[0], controller, 50.0)
+        return cache[robot, controller]
+
+    return get
+
+
 def load_robot_dict(name: str = "enp3dof") -> dict[str, Any]:
     """The parsed YAML of a shipped robot, as plain Python data."""
     return yaml.safe_load((ROBOTS_DIR / f"{name}.yaml").read_text())
