@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from generator.verify.checks import run_checks  # noqa: E402
-from generator.describe.description import load_description  # noqa: E402
+from generator.describe import load_description  # noqa: E402
 from generator.derive.dynamics.lagrange import derive_lagrange  # noqa: E402
 from generator.derive.dynamics.newton_euler import derive_newton_euler  # noqa: E402
 from generator.derive.kinematics import derive_kinematics  # noqa: E402

@@ -195,7 +195,7 @@ def _callgrind(robot: str, folder: Path, model_object: Path, calls: int) -> dict
 def run_worker(path: Path, progress_file: Path, workdir: Path, calls: int, use_callgrind: bool) -> int:
     os.environ["ROBOGEN_CACHE"] = "off"
     from generator.verify.checks import check_model
-    from generator.describe.description import load_description
+    from generator.describe import load_description
     from generator.derive.dynamics.lagrange import derive_lagrange
     from generator.derive.dynamics.newton_euler import derive_newton_euler
     from generator.derive.kinematics import derive_kinematics

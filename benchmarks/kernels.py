@@ -40,7 +40,7 @@ from benchmarks import callgrind  # noqa: E402
 import yaml  # noqa: E402
 
 from generator.verify.checks import check_model  # noqa: E402
-from generator.describe.description import load_description  # noqa: E402
+from generator.describe import load_description  # noqa: E402
 from generator.errors import DescriptionError  # noqa: E402
 from generator.emit.kernels import plan_model  # noqa: E402
 from generator.emit.pipeline import regenerate, specialised_prefix  # noqa: E402
