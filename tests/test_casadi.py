@@ -17,11 +17,9 @@ import sympy as sp
 
 from generator.export.casadi import EXPORTED, casadi_functions
 from generator.describe import load_description
-from generator.derive.dynamics.chain import joint_frames, tool_from_last_joint
-from generator.derive.dynamics.model import drive_terms
 from generator.derive.model import NumericModel, derive_model
 
-from .pinocchio_oracle import build_pinocchio_model
+from .pinocchio_oracle import build_pinocchio_model, joint_viscous, tool_placement
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 NAMES = sorted(p.stem for p in ROBOTS.glob("*.yaml"))
@@ -81,10 +79,6 @@ def _one_line_error(result: subprocess.CompletedProcess, *fragments: str) -> Non
         assert fragment in lines[0], lines[0]
 
 
-def _numeric(matrix, subs) -> np.ndarray:
-    return np.array(sp.Matrix(matrix).xreplace(subs).evalf(30).tolist(), dtype=float)
-
-
 class _PinocchioReference:
     """Every exported quantity from Pinocchio, with friction and the tool
     transform added from the description's numbers."""
@@ -93,12 +87,11 @@ class _PinocchioReference:
         self.model = build_pinocchio_model(desc, p)
         self.data = self.model.createData()
         subs = {s: sp.Float(v, 30) for s, v in zip(desc.parameter_symbols, p)}
-        tool = pin.SE3(_numeric(tool_from_last_joint(desc, joint_frames(desc)), subs))
+        tool = tool_placement(desc, p)
         last = self.model.njoints - 1
         self.tool = self.model.addFrame(pin.Frame("tool", last, tool, pin.FrameType.OP_FRAME))
         self.data = self.model.createData()
-        _, viscous = drive_terms(desc)
-        self.viscous = _numeric(viscous, subs).reshape(-1)
+        self.viscous = joint_viscous(desc, p)
         self.coulomb = [(float(sp.sympify(j.friction.coulomb_positive).xreplace(subs)),
                          float(sp.sympify(j.friction.coulomb_negative).xreplace(subs))) for j in desc.joints]
 

@@ -1,4 +1,4 @@
-"""Loading and validating robot descriptions (generator.describe.description).
+"""Loading and validating robot descriptions (generator.describe: reader, records, loader).
 
 Every validation error must name the file, the dotted key and what is
 wrong; every rejected file must raise DescriptionError (never another

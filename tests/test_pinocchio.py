@@ -9,13 +9,11 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
-import sympy as sp
 
 from generator.describe import load_description
-from generator.derive.dynamics.chain import joint_frames, tool_from_last_joint
 from generator.derive.model import NumericModel, derive_model
 
-from .pinocchio_oracle import build_pinocchio_model
+from .pinocchio_oracle import build_pinocchio_model, tool_placement
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 NAMES = sorted(p.stem for p in ROBOTS.glob("*.yaml"))
@@ -49,8 +47,7 @@ def test_against_pinocchio(setup, perturb):
         p = p * rng.uniform(0.9, 1.1, p.size)
     model = build_pinocchio_model(desc, p)
     data = model.createData()
-    subs = {s: sp.Float(v, 30) for s, v in zip(desc.parameter_symbols, p)}
-    tool = np.array(tool_from_last_joint(desc, joint_frames(desc)).xreplace(subs).evalf().tolist(), float)
+    tool = tool_placement(desc, p).homogeneous
     for q, dq, ddq in _states(desc, rng, 25):
         mass = pin.crba(model, data, q)
         mass = np.triu(mass) + np.triu(mass, 1).T
