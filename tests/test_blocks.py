@@ -235,7 +235,7 @@ def test_blocks_compile_strictly_and_export_only_prefixed_symbols(tmp_path, robo
     for path in (folder / f"{robot}_blocks.c", folder / f"{robot}_blocks.h"):
         text = path.read_text()
         includes = set(re.findall(r"#include\s*(\S+)", text))
-        assert includes <= {"<math.h>", f'"{robot}_model.h"', f'"{robot}_blocks.h"'}, includes
+        assert includes <= {"<math.h>", f'"{robot}_model.h"', f'"{robot}_blocks.h"', '"robogen_numeric.h"'}, includes
         for banned in ("malloc", "free(", "printf", "M_PI"):
             assert banned not in text, f"{banned} in {path.name}"
 

@@ -121,15 +121,20 @@ def test_sfunctions_and_blocks_compile_strictly(tmp_path, name, compiler):
         assert result.returncode == 0 and result.stderr == "", (source.name, result.stderr)
 
 
+#: the include line of the shared numeric core (templates/common/robogen_numeric.h)
+NUMERIC = '"robogen_numeric.h"'
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_generated_files_are_self_contained(name):
     allowed = {
         f"{name}_model.h": {"<math.h>"},
-        f"{name}_model.c": {"<math.h>", f'"{name}_model.h"'},
+        f"{name}_model.c": {"<math.h>", f'"{name}_model.h"', NUMERIC},
         f"{name}_fixed_model.h": {"<math.h>"},
-        f"{name}_fixed_model.c": {"<math.h>", f'"{name}_fixed_model.h"'},
+        f"{name}_fixed_model.c": {"<math.h>", f'"{name}_fixed_model.h"', NUMERIC},
         f"{name}_blocks.h": {f'"{name}_model.h"'},
-        f"{name}_blocks.c": {"<math.h>", f'"{name}_blocks.h"'},
+        f"{name}_blocks.c": {"<math.h>", f'"{name}_blocks.h"', NUMERIC},
+        "robogen_numeric.h": {"<math.h>"},
         f"{name}_mex.c": {"<string.h>", '"mex.h"', f'"{name}_model.h"'},
         f"{name}_harness.h": {'"simstruc_lite.h"', f'"{name}_blocks.h"'},
     }
@@ -314,6 +319,8 @@ def test_provenance_header(name):
     files = sorted((GENERATED / name).glob("*.[ch]"))
     assert len(files) >= 10
     for path in files:
+        if path.name == "robogen_numeric.h":
+            continue  # hand-written, copied verbatim: test_numeric_core_is_one_shared_copy
         head = path.read_text().split("*/", 1)[0]
         assert f"source:    robots/{name}.yaml (sha256 {desc.sha256})" in head
         assert re.search(r"template:  templates/(model|blocks|sfunction|mex|harness)/\S+\.jinja", head), head
@@ -325,6 +332,29 @@ def test_provenance_header(name):
     assert manifest["source_sha256"] == hashlib.sha256((ROBOTS / f"{name}.yaml").read_bytes()).hexdigest()
     for kernel in ("mass_matrix", "inverse_dynamics", "jacobian"):
         assert manifest["kernels"][kernel]["operations"]["total"] > 0
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_numeric_core_is_one_shared_copy(name):
+    """Each robot folder holds a verbatim copy of the numeric core, listed in
+    its MANIFEST and included by the model and block sources, which define
+    none of its helpers themselves."""
+    folder = GENERATED / name
+    core = (ROOT / "templates" / "common" / "robogen_numeric.h").read_bytes()
+    assert (folder / "robogen_numeric.h").read_bytes() == core
+    assert "robogen_numeric.h" in json.loads((folder / "MANIFEST.json").read_text())["files"]
+    helpers = set(re.findall(rb"^static inline \w+ \*?(robogen_\w+)\(", core, flags=re.M))
+    assert {b"robogen_cholesky", b"robogen_cholesky_solve", b"robogen_spd_solve", b"robogen_lu_det",
+            b"robogen_saturate", b"robogen_wrap_to_pi"} <= helpers
+    for source in (f"{name}_model.c", f"{specialised_prefix(name)}_model.c", f"{name}_blocks.c"):
+        text = (folder / source).read_text()
+        assert f"#include {NUMERIC}" in text, source
+        assert "robogen_" in text.split(f"#include {NUMERIC}", 1)[1], source
+        defined = set(re.findall(r"^(?:static )?(?:inline )?(?:int|double|void) \*?(\w+)\(", text, flags=re.M))
+        assert not {d for d in defined if d.startswith("robogen_")}, source
+        copies = ("_cholesky", "_cholesky_solve", "_spd_solve", "_lu_det", "_clip", "_clamp", "_wrap", "_all_finite")
+        assert not [d for d in defined if d.endswith(copies)], source
+        assert "sqrt(d)" not in text and "3.14159265358979323846" not in text, source
 
 
 def test_newton_euler_inverse_dynamics_is_cheaper_than_lagrange():

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "enp3dof_blocks.h"
+#include "robogen_numeric.h"
 
 const double enp3dof_default_pd_kp[ENP3DOF_NQ] = { 555.341208333, 383.498708333, 103.918604167 };
 const double enp3dof_default_pd_kd[ENP3DOF_NQ] = { 22.1986324583, 15.3249324583, 4.14172829167 };
@@ -24,19 +25,6 @@ static const double enp3dof_drive_i_max[ENP3DOF_NQ] = { 1.5, 1.5, 1.5 };
 static const double enp3dof_drive_v_max[ENP3DOF_NQ] = { 18.0, 18.0, 18.0 };
 static const double enp3dof_drive_torque_per_amp[ENP3DOF_NQ] = { 2.9999, 2.9999, 2.9999 };
 
-static double enp3dof_clip(double v, double limit, int *clipped)
-{
-    if (limit > 0.0 && v > limit) {
-        *clipped = 1;
-        return limit;
-    }
-    if (limit > 0.0 && v < -limit) {
-        *clipped = 1;
-        return -limit;
-    }
-    return v;
-}
-
 /* A sample time the discrete blocks can use: positive and finite. */
 static int enp3dof_ts_ok(double ts)
 {
@@ -53,46 +41,6 @@ static int enp3dof_bad_timing(double u[])
     return ENP3DOF_BAD_TIMING;
 }
 
-/* Solve the symmetric positive definite n x n system a x = b in place
- * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
-static int enp3dof_spd_solve(int n, double *a, double *b)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= a[i + n * k] * b[k];
-        }
-        b[i] = s / a[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= a[k + n * i] * b[k];
-        }
-        b[i] = s / a[i + n * i];
-    }
-    return 0;
-}
-
 /* Damped inverse of the position rows J_p of the geometric Jacobian:
  * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
  * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
@@ -101,29 +49,19 @@ static double enp3dof_task_inverse(const double jac[], const double rhs[], doubl
 {
     double gram[ENP3DOF_NTP * ENP3DOF_NTP], chol[ENP3DOF_NTP * ENP3DOF_NTP], y[ENP3DOF_NTP];
     double w = 1.0, lambda2 = 0.0;
-    int i, j, k;
+    int i, k;
+    robogen_row_gram(ENP3DOF_NTP, enp3dof_task_rows, ENP3DOF_NQ, jac, 0.0, gram);
+    for (i = 0; i < ENP3DOF_NTP * ENP3DOF_NTP; ++i) {
+        chol[i] = gram[i];
+    }
     for (i = 0; i < ENP3DOF_NTP; ++i) {
-        for (j = 0; j < ENP3DOF_NTP; ++j) {
-            double s = 0.0;
-            for (k = 0; k < ENP3DOF_NQ; ++k) {
-                s += jac[enp3dof_task_rows[i] + 6 * k] * jac[enp3dof_task_rows[j] + 6 * k];
-            }
-            gram[i + ENP3DOF_NTP * j] = s;
-            chol[i + ENP3DOF_NTP * j] = s;
-        }
         y[i] = rhs[i];
     }
-    {
-        double det_probe[ENP3DOF_NTP];
+    if (robogen_cholesky(ENP3DOF_NTP, chol) != 0) {
+        w = 0.0;
+    } else {
         for (i = 0; i < ENP3DOF_NTP; ++i) {
-            det_probe[i] = 0.0;
-        }
-        if (enp3dof_spd_solve(ENP3DOF_NTP, chol, det_probe) != 0) {
-            w = 0.0;
-        } else {
-            for (i = 0; i < ENP3DOF_NTP; ++i) {
-                w *= chol[i + ENP3DOF_NTP * i];
-            }
+            w *= chol[i + ENP3DOF_NTP * i];
         }
     }
     if (w < w0) {
@@ -137,7 +75,7 @@ static double enp3dof_task_inverse(const double jac[], const double rhs[], doubl
     for (i = 0; i < ENP3DOF_NTP; ++i) {
         gram[i + ENP3DOF_NTP * i] += lambda2;
     }
-    if (enp3dof_spd_solve(ENP3DOF_NTP, gram, y) != 0) {
+    if (robogen_spd_solve(ENP3DOF_NTP, gram, y) != 0) {
         for (k = 0; k < ENP3DOF_NQ; ++k) {
             out[k] = 0.0;
         }
@@ -198,7 +136,7 @@ int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const do
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
-        u[i] = enp3dof_clip(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
     return clipped ? ENP3DOF_SATURATED : ENP3DOF_OK;
@@ -243,7 +181,7 @@ int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const
         double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
-        u[i] = enp3dof_clip(raw, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
         if (!clipped || e * raw < 0.0) {
             st->integral[i] = trial;  /* integrate unless it deepens the saturation */
         }
@@ -287,7 +225,7 @@ int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, co
             double sum = st->sum[i] + e[i];
             raw = prm->kp[i] * e[i] + prm->ki[i] * prm->ts * sum + prm->kd[i] / prm->ts * (e[i] - st->e1[i]);
         }
-        u[i] = enp3dof_clip(raw, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
         if (prm->form != ENP3DOF_DPID_TUSTIN && (!clipped || e[i] * raw < 0.0)) {
             st->sum[i] += e[i];
         }
@@ -319,7 +257,7 @@ static int enp3dof_clip_all(const double u_max[], double tau[])
 {
     int i, clipped = 0;
     for (i = 0; i < ENP3DOF_NQ; ++i) {
-        tau[i] = enp3dof_clip(tau[i], u_max[i], &clipped);
+        tau[i] = robogen_saturate(tau[i], u_max[i], &clipped);
     }
     return clipped;
 }
@@ -423,7 +361,7 @@ int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascad
     clipped = outer == ENP3DOF_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
-        st->i_ref[i] = enp3dof_clip(amps, prm->i_max[i], &clipped);
+        st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
     }
     return clipped ? ENP3DOF_SATURATED : ENP3DOF_OK;
 }
@@ -439,7 +377,7 @@ int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascad
         double e = st->i_ref[i] - current[i];
         double trial = st->integral[i] + e * prm->ts_inner;
         double raw = prm->kp_i * e + prm->ki_i * trial;
-        voltage[i] = enp3dof_clip(raw, prm->v_max[i], &clipped);
+        voltage[i] = robogen_saturate(raw, prm->v_max[i], &clipped);
         if (!clipped || e * raw < 0.0) {
             st->integral[i] = trial;
         }
@@ -546,7 +484,7 @@ static int enp3dof_ik_near(const double r[3], const double q_ref[], const double
         }
         for (i = 0; i < 3; ++i) {
             /* unwrap to the previous angle: no 2 pi jumps */
-            cand[i] += 2.0 * 3.14159265358979323846 * floor((q_ref[i] - cand[i]) / (2.0 * 3.14159265358979323846) + 0.5);
+            cand[i] = robogen_unwrap_near(cand[i], q_ref[i]);
             distance += (cand[i] - q_ref[i]) * (cand[i] - q_ref[i]);
         }
         if (distance < best) {

@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "enp3dof_fixed_model.h"
+#include "robogen_numeric.h"
 
 const double enp3dof_fixed_default_params[ENP3DOF_FIXED_NP] = {
     0.168,  /* l0 */
@@ -62,64 +63,6 @@ const char *const enp3dof_fixed_param_names[ENP3DOF_FIXED_NP] = {
 
 const double enp3dof_fixed_q_lower[ENP3DOF_FIXED_NQ] = { -3.141592653589793, -3.141592653589793, -3.141592653589793 };
 const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ] = { 3.141592653589793, 3.141592653589793, 3.141592653589793 };
-
-/* In-place Cholesky factorisation of the symmetric n x n column-major
- * matrix a (lower triangle used and overwritten by L). Returns 0, or -1
- * if a is not positive definite. */
-static int enp3dof_fixed_cholesky(int n, double *a)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    return 0;
-}
-
-/* Solve L L^T x = b in place (b becomes x), L from enp3dof_fixed_cholesky. */
-static void enp3dof_fixed_cholesky_solve(int n, const double *l, double *b)
-{
-    int i, k;
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= l[i + n * k] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= l[k + n * i] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-}
-
-static int enp3dof_fixed_all_finite(int n, const double *v)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -766,18 +709,10 @@ void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double
     double jac[6 * ENP3DOF_FIXED_NQ];
     double gram[ENP3DOF_FIXED_NTASK * ENP3DOF_FIXED_NTASK];
     double w = 1.0;
-    int i, j, k;
+    int i;
     enp3dof_fixed_jacobian(q, p, jac);
-    for (i = 0; i < ENP3DOF_FIXED_NTASK; ++i) {
-        for (j = 0; j < ENP3DOF_FIXED_NTASK; ++j) {
-            double s = 0.0;
-            for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
-                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
-            }
-            gram[i + ENP3DOF_FIXED_NTASK * j] = s;
-        }
-    }
-    if (enp3dof_fixed_cholesky(ENP3DOF_FIXED_NTASK, gram) != 0) {
+    robogen_row_gram(ENP3DOF_FIXED_NTASK, rows, ENP3DOF_FIXED_NQ, jac, 0.0, gram);
+    if (robogen_cholesky(ENP3DOF_FIXED_NTASK, gram) != 0) {
         out[0] = 0.0;
         return;
     }
@@ -793,14 +728,14 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
     double *mass = mass_bias;
     const double *bias = mass_bias + ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ;
     int i;
-    if (!enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, q) || !enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, dq) || !enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq) || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
         for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
         return ENP3DOF_FIXED_BAD_INPUT;
     }
     enp3dof_fixed_mass_matrix_bias(q, dq, p, mass_bias);
-    if (enp3dof_fixed_cholesky(ENP3DOF_FIXED_NQ, mass) != 0) {
+    if (robogen_cholesky(ENP3DOF_FIXED_NQ, mass) != 0) {
         for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
@@ -809,13 +744,8 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
     for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
         out[i] = tau[i] - bias[i];
     }
-    enp3dof_fixed_cholesky_solve(ENP3DOF_FIXED_NQ, mass, out);
+    robogen_cholesky_solve(ENP3DOF_FIXED_NQ, mass, out);
     return ENP3DOF_FIXED_OK;
-}
-
-static double enp3dof_fixed_clamp(double v, double lo, double hi)
-{
-    return v < lo ? lo : (v > hi ? hi : v);
 }
 
 static double enp3dof_fixed_position_error(const double target[3], const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double e[3])
@@ -830,39 +760,33 @@ static double enp3dof_fixed_position_error(const double target[3], const double 
 
 int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], int max_iterations, double tolerance, double q[ENP3DOF_FIXED_NQ], double *residual)
 {
+    static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[ENP3DOF_FIXED_NQ];
     double jac[6 * ENP3DOF_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
-    int i, j, k, iteration;
-    if (!enp3dof_fixed_all_finite(3, target) || !enp3dof_fixed_all_finite(ENP3DOF_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    int i, k, iteration;
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(ENP3DOF_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return ENP3DOF_FIXED_BAD_INPUT;
     }
     for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
-        q[i] = enp3dof_fixed_clamp(q0[i], enp3dof_fixed_q_lower[i], enp3dof_fixed_q_upper[i]);
+        q[i] = robogen_clamp(q0[i], enp3dof_fixed_q_lower[i], enp3dof_fixed_q_upper[i]);
     }
     norm = enp3dof_fixed_position_error(target, q, p, e);
     for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
         enp3dof_fixed_jacobian(q, p, jac);
-        for (i = 0; i < 3; ++i) {
-            for (j = 0; j < 3; ++j) {
-                double s = (i == j) ? lambda * lambda : 0.0;
-                for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
-                    s += jac[i + 6 * k] * jac[j + 6 * k];
-                }
-                a[i + 3 * j] = s;
-            }
-            y[i] = e[i];
-        }
-        if (enp3dof_fixed_cholesky(3, a) != 0) {
+        robogen_row_gram(3, position_rows, ENP3DOF_FIXED_NQ, jac, lambda * lambda, a);
+        y[0] = e[0];
+        y[1] = e[1];
+        y[2] = e[2];
+        if (robogen_spd_solve(3, a, y) != 0) {
             lambda = lambda * 4.0 + 1e-6;
             continue;
         }
-        enp3dof_fixed_cholesky_solve(3, a, y);
         for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = enp3dof_fixed_clamp(q[k] + step, enp3dof_fixed_q_lower[k], enp3dof_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, enp3dof_fixed_q_lower[k], enp3dof_fixed_q_upper[k]);
         }
         norm_new = enp3dof_fixed_position_error(target, cand, p, e_new);
         if (norm_new < norm) {
@@ -882,12 +806,6 @@ int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIX
     return norm <= tolerance ? ENP3DOF_FIXED_OK : ENP3DOF_FIXED_NOT_CONVERGED;
 }
 
-static double enp3dof_fixed_wrap(double angle)
-{
-    double w = remainder(angle, 2.0 * 3.14159265358979323846);
-    return w == -3.14159265358979323846 ? 3.14159265358979323846 : w;
-}
-
 int enp3dof_fixed_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_FIXED_NP], double q[3])
 {
     const double l01 = 0.666;
@@ -900,7 +818,7 @@ int enp3dof_fixed_ik_closed_form(const double target[3], int branch, const doubl
     double q1, q2, q3, u, a, b;
     int singular;
     (void)p;
-    if (branch < 0 || branch > 3 || !enp3dof_fixed_all_finite(3, target)) {
+    if (branch < 0 || branch > 3 || !robogen_all_finite(3, target)) {
         return ENP3DOF_FIXED_BAD_INPUT;
     }
     rx = target[0];
@@ -932,8 +850,8 @@ int enp3dof_fixed_ik_closed_form(const double target[3], int branch, const doubl
     } else {
         q2 = atan2(-w * a - u * b, u * a - w * b); /* III-11 */
     }
-    q[0] = enp3dof_fixed_wrap(q1);
-    q[1] = enp3dof_fixed_wrap(q2);
-    q[2] = enp3dof_fixed_wrap(q3);
+    q[0] = robogen_wrap_to_pi(q1);
+    q[1] = robogen_wrap_to_pi(q2);
+    q[2] = robogen_wrap_to_pi(q3);
     return singular ? ENP3DOF_FIXED_SINGULAR : ENP3DOF_FIXED_OK;
 }

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "planar2r_model.h"
+#include "robogen_numeric.h"
 
 const double planar2r_default_params[PLANAR2R_NP] = {
     1.0,  /* l1 */
@@ -38,64 +39,6 @@ const double planar2r_q_upper[PLANAR2R_NQ] = { 3.141592653589793, 3.141592653589
 static double planar2r_sign(double x)
 {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
-}
-
-/* In-place Cholesky factorisation of the symmetric n x n column-major
- * matrix a (lower triangle used and overwritten by L). Returns 0, or -1
- * if a is not positive definite. */
-static int planar2r_cholesky(int n, double *a)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    return 0;
-}
-
-/* Solve L L^T x = b in place (b becomes x), L from planar2r_cholesky. */
-static void planar2r_cholesky_solve(int n, const double *l, double *b)
-{
-    int i, k;
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= l[i + n * k] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= l[k + n * i] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-}
-
-static int planar2r_all_finite(int n, const double *v)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
 }
 
 /**
@@ -484,18 +427,10 @@ void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2
     double jac[6 * PLANAR2R_NQ];
     double gram[PLANAR2R_NTASK * PLANAR2R_NTASK];
     double w = 1.0;
-    int i, j, k;
+    int i;
     planar2r_jacobian(q, p, jac);
-    for (i = 0; i < PLANAR2R_NTASK; ++i) {
-        for (j = 0; j < PLANAR2R_NTASK; ++j) {
-            double s = 0.0;
-            for (k = 0; k < PLANAR2R_NQ; ++k) {
-                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
-            }
-            gram[i + PLANAR2R_NTASK * j] = s;
-        }
-    }
-    if (planar2r_cholesky(PLANAR2R_NTASK, gram) != 0) {
+    robogen_row_gram(PLANAR2R_NTASK, rows, PLANAR2R_NQ, jac, 0.0, gram);
+    if (robogen_cholesky(PLANAR2R_NTASK, gram) != 0) {
         out[0] = 0.0;
         return;
     }
@@ -511,14 +446,14 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
     double *mass = mass_bias;
     const double *bias = mass_bias + PLANAR2R_NQ * PLANAR2R_NQ;
     int i;
-    if (!planar2r_all_finite(PLANAR2R_NQ, q) || !planar2r_all_finite(PLANAR2R_NQ, dq) || !planar2r_all_finite(PLANAR2R_NQ, tau)) {
+    if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq) || !robogen_all_finite(PLANAR2R_NQ, tau)) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
             out[i] = 0.0;
         }
         return PLANAR2R_BAD_INPUT;
     }
     planar2r_mass_matrix_bias(q, dq, p, mass_bias);
-    if (planar2r_cholesky(PLANAR2R_NQ, mass) != 0) {
+    if (robogen_cholesky(PLANAR2R_NQ, mass) != 0) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
             out[i] = 0.0;
         }
@@ -527,13 +462,8 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         out[i] = tau[i] - bias[i];
     }
-    planar2r_cholesky_solve(PLANAR2R_NQ, mass, out);
+    robogen_cholesky_solve(PLANAR2R_NQ, mass, out);
     return PLANAR2R_OK;
-}
-
-static double planar2r_clamp(double v, double lo, double hi)
-{
-    return v < lo ? lo : (v > hi ? hi : v);
 }
 
 static double planar2r_position_error(const double target[3], const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double e[3])
@@ -548,39 +478,33 @@ static double planar2r_position_error(const double target[3], const double q[PLA
 
 int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ], const double p[PLANAR2R_NP], int max_iterations, double tolerance, double q[PLANAR2R_NQ], double *residual)
 {
+    static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[PLANAR2R_NQ];
     double jac[6 * PLANAR2R_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
-    int i, j, k, iteration;
-    if (!planar2r_all_finite(3, target) || !planar2r_all_finite(PLANAR2R_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    int i, k, iteration;
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(PLANAR2R_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return PLANAR2R_BAD_INPUT;
     }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
-        q[i] = planar2r_clamp(q0[i], planar2r_q_lower[i], planar2r_q_upper[i]);
+        q[i] = robogen_clamp(q0[i], planar2r_q_lower[i], planar2r_q_upper[i]);
     }
     norm = planar2r_position_error(target, q, p, e);
     for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
         planar2r_jacobian(q, p, jac);
-        for (i = 0; i < 3; ++i) {
-            for (j = 0; j < 3; ++j) {
-                double s = (i == j) ? lambda * lambda : 0.0;
-                for (k = 0; k < PLANAR2R_NQ; ++k) {
-                    s += jac[i + 6 * k] * jac[j + 6 * k];
-                }
-                a[i + 3 * j] = s;
-            }
-            y[i] = e[i];
-        }
-        if (planar2r_cholesky(3, a) != 0) {
+        robogen_row_gram(3, position_rows, PLANAR2R_NQ, jac, lambda * lambda, a);
+        y[0] = e[0];
+        y[1] = e[1];
+        y[2] = e[2];
+        if (robogen_spd_solve(3, a, y) != 0) {
             lambda = lambda * 4.0 + 1e-6;
             continue;
         }
-        planar2r_cholesky_solve(3, a, y);
         for (k = 0; k < PLANAR2R_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = planar2r_clamp(q[k] + step, planar2r_q_lower[k], planar2r_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, planar2r_q_lower[k], planar2r_q_upper[k]);
         }
         norm_new = planar2r_position_error(target, cand, p, e_new);
         if (norm_new < norm) {

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "puma560_blocks.h"
+#include "robogen_numeric.h"
 
 const double puma560_default_pd_kp[PUMA560_NQ] = { 13361.22322, 18914.152138, 2946.67608754, 510.489607931, 454.235718787, 514.66497715 };
 const double puma560_default_pd_kd[PUMA560_NQ] = { 528.647107031, 747.069216876, 113.886617511, 20.0079390875, 17.7421457306, 20.3707758327 };
@@ -24,19 +25,6 @@ static const double puma560_drive_i_max[PUMA560_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0,
 static const double puma560_drive_v_max[PUMA560_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 static const double puma560_drive_torque_per_amp[PUMA560_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 
-static double puma560_clip(double v, double limit, int *clipped)
-{
-    if (limit > 0.0 && v > limit) {
-        *clipped = 1;
-        return limit;
-    }
-    if (limit > 0.0 && v < -limit) {
-        *clipped = 1;
-        return -limit;
-    }
-    return v;
-}
-
 /* A sample time the discrete blocks can use: positive and finite. */
 static int puma560_ts_ok(double ts)
 {
@@ -53,46 +41,6 @@ static int puma560_bad_timing(double u[])
     return PUMA560_BAD_TIMING;
 }
 
-/* Solve the symmetric positive definite n x n system a x = b in place
- * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
-static int puma560_spd_solve(int n, double *a, double *b)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= a[i + n * k] * b[k];
-        }
-        b[i] = s / a[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= a[k + n * i] * b[k];
-        }
-        b[i] = s / a[i + n * i];
-    }
-    return 0;
-}
-
 /* Damped inverse of the position rows J_p of the geometric Jacobian:
  * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
  * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
@@ -101,29 +49,19 @@ static double puma560_task_inverse(const double jac[], const double rhs[], doubl
 {
     double gram[PUMA560_NTP * PUMA560_NTP], chol[PUMA560_NTP * PUMA560_NTP], y[PUMA560_NTP];
     double w = 1.0, lambda2 = 0.0;
-    int i, j, k;
+    int i, k;
+    robogen_row_gram(PUMA560_NTP, puma560_task_rows, PUMA560_NQ, jac, 0.0, gram);
+    for (i = 0; i < PUMA560_NTP * PUMA560_NTP; ++i) {
+        chol[i] = gram[i];
+    }
     for (i = 0; i < PUMA560_NTP; ++i) {
-        for (j = 0; j < PUMA560_NTP; ++j) {
-            double s = 0.0;
-            for (k = 0; k < PUMA560_NQ; ++k) {
-                s += jac[puma560_task_rows[i] + 6 * k] * jac[puma560_task_rows[j] + 6 * k];
-            }
-            gram[i + PUMA560_NTP * j] = s;
-            chol[i + PUMA560_NTP * j] = s;
-        }
         y[i] = rhs[i];
     }
-    {
-        double det_probe[PUMA560_NTP];
+    if (robogen_cholesky(PUMA560_NTP, chol) != 0) {
+        w = 0.0;
+    } else {
         for (i = 0; i < PUMA560_NTP; ++i) {
-            det_probe[i] = 0.0;
-        }
-        if (puma560_spd_solve(PUMA560_NTP, chol, det_probe) != 0) {
-            w = 0.0;
-        } else {
-            for (i = 0; i < PUMA560_NTP; ++i) {
-                w *= chol[i + PUMA560_NTP * i];
-            }
+            w *= chol[i + PUMA560_NTP * i];
         }
     }
     if (w < w0) {
@@ -137,7 +75,7 @@ static double puma560_task_inverse(const double jac[], const double rhs[], doubl
     for (i = 0; i < PUMA560_NTP; ++i) {
         gram[i + PUMA560_NTP * i] += lambda2;
     }
-    if (puma560_spd_solve(PUMA560_NTP, gram, y) != 0) {
+    if (robogen_spd_solve(PUMA560_NTP, gram, y) != 0) {
         for (k = 0; k < PUMA560_NQ; ++k) {
             out[k] = 0.0;
         }
@@ -198,7 +136,7 @@ int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const do
     for (i = 0; i < PUMA560_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
-        u[i] = puma560_clip(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
     return clipped ? PUMA560_SATURATED : PUMA560_OK;
@@ -243,7 +181,7 @@ int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const
         double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
-        u[i] = puma560_clip(raw, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
         if (!clipped || e * raw < 0.0) {
             st->integral[i] = trial;  /* integrate unless it deepens the saturation */
         }
@@ -287,7 +225,7 @@ int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, co
             double sum = st->sum[i] + e[i];
             raw = prm->kp[i] * e[i] + prm->ki[i] * prm->ts * sum + prm->kd[i] / prm->ts * (e[i] - st->e1[i]);
         }
-        u[i] = puma560_clip(raw, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
         if (prm->form != PUMA560_DPID_TUSTIN && (!clipped || e[i] * raw < 0.0)) {
             st->sum[i] += e[i];
         }
@@ -319,7 +257,7 @@ static int puma560_clip_all(const double u_max[], double tau[])
 {
     int i, clipped = 0;
     for (i = 0; i < PUMA560_NQ; ++i) {
-        tau[i] = puma560_clip(tau[i], u_max[i], &clipped);
+        tau[i] = robogen_saturate(tau[i], u_max[i], &clipped);
     }
     return clipped;
 }
@@ -438,7 +376,7 @@ int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascad
     clipped = outer == PUMA560_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < PUMA560_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
-        st->i_ref[i] = puma560_clip(amps, prm->i_max[i], &clipped);
+        st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
     }
     return clipped ? PUMA560_SATURATED : PUMA560_OK;
 }
@@ -454,7 +392,7 @@ int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascad
         double e = st->i_ref[i] - current[i];
         double trial = st->integral[i] + e * prm->ts_inner;
         double raw = prm->kp_i * e + prm->ki_i * trial;
-        voltage[i] = puma560_clip(raw, prm->v_max[i], &clipped);
+        voltage[i] = robogen_saturate(raw, prm->v_max[i], &clipped);
         if (!clipped || e * raw < 0.0) {
             st->integral[i] = trial;
         }

@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "puma560_fixed_model.h"
+#include "robogen_numeric.h"
 
 const double puma560_fixed_default_params[PUMA560_FIXED_NP] = {
     0.2435,  /* d2 */
@@ -44,64 +45,6 @@ const double puma560_fixed_q_upper[PUMA560_FIXED_NQ] = { 2.7925, 0.7854, 3.927, 
 static double puma560_fixed_sign(double x)
 {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
-}
-
-/* In-place Cholesky factorisation of the symmetric n x n column-major
- * matrix a (lower triangle used and overwritten by L). Returns 0, or -1
- * if a is not positive definite. */
-static int puma560_fixed_cholesky(int n, double *a)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    return 0;
-}
-
-/* Solve L L^T x = b in place (b becomes x), L from puma560_fixed_cholesky. */
-static void puma560_fixed_cholesky_solve(int n, const double *l, double *b)
-{
-    int i, k;
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= l[i + n * k] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= l[k + n * i] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-}
-
-static int puma560_fixed_all_finite(int n, const double *v)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
 }
 
 /**
@@ -1952,44 +1895,14 @@ void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p
     static const int rows[PUMA560_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
     double jac[6 * PUMA560_FIXED_NQ];
     double a[PUMA560_FIXED_NTASK * PUMA560_FIXED_NTASK];
-    double det = 1.0;
-    int i, j, k;
+    int i, j;
     puma560_fixed_jacobian(q, p, jac);
     for (j = 0; j < PUMA560_FIXED_NTASK; ++j) {
         for (i = 0; i < PUMA560_FIXED_NTASK; ++i) {
             a[i + PUMA560_FIXED_NTASK * j] = jac[rows[i] + 6 * j];
         }
     }
-    for (k = 0; k < PUMA560_FIXED_NTASK; ++k) {
-        int pivot = k;
-        double best = fabs(a[k + PUMA560_FIXED_NTASK * k]);
-        for (i = k + 1; i < PUMA560_FIXED_NTASK; ++i) {
-            if (fabs(a[i + PUMA560_FIXED_NTASK * k]) > best) {
-                best = fabs(a[i + PUMA560_FIXED_NTASK * k]);
-                pivot = i;
-            }
-        }
-        if (best == 0.0) {
-            out[0] = 0.0;
-            return;
-        }
-        if (pivot != k) {
-            for (j = 0; j < PUMA560_FIXED_NTASK; ++j) {
-                double t = a[k + PUMA560_FIXED_NTASK * j];
-                a[k + PUMA560_FIXED_NTASK * j] = a[pivot + PUMA560_FIXED_NTASK * j];
-                a[pivot + PUMA560_FIXED_NTASK * j] = t;
-            }
-            det = -det;
-        }
-        det *= a[k + PUMA560_FIXED_NTASK * k];
-        for (i = k + 1; i < PUMA560_FIXED_NTASK; ++i) {
-            double f = a[i + PUMA560_FIXED_NTASK * k] / a[k + PUMA560_FIXED_NTASK * k];
-            for (j = k + 1; j < PUMA560_FIXED_NTASK; ++j) {
-                a[i + PUMA560_FIXED_NTASK * j] -= f * a[k + PUMA560_FIXED_NTASK * j];
-            }
-        }
-    }
-    out[0] = det;
+    out[0] = robogen_lu_det(PUMA560_FIXED_NTASK, a);
 }
 
 void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1])
@@ -1998,18 +1911,10 @@ void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double
     double jac[6 * PUMA560_FIXED_NQ];
     double gram[PUMA560_FIXED_NTASK * PUMA560_FIXED_NTASK];
     double w = 1.0;
-    int i, j, k;
+    int i;
     puma560_fixed_jacobian(q, p, jac);
-    for (i = 0; i < PUMA560_FIXED_NTASK; ++i) {
-        for (j = 0; j < PUMA560_FIXED_NTASK; ++j) {
-            double s = 0.0;
-            for (k = 0; k < PUMA560_FIXED_NQ; ++k) {
-                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
-            }
-            gram[i + PUMA560_FIXED_NTASK * j] = s;
-        }
-    }
-    if (puma560_fixed_cholesky(PUMA560_FIXED_NTASK, gram) != 0) {
+    robogen_row_gram(PUMA560_FIXED_NTASK, rows, PUMA560_FIXED_NQ, jac, 0.0, gram);
+    if (robogen_cholesky(PUMA560_FIXED_NTASK, gram) != 0) {
         out[0] = 0.0;
         return;
     }
@@ -2025,14 +1930,14 @@ int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const doubl
     double *mass = mass_bias;
     const double *bias = mass_bias + PUMA560_FIXED_NQ * PUMA560_FIXED_NQ;
     int i;
-    if (!puma560_fixed_all_finite(PUMA560_FIXED_NQ, q) || !puma560_fixed_all_finite(PUMA560_FIXED_NQ, dq) || !puma560_fixed_all_finite(PUMA560_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(PUMA560_FIXED_NQ, q) || !robogen_all_finite(PUMA560_FIXED_NQ, dq) || !robogen_all_finite(PUMA560_FIXED_NQ, tau)) {
         for (i = 0; i < PUMA560_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
         return PUMA560_FIXED_BAD_INPUT;
     }
     puma560_fixed_mass_matrix_bias(q, dq, p, mass_bias);
-    if (puma560_fixed_cholesky(PUMA560_FIXED_NQ, mass) != 0) {
+    if (robogen_cholesky(PUMA560_FIXED_NQ, mass) != 0) {
         for (i = 0; i < PUMA560_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
@@ -2041,13 +1946,8 @@ int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const doubl
     for (i = 0; i < PUMA560_FIXED_NQ; ++i) {
         out[i] = tau[i] - bias[i];
     }
-    puma560_fixed_cholesky_solve(PUMA560_FIXED_NQ, mass, out);
+    robogen_cholesky_solve(PUMA560_FIXED_NQ, mass, out);
     return PUMA560_FIXED_OK;
-}
-
-static double puma560_fixed_clamp(double v, double lo, double hi)
-{
-    return v < lo ? lo : (v > hi ? hi : v);
 }
 
 static double puma560_fixed_position_error(const double target[3], const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double e[3])
@@ -2062,39 +1962,33 @@ static double puma560_fixed_position_error(const double target[3], const double 
 
 int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], int max_iterations, double tolerance, double q[PUMA560_FIXED_NQ], double *residual)
 {
+    static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[PUMA560_FIXED_NQ];
     double jac[6 * PUMA560_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
-    int i, j, k, iteration;
-    if (!puma560_fixed_all_finite(3, target) || !puma560_fixed_all_finite(PUMA560_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    int i, k, iteration;
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(PUMA560_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return PUMA560_FIXED_BAD_INPUT;
     }
     for (i = 0; i < PUMA560_FIXED_NQ; ++i) {
-        q[i] = puma560_fixed_clamp(q0[i], puma560_fixed_q_lower[i], puma560_fixed_q_upper[i]);
+        q[i] = robogen_clamp(q0[i], puma560_fixed_q_lower[i], puma560_fixed_q_upper[i]);
     }
     norm = puma560_fixed_position_error(target, q, p, e);
     for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
         puma560_fixed_jacobian(q, p, jac);
-        for (i = 0; i < 3; ++i) {
-            for (j = 0; j < 3; ++j) {
-                double s = (i == j) ? lambda * lambda : 0.0;
-                for (k = 0; k < PUMA560_FIXED_NQ; ++k) {
-                    s += jac[i + 6 * k] * jac[j + 6 * k];
-                }
-                a[i + 3 * j] = s;
-            }
-            y[i] = e[i];
-        }
-        if (puma560_fixed_cholesky(3, a) != 0) {
+        robogen_row_gram(3, position_rows, PUMA560_FIXED_NQ, jac, lambda * lambda, a);
+        y[0] = e[0];
+        y[1] = e[1];
+        y[2] = e[2];
+        if (robogen_spd_solve(3, a, y) != 0) {
             lambda = lambda * 4.0 + 1e-6;
             continue;
         }
-        puma560_fixed_cholesky_solve(3, a, y);
         for (k = 0; k < PUMA560_FIXED_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = puma560_fixed_clamp(q[k] + step, puma560_fixed_q_lower[k], puma560_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, puma560_fixed_q_lower[k], puma560_fixed_q_upper[k]);
         }
         norm_new = puma560_fixed_position_error(target, cand, p, e_new);
         if (norm_new < norm) {

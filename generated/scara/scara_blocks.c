@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "scara_blocks.h"
+#include "robogen_numeric.h"
 
 const double scara_default_pd_kp[SCARA_NQ] = { 4081.20833333, 536.677083333, 3750.0, 0.5 };
 const double scara_default_pd_kd[SCARA_NQ] = { 163.248333333, 21.4670833333, 150.0, 0.02 };
@@ -24,19 +25,6 @@ static const double scara_drive_i_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
 static const double scara_drive_v_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
 static const double scara_drive_torque_per_amp[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
 
-static double scara_clip(double v, double limit, int *clipped)
-{
-    if (limit > 0.0 && v > limit) {
-        *clipped = 1;
-        return limit;
-    }
-    if (limit > 0.0 && v < -limit) {
-        *clipped = 1;
-        return -limit;
-    }
-    return v;
-}
-
 /* A sample time the discrete blocks can use: positive and finite. */
 static int scara_ts_ok(double ts)
 {
@@ -53,46 +41,6 @@ static int scara_bad_timing(double u[])
     return SCARA_BAD_TIMING;
 }
 
-/* Solve the symmetric positive definite n x n system a x = b in place
- * (a is overwritten by its Cholesky factor). Returns 0, or -1. */
-static int scara_spd_solve(int n, double *a, double *b)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= a[i + n * k] * b[k];
-        }
-        b[i] = s / a[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= a[k + n * i] * b[k];
-        }
-        b[i] = s / a[i + n * i];
-    }
-    return 0;
-}
-
 /* Damped inverse of the position rows J_p of the geometric Jacobian:
  * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
  * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
@@ -101,29 +49,19 @@ static double scara_task_inverse(const double jac[], const double rhs[], double 
 {
     double gram[SCARA_NTP * SCARA_NTP], chol[SCARA_NTP * SCARA_NTP], y[SCARA_NTP];
     double w = 1.0, lambda2 = 0.0;
-    int i, j, k;
+    int i, k;
+    robogen_row_gram(SCARA_NTP, scara_task_rows, SCARA_NQ, jac, 0.0, gram);
+    for (i = 0; i < SCARA_NTP * SCARA_NTP; ++i) {
+        chol[i] = gram[i];
+    }
     for (i = 0; i < SCARA_NTP; ++i) {
-        for (j = 0; j < SCARA_NTP; ++j) {
-            double s = 0.0;
-            for (k = 0; k < SCARA_NQ; ++k) {
-                s += jac[scara_task_rows[i] + 6 * k] * jac[scara_task_rows[j] + 6 * k];
-            }
-            gram[i + SCARA_NTP * j] = s;
-            chol[i + SCARA_NTP * j] = s;
-        }
         y[i] = rhs[i];
     }
-    {
-        double det_probe[SCARA_NTP];
+    if (robogen_cholesky(SCARA_NTP, chol) != 0) {
+        w = 0.0;
+    } else {
         for (i = 0; i < SCARA_NTP; ++i) {
-            det_probe[i] = 0.0;
-        }
-        if (scara_spd_solve(SCARA_NTP, chol, det_probe) != 0) {
-            w = 0.0;
-        } else {
-            for (i = 0; i < SCARA_NTP; ++i) {
-                w *= chol[i + SCARA_NTP * i];
-            }
+            w *= chol[i + SCARA_NTP * i];
         }
     }
     if (w < w0) {
@@ -137,7 +75,7 @@ static double scara_task_inverse(const double jac[], const double rhs[], double 
     for (i = 0; i < SCARA_NTP; ++i) {
         gram[i + SCARA_NTP * i] += lambda2;
     }
-    if (scara_spd_solve(SCARA_NTP, gram, y) != 0) {
+    if (robogen_spd_solve(SCARA_NTP, gram, y) != 0) {
         for (k = 0; k < SCARA_NQ; ++k) {
             out[k] = 0.0;
         }
@@ -198,7 +136,7 @@ int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double q
     for (i = 0; i < SCARA_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
         double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
-        u[i] = scara_clip(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
     return clipped ? SCARA_SATURATED : SCARA_OK;
@@ -243,7 +181,7 @@ int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const doubl
         double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
-        u[i] = scara_clip(raw, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
         if (!clipped || e * raw < 0.0) {
             st->integral[i] = trial;  /* integrate unless it deepens the saturation */
         }
@@ -287,7 +225,7 @@ int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const do
             double sum = st->sum[i] + e[i];
             raw = prm->kp[i] * e[i] + prm->ki[i] * prm->ts * sum + prm->kd[i] / prm->ts * (e[i] - st->e1[i]);
         }
-        u[i] = scara_clip(raw, prm->u_max[i], &clipped);
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
         if (prm->form != SCARA_DPID_TUSTIN && (!clipped || e[i] * raw < 0.0)) {
             st->sum[i] += e[i];
         }
@@ -319,7 +257,7 @@ static int scara_clip_all(const double u_max[], double tau[])
 {
     int i, clipped = 0;
     for (i = 0; i < SCARA_NQ; ++i) {
-        tau[i] = scara_clip(tau[i], u_max[i], &clipped);
+        tau[i] = robogen_saturate(tau[i], u_max[i], &clipped);
     }
     return clipped;
 }
@@ -438,7 +376,7 @@ int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_stat
     clipped = outer == SCARA_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
     for (i = 0; i < SCARA_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
-        st->i_ref[i] = scara_clip(amps, prm->i_max[i], &clipped);
+        st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
     }
     return clipped ? SCARA_SATURATED : SCARA_OK;
 }
@@ -454,7 +392,7 @@ int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_stat
         double e = st->i_ref[i] - current[i];
         double trial = st->integral[i] + e * prm->ts_inner;
         double raw = prm->kp_i * e + prm->ki_i * trial;
-        voltage[i] = scara_clip(raw, prm->v_max[i], &clipped);
+        voltage[i] = robogen_saturate(raw, prm->v_max[i], &clipped);
         if (!clipped || e * raw < 0.0) {
             st->integral[i] = trial;
         }

@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "scara_fixed_model.h"
+#include "robogen_numeric.h"
 
 const double scara_fixed_default_params[SCARA_FIXED_NP] = {
     0.4,  /* d1 */
@@ -40,64 +41,6 @@ const double scara_fixed_q_upper[SCARA_FIXED_NQ] = { 2.5, 2.5, 0.3, 6.28 };
 static double scara_fixed_sign(double x)
 {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
-}
-
-/* In-place Cholesky factorisation of the symmetric n x n column-major
- * matrix a (lower triangle used and overwritten by L). Returns 0, or -1
- * if a is not positive definite. */
-static int scara_fixed_cholesky(int n, double *a)
-{
-    int i, j, k;
-    for (j = 0; j < n; ++j) {
-        double d = a[j + n * j];
-        for (k = 0; k < j; ++k) {
-            d -= a[j + n * k] * a[j + n * k];
-        }
-        if (!(d > 0.0)) {
-            return -1;
-        }
-        d = sqrt(d);
-        a[j + n * j] = d;
-        for (i = j + 1; i < n; ++i) {
-            double s = a[i + n * j];
-            for (k = 0; k < j; ++k) {
-                s -= a[i + n * k] * a[j + n * k];
-            }
-            a[i + n * j] = s / d;
-        }
-    }
-    return 0;
-}
-
-/* Solve L L^T x = b in place (b becomes x), L from scara_fixed_cholesky. */
-static void scara_fixed_cholesky_solve(int n, const double *l, double *b)
-{
-    int i, k;
-    for (i = 0; i < n; ++i) {
-        double s = b[i];
-        for (k = 0; k < i; ++k) {
-            s -= l[i + n * k] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-    for (i = n - 1; i >= 0; --i) {
-        double s = b[i];
-        for (k = i + 1; k < n; ++k) {
-            s -= l[k + n * i] * b[k];
-        }
-        b[i] = s / l[i + n * i];
-    }
-}
-
-static int scara_fixed_all_finite(int n, const double *v)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
 }
 
 /**
@@ -641,18 +584,10 @@ void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[S
     double jac[6 * SCARA_FIXED_NQ];
     double gram[SCARA_FIXED_NTASK * SCARA_FIXED_NTASK];
     double w = 1.0;
-    int i, j, k;
+    int i;
     scara_fixed_jacobian(q, p, jac);
-    for (i = 0; i < SCARA_FIXED_NTASK; ++i) {
-        for (j = 0; j < SCARA_FIXED_NTASK; ++j) {
-            double s = 0.0;
-            for (k = 0; k < SCARA_FIXED_NQ; ++k) {
-                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
-            }
-            gram[i + SCARA_FIXED_NTASK * j] = s;
-        }
-    }
-    if (scara_fixed_cholesky(SCARA_FIXED_NTASK, gram) != 0) {
+    robogen_row_gram(SCARA_FIXED_NTASK, rows, SCARA_FIXED_NQ, jac, 0.0, gram);
+    if (robogen_cholesky(SCARA_FIXED_NTASK, gram) != 0) {
         out[0] = 0.0;
         return;
     }
@@ -668,14 +603,14 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
     double *mass = mass_bias;
     const double *bias = mass_bias + SCARA_FIXED_NQ * SCARA_FIXED_NQ;
     int i;
-    if (!scara_fixed_all_finite(SCARA_FIXED_NQ, q) || !scara_fixed_all_finite(SCARA_FIXED_NQ, dq) || !scara_fixed_all_finite(SCARA_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq) || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
         for (i = 0; i < SCARA_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
         return SCARA_FIXED_BAD_INPUT;
     }
     scara_fixed_mass_matrix_bias(q, dq, p, mass_bias);
-    if (scara_fixed_cholesky(SCARA_FIXED_NQ, mass) != 0) {
+    if (robogen_cholesky(SCARA_FIXED_NQ, mass) != 0) {
         for (i = 0; i < SCARA_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
@@ -684,13 +619,8 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
     for (i = 0; i < SCARA_FIXED_NQ; ++i) {
         out[i] = tau[i] - bias[i];
     }
-    scara_fixed_cholesky_solve(SCARA_FIXED_NQ, mass, out);
+    robogen_cholesky_solve(SCARA_FIXED_NQ, mass, out);
     return SCARA_FIXED_OK;
-}
-
-static double scara_fixed_clamp(double v, double lo, double hi)
-{
-    return v < lo ? lo : (v > hi ? hi : v);
 }
 
 static double scara_fixed_position_error(const double target[3], const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double e[3])
@@ -705,39 +635,33 @@ static double scara_fixed_position_error(const double target[3], const double q[
 
 int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], int max_iterations, double tolerance, double q[SCARA_FIXED_NQ], double *residual)
 {
+    static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[SCARA_FIXED_NQ];
     double jac[6 * SCARA_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
-    int i, j, k, iteration;
-    if (!scara_fixed_all_finite(3, target) || !scara_fixed_all_finite(SCARA_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    int i, k, iteration;
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(SCARA_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return SCARA_FIXED_BAD_INPUT;
     }
     for (i = 0; i < SCARA_FIXED_NQ; ++i) {
-        q[i] = scara_fixed_clamp(q0[i], scara_fixed_q_lower[i], scara_fixed_q_upper[i]);
+        q[i] = robogen_clamp(q0[i], scara_fixed_q_lower[i], scara_fixed_q_upper[i]);
     }
     norm = scara_fixed_position_error(target, q, p, e);
     for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
         scara_fixed_jacobian(q, p, jac);
-        for (i = 0; i < 3; ++i) {
-            for (j = 0; j < 3; ++j) {
-                double s = (i == j) ? lambda * lambda : 0.0;
-                for (k = 0; k < SCARA_FIXED_NQ; ++k) {
-                    s += jac[i + 6 * k] * jac[j + 6 * k];
-                }
-                a[i + 3 * j] = s;
-            }
-            y[i] = e[i];
-        }
-        if (scara_fixed_cholesky(3, a) != 0) {
+        robogen_row_gram(3, position_rows, SCARA_FIXED_NQ, jac, lambda * lambda, a);
+        y[0] = e[0];
+        y[1] = e[1];
+        y[2] = e[2];
+        if (robogen_spd_solve(3, a, y) != 0) {
             lambda = lambda * 4.0 + 1e-6;
             continue;
         }
-        scara_fixed_cholesky_solve(3, a, y);
         for (k = 0; k < SCARA_FIXED_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = scara_fixed_clamp(q[k] + step, scara_fixed_q_lower[k], scara_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, scara_fixed_q_lower[k], scara_fixed_q_upper[k]);
         }
         norm_new = scara_fixed_position_error(target, cand, p, e_new);
         if (norm_new < norm) {

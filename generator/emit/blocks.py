@@ -13,9 +13,8 @@ import numpy as np
 
 from ..verify.checks import CheckedModel
 from ..control.gains import controller_gains, inertia_bounds
-from ..derive.ik import closed_form_for
 from ..derive.model import NumericModel
-from .kernels import c_double, versions_line
+from .kernels import c_closed_form_name, c_double, versions_line
 
 #: closed-loop pole of the model-based default gains (the thesis' omega_j, IV.5.1)
 DEFAULT_OMEGA = 50.0
@@ -115,6 +114,6 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         ctc_kp=c_double(ctc[0].kp), ctc_kd=c_double(ctc[0].kd),
         u_max=_join(u_max), i_max=_join(i_max), v_max=_join(v_max), torque_per_amp=_join(per_amp),
         w0=c_double(w0), lambda_max=c_double(TASK_LAMBDA_MAX),
-        closed_form=(lambda cf: cf is not None and cf.name == "enp3dof")(closed_form_for(desc)),
+        closed_form=c_closed_form_name(desc) is not None,
         gains_note=f"IV.4 and Table 4.4 with omega = {DEFAULT_OMEGA:g} rad/s; computed torque I-82 with zeta = 1",
     )

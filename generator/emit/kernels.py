@@ -76,12 +76,13 @@ class KernelRecord:
 
 @dataclass(frozen=True)
 class ClosedFormIK:
-    """Printed parameter expressions of the enp3dof-structure closed form."""
+    """A C closed-form IK as the model templates include it: its templates
+    (``templates/model/ik/``) and the printed parameter expressions it binds."""
 
-    l01: str
-    d2: str
-    l2: str
-    l3: str
+    name: str
+    template: str
+    header_template: str
+    lengths: tuple[tuple[str, str], ...]
     uses_p: bool
 
 
@@ -215,19 +216,48 @@ def _mass_matrix_form(model: RobotModel, chain: DynamicsChain,
     return (*forms[best], plans[best])
 
 
+@dataclass(frozen=True)
+class CClosedForm:
+    """A closed-form IK written in C: its source and declaration templates
+    and the lengths it binds, as (C name, expression of the description)."""
+
+    template: str
+    header_template: str
+    lengths: Callable[[RobotDescription], tuple[tuple[str, sp.Expr], ...]]
+
+
+def _enp3dof_lengths(desc: RobotDescription) -> tuple[tuple[str, sp.Expr], ...]:
+    r1, r2, r3 = (j.dh for j in desc.joints)
+    return (("l01", r1.d), ("d2", r2.d), ("l2", r3.a), ("l3", desc.tool[0, 3]))
+
+
+#: C closed forms, keyed by the name of the Python closed form that
+#: :func:`generator.derive.ik.closed_form_for` finds for a robot (the same
+#: structure test selects both). A Python closed form without an entry here
+#: (planar2r) leaves the C side with the numeric IK only.
+C_CLOSED_FORMS: Mapping[str, CClosedForm] = {
+    "enp3dof": CClosedForm("model/ik/enp3dof.c.jinja", "model/ik/enp3dof.h.jinja", _enp3dof_lengths),
+}
+
+
+def c_closed_form_name(desc: RobotDescription) -> str | None:
+    """The name of the robot's closed-form IK if it has one in C, else None."""
+    found = closed_form_for(desc)
+    return found.name if found is not None and found.name in C_CLOSED_FORMS else None
+
+
 def _closed_form(model: RobotModel, prefix: str,
                  constants: Mapping[sp.Symbol, float] | None) -> ClosedFormIK | None:
-    found = closed_form_for(model.desc)
-    if found is None or found.name != "enp3dof":
+    name = c_closed_form_name(model.desc)
+    if name is None:
         return None
-    desc = model.desc
+    solver = C_CLOSED_FORMS[name]
     printer = KernelPrinter(slot_map({"p": model.p}), prefix)
-    r1, r2, r3 = (j.dh for j in desc.joints)
     values = {s: sp.Float(v, 30) for s, v in (constants or {}).items()}
-    exprs = tuple(sp.sympify(e).xreplace(values) for e in (r1.d, r2.d, r3.a, desc.tool[0, 3]))
-    texts = [printer.doprint(e) for e in exprs]
-    uses_p = any(e.free_symbols for e in exprs)
-    return ClosedFormIK(*texts, uses_p=uses_p)
+    lengths = tuple((c_name, sp.sympify(e).xreplace(values)) for c_name, e in solver.lengths(model.desc))
+    texts = tuple((c_name, printer.doprint(e)) for c_name, e in lengths)
+    uses_p = any(e.free_symbols for _, e in lengths)
+    return ClosedFormIK(name, solver.template, solver.header_template, texts, uses_p=uses_p)
 
 
 def plan_model(

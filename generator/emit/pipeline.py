@@ -16,8 +16,8 @@ from ..describe.description import load_description
 from ..derive.model import derive_model
 from .blocks import plan_blocks
 from .kernels import plan_model
-from .render import (ROOT, RenderedFile, manifest, render_blocks, render_harness_binding, render_model,
-                     render_sfunctions, write_files)
+from .render import (ROOT, RenderedFile, manifest, numeric_header, render_blocks, render_harness_binding,
+                     render_model, render_sfunctions, write_files)
 from .sfunctions import plan_sfunctions
 
 
@@ -50,7 +50,8 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     source = provenance_path(path)
     plan = plan_model(checked, source=source)
     fixed = plan_model(checked, source=source, specialise=True, prefix=specialised_prefix(desc.name))
-    files = render_model(plan)
+    files = [numeric_header()]
+    files += render_model(plan)
     files += render_model(fixed)
     files += render_blocks(plan_blocks(checked, source=source))
     sfunction_plans = plan_sfunctions(desc.name, desc.title, source, desc.sha256)

@@ -22,6 +22,10 @@ from .sfunctions import SFunctionPlan
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = ROOT / "templates"
+#: The hand-written numeric core (Cholesky, LU, saturation, angle wrapping):
+#: copied byte for byte into every robot folder, included by the model and
+#: block sources.
+NUMERIC_HEADER = TEMPLATES / "common" / "robogen_numeric.h"
 
 
 def environment() -> jinja2.Environment:
@@ -49,9 +53,15 @@ def render_template(template: str, **context: object) -> str:
     return env.get_template(template).render(template=f"templates/{template}", **context)
 
 
+def numeric_header() -> RenderedFile:
+    """``robogen_numeric.h``, verbatim from ``templates/common/``."""
+    return RenderedFile(NUMERIC_HEADER.name, NUMERIC_HEADER.read_bytes().decode("utf-8"))
+
+
 def render_model(plan: ModelPlan) -> list[RenderedFile]:
     """The model header and source of one robot, and its MEX gateway
-    (the gateway only for the default, runtime-parameter variant)."""
+    (the gateway only for the default, runtime-parameter variant). The
+    source includes :func:`numeric_header`, which the caller adds once."""
     files = [
         RenderedFile(f"{plan.robot}_model.h", render_template("model/ROBOT_model.h.jinja", plan=plan)),
         RenderedFile(f"{plan.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),

@@ -1,0 +1,131 @@
+"""The shared numeric core of the generated C (templates/common/robogen_numeric.h),
+compiled on its own with the strict flags and checked against NumPy."""
+
+from __future__ import annotations
+
+import ctypes
+import math
+
+import numpy as np
+import pytest
+
+from .ckernels import ROOT, compile_library, compilers
+
+CORE = ROOT / "templates" / "common"
+
+# thin exported wrappers: the helpers themselves are static inline
+WRAPPERS = """#include "robogen_numeric.h"
+int t_cholesky(int n, double *a) { return robogen_cholesky(n, a); }
+void t_cholesky_solve(int n, const double *l, double *b) { robogen_cholesky_solve(n, l, b); }
+int t_spd_solve(int n, double *a, double *b) { return robogen_spd_solve(n, a, b); }
+double t_lu_det(int n, double *a) { return robogen_lu_det(n, a); }
+void t_row_gram(int m, const int *rows, int nq, const double *jac, double diagonal, double *out)
+{ robogen_row_gram(m, rows, nq, jac, diagonal, out); }
+double t_saturate(double v, double limit, int *clipped) { return robogen_saturate(v, limit, clipped); }
+double t_clamp(double v, double lo, double hi) { return robogen_clamp(v, lo, hi); }
+double t_wrap_to_pi(double a) { return robogen_wrap_to_pi(a); }
+double t_unwrap_near(double a, double reference) { return robogen_unwrap_near(a, reference); }
+int t_all_finite(int n, const double *v) { return robogen_all_finite(n, v); }
+"""
+
+_D, _I = ctypes.c_double, ctypes.c_int
+_DP, _IP = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int)
+SIGNATURES = {
+    "t_cholesky": (_I, [_I, _DP]), "t_cholesky_solve": (None, [_I, _DP, _DP]), "t_spd_solve": (_I, [_I, _DP, _DP]),
+    "t_lu_det": (_D, [_I, _DP]), "t_row_gram": (None, [_I, _IP, _I, _DP, _D, _DP]),
+    "t_saturate": (_D, [_D, _D, _IP]), "t_clamp": (_D, [_D, _D, _D]), "t_wrap_to_pi": (_D, [_D]),
+    "t_unwrap_near": (_D, [_D, _D]), "t_all_finite": (_I, [_I, _DP]),
+}
+
+
+@pytest.fixture(scope="module", params=compilers())
+def core(request, tmp_path_factory):
+    folder = tmp_path_factory.mktemp(f"core_{request.param}")
+    source = folder / "wrappers.c"
+    source.write_text(WRAPPERS)
+    lib = ctypes.CDLL(str(compile_library([source], [CORE], folder / "libcore.so", request.param)))
+    for name, (restype, argtypes) in SIGNATURES.items():
+        getattr(lib, name).restype = restype
+        getattr(lib, name).argtypes = argtypes
+    return lib
+
+
+def _col(matrix: np.ndarray) -> ctypes.Array:
+    flat = np.asarray(matrix, dtype=float).reshape(-1, order="F")
+    return (_D * flat.size)(*flat)
+
+
+def _mat(c_array, n: int) -> np.ndarray:
+    return np.array(c_array[:], dtype=float).reshape((n, n), order="F")
+
+
+def test_cholesky_and_spd_solve_match_numpy(core):
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 3, 6, 7):
+        root = rng.normal(size=(n, n))
+        a = root @ root.T + n * np.eye(n)
+        b = rng.normal(size=n)
+        factor = _col(a)
+        assert core.t_cholesky(n, factor) == 0
+        assert np.allclose(np.tril(_mat(factor, n)), np.linalg.cholesky(a), rtol=1e-13, atol=1e-13)
+        x = (_D * n)(*b)
+        core.t_cholesky_solve(n, factor, x)
+        assert np.allclose(x[:], np.linalg.solve(a, b), rtol=1e-12, atol=1e-12)
+        y, m = (_D * n)(*b), _col(a)
+        assert core.t_spd_solve(n, m, y) == 0
+        assert y[:] == x[:]  # the same operations in the same order
+
+
+def test_spd_solve_rejects_an_indefinite_matrix_and_leaves_b(core):
+    a = np.array([[1.0, 2.0], [2.0, 1.0]])
+    b = (_D * 2)(5.0, 7.0)
+    assert core.t_spd_solve(2, _col(a), b) == -1
+    assert b[:] == [5.0, 7.0]
+    assert core.t_cholesky(2, _col(np.zeros((2, 2)))) == -1
+
+
+def test_lu_det_matches_numpy_with_pivoting(core):
+    rng = np.random.default_rng(5)
+    for n in (1, 2, 3, 5):
+        a = rng.normal(size=(n, n))
+        assert math.isclose(core.t_lu_det(n, _col(a)), np.linalg.det(a), rel_tol=1e-12, abs_tol=1e-14)
+    swap = np.array([[0.0, 1.0], [1.0, 0.0]])  # needs a row exchange: det -1
+    assert core.t_lu_det(2, _col(swap)) == -1.0
+    assert core.t_lu_det(3, _col(np.ones((3, 3)) * [[1], [2], [0]])) == 0.0
+
+
+def test_row_gram_selects_rows_and_adds_the_diagonal(core):
+    rng = np.random.default_rng(11)
+    nq, rows = 4, [0, 2, 5]
+    jac = rng.normal(size=(6, nq))
+    out = (_D * 9)()
+    core.t_row_gram(3, (_I * 3)(*rows), nq, _col(jac), 0.25, out)
+    expected = jac[rows] @ jac[rows].T + 0.25 * np.eye(3)
+    assert np.allclose(_mat(out, 3), expected, rtol=1e-14, atol=1e-14)
+
+
+def test_saturate_clamp_and_finite(core):
+    clipped = _I(0)
+    assert core.t_saturate(2.5, 2.0, ctypes.byref(clipped)) == 2.0 and clipped.value == 1
+    clipped = _I(0)
+    assert core.t_saturate(-2.5, 2.0, ctypes.byref(clipped)) == -2.0 and clipped.value == 1
+    clipped = _I(0)
+    assert core.t_saturate(1.5, 2.0, ctypes.byref(clipped)) == 1.5 and clipped.value == 0
+    assert core.t_saturate(1e9, 0.0, ctypes.byref(clipped)) == 1e9 and clipped.value == 0  # 0: no limit
+    assert [core.t_clamp(v, -1.0, 2.0) for v in (-3.0, 0.5, 3.0)] == [-1.0, 0.5, 2.0]
+    assert core.t_all_finite(3, (_D * 3)(1.0, -2.0, 0.0)) == 1
+    assert core.t_all_finite(3, (_D * 3)(1.0, math.nan, 0.0)) == 0
+    assert core.t_all_finite(2, (_D * 2)(-math.inf, 0.0)) == 0
+
+
+def test_wrap_to_pi_and_unwrap_near(core):
+    for angle in (0.0, 1.0, -1.0, 3.0, 4.0, -4.0, 7.5, -20.25, math.pi, -math.pi):
+        w = core.t_wrap_to_pi(angle)
+        assert -math.pi < w <= math.pi
+        assert math.isclose(math.cos(w), math.cos(angle), abs_tol=1e-12)
+        assert math.isclose(math.sin(w), math.sin(angle), abs_tol=1e-12)
+    assert core.t_wrap_to_pi(-math.pi) == math.pi
+    for angle, reference in ((0.1, 6.3), (3.0, -3.0), (-3.0, 3.0), (0.5, 0.4), (1.0, -12.0)):
+        u = core.t_unwrap_near(angle, reference)
+        assert abs(u - reference) <= math.pi + 1e-12
+        assert math.isclose(math.remainder(u - angle, 2 * math.pi), 0.0, abs_tol=1e-12)
