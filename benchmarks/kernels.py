@@ -178,7 +178,7 @@ def frictionless_variant(robot: str, out: Path) -> Variant | None:
     folder = out / "nf"
     write_files(folder, [numeric_header(), *render_model(plan)])
     tag = f"ours_fixed_nf_{robot}"
-    adapter = ours_adapter(desc.name, plan.robot, tag, out)
+    adapter = ours_adapter(desc.name, plan.provenance.robot, tag, out)
     return Variant("ours_fixed_nf", tag, "c", (adapter,), (folder,))
 
 

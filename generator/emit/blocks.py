@@ -14,7 +14,8 @@ import numpy as np
 from ..verify.checks import CheckedModel
 from ..control.gains import controller_gains, inertia_bounds
 from ..derive.model import NumericModel
-from .kernels import c_closed_form_name, c_double, versions_line
+from .kernels import c_closed_form_name, c_double
+from .provenance import Provenance, provenance_of
 
 #: closed-loop pole of the model-based default gains (the thesis' omega_j, IV.5.1)
 DEFAULT_OMEGA = 50.0
@@ -24,13 +25,7 @@ TASK_LAMBDA_MAX = 0.05
 
 @dataclass(frozen=True)
 class BlocksPlan:
-    robot: str
-    upper: str
-    title: str
-    source: str
-    sha256: str
-    versions: str
-    specialised: bool
+    provenance: Provenance
     ntp: int
     task_position_rows: str
     task_position_names: str
@@ -105,8 +100,7 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
     rows = task_position_rows(model)
     w0 = manipulability_threshold(model)
     return BlocksPlan(
-        robot=desc.name, upper=desc.name.upper(), title=desc.title.replace("*/", "* /"), source=source,
-        sha256=desc.sha256, versions=versions_line(), specialised=False,
+        provenance=provenance_of(desc, source),
         ntp=len(rows), task_position_rows=", ".join(str(r) for r in rows),
         task_position_names=", ".join("xyz"[r] for r in rows), redundant=desc.dof > len(rows),
         pd_kp=_join([g.kp for g in pd]), pd_kd=_join([g.kd for g in pd]),

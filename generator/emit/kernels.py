@@ -16,10 +16,8 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
-import jinja2
 import sympy as sp
 
-from .. import __version__
 from ..verify.checks import CheckedModel
 from ..describe.robot import RobotDescription
 from ..derive.dynamics.chain import JointFrame, joint_frames
@@ -31,6 +29,7 @@ from ..derive.model import RobotModel, symbolic_quantity
 from ..describe.names import identifier_problem
 from ..derive.quantities import INPUT_DOC, QUANTITY_BY_NAME
 from .plan import KernelPlan, plan_kernel, slot_map
+from .provenance import Provenance, comment_text, provenance_of
 from .printer import KernelPrinter, c_double
 
 #: Kernels emitted from a SymPy matrix, in header order.
@@ -90,13 +89,7 @@ class ClosedFormIK:
 class ModelPlan:
     """Everything the model templates need (strings and small records)."""
 
-    robot: str
-    upper: str
-    title: str
-    source: str
-    sha256: str
-    versions: str
-    specialised: bool
+    provenance: Provenance
     nq: int
     np_: int
     ntask: int
@@ -112,10 +105,6 @@ class ModelPlan:
 
     def kernel(self, name: str) -> KernelRecord:
         return next(k for k in self.kernels if k.name == name)
-
-
-def versions_line() -> str:
-    return f"generator {__version__} (sympy {sp.__version__}, jinja2 {jinja2.__version__})"
 
 
 def _groups(model: RobotModel, inputs: Sequence[str]) -> dict[str, Sequence[sp.Symbol]]:
@@ -334,15 +323,14 @@ def plan_model(
     uses_sign = any(f"{prefix}_sign(" in a.expression
                     for k in kernels if k.plan for a in (*k.plan.temporaries, *k.plan.outputs))
     params = tuple(
-        ParameterRecord(i, p.name, f"{upper}_P_{p.name.upper()}", c_double(p.default), p.unit,
-                        p.doc.replace("*/", "* /"))
+        ParameterRecord(i, p.name, f"{upper}_P_{p.name.upper()}", c_double(p.default),
+                        comment_text(p.unit), comment_text(p.doc))
         for i, p in enumerate(desc.parameters)
     )
     joints = tuple(JointRecord(i, j.name, j.type, c_double(j.limits.lower), c_double(j.limits.upper))
                    for i, j in enumerate(desc.joints))
     return ModelPlan(
-        robot=prefix, upper=upper, title=desc.title.replace("*/", "* /"), source=source,
-        sha256=desc.sha256, versions=versions_line(), specialised=specialise,
+        provenance=provenance_of(desc, source, prefix=prefix, specialised=specialise),
         nq=desc.dof, np_=len(desc.parameters), ntask=ntask, task_rows=model.kin.task_rows,
         task_names=", ".join(TASK_ROWS[i] for i in model.kin.task_rows),
         params=params, joints=joints, kernels=tuple(kernels), symbolic_det=symbolic_det,

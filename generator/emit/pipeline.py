@@ -18,6 +18,7 @@ from .blocks import plan_blocks
 from .kernels import plan_model
 from .render import (ROOT, RenderedFile, manifest, numeric_header, render_blocks, render_harness_binding,
                      render_model, render_sfunctions, write_files)
+from .provenance import provenance_of
 from .sfunctions import plan_sfunctions
 
 
@@ -54,7 +55,7 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     files += render_model(plan)
     files += render_model(fixed)
     files += render_blocks(plan_blocks(checked, source=source))
-    sfunction_plans = plan_sfunctions(desc.name, desc.title, source, desc.sha256)
+    sfunction_plans = plan_sfunctions(provenance_of(desc, source))
     files += render_sfunctions(sfunction_plans)
     files.append(render_harness_binding(sfunction_plans[0], [p.block.name for p in sfunction_plans]))
     files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}, specialised=fixed))

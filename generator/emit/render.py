@@ -63,19 +63,19 @@ def render_model(plan: ModelPlan) -> list[RenderedFile]:
     (the gateway only for the default, runtime-parameter variant). The
     source includes :func:`numeric_header`, which the caller adds once."""
     files = [
-        RenderedFile(f"{plan.robot}_model.h", render_template("model/ROBOT_model.h.jinja", plan=plan)),
-        RenderedFile(f"{plan.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),
+        RenderedFile(f"{plan.provenance.robot}_model.h", render_template("model/ROBOT_model.h.jinja", plan=plan)),
+        RenderedFile(f"{plan.provenance.robot}_model.c", render_template("model/ROBOT_model.c.jinja", plan=plan)),
     ]
-    if not plan.specialised:
-        files.append(RenderedFile(f"{plan.robot}_mex.c", render_template("mex/ROBOT_mex.c.jinja", plan=plan)))
+    if not plan.provenance.specialised:
+        files.append(RenderedFile(f"{plan.provenance.robot}_mex.c", render_template("mex/ROBOT_mex.c.jinja", plan=plan)))
     return files
 
 
 def render_blocks(plan: BlocksPlan) -> list[RenderedFile]:
     """The controller and trajectory blocks of one robot."""
     return [
-        RenderedFile(f"{plan.robot}_blocks.h", render_template("blocks/ROBOT_blocks.h.jinja", plan=plan)),
-        RenderedFile(f"{plan.robot}_blocks.c", render_template("blocks/ROBOT_blocks.c.jinja", plan=plan)),
+        RenderedFile(f"{plan.provenance.robot}_blocks.h", render_template("blocks/ROBOT_blocks.h.jinja", plan=plan)),
+        RenderedFile(f"{plan.provenance.robot}_blocks.c", render_template("blocks/ROBOT_blocks.c.jinja", plan=plan)),
     ]
 
 
@@ -86,7 +86,7 @@ def render_sfunctions(plans: Iterable[SFunctionPlan]) -> list[RenderedFile]:
 
 def render_harness_binding(plan: SFunctionPlan, blocks: Iterable[str]) -> RenderedFile:
     """``<robot>_harness.h``: maps the generic harness onto the robot's symbols."""
-    return RenderedFile(f"{plan.robot}_harness.h",
+    return RenderedFile(f"{plan.provenance.robot}_harness.h",
                         render_template("harness/ROBOT_harness.h.jinja", plan=plan, blocks=list(blocks)))
 
 
@@ -101,10 +101,10 @@ def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str,
     """MANIFEST.json: provenance, sizes and the operation count of every
     kernel (of the specialised variant too, when given)."""
     data: dict[str, object] = {
-        "robot": plan.robot,
-        "source": plan.source,
-        "source_sha256": plan.sha256,
-        "generator": plan.versions,
+        "robot": plan.provenance.robot,
+        "source": plan.provenance.source,
+        "source_sha256": plan.provenance.sha256,
+        "generator": plan.provenance.versions,
         "nq": plan.nq,
         "np": plan.np_,
         "storage": "column-major",
@@ -113,7 +113,7 @@ def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str,
         "files": sorted(f.name for f in files),
     }
     if specialised is not None:
-        data["specialised"] = {"prefix": specialised.robot, "kernels": _operations(specialised)}
+        data["specialised"] = {"prefix": specialised.provenance.robot, "kernels": _operations(specialised)}
     if extra:
         data.update(extra)
     return RenderedFile("MANIFEST.json", json.dumps(data, indent=2, sort_keys=True) + "\n")

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from .kernels import versions_line
+from .provenance import Provenance
 
 
 @dataclass(frozen=True)
@@ -206,13 +206,7 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
 class SFunctionPlan:
     """What an S-function template receives."""
 
-    robot: str
-    upper: str
-    title: str
-    source: str
-    sha256: str
-    versions: str
-    specialised: bool
+    provenance: Provenance
     block: SFunctionBlock
     c_name: str
 
@@ -232,11 +226,8 @@ def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:
     )
 
 
-def plan_sfunctions(robot: str, title: str, source: str, sha256: str) -> list[SFunctionPlan]:
-    upper = robot.upper()
-    return [
-        SFunctionPlan(robot=robot, upper=upper, title=title.replace("*/", "* /"), source=source,
-                      sha256=sha256, versions=versions_line(), specialised=False, block=_resolve(block, upper),
-                      c_name=f"sfun_{robot}_{block.name}")
-        for block in BLOCKS
-    ]
+def plan_sfunctions(origin: Provenance) -> list[SFunctionPlan]:
+    """One plan per S-function block of the registry."""
+    return [SFunctionPlan(provenance=origin, block=_resolve(block, origin.upper),
+                          c_name=f"sfun_{origin.robot}_{block.name}")
+            for block in BLOCKS]
