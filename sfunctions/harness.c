@@ -12,6 +12,11 @@
  * Measurements pass through an optional encoder quantiser; velocities are
  * then differences at the controller's rate.
  *
+ * Every block's dialog parameters are passed at the positions the binding
+ * <robot>_harness.h defines (H_<BLOCK>_P_<PARAM>, H_<BLOCK>_NPARAMS), and
+ * the drive constants are read at its column offsets (H_DRIVE_*); both
+ * are generated from their single sources, never written here.
+ *
  * Usage: harness_<robot> CONFIG.txt  (written by `python -m generator sim`)
  * The config is one "key values..." per line; see read_config(). Exit status:
  * 0 done, 2 bad configuration, 3 the simulation diverged (log kept up to
@@ -243,8 +248,16 @@ static int period_ratio(double period, double dt, const char *what)
     return k;
 }
 
+/* nparams: the block's H_<BLOCK>_NPARAMS; every one must have been set */
 static void init_block(block *b, const sl_methods *m, int nparams, double dt)
 {
+    int k;
+    for (k = 0; k < nparams; ++k) {
+        if (b->S.params[k] == NULL) {
+            fprintf(stderr, "harness: %s: dialog parameter %d was not set\n", m->name, k);
+            exit(4);
+        }
+    }
     b->m = m;
     b->S.name = m->name;
     b->S.num_params = nparams;
@@ -256,11 +269,8 @@ static void init_block(block *b, const sl_methods *m, int nparams, double dt)
         fprintf(stderr, "harness: %s: %s\n", m->name, b->S.error);
         exit(4);
     }
-    {
-        int k;
-        for (k = 0; k < b->S.num_sample_times; ++k) {
-            b->ratio[k] = b->S.period[k] > 0.0 ? period_ratio(b->S.period[k], dt, m->name) : 0;
-        }
+    for (k = 0; k < b->S.num_sample_times; ++k) {
+        b->ratio[k] = b->S.period[k] > 0.0 ? period_ratio(b->S.period[k], dt, m->name) : 0;
     }
 }
 
@@ -377,336 +387,462 @@ static double carrier(double t, double frequency)
     return phase < 0.5 ? 2.0 * phase : 2.0 - 2.0 * phase;
 }
 
+/* ------------------------------------------------------------------ the run */
+
+/* Everything one run owns. It lives in static storage: the blocks' dialog
+ * parameters and input ports point into it for the whole run. */
+typedef struct {
+    config c;
+    block plant, traj, ctrl;
+    int has_ctrl; /* 0: controller none, the plant runs open loop */
+    int cascade;  /* the cascade controller: voltage out, its own status port */
+    /* dialog parameters the configuration holds as integers or as defaults */
+    double mode_value, branch_value, traj_ts, ctrl_ts, predictive_value;
+    double constants[H_DRIVE_COLUMNS * H_NQ]; /* the plant's drive constants */
+    double cascade_imax[H_NQ], cascade_vmax[H_NQ], cascade_tpa[H_NQ];
+    double quantum; /* encoder angle quantum (rad); 0: no encoder */
+    /* signals between the blocks */
+    double trigger, goal[3], duration;
+    double q_meas[H_NQ], dq_meas[H_NQ], q_prev_meas[H_NQ];
+    double command[H_NQ], disturbance[H_NQ], v_disturbance[H_NQ], torque_cmd[H_NQ], voltage[H_NQ];
+    FILE *log;
+} simulation;
+
+/* drive constant `column` (H_DRIVE_*) of joint i */
+static double drive_constant(const simulation *s, int column, int i)
+{
+    return s->constants[column * H_NQ + i];
+}
+
+/* the drive constants of the plant's parameters, and the signals at rest */
+static void setup_drive(simulation *s)
+{
+    int i;
+    h_drive_constants(s->c.plant_p, s->constants);
+    if (s->c.i_max_override > 0.0) {
+        for (i = 0; i < H_NQ; ++i) {
+            s->constants[H_DRIVE_I_MAX * H_NQ + i] = s->c.i_max_override;
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        s->goal[i] = s->c.goal[i];
+    }
+    for (i = 0; i < H_NQ; ++i) {
+        s->command[i] = s->disturbance[i] = s->torque_cmd[i] = 0.0;
+    }
+    if (s->c.encoder_counts > 0.0) {
+        s->quantum = 2.0 * 3.14159265358979323846 / (s->c.encoder_counts * s->c.encoder_gear);
+    }
+}
+
+static void setup_plant(simulation *s)
+{
+    block *b = &s->plant;
+    s->mode_value = (double)s->c.drive;
+    set_param(b, H_PLANT_P_P, s->c.plant_p, H_NP);
+    set_param(b, H_PLANT_P_MODE, &s->mode_value, 1);
+    set_param(b, H_PLANT_P_Q0, s->c.q0, H_NQ);
+    set_param(b, H_PLANT_P_DQ0, s->c.dq0, H_NQ);
+    init_block(b, &h_plant_methods, H_PLANT_NPARAMS, s->c.dt);
+    connect(b, 0, s->command);
+    connect(b, 1, s->disturbance);
+}
+
+static void setup_trajectory(simulation *s)
+{
+    config *c = &s->c;
+    block *b = &s->traj;
+    s->branch_value = (double)c->branch;
+    s->traj_ts = c->traj_ts > 0.0 ? c->traj_ts : c->dt;
+    if (!strcmp(c->trajectory, "free")) {
+        set_param(b, H_TRAJ_FREE_P_START, c->start, 3);
+        set_param(b, H_TRAJ_FREE_P_GOAL, c->goal, 3);
+        set_param(b, H_TRAJ_FREE_P_TF, &c->tf, 1);
+        set_param(b, H_TRAJ_FREE_P_DELTA, &c->delta, 1);
+        set_param(b, H_TRAJ_FREE_P_BRANCH, &s->branch_value, 1);
+        set_param(b, H_TRAJ_FREE_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_TRAJ_FREE_P_TS, &s->traj_ts, 1);
+        init_block(b, &h_traj_free_methods, H_TRAJ_FREE_NPARAMS, c->dt);
+    } else if (!strcmp(c->trajectory, "line")) {
+        set_param(b, H_TRAJ_LINE_P_START, c->start, 3);
+        set_param(b, H_TRAJ_LINE_P_GOAL, c->goal, 3);
+        set_param(b, H_TRAJ_LINE_P_TF, &c->tf, 1);
+        set_param(b, H_TRAJ_LINE_P_DELTA, &c->delta, 1);
+        set_param(b, H_TRAJ_LINE_P_Q_START, c->q_start, H_NQ);
+        set_param(b, H_TRAJ_LINE_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_TRAJ_LINE_P_TS, &s->traj_ts, 1);
+        init_block(b, &h_traj_line_methods, H_TRAJ_LINE_NPARAMS, c->dt);
+    } else if (!strcmp(c->trajectory, "circle")) {
+        set_param(b, H_TRAJ_CIRCLE_P_CENTER, c->center, 3);
+        set_param(b, H_TRAJ_CIRCLE_P_AXIS, c->axis, 3);
+        set_param(b, H_TRAJ_CIRCLE_P_START, c->start, 3);
+        set_param(b, H_TRAJ_CIRCLE_P_SWEEP, &c->sweep, 1);
+        set_param(b, H_TRAJ_CIRCLE_P_TF, &c->tf, 1);
+        set_param(b, H_TRAJ_CIRCLE_P_DELTA, &c->delta, 1);
+        set_param(b, H_TRAJ_CIRCLE_P_Q_START, c->q_start, H_NQ);
+        set_param(b, H_TRAJ_CIRCLE_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_TRAJ_CIRCLE_P_TS, &s->traj_ts, 1);
+        init_block(b, &h_traj_circle_methods, H_TRAJ_CIRCLE_NPARAMS, c->dt);
+    } else if (!strcmp(c->trajectory, "via")) {
+        set_param(b, H_TRAJ_VIA_P_COUNT, &c->via_count, 1);
+        set_param(b, H_TRAJ_VIA_P_TIMES, c->via_times, 16);
+        set_param(b, H_TRAJ_VIA_P_POINTS, c->via_points, 16 * H_NQ);
+        set_param(b, H_TRAJ_VIA_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_TRAJ_VIA_P_TS, &s->traj_ts, 1);
+        init_block(b, &h_traj_via_methods, H_TRAJ_VIA_NPARAMS, c->dt);
+    } else {
+        fail(2, "trajectory must be free, line, circle or via");
+    }
+    connect(b, 0, &s->trigger);
+    if (!strcmp(c->trajectory, "circle") || !strcmp(c->trajectory, "via")) {
+        connect(b, 1, &s->duration);
+    } else {
+        connect(b, 1, s->goal);
+        connect(b, 2, &s->duration);
+    }
+}
+
+static void setup_controller(simulation *s)
+{
+    config *c = &s->c;
+    block *b = &s->ctrl;
+    int i;
+    s->ctrl_ts = c->ctrl_ts > 0.0 ? c->ctrl_ts : c->dt;
+    s->predictive_value = (double)c->predictive;
+    s->has_ctrl = 1;
+    if (!strcmp(c->controller, "pd")) {
+        set_param(b, H_PD_P_KP, c->kp, H_NQ);
+        set_param(b, H_PD_P_KD, c->kd, H_NQ);
+        set_param(b, H_PD_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_PD_P_PREDICTIVE, &s->predictive_value, 1);
+        set_param(b, H_PD_P_FILTER_A, &c->filter_a, 1);
+        set_param(b, H_PD_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_pd_methods, H_PD_NPARAMS, c->dt);
+    } else if (!strcmp(c->controller, "pid")) {
+        set_param(b, H_PID_P_KP, c->kp, H_NQ);
+        set_param(b, H_PID_P_KI, c->ki, H_NQ);
+        set_param(b, H_PID_P_KD, c->kd, H_NQ);
+        set_param(b, H_PID_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_PID_P_PREDICTIVE, &s->predictive_value, 1);
+        set_param(b, H_PID_P_FILTER_A, &c->filter_a, 1);
+        set_param(b, H_PID_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_pid_methods, H_PID_NPARAMS, c->dt);
+    } else if (!strcmp(c->controller, "ctc")) {
+        set_param(b, H_CTC_P_KP, c->kp, H_NQ);
+        set_param(b, H_CTC_P_KD, c->kd, H_NQ);
+        set_param(b, H_CTC_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_CTC_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_CTC_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_ctc_methods, H_CTC_NPARAMS, c->dt);
+    } else if (!strcmp(c->controller, "dpid")) {
+        set_param(b, H_DPID_P_KP, c->kp, H_NQ);
+        set_param(b, H_DPID_P_KI, c->ki, H_NQ);
+        set_param(b, H_DPID_P_KD, c->kd, H_NQ);
+        set_param(b, H_DPID_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_DPID_P_FORM, &c->dpid_form, 1);
+        set_param(b, H_DPID_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_dpid_methods, H_DPID_NPARAMS, c->dt);
+    } else if (!strcmp(c->controller, "ctc_task")) {
+        set_param(b, H_CTC_TASK_P_KP, c->kp, H_NTP);
+        set_param(b, H_CTC_TASK_P_KD, c->kd, H_NTP);
+        set_param(b, H_CTC_TASK_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_CTC_TASK_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_CTC_TASK_P_W0, &c->ctc_w0, 1);
+        set_param(b, H_CTC_TASK_P_LAMBDA_MAX, &c->ctc_lambda, 1);
+        set_param(b, H_CTC_TASK_P_KD_NULL, &c->ctc_kd_null, 1);
+        set_param(b, H_CTC_TASK_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_ctc_task_methods, H_CTC_TASK_NPARAMS, c->dt);
+    } else if (!strcmp(c->controller, "cascade")) {
+        for (i = 0; i < H_NQ; ++i) {
+            s->cascade_imax[i] = drive_constant(s, H_DRIVE_I_MAX, i);
+            s->cascade_vmax[i] = c->pwm_voltage > 0.0 ? c->pwm_voltage : 1e9;
+            s->cascade_tpa[i] = drive_constant(s, H_DRIVE_GR, i) * drive_constant(s, H_DRIVE_KT, i);
+        }
+        set_param(b, H_CASCADE_P_KP, c->kp, H_NQ);
+        set_param(b, H_CASCADE_P_KI, c->ki, H_NQ);
+        set_param(b, H_CASCADE_P_KD, c->kd, H_NQ);
+        set_param(b, H_CASCADE_P_GAIN, &c->cascade_gain, 1);
+        set_param(b, H_CASCADE_P_KP_I, &c->cascade_kp_i, 1);
+        set_param(b, H_CASCADE_P_KI_I, &c->cascade_ki_i, 1);
+        set_param(b, H_CASCADE_P_I_MAX, s->cascade_imax, H_NQ);
+        set_param(b, H_CASCADE_P_V_MAX, s->cascade_vmax, H_NQ);
+        set_param(b, H_CASCADE_P_TORQUE_PER_AMP, s->cascade_tpa, H_NQ);
+        set_param(b, H_CASCADE_P_FORM, &c->dpid_form, 1);
+        set_param(b, H_CASCADE_P_TS_OUT, &s->ctrl_ts, 1);
+        set_param(b, H_CASCADE_P_TS_IN, &c->cascade_ts_in, 1);
+        init_block(b, &h_cascade_methods, H_CASCADE_NPARAMS, c->dt);
+        if (c->drive != 2) {
+            fail(2, "the cascade controller drives the motor voltage: use drive 2");
+        }
+        s->cascade = 1;
+    } else if (!strcmp(c->controller, "none")) {
+        s->has_ctrl = 0;
+        return;
+    } else {
+        fail(2, "controller must be pd, pid, dpid, ctc, ctc_task, cascade or none");
+    }
+    if (!strcmp(c->controller, "dpid")) {
+        connect(b, 0, s->traj.S.out[0]);
+        connect(b, 1, s->q_meas);
+    } else if (s->cascade) {
+        connect(b, 0, s->traj.S.out[0]);
+        connect(b, 1, s->q_meas);
+        connect(b, 2, s->plant.S.out[2]);
+    } else if (!strcmp(c->controller, "ctc_task")) {
+        connect(b, 0, s->traj.S.out[3]);
+        connect(b, 1, s->traj.S.out[5]);
+        connect(b, 2, s->traj.S.out[6]);
+        connect(b, 3, s->q_meas);
+        connect(b, 4, s->dq_meas);
+    } else {
+        connect(b, 0, s->traj.S.out[0]);
+        connect(b, 1, s->traj.S.out[1]);
+        connect(b, 2, s->q_meas);
+        connect(b, 3, s->dq_meas);
+        if (!strcmp(c->controller, "ctc")) {
+            connect(b, 4, s->traj.S.out[2]);
+        }
+    }
+}
+
+/* ---------------------------------------------------------------- logging */
+
+static void open_log(simulation *s)
+{
+    int i;
+    s->log = fopen(s->c.log_path, "w");
+    if (s->log == NULL) {
+        fail(2, "cannot write the log file");
+    }
+    fprintf(s->log, "t");
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",qd%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",q%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",dqd%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",dq%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",u%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",i%d", i + 1);
+    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",v%d", i + 1);
+    fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status\n");
+}
+
+static void log_row(simulation *s, double t)
+{
+    const block *plant = &s->plant, *traj = &s->traj;
+    double r[3], w, kin, pot;
+    int i;
+    FILE *log = s->log;
+    h_position(plant->S.out[0], s->c.plant_p, r);
+    h_manipulability(plant->S.out[0], s->c.plant_p, &w);
+    h_kinetic_energy(plant->S.out[0], plant->S.out[1], s->c.plant_p, &kin);
+    h_potential_energy(plant->S.out[0], s->c.plant_p, &pot);
+    fprintf(log, "%.9g", t);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj->S.out[0][i]);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant->S.out[0][i]);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj->S.out[1][i]);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant->S.out[1][i]);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", s->torque_cmd[i]);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", plant->S.out[2][i]);
+    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", s->voltage[i]);
+    fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d\n", traj->S.out[3][0], traj->S.out[3][1],
+            traj->S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj->S.out[4][0],
+            s->has_ctrl ? (int)s->ctrl.S.out[s->cascade ? 2 : 1][0] : 0);
+}
+
+/* -------------------------------------------------------------- the loop */
+
+/* parameter changes and the torque and voltage perturbations acting at t */
+static void apply_events(simulation *s, double t)
+{
+    config *c = &s->c;
+    int i, k;
+    for (k = 0; k < c->n_params; ++k) {
+        if (fabs(t - c->params[k].t) < 0.5 * c->dt) {
+            c->plant_p[c->params[k].index] = c->params[k].value;
+        }
+    }
+    for (i = 0; i < H_NQ; ++i) {
+        s->disturbance[i] = 0.0;
+        s->v_disturbance[i] = 0.0;
+        for (k = 0; k < c->n_torque; ++k) {
+            const torque_event *e = &c->torque[k];
+            if (t >= e->t_on && t < e->t_off && (e->joint < 0 || e->joint == i)) {
+                if (e->voltage) {
+                    s->v_disturbance[i] += e->value;
+                } else {
+                    s->disturbance[i] += e->value;
+                }
+            }
+        }
+    }
+}
+
+/* the controller's measurements: the encoder quantises the angles, whose
+ * differences at the controller's rate then are the velocities */
+static void measure(simulation *s, long step)
+{
+    const double ts = !s->has_ctrl ? s->c.dt : (s->cascade ? s->c.cascade_ts_in : s->ctrl_ts);
+    int i;
+    for (i = 0; i < H_NQ; ++i) {
+        double qm = quantise(s->plant.S.out[0][i], s->quantum);
+        if (s->quantum > 0.0) {
+            s->dq_meas[i] = step == 0 ? 0.0 : (qm - s->q_prev_meas[i]) / ts;
+        } else {
+            s->dq_meas[i] = s->plant.S.out[1][i];
+        }
+        s->q_prev_meas[i] = qm;
+        s->q_meas[i] = qm;
+    }
+}
+
+/* the drive chain: joint torque -> current -> voltage -> PWM -> plant command */
+static void drive_chain(simulation *s, double t)
+{
+    const config *c = &s->c;
+    int i;
+    for (i = 0; i < H_NQ; ++i) {
+        const double gr = drive_constant(s, H_DRIVE_GR, i), kt = drive_constant(s, H_DRIVE_KT, i);
+        const double kb = drive_constant(s, H_DRIVE_KB, i), r = drive_constant(s, H_DRIVE_R, i);
+        const double i_max = drive_constant(s, H_DRIVE_I_MAX, i);
+        double amps = gr * kt > 0.0 ? s->torque_cmd[i] / (gr * kt) : 0.0;
+        if (i_max > 0.0 && amps > i_max) amps = i_max;
+        if (i_max > 0.0 && amps < -i_max) amps = -i_max;
+        s->voltage[i] = s->cascade ? s->ctrl.S.out[0][i] : r * amps + kb * gr * s->plant.S.out[1][i];
+        if (c->drive == 0) {
+            s->command[i] = s->torque_cmd[i];
+        } else if (c->drive == 1) {
+            s->command[i] = amps;
+        } else {
+            double v = s->voltage[i];
+            if (c->pwm_voltage > 0.0) {
+                double duty = fabs(v) / c->pwm_voltage;
+                if (duty > 1.0) duty = 1.0;
+                if (c->pwm_frequency > 0.0) {
+                    v = (duty > carrier(t, c->pwm_frequency) ? c->pwm_voltage : 0.0) * (v >= 0.0 ? 1.0 : -1.0);
+                } else {
+                    v = duty * c->pwm_voltage * (v >= 0.0 ? 1.0 : -1.0);
+                }
+            }
+            v += s->v_disturbance[i]; /* e.g. a supply perturbation, inside the current loop */
+            s->command[i] = v;
+            s->voltage[i] = v;
+        }
+    }
+}
+
+/* 0, or 1 + the index of the first state outside its bound (the run diverged) */
+static int state_out_of_bounds(const simulation *s)
+{
+    int i;
+    for (i = 0; i < s->plant.S.num_cont; ++i) {
+        const double bound = i < H_NQ ? s->c.max_abs_q : (i < 2 * H_NQ ? s->c.max_abs_dq : 1e6);
+        if (!isfinite(s->plant.S.x[i]) || fabs(s->plant.S.x[i]) > bound) {
+            return i + 1;
+        }
+    }
+    return 0;
+}
+
+/* One major step, as Simulink's fixed-step single-tasking loop: the outputs
+ * of every block in order (plant, trajectory, controller; discrete blocks
+ * at their sample hits), the drive chain and the log; then, unless it is
+ * the last step, the updates of every block in the same order and the
+ * integration of the plant. Returns 0 or the exit status 3 (diverged). */
+static int major_step(simulation *s, long step, long steps)
+{
+    const double t = step * s->c.dt;
+    const int ctrl_hit = s->has_ctrl ? hits(&s->ctrl, step) : 1;
+    const int traj_hit = hits(&s->traj, step);
+    int i, bad;
+    apply_events(s, t);
+    outputs(&s->plant, t);
+    if (ctrl_hit) {
+        measure(s, step);
+    }
+    if (traj_hit) {
+        outputs(&s->traj, t);
+    }
+    if (s->has_ctrl && ctrl_hit) {
+        outputs(&s->ctrl, t);
+        for (i = 0; i < H_NQ; ++i) {
+            s->torque_cmd[i] = s->cascade ? s->ctrl.S.out[1][i] * s->cascade_tpa[i] : s->ctrl.S.out[0][i];
+        }
+    }
+    drive_chain(s, t);
+    if (step % s->c.log_every == 0) {
+        log_row(s, t);
+    }
+    if (step == steps) {
+        return 0;
+    }
+    update(&s->plant, t);
+    if (traj_hit) {
+        update(&s->traj, t);
+    }
+    if (s->has_ctrl && ctrl_hit) {
+        update(&s->ctrl, t);
+    }
+    integrate(&s->plant, s->c.solver, s->c.dt);
+    bad = state_out_of_bounds(s);
+    if (bad) {
+        fprintf(stderr, "harness: the simulation diverged at t = %.6f s (state %d = %g)\n", t + s->c.dt, bad - 1,
+                s->plant.S.x[bad - 1]);
+        return 3;
+    }
+    return 0;
+}
+
+static void start_blocks(simulation *s)
+{
+    start(&s->plant);
+    start(&s->traj);
+    if (s->has_ctrl) {
+        start(&s->ctrl);
+    }
+}
+
+static int run(simulation *s, long steps)
+{
+    long step;
+    for (step = 0; step <= steps; ++step) {
+        const int status = major_step(s, step, steps);
+        if (status != 0) {
+            return status;
+        }
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------------- summary */
+
+static void print_summary(const simulation *s, long steps, double wall_s)
+{
+    printf("{\"robot\": \"%s\", \"steps\": %ld, \"simulated_s\": %.9g, \"wall_s\": %.6f}\n", H_ROBOT, steps,
+           steps * s->c.dt, wall_s);
+}
+
 int main(int argc, char **argv)
 {
-    static config c;
-    static block plant, ctrl, traj;
-    double q_meas[H_NQ], dq_meas[H_NQ], q_prev_meas[H_NQ];
-    double command[H_NQ], disturbance[H_NQ], v_disturbance[H_NQ], torque_cmd[H_NQ];
-    double trigger = 0.0, goal[3], duration = 0.0;
-    double mode_value, branch_value, traj_ts_value, ctrl_ts_value, predictive_value;
-    double quantum = 0.0, constants[H_NQ * 6];
-    double cascade_imax[H_NQ], cascade_vmax[H_NQ], cascade_tpa[H_NQ];
-    long step, steps;
-    int i, controller_none = 0, cascade;
-    FILE *log;
+    static simulation s;
+    long steps;
+    int status;
     clock_t wall_start;
     if (argc != 2) {
         fail(2, "usage: harness CONFIG");
     }
-    read_config(argv[1], &c);
-    h_drive_constants(c.plant_p, constants);
-    if (c.i_max_override > 0.0) {
-        for (i = 0; i < H_NQ; ++i) {
-            constants[5 * H_NQ + i] = c.i_max_override;
-        }
-    }
-    for (i = 0; i < 3; ++i) {
-        goal[i] = c.goal[i];
-    }
-    for (i = 0; i < H_NQ; ++i) {
-        command[i] = disturbance[i] = torque_cmd[i] = 0.0;
-    }
-
-    /* plant */
-    mode_value = (double)c.drive;
-    set_param(&plant, 0, c.plant_p, H_NP);
-    set_param(&plant, 1, &mode_value, 1);
-    set_param(&plant, 2, c.q0, H_NQ);
-    set_param(&plant, 3, c.dq0, H_NQ);
-    init_block(&plant, &h_plant_methods, 4, c.dt);
-    connect(&plant, 0, command);
-    connect(&plant, 1, disturbance);
-
-    /* trajectory */
-    branch_value = (double)c.branch;
-    traj_ts_value = c.traj_ts > 0.0 ? c.traj_ts : c.dt;
-    if (!strcmp(c.trajectory, "free")) {
-        set_param(&traj, 0, c.start, 3);
-        set_param(&traj, 1, c.goal, 3);
-        set_param(&traj, 2, &c.tf, 1);
-        set_param(&traj, 3, &c.delta, 1);
-        set_param(&traj, 4, &branch_value, 1);
-        set_param(&traj, 5, c.ctrl_p, H_NP);
-        set_param(&traj, 6, &traj_ts_value, 1);
-        init_block(&traj, &h_traj_free_methods, 7, c.dt);
-    } else if (!strcmp(c.trajectory, "line")) {
-        set_param(&traj, 0, c.start, 3);
-        set_param(&traj, 1, c.goal, 3);
-        set_param(&traj, 2, &c.tf, 1);
-        set_param(&traj, 3, &c.delta, 1);
-        set_param(&traj, 4, c.q_start, H_NQ);
-        set_param(&traj, 5, c.ctrl_p, H_NP);
-        set_param(&traj, 6, &traj_ts_value, 1);
-        init_block(&traj, &h_traj_line_methods, 7, c.dt);
-    } else if (!strcmp(c.trajectory, "circle")) {
-        set_param(&traj, 0, c.center, 3);
-        set_param(&traj, 1, c.axis, 3);
-        set_param(&traj, 2, c.start, 3);
-        set_param(&traj, 3, &c.sweep, 1);
-        set_param(&traj, 4, &c.tf, 1);
-        set_param(&traj, 5, &c.delta, 1);
-        set_param(&traj, 6, c.q_start, H_NQ);
-        set_param(&traj, 7, c.ctrl_p, H_NP);
-        set_param(&traj, 8, &traj_ts_value, 1);
-        init_block(&traj, &h_traj_circle_methods, 9, c.dt);
-    } else if (!strcmp(c.trajectory, "via")) {
-        set_param(&traj, 0, &c.via_count, 1);
-        set_param(&traj, 1, c.via_times, 16);
-        set_param(&traj, 2, c.via_points, 16 * H_NQ);
-        set_param(&traj, 3, c.ctrl_p, H_NP);
-        set_param(&traj, 4, &traj_ts_value, 1);
-        init_block(&traj, &h_traj_via_methods, 5, c.dt);
-    } else {
-        fail(2, "trajectory must be free, line, circle or via");
-    }
-    connect(&traj, 0, &trigger);
-    if (!strcmp(c.trajectory, "circle") || !strcmp(c.trajectory, "via")) {
-        connect(&traj, 1, &duration);
-    } else {
-        connect(&traj, 1, goal);
-        connect(&traj, 2, &duration);
-    }
-
-    /* controller */
-    ctrl_ts_value = c.ctrl_ts > 0.0 ? c.ctrl_ts : c.dt;
-    predictive_value = (double)c.predictive;
-    if (!strcmp(c.controller, "pd")) {
-        set_param(&ctrl, 0, c.kp, H_NQ);
-        set_param(&ctrl, 1, c.kd, H_NQ);
-        set_param(&ctrl, 2, c.umax, H_NQ);
-        set_param(&ctrl, 3, &predictive_value, 1);
-        set_param(&ctrl, 4, &c.filter_a, 1);
-        set_param(&ctrl, 5, &ctrl_ts_value, 1);
-        init_block(&ctrl, &h_pd_methods, 6, c.dt);
-    } else if (!strcmp(c.controller, "pid")) {
-        set_param(&ctrl, 0, c.kp, H_NQ);
-        set_param(&ctrl, 1, c.ki, H_NQ);
-        set_param(&ctrl, 2, c.kd, H_NQ);
-        set_param(&ctrl, 3, c.umax, H_NQ);
-        set_param(&ctrl, 4, &predictive_value, 1);
-        set_param(&ctrl, 5, &c.filter_a, 1);
-        set_param(&ctrl, 6, &ctrl_ts_value, 1);
-        init_block(&ctrl, &h_pid_methods, 7, c.dt);
-    } else if (!strcmp(c.controller, "ctc")) {
-        set_param(&ctrl, 0, c.kp, H_NQ);
-        set_param(&ctrl, 1, c.kd, H_NQ);
-        set_param(&ctrl, 2, c.umax, H_NQ);
-        set_param(&ctrl, 3, c.ctrl_p, H_NP);
-        set_param(&ctrl, 4, &ctrl_ts_value, 1);
-        init_block(&ctrl, &h_ctc_methods, 5, c.dt);
-    } else if (!strcmp(c.controller, "dpid")) {
-        set_param(&ctrl, 0, c.kp, H_NQ);
-        set_param(&ctrl, 1, c.ki, H_NQ);
-        set_param(&ctrl, 2, c.kd, H_NQ);
-        set_param(&ctrl, 3, c.umax, H_NQ);
-        set_param(&ctrl, 4, &c.dpid_form, 1);
-        set_param(&ctrl, 5, &ctrl_ts_value, 1);
-        init_block(&ctrl, &h_dpid_methods, 6, c.dt);
-    } else if (!strcmp(c.controller, "ctc_task")) {
-        set_param(&ctrl, 0, c.kp, H_NTP);
-        set_param(&ctrl, 1, c.kd, H_NTP);
-        set_param(&ctrl, 2, c.umax, H_NQ);
-        set_param(&ctrl, 3, c.ctrl_p, H_NP);
-        set_param(&ctrl, 4, &c.ctc_w0, 1);
-        set_param(&ctrl, 5, &c.ctc_lambda, 1);
-        set_param(&ctrl, 6, &c.ctc_kd_null, 1);
-        set_param(&ctrl, 7, &ctrl_ts_value, 1);
-        init_block(&ctrl, &h_ctc_task_methods, 8, c.dt);
-    } else if (!strcmp(c.controller, "cascade")) {
-        for (i = 0; i < H_NQ; ++i) {
-            cascade_imax[i] = constants[5 * H_NQ + i];
-            cascade_vmax[i] = c.pwm_voltage > 0.0 ? c.pwm_voltage : 1e9;
-            cascade_tpa[i] = constants[i] * constants[H_NQ + i];
-        }
-        set_param(&ctrl, 0, c.kp, H_NQ);
-        set_param(&ctrl, 1, c.ki, H_NQ);
-        set_param(&ctrl, 2, c.kd, H_NQ);
-        set_param(&ctrl, 3, &c.cascade_gain, 1);
-        set_param(&ctrl, 4, &c.cascade_kp_i, 1);
-        set_param(&ctrl, 5, &c.cascade_ki_i, 1);
-        set_param(&ctrl, 6, cascade_imax, H_NQ);
-        set_param(&ctrl, 7, cascade_vmax, H_NQ);
-        set_param(&ctrl, 8, cascade_tpa, H_NQ);
-        set_param(&ctrl, 9, &c.dpid_form, 1);
-        set_param(&ctrl, 10, &ctrl_ts_value, 1);
-        set_param(&ctrl, 11, &c.cascade_ts_in, 1);
-        init_block(&ctrl, &h_cascade_methods, 12, c.dt);
-        if (c.drive != 2) {
-            fail(2, "the cascade controller drives the motor voltage: use drive 2");
-        }
-    } else if (!strcmp(c.controller, "none")) {
-        controller_none = 1;
-    } else {
-        fail(2, "controller must be pd, pid, dpid, ctc, ctc_task, cascade or none");
-    }
-    if (!controller_none) {
-        if (!strcmp(c.controller, "dpid")) {
-            connect(&ctrl, 0, traj.S.out[0]);
-            connect(&ctrl, 1, q_meas);
-        } else if (!strcmp(c.controller, "cascade")) {
-            connect(&ctrl, 0, traj.S.out[0]);
-            connect(&ctrl, 1, q_meas);
-            connect(&ctrl, 2, plant.S.out[2]);
-        } else if (!strcmp(c.controller, "ctc_task")) {
-            connect(&ctrl, 0, traj.S.out[3]);
-            connect(&ctrl, 1, traj.S.out[5]);
-            connect(&ctrl, 2, traj.S.out[6]);
-            connect(&ctrl, 3, q_meas);
-            connect(&ctrl, 4, dq_meas);
-        } else {
-            connect(&ctrl, 0, traj.S.out[0]);
-            connect(&ctrl, 1, traj.S.out[1]);
-            connect(&ctrl, 2, q_meas);
-            connect(&ctrl, 3, dq_meas);
-            if (!strcmp(c.controller, "ctc")) {
-                connect(&ctrl, 4, traj.S.out[2]);
-            }
-        }
-    }
-    if (c.encoder_counts > 0.0) {
-        quantum = 2.0 * 3.14159265358979323846 / (c.encoder_counts * c.encoder_gear);
-    }
-
-    log = fopen(c.log_path, "w");
-    if (log == NULL) {
-        fail(2, "cannot write the log file");
-    }
-    fprintf(log, "t");
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",qd%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",q%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",dqd%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",dq%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",u%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",i%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",v%d", i + 1);
-    fprintf(log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status\n");
-
-    start(&plant);
-    start(&traj);
-    if (!controller_none) {
-        start(&ctrl);
-    }
-    cascade = !strcmp(c.controller, "cascade");
-    steps = (long)floor(c.t_end / c.dt + 0.5);
+    read_config(argv[1], &s.c);
+    setup_drive(&s);
+    setup_plant(&s);
+    setup_trajectory(&s);
+    setup_controller(&s);
+    open_log(&s);
+    start_blocks(&s);
+    steps = (long)floor(s.c.t_end / s.c.dt + 0.5);
     wall_start = clock();
-    for (step = 0; step <= steps; ++step) {
-        const double t = step * c.dt;
-        const int ctrl_hit = controller_none ? 1 : hits(&ctrl, step);
-        const int traj_hit = hits(&traj, step);
-        int k;
-        double voltage[H_NQ];
-        for (k = 0; k < c.n_params; ++k) {
-            if (fabs(t - c.params[k].t) < 0.5 * c.dt) {
-                c.plant_p[c.params[k].index] = c.params[k].value;
-            }
-        }
-        for (i = 0; i < H_NQ; ++i) {
-            disturbance[i] = 0.0;
-            v_disturbance[i] = 0.0;
-            for (k = 0; k < c.n_torque; ++k) {
-                const torque_event *e = &c.torque[k];
-                if (t >= e->t_on && t < e->t_off && (e->joint < 0 || e->joint == i)) {
-                    if (e->voltage) {
-                        v_disturbance[i] += e->value;
-                    } else {
-                        disturbance[i] += e->value;
-                    }
-                }
-            }
-        }
-        outputs(&plant, t);
-        if (ctrl_hit) {
-            const double ts = controller_none ? c.dt
-                              : (cascade ? c.cascade_ts_in : ctrl_ts_value);
-            for (i = 0; i < H_NQ; ++i) {
-                double qm = quantise(plant.S.out[0][i], quantum);
-                if (quantum > 0.0) {
-                    dq_meas[i] = step == 0 ? 0.0 : (qm - q_prev_meas[i]) / ts;
-                } else {
-                    dq_meas[i] = plant.S.out[1][i];
-                }
-                q_prev_meas[i] = qm;
-                q_meas[i] = qm;
-            }
-        }
-        if (traj_hit) {
-            outputs(&traj, t);
-        }
-        if (!controller_none && ctrl_hit) {
-            outputs(&ctrl, t);
-            for (i = 0; i < H_NQ; ++i) {
-                torque_cmd[i] = cascade ? ctrl.S.out[1][i] * cascade_tpa[i] : ctrl.S.out[0][i];
-            }
-        }
-        /* the drive chain: joint torque -> current -> voltage -> PWM */
-        for (i = 0; i < H_NQ; ++i) {
-            const double gr = constants[i], kt = constants[H_NQ + i], kb = constants[2 * H_NQ + i];
-            const double r = constants[3 * H_NQ + i], i_max = constants[5 * H_NQ + i];
-            double amps = gr * kt > 0.0 ? torque_cmd[i] / (gr * kt) : 0.0;
-            if (i_max > 0.0 && amps > i_max) amps = i_max;
-            if (i_max > 0.0 && amps < -i_max) amps = -i_max;
-            voltage[i] = cascade ? ctrl.S.out[0][i] : r * amps + kb * gr * plant.S.out[1][i];
-            if (c.drive == 0) {
-                command[i] = torque_cmd[i];
-            } else if (c.drive == 1) {
-                command[i] = amps;
-            } else {
-                double v = voltage[i];
-                if (c.pwm_voltage > 0.0) {
-                    double duty = fabs(v) / c.pwm_voltage;
-                    if (duty > 1.0) duty = 1.0;
-                    if (c.pwm_frequency > 0.0) {
-                        v = (duty > carrier(t, c.pwm_frequency) ? c.pwm_voltage : 0.0) * (v >= 0.0 ? 1.0 : -1.0);
-                    } else {
-                        v = duty * c.pwm_voltage * (v >= 0.0 ? 1.0 : -1.0);
-                    }
-                }
-                v += v_disturbance[i];  /* e.g. a supply perturbation, inside the current loop */
-                command[i] = v;
-                voltage[i] = v;
-            }
-        }
-        if (step % c.log_every == 0) {
-            double r[3], w, kin, pot;
-            h_position(plant.S.out[0], c.plant_p, r);
-            h_manipulability(plant.S.out[0], c.plant_p, &w);
-            h_kinetic_energy(plant.S.out[0], plant.S.out[1], c.plant_p, &kin);
-            h_potential_energy(plant.S.out[0], c.plant_p, &pot);
-            fprintf(log, "%.9g", t);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj.S.out[0][i]);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant.S.out[0][i]);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj.S.out[1][i]);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant.S.out[1][i]);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", torque_cmd[i]);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", plant.S.out[2][i]);
-            for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", voltage[i]);
-            fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d\n", traj.S.out[3][0], traj.S.out[3][1],
-                    traj.S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj.S.out[4][0],
-                    controller_none ? 0 : (int)ctrl.S.out[cascade ? 2 : 1][0]);
-        }
-        if (step == steps) {
-            break;
-        }
-        if (traj_hit) {
-            update(&traj, t);
-        }
-        if (!controller_none && ctrl_hit) {
-            update(&ctrl, t);
-        }
-        integrate(&plant, c.solver, c.dt);
-        for (i = 0; i < plant.S.num_cont; ++i) {
-            const double bound = i < H_NQ ? c.max_abs_q : (i < 2 * H_NQ ? c.max_abs_dq : 1e6);
-            if (!isfinite(plant.S.x[i]) || fabs(plant.S.x[i]) > bound) {
-                fclose(log);
-                fprintf(stderr, "harness: the simulation diverged at t = %.6f s (state %d = %g)\n", t + c.dt, i,
-                        plant.S.x[i]);
-                return 3;
-            }
-        }
+    status = run(&s, steps);
+    fclose(s.log);
+    if (status != 0) {
+        return status;
     }
-    fclose(log);
-    printf("{\"robot\": \"%s\", \"steps\": %ld, \"simulated_s\": %.9g, \"wall_s\": %.6f}\n", H_ROBOT, steps,
-           steps * c.dt, (double)(clock() - wall_start) / CLOCKS_PER_SEC);
+    print_summary(&s, steps, (double)(clock() - wall_start) / CLOCKS_PER_SEC);
     return 0;
 }

@@ -112,6 +112,15 @@ static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
     }
 }
 
+/* columns of enp3dof_drive_constants (element [column * ENP3DOF_NQ + joint]) */
+#define DRIVE_GR 0
+#define DRIVE_KT 1
+#define DRIVE_KB 2
+#define DRIVE_R 3
+#define DRIVE_L 4
+#define DRIVE_I_MAX 5
+#define DRIVE_COLUMNS 6
+
 #define MDL_INITIALIZE_CONDITIONS
 static void mdlInitializeConditions(SimStruct *S)
 {
@@ -139,14 +148,14 @@ static void mdlStart(SimStruct *S)
 /* joint torque of the drives and, in voltage mode, the current derivatives */
 static void drive_torque(SimStruct *S, const real_T *x, const real_T *command, real_T *tau, real_T *current, real_T *di)
 {
-    real_T constants[ENP3DOF_NQ * 6];
+    real_T constants[ENP3DOF_NQ * DRIVE_COLUMNS];
     const int_T mode = (int_T)prm(S, PRM_MODE)[0];
     int_T i;
     enp3dof_drive_constants(prm(S, PRM_P), constants);
     for (i = 0; i < ENP3DOF_NQ; ++i) {
-        const real_T gr = constants[i], kt = constants[ENP3DOF_NQ + i], kb = constants[2 * ENP3DOF_NQ + i];
-        const real_T r = constants[3 * ENP3DOF_NQ + i], l = constants[4 * ENP3DOF_NQ + i];
-        const real_T i_max = constants[5 * ENP3DOF_NQ + i];
+        const real_T gr = constants[DRIVE_GR * ENP3DOF_NQ + i], kt = constants[DRIVE_KT * ENP3DOF_NQ + i];
+        const real_T kb = constants[DRIVE_KB * ENP3DOF_NQ + i], r = constants[DRIVE_R * ENP3DOF_NQ + i];
+        const real_T l = constants[DRIVE_L * ENP3DOF_NQ + i], i_max = constants[DRIVE_I_MAX * ENP3DOF_NQ + i];
         di[i] = 0.0;
         if (mode == 0) {
             tau[i] = command[i];

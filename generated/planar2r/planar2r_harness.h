@@ -23,6 +23,107 @@
 #define h_drive_constants planar2r_drive_constants
 #define h_manipulability planar2r_manipulability
 
+/* Columns of h_drive_constants (per joint; element [column * H_NQ + joint])
+ * and their count, from generator/derive/model.py DRIVE_COLUMNS. */
+#define H_DRIVE_GR 0 /* gear_ratio */
+#define H_DRIVE_KT 1 /* torque_constant */
+#define H_DRIVE_KB 2 /* back_emf_constant */
+#define H_DRIVE_R 3 /* resistance */
+#define H_DRIVE_L 4 /* inductance */
+#define H_DRIVE_I_MAX 5 /* current_limit */
+#define H_DRIVE_COLUMNS 6
+
+/* Dialog-parameter counts and positions of every block, from the block
+ * registry generator/emit/sfunctions.py: the harness passes parameters
+ * through these only. */
+#define H_PLANT_NPARAMS 4
+#define H_PLANT_P_P 0 /* P [PLANAR2R_NP] */
+#define H_PLANT_P_MODE 1 /* MODE [1] */
+#define H_PLANT_P_Q0 2 /* Q0 [PLANAR2R_NQ] */
+#define H_PLANT_P_DQ0 3 /* DQ0 [PLANAR2R_NQ] */
+#define H_PD_NPARAMS 6
+#define H_PD_P_KP 0 /* KP [PLANAR2R_NQ] */
+#define H_PD_P_KD 1 /* KD [PLANAR2R_NQ] */
+#define H_PD_P_UMAX 2 /* UMAX [PLANAR2R_NQ] */
+#define H_PD_P_PREDICTIVE 3 /* PREDICTIVE [1] */
+#define H_PD_P_FILTER_A 4 /* FILTER_A [1] */
+#define H_PD_P_TS 5 /* TS [1] */
+#define H_PID_NPARAMS 7
+#define H_PID_P_KP 0 /* KP [PLANAR2R_NQ] */
+#define H_PID_P_KI 1 /* KI [PLANAR2R_NQ] */
+#define H_PID_P_KD 2 /* KD [PLANAR2R_NQ] */
+#define H_PID_P_UMAX 3 /* UMAX [PLANAR2R_NQ] */
+#define H_PID_P_PREDICTIVE 4 /* PREDICTIVE [1] */
+#define H_PID_P_FILTER_A 5 /* FILTER_A [1] */
+#define H_PID_P_TS 6 /* TS [1] */
+#define H_CTC_NPARAMS 5
+#define H_CTC_P_KP 0 /* KP [PLANAR2R_NQ] */
+#define H_CTC_P_KD 1 /* KD [PLANAR2R_NQ] */
+#define H_CTC_P_UMAX 2 /* UMAX [PLANAR2R_NQ] */
+#define H_CTC_P_P 3 /* P [PLANAR2R_NP] */
+#define H_CTC_P_TS 4 /* TS [1] */
+#define H_DPID_NPARAMS 6
+#define H_DPID_P_KP 0 /* KP [PLANAR2R_NQ] */
+#define H_DPID_P_KI 1 /* KI [PLANAR2R_NQ] */
+#define H_DPID_P_KD 2 /* KD [PLANAR2R_NQ] */
+#define H_DPID_P_UMAX 3 /* UMAX [PLANAR2R_NQ] */
+#define H_DPID_P_FORM 4 /* FORM [1] */
+#define H_DPID_P_TS 5 /* TS [1] */
+#define H_CTC_TASK_NPARAMS 8
+#define H_CTC_TASK_P_KP 0 /* KP [PLANAR2R_NTP] */
+#define H_CTC_TASK_P_KD 1 /* KD [PLANAR2R_NTP] */
+#define H_CTC_TASK_P_UMAX 2 /* UMAX [PLANAR2R_NQ] */
+#define H_CTC_TASK_P_P 3 /* P [PLANAR2R_NP] */
+#define H_CTC_TASK_P_W0 4 /* W0 [1] */
+#define H_CTC_TASK_P_LAMBDA_MAX 5 /* LAMBDA_MAX [1] */
+#define H_CTC_TASK_P_KD_NULL 6 /* KD_NULL [1] */
+#define H_CTC_TASK_P_TS 7 /* TS [1] */
+#define H_CASCADE_NPARAMS 12
+#define H_CASCADE_P_KP 0 /* KP [PLANAR2R_NQ] */
+#define H_CASCADE_P_KI 1 /* KI [PLANAR2R_NQ] */
+#define H_CASCADE_P_KD 2 /* KD [PLANAR2R_NQ] */
+#define H_CASCADE_P_GAIN 3 /* GAIN [1] */
+#define H_CASCADE_P_KP_I 4 /* KP_I [1] */
+#define H_CASCADE_P_KI_I 5 /* KI_I [1] */
+#define H_CASCADE_P_I_MAX 6 /* I_MAX [PLANAR2R_NQ] */
+#define H_CASCADE_P_V_MAX 7 /* V_MAX [PLANAR2R_NQ] */
+#define H_CASCADE_P_TORQUE_PER_AMP 8 /* TORQUE_PER_AMP [PLANAR2R_NQ] */
+#define H_CASCADE_P_FORM 9 /* FORM [1] */
+#define H_CASCADE_P_TS_OUT 10 /* TS_OUT [1] */
+#define H_CASCADE_P_TS_IN 11 /* TS_IN [1] */
+#define H_TRAJ_FREE_NPARAMS 7
+#define H_TRAJ_FREE_P_START 0 /* START [3] */
+#define H_TRAJ_FREE_P_GOAL 1 /* GOAL [3] */
+#define H_TRAJ_FREE_P_TF 2 /* TF [1] */
+#define H_TRAJ_FREE_P_DELTA 3 /* DELTA [1] */
+#define H_TRAJ_FREE_P_BRANCH 4 /* BRANCH [1] */
+#define H_TRAJ_FREE_P_P 5 /* P [PLANAR2R_NP] */
+#define H_TRAJ_FREE_P_TS 6 /* TS [1] */
+#define H_TRAJ_CIRCLE_NPARAMS 9
+#define H_TRAJ_CIRCLE_P_CENTER 0 /* CENTER [3] */
+#define H_TRAJ_CIRCLE_P_AXIS 1 /* AXIS [3] */
+#define H_TRAJ_CIRCLE_P_START 2 /* START [3] */
+#define H_TRAJ_CIRCLE_P_SWEEP 3 /* SWEEP [1] */
+#define H_TRAJ_CIRCLE_P_TF 4 /* TF [1] */
+#define H_TRAJ_CIRCLE_P_DELTA 5 /* DELTA [1] */
+#define H_TRAJ_CIRCLE_P_Q_START 6 /* Q_START [PLANAR2R_NQ] */
+#define H_TRAJ_CIRCLE_P_P 7 /* P [PLANAR2R_NP] */
+#define H_TRAJ_CIRCLE_P_TS 8 /* TS [1] */
+#define H_TRAJ_VIA_NPARAMS 5
+#define H_TRAJ_VIA_P_COUNT 0 /* COUNT [1] */
+#define H_TRAJ_VIA_P_TIMES 1 /* TIMES [16] */
+#define H_TRAJ_VIA_P_POINTS 2 /* POINTS [16*PLANAR2R_NQ] */
+#define H_TRAJ_VIA_P_P 3 /* P [PLANAR2R_NP] */
+#define H_TRAJ_VIA_P_TS 4 /* TS [1] */
+#define H_TRAJ_LINE_NPARAMS 7
+#define H_TRAJ_LINE_P_START 0 /* START [3] */
+#define H_TRAJ_LINE_P_GOAL 1 /* GOAL [3] */
+#define H_TRAJ_LINE_P_TF 2 /* TF [1] */
+#define H_TRAJ_LINE_P_DELTA 3 /* DELTA [1] */
+#define H_TRAJ_LINE_P_Q_START 4 /* Q_START [PLANAR2R_NQ] */
+#define H_TRAJ_LINE_P_P 5 /* P [PLANAR2R_NP] */
+#define H_TRAJ_LINE_P_TS 6 /* TS [1] */
+
 extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_circle_methods, sfun_planar2r_traj_via_methods, sfun_planar2r_traj_line_methods;
 #define h_plant_methods sfun_planar2r_plant_methods
 #define h_pd_methods sfun_planar2r_pd_methods

@@ -78,22 +78,34 @@ def derive_model(desc: RobotDescription, *, dynamics: bool = True) -> RobotModel
     return RobotModel(desc=desc, kin=kin, lagrange=lagrange, newton_euler=newton_euler)
 
 
+# The columns of drive_constants, in order: the attribute of a joint's drive
+# and the C name under which the harness binding exports the column's offset
+# (H_DRIVE_<name>). The generated plant and the harness index the constants
+# vector only through these (element [column * nq + joint], column-major).
+DRIVE_COLUMNS: tuple[tuple[str, str], ...] = (
+    ("gear_ratio", "GR"),
+    ("torque_constant", "KT"),
+    ("back_emf_constant", "KB"),
+    ("resistance", "R"),
+    ("inductance", "L"),
+    ("current_limit", "I_MAX"),
+)
+
+
+def _drive_value(drive: object, attribute: str) -> object:
+    value = getattr(drive, attribute) or 0
+    return sp.nsimplify(value, rational=True) if attribute == "current_limit" else value
+
+
 def drive_constants(desc: RobotDescription) -> sp.Matrix:
-    """Per joint: Gr, Kt, Kb, R, L, current limit (zeros where not given)."""
+    """Per joint, the DRIVE_COLUMNS: Gr, Kt, Kb, R, L, current limit (zeros where not given)."""
     rows = []
     for joint in desc.joints:
         drive = joint.drive
         if drive is None:
-            rows.append([0] * 6)
+            rows.append([0] * len(DRIVE_COLUMNS))
             continue
-        rows.append([
-            drive.gear_ratio,
-            drive.torque_constant or 0,
-            drive.back_emf_constant or 0,
-            drive.resistance or 0,
-            drive.inductance or 0,
-            sp.nsimplify(drive.current_limit or 0, rational=True),
-        ])
+        rows.append([_drive_value(drive, attribute) for attribute, _ in DRIVE_COLUMNS])
     return sp.Matrix(rows)
 
 

@@ -55,7 +55,7 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     files += render_blocks(plan_blocks(checked, source=source))
     sfunction_plans = plan_sfunctions(desc.name, desc.title, source, desc.sha256)
     files += render_sfunctions(sfunction_plans)
-    files.append(render_harness_binding(sfunction_plans[0], [p.block.name for p in sfunction_plans]))
+    files.append(render_harness_binding(sfunction_plans))
     files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}, specialised=fixed))
     return desc.name, files
 

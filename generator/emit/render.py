@@ -10,15 +10,16 @@ so ``generated/`` is always exactly the output of the current generator.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import jinja2
 
+from ..derive.model import DRIVE_COLUMNS
 from .blocks import BlocksPlan
 from .kernels import ModelPlan
-from .sfunctions import SFunctionPlan
+from .sfunctions import InterfaceMacro, SFunctionPlan, parameter_macros
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = ROOT / "templates"
@@ -69,15 +70,29 @@ def render_blocks(plan: BlocksPlan) -> list[RenderedFile]:
     ]
 
 
+def drive_column_macros() -> list[InterfaceMacro]:
+    """``DRIVE_<name>``: the column offsets of the drive-constants vector
+    (its single source is ``derive.model.DRIVE_COLUMNS``)."""
+    return [InterfaceMacro(f"DRIVE_{c_name}", k, attribute) for k, (attribute, c_name) in enumerate(DRIVE_COLUMNS)]
+
+
 def render_sfunctions(plans: Iterable[SFunctionPlan]) -> list[RenderedFile]:
     """One ``sfun_<robot>_<block>.c`` per registered block."""
-    return [RenderedFile(f"{p.c_name}.c", render_template(p.block.template, plan=p)) for p in plans]
+    drive = drive_column_macros()
+    return [RenderedFile(f"{p.c_name}.c", render_template(p.block.template, plan=p, drive_columns=drive))
+            for p in plans]
 
 
-def render_harness_binding(plan: SFunctionPlan, blocks: Iterable[str]) -> RenderedFile:
-    """``<robot>_harness.h``: maps the generic harness onto the robot's symbols."""
+def render_harness_binding(plans: Sequence[SFunctionPlan]) -> RenderedFile:
+    """``<robot>_harness.h``: maps the generic harness onto the robot's
+    symbols, with every block's dialog-parameter positions and counts and the
+    drive-constants layout, all from their single sources."""
+    plan = plans[0]
     return RenderedFile(f"{plan.robot}_harness.h",
-                        render_template("harness/ROBOT_harness.h.jinja", plan=plan, blocks=list(blocks)))
+                        render_template("harness/ROBOT_harness.h.jinja", plan=plan,
+                                        blocks=[p.block.name for p in plans],
+                                        parameters=parameter_macros(tuple(p.block for p in plans)),
+                                        drive_columns=drive_column_macros()))
 
 
 def _operations(plan: ModelPlan) -> dict[str, object]:

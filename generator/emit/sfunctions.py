@@ -232,6 +232,32 @@ def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:
     )
 
 
+@dataclass(frozen=True)
+class InterfaceMacro:
+    """One ``#define`` of the harness binding: a position or a count."""
+
+    name: str
+    value: int
+    doc: str
+
+
+def c_identifier(name: str) -> str:
+    """A block or parameter name as it appears in a C macro: ``traj_free`` -> ``TRAJ_FREE``."""
+    return name.upper()
+
+
+def parameter_macros(blocks: tuple[SFunctionBlock, ...]) -> list[InterfaceMacro]:
+    """``H_<BLOCK>_NPARAMS`` and ``H_<BLOCK>_P_<PARAM>`` of every block: the
+    dialog-parameter count and positions the harness passes parameters by."""
+    macros = []
+    for block in blocks:
+        prefix = f"H_{c_identifier(block.name)}"
+        macros.append(InterfaceMacro(f"{prefix}_NPARAMS", len(block.params), f"{block.name}: dialog parameters"))
+        macros += [InterfaceMacro(f"{prefix}_P_{c_identifier(p.name)}", k, f"{p.name} [{p.size}]")
+                   for k, p in enumerate(block.params)]
+    return macros
+
+
 def plan_sfunctions(robot: str, title: str, source: str, sha256: str) -> list[SFunctionPlan]:
     upper = robot.upper()
     return [

@@ -1,0 +1,156 @@
+"""One source for the block interface: the harness (sfunctions/harness.c)
+takes every S-function's dialog-parameter positions and counts from the
+macros emitted into ``<robot>_harness.h`` by the block registry
+(generator/emit/sfunctions.py). Reordering the registry's parameters and
+regenerating must leave every simulated number unchanged."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from pathlib import Path
+
+import pytest
+
+from generator.emit import sfunctions
+from generator.emit.pipeline import regenerate
+from generator.simulate import sim
+from generator.simulate.sim import load_scenario, run_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+ROBOT = ROOT / "robots" / "enp3dof.yaml"
+START = [0.2, 0.4, 0.7]
+
+# Short runs that together use every block of the registry: the plant in
+# its three drive modes, the six controllers and the four trajectories,
+# with the encoder, PWM, perturbations and a payload change.
+SCENARIOS = {
+    "pd_free": f"""trajectory: {{kind: free, start: {START}, goal: [-0.4, -0.1, 1.0], duration: 0.4, delta: 0.1}}
+controller: {{kind: pd, omega: 30, predictive: false, filter_a: 300.0, sample_time: 1.0e-3}}
+solver: {{method: ode2, step: 1.0e-4}}
+encoder: {{counts: 500, gear: 65.5}}
+duration: 0.3
+log_every: 5
+perturbations:
+  - {{kind: torque, start: 0.1, end: 0.2, joint: 2, value: 1.5}}
+""",
+    "pid_line": f"""trajectory: {{kind: line, start: {START}, goal: [-0.5, 0.1, 0.7], duration: 0.4, delta: 0.1, sample_time: 2.0e-3}}
+controller: {{kind: pid, omega: 50, saturation: true, sample_time: 1.0e-3}}
+drive: {{mode: current}}
+solver: {{method: ode4, step: 5.0e-4}}
+duration: 0.3
+log_every: 2
+perturbations:
+  - {{kind: payload, time: 0.15, mass: 0.4}}
+""",
+    "ctc_circle": """trajectory: {kind: circle, center: [0.25, 0.3, 0.8], axis: [0, 0, 1], start: [0.35, 0.3, 0.8], sweep: 3.141592653589793, duration: 0.4, delta: 0.1}
+controller: {kind: ctc, omega: 50, sample_time: 1.0e-3}
+solver: {method: ode4, step: 5.0e-4}
+duration: 0.3
+log_every: 2
+""",
+    "dpid_via": """trajectory:
+  kind: via
+  times: [0.0, 0.15, 0.3]
+  points: [[0.88, -0.76, 1.41], [1.0, -0.7, 1.3], [1.1, -0.8, 1.2]]
+controller: {kind: dpid, omega: 40, form: tustin, sample_time: 1.0e-3}
+drive: {mode: voltage}
+solver: {method: ode1, step: 1.0e-5}
+duration: 0.3
+log_every: 20
+""",
+    "ctc_task_line": f"""trajectory: {{kind: line, start: {START}, goal: [-0.5, 0.1, 0.7], duration: 0.4, delta: 0.1}}
+controller: {{kind: ctc_task, omega: 50, sample_time: 1.0e-3}}
+solver: {{method: ode1, step: 1.0e-4}}
+duration: 0.3
+log_every: 5
+""",
+    "cascade_free": f"""trajectory: {{kind: free, start: {START}, goal: [-0.4, -0.1, 1.0], duration: 0.4, delta: 0.1}}
+controller: {{kind: cascade, omega: 50, sample_time: 1.0e-3, inner_sample_time: 1.0e-4, kp_i: 1.0, ki_i: 1000.0}}
+drive: {{mode: voltage, current_limit: 1.5, pwm: {{frequency: 10000, voltage: 18}}}}
+solver: {{method: ode1, step: 2.0e-6}}
+duration: 0.05
+log_every: 50
+perturbations:
+  - {{kind: voltage, start: 0.02, end: 0.03, value: 3.0}}
+""",
+}
+
+
+def run_all(folder: Path) -> dict[str, bytes]:
+    """Run every scenario of SCENARIOS; their logs, byte for byte."""
+    logs = {}
+    for name, body in SCENARIOS.items():
+        path = folder / f"{name}.yaml"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(f"name: {name}\nrobot: {ROBOT}\n" + body)
+        result = run_scenario(load_scenario(path), folder / name, plots=False)
+        assert result.returncode == 0, (name, result.message)
+        logs[name] = result.log.read_bytes()
+    return logs
+
+
+def _rotate(items: list) -> list:
+    return items[1:] + items[:1]
+
+
+def rotate_all(params: tuple) -> tuple:
+    """Every parameter moves: the first goes last."""
+    return tuple(_rotate(list(params)))
+
+
+def rotate_same_sized(params: tuple) -> tuple:
+    """Parameters change places only with parameters of the same size (KP
+    takes KD's place, START GOAL's, Q0 DQ0's, ...): the blocks' own size
+    checks cannot notice a harness that still used the old positions."""
+    groups: dict[str, list] = {}
+    for p in params:
+        groups.setdefault(p.size, []).append(p)
+    moved = {size: iter(_rotate(group)) for size, group in groups.items()}
+    return tuple(next(moved[p.size]) for p in params)
+
+
+PERMUTATIONS = {"all": rotate_all, "same_sized": rotate_same_sized}
+
+
+def _macro(block: str, parameter: str) -> str:
+    return f"H_{block.upper()}_P_{parameter.upper()}"
+
+
+@pytest.fixture(scope="module")
+def original_logs(tmp_path_factory):
+    """The logs of SCENARIOS with the registry as it is."""
+    return run_all(tmp_path_factory.mktemp("original_order"))
+
+
+@pytest.mark.parametrize("permutation", sorted(PERMUTATIONS))
+def test_harness_results_do_not_depend_on_the_registry_order(tmp_path, monkeypatch, original_logs, permutation):
+    original = sfunctions.BLOCKS
+    permuted = tuple(dataclasses.replace(b, params=PERMUTATIONS[permutation](b.params)) for b in original)
+    moved = {b.name: [p.name for p, q in zip(b.params, a.params) if p != q] for b, a in zip(original, permuted)}
+    assert all(moved.values()), moved  # every block has parameters in new places
+    assert moved["pd"][:2] == ["KP", "KD"] and moved["pid"][:3] == ["KP", "KI", "KD"]
+    monkeypatch.setattr(sfunctions, "BLOCKS", permuted)
+
+    generated = tmp_path / "generated"
+    regenerate(ROBOT, generated, samples=2)
+    folder = generated / "enp3dof"
+    header = (folder / "enp3dof_harness.h").read_text()
+    for block in permuted:
+        assert f"#define H_{block.name.upper()}_NPARAMS {len(block.params)}\n" in header
+        for k, p in enumerate(block.params):
+            assert re.search(rf"^#define {_macro(block.name, p.name)} {k}\b", header, re.M), (block.name, p.name)
+    pd_source = (folder / "sfun_enp3dof_pd.c").read_text()  # the S-function follows too
+    assert "#define PRM_KD 0\n" in pd_source
+    assert f"#define PRM_KP {5 if permutation == 'all' else 2}\n" in pd_source
+
+    # sim's own build and run, against the permuted folder, in a private tree
+    root = tmp_path / "root"
+    root.mkdir()
+    (root / "sfunctions").symlink_to(ROOT / "sfunctions")
+    monkeypatch.setattr(sim, "ROOT", root)
+    monkeypatch.setattr(sim, "_generated_folder", lambda desc: generated / desc.name)
+    logs = run_all(tmp_path / "runs")
+    assert (root / "build" / "harness" / "enp3dof" / "harness").is_file()  # the permuted build ran
+    for name in SCENARIOS:
+        assert logs[name] == original_logs[name], f"{name}: the log differs with the {permutation} permutation"
