@@ -2,12 +2,14 @@
 takes every S-function's dialog-parameter positions and counts from the
 macros emitted into ``<robot>_harness.h`` by the block registry
 (generator/emit/sfunctions.py). Reordering the registry's parameters and
-regenerating must leave every simulated number unchanged."""
+regenerating must leave every simulated number unchanged. And the
+trajectory S-functions change their state only in mdlUpdate."""
 
 from __future__ import annotations
 
 import dataclasses
 import re
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -16,6 +18,8 @@ from generator.emit import sfunctions
 from generator.emit.pipeline import regenerate
 from generator.simulate import sim
 from generator.simulate.sim import load_scenario, run_scenario
+
+from .ckernels import STRICT
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = ROOT / "robots" / "enp3dof.yaml"
@@ -154,3 +158,148 @@ def test_harness_results_do_not_depend_on_the_registry_order(tmp_path, monkeypat
     assert (root / "build" / "harness" / "enp3dof" / "harness").is_file()  # the permuted build ran
     for name in SCENARIOS:
         assert logs[name] == original_logs[name], f"{name}: the log differs with the {permutation} permutation"
+
+
+# ------------------------------------------ trajectory state: mdlUpdate only
+
+_PROBE_DRIVER = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "enp3dof_harness.h"
+
+static mxArray arrays[SL_MAX_PARAMS];
+static SimStruct S;
+static double trigger, goal[3] = {-0.4, -0.1, 1.0}, duration;
+static const double start[3] = {0.2, 0.4, 0.7}, center[3] = {0.25, 0.3, 0.8}, axis[3] = {0.0, 0.0, 1.0};
+static const double circle_start[3] = {0.35, 0.3, 0.8}, tf = 0.2, delta = 0.02, ts = 1e-3, branch = -1.0;
+static const double sweep = 1.0, count = 3.0;
+static double times[16] = {0.0, 0.1, 0.2}, points[16 * H_NQ];
+static const double q_line[H_NQ] = {Q_LINE}, q_circle[H_NQ] = {Q_CIRCLE};
+
+static void param(int index, const double *values, size_t n)
+{
+    arrays[index].pr = values;
+    arrays[index].n = n;
+    S.params[index] = &arrays[index];
+}
+
+static void wire(int port, const double *source)
+{
+    int i;
+    for (i = 0; i < S.in_width[port]; ++i) {
+        S.in_ptrs[port][i] = source + i;
+    }
+}
+
+/* argv: kind (free, line, circle, via), probe (0, 1). Every 25th step the
+ * trigger input is high for one step; with probe 1 every step first gets a
+ * discarded mdlOutputs call (trigger high, another goal): Simulink semantics
+ * say it leaves no trace, so the printed outputs must not change. */
+int main(int argc, char **argv)
+{
+    const sl_methods *m;
+    int k, port, i;
+    (void)argc;
+    for (i = 0; i < 16 * H_NQ; ++i) {
+        points[i] = i < 3 * H_NQ ? 0.1 * (i % H_NQ) + 0.2 * (i / H_NQ) : 0.0;
+    }
+    if (!strcmp(argv[1], "free")) {
+        m = &h_traj_free_methods;
+        param(H_TRAJ_FREE_P_START, start, 3); param(H_TRAJ_FREE_P_GOAL, goal, 3);
+        param(H_TRAJ_FREE_P_TF, &tf, 1); param(H_TRAJ_FREE_P_DELTA, &delta, 1);
+        param(H_TRAJ_FREE_P_BRANCH, &branch, 1); param(H_TRAJ_FREE_P_P, h_default_params, H_NP);
+        param(H_TRAJ_FREE_P_TS, &ts, 1);
+        S.num_params = H_TRAJ_FREE_NPARAMS;
+    } else if (!strcmp(argv[1], "line")) {
+        m = &h_traj_line_methods;
+        param(H_TRAJ_LINE_P_START, start, 3); param(H_TRAJ_LINE_P_GOAL, goal, 3);
+        param(H_TRAJ_LINE_P_TF, &tf, 1); param(H_TRAJ_LINE_P_DELTA, &delta, 1);
+        param(H_TRAJ_LINE_P_Q_START, q_line, H_NQ); param(H_TRAJ_LINE_P_P, h_default_params, H_NP);
+        param(H_TRAJ_LINE_P_TS, &ts, 1);
+        S.num_params = H_TRAJ_LINE_NPARAMS;
+    } else if (!strcmp(argv[1], "circle")) {
+        m = &h_traj_circle_methods;
+        param(H_TRAJ_CIRCLE_P_CENTER, center, 3); param(H_TRAJ_CIRCLE_P_AXIS, axis, 3);
+        param(H_TRAJ_CIRCLE_P_START, circle_start, 3); param(H_TRAJ_CIRCLE_P_SWEEP, &sweep, 1);
+        param(H_TRAJ_CIRCLE_P_TF, &tf, 1); param(H_TRAJ_CIRCLE_P_DELTA, &delta, 1);
+        param(H_TRAJ_CIRCLE_P_Q_START, q_circle, H_NQ); param(H_TRAJ_CIRCLE_P_P, h_default_params, H_NP);
+        param(H_TRAJ_CIRCLE_P_TS, &ts, 1);
+        S.num_params = H_TRAJ_CIRCLE_NPARAMS;
+    } else {
+        m = &h_traj_via_methods;
+        param(H_TRAJ_VIA_P_COUNT, &count, 1); param(H_TRAJ_VIA_P_TIMES, times, 16);
+        param(H_TRAJ_VIA_P_POINTS, points, 16 * H_NQ); param(H_TRAJ_VIA_P_P, h_default_params, H_NP);
+        param(H_TRAJ_VIA_P_TS, &ts, 1);
+        S.num_params = H_TRAJ_VIA_NPARAMS;
+    }
+    m->initialize_sizes(&S);
+    m->initialize_sample_times(&S);
+    wire(0, &trigger);
+    if (S.num_in == 3) {
+        wire(1, goal);
+        wire(2, &duration);
+    } else {
+        wire(1, &duration);
+    }
+    m->start(&S);
+    for (k = 0; k < 120 && S.error == NULL; ++k) {
+        S.t = k * ts;
+        if (atoi(argv[2])) {
+            const double real_goal[3] = {goal[0], goal[1], goal[2]};
+            trigger = 1.0;
+            goal[0] = 0.3;
+            goal[1] = 0.3;
+            goal[2] = 0.9;
+            duration = 0.05;
+            m->outputs(&S, 0);
+            memcpy(goal, real_goal, sizeof real_goal);
+        }
+        trigger = k % 25 == 24 ? 1.0 : 0.0;
+        duration = 0.1;
+        m->outputs(&S, 0);
+        if (m->update != NULL) {
+            m->update(&S, 0);
+        }
+        for (port = 0; port < S.num_out; ++port) {
+            for (i = 0; i < S.out_width[port]; ++i) {
+                printf("%.17g ", S.out[port][i]);
+            }
+        }
+        printf("\n");
+    }
+    if (S.error != NULL) {
+        printf("error %s\n", S.error);
+    }
+    return 0;
+}
+"""
+
+
+def _configuration(name: str, tmp_path: Path) -> str:
+    """q_start of a scenario (the IK solution at its start), as C initialisers."""
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(f"name: {name}\nrobot: {ROBOT}\n" + SCENARIOS[name])
+    line = next(s for s in load_scenario(path).lines if s.startswith("q_start "))
+    return ", ".join(line.split()[1:])
+
+
+def test_a_discarded_trajectory_output_call_leaves_no_trace(tmp_path):
+    """The trajectory S-functions change their state only in mdlUpdate: an
+    mdlOutputs call without its mdlUpdate (a probe with the trigger high and
+    another goal) does not change what the block outputs afterwards."""
+    folder = ROOT / "generated" / "enp3dof"
+    source = tmp_path / "probe.c"
+    source.write_text(_PROBE_DRIVER.replace("Q_LINE", _configuration("pid_line", tmp_path))
+                      .replace("Q_CIRCLE", _configuration("ctc_circle", tmp_path)))
+    binary = tmp_path / "probe"
+    sources = [folder / f"sfun_enp3dof_traj_{k}.c" for k in ("free", "line", "circle", "via")]
+    subprocess.run(["gcc", *STRICT, "-O2", "-DSL_LITE", f"-I{ROOT / 'sfunctions'}", f"-I{folder}", str(source),
+                    *map(str, sources), str(folder / "enp3dof_blocks.c"), str(folder / "enp3dof_model.c"),
+                    "-o", str(binary), "-lm"], check=True)
+    for kind in ("free", "line", "circle", "via"):
+        plain, probed = (subprocess.run([str(binary), kind, probe], capture_output=True, text=True,
+                                        check=True).stdout for probe in ("0", "1"))
+        assert "error" not in plain and plain.count("\n") == 120, (kind, plain[-300:])
+        assert len(set(plain.splitlines())) > 20, kind  # the outputs move
+        assert probed == plain, kind

@@ -61,7 +61,8 @@ typedef struct {
     real_T trigger_previous;
     real_T status;
 } block_state;
-#define RWORK_SIZE ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define STATE_DOUBLES ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define RWORK_SIZE (2 * STATE_DOUBLES)
 
 static const real_T *prm(SimStruct *S, int_T index)
 {
@@ -155,14 +156,15 @@ static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
     }
 }
 
-static block_state *state_of(SimStruct *S)
+/* which 0: the committed state, 1: the one mdlOutputs computes for mdlUpdate */
+static block_state *state_of(SimStruct *S, int_T which)
 {
-    return (block_state *)(void *)ssGetRWork(S);
+    return (block_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
 }
 
-static void start_motion(SimStruct *S, real_T t0, const real_T *from, const real_T *q_start, real_T tf)
+static void start_motion(SimStruct *S, block_state *st, real_T t0, const real_T *from, const real_T *q_start,
+                         real_T tf)
 {
-    block_state *st = state_of(S);
     st->status = (real_T)enp3dof_circle_traj_start(&st->traj, t0, prm(S, PRM_CENTER), prm(S, PRM_AXIS), from,
                                                   prm(S, PRM_SWEEP)[0], tf, prm(S, PRM_DELTA)[0], q_start,
                                                   prm(S, PRM_P));
@@ -171,16 +173,19 @@ static void start_motion(SimStruct *S, real_T t0, const real_T *from, const real
 #define MDL_START
 static void mdlStart(SimStruct *S)
 {
-    state_of(S)->trigger_previous = 0.0;
-    start_motion(S, ssGetT(S), prm(S, PRM_START), prm(S, PRM_Q_START), prm(S, PRM_TF)[0]);
+    block_state *st = state_of(S, 0);
+    st->trigger_previous = 0.0;
+    start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_Q_START), prm(S, PRM_TF)[0]);
+    *state_of(S, 1) = *st;
 }
 
 static void mdlOutputs(SimStruct *S, int_T tid)
 {
-    block_state *st = state_of(S);
+    block_state *st = state_of(S, 1);
     real_T trigger, duration;
     real_T *rd = ssGetOutputPortRealSignal(S, 3);
     UNUSED_ARG(tid);
+    *st = *state_of(S, 0);
     read_input(S, 0, 1, &trigger);
     read_input(S, 1, 1, &duration);
     if (trigger > 0.5 && st->trigger_previous <= 0.5) {
@@ -193,13 +198,20 @@ static void mdlOutputs(SimStruct *S, int_T tid)
             q_now[i] = st->traj.q_prev[i];
         }
         /* another arc of the same sweep, from the current point */
-        start_motion(S, ssGetT(S), from, q_now, duration > 0.0 ? duration : prm(S, PRM_TF)[0]);
+        start_motion(S, st, ssGetT(S), from, q_now, duration > 0.0 ? duration : prm(S, PRM_TF)[0]);
     }
     st->trigger_previous = trigger;
     st->status = (real_T)enp3dof_task_traj_step(&st->traj, ssGetT(S), ssGetOutputPortRealSignal(S, 0),
                                                ssGetOutputPortRealSignal(S, 1), ssGetOutputPortRealSignal(S, 2),
                                                rd, ssGetOutputPortRealSignal(S, 5), ssGetOutputPortRealSignal(S, 6));
     ssGetOutputPortRealSignal(S, 4)[0] = st->status;
+}
+
+#define MDL_UPDATE
+static void mdlUpdate(SimStruct *S, int_T tid)
+{
+    UNUSED_ARG(tid);
+    *state_of(S, 0) = *state_of(S, 1);
 }
 
 static void mdlTerminate(SimStruct *S)

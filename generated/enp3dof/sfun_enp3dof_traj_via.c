@@ -53,7 +53,8 @@ typedef struct {
     real_T trigger_previous;
     real_T status;
 } block_state;
-#define RWORK_SIZE ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define STATE_DOUBLES ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define RWORK_SIZE (2 * STATE_DOUBLES)
 
 static const real_T *prm(SimStruct *S, int_T index)
 {
@@ -131,14 +132,14 @@ static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
     }
 }
 
-static block_state *state_of(SimStruct *S)
+/* which 0: the committed state, 1: the one mdlOutputs computes for mdlUpdate */
+static block_state *state_of(SimStruct *S, int_T which)
 {
-    return (block_state *)(void *)ssGetRWork(S);
+    return (block_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
 }
 
-static void start_motion(SimStruct *S, real_T t0)
+static void start_motion(SimStruct *S, block_state *st, real_T t0)
 {
-    block_state *st = state_of(S);
     st->status = (real_T)enp3dof_via_traj_start(&st->traj, t0, (int)prm(S, PRM_COUNT)[0], prm(S, PRM_TIMES),
                                                prm(S, PRM_POINTS));
 }
@@ -146,22 +147,25 @@ static void start_motion(SimStruct *S, real_T t0)
 #define MDL_START
 static void mdlStart(SimStruct *S)
 {
-    state_of(S)->trigger_previous = 0.0;
-    start_motion(S, ssGetT(S));
+    block_state *st = state_of(S, 0);
+    st->trigger_previous = 0.0;
+    start_motion(S, st, ssGetT(S));
+    *state_of(S, 1) = *st;
 }
 
 static void mdlOutputs(SimStruct *S, int_T tid)
 {
-    block_state *st = state_of(S);
+    block_state *st = state_of(S, 1);
     real_T trigger, duration;
     real_T *qd = ssGetOutputPortRealSignal(S, 0), *dqd = ssGetOutputPortRealSignal(S, 1);
     real_T *ddqd = ssGetOutputPortRealSignal(S, 2);
     int_T i;
     UNUSED_ARG(tid);
+    *st = *state_of(S, 0);
     read_input(S, 0, 1, &trigger);
     read_input(S, 1, 1, &duration);
     if (trigger > 0.5 && st->trigger_previous <= 0.5) {
-        start_motion(S, ssGetT(S));  /* replay the via points from now */
+        start_motion(S, st, ssGetT(S));  /* replay the via points from now */
     }
     st->trigger_previous = trigger;
     if (st->status != (real_T)ENP3DOF_OK) {
@@ -191,6 +195,13 @@ static void mdlOutputs(SimStruct *S, int_T tid)
     }
 
     ssGetOutputPortRealSignal(S, 4)[0] = st->status;
+}
+
+#define MDL_UPDATE
+static void mdlUpdate(SimStruct *S, int_T tid)
+{
+    UNUSED_ARG(tid);
+    *state_of(S, 0) = *state_of(S, 1);
 }
 
 static void mdlTerminate(SimStruct *S)

@@ -60,7 +60,8 @@ typedef struct {
     real_T rd[3];
     real_T status;
 } block_state;
-#define RWORK_SIZE ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define STATE_DOUBLES ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define RWORK_SIZE (2 * STATE_DOUBLES)
 
 static const real_T *prm(SimStruct *S, int_T index)
 {
@@ -148,9 +149,10 @@ static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
     }
 }
 
-static block_state *state_of(SimStruct *S)
+/* which 0: the committed state, 1: the one mdlOutputs computes for mdlUpdate */
+static block_state *state_of(SimStruct *S, int_T which)
 {
-    return (block_state *)(void *)ssGetRWork(S);
+    return (block_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
 }
 
 static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T *from, const real_T *to, real_T tf, int_T first)
@@ -173,7 +175,7 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
 #define MDL_START
 static void mdlStart(SimStruct *S)
 {
-    block_state *st = state_of(S);
+    block_state *st = state_of(S, 0);
     int_T i;
     st->trigger_previous = 0.0;
     for (i = 0; i < 3; ++i) {
@@ -181,6 +183,7 @@ static void mdlStart(SimStruct *S)
         st->rd[i] = prm(S, PRM_START)[i];
     }
     st->status = (real_T)start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_GOAL), prm(S, PRM_TF)[0], 1);
+    *state_of(S, 1) = *st;
 }
 
 static void evaluate(SimStruct *S, block_state *st, real_T t)
@@ -216,9 +219,10 @@ static void evaluate(SimStruct *S, block_state *st, real_T t)
 
 static void mdlOutputs(SimStruct *S, int_T tid)
 {
-    block_state *st = state_of(S);
+    block_state *st = state_of(S, 1);
     real_T trigger, duration, goal[3];
     UNUSED_ARG(tid);
+    *st = *state_of(S, 0);
     read_input(S, 0, 1, &trigger);
     read_input(S, 1, 3, goal);
     read_input(S, 2, 1, &duration);
@@ -233,6 +237,13 @@ static void mdlOutputs(SimStruct *S, int_T tid)
     }
     st->trigger_previous = trigger;
     evaluate(S, st, ssGetT(S));
+}
+
+#define MDL_UPDATE
+static void mdlUpdate(SimStruct *S, int_T tid)
+{
+    UNUSED_ARG(tid);
+    *state_of(S, 0) = *state_of(S, 1);
 }
 
 static void mdlTerminate(SimStruct *S)
