@@ -55,7 +55,7 @@ def test_trig_reduction_leaves_one_call_pair_per_angle():
     q1, q2, q3 = sp.symbols("q1 q2 q3")
     entries = [sp.sin(q1 + q2), sp.cos(2 * q1) * q3, sp.cos(q1 - q2 + sp.pi / 3), sp.sin(q1 * q2),
                sp.sin(q2 - 3 * q1), sp.cos(q1 + q2 + q3) + sp.sin(q3)]
-    prelude, reduced = reduce_trig(entries, [q1, q2, q3])
+    prelude, reduced, names = reduce_trig(entries, [q1, q2, q3])
     calls = set()
     for _, rhs in prelude:
         calls |= rhs.atoms(sp.sin, sp.cos)
@@ -67,13 +67,13 @@ def test_trig_reduction_leaves_one_call_pair_per_angle():
         env[symbol] = sp.Float(rhs.xreplace(env).evalf(20), 20)
     for original, rewritten in zip(entries, reduced):
         assert float(sp.N(rewritten.xreplace(env))) == pytest.approx(float(sp.N(original.xreplace(values))), abs=1e-14)
-    again, _ = reduce_trig(list(reversed(entries)), [q1, q2, q3])
-    assert again == prelude  # canonical order, whatever the input order
+    again, _, again_names = reduce_trig(list(reversed(entries)), [q1, q2, q3])
+    assert again == prelude and again_names == names  # canonical order, whatever the input order
 
 
 def test_trig_reduction_is_a_no_op_without_angles():
     x = sp.Symbol("x")
-    assert reduce_trig([sp.sin(x)], []) == ([], [sp.sin(x)])
+    assert reduce_trig([sp.sin(x)], []) == ([], [sp.sin(x)], {})
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -128,27 +128,28 @@ static int enp3dof_fixed_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 31 (add 8, mul 17, div 0, calls 6)
  */
-void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[4*4])
+void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                             double out[4*4])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = c1*c3;
-    const double x1 = c3*s1;
-    const double x2 = 0.295*c0;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c1*c23;
+    const double x1 = c23*s1;
+    const double x2 = 0.295*c2;
     out[0] = x0;
     out[1] = x1;
-    out[2] = -s3;
+    out[2] = -s23;
     out[3] = 0.0;
-    out[4] = -c1*s3;
-    out[5] = -s1*s3;
-    out[6] = -c3;
+    out[4] = -c1*s23;
+    out[5] = -s1*s23;
+    out[6] = -c23;
     out[7] = 0.0;
     out[8] = -s1;
     out[9] = c1;
@@ -156,7 +157,7 @@ void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[EN
     out[11] = 0.0;
     out[12] = 0.28*x0 - 0.1*s1 + c1*x2;
     out[13] = 0.28*x1 + 0.1*c1 + s1*x2;
-    out[14] = -0.295*s0 - 0.28*s3 + 0.666;
+    out[14] = -0.295*s2 - 0.28*s23 + 0.666;
     out[15] = 1.0;
 }
 
@@ -167,22 +168,23 @@ void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[EN
  *   out: 3x1
  *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
-void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3])
+void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                            double out[3])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = 0.295*c0;
-    const double x1 = 0.28*c3;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = 0.295*c2;
+    const double x1 = 0.28*c23;
     out[0] = -0.1*s1 + c1*x0 + c1*x1;
     out[1] = 0.1*c1 + s1*x0 + s1*x1;
-    out[2] = -0.295*s0 - 0.28*s3 + 0.666;
+    out[2] = -0.295*s2 - 0.28*s23 + 0.666;
 }
 
 /**
@@ -192,21 +194,22 @@ void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6*ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                            double out[6*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = 0.295*c0;
-    const double x1 = 0.28*c3;
-    const double x2 = 0.295*s0;
-    const double x3 = 0.28*s3;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = 0.295*c2;
+    const double x1 = 0.28*c23;
+    const double x2 = 0.295*s2;
+    const double x3 = 0.28*s23;
     const double x4 = c1*x3;
     const double x5 = s1*x3;
     const double x6 = -s1;
@@ -237,21 +240,23 @@ void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ],
+                                     const double p[ENP3DOF_FIXED_NP],
+                                     double out[3*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = 0.295*c0;
-    const double x1 = 0.28*c3;
-    const double x2 = 0.295*s0;
-    const double x3 = 0.28*s3;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = 0.295*c2;
+    const double x1 = 0.28*c23;
+    const double x2 = 0.295*s2;
+    const double x3 = 0.28*s23;
     const double x4 = c1*x3;
     const double x5 = s1*x3;
     out[0] = -0.1*c1 - s1*x0 - s1*x1;
@@ -273,38 +278,42 @@ void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const dou
  *   out: 6x1
  *   operations: 91 (add 25, mul 60, div 0, calls 6)
  */
-void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6])
+void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ],
+                                   const double dq[ENP3DOF_FIXED_NQ],
+                                   const double p[ENP3DOF_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
     const double x0 = dq[0]*dq[0];
-    const double x1 = c0*c1;
+    const double x1 = c2*c1;
     const double x2 = 0.295*x0;
     const double x3 = dq[1]*dq[1];
     const double x4 = 0.295*x3;
-    const double x5 = 0.28*c3;
+    const double x5 = 0.28*c23;
     const double x6 = c1*x5;
     const double x7 = dq[2]*dq[2];
     const double x8 = dq[1]*dq[2];
     const double x9 = 2.0*x8;
-    const double x10 = c0*s1;
+    const double x10 = c2*s1;
     const double x11 = s1*x5;
     const double x12 = c1*dq[0];
     const double x13 = dq[1]*x12;
-    const double x14 = 0.28*s3;
+    const double x14 = 0.28*s23;
     const double x15 = 2.0*x14;
     const double x16 = dq[2]*x12;
     const double x17 = dq[0]*s1;
-    out[0] = 0.1*s1*x0 + 0.59*dq[0]*dq[1]*s0*s1 + 0.56*dq[0]*dq[1]*s1*s3 + 0.56*dq[0]*dq[2]*s1*s3 - x0*x6 - x1*x2 - x1*x4 - x3*x6 - x6*x7 - x6*x9;
-    out[1] = -0.1*c1*x0 - 0.59*s0*x13 - x0*x11 - x10*x2 - x10*x4 - x11*x3 - x11*x7 - x11*x9 - x13*x15 - x15*x16;
-    out[2] = s0*x4 + x14*x3 + x14*x7 + x15*x8;
+    out[0] = 0.1*s1*x0 + 0.59*dq[0]*dq[1]*s2*s1 + 0.56*dq[0]*dq[1]*s1*s23 + 0.56*dq[0]*dq[2]*s1*s23
+        - x0*x6 - x1*x2 - x1*x4 - x3*x6 - x6*x7 - x6*x9;
+    out[1] = -0.1*c1*x0 - 0.59*s2*x13 - x0*x11 - x10*x2 - x10*x4 - x11*x3 - x11*x7 - x11*x9
+        - x13*x15 - x15*x16;
+    out[2] = s2*x4 + x14*x3 + x14*x7 + x15*x8;
     out[3] = -x13 - x16;
     out[4] = -dq[1]*x17 - dq[2]*x17;
     out[5] = 0.0;
@@ -317,15 +326,16 @@ void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   out: 1x1
  *   operations: 12 (add 2, mul 6, div 0, calls 4)
  */
-void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1])
+void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                                double out[1])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = 0.0826*s0*(0.295*c1 + 0.28*c2);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double c23 = c3*c2 - s3*s2;
+    out[0] = 0.0826*s3*(0.295*c2 + 0.28*c23);
 }
 
 /**
@@ -335,22 +345,24 @@ void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 42 (add 15, mul 23, div 0, calls 4)
  */
-void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                               double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x5 = -0.0175525*s0 - 0.011106666666666667*c0*s0;
-    const double x7 = 0.0175525*c0;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x5 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
+    const double x7 = 0.0175525*c3;
     const double x8 = 0.04692097916666666 + 2.0*x7;
-    const double x10 = 0.059500000000000004*c1*s0;
-    const double x11 = 0.059500000000000004*c0;
-    const double x12 = -0.1*(-s1*(0.32745 + x11) - x10) + 0.00606225*s1;
-    const double x13 = -0.1*(-s1*x11 - x10);
+    const double x10 = 0.059500000000000004*c2*s3;
+    const double x11 = 0.059500000000000004*c3;
+    const double x12 = -0.1*(-s2*(0.32745 + x11) - x10) + 0.00606225*s2;
+    const double x13 = -0.1*(-s2*x11 - x10);
     const double x15 = 0.011106666666666667 + x7;
-    out[0] = 0.097964775 - c1*(-c1*(0.011106666666666667*c0*c0 + 0.0310390625 + x8) - s1*x5) - s1*(-c1*x5 - s1*(0.011106666666666667*s0*s0 + 0.001233));
+    out[0] = 0.097964775 - c2*(-c2*(0.011106666666666667*c3*c3 + 0.0310390625 + x8) - s2*x5)
+        - s2*(-c2*x5 - s2*(0.011106666666666667*s3*s3 + 0.001233));
     out[1] = x12;
     out[2] = x13;
     out[3] = x12;
@@ -369,41 +381,45 @@ void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[
  *   out: 3x1
  *   operations: 100 (add 28, mul 68, div 0, calls 4)
  */
-void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                            const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double s3 = 2.0*c1*s1;
-    const double s4 = c1*s2 + c2*s1;
-    const double s5 = 2.0*c0*s0;
-    const double c5 = c0*c0 - s0*s0;
-    const double s6 = c1*s5 + c5*s1;
-    const double c6 = c1*c5 - s1*s5;
-    const double s7 = c1*s6 + c6*s1;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s23 = c3*s2 + c2*s3;
+    const double c23 = c3*c2 - s3*s2;
+    const double s22 = 2.0*c2*s2;
+    const double s223 = c2*s23 + c23*s2;
+    const double s33 = 2.0*c3*s3;
+    const double c33 = c3*c3 - s3*s3;
+    const double s233 = c2*s33 + c33*s2;
+    const double c233 = c2*c33 - s2*s33;
+    const double s2233 = c2*s233 + c233*s2;
     const double x0 = dq[0]*dq[1];
-    const double x1 = 0.009935354166666667*s3;
-    const double x2 = 0.002776666666666667*s7;
+    const double x1 = 0.009935354166666667*s22;
+    const double x2 = 0.002776666666666667*s2233;
     const double x3 = dq[0]*dq[2];
-    const double x4 = s3*x0;
+    const double x4 = s22*x0;
     const double x7 = 0.425*x0;
-    const double x8 = 0.019600000000000003*s7;
+    const double x8 = 0.019600000000000003*s2233;
     const double x9 = 0.425*x8;
     const double x10 = dq[1]*dq[1];
     const double x11 = dq[2]*dq[2];
     const double x12 = dq[0]*dq[0];
     const double x13 = ((1.0/2.0))*x12;
-    const double x14 = s3*x13;
+    const double x14 = s22*x13;
     const double x17 = 0.0175525*x12;
-    const double x18 = 0.125375*s0;
+    const double x18 = 0.125375*s3;
     const double x19 = x13*x2 + x13*x9;
-    out[0] = 0.0119*c2*dq[1]*dq[2] + 0.0175525*dq[0]*dq[2]*(-s0 - s4) - 0.06679168749999999*x4 - 0.0826*s4*x7 + 0.03880725*c1*x10 + 0.00595*c2*x10 + 0.00595*c2*x11 - x0*x1 - x0*x2 - x2*x3 - x3*x9 - x7*x8;
-    out[1] = -0.14*x11*x18 - 0.035105*dq[1]*dq[2]*s0 + 0.06679168749999999*x14 + s4*x17 + x1*x13 + x19;
-    out[2] = 0.14*x10*x18 + x17*(0.5*s0 + 0.5*s4) + x19;
+    out[0] = 0.0119*c23*dq[1]*dq[2] + 0.0175525*dq[0]*dq[2]*(-s3 - s223) - 0.06679168749999999*x4
+        - 0.0826*s223*x7 + 0.03880725*c2*x10 + 0.00595*c23*x10 + 0.00595*c23*x11 - x0*x1 - x0*x2
+        - x2*x3 - x3*x9 - x7*x8;
+    out[1] = -0.14*x11*x18 - 0.035105*dq[1]*dq[2]*s3 + 0.06679168749999999*x14 + s223*x17 + x1*x13
+        + x19;
+    out[2] = 0.14*x10*x18 + x17*(0.5*s3 + 0.5*s223) + x19;
 }
 
 /**
@@ -414,45 +430,49 @@ void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[EN
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 92 (add 28, mul 60, div 0, calls 4)
  */
-void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ],
+                                   const double dq[ENP3DOF_FIXED_NQ],
+                                   const double p[ENP3DOF_FIXED_NP],
+                                   double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double s3 = 2.0*c1*s1;
-    const double s4 = c1*s2 + c2*s1;
-    const double s5 = 2.0*c0*s0;
-    const double c5 = c0*c0 - s0*s0;
-    const double s6 = c1*s5 + c5*s1;
-    const double c6 = c1*c5 - s1*s5;
-    const double s7 = c1*s6 + c6*s1;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s23 = c3*s2 + c2*s3;
+    const double c23 = c3*c2 - s3*s2;
+    const double s22 = 2.0*c2*s2;
+    const double s223 = c2*s23 + c23*s2;
+    const double s33 = 2.0*c3*s3;
+    const double c33 = c3*c3 - s3*s3;
+    const double s233 = c2*s33 + c33*s2;
+    const double c233 = c2*c33 - s2*s33;
+    const double s2233 = c2*s233 + c233*s2;
     const double x0 = ((1.0/2.0))*dq[1];
-    const double x1 = 0.009935354166666667*s3;
-    const double x2 = 0.002776666666666667*s7;
+    const double x1 = 0.009935354166666667*s22;
+    const double x2 = 0.002776666666666667*s2233;
     const double x3 = ((1.0/2.0))*x2;
-    const double x5 = 0.0175525*s4;
-    const double x6 = s3*x0;
-    const double x9 = 0.00833*s7;
-    const double x10 = 0.5*s0 + 0.5*s4;
+    const double x5 = 0.0175525*s223;
+    const double x6 = s22*x0;
+    const double x9 = 0.00833*s2233;
+    const double x10 = 0.5*s3 + 0.5*s223;
     const double x11 = -x10;
     const double x12 = ((1.0/2.0))*dq[0];
-    const double x13 = s3*x12;
+    const double x13 = s22*x12;
     const double x14 = dq[0]*x3;
     const double x15 = x12*x9;
     const double x16 = x14 + x15;
     const double x17 = 0.06679168749999999*x13 + dq[0]*x5 + x1*x12 + x16;
     const double x18 = 0.0175525*dq[0];
-    const double x19 = 0.0175525*dq[2]*s0;
-    const double x20 = 0.0175525*dq[1]*s0;
-    const double x21 = 0.00595*c2;
-    out[0] = 0.0175525*dq[2]*x11 - 0.5*dq[2]*x9 - 0.06679168749999999*x6 - dq[1]*x5 - dq[2]*x3 - x0*x1 - x0*x2 - x0*x9;
+    const double x19 = 0.0175525*dq[2]*s3;
+    const double x20 = 0.0175525*dq[1]*s3;
+    const double x21 = 0.00595*c23;
+    out[0] = 0.0175525*dq[2]*x11 - 0.5*dq[2]*x9 - 0.06679168749999999*x6 - dq[1]*x5 - dq[2]*x3
+        - x0*x1 - x0*x2 - x0*x9;
     out[1] = x17;
     out[2] = x10*x18 + x16;
-    out[3] = 0.00595*c2*dq[1] + 0.00595*c2*dq[2] + 0.03880725*c1*dq[1] - x17;
+    out[3] = 0.00595*c23*dq[1] + 0.00595*c23*dq[2] + 0.03880725*c2*dq[1] - x17;
     out[4] = -x19;
     out[5] = x20;
     out[6] = dq[1]*x21 + dq[2]*x21 + x11*x18 - x14 - x15;
@@ -467,16 +487,17 @@ void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   out: 3x1
  *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
-void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                           double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
-    const double s1 = sin(q[2]);
-    const double c1 = cos(q[2]);
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = 9.81*c0;
-    const double x1 = 0.5836950000000001*c2;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = 9.81*c2;
+    const double x1 = 0.5836950000000001*c23;
     out[0] = 0.0;
     out[1] = -0.32745*x0 - x1;
     out[2] = -x1;
@@ -489,7 +510,8 @@ void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3
  *   out: 3x1
  *   operations: 3 (add 0, mul 3, div 0, calls 0)
  */
-void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                            double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
     out[0] = 0.015015875*dq[0];
@@ -505,21 +527,22 @@ void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[EN
  *   out: 3x1
  *   operations: 131 (add 45, mul 82, div 0, calls 4)
  */
-void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                        const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x1 = -9.81*c1;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x1 = -9.81*c2;
     const double x2 = dq[0]*dq[0];
-    const double x3 = c1*s1*x2;
+    const double x3 = c2*s2*x2;
     const double x4 = 1.37*(0.1475*x3 + x1);
-    const double x5 = dq[0]*s1;
-    const double x6 = c0*x5;
-    const double x7 = c1*dq[0];
-    const double x8 = s0*x7;
+    const double x5 = dq[0]*s2;
+    const double x6 = c3*x5;
+    const double x7 = c2*dq[0];
+    const double x8 = s3*x7;
     const double x9 = -x6 - x8;
     const double x10 = dq[1] + dq[2];
     const double x11 = dq[1]*x6 + dq[1]*x8 - dq[2]*x9;
@@ -527,22 +550,24 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
     const double x13 = 2.0*dq[1]*x5;
     const double x14 = 0.425*(0.14*x10*x9 - 0.14*x11 - 0.295*x13 - x12);
     const double x15 = -0.14*x14 - 0.002776666666666667*x10*x9 + 0.002776666666666667*x11;
-    const double x16 = 9.81*s1;
-    const double x17 = c1*c1*x2;
+    const double x16 = 9.81*s2;
+    const double x17 = c2*c2*x2;
     const double x18 = 0.1475*dq[1];
     const double x19 = 0.03*x5 + x18;
-    const double x20 = 1.37*(-0.1475*x17 + 0.03*dq[0]*dq[1]*s1 - dq[1]*x19 - x16);
+    const double x20 = 1.37*(-0.1475*x17 + 0.03*dq[0]*dq[1]*s2 - dq[1]*x19 - x16);
     const double x21 = 0.295*x3 + x1;
-    const double x22 = -c0*x7 + dq[0]*s0*s1;
+    const double x22 = -c3*x7 + dq[0]*s3*s2;
     const double x23 = -0.295*dq[1]*dq[1] - 0.295*x17 - x16;
-    const double x24 = -0.14*x10*x10 - 0.14*x22*x22 + c0*x23 + s0*x21;
-    const double x25 = 0.425*s0;
+    const double x24 = -0.14*x10*x10 - 0.14*x22*x22 + c3*x23 + s3*x21;
+    const double x25 = 0.425*s3;
     const double x26 = x22*x9;
-    const double x27 = 0.14*x26 + c0*x21 - s0*x23;
-    const double x28 = 0.425*c0;
+    const double x27 = 0.14*x26 + c3*x21 - s3*x23;
+    const double x28 = 0.425*c3;
     const double x29 = x24*x25 + x27*x28;
     const double x31 = 0.002776666666666667*x26 + 0.059500000000000004*x27;
-    out[0] = 0.015015875*dq[0] - 0.1*(c1*(x20 + x24*x28 - x25*x27) - s1*(x29 + x4)) - c1*(0.009935354166666667*x13 - 0.202075*(-0.03*x17 - x12 - x18*x5 - x19*x5) - 0.295*x14 + 0.03*x20 + c0*x15) - s1*(-0.03*x4 - s0*x15);
+    out[0] = 0.015015875*dq[0] - 0.1*(c2*(x20 + x24*x28 - x25*x27) - s2*(x29 + x4))
+        - c2*(0.009935354166666667*x13 - 0.202075*(-0.03*x17 - x12 - x18*x5 - x19*x5) - 0.295*x14
+        + 0.03*x20 + c3*x15) - s2*(-0.03*x4 - s3*x15);
     out[1] = 0.009935354166666667*x3 + 0.015015875*dq[1] + 0.1475*x4 + 0.295*x29 + x31;
     out[2] = 0.015015875*dq[2] + x31;
 }
@@ -555,53 +580,58 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 168 (add 60, mul 104, div 0, calls 4)
  */
-void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)])
+void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
+                                    const double dq[ENP3DOF_FIXED_NQ],
+                                    const double p[ENP3DOF_FIXED_NP],
+                                    double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x6 = -0.0175525*s0 - 0.011106666666666667*c0*s0;
-    const double x8 = 0.0175525*c0;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x6 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
+    const double x8 = 0.0175525*c3;
     const double x9 = 0.04692097916666666 + 2.0*x8;
-    const double x11 = 0.059500000000000004*c1*s0;
-    const double x13 = 0.059500000000000004*c0;
-    const double x14 = -0.1*(-s1*(0.32745 + x13) - x11) + 0.00606225*s1;
-    const double x15 = -0.1*(-s1*x13 - x11);
+    const double x11 = 0.059500000000000004*c2*s3;
+    const double x13 = 0.059500000000000004*c3;
+    const double x14 = -0.1*(-s2*(0.32745 + x13) - x11) + 0.00606225*s2;
+    const double x15 = -0.1*(-s2*x13 - x11);
     const double x17 = 0.011106666666666667 + x8;
-    const double x18 = -9.81*c1;
+    const double x18 = -9.81*c2;
     const double x19 = dq[0]*dq[0];
-    const double x20 = c1*s1*x19;
+    const double x20 = c2*s2*x19;
     const double x21 = 0.1475*x20 + x18;
     const double x22 = 1.37*x21;
-    const double x23 = dq[0]*s1;
-    const double x24 = c0*x23;
-    const double x25 = c1*dq[0];
-    const double x26 = s0*x25;
+    const double x23 = dq[0]*s2;
+    const double x24 = c3*x23;
+    const double x25 = c2*dq[0];
+    const double x26 = s3*x25;
     const double x27 = -x24 - x26;
     const double x28 = dq[1] + dq[2];
     const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
     const double x30 = 0.1*x19;
     const double x31 = 2.0*dq[1]*x23;
     const double x32 = 0.14*x27*x28 - 0.14*x29 - 0.295*x31 - x30;
-    const double x33 = -0.002776666666666667*x27*x28 + 0.002776666666666667*x29 - 0.059500000000000004*x32;
-    const double x34 = 9.81*s1;
-    const double x35 = c1*c1*x19;
+    const double x33 = -0.002776666666666667*x27*x28 + 0.002776666666666667*x29
+        - 0.059500000000000004*x32;
+    const double x34 = 9.81*s2;
+    const double x35 = c2*c2*x19;
     const double x36 = 0.1475*dq[1];
     const double x37 = 0.03*x23 + x36;
-    const double x38 = 1.37*(0.03*dq[0]*dq[1]*s1 - 0.1475*x35 - dq[1]*x37 - x34);
+    const double x38 = 1.37*(0.03*dq[0]*dq[1]*s2 - 0.1475*x35 - dq[1]*x37 - x34);
     const double x39 = 0.295*x20 + x18;
-    const double x40 = -c0*x25 + dq[0]*s0*s1;
+    const double x40 = -c3*x25 + dq[0]*s3*s2;
     const double x41 = -0.295*dq[1]*dq[1] - 0.295*x35 - x34;
-    const double x42 = -0.14*x28*x28 - 0.14*x40*x40 + c0*x41 + s0*x39;
-    const double x43 = 0.425*s0;
+    const double x42 = -0.14*x28*x28 - 0.14*x40*x40 + c3*x41 + s3*x39;
+    const double x43 = 0.425*s3;
     const double x44 = x27*x40;
-    const double x45 = 0.14*x44 + c0*x39 - s0*x41;
-    const double x46 = 0.425*c0;
+    const double x45 = 0.14*x44 + c3*x39 - s3*x41;
+    const double x46 = 0.425*c3;
     const double x47 = x42*x43 + x45*x46;
     const double x49 = 0.002776666666666667*x44 + 0.059500000000000004*x45;
-    out[0] = 0.097964775 - c1*(-c1*(0.011106666666666667*c0*c0 + 0.0310390625 + x9) - s1*x6) - s1*(-c1*x6 - s1*(0.011106666666666667*s0*s0 + 0.001233));
+    out[0] = 0.097964775 - c2*(-c2*(0.011106666666666667*c3*c3 + 0.0310390625 + x9) - s2*x6)
+        - s2*(-c2*x6 - s2*(0.011106666666666667*s3*s3 + 0.001233));
     out[1] = x14;
     out[2] = x15;
     out[3] = x14;
@@ -610,7 +640,9 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const doub
     out[6] = x15;
     out[7] = x17;
     out[8] = 0.04156744166666667;
-    out[9] = 0.015015875*dq[0] - 0.1*(c1*(x38 + x42*x46 - x43*x45) - s1*(x22 + x47)) - c1*(0.03*x38 + 0.009935354166666667*x31 - 0.202075*(-0.03*x35 - x23*x36 - x23*x37 - x30) - 0.125375*x32 + c0*x33) - s1*(-0.03*x22 - s0*x33);
+    out[9] = 0.015015875*dq[0] - 0.1*(c2*(x38 + x42*x46 - x43*x45) - s2*(x22 + x47)) - c2*(0.03*x38
+        + 0.009935354166666667*x31 - 0.202075*(-0.03*x35 - x23*x36 - x23*x37 - x30) - 0.125375*x32
+        + c3*x33) - s2*(-0.03*x22 - s3*x33);
     out[10] = 0.295*x47 + 0.009935354166666667*x20 + 0.202075*x21 + 0.015015875*dq[1] + x49;
     out[11] = 0.015015875*dq[2] + x49;
 }
@@ -624,49 +656,57 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const doub
  *   out: 3x1
  *   operations: 163 (add 61, mul 98, div 0, calls 4)
  */
-void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double ddq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
+void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
+                                    const double dq[ENP3DOF_FIXED_NQ],
+                                    const double ddq[ENP3DOF_FIXED_NQ],
+                                    const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x3 = ddq[0]*s1;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x3 = ddq[0]*s2;
     const double x4 = dq[0]*dq[1];
-    const double x5 = c1*x4;
+    const double x5 = c2*x4;
     const double x6 = -x3 - x5;
     const double x7 = dq[0]*dq[0];
-    const double x8 = c1*s1*x7;
-    const double x9 = 0.1*x3 - 9.81*c1;
+    const double x8 = c2*s2*x7;
+    const double x9 = 0.1*x3 - 9.81*c2;
     const double x10 = 1.37*(0.1475*ddq[1] + 0.1475*x8 - 0.03*x5 - 0.03*x6 + x9);
-    const double x11 = dq[0]*s1;
-    const double x12 = c1*dq[0];
-    const double x13 = -c0*x11 - s0*x12;
+    const double x11 = dq[0]*s2;
+    const double x12 = c2*dq[0];
+    const double x13 = -c3*x11 - s3*x12;
     const double x14 = dq[1] + dq[2];
-    const double x15 = c1*ddq[0];
-    const double x16 = dq[0]*dq[1]*s1 - x15;
-    const double x17 = c0*x16 - dq[2]*x13 - s0*x6;
+    const double x15 = c2*ddq[0];
+    const double x16 = dq[0]*dq[1]*s2 - x15;
+    const double x17 = c3*x16 - dq[2]*x13 - s3*x6;
     const double x18 = 0.1*x7;
-    const double x19 = s1*x4;
+    const double x19 = s2*x4;
     const double x20 = 0.425*(-0.295*x16 - 0.295*x19 + 0.14*x13*x14 - 0.14*x17 - x18);
     const double x21 = -0.14*x20 - 0.002776666666666667*x13*x14 + 0.002776666666666667*x17;
     const double x22 = 0.1475*dq[1] + 0.03*x11;
-    const double x23 = c1*c1*x7;
-    const double x24 = 0.1*x15 + 9.81*s1;
+    const double x23 = c2*c2*x7;
+    const double x24 = 0.1*x15 + 9.81*s2;
     const double x25 = 1.37*(-0.1475*x23 + 0.03*x16 - dq[1]*x22 - x24);
-    const double x26 = -c0*x12 + dq[0]*s0*s1;
+    const double x26 = -c3*x12 + dq[0]*s3*s2;
     const double x27 = 0.295*ddq[1] + 0.295*x8 + x9;
     const double x28 = -0.295*dq[1]*dq[1] - 0.295*x23 - x24;
-    const double x29 = -0.14*x14*x14 - 0.14*x26*x26 + c0*x28 + s0*x27;
-    const double x30 = 0.425*s0;
+    const double x29 = -0.14*x14*x14 - 0.14*x26*x26 + c3*x28 + s3*x27;
+    const double x30 = 0.425*s3;
     const double x31 = ddq[1] + ddq[2];
     const double x32 = x13*x26;
-    const double x33 = 0.14*x31 + 0.14*x32 + c0*x27 - s0*x28;
-    const double x34 = 0.425*c0;
+    const double x33 = 0.14*x31 + 0.14*x32 + c3*x27 - s3*x28;
+    const double x34 = 0.425*c3;
     const double x35 = x29*x30 + x33*x34;
-    const double x36 = 0.002776666666666667*x31 + 0.002776666666666667*x32 + 0.059500000000000004*x33;
-    out[0] = -0.1*(c1*(x25 + x29*x34 - x30*x33) - s1*(x10 + x35)) + 0.015015875*dq[0] + 0.071794775*ddq[0] - c1*(0.009935354166666667*x16 + 0.009935354166666667*x19 - 0.202075*(-0.1475*x16 - 0.03*x23 - x11*x22 - x18) + 0.03*x25 - 0.295*x20 + c0*x21) - s1*(-0.03*x10 - s0*x21);
-    out[1] = 0.015015875*dq[1] + 0.009935354166666667*x8 + 0.04039612916666667*ddq[1] + 0.1475*x10 + 0.295*x35 + x36;
+    const double x36 = 0.002776666666666667*x31 + 0.002776666666666667*x32
+        + 0.059500000000000004*x33;
+    out[0] = -0.1*(c2*(x25 + x29*x34 - x30*x33) - s2*(x10 + x35)) + 0.015015875*dq[0]
+        + 0.071794775*ddq[0] - c2*(0.009935354166666667*x16 + 0.009935354166666667*x19
+        - 0.202075*(-0.1475*x16 - 0.03*x23 - x11*x22 - x18) + 0.03*x25 - 0.295*x20 + c3*x21)
+        - s2*(-0.03*x10 - s3*x21);
+    out[1] = 0.015015875*dq[1] + 0.009935354166666667*x8 + 0.04039612916666667*ddq[1] + 0.1475*x10
+        + 0.295*x35 + x36;
     out[2] = 0.015015875*dq[2] + 0.030460775*ddq[2] + x36;
 }
 
@@ -678,38 +718,43 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const doub
  *   out: 1x1
  *   operations: 88 (add 26, mul 58, div 0, calls 4)
  */
-void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1])
+void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ],
+                                  const double dq[ENP3DOF_FIXED_NQ],
+                                  const double p[ENP3DOF_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double c3 = c1*c1 - s1*s1;
-    const double c4 = c1*c2 - s1*s2;
-    const double s5 = 2.0*c0*s0;
-    const double c5 = c0*c0 - s0*s0;
-    const double s6 = c1*s5 + c5*s1;
-    const double c6 = c1*c5 - s1*s5;
-    const double c7 = c1*c6 - s1*s6;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s23 = c3*s2 + c2*s3;
+    const double c23 = c3*c2 - s3*s2;
+    const double c22 = c2*c2 - s2*s2;
+    const double c223 = c2*c23 - s2*s23;
+    const double s33 = 2.0*c3*s3;
+    const double c33 = c3*c3 - s3*s3;
+    const double s233 = c2*s33 + c33*s2;
+    const double c233 = c2*c33 - s2*s33;
+    const double c2233 = c2*c233 - s2*s233;
     const double x0 = dq[1]*dq[2];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
     const double x3 = dq[1]*dq[1];
     const double x4 = ((1.0/2.0))*x3;
     const double x5 = ((1.0/2.0))*dq[2]*dq[2];
-    const double x11 = 0.0175525*c0;
+    const double x11 = 0.0175525*c3;
     const double x12 = 0.1*dq[0];
-    const double x13 = dq[1]*s1;
+    const double x13 = dq[1]*s2;
     const double x14 = 0.1475*dq[0]*x13;
-    const double x15 = 0.059500000000000004*s2*x12;
+    const double x15 = 0.059500000000000004*s23*x12;
     const double x18 = 1.37*x2;
     const double x20 = 0.425*x4;
-    const double x22 = x1*(0.25*c3 + 0.25);
-    const double x23 = x1*(0.25*c7 + 0.25);
-    out[0] = 0.0175525*x1*(0.5*c0 + 0.5*c4) + 0.07604477500000001*x2 + 0.07297885833333333*x4 + 0.04156744166666667*x5 + 0.010900000000000002*x18 + 0.106625*x20 + 0.07672704166666666*x22 + 0.004110000000000001*x1 + 0.125375*x12*x13 + 0.011106666666666667*x0 + 0.011106666666666667*x23 + 0.1781*x14 + dq[1]*x15 + dq[2]*x15 + x0*x11 + x11*x3;
+    const double x22 = x1*(0.25*c22 + 0.25);
+    const double x23 = x1*(0.25*c2233 + 0.25);
+    out[0] = 0.0175525*x1*(0.5*c3 + 0.5*c223) + 0.07604477500000001*x2 + 0.07297885833333333*x4
+        + 0.04156744166666667*x5 + 0.010900000000000002*x18 + 0.106625*x20 + 0.07672704166666666*x22
+        + 0.004110000000000001*x1 + 0.125375*x12*x13 + 0.011106666666666667*x0
+        + 0.011106666666666667*x23 + 0.1781*x14 + dq[1]*x15 + dq[2]*x15 + x0*x11 + x11*x3;
 }
 
 /**
@@ -719,16 +764,17 @@ void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double
  *   out: 1x1
  *   operations: 12 (add 3, mul 5, div 0, calls 4)
  */
-void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1])
+void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ],
+                                    const double p[ENP3DOF_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
-    const double s1 = sin(q[2]);
-    const double c1 = cos(q[2]);
-    const double s2 = c0*s1 + c1*s0;
-    const double x2 = 9.81*s0;
-    out[0] = 19.909100700000003 - 0.32745*x2 - 0.5836950000000001*s2;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double x2 = 9.81*s2;
+    out[0] = 19.909100700000003 - 0.32745*x2 - 0.5836950000000001*s23;
 }
 
 /**
@@ -737,7 +783,8 @@ void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ], const doub
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*6])
+void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP],
+                                   double out[ENP3DOF_FIXED_NQ*6])
 {
     (void)p;
     out[0] = 65.5;

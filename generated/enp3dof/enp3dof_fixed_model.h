@@ -73,7 +73,8 @@ extern const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 31 (add 8, mul 17, div 0, calls 6)
  */
-void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[4*4]);
+void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                             double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -82,7 +83,8 @@ void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[EN
  *   out: 3x1
  *   operations: 28 (add 8, mul 14, div 0, calls 6)
  */
-void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3]);
+void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                            double out[3]);
 
 /**
  * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
@@ -91,7 +93,8 @@ void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6*ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                            double out[6*ENP3DOF_FIXED_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -100,7 +103,9 @@ void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ],
+                                     const double p[ENP3DOF_FIXED_NP],
+                                     double out[3*ENP3DOF_FIXED_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -110,7 +115,9 @@ void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ], const dou
  *   out: 6x1
  *   operations: 91 (add 25, mul 60, div 0, calls 6)
  */
-void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[6]);
+void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ],
+                                   const double dq[ENP3DOF_FIXED_NQ],
+                                   const double p[ENP3DOF_FIXED_NP], double out[6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
@@ -119,7 +126,8 @@ void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   out: 1x1
  *   operations: 12 (add 2, mul 6, div 0, calls 4)
  */
-void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                                double out[1]);
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
@@ -128,7 +136,8 @@ void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 42 (add 15, mul 23, div 0, calls 4)
  */
-void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                               double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -138,7 +147,8 @@ void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[
  *   out: 3x1
  *   operations: 100 (add 28, mul 68, div 0, calls 4)
  */
-void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                            const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -148,7 +158,10 @@ void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[EN
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 92 (add 28, mul 60, div 0, calls 4)
  */
-void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ],
+                                   const double dq[ENP3DOF_FIXED_NQ],
+                                   const double p[ENP3DOF_FIXED_NP],
+                                   double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -157,7 +170,8 @@ void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   out: 3x1
  *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
-void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                           double out[ENP3DOF_FIXED_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -166,7 +180,8 @@ void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3
  *   out: 3x1
  *   operations: 3 (add 0, mul 3, div 0, calls 0)
  */
-void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                            double out[ENP3DOF_FIXED_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -176,7 +191,8 @@ void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[EN
  *   out: 3x1
  *   operations: 131 (add 45, mul 82, div 0, calls 4)
  */
-void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                        const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
@@ -186,7 +202,10 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 168 (add 60, mul 104, div 0, calls 4)
  */
-void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)]);
+void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
+                                    const double dq[ENP3DOF_FIXED_NQ],
+                                    const double p[ENP3DOF_FIXED_NP],
+                                    double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -197,7 +216,10 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ], const doub
  *   out: 3x1
  *   operations: 163 (add 61, mul 98, div 0, calls 4)
  */
-void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double ddq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
+                                    const double dq[ENP3DOF_FIXED_NQ],
+                                    const double ddq[ENP3DOF_FIXED_NQ],
+                                    const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -207,7 +229,9 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ], const doub
  *   out: 1x1
  *   operations: 88 (add 26, mul 58, div 0, calls 4)
  */
-void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ],
+                                  const double dq[ENP3DOF_FIXED_NQ],
+                                  const double p[ENP3DOF_FIXED_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -216,7 +240,8 @@ void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ], const double
  *   out: 1x1
  *   operations: 12 (add 3, mul 5, div 0, calls 4)
  */
-void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ],
+                                    const double p[ENP3DOF_FIXED_NP], double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
@@ -224,7 +249,8 @@ void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ], const doub
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ*6]);
+void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP],
+                                   double out[ENP3DOF_FIXED_NQ*6]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

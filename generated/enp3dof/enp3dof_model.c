@@ -128,32 +128,37 @@ static int enp3dof_all_finite(int n, const double *v)
  */
 void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[4*4])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l0 = p[ENP3DOF_P_L0];
+    const double l1 = p[ENP3DOF_P_L1];
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = c1*c3;
-    const double x1 = c3*s1;
-    const double x2 = c0*p[2];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c1*c23;
+    const double x1 = c23*s1;
+    const double x2 = c2*l2;
     out[0] = x0;
     out[1] = x1;
-    out[2] = -s3;
+    out[2] = -s23;
     out[3] = 0.0;
-    out[4] = -c1*s3;
-    out[5] = -s1*s3;
-    out[6] = -c3;
+    out[4] = -c1*s23;
+    out[5] = -s1*s23;
+    out[6] = -c23;
     out[7] = 0.0;
     out[8] = -s1;
     out[9] = c1;
     out[10] = 0.0;
     out[11] = 0.0;
-    out[12] = c1*x2 - p[4]*s1 + p[3]*x0;
-    out[13] = c1*p[4] + p[3]*x1 + s1*x2;
-    out[14] = p[0] + p[1] - p[2]*s0 - p[3]*s3;
+    out[12] = c1*x2 - d2*s1 + l3*x0;
+    out[13] = c1*d2 + l3*x1 + s1*x2;
+    out[14] = l0 + l1 - l2*s2 - l3*s23;
     out[15] = 1.0;
 }
 
@@ -166,19 +171,24 @@ void enp3dof_tool_pose(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  */
 void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l0 = p[ENP3DOF_P_L0];
+    const double l1 = p[ENP3DOF_P_L1];
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = c0*p[2];
-    const double x1 = c3*p[3];
-    out[0] = c1*x0 + c1*x1 - p[4]*s1;
-    out[1] = c1*p[4] + s1*x0 + s1*x1;
-    out[2] = p[0] + p[1] - p[2]*s0 - p[3]*s3;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c2*l2;
+    const double x1 = c23*l3;
+    out[0] = c1*x0 + c1*x1 - d2*s1;
+    out[1] = c1*d2 + s1*x0 + s1*x1;
+    out[2] = l0 + l1 - l2*s2 - l3*s23;
 }
 
 /**
@@ -188,25 +198,29 @@ void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ])
+void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                      double out[6*ENP3DOF_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = c0*p[2];
-    const double x1 = c3*p[3];
-    const double x2 = p[2]*s0;
-    const double x3 = p[3]*s3;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c2*l2;
+    const double x1 = c23*l3;
+    const double x2 = l2*s2;
+    const double x3 = l3*s23;
     const double x4 = c1*x3;
     const double x5 = s1*x3;
     const double x6 = -s1;
-    out[0] = -c1*p[4] - s1*x0 - s1*x1;
-    out[1] = c1*x0 + c1*x1 - p[4]*s1;
+    out[0] = -c1*d2 - s1*x0 - s1*x1;
+    out[1] = c1*x0 + c1*x1 - d2*s1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -232,24 +246,28 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ])
+void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                               double out[3*ENP3DOF_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
-    const double x0 = c0*p[2];
-    const double x1 = c3*p[3];
-    const double x2 = p[2]*s0;
-    const double x3 = p[3]*s3;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c2*l2;
+    const double x1 = c23*l3;
+    const double x2 = l2*s2;
+    const double x3 = l3*s23;
     const double x4 = c1*x3;
     const double x5 = s1*x3;
-    out[0] = -c1*p[4] - s1*x0 - s1*x1;
-    out[1] = c1*x0 + c1*x1 - p[4]*s1;
+    out[0] = -c1*d2 - s1*x0 - s1*x1;
+    out[1] = c1*x0 + c1*x1 - d2*s1;
     out[2] = 0.0;
     out[3] = -c1*x2 - x4;
     out[4] = -s1*x2 - x5;
@@ -267,37 +285,43 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
  *   out: 6x1
  *   operations: 95 (add 25, mul 64, div 0, calls 6)
  */
-void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6])
+void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                             const double p[ENP3DOF_NP], double out[6])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = c0*s2 + c2*s0;
-    const double c3 = c0*c2 - s0*s2;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
     const double x0 = dq[0]*dq[0];
-    const double x1 = c0*c1;
-    const double x2 = p[2]*x0;
+    const double x1 = c2*c1;
+    const double x2 = l2*x0;
     const double x3 = dq[1]*dq[1];
-    const double x4 = p[2]*x3;
-    const double x5 = c3*p[3];
+    const double x4 = l2*x3;
+    const double x5 = c23*l3;
     const double x6 = c1*x5;
     const double x7 = dq[2]*dq[2];
     const double x8 = dq[1]*dq[2];
     const double x9 = 2.0*x8;
-    const double x10 = c0*s1;
+    const double x10 = c2*s1;
     const double x11 = s1*x5;
     const double x12 = c1*dq[0];
     const double x13 = dq[1]*x12;
-    const double x14 = p[3]*s3;
+    const double x14 = l3*s23;
     const double x15 = 2.0*x14;
     const double x16 = dq[2]*x12;
     const double x17 = dq[0]*s1;
-    out[0] = p[4]*s1*x0 + 2.0*dq[0]*dq[1]*p[2]*s0*s1 + 2.0*dq[0]*dq[1]*p[3]*s1*s3 + 2.0*dq[0]*dq[2]*p[3]*s1*s3 - x0*x6 - x1*x2 - x1*x4 - x3*x6 - x6*x7 - x6*x9;
-    out[1] = -c1*p[4]*x0 - 2.0*p[2]*s0*x13 - x0*x11 - x10*x2 - x10*x4 - x11*x3 - x11*x7 - x11*x9 - x13*x15 - x15*x16;
-    out[2] = s0*x4 + x14*x3 + x14*x7 + x15*x8;
+    out[0] = d2*s1*x0 + 2.0*dq[0]*dq[1]*l2*s2*s1 + 2.0*dq[0]*dq[1]*l3*s1*s23
+        + 2.0*dq[0]*dq[2]*l3*s1*s23 - x0*x6 - x1*x2 - x1*x4 - x3*x6 - x6*x7 - x6*x9;
+    out[1] = -c1*d2*x0 - 2.0*l2*s2*x13 - x0*x11 - x10*x2 - x10*x4 - x11*x3 - x11*x7 - x11*x9
+        - x13*x15 - x15*x16;
+    out[2] = s2*x4 + x14*x3 + x14*x7 + x15*x8;
     out[3] = -x13 - x16;
     out[4] = -dq[1]*x17 - dq[2]*x17;
     out[5] = 0.0;
@@ -312,12 +336,14 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  */
 void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = p[2]*p[3]*s0*(c1*p[2] + c2*p[3]);
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double c23 = c3*c2 - s3*s2;
+    out[0] = l2*l3*s3*(c2*l2 + c23*l3);
 }
 
 /**
@@ -327,33 +353,47 @@ void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP]
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 74 (add 25, mul 45, div 0, calls 4)
  */
-void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
+void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                         double out[ENP3DOF_NQ*ENP3DOF_NQ])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[21]*p[21]*p[16];
-    const double x1 = p[5]*p[5];
-    const double x2 = p[14] + p[11]*p[11]*p[8];
-    const double x3 = p[2]*p[8];
-    const double x4 = p[11]*x3;
-    const double x5 = -c0*s0*x2 - s0*x4;
-    const double x6 = p[10]*p[10];
-    const double x7 = c0*x4;
-    const double x8 = p[13] + p[2]*p[2]*p[8] + 2.0*x7;
-    const double x9 = p[11]*p[8];
-    const double x10 = c1*s0*x9;
-    const double x11 = c0*x9;
-    const double x12 = -p[4]*(-s1*(p[10]*p[7] + x11 + x3) - x10) + p[5]*p[10]*p[7]*s1;
-    const double x13 = -p[4]*(-s1*x11 - x10);
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I1 = p[ENP3DOF_P_I1];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double Jm = p[ENP3DOF_P_JM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = Gr*Gr*Jm;
+    const double x1 = h*h;
+    const double x2 = I3 + lg3*lg3*m3;
+    const double x3 = l2*m3;
+    const double x4 = lg3*x3;
+    const double x5 = -c3*s3*x2 - s3*x4;
+    const double x6 = lg2*lg2;
+    const double x7 = c3*x4;
+    const double x8 = I2 + l2*l2*m3 + 2.0*x7;
+    const double x9 = lg3*m3;
+    const double x10 = c2*s3*x9;
+    const double x11 = c3*x9;
+    const double x12 = -d2*(-s2*(lg2*m2 + x11 + x3) - x10) + h*lg2*m2*s2;
+    const double x13 = -d2*(-s2*x11 - x10);
     const double x14 = x0 + x2;
     const double x15 = x2 + x7;
-    out[0] = p[12] - c1*(-c1*(c0*c0*x2 - p[7]*(-x1 - x6) + x8) - s1*x5) + p[4]*p[4]*(p[7] + p[8]) + 2.0*p[4]*p[5]*p[7] - s1*(-c1*x5 - s1*(p[7]*x1 + s0*s0*x2)) + x0;
+    out[0] = I1 - c2*(-c2*(c3*c3*x2 - m2*(-x1 - x6) + x8) - s2*x5) + d2*d2*(m2 + m3) + 2.0*d2*h*m2
+        - s2*(-c2*x5 - s2*(m2*x1 + s3*s3*x2)) + x0;
     out[1] = x12;
     out[2] = x13;
     out[3] = x12;
-    out[4] = p[7]*x6 + x14 + x8;
+    out[4] = m2*x6 + x14 + x8;
     out[5] = x15;
     out[6] = x13;
     out[7] = x15;
@@ -368,44 +408,56 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
  *   out: 3x1
  *   operations: 135 (add 32, mul 99, div 0, calls 4)
  */
-void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                      const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double s3 = 2.0*c1*s1;
-    const double s4 = c1*s2 + c2*s1;
-    const double s5 = 2.0*c0*s0;
-    const double c5 = c0*c0 - s0*s0;
-    const double s6 = c1*s5 + c5*s1;
-    const double c6 = c1*c5 - s1*s5;
-    const double s7 = c1*s6 + c6*s1;
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s23 = c3*s2 + c2*s3;
+    const double c23 = c3*c2 - s3*s2;
+    const double s22 = 2.0*c2*s2;
+    const double s223 = c2*s23 + c23*s2;
+    const double s33 = 2.0*c3*s3;
+    const double c33 = c3*c3 - s3*s3;
+    const double s233 = c2*s33 + c33*s2;
+    const double c233 = c2*c33 - s2*s33;
+    const double s2233 = c2*s233 + c233*s2;
     const double x0 = dq[0]*dq[1];
-    const double x1 = p[13]*s3;
-    const double x2 = p[14]*s7;
+    const double x1 = I2*s22;
+    const double x2 = I3*s2233;
     const double x3 = dq[0]*dq[2];
-    const double x4 = s3*x0;
-    const double x5 = p[2]*p[2]*p[8];
-    const double x6 = p[10]*p[10]*p[7];
-    const double x7 = p[8]*x0;
-    const double x8 = p[11]*p[11]*s7;
-    const double x9 = p[8]*x8;
+    const double x4 = s22*x0;
+    const double x5 = l2*l2*m3;
+    const double x6 = lg2*lg2*m2;
+    const double x7 = m3*x0;
+    const double x8 = lg3*lg3*s2233;
+    const double x9 = m3*x8;
     const double x10 = dq[1]*dq[1];
     const double x11 = dq[2]*dq[2];
     const double x12 = dq[0]*dq[0];
     const double x13 = ((1.0/2.0))*x12;
-    const double x14 = s3*x13;
-    const double x15 = p[2]*p[8];
-    const double x16 = p[11]*x15;
+    const double x14 = s22*x13;
+    const double x15 = l2*m3;
+    const double x16 = lg3*x15;
     const double x17 = x12*x16;
-    const double x18 = s0*x15;
+    const double x18 = s3*x15;
     const double x19 = x13*x2 + x13*x9;
-    out[0] = c1*p[4]*p[2]*p[8]*x10 + c1*p[4]*p[10]*p[7]*x10 + c1*p[5]*p[10]*p[7]*x10 + 2.0*c2*p[4]*dq[1]*dq[2]*p[11]*p[8] + c2*p[4]*p[11]*p[8]*x10 + c2*p[4]*p[11]*p[8]*x11 + dq[0]*dq[2]*p[2]*p[11]*p[8]*(-s0 - s4) - 2.0*p[2]*p[11]*s4*x7 - x0*x1 - x0*x2 - x2*x3 - x3*x9 - x4*x5 - x4*x6 - x7*x8;
-    out[1] = -2.0*dq[1]*dq[2]*s0*x16 - p[11]*x11*x18 + s4*x17 + x1*x13 + x14*x5 + x14*x6 + x19;
-    out[2] = p[11]*x10*x18 + x17*(((1.0/2.0))*s0 + ((1.0/2.0))*s4) + x19;
+    out[0] = c2*d2*l2*m3*x10 + c2*d2*lg2*m2*x10 + c2*h*lg2*m2*x10 + 2.0*c23*d2*dq[1]*dq[2]*lg3*m3
+        + c23*d2*lg3*m3*x10 + c23*d2*lg3*m3*x11 + dq[0]*dq[2]*l2*lg3*m3*(-s3 - s223)
+        - 2.0*l2*lg3*s223*x7 - x0*x1 - x0*x2 - x2*x3 - x3*x9 - x4*x5 - x4*x6 - x7*x8;
+    out[1] = -2.0*dq[1]*dq[2]*s3*x16 - lg3*x11*x18 + s223*x17 + x1*x13 + x14*x5 + x14*x6 + x19;
+    out[2] = lg3*x10*x18 + x17*(((1.0/2.0))*s3 + ((1.0/2.0))*s223) + x19;
 }
 
 /**
@@ -416,47 +468,59 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 124 (add 32, mul 88, div 0, calls 4)
  */
-void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
+void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                             const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double s3 = 2.0*c1*s1;
-    const double s4 = c1*s2 + c2*s1;
-    const double s5 = 2.0*c0*s0;
-    const double c5 = c0*c0 - s0*s0;
-    const double s6 = c1*s5 + c5*s1;
-    const double c6 = c1*c5 - s1*s5;
-    const double s7 = c1*s6 + c6*s1;
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s23 = c3*s2 + c2*s3;
+    const double c23 = c3*c2 - s3*s2;
+    const double s22 = 2.0*c2*s2;
+    const double s223 = c2*s23 + c23*s2;
+    const double s33 = 2.0*c3*s3;
+    const double c33 = c3*c3 - s3*s3;
+    const double s233 = c2*s33 + c33*s2;
+    const double c233 = c2*c33 - s2*s33;
+    const double s2233 = c2*s233 + c233*s2;
     const double x0 = ((1.0/2.0))*dq[1];
-    const double x1 = p[13]*s3;
-    const double x2 = p[14]*s7;
+    const double x1 = I2*s22;
+    const double x2 = I3*s2233;
     const double x3 = ((1.0/2.0))*x2;
-    const double x4 = p[2]*p[11]*p[8];
-    const double x5 = s4*x4;
-    const double x6 = s3*x0;
-    const double x7 = p[2]*p[2]*p[8];
-    const double x8 = p[10]*p[10]*p[7];
-    const double x9 = p[11]*p[11]*p[8]*s7;
-    const double x10 = ((1.0/2.0))*s0 + ((1.0/2.0))*s4;
+    const double x4 = l2*lg3*m3;
+    const double x5 = s223*x4;
+    const double x6 = s22*x0;
+    const double x7 = l2*l2*m3;
+    const double x8 = lg2*lg2*m2;
+    const double x9 = lg3*lg3*m3*s2233;
+    const double x10 = ((1.0/2.0))*s3 + ((1.0/2.0))*s223;
     const double x11 = -x10;
     const double x12 = ((1.0/2.0))*dq[0];
-    const double x13 = s3*x12;
+    const double x13 = s22*x12;
     const double x14 = dq[0]*x3;
     const double x15 = x12*x9;
     const double x16 = x14 + x15;
     const double x17 = dq[0]*x5 + x1*x12 + x13*x7 + x13*x8 + x16;
     const double x18 = dq[0]*x4;
-    const double x19 = dq[2]*s0*x4;
-    const double x20 = dq[1]*s0*x4;
-    const double x21 = c2*p[4]*p[11]*p[8];
-    out[0] = -dq[1]*x5 + dq[2]*p[2]*p[11]*p[8]*x11 - dq[2]*x3 - (1.0/2.0)*dq[2]*x9 - x0*x1 - x0*x2 - x0*x9 - x6*x7 - x6*x8;
+    const double x19 = dq[2]*s3*x4;
+    const double x20 = dq[1]*s3*x4;
+    const double x21 = c23*d2*lg3*m3;
+    out[0] = -dq[1]*x5 + dq[2]*l2*lg3*m3*x11 - dq[2]*x3 - (1.0/2.0)*dq[2]*x9 - x0*x1 - x0*x2 - x0*x9
+        - x6*x7 - x6*x8;
     out[1] = x17;
     out[2] = x10*x18 + x16;
-    out[3] = c1*p[4]*dq[1]*p[2]*p[8] + c1*p[4]*dq[1]*p[10]*p[7] + c1*dq[1]*p[5]*p[10]*p[7] + c2*p[4]*dq[1]*p[11]*p[8] + c2*p[4]*dq[2]*p[11]*p[8] - x17;
+    out[3] = c2*d2*dq[1]*l2*m3 + c2*d2*dq[1]*lg2*m2 + c2*dq[1]*h*lg2*m2 + c23*d2*dq[1]*lg3*m3
+        + c23*d2*dq[2]*lg3*m3 - x17;
     out[4] = -x19;
     out[5] = x20;
     out[6] = dq[1]*x21 + dq[2]*x21 + x11*x18 - x14 - x15;
@@ -471,17 +535,24 @@ void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   out: 3x1
  *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
-void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                     double out[ENP3DOF_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
-    const double s1 = sin(q[2]);
-    const double c1 = cos(q[2]);
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = c0*p[15];
-    const double x1 = c2*p[15]*p[11]*p[8];
+    const double l2 = p[ENP3DOF_P_L2];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c2*g0;
+    const double x1 = c23*g0*lg3*m3;
     out[0] = 0.0;
-    out[1] = -p[2]*p[8]*x0 - p[10]*p[7]*x0 - x1;
+    out[1] = -l2*m3*x0 - lg2*m2*x0 - x1;
     out[2] = -x1;
 }
 
@@ -492,9 +563,12 @@ void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], dou
  *   out: 3x1
  *   operations: 5 (add 0, mul 5, div 0, calls 0)
  */
-void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                      double out[ENP3DOF_NQ])
 {
-    const double x0 = p[17]*p[21]*p[21];
+    const double Bm = p[ENP3DOF_P_BM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double x0 = Bm*Gr*Gr;
     out[0] = dq[0]*x0;
     out[1] = dq[1]*x0;
     out[2] = dq[2]*x0;
@@ -508,46 +582,60 @@ void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   out: 3x1
  *   operations: 136 (add 45, mul 87, div 0, calls 4)
  */
-void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                  const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[21]*p[21];
-    const double x1 = -c1*p[15];
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double Bm = p[ENP3DOF_P_BM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = Gr*Gr;
+    const double x1 = -c2*g0;
     const double x2 = dq[0]*dq[0];
-    const double x3 = c1*s1*x2;
-    const double x4 = p[7]*(p[10]*x3 + x1);
-    const double x5 = dq[0]*s1;
-    const double x6 = c0*x5;
-    const double x7 = c1*dq[0];
-    const double x8 = s0*x7;
+    const double x3 = c2*s2*x2;
+    const double x4 = m2*(lg2*x3 + x1);
+    const double x5 = dq[0]*s2;
+    const double x6 = c3*x5;
+    const double x7 = c2*dq[0];
+    const double x8 = s3*x7;
     const double x9 = -x6 - x8;
     const double x10 = dq[1] + dq[2];
     const double x11 = dq[1]*x6 + dq[1]*x8 - dq[2]*x9;
-    const double x12 = p[4]*x2;
+    const double x12 = d2*x2;
     const double x13 = 2.0*dq[1]*x5;
-    const double x14 = p[8]*(-p[2]*x13 + p[11]*x10*x9 - p[11]*x11 - x12);
-    const double x15 = -p[14]*x10*x9 + p[14]*x11 - p[11]*x14;
-    const double x16 = p[15]*s1;
-    const double x17 = c1*c1*x2;
-    const double x18 = dq[1]*p[10];
-    const double x19 = p[5]*x5 + x18;
-    const double x20 = p[7]*(dq[0]*dq[1]*p[5]*s1 - dq[1]*x19 - p[10]*x17 - x16);
-    const double x21 = p[2]*x3 + x1;
-    const double x22 = -c0*x7 + dq[0]*s0*s1;
-    const double x23 = -dq[1]*dq[1]*p[2] - p[2]*x17 - x16;
-    const double x24 = c0*x23 - p[11]*x10*x10 - p[11]*x22*x22 + s0*x21;
-    const double x25 = p[8]*s0;
+    const double x14 = m3*(-l2*x13 + lg3*x10*x9 - lg3*x11 - x12);
+    const double x15 = -I3*x10*x9 + I3*x11 - lg3*x14;
+    const double x16 = g0*s2;
+    const double x17 = c2*c2*x2;
+    const double x18 = dq[1]*lg2;
+    const double x19 = h*x5 + x18;
+    const double x20 = m2*(dq[0]*dq[1]*h*s2 - dq[1]*x19 - lg2*x17 - x16);
+    const double x21 = l2*x3 + x1;
+    const double x22 = -c3*x7 + dq[0]*s3*s2;
+    const double x23 = -dq[1]*dq[1]*l2 - l2*x17 - x16;
+    const double x24 = c3*x23 - lg3*x10*x10 - lg3*x22*x22 + s3*x21;
+    const double x25 = m3*s3;
     const double x26 = x22*x9;
-    const double x27 = c0*x21 + p[11]*x26 - s0*x23;
-    const double x28 = c0*p[8];
+    const double x27 = c3*x21 + lg3*x26 - s3*x23;
+    const double x28 = c3*m3;
     const double x29 = x24*x25 + x27*x28;
-    const double x30 = p[17]*x0;
-    const double x31 = p[14]*x26 + p[11]*p[8]*x27;
-    out[0] = p[17]*dq[0]*x0 - c1*(p[13]*x13 + c0*x15 + p[5]*x20 - p[2]*x14 - p[10]*p[7]*(-p[5]*x17 - x12 - x18*x5 - x19*x5)) - p[4]*(c1*(x20 + x24*x28 - x25*x27) - s1*(x29 + x4)) - s1*(-p[5]*x4 - s0*x15);
-    out[1] = p[13]*x3 + dq[1]*x30 + p[2]*x29 + p[10]*x4 + x31;
+    const double x30 = Bm*x0;
+    const double x31 = I3*x26 + lg3*m3*x27;
+    out[0] = Bm*dq[0]*x0 - c2*(I2*x13 + c3*x15 + h*x20 - l2*x14 - lg2*m2*(-h*x17 - x12 - x18*x5
+        - x19*x5)) - d2*(c2*(x20 + x24*x28 - x25*x27) - s2*(x29 + x4)) - s2*(-h*x4 - s3*x15);
+    out[1] = I2*x3 + dq[1]*x30 + l2*x29 + lg2*x4 + x31;
     out[2] = dq[2]*x30 + x31;
 }
 
@@ -559,73 +647,90 @@ void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 202 (add 70, mul 128, div 0, calls 4)
  */
-void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)])
+void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                              const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[21]*p[21];
-    const double x1 = p[16]*x0;
-    const double x2 = p[5]*p[5];
-    const double x3 = p[14] + p[11]*p[11]*p[8];
-    const double x4 = p[2]*p[8];
-    const double x5 = p[11]*x4;
-    const double x6 = -c0*s0*x3 - s0*x5;
-    const double x7 = p[10]*p[10];
-    const double x8 = c0*x5;
-    const double x9 = p[13] + p[2]*p[2]*p[8] + 2.0*x8;
-    const double x10 = p[11]*p[8];
-    const double x11 = c1*s0*x10;
-    const double x12 = p[10]*p[7];
-    const double x13 = c0*x10;
-    const double x14 = -p[4]*(-s1*(x12 + x13 + x4) - x11) + p[5]*p[10]*p[7]*s1;
-    const double x15 = -p[4]*(-s1*x13 - x11);
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I1 = p[ENP3DOF_P_I1];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double Jm = p[ENP3DOF_P_JM];
+    const double Bm = p[ENP3DOF_P_BM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = Gr*Gr;
+    const double x1 = Jm*x0;
+    const double x2 = h*h;
+    const double x3 = I3 + lg3*lg3*m3;
+    const double x4 = l2*m3;
+    const double x5 = lg3*x4;
+    const double x6 = -c3*s3*x3 - s3*x5;
+    const double x7 = lg2*lg2;
+    const double x8 = c3*x5;
+    const double x9 = I2 + l2*l2*m3 + 2.0*x8;
+    const double x10 = lg3*m3;
+    const double x11 = c2*s3*x10;
+    const double x12 = lg2*m2;
+    const double x13 = c3*x10;
+    const double x14 = -d2*(-s2*(x12 + x13 + x4) - x11) + h*lg2*m2*s2;
+    const double x15 = -d2*(-s2*x13 - x11);
     const double x16 = x1 + x3;
     const double x17 = x3 + x8;
-    const double x18 = -c1*p[15];
+    const double x18 = -c2*g0;
     const double x19 = dq[0]*dq[0];
-    const double x20 = c1*s1*x19;
-    const double x21 = p[10]*x20 + x18;
-    const double x22 = p[7]*x21;
-    const double x23 = dq[0]*s1;
-    const double x24 = c0*x23;
-    const double x25 = c1*dq[0];
-    const double x26 = s0*x25;
+    const double x20 = c2*s2*x19;
+    const double x21 = lg2*x20 + x18;
+    const double x22 = m2*x21;
+    const double x23 = dq[0]*s2;
+    const double x24 = c3*x23;
+    const double x25 = c2*dq[0];
+    const double x26 = s3*x25;
     const double x27 = -x24 - x26;
     const double x28 = dq[1] + dq[2];
     const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
-    const double x30 = p[4]*x19;
+    const double x30 = d2*x19;
     const double x31 = 2.0*dq[1]*x23;
-    const double x32 = -p[2]*x31 + p[11]*x27*x28 - p[11]*x29 - x30;
-    const double x33 = -p[14]*x27*x28 + p[14]*x29 - x10*x32;
-    const double x34 = p[15]*s1;
-    const double x35 = c1*c1*x19;
-    const double x36 = dq[1]*p[10];
-    const double x37 = p[5]*x23 + x36;
-    const double x38 = p[7]*(dq[0]*dq[1]*p[5]*s1 - dq[1]*x37 - p[10]*x35 - x34);
-    const double x39 = p[2]*x20 + x18;
-    const double x40 = -c0*x25 + dq[0]*s0*s1;
-    const double x41 = -dq[1]*dq[1]*p[2] - p[2]*x35 - x34;
-    const double x42 = c0*x41 - p[11]*x28*x28 - p[11]*x40*x40 + s0*x39;
-    const double x43 = p[8]*s0;
+    const double x32 = -l2*x31 + lg3*x27*x28 - lg3*x29 - x30;
+    const double x33 = -I3*x27*x28 + I3*x29 - x10*x32;
+    const double x34 = g0*s2;
+    const double x35 = c2*c2*x19;
+    const double x36 = dq[1]*lg2;
+    const double x37 = h*x23 + x36;
+    const double x38 = m2*(dq[0]*dq[1]*h*s2 - dq[1]*x37 - lg2*x35 - x34);
+    const double x39 = l2*x20 + x18;
+    const double x40 = -c3*x25 + dq[0]*s3*s2;
+    const double x41 = -dq[1]*dq[1]*l2 - l2*x35 - x34;
+    const double x42 = c3*x41 - lg3*x28*x28 - lg3*x40*x40 + s3*x39;
+    const double x43 = m3*s3;
     const double x44 = x27*x40;
-    const double x45 = c0*x39 + p[11]*x44 - s0*x41;
-    const double x46 = c0*p[8];
+    const double x45 = c3*x39 + lg3*x44 - s3*x41;
+    const double x46 = c3*m3;
     const double x47 = x42*x43 + x45*x46;
-    const double x48 = p[17]*x0;
-    const double x49 = p[14]*x44 + x10*x45;
-    out[0] = p[12] - c1*(-c1*(c0*c0*x3 - p[7]*(-x2 - x7) + x9) - s1*x6) + p[4]*p[4]*(p[7] + p[8]) + 2.0*p[4]*p[5]*p[7] - s1*(-c1*x6 - s1*(p[7]*x2 + s0*s0*x3)) + x1;
+    const double x48 = Bm*x0;
+    const double x49 = I3*x44 + x10*x45;
+    out[0] = I1 - c2*(-c2*(c3*c3*x3 - m2*(-x2 - x7) + x9) - s2*x6) + d2*d2*(m2 + m3) + 2.0*d2*h*m2
+        - s2*(-c2*x6 - s2*(m2*x2 + s3*s3*x3)) + x1;
     out[1] = x14;
     out[2] = x15;
     out[3] = x14;
-    out[4] = p[7]*x7 + x16 + x9;
+    out[4] = m2*x7 + x16 + x9;
     out[5] = x17;
     out[6] = x15;
     out[7] = x17;
     out[8] = x16;
-    out[9] = p[17]*dq[0]*x0 - c1*(p[13]*x31 + c0*x33 + p[5]*x38 - x12*(-p[5]*x35 - x23*x36 - x23*x37 - x30) - x32*x4) - p[4]*(c1*(x38 + x42*x46 - x43*x45) - s1*(x22 + x47)) - s1*(-p[5]*x22 - s0*x33);
-    out[10] = p[13]*x20 + dq[1]*x48 + p[2]*x47 + x12*x21 + x49;
+    out[9] = Bm*dq[0]*x0 - c2*(I2*x31 + c3*x33 + h*x38 - x12*(-h*x35 - x23*x36 - x23*x37 - x30)
+        - x32*x4) - d2*(c2*(x38 + x42*x46 - x43*x45) - s2*(x22 + x47)) - s2*(-h*x22 - s3*x33);
+    out[10] = I2*x20 + dq[1]*x48 + l2*x47 + x12*x21 + x49;
     out[11] = dq[2]*x48 + x49;
 }
 
@@ -638,51 +743,69 @@ void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   out: 3x1
  *   operations: 172 (add 63, mul 105, div 0, calls 4)
  */
-void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                              const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                              double out[ENP3DOF_NQ])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[21]*p[21];
-    const double x1 = p[17]*x0;
-    const double x2 = p[16]*x0;
-    const double x3 = ddq[0]*s1;
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I1 = p[ENP3DOF_P_I1];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double Jm = p[ENP3DOF_P_JM];
+    const double Bm = p[ENP3DOF_P_BM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = Gr*Gr;
+    const double x1 = Bm*x0;
+    const double x2 = Jm*x0;
+    const double x3 = ddq[0]*s2;
     const double x4 = dq[0]*dq[1];
-    const double x5 = c1*x4;
+    const double x5 = c2*x4;
     const double x6 = -x3 - x5;
     const double x7 = dq[0]*dq[0];
-    const double x8 = c1*s1*x7;
-    const double x9 = -c1*p[15] + p[4]*x3;
-    const double x10 = p[7]*(ddq[1]*p[10] - p[5]*x5 - p[5]*x6 + p[10]*x8 + x9);
-    const double x11 = dq[0]*s1;
-    const double x12 = c1*dq[0];
-    const double x13 = -c0*x11 - s0*x12;
+    const double x8 = c2*s2*x7;
+    const double x9 = -c2*g0 + d2*x3;
+    const double x10 = m2*(ddq[1]*lg2 - h*x5 - h*x6 + lg2*x8 + x9);
+    const double x11 = dq[0]*s2;
+    const double x12 = c2*dq[0];
+    const double x13 = -c3*x11 - s3*x12;
     const double x14 = dq[1] + dq[2];
-    const double x15 = c1*ddq[0];
-    const double x16 = dq[0]*dq[1]*s1 - x15;
-    const double x17 = c0*x16 - dq[2]*x13 - s0*x6;
-    const double x18 = p[4]*x7;
-    const double x19 = s1*x4;
-    const double x20 = p[8]*(-p[2]*x16 - p[2]*x19 + p[11]*x13*x14 - p[11]*x17 - x18);
-    const double x21 = -p[14]*x13*x14 + p[14]*x17 - p[11]*x20;
-    const double x22 = dq[1]*p[10] + p[5]*x11;
-    const double x23 = c1*c1*x7;
-    const double x24 = p[4]*x15 + p[15]*s1;
-    const double x25 = p[7]*(-dq[1]*x22 + p[5]*x16 - p[10]*x23 - x24);
-    const double x26 = -c0*x12 + dq[0]*s0*s1;
-    const double x27 = ddq[1]*p[2] + p[2]*x8 + x9;
-    const double x28 = -dq[1]*dq[1]*p[2] - p[2]*x23 - x24;
-    const double x29 = c0*x28 - p[11]*x14*x14 - p[11]*x26*x26 + s0*x27;
-    const double x30 = p[8]*s0;
+    const double x15 = c2*ddq[0];
+    const double x16 = dq[0]*dq[1]*s2 - x15;
+    const double x17 = c3*x16 - dq[2]*x13 - s3*x6;
+    const double x18 = d2*x7;
+    const double x19 = s2*x4;
+    const double x20 = m3*(-l2*x16 - l2*x19 + lg3*x13*x14 - lg3*x17 - x18);
+    const double x21 = -I3*x13*x14 + I3*x17 - lg3*x20;
+    const double x22 = dq[1]*lg2 + h*x11;
+    const double x23 = c2*c2*x7;
+    const double x24 = d2*x15 + g0*s2;
+    const double x25 = m2*(-dq[1]*x22 + h*x16 - lg2*x23 - x24);
+    const double x26 = -c3*x12 + dq[0]*s3*s2;
+    const double x27 = ddq[1]*l2 + l2*x8 + x9;
+    const double x28 = -dq[1]*dq[1]*l2 - l2*x23 - x24;
+    const double x29 = c3*x28 - lg3*x14*x14 - lg3*x26*x26 + s3*x27;
+    const double x30 = m3*s3;
     const double x31 = ddq[1] + ddq[2];
     const double x32 = x13*x26;
-    const double x33 = c0*x27 + p[11]*x31 + p[11]*x32 - s0*x28;
-    const double x34 = c0*p[8];
+    const double x33 = c3*x27 + lg3*x31 + lg3*x32 - s3*x28;
+    const double x34 = c3*m3;
     const double x35 = x29*x30 + x33*x34;
-    const double x36 = p[14]*x31 + p[14]*x32 + p[11]*p[8]*x33;
-    out[0] = p[12]*ddq[0] - c1*(p[13]*x16 + p[13]*x19 + c0*x21 + p[5]*x25 - p[2]*x20 - p[10]*p[7]*(-p[5]*x23 - p[10]*x16 - x11*x22 - x18)) - p[4]*(c1*(x25 + x29*x34 - x30*x33) - s1*(x10 + x35)) + ddq[0]*x2 + dq[0]*x1 - s1*(-p[5]*x10 - s0*x21);
-    out[1] = p[13]*ddq[1] + p[13]*x8 + ddq[1]*x2 + dq[1]*x1 + p[2]*x35 + p[10]*x10 + x36;
+    const double x36 = I3*x31 + I3*x32 + lg3*m3*x33;
+    out[0] = I1*ddq[0] - c2*(I2*x16 + I2*x19 + c3*x21 + h*x25 - l2*x20 - lg2*m2*(-h*x23 - lg2*x16
+        - x11*x22 - x18)) - d2*(c2*(x25 + x29*x34 - x30*x33) - s2*(x10 + x35)) + ddq[0]*x2
+        + dq[0]*x1 - s2*(-h*x10 - s3*x21);
+    out[1] = I2*ddq[1] + I2*x8 + ddq[1]*x2 + dq[1]*x1 + l2*x35 + lg2*x10 + x36;
     out[2] = ddq[2]*x2 + dq[2]*x1 + x36;
 }
 
@@ -694,46 +817,62 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   out: 1x1
  *   operations: 133 (add 40, mul 89, div 0, calls 4)
  */
-void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
+void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                            const double p[ENP3DOF_NP], double out[1])
 {
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double c3 = c1*c1 - s1*s1;
-    const double c4 = c1*c2 - s1*s2;
-    const double s5 = 2.0*c0*s0;
-    const double c5 = c0*c0 - s0*s0;
-    const double s6 = c1*s5 + c5*s1;
-    const double c6 = c1*c5 - s1*s5;
-    const double c7 = c1*c6 - s1*s6;
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I1 = p[ENP3DOF_P_I1];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double Jm = p[ENP3DOF_P_JM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s23 = c3*s2 + c2*s3;
+    const double c23 = c3*c2 - s3*s2;
+    const double c22 = c2*c2 - s2*s2;
+    const double c223 = c2*c23 - s2*s23;
+    const double s33 = 2.0*c3*s3;
+    const double c33 = c3*c3 - s3*s3;
+    const double s233 = c2*s33 + c33*s2;
+    const double c233 = c2*c33 - s2*s33;
+    const double c2233 = c2*c233 - s2*s233;
     const double x0 = dq[1]*dq[2];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
     const double x3 = dq[1]*dq[1];
     const double x4 = ((1.0/2.0))*x3;
     const double x5 = ((1.0/2.0))*dq[2]*dq[2];
-    const double x6 = p[4]*p[7];
-    const double x7 = p[11]*p[11];
-    const double x8 = p[8]*x7;
-    const double x9 = p[2]*p[8];
-    const double x10 = p[11]*x9;
-    const double x11 = c0*x10;
-    const double x12 = p[4]*dq[0];
-    const double x13 = dq[1]*s1;
-    const double x14 = dq[0]*p[10]*x13;
-    const double x15 = p[11]*p[8]*s2*x12;
-    const double x16 = p[21]*p[21]*p[16];
-    const double x17 = p[4]*p[4];
-    const double x18 = p[7]*x2;
-    const double x19 = p[2]*p[2];
-    const double x20 = p[8]*x4;
-    const double x21 = p[10]*p[10]*p[7];
-    const double x22 = x1*(((1.0/4.0))*c3 + (1.0/4.0));
-    const double x23 = x1*(((1.0/4.0))*c7 + (1.0/4.0));
-    out[0] = p[12]*x2 + p[13]*x22 + p[13]*x4 + p[14]*x0 + p[14]*x23 + p[14]*x4 + p[14]*x5 + dq[1]*x15 + dq[2]*x15 + p[5]*p[5]*x18 + p[5]*p[7]*x14 + p[5]*x1*x6 + p[8]*x17*x2 + p[8]*x19*x22 + x0*x11 + x0*x8 + x1*x10*(((1.0/2.0))*c0 + ((1.0/2.0))*c4) + x11*x3 + x12*x13*x9 + x14*x6 + x16*x2 + x16*x4 + x16*x5 + x17*x18 + x19*x20 + x20*x7 + x21*x22 + x21*x4 + x23*x8 + x5*x8;
+    const double x6 = d2*m2;
+    const double x7 = lg3*lg3;
+    const double x8 = m3*x7;
+    const double x9 = l2*m3;
+    const double x10 = lg3*x9;
+    const double x11 = c3*x10;
+    const double x12 = d2*dq[0];
+    const double x13 = dq[1]*s2;
+    const double x14 = dq[0]*lg2*x13;
+    const double x15 = lg3*m3*s23*x12;
+    const double x16 = Gr*Gr*Jm;
+    const double x17 = d2*d2;
+    const double x18 = m2*x2;
+    const double x19 = l2*l2;
+    const double x20 = m3*x4;
+    const double x21 = lg2*lg2*m2;
+    const double x22 = x1*(((1.0/4.0))*c22 + (1.0/4.0));
+    const double x23 = x1*(((1.0/4.0))*c2233 + (1.0/4.0));
+    out[0] = I1*x2 + I2*x22 + I2*x4 + I3*x0 + I3*x23 + I3*x4 + I3*x5 + dq[1]*x15 + dq[2]*x15
+        + h*h*x18 + h*m2*x14 + h*x1*x6 + m3*x17*x2 + m3*x19*x22 + x0*x11 + x0*x8
+        + x1*x10*(((1.0/2.0))*c3 + ((1.0/2.0))*c223) + x11*x3 + x12*x13*x9 + x14*x6 + x16*x2
+        + x16*x4 + x16*x5 + x17*x18 + x19*x20 + x20*x7 + x21*x22 + x21*x4 + x23*x8 + x5*x8;
 }
 
 /**
@@ -743,17 +882,29 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   out: 1x1
  *   operations: 34 (add 10, mul 20, div 0, calls 4)
  */
-void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1])
+void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                              double out[1])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
-    const double s1 = sin(q[2]);
-    const double c1 = cos(q[2]);
-    const double s2 = c0*s1 + c1*s0;
-    const double x0 = p[15]*p[0];
-    const double x1 = p[15]*p[1];
-    const double x2 = p[15]*s0;
-    out[0] = -p[15]*p[9]*p[6] - p[15]*p[11]*p[8]*s2 - p[2]*p[8]*x2 - p[10]*p[7]*x2 + p[6]*x0 + p[6]*x1 + p[7]*x0 + p[7]*x1 + p[8]*x0 + p[8]*x1;
+    const double l0 = p[ENP3DOF_P_L0];
+    const double l1 = p[ENP3DOF_P_L1];
+    const double l2 = p[ENP3DOF_P_L2];
+    const double m1 = p[ENP3DOF_P_M1];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg1 = p[ENP3DOF_P_LG1];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double x0 = g0*l0;
+    const double x1 = g0*l1;
+    const double x2 = g0*s2;
+    out[0] = -g0*lg1*m1 - g0*lg3*m3*s23 - l2*m3*x2 - lg2*m2*x2 + m1*x0 + m1*x1 + m2*x0 + m2*x1
+        + m3*x0 + m3*x1;
 }
 
 /**
@@ -764,21 +915,25 @@ void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF
  */
 void enp3dof_drive_constants(const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*6])
 {
-    out[0] = p[21];
-    out[1] = p[21];
-    out[2] = p[21];
-    out[3] = p[18];
-    out[4] = p[18];
-    out[5] = p[18];
-    out[6] = p[18];
-    out[7] = p[18];
-    out[8] = p[18];
-    out[9] = p[19];
-    out[10] = p[19];
-    out[11] = p[19];
-    out[12] = p[20];
-    out[13] = p[20];
-    out[14] = p[20];
+    const double Kt = p[ENP3DOF_P_KT];
+    const double Ra = p[ENP3DOF_P_RA];
+    const double La = p[ENP3DOF_P_LA];
+    const double Gr = p[ENP3DOF_P_GR];
+    out[0] = Gr;
+    out[1] = Gr;
+    out[2] = Gr;
+    out[3] = Kt;
+    out[4] = Kt;
+    out[5] = Kt;
+    out[6] = Kt;
+    out[7] = Kt;
+    out[8] = Kt;
+    out[9] = Ra;
+    out[10] = Ra;
+    out[11] = Ra;
+    out[12] = La;
+    out[13] = La;
+    out[14] = La;
     out[15] = (3.0/2.0);
     out[16] = (3.0/2.0);
     out[17] = (3.0/2.0);

@@ -89,7 +89,8 @@ void enp3dof_position(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   out: 6x3, column-major (element (i, j) at out[i + 6*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6*ENP3DOF_NQ]);
+void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                      double out[6*ENP3DOF_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -98,7 +99,8 @@ void enp3dof_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], do
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 33 (add 9, mul 18, div 0, calls 6)
  */
-void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ]);
+void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                               double out[3*ENP3DOF_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -108,7 +110,8 @@ void enp3dof_analytic_jacobian(const double q[ENP3DOF_NQ], const double p[ENP3DO
  *   out: 6x1
  *   operations: 95 (add 25, mul 64, div 0, calls 6)
  */
-void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[6]);
+void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                             const double p[ENP3DOF_NP], double out[6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
@@ -126,7 +129,8 @@ void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP]
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 74 (add 25, mul 45, div 0, calls 4)
  */
-void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
+void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                         double out[ENP3DOF_NQ*ENP3DOF_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -136,7 +140,8 @@ void enp3dof_mass_matrix(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
  *   out: 3x1
  *   operations: 135 (add 32, mul 99, div 0, calls 4)
  */
-void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                      const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -146,7 +151,8 @@ void enp3dof_coriolis(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], c
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
  *   operations: 124 (add 32, mul 88, div 0, calls 4)
  */
-void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
+void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                             const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*ENP3DOF_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -155,7 +161,8 @@ void enp3dof_coriolis_matrix(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   out: 3x1
  *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
-void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                     double out[ENP3DOF_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -164,7 +171,8 @@ void enp3dof_gravity(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], dou
  *   out: 3x1
  *   operations: 5 (add 0, mul 5, div 0, calls 0)
  */
-void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                      double out[ENP3DOF_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -174,7 +182,8 @@ void enp3dof_friction(const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], d
  *   out: 3x1
  *   operations: 136 (add 45, mul 87, div 0, calls 4)
  */
-void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                  const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
@@ -184,7 +193,8 @@ void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 202 (add 70, mul 128, div 0, calls 4)
  */
-void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)]);
+void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                              const double p[ENP3DOF_NP], double out[ENP3DOF_NQ*(ENP3DOF_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -195,7 +205,9 @@ void enp3dof_mass_matrix_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   out: 3x1
  *   operations: 172 (add 63, mul 105, div 0, calls 4)
  */
-void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                              const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                              double out[ENP3DOF_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -205,7 +217,8 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
  *   out: 1x1
  *   operations: 133 (add 40, mul 89, div 0, calls 4)
  */
-void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
+void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                            const double p[ENP3DOF_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -214,7 +227,8 @@ void enp3dof_kinetic_energy(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_
  *   out: 1x1
  *   operations: 34 (add 10, mul 20, div 0, calls 4)
  */
-void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[1]);
+void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                              double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]

@@ -107,29 +107,30 @@ static int planar2r_fixed_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[4*4])
+void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                              double out[4*4])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = c2;
-    out[1] = s2;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    out[0] = c12;
+    out[1] = s12;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = -s2;
-    out[5] = c2;
+    out[4] = -s12;
+    out[5] = c12;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 1.0;
     out[11] = 0.0;
-    out[12] = 0.8*c2 + c0;
-    out[13] = 0.8*s2 + s0;
+    out[12] = 0.8*c12 + c1;
+    out[13] = 0.8*s12 + s1;
     out[14] = 0.0;
     out[15] = 1.0;
 }
@@ -141,17 +142,18 @@ void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[
  *   out: 3x1
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3])
+void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                             double out[3])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = 0.8*c2 + c0;
-    out[1] = 0.8*s2 + s0;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    out[0] = 0.8*c12 + c1;
+    out[1] = 0.8*s12 + s1;
     out[2] = 0.0;
 }
 
@@ -162,19 +164,20 @@ void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6*PLANAR2R_FIXED_NQ])
+void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                             double out[6*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = 0.8*s2;
-    const double x1 = 0.8*c2;
-    out[0] = -s0 - x0;
-    out[1] = c0 + x1;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 0.8*s12;
+    const double x1 = 0.8*c12;
+    out[0] = -s1 - x0;
+    out[1] = c1 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -194,19 +197,21 @@ void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ])
+void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ],
+                                      const double p[PLANAR2R_FIXED_NP],
+                                      double out[3*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = 0.8*s2;
-    const double x1 = 0.8*c2;
-    out[0] = -s0 - x0;
-    out[1] = c0 + x1;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 0.8*s12;
+    const double x1 = 0.8*c12;
+    out[0] = -s1 - x0;
+    out[1] = c1 + x1;
     out[2] = 0.0;
     out[3] = -x0;
     out[4] = x1;
@@ -221,23 +226,25 @@ void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const d
  *   out: 6x1
  *   operations: 30 (add 8, mul 18, div 0, calls 4)
  */
-void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6])
+void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ],
+                                    const double dq[PLANAR2R_FIXED_NQ],
+                                    const double p[PLANAR2R_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
     const double x1 = x0;
-    const double x2 = 0.8*c2;
+    const double x2 = 0.8*c12;
     const double x3 = dq[1]*dq[1];
     const double x4 = 2.0*dq[0]*dq[1];
-    const double x5 = 0.8*s2;
-    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
-    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
+    const double x5 = 0.8*s12;
+    out[0] = -c1*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s1*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -251,11 +258,12 @@ void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const dou
  *   out: 1x1
  *   operations: 2 (add 0, mul 1, div 0, calls 1)
  */
-void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ],
+                                 const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    out[0] = 0.8*s0;
+    const double s2 = sin(q[1]);
+    out[0] = 0.8*s2;
 }
 
 /**
@@ -265,11 +273,13 @@ void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 5 (add 2, mul 2, div 0, calls 1)
  */
-void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ],
+                                const double p[PLANAR2R_FIXED_NP],
+                                double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double c0 = cos(q[1]);
-    const double x0 = 0.4*c0;
+    const double c2 = cos(q[1]);
+    const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     out[0] = 1.7133333333333334 + 2.0*x0;
     out[1] = x2;
@@ -285,11 +295,12 @@ void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double 
  *   out: 2x1
  *   operations: 10 (add 1, mul 8, div 0, calls 1)
  */
-void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
+                             const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double x0 = 0.4*s0;
+    const double s2 = sin(q[1]);
+    const double x0 = 0.4*s2;
     out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
 }
@@ -302,11 +313,14 @@ void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 5 (add 1, mul 3, div 0, calls 1)
  */
-void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ],
+                                    const double dq[PLANAR2R_FIXED_NQ],
+                                    const double p[PLANAR2R_FIXED_NP],
+                                    double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double x0 = 0.4*s0;
+    const double s2 = sin(q[1]);
+    const double x0 = 0.4*s2;
     const double x1 = dq[1]*x0;
     const double x2 = dq[0]*x0;
     out[0] = -x1;
@@ -322,16 +336,17 @@ void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const dou
  *   out: 2x1
  *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
-void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                            double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = 9.81*c0;
-    const double x1 = 3.9240000000000004*c2;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 9.81*c1;
+    const double x1 = 3.9240000000000004*c12;
     out[0] = 1.75*x0 + x1;
     out[1] = x1;
 }
@@ -343,7 +358,8 @@ void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PL
  *   out: 2x1
  *   operations: 8 (add 2, mul 4, div 0, calls 2)
  */
-void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                             double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
     out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0];
@@ -358,18 +374,20 @@ void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[
  *   out: 2x1
  *   operations: 35 (add 12, mul 17, div 0, calls 6)
  */
-void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
+                         const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double x0 = 9.81*c1;
     const double x1 = 9.81*s1 - dq[0]*dq[0];
-    const double x2 = c0*x0 - s0*x1;
+    const double x2 = c2*x0 - s2*x1;
     const double x3 = 0.4*x2;
-    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x0 + c0*x2 + s0*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c0*x1 + s0*x0) + x3;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x0 + c2*x2 + s2*(-0.4*(dq[0]
+        + dq[1])*(dq[0] + dq[1]) + c2*x1 + s2*x0) + x3;
     out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x3;
 }
 
@@ -381,24 +399,28 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
  *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
  *   operations: 39 (add 14, mul 19, div 0, calls 6)
  */
-void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)])
+void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
+                                     const double dq[PLANAR2R_FIXED_NQ],
+                                     const double p[PLANAR2R_FIXED_NP],
+                                     double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double x0 = 0.4*c0;
+    const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     const double x3 = 9.81*c1;
     const double x4 = 9.81*s1 - dq[0]*dq[0];
-    const double x5 = c0*x3 - s0*x4;
+    const double x5 = c2*x3 - s2*x4;
     const double x6 = 0.4*x5;
     out[0] = 1.7133333333333334 + 2.0*x0;
     out[1] = x2;
     out[2] = x2;
     out[3] = 0.21333333333333335;
-    out[4] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x3 + c0*x5 + s0*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c0*x4 + s0*x3) + x6;
+    out[4] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x3 + c2*x5 + s2*(-0.4*(dq[0]
+        + dq[1])*(dq[0] + dq[1]) + c2*x4 + s2*x3) + x6;
     out[5] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x6;
 }
 
@@ -411,20 +433,25 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const do
  *   out: 2x1
  *   operations: 45 (add 18, mul 21, div 0, calls 6)
  */
-void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double ddq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
+                                     const double dq[PLANAR2R_FIXED_NQ],
+                                     const double ddq[PLANAR2R_FIXED_NQ],
+                                     const double p[PLANAR2R_FIXED_NP],
+                                     double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double x0 = ddq[0] + ddq[1];
     const double x1 = 9.81*c1;
     const double x2 = ddq[0] + x1;
     const double x3 = 9.81*s1 - dq[0]*dq[0];
-    const double x4 = 0.4*x0 + c0*x2 - s0*x3;
+    const double x4 = 0.4*x0 + c2*x2 - s2*x3;
     const double x5 = 0.4*x4 + 0.05333333333333334*x0;
-    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x1) + c0*x4 + s0*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c0*x3 + s0*x2) + x5;
+    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x1)
+        + c2*x4 + s2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c2*x3 + s2*x2) + x5;
     out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x5;
 }
 
@@ -436,17 +463,20 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const do
  *   out: 1x1
  *   operations: 18 (add 5, mul 12, div 0, calls 1)
  */
-void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ],
+                                   const double dq[PLANAR2R_FIXED_NQ],
+                                   const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double c0 = cos(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = dq[0]*dq[1];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
     const double x3 = ((1.0/2.0))*dq[1]*dq[1];
-    const double x6 = 0.4*c0;
+    const double x6 = 0.4*c2;
     const double x7 = x2;
-    out[0] = 0.21333333333333335*x0 + 0.21333333333333335*x3 + 0.5533333333333333*x2 + 1.16*x7 + x0*x6 + x1*x6;
+    out[0] = 0.21333333333333335*x0 + 0.21333333333333335*x3 + 0.5533333333333333*x2 + 1.16*x7
+        + x0*x6 + x1*x6;
 }
 
 /**
@@ -456,16 +486,17 @@ void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const doub
  *   out: 1x1
  *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
-void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ],
+                                     const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double x0 = 9.81*s0;
-    out[0] = 1.75*x0 + 3.9240000000000004*s2;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double x0 = 9.81*s1;
+    out[0] = 1.75*x0 + 3.9240000000000004*s12;
 }
 
 /**
@@ -474,7 +505,8 @@ void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const do
  *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*6])
+void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP],
+                                    double out[PLANAR2R_FIXED_NQ*6])
 {
     (void)p;
     out[0] = 0.0;

@@ -60,7 +60,8 @@ extern const double planar2r_fixed_q_upper[PLANAR2R_FIXED_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[4*4]);
+void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                              double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -69,7 +70,8 @@ void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[
  *   out: 3x1
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3]);
+void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                             double out[3]);
 
 /**
  * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
@@ -78,7 +80,8 @@ void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6*PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                             double out[6*PLANAR2R_FIXED_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -87,7 +90,9 @@ void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[P
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
  *   operations: 14 (add 4, mul 6, div 0, calls 4)
  */
-void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ],
+                                      const double p[PLANAR2R_FIXED_NP],
+                                      double out[3*PLANAR2R_FIXED_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -97,7 +102,9 @@ void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ], const d
  *   out: 6x1
  *   operations: 30 (add 8, mul 18, div 0, calls 4)
  */
-void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[6]);
+void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ],
+                                    const double dq[PLANAR2R_FIXED_NQ],
+                                    const double p[PLANAR2R_FIXED_NP], double out[6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
@@ -106,7 +113,8 @@ void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ], const dou
  *   out: 1x1
  *   operations: 2 (add 0, mul 1, div 0, calls 1)
  */
-void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ],
+                                 const double p[PLANAR2R_FIXED_NP], double out[1]);
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived model
@@ -115,7 +123,9 @@ void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ], const double
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 5 (add 2, mul 2, div 0, calls 1)
  */
-void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ],
+                                const double p[PLANAR2R_FIXED_NP],
+                                double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -125,7 +135,8 @@ void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ], const double 
  *   out: 2x1
  *   operations: 10 (add 1, mul 8, div 0, calls 1)
  */
-void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
+                             const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -135,7 +146,10 @@ void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 5 (add 1, mul 3, div 0, calls 1)
  */
-void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ],
+                                    const double dq[PLANAR2R_FIXED_NQ],
+                                    const double p[PLANAR2R_FIXED_NP],
+                                    double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -144,7 +158,8 @@ void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ], const dou
  *   out: 2x1
  *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
-void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                            double out[PLANAR2R_FIXED_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -153,7 +168,8 @@ void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PL
  *   out: 2x1
  *   operations: 8 (add 2, mul 4, div 0, calls 2)
  */
-void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                             double out[PLANAR2R_FIXED_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -163,7 +179,8 @@ void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[
  *   out: 2x1
  *   operations: 35 (add 12, mul 17, div 0, calls 6)
  */
-void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
+                         const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
@@ -173,7 +190,10 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
  *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
  *   operations: 39 (add 14, mul 19, div 0, calls 6)
  */
-void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)]);
+void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
+                                     const double dq[PLANAR2R_FIXED_NQ],
+                                     const double p[PLANAR2R_FIXED_NP],
+                                     double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -184,7 +204,11 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ], const do
  *   out: 2x1
  *   operations: 45 (add 18, mul 21, div 0, calls 6)
  */
-void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double ddq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
+                                     const double dq[PLANAR2R_FIXED_NQ],
+                                     const double ddq[PLANAR2R_FIXED_NQ],
+                                     const double p[PLANAR2R_FIXED_NP],
+                                     double out[PLANAR2R_FIXED_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -194,7 +218,9 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ], const do
  *   out: 1x1
  *   operations: 18 (add 5, mul 12, div 0, calls 1)
  */
-void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ],
+                                   const double dq[PLANAR2R_FIXED_NQ],
+                                   const double p[PLANAR2R_FIXED_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -203,7 +229,8 @@ void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ], const doub
  *   out: 1x1
  *   operations: 11 (add 2, mul 5, div 0, calls 4)
  */
-void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ],
+                                     const double p[PLANAR2R_FIXED_NP], double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
@@ -211,7 +238,8 @@ void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ], const do
  *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ*6]);
+void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP],
+                                    double out[PLANAR2R_FIXED_NQ*6]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

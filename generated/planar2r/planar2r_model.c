@@ -107,26 +107,28 @@ static int planar2r_all_finite(int n, const double *v)
  */
 void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[4*4])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = c2;
-    out[1] = s2;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    out[0] = c12;
+    out[1] = s12;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = -s2;
-    out[5] = c2;
+    out[4] = -s12;
+    out[5] = c12;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 1.0;
     out[11] = 0.0;
-    out[12] = c0*p[0] + c2*p[1];
-    out[13] = p[0]*s0 + p[1]*s2;
+    out[12] = c1*l1 + c12*l2;
+    out[13] = l1*s1 + l2*s12;
     out[14] = 0.0;
     out[15] = 1.0;
 }
@@ -140,14 +142,16 @@ void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP]
  */
 void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = c0*p[0] + c2*p[1];
-    out[1] = p[0]*s0 + p[1]*s2;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    out[0] = c1*l1 + c12*l2;
+    out[1] = l1*s1 + l2*s12;
     out[2] = 0.0;
 }
 
@@ -158,18 +162,21 @@ void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6*PLANAR2R_NQ])
+void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                       double out[6*PLANAR2R_NQ])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = p[1]*s2;
-    const double x1 = c2*p[1];
-    out[0] = -p[0]*s0 - x0;
-    out[1] = c0*p[0] + x1;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = l2*s12;
+    const double x1 = c12*l2;
+    out[0] = -l1*s1 - x0;
+    out[1] = c1*l1 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -189,18 +196,21 @@ void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ])
+void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                                double out[3*PLANAR2R_NQ])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = p[1]*s2;
-    const double x1 = c2*p[1];
-    out[0] = -p[0]*s0 - x0;
-    out[1] = c0*p[0] + x1;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = l2*s12;
+    const double x1 = c12*l2;
+    out[0] = -l1*s1 - x0;
+    out[1] = c1*l1 + x1;
     out[2] = 0.0;
     out[3] = -x0;
     out[4] = x1;
@@ -215,22 +225,25 @@ void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLAN
  *   out: 6x1
  *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
-void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6])
+void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                              const double p[PLANAR2R_NP], double out[6])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
-    const double x1 = p[0]*x0;
-    const double x2 = c2*p[1];
+    const double x1 = l1*x0;
+    const double x2 = c12*l2;
     const double x3 = dq[1]*dq[1];
     const double x4 = 2.0*dq[0]*dq[1];
-    const double x5 = p[1]*s2;
-    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
-    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
+    const double x5 = l2*s12;
+    out[0] = -c1*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s1*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -246,8 +259,10 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
  */
 void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
 {
-    const double s0 = sin(q[1]);
-    out[0] = p[0]*p[1]*s0;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s2 = sin(q[1]);
+    out[0] = l1*l2*s2;
 }
 
 /**
@@ -257,13 +272,21 @@ void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 17 (add 6, mul 10, div 0, calls 1)
  */
-void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ])
+void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                          double out[PLANAR2R_NQ*PLANAR2R_NQ])
 {
-    const double c0 = cos(q[1]);
-    const double x0 = c0*p[0]*p[3]*p[5];
-    const double x1 = p[7] + p[3]*p[3]*p[5];
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double I1 = p[PLANAR2R_P_I1];
+    const double I2 = p[PLANAR2R_P_I2];
+    const double c2 = cos(q[1]);
+    const double x0 = c2*l1*lc2*m2;
+    const double x1 = I2 + lc2*lc2*m2;
     const double x2 = x0 + x1;
-    out[0] = p[6] + p[0]*p[0]*p[5] + p[2]*p[2]*p[4] + 2.0*x0 + x1;
+    out[0] = I1 + l1*l1*m2 + lc1*lc1*m1 + 2.0*x0 + x1;
     out[1] = x2;
     out[2] = x2;
     out[3] = x1;
@@ -277,10 +300,14 @@ void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_N
  *   out: 2x1
  *   operations: 12 (add 1, mul 10, div 0, calls 1)
  */
-void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
+void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                       const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double x0 = p[0]*p[3]*p[5]*s0;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double s2 = sin(q[1]);
+    const double x0 = l1*lc2*m2*s2;
     out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
 }
@@ -293,10 +320,14 @@ void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ]
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 7 (add 1, mul 5, div 0, calls 1)
  */
-void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ])
+void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                              const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double x0 = p[0]*p[3]*p[5]*s0;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double s2 = sin(q[1]);
+    const double x0 = l1*lc2*m2*s2;
     const double x1 = dq[1]*x0;
     const double x2 = dq[0]*x0;
     out[0] = -x1;
@@ -312,16 +343,23 @@ void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANA
  *   out: 2x1
  *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
-void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
+void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                      double out[PLANAR2R_NQ])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = c0*p[8];
-    const double x1 = c2*p[8]*p[3]*p[5];
-    out[0] = p[0]*p[5]*x0 + p[2]*p[4]*x0 + x1;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = c1*g0;
+    const double x1 = c12*g0*lc2*m2;
+    out[0] = l1*m2*x0 + lc1*m1*x0 + x1;
     out[1] = x1;
 }
 
@@ -332,7 +370,8 @@ void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], 
  *   out: 2x1
  *   operations: 8 (add 2, mul 4, div 0, calls 2)
  */
-void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
+void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                       double out[PLANAR2R_NQ])
 {
     (void)p;
     out[0] = ((1.0/20.0))*dq[0] + ((1.0/10.0))*planar2r_sign(dq[0]);
@@ -347,17 +386,25 @@ void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP]
  *   out: 2x1
  *   operations: 40 (add 12, mul 22, div 0, calls 6)
  */
-void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
+void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                   const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double x0 = c1*p[8];
-    const double x1 = -dq[0]*dq[0]*p[0] + p[8]*s1;
-    const double x2 = p[5]*(c0*x0 - s0*x1);
-    const double x3 = p[3]*x2;
-    out[0] = ((1.0/20.0))*dq[0] + p[0]*(c0*x2 + p[5]*s0*(c0*x1 - p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + s0*x0)) + p[2]*p[4]*x0 + x3 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    const double x0 = c1*g0;
+    const double x1 = -dq[0]*dq[0]*l1 + g0*s1;
+    const double x2 = m2*(c2*x0 - s2*x1);
+    const double x3 = lc2*x2;
+    out[0] = ((1.0/20.0))*dq[0] + l1*(c2*x2 + m2*s2*(c2*x1 - lc2*(dq[0] + dq[1])*(dq[0] + dq[1])
+        + s2*x0)) + lc1*m1*x0 + x3 + ((1.0/10.0))*planar2r_sign(dq[0]);
     out[1] = ((1.0/20.0))*dq[1] + x3 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
@@ -369,24 +416,35 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], co
  *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
  *   operations: 56 (add 18, mul 32, div 0, calls 6)
  */
-void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)])
+void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                               const double p[PLANAR2R_NP],
+                               double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double I1 = p[PLANAR2R_P_I1];
+    const double I2 = p[PLANAR2R_P_I2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
-    const double x0 = c0*p[0]*p[3]*p[5];
-    const double x1 = p[7] + p[3]*p[3]*p[5];
+    const double x0 = c2*l1*lc2*m2;
+    const double x1 = I2 + lc2*lc2*m2;
     const double x2 = x0 + x1;
-    const double x3 = c1*p[8];
-    const double x4 = -dq[0]*dq[0]*p[0] + p[8]*s1;
-    const double x5 = p[5]*(c0*x3 - s0*x4);
-    const double x6 = p[3]*x5;
-    out[0] = p[6] + p[0]*p[0]*p[5] + p[2]*p[2]*p[4] + 2.0*x0 + x1;
+    const double x3 = c1*g0;
+    const double x4 = -dq[0]*dq[0]*l1 + g0*s1;
+    const double x5 = m2*(c2*x3 - s2*x4);
+    const double x6 = lc2*x5;
+    out[0] = I1 + l1*l1*m2 + lc1*lc1*m1 + 2.0*x0 + x1;
     out[1] = x2;
     out[2] = x2;
     out[3] = x1;
-    out[4] = ((1.0/20.0))*dq[0] + p[0]*(c0*x5 + p[5]*s0*(c0*x4 - p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + s0*x3)) + p[2]*p[4]*x3 + x6 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    out[4] = ((1.0/20.0))*dq[0] + l1*(c2*x5 + m2*s2*(c2*x4 - lc2*(dq[0] + dq[1])*(dq[0] + dq[1])
+        + s2*x3)) + lc1*m1*x3 + x6 + ((1.0/10.0))*planar2r_sign(dq[0]);
     out[5] = ((1.0/20.0))*dq[1] + x6 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
@@ -399,19 +457,30 @@ void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLAN
  *   out: 2x1
  *   operations: 51 (add 18, mul 27, div 0, calls 6)
  */
-void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
+void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                               const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                               double out[PLANAR2R_NQ])
 {
-    const double s0 = sin(q[1]);
-    const double c0 = cos(q[1]);
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double I1 = p[PLANAR2R_P_I1];
+    const double I2 = p[PLANAR2R_P_I2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double x0 = ddq[0] + ddq[1];
-    const double x1 = c1*p[8];
-    const double x2 = ddq[0]*p[0] + x1;
-    const double x3 = -dq[0]*dq[0]*p[0] + p[8]*s1;
-    const double x4 = p[5]*(c0*x2 + p[3]*x0 - s0*x3);
-    const double x5 = p[7]*x0 + p[3]*x4;
-    out[0] = p[6]*ddq[0] + ((1.0/20.0))*dq[0] + p[0]*(c0*x4 + p[5]*s0*(c0*x3 - p[3]*(dq[0] + dq[1])*(dq[0] + dq[1]) + s0*x2)) + p[2]*p[4]*(ddq[0]*p[2] + x1) + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    const double x1 = c1*g0;
+    const double x2 = ddq[0]*l1 + x1;
+    const double x3 = -dq[0]*dq[0]*l1 + g0*s1;
+    const double x4 = m2*(c2*x2 + lc2*x0 - s2*x3);
+    const double x5 = I2*x0 + lc2*x4;
+    out[0] = I1*ddq[0] + ((1.0/20.0))*dq[0] + l1*(c2*x4 + m2*s2*(c2*x3 - lc2*(dq[0] + dq[1])*(dq[0]
+        + dq[1]) + s2*x2)) + lc1*m1*(ddq[0]*lc1 + x1) + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
     out[1] = ((1.0/20.0))*dq[1] + x5 + ((1.0/10.0))*planar2r_sign(dq[1]);
 }
 
@@ -423,18 +492,27 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
  *   out: 1x1
  *   operations: 36 (add 10, mul 25, div 0, calls 1)
  */
-void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
+void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                             const double p[PLANAR2R_NP], double out[1])
 {
-    const double c0 = cos(q[1]);
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double I1 = p[PLANAR2R_P_I1];
+    const double I2 = p[PLANAR2R_P_I2];
+    const double c2 = cos(q[1]);
     const double x0 = dq[0]*dq[1];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
     const double x3 = ((1.0/2.0))*dq[1]*dq[1];
-    const double x4 = p[3]*p[3];
-    const double x5 = p[5]*x4;
-    const double x6 = c0*p[0]*p[3]*p[5];
-    const double x7 = p[5]*x2;
-    out[0] = p[6]*x2 + p[7]*x0 + p[7]*x2 + p[7]*x3 + p[0]*p[0]*x7 + p[2]*p[2]*p[4]*x2 + x0*x5 + x0*x6 + x1*x6 + x3*x5 + x4*x7;
+    const double x4 = lc2*lc2;
+    const double x5 = m2*x4;
+    const double x6 = c2*l1*lc2*m2;
+    const double x7 = m2*x2;
+    out[0] = I1*x2 + I2*x0 + I2*x2 + I2*x3 + l1*l1*x7 + lc1*lc1*m1*x2 + x0*x5 + x0*x6 + x1*x6
+        + x3*x5 + x4*x7;
 }
 
 /**
@@ -444,15 +522,22 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   out: 1x1
  *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
-void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
+void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                               double out[1])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double x0 = p[8]*s0;
-    out[0] = p[8]*p[3]*p[5]*s2 + p[0]*p[5]*x0 + p[2]*p[4]*x0;
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double x0 = g0*s1;
+    out[0] = g0*lc2*m2*s12 + l1*m2*x0 + lc1*m1*x0;
 }
 
 /**

@@ -76,7 +76,8 @@ void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   out: 6x2, column-major (element (i, j) at out[i + 6*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6*PLANAR2R_NQ]);
+void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                       double out[6*PLANAR2R_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -85,7 +86,8 @@ void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
  *   out: 3x2, column-major (element (i, j) at out[i + 3*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ]);
+void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                                double out[3*PLANAR2R_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -95,7 +97,8 @@ void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLAN
  *   out: 6x1
  *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
-void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[6]);
+void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                              const double p[PLANAR2R_NP], double out[6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
@@ -113,7 +116,8 @@ void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 17 (add 6, mul 10, div 0, calls 1)
  */
-void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ]);
+void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                          double out[PLANAR2R_NQ*PLANAR2R_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -123,7 +127,8 @@ void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_N
  *   out: 2x1
  *   operations: 12 (add 1, mul 10, div 0, calls 1)
  */
-void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                       const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -133,7 +138,8 @@ void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ]
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
  *   operations: 7 (add 1, mul 5, div 0, calls 1)
  */
-void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ]);
+void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                              const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*PLANAR2R_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -142,7 +148,8 @@ void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANA
  *   out: 2x1
  *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
-void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                      double out[PLANAR2R_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -151,7 +158,8 @@ void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], 
  *   out: 2x1
  *   operations: 8 (add 2, mul 4, div 0, calls 2)
  */
-void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                       double out[PLANAR2R_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -161,7 +169,8 @@ void planar2r_friction(const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP]
  *   out: 2x1
  *   operations: 40 (add 12, mul 22, div 0, calls 6)
  */
-void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                   const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
@@ -171,7 +180,9 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], co
  *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
  *   operations: 56 (add 18, mul 32, div 0, calls 6)
  */
-void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)]);
+void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                               const double p[PLANAR2R_NP],
+                               double out[PLANAR2R_NQ*(PLANAR2R_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -182,7 +193,9 @@ void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLAN
  *   out: 2x1
  *   operations: 51 (add 18, mul 27, div 0, calls 6)
  */
-void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                               const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                               double out[PLANAR2R_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -192,7 +205,8 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
  *   out: 1x1
  *   operations: 36 (add 10, mul 25, div 0, calls 1)
  */
-void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
+void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                             const double p[PLANAR2R_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -201,7 +215,8 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
  *   out: 1x1
  *   operations: 17 (add 3, mul 10, div 0, calls 4)
  */
-void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
+void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                               double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]

@@ -111,55 +111,56 @@ static int puma560_fixed_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 101 (add 30, mul 59, div 0, calls 12)
  */
-void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[4*4])
+void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                             double out[4*4])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
-    const double s5 = sin(q[0]);
-    const double c5 = cos(q[0]);
-    const double x0 = c3*c4;
-    const double x1 = s3*s4;
-    const double x2 = c5*x0 - c5*x1;
-    const double x3 = -c2*s5 - s2*x2;
-    const double x4 = c3*s4;
-    const double x5 = c4*s3;
-    const double x6 = c5*x4 + c5*x5;
-    const double x7 = c2*x2 - s2*s5;
-    const double x8 = c1*x7 - s1*x6;
-    const double x9 = s5*x0 - s5*x1;
-    const double x10 = c2*c5 - s2*x9;
-    const double x11 = s5*x4 + s5*x5;
-    const double x12 = c2*x9 + c5*s2;
-    const double x13 = c1*x12 - s1*x11;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c3*c2;
+    const double x1 = s3*s2;
+    const double x2 = c1*x0 - c1*x1;
+    const double x3 = -c4*s1 - s4*x2;
+    const double x4 = c3*s2;
+    const double x5 = c2*s3;
+    const double x6 = c1*x4 + c1*x5;
+    const double x7 = c4*x2 - s4*s1;
+    const double x8 = c5*x7 - s5*x6;
+    const double x9 = s1*x0 - s1*x1;
+    const double x10 = c4*c1 - s4*x9;
+    const double x11 = s1*x4 + s1*x5;
+    const double x12 = c4*x9 + c1*s4;
+    const double x13 = c5*x12 - s5*x11;
     const double x14 = -x4 - x5;
-    const double x15 = s2*x14;
+    const double x15 = s4*x14;
     const double x16 = x0 - x1;
-    const double x17 = c2*x14;
-    const double x18 = c1*x17 - s1*x16;
-    out[0] = c0*x8 + s0*x3;
-    out[1] = c0*x13 + s0*x10;
-    out[2] = c0*x18 - s0*x15;
+    const double x17 = c4*x14;
+    const double x18 = c5*x17 - s5*x16;
+    out[0] = c6*x8 + s6*x3;
+    out[1] = c6*x13 + s6*x10;
+    out[2] = c6*x18 - s6*x15;
     out[3] = 0.0;
-    out[4] = c0*x3 - s0*x8;
-    out[5] = c0*x10 - s0*x13;
-    out[6] = -c0*x15 - s0*x18;
+    out[4] = c6*x3 - s6*x8;
+    out[5] = c6*x10 - s6*x13;
+    out[6] = -c6*x15 - s6*x18;
     out[7] = 0.0;
-    out[8] = c1*x6 + s1*x7;
-    out[9] = c1*x11 + s1*x12;
-    out[10] = c1*x16 + s1*x17;
+    out[8] = c5*x6 + s5*x7;
+    out[9] = c5*x11 + s5*x12;
+    out[10] = c5*x16 + s5*x17;
     out[11] = 0.0;
-    out[12] = -0.0203*x2 + 0.4331*x6 - 0.1501*s5 + 0.4318*c4*c5;
-    out[13] = -0.0203*x9 + 0.4331*x11 + 0.1501*c5 + 0.4318*c4*s5;
-    out[14] = -0.0203*x14 + 0.4331*x16 - 0.4318*s4;
+    out[12] = -0.0203*x2 + 0.4331*x6 - 0.1501*s1 + 0.4318*c2*c1;
+    out[13] = -0.0203*x9 + 0.4331*x11 + 0.1501*c1 + 0.4318*c2*s1;
+    out[14] = -0.0203*x14 + 0.4331*x16 - 0.4318*s2;
     out[15] = 1.0;
 }
 
@@ -170,22 +171,23 @@ void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PU
  *   out: 3x1
  *   operations: 46 (add 14, mul 26, div 0, calls 6)
  */
-void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3])
+void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                            double out[3])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = sin(q[0]);
-    const double c2 = cos(q[0]);
-    const double x0 = c0*c1;
-    const double x1 = s0*s1;
-    const double x2 = c0*s1;
-    const double x3 = c1*s0;
-    out[0] = -0.0203*(c2*x0 - c2*x1) - 0.1501*s2 - 0.4331*(-c2*x2 - c2*x3) + 0.4318*c1*c2;
-    out[1] = -0.0203*(s2*x0 - s2*x1) + 0.1501*c2 - 0.4331*(-s2*x2 - s2*x3) + 0.4318*c1*s2;
-    out[2] = -0.0203*(-x2 - x3) - 0.4331*(s0*s1 - x0) - 0.4318*s1;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c3*c2;
+    const double x1 = s3*s2;
+    const double x2 = c3*s2;
+    const double x3 = c2*s3;
+    out[0] = -0.0203*(c1*x0 - c1*x1) - 0.1501*s1 - 0.4331*(-c1*x2 - c1*x3) + 0.4318*c2*c1;
+    out[1] = -0.0203*(s1*x0 - s1*x1) + 0.1501*c1 - 0.4331*(-s1*x2 - s1*x3) + 0.4318*c2*s1;
+    out[2] = -0.0203*(-x2 - x3) - 0.4331*(s3*s2 - x0) - 0.4318*s2;
 }
 
 /**
@@ -195,56 +197,57 @@ void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUM
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 94 (add 29, mul 55, div 0, calls 10)
  */
-void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6*PUMA560_FIXED_NQ])
+void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                            double out[6*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[4]);
-    const double c0 = cos(q[4]);
-    const double s1 = sin(q[3]);
-    const double c1 = cos(q[3]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = sin(q[1]);
-    const double c3 = cos(q[1]);
-    const double s4 = sin(q[0]);
-    const double c4 = cos(q[0]);
-    const double x0 = 0.4318*c3;
-    const double x1 = c2*c3;
-    const double x2 = s2*s3;
-    const double x3 = s4*x1 - s4*x2;
-    const double x4 = c2*s3;
-    const double x5 = c3*s2;
-    const double x6 = s4*x4 + s4*x5;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.4318*c2;
+    const double x1 = c3*c2;
+    const double x2 = s3*s2;
+    const double x3 = s1*x1 - s1*x2;
+    const double x4 = c3*s2;
+    const double x5 = c2*s3;
+    const double x6 = s1*x4 + s1*x5;
     const double x7 = -0.0203*x3 + 0.4331*x6;
-    const double x8 = -0.0934*c4 + s4*x0 + x7;
-    const double x9 = -0.0934*s4;
-    const double x10 = c4*x1 - c4*x2;
-    const double x11 = c4*x4 + c4*x5;
+    const double x8 = -0.0934*c1 + s1*x0 + x7;
+    const double x9 = -0.0934*s1;
+    const double x10 = c1*x1 - c1*x2;
+    const double x11 = c1*x4 + c1*x5;
     const double x12 = -0.4331*x11;
-    const double x13 = -s2*s3 + x1;
+    const double x13 = -s3*s2 + x1;
     const double x14 = -0.4331*x13;
     const double x15 = -x4 - x5;
-    const double x16 = -0.4318*s3 - 0.0203*x15 - x14;
+    const double x16 = -0.4318*s2 - 0.0203*x15 - x14;
     const double x17 = -0.0203*x10 - x12;
-    const double x18 = -s4;
+    const double x18 = -s1;
     const double x19 = -0.0203*x15 - x14;
-    out[0] = -0.2435*c4 - x8;
-    out[1] = 0.4318*c3*c4 - 0.0203*x10 - 0.2435*s4 - x12 - x9;
+    out[0] = -0.2435*c1 - x8;
+    out[1] = 0.4318*c2*c1 - 0.0203*x10 - 0.2435*s1 - x12 - x9;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 1.0;
-    out[6] = c4*x16;
-    out[7] = s4*x16;
-    out[8] = -c4*(c4*x0 + x17 - x9) - s4*x8;
+    out[6] = c1*x16;
+    out[7] = s1*x16;
+    out[8] = -c1*(c1*x0 + x17 - x9) - s1*x8;
     out[9] = x18;
-    out[10] = c4;
+    out[10] = c1;
     out[11] = 0.0;
-    out[12] = c4*x19;
-    out[13] = s4*x19;
-    out[14] = -c4*x17 - s4*x7;
+    out[12] = c1*x19;
+    out[13] = s1*x19;
+    out[14] = -c1*x17 - s1*x7;
     out[15] = x18;
-    out[16] = c4;
+    out[16] = c1;
     out[17] = 0.0;
     out[18] = 0.0;
     out[19] = 0.0;
@@ -255,15 +258,15 @@ void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUM
     out[24] = 0.0;
     out[25] = 0.0;
     out[26] = 0.0;
-    out[27] = -c1*s4 - s1*x10;
-    out[28] = c1*c4 - s1*x3;
-    out[29] = -s1*x15;
+    out[27] = -c4*s1 - s4*x10;
+    out[28] = c4*c1 - s4*x3;
+    out[29] = -s4*x15;
     out[30] = 0.0;
     out[31] = 0.0;
     out[32] = 0.0;
-    out[33] = c0*x11 + s0*(c1*x10 - s1*s4);
-    out[34] = c0*x6 + s0*(c1*x3 + c4*s1);
-    out[35] = c0*x13 + c1*s0*x15;
+    out[33] = c5*x11 + s5*(c4*x10 - s4*s1);
+    out[34] = c5*x6 + s5*(c4*x3 + c1*s4);
+    out[35] = c5*x13 + c4*s5*x15;
 }
 
 /**
@@ -273,34 +276,36 @@ void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUM
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
  *   operations: 63 (add 21, mul 36, div 0, calls 6)
  */
-void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3*PUMA560_FIXED_NQ])
+void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ],
+                                     const double p[PUMA560_FIXED_NP],
+                                     double out[3*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[2]);
-    const double c0 = cos(q[2]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = sin(q[0]);
-    const double c2 = cos(q[0]);
-    const double x0 = 0.4318*c1;
-    const double x1 = c0*s1;
-    const double x2 = c1*s0;
-    const double x3 = s2*x1 + s2*x2;
-    const double x4 = c0*c1;
-    const double x5 = s0*s1*s2 - s2*x4;
-    const double x6 = -c2*s0*s1 + c2*x4;
-    const double x7 = -c2*x1 - c2*x2;
-    const double x8 = 0.4318*s1;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.4318*c2;
+    const double x1 = c3*s2;
+    const double x2 = c2*s3;
+    const double x3 = s1*x1 + s1*x2;
+    const double x4 = c3*c2;
+    const double x5 = s3*s2*s1 - s1*x4;
+    const double x6 = -c1*s3*s2 + c1*x4;
+    const double x7 = -c1*x1 - c1*x2;
+    const double x8 = 0.4318*s2;
     const double x9 = -0.4331*x6;
     const double x10 = 0.4331*x5;
     const double x11 = -x3;
     const double x12 = 0.4331*(x1 + x2);
-    const double x13 = s0*s1 - x4;
-    out[0] = -0.4331*x3 - 0.0203*x5 - 0.1501*c2 - s2*x0;
-    out[1] = 0.4318*c1*c2 - 0.4331*x7 - 0.0203*x6 - 0.1501*s2;
+    const double x13 = s3*s2 - x4;
+    out[0] = -0.4331*x3 - 0.0203*x5 - 0.1501*c1 - s1*x0;
+    out[1] = 0.4318*c2*c1 - 0.4331*x7 - 0.0203*x6 - 0.1501*s1;
     out[2] = 0.0;
-    out[3] = -0.0203*x7 - c2*x8 - x9;
-    out[4] = -0.0203*x11 - s2*x8 - x10;
+    out[3] = -0.0203*x7 - c1*x8 - x9;
+    out[4] = -0.0203*x11 - s1*x8 - x10;
     out[5] = -0.0203*x13 - x0 - x12;
     out[6] = -0.0203*x7 - x9;
     out[7] = -0.0203*x11 - x10;
@@ -324,79 +329,86 @@ void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const dou
  *   out: 6x1
  *   operations: 255 (add 95, mul 150, div 0, calls 10)
  */
-void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6])
+void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ],
+                                   const double dq[PUMA560_FIXED_NQ],
+                                   const double p[PUMA560_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s0 = sin(q[4]);
-    const double c0 = cos(q[4]);
-    const double s1 = sin(q[3]);
-    const double c1 = cos(q[3]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = sin(q[1]);
-    const double c3 = cos(q[1]);
-    const double s4 = sin(q[0]);
-    const double c4 = cos(q[0]);
-    const double x0 = c2*c3;
-    const double x1 = -s2*s3 + x0;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c3*c2;
+    const double x1 = -s3*s2 + x0;
     const double x2 = -x1;
-    const double x3 = c2*s3;
-    const double x4 = c3*s2;
+    const double x3 = c3*s2;
+    const double x4 = c2*s3;
     const double x5 = x3 + x4;
     const double x6 = 0.4331*x5;
     const double x7 = -0.0203*x2 - x6;
-    const double x8 = c4*dq[1];
-    const double x9 = c4*dq[2];
+    const double x8 = c1*dq[1];
+    const double x9 = c1*dq[2];
     const double x10 = x7*x9;
-    const double x11 = s4*x3 + s4*x4;
+    const double x11 = s1*x3 + s1*x4;
     const double x12 = -x11;
     const double x13 = -0.0203*x12;
-    const double x14 = -s2*s3*s4 + s4*x0;
+    const double x14 = -s3*s2*s1 + s1*x0;
     const double x15 = -x14;
     const double x16 = 0.4331*x15;
     const double x17 = x13 - x16;
-    const double x18 = 0.4318*c3;
+    const double x18 = 0.4318*c2;
     const double x19 = -0.0203*x2 - x18 - x6;
-    const double x20 = 0.4318*s3;
-    const double x21 = s4*x20 - x13 + x16;
+    const double x20 = 0.4318*s2;
+    const double x21 = s1*x20 - x13 + x16;
     const double x22 = -x5;
     const double x23 = 0.4331*x2;
     const double x24 = -0.0203*x22 - x23;
-    const double x25 = dq[2]*s4;
+    const double x25 = dq[2]*s1;
     const double x26 = -0.0203*x22 - x20 - x23;
-    const double x27 = dq[1]*s4;
-    const double x28 = -c4*s2*s3 + c4*x0;
-    const double x29 = c4*x3 + c4*x4;
+    const double x27 = dq[1]*s1;
+    const double x28 = -c1*s3*s2 + c1*x0;
+    const double x29 = c1*x3 + c1*x4;
     const double x30 = -x29;
     const double x31 = x25*x7;
     const double x32 = -0.4331*x28;
     const double x33 = -0.0203*x30 - x32;
-    const double x34 = -0.0203*x30 - c4*x20 - x32;
+    const double x34 = -0.0203*x30 - c1*x20 - x32;
     const double x35 = 0.4331*x11;
-    const double x36 = -0.0934*c4 + s4*x18;
+    const double x36 = -0.0934*c1 + s1*x18;
     const double x37 = 0.0203*x15 + x35 + x36;
-    const double x38 = -c4*x33 - s4*x17;
+    const double x38 = -c1*x33 - s1*x17;
     const double x39 = dq[2]*x38;
     const double x40 = -0.4331*x12 - 0.0203*x14;
-    const double x41 = c1*x28 - s1*s4;
+    const double x41 = c4*x28 - s4*s1;
     const double x42 = dq[4]*dq[5];
-    const double x43 = -c1*s4 - s1*x28;
-    const double x44 = dq[5]*s0;
-    const double x45 = dq[4]*s1;
-    const double x46 = c1*s0;
-    const double x47 = dq[3]*x28 + dq[5]*(c0*x28 + x30*x46) - x30*x45;
-    const double x48 = c1*c4;
-    const double x49 = c4*s1;
-    const double x50 = c1*x14 + x49;
-    const double x51 = dq[3]*x14 + dq[5]*(c0*x14 + x12*x46) - x12*x45;
-    const double x52 = c0*x22;
+    const double x43 = -c4*s1 - s4*x28;
+    const double x44 = dq[5]*s5;
+    const double x45 = dq[4]*s4;
+    const double x46 = c4*s5;
+    const double x47 = dq[3]*x28 + dq[5]*(c5*x28 + x30*x46) - x30*x45;
+    const double x48 = c4*c1;
+    const double x49 = c1*s4;
+    const double x50 = c4*x14 + x49;
+    const double x51 = dq[3]*x14 + dq[5]*(c5*x14 + x12*x46) - x12*x45;
+    const double x52 = c5*x22;
     const double x53 = dq[3]*x22 + dq[5]*(x2*x46 + x52) - x2*x45;
-    out[0] = dq[0]*(dq[0]*(0.4331*x30 + 0.0203*x28 + 0.1501*s4 - c4*x18) - x24*x25 - x26*x27) + dq[1]*(dq[0]*x21 + x10 + x19*x8) + dq[2]*(-dq[0]*x17 + x10 + x7*x8);
-    out[1] = dq[0]*(dq[0]*(-0.2435*c4 - x37) + x24*x9 + x26*x8) + dq[1]*(dq[0]*x34 + x19*x27 + x31) + dq[2]*(dq[0]*x33 + x27*x7 + x31);
-    out[2] = dq[0]*(dq[1]*(c4*x37 - c4*(x36 + x40)) + dq[2]*(-c4*x40 - c4*(-0.0203*x15 - x35))) + dq[1]*(dq[1]*(-c4*x34 + s4*x21) + x39) + dq[2]*(dq[1]*x38 + x39);
-    out[3] = dq[0]*(dq[3]*x12 + dq[4]*(-s1*x15 - x48) + dq[5]*(c0*x12 + s0*(c1*x15 - x49)) - x8 - x9) + dq[1]*x47 + dq[2]*x47 + dq[3]*(-dq[4]*x41 + x43*x44) + x42*(c0*x41 - s0*x29);
-    out[4] = dq[0]*(dq[3]*x29 + dq[4]*x43 + dq[5]*(c0*x29 + s0*x41) - x25 - x27) + dq[1]*x51 + dq[2]*x51 + dq[3]*(-dq[4]*x50 + x44*(-s1*x14 + x48)) + x42*(c0*x50 - s0*x11);
-    out[5] = dq[1]*x53 + dq[2]*x53 + dq[3]*(-c1*dq[4]*x22 - s1*x22*x44) + x42*(c1*x52 - s0*x1);
+    out[0] = dq[0]*(dq[0]*(0.4331*x30 + 0.0203*x28 + 0.1501*s1 - c1*x18) - x24*x25 - x26*x27)
+        + dq[1]*(dq[0]*x21 + x10 + x19*x8) + dq[2]*(-dq[0]*x17 + x10 + x7*x8);
+    out[1] = dq[0]*(dq[0]*(-0.2435*c1 - x37) + x24*x9 + x26*x8) + dq[1]*(dq[0]*x34 + x19*x27 + x31)
+        + dq[2]*(dq[0]*x33 + x27*x7 + x31);
+    out[2] = dq[0]*(dq[1]*(c1*x37 - c1*(x36 + x40)) + dq[2]*(-c1*x40 - c1*(-0.0203*x15 - x35)))
+        + dq[1]*(dq[1]*(-c1*x34 + s1*x21) + x39) + dq[2]*(dq[1]*x38 + x39);
+    out[3] = dq[0]*(dq[3]*x12 + dq[4]*(-s4*x15 - x48) + dq[5]*(c5*x12 + s5*(c4*x15 - x49)) - x8
+        - x9) + dq[1]*x47 + dq[2]*x47 + dq[3]*(-dq[4]*x41 + x43*x44) + x42*(c5*x41 - s5*x29);
+    out[4] = dq[0]*(dq[3]*x29 + dq[4]*x43 + dq[5]*(c5*x29 + s5*x41) - x25 - x27) + dq[1]*x51
+        + dq[2]*x51 + dq[3]*(-dq[4]*x50 + x44*(-s4*x14 + x48)) + x42*(c5*x50 - s5*x11);
+    out[5] = dq[1]*x53 + dq[2]*x53 + dq[3]*(-c4*dq[4]*x22 - s4*x22*x44) + x42*(c4*x52 - s5*x1);
 }
 
 /**
@@ -406,46 +418,47 @@ void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ], const doubl
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 261 (add 106, mul 145, div 0, calls 10)
  */
-void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
+void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                               double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
-    const double x5 = s1*s2;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x5 = s5*s4;
     const double x6 = 0.0028799999999999997*x5;
     const double x7 = 0.0672 + x6;
     const double x9 = -0.1868*x7;
-    const double x14 = 0.0028799999999999997*s1;
-    const double x15 = c2*x14;
+    const double x14 = 0.0028799999999999997*s5;
+    const double x15 = c4*x14;
     const double x16 = -0.0203*x15;
     const double x17 = 2.0*x16;
-    const double x18 = c1*c1;
-    const double x20 = s1*s1;
-    const double x22 = 0.00024216*c0*c0 + 0.00024216*s0*s0;
+    const double x18 = c5*c5;
+    const double x20 = s5*s5;
+    const double x22 = 0.00024216*c6*c6 + 0.00024216*s6*s6;
     const double x23 = 0.0003 + x22;
     const double x24 = 0.0013 + 0.00033999999999999997*x18 + x20*x23;
     const double x25 = 0.0139559125 + x17 + x24;
-    const double x26 = 0.0028799999999999997*c1;
+    const double x26 = 0.0028799999999999997*c5;
     const double x27 = -0.015579999999999998 + x26;
     const double x28 = -x27;
-    const double x30 = c1*s1;
+    const double x30 = c5*s5;
     const double x31 = 0.00033999999999999997*x30 - x23*x30;
-    const double x32 = 0.4331*x15 - c2*x31;
+    const double x32 = 0.4331*x15 - c4*x31;
     const double x33 = -0.010989912499999999 + 0.0203*x28 + x32;
     const double x34 = c3*x33;
     const double x35 = -s3*x25 + x34;
     const double x36 = s3*x33;
-    const double x37 = c2*c2;
+    const double x37 = c4*c4;
     const double x39 = 0.00209602 + 0.00033999999999999997*x20 + x18*x23;
-    const double x40 = s2*s2;
+    const double x40 = s4*s4;
     const double x41 = 0.0004 + x22;
     const double x42 = 0.00209602 + x41;
     const double x45 = 0.066 - 0.8662*x28;
@@ -461,35 +474,42 @@ void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[
     const double x58 = -s3*x52 + x57;
     const double x59 = 0.8636*x58;
     const double x60 = 0.4331*x6;
-    const double x61 = 0.004704000000000001 - s2*x31 + x60;
-    const double x62 = 0.0203*x6 + c2*s2*x39 - c2*s2*x42;
+    const double x61 = 0.004704000000000001 - s4*x31 + x60;
+    const double x62 = 0.0203*x6 + c4*s4*x39 - c4*s4*x42;
     const double x63 = -c3*x62 + s3*x61;
-    const double x64 = -0.2435*(c4*(-0.10439999999999999 - x53) - s4*(3.79559 + x58)) - c4*(0.0934*x53 + 0.0016703999999999998 + c3*x61 + s3*x62) - s4*(0.0934*x58 - 0.4318*x7 + 0.262928426 - x63);
+    const double x64 = -0.2435*(c2*(-0.10439999999999999 - x53) - s2*(3.79559 + x58))
+        - c2*(0.0934*x53 + 0.0016703999999999998 + c3*x61 + s3*x62) - s2*(0.0934*x58 - 0.4318*x7
+        + 0.262928426 - x63);
     const double x65 = c3*x51 - x50;
     const double x66 = s3*x51 + x57;
-    const double x67 = -0.2435*(c4*x65 - s4*x66) - c4*(-0.0934*x65 + c3*x61 + s3*x62) - s4*(0.0934*x66 - x63);
+    const double x67 = -0.2435*(c2*x65 - s2*x66) - c2*(-0.0934*x65 + c3*x61 + s3*x62)
+        - s2*(0.0934*x66 - x63);
     const double x68 = -0.0934*x6;
     const double x69 = -x32;
     const double x70 = -x16 - x24;
-    const double x71 = -0.2435*(0.0028799999999999997*s1*s2*s3*s4 - c3*c4*x6) - c4*(-0.4318*x15 - c3*x68 + c3*x70 + s3*x69) - s4*(c3*x69 + s3*x68 - s3*x70);
-    const double x72 = c2*c3;
+    const double x71 = -0.2435*(0.0028799999999999997*s5*s4*s3*s2 - c3*c2*x6) - c2*(-0.4318*x15
+        - c3*x68 + c3*x70 + s3*x69) - s2*(c3*x69 + s3*x68 - s3*x70);
+    const double x72 = c4*c3;
     const double x73 = -s3*x14 + x26*x72;
-    const double x74 = c2*s3*x26 + c3*x14;
-    const double x75 = s2*x26;
+    const double x74 = c4*s3*x26 + c3*x14;
+    const double x75 = s4*x26;
     const double x76 = -0.0203*x75;
-    const double x77 = -0.4331*x75 - s2*x41;
-    const double x78 = -0.2435*(c4*x73 - s4*x74) - c4*(-0.0934*x73 - 0.4318*x75 - c3*x76 + s3*x77) - s4*(0.0934*x74 + c3*x77 + s3*x76);
-    const double x79 = 4e-05*c1;
-    const double x80 = -c4*(4e-05*c2*s1*s3 - c3*x79) - s4*(4e-05*s1*x72 + s3*x79);
+    const double x77 = -0.4331*x75 - s4*x41;
+    const double x78 = -0.2435*(c2*x73 - s2*x74) - c2*(-0.0934*x73 - 0.4318*x75 - c3*x76 + s3*x77)
+        - s2*(0.0934*x74 + c3*x77 + s3*x76);
+    const double x79 = 4e-05*c5;
+    const double x80 = -c2*(4e-05*c4*s5*s3 - c3*x79) - s2*(4e-05*s5*x72 + s3*x79);
     const double x81 = 0.258504625 + x17 + x37*x42 + x39*x40 + x45;
     const double x82 = 0.4318*x66 + x81;
-    const double x83 = -s2*x31 + x60;
+    const double x83 = -s4*x31 + x60;
     const double x84 = -0.4318*s3*x6 - x83;
-    const double x85 = 0.4331*c2*x26 - 0.0203*x14 + c2*x41;
+    const double x85 = 0.4331*c4*x26 - 0.0203*x14 + c4*x41;
     const double x86 = 0.4318*x74 + x85;
     const double x87 = 4e-05*x5;
     const double x88 = -x83;
-    out[0] = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x7) - c4*(-c4*(1.78971954 + c3*(c3*x25 + x36) + s3*(s3*x46 + x34) + x59 + x9) - s4*x54) - s4*(-c4*x54 - s4*(0.18785833799999999 + c3*x47 - s3*x35 + x9));
+    out[0] = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x7) - c2*(-c2*(1.78971954
+        + c3*(c3*x25 + x36) + s3*(s3*x46 + x34) + x59 + x9) - s2*x54) - s2*(-c2*x54
+        - s2*(0.18785833799999999 + c3*x47 - s3*x35 + x9));
     out[1] = x64;
     out[2] = x67;
     out[3] = x71;
@@ -535,57 +555,59 @@ void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[
  *   out: 6x1
  *   operations: 564 (add 221, mul 333, div 0, calls 10)
  */
-void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
+void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
+                            const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
-    const double x0 = c4*dq[0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = c2*dq[0];
     const double x1 = ((2.0/125.0))*x0;
     const double x2 = ((3.0/500.0))*dq[1];
     const double x3 = x1 - x2;
-    const double x4 = dq[0]*s4;
+    const double x4 = dq[0]*s2;
     const double x5 = -0.006*x4 + 0.068*x0;
     const double x6 = 17.4*(-dq[1]*x1 + dq[1]*x3 + x4*x5);
     const double x7 = dq[0]*s3;
-    const double x8 = s4*x7;
+    const double x8 = s2*x7;
     const double x9 = dq[1]*x8;
     const double x10 = dq[0]*dq[0];
-    const double x11 = c4*s4*x10;
+    const double x11 = c2*s2*x10;
     const double x12 = 0.4318*x11;
     const double x13 = c3*x12;
     const double x14 = c3*dq[0];
-    const double x15 = c4*x14;
+    const double x15 = c2*x14;
     const double x16 = x15 - x8;
     const double x17 = -x16;
     const double x18 = dq[2]*x17;
     const double x19 = dq[1] + dq[2];
     const double x20 = ((7.0/100.0))*dq[1];
     const double x21 = -0.014*x15 + 0.014*x8 + 0.07*dq[2] + x20;
-    const double x22 = s4*x14;
-    const double x23 = c4*x7;
+    const double x22 = s2*x14;
+    const double x23 = c2*x7;
     const double x24 = -x22 - x23;
     const double x25 = 0.07*x22 + 0.07*x23;
-    const double x26 = c4*c4*x10;
+    const double x26 = c2*c2*x10;
     const double x27 = 0.4318*dq[1];
     const double x28 = -0.0934*x4 + x27;
-    const double x29 = -0.4318*x26 - 0.0934*dq[0]*dq[1]*s4 - dq[1]*x28;
+    const double x29 = -0.4318*x26 - 0.0934*dq[0]*dq[1]*s2 - dq[1]*x28;
     const double x30 = s3*x29;
-    const double x31 = 4.8*(0.014*c3*c4*dq[0]*dq[1] - 0.014*x18 - 0.014*x9 + x13 + x19*x21 - x24*x25 - x30);
-    const double x32 = c2*x19;
-    const double x33 = s2*x24;
+    const double x31 = 4.8*(0.014*c3*c2*dq[0]*dq[1] - 0.014*x18 - 0.014*x9 + x13 + x19*x21 - x24*x25
+        - x30);
+    const double x32 = c4*x19;
+    const double x33 = s4*x24;
     const double x34 = x32 - x33;
-    const double x35 = 0.019*s2*x24 - 0.019*x32;
-    const double x36 = s2*x19;
-    const double x37 = c2*x24;
+    const double x35 = 0.019*s4*x24 - 0.019*x32;
+    const double x36 = s4*x19;
+    const double x37 = c4*x24;
     const double x38 = x36 + x37;
     const double x39 = 0.019*x36 + 0.019*x37;
     const double x40 = x19*x19;
@@ -601,52 +623,52 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
     const double x50 = 0.2435*x10;
     const double x51 = -0.0934*x26 + x27*x4 + x28*x4 + x50;
     const double x52 = -0.4331*x17*x19 - 0.4331*x49 - 0.0203*x19*x24 + 0.0203*x48 - x51;
-    const double x53 = c2*x45 + s2*x52;
-    const double x54 = c1*x43 + s1*x53;
+    const double x53 = c4*x45 + s4*x52;
+    const double x54 = c5*x43 + s5*x53;
     const double x55 = dq[4] + x34;
-    const double x56 = s0*x55;
+    const double x56 = s6*x55;
     const double x57 = dq[3] + x16;
-    const double x58 = s1*x57;
-    const double x59 = c1*x38;
+    const double x58 = s5*x57;
+    const double x59 = c5*x38;
     const double x60 = -x58 + x59;
-    const double x61 = c0*x60;
+    const double x61 = c6*x60;
     const double x62 = x56 + x61;
     const double x63 = -0.032*x56 - 0.032*x61;
-    const double x64 = c0*x55;
-    const double x65 = s0*x60;
+    const double x64 = c6*x55;
+    const double x65 = s6*x60;
     const double x66 = x64 - x65;
     const double x67 = 0.032*x64 - 0.032*x65;
     const double x68 = -0.34*x54 - 0.09*(x54 + x62*x63 - x66*x67);
-    const double x69 = c1*x53 - s1*x43;
+    const double x69 = c5*x53 - s5*x43;
     const double x70 = dq[3]*x38;
-    const double x71 = s2*x49;
+    const double x71 = s4*x49;
     const double x72 = -x70 - x71;
-    const double x73 = c0*x72;
+    const double x73 = c6*x72;
     const double x74 = dq[5]*x62;
-    const double x75 = c1*x57;
-    const double x76 = s1*x38;
+    const double x75 = c5*x57;
+    const double x76 = s5*x38;
     const double x77 = x75 + x76;
     const double x78 = dq[5] + x77;
     const double x79 = -x48;
-    const double x80 = s1*x79;
+    const double x80 = s5*x79;
     const double x81 = -x77;
     const double x82 = dq[4]*x81;
     const double x83 = dq[3]*x34;
-    const double x84 = c2*x49;
+    const double x84 = c4*x49;
     const double x85 = x83 + x84;
-    const double x86 = c1*x85;
+    const double x86 = c5*x85;
     const double x87 = -x80 + x82 + x86;
-    const double x88 = s0*x87;
-    const double x89 = c2*x52 - s2*x45;
-    const double x90 = 0.032*x73 - 0.032*x74 - 0.032*x88 + c0*x69 + s0*x89 - x63*x78;
-    const double x91 = 0.09*c0;
-    const double x92 = s0*x72;
+    const double x88 = s6*x87;
+    const double x89 = c4*x52 - s4*x45;
+    const double x90 = 0.032*x73 - 0.032*x74 - 0.032*x88 + c6*x69 + s6*x89 - x63*x78;
+    const double x91 = 0.09*c6;
+    const double x92 = s6*x72;
     const double x93 = dq[5]*x66;
-    const double x94 = c0*x87;
-    const double x95 = -0.032*x92 - 0.032*x93 - 0.032*x94 + c0*x89 - s0*x69 + x67*x78;
-    const double x96 = 0.09*s0;
+    const double x94 = c6*x87;
+    const double x95 = -0.032*x92 - 0.032*x93 - 0.032*x94 + c6*x89 - s6*x69 + x67*x78;
+    const double x96 = 0.09*s6;
     const double x97 = 0.34*x69 + x90*x91 - x95*x96;
-    const double x98 = -0.82*(-x34*x35 + x38*x39 - x42) + c1*x68 + s1*x97;
+    const double x98 = -0.82*(-x34*x35 + x38*x39 - x42) + c5*x68 + s5*x97;
     const double x99 = x31 + x98;
     const double x100 = 0.014*x22 + 0.014*x23;
     const double x101 = dq[2]*x24;
@@ -654,23 +676,23 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
     const double x103 = 0.82*(0.019*x83 + 0.019*x84 + x35*x57 + x89);
     const double x104 = 0.34*x89 + x103 + x90*x96 + x91*x95;
     const double x105 = 0.82*(0.019*x70 + 0.019*x71 - x39*x57 + x53);
-    const double x106 = c1*x97 - s1*x68 + x105;
-    const double x107 = c2*x106 - s2*x104;
+    const double x106 = c5*x97 - s5*x68 + x105;
+    const double x107 = c4*x106 - s4*x104;
     const double x108 = x102 + x107;
     const double x109 = c3*x99 + s3*x108;
     const double x110 = ((2.0/125.0))*x4;
     const double x111 = 0.068*dq[1] - x110;
     const double x112 = 17.4*(-dq[1]*x110 - dq[1]*x111 - x0*x5);
     const double x113 = c3*x108 - s3*x99;
-    const double x114 = 17.4*(-0.068*dq[1]*x4 + c4*dq[0]*x3 - x0*x2 - x111*x4 - x50);
+    const double x114 = 17.4*(-0.068*dq[1]*x4 + c2*dq[0]*x3 - x0*x2 - x111*x4 - x50);
     const double x115 = -0.066*x22 - 0.066*x23;
-    const double x116 = c2*x104 + s2*x106;
+    const double x116 = c4*x104 + s4*x106;
     const double x117 = ((33.0/500.0))*dq[1];
     const double x118 = 0.066*dq[2] + x117;
     const double x119 = 0.0004*dq[4] + 0.0004*x32 - 0.0004*x33;
     const double x120 = -0.0003*x58 + 0.0003*x59;
-    const double x121 = c1*x79;
-    const double x122 = s1*x85;
+    const double x121 = c5*x79;
+    const double x122 = s5*x85;
     const double x123 = dq[4]*x60;
     const double x124 = 0.00015*x64 - 0.00015*x65;
     const double x125 = 0.00015*x56 + 0.00015*x61;
@@ -678,26 +700,36 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
     const double x127 = -0.00034*x121 - 0.00034*x122 - 0.00034*x123 - x119*x60 + x120*x55 - x126;
     const double x128 = -0.0003*x75 - 0.0003*x76;
     const double x129 = 4e-05*dq[5] + 4e-05*x75 + 4e-05*x76;
-    const double x131 = 0.00015*x73 - 0.00015*x74 - 0.00015*x88 + 0.0028799999999999997*x90 + x125*x78 - x129*x62;
-    const double x132 = 0.00015*x92 + 0.00015*x93 + 0.00015*x94 - 0.0028799999999999997*x95 - x124*x78 + x129*x66;
-    const double x133 = -0.0003*x80 + 0.0003*x82 + 0.0003*x86 + c0*x132 - s0*x131 + x119*x81 - x128*x55;
+    const double x131 = 0.00015*x73 - 0.00015*x74 - 0.00015*x88 + 0.0028799999999999997*x90
+        + x125*x78 - x129*x62;
+    const double x132 = 0.00015*x92 + 0.00015*x93 + 0.00015*x94 - 0.0028799999999999997*x95
+        - x124*x78 + x129*x66;
+    const double x133 = -0.0003*x80 + 0.0003*x82 + 0.0003*x86 + c6*x132 - s6*x131 + x119*x81
+        - x128*x55;
     const double x134 = 0.0018*x36 + 0.0018*x37;
     const double x135 = 0.0018*x32 - 0.0018*x33;
-    const double x136 = c1*x127 + s1*x133 + x134*x34 - x135*x38;
-    const double x137 = -0.0138*x101 + 0.0138*x46 + 0.0138*x47 + 0.014*x102 + 0.0203*x116 + x115*x19 - x118*x24 + x136;
-    const double x138 = 0.0125*dq[0]*s3*s4 - 0.0125*x15;
-    const double x139 = 4.8*(0.07*c3*c4*dq[0]*dq[1] - 0.07*x18 + x100*x24 - x17*x21 - x20*x8 - x51);
+    const double x136 = c5*x127 + s5*x133 + x134*x34 - x135*x38;
+    const double x137 = -0.0138*x101 + 0.0138*x46 + 0.0138*x47 + 0.014*x102 + 0.0203*x116 + x115*x19
+        - x118*x24 + x136;
+    const double x138 = 0.0125*dq[0]*s3*s2 - 0.0125*x15;
+    const double x139 = 4.8*(0.07*c3*c2*dq[0]*dq[1] - 0.07*x18 + x100*x24 - x17*x21 - x20*x8 - x51);
     const double x140 = 0.0013*dq[3] + 0.0013*x15 - 0.0013*x8;
     const double x141 = x120*x81;
-    const double x142 = -0.0022*x70 - 0.0022*x71 - 0.019*x105 + c0*x131 + s0*x132 + x128*x60 + x134*x57 - x140*x38 - x141;
-    const double x143 = 0.0018*x83 + 0.0018*x84 + 0.019*x103 + c1*x133 - s1*x127 - x135*x57 + x140*x34;
-    const double x144 = -0.4331*x116 + 0.066*dq[0]*dq[1]*s3*s4 + 0.066*dq[2]*x17 - 0.014*x31 - 0.07*x139 + c2*x143 - s2*x142 - x117*x15 + x118*x17 - x138*x19;
-    const double x145 = 0.4331*x107 + 0.07*x102 - 0.0203*x98 + c2*x142 + s2*x143 - x115*x17 + x138*x24;
-    out[0] = -0.2435*(c4*(x112 + x113) - s4*(x109 + x6)) - c4*(-0.068*x114 - 0.016*x112 + 0.933*dq[1]*x4 - 0.4318*(x116 + x139) - 0.0934*x113 + c3*x137 + s3*x144) - s4*(0.006*x114 + 0.016*x6 - 0.145*dq[1]*x0 + 0.0934*x109 + c3*x144 - s3*x137);
+    const double x142 = -0.0022*x70 - 0.0022*x71 - 0.019*x105 + c6*x131 + s6*x132 + x128*x60
+        + x134*x57 - x140*x38 - x141;
+    const double x143 = 0.0018*x83 + 0.0018*x84 + 0.019*x103 + c5*x133 - s5*x127 - x135*x57
+        + x140*x34;
+    const double x144 = -0.4331*x116 + 0.066*dq[0]*dq[1]*s3*s2 + 0.066*dq[2]*x17 - 0.014*x31
+        - 0.07*x139 + c4*x143 - s4*x142 - x117*x15 + x118*x17 - x138*x19;
+    const double x145 = 0.4331*x107 + 0.07*x102 - 0.0203*x98 + c4*x142 + s4*x143 - x115*x17
+        + x138*x24;
+    out[0] = -0.2435*(c2*(x112 + x113) - s2*(x109 + x6)) - c2*(-0.068*x114 - 0.016*x112
+        + 0.933*dq[1]*x4 - 0.4318*(x116 + x139) - 0.0934*x113 + c3*x137 + s3*x144) - s2*(0.006*x114
+        + 0.016*x6 - 0.145*dq[1]*x0 + 0.0934*x109 + c3*x144 - s3*x137);
     out[1] = -0.006*x112 + 0.068*x6 + 0.4318*x109 + 0.394*x11 + x145;
     out[2] = x145;
     out[3] = 0.0013*dq[2]*x24 - 0.0013*x46 - 0.0013*x47 - x136;
-    out[4] = -0.0004*x70 - 0.0004*x71 + c0*x131 + s0*x132 + x128*x60 - x141;
+    out[4] = -0.0004*x70 - 0.0004*x71 + c6*x131 + s6*x132 + x128*x60 - x141;
     out[5] = 4e-05*x121 + 4e-05*x122 + 4e-05*x123 + x126;
 }
 
@@ -709,36 +741,39 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 1712 (add 651, mul 1051, div 0, calls 10)
  */
-void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
+void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ],
+                                   const double dq[PUMA560_FIXED_NQ],
+                                   const double p[PUMA560_FIXED_NP],
+                                   double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
-    const double x0 = ((1.0/2.0))*c4;
-    const double x1 = ((17.0/250.0))*c4;
-    const double x2 = ((3.0/500.0))*s4;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = ((1.0/2.0))*c2;
+    const double x1 = ((17.0/250.0))*c2;
+    const double x2 = ((3.0/500.0))*s2;
     const double x3 = dq[0]*(x1 - x2);
     const double x4 = dq[0]*x1 - dq[0]*x2;
     const double x5 = 17.4*(-x0*x3 - x0*x4);
-    const double x6 = c3*c4;
-    const double x7 = 0.014*s3*s4 - 0.014*x6;
+    const double x6 = c3*c2;
+    const double x7 = 0.014*s3*s2 - 0.014*x6;
     const double x8 = dq[1] + dq[2];
     const double x9 = ((1.0/2.0))*x8;
-    const double x10 = s3*s4;
+    const double x10 = s3*s2;
     const double x11 = -x10 + x6;
     const double x12 = -x11;
     const double x13 = dq[2]*x12;
-    const double x14 = c3*s4;
+    const double x14 = c3*s2;
     const double x15 = dq[0]*x14;
-    const double x16 = c4*s3;
+    const double x16 = c2*s3;
     const double x17 = dq[0]*x16;
     const double x18 = 0.07*x15 + 0.07*x17;
     const double x19 = -x14 - x16;
@@ -747,26 +782,26 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
     const double x22 = -x15 - x17;
     const double x23 = ((1.0/2.0))*x22;
     const double x24 = ((7.0/1000.0))*dq[1];
-    const double x25 = c4*c4;
+    const double x25 = c2*c2;
     const double x26 = 0.4318*dq[0]*x25;
     const double x27 = s3*x26;
     const double x28 = dq[0]*x6;
-    const double x29 = 0.4318*s4*x28;
+    const double x29 = 0.4318*s2*x28;
     const double x30 = x27 + x29;
     const double x31 = 4.8*(-0.007*x13 - x10*x24 - x18*x20 - x21*x23 + x24*x6 + x30 + x7*x9);
-    const double x32 = s2*x8;
-    const double x33 = c2*x22;
+    const double x32 = s4*x8;
+    const double x33 = c4*x22;
     const double x34 = x32 + x33;
-    const double x35 = c2*x19;
+    const double x35 = c4*x19;
     const double x36 = ((19.0/2000.0))*x35;
-    const double x37 = c2*x8;
-    const double x38 = s2*x22;
+    const double x37 = c4*x8;
+    const double x38 = s4*x22;
     const double x39 = x37 - x38;
-    const double x40 = s2*x19;
+    const double x40 = s4*x19;
     const double x41 = ((19.0/2000.0))*x40;
     const double x42 = 0.019*x32 + 0.019*x33;
     const double x43 = ((1.0/2.0))*x35;
-    const double x44 = 0.019*s2*x22 - 0.019*x37;
+    const double x44 = 0.019*s4*x22 - 0.019*x37;
     const double x45 = ((1.0/2.0))*x40;
     const double x46 = 0.0203*x12 - 0.4331*x19;
     const double x47 = ((1.0/2.0))*x46;
@@ -776,7 +811,7 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
     const double x51 = 0.0203*x50 - 0.4331*x22;
     const double x52 = ((1.0/2.0))*x51;
     const double x53 = 0.5*x19*x51 + 0.5*x22*x46 - x30;
-    const double x54 = 0.4318*c4*x48 - c3*x26;
+    const double x54 = 0.4318*c2*x48 - c3*x26;
     const double x55 = x12*x52 + x47*x50 + x54;
     const double x56 = ((1.0/2.0))*dq[1];
     const double x57 = -0.5*dq[2]*x19 + x14*x56 + x16*x56;
@@ -786,74 +821,77 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
     const double x61 = 0.2435*dq[0];
     const double x62 = 0.4318*dq[1];
     const double x63 = -0.0934*dq[0];
-    const double x64 = ((1.0/2.0))*s4;
-    const double x65 = s4*s4;
-    const double x66 = 0.5*x63*x65 + x25*x63 + x61 + x62*x64 + x64*(s4*x63 + x62);
+    const double x64 = ((1.0/2.0))*s2;
+    const double x65 = s2*s2;
+    const double x66 = 0.5*x63*x65 + x25*x63 + x61 + x62*x64 + x64*(s2*x63 + x62);
     const double x67 = -0.01015*x19*x8 + 0.0203*x57 - 0.4331*x58 - x59*x60 - x66;
-    const double x68 = c2*x55 + s2*x67;
-    const double x69 = c1*x53 + s1*x68;
-    const double x70 = s1*x11;
-    const double x71 = c1*x35;
+    const double x68 = c4*x55 + s4*x67;
+    const double x69 = c5*x53 + s5*x68;
+    const double x70 = s5*x11;
+    const double x71 = c5*x35;
     const double x72 = -x70 + x71;
-    const double x73 = c0*x72;
-    const double x74 = 0.032*s0*s2*x19 - 0.032*x73;
+    const double x73 = c6*x72;
+    const double x74 = 0.032*s6*s4*x19 - 0.032*x73;
     const double x75 = dq[4] + x39;
-    const double x76 = s0*x75;
+    const double x76 = s6*x75;
     const double x77 = dq[3] + x49;
-    const double x78 = s1*x77;
-    const double x79 = c1*x34;
+    const double x78 = s5*x77;
+    const double x79 = c5*x34;
     const double x80 = -x78 + x79;
-    const double x81 = c0*x80;
+    const double x81 = c6*x80;
     const double x82 = x76 + x81;
     const double x83 = ((1.0/2.0))*x82;
     const double x84 = -0.032*x76 - 0.032*x81;
-    const double x85 = s0*x40;
+    const double x85 = s6*x40;
     const double x86 = x73 - x85;
     const double x87 = ((1.0/2.0))*x86;
-    const double x88 = c0*x40;
-    const double x89 = s0*x72;
+    const double x88 = c6*x40;
+    const double x89 = s6*x72;
     const double x90 = -0.032*x88 - 0.032*x89;
-    const double x91 = c0*x75;
-    const double x92 = s0*x80;
+    const double x91 = c6*x75;
+    const double x92 = s6*x80;
     const double x93 = x91 - x92;
     const double x94 = ((1.0/2.0))*x93;
     const double x95 = 0.032*x91 - 0.032*x92;
     const double x96 = -x88 - x89;
     const double x97 = ((1.0/2.0))*x96;
     const double x98 = -0.34*x69 - 0.09*(x69 + x74*x83 + x84*x87 - x90*x94 - x95*x97);
-    const double x99 = c1*x68 - s1*x53;
+    const double x99 = c5*x68 - s5*x53;
     const double x100 = ((1.0/2.0))*dq[3];
-    const double x101 = s2*x58;
+    const double x101 = s4*x58;
     const double x102 = -x100*x35 - x101;
     const double x103 = dq[5]*x86;
-    const double x104 = c1*x77;
-    const double x105 = s1*x34;
+    const double x104 = c5*x77;
+    const double x105 = s5*x34;
     const double x106 = x104 + x105;
     const double x107 = dq[5] + x106;
     const double x108 = ((1.0/2.0))*x107;
-    const double x109 = c1*x11;
-    const double x110 = s1*x35;
+    const double x109 = c5*x11;
+    const double x110 = s5*x35;
     const double x111 = x109 + x110;
     const double x112 = ((1.0/2.0))*x111;
     const double x113 = -x57;
-    const double x114 = s1*x113;
+    const double x114 = s5*x113;
     const double x115 = -x111;
     const double x116 = dq[4]*x115;
-    const double x117 = c2*x58;
+    const double x117 = c4*x58;
     const double x118 = -x100*x40 + x117;
-    const double x119 = c1*x118;
+    const double x119 = c5*x118;
     const double x120 = 0.5*x116 - x114 + x119;
-    const double x121 = s0*x120;
-    const double x122 = c2*x67 - s2*x55;
-    const double x123 = 0.032*c0*x102 - 0.032*x121 - 0.016*x103 + c0*x99 + s0*x122 - x108*x74 - x112*x84;
-    const double x124 = 0.09*c0;
-    const double x125 = s0*x102;
+    const double x121 = s6*x120;
+    const double x122 = c4*x67 - s4*x55;
+    const double x123 = 0.032*c6*x102 - 0.032*x121 - 0.016*x103 + c6*x99 + s6*x122 - x108*x74
+        - x112*x84;
+    const double x124 = 0.09*c6;
+    const double x125 = s6*x102;
     const double x126 = dq[5]*x96;
-    const double x127 = c0*x120;
-    const double x128 = -0.032*x125 - 0.032*x127 - 0.016*x126 + 0.5*x107*x90 + 0.5*x111*x95 + c0*x122 - s0*x99;
-    const double x129 = 0.09*s0;
+    const double x127 = c6*x120;
+    const double x128 = -0.032*x125 - 0.032*x127 - 0.016*x126 + 0.5*x107*x90 + 0.5*x111*x95
+        + c6*x122 - s6*x99;
+    const double x129 = 0.09*s6;
     const double x130 = 0.34*x99 + x123*x124 - x128*x129;
-    const double x131 = -0.82*(x19*x52 + x22*x47 - x27 - x29 + x34*x36 - x39*x41 + x42*x43 + x44*x45) + c1*x98 + s1*x130;
+    const double x131 = -0.82*(x19*x52 + x22*x47 - x27 - x29 + x34*x36 - x39*x41 + x42*x43
+        + x44*x45) + c5*x98 + s5*x130;
     const double x132 = x131 + x31;
     const double x133 = ((1.0/2.0))*x50;
     const double x134 = dq[2]*x19;
@@ -863,25 +901,26 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
     const double x138 = 0.82*(0.019*x117 - dq[3]*x41 + x122 + x137*x44 + x41*x77);
     const double x139 = 0.34*x122 + x123*x129 + x124*x128 + x138;
     const double x140 = 0.82*(0.019*x101 + dq[3]*x36 - x137*x42 - x36*x77 + x68);
-    const double x141 = c1*x130 - s1*x98 + x140;
-    const double x142 = c2*x141 - s2*x139;
+    const double x141 = c5*x130 - s5*x98 + x140;
+    const double x142 = c4*x141 - s4*x139;
     const double x143 = x136 + x142;
     const double x144 = c3*x143 - s3*x132;
     const double x145 = 17.4*(x3*x64 + x4*x64);
     const double x146 = c3*x132 + s3*x143;
-    const double x147 = c4*dq[1];
-    const double x148 = dq[1]*s4;
+    const double x147 = c2*dq[1];
+    const double x148 = dq[1]*s2;
     const double x149 = ((3.0/500.0))*dq[1];
     const double x150 = ((2.0/125.0))*dq[0];
-    const double x151 = 17.4*(-0.034*x148 - 0.003*x147 + 0.008*dq[0]*x25 + 0.008*dq[0]*x65 + 0.5*c4*(c4*x150 - x149) - x61 - x64*(0.068*dq[1] - s4*x150));
+    const double x151 = 17.4*(-0.034*x148 - 0.003*x147 + 0.008*dq[0]*x25 + 0.008*dq[0]*x65
+        + 0.5*c2*(c2*x150 - x149) - x61 - x64*(0.068*dq[1] - s2*x150));
     const double x152 = -0.066*x14 - 0.066*x16;
-    const double x153 = c2*x139 + s2*x141;
+    const double x153 = c4*x139 + s4*x141;
     const double x154 = 0.066*dq[1] + 0.066*dq[2];
     const double x155 = ((69.0/10000.0))*dq[1];
     const double x156 = 0.0002*dq[4] + 0.0002*x37 - 0.0002*x38;
     const double x157 = -0.0003*x70 + 0.0003*x71;
-    const double x158 = c1*x113;
-    const double x159 = s1*x118;
+    const double x158 = c5*x113;
+    const double x159 = s5*x118;
     const double x160 = dq[4]*x72;
     const double x161 = -0.0003*x78 + 0.0003*x79;
     const double x162 = ((1.0/2.0))*x161;
@@ -890,38 +929,48 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
     const double x165 = 0.00015*x73 - 0.00015*x85;
     const double x166 = 0.00015*x76 + 0.00015*x81;
     const double x167 = x163*x82 + x164*x86 - x165*x94 - x166*x97;
-    const double x168 = 0.0002*s2*x19*x80 - 0.00034*x158 - 0.00034*x159 - 0.00017*x160 + 0.5*x157*x75 - x156*x72 - x162*x40 - x167;
+    const double x168 = 0.0002*s4*x19*x80 - 0.00034*x158 - 0.00034*x159 - 0.00017*x160
+        + 0.5*x157*x75 - x156*x72 - x162*x40 - x167;
     const double x169 = -0.0003*x109 - 0.0003*x110;
     const double x170 = -x106;
     const double x171 = -0.0003*x104 - 0.0003*x105;
     const double x172 = ((1.0/2.0))*x171;
     const double x173 = 4e-05*dq[5] + 4e-05*x104 + 4e-05*x105;
     const double x174 = 4e-05*x109 + 4e-05*x110;
-    const double x176 = -7.5e-05*x103 + 0.00015*c0*x102 - 0.00015*x121 + 0.0028799999999999997*x123 + x108*x165 + x112*x166 - x173*x87 - x174*x83;
-    const double x177 = 7.5e-05*x126 + 0.00015*x125 + 0.00015*x127 - 0.0028799999999999997*x128 - x107*x163 - x111*x164 + x173*x97 + x174*x94;
-    const double x178 = -0.0002*x170*x40 - 0.0003*x114 + 0.0003*x119 + 0.00015*x116 - 0.5*x169*x75 + c0*x177 - s0*x176 + x115*x156 + x172*x40;
+    const double x176 = -7.5e-05*x103 + 0.00015*c6*x102 - 0.00015*x121 + 0.0028799999999999997*x123
+        + x108*x165 + x112*x166 - x173*x87 - x174*x83;
+    const double x177 = 7.5e-05*x126 + 0.00015*x125 + 0.00015*x127 - 0.0028799999999999997*x128
+        - x107*x163 - x111*x164 + x173*x97 + x174*x94;
+    const double x178 = -0.0002*x170*x40 - 0.0003*x114 + 0.0003*x119 + 0.00015*x116 - 0.5*x169*x75
+        + c6*x177 - s6*x176 + x115*x156 + x172*x40;
     const double x179 = 0.0018*x37 - 0.0018*x38;
     const double x180 = 0.0018*x32 + 0.0018*x33;
     const double x181 = ((9.0/10000.0))*x40;
-    const double x182 = 0.0009*x35*x39 + c1*x168 + s1*x178 - x179*x43 - x180*x45 + x181*x34;
-    const double x183 = 0.014*x136 - 0.0069*x134 + 0.0203*x153 - 0.5*x154*x19 + x14*x155 + x152*x9 + x155*x16 + x182;
-    const double x184 = 0.0125*s3*s4 - 0.0125*x6;
+    const double x182 = 0.0009*x35*x39 + c5*x168 + s5*x178 - x179*x43 - x180*x45 + x181*x34;
+    const double x183 = 0.014*x136 - 0.0069*x134 + 0.0203*x153 - 0.5*x154*x19 + x14*x155 + x152*x9
+        + x155*x16 + x182;
+    const double x184 = 0.0125*s3*s2 - 0.0125*x6;
     const double x185 = 0.07*dq[1] + 0.07*dq[2];
-    const double x186 = 4.8*(0.035*c3*c4*dq[1] - 0.035*dq[1]*x10 - 0.035*x13 + 0.5*x135*x22 + 0.5*x19*(0.014*x15 + 0.014*x17) - x133*x7 - x60*(-0.014*x28 + 0.014*x48 + x185) - x66);
+    const double x186 = 4.8*(0.035*c3*c2*dq[1] - 0.035*dq[1]*x10 - 0.035*x13 + 0.5*x135*x22
+        + 0.5*x19*(0.014*x15 + 0.014*x17) - x133*x7 - x60*(-0.014*x28 + 0.014*x48 + x185) - x66);
     const double x187 = dq[3]*x35;
     const double x188 = 0.0013*dq[3] + 0.0013*x28 - 0.0013*x48;
     const double x189 = -0.00065*x10 + 0.00065*x6;
     const double x190 = x115*x162;
     const double x191 = ((1.0/2.0))*x157*x170;
-    const double x192 = 0.0009*c2*x19*x77 - 0.0022*x101 - 0.0011*x187 - 0.019*x140 + 0.5*x11*x180 + 0.5*x169*x80 + 0.5*x171*x72 + c0*x176 + s0*x177 - x188*x43 - x189*x34 - x190 - x191;
-    const double x193 = 0.0018*x117 + 0.019*x138 + c1*x178 - dq[3]*x181 - s1*x168 - x137*x179 + x181*x77 - x188*x45 + x189*x39;
-    const double x194 = -0.014*x31 - 0.07*x186 + 0.033*dq[1]*s3*s4 - 0.033*dq[1]*x6 + 0.033*dq[2]*x12 - 0.4331*x153 + 0.5*x12*x154 + c2*x193 - s2*x192 - x184*x9;
-    const double x195 = dq[0]*s4;
-    const double x196 = 0.07*x136 - 0.0203*x131 + 0.4331*x142 + c2*x192 + s2*x193 - x133*x152 + x184*x23 + x20*(0.0125*dq[0]*s3*s4 - 0.0125*x28) - x60*(-0.066*x15 - 0.066*x17);
+    const double x192 = 0.0009*c4*x19*x77 - 0.0022*x101 - 0.0011*x187 - 0.019*x140 + 0.5*x11*x180
+        + 0.5*x169*x80 + 0.5*x171*x72 + c6*x176 + s6*x177 - x188*x43 - x189*x34 - x190 - x191;
+    const double x193 = 0.0018*x117 + 0.019*x138 + c5*x178 - dq[3]*x181 - s5*x168 - x137*x179
+        + x181*x77 - x188*x45 + x189*x39;
+    const double x194 = -0.014*x31 - 0.07*x186 + 0.033*dq[1]*s3*s2 - 0.033*dq[1]*x6
+        + 0.033*dq[2]*x12 - 0.4331*x153 + 0.5*x12*x154 + c4*x193 - s4*x192 - x184*x9;
+    const double x195 = dq[0]*s2;
+    const double x196 = 0.07*x136 - 0.0203*x131 + 0.4331*x142 + c4*x192 + s4*x193 - x133*x152
+        + x184*x23 + x20*(0.0125*dq[0]*s3*s2 - 0.0125*x28) - x60*(-0.066*x15 - 0.066*x17);
     const double x197 = ((13.0/20000.0))*dq[1];
     const double x198 = s3*x62;
     const double x199 = 4.8*(x185 + x198);
-    const double x200 = ((1.0/2.0))*c2;
+    const double x200 = ((1.0/2.0))*c4;
     const double x201 = x200*x44;
     const double x202 = x198 + x59;
     const double x203 = -x202;
@@ -929,244 +978,260 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
     const double x205 = 0.0203*x8 - x204;
     const double x206 = 0.4318*x195;
     const double x207 = 0.5*x15 + 0.5*x17;
-    const double x208 = 0.5*dq[0]*s3*s4 - 0.5*x28;
+    const double x208 = 0.5*dq[0]*s3*s2 - 0.5*x28;
     const double x209 = 0.01015*x22 - 0.0203*x207 + 0.4331*x133 + 0.4331*x208;
     const double x210 = -x206 - x209;
-    const double x211 = c2*x205 + s2*x210;
-    const double x212 = c1*x203 + s1*x211;
-    const double x213 = c2*s0;
-    const double x214 = c1*s2;
-    const double x215 = c0*x214;
+    const double x211 = c4*x205 + s4*x210;
+    const double x212 = c5*x203 + s5*x211;
+    const double x213 = c4*s6;
+    const double x214 = c5*s4;
+    const double x215 = c6*x214;
     const double x216 = -0.032*x213 - 0.032*x215;
     const double x217 = x213 + x215;
     const double x218 = ((1.0/2.0))*x217;
-    const double x219 = c0*c2;
-    const double x220 = s0*x214;
+    const double x219 = c6*c4;
+    const double x220 = s6*x214;
     const double x221 = x219 - x220;
     const double x222 = ((1.0/2.0))*x221;
     const double x223 = x222*x95;
     const double x224 = 0.032*x219 - 0.032*x220;
     const double x225 = x224*x94;
     const double x226 = -0.34*x212 - 0.09*(x212 + x216*x83 + x218*x84 - x223 - x225);
-    const double x227 = c1*x211 - s1*x203;
-    const double x228 = c2*x210 - s2*x205;
-    const double x229 = s2*x208;
-    const double x230 = -s2*x100 - x229;
+    const double x227 = c5*x211 - s5*x203;
+    const double x228 = c4*x210 - s4*x205;
+    const double x229 = s4*x208;
+    const double x230 = -s4*x100 - x229;
     const double x231 = dq[5]*x217;
-    const double x232 = ((1.0/2.0))*s2;
-    const double x233 = dq[4]*s1;
+    const double x232 = ((1.0/2.0))*s4;
+    const double x233 = dq[4]*s5;
     const double x234 = -x207;
-    const double x235 = s1*x234;
-    const double x236 = c2*x208;
-    const double x237 = c2*x100 + x236;
-    const double x238 = c1*x237 - x232*x233 - x235;
-    const double x239 = s0*x238;
-    const double x240 = s1*x232;
-    const double x241 = -0.032*c0*x230 + 0.032*x239 + 0.016*x231 + x108*x216 + x240*x84;
-    const double x242 = c0*x227 + s0*x228 - x241;
+    const double x235 = s5*x234;
+    const double x236 = c4*x208;
+    const double x237 = c4*x100 + x236;
+    const double x238 = c5*x237 - x232*x233 - x235;
+    const double x239 = s6*x238;
+    const double x240 = s5*x232;
+    const double x241 = -0.032*c6*x230 + 0.032*x239 + 0.016*x231 + x108*x216 + x240*x84;
+    const double x242 = c6*x227 + s6*x228 - x241;
     const double x243 = dq[5]*x221;
-    const double x244 = c0*x238;
-    const double x245 = s0*x230;
-    const double x246 = 0.032*x244 + 0.032*x245 + 0.016*x243 - 0.5*s1*s2*x95 - 0.5*x107*x224;
-    const double x247 = c0*x228 - s0*x227 - x246;
+    const double x244 = c6*x238;
+    const double x245 = s6*x230;
+    const double x246 = 0.032*x244 + 0.032*x245 + 0.016*x243 - 0.5*s5*s4*x95 - 0.5*x107*x224;
+    const double x247 = c6*x228 - s6*x227 - x246;
     const double x248 = 0.34*x227 + x124*x242 - x129*x247;
-    const double x249 = -0.82*(0.0095*c2*x39 + 0.0095*s2*x34 + 0.5*s2*x42 - x201 - x202) + c1*x226 + s1*x248;
+    const double x249 = -0.82*(0.0095*c4*x39 + 0.0095*s4*x34 + 0.5*s4*x42 - x201 - x202) + c5*x226
+        + s5*x248;
     const double x250 = x199 + x249;
     const double x251 = s3*x250;
     const double x252 = 4.8*x204;
-    const double x253 = ((19.0/2000.0))*c2;
+    const double x253 = ((19.0/2000.0))*c4;
     const double x254 = 0.019*x236 + dq[3]*x253 - x253*x77;
     const double x255 = 0.82*(x228 + x254);
     const double x256 = 0.34*x228 + x124*x247 + x129*x242 + x255;
-    const double x257 = s2*x256;
-    const double x258 = ((19.0/2000.0))*s2;
+    const double x257 = s4*x256;
+    const double x258 = ((19.0/2000.0))*s4;
     const double x259 = 0.019*x229 + dq[3]*x258 - x258*x77;
     const double x260 = 0.82*(x211 + x259);
-    const double x261 = c1*x248 - s1*x226 + x260;
-    const double x262 = c2*x261 - x252 - x257;
+    const double x261 = c5*x248 - s5*x226 + x260;
+    const double x262 = c4*x261 - x252 - x257;
     const double x263 = c3*x250 + s3*x262;
-    const double x264 = c4*dq[0];
+    const double x264 = c2*dq[0];
     const double x265 = 17.4*dq[1];
     const double x266 = -0.068*x195 - 0.006*x264;
-    const double x267 = c2*x256 + s2*x261;
+    const double x267 = c4*x256 + s4*x261;
     const double x268 = 0.00015*x213 + 0.00015*x215;
-    const double x269 = s1*s2;
+    const double x269 = s5*s4;
     const double x270 = ((1.0/50000.0))*x269;
-    const double x271 = -7.5e-05*x231 + 0.00015*c0*x230 - 0.00015*x239 + x108*x268 + x166*x240 - x173*x218 - x270*x82;
+    const double x271 = -7.5e-05*x231 + 0.00015*c6*x230 - 0.00015*x239 + x108*x268 + x166*x240
+        - x173*x218 - x270*x82;
     const double x272 = 0.0028799999999999997*x242 + x271;
     const double x273 = 0.00015*x219 - 0.00015*x220;
-    const double x274 = 7.5e-05*x243 + 0.00015*x244 + 0.00015*x245 - x108*x273 - x164*x269 + x173*x222 + x270*x93;
+    const double x274 = 7.5e-05*x243 + 0.00015*x244 + 0.00015*x245 - x108*x273 - x164*x269
+        + x173*x222 + x270*x93;
     const double x275 = -0.0028799999999999997*x247 + x274;
-    const double x276 = s1*x156;
-    const double x277 = -0.0002*c2*x170 - 0.0003*c1*x237 + 0.0003*x235 - 0.00015*s1*s2*x75 + 0.00015*s2*x233 + c2*x172 + s2*x276;
-    const double x278 = c0*x275 - s0*x272 - x277;
-    const double x279 = c1*x234;
-    const double x280 = s1*x237;
+    const double x276 = s5*x156;
+    const double x277 = -0.0002*c4*x170 - 0.0003*c5*x237 + 0.0003*x235 - 0.00015*s5*s4*x75
+        + 0.00015*s4*x233 + c4*x172 + s4*x276;
+    const double x278 = c6*x275 - s6*x272 - x277;
+    const double x279 = c5*x234;
+    const double x280 = s5*x237;
     const double x281 = dq[4]*x214;
     const double x282 = x164*x217 - x166*x222 - x268*x94 + x273*x83;
-    const double x283 = -0.0002*c2*x80 + 0.00015*c1*s2*x75 - 0.00034*x279 - 0.00034*x280 - 0.00017*x281 + 0.5*c2*x161 - x156*x214 - x282;
-    const double x284 = ((9.0/10000.0))*c2;
-    const double x285 = 0.0009*s2*x39 + c1*x283 - x179*x232 + x180*x200 - x284*x34;
-    const double x286 = s1*x278 + x285;
+    const double x283 = -0.0002*c4*x80 + 0.00015*c5*s4*x75 - 0.00034*x279 - 0.00034*x280
+        - 0.00017*x281 + 0.5*c4*x161 - x156*x214 - x282;
+    const double x284 = ((9.0/10000.0))*c4;
+    const double x285 = 0.0009*s4*x39 + c5*x283 - x179*x232 + x180*x200 - x284*x34;
+    const double x286 = s5*x278 + x285;
     const double x287 = 0.0069*x15 + 0.0069*x17;
     const double x288 = -0.014*x252 + 0.0203*x267 + x286 + x287;
-    const double x289 = dq[3]*s2;
+    const double x289 = dq[3]*s4;
     const double x290 = ((3.0/20000.0))*x170;
     const double x291 = x214*x290;
     const double x292 = ((3.0/20000.0))*x269*x80;
-    const double x293 = -0.0009*s2*x77 + 0.0022*x229 + 0.0011*x289 - 0.5*c1*s2*x171 - 0.5*s1*s2*x161 + x188*x232 + x291 + x292;
-    const double x294 = -0.019*x260 + c0*x272 + s0*x275 - x293;
-    const double x295 = 0.0018*x236 + dq[3]*x284 - s1*x283 + x188*x200 - x284*x77;
-    const double x296 = 0.019*x255 + c1*x278 + x295;
+    const double x293 = -0.0009*s4*x77 + 0.0022*x229 + 0.0011*x289 - 0.5*c5*s4*x171 - 0.5*s5*s4*x161
+        + x188*x232 + x291 + x292;
+    const double x294 = -0.019*x260 + c6*x272 + s6*x275 - x293;
+    const double x295 = 0.0018*x236 + dq[3]*x284 - s5*x283 + x188*x200 - x284*x77;
+    const double x296 = 0.019*x255 + c5*x278 + x295;
     const double x297 = ((7.0/100.0))*x48;
-    const double x298 = 4.8*(0.07*c3*c4*dq[0] - x206 - x297);
-    const double x299 = -0.05975*dq[0]*s3*s4 + 0.05975*x28;
-    const double x300 = -0.014*x199 - 0.07*x298 - 0.4331*x267 + c2*x296 - s2*x294 - x299;
-    const double x301 = -0.07*x252 - 0.0203*x249 + 0.4331*(c2*x261 - x257) + c2*x294 + s2*x296;
+    const double x298 = 4.8*(0.07*c3*c2*dq[0] - x206 - x297);
+    const double x299 = -0.05975*dq[0]*s3*s2 + 0.05975*x28;
+    const double x300 = -0.014*x199 - 0.07*x298 - 0.4331*x267 + c4*x296 - s4*x294 - x299;
+    const double x301 = -0.07*x252 - 0.0203*x249 + 0.4331*(c4*x261 - x257) + c4*x294 + s4*x296;
     const double x302 = 0.00065*x15 + 0.00065*x17;
     const double x303 = -0.0002*x289 - 0.0004*x229 + x162*x269 + x172*x214 - x291 - x292;
     const double x304 = 4e-05*x279 + 4e-05*x280 + 2e-05*x281 + x282;
     const double x305 = 4.8*x185;
     const double x306 = -0.0203*x37;
     const double x307 = -x209;
-    const double x308 = s2*x307 - x306;
-    const double x309 = c1*x59 - s1*x308;
+    const double x308 = s4*x307 - x306;
+    const double x309 = c5*x59 - s5*x308;
     const double x310 = 0.34*x309 - 0.09*(0.5*x216*x82 + 0.5*x217*x84 - x223 - x225 - x309);
-    const double x311 = c1*x308 + s1*x59;
-    const double x312 = -0.0203*x32 + c2*x307;
-    const double x313 = c0*x311 + s0*x312 - x241;
-    const double x314 = c0*x312 - s0*x311 - x246;
+    const double x311 = c5*x308 + s5*x59;
+    const double x312 = -0.0203*x32 + c4*x307;
+    const double x313 = c6*x311 + s6*x312 - x241;
+    const double x314 = c6*x312 - s6*x311 - x246;
     const double x315 = 0.34*x311 + x124*x313 - x129*x314;
-    const double x316 = -0.82*(-x201 + x232*x42 + x253*x39 + x258*x34 - x59) + c1*x310 + s1*x315;
+    const double x316 = -0.82*(-x201 + x232*x42 + x253*x39 + x258*x34 - x59) + c5*x310 + s5*x315;
     const double x317 = x305 + x316;
     const double x318 = 0.82*(x254 + x312);
     const double x319 = 0.34*x312 + x124*x314 + x129*x313 + x318;
-    const double x320 = 0.82*(s2*x307 + x259 - x306);
-    const double x321 = c1*x315 - s1*x310 + x320;
-    const double x322 = c2*x321 - s2*x319;
+    const double x320 = 0.82*(s4*x307 + x259 - x306);
+    const double x321 = c5*x315 - s5*x310 + x320;
+    const double x322 = c4*x321 - s4*x319;
     const double x323 = c3*x322 - s3*x317;
     const double x324 = c3*x317 + s3*x322;
-    const double x325 = c2*x319 + s2*x321;
+    const double x325 = c4*x319 + s4*x321;
     const double x326 = 0.0028799999999999997*x313 + x271;
     const double x327 = -0.0028799999999999997*x314 + x274;
-    const double x328 = c0*x327 - s0*x326 - x277;
-    const double x329 = s1*x328 + x285;
+    const double x328 = c6*x327 - s6*x326 - x277;
+    const double x329 = s5*x328 + x285;
     const double x330 = 0.0203*x325 + x287 + x329;
-    const double x331 = -0.019*x320 + c0*x326 + s0*x327 - x293;
-    const double x332 = 0.019*x318 + c1*x328 + x295;
+    const double x331 = -0.019*x320 + c6*x326 + s6*x327 - x293;
+    const double x332 = 0.019*x318 + c5*x328 + x295;
     const double x333 = 4.8*(0.07*x28 - x297);
-    const double x334 = -0.014*x305 - 0.07*x333 - 0.4331*x325 + c2*x332 - s2*x331 - x299;
-    const double x335 = -0.0203*x316 + 0.4331*x322 + c2*x331 + s2*x332;
-    const double x336 = ((2.0/125.0))*s0;
-    const double x337 = s1*x93;
-    const double x338 = ((1.0/2.0))*c0;
-    const double x339 = ((1.0/2.0))*s0;
-    const double x340 = s1*x339;
-    const double x341 = 0.09*(0.016*c0*s1*x82 - s1*x338*x84 - x336*x337 - x340*x95);
+    const double x334 = -0.014*x305 - 0.07*x333 - 0.4331*x325 + c4*x332 - s4*x331 - x299;
+    const double x335 = -0.0203*x316 + 0.4331*x322 + c4*x331 + s4*x332;
+    const double x336 = ((2.0/125.0))*s6;
+    const double x337 = s5*x93;
+    const double x338 = ((1.0/2.0))*c6;
+    const double x339 = ((1.0/2.0))*s6;
+    const double x340 = s5*x339;
+    const double x341 = 0.09*(0.016*c6*s5*x82 - s5*x338*x84 - x336*x337 - x340*x95);
     const double x342 = -0.5*x32 - 0.5*x33;
-    const double x343 = ((1.0/2.0))*c1;
+    const double x343 = ((1.0/2.0))*c5;
     const double x344 = 0.5*x37 - 0.5*x38;
-    const double x345 = c1*x344 - dq[4]*x343;
-    const double x346 = s0*x345;
-    const double x347 = ((2.0/125.0))*c0;
-    const double x348 = 0.032*c0*x342 - 0.032*x346 + 0.016*c0*dq[5]*s1 - s1*x107*x347 - x343*x84;
+    const double x345 = c5*x344 - dq[4]*x343;
+    const double x346 = s6*x345;
+    const double x347 = ((2.0/125.0))*c6;
+    const double x348 = 0.032*c6*x342 - 0.032*x346 + 0.016*c6*dq[5]*s5 - s5*x107*x347 - x343*x84;
     const double x349 = dq[5]*x336;
-    const double x350 = s0*x342;
-    const double x351 = c0*x345;
-    const double x352 = -0.032*x350 - 0.032*x351 + 0.016*s0*s1*x107 + 0.5*c1*x95 - s1*x349;
+    const double x350 = s6*x342;
+    const double x351 = c6*x345;
+    const double x352 = -0.032*x350 - 0.032*x351 + 0.016*s6*s5*x107 + 0.5*c5*x95 - s5*x349;
     const double x353 = x124*x348 - x129*x352;
-    const double x354 = -c1*x341 + s1*x353;
+    const double x354 = -c5*x341 + s5*x353;
     const double x355 = x124*x352 + x129*x348;
-    const double x356 = c1*x353 + s1*x341;
-    const double x357 = c2*x356 - s2*x355;
+    const double x356 = c5*x353 + s5*x341;
+    const double x357 = c4*x356 - s4*x355;
     const double x358 = c3*x357 - s3*x354;
     const double x359 = c3*x354 + s3*x357;
-    const double x360 = c2*x355 + s2*x356;
+    const double x360 = c4*x355 + s4*x356;
     const double x361 = ((3.0/20000.0))*x75;
-    const double x362 = ((3.0/40000.0))*c0;
-    const double x363 = ((3.0/40000.0))*s0;
-    const double x364 = c0*s1*x164 - s1*x363*x82 + x166*x340 - x337*x362;
-    const double x365 = -0.00034*s1*x344 + 0.00017*x233 - s1*x361 + x276 + x364;
-    const double x366 = ((3.0/20000.0))*c1;
+    const double x362 = ((3.0/40000.0))*c6;
+    const double x363 = ((3.0/40000.0))*s6;
+    const double x364 = c6*s5*x164 - s5*x363*x82 + x166*x340 - x337*x362;
+    const double x365 = -0.00034*s5*x344 + 0.00017*x233 - s5*x361 + x276 + x364;
+    const double x366 = ((3.0/20000.0))*c5;
     const double x367 = dq[5]*x363;
     const double x368 = x173*x339;
-    const double x369 = ((1.0/50000.0))*c1;
-    const double x370 = 0.00015*x350 + 0.00015*x351 - 0.0028799999999999997*x352 - c1*x164 - s1*x107*x363 + s1*x367 + s1*x368 + x369*x93;
+    const double x369 = ((1.0/50000.0))*c5;
+    const double x370 = 0.00015*x350 + 0.00015*x351 - 0.0028799999999999997*x352 - c5*x164
+        - s5*x107*x363 + s5*x367 + s5*x368 + x369*x93;
     const double x371 = dq[5]*x362;
     const double x372 = x107*x362;
     const double x373 = x173*x338;
-    const double x374 = 0.00015*c0*x342 - 0.00015*x346 + 0.0028799999999999997*x348 + s1*x371 - s1*x372 + s1*x373 + x166*x343 - x369*x82;
-    const double x375 = 0.0003*c1*x344 + c0*x370 - c1*x156 + c1*x361 - dq[4]*x366 - s0*x374;
-    const double x376 = c1*x365 + s1*x375;
+    const double x374 = 0.00015*c6*x342 - 0.00015*x346 + 0.0028799999999999997*x348 + s5*x371
+        - s5*x372 + s5*x373 + x166*x343 - x369*x82;
+    const double x375 = 0.0003*c5*x344 + c6*x370 - c5*x156 + c5*x361 - dq[4]*x366 - s6*x374;
+    const double x376 = c5*x365 + s5*x375;
     const double x377 = 0.0203*x360 + x376;
-    const double x378 = c0*x374 + c1*x162 + s0*x370 - s1*x172 + s1*x290 - x366*x80;
+    const double x378 = c6*x374 + c5*x162 + s6*x370 - s5*x172 + s5*x290 - x366*x80;
     const double x379 = -0.00085*x32 - 0.00085*x33 + x378;
-    const double x380 = 0.00065*x37 - 0.00065*x38 + c1*x375 - s1*x365;
-    const double x381 = -0.4331*x360 + c2*x380 - s2*x379;
-    const double x382 = -0.0203*x354 + 0.4331*x357 + c2*x379 + s2*x380;
+    const double x380 = 0.00065*x37 - 0.00065*x38 + c5*x375 - s5*x365;
+    const double x381 = -0.4331*x360 + c4*x380 - s4*x379;
+    const double x382 = -0.0203*x354 + 0.4331*x357 + c4*x379 + s4*x380;
     const double x383 = -0.5*x104 - 0.5*x105;
-    const double x384 = s0*x383;
-    const double x385 = -0.032*x384 + 0.016*s0*x107 - x349;
-    const double x386 = c0*x383;
-    const double x387 = -0.032*x386 + 0.016*c0*x107 - dq[5]*x347;
+    const double x384 = s6*x383;
+    const double x385 = -0.032*x384 + 0.016*s6*x107 - x349;
+    const double x386 = c6*x383;
+    const double x387 = -0.032*x386 + 0.016*c6*x107 - dq[5]*x347;
     const double x388 = x124*x385 - x129*x387;
-    const double x389 = 0.09*(0.5*s0*x84 - x336*x82 - x338*x95 - x347*x93);
-    const double x390 = -c1*x389 + s1*x388;
+    const double x389 = 0.09*(0.5*s6*x84 - x336*x82 - x338*x95 - x347*x93);
+    const double x390 = -c5*x389 + s5*x388;
     const double x391 = x124*x387 + x129*x385;
-    const double x392 = c1*x388 + s1*x389;
-    const double x393 = c2*x392 - s2*x391;
+    const double x392 = c5*x388 + s5*x389;
+    const double x393 = c4*x392 - s4*x391;
     const double x394 = c3*x393 - s3*x390;
     const double x395 = c3*x390 + s3*x393;
-    const double x396 = c2*x391 + s2*x392;
-    const double x397 = -s0*x164 + x166*x338 - x362*x82 + x363*x93;
+    const double x396 = c4*x391 + s4*x392;
+    const double x397 = -s6*x164 + x166*x338 - x362*x82 + x363*x93;
     const double x398 = 0.00022*x78 - 0.00022*x79 + x397;
-    const double x399 = 7.5e-05*s0*x107 - 0.00015*x384 + 0.0028799999999999997*x385 - x367 - x368;
+    const double x399 = 7.5e-05*s6*x107 - 0.00015*x384 + 0.0028799999999999997*x385 - x367 - x368;
     const double x400 = 0.00015*x386 - 0.0028799999999999997*x387 + x371 - x372 + x373;
-    const double x401 = -0.0002*x104 - 0.0002*x105 + c0*x400 - s0*x399;
-    const double x402 = c1*x398 + s1*x401;
+    const double x401 = -0.0002*x104 - 0.0002*x105 + c6*x400 - s6*x399;
+    const double x402 = c5*x398 + s5*x401;
     const double x403 = 0.0203*x396 + x402;
-    const double x404 = c0*x399 + s0*x400;
-    const double x405 = c1*x401 - s1*x398;
-    const double x406 = -0.4331*x396 + c2*x405 - s2*x404;
-    const double x407 = -0.0203*x390 + 0.4331*x393 + c2*x404 + s2*x405;
+    const double x404 = c6*x399 + s6*x400;
+    const double x405 = c5*x401 - s5*x398;
+    const double x406 = -0.4331*x396 + c4*x405 - s4*x404;
+    const double x407 = -0.0203*x390 + 0.4331*x393 + c4*x404 + s4*x405;
     const double x408 = 2e-05*x91 - 2e-05*x92;
     const double x409 = -2e-05*x76 - 2e-05*x81;
-    const double x410 = c0*x408 - s0*x409;
-    const double x411 = s1*x410;
-    const double x412 = c0*x409 + s0*x408;
-    const double x413 = c1*c2*x410 - s2*x412;
-    const double x414 = c2*x412 + x214*x410;
-    out[0] = -0.2435*(c4*(x144 + x5) - s4*(x145 + x146)) - c4*(-0.0934*x144 - 0.016*x5 - 0.068*x151 - 0.4318*(x153 + x186) + 0.4665*x148 + c3*x183 + s3*x194) - s4*(0.0934*x146 + 0.016*x145 + 0.006*x151 - 0.0725*x147 + c3*x194 - s3*x183);
-    out[1] = 0.068*x145 + 0.4318*x146 - 0.006*x5 + 0.394*c4*x195 + x196;
+    const double x410 = c6*x408 - s6*x409;
+    const double x411 = s5*x410;
+    const double x412 = c6*x409 + s6*x408;
+    const double x413 = c5*c4*x410 - s4*x412;
+    const double x414 = c4*x412 + x214*x410;
+    out[0] = -0.2435*(c2*(x144 + x5) - s2*(x145 + x146)) - c2*(-0.0934*x144 - 0.016*x5 - 0.068*x151
+        - 0.4318*(x153 + x186) + 0.4665*x148 + c3*x183 + s3*x194) - s2*(0.0934*x146 + 0.016*x145
+        + 0.006*x151 - 0.0725*x147 + c3*x194 - s3*x183);
+    out[1] = 0.068*x145 + 0.4318*x146 - 0.006*x5 + 0.394*c2*x195 + x196;
     out[2] = x196;
     out[3] = 0.00065*dq[2]*x19 - x14*x197 - x16*x197 - x182;
-    out[4] = -0.0002*x187 - 0.0004*x101 + 0.5*x169*x80 + c0*x176 + s0*x177 + x172*x72 - x190 - x191;
+    out[4] = -0.0002*x187 - 0.0004*x101 + 0.5*x169*x80 + c6*x176 + s6*x177 + x172*x72 - x190 - x191;
     out[5] = 4e-05*x158 + 4e-05*x159 + 2e-05*x160 + x167;
-    out[6] = -0.2435*(c4*(-1.1831999999999998*dq[1] + c3*x262 - x251) - s4*(-17.4*x149 + x263)) - c4*(-0.0934*(c3*x262 - x251) - 0.4318*(x267 + x298) + 0.4665*x195 + 0.001088*x265 - 1.1831999999999998*x266 + c3*x288 + s3*x300) - s4*(0.0934*x263 - 0.0725*x264 - 9.6e-05*x265 + 0.10439999999999999*x266 + c3*x300 - s3*x288);
+    out[6] = -0.2435*(c2*(-1.1831999999999998*dq[1] + c3*x262 - x251) - s2*(-17.4*x149 + x263))
+        - c2*(-0.0934*(c3*x262 - x251) - 0.4318*(x267 + x298) + 0.4665*x195 + 0.001088*x265
+        - 1.1831999999999998*x266 + c3*x288 + s3*x300) - s2*(0.0934*x263 - 0.0725*x264
+        - 9.6e-05*x265 + 0.10439999999999999*x266 + c3*x300 - s3*x288);
     out[7] = 0.4318*x263 + x301;
     out[8] = x301;
     out[9] = -x286 - x302;
-    out[10] = c0*x272 + s0*x275 + x303;
+    out[10] = c6*x272 + s6*x275 + x303;
     out[11] = x304;
-    out[12] = -0.2435*(c4*x323 - s4*x324) - c4*(-0.0934*x323 - 0.4318*(x325 + x333) + c3*x330 + s3*x334) - s4*(0.0934*x324 + c3*x334 - s3*x330);
+    out[12] = -0.2435*(c2*x323 - s2*x324) - c2*(-0.0934*x323 - 0.4318*(x325 + x333) + c3*x330
+        + s3*x334) - s2*(0.0934*x324 + c3*x334 - s3*x330);
     out[13] = 0.4318*x324 + x335;
     out[14] = x335;
     out[15] = -x302 - x329;
-    out[16] = c0*x326 + s0*x327 + x303;
+    out[16] = c6*x326 + s6*x327 + x303;
     out[17] = x304;
-    out[18] = -0.2435*(c4*x358 - s4*x359) - c4*(-0.0934*x358 - 0.4318*x360 + c3*x377 + s3*x381) - s4*(0.0934*x359 + c3*x381 - s3*x377);
+    out[18] = -0.2435*(c2*x358 - s2*x359) - c2*(-0.0934*x358 - 0.4318*x360 + c3*x377 + s3*x381)
+        - s2*(0.0934*x359 + c3*x381 - s3*x377);
     out[19] = 0.4318*x359 + x382;
     out[20] = x382;
     out[21] = -x376;
     out[22] = -0.0002*x32 - 0.0002*x33 + x378;
-    out[23] = 4e-05*s1*x344 - 2e-05*x233 - x364;
-    out[24] = -0.2435*(c4*x394 - s4*x395) - c4*(-0.0934*x394 - 0.4318*x396 + c3*x403 + s3*x406) - s4*(0.0934*x395 + c3*x406 - s3*x403);
+    out[23] = 4e-05*s5*x344 - 2e-05*x233 - x364;
+    out[24] = -0.2435*(c2*x394 - s2*x395) - c2*(-0.0934*x394 - 0.4318*x396 + c3*x403 + s3*x406)
+        - s2*(0.0934*x395 + c3*x406 - s3*x403);
     out[25] = 0.4318*x395 + x407;
     out[26] = x407;
     out[27] = -x402;
     out[28] = x404;
-    out[29] = 2e-05*c1*x34 - 2e-05*x78 - x397;
-    out[30] = -c4*(c3*x411 + s3*x413) - s4*(c3*x413 - s3*x411);
+    out[29] = 2e-05*c5*x34 - 2e-05*x78 - x397;
+    out[30] = -c2*(c3*x411 + s3*x413) - s2*(c3*x413 - s3*x411);
     out[31] = x414;
     out[32] = x414;
     out[33] = -x411;
@@ -1181,38 +1246,39 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
  *   out: 6x1
  *   operations: 144 (add 51, mul 83, div 0, calls 10)
  */
-void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
+void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                           double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
-    const double x1 = 170.694*s4;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x1 = 170.694*s2;
     const double x2 = 9.81*c3;
     const double x3 = 9.81*s3;
-    const double x4 = c4*x2 - s4*x3;
+    const double x4 = c2*x2 - s2*x3;
     const double x5 = -4.8*x4;
-    const double x6 = -c4*x3 - s4*x2;
-    const double x7 = c2*x6;
-    const double x8 = c1*x4 + s1*x7;
+    const double x6 = -c2*x3 - s2*x2;
+    const double x7 = c4*x6;
+    const double x8 = c5*x4 + s5*x7;
     const double x9 = -0.43000000000000005*x8;
-    const double x10 = c1*x7 - s1*x4;
-    const double x11 = s2*x6;
-    const double x12 = c0*x10 - s0*x11;
-    const double x13 = 0.09*c0;
+    const double x10 = c5*x7 - s5*x4;
+    const double x11 = s4*x6;
+    const double x12 = c6*x10 - s6*x11;
+    const double x13 = 0.09*c6;
     const double x14 = x12*x13;
-    const double x15 = -c0*x11 - s0*x10;
-    const double x16 = 0.09*s0;
+    const double x15 = -c6*x11 - s6*x10;
+    const double x16 = 0.09*s6;
     const double x17 = x15*x16;
     const double x18 = 0.34*x10 + x14 - x17;
-    const double x19 = -0.82*x4 + c1*x9 + s1*x18;
+    const double x19 = -0.82*x4 + c5*x9 + s5*x18;
     const double x20 = x19 + x5;
     const double x21 = s3*x20;
     const double x22 = 4.8*x6;
@@ -1221,21 +1287,22 @@ void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA
     const double x25 = x13*x15;
     const double x26 = -0.34*x11 - x23 + x24 + x25;
     const double x27 = 0.82*x7;
-    const double x28 = c1*x18 - s1*x9 + x27;
-    const double x29 = c2*x28 - s2*x26;
+    const double x28 = c5*x18 - s5*x9 + x27;
+    const double x29 = c4*x28 - s4*x26;
     const double x30 = x22 + x29;
-    const double x31 = 170.694*c4;
+    const double x31 = 170.694*c2;
     const double x32 = c3*x20 + s3*x30;
     const double x33 = -0.032*x24 - 0.032*x25;
-    const double x34 = s1*x33;
-    const double x35 = c2*x26 + s2*x28;
+    const double x34 = s5*x33;
+    const double x35 = c4*x26 + s4*x28;
     const double x36 = 0.014*x22 + 0.0203*x35 + x34;
     const double x37 = ((4.0/125.0))*x17;
-    const double x38 = -0.019*x27 + 0.0028799999999999997*c0*x12 - x37;
-    const double x39 = -0.019*x23 + c1*x33;
-    const double x40 = -0.4331*x35 - 0.014*x5 + c2*x39 - s2*x38;
-    const double x41 = 0.4331*x29 + 0.07*x22 - 0.0203*x19 + c2*x38 + s2*x39;
-    out[0] = -0.2435*(c4*(c3*x30 - x1 - x21) - s4*(-x31 + x32)) - c4*(0.016*x1 - 0.0934*(c3*x30 - x21) - 0.4318*x35 + c3*x36 + s3*x40) - s4*(-0.016*x31 + 0.0934*x32 + c3*x40 - s3*x36);
+    const double x38 = -0.019*x27 + 0.0028799999999999997*c6*x12 - x37;
+    const double x39 = -0.019*x23 + c5*x33;
+    const double x40 = -0.4331*x35 - 0.014*x5 + c4*x39 - s4*x38;
+    const double x41 = 0.4331*x29 + 0.07*x22 - 0.0203*x19 + c4*x38 + s4*x39;
+    out[0] = -0.2435*(c2*(c3*x30 - x1 - x21) - s2*(-x31 + x32)) - c2*(0.016*x1 - 0.0934*(c3*x30
+        - x21) - 0.4318*x35 + c3*x36 + s3*x40) - s2*(-0.016*x31 + 0.0934*x32 + c3*x40 - s3*x36);
     out[1] = 0.4318*x32 - 0.068*x31 + 0.006*x1 + x41;
     out[2] = x41;
     out[3] = -x34;
@@ -1250,7 +1317,8 @@ void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA
  *   out: 6x1
  *   operations: 42 (add 12, mul 24, div 0, calls 6)
  */
-void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
+void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                            double out[PUMA560_FIXED_NQ])
 {
     (void)p;
     const double x0 = puma560_fixed_sign(dq[0]);
@@ -1275,34 +1343,35 @@ void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PU
  *   out: 6x1
  *   operations: 467 (add 181, mul 270, div 0, calls 16)
  */
-void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
+void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
+                        const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = puma560_fixed_sign(dq[0]);
-    const double x1 = 9.81*s4;
+    const double x1 = 9.81*s2;
     const double x2 = 0.068*dq[1];
-    const double x3 = dq[0]*s4;
+    const double x3 = dq[0]*s2;
     const double x4 = -0.016*x3 + x2;
-    const double x5 = c4*dq[0];
+    const double x5 = c2*dq[0];
     const double x6 = 0.068*x5 - 0.006*x3;
-    const double x7 = 17.4*(-0.016*dq[0]*dq[1]*s4 - dq[1]*x4 - x1 - x5*x6);
+    const double x7 = 17.4*(-0.016*dq[0]*dq[1]*s2 - dq[1]*x4 - x1 - x5*x6);
     const double x8 = c3*x3;
     const double x9 = s3*x5;
     const double x10 = -x8 - x9;
     const double x11 = x10*x10;
-    const double x12 = -9.81*c4;
+    const double x12 = -9.81*c2;
     const double x13 = dq[0]*dq[0];
-    const double x14 = c4*s4*x13;
+    const double x14 = c2*s2*x13;
     const double x15 = 0.4318*x14 + x12;
     const double x16 = c3*x15;
     const double x17 = dq[1] + dq[2];
@@ -1312,19 +1381,19 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
     const double x21 = -x20;
     const double x22 = 0.014*x21 + 0.07*x17;
     const double x23 = -dq[1]*x18 + dq[1]*x19 + dq[2]*x21;
-    const double x24 = c4*c4*x13;
+    const double x24 = c2*c2*x13;
     const double x25 = 0.4318*dq[1];
     const double x26 = -0.0934*x3 + x25;
-    const double x27 = -0.4318*x24 - 0.0934*dq[0]*dq[1]*s4 - dq[1]*x26 - x1;
+    const double x27 = -0.4318*x24 - 0.0934*dq[0]*dq[1]*s2 - dq[1]*x26 - x1;
     const double x28 = s3*x27;
     const double x29 = 4.8*(-0.014*x23 + 0.07*x11 + x16 + x17*x22 - x28);
-    const double x30 = c2*x17 - s2*x10;
-    const double x31 = c2*x10 + s2*x17;
+    const double x30 = c4*x17 - s4*x10;
+    const double x31 = c4*x10 + s4*x17;
     const double x32 = x17*x17;
     const double x33 = -0.4331*x10 + 0.0203*x21;
     const double x34 = 0.4331*x32 - x10*x33 + x16 - x28;
     const double x35 = -x34;
-    const double x36 = c1*x35;
+    const double x36 = c5*x35;
     const double x37 = c3*x27 + s3*x15;
     const double x38 = 0.0203*x32 + x21*x33 + x37;
     const double x39 = dq[1]*x8 + dq[1]*x9 - dq[2]*x10;
@@ -1332,33 +1401,33 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
     const double x41 = 0.2435*x13;
     const double x42 = -0.0934*x24 + x25*x3 + x26*x3 + x41;
     const double x43 = -0.4331*x23 - 0.4331*x40 - 0.0203*x10*x17 + 0.0203*x39 - x42;
-    const double x44 = c2*x38 + s2*x43;
-    const double x45 = s1*x44;
+    const double x44 = c4*x38 + s4*x43;
+    const double x45 = s5*x44;
     const double x46 = dq[4] + x30;
     const double x47 = dq[3] + x20;
-    const double x48 = c1*x31 - s1*x47;
-    const double x49 = c0*x48 + s0*x46;
-    const double x50 = c0*x46 - s0*x48;
+    const double x48 = c5*x31 - s5*x47;
+    const double x49 = c6*x48 + s6*x46;
+    const double x50 = c6*x46 - s6*x48;
     const double x51 = 0.34*(-x36 - x45) - 0.09*(-0.032*x49*x49 - 0.032*x50*x50 + x36 + x45);
-    const double x52 = c1*x44 - s1*x35;
-    const double x53 = c1*x47 + s1*x31;
+    const double x52 = c5*x44 - s5*x35;
+    const double x53 = c5*x47 + s5*x31;
     const double x54 = dq[5] + x53;
     const double x55 = x49*x54;
-    const double x56 = c2*x43 - s2*x38;
-    const double x57 = -dq[3]*x31 - s2*x23;
+    const double x56 = c4*x43 - s4*x38;
+    const double x57 = -dq[3]*x31 - s4*x23;
     const double x58 = -x39;
     const double x59 = -x53;
-    const double x60 = c2*x23 + dq[3]*x30;
-    const double x61 = c1*x60 + dq[4]*x59 - s1*x58;
-    const double x62 = c0*x57 - dq[5]*x49 - s0*x61;
-    const double x63 = 0.032*x55 + 0.032*x62 + c0*x52 + s0*x56;
-    const double x64 = 0.09*c0;
+    const double x60 = c4*x23 + dq[3]*x30;
+    const double x61 = c5*x60 + dq[4]*x59 - s5*x58;
+    const double x62 = c6*x57 - dq[5]*x49 - s6*x61;
+    const double x63 = 0.032*x55 + 0.032*x62 + c6*x52 + s6*x56;
+    const double x64 = 0.09*c6;
     const double x65 = x50*x54;
-    const double x66 = c0*x61 + dq[5]*x50 + s0*x57;
-    const double x67 = 0.032*x65 - 0.032*x66 + c0*x56 - s0*x52;
-    const double x68 = 0.09*s0;
+    const double x66 = c6*x61 + dq[5]*x50 + s6*x57;
+    const double x67 = 0.032*x65 - 0.032*x66 + c6*x56 - s6*x52;
+    const double x68 = 0.09*s6;
     const double x69 = 0.34*x52 + x63*x64 - x67*x68;
-    const double x70 = -0.82*(0.019*x30*x30 + 0.019*x31*x31 - x34) + c1*x51 + s1*x69;
+    const double x70 = -0.82*(0.019*x30*x30 + 0.019*x31*x31 - x34) + c5*x51 + s5*x69;
     const double x71 = x29 + x70;
     const double x72 = x10*x21;
     const double x73 = 4.8*(0.014*x10*x17 + 0.014*x39 - 0.07*x72 + x37);
@@ -1366,8 +1435,8 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
     const double x75 = 0.82*(0.019*x60 + x30*x74 + x56);
     const double x76 = 0.34*x56 + x63*x68 + x64*x67 + x75;
     const double x77 = 0.82*(-0.019*x57 + x31*x74 + x44);
-    const double x78 = c1*x69 - s1*x51 + x77;
-    const double x79 = c2*x78 - s2*x76;
+    const double x78 = c5*x69 - s5*x51 + x77;
+    const double x79 = c4*x78 - s4*x76;
     const double x80 = x73 + x79;
     const double x81 = c3*x80 - s3*x71;
     const double x82 = -0.016*x5;
@@ -1376,35 +1445,41 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
     const double x85 = 17.4*(dq[1]*x82 + dq[1]*x84 + x12 + x3*x6);
     const double x86 = c3*x71 + s3*x80;
     const double x87 = dq[1]*x5;
-    const double x88 = c4*dq[0]*x84 - x2*x3 - x3*x4 - x41 - x5*x83;
+    const double x88 = c2*dq[0]*x84 - x2*x3 - x3*x4 - x41 - x5*x83;
     const double x89 = 0.0013*x58;
     const double x90 = x46*x48;
-    const double x91 = c1*x58 + dq[4]*x48 + s1*x60;
+    const double x91 = c5*x58 + dq[4]*x48 + s5*x60;
     const double x92 = 4e-05*x91;
     const double x93 = -0.00010000000000000005*x90 - 0.0003*x91 - x92;
-    const double x94 = c1*x93;
+    const double x94 = c5*x93;
     const double x95 = x46*x59;
     const double x97 = 0.00010999999999999999*x55 + 0.00015*x62 + 0.0028799999999999997*x63;
     const double x98 = 4e-05*x50*x54 - 0.00015*x65 + 0.00015*x66 - 0.0028799999999999997*x67;
-    const double x99 = 0.00010000000000000005*x95 + 0.0003*x61 + c0*x98 - s0*x97;
-    const double x100 = s1*x99;
-    const double x101 = c2*x76 + s2*x78;
+    const double x99 = 0.00010000000000000005*x95 + 0.0003*x61 + c6*x98 - s6*x97;
+    const double x100 = s5*x99;
+    const double x101 = c4*x76 + s4*x78;
     const double x102 = 0.0203*x101 + 0.0125*x39 + 0.014*x73 + x100 - x89 + x94;
     const double x103 = 4.8*(-0.014*x11 - 0.07*x23 - x21*x22 - x42);
     const double x104 = x31*x47;
-    const double x105 = 0.0004*x57 + c0*x97 + s0*x98;
+    const double x105 = 0.0004*x57 + c6*x97 + s6*x98;
     const double x106 = -0.019*x77 + 0.0005*x104 + 0.0018*x57 + x105;
-    const double x107 = 0.019*x75 - 0.0005*x30*x47 + 0.0018*x60 + c1*x99 - s1*x93;
-    const double x108 = -0.4331*x101 + 0.066*x23 + 0.053500000000000006*x40 - 0.014*x29 - 0.07*x103 + c2*x107 - s2*x106;
+    const double x107 = 0.019*x75 - 0.0005*x30*x47 + 0.0018*x60 + c5*x99 - s5*x93;
+    const double x108 = -0.4331*x101 + 0.066*x23 + 0.053500000000000006*x40 - 0.014*x29 - 0.07*x103
+        + c4*x107 - s4*x106;
     const double x109 = dq[1]*x3;
     const double x110 = puma560_fixed_sign(dq[1]);
-    const double x111 = 0.4331*x79 - 0.0203*x70 - 0.053500000000000006*x72 + 0.07*x73 + c2*x106 + s2*x107;
+    const double x111 = 0.4331*x79 - 0.0203*x70 - 0.053500000000000006*x72 + 0.07*x73 + c4*x106
+        + s4*x107;
     const double x112 = puma560_fixed_sign(dq[2]);
     const double x113 = puma560_fixed_sign(dq[3]);
     const double x114 = puma560_fixed_sign(dq[4]);
     const double x115 = puma560_fixed_sign(dq[5]);
-    out[0] = -0.2435*(c4*(x7 + x81) - s4*(x85 + x86)) - 1.252222*x0*x0 + 25.9836065*x0 + 5.8018217679508*dq[0] - c4*(-0.016*x7 + 0.933*x109 - 1.1832*x88 - 0.4318*(x101 + x103) - 0.0934*x81 + c3*x102 + s3*x108) - s4*(0.016*x85 - 0.669*x87 + 0.10439999999999999*x88 + 0.524*c4*dq[0]*dq[1] + 0.0934*x86 + c3*x108 - s3*x102);
-    out[1] = 0.068*x85 - 0.006*x7 + 2.9649125*x110*x110 + 10.6197775*x110 + 9.496868641825*dq[1] + 0.394*x14 + 0.4318*x86 + x111;
+    out[0] = -0.2435*(c2*(x7 + x81) - s2*(x85 + x86)) - 1.252222*x0*x0 + 25.9836065*x0
+        + 5.8018217679508*dq[0] - c2*(-0.016*x7 + 0.933*x109 - 1.1832*x88 - 0.4318*(x101 + x103)
+        - 0.0934*x81 + c3*x102 + s3*x108) - s2*(0.016*x85 - 0.669*x87 + 0.10439999999999999*x88
+        + 0.524*c2*dq[0]*dq[1] + 0.0934*x86 + c3*x108 - s3*x102);
+    out[1] = 0.068*x85 - 0.006*x7 + 2.9649125*x110*x110 + 10.6197775*x110 + 9.496868641825*dq[1]
+        + 0.394*x14 + 0.4318*x86 + x111;
     out[2] = 0.72503505*x112*x112 + 6.36419655*x112 + 3.9804259903722*dq[2] + x111;
     out[3] = -0.21670374*x113*x113 + 1.06831142*x113 + 0.411645229697152*dq[3] - x100 + x89 - x94;
     out[4] = -0.18843826*x114*x114 + 0.85444524*x114 + 0.4272830209354*dq[4] + x105;
@@ -1419,46 +1494,49 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
  *   operations: 718 (add 287, mul 415, div 0, calls 16)
  */
-void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)])
+void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
+                                    const double dq[PUMA560_FIXED_NQ],
+                                    const double p[PUMA560_FIXED_NP],
+                                    double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
-    const double x6 = s1*s2;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x6 = s5*s4;
     const double x7 = 0.0028799999999999997*x6;
     const double x8 = 0.0672 + x7;
     const double x10 = -0.1868*x8;
-    const double x15 = 0.0028799999999999997*s1;
-    const double x16 = c2*x15;
+    const double x15 = 0.0028799999999999997*s5;
+    const double x16 = c4*x15;
     const double x17 = -0.0203*x16;
     const double x18 = 2.0*x17;
-    const double x19 = c1*c1;
-    const double x21 = s1*s1;
-    const double x23 = 0.00024216*c0*c0 + 0.00024216*s0*s0;
+    const double x19 = c5*c5;
+    const double x21 = s5*s5;
+    const double x23 = 0.00024216*c6*c6 + 0.00024216*s6*s6;
     const double x24 = 0.0003 + x23;
     const double x25 = 0.0013 + 0.00033999999999999997*x19 + x21*x24;
     const double x26 = 0.0139559125 + x18 + x25;
-    const double x28 = 0.0028799999999999997*c1;
+    const double x28 = 0.0028799999999999997*c5;
     const double x29 = -0.015579999999999998 + x28;
     const double x30 = -x29;
-    const double x32 = c1*s1;
+    const double x32 = c5*s5;
     const double x33 = 0.00033999999999999997*x32 - x24*x32;
-    const double x34 = 0.4331*x16 - c2*x33;
+    const double x34 = 0.4331*x16 - c4*x33;
     const double x35 = -0.010989912499999999 + 0.0203*x30 + x34;
     const double x36 = c3*x35;
     const double x37 = -s3*x26 + x36;
     const double x38 = s3*x35;
-    const double x39 = c2*c2;
+    const double x39 = c4*c4;
     const double x41 = 0.00209602 + 0.00033999999999999997*x21 + x19*x24;
-    const double x42 = s2*s2;
+    const double x42 = s4*s4;
     const double x43 = 0.0004 + x23;
     const double x44 = 0.00209602 + x43;
     const double x47 = 0.066 - 0.8662*x30;
@@ -1474,49 +1552,54 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
     const double x60 = -s3*x54 + x59;
     const double x61 = 0.8636*x60;
     const double x64 = 0.4331*x7;
-    const double x65 = 0.004704000000000001 - s2*x33 + x64;
-    const double x66 = 0.0203*x7 + c2*s2*x41 - c2*s2*x44;
+    const double x65 = 0.004704000000000001 - s4*x33 + x64;
+    const double x66 = 0.0203*x7 + c4*s4*x41 - c4*s4*x44;
     const double x67 = -c3*x66 + s3*x65;
-    const double x68 = -0.2435*(c4*(-0.10439999999999999 - x55) - s4*(3.79559 + x60)) - c4*(0.0934*x55 + 0.0016703999999999998 + c3*x65 + s3*x66) - s4*(0.0934*x60 - 0.4318*x8 + 0.262928426 - x67);
+    const double x68 = -0.2435*(c2*(-0.10439999999999999 - x55) - s2*(3.79559 + x60))
+        - c2*(0.0934*x55 + 0.0016703999999999998 + c3*x65 + s3*x66) - s2*(0.0934*x60 - 0.4318*x8
+        + 0.262928426 - x67);
     const double x69 = c3*x53 - x52;
     const double x70 = s3*x53 + x59;
-    const double x71 = -0.2435*(c4*x69 - s4*x70) - c4*(-0.0934*x69 + c3*x65 + s3*x66) - s4*(0.0934*x70 - x67);
+    const double x71 = -0.2435*(c2*x69 - s2*x70) - c2*(-0.0934*x69 + c3*x65 + s3*x66)
+        - s2*(0.0934*x70 - x67);
     const double x72 = -0.0934*x7;
     const double x73 = -x34;
     const double x74 = -x17 - x25;
-    const double x75 = -0.2435*(0.0028799999999999997*s1*s2*s3*s4 - c3*c4*x7) - c4*(-0.4318*x16 - c3*x72 + c3*x74 + s3*x73) - s4*(c3*x73 + s3*x72 - s3*x74);
-    const double x76 = c2*c3;
+    const double x75 = -0.2435*(0.0028799999999999997*s5*s4*s3*s2 - c3*c2*x7) - c2*(-0.4318*x16
+        - c3*x72 + c3*x74 + s3*x73) - s2*(c3*x73 + s3*x72 - s3*x74);
+    const double x76 = c4*c3;
     const double x77 = -s3*x15 + x28*x76;
-    const double x78 = c2*s3*x28 + c3*x15;
-    const double x79 = s2*x28;
+    const double x78 = c4*s3*x28 + c3*x15;
+    const double x79 = s4*x28;
     const double x80 = -0.0203*x79;
-    const double x81 = -0.4331*x79 - s2*x43;
-    const double x82 = -0.2435*(c4*x77 - s4*x78) - c4*(-0.0934*x77 - 0.4318*x79 - c3*x80 + s3*x81) - s4*(0.0934*x78 + c3*x81 + s3*x80);
-    const double x83 = 4e-05*c1;
-    const double x84 = -c4*(4e-05*c2*s1*s3 - c3*x83) - s4*(4e-05*s1*x76 + s3*x83);
+    const double x81 = -0.4331*x79 - s4*x43;
+    const double x82 = -0.2435*(c2*x77 - s2*x78) - c2*(-0.0934*x77 - 0.4318*x79 - c3*x80 + s3*x81)
+        - s2*(0.0934*x78 + c3*x81 + s3*x80);
+    const double x83 = 4e-05*c5;
+    const double x84 = -c2*(4e-05*c4*s5*s3 - c3*x83) - s2*(4e-05*s5*x76 + s3*x83);
     const double x85 = 0.258504625 + x18 + x39*x44 + x41*x42 + x47;
     const double x86 = 0.4318*x70 + x85;
-    const double x87 = -s2*x33 + x64;
+    const double x87 = -s4*x33 + x64;
     const double x88 = -0.4318*s3*x7 - x87;
-    const double x89 = 0.4331*c2*x28 - 0.0203*x15 + c2*x43;
+    const double x89 = 0.4331*c4*x28 - 0.0203*x15 + c4*x43;
     const double x90 = 0.4318*x78 + x89;
     const double x91 = 4e-05*x6;
     const double x92 = -x87;
     const double x93 = puma560_fixed_sign(dq[0]);
-    const double x94 = 9.81*s4;
+    const double x94 = 9.81*s2;
     const double x95 = 0.068*dq[1];
-    const double x96 = dq[0]*s4;
+    const double x96 = dq[0]*s2;
     const double x97 = -0.016*x96 + x95;
-    const double x98 = c4*dq[0];
+    const double x98 = c2*dq[0];
     const double x99 = 0.068*x98 - 0.006*x96;
-    const double x100 = -0.016*dq[0]*dq[1]*s4 - dq[1]*x97 - x94 - x98*x99;
+    const double x100 = -0.016*dq[0]*dq[1]*s2 - dq[1]*x97 - x94 - x98*x99;
     const double x101 = c3*x96;
     const double x102 = s3*x98;
     const double x103 = -x101 - x102;
     const double x104 = x103*x103;
-    const double x105 = -9.81*c4;
+    const double x105 = -9.81*c2;
     const double x106 = dq[0]*dq[0];
-    const double x107 = c4*s4*x106;
+    const double x107 = c2*s2*x106;
     const double x108 = 0.4318*x107 + x105;
     const double x109 = c3*x108;
     const double x110 = dq[1] + dq[2];
@@ -1526,19 +1609,19 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
     const double x114 = -x113;
     const double x115 = 0.014*x114 + 0.07*x110;
     const double x116 = -dq[1]*x111 + dq[1]*x112 + dq[2]*x114;
-    const double x117 = c4*c4*x106;
+    const double x117 = c2*c2*x106;
     const double x118 = 0.4318*dq[1];
     const double x119 = -0.0934*x96 + x118;
-    const double x120 = -0.0934*dq[0]*dq[1]*s4 - 0.4318*x117 - dq[1]*x119 - x94;
+    const double x120 = -0.0934*dq[0]*dq[1]*s2 - 0.4318*x117 - dq[1]*x119 - x94;
     const double x121 = s3*x120;
     const double x122 = -0.014*x116 + 0.07*x104 + x109 + x110*x115 - x121;
-    const double x123 = c2*x110 - s2*x103;
-    const double x124 = c2*x103 + s2*x110;
+    const double x123 = c4*x110 - s4*x103;
+    const double x124 = c4*x103 + s4*x110;
     const double x125 = x110*x110;
     const double x126 = -0.4331*x103 + 0.0203*x114;
     const double x127 = 0.4331*x125 - x103*x126 + x109 - x121;
     const double x128 = -x127;
-    const double x129 = c1*x128;
+    const double x129 = c5*x128;
     const double x130 = c3*x120 + s3*x108;
     const double x131 = 0.0203*x125 + x114*x126 + x130;
     const double x132 = dq[1]*x101 + dq[1]*x102 - dq[2]*x103;
@@ -1546,33 +1629,34 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
     const double x134 = 0.2435*x106;
     const double x135 = -0.0934*x117 + x118*x96 + x119*x96 + x134;
     const double x136 = -0.4331*x116 - 0.4331*x133 - 0.0203*x103*x110 + 0.0203*x132 - x135;
-    const double x137 = c2*x131 + s2*x136;
-    const double x138 = s1*x137;
+    const double x137 = c4*x131 + s4*x136;
+    const double x138 = s5*x137;
     const double x139 = dq[4] + x123;
     const double x140 = dq[3] + x113;
-    const double x141 = c1*x124 - s1*x140;
-    const double x142 = c0*x141 + s0*x139;
-    const double x143 = c0*x139 - s0*x141;
-    const double x144 = 0.34*(-x129 - x138) - 0.09*(-0.032*x142*x142 - 0.032*x143*x143 + x129 + x138);
-    const double x145 = c1*x137 - s1*x128;
-    const double x146 = c1*x140 + s1*x124;
+    const double x141 = c5*x124 - s5*x140;
+    const double x142 = c6*x141 + s6*x139;
+    const double x143 = c6*x139 - s6*x141;
+    const double x144 = 0.34*(-x129 - x138) - 0.09*(-0.032*x142*x142 - 0.032*x143*x143 + x129
+        + x138);
+    const double x145 = c5*x137 - s5*x128;
+    const double x146 = c5*x140 + s5*x124;
     const double x147 = dq[5] + x146;
     const double x148 = x142*x147;
-    const double x149 = c2*x136 - s2*x131;
-    const double x150 = -dq[3]*x124 - s2*x116;
+    const double x149 = c4*x136 - s4*x131;
+    const double x150 = -dq[3]*x124 - s4*x116;
     const double x151 = -x132;
     const double x152 = -x146;
-    const double x153 = c2*x116 + dq[3]*x123;
-    const double x154 = c1*x153 + dq[4]*x152 - s1*x151;
-    const double x155 = c0*x150 - dq[5]*x142 - s0*x154;
-    const double x156 = 0.032*x148 + 0.032*x155 + c0*x145 + s0*x149;
-    const double x157 = 0.09*c0;
+    const double x153 = c4*x116 + dq[3]*x123;
+    const double x154 = c5*x153 + dq[4]*x152 - s5*x151;
+    const double x155 = c6*x150 - dq[5]*x142 - s6*x154;
+    const double x156 = 0.032*x148 + 0.032*x155 + c6*x145 + s6*x149;
+    const double x157 = 0.09*c6;
     const double x158 = x143*x147;
-    const double x159 = c0*x154 + dq[5]*x143 + s0*x150;
-    const double x160 = 0.032*x158 - 0.032*x159 + c0*x149 - s0*x145;
-    const double x161 = 0.09*s0;
+    const double x159 = c6*x154 + dq[5]*x143 + s6*x150;
+    const double x160 = 0.032*x158 - 0.032*x159 + c6*x149 - s6*x145;
+    const double x161 = 0.09*s6;
     const double x162 = 0.34*x145 + x156*x157 - x160*x161;
-    const double x163 = -0.82*(0.019*x123*x123 + 0.019*x124*x124 - x127) + c1*x144 + s1*x162;
+    const double x163 = -0.82*(0.019*x123*x123 + 0.019*x124*x124 - x127) + c5*x144 + s5*x162;
     const double x164 = 4.8*x122 + x163;
     const double x165 = x103*x114;
     const double x166 = 0.014*x103*x110 + 0.014*x132 - 0.07*x165 + x130;
@@ -1580,8 +1664,8 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
     const double x168 = 0.019*x153 + x123*x167 + x149;
     const double x169 = 0.34*x149 + 0.82*x168 + x156*x161 + x157*x160;
     const double x170 = -0.019*x150 + x124*x167 + x137;
-    const double x171 = 0.82*x170 + c1*x162 - s1*x144;
-    const double x172 = c2*x171 - s2*x169;
+    const double x171 = 0.82*x170 + c5*x162 - s5*x144;
+    const double x172 = c4*x171 - s4*x169;
     const double x173 = 4.8*x166 + x172;
     const double x174 = c3*x173 - s3*x164;
     const double x175 = -0.016*x98;
@@ -1590,34 +1674,39 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
     const double x178 = dq[1]*x175 + dq[1]*x177 + x105 + x96*x99;
     const double x179 = c3*x164 + s3*x173;
     const double x180 = dq[1]*x98;
-    const double x181 = c4*dq[0]*x177 - x134 - x176*x98 - x95*x96 - x96*x97;
+    const double x181 = c2*dq[0]*x177 - x134 - x176*x98 - x95*x96 - x96*x97;
     const double x182 = 0.0013*x151;
     const double x183 = x139*x141;
-    const double x184 = c1*x151 + dq[4]*x141 + s1*x153;
+    const double x184 = c5*x151 + dq[4]*x141 + s5*x153;
     const double x185 = 4e-05*x184;
     const double x186 = -0.00010000000000000005*x183 - 0.0003*x184 - x185;
-    const double x187 = c1*x186;
+    const double x187 = c5*x186;
     const double x188 = x139*x152;
     const double x189 = 0.0028799999999999997*x156 + 0.00010999999999999999*x148 + 0.00015*x155;
     const double x190 = -0.0028799999999999997*x160 + 4e-05*x143*x147 - 0.00015*x158 + 0.00015*x159;
-    const double x191 = 0.00010000000000000005*x188 + 0.0003*x154 + c0*x190 - s0*x189;
-    const double x192 = s1*x191;
-    const double x193 = c2*x169 + s2*x171;
+    const double x191 = 0.00010000000000000005*x188 + 0.0003*x154 + c6*x190 - s6*x189;
+    const double x192 = s5*x191;
+    const double x193 = c4*x169 + s4*x171;
     const double x194 = 0.0672*x166 + 0.0203*x193 + 0.0125*x132 - x182 + x187 + x192;
     const double x195 = -0.014*x104 - 0.07*x116 - x114*x115 - x135;
     const double x196 = x124*x140;
-    const double x197 = 0.0004*x150 + c0*x189 + s0*x190;
+    const double x197 = 0.0004*x150 + c6*x189 + s6*x190;
     const double x198 = -0.015579999999999998*x170 + 0.0018*x150 + 0.0005*x196 + x197;
-    const double x199 = 0.015579999999999998*x168 + 0.0018*x153 - 0.0005*x123*x140 + c1*x191 - s1*x186;
-    const double x200 = -0.0672*x122 - 0.4331*x193 + 0.066*x116 + 0.053500000000000006*x133 - 0.336*x195 + c2*x199 - s2*x198;
+    const double x199 = 0.015579999999999998*x168 + 0.0018*x153 - 0.0005*x123*x140 + c5*x191
+        - s5*x186;
+    const double x200 = -0.0672*x122 - 0.4331*x193 + 0.066*x116 + 0.053500000000000006*x133
+        - 0.336*x195 + c4*x199 - s4*x198;
     const double x201 = dq[1]*x96;
     const double x202 = puma560_fixed_sign(dq[1]);
-    const double x203 = 0.4331*x172 - 0.0203*x163 - 0.053500000000000006*x165 + 0.336*x166 + c2*x198 + s2*x199;
+    const double x203 = 0.4331*x172 - 0.0203*x163 - 0.053500000000000006*x165 + 0.336*x166 + c4*x198
+        + s4*x199;
     const double x204 = puma560_fixed_sign(dq[2]);
     const double x205 = puma560_fixed_sign(dq[3]);
     const double x206 = puma560_fixed_sign(dq[4]);
     const double x207 = puma560_fixed_sign(dq[5]);
-    out[0] = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x8) - c4*(-c4*(1.78971954 + c3*(c3*x26 + x38) + s3*(s3*x48 + x36) + x10 + x61) - s4*x56) - s4*(-c4*x56 - s4*(0.18785833799999999 + c3*x49 - s3*x37 + x10));
+    out[0] = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x8) - c2*(-c2*(1.78971954
+        + c3*(c3*x26 + x38) + s3*(s3*x48 + x36) + x10 + x61) - s2*x56) - s2*(-c2*x56
+        - s2*(0.18785833799999999 + c3*x49 - s3*x37 + x10));
     out[1] = x68;
     out[2] = x71;
     out[3] = x75;
@@ -1653,10 +1742,16 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
     out[33] = x83;
     out[34] = 0.0;
     out[35] = 0.20586599086;
-    out[36] = -0.2435*(c4*(17.4*x100 + x174) - s4*(17.4*x178 + x179)) - 1.252222*x93*x93 + 25.9836065*x93 + 5.8018217679508*dq[0] - c4*(-0.0934*x174 - 0.4318*(4.8*x195 + x193) + 0.933*x201 - 0.2784*x100 - 1.1832*x181 + c3*x194 + s3*x200) - s4*(0.0934*x179 + 0.10439999999999999*x181 + 0.2784*x178 - 0.669*x180 + 0.524*c4*dq[0]*dq[1] + c3*x200 - s3*x194);
-    out[37] = 0.4318*x179 - 0.10439999999999999*x100 + 1.1832*x178 + 2.9649125*x202*x202 + 10.6197775*x202 + 9.496868641825*dq[1] + 0.394*x107 + x203;
+    out[36] = -0.2435*(c2*(17.4*x100 + x174) - s2*(17.4*x178 + x179)) - 1.252222*x93*x93
+        + 25.9836065*x93 + 5.8018217679508*dq[0] - c2*(-0.0934*x174 - 0.4318*(4.8*x195 + x193)
+        + 0.933*x201 - 0.2784*x100 - 1.1832*x181 + c3*x194 + s3*x200) - s2*(0.0934*x179
+        + 0.10439999999999999*x181 + 0.2784*x178 - 0.669*x180 + 0.524*c2*dq[0]*dq[1] + c3*x200
+        - s3*x194);
+    out[37] = 0.4318*x179 - 0.10439999999999999*x100 + 1.1832*x178 + 2.9649125*x202*x202
+        + 10.6197775*x202 + 9.496868641825*dq[1] + 0.394*x107 + x203;
     out[38] = 0.72503505*x204*x204 + 6.36419655*x204 + 3.9804259903722*dq[2] + x203;
-    out[39] = -0.21670374*x205*x205 + 1.06831142*x205 + 0.411645229697152*dq[3] + x182 - x187 - x192;
+    out[39] = -0.21670374*x205*x205 + 1.06831142*x205 + 0.411645229697152*dq[3] + x182 - x187
+        - x192;
     out[40] = -0.18843826*x206*x206 + 0.85444524*x206 + 0.4272830209354*dq[4] + x197;
     out[41] = -0.25076322*x207*x207 + 0.55443978*x207 + 0.2158232532732*dq[5] + x185;
 }
@@ -1670,27 +1765,30 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
  *   out: 6x1
  *   operations: 516 (add 209, mul 291, div 0, calls 16)
  */
-void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double ddq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
+void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
+                                    const double dq[PUMA560_FIXED_NQ],
+                                    const double ddq[PUMA560_FIXED_NQ],
+                                    const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = puma560_fixed_sign(dq[0]);
-    const double x1 = dq[0]*s4;
+    const double x1 = dq[0]*s2;
     const double x2 = 0.068*dq[1] - 0.016*x1;
-    const double x3 = c4*ddq[0];
-    const double x4 = dq[0]*dq[1]*s4 - x3;
-    const double x5 = c4*dq[0];
+    const double x3 = c2*ddq[0];
+    const double x4 = dq[0]*dq[1]*s2 - x3;
+    const double x5 = c2*dq[0];
     const double x6 = 0.068*x5 - 0.006*x1;
-    const double x7 = 9.81*s4 + 0.2435*x3;
+    const double x7 = 9.81*s2 + 0.2435*x3;
     const double x8 = 17.4*(-0.016*x4 - 0.006*ddq[1] - dq[1]*x2 - x5*x6 - x7);
     const double x9 = -c3*x1 - s3*x5;
     const double x10 = x9*x9;
@@ -1698,29 +1796,29 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const doub
     const double x12 = c3*x5 - s3*x1;
     const double x13 = -x12;
     const double x14 = 0.014*x13 + 0.07*x11;
-    const double x15 = ddq[0]*s4;
+    const double x15 = ddq[0]*s2;
     const double x16 = dq[0]*dq[1];
-    const double x17 = c4*x16;
+    const double x17 = c2*x16;
     const double x18 = -x15 - x17;
     const double x19 = c3*x18 + dq[2]*x13 + s3*x4;
     const double x20 = dq[0]*dq[0];
-    const double x21 = c4*s4*x20;
-    const double x22 = -9.81*c4 + 0.2435*x15;
+    const double x21 = c2*s2*x20;
+    const double x22 = -9.81*c2 + 0.2435*x15;
     const double x23 = 0.4318*ddq[1] + 0.4318*x21 + 0.0934*x17 + 0.0934*x18 + x22;
     const double x24 = c3*x23;
     const double x25 = 0.4318*dq[1] - 0.0934*x1;
-    const double x26 = c4*c4*x20;
+    const double x26 = c2*c2*x20;
     const double x27 = -0.4318*x26 - 0.0934*x4 - dq[1]*x25 - x7;
     const double x28 = s3*x27;
     const double x29 = 4.8*(-0.014*x19 + 0.07*x10 + x11*x14 + x24 - x28);
-    const double x30 = c2*x11 - s2*x9;
-    const double x31 = c2*x9 + s2*x11;
+    const double x30 = c4*x11 - s4*x9;
+    const double x31 = c4*x9 + s4*x11;
     const double x32 = ddq[1] + ddq[2];
     const double x33 = x11*x11;
     const double x34 = 0.0203*x13 - 0.4331*x9;
     const double x35 = -0.0203*x32 + 0.4331*x33 + x24 - x28 - x34*x9;
     const double x36 = -x35;
-    const double x37 = c1*x36;
+    const double x37 = c5*x36;
     const double x38 = c3*x27 + s3*x23;
     const double x39 = 0.0203*x33 + 0.4331*x32 + x13*x34 + x38;
     const double x40 = -c3*x4 + dq[2]*x9 + s3*x18;
@@ -1729,83 +1827,94 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const doub
     const double x43 = 0.2435*x20;
     const double x44 = 0.4318*x4 - 0.0934*x26 + x1*x25 + x43;
     const double x45 = -0.0203*x11*x9 + 0.0203*x41 - 0.4331*x19 - 0.4331*x42 - x44;
-    const double x46 = c2*x39 + s2*x45;
-    const double x47 = s1*x46;
+    const double x46 = c4*x39 + s4*x45;
+    const double x47 = s5*x46;
     const double x48 = dq[4] + x30;
     const double x49 = dq[3] + x12;
-    const double x50 = c1*x31 - s1*x49;
-    const double x51 = c0*x50 + s0*x48;
-    const double x52 = c0*x48 - s0*x50;
+    const double x50 = c5*x31 - s5*x49;
+    const double x51 = c6*x50 + s6*x48;
+    const double x52 = c6*x48 - s6*x50;
     const double x53 = 0.34*(-x37 - x47) - 0.09*(-0.032*x51*x51 - 0.032*x52*x52 + x37 + x47);
-    const double x54 = c1*x46 - s1*x36;
-    const double x55 = c1*x49 + s1*x31;
+    const double x54 = c5*x46 - s5*x36;
+    const double x55 = c5*x49 + s5*x31;
     const double x56 = dq[5] + x55;
     const double x57 = x51*x56;
     const double x58 = dq[3]*x31;
-    const double x59 = s2*x19;
-    const double x60 = c2*x32 + ddq[4] - x58 - x59;
+    const double x59 = s4*x19;
+    const double x60 = c4*x32 + ddq[4] - x58 - x59;
     const double x61 = -x55;
     const double x62 = ddq[3] + x40;
-    const double x63 = c2*x19 + dq[3]*x30 + s2*x32;
-    const double x64 = c1*x63 + dq[4]*x61 - s1*x62;
-    const double x65 = c0*x60 - dq[5]*x51 - s0*x64;
-    const double x66 = c2*x45 - s2*x39;
-    const double x67 = 0.032*x57 + 0.032*x65 + c0*x54 + s0*x66;
-    const double x68 = 0.09*c0;
+    const double x63 = c4*x19 + dq[3]*x30 + s4*x32;
+    const double x64 = c5*x63 + dq[4]*x61 - s5*x62;
+    const double x65 = c6*x60 - dq[5]*x51 - s6*x64;
+    const double x66 = c4*x45 - s4*x39;
+    const double x67 = 0.032*x57 + 0.032*x65 + c6*x54 + s6*x66;
+    const double x68 = 0.09*c6;
     const double x69 = x52*x56;
-    const double x70 = c0*x64 + dq[5]*x52 + s0*x60;
-    const double x71 = 0.032*x69 - 0.032*x70 + c0*x66 - s0*x54;
-    const double x72 = 0.09*s0;
+    const double x70 = c6*x64 + dq[5]*x52 + s6*x60;
+    const double x71 = 0.032*x69 - 0.032*x70 + c6*x66 - s6*x54;
+    const double x72 = 0.09*s6;
     const double x73 = 0.34*x54 + x67*x68 - x71*x72;
-    const double x74 = -0.82*(0.019*x30*x30 + 0.019*x31*x31 - x35) + c1*x53 + s1*x73;
+    const double x74 = -0.82*(0.019*x30*x30 + 0.019*x31*x31 - x35) + c5*x53 + s5*x73;
     const double x75 = x29 + x74;
     const double x76 = x13*x9;
     const double x77 = 4.8*(0.014*x11*x9 + 0.014*x41 + 0.07*x32 - 0.07*x76 + x38);
     const double x78 = -0.019*x49;
     const double x79 = 0.82*(0.019*x63 + x30*x78 + x66);
     const double x80 = 0.34*x66 + x67*x72 + x68*x71 + x79;
-    const double x81 = c2*x32 - x58 - x59;
+    const double x81 = c4*x32 - x58 - x59;
     const double x82 = 0.82*(-0.019*x81 + x31*x78 + x46);
-    const double x83 = c1*x73 - s1*x53 + x82;
-    const double x84 = c2*x83 - s2*x80;
+    const double x83 = c5*x73 - s5*x53 + x82;
+    const double x84 = c4*x83 - s4*x80;
     const double x85 = x77 + x84;
     const double x86 = c3*x85 - s3*x75;
     const double x87 = 0.016*x5 - 0.006*dq[1];
     const double x88 = 17.4*(0.068*ddq[1] + 0.016*x18 + dq[1]*x87 + x1*x6 + x22);
     const double x89 = c3*x75 + s3*x85;
-    const double x90 = 17.4*(-0.068*x4 + 0.006*x18 + c4*dq[0]*x87 - x1*x2 - x43);
+    const double x90 = 17.4*(-0.068*x4 + 0.006*x18 + c2*dq[0]*x87 - x1*x2 - x43);
     const double x91 = 0.0013*x62;
     const double x92 = x48*x50;
-    const double x93 = c1*x62 + dq[4]*x50 + s1*x63;
+    const double x93 = c5*x62 + dq[4]*x50 + s5*x63;
     const double x94 = 4e-05*(ddq[5] + x93);
     const double x95 = -0.00010000000000000005*x92 - 0.0003*x93 - x94;
-    const double x96 = c1*x95;
+    const double x96 = c5*x95;
     const double x97 = x48*x61;
     const double x99 = 0.00010999999999999999*x57 + 0.00015*x65 + 0.0028799999999999997*x67;
     const double x100 = 4e-05*x52*x56 - 0.00015*x69 + 0.00015*x70 - 0.0028799999999999997*x71;
-    const double x101 = 0.00010000000000000005*x97 + 0.0003*x64 + c0*x100 - s0*x99;
-    const double x102 = s1*x101;
-    const double x103 = c2*x80 + s2*x83;
+    const double x101 = 0.00010000000000000005*x97 + 0.0003*x64 + c6*x100 - s6*x99;
+    const double x102 = s5*x101;
+    const double x103 = c4*x80 + s4*x83;
     const double x104 = 0.0203*x103 + 0.0125*x41 + 0.014*x77 + x102 - x91 + x96;
     const double x105 = 4.8*(-0.014*x10 - 0.07*x19 - x13*x14 - x44);
     const double x106 = x31*x49;
-    const double x107 = 0.0004*x60 + c0*x99 + s0*x100;
+    const double x107 = 0.0004*x60 + c6*x99 + s6*x100;
     const double x108 = -0.019*x82 + 0.0005*x106 + 0.0018*x81 + x107;
-    const double x109 = 0.019*x79 - 0.0005*x30*x49 + 0.0018*x63 + c1*x101 - s1*x95;
-    const double x110 = -0.4331*x103 + 0.066*x19 + 0.053500000000000006*x42 - 0.014*x29 - 0.07*x105 + c2*x109 - s2*x108;
-    const double x111 = s4*x16;
+    const double x109 = 0.019*x79 - 0.0005*x30*x49 + 0.0018*x63 + c5*x101 - s5*x95;
+    const double x110 = -0.4331*x103 + 0.066*x19 + 0.053500000000000006*x42 - 0.014*x29 - 0.07*x105
+        + c4*x109 - s4*x108;
+    const double x111 = s2*x16;
     const double x112 = puma560_fixed_sign(dq[1]);
-    const double x113 = -0.0203*x74 + 0.4331*x84 + 0.066*x32 - 0.053500000000000006*x76 + 0.07*x77 + c2*x108 + s2*x109;
+    const double x113 = -0.0203*x74 + 0.4331*x84 + 0.066*x32 - 0.053500000000000006*x76 + 0.07*x77
+        + c4*x108 + s4*x109;
     const double x114 = puma560_fixed_sign(dq[2]);
     const double x115 = puma560_fixed_sign(dq[3]);
     const double x116 = puma560_fixed_sign(dq[4]);
     const double x117 = puma560_fixed_sign(dq[5]);
-    out[0] = -1.252222*x0*x0 + 25.9836065*x0 + 5.8018217679508*dq[0] + 1.49076360437411*ddq[0] - 0.2435*(c4*(x8 + x86) - s4*(x88 + x89)) - c4*(-0.068*x90 - 0.016*x8 + 0.524*x4 + 0.40900000000000003*x111 - 0.4318*(x103 + x105) - 0.0934*x86 + c3*x104 + s3*x110) - s4*(0.016*x88 + 0.006*x90 + 0.13*x18 - 0.015000000000000013*x17 + 0.0934*x89 + c3*x110 - s3*x104);
-    out[1] = 0.068*x88 - 0.006*x8 + 2.9649125*x112*x112 + 10.6197775*x112 + 5.293246358025*ddq[1] + 9.496868641825*dq[1] + 0.394*x21 + 0.4318*x89 + x113;
-    out[2] = 0.72503505*x114*x114 + 6.36419655*x114 + 3.9804259903722*dq[2] + 0.86242563124731*ddq[2] + x113;
-    out[3] = -0.21670374*x115*x115 + 1.06831142*x115 + 0.2023536943736*ddq[3] + 0.411645229697152*dq[3] - x102 + x91 - x96;
-    out[4] = -0.18843826*x116*x116 + 0.85444524*x116 + 0.181052127515*ddq[4] + 0.4272830209354*dq[4] + x107;
-    out[5] = -0.25076322*x117*x117 + 0.55443978*x117 + 0.20582599086*ddq[5] + 0.2158232532732*dq[5] + x94;
+    out[0] = -1.252222*x0*x0 + 25.9836065*x0 + 5.8018217679508*dq[0] + 1.49076360437411*ddq[0]
+        - 0.2435*(c2*(x8 + x86) - s2*(x88 + x89)) - c2*(-0.068*x90 - 0.016*x8 + 0.524*x4
+        + 0.40900000000000003*x111 - 0.4318*(x103 + x105) - 0.0934*x86 + c3*x104 + s3*x110)
+        - s2*(0.016*x88 + 0.006*x90 + 0.13*x18 - 0.015000000000000013*x17 + 0.0934*x89 + c3*x110
+        - s3*x104);
+    out[1] = 0.068*x88 - 0.006*x8 + 2.9649125*x112*x112 + 10.6197775*x112 + 5.293246358025*ddq[1]
+        + 9.496868641825*dq[1] + 0.394*x21 + 0.4318*x89 + x113;
+    out[2] = 0.72503505*x114*x114 + 6.36419655*x114 + 3.9804259903722*dq[2]
+        + 0.86242563124731*ddq[2] + x113;
+    out[3] = -0.21670374*x115*x115 + 1.06831142*x115 + 0.2023536943736*ddq[3]
+        + 0.411645229697152*dq[3] - x102 + x91 - x96;
+    out[4] = -0.18843826*x116*x116 + 0.85444524*x116 + 0.181052127515*ddq[4] + 0.4272830209354*dq[4]
+        + x107;
+    out[5] = -0.25076322*x117*x117 + 0.55443978*x117 + 0.20582599086*ddq[5] + 0.2158232532732*dq[5]
+        + x94;
 }
 
 /**
@@ -1816,24 +1925,26 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const doub
  *   out: 1x1
  *   operations: 267 (add 97, mul 160, div 0, calls 10)
  */
-void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1])
+void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ],
+                                  const double dq[PUMA560_FIXED_NQ],
+                                  const double p[PUMA560_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[5]);
-    const double c0 = cos(q[5]);
-    const double s1 = sin(q[4]);
-    const double c1 = cos(q[4]);
-    const double s2 = sin(q[3]);
-    const double c2 = cos(q[3]);
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
-    const double s4 = sin(q[1]);
-    const double c4 = cos(q[1]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = dq[0]*dq[0];
     const double x1 = dq[1] + dq[2];
-    const double x2 = c4*dq[0];
+    const double x2 = c2*dq[0];
     const double x3 = c3*x2;
-    const double x4 = dq[0]*s4;
+    const double x4 = dq[0]*s2;
     const double x5 = s3*x4;
     const double x6 = x3 - x5;
     const double x7 = -x6;
@@ -1841,37 +1952,54 @@ void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double
     const double x9 = s3*x2;
     const double x10 = -x8 - x9;
     const double x11 = dq[3] + x6;
-    const double x12 = s2*x1;
-    const double x13 = c2*x10;
+    const double x12 = s4*x1;
+    const double x13 = c4*x10;
     const double x14 = x12 + x13;
-    const double x15 = c2*x1;
-    const double x16 = s2*x10;
+    const double x15 = c4*x1;
+    const double x16 = s4*x10;
     const double x17 = x15 - x16;
     const double x18 = 0.2435*x4;
     const double x19 = 0.2435*x2;
     const double x20 = dq[4] + x17;
-    const double x21 = s1*x11;
-    const double x22 = c1*x14;
+    const double x21 = s5*x11;
+    const double x22 = c5*x14;
     const double x23 = -x21 + x22;
-    const double x24 = c1*x11;
-    const double x25 = s1*x14;
+    const double x24 = c5*x11;
+    const double x25 = s5*x14;
     const double x26 = x24 + x25;
     const double x27 = -0.0934*x4 + 0.4318*dq[1] + x18;
     const double x28 = 0.0934*x2 - x19;
     const double x29 = c3*x27 - s3*x28;
     const double x30 = c3*x28 + s3*x27;
-    const double x31 = s0*x20;
-    const double x32 = c0*x23;
-    const double x33 = c0*x20;
-    const double x34 = s0*x23;
+    const double x31 = s6*x20;
+    const double x32 = c6*x23;
+    const double x33 = c6*x20;
+    const double x34 = s6*x23;
     const double x35 = 0.0203*x1 - x29;
-    const double x36 = 0.4318*c4*dq[0] + 0.0203*x7 - 0.4331*x10;
+    const double x36 = 0.4318*c2*dq[0] + 0.0203*x7 - 0.4331*x10;
     const double x37 = 0.4331*x1 + x30;
-    const double x38 = c2*x37 + s2*x36;
-    const double x39 = c2*x36 - s2*x37;
-    const double x40 = c1*x38 - s1*x35;
-    const double x41 = c1*x35 + s1*x38;
-    out[0] = 0.745381802187055*x0 + 0.5*x1*(0.066*dq[1] + 0.066*dq[2]) + 0.5*x10*(-0.066*x8 - 0.066*x9) + 0.5*x11*(0.0013*dq[3] + 0.0013*x3 - 0.0013*x5) + 0.5*x14*(0.0018*x12 + 0.0018*x13) + 0.5*x17*(0.0018*x15 - 0.0018*x16) + 0.5*x20*(0.0004*dq[4] + 0.0004*x15 - 0.0004*x16) + 0.5*x23*(-0.0003*x21 + 0.0003*x22) - 0.5*x26*(-0.0003*x24 - 0.0003*x25) + 0.5*x7*(0.0125*dq[0]*s3*s4 - 0.0125*x3) + 0.5*(dq[5] + x26)*(4e-05*dq[5] + 4e-05*x24 + 4e-05*x25) + 0.5*(x31 + x32)*(0.00015*x31 + 0.00015*x32) + 0.5*(x33 - x34)*(0.00015*x33 - 0.00015*x34) + 8.7*((-0.006*x4 + 0.068*x2)*(-0.006*x4 + 0.068*x2) + (-0.006*dq[1] + 0.016*c4*dq[0] - x19)*(-0.006*dq[1] + 0.016*c4*dq[0] - x19) + (0.068*dq[1] - 0.016*x4 + x18)*(0.068*dq[1] - 0.016*x4 + x18)) + 2.4*((0.4318*x2 + 0.07*x8 + 0.07*x9)*(0.4318*x2 + 0.07*x8 + 0.07*x9) + (0.014*x8 + 0.014*x9 + x29)*(0.014*x8 + 0.014*x9 + x29) + (-0.014*x3 + 0.014*x5 + 0.07*dq[1] + 0.07*dq[2] + x30)*(-0.014*x3 + 0.014*x5 + 0.07*dq[1] + 0.07*dq[2] + x30)) + 0.41*(x35*x35 + (0.019*x12 + 0.019*x13 + x39)*(0.019*x12 + 0.019*x13 + x39) + (-0.019*x15 + 0.019*x16 + x38)*(-0.019*x15 + 0.019*x16 + x38)) + 0.17*(x39*x39 + x40*x40 + x41*x41) + 0.045*(x41*x41 + (-0.032*x31 - 0.032*x32 + c0*x39 - s0*x40)*(-0.032*x31 - 0.032*x32 + c0*x39 - s0*x40) + (0.032*x33 - 0.032*x34 + c0*x40 + s0*x39)*(0.032*x33 - 0.032*x34 + c0*x40 + s0*x39)) + 0.065*s4*s4*x0 + 0.262*c4*c4*x0 + 0.10291299543*dq[5]*dq[5] + 0.0905260637575*dq[4]*dq[4] + 2.6466231790125*dq[1]*dq[1] + 0.1011768471868*dq[3]*dq[3] + 0.431212815623655*dq[2]*dq[2];
+    const double x38 = c4*x37 + s4*x36;
+    const double x39 = c4*x36 - s4*x37;
+    const double x40 = c5*x38 - s5*x35;
+    const double x41 = c5*x35 + s5*x38;
+    out[0] = 0.745381802187055*x0 + 0.5*x1*(0.066*dq[1] + 0.066*dq[2]) + 0.5*x10*(-0.066*x8
+        - 0.066*x9) + 0.5*x11*(0.0013*dq[3] + 0.0013*x3 - 0.0013*x5) + 0.5*x14*(0.0018*x12
+        + 0.0018*x13) + 0.5*x17*(0.0018*x15 - 0.0018*x16) + 0.5*x20*(0.0004*dq[4] + 0.0004*x15
+        - 0.0004*x16) + 0.5*x23*(-0.0003*x21 + 0.0003*x22) - 0.5*x26*(-0.0003*x24 - 0.0003*x25)
+        + 0.5*x7*(0.0125*dq[0]*s3*s2 - 0.0125*x3) + 0.5*(dq[5] + x26)*(4e-05*dq[5] + 4e-05*x24
+        + 4e-05*x25) + 0.5*(x31 + x32)*(0.00015*x31 + 0.00015*x32) + 0.5*(x33 - x34)*(0.00015*x33
+        - 0.00015*x34) + 8.7*((-0.006*x4 + 0.068*x2)*(-0.006*x4 + 0.068*x2) + (-0.006*dq[1]
+        + 0.016*c2*dq[0] - x19)*(-0.006*dq[1] + 0.016*c2*dq[0] - x19) + (0.068*dq[1] - 0.016*x4
+        + x18)*(0.068*dq[1] - 0.016*x4 + x18)) + 2.4*((0.4318*x2 + 0.07*x8 + 0.07*x9)*(0.4318*x2
+        + 0.07*x8 + 0.07*x9) + (0.014*x8 + 0.014*x9 + x29)*(0.014*x8 + 0.014*x9 + x29) + (-0.014*x3
+        + 0.014*x5 + 0.07*dq[1] + 0.07*dq[2] + x30)*(-0.014*x3 + 0.014*x5 + 0.07*dq[1] + 0.07*dq[2]
+        + x30)) + 0.41*(x35*x35 + (0.019*x12 + 0.019*x13 + x39)*(0.019*x12 + 0.019*x13 + x39)
+        + (-0.019*x15 + 0.019*x16 + x38)*(-0.019*x15 + 0.019*x16 + x38)) + 0.17*(x39*x39 + x40*x40
+        + x41*x41) + 0.045*(x41*x41 + (-0.032*x31 - 0.032*x32 + c6*x39 - s6*x40)*(-0.032*x31
+        - 0.032*x32 + c6*x39 - s6*x40) + (0.032*x33 - 0.032*x34 + c6*x40 + s6*x39)*(0.032*x33
+        - 0.032*x34 + c6*x40 + s6*x39)) + 0.065*s2*s2*x0 + 0.262*c2*c2*x0
+        + 0.10291299543*dq[5]*dq[5] + 0.0905260637575*dq[4]*dq[4] + 2.6466231790125*dq[1]*dq[1]
+        + 0.1011768471868*dq[3]*dq[3] + 0.431212815623655*dq[2]*dq[2];
 }
 
 /**
@@ -1881,23 +2009,26 @@ void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double
  *   out: 1x1
  *   operations: 42 (add 13, mul 22, div 0, calls 7)
  */
-void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1])
+void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ],
+                                    const double p[PUMA560_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[4]);
-    const double c0 = cos(q[4]);
-    const double c1 = cos(q[3]);
-    const double s2 = sin(q[2]);
-    const double c2 = cos(q[2]);
-    const double s3 = sin(q[1]);
-    const double c3 = cos(q[1]);
-    const double x0 = 0.4318*s3;
-    const double x1 = c2*c3 - s2*s3;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = 0.4318*s2;
+    const double x1 = c3*c2 - s3*s2;
     const double x2 = -x1;
-    const double x3 = -c2*s3 - c3*s2;
+    const double x3 = -c3*s2 - c2*s3;
     const double x4 = -0.0203*x3 - 0.4331*x2 - x0;
     const double x5 = 9.81*x4;
-    out[0] = -0.82*(0.18639*x1 - x5) - 0.09*(-0.31392000000000003*(c0*x1 + c1*s0*x3) - x5) + 3.3354000000000004*x4 - 17.4*(0.05886*c3 + 0.66708*s3) - 4.8*(9.81*x0 + 0.6867000000000001*x2);
+    out[0] = -0.82*(0.18639*x1 - x5) - 0.09*(-0.31392000000000003*(c5*x1 + c4*s5*x3) - x5)
+        + 3.3354000000000004*x4 - 17.4*(0.05886*c2 + 0.66708*s2) - 4.8*(9.81*x0
+        + 0.6867000000000001*x2);
 }
 
 /**
@@ -1906,7 +2037,8 @@ void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ], const doub
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*6])
+void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP],
+                                   double out[PUMA560_FIXED_NQ*6])
 {
     (void)p;
     out[0] = (626111.0/10000.0);

@@ -62,7 +62,8 @@ extern const double puma560_fixed_q_upper[PUMA560_FIXED_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 101 (add 30, mul 59, div 0, calls 12)
  */
-void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[4*4]);
+void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                             double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -71,7 +72,8 @@ void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PU
  *   out: 3x1
  *   operations: 46 (add 14, mul 26, div 0, calls 6)
  */
-void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3]);
+void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                            double out[3]);
 
 /**
  * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
@@ -80,7 +82,8 @@ void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUM
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 94 (add 29, mul 55, div 0, calls 10)
  */
-void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6*PUMA560_FIXED_NQ]);
+void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                            double out[6*PUMA560_FIXED_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -89,7 +92,9 @@ void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUM
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
  *   operations: 63 (add 21, mul 36, div 0, calls 6)
  */
-void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3*PUMA560_FIXED_NQ]);
+void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ],
+                                     const double p[PUMA560_FIXED_NP],
+                                     double out[3*PUMA560_FIXED_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -99,7 +104,9 @@ void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ], const dou
  *   out: 6x1
  *   operations: 255 (add 95, mul 150, div 0, calls 10)
  */
-void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[6]);
+void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ],
+                                   const double dq[PUMA560_FIXED_NQ],
+                                   const double p[PUMA560_FIXED_NP], double out[6]);
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
@@ -108,7 +115,8 @@ void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ], const doubl
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 261 (add 106, mul 145, div 0, calls 10)
  */
-void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
+void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                               double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -118,7 +126,8 @@ void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[
  *   out: 6x1
  *   operations: 564 (add 221, mul 333, div 0, calls 10)
  */
-void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
+                            const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -128,7 +137,10 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 1712 (add 651, mul 1051, div 0, calls 10)
  */
-void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
+void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ],
+                                   const double dq[PUMA560_FIXED_NQ],
+                                   const double p[PUMA560_FIXED_NP],
+                                   double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -137,7 +149,8 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ], const doubl
  *   out: 6x1
  *   operations: 144 (add 51, mul 83, div 0, calls 10)
  */
-void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                           double out[PUMA560_FIXED_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -146,7 +159,8 @@ void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA
  *   out: 6x1
  *   operations: 42 (add 12, mul 24, div 0, calls 6)
  */
-void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                            double out[PUMA560_FIXED_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -156,7 +170,8 @@ void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PU
  *   out: 6x1
  *   operations: 467 (add 181, mul 270, div 0, calls 16)
  */
-void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
+                        const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
@@ -166,7 +181,10 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
  *   operations: 718 (add 287, mul 415, div 0, calls 16)
  */
-void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)]);
+void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
+                                    const double dq[PUMA560_FIXED_NQ],
+                                    const double p[PUMA560_FIXED_NP],
+                                    double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -177,7 +195,10 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ], const doub
  *   out: 6x1
  *   operations: 516 (add 209, mul 291, div 0, calls 16)
  */
-void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double ddq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
+                                    const double dq[PUMA560_FIXED_NQ],
+                                    const double ddq[PUMA560_FIXED_NQ],
+                                    const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -187,7 +208,9 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ], const doub
  *   out: 1x1
  *   operations: 267 (add 97, mul 160, div 0, calls 10)
  */
-void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ],
+                                  const double dq[PUMA560_FIXED_NQ],
+                                  const double p[PUMA560_FIXED_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -196,7 +219,8 @@ void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ], const double
  *   out: 1x1
  *   operations: 42 (add 13, mul 22, div 0, calls 7)
  */
-void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ],
+                                    const double p[PUMA560_FIXED_NP], double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
@@ -204,7 +228,8 @@ void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ], const doub
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ*6]);
+void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP],
+                                   double out[PUMA560_FIXED_NQ*6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38), by LU with

@@ -78,7 +78,8 @@ void puma560_position(const double q[PUMA560_NQ], const double p[PUMA560_NP], do
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 94 (add 29, mul 55, div 0, calls 10)
  */
-void puma560_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[6*PUMA560_NQ]);
+void puma560_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP],
+                      double out[6*PUMA560_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -87,7 +88,8 @@ void puma560_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP], do
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
  *   operations: 67 (add 23, mul 38, div 0, calls 6)
  */
-void puma560_analytic_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[3*PUMA560_NQ]);
+void puma560_analytic_jacobian(const double q[PUMA560_NQ], const double p[PUMA560_NP],
+                               double out[3*PUMA560_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -97,7 +99,8 @@ void puma560_analytic_jacobian(const double q[PUMA560_NQ], const double p[PUMA56
  *   out: 6x1
  *   operations: 257 (add 96, mul 151, div 0, calls 10)
  */
-void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[6]);
+void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                             const double p[PUMA560_NP], double out[6]);
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
@@ -106,7 +109,8 @@ void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 326 (add 129, mul 187, div 0, calls 10)
  */
-void puma560_mass_matrix(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*PUMA560_NQ]);
+void puma560_mass_matrix(const double q[PUMA560_NQ], const double p[PUMA560_NP],
+                         double out[PUMA560_NQ*PUMA560_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -116,7 +120,8 @@ void puma560_mass_matrix(const double q[PUMA560_NQ], const double p[PUMA560_NP],
  *   out: 6x1
  *   operations: 565 (add 221, mul 334, div 0, calls 10)
  */
-void puma560_coriolis(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+void puma560_coriolis(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                      const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -126,7 +131,8 @@ void puma560_coriolis(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], c
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 1719 (add 651, mul 1058, div 0, calls 10)
  */
-void puma560_coriolis_matrix(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*PUMA560_NQ]);
+void puma560_coriolis_matrix(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                             const double p[PUMA560_NP], double out[PUMA560_NQ*PUMA560_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -135,7 +141,8 @@ void puma560_coriolis_matrix(const double q[PUMA560_NQ], const double dq[PUMA560
  *   out: 6x1
  *   operations: 148 (add 52, mul 86, div 0, calls 10)
  */
-void puma560_gravity(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+void puma560_gravity(const double q[PUMA560_NQ], const double p[PUMA560_NP],
+                     double out[PUMA560_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -144,7 +151,8 @@ void puma560_gravity(const double q[PUMA560_NQ], const double p[PUMA560_NP], dou
  *   out: 6x1
  *   operations: 42 (add 12, mul 24, div 0, calls 6)
  */
-void puma560_friction(const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+void puma560_friction(const double dq[PUMA560_NQ], const double p[PUMA560_NP],
+                      double out[PUMA560_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -154,7 +162,8 @@ void puma560_friction(const double dq[PUMA560_NQ], const double p[PUMA560_NP], d
  *   out: 6x1
  *   operations: 470 (add 181, mul 273, div 0, calls 16)
  */
-void puma560_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+void puma560_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                  const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
@@ -164,7 +173,8 @@ void puma560_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
  *   operations: 785 (add 310, mul 459, div 0, calls 16)
  */
-void puma560_mass_matrix_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ*(PUMA560_NQ+1)]);
+void puma560_mass_matrix_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                              const double p[PUMA560_NP], double out[PUMA560_NQ*(PUMA560_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -175,7 +185,9 @@ void puma560_mass_matrix_bias(const double q[PUMA560_NQ], const double dq[PUMA56
  *   out: 6x1
  *   operations: 517 (add 209, mul 292, div 0, calls 16)
  */
-void puma560_inverse_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double ddq[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+void puma560_inverse_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                              const double ddq[PUMA560_NQ], const double p[PUMA560_NP],
+                              double out[PUMA560_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -185,7 +197,8 @@ void puma560_inverse_dynamics(const double q[PUMA560_NQ], const double dq[PUMA56
  *   out: 1x1
  *   operations: 272 (add 97, mul 165, div 0, calls 10)
  */
-void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double p[PUMA560_NP], double out[1]);
+void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                            const double p[PUMA560_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -194,7 +207,8 @@ void puma560_kinetic_energy(const double q[PUMA560_NQ], const double dq[PUMA560_
  *   out: 1x1
  *   operations: 48 (add 13, mul 28, div 0, calls 7)
  */
-void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560_NP], double out[1]);
+void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560_NP],
+                              double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]

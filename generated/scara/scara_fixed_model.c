@@ -107,35 +107,36 @@ static int scara_fixed_all_finite(int n, const double *v)
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 31 (add 9, mul 16, div 0, calls 6)
  */
-void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[4*4])
+void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                           double out[4*4])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double s3 = sin(q[3]);
-    const double c3 = cos(q[3]);
-    const double s4 = -c1*s3 + c3*s1;
-    const double c4 = c1*c3 + s1*s3;
-    const double s5 = c0*s4 + c4*s0;
-    const double c5 = c0*c4 - s0*s4;
-    out[0] = c5;
-    out[1] = s5;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2m4 = -c2*s4 + c4*s2;
+    const double c2m4 = c2*c4 + s2*s4;
+    const double s12m4 = c1*s2m4 + c2m4*s1;
+    const double c12m4 = c1*c2m4 - s1*s2m4;
+    out[0] = c12m4;
+    out[1] = s12m4;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = s5;
-    out[5] = -c5;
+    out[4] = s12m4;
+    out[5] = -c12m4;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = -1.0;
     out[11] = 0.0;
-    out[12] = 0.325*c0 + 0.275*c2;
-    out[13] = 0.325*s0 + 0.275*s2;
+    out[12] = 0.325*c1 + 0.275*c12;
+    out[13] = 0.325*s1 + 0.275*s12;
     out[14] = 0.35000000000000003 - q[2];
     out[15] = 1.0;
 }
@@ -147,17 +148,18 @@ void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_
  *   out: 3x1
  *   operations: 17 (add 5, mul 8, div 0, calls 4)
  */
-void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3])
+void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                          double out[3])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = 0.325*c0 + 0.275*c2;
-    out[1] = 0.325*s0 + 0.275*s2;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    out[0] = 0.325*c1 + 0.275*c12;
+    out[1] = 0.325*s1 + 0.275*s12;
     out[2] = 0.35000000000000003 - q[2];
 }
 
@@ -168,19 +170,20 @@ void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6*SCARA_FIXED_NQ])
+void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                          double out[6*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = 0.275*s2;
-    const double x1 = 0.275*c2;
-    out[0] = -0.325*s0 - x0;
-    out[1] = 0.325*c0 + x1;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 0.275*s12;
+    const double x1 = 0.275*c12;
+    out[0] = -0.325*s1 - x0;
+    out[1] = 0.325*c1 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -212,19 +215,20 @@ void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ])
+void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                   double out[3*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = 0.275*s2;
-    const double x1 = 0.275*c2;
-    out[0] = -0.325*s0 - x0;
-    out[1] = 0.325*c0 + x1;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 0.275*s12;
+    const double x1 = 0.275*c12;
+    out[0] = -0.325*s1 - x0;
+    out[1] = 0.325*c1 + x1;
     out[2] = 0.0;
     out[3] = -x0;
     out[4] = x1;
@@ -245,23 +249,24 @@ void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double 
  *   out: 6x1
  *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
-void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6])
+void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                 const double p[SCARA_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.325*x0;
-    const double x2 = 0.275*c2;
+    const double x2 = 0.275*c12;
     const double x3 = dq[1]*dq[1];
     const double x4 = 2.0*dq[0]*dq[1];
-    const double x5 = 0.275*s2;
-    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
-    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
+    const double x5 = 0.275*s12;
+    out[0] = -c1*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s1*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -275,11 +280,12 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
  *   out: 1x1
  *   operations: 2 (add 0, mul 1, div 0, calls 1)
  */
-void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1])
+void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                              double out[1])
 {
     (void)p;
-    const double s0 = sin(q[1]);
-    out[0] = 0.08937500000000001*s0;
+    const double s2 = sin(q[1]);
+    out[0] = 0.08937500000000001*s2;
 }
 
 /**
@@ -289,11 +295,12 @@ void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCA
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 5 (add 2, mul 2, div 0, calls 1)
  */
-void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
+void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                             double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double c0 = cos(q[1]);
-    const double x2 = 0.31281250000000005*c0;
+    const double c2 = cos(q[1]);
+    const double x2 = 0.31281250000000005*c2;
     const double x5 = 0.21467083333333337 + x2;
     out[0] = 1.0068583333333334 + 2.0*x2;
     out[1] = x5;
@@ -321,28 +328,30 @@ void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCAR
  *   out: 4x1
  *   operations: 46 (add 16, mul 26, div 0, calls 4)
  */
-void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
+void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                          const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.325*x0;
-    const double x2 = s1*x1;
+    const double x2 = s2*x1;
     const double x3 = 4.0*x2;
-    const double x4 = c1*x1;
+    const double x4 = c2*x1;
     const double x5 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
     const double x6 = -x4 - x5;
-    const double x7 = c0*x6 - s0*x2;
-    const double x8 = 0.5*s0;
+    const double x7 = c4*x6 - s4*x2;
+    const double x8 = 0.5*s4;
     const double x9 = x7*x8;
-    const double x10 = -c0*x2 - s0*x6;
-    const double x11 = 0.5*c0;
+    const double x10 = -c4*x2 - s4*x6;
+    const double x11 = 0.5*c4;
     const double x12 = x10*x11;
-    const double x13 = 0.275*(0.325*s1*x0 - x12 - x9) + 0.1375*x3;
-    out[0] = 0.325*(c1*(-x12 + x2 + x3 - x9) + s1*(4.0*(-0.5*x5 - x4) - x10*x8 + x11*x7 + x6)) + x13;
+    const double x13 = 0.275*(0.325*s2*x0 - x12 - x9) + 0.1375*x3;
+    out[0] = 0.325*(c2*(-x12 + x2 + x3 - x9) + s2*(4.0*(-0.5*x5 - x4) - x10*x8 + x11*x7 + x6))
+        + x13;
     out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
@@ -356,33 +365,35 @@ void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 55 (add 19, mul 32, div 0, calls 4)
  */
-void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
+void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                 const double p[SCARA_FIXED_NP],
+                                 double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = 0.325*dq[0];
-    const double x1 = s1*x0;
+    const double x1 = s2*x0;
     const double x2 = 4.0*x1;
-    const double x3 = c1*x0;
+    const double x3 = c2*x0;
     const double x4 = 0.275*(dq[0] + dq[1]);
     const double x5 = -x3 - x4;
-    const double x6 = c0*x5 - s0*x1;
-    const double x7 = 0.5*s0;
+    const double x6 = c4*x5 - s4*x1;
+    const double x7 = 0.5*s4;
     const double x8 = x6*x7;
-    const double x9 = -c0*x1 - s0*x5;
-    const double x10 = 0.5*c0;
+    const double x9 = -c4*x1 - s4*x5;
+    const double x10 = 0.5*c4;
     const double x11 = x10*x9;
     const double x12 = ((1.0/2.0))*x4;
-    const double x13 = 0.275*(0.325*dq[0]*s1 - x11 - x8) + 0.1375*x2;
+    const double x13 = 0.275*(0.325*dq[0]*s2 - x11 - x8) + 0.1375*x2;
     const double x14 = 0.5*x4;
-    out[0] = 0.325*(c1*(x1 - x11 + x2 - x8) + s1*(4.0*(-x12 - x3) + x10*x6 + x5 - x7*x9)) + x13;
+    out[0] = 0.325*(c2*(x1 - x11 + x2 - x8) + s2*(4.0*(-x12 - x3) + x10*x6 + x5 - x7*x9)) + x13;
     out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = 0.325*s1*(-4.0*x12 - c0*c0*x14 - s0*s0*x14 - x4);
+    out[4] = 0.325*s2*(-4.0*x12 - c4*c4*x14 - s4*s4*x14 - x4);
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -403,7 +414,8 @@ void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq
  *   out: 4x1
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
+void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                         double out[SCARA_FIXED_NQ])
 {
     (void)q;
     (void)p;
@@ -420,7 +432,8 @@ void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FI
  *   out: 4x1
  *   operations: 19 (add 5, mul 10, div 0, calls 4)
  */
-void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
+void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                          double out[SCARA_FIXED_NQ])
 {
     (void)p;
     const double x0 = scara_fixed_sign(dq[0]);
@@ -438,29 +451,31 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
  *   out: 4x1
  *   operations: 68 (add 24, mul 36, div 0, calls 8)
  */
-void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
+void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                      const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = scara_fixed_sign(dq[0]);
     const double x1 = dq[0]*dq[0];
     const double x2 = 0.325*x1;
-    const double x3 = s1*x2;
+    const double x3 = s2*x2;
     const double x4 = 4.0*x3;
-    const double x5 = c1*x2;
+    const double x5 = c2*x2;
     const double x6 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
     const double x7 = -x5 - x6;
-    const double x8 = c0*x7 - s0*x3;
-    const double x9 = 0.5*s0;
+    const double x8 = c4*x7 - s4*x3;
+    const double x9 = 0.5*s4;
     const double x10 = x8*x9;
-    const double x11 = -c0*x3 - s0*x7;
-    const double x12 = 0.5*c0;
+    const double x11 = -c4*x3 - s4*x7;
+    const double x12 = 0.5*c4;
     const double x13 = x11*x12;
-    const double x14 = 0.275*(0.325*s1*x1 - x10 - x13) + 0.1375*x4;
-    out[0] = 0.325*(c1*(-x10 - x13 + x3 + x4) + s1*(4.0*(-0.5*x6 - x5) - x11*x9 + x12*x8 + x7)) - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x14;
+    const double x14 = 0.275*(0.325*s2*x1 - x10 - x13) + 0.1375*x4;
+    out[0] = 0.325*(c2*(-x10 - x13 + x3 + x4) + s2*(4.0*(-0.5*x6 - x5) - x11*x9 + x12*x8 + x7))
+        - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x14;
     out[1] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x14;
     out[2] = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
     out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]);
@@ -474,29 +489,31 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
  *   operations: 72 (add 25, mul 39, div 0, calls 8)
  */
-void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)])
+void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                  const double p[SCARA_FIXED_NP],
+                                  double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)])
 {
     (void)p;
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x3 = 0.325*c1;
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x3 = 0.325*c2;
     const double x4 = 0.9625000000000001*x3;
     const double x7 = 0.21467083333333337 + x4;
     const double x9 = scara_fixed_sign(dq[0]);
     const double x10 = dq[0]*dq[0];
-    const double x11 = 0.325*s1*x10;
+    const double x11 = 0.325*s2*x10;
     const double x12 = x10*x3;
     const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
     const double x14 = -x12 - x13;
-    const double x15 = c0*x14 - s0*x11;
-    const double x16 = 0.5*s0;
+    const double x15 = c4*x14 - s4*x11;
+    const double x16 = 0.5*s4;
     const double x17 = x15*x16;
-    const double x18 = -c0*x11 - s0*x14;
-    const double x19 = 0.5*c0;
+    const double x18 = -c4*x11 - s4*x14;
+    const double x19 = 0.5*c4;
     const double x20 = x18*x19;
-    const double x21 = 0.275*(0.325*s1*x10 - x17 - x20) + 0.55*x11;
+    const double x21 = 0.275*(0.325*s2*x10 - x17 - x20) + 0.55*x11;
     out[0] = 1.0068583333333334 + 2.0*x4;
     out[1] = x7;
     out[2] = 0.0;
@@ -513,7 +530,8 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
     out[13] = -0.0002;
     out[14] = 0.0;
     out[15] = 0.0002;
-    out[16] = 0.325*(c1*(5.0*x11 - x17 - x20) + s1*(4.0*(-0.5*x13 - x12) + x14 + x15*x19 - x16*x18)) - 0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + x21;
+    out[16] = 0.325*(c2*(5.0*x11 - x17 - x20) + s2*(4.0*(-0.5*x13 - x12) + x14 + x15*x19 - x16*x18))
+        - 0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + x21;
     out[17] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x21;
     out[18] = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
     out[19] = 0.05*scara_fixed_sign(dq[3]) + 0.01*dq[3];
@@ -528,32 +546,35 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
  *   out: 4x1
  *   operations: 85 (add 33, mul 44, div 0, calls 8)
  */
-void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
+void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                  const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                  double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = scara_fixed_sign(dq[0]);
     const double x1 = ddq[0] + ddq[1];
     const double x2 = 0.275*x1;
     const double x3 = 0.325*dq[0]*dq[0];
-    const double x4 = 0.325*c1*ddq[0] + s1*x3;
+    const double x4 = 0.325*c2*ddq[0] + s2*x3;
     const double x5 = 0.5*x2 + x4;
     const double x6 = -x2 - x4;
     const double x7 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x8 = -0.325*ddq[0]*s1 + c1*x3;
+    const double x8 = -0.325*ddq[0]*s2 + c2*x3;
     const double x9 = -x7 - x8;
-    const double x10 = c0*x9 + s0*x6;
-    const double x11 = 0.5*s0;
-    const double x12 = c0*x6 - s0*x9;
-    const double x13 = 0.5*c0;
+    const double x10 = c4*x9 + s4*x6;
+    const double x11 = 0.5*s4;
+    const double x12 = c4*x6 - s4*x9;
+    const double x13 = 0.5*c4;
     const double x14 = x10*x11 + x12*x13 + x6;
     const double x15 = 0.0002*(ddq[3] - x1);
     const double x16 = -0.275*x14 + 0.02540833333333334*x1 + 0.55*x5 - x15;
     const double x17 = -9.81 + ddq[2];
-    out[0] = 0.325*(c1*(4.0*x5 - x14) + s1*(4.0*(-0.5*x7 - x8) + x10*x13 - x11*x12 + x9)) + 0.21125000000000002*ddq[0] - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x16;
+    out[0] = 0.325*(c2*(4.0*x5 - x14) + s2*(4.0*(-0.5*x7 - x8) + x10*x13 - x11*x12 + x9))
+        + 0.21125000000000002*ddq[0] - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x16;
     out[1] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x16;
     out[2] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] + 1.5*x17;
     out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]) + x15;
@@ -567,24 +588,27 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
  *   out: 1x1
  *   operations: 53 (add 19, mul 30, div 0, calls 4)
  */
-void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1])
+void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                const double p[SCARA_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = 0.10562500000000001*dq[0]*dq[0];
     const double x1 = dq[0] + dq[1];
     const double x2 = 0.0002*dq[0] + 0.0002*dq[1];
-    const double x3 = s1*s1*x0;
+    const double x3 = s2*s2*x0;
     const double x4 = 0.325*dq[0];
-    const double x5 = c1*x4;
+    const double x5 = c2*x4;
     const double x6 = 0.275*x1;
     const double x7 = dq[2]*dq[2];
     const double x8 = -x5 - x6;
-    const double x9 = s1*x4;
-    out[0] = 0.5*x1*x2 + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.5*(x3 + x7 + x8*x8) + 2.0*(x3 + (0.5*x6 + x5)*(0.5*x6 + x5)) + 0.25*(x7 + (c0*x8 - s0*x9)*(c0*x8 - s0*x9) + (c0*x9 + s0*x8)*(c0*x9 + s0*x8)) + 0.012604166666666668*x1*x1 + x0;
+    const double x9 = s2*x4;
+    out[0] = 0.5*x1*x2 + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.5*(x3 + x7 + x8*x8) + 2.0*(x3
+        + (0.5*x6 + x5)*(0.5*x6 + x5)) + 0.25*(x7 + (c4*x8 - s4*x9)*(c4*x8 - s4*x9) + (c4*x9
+        + s4*x8)*(c4*x9 + s4*x8)) + 0.012604166666666668*x1*x1 + x0;
 }
 
 /**
@@ -594,10 +618,12 @@ void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[
  *   out: 1x1
  *   operations: 9 (add 6, mul 3, div 0, calls 0)
  */
-void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1])
+void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                  double out[1])
 {
     (void)p;
-    out[0] = 39.24 + 0.9810000000000001 + 9.81*(0.4 - q[2]) - 0.5*(-9.81*(0.35000000000000003 - q[2]) - 0.1962);
+    out[0] = 39.24 + 0.9810000000000001 + 9.81*(0.4 - q[2]) - 0.5*(-9.81*(0.35000000000000003
+        - q[2]) - 0.1962);
 }
 
 /**

@@ -60,7 +60,8 @@ extern const double scara_fixed_q_upper[SCARA_FIXED_NQ];
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 31 (add 9, mul 16, div 0, calls 6)
  */
-void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[4*4]);
+void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                           double out[4*4]);
 
 /**
  * position: tool position r = f_r(q) (I-8) [m]
@@ -69,7 +70,8 @@ void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_
  *   out: 3x1
  *   operations: 17 (add 5, mul 8, div 0, calls 4)
  */
-void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3]);
+void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                          double out[3]);
 
 /**
  * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
@@ -78,7 +80,8 @@ void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6*SCARA_FIXED_NQ]);
+void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                          double out[6*SCARA_FIXED_NQ]);
 
 /**
  * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
@@ -87,7 +90,8 @@ void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ]);
+void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                   double out[3*SCARA_FIXED_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -97,7 +101,8 @@ void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double 
  *   out: 6x1
  *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
-void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[6]);
+void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                 const double p[SCARA_FIXED_NP], double out[6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
@@ -106,7 +111,8 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
  *   out: 1x1
  *   operations: 2 (add 0, mul 1, div 0, calls 1)
  */
-void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                              double out[1]);
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
@@ -115,7 +121,8 @@ void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCA
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 5 (add 2, mul 2, div 0, calls 1)
  */
-void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
+void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                             double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -125,7 +132,8 @@ void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCAR
  *   out: 4x1
  *   operations: 46 (add 16, mul 26, div 0, calls 4)
  */
-void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                          const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -135,7 +143,9 @@ void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 55 (add 19, mul 32, div 0, calls 4)
  */
-void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
+void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                 const double p[SCARA_FIXED_NP],
+                                 double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -144,7 +154,8 @@ void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq
  *   out: 4x1
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
-void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                         double out[SCARA_FIXED_NQ]);
 
 /**
  * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
@@ -153,7 +164,8 @@ void scara_fixed_gravity(const double q[SCARA_FIXED_NQ], const double p[SCARA_FI
  *   out: 4x1
  *   operations: 19 (add 5, mul 10, div 0, calls 4)
  */
-void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                          double out[SCARA_FIXED_NQ]);
 
 /**
  * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
@@ -163,7 +175,8 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
  *   out: 4x1
  *   operations: 68 (add 24, mul 36, div 0, calls 8)
  */
-void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                      const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
@@ -173,7 +186,9 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
  *   operations: 72 (add 25, mul 39, div 0, calls 8)
  */
-void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)]);
+void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                  const double p[SCARA_FIXED_NP],
+                                  double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -184,7 +199,9 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
  *   out: 4x1
  *   operations: 85 (add 33, mul 44, div 0, calls 8)
  */
-void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                  const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                  double out[SCARA_FIXED_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -194,7 +211,8 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
  *   out: 1x1
  *   operations: 53 (add 19, mul 30, div 0, calls 4)
  */
-void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                const double p[SCARA_FIXED_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]
@@ -203,7 +221,8 @@ void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[
  *   out: 1x1
  *   operations: 9 (add 6, mul 3, div 0, calls 0)
  */
-void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                  double out[1]);
 
 /**
  * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]

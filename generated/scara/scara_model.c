@@ -107,33 +107,37 @@ static int scara_all_finite(int n, const double *v)
  */
 void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double out[4*4])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double s3 = sin(q[3]);
-    const double c3 = cos(q[3]);
-    const double s4 = -c1*s3 + c3*s1;
-    const double c4 = c1*c3 + s1*s3;
-    const double s5 = c0*s4 + c4*s0;
-    const double c5 = c0*c4 - s0*s4;
-    out[0] = c5;
-    out[1] = s5;
+    const double d1 = p[SCARA_P_D1];
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double d4 = p[SCARA_P_D4];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2m4 = -c2*s4 + c4*s2;
+    const double c2m4 = c2*c4 + s2*s4;
+    const double s12m4 = c1*s2m4 + c2m4*s1;
+    const double c12m4 = c1*c2m4 - s1*s2m4;
+    out[0] = c12m4;
+    out[1] = s12m4;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = s5;
-    out[5] = -c5;
+    out[4] = s12m4;
+    out[5] = -c12m4;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = -1.0;
     out[11] = 0.0;
-    out[12] = p[1]*c0 + p[2]*c2;
-    out[13] = p[1]*s0 + p[2]*s2;
-    out[14] = p[0] - p[3] - q[2];
+    out[12] = a1*c1 + a2*c12;
+    out[13] = a1*s1 + a2*s12;
+    out[14] = d1 - d4 - q[2];
     out[15] = 1.0;
 }
 
@@ -146,15 +150,19 @@ void scara_tool_pose(const double q[SCARA_NQ], const double p[SCARA_NP], double 
  */
 void scara_position(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    out[0] = p[1]*c0 + p[2]*c2;
-    out[1] = p[1]*s0 + p[2]*s2;
-    out[2] = p[0] - p[3] - q[2];
+    const double d1 = p[SCARA_P_D1];
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double d4 = p[SCARA_P_D4];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    out[0] = a1*c1 + a2*c12;
+    out[1] = a1*s1 + a2*s12;
+    out[2] = d1 - d4 - q[2];
 }
 
 /**
@@ -166,16 +174,18 @@ void scara_position(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  */
 void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[6*SCARA_NQ])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = p[2]*s2;
-    const double x1 = p[2]*c2;
-    out[0] = -p[1]*s0 - x0;
-    out[1] = p[1]*c0 + x1;
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = a2*s12;
+    const double x1 = a2*c12;
+    out[0] = -a1*s1 - x0;
+    out[1] = a1*c1 + x1;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -207,18 +217,21 @@ void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3*SCARA_NQ])
+void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP],
+                             double out[3*SCARA_NQ])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
-    const double x0 = p[2]*s2;
-    const double x1 = p[2]*c2;
-    out[0] = -p[1]*s0 - x0;
-    out[1] = p[1]*c0 + x1;
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = a2*s12;
+    const double x1 = a2*c12;
+    out[0] = -a1*s1 - x0;
+    out[1] = a1*c1 + x1;
     out[2] = 0.0;
     out[3] = -x0;
     out[4] = x1;
@@ -239,22 +252,25 @@ void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP],
  *   out: 6x1
  *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
-void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[6])
+void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                           const double p[SCARA_NP], double out[6])
 {
-    const double s0 = sin(q[0]);
-    const double c0 = cos(q[0]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double s2 = c0*s1 + c1*s0;
-    const double c2 = c0*c1 - s0*s1;
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
-    const double x1 = p[1]*x0;
-    const double x2 = p[2]*c2;
+    const double x1 = a1*x0;
+    const double x2 = a2*c12;
     const double x3 = dq[1]*dq[1];
     const double x4 = 2.0*dq[0]*dq[1];
-    const double x5 = p[2]*s2;
-    out[0] = -c0*x1 - x0*x2 - x2*x3 - x2*x4;
-    out[1] = -s0*x1 - x0*x5 - x3*x5 - x4*x5;
+    const double x5 = a2*s12;
+    out[0] = -c1*x1 - x0*x2 - x2*x3 - x2*x4;
+    out[1] = -s1*x1 - x0*x5 - x3*x5 - x4*x5;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
@@ -270,8 +286,10 @@ void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
  */
 void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
-    const double s0 = sin(q[1]);
-    out[0] = p[1]*p[2]*s0;
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double s2 = sin(q[1]);
+    out[0] = a1*a2*s2;
 }
 
 /**
@@ -281,16 +299,23 @@ void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], doub
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 24 (add 9, mul 14, div 0, calls 1)
  */
-void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
+void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP],
+                       double out[SCARA_NQ*SCARA_NQ])
 {
-    const double c0 = cos(q[1]);
-    const double x0 = p[1]*p[1];
-    const double x1 = p[6] + p[7];
-    const double x2 = p[1]*c0*(0.5*p[2]*p[5] + p[2]*x1);
-    const double x3 = p[2]*p[2];
-    const double x4 = 0.0004 + 0.3333333333333333*p[5]*x3 + x1*x3;
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m1 = p[SCARA_P_M1];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double c2 = cos(q[1]);
+    const double x0 = a1*a1;
+    const double x1 = m3 + m4;
+    const double x2 = a1*c2*(0.5*a2*m2 + a2*x1);
+    const double x3 = a2*a2;
+    const double x4 = 0.0004 + 0.3333333333333333*m2*x3 + x1*x3;
     const double x5 = x2 + x4;
-    out[0] = 0.3333333333333333*p[4]*x0 + 2.0*x2 + x0*(p[5] + x1) + x4;
+    out[0] = 0.3333333333333333*m1*x0 + 2.0*x2 + x0*(m2 + x1) + x4;
     out[1] = x5;
     out[2] = 0.0;
     out[3] = -0.0002;
@@ -316,27 +341,34 @@ void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], doubl
  *   out: 4x1
  *   operations: 50 (add 16, mul 30, div 0, calls 4)
  */
-void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
+void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP],
+                    double out[SCARA_NQ])
 {
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = dq[0]*dq[0];
-    const double x1 = p[1]*x0;
-    const double x2 = s1*x1;
-    const double x3 = p[5]*x2;
-    const double x4 = c1*x1;
-    const double x5 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x1 = a1*x0;
+    const double x2 = s2*x1;
+    const double x3 = m2*x2;
+    const double x4 = c2*x1;
+    const double x5 = a2*(dq[0] + dq[1])*(dq[0] + dq[1]);
     const double x6 = -x4 - x5;
-    const double x7 = c0*x6 - s0*x2;
-    const double x8 = p[7]*s0;
+    const double x7 = c4*x6 - s4*x2;
+    const double x8 = m4*s4;
     const double x9 = x7*x8;
-    const double x10 = -c0*x2 - s0*x6;
-    const double x11 = c0*p[7];
+    const double x10 = -c4*x2 - s4*x6;
+    const double x11 = c4*m4;
     const double x12 = x10*x11;
-    const double x13 = 0.5*p[2]*x3 + p[2]*(p[1]*p[6]*s1*x0 - x12 - x9);
-    out[0] = p[1]*(c1*(p[6]*x2 - x12 + x3 - x9) + s1*(p[5]*(-0.5*x5 - x4) + p[6]*x6 - x10*x8 + x11*x7)) + x13;
+    const double x13 = 0.5*a2*x3 + a2*(a1*m3*s2*x0 - x12 - x9);
+    out[0] = a1*(c2*(m3*x2 - x12 + x3 - x9) + s2*(m2*(-0.5*x5 - x4) + m3*x6 - x10*x8 + x11*x7))
+        + x13;
     out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
@@ -350,32 +382,38 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 60 (add 19, mul 37, div 0, calls 4)
  */
-void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
+void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                           const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ])
 {
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[1]*dq[0];
-    const double x1 = s1*x0;
-    const double x2 = p[5]*x1;
-    const double x3 = c1*x0;
-    const double x4 = p[2]*(dq[0] + dq[1]);
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = a1*dq[0];
+    const double x1 = s2*x0;
+    const double x2 = m2*x1;
+    const double x3 = c2*x0;
+    const double x4 = a2*(dq[0] + dq[1]);
     const double x5 = -x3 - x4;
-    const double x6 = c0*x5 - s0*x1;
-    const double x7 = p[7]*s0;
+    const double x6 = c4*x5 - s4*x1;
+    const double x7 = m4*s4;
     const double x8 = x6*x7;
-    const double x9 = -c0*x1 - s0*x5;
-    const double x10 = c0*p[7];
+    const double x9 = -c4*x1 - s4*x5;
+    const double x10 = c4*m4;
     const double x11 = x10*x9;
     const double x12 = ((1.0/2.0))*x4;
-    const double x13 = 0.5*p[2]*x2 + p[2]*(p[1]*dq[0]*p[6]*s1 - x11 - x8);
-    const double x14 = p[7]*x4;
-    out[0] = p[1]*(c1*(p[6]*x1 - x11 + x2 - x8) + s1*(p[5]*(-x12 - x3) + p[6]*x5 + x10*x6 - x7*x9)) + x13;
+    const double x13 = 0.5*a2*x2 + a2*(a1*dq[0]*m3*s2 - x11 - x8);
+    const double x14 = m4*x4;
+    out[0] = a1*(c2*(m3*x1 - x11 + x2 - x8) + s2*(m2*(-x12 - x3) + m3*x5 + x10*x6 - x7*x9)) + x13;
     out[1] = x13;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = p[1]*s1*(-c0*c0*x14 - p[5]*x12 - p[6]*x4 - s0*s0*x14);
+    out[4] = a1*s2*(-c4*c4*x14 - m2*x12 - m3*x4 - s4*s4*x14);
     out[5] = 0.0;
     out[6] = 0.0;
     out[7] = 0.0;
@@ -399,9 +437,12 @@ void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
 void scara_gravity(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
     (void)q;
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double g0 = p[SCARA_P_G0];
     out[0] = 0.0;
     out[1] = 0.0;
-    out[2] = -p[8]*p[6] - p[8]*p[7];
+    out[2] = -g0*m3 - g0*m4;
     out[3] = 0.0;
 }
 
@@ -430,30 +471,38 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
  *   out: 4x1
  *   operations: 75 (add 25, mul 42, div 0, calls 8)
  */
-void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
+void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP],
+                double out[SCARA_NQ])
 {
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double g0 = p[SCARA_P_G0];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = scara_sign(dq[0]);
     const double x1 = dq[0]*dq[0];
-    const double x2 = p[1]*x1;
-    const double x3 = s1*x2;
-    const double x4 = p[5]*x3;
-    const double x5 = c1*x2;
-    const double x6 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x2 = a1*x1;
+    const double x3 = s2*x2;
+    const double x4 = m2*x3;
+    const double x5 = c2*x2;
+    const double x6 = a2*(dq[0] + dq[1])*(dq[0] + dq[1]);
     const double x7 = -x5 - x6;
-    const double x8 = c0*x7 - s0*x3;
-    const double x9 = p[7]*s0;
+    const double x8 = c4*x7 - s4*x3;
+    const double x9 = m4*s4;
     const double x10 = x8*x9;
-    const double x11 = -c0*x3 - s0*x7;
-    const double x12 = c0*p[7];
+    const double x11 = -c4*x3 - s4*x7;
+    const double x12 = c4*m4;
     const double x13 = x11*x12;
-    const double x14 = 0.5*p[2]*x4 + p[2]*(p[1]*p[6]*s1*x1 - x10 - x13);
-    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + p[1]*(c1*(p[6]*x3 - x10 - x13 + x4) + s1*(p[5]*(-0.5*x6 - x5) + p[6]*x7 - x11*x9 + x12*x8)) + x14;
+    const double x14 = 0.5*a2*x4 + a2*(a1*m3*s2*x1 - x10 - x13);
+    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + a1*(c2*(m3*x3 - x10 - x13 + x4) + s2*(m2*(-0.5*x6
+        - x5) + m3*x7 - x11*x9 + x12*x8)) + x14;
     out[1] = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x14;
-    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - p[8]*p[6] - p[8]*p[7];
+    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - g0*m3 - g0*m4;
     out[3] = 0.05*scara_sign(dq[3]) + 0.01*dq[3];
 }
 
@@ -465,34 +514,42 @@ void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const doubl
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
  *   operations: 97 (add 34, mul 55, div 0, calls 8)
  */
-void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)])
+void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                            const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)])
 {
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[1]*p[1];
-    const double x1 = p[6] + p[7];
-    const double x2 = ((1.0/2.0))*p[2]*p[5];
-    const double x3 = p[1]*c1;
-    const double x4 = x3*(p[2]*x1 + x2);
-    const double x5 = p[2]*p[2];
-    const double x6 = 0.0004 + 0.3333333333333333*p[5]*x5 + x1*x5;
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m1 = p[SCARA_P_M1];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double g0 = p[SCARA_P_G0];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = a1*a1;
+    const double x1 = m3 + m4;
+    const double x2 = ((1.0/2.0))*a2*m2;
+    const double x3 = a1*c2;
+    const double x4 = x3*(a2*x1 + x2);
+    const double x5 = a2*a2;
+    const double x6 = 0.0004 + 0.3333333333333333*m2*x5 + x1*x5;
     const double x7 = x4 + x6;
     const double x9 = scara_sign(dq[0]);
     const double x10 = dq[0]*dq[0];
-    const double x11 = p[1]*s1*x10;
+    const double x11 = a1*s2*x10;
     const double x12 = x10*x3;
-    const double x13 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x13 = a2*(dq[0] + dq[1])*(dq[0] + dq[1]);
     const double x14 = -x12 - x13;
-    const double x15 = c0*x14 - s0*x11;
-    const double x16 = p[7]*s0;
+    const double x15 = c4*x14 - s4*x11;
+    const double x16 = m4*s4;
     const double x17 = x15*x16;
-    const double x18 = -c0*x11 - s0*x14;
-    const double x19 = c0*p[7];
+    const double x18 = -c4*x11 - s4*x14;
+    const double x19 = c4*m4;
     const double x20 = x18*x19;
-    const double x21 = p[2]*(p[1]*p[6]*s1*x10 - x17 - x20) + x11*x2;
-    out[0] = 0.3333333333333333*p[4]*x0 + 2.0*x4 + x0*(p[5] + x1) + x6;
+    const double x21 = a2*(a1*m3*s2*x10 - x17 - x20) + x11*x2;
+    out[0] = 0.3333333333333333*m1*x0 + 2.0*x4 + x0*(m2 + x1) + x6;
     out[1] = x7;
     out[2] = 0.0;
     out[3] = -0.0002;
@@ -508,9 +565,10 @@ void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
     out[13] = -0.0002;
     out[14] = 0.0;
     out[15] = 0.0002;
-    out[16] = -0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + p[1]*(c1*(p[5]*x11 + p[6]*x11 - x17 - x20) + s1*(p[5]*(-0.5*x13 - x12) + p[6]*x14 + x15*x19 - x16*x18)) + x21;
+    out[16] = -0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + a1*(c2*(m2*x11 + m3*x11 - x17 - x20)
+        + s2*(m2*(-0.5*x13 - x12) + m3*x14 + x15*x19 - x16*x18)) + x21;
     out[17] = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x21;
-    out[18] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - p[8]*p[6] - p[8]*p[7];
+    out[18] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - g0*m3 - g0*m4;
     out[19] = 0.01*dq[3] + 0.05*scara_sign(dq[3]);
 }
 
@@ -523,33 +581,43 @@ void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   out: 4x1
  *   operations: 99 (add 35, mul 56, div 0, calls 8)
  */
-void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double ddq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
+void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                            const double ddq[SCARA_NQ], const double p[SCARA_NP],
+                            double out[SCARA_NQ])
 {
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m1 = p[SCARA_P_M1];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double g0 = p[SCARA_P_G0];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
     const double x0 = scara_sign(dq[0]);
     const double x1 = ddq[0] + ddq[1];
-    const double x2 = p[2]*x1;
-    const double x3 = p[1]*dq[0]*dq[0];
-    const double x4 = p[1]*c1*ddq[0] + s1*x3;
+    const double x2 = a2*x1;
+    const double x3 = a1*dq[0]*dq[0];
+    const double x4 = a1*c2*ddq[0] + s2*x3;
     const double x5 = 0.5*x2 + x4;
     const double x6 = -x2 - x4;
-    const double x7 = p[2]*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x8 = -p[1]*ddq[0]*s1 + c1*x3;
+    const double x7 = a2*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x8 = -a1*ddq[0]*s2 + c2*x3;
     const double x9 = -x7 - x8;
-    const double x10 = c0*x9 + s0*x6;
-    const double x11 = p[7]*s0;
-    const double x12 = c0*x6 - s0*x9;
-    const double x13 = c0*p[7];
-    const double x14 = p[6]*x6 + x10*x11 + x12*x13;
+    const double x10 = c4*x9 + s4*x6;
+    const double x11 = m4*s4;
+    const double x12 = c4*x6 - s4*x9;
+    const double x13 = c4*m4;
+    const double x14 = m3*x6 + x10*x11 + x12*x13;
     const double x15 = 0.0002*(ddq[3] - x1);
-    const double x16 = 0.5*p[2]*p[5]*x5 + 0.0002*x1 + 0.08333333333333333*p[2]*p[2]*p[5]*x1 - p[2]*x14 - x15;
-    const double x17 = ddq[2] - p[8];
-    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + 0.3333333333333333*p[1]*p[1]*ddq[0]*p[4] + p[1]*(c1*(p[5]*x5 - x14) + s1*(p[5]*(-0.5*x7 - x8) + p[6]*x9 + x10*x13 - x11*x12)) + x16;
+    const double x16 = 0.5*a2*m2*x5 + 0.0002*x1 + 0.08333333333333333*a2*a2*m2*x1 - a2*x14 - x15;
+    const double x17 = ddq[2] - g0;
+    out[0] = -0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + 0.3333333333333333*a1*a1*ddq[0]*m1 + a1*(c2*(m2*x5
+        - x14) + s2*(m2*(-0.5*x7 - x8) + m3*x9 + x10*x13 - x11*x12)) + x16;
     out[1] = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x16;
-    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] + p[6]*x17 + p[7]*x17;
+    out[2] = 2.0*scara_sign(dq[2]) + 5.0*dq[2] + m3*x17 + m4*x17;
     out[3] = 0.01*dq[3] + 0.05*scara_sign(dq[3]) + x15;
 }
 
@@ -561,23 +629,33 @@ void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   out: 1x1
  *   operations: 62 (add 19, mul 39, div 0, calls 4)
  */
-void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[1])
+void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                          const double p[SCARA_NP], double out[1])
 {
-    const double s0 = sin(q[3]);
-    const double c0 = cos(q[3]);
-    const double s1 = sin(q[1]);
-    const double c1 = cos(q[1]);
-    const double x0 = p[1]*p[1]*dq[0]*dq[0];
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m1 = p[SCARA_P_M1];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = a1*a1*dq[0]*dq[0];
     const double x1 = dq[0] + dq[1];
     const double x2 = 0.0002*dq[0] + 0.0002*dq[1];
-    const double x3 = s1*s1*x0;
-    const double x4 = p[1]*dq[0];
-    const double x5 = c1*x4;
-    const double x6 = p[2]*x1;
+    const double x3 = s2*s2*x0;
+    const double x4 = a1*dq[0];
+    const double x5 = c2*x4;
+    const double x6 = a2*x1;
     const double x7 = dq[2]*dq[2];
     const double x8 = -x5 - x6;
-    const double x9 = s1*x4;
-    out[0] = 0.5*p[5]*(x3 + (0.5*x6 + x5)*(0.5*x6 + x5)) + 0.5*p[6]*(x3 + x7 + x8*x8) + 0.5*p[7]*(x7 + (c0*x8 - s0*x9)*(c0*x8 - s0*x9) + (c0*x9 + s0*x8)*(c0*x9 + s0*x8)) + 0.5*x1*x2 + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.16666666666666666*p[4]*x0 + 0.041666666666666664*p[2]*p[2]*p[5]*x1*x1;
+    const double x9 = s2*x4;
+    out[0] = 0.5*m2*(x3 + (0.5*x6 + x5)*(0.5*x6 + x5)) + 0.5*m3*(x3 + x7 + x8*x8) + 0.5*m4*(x7
+        + (c4*x8 - s4*x9)*(c4*x8 - s4*x9) + (c4*x9 + s4*x8)*(c4*x9 + s4*x8)) + 0.5*x1*x2
+        + 0.5*(dq[3] - x1)*(0.0002*dq[3] - x2) + 0.16666666666666666*m1*x0
+        + 0.041666666666666664*a2*a2*m2*x1*x1;
 }
 
 /**
@@ -589,8 +667,15 @@ void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], c
  */
 void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])
 {
-    const double x0 = p[0]*p[8];
-    out[0] = p[4]*x0 + p[5]*x0 - p[6]*(-0.1*p[8] - p[8]*(p[0] - q[2])) - p[7]*(-0.02*p[8] - p[8]*(p[0] - p[3] - q[2]));
+    const double d1 = p[SCARA_P_D1];
+    const double d4 = p[SCARA_P_D4];
+    const double m1 = p[SCARA_P_M1];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double g0 = p[SCARA_P_G0];
+    const double x0 = d1*g0;
+    out[0] = m1*x0 + m2*x0 - m3*(-0.1*g0 - g0*(d1 - q[2])) - m4*(-0.02*g0 - g0*(d1 - d4 - q[2]));
 }
 
 /**

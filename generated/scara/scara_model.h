@@ -85,7 +85,8 @@ void scara_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double o
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
  *   operations: 16 (add 4, mul 8, div 0, calls 4)
  */
-void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP], double out[3*SCARA_NQ]);
+void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP],
+                             double out[3*SCARA_NQ]);
 
 /**
  * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
@@ -95,7 +96,8 @@ void scara_analytic_jacobian(const double q[SCARA_NQ], const double p[SCARA_NP],
  *   out: 6x1
  *   operations: 31 (add 8, mul 19, div 0, calls 4)
  */
-void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[6]);
+void scara_jacobian_dot_dq(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                           const double p[SCARA_NP], double out[6]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
@@ -113,7 +115,8 @@ void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], doub
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 24 (add 9, mul 14, div 0, calls 1)
  */
-void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
+void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP],
+                       double out[SCARA_NQ*SCARA_NQ]);
 
 /**
  * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
@@ -123,7 +126,8 @@ void scara_mass_matrix(const double q[SCARA_NQ], const double p[SCARA_NP], doubl
  *   out: 4x1
  *   operations: 50 (add 16, mul 30, div 0, calls 4)
  */
-void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
+void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP],
+                    double out[SCARA_NQ]);
 
 /**
  * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
@@ -133,7 +137,8 @@ void scara_coriolis(const double q[SCARA_NQ], const double dq[SCARA_NQ], const d
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
  *   operations: 60 (add 19, mul 37, div 0, calls 4)
  */
-void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
+void scara_coriolis_matrix(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                           const double p[SCARA_NP], double out[SCARA_NQ*SCARA_NQ]);
 
 /**
  * gravity: gravity vector g(q) (I-54) [N m, N]
@@ -161,7 +166,8 @@ void scara_friction(const double dq[SCARA_NQ], const double p[SCARA_NP], double 
  *   out: 4x1
  *   operations: 75 (add 25, mul 42, div 0, calls 8)
  */
-void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
+void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP],
+                double out[SCARA_NQ]);
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
@@ -171,7 +177,8 @@ void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const doubl
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
  *   operations: 97 (add 34, mul 55, div 0, calls 8)
  */
-void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)]);
+void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                            const double p[SCARA_NP], double out[SCARA_NQ*(SCARA_NQ+1)]);
 
 /**
  * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
@@ -182,7 +189,9 @@ void scara_mass_matrix_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   out: 4x1
  *   operations: 99 (add 35, mul 56, div 0, calls 8)
  */
-void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double ddq[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
+void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                            const double ddq[SCARA_NQ], const double p[SCARA_NP],
+                            double out[SCARA_NQ]);
 
 /**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
@@ -192,7 +201,8 @@ void scara_inverse_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
  *   out: 1x1
  *   operations: 62 (add 19, mul 39, div 0, calls 4)
  */
-void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double p[SCARA_NP], double out[1]);
+void scara_kinetic_energy(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                          const double p[SCARA_NP], double out[1]);
 
 /**
  * potential_energy: gravitational potential energy [J]

@@ -24,7 +24,7 @@ import yaml
 
 from ..errors import DescriptionError
 from .expressions import parse_expression
-from .names import identifier_problem, robot_name_problem
+from .names import identifier_problem, parameter_name_problem, robot_name_problem
 
 Convention = Literal["modified", "standard"]
 JointType = Literal["revolute", "prismatic"]
@@ -367,7 +367,7 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
                     f"units.{unit_key}", f"only SI units are supported: use {_SI_UNITS[unit_key]!r}"
                 )
 
-    parameters = _read_parameters(rd, top.get("parameters", {}) or {})
+    parameters = _read_parameters(rd, top.get("parameters", {}) or {}, name)
     symbols = {p.name: p.symbol for p in parameters}
     defaults = {p.symbol: p.default for p in parameters}
     used: set[sp.Symbol] = set()
@@ -442,13 +442,13 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     )
 
 
-def _read_parameters(rd: _Reader, raw: Any) -> tuple[Parameter, ...]:
+def _read_parameters(rd: _Reader, raw: Any, robot: str) -> tuple[Parameter, ...]:
     table = rd.mapping(raw, "parameters")
     result = []
     folded: dict[str, str] = {}
     for name, value in table.items():
         key = f"parameters.{name}"
-        problem = identifier_problem(name)
+        problem = parameter_name_problem(name, robot)
         if problem:
             raise rd.fail(key, problem)
         if name.upper() in folded:

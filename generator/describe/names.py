@@ -34,10 +34,20 @@ C_LIBRARY = frozenset(
 )
 
 #: Names the generator uses for its own symbols and kernel arguments.
-#: (Parameters reach C only as prefixed macros and as ``p[k]``, so other
-#: short names such as the thesis' ``h`` are fine.)
 GENERATED_NAMES = frozenset("q dq ddq tau p t out work status branch".split())
 _STATE_SYMBOL = re.compile(r"(q|dq|ddq|tau)[0-9]+\Z")
+
+#: The local names of a generated kernel body: CSE temporaries (``x0``) and
+#: sines and cosines of joint angles and their combinations (``s1``,
+#: ``c23``, ``s1m2``, ``c1_10``, ``s1_o1``; see ``generator.emit.trig``).
+#: A kernel binds each parameter it uses to a local of the parameter's own
+#: name (``const double Gr = p[ENP3DOF_P_GR];``), so no parameter may take
+#: one of these forms.
+_KERNEL_LOCAL = re.compile(r"[xsc]m?[0-9][0-9mo_]*\Z")
+
+#: Object-like macros of <math.h> (C99 and the POSIX/GNU extensions): a
+#: kernel local of such a name would be replaced by the preprocessor.
+_MATH_MACRO = re.compile(r"(?:(?:M|FP|MATH)_[A-Za-z0-9_]*|HUGE|HUGE_VALF|HUGE_VALL|MAXFLOAT|math_errhandling)\Z")
 
 MAX_LENGTH = 31
 
@@ -61,6 +71,28 @@ def identifier_problem(name: object) -> str | None:
         return f"{name!r} is reserved for generated code (joint variables and kernel arguments)"
     if "__" in name:
         return f"{name!r} contains '__', which C reserves for the implementation"
+    return None
+
+
+def parameter_name_problem(name: object, robot: str) -> str | None:
+    """Why ``name`` may not name a parameter of robot ``robot``, or None.
+
+    Beyond :func:`identifier_problem`: a parameter becomes a local constant
+    of the kernels that use it, so it may not take the form of a kernel
+    temporary, of a <math.h> macro, or of the robot's own prefixed symbols
+    and macros (``<robot>_sign``, ``<ROBOT>_NQ``).
+    """
+    problem = identifier_problem(name)
+    if problem is not None:
+        return problem
+    assert isinstance(name, str)
+    if _KERNEL_LOCAL.match(name):
+        return (f"{name!r} has the form of a temporary of the generated kernels"
+                " (x<digits>, s<digits>..., c<digits>...)")
+    if _MATH_MACRO.match(name):
+        return f"{name!r} collides with a <math.h> macro"
+    if name.lower().startswith(f"{robot.lower()}_"):
+        return f"{name!r} starts with the robot's prefix {robot + '_'!r}, which generated symbols use"
     return None
 
 

@@ -31,7 +31,7 @@ from ..derive.model import RobotModel, symbolic_quantity
 from ..describe.names import identifier_problem
 from ..derive.quantities import INPUT_DOC, QUANTITY_BY_NAME
 from .plan import KernelPlan, plan_kernel, slot_map
-from .printer import KernelPrinter, c_double
+from .printer import LINE_WIDTH, KernelPrinter, c_double
 
 #: Kernels emitted from a SymPy matrix, in header order.
 SYMBOLIC_KERNELS = (
@@ -113,6 +113,11 @@ class ModelPlan:
         return next(k for k in self.kernels if k.name == name)
 
 
+def parameter_macro(upper: str, name: str) -> str:
+    """The index macro of parameter ``name`` in ``p[]`` (``ENP3DOF_P_GR``)."""
+    return f"{upper}_P_{name.upper()}"
+
+
 def versions_line() -> str:
     return f"generator {__version__} (sympy {sp.__version__}, jinja2 {jinja2.__version__})"
 
@@ -135,8 +140,18 @@ def _argument_docs(inputs: Sequence[str], upper: str) -> tuple[tuple[str, str], 
 
 
 def _signature(c_name: str, inputs: Sequence[str], upper: str, out_size: str) -> str:
+    """The prototype (without ``;``), its arguments wrapped under the first
+    one when the line would pass :data:`~.printer.LINE_WIDTH` columns."""
     args = [*_declarations(inputs, upper), f"double out[{out_size}]"]
-    return f"void {c_name}({', '.join(args)})"
+    head = f"void {c_name}("
+    lines = [head]
+    for k, arg in enumerate(args):
+        text = arg + (", " if k + 1 < len(args) else ");")
+        if len(lines[-1]) > len(head) and len(lines[-1]) + len(text.rstrip()) > LINE_WIDTH:
+            lines[-1] = lines[-1].rstrip()
+            lines.append(" " * len(head))
+        lines[-1] += text
+    return "\n".join(lines)[:-1]
 
 
 @dataclass(frozen=True)
@@ -264,11 +279,14 @@ def plan_model(
     lagrange_ops = 0
     chain = dynamics_chain(desc)
     constants = {**chain.constants, **(constants or {})}
+    # each kernel binds the parameters it uses by name: const double Gr = p[ENP3DOF_P_GR];
+    bind = {"p": [(p.name, parameter_macro(upper, p.name)) for p in desc.parameters]}
     mass_groups = _groups(model, QUANTITY_BY_NAME["mass_matrix"].inputs)
     mass_quantity = QUANTITY_BY_NAME["mass_matrix"]
     mass_form, mass_matrix, mass_plan = _mass_matrix_form(
         model, chain, lambda m: plan_kernel("mass_matrix", m, mass_groups, prefix=prefix, doc=mass_quantity.doc,
-                                            unit=mass_quantity.unit, constants=constants))
+                                            unit=mass_quantity.unit, constants=constants,
+                                            bind=bind))
     for name in SYMBOLIC_KERNELS:
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
@@ -290,7 +308,7 @@ def plan_model(
         rows, cols = sp.Matrix(matrix).shape
         plan = mass_plan if name == "mass_matrix" else plan_kernel(
             name, matrix, _groups(model, quantity.inputs), prefix=prefix, doc=quantity.doc, unit=quantity.unit,
-            constants=constants)
+            constants=constants, bind=bind)
         out_size = _size_expr(quantity.rows, quantity.cols, upper)
         c_name = f"{prefix}_{name}"
         kernels.append(KernelRecord(
@@ -304,7 +322,7 @@ def plan_model(
     uses_sign = any(f"{prefix}_sign(" in a.expression
                     for k in kernels if k.plan for a in (*k.plan.temporaries, *k.plan.outputs))
     params = tuple(
-        ParameterRecord(i, p.name, f"{upper}_P_{p.name.upper()}", c_double(p.default), p.unit,
+        ParameterRecord(i, p.name, parameter_macro(upper, p.name), c_double(p.default), p.unit,
                         p.doc.replace("*/", "* /"))
         for i, p in enumerate(desc.parameters)
     )

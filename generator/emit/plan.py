@@ -1,27 +1,40 @@
 """Emission planning: checked model -> printed kernels (strings and records).
 
 A :class:`KernelPlan` is everything a template needs to lay out one C
-function: its name, documented inputs, the CSE temporaries and the output
-assignments as (target, C expression) strings, and the operation count.
+function: its name, documented inputs, the parameter bindings, the CSE
+temporaries and the output assignments as (target, C expression) strings,
+the same as wrapped lines of C, and the operation count.
 Temporaries are numbered per kernel (``x0, x1, ...``) so that adding a
 kernel never renumbers another; ``cse(order='canonical')`` keeps the output
 independent of hash seeds. SymPy's extra CSE "optimizations" are off: on
 these recursive trees they cost 50x the time and give more operations.
+
+For the reader of the C: sines and cosines are named after their joints
+(``s1 = sin(q[0])``, see :mod:`.trig`); each parameter a kernel uses is
+bound at its top to a local of its own name (``const double l2 =
+p[ROBOT_P_L2];``), and the description rejects parameter names that could
+be taken for another local (``generator.describe.names``); statements are
+wrapped at 100 columns. Names and line breaks change the text only: the
+SymPy expressions, their order of evaluation and the counts are the same.
 """
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import sympy as sp
 
 from ..derive.fastsym import memoised_node_count
-from .printer import KernelPrinter, OperationCount, c_double, count_operations
+from .printer import KernelPrinter, OperationCount, c_double, count_operations, wrap_statement
 from .trig import reduce_trig
 
 #: C array name and SymPy symbols of each kernel input.
 InputGroups = Mapping[str, Sequence[sp.Symbol]]
+
+#: Per input array bound by name: (local name, index expression) of each slot.
+Bindings = Mapping[str, Sequence[tuple[str, str]]]
 
 
 @dataclass(frozen=True)
@@ -41,11 +54,23 @@ class KernelPlan:
     unused_inputs: tuple[str, ...]
     rows: int
     cols: int
+    bindings: tuple[Assignment, ...]
     temporaries: tuple[Assignment, ...]
     outputs: tuple[Assignment, ...]
     operations: OperationCount
     doc: str
     unit: str
+
+    @property
+    def body(self) -> tuple[str, ...]:
+        """The statements of the function body as lines of C (indented
+        four columns, wrapped at :data:`~.printer.LINE_WIDTH`)."""
+        lines: list[str] = []
+        for a in (*self.bindings, *self.temporaries):
+            lines += wrap_statement(f"    const double {a.target} = ", a.expression)
+        for a in self.outputs:
+            lines += wrap_statement(f"    {a.target} = ", a.expression)
+        return tuple(lines)
 
 
 def _flatten_column_major(matrix: sp.MatrixBase) -> list[sp.Expr]:
@@ -182,6 +207,7 @@ def plan_kernel(
     unit: str,
     output: str = "out",
     constants: Mapping[sp.Symbol, float] | None = None,
+    bind: Bindings | None = None,
 ) -> KernelPlan:
     """CSE and print one matrix-valued kernel.
 
@@ -199,13 +225,19 @@ def plan_kernel(
             printed as literals, with the temporaries that depend on
             constants only evaluated at generation time. The folded kernel
             therefore never has more operations than the runtime one.
+        bind: input arrays whose used slots are bound to named locals at
+            the top of the kernel (``const double l2 = p[ROBOT_P_L2];``,
+            in slot order) and printed by that name.
+
+    Raises:
+        ValueError: two locals of the kernel would have the same name.
     """
     constants = dict(constants or {})
     entries = _flatten_column_major(sp.Matrix(matrix))
     zeros = {s: sp.Integer(0) for s, v in constants.items() if v == 0.0}
     if zeros:
         entries = [sp.sympify(e).xreplace(zeros) for e in entries]
-    prelude, entries = reduce_trig(entries, groups.get("q", ()))
+    prelude, entries, trig_names = reduce_trig(entries, groups.get("q", ()))
     # SymPy's canonical ordering recounts subtrees at every level; the
     # memoised count is the same number (fastsym), so the CSE is unchanged
     with memoised_node_count():
@@ -222,26 +254,37 @@ def plan_kernel(
     else:
         literals = {}
     replacements = _live(replacements, reduced)
-    slots = slot_map(groups)
-    for tmp, _ in replacements:
-        slots[tmp] = str(tmp)
-    for symbol, value in literals.items():
-        slots[symbol] = _literal(value)
-    printer = KernelPrinter(slots, prefix)
-    temporaries = tuple(Assignment(str(tmp), printer.doprint(rhs)) for tmp, rhs in replacements)
-    outputs = tuple(Assignment(f"{output}[{k}]", printer.doprint(e)) for k, e in enumerate(reduced))
-    ops = OperationCount()
-    for _, rhs in replacements:
-        ops = ops + count_operations(rhs)
-    for e in reduced:
-        ops = ops + count_operations(e)
     used: set[sp.Symbol] = set()
     for _, rhs in replacements:
         used |= rhs.free_symbols
     for e in reduced:
         used |= sp.sympify(e).free_symbols
     used -= literals.keys()
+    slots = slot_map(groups)
+    bindings = []
+    for array, names in (bind or {}).items():
+        for symbol, (local, index) in zip(groups.get(array, ()), names, strict=True):
+            if symbol in used:
+                bindings.append(Assignment(local, f"{array}[{index}]"))
+                slots[symbol] = local
+    for tmp, _ in replacements:
+        slots[tmp] = trig_names.get(tmp, str(tmp))
+    for symbol, value in literals.items():
+        slots[symbol] = _literal(value)
+    locals_ = [output, *groups, *(b.target for b in bindings), *(slots[tmp] for tmp, _ in replacements)]
+    clashes = sorted(n for n, k in Counter(locals_).items() if k > 1)
+    if clashes:
+        raise ValueError(f"kernel {name}: the local name(s) {', '.join(clashes)} would be defined twice")
+    printer = KernelPrinter(slots, prefix)
+    temporaries = tuple(Assignment(slots[tmp], printer.doprint(rhs)) for tmp, rhs in replacements)
+    outputs = tuple(Assignment(f"{output}[{k}]", printer.doprint(e)) for k, e in enumerate(reduced))
+    ops = OperationCount()
+    for _, rhs in replacements:
+        ops = ops + count_operations(rhs)
+    for e in reduced:
+        ops = ops + count_operations(e)
     unused = tuple(array for array, symbols in groups.items() if not (set(symbols) & used))
     rows, cols = sp.Matrix(matrix).shape
     return KernelPlan(name=name, inputs=tuple(groups), unused_inputs=unused, rows=rows, cols=cols,
-                      temporaries=temporaries, outputs=outputs, operations=ops, doc=doc, unit=unit)
+                      bindings=tuple(bindings), temporaries=temporaries, outputs=outputs, operations=ops,
+                      doc=doc, unit=unit)

@@ -13,7 +13,8 @@ Turns a SymPy expression into a C expression string:
 * floats print with 17 significant digits (round-trip exact).
 
 An operation counter that mirrors the printed form is included, so that the
-counts in headers and MANIFEST.json are the operations the C code performs.
+counts in headers and MANIFEST.json are the operations the C code performs,
+and :func:`wrap_statement`, which breaks a long statement into lines.
 """
 
 from __future__ import annotations
@@ -77,6 +78,54 @@ class KernelPrinter(C99CodePrinter):
         if exponent == -sp.Rational(1, 2):
             return f"1.0/sqrt({self._print(base)})"
         return f"pow({self._print(base)}, {self._print(exponent)})"
+
+
+#: Column limit of wrapped statements.
+LINE_WIDTH = 100
+
+
+def _break_points(text: str) -> list[tuple[int, int, bool]]:
+    """Where a printed expression may be broken: (end of this line, start
+    of the next, preferred). Before a binary ``+``/``-`` (the printer puts
+    spaces around them and none after a unary minus) and after ``, ``
+    are preferred; after ``*`` or ``/`` only when nothing else fits."""
+    points = []
+    for i, ch in enumerate(text):
+        if ch == " " and text[i + 1:i + 3] in ("+ ", "- "):
+            points.append((i, i + 1, True))
+        elif ch == "," and text[i + 1:i + 2] == " ":
+            points.append((i + 1, i + 2, True))
+        elif ch in "*/" and i + 1 < len(text):
+            points.append((i + 1, i + 1, False))
+    return points
+
+
+def wrap_statement(lead: str, expression: str, end: str = ";", width: int = LINE_WIDTH) -> list[str]:
+    """``lead + expression + end`` as lines of at most ``width`` columns.
+
+    ``lead`` carries the indentation (``"    out[3] = "``); continuation
+    lines are indented four columns further and start with the operator
+    they continue with. Each line is filled as far as it goes (at a
+    ``+``/``-``/``,`` if one fits, else after a ``*``/``/``); a single
+    token longer than a line stays whole. The text is unchanged apart from
+    the spaces at the breaks, so the C means the same.
+    """
+    indent = " " * (len(lead) - len(lead.lstrip(" ")) + 4)
+    points = _break_points(expression)
+    lines: list[str] = []
+    start, prefix = 0, lead
+    while len(prefix) + len(expression) - start + len(end) > width:
+        room = width - len(prefix)
+        fitting = [p for p in points if start < p[0] and p[0] - start <= room]
+        preferred = [p for p in fitting if p[2]]
+        chosen = (preferred or fitting or [p for p in points if p[0] > start][:1])
+        if not chosen:
+            break
+        stop, resume, _ = chosen[-1]
+        lines.append(prefix + expression[start:stop])
+        start, prefix = resume, indent
+    lines.append(prefix + expression[start:] + end)
+    return lines
 
 
 @dataclass(frozen=True)

@@ -15,6 +15,14 @@ six operations instead of a call. An angle with a numeric offset
 are not integer combinations of joint angles plus a number stay calls.
 The identities are exact; rounding differs from the direct calls by a few
 ulps (the code-generation tests compare at 1e-12).
+
+The C names of the pairs follow the thesis, with joints numbered from 1:
+``s1, c1`` are sin q1, cos q1; ``s23`` is sin(q2 + q3); a repeated joint is
+a multiple (``s22`` = sin 2 q2), ``m`` marks a negative one (``s1m2`` =
+sin(q1 - q2)). With ten joints or more the joints are separated by ``_``
+(``s1_10``); an angle plus a number gets ``_o<k>`` (``s1_o1`` = sin(q1 + a)).
+The SymPy symbols stay ``s0, c0, ...`` (in order of definition), so the
+names change the printed text only, not the order of operations.
 """
 
 from __future__ import annotations
@@ -34,12 +42,27 @@ class _Pairs:
     def __init__(self, angles: Sequence[sp.Symbol]) -> None:
         self.angles = tuple(angles)
         self.prelude: list[tuple[sp.Symbol, sp.Expr]] = []
+        self.names: dict[sp.Symbol, str] = {}
         self._memo: dict[Key, tuple[sp.Expr, sp.Expr]] = {}
+        self._offsets: dict[tuple[int, ...], int] = {}
 
-    def _define(self, sin_expr: sp.Expr, cos_expr: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
+    def _angle_name(self, key: Key) -> str:
+        """The angle part of the C names of ``key``'s pair (see the module doc)."""
+        coefficients, offset = key
+        tokens = [str(i + 1) for i, k in enumerate(coefficients) for _ in range(max(k, 0))]
+        tokens += [f"m{i + 1}" for i, k in enumerate(coefficients) for _ in range(max(-k, 0))]
+        name = ("_" if len(self.angles) >= 10 else "").join(tokens)
+        if offset != 0:
+            self._offsets[coefficients] = self._offsets.get(coefficients, 0) + 1
+            name += f"_o{self._offsets[coefficients]}"
+        return name
+
+    def _define(self, key: Key, sin_expr: sp.Expr, cos_expr: sp.Expr) -> tuple[sp.Symbol, sp.Symbol]:
         k = len(self.prelude) // 2
         s, c = sp.Symbol(f"s{k}"), sp.Symbol(f"c{k}")
         self.prelude += [(s, sin_expr), (c, cos_expr)]
+        angle = self._angle_name(key)
+        self.names[s], self.names[c] = f"s{angle}", f"c{angle}"
         return s, c
 
     def key(self, argument: sp.Expr) -> Key | None:
@@ -70,7 +93,7 @@ class _Pairs:
         if offset != 0:
             s, c = self.pair((coefficients, sp.S.Zero))
             so, co = sp.sin(offset), sp.cos(offset)
-            result = self._define(s * co + c * so, c * co - s * so)
+            result = self._define(key, s * co + c * so, c * co - s * so)
         else:
             first = next(i for i, k in enumerate(coefficients) if k != 0)
             if coefficients[first] < 0:
@@ -78,27 +101,27 @@ class _Pairs:
                 result = (-s, c)
             elif sum(abs(k) for k in coefficients) == 1:
                 angle = self.angles[first]
-                result = self._define(sp.sin(angle), sp.cos(angle))
+                result = self._define(key, sp.sin(angle), sp.cos(angle))
             else:
                 unit = tuple(1 if i == first else 0 for i in range(len(coefficients)))
                 rest = tuple(k - u for k, u in zip(coefficients, unit))
                 sa, ca = self.pair((unit, sp.S.Zero))
                 sb, cb = self.pair((rest, sp.S.Zero))
-                result = self._define(sa * cb + ca * sb, ca * cb - sa * sb)
+                result = self._define(key, sa * cb + ca * sb, ca * cb - sa * sb)
         self._memo[key] = result
         return result
 
 
 def reduce_trig(entries: Sequence[sp.Expr], angles: Sequence[sp.Symbol]
-                ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+                ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr], dict[sp.Symbol, str]]:
     """Replace sines and cosines of angle combinations by prelude symbols.
 
     Returns:
         The prelude (symbol, expression) assignments, in dependency order,
-        and the rewritten entries.
+        the rewritten entries, and the C name of every prelude symbol.
     """
     if not angles:
-        return [], list(entries)
+        return [], list(entries), {}
     pairs = _Pairs(angles)
     calls = atoms(entries, sp.sin, sp.cos)
     keyed = [(call, pairs.key(call.args[0])) for call in calls]
@@ -111,4 +134,6 @@ def reduce_trig(entries: Sequence[sp.Expr], angles: Sequence[sp.Symbol]
         s, c = pairs.pair(key)
         mapping[call] = s if isinstance(call, sp.sin) else c
     memo: dict = {}
-    return pairs.prelude, [xreplace(e, mapping, memo) for e in entries]
+    if len(set(pairs.names.values())) != len(pairs.names):
+        raise AssertionError("two trigonometric temporaries got the same name")
+    return pairs.prelude, [xreplace(e, mapping, memo) for e in entries], pairs.names
