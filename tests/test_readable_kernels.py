@@ -52,7 +52,7 @@ def _emitted(path: Path) -> list[str]:
 
 
 def _kernels(path: Path, prefix: str) -> dict[str, tuple[list[str], list[str]]]:
-    """kernel name -> (prototype lines, body lines between the braces)."""
+    """kernel name -> (doc comment and prototype lines, body lines between the braces)."""
     lines = path.read_text().splitlines()
     found = {}
     for name in _emitted(path):
@@ -62,7 +62,8 @@ def _kernels(path: Path, prefix: str) -> dict[str, tuple[list[str], list[str]]]:
         start = starts[0]
         brace = lines.index("{", start)
         end = lines.index("}", brace)
-        found[name] = (lines[start:brace], lines[brace + 1:end])
+        doc = max(i for i in range(start) if lines[i] == "/**")
+        found[name] = (lines[doc:brace], lines[brace + 1:end])
     return found
 
 
@@ -176,7 +177,8 @@ def _kernels_in_header(header: Path, prefix: str) -> dict[str, tuple[list[str], 
         starts = [i for i, line in enumerate(lines) if line.startswith(f"void {prefix}_{name}(")]
         if starts:
             end = next(i for i in range(starts[0], len(lines)) if lines[i].endswith(";"))
-            found[name] = (lines[starts[0]:end + 1], None)
+            doc = max(i for i in range(starts[0]) if lines[i] == "/**")
+            found[name] = (lines[doc:end + 1], None)
     return found
 
 

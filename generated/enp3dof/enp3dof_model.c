@@ -347,7 +347,8 @@ void enp3dof_jacobian_det(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP]
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
+ *   composite rigid body algorithm
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
@@ -640,7 +641,9 @@ void enp3dof_bias(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
+ *   algorithm
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
@@ -908,7 +911,8 @@ void enp3dof_potential_energy(const double q[ENP3DOF_NQ], const double p[ENP3DOF
 }
 
 /**
- * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)

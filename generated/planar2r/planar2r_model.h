@@ -110,7 +110,8 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
 void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived model
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the derived
+ *   model
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x2, column-major (element (i, j) at out[i + 2*j])
@@ -173,7 +174,8 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
                    const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the derived model
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
@@ -219,7 +221,8 @@ void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANA
                                double out[1]);
 
 /**
- * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
  *   out: 2x6, column-major (element (i, j) at out[i + 2*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)

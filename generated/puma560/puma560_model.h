@@ -103,7 +103,8 @@ void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560
                              const double p[PUMA560_NP], double out[6]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
+ *   composite rigid body algorithm
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
@@ -166,7 +167,9 @@ void puma560_bias(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
                   const double p[PUMA560_NP], double out[PUMA560_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
+ *   algorithm
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
@@ -211,7 +214,8 @@ void puma560_potential_energy(const double q[PUMA560_NQ], const double p[PUMA560
                               double out[1]);
 
 /**
- * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)

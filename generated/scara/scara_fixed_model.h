@@ -115,7 +115,8 @@ void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCA
                               double out[1]);
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
+ *   composite rigid body algorithm
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
@@ -179,7 +180,9 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
                       const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
+ *   algorithm
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
@@ -225,7 +228,8 @@ void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p
                                   double out[1]);
 
 /**
- * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x6, column-major (element (i, j) at out[i + 4*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)

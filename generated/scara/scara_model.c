@@ -293,7 +293,8 @@ void scara_jacobian_det(const double q[SCARA_NQ], const double p[SCARA_NP], doub
 }
 
 /**
- * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the composite rigid body algorithm
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
+ *   composite rigid body algorithm
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
@@ -507,7 +508,9 @@ void scara_bias(const double q[SCARA_NQ], const double dq[SCARA_NQ], const doubl
 }
 
 /**
- * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body algorithm
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
+ *   algorithm
  *   const double q[SCARA_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
@@ -679,7 +682,8 @@ void scara_potential_energy(const double q[SCARA_NQ], const double p[SCARA_NP], 
 }
 
 /**
- * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1, N m/A, V s/rad, ohm, H, A]
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
  *   const double p[SCARA_NP]: robot parameters in declaration order, length np
  *   out: 4x6, column-major (element (i, j) at out[i + 4*j])
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
