@@ -17,7 +17,7 @@ import sympy as sp
 
 from ..errors import DescriptionError
 from .expressions import parse_expression
-from .names import identifier_problem, robot_name_problem
+from .names import identifier_problem, parameter_name_problem, robot_name_problem
 from .reader import Reader, kind_of, parse_yaml, read_bytes
 from .robot import (JOINT_MARKER, DHRow, Drive, Friction, Inertial, Joint, Limits, Parameter,
                     RobotDescription, joint_symbol)
@@ -98,7 +98,7 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
                     f"units.{unit_key}", f"only SI units are supported: use {_SI_UNITS[unit_key]!r}"
                 )
 
-    parameters = _read_parameters(rd, top.get("parameters", {}) or {})
+    parameters = _read_parameters(rd, top.get("parameters", {}) or {}, name)
     symbols = {p.name: p.symbol for p in parameters}
     defaults = {p.symbol: p.default for p in parameters}
     used: set[sp.Symbol] = set()
@@ -173,13 +173,13 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     )
 
 
-def _read_parameters(rd: Reader, raw: Any) -> tuple[Parameter, ...]:
+def _read_parameters(rd: Reader, raw: Any, robot: str) -> tuple[Parameter, ...]:
     table = rd.mapping(raw, "parameters")
     result = []
     folded: dict[str, str] = {}
     for name, value in table.items():
         key = f"parameters.{name}"
-        problem = identifier_problem(name)
+        problem = parameter_name_problem(name, robot)
         if problem:
             raise rd.fail(key, problem)
         if name.upper() in folded:
