@@ -991,10 +991,10 @@ int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], cons
 
 int enp3dof_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_NP], double q[3])
 {
-    const double l01 = p[0] + p[1];
-    const double d2 = p[4];
-    const double l2 = p[2];
-    const double l3 = p[3];
+    const double l01 = p[ENP3DOF_P_L0] + p[ENP3DOF_P_L1];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
     const double sign1 = (branch == 0 || branch == 1) ? 1.0 : -1.0;
     const double sign3 = (branch == 0 || branch == 2) ? 1.0 : -1.0;
     double rx, ry, rz, rho2, scale, s_sq, w, r2, two_l2l3, c3_num, k_sq, s, k;

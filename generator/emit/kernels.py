@@ -256,7 +256,9 @@ def _closed_form(model: RobotModel, prefix: str,
     if name is None:
         return None
     solver = C_CLOSED_FORMS[name]
-    printer = KernelPrinter(slot_map({"p": model.p}), prefix)
+    upper = prefix.upper()
+    slots = {p.symbol: f"p[{parameter_macro(upper, p.name)}]" for p in model.desc.parameters}
+    printer = KernelPrinter(slots, prefix)
     values = {s: sp.Float(v, 30) for s, v in (constants or {}).items()}
     lengths = tuple((c_name, sp.sympify(e).xreplace(values)) for c_name, e in solver.lengths(model.desc))
     texts = tuple((c_name, printer.doprint(e)) for c_name, e in lengths)
