@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from generator.describe.description import load_description
+from generator.describe import load_description
 from generator.describe.names import parameter_name_problem
 from generator.emit.kernels import SYMBOLIC_KERNELS
 from generator.emit.pipeline import specialised_prefix
