@@ -9,6 +9,7 @@ Verbs:
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     export-casadi ROBOT.yaml --out F    serialised casadi.Functions of the checked model
+    export-urdf ROBOT.yaml --out F      URDF of the description (chain, limits, inertials, visuals)
 
 Every error is printed as one line on stderr and exits with status 2.
 """
@@ -322,13 +323,13 @@ def cmd_sim(args: argparse.Namespace) -> int:
     return status
 
 
-def _writable_file(text: str) -> Path:
+def _writable_file(text: str, example: str = "model.casadi") -> Path:
     """``--out`` of a verb that writes one file, checked before any work: not
     a folder, and its nearest existing ancestor a writable folder (missing
     folders are created when the file is written)."""
     out = Path(text)
     if out.is_dir():
-        raise UsageError(f"--out {text}: is a folder; give a file name, e.g. {out / 'model.casadi'}")
+        raise UsageError(f"--out {text}: is a folder; give a file name, e.g. {out / example}")
     folder = out.parent
     while not folder.exists() and folder != folder.parent:
         folder = folder.parent
@@ -375,6 +376,18 @@ def cmd_export_casadi(args: argparse.Namespace) -> int:
               else f"casadi.FileDeserializer({str(out)!r}).unpack()")
     print(f"{desc.name}: {len(names)} casadi.Function{'s' if len(names) > 1 else ''} "
           f"({', '.join(functions[n].name() for n in names)}) in {out}; load with {loader}")
+    return 0
+
+
+def cmd_export_urdf(args: argparse.Namespace) -> int:
+    from .export.urdf import urdf_text
+
+    out = _writable_file(args.out, example="robot.urdf")
+    desc = load_description(args.robot)
+    p = _parameters(desc, args.param)
+    _write_atomically(out, urdf_text(desc, p))
+    print(f"{desc.name}: URDF with {desc.dof} joints in {out} (rotor inertia Gr^2 Ma and gravity "
+          f"are comments only: URDF has no field for them)")
     return 0
 
 
@@ -445,6 +458,12 @@ def build_parser() -> argparse.ArgumentParser:
     p_casadi.add_argument("--quantity", help="only this Function, loadable with casadi.Function.load")
     p_casadi.add_argument("--samples", type=int, default=50, help="random states of the numeric checks")
     p_casadi.set_defaults(func=cmd_export_casadi)
+
+    p_urdf = sub.add_parser("export-urdf", help="URDF of the description, for RViz, MuJoCo, Drake, Pinocchio")
+    p_urdf.add_argument("robot")
+    p_urdf.add_argument("--out", required=True, help="file to write, e.g. enp3dof.urdf")
+    p_urdf.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
+    p_urdf.set_defaults(func=cmd_export_urdf)
     return parser
 
 
