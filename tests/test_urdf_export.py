@@ -153,3 +153,48 @@ def test_bad_input_is_one_line_and_status_2(case, tmp_path, capsys):
     lines = captured.err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ")
     assert not (tmp_path / "x.urdf").exists()
+
+
+def _with_offsets(data: dict) -> None:
+    """Joint offsets on every joint, a rotated base and a rotated tool: none of
+    the shipped robots has them, and each must reach the URDF."""
+    # pitch -pi/2: the exporter's rpy extraction at gimbal lock
+    data["base"] = {"xyz": [0.1, -0.2, 0.3], "rpy": [0.2, "-pi/2", 0.4]}
+    data["tool"] = {"xyz": [data.get("tool", {}).get("xyz", [0, 0, 0])[0], 0.02, 0.1], "rpy": ["pi/3", 0.1, -0.7]}
+    for k, joint in enumerate(data["joints"]):
+        field = "theta" if joint["type"] == "revolute" else "d"
+        joint["dh"][field] = f"q + {0.3 + 0.1 * k}" if k % 2 == 0 else f"q - {0.2 + 0.1 * k}"
+        joint.setdefault("limits", {})["position"] = [-1.0, 1.0]
+
+
+@pytest.mark.parametrize("base", ["planar2r", "scara", "enp3dof"])  # standard, standard + prismatic, modified
+def test_joint_offsets_base_and_tool(base, robot_variant, tmp_path):
+    """Deriving our model of these variants takes minutes (the offsets defeat
+    the trigonometric simplification), so the URDF is compared here with
+    tests/pinocchio_oracle.py, which builds its Pinocchio model from the
+    description with neither the exporter's nor the derivation's code (and
+    which test_pinocchio.py checks against our model)."""
+    from generator.describe import load_description
+
+    from .pinocchio_oracle import build_pinocchio_model, tool_placement
+
+    robot = robot_variant(_with_offsets, base=base)
+    description = load_description(robot)
+    out = tmp_path / "offsets.urdf"
+    assert main(["export-urdf", str(robot), "--out", str(out)]) == 0
+    p = description.parameter_vector()
+    model = _pinocchio(description, out, p)
+    data = model.createData()
+    tool = model.getFrameId("tool")
+    oracle = build_pinocchio_model(description, p)
+    oracle_data = oracle.createData()
+    oracle_tool = tool_placement(description, p).homogeneous
+    for q, dq, ddq in _states(description, np.random.default_rng(7), STATES):
+        pin.framesForwardKinematics(model, data, q)
+        pin.forwardKinematics(oracle, oracle_data, q)
+        _assert_close(data.oMf[tool].homogeneous, oracle_data.oMi[oracle.njoints - 1].homogeneous @ oracle_tool,
+                      "tool pose")
+        _assert_close(pin.crba(model, data, q), pin.crba(oracle, oracle_data, q), "M")
+        _assert_close(pin.rnea(model, data, q, dq, ddq), pin.rnea(oracle, oracle_data, q, dq, ddq), "tau")
+        _assert_close(pin.computeGeneralizedGravity(model, data, q),
+                      pin.computeGeneralizedGravity(oracle, oracle_data, q), "g")
