@@ -18,6 +18,10 @@ joint offsets (``theta: q + offset``, ``d: q + offset``) go into the joint's
   i-1 moved by the row's offset, ``Rz(theta0) Tz(d0)``; it carries the
   massless link ``link<i>_joint``, and a fixed joint ``Tx(a_i) Rx(alpha_i)``
   places the DH frame ``link<i>``, which carries the inertial as given.
+* origin/axis form (``convention == "urdf"``): URDF's own; ``link<i>`` is
+  joint i's frame and each origin and axis is written as the file gives it.
+  The inertial is written in the link frame's axes (the description holds it
+  rotated there), with a zero ``rpy``.
 
 URDF has no field for everything the model holds. Reflected rotor inertia
 ``Gr^2 Ma`` is not in the file (a comment at each joint gives its value: it
@@ -63,6 +67,7 @@ class _Joint:
     child: str
     origin: np.ndarray  # 4x4, parent link frame -> joint frame at q = 0
     axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    rpy: tuple[float, float, float] | None = None  # the origin's rpy as the file gives it (else from origin)
     comments: tuple[str, ...] = ()
     limits: tuple[float, float, float, float] | None = None  # lower, upper, effort, velocity
     dynamics: tuple[float, float] | None = None  # damping, friction
@@ -195,8 +200,27 @@ def _dh_chain(desc: RobotDescription, subs: dict) -> tuple[list[_Link], list[_Jo
     return links, joints
 
 
+def _origin_chain(desc: RobotDescription, subs: dict) -> tuple[list[_Link], list[_Joint]]:
+    """The origin/axis form is URDF's own: link<i> is joint i's frame, each
+    origin and axis is written as the file gives it, evaluated."""
+    links = [_Link("base_link"), _Link("link0")]
+    joints = [_Joint("base_joint", "fixed", "base_link", "link0", _matrix(desc.base, subs))]
+    for index, joint in enumerate(desc.joints):
+        i = index + 1
+        placement = joint.placement
+        rpy = tuple(_value(v, subs) for v in placement.rpy)
+        origin = _matrix(sp.Matrix(placement.origin()), subs)
+        axis = tuple(_value(v, subs) for v in placement.axis)
+        joints.append(_Joint(joint.name, joint.type, f"link{i - 1}", f"link{i}", origin, axis=axis, rpy=rpy,
+                             **_joint_data(desc, index, subs)))
+        links.append(_Link(f"link{i}", _inertial(joint, subs)))
+    joints.append(_Joint("tool_joint", "fixed", f"link{desc.dof}", "tool", _matrix(desc.tool, subs)))
+    links.append(_Link("tool"))
+    return links, joints
+
+
 def _chain(desc: RobotDescription, subs: dict) -> tuple[list[_Link], list[_Joint]]:
-    links, joints = _dh_chain(desc, subs)
+    links, joints = _origin_chain(desc, subs) if desc.convention == "urdf" else _dh_chain(desc, subs)
     names = [j.name for j in joints]
     for name in names:
         if names.count(name) > 1:
@@ -257,8 +281,9 @@ def _attr(text: str) -> str:
     return saxutils.quoteattr(text)
 
 
-def _origin(matrix: np.ndarray) -> str:
-    return f'<origin xyz="{_numbers(matrix[:3, 3])}" rpy="{_numbers(_rpy(matrix[:3, :3]))}"/>'
+def _origin(matrix: np.ndarray, rpy: Sequence[float] | None = None) -> str:
+    rpy = _rpy(matrix[:3, :3]) if rpy is None else rpy
+    return f'<origin xyz="{_numbers(matrix[:3, 3])}" rpy="{_numbers(rpy)}"/>'
 
 
 def _link_text(link: _Link, visuals: list[str]) -> list[str]:
@@ -282,7 +307,7 @@ def _joint_text(joint: _Joint) -> list[str]:
     lines += [f'  <joint name={_attr(joint.name)} type="{joint.type}">',
               f'    <parent link={_attr(joint.parent)}/>',
               f'    <child link={_attr(joint.child)}/>',
-              f'    {_origin(joint.origin)}']
+              f'    {_origin(joint.origin, joint.rpy)}']
     if joint.type != "fixed":
         lines.append(f'    <axis xyz="{_numbers(joint.axis)}"/>')
     if joint.limits is not None:
