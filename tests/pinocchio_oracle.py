@@ -55,7 +55,7 @@ def tool_placement(desc: RobotDescription, p: np.ndarray | None = None) -> pin.S
     """The tool frame E in the last Pinocchio joint's frame."""
     subs = _substitutions(desc, p)
     tool = _frame(np.array(sp.Matrix(desc.tool).xreplace(subs).evalf(30).tolist(), dtype=float))
-    if desc.convention == "modified":
+    if desc.convention in ("modified", "urdf"):
         return tool
     a, alpha, d, theta = _row(desc.joints[-1], desc.joint_symbols[-1], subs)
     return _standard_tail(a, alpha, d, theta) * tool
@@ -82,6 +82,11 @@ def build_pinocchio_model(desc: RobotDescription, p: np.ndarray | None = None) -
     parent = 0
     armature = []
     for index, joint in enumerate(desc.joints):
+        if desc.convention == "urdf":
+            parent = _add_placed_joint(model, parent, placement, joint, index, subs)
+            armature.append(_armature(joint, subs))
+            placement = pin.SE3.Identity()
+            continue
         a, alpha, d, theta = _row(joint, desc.joint_symbols[index], subs)
         if desc.convention == "modified":
             placement = placement * _se3(translation=(a, 0, 0)) * _se3(_rx(alpha)) \
@@ -96,13 +101,34 @@ def build_pinocchio_model(desc: RobotDescription, p: np.ndarray | None = None) -
         tensor = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
         com = np.array([_value(v, subs) for v in inertial.com])
         model.appendBodyToJoint(parent, pin.Inertia(_value(inertial.mass, subs), com, tensor), link_in_joint)
-        drive = joint.drive
-        armature.append(0.0 if drive is None
-                        else _value(drive.gear_ratio, subs) ** 2 * _value(drive.rotor_inertia, subs))
+        armature.append(_armature(joint, subs))
         placement = pin.SE3.Identity() if desc.convention == "modified" else link_in_joint
     model.armature = np.array(armature)
     model.gravity.linear = np.array([_value(v, subs) for v in desc.gravity])
     return model
+
+
+def _armature(joint, subs: dict) -> float:
+    drive = joint.drive
+    return 0.0 if drive is None else _value(drive.gear_ratio, subs) ** 2 * _value(drive.rotor_inertia, subs)
+
+
+def _add_placed_joint(model: pin.Model, parent: int, before: pin.SE3, joint, index: int, subs: dict) -> int:
+    """A joint of the origin (URDF) form: Pinocchio's own rpy convention places
+    it, an unaligned joint model takes its axis, and the body sits in its frame."""
+    placement = joint.placement
+    rotation = pin.rpy.rpyToMatrix(*[_value(v, subs) for v in placement.rpy])
+    origin = before * _se3(rotation, [_value(v, subs) for v in placement.xyz])
+    axis = np.array([_value(v, subs) for v in placement.axis])
+    kind = (pin.JointModelRevoluteUnaligned(axis) if joint.type == "revolute"
+            else pin.JointModelPrismaticUnaligned(axis))
+    parent = model.addJoint(parent, kind, origin, joint.name)
+    inertial = joint.inertial
+    xx, yy, zz, xy, xz, yz = (_value(v, subs) for v in inertial.inertia)
+    tensor = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+    com = np.array([_value(v, subs) for v in inertial.com])
+    model.appendBodyToJoint(parent, pin.Inertia(_value(inertial.mass, subs), com, tensor), pin.SE3.Identity())
+    return parent
 
 
 def joint_viscous(desc: RobotDescription, p: np.ndarray | None = None) -> np.ndarray:

@@ -188,12 +188,20 @@ def test_top_level_not_a_mapping(tmp_path, text, fragment):
         (["joints", 0, "dh", "alpha"], "joints[0].dh.alpha"),
         (["joints", 0, "inertial", "mass"], "joints[0].inertial.mass"),
         (["joints", 0, "drive", "gear_ratio"], "joints[0].drive.gear_ratio"),
-        (["joints", 0, "limits", "position"], "joints[0].limits.position"),
+        (["joints", 2, "limits", "position"], "joints[2].limits.position"),
     ],
 )
 def test_missing_required_key(robot_variant, dotted, key):
-    path = robot_variant(lambda d: delete_at(d, dotted))
+    base = "scara" if dotted[-1] == "position" else "enp3dof"  # scara's joint 3 is prismatic
+    path = robot_variant(lambda d: delete_at(d, dotted), base=base)
     expect_error(path, key, "missing required key")
+
+
+def test_revolute_limits_without_position_span_one_turn(robot_variant):
+    """A revolute joint's limits may omit the position (a URDF continuous joint): [-pi, pi]."""
+    path = robot_variant(lambda d: delete_at(d, ["joints", 0, "limits", "position"]), base="scara")
+    limits = load_description(path).joints[0].limits
+    assert (limits.lower, limits.upper, limits.velocity) == (-math.pi, math.pi, 6.0)
 
 
 @pytest.mark.parametrize(

@@ -12,6 +12,10 @@ Conventions:
     * ``standard`` (Paul):
       ``i-1 T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``;
       joint i moves along/about z_{i-1} of frame i-1.
+    * ``urdf`` (origin and axis, as URDF):
+      ``i-1 T_i = O_i * Rot(a_i, q_i)`` (revolute) or ``O_i * Trans(a_i q_i)``
+      (prismatic), O_i the fixed origin and a_i the unit axis in frame i;
+      joint i moves along/about a_i of frame i.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..describe.robot import DHRow, RobotDescription
+from ..describe.robot import DHRow, Joint, RobotDescription, joint_symbol
 from .simplify import grouped_trigsimp
 
 TASK_ROWS = ("x", "y", "z", "rx", "ry", "rz")
@@ -51,6 +55,35 @@ def dh_transform(row: DHRow, convention: str) -> sp.Matrix:
     if convention == "standard":
         return rot_z(row.theta) * trans(0, 0, row.d) * trans(row.a, 0, 0) * rot_x(row.alpha)
     raise ValueError(f"unknown DH convention {convention!r}")
+
+
+def axis_rotation(axis: Sequence[sp.Expr], angle: sp.Expr) -> sp.Matrix:
+    """Homogeneous rotation by ``angle`` about the unit ``axis`` (Rodrigues). Shape (4, 4)."""
+    x, y, z = axis
+    if (x, y) == (0, 0):
+        return rot_z(angle if z == 1 else -angle)
+    if (y, z) == (0, 0):
+        return rot_x(angle if x == 1 else -angle)
+    c, s = sp.cos(angle), sp.sin(angle)
+    a = sp.Matrix(axis)
+    skew = sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+    rotation = sp.eye(3) * c + (1 - c) * a * a.T + s * skew
+    out = sp.eye(4)
+    out[:3, :3] = rotation
+    return out
+
+
+def joint_transform(joint: Joint, convention: str, index: int) -> sp.Matrix:
+    """``i-1 T_i`` of joint ``index`` (1-based) in the robot's convention. Shape (4, 4)."""
+    if convention != "urdf":
+        return dh_transform(joint.dh, convention)
+    placement = joint.placement
+    q = joint_symbol(index)
+    if joint.type == "revolute":
+        motion = axis_rotation(placement.axis, q)
+    else:
+        motion = trans(*(a * q for a in placement.axis))
+    return sp.Matrix(placement.origin()) * motion
 
 
 @dataclass(frozen=True)
@@ -112,7 +145,7 @@ def default_task_rows(dof: int) -> tuple[int, ...]:
 
 def chain_frames(desc: RobotDescription) -> tuple[list[sp.Matrix], list[sp.Matrix]]:
     """Link transforms ``i-1 T_i`` and cumulative frames ``R T_i`` (i = 0..n)."""
-    links = [dh_transform(j.dh, desc.convention) for j in desc.joints]
+    links = [joint_transform(j, desc.convention, i + 1) for i, j in enumerate(desc.joints)]
     frames = [sp.Matrix(desc.base)]
     for link in links:
         frames.append(frames[-1] * link)
@@ -120,11 +153,14 @@ def chain_frames(desc: RobotDescription) -> tuple[list[sp.Matrix], list[sp.Matri
 
 
 def joint_axes(desc: RobotDescription, frames: Sequence[sp.Matrix]) -> tuple[list[sp.Matrix], list[sp.Matrix]]:
-    """Axis direction z and a point on the axis for every joint, in R."""
+    """Axis direction and a point on the axis for every joint, in R."""
     axes, points = [], []
-    for i in range(desc.dof):
-        frame = frames[i + 1] if desc.convention == "modified" else frames[i]
-        axes.append(frame[:3, 2])
+    for i, joint in enumerate(desc.joints):
+        frame = frames[i] if desc.convention == "standard" else frames[i + 1]
+        if desc.convention == "urdf":
+            axes.append(frame[:3, :3] * sp.Matrix(joint.placement.axis))
+        else:
+            axes.append(frame[:3, 2])
         points.append(frame[:3, 3])
     return axes, points
 
@@ -177,7 +213,7 @@ def derive_kinematics(
         The :class:`KinematicModel`.
     """
     n = desc.dof
-    do_simplify = (n <= 4) if simplify is None else simplify
+    do_simplify = (n <= 4 and desc.exact_geometry) if simplify is None else simplify
     generators = [*desc.parameter_symbols, *(velocity_symbol(i + 1) for i in range(n))]
 
     def tidy(matrix: sp.Matrix) -> sp.Matrix:

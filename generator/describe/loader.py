@@ -19,11 +19,11 @@ from ..errors import DescriptionError
 from .expressions import parse_expression
 from .names import identifier_problem, parameter_name_problem, robot_name_problem
 from .reader import Reader, kind_of, parse_yaml, read_bytes
-from .robot import (JOINT_MARKER, DHRow, Drive, Friction, Inertial, Joint, Limits, Parameter,
-                    RobotDescription, joint_symbol)
+from .robot import (JOINT_MARKER, Convention, DHRow, Drive, Friction, Inertial, Joint, Limits, Parameter,
+                    Placement, RobotDescription, frame_matrix, joint_symbol)
 _TOP_KEYS = {
     "name": True,
-    "dh_convention": True,
+    "dh_convention": False,
     "joints": True,
     "title": False,
     "notes": False,
@@ -35,7 +35,7 @@ _TOP_KEYS = {
     "tool": False,
     "task_space": False,
 }
-_JOINT_KEYS = {"type", "dh", "name", "limits", "inertial", "friction", "drive"}
+_JOINT_KEYS = {"type", "dh", "origin", "axis", "name", "limits", "inertial", "friction", "drive"}
 _DH_KEYS = ("a", "alpha", "d", "theta")
 _INERTIA_KEYS = ("xx", "yy", "zz", "xy", "xz", "yz")
 _DRIVE_KEYS = {
@@ -81,12 +81,7 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     if problem:
         raise rd.fail("name", problem)
 
-    convention = top["dh_convention"]
-    if convention not in ("modified", "standard"):
-        raise rd.fail(
-            "dh_convention",
-            f"must be 'modified' (Craig) or 'standard' (Paul), got {convention!r}",
-        )
+    convention = _joint_form(rd, top)
 
     if "units" in top:
         units = rd.mapping(top["units"], "units")
@@ -120,7 +115,7 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
     if len(joints_raw) > 12:
         raise rd.fail("joints", f"at most 12 joints are supported, got {len(joints_raw)}")
     joints = tuple(
-        _read_joint(rd, j_raw, index, symbols, expr, defaults)
+        _read_joint(rd, j_raw, index, symbols, expr, defaults, convention)
         for index, j_raw in enumerate(joints_raw)
     )
     seen: dict[str, int] = {}
@@ -133,6 +128,8 @@ def parse_description(raw: bytes | str, *, source: str) -> RobotDescription:
 
     at_rest = {q: sp.Integer(0) for q in (joint_symbol(i + 1) for i in range(len(joints)))}
     for index, joint in enumerate(joints):
+        if joint.dh is None:
+            continue
         for field_name in _DH_KEYS:
             value = getattr(joint.dh, field_name)
             used.update(value.free_symbols)
@@ -210,22 +207,50 @@ def _read_parameters(rd: Reader, raw: Any, robot: str) -> tuple[Parameter, ...]:
     return tuple(result)
 
 
-def _rotation_rpy(roll: sp.Expr, pitch: sp.Expr, yaw: sp.Expr) -> sp.Matrix:
-    """R = Rz(yaw) Ry(pitch) Rx(roll) (fixed-axis X-Y-Z roll, pitch, yaw)."""
-    return sp.rot_axis3(yaw).T * sp.rot_axis2(pitch).T * sp.rot_axis1(roll).T
+def _joint_form(rd: Reader, top: Mapping[str, Any]) -> Convention:
+    """The robot's joint form: the DH convention, or "urdf" for origin/axis joints."""
+    joints = top.get("joints")
+    uses_dh = [isinstance(j, dict) and "dh" in j for j in joints] if isinstance(joints, list) else []
+    if "dh_convention" not in top:
+        if any(uses_dh):
+            raise rd.fail("dh_convention", "missing required key: the joints give DH rows")
+        return "urdf"
+    convention = top["dh_convention"]
+    if convention not in ("modified", "standard"):
+        raise rd.fail(
+            "dh_convention",
+            f"must be 'modified' (Craig) or 'standard' (Paul), got {convention!r}",
+        )
+    return convention
+
+
+def _read_pose(rd: Reader, raw: Any, key: str, expr: Any) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]]:
+    """An ``{xyz, rpy}`` pose (both optional, zero by default)."""
+    table = {} if raw is None else rd.mapping(raw, key, {"xyz", "rpy"})
+    xyz = tuple(expr(v, f"{key}.xyz[{i}]")
+                for i, v in enumerate(rd.sequence(table.get("xyz", [0, 0, 0]), f"{key}.xyz", 3)))
+    rpy = tuple(expr(v, f"{key}.rpy[{i}]")
+                for i, v in enumerate(rd.sequence(table.get("rpy", [0, 0, 0]), f"{key}.rpy", 3)))
+    return xyz, rpy
 
 
 def _read_frame(rd: Reader, raw: Any, key: str, expr: Any) -> sp.ImmutableMatrix:
     if raw is None:
         return sp.ImmutableMatrix(sp.eye(4))
-    table = rd.mapping(raw, key)
-    rd.keys(table, key, {"xyz", "rpy"}, set())
-    xyz = [expr(v, f"{key}.xyz[{i}]") for i, v in enumerate(rd.sequence(table.get("xyz", [0, 0, 0]), f"{key}.xyz", 3))]
-    rpy = [expr(v, f"{key}.rpy[{i}]") for i, v in enumerate(rd.sequence(table.get("rpy", [0, 0, 0]), f"{key}.rpy", 3))]
-    frame = sp.eye(4)
-    frame[:3, :3] = _rotation_rpy(*rpy)
-    frame[:3, 3] = sp.Matrix(xyz)
-    return sp.ImmutableMatrix(frame)
+    return frame_matrix(*_read_pose(rd, raw, key, expr))
+
+
+def _read_axis(rd: Reader, raw: Any, key: str) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """A joint axis: three numbers, not all zero, normalised exactly."""
+    values = [parse_expression(v, {}, source=rd.source, key=f"{key}[{i}]")
+              for i, v in enumerate(rd.sequence(raw, key, 3))]
+    norm_sq = sum(v * v for v in values)
+    if not float(norm_sq) > 1e-24:
+        raise rd.fail(key, "the joint axis has zero length")
+    if norm_sq != 1:
+        norm = sp.sqrt(norm_sq)
+        values = [sp.nsimplify(v / norm) if v != 0 else v for v in values]
+    return tuple(values)  # type: ignore[return-value]
 
 
 def _read_joint(
@@ -235,10 +260,13 @@ def _read_joint(
     symbols: Mapping[str, sp.Symbol],
     expr: Any,
     defaults: Mapping[sp.Symbol, float],
+    convention: Convention,
 ) -> Joint:
     key = f"joints[{index}]"
     table = rd.mapping(raw, key)
-    rd.keys(table, key, _JOINT_KEYS, {"type", "dh"})
+    placed = convention == "urdf"
+    rd.keys(table, key, _JOINT_KEYS - ({"dh"} if placed else {"origin", "axis"}),
+            {"type", "axis"} if placed else {"type", "dh"})
     jtype = table["type"]
     if jtype not in ("revolute", "prismatic"):
         raise rd.fail(f"{key}.type", f"must be 'revolute' or 'prismatic', got {jtype!r}")
@@ -247,13 +275,18 @@ def _read_joint(
     if problem:
         raise rd.fail(f"{key}.name", problem)
 
-    dh = _read_dh(rd, table["dh"], f"{key}.dh", index, jtype, symbols)
+    dh = placement = None
+    if placed:
+        xyz, rpy = _read_pose(rd, table.get("origin"), f"{key}.origin", expr)
+        placement = Placement(xyz=xyz, rpy=rpy, axis=_read_axis(rd, table["axis"], f"{key}.axis"))  # type: ignore[arg-type]
+    else:
+        dh = _read_dh(rd, table["dh"], f"{key}.dh", index, jtype, symbols)
     limits = _read_limits(rd, table.get("limits"), f"{key}.limits", jtype)
-    inertial = _read_inertial(rd, table.get("inertial"), f"{key}.inertial", expr, defaults)
+    inertial = _read_inertial(rd, table.get("inertial"), f"{key}.inertial", expr, defaults, placed)
     friction = _read_friction(rd, table.get("friction"), f"{key}.friction", expr, defaults)
     drive = _read_drive(rd, table.get("drive"), f"{key}.drive", expr, defaults)
     return Joint(name=name, type=jtype, dh=dh, limits=limits, inertial=inertial,
-                 friction=friction, drive=drive)
+                 friction=friction, drive=drive, placement=placement)
 
 
 def _read_dh(
@@ -291,8 +324,8 @@ def _read_limits(rd: Reader, raw: Any, key: str, jtype: str) -> Limits:
             raise rd.fail(key, "a prismatic joint needs position limits")
         return Limits(lower=-math.pi, upper=math.pi)
     table = rd.mapping(raw, key)
-    rd.keys(table, key, {"position", "velocity", "effort"}, {"position"})
-    pos = rd.sequence(table["position"], f"{key}.position", 2)
+    rd.keys(table, key, {"position", "velocity", "effort"}, {"position"} if jtype == "prismatic" else set())
+    pos = rd.sequence(table.get("position", [-math.pi, math.pi]), f"{key}.position", 2)
     lower = rd.number(pos[0], f"{key}.position[0]")
     upper = rd.number(pos[1], f"{key}.position[1]")
     if not lower < upper:
@@ -321,13 +354,16 @@ def _default_value(rd: Reader, value: sp.Expr, key: str, defaults: Mapping[sp.Sy
 
 
 def _read_inertial(
-    rd: Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float]
+    rd: Reader, raw: Any, key: str, expr: Any, defaults: Mapping[sp.Symbol, float], placed: bool = False
 ) -> Inertial:
+    """Mass, COM and inertia about the COM in the link frame. In the origin
+    (URDF) form the file gives the inertial frame's pose in the link frame and
+    the tensor in the inertial frame's axes; it is rotated into the link's."""
     zero = sp.Integer(0)
     if raw is None:
         return Inertial(mass=zero, com=(zero, zero, zero), inertia=(zero,) * 6)  # type: ignore[arg-type]
     table = rd.mapping(raw, key)
-    rd.keys(table, key, {"mass", "com", "inertia"}, {"mass"})
+    rd.keys(table, key, {"mass", "origin" if placed else "com", "inertia"}, {"mass"})
     mass = expr(table["mass"], f"{key}.mass")
     mass_value = _default_value(rd, mass, f"{key}.mass", defaults)
     if mass_value < 0:
@@ -339,7 +375,20 @@ def _read_inertial(
     inertia = tuple(expr(inertia_raw.get(k, 0), f"{key}.inertia.{k}") for k in _INERTIA_KEYS)
     values = [_default_value(rd, v, f"{key}.inertia.{k}", defaults) for k, v in zip(_INERTIA_KEYS, inertia)]
     _check_inertia(rd, f"{key}.inertia", values)
+    if placed:
+        com, rpy = _read_pose(rd, table.get("origin"), f"{key}.origin", expr)
+        inertia = _rotated_inertia(inertia, rpy)
     return Inertial(mass=mass, com=com, inertia=inertia)  # type: ignore[arg-type]
+
+
+def _rotated_inertia(inertia: Sequence[sp.Expr], rpy: Sequence[sp.Expr]) -> tuple[sp.Expr, ...]:
+    """(xx, yy, zz, xy, xz, yz) of R I R^T, R the inertial frame's orientation."""
+    if all(a == 0 for a in rpy):
+        return tuple(inertia)
+    rotation = frame_matrix((0, 0, 0), rpy)[:3, :3]
+    xx, yy, zz, xy, xz, yz = inertia
+    tensor = rotation * sp.Matrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]) * rotation.T
+    return tuple(sp.expand(tensor[i, j]) for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)))
 
 
 def _check_inertia(rd: Reader, key: str, values: Sequence[float]) -> None:

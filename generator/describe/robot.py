@@ -17,7 +17,9 @@ from typing import Literal
 import numpy as np
 import sympy as sp
 
-Convention = Literal["modified", "standard"]
+#: How joints are placed: DH rows (modified, Craig; standard, Paul) or URDF-style
+#: origins and axes ("urdf"). One robot file uses one form for all its joints.
+Convention = Literal["modified", "standard", "urdf"]
 JointType = Literal["revolute", "prismatic"]
 
 #: Symbol marking the joint variable in a DH row of the robot file.
@@ -57,6 +59,43 @@ class DHRow:
     alpha: sp.Expr
     d: sp.Expr
     theta: sp.Expr
+
+
+def rpy_rotation(roll: sp.Expr, pitch: sp.Expr, yaw: sp.Expr) -> sp.Matrix:
+    """R = Rz(yaw) Ry(pitch) Rx(roll): fixed-axis X-Y-Z roll, pitch, yaw, as URDF. Shape (3, 3)."""
+    return sp.rot_axis3(yaw).T * sp.rot_axis2(pitch).T * sp.rot_axis1(roll).T
+
+
+def _constant_entry(value: sp.Expr) -> sp.Expr:
+    """A constant rotation entry: exact when it is rational (angles that are
+    multiples of pi/2), else a 30-digit float, so that cos(2/5) and its kin do
+    not reach trigonometric simplification as symbols."""
+    if value.free_symbols or value.is_Rational:
+        return value
+    return sp.Float(value.evalf(30), 30)
+
+
+def frame_matrix(xyz: tuple[sp.Expr, ...], rpy: tuple[sp.Expr, ...]) -> sp.ImmutableMatrix:
+    """The homogeneous transform of an (xyz, rpy) pose. Shape (4, 4)."""
+    frame = sp.eye(4)
+    frame[:3, :3] = rpy_rotation(*rpy).applyfunc(_constant_entry)
+    frame[:3, 3] = sp.Matrix(xyz)
+    return sp.ImmutableMatrix(frame)
+
+
+@dataclass(frozen=True)
+class Placement:
+    """A joint placed as URDF places it: the fixed transform from the parent
+    link frame to this joint's frame (which is the child link frame at q = 0),
+    and the unit axis in the joint frame (revolute about it, prismatic along it)."""
+
+    xyz: tuple[sp.Expr, sp.Expr, sp.Expr]
+    rpy: tuple[sp.Expr, sp.Expr, sp.Expr]
+    axis: tuple[sp.Expr, sp.Expr, sp.Expr]
+
+    def origin(self) -> sp.ImmutableMatrix:
+        """Parent link frame -> joint frame at q = 0. Shape (4, 4)."""
+        return frame_matrix(self.xyz, self.rpy)
 
 
 @dataclass(frozen=True)
@@ -121,15 +160,17 @@ class Drive:
 
 @dataclass(frozen=True)
 class Joint:
-    """A joint and the link it moves."""
+    """A joint and the link it moves. Exactly one of ``dh`` and ``placement``
+    is set, as the robot's convention says."""
 
     name: str
     type: JointType
-    dh: DHRow
+    dh: DHRow | None
     limits: Limits
     inertial: Inertial
     friction: Friction
     drive: Drive | None
+    placement: Placement | None = None
 
 
 @dataclass(frozen=True)
@@ -165,6 +206,16 @@ class RobotDescription:
     @property
     def joint_symbols(self) -> tuple[sp.Symbol, ...]:
         return tuple(joint_symbol(i + 1) for i in range(self.dof))
+
+    @property
+    def exact_geometry(self) -> bool:
+        """True when no joint, base or tool transform holds a float constant
+        (DH tables and exact origins such as pi/2). Exact simplification is
+        worth its cost only then; measured constants (an imported URDF's
+        cos(0.4)) make it slow and gain nothing."""
+        matrices = [self.base, self.tool]
+        matrices += [j.placement.origin() for j in self.joints if j.placement is not None]
+        return not any(m.atoms(sp.Float) for m in matrices)
 
     def default_substitutions(self) -> dict[sp.Symbol, sp.Expr]:
         """Parameter symbol -> exact default value, for numeric evaluation."""

@@ -326,7 +326,7 @@ def run_checks(
         seed: RNG seed.
         symbolic: run the exact symbolic comparison; default for up to 4 joints.
     """
-    do_symbolic = (model.desc.dof <= 4) if symbolic is None else symbolic
+    do_symbolic = (model.desc.dof <= 4 and model.desc.exact_geometry) if symbolic is None else symbolic
     s = make_samples(model, samples, seed)
     results = []
     if do_symbolic:

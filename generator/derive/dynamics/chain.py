@@ -9,7 +9,9 @@ where P_i is constant. Link i's body (DH) frame is J_i * F_i with constant
 F_i. For the modified convention P_i = Tx(a_{i-1}) Rx(alpha_{i-1}) and
 F_i = I (the thesis' form, I-10); for the standard one P_1 = I,
 P_i = Tx(a_{i-1}) Rx(alpha_{i-1}) of the previous row, F_i = Tx(a_i) Rx(alpha_i).
-The base transform is folded into P_1. This is exactly the structure of the
+For the origin (URDF) form, joint i is O_i Rot(a_i, q_i) = (O_i A_i) Rz(q_i) A_i^T
+with a constant rotation A_i taking z onto the axis a_i: P_i = F_{i-1} O_i A_i and
+F_i = A_i^T (the URDF link frame). The base transform is folded into P_1. This is exactly the structure of the
 thesis' Newton-Euler recursion (I-55..I-63), and also that of Pinocchio's
 joint placements.
 """
@@ -20,7 +22,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ...describe.robot import RobotDescription
+from ...describe.robot import Joint, RobotDescription, joint_symbol
 from ..kinematics import rot_x, rot_z, trans
 
 
@@ -51,7 +53,17 @@ def joint_frames(desc: RobotDescription) -> tuple[JointFrame, ...]:
     """The chain of ``desc`` in joint-frame form (see module docstring)."""
     frames = []
     previous_post = sp.Matrix(desc.base)
-    for joint in desc.joints:
+    for index, joint in enumerate(desc.joints):
+        if desc.convention == "urdf":
+            # O_i Rot(a, q) = (O_i A) Rz(q) A^T with A taking z onto the axis a
+            align = axis_alignment(joint.placement.axis)
+            q = joint_symbol(index + 1)
+            motion = rot_z(q) if joint.type == "revolute" else trans(0, 0, q)
+            pre = previous_post * sp.Matrix(joint.placement.origin()) * align
+            post = align.T
+            previous_post = post
+            frames.append(_frame(joint, pre, motion, post))
+            continue
         row = joint.dh
         motion = trans(0, 0, row.d) * rot_z(row.theta)
         if desc.convention == "modified":
@@ -62,13 +74,32 @@ def joint_frames(desc: RobotDescription) -> tuple[JointFrame, ...]:
             pre = previous_post
             post = trans(row.a, 0, 0) * rot_x(row.alpha)
             previous_post = post
-        rot = post[:3, :3]
-        com_link = sp.Matrix(joint.inertial.com)
-        com = rot * com_link + post[:3, 3]
-        inertia = rot * joint.inertial.inertia_matrix() * rot.T
-        frames.append(JointFrame(type=joint.type, pre=pre, motion=motion, post=post,
-                                 mass=joint.inertial.mass, com=com, inertia=inertia))
+        frames.append(_frame(joint, pre, motion, post))
     return tuple(frames)
+
+
+def _frame(joint: Joint, pre: sp.Matrix, motion: sp.Matrix, post: sp.Matrix) -> JointFrame:
+    """The joint's frame record, its link's inertial data moved from the link frame into J_i."""
+    rot = post[:3, :3]
+    com = rot * sp.Matrix(joint.inertial.com) + post[:3, 3]
+    inertia = rot * joint.inertial.inertia_matrix() * rot.T
+    return JointFrame(type=joint.type, pre=pre, motion=motion, post=post,
+                      mass=joint.inertial.mass, com=com, inertia=inertia)
+
+
+def axis_alignment(axis: tuple[sp.Expr, sp.Expr, sp.Expr]) -> sp.Matrix:
+    """A rotation A (homogeneous, 4 x 4) with A z = ``axis`` (a unit vector):
+    the identity for +z, a half turn about x for -z, else the shortest rotation."""
+    x, y, z = axis
+    out = sp.eye(4)
+    if (x, y) == (0, 0):
+        if z != 1:
+            out[1, 1] = out[2, 2] = -1
+        return out
+    v = sp.Matrix([-y, x, 0])  # z cross axis
+    skew = sp.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+    out[:3, :3] = sp.eye(3) + skew + skew * skew / (1 + z)
+    return out if all(c.is_Rational for c in axis) else out.applyfunc(sp.simplify)
 
 
 def tool_from_last_joint(desc: RobotDescription, frames: tuple[JointFrame, ...]) -> sp.Matrix:

@@ -29,7 +29,7 @@ import sympy as sp
 
 from ...describe.robot import RobotDescription
 from ..fastsym import matmul
-from ..kinematics import KinematicModel, acceleration_symbol, dh_transform
+from ..kinematics import KinematicModel, acceleration_symbol
 from ..simplify import trig_tidy
 from .chain import pseudo_inertia
 from .model import DynamicModel, assemble, potential_energy
@@ -67,10 +67,10 @@ def derive_lagrange(desc: RobotDescription, kin: KinematicModel, *, simplify: bo
         The :class:`DynamicModel` with method ``lagrange``.
     """
     n = desc.dof
-    do_simplify = (n <= 3) if simplify is None else simplify
+    do_simplify = (n <= 3 and desc.exact_geometry) if simplify is None else simplify
     q, dq = kin.q, kin.dq
     ddq = tuple(acceleration_symbol(i + 1) for i in range(n))
-    links = [dh_transform(j.dh, desc.convention) for j in desc.joints]
+    links = [sp.Matrix(link) for link in kin.link]
     d_links = [a.diff(qk) for a, qk in zip(links, q)]
     dd_links = [a.diff(qk, 2) for a, qk in zip(links, q)]
     H = link_pseudo_inertias(desc)

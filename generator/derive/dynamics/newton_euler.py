@@ -222,7 +222,7 @@ def derive_newton_euler(desc: RobotDescription, kin: KinematicModel, *, simplify
         The :class:`DynamicModel` with method ``newton-euler``.
     """
     n = desc.dof
-    do_simplify = (n <= 3) if simplify is None else simplify
+    do_simplify = (n <= 3 and desc.exact_geometry) if simplify is None else simplify
     q, dq = kin.q, kin.dq
     ddq = tuple(acceleration_symbol(i + 1) for i in range(n))
     frames = joint_frames(desc)
