@@ -9,6 +9,7 @@ Verbs:
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     export-casadi ROBOT.yaml --out F    serialised casadi.Functions of the checked model
+    import ROBOT.urdf --out F.yaml      robot file (origin joint form) of a URDF's base-to-tip chain
 
 Every error is printed as one line on stderr and exits with status 2.
 """
@@ -378,6 +379,28 @@ def cmd_export_casadi(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_import(args: argparse.Namespace) -> int:
+    import shlex
+
+    from .describe.urdf import import_urdf, render_yaml
+
+    out = _writable_file(args.out)
+    if out.exists() and not args.force:
+        raise UsageError(f"--out {args.out}: exists; give --force to overwrite it")
+    imported = import_urdf(args.urdf, base=args.base, tip=args.tip, name=args.name)
+    words = ["python", "-m", "generator", "import", args.urdf]
+    for option in ("base", "tip", "name"):
+        if getattr(args, option) is not None:
+            words += [f"--{option}", getattr(args, option)]
+    words += ["--out", args.out]
+    _write_atomically(out, render_yaml(imported.data, shlex.join(words)))
+    for note in imported.notes:
+        print(f"  {note}")
+    data = imported.data
+    print(f"{data['name']}: {len(data['joints'])} joints from {args.urdf} -> {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
@@ -445,6 +468,15 @@ def build_parser() -> argparse.ArgumentParser:
     p_casadi.add_argument("--quantity", help="only this Function, loadable with casadi.Function.load")
     p_casadi.add_argument("--samples", type=int, default=50, help="random states of the numeric checks")
     p_casadi.set_defaults(func=cmd_export_casadi)
+
+    p_import = sub.add_parser("import", help="write a robot file (origin joint form) from a URDF")
+    p_import.add_argument("urdf")
+    p_import.add_argument("--base", help="link taken as the reference frame (default: the root link)")
+    p_import.add_argument("--tip", help="link whose frame is the tool frame (default: the one leaf)")
+    p_import.add_argument("--name", help="robot name (default: the URDF's, in lower case)")
+    p_import.add_argument("--out", required=True, help="robot file to write, e.g. robots/ur5.yaml")
+    p_import.add_argument("--force", action="store_true", help="overwrite --out if it exists")
+    p_import.set_defaults(func=cmd_import)
     return parser
 
 
