@@ -19,9 +19,10 @@ The reduction, in the order it happens:
 * Side branches behind a moving joint that is not on the chain are dropped,
   and so are links fixed to the base; both are listed in the notes.
 * ``continuous`` joints become revolute joints without position limits.
-* Roll-pitch-yaw angles within :data:`SNAP_TOLERANCE` of a multiple of pi/2
-  (including 0) are written as that exact multiple (``pi/2``, ``-pi``, ``0``),
-  and every such change is listed in the notes. Nothing else is rounded.
+* Roll-pitch-yaw angles within :data:`SNAP_TOLERANCE` (relative) of a
+  multiple of pi/2, or within 1e-12 of 0, are written as that exact value
+  (``pi/2``, ``-pi``, ``0``; see :func:`snap_angle`), and every such change
+  is listed in the notes. Nothing else is rounded.
 
 Every problem is a :class:`~generator.errors.DescriptionError` naming the
 file, the joint or link, and what is wrong. The XML is first checked for
@@ -47,7 +48,7 @@ from .names import identifier_problem, parameter_name_problem, robot_name_proble
 
 #: Largest URDF read (bytes).
 MAX_URDF_BYTES = 16 << 20
-#: An rpy angle this close to k*pi/2 is written as exactly k*pi/2.
+#: An rpy angle this close (relative) to k*pi/2 is written as exactly k*pi/2.
 SNAP_TOLERANCE = 1e-6
 #: Joint types imported as moving joints, and the ones merged.
 MOVING_TYPES = ("revolute", "continuous", "prismatic")
@@ -321,15 +322,21 @@ _PI_MULTIPLES = {-4: "-2*pi", -3: "-3*pi/2", -2: "-pi", -1: "-pi/2", 0: "0",
 def snap_angle(value: float) -> tuple[float | int | str, bool]:
     """An rpy angle as written, and whether it was snapped.
 
-    Within :data:`SNAP_TOLERANCE` of k*pi/2 it becomes that exact multiple
-    (``0``, ``pi/2``, ``-pi``...); it counts as snapped unless the value was
-    already the double nearest to k*pi/2 (so exact zeros are never listed).
+    The rule: a value within :data:`SNAP_TOLERANCE` *relative* of a non-zero
+    multiple k*pi/2, |k| <= 4, becomes that exact multiple (``pi/2``,
+    ``-pi``...), so ``1.57079632679`` and ``3.14159`` (2.7e-6 off, 8.4e-7
+    relative) snap and ``1.5708`` (2.4e-6 relative) does not; a value within
+    1e-12 of 0 (rounding noise of composed frames) becomes 0. It counts as
+    snapped unless it already was the double nearest to the multiple, so
+    exact zeros and full-precision multiples are never listed.
     """
     k = round(value / (math.pi / 2))
-    if abs(k) <= 4 and abs(value - k * math.pi / 2) <= SNAP_TOLERANCE:
-        exact = k * (math.pi / 2)
-        text = _PI_MULTIPLES[k]
-        return (0 if k == 0 else text), value != exact
+    exact = k * (math.pi / 2)
+    if k == 0:
+        if abs(value) <= 1e-12:
+            return 0, value != 0.0
+    elif abs(k) <= 4 and abs(value - exact) <= SNAP_TOLERANCE * abs(exact):
+        return _PI_MULTIPLES[k], value != exact
     return _number(value), False
 
 
@@ -648,7 +655,10 @@ def _scalar(value: Any) -> str:
     if isinstance(value, int):
         return str(value)
     if isinstance(value, float):
-        return repr(value)
+        text = repr(value)
+        mantissa, e, exponent = text.partition("e")
+        # YAML 1.1 reads 1e-05 as text: write 1.0e-05
+        return f"{mantissa}.0e{exponent}" if e and "." not in mantissa else text
     text = str(value)
     if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*|-?([0-9]\*)?pi(/2)?", text) and text not in ("true", "false", "null"):
         return text
