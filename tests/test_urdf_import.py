@@ -41,6 +41,10 @@ TOOL_JOINT = dict(xyz=(0.0, 0.0, 0.05), rpy=(3.14159, 0.0, 0.0))
 BASE_JOINT = dict(xyz=(0.1, 0.0, 0.2), rpy=(0.0, 0.0, 1.57079632679))
 J2 = dict(xyz=(0.0, 0.05, 0.3), rpy=(1.5707963, 0.3, 0.0))
 J3 = dict(xyz=(0.1, 0.0, 0.0), rpy=(0.0, -1.5707963267948966, 0.0))
+# the same with the truncated multiples of pi/2 at full precision (as snapped)
+BASE_EXACT = dict(BASE_JOINT, rpy=(0.0, 0.0, math.pi / 2))
+J2_EXACT = dict(J2, rpy=(math.pi / 2, 0.3, 0.0))
+TOOL_EXACT = dict(TOOL_JOINT, rpy=(math.pi, 0.0, 0.0))
 
 
 def _v(values) -> str:
@@ -61,19 +65,22 @@ def _joint(name: str, kind: str, parent: str, child: str, origin: dict, extra: s
             f'<origin xyz="{_v(origin["xyz"])}" rpy="{_v(origin["rpy"])}"/>{extra}</joint>')
 
 
-def arm_urdf(camera: bool = True) -> str:
+def arm_urdf(camera: bool = True, exact: bool = False) -> str:
+    """The test arm; ``exact``: the truncated multiples of pi/2 at full precision
+    (the model the importer writes after snapping)."""
+    base, j2, tool = (BASE_EXACT, J2_EXACT, TOOL_EXACT) if exact else (BASE_JOINT, J2, TOOL_JOINT)
     parts = [
         _link("world", None), _link("base_link", None), _link("link1", LINK1), _link("link2", LINK2),
         _link("link2b", LINK2B), _link("link3", LINK3), _link("tool", TOOL),
-        _joint("world_to_base", "fixed", "world", "base_link", BASE_JOINT),
+        _joint("world_to_base", "fixed", "world", "base_link", base),
         _joint("j1", "continuous", "base_link", "link1", dict(xyz=(0, 0, 0.3), rpy=(0, 0, 0)),
                '<axis xyz="0 0 1"/><limit effort="10" velocity="2"/><dynamics damping="0.1" friction="0.2"/>'),
-        _joint("j2", "revolute", "link1", "link2", J2,
+        _joint("j2", "revolute", "link1", "link2", j2,
                '<axis xyz="0 1 0"/><limit lower="-2" upper="2.5" effort="20" velocity="3"/>'),
         _joint("j2_fixed", "fixed", "link2", "link2b", FIXED2),
         _joint("j3", "prismatic", "link2b", "link3", J3,
                '<axis xyz="0 0 -1"/><limit lower="0" upper="0.3" effort="50" velocity="0.5"/>'),
-        _joint("tool_joint", "fixed", "link3", "tool", TOOL_JOINT),
+        _joint("tool_joint", "fixed", "link3", "tool", tool),
     ]
     if camera:
         parts += [_link("camera", CAMERA), _joint("camera_joint", "fixed", "link1", "camera", CAMERA_JOINT)]
@@ -197,7 +204,7 @@ def test_limits_continuous_and_friction(arm):
 @pytest.mark.parametrize("index, parts", [
     (0, [(LINK1, np.eye(4)), (CAMERA, transform(CAMERA_JOINT))]),      # side branch lumped
     (1, [(LINK2, np.eye(4)), (LINK2B, transform(FIXED2))]),            # chain fixed link lumped
-    (2, [(LINK3, np.eye(4)), (TOOL, transform(TOOL_JOINT))]),          # tool link lumped
+    (2, [(LINK3, np.eye(4)), (TOOL, transform(TOOL_EXACT))]),          # tool link lumped, snapped frame
 ])
 def test_lumped_inertials_by_parallel_axis_theorem(arm, index, parts):
     _, _, data = arm
@@ -242,9 +249,10 @@ def test_snapped_angles_are_listed_and_output_is_deterministic(tmp_path):
         (tmp_path / "arm.yaml").unlink()
     assert runs[0] == runs[1]
     stdout = runs[0][0]
-    assert "snapped base rpy yaw 1.57079632679 to pi/2" in stdout
+    assert "snapped joint world_to_base rpy yaw 1.57079632679 to pi/2" in stdout
     assert "snapped joint j2 rpy roll 1.5707963 to pi/2" in stdout
-    assert "snapped tool rpy roll 3.14159 to pi" in stdout
+    assert "snapped joint tool_joint rpy roll 3.14159 to pi" in stdout
+    assert stdout.count("snapped") == 3
     assert "j3" not in stdout   # -1.5707963267948966 is the double nearest -pi/2: nothing to list
 
 
@@ -354,3 +362,98 @@ def test_malformed_urdf_is_one_line_exit_2(malformed_runs, name):
     for fragment in MALFORMED[name][1]:
         assert fragment in lines[0], lines[0]
     assert not urdf.with_suffix(".yaml").exists()
+
+
+# --------------------------------------------------------------------------
+# against Pinocchio's URDF parser: joint placements, spatial inertias, tip pose
+
+ERD_UR5 = "cmeel.prefix/share/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"
+
+
+def example_robot_data(relative: str) -> Path:
+    """A file of the example-robot-data package (a test dependency)."""
+    import importlib.metadata
+
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.fail("example-robot-data is a test dependency: pip install example-robot-data==6.0.0")
+    path = Path(dist.locate_file(relative))
+    assert path.is_file(), path
+    return path
+
+
+def motion(joint: dict, q: float) -> np.ndarray:
+    """The joint's own motion at q, about or along its axis (test-side)."""
+    t = np.eye(4)
+    axis = np.asarray(joint["axis"], dtype=float)
+    if joint["type"] == "prismatic":
+        t[:3, 3] = axis * q
+    else:
+        t[:3, :3] = Rotation.from_rotvec(axis * q).as_matrix()
+    return t
+
+
+def written_tip_pose(data: dict, q: np.ndarray) -> np.ndarray:
+    params = data.get("parameters", {})
+    pose = written_transform(data["base"], params) if "base" in data else np.eye(4)
+    for joint, angle in zip(data["joints"], q):
+        pose = pose @ written_transform(joint["origin"], params) @ motion(joint, angle)
+    return pose @ (written_transform(data["tool"], params) if "tool" in data else np.eye(4))
+
+
+def pinocchio_q(model, q: np.ndarray) -> np.ndarray:
+    """Pinocchio's configuration of joint angles q: (cos, sin) for continuous joints."""
+    import pinocchio as pin
+
+    out = pin.neutral(model)
+    for joint, angle in zip(list(model.joints)[1:], q):
+        if joint.nq == 2:
+            out[joint.idx_q:joint.idx_q + 2] = (math.cos(angle), math.sin(angle))
+        else:
+            out[joint.idx_q] = angle
+    return out
+
+
+def compare_with_pinocchio(data: dict, urdf: Path, tip: str, tol: float) -> dict[str, float]:
+    """Largest differences between the written file and Pinocchio's model of
+    ``urdf``: per-body mass, COM and inertia in the joint frames, and the tip
+    pose at 50 seeded states."""
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(urdf))
+    pdata = model.createData()
+    params = data.get("parameters", {})
+    assert model.nv == len(data["joints"])
+    worst = {"inertia": 0.0, "pose": 0.0}
+    for index, joint in enumerate(data["joints"], start=1):
+        mass, com, inertia = written_inertial(joint["inertial"], params)
+        body = model.inertias[index]
+        worst["inertia"] = max(worst["inertia"], abs(body.mass - mass), float(np.abs(body.lever - com).max()),
+                               float(np.abs(body.inertia - inertia).max()))
+    frame = model.getFrameId(tip)
+    rng = np.random.default_rng(11)
+    for _ in range(50):
+        q = rng.uniform(-math.pi, math.pi, model.nv)
+        pin.framesForwardKinematics(model, pdata, pinocchio_q(model, q))
+        worst["pose"] = max(worst["pose"], float(np.abs(pdata.oMf[frame].homogeneous
+                                                         - written_tip_pose(data, q)).max()))
+    assert max(worst.values()) < tol, worst
+    return worst
+
+
+def test_arm_matches_pinocchio_structure(tmp_path):
+    (tmp_path / "arm.urdf").write_text(arm_urdf())
+    (tmp_path / "exact.urdf").write_text(arm_urdf(exact=True))
+    data = import_urdf(tmp_path / "arm.urdf", tip="tool").data
+    compare_with_pinocchio(data, tmp_path / "exact.urdf", "tool", tol=1e-14)
+
+
+def test_ur5_from_example_robot_data_matches_pinocchio_structure():
+    urdf = example_robot_data(ERD_UR5)
+    imported = import_urdf(urdf, tip="tool0")
+    assert imported.data["references"][0].startswith(
+        "imported from example-robot-data/robots/ur_description/urdf/ur5_robot.urdf, sha256 ")
+    assert len(imported.data["joints"]) == 6
+    # the URDF's 1.57079632679 is 4.9e-12 short of pi/2: snapped, the tip moves by about that
+    compare_with_pinocchio(imported.data, urdf, "tool0", tol=1e-10)

@@ -319,23 +319,23 @@ _PI_MULTIPLES = {-4: "-2*pi", -3: "-3*pi/2", -2: "-pi", -1: "-pi/2", 0: "0",
                  1: "pi/2", 2: "pi", 3: "3*pi/2", 4: "2*pi"}
 
 
-def snap_angle(value: float) -> tuple[float | int | str, bool]:
+def snap_angle(value: float, tolerance: float = SNAP_TOLERANCE) -> tuple[float | int | str, bool]:
     """An rpy angle as written, and whether it was snapped.
 
     The rule: a value within :data:`SNAP_TOLERANCE` *relative* of a non-zero
     multiple k*pi/2, |k| <= 4, becomes that exact multiple (``pi/2``,
     ``-pi``...), so ``1.57079632679`` and ``3.14159`` (2.7e-6 off, 8.4e-7
     relative) snap and ``1.5708`` (2.4e-6 relative) does not; a value within
-    1e-12 of 0 (rounding noise of composed frames) becomes 0. It counts as
+    1e-12 of 0 (rounding noise) becomes 0. It counts as
     snapped unless it already was the double nearest to the multiple, so
     exact zeros and full-precision multiples are never listed.
     """
     k = round(value / (math.pi / 2))
     exact = k * (math.pi / 2)
     if k == 0:
-        if abs(value) <= 1e-12:
+        if abs(value) <= min(tolerance, 1e-12):
             return 0, value != 0.0
-    elif abs(k) <= 4 and abs(value - exact) <= SNAP_TOLERANCE * abs(exact):
+    elif abs(k) <= 4 and abs(value - exact) <= tolerance * abs(exact):
         return _PI_MULTIPLES[k], value != exact
     return _number(value), False
 
@@ -391,8 +391,23 @@ def _source_label(path: Path) -> str:
     return path.name
 
 
-def _origin(matrix: np.ndarray | None) -> np.ndarray:
-    return np.eye(4) if matrix is None else np.asarray(matrix, dtype=float)
+def _origin(matrix: np.ndarray | None, where: str, notes: list[str]) -> np.ndarray:
+    """A URDF origin as a 4x4 matrix, its rpy angles snapped (and listed)."""
+    if matrix is None:
+        return np.eye(4)
+    matrix = np.asarray(matrix, dtype=float)
+    angles = []
+    for axis, angle in zip(("roll", "pitch", "yaw"), rpy_from_matrix(matrix[:3, :3])):
+        text, snapped = snap_angle(angle)
+        if snapped:
+            notes.append(f"snapped {where} rpy {axis} {_number(angle)!r} to {text}")
+            angle = round(angle / (math.pi / 2)) * (math.pi / 2)
+        angles.append(angle)
+    if not any(note.startswith(f"snapped {where} ") for note in notes):
+        return matrix
+    out = matrix.copy()
+    out[:3, :3] = matrix_from_rpy(*angles)
+    return out
 
 
 def _float(value: Any) -> float:
@@ -486,13 +501,13 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         """Add ``link`` and the links fixed to it (off the chain) to ``body``."""
         inertial = links[link].inertial
         if inertial is not None:
-            body.add(_float(inertial.mass), _origin(inertial.origin), np.asarray(inertial.inertia, float),
-                     frame)
+            body.add(_float(inertial.mass), _origin(inertial.origin, f"link {link} inertial", notes),
+                     np.asarray(inertial.inertia, float), frame)
         for joint in children.get(link, []):
             if joint.name in on_chain:
                 continue
             if joint.type == "fixed":
-                lump(joint.child, frame @ _origin(joint.origin), body)
+                lump(joint.child, frame @ _origin(joint.origin, f"joint {joint.name}", notes), body)
             else:
                 dropped.append(joint.name)
 
@@ -511,16 +526,17 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
     base_frame = np.eye(4)
     for joint in chain:
         if joint.type == "fixed":
-            pending = pending @ _origin(joint.origin)
+            pending = pending @ _origin(joint.origin, f"joint {joint.name}", notes)
             if body is None:
                 off_chain_moving(joint.child)
             else:
                 lump(joint.child, pending, body)
             continue
+        own = _origin(joint.origin, f"joint {joint.name}", notes)
         if body is None:
-            base_frame, origin = pending, _origin(joint.origin)
+            base_frame, origin = pending, own
         else:
-            origin = pending @ _origin(joint.origin)
+            origin = pending @ own
         body = _Body()
         segments.append((joint, origin, body))
         pending = np.eye(4)
@@ -563,14 +579,9 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         return {"xyz": xyz, "rpy": rpy_text(matrix[:3, :3], where)}
 
     def rpy_text(rotation: np.ndarray, where: str) -> list[Any]:
-        angles = rpy_from_matrix(rotation)
-        written = []
-        for axis, value in zip(("roll", "pitch", "yaw"), angles):
-            text, snapped = snap_angle(value)
-            if snapped:
-                notes.append(f"snapped {where} rpy {axis} {value!r} to {text}")
-            written.append(text)
-        return written
+        # the URDF's angles are snapped already: only rounding noise of
+        # composed frames is left to remove here
+        return [snap_angle(value, 1e-12)[0] for value in rpy_from_matrix(rotation)]
 
     rows = []
     for (joint, front, body), new_name in zip(segments, joint_names):
