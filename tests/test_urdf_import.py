@@ -289,6 +289,40 @@ def test_several_leaves_ask_for_tip(tmp_path, capsys):
     assert not (tmp_path / "x.yaml").exists()
 
 
+def test_moving_side_branch_is_dropped_and_base_option(tmp_path):
+    finger = (_link("finger", TOOL) + _joint("finger-joint", "prismatic", "link3", "finger",
+                                             dict(xyz=(0, 0, 0), rpy=(0, 0, 0)),
+                                             '<axis xyz="1 0 0"/><limit lower="0" upper="0.1" effort="1" velocity="1"/>'))
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(arm_urdf(camera=False).replace("</robot>", finger + "</robot>"))
+    imported = import_urdf(urdf, tip="tool")
+    assert "dropped (moving joints off the chain world -> tool, and what hangs on them): finger-joint" in imported.notes
+    # the finger's mass is not lumped: link3 is link3 + tool
+    mass, _, _ = written_inertial(imported.data["joints"][2]["inertial"], imported.data["parameters"])
+    assert mass == pytest.approx(LINK3["m"] + TOOL["m"], rel=1e-15)
+    imported = import_urdf(urdf, base="link1", tip="finger", name="finger_arm")
+    assert [j["name"] for j in imported.data["joints"]] == ["j2", "j3", "finger_joint"]
+    assert "renamed joint 'finger-joint' to 'finger_joint' (joint names are C identifiers)" in imported.notes
+    assert "base" not in imported.data and "tool" not in imported.data
+    assert imported.data["joints"][0]["origin"]["rpy"] == ["pi/2", 0.3, 0]
+    # the tool link hangs off link3 through a fixed joint: lumped
+    mass, _, _ = written_inertial(imported.data["joints"][1]["inertial"], imported.data["parameters"])
+    assert mass == pytest.approx(LINK3["m"] + TOOL["m"], rel=1e-15)
+
+
+def test_bad_base_or_tip(tmp_path):
+    from generator.errors import DescriptionError
+
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(arm_urdf())
+    with pytest.raises(DescriptionError, match="link nowhere: --tip: no such link"):
+        import_urdf(urdf, tip="nowhere")
+    with pytest.raises(DescriptionError, match="link camera: --tip: not below the base link 'link2'"):
+        import_urdf(urdf, base="link2", tip="camera")
+    with pytest.raises(DescriptionError, match="no moving joint between 'link3' and 'tool'"):
+        import_urdf(urdf, base="link3", tip="tool")
+
+
 # --------------------------------------------------------------------------
 # malformed URDFs: one line naming the file and the joint or link, exit 2
 

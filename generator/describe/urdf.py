@@ -43,7 +43,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import DescriptionError
+from ..errors import DescriptionError, GeneratorError
 from .names import identifier_problem, parameter_name_problem, robot_name_problem
 
 #: Largest URDF read (bytes).
@@ -441,7 +441,10 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         raise DescriptionError(source, "", f"file is larger than {MAX_URDF_BYTES} bytes")
     root_link = _check_structure(raw, source)
 
-    import yourdfpy  # deferred: only the import verb needs it
+    try:
+        import yourdfpy  # deferred: only the import verb needs it
+    except ImportError:
+        raise GeneratorError("import needs the URDF parser yourdfpy: pip install yourdfpy==0.0.60") from None
 
     try:
         urdf = yourdfpy.URDF.load(str(path), build_scene_graph=False, build_collision_scene_graph=False,
