@@ -396,14 +396,15 @@ def _origin(matrix: np.ndarray | None, where: str, notes: list[str]) -> np.ndarr
     if matrix is None:
         return np.eye(4)
     matrix = np.asarray(matrix, dtype=float)
-    angles = []
+    angles, changed = [], False
     for axis, angle in zip(("roll", "pitch", "yaw"), rpy_from_matrix(matrix[:3, :3])):
         text, snapped = snap_angle(angle)
         if snapped:
             notes.append(f"snapped {where} rpy {axis} {_number(angle)!r} to {text}")
             angle = round(angle / (math.pi / 2)) * (math.pi / 2)
+            changed = True
         angles.append(angle)
-    if not any(note.startswith(f"snapped {where} ") for note in notes):
+    if not changed:
         return matrix
     out = matrix.copy()
     out[:3, :3] = matrix_from_rpy(*angles)
