@@ -217,6 +217,18 @@ def test_lumped_inertials_by_parallel_axis_theorem(arm, index, parts):
     assert data["joints"][index]["inertial"]["mass"] == f"link{index + 1}_m"
 
 
+def test_lumped_rounding_noise_is_written_as_zero(arm):
+    # link3 + tool: the tool is rotated by pi about x; with float cos(pi/2)
+    # the COM's y and the yz product would be ~1e-19 instead of 0
+    _, _, data = arm
+    link3, link2 = data["joints"][2]["inertial"], data["joints"][1]["inertial"]
+    assert link3["origin"]["xyz"][:2] == [0, 0]
+    assert link3["inertia"]["xy"] == link3["inertia"]["xz"] == link3["inertia"]["yz"] == 0
+    # link2 + link2b: link2b's y-z isotropic inertia turned about x: xz, yz cancel to 0
+    assert link2["inertia"]["xz"] == link2["inertia"]["yz"] == 0
+    assert link2["inertia"]["xy"] != 0
+
+
 def test_single_inertial_written_as_given(tmp_path):
     urdf = tmp_path / "arm.urdf"
     urdf.write_text(arm_urdf(camera=False).replace(_link("tool", TOOL), _link("tool", None)))
@@ -491,3 +503,14 @@ def test_ur5_from_example_robot_data_matches_pinocchio_structure():
     assert len(imported.data["joints"]) == 6
     # the URDF's 1.57079632679 is 4.9e-12 short of pi/2: snapped, the tip moves by about that
     compare_with_pinocchio(imported.data, urdf, "tool0", tol=1e-10)
+
+
+def test_ur5_snapped_is_the_model_of_the_exact_urdf(tmp_path):
+    urdf = example_robot_data(ERD_UR5)
+    exact = tmp_path / "ur5_exact.urdf"
+    text = urdf.read_text()
+    assert text.count("1.57079632679") == 4 and text.count("3.14159265359") == 3   # 2 limits, 1 rpy
+    exact.write_text(text.replace('rpy="0 0 -3.14159265359"', f'rpy="0 0 {-math.pi!r}"')
+                     .replace("1.57079632679", repr(math.pi / 2)))
+    worst = compare_with_pinocchio(import_urdf(urdf, tip="tool0").data, exact, "tool0", tol=1e-14)
+    assert worst["pose"] < 1e-15

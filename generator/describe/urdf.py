@@ -250,11 +250,18 @@ def rpy_from_matrix(rotation: np.ndarray) -> tuple[float, float, float]:
     return math.atan2(r[2, 1], r[2, 2]), pitch, math.atan2(r[1, 0], r[0, 0])
 
 
+def _cos_sin(angle: float) -> tuple[float, float]:
+    """cos and sin, exact (0, +-1) at the doubles nearest to multiples of pi/2,
+    so that snapped frames compose without rounding noise."""
+    k = round(angle / (math.pi / 2))
+    if angle == k * (math.pi / 2):
+        return ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))[k % 4]
+    return math.cos(angle), math.sin(angle)
+
+
 def matrix_from_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
     """The rotation Rz(yaw) Ry(pitch) Rx(roll) (URDF's fixed-axis convention)."""
-    cr, sr = math.cos(roll), math.sin(roll)
-    cp, sp_ = math.cos(pitch), math.sin(pitch)
-    cy, sy = math.cos(yaw), math.sin(yaw)
+    (cr, sr), (cp, sp_), (cy, sy) = _cos_sin(roll), _cos_sin(pitch), _cos_sin(yaw)
     return np.array([
         [cy * cp, cy * sp_ * sr - sy * cr, cy * sp_ * cr + sy * sr],
         [sy * cp, sy * sp_ * sr + cy * cr, sy * sp_ * cr - cy * sr],
@@ -273,6 +280,8 @@ class _Body:
     #: link contributed: written as the URDF gave it
     single: tuple[np.ndarray, np.ndarray] | None = None
     count: int = 0
+    #: the largest COM coordinate of a contributing link, in this frame
+    length_scale: float = 0.0
 
     def add(self, mass: float, origin: np.ndarray, inertia: np.ndarray, frame: np.ndarray) -> None:
         """Add a link's inertial (``origin`` and ``inertia`` in its own frame,
@@ -282,6 +291,7 @@ class _Body:
         placement = frame @ origin
         rotation, com = placement[:3, :3], placement[:3, 3]
         inertia_here = rotation @ inertia @ rotation.T
+        self.length_scale = max(self.length_scale, float(np.abs(com).max()))
         self.single = (placement, inertia) if self.count == 0 else None
         self.count += 1
         total = self.mass + mass
@@ -404,7 +414,8 @@ def _origin(matrix: np.ndarray | None, where: str, notes: list[str]) -> np.ndarr
             angle = round(angle / (math.pi / 2)) * (math.pi / 2)
             changed = True
         angles.append(angle)
-    if not changed:
+    if not changed and not any(angle == round(angle / (math.pi / 2)) * (math.pi / 2) and angle != 0.0
+                               for angle in angles):
         return matrix
     out = matrix.copy()
     out[:3, :3] = matrix_from_rpy(*angles)
@@ -643,7 +654,12 @@ def inertial_data(body: _Body, link: str, stem: str, names: _Names, parameters: 
         placement, inertia = body.single
         xyz, rpy = placement[:3, 3], rpy_text(placement[:3, :3], f"link {link} inertial")
     else:
-        xyz, inertia, rpy = body.com, body.inertia, [0, 0, 0]
+        # lumped: entries below rounding of the largest magnitude involved
+        # (cancellations such as 9e-21 next to 0.02) are written as 0
+        xyz = np.where(np.abs(body.com) <= 1e-15 * body.length_scale, 0.0, body.com)
+        inertia = body.inertia
+        inertia = np.where(np.abs(inertia) <= 1e-15 * float(np.abs(inertia).max()), 0.0, inertia)
+        rpy = [0, 0, 0]
     mass: float | int | str = _number(body.mass)
     if mass != 0:
         chosen = names.pick(f"{stem}_m", f"{_identifier(link)}_m", f"m_{_identifier(link)}")
