@@ -465,7 +465,6 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         raise DescriptionError(source, "", f"yourdfpy cannot read it: {exc}") from None
     robot = urdf.robot
     links = {link.name: link for link in robot.links}
-    joints = {joint.name: joint for joint in robot.joints}
     child_joint = {joint.child: joint for joint in robot.joints}
     children: dict[str, list[Any]] = {}
     for joint in robot.joints:
