@@ -514,3 +514,76 @@ def test_ur5_snapped_is_the_model_of_the_exact_urdf(tmp_path):
                      .replace("1.57079632679", repr(math.pi / 2)))
     worst = compare_with_pinocchio(import_urdf(urdf, tip="tool0").data, exact, "tool0", tol=1e-14)
     assert worst["pose"] < 1e-15
+
+
+# --------------------------------------------------------------------------
+# the written file through the loader and the derivation, against Pinocchio:
+# M (CRBA), tau (RNEA), g and the tip pose at 50 seeded states
+
+DYNAMICS_TOL = 1e-10
+
+
+def _origin_form_loaded() -> bool:
+    from generator.describe import loader
+
+    return "origin" in getattr(loader, "_JOINT_KEYS", ())
+
+
+#: until the origin joint form's loader lands in this branch (from main)
+needs_origin_form = pytest.mark.skipif(not _origin_form_loaded(),
+                                       reason="the loader of the origin joint form is not in this branch yet")
+
+
+def dynamics_against_pinocchio(robot: Path, urdf: Path, tip: str, states: int = 50) -> dict[str, float]:
+    """Largest relative differences (scaled by max(1, |Pinocchio's value|))
+    between the derived model of ``robot`` and Pinocchio's model of ``urdf``."""
+    import pinocchio as pin
+
+    from generator.derive.model import NumericModel, derive_model
+    from generator.describe import load_description
+
+    desc = load_description(robot)
+    numeric = NumericModel(derive_model(desc))
+    model = pin.buildModelFromUrdf(str(urdf))
+    pdata = model.createData()
+    frame = model.getFrameId(tip)
+    n = desc.dof
+    assert model.nv == n
+    worst = {"M": 0.0, "tau": 0.0, "g": 0.0, "pose": 0.0}
+
+    def record(key: str, ours: np.ndarray, theirs: np.ndarray) -> None:
+        theirs = np.asarray(theirs, dtype=float)
+        scale = max(1.0, float(np.abs(theirs).max()))
+        worst[key] = max(worst[key], float(np.abs(np.asarray(ours).reshape(theirs.shape) - theirs).max()) / scale)
+
+    rng = np.random.default_rng(12)
+    for _ in range(states):
+        q, dq, ddq = rng.uniform(-math.pi, math.pi, n), rng.uniform(-2, 2, n), rng.uniform(-3, 3, n)
+        qp = pinocchio_q(model, q)
+        mass = pin.crba(model, pdata, qp)
+        record("M", numeric.evaluate("mass_matrix", q=q), np.triu(mass) + np.triu(mass, 1).T)
+        tau = numeric.evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq) - numeric.evaluate("friction", dq=dq)
+        record("tau", tau, pin.rnea(model, pdata, qp, dq, ddq))
+        record("g", numeric.evaluate("gravity", q=q), pin.computeGeneralizedGravity(model, pdata, qp))
+        pin.forwardKinematics(model, pdata, qp)
+        pin.updateFramePlacements(model, pdata)
+        record("pose", numeric.evaluate("tool_pose", q=q), pdata.oMf[frame].homogeneous)
+    assert max(worst.values()) < DYNAMICS_TOL, worst
+    return worst
+
+
+@pytest.mark.slow
+@needs_origin_form
+def test_arm_dynamics_match_pinocchio(tmp_path):
+    (tmp_path / "arm.urdf").write_text(arm_urdf())
+    (tmp_path / "exact.urdf").write_text(arm_urdf(exact=True))
+    assert main(["import", str(tmp_path / "arm.urdf"), "--tip", "tool", "--out", str(tmp_path / "arm.yaml")]) == 0
+    dynamics_against_pinocchio(tmp_path / "arm.yaml", tmp_path / "exact.urdf", "tool")
+
+
+@pytest.mark.slow
+@needs_origin_form
+def test_ur5_dynamics_match_pinocchio(tmp_path):
+    urdf = example_robot_data(ERD_UR5)
+    assert main(["import", str(urdf), "--tip", "tool0", "--out", str(tmp_path / "ur5.yaml")]) == 0
+    dynamics_against_pinocchio(tmp_path / "ur5.yaml", urdf, "tool0")
