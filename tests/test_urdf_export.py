@@ -198,3 +198,34 @@ def test_joint_offsets_base_and_tool(base, robot_variant, tmp_path):
         _assert_close(pin.rnea(model, data, q, dq, ddq), pin.rnea(oracle, oracle_data, q, dq, ddq), "tau")
         _assert_close(pin.computeGeneralizedGravity(model, data, q),
                       pin.computeGeneralizedGravity(oracle, oracle_data, q), "g")
+
+
+def test_origin_form_matches_the_urdf_it_came_from(tmp_path):
+    """The origin (URDF) joint form exports as the URDF it transcribes:
+    tests/test_origin_form.py writes one arm both as a URDF and as a robot
+    file; Pinocchio's model of our export of the robot file must equal
+    Pinocchio's model of that URDF (frames, M, tau, g, tool pose)."""
+    from generator.describe import load_description
+
+    from .test_origin_form import robot_text, urdf_text
+
+    robot = tmp_path / "originarm.yaml"
+    robot.write_text(robot_text())
+    description = load_description(robot)
+    out = tmp_path / "originarm.urdf"
+    assert main(["export-urdf", str(robot), "--out", str(out)]) == 0
+    ours = pin.buildModelFromUrdf(str(out))
+    theirs = pin.buildModelFromXML(urdf_text())
+    ours_data, theirs_data = ours.createData(), theirs.createData()
+    assert ours.nq == theirs.nq == description.dof
+    tool, their_tool = ours.getFrameId("tool"), theirs.getFrameId("tool")
+    for q, dq, ddq in _states(description, np.random.default_rng(9), STATES):
+        pin.framesForwardKinematics(ours, ours_data, q)
+        pin.framesForwardKinematics(theirs, theirs_data, q)
+        for i in range(1, ours.njoints):
+            _assert_close(ours_data.oMi[i].homogeneous, theirs_data.oMi[i].homogeneous, f"joint frame {i}")
+        _assert_close(ours_data.oMf[tool].homogeneous, theirs_data.oMf[their_tool].homogeneous, "tool pose")
+        _assert_close(pin.crba(ours, ours_data, q), pin.crba(theirs, theirs_data, q), "M")
+        _assert_close(pin.rnea(ours, ours_data, q, dq, ddq), pin.rnea(theirs, theirs_data, q, dq, ddq), "tau")
+        _assert_close(pin.computeGeneralizedGravity(ours, ours_data, q),
+                      pin.computeGeneralizedGravity(theirs, theirs_data, q), "g")
