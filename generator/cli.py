@@ -397,7 +397,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
     from .describe.urdf import import_urdf, render_yaml
 
-    out = _writable_file(args.out)
+    out = _writable_file(args.out, example="robot.yaml")
     if out.exists() and not args.force:
         raise UsageError(f"--out {args.out}: exists; give --force to overwrite it")
     imported = import_urdf(args.urdf, base=args.base, tip=args.tip, name=args.name)
