@@ -4,13 +4,15 @@ kinetic energy, at seeded random states and perturbed parameters, 1e-10."""
 
 from __future__ import annotations
 
+import re
+import time
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
-from generator.describe import load_description
+from generator.describe import load_description, parse_description
 from generator.derive.model import NumericModel, derive_model
 
 from .pinocchio_oracle import build_pinocchio_model, tool_placement
@@ -81,3 +83,33 @@ def test_both_methods_agree_with_pinocchio_on_thesis_arm():
         for nm in (lag, ne):
             ours = nm.evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq) - nm.evaluate("friction", dq=dq)
             assert _close(ours.ravel(), tau)
+
+
+@pytest.mark.parametrize(("name", "pattern", "offset"), [
+    ("planar2r", r"theta: q\b", "theta: q + 0.3"),
+    ("scara", r"theta: q\b", "theta: q - 0.7"),
+    ("enp3dof", r"alpha: 0\b", "alpha: 0.2"),
+])
+def test_measured_dh_angles_derive_fast_and_match_pinocchio(name, pattern, offset):
+    """A DH row with a measured (float) offset or twist: cos(3/10) must not
+    reach exact simplification (it made the derivation take minutes); the
+    numeric model still equals Pinocchio built from the same rows."""
+    text = (ROBOTS / f"{name}.yaml").read_text()
+    edited = re.sub(pattern, offset, text, count=1)
+    assert edited != text
+    desc = parse_description(edited, source=f"{name}_measured.yaml")
+    assert not desc.exact_geometry
+    start = time.perf_counter()
+    nm = NumericModel(derive_model(desc))
+    assert time.perf_counter() - start < 60  # seconds; minutes before
+    model = build_pinocchio_model(desc)
+    data = model.createData()
+    tool = tool_placement(desc).homogeneous
+    rng = np.random.default_rng(3)
+    for q, dq, ddq in _states(desc, rng, 20):
+        mass = pin.crba(model, data, q)
+        assert _close(nm.evaluate("mass_matrix", q=q), np.triu(mass) + np.triu(mass, 1).T)
+        ours = nm.evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq) - nm.evaluate("friction", dq=dq)
+        assert _close(ours.ravel(), pin.rnea(model, data, q, dq, ddq))
+        pin.forwardKinematics(model, data, q)
+        assert _close(data.oMi[model.njoints - 1].homogeneous @ tool, nm.evaluate("tool_pose", q=q))

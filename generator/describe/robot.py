@@ -215,7 +215,16 @@ class RobotDescription:
         cos(0.4)) make it slow and gain nothing."""
         matrices = [self.base, self.tool]
         matrices += [j.placement.origin() for j in self.joints if j.placement is not None]
-        return not any(m.atoms(sp.Float) for m in matrices)
+        if any(m.atoms(sp.Float) for m in matrices):
+            return False
+        for index, joint in enumerate(self.joints):
+            if joint.dh is None:
+                continue
+            at_zero = {joint_symbol(index + 1): 0}
+            for angle in (joint.dh.alpha, joint.dh.theta.subs(at_zero)):
+                if angle.is_number and not (angle / sp.pi).is_rational:
+                    return False  # cos(3/10) would reach simplification as a symbol
+        return True
 
     def default_substitutions(self) -> dict[sp.Symbol, sp.Expr]:
         """Parameter symbol -> exact default value, for numeric evaluation."""
