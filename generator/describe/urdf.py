@@ -614,10 +614,13 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         if limit is not None:
             if joint.type != "continuous" and limit.lower is not None and limit.upper is not None:
                 limits["position"] = [_number(limit.lower), _number(limit.upper)]
-            if limit.velocity is not None:
-                limits["velocity"] = _number(limit.velocity)
-            if limit.effort is not None:
-                limits["effort"] = _number(limit.effort)
+            # URDF requires velocity and effort; many files write 0 for "not given"
+            for field in ("velocity", "effort"):
+                value = getattr(limit, field)
+                if value is not None and float(value) > 0:
+                    limits[field] = _number(value)
+                elif value is not None:
+                    notes.append(f"joint {joint.name}: {field} limit {float(value):g} read as not given")
         if limits:
             row["limits"] = limits
         link_name = _identifier(_short(joint.child, ("_link", "link")))
