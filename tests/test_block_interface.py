@@ -20,7 +20,7 @@ from generator.simulate import runner
 from generator.simulate.runner import run_scenario
 from generator.simulate.scenario import load_scenario
 
-from .ckernels import STRICT
+from .ckernels import OPTIMISE_FLAGS, STRICT
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = ROOT / "robots" / "enp3dof.yaml"
@@ -294,7 +294,7 @@ def test_a_discarded_trajectory_output_call_leaves_no_trace(tmp_path):
                       .replace("Q_CIRCLE", _configuration("ctc_circle", tmp_path)))
     binary = tmp_path / "probe"
     sources = [folder / f"sfun_enp3dof_traj_{k}.c" for k in ("free", "line", "circle", "via")]
-    subprocess.run(["gcc", *STRICT, "-O2", "-DSL_LITE", f"-I{ROOT / 'sfunctions'}", f"-I{folder}", str(source),
+    subprocess.run(["gcc", *STRICT, *OPTIMISE_FLAGS, "-DSL_LITE", f"-I{ROOT / 'sfunctions'}", f"-I{folder}", str(source),
                     *map(str, sources), str(folder / "enp3dof_blocks.c"), str(folder / "enp3dof_model.c"),
                     "-o", str(binary), "-lm"], check=True)
     for kind in ("free", "line", "circle", "via"):

@@ -20,7 +20,7 @@ from .blockhelpers import (
     PATH_CIRCLE,
 )
 from .cblocks import GENERATED, layout_entries, layout_probe_source
-from .ckernels import STRICT, compile_library, compilers
+from .ckernels import OPTIMISE_FLAGS, STRICT, compile_library, compilers
 
 
 EXPECTED_NTP = {"enp3dof": 3, "planar2r": 2, "scara": 3, "puma560": 3}
@@ -68,7 +68,7 @@ def test_struct_mirrors_equal_the_c_layout(tmp_path, blocks, robot, compiler):
 def test_blocks_compile_strictly_and_export_only_prefixed_symbols(tmp_path, robot, compiler):
     folder = GENERATED / robot
     obj = tmp_path / "blocks.o"
-    cmd = [compiler, *STRICT, "-O2", "-c", str(folder / f"{robot}_blocks.c"), "-I", str(folder), "-o", str(obj)]
+    cmd = [compiler, *STRICT, *OPTIMISE_FLAGS, "-c", str(folder / f"{robot}_blocks.c"), "-I", str(folder), "-o", str(obj)]
     result = subprocess.run(cmd, capture_output=True, text=True)
     assert result.returncode == 0 and result.stderr == "", result.stderr
     symbols = subprocess.run(["nm", "-g", "--defined-only", str(obj)], capture_output=True, text=True,

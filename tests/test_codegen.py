@@ -25,7 +25,7 @@ from generator.derive.model import NumericModel, derive_model, symbolic_quantity
 from generator.derive.numeric import substitute_numbers
 from generator.derive.quantities import QUANTITIES
 
-from .ckernels import STRICT, CompiledModel, compile_library, compilers
+from .ckernels import OPTIMISE_FLAGS, STRICT, CompiledModel, compile_library, compilers
 from .pinocchio_oracle import build_pinocchio_model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -79,7 +79,7 @@ def _assert_close(ours, reference, what):
 def test_generated_model_compiles_strictly(tmp_path, name, compiler):
     folder = GENERATED / name
     for prefix in (name, specialised_prefix(name)):
-        cmd = [compiler, *STRICT, "-O2", "-c", str(folder / f"{prefix}_model.c"), "-I", str(folder),
+        cmd = [compiler, *STRICT, *OPTIMISE_FLAGS, "-c", str(folder / f"{prefix}_model.c"), "-I", str(folder),
                "-o", str(tmp_path / "model.o")]
         result = subprocess.run(cmd, capture_output=True, text=True)
         assert result.returncode == 0, result.stderr
@@ -115,7 +115,7 @@ def test_sfunctions_and_blocks_compile_strictly(tmp_path, name, compiler):
     for source in sorted(folder.glob("*.c")):
         if source.name.endswith("_mex.c"):
             continue
-        cmd = [compiler, *STRICT, "-O2", "-DSL_LITE", "-c", str(source), "-I", str(folder),
+        cmd = [compiler, *STRICT, *OPTIMISE_FLAGS, "-DSL_LITE", "-c", str(source), "-I", str(folder),
                "-I", str(ROOT / "sfunctions"), "-o", str(tmp_path / "x.o")]
         result = subprocess.run(cmd, capture_output=True, text=True)
         assert result.returncode == 0 and result.stderr == "", (source.name, result.stderr)
