@@ -26,8 +26,8 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import minimize
 
-from ..derive.fastsym import memoised_diff
 from ..derive.model import RobotModel
+from ..derive.numeric import lambdify_matrix
 
 
 @dataclass(frozen=True)
@@ -53,65 +53,96 @@ class JointGains:
     q_at_max: tuple[float, ...]
 
 
-def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0) -> InertiaBound:
+class DiagonalInertia:
+    """The diagonal of the rigid-body mass matrix at the default parameters,
+    compiled once (with CSE) as ``f(q) -> (M_00, ..., M_nn)``; its gradient
+    is taken by complex steps through the same compiled code, exact to
+    rounding, with no symbolic derivative (differentiating M_jj symbolically
+    took most of the generation time of a 7-DOF arm)."""
+
+    #: complex-step size: the derivative's error is O(h^2), the value's none
+    STEP = 1e-30
+
+    def __init__(self, model: RobotModel) -> None:
+        desc = model.desc
+        mass = sp.Matrix(model.dynamics("lagrange").M)
+        numbers = {k: sp.Float(v) for k, v in zip(desc.parameter_symbols, desc.parameter_vector())}
+        self.entries = [mass[j, j].xreplace(numbers) for j in range(desc.dof)]
+        self.q = model.q
+        self._f = lambdify_matrix([model.q], sp.Matrix(self.entries))
+
+    def variables(self, joint: int) -> list[int]:
+        """Indices of the joint angles M_jj depends on."""
+        free = self.entries[joint].free_symbols
+        return [i for i, s in enumerate(self.q) if s in free]
+
+    def value(self, joint: int, q: np.ndarray) -> float:
+        return float(self._f(q).reshape(-1)[joint])
+
+    def value_and_gradient(self, joint: int, q: np.ndarray, variables: Sequence[int]) -> tuple[float, np.ndarray]:
+        gradient = np.empty(len(variables))
+        for k, index in enumerate(variables):
+            stepped = q.astype(complex)
+            stepped[index] += 1j * self.STEP
+            gradient[k] = self._f(stepped).reshape(-1)[joint].imag / self.STEP
+        return self.value(joint, q), gradient
+
+
+def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0,
+                         diagonal: DiagonalInertia | None = None) -> InertiaBound:
     """Global maximum of M_jj over the joint-limit box.
 
     M_jj is smooth; its maximum is sought from the best points of a grid
     (5 points per variable up to 2 variables, 3 up to 4, 2 beyond) plus 16
     random points: the 12 best are refined by bounded L-BFGS-B with the
-    exact gradient (the function and gradient are compiled once, with CSE).
-    Revolute limits wider than one turn are cut to [-pi, pi] (M is 2 pi
-    periodic in revolute angles).
+    exact (complex-step) gradient. Revolute limits wider than one turn are
+    cut to [-pi, pi] (M is 2 pi periodic in revolute angles). ``diagonal``
+    shares one compiled diagonal between the joints.
     """
     desc = model.desc
-    dyn = model.dynamics("lagrange")
-    entry = sp.Matrix(dyn.M)[joint, joint]
-    p = desc.parameter_vector()
-    subs = dict(zip(desc.parameter_symbols, p))
-    entry_num = entry.xreplace({k: sp.Float(v) for k, v in subs.items()})
-    variables = [s for s in model.q if s in entry_num.free_symbols]
+    diagonal = DiagonalInertia(model) if diagonal is None else diagonal
+    indices = diagonal.variables(joint)
     q_default = np.zeros(desc.dof)
+    if not indices:
+        return InertiaBound(joint, diagonal.value(joint, q_default), tuple(float(v) for v in q_default), ())
     bounds = []
-    for s in variables:
-        index = model.q.index(s)
+    for index in indices:
         lim = desc.joints[index].limits
         lo, hi = lim.lower, lim.upper
         if desc.joints[index].type == "revolute":
             lo, hi = max(lo, -np.pi), min(hi, np.pi)
         bounds.append((lo, hi))
-    if not variables:
-        value = float(entry_num)
-        return InertiaBound(joint, value, tuple(float(v) for v in q_default), ())
-    f = sp.lambdify([variables], entry_num, modules="math", cse=True)
-    with memoised_diff():  # the same derivatives; repeated subtrees differentiated once
-        gradient = [sp.diff(entry_num, v) for v in variables]
-    grad = sp.lambdify([variables], gradient, modules="math", cse=True)
+
+    def full(x: np.ndarray) -> np.ndarray:
+        q = q_default.copy()
+        q[indices] = x
+        return q
 
     def objective(x: np.ndarray) -> tuple[float, np.ndarray]:
-        return -float(f(list(x))), -np.array(grad(list(x)), dtype=float)
+        value, gradient = diagonal.value_and_gradient(joint, full(x), indices)
+        return -value, -gradient
 
     rng = np.random.default_rng(seed)
-    per_axis = 5 if len(variables) <= 2 else (3 if len(variables) <= 4 else 2)
+    per_axis = 5 if len(indices) <= 2 else (3 if len(indices) <= 4 else 2)
     grids = [np.linspace(lo, hi, per_axis) for lo, hi in bounds]
     candidates = [np.array(c) for c in itertools.product(*grids)]
     candidates += [np.array([rng.uniform(lo, hi) for lo, hi in bounds]) for _ in range(16)]
-    candidates.sort(key=lambda x: -float(f(list(x))))
+    candidates.sort(key=lambda x: -diagonal.value(joint, full(x)))
     starts = candidates[:12]
     best_x, best_v = starts[0], -np.inf
     for x0 in starts:
         res = minimize(objective, x0, jac=True, method="L-BFGS-B", bounds=bounds)
         if -res.fun > best_v:
             best_v, best_x = -float(res.fun), res.x
-    q_best = q_default.copy()
-    for s, v in zip(variables, best_x):
-        q_best[model.q.index(s)] = float(v)
-    return InertiaBound(joint, best_v, tuple(float(v) for v in q_best), tuple(str(v) for v in variables))
+    return InertiaBound(joint, best_v, tuple(float(v) for v in full(best_x)),
+                        tuple(str(diagonal.q[i]) for i in indices))
 
 
 def inertia_bounds(model: RobotModel) -> list[InertiaBound]:
     """:func:`max_diagonal_inertia` of every joint (what the PD and PID gains
     share: compute it once and pass it to :func:`controller_gains`)."""
-    return [max_diagonal_inertia(model, j) for j in range(model.desc.dof)]
+    diagonal = DiagonalInertia(model)
+    return [max_diagonal_inertia(model, j, diagonal=diagonal) for j in range(model.desc.dof)]
 
 
 def _drive_numbers(model: RobotModel, joint: int) -> tuple[float, float]:
