@@ -400,9 +400,9 @@ def cmd_import(args: argparse.Namespace) -> int:
     out = _writable_file(args.out, example="robot.yaml")
     if out.exists() and not args.force:
         raise UsageError(f"--out {args.out}: exists; give --force to overwrite it")
-    imported = import_urdf(args.urdf, base=args.base, tip=args.tip, name=args.name)
+    imported = import_urdf(args.urdf, base=args.base, tip=args.tip, name=args.name, dh=args.dh)
     words = ["python", "-m", "generator", "import", args.urdf]
-    for option in ("base", "tip", "name"):
+    for option in ("base", "tip", "name", "dh"):
         if getattr(args, option) is not None:
             words += [f"--{option}", getattr(args, option)]
     words += ["--out", args.out]
@@ -493,6 +493,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_import.add_argument("--base", help="link taken as the reference frame (default: the root link)")
     p_import.add_argument("--tip", help="link whose frame is the tool frame (default: the one leaf)")
     p_import.add_argument("--name", help="robot name (default: the URDF's, in lower case)")
+    p_import.add_argument("--dh", choices=("modified", "standard"),
+                          help="write a DH table of this convention (default: the origin joint form)")
     p_import.add_argument("--out", required=True, help="robot file to write, e.g. robots/ur5.yaml")
     p_import.add_argument("--force", action="store_true", help="overwrite --out if it exists")
     p_import.set_defaults(func=cmd_import)

@@ -23,6 +23,13 @@ The reduction, in the order it happens:
   multiple of pi/2, or within 1e-12 of 0, are written as that exact value
   (``pi/2``, ``-pi``, ``0``; see :func:`snap_angle`), and every such change
   is listed in the notes. Nothing else is rounded.
+* With ``dh``, the chain at q = 0 is fitted with a DH table instead
+  (:mod:`generator.describe.dh_fit`): ``base``/``tool`` take what the table
+  leaves, the inertials move into the DH link frames, twists and offsets
+  within the same snap rule of a multiple of pi/2 are written exactly (and
+  listed when that changes them by more than rounding), and lengths and
+  COMs lose the rounding noise of the coordinates they come from (within
+  1e-12 m of 0: 0; 0.3839999999999999 -> 0.384, see ``dh_fit.denoise``).
 
 Every problem is a :class:`~generator.errors.DescriptionError` naming the
 file, the joint or link, and what is wrong. The XML is first checked for
@@ -44,6 +51,17 @@ from typing import Any
 import numpy as np
 
 from ..errors import DescriptionError, GeneratorError
+from .dh_fit import (
+    ChainJoint,
+    DHConvention,
+    DHFitError,
+    DHTable,
+    cos_sin,
+    denoise,
+    fit_dh,
+    inverse,
+    move_inertial,
+)
 from .names import identifier_problem, parameter_name_problem, robot_name_problem
 
 #: Largest URDF read (bytes).
@@ -250,18 +268,9 @@ def rpy_from_matrix(rotation: np.ndarray) -> tuple[float, float, float]:
     return math.atan2(r[2, 1], r[2, 2]), pitch, math.atan2(r[1, 0], r[0, 0])
 
 
-def _cos_sin(angle: float) -> tuple[float, float]:
-    """cos and sin, exact (0, +-1) at the doubles nearest to multiples of pi/2,
-    so that snapped frames compose without rounding noise."""
-    k = round(angle / (math.pi / 2))
-    if angle == k * (math.pi / 2):
-        return ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))[k % 4]
-    return math.cos(angle), math.sin(angle)
-
-
 def matrix_from_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
     """The rotation Rz(yaw) Ry(pitch) Rx(roll) (URDF's fixed-axis convention)."""
-    (cr, sr), (cp, sp_), (cy, sy) = _cos_sin(roll), _cos_sin(pitch), _cos_sin(yaw)
+    (cr, sr), (cp, sp_), (cy, sy) = cos_sin(roll), cos_sin(pitch), cos_sin(yaw)
     return np.array([
         [cy * cp, cy * sp_ * sr - sy * cr, cy * sp_ * cr + sy * sr],
         [sy * cp, sy * sp_ * sr + cy * cr, sy * sp_ * cr - cy * sr],
@@ -427,7 +436,7 @@ def _float(value: Any) -> float:
 
 
 def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = None,
-                name: str | None = None) -> ImportedRobot:
+                name: str | None = None, dh: DHConvention | None = None) -> ImportedRobot:
     """The robot description of the chain from ``base`` to ``tip`` of a URDF.
 
     Args:
@@ -437,10 +446,14 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
             leaf below ``base``).
         name: the robot name (default: the URDF's robot name, made an
             identifier in lower case).
+        dh: write the DH form of this convention (``modified`` or
+            ``standard``, see :mod:`generator.describe.dh_fit`) instead of
+            the origin form.
 
     Raises:
         DescriptionError: the file is missing, malformed, or has no
-            importable chain; the message names the joint or link.
+            importable chain, or (``dh``) two consecutive axes allow no
+            well-conditioned DH form; the message names the joint or link.
     """
     source = str(path)
     path = Path(path)
@@ -597,18 +610,23 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         # composed frames is left to remove here
         return [snap_angle(value, 1e-12)[0] for value in rpy_from_matrix(rotation)]
 
+    table: DHTable | None = None
+    if dh is not None:
+        table = _fit(segments, base_frame, tool, dh, source, notes)
     rows = []
-    for (joint, front, body), new_name in zip(segments, joint_names):
+    for index, ((joint, front, body), new_name) in enumerate(zip(segments, joint_names)):
         stem = _identifier(_short(new_name, ("_joint", "joint")))
         row: dict[str, Any] = {"name": new_name,
                                "type": "prismatic" if joint.type == "prismatic" else "revolute"}
-        row["origin"] = placement(front, f"joint {joint.name}", stem, _identifier(new_name))
-        axis = np.asarray(joint.axis, dtype=float)
-        norm = float(np.linalg.norm(axis))
+        axis, norm = _unit_axis(joint)
         if abs(norm - 1.0) > 1e-12:
             notes.append(f"normalised the axis of joint {joint.name} (length {norm:.12g})")
-            axis = axis / norm
-        row["axis"] = [_number(v) for v in axis]
+        if table is None:
+            row["origin"] = placement(front, f"joint {joint.name}", stem, _identifier(new_name))
+            row["axis"] = [_number(v) for v in axis]
+        else:
+            row["dh"] = _dh_entry(table, index, row["type"], joint.name, stem, _identifier(new_name),
+                                  names, parameters)
         limits: dict[str, Any] = {}
         limit = joint.limit
         if limit is not None:
@@ -624,12 +642,21 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         if limits:
             row["limits"] = limits
         link_name = _identifier(_short(joint.child, ("_link", "link")))
-        row["inertial"] = inertial_data(body, joint.child, link_name, names, parameters, rpy_text)
+        if table is None:
+            row["inertial"] = inertial_data(body, joint.child, link_name, names, parameters, rpy_text)
+        else:
+            link_frame = base_frame
+            for _, origin, _ in segments[:index + 1]:
+                link_frame = link_frame @ origin
+            row["inertial"] = dh_inertial_data(body, inverse(table.frames[index]) @ link_frame, table.scale,
+                                               joint.child, link_name, names, parameters)
         dynamics = joint.dynamics
         if dynamics is not None and (_float(dynamics.damping) or _float(dynamics.friction)):
             row["friction"] = {"viscous": _number(_float(dynamics.damping)),
                                "coulomb": _number(_float(dynamics.friction))}
         rows.append(row)
+    if table is not None:
+        base_frame, tool = table.base, table.tool
     sha = hashlib.sha256(raw).hexdigest()
     data: dict[str, Any] = {
         "name": robot_name,
@@ -641,11 +668,96 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
     if not np.array_equal(tool, np.eye(4)):
         data["tool"] = placement(tool, "tool", "tool", "tool")
     data = {**{k: data[k] for k in ("name", "title", "references")},
+            **({"dh_convention": dh} if dh is not None else {}),
             **({"parameters": parameters} if parameters else {}),
             "gravity": [0, 0, -9.81],
             **{k: data[k] for k in ("base", "tool") if k in data},
             "joints": rows}
     return ImportedRobot(data=data, notes=tuple(notes), sha256=sha)
+
+
+def _unit_axis(joint: Any) -> tuple[np.ndarray, float]:
+    """A moving joint's axis made unit, and its length as the URDF gave it."""
+    axis = np.asarray(joint.axis, dtype=float)
+    norm = float(np.linalg.norm(axis))
+    return (axis / norm if abs(norm - 1.0) > 1e-12 else axis), norm
+
+
+def _snapped_value(value: float) -> float:
+    """An angle as :func:`snap_angle` writes it, as a number."""
+    k = round(value / (math.pi / 2))
+    text, _ = snap_angle(value)
+    return k * (math.pi / 2) if isinstance(text, str) or text == 0 else value
+
+
+def _fit(segments: list[tuple[Any, np.ndarray, _Body]], base_frame: np.ndarray, tool: np.ndarray,
+         convention: DHConvention, source: str, notes: list[str]) -> DHTable:
+    """The DH table of the imported chain at q = 0; snapped angles go to ``notes``."""
+    chain, frame = [], base_frame
+    for joint, origin, _ in segments:
+        frame = frame @ origin
+        chain.append(ChainJoint(name=joint.name, prismatic=joint.type == "prismatic", frame=frame,
+                                axis=_unit_axis(joint)[0]))
+    try:
+        table = fit_dh(chain, frame @ tool, convention, _snapped_value)
+    except DHFitError as exc:
+        raise DescriptionError(source, f"joint {exc.joint}", f"--dh {convention}: {exc.message}") from None
+    for index, quantity, before, after in table.snapped:
+        notes.append(f"snapped DH {quantity} of joint {segments[index][0].name} {_number(before)!r} "
+                     f"to {snap_angle(after)[0]}")
+    return table
+
+
+def _plus_q(offset: float | str) -> str:
+    """The joint-variable entry ``q + offset`` as written (``q`` for 0)."""
+    if offset == 0:
+        return "q"
+    text = str(offset)
+    return f"q - {text[1:]}" if text.startswith("-") else f"q + {text}"
+
+
+def _dh_entry(table: DHTable, index: int, kind: str, joint: str, stem: str, full: str, names: _Names,
+              parameters: dict[str, Any]) -> dict[str, Any]:
+    """The ``dh:`` entry of row ``index``: lengths as named parameters
+    (``a2``, ``d4``, the indices of the convention), angles exact where snapped."""
+    values = table.rows[index]
+    number = index + 1
+    a_index = number - 1 if table.convention == "modified" else number
+
+    def length(value: float, symbol: str, field: str) -> float | int | str:
+        written = _number(value)
+        if written == 0:
+            return 0
+        chosen = names.pick(symbol, f"{stem}_{field}", f"{full}_{field}", f"p_{full}_{field}")
+        if chosen is None:
+            return written
+        parameters[chosen] = {"value": written, "unit": "m",
+                              "doc": f"DH {symbol} ({table.convention}), joint {joint}"}
+        return chosen
+
+    a = length(values.a, f"a{a_index}", "a")
+    d = length(values.d, f"d{number}", "d")
+    alpha = snap_angle(values.alpha, 1e-12)[0]
+    theta = snap_angle(values.theta, 1e-12)[0]
+    if kind == "prismatic":
+        return {"a": a, "alpha": alpha, "d": _plus_q(d), "theta": theta}
+    return {"a": a, "alpha": alpha, "d": d, "theta": _plus_q(theta)}
+
+
+def _mass_entry(body: _Body, link: str, stem: str, names: _Names, parameters: dict[str, Any]) -> float | int | str:
+    mass: float | int | str = _number(body.mass)
+    if mass != 0:
+        chosen = names.pick(f"{stem}_m", f"{_identifier(link)}_m", f"m_{_identifier(link)}")
+        if chosen is not None:
+            parameters[chosen] = {"value": mass, "unit": "kg",
+                                  "doc": f"mass of link {link}" + (" (lumped)" if body.count > 1 else "")}
+            mass = chosen
+    return mass
+
+
+def _inertia_entry(inertia: np.ndarray) -> dict[str, float]:
+    return {"xx": _number(inertia[0, 0]), "yy": _number(inertia[1, 1]), "zz": _number(inertia[2, 2]),
+            "xy": _number(inertia[0, 1]), "xz": _number(inertia[0, 2]), "yz": _number(inertia[1, 2])}
 
 
 def inertial_data(body: _Body, link: str, stem: str, names: _Names, parameters: dict[str, Any],
@@ -662,19 +774,28 @@ def inertial_data(body: _Body, link: str, stem: str, names: _Names, parameters: 
         inertia = body.inertia
         inertia = np.where(np.abs(inertia) <= 1e-15 * float(np.abs(inertia).max()), 0.0, inertia)
         rpy = [0, 0, 0]
-    mass: float | int | str = _number(body.mass)
-    if mass != 0:
-        chosen = names.pick(f"{stem}_m", f"{_identifier(link)}_m", f"m_{_identifier(link)}")
-        if chosen is not None:
-            parameters[chosen] = {"value": mass, "unit": "kg",
-                                  "doc": f"mass of link {link}" + (" (lumped)" if body.count > 1 else "")}
-            mass = chosen
     return {
-        "mass": mass,
+        "mass": _mass_entry(body, link, stem, names, parameters),
         "origin": {"xyz": [_number(v) for v in xyz], "rpy": rpy},
-        "inertia": {"xx": _number(inertia[0, 0]), "yy": _number(inertia[1, 1]), "zz": _number(inertia[2, 2]),
-                    "xy": _number(inertia[0, 1]), "xz": _number(inertia[0, 2]),
-                    "yz": _number(inertia[1, 2])},
+        "inertia": _inertia_entry(inertia),
+    }
+
+
+def dh_inertial_data(body: _Body, link_in_dh: np.ndarray, scale: float, link: str, stem: str, names: _Names,
+                     parameters: dict[str, Any]) -> dict[str, Any]:
+    """The ``inertial:`` entry of a moving link in the DH form: the COM and
+    the inertia about it in the DH frame of the link (``link_in_dh``: the
+    URDF link frame in that DH frame, (4, 4)); COM coordinates lose the
+    rounding noise of coordinates of size ``scale`` (:func:`denoise`), and
+    inertia entries within 1e-12 of the largest one of 0 are 0."""
+    com, inertia = move_inertial(body.com, body.inertia, link_in_dh)
+    com = np.array([denoise(float(v), scale) for v in com])
+    scale = float(np.abs(inertia).max())
+    inertia = np.where(np.abs(inertia) <= 1e-12 * scale, 0.0, inertia)
+    return {
+        "mass": _mass_entry(body, link, stem, names, parameters),
+        "com": [_number(v) for v in com],
+        "inertia": _inertia_entry(inertia),
     }
 
 
@@ -709,7 +830,8 @@ def _flow(value: Any) -> str:
 def render_yaml(data: dict[str, Any], command: str) -> str:
     """The robot file's text: a comment with ``command``, then one key per
     line, parameters one per line, joints as blocks with flow-style leaves."""
-    lines = [f"# written by: {command}", "# origin joint form; edit freely, or re-run the command"]
+    form = f"DH joint form ({data['dh_convention']})" if "dh_convention" in data else "origin joint form"
+    lines = [f"# written by: {command}", f"# {form}; edit freely, or re-run the command"]
     for key, value in data.items():
         if key == "parameters":
             lines.append("parameters:")
