@@ -2,8 +2,8 @@
 
 Derivation is deterministic given the robot file's bytes and the generator
 itself, so a pickle keyed by (kind, sha256 of the file, sha256 of the
-generator's Python sources, SymPy version) can be reused; editing any
-derivation code invalidates every entry. A missing, stale or unreadable cache entry is never an error: the
+generator's Python sources and templates, SymPy version) can be reused;
+editing any derivation code invalidates every entry. A missing, stale or unreadable cache entry is never an error: the
 model is simply derived again. Set ``ROBOGEN_CACHE`` to choose the folder
 (``off`` disables caching).
 """
@@ -18,23 +18,28 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TypeVar
 
-import sympy as sp
-
 from . import __version__
 
 T = TypeVar("T")
 
 _DEFAULT = Path(__file__).resolve().parent.parent / "build" / "cache"
+#: The Jinja templates and the files copied verbatim into generated folders
+#: (templates/common/): they shape the generated output as much as the code.
+_TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
 
 
 def _source_digest() -> str:
-    """Hash of the generator package's Python sources (computed once)."""
+    """Hash of the generator package's Python sources and of templates/
+    (computed once)."""
     global _SOURCE_DIGEST
     if _SOURCE_DIGEST is None:
         digest = hashlib.sha256(__version__.encode())
         package = Path(__file__).resolve().parent
         for path in sorted(package.rglob("*.py")):
             digest.update(path.relative_to(package).as_posix().encode())
+            digest.update(path.read_bytes())
+        for path in sorted(p for p in _TEMPLATES.rglob("*") if p.is_file()):
+            digest.update(b"templates/" + path.relative_to(_TEMPLATES).as_posix().encode())
             digest.update(path.read_bytes())
         _SOURCE_DIGEST = digest.hexdigest()[:16]
     return _SOURCE_DIGEST
@@ -53,6 +58,8 @@ def cache_dir() -> Path | None:
 
 def cached(kind: str, sha256: str, compute: Callable[[], T]) -> T:
     """Return the cached value for (kind, sha256, version) or compute and store it."""
+    import sympy as sp  # here, not at import: the compiled eval path never loads SymPy
+
     folder = cache_dir()
     if folder is None:
         return compute()

@@ -2,7 +2,7 @@
 
 Verbs:
     describe ROBOT.yaml                 DH table, parameters, derived summary
-    eval ROBOT.yaml QUANTITY --q ...    one quantity at one state (JSON)
+    eval ROBOT.yaml QUANTITY --q ...    one quantity at one state, or --states FILE.csv (JSON)
     ik ROBOT.yaml --xyz x,y,z           inverse kinematics with status
     check ROBOT.yaml                    all model checks; exit 0 iff all pass
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
@@ -25,20 +25,21 @@ import sys
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
 
 from . import __version__
-from .describe.robot import RobotDescription
-from .describe.loader import load_description
-from .verify.checks import run_checks
 from .errors import GeneratorError, UsageError
-from .control.gains import controller_gains
-from .derive.ik import closed_form_for, nearest_solution, numeric_ik
-from .derive.kinematics import TASK_ROWS, singular_configurations
-from .derive.model import NumericModel, derive_model
-from .derive.quantities import QUANTITIES, QUANTITY_BY_NAME
+from .derive.quantities import QUANTITIES, QUANTITY_BY_NAME, Quantity
+
+# The verbs import the derivation (and so SymPy) when they run, not here:
+# `eval` of a robot whose compiled model is cached must start in well under
+# a second, and importing SymPy alone takes about one.
+if TYPE_CHECKING:
+    from .derive.model import NumericModel
+    from .describe.robot import RobotDescription
+    from .native.binding import NativeModel
 
 
 class _Parser(argparse.ArgumentParser):
@@ -62,23 +63,31 @@ def _vector(text: str | None, length: int, option: str) -> np.ndarray | None:
     return np.array(values)
 
 
-def _parameters(desc: RobotDescription, assignments: Sequence[str] | None) -> np.ndarray:
-    overrides: dict[str, float] = {}
+def _parameter_values(robot: str, names: Sequence[str], defaults: Sequence[float],
+                      assignments: Sequence[str] | None) -> np.ndarray:
+    """p[] in the order of ``names`` (the description's parameter order):
+    ``defaults`` with the ``--param NAME=VALUE`` assignments applied."""
+    values = dict(zip(names, (float(v) for v in defaults)))
     for item in assignments or []:
         name, sep, value = item.partition("=")
         if not sep:
             raise UsageError(f"--param: expected name=value, got {item!r}")
-        if name not in desc.parameter_defaults:
-            known = ", ".join(p.name for p in desc.parameters) or "none"
-            raise UsageError(f"--param: {desc.name} has no parameter {name!r} (parameters: {known})")
+        if name not in values:
+            known = ", ".join(names) or "none"
+            raise UsageError(f"--param: {robot} has no parameter {name!r} (parameters: {known})")
         try:
             number = float(value)
         except ValueError:
             raise UsageError(f"--param {name}: expected a number, got {value!r}") from None
         if not math.isfinite(number):
             raise UsageError(f"--param {name}: value must be finite")
-        overrides[name] = number
-    return desc.parameter_vector(overrides)
+        values[name] = number
+    return np.array([values[name] for name in names], dtype=float)
+
+
+def _parameters(desc: RobotDescription, assignments: Sequence[str] | None) -> np.ndarray:
+    return _parameter_values(desc.name, [p.name for p in desc.parameters],
+                             [p.default for p in desc.parameters], assignments)
 
 
 def _jsonable(array: np.ndarray) -> Any:
@@ -100,6 +109,11 @@ def _print_json(obj: Any) -> None:
 
 
 def cmd_describe(args: argparse.Namespace) -> int:
+    from .derive.ik import closed_form_for
+    from .derive.kinematics import TASK_ROWS, singular_configurations
+    from .derive.model import derive_model
+    from .describe.loader import load_description
+
     desc = load_description(args.robot)
     model = derive_model(desc)
     kin = model.kin
@@ -149,43 +163,125 @@ def cmd_describe(args: argparse.Namespace) -> int:
     return 0
 
 
+#: The state options of ``eval``, in the registry's input order.
+_STATE_INPUTS = ("q", "dq", "ddq", "tau")
+
+
+def _load_native(build: Any) -> NativeModel | None:
+    """The compiled model of ``build()``'s source, or None (with a note on
+    stderr) when it cannot be built, compiled or loaded here."""
+    from .errors import ModelCheckError
+    from .native.binding import NativeModel, NativeUnavailable
+
+    try:
+        source = build()
+        return None if source is None else NativeModel(source)
+    except (NativeUnavailable, ModelCheckError) as exc:
+        print(f"note: no compiled model ({exc}); evaluating the numeric reference", file=sys.stderr)
+        return None
+
+
+def _eval_states(args: argparse.Namespace, quantity: Quantity, n: int) -> list[dict[str, np.ndarray]] | None:
+    """The states of ``eval``: one from the options, or the rows of
+    ``--states`` (None means one state, from the options)."""
+    given = [name for name in _STATE_INPUTS if getattr(args, name) is not None]
+    if args.states is not None:
+        from .native.states import read_states
+
+        if given:
+            raise UsageError(f"--states: the states come from the file; do not also give --{given[0]}")
+        return read_states(Path(args.states), quantity.inputs, n)
+    state = {}
+    for name in _STATE_INPUTS:
+        value = _vector(getattr(args, name), n, f"--{name}")
+        if name in quantity.inputs and value is None:
+            raise UsageError(f"{quantity.name} needs --{name} ({n} values)")
+        if value is not None:
+            state[name] = value
+    return [state]
+
+
 def cmd_eval(args: argparse.Namespace) -> int:
-    desc = load_description(args.robot)
-    if args.quantity not in QUANTITY_BY_NAME:
+    """One quantity at one state or at every row of ``--states``: in the
+    compiled model kernels (built once per robot file and generator, then
+    reused), or by the numeric reference (lambdify) for what the C does not
+    have (``--method lagrange``, det J of a non-square task Jacobian)."""
+    from .native.models import find_kernel_source, kernel_source
+
+    known = QUANTITY_BY_NAME.get(args.quantity)
+    compiled = known is not None and (known.family != "dynamics" or args.method == "newton-euler")
+    native = _load_native(lambda: find_kernel_source(Path(args.robot))) if compiled else None
+    desc = None
+    if native is None:
+        from .describe.loader import load_description
+
+        desc = load_description(args.robot)
+    if known is None:
         raise UsageError(
             f"unknown quantity {args.quantity!r} (known: {', '.join(q.name for q in QUANTITIES)})"
         )
-    quantity = QUANTITY_BY_NAME[args.quantity]
-    n = desc.dof
-    q = _vector(args.q, n, "--q")
-    dq = _vector(args.dq, n, "--dq")
-    ddq = _vector(args.ddq, n, "--ddq")
-    tau = _vector(args.tau, n, "--tau")
-    p = _parameters(desc, args.param)
-    for name, value in (("q", q), ("dq", dq), ("ddq", ddq), ("tau", tau)):
-        if name in quantity.inputs and value is None:
-            raise UsageError(f"{quantity.name} needs --{name} ({n} values)")
-    model = derive_model(desc, dynamics=quantity.family == "dynamics")
-    numeric = NumericModel(model, method=args.method)
-    try:
-        value = numeric.evaluate(quantity.name, q=q, dq=dq, ddq=ddq, p=p, tau=tau)
-    except ValueError as exc:
-        raise UsageError(f"{quantity.name}: {exc}") from None
-    if not np.all(np.isfinite(value)):
-        raise GeneratorError(f"{quantity.name}: the result is not finite at this state")
+    quantity = known
+    robot = desc.name if desc is not None else native.robot
+    n = desc.dof if desc is not None else native.nq
+    states = _eval_states(args, quantity, n)
+    if native is not None:
+        p = _parameter_values(native.robot, native.parameter_names, native.default_parameters, args.param)
+    else:
+        p = _parameters(desc, args.param)
+    if native is None and compiled:
+        native = _load_native(lambda: kernel_source(desc))
+    many = args.states is not None
+    if native is not None and native.has(quantity.name):
+        try:
+            values = native.evaluate_many(quantity.name, [{**s, "p": p} for s in states])
+        except ValueError as exc:
+            raise UsageError(f"{quantity.name}: {exc}") from None
+    else:
+        values = _numeric_values(args, quantity, desc, states, p)
+    for row, value in enumerate(values, start=1):
+        if not np.all(np.isfinite(value)):
+            where = f"state row {row}" if many else "this state"
+            raise GeneratorError(f"{quantity.name}: the result is not finite at {where}")
     if args.json:
-        payload = {"quantity": quantity.name, "robot": desc.name, "value": _jsonable(value)}
+        payload: dict[str, Any] = {"quantity": quantity.name, "robot": robot}
+        if many:
+            payload["values"] = [_jsonable(v) for v in values]
+        else:
+            payload["value"] = _jsonable(values[0])
         if quantity.family == "dynamics":
             payload["method"] = args.method
         _print_json(payload)
+    elif many:
+        _print_json([_jsonable(v) for v in values])
     else:
         print(f"{quantity.name} ({quantity.doc}):")
-        print(np.array2string(value, precision=10, suppress_small=False))
+        print(np.array2string(values[0], precision=10, suppress_small=False))
     return 0
+
+
+def _numeric_values(args: argparse.Namespace, quantity: Quantity, desc: RobotDescription | None,
+                    states: list[dict[str, np.ndarray]], p: np.ndarray) -> list[np.ndarray]:
+    """The numeric reference (lambdify) of a quantity at each state."""
+    from .derive.model import NumericModel, derive_model
+    from .describe.loader import load_description
+
+    if desc is None:
+        desc = load_description(args.robot)
+    model = derive_model(desc, dynamics=quantity.family == "dynamics")
+    numeric = NumericModel(model, method=args.method)
+    values = []
+    for state in states:
+        try:
+            values.append(numeric.evaluate(quantity.name, p=p, **state))
+        except ValueError as exc:
+            raise UsageError(f"{quantity.name}: {exc}") from None
+    return values
 
 
 def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np.ndarray,
                        p: np.ndarray, near: np.ndarray, want_all: bool) -> list[dict[str, Any]]:
+    from .derive.ik import numeric_ik
+
     lower = [j.limits.lower for j in desc.joints]
     upper = [j.limits.upper for j in desc.joints]
     rng = np.random.default_rng(0)
@@ -208,6 +304,10 @@ def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np
 
 
 def cmd_ik(args: argparse.Namespace) -> int:
+    from .derive.ik import closed_form_for, nearest_solution
+    from .derive.model import NumericModel, derive_model
+    from .describe.loader import load_description
+
     desc = load_description(args.robot)
     n = desc.dof
     target = _vector(args.xyz, 3, "--xyz")
@@ -248,6 +348,10 @@ def cmd_ik(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from .derive.model import derive_model
+    from .describe.loader import load_description
+    from .verify.checks import run_checks
+
     desc = load_description(args.robot)
     report = run_checks(derive_model(desc), samples=args.samples, seed=args.seed)
     if args.json:
@@ -260,6 +364,10 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_gains(args: argparse.Namespace) -> int:
+    from .control.gains import controller_gains
+    from .derive.model import derive_model
+    from .describe.loader import load_description
+
     desc = load_description(args.robot)
     if not (math.isfinite(args.omega) and args.omega > 0):
         raise UsageError("--omega must be a positive number (rad/s)")
@@ -290,6 +398,7 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
         print(f"{result.robot}: {len(result.files)} files in {out / result.robot} ({changed})")
     if args.prune:
         from .emit.pipeline import prune
+        from .describe.loader import load_description
 
         names = {load_description(r).name for r in args.robots}
         for removed in prune(out, names):
@@ -308,6 +417,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
         if len(args.scenarios) > 1:
             print(f"[{index}/{len(args.scenarios)}] {scenario.name} ...", flush=True)
         result = run_scenario(scenario, out, plots=not args.no_plots)
+        print(f"{scenario.name}: model {result.model}", file=sys.stderr, flush=True)
         summary = result.summary
         worst = max(j["max_abs_error"] for j in summary["joints"])
         state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
@@ -364,6 +474,8 @@ def _write_atomically(out: Path, text: str) -> None:
 def cmd_export_casadi(args: argparse.Namespace) -> int:
     from .export.casadi import EXPORTED, casadi_functions, serialise
     from .verify.checks import check_model
+    from .derive.model import derive_model
+    from .describe.loader import load_description
 
     out = _writable_file(args.out)
     if args.quantity is not None and args.quantity not in EXPORTED:
@@ -382,6 +494,7 @@ def cmd_export_casadi(args: argparse.Namespace) -> int:
 
 def cmd_export_urdf(args: argparse.Namespace) -> int:
     from .export.urdf import urdf_text
+    from .describe.loader import load_description
 
     out = _writable_file(args.out, example="robot.urdf")
     desc = load_description(args.robot)
@@ -431,6 +544,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_eval.add_argument("--dq")
     p_eval.add_argument("--ddq")
     p_eval.add_argument("--tau")
+    p_eval.add_argument("--states", metavar="FILE.csv",
+                        help="one state per row, header q1..qn, dq1..dqn, ddq1..ddqn, tau1..taun as needed")
     p_eval.add_argument("--method", choices=("lagrange", "newton-euler"), default="newton-euler")
     p_eval.add_argument("--param", action="append", metavar="NAME=VALUE")
     p_eval.add_argument("--json", action="store_true")

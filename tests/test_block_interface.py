@@ -17,6 +17,7 @@ import pytest
 from generator.emit import sfunctions
 from generator.emit.pipeline import regenerate
 from generator.simulate import runner
+from generator.native.models import ModelSource
 from generator.simulate.runner import run_scenario
 from generator.simulate.scenario import load_scenario
 
@@ -154,9 +155,10 @@ def test_harness_results_do_not_depend_on_the_registry_order(tmp_path, monkeypat
     root.mkdir()
     (root / "sfunctions").symlink_to(ROOT / "sfunctions")
     monkeypatch.setattr(runner, "ROOT", root)
-    monkeypatch.setattr(runner, "_generated_folder", lambda desc: generated / desc.name)
+    monkeypatch.setattr(runner, "model_source",
+                        lambda desc: ModelSource(generated / desc.name, "permuted", desc.name, tmp_path / "entry"))
     logs = run_all(tmp_path / "runs")
-    assert (root / "build" / "harness" / "enp3dof" / "harness").is_file()  # the permuted build ran
+    assert list((root / "build" / "harness").glob("enp3dof-*/harness"))  # the permuted build ran
     for name in SCENARIOS:
         assert logs[name] == original_logs[name], f"{name}: the log differs with the {permutation} permutation"
 

@@ -1,16 +1,23 @@
 """Build the harness of a robot, run a scenario on it, summarise the run.
 
 ``run_scenario`` writes the harness configuration of a validated scenario,
-builds ``build/harness/<robot>/harness`` from the generated S-functions
-when needed, runs it, and writes ``log.csv``, ``summary.json`` and the PNG
-figures into the output folder.
+builds ``build/harness/<robot>-<digest>/harness`` from the robot's generated
+S-functions (the committed folder, else the model cache of
+:mod:`generator.native.models`) when needed, runs it, and writes
+``log.csv``, ``summary.json`` and the PNG figures into the output folder.
+The binary's folder is named by the hash of everything compiled into it, and
+the binary is compiled to a temporary name and renamed into place: two robot
+files of the same name never share a binary, and concurrent runs never
+execute a half-written one.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import os
 import subprocess
+import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +28,7 @@ import numpy as np
 from ..describe.robot import RobotDescription
 from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
 from ..errors import GeneratorError
+from ..native.models import ModelSource, model_source
 from .config import harness_config
 from .scenario import Scenario
 
@@ -31,45 +39,46 @@ class SimulationError(GeneratorError):
     """The harness failed or the simulation diverged."""
 
 
-def _generated_folder(desc: RobotDescription) -> Path:
-    """The robot's generated C: the committed folder when it is current,
-    else a fresh rendering under build/generated/."""
-    committed = ROOT / "generated" / desc.name
-    manifest = committed / "MANIFEST.json"
-    if manifest.is_file() and json.loads(manifest.read_text()).get("source_sha256") == desc.sha256:
-        return committed
-    from ..emit.pipeline import regenerate
-
-    out = ROOT / "build" / "generated"
-    regenerate(Path(desc.source), out, samples=10)
-    return out / desc.name
-
-
-def build_harness(desc: RobotDescription) -> Path:
-    """Compile the harness for a robot (cached by the hash of its sources)."""
-    folder = _generated_folder(desc)
+def build_harness(desc: RobotDescription, source: ModelSource | None = None) -> Path:
+    """Compile the harness for a robot (cached by the hash of its sources
+    and of the compile command); ``source`` defaults to
+    :func:`generator.native.models.model_source`."""
+    folder = (source or model_source(desc)).folder
     sources = sorted(p for p in folder.glob("*.c") if not p.name.endswith("_mex.c"))
     sources.append(ROOT / "sfunctions" / "harness.c")
     headers = sorted(folder.glob("*.h")) + sorted((ROOT / "sfunctions").glob("*.h"))
     compiler = c_compiler()
     if compiler is None:
         raise SimulationError("no C compiler found (install gcc)")
-    target_dir = ROOT / "build" / "harness" / desc.name
-    binary = target_dir / "harness"
-    cmd = [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-DSL_LITE", f'-DH_BINDING="{desc.name}_harness.h"',
-           f"-I{ROOT / 'sfunctions'}", f"-I{folder}", *map(str, sources), "-o", str(binary), "-lm"]
-    digest = hashlib.sha256(" ".join(cmd).encode())
+
+    def command(out: str) -> list[str]:
+        return [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-DSL_LITE", f'-DH_BINDING="{desc.name}_harness.h"',
+                f"-I{ROOT / 'sfunctions'}", f"-I{folder}", *map(str, sources), "-o", out, "-lm"]
+
+    # the generated folder's place is left out: equal bytes make one binary wherever they are
+    digest = hashlib.sha256(" ".join(command("OUT")).replace(str(folder), "<generated>").encode())
     for path in sources + headers:
-        digest.update(path.name.encode())
+        digest.update(path.name.encode() + b"\0")
         digest.update(path.read_bytes())
-    stamp = target_dir / "sources.sha256"
-    if binary.is_file() and stamp.is_file() and stamp.read_text() == digest.hexdigest():
+    target_dir = ROOT / "build" / "harness" / f"{desc.name}-{digest.hexdigest()[:20]}"
+    binary = target_dir / "harness"
+    if binary.is_file():
         return binary
     target_dir.mkdir(parents=True, exist_ok=True)
-    result = subprocess.run(cmd, capture_output=True, text=True)
-    if result.returncode != 0:
-        raise SimulationError(f"building the harness failed: {result.stderr.strip().splitlines()[-1]}")
-    stamp.write_text(digest.hexdigest())
+    fd, temporary = tempfile.mkstemp(dir=target_dir, prefix=".harness.", suffix=".tmp")
+    os.close(fd)
+    try:
+        result = subprocess.run(command(temporary), capture_output=True, text=True)
+        if result.returncode != 0:
+            last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
+            raise SimulationError(f"building the harness failed: {last}")
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o777 & ~umask)  # mkstemp's 0600 -> what the linker would have given
+        os.replace(temporary, binary)
+    finally:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
     return binary
 
 
@@ -80,6 +89,7 @@ class RunResult:
     summary: dict[str, Any]
     returncode: int
     message: str
+    model: str = ""  #: which generated C the harness was built from (ModelSource.origin)
 
 
 def read_log(path: Path) -> dict[str, np.ndarray]:
@@ -137,7 +147,8 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
             (``completed: false``) and the log is kept.
     """
     out.mkdir(parents=True, exist_ok=True)
-    binary = build_harness(scenario.robot)
+    source = model_source(scenario.robot)
+    binary = build_harness(scenario.robot, source)
     log_path = out / "log.csv"
     config = out / "harness.cfg"
     config.write_text("\n".join([*harness_config(scenario), f"log {log_path}"]) + "\n")
@@ -156,4 +167,4 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
 
         summary["figures"] = write_figures(scenario, log, out)
     (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
-    return RunResult(scenario, log_path, summary, result.returncode, message)
+    return RunResult(scenario, log_path, summary, result.returncode, message, source.origin)
