@@ -27,7 +27,10 @@ joints) with the derivation cached: planning the model kernels takes 36 s,
 the specialised variant another 26 s and the controller blocks 114 s, so
 the whole folder costs about 3 minutes where eval needs about 40 s. ``sim``
 builds the whole folder (the harness needs the blocks and S-functions);
-``eval`` uses a whole folder when one is already there.
+``eval`` uses a whole folder when one is already there. Measured with an
+empty cache: the first ``eval`` of panda takes 51 s (derivation, checks,
+kernels, compile), the next ones 0.4-0.5 s wall (14 s before, with the
+derivation cached, for lambdify).
 
 This module's look-up functions (:func:`find_kernel_source`) import neither
 SymPy nor the derivation: with the entry present, ``eval`` costs a file
