@@ -48,10 +48,11 @@ class CompiledModel:
     """ctypes view of ``generated/<robot>/<robot>_model.c``."""
 
     def __init__(self, robot: str, build_dir: Path, nq: int, default_p: np.ndarray, compiler: str = "gcc",
-                 prefix: str | None = None) -> None:
+                 prefix: str | None = None, folder: Path | None = None) -> None:
         """``prefix`` selects a model variant of the robot's folder (e.g. the
-        specialised ``<robot>_fixed``); default: the robot's own."""
-        folder = ROOT / "generated" / robot
+        specialised ``<robot>_fixed``); default: the robot's own. ``folder``:
+        the generated folder (default ``generated/<robot>``)."""
+        folder = ROOT / "generated" / robot if folder is None else folder
         self.robot = prefix or robot
         self.nq = nq
         self.default_p = np.asarray(default_p, dtype=float)

@@ -159,9 +159,10 @@ C_QUANTITIES = [q.name for q in QUANTITIES]
 @pytest.mark.parametrize("name", NAMES)
 def test_compiled_c_equals_lambdify(robots, name):
     desc, numeric, compiled = robots(name)
-    checked = 0
+    checked, skipped = 0, 0
     for quantity in C_QUANTITIES:
         if desc.dof > 4 and quantity == "jacobian_det" and len(derive_model(desc).kin.task_rows) != desc.dof:
+            skipped += 1  # det J of a non-square task Jacobian (7 DOF): no kernel
             continue
         assert compiled.has(quantity), f"{name}_{quantity} missing from the generated C"
         for q, dq, ddq, tau in _states(desc, seed=4):
@@ -169,7 +170,7 @@ def test_compiled_c_equals_lambdify(robots, name):
             ours = compiled.evaluate(quantity, q=q, dq=dq, ddq=ddq, tau=tau)
             _assert_close(ours, ref, f"{name}_{quantity}")
         checked += 1
-    assert checked == len(C_QUANTITIES)
+    assert checked + skipped == len(C_QUANTITIES) and skipped <= 1
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -351,10 +351,11 @@ def test_manipulability(numeric, robot_name):
     states, _ = _states(num.model, 20, seed=15)
     for q in states:
         jt = num.task_jacobian(q)
-        assert jt.shape[0] == jt.shape[1]
         w = num.evaluate("manipulability", q=q)
         assert w.shape == (1, 1)
-        assert w[0, 0] == pytest.approx(abs(np.linalg.det(jt)), rel=1e-9, abs=1e-14)
+        # Yoshikawa: |det J| for a square task Jacobian, sqrt(det(J J^T)) for a redundant arm
+        expected = abs(np.linalg.det(jt)) if jt.shape[0] == jt.shape[1] else np.sqrt(np.linalg.det(jt @ jt.T))
+        assert w[0, 0] == pytest.approx(expected, rel=1e-9, abs=1e-14)
 
 
 def test_manipulability_non_square_task(models):
@@ -380,6 +381,10 @@ def test_manipulability_non_square_task(models):
 def test_jacobian_det_numeric_equals_numpy_det(numeric, name):
     num = numeric[name]
     states, _ = _states(num.model, 20, seed=17)
+    if num.task_jacobian(states[0]).shape[0] != num.model.desc.dof:
+        with pytest.raises(ValueError, match="square"):  # a redundant arm has no det J
+            num.evaluate("jacobian_det", q=states[0])
+        return
     for q in states:
         det = num.evaluate("jacobian_det", q=q)
         assert det.shape == (1, 1)

@@ -165,8 +165,6 @@ def _check_joint(joint: ET.Element, links: set[str], source: str, key: str) -> t
     if kind not in _KNOWN_TYPES:
         raise DescriptionError(source, key, f"unsupported joint type {kind!r} (supported: "
                                f"{', '.join(_KNOWN_TYPES)})")
-    if joint.find("mimic") is not None:
-        raise DescriptionError(source, key, "mimic joints are not supported")
     ends = []
     for end in ("parent", "child"):
         element = joint.find(end)
@@ -197,8 +195,10 @@ def _check_joint(joint: ET.Element, links: set[str], source: str, key: str) -> t
     return ends[0], ends[1]
 
 
-def _check_structure(raw: bytes, source: str) -> str:
-    """Check the XML of a URDF; returns the root link's name."""
+def _check_structure(raw: bytes, source: str) -> tuple[str, frozenset[str]]:
+    """Check the XML of a URDF; returns the root link's name and the names of
+    its mimic joints (refused only on the imported chain: a gripper's mimic
+    finger beyond the tip is dropped like any side branch)."""
     if not raw.strip():
         raise DescriptionError(source, "", "file is empty")
     try:
@@ -220,6 +220,7 @@ def _check_structure(raw: bytes, source: str) -> str:
         raise DescriptionError(source, "", "the robot has no links")
     parent_of: dict[str, tuple[str, str]] = {}
     joints: set[str] = set()
+    mimic: set[str] = set()
     for element in root.findall("joint"):
         name = element.get("name")
         if not name:
@@ -228,6 +229,8 @@ def _check_structure(raw: bytes, source: str) -> str:
             raise DescriptionError(source, f"joint {name}", "defined twice")
         joints.add(name)
         parent, child = _check_joint(element, links, source, f"joint {name}")
+        if element.find("mimic") is not None:
+            mimic.add(name)
         if child in parent_of:
             raise DescriptionError(source, f"joint {name}",
                                    f"link {child!r} is already the child of joint "
@@ -248,7 +251,7 @@ def _check_structure(raw: bytes, source: str) -> str:
     if len(roots) != 1:
         raise DescriptionError(source, "", f"the URDF is not a tree: {len(roots)} root links "
                                f"({', '.join(roots)})")
-    return roots[0]
+    return roots[0], frozenset(mimic)
 
 
 # --------------------------------------------------------------------------
@@ -372,7 +375,11 @@ def _identifier(name: str) -> str:
     return text
 
 
-def _short(name: str, suffixes: tuple[str, ...]) -> str:
+def _short(name: str, suffixes: tuple[str, ...], robot: str = "") -> str:
+    """``name`` without the robot's name as a prefix (``panda_joint1`` ->
+    ``joint1``: parameters may not start with it) and without a suffix."""
+    if robot and name.lower().startswith(robot + "_") and len(name) > len(robot) + 1:
+        name = name[len(robot) + 1:]
     for suffix in suffixes:
         if name.endswith(suffix) and len(name) > len(suffix):
             return name[: -len(suffix)]
@@ -464,7 +471,7 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         raise DescriptionError(source, "", f"cannot read file: {exc.strerror}") from None
     if len(raw) > MAX_URDF_BYTES:
         raise DescriptionError(source, "", f"file is larger than {MAX_URDF_BYTES} bytes")
-    root_link = _check_structure(raw, source)
+    root_link, mimic = _check_structure(raw, source)
 
     try:
         import yourdfpy  # deferred: only the import verb needs it
@@ -511,6 +518,10 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         chain.append(child_joint[current])
         current = child_joint[current].parent
     chain.reverse()
+    for joint in chain:
+        if joint.name in mimic:
+            raise DescriptionError(source, f"joint {joint.name}", "mimic joints are not supported "
+                                   "on the imported chain")
     moving = [j for j in chain if j.type in MOVING_TYPES]
     if not moving:
         raise DescriptionError(source, f"link {tip}", f"no moving joint between {base!r} and {tip!r}")
@@ -615,7 +626,7 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
         table = _fit(segments, base_frame, tool, dh, source, notes)
     rows = []
     for index, ((joint, front, body), new_name) in enumerate(zip(segments, joint_names)):
-        stem = _identifier(_short(new_name, ("_joint", "joint")))
+        stem = _identifier(_short(new_name, ("_joint", "joint"), robot_name))
         row: dict[str, Any] = {"name": new_name,
                                "type": "prismatic" if joint.type == "prismatic" else "revolute"}
         axis, norm = _unit_axis(joint)
@@ -641,7 +652,7 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
                     notes.append(f"joint {joint.name}: {field} limit {float(value):g} read as not given")
         if limits:
             row["limits"] = limits
-        link_name = _identifier(_short(joint.child, ("_link", "link")))
+        link_name = _identifier(_short(joint.child, ("_link", "link"), robot_name))
         if table is None:
             row["inertial"] = inertial_data(body, joint.child, link_name, names, parameters, rpy_text)
         else:
