@@ -5,6 +5,7 @@ Verbs:
     eval ROBOT.yaml QUANTITY --q ...    one quantity at one state, or --states FILE.csv (JSON)
     ik ROBOT.yaml --xyz x,y,z           inverse kinematics with status
     check ROBOT.yaml                    all model checks; exit 0 iff all pass
+    check ROBOT.yaml --against-urdf F   the model against Pinocchio's of the URDF F; exit 0 iff equal
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
@@ -348,6 +349,11 @@ def cmd_ik(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    if args.against_urdf is not None:
+        return _check_against_urdf(args)
+    for option in ("tip", "states", "tolerance"):
+        if getattr(args, option) is not None:
+            raise UsageError(f"--{option} needs --against-urdf FILE.urdf")
     from .derive.model import derive_model
     from .describe.loader import load_description
     from .verify.checks import run_checks
@@ -358,6 +364,33 @@ def cmd_check(args: argparse.Namespace) -> int:
         _print_json({"robot": desc.name, "passed": report.passed,
                      "checks": [{"name": r.name, "passed": r.passed, "detail": r.detail}
                                 for r in report.results]})
+    else:
+        print(report.format())
+    return 0 if report.passed else 1
+
+
+def _check_against_urdf(args: argparse.Namespace) -> int:
+    """``check --against-urdf``: the model against Pinocchio's of the URDF."""
+    from .verify import urdf_oracle
+
+    states = urdf_oracle.DEFAULT_STATES if args.states is None else args.states
+    if not 1 <= states <= urdf_oracle.MAX_STATES:
+        raise UsageError(f"--states must be between 1 and {urdf_oracle.MAX_STATES}, got {states}")
+    tolerance = urdf_oracle.DEFAULT_TOLERANCE if args.tolerance is None else args.tolerance
+    if not (math.isfinite(tolerance) and tolerance > 0):
+        raise UsageError("--tolerance must be a positive number")
+    pin = urdf_oracle.load_pinocchio()
+    from .derive.model import NumericModel, derive_model
+    from .describe.loader import load_description
+
+    desc = load_description(args.robot)
+    oracle = urdf_oracle.build_oracle(pin, desc, args.against_urdf, args.tip)
+    model = derive_model(desc)
+    evaluators = {method: NumericModel(model, method=method).evaluate for method in urdf_oracle.METHODS}
+    report = urdf_oracle.compare(pin, oracle, desc, evaluators, states, args.seed, tolerance,
+                                 args.against_urdf)
+    if args.json:
+        _print_json(report.as_json())
     else:
         print(report.format())
     return 0 if report.passed else 1
@@ -565,6 +598,12 @@ def build_parser() -> argparse.ArgumentParser:
     p_check.add_argument("robot")
     p_check.add_argument("--samples", type=int, default=50)
     p_check.add_argument("--seed", type=int, default=0)
+    p_check.add_argument("--against-urdf", metavar="FILE.urdf",
+                         help="compare with Pinocchio's model of this URDF instead (pip install pin)")
+    p_check.add_argument("--tip", metavar="LINK", help="with --against-urdf: the tip link (default: the one "
+                         "leaf below the last joint)")
+    p_check.add_argument("--states", type=int, help="with --against-urdf: seeded states (default 200)")
+    p_check.add_argument("--tolerance", type=float, help="with --against-urdf: largest error passed (default 1e-10)")
     p_check.add_argument("--json", action="store_true")
     p_check.set_defaults(func=cmd_check)
 
