@@ -9,7 +9,9 @@ export PYTHONHASHSEED := 0
 
 ROBOTS    := $(sort $(wildcard robots/*.yaml))
 
-SCENARIOS := $(sort $(wildcard scenarios/thesis/*.yaml))
+SCENARIOS := $(sort $(wildcard scenarios/*/*.yaml))
+# the test suite on every core (pytest-xdist); tests sharing one build stay on one worker
+PYTEST    := $(PY) -m pytest -q -n auto --dist loadgroup
 
 .PHONY: demo test test-fast venv clean regenerate check-generated bench sim
 
@@ -29,14 +31,14 @@ demo: $(STAMP)  ## regenerate the thesis arm, build the harness, run the long fr
 	$(PY) -m generator sim scenarios/thesis/pid_long_free.yaml --out results/demo
 	@echo "figures and summary.json in results/demo/"
 
-sim: $(STAMP)  ## every thesis scenario; results/summary.md lists them with their figures
+sim: $(STAMP)  ## every scenario (thesis and UR5); results/summary.md lists them with their figures
 	$(PY) -m generator sim $(SCENARIOS) --out results --table
 
-test: $(STAMP)  ## the whole test suite, slow symbolic checks included
-	$(PY) -m pytest -q tests
+test: $(STAMP)  ## the whole test suite, slow symbolic checks included, on every core
+	$(PYTEST) tests
 
 test-fast: $(STAMP)
-	$(PY) -m pytest -q tests -m "not slow"
+	$(PYTEST) tests -m "not slow"
 
 regenerate: $(STAMP)  ## derive, check and emit C for every robot into generated/
 	$(PY) -m generator regenerate $(ROBOTS) --out generated --prune

@@ -37,6 +37,9 @@ SECTIONS = (
      "Plot: `benchmarks/scaling.png`."),
     ("Derivation (cache off): seconds per stage, peak memory", ["derivation.py"], ""),
     ("Simulation speed", ["harness_speed.py"], ""),
+    ("Bring your own robot: a URDF to C, cold", ["bring_your_own.py", "--markdown"],
+     "Wall seconds of `import`, `regenerate` and two `eval`s of example-robot-data arms, each command a "
+     "fresh process, the cache empty at the start."),
 )
 
 

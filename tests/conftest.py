@@ -5,7 +5,10 @@
   pays only for that one.
 * ``ROBOGEN_CACHE`` points at a session temporary folder before anything is
   derived: the suite never reads or writes the developer's ``build/cache``
-  and never sees a stale pickle from an older generator.
+  and never sees a stale pickle from an older generator. Under pytest-xdist
+  the workers of one run share that folder (its entries are written
+  atomically), so a robot derived by one worker is not derived again by the
+  other.
 """
 
 from __future__ import annotations
@@ -31,7 +34,11 @@ SHIPPED = ("enp3dof", "planar2r", "puma560", "scara")
 @pytest.fixture(scope="session", autouse=True)
 def robogen_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Session cache folder for derived models (set before any derivation)."""
-    folder = tmp_path_factory.mktemp("robogen_cache")
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        folder = tmp_path_factory.getbasetemp().parent / "robogen_cache"  # one per run, shared by the workers
+        folder.mkdir(exist_ok=True)
+    else:
+        folder = tmp_path_factory.mktemp("robogen_cache")
     previous = os.environ.get("ROBOGEN_CACHE")
     os.environ["ROBOGEN_CACHE"] = str(folder)
     yield folder

@@ -1,0 +1,178 @@
+/* robogen_numeric.h: the robot-independent numerics of the generated C.
+ *
+ * Hand-written, not generated: robogen copies this file byte for byte from
+ * templates/common/robogen_numeric.h into every robot folder, so that each
+ * folder stays self-contained. <robot>_model.c, <robot>_fixed_model.c and
+ * <robot>_blocks.c include it; every function is static inline, so each
+ * translation unit has its own private copy and nothing is exported.
+ *
+ * C99, only <math.h>, no allocation. Matrices are column-major: element
+ * (i, j) of an n x n matrix a is a[i + n * j]. Sizes are arguments.
+ */
+#ifndef ROBOGEN_NUMERIC_H
+#define ROBOGEN_NUMERIC_H
+
+#include <math.h>
+
+#define ROBOGEN_PI 3.14159265358979323846
+
+/* 1 if the n entries of v are all finite, else 0. */
+static inline int robogen_all_finite(int n, const double *v)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* v limited to [lo, hi]. */
+static inline double robogen_clamp(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/* Saturation: v limited to [-limit, limit] when limit > 0 (no limit
+ * otherwise); *clipped is set to 1 when v was cut, else left untouched. */
+static inline double robogen_saturate(double v, double limit, int *clipped)
+{
+    if (limit > 0.0 && v > limit) {
+        *clipped = 1;
+        return limit;
+    }
+    if (limit > 0.0 && v < -limit) {
+        *clipped = 1;
+        return -limit;
+    }
+    return v;
+}
+
+/* The angle wrapped to (-pi, pi]. */
+static inline double robogen_wrap_to_pi(double angle)
+{
+    double w = remainder(angle, 2.0 * ROBOGEN_PI);
+    return w == -ROBOGEN_PI ? ROBOGEN_PI : w;
+}
+
+/* angle shifted by a multiple of 2 pi to lie within pi of reference. */
+static inline double robogen_unwrap_near(double angle, double reference)
+{
+    return angle + 2.0 * ROBOGEN_PI * floor((reference - angle) / (2.0 * ROBOGEN_PI) + 0.5);
+}
+
+/* In-place Cholesky factorisation of the symmetric n x n matrix a (lower
+ * triangle read and overwritten by L, a = L L^T; the strict upper triangle
+ * is not touched). Returns 0, or -1 if a is not positive definite. */
+static inline int robogen_cholesky(int n, double *a)
+{
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        double d = a[j + n * j];
+        for (k = 0; k < j; ++k) {
+            d -= a[j + n * k] * a[j + n * k];
+        }
+        if (!(d > 0.0)) {
+            return -1;
+        }
+        d = sqrt(d);
+        a[j + n * j] = d;
+        for (i = j + 1; i < n; ++i) {
+            double s = a[i + n * j];
+            for (k = 0; k < j; ++k) {
+                s -= a[i + n * k] * a[j + n * k];
+            }
+            a[i + n * j] = s / d;
+        }
+    }
+    return 0;
+}
+
+/* Solve L L^T x = b in place (b becomes x); l from robogen_cholesky. */
+static inline void robogen_cholesky_solve(int n, const double *l, double *b)
+{
+    int i, k;
+    for (i = 0; i < n; ++i) {
+        double s = b[i];
+        for (k = 0; k < i; ++k) {
+            s -= l[i + n * k] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+    for (i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (k = i + 1; k < n; ++k) {
+            s -= l[k + n * i] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+}
+
+/* Solve the symmetric positive definite system a x = b in place (a becomes
+ * its Cholesky factor, b becomes x). Returns 0, or -1 (b untouched). */
+static inline int robogen_spd_solve(int n, double *a, double *b)
+{
+    if (robogen_cholesky(n, a) != 0) {
+        return -1;
+    }
+    robogen_cholesky_solve(n, a, b);
+    return 0;
+}
+
+/* Damped Gram matrix of selected rows of a 6 x nq column-major Jacobian:
+ * out = J_r J_r^T + diagonal I (m x m), J_r the rows rows[0..m-1] of jac.
+ * Each diagonal sum starts from `diagonal`, each off-diagonal one from 0. */
+static inline void robogen_row_gram(int m, const int *rows, int nq, const double *jac, double diagonal,
+                                    double *out)
+{
+    int i, j, k;
+    for (i = 0; i < m; ++i) {
+        for (j = 0; j < m; ++j) {
+            double s = (i == j) ? diagonal : 0.0;
+            for (k = 0; k < nq; ++k) {
+                s += jac[rows[i] + 6 * k] * jac[rows[j] + 6 * k];
+            }
+            out[i + m * j] = s;
+        }
+    }
+}
+
+/* Determinant of the n x n matrix a by LU factorisation with partial
+ * pivoting (a is overwritten; 0 for an exactly singular matrix). */
+static inline double robogen_lu_det(int n, double *a)
+{
+    double det = 1.0;
+    int i, j, k;
+    for (k = 0; k < n; ++k) {
+        int pivot = k;
+        double best = fabs(a[k + n * k]);
+        for (i = k + 1; i < n; ++i) {
+            if (fabs(a[i + n * k]) > best) {
+                best = fabs(a[i + n * k]);
+                pivot = i;
+            }
+        }
+        if (best == 0.0) {
+            return 0.0;
+        }
+        if (pivot != k) {
+            for (j = 0; j < n; ++j) {
+                double t = a[k + n * j];
+                a[k + n * j] = a[pivot + n * j];
+                a[pivot + n * j] = t;
+            }
+            det = -det;
+        }
+        det *= a[k + n * k];
+        for (i = k + 1; i < n; ++i) {
+            double f = a[i + n * k] / a[k + n * k];
+            for (j = k + 1; j < n; ++j) {
+                a[i + n * j] -= f * a[k + n * j];
+            }
+        }
+    }
+    return det;
+}
+
+#endif /* ROBOGEN_NUMERIC_H */

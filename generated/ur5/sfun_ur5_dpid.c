@@ -1,0 +1,187 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     ur5: ur5 (imported from ur5_robot.urdf)
+ * source:    robots/ur5.yaml (sha256 f3ce07cd4b3f9b6b24837ea74a2ae69ed417b4ee5ad4304fdc1af01bef7e8931)
+ * template:  templates/sfunction/dpid.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * S-function sfun_ur5_dpid: digital PID: difference equation (IV.11) or Tustin form (IV.17).
+ *
+ * Dialog parameters (in this order):
+ *   0 KP [UR5_NQ]: proportional gains
+ *   1 KI [UR5_NQ]: integral gains
+ *   2 KD [UR5_NQ]: derivative gains
+ *   3 UMAX [UR5_NQ]: output limits (<= 0: none)
+ *   4 FORM [1]: 0: difference equation IV.11, 1: Tustin IV.17
+ *   5 TS [1]: the controller's own sample time (s)
+ * Input ports:
+ *   0 qd [UR5_NQ]: desired joint positions
+ *   1 q [UR5_NQ]: measured joint positions
+ * Output ports:
+ *   0 u [UR5_NQ]: joint torque command (N m or N)
+ *   1 status [1]: 0 ok, 16 saturated (see ROBOT_blocks.h)
+ * Sample time: discrete, parameter(s) TS.
+ *
+ * The algorithm lives in ur5_blocks.c / ur5_model.c; this file only
+ * adapts it to the S-function interface. Build as a C-MEX S-function:
+ *   mex sfun_ur5_dpid.c ur5_blocks.c ur5_model.c
+ * or for the robogen harness: cc -DSL_LITE -I../../sfunctions ...
+ */
+#define S_FUNCTION_NAME sfun_ur5_dpid
+#define S_FUNCTION_LEVEL 2
+
+#ifdef SL_LITE
+#include "simstruc_lite.h"
+#else
+#include "simstruc.h"
+#endif
+#include "ur5_blocks.h"
+
+#define NUM_PARAMS 6
+#define PRM_KP 0
+#define PRM_KI 1
+#define PRM_KD 2
+#define PRM_UMAX 3
+#define PRM_FORM 4
+#define PRM_TS 5
+
+#define STATE_DOUBLES ((int_T)((sizeof(ur5_dpid_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define RWORK_SIZE (2 * STATE_DOUBLES)
+
+static const real_T *prm(SimStruct *S, int_T index)
+{
+    return mxGetPr(ssGetSFcnParam(S, index));
+}
+
+static void mdlInitializeSizes(SimStruct *S)
+{
+    ssSetNumSFcnParams(S, NUM_PARAMS);
+    if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: expected 6 parameters (KP, KI, KD, UMAX, FORM, TS)");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KP)) != (size_t)(UR5_NQ)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: parameter KP must have UR5_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KI)) != (size_t)(UR5_NQ)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: parameter KI must have UR5_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KD)) != (size_t)(UR5_NQ)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: parameter KD must have UR5_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_UMAX)) != (size_t)(UR5_NQ)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: parameter UMAX must have UR5_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_FORM)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: parameter FORM must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_ur5_dpid: parameter TS must have 1 elements");
+        return;
+    }
+    ssSetNumContStates(S, 0);
+    ssSetNumDiscStates(S, 0);
+    if (!ssSetNumInputPorts(S, 2)) {
+        return;
+    }
+    ssSetInputPortWidth(S, 0, UR5_NQ);
+    ssSetInputPortDirectFeedThrough(S, 0, 1);
+    ssSetInputPortWidth(S, 1, UR5_NQ);
+    ssSetInputPortDirectFeedThrough(S, 1, 1);
+    if (!ssSetNumOutputPorts(S, 2)) {
+        return;
+    }
+    ssSetOutputPortWidth(S, 0, UR5_NQ);
+    ssSetOutputPortWidth(S, 1, 1);
+    ssSetNumSampleTimes(S, 1);
+    ssSetNumRWork(S, RWORK_SIZE);
+    ssSetNumIWork(S, 0);
+    ssSetNumPWork(S, 0);
+    ssSetNumModes(S, 0);
+    ssSetNumNonsampledZCs(S, 0);
+    ssSetOptions(S, SS_OPTION_EXCEPTION_FREE_CODE);
+}
+
+static void mdlInitializeSampleTimes(SimStruct *S)
+{
+    ssSetSampleTime(S, 0, prm(S, PRM_TS)[0]);
+    ssSetOffsetTime(S, 0, 0.0);
+}
+
+/* read input port `port` (width n) into a contiguous array */
+static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
+{
+    InputRealPtrsType u = ssGetInputPortRealSignalPtrs(S, port);
+    int_T i;
+    for (i = 0; i < n; ++i) {
+        out[i] = *u[i];
+    }
+}
+
+static ur5_dpid_state *state_of(SimStruct *S, int_T which)
+{
+    return (ur5_dpid_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
+}
+
+#define MDL_START
+static void mdlStart(SimStruct *S)
+{
+    ur5_dpid_reset(state_of(S, 0));
+    ur5_dpid_reset(state_of(S, 1));
+}
+
+static void read_parameters(SimStruct *S, ur5_dpid_params *out)
+{
+    int_T i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        out->kp[i] = prm(S, PRM_KP)[i];
+        out->ki[i] = prm(S, PRM_KI)[i];
+        out->kd[i] = prm(S, PRM_KD)[i];
+        out->u_max[i] = prm(S, PRM_UMAX)[i];
+    }
+    out->form = prm(S, PRM_FORM)[0] != 0.0 ? UR5_DPID_TUSTIN : UR5_DPID_DIFFERENCE;
+    out->ts = prm(S, PRM_TS)[0];
+}
+
+static void mdlOutputs(SimStruct *S, int_T tid)
+{
+    ur5_dpid_params parameters;
+    ur5_dpid_state *pending = state_of(S, 1);
+    real_T *u = ssGetOutputPortRealSignal(S, 0);
+    real_T qd[UR5_NQ], q[UR5_NQ], e[UR5_NQ];
+    int_T i;
+    UNUSED_ARG(tid);
+    read_parameters(S, &parameters);
+    read_input(S, 0, UR5_NQ, qd);
+    read_input(S, 1, UR5_NQ, q);
+    for (i = 0; i < UR5_NQ; ++i) {
+        e[i] = qd[i] - q[i];
+    }
+    *pending = *state_of(S, 0);
+    ssGetOutputPortRealSignal(S, 1)[0] = (real_T)ur5_dpid_step(&parameters, pending, e, u);
+}
+
+#define MDL_UPDATE
+static void mdlUpdate(SimStruct *S, int_T tid)
+{
+    UNUSED_ARG(tid);
+    *state_of(S, 0) = *state_of(S, 1);
+}
+
+static void mdlTerminate(SimStruct *S)
+{
+    UNUSED_ARG(S);
+}
+
+#ifdef MATLAB_MEX_FILE
+#include "simulink.c"    /* MEX-file interface mechanism */
+#elif defined(SL_LITE)
+#include "sl_register.h" /* robogen's fixed-step harness */
+#else
+#include "cg_sfun.h"     /* Simulink Coder generated code */
+#endif

@@ -1,0 +1,689 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     ur5: ur5 (imported from ur5_robot.urdf)
+ * source:    robots/ur5.yaml (sha256 f3ce07cd4b3f9b6b24837ea74a2ae69ed417b4ee5ad4304fdc1af01bef7e8931)
+ * template:  templates/blocks/ROBOT_blocks.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+#include <math.h>
+
+#include "ur5_blocks.h"
+#include "robogen_numeric.h"
+
+const double ur5_default_pd_kp[UR5_NQ] = { 10943.9046718, 10029.1106486, 2168.63728128, 644.627090574, 633.105, 42.8411828635 };
+const double ur5_default_pd_kd[UR5_NQ] = { 437.756186873, 401.164425942, 86.745491251, 25.785083623, 25.3242, 1.71364731454 };
+const double ur5_default_pid_kp[UR5_NQ] = { 32831.7140155, 30087.3319457, 6505.91184383, 1933.88127172, 1899.315, 128.523548591 };
+const double ur5_default_pid_ki[UR5_NQ] = { 547195.233591, 501455.532428, 108431.864064, 32231.3545287, 31655.25, 2142.05914318 };
+const double ur5_default_pid_kd[UR5_NQ] = { 656.634280309, 601.746638913, 130.118236877, 38.6776254344, 37.9863, 2.57047097181 };
+const double ur5_default_ctc_kp = 2500.0;
+const double ur5_default_ctc_kd = 100.0;
+const double ur5_default_u_max[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+
+static const int ur5_task_rows[UR5_NTP] = { 0, 1, 2 };
+
+/* Drive data at the default parameters (0 where the robot file gives none). */
+static const double ur5_drive_i_max[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+static const double ur5_drive_v_max[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+static const double ur5_drive_torque_per_amp[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+
+/* A sample time the discrete blocks can use: positive and finite. */
+static int ur5_ts_ok(double ts)
+{
+    return ts > 0.0 && isfinite(ts);
+}
+
+/* Unusable sample time: zero output, state untouched. */
+static int ur5_bad_timing(double u[])
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        u[i] = 0.0;
+    }
+    return UR5_BAD_TIMING;
+}
+
+/* Damped inverse of the position rows J_p of the geometric Jacobian:
+ * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
+ * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
+ * jac: the 6 x NQ geometric Jacobian at q. Returns w. */
+static double ur5_task_inverse(const double jac[], const double rhs[], double w0, double lambda_max, double out[], int *damped)
+{
+    double gram[UR5_NTP * UR5_NTP], chol[UR5_NTP * UR5_NTP], y[UR5_NTP];
+    double w = 1.0, lambda2 = 0.0;
+    int i, k;
+    robogen_row_gram(UR5_NTP, ur5_task_rows, UR5_NQ, jac, 0.0, gram);
+    for (i = 0; i < UR5_NTP * UR5_NTP; ++i) {
+        chol[i] = gram[i];
+    }
+    for (i = 0; i < UR5_NTP; ++i) {
+        y[i] = rhs[i];
+    }
+    if (robogen_cholesky(UR5_NTP, chol) != 0) {
+        w = 0.0;
+    } else {
+        for (i = 0; i < UR5_NTP; ++i) {
+            w *= chol[i + UR5_NTP * i];
+        }
+    }
+    if (w < w0) {
+        double ratio = w / w0;
+        lambda2 = lambda_max * lambda_max * (1.0 - ratio * ratio);
+    }
+    if (lambda2 < 1e-12 && w == 0.0) {
+        lambda2 = 1e-12;
+    }
+    *damped = lambda2 > 0.0;
+    for (i = 0; i < UR5_NTP; ++i) {
+        gram[i + UR5_NTP * i] += lambda2;
+    }
+    if (robogen_spd_solve(UR5_NTP, gram, y) != 0) {
+        for (k = 0; k < UR5_NQ; ++k) {
+            out[k] = 0.0;
+        }
+        *damped = 1;
+        return w;
+    }
+    for (k = 0; k < UR5_NQ; ++k) {
+        double s = 0.0;
+        for (i = 0; i < UR5_NTP; ++i) {
+            s += jac[ur5_task_rows[i] + 6 * k] * y[i];
+        }
+        out[k] = s;
+    }
+    return w;
+}
+
+/* ---------------------------------------------------------------- PD */
+
+void ur5_pd_defaults(ur5_pd_params *prm, double ts)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->kp[i] = ur5_default_pd_kp[i];
+        prm->kd[i] = ur5_default_pd_kd[i];
+        prm->u_max[i] = ur5_default_u_max[i];
+    }
+    prm->predictive = 1;
+    prm->filter_a = 0.0;
+    prm->ts = ts;
+}
+
+void ur5_pd_reset(ur5_pd_state *st)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        st->d[i] = 0.0;
+    }
+    st->started = 0;
+}
+
+/* derivative term with the optional low-pass a/(s+a), discretised exactly */
+static double ur5_derivative(double raw, double *state, int started, double a, double ts)
+{
+    if (a > 0.0 && started) {
+        *state += (1.0 - exp(-a * ts)) * (raw - *state);
+    } else {
+        *state = raw;
+    }
+    return *state;
+}
+
+int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+{
+    int i, clipped = 0;
+    if (prm->filter_a > 0.0 && !ur5_ts_ok(prm->ts)) {
+        return ur5_bad_timing(u);
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
+        double d = ur5_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
+    }
+    st->started = 1;
+    return clipped ? UR5_SATURATED : UR5_OK;
+}
+
+/* ---------------------------------------------------------------- PID */
+
+void ur5_pid_defaults(ur5_pid_params *prm, double ts)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->kp[i] = ur5_default_pid_kp[i];
+        prm->ki[i] = ur5_default_pid_ki[i];
+        prm->kd[i] = ur5_default_pid_kd[i];
+        prm->u_max[i] = ur5_default_u_max[i];
+    }
+    prm->predictive = 1;
+    prm->filter_a = 0.0;
+    prm->ts = ts;
+}
+
+void ur5_pid_reset(ur5_pid_state *st)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        st->integral[i] = 0.0;
+        st->d[i] = 0.0;
+    }
+    st->started = 0;
+}
+
+int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+{
+    int i, any = 0;
+    if (!ur5_ts_ok(prm->ts)) {
+        return ur5_bad_timing(u);
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        int clipped = 0;
+        double e = qd[i] - q[i];
+        double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
+        double d = ur5_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double trial = st->integral[i] + e * prm->ts;
+        double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
+        if (!clipped || e * raw < 0.0) {
+            st->integral[i] = trial;  /* integrate unless it deepens the saturation */
+        }
+        any |= clipped;
+    }
+    st->started = 1;
+    return any ? UR5_SATURATED : UR5_OK;
+}
+
+/* ------------------------------------------------------- digital PID */
+
+void ur5_dpid_reset(ur5_dpid_state *st)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        st->e1[i] = st->e2[i] = st->u1[i] = st->u2[i] = st->sum[i] = 0.0;
+    }
+}
+
+void ur5_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3])
+{
+    b[0] = kp + ki * ts / 2.0 + 2.0 * kd / ts;   /* IV.17 */
+    b[1] = ki * ts - 4.0 * kd / ts;
+    b[2] = -kp + ki * ts / 2.0 + 2.0 * kd / ts;
+}
+
+int ur5_dpid_step(const ur5_dpid_params *prm, ur5_dpid_state *st, const double e[], double u[])
+{
+    int i, any = 0;
+    if (!ur5_ts_ok(prm->ts)) {
+        return ur5_bad_timing(u);
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        int clipped = 0;
+        double raw;
+        if (prm->form == UR5_DPID_TUSTIN) {
+            double b[3];
+            ur5_tustin_pid_coefficients(prm->kp[i], prm->ki[i], prm->kd[i], prm->ts, b);
+            raw = st->u2[i] + b[0] * e[i] + b[1] * st->e1[i] + b[2] * st->e2[i];
+        } else {
+            double sum = st->sum[i] + e[i];
+            raw = prm->kp[i] * e[i] + prm->ki[i] * prm->ts * sum + prm->kd[i] / prm->ts * (e[i] - st->e1[i]);
+        }
+        u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
+        if (prm->form != UR5_DPID_TUSTIN && (!clipped || e[i] * raw < 0.0)) {
+            st->sum[i] += e[i];
+        }
+        st->e2[i] = st->e1[i];
+        st->e1[i] = e[i];
+        st->u2[i] = st->u1[i];
+        st->u1[i] = u[i];
+        any |= clipped;
+    }
+    return any ? UR5_SATURATED : UR5_OK;
+}
+
+/* ------------------------------------------------- computed torque */
+
+void ur5_ctc_defaults(ur5_ctc_params *prm)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->kp[i] = ur5_default_ctc_kp;
+        prm->kd[i] = ur5_default_ctc_kd;
+        prm->u_max[i] = ur5_default_u_max[i];
+    }
+    for (i = 0; i < UR5_NP; ++i) {
+        prm->p[i] = ur5_default_params[i];
+    }
+}
+
+static int ur5_clip_all(const double u_max[], double tau[])
+{
+    int i, clipped = 0;
+    for (i = 0; i < UR5_NQ; ++i) {
+        tau[i] = robogen_saturate(tau[i], u_max[i], &clipped);
+    }
+    return clipped;
+}
+
+int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    double uq[UR5_NQ];
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        uq[i] = ddqd[i] + prm->kd[i] * (dqd[i] - dq[i]) + prm->kp[i] * (qd[i] - q[i]);  /* I-81 */
+    }
+    ur5_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
+    return ur5_clip_all(prm->u_max, tau) ? UR5_SATURATED : UR5_OK;
+}
+
+void ur5_ctc_task_defaults(ur5_ctc_task_params *prm)
+{
+    int i;
+    for (i = 0; i < UR5_NTP; ++i) {
+        prm->kp[i] = ur5_default_ctc_kp;
+        prm->kd[i] = ur5_default_ctc_kd;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->u_max[i] = ur5_default_u_max[i];
+    }
+    for (i = 0; i < UR5_NP; ++i) {
+        prm->p[i] = ur5_default_params[i];
+    }
+    prm->w0 = 0.00755446;
+    prm->lambda_max = 0.05;
+    prm->kd_null = ur5_default_ctc_kd;
+}
+
+int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+{
+    double jac[6 * UR5_NQ], r[3], jdot[6], rhs[UR5_NTP], ddq[UR5_NQ];
+    int i, k, damped = 0;
+    ur5_position(q, prm->p, r);
+    ur5_jacobian(q, prm->p, jac);
+    ur5_jacobian_dot_dq(q, dq, prm->p, jdot);
+    for (i = 0; i < UR5_NTP; ++i) {
+        int row = ur5_task_rows[i];
+        double rate = 0.0;
+        for (k = 0; k < UR5_NQ; ++k) {
+            rate += jac[row + 6 * k] * dq[k];
+        }
+        /* I-86 servo, then I-84: u_r - dJ dq */
+        rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
+    }
+    ur5_task_inverse(jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    {
+        /* null-space damping (I - J+ J)(-kd_null dq) for the redundant joints */
+        double jdq[UR5_NTP], back[UR5_NQ];
+        int flag = 0;
+        for (i = 0; i < UR5_NTP; ++i) {
+            jdq[i] = 0.0;
+            for (k = 0; k < UR5_NQ; ++k) {
+                jdq[i] += jac[ur5_task_rows[i] + 6 * k] * dq[k];
+            }
+        }
+        ur5_task_inverse(jac, jdq, prm->w0, prm->lambda_max, back, &flag);
+        for (k = 0; k < UR5_NQ; ++k) {
+            ddq[k] += -prm->kd_null * (dq[k] - back[k]);
+        }
+    }
+    ur5_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
+    if (ur5_clip_all(prm->u_max, tau) && !damped) {
+        return UR5_SATURATED;
+    }
+    return damped ? UR5_DAMPED : UR5_OK;
+}
+
+/* ------------------------------------------------------------ cascade */
+
+void ur5_cascade_defaults(ur5_cascade_params *prm)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->outer.kp[i] = ur5_default_pid_kp[i];
+        prm->outer.ki[i] = ur5_default_pid_ki[i];
+        prm->outer.kd[i] = ur5_default_pid_kd[i];
+        prm->outer.u_max[i] = ur5_drive_i_max[i] * ur5_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
+        prm->i_max[i] = ur5_drive_i_max[i];
+        prm->v_max[i] = ur5_drive_v_max[i];
+        prm->torque_per_amp[i] = ur5_drive_torque_per_amp[i];
+    }
+    prm->outer.ts = 1e-3;
+    prm->outer.form = UR5_DPID_TUSTIN;
+    prm->gain = 1.0;
+    prm->kp_i = 1.0;
+    prm->ki_i = 1000.0;
+    prm->ts_inner = 1e-4;
+}
+
+void ur5_cascade_reset(ur5_cascade_state *st)
+{
+    int i;
+    ur5_dpid_reset(&st->outer);
+    for (i = 0; i < UR5_NQ; ++i) {
+        st->i_ref[i] = 0.0;
+        st->integral[i] = 0.0;
+    }
+}
+
+int ur5_cascade_outer_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double e[])
+{
+    double torque[UR5_NQ];
+    int i, clipped = 0;
+    const int outer = ur5_dpid_step(&prm->outer, &st->outer, e, torque);
+    if (outer == UR5_BAD_TIMING) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            st->i_ref[i] = 0.0;
+        }
+        return UR5_BAD_TIMING;
+    }
+    clipped = outer == UR5_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
+    for (i = 0; i < UR5_NQ; ++i) {
+        double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
+        st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
+    }
+    return clipped ? UR5_SATURATED : UR5_OK;
+}
+
+int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double current[], double voltage[])
+{
+    int i, any = 0;
+    if (!ur5_ts_ok(prm->ts_inner)) {
+        return ur5_bad_timing(voltage);
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        int clipped = 0;
+        double e = st->i_ref[i] - current[i];
+        double trial = st->integral[i] + e * prm->ts_inner;
+        double raw = prm->kp_i * e + prm->ki_i * trial;
+        voltage[i] = robogen_saturate(raw, prm->v_max[i], &clipped);
+        if (!clipped || e * raw < 0.0) {
+            st->integral[i] = trial;
+        }
+        any |= clipped;
+    }
+    return any ? UR5_SATURATED : UR5_OK;
+}
+
+/* ------------------------------------------------------- trajectories */
+
+void ur5_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+{
+    double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
+    c[0] = x0;                                                                         /* I-69a */
+    c[1] = v0;                                                                         /* I-69b */
+    c[2] = a0 / 2.0;                                                                   /* I-69c */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+}
+
+void ur5_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
+{
+    *x = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+    *v = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
+    *a = 2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]));
+}
+
+int ur5_blend_init(ur5_blend *b, double x0, double xf, double tf, double delta)
+{
+    double x02, xf1;
+    if (!(tf > 0.0) || !(delta > 0.0) || !isfinite(tf) || 4.0 * delta > tf || !isfinite(x0) || !isfinite(xf)) {
+        return UR5_BAD_TIMING;
+    }
+    b->x0 = x0;
+    b->xf = xf;
+    b->tf = tf;
+    b->delta = delta;
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
+    xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
+    /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
+    ur5_quintic_coefficients(x0, 0.0, 0.0, x02, b->velocity, 0.0, 2.0 * delta, b->start);
+    ur5_quintic_coefficients(xf1, b->velocity, 0.0, xf, 0.0, 0.0, 2.0 * delta, b->end);
+    return UR5_OK;
+}
+
+void ur5_blend_eval(const ur5_blend *b, double t, double *x, double *v, double *a)
+{
+    if (t <= 0.0) {
+        *x = b->x0;
+        *v = *a = 0.0;
+    } else if (t < 2.0 * b->delta) {
+        ur5_polynomial_eval(b->start, t, x, v, a);
+    } else if (t <= b->tf - 2.0 * b->delta) {
+        *x = b->x0 + b->velocity * (t - b->delta);
+        *v = b->velocity;
+        *a = 0.0;
+    } else if (t < b->tf) {
+        ur5_polynomial_eval(b->end, t - (b->tf - 2.0 * b->delta), x, v, a);
+    } else {
+        *x = b->xf;
+        *v = *a = 0.0;
+    }
+}
+
+int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        if (ur5_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta) != UR5_OK) {
+            tr->status = UR5_BAD_TIMING;
+            return tr->status;
+        }
+    }
+    tr->t0 = t0;
+    tr->status = UR5_OK;
+    return tr->status;
+}
+
+void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        ur5_blend_eval(&tr->joint[i], t - tr->t0, &qd[i], &dqd[i], &ddqd[i]);
+    }
+}
+
+/* IK of one tool position nearest q_ref: the closed form's branches where the
+ * robot has one, else damped least squares from q_ref. */
+static int ur5_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+{
+    double residual;
+    (void)branch;
+    return ur5_ik_numeric(r, q_ref, p, 100, 1e-12, q, &residual) == UR5_OK ? UR5_OK : UR5_UNREACHABLE;
+}
+
+int ur5_free_traj_start(ur5_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+{
+    double qa[UR5_NQ], qb[UR5_NQ];
+    int s;
+    s = ur5_ik_near(r_start, q_hint, p, branch, qa);
+    if (s == UR5_OK || s == UR5_SINGULAR) {
+        s = ur5_ik_near(r_goal, qa, p, branch, qb);
+    }
+    if (s != UR5_OK && s != UR5_SINGULAR) {
+        tr->status = UR5_UNREACHABLE;
+        return tr->status;
+    }
+    return ur5_joint_traj_start(tr, t0, qa, qb, tf, delta);
+}
+
+int ur5_via_traj_start(ur5_via_traj *tr, double t0, int count, const double t[], const double q[])
+{
+    double vel[UR5_MAX_VIA][UR5_NQ];
+    int k, i;
+    if (count < 2 || count > UR5_MAX_VIA) {
+        return UR5_BAD_INPUT;
+    }
+    for (k = 0; k < count; ++k) {
+        if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
+            return UR5_BAD_TIMING;
+        }
+    }
+    for (k = 0; k < count * UR5_NQ; ++k) {
+        if (!isfinite(q[k])) {
+            return UR5_BAD_INPUT;
+        }
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        vel[0][i] = vel[count - 1][i] = 0.0;
+        for (k = 1; k < count - 1; ++k) {
+            double before = (q[k * UR5_NQ + i] - q[(k - 1) * UR5_NQ + i]) / (t[k] - t[k - 1]);
+            double after = (q[(k + 1) * UR5_NQ + i] - q[k * UR5_NQ + i]) / (t[k + 1] - t[k]);
+            vel[k][i] = (before * after > 0.0) ? 0.5 * (before + after) : 0.0;
+        }
+    }
+    tr->count = count;
+    tr->t0 = t0;
+    for (k = 0; k < count; ++k) {
+        tr->t[k] = t[k];
+    }
+    for (k = 0; k + 1 < count; ++k) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            ur5_quintic_coefficients(q[k * UR5_NQ + i], vel[k][i], 0.0, q[(k + 1) * UR5_NQ + i], vel[k + 1][i], 0.0,
+                                       t[k + 1] - t[k], tr->c[k][i]);
+        }
+    }
+    return UR5_OK;
+}
+
+void ur5_via_traj_eval(const ur5_via_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+{
+    double local = t - tr->t0;
+    int k = 0, i;
+    if (local <= tr->t[0]) {
+        local = tr->t[0];
+    }
+    if (local >= tr->t[tr->count - 1]) {
+        local = tr->t[tr->count - 1];
+    }
+    while (k < tr->count - 2 && local > tr->t[k + 1]) {
+        ++k;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        ur5_polynomial_eval(tr->c[k][i], local - tr->t[k], &qd[i], &dqd[i], &ddqd[i]);
+    }
+}
+
+static void ur5_path_point(const ur5_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+{
+    int i;
+    if (tr->kind == UR5_PATH_LINE) {
+        for (i = 0; i < 3; ++i) {
+            double d = tr->rf[i] - tr->r0[i];
+            r[i] = tr->r0[i] + s * d;
+            dr[i] = ds * d;
+            ddr[i] = dds * d;
+        }
+    } else {
+        double a = tr->angle0 + s * tr->sweep;
+        double da = ds * tr->sweep, dda = dds * tr->sweep;
+        double c = cos(a), sn = sin(a);
+        for (i = 0; i < 3; ++i) {
+            double pos = c * tr->u[i] + sn * tr->v[i];
+            double tan_ = -sn * tr->u[i] + c * tr->v[i];
+            r[i] = tr->center[i] + tr->radius * pos;
+            dr[i] = tr->radius * tan_ * da;
+            ddr[i] = tr->radius * (tan_ * dda - pos * da * da);
+        }
+    }
+}
+
+static int ur5_task_traj_common(ur5_task_traj *tr, double t0, double tf, double delta, const double q_start[], const double p[])
+{
+    int i;
+    if (ur5_blend_init(&tr->s, 0.0, 1.0, tf, delta) != UR5_OK) {
+        tr->status = UR5_BAD_TIMING;
+        return tr->status;
+    }
+    tr->t0 = t0;
+    for (i = 0; i < UR5_NQ; ++i) {
+        tr->q_prev[i] = q_start[i];
+    }
+    for (i = 0; i < UR5_NP; ++i) {
+        tr->p[i] = p[i];
+    }
+    tr->status = UR5_OK;
+    return tr->status;
+}
+
+int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+{
+    int i;
+    tr->kind = UR5_PATH_LINE;
+    for (i = 0; i < 3; ++i) {
+        tr->r0[i] = r0[i];
+        tr->rf[i] = rf[i];
+    }
+    return ur5_task_traj_common(tr, t0, tf, delta, q_start, p);
+}
+
+int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+{
+    double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
+    int i;
+    norm_n = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    if (!(norm_n > 0.0)) {
+        tr->status = UR5_BAD_INPUT;
+        return tr->status;
+    }
+    for (i = 0; i < 3; ++i) {
+        n[i] = axis[i] / norm_n;
+        d[i] = r_start[i] - center[i];
+        dot += d[i] * n[i];
+    }
+    for (i = 0; i < 3; ++i) {
+        d[i] -= dot * n[i];  /* the start point projected on the circle's plane */
+        radius += d[i] * d[i];
+    }
+    radius = sqrt(radius);
+    if (!(radius > 0.0)) {
+        tr->status = UR5_BAD_INPUT;
+        return tr->status;
+    }
+    tr->kind = UR5_PATH_CIRCLE;
+    tr->radius = radius;
+    tr->angle0 = 0.0;
+    tr->sweep = sweep;
+    for (i = 0; i < 3; ++i) {
+        tr->center[i] = center[i] + dot * n[i];
+        tr->u[i] = d[i] / radius;
+    }
+    tr->v[0] = n[1] * tr->u[2] - n[2] * tr->u[1];
+    tr->v[1] = n[2] * tr->u[0] - n[0] * tr->u[2];
+    tr->v[2] = n[0] * tr->u[1] - n[1] * tr->u[0];
+    return ur5_task_traj_common(tr, t0, tf, delta, q_start, p);
+}
+
+int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+{
+    double s, ds, dds, jac[6 * UR5_NQ], jdot[6], rhs[UR5_NTP], q[UR5_NQ];
+    int i, status, damped = 0, flag = 0;
+    if (tr->status == UR5_BAD_TIMING || tr->status == UR5_BAD_INPUT) {
+        return tr->status;
+    }
+    ur5_blend_eval(&tr->s, t - tr->t0, &s, &ds, &dds);
+    ur5_path_point(tr, s, ds, dds, rd, drd, ddrd);
+    status = ur5_ik_near(rd, tr->q_prev, tr->p, -1, q);
+    if (status != UR5_OK && status != UR5_SINGULAR) {
+        tr->status = status;
+        for (i = 0; i < UR5_NQ; ++i) {
+            qd[i] = tr->q_prev[i];
+            dqd[i] = ddqd[i] = 0.0;
+        }
+        return status;
+    }
+    ur5_jacobian(q, tr->p, jac);
+    for (i = 0; i < UR5_NTP; ++i) {
+        rhs[i] = drd[ur5_task_rows[i]];
+    }
+    ur5_task_inverse(jac, rhs, 0.00755446, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    ur5_jacobian_dot_dq(q, dqd, tr->p, jdot);
+    for (i = 0; i < UR5_NTP; ++i) {
+        rhs[i] = ddrd[ur5_task_rows[i]] - jdot[ur5_task_rows[i]];
+    }
+    ur5_task_inverse(jac, rhs, 0.00755446, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    for (i = 0; i < UR5_NQ; ++i) {
+        qd[i] = q[i];
+        tr->q_prev[i] = q[i];
+    }
+    tr->status = (damped || flag) ? UR5_DAMPED : UR5_OK;
+    return tr->status;
+}

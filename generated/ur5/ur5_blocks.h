@@ -1,0 +1,186 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     ur5: ur5 (imported from ur5_robot.urdf)
+ * source:    robots/ur5.yaml (sha256 f3ce07cd4b3f9b6b24837ea74a2ae69ed417b4ee5ad4304fdc1af01bef7e8931)
+ * template:  templates/blocks/ROBOT_blocks.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/* Controller and trajectory blocks of ur5 (thesis Chapters I.4, I.5, IV).
+ * Plain C: no SimStruct here; the S-functions sfun_ur5_*.c wrap these.
+ * Every block keeps its state in a caller-owned struct (no allocation). All
+ * vectors are joint-ordered arrays of UR5_NQ doubles unless stated.
+ * Saturation: u_max[i] <= 0 means "no limit" for joint i. */
+#ifndef UR5_BLOCKS_H
+#define UR5_BLOCKS_H
+
+#include "ur5_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define UR5_NTP 3          /* task-space position rows of the task-space blocks */
+#define UR5_MAX_VIA 16      /* via points of a via-point trajectory */
+
+/* Block status codes (besides the model's UR5_OK ... UR5_BAD_INPUT). */
+#define UR5_SATURATED 16    /* a controller output was clipped */
+#define UR5_DAMPED 17       /* task-space inverse damped near a singular configuration */
+#define UR5_BAD_TIMING 18   /* trajectory: duration, blend or sample time not usable */
+
+/* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
+extern const double ur5_default_pd_kp[UR5_NQ], ur5_default_pd_kd[UR5_NQ];
+extern const double ur5_default_pid_kp[UR5_NQ], ur5_default_pid_ki[UR5_NQ], ur5_default_pid_kd[UR5_NQ];
+extern const double ur5_default_ctc_kp, ur5_default_ctc_kd;
+/* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
+extern const double ur5_default_u_max[UR5_NQ];
+
+/* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
+typedef struct {
+    double kp[UR5_NQ], kd[UR5_NQ];  /* N m/rad, N m s/rad */
+    double u_max[UR5_NQ];
+    int predictive;      /* 1: u = Kp e + Kd (dqd - dq); 0: u = Kp e - Kd dq (IV.5.3) */
+    double filter_a;     /* low-pass a/(s+a) on the derivative term, rad/s; 0: none (IV.8) */
+    double ts;           /* sample time of the block, s */
+} ur5_pd_params;
+typedef struct { double d[UR5_NQ]; int started; } ur5_pd_state;
+void ur5_pd_defaults(ur5_pd_params *prm, double ts);
+void ur5_pd_reset(ur5_pd_state *st);
+/* returns UR5_OK or UR5_SATURATED; UR5_BAD_TIMING (u = 0, state unchanged)
+ * when the filter is on and ts is not positive and finite */
+int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+
+/* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
+typedef struct {
+    double kp[UR5_NQ], ki[UR5_NQ], kd[UR5_NQ];
+    double u_max[UR5_NQ];
+    int predictive;      /* as for the PD */
+    double filter_a;     /* as for the PD */
+    double ts;           /* sample time, s: the integral advances by e * ts */
+} ur5_pid_params;
+typedef struct { double integral[UR5_NQ]; double d[UR5_NQ]; int started; } ur5_pid_state;
+void ur5_pid_defaults(ur5_pid_params *prm, double ts);
+void ur5_pid_reset(ur5_pid_state *st);
+/* Anti-windup by conditional integration: while the output is clipped the
+ * integral does not grow in the direction that deepens the saturation.
+ * returns UR5_OK, UR5_SATURATED, or UR5_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
+int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+
+/* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
+#define UR5_DPID_DIFFERENCE 0  /* u(k) = kp e(k) + ki Ts sum e(i) + kd/Ts (e(k) - e(k-1))  (IV.11) */
+#define UR5_DPID_TUSTIN 1      /* (b0 z^2 + b1 z + b2) / (z^2 - 1) of IV.17 */
+typedef struct {
+    double kp[UR5_NQ], ki[UR5_NQ], kd[UR5_NQ];  /* continuous-time gains */
+    double u_max[UR5_NQ];
+    double ts;           /* the controller's own sample time, s */
+    int form;
+} ur5_dpid_params;
+typedef struct { double e1[UR5_NQ], e2[UR5_NQ], u1[UR5_NQ], u2[UR5_NQ], sum[UR5_NQ]; } ur5_dpid_state;
+void ur5_dpid_reset(ur5_dpid_state *st);
+/* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
+void ur5_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
+/* e[] = qd - q; stores the clipped output in its history (anti-windup).
+ * returns UR5_OK, UR5_SATURATED, or UR5_BAD_TIMING (u = 0, state unchanged)
+ * when ts is not positive and finite. */
+int ur5_dpid_step(const ur5_dpid_params *prm, ur5_dpid_state *st, const double e[], double u[]);
+
+/* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
+typedef struct {
+    double kp[UR5_NQ], kd[UR5_NQ];  /* 1/s^2, 1/s (I-82) */
+    double u_max[UR5_NQ];
+    double p[UR5_NP];         /* the controller's model parameters (may differ from the plant's) */
+} ur5_ctc_params;
+void ur5_ctc_defaults(ur5_ctc_params *prm);
+/* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
+int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+
+/* ----------------------------------------- computed torque, task space (I-83..I-86) */
+typedef struct {
+    double kp[UR5_NTP], kd[UR5_NTP];
+    double u_max[UR5_NQ];
+    double p[UR5_NP];
+    double w0;           /* manipulability below which the inverse is damped */
+    double lambda_max;   /* largest damping factor (at w = 0) */
+    double kd_null;      /* joint damping in the null space (redundant arms), 1/s */
+} ur5_ctc_task_params;
+void ur5_ctc_task_defaults(ur5_ctc_task_params *prm);
+/* rd, drd, ddrd: desired tool position, velocity, acceleration, 3 entries each
+ * (x, y, z; the rows x, y, z are controlled).
+ * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
+ * returns UR5_OK, UR5_DAMPED or UR5_SATURATED (DAMPED has priority). */
+int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+
+/* ----------------------------------------------- cascade: outer PID, inner current PI (IV.8.6) */
+typedef struct {
+    ur5_dpid_params outer;     /* position loop, output joint torque, e.g. ts = 1e-3 */
+    double gain;                /* extra loop gain k of IV.8.7.1 (1: none) */
+    double kp_i, ki_i;          /* current PI (thesis: 1 and 1000), V/A, V/(A s) */
+    double ts_inner;            /* inner sample time, e.g. 1e-4 */
+    double i_max[UR5_NQ];   /* current limit, A */
+    double v_max[UR5_NQ];   /* voltage limit, V */
+    double torque_per_amp[UR5_NQ]; /* Gr Kt, N m/A (joint torque per motor current) */
+} ur5_cascade_params;
+typedef struct { ur5_dpid_state outer; double i_ref[UR5_NQ]; double integral[UR5_NQ]; } ur5_cascade_state;
+void ur5_cascade_defaults(ur5_cascade_params *prm);
+void ur5_cascade_reset(ur5_cascade_state *st);
+/* at the outer rate: current references from the position error
+ * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
+int ur5_cascade_outer_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double e[]);
+/* at the inner rate: voltages from the measured currents
+ * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
+int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double current[], double voltage[]);
+
+/* -------------------------------------------------------------- trajectories (I.4) */
+/* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
+void ur5_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void ur5_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
+
+/* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
+ * to rest at xf in tf, blend half-period delta (needs 0 < 4 delta <= tf). */
+typedef struct { double x0, xf, tf, delta, velocity; double start[6], end[6]; } ur5_blend;
+int ur5_blend_init(ur5_blend *b, double x0, double xf, double tf, double delta);
+void ur5_blend_eval(const ur5_blend *b, double t, double *x, double *v, double *a);
+
+/* Joint-space trajectory: one blend per joint, started at time t0 (holds before and after). */
+typedef struct { ur5_blend joint[UR5_NQ]; double t0; int status; } ur5_joint_traj;
+int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
+void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+
+/* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
+ * positions (branch as in ur5_ik_closed_form, or numeric IK from q_hint). */
+int ur5_free_traj_start(ur5_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+
+/* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
+ * at inner points by the average-slope rule (0 where the slope changes sign), zero
+ * acceleration at every point: position, velocity and acceleration are continuous. */
+typedef struct { int count; double t[UR5_MAX_VIA]; double c[UR5_MAX_VIA][UR5_NQ][6]; double t0; } ur5_via_traj;
+/* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
+ * BAD_TIMING (times not finite and strictly increasing). */
+int ur5_via_traj_start(ur5_via_traj *tr, double t0, int count, const double t[], const double q[]);
+void ur5_via_traj_eval(const ur5_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+
+/* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
+ * the blend profile on its path parameter; IK at every sample, nearest to the previous
+ * solution, dq = J^-1 dr, ddq = J^-1 (ddr - dJ dq). */
+#define UR5_PATH_LINE 0
+#define UR5_PATH_CIRCLE 1
+typedef struct {
+    int kind;
+    double r0[3], rf[3];                 /* line end points */
+    double center[3], u[3], v[3];        /* circle: r = center + radius (cos a u + sin a v) */
+    double radius, angle0, sweep;
+    ur5_blend s;                      /* path parameter 0 -> 1 */
+    double t0;
+    double q_prev[UR5_NQ];
+    double p[UR5_NP];
+    int status;
+} ur5_task_traj;
+int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
+int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+/* Advances the IK state; returns UR5_OK, UR5_DAMPED (near-singular inverse) or an IK status. */
+int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* UR5_BLOCKS_H */

@@ -1,0 +1,2068 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     ur5_fixed: ur5 (imported from ur5_robot.urdf)
+ * source:    robots/ur5.yaml (sha256 f3ce07cd4b3f9b6b24837ea74a2ae69ed417b4ee5ad4304fdc1af01bef7e8931)
+ * template:  templates/model/ROBOT_model.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ * variant:   specialised: the default parameters are folded in as constants;
+ *            the p[] argument is accepted for a uniform interface and ignored.
+ */
+#include <math.h>
+
+#include "ur5_fixed_model.h"
+#include "robogen_numeric.h"
+
+const double ur5_fixed_default_params[UR5_FIXED_NP] = {
+    0.089159,  /* shoulder_pan_z */
+    3.7,  /* shoulder_m */
+    0.13585,  /* shoulder_lift_y */
+    8.393,  /* upper_arm_m */
+    -0.1197,  /* elbow_y */
+    0.425,  /* elbow_z */
+    2.275,  /* forearm_m */
+    0.39225,  /* wrist_1_z */
+    1.219,  /* wrist_1_m */
+    0.093,  /* wrist_2_y */
+    1.219,  /* wrist_2_m */
+    0.09465,  /* wrist_3_z */
+    0.1879,  /* wrist_3_m */
+    0.0823  /* tool_y */
+};
+
+const char *const ur5_fixed_param_names[UR5_FIXED_NP] = {
+    "shoulder_pan_z",
+    "shoulder_m",
+    "shoulder_lift_y",
+    "upper_arm_m",
+    "elbow_y",
+    "elbow_z",
+    "forearm_m",
+    "wrist_1_z",
+    "wrist_1_m",
+    "wrist_2_y",
+    "wrist_2_m",
+    "wrist_3_z",
+    "wrist_3_m",
+    "tool_y"
+};
+
+const double ur5_fixed_q_lower[UR5_FIXED_NQ] = { -6.28318530718, -6.28318530718, -3.14159265359, -6.28318530718, -6.28318530718, -6.28318530718 };
+const double ur5_fixed_q_upper[UR5_FIXED_NQ] = { 6.28318530718, 6.28318530718, 3.14159265359, 6.28318530718, 6.28318530718, 6.28318530718 };
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 108 (add 34, mul 62, div 0, calls 12)
+ */
+void ur5_fixed_tool_pose(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                         double out[4*4])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c3*s2;
+    const double x1 = c2*s3;
+    const double x2 = -c1*x0 - c1*x1;
+    const double x3 = c3*c2;
+    const double x4 = s3*s2;
+    const double x5 = c1*x3 - c1*x4;
+    const double x6 = c4*x2 - s4*x5;
+    const double x7 = -c4*x5 - s4*x2;
+    const double x8 = c5*x7 - s5*s1;
+    const double x9 = -s1*x0 - s1*x1;
+    const double x10 = s1*x3 - s1*x4;
+    const double x11 = c4*x9 - s4*x10;
+    const double x12 = -c4*x10 - s4*x9;
+    const double x13 = c5*x12 + c1*s5;
+    const double x14 = s3*s2 - x3;
+    const double x15 = -x0 - x1;
+    const double x16 = c4*x14 - s4*x15;
+    const double x17 = -c4*x15 - s4*x14;
+    const double x18 = c5*x17;
+    const double x19 = -c5*s1 - s5*x7;
+    const double x20 = c5*c1 - s5*x12;
+    const double x21 = s5*x17;
+    const double x22 = 0.425*c2;
+    out[0] = c6*x8 - s6*x6;
+    out[1] = c6*x13 - s6*x11;
+    out[2] = c6*x18 - s6*x16;
+    out[3] = 0.0;
+    out[4] = -c6*x6 - s6*x8;
+    out[5] = -c6*x11 - s6*x13;
+    out[6] = -c6*x16 - s6*x18;
+    out[7] = 0.0;
+    out[8] = x19;
+    out[9] = x20;
+    out[10] = -x21;
+    out[11] = 0.0;
+    out[12] = 0.0823*x19 + 0.39225*x5 + 0.09465*x6 - 0.10915*s1 + c1*x22;
+    out[13] = 0.0823*x20 + 0.39225*x10 + 0.09465*x11 + 0.10915*c1 + s1*x22;
+    out[14] = -0.425*s2 - 0.0823*x21 + 0.39225*x15 + 0.09465*x16 + 0.089159;
+    out[15] = 1.0;
+}
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 81 (add 26, mul 45, div 0, calls 10)
+ */
+void ur5_fixed_position(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[3])
+{
+    (void)p;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.425*c2;
+    const double x1 = c3*c2;
+    const double x2 = s3*s2;
+    const double x3 = c1*x1 - c1*x2;
+    const double x4 = c3*s2;
+    const double x5 = c2*s3;
+    const double x6 = -c1*x4 - c1*x5;
+    const double x7 = s1*x1 - s1*x2;
+    const double x8 = -s1*x4 - s1*x5;
+    const double x9 = -x4 - x5;
+    const double x10 = s3*s2 - x1;
+    out[0] = 0.39225*x3 + 0.0823*(-c5*s1 - s5*(-c4*x3 - s4*x6)) + 0.09465*(c4*x6 - s4*x3)
+        - 0.10915*s1 + c1*x0;
+    out[1] = 0.39225*x7 + 0.0823*(c5*c1 - s5*(-c4*x7 - s4*x8)) + 0.09465*(c4*x8 - s4*x7)
+        + 0.10915*c1 + s1*x0;
+    out[2] = -0.425*s2 + 0.39225*x9 - 0.0823*s5*(-c4*x9 - s4*x10) + 0.09465*(c4*x10 - s4*x9)
+        + 0.089159;
+}
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 116 (add 37, mul 69, div 0, calls 10)
+ */
+void ur5_fixed_jacobian(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                        double out[6*UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.425*c2;
+    const double x1 = c3*c2;
+    const double x2 = s3*s2;
+    const double x3 = s1*x1 - s1*x2;
+    const double x4 = c3*s2;
+    const double x5 = c2*s3;
+    const double x6 = -s1*x4 - s1*x5;
+    const double x7 = c4*x6 - s4*x3;
+    const double x8 = c5*c1 - s5*(-c4*x3 - s4*x6);
+    const double x9 = 0.09465*x7 + 0.0823*x8;
+    const double x10 = 0.093*c1 + x9;
+    const double x11 = 0.39225*x3 + x10;
+    const double x12 = -0.1197*c1 + s1*x0 + x11;
+    const double x13 = c1*x1 - c1*x2;
+    const double x14 = -c1*x4 - c1*x5;
+    const double x15 = c4*x14 - s4*x13;
+    const double x16 = -c5*s1 - s5*(-c4*x13 - s4*x14);
+    const double x17 = 0.09465*x15 + 0.0823*x16;
+    const double x18 = -0.093*s1 + x17;
+    const double x19 = 0.39225*x13 + x18;
+    const double x20 = 0.1197*s1 + c1*x0 + x19;
+    const double x21 = -x4 - x5;
+    const double x22 = s3*s2 - x1;
+    const double x23 = c4*x22 - s4*x21;
+    const double x24 = s5*(-c4*x21 - s4*x22);
+    const double x25 = 0.0823*x24;
+    const double x26 = -0.09465*x23 + x25;
+    const double x27 = -0.425*s2 + 0.39225*x21 - x26;
+    const double x28 = -s1;
+    const double x29 = 0.09465*x23 + 0.39225*x21 - x25;
+    const double x30 = -x26;
+    out[0] = -0.13585*c1 - x12;
+    out[1] = -0.13585*s1 + x20;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 1.0;
+    out[6] = c1*x27;
+    out[7] = s1*x27;
+    out[8] = -c1*x20 - s1*x12;
+    out[9] = x28;
+    out[10] = c1;
+    out[11] = 0.0;
+    out[12] = c1*x29;
+    out[13] = s1*x29;
+    out[14] = -c1*x19 - s1*x11;
+    out[15] = x28;
+    out[16] = c1;
+    out[17] = 0.0;
+    out[18] = c1*x30;
+    out[19] = s1*x30;
+    out[20] = -c1*x18 - s1*x10;
+    out[21] = x28;
+    out[22] = c1;
+    out[23] = 0.0;
+    out[24] = -x23*x9 + x30*x7;
+    out[25] = -x15*x30 + x17*x23;
+    out[26] = x15*x9 - x17*x7;
+    out[27] = x15;
+    out[28] = x7;
+    out[29] = x23;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = x16;
+    out[34] = x8;
+    out[35] = -x24;
+}
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 142 (add 50, mul 82, div 0, calls 10)
+ */
+void ur5_fixed_analytic_jacobian(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                                 double out[3*UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.425*c2;
+    const double x1 = c3*c2;
+    const double x2 = -s3*s2*s1 + s1*x1;
+    const double x3 = -x2;
+    const double x4 = c3*s2;
+    const double x5 = c2*s3;
+    const double x6 = s1*x4 + s1*x5;
+    const double x7 = s4*x3;
+    const double x8 = c4*x3;
+    const double x9 = -c1*s3*s2 + c1*x1;
+    const double x10 = -c1*x4 - c1*x5;
+    const double x11 = c4*x10;
+    const double x12 = -s4*x9 + x11;
+    const double x13 = s4*x10;
+    const double x14 = -c4*x9 - x13;
+    const double x15 = 0.425*s2;
+    const double x16 = -x9;
+    const double x17 = c4*x16 - x13;
+    const double x18 = 0.0823*s5;
+    const double x19 = x18*(-s4*x16 - x11);
+    const double x20 = -x6;
+    const double x21 = s4*x20;
+    const double x22 = -x21 + x8;
+    const double x23 = c4*x20;
+    const double x24 = x18*(-x23 - x7);
+    const double x25 = s3*s2 - x1;
+    const double x26 = x4 + x5;
+    const double x27 = s4*x25;
+    const double x28 = c4*x26 - x27;
+    const double x29 = c4*x25;
+    const double x30 = x18*(-s4*x26 - x29);
+    const double x31 = -c4*x2 - x21;
+    const double x32 = -x26;
+    const double x33 = -c4*x32 - x27;
+    out[0] = 0.0823*(-c5*c1 - s5*(-s4*x6 - x8)) + 0.39225*x3 + 0.09465*(c4*x6 - x7) - 0.10915*c1
+        - s1*x0;
+    out[1] = 0.0823*(-c5*s1 - s5*x14) + 0.39225*x9 + 0.09465*x12 - 0.10915*s1 + c1*x0;
+    out[2] = 0.0;
+    out[3] = 0.39225*x10 + 0.09465*x17 - c1*x15 - x19;
+    out[4] = 0.39225*x20 + 0.09465*x22 - s1*x15 - x24;
+    out[5] = 0.39225*x25 + 0.09465*x28 - x0 - x30;
+    out[6] = 0.39225*x10 + 0.09465*x17 - x19;
+    out[7] = 0.39225*x20 + 0.09465*x22 - x24;
+    out[8] = 0.39225*x25 + 0.09465*x28 - x30;
+    out[9] = 0.09465*x14 + x12*x18;
+    out[10] = 0.09465*x31 - x18*(s4*x2 - x23);
+    out[11] = 0.09465*x33 - x18*(s4*x32 - x29);
+    out[12] = 0.0823*(-c5*x14 + s5*s1);
+    out[13] = 0.0823*(-c5*x31 - c1*s5);
+    out[14] = -0.0823*c5*x33;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+}
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 458 (add 183, mul 265, div 0, calls 10)
+ */
+void ur5_fixed_jacobian_dot_dq(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                               const double p[UR5_FIXED_NP], double out[6])
+{
+    (void)p;
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c5*c1;
+    const double x1 = c3*c2;
+    const double x2 = s3*s2 - x1;
+    const double x3 = s4*x2;
+    const double x4 = c3*s2;
+    const double x5 = c2*s3;
+    const double x6 = x4 + x5;
+    const double x7 = -x6;
+    const double x8 = -c4*x7 - x3;
+    const double x9 = 0.0823*x8;
+    const double x10 = x0*x9;
+    const double x11 = -s3*s2*s1 + s1*x1;
+    const double x12 = s1*x4 + s1*x5;
+    const double x13 = -x12;
+    const double x14 = s4*x13;
+    const double x15 = -c4*x11 - x14;
+    const double x16 = -c5*x15 - c1*s5;
+    const double x17 = 0.0823*x16;
+    const double x18 = c4*x13;
+    const double x19 = -s4*x11 + x18;
+    const double x20 = c5*x9;
+    const double x21 = c4*x2;
+    const double x22 = -s4*x7 + x21;
+    const double x23 = 0.0823*s5;
+    const double x24 = x23*x8;
+    const double x25 = -0.09465*x22 + x24;
+    const double x26 = -x25;
+    const double x27 = dq[3]*s1;
+    const double x28 = 0.09465*x22 + 0.39225*x7 - x24;
+    const double x29 = dq[2]*s1;
+    const double x30 = 0.425*s2;
+    const double x31 = 0.39225*x7 - x25 - x30;
+    const double x32 = dq[1]*s1;
+    const double x33 = -c1*s3*s2 + c1*x1;
+    const double x34 = 0.425*c2;
+    const double x35 = -c1*x4 - c1*x5;
+    const double x36 = c4*x35;
+    const double x37 = -s4*x33 + x36;
+    const double x38 = c5*s1;
+    const double x39 = s4*x35;
+    const double x40 = -c4*x33 - x39;
+    const double x41 = -s5*x40 - x38;
+    const double x42 = 0.0823*x41 + 0.09465*x37;
+    const double x43 = -x22;
+    const double x44 = 0.09465*x8 - x23*x43;
+    const double x45 = c1*dq[1];
+    const double x46 = c1*dq[2];
+    const double x47 = c1*dq[3];
+    const double x48 = -x19;
+    const double x49 = -0.09465*x15 + x23*x48;
+    const double x50 = -x49;
+    const double x51 = 0.0823*(-s5*x15 + x0) + 0.09465*x19;
+    const double x52 = 0.39225*x13;
+    const double x53 = -x11;
+    const double x54 = c4*x53;
+    const double x55 = -x14 + x54;
+    const double x56 = 0.09465*x55;
+    const double x57 = s4*x53;
+    const double x58 = -x18 - x57;
+    const double x59 = x23*x58;
+    const double x60 = x52 + x56 - x59;
+    const double x61 = c4*x6 - x3;
+    const double x62 = -s4*x6 - x21;
+    const double x63 = x23*x62;
+    const double x64 = 0.09465*x61 + 0.39225*x2 - x63;
+    const double x65 = -0.09465*x61 + x63;
+    const double x66 = -x65;
+    const double x67 = -x56 + x59;
+    const double x68 = -x67;
+    const double x69 = dq[4]*(x19*x66 - x22*x68 + x26*x55 - x51*x61) + x46*x64 + x47*x66;
+    const double x70 = s1*x30 - x52 + x67;
+    const double x71 = 0.39225*x2 - x34 - x65;
+    const double x72 = x38*x9;
+    const double x73 = -c5*x40 + s5*s1;
+    const double x74 = 0.0823*x73;
+    const double x75 = 0.093*c1;
+    const double x76 = -s5*(-s4*x12 - x54) - x0;
+    const double x77 = c4*x12 - x57;
+    const double x78 = -0.1197*c1 + s1*x34;
+    const double x79 = -0.0823*x76 - 0.09465*x77 - 0.39225*x53 + x75 + x78;
+    const double x80 = 0.0823*x76 + 0.09465*x77;
+    const double x81 = -x37;
+    const double x82 = 0.09465*x40 - x23*x81;
+    const double x83 = -x33;
+    const double x84 = c4*x83 - x39;
+    const double x85 = -s4*x83 - x36;
+    const double x86 = x23*x85;
+    const double x87 = 0.09465*x84 + 0.39225*x35 - x86;
+    const double x88 = -0.09465*x84 + x86;
+    const double x89 = -x88;
+    const double x90 = dq[4]*(x22*x89 - x26*x84 - x37*x66 + x42*x61) + x27*x66 + x29*x64;
+    const double x91 = 0.39225*x35 - c1*x30 - x88;
+    const double x92 = -c1*x74 - s1*x17;
+    const double x93 = -x75 + x80;
+    const double x94 = x51 + x75;
+    const double x95 = 0.39225*x11 + x94;
+    const double x96 = -c1*x82 - s1*x50;
+    const double x97 = -c1*x87 - s1*x60;
+    const double x98 = dq[2]*x97 + dq[3]*(-c1*x89 - s1*x68) + dq[4]*(-x19*x89 + x37*x68 - x42*x55
+        + x51*x84);
+    const double x99 = dq[4]*dq[5];
+    const double x100 = dq[5]*s5;
+    const double x101 = dq[4]*x84 - x100*x85;
+    const double x102 = dq[4]*x55 - x100*x58;
+    const double x103 = dq[4]*x8;
+    const double x104 = dq[4]*x61 - x100*x62;
+    out[0] = dq[0]*(dq[0]*(-0.39225*x33 + 0.10915*s1 - c1*x34 - x42) + dq[4]*(-x22*x42 + x26*x37)
+        - x26*x27 - x28*x29 - x31*x32) + dq[1]*(dq[0]*x70 + x45*x71 + x69) + dq[2]*(-dq[0]*x60
+        + x45*x64 + x69) + dq[3]*(dq[0]*x49 + dq[4]*(x15*x26 + x19*x44 - x22*x50 - x51*x8) + x44*x45
+        + x44*x46 + x44*x47) + dq[4]*(-dq[0]*x17 - dq[1]*x10 - dq[2]*x10 - dq[3]*x10
+        + dq[4]*(-x17*x22 - x19*x20));
+    out[1] = dq[0]*(dq[0]*(-0.13585*c1 - x79) + dq[4]*(x22*x80 - x26*x77) + x26*x47 + x28*x46
+        + x31*x45) + dq[1]*(dq[0]*x91 + x32*x71 + x90) + dq[2]*(dq[0]*x87 + x32*x64 + x90)
+        + dq[3]*(dq[0]*x82 + dq[4]*(x22*x82 - x26*x40 - x37*x44 + x42*x8) + x27*x44 + x29*x44
+        + x32*x44) + dq[4]*(0.0823*dq[0]*x73 - dq[1]*x72 - dq[2]*x72 - dq[3]*x72 + dq[4]*(x20*x37
+        + x22*x74));
+    out[2] = dq[0]*(dq[1]*(c1*x79 - c1*(x78 + x95)) + dq[2]*(-c1*x95 - c1*(0.39225*x53 + x93))
+        + dq[3]*(-c1*x93 - c1*x94) + dq[4]*(-x19*x80 + x51*x77)) + dq[1]*(dq[1]*(-c1*x91 + s1*x70)
+        + x98) + dq[2]*(dq[1]*x97 + x98) + dq[3]*(dq[1]*x96 + dq[2]*x96 + dq[3]*x96
+        + dq[4]*(-x15*x42 - x19*x82 + x37*x50 + x40*x51)) + dq[4]*(dq[1]*x92 + dq[2]*x92 + dq[3]*x92
+        + dq[4]*(0.0823*x16*x37 - x19*x74));
+    out[3] = dq[0]*(dq[4]*x77 + dq[5]*x76 - x45 - x46 - x47) + dq[1]*x101 + dq[2]*x101
+        + dq[3]*(dq[4]*x40 - x100*x81) + x73*x99;
+    out[4] = dq[0]*(dq[4]*x37 + dq[5]*x41 - x27 - x29 - x32) + dq[1]*x102 + dq[2]*x102
+        + dq[3]*(dq[4]*x15 - x100*x48) + x16*x99;
+    out[5] = -c5*dq[5]*x103 + dq[1]*x104 + dq[2]*x104 + dq[3]*(-x100*x43 + x103);
+}
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
+ *   composite rigid body algorithm
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 212 (add 83, mul 119, div 0, calls 10)
+ */
+void ur5_fixed_mass_matrix(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                           double out[UR5_FIXED_NQ*UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x7 = -0.016685526854599998*c6*s6;
+    const double x8 = -x7;
+    const double x9 = c5*x8;
+    const double x10 = c4*x9;
+    const double x12 = s6*s6;
+    const double x13 = c6*c6;
+    const double x14 = 0.0171364731454*x12 + 0.033822*x13;
+    const double x15 = 0.4510082781 + x14;
+    const double x16 = s4*x9;
+    const double x17 = s5*s5;
+    const double x20 = c5*c5;
+    const double x21 = 0.0171364731454*x13 + 0.033822*x12 + 0.11285608069875;
+    const double x22 = 0.123341033631 + 0.12999255384415*x17 + x20*x21;
+    const double x23 = 0.004095 + c4*(c4*x22 + x16) - s4*(-s4*x15 - x10);
+    const double x25 = 0.017784735*c4;
+    const double x26 = -c4*x15 + x16;
+    const double x27 = -s4*x22 + x10;
+    const double x28 = 0.39225*x25 + c4*x27 - s4*x26;
+    const double x29 = s3*x28;
+    const double x30 = c3*x28;
+    const double x31 = 0.017784735*s4;
+    const double x32 = 0.39225*x31;
+    const double x33 = 0.59565195167475 - 2.0*x32;
+    const double x34 = -c4*x26 - s4*x27 + x33;
+    const double x35 = c3*x25;
+    const double x36 = -1.598759275 + x31;
+    const double x37 = -s3*x36 + x35;
+    const double x38 = -s3*x23 + x30;
+    const double x39 = c3*x34 - x29;
+    const double x40 = 0.425*x37 + c3*x38 + s3*x39;
+    const double x42 = s3*x25;
+    const double x43 = c3*x36 + x42;
+    const double x44 = 0.8849018759100001 - 0.85*x43;
+    const double x45 = 0.001653980355 + s5*x7;
+    const double x46 = -0.12999255384415*c5*s5 + c5*s5*x21;
+    const double x47 = c4*x46 - s4*x45;
+    const double x48 = 0.051322656825 + x47;
+    const double x49 = -c4*x45 - s4*x46;
+    const double x50 = -c3*x49;
+    const double x51 = s3*x48 + x50;
+    const double x52 = s3*x49;
+    const double x53 = c3*x48 + x52;
+    const double x54 = -0.13585*(-c2*x37 - s2*(4.4329225 - x43)) - c2*(0.1197*x37 - x51)
+        + s2*(-0.19371331275 + 0.1197*x43 + x53);
+    const double x55 = -x36;
+    const double x56 = s3*x55 + x35;
+    const double x57 = c3*x55 - x42;
+    const double x58 = -0.13585*(-c2*x56 - s2*x57) - c2*(0.1197*x56 - x51) + s2*(-0.1197*x57 + x53);
+    const double x59 = -s3*x31 + x35;
+    const double x60 = -c3*x31 - x42;
+    const double x61 = -0.13585*(-c2*x59 - s2*x60) - c2*(0.1197*x59 - s3*x47 - x50)
+        + s2*(-0.1197*x60 + c3*x47 + x52);
+    const double x62 = 0.21942 + x14;
+    const double x63 = -x62;
+    const double x64 = -c4*x63 - x16;
+    const double x65 = -s4*x63 + x10;
+    const double x66 = -c2*(c3*x64 - s3*x65) + s2*(c3*x65 + s3*x64);
+    const double x67 = 0.0171364731454*s5;
+    const double x68 = c3*x67;
+    const double x69 = -c2*(c4*s3*x67 + s4*x68) + s2*(0.0171364731454*s5*s4*s3 - c4*x68);
+    const double x70 = 0.111172755531 + 0.12999255384415*x20 + x17*x21;
+    const double x71 = x33 + x70;
+    const double x72 = 0.425*x57 + x71;
+    const double x73 = -x32 + x70;
+    const double x74 = 0.425*x60 + x73;
+    const double x75 = s5*x8;
+    const double x76 = 0.0171364731454*c5;
+    out[0] = 0.12816210104175002 - c2*(-c2*(0.924122095801 + c3*x39 - s3*x38 + x44) + s2*x40)
+        + s2*(-c2*x40 + s2*(0.054004433301 + c3*(c3*x23 + x29) + s3*(s3*x34 + x30)));
+    out[1] = x54;
+    out[2] = x58;
+    out[3] = x61;
+    out[4] = x66;
+    out[5] = x69;
+    out[6] = x54;
+    out[7] = 0.8852250625 + x44 + x71;
+    out[8] = x72;
+    out[9] = x74;
+    out[10] = x75;
+    out[11] = x76;
+    out[12] = x58;
+    out[13] = x72;
+    out[14] = x71;
+    out[15] = x73;
+    out[16] = x75;
+    out[17] = x76;
+    out[18] = x61;
+    out[19] = x74;
+    out[20] = x73;
+    out[21] = x70;
+    out[22] = x75;
+    out[23] = x76;
+    out[24] = x66;
+    out[25] = x75;
+    out[26] = x75;
+    out[27] = x75;
+    out[28] = x62;
+    out[29] = 0.0;
+    out[30] = x69;
+    out[31] = x76;
+    out[32] = x76;
+    out[33] = x76;
+    out[34] = 0.0;
+    out[35] = 0.0171364731454;
+}
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 459 (add 175, mul 274, div 0, calls 10)
+ */
+void ur5_fixed_coriolis(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                        const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x1 = dq[0]*dq[0];
+    const double x2 = c2*s2*x1;
+    const double x3 = dq[0]*s2;
+    const double x4 = c3*x3;
+    const double x5 = c2*dq[0];
+    const double x6 = s3*x5;
+    const double x7 = x4 + x6;
+    const double x8 = c3*x5;
+    const double x9 = s3*x3;
+    const double x10 = 0.25*x8 - 0.25*x9;
+    const double x11 = -0.1197*x3;
+    const double x12 = c2*c2*x1;
+    const double x13 = 0.425*dq[1];
+    const double x14 = x11 + x13;
+    const double x15 = 0.425*x12 - dq[1]*x11 + dq[1]*x14;
+    const double x16 = 0.425*x2;
+    const double x17 = c3*x16 + s3*x15;
+    const double x18 = x10*x7 + x17;
+    const double x19 = dq[0]*s3*s2 - x8;
+    const double x20 = 0.39225*x7;
+    const double x21 = x17 - x19*x20;
+    const double x22 = dq[1] + dq[2];
+    const double x23 = c3*x15 - s3*x16;
+    const double x24 = 0.39225*x19*x19 + 0.39225*x22*x22 + x23;
+    const double x25 = c4*x21 + s4*x24;
+    const double x26 = dq[2]*x7;
+    const double x27 = dq[1]*x4 + dq[1]*x6 + x26;
+    const double x28 = s4*x27;
+    const double x29 = dq[1]*x9;
+    const double x30 = dq[2]*x19;
+    const double x31 = c3*c2*dq[0]*dq[1] - x29 - x30;
+    const double x32 = c4*x31;
+    const double x33 = s4*x7;
+    const double x34 = c4*x19;
+    const double x35 = x33 + x34;
+    const double x36 = -x35;
+    const double x37 = dq[3]*x36;
+    const double x38 = -x28 + x32 + x37;
+    const double x39 = dq[3] + x22;
+    const double x40 = 0.093*x39;
+    const double x41 = 0.093*x38 + x25 - x36*x40;
+    const double x42 = s5*x39;
+    const double x43 = c4*x7;
+    const double x44 = s4*x19;
+    const double x45 = x43 - x44;
+    const double x46 = c5*x45;
+    const double x47 = x42 + x46;
+    const double x48 = c5*x39;
+    const double x49 = s5*x45;
+    const double x50 = x48 - x49;
+    const double x51 = -0.09465*x47*x47 - 0.09465*x50*x50 + x41;
+    const double x52 = dq[4]*x47;
+    const double x53 = s5*x38;
+    const double x54 = dq[4] + x35;
+    const double x55 = 0.09465*x54;
+    const double x56 = 0.13585*x1;
+    const double x57 = -0.1197*x12 + x13*x3 + x14*x3 + x56;
+    const double x58 = 0.39225*x27 + x20*x22 + x57;
+    const double x59 = -0.093*x36*x36 - 0.093*x45*x45 - x58;
+    const double x60 = c4*x27;
+    const double x61 = dq[3]*x45;
+    const double x62 = s4*x31;
+    const double x63 = x60 + x61 + x62;
+    const double x64 = c4*x24 - s4*x21;
+    const double x65 = -0.093*x63 + x40*x45 + x64;
+    const double x66 = c5*x65 + s5*x59;
+    const double x67 = 0.09465*(-x52 - x53) + x47*x55 + x66;
+    const double x68 = c6*x67 - s6*x51;
+    const double x69 = 0.1879*s6;
+    const double x70 = -c6*x51 - s6*x67;
+    const double x71 = 0.1879*c6;
+    const double x72 = -1.219*x41 + x68*x69 + x70*x71;
+    const double x73 = -1.219*x25 + x72;
+    const double x74 = c5*x59 - s5*x65;
+    const double x75 = dq[4]*x50;
+    const double x76 = c5*x38;
+    const double x77 = x75 + x76;
+    const double x78 = 0.1879*(-0.09465*x77 + x50*x55 + x74);
+    const double x79 = 1.219*x74 + x78;
+    const double x80 = x68*x71 - x69*x70;
+    const double x81 = 1.219*x66 + x80;
+    const double x82 = c5*x81 - s5*x79;
+    const double x83 = 1.219*x64 + x82;
+    const double x84 = c4*x73 + s4*x83;
+    const double x85 = 2.275*x18 - x84;
+    const double x86 = ((1.0/4.0))*dq[1];
+    const double x87 = 0.25*dq[2] + x86;
+    const double x88 = 2.275*(-x10*x19 + x22*x87 + x23) + c4*x83 - s4*x73;
+    const double x89 = c3*x85 - s3*x88;
+    const double x90 = c3*x88 + s3*x85;
+    const double x91 = 0.049443313556*dq[0]*s3*s2 - 0.049443313556*x8;
+    const double x92 = 0.049443313556*dq[1] + 0.049443313556*dq[2];
+    const double x93 = 0.111172755531*x43 - 0.111172755531*x44;
+    const double x94 = 0.111172755531*dq[1] + 0.111172755531*dq[2] + 0.111172755531*dq[3];
+    const double x95 = 0.111172755531*x42 + 0.111172755531*x46;
+    const double x96 = x50*x95;
+    const double x97 = 0.111172755531*x48 - 0.111172755531*x49;
+    const double x98 = x47*x97;
+    const double x99 = s6*x54;
+    const double x100 = c6*x47;
+    const double x101 = x100 - x99;
+    const double x102 = dq[5] + x50;
+    const double x103 = 0.0171364731454*x100 - 0.0171364731454*x99;
+    const double x104 = ((85682365727.0/5000000000000.0))*dq[5];
+    const double x105 = 0.0171364731454*x48 - 0.0171364731454*x49 + x104;
+    const double x106 = -0.033822*c6*x63 - 0.033822*dq[5]*x101 - 0.033822*s6*x77 - x101*x105
+        + x102*x103;
+    const double x107 = c6*x106;
+    const double x108 = c6*x54;
+    const double x109 = s6*x47;
+    const double x110 = -x108 - x109;
+    const double x111 = -0.033822*x108 - 0.033822*x109;
+    const double x112 = 0.0171364731454*c6*x77 - 0.0171364731454*s6*x63 - x102*x111 + x104*x110
+        + x105*x110;
+    const double x113 = s6*x112;
+    const double x114 = -0.43884*x60 - 0.43884*x61 - 0.43884*x62 + 0.093*x82 + x107 + x113 + x39*x93
+        - x45*x94 + x96 - x98;
+    const double x115 = 0.21942*x33 + 0.21942*x34;
+    const double x116 = -x115;
+    const double x117 = 0.21942*dq[4] + x115;
+    const double x118 = 0.111172755531*x75 + 0.111172755531*x76 - 0.09465*x78 + c6*x112 - s6*x106
+        + x117*x50 - x54*x97;
+    const double x119 = -x101*x111 + x103*x110;
+    const double x120 = -0.1283092286764*x52 - 0.1283092286764*x53 + 0.09465*x80 - x117*x47 - x119
+        + x54*x95;
+    const double x121 = -0.111172755531*x28 + 0.111172755531*x32 + 0.111172755531*x37 - 0.093*x72
+        + c5*x118 - s5*x120 - x116*x39 + x36*x94;
+    const double x122 = 0.004095*c3*c2*dq[0]*dq[1] - 0.004095*x29 - 0.004095*x30 + c4*x121 - s4*x114
+        - x19*x92 + x22*x91;
+    const double x123 = 0.004095*x4 + 0.004095*x6;
+    const double x124 = 2.275*(-0.25*x26 - x4*x86 - x57 - x6*x86 - x7*x87);
+    const double x125 = -1.219*x58 + c5*x79 + s5*x81;
+    const double x126 = -0.25*x124 + 0.049443313556*c3*dq[0]*dq[1]*s2
+        + 0.049443313556*c2*dq[0]*dq[1]*s3 + 0.049443313556*dq[2]*x7 - 0.39225*x125 - c4*x114
+        - s4*x121 - x123*x22 + x7*x92;
+    const double x127 = c5*x120 + s5*x118 + x116*x45 - x36*x93;
+    const double x128 = 0.56875*x18 - 0.39225*x84 + x123*x19 + x127 - x7*x91;
+    out[0] = -0.13585*(-c2*(8.393*(0.28*dq[1]*dq[1] + 0.28*x12) + x90) - s2*(2.3500400000000004*x2
+        + x89)) - c2*(0.1197*x90 - 0.425*(x124 + x125) - 2.3500400000000004*(-0.56*dq[1]*x3 - x56)
+        + 0.43867395182*dq[0]*dq[1]*s2 + c3*x126 - s3*x122) + s2*(-0.1197*x89 + 0.0151074*dq[1]*x5
+        + c3*x122 + s3*x126);
+    out[1] = 0.425*x89 + 0.86979447591*x2 + x128;
+    out[2] = x128;
+    out[3] = x127;
+    out[4] = 0.21942*x60 + 0.21942*x61 + 0.21942*x62 - x107 - x113 - x96 + x98;
+    out[5] = -0.0171364731454*x52 - 0.0171364731454*x53 - x119;
+}
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1291 (add 485, mul 796, div 0, calls 10)
+ */
+void ur5_fixed_coriolis_matrix(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                               const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ*UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x1 = c2*c2;
+    const double x2 = dq[0]*x1;
+    const double x3 = c3*c2;
+    const double x4 = dq[0]*x3;
+    const double x5 = s3*s2;
+    const double x6 = dq[0]*x5;
+    const double x7 = 0.25*x4 - 0.25*x6;
+    const double x8 = c3*s2;
+    const double x9 = c2*s3;
+    const double x10 = x8 + x9;
+    const double x11 = ((1.0/2.0))*x10;
+    const double x12 = dq[0]*x8;
+    const double x13 = dq[0]*x9;
+    const double x14 = x12 + x13;
+    const double x15 = 0.125*x3 - 0.125*x5;
+    const double x16 = 0.425*x2;
+    const double x17 = 0.425*s2*x4 + s3*x16;
+    const double x18 = x11*x7 + x14*x15 + x17;
+    const double x19 = 0.425*c2*x6;
+    const double x20 = s3*s2 - x3;
+    const double x21 = dq[0]*s3*s2 - x4;
+    const double x22 = 0.39225*x21;
+    const double x23 = c3*x16 - x19 + x20*x22;
+    const double x24 = ((1.0/2.0))*x20;
+    const double x25 = -0.39225*x14*x24 - x11*x22 + x17;
+    const double x26 = c4*x25 + s4*x23;
+    const double x27 = ((1.0/2.0))*dq[1];
+    const double x28 = ((1.0/2.0))*dq[2];
+    const double x29 = 0.5*c3*c2*dq[1] - x20*x28 - x27*x5;
+    const double x30 = c4*x29;
+    const double x31 = x10*x28 + x27*x8 + x27*x9;
+    const double x32 = s4*x31;
+    const double x33 = s4*x10;
+    const double x34 = c4*x20;
+    const double x35 = x33 + x34;
+    const double x36 = -x35;
+    const double x37 = ((1.0/2.0))*dq[3];
+    const double x38 = x30 - x32 + x36*x37;
+    const double x39 = dq[1] + dq[2];
+    const double x40 = dq[3] + x39;
+    const double x41 = ((1.0/2.0))*x40;
+    const double x42 = 0.093*x41;
+    const double x43 = 0.093*x38 + x26 - x36*x42;
+    const double x44 = c5*x40;
+    const double x45 = c4*x14;
+    const double x46 = s4*x21;
+    const double x47 = x45 - x46;
+    const double x48 = s5*x47;
+    const double x49 = x44 - x48;
+    const double x50 = 0.09465*x49;
+    const double x51 = c4*x10;
+    const double x52 = s4*x20;
+    const double x53 = x51 - x52;
+    const double x54 = s5*x53;
+    const double x55 = c5*x53;
+    const double x56 = s5*x40;
+    const double x57 = c5*x47;
+    const double x58 = x56 + x57;
+    const double x59 = 0.09465*x58;
+    const double x60 = x43 + x50*x54 - x55*x59;
+    const double x61 = dq[4]*x55;
+    const double x62 = s5*x38;
+    const double x63 = ((1.0/2.0))*x35;
+    const double x64 = ((1.0/2.0))*x55;
+    const double x65 = s4*x14;
+    const double x66 = c4*x21;
+    const double x67 = x65 + x66;
+    const double x68 = dq[4] + x67;
+    const double x69 = 0.09465*x68;
+    const double x70 = 0.093*x47;
+    const double x71 = -x67;
+    const double x72 = 0.093*x71;
+    const double x73 = 0.39225*x39;
+    const double x74 = 0.13585*dq[0];
+    const double x75 = 0.425*dq[1];
+    const double x76 = -0.1197*dq[0];
+    const double x77 = ((1.0/2.0))*s2;
+    const double x78 = 0.5*s2*s2*x76 + x1*x76 + x74 + x75*x77 + x77*(s2*x76 + x75);
+    const double x79 = 0.39225*x31 + x11*x73 + x78;
+    const double x80 = -x36*x72 - x53*x70 - x79;
+    const double x81 = c4*x31;
+    const double x82 = s4*x29;
+    const double x83 = x37*x53 + x81 + x82;
+    const double x84 = c4*x23 - s4*x25;
+    const double x85 = -0.093*x83 + x42*x53 + x84;
+    const double x86 = c5*x85 + s5*x80;
+    const double x87 = 0.09465*(-0.5*x61 - x62) + x59*x63 + x64*x69 + x86;
+    const double x88 = c6*x87 - s6*x60;
+    const double x89 = 0.1879*s6;
+    const double x90 = -c6*x60 - s6*x87;
+    const double x91 = 0.1879*c6;
+    const double x92 = -1.219*x43 + x88*x89 + x90*x91;
+    const double x93 = -1.219*x26 + x92;
+    const double x94 = s5*x85;
+    const double x95 = ((1.0/2.0))*x53;
+    const double x96 = s5*x95;
+    const double x97 = dq[4]*s5;
+    const double x98 = c5*x38 - x95*x97;
+    const double x99 = 0.1879*(0.047325*x35*x49 - 0.09465*x98 + c5*x80 - x69*x96 - x94);
+    const double x100 = 1.219*(c5*x80 - x94) + x99;
+    const double x101 = x88*x91 - x89*x90;
+    const double x102 = 1.219*x86 + x101;
+    const double x103 = c5*x102 - s5*x100;
+    const double x104 = 1.219*x84 + x103;
+    const double x105 = c4*x93 + s4*x104;
+    const double x106 = 2.275*x18 - x105;
+    const double x107 = 2.275*(0.425*c3*dq[0]*x1 - x15*x21 - x19 - x24*x7) + c4*x104 - s4*x93;
+    const double x108 = c3*x107 + s3*x106;
+    const double x109 = dq[0]*s2;
+    const double x110 = c2*x109;
+    const double x111 = c3*x106 - s3*x107;
+    const double x112 = ((75537.0/10000000.0))*c2;
+    const double x113 = 0.049443313556*s3*s2 - 0.049443313556*x3;
+    const double x114 = 0.049443313556*dq[1] + 0.049443313556*dq[2];
+    const double x115 = dq[3]*x53;
+    const double x116 = 0.111172755531*x51 - 0.111172755531*x52;
+    const double x117 = 0.0555863777655*dq[1] + 0.0555863777655*dq[2] + 0.0555863777655*dq[3];
+    const double x118 = ((111172755531.0/2000000000000.0))*s5;
+    const double x119 = x118*x53*x58;
+    const double x120 = ((111172755531.0/2000000000000.0))*x49*x55;
+    const double x121 = 0.111172755531*x44 - 0.111172755531*x48;
+    const double x122 = x121*x64;
+    const double x123 = 0.111172755531*x56 + 0.111172755531*x57;
+    const double x124 = x123*x96;
+    const double x125 = s6*x35;
+    const double x126 = c6*x55 - x125;
+    const double x127 = ((16911.0/1000000.0))*dq[5];
+    const double x128 = ((16911.0/500000.0))*c6;
+    const double x129 = dq[5] + x49;
+    const double x130 = ((85682365727.0/5000000000000.0))*c6;
+    const double x131 = -0.0171364731454*x125 + x130*x55;
+    const double x132 = 0.0085682365727*dq[5] + 0.0085682365727*x44 - 0.0085682365727*x48;
+    const double x133 = s6*x68;
+    const double x134 = c6*x58;
+    const double x135 = -x133 + x134;
+    const double x136 = -0.0171364731454*x133 + 0.0171364731454*x134;
+    const double x137 = ((1.0/2.0))*x136;
+    const double x138 = ((16911.0/500000.0))*s6;
+    const double x139 = 0.0085682365727*s5*x135*x53 + 0.5*x129*x131 - x126*x127 - x126*x132
+        - x128*x83 - x137*x54 - x138*x98;
+    const double x140 = c6*x139;
+    const double x141 = c6*x35;
+    const double x142 = s6*x55;
+    const double x143 = -x141 - x142;
+    const double x144 = ((85682365727.0/10000000000000.0))*dq[5];
+    const double x145 = ((85682365727.0/5000000000000.0))*s6;
+    const double x146 = -0.033822*x141 - 0.033822*x142;
+    const double x147 = c6*x68;
+    const double x148 = s6*x58;
+    const double x149 = -x147 - x148;
+    const double x150 = -0.033822*x147 - 0.033822*x148;
+    const double x151 = ((1.0/2.0))*x150;
+    const double x152 = -0.0085682365727*x149*x54 - 0.5*x129*x146 + x130*x98 + x132*x143 + x143*x144
+        - x145*x83 + x151*x54;
+    const double x153 = s6*x152;
+    const double x154 = -0.43884*x81 - 0.43884*x82 - 0.21942*x115 + 0.093*x103 + x116*x41 - x117*x53
+        + x119 + x120 - x122 - x124 + x140 + x153;
+    const double x155 = 0.21942*x33 + 0.21942*x34;
+    const double x156 = -x155;
+    const double x157 = 0.21942*x65 + 0.21942*x66;
+    const double x158 = 0.21942*dq[4] + x157;
+    const double x159 = 0.111172755531*c5*x38 + 0.0555863777655*s5*x53*x68 - 0.0555863777655*x53*x97
+        + 0.5*x155*x49 - 0.09465*x99 + c6*x152 - s6*x139 - x121*x63 - x158*x96;
+    const double x160 = -0.5*x126*x150 + 0.5*x131*x149 - 0.5*x135*x146 + x137*x143;
+    const double x161 = 0.0555863777655*c5*x53*x68 - 0.1283092286764*x62 - 0.0641546143382*x61
+        + 0.5*x123*x35 - 0.5*x155*x58 + 0.09465*x101 - x158*x64 - x160;
+    const double x162 = 0.111172755531*x30 - 0.111172755531*x32 + 0.0555863777655*dq[3]*x36
+        - 0.093*x92 + c5*x159 - s5*x161 + x117*x36 - x156*x41;
+    const double x163 = 0.0020475*c3*c2*dq[1] - 0.0020475*dq[1]*x5 - 0.0020475*dq[2]*x20
+        + 0.5*x113*x39 - 0.5*x114*x20 + c4*x162 - s4*x154;
+    const double x164 = 0.004095*x8 + 0.004095*x9;
+    const double x165 = 0.25*dq[1] + 0.25*dq[2];
+    const double x166 = ((1.0/8.0))*dq[1];
+    const double x167 = 2.275*(-0.125*dq[2]*x10 - x11*x165 - x166*x8 - x166*x9 - x78);
+    const double x168 = -1.219*x79 + c5*x100 + s5*x102;
+    const double x169 = -0.25*x167 + 0.024721656778*c3*dq[1]*s2 + 0.024721656778*c2*dq[1]*s3
+        + 0.024721656778*dq[2]*x10 - 0.39225*x168 + 0.5*x10*x114 - 0.5*x164*x39 - c4*x154 - s4*x162;
+    const double x171 = ((1.0/2.0))*x14;
+    const double x172 = -0.5*x116*x71 + 0.5*x156*x47 - 0.5*x36*(0.111172755531*x45
+        - 0.111172755531*x46) + c5*x161 + s5*x159 - x157*x95;
+    const double x173 = 0.56875*x18 - 0.39225*x105 + 0.5*x164*x21 - x11*(0.049443313556*dq[0]*s3*s2
+        - 0.049443313556*x4) - x113*x171 + x172 + x24*(0.004095*x12 + 0.004095*x13);
+    const double x174 = s3*x75;
+    const double x175 = c4*x174;
+    const double x176 = c3*x75;
+    const double x177 = x176 + x73;
+    const double x178 = s4*x177;
+    const double x179 = x175 + x178;
+    const double x180 = 0.5*x4 - 0.5*x6;
+    const double x181 = c4*x180;
+    const double x182 = 0.5*x12 + 0.5*x13;
+    const double x183 = s4*x182;
+    const double x184 = x181 - x183;
+    const double x185 = ((1.0/2.0))*x72;
+    const double x186 = 0.093*x184 - x185;
+    const double x187 = c5*x50 + s5*x59;
+    const double x188 = -0.093*x184 + x185 + x187;
+    const double x189 = x175 + x178 - x188;
+    const double x190 = 0.425*x109;
+    const double x191 = 0.39225*x171 + 0.39225*x182;
+    const double x192 = -x190 - x191;
+    const double x193 = c4*x177 - s4*x174;
+    const double x194 = ((1.0/2.0))*x70;
+    const double x195 = c4*x182;
+    const double x196 = s4*x180;
+    const double x197 = x195 + x196;
+    const double x198 = -0.093*x197 + x194;
+    const double x199 = x193 + x198;
+    const double x200 = c5*x199 + s5*x192;
+    const double x201 = ((1.0/2.0))*s5;
+    const double x202 = x201*x69;
+    const double x203 = ((1.0/2.0))*x97;
+    const double x204 = s5*x184;
+    const double x205 = 0.09465*(-x203 - x204) + x202;
+    const double x206 = x200 + x205;
+    const double x207 = c6*x206 - s6*x189;
+    const double x208 = -c6*x189 - s6*x206;
+    const double x209 = -1.219*(x179 + x186) + x207*x89 + x208*x91;
+    const double x210 = -1.219*x179 + x209;
+    const double x211 = c5*x192 - s5*x199;
+    const double x212 = ((1.0/2.0))*c5;
+    const double x213 = dq[4]*x212;
+    const double x214 = c5*x184;
+    const double x215 = x213 + x214;
+    const double x216 = -0.09465*x215 + x212*x69;
+    const double x217 = 0.1879*(x211 + x216);
+    const double x218 = 1.219*x211 + x217;
+    const double x219 = x207*x91 - x208*x89;
+    const double x220 = 1.219*x200 + x219;
+    const double x221 = c5*x220 - s5*x218;
+    const double x222 = 1.219*x193 + x221;
+    const double x223 = c4*x210 + s4*x222;
+    const double x224 = 0.9668749999999999*dq[1]*s3 - x223;
+    const double x225 = 2.275*(x165 + x176) + c4*x222 - s4*x210;
+    const double x226 = c3*x224 - s3*x225;
+    const double x227 = c3*x225 + s3*x224;
+    const double x228 = s6*x132;
+    const double x229 = s6*s5;
+    const double x230 = -0.0085682365727*c5*x149 - 0.016911*s6*s5*x129 + c5*x151 + s5*x228
+        + x144*x229;
+    const double x231 = 0.0171364731454*c6*x215 - x145*x197 - x230;
+    const double x232 = c6*x132;
+    const double x233 = c6*s5;
+    const double x234 = -0.0085682365727*c6*s5*x129 + 0.0085682365727*c5*x135 - 0.5*c5*x136
+        + s5*x232 + x127*x233;
+    const double x235 = -x128*x197 - x138*x215 - x234;
+    const double x236 = ((111172755531.0/2000000000000.0))*c5;
+    const double x237 = dq[4]*x236 + x158*x212 - x236*x68;
+    const double x238 = 0.111172755531*x214 + c6*x231 - s6*x235 + x237;
+    const double x239 = -0.09465*x217 + x238;
+    const double x240 = 0.0085682365727*x149*x233 + 0.016911*x135*x229 - 0.5*c6*s5*x150
+        - 0.5*s6*s5*x136;
+    const double x241 = -0.0555863777655*s5*x68 + 0.0641546143382*x97 + x158*x201 + x240;
+    const double x242 = 0.1283092286764*x204 + x241;
+    const double x243 = 0.09465*x219 - x242;
+    const double x244 = 0.111172755531*x181 - 0.111172755531*x183 + 0.0541236222345*x65
+        + 0.0541236222345*x66;
+    const double x245 = -0.093*x209 + c5*x239 - s5*x243 + x244;
+    const double x246 = x118*x49 - x121*x201 + x123*x212 - x236*x58;
+    const double x247 = c6*x235 + s6*x231 + x246;
+    const double x248 = -0.43884*x195 - 0.43884*x196 + x247;
+    const double x249 = 0.093*x221 + x248;
+    const double x250 = 0.0020475*x4 - 0.0020475*x6;
+    const double x251 = c4*x245 - s4*x249 + x250;
+    const double x252 = 1.219*x192 + c5*x218 + s5*x220;
+    const double x253 = 0.25*x12 + 0.25*x13;
+    const double x254 = 2.275*(-x190 - x253);
+    const double x255 = -0.047395813556*c3*dq[0]*s2 - 0.047395813556*c2*dq[0]*s3;
+    const double x256 = -0.25*x254 - 0.39225*x252 - c4*x249 - s4*x245 - x255;
+    const double x257 = c5*x243 + s5*x239;
+    const double x258 = 0.56875*x174 - 0.39225*x223 + x257;
+    const double x259 = 0.21942*c4*x182 + 0.21942*s4*x180 - x247;
+    const double x260 = 0.0085682365727*x97 + x240;
+    const double x261 = -0.0171364731454*x204 - x260;
+    const double x262 = s4*x73;
+    const double x263 = 0.39225*s4*x39 - x188;
+    const double x264 = -x191;
+    const double x265 = c4*x73;
+    const double x266 = x198 + x265;
+    const double x267 = c5*x266 + s5*x264;
+    const double x268 = x205 + x267;
+    const double x269 = c6*x268 - s6*x263;
+    const double x270 = -c6*x263 - s6*x268;
+    const double x271 = -1.219*(x186 + x262) + x269*x89 + x270*x91;
+    const double x272 = -1.219*x262 + x271;
+    const double x273 = c5*x264 - s5*x266;
+    const double x274 = 0.1879*(x216 + x273);
+    const double x275 = 1.219*x273 + x274;
+    const double x276 = x269*x91 - x270*x89;
+    const double x277 = 1.219*x267 + x276;
+    const double x278 = c5*x277 - s5*x275;
+    const double x279 = 1.219*x265 + x278;
+    const double x280 = -c4*x272 - s4*x279;
+    const double x281 = 2.275*x165 + c4*x279 - s4*x272;
+    const double x282 = c3*x281 + s3*x280;
+    const double x283 = c3*x280 - s3*x281;
+    const double x284 = -0.09465*x274 + x238;
+    const double x285 = 0.09465*x276 - x242;
+    const double x286 = -0.093*x271 + c5*x284 - s5*x285 + x244;
+    const double x287 = 0.093*x278 + x248;
+    const double x288 = c4*x286 - s4*x287 + x250;
+    const double x289 = 1.219*x264 + c5*x275 + s5*x277;
+    const double x290 = -2.275*x253;
+    const double x291 = -0.25*x290 - 0.39225*x289 - c4*x287 - s4*x286 - x255;
+    const double x292 = c5*x285 + s5*x284;
+    const double x293 = 0.39225*x280 + x292;
+    const double x294 = -0.5*x65 - 0.5*x66;
+    const double x295 = -0.093*x294 + x185;
+    const double x296 = s5*x294;
+    const double x297 = 0.5*x45 - 0.5*x46;
+    const double x298 = -0.093*x297 + x194;
+    const double x299 = c5*x298;
+    const double x300 = 0.09465*(-x203 - x296) + x202 + x299;
+    const double x301 = -x187 - x295;
+    const double x302 = c6*x300 - s6*x301;
+    const double x303 = -c6*x301 - s6*x300;
+    const double x304 = 1.219*x295 + x302*x89 + x303*x91;
+    const double x305 = s5*x298;
+    const double x306 = c5*x294;
+    const double x307 = x213 + x306;
+    const double x308 = 0.047325*c5*x68 - 0.09465*x307 - x305;
+    const double x309 = -1.219*x305 + 0.1879*x308;
+    const double x310 = x302*x91 - x303*x89;
+    const double x311 = 1.219*x299 + x310;
+    const double x312 = c5*x311 - s5*x309;
+    const double x313 = c4*x312 - s4*x304;
+    const double x314 = -c4*x304 - s4*x312;
+    const double x315 = c3*x313 + s3*x314;
+    const double x316 = c3*x314 - s3*x313;
+    const double x317 = -x128*x297 - x138*x307 - x234;
+    const double x318 = 0.0171364731454*c6*x307 - x145*x297 - x230;
+    const double x319 = c6*x317 + s6*x318 + x246;
+    const double x320 = -0.21942*x45 + 0.21942*x46 + 0.093*x312 + x319;
+    const double x321 = 0.111172755531*x306 - 0.017784735*x308 + c6*x318 - s6*x317 + x237;
+    const double x322 = -0.1283092286764*x296 + 0.09465*x310 - x241;
+    const double x323 = -0.001462755531*x65 - 0.001462755531*x66 - 0.093*x304 + c5*x321 - s5*x322;
+    const double x324 = c4*x323 - s4*x320;
+    const double x325 = c5*x309 + s5*x311;
+    const double x326 = -0.39225*x325 - c4*x320 - s4*x323;
+    const double x327 = c5*x322 + s5*x321;
+    const double x328 = 0.39225*x314 + x327;
+    const double x329 = 0.5*x44 - 0.5*x48;
+    const double x330 = 0.1879*(0.047325*x49 - 0.09465*x329);
+    const double x331 = 0.1879*(0.5*x59 + 0.09465*(-0.5*x56 - 0.5*x57));
+    const double x332 = c6*c6*x331 + s6*s6*x331;
+    const double x333 = c5*x332 - s5*x330;
+    const double x334 = c4*x333;
+    const double x335 = s4*x333;
+    const double x336 = c3*x334 - s3*x335;
+    const double x337 = -c3*x335 - s3*x334;
+    const double x338 = -0.0085682365727*s6*x129 + s6*x127 - x138*x329 + x228;
+    const double x339 = 0.0171364731454*c6*x329 + 0.016911*c6*x129 - c6*x144 - x232;
+    const double x340 = c6*x338 + s6*x339;
+    const double x341 = 0.093*x333 + x340;
+    const double x342 = 0.10971*c5*x40 - 0.10971*x48 - 0.09465*x330 + c6*x339 - s6*x338;
+    const double x343 = -0.0085682365727*s6*x149 + 0.016911*c6*x135 - 0.5*c6*x136 + s6*x151;
+    const double x344 = -0.1182782365727*x56 - 0.1182782365727*x57 + 0.09465*x332 - x343;
+    const double x345 = c5*x342 - s5*x344;
+    const double x346 = c4*x345 - s4*x341;
+    const double x347 = c5*x330 + s5*x332;
+    const double x348 = -0.39225*x347 - c4*x341 - s4*x345;
+    const double x349 = c5*x344 + s5*x342;
+    const double x350 = -0.39225*x335 + x349;
+    const double x351 = 0.016911*s6*x68 - 0.016911*x134;
+    const double x352 = -0.0002254731454*x147 - 0.0002254731454*x148;
+    const double x353 = c6*x351 + s6*x352;
+    const double x354 = c6*x352 - s6*x351;
+    const double x355 = c5*x354;
+    const double x356 = -c4*x353 - s4*x355;
+    const double x357 = c4*x355 - s4*x353;
+    const double x358 = s5*x354;
+    out[0] = -0.13585*(-c2*(2.3500400000000004*x2 + x108) - s2*(2.3500400000000004*x110 + x111))
+        - c2*(-0.425*(x167 + x168) - 2.3500400000000004*(-0.28*dq[1]*s2 - x74)
+        + 0.21933697591*dq[1]*s2 + 0.1197*x108 + c3*x169 - s3*x163) + s2*(-0.1197*x111 + c3*x163
+        + dq[1]*x112 + s3*x169);
+    out[1] = 0.425*x111 + 0.86979447591*x110 + x173;
+    out[2] = x173;
+    out[3] = x172;
+    out[4] = 0.21942*x81 + 0.21942*x82 + 0.10971*x115 - x119 - x120 + x122 + x124 - x140 - x153;
+    out[5] = -0.0171364731454*x62 - 0.0085682365727*x61 - x160;
+    out[6] = -0.13585*(-c2*(2.3500400000000004*dq[1] + x227) - s2*x226) - c2*(-0.425*(x252 + x254)
+        + 0.87734817591*x109 + 0.1197*x227 + c3*x256 - s3*x251) + s2*(-0.1197*x226 + c3*x251
+        + dq[0]*x112 + s3*x256);
+    out[7] = 0.425*x226 + x258;
+    out[8] = x258;
+    out[9] = x257;
+    out[10] = x259;
+    out[11] = x261;
+    out[12] = -0.13585*(-c2*x282 - s2*x283) - c2*(-0.425*(x289 + x290) + 0.1197*x282 + c3*x291
+        - s3*x288) + s2*(-0.1197*x283 + c3*x288 + s3*x291);
+    out[13] = 0.425*x283 + x293;
+    out[14] = x293;
+    out[15] = x292;
+    out[16] = x259;
+    out[17] = x261;
+    out[18] = -0.13585*(-c2*x315 - s2*x316) - c2*(-0.425*x325 + 0.1197*x315 + c3*x326 - s3*x324)
+        + s2*(-0.1197*x316 + c3*x324 + s3*x326);
+    out[19] = 0.425*x316 + x328;
+    out[20] = x328;
+    out[21] = x327;
+    out[22] = 0.10971*c4*x14 - 0.10971*x46 - x319;
+    out[23] = -0.0171364731454*x296 - x260;
+    out[24] = -0.13585*(-c2*x336 - s2*x337) - c2*(-0.425*x347 + 0.1197*x336 + c3*x348 - s3*x346)
+        + s2*(-0.1197*x337 + c3*x346 + s3*x348);
+    out[25] = 0.425*x337 + x350;
+    out[26] = x350;
+    out[27] = x349;
+    out[28] = -x340;
+    out[29] = -0.0085682365727*x56 - 0.0085682365727*x57 - x343;
+    out[30] = -c2*(c3*x356 - s3*x357) + s2*(c3*x357 + s3*x356);
+    out[31] = x358;
+    out[32] = x358;
+    out[33] = x358;
+    out[34] = -x353;
+    out[35] = 0.0;
+}
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 128 (add 41, mul 77, div 0, calls 10)
+ */
+void ur5_fixed_gravity(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                       double out[UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x1 = ((981.0/100.0))*c3;
+    const double x2 = 9.81*c2*s3 + s2*x1;
+    const double x3 = 9.81*s3*s2 - c2*x1;
+    const double x4 = c4*x3 + s4*x2;
+    const double x5 = c4*x2 - s4*x3;
+    const double x6 = c5*x5;
+    const double x7 = c6*x6 - s6*x4;
+    const double x8 = 0.1879*s6;
+    const double x9 = -c6*x4 - s6*x6;
+    const double x10 = 0.1879*c6;
+    const double x11 = -1.219*x4 + x10*x9 + x7*x8;
+    const double x12 = -1.219*x4 + x11;
+    const double x13 = s5*x5;
+    const double x14 = -1.4069*x13;
+    const double x15 = x10*x7 - x8*x9;
+    const double x16 = 1.219*x6 + x15;
+    const double x17 = c5*x16 - s5*x14;
+    const double x18 = 1.219*x5 + x17;
+    const double x19 = 2.275*x2 + c4*x18 - s4*x12;
+    const double x20 = c4*x12 + s4*x18;
+    const double x21 = 2.275*x3 - x20;
+    const double x22 = c3*x19 + s3*x21;
+    const double x23 = s3*x19;
+    const double x24 = 0.093*x17;
+    const double x25 = 0.09465*x15;
+    const double x26 = -0.093*x11 + 0.017784735*c5*s5*x5 - s5*x25;
+    const double x27 = c4*x26 - s4*x24;
+    const double x28 = c5*x14 + s5*x16;
+    const double x29 = -0.39225*x28 - c4*x24 - s4*x26;
+    const double x30 = c3*x21 - x23;
+    const double x31 = 0.017784735*s5*s5*x5 + c5*x25;
+    const double x32 = -0.39225*x20 + 0.56875*x3 + x31;
+    out[0] = -0.13585*(-c2*(82.33533000000001*s2 + x22) - s2*(-82.33533000000001*c2 + c3*x21 - x23))
+        - c2*(0.1197*x22 - 0.425*x28 + c3*x29 - s3*x27) + s2*(-0.1197*x30 + c3*x27 + s3*x29);
+    out[1] = 0.425*x30 - 23.053892400000002*c2 + x32;
+    out[2] = x32;
+    out[3] = x31;
+    out[4] = 0.0;
+    out[5] = 0.0;
+}
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void ur5_fixed_friction(const double dq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                        double out[UR5_FIXED_NQ])
+{
+    (void)dq;
+    (void)p;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+}
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 359 (add 133, mul 216, div 0, calls 10)
+ */
+void ur5_fixed_bias(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                    const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = -9.81*c2;
+    const double x1 = dq[0]*dq[0];
+    const double x2 = c2*s2*x1;
+    const double x3 = 8.393*(0.28*x2 + x0);
+    const double x4 = c2*dq[0];
+    const double x5 = -c3*x4 + dq[0]*s3*s2;
+    const double x6 = dq[0]*s2;
+    const double x7 = c3*x6;
+    const double x8 = s3*x4;
+    const double x9 = x7 + x8;
+    const double x10 = x5*x9;
+    const double x11 = 0.425*x2 + x0;
+    const double x12 = -9.81*s2;
+    const double x13 = -0.1197*x6;
+    const double x14 = c2*c2;
+    const double x15 = 0.425*dq[1];
+    const double x16 = x13 + x15;
+    const double x17 = 0.425*x1*x14 - dq[1]*x13 + dq[1]*x16 - x12;
+    const double x18 = c3*x11 + s3*x17;
+    const double x19 = -0.25*x10 + x18;
+    const double x20 = 0.39225*x9;
+    const double x21 = x18 - x20*x5;
+    const double x22 = dq[1] + dq[2];
+    const double x23 = x22*x22;
+    const double x24 = s3*x11;
+    const double x25 = x5*x5;
+    const double x26 = 0.39225*x23 + 0.39225*x25 + c3*x17 - x24;
+    const double x27 = c4*x21 + s4*x26;
+    const double x28 = dq[1]*x7 + dq[1]*x8 + dq[2]*x9;
+    const double x29 = c3*c2*dq[0]*dq[1] - dq[1]*s3*x6 - dq[2]*x5;
+    const double x30 = c4*x5 + s4*x9;
+    const double x31 = -x30;
+    const double x32 = c4*x29 + dq[3]*x31 - s4*x28;
+    const double x33 = dq[3] + x22;
+    const double x34 = 0.093*x33;
+    const double x35 = 0.093*x32 + x27 - x31*x34;
+    const double x36 = c4*x9 - s4*x5;
+    const double x37 = c5*x36 + s5*x33;
+    const double x38 = c5*x33 - s5*x36;
+    const double x39 = -0.09465*x37*x37 - 0.09465*x38*x38 + x35;
+    const double x40 = -dq[4]*x37 - s5*x32;
+    const double x41 = dq[4] + x30;
+    const double x42 = x37*x41;
+    const double x43 = 0.13585*x1;
+    const double x44 = x1*x14;
+    const double x45 = -0.1197*x44 + x15*x6 + x16*x6 + x43;
+    const double x46 = 0.39225*x28 + x20*x22 + x45;
+    const double x47 = -0.093*x31*x31 - 0.093*x36*x36 - x46;
+    const double x48 = c4*x28 + dq[3]*x36 + s4*x29;
+    const double x49 = -x48;
+    const double x50 = c4*x26 - s4*x21;
+    const double x51 = 0.093*x49 + x34*x36 + x50;
+    const double x52 = c5*x51 + s5*x47;
+    const double x53 = 0.09465*x40 + 0.09465*x42 + x52;
+    const double x54 = c6*x53 - s6*x39;
+    const double x55 = 0.1879*s6;
+    const double x56 = -c6*x39 - s6*x53;
+    const double x57 = 0.1879*c6;
+    const double x58 = -1.219*x35 + x54*x55 + x56*x57;
+    const double x59 = -1.219*x27 + x58;
+    const double x60 = c5*x47 - s5*x51;
+    const double x61 = c5*x32 + dq[4]*x38;
+    const double x62 = x38*x41;
+    const double x63 = 0.1879*(-0.09465*x61 + 0.09465*x62 + x60);
+    const double x64 = 1.219*x60 + x63;
+    const double x65 = x54*x57 - x55*x56;
+    const double x66 = 1.219*x52 + x65;
+    const double x67 = c5*x66 - s5*x64;
+    const double x68 = 1.219*x50 + x67;
+    const double x69 = c4*x59 + s4*x68;
+    const double x70 = 2.275*x19 - x69;
+    const double x71 = 2.275*(0.25*x23 + 0.25*x25 + c3*x17 - x24) + c4*x68 - s4*x59;
+    const double x72 = c3*x70 - s3*x71;
+    const double x73 = c3*x71 + s3*x70;
+    const double x74 = 0.0151074*dq[1];
+    const double x75 = c6*x37 - s6*x41;
+    const double x76 = 0.033822*(-c6*x48 - dq[5]*x75 - s6*x61);
+    const double x77 = -c6*x41 - s6*x37;
+    const double x78 = x77*(dq[5] + x38);
+    const double x79 = -0.016685526854599998*x78 + 0.0171364731454*(c6*x61 + dq[5]*x77 - s6*x48);
+    const double x80 = -0.21942*x48 + c6*x76 + s6*x79;
+    const double x81 = 0.21942*x49 + 0.093*x67 + x80;
+    const double x82 = x31*x33;
+    const double x83 = 0.21942*x38*x41 + 0.111172755531*x61 - 0.111172755531*x62 - 0.09465*x63
+        + c6*x79 - s6*x76;
+    const double x84 = x75*x77;
+    const double x85 = 0.016685526854599998*x84 + 0.0171364731454*x40;
+    const double x86 = 0.111172755531*x40 - 0.108247244469*x42 + 0.09465*x65 + x85;
+    const double x87 = 0.111172755531*x32 - 0.108247244469*x82 - 0.093*x58 + c5*x83 - s5*x86;
+    const double x88 = 0.004095*x29 + c4*x87 - s4*x81;
+    const double x89 = -0.25*x22*x9 - 0.25*x28 - x45;
+    const double x90 = -1.219*x46 + c5*x64 + s5*x66;
+    const double x91 = 0.049443313556*x28 - 0.56875*x89 + 0.045348313556*x22*x9 - 0.39225*x90
+        - c4*x81 - s4*x87;
+    const double x92 = x31*x36;
+    const double x93 = 0.108247244469*x92 + c5*x86 + s5*x83;
+    const double x94 = 0.56875*x19 - 0.045348313556*x10 - 0.39225*x69 + x93;
+    out[0] = -0.13585*(-c2*(8.393*(0.28*dq[1]*dq[1] + 0.28*x44 - x12) + x73) - s2*(x3 + x72))
+        - c2*(-2.3500400000000004*(-0.56*dq[1]*x6 - x43) + 0.45378135182*dq[0]*dq[1]*s2
+        - 0.425*(2.275*x89 + x90) + 0.1197*x73 + c3*x91 - s3*x88 - x6*x74) + s2*(-0.1197*x72
+        + c3*x88 + s3*x91 + x4*x74);
+    out[1] = 0.28*x3 + 0.21178327591*x2 + 0.425*x72 + x94;
+    out[2] = x94;
+    out[3] = x93;
+    out[4] = -x80;
+    out[5] = x85;
+}
+
+/**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
+ *   algorithm
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 561 (add 216, mul 335, div 0, calls 10)
+ */
+void ur5_fixed_mass_matrix_bias(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                                const double p[UR5_FIXED_NP],
+                                double out[UR5_FIXED_NQ*(UR5_FIXED_NQ+1)])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x7 = -0.016685526854599998*c6*s6;
+    const double x8 = -x7;
+    const double x9 = c5*x8;
+    const double x10 = c4*x9;
+    const double x12 = s6*s6;
+    const double x13 = c6*c6;
+    const double x14 = 0.0171364731454*x12 + 0.033822*x13;
+    const double x15 = 0.4510082781 + x14;
+    const double x16 = s4*x9;
+    const double x17 = s5*s5;
+    const double x20 = c5*c5;
+    const double x21 = 0.0171364731454*x13 + 0.033822*x12 + 0.11285608069875;
+    const double x22 = 0.123341033631 + 0.12999255384415*x17 + x20*x21;
+    const double x23 = 0.004095 + c4*(c4*x22 + x16) - s4*(-s4*x15 - x10);
+    const double x25 = 0.017784735*c4;
+    const double x26 = -c4*x15 + x16;
+    const double x27 = -s4*x22 + x10;
+    const double x28 = 0.39225*x25 + c4*x27 - s4*x26;
+    const double x29 = s3*x28;
+    const double x30 = c3*x28;
+    const double x31 = 0.017784735*s4;
+    const double x32 = 0.39225*x31;
+    const double x33 = 0.59565195167475 - 2.0*x32;
+    const double x34 = -c4*x26 - s4*x27 + x33;
+    const double x35 = c3*x25;
+    const double x37 = -1.598759275 + x31;
+    const double x38 = -s3*x37 + x35;
+    const double x39 = -s3*x23 + x30;
+    const double x40 = c3*x34 - x29;
+    const double x41 = 0.425*x38 + c3*x39 + s3*x40;
+    const double x43 = s3*x25;
+    const double x44 = c3*x37 + x43;
+    const double x45 = 0.8849018759100001 - 0.85*x44;
+    const double x47 = 0.001653980355 + s5*x7;
+    const double x48 = -0.12999255384415*c5*s5 + c5*s5*x21;
+    const double x49 = c4*x48 - s4*x47;
+    const double x50 = 0.051322656825 + x49;
+    const double x51 = -c4*x47 - s4*x48;
+    const double x52 = -c3*x51;
+    const double x53 = s3*x50 + x52;
+    const double x54 = s3*x51;
+    const double x55 = c3*x50 + x54;
+    const double x56 = -0.13585*(-c2*x38 - s2*(4.4329225 - x44)) - c2*(0.1197*x38 - x53)
+        + s2*(-0.19371331275 + 0.1197*x44 + x55);
+    const double x57 = -x37;
+    const double x58 = s3*x57 + x35;
+    const double x59 = c3*x57 - x43;
+    const double x60 = -0.13585*(-c2*x58 - s2*x59) - c2*(0.1197*x58 - x53) + s2*(-0.1197*x59 + x55);
+    const double x61 = -s3*x31 + x35;
+    const double x62 = -c3*x31 - x43;
+    const double x63 = -0.13585*(-c2*x61 - s2*x62) - c2*(0.1197*x61 - s3*x49 - x52)
+        + s2*(-0.1197*x62 + c3*x49 + x54);
+    const double x64 = 0.21942 + x14;
+    const double x65 = -x64;
+    const double x66 = -c4*x65 - x16;
+    const double x67 = -s4*x65 + x10;
+    const double x68 = -c2*(c3*x66 - s3*x67) + s2*(c3*x67 + s3*x66);
+    const double x69 = 0.0171364731454*s5;
+    const double x70 = c3*x69;
+    const double x71 = -c2*(c4*s3*x69 + s4*x70) + s2*(0.0171364731454*s5*s4*s3 - c4*x70);
+    const double x72 = 0.111172755531 + 0.12999255384415*x20 + x17*x21;
+    const double x73 = x33 + x72;
+    const double x74 = 0.425*x59 + x73;
+    const double x75 = -x32 + x72;
+    const double x76 = 0.425*x62 + x75;
+    const double x77 = s5*x8;
+    const double x78 = 0.0171364731454*c5;
+    const double x79 = -9.81*c2;
+    const double x80 = dq[0]*dq[0];
+    const double x81 = c2*s2*x80;
+    const double x82 = 0.28*x81 + x79;
+    const double x83 = c2*dq[0];
+    const double x84 = -c3*x83 + dq[0]*s3*s2;
+    const double x85 = dq[0]*s2;
+    const double x86 = c3*x85;
+    const double x87 = s3*x83;
+    const double x88 = x86 + x87;
+    const double x89 = x84*x88;
+    const double x90 = 0.425*x81 + x79;
+    const double x91 = -9.81*s2;
+    const double x92 = -0.1197*x85;
+    const double x93 = c2*c2;
+    const double x94 = 0.425*dq[1];
+    const double x95 = x92 + x94;
+    const double x96 = 0.425*x80*x93 - dq[1]*x92 + dq[1]*x95 - x91;
+    const double x97 = c3*x90 + s3*x96;
+    const double x98 = -0.25*x89 + x97;
+    const double x99 = 0.39225*x88;
+    const double x100 = -x84*x99 + x97;
+    const double x101 = dq[1] + dq[2];
+    const double x102 = x101*x101;
+    const double x103 = s3*x90;
+    const double x104 = x84*x84;
+    const double x105 = 0.39225*x102 + 0.39225*x104 + c3*x96 - x103;
+    const double x106 = c4*x100 + s4*x105;
+    const double x107 = dq[1]*x86 + dq[1]*x87 + dq[2]*x88;
+    const double x108 = c3*c2*dq[0]*dq[1] - dq[1]*s3*x85 - dq[2]*x84;
+    const double x109 = c4*x84 + s4*x88;
+    const double x110 = -x109;
+    const double x111 = c4*x108 + dq[3]*x110 - s4*x107;
+    const double x112 = dq[3] + x101;
+    const double x113 = 0.093*x112;
+    const double x114 = 0.093*x111 + x106 - x110*x113;
+    const double x115 = c4*x88 - s4*x84;
+    const double x116 = c5*x115 + s5*x112;
+    const double x117 = c5*x112 - s5*x115;
+    const double x118 = -0.09465*x116*x116 - 0.09465*x117*x117 + x114;
+    const double x119 = -dq[4]*x116 - s5*x111;
+    const double x120 = dq[4] + x109;
+    const double x121 = x116*x120;
+    const double x122 = 0.13585*x80;
+    const double x123 = x80*x93;
+    const double x124 = -0.1197*x123 + x122 + x85*x94 + x85*x95;
+    const double x125 = 0.39225*x107 + x101*x99 + x124;
+    const double x126 = -0.093*x110*x110 - 0.093*x115*x115 - x125;
+    const double x127 = c4*x107 + dq[3]*x115 + s4*x108;
+    const double x128 = -x127;
+    const double x129 = c4*x105 - s4*x100;
+    const double x130 = 0.093*x128 + x113*x115 + x129;
+    const double x131 = c5*x130 + s5*x126;
+    const double x132 = 0.09465*x119 + 0.09465*x121 + x131;
+    const double x133 = c6*x132 - s6*x118;
+    const double x134 = 0.1879*s6;
+    const double x135 = -c6*x118 - s6*x132;
+    const double x136 = 0.1879*c6;
+    const double x137 = -1.219*x114 + x133*x134 + x135*x136;
+    const double x138 = -1.219*x106 + x137;
+    const double x139 = c5*x126 - s5*x130;
+    const double x140 = c5*x111 + dq[4]*x117;
+    const double x141 = x117*x120;
+    const double x142 = 0.1879*(-0.09465*x140 + 0.09465*x141 + x139);
+    const double x143 = 1.219*x139 + x142;
+    const double x144 = x133*x136 - x134*x135;
+    const double x145 = 1.219*x131 + x144;
+    const double x146 = c5*x145 - s5*x143;
+    const double x147 = 1.219*x129 + x146;
+    const double x148 = c4*x138 + s4*x147;
+    const double x149 = 2.275*x98 - x148;
+    const double x150 = 2.275*(0.25*x102 + 0.25*x104 + c3*x96 - x103) + c4*x147 - s4*x138;
+    const double x151 = c3*x149 - s3*x150;
+    const double x152 = c3*x150 + s3*x149;
+    const double x153 = 0.0151074*dq[1];
+    const double x154 = c6*x116 - s6*x120;
+    const double x155 = 0.033822*(-c6*x127 - dq[5]*x154 - s6*x140);
+    const double x156 = -c6*x120 - s6*x116;
+    const double x157 = x156*(dq[5] + x117);
+    const double x158 = -0.016685526854599998*x157 + 0.0171364731454*(c6*x140 + dq[5]*x156
+        - s6*x127);
+    const double x159 = -0.21942*x127 + c6*x155 + s6*x158;
+    const double x160 = 0.21942*x128 + 0.093*x146 + x159;
+    const double x161 = x110*x112;
+    const double x162 = 0.21942*x117*x120 + 0.111172755531*x140 - 0.111172755531*x141 - 0.09465*x142
+        + c6*x158 - s6*x155;
+    const double x163 = x154*x156;
+    const double x164 = 0.016685526854599998*x163 + 0.0171364731454*x119;
+    const double x165 = 0.111172755531*x119 + 0.09465*x144 - 0.108247244469*x121 + x164;
+    const double x166 = 0.111172755531*x111 - 0.093*x137 - 0.108247244469*x161 + c5*x162 - s5*x165;
+    const double x167 = 0.004095*x108 + c4*x166 - s4*x160;
+    const double x168 = -0.25*x101*x88 - 0.25*x107 - x124;
+    const double x169 = -1.219*x125 + c5*x143 + s5*x145;
+    const double x170 = 0.049443313556*x107 - 0.56875*x168 + 0.045348313556*x101*x88 - 0.39225*x169
+        - c4*x160 - s4*x166;
+    const double x171 = x110*x115;
+    const double x172 = 0.108247244469*x171 + c5*x165 + s5*x162;
+    const double x173 = 0.56875*x98 - 0.045348313556*x89 - 0.39225*x148 + x172;
+    out[0] = 0.12816210104175002 - c2*(-c2*(0.924122095801 + c3*x40 - s3*x39 + x45) + s2*x41)
+        + s2*(-c2*x41 + s2*(0.054004433301 + c3*(c3*x23 + x29) + s3*(s3*x34 + x30)));
+    out[1] = x56;
+    out[2] = x60;
+    out[3] = x63;
+    out[4] = x68;
+    out[5] = x71;
+    out[6] = x56;
+    out[7] = 0.8852250625 + x45 + x73;
+    out[8] = x74;
+    out[9] = x76;
+    out[10] = x77;
+    out[11] = x78;
+    out[12] = x60;
+    out[13] = x74;
+    out[14] = x73;
+    out[15] = x75;
+    out[16] = x77;
+    out[17] = x78;
+    out[18] = x63;
+    out[19] = x76;
+    out[20] = x75;
+    out[21] = x72;
+    out[22] = x77;
+    out[23] = x78;
+    out[24] = x68;
+    out[25] = x77;
+    out[26] = x77;
+    out[27] = x77;
+    out[28] = x64;
+    out[29] = 0.0;
+    out[30] = x71;
+    out[31] = x78;
+    out[32] = x78;
+    out[33] = x78;
+    out[34] = 0.0;
+    out[35] = 0.0171364731454;
+    out[36] = -0.13585*(-c2*(8.393*(0.28*dq[1]*dq[1] + 0.28*x123 - x91) + x152) - s2*(8.393*x82
+        + x151)) - c2*(-0.425*(2.275*x168 + x169) + 0.1197*x152
+        - 2.3500400000000004*(-0.56*dq[1]*x85 - x122) + 0.45378135182*dq[0]*dq[1]*s2 + c3*x170
+        - s3*x167 - x153*x85) + s2*(-0.1197*x151 + c3*x167 + s3*x170 + x153*x83);
+    out[37] = 0.425*x151 + 2.3500400000000004*x82 + 0.21178327591*x81 + x173;
+    out[38] = x173;
+    out[39] = x172;
+    out[40] = -x159;
+    out[41] = x164;
+}
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 400 (add 157, mul 233, div 0, calls 10)
+ */
+void ur5_fixed_inverse_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                                const double ddq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                                double out[UR5_FIXED_NQ])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = c2*s2*x0;
+    const double x2 = ddq[0]*s2;
+    const double x3 = -9.81*c2 + 0.13585*x2;
+    const double x4 = 8.393*(0.28*ddq[1] + 0.28*x1 + x3);
+    const double x5 = dq[1] + dq[2];
+    const double x6 = x5*x5;
+    const double x7 = c2*dq[0];
+    const double x8 = -c3*x7 + dq[0]*s3*s2;
+    const double x9 = x8*x8;
+    const double x10 = dq[0]*dq[1];
+    const double x11 = c2*x10;
+    const double x12 = x11 + x2;
+    const double x13 = 0.425*ddq[1] + 0.425*x1 + 0.1197*x11 - 0.1197*x12 + x3;
+    const double x14 = s3*x13;
+    const double x15 = -9.81*s2;
+    const double x16 = c2*ddq[0];
+    const double x17 = c2*c2*x0;
+    const double x18 = dq[0]*s2;
+    const double x19 = 0.425*dq[1] - 0.1197*x18;
+    const double x20 = dq[0]*dq[1]*s2 - x16;
+    const double x21 = 0.13585*x16 + 0.425*x17 + 0.1197*x20 + dq[1]*x19 - x15;
+    const double x22 = 0.39225*x6 + 0.39225*x9 + c3*x21 - x14;
+    const double x23 = ddq[1] + ddq[2];
+    const double x24 = c3*x18 + s3*x7;
+    const double x25 = 0.39225*x24;
+    const double x26 = c3*x13 + s3*x21;
+    const double x27 = 0.39225*x23 - x25*x8 + x26;
+    const double x28 = c4*x27 + s4*x22;
+    const double x29 = c4*x8 + s4*x24;
+    const double x30 = -x29;
+    const double x31 = c3*x20 + dq[2]*x24 + s3*x12;
+    const double x32 = c3*x12 - dq[2]*x8 - s3*x20;
+    const double x33 = c4*x32 + dq[3]*x30 - s4*x31;
+    const double x34 = dq[3] + x5;
+    const double x35 = 0.093*x34;
+    const double x36 = 0.093*x33 + x28 - x30*x35;
+    const double x37 = c4*x24 - s4*x8;
+    const double x38 = c5*x37 + s5*x34;
+    const double x39 = c5*x34 - s5*x37;
+    const double x40 = -0.09465*x38*x38 - 0.09465*x39*x39 + x36;
+    const double x41 = ddq[3] + x23;
+    const double x42 = dq[4]*x38;
+    const double x43 = s5*x33;
+    const double x44 = c5*x41 - x42 - x43;
+    const double x45 = dq[4] + x29;
+    const double x46 = x38*x45;
+    const double x47 = 0.13585*x0;
+    const double x48 = 0.425*x20 - 0.1197*x17 + x18*x19 + x47;
+    const double x49 = 0.39225*x31 + x25*x5 + x48;
+    const double x50 = -0.093*x30*x30 - 0.093*x37*x37 - x49;
+    const double x51 = c4*x31 + dq[3]*x37 + s4*x32;
+    const double x52 = -x51;
+    const double x53 = c4*x22 - s4*x27;
+    const double x54 = 0.093*x52 + x35*x37 + x53;
+    const double x55 = c5*x54 + s5*x50;
+    const double x56 = 0.09465*x44 + 0.09465*x46 + x55;
+    const double x57 = c6*x56 - s6*x40;
+    const double x58 = 0.1879*s6;
+    const double x59 = -c6*x40 - s6*x56;
+    const double x60 = 0.1879*c6;
+    const double x61 = -1.219*x36 + x57*x58 + x59*x60;
+    const double x62 = -1.219*x28 + x61;
+    const double x63 = c5*x50 - s5*x54;
+    const double x64 = c5*x33 + dq[4]*x39 + s5*x41;
+    const double x65 = x39*x45;
+    const double x66 = 0.1879*(-0.09465*x64 + 0.09465*x65 + x63);
+    const double x67 = 1.219*x63 + x66;
+    const double x68 = x57*x60 - x58*x59;
+    const double x69 = 1.219*x55 + x68;
+    const double x70 = c5*x69 - s5*x67;
+    const double x71 = 1.219*x53 + x70;
+    const double x72 = 2.275*(0.25*x6 + 0.25*x9 + c3*x21 - x14) + c4*x71 - s4*x62;
+    const double x73 = x24*x8;
+    const double x74 = 0.25*x23 - 0.25*x73 + x26;
+    const double x75 = c4*x62 + s4*x71;
+    const double x76 = 2.275*x74 - x75;
+    const double x77 = c3*x76 - s3*x72;
+    const double x78 = c3*x72 + s3*x76;
+    const double x79 = ddq[4] + x51;
+    const double x80 = c6*x38 - s6*x45;
+    const double x81 = 0.033822*(-c6*x79 - dq[5]*x80 - s6*x64);
+    const double x82 = -c6*x45 - s6*x38;
+    const double x83 = x82*(dq[5] + x39);
+    const double x84 = -0.016685526854599998*x83 + 0.0171364731454*(c6*x64 + dq[5]*x82 - s6*x79);
+    const double x85 = -0.21942*x79 + c6*x81 + s6*x84;
+    const double x86 = 0.21942*x52 + 0.093*x70 + x85;
+    const double x87 = x30*x34;
+    const double x88 = 0.21942*x39*x45 + 0.111172755531*x64 - 0.111172755531*x65 - 0.09465*x66
+        + c6*x84 - s6*x81;
+    const double x89 = x80*x82;
+    const double x90 = 0.016685526854599998*x89 + 0.0171364731454*(c5*x41 + ddq[5] - x42 - x43);
+    const double x91 = 0.111172755531*x44 - 0.108247244469*x46 + 0.09465*x68 + x90;
+    const double x92 = 0.111172755531*x33 - 0.108247244469*x87 - 0.093*x61 + c5*x88 - s5*x91;
+    const double x93 = 0.004095*x32 + c4*x92 - s4*x86;
+    const double x94 = -0.25*x24*x5 - 0.25*x31 - x48;
+    const double x95 = -1.219*x49 + c5*x67 + s5*x69;
+    const double x96 = 0.049443313556*x31 - 0.56875*x94 + 0.045348313556*x24*x5 - 0.39225*x95
+        - c4*x86 - s4*x92;
+    const double x97 = s2*x10;
+    const double x98 = x30*x37;
+    const double x99 = 0.111172755531*x41 + 0.108247244469*x98 + c5*x91 + s5*x88;
+    const double x100 = 0.049443313556*x23 + 0.56875*x74 - 0.045348313556*x73 - 0.39225*x75 + x99;
+    out[0] = -0.13585*(-c2*(8.393*(0.13585*c2*ddq[0] + 0.28*dq[1]*dq[1] + 0.28*x17 - x15) + x78)
+        - s2*(x4 + x77)) + 0.00666*ddq[0] - c2*(0.22689067591*x20 + 0.21178327591*x97
+        - 2.3500400000000004*(-0.28*x20 - 0.28*x97 - x47) - 0.425*(2.275*x94 + x95) + 0.1197*x78
+        + c3*x96 - s3*x93) + s2*(0.0151074*x12 - 0.1197*x77 + c3*x93 + s3*x96);
+    out[1] = 0.22689067591*ddq[1] + 0.21178327591*x1 + 0.28*x4 + 0.425*x77 + x100;
+    out[2] = x100;
+    out[3] = x99;
+    out[4] = -x85;
+    out[5] = x90;
+}
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 220 (add 77, mul 133, div 0, calls 10)
+ */
+void ur5_fixed_kinetic_energy(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                              const double p[UR5_FIXED_NP], double out[1])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = c2*c2*x0;
+    const double x2 = dq[1] + dq[2];
+    const double x3 = dq[3] + x2;
+    const double x4 = dq[0]*s2;
+    const double x5 = c3*x4;
+    const double x6 = c2*dq[0];
+    const double x7 = s3*x6;
+    const double x8 = x5 + x7;
+    const double x9 = c3*x6;
+    const double x10 = dq[0]*s3*s2 - x9;
+    const double x11 = 0.13585*x4;
+    const double x12 = c4*x8;
+    const double x13 = s4*x10;
+    const double x14 = x12 - x13;
+    const double x15 = s4*x8;
+    const double x16 = c4*x10;
+    const double x17 = x15 + x16;
+    const double x18 = -x17;
+    const double x19 = 0.21942*x15 + 0.21942*x16;
+    const double x20 = dq[4] + x17;
+    const double x21 = s5*x3;
+    const double x22 = c5*x14;
+    const double x23 = x21 + x22;
+    const double x24 = c5*x3;
+    const double x25 = s5*x14;
+    const double x26 = x24 - x25;
+    const double x27 = 0.425*x6;
+    const double x28 = 0.016149999999999998*x6;
+    const double x29 = 0.425*dq[1] - 0.1197*x4 + x11;
+    const double x30 = c3*x28 - s3*x29;
+    const double x31 = c3*x29 + s3*x28;
+    const double x32 = s6*x20;
+    const double x33 = c6*x23;
+    const double x34 = c6*x20;
+    const double x35 = s6*x23;
+    const double x36 = -0.39225*x10 + x27;
+    const double x37 = 0.39225*x2 + x31;
+    const double x38 = c4*x30 - s4*x37;
+    const double x39 = c4*x37 + s4*x30;
+    const double x40 = 0.093*x14 + x39;
+    const double x41 = 0.093*x18 + x38;
+    const double x42 = c5*x41 + s5*x36;
+    const double x43 = s5*x41;
+    const double x44 = 0.09465*x26 + x42;
+    out[0] = 0.5*x10*(0.049443313556*dq[0]*s3*s2 - 0.049443313556*x9) + 0.5*x14*(0.111172755531*x12
+        - 0.111172755531*x13) - 0.5*x18*x19 + 0.5*x2*(0.049443313556*dq[1] + 0.049443313556*dq[2])
+        + 0.5*x20*(0.21942*dq[4] + x19) + 0.5*x23*(0.111172755531*x21 + 0.111172755531*x22)
+        + 0.5*x26*(0.111172755531*x24 - 0.111172755531*x25) + 0.5*x3*(0.111172755531*dq[1]
+        + 0.111172755531*dq[2] + 0.111172755531*dq[3]) + 0.5*x8*(0.004095*x5 + 0.004095*x7)
+        + 0.5*(dq[5] + x26)*(0.0171364731454*dq[5] + 0.0171364731454*x24 - 0.0171364731454*x25)
+        + 0.5*(-x32 + x33)*(-0.0171364731454*x32 + 0.0171364731454*x33) + 0.5*(-x34
+        - x35)*(-0.033822*x34 - 0.033822*x35) + 1.1375*(x30*x30 + (0.25*dq[1] + 0.25*dq[2]
+        + x31)*(0.25*dq[1] + 0.25*dq[2] + x31) + (-0.25*s3*x4 + 0.25*x9 + x27)*(-0.25*s3*x4
+        + 0.25*x9 + x27)) + 4.1965*(0.0968552225*x1 + (0.28*dq[1] + x11)*(0.28*dq[1] + x11))
+        + 0.6095*(x36*x36 + x38*x38 + x39*x39) + 0.6095*(x40*x40 + x42*x42 + (c5*x36 - x43)*(c5*x36
+        - x43)) + 0.09395*((-c6*x40 - s6*x44)*(-c6*x40 - s6*x44) + (c6*x44 - s6*x40)*(c6*x44
+        - s6*x40) + (-0.09465*x23 + c5*x36 - x43)*(-0.09465*x23 + c5*x36 - x43))
+        + 0.0075537*s2*s2*x0 + 0.00333*x0 + 0.113445337955*dq[1]*dq[1] + 0.113445337955*x1;
+}
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 37 (add 14, mul 17, div 0, calls 6)
+ */
+void ur5_fixed_potential_energy(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                                double out[1])
+{
+    (void)p;
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x2 = c3*s2;
+    const double x3 = c2*s3;
+    const double x4 = -x2 - x3;
+    const double x5 = 0.87464979 - 4.16925*s2 + 3.8479725*x4;
+    const double x6 = -x5;
+    out[0] = 3.236204223 - 2.438*x6 - 2.275*(-0.87464979 + 4.16925*s2 + 2.4525*x2 + 2.4525*x3)
+        - 8.393*(-0.87464979 + 2.7468*s2) - 0.1879*(-0.9285165*(c4*(-c3*c2 + s3*s2) - s4*x4) - x5);
+}
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void ur5_fixed_drive_constants(const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ*6])
+{
+    (void)p;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+}
+
+void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1])
+{
+    static const int rows[UR5_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
+    double jac[6 * UR5_FIXED_NQ];
+    double a[UR5_FIXED_NTASK * UR5_FIXED_NTASK];
+    int i, j;
+    ur5_fixed_jacobian(q, p, jac);
+    for (j = 0; j < UR5_FIXED_NTASK; ++j) {
+        for (i = 0; i < UR5_FIXED_NTASK; ++i) {
+            a[i + UR5_FIXED_NTASK * j] = jac[rows[i] + 6 * j];
+        }
+    }
+    out[0] = robogen_lu_det(UR5_FIXED_NTASK, a);
+}
+
+void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1])
+{
+    static const int rows[UR5_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
+    double jac[6 * UR5_FIXED_NQ];
+    double gram[UR5_FIXED_NTASK * UR5_FIXED_NTASK];
+    double w = 1.0;
+    int i;
+    ur5_fixed_jacobian(q, p, jac);
+    robogen_row_gram(UR5_FIXED_NTASK, rows, UR5_FIXED_NQ, jac, 0.0, gram);
+    if (robogen_cholesky(UR5_FIXED_NTASK, gram) != 0) {
+        out[0] = 0.0;
+        return;
+    }
+    for (i = 0; i < UR5_FIXED_NTASK; ++i) {
+        w *= gram[i + UR5_FIXED_NTASK * i];
+    }
+    out[0] = w;
+}
+
+int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ], const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ])
+{
+    double mass_bias[UR5_FIXED_NQ * (UR5_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + UR5_FIXED_NQ * UR5_FIXED_NQ;
+    int i;
+    if (!robogen_all_finite(UR5_FIXED_NQ, q) || !robogen_all_finite(UR5_FIXED_NQ, dq) || !robogen_all_finite(UR5_FIXED_NQ, tau)) {
+        for (i = 0; i < UR5_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+        return UR5_FIXED_BAD_INPUT;
+    }
+    ur5_fixed_mass_matrix_bias(q, dq, p, mass_bias);
+    if (robogen_cholesky(UR5_FIXED_NQ, mass) != 0) {
+        for (i = 0; i < UR5_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+        return UR5_FIXED_NOT_POSITIVE;
+    }
+    for (i = 0; i < UR5_FIXED_NQ; ++i) {
+        out[i] = tau[i] - bias[i];
+    }
+    robogen_cholesky_solve(UR5_FIXED_NQ, mass, out);
+    return UR5_FIXED_OK;
+}
+
+static double ur5_fixed_position_error(const double target[3], const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double e[3])
+{
+    double r[3];
+    ur5_fixed_position(q, p, r);
+    e[0] = target[0] - r[0];
+    e[1] = target[1] - r[1];
+    e[2] = target[2] - r[2];
+    return sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+}
+
+int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], int max_iterations, double tolerance, double q[UR5_FIXED_NQ], double *residual)
+{
+    static const int position_rows[3] = { 0, 1, 2 };
+    double e[3], e_new[3], y[3], a[9], cand[UR5_FIXED_NQ];
+    double jac[6 * UR5_FIXED_NQ];
+    double lambda = 1e-3;
+    double norm, norm_new;
+    int i, k, iteration;
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(UR5_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+        *residual = INFINITY;
+        return UR5_FIXED_BAD_INPUT;
+    }
+    for (i = 0; i < UR5_FIXED_NQ; ++i) {
+        q[i] = robogen_clamp(q0[i], ur5_fixed_q_lower[i], ur5_fixed_q_upper[i]);
+    }
+    norm = ur5_fixed_position_error(target, q, p, e);
+    for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
+        ur5_fixed_jacobian(q, p, jac);
+        robogen_row_gram(3, position_rows, UR5_FIXED_NQ, jac, lambda * lambda, a);
+        y[0] = e[0];
+        y[1] = e[1];
+        y[2] = e[2];
+        if (robogen_spd_solve(3, a, y) != 0) {
+            lambda = lambda * 4.0 + 1e-6;
+            continue;
+        }
+        for (k = 0; k < UR5_FIXED_NQ; ++k) {
+            double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
+            cand[k] = robogen_clamp(q[k] + step, ur5_fixed_q_lower[k], ur5_fixed_q_upper[k]);
+        }
+        norm_new = ur5_fixed_position_error(target, cand, p, e_new);
+        if (norm_new < norm) {
+            for (k = 0; k < UR5_FIXED_NQ; ++k) {
+                q[k] = cand[k];
+            }
+            e[0] = e_new[0];
+            e[1] = e_new[1];
+            e[2] = e_new[2];
+            norm = norm_new;
+            lambda = lambda * 0.3 > 1e-9 ? lambda * 0.3 : 1e-9;
+        } else {
+            lambda = lambda * 4.0 < 1e3 ? lambda * 4.0 : 1e3;
+        }
+    }
+    *residual = norm;
+    return norm <= tolerance ? UR5_FIXED_OK : UR5_FIXED_NOT_CONVERGED;
+}

@@ -1,0 +1,235 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     ur5: ur5 (imported from ur5_robot.urdf)
+ * source:    robots/ur5.yaml (sha256 f3ce07cd4b3f9b6b24837ea74a2ae69ed417b4ee5ad4304fdc1af01bef7e8931)
+ * template:  templates/mex/ROBOT_mex.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * MEX gateway to the model kernels of ur5: a MATLAB/Octave function
+ *
+ *   out = ur5_mex(quantity, inputs..., [p])
+ *
+ * with the inputs of each quantity in this order (vectors, any orientation),
+ * the parameter vector p last and optional (default: the robot file's):
+ *   tool_pose            (q, p) -> 4x4
+ *   position             (q, p) -> 3x1
+ *   jacobian             (q, p) -> 6x6
+ *   analytic_jacobian    (q, p) -> 3x6
+ *   jacobian_dot_dq      (q, dq, p) -> 6x1
+ *   mass_matrix          (q, p) -> 6x6
+ *   coriolis             (q, dq, p) -> 6x1
+ *   coriolis_matrix      (q, dq, p) -> 6x6
+ *   gravity              (q, p) -> 6x1
+ *   friction             (dq, p) -> 6x1
+ *   bias                 (q, dq, p) -> 6x1
+ *   mass_matrix_bias     (q, dq, p) -> 6x7
+ *   inverse_dynamics     (q, dq, ddq, p) -> 6x1
+ *   kinetic_energy       (q, dq, p) -> 1x1
+ *   potential_energy     (q, p) -> 1x1
+ *   drive_constants      (p) -> 6x6
+ *   manipulability       (q, p) -> 1x1
+ *   jacobian_det         (q, p) -> 1x1
+ *   forward_dynamics     (q, dq, tau, p) -> NQx1 (error if M is not positive definite)
+ *   ik_numeric           (target, q0, p) -> [q, status, residual]
+ * Matrices come back column-major, as MATLAB stores them.
+ * Build: mex ur5_mex.c ur5_model.c   (Octave: mkoctfile --mex ...)
+ */
+#include <string.h>
+
+#include "mex.h"
+#include "ur5_model.h"
+
+static const double *vector_arg(const mxArray *a, size_t n, const char *what)
+{
+    if (!mxIsDouble(a) || mxIsComplex(a) || mxGetNumberOfElements(a) != n) {
+        mexErrMsgIdAndTxt("ur5:input", "%s must be a real vector of %d elements", what, (int)n);
+    }
+    return mxGetPr(a);
+}
+
+/* p: the optional last argument */
+static const double *params_arg(int nrhs, const mxArray *prhs[], int index)
+{
+    if (nrhs > index) {
+        return vector_arg(prhs[index], UR5_NP, "p");
+    }
+    return ur5_default_params;
+}
+
+static void expect_args(int nrhs, int needed, const char *quantity)
+{
+    if (nrhs < needed || nrhs > needed + 1) {
+        mexErrMsgIdAndTxt("ur5:nargin", "%s takes %d inputs (and p, optional)", quantity, needed - 1);
+    }
+}
+
+void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    char quantity[64];
+    (void)nlhs;
+    if (nrhs < 1 || !mxIsChar(prhs[0]) || mxGetString(prhs[0], quantity, sizeof quantity) != 0) {
+        mexErrMsgIdAndTxt("ur5:quantity", "the first argument is the quantity name");
+    }
+    if (!strcmp(quantity, "tool_pose")) {
+        double *out;
+        expect_args(nrhs, 2, "tool_pose");
+        plhs[0] = mxCreateDoubleMatrix(4, 4, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_tool_pose(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "position")) {
+        double *out;
+        expect_args(nrhs, 2, "position");
+        plhs[0] = mxCreateDoubleMatrix(3, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_position(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian");
+        plhs[0] = mxCreateDoubleMatrix(6, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_jacobian(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "analytic_jacobian")) {
+        double *out;
+        expect_args(nrhs, 2, "analytic_jacobian");
+        plhs[0] = mxCreateDoubleMatrix(3, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_analytic_jacobian(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "jacobian_dot_dq")) {
+        double *out;
+        expect_args(nrhs, 3, "jacobian_dot_dq");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_jacobian_dot_dq(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix")) {
+        double *out;
+        expect_args(nrhs, 2, "mass_matrix");
+        plhs[0] = mxCreateDoubleMatrix(6, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_mass_matrix(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "coriolis")) {
+        double *out;
+        expect_args(nrhs, 3, "coriolis");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_coriolis(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "coriolis_matrix")) {
+        double *out;
+        expect_args(nrhs, 3, "coriolis_matrix");
+        plhs[0] = mxCreateDoubleMatrix(6, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_coriolis_matrix(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "gravity")) {
+        double *out;
+        expect_args(nrhs, 2, "gravity");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_gravity(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "friction")) {
+        double *out;
+        expect_args(nrhs, 2, "friction");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_friction(vector_arg(prhs[1], UR5_NQ, "dq"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "bias")) {
+        double *out;
+        expect_args(nrhs, 3, "bias");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_bias(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "mass_matrix_bias")) {
+        double *out;
+        expect_args(nrhs, 3, "mass_matrix_bias");
+        plhs[0] = mxCreateDoubleMatrix(6, 7, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_mass_matrix_bias(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "inverse_dynamics")) {
+        double *out;
+        expect_args(nrhs, 4, "inverse_dynamics");
+        plhs[0] = mxCreateDoubleMatrix(6, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_inverse_dynamics(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), vector_arg(prhs[3], UR5_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
+    if (!strcmp(quantity, "kinetic_energy")) {
+        double *out;
+        expect_args(nrhs, 3, "kinetic_energy");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_kinetic_energy(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
+        return;
+    }
+    if (!strcmp(quantity, "potential_energy")) {
+        double *out;
+        expect_args(nrhs, 2, "potential_energy");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_potential_energy(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
+    if (!strcmp(quantity, "drive_constants")) {
+        double *out;
+        expect_args(nrhs, 1, "drive_constants");
+        plhs[0] = mxCreateDoubleMatrix(6, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_drive_constants(params_arg(nrhs, prhs, 1), out);
+        return;
+    }
+    if (!strcmp(quantity, "manipulability") || !strcmp(quantity, "jacobian_det")) {
+        const double *q;
+        expect_args(nrhs, 2, quantity);
+        q = vector_arg(prhs[1], UR5_NQ, "q");
+        plhs[0] = mxCreateDoubleMatrix(1, 1, mxREAL);
+        if (!strcmp(quantity, "jacobian_det")) {
+            ur5_jacobian_det(q, params_arg(nrhs, prhs, 2), mxGetPr(plhs[0]));
+            return;
+        }
+        ur5_manipulability(q, params_arg(nrhs, prhs, 2), mxGetPr(plhs[0]));
+        return;
+    }
+    if (!strcmp(quantity, "forward_dynamics")) {
+        expect_args(nrhs, 4, quantity);
+        plhs[0] = mxCreateDoubleMatrix(UR5_NQ, 1, mxREAL);
+        if (ur5_forward_dynamics(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"),
+                                    vector_arg(prhs[3], UR5_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                    mxGetPr(plhs[0])) != UR5_OK) {
+            mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics failed (non-finite input or M not positive definite)");
+        }
+        return;
+    }
+    if (!strcmp(quantity, "ik_numeric")) {
+        double residual;
+        int status;
+        expect_args(nrhs, 3, quantity);
+        plhs[0] = mxCreateDoubleMatrix(UR5_NQ, 1, mxREAL);
+        status = ur5_ik_numeric(vector_arg(prhs[1], 3, "target"), vector_arg(prhs[2], UR5_NQ, "q0"),
+                                   params_arg(nrhs, prhs, 3), 200, 1e-10, mxGetPr(plhs[0]), &residual);
+        plhs[1] = mxCreateDoubleScalar((double)status);
+        plhs[2] = mxCreateDoubleScalar(residual);
+        return;
+    }
+    mexErrMsgIdAndTxt("ur5:quantity", "unknown quantity '%s'", quantity);
+}

@@ -1,0 +1,261 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     ur5: ur5 (imported from ur5_robot.urdf)
+ * source:    robots/ur5.yaml (sha256 f3ce07cd4b3f9b6b24837ea74a2ae69ed417b4ee5ad4304fdc1af01bef7e8931)
+ * template:  templates/model/ROBOT_model.h.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+#ifndef UR5_MODEL_H
+#define UR5_MODEL_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sizes. */
+#define UR5_NQ 6      /* joints */
+#define UR5_NP 14     /* entries of the parameter vector p[] */
+#define UR5_NTASK 6   /* task-space rows (x, y, z, rx, ry, rz) for det J and manipulability */
+
+/* Storage order: every matrix is column-major (as MATLAB/Simulink):
+ * element (i, j) of a matrix with R rows is stored at out[UR5_IDX(i, j, R)]. */
+#define UR5_IDX(i, j, rows) ((i) + (rows) * (j))
+
+/* Units: SI throughout; angles in rad, revolute joint rates in rad/s,
+ * prismatic joints in m and m/s, torques in N m, forces in N. */
+
+/* Indices of the robot parameters in p[] (defaults in ur5_default_params). */
+#define UR5_P_SHOULDER_PAN_Z 0  /* shoulder_pan_z [m]: joint shoulder_pan_joint origin z */
+#define UR5_P_SHOULDER_M 1  /* shoulder_m [kg]: mass of link shoulder_link */
+#define UR5_P_SHOULDER_LIFT_Y 2  /* shoulder_lift_y [m]: joint shoulder_lift_joint origin y */
+#define UR5_P_UPPER_ARM_M 3  /* upper_arm_m [kg]: mass of link upper_arm_link */
+#define UR5_P_ELBOW_Y 4  /* elbow_y [m]: joint elbow_joint origin y */
+#define UR5_P_ELBOW_Z 5  /* elbow_z [m]: joint elbow_joint origin z */
+#define UR5_P_FOREARM_M 6  /* forearm_m [kg]: mass of link forearm_link */
+#define UR5_P_WRIST_1_Z 7  /* wrist_1_z [m]: joint wrist_1_joint origin z */
+#define UR5_P_WRIST_1_M 8  /* wrist_1_m [kg]: mass of link wrist_1_link */
+#define UR5_P_WRIST_2_Y 9  /* wrist_2_y [m]: joint wrist_2_joint origin y */
+#define UR5_P_WRIST_2_M 10  /* wrist_2_m [kg]: mass of link wrist_2_link */
+#define UR5_P_WRIST_3_Z 11  /* wrist_3_z [m]: joint wrist_3_joint origin z */
+#define UR5_P_WRIST_3_M 12  /* wrist_3_m [kg]: mass of link wrist_3_link */
+#define UR5_P_TOOL_Y 13  /* tool_y [m]: tool origin y */
+
+/* Default parameter values (the robot file's), and their names. */
+extern const double ur5_default_params[UR5_NP];
+extern const char *const ur5_param_names[UR5_NP];
+
+/* Joint position limits [rad or m]. */
+extern const double ur5_q_lower[UR5_NQ];
+extern const double ur5_q_upper[UR5_NQ];
+
+/* Status codes of the inverse kinematics and forward dynamics. */
+#define UR5_OK 0            /* success */
+#define UR5_SINGULAR 1      /* solution at a singular configuration */
+#define UR5_UNREACHABLE 2   /* target outside the workspace */
+#define UR5_LIMITS 3        /* solution violates the joint limits */
+#define UR5_NOT_CONVERGED 4 /* numeric solver did not meet its tolerance */
+#define UR5_NOT_POSITIVE 5  /* mass matrix not positive definite */
+#define UR5_BAD_INPUT 6     /* an input is NaN or infinite, or a branch is out of range */
+
+/**
+ * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 4x4, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 116 (add 38, mul 66, div 0, calls 12)
+ */
+void ur5_tool_pose(const double q[UR5_NQ], const double p[UR5_NP], double out[4*4]);
+
+/**
+ * position: tool position r = f_r(q) (I-8) [m]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 3x1
+ *   operations: 89 (add 30, mul 49, div 0, calls 10)
+ */
+void ur5_position(const double q[UR5_NQ], const double p[UR5_NP], double out[3]);
+
+/**
+ * jacobian: geometric Jacobian [J_v; J_w] by cross products (I-31..I-35) [m/rad or 1]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 116 (add 37, mul 69, div 0, calls 10)
+ */
+void ur5_jacobian(const double q[UR5_NQ], const double p[UR5_NP], double out[6*UR5_NQ]);
+
+/**
+ * analytic_jacobian: analytic Jacobian J_r = d r / d q^T of the position (I-17) [m/rad or 1]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 150 (add 54, mul 86, div 0, calls 10)
+ */
+void ur5_analytic_jacobian(const double q[UR5_NQ], const double p[UR5_NP], double out[3*UR5_NQ]);
+
+/**
+ * jacobian_dot_dq: d/dt(J) * dq, the velocity-product acceleration term of I-83 [m/s^2, rad/s^2]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 462 (add 185, mul 267, div 0, calls 10)
+ */
+void ur5_jacobian_dot_dq(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
+                         double out[6]);
+
+/**
+ * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
+ *   composite rigid body algorithm
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 264 (add 104, mul 150, div 0, calls 10)
+ */
+void ur5_mass_matrix(const double q[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ*UR5_NQ]);
+
+/**
+ * coriolis: Coriolis and centrifugal vector h(q, dq) (I-53) [N m, N]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 464 (add 176, mul 278, div 0, calls 10)
+ */
+void ur5_coriolis(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
+                  double out[UR5_NQ]);
+
+/**
+ * coriolis_matrix: Christoffel Coriolis matrix C(q, dq), C dq = h [N m s, N s]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1304 (add 487, mul 807, div 0, calls 10)
+ */
+void ur5_coriolis_matrix(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
+                         double out[UR5_NQ*UR5_NQ]);
+
+/**
+ * gravity: gravity vector g(q) (I-54) [N m, N]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 135 (add 42, mul 83, div 0, calls 10)
+ */
+void ur5_gravity(const double q[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ]);
+
+/**
+ * friction: joint friction (V + Gr^2 Va) dq + Coulomb (I-64, I-75) [N m, N]
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void ur5_friction(const double dq[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ]);
+
+/**
+ * bias: non-linear effects h + g + friction: tau at ddq = 0 [N m, N]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 362 (add 133, mul 219, div 0, calls 10)
+ */
+void ur5_bias(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
+              double out[UR5_NQ]);
+
+/**
+ * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
+ *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
+ *   algorithm
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 615 (add 237, mul 368, div 0, calls 10)
+ */
+void ur5_mass_matrix_bias(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
+                          double out[UR5_NQ*(UR5_NQ+1)]);
+
+/**
+ * inverse_dynamics: joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75) [N m, N]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[UR5_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x1
+ *   operations: 403 (add 157, mul 236, div 0, calls 10)
+ */
+void ur5_inverse_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double ddq[UR5_NQ],
+                          const double p[UR5_NP], double out[UR5_NQ]);
+
+/**
+ * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 230 (add 79, mul 141, div 0, calls 10)
+ */
+void ur5_kinetic_energy(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
+                        double out[1]);
+
+/**
+ * potential_energy: gravitational potential energy [J]
+ *   const double q[UR5_NQ]: joint positions (rad or m), length n
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 1x1
+ *   operations: 46 (add 15, mul 25, div 0, calls 6)
+ */
+void ur5_potential_energy(const double q[UR5_NQ], const double p[UR5_NP], double out[1]);
+
+/**
+ * drive_constants: per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given) [1,
+ *   N m/A, V s/rad, ohm, H, A]
+ *   const double p[UR5_NP]: robot parameters in declaration order, length np
+ *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 0 (add 0, mul 0, div 0, calls 0)
+ */
+void ur5_drive_constants(const double p[UR5_NP], double out[UR5_NQ*6]);
+
+/**
+ * jacobian_det: determinant of the square task Jacobian (I-38), by LU with
+ * partial pivoting of rows (x, y, z, rx, ry, rz) of the geometric Jacobian.
+ *   out: 1x1
+ */
+void ur5_jacobian_det(const double q[UR5_NQ], const double p[UR5_NP], double out[1]);
+
+/**
+ * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
+ * (x, y, z, rx, ry, rz), computed as the product of the diagonal of the Cholesky
+ * factor of J J^T; 0 at a singular configuration.
+ *   out: 1x1
+ */
+void ur5_manipulability(const double q[UR5_NQ], const double p[UR5_NP], double out[1]);
+
+/**
+ * forward_dynamics: joint accelerations solving
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ *   tau[UR5_NQ]: joint torques/forces (N m or N)
+ *   out[UR5_NQ]: ddq (rad/s^2 or m/s^2)
+ *   returns UR5_OK, UR5_NOT_POSITIVE or UR5_BAD_INPUT (out is then zero).
+ */
+int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ]);
+
+/**
+ * ik_numeric: position inverse kinematics by damped least squares from q0,
+ * kept inside the joint limits.
+ *   target[3]: tool position (m) in the reference frame
+ *   q0[UR5_NQ]: initial guess
+ *   max_iterations, tolerance: iteration limit, tolerance on |error| (m)
+ *   q[UR5_NQ]: solution (the best iterate if not converged)
+ *   residual: final |error| (m)
+ *   returns UR5_OK, UR5_NOT_CONVERGED or UR5_BAD_INPUT.
+ */
+int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double p[UR5_NP], int max_iterations, double tolerance, double q[UR5_NQ], double *residual);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* UR5_MODEL_H */
