@@ -113,7 +113,8 @@ class Imported:
     robot: Path
     desc: object
     model: object
-    folder: Path
+    folder: Path    #: the generated C (read only: generated/ur5 for the shipped arm)
+    scratch: Path   #: this test run's own folder (compiled libraries)
     pinocchio: pin.Model
 
 
@@ -150,7 +151,7 @@ def _build(arm: Arm, tmp_path_factory) -> Imported:
     if arm.shipped:
         assert source.folder == ROOT / "generated" / arm.name
     pinocchio = pin.buildModelFromUrdf(str(_pinocchio_urdf(urdf, {j.name for j in desc.joints}, folder)))
-    return Imported(arm, robot, desc, derive_model(desc), source.folder, pinocchio)
+    return Imported(arm, robot, desc, derive_model(desc), source.folder, folder, pinocchio)
 
 
 def _states(n: int, seed: int):
@@ -164,8 +165,7 @@ def _form(arm: Imported, form: str):
     if form in ("newton-euler", "lagrange"):
         numeric = NumericModel(arm.model, method=form)
         return numeric.evaluate
-    build = arm.folder.parent / f"lib-{arm.arm.name}"
-    build.mkdir(exist_ok=True)
+    build = arm.scratch
     prefix = specialised_prefix(arm.desc.name) if form == "specialised-c" else None
     compiled = CompiledModel(arm.desc.name, build, arm.desc.dof, arm.desc.parameter_vector(),
                              prefix=prefix, folder=arm.folder)
