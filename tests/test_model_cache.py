@@ -30,6 +30,11 @@ from generator.native.binding import NativeModel
 from generator.native.states import MAX_STATES_BYTES
 from generator.simulate.runner import build_harness
 
+
+#: one worker runs this module: its module fixture asserts that it is the one
+#: building the kernels into the run's shared cache (tests/conftest.py)
+pytestmark = pytest.mark.xdist_group("model-cache")
+
 ROOT = Path(__file__).resolve().parents[1]
 PLANAR = ROOT / "robots" / "planar2r.yaml"
 ENP = ROOT / "robots" / "enp3dof.yaml"
