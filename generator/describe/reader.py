@@ -44,8 +44,9 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
-def read_bytes(path: str | Path) -> bytes:
-    """The bytes of a YAML file, bounded by :data:`MAX_FILE_BYTES`.
+def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
+    """The bytes of an input file, at most ``limit`` (default
+    :data:`MAX_FILE_BYTES`, the YAML bound; URDF readers pass their own).
 
     Raises:
         DescriptionError: the file cannot be read or is too large.
@@ -53,11 +54,11 @@ def read_bytes(path: str | Path) -> bytes:
     source = str(path)
     try:
         with Path(path).open("rb") as handle:
-            raw = handle.read(MAX_FILE_BYTES + 1)
+            raw = handle.read(limit + 1)
     except OSError as exc:
         raise DescriptionError(source, "", f"cannot read file: {exc.strerror}") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise DescriptionError(source, "", f"file is larger than {MAX_FILE_BYTES} bytes")
+    if len(raw) > limit:
+        raise DescriptionError(source, "", f"file is larger than {limit} bytes")
     return raw
 
 

@@ -63,6 +63,7 @@ from .dh_fit import (
     move_inertial,
 )
 from .names import identifier_problem, parameter_name_problem, robot_name_problem
+from .reader import read_bytes
 
 #: Largest URDF read (bytes).
 MAX_URDF_BYTES = 16 << 20
@@ -464,13 +465,7 @@ def import_urdf(path: str | Path, *, base: str | None = None, tip: str | None = 
     """
     source = str(path)
     path = Path(path)
-    try:
-        with path.open("rb") as handle:
-            raw = handle.read(MAX_URDF_BYTES + 1)
-    except OSError as exc:
-        raise DescriptionError(source, "", f"cannot read file: {exc.strerror}") from None
-    if len(raw) > MAX_URDF_BYTES:
-        raise DescriptionError(source, "", f"file is larger than {MAX_URDF_BYTES} bytes")
+    raw = read_bytes(path, MAX_URDF_BYTES)
     root_link, mimic = _check_structure(raw, source)
 
     try:

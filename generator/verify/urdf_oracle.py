@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from ..describe.reader import read_bytes
 from ..describe.robot import RobotDescription
 from ..errors import DescriptionError, GeneratorError
 
@@ -83,13 +84,7 @@ def read_urdf(path: str | Path) -> ET.Element:
             well-formed XML with a ``<robot>`` root.
     """
     source = str(path)
-    try:
-        with Path(path).open("rb") as handle:
-            raw = handle.read(MAX_URDF_BYTES + 1)
-    except OSError as exc:
-        raise DescriptionError(source, "", f"cannot read file: {exc.strerror}") from None
-    if len(raw) > MAX_URDF_BYTES:
-        raise DescriptionError(source, "", f"file is larger than {MAX_URDF_BYTES} bytes")
+    raw = read_bytes(path, MAX_URDF_BYTES)
     try:
         root = ET.fromstring(raw)
     except ET.ParseError as exc:
