@@ -26,6 +26,8 @@ double t_clamp(double v, double lo, double hi) { return robogen_clamp(v, lo, hi)
 double t_wrap_to_pi(double a) { return robogen_wrap_to_pi(a); }
 double t_unwrap_near(double a, double reference) { return robogen_unwrap_near(a, reference); }
 int t_all_finite(int n, const double *v) { return robogen_all_finite(n, v); }
+double t_rotation_error(const double *rd, int ldd, const double *r, int ldr, double *e)
+{ return robogen_rotation_error(rd, ldd, r, ldr, e); }
 """
 
 _D, _I = ctypes.c_double, ctypes.c_int
@@ -35,6 +37,7 @@ SIGNATURES = {
     "t_lu_det": (_D, [_I, _DP]), "t_row_gram": (None, [_I, _IP, _I, _DP, _D, _DP]),
     "t_saturate": (_D, [_D, _D, _IP]), "t_clamp": (_D, [_D, _D, _D]), "t_wrap_to_pi": (_D, [_D]),
     "t_unwrap_near": (_D, [_D, _D]), "t_all_finite": (_I, [_I, _DP]),
+    "t_rotation_error": (_D, [_DP, _I, _DP, _I, _DP]),
 }
 
 
@@ -129,3 +132,52 @@ def test_wrap_to_pi_and_unwrap_near(core):
         u = core.t_unwrap_near(angle, reference)
         assert abs(u - reference) <= math.pi + 1e-12
         assert math.isclose(math.remainder(u - angle, 2 * math.pi), 0.0, abs_tol=1e-12)
+
+
+def _rotation_error(core, desired: np.ndarray, current: np.ndarray, *, pose_layout: bool = False) -> tuple:
+    """The C rotation error; with pose_layout both rotations sit in 4 x 4 poses."""
+    if pose_layout:
+        rd, r = np.eye(4), np.eye(4)
+        rd[:3, :3], r[:3, :3] = desired, current
+        ld = 4
+    else:
+        rd, r, ld = desired, current, 3
+    e = (_D * 3)()
+    angle = core.t_rotation_error(_col(rd), ld, _col(r), ld, e)
+    return np.array(e[:]), angle
+
+
+def test_rotation_error_is_scipys_rotation_vector_over_all_angles(core):
+    """Against scipy.spatial.transform (not our code): Rd R^T as a rotation
+    vector, from 1e-9 rad to within 1e-9 of pi, in both storage layouts."""
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(7)
+    angles = [1e-9, 1e-6, 1e-3, 0.5, 1.0, 2.0, 3.0, math.pi - 1e-3, math.pi - 1e-6, math.pi - 1e-9]
+    for angle in angles:
+        for trial in range(20):
+            axis = rng.normal(size=3)
+            axis /= np.linalg.norm(axis)
+            current = Rotation.random(random_state=int(rng.integers(1 << 31))).as_matrix()
+            desired = Rotation.from_rotvec(angle * axis).as_matrix() @ current
+            e, got = _rotation_error(core, desired, current, pose_layout=bool(trial % 2))
+            want = Rotation.from_matrix(desired @ current.T).as_rotvec()
+            if math.pi - angle < 1e-5 and float(e @ want) < 0.0:
+                want = -want  # near pi the axis sign of scipy and ours may differ: both are exact
+            assert got == pytest.approx(angle, rel=1e-9, abs=1e-14)
+            assert np.allclose(e, want, atol=1e-14, rtol=1e-9), (angle, e, want)
+            # exp([e]x) R = Rd: the defining property, whatever the sign at pi
+            assert np.allclose(Rotation.from_rotvec(e).as_matrix() @ current, desired, atol=1e-12)
+
+
+def test_rotation_error_at_exactly_pi_and_identity(core):
+    for axis in np.eye(3):
+        half_turn = 2.0 * np.outer(axis, axis) - np.eye(3)  # rotation by pi about axis
+        e, angle = _rotation_error(core, half_turn, np.eye(3))
+        assert angle == pytest.approx(math.pi, abs=1e-15)
+        assert np.allclose(np.abs(e), math.pi * axis, atol=1e-15)
+    e, angle = _rotation_error(core, np.eye(3), np.eye(3))
+    assert angle == 0.0 and e.tolist() == [0.0, 0.0, 0.0]
+    nan = np.full((3, 3), np.nan)
+    e, _ = _rotation_error(core, nan, np.eye(3))
+    assert not np.isfinite(e).any()
