@@ -62,6 +62,67 @@ static inline double robogen_unwrap_near(double angle, double reference)
     return angle + 2.0 * ROBOGEN_PI * floor((reference - angle) / (2.0 * ROBOGEN_PI) + 0.5);
 }
 
+/* Rotation error e (3): the rotation vector (axis * angle, angle in [0, pi])
+ * of E = Rd R^T, so that exp([e]x) R = Rd; in the base frame, as the angular
+ * rows of the geometric Jacobian. rd and r are 3 x 3 rotations stored
+ * column-major with leading dimensions ldd and ldr (3 for a 3 x 3 array, 4
+ * for the rotation block of a 4 x 4 pose). Through the quaternion of E
+ * (Shepperd's choice of the largest pivot), so it stays accurate near 0 and
+ * near pi, where the axis-from-skew-part formula divides 0 by 0. At exactly
+ * pi either sign of the axis is a valid answer; this one is deterministic.
+ * Returns the angle. Non-finite input gives non-finite e. */
+static inline double robogen_rotation_error(const double *rd, int ldd, const double *r, int ldr, double e[3])
+{
+    double m[9], w, x, y, z, s, angle, factor;
+    int i, j, k;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            double sum = 0.0;
+            for (k = 0; k < 3; ++k) {
+                sum += rd[i + ldd * k] * r[j + ldr * k];
+            }
+            m[i + 3 * j] = sum;  /* E = Rd R^T */
+        }
+    }
+    {
+        const double t = m[0] + m[4] + m[8];
+        if (t >= m[0] && t >= m[4] && t >= m[8]) {
+            w = 0.5 * sqrt(fmax(1.0 + t, 0.0));
+            x = (m[5] - m[7]) / (4.0 * w);
+            y = (m[6] - m[2]) / (4.0 * w);
+            z = (m[1] - m[3]) / (4.0 * w);
+        } else if (m[0] >= m[4] && m[0] >= m[8]) {
+            x = 0.5 * sqrt(fmax(1.0 + m[0] - m[4] - m[8], 0.0));
+            w = (m[5] - m[7]) / (4.0 * x);
+            y = (m[3] + m[1]) / (4.0 * x);
+            z = (m[6] + m[2]) / (4.0 * x);
+        } else if (m[4] >= m[8]) {
+            y = 0.5 * sqrt(fmax(1.0 - m[0] + m[4] - m[8], 0.0));
+            w = (m[6] - m[2]) / (4.0 * y);
+            x = (m[3] + m[1]) / (4.0 * y);
+            z = (m[7] + m[5]) / (4.0 * y);
+        } else {
+            z = 0.5 * sqrt(fmax(1.0 - m[0] - m[4] + m[8], 0.0));
+            w = (m[1] - m[3]) / (4.0 * z);
+            x = (m[6] + m[2]) / (4.0 * z);
+            y = (m[7] + m[5]) / (4.0 * z);
+        }
+    }
+    if (w < 0.0) {  /* the quaternion of the shorter rotation: angle <= pi */
+        w = -w;
+        x = -x;
+        y = -y;
+        z = -z;
+    }
+    s = sqrt(x * x + y * y + z * z);
+    angle = 2.0 * atan2(s, w);
+    factor = s > 1e-12 ? angle / s : 2.0 / w;  /* 2 atan2(s, w) / s -> 2 / w as s -> 0 */
+    e[0] = factor * x;
+    e[1] = factor * y;
+    e[2] = factor * z;
+    return angle;
+}
+
 /* In-place Cholesky factorisation of the symmetric n x n matrix a (lower
  * triangle read and overwritten by L, a = L L^T; the strict upper triangle
  * is not touched). Returns 0, or -1 if a is not positive definite. */
