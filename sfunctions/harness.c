@@ -586,6 +586,7 @@ static void setup_controller(simulation *s)
         set_param(b, H_DPID_P_KD, c->kd, H_NQ);
         set_param(b, H_DPID_P_UMAX, c->umax, H_NQ);
         set_param(b, H_DPID_P_FORM, &c->dpid_form, 1);
+        set_param(b, H_DPID_P_FILTER_A, &c->filter_a, 1);
         set_param(b, H_DPID_P_TS, &s->ctrl_ts, 1);
         init_block(b, &h_dpid_methods, H_DPID_NPARAMS, c->dt);
     } else if (!strcmp(c->controller, "ctc_task")) {
@@ -614,6 +615,7 @@ static void setup_controller(simulation *s)
         set_param(b, H_CASCADE_P_V_MAX, s->cascade_vmax, H_NQ);
         set_param(b, H_CASCADE_P_TORQUE_PER_AMP, s->cascade_tpa, H_NQ);
         set_param(b, H_CASCADE_P_FORM, &c->dpid_form, 1);
+        set_param(b, H_CASCADE_P_FILTER_A, &c->filter_a, 1);
         set_param(b, H_CASCADE_P_TS_OUT, &s->ctrl_ts, 1);
         set_param(b, H_CASCADE_P_TS_IN, &c->cascade_ts_in, 1);
         init_block(b, &h_cascade_methods, H_CASCADE_NPARAMS, c->dt);

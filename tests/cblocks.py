@@ -62,10 +62,11 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int) -> Simpl
 
     class dpid_params(ctypes.Structure):
         _fields_ = [("kp", vec(nq)), ("ki", vec(nq)), ("kd", vec(nq)), ("u_max", vec(nq)),
-                    ("ts", _D), ("form", _I)]
+                    ("ts", _D), ("form", _I), ("filter_a", _D)]
 
     class dpid_state(ctypes.Structure):
-        _fields_ = [("e1", vec(nq)), ("e2", vec(nq)), ("u1", vec(nq)), ("u2", vec(nq)), ("sum", vec(nq))]
+        _fields_ = [("e1", vec(nq)), ("e2", vec(nq)), ("u1", vec(nq)), ("u2", vec(nq)), ("sum", vec(nq)),
+                    ("integral", vec(nq)), ("d", vec(nq))]
 
     class ctc_params(ctypes.Structure):
         _fields_ = [("kp", vec(nq)), ("kd", vec(nq)), ("u_max", vec(nq)), ("p", vec(np_))]

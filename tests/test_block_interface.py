@@ -63,7 +63,7 @@ log_every: 2
   kind: via
   times: [0.0, 0.15, 0.3]
   points: [[0.88, -0.76, 1.41], [1.0, -0.7, 1.3], [1.1, -0.8, 1.2]]
-controller: {kind: dpid, omega: 40, form: tustin, sample_time: 1.0e-3}
+controller: {kind: dpid, omega: 40, form: tustin, filter_a: 400.0, sample_time: 1.0e-3}
 drive: {mode: voltage}
 solver: {method: ode1, step: 1.0e-5}
 duration: 0.3
@@ -76,7 +76,8 @@ duration: 0.3
 log_every: 5
 """,
     "cascade_free": f"""trajectory: {{kind: free, start: {START}, goal: [-0.4, -0.1, 1.0], duration: 0.4, delta: 0.1}}
-controller: {{kind: cascade, omega: 50, sample_time: 1.0e-3, inner_sample_time: 1.0e-4, kp_i: 1.0, ki_i: 1000.0}}
+controller: {{kind: cascade, omega: 50, sample_time: 1.0e-3, inner_sample_time: 1.0e-4, kp_i: 1.0, ki_i: 1000.0,
+             filter_a: 400.0}}
 drive: {{mode: voltage, current_limit: 1.5, pwm: {{frequency: 10000, voltage: 18}}}}
 solver: {{method: ode1, step: 2.0e-6}}
 duration: 0.05
