@@ -13,7 +13,8 @@
  *   2 KD [PLANAR2R_NQ]: derivative gains
  *   3 UMAX [PLANAR2R_NQ]: output limits (<= 0: none)
  *   4 FORM [1]: 0: difference equation IV.11, 1: Tustin IV.17
- *   5 TS [1]: the controller's own sample time (s)
+ *   5 FILTER_A [1]: derivative low-pass a/(s+a) = N of kd s/(1+s/N), rad/s (0: none)
+ *   6 TS [1]: the controller's own sample time (s)
  * Input ports:
  *   0 qd [PLANAR2R_NQ]: desired joint positions
  *   1 q [PLANAR2R_NQ]: measured joint positions
@@ -37,13 +38,14 @@
 #endif
 #include "planar2r_blocks.h"
 
-#define NUM_PARAMS 6
+#define NUM_PARAMS 7
 #define PRM_KP 0
 #define PRM_KI 1
 #define PRM_KD 2
 #define PRM_UMAX 3
 #define PRM_FORM 4
-#define PRM_TS 5
+#define PRM_FILTER_A 5
+#define PRM_TS 6
 
 #define STATE_DOUBLES ((int_T)((sizeof(planar2r_dpid_state) + sizeof(real_T) - 1) / sizeof(real_T)))
 #define RWORK_SIZE (2 * STATE_DOUBLES)
@@ -57,7 +59,7 @@ static void mdlInitializeSizes(SimStruct *S)
 {
     ssSetNumSFcnParams(S, NUM_PARAMS);
     if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
-        ssSetErrorStatus(S, "sfun_planar2r_dpid: expected 6 parameters (KP, KI, KD, UMAX, FORM, TS)");
+        ssSetErrorStatus(S, "sfun_planar2r_dpid: expected 7 parameters (KP, KI, KD, UMAX, FORM, FILTER_A, TS)");
         return;
     }
     if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KP)) != (size_t)(PLANAR2R_NQ)) {
@@ -78,6 +80,10 @@ static void mdlInitializeSizes(SimStruct *S)
     }
     if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_FORM)) != (size_t)(1)) {
         ssSetErrorStatus(S, "sfun_planar2r_dpid: parameter FORM must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_FILTER_A)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_planar2r_dpid: parameter FILTER_A must have 1 elements");
         return;
     }
     if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS)) != (size_t)(1)) {
@@ -145,6 +151,7 @@ static void read_parameters(SimStruct *S, planar2r_dpid_params *out)
         out->u_max[i] = prm(S, PRM_UMAX)[i];
     }
     out->form = prm(S, PRM_FORM)[0] != 0.0 ? PLANAR2R_DPID_TUSTIN : PLANAR2R_DPID_DIFFERENCE;
+    out->filter_a = prm(S, PRM_FILTER_A)[0];
     out->ts = prm(S, PRM_TS)[0];
 }
 

@@ -198,6 +198,7 @@ void puma560_dpid_reset(puma560_dpid_state *st)
     int i;
     for (i = 0; i < PUMA560_NQ; ++i) {
         st->e1[i] = st->e2[i] = st->u1[i] = st->u2[i] = st->sum[i] = 0.0;
+        st->integral[i] = st->d[i] = 0.0;
     }
 }
 
@@ -210,14 +211,26 @@ void puma560_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
 
 int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[], double u[])
 {
+    const double a = prm->filter_a;
+    const int filtered = a > 0.0 && isfinite(a);
     int i, any = 0;
     if (!puma560_ts_ok(prm->ts)) {
         return puma560_bad_timing(u);
     }
     for (i = 0; i < PUMA560_NQ; ++i) {
         int clipped = 0;
-        double raw;
-        if (prm->form == PUMA560_DPID_TUSTIN) {
+        double raw, integral = 0.0, d = 0.0;
+        if (filtered) {
+            const double de = e[i] - st->e1[i];
+            if (prm->form == PUMA560_DPID_TUSTIN) {
+                integral = st->integral[i] + prm->ki[i] * prm->ts / 2.0 * (e[i] + st->e1[i]);
+                d = ((2.0 - a * prm->ts) * st->d[i] + 2.0 * prm->kd[i] * a * de) / (2.0 + a * prm->ts);
+            } else {
+                integral = prm->ki[i] * prm->ts * (st->sum[i] + e[i]);
+                d = (st->d[i] + prm->kd[i] * a * de) / (1.0 + a * prm->ts);
+            }
+            raw = prm->kp[i] * e[i] + integral + d;
+        } else if (prm->form == PUMA560_DPID_TUSTIN) {
             double b[3];
             puma560_tustin_pid_coefficients(prm->kp[i], prm->ki[i], prm->kd[i], prm->ts, b);
             raw = st->u2[i] + b[0] * e[i] + b[1] * st->e1[i] + b[2] * st->e2[i];
@@ -226,9 +239,15 @@ int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, co
             raw = prm->kp[i] * e[i] + prm->ki[i] * prm->ts * sum + prm->kd[i] / prm->ts * (e[i] - st->e1[i]);
         }
         u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
-        if (prm->form != PUMA560_DPID_TUSTIN && (!clipped || e[i] * raw < 0.0)) {
-            st->sum[i] += e[i];
+        /* conditional integration, except for the unfiltered Tustin form, whose
+         * clipped output history does the same */
+        if (filtered || prm->form != PUMA560_DPID_TUSTIN) {
+            if (!clipped || e[i] * raw < 0.0) {
+                st->sum[i] += e[i];
+                st->integral[i] = integral;
+            }
         }
+        st->d[i] = d;
         st->e2[i] = st->e1[i];
         st->e1[i] = e[i];
         st->u2[i] = st->u1[i];
@@ -346,6 +365,7 @@ void puma560_cascade_defaults(puma560_cascade_params *prm)
     }
     prm->outer.ts = 1e-3;
     prm->outer.form = PUMA560_DPID_TUSTIN;
+    prm->outer.filter_a = 0.0;
     prm->gain = 1.0;
     prm->kp_i = 1.0;
     prm->ki_i = 1000.0;

@@ -62,13 +62,14 @@
 #define H_CTC_P_UMAX 2 /* UMAX [SCARA_NQ] */
 #define H_CTC_P_P 3 /* P [SCARA_NP] */
 #define H_CTC_P_TS 4 /* TS [1] */
-#define H_DPID_NPARAMS 6
+#define H_DPID_NPARAMS 7
 #define H_DPID_P_KP 0 /* KP [SCARA_NQ] */
 #define H_DPID_P_KI 1 /* KI [SCARA_NQ] */
 #define H_DPID_P_KD 2 /* KD [SCARA_NQ] */
 #define H_DPID_P_UMAX 3 /* UMAX [SCARA_NQ] */
 #define H_DPID_P_FORM 4 /* FORM [1] */
-#define H_DPID_P_TS 5 /* TS [1] */
+#define H_DPID_P_FILTER_A 5 /* FILTER_A [1] */
+#define H_DPID_P_TS 6 /* TS [1] */
 #define H_CTC_TASK_NPARAMS 8
 #define H_CTC_TASK_P_KP 0 /* KP [SCARA_NTP] */
 #define H_CTC_TASK_P_KD 1 /* KD [SCARA_NTP] */
@@ -78,7 +79,7 @@
 #define H_CTC_TASK_P_LAMBDA_MAX 5 /* LAMBDA_MAX [1] */
 #define H_CTC_TASK_P_KD_NULL 6 /* KD_NULL [1] */
 #define H_CTC_TASK_P_TS 7 /* TS [1] */
-#define H_CASCADE_NPARAMS 12
+#define H_CASCADE_NPARAMS 13
 #define H_CASCADE_P_KP 0 /* KP [SCARA_NQ] */
 #define H_CASCADE_P_KI 1 /* KI [SCARA_NQ] */
 #define H_CASCADE_P_KD 2 /* KD [SCARA_NQ] */
@@ -89,8 +90,9 @@
 #define H_CASCADE_P_V_MAX 7 /* V_MAX [SCARA_NQ] */
 #define H_CASCADE_P_TORQUE_PER_AMP 8 /* TORQUE_PER_AMP [SCARA_NQ] */
 #define H_CASCADE_P_FORM 9 /* FORM [1] */
-#define H_CASCADE_P_TS_OUT 10 /* TS_OUT [1] */
-#define H_CASCADE_P_TS_IN 11 /* TS_IN [1] */
+#define H_CASCADE_P_FILTER_A 10 /* FILTER_A [1] */
+#define H_CASCADE_P_TS_OUT 11 /* TS_OUT [1] */
+#define H_CASCADE_P_TS_IN 12 /* TS_IN [1] */
 #define H_TRAJ_FREE_NPARAMS 7
 #define H_TRAJ_FREE_P_START 0 /* START [3] */
 #define H_TRAJ_FREE_P_GOAL 1 /* GOAL [3] */

@@ -18,8 +18,9 @@
  *   7 V_MAX [UR5_NQ]: voltage limits (V)
  *   8 TORQUE_PER_AMP [UR5_NQ]: Gr Kt per joint (N m/A)
  *   9 FORM [1]: outer PID form: 0 difference equation IV.11, 1 Tustin IV.17
- *   10 TS_OUT [1]: outer sample time (s); thesis 1e-3
- *   11 TS_IN [1]: inner sample time (s); thesis 1e-4
+ *   10 FILTER_A [1]: outer derivative low-pass a/(s+a), rad/s (0: none)
+ *   11 TS_OUT [1]: outer sample time (s); thesis 1e-3
+ *   12 TS_IN [1]: inner sample time (s); thesis 1e-4
  * Input ports:
  *   0 qd [UR5_NQ]: desired joint positions
  *   1 q [UR5_NQ]: measured joint positions
@@ -45,7 +46,7 @@
 #endif
 #include "ur5_blocks.h"
 
-#define NUM_PARAMS 12
+#define NUM_PARAMS 13
 #define PRM_KP 0
 #define PRM_KI 1
 #define PRM_KD 2
@@ -56,8 +57,9 @@
 #define PRM_V_MAX 7
 #define PRM_TORQUE_PER_AMP 8
 #define PRM_FORM 9
-#define PRM_TS_OUT 10
-#define PRM_TS_IN 11
+#define PRM_FILTER_A 10
+#define PRM_TS_OUT 11
+#define PRM_TS_IN 12
 
 #define STATE_DOUBLES ((int_T)((sizeof(ur5_cascade_state) + sizeof(real_T) - 1) / sizeof(real_T)))
 #define RWORK_SIZE (2 * STATE_DOUBLES)
@@ -71,7 +73,7 @@ static void mdlInitializeSizes(SimStruct *S)
 {
     ssSetNumSFcnParams(S, NUM_PARAMS);
     if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
-        ssSetErrorStatus(S, "sfun_ur5_cascade: expected 12 parameters (KP, KI, KD, GAIN, KP_I, KI_I, I_MAX, V_MAX, TORQUE_PER_AMP, FORM, TS_OUT, TS_IN)");
+        ssSetErrorStatus(S, "sfun_ur5_cascade: expected 13 parameters (KP, KI, KD, GAIN, KP_I, KI_I, I_MAX, V_MAX, TORQUE_PER_AMP, FORM, FILTER_A, TS_OUT, TS_IN)");
         return;
     }
     if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_KP)) != (size_t)(UR5_NQ)) {
@@ -112,6 +114,10 @@ static void mdlInitializeSizes(SimStruct *S)
     }
     if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_FORM)) != (size_t)(1)) {
         ssSetErrorStatus(S, "sfun_ur5_cascade: parameter FORM must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_FILTER_A)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_ur5_cascade: parameter FILTER_A must have 1 elements");
         return;
     }
     if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS_OUT)) != (size_t)(1)) {
@@ -191,6 +197,7 @@ static void read_parameters(SimStruct *S, ur5_cascade_params *out)
     }
     out->outer.ts = prm(S, PRM_TS_OUT)[0];
     out->outer.form = prm(S, PRM_FORM)[0] != 0.0 ? UR5_DPID_TUSTIN : UR5_DPID_DIFFERENCE;
+    out->outer.filter_a = prm(S, PRM_FILTER_A)[0];
     out->gain = prm(S, PRM_GAIN)[0];
     out->kp_i = prm(S, PRM_KP_I)[0];
     out->ki_i = prm(S, PRM_KI_I)[0];

@@ -66,15 +66,30 @@ void ur5_pid_reset(ur5_pid_state *st);
 int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
-#define UR5_DPID_DIFFERENCE 0  /* u(k) = kp e(k) + ki Ts sum e(i) + kd/Ts (e(k) - e(k-1))  (IV.11) */
-#define UR5_DPID_TUSTIN 1      /* (b0 z^2 + b1 z + b2) / (z^2 - 1) of IV.17 */
+/* Both forms discretise C(s) = kp + ki/s + kd s a/(s + a), the derivative
+ * low-pass a (the N of kd s/(1 + s/N)) being optional:
+ *   DIFFERENCE, s -> (1 - 1/z)/Ts (backward difference):
+ *     a = 0: u(k) = kp e(k) + ki Ts sum e(i) + kd/Ts (e(k) - e(k-1))  (IV.11)
+ *     a > 0: the derivative term d(k) = (d(k-1) + kd a (e(k) - e(k-1))) / (1 + a Ts)
+ *   TUSTIN, s -> (2/Ts)(z - 1)/(z + 1) (bilinear):
+ *     a = 0: (b0 z^2 + b1 z + b2) / (z^2 - 1) of IV.17: a pole at z = -1, so
+ *            the gain grows without bound towards the Nyquist frequency;
+ *     a > 0: integral i(k) = i(k-1) + ki Ts/2 (e(k) + e(k-1)),
+ *            d(k) = ((2 - a Ts) d(k-1) + 2 kd a (e(k) - e(k-1))) / (2 + a Ts),
+ *            pole z = (2 - a Ts)/(2 + a Ts), gain kp + kd a at the Nyquist frequency. */
+#define UR5_DPID_DIFFERENCE 0
+#define UR5_DPID_TUSTIN 1
 typedef struct {
     double kp[UR5_NQ], ki[UR5_NQ], kd[UR5_NQ];  /* continuous-time gains */
     double u_max[UR5_NQ];
     double ts;           /* the controller's own sample time, s */
     int form;
+    double filter_a;     /* derivative low-pass a/(s+a) = N, rad/s; 0 (or not > 0, or inf): none */
 } ur5_dpid_params;
-typedef struct { double e1[UR5_NQ], e2[UR5_NQ], u1[UR5_NQ], u2[UR5_NQ], sum[UR5_NQ]; } ur5_dpid_state;
+typedef struct {
+    double e1[UR5_NQ], e2[UR5_NQ], u1[UR5_NQ], u2[UR5_NQ], sum[UR5_NQ];
+    double integral[UR5_NQ], d[UR5_NQ];  /* the filtered forms' integral and derivative terms */
+} ur5_dpid_state;
 void ur5_dpid_reset(ur5_dpid_state *st);
 /* Tustin coefficients of IV.17 for one joint: b[0] z^2 + b[1] z + b[2] over z^2 - 1. */
 void ur5_tustin_pid_coefficients(double kp, double ki, double kd, double ts, double b[3]);
