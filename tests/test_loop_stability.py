@@ -201,3 +201,81 @@ def test_check_is_cheap(enp):
     check_gains(enp, "pid", 50.0, 1.0, 1e-3, rows=rows)
     assert time.perf_counter() - start < 5.0  # about 0.1 s; generous for a loaded CI machine
     assert math.isfinite(check_gains(enp, "pd", 50.0, 1.0, 1e-3, rows=controller_gains(enp, "pd", 50.0)).margin)
+
+
+# ------------------------------------------------------------- digital PID
+
+
+@pytest.mark.parametrize("form, method", [("tustin", "bilinear"), ("difference", "backward_diff")])
+def test_dpid_transfer_is_scipys_discretisation(form, method):
+    """The loop model's u(z)/e(z) of the filtered digital PID equals
+    scipy.signal.cont2discrete of kp + ki/s + kd a s/(s + a)."""
+    from scipy.signal import cont2discrete, freqz
+
+    from generator.control.stability import dpid_transfer
+
+    kp, ki, kd, a, T = 1666.0, 27767.0, 33.3, 300.0, 1e-3
+    num, den = dpid_transfer(form, kp, ki, kd, a, T)
+    ref_num, ref_den, _ = cont2discrete(([kp + kd * a, kp * a + ki, ki * a], [1.0, a, 0.0]), T, method=method)
+    w = np.linspace(0.01, np.pi, 50)
+    _, ours = freqz(num, den, worN=w)
+    _, ref = freqz(np.ravel(ref_num), np.ravel(ref_den), worN=w)
+    assert np.allclose(ours, ref, rtol=1e-9, atol=0.0)
+
+
+def dpid_hold(tmp_path: Path, name: str, q, omega: float, filter_a: float, duration: float) -> Path:
+    path = hold_scenario(tmp_path, name, q, omega, kind="dpid")
+    text = path.read_text().replace("kind: dpid,", f"kind: dpid, form: tustin, filter_a: {filter_a!r},")
+    path.write_text(text.replace("duration: 1.0\n", f"duration: {duration!r}\nlog_every: 10\n"))
+    return path
+
+
+def test_dpid_check_brackets_the_harness(enp, tmp_path):
+    """Tustin digital PID with the derivative low-pass (300 rad/s) at 1 kHz:
+    the predicted largest stable omega (about 108 rad/s) separates a run that
+    holds the arm from one that diverges."""
+    path = dpid_hold(tmp_path, "dpid_probe", Q_STAR, 50.0, 300.0, 1.0)
+    probe = scenario_loop_check(load_scenario(path))
+    assert probe.stable and "digital PID (IV.17 Tustin form, derivative low-pass 300 rad/s)" in probe.label
+    limit, q = probe.largest_stable_omega, probe.q
+    assert 60 < limit < 200
+    for factor, expect_stable in ((0.9, True), (1.1, False)):
+        path = dpid_hold(tmp_path, f"dpid_hold_{int(100 * factor)}", q, factor * limit, 300.0, 1.0)
+        scenario = load_scenario(path)
+        assert scenario_loop_check(scenario).stable == expect_stable
+        result = run_scenario(scenario, tmp_path / path.stem, plots=False)
+        log = read_log(result.log)
+        error = max(np.abs(log[f"qd{i}"] - log[f"q{i}"]).max() for i in (1, 2, 3))
+        if expect_stable:
+            assert result.returncode == 0 and error <= 1.5e-3, (factor, error)
+        else:
+            assert result.returncode in (3, 5) or error > 1e-2, (factor, error)
+
+
+def test_unfiltered_tustin_pid_grows_an_alternating_mode(enp, tmp_path):
+    """IV.17 without the filter: the controller's pole at z = -1 becomes a
+    closed-loop mode just outside the unit circle (s = sigma + j pi/T with
+    sigma of a few 1/100 s). The harness shows it: the torque alternates
+    sample after sample, its amplitude growing at the predicted sigma,
+    while the filtered form damps it."""
+    path = dpid_hold(tmp_path, "tustin_raw", Q_STAR, 50.0, 0.0, 3.0)
+    scenario = load_scenario(path)
+    check = scenario_loop_check(scenario)
+    assert not check.stable
+    s = check.continuous(check.eigenvalue)
+    assert abs(s.imag) == pytest.approx(math.pi / 1e-3, rel=1e-3) and 0.0 < s.real < 0.2
+    rates = {}
+    for a in (0.0, 300.0):
+        path = dpid_hold(tmp_path, f"tustin_{int(a)}", check.q, 50.0, a, 3.0)
+        result = run_scenario(load_scenario(path), tmp_path / path.stem, plots=False)
+        log = read_log(result.log)
+        jump = np.abs(np.diff(log["u1"]))  # one row per sample: the alternating part
+        t = log["t"][1:]
+        window = 250
+        starts = range(500, len(jump) - window, window)
+        amplitude = [jump[k:k + window].max() for k in starts]
+        middle = [t[k + window // 2] for k in starts]
+        rates[a] = (np.polyfit(middle, np.log(np.maximum(amplitude, 1e-300)), 1)[0], amplitude[-1])
+    assert rates[0.0][0] == pytest.approx(s.real, rel=0.25), (rates, s)
+    assert rates[0.0][1] > 10.0  # N m, sample to sample, 3 s after a 1 mrad start
+    assert rates[300.0][1] < 1e-6 * rates[0.0][1]

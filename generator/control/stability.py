@@ -30,6 +30,10 @@ integral, if any, holding the gravity torque):
       PID:  u_k = Kp e_k + Ki (I_k + T e_k) - Kd v_k,   I_{k+1} = I_k + T e_k
       CTC:  u_k = Mc(q*) (Kp e_k - Kd v_k) + Gc dq_k + Vc v_k
 
+  The digital PID (``dpid``) sees only e_k: per joint it is the discrete
+  transfer function of its form (:func:`dpid_transfer`), realised in state
+  space; it has no velocity input, so an encoder changes nothing here.
+
   with Mc, Gc, Vc of the controller's (nominal) parameters, so that the
   nominal CTC loop is the decoupled double integrator, sampled.
 * the plant is discretised exactly over one sample: [Phi Gamma] from
@@ -63,18 +67,20 @@ FAST_MODE = 0.1
 SAMPLES = 256
 #: the search for the largest stable omega stops here (rad/s).
 OMEGA_CEILING = 1e6
-LABELS = {"pd": "joint-space PD", "pid": "joint-space PID", "ctc": "joint-space computed torque"}
+LABELS = {"pd": "joint-space PD", "pid": "joint-space PID", "ctc": "joint-space computed torque",
+          "dpid": "digital PID"}
 
 
 @dataclass(frozen=True)
 class LoopSettings:
     """How the controller and the drive run the loop."""
 
-    controller: str  #: pd, pid or ctc
+    controller: str  #: pd, pid, ctc or dpid
     sample_time: float  #: s
     drive: str = "torque"  #: torque, current or voltage
     filter_a: float = 0.0  #: 1/s, the derivative low-pass; 0: none
     encoder: bool = False  #: velocities as backward differences of the sampled angles
+    form: str = "tustin"  #: dpid: difference (IV.11) or tustin (IV.17)
 
 
 @dataclass(frozen=True)
@@ -238,6 +244,58 @@ def continuous_plant(mass: np.ndarray, stiffness: np.ndarray, viscous: np.ndarra
     return a, b
 
 
+def _add(first: tuple[np.ndarray, np.ndarray], second: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The sum of two transfer functions (numerator, denominator), descending powers of z."""
+    (n1, d1), (n2, d2) = first, second
+    return np.polyadd(np.polymul(n1, d2), np.polymul(n2, d1)), np.polymul(d1, d2)
+
+
+def dpid_transfer(form: str, kp: float, ki: float, kd: float, a: float,
+                  T: float) -> tuple[np.ndarray, np.ndarray]:
+    """The digital PID of one joint as u(z)/e(z), written from the block's
+    difference equations (templates/blocks, ``dpid_step``): with a = 0 the
+    IV.11 difference equation or the IV.17 Tustin form, with a > 0 the
+    filtered derivative kd s a/(s + a) in the same discretisation. A term
+    of zero gain is left out, so that its pole does not count as a mode."""
+    filtered = a > 0.0 and math.isfinite(a)
+    if form == "tustin" and not filtered:
+        b0, b1, b2 = kp + ki * T / 2 + 2 * kd / T, ki * T - 4 * kd / T, -kp + ki * T / 2 + 2 * kd / T
+        return np.array([b0, b1, b2]), np.array([1.0, 0.0, -1.0])
+    total = (np.array([kp]), np.array([1.0]))
+    if form == "tustin":
+        integral = (np.array([ki * T / 2, ki * T / 2]), np.array([1.0, -1.0]))
+        derivative = (np.array([2 * kd * a, -2 * kd * a]), np.array([2 + a * T, -(2 - a * T)]))
+    else:
+        integral = (np.array([ki * T, 0.0]), np.array([1.0, -1.0]))
+        derivative = ((np.array([kd * a, -kd * a]), np.array([1 + a * T, -1.0])) if filtered
+                      else (np.array([kd / T, -kd / T]), np.array([1.0, 0.0])))
+    if ki != 0.0:
+        total = _add(total, integral)
+    if kd != 0.0:
+        total = _add(total, derivative)
+    return total
+
+
+def dpid_state_space(settings: LoopSettings, gains: Gains) -> tuple[np.ndarray, ...]:
+    """(A, B, C, D) of the digital PID of all joints, block diagonal:
+    x_{k+1} = A x_k + B e_k, u_k = C x_k + D e_k."""
+    from scipy.signal import tf2ss
+
+    blocks = []
+    for kp, ki, kd in zip(gains.kp, gains.ki, gains.kd):
+        num, den = dpid_transfer(settings.form, float(kp), float(ki), float(kd), settings.filter_a,
+                                 settings.sample_time)
+        blocks.append(tf2ss(num / den[0], den / den[0]))
+    n, m = len(blocks), sum(b[0].shape[0] for b in blocks)
+    a, b, c, d = np.zeros((m, m)), np.zeros((m, n)), np.zeros((n, m)), np.zeros((n, n))
+    at = 0
+    for j, (aj, bj, cj, dj) in enumerate(blocks):
+        k = aj.shape[0]
+        a[at:at + k, at:at + k], b[at:at + k, j], c[j, at:at + k], d[j, j] = aj, bj[:, 0], cj[0], dj[0, 0]
+        at += k
+    return a, b, c, d
+
+
 def transition_matrix(settings: LoopSettings, gains: Gains, mass: np.ndarray, stiffness: np.ndarray,
                       viscous: np.ndarray, lags: np.ndarray | None = None,
                       controller_terms: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray:
@@ -265,6 +323,17 @@ def transition_matrix(settings: LoopSettings, gains: Gains, mass: np.ndarray, st
     block[:, :nx, nx:] = b * T
     phi_gamma = expm_stack(block)[:, :nx, :]
     phi, gamma = phi_gamma[:, :, :nx], phi_gamma[:, :, nx:]
+
+    if settings.controller == "dpid":  # X = [x, controller state], e = -q_
+        ac, bc, cc, dc = dpid_state_space(settings, gains)
+        m = ac.shape[0]
+        nxt = np.zeros((k, nx + m, nx + m))
+        u = np.concatenate([-dc, np.zeros((n, nx - n)), cc], axis=1)  # (n, nx + m)
+        nxt[:, :nx, :nx] = phi
+        nxt[:, :nx] += gamma @ u
+        nxt[:, nx:, :n] = -bc
+        nxt[:, nx:, nx:] = ac
+        return nxt[0] if single else nxt
 
     # discrete state X = [x, I, s, q_prev]; each signal a (k or 1, n, N) map of X
     pid, diff = settings.controller == "pid", settings.encoder
@@ -443,6 +512,7 @@ def design_numbers(family: str, zeta: float, omega: float, kp: Sequence[float],
     (Kp = A w^2 or 3 A w^2, Kd = c A w - Gr^2 Va)."""
     if family == "ctc":
         return [1.0] * len(kp), [0.0] * len(kp)
+    family = "pid" if family == "dpid" else family
     inertia = [k / ((1.0 if family == "pd" else 3.0) * omega**2) for k in kp]
     damping = [joint_gains(family, a, 0.0, omega, zeta)[2] - d for a, d in zip(inertia, kd)]
     return inertia, damping
