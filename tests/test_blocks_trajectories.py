@@ -253,6 +253,25 @@ def test_joint_trajectory_reports_bad_timing(blocks):
     assert tr.status != OK
 
 
+def test_failed_joint_trajectory_start_keeps_the_motion(blocks):
+    """All joints or none: a start that fails at the second or third joint
+    leaves the running motion byte for byte (before, the joints ahead of
+    the bad one were already re-planned: a half-initialised motion)."""
+    import ctypes
+
+    b = blocks("enp3dof")
+    tr = b.new("joint_traj")
+    assert b.fn("joint_traj_start")(tr, 0.5, dvec([0.1, 0.2, 0.3]), dvec([1.0, -1.0, 0.5]), 2.0, 0.25) == OK
+    before = ctypes.string_at(ctypes.addressof(tr), ctypes.sizeof(tr))[:ctypes.sizeof(tr) - 8]
+    for goal in ([-2.0, math.nan, 0.0], [-2.0, 3.0, math.inf]):
+        assert b.fn("joint_traj_start")(tr, 3.0, dvec([1.0, -1.0, 0.5]), dvec(goal), 2.0, 0.25) == BAD_INPUT
+        assert tr.status == BAD_INPUT
+        after = ctypes.string_at(ctypes.addressof(tr), ctypes.sizeof(tr))[:ctypes.sizeof(tr) - 8]
+        assert after == before  # the blends and t0 (the status and padding excepted)
+    assert b.fn("joint_traj_start")(tr, 3.0, dvec([1.0, -1.0, 0.5]), dvec([0, 0, 0]), 0.7, 0.2) == BAD_TIMING
+    assert ctypes.string_at(ctypes.addressof(tr), ctypes.sizeof(tr))[:ctypes.sizeof(tr) - 8] == before
+
+
 # ------------------------------------------------------------ via points
 
 
