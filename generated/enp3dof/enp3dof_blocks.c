@@ -469,13 +469,17 @@ void enp3dof_blend_eval(const enp3dof_blend *b, double t, double *x, double *v, 
 
 int enp3dof_joint_traj_start(enp3dof_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
 {
+    enp3dof_blend staged[ENP3DOF_NQ];
     int i, s;
     for (i = 0; i < ENP3DOF_NQ; ++i) {
-        s = enp3dof_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta);
+        s = enp3dof_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != ENP3DOF_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING */
+            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
             return tr->status;
         }
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        tr->joint[i] = staged[i];
     }
     tr->t0 = t0;
     tr->status = ENP3DOF_OK;

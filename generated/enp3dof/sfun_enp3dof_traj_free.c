@@ -167,7 +167,7 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
 {
     real_T hint[ENP3DOF_NQ], qd[ENP3DOF_NQ], dqd[ENP3DOF_NQ], ddqd[ENP3DOF_NQ];
     int_T i;
-    if (first) {
+    if (first || st->traj.status != ENP3DOF_OK) {  /* no motion to take the hint from */
         for (i = 0; i < ENP3DOF_NQ; ++i) {
             hint[i] = 0.0;
         }

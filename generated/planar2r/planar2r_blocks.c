@@ -469,13 +469,17 @@ void planar2r_blend_eval(const planar2r_blend *b, double t, double *x, double *v
 
 int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
 {
+    planar2r_blend staged[PLANAR2R_NQ];
     int i, s;
     for (i = 0; i < PLANAR2R_NQ; ++i) {
-        s = planar2r_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta);
+        s = planar2r_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != PLANAR2R_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING */
+            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
             return tr->status;
         }
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        tr->joint[i] = staged[i];
     }
     tr->t0 = t0;
     tr->status = PLANAR2R_OK;

@@ -157,7 +157,9 @@ int planar2r_blend_init(planar2r_blend *b, double x0, double xf, double tf, doub
 void planar2r_blend_eval(const planar2r_blend *b, double t, double *x, double *v, double *a);
 
 /* Joint-space trajectory: one blend per joint, started at time t0 (holds before and after).
- * joint_traj_start returns OK, BAD_INPUT (a position not finite) or BAD_TIMING. */
+ * joint_traj_start returns OK, BAD_INPUT (a position not finite) or BAD_TIMING; it
+ * changes the motion only when it returns OK (all joints or none), else only status.
+ * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { planar2r_blend joint[PLANAR2R_NQ]; double t0; int status; } planar2r_joint_traj;
 int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
 void planar2r_joint_traj_eval(const planar2r_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);

@@ -167,7 +167,7 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
 {
     real_T hint[PLANAR2R_NQ], qd[PLANAR2R_NQ], dqd[PLANAR2R_NQ], ddqd[PLANAR2R_NQ];
     int_T i;
-    if (first) {
+    if (first || st->traj.status != PLANAR2R_OK) {  /* no motion to take the hint from */
         for (i = 0; i < PLANAR2R_NQ; ++i) {
             hint[i] = 0.0;
         }

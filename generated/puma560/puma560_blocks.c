@@ -484,13 +484,17 @@ void puma560_blend_eval(const puma560_blend *b, double t, double *x, double *v, 
 
 int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
 {
+    puma560_blend staged[PUMA560_NQ];
     int i, s;
     for (i = 0; i < PUMA560_NQ; ++i) {
-        s = puma560_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta);
+        s = puma560_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != PUMA560_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING */
+            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
             return tr->status;
         }
+    }
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        tr->joint[i] = staged[i];
     }
     tr->t0 = t0;
     tr->status = PUMA560_OK;

@@ -167,7 +167,7 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
 {
     real_T hint[PUMA560_NQ], qd[PUMA560_NQ], dqd[PUMA560_NQ], ddqd[PUMA560_NQ];
     int_T i;
-    if (first) {
+    if (first || st->traj.status != PUMA560_OK) {  /* no motion to take the hint from */
         for (i = 0; i < PUMA560_NQ; ++i) {
             hint[i] = 0.0;
         }

@@ -484,13 +484,17 @@ void scara_blend_eval(const scara_blend *b, double t, double *x, double *v, doub
 
 int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
 {
+    scara_blend staged[SCARA_NQ];
     int i, s;
     for (i = 0; i < SCARA_NQ; ++i) {
-        s = scara_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta);
+        s = scara_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != SCARA_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING */
+            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
             return tr->status;
         }
+    }
+    for (i = 0; i < SCARA_NQ; ++i) {
+        tr->joint[i] = staged[i];
     }
     tr->t0 = t0;
     tr->status = SCARA_OK;

@@ -157,7 +157,9 @@ int scara_blend_init(scara_blend *b, double x0, double xf, double tf, double del
 void scara_blend_eval(const scara_blend *b, double t, double *x, double *v, double *a);
 
 /* Joint-space trajectory: one blend per joint, started at time t0 (holds before and after).
- * joint_traj_start returns OK, BAD_INPUT (a position not finite) or BAD_TIMING. */
+ * joint_traj_start returns OK, BAD_INPUT (a position not finite) or BAD_TIMING; it
+ * changes the motion only when it returns OK (all joints or none), else only status.
+ * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { scara_blend joint[SCARA_NQ]; double t0; int status; } scara_joint_traj;
 int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
 void scara_joint_traj_eval(const scara_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);

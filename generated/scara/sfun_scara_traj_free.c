@@ -167,7 +167,7 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
 {
     real_T hint[SCARA_NQ], qd[SCARA_NQ], dqd[SCARA_NQ], ddqd[SCARA_NQ];
     int_T i;
-    if (first) {
+    if (first || st->traj.status != SCARA_OK) {  /* no motion to take the hint from */
         for (i = 0; i < SCARA_NQ; ++i) {
             hint[i] = 0.0;
         }

@@ -167,7 +167,7 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
 {
     real_T hint[UR5_NQ], qd[UR5_NQ], dqd[UR5_NQ], ddqd[UR5_NQ];
     int_T i;
-    if (first) {
+    if (first || st->traj.status != UR5_OK) {  /* no motion to take the hint from */
         for (i = 0; i < UR5_NQ; ++i) {
             hint[i] = 0.0;
         }

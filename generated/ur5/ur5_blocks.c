@@ -484,13 +484,17 @@ void ur5_blend_eval(const ur5_blend *b, double t, double *x, double *v, double *
 
 int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
 {
+    ur5_blend staged[UR5_NQ];
     int i, s;
     for (i = 0; i < UR5_NQ; ++i) {
-        s = ur5_blend_init(&tr->joint[i], q_start[i], q_goal[i], tf, delta);
+        s = ur5_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != UR5_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING */
+            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
             return tr->status;
         }
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        tr->joint[i] = staged[i];
     }
     tr->t0 = t0;
     tr->status = UR5_OK;

@@ -157,7 +157,9 @@ int ur5_blend_init(ur5_blend *b, double x0, double xf, double tf, double delta);
 void ur5_blend_eval(const ur5_blend *b, double t, double *x, double *v, double *a);
 
 /* Joint-space trajectory: one blend per joint, started at time t0 (holds before and after).
- * joint_traj_start returns OK, BAD_INPUT (a position not finite) or BAD_TIMING. */
+ * joint_traj_start returns OK, BAD_INPUT (a position not finite) or BAD_TIMING; it
+ * changes the motion only when it returns OK (all joints or none), else only status.
+ * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { ur5_blend joint[UR5_NQ]; double t0; int status; } ur5_joint_traj;
 int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
 void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
