@@ -69,6 +69,14 @@ def test_octave_calls_match_python(built):
         lines.append(f"v = {name}_mex({args}); r.{key} = struct('rows', rows(v), 'data', v(:)');")
     lines.append("p = [" + " ".join(repr(float(v)) for v in desc.parameter_vector() * 1.05) + "];")
     lines.append(f"v = {name}_mex('mass_matrix', {vec(q)}, p); r.mass_matrix_p = struct('rows', rows(v), 'data', v(:)');")
+    # full-pose IK: a pose the robot takes (q inside its limits), from a start 0.1 away
+    lower = np.array([j.limits.lower for j in desc.joints])
+    upper = np.array([j.limits.upper for j in desc.joints])
+    q_ik = np.clip(q, lower + 0.1, upper - 0.1)
+    pose = numeric.evaluate("tool_pose", q=q_ik)
+    lines.append(f"T = reshape({vec(pose.ravel(order='F'))}, 4, 4);")
+    lines.append(f"[v, s, res] = {name}_mex('ik_pose', T, {vec(q_ik + 0.1)}, 1, 0.5);"
+                 " r.ik_pose = struct('q', v(:)', 'status', s, 'residual', res);")
     lines.append("printf('%s\\n', jsonencode(r));")
     data = json.loads(octave(folder, "\n".join(lines)).strip().splitlines()[-1])
     for key in quantities:
@@ -78,6 +86,8 @@ def test_octave_calls_match_python(built):
     ref = numeric.evaluate("mass_matrix", q=q, p=desc.parameter_vector() * 1.05)
     got = np.array(data["mass_matrix_p"]["data"]).reshape(ref.shape, order="F")
     np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12)
+    assert data["ik_pose"]["status"] == 0 and data["ik_pose"]["residual"] <= 1e-10
+    np.testing.assert_allclose(numeric.evaluate("tool_pose", q=data["ik_pose"]["q"]), pose, atol=1e-9)
 
 
 @needs_octave
@@ -87,8 +97,10 @@ def test_octave_errors_are_clear(built):
 try, {name}_mex('mass_matrix', [1 2]); catch e, disp(e.message); end
 try, {name}_mex('no_such_thing', [1 2 3]); catch e, disp(e.message); end
 try, {name}_mex(); catch e, disp(e.message); end
+try, {name}_mex('ik_pose', eye(3), zeros(1, 6), 1, 1); catch e, disp(e.message); end
 """
     out = octave(folder, script)
     assert "q must be a real vector of" in out
     assert "unknown quantity 'no_such_thing'" in out
     assert "the first argument is the quantity name" in out
+    assert "target (4x4) must be a real vector of 16 elements" in out

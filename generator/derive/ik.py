@@ -367,6 +367,8 @@ def numeric_ik(
     tolerance: float = 1e-10,
     max_iterations: int = 200,
     damping: float = 1e-3,
+    position_weight: float = 1.0,
+    orientation_weight: float = 1.0,
 ) -> NumericIKResult:
     """Damped least squares (Levenberg-Marquardt) IK from ``q0``.
 
@@ -380,6 +382,10 @@ def numeric_ik(
         tolerance: on the norm of the task error (m, and rad for pose).
         max_iterations: iteration limit.
         damping: initial damping factor lambda (adapted each step).
+        position_weight, orientation_weight: ``mode='pose'`` only: the weights
+            (1/m, 1/rad) of the position and orientation rows of the error and
+            of the Jacobian, as the C ``<robot>_ik_pose``; the tolerance is then
+            on the weighted norm. Finite, >= 0, not both 0.
 
     Returns:
         :class:`NumericIKResult`; status ``ok`` or ``not_converged``.
@@ -387,12 +393,19 @@ def numeric_ik(
     q = np.clip(np.asarray(q0, dtype=float), lower, upper)
     lo, hi = np.asarray(lower, float), np.asarray(upper, float)
     target = np.asarray(target, dtype=float)
+    weights = np.ones(3)
+    if mode == "pose":
+        if not (all(math.isfinite(w) and w >= 0.0 for w in (position_weight, orientation_weight))
+                and (position_weight > 0.0 or orientation_weight > 0.0)):
+            raise ValueError("numeric_ik: the weights must be finite, >= 0 and not both 0")
+        weights = np.repeat([float(position_weight), float(orientation_weight)], 3)
 
     def error_at(qv: np.ndarray) -> np.ndarray:
         pose = pose_fn(qv)
         if mode == "position":
             return target - pose[:3, 3]
-        return np.concatenate([target[:3, 3] - pose[:3, 3], rotation_error(pose[:3, :3], target[:3, :3])])
+        return weights * np.concatenate([target[:3, 3] - pose[:3, 3],
+                                         rotation_error(pose[:3, :3], target[:3, :3])])
 
     rows = slice(0, 3) if mode == "position" else slice(0, 6)
     err = error_at(q)
@@ -403,7 +416,7 @@ def numeric_ik(
             break
         if norm <= tolerance:
             return NumericIKResult("ok", tuple(q), iteration - 1, norm)
-        jac = jacobian_fn(q)[rows]
+        jac = weights[:, None] * jacobian_fn(q)[rows]
         jjt = jac @ jac.T
         step = jac.T @ np.linalg.solve(jjt + (lam * lam) * np.eye(jjt.shape[0]), err)
         candidate = np.clip(q + step, lo, hi)
