@@ -31,6 +31,7 @@
  *   manipulability       (q, p) -> 1x1
  *   forward_dynamics     (q, dq, tau, p) -> NQx1 (an error unless the status is OK)
  *   ik_numeric           (target, q0, p) -> [q, status, residual]
+ *   ik_pose              (target 4x4, q0, w_position, w_orientation, p) -> [q, status, residual]
  * status: the codes of scara_model.h: 0 OK, 1 SINGULAR, 2 UNREACHABLE, 3 LIMITS,
  * 4 NOT_CONVERGED, 5 NOT_POSITIVE, 6 BAD_INPUT (NaN or inf in an input or p),
  * 7 NOT_FINITE (finite inputs, the result overflowed).
@@ -240,6 +241,22 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(SCARA_NQ, 1, mxREAL);
         status = scara_ik_numeric(vector_arg(prhs[1], 3, "target"), vector_arg(prhs[2], SCARA_NQ, "q0"),
                                    params_arg(nrhs, prhs, 3), 200, 1e-10, mxGetPr(plhs[0]), &residual);
+        plhs[1] = mxCreateDoubleScalar((double)status);
+        plhs[2] = mxCreateDoubleScalar(residual);
+        return;
+    }
+    if (!strcmp(quantity, "ik_pose")) {
+        const double *target, *q0, *p;
+        double w_position, w_orientation, residual;
+        int status;
+        expect_args(nrhs, 5, quantity);
+        target = vector_arg(prhs[1], 16, "target (4x4)");  /* checked in order: the first bad one is named */
+        q0 = vector_arg(prhs[2], SCARA_NQ, "q0");
+        w_position = vector_arg(prhs[3], 1, "w_position")[0];
+        w_orientation = vector_arg(prhs[4], 1, "w_orientation")[0];
+        p = params_arg(nrhs, prhs, 5);
+        plhs[0] = mxCreateDoubleMatrix(SCARA_NQ, 1, mxREAL);
+        status = scara_ik_pose(target, q0, p, w_position, w_orientation, 200, 1e-10, mxGetPr(plhs[0]), &residual);
         plhs[1] = mxCreateDoubleScalar((double)status);
         plhs[2] = mxCreateDoubleScalar(residual);
         return;

@@ -780,3 +780,129 @@ int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const do
     }
     return norm <= tolerance ? SCARA_OK : SCARA_NOT_CONVERGED;
 }
+/* The weighted pose error e = [wp (r_d - r); wo rotation_error(R_d, R)] (6) at q, and its
+ * norm (scaled, so that a far target does not overflow the squares). */
+static double scara_pose_error(const double target[16], double wp, double wo, const double q[SCARA_NQ],
+                                 const double p[SCARA_NP], double e[6])
+{
+    double pose[16], m = 0.0, s = 0.0;
+    int i;
+    scara_tool_pose(q, p, pose);
+    for (i = 0; i < 3; ++i) {
+        e[i] = wp * (target[12 + i] - pose[12 + i]);
+    }
+    robogen_rotation_error(target, 4, pose, 4, e + 3);
+    for (i = 3; i < 6; ++i) {
+        e[i] *= wo;
+    }
+    for (i = 0; i < 6; ++i) {
+        if (isnan(e[i])) {
+            return NAN;
+        }
+        m = fabs(e[i]) > m ? fabs(e[i]) : m;
+    }
+    if (m == 0.0 || isinf(m)) {
+        return m;
+    }
+    for (i = 0; i < 6; ++i) {
+        s += (e[i] / m) * (e[i] / m);
+    }
+    return m * sqrt(s);
+}
+
+/* A usable pose target: finite, last row [0 0 0 1], rotation block orthonormal (within 1e-9 on
+ * each entry of R^T R - I) and proper (det R > 0). */
+static int scara_valid_pose(const double target[16])
+{
+    double det;
+    int i, j, k;
+    if (!robogen_all_finite(16, target) || target[3] != 0.0 || target[7] != 0.0 || target[11] != 0.0
+        || target[15] != 1.0) {
+        return 0;
+    }
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            double dot = 0.0;
+            for (k = 0; k < 3; ++k) {
+                dot += target[k + 4 * i] * target[k + 4 * j];
+            }
+            if (!(fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-9)) {
+                return 0;
+            }
+        }
+    }
+    det = target[0] * (target[5] * target[10] - target[6] * target[9])
+        - target[4] * (target[1] * target[10] - target[2] * target[9])
+        + target[8] * (target[1] * target[6] - target[2] * target[5]);
+    return det > 0.0;
+}
+
+int scara_ik_pose(const double target[16], const double q0[SCARA_NQ], const double p[SCARA_NP],
+                   double w_position, double w_orientation, int max_iterations, double tolerance,
+                   double q[SCARA_NQ], double *residual)
+{
+    double e[6], e_new[6], b[SCARA_NQ], a[SCARA_NQ * SCARA_NQ], cand[SCARA_NQ];
+    double jac[6 * SCARA_NQ];
+    double lambda = 1e-3;
+    double norm, norm_new;
+    int i, j, k, iteration;
+    if (!scara_valid_pose(target) || !robogen_all_finite(SCARA_NQ, q0) || !robogen_all_finite(SCARA_NP, p) || max_iterations < 0
+        || !(tolerance > 0.0) || !(w_position >= 0.0) || !(w_orientation >= 0.0) || isinf(w_position)
+        || isinf(w_orientation) || (w_position == 0.0 && w_orientation == 0.0)) {
+        *residual = INFINITY;
+        return SCARA_BAD_INPUT;
+    }
+    for (i = 0; i < SCARA_NQ; ++i) {
+        q[i] = robogen_clamp(q0[i], scara_q_lower[i], scara_q_upper[i]);
+    }
+    norm = scara_pose_error(target, w_position, w_orientation, q, p, e);
+    for (iteration = 0; iteration < max_iterations && norm > tolerance; ++iteration) {
+        /* the weighted Jacobian W J, then the step dq = (J^T W^2 J + lambda^2 I)^-1 J^T W e, the
+         * damped least-squares step J^T W (W J J^T W + lambda^2 I)^-1 e in its NQ x NQ form */
+        scara_jacobian(q, p, jac);
+        for (k = 0; k < SCARA_NQ; ++k) {
+            for (i = 0; i < 6; ++i) {
+                jac[i + 6 * k] *= i < 3 ? w_position : w_orientation;
+            }
+        }
+        for (j = 0; j < SCARA_NQ; ++j) {
+            double s = 0.0;
+            for (i = 0; i < 6; ++i) {
+                s += jac[i + 6 * j] * e[i];
+            }
+            b[j] = s;
+            for (k = 0; k < SCARA_NQ; ++k) {
+                s = j == k ? lambda * lambda : 0.0;
+                for (i = 0; i < 6; ++i) {
+                    s += jac[i + 6 * j] * jac[i + 6 * k];
+                }
+                a[j + SCARA_NQ * k] = s;
+            }
+        }
+        if (robogen_spd_solve(SCARA_NQ, a, b) != 0) {
+            lambda = lambda * 4.0 < 1e3 ? lambda * 4.0 + 1e-6 : 1e3;
+            continue;
+        }
+        for (k = 0; k < SCARA_NQ; ++k) {
+            cand[k] = robogen_clamp(q[k] + b[k], scara_q_lower[k], scara_q_upper[k]);
+        }
+        norm_new = scara_pose_error(target, w_position, w_orientation, cand, p, e_new);
+        if (norm_new < norm) {
+            for (k = 0; k < SCARA_NQ; ++k) {
+                q[k] = cand[k];
+            }
+            for (i = 0; i < 6; ++i) {
+                e[i] = e_new[i];
+            }
+            norm = norm_new;
+            lambda = lambda * 0.3 > 1e-9 ? lambda * 0.3 : 1e-9;
+        } else {
+            lambda = lambda * 4.0 < 1e3 ? lambda * 4.0 : 1e3;
+        }
+    }
+    *residual = norm;
+    if (!isfinite(norm) || !robogen_all_finite(SCARA_NQ, q)) {
+        return SCARA_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+    }
+    return norm <= tolerance ? SCARA_OK : SCARA_NOT_CONVERGED;
+}

@@ -259,6 +259,29 @@ int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
  */
 int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const double p[SCARA_NP], int max_iterations, double tolerance, double q[SCARA_NQ], double *residual);
 
+/**
+ * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
+ * adaptive damping) from q0, kept inside the joint limits. The error is the 6-vector
+ * e = [w_position (r_d - r); w_orientation rotation_error(R_d, R)] (the rotation vector of
+ * R_d R^T, base frame, as the angular rows of the geometric Jacobian), the Jacobian rows are
+ * weighted alike. With fewer than 6 joints only poses the robot can take are reached exactly
+ * (others end NOT_CONVERGED at the weighted least-squares best).
+ *   target[16]: tool pose R T_E (4x4 homogeneous, column-major as tool_pose's out: rotation
+ *     in target[0..2, 4..6, 8..10], position (m) in target[12..14]); its rotation block must
+ *     be a rotation (R^T R = I within 1e-9, det R > 0) and its last row [0 0 0 1]
+ *   q0[SCARA_NQ]: initial guess
+ *   w_position (1/m), w_orientation (1/rad): weights of the position and orientation rows,
+ *     finite, >= 0, not both 0 (w_orientation = 0: position only)
+ *   max_iterations, tolerance: iteration limit (each: one jacobian, one or two tool_pose),
+ *     tolerance on |e| (weighted units)
+ *   q[SCARA_NQ]: solution (the best iterate if not converged)
+ *   residual: final |e|
+ *   returns SCARA_OK, SCARA_NOT_CONVERGED, SCARA_BAD_INPUT (target not finite or not a pose, an
+ *   entry of q0 or p not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
+ *   q untouched) or SCARA_NOT_FINITE (the kinematics or |e| overflowed).
+ */
+int scara_ik_pose(const double target[16], const double q0[SCARA_NQ], const double p[SCARA_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[SCARA_NQ], double *residual);
+
 #ifdef __cplusplus
 }
 #endif
