@@ -285,11 +285,11 @@ int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], cons
  * (others end NOT_CONVERGED at the weighted least-squares best).
  *   target[16]: tool pose R T_E (4x4 homogeneous, column-major as tool_pose's out: rotation
  *     in target[0..2, 4..6, 8..10], position (m) in target[12..14]); its rotation block must
- *     be a rotation (R^T R = I within 1e-9, det R > 0) and its last row [0 0 0 1]
+ *     be a rotation (R^T R = I within 1e-9, det R > 0) and its last row exactly [0 0 0 1]
  *   q0[ENP3DOF_NQ]: initial guess
  *   w_position (1/m), w_orientation (1/rad): weights of the position and orientation rows,
  *     finite, >= 0, not both 0 (w_orientation = 0: position only)
- *   max_iterations, tolerance: iteration limit (each: one jacobian, one or two tool_pose),
+ *   max_iterations, tolerance: iteration limit (each: one jacobian and one tool_pose),
  *     tolerance on |e| (weighted units)
  *   q[ENP3DOF_NQ]: solution (the best iterate if not converged)
  *   residual: final |e|
