@@ -4,7 +4,9 @@
 ``<robot>_blocks.c`` into one shared library with the strict flags of
 :mod:`tests.ckernels`, reads the size and status macros from the headers,
 and mirrors every block struct as a :class:`ctypes.Structure` whose array
-sizes come from those macros (``NQ``, ``NP``, ``NTP``, ``MAX_VIA``).
+sizes come from those macros (``NQ``, ``NP``, ``NTP``, ``MAX_VIA``, and
+``NPOSE`` for the robots whose task rows include orientation rows: only
+they have ``ctc_pose_params``).
 :func:`layout_probe_source` writes a C file that reports the real
 ``sizeof``/``offsetof`` of each struct and field, so a test can prove the
 mirror exact.
@@ -40,8 +42,9 @@ def read_macros(robot: str) -> dict[str, float]:
     return macros
 
 
-def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int) -> SimpleNamespace:
-    """ctypes mirrors of the block structs of ``<robot>_blocks.h`` (same field order and types)."""
+def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: int | None = None) -> SimpleNamespace:
+    """ctypes mirrors of the block structs of ``<robot>_blocks.h`` (same field order and types);
+    ``ctc_pose_params`` only when ``npose`` is given."""
 
     def vec(n: int):
         return _D * n
@@ -74,6 +77,10 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int) -> Simpl
         _fields_ = [("kp", vec(ntp)), ("kd", vec(ntp)), ("u_max", vec(nq)), ("p", vec(np_)),
                     ("w0", _D), ("lambda_max", _D), ("kd_null", _D)]
 
+    class ctc_pose_params(ctypes.Structure):
+        _fields_ = [("kp", vec(npose or 1)), ("kd", vec(npose or 1)), ("u_max", vec(nq)), ("p", vec(np_)),
+                    ("w0", _D), ("lambda_max", _D), ("kd_null", _D)]
+
     class cascade_params(ctypes.Structure):
         _fields_ = [("outer", dpid_params), ("gain", _D), ("kp_i", _D), ("ki_i", _D), ("ts_inner", _D),
                     ("i_max", vec(nq)), ("v_max", vec(nq)), ("torque_per_amp", vec(nq))]
@@ -100,6 +107,8 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int) -> Simpl
                    dpid_params=dpid_params, dpid_state=dpid_state, ctc_params=ctc_params,
                    ctc_task_params=ctc_task_params, cascade_params=cascade_params, cascade_state=cascade_state,
                    blend=blend, joint_traj=joint_traj, via_traj=via_traj, task_traj=task_traj)
+    if npose is not None:
+        classes["ctc_pose_params"] = ctc_pose_params
     for name, cls in classes.items():
         cls.__name__ = cls.__qualname__ = f"{robot}_{name}"
     return SimpleNamespace(**classes)
@@ -107,14 +116,16 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int) -> Simpl
 
 STRUCT_NAMES = ("pd_params", "pd_state", "pid_params", "pid_state", "dpid_params", "dpid_state", "ctc_params",
                 "ctc_task_params", "cascade_params", "cascade_state", "blend", "joint_traj", "via_traj",
-                "task_traj")
+                "task_traj", "ctc_pose_params")
 
 
 def layout_entries(robot: str, structs: SimpleNamespace) -> list[tuple[str, str, int]]:
     """(C expression, description, ctypes value) of every struct size and field offset."""
     entries = []
     for name in STRUCT_NAMES:
-        cls = getattr(structs, name)
+        cls = getattr(structs, name, None)
+        if cls is None:  # ctc_pose_params: only robots with orientation task rows
+            continue
         ctype = f"{robot}_{name}"
         entries.append((f"sizeof({ctype})", f"sizeof {ctype}", ctypes.sizeof(cls)))
         for field, ftype in cls._fields_:
@@ -175,6 +186,8 @@ class CompiledBlocks:
         "ctc_joint_step": (_I, ["S:ctc_params", _DP, _DP, _DP, _DP, _DP, _DP]),
         "ctc_task_defaults": (None, ["S:ctc_task_params"]),
         "ctc_task_step": (_I, ["S:ctc_task_params", _DP, _DP, _DP, _DP, _DP, _DP]),
+        "ctc_pose_defaults": (None, ["S:ctc_pose_params"]),
+        "ctc_pose_step": (_I, ["S:ctc_pose_params", _DP, _DP, _DP, _DP, _DP, _DP, _DP, _DP, _DP]),
         "cascade_defaults": (None, ["S:cascade_params"]),
         "cascade_reset": (None, ["S:cascade_state"]),
         "cascade_outer_step": (_I, ["S:cascade_params", "S:cascade_state", _DP]),
@@ -193,6 +206,7 @@ class CompiledBlocks:
         "task_traj_step": (_I, ["S:task_traj", _D, _DP, _DP, _DP, _DP, _DP, _DP]),
         # model kernels used by the tests
         "position": (None, [_DP, _DP, _DP]),
+        "tool_pose": (None, [_DP, _DP, _DP]),
         "jacobian": (None, [_DP, _DP, _DP]),
         "jacobian_dot_dq": (None, [_DP, _DP, _DP, _DP]),
         "inverse_dynamics": (None, [_DP, _DP, _DP, _DP, _DP]),
@@ -210,7 +224,8 @@ class CompiledBlocks:
         self.np = self.macros["NP"]
         self.ntp = self.macros["NTP"]
         self.max_via = self.macros["MAX_VIA"]
-        self.S = make_structs(robot, self.nq, self.np, self.ntp, self.max_via)
+        self.npose = self.macros.get("NPOSE")
+        self.S = make_structs(robot, self.nq, self.np, self.ntp, self.max_via, self.npose)
         out = build_dir / f"lib{robot}_blocks_{compiler}.so"
         compile_library([folder / f"{robot}_model.c", folder / f"{robot}_blocks.c"], [folder], out, compiler)
         self.lib = ctypes.CDLL(str(out))
@@ -251,6 +266,11 @@ class CompiledBlocks:
         out = dvec(None, 3)
         self.fn("position")(dvec(q), self._p(p), out)
         return arr(out)
+
+    def tool_pose(self, q, p=None) -> np.ndarray:
+        out = dvec(None, 16)
+        self.fn("tool_pose")(dvec(q), self._p(p), out)
+        return arr(out).reshape((4, 4), order="F")
 
     def jacobian(self, q, p=None) -> np.ndarray:
         out = dvec(None, 6 * self.nq)

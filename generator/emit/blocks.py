@@ -13,6 +13,7 @@ import numpy as np
 
 from ..verify.checks import CheckedModel
 from ..control.gains import controller_gains, inertia_bounds
+from ..derive.kinematics import TASK_ROWS
 from ..derive.model import NumericModel
 from .kernels import c_closed_form_name, c_double
 from .provenance import Provenance, provenance_of
@@ -43,6 +44,14 @@ class BlocksPlan:
     torque_per_amp: str
     w0: str
     lambda_max: str
+    #: C initialiser of the orientation task rows (3..5 = rx, ry, rz); "" when there are none:
+    #: then the pose blocks (ctc_pose) are not emitted
+    task_orientation_rows: str
+    npose: int  #: count of task_pose_rows
+    task_pose_rows: str  #: C initialiser of all task rows (position, then orientation)
+    task_pose_names: str
+    pose_redundant: bool
+    pose_w0: str  #: w0 of the damped inverse on all task rows (mixed units, see manipulability_threshold)
     closed_form: bool
     gains_note: str
     revolute: str  #: C initialiser: 1 for each revolute joint, 0 for a prismatic one
@@ -53,11 +62,24 @@ def task_position_rows(model) -> list[int]:
     return [r for r in model.kin.task_rows if r < 3] or [0, 1, 2]
 
 
-def manipulability_threshold(model, samples: int = 200) -> float:
+def task_pose_rows(model) -> list[int]:
+    """All task rows of the pose blocks: the position rows, then the
+    orientation rows (3..5 = rx, ry, rz) of ``model.kin.task_rows``."""
+    return task_position_rows(model) + [r for r in model.kin.task_rows if r >= 3]
+
+
+def manipulability_threshold(model, samples: int = 200, rows: list[int] | None = None) -> float:
     """Default w0 of the damped task-space inverse: 5 % of the largest
-    position manipulability found at seeded random configurations."""
+    manipulability sqrt(det(J_t J_t^T)) of the rows ``rows`` (default: the
+    position rows) found at seeded random configurations.
+
+    With orientation rows the determinant mixes units (m for the position
+    rows, rad for the angular ones: m^(2 k) for k position rows); the
+    threshold is taken relative to the same robot's own largest value, so it
+    is a fraction of what the arm reaches, not an absolute number, and is
+    kept separate from the position-only w0 of ctc_task."""
     desc = model.desc
-    rows = task_position_rows(model)
+    rows = task_position_rows(model) if rows is None else rows
     numeric = NumericModel(model)
     rng = np.random.default_rng(0)
     lower = np.array([max(j.limits.lower, -np.pi) for j in desc.joints])
@@ -100,6 +122,9 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         u_max.append(k * current)
     rows = task_position_rows(model)
     w0 = manipulability_threshold(model)
+    orientation = [r for r in model.kin.task_rows if r >= 3]
+    pose_rows = task_pose_rows(model)
+    pose_w0 = manipulability_threshold(model, rows=pose_rows) if orientation else 0.0
     return BlocksPlan(
         provenance=provenance_of(desc, source),
         ntp=len(rows), task_position_rows=", ".join(str(r) for r in rows),
@@ -109,6 +134,10 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         ctc_kp=c_double(ctc[0].kp), ctc_kd=c_double(ctc[0].kd),
         u_max=_join(u_max), i_max=_join(i_max), v_max=_join(v_max), torque_per_amp=_join(per_amp),
         w0=c_double(w0), lambda_max=c_double(TASK_LAMBDA_MAX),
+        task_orientation_rows=", ".join(str(r) for r in orientation),
+        npose=len(pose_rows), task_pose_rows=", ".join(str(r) for r in pose_rows),
+        task_pose_names=", ".join(TASK_ROWS[r] for r in pose_rows),
+        pose_redundant=desc.dof > len(pose_rows), pose_w0=c_double(pose_w0),
         closed_form=c_closed_form_name(desc) is not None,
         gains_note=f"IV.4 and Table 4.4 with omega = {DEFAULT_OMEGA:g} rad/s; computed torque I-82 with zeta = 1",
         revolute=", ".join("1" if j.type == "revolute" else "0" for j in desc.joints),
