@@ -147,6 +147,8 @@ def test_harness_results_do_not_depend_on_the_registry_order(tmp_path, monkeypat
     folder = generated / "enp3dof"
     header = (folder / "enp3dof_harness.h").read_text()
     for block in permuted:
+        if block.requires == "orientation":
+            continue  # enp3dof's task rows are x, y, z: no pose blocks
         assert f"#define H_{block.name.upper()}_NPARAMS {len(block.params)}\n" in header
         for k, p in enumerate(block.params):
             assert re.search(rf"^#define {_macro(block.name, p.name)} {k}\b", header, re.M), (block.name, p.name)

@@ -234,3 +234,106 @@ def test_ctc_pose_tracks_a_rotating_orientation(blocks, robot):
     assert statuses == {OK}
     assert np.max(ori) < 1e-6 and np.max(pos) < 1e-6, (np.max(ori), np.max(pos))
     print(f"{robot} tracking: max orientation error {np.max(ori):.2e} rad, position {np.max(pos):.2e} m")
+
+
+# ------------------------------------------------------------ S-function
+
+_SFUN_DRIVER = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include "ROBOT_harness.h"
+
+static mxArray arrays[SL_MAX_PARAMS];
+static SimStruct S;
+
+static void param(int index, const double *values, size_t n)
+{
+    arrays[index].pr = values;
+    arrays[index].n = n;
+    S.params[index] = &arrays[index];
+}
+
+/* argv: the 8 input ports' values (3, 3, 3, 9, 3, 3, NQ, NQ numbers); prints u and status */
+int main(int argc, char **argv)
+{
+    static double inputs[36 + 2 * H_NQ];
+    static const double ts = 1e-3;
+    ROBOT_ctc_pose_params d;
+    const sl_methods *m = &h_ctc_pose_methods;
+    int port, i, k = 0;
+    if (argc != 1 + 24 + 2 * H_NQ) {
+        return 2;
+    }
+    ROBOT_ctc_pose_defaults(&d);
+    param(H_CTC_POSE_P_KP, d.kp, ROBOT_UPPER_NPOSE);
+    param(H_CTC_POSE_P_KD, d.kd, ROBOT_UPPER_NPOSE);
+    param(H_CTC_POSE_P_UMAX, d.u_max, H_NQ);
+    param(H_CTC_POSE_P_P, d.p, H_NP);
+    param(H_CTC_POSE_P_W0, &d.w0, 1);
+    param(H_CTC_POSE_P_LAMBDA_MAX, &d.lambda_max, 1);
+    param(H_CTC_POSE_P_KD_NULL, &d.kd_null, 1);
+    param(H_CTC_POSE_P_TS, &ts, 1);
+    S.num_params = H_CTC_POSE_NPARAMS;
+    m->initialize_sizes(&S);
+    m->initialize_sample_times(&S);
+    if (S.error != NULL || S.num_in != 8) {
+        printf("error %s\n", S.error ? S.error : "ports");
+        return 0;
+    }
+    for (i = 0; i < argc - 1; ++i) {
+        inputs[i] = atof(argv[i + 1]);
+    }
+    for (port = 0; port < S.num_in; ++port) {
+        for (i = 0; i < S.in_width[port]; ++i) {
+            S.in_ptrs[port][i] = inputs + k++;
+        }
+    }
+    if (m->start != NULL) {
+        m->start(&S);
+    }
+    m->outputs(&S, 0);
+    for (i = 0; i < S.out_width[0]; ++i) {
+        printf("%.17g ", S.out[0][i]);
+    }
+    printf("%.17g\n", S.out[1][0]);
+    return 0;
+}
+"""
+
+
+@pytest.mark.parametrize("robot", ["scara", "puma560"])
+def test_ctc_pose_sfunction_ports_and_parameters(tmp_path, blocks, robot):
+    """sfun_<robot>_ctc_pose with the default dialog parameters gives ctc_pose_step's torque and
+    status, with the ports in the registry's order (Rd column-major); a non-rotation Rd gives 6."""
+    import subprocess
+
+    from .cblocks import GENERATED
+    from .ckernels import OPTIMISE_FLAGS, ROOT, STRICT
+
+    b = blocks(robot)
+    folder = GENERATED / robot
+    source = tmp_path / "driver.c"
+    source.write_text(_SFUN_DRIVER.replace("ROBOT_UPPER", robot.upper()).replace("ROBOT", robot))
+    binary = tmp_path / "driver"
+    subprocess.run(["gcc", *STRICT, *OPTIMISE_FLAGS, "-DSL_LITE", f"-I{ROOT / 'sfunctions'}", f"-I{folder}",
+                    str(source), str(folder / f"sfun_{robot}_ctc_pose.c"), str(folder / f"{robot}_blocks.c"),
+                    str(folder / f"{robot}_model.c"), "-o", str(binary), "-lm"], check=True)
+    prm = b.new("ctc_pose_params")
+    b.fn("ctc_pose_defaults")(prm)
+    rng = np.random.default_rng(171)
+    q, dq = START[robot], rng.uniform(-1, 1, b.nq)
+    pose = b.tool_pose(q)
+    Rd = Rotation.from_rotvec([0.2, -0.4, 1.0] if robot != "scara" else [0, 0, 2.5]).as_matrix() @ pose[:3, :3]
+    args = [pose[:3, 3] + 0.02, rng.uniform(-1, 1, 3), rng.uniform(-1, 1, 3), Rd, rng.uniform(-1, 1, 3),
+            rng.uniform(-1, 1, 3), q, dq]
+    for case in ("good", "bad"):
+        if case == "bad":
+            args[3] = 2.0 * Rd
+        status, tau = ctc_pose(b, prm, *args)
+        flat = [args[3].reshape(-1, order="F") if k == 3 else np.asarray(a) for k, a in enumerate(args)]
+        text = " ".join(repr(float(v)) for a in flat for v in a)
+        out = subprocess.run([str(binary), *text.split()], capture_output=True, text=True, check=True).stdout
+        assert "error" not in out, out
+        values = np.array(out.split(), dtype=float)
+        assert values[-1] == status == (OK if case == "good" else BAD_INPUT)
+        assert_close(values[:-1], tau, 1e-15, f"{robot} S-function torque ({case})")

@@ -59,8 +59,10 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     files = [numeric_header()]
     files += render_model(plan)
     files += render_model(fixed)
-    files += render_blocks(plan_blocks(checked, source=source))
-    sfunction_plans = plan_sfunctions(provenance_of(desc, source))
+    blocks = plan_blocks(checked, source=source)
+    files += render_blocks(blocks)
+    sfunction_plans = plan_sfunctions(provenance_of(desc, source),
+                                      orientation_rows=bool(blocks.task_orientation_rows))
     files += render_sfunctions(sfunction_plans)
     files.append(render_harness_binding(sfunction_plans))
     files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}, specialised=fixed))

@@ -41,6 +41,9 @@ class SFunctionBlock:
     outputs: tuple[Port, ...]
     sample_times: str
     continuous_states: str = "0"
+    #: "orientation": emitted only for robots whose task rows include orientation rows
+    #: (the blocks then have ctc_pose_step and the NPOSE macro); "": for every robot
+    requires: str = ""
 
 
 _CONTROLLER_INPUTS = (
@@ -145,6 +148,27 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
          Port("status", "1", "0 ok, 16 saturated, 17 damped near a singular configuration")), "TS",
     ),
     SFunctionBlock(
+        "ctc_pose", "sfunction/ctc_pose.c.jinja",
+        "computed torque on the task pose (I-83..I-86 with orientation rows: the rotation vector of Rd R^T)",
+        (DialogParameter("KP", "NPOSE", "servo stiffness per task row, position then orientation (1/s^2)"),
+         DialogParameter("KD", "NPOSE", "servo damping per task row (1/s)"),
+         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("P", "NP", "the controller's model parameters"),
+         DialogParameter("W0", "1", "manipulability of all task rows below which the inverse is damped"),
+         DialogParameter("LAMBDA_MAX", "1", "largest damping factor"),
+         DialogParameter("KD_NULL", "1", "null-space joint damping (redundant arms), 1/s"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        (Port("rd", "3", "desired tool position (m)"), Port("drd", "3", "desired tool velocity (m/s)"),
+         Port("ddrd", "3", "desired tool acceleration (m/s^2)"),
+         Port("Rd", "9", "desired tool rotation, 3 x 3 column-major"),
+         Port("wd", "3", "desired angular velocity, base frame (rad/s)"),
+         Port("dwd", "3", "desired angular acceleration, base frame (rad/s^2)"),
+         Port("q", "NQ", "measured joint positions"), Port("dq", "NQ", "measured joint velocities")),
+        (Port("u", "NQ", "joint torque command (N m or N)"),
+         Port("status", "1", "0 ok, 6 bad input (u = 0), 16 saturated, 17 damped near a singular configuration")),
+        "TS", requires="orientation",
+    ),
+    SFunctionBlock(
         "cascade", "sfunction/cascade.c.jinja",
         "cascade regulation (IV.8.6, IV.8.7): outer digital PID on position, inner PI on motor current",
         (DialogParameter("KP", "NQ", "outer proportional gains (N m/rad)"),
@@ -213,7 +237,7 @@ class SFunctionPlan:
 
 def c_size(size: str, upper: str) -> str:
     """``NQ``/``NP`` in a size expression -> the robot's macros."""
-    return re.sub(r"\b(NQ|NP|NTP)\b", lambda m: f"{upper}_{m.group(1)}", size)
+    return re.sub(r"\b(NQ|NP|NTP|NPOSE)\b", lambda m: f"{upper}_{m.group(1)}", size)
 
 
 def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:
@@ -223,6 +247,7 @@ def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:
         inputs=tuple(Port(p.name, c_size(p.width, upper), p.doc, p.feedthrough) for p in block.inputs),
         outputs=tuple(Port(p.name, c_size(p.width, upper), p.doc, p.feedthrough) for p in block.outputs),
         sample_times=block.sample_times, continuous_states=c_size(block.continuous_states, upper),
+        requires=block.requires,
     )
 
 
@@ -252,8 +277,11 @@ def parameter_macros(blocks: tuple[SFunctionBlock, ...]) -> list[InterfaceMacro]
     return macros
 
 
-def plan_sfunctions(origin: Provenance) -> list[SFunctionPlan]:
-    """One plan per S-function block of the registry."""
+def plan_sfunctions(origin: Provenance, *, orientation_rows: bool = False) -> list[SFunctionPlan]:
+    """One plan per S-function block of the registry that the robot has:
+    the blocks with ``requires="orientation"`` only when its task rows
+    include orientation rows (``orientation_rows``)."""
+    have = {"", "orientation"} if orientation_rows else {""}
     return [SFunctionPlan(provenance=origin, block=_resolve(block, origin.upper),
                           c_name=f"sfun_{origin.robot}_{block.name}")
-            for block in BLOCKS]
+            for block in BLOCKS if block.requires in have]
