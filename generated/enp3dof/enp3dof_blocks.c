@@ -41,27 +41,28 @@ static int enp3dof_bad_timing(double u[])
     return ENP3DOF_BAD_TIMING;
 }
 
-/* Damped inverse of the position rows J_p of the geometric Jacobian:
- * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
- * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
- * jac: the 6 x NQ geometric Jacobian at q. Returns w. */
-static double enp3dof_task_inverse(const double jac[], const double rhs[], double w0, double lambda_max, double out[], int *damped)
+/* Damped inverse of the m rows J_t = J(rows, :) (m <= 6) of the geometric Jacobian:
+ * out = J_t^T (J_t J_t^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
+ * for w < w0 (0 above), w = sqrt(det(J_t J_t^T)). *damped is set when lambda > 0.
+ * jac: the 6 x NQ geometric Jacobian at q; rhs: m entries. Returns w. */
+static double enp3dof_task_inverse(int m, const int rows[], const double jac[], const double rhs[], double w0,
+                                   double lambda_max, double out[], int *damped)
 {
-    double gram[ENP3DOF_NTP * ENP3DOF_NTP], chol[ENP3DOF_NTP * ENP3DOF_NTP], y[ENP3DOF_NTP];
+    double gram[36], chol[36], y[6];
     double w = 1.0, lambda2 = 0.0;
     int i, k;
-    robogen_row_gram(ENP3DOF_NTP, enp3dof_task_rows, ENP3DOF_NQ, jac, 0.0, gram);
-    for (i = 0; i < ENP3DOF_NTP * ENP3DOF_NTP; ++i) {
+    robogen_row_gram(m, rows, ENP3DOF_NQ, jac, 0.0, gram);
+    for (i = 0; i < m * m; ++i) {
         chol[i] = gram[i];
     }
-    for (i = 0; i < ENP3DOF_NTP; ++i) {
+    for (i = 0; i < m; ++i) {
         y[i] = rhs[i];
     }
-    if (robogen_cholesky(ENP3DOF_NTP, chol) != 0) {
+    if (robogen_cholesky(m, chol) != 0) {
         w = 0.0;
     } else {
-        for (i = 0; i < ENP3DOF_NTP; ++i) {
-            w *= chol[i + ENP3DOF_NTP * i];
+        for (i = 0; i < m; ++i) {
+            w *= chol[i + m * i];
         }
     }
     if (w < w0) {
@@ -72,10 +73,10 @@ static double enp3dof_task_inverse(const double jac[], const double rhs[], doubl
         lambda2 = 1e-12;
     }
     *damped = lambda2 > 0.0;
-    for (i = 0; i < ENP3DOF_NTP; ++i) {
-        gram[i + ENP3DOF_NTP * i] += lambda2;
+    for (i = 0; i < m; ++i) {
+        gram[i + m * i] += lambda2;
     }
-    if (robogen_spd_solve(ENP3DOF_NTP, gram, y) != 0) {
+    if (robogen_spd_solve(m, gram, y) != 0) {
         for (k = 0; k < ENP3DOF_NQ; ++k) {
             out[k] = 0.0;
         }
@@ -84,8 +85,8 @@ static double enp3dof_task_inverse(const double jac[], const double rhs[], doubl
     }
     for (k = 0; k < ENP3DOF_NQ; ++k) {
         double s = 0.0;
-        for (i = 0; i < ENP3DOF_NTP; ++i) {
-            s += jac[enp3dof_task_rows[i] + 6 * k] * y[i];
+        for (i = 0; i < m; ++i) {
+            s += jac[rows[i] + 6 * k] * y[i];
         }
         out[k] = s;
     }
@@ -307,7 +308,7 @@ int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[],
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    enp3dof_task_inverse(jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
     enp3dof_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
     if (enp3dof_clip_all(prm->u_max, tau) && !damped) {
         return ENP3DOF_SATURATED;
@@ -748,12 +749,12 @@ int enp3dof_task_traj_step(enp3dof_task_traj *tr, double t, double qd[], double 
     for (i = 0; i < ENP3DOF_NTP; ++i) {
         rhs[i] = drd[enp3dof_task_rows[i]];
     }
-    enp3dof_task_inverse(jac, rhs, 0.00181484, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, 0.00181484, 0.05, dqd, &damped);   /* dq = J^-1 dr */
     enp3dof_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < ENP3DOF_NTP; ++i) {
         rhs[i] = ddrd[enp3dof_task_rows[i]] - jdot[enp3dof_task_rows[i]];
     }
-    enp3dof_task_inverse(jac, rhs, 0.00181484, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, 0.00181484, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

@@ -41,27 +41,31 @@ static int puma560_bad_timing(double u[])
     return PUMA560_BAD_TIMING;
 }
 
-/* Damped inverse of the position rows J_p of the geometric Jacobian:
- * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
- * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
- * jac: the 6 x NQ geometric Jacobian at q. Returns w. */
-static double puma560_task_inverse(const double jac[], const double rhs[], double w0, double lambda_max, double out[], int *damped)
+/* All task rows of the pose blocks: position rows, then orientation rows (3..5 = rx, ry, rz). */
+static const int puma560_pose_rows[PUMA560_NPOSE] = { 0, 1, 2, 3, 4, 5 };
+
+/* Damped inverse of the m rows J_t = J(rows, :) (m <= 6) of the geometric Jacobian:
+ * out = J_t^T (J_t J_t^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
+ * for w < w0 (0 above), w = sqrt(det(J_t J_t^T)). *damped is set when lambda > 0.
+ * jac: the 6 x NQ geometric Jacobian at q; rhs: m entries. Returns w. */
+static double puma560_task_inverse(int m, const int rows[], const double jac[], const double rhs[], double w0,
+                                   double lambda_max, double out[], int *damped)
 {
-    double gram[PUMA560_NTP * PUMA560_NTP], chol[PUMA560_NTP * PUMA560_NTP], y[PUMA560_NTP];
+    double gram[36], chol[36], y[6];
     double w = 1.0, lambda2 = 0.0;
     int i, k;
-    robogen_row_gram(PUMA560_NTP, puma560_task_rows, PUMA560_NQ, jac, 0.0, gram);
-    for (i = 0; i < PUMA560_NTP * PUMA560_NTP; ++i) {
+    robogen_row_gram(m, rows, PUMA560_NQ, jac, 0.0, gram);
+    for (i = 0; i < m * m; ++i) {
         chol[i] = gram[i];
     }
-    for (i = 0; i < PUMA560_NTP; ++i) {
+    for (i = 0; i < m; ++i) {
         y[i] = rhs[i];
     }
-    if (robogen_cholesky(PUMA560_NTP, chol) != 0) {
+    if (robogen_cholesky(m, chol) != 0) {
         w = 0.0;
     } else {
-        for (i = 0; i < PUMA560_NTP; ++i) {
-            w *= chol[i + PUMA560_NTP * i];
+        for (i = 0; i < m; ++i) {
+            w *= chol[i + m * i];
         }
     }
     if (w < w0) {
@@ -72,10 +76,10 @@ static double puma560_task_inverse(const double jac[], const double rhs[], doubl
         lambda2 = 1e-12;
     }
     *damped = lambda2 > 0.0;
-    for (i = 0; i < PUMA560_NTP; ++i) {
-        gram[i + PUMA560_NTP * i] += lambda2;
+    for (i = 0; i < m; ++i) {
+        gram[i + m * i] += lambda2;
     }
-    if (robogen_spd_solve(PUMA560_NTP, gram, y) != 0) {
+    if (robogen_spd_solve(m, gram, y) != 0) {
         for (k = 0; k < PUMA560_NQ; ++k) {
             out[k] = 0.0;
         }
@@ -84,8 +88,8 @@ static double puma560_task_inverse(const double jac[], const double rhs[], doubl
     }
     for (k = 0; k < PUMA560_NQ; ++k) {
         double s = 0.0;
-        for (i = 0; i < PUMA560_NTP; ++i) {
-            s += jac[puma560_task_rows[i] + 6 * k] * y[i];
+        for (i = 0; i < m; ++i) {
+            s += jac[rows[i] + 6 * k] * y[i];
         }
         out[k] = s;
     }
@@ -307,7 +311,7 @@ int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[],
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    puma560_task_inverse(jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
     {
         /* null-space damping (I - J+ J)(-kd_null dq) for the redundant joints */
         double jdq[PUMA560_NTP], back[PUMA560_NQ];
@@ -318,12 +322,107 @@ int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[],
                 jdq[i] += jac[puma560_task_rows[i] + 6 * k] * dq[k];
             }
         }
-        puma560_task_inverse(jac, jdq, prm->w0, prm->lambda_max, back, &flag);
+        puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, jdq, prm->w0, prm->lambda_max, back, &flag);
         for (k = 0; k < PUMA560_NQ; ++k) {
             ddq[k] += -prm->kd_null * (dq[k] - back[k]);
         }
     }
     puma560_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
+    if (puma560_clip_all(prm->u_max, tau) && !damped) {
+        return PUMA560_SATURATED;
+    }
+    return damped ? PUMA560_DAMPED : PUMA560_OK;
+}
+
+/* ------------------------------------------- computed torque, task pose */
+
+void puma560_ctc_pose_defaults(puma560_ctc_pose_params *prm)
+{
+    int i;
+    for (i = 0; i < PUMA560_NPOSE; ++i) {
+        prm->kp[i] = puma560_default_ctc_kp;
+        prm->kd[i] = puma560_default_ctc_kd;
+    }
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        prm->u_max[i] = puma560_default_u_max[i];
+    }
+    for (i = 0; i < PUMA560_NP; ++i) {
+        prm->p[i] = puma560_default_params[i];
+    }
+    prm->w0 = 0.00608616;
+    prm->lambda_max = 0.05;
+    prm->kd_null = puma560_default_ctc_kd;
+}
+
+/* 1 if all n entries of v are finite */
+static int puma560_all_finite(int n, const double v[])
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* 1 if the column-major 3 x 3 r is a rotation: |r^T r - I| and |det r - 1| below 1e-6 */
+static int puma560_is_rotation(const double r[])
+{
+    int i, j, k;
+    double det = r[0] * (r[4] * r[8] - r[7] * r[5]) - r[3] * (r[1] * r[8] - r[7] * r[2])
+               + r[6] * (r[1] * r[5] - r[4] * r[2]);
+    if (!(fabs(det - 1.0) < 1e-6)) {
+        return 0;
+    }
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            double s = (i == j) ? -1.0 : 0.0;
+            for (k = 0; k < 3; ++k) {
+                s += r[k + 3 * i] * r[k + 3 * j];
+            }
+            if (!(fabs(s) < 1e-6)) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+int puma560_ctc_pose_step(const puma560_ctc_pose_params *prm, const double rd[], const double drd[],
+        const double ddrd[], const double Rd[], const double wd[], const double dwd[], const double q[],
+        const double dq[], double tau[])
+{
+    double pose[16], jac[6 * PUMA560_NQ], jdot[6], eo[3], rhs[PUMA560_NPOSE], ddq[PUMA560_NQ];
+    int i, k, damped = 0;
+    if (!(puma560_all_finite(3, rd) && puma560_all_finite(3, drd) && puma560_all_finite(3, ddrd)
+          && puma560_all_finite(9, Rd) && puma560_all_finite(3, wd) && puma560_all_finite(3, dwd)
+          && puma560_all_finite(PUMA560_NQ, q) && puma560_all_finite(PUMA560_NQ, dq)
+          && puma560_all_finite(PUMA560_NP, prm->p)) || !puma560_is_rotation(Rd)) {
+        for (k = 0; k < PUMA560_NQ; ++k) {
+            tau[k] = 0.0;
+        }
+        return PUMA560_BAD_INPUT;
+    }
+    puma560_tool_pose(q, prm->p, pose);
+    puma560_jacobian(q, prm->p, jac);
+    puma560_jacobian_dot_dq(q, dq, prm->p, jdot);
+    robogen_rotation_error(Rd, 3, pose, 4, eo);  /* rotation vector of Rd R^T, base frame */
+    for (i = 0; i < PUMA560_NPOSE; ++i) {
+        int row = puma560_pose_rows[i];
+        double rate = 0.0;
+        for (k = 0; k < PUMA560_NQ; ++k) {
+            rate += jac[row + 6 * k] * dq[k];
+        }
+        if (row < 3) {  /* I-86, I-84 as in ctc_task: the tool position is column 3 of the pose */
+            rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - pose[row + 12])
+                     - jdot[row];
+        } else {        /* the same servo on the angular rows, with e_o for the position error */
+            rhs[i] = dwd[row - 3] + prm->kd[i] * (wd[row - 3] - rate) + prm->kp[i] * eo[row - 3] - jdot[row];
+        }
+    }
+    puma560_task_inverse(PUMA560_NPOSE, puma560_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    puma560_inverse_dynamics(q, dq, ddq, prm->p, tau);
     if (puma560_clip_all(prm->u_max, tau) && !damped) {
         return PUMA560_SATURATED;
     }
@@ -741,12 +840,12 @@ int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double 
     for (i = 0; i < PUMA560_NTP; ++i) {
         rhs[i] = drd[puma560_task_rows[i]];
     }
-    puma560_task_inverse(jac, rhs, 0.00616472, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, 0.00616472, 0.05, dqd, &damped);   /* dq = J^-1 dr */
     puma560_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < PUMA560_NTP; ++i) {
         rhs[i] = ddrd[puma560_task_rows[i]] - jdot[puma560_task_rows[i]];
     }
-    puma560_task_inverse(jac, rhs, 0.00616472, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, 0.00616472, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
     for (i = 0; i < PUMA560_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

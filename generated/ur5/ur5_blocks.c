@@ -41,27 +41,31 @@ static int ur5_bad_timing(double u[])
     return UR5_BAD_TIMING;
 }
 
-/* Damped inverse of the position rows J_p of the geometric Jacobian:
- * out = J_p^T (J_p J_p^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
- * for w < w0 (0 above), w = sqrt(det(J_p J_p^T)). *damped is set when lambda > 0.
- * jac: the 6 x NQ geometric Jacobian at q. Returns w. */
-static double ur5_task_inverse(const double jac[], const double rhs[], double w0, double lambda_max, double out[], int *damped)
+/* All task rows of the pose blocks: position rows, then orientation rows (3..5 = rx, ry, rz). */
+static const int ur5_pose_rows[UR5_NPOSE] = { 0, 1, 2, 3, 4, 5 };
+
+/* Damped inverse of the m rows J_t = J(rows, :) (m <= 6) of the geometric Jacobian:
+ * out = J_t^T (J_t J_t^T + lambda^2 I)^-1 rhs, lambda^2 = lambda_max^2 (1 - (w/w0)^2)
+ * for w < w0 (0 above), w = sqrt(det(J_t J_t^T)). *damped is set when lambda > 0.
+ * jac: the 6 x NQ geometric Jacobian at q; rhs: m entries. Returns w. */
+static double ur5_task_inverse(int m, const int rows[], const double jac[], const double rhs[], double w0,
+                                   double lambda_max, double out[], int *damped)
 {
-    double gram[UR5_NTP * UR5_NTP], chol[UR5_NTP * UR5_NTP], y[UR5_NTP];
+    double gram[36], chol[36], y[6];
     double w = 1.0, lambda2 = 0.0;
     int i, k;
-    robogen_row_gram(UR5_NTP, ur5_task_rows, UR5_NQ, jac, 0.0, gram);
-    for (i = 0; i < UR5_NTP * UR5_NTP; ++i) {
+    robogen_row_gram(m, rows, UR5_NQ, jac, 0.0, gram);
+    for (i = 0; i < m * m; ++i) {
         chol[i] = gram[i];
     }
-    for (i = 0; i < UR5_NTP; ++i) {
+    for (i = 0; i < m; ++i) {
         y[i] = rhs[i];
     }
-    if (robogen_cholesky(UR5_NTP, chol) != 0) {
+    if (robogen_cholesky(m, chol) != 0) {
         w = 0.0;
     } else {
-        for (i = 0; i < UR5_NTP; ++i) {
-            w *= chol[i + UR5_NTP * i];
+        for (i = 0; i < m; ++i) {
+            w *= chol[i + m * i];
         }
     }
     if (w < w0) {
@@ -72,10 +76,10 @@ static double ur5_task_inverse(const double jac[], const double rhs[], double w0
         lambda2 = 1e-12;
     }
     *damped = lambda2 > 0.0;
-    for (i = 0; i < UR5_NTP; ++i) {
-        gram[i + UR5_NTP * i] += lambda2;
+    for (i = 0; i < m; ++i) {
+        gram[i + m * i] += lambda2;
     }
-    if (robogen_spd_solve(UR5_NTP, gram, y) != 0) {
+    if (robogen_spd_solve(m, gram, y) != 0) {
         for (k = 0; k < UR5_NQ; ++k) {
             out[k] = 0.0;
         }
@@ -84,8 +88,8 @@ static double ur5_task_inverse(const double jac[], const double rhs[], double w0
     }
     for (k = 0; k < UR5_NQ; ++k) {
         double s = 0.0;
-        for (i = 0; i < UR5_NTP; ++i) {
-            s += jac[ur5_task_rows[i] + 6 * k] * y[i];
+        for (i = 0; i < m; ++i) {
+            s += jac[rows[i] + 6 * k] * y[i];
         }
         out[k] = s;
     }
@@ -307,7 +311,7 @@ int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const d
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    ur5_task_inverse(jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
     {
         /* null-space damping (I - J+ J)(-kd_null dq) for the redundant joints */
         double jdq[UR5_NTP], back[UR5_NQ];
@@ -318,12 +322,107 @@ int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const d
                 jdq[i] += jac[ur5_task_rows[i] + 6 * k] * dq[k];
             }
         }
-        ur5_task_inverse(jac, jdq, prm->w0, prm->lambda_max, back, &flag);
+        ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, jdq, prm->w0, prm->lambda_max, back, &flag);
         for (k = 0; k < UR5_NQ; ++k) {
             ddq[k] += -prm->kd_null * (dq[k] - back[k]);
         }
     }
     ur5_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
+    if (ur5_clip_all(prm->u_max, tau) && !damped) {
+        return UR5_SATURATED;
+    }
+    return damped ? UR5_DAMPED : UR5_OK;
+}
+
+/* ------------------------------------------- computed torque, task pose */
+
+void ur5_ctc_pose_defaults(ur5_ctc_pose_params *prm)
+{
+    int i;
+    for (i = 0; i < UR5_NPOSE; ++i) {
+        prm->kp[i] = ur5_default_ctc_kp;
+        prm->kd[i] = ur5_default_ctc_kd;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->u_max[i] = ur5_default_u_max[i];
+    }
+    for (i = 0; i < UR5_NP; ++i) {
+        prm->p[i] = ur5_default_params[i];
+    }
+    prm->w0 = 0.00528279;
+    prm->lambda_max = 0.05;
+    prm->kd_null = ur5_default_ctc_kd;
+}
+
+/* 1 if all n entries of v are finite */
+static int ur5_all_finite(int n, const double v[])
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* 1 if the column-major 3 x 3 r is a rotation: |r^T r - I| and |det r - 1| below 1e-6 */
+static int ur5_is_rotation(const double r[])
+{
+    int i, j, k;
+    double det = r[0] * (r[4] * r[8] - r[7] * r[5]) - r[3] * (r[1] * r[8] - r[7] * r[2])
+               + r[6] * (r[1] * r[5] - r[4] * r[2]);
+    if (!(fabs(det - 1.0) < 1e-6)) {
+        return 0;
+    }
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            double s = (i == j) ? -1.0 : 0.0;
+            for (k = 0; k < 3; ++k) {
+                s += r[k + 3 * i] * r[k + 3 * j];
+            }
+            if (!(fabs(s) < 1e-6)) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+int ur5_ctc_pose_step(const ur5_ctc_pose_params *prm, const double rd[], const double drd[],
+        const double ddrd[], const double Rd[], const double wd[], const double dwd[], const double q[],
+        const double dq[], double tau[])
+{
+    double pose[16], jac[6 * UR5_NQ], jdot[6], eo[3], rhs[UR5_NPOSE], ddq[UR5_NQ];
+    int i, k, damped = 0;
+    if (!(ur5_all_finite(3, rd) && ur5_all_finite(3, drd) && ur5_all_finite(3, ddrd)
+          && ur5_all_finite(9, Rd) && ur5_all_finite(3, wd) && ur5_all_finite(3, dwd)
+          && ur5_all_finite(UR5_NQ, q) && ur5_all_finite(UR5_NQ, dq)
+          && ur5_all_finite(UR5_NP, prm->p)) || !ur5_is_rotation(Rd)) {
+        for (k = 0; k < UR5_NQ; ++k) {
+            tau[k] = 0.0;
+        }
+        return UR5_BAD_INPUT;
+    }
+    ur5_tool_pose(q, prm->p, pose);
+    ur5_jacobian(q, prm->p, jac);
+    ur5_jacobian_dot_dq(q, dq, prm->p, jdot);
+    robogen_rotation_error(Rd, 3, pose, 4, eo);  /* rotation vector of Rd R^T, base frame */
+    for (i = 0; i < UR5_NPOSE; ++i) {
+        int row = ur5_pose_rows[i];
+        double rate = 0.0;
+        for (k = 0; k < UR5_NQ; ++k) {
+            rate += jac[row + 6 * k] * dq[k];
+        }
+        if (row < 3) {  /* I-86, I-84 as in ctc_task: the tool position is column 3 of the pose */
+            rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - pose[row + 12])
+                     - jdot[row];
+        } else {        /* the same servo on the angular rows, with e_o for the position error */
+            rhs[i] = dwd[row - 3] + prm->kd[i] * (wd[row - 3] - rate) + prm->kp[i] * eo[row - 3] - jdot[row];
+        }
+    }
+    ur5_task_inverse(UR5_NPOSE, ur5_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    ur5_inverse_dynamics(q, dq, ddq, prm->p, tau);
     if (ur5_clip_all(prm->u_max, tau) && !damped) {
         return UR5_SATURATED;
     }
@@ -741,12 +840,12 @@ int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], d
     for (i = 0; i < UR5_NTP; ++i) {
         rhs[i] = drd[ur5_task_rows[i]];
     }
-    ur5_task_inverse(jac, rhs, 0.00755446, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, 0.00755446, 0.05, dqd, &damped);   /* dq = J^-1 dr */
     ur5_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < UR5_NTP; ++i) {
         rhs[i] = ddrd[ur5_task_rows[i]] - jdot[ur5_task_rows[i]];
     }
-    ur5_task_inverse(jac, rhs, 0.00755446, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, 0.00755446, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
     for (i = 0; i < UR5_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

@@ -19,6 +19,7 @@ extern "C" {
 #endif
 
 #define UR5_NTP 3          /* task-space position rows of the task-space blocks */
+#define UR5_NPOSE 6        /* all task rows of the pose block (x, y, z, rx, ry, rz) */
 #define UR5_MAX_VIA 16      /* via points of a via-point trajectory */
 
 /* Block status codes (besides the model's UR5_OK ... UR5_NOT_FINITE). */
@@ -108,6 +109,37 @@ void ur5_ctc_task_defaults(ur5_ctc_task_params *prm);
  * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
  * returns UR5_OK, UR5_DAMPED or UR5_SATURATED (DAMPED has priority). */
 int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+
+/* ---------------------------------- computed torque, task pose (I-83..I-86 with orientation rows) */
+typedef struct {
+    /* per task row, in the order x, y, z, rx, ry, rz: 1/s^2 and 1/s on every row
+     * (position rows act on m, orientation rows on rad; defaults: the ctc gains of I-82) */
+    double kp[UR5_NPOSE], kd[UR5_NPOSE];
+    double u_max[UR5_NQ];
+    double p[UR5_NP];
+    double w0;           /* threshold on w = sqrt(det(J_t J_t^T)) of all task rows (mixed m and rad:
+                          * default 5 % of the largest w of this robot, separate from ctc_task's w0) */
+    double lambda_max;   /* largest damping factor (at w = 0), one value for m and rad rows */
+    double kd_null;      /* joint damping in the null space (redundant arms), 1/s */
+} ur5_ctc_pose_params;
+void ur5_ctc_pose_defaults(ur5_ctc_pose_params *prm);
+/* Computed torque on the whole task (x, y, z, rx, ry, rz): position and orientation.
+ *   rd, drd, ddrd: desired tool position, velocity, acceleration (x, y, z; m, m/s, m/s^2), 3 each;
+ *     only the position task rows are used.
+ *   Rd: desired tool rotation, 3 x 3 column-major (Rd[i + 3 j] = element (i, j)), 9 entries;
+ *     must be a rotation (|Rd^T Rd - I|, |det Rd - 1| < 1e-6).
+ *   wd, dwd: desired angular velocity and acceleration of the tool in the base frame
+ *     (rad/s, rad/s^2), 3 each; only the orientation task rows are used.
+ *   q, dq: joint positions and velocities; tau: NQ joint torques (forces) out.
+ * Position rows i: u_i = ddrd + Kd (drd - J_p dq) + Kp (rd - r) - (dJ dq)_i   (I-84, I-86);
+ * orientation rows i: u_i = dwd + Kd (wd - w) + Kp e_o - (dJ dq)_i, w = J_o dq, e_o the rotation
+ * vector of Rd R^T (angle in [0, pi], well defined near pi; at exactly pi the axis sign is fixed).
+ * ddq = J_t^T (J_t J_t^T + lambda^2 I)^-1 u (+ null-space damping), tau = ID(q, dq, ddq).
+ * returns UR5_OK, UR5_DAMPED or UR5_SATURATED (DAMPED has priority), or
+ * UR5_BAD_INPUT (tau = 0) when an input or p[] is not finite or Rd is not a rotation. */
+int ur5_ctc_pose_step(const ur5_ctc_pose_params *prm, const double rd[], const double drd[],
+        const double ddrd[], const double Rd[], const double wd[], const double dwd[], const double q[],
+        const double dq[], double tau[]);
 
 /* ----------------------------------------------- cascade: outer PID, inner current PI (IV.8.6) */
 typedef struct {
