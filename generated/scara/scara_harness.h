@@ -79,6 +79,15 @@
 #define H_CTC_TASK_P_LAMBDA_MAX 5 /* LAMBDA_MAX [1] */
 #define H_CTC_TASK_P_KD_NULL 6 /* KD_NULL [1] */
 #define H_CTC_TASK_P_TS 7 /* TS [1] */
+#define H_CTC_POSE_NPARAMS 8
+#define H_CTC_POSE_P_KP 0 /* KP [SCARA_NPOSE] */
+#define H_CTC_POSE_P_KD 1 /* KD [SCARA_NPOSE] */
+#define H_CTC_POSE_P_UMAX 2 /* UMAX [SCARA_NQ] */
+#define H_CTC_POSE_P_P 3 /* P [SCARA_NP] */
+#define H_CTC_POSE_P_W0 4 /* W0 [1] */
+#define H_CTC_POSE_P_LAMBDA_MAX 5 /* LAMBDA_MAX [1] */
+#define H_CTC_POSE_P_KD_NULL 6 /* KD_NULL [1] */
+#define H_CTC_POSE_P_TS 7 /* TS [1] */
 #define H_CASCADE_NPARAMS 13
 #define H_CASCADE_P_KP 0 /* KP [SCARA_NQ] */
 #define H_CASCADE_P_KI 1 /* KI [SCARA_NQ] */
@@ -126,13 +135,14 @@
 #define H_TRAJ_LINE_P_P 5 /* P [SCARA_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_dpid_methods, sfun_scara_ctc_task_methods, sfun_scara_cascade_methods, sfun_scara_traj_free_methods, sfun_scara_traj_circle_methods, sfun_scara_traj_via_methods, sfun_scara_traj_line_methods;
+extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_dpid_methods, sfun_scara_ctc_task_methods, sfun_scara_ctc_pose_methods, sfun_scara_cascade_methods, sfun_scara_traj_free_methods, sfun_scara_traj_circle_methods, sfun_scara_traj_via_methods, sfun_scara_traj_line_methods;
 #define h_plant_methods sfun_scara_plant_methods
 #define h_pd_methods sfun_scara_pd_methods
 #define h_pid_methods sfun_scara_pid_methods
 #define h_ctc_methods sfun_scara_ctc_methods
 #define h_dpid_methods sfun_scara_dpid_methods
 #define h_ctc_task_methods sfun_scara_ctc_task_methods
+#define h_ctc_pose_methods sfun_scara_ctc_pose_methods
 #define h_cascade_methods sfun_scara_cascade_methods
 #define h_traj_free_methods sfun_scara_traj_free_methods
 #define h_traj_circle_methods sfun_scara_traj_circle_methods
