@@ -672,7 +672,12 @@ def cmd_sim(args: argparse.Namespace) -> int:
         worst = max(j["max_abs_error"] for j in summary["joints"])
         state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
         speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
-        print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad; "
+        task = ""
+        if "max_task_error" in summary:
+            task = f"; max |rd - r| = {summary['max_task_error']:.3e} m"
+        if "max_orientation_error" in summary:
+            task += f", orientation {summary['max_orientation_error']:.3e} rad"
+        print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
               f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
         if not summary["completed"]:
             status = status or result.returncode  # 3 diverged, 5 tracking lost, 6 a joint limit

@@ -89,6 +89,8 @@ typedef struct {
     double max_tracking_error; /* rad; > 0: stop (exit 5) when any |qd - q| exceeds it */
     double dpid_form;
     double ctc_w0, ctc_lambda, ctc_kd_null;
+    double orientation[9]; /* ctc_pose: the desired tool rotation, 3 x 3 column-major */
+    int has_orientation;
     double cascade_gain, cascade_kp_i, cascade_ki_i, cascade_ts_in;
     double i_max_override; /* > 0: replaces the drives' current limit */
     double max_steps;      /* most base steps: t_end / dt may not exceed it */
@@ -228,6 +230,7 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "encoder")) { ok = read_vector(rest, tmp, 2); c->encoder_counts = tmp[0]; c->encoder_gear = tmp[1]; }
         else if (!strcmp(key, "dpid_form")) ok = read_vector(rest, &c->dpid_form, 1);
         else if (!strcmp(key, "ctc_task")) { ok = read_vector(rest, tmp, 3); c->ctc_w0 = tmp[0]; c->ctc_lambda = tmp[1]; c->ctc_kd_null = tmp[2]; }
+        else if (!strcmp(key, "orientation")) { ok = read_vector(rest, c->orientation, 9); c->has_orientation = 1; }
         else if (!strcmp(key, "cascade")) { ok = read_vector(rest, tmp, 4); c->cascade_gain = tmp[0]; c->cascade_kp_i = tmp[1]; c->cascade_ki_i = tmp[2]; c->cascade_ts_in = tmp[3]; }
         else if (!strcmp(key, "current_limit")) ok = read_vector(rest, &c->i_max_override, 1);
         else if (!strcmp(key, "bounds")) { ok = read_vector(rest, tmp, 2); c->max_abs_q = tmp[0]; c->max_abs_dq = tmp[1]; }
@@ -442,6 +445,9 @@ typedef struct {
     double constants[H_DRIVE_COLUMNS * H_NQ]; /* the plant's drive constants */
     double cascade_imax[H_NQ], cascade_vmax[H_NQ], cascade_tpa[H_NQ];
     double quantum; /* encoder angle quantum (rad); 0: no encoder */
+    int pose;       /* the ctc_pose controller: its orientation error is logged */
+    int task;       /* ctc_task or ctc_pose: tracking is the tool's, |rd - r| (and the orientation) */
+    double zero3[3]; /* the pose controller's desired angular velocity and acceleration */
     /* signals between the blocks */
     double trigger, goal[3], duration;
     double q_meas[H_NQ], dq_meas[H_NQ], q_prev_meas[H_NQ];
@@ -599,6 +605,26 @@ static void setup_controller(simulation *s)
         set_param(b, H_CTC_TASK_P_KD_NULL, &c->ctc_kd_null, 1);
         set_param(b, H_CTC_TASK_P_TS, &s->ctrl_ts, 1);
         init_block(b, &h_ctc_task_methods, H_CTC_TASK_NPARAMS, c->dt);
+        s->task = 1;
+#ifdef H_NPOSE
+#if H_NPOSE > H_NQ
+#error "the pose controller's gains come from the per-joint kp and kd lines: NPOSE <= NQ"
+#endif
+    } else if (!strcmp(c->controller, "ctc_pose")) {
+        if (!c->has_orientation) {
+            fail(2, "the ctc_pose controller needs an orientation line");
+        }
+        set_param(b, H_CTC_POSE_P_KP, c->kp, H_NPOSE);
+        set_param(b, H_CTC_POSE_P_KD, c->kd, H_NPOSE);
+        set_param(b, H_CTC_POSE_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_CTC_POSE_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_CTC_POSE_P_W0, &c->ctc_w0, 1);
+        set_param(b, H_CTC_POSE_P_LAMBDA_MAX, &c->ctc_lambda, 1);
+        set_param(b, H_CTC_POSE_P_KD_NULL, &c->ctc_kd_null, 1);
+        set_param(b, H_CTC_POSE_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_ctc_pose_methods, H_CTC_POSE_NPARAMS, c->dt);
+        s->pose = s->task = 1;
+#endif
     } else if (!strcmp(c->controller, "cascade")) {
         for (i = 0; i < H_NQ; ++i) {
             s->cascade_imax[i] = drive_constant(s, H_DRIVE_I_MAX, i);
@@ -627,7 +653,8 @@ static void setup_controller(simulation *s)
         s->has_ctrl = 0;
         return;
     } else {
-        fail(2, "controller must be pd, pid, dpid, ctc, ctc_task, cascade or none");
+        fail(2, "controller must be pd, pid, dpid, ctc, ctc_task, ctc_pose (robots with orientation task rows), "
+                "cascade or none");
     }
     if (!strcmp(c->controller, "dpid")) {
         connect(b, 0, s->traj.S.out[0]);
@@ -636,6 +663,15 @@ static void setup_controller(simulation *s)
         connect(b, 0, s->traj.S.out[0]);
         connect(b, 1, s->q_meas);
         connect(b, 2, s->plant.S.out[2]);
+    } else if (s->pose) {
+        connect(b, 0, s->traj.S.out[3]);
+        connect(b, 1, s->traj.S.out[5]);
+        connect(b, 2, s->traj.S.out[6]);
+        connect(b, 3, c->orientation);
+        connect(b, 4, s->zero3);
+        connect(b, 5, s->zero3);
+        connect(b, 6, s->q_meas);
+        connect(b, 7, s->dq_meas);
     } else if (!strcmp(c->controller, "ctc_task")) {
         connect(b, 0, s->traj.S.out[3]);
         connect(b, 1, s->traj.S.out[5]);
@@ -670,7 +706,7 @@ static void open_log(simulation *s, const char *path)
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",u%d", i + 1);
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",i%d", i + 1);
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",v%d", i + 1);
-    fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status\n");
+    fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status%s\n", s->pose ? ",rot_err" : "");
 }
 
 /* The voltage column: the terminal voltage of the step; behind a switching
@@ -703,9 +739,17 @@ static void log_row(simulation *s, double t)
     for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", s->torque_cmd[i]);
     for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", plant->S.out[2][i]);
     for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", logged_voltage(s, i));
-    fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d\n", traj->S.out[3][0], traj->S.out[3][1],
+    fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d", traj->S.out[3][0], traj->S.out[3][1],
             traj->S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj->S.out[4][0],
             s->has_ctrl ? (int)s->ctrl.S.out[s->cascade ? 2 : 1][0] : 0);
+#ifdef H_NPOSE
+    if (s->pose) {  /* the angle of Rd R^T, rad */
+        double pose[16], e[3];
+        h_tool_pose(plant->S.out[0], s->c.plant_p, pose);
+        fprintf(log, ",%.9g", robogen_rotation_error(s->c.orientation, 3, pose, 4, e));
+    }
+#endif
+    fputc('\n', log);
     for (i = 0; i < H_NQ; ++i) s->v_sum[i] = 0.0;
     s->v_count = 0;
 }
@@ -805,11 +849,41 @@ static void drive_chain(simulation *s, double t)
 }
 
 /* 0, or 1 + the first joint whose tracking error exceeds the bound */
+/* The task-space controllers' own errors: |rd - r| (m) and, for the pose
+ * controller, the angle of Rd R^T (rad). */
+static double task_error(const simulation *s, double *angle)
+{
+    double r[3], d = 0.0;
+    int i;
+    h_position(s->plant.S.out[0], s->c.plant_p, r);
+    for (i = 0; i < 3; ++i) {
+        d += (s->traj.S.out[3][i] - r[i]) * (s->traj.S.out[3][i] - r[i]);
+    }
+    *angle = 0.0;
+#ifdef H_NPOSE
+    if (s->pose) {
+        double pose[16], e[3];
+        h_tool_pose(s->plant.S.out[0], s->c.plant_p, pose);
+        *angle = robogen_rotation_error(s->c.orientation, 3, pose, 4, e);
+    }
+#endif
+    return sqrt(d);
+}
+
+/* 0, 1 + the index of the first joint whose |qd - q| exceeds
+ * max_tracking_error, or, for the task-space controllers (whose reference
+ * is the tool's, not the joints'), -1 when |rd - r| (m) or -2 when the
+ * orientation error (rad) exceeds it */
 static int tracking_lost(const simulation *s)
 {
     int i;
     if (!(s->c.max_tracking_error > 0.0)) {
         return 0;
+    }
+    if (s->task) {
+        double angle;
+        const double d = task_error(s, &angle);
+        return !(d <= s->c.max_tracking_error) ? -1 : (!(angle <= s->c.max_tracking_error) ? -2 : 0);
     }
     for (i = 0; i < H_NQ; ++i) {
         if (!(fabs(s->traj.S.out[0][i] - s->plant.S.out[0][i]) <= s->c.max_tracking_error)) {
@@ -892,10 +966,22 @@ static int major_step(simulation *s, long step, long steps)
     if (step % s->c.log_every == 0 || lost) {
         log_row(s, t); /* the step that loses tracking is logged too */
     }
-    if (lost) {
+    if (lost > 0) {
         fprintf(stderr, "harness: joint %d lost tracking at t = %.6f s: |qd - q| = %.6g rad exceeds "
                 "max_tracking_error %.6g rad\n", lost, t,
                 fabs(s->traj.S.out[0][lost - 1] - s->plant.S.out[0][lost - 1]), s->c.max_tracking_error);
+        return 5;
+    }
+    if (lost < 0) {
+        double angle;
+        const double d = task_error(s, &angle);
+        if (lost == -1) {
+            fprintf(stderr, "harness: the tool lost tracking at t = %.6f s: |rd - r| = %.6g m exceeds "
+                    "max_tracking_error %.6g m\n", t, d, s->c.max_tracking_error);
+        } else {
+            fprintf(stderr, "harness: the tool lost its orientation at t = %.6f s: error %.6g rad exceeds "
+                    "max_tracking_error %.6g rad\n", t, angle, s->c.max_tracking_error);
+        }
         return 5;
     }
     if (step == steps) {

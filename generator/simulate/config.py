@@ -62,6 +62,8 @@ def harness_config(scenario: Scenario) -> list[str]:
         lines.append(f"dpid_form {1 if c.derivative_form == 'tustin' else 0}")
     if c.task is not None:
         lines.append(f"ctc_task {c.task.manipulability_threshold!r} {c.task.lambda_max!r} {c.task.kd_null!r}")
+    if c.orientation is not None:
+        lines.append(f"orientation {_numbers(c.orientation)}")
     if c.cascade is not None:
         k = c.cascade
         lines.append(f"cascade {k.gain!r} {k.kp_i!r} {k.ki_i!r} {k.inner_sample_time!r}")

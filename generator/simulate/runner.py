@@ -132,6 +132,12 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
         })
     simulated = float(t[-1]) if t.size else 0.0
     steps = int(round(simulated / scenario.step))
+    task: dict[str, float] = {}
+    if scenario.controller.kind in ("ctc_task", "ctc_pose"):  # the task-space controllers' own error
+        gap = np.stack([log[f"rd{a}"] - log[f"r{a}"] for a in "xyz"])
+        task["max_task_error"] = float(np.max(np.linalg.norm(gap, axis=0))) if t.size else 0.0
+    if "rot_err" in log:
+        task["max_orientation_error"] = float(np.max(log["rot_err"])) if t.size else 0.0
     return {
         "scenario": scenario.name,
         "title": scenario.title,
@@ -149,6 +155,7 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
         "steps": steps,
         "steps_per_second": steps / wall if wall > 0 else None,
         "gains": scenario.gains,
+        **task,
     }
 
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +30,7 @@ from ..errors import GeneratorError
 
 SOLVERS = ("ode1", "ode2", "ode4")
 DRIVES = ("torque", "current", "voltage")
-CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "cascade", "none")
+CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "ctc_pose", "cascade", "none")
 TRAJECTORIES = ("free", "line", "circle", "via")
 DERIVATIVE_FORMS = ("difference", "tustin")
 #: Most via points of one trajectory (the size of the block's tables).
@@ -45,7 +45,7 @@ _TOP_KEYS = {"name", "title", "figure", "robot", "trajectory", "controller", "dr
 _TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
 _TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
                     "sweep", "times", "points"}
-_CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time",
+_CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time", "orientation",
                     "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region"}
 _PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
 _LIMIT_KEYS = {"max_steps", "max_log_bytes", "stop_at_joint_limits"}
@@ -153,6 +153,7 @@ class Controller:
     cascade: CascadeSettings | None = None
     omega: float | None = None  #: rad/s, when every gain is model-based (none given in the file)
     zeta: float = 1.0
+    orientation: Vector | None = None  #: ctc_pose: desired tool rotation, 3 x 3 column-major
 
 
 @dataclass(frozen=True)
@@ -276,6 +277,9 @@ def load_scenario(path: str | Path) -> Scenario:
     plant = _read_plant_parameters(r, top, desc, nominal)
     controller = _read_controller(r, r.mapping(top["controller"], "controller", _CONTROLLER_KEYS, {"kind"}),
                                   model, drive_mode)
+    if controller.kind == "ctc_pose" and controller.orientation is None:  # hold the tool's start orientation
+        pose = numeric.evaluate("tool_pose", q=np.array(initial.q), p=np.array(nominal))
+        controller = replace(controller, orientation=tuple(float(v) for v in pose[:3, :3].reshape(-1, order="F")))
     drive = _read_drive(r, drive_raw, drive_mode)
     encoder = None
     if "encoder" in top:
@@ -603,7 +607,7 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
     ki: Vector = ()
     kd: Vector = ()
     if kind != "none":
-        family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc"}.get(kind, "pid")
+        family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc", "ctc_pose": "ctc"}.get(kind, "pid")
         at, region = _design_region(r, ctrl, desc)
         try:
             gains = controller_gains(model, family, omega, zeta, at=at, region=region)
@@ -625,6 +629,19 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
         from ..emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
 
         task = TaskSettings(manipulability_threshold(model), TASK_LAMBDA_MAX, gains[0].kd)
+    orientation = None
+    if kind == "ctc_pose":
+        from ..emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold, task_pose_rows
+
+        if not any(row >= 3 for row in model.kin.task_rows):
+            raise r.fail("controller.kind", f"ctc_pose servoes the tool orientation, and {desc.name}'s task rows "
+                                            "have no orientation row: use ctc_task")
+        task = TaskSettings(manipulability_threshold(model, rows=task_pose_rows(model)), TASK_LAMBDA_MAX,
+                            gains[0].kd)
+        if "orientation" in ctrl:
+            orientation = _rotation_rpy(r.vector(ctrl["orientation"], "controller.orientation", 3))
+    elif "orientation" in ctrl:
+        raise r.fail("controller.orientation", "only the ctc_pose controller takes an orientation")
     if kind == "cascade":
         if drive_mode != "voltage":
             raise r.fail("controller.kind", "the cascade drives the motor voltage: set drive.mode to voltage")
@@ -639,8 +656,19 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
         predictive=r.flag(ctrl.get("predictive", True), "controller.predictive"),
         filter_a=r.number(ctrl.get("filter_a", 0.0), "controller.filter_a", nonnegative=True),
         sample_time=r.number(ctrl.get("sample_time", 1e-3), "controller.sample_time", positive=True),
-        derivative_form=form, task=task, cascade=cascade,
+        derivative_form=form, task=task, cascade=cascade, orientation=orientation,
         omega=omega if kind != "none" and not {"kp", "ki", "kd"} & set(ctrl) else None, zeta=zeta)
+
+
+def _rotation_rpy(rpy: Vector) -> Vector:
+    """Rz(yaw) Ry(pitch) Rx(roll) (fixed axes, as URDF's rpy), 3 x 3 column-major."""
+    roll, pitch, yaw = rpy
+    cr, sr, cp, sp_, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
+                               math.cos(yaw), math.sin(yaw))
+    rows = ((cy * cp, cy * sp_ * sr - sy * cr, cy * sp_ * cr + sy * sr),
+            (sy * cp, sy * sp_ * sr + cy * cr, sy * sp_ * cr - cy * sr),
+            (-sp_, cp * sr, cp * cr))
+    return tuple(rows[i][j] for j in range(3) for i in range(3))
 
 
 def _read_drive(r: Reader, drive: dict[str, Any], mode: str) -> Drive:
