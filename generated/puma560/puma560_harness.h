@@ -23,6 +23,11 @@
 #define h_drive_constants puma560_drive_constants
 #define h_manipulability puma560_manipulability
 
+/* The pose controller (robots whose task rows include orientation rows). */
+#include "robogen_numeric.h"
+#define H_NPOSE PUMA560_NPOSE
+#define h_tool_pose puma560_tool_pose
+
 /* Columns of h_drive_constants (per joint; element [column * H_NQ + joint])
  * and their count, from generator/derive/model.py DRIVE_COLUMNS. */
 #define H_DRIVE_GR 0 /* gear_ratio */
