@@ -57,6 +57,63 @@ def _zero_aware_cross(a: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
     return cross(a, b)
 
 
+@dataclass(frozen=True)
+class LinkMotion:
+    """The forward recursion's state of link i, in joint frame i.
+
+    Attributes:
+        rotation, offset: {i-1}R_i and {i-1}p^_i of the joint's transform.
+        omega, domega: angular velocity and acceleration (I-55, I-56).
+        ddp: linear acceleration of the frame origin, gravity included (I-57).
+        velocity: linear velocity of the frame origin.
+    """
+
+    rotation: sp.Matrix
+    offset: sp.Matrix
+    omega: sp.Matrix
+    domega: sp.Matrix
+    ddp: sp.Matrix
+    velocity: sp.Matrix
+
+
+def forward_pass(
+    frames: Sequence[JointFrame],
+    q: Sequence[sp.Expr],
+    dq: Sequence[sp.Expr],
+    ddq: Sequence[sp.Expr],
+    gravity: sp.Matrix,
+) -> tuple[LinkMotion, ...]:
+    """The base-to-tip recursion I-55..I-57 (``q`` enters through the
+    frames' motion; zeros in dq, ddq prune terms as they are built)."""
+    del q  # the frames carry the joint symbols
+    omega = sp.zeros(3, 1)
+    domega = sp.zeros(3, 1)
+    ddp = -sp.Matrix(gravity)
+    velocity = sp.zeros(3, 1)
+    links = []
+    for i, frame in enumerate(frames):
+        transform = matmul(frame.pre, frame.motion)
+        R = transform[:3, :3]
+        p_hat = transform[:3, 3]
+        Rt = R.T
+        omega_in = matmul(Rt, omega)
+        carried = matmul(Rt, ddp + _zero_aware_cross(domega, p_hat)
+                         + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
+        if frame.type == "revolute":
+            new_omega = omega_in + E_Z * dq[i]
+            new_domega = matmul(Rt, domega) + E_Z * ddq[i] + _zero_aware_cross(omega_in, E_Z * dq[i])
+            new_ddp = carried
+            new_velocity = matmul(Rt, velocity + _zero_aware_cross(omega, p_hat))
+        else:
+            new_omega = omega_in
+            new_domega = matmul(Rt, domega)
+            new_ddp = carried + 2 * _zero_aware_cross(omega_in, E_Z * dq[i]) + E_Z * ddq[i]
+            new_velocity = matmul(Rt, velocity + _zero_aware_cross(omega, p_hat)) + E_Z * dq[i]
+        omega, domega, ddp, velocity = new_omega, new_domega, new_ddp, new_velocity
+        links.append(LinkMotion(R, p_hat, omega, domega, ddp, velocity))
+    return tuple(links)
+
+
 def newton_euler(
     frames: Sequence[JointFrame],
     q: Sequence[sp.Expr],
@@ -84,40 +141,15 @@ def newton_euler(
         Joint torques/forces, and link angular and COM velocities (in the
         joint frames) for the kinetic energy.
     """
-    omega = sp.zeros(3, 1)
-    domega = sp.zeros(3, 1)
-    ddp = -sp.Matrix(gravity)
-    velocity = sp.zeros(3, 1)
-    rotations, offsets, f_hat, n_hat = [], [], [], []
-    omegas, com_velocities = [], []
-    for i, frame in enumerate(frames):
-        transform = matmul(frame.pre, frame.motion)
-        R = transform[:3, :3]
-        p_hat = transform[:3, 3]
-        Rt = R.T
-        omega_in = matmul(Rt, omega)
-        if frame.type == "revolute":
-            new_omega = omega_in + E_Z * dq[i]
-            new_domega = matmul(Rt, domega) + E_Z * ddq[i] + _zero_aware_cross(omega_in, E_Z * dq[i])
-            new_ddp = matmul(Rt, ddp + _zero_aware_cross(domega, p_hat)
-                             + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
-            new_velocity = matmul(Rt, velocity + _zero_aware_cross(omega, p_hat))
-        else:
-            new_omega = omega_in
-            new_domega = matmul(Rt, domega)
-            new_ddp = (matmul(Rt, ddp + _zero_aware_cross(domega, p_hat)
-                              + _zero_aware_cross(omega, _zero_aware_cross(omega, p_hat)))
-                       + 2 * _zero_aware_cross(omega_in, E_Z * dq[i]) + E_Z * ddq[i])
-            new_velocity = matmul(Rt, velocity + _zero_aware_cross(omega, p_hat)) + E_Z * dq[i]
-        omega, domega, ddp, velocity = new_omega, new_domega, new_ddp, new_velocity
+    links = forward_pass(frames, q, dq, ddq, gravity)
+    f_hat, n_hat, com_velocities = [], [], []
+    for frame, link in zip(frames, links):
         s = frame.com
-        dds = ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
+        omega, domega = link.omega, link.domega
+        dds = link.ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
         f_hat.append(frame.mass * dds)
         n_hat.append(matmul(frame.inertia, domega) + _zero_aware_cross(omega, matmul(frame.inertia, omega)))
-        rotations.append(R)
-        offsets.append(p_hat)
-        omegas.append(omega)
-        com_velocities.append(velocity + _zero_aware_cross(omega, s))
+        com_velocities.append(link.velocity + _zero_aware_cross(omega, s))
 
     if f_load is not None or n_load is not None:
         if tool is None:
@@ -126,8 +158,8 @@ def newton_euler(
                 sp.Matrix(n_load) if n_load is not None else sp.zeros(3, 1))
     else:
         load = None
-    tau = _backward(frames, rotations, offsets, f_hat, n_hat, load)
-    return RecursionResult(tau=tau, omega=tuple(omegas), com_velocity=tuple(com_velocities))
+    tau = _backward(frames, [link.rotation for link in links], [link.offset for link in links], f_hat, n_hat, load)
+    return RecursionResult(tau=tau, omega=tuple(link.omega for link in links), com_velocity=tuple(com_velocities))
 
 
 def _backward(
