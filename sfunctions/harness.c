@@ -41,6 +41,7 @@
 #include <time.h>
 
 #include H_BINDING
+#include "robogen_numeric.h" /* beside the binding, in every robot folder */
 
 #define MAX_EVENTS 32
 #define MAX_LINE 4096
