@@ -373,18 +373,6 @@ void puma560_ctc_pose_defaults(puma560_ctc_pose_params *prm)
     prm->kd_null = puma560_default_ctc_kd;
 }
 
-/* 1 if all n entries of v are finite */
-static int puma560_all_finite(int n, const double v[])
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
 /* 1 if the column-major 3 x 3 r is a rotation: |r^T r - I| and |det r - 1| below 1e-6 */
 static int puma560_is_rotation(const double r[])
 {
@@ -414,10 +402,10 @@ int puma560_ctc_pose_step(const puma560_ctc_pose_params *prm, const double rd[],
 {
     double pose[16], jac[6 * PUMA560_NQ], jdot[6], eo[3], rhs[PUMA560_NPOSE], ddq[PUMA560_NQ];
     int i, k, damped = 0;
-    if (!(puma560_all_finite(3, rd) && puma560_all_finite(3, drd) && puma560_all_finite(3, ddrd)
-          && puma560_all_finite(9, Rd) && puma560_all_finite(3, wd) && puma560_all_finite(3, dwd)
-          && puma560_all_finite(PUMA560_NQ, q) && puma560_all_finite(PUMA560_NQ, dq)
-          && puma560_all_finite(PUMA560_NP, prm->p)) || !puma560_is_rotation(Rd)) {
+    if (!(robogen_all_finite(3, rd) && robogen_all_finite(3, drd) && robogen_all_finite(3, ddrd)
+          && robogen_all_finite(9, Rd) && robogen_all_finite(3, wd) && robogen_all_finite(3, dwd)
+          && robogen_all_finite(PUMA560_NQ, q) && robogen_all_finite(PUMA560_NQ, dq)
+          && robogen_all_finite(PUMA560_NP, prm->p)) || !puma560_is_rotation(Rd)) {
         for (k = 0; k < PUMA560_NQ; ++k) {
             tau[k] = 0.0;
         }

@@ -24,7 +24,6 @@
 #define h_manipulability puma560_manipulability
 
 /* The pose controller (robots whose task rows include orientation rows). */
-#include "robogen_numeric.h"
 #define H_NPOSE PUMA560_NPOSE
 #define h_tool_pose puma560_tool_pose
 

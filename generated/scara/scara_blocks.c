@@ -373,18 +373,6 @@ void scara_ctc_pose_defaults(scara_ctc_pose_params *prm)
     prm->kd_null = scara_default_ctc_kd;
 }
 
-/* 1 if all n entries of v are finite */
-static int scara_all_finite(int n, const double v[])
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
 /* 1 if the column-major 3 x 3 r is a rotation: |r^T r - I| and |det r - 1| below 1e-6 */
 static int scara_is_rotation(const double r[])
 {
@@ -414,10 +402,10 @@ int scara_ctc_pose_step(const scara_ctc_pose_params *prm, const double rd[], con
 {
     double pose[16], jac[6 * SCARA_NQ], jdot[6], eo[3], rhs[SCARA_NPOSE], ddq[SCARA_NQ];
     int i, k, damped = 0;
-    if (!(scara_all_finite(3, rd) && scara_all_finite(3, drd) && scara_all_finite(3, ddrd)
-          && scara_all_finite(9, Rd) && scara_all_finite(3, wd) && scara_all_finite(3, dwd)
-          && scara_all_finite(SCARA_NQ, q) && scara_all_finite(SCARA_NQ, dq)
-          && scara_all_finite(SCARA_NP, prm->p)) || !scara_is_rotation(Rd)) {
+    if (!(robogen_all_finite(3, rd) && robogen_all_finite(3, drd) && robogen_all_finite(3, ddrd)
+          && robogen_all_finite(9, Rd) && robogen_all_finite(3, wd) && robogen_all_finite(3, dwd)
+          && robogen_all_finite(SCARA_NQ, q) && robogen_all_finite(SCARA_NQ, dq)
+          && robogen_all_finite(SCARA_NP, prm->p)) || !scara_is_rotation(Rd)) {
         for (k = 0; k < SCARA_NQ; ++k) {
             tau[k] = 0.0;
         }

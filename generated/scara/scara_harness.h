@@ -24,7 +24,6 @@
 #define h_manipulability scara_manipulability
 
 /* The pose controller (robots whose task rows include orientation rows). */
-#include "robogen_numeric.h"
 #define H_NPOSE SCARA_NPOSE
 #define h_tool_pose scara_tool_pose
 

@@ -373,18 +373,6 @@ void ur5_ctc_pose_defaults(ur5_ctc_pose_params *prm)
     prm->kd_null = ur5_default_ctc_kd;
 }
 
-/* 1 if all n entries of v are finite */
-static int ur5_all_finite(int n, const double v[])
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
 /* 1 if the column-major 3 x 3 r is a rotation: |r^T r - I| and |det r - 1| below 1e-6 */
 static int ur5_is_rotation(const double r[])
 {
@@ -414,10 +402,10 @@ int ur5_ctc_pose_step(const ur5_ctc_pose_params *prm, const double rd[], const d
 {
     double pose[16], jac[6 * UR5_NQ], jdot[6], eo[3], rhs[UR5_NPOSE], ddq[UR5_NQ];
     int i, k, damped = 0;
-    if (!(ur5_all_finite(3, rd) && ur5_all_finite(3, drd) && ur5_all_finite(3, ddrd)
-          && ur5_all_finite(9, Rd) && ur5_all_finite(3, wd) && ur5_all_finite(3, dwd)
-          && ur5_all_finite(UR5_NQ, q) && ur5_all_finite(UR5_NQ, dq)
-          && ur5_all_finite(UR5_NP, prm->p)) || !ur5_is_rotation(Rd)) {
+    if (!(robogen_all_finite(3, rd) && robogen_all_finite(3, drd) && robogen_all_finite(3, ddrd)
+          && robogen_all_finite(9, Rd) && robogen_all_finite(3, wd) && robogen_all_finite(3, dwd)
+          && robogen_all_finite(UR5_NQ, q) && robogen_all_finite(UR5_NQ, dq)
+          && robogen_all_finite(UR5_NP, prm->p)) || !ur5_is_rotation(Rd)) {
         for (k = 0; k < UR5_NQ; ++k) {
             tau[k] = 0.0;
         }

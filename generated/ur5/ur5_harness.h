@@ -24,7 +24,6 @@
 #define h_manipulability ur5_manipulability
 
 /* The pose controller (robots whose task rows include orientation rows). */
-#include "robogen_numeric.h"
 #define H_NPOSE UR5_NPOSE
 #define h_tool_pose ur5_tool_pose
 
