@@ -150,16 +150,21 @@ def test_predicted_limit_brackets_the_harness(enp, tmp_path):
     assert "is unstable" in unstable.warning() and "largest stable omega there" in unstable.warning()
     for factor, expect_stable in ((0.95, True), (1.05, False)):
         path = hold_scenario(tmp_path, f"hold_{int(100 * factor)}", unstable.q, factor * limit)
-        scenario = load_scenario(path)
-        loop = scenario_loop_check(scenario)
-        assert loop.stable == expect_stable
-        result = run_scenario(scenario, tmp_path / path.stem, plots=False)
-        log = read_log(result.log)
-        error = max(np.abs(log[f"qd{i}"] - log[f"q{i}"]).max() for i in (1, 2, 3))
-        if expect_stable:
-            assert result.returncode == 0 and error <= 1.5e-3, (factor, error)
-        else:
-            assert result.returncode in (3, 5) or error > 1e-2, (factor, error)
+        assert_holds_or_diverges(path, tmp_path, expect_stable)
+
+
+def assert_holds_or_diverges(path: Path, tmp_path: Path, expect_stable: bool) -> None:
+    """The check's verdict on a hold scenario, and the harness's: within
+    1.5 mrad of the 1 mrad start, or diverging (exit 3 or 5, or beyond 10 mrad)."""
+    scenario = load_scenario(path)
+    assert scenario_loop_check(scenario).stable == expect_stable
+    result = run_scenario(scenario, tmp_path / path.stem, plots=False)
+    log = read_log(result.log)
+    error = max(np.abs(log[f"qd{i}"] - log[f"q{i}"]).max() for i in (1, 2, 3))
+    if expect_stable:
+        assert result.returncode == 0 and error <= 1.5e-3, (path.stem, error)
+    else:
+        assert result.returncode in (3, 5) or error > 1e-2, (path.stem, error)
 
 
 def test_ctc_is_checked_with_its_sample_time(enp):
@@ -241,15 +246,7 @@ def test_dpid_check_brackets_the_harness(enp, tmp_path):
     assert 60 < limit < 200
     for factor, expect_stable in ((0.9, True), (1.1, False)):
         path = dpid_hold(tmp_path, f"dpid_hold_{int(100 * factor)}", q, factor * limit, 300.0, 1.0)
-        scenario = load_scenario(path)
-        assert scenario_loop_check(scenario).stable == expect_stable
-        result = run_scenario(scenario, tmp_path / path.stem, plots=False)
-        log = read_log(result.log)
-        error = max(np.abs(log[f"qd{i}"] - log[f"q{i}"]).max() for i in (1, 2, 3))
-        if expect_stable:
-            assert result.returncode == 0 and error <= 1.5e-3, (factor, error)
-        else:
-            assert result.returncode in (3, 5) or error > 1e-2, (factor, error)
+        assert_holds_or_diverges(path, tmp_path, expect_stable)
 
 
 def test_unfiltered_tustin_pid_grows_an_alternating_mode(enp, tmp_path):

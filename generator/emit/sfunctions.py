@@ -46,6 +46,16 @@ class SFunctionBlock:
     requires: str = ""
 
 
+def _task_inverse_parameters(w0: str) -> tuple[DialogParameter, ...]:
+    """The task-space computed torques' parameters after their gains."""
+    return (DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+            DialogParameter("P", "NP", "the controller's model parameters"),
+            DialogParameter("W0", "1", w0),
+            DialogParameter("LAMBDA_MAX", "1", "largest damping factor"),
+            DialogParameter("KD_NULL", "1", "null-space joint damping (redundant arms), 1/s"),
+            DialogParameter("TS", "1", "sample time (s)"))
+
+
 _CONTROLLER_INPUTS = (
     Port("qd", "NQ", "desired joint positions (rad or m)"),
     Port("dqd", "NQ", "desired joint velocities"),
@@ -136,12 +146,7 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         "computed torque in task space (I-83..I-86), damped inverse near singular configurations",
         (DialogParameter("KP", "NTP", "servo stiffness per task row (1/s^2)"),
          DialogParameter("KD", "NTP", "servo damping per task row (1/s)"),
-         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
-         DialogParameter("P", "NP", "the controller's model parameters"),
-         DialogParameter("W0", "1", "manipulability below which the inverse is damped"),
-         DialogParameter("LAMBDA_MAX", "1", "largest damping factor"),
-         DialogParameter("KD_NULL", "1", "null-space joint damping (redundant arms), 1/s"),
-         DialogParameter("TS", "1", "sample time (s)")),
+         *_task_inverse_parameters("manipulability below which the inverse is damped")),
         (Port("rd", "3", "desired tool position (m)"), Port("drd", "3", "desired tool velocity"),
          Port("ddrd", "3", "desired tool acceleration"), Port("q", "NQ", "measured joint positions"),
          Port("dq", "NQ", "measured joint velocities")),
@@ -153,12 +158,7 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         "computed torque on the task pose (I-83..I-86 with orientation rows: the rotation vector of Rd R^T)",
         (DialogParameter("KP", "NPOSE", "servo stiffness per task row, position then orientation (1/s^2)"),
          DialogParameter("KD", "NPOSE", "servo damping per task row (1/s)"),
-         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
-         DialogParameter("P", "NP", "the controller's model parameters"),
-         DialogParameter("W0", "1", "manipulability of all task rows below which the inverse is damped"),
-         DialogParameter("LAMBDA_MAX", "1", "largest damping factor"),
-         DialogParameter("KD_NULL", "1", "null-space joint damping (redundant arms), 1/s"),
-         DialogParameter("TS", "1", "sample time (s)")),
+         *_task_inverse_parameters("manipulability of all task rows below which the inverse is damped")),
         (Port("rd", "3", "desired tool position (m)"), Port("drd", "3", "desired tool velocity (m/s)"),
          Port("ddrd", "3", "desired tool acceleration (m/s^2)"),
          Port("Rd", "9", "desired tool rotation, 3 x 3 column-major"),
