@@ -9,6 +9,7 @@ Verbs:
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
+    base-parameters ROBOT.yaml          the identifiable (base) dynamic parameters and their groupings
     export-casadi ROBOT.yaml --out F    serialised casadi.Functions of the checked model
     export-urdf ROBOT.yaml --out F      URDF of the description (chain, limits, inertials, visuals)
     import ROBOT.urdf --out F.yaml      robot file (origin joint form) of a URDF's base-to-tip chain
@@ -548,6 +549,48 @@ def _check_against_urdf(args: argparse.Namespace) -> int:
     return 0 if report.passed else 1
 
 
+#: the standard parameters the regressor's columns stand for
+STANDARD_LEGEND = ("per link, in its joint frame: m, m c (mx, my, mz), the inertia about the frame origin "
+                   "(xx, xy, xz, yy, yz, zz); per joint: ia (Gr^2 Ma), fv (V + Gr^2 Va), fc and fo "
+                   "(Coulomb (c+ + c-)/2 and (c+ - c-)/2)")
+
+
+def cmd_base_parameters(args: argparse.Namespace) -> int:
+    from .derive.dynamics.regressor import derive_regressor
+    from .derive.model import derive_model
+    from .derive.numeric import lambdify_matrix
+    from .describe.loader import load_description
+    from .identify.base import Symbols, base_parameters
+
+    desc = load_description(args.robot)
+    p = _parameters(desc, args.param)
+    model = derive_model(desc)
+    reg = derive_regressor(desc, model.kin)
+    y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
+    base = base_parameters(reg, y_of, p, Symbols(model.q, model.dq, model.ddq, model.p))
+    values = base.values(np.asarray(lambdify_matrix([model.p], reg.values)(p), float).ravel())
+    absorbed = [reg.names[j] for j in base.dependent if j not in base.unidentifiable]
+    unseen = [reg.names[j] for j in base.unidentifiable]
+    rows = [{"name": name, "grouping": str(g), "value": float(v)}
+            for name, g, v in zip(base.base_names, base.grouping, values)]
+    if args.json:
+        _print_json({"robot": desc.name, "standard": list(reg.names), "legend": STANDARD_LEGEND,
+                     "count": base.count, "exact": base.exact, "condition": base.condition, "base": rows,
+                     "absorbed": absorbed, "unidentifiable": unseen})
+        return 0
+    kind = "exact groupings" if base.exact else "numeric groupings (12 digits) at these parameters"
+    print(f"{desc.name}: {base.count} base parameters of {len(reg.names)} standard ones ({kind})")
+    print(f"  standard parameters {STANDARD_LEGEND}")
+    width = max(len(r["name"]) for r in rows)
+    for r in rows:
+        print(f"  {r['name']:<{width}} = {r['grouping']}    [{r['value']:.6g}]")
+    if absorbed:
+        print(f"  absorbed: {', '.join(absorbed)}")
+    if unseen:
+        print(f"  unidentifiable (no torque depends on them): {', '.join(unseen)}")
+    return 0
+
+
 def cmd_gains(args: argparse.Namespace) -> int:
     from .control.gains import controller_gains
     from .control.stability import check_gains
@@ -863,6 +906,12 @@ def build_parser() -> argparse.ArgumentParser:
                          help="the controller's sample time T (s) of the closed-loop check (default 1e-3)")
     p_gains.add_argument("--json", action="store_true")
     p_gains.set_defaults(func=cmd_gains)
+
+    p_base = sub.add_parser("base-parameters", help="identifiable (base) dynamic parameters and their groupings")
+    p_base.add_argument("robot")
+    p_base.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
+    p_base.add_argument("--json", action="store_true")
+    p_base.set_defaults(func=cmd_base_parameters)
 
     p_casadi = sub.add_parser("export-casadi", help="serialised casadi.Functions of the kinematics and dynamics")
     p_casadi.add_argument("robot")

@@ -155,3 +155,39 @@ def test_thesis_arm_grouping_by_the_regrouping_rules(setup):
     assert all(got[k] == s[k] for k in kept)
     assert {base.names[j] for j in base.unidentifiable} == {f"{k}1" for k in
                                                           ("m", "mx", "my", "mz", "xx", "xy", "xz", "yy", "yz")}
+
+
+def test_cli_base_parameters(capsys):
+    """`base-parameters` prints the groupings with their values, and the same as JSON;
+    the values are Y_base's coefficients: they reproduce the model's torque."""
+    import json
+
+    from generator import cli
+
+    assert cli.main(["base-parameters", str(ROOT / "robots" / "enp3dof.yaml")]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("enp3dof: 19 base parameters of 36 standard ones (exact groupings)")
+    assert "  zz2R = ia2 + l2**2*m3 + zz2    [" in out
+    assert "unidentifiable (no torque depends on them): m1, mx1" in out
+    assert cli.main(["base-parameters", str(ROOT / "robots" / "planar2r.yaml"), "--param", "l1=-1.5",
+                     "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    rows = {r["name"]: r for r in data["base"]}
+    assert data["count"] == 10 and data["exact"] and rows["zz1R"]["grouping"] == "l1**2*m2 + zz1"
+    # link 1's COM sits lc1 = 0.5 along x of joint 1's frame (lc1 - l1 in the DH frame at the link's end):
+    # zz1 = I1 + m1 lc1^2, mx1 = m1 lc1, and link 2 rides at l1 = -1.5 (m2 = 1)
+    assert rows["zz1R"]["value"] == pytest.approx(0.125 + 1.5 * 0.5**2 + (-1.5) ** 2 * 1.0, rel=1e-12)
+    assert rows["mx1R"]["value"] == pytest.approx(1.5 * 0.5 + (-1.5) * 1.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["robots/none.yaml"], "robots/none.yaml: cannot read file"),
+    (["robots/planar2r.yaml", "--param", "zz=1"], "--param: planar2r has no parameter 'zz'"),
+    (["robots/planar2r.yaml", "--param", "l1=nan"], "--param l1"),
+])
+def test_cli_base_parameters_bad_input(capsys, argv, message):
+    from generator import cli
+
+    assert cli.main(["base-parameters", *[str(ROOT / a) if a.endswith(".yaml") else a for a in argv]]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and message in err and err.count("\n") == 1
