@@ -569,8 +569,7 @@ def cmd_base_parameters(args: argparse.Namespace) -> int:
     y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
     base = base_parameters(reg, y_of, p, Symbols(model.q, model.dq, model.ddq, model.p))
     values = base.values(np.asarray(lambdify_matrix([model.p], reg.values)(p), float).ravel())
-    absorbed = [reg.names[j] for j in base.dependent if j not in base.unidentifiable]
-    unseen = [reg.names[j] for j in base.unidentifiable]
+    absorbed, unseen = list(base.absorbed_names), list(base.unidentifiable_names)
     rows = [{"name": name, "grouping": str(g), "value": float(v)}
             for name, g, v in zip(base.base_names, base.grouping, values)]
     if args.json:

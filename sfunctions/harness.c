@@ -722,6 +722,20 @@ static double logged_voltage(const simulation *s, int i)
                                                                           : s->voltage[i];
 }
 
+/* The pose controller's orientation error: the angle of Rd R^T (rad), 0 for any other controller. */
+static double orientation_error(const simulation *s)
+{
+#ifdef H_NPOSE
+    if (s->pose) {
+        double pose[16], e[3];
+        h_tool_pose(s->plant.S.out[0], s->c.plant_p, pose);
+        return robogen_rotation_error(s->c.orientation, 3, pose, 4, e);
+    }
+#endif
+    (void)s;
+    return 0.0;
+}
+
 static void log_row(simulation *s, double t)
 {
     const block *plant = &s->plant, *traj = &s->traj;
@@ -743,13 +757,9 @@ static void log_row(simulation *s, double t)
     fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d", traj->S.out[3][0], traj->S.out[3][1],
             traj->S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj->S.out[4][0],
             s->has_ctrl ? (int)s->ctrl.S.out[s->cascade ? 2 : 1][0] : 0);
-#ifdef H_NPOSE
-    if (s->pose) {  /* the angle of Rd R^T, rad */
-        double pose[16], e[3];
-        h_tool_pose(plant->S.out[0], s->c.plant_p, pose);
-        fprintf(log, ",%.9g", robogen_rotation_error(s->c.orientation, 3, pose, 4, e));
+    if (s->pose) {
+        fprintf(log, ",%.9g", orientation_error(s));
     }
-#endif
     fputc('\n', log);
     for (i = 0; i < H_NQ; ++i) s->v_sum[i] = 0.0;
     s->v_count = 0;
@@ -860,14 +870,7 @@ static double task_error(const simulation *s, double *angle)
     for (i = 0; i < 3; ++i) {
         d += (s->traj.S.out[3][i] - r[i]) * (s->traj.S.out[3][i] - r[i]);
     }
-    *angle = 0.0;
-#ifdef H_NPOSE
-    if (s->pose) {
-        double pose[16], e[3];
-        h_tool_pose(s->plant.S.out[0], s->c.plant_p, pose);
-        *angle = robogen_rotation_error(s->c.orientation, 3, pose, 4, e);
-    }
-#endif
+    *angle = s->pose ? orientation_error(s) : 0.0;
     return sqrt(d);
 }
 

@@ -28,6 +28,8 @@ double t_unwrap_near(double a, double reference) { return robogen_unwrap_near(a,
 int t_all_finite(int n, const double *v) { return robogen_all_finite(n, v); }
 double t_rotation_error(const double *rd, int ldd, const double *r, int ldr, double *e)
 { return robogen_rotation_error(rd, ldd, r, ldr, e); }
+double t_norm(int n, const double *v) { return robogen_norm(n, v); }
+double t_defect(const double *r, int ld, double *det) { return robogen_orthonormality_defect(r, ld, det); }
 """
 
 _D, _I = ctypes.c_double, ctypes.c_int
@@ -38,6 +40,7 @@ SIGNATURES = {
     "t_saturate": (_D, [_D, _D, _IP]), "t_clamp": (_D, [_D, _D, _D]), "t_wrap_to_pi": (_D, [_D]),
     "t_unwrap_near": (_D, [_D, _D]), "t_all_finite": (_I, [_I, _DP]),
     "t_rotation_error": (_D, [_DP, _I, _DP, _I, _DP]),
+    "t_norm": (_D, [_I, _DP]), "t_defect": (_D, [_DP, _I, _DP]),
 }
 
 
@@ -181,3 +184,34 @@ def test_rotation_error_at_exactly_pi_and_identity(core):
     nan = np.full((3, 3), np.nan)
     e, _ = _rotation_error(core, nan, np.eye(3))
     assert not np.isfinite(e).any()
+
+
+def test_norm_matches_numpy_and_survives_overflow(core):
+    rng = np.random.default_rng(8)
+    for n in (1, 3, 6):
+        v = rng.normal(size=n)
+        assert core.t_norm(n, (_D * n)(*v)) == pytest.approx(np.linalg.norm(v), rel=1e-15)
+    big = [1e300, -2e300, 3e300]
+    assert core.t_norm(3, (_D * 3)(*big)) == pytest.approx(math.sqrt(14.0) * 1e300, rel=1e-15)
+    assert math.isinf(core.t_norm(2, (_D * 2)(1.0, math.inf)))
+    assert math.isnan(core.t_norm(2, (_D * 2)(1.0, math.nan)))
+
+
+def test_orthonormality_defect_and_determinant(core):
+    from scipy.spatial.transform import Rotation
+
+    rotation = Rotation.from_rotvec([0.3, -1.2, 2.0]).as_matrix()
+    det = _D()
+    for ld in (3, 4):
+        stored = np.eye(ld)
+        stored[:3, :3] = rotation
+        assert core.t_defect(_col(stored), ld, ctypes.byref(det)) < 1e-15
+        assert det.value == pytest.approx(1.0, abs=1e-15)
+    skewed = rotation @ np.diag([1.0, 1.0 + 1e-6, 1.0])
+    assert core.t_defect(_col(skewed), 3, ctypes.byref(det)) == pytest.approx(2e-6 + 1e-12, rel=1e-6)
+    assert det.value == pytest.approx(1.0 + 1e-6, rel=1e-12)
+    reflection = rotation @ np.diag([1.0, 1.0, -1.0])
+    assert core.t_defect(_col(reflection), 3, ctypes.byref(det)) < 1e-15 and det.value == pytest.approx(-1.0)
+    bad = rotation.copy()
+    bad[1, 1] = math.nan
+    assert math.isnan(core.t_defect(_col(bad), 3, ctypes.byref(det)))

@@ -44,9 +44,9 @@ class BlocksPlan:
     torque_per_amp: str
     w0: str
     lambda_max: str
-    #: C initialiser of the orientation task rows (3..5 = rx, ry, rz); "" when there are none:
-    #: then the pose blocks (ctc_pose) are not emitted
-    task_orientation_rows: str
+    #: whether the task rows include orientation rows (3..5 = rx, ry, rz): only then are the
+    #: pose blocks (ctc_pose) emitted
+    has_pose: bool
     npose: int  #: count of task_pose_rows
     task_pose_rows: str  #: C initialiser of all task rows (position, then orientation)
     task_pose_names: str
@@ -134,7 +134,7 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         ctc_kp=c_double(ctc[0].kp), ctc_kd=c_double(ctc[0].kd),
         u_max=_join(u_max), i_max=_join(i_max), v_max=_join(v_max), torque_per_amp=_join(per_amp),
         w0=c_double(w0), lambda_max=c_double(TASK_LAMBDA_MAX),
-        task_orientation_rows=", ".join(str(r) for r in orientation),
+        has_pose=bool(orientation),
         npose=len(pose_rows), task_pose_rows=", ".join(str(r) for r in pose_rows),
         task_pose_names=", ".join(TASK_ROWS[r] for r in pose_rows),
         pose_redundant=desc.dof > len(pose_rows), pose_w0=c_double(pose_w0),

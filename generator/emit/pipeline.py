@@ -62,7 +62,7 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     blocks = plan_blocks(checked, source=source)
     files += render_blocks(blocks)
     sfunction_plans = plan_sfunctions(provenance_of(desc, source),
-                                      orientation_rows=bool(blocks.task_orientation_rows))
+                                      orientation_rows=blocks.has_pose)
     files += render_sfunctions(sfunction_plans)
     files.append(render_harness_binding(sfunction_plans))
     files.append(manifest(plan, files, {"checks": [r.name for r in checked.report.results]}, specialised=fixed))

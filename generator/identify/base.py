@@ -82,16 +82,15 @@ class BaseParameters:
         """Y_base from a regressor (n, len(names)) or a stack of them (..., n, len(names))."""
         return np.asarray(y)[..., list(self.independent)]
 
-    def describe(self) -> list[str]:
-        """One line per base parameter, then the eliminated parameters."""
-        lines = [f"{name} = {sp.sstr(g)}" for name, g in zip(self.base_names, self.grouping)]
-        absorbed = [self.names[j] for j in self.dependent if j not in self.unidentifiable]
-        unseen = [self.names[j] for j in self.unidentifiable]
-        if absorbed:
-            lines.append("absorbed: " + ", ".join(absorbed))
-        if unseen:
-            lines.append("unidentifiable (no torque depends on them): " + ", ".join(unseen))
-        return lines
+    @property
+    def absorbed_names(self) -> tuple[str, ...]:
+        """The standard parameters absorbed into base ones."""
+        return tuple(self.names[j] for j in self.dependent if j not in self.unidentifiable)
+
+    @property
+    def unidentifiable_names(self) -> tuple[str, ...]:
+        """The standard parameters no torque depends on."""
+        return tuple(self.names[j] for j in self.unidentifiable)
 
 
 def standard_symbols(names: Sequence[str]) -> list[sp.Symbol]:
@@ -112,11 +111,11 @@ def stacked(y_of: Callable[..., np.ndarray], p: np.ndarray, states) -> np.ndarra
 
 def split_columns(w: np.ndarray) -> tuple[list[int], list[int], list[int]]:
     """(independent, dependent, zero) columns of W, greedily in column order."""
+    if w.shape[0] < w.shape[1]:
+        raise ValueError(f"{w.shape[0]} stacked rows cannot show {w.shape[1]} parameters: stack more states")
     norms = np.linalg.norm(w, axis=0)
     largest = float(norms.max()) if norms.size else 0.0
-    _, r = np.linalg.qr(w, mode="reduced") if w.shape[0] >= w.shape[1] else (None, None)
-    if r is None:
-        raise ValueError(f"{w.shape[0]} stacked rows cannot show {w.shape[1]} parameters: stack more states")
+    r = np.linalg.qr(w, mode="r")
     independent, dependent, zero = [], [], []
     for k in range(w.shape[1]):
         if norms[k] <= 1e-13 * largest:

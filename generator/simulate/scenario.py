@@ -625,23 +625,21 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
         form = ctrl.get("form", "tustin" if kind == "dpid" else "difference")
         if form not in DERIVATIVE_FORMS:
             raise r.fail("controller.form", "must be 'difference' (IV.11) or 'tustin' (IV.17)")
-    if kind == "ctc_task":
-        from ..emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold
-
-        task = TaskSettings(manipulability_threshold(model), TASK_LAMBDA_MAX, gains[0].kd)
     orientation = None
-    if kind == "ctc_pose":
+    if kind in ("ctc_task", "ctc_pose"):
         from ..emit.blocks import TASK_LAMBDA_MAX, manipulability_threshold, task_pose_rows
 
-        if not any(row >= 3 for row in model.kin.task_rows):
-            raise r.fail("controller.kind", f"ctc_pose servoes the tool orientation, and {desc.name}'s task rows "
-                                            "have no orientation row: use ctc_task")
-        task = TaskSettings(manipulability_threshold(model, rows=task_pose_rows(model)), TASK_LAMBDA_MAX,
-                            gains[0].kd)
-        if "orientation" in ctrl:
-            orientation = _rotation_rpy(r.vector(ctrl["orientation"], "controller.orientation", 3))
-    elif "orientation" in ctrl:
-        raise r.fail("controller.orientation", "only the ctc_pose controller takes an orientation")
+        rows = None  # ctc_task: the position rows
+        if kind == "ctc_pose":
+            if not any(row >= 3 for row in model.kin.task_rows):
+                raise r.fail("controller.kind", f"ctc_pose servoes the tool orientation, and {desc.name}'s task "
+                                                "rows have no orientation row: use ctc_task")
+            rows = task_pose_rows(model)
+        task = TaskSettings(manipulability_threshold(model, rows=rows), TASK_LAMBDA_MAX, gains[0].kd)
+    if "orientation" in ctrl:
+        if kind != "ctc_pose":
+            raise r.fail("controller.orientation", "only the ctc_pose controller takes an orientation")
+        orientation = _rotation_rpy(r.vector(ctrl["orientation"], "controller.orientation", 3))
     if kind == "cascade":
         if drive_mode != "voltage":
             raise r.fail("controller.kind", "the cascade drives the motor voltage: set drive.mode to voltage")

@@ -78,14 +78,12 @@ class LinkMotion:
 
 def forward_pass(
     frames: Sequence[JointFrame],
-    q: Sequence[sp.Expr],
     dq: Sequence[sp.Expr],
     ddq: Sequence[sp.Expr],
     gravity: sp.Matrix,
 ) -> tuple[LinkMotion, ...]:
-    """The base-to-tip recursion I-55..I-57 (``q`` enters through the
-    frames' motion; zeros in dq, ddq prune terms as they are built)."""
-    del q  # the frames carry the joint symbols
+    """The base-to-tip recursion I-55..I-57 (q enters through the frames'
+    motion; zeros in dq, ddq prune terms as they are built)."""
     omega = sp.zeros(3, 1)
     domega = sp.zeros(3, 1)
     ddp = -sp.Matrix(gravity)
@@ -141,7 +139,7 @@ def newton_euler(
         Joint torques/forces, and link angular and COM velocities (in the
         joint frames) for the kinetic energy.
     """
-    links = forward_pass(frames, q, dq, ddq, gravity)
+    links = forward_pass(frames, dq, ddq, gravity)
     f_hat, n_hat, com_velocities = [], [], []
     for frame, link in zip(frames, links):
         s = frame.com

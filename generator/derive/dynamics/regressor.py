@@ -126,7 +126,7 @@ def derive_regressor(desc: RobotDescription, kin: KinematicModel) -> Regressor:
     n = desc.dof
     frames = joint_frames(desc)
     ddq = tuple(acceleration_symbol(i + 1) for i in range(n))
-    links = forward_pass(frames, kin.q, kin.dq, ddq, sp.Matrix(desc.gravity))
+    links = forward_pass(frames, kin.dq, ddq, sp.Matrix(desc.gravity))
     columns = [rigid_regressor(frames, links)]
     names = [f"{name}{i + 1}" for i in range(n) for name in LINK_PARAMETERS]
     values = standard_values(frames)
