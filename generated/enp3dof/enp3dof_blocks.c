@@ -293,6 +293,15 @@ int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], con
     return enp3dof_clip_all(prm->u_max, tau) ? ENP3DOF_SATURATED : ENP3DOF_OK;
 }
 
+/* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */
+static int enp3dof_task_status(const double u_max[], int damped, double tau[])
+{
+    if (enp3dof_clip_all(u_max, tau) && !damped) {
+        return ENP3DOF_SATURATED;
+    }
+    return damped ? ENP3DOF_DAMPED : ENP3DOF_OK;
+}
+
 void enp3dof_ctc_task_defaults(enp3dof_ctc_task_params *prm)
 {
     int i;
@@ -329,10 +338,7 @@ int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[],
     }
     enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
     enp3dof_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
-    if (enp3dof_clip_all(prm->u_max, tau) && !damped) {
-        return ENP3DOF_SATURATED;
-    }
-    return damped ? ENP3DOF_DAMPED : ENP3DOF_OK;
+    return enp3dof_task_status(prm->u_max, damped, tau);
 }
 
 /* ------------------------------------------------------------ cascade */

@@ -293,6 +293,15 @@ int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], c
     return planar2r_clip_all(prm->u_max, tau) ? PLANAR2R_SATURATED : PLANAR2R_OK;
 }
 
+/* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */
+static int planar2r_task_status(const double u_max[], int damped, double tau[])
+{
+    if (planar2r_clip_all(u_max, tau) && !damped) {
+        return PLANAR2R_SATURATED;
+    }
+    return damped ? PLANAR2R_DAMPED : PLANAR2R_OK;
+}
+
 void planar2r_ctc_task_defaults(planar2r_ctc_task_params *prm)
 {
     int i;
@@ -329,10 +338,7 @@ int planar2r_ctc_task_step(const planar2r_ctc_task_params *prm, const double rd[
     }
     planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
     planar2r_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
-    if (planar2r_clip_all(prm->u_max, tau) && !damped) {
-        return PLANAR2R_SATURATED;
-    }
-    return damped ? PLANAR2R_DAMPED : PLANAR2R_OK;
+    return planar2r_task_status(prm->u_max, damped, tau);
 }
 
 /* ------------------------------------------------------------ cascade */

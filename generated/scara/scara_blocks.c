@@ -296,6 +296,34 @@ int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const d
     return scara_clip_all(prm->u_max, tau) ? SCARA_SATURATED : SCARA_OK;
 }
 
+/* Null-space damping of a redundant arm under the m task rows: ddq += -kd_null (dq - J_t^+ J_t dq),
+ * the joint motion those rows do not see, damped (I - J_t^+ J_t)(-kd_null dq). */
+static void scara_null_space_damping(int m, const int rows[], const double jac[], const double dq[], double w0,
+                                        double lambda_max, double kd_null, double ddq[])
+{
+    double jdq[6], back[SCARA_NQ];
+    int i, k, flag = 0;
+    for (i = 0; i < m; ++i) {
+        jdq[i] = 0.0;
+        for (k = 0; k < SCARA_NQ; ++k) {
+            jdq[i] += jac[rows[i] + 6 * k] * dq[k];
+        }
+    }
+    scara_task_inverse(m, rows, jac, jdq, w0, lambda_max, back, &flag);
+    for (k = 0; k < SCARA_NQ; ++k) {
+        ddq[k] += -kd_null * (dq[k] - back[k]);
+    }
+}
+
+/* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */
+static int scara_task_status(const double u_max[], int damped, double tau[])
+{
+    if (scara_clip_all(u_max, tau) && !damped) {
+        return SCARA_SATURATED;
+    }
+    return damped ? SCARA_DAMPED : SCARA_OK;
+}
+
 void scara_ctc_task_defaults(scara_ctc_task_params *prm)
 {
     int i;
@@ -331,26 +359,9 @@ int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], con
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
     scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
-    {
-        /* null-space damping (I - J+ J)(-kd_null dq) for the redundant joints */
-        double jdq[SCARA_NTP], back[SCARA_NQ];
-        int flag = 0;
-        for (i = 0; i < SCARA_NTP; ++i) {
-            jdq[i] = 0.0;
-            for (k = 0; k < SCARA_NQ; ++k) {
-                jdq[i] += jac[scara_task_rows[i] + 6 * k] * dq[k];
-            }
-        }
-        scara_task_inverse(SCARA_NTP, scara_task_rows, jac, jdq, prm->w0, prm->lambda_max, back, &flag);
-        for (k = 0; k < SCARA_NQ; ++k) {
-            ddq[k] += -prm->kd_null * (dq[k] - back[k]);
-        }
-    }
+    scara_null_space_damping(SCARA_NTP, scara_task_rows, jac, dq, prm->w0, prm->lambda_max, prm->kd_null, ddq);
     scara_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
-    if (scara_clip_all(prm->u_max, tau) && !damped) {
-        return SCARA_SATURATED;
-    }
-    return damped ? SCARA_DAMPED : SCARA_OK;
+    return scara_task_status(prm->u_max, damped, tau);
 }
 
 /* ------------------------------------------- computed torque, task pose */
@@ -373,39 +384,18 @@ void scara_ctc_pose_defaults(scara_ctc_pose_params *prm)
     prm->kd_null = scara_default_ctc_kd;
 }
 
-/* 1 if the column-major 3 x 3 r is a rotation: |r^T r - I| and |det r - 1| below 1e-6 */
-static int scara_is_rotation(const double r[])
-{
-    int i, j, k;
-    double det = r[0] * (r[4] * r[8] - r[7] * r[5]) - r[3] * (r[1] * r[8] - r[7] * r[2])
-               + r[6] * (r[1] * r[5] - r[4] * r[2]);
-    if (!(fabs(det - 1.0) < 1e-6)) {
-        return 0;
-    }
-    for (i = 0; i < 3; ++i) {
-        for (j = 0; j < 3; ++j) {
-            double s = (i == j) ? -1.0 : 0.0;
-            for (k = 0; k < 3; ++k) {
-                s += r[k + 3 * i] * r[k + 3 * j];
-            }
-            if (!(fabs(s) < 1e-6)) {
-                return 0;
-            }
-        }
-    }
-    return 1;
-}
-
 int scara_ctc_pose_step(const scara_ctc_pose_params *prm, const double rd[], const double drd[],
         const double ddrd[], const double Rd[], const double wd[], const double dwd[], const double q[],
         const double dq[], double tau[])
 {
-    double pose[16], jac[6 * SCARA_NQ], jdot[6], eo[3], rhs[SCARA_NPOSE], ddq[SCARA_NQ];
+    double pose[16], jac[6 * SCARA_NQ], jdot[6], eo[3], rhs[SCARA_NPOSE], ddq[SCARA_NQ], det;
     int i, k, damped = 0;
+    /* Rd a rotation: |Rd^T Rd - I| and |det Rd - 1| below 1e-6 */
     if (!(robogen_all_finite(3, rd) && robogen_all_finite(3, drd) && robogen_all_finite(3, ddrd)
           && robogen_all_finite(9, Rd) && robogen_all_finite(3, wd) && robogen_all_finite(3, dwd)
           && robogen_all_finite(SCARA_NQ, q) && robogen_all_finite(SCARA_NQ, dq)
-          && robogen_all_finite(SCARA_NP, prm->p)) || !scara_is_rotation(Rd)) {
+          && robogen_all_finite(SCARA_NP, prm->p))
+        || !(robogen_orthonormality_defect(Rd, 3, &det) < 1e-6 && fabs(det - 1.0) < 1e-6)) {
         for (k = 0; k < SCARA_NQ; ++k) {
             tau[k] = 0.0;
         }
@@ -430,10 +420,7 @@ int scara_ctc_pose_step(const scara_ctc_pose_params *prm, const double rd[], con
     }
     scara_task_inverse(SCARA_NPOSE, scara_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
     scara_inverse_dynamics(q, dq, ddq, prm->p, tau);
-    if (scara_clip_all(prm->u_max, tau) && !damped) {
-        return SCARA_SATURATED;
-    }
-    return damped ? SCARA_DAMPED : SCARA_OK;
+    return scara_task_status(prm->u_max, damped, tau);
 }
 
 /* ------------------------------------------------------------ cascade */

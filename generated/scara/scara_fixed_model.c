@@ -661,21 +661,12 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
 
 static double scara_fixed_position_error(const double target[3], const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double e[3])
 {
-    double r[3], norm;
+    double r[3];
     scara_fixed_position(q, p, r);
     e[0] = target[0] - r[0];
     e[1] = target[1] - r[1];
     e[2] = target[2] - r[2];
-    norm = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (isinf(norm)) {
-        /* the squares overflowed (a far target): scale by the largest entry */
-        double m = fabs(e[0]) > fabs(e[1]) ? fabs(e[0]) : fabs(e[1]);
-        m = fabs(e[2]) > m ? fabs(e[2]) : m;
-        if (isfinite(m)) {
-            norm = m * sqrt((e[0] / m) * (e[0] / m) + (e[1] / m) * (e[1] / m) + (e[2] / m) * (e[2] / m));
-        }
-    }
-    return norm;
+    return robogen_norm(3, e);
 }
 
 int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], int max_iterations, double tolerance, double q[SCARA_FIXED_NQ], double *residual)
@@ -729,11 +720,11 @@ int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_N
     return norm <= tolerance ? SCARA_FIXED_OK : SCARA_FIXED_NOT_CONVERGED;
 }
 /* The weighted pose error e = [wp (r_d - r); wo rotation_error(R_d, R)] (6) at q, and its
- * norm (scaled, so that a far target does not overflow the squares). */
+ * norm (robogen_norm: a far target does not overflow the squares). */
 static double scara_fixed_pose_error(const double target[16], double wp, double wo, const double q[SCARA_FIXED_NQ],
                                  const double p[SCARA_FIXED_NP], double e[6])
 {
-    double pose[16], m = 0.0, s = 0.0;
+    double pose[16];
     int i;
     scara_fixed_tool_pose(q, p, pose);
     for (i = 0; i < 3; ++i) {
@@ -743,19 +734,7 @@ static double scara_fixed_pose_error(const double target[16], double wp, double 
     for (i = 3; i < 6; ++i) {
         e[i] *= wo;
     }
-    for (i = 0; i < 6; ++i) {
-        if (isnan(e[i])) {
-            return NAN;
-        }
-        m = fabs(e[i]) > m ? fabs(e[i]) : m;
-    }
-    if (m == 0.0 || isinf(m)) {
-        return m;
-    }
-    for (i = 0; i < 6; ++i) {
-        s += (e[i] / m) * (e[i] / m);
-    }
-    return m * sqrt(s);
+    return robogen_norm(6, e);
 }
 
 /* A usable pose target: finite, last row [0 0 0 1], rotation block orthonormal (within 1e-9 on
@@ -763,26 +742,11 @@ static double scara_fixed_pose_error(const double target[16], double wp, double 
 static int scara_fixed_valid_pose(const double target[16])
 {
     double det;
-    int i, j, k;
     if (!robogen_all_finite(16, target) || target[3] != 0.0 || target[7] != 0.0 || target[11] != 0.0
         || target[15] != 1.0) {
         return 0;
     }
-    for (i = 0; i < 3; ++i) {
-        for (j = 0; j < 3; ++j) {
-            double dot = 0.0;
-            for (k = 0; k < 3; ++k) {
-                dot += target[k + 4 * i] * target[k + 4 * j];
-            }
-            if (!(fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-9)) {
-                return 0;
-            }
-        }
-    }
-    det = target[0] * (target[5] * target[10] - target[6] * target[9])
-        - target[4] * (target[1] * target[10] - target[2] * target[9])
-        + target[8] * (target[1] * target[6] - target[2] * target[5]);
-    return det > 0.0;
+    return robogen_orthonormality_defect(target, 4, &det) <= 1e-9 && det > 0.0;
 }
 
 int scara_fixed_ik_pose(const double target[16], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],

@@ -123,6 +123,55 @@ static inline double robogen_rotation_error(const double *rd, int ldd, const dou
     return angle;
 }
 
+/* The Euclidean norm of the n entries of v; when the squares overflow (a
+ * far target), by scaling with the largest entry, so that it is inf only
+ * when an entry is, and NaN when an entry is. */
+static inline double robogen_norm(int n, const double *v)
+{
+    double sum = 0.0, norm;
+    int i;
+    for (i = 0; i < n; ++i) {
+        sum += v[i] * v[i];
+    }
+    norm = sqrt(sum);
+    if (isinf(norm)) {
+        double m = 0.0;
+        for (i = 0; i < n; ++i) {
+            m = fabs(v[i]) > m ? fabs(v[i]) : m;
+        }
+        if (isfinite(m)) {
+            sum = 0.0;
+            for (i = 0; i < n; ++i) {
+                sum += (v[i] / m) * (v[i] / m);
+            }
+            norm = m * sqrt(sum);
+        }
+    }
+    return norm;
+}
+
+/* How far the 3 x 3 r (column-major, leading dimension ld: 3, or 4 for the
+ * rotation block of a pose) is from a rotation: returns the largest |entry|
+ * of r^T r - I (NaN for a NaN entry) and sets *det to det r. */
+static inline double robogen_orthonormality_defect(const double *r, int ld, double *det)
+{
+    double worst = 0.0;
+    int i, j, k;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            double dot = i == j ? -1.0 : 0.0;
+            for (k = 0; k < 3; ++k) {
+                dot += r[k + ld * i] * r[k + ld * j];
+            }
+            worst = (fabs(dot) > worst || isnan(dot)) && !isnan(worst) ? fabs(dot) : worst;
+        }
+    }
+    *det = r[0] * (r[1 + ld] * r[2 + 2 * ld] - r[2 + ld] * r[1 + 2 * ld])
+         - r[ld] * (r[1] * r[2 + 2 * ld] - r[2] * r[1 + 2 * ld])
+         + r[2 * ld] * (r[1] * r[2 + ld] - r[2] * r[1 + ld]);
+    return worst;
+}
+
 /* In-place Cholesky factorisation of the symmetric n x n matrix a (lower
  * triangle read and overwritten by L, a = L L^T; the strict upper triangle
  * is not touched). Returns 0, or -1 if a is not positive definite. */
