@@ -590,6 +590,100 @@ def cmd_base_parameters(args: argparse.Namespace) -> int:
     return 0
 
 
+#: Most samples per period and optimiser iterations of ``excitation``.
+MAX_EXCITATION_SAMPLES = 2000
+MAX_EXCITATION_ITERATIONS = 1000
+#: Random feasible series the optimum is compared with.
+EXCITATION_BASELINES = 10
+
+
+def _per_joint(text: str, n: int, option: str) -> np.ndarray:
+    """One positive number for every joint, or one per joint (comma-separated)."""
+    values = _vector(text, len(text.split(",")), option)
+    assert values is not None
+    if len(values) == 1:
+        values = np.full(n, values[0])
+    if len(values) != n:
+        raise UsageError(f"{option}: expected 1 or {n} values, got {len(values)}")
+    if not np.all(np.isfinite(values) & (values > 0)):
+        raise UsageError(f"{option}: expected positive finite numbers, got {text[:60]!r}")
+    return values
+
+
+def excitation_yaml(robot: str, tr: Any, condition: float, baseline: float, note: str) -> str:
+    """The ``trajectory:`` section of a scenario that runs ``tr`` (coefficients to 12 digits)."""
+    def row(values: Any) -> str:
+        return "[" + ", ".join(f"{float(v):.12g}" for v in values) + "]"
+
+    lines = [f"# Exciting trajectory of {robot}: {note}",
+             f"# cond(W_base) = {condition:.4g} (median of {EXCITATION_BASELINES} random feasible series: "
+             f"{baseline:.4g})",
+             "trajectory:", "  kind: excitation", f"  period: {tr.period!r}", f"  q0: {row(tr.q0)}", "  a:"]
+    lines += [f"    - {row(r)}" for r in tr.a]
+    lines += ["  b:"] + [f"    - {row(r)}" for r in tr.b]
+    return "\n".join(lines) + "\n"
+
+
+def cmd_excitation(args: argparse.Namespace) -> int:
+    from .derive.dynamics.regressor import derive_regressor
+    from .derive.model import derive_model
+    from .derive.numeric import lambdify_matrix
+    from .describe.loader import load_description
+    from .identify import excitation as ex
+    from .identify.base import Symbols, base_parameters
+    from .identify.fourier import MAX_HARMONICS
+
+    out = _writable_file(args.out, "excitation.yaml") if args.out else None
+    if not 1 <= args.harmonics <= MAX_HARMONICS or (not args.no_rest and args.harmonics < 2):
+        low = 1 if args.no_rest else 2
+        raise UsageError(f"--harmonics: expected {low}..{MAX_HARMONICS}, got {args.harmonics}")
+    if not (math.isfinite(args.period) and args.period > 0):
+        raise UsageError(f"--period: expected a positive number of seconds, got {args.period:g}")
+    if not (math.isfinite(args.margin) and 0 <= args.margin < 0.5):
+        raise UsageError(f"--margin: expected a fraction in [0, 0.5), got {args.margin:g}")
+    desc = load_description(args.robot)
+    n = desc.dof
+    velocity = _per_joint(args.velocity, n, "--velocity")
+    acceleration = _per_joint(args.acceleration, n, "--acceleration")
+    p = _parameters(desc, args.param)
+    model = derive_model(desc)
+    reg = derive_regressor(desc, model.kin)
+    y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
+    base = base_parameters(reg, y_of, p, Symbols(model.q, model.dq, model.ddq, model.p))
+    limits = ex.limits_of([max(j.limits.lower, -math.pi) for j in desc.joints],
+                          [min(j.limits.upper, math.pi) for j in desc.joints], velocity, acceleration, args.margin)
+    rest = not args.no_rest
+    try:
+        rng = np.random.default_rng(args.seed + 1)
+        baseline = float(np.median([ex.stacked_condition(base, y_of, p, ex.random_feasible(
+            limits, args.harmonics, args.period, rng, args.samples, rest), args.samples)
+            for _ in range(EXCITATION_BASELINES)]))
+        best = ex.optimise_excitation(base, y_of, p, limits, harmonics=args.harmonics, period=args.period,
+                                      samples=args.samples, seed=args.seed, iterations=args.iterations,
+                                      rest_start=rest)
+    except ValueError as exc:
+        raise UsageError(f"{args.robot}: {exc}") from None
+    note = (f"{args.harmonics} harmonics, period {args.period:g} s, |dq| <= {_numbers_text(velocity)}, "
+            f"|ddq| <= {_numbers_text(acceleration)}, seed {args.seed}" + (", from rest" if rest else ""))
+    text = excitation_yaml(desc.name, best.trajectory, best.condition, baseline, note)
+    if args.json:
+        _print_json({"robot": desc.name, "condition": best.condition, "random_median_condition": baseline,
+                     "converged": best.converged, "period": best.trajectory.period,
+                     "q0": list(best.trajectory.q0), "a": best.trajectory.a.tolist(),
+                     "b": best.trajectory.b.tolist()})
+    elif out is None:
+        print(text, end="")
+    if out is not None:
+        _write_atomically(out, text)
+        if not args.json:
+            print(f"{out}: cond {best.condition:.4g} against a random median of {baseline:.4g}")
+    return 0
+
+
+def _numbers_text(values: np.ndarray) -> str:
+    return ",".join(f"{v:g}" for v in values)
+
+
 def cmd_gains(args: argparse.Namespace) -> int:
     from .control.gains import controller_gains
     from .control.stability import check_gains
@@ -911,6 +1005,29 @@ def build_parser() -> argparse.ArgumentParser:
     p_base.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
     p_base.add_argument("--json", action="store_true")
     p_base.set_defaults(func=cmd_base_parameters)
+
+    p_exc = sub.add_parser("excitation", help="an exciting trajectory for identification (scenario section)")
+    p_exc.add_argument("robot")
+    p_exc.add_argument("--harmonics", type=_count_type("--harmonics", 1, 10**6), default=5, numeric=True,
+                       help="harmonics per joint (default 5)")
+    p_exc.add_argument("--period", type=_number_type("--period"), default=10.0, numeric=True,
+                       help="base period T in s (default 10)")
+    p_exc.add_argument("--velocity", required=True, numeric=True, metavar="V or V1,V2,...",
+                       help="largest |dq| per joint (rad/s or m/s)")
+    p_exc.add_argument("--acceleration", required=True, numeric=True, metavar="A or A1,A2,...",
+                       help="largest |ddq| per joint (rad/s^2 or m/s^2)")
+    p_exc.add_argument("--margin", type=_number_type("--margin"), default=0.05, numeric=True,
+                       help="fraction of each position range kept clear at both ends (default 0.05)")
+    p_exc.add_argument("--no-rest", action="store_true", help="do not constrain dq(0) = ddq(0) = 0")
+    p_exc.add_argument("--samples", type=_count_type("--samples", 10, MAX_EXCITATION_SAMPLES), default=100,
+                       numeric=True, help="samples per period of the condition number (default 100)")
+    p_exc.add_argument("--iterations", type=_count_type("--iterations", 1, MAX_EXCITATION_ITERATIONS), default=60,
+                       numeric=True, help="optimiser iterations (default 60)")
+    p_exc.add_argument("--seed", type=_count_type("--seed", 0, MAX_SEED), default=0, numeric=True)
+    p_exc.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
+    p_exc.add_argument("--out", help="write the trajectory section to this file (default: print it)")
+    p_exc.add_argument("--json", action="store_true")
+    p_exc.set_defaults(func=cmd_excitation)
 
     p_casadi = sub.add_parser("export-casadi", help="serialised casadi.Functions of the kinematics and dynamics")
     p_casadi.add_argument("robot")

@@ -13,7 +13,12 @@
  * perturbed supply with the command's sign, so it scales the applied
  * voltage and never reverses it (see drive_chain()).
  * Measurements pass through an optional encoder quantiser; velocities are
- * then differences at the controller's rate.
+ * then differences at the controller's rate. An optional current sensor
+ * (the `sensor` line) samples the motor currents with the encoder, at the
+ * controller's rate and before its new command (as a board's ADC at the start
+ * of the control interrupt), adds seeded Gaussian noise and quantises them;
+ * the log then carries the measured positions qm and currents im. Unmodelled
+ * plant friction (`plant_friction`) acts as a joint torque on the plant only.
  *
  * Every block's dialog parameters are passed at the positions the binding
  * <robot>_harness.h defines (H_<BLOCK>_P_<PARAM>, H_<BLOCK>_NPARAMS), and
@@ -37,6 +42,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 #include <time.h>
 
@@ -79,6 +85,8 @@ typedef struct {
     double start[3], goal[3];
     double center[3], axis[3], sweep;
     double via_count, via_times[16], via_points[16 * H_NQ];
+    double fourier_period, fourier_harmonics; /* the excitation trajectory */
+    double fourier_q0[H_NQ], fourier_a[H_MAX_HARMONICS * H_NQ], fourier_b[H_MAX_HARMONICS * H_NQ];
     int branch;
     double q_start[H_NQ];
     double plant_p[H_NP];
@@ -86,6 +94,10 @@ typedef struct {
     double q0[H_NQ], dq0[H_NQ];
     double pwm_frequency, pwm_voltage;
     double encoder_counts, encoder_gear;
+    int has_sensor;                         /* the current sensor and the measured columns of the log */
+    double current_noise, current_quantum;  /* A: standard deviation, quantum (0: none) */
+    double sensor_seed;
+    double friction_viscous[H_NQ], friction_coulomb[H_NQ]; /* plant only: N m s/rad (N s/m), N m (N) */
     double max_abs_q, max_abs_dq;
     double max_tracking_error; /* rad; > 0: stop (exit 5) when any |qd - q| exceeds it */
     double dpid_form;
@@ -221,6 +233,30 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "via_count")) ok = read_vector(rest, &c->via_count, 1); /* the via block checks it */
         else if (!strcmp(key, "via_times")) ok = read_vector(rest, c->via_times, 16);
         else if (!strcmp(key, "via_points")) ok = read_vector(rest, c->via_points, 16 * H_NQ);
+        else if (!strcmp(key, "fourier")) {  /* the block checks the period and the harmonics */
+            ok = read_vector(rest, tmp, 2);
+            c->fourier_period = tmp[0];
+            c->fourier_harmonics = tmp[1];
+        }
+        else if (!strcmp(key, "fourier_q0")) ok = read_vector(rest, c->fourier_q0, H_NQ);
+        else if (!strcmp(key, "fourier_a")) ok = read_vector(rest, c->fourier_a, H_MAX_HARMONICS * H_NQ);
+        else if (!strcmp(key, "fourier_b")) ok = read_vector(rest, c->fourier_b, H_MAX_HARMONICS * H_NQ);
+        else if (!strcmp(key, "sensor")) {
+            ok = read_vector(rest, tmp, 3) && tmp[0] >= 0.0 && tmp[1] >= 0.0 && tmp[2] >= 0.0 &&
+                 tmp[2] == floor(tmp[2]) && tmp[2] <= MAX_WHOLE;
+            c->current_noise = tmp[0];
+            c->current_quantum = tmp[1];
+            c->sensor_seed = tmp[2];
+            c->has_sensor = ok;
+        }
+        else if (!strcmp(key, "plant_friction")) {
+            double f[2 * H_NQ];
+            ok = read_vector(rest, f, 2 * H_NQ);
+            for (i = 0; ok && i < H_NQ; ++i) {
+                c->friction_viscous[i] = f[i];
+                c->friction_coulomb[i] = f[H_NQ + i];
+            }
+        }
         else if (!strcmp(key, "branch")) ok = read_whole(rest, &c->branch, -1, 1000);
         else if (!strcmp(key, "q_start")) ok = read_vector(rest, c->q_start, H_NQ);
         else if (!strcmp(key, "plant_p")) ok = read_vector(rest, c->plant_p, H_NP);
@@ -452,6 +488,8 @@ typedef struct {
     /* signals between the blocks */
     double trigger, goal[3], duration;
     double q_meas[H_NQ], dq_meas[H_NQ], q_prev_meas[H_NQ];
+    double i_meas[H_NQ];  /* the current sensor's last samples (A) */
+    uint64_t noise_state; /* the sensor noise generator (splitmix64) */
     double command[H_NQ], disturbance[H_NQ], v_disturbance[H_NQ], torque_cmd[H_NQ], voltage[H_NQ];
     double v_sum[H_NQ]; /* the bridge's output summed over the steps since the last log row */
     long v_count;
@@ -483,6 +521,7 @@ static void setup_drive(simulation *s)
     for (i = 0; i < H_NQ; ++i) {
         s->command[i] = s->disturbance[i] = s->torque_cmd[i] = 0.0;
     }
+    s->noise_state = (uint64_t)s->c.sensor_seed;
     if (s->c.encoder_counts > 0.0) {
         s->quantum = 2.0 * 3.14159265358979323846 / (s->c.encoder_counts * s->c.encoder_gear);
     }
@@ -543,10 +582,22 @@ static void setup_trajectory(simulation *s)
         set_param(b, H_TRAJ_VIA_P_P, c->ctrl_p, H_NP);
         set_param(b, H_TRAJ_VIA_P_TS, &s->traj_ts, 1);
         init_block(b, &h_traj_via_methods, H_TRAJ_VIA_NPARAMS, c->dt);
+    } else if (!strcmp(c->trajectory, "excitation")) {
+        set_param(b, H_TRAJ_EXCITATION_P_PERIOD, &c->fourier_period, 1);
+        set_param(b, H_TRAJ_EXCITATION_P_HARMONICS, &c->fourier_harmonics, 1);
+        set_param(b, H_TRAJ_EXCITATION_P_Q0, c->fourier_q0, H_NQ);
+        set_param(b, H_TRAJ_EXCITATION_P_A, c->fourier_a, H_MAX_HARMONICS * H_NQ);
+        set_param(b, H_TRAJ_EXCITATION_P_B, c->fourier_b, H_MAX_HARMONICS * H_NQ);
+        set_param(b, H_TRAJ_EXCITATION_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_TRAJ_EXCITATION_P_TS, &s->traj_ts, 1);
+        init_block(b, &h_traj_excitation_methods, H_TRAJ_EXCITATION_NPARAMS, c->dt);
     } else {
-        fail(2, "trajectory must be free, line, circle or via");
+        fail(2, "trajectory must be free, line, circle, via or excitation");
     }
     connect(b, 0, &s->trigger);
+    if (!strcmp(c->trajectory, "excitation")) {
+        return; /* the trigger is its only input */
+    }
     if (!strcmp(c->trajectory, "circle") || !strcmp(c->trajectory, "via")) {
         connect(b, 1, &s->duration);
     } else {
@@ -707,7 +758,12 @@ static void open_log(simulation *s, const char *path)
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",u%d", i + 1);
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",i%d", i + 1);
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",v%d", i + 1);
-    fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status%s\n", s->pose ? ",rot_err" : "");
+    fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status%s", s->pose ? ",rot_err" : "");
+    if (s->c.has_sensor) {
+        for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",qm%d", i + 1);
+        for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",im%d", i + 1);
+    }
+    fputc('\n', s->log);
 }
 
 /* The voltage column: the terminal voltage of the step; behind a switching
@@ -760,6 +816,10 @@ static void log_row(simulation *s, double t)
     if (s->pose) {
         fprintf(log, ",%.9g", orientation_error(s));
     }
+    if (s->c.has_sensor) {
+        for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", s->q_meas[i]);
+        for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", s->i_meas[i]);
+    }
     fputc('\n', log);
     for (i = 0; i < H_NQ; ++i) s->v_sum[i] = 0.0;
     s->v_count = 0;
@@ -778,7 +838,10 @@ static void apply_events(simulation *s, double t)
         }
     }
     for (i = 0; i < H_NQ; ++i) {
-        s->disturbance[i] = 0.0;
+        const double dq = s->plant.S.x[H_NQ + i];
+        const double sign = dq > 0.0 ? 1.0 : (dq < 0.0 ? -1.0 : 0.0);
+        /* unmodelled plant friction, held over the step like every input */
+        s->disturbance[i] = -c->friction_viscous[i] * dq - c->friction_coulomb[i] * sign;
         s->v_disturbance[i] = 0.0;
         for (k = 0; k < c->n_torque; ++k) {
             const torque_event *e = &c->torque[k];
@@ -790,6 +853,33 @@ static void apply_events(simulation *s, double t)
                 }
             }
         }
+    }
+}
+
+/* the next number of splitmix64 (Steele, Lea, Flood 2014): a fixed, portable sequence per seed */
+static uint64_t next_random(uint64_t *state)
+{
+    uint64_t z = (*state += UINT64_C(0x9E3779B97F4A7C15));
+    z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+    z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+    return z ^ (z >> 31);
+}
+
+/* a standard normal sample by Box-Muller on two uniforms in (0, 1) (53 bits each) */
+static double normal_sample(uint64_t *state)
+{
+    const double u1 = ((double)(next_random(state) >> 11) + 0.5) / 9007199254740992.0;
+    const double u2 = ((double)(next_random(state) >> 11) + 0.5) / 9007199254740992.0;
+    return sqrt(-2.0 * log(u1)) * cos(2.0 * 3.14159265358979323846 * u2);
+}
+
+/* the current sensor: the plant's present currents, plus noise, quantised */
+static void sense_currents(simulation *s)
+{
+    int i;
+    for (i = 0; i < H_NQ; ++i) {
+        const double noise = s->c.current_noise > 0.0 ? s->c.current_noise * normal_sample(&s->noise_state) : 0.0;
+        s->i_meas[i] = quantise(s->plant.S.out[2][i] + noise, s->c.current_quantum);
     }
 }
 
@@ -808,6 +898,9 @@ static void measure(simulation *s, long step)
         }
         s->q_prev_meas[i] = qm;
         s->q_meas[i] = qm;
+    }
+    if (s->c.has_sensor) {
+        sense_currents(s);
     }
 }
 

@@ -15,6 +15,7 @@ from ..verify.checks import CheckedModel
 from ..control.gains import controller_gains, inertia_bounds
 from ..derive.kinematics import TASK_ROWS
 from ..derive.model import NumericModel
+from ..identify.fourier import MAX_HARMONICS
 from .kernels import c_closed_form_name, c_double
 from .provenance import Provenance, provenance_of
 
@@ -55,6 +56,7 @@ class BlocksPlan:
     closed_form: bool
     gains_note: str
     revolute: str  #: C initialiser: 1 for each revolute joint, 0 for a prismatic one
+    max_harmonics: int = MAX_HARMONICS  #: size of the excitation trajectory's coefficient tables
 
 
 def task_position_rows(model) -> list[int]:

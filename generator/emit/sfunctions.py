@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ..identify.fourier import MAX_HARMONICS
 from .provenance import Provenance
 
 
@@ -218,6 +219,19 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         _RESTART_IN, _TRAJ_OUT, "TS",
     ),
     SFunctionBlock(
+        "traj_excitation", "sfunction/traj_excitation.c.jinja",
+        "exciting trajectory for identification: a finite Fourier series per joint (Swevers 1997), periodic",
+        (DialogParameter("PERIOD", "1", "base period T (s)"),
+         DialogParameter("HARMONICS", "1", f"harmonics L per joint (1..{MAX_HARMONICS})"),
+         DialogParameter("Q0", "NQ", "offsets q0 (rad or m)"),
+         DialogParameter("A", "MAX_HARMONICS*NQ", "a_il at [i*MAX_HARMONICS + l-1] (rad/s or m/s), joint after joint"),
+         DialogParameter("B", "MAX_HARMONICS*NQ", "b_il, laid out as A"),
+         DialogParameter("P", "NP", "model parameters (for the task-space outputs)"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        (Port("trigger", "1", "a rising edge (crossing 0.5) restarts the series from its phase 0"),),
+        _TRAJ_OUT, "TS",
+    ),
+    SFunctionBlock(
         "traj_line", "sfunction/traj_line.c.jinja",
         "imposed straight-line trajectory (IV.4 b): IK at every sample, dq = J^-1 dr, ddq = J^-1 (ddr - dJ dq)",
         (DialogParameter("START", "3", "initial tool position (m)"), DialogParameter("GOAL", "3", "first goal (m)"),
@@ -238,8 +252,8 @@ class SFunctionPlan:
 
 
 def c_size(size: str, upper: str) -> str:
-    """``NQ``/``NP`` in a size expression -> the robot's macros."""
-    return re.sub(r"\b(NQ|NP|NTP|NPOSE)\b", lambda m: f"{upper}_{m.group(1)}", size)
+    """``NQ``, ``NP``, ... in a size expression -> the robot's macros."""
+    return re.sub(r"\b(NQ|NP|NTP|NPOSE|MAX_HARMONICS)\b", lambda m: f"{upper}_{m.group(1)}", size)
 
 
 def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:

@@ -1,16 +1,10 @@
-"""Exciting trajectories for identification (issue 13): finite Fourier
-series per joint (Swevers, Ganseman, Tukel, De Schutter, Van Brussel 1997),
-
-    q_j(t)   = q0_j + sum_l  a_jl/(w l) sin(w l t) - b_jl/(w l) cos(w l t)
-    dq_j(t)  =        sum_l  a_jl cos(w l t) + b_jl sin(w l t)
-    ddq_j(t) =        sum_l -a_jl w l sin(w l t) + b_jl w l cos(w l t)
-
-with w = 2 pi / T the base frequency: periodic, so a run can average
-periods, and band-limited to L harmonics. The coefficients minimise the
-condition number of the base regressor stacked over one period, subject to
-the joint position, velocity and acceleration limits at every sample
-(SciPy's SLSQP; the objective is log cond, smooth where the stack has full
-rank).
+"""Exciting trajectories for identification (issue 13): the coefficients
+of a finite Fourier series per joint (:mod:`.fourier`; Swevers et al. 1997)
+that minimise the condition number of the base regressor stacked over one
+period, subject to the joint position, velocity and acceleration limits at
+every sample (SciPy's SLSQP; the objective is log cond, smooth where the
+stack has full rank). The series is periodic, so a run can average periods,
+and band-limited to L harmonics.
 """
 
 from __future__ import annotations
@@ -22,38 +16,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from .base import BaseParameters
-
-
-@dataclass(frozen=True)
-class FourierTrajectory:
-    """One period of a finite Fourier series per joint.
-
-    Attributes:
-        period: T (s).
-        q0: offsets, (n,).
-        a, b: coefficients, (n, L) each (rad/s or m/s).
-    """
-
-    period: float
-    q0: np.ndarray
-    a: np.ndarray
-    b: np.ndarray
-
-    @property
-    def harmonics(self) -> int:
-        return self.a.shape[1]
-
-    def evaluate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(q, dq, ddq), each (len(t), n)."""
-        t = np.asarray(t, float)[:, None, None]
-        w = 2.0 * np.pi / self.period
-        wl = w * np.arange(1, self.harmonics + 1)[None, None, :]
-        s, c = np.sin(wl * t), np.cos(wl * t)
-        a, b = self.a[None], self.b[None]
-        q = self.q0[None] + np.sum(a / wl * s - b / wl * c, axis=2)
-        dq = np.sum(a * c + b * s, axis=2)
-        ddq = np.sum(-a * wl * s + b * wl * c, axis=2)
-        return q, dq, ddq
+from .fourier import FourierTrajectory
 
 
 @dataclass(frozen=True)
@@ -101,12 +64,33 @@ def constraint_margins(tr: FourierTrajectory, limits: ExcitationLimits, samples:
                            (limits.velocity - np.abs(dq)).ravel(), (limits.acceleration - np.abs(ddq)).ravel()])
 
 
+def rest_residuals(tr: FourierTrajectory) -> np.ndarray:
+    """dq(0) and ddq(0) of every joint: zero for a series that starts at rest
+    (sum_l a_jl = 0 and sum_l l b_jl = 0), so that a plant at rest at q(0)
+    is on the trajectory from its first sample."""
+    orders = np.arange(1, tr.harmonics + 1)
+    return np.concatenate([tr.a.sum(axis=1), tr.b @ orders])
+
+
+def _to_rest(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The nearest coefficients (least squares, per joint) that start at rest."""
+    orders = np.arange(1, a.shape[1] + 1, dtype=float)
+    a = a - a.mean(axis=1, keepdims=True)
+    b = b - np.outer(b @ orders, orders) / float(orders @ orders)
+    return a, b
+
+
 def random_feasible(limits: ExcitationLimits, harmonics: int, period: float, rng: np.random.Generator,
-                    samples: int) -> FourierTrajectory:
-    """A random trajectory scaled into the limits (the baseline to compare with)."""
+                    samples: int, rest_start: bool = False) -> FourierTrajectory:
+    """A random trajectory scaled into the limits (the baseline to compare
+    with); with ``rest_start``, one that starts at rest (needs 2 harmonics)."""
     n = len(limits.lower)
     centre = (limits.lower + limits.upper) / 2.0
     a, b = rng.normal(size=(n, harmonics)), rng.normal(size=(n, harmonics))
+    if rest_start:
+        if harmonics < 2:
+            raise ValueError("a series that starts at rest needs at least 2 harmonics")
+        a, b = _to_rest(a, b)
     tr = FourierTrajectory(period, centre.copy(), a, b)
     for _ in range(60):
         if np.all(constraint_margins(tr, limits, samples) >= 0.0):
@@ -118,7 +102,7 @@ def random_feasible(limits: ExcitationLimits, harmonics: int, period: float, rng
 def optimise_excitation(base: BaseParameters, y_of: Callable[..., np.ndarray], p: np.ndarray,
                         limits: ExcitationLimits, *, harmonics: int = 5, period: float = 10.0,
                         samples: int = 100, seed: int = 0, iterations: int = 60,
-                        start: FourierTrajectory | None = None) -> Excitation:
+                        start: FourierTrajectory | None = None, rest_start: bool = False) -> Excitation:
     """Fourier coefficients minimising cond(W_base) within ``limits``.
 
     Args:
@@ -130,10 +114,11 @@ def optimise_excitation(base: BaseParameters, y_of: Callable[..., np.ndarray], p
         samples: times per period at which the stack and the bounds are taken.
         seed: of the random feasible start (when ``start`` is not given).
         iterations: SLSQP iteration limit.
+        rest_start: constrain dq(0) = ddq(0) = 0 (:func:`rest_residuals`).
     """
     n = len(limits.lower)
     rng = np.random.default_rng(seed)
-    first = start if start is not None else random_feasible(limits, harmonics, period, rng, samples)
+    first = start if start is not None else random_feasible(limits, harmonics, period, rng, samples, rest_start)
 
     def objective(x: np.ndarray) -> float:
         value = stacked_condition(base, y_of, p, _unpack(x, n, harmonics, period), samples)
@@ -148,9 +133,15 @@ def optimise_excitation(base: BaseParameters, y_of: Callable[..., np.ndarray], p
     def margins(x: np.ndarray) -> np.ndarray:
         return constraint_margins(_unpack(x, n, harmonics, period), inner, 4 * samples)
 
-    result = minimize(objective, _pack(first), method="SLSQP", constraints=[{"type": "ineq", "fun": margins}],
+    constraints = [{"type": "ineq", "fun": margins}]
+    if rest_start:
+        constraints.append({"type": "eq", "fun": lambda x: rest_residuals(_unpack(x, n, harmonics, period))})
+    result = minimize(objective, _pack(first), method="SLSQP", constraints=constraints,
                       options={"maxiter": iterations, "ftol": 1e-6})
     best = _unpack(result.x, n, harmonics, period)
+    if rest_start:  # exactly at rest (SLSQP meets equalities to its tolerance only)
+        a, b = _to_rest(best.a, best.b)
+        best = FourierTrajectory(period, best.q0, a, b)
     if np.min(constraint_margins(best, limits, 4 * samples)) < 0.0:  # SLSQP may stop outside: keep the start
         best = first
     return Excitation(best, stacked_condition(base, y_of, p, best, samples), samples, bool(result.success),

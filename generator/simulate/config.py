@@ -9,6 +9,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+import numpy as np
+
+from ..identify.fourier import MAX_HARMONICS
 from .scenario import MAX_VIA_POINTS, Scenario, Trajectory
 
 #: Harness codes of the solver and drive names.
@@ -33,6 +36,16 @@ def _trajectory_lines(t: Trajectory, n: int) -> list[str]:
         flat = [x for q in t.via.points for x in q] + [0.0] * padding * n
         lines += [f"via_count {len(t.via.times)}", f"via_times {_numbers(list(t.via.times) + [0.0] * padding)}",
                   f"via_points {_numbers(flat)}"]
+    if t.fourier is not None:
+        f = t.fourier
+
+        def table(coefficients: np.ndarray) -> str:  # each joint's row padded to MAX_HARMONICS
+            padded = np.zeros((n, MAX_HARMONICS))
+            padded[:, :f.harmonics] = coefficients
+            return _numbers(padded.ravel())
+
+        lines += [f"fourier {f.period!r} {f.harmonics}", f"fourier_q0 {_numbers(f.q0)}",
+                  f"fourier_a {table(f.a)}", f"fourier_b {table(f.b)}"]
     if t.circle is not None:
         lines += [f"center {_numbers(t.circle.center)}", f"axis {_numbers(t.circle.axis)}",
                   f"sweep {t.circle.sweep!r}"]
@@ -77,6 +90,12 @@ def harness_config(scenario: Scenario) -> list[str]:
         lines.append(f"pwm {d.pwm.frequency!r} {d.pwm.voltage!r}")
     if scenario.encoder is not None:
         lines.append(f"encoder {scenario.encoder.counts!r} {scenario.encoder.gear!r}")
+    if scenario.sensor is not None:
+        k = scenario.sensor
+        lines.append(f"sensor {k.noise!r} {k.quantum!r} {k.seed}")
+    if scenario.plant_friction is not None:
+        f = scenario.plant_friction
+        lines.append(f"plant_friction {_numbers((*f.viscous, *f.coulomb))}")
     for e in scenario.joint_events:
         lines.append(f"{_EVENT_KEYS[e.kind]} {e.start!r} {e.end!r} {e.joint} {e.value!r}")
     lines += [f"param_event {e.time!r} {e.index} {e.value!r}" for e in scenario.parameter_events]

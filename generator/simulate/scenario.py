@@ -27,11 +27,12 @@ from ..describe.loader import load_description
 from ..describe.reader import Reader, join_key, parse_yaml, read_bytes
 from ..describe.robot import RobotDescription
 from ..errors import GeneratorError
+from ..identify.fourier import MAX_HARMONICS, FourierTrajectory
 
 SOLVERS = ("ode1", "ode2", "ode4")
 DRIVES = ("torque", "current", "voltage")
 CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "ctc_pose", "cascade", "none")
-TRAJECTORIES = ("free", "line", "circle", "via")
+TRAJECTORIES = ("free", "line", "circle", "via", "excitation")
 DERIVATIVE_FORMS = ("difference", "tustin")
 #: Most via points of one trajectory (the size of the block's tables).
 MAX_VIA_POINTS = 16
@@ -41,10 +42,10 @@ DEFAULT_MAX_TRACKING_ERROR = 0.5
 
 _TOP_KEYS = {"name", "title", "figure", "robot", "trajectory", "controller", "drive", "encoder", "solver",
              "duration", "perturbations", "log_every", "notes", "plant_parameters", "initial",
-             "max_tracking_error", "limits"}
+             "max_tracking_error", "limits", "sensor", "plant_friction"}
 _TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
 _TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
-                    "sweep", "times", "points"}
+                    "sweep", "times", "points", "period", "q0", "a", "b"}
 _CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time", "orientation",
                     "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region"}
 _PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
@@ -58,6 +59,8 @@ LARGE_LOG_BYTES = 100 * 10**6
 RATE_TOLERANCE = 1e-9
 #: Points of a task path checked by IK at load time (besides its ends).
 PATH_CHECK_POINTS = 64
+#: Samples per period at which an excitation trajectory is checked against the joint limits.
+EXCITATION_CHECK_SAMPLES = 4000
 
 Vector = tuple[float, ...]
 
@@ -111,6 +114,26 @@ class Trajectory:
     q_start: Vector  #: rad, joint configuration of the start
     circle: Circle | None = None
     via: ViaPoints | None = None
+    fourier: FourierTrajectory | None = None  #: the excitation's series (kind excitation)
+
+
+@dataclass(frozen=True)
+class CurrentSensor:
+    """The rig's current measurement: sampled with the encoder at the
+    controller's rate, Gaussian noise, then quantised."""
+
+    noise: float  #: A, standard deviation
+    quantum: float  #: A, 0: not quantised
+    seed: int
+
+
+@dataclass(frozen=True)
+class PlantFriction:
+    """Friction of the plant that the model does not have (the controller
+    does not know it): tau_f = -viscous dq - coulomb sign(dq), per joint."""
+
+    viscous: Vector  #: N m s/rad or N s/m
+    coulomb: Vector  #: N m or N
 
 
 @dataclass(frozen=True)
@@ -217,6 +240,8 @@ class Scenario:
     parameter_events: tuple[ParameterEvent, ...]
     limits: RunLimits
     max_tracking_error: float | None = None  #: rad; None: not checked (controller none)
+    sensor: CurrentSensor | None = None
+    plant_friction: PlantFriction | None = None
 
     @property
     def step(self) -> float:
@@ -287,6 +312,8 @@ def load_scenario(path: str | Path) -> Scenario:
         encoder = Encoder(r.number(enc["counts"], "encoder.counts", positive=True),
                           r.number(enc["gear"], "encoder.gear", positive=True))
     joint_events, parameter_events = _read_perturbations(r, top, desc, drive_mode, drive, plant)
+    sensor = _read_sensor(r, top)
+    plant_friction = _read_plant_friction(r, top, desc.dof)
     max_tracking_error = None if controller.kind == "none" else DEFAULT_MAX_TRACKING_ERROR
     if "max_tracking_error" in top:
         max_tracking_error = r.number(top["max_tracking_error"], "max_tracking_error", positive=True)
@@ -296,15 +323,17 @@ def load_scenario(path: str | Path) -> Scenario:
         robot=desc, duration=duration, solver=solver, trajectory=trajectory, initial=initial,
         plant_parameters=tuple(float(v) for v in plant), controller_parameters=tuple(float(v) for v in nominal),
         controller=controller, drive=drive, encoder=encoder, joint_events=joint_events,
-        parameter_events=parameter_events, limits=limits, max_tracking_error=max_tracking_error)
+        parameter_events=parameter_events, limits=limits, max_tracking_error=max_tracking_error,
+        sensor=sensor, plant_friction=plant_friction)
 
 
 def log_bytes(dof: int, steps: int, log_every: int) -> int:
     """Upper bound of the harness log's size (bytes): its header and
     ``steps // log_every + 1`` rows of the widest numbers its formats print
-    (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11)."""
-    widest_row = 16 + 4 * dof * 19 + 3 * dof * 16 + 7 * 16 + 19 + 2 * 11 + (7 * dof + 10) + 1
-    header = 2 + 7 * dof * 6 + 60
+    (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11), with the optional
+    columns (the orientation error, the measured qm and im)."""
+    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 1
+    header = 2 + 9 * dof * 6 + 70
     return header + (steps // log_every + 1) * widest_row
 
 
@@ -364,8 +393,13 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
                      numeric: NumericModel) -> Trajectory:
     kind = r.choice(traj["kind"], "trajectory.kind", TRAJECTORIES)
     n = desc.dof
-    via = circle = None
-    if kind == "via":
+    via = circle = fourier = None
+    if kind == "excitation":
+        fourier = _read_fourier(r, traj, n)
+        q, _, _ = fourier.evaluate(np.array([0.0]))
+        first = tuple(float(v) for v in numeric.evaluate("position", q=q[0]).ravel())
+        start, goal, duration, delta = first, first, fourier.period, fourier.period / 4
+    elif kind == "via":
         via = _read_via(r, traj, n)
         first = tuple(float(v) for v in numeric.evaluate("position", q=np.array(via.points[0])).ravel())
         span = via.times[-1] or 1.0
@@ -397,6 +431,8 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
         q_start = via.points[0]
         for i, q in enumerate(via.points):
             _check_joint_limits(r, desc, q, f"trajectory.points[{i}]")
+    elif fourier is not None:
+        q_start = _check_fourier_limits(r, desc, fourier)
     else:
         try:
             q_start = _initial_configuration(desc, numeric, start, branch)
@@ -404,7 +440,46 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
             raise r.fail("trajectory.start", str(exc)) from None
         _check_path(r, desc, numeric, kind, start, goal, circle, q_start, branch)
     return Trajectory(kind=kind, start=start, goal=goal, duration=duration, delta=delta, branch=branch,
-                      sample_time=sample_time, q_start=q_start, circle=circle, via=via)
+                      sample_time=sample_time, q_start=q_start, circle=circle, via=via, fourier=fourier)
+
+
+def _read_fourier(r: Reader, traj: dict[str, Any], n: int) -> FourierTrajectory:
+    """An excitation's series: ``period`` (s), ``q0`` (n) and the
+    coefficients ``a`` and ``b``, one list of L numbers per joint."""
+    for required in ("period", "q0", "a", "b"):
+        if required not in traj:
+            raise r.fail(f"trajectory.{required}", "missing required key for an excitation")
+    period = r.number(traj["period"], "trajectory.period", positive=True)
+    q0 = r.vector(traj["q0"], "trajectory.q0", n)
+    tables = []
+    for key in ("a", "b"):
+        rows = traj[key]
+        if not isinstance(rows, list) or len(rows) != n:
+            raise r.fail(f"trajectory.{key}", f"one list of coefficients per joint ({n} lists)")
+        first = rows[0] if isinstance(rows[0], list) else None
+        harmonics = len(first) if first is not None else 0
+        if not 1 <= harmonics <= MAX_HARMONICS:
+            raise r.fail(f"trajectory.{key}[0]", f"a list of 1 to {MAX_HARMONICS} coefficients (one per harmonic)")
+        tables.append([r.vector(row, f"trajectory.{key}[{i}]", harmonics) for i, row in enumerate(rows)])
+    if len(tables[0][0]) != len(tables[1][0]):
+        raise r.fail("trajectory.b", f"as many harmonics as a ({len(tables[0][0])})")
+    return FourierTrajectory(period, np.array(q0), np.array(tables[0]), np.array(tables[1]))
+
+
+def _check_fourier_limits(r: Reader, desc: RobotDescription, fourier: FourierTrajectory) -> Vector:
+    """The series stays inside the joints' position limits over a period
+    (on a grid of :data:`EXCITATION_CHECK_SAMPLES`); returns q(0)."""
+    t = np.arange(EXCITATION_CHECK_SAMPLES) * fourier.period / EXCITATION_CHECK_SAMPLES
+    with np.errstate(all="ignore"):
+        q, _, _ = fourier.evaluate(t)
+    if not np.all(np.isfinite(q)):
+        raise r.fail("trajectory.a", "the series is not finite")
+    for j, joint in enumerate(desc.joints):
+        lo, hi = float(q[:, j].min()), float(q[:, j].max())
+        if lo < joint.limits.lower - 1e-9 or hi > joint.limits.upper + 1e-9:
+            raise r.fail("trajectory.q0", f"joint {joint.name} spans [{lo:.6g}, {hi:.6g}] over a period, outside "
+                                          f"its position limits [{joint.limits.lower:g}, {joint.limits.upper:g}]")
+    return tuple(float(v) for v in q[0])
 
 
 def _check_joint_limits(r: Reader, desc: RobotDescription, q: Vector, key: str) -> None:
@@ -530,8 +605,12 @@ def _initial_configuration(desc: RobotDescription, numeric: NumericModel, start:
 
 
 def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> InitialState:
+    """The plant's initial state: by default on the trajectory at t = 0 (at
+    rest, but for an excitation whose series moves at t = 0)."""
     n = len(trajectory.q_start)
     q, dq = trajectory.q_start, (0.0,) * n
+    if trajectory.fourier is not None:
+        dq = tuple(float(v) for v in trajectory.fourier.evaluate(np.array([0.0]))[1][0])
     if "initial" in top:
         init = r.mapping(top["initial"], "initial", {"q", "dq"})
         if "q" in init:
@@ -539,6 +618,28 @@ def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> Ini
         if "dq" in init:
             dq = r.vector(init["dq"], "initial.dq", n)
     return InitialState(q=q, dq=dq)
+
+
+def _read_sensor(r: Reader, top: dict[str, Any]) -> CurrentSensor | None:
+    if "sensor" not in top:
+        return None
+    raw = r.mapping(top["sensor"], "sensor", {"current_noise", "current_quantum", "seed"}, {"current_noise"})
+    return CurrentSensor(noise=r.number(raw["current_noise"], "sensor.current_noise", nonnegative=True),
+                         quantum=r.number(raw.get("current_quantum", 0.0), "sensor.current_quantum", nonnegative=True),
+                         seed=r.integer(raw.get("seed", 0), "sensor.seed", 0, 10**9))
+
+
+def _read_plant_friction(r: Reader, top: dict[str, Any], n: int) -> PlantFriction | None:
+    if "plant_friction" not in top:
+        return None
+    raw = r.mapping(top["plant_friction"], "plant_friction", {"viscous", "coulomb"})
+    zeros = (0.0,) * n
+    viscous = r.vector(raw["viscous"], "plant_friction.viscous", n) if "viscous" in raw else zeros
+    coulomb = r.vector(raw["coulomb"], "plant_friction.coulomb", n) if "coulomb" in raw else zeros
+    for key, values in (("viscous", viscous), ("coulomb", coulomb)):
+        if any(v < 0 for v in values):
+            raise r.fail(f"plant_friction.{key}", "friction coefficients are not negative")
+    return PlantFriction(viscous=viscous, coulomb=coulomb)
 
 
 def _read_plant_parameters(r: Reader, top: dict[str, Any], desc: RobotDescription,
