@@ -15,6 +15,7 @@
 #define H_NQ ENP3DOF_NQ
 #define H_NP ENP3DOF_NP
 #define H_NTP ENP3DOF_NTP
+#define H_MAX_HARMONICS ENP3DOF_MAX_HARMONICS
 #define H_OK ENP3DOF_OK
 #define h_default_params enp3dof_default_params
 #define h_position enp3dof_position
@@ -117,6 +118,14 @@
 #define H_TRAJ_VIA_P_POINTS 2 /* POINTS [16*ENP3DOF_NQ] */
 #define H_TRAJ_VIA_P_P 3 /* P [ENP3DOF_NP] */
 #define H_TRAJ_VIA_P_TS 4 /* TS [1] */
+#define H_TRAJ_EXCITATION_NPARAMS 7
+#define H_TRAJ_EXCITATION_P_PERIOD 0 /* PERIOD [1] */
+#define H_TRAJ_EXCITATION_P_HARMONICS 1 /* HARMONICS [1] */
+#define H_TRAJ_EXCITATION_P_Q0 2 /* Q0 [ENP3DOF_NQ] */
+#define H_TRAJ_EXCITATION_P_A 3 /* A [ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ] */
+#define H_TRAJ_EXCITATION_P_B 4 /* B [ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ] */
+#define H_TRAJ_EXCITATION_P_P 5 /* P [ENP3DOF_NP] */
+#define H_TRAJ_EXCITATION_P_TS 6 /* TS [1] */
 #define H_TRAJ_LINE_NPARAMS 7
 #define H_TRAJ_LINE_P_START 0 /* START [3] */
 #define H_TRAJ_LINE_P_GOAL 1 /* GOAL [3] */
@@ -126,7 +135,7 @@
 #define H_TRAJ_LINE_P_P 5 /* P [ENP3DOF_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_line_methods;
+extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
 #define h_plant_methods sfun_enp3dof_plant_methods
 #define h_pd_methods sfun_enp3dof_pd_methods
 #define h_pid_methods sfun_enp3dof_pid_methods
@@ -137,6 +146,7 @@ extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfu
 #define h_traj_free_methods sfun_enp3dof_traj_free_methods
 #define h_traj_circle_methods sfun_enp3dof_traj_circle_methods
 #define h_traj_via_methods sfun_enp3dof_traj_via_methods
+#define h_traj_excitation_methods sfun_enp3dof_traj_excitation_methods
 #define h_traj_line_methods sfun_enp3dof_traj_line_methods
 
 #endif

@@ -20,6 +20,7 @@ extern "C" {
 
 #define PLANAR2R_NTP 2          /* task-space position rows of the task-space blocks */
 #define PLANAR2R_MAX_VIA 16      /* via points of a via-point trajectory */
+#define PLANAR2R_MAX_HARMONICS 16 /* harmonics of an excitation trajectory */
 
 /* Block status codes (besides the model's PLANAR2R_OK ... PLANAR2R_NOT_FINITE). */
 #define PLANAR2R_SATURATED 16    /* a controller output was clipped */
@@ -178,6 +179,23 @@ typedef struct { int count; double t[PLANAR2R_MAX_VIA]; double c[PLANAR2R_MAX_VI
  * BAD_TIMING (times not finite and strictly increasing). */
 int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const double t[], const double q[]);
 void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+
+/* Excitation trajectory (identification; Swevers et al. 1997): per joint a finite Fourier
+ * series of period T, w = 2 pi / T, harmonics l = 1..L,
+ *   qd_i(t) = q0_i + sum_l a_il / (w l) sin(w l t) - b_il / (w l) cos(w l t),
+ * with t counted from the start (t0) and taken modulo T. a and b hold
+ * a_il at [i * MAX_HARMONICS + l - 1] (rad/s or m/s); the entries past L are not read.
+ * Returns OK, BAD_INPUT (L outside 1..MAX_HARMONICS, a non-finite q0, a or b) or
+ * BAD_TIMING (T not positive and finite); after a failed start it holds nothing: do not
+ * call fourier_traj_eval. */
+typedef struct {
+    double t0, period;
+    int harmonics;
+    double q0[PLANAR2R_NQ], a[PLANAR2R_NQ * PLANAR2R_MAX_HARMONICS], b[PLANAR2R_NQ * PLANAR2R_MAX_HARMONICS];
+} planar2r_fourier_traj;
+int planar2r_fourier_traj_start(planar2r_fourier_traj *tr, double t0, double period, int harmonics,
+                               const double q0[], const double a[], const double b[]);
+void planar2r_fourier_traj_eval(const planar2r_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous

@@ -21,6 +21,7 @@ extern "C" {
 #define PUMA560_NTP 3          /* task-space position rows of the task-space blocks */
 #define PUMA560_NPOSE 6        /* all task rows of the pose block (x, y, z, rx, ry, rz) */
 #define PUMA560_MAX_VIA 16      /* via points of a via-point trajectory */
+#define PUMA560_MAX_HARMONICS 16 /* harmonics of an excitation trajectory */
 
 /* Block status codes (besides the model's PUMA560_OK ... PUMA560_NOT_FINITE). */
 #define PUMA560_SATURATED 16    /* a controller output was clipped */
@@ -210,6 +211,23 @@ typedef struct { int count; double t[PUMA560_MAX_VIA]; double c[PUMA560_MAX_VIA]
  * BAD_TIMING (times not finite and strictly increasing). */
 int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[], const double q[]);
 void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+
+/* Excitation trajectory (identification; Swevers et al. 1997): per joint a finite Fourier
+ * series of period T, w = 2 pi / T, harmonics l = 1..L,
+ *   qd_i(t) = q0_i + sum_l a_il / (w l) sin(w l t) - b_il / (w l) cos(w l t),
+ * with t counted from the start (t0) and taken modulo T. a and b hold
+ * a_il at [i * MAX_HARMONICS + l - 1] (rad/s or m/s); the entries past L are not read.
+ * Returns OK, BAD_INPUT (L outside 1..MAX_HARMONICS, a non-finite q0, a or b) or
+ * BAD_TIMING (T not positive and finite); after a failed start it holds nothing: do not
+ * call fourier_traj_eval. */
+typedef struct {
+    double t0, period;
+    int harmonics;
+    double q0[PUMA560_NQ], a[PUMA560_NQ * PUMA560_MAX_HARMONICS], b[PUMA560_NQ * PUMA560_MAX_HARMONICS];
+} puma560_fourier_traj;
+int puma560_fourier_traj_start(puma560_fourier_traj *tr, double t0, double period, int harmonics,
+                               const double q0[], const double a[], const double b[]);
+void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous

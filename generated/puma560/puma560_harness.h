@@ -15,6 +15,7 @@
 #define H_NQ PUMA560_NQ
 #define H_NP PUMA560_NP
 #define H_NTP PUMA560_NTP
+#define H_MAX_HARMONICS PUMA560_MAX_HARMONICS
 #define H_OK PUMA560_OK
 #define h_default_params puma560_default_params
 #define h_position puma560_position
@@ -130,6 +131,14 @@
 #define H_TRAJ_VIA_P_POINTS 2 /* POINTS [16*PUMA560_NQ] */
 #define H_TRAJ_VIA_P_P 3 /* P [PUMA560_NP] */
 #define H_TRAJ_VIA_P_TS 4 /* TS [1] */
+#define H_TRAJ_EXCITATION_NPARAMS 7
+#define H_TRAJ_EXCITATION_P_PERIOD 0 /* PERIOD [1] */
+#define H_TRAJ_EXCITATION_P_HARMONICS 1 /* HARMONICS [1] */
+#define H_TRAJ_EXCITATION_P_Q0 2 /* Q0 [PUMA560_NQ] */
+#define H_TRAJ_EXCITATION_P_A 3 /* A [PUMA560_MAX_HARMONICS*PUMA560_NQ] */
+#define H_TRAJ_EXCITATION_P_B 4 /* B [PUMA560_MAX_HARMONICS*PUMA560_NQ] */
+#define H_TRAJ_EXCITATION_P_P 5 /* P [PUMA560_NP] */
+#define H_TRAJ_EXCITATION_P_TS 6 /* TS [1] */
 #define H_TRAJ_LINE_NPARAMS 7
 #define H_TRAJ_LINE_P_START 0 /* START [3] */
 #define H_TRAJ_LINE_P_GOAL 1 /* GOAL [3] */
@@ -139,7 +148,7 @@
 #define H_TRAJ_LINE_P_P 5 /* P [PUMA560_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods, sfun_puma560_ctc_pose_methods, sfun_puma560_cascade_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_circle_methods, sfun_puma560_traj_via_methods, sfun_puma560_traj_line_methods;
+extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods, sfun_puma560_ctc_pose_methods, sfun_puma560_cascade_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_circle_methods, sfun_puma560_traj_via_methods, sfun_puma560_traj_excitation_methods, sfun_puma560_traj_line_methods;
 #define h_plant_methods sfun_puma560_plant_methods
 #define h_pd_methods sfun_puma560_pd_methods
 #define h_pid_methods sfun_puma560_pid_methods
@@ -151,6 +160,7 @@ extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfu
 #define h_traj_free_methods sfun_puma560_traj_free_methods
 #define h_traj_circle_methods sfun_puma560_traj_circle_methods
 #define h_traj_via_methods sfun_puma560_traj_via_methods
+#define h_traj_excitation_methods sfun_puma560_traj_excitation_methods
 #define h_traj_line_methods sfun_puma560_traj_line_methods
 
 #endif

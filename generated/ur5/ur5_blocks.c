@@ -699,6 +699,64 @@ void ur5_via_traj_eval(const ur5_via_traj *tr, double t, double qd[], double dqd
     }
 }
 
+int ur5_fourier_traj_start(ur5_fourier_traj *tr, double t0, double period, int harmonics,
+                               const double q0[], const double a[], const double b[])
+{
+    int i, l;
+    if (!isfinite(t0) || !isfinite(period) || !(period > 0.0)) {
+        return UR5_BAD_TIMING;
+    }
+    if (harmonics < 1 || harmonics > UR5_MAX_HARMONICS) {
+        return UR5_BAD_INPUT;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        if (!isfinite(q0[i])) {
+            return UR5_BAD_INPUT;
+        }
+        for (l = 0; l < harmonics; ++l) {
+            const int k = i * UR5_MAX_HARMONICS + l;
+            if (!isfinite(a[k]) || !isfinite(b[k])) {
+                return UR5_BAD_INPUT;
+            }
+        }
+    }
+    tr->t0 = t0;
+    tr->period = period;
+    tr->harmonics = harmonics;
+    for (i = 0; i < UR5_NQ; ++i) {
+        tr->q0[i] = q0[i];
+    }
+    for (i = 0; i < UR5_NQ * UR5_MAX_HARMONICS; ++i) {
+        tr->a[i] = a[i];
+        tr->b[i] = b[i];
+    }
+    return UR5_OK;
+}
+
+/* sin and cos of w l t for l = 1..L by the angle-addition recurrence from those of w t
+ * (one sin and one cos per sample; the recurrence loses about L ulps) */
+void ur5_fourier_traj_eval(const ur5_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+{
+    const double w = 2.0 * 3.14159265358979323846 / tr->period;
+    const double phase = w * fmod(t - tr->t0, tr->period);
+    const double s1 = sin(phase), c1 = cos(phase);
+    int i, l;
+    for (i = 0; i < UR5_NQ; ++i) {
+        double s = s1, c = c1;
+        qd[i] = tr->q0[i];
+        dqd[i] = ddqd[i] = 0.0;
+        for (l = 0; l < tr->harmonics; ++l) {
+            const double wl = w * (l + 1), a = tr->a[i * UR5_MAX_HARMONICS + l];
+            const double b = tr->b[i * UR5_MAX_HARMONICS + l], next = s * c1 + c * s1;
+            qd[i] += (a * s - b * c) / wl;
+            dqd[i] += a * c + b * s;
+            ddqd[i] += wl * (b * c - a * s);
+            c = c * c1 - s * s1;
+            s = next;
+        }
+    }
+}
+
 static void ur5_path_point(const ur5_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
 {
     int i;

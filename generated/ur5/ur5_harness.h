@@ -15,6 +15,7 @@
 #define H_NQ UR5_NQ
 #define H_NP UR5_NP
 #define H_NTP UR5_NTP
+#define H_MAX_HARMONICS UR5_MAX_HARMONICS
 #define H_OK UR5_OK
 #define h_default_params ur5_default_params
 #define h_position ur5_position
@@ -130,6 +131,14 @@
 #define H_TRAJ_VIA_P_POINTS 2 /* POINTS [16*UR5_NQ] */
 #define H_TRAJ_VIA_P_P 3 /* P [UR5_NP] */
 #define H_TRAJ_VIA_P_TS 4 /* TS [1] */
+#define H_TRAJ_EXCITATION_NPARAMS 7
+#define H_TRAJ_EXCITATION_P_PERIOD 0 /* PERIOD [1] */
+#define H_TRAJ_EXCITATION_P_HARMONICS 1 /* HARMONICS [1] */
+#define H_TRAJ_EXCITATION_P_Q0 2 /* Q0 [UR5_NQ] */
+#define H_TRAJ_EXCITATION_P_A 3 /* A [UR5_MAX_HARMONICS*UR5_NQ] */
+#define H_TRAJ_EXCITATION_P_B 4 /* B [UR5_MAX_HARMONICS*UR5_NQ] */
+#define H_TRAJ_EXCITATION_P_P 5 /* P [UR5_NP] */
+#define H_TRAJ_EXCITATION_P_TS 6 /* TS [1] */
 #define H_TRAJ_LINE_NPARAMS 7
 #define H_TRAJ_LINE_P_START 0 /* START [3] */
 #define H_TRAJ_LINE_P_GOAL 1 /* GOAL [3] */
@@ -139,7 +148,7 @@
 #define H_TRAJ_LINE_P_P 5 /* P [UR5_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_ur5_plant_methods, sfun_ur5_pd_methods, sfun_ur5_pid_methods, sfun_ur5_ctc_methods, sfun_ur5_dpid_methods, sfun_ur5_ctc_task_methods, sfun_ur5_ctc_pose_methods, sfun_ur5_cascade_methods, sfun_ur5_traj_free_methods, sfun_ur5_traj_circle_methods, sfun_ur5_traj_via_methods, sfun_ur5_traj_line_methods;
+extern const sl_methods sfun_ur5_plant_methods, sfun_ur5_pd_methods, sfun_ur5_pid_methods, sfun_ur5_ctc_methods, sfun_ur5_dpid_methods, sfun_ur5_ctc_task_methods, sfun_ur5_ctc_pose_methods, sfun_ur5_cascade_methods, sfun_ur5_traj_free_methods, sfun_ur5_traj_circle_methods, sfun_ur5_traj_via_methods, sfun_ur5_traj_excitation_methods, sfun_ur5_traj_line_methods;
 #define h_plant_methods sfun_ur5_plant_methods
 #define h_pd_methods sfun_ur5_pd_methods
 #define h_pid_methods sfun_ur5_pid_methods
@@ -151,6 +160,7 @@ extern const sl_methods sfun_ur5_plant_methods, sfun_ur5_pd_methods, sfun_ur5_pi
 #define h_traj_free_methods sfun_ur5_traj_free_methods
 #define h_traj_circle_methods sfun_ur5_traj_circle_methods
 #define h_traj_via_methods sfun_ur5_traj_via_methods
+#define h_traj_excitation_methods sfun_ur5_traj_excitation_methods
 #define h_traj_line_methods sfun_ur5_traj_line_methods
 
 #endif

@@ -1,0 +1,239 @@
+/* GENERATED FILE, DO NOT EDIT. Regenerate with `make regenerate`.
+ * robot:     enp3dof: ENP 3-DOF PUMA-type arm (Oubbati thesis, Table 3.1, Tables 4.1-4.2)
+ * source:    robots/enp3dof.yaml (sha256 e1eeddf26a971fcc42f56f39d86363fae114e2e6b1ebbd598564313a1451994f)
+ * template:  templates/sfunction/traj_excitation.c.jinja
+ * generator: generator 0.1.0 (sympy 1.14.0, jinja2 3.1.6)
+ */
+/*
+ * S-function sfun_enp3dof_traj_excitation: exciting trajectory for identification: a finite Fourier series per joint (Swevers 1997), periodic.
+ *
+ * Dialog parameters (in this order):
+ *   0 PERIOD [1]: base period T (s)
+ *   1 HARMONICS [1]: harmonics L per joint (1..16)
+ *   2 Q0 [ENP3DOF_NQ]: offsets q0 (rad or m)
+ *   3 A [ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ]: a_il at [i*MAX_HARMONICS + l-1] (rad/s or m/s), joint after joint
+ *   4 B [ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ]: b_il, laid out as A
+ *   5 P [ENP3DOF_NP]: model parameters (for the task-space outputs)
+ *   6 TS [1]: sample time (s)
+ * Input ports:
+ *   0 trigger [1]: a rising edge (crossing 0.5) restarts the series from its phase 0
+ * Output ports:
+ *   0 qd [ENP3DOF_NQ]: desired joint positions
+ *   1 dqd [ENP3DOF_NQ]: desired joint velocities
+ *   2 ddqd [ENP3DOF_NQ]: desired joint accelerations
+ *   3 rd [3]: desired tool position (m)
+ *   4 status [1]: 0 ok, 2 unreachable, 17 damped near a singularity, 18 bad timing
+ *   5 drd [3]: desired tool velocity (m/s)
+ *   6 ddrd [3]: desired tool acceleration (m/s^2)
+ * Sample time: discrete, parameter(s) TS.
+ *
+ * The algorithm lives in enp3dof_blocks.c / enp3dof_model.c; this file only
+ * adapts it to the S-function interface. Build as a C-MEX S-function:
+ *   mex sfun_enp3dof_traj_excitation.c enp3dof_blocks.c enp3dof_model.c
+ * or for the robogen harness: cc -DSL_LITE -I../../sfunctions ...
+ */
+#define S_FUNCTION_NAME sfun_enp3dof_traj_excitation
+#define S_FUNCTION_LEVEL 2
+
+#ifdef SL_LITE
+#include "simstruc_lite.h"
+#else
+#include "simstruc.h"
+#endif
+#include "enp3dof_blocks.h"
+
+#define NUM_PARAMS 7
+#define PRM_PERIOD 0
+#define PRM_HARMONICS 1
+#define PRM_Q0 2
+#define PRM_A 3
+#define PRM_B 4
+#define PRM_P 5
+#define PRM_TS 6
+
+typedef struct {
+    enp3dof_fourier_traj traj;
+    real_T trigger_previous;
+    real_T status;
+} block_state;
+#define STATE_DOUBLES ((int_T)((sizeof(block_state) + sizeof(real_T) - 1) / sizeof(real_T)))
+#define RWORK_SIZE (2 * STATE_DOUBLES)
+
+static const real_T *prm(SimStruct *S, int_T index)
+{
+    return mxGetPr(ssGetSFcnParam(S, index));
+}
+
+static void mdlInitializeSizes(SimStruct *S)
+{
+    ssSetNumSFcnParams(S, NUM_PARAMS);
+    if (ssGetNumSFcnParams(S) != ssGetSFcnParamsCount(S)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: expected 7 parameters (PERIOD, HARMONICS, Q0, A, B, P, TS)");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_PERIOD)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter PERIOD must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_HARMONICS)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter HARMONICS must have 1 elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_Q0)) != (size_t)(ENP3DOF_NQ)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter Q0 must have ENP3DOF_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_A)) != (size_t)(ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter A must have ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_B)) != (size_t)(ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter B must have ENP3DOF_MAX_HARMONICS*ENP3DOF_NQ elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_P)) != (size_t)(ENP3DOF_NP)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter P must have ENP3DOF_NP elements");
+        return;
+    }
+    if (mxGetNumberOfElements(ssGetSFcnParam(S, PRM_TS)) != (size_t)(1)) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: parameter TS must have 1 elements");
+        return;
+    }
+    ssSetNumContStates(S, 0);
+    ssSetNumDiscStates(S, 0);
+    if (!ssSetNumInputPorts(S, 1)) {
+        return;
+    }
+    ssSetInputPortWidth(S, 0, 1);
+    ssSetInputPortDirectFeedThrough(S, 0, 1);
+    if (!ssSetNumOutputPorts(S, 7)) {
+        return;
+    }
+    ssSetOutputPortWidth(S, 0, ENP3DOF_NQ);
+    ssSetOutputPortWidth(S, 1, ENP3DOF_NQ);
+    ssSetOutputPortWidth(S, 2, ENP3DOF_NQ);
+    ssSetOutputPortWidth(S, 3, 3);
+    ssSetOutputPortWidth(S, 4, 1);
+    ssSetOutputPortWidth(S, 5, 3);
+    ssSetOutputPortWidth(S, 6, 3);
+    ssSetNumSampleTimes(S, 1);
+    ssSetNumRWork(S, RWORK_SIZE);
+    ssSetNumIWork(S, 0);
+    ssSetNumPWork(S, 0);
+    ssSetNumModes(S, 0);
+    ssSetNumNonsampledZCs(S, 0);
+    ssSetOptions(S, SS_OPTION_EXCEPTION_FREE_CODE);
+}
+
+static void mdlInitializeSampleTimes(SimStruct *S)
+{
+    ssSetSampleTime(S, 0, prm(S, PRM_TS)[0]);
+    ssSetOffsetTime(S, 0, 0.0);
+}
+
+/* read input port `port` (width n) into a contiguous array */
+static void read_input(SimStruct *S, int_T port, int_T n, real_T *out)
+{
+    InputRealPtrsType u = ssGetInputPortRealSignalPtrs(S, port);
+    int_T i;
+    for (i = 0; i < n; ++i) {
+        out[i] = *u[i];
+    }
+}
+
+/* which 0: the committed state, 1: the one mdlOutputs computes for mdlUpdate */
+static block_state *state_of(SimStruct *S, int_T which)
+{
+    return (block_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
+}
+
+/* HARMONICS as a whole number, or 0 when it is not one in 1..MAX_HARMONICS
+ * (checked before the cast, which would be undefined out of int's range) */
+static int harmonics(SimStruct *S)
+{
+    const real_T count = prm(S, PRM_HARMONICS)[0];
+    const int whole = (count >= 1.0 && count <= (real_T)ENP3DOF_MAX_HARMONICS) ? (int)count : 0;
+    return (real_T)whole == count ? whole : 0;
+}
+
+static void start_motion(SimStruct *S, block_state *st, real_T t0)
+{
+    st->status = (real_T)enp3dof_fourier_traj_start(&st->traj, t0, prm(S, PRM_PERIOD)[0], harmonics(S),
+                                                   prm(S, PRM_Q0), prm(S, PRM_A), prm(S, PRM_B));
+}
+
+#define MDL_START
+static void mdlStart(SimStruct *S)
+{
+    block_state *st = state_of(S, 0);
+    if (harmonics(S) == 0) {
+        ssSetErrorStatus(S, "sfun_enp3dof_traj_excitation: HARMONICS must be a whole number from 1 to ENP3DOF_MAX_HARMONICS");
+        return;
+    }
+    st->trigger_previous = 0.0;
+    start_motion(S, st, ssGetT(S));
+    *state_of(S, 1) = *st;
+}
+
+static void mdlOutputs(SimStruct *S, int_T tid)
+{
+    block_state *st = state_of(S, 1);
+    real_T trigger;
+    real_T *qd = ssGetOutputPortRealSignal(S, 0), *dqd = ssGetOutputPortRealSignal(S, 1);
+    real_T *ddqd = ssGetOutputPortRealSignal(S, 2);
+    int_T i;
+    UNUSED_ARG(tid);
+    *st = *state_of(S, 0);
+    read_input(S, 0, 1, &trigger);
+    if (trigger > 0.5 && st->trigger_previous <= 0.5) {
+        start_motion(S, st, ssGetT(S));  /* the series from its phase 0 */
+    }
+    st->trigger_previous = trigger;
+    if (st->status != (real_T)ENP3DOF_OK) {  /* hold the offsets, at rest */
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            qd[i] = prm(S, PRM_Q0)[i];
+            dqd[i] = ddqd[i] = 0.0;
+        }
+    } else {
+        enp3dof_fourier_traj_eval(&st->traj, ssGetT(S), qd, dqd, ddqd);
+    }
+    {
+        real_T jac[6 * ENP3DOF_NQ], jdot[6];
+        real_T *rd = ssGetOutputPortRealSignal(S, 3);
+        real_T *drd = ssGetOutputPortRealSignal(S, 5), *ddrd = ssGetOutputPortRealSignal(S, 6);
+        int_T r, k;
+        enp3dof_position(qd, prm(S, PRM_P), rd);
+        enp3dof_jacobian(qd, prm(S, PRM_P), jac);
+        enp3dof_jacobian_dot_dq(qd, dqd, prm(S, PRM_P), jdot);
+        for (r = 0; r < 3; ++r) {
+            drd[r] = 0.0;
+            ddrd[r] = jdot[r];
+            for (k = 0; k < ENP3DOF_NQ; ++k) {
+                drd[r] += jac[r + 6 * k] * dqd[k];
+                ddrd[r] += jac[r + 6 * k] * ddqd[k];
+            }
+        }
+    }
+
+    ssGetOutputPortRealSignal(S, 4)[0] = st->status;
+}
+
+#define MDL_UPDATE
+static void mdlUpdate(SimStruct *S, int_T tid)
+{
+    UNUSED_ARG(tid);
+    *state_of(S, 0) = *state_of(S, 1);
+}
+
+static void mdlTerminate(SimStruct *S)
+{
+    UNUSED_ARG(S);
+}
+
+#ifdef MATLAB_MEX_FILE
+#include "simulink.c"    /* MEX-file interface mechanism */
+#elif defined(SL_LITE)
+#include "sl_register.h" /* robogen's fixed-step harness */
+#else
+#include "cg_sfun.h"     /* Simulink Coder generated code */
+#endif
