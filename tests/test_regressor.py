@@ -179,3 +179,27 @@ def test_planar_2r_regressor_is_the_hand_derivation():
     assert all(y[1, names[f"{name}1"]] == 0 for name in LINK_PARAMETERS)
     tau = sp.Matrix(model.dynamics("newton-euler").inverse_dynamics)
     assert sp.simplify(sp.expand_trig(y * sp.Matrix(reg.values) - tau).applyfunc(sp.expand)) == sp.zeros(2, 1)
+
+
+def test_every_joints_friction_columns_on_request():
+    """friction="all": the thesis arm (no Coulomb friction in its file) gains a
+    Coulomb column per joint, worth 0, after its viscous one; the columns
+    are dq_j and sign(dq_j) of their joint only, and Y pi is unchanged."""
+    model = derive_model(load_description(ROOT / "robots" / "enp3dof.yaml"))
+    plain = derive_regressor(model.desc, model.kin)
+    full = derive_regressor(model.desc, model.kin, friction="all")
+    assert [n for n in full.names if n not in plain.names] == ["fc1", "fc2", "fc3"]
+    assert full.names[30:] == ("ia1", "fv1", "fc1", "ia2", "fv2", "fc2", "ia3", "fv3", "fc3")
+    y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], full.matrix)
+    p = NumericModel(model).default_p()
+    pi = lambdify_matrix([model.p], full.values)(p).ravel()
+    q, dq, ddq = np.array([0.3, -0.2, 0.5]), np.array([0.7, -1.1, 0.2]), np.array([1.0, 2.0, -3.0])
+    y = y_of(q, dq, ddq, p)
+    for j in range(3):
+        np.testing.assert_array_equal(y[:, full.names.index(f"fc{j + 1}")], np.eye(3)[j] * np.sign(dq[j]))
+        np.testing.assert_array_equal(y[:, full.names.index(f"fv{j + 1}")], np.eye(3)[j] * dq[j])
+        assert pi[full.names.index(f"fc{j + 1}")] == 0.0
+    tau = NumericModel(model).evaluate("inverse_dynamics", q=q, dq=dq, ddq=ddq).ravel()
+    assert np.abs(y @ pi - tau).max() <= 1e-12 * np.abs(tau).max()
+    with pytest.raises(ValueError, match="friction must be one of"):
+        derive_regressor(model.desc, model.kin, friction="some")

@@ -24,7 +24,9 @@ the drive and friction terms of the model follow:
     fo_j  Coulomb asymmetry (c+ - c-)/2        column sign(dq_j)^2
 
 each present only when the robot file gives the joint that term (a zero
-column would only add an unidentifiable parameter). No expression is
+column would only add an unidentifiable parameter), unless the caller asks
+for the viscous and Coulomb columns of every joint (``friction="all"``:
+identification on a rig whose friction the robot file does not know). No expression is
 differentiated: the columns are built as coefficients.
 """
 
@@ -121,8 +123,20 @@ def standard_values(frames: Sequence[JointFrame]) -> list[sp.Expr]:
     return [sp.expand(v) for v in values]
 
 
-def derive_regressor(desc: RobotDescription, kin: KinematicModel) -> Regressor:
-    """The regressor of the whole model: links, drives and friction."""
+#: which friction columns :func:`derive_regressor` includes
+FRICTION_COLUMNS = ("model", "all")
+
+
+def derive_regressor(desc: RobotDescription, kin: KinematicModel, friction: str = "model") -> Regressor:
+    """The regressor of the whole model: links, drives and friction.
+
+    Args:
+        friction: ``model``: the friction terms the robot file gives;
+            ``all``: also a viscous and a Coulomb column for every joint
+            (their nominal values 0 where the file has none).
+    """
+    if friction not in FRICTION_COLUMNS:
+        raise ValueError(f"friction must be one of {FRICTION_COLUMNS}, got {friction!r}")
     n = desc.dof
     frames = joint_frames(desc)
     ddq = tuple(acceleration_symbol(i + 1) for i in range(n))
@@ -137,7 +151,7 @@ def derive_regressor(desc: RobotDescription, kin: KinematicModel) -> Regressor:
         terms = [("ia", armature[j], ddq[j]), ("fv", viscous[j], kin.dq[j]),
                  ("fc", (plus + minus) / 2, sign), ("fo", (plus - minus) / 2, sign**2)]
         for name, value, regressand in terms:
-            if value == 0:
+            if value == 0 and not (friction == "all" and name in ("fv", "fc")):
                 continue
             column = sp.zeros(n, 1)
             column[j] = regressand
