@@ -203,3 +203,27 @@ def test_every_joints_friction_columns_on_request():
     assert np.abs(y @ pi - tau).max() <= 1e-12 * np.abs(tau).max()
     with pytest.raises(ValueError, match="friction must be one of"):
         derive_regressor(model.desc, model.kin, friction="some")
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_point_mass_basis_is_a_payload_at_the_tool(regressors, robot):
+    """Y_n basis * m equals the torque change of a point mass m at the tool
+    origin computed by Pinocchio: the oracle model with a body of mass m and
+    no inertia appended at the tool placement."""
+    from generator.derive.dynamics.regressor import point_mass_parameters
+
+    model, reg, y_of, _ = regressors(robot)
+    p = NumericModel(model).default_p()
+    subs = dict(zip(model.p, p))
+    basis = np.array([float(sp.sympify(v).subs(subs)) for v in point_mass_parameters(model.desc)])
+    path = ROOT / "robots" / f"{robot}.yaml"
+    plain = oracle.build_pinocchio_model(path)
+    loaded = oracle.build_pinocchio_model(path)
+    mass = 0.7
+    loaded.appendBodyToJoint(loaded.njoints - 1, pin.Inertia(mass, np.zeros(3), np.zeros((3, 3))),
+                             oracle.tool_placement(path))
+    first = 10 * (reg.links - 1)
+    for q, dq, ddq in states(model.desc.dof, 5, 77):
+        change = pin.rnea(loaded, loaded.createData(), q, dq, ddq) - pin.rnea(plain, plain.createData(), q, dq, ddq)
+        predicted = y_of(q, dq, ddq, p)[:, first:first + 10] @ basis * mass
+        assert np.abs(predicted - change).max() <= 1e-10 * max(1.0, np.abs(change).max())

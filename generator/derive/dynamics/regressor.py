@@ -160,3 +160,14 @@ def derive_regressor(desc: RobotDescription, kin: KinematicModel, friction: str 
             values.append(sp.sympify(value))
     return Regressor(sp.ImmutableMatrix(sp.Matrix.hstack(*columns)), tuple(names),
                      sp.ImmutableMatrix(values), n)
+
+
+def point_mass_parameters(desc: RobotDescription) -> list[sp.Expr]:
+    """The last link's standard parameters (:data:`LINK_PARAMETERS`, in its
+    joint frame) of a unit point mass at the tool origin: what a payload of
+    m kg there adds to pi_n, per kg. With c the tool origin in J_n,
+    [1, c, (c^T c 1 - c c^T) entries xx, xy, xz, yy, yz, zz]."""
+    frame = joint_frames(desc)[-1]
+    c = (frame.post * sp.Matrix(desc.tool))[:3, 3]
+    inertia = (c.T * c)[0, 0] * sp.eye(3) - c * c.T
+    return [sp.Integer(1), *c] + [sp.expand(inertia[a, b]) for a, b in _INERTIA_ENTRIES]
