@@ -10,6 +10,7 @@ Verbs:
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     base-parameters ROBOT.yaml          the identifiable (base) dynamic parameters and their groupings
+    identify ROBOT.yaml --log F --out D the base parameters from a run's measured positions and currents
     export-casadi ROBOT.yaml --out F    serialised casadi.Functions of the checked model
     export-urdf ROBOT.yaml --out F      URDF of the description (chain, limits, inertials, visuals)
     import ROBOT.urdf --out F.yaml      robot file (origin joint form) of a URDF's base-to-tip chain
@@ -590,6 +591,75 @@ def cmd_base_parameters(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_identify(args: argparse.Namespace) -> int:
+    import time
+
+    from .derive.dynamics.regressor import derive_regressor
+    from .derive.model import derive_model
+    from .derive.numeric import lambdify_matrix
+    from .describe.loader import load_description
+    from .identify import offline, report
+    from .identify.base import Symbols, base_parameters
+    from .outputs import MANIFEST, OutputError, manifest_fields, read_manifest, replace_folder
+
+    start = time.perf_counter()
+    out = Path(args.out)
+    if out.is_dir() and any(out.iterdir()):
+        manifest = read_manifest(out)
+        if manifest is None or manifest.get("command") != "identify":
+            raise OutputError(f"--out {out}: a non-empty folder not written by identify; remove it or choose "
+                              "another --out")
+    if args.cutoff is not None and not (math.isfinite(args.cutoff) and args.cutoff > 0.0):
+        raise UsageError(f"--cutoff must be a positive frequency (Hz), got {args.cutoff:g}")
+    desc = load_description(args.robot)
+    p = _parameters(desc, None)
+    gains = offline.torque_gains(desc, p)  # before any work: a joint without Kt or Gr is an error
+    log = offline.read_log(args.log, desc.dof)
+    validation = offline.read_log(args.validation, desc.dof) if args.validation else None
+    model = derive_model(desc)
+    reg = derive_regressor(desc, model.kin)
+    y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
+    symbols = Symbols(model.q, model.dq, model.ddq, model.p)
+    # the numeric base (fast) first: a log too short for it fails before the exact groupings are solved
+    quick = base_parameters(reg, y_of, p, symbols, seed=args.seed, symbolic=False)
+    offline.prepare(log, validation, args.cutoff, quick.count, desc.dof)
+    base = base_parameters(reg, y_of, p, symbols, seed=args.seed)
+    values_of = lambdify_matrix([model.p], reg.values)
+
+    def pi_of(pv: np.ndarray) -> np.ndarray:
+        return np.asarray(values_of(pv), float).ravel()
+
+    result = offline.identify(desc, reg, y_of.batch, base, pi_of, p, log, validation=validation,
+                              cutoff=args.cutoff, weighted=not args.ordinary)
+    e = result.estimate
+    overlay = offline.fit_overlay(desc, pi_of, base, p, e.values, e.sigma)
+    units = ["N m" if j.type == "revolute" else "N" for j in desc.joints]
+    inputs = {"robot": args.robot, "log": args.log, "validation": args.validation, "seed": args.seed,
+              "cutoff": args.cutoff, "estimate": result.chosen, "torque_gains": [float(g) for g in gains]}
+    record = report.identified_record(desc.name, base, result, overlay, inputs)
+    provenance = [f"robogen identify {args.robot} --log {args.log}: {result.chosen} least squares, "
+                  f"cond {result.identification.condition:.4g}",
+                  f"fitted: {', '.join(overlay.fitted) or 'nothing'}; the other parameters are nominal",
+                  f"fit residual |(pi_base(p) - identified) / sigma| = {np.linalg.norm(overlay.residual):.4g}"]
+    if overlay.unrepresented:
+        provenance.append(f"not representable by these parameters: {', '.join(overlay.unrepresented)}")
+    files = {"identified.json": report.dumps(record).encode(),
+             "report.md": report.report_markdown(desc.name, base, result, overlay, units).encode(),
+             "params.yaml": offline.overlay_yaml(desc.name, overlay, provenance).encode(),
+             report.FIGURE: report.validation_figure(result, desc.name, units)}
+    manifest = {"command": "identify", "robot": desc.name, **manifest_fields(files)}
+    files[MANIFEST] = (json.dumps(manifest, indent=1, sort_keys=True) + "\n").encode()
+    if out.is_dir() and not any(out.iterdir()):
+        out.rmdir()  # an empty folder given as --out: ours to fill
+    replace_folder(out, files, what="identification folder")
+    seen = int(np.sum(e.relative_sigma < 5.0))
+    print(f"{desc.name}: {base.count} base parameters from {result.samples.count} samples "
+          f"(cutoff {result.conditioning.cutoff:.3g} Hz), cond {result.identification.condition:.3g}, "
+          f"{seen} with sigma < 5 %; validation RMS {', '.join(f'{v:.3g}' for v in result.rms)} "
+          f"({result.validation_source}); {out} in {time.perf_counter() - start:.1f} s")
+    return 0
+
+
 def cmd_gains(args: argparse.Namespace) -> int:
     from .control.gains import controller_gains
     from .control.stability import check_gains
@@ -911,6 +981,22 @@ def build_parser() -> argparse.ArgumentParser:
     p_base.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
     p_base.add_argument("--json", action="store_true")
     p_base.set_defaults(func=cmd_base_parameters)
+
+    p_ident = sub.add_parser("identify", help="identify the base parameters from a log of measured positions "
+                             "and currents")
+    p_ident.add_argument("robot")
+    p_ident.add_argument("--log", required=True, metavar="LOG.csv", help="columns t, qm1..qmn, im1..imn")
+    p_ident.add_argument("--out", required=True, metavar="DIR")
+    p_ident.add_argument("--validation", metavar="LOG.csv",
+                         help="a log of another trajectory (default: the last quarter of --log is held out)")
+    p_ident.add_argument("--seed", type=_count_type("--seed", 0, MAX_SEED), default=0, numeric=True,
+                         help="seed of the base parameters' random states")
+    p_ident.add_argument("--cutoff", type=_number_type("--cutoff"), numeric=True,
+                         help="low-pass cutoff in Hz (default: 10 x the estimated trajectory bandwidth)")
+    estimate = p_ident.add_mutually_exclusive_group()
+    estimate.add_argument("--weighted", action="store_true", help="weighted least squares (default)")
+    estimate.add_argument("--ordinary", action="store_true", help="ordinary least squares")
+    p_ident.set_defaults(func=cmd_identify)
 
     p_casadi = sub.add_parser("export-casadi", help="serialised casadi.Functions of the kinematics and dynamics")
     p_casadi.add_argument("robot")
