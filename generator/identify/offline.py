@@ -435,8 +435,10 @@ def least_squares(w: np.ndarray, b: np.ndarray, dof: int, names: Sequence[str]) 
         return Estimate(x, np.sqrt(variance * np.diag(inverse)), spread, weights)
 
     ordinary = estimate(np.ones(dof))
-    floor = 1e-12 * max(float(ordinary.residual_sigma.max()), 1e-300)
-    weighted = estimate(1.0 / np.maximum(ordinary.residual_sigma, floor))
+    largest = float(ordinary.residual_sigma.max())
+    if largest == 0.0:  # data without noise: nothing to weigh by
+        return Identification(ordinary, ordinary, condition, rows)
+    weighted = estimate(1.0 / np.maximum(ordinary.residual_sigma, 1e-12 * largest))
     return Identification(ordinary, weighted, condition, rows)
 
 
@@ -524,12 +526,12 @@ def fit_overlay(desc: RobotDescription, pi_of: Callable[[np.ndarray], np.ndarray
     fitted = fittable_parameters(desc)
     index = [names.index(n) for n in fitted]
     nominal = np.asarray(p, float)
+    floor = np.maximum(sigma, 1e-9 * np.maximum(np.abs(identified), 1e-12))  # an exact fit has sigma 0
     if not index:
-        residual = (base.values(pi_of(nominal)) - identified) / sigma
+        residual = (base.values(pi_of(nominal)) - identified) / floor
         return Overlay(names, nominal.copy(), (), (), residual,
                        tuple(base.base_names[i] for i in np.flatnonzero(np.abs(residual) > 3.0)))
     scale = np.where(nominal[index] != 0.0, np.abs(nominal[index]), 1.0)
-    floor = np.maximum(sigma, 1e-9 * np.maximum(np.abs(identified), 1e-12))
 
     def full(x: np.ndarray) -> np.ndarray:
         values = nominal.copy()
@@ -552,7 +554,7 @@ def fit_overlay(desc: RobotDescription, pi_of: Callable[[np.ndarray], np.ndarray
     step = 1e-6
     jac = np.column_stack([(misfit(x + step * e) - misfit(x - step * e)) / (2 * step) for e in np.eye(len(x))])
     seen = np.linalg.norm(jac, axis=0) > 1e-9 * max(float(np.linalg.norm(jac)), 1e-300)
-    residual = misfit(x) * floor / sigma
+    residual = misfit(x)
     return Overlay(names, full(x), fitted, tuple(n for n, s in zip(fitted, seen) if not s), residual,
                    tuple(base.base_names[i] for i in np.flatnonzero(np.abs(residual) > 3.0)))
 
@@ -618,7 +620,7 @@ def _check_length(log: MeasuredLog, c: Conditioning, columns: int, dof: int) -> 
     if kept < needed:
         raise DescriptionError(log.source, "", f"too short: {len(log.t)} samples ({log.t[-1] - log.t[0]:.4g} s) leave "
                                                f"{kept} after filtering (cutoff {c.cutoff:.4g} Hz, {c.edge} dropped "
-                                               f"at each end, every {c.decimation}th kept); {columns} base "
+                                               f"at each end, 1 in {c.decimation} kept); {columns} base "
                                                f"parameters need {needed}")
 
 

@@ -70,7 +70,7 @@ def report_markdown(robot: str, base: BaseParameters, result: Result, overlay: O
     lines = [f"# Identification of {robot}", ""]
     band = f" (10 x the estimated bandwidth {c.bandwidth:.3g} Hz)" if c.bandwidth is not None else " (--cutoff)"
     lines += [f"- filter: Butterworth order {c.order}, zero phase, cutoff {c.cutoff:.4g} Hz{band}; "
-              f"{c.edge} samples dropped at each end; every {c.decimation}th of {c.rate:.6g} Hz kept",
+              f"{c.edge} samples dropped at each end; 1 sample in {c.decimation} of {c.rate:.6g} Hz kept",
               f"- {ident.rows} stacked rows, {base.count} base parameters, cond(W) = {ident.condition:.4g} "
               "(columns scaled to unit norm)",
               f"- estimate shown: {'weighted' if result.chosen == 'weighted' else 'ordinary'} least squares "
