@@ -712,7 +712,7 @@ def cmd_identify(args: argparse.Namespace) -> int:
     log = offline.read_log(args.log, desc.dof)
     validation = offline.read_log(args.validation, desc.dof) if args.validation else None
     model = derive_model(desc)
-    reg = derive_regressor(desc, model.kin)
+    reg = derive_regressor(desc, model.kin, friction=args.friction)
     y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
     symbols = Symbols(model.q, model.dq, model.ddq, model.p)
     # the numeric base (fast) first: a log too short for it fails before the exact groupings are solved
@@ -730,7 +730,7 @@ def cmd_identify(args: argparse.Namespace) -> int:
     overlay = offline.fit_overlay(desc, pi_of, base, p, e.values, e.sigma)
     units = ["N m" if j.type == "revolute" else "N" for j in desc.joints]
     inputs = {"robot": args.robot, "log": args.log, "validation": args.validation, "seed": args.seed,
-              "cutoff": args.cutoff, "estimate": result.chosen, "torque_gains": [float(g) for g in gains]}
+              "cutoff": args.cutoff, "friction": args.friction, "estimate": result.chosen, "torque_gains": [float(g) for g in gains]}
     record = report.identified_record(desc.name, base, result, overlay, inputs)
     provenance = [f"robogen identify {args.robot} --log {args.log}: {result.chosen} least squares, "
                   f"cond {result.identification.condition:.4g}",
@@ -1111,6 +1111,9 @@ def build_parser() -> argparse.ArgumentParser:
                          help="seed of the base parameters' random states")
     p_ident.add_argument("--cutoff", type=_number_type("--cutoff"), numeric=True,
                          help="low-pass cutoff in Hz (default: 10 x the estimated trajectory bandwidth)")
+    p_ident.add_argument("--friction", choices=("all", "model"), default="all",
+                         help="all (default): a viscous and a Coulomb parameter for every joint, as a rig has; "
+                              "model: only the friction terms the robot file gives")
     estimate = p_ident.add_mutually_exclusive_group()
     estimate.add_argument("--weighted", action="store_true", help="weighted least squares (default)")
     estimate.add_argument("--ordinary", action="store_true", help="ordinary least squares")

@@ -120,8 +120,8 @@ def identified(logs):
     out = folder / "out"
     start = time.perf_counter()
     status = cli.main(["identify", str(ROOT / "robots" / "enp3dof.yaml"), "--log", str(folder / "main.csv"),
-                       "--out", str(out), "--validation", str(folder / "validation.csv")])
-    assert status == 0
+                       "--out", str(out), "--validation", str(folder / "validation.csv"), "--friction", "model"])
+    assert status == 0  # the synthetic plant has only the file's friction: its columns
     record = json.loads((out / "identified.json").read_text())
     return out, record, time.perf_counter() - start
 
@@ -199,8 +199,9 @@ def test_least_squares_against_an_independent_solution(arm, logs):
     log = offline.read_log(folder / "main.csv", 3)
     c = offline.conditioning(log.rate, 5.0)
     s = offline.condition_signals(log, arm.gain, c)
-    w, b = offline.stack(offline.regressor_at(arm.y_of.batch, arm.reg.names, s, arm.nominal), base, s.tau)
-    got = offline.least_squares(w, b, 3, base.base_names)
+    w, b, joint = offline.stack(offline.regressor_at(arm.y_of.batch, arm.reg.names, s, arm.nominal), base, s.tau)
+    np.testing.assert_array_equal(joint, np.repeat(np.arange(3), len(b) // 3))
+    got = offline.least_squares(w, b, joint, base.base_names)
     r_count, cols = w.shape
 
     x, *_ = np.linalg.lstsq(w, b, rcond=None)

@@ -328,11 +328,29 @@ def regressor_at(y_batch: Callable[..., np.ndarray], names: Sequence[str], s: Sa
     return y
 
 
-def stack(y: np.ndarray, base: BaseParameters, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(W, b): the base columns and the torques, rows grouped by joint
-    (joint 1 at every sample, then joint 2, ...)."""
+#: A joint's row is used only where it moves faster than this fraction of its
+#: largest speed in the main log: at rest its friction is static (anywhere in
+#: [-fc, fc]), which the model's fc sign(dq) does not describe (Gautier 1990).
+MOVING_FRACTION = 0.05
+
+
+def moving(dq: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """(K, n) mask of the samples where each joint moves: |dq_j| at least
+    MOVING_FRACTION of the largest |dq_j| of ``reference`` (the main log's)."""
+    return np.abs(dq) >= MOVING_FRACTION * np.max(np.abs(reference), axis=0)
+
+
+def stack(y: np.ndarray, base: BaseParameters, tau: np.ndarray,
+          keep: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(W, b, joint of each row): the base columns and the torques, rows
+    grouped by joint (joint 1's samples, then joint 2's, ...), only the
+    samples ``keep`` (K, n) marks (default every one)."""
     w = base.columns(y)  # (K, n, b)
-    return np.concatenate(list(np.moveaxis(w, 1, 0)), axis=0), tau.T.reshape(-1)
+    keep = np.ones(tau.shape, dtype=bool) if keep is None else keep
+    rows = [w[keep[:, j], j, :] for j in range(tau.shape[1])]
+    values = [tau[keep[:, j], j] for j in range(tau.shape[1])]
+    joint = np.concatenate([np.full(len(v), j) for j, v in enumerate(values)])
+    return np.concatenate(rows, axis=0), np.concatenate(values), joint
 
 
 # --------------------------------------------------------------------------
@@ -399,8 +417,8 @@ def _solve(w: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return x, (vt.T / s**2) @ vt
 
 
-def least_squares(w: np.ndarray, b: np.ndarray, dof: int, names: Sequence[str]) -> Identification:
-    """OLS and Gautier's weighted LS of W x = b (rows grouped by joint).
+def least_squares(w: np.ndarray, b: np.ndarray, joint_of_row: np.ndarray, names: Sequence[str]) -> Identification:
+    """OLS and Gautier's weighted LS of W x = b (row k a row of joint ``joint_of_row[k]``).
 
     OLS: sigma_r^2 = |b - W x|^2 / (r - c), cov = sigma_r^2 (W^T W)^-1 (r rows,
     c columns). WLS: joint j's rows divided by sigma_j, sigma_j^2 = |r_j|^2 /
@@ -418,8 +436,7 @@ def least_squares(w: np.ndarray, b: np.ndarray, dof: int, names: Sequence[str]) 
         unseen = unseen_combinations(s, vt, names, MAX_CONDITION)
         raise IdentificationError(f"the trajectory does not excite every base parameter: cond(W) = {condition:.3g} "
                                   f"(limit {MAX_CONDITION:.0e}); not seen: {'; '.join(unseen)}")
-    per_joint = rows // dof
-    joint_of_row = np.repeat(np.arange(dof), per_joint)
+    dof = int(joint_of_row.max()) + 1
 
     def estimate(weights: np.ndarray) -> Estimate:
         scale = weights[joint_of_row]
@@ -429,9 +446,9 @@ def least_squares(w: np.ndarray, b: np.ndarray, dof: int, names: Sequence[str]) 
         variance = float(weighted @ weighted) / (rows - columns)
         spread = np.empty(dof)
         for j in range(dof):
-            block = slice(j * per_joint, (j + 1) * per_joint)
+            block = joint_of_row == j
             seen = int(np.count_nonzero(np.any(w[block] != 0.0, axis=0)))
-            spread[j] = math.sqrt(float(r[block] @ r[block]) / max(per_joint - seen, 1))
+            spread[j] = math.sqrt(float(r[block] @ r[block]) / max(int(block.sum()) - seen, 1))
         return Estimate(x, np.sqrt(variance * np.diag(inverse)), spread, weights)
 
     ordinary = estimate(np.ones(dof))
@@ -598,6 +615,7 @@ class Result:
     predicted: np.ndarray
     predicted_raw: np.ndarray
     validation_source: str
+    in_motion: np.ndarray  #: (K, n) the validation samples where each joint moves (the RMS is over these)
 
     @property
     def estimate(self) -> Estimate:
@@ -605,13 +623,22 @@ class Result:
 
     @property
     def rms(self) -> np.ndarray:
-        """Per joint RMS of filtered measured minus predicted torque on the validation data."""
-        return np.sqrt(np.mean((self.validation.tau - self.predicted) ** 2, axis=0))
+        """Per joint RMS of filtered measured minus predicted torque on the
+        validation samples where the joint moves (:func:`moving`)."""
+        return _masked_rms(self.validation.tau - self.predicted, self.in_motion)
 
     @property
     def rms_unfiltered(self) -> np.ndarray:
         """The same against the unfiltered measured torque (includes the sensor noise)."""
-        return np.sqrt(np.mean((self.validation.tau_raw - self.predicted_raw) ** 2, axis=0))
+        return _masked_rms(self.validation.tau_raw - self.predicted_raw, self.in_motion)
+
+
+def _masked_rms(error: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """Per column RMS of ``error`` over the rows ``keep`` marks (NaN for none)."""
+    counts = keep.sum(axis=0)
+    squares = (np.where(keep, error, 0.0) ** 2).sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.sqrt(squares / counts)
 
 
 def _check_length(log: MeasuredLog, c: Conditioning, columns: int, dof: int) -> None:
@@ -671,12 +698,13 @@ def identify(desc: RobotDescription, reg: Regressor, y_batch: Callable[..., np.n
     gains = torque_gains(desc, p)
     c, main, validation = prepare(log, validation, cutoff, base.count, desc.dof)
     samples = condition_signals(main, gains, c)
-    w, b = stack(regressor_at(y_batch, reg.names, samples, p), base, samples.tau)
-    result = least_squares(w, b, desc.dof, base.base_names)
+    w, b, joint = stack(regressor_at(y_batch, reg.names, samples, p), base, samples.tau,
+                        moving(samples.dq, samples.dq))
+    result = least_squares(w, b, joint, base.base_names)
     chosen = "weighted" if weighted else "ordinary"
     checked = condition_signals(validation, gains, c)
     x = getattr(result, chosen).values
     predicted = base.columns(regressor_at(y_batch, reg.names, checked, p)) @ x
     predicted_raw = base.columns(regressor_at(y_batch, reg.names, checked, p, filtered_signs=False)) @ x
     return Result(c, result, base.values(pi_of(p)), chosen, samples, checked, predicted, predicted_raw,
-                  validation.source)
+                  validation.source, moving(checked.dq, samples.dq))

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from .base import BaseParameters
-from .offline import Estimate, Overlay, Result
+from .offline import MOVING_FRACTION, Estimate, Overlay, Result
 
 FIGURE = "validation_torque.png"
 
@@ -49,6 +49,7 @@ def identified_record(robot: str, base: BaseParameters, result: Result, overlay:
         "filter": {"rate_hz": c.rate, "cutoff_hz": c.cutoff, "bandwidth_hz": c.bandwidth, "order": c.order,
                    "edge_samples": c.edge, "decimation": c.decimation, "kept_rate_hz": c.kept_rate},
         "validation": {"source": result.validation_source, "samples": result.validation.count,
+                       "moving_samples": [int(v) for v in result.in_motion.sum(axis=0)],
                        "rms": [float(v) for v in result.rms],
                        "rms_unfiltered": [float(v) for v in result.rms_unfiltered]},
         "overlay": {"fitted": list(overlay.fitted), "undetermined": list(overlay.undetermined),
@@ -75,7 +76,10 @@ def report_markdown(robot: str, base: BaseParameters, result: Result, overlay: O
               "(columns scaled to unit norm)",
               f"- estimate shown: {'weighted' if result.chosen == 'weighted' else 'ordinary'} least squares "
               f"(residual sigma per joint: {', '.join(_g(v) for v in e.residual_sigma)})",
-              f"- validation on {result.validation_source}, {result.validation.count} samples", ""]
+              f"- validation on {result.validation_source}, {result.validation.count} samples; a joint's RMS "
+              f"is over the samples where it moves (|dq| at least {MOVING_FRACTION:.0%} of its largest speed: "
+              f"{', '.join(str(int(v)) for v in result.in_motion.sum(axis=0))}); at rest its friction is static, "
+              "which the model does not describe; the same rule selects the identification rows", ""]
     lines += ["| base parameter | grouping | nominal | identified | sigma % | OLS | OLS sigma % |",
               "|---|---|---|---|---|---|---|"]
     ols = ident.ordinary
@@ -111,6 +115,9 @@ def validation_figure(result: Result, robot: str, units: Sequence[str]) -> bytes
     for j, ax in enumerate(axes[:, 0]):
         ax.plot(s.t, s.tau[:, j], label="measured (filtered)")
         ax.plot(s.t, result.predicted[:, j], "--", label="predicted")
+        still = ~result.in_motion[:, j]
+        if still.any():
+            ax.plot(s.t[still], s.tau[still, j], "k.", markersize=3, label="at rest (not in the RMS)")
         ax.set_ylabel(f"tau{j + 1} ({units[j]})")
         ax.grid(True, alpha=0.3)
     axes[0, 0].legend(loc="best", fontsize=8)
