@@ -30,7 +30,7 @@ trajectory:
     - [-0.401024494406, 0.510564648151, -0.17718584343, -0.136933643943, 0.091837460833]
     - [-0.994763054577, 0.0531214663068, 0.381065771009, -0.0406564999309, -0.0184102382678]
   sample_time: 1.0e-3
-controller: {kind: pid, omega: 50, sample_time: 1.0e-3, saturation: false}
+controller: {kind: pid, omega: 50, sample_time: 1.0e-3, saturation: false, filter_a: 300}
 drive: {mode: torque}
 solver: {method: ode1, step: 1.0e-4}
 duration: 20.0

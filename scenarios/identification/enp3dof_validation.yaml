@@ -6,7 +6,7 @@ name: enp3dof_validation
 title: Identification of the thesis arm, validation (via points there and back)
 robot: ../../robots/enp3dof.yaml
 trajectory: {kind: via, times: [0.0, 2.0, 2.5, 4.5], points: [[0.5, 1.4, 1.4], [-0.6, 0.4, -0.5], [-0.6, 0.4, -0.5], [0.5, 1.4, 1.4]], sample_time: 1.0e-3}
-controller: {kind: pid, omega: 50, sample_time: 1.0e-3, saturation: false}
+controller: {kind: pid, omega: 50, sample_time: 1.0e-3, saturation: false, filter_a: 300}
 drive: {mode: torque}
 solver: {method: ode1, step: 1.0e-4}
 duration: 5.0
