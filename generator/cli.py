@@ -14,6 +14,10 @@ Verbs:
     export-urdf ROBOT.yaml --out F      URDF of the description (chain, limits, inertials, visuals)
     import ROBOT.urdf --out F.yaml      robot file (origin joint form) of a URDF's base-to-tip chain
 
+``--params FILE.yaml`` (regenerate, sim, eval, base-parameters, export-urdf):
+a parameter overlay ``{robot: NAME, parameters: {NAME: VALUE}}`` replacing
+the robot file's defaults (:mod:`generator.describe.overlay`).
+
 Every error is printed as one line on stderr and exits with status 2.
 """
 
@@ -187,10 +191,15 @@ def _region(text: str | None, dof: int) -> dict[int, tuple[float, float]] | None
 
 
 def _parameter_values(robot: str, names: Sequence[str], defaults: Sequence[float],
-                      assignments: Sequence[str] | None) -> np.ndarray:
+                      assignments: Sequence[str] | None, params: str | None = None) -> np.ndarray:
     """p[] in the order of ``names`` (the description's parameter order):
-    ``defaults`` with the ``--param NAME=VALUE`` assignments applied."""
+    ``defaults`` with the ``--params FILE`` overlay, then the ``--param
+    NAME=VALUE`` assignments applied."""
     values = dict(zip(names, (float(v) for v in defaults)))
+    if params is not None:
+        from .describe.overlay import load_overlay, overlay_values
+
+        values.update(overlay_values(load_overlay(params), robot, list(names)))
     given: set[str] = set()
     for item in assignments or []:
         name, sep, value = item.partition("=")
@@ -206,9 +215,14 @@ def _parameter_values(robot: str, names: Sequence[str], defaults: Sequence[float
     return np.array([values[name] for name in names], dtype=float)
 
 
-def _parameters(desc: RobotDescription, assignments: Sequence[str] | None) -> np.ndarray:
+def _parameters(desc: RobotDescription, assignments: Sequence[str] | None, params: str | None = None) -> np.ndarray:
     return _parameter_values(desc.name, [p.name for p in desc.parameters],
-                             [p.default for p in desc.parameters], assignments)
+                             [p.default for p in desc.parameters], assignments, params)
+
+
+#: help of ``--params`` (one text for every verb that takes it)
+PARAMS_HELP = ("YAML parameter overlay {robot: NAME, parameters: {NAME: VALUE, ...}}: new defaults of the "
+               "named parameters (--param still overrides them)")
 
 
 def _jsonable(array: np.ndarray) -> Any:
@@ -377,9 +391,10 @@ def cmd_eval(args: argparse.Namespace) -> int:
     n = desc.dof if desc is not None else native.nq
     states = _eval_states(args, quantity, n)
     if native is not None:
-        p = _parameter_values(native.robot, native.parameter_names, native.default_parameters, args.param)
+        p = _parameter_values(native.robot, native.parameter_names, native.default_parameters, args.param,
+                              args.params)
     else:
-        p = _parameters(desc, args.param)
+        p = _parameters(desc, args.param, args.params)
     if native is None and compiled:
         native = _load_native(lambda: kernel_source(desc))
     many = args.states is not None
@@ -563,7 +578,7 @@ def cmd_base_parameters(args: argparse.Namespace) -> int:
     from .identify.base import Symbols, base_parameters
 
     desc = load_description(args.robot)
-    p = _parameters(desc, args.param)
+    p = _parameters(desc, args.param, args.params)
     model = derive_model(desc)
     reg = derive_regressor(desc, model.kin)
     y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
@@ -650,26 +665,37 @@ def cmd_gains(args: argparse.Namespace) -> int:
 
 def cmd_regenerate(args: argparse.Namespace) -> int:
     from .describe.loader import load_description
+    from .describe.overlay import apply_overlay, load_overlay
     from .emit.pipeline import prune, regenerate
     from .outputs import owned_files, prunable
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out {args.out}: is a file, not a folder")
+    overlay = load_overlay(args.params) if args.params is not None else None
     names: dict[str, str] = {}
     for robot in args.robots:
-        name = load_description(robot).name
+        desc = load_description(robot)
+        name = desc.name
         if name in names:
             raise UsageError(f"{robot} and {names[name]} both name their robot '{name}': "
                              f"both would be written to {out / name}")
         names[name] = robot
+        if overlay is not None and overlay.robot == name:
+            apply_overlay(desc, overlay)  # every error before minutes of derivation
+    if overlay is not None and overlay.robot not in names:
+        from .errors import DescriptionError
+
+        raise DescriptionError(args.params, "robot", f"the overlay is for {overlay.robot!r}, not for a robot "
+                                                     f"given ({', '.join(names)})")
     # every folder in the way is reported before minutes of derivation
     for name in names:
         owned_files(out / name, "robot folder")
     if args.prune:
         prunable(out, set(names))
     for robot in args.robots:
-        result = regenerate(Path(robot), out, samples=args.samples)
+        mine = overlay if overlay is not None and overlay.robot == load_description(robot).name else None
+        result = regenerate(Path(robot), out, samples=args.samples, overlay=mine)
         changed = ", ".join(p.name for p in result.touched) or "unchanged"
         print(f"{result.robot}: {len(result.files)} files in {out / result.robot} ({changed})")
     if args.prune:
@@ -686,7 +712,12 @@ def cmd_sim(args: argparse.Namespace) -> int:
     root = Path(args.out)
     if root.exists() and not root.is_dir():
         raise UsageError(f"--out {args.out}: is a file, not a folder")
-    scenarios = [load_scenario(path) for path in args.scenarios]
+    overlay = None
+    if args.params is not None:
+        from .describe.overlay import load_overlay
+
+        overlay = load_overlay(args.params)
+    scenarios = [load_scenario(path, overlay) for path in args.scenarios]
     seen: dict[str, str] = {}
     for path, scenario in zip(args.scenarios, scenarios):
         if scenario.name in seen and len(scenarios) > 1:
@@ -795,7 +826,7 @@ def cmd_export_urdf(args: argparse.Namespace) -> int:
 
     out = _writable_file(args.out, example="robot.urdf")
     desc = load_description(args.robot)
-    p = _parameters(desc, args.param)
+    p = _parameters(desc, args.param, args.params)
     _write_atomically(out, urdf_text(desc, p))
     print(f"{desc.name}: URDF with {desc.dof} joints in {out} (rotor inertia Gr^2 Ma and gravity "
           f"are comments only: URDF has no field for them)")
@@ -845,6 +876,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="one state per row, header q1..qn, dq1..dqn, ddq1..ddqn, tau1..taun as needed")
     p_eval.add_argument("--method", choices=("lagrange", "newton-euler"), default="newton-euler")
     p_eval.add_argument("--param", action="append", metavar="NAME=VALUE")
+    p_eval.add_argument("--params", metavar="FILE.yaml", help=PARAMS_HELP)
     p_eval.add_argument("--json", action="store_true")
     p_eval.set_defaults(func=cmd_eval)
 
@@ -881,6 +913,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_regen.add_argument("--samples", type=_count_type("--samples", 1, MAX_SAMPLES), default=50, numeric=True,
                          help=f"random states of the numeric checks (1 to {MAX_SAMPLES})")
     p_regen.add_argument("--prune", action="store_true", help="remove folders of robots not listed")
+    p_regen.add_argument("--params", metavar="FILE.yaml", help="YAML parameter overlay {robot: NAME, parameters: "
+                         "{NAME: VALUE, ...}}: the emitted defaults of that robot's named parameters (the "
+                         "derived model is unchanged; the headers and MANIFEST.json record the file and its sha256)")
     p_regen.set_defaults(func=cmd_regenerate)
 
     p_sim = sub.add_parser("sim", help="run scenarios in the fixed-step C harness")
@@ -888,6 +923,10 @@ def build_parser() -> argparse.ArgumentParser:
     p_sim.add_argument("--out", required=True)
     p_sim.add_argument("--no-plots", action="store_true")
     p_sim.add_argument("--table", action="store_true", help="also write OUT/summary.md")
+    p_sim.add_argument("--params", metavar="FILE.yaml", help="YAML parameter overlay {robot: NAME, parameters: "
+                       "{NAME: VALUE, ...}}: replaces the robot file's defaults for the controller's model (its "
+                       "parameters and model-based gains) and for the plant, except where the scenario's "
+                       "plant_parameters set a plant value")
     p_sim.set_defaults(func=cmd_sim)
 
     p_gains = sub.add_parser("gains", help="model-based controller gains")
@@ -909,6 +948,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_base = sub.add_parser("base-parameters", help="identifiable (base) dynamic parameters and their groupings")
     p_base.add_argument("robot")
     p_base.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
+    p_base.add_argument("--params", metavar="FILE.yaml", help=PARAMS_HELP)
     p_base.add_argument("--json", action="store_true")
     p_base.set_defaults(func=cmd_base_parameters)
 
@@ -924,6 +964,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_urdf.add_argument("robot")
     p_urdf.add_argument("--out", required=True, help="file to write, e.g. enp3dof.urdf")
     p_urdf.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
+    p_urdf.add_argument("--params", metavar="FILE.yaml", help=PARAMS_HELP)
     p_urdf.set_defaults(func=cmd_export_urdf)
 
     p_import = sub.add_parser("import", help="write a robot file (origin joint form) from a URDF")

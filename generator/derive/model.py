@@ -70,11 +70,11 @@ def derive_model(desc: RobotDescription, *, dynamics: bool = True) -> RobotModel
         desc: the robot.
         dynamics: also derive both dynamic formulations.
     """
-    kin = cached("kinematics", desc.sha256, lambda: derive_kinematics(desc))
+    kin = cached("kinematics", desc.derivation_key, lambda: derive_kinematics(desc))
     if not dynamics:
         return RobotModel(desc=desc, kin=kin)
-    lagrange = cached("lagrange", desc.sha256, lambda: derive_lagrange(desc, kin))
-    newton_euler = cached("newton-euler", desc.sha256, lambda: derive_newton_euler(desc, kin))
+    lagrange = cached("lagrange", desc.derivation_key, lambda: derive_lagrange(desc, kin))
+    newton_euler = cached("newton-euler", desc.derivation_key, lambda: derive_newton_euler(desc, kin))
     return RobotModel(desc=desc, kin=kin, lagrange=lagrange, newton_euler=newton_euler)
 
 

@@ -194,6 +194,17 @@ class RobotDescription:
     #: a reason, the loader skips the inertia triangle inequality, e.g. the
     #: thesis' III-25 tensors diag(0, 0, I_i)
     non_physical: str = ""
+    #: with a parameter overlay (:mod:`.overlay`): ``FILE (sha256 HEX)`` of the
+    #: overlay, and the robot file's own sha256 (``sha256`` is then the
+    #: identity of file and overlay together); empty without one
+    overlay: str = ""
+    derivation_sha256: str = ""
+
+    @property
+    def derivation_key(self) -> str:
+        """The sha256 the symbolic derivation is cached by: the robot file's
+        (an overlay changes defaults only, which no derivation reads)."""
+        return self.derivation_sha256 or self.sha256
 
     @property
     def dof(self) -> int:

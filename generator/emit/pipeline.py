@@ -13,6 +13,7 @@ from pathlib import Path
 from ..errors import DescriptionError, ModelCheckError
 from ..verify.checks import check_model
 from ..describe.loader import load_description
+from ..describe.overlay import ParameterOverlay, apply_overlay
 from ..derive.model import derive_model
 from .blocks import plan_blocks
 from .kernels import plan_model
@@ -45,9 +46,13 @@ def specialised_prefix(robot: str) -> str:
     return f"{robot}_fixed"
 
 
-def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFile]]:
-    """Derive, check, plan and render one robot (no file is written)."""
+def render_robot(path: Path, *, samples: int = 50,
+                 overlay: ParameterOverlay | None = None) -> tuple[str, list[RenderedFile]]:
+    """Derive, check, plan and render one robot (no file is written); with
+    ``overlay``, its values are the emitted defaults (and the headers say so)."""
     desc = load_description(path)
+    if overlay is not None:
+        desc = apply_overlay(desc, overlay)
     try:
         checked = check_model(derive_model(desc), samples=samples)
     except ModelCheckError as exc:  # the file is what is wrong: name it
@@ -69,9 +74,10 @@ def render_robot(path: Path, *, samples: int = 50) -> tuple[str, list[RenderedFi
     return desc.name, files
 
 
-def regenerate(path: Path, out: Path, *, samples: int = 50) -> Regenerated:
-    """Write ``out/<robot>/`` for the robot file ``path``."""
-    name, files = render_robot(path, samples=samples)
+def regenerate(path: Path, out: Path, *, samples: int = 50,
+               overlay: ParameterOverlay | None = None) -> Regenerated:
+    """Write ``out/<robot>/`` for the robot file ``path`` (see :func:`render_robot`)."""
+    name, files = render_robot(path, samples=samples, overlay=overlay)
     touched = write_files(out / name, files)
     return Regenerated(robot=name, files=tuple(files), touched=tuple(touched))
 

@@ -37,9 +37,11 @@ class Provenance:
     sha256: str  #: of the robot file's bytes
     versions: str
     specialised: bool  #: parameters folded in as constants
+    overlay: CText = CText("")  #: the parameter overlay, ``FILE (sha256 HEX)``, made by c_text(); empty without
+    identity: str = ""  #: sha256 of robot file and overlay together (MANIFEST source_sha256); empty without
 
     def __post_init__(self) -> None:
-        require_c_text(self, "title", "source")
+        require_c_text(self, "title", "source", "overlay")
 
 
 def provenance_of(desc: RobotDescription, source: str, *, prefix: str | None = None,
@@ -47,5 +49,6 @@ def provenance_of(desc: RobotDescription, source: str, *, prefix: str | None = N
     """The provenance of the files generated for ``desc`` with symbol prefix ``prefix``."""
     name = prefix or desc.name
     return Provenance(robot=name, upper=name.upper(), title=c_text(desc.title),
-                      source=c_text(source), sha256=desc.sha256, versions=versions_line(),
-                      specialised=specialised)
+                      source=c_text(source), sha256=desc.derivation_key, versions=versions_line(),
+                      specialised=specialised, overlay=c_text(desc.overlay),
+                      identity=desc.sha256 if desc.overlay else "")

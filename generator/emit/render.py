@@ -122,7 +122,7 @@ def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str,
     data: dict[str, object] = {
         "robot": plan.provenance.robot,
         "source": plan.provenance.source,
-        "source_sha256": plan.provenance.sha256,
+        "source_sha256": plan.provenance.identity or plan.provenance.sha256,
         "generator": plan.provenance.versions,
         "nq": plan.nq,
         "np": plan.np_,
@@ -131,6 +131,8 @@ def manifest(plan: ModelPlan, files: Iterable[RenderedFile], extra: Mapping[str,
         "inverse_dynamics_lagrange_form_operations": plan.lagrange_inverse_dynamics_ops,
         **manifest_fields({f.name: f.text.encode("utf-8") for f in files}),
     }
+    if plan.provenance.overlay:
+        data["parameter_overlay"] = {"file": plan.provenance.overlay, "robot_sha256": plan.provenance.sha256}
     if specialised is not None:
         data["specialised"] = {"prefix": specialised.provenance.robot, "kernels": _operations(specialised)}
     if extra:

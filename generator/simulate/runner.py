@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from ..describe.overlay import plain_description
 from ..describe.robot import RobotDescription
 from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
 from ..errors import GeneratorError
@@ -219,8 +220,11 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
         generator.outputs.OutputError: ``out`` is in the way.
     """
     old = owned_files(out, "result folder", legacy=legacy_result_files)
-    source = model_source(scenario.robot)
-    binary = build_harness(scenario.robot, source)
+    # every parameter reaches the harness in its configuration: an overlay's
+    # defaults need no C of their own, the robot file's generated C serves
+    plain = plain_description(scenario.robot)
+    source = model_source(plain)
+    binary = build_harness(plain, source)
     staging = staging_folder(out)
     try:
         log_path = staging / "log.csv"

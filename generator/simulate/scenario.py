@@ -24,6 +24,7 @@ from ..control.gains import controller_gains
 from ..derive.ik import closed_form_for, nearest_solution, numeric_ik
 from ..derive.model import NumericModel, RobotModel, derive_model
 from ..describe.loader import load_description
+from ..describe.overlay import ParameterOverlay, apply_overlay
 from ..describe.reader import Reader, join_key, parse_yaml, read_bytes
 from ..describe.robot import RobotDescription
 from ..errors import GeneratorError
@@ -243,8 +244,12 @@ class Scenario:
 # ------------------------------------------------------------------ loading
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario; resolve gains and initial state.
+def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> Scenario:
+    """Read and validate a scenario; resolve gains and initial state. With
+    ``overlay`` (``sim --params``) its values replace the robot file's
+    defaults everywhere: the nominal (controller) parameters, the gains
+    designed from the model, and the plant's, which ``plant_parameters``
+    still override.
 
     Raises:
         DescriptionError: invalid scenario (file, key and problem named).
@@ -263,6 +268,8 @@ def load_scenario(path: str | Path) -> Scenario:
     if not robot_path.is_file():
         raise r.fail("robot", f"no robot file {robot_path}")
     desc = load_description(robot_path)
+    if overlay is not None:
+        desc = apply_overlay(desc, overlay)
     model = derive_model(desc)
     numeric = NumericModel(model)
     duration = r.number(top["duration"], "duration", positive=True)
