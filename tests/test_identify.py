@@ -199,7 +199,8 @@ def test_least_squares_against_an_independent_solution(arm, logs):
     log = offline.read_log(folder / "main.csv", 3)
     c = offline.conditioning(log.rate, 5.0)
     s = offline.condition_signals(log, arm.gain, c)
-    w, b, joint = offline.stack(offline.regressor_at(arm.y_of.batch, arm.reg.names, s, arm.nominal), base, s.tau)
+    w, b, joint = offline.stack(base.columns(offline.regressor_at(arm.y_of.batch, arm.reg.names, s, arm.nominal)),
+                                s.tau)
     np.testing.assert_array_equal(joint, np.repeat(np.arange(3), len(b) // 3))
     got = offline.least_squares(w, b, joint, base.base_names)
     r_count, cols = w.shape

@@ -125,3 +125,31 @@ def test_overlay_reproduces_the_plants_inertial_base_parameters(identified):
     error = np.abs(got[inertial] - truth[inertial]) / np.abs(truth[inertial])
     assert error.max() < 0.05, dict(zip(np.array(names)[inertial], error))
     assert {"fc1", "fc2", "fc3"} <= set(record["overlay"]["unrepresented"])
+
+
+def test_physical_consistency_is_checked_and_a_consistent_estimate_offered(identified):
+    """The unconstrained standard parameters of the thesis arm break the
+    pseudo-inertia condition on its rod-like links 2 and 3 (their nominal J
+    is singular, and noise pushes it across); the log-Cholesky estimate is
+    consistent on every link at a torque residual within 1 % of the
+    unconstrained one. Each J is rebuilt here from the reported parameters."""
+    _, _, record = identified
+    physical = record["physical"]
+    names = list(physical["consistent"])
+
+    def min_eig(values, link):
+        m, mx, my, mz, xx, xy, xz, yy, yz, zz = (values[f"{k}{link}"] for k in
+                                                   ("m", "mx", "my", "mz", "xx", "xy", "xz", "yy", "yz", "zz"))
+        inertia = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+        sigma = np.trace(inertia) / 2 * np.eye(3) - inertia
+        h = np.array([mx, my, mz])
+        return float(np.linalg.eigvalsh(np.block([[sigma, h[:, None]], [h[None, :], np.array([[m]])]])).min())
+
+    assert "m1" in names
+    for link in (1, 2, 3):
+        assert min_eig(physical["consistent"], link) > -1e-12
+        assert not physical["consistent_links"][link - 1]["violations"]
+        assert min_eig(physical["unconstrained"], link) == pytest.approx(
+            physical["unconstrained_links"][link - 1]["min_eigenvalue_J"], abs=1e-9)
+    assert any(r["violations"] for r in physical["unconstrained_links"])
+    assert 1.0 <= physical["residual_ratio"] < 1.01

@@ -50,6 +50,7 @@ from ..derive.dynamics.regressor import Regressor
 from ..describe.robot import RobotDescription
 from ..errors import DescriptionError, GeneratorError
 from .base import BaseParameters
+from .physical import ConsistentEstimate, LinkReport, anchored_least_squares, consistency, consistent_estimate
 
 #: a log larger than this (bytes) or longer than this (rows) is refused
 MAX_LOG_BYTES = 256 * 2**20
@@ -340,12 +341,12 @@ def moving(dq: np.ndarray, reference: np.ndarray) -> np.ndarray:
     return np.abs(dq) >= MOVING_FRACTION * np.max(np.abs(reference), axis=0)
 
 
-def stack(y: np.ndarray, base: BaseParameters, tau: np.ndarray,
+def stack(w: np.ndarray, tau: np.ndarray,
           keep: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(W, b, joint of each row): the base columns and the torques, rows
-    grouped by joint (joint 1's samples, then joint 2's, ...), only the
-    samples ``keep`` (K, n) marks (default every one)."""
-    w = base.columns(y)  # (K, n, b)
+    """(W, b, joint of each row): regressor columns at every sample
+    (K, n, columns; e.g. the base ones, ``base.columns(y)``) and the torques
+    stacked, rows grouped by joint (joint 1's samples, then joint 2's, ...),
+    only the samples ``keep`` (K, n) marks (default every one)."""
     keep = np.ones(tau.shape, dtype=bool) if keep is None else keep
     rows = [w[keep[:, j], j, :] for j in range(tau.shape[1])]
     values = [tau[keep[:, j], j] for j in range(tau.shape[1])]
@@ -616,6 +617,8 @@ class Result:
     predicted_raw: np.ndarray
     validation_source: str
     in_motion: np.ndarray  #: (K, n) the validation samples where each joint moves (the RMS is over these)
+    physical: PhysicalCheck
+    standard_names: tuple[str, ...]  #: the regressor's columns (the physical check's parameters)
 
     @property
     def estimate(self) -> Estimate:
@@ -698,13 +701,50 @@ def identify(desc: RobotDescription, reg: Regressor, y_batch: Callable[..., np.n
     gains = torque_gains(desc, p)
     c, main, validation = prepare(log, validation, cutoff, base.count, desc.dof)
     samples = condition_signals(main, gains, c)
-    w, b, joint = stack(regressor_at(y_batch, reg.names, samples, p), base, samples.tau,
-                        moving(samples.dq, samples.dq))
+    y = regressor_at(y_batch, reg.names, samples, p)
+    keep = moving(samples.dq, samples.dq)
+    w, b, joint = stack(base.columns(y), samples.tau, keep)
     result = least_squares(w, b, joint, base.base_names)
     chosen = "weighted" if weighted else "ordinary"
     checked = condition_signals(validation, gains, c)
     x = getattr(result, chosen).values
     predicted = base.columns(regressor_at(y_batch, reg.names, checked, p)) @ x
     predicted_raw = base.columns(regressor_at(y_batch, reg.names, checked, p, filtered_signs=False)) @ x
+    standard, _, _ = stack(y, samples.tau, keep)
+    physical = physical_estimates(standard, b, joint, getattr(result, chosen).weights, reg, pi_of(p))
     return Result(c, result, base.values(pi_of(p)), chosen, samples, checked, predicted, predicted_raw,
-                  validation.source, moving(checked.dq, samples.dq))
+                  validation.source, moving(checked.dq, samples.dq), physical, reg.names)
+
+
+@dataclass(frozen=True)
+class PhysicalCheck:
+    """The standard parameters behind the identified base ones, and their
+    physical consistency (:mod:`.physical`).
+
+    Attributes:
+        unconstrained: the least-squares standard parameters nearest the
+            nominal ones (the base estimate, completed by the prior in the
+            directions the data cannot see).
+        unconstrained_links: the consistency report of each of its links.
+        consistent: the log-Cholesky estimate: every link consistent.
+        residual_ratio: its weighted residual norm over the unconstrained one's.
+    """
+
+    unconstrained: np.ndarray
+    unconstrained_links: tuple[LinkReport, ...]
+    consistent: ConsistentEstimate
+    residual_ratio: float
+
+
+def physical_estimates(w: np.ndarray, b: np.ndarray, joint: np.ndarray, joint_weights: np.ndarray,
+                       reg: Regressor, prior: np.ndarray) -> PhysicalCheck:
+    """Both standard-parameter estimates on the stacked standard regressor
+    ``w`` (rows weighted as the chosen base estimate's, 1 / sigma_j per joint)."""
+    weights = np.asarray(joint_weights, float)[joint] ** 2
+    free = anchored_least_squares(w, b, prior, weights)
+    consistent = consistent_estimate(w, b, reg.names, reg.links, prior, weights=weights)
+
+    def cost(pi: np.ndarray) -> float:
+        return float(np.sqrt(np.sum(weights * (w @ pi - b) ** 2)))
+
+    return PhysicalCheck(free, consistency(free, reg.links), consistent, cost(consistent.pi) / cost(free))

@@ -12,7 +12,8 @@ from typing import Any
 import numpy as np
 
 from .base import BaseParameters
-from .offline import MOVING_FRACTION, Estimate, Overlay, Result
+from .offline import MOVING_FRACTION, Estimate, Overlay, PhysicalCheck, Result
+from .physical import LinkReport
 
 FIGURE = "validation_torque.png"
 
@@ -52,11 +53,25 @@ def identified_record(robot: str, base: BaseParameters, result: Result, overlay:
                        "moving_samples": [int(v) for v in result.in_motion.sum(axis=0)],
                        "rms": [float(v) for v in result.rms],
                        "rms_unfiltered": [float(v) for v in result.rms_unfiltered]},
+        "physical": _physical_json(result.physical, result.standard_names),
         "overlay": {"fitted": list(overlay.fitted), "undetermined": list(overlay.undetermined),
                     "residual_sigma_units": dict(zip(names, map(float, overlay.residual))),
                     "residual_norm": float(np.linalg.norm(overlay.residual)),
                     "unrepresented": list(overlay.unrepresented)},
     }
+
+
+def _links_json(links: Sequence[LinkReport]) -> list[dict[str, Any]]:
+    return [{"link": r.link, "mass": r.mass, "min_eigenvalue_J": r.min_eigenvalue, "triangle": list(r.triangle),
+             "violations": list(r.violations)} for r in links]
+
+
+def _physical_json(check: PhysicalCheck, names: Sequence[str]) -> dict[str, Any]:
+    c = check.consistent
+    return {"unconstrained": dict(zip(names, map(float, check.unconstrained))),
+            "unconstrained_links": _links_json(check.unconstrained_links),
+            "consistent": dict(zip(names, map(float, c.pi))), "consistent_links": _links_json(c.links),
+            "residual_ratio": check.residual_ratio, "solver": {"iterations": c.iterations, "message": c.message}}
 
 
 def _g(x: float) -> str:
@@ -90,6 +105,7 @@ def report_markdown(robot: str, base: BaseParameters, result: Result, overlay: O
               "|---|---|---|---|"]
     for j, (a, b) in enumerate(zip(result.rms, result.rms_unfiltered)):
         lines.append(f"| {j + 1} | {_g(a)} | {_g(b)} | {units[j]} |")
+    lines += _physical_lines(result.physical)
     lines += ["", f"Parameter overlay `params.yaml`: fitted {', '.join(overlay.fitted) or 'nothing'}; "
               f"fit residual |(pi_base(p) - identified) / sigma| = {np.linalg.norm(overlay.residual):.4g}."]
     if overlay.undetermined:
@@ -99,6 +115,25 @@ def report_markdown(robot: str, base: BaseParameters, result: Result, overlay: O
                      f"than 3 sigma): {', '.join(overlay.unrepresented)}.")
     lines += ["", f"![measured and predicted torque]({FIGURE})", ""]
     return "\n".join(lines)
+
+
+def _physical_lines(check: PhysicalCheck) -> list[str]:
+    """The physical consistency of the standard parameters behind the base ones."""
+    lines = ["", "## Physical consistency (pseudo-inertia J of each link, I-52)", "",
+             "The standard parameters nearest the nominal ones that reproduce the identified base parameters "
+             "(unconstrained), and the least-squares estimate over the log-Cholesky parametrisation "
+             "(Rucker and Wensing 2022), which keeps every J positive definite:", "",
+             "| link | unconstrained: min eig J | violations | consistent: min eig J | violations |",
+             "|---|---|---|---|---|"]
+    for free, fixed in zip(check.unconstrained_links, check.consistent.links):
+        lines.append(f"| {free.link} | {_g(free.min_eigenvalue)} | {', '.join(free.violations) or 'none'} "
+                     f"| {_g(fixed.min_eigenvalue)} | {', '.join(fixed.violations) or 'none'} |")
+    bad = [r.link for r in check.unconstrained_links if r.violations]
+    verdict = (f"links {', '.join(map(str, bad))} of the unconstrained estimate are not physical"
+               if bad else "every link of the unconstrained estimate is physical")
+    lines += ["", f"{verdict}; the consistent estimate's weighted torque residual is "
+              f"{check.residual_ratio:.6f} times the unconstrained one's."]
+    return lines
 
 
 def validation_figure(result: Result, robot: str, units: Sequence[str]) -> bytes:
