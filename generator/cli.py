@@ -388,8 +388,9 @@ def cmd_eval(args: argparse.Namespace) -> int:
             values = native.evaluate_many(quantity.name, [{**s, "p": p} for s in states])
         except ValueError as exc:
             raise UsageError(f"{quantity.name}: {exc}") from None
+        columns = native.column_names(quantity.name)
     else:
-        values = _numeric_values(args, quantity, desc, states, p)
+        values, columns = _numeric_values(args, quantity, desc, states, p)
     for row, value in enumerate(values, start=1):
         if not np.all(np.isfinite(value)):
             where = f"state row {row}" if many else "this state"
@@ -402,18 +403,35 @@ def cmd_eval(args: argparse.Namespace) -> int:
             payload["value"] = _jsonable(values[0])
         if quantity.family == "dynamics":
             payload["method"] = args.method
+        if columns is not None:
+            payload["columns"] = list(columns)
         _print_json(payload)
     elif many:
-        _print_json([_jsonable(v) for v in values])
+        rows = [_jsonable(v) for v in values]
+        _print_json(rows if columns is None else {"columns": list(columns), "values": rows})
     else:
         print(f"{quantity.name} ({quantity.doc}):")
-        print(np.array2string(values[0], precision=10, suppress_small=False))
+        if columns is None:
+            print(np.array2string(values[0], precision=10, suppress_small=False))
+        else:
+            _print_columns(values[0], columns)
     return 0
 
 
+def _print_columns(value: np.ndarray, columns: Sequence[str]) -> None:
+    """A matrix whose columns are parameters, one line per column: its
+    name, then its entries for joints 1..n (the rows)."""
+    width = max(len(c) for c in columns)
+    print(" " * width + "".join(f"{f'tau{i + 1}':>18}" for i in range(value.shape[0])))
+    for j, name in enumerate(columns):
+        print(f"{name:<{width}}" + "".join(f"{v:18.10g}" for v in value[:, j]))
+
+
 def _numeric_values(args: argparse.Namespace, quantity: Quantity, desc: RobotDescription | None,
-                    states: list[dict[str, np.ndarray]], p: np.ndarray) -> list[np.ndarray]:
-    """The numeric reference (lambdify) of a quantity at each state."""
+                    states: list[dict[str, np.ndarray]], p: np.ndarray
+                    ) -> tuple[list[np.ndarray], tuple[str, ...] | None]:
+    """The numeric reference (lambdify) of a quantity at each state, and
+    the names of its columns where they are parameters (else None)."""
     from .derive.model import NumericModel, derive_model
     from .describe.loader import load_description
 
@@ -427,7 +445,7 @@ def _numeric_values(args: argparse.Namespace, quantity: Quantity, desc: RobotDes
             values.append(numeric.evaluate(quantity.name, p=p, **state))
         except ValueError as exc:
             raise UsageError(f"{quantity.name}: {exc}") from None
-    return values
+    return values, numeric.column_names(quantity.name)
 
 
 def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np.ndarray,

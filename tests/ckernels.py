@@ -16,6 +16,7 @@ import numpy as np
 
 from generator.derive.quantities import QUANTITY_BY_NAME
 from generator.emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS
+from generator.native.binding import header_sizes
 
 ROOT = Path(__file__).resolve().parents[1]
 STRICT = STRICT_FLAGS
@@ -56,6 +57,8 @@ class CompiledModel:
         self.robot = prefix or robot
         self.nq = nq
         self.default_p = np.asarray(default_p, dtype=float)
+        sizes = header_sizes(folder / f"{self.robot}_model.h", self.robot)
+        self.ntask, self.nr, self.nb = sizes["NTASK"], sizes["NR"], sizes["NB"]
         lib = build_dir / f"lib{self.robot}_{compiler}.so"
         compile_library([folder / f"{self.robot}_model.c"], [folder], lib, compiler)
         self.lib = ctypes.CDLL(str(lib))
@@ -73,7 +76,7 @@ class CompiledModel:
             "tau": np.zeros(n) if tau is None else np.asarray(tau, float),
             "p": self.default_p if p is None else np.asarray(p, float),
         }
-        rows, cols = quantity.shape(n, 0)
+        rows, cols = quantity.shape(n, self.ntask, standard=self.nr, base=self.nb)
         if name in ("jacobian_det", "manipulability"):
             rows, cols = 1, 1
         out = (ctypes.c_double * (rows * cols))()

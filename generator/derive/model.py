@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
@@ -22,6 +23,10 @@ from .dynamics.newton_euler import derive_newton_euler
 from .kinematics import KinematicModel, acceleration_symbol, derive_kinematics
 from .numeric import NumericFunction, lambdify_matrix
 from .quantities import QUANTITY_BY_NAME, Quantity
+
+if TYPE_CHECKING:
+    from ..identify.base import BaseParameters
+    from .dynamics.regressor import Regressor
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,52 @@ def derive_model(desc: RobotDescription, *, dynamics: bool = True) -> RobotModel
     lagrange = cached("lagrange", desc.sha256, lambda: derive_lagrange(desc, kin))
     newton_euler = cached("newton-euler", desc.sha256, lambda: derive_newton_euler(desc, kin))
     return RobotModel(desc=desc, kin=kin, lagrange=lagrange, newton_euler=newton_euler)
+
+
+@dataclass(frozen=True)
+class RegressorModel:
+    """The dynamic regressor of a robot and its base parameters.
+
+    Attributes:
+        regressor: tau = Y pi (:mod:`.dynamics.regressor`), Y of shape (n, r).
+        base: the base parameters (:mod:`generator.identify.base`), found at
+            the robot file's parameters; Y_base = Y[:, base.independent].
+    """
+
+    regressor: Regressor
+    base: BaseParameters
+
+    @property
+    def standard_names(self) -> tuple[str, ...]:
+        """The regressor's columns (``m1``, ``mx1``, ..., ``fc3``)."""
+        return self.regressor.names
+
+    @property
+    def base_names(self) -> tuple[str, ...]:
+        """The base regressor's columns (``zz1R``: R marks a parameter that absorbed others)."""
+        return self.base.base_names
+
+    @property
+    def base_matrix(self) -> sp.Matrix:
+        """Y_base(q, dq, ddq), (n, b)."""
+        return sp.Matrix(self.regressor.matrix)[:, list(self.base.independent)]
+
+
+def derive_regressor_model(model: RobotModel) -> RegressorModel:
+    """The regressor and base parameters of ``model`` (cached on disk: the
+    exact groupings of a small arm take seconds, e.g. 5 s for enp3dof)."""
+    from ..identify.base import Symbols, base_parameters
+    from .dynamics.regressor import derive_regressor
+
+    desc = model.desc
+
+    def compute() -> RegressorModel:
+        reg = derive_regressor(desc, model.kin)
+        y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
+        base = base_parameters(reg, y_of, desc.parameter_vector(), Symbols(model.q, model.dq, model.ddq, model.p))
+        return RegressorModel(reg, base)
+
+    return cached("regressor", desc.sha256, compute)
 
 
 # The columns of drive_constants, in order: the attribute of a joint's drive
@@ -142,6 +193,8 @@ def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler"
         "kinetic_energy": kinetic,
         "potential_energy": lambda: sp.Matrix([[dyn().potential]]),
         "drive_constants": lambda: drive_constants(model.desc),
+        "regressor": lambda: sp.Matrix(derive_regressor_model(model).regressor.matrix),
+        "base_regressor": lambda: derive_regressor_model(model).base_matrix,
     }
     return table[name]()
 
@@ -169,6 +222,15 @@ class NumericModel:
 
     def default_p(self) -> np.ndarray:
         return self.model.desc.parameter_vector()
+
+    def column_names(self, name: str) -> tuple[str, ...] | None:
+        """The names of a quantity's columns where they are parameters (the
+        regressors'), else None."""
+        if name == "regressor":
+            return derive_regressor_model(self.model).standard_names
+        if name == "base_regressor":
+            return derive_regressor_model(self.model).base_names
+        return None
 
     def evaluate(
         self,

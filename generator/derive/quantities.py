@@ -2,7 +2,9 @@
 the code generator, the tests and the docs all iterate over.
 
 A quantity has a name (also the C kernel suffix), ordered inputs, an output
-shape in terms of ``n`` (number of joints), units and a description.
+shape in terms of ``n`` (number of joints), ``m`` (task-space rows), ``r``
+(standard dynamic parameters of the robot's regressor) and ``b`` (its base
+parameters), units and a description.
 """
 
 from __future__ import annotations
@@ -20,6 +22,9 @@ INPUT_DOC = {
     "p": "robot parameters in declaration order, length np",
 }
 
+#: Unit of the regressors' entries: per column, tau's unit over the parameter's
+REGRESSOR_UNIT = "mixed: N m or N per unit of the column's parameter"
+
 
 @dataclass(frozen=True)
 class Quantity:
@@ -29,7 +34,8 @@ class Quantity:
         name: identifier (CLI name, C kernel suffix).
         inputs: ordered subset of :data:`INPUT_ORDER`.
         rows, cols: output shape; the string ``"n"`` means the joint count
-            (``"n+1"`` one more).
+            (``"n+1"`` one more), ``"m"`` the task-space rows, ``"r"`` the
+            regressor's standard parameters and ``"b"`` its base parameters.
         unit: unit of the output entries.
         doc: one-line description (thesis equation where there is one).
         family: ``kinematics`` or ``dynamics``.
@@ -43,8 +49,15 @@ class Quantity:
     doc: str
     family: str = "kinematics"
 
-    def shape(self, dof: int, task_dim: int = 0) -> tuple[int, int]:
-        """Numeric output shape for a robot with ``dof`` joints."""
+    def shape(self, dof: int, task_dim: int = 0, *, standard: int | None = None,
+              base: int | None = None) -> tuple[int, int]:
+        """Numeric output shape for a robot with ``dof`` joints, ``task_dim``
+        task-space rows, ``standard`` regressor columns and ``base`` base
+        parameters.
+
+        Raises:
+            ValueError: the shape needs ``standard`` or ``base`` and it was not given.
+        """
 
         def size(value: int | str) -> int:
             if value == "n":
@@ -53,6 +66,12 @@ class Quantity:
                 return dof + 1
             if value == "m":
                 return task_dim
+            if value in ("r", "b"):
+                given = standard if value == "r" else base
+                if given is None:
+                    what = "standard" if value == "r" else "base"
+                    raise ValueError(f"{self.name}: its shape needs the number of {what} parameters")
+                return given
             return int(value)
 
         return size(self.rows), size(self.cols)
@@ -93,6 +112,13 @@ QUANTITIES: tuple[Quantity, ...] = (
     Quantity("kinetic_energy", ("q", "dq", "p"), 1, 1, "J",
              "kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2", "dynamics"),
     Quantity("potential_energy", ("q", "p"), 1, 1, "J", "gravitational potential energy", "dynamics"),
+    Quantity("regressor", ("q", "dq", "ddq", "p"), "n", "r", REGRESSOR_UNIT,
+             "dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz, xx, xy, "
+             "xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin), then "
+             "per joint ia, fv, fc, fo where the robot file has them", "dynamics"),
+    Quantity("base_regressor", ("q", "dq", "ddq", "p"), "n", "b", REGRESSOR_UNIT,
+             "base regressor Y_base, the regressor's independent columns (chosen at the robot file's "
+             "parameters): tau = Y_base pi_base", "dynamics"),
     Quantity("drive_constants", ("p",), "n", 6, "1, N m/A, V s/rad, ohm, H, A",
              "per joint: gear ratio Gr, Kt, Kb, R, L, current limit (0 where not given)", "drive"),
 )

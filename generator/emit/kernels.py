@@ -25,7 +25,8 @@ from ..derive.dynamics.crba import crba_mass_matrix
 from ..derive.dynamics.newton_euler import newton_euler
 from ..derive.ik import closed_form_for
 from ..derive.kinematics import TASK_ROWS
-from ..derive.model import RobotModel, symbolic_quantity
+from ..derive.dynamics.regressor import parameter_doc
+from ..derive.model import RegressorModel, RobotModel, derive_regressor_model, symbolic_quantity
 from ..describe.names import identifier_problem, prefix_problem
 from ..derive.quantities import INPUT_DOC, QUANTITY_BY_NAME
 from .plan import KernelPlan, plan_kernel, slot_map
@@ -38,6 +39,7 @@ SYMBOLIC_KERNELS = (
     "tool_pose", "position", "jacobian", "analytic_jacobian", "jacobian_dot_dq", "jacobian_det",
     "mass_matrix", "coriolis", "coriolis_matrix", "gravity", "friction", "bias",
     "mass_matrix_bias", "inverse_dynamics", "kinetic_energy", "potential_energy", "drive_constants",
+    "regressor", "base_regressor",
 )
 
 
@@ -52,6 +54,42 @@ class ParameterRecord:
 
     def __post_init__(self) -> None:
         require_c_text(self, "unit", "doc")
+
+
+@dataclass(frozen=True)
+class ColumnRecord:
+    """One column of a regressor kernel: its parameter.
+
+    Attributes:
+        index: the column (j of out[i + NQ*j]).
+        name: the parameter (``zz1``; ``zz1R`` for a base one that absorbed others).
+        macro: its index macro (``ENP3DOF_REG_ZZ1``, ``ENP3DOF_BASE_ZZ1R``).
+        doc: one line on it: the standard parameter's meaning and unit, the
+            regressor column a base column is.
+        grouping: wrapped lines of the base parameter as a combination of
+            standard ones (empty for a regressor column and for a base one
+            that is a standard parameter alone).
+    """
+
+    index: int
+    name: str
+    macro: str
+    doc: CText
+    grouping: tuple[CText, ...] = ()
+
+    def __post_init__(self) -> None:
+        require_c_text(self, "doc")
+        if not all(isinstance(line, CText) for line in self.grouping):
+            raise TypeError("ColumnRecord.grouping must be made by c_text()")
+
+
+@dataclass(frozen=True)
+class RegressorColumns:
+    """The columns of ``<robot>_regressor`` and ``<robot>_base_regressor``."""
+
+    standard: tuple[ColumnRecord, ...]
+    base: tuple[ColumnRecord, ...]
+    exact: bool  #: whether the groupings are exact (else numeric, 12 digits)
 
 
 @dataclass(frozen=True)
@@ -106,6 +144,17 @@ class ModelPlan:
     uses_sign: bool
     closed_form: ClosedFormIK | None
     lagrange_inverse_dynamics_ops: int
+    columns: RegressorColumns
+
+    @property
+    def nr(self) -> int:
+        """Columns of the regressor (standard dynamic parameters)."""
+        return len(self.columns.standard)
+
+    @property
+    def nb(self) -> int:
+        """Columns of the base regressor (base parameters)."""
+        return len(self.columns.base)
 
     def kernel(self, name: str) -> KernelRecord:
         return next(k for k in self.kernels if k.name == name)
@@ -114,6 +163,37 @@ class ModelPlan:
 def parameter_macro(upper: str, name: str) -> str:
     """The index macro of parameter ``name`` in ``p[]`` (``ENP3DOF_P_GR``)."""
     return f"{upper}_P_{name.upper()}"
+
+
+def column_macro(upper: str, kind: str, name: str) -> str:
+    """The index macro of a regressor column (``ENP3DOF_REG_ZZ1``) or base one (``ENP3DOF_BASE_ZZ1R``)."""
+    return f"{upper}_{kind}_{name.upper()}"
+
+
+#: Width of the wrapped grouping lines in the header's comment table.
+_GROUPING_WIDTH = 88
+
+
+def regressor_columns(model: RobotModel, regressors: RegressorModel, upper: str) -> RegressorColumns:
+    """The column records of both regressor kernels."""
+    import textwrap
+
+    desc = model.desc
+    names = regressors.standard_names
+    standard = tuple(ColumnRecord(j, name, column_macro(upper, "REG", name), c_text(parameter_doc(name, desc)))
+                     for j, name in enumerate(names))
+    base = []
+    for k, (j, name, grouping) in enumerate(zip(regressors.base.independent, regressors.base_names,
+                                                regressors.base.grouping)):
+        lines = [] if name == names[j] else textwrap.wrap(  # a plain standard parameter needs no line
+            f"{name} = {grouping}", _GROUPING_WIDTH, subsequent_indent="    ", break_long_words=False,
+            break_on_hyphens=False)
+        base.append(ColumnRecord(k, name, column_macro(upper, "BASE", name),
+                                 c_text(f"column {column_macro(upper, 'REG', names[j])} of the regressor"),
+                                 tuple(c_text(line) for line in lines)))
+    if not base:
+        raise ValueError(f"{desc.name}: no torque depends on any dynamic parameter (no base parameters)")
+    return RegressorColumns(standard, tuple(base), regressors.base.exact)
 
 
 def _groups(model: RobotModel, inputs: Sequence[str]) -> dict[str, Sequence[sp.Symbol]]:
@@ -341,7 +421,8 @@ def plan_model(
             signature=_signature(c_name, quantity.inputs, upper, out_size),
             arguments=_argument_docs(quantity.inputs, upper),
             output_doc=f"{quantity.doc} [{quantity.unit}]"
-            + (f"; M by {mass_form}" if name.startswith("mass_matrix") else ""),
+            + (f"; M by {mass_form}" if name.startswith("mass_matrix") else "")
+            + _COLUMNS_DOC.get(name, "").format(U=upper),
             rows=rows, cols=cols, plan=plan,
         ))
     uses_sign = any(f"{prefix}_sign(" in a.expression
@@ -353,19 +434,28 @@ def plan_model(
     )
     joints = tuple(JointRecord(i, j.name, j.type, c_double(j.limits.lower), c_double(j.limits.upper))
                    for i, j in enumerate(desc.joints))
+    columns = regressor_columns(model, derive_regressor_model(model), upper)
     return ModelPlan(
         provenance=provenance_of(desc, source, prefix=prefix, specialised=specialise),
         nq=desc.dof, np_=len(desc.parameters), ntask=ntask, task_rows=model.kin.task_rows,
         task_names=", ".join(TASK_ROWS[i] for i in model.kin.task_rows),
         params=params, joints=joints, kernels=tuple(kernels), symbolic_det=symbolic_det,
         uses_sign=uses_sign, closed_form=_closed_form(model, prefix, constants),
-        lagrange_inverse_dynamics_ops=lagrange_ops,
+        lagrange_inverse_dynamics_ops=lagrange_ops, columns=columns,
     )
+
+
+#: How the regressor kernels' docs point to their column tables (``{U}``: the prefix's macro part).
+_COLUMNS_DOC = {
+    "regressor": "; column j is the parameter {U}_REG_* = j (the table above)",
+    "base_regressor": "; column j is the base parameter {U}_BASE_* = j (the table above)",
+}
 
 
 def _size_expr(rows: int | str, cols: int | str, upper: str) -> str:
     def one(v: int | str) -> str:
-        return {"n": f"{upper}_NQ", "n+1": f"({upper}_NQ+1)"}.get(str(v), str(v))
+        return {"n": f"{upper}_NQ", "n+1": f"({upper}_NQ+1)", "r": f"{upper}_NR",
+                "b": f"{upper}_NB"}.get(str(v), str(v))
 
     r, c = one(rows), one(cols)
     if r == "1":

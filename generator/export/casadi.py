@@ -5,7 +5,9 @@ ordered inputs as the C kernels (``q``, ``dq``, ``ddq``, ``tau``, ``p``).
 The SymPy expressions are translated operation by operation (no numeric
 approximation), inverse dynamics comes from one recursive Newton-Euler pass
 (the compact form), and forward dynamics solves ``M ddq = tau - bias`` with
-CasADi's linear solver rather than inverting M symbolically.
+CasADi's linear solver rather than inverting M symbolically. The regressors
+(tau = Y pi, tau = Y_base pi_base) keep the C kernels' column order
+(:func:`generator.derive.model.derive_regressor_model` names the columns).
 """
 
 from __future__ import annotations
@@ -37,6 +39,8 @@ EXPORTED = {
     "bias": ("q", "dq", "p"),
     "inverse_dynamics": ("q", "dq", "ddq", "p"),
     "forward_dynamics": ("q", "dq", "tau", "p"),
+    "regressor": ("q", "dq", "ddq", "p"),
+    "base_regressor": ("q", "dq", "ddq", "p"),
 }
 
 

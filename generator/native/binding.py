@@ -92,10 +92,21 @@ def shared_library(source: ModelSource) -> Path:
     return library
 
 
-def _header_sizes(header: Path, robot: str) -> dict[str, int]:
+#: The size macros of a model header: joints, parameters, task rows, regressor and base columns.
+SIZE_MACROS = ("NQ", "NP", "NTASK", "NR", "NB")
+#: Quantities whose columns are named by a table of the library (``<robot>_<name>_names``).
+NAMED_COLUMNS = ("regressor", "base_regressor")
+
+
+def header_sizes(header: Path, robot: str) -> dict[str, int]:
+    """The :data:`SIZE_MACROS` of a generated model header (``robot``: its C prefix).
+
+    Raises:
+        NativeUnavailable: a macro is missing.
+    """
     text = header.read_text()
     sizes = {}
-    for macro in ("NQ", "NP", "NTASK"):
+    for macro in SIZE_MACROS:
         found = re.search(rf"^#define {robot.upper()}_{macro} (\d+)\b", text, re.M)
         if found is None:
             raise NativeUnavailable(f"{header}: no {robot.upper()}_{macro}")
@@ -109,6 +120,7 @@ class NativeModel:
     Attributes:
         robot: the C prefix (the robot's name).
         nq, np_, ntask: joints, parameters, task-space rows (the header's).
+        nr, nb: columns of the regressor and of the base regressor.
         parameter_names, default_parameters: p[] in declaration order, read
             from the library's own tables.
         source: where the C came from.
@@ -117,8 +129,9 @@ class NativeModel:
     def __init__(self, source: ModelSource) -> None:
         self.source = source
         self.robot = source.robot
-        sizes = _header_sizes(source.folder / f"{self.robot}_model.h", self.robot)
+        sizes = header_sizes(source.folder / f"{self.robot}_model.h", self.robot)
         self.nq, self.np_, self.ntask = sizes["NQ"], sizes["NP"], sizes["NTASK"]
+        self.nr, self.nb = sizes["NR"], sizes["NB"]
         try:
             self._lib = ctypes.CDLL(str(shared_library(source)))
         except OSError as exc:
@@ -127,6 +140,10 @@ class NativeModel:
         names = (ctypes.c_char_p * max(self.np_, 1)).in_dll(self._lib, f"{self.robot}_param_names")
         self.default_parameters = np.array(defaults[: self.np_], dtype=float)
         self.parameter_names = tuple(n.decode("ascii") for n in names[: self.np_])
+        self._column_names = {}
+        for quantity, count in zip(NAMED_COLUMNS, (self.nr, self.nb)):
+            table = (ctypes.c_char_p * max(count, 1)).in_dll(self._lib, f"{self.robot}_{quantity}_names")
+            self._column_names[quantity] = tuple(n.decode("ascii") for n in table[:count])
 
     def has(self, name: str) -> bool:
         """Whether the library computes quantity ``name`` as the numeric
@@ -136,7 +153,14 @@ class NativeModel:
         return name != "jacobian_det" or self.ntask == self.nq
 
     def shape(self, name: str) -> tuple[int, int]:
-        return (1, 1) if name in _SCALAR else QUANTITY_BY_NAME[name].shape(self.nq)
+        if name in _SCALAR:
+            return (1, 1)
+        return QUANTITY_BY_NAME[name].shape(self.nq, self.ntask, standard=self.nr, base=self.nb)
+
+    def column_names(self, name: str) -> tuple[str, ...] | None:
+        """The parameters the columns of quantity ``name`` stand for (the
+        regressors', read from the library's tables), else None."""
+        return self._column_names.get(name)
 
     def _function(self, name: str) -> ctypes._CFuncPtr:
         function = getattr(self._lib, f"{self.robot}_{name}")

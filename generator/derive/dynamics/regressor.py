@@ -146,3 +146,35 @@ def derive_regressor(desc: RobotDescription, kin: KinematicModel) -> Regressor:
             values.append(sp.sympify(value))
     return Regressor(sp.ImmutableMatrix(sp.Matrix.hstack(*columns)), tuple(names),
                      sp.ImmutableMatrix(values), n)
+
+
+#: what each standard parameter is, by its name without the link or joint number, and its unit
+#: (revolute joint, prismatic joint); the inertial ones are those of the link in its joint frame
+PARAMETER_MEANING: dict[str, tuple[str, str, str]] = {
+    "m": ("mass", "kg", "kg"),
+    "mx": ("first moment m c_x", "kg m", "kg m"),
+    "my": ("first moment m c_y", "kg m", "kg m"),
+    "mz": ("first moment m c_z", "kg m", "kg m"),
+    "xx": ("inertia I_xx about the frame origin", "kg m^2", "kg m^2"),
+    "xy": ("inertia I_xy about the frame origin", "kg m^2", "kg m^2"),
+    "xz": ("inertia I_xz about the frame origin", "kg m^2", "kg m^2"),
+    "yy": ("inertia I_yy about the frame origin", "kg m^2", "kg m^2"),
+    "yz": ("inertia I_yz about the frame origin", "kg m^2", "kg m^2"),
+    "zz": ("inertia I_zz about the frame origin", "kg m^2", "kg m^2"),
+    "ia": ("reflected rotor inertia Gr^2 Ma", "kg m^2", "kg"),
+    "fv": ("viscous friction V + Gr^2 Va", "N m s/rad", "N s/m"),
+    "fc": ("Coulomb friction (c+ + c-)/2", "N m", "N"),
+    "fo": ("Coulomb asymmetry (c+ - c-)/2", "N m", "N"),
+}
+
+
+def parameter_doc(name: str, desc: RobotDescription) -> str:
+    """One line on a standard parameter (``zz2``): what it is, of which link
+    or joint, and its unit, e.g. ``inertia I_zz about the frame origin, link
+    2 [kg m^2]``."""
+    stem = name.rstrip("0123456789")
+    index = int(name[len(stem):])
+    meaning, revolute, prismatic = PARAMETER_MEANING[stem]
+    where = "link" if stem in LINK_PARAMETERS else "joint"
+    unit = revolute if desc.joints[index - 1].type == "revolute" else prismatic
+    return f"{meaning}, {where} {index} [{unit}]"
