@@ -134,6 +134,8 @@ def _assert_matches_pinocchio(desc, functions: dict, seed: int) -> None:
     reference = _PinocchioReference(desc, p)
     for state in _states(desc, rng, 10):
         for name, function in functions.items():
+            if name in ("regressor", "base_regressor"):
+                continue  # columns Pinocchio orders its own way: tests/test_regressor_kernels.py
             inputs = EXPORTED[name]
             got = np.array(function(*[p if i == "p" else state[i] for i in inputs]), dtype=float)
             ref = np.asarray(reference.evaluate(name, **state), dtype=float)
