@@ -61,6 +61,67 @@ const char *const enp3dof_fixed_param_names[ENP3DOF_FIXED_NP] = {
     "Gr"
 };
 
+const char *const enp3dof_fixed_regressor_names[ENP3DOF_FIXED_NR] = {
+    "m1",
+    "mx1",
+    "my1",
+    "mz1",
+    "xx1",
+    "xy1",
+    "xz1",
+    "yy1",
+    "yz1",
+    "zz1",
+    "m2",
+    "mx2",
+    "my2",
+    "mz2",
+    "xx2",
+    "xy2",
+    "xz2",
+    "yy2",
+    "yz2",
+    "zz2",
+    "m3",
+    "mx3",
+    "my3",
+    "mz3",
+    "xx3",
+    "xy3",
+    "xz3",
+    "yy3",
+    "yz3",
+    "zz3",
+    "ia1",
+    "fv1",
+    "ia2",
+    "fv2",
+    "ia3",
+    "fv3"
+};
+
+const char *const enp3dof_fixed_base_regressor_names[ENP3DOF_FIXED_NB] = {
+    "zz1R",
+    "mx2R",
+    "my2",
+    "xx2R",
+    "xy2",
+    "xz2R",
+    "yz2",
+    "zz2R",
+    "mx3",
+    "my3",
+    "xx3R",
+    "xy3",
+    "xz3",
+    "yz3",
+    "zz3",
+    "fv1",
+    "fv2",
+    "ia3",
+    "fv3"
+};
+
 const double enp3dof_fixed_q_lower[ENP3DOF_FIXED_NQ] = { -3.141592653589793, -3.141592653589793, -3.141592653589793 };
 const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ] = { 3.141592653589793, 3.141592653589793, 3.141592653589793 };
 
@@ -752,6 +813,361 @@ void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP],
     out[15] = (3.0/2.0);
     out[16] = (3.0/2.0);
     out[17] = (3.0/2.0);
+}
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter ENP3DOF_FIXED_REG_* = j (the table above)
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x36, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 273 (add 104, mul 165, div 0, calls 4)
+ */
+void enp3dof_fixed_regressor(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                             const double ddq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                             double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NR])
+{
+    (void)p;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = c2*ddq[0];
+    const double x1 = 9.81*s2 + 0.1*x0;
+    const double x2 = -c2*x1;
+    const double x3 = 9.81*c2;
+    const double x4 = -0.1*ddq[0]*s2 + x3;
+    const double x5 = -x4;
+    const double x6 = dq[0]*dq[0];
+    const double x7 = 0.1*x6;
+    const double x8 = c2*s2;
+    const double x9 = x6*x8;
+    const double x10 = s2*(ddq[1] + x9);
+    const double x11 = dq[1]*dq[1];
+    const double x12 = c2*c2;
+    const double x13 = x12*x6;
+    const double x14 = -ddq[1] + x9;
+    const double x15 = s2*s2;
+    const double x16 = x15*x6;
+    const double x17 = dq[0]*dq[1];
+    const double x18 = x17*x8;
+    const double x19 = ddq[0]*s2;
+    const double x20 = c2*x17;
+    const double x21 = -x19 - x20;
+    const double x22 = -x11;
+    const double x23 = dq[0]*dq[1]*s2 - x0;
+    const double x24 = 0.295*s2*x17 + 0.295*x23 + x7;
+    const double x25 = -x24;
+    const double x26 = 0.1*x19 + 0.295*ddq[1] + 0.295*x9 - x3;
+    const double x27 = -0.295*x11 - 0.295*x13 - x1;
+    const double x28 = c3*x27 + s3*x26;
+    const double x29 = c3*x28;
+    const double x30 = c3*x26 - s3*x27;
+    const double x31 = s3*x28;
+    const double x32 = c3*x30 + x31;
+    const double x33 = dq[1] + dq[2];
+    const double x34 = c3*dq[0];
+    const double x35 = dq[0]*s3;
+    const double x36 = c2*x35 + s2*x34;
+    const double x37 = -x36;
+    const double x38 = x33*x37;
+    const double x39 = c3*x23;
+    const double x40 = s3*x21;
+    const double x41 = dq[2]*x37;
+    const double x42 = -x39 + x40 + x41;
+    const double x43 = x38 + x42;
+    const double x44 = c2*x34 - s2*x35;
+    const double x45 = ddq[1] + ddq[2];
+    const double x46 = -x37*x44 + x45;
+    const double x47 = x33*x33;
+    const double x48 = -x44;
+    const double x49 = x44*x48 - x47;
+    const double x50 = c3*x46 + s3*x49;
+    const double x51 = -x33;
+    const double x52 = c3*x21 + dq[2]*x48 + s3*x23;
+    const double x53 = -x37*x37;
+    const double x54 = x33*x51 + x53;
+    const double x55 = x37*x48;
+    const double x56 = -x55;
+    const double x57 = x45 + x56;
+    const double x58 = -x57;
+    const double x59 = c3*x54 + s3*x58;
+    const double x60 = -x30;
+    const double x61 = x48*x48;
+    const double x62 = -x33*x36 - x42;
+    const double x63 = -x33*x48 + x52;
+    const double x64 = -x63;
+    const double x65 = c3*x64 + s3*x62;
+    const double x66 = c3*x38;
+    const double x67 = s3*x38;
+    const double x68 = x33*x48;
+    const double x69 = x52 + x68;
+    const double x70 = -x43;
+    const double x71 = -x53 - x61;
+    const double x72 = x47 + x53;
+    const double x73 = x45 + x55;
+    const double x74 = -s3*x68;
+    const double x75 = -x42;
+    const double x76 = c3*x68;
+    const double x77 = -x47 + x61;
+    const double x78 = x38 + x39 - x40 - x41;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 0.0;
+    out[27] = ddq[0];
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = -0.1*(-s2*x5 + x2);
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = -0.1*(c2*(-x11 - x13) - x10) - c2*x7;
+    out[34] = x5;
+    out[35] = 0.0;
+    out[36] = -0.1*(c2*x14 - s2*(-x11 - x16)) + s2*x7;
+    out[37] = x1;
+    out[38] = 0.0;
+    out[39] = -0.1*(-ddq[0]*x12 - ddq[0]*x15) - s2*x4 - x2;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = -s2*x21 + x18;
+    out[43] = -x9;
+    out[44] = 0.0;
+    out[45] = -c2*(-2.0*x20 - x19) - s2*(2.0*dq[0]*dq[1]*s2 - x0);
+    out[46] = -x13 + x16;
+    out[47] = 0.0;
+    out[48] = -c2*(-x16 - x22) - x10;
+    out[49] = -x19;
+    out[50] = 0.0;
+    out[51] = -c2*x23 - x18;
+    out[52] = x9;
+    out[53] = 0.0;
+    out[54] = c2*x14 - s2*(x13 + x22);
+    out[55] = -x0;
+    out[56] = 0.0;
+    out[57] = 0.0;
+    out[58] = ddq[1];
+    out[59] = 0.0;
+    out[60] = -0.1*(c2*(-s3*x30 + x29) - s2*x32) + 0.295*c2*x25;
+    out[61] = 0.295*x32;
+    out[62] = 0.0;
+    out[63] = -0.1*(c2*(c3*x49 - s3*x46) - s2*x50) - c2*(-0.295*x43 + c3*x24) + s3*s2*x24;
+    out[64] = 0.295*x50 + x30;
+    out[65] = x30;
+    out[66] = -0.1*(c2*(c3*x58 - s3*x54) - s2*x59) - c3*s2*x25 - c2*(-0.295*(-x48*x51 + x52)
+        + s3*x25);
+    out[67] = 0.295*x59 - x28;
+    out[68] = -x28;
+    out[69] = -0.1*(c2*(c3*x62 - s3*x64) - s2*x65) - c2*(-0.295*(x36*x37 - x61) + s3*x60 + x29)
+        - s2*(c3*x60 - x31);
+    out[70] = 0.295*x65;
+    out[71] = 0.0;
+    out[72] = -c2*(s3*x52 + x66) - s2*(c3*x52 - x67);
+    out[73] = x56;
+    out[74] = x56;
+    out[75] = -c2*(c3*x69 + s3*x70) - s2*(c3*x70 - s3*x69);
+    out[76] = x71;
+    out[77] = x71;
+    out[78] = -c2*(c3*x72 + s3*x73) - s2*(c3*x73 - s3*x72);
+    out[79] = x63;
+    out[80] = x63;
+    out[81] = -c2*(c3*x75 + x74) - s2*(-s3*x75 - x76);
+    out[82] = x55;
+    out[83] = x55;
+    out[84] = -c2*(c3*x57 + s3*x77) - s2*(c3*x77 - s3*x57);
+    out[85] = x78;
+    out[86] = x78;
+    out[87] = -c2*(-x66 - x74) - s2*(x67 + x76);
+    out[88] = x45;
+    out[89] = x45;
+    out[90] = ddq[0];
+    out[91] = 0.0;
+    out[92] = 0.0;
+    out[93] = dq[0];
+    out[94] = 0.0;
+    out[95] = 0.0;
+    out[96] = 0.0;
+    out[97] = ddq[1];
+    out[98] = 0.0;
+    out[99] = 0.0;
+    out[100] = dq[1];
+    out[101] = 0.0;
+    out[102] = 0.0;
+    out[103] = 0.0;
+    out[104] = ddq[2];
+    out[105] = 0.0;
+    out[106] = 0.0;
+    out[107] = dq[2];
+}
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter ENP3DOF_FIXED_BASE_* = j (the table above)
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x19, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 214 (add 82, mul 128, div 0, calls 4)
+ */
+void enp3dof_fixed_base_regressor(const double q[ENP3DOF_FIXED_NQ],
+                                  const double dq[ENP3DOF_FIXED_NQ],
+                                  const double ddq[ENP3DOF_FIXED_NQ],
+                                  const double p[ENP3DOF_FIXED_NP],
+                                  double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NB])
+{
+    (void)p;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = 0.1*x0;
+    const double x2 = c2*s2;
+    const double x3 = x0*x2;
+    const double x4 = s2*(ddq[1] + x3);
+    const double x5 = dq[1]*dq[1];
+    const double x6 = c2*c2*x0;
+    const double x7 = 9.81*c2;
+    const double x8 = -ddq[1] + x3;
+    const double x9 = s2*s2*x0;
+    const double x10 = c2*ddq[0];
+    const double x11 = 0.1*x10 + 9.81*s2;
+    const double x12 = dq[0]*dq[1];
+    const double x13 = ddq[0]*s2;
+    const double x14 = c2*x12;
+    const double x15 = -x13 - x14;
+    const double x16 = -x5;
+    const double x17 = dq[0]*dq[1]*s2 - x10;
+    const double x18 = 0.295*s2*x12 + 0.295*x17 + x1;
+    const double x19 = c3*x17;
+    const double x20 = s3*x15;
+    const double x21 = c3*dq[0];
+    const double x22 = dq[0]*s3;
+    const double x23 = -c2*x22 - s2*x21;
+    const double x24 = dq[2]*x23;
+    const double x25 = dq[1] + dq[2];
+    const double x26 = x23*x25;
+    const double x27 = -x19 + x20 + x24 + x26;
+    const double x28 = c2*x21 - s2*x22;
+    const double x29 = ddq[1] + ddq[2];
+    const double x30 = -x23*x28 + x29;
+    const double x31 = x25*x25;
+    const double x32 = -x28;
+    const double x33 = x28*x32 - x31;
+    const double x34 = c3*x30 + s3*x33;
+    const double x35 = 0.1*x13 + 0.295*ddq[1] + 0.295*x3 - x7;
+    const double x36 = -0.295*x5 - 0.295*x6 - x11;
+    const double x37 = c3*x35 - s3*x36;
+    const double x38 = -x18;
+    const double x39 = -x25;
+    const double x40 = c3*x15 + dq[2]*x32 + s3*x17;
+    const double x41 = -x23*x23;
+    const double x42 = x25*x39 + x41;
+    const double x43 = x23*x32;
+    const double x44 = -x43;
+    const double x45 = x29 + x44;
+    const double x46 = -x45;
+    const double x47 = c3*x42 + s3*x46;
+    const double x48 = c3*x36 + s3*x35;
+    const double x49 = c3*x26;
+    const double x50 = s3*x26;
+    const double x51 = x25*x32;
+    const double x52 = x40 + x51;
+    const double x53 = -x27;
+    const double x54 = x32*x32;
+    const double x55 = -x41 - x54;
+    const double x56 = x31 + x41;
+    const double x57 = x29 + x43;
+    const double x58 = x40 - x51;
+    const double x59 = -x31 + x54;
+    const double x60 = x19 - x20 - x24 + x26;
+    out[0] = ddq[0];
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = -0.1*(c2*(-x5 - x6) - x4) - c2*x1;
+    out[4] = 0.1*ddq[0]*s2 - x7;
+    out[5] = 0.0;
+    out[6] = -0.1*(c2*x8 - s2*(-x5 - x9)) + s2*x1;
+    out[7] = x11;
+    out[8] = 0.0;
+    out[9] = -s2*x15 + x12*x2;
+    out[10] = -x3;
+    out[11] = 0.0;
+    out[12] = -c2*(-2.0*x14 - x13) - s2*(2.0*dq[0]*dq[1]*s2 - x10);
+    out[13] = -x6 + x9;
+    out[14] = 0.0;
+    out[15] = -c2*(-x16 - x9) - x4;
+    out[16] = -x13;
+    out[17] = 0.0;
+    out[18] = c2*x8 - s2*(x16 + x6);
+    out[19] = -x10;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = ddq[1];
+    out[23] = 0.0;
+    out[24] = -0.1*(c2*(c3*x33 - s3*x30) - s2*x34) - c2*(-0.295*x27 + c3*x18) + s3*s2*x18;
+    out[25] = 0.295*x34 + x37;
+    out[26] = x37;
+    out[27] = -0.1*(c2*(c3*x46 - s3*x42) - s2*x47) - c3*s2*x38 - c2*(-0.295*(-x32*x39 + x40)
+        + s3*x38);
+    out[28] = 0.295*x47 - x48;
+    out[29] = -x48;
+    out[30] = -c2*(s3*x40 + x49) - s2*(c3*x40 - x50);
+    out[31] = x44;
+    out[32] = x44;
+    out[33] = -c2*(c3*x52 + s3*x53) - s2*(c3*x53 - s3*x52);
+    out[34] = x55;
+    out[35] = x55;
+    out[36] = -c2*(c3*x56 + s3*x57) - s2*(c3*x57 - s3*x56);
+    out[37] = x58;
+    out[38] = x58;
+    out[39] = -c2*(c3*x45 + s3*x59) - s2*(c3*x59 - s3*x45);
+    out[40] = x60;
+    out[41] = x60;
+    out[42] = -c2*(s3*x25*x32 - x49) - s2*(c3*x51 + x50);
+    out[43] = x29;
+    out[44] = x29;
+    out[45] = dq[0];
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = 0.0;
+    out[49] = dq[1];
+    out[50] = 0.0;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = ddq[2];
+    out[54] = 0.0;
+    out[55] = 0.0;
+    out[56] = dq[2];
 }
 
 void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1])

@@ -17,6 +17,8 @@ extern "C" {
 #define ENP3DOF_FIXED_NQ 3      /* joints */
 #define ENP3DOF_FIXED_NP 22     /* entries of the parameter vector p[] */
 #define ENP3DOF_FIXED_NTASK 3   /* task-space rows (x, y, z) for det J and manipulability */
+#define ENP3DOF_FIXED_NR 36     /* columns of the regressor: the standard dynamic parameters pi */
+#define ENP3DOF_FIXED_NB 19     /* columns of the base regressor: the base parameters pi_base */
 
 /* Storage order: every matrix is column-major (as MATLAB/Simulink):
  * element (i, j) of a matrix with R rows is stored at out[ENP3DOF_FIXED_IDX(i, j, R)]. */
@@ -68,6 +70,83 @@ extern const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ];
 #define ENP3DOF_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
 #define ENP3DOF_FIXED_BAD_INPUT 6     /* an input (p[] too) is NaN or infinite, or a branch is out of range */
 #define ENP3DOF_FIXED_NOT_FINITE 7    /* finite inputs, but the result overflowed (not finite) */
+
+/* Columns of enp3dof_fixed_regressor (tau = Y pi): the standard dynamic parameters pi.
+ * Per link i, in its joint frame J_i (z the joint axis, the origin on it): the mass m, the
+ * first moment m c (mx, my, mz; c the centre of mass in J_i) and the inertia tensor about
+ * the origin of J_i, not about the centre of mass (xx, xy, xz, yy, yz, zz); then per joint
+ * the drive and friction terms the robot file gives it: ia (column ddq_j), fv (dq_j),
+ * fc (sign(dq_j)), fo (sign(dq_j)^2). Column j is out[ENP3DOF_FIXED_NQ*j .. ENP3DOF_FIXED_NQ*j + ENP3DOF_FIXED_NQ - 1]. */
+#define ENP3DOF_FIXED_REG_M1 0  /* mass, link 1 [kg] */
+#define ENP3DOF_FIXED_REG_MX1 1  /* first moment m c_x, link 1 [kg m] */
+#define ENP3DOF_FIXED_REG_MY1 2  /* first moment m c_y, link 1 [kg m] */
+#define ENP3DOF_FIXED_REG_MZ1 3  /* first moment m c_z, link 1 [kg m] */
+#define ENP3DOF_FIXED_REG_XX1 4  /* inertia I_xx about the frame origin, link 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_XY1 5  /* inertia I_xy about the frame origin, link 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_XZ1 6  /* inertia I_xz about the frame origin, link 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_YY1 7  /* inertia I_yy about the frame origin, link 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_YZ1 8  /* inertia I_yz about the frame origin, link 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_ZZ1 9  /* inertia I_zz about the frame origin, link 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_M2 10  /* mass, link 2 [kg] */
+#define ENP3DOF_FIXED_REG_MX2 11  /* first moment m c_x, link 2 [kg m] */
+#define ENP3DOF_FIXED_REG_MY2 12  /* first moment m c_y, link 2 [kg m] */
+#define ENP3DOF_FIXED_REG_MZ2 13  /* first moment m c_z, link 2 [kg m] */
+#define ENP3DOF_FIXED_REG_XX2 14  /* inertia I_xx about the frame origin, link 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_XY2 15  /* inertia I_xy about the frame origin, link 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_XZ2 16  /* inertia I_xz about the frame origin, link 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_YY2 17  /* inertia I_yy about the frame origin, link 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_YZ2 18  /* inertia I_yz about the frame origin, link 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_ZZ2 19  /* inertia I_zz about the frame origin, link 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_M3 20  /* mass, link 3 [kg] */
+#define ENP3DOF_FIXED_REG_MX3 21  /* first moment m c_x, link 3 [kg m] */
+#define ENP3DOF_FIXED_REG_MY3 22  /* first moment m c_y, link 3 [kg m] */
+#define ENP3DOF_FIXED_REG_MZ3 23  /* first moment m c_z, link 3 [kg m] */
+#define ENP3DOF_FIXED_REG_XX3 24  /* inertia I_xx about the frame origin, link 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_XY3 25  /* inertia I_xy about the frame origin, link 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_XZ3 26  /* inertia I_xz about the frame origin, link 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_YY3 27  /* inertia I_yy about the frame origin, link 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_YZ3 28  /* inertia I_yz about the frame origin, link 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_ZZ3 29  /* inertia I_zz about the frame origin, link 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_IA1 30  /* reflected rotor inertia Gr^2 Ma, joint 1 [kg m^2] */
+#define ENP3DOF_FIXED_REG_FV1 31  /* viscous friction V + Gr^2 Va, joint 1 [N m s/rad] */
+#define ENP3DOF_FIXED_REG_IA2 32  /* reflected rotor inertia Gr^2 Ma, joint 2 [kg m^2] */
+#define ENP3DOF_FIXED_REG_FV2 33  /* viscous friction V + Gr^2 Va, joint 2 [N m s/rad] */
+#define ENP3DOF_FIXED_REG_IA3 34  /* reflected rotor inertia Gr^2 Ma, joint 3 [kg m^2] */
+#define ENP3DOF_FIXED_REG_FV3 35  /* viscous friction V + Gr^2 Va, joint 3 [N m s/rad] */
+
+/* Columns of enp3dof_fixed_base_regressor (tau = Y_base pi_base): the base parameters,
+ * the regressor's columns that are independent at the robot file's parameters (Gautier's QR,
+ * in column order); each absorbs the dependent ones (exact groupings):
+ *   zz1R = d2**2*m2 + 2*d2*mz2 + 2*d2*mz3 + ia1 + m3*(d2**2 + l2**2) + yy2 + yy3 + zz1
+ *   mx2R = l2*m3 + mx2
+ *   xx2R = -l2**2*m3 + xx2 - yy2
+ *   xz2R = -l2*mz3 + xz2
+ *   zz2R = ia2 + l2**2*m3 + zz2
+ *   xx3R = xx3 - yy3
+ * (`python -m generator base-parameters ROBOT.yaml` prints them with their values.) */
+#define ENP3DOF_FIXED_BASE_ZZ1R 0  /* column ENP3DOF_FIXED_REG_ZZ1 of the regressor */
+#define ENP3DOF_FIXED_BASE_MX2R 1  /* column ENP3DOF_FIXED_REG_MX2 of the regressor */
+#define ENP3DOF_FIXED_BASE_MY2 2  /* column ENP3DOF_FIXED_REG_MY2 of the regressor */
+#define ENP3DOF_FIXED_BASE_XX2R 3  /* column ENP3DOF_FIXED_REG_XX2 of the regressor */
+#define ENP3DOF_FIXED_BASE_XY2 4  /* column ENP3DOF_FIXED_REG_XY2 of the regressor */
+#define ENP3DOF_FIXED_BASE_XZ2R 5  /* column ENP3DOF_FIXED_REG_XZ2 of the regressor */
+#define ENP3DOF_FIXED_BASE_YZ2 6  /* column ENP3DOF_FIXED_REG_YZ2 of the regressor */
+#define ENP3DOF_FIXED_BASE_ZZ2R 7  /* column ENP3DOF_FIXED_REG_ZZ2 of the regressor */
+#define ENP3DOF_FIXED_BASE_MX3 8  /* column ENP3DOF_FIXED_REG_MX3 of the regressor */
+#define ENP3DOF_FIXED_BASE_MY3 9  /* column ENP3DOF_FIXED_REG_MY3 of the regressor */
+#define ENP3DOF_FIXED_BASE_XX3R 10  /* column ENP3DOF_FIXED_REG_XX3 of the regressor */
+#define ENP3DOF_FIXED_BASE_XY3 11  /* column ENP3DOF_FIXED_REG_XY3 of the regressor */
+#define ENP3DOF_FIXED_BASE_XZ3 12  /* column ENP3DOF_FIXED_REG_XZ3 of the regressor */
+#define ENP3DOF_FIXED_BASE_YZ3 13  /* column ENP3DOF_FIXED_REG_YZ3 of the regressor */
+#define ENP3DOF_FIXED_BASE_ZZ3 14  /* column ENP3DOF_FIXED_REG_ZZ3 of the regressor */
+#define ENP3DOF_FIXED_BASE_FV1 15  /* column ENP3DOF_FIXED_REG_FV1 of the regressor */
+#define ENP3DOF_FIXED_BASE_FV2 16  /* column ENP3DOF_FIXED_REG_FV2 of the regressor */
+#define ENP3DOF_FIXED_BASE_IA3 17  /* column ENP3DOF_FIXED_REG_IA3 of the regressor */
+#define ENP3DOF_FIXED_BASE_FV3 18  /* column ENP3DOF_FIXED_REG_FV3 of the regressor */
+
+/* The column names, in column order ("m1", ..., "zz1R", ...). */
+extern const char *const enp3dof_fixed_regressor_names[ENP3DOF_FIXED_NR];
+extern const char *const enp3dof_fixed_base_regressor_names[ENP3DOF_FIXED_NB];
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -258,6 +337,39 @@ void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ],
  */
 void enp3dof_fixed_drive_constants(const double p[ENP3DOF_FIXED_NP],
                                    double out[ENP3DOF_FIXED_NQ*6]);
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter ENP3DOF_FIXED_REG_* = j (the table above)
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x36, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 273 (add 104, mul 165, div 0, calls 4)
+ */
+void enp3dof_fixed_regressor(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                             const double ddq[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                             double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NR]);
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter ENP3DOF_FIXED_BASE_* = j (the table above)
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x19, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 214 (add 82, mul 128, div 0, calls 4)
+ */
+void enp3dof_fixed_base_regressor(const double q[ENP3DOF_FIXED_NQ],
+                                  const double dq[ENP3DOF_FIXED_NQ],
+                                  const double ddq[ENP3DOF_FIXED_NQ],
+                                  const double p[ENP3DOF_FIXED_NP],
+                                  double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NB]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

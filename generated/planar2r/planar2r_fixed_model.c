@@ -35,6 +35,46 @@ const char *const planar2r_fixed_param_names[PLANAR2R_FIXED_NP] = {
     "g0"
 };
 
+const char *const planar2r_fixed_regressor_names[PLANAR2R_FIXED_NR] = {
+    "m1",
+    "mx1",
+    "my1",
+    "mz1",
+    "xx1",
+    "xy1",
+    "xz1",
+    "yy1",
+    "yz1",
+    "zz1",
+    "m2",
+    "mx2",
+    "my2",
+    "mz2",
+    "xx2",
+    "xy2",
+    "xz2",
+    "yy2",
+    "yz2",
+    "zz2",
+    "fv1",
+    "fc1",
+    "fv2",
+    "fc2"
+};
+
+const char *const planar2r_fixed_base_regressor_names[PLANAR2R_FIXED_NB] = {
+    "mx1R",
+    "my1",
+    "zz1R",
+    "mx2",
+    "my2",
+    "zz2",
+    "fv1",
+    "fc1",
+    "fv2",
+    "fc2"
+};
+
 const double planar2r_fixed_q_lower[PLANAR2R_FIXED_NQ] = { -3.141592653589793, -3.141592653589793 };
 const double planar2r_fixed_q_upper[PLANAR2R_FIXED_NQ] = { 3.141592653589793, 3.141592653589793 };
 
@@ -467,6 +507,138 @@ void planar2r_fixed_drive_constants(const double p[PLANAR2R_FIXED_NP],
     out[9] = 0.0;
     out[10] = 0.0;
     out[11] = 0.0;
+}
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter PLANAR2R_FIXED_REG_* = j (the table above)
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x24, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 32 (add 11, mul 15, div 0, calls 6)
+ */
+void planar2r_fixed_regressor(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
+                              const double ddq[PLANAR2R_FIXED_NQ],
+                              const double p[PLANAR2R_FIXED_NP],
+                              double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NR])
+{
+    (void)p;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 9.81*c1;
+    const double x1 = -9.81*s1;
+    const double x2 = ddq[0] + x0;
+    const double x3 = -dq[0]*dq[0] - x1;
+    const double x4 = c2*x3 + s2*x2;
+    const double x5 = c2*x2 - s2*x3;
+    const double x6 = ddq[0] + ddq[1];
+    const double x7 = dq[0] + dq[1];
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = x0;
+    out[3] = 0.0;
+    out[4] = x1;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = ddq[0];
+    out[19] = 0.0;
+    out[20] = c2*x5 + s2*x4;
+    out[21] = 0.0;
+    out[22] = c2*x6 - s2*x7*x7 + x5;
+    out[23] = x5;
+    out[24] = -c2*x7*x7 - s2*x6 - x4;
+    out[25] = -x4;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = 0.0;
+    out[37] = 0.0;
+    out[38] = x6;
+    out[39] = x6;
+    out[40] = dq[0];
+    out[41] = 0.0;
+    out[42] = planar2r_fixed_sign(dq[0]);
+    out[43] = 0.0;
+    out[44] = 0.0;
+    out[45] = dq[1];
+    out[46] = 0.0;
+    out[47] = planar2r_fixed_sign(dq[1]);
+}
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter PLANAR2R_FIXED_BASE_* = j (the table above)
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x10, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 29 (add 10, mul 13, div 0, calls 6)
+ */
+void planar2r_fixed_base_regressor(const double q[PLANAR2R_FIXED_NQ],
+                                   const double dq[PLANAR2R_FIXED_NQ],
+                                   const double ddq[PLANAR2R_FIXED_NQ],
+                                   const double p[PLANAR2R_FIXED_NP],
+                                   double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NB])
+{
+    (void)p;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 9.81*c1;
+    const double x1 = -9.81*s1;
+    const double x2 = ddq[0] + ddq[1];
+    const double x3 = dq[0] + dq[1];
+    const double x4 = ddq[0] + x0;
+    const double x5 = -dq[0]*dq[0] - x1;
+    const double x6 = c2*x4 - s2*x5;
+    const double x7 = c2*x5 + s2*x4;
+    out[0] = x0;
+    out[1] = 0.0;
+    out[2] = x1;
+    out[3] = 0.0;
+    out[4] = ddq[0];
+    out[5] = 0.0;
+    out[6] = c2*x2 - s2*x3*x3 + x6;
+    out[7] = x6;
+    out[8] = -c2*x3*x3 - s2*x2 - x7;
+    out[9] = -x7;
+    out[10] = x2;
+    out[11] = x2;
+    out[12] = dq[0];
+    out[13] = 0.0;
+    out[14] = planar2r_fixed_sign(dq[0]);
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = dq[1];
+    out[18] = 0.0;
+    out[19] = planar2r_fixed_sign(dq[1]);
 }
 
 void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])

@@ -15,6 +15,8 @@ extern "C" {
 #define PLANAR2R_NQ 2      /* joints */
 #define PLANAR2R_NP 9     /* entries of the parameter vector p[] */
 #define PLANAR2R_NTASK 2   /* task-space rows (x, y) for det J and manipulability */
+#define PLANAR2R_NR 24     /* columns of the regressor: the standard dynamic parameters pi */
+#define PLANAR2R_NB 10     /* columns of the base regressor: the base parameters pi_base */
 
 /* Storage order: every matrix is column-major (as MATLAB/Simulink):
  * element (i, j) of a matrix with R rows is stored at out[PLANAR2R_IDX(i, j, R)]. */
@@ -53,6 +55,58 @@ extern const double planar2r_q_upper[PLANAR2R_NQ];
 #define PLANAR2R_NOT_POSITIVE 5  /* mass matrix not positive definite */
 #define PLANAR2R_BAD_INPUT 6     /* an input (p[] too) is NaN or infinite, or a branch is out of range */
 #define PLANAR2R_NOT_FINITE 7    /* finite inputs, but the result overflowed (not finite) */
+
+/* Columns of planar2r_regressor (tau = Y pi): the standard dynamic parameters pi.
+ * Per link i, in its joint frame J_i (z the joint axis, the origin on it): the mass m, the
+ * first moment m c (mx, my, mz; c the centre of mass in J_i) and the inertia tensor about
+ * the origin of J_i, not about the centre of mass (xx, xy, xz, yy, yz, zz); then per joint
+ * the drive and friction terms the robot file gives it: ia (column ddq_j), fv (dq_j),
+ * fc (sign(dq_j)), fo (sign(dq_j)^2). Column j is out[PLANAR2R_NQ*j .. PLANAR2R_NQ*j + PLANAR2R_NQ - 1]. */
+#define PLANAR2R_REG_M1 0  /* mass, link 1 [kg] */
+#define PLANAR2R_REG_MX1 1  /* first moment m c_x, link 1 [kg m] */
+#define PLANAR2R_REG_MY1 2  /* first moment m c_y, link 1 [kg m] */
+#define PLANAR2R_REG_MZ1 3  /* first moment m c_z, link 1 [kg m] */
+#define PLANAR2R_REG_XX1 4  /* inertia I_xx about the frame origin, link 1 [kg m^2] */
+#define PLANAR2R_REG_XY1 5  /* inertia I_xy about the frame origin, link 1 [kg m^2] */
+#define PLANAR2R_REG_XZ1 6  /* inertia I_xz about the frame origin, link 1 [kg m^2] */
+#define PLANAR2R_REG_YY1 7  /* inertia I_yy about the frame origin, link 1 [kg m^2] */
+#define PLANAR2R_REG_YZ1 8  /* inertia I_yz about the frame origin, link 1 [kg m^2] */
+#define PLANAR2R_REG_ZZ1 9  /* inertia I_zz about the frame origin, link 1 [kg m^2] */
+#define PLANAR2R_REG_M2 10  /* mass, link 2 [kg] */
+#define PLANAR2R_REG_MX2 11  /* first moment m c_x, link 2 [kg m] */
+#define PLANAR2R_REG_MY2 12  /* first moment m c_y, link 2 [kg m] */
+#define PLANAR2R_REG_MZ2 13  /* first moment m c_z, link 2 [kg m] */
+#define PLANAR2R_REG_XX2 14  /* inertia I_xx about the frame origin, link 2 [kg m^2] */
+#define PLANAR2R_REG_XY2 15  /* inertia I_xy about the frame origin, link 2 [kg m^2] */
+#define PLANAR2R_REG_XZ2 16  /* inertia I_xz about the frame origin, link 2 [kg m^2] */
+#define PLANAR2R_REG_YY2 17  /* inertia I_yy about the frame origin, link 2 [kg m^2] */
+#define PLANAR2R_REG_YZ2 18  /* inertia I_yz about the frame origin, link 2 [kg m^2] */
+#define PLANAR2R_REG_ZZ2 19  /* inertia I_zz about the frame origin, link 2 [kg m^2] */
+#define PLANAR2R_REG_FV1 20  /* viscous friction V + Gr^2 Va, joint 1 [N m s/rad] */
+#define PLANAR2R_REG_FC1 21  /* Coulomb friction (c+ + c-)/2, joint 1 [N m] */
+#define PLANAR2R_REG_FV2 22  /* viscous friction V + Gr^2 Va, joint 2 [N m s/rad] */
+#define PLANAR2R_REG_FC2 23  /* Coulomb friction (c+ + c-)/2, joint 2 [N m] */
+
+/* Columns of planar2r_base_regressor (tau = Y_base pi_base): the base parameters,
+ * the regressor's columns that are independent at the robot file's parameters (Gautier's QR,
+ * in column order); each absorbs the dependent ones (exact groupings):
+ *   mx1R = l1*m2 + mx1
+ *   zz1R = l1**2*m2 + zz1
+ * (`python -m generator base-parameters ROBOT.yaml` prints them with their values.) */
+#define PLANAR2R_BASE_MX1R 0  /* column PLANAR2R_REG_MX1 of the regressor */
+#define PLANAR2R_BASE_MY1 1  /* column PLANAR2R_REG_MY1 of the regressor */
+#define PLANAR2R_BASE_ZZ1R 2  /* column PLANAR2R_REG_ZZ1 of the regressor */
+#define PLANAR2R_BASE_MX2 3  /* column PLANAR2R_REG_MX2 of the regressor */
+#define PLANAR2R_BASE_MY2 4  /* column PLANAR2R_REG_MY2 of the regressor */
+#define PLANAR2R_BASE_ZZ2 5  /* column PLANAR2R_REG_ZZ2 of the regressor */
+#define PLANAR2R_BASE_FV1 6  /* column PLANAR2R_REG_FV1 of the regressor */
+#define PLANAR2R_BASE_FC1 7  /* column PLANAR2R_REG_FC1 of the regressor */
+#define PLANAR2R_BASE_FV2 8  /* column PLANAR2R_REG_FV2 of the regressor */
+#define PLANAR2R_BASE_FC2 9  /* column PLANAR2R_REG_FC2 of the regressor */
+
+/* The column names, in column order ("m1", ..., "zz1R", ...). */
+extern const char *const planar2r_regressor_names[PLANAR2R_NR];
+extern const char *const planar2r_base_regressor_names[PLANAR2R_NB];
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -231,6 +285,37 @@ void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANA
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
 void planar2r_drive_constants(const double p[PLANAR2R_NP], double out[PLANAR2R_NQ*6]);
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter PLANAR2R_REG_* = j (the table above)
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x24, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 37 (add 11, mul 20, div 0, calls 6)
+ */
+void planar2r_regressor(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                        const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                        double out[PLANAR2R_NQ*PLANAR2R_NR]);
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter PLANAR2R_BASE_* = j (the table above)
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x10, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 33 (add 10, mul 17, div 0, calls 6)
+ */
+void planar2r_base_regressor(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                             const double ddq[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                             double out[PLANAR2R_NQ*PLANAR2R_NB]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

@@ -39,6 +39,154 @@ const char *const puma560_fixed_param_names[PUMA560_FIXED_NP] = {
     "g0"
 };
 
+const char *const puma560_fixed_regressor_names[PUMA560_FIXED_NR] = {
+    "m1",
+    "mx1",
+    "my1",
+    "mz1",
+    "xx1",
+    "xy1",
+    "xz1",
+    "yy1",
+    "yz1",
+    "zz1",
+    "m2",
+    "mx2",
+    "my2",
+    "mz2",
+    "xx2",
+    "xy2",
+    "xz2",
+    "yy2",
+    "yz2",
+    "zz2",
+    "m3",
+    "mx3",
+    "my3",
+    "mz3",
+    "xx3",
+    "xy3",
+    "xz3",
+    "yy3",
+    "yz3",
+    "zz3",
+    "m4",
+    "mx4",
+    "my4",
+    "mz4",
+    "xx4",
+    "xy4",
+    "xz4",
+    "yy4",
+    "yz4",
+    "zz4",
+    "m5",
+    "mx5",
+    "my5",
+    "mz5",
+    "xx5",
+    "xy5",
+    "xz5",
+    "yy5",
+    "yz5",
+    "zz5",
+    "m6",
+    "mx6",
+    "my6",
+    "mz6",
+    "xx6",
+    "xy6",
+    "xz6",
+    "yy6",
+    "yz6",
+    "zz6",
+    "ia1",
+    "fv1",
+    "fc1",
+    "fo1",
+    "ia2",
+    "fv2",
+    "fc2",
+    "fo2",
+    "ia3",
+    "fv3",
+    "fc3",
+    "fo3",
+    "ia4",
+    "fv4",
+    "fc4",
+    "fo4",
+    "ia5",
+    "fv5",
+    "fc5",
+    "fo5",
+    "ia6",
+    "fv6",
+    "fc6",
+    "fo6"
+};
+
+const char *const puma560_fixed_base_regressor_names[PUMA560_FIXED_NB] = {
+    "zz1R",
+    "mx2R",
+    "my2",
+    "xx2R",
+    "xy2",
+    "xz2R",
+    "yz2",
+    "zz2R",
+    "mx3R",
+    "my3R",
+    "xx3R",
+    "xy3R",
+    "xz3",
+    "yz3",
+    "zz3R",
+    "mx4",
+    "my4R",
+    "xx4R",
+    "xy4",
+    "xz4",
+    "yz4",
+    "zz4R",
+    "mx5",
+    "my5R",
+    "xx5R",
+    "xy5",
+    "xz5",
+    "yz5",
+    "zz5R",
+    "mx6",
+    "my6",
+    "xx6R",
+    "xy6",
+    "xz6",
+    "yz6",
+    "zz6",
+    "fv1",
+    "fc1",
+    "fo1",
+    "fv2",
+    "fc2",
+    "fo2",
+    "ia3",
+    "fv3",
+    "fc3",
+    "fo3",
+    "ia4",
+    "fv4",
+    "fc4",
+    "fo4",
+    "ia5",
+    "fv5",
+    "fc5",
+    "fo5",
+    "ia6",
+    "fv6",
+    "fc6",
+    "fo6"
+};
+
 const double puma560_fixed_q_lower[PUMA560_FIXED_NQ] = { -2.7925, -3.927, -0.7854, -1.9199, -1.7453, -4.6426 };
 const double puma560_fixed_q_upper[PUMA560_FIXED_NQ] = { 2.7925, 0.7854, 3.927, 2.9671, 1.7453, 4.6426 };
 
@@ -2024,6 +2172,1710 @@ void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP],
     out[33] = 0.0;
     out[34] = 0.0;
     out[35] = 0.0;
+}
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter PUMA560_FIXED_REG_* = j (the table above)
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x84, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1498 (add 573, mul 909, div 0, calls 16)
+ */
+void puma560_fixed_regressor(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
+                             const double ddq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                             double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NR])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = c2*ddq[0];
+    const double x1 = 9.81*s2 + 0.2435*x0;
+    const double x2 = -c2*x1;
+    const double x3 = 9.81*c2;
+    const double x4 = -0.2435*ddq[0]*s2 + x3;
+    const double x5 = -x4;
+    const double x6 = dq[0]*dq[0];
+    const double x7 = 0.2435*x6;
+    const double x8 = c2*s2;
+    const double x9 = x6*x8;
+    const double x10 = s2*(ddq[1] + x9);
+    const double x11 = dq[1]*dq[1];
+    const double x12 = c2*c2;
+    const double x13 = x12*x6;
+    const double x14 = -ddq[1] + x9;
+    const double x15 = s2*s2;
+    const double x16 = x15*x6;
+    const double x17 = dq[0]*dq[1];
+    const double x18 = x17*x8;
+    const double x19 = ddq[0]*s2;
+    const double x20 = c2*x17;
+    const double x21 = -x19 - x20;
+    const double x22 = -x11;
+    const double x23 = dq[0]*dq[1]*s2 - x0;
+    const double x24 = 0.2435*x19 + 0.4318*ddq[1] + 0.4318*x9 + 0.0934*x20 + 0.0934*x21 - x3;
+    const double x25 = dq[0]*s2;
+    const double x26 = 0.4318*dq[1] - 0.0934*x25;
+    const double x27 = -0.4318*x13 - 0.0934*x23 - dq[1]*x26 - x1;
+    const double x28 = c3*x27 + s3*x24;
+    const double x29 = s3*x28;
+    const double x30 = c3*x24 - s3*x27;
+    const double x31 = c3*x30 + x29;
+    const double x32 = 0.4318*x23 - 0.0934*x13 + x25*x26 + x7;
+    const double x33 = -x32;
+    const double x34 = c3*x28;
+    const double x35 = -s3*x30 + x34;
+    const double x36 = c2*dq[0];
+    const double x37 = c3*x36 - s3*x25;
+    const double x38 = c3*x25 + s3*x36;
+    const double x39 = -x38;
+    const double x40 = ddq[1] + ddq[2];
+    const double x41 = -x37*x39 + x40;
+    const double x42 = dq[1] + dq[2];
+    const double x43 = x42*x42;
+    const double x44 = -x37;
+    const double x45 = x37*x44 - x43;
+    const double x46 = c3*x41 + s3*x45;
+    const double x47 = c3*x45 - s3*x41;
+    const double x48 = x39*x42;
+    const double x49 = c3*x23;
+    const double x50 = s3*x21;
+    const double x51 = dq[2]*x39;
+    const double x52 = -x49 + x50 + x51;
+    const double x53 = x48 + x52;
+    const double x54 = -x42;
+    const double x55 = -x39*x39;
+    const double x56 = x42*x54 + x55;
+    const double x57 = x39*x44;
+    const double x58 = -x57;
+    const double x59 = x40 + x58;
+    const double x60 = -x59;
+    const double x61 = c3*x56 + s3*x60;
+    const double x62 = c3*x60 - s3*x56;
+    const double x63 = c3*x21 + dq[2]*x44 + s3*x23;
+    const double x64 = -x38*x42 - x52;
+    const double x65 = -x42*x44 + x63;
+    const double x66 = -x65;
+    const double x67 = c3*x64 - s3*x66;
+    const double x68 = c3*x66 + s3*x64;
+    const double x69 = -x30;
+    const double x70 = x44*x44;
+    const double x71 = c3*x48;
+    const double x72 = s3*x48;
+    const double x73 = x42*x44;
+    const double x74 = x63 + x73;
+    const double x75 = -x53;
+    const double x76 = -x55 - x70;
+    const double x77 = x43 + x55;
+    const double x78 = x40 + x57;
+    const double x79 = -s3*x73;
+    const double x80 = -x52;
+    const double x81 = c3*x73;
+    const double x82 = -x43 + x70;
+    const double x83 = x48 + x49 - x50 - x51;
+    const double x84 = -0.4331*x39 + 0.0203*x44;
+    const double x85 = 0.4331*x43 - 0.0203*x40 + x30 - x39*x84;
+    const double x86 = 0.4331*x40 + 0.0203*x43 + x28 + x44*x84;
+    const double x87 = -0.4331*x63 - 0.4331*x73 - 0.0203*x39*x42 + 0.0203*x80 - x32;
+    const double x88 = c4*x86 + s4*x87;
+    const double x89 = c4*x88;
+    const double x90 = c4*x87 - s4*x86;
+    const double x91 = s4*x90;
+    const double x92 = -x91;
+    const double x93 = x89 + x92;
+    const double x94 = c3*x93 - s3*x85;
+    const double x95 = c3*x85 + s3*x93;
+    const double x96 = s4*x88;
+    const double x97 = c4*x90;
+    const double x98 = x96 + x97;
+    const double x99 = 0.4331*x98;
+    const double x100 = 0.4331*x93 - 0.0203*x85;
+    const double x101 = dq[3] + x37;
+    const double x102 = c4*x39 + s4*x42;
+    const double x103 = x101*x102;
+    const double x104 = c4*x40;
+    const double x105 = dq[3]*x102;
+    const double x106 = s4*x63;
+    const double x107 = -x104 + x105 + x106;
+    const double x108 = -x103 - x107;
+    const double x109 = -x101*x101;
+    const double x110 = c4*x42 - s4*x39;
+    const double x111 = -x110;
+    const double x112 = x109 + x110*x111;
+    const double x113 = ddq[3] + x52;
+    const double x114 = -x102*x111 + x113;
+    const double x115 = c4*x112 - s4*x114;
+    const double x116 = c3*x115 - s3*x108;
+    const double x117 = c3*x108 + s3*x115;
+    const double x118 = c4*x114 + s4*x112;
+    const double x119 = -0.4331*x118 - s4*x85;
+    const double x120 = 0.0203*x118 - x90;
+    const double x121 = 0.4331*x115 - 0.0203*x108 + c4*x85;
+    const double x122 = -x101;
+    const double x123 = c4*x63 + dq[3]*x110 + s4*x40;
+    const double x124 = x110*x122 - x123;
+    const double x125 = x102*x102;
+    const double x126 = x101*x122 - x125;
+    const double x127 = x102*x110;
+    const double x128 = -x127;
+    const double x129 = x113 + x128;
+    const double x130 = -x129;
+    const double x131 = c4*x130 - s4*x126;
+    const double x132 = c3*x131 - s3*x124;
+    const double x133 = c3*x124 + s3*x131;
+    const double x134 = c4*x126 + s4*x130;
+    const double x135 = -x85;
+    const double x136 = -0.4331*x134 + c4*x135;
+    const double x137 = 0.0203*x134 + x88;
+    const double x138 = 0.4331*x131 - 0.0203*x124 + s4*x135;
+    const double x139 = x110*x110;
+    const double x140 = -x102;
+    const double x141 = -x102*x140 + x139;
+    const double x142 = -x101*x140 - x107;
+    const double x143 = -x101*x110 + x123;
+    const double x144 = -x143;
+    const double x145 = c4*x142 - s4*x144;
+    const double x146 = c3*x145 - s3*x141;
+    const double x147 = c3*x141 + s3*x145;
+    const double x148 = c4*x144 + s4*x142;
+    const double x149 = -0.0203*x148;
+    const double x150 = -x90;
+    const double x151 = -0.4331*x148 + c4*x150 - x96;
+    const double x152 = s4*x150;
+    const double x153 = 0.4331*x145 - 0.0203*x141 + x152 + x89;
+    const double x154 = c3*x127;
+    const double x155 = s4*x103;
+    const double x156 = c4*x123 - x155;
+    const double x157 = s3*x127;
+    const double x158 = c4*x103;
+    const double x159 = s4*x123 + x158;
+    const double x160 = -x125 + x139;
+    const double x161 = x101*x110;
+    const double x162 = x123 + x161;
+    const double x163 = c4*x108 - s4*x162;
+    const double x164 = c4*x162 + s4*x108;
+    const double x165 = -x109 - x125;
+    const double x166 = x113 + x127;
+    const double x167 = c4*x166 - s4*x165;
+    const double x168 = c4*x165 + s4*x166;
+    const double x169 = c4*x161;
+    const double x170 = -x107;
+    const double x171 = -s4*x170 - x169;
+    const double x172 = -s4*x161;
+    const double x173 = c4*x170 + x172;
+    const double x174 = x104 - x105 - x106;
+    const double x175 = x103 + x174;
+    const double x176 = -x175;
+    const double x177 = x109 + x139;
+    const double x178 = c4*x177 - s4*x129;
+    const double x179 = c4*x129 + s4*x177;
+    const double x180 = -x113;
+    const double x181 = x155 + x169;
+    const double x182 = -x158 - x172;
+    const double x183 = c5*x88 - s5*x135;
+    const double x184 = s5*x183;
+    const double x185 = c5*x135 + s5*x88;
+    const double x186 = -x185;
+    const double x187 = c5*x186;
+    const double x188 = x184 + x187;
+    const double x189 = c5*x183;
+    const double x190 = s5*x186;
+    const double x191 = -x190;
+    const double x192 = x189 + x191;
+    const double x193 = c4*x192 + x92;
+    const double x194 = c3*x193 - s3*x188;
+    const double x195 = c3*x188 + s3*x193;
+    const double x196 = s4*x192 + x97;
+    const double x197 = 0.4331*x196;
+    const double x198 = 0.4331*x193 - 0.0203*x188;
+    const double x199 = dq[4] + x110;
+    const double x200 = -x199*x199;
+    const double x201 = c5*x101 + s5*x102;
+    const double x202 = -x201;
+    const double x203 = x200 + x201*x202;
+    const double x204 = c5*x102 - s5*x101;
+    const double x205 = -ddq[4] + x107;
+    const double x206 = -x201*x204 - x205;
+    const double x207 = c5*x206 + s5*x203;
+    const double x208 = x199*x204;
+    const double x209 = c5*x113 + dq[4]*x204 + s5*x123;
+    const double x210 = x208 + x209;
+    const double x211 = c5*x203 - s5*x206;
+    const double x212 = c4*x211 - s4*x210;
+    const double x213 = c3*x212 - s3*x207;
+    const double x214 = c3*x207 + s3*x212;
+    const double x215 = -c5*x150;
+    const double x216 = c4*x210 + s4*x211;
+    const double x217 = 0.0203*x216 - x215;
+    const double x218 = s4*x186;
+    const double x219 = -0.4331*x216 - c4*s5*x150 - x218;
+    const double x220 = c4*x186;
+    const double x221 = 0.4331*x212 - 0.0203*x207 - s5*x152 + x220;
+    const double x222 = x204*x204;
+    const double x223 = -x199;
+    const double x224 = x199*x223 - x222;
+    const double x225 = x202*x204;
+    const double x226 = x205 + x225;
+    const double x227 = c5*x224 + s5*x226;
+    const double x228 = c5*x123 + dq[4]*x202 - s5*x113;
+    const double x229 = -x202*x223 + x228;
+    const double x230 = c5*x226 - s5*x224;
+    const double x231 = c4*x230 - s4*x229;
+    const double x232 = c3*x231 - s3*x227;
+    const double x233 = c3*x227 + s3*x231;
+    const double x234 = -s5*x90;
+    const double x235 = c4*x229 + s4*x230;
+    const double x236 = 0.0203*x235 - x234;
+    const double x237 = -x183;
+    const double x238 = -0.4331*x235 + c5*c4*x90 - s4*x237;
+    const double x239 = 0.4331*x231 - 0.0203*x227 + c5*x91 + c4*x237;
+    const double x240 = -x199*x202 + x228;
+    const double x241 = -x240;
+    const double x242 = -x204;
+    const double x243 = -x199*x242 - x209;
+    const double x244 = c5*x241 + s5*x243;
+    const double x245 = x202*x202;
+    const double x246 = -x245;
+    const double x247 = x204*x242 + x246;
+    const double x248 = c5*x243 - s5*x241;
+    const double x249 = c4*x248 - s4*x247;
+    const double x250 = c3*x249 - s3*x244;
+    const double x251 = c3*x244 + s3*x249;
+    const double x252 = c4*x247 + s4*x248;
+    const double x253 = s5*x185;
+    const double x254 = x189 + x253;
+    const double x255 = 0.0203*x252 + x254;
+    const double x256 = c5*x185;
+    const double x257 = -x184 + x256;
+    const double x258 = -0.4331*x252 + c4*x257;
+    const double x259 = 0.4331*x249 - 0.0203*x244 + s4*x257;
+    const double x260 = c5*x208;
+    const double x261 = s5*x228 + x260;
+    const double x262 = s4*x225;
+    const double x263 = s5*x208;
+    const double x264 = c5*x228 - x263;
+    const double x265 = c4*x264 + x262;
+    const double x266 = c4*x225;
+    const double x267 = s4*x264 - x266;
+    const double x268 = x199*x202;
+    const double x269 = x228 + x268;
+    const double x270 = -x210;
+    const double x271 = c5*x269 + s5*x270;
+    const double x272 = x222 + x246;
+    const double x273 = c5*x270 - s5*x269;
+    const double x274 = c4*x273 - s4*x272;
+    const double x275 = c4*x272 + s4*x273;
+    const double x276 = -x200 - x222;
+    const double x277 = ddq[4] + x174;
+    const double x278 = x225 + x277;
+    const double x279 = c5*x276 + s5*x278;
+    const double x280 = c5*x278 - s5*x276;
+    const double x281 = c4*x280 - s4*x240;
+    const double x282 = c4*x240 + s4*x280;
+    const double x283 = -s5*x268;
+    const double x284 = -x209;
+    const double x285 = c5*x284 + x283;
+    const double x286 = c5*x268;
+    const double x287 = -s5*x284 - x286;
+    const double x288 = c4*x287 - x262;
+    const double x289 = s4*x287 + x266;
+    const double x290 = x200 + x245;
+    const double x291 = -x226;
+    const double x292 = c5*x291 + s5*x290;
+    const double x293 = x208 - x209;
+    const double x294 = c5*x290 - s5*x291;
+    const double x295 = c4*x294 - s4*x293;
+    const double x296 = c4*x293 + s4*x294;
+    const double x297 = x260 + x283;
+    const double x298 = -x297;
+    const double x299 = x263 + x286;
+    const double x300 = c4*x299 - s4*x277;
+    const double x301 = c4*x277 + s4*x299;
+    const double x302 = c6*x183 + s6*x90;
+    const double x303 = c6*x302;
+    const double x304 = c6*x90 - s6*x183;
+    const double x305 = -s6*x304 + x303;
+    const double x306 = s5*x305 + x187;
+    const double x307 = s6*x302;
+    const double x308 = c6*x304 + x307;
+    const double x309 = c5*x305 + x191;
+    const double x310 = c4*x309 - s4*x308;
+    const double x311 = c3*x310 - s3*x306;
+    const double x312 = c3*x306 + s3*x310;
+    const double x313 = c4*x308 + s4*x309;
+    const double x314 = 0.4331*x313;
+    const double x315 = 0.4331*x310 - 0.0203*x306;
+    const double x316 = dq[5] + x201;
+    const double x317 = c6*x204 + s6*x199;
+    const double x318 = x316*x317;
+    const double x319 = dq[5]*x317;
+    const double x320 = c6*x277;
+    const double x321 = s6*x228;
+    const double x322 = x319 - x320 + x321;
+    const double x323 = -x318 - x322;
+    const double x324 = -x316*x316;
+    const double x325 = c6*x199 - s6*x204;
+    const double x326 = -x325;
+    const double x327 = x324 + x325*x326;
+    const double x328 = ddq[5] + x209;
+    const double x329 = -x317*x326 + x328;
+    const double x330 = c6*x327 - s6*x329;
+    const double x331 = c5*x323 + s5*x330;
+    const double x332 = c6*x329 + s6*x327;
+    const double x333 = c5*x330 - s5*x323;
+    const double x334 = c4*x333 - s4*x332;
+    const double x335 = c3*x334 - s3*x331;
+    const double x336 = c3*x331 + s3*x334;
+    const double x337 = s6*x190;
+    const double x338 = -x304;
+    const double x339 = c5*x338;
+    const double x340 = c4*x332 + s4*x333;
+    const double x341 = 0.0203*x340 - x337 + x339;
+    const double x342 = -s6*x187 - s5*x338;
+    const double x343 = -0.4331*x340 - c6*x218 + c4*x342;
+    const double x344 = 0.4331*x334 - 0.0203*x331 + c6*x220 + s4*x342;
+    const double x345 = -x316;
+    const double x346 = c6*x228 + dq[5]*x325 + s6*x277;
+    const double x347 = x325*x345 - x346;
+    const double x348 = x317*x317;
+    const double x349 = x316*x345 - x348;
+    const double x350 = x317*x325;
+    const double x351 = -x350;
+    const double x352 = x328 + x351;
+    const double x353 = -x352;
+    const double x354 = c6*x353 - s6*x349;
+    const double x355 = c5*x347 + s5*x354;
+    const double x356 = c6*x349 + s6*x353;
+    const double x357 = c5*x354 - s5*x347;
+    const double x358 = c4*x357 - s4*x356;
+    const double x359 = c3*x358 - s3*x355;
+    const double x360 = c3*x355 + s3*x358;
+    const double x361 = c4*x356 + s4*x357;
+    const double x362 = c6*x253 + c5*x302;
+    const double x363 = 0.0203*x361 + x362;
+    const double x364 = s6*x185;
+    const double x365 = c6*x256 - s5*x302;
+    const double x366 = -0.4331*x361 + c4*x365 - s4*x364;
+    const double x367 = 0.4331*x358 - 0.0203*x355 + c4*x364 + s4*x365;
+    const double x368 = x325*x325;
+    const double x369 = -x368;
+    const double x370 = -x317;
+    const double x371 = -x317*x370 - x369;
+    const double x372 = -x316*x370 - x322;
+    const double x373 = -x316*x325 + x346;
+    const double x374 = -x373;
+    const double x375 = c6*x372 - s6*x374;
+    const double x376 = c5*x371 + s5*x375;
+    const double x377 = c6*x374 + s6*x372;
+    const double x378 = c5*x375 - s5*x371;
+    const double x379 = c4*x378 - s4*x377;
+    const double x380 = c3*x379 - s3*x376;
+    const double x381 = c3*x376 + s3*x379;
+    const double x382 = c6*x338 - x307;
+    const double x383 = -s5*x382;
+    const double x384 = c4*x377 + s4*x378;
+    const double x385 = 0.0203*x384 - x383;
+    const double x386 = s6*x338 + x303;
+    const double x387 = -0.4331*x384 + c5*c4*x382 - s4*x386;
+    const double x388 = 0.4331*x379 - 0.0203*x376 + c5*s4*x382 + c4*x386;
+    const double x389 = c5*x350;
+    const double x390 = s6*x318;
+    const double x391 = c6*x346 - x390;
+    const double x392 = s5*x391 + x389;
+    const double x393 = c6*x318;
+    const double x394 = s6*x346 + x393;
+    const double x395 = s5*x350;
+    const double x396 = c5*x391 - x395;
+    const double x397 = c4*x396 - s4*x394;
+    const double x398 = c4*x394 + s4*x396;
+    const double x399 = x348 + x369;
+    const double x400 = -x399;
+    const double x401 = x316*x325;
+    const double x402 = x346 + x401;
+    const double x403 = c6*x323 - s6*x402;
+    const double x404 = c5*x400 + s5*x403;
+    const double x405 = c6*x402 + s6*x323;
+    const double x406 = c5*x403 - s5*x400;
+    const double x407 = c4*x406 - s4*x405;
+    const double x408 = c4*x405 + s4*x406;
+    const double x409 = -x324 - x348;
+    const double x410 = x328 + x350;
+    const double x411 = c6*x410 - s6*x409;
+    const double x412 = c5*x374 + s5*x411;
+    const double x413 = c6*x409 + s6*x410;
+    const double x414 = c5*x411 - s5*x374;
+    const double x415 = c4*x414 - s4*x413;
+    const double x416 = c4*x413 + s4*x414;
+    const double x417 = c6*x401;
+    const double x418 = -x322;
+    const double x419 = -s6*x418 - x417;
+    const double x420 = -s5*x419 + x389;
+    const double x421 = -x420;
+    const double x422 = -s6*x401;
+    const double x423 = c6*x418 + x422;
+    const double x424 = c5*x419 + x395;
+    const double x425 = c4*x424 - s4*x423;
+    const double x426 = c4*x423 + s4*x424;
+    const double x427 = x318 - x319 + x320 - x321;
+    const double x428 = -x427;
+    const double x429 = x324 + x368;
+    const double x430 = c6*x429 - s6*x352;
+    const double x431 = c5*x428 + s5*x430;
+    const double x432 = c6*x352 + s6*x429;
+    const double x433 = c5*x430 - s5*x428;
+    const double x434 = c4*x433 - s4*x432;
+    const double x435 = c4*x432 + s4*x433;
+    const double x436 = -x328;
+    const double x437 = x390 + x417;
+    const double x438 = c5*x436 + s5*x437;
+    const double x439 = -x393 - x422;
+    const double x440 = c5*x437 - s5*x436;
+    const double x441 = c4*x440 - s4*x439;
+    const double x442 = c4*x439 + s4*x440;
+    const double x443 = puma560_fixed_sign(dq[0]);
+    const double x444 = puma560_fixed_sign(dq[1]);
+    const double x445 = puma560_fixed_sign(dq[2]);
+    const double x446 = puma560_fixed_sign(dq[3]);
+    const double x447 = puma560_fixed_sign(dq[4]);
+    const double x448 = puma560_fixed_sign(dq[5]);
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = 0.0;
+    out[37] = 0.0;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = 0.0;
+    out[44] = 0.0;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = 0.0;
+    out[49] = 0.0;
+    out[50] = 0.0;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = ddq[0];
+    out[55] = 0.0;
+    out[56] = 0.0;
+    out[57] = 0.0;
+    out[58] = 0.0;
+    out[59] = 0.0;
+    out[60] = -0.2435*(-s2*x5 + x2);
+    out[61] = 0.0;
+    out[62] = 0.0;
+    out[63] = 0.0;
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = -0.2435*(c2*(-x11 - x13) - x10) - c2*x7;
+    out[67] = x5;
+    out[68] = 0.0;
+    out[69] = 0.0;
+    out[70] = 0.0;
+    out[71] = 0.0;
+    out[72] = -0.2435*(c2*x14 - s2*(-x11 - x16)) + s2*x7;
+    out[73] = x1;
+    out[74] = 0.0;
+    out[75] = 0.0;
+    out[76] = 0.0;
+    out[77] = 0.0;
+    out[78] = -0.2435*(-ddq[0]*x12 - ddq[0]*x15) - s2*x4 - x2;
+    out[79] = 0.0;
+    out[80] = 0.0;
+    out[81] = 0.0;
+    out[82] = 0.0;
+    out[83] = 0.0;
+    out[84] = -s2*x21 + x18;
+    out[85] = -x9;
+    out[86] = 0.0;
+    out[87] = 0.0;
+    out[88] = 0.0;
+    out[89] = 0.0;
+    out[90] = -c2*(-2.0*x20 - x19) - s2*(2.0*dq[0]*dq[1]*s2 - x0);
+    out[91] = -x13 + x16;
+    out[92] = 0.0;
+    out[93] = 0.0;
+    out[94] = 0.0;
+    out[95] = 0.0;
+    out[96] = -c2*(-x16 - x22) - x10;
+    out[97] = -x19;
+    out[98] = 0.0;
+    out[99] = 0.0;
+    out[100] = 0.0;
+    out[101] = 0.0;
+    out[102] = -c2*x23 - x18;
+    out[103] = x9;
+    out[104] = 0.0;
+    out[105] = 0.0;
+    out[106] = 0.0;
+    out[107] = 0.0;
+    out[108] = c2*x14 - s2*(x13 + x22);
+    out[109] = -x0;
+    out[110] = 0.0;
+    out[111] = 0.0;
+    out[112] = 0.0;
+    out[113] = 0.0;
+    out[114] = 0.0;
+    out[115] = ddq[1];
+    out[116] = 0.0;
+    out[117] = 0.0;
+    out[118] = 0.0;
+    out[119] = 0.0;
+    out[120] = -0.2435*(c2*x35 - s2*x31) - 0.0934*s2*x31 - c2*(-0.4318*x33 - 0.0934*x35);
+    out[121] = 0.4318*x31;
+    out[122] = 0.0;
+    out[123] = 0.0;
+    out[124] = 0.0;
+    out[125] = 0.0;
+    out[126] = -0.2435*(c2*x47 - s2*x46) - c2*(-0.4318*x53 - 0.0934*x47 + c3*x32) - s2*(0.0934*x46
+        - s3*x32);
+    out[127] = 0.4318*x46 + x30;
+    out[128] = x30;
+    out[129] = 0.0;
+    out[130] = 0.0;
+    out[131] = 0.0;
+    out[132] = -0.2435*(c2*x62 - s2*x61) - c2*(-0.4318*(-x44*x54 + x63) - 0.0934*x62 + s3*x33)
+        - s2*(0.0934*x61 + c3*x33);
+    out[133] = 0.4318*x61 - x28;
+    out[134] = -x28;
+    out[135] = 0.0;
+    out[136] = 0.0;
+    out[137] = 0.0;
+    out[138] = -0.2435*(c2*x67 - s2*x68) - c2*(-0.4318*(x38*x39 - x70) - 0.0934*x67 + s3*x69 + x34)
+        - s2*(0.0934*x68 + c3*x69 - x29);
+    out[139] = 0.4318*x68;
+    out[140] = 0.0;
+    out[141] = 0.0;
+    out[142] = 0.0;
+    out[143] = 0.0;
+    out[144] = -c2*(s3*x63 + x71) - s2*(c3*x63 - x72);
+    out[145] = x58;
+    out[146] = x58;
+    out[147] = 0.0;
+    out[148] = 0.0;
+    out[149] = 0.0;
+    out[150] = -c2*(c3*x74 + s3*x75) - s2*(c3*x75 - s3*x74);
+    out[151] = x76;
+    out[152] = x76;
+    out[153] = 0.0;
+    out[154] = 0.0;
+    out[155] = 0.0;
+    out[156] = -c2*(c3*x77 + s3*x78) - s2*(c3*x78 - s3*x77);
+    out[157] = x65;
+    out[158] = x65;
+    out[159] = 0.0;
+    out[160] = 0.0;
+    out[161] = 0.0;
+    out[162] = -c2*(c3*x80 + x79) - s2*(-s3*x80 - x81);
+    out[163] = x57;
+    out[164] = x57;
+    out[165] = 0.0;
+    out[166] = 0.0;
+    out[167] = 0.0;
+    out[168] = -c2*(c3*x59 + s3*x82) - s2*(c3*x82 - s3*x59);
+    out[169] = x83;
+    out[170] = x83;
+    out[171] = 0.0;
+    out[172] = 0.0;
+    out[173] = 0.0;
+    out[174] = -c2*(-x71 - x79) - s2*(x72 + x81);
+    out[175] = x40;
+    out[176] = x40;
+    out[177] = 0.0;
+    out[178] = 0.0;
+    out[179] = 0.0;
+    out[180] = -0.2435*(c2*x94 - s2*x95) - c2*(-0.4318*x98 - 0.0934*x94 + 0.0203*c3*x98 - s3*x99)
+        - s2*(0.0934*x95 - 0.0203*s3*x98 - c3*x99);
+    out[181] = 0.4318*x95 + x100;
+    out[182] = x100;
+    out[183] = 0.0;
+    out[184] = 0.0;
+    out[185] = 0.0;
+    out[186] = -0.2435*(c2*x116 - s2*x117) - c2*(-0.4318*x118 - 0.0934*x116 + c3*x120 + s3*x119)
+        - s2*(0.0934*x117 + c3*x119 - s3*x120);
+    out[187] = 0.4318*x117 + x121;
+    out[188] = x121;
+    out[189] = x90;
+    out[190] = 0.0;
+    out[191] = 0.0;
+    out[192] = -0.2435*(c2*x132 - s2*x133) - c2*(-0.4318*x134 - 0.0934*x132 + c3*x137 + s3*x136)
+        - s2*(0.0934*x133 + c3*x136 - s3*x137);
+    out[193] = 0.4318*x133 + x138;
+    out[194] = x138;
+    out[195] = -x88;
+    out[196] = 0.0;
+    out[197] = 0.0;
+    out[198] = -0.2435*(c2*x146 - s2*x147) - c2*(-0.4318*x148 - 0.0934*x146 - c3*x149 + s3*x151)
+        - s2*(0.0934*x147 + c3*x151 + s3*x149);
+    out[199] = 0.4318*x147 + x153;
+    out[200] = x153;
+    out[201] = 0.0;
+    out[202] = 0.0;
+    out[203] = 0.0;
+    out[204] = -c2*(s3*x156 + x154) - s2*(c3*x156 - x157);
+    out[205] = x159;
+    out[206] = x159;
+    out[207] = x128;
+    out[208] = 0.0;
+    out[209] = 0.0;
+    out[210] = -c2*(c3*x160 + s3*x163) - s2*(c3*x163 - s3*x160);
+    out[211] = x164;
+    out[212] = x164;
+    out[213] = -x160;
+    out[214] = 0.0;
+    out[215] = 0.0;
+    out[216] = -c2*(c3*x144 + s3*x167) - s2*(c3*x167 - s3*x144);
+    out[217] = x168;
+    out[218] = x168;
+    out[219] = x143;
+    out[220] = 0.0;
+    out[221] = 0.0;
+    out[222] = -c2*(s3*x171 - x154) - s2*(c3*x171 + x157);
+    out[223] = x173;
+    out[224] = x173;
+    out[225] = x127;
+    out[226] = 0.0;
+    out[227] = 0.0;
+    out[228] = -c2*(c3*x176 + s3*x178) - s2*(c3*x178 - s3*x176);
+    out[229] = x179;
+    out[230] = x179;
+    out[231] = x175;
+    out[232] = 0.0;
+    out[233] = 0.0;
+    out[234] = -c2*(c3*x180 + s3*x181) - s2*(c3*x181 - s3*x180);
+    out[235] = x182;
+    out[236] = x182;
+    out[237] = x113;
+    out[238] = 0.0;
+    out[239] = 0.0;
+    out[240] = -0.2435*(c2*x194 - s2*x195) - c2*(-0.4318*x196 - 0.0934*x194 + 0.0203*c3*x196
+        - s3*x197) - s2*(0.0934*x195 - 0.0203*s3*x196 - c3*x197);
+    out[241] = 0.4318*x195 + x198;
+    out[242] = x198;
+    out[243] = 0.0;
+    out[244] = 0.0;
+    out[245] = 0.0;
+    out[246] = -0.2435*(c2*x213 - s2*x214) - c2*(-0.4318*x216 - 0.0934*x213 + c3*x217 + s3*x219)
+        - s2*(0.0934*x214 + c3*x219 - s3*x217);
+    out[247] = 0.4318*x214 + x221;
+    out[248] = x221;
+    out[249] = x215;
+    out[250] = x186;
+    out[251] = 0.0;
+    out[252] = -0.2435*(c2*x232 - s2*x233) - c2*(-0.4318*x235 - 0.0934*x232 + c3*x236 + s3*x238)
+        - s2*(0.0934*x233 + c3*x238 - s3*x236);
+    out[253] = 0.4318*x233 + x239;
+    out[254] = x239;
+    out[255] = x234;
+    out[256] = x237;
+    out[257] = 0.0;
+    out[258] = -0.2435*(c2*x250 - s2*x251) - c2*(-0.4318*x252 - 0.0934*x250 + c3*x255 + s3*x258)
+        - s2*(0.0934*x251 + c3*x258 - s3*x255);
+    out[259] = 0.4318*x251 + x259;
+    out[260] = x259;
+    out[261] = -x254;
+    out[262] = 0.0;
+    out[263] = 0.0;
+    out[264] = -c2*(c3*x261 + s3*x265) - s2*(c3*x265 - s3*x261);
+    out[265] = x267;
+    out[266] = x267;
+    out[267] = -x261;
+    out[268] = -x225;
+    out[269] = 0.0;
+    out[270] = -c2*(c3*x271 + s3*x274) - s2*(c3*x274 - s3*x271);
+    out[271] = x275;
+    out[272] = x275;
+    out[273] = -x271;
+    out[274] = x272;
+    out[275] = 0.0;
+    out[276] = -c2*(c3*x279 + s3*x281) - s2*(c3*x281 - s3*x279);
+    out[277] = x282;
+    out[278] = x282;
+    out[279] = -x279;
+    out[280] = x240;
+    out[281] = 0.0;
+    out[282] = -c2*(c3*x285 + s3*x288) - s2*(c3*x288 - s3*x285);
+    out[283] = x289;
+    out[284] = x289;
+    out[285] = -x285;
+    out[286] = x225;
+    out[287] = 0.0;
+    out[288] = -c2*(c3*x292 + s3*x295) - s2*(c3*x295 - s3*x292);
+    out[289] = x296;
+    out[290] = x296;
+    out[291] = -x292;
+    out[292] = x293;
+    out[293] = 0.0;
+    out[294] = -c2*(c3*x298 + s3*x300) - s2*(c3*x300 - s3*x298);
+    out[295] = x301;
+    out[296] = x301;
+    out[297] = x297;
+    out[298] = x277;
+    out[299] = 0.0;
+    out[300] = -0.2435*(c2*x311 - s2*x312) - c2*(-0.4318*x313 - 0.0934*x311 + 0.0203*c3*x313
+        - s3*x314) - s2*(0.0934*x312 - 0.0203*s3*x313 - c3*x314);
+    out[301] = 0.4318*x312 + x315;
+    out[302] = x315;
+    out[303] = 0.0;
+    out[304] = 0.0;
+    out[305] = 0.0;
+    out[306] = -0.2435*(c2*x335 - s2*x336) - c2*(-0.4318*x340 - 0.0934*x335 + c3*x341 + s3*x343)
+        - s2*(0.0934*x336 + c3*x343 - s3*x341);
+    out[307] = 0.4318*x336 + x344;
+    out[308] = x344;
+    out[309] = x337 - x339;
+    out[310] = c6*x186;
+    out[311] = x304;
+    out[312] = -0.2435*(c2*x359 - s2*x360) - c2*(-0.4318*x361 - 0.0934*x359 + c3*x363 + s3*x366)
+        - s2*(0.0934*x360 + c3*x366 - s3*x363);
+    out[313] = 0.4318*x360 + x367;
+    out[314] = x367;
+    out[315] = -x362;
+    out[316] = x364;
+    out[317] = -x302;
+    out[318] = -0.2435*(c2*x380 - s2*x381) - c2*(-0.4318*x384 - 0.0934*x380 + c3*x385 + s3*x387)
+        - s2*(0.0934*x381 + c3*x387 - s3*x385);
+    out[319] = 0.4318*x381 + x388;
+    out[320] = x388;
+    out[321] = x383;
+    out[322] = x386;
+    out[323] = 0.0;
+    out[324] = -c2*(c3*x392 + s3*x397) - s2*(c3*x397 - s3*x392);
+    out[325] = x398;
+    out[326] = x398;
+    out[327] = -x392;
+    out[328] = x394;
+    out[329] = x351;
+    out[330] = -c2*(c3*x404 + s3*x407) - s2*(c3*x407 - s3*x404);
+    out[331] = x408;
+    out[332] = x408;
+    out[333] = -x404;
+    out[334] = x405;
+    out[335] = x399;
+    out[336] = -c2*(c3*x412 + s3*x415) - s2*(c3*x415 - s3*x412);
+    out[337] = x416;
+    out[338] = x416;
+    out[339] = -x412;
+    out[340] = x413;
+    out[341] = x373;
+    out[342] = -c2*(c3*x421 + s3*x425) - s2*(c3*x425 - s3*x421);
+    out[343] = x426;
+    out[344] = x426;
+    out[345] = x420;
+    out[346] = x423;
+    out[347] = x350;
+    out[348] = -c2*(c3*x431 + s3*x434) - s2*(c3*x434 - s3*x431);
+    out[349] = x435;
+    out[350] = x435;
+    out[351] = -x431;
+    out[352] = x432;
+    out[353] = x427;
+    out[354] = -c2*(c3*x438 + s3*x441) - s2*(c3*x441 - s3*x438);
+    out[355] = x442;
+    out[356] = x442;
+    out[357] = -x438;
+    out[358] = x439;
+    out[359] = x328;
+    out[360] = ddq[0];
+    out[361] = 0.0;
+    out[362] = 0.0;
+    out[363] = 0.0;
+    out[364] = 0.0;
+    out[365] = 0.0;
+    out[366] = dq[0];
+    out[367] = 0.0;
+    out[368] = 0.0;
+    out[369] = 0.0;
+    out[370] = 0.0;
+    out[371] = 0.0;
+    out[372] = x443;
+    out[373] = 0.0;
+    out[374] = 0.0;
+    out[375] = 0.0;
+    out[376] = 0.0;
+    out[377] = 0.0;
+    out[378] = x443*x443;
+    out[379] = 0.0;
+    out[380] = 0.0;
+    out[381] = 0.0;
+    out[382] = 0.0;
+    out[383] = 0.0;
+    out[384] = 0.0;
+    out[385] = ddq[1];
+    out[386] = 0.0;
+    out[387] = 0.0;
+    out[388] = 0.0;
+    out[389] = 0.0;
+    out[390] = 0.0;
+    out[391] = dq[1];
+    out[392] = 0.0;
+    out[393] = 0.0;
+    out[394] = 0.0;
+    out[395] = 0.0;
+    out[396] = 0.0;
+    out[397] = x444;
+    out[398] = 0.0;
+    out[399] = 0.0;
+    out[400] = 0.0;
+    out[401] = 0.0;
+    out[402] = 0.0;
+    out[403] = x444*x444;
+    out[404] = 0.0;
+    out[405] = 0.0;
+    out[406] = 0.0;
+    out[407] = 0.0;
+    out[408] = 0.0;
+    out[409] = 0.0;
+    out[410] = ddq[2];
+    out[411] = 0.0;
+    out[412] = 0.0;
+    out[413] = 0.0;
+    out[414] = 0.0;
+    out[415] = 0.0;
+    out[416] = dq[2];
+    out[417] = 0.0;
+    out[418] = 0.0;
+    out[419] = 0.0;
+    out[420] = 0.0;
+    out[421] = 0.0;
+    out[422] = x445;
+    out[423] = 0.0;
+    out[424] = 0.0;
+    out[425] = 0.0;
+    out[426] = 0.0;
+    out[427] = 0.0;
+    out[428] = x445*x445;
+    out[429] = 0.0;
+    out[430] = 0.0;
+    out[431] = 0.0;
+    out[432] = 0.0;
+    out[433] = 0.0;
+    out[434] = 0.0;
+    out[435] = ddq[3];
+    out[436] = 0.0;
+    out[437] = 0.0;
+    out[438] = 0.0;
+    out[439] = 0.0;
+    out[440] = 0.0;
+    out[441] = dq[3];
+    out[442] = 0.0;
+    out[443] = 0.0;
+    out[444] = 0.0;
+    out[445] = 0.0;
+    out[446] = 0.0;
+    out[447] = x446;
+    out[448] = 0.0;
+    out[449] = 0.0;
+    out[450] = 0.0;
+    out[451] = 0.0;
+    out[452] = 0.0;
+    out[453] = x446*x446;
+    out[454] = 0.0;
+    out[455] = 0.0;
+    out[456] = 0.0;
+    out[457] = 0.0;
+    out[458] = 0.0;
+    out[459] = 0.0;
+    out[460] = ddq[4];
+    out[461] = 0.0;
+    out[462] = 0.0;
+    out[463] = 0.0;
+    out[464] = 0.0;
+    out[465] = 0.0;
+    out[466] = dq[4];
+    out[467] = 0.0;
+    out[468] = 0.0;
+    out[469] = 0.0;
+    out[470] = 0.0;
+    out[471] = 0.0;
+    out[472] = x447;
+    out[473] = 0.0;
+    out[474] = 0.0;
+    out[475] = 0.0;
+    out[476] = 0.0;
+    out[477] = 0.0;
+    out[478] = x447*x447;
+    out[479] = 0.0;
+    out[480] = 0.0;
+    out[481] = 0.0;
+    out[482] = 0.0;
+    out[483] = 0.0;
+    out[484] = 0.0;
+    out[485] = ddq[5];
+    out[486] = 0.0;
+    out[487] = 0.0;
+    out[488] = 0.0;
+    out[489] = 0.0;
+    out[490] = 0.0;
+    out[491] = dq[5];
+    out[492] = 0.0;
+    out[493] = 0.0;
+    out[494] = 0.0;
+    out[495] = 0.0;
+    out[496] = 0.0;
+    out[497] = x448;
+    out[498] = 0.0;
+    out[499] = 0.0;
+    out[500] = 0.0;
+    out[501] = 0.0;
+    out[502] = 0.0;
+    out[503] = x448*x448;
+}
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter PUMA560_FIXED_BASE_* = j (the table above)
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x58, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1072 (add 408, mul 648, div 0, calls 16)
+ */
+void puma560_fixed_base_regressor(const double q[PUMA560_FIXED_NQ],
+                                  const double dq[PUMA560_FIXED_NQ],
+                                  const double ddq[PUMA560_FIXED_NQ],
+                                  const double p[PUMA560_FIXED_NP],
+                                  double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NB])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = 0.2435*x0;
+    const double x2 = c2*s2;
+    const double x3 = x0*x2;
+    const double x4 = s2*(ddq[1] + x3);
+    const double x5 = dq[1]*dq[1];
+    const double x6 = c2*c2*x0;
+    const double x7 = 9.81*c2;
+    const double x8 = -ddq[1] + x3;
+    const double x9 = s2*s2*x0;
+    const double x10 = c2*ddq[0];
+    const double x11 = 0.2435*x10 + 9.81*s2;
+    const double x12 = dq[0]*dq[1];
+    const double x13 = ddq[0]*s2;
+    const double x14 = c2*x12;
+    const double x15 = -x13 - x14;
+    const double x16 = -x5;
+    const double x17 = dq[0]*dq[1]*s2 - x10;
+    const double x18 = dq[0]*s2;
+    const double x19 = -0.0934*x18 + 0.4318*dq[1];
+    const double x20 = -0.0934*x6 + 0.4318*x17 + x1 + x18*x19;
+    const double x21 = c2*dq[0];
+    const double x22 = c3*x21 - s3*x18;
+    const double x23 = -c3*x18 - s3*x21;
+    const double x24 = ddq[1] + ddq[2];
+    const double x25 = -x22*x23 + x24;
+    const double x26 = dq[1] + dq[2];
+    const double x27 = x26*x26;
+    const double x28 = -x22;
+    const double x29 = x22*x28 - x27;
+    const double x30 = c3*x25 + s3*x29;
+    const double x31 = c3*x29 - s3*x25;
+    const double x32 = x23*x26;
+    const double x33 = c3*x17;
+    const double x34 = s3*x15;
+    const double x35 = dq[2]*x23;
+    const double x36 = -x33 + x34 + x35;
+    const double x37 = x32 + x36;
+    const double x38 = 0.2435*x13 + 0.0934*x14 + 0.0934*x15 + 0.4318*ddq[1] + 0.4318*x3 - x7;
+    const double x39 = -0.0934*x17 - 0.4318*x6 - dq[1]*x19 - x11;
+    const double x40 = c3*x38 - s3*x39;
+    const double x41 = -x20;
+    const double x42 = -x26;
+    const double x43 = -x23*x23;
+    const double x44 = x26*x42 + x43;
+    const double x45 = x23*x28;
+    const double x46 = -x45;
+    const double x47 = x24 + x46;
+    const double x48 = -x47;
+    const double x49 = c3*x44 + s3*x48;
+    const double x50 = c3*x48 - s3*x44;
+    const double x51 = c3*x15 + dq[2]*x28 + s3*x17;
+    const double x52 = c3*x39 + s3*x38;
+    const double x53 = c3*x32;
+    const double x54 = s3*x32;
+    const double x55 = x26*x28;
+    const double x56 = x51 + x55;
+    const double x57 = -x37;
+    const double x58 = x28*x28;
+    const double x59 = -x43 - x58;
+    const double x60 = x27 + x43;
+    const double x61 = x24 + x45;
+    const double x62 = x51 - x55;
+    const double x63 = -x27 + x58;
+    const double x64 = x32 + x33 - x34 - x35;
+    const double x65 = dq[3] + x22;
+    const double x66 = c4*x23 + s4*x26;
+    const double x67 = x65*x66;
+    const double x68 = s4*x51;
+    const double x69 = dq[3]*x66;
+    const double x70 = c4*x24;
+    const double x71 = x68 + x69 - x70;
+    const double x72 = -x67 - x71;
+    const double x73 = -x65*x65;
+    const double x74 = c4*x26 - s4*x23;
+    const double x75 = -x74;
+    const double x76 = x73 + x74*x75;
+    const double x77 = ddq[3] + x36;
+    const double x78 = -x66*x75 + x77;
+    const double x79 = c4*x76 - s4*x78;
+    const double x80 = c3*x79 - s3*x72;
+    const double x81 = c3*x72 + s3*x79;
+    const double x82 = -0.4331*x23 + 0.0203*x28;
+    const double x83 = 0.4331*x27 - 0.0203*x24 - x23*x82 + x40;
+    const double x84 = c4*x78 + s4*x76;
+    const double x85 = -0.4331*x84 - s4*x83;
+    const double x86 = 0.4331*x24 + 0.0203*x27 + x28*x82 + x52;
+    const double x87 = -0.4331*x51 - 0.4331*x55 - 0.0203*x23*x26 - 0.0203*x36 - x20;
+    const double x88 = c4*x87 - s4*x86;
+    const double x89 = 0.0203*x84 - x88;
+    const double x90 = 0.4331*x79 - 0.0203*x72 + c4*x83;
+    const double x91 = -x65;
+    const double x92 = c4*x51 + dq[3]*x74 + s4*x24;
+    const double x93 = x74*x91 - x92;
+    const double x94 = x66*x66;
+    const double x95 = x65*x91 - x94;
+    const double x96 = x66*x74;
+    const double x97 = -x96;
+    const double x98 = x77 + x97;
+    const double x99 = -x98;
+    const double x100 = c4*x99 - s4*x95;
+    const double x101 = c3*x100 - s3*x93;
+    const double x102 = c3*x93 + s3*x100;
+    const double x103 = c4*x95 + s4*x99;
+    const double x104 = -x83;
+    const double x105 = -0.4331*x103 + c4*x104;
+    const double x106 = c4*x86 + s4*x87;
+    const double x107 = 0.0203*x103 + x106;
+    const double x108 = 0.4331*x100 - 0.0203*x93 + s4*x104;
+    const double x109 = s4*x67;
+    const double x110 = c4*x92 - x109;
+    const double x111 = c4*x67;
+    const double x112 = s4*x92 + x111;
+    const double x113 = x74*x74;
+    const double x114 = x113 - x94;
+    const double x115 = x65*x74;
+    const double x116 = x115 + x92;
+    const double x117 = c4*x72 - s4*x116;
+    const double x118 = c4*x116 + s4*x72;
+    const double x119 = -x65*x74 + x92;
+    const double x120 = -x119;
+    const double x121 = -x73 - x94;
+    const double x122 = x77 + x96;
+    const double x123 = c4*x122 - s4*x121;
+    const double x124 = c4*x121 + s4*x122;
+    const double x125 = -x68 - x69 + x70;
+    const double x126 = x125 + x67;
+    const double x127 = -x126;
+    const double x128 = x113 + x73;
+    const double x129 = c4*x128 - s4*x98;
+    const double x130 = c4*x98 + s4*x128;
+    const double x131 = -x77;
+    const double x132 = c4*x115 + x109;
+    const double x133 = s4*x65*x74 - x111;
+    const double x134 = dq[4] + x74;
+    const double x135 = -x134*x134;
+    const double x136 = c5*x65 + s5*x66;
+    const double x137 = -x136;
+    const double x138 = x135 + x136*x137;
+    const double x139 = c5*x66 - s5*x65;
+    const double x140 = -ddq[4] + x71;
+    const double x141 = -x136*x139 - x140;
+    const double x142 = c5*x141 + s5*x138;
+    const double x143 = x134*x139;
+    const double x144 = c5*x77 + dq[4]*x139 + s5*x92;
+    const double x145 = x143 + x144;
+    const double x146 = c5*x138 - s5*x141;
+    const double x147 = c4*x146 - s4*x145;
+    const double x148 = c3*x147 - s3*x142;
+    const double x149 = c3*x142 + s3*x147;
+    const double x150 = -x88;
+    const double x151 = -c5*x150;
+    const double x152 = c4*x145 + s4*x146;
+    const double x153 = 0.0203*x152 - x151;
+    const double x154 = s5*x150;
+    const double x155 = c5*x104 + s5*x106;
+    const double x156 = -x155;
+    const double x157 = s4*x156;
+    const double x158 = -0.4331*x152 - c4*x154 - x157;
+    const double x159 = c4*x156;
+    const double x160 = 0.4331*x147 - 0.0203*x142 - s4*x154 + x159;
+    const double x161 = x139*x139;
+    const double x162 = -x134;
+    const double x163 = x134*x162 - x161;
+    const double x164 = x137*x139;
+    const double x165 = x140 + x164;
+    const double x166 = c5*x163 + s5*x165;
+    const double x167 = c5*x92 + dq[4]*x137 - s5*x77;
+    const double x168 = -x137*x162 + x167;
+    const double x169 = c5*x165 - s5*x163;
+    const double x170 = c4*x169 - s4*x168;
+    const double x171 = c3*x170 - s3*x166;
+    const double x172 = c3*x166 + s3*x170;
+    const double x173 = -s5*x88;
+    const double x174 = c4*x168 + s4*x169;
+    const double x175 = 0.0203*x174 - x173;
+    const double x176 = c5*x106 - s5*x104;
+    const double x177 = -x176;
+    const double x178 = -0.4331*x174 + c5*c4*x88 - s4*x177;
+    const double x179 = 0.4331*x170 - 0.0203*x166 + c5*s4*x88 + c4*x177;
+    const double x180 = c5*x143;
+    const double x181 = s5*x167 + x180;
+    const double x182 = s5*x143;
+    const double x183 = c5*x167 - x182;
+    const double x184 = c4*x183 + s4*x164;
+    const double x185 = -c4*x164 + s4*x183;
+    const double x186 = x134*x137;
+    const double x187 = x167 + x186;
+    const double x188 = -x145;
+    const double x189 = c5*x187 + s5*x188;
+    const double x190 = x137*x137;
+    const double x191 = x161 - x190;
+    const double x192 = c5*x188 - s5*x187;
+    const double x193 = c4*x192 - s4*x191;
+    const double x194 = c4*x191 + s4*x192;
+    const double x195 = -x135 - x161;
+    const double x196 = ddq[4] + x125;
+    const double x197 = x164 + x196;
+    const double x198 = c5*x195 + s5*x197;
+    const double x199 = x167 - x186;
+    const double x200 = c5*x197 - s5*x195;
+    const double x201 = c4*x200 - s4*x199;
+    const double x202 = c4*x199 + s4*x200;
+    const double x203 = x135 + x190;
+    const double x204 = -x165;
+    const double x205 = c5*x204 + s5*x203;
+    const double x206 = x143 - x144;
+    const double x207 = c5*x203 - s5*x204;
+    const double x208 = c4*x207 - s4*x206;
+    const double x209 = c4*x206 + s4*x207;
+    const double x210 = -s5*x134*x137 + x180;
+    const double x211 = -x210;
+    const double x212 = c5*x186 + x182;
+    const double x213 = c4*x212 - s4*x196;
+    const double x214 = c4*x196 + s4*x212;
+    const double x215 = c6*x139 + s6*x134;
+    const double x216 = dq[5]*x215;
+    const double x217 = c6*x196;
+    const double x218 = dq[5] + x136;
+    const double x219 = x215*x218;
+    const double x220 = s6*x167;
+    const double x221 = -x216 + x217 - x219 - x220;
+    const double x222 = -x218*x218;
+    const double x223 = c6*x134 - s6*x139;
+    const double x224 = -x223;
+    const double x225 = x222 + x223*x224;
+    const double x226 = ddq[5] + x144;
+    const double x227 = -x215*x224 + x226;
+    const double x228 = c6*x225 - s6*x227;
+    const double x229 = c5*x221 + s5*x228;
+    const double x230 = c6*x227 + s6*x225;
+    const double x231 = c5*x228 - s5*x221;
+    const double x232 = c4*x231 - s4*x230;
+    const double x233 = c3*x232 - s3*x229;
+    const double x234 = c3*x229 + s3*x232;
+    const double x235 = s6*x156;
+    const double x236 = s5*x235;
+    const double x237 = c6*x88 - s6*x176;
+    const double x238 = -x237;
+    const double x239 = c5*x238;
+    const double x240 = c4*x230 + s4*x231;
+    const double x241 = 0.0203*x240 - x236 + x239;
+    const double x242 = -c5*x235 - s5*x238;
+    const double x243 = -0.4331*x240 - c6*x157 + c4*x242;
+    const double x244 = 0.4331*x232 - 0.0203*x229 + c6*x159 + s4*x242;
+    const double x245 = -x218;
+    const double x246 = c6*x167 + dq[5]*x223 + s6*x196;
+    const double x247 = x223*x245 - x246;
+    const double x248 = x215*x215;
+    const double x249 = x218*x245 - x248;
+    const double x250 = x215*x223;
+    const double x251 = -x250;
+    const double x252 = x226 + x251;
+    const double x253 = -x252;
+    const double x254 = c6*x253 - s6*x249;
+    const double x255 = c5*x247 + s5*x254;
+    const double x256 = c6*x249 + s6*x253;
+    const double x257 = c5*x254 - s5*x247;
+    const double x258 = c4*x257 - s4*x256;
+    const double x259 = c3*x258 - s3*x255;
+    const double x260 = c3*x255 + s3*x258;
+    const double x261 = c4*x256 + s4*x257;
+    const double x262 = c6*x155;
+    const double x263 = c6*x176 + s6*x88;
+    const double x264 = c5*x263 + s5*x262;
+    const double x265 = 0.0203*x261 + x264;
+    const double x266 = s6*x155;
+    const double x267 = c5*x262 - s5*x263;
+    const double x268 = -0.4331*x261 + c4*x267 - s4*x266;
+    const double x269 = 0.4331*x258 - 0.0203*x255 + c4*x266 + s4*x267;
+    const double x270 = s6*x219;
+    const double x271 = c6*x246 - x270;
+    const double x272 = c5*x250 + s5*x271;
+    const double x273 = c6*x219;
+    const double x274 = s6*x246 + x273;
+    const double x275 = c5*x271 - s5*x250;
+    const double x276 = c4*x275 - s4*x274;
+    const double x277 = c4*x274 + s4*x275;
+    const double x278 = x223*x223;
+    const double x279 = x248 - x278;
+    const double x280 = -x279;
+    const double x281 = x218*x223;
+    const double x282 = x246 + x281;
+    const double x283 = c6*x221 - s6*x282;
+    const double x284 = c5*x280 + s5*x283;
+    const double x285 = c6*x282 + s6*x221;
+    const double x286 = c5*x283 - s5*x280;
+    const double x287 = c4*x286 - s4*x285;
+    const double x288 = c4*x285 + s4*x286;
+    const double x289 = -x222 - x248;
+    const double x290 = x226 + x250;
+    const double x291 = c6*x290 - s6*x289;
+    const double x292 = -x218*x223 + x246;
+    const double x293 = -x292;
+    const double x294 = c5*x293 + s5*x291;
+    const double x295 = c6*x289 + s6*x290;
+    const double x296 = c5*x291 - s5*x293;
+    const double x297 = c4*x296 - s4*x295;
+    const double x298 = c4*x295 + s4*x296;
+    const double x299 = -x216 + x217 + x219 - x220;
+    const double x300 = -x299;
+    const double x301 = x222 + x278;
+    const double x302 = c6*x301 - s6*x252;
+    const double x303 = c5*x300 + s5*x302;
+    const double x304 = c6*x252 + s6*x301;
+    const double x305 = c5*x302 - s5*x300;
+    const double x306 = c4*x305 - s4*x304;
+    const double x307 = c4*x304 + s4*x305;
+    const double x308 = -x226;
+    const double x309 = c6*x281 + x270;
+    const double x310 = c5*x308 + s5*x309;
+    const double x311 = s6*x218*x223 - x273;
+    const double x312 = c5*x309 - s5*x308;
+    const double x313 = c4*x312 - s4*x311;
+    const double x314 = c4*x311 + s4*x312;
+    const double x315 = puma560_fixed_sign(dq[0]);
+    const double x316 = puma560_fixed_sign(dq[1]);
+    const double x317 = puma560_fixed_sign(dq[2]);
+    const double x318 = puma560_fixed_sign(dq[3]);
+    const double x319 = puma560_fixed_sign(dq[4]);
+    const double x320 = puma560_fixed_sign(dq[5]);
+    out[0] = ddq[0];
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = -0.2435*(c2*(-x5 - x6) - x4) - c2*x1;
+    out[7] = 0.2435*ddq[0]*s2 - x7;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = -0.2435*(c2*x8 - s2*(-x5 - x9)) + s2*x1;
+    out[13] = x11;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = -s2*x15 + x12*x2;
+    out[19] = -x3;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = -c2*(-2.0*x14 - x13) - s2*(2.0*dq[0]*dq[1]*s2 - x10);
+    out[25] = -x6 + x9;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = -c2*(-x16 - x9) - x4;
+    out[31] = -x13;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = c2*x8 - s2*(x16 + x6);
+    out[37] = -x10;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = ddq[1];
+    out[44] = 0.0;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = -0.2435*(c2*x31 - s2*x30) - c2*(-0.0934*x31 - 0.4318*x37 + c3*x20) - s2*(0.0934*x30
+        - s3*x20);
+    out[49] = 0.4318*x30 + x40;
+    out[50] = x40;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = -0.2435*(c2*x50 - s2*x49) - c2*(-0.0934*x50 - 0.4318*(-x28*x42 + x51) + s3*x41)
+        - s2*(0.0934*x49 + c3*x41);
+    out[55] = 0.4318*x49 - x52;
+    out[56] = -x52;
+    out[57] = 0.0;
+    out[58] = 0.0;
+    out[59] = 0.0;
+    out[60] = -c2*(s3*x51 + x53) - s2*(c3*x51 - x54);
+    out[61] = x46;
+    out[62] = x46;
+    out[63] = 0.0;
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = -c2*(c3*x56 + s3*x57) - s2*(c3*x57 - s3*x56);
+    out[67] = x59;
+    out[68] = x59;
+    out[69] = 0.0;
+    out[70] = 0.0;
+    out[71] = 0.0;
+    out[72] = -c2*(c3*x60 + s3*x61) - s2*(c3*x61 - s3*x60);
+    out[73] = x62;
+    out[74] = x62;
+    out[75] = 0.0;
+    out[76] = 0.0;
+    out[77] = 0.0;
+    out[78] = -c2*(c3*x47 + s3*x63) - s2*(c3*x63 - s3*x47);
+    out[79] = x64;
+    out[80] = x64;
+    out[81] = 0.0;
+    out[82] = 0.0;
+    out[83] = 0.0;
+    out[84] = -c2*(s3*x26*x28 - x53) - s2*(c3*x55 + x54);
+    out[85] = x24;
+    out[86] = x24;
+    out[87] = 0.0;
+    out[88] = 0.0;
+    out[89] = 0.0;
+    out[90] = -0.2435*(c2*x80 - s2*x81) - c2*(-0.0934*x80 - 0.4318*x84 + c3*x89 + s3*x85)
+        - s2*(0.0934*x81 + c3*x85 - s3*x89);
+    out[91] = 0.4318*x81 + x90;
+    out[92] = x90;
+    out[93] = x88;
+    out[94] = 0.0;
+    out[95] = 0.0;
+    out[96] = -0.2435*(c2*x101 - s2*x102) - c2*(-0.0934*x101 - 0.4318*x103 + c3*x107 + s3*x105)
+        - s2*(0.0934*x102 + c3*x105 - s3*x107);
+    out[97] = 0.4318*x102 + x108;
+    out[98] = x108;
+    out[99] = -x106;
+    out[100] = 0.0;
+    out[101] = 0.0;
+    out[102] = -c2*(c3*x96 + s3*x110) - s2*(c3*x110 - s3*x96);
+    out[103] = x112;
+    out[104] = x112;
+    out[105] = x97;
+    out[106] = 0.0;
+    out[107] = 0.0;
+    out[108] = -c2*(c3*x114 + s3*x117) - s2*(c3*x117 - s3*x114);
+    out[109] = x118;
+    out[110] = x118;
+    out[111] = -x114;
+    out[112] = 0.0;
+    out[113] = 0.0;
+    out[114] = -c2*(c3*x120 + s3*x123) - s2*(c3*x123 - s3*x120);
+    out[115] = x124;
+    out[116] = x124;
+    out[117] = x119;
+    out[118] = 0.0;
+    out[119] = 0.0;
+    out[120] = -c2*(c3*x127 + s3*x129) - s2*(c3*x129 - s3*x127);
+    out[121] = x130;
+    out[122] = x130;
+    out[123] = x126;
+    out[124] = 0.0;
+    out[125] = 0.0;
+    out[126] = -c2*(c3*x131 + s3*x132) - s2*(c3*x132 - s3*x131);
+    out[127] = x133;
+    out[128] = x133;
+    out[129] = x77;
+    out[130] = 0.0;
+    out[131] = 0.0;
+    out[132] = -0.2435*(c2*x148 - s2*x149) - c2*(-0.0934*x148 - 0.4318*x152 + c3*x153 + s3*x158)
+        - s2*(0.0934*x149 + c3*x158 - s3*x153);
+    out[133] = 0.4318*x149 + x160;
+    out[134] = x160;
+    out[135] = x151;
+    out[136] = x156;
+    out[137] = 0.0;
+    out[138] = -0.2435*(c2*x171 - s2*x172) - c2*(-0.0934*x171 - 0.4318*x174 + c3*x175 + s3*x178)
+        - s2*(0.0934*x172 + c3*x178 - s3*x175);
+    out[139] = 0.4318*x172 + x179;
+    out[140] = x179;
+    out[141] = x173;
+    out[142] = x177;
+    out[143] = 0.0;
+    out[144] = -c2*(c3*x181 + s3*x184) - s2*(c3*x184 - s3*x181);
+    out[145] = x185;
+    out[146] = x185;
+    out[147] = -x181;
+    out[148] = -x164;
+    out[149] = 0.0;
+    out[150] = -c2*(c3*x189 + s3*x193) - s2*(c3*x193 - s3*x189);
+    out[151] = x194;
+    out[152] = x194;
+    out[153] = -x189;
+    out[154] = x191;
+    out[155] = 0.0;
+    out[156] = -c2*(c3*x198 + s3*x201) - s2*(c3*x201 - s3*x198);
+    out[157] = x202;
+    out[158] = x202;
+    out[159] = -x198;
+    out[160] = x199;
+    out[161] = 0.0;
+    out[162] = -c2*(c3*x205 + s3*x208) - s2*(c3*x208 - s3*x205);
+    out[163] = x209;
+    out[164] = x209;
+    out[165] = -x205;
+    out[166] = x206;
+    out[167] = 0.0;
+    out[168] = -c2*(c3*x211 + s3*x213) - s2*(c3*x213 - s3*x211);
+    out[169] = x214;
+    out[170] = x214;
+    out[171] = x210;
+    out[172] = x196;
+    out[173] = 0.0;
+    out[174] = -0.2435*(c2*x233 - s2*x234) - c2*(-0.0934*x233 - 0.4318*x240 + c3*x241 + s3*x243)
+        - s2*(0.0934*x234 + c3*x243 - s3*x241);
+    out[175] = 0.4318*x234 + x244;
+    out[176] = x244;
+    out[177] = x236 - x239;
+    out[178] = c6*x156;
+    out[179] = x237;
+    out[180] = -0.2435*(c2*x259 - s2*x260) - c2*(-0.0934*x259 - 0.4318*x261 + c3*x265 + s3*x268)
+        - s2*(0.0934*x260 + c3*x268 - s3*x265);
+    out[181] = 0.4318*x260 + x269;
+    out[182] = x269;
+    out[183] = -x264;
+    out[184] = x266;
+    out[185] = -x263;
+    out[186] = -c2*(c3*x272 + s3*x276) - s2*(c3*x276 - s3*x272);
+    out[187] = x277;
+    out[188] = x277;
+    out[189] = -x272;
+    out[190] = x274;
+    out[191] = x251;
+    out[192] = -c2*(c3*x284 + s3*x287) - s2*(c3*x287 - s3*x284);
+    out[193] = x288;
+    out[194] = x288;
+    out[195] = -x284;
+    out[196] = x285;
+    out[197] = x279;
+    out[198] = -c2*(c3*x294 + s3*x297) - s2*(c3*x297 - s3*x294);
+    out[199] = x298;
+    out[200] = x298;
+    out[201] = -x294;
+    out[202] = x295;
+    out[203] = x292;
+    out[204] = -c2*(c3*x303 + s3*x306) - s2*(c3*x306 - s3*x303);
+    out[205] = x307;
+    out[206] = x307;
+    out[207] = -x303;
+    out[208] = x304;
+    out[209] = x299;
+    out[210] = -c2*(c3*x310 + s3*x313) - s2*(c3*x313 - s3*x310);
+    out[211] = x314;
+    out[212] = x314;
+    out[213] = -x310;
+    out[214] = x311;
+    out[215] = x226;
+    out[216] = dq[0];
+    out[217] = 0.0;
+    out[218] = 0.0;
+    out[219] = 0.0;
+    out[220] = 0.0;
+    out[221] = 0.0;
+    out[222] = x315;
+    out[223] = 0.0;
+    out[224] = 0.0;
+    out[225] = 0.0;
+    out[226] = 0.0;
+    out[227] = 0.0;
+    out[228] = x315*x315;
+    out[229] = 0.0;
+    out[230] = 0.0;
+    out[231] = 0.0;
+    out[232] = 0.0;
+    out[233] = 0.0;
+    out[234] = 0.0;
+    out[235] = dq[1];
+    out[236] = 0.0;
+    out[237] = 0.0;
+    out[238] = 0.0;
+    out[239] = 0.0;
+    out[240] = 0.0;
+    out[241] = x316;
+    out[242] = 0.0;
+    out[243] = 0.0;
+    out[244] = 0.0;
+    out[245] = 0.0;
+    out[246] = 0.0;
+    out[247] = x316*x316;
+    out[248] = 0.0;
+    out[249] = 0.0;
+    out[250] = 0.0;
+    out[251] = 0.0;
+    out[252] = 0.0;
+    out[253] = 0.0;
+    out[254] = ddq[2];
+    out[255] = 0.0;
+    out[256] = 0.0;
+    out[257] = 0.0;
+    out[258] = 0.0;
+    out[259] = 0.0;
+    out[260] = dq[2];
+    out[261] = 0.0;
+    out[262] = 0.0;
+    out[263] = 0.0;
+    out[264] = 0.0;
+    out[265] = 0.0;
+    out[266] = x317;
+    out[267] = 0.0;
+    out[268] = 0.0;
+    out[269] = 0.0;
+    out[270] = 0.0;
+    out[271] = 0.0;
+    out[272] = x317*x317;
+    out[273] = 0.0;
+    out[274] = 0.0;
+    out[275] = 0.0;
+    out[276] = 0.0;
+    out[277] = 0.0;
+    out[278] = 0.0;
+    out[279] = ddq[3];
+    out[280] = 0.0;
+    out[281] = 0.0;
+    out[282] = 0.0;
+    out[283] = 0.0;
+    out[284] = 0.0;
+    out[285] = dq[3];
+    out[286] = 0.0;
+    out[287] = 0.0;
+    out[288] = 0.0;
+    out[289] = 0.0;
+    out[290] = 0.0;
+    out[291] = x318;
+    out[292] = 0.0;
+    out[293] = 0.0;
+    out[294] = 0.0;
+    out[295] = 0.0;
+    out[296] = 0.0;
+    out[297] = x318*x318;
+    out[298] = 0.0;
+    out[299] = 0.0;
+    out[300] = 0.0;
+    out[301] = 0.0;
+    out[302] = 0.0;
+    out[303] = 0.0;
+    out[304] = ddq[4];
+    out[305] = 0.0;
+    out[306] = 0.0;
+    out[307] = 0.0;
+    out[308] = 0.0;
+    out[309] = 0.0;
+    out[310] = dq[4];
+    out[311] = 0.0;
+    out[312] = 0.0;
+    out[313] = 0.0;
+    out[314] = 0.0;
+    out[315] = 0.0;
+    out[316] = x319;
+    out[317] = 0.0;
+    out[318] = 0.0;
+    out[319] = 0.0;
+    out[320] = 0.0;
+    out[321] = 0.0;
+    out[322] = x319*x319;
+    out[323] = 0.0;
+    out[324] = 0.0;
+    out[325] = 0.0;
+    out[326] = 0.0;
+    out[327] = 0.0;
+    out[328] = 0.0;
+    out[329] = ddq[5];
+    out[330] = 0.0;
+    out[331] = 0.0;
+    out[332] = 0.0;
+    out[333] = 0.0;
+    out[334] = 0.0;
+    out[335] = dq[5];
+    out[336] = 0.0;
+    out[337] = 0.0;
+    out[338] = 0.0;
+    out[339] = 0.0;
+    out[340] = 0.0;
+    out[341] = x320;
+    out[342] = 0.0;
+    out[343] = 0.0;
+    out[344] = 0.0;
+    out[345] = 0.0;
+    out[346] = 0.0;
+    out[347] = x320*x320;
 }
 
 void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1])

@@ -17,6 +17,8 @@ extern "C" {
 #define PUMA560_FIXED_NQ 6      /* joints */
 #define PUMA560_FIXED_NP 11     /* entries of the parameter vector p[] */
 #define PUMA560_FIXED_NTASK 6   /* task-space rows (x, y, z, rx, ry, rz) for det J and manipulability */
+#define PUMA560_FIXED_NR 84     /* columns of the regressor: the standard dynamic parameters pi */
+#define PUMA560_FIXED_NB 58     /* columns of the base regressor: the base parameters pi_base */
 
 /* Storage order: every matrix is column-major (as MATLAB/Simulink):
  * element (i, j) of a matrix with R rows is stored at out[PUMA560_FIXED_IDX(i, j, R)]. */
@@ -57,6 +59,183 @@ extern const double puma560_fixed_q_upper[PUMA560_FIXED_NQ];
 #define PUMA560_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
 #define PUMA560_FIXED_BAD_INPUT 6     /* an input (p[] too) is NaN or infinite, or a branch is out of range */
 #define PUMA560_FIXED_NOT_FINITE 7    /* finite inputs, but the result overflowed (not finite) */
+
+/* Columns of puma560_fixed_regressor (tau = Y pi): the standard dynamic parameters pi.
+ * Per link i, in its joint frame J_i (z the joint axis, the origin on it): the mass m, the
+ * first moment m c (mx, my, mz; c the centre of mass in J_i) and the inertia tensor about
+ * the origin of J_i, not about the centre of mass (xx, xy, xz, yy, yz, zz); then per joint
+ * the drive and friction terms the robot file gives it: ia (column ddq_j), fv (dq_j),
+ * fc (sign(dq_j)), fo (sign(dq_j)^2). Column j is out[PUMA560_FIXED_NQ*j .. PUMA560_FIXED_NQ*j + PUMA560_FIXED_NQ - 1]. */
+#define PUMA560_FIXED_REG_M1 0  /* mass, link 1 [kg] */
+#define PUMA560_FIXED_REG_MX1 1  /* first moment m c_x, link 1 [kg m] */
+#define PUMA560_FIXED_REG_MY1 2  /* first moment m c_y, link 1 [kg m] */
+#define PUMA560_FIXED_REG_MZ1 3  /* first moment m c_z, link 1 [kg m] */
+#define PUMA560_FIXED_REG_XX1 4  /* inertia I_xx about the frame origin, link 1 [kg m^2] */
+#define PUMA560_FIXED_REG_XY1 5  /* inertia I_xy about the frame origin, link 1 [kg m^2] */
+#define PUMA560_FIXED_REG_XZ1 6  /* inertia I_xz about the frame origin, link 1 [kg m^2] */
+#define PUMA560_FIXED_REG_YY1 7  /* inertia I_yy about the frame origin, link 1 [kg m^2] */
+#define PUMA560_FIXED_REG_YZ1 8  /* inertia I_yz about the frame origin, link 1 [kg m^2] */
+#define PUMA560_FIXED_REG_ZZ1 9  /* inertia I_zz about the frame origin, link 1 [kg m^2] */
+#define PUMA560_FIXED_REG_M2 10  /* mass, link 2 [kg] */
+#define PUMA560_FIXED_REG_MX2 11  /* first moment m c_x, link 2 [kg m] */
+#define PUMA560_FIXED_REG_MY2 12  /* first moment m c_y, link 2 [kg m] */
+#define PUMA560_FIXED_REG_MZ2 13  /* first moment m c_z, link 2 [kg m] */
+#define PUMA560_FIXED_REG_XX2 14  /* inertia I_xx about the frame origin, link 2 [kg m^2] */
+#define PUMA560_FIXED_REG_XY2 15  /* inertia I_xy about the frame origin, link 2 [kg m^2] */
+#define PUMA560_FIXED_REG_XZ2 16  /* inertia I_xz about the frame origin, link 2 [kg m^2] */
+#define PUMA560_FIXED_REG_YY2 17  /* inertia I_yy about the frame origin, link 2 [kg m^2] */
+#define PUMA560_FIXED_REG_YZ2 18  /* inertia I_yz about the frame origin, link 2 [kg m^2] */
+#define PUMA560_FIXED_REG_ZZ2 19  /* inertia I_zz about the frame origin, link 2 [kg m^2] */
+#define PUMA560_FIXED_REG_M3 20  /* mass, link 3 [kg] */
+#define PUMA560_FIXED_REG_MX3 21  /* first moment m c_x, link 3 [kg m] */
+#define PUMA560_FIXED_REG_MY3 22  /* first moment m c_y, link 3 [kg m] */
+#define PUMA560_FIXED_REG_MZ3 23  /* first moment m c_z, link 3 [kg m] */
+#define PUMA560_FIXED_REG_XX3 24  /* inertia I_xx about the frame origin, link 3 [kg m^2] */
+#define PUMA560_FIXED_REG_XY3 25  /* inertia I_xy about the frame origin, link 3 [kg m^2] */
+#define PUMA560_FIXED_REG_XZ3 26  /* inertia I_xz about the frame origin, link 3 [kg m^2] */
+#define PUMA560_FIXED_REG_YY3 27  /* inertia I_yy about the frame origin, link 3 [kg m^2] */
+#define PUMA560_FIXED_REG_YZ3 28  /* inertia I_yz about the frame origin, link 3 [kg m^2] */
+#define PUMA560_FIXED_REG_ZZ3 29  /* inertia I_zz about the frame origin, link 3 [kg m^2] */
+#define PUMA560_FIXED_REG_M4 30  /* mass, link 4 [kg] */
+#define PUMA560_FIXED_REG_MX4 31  /* first moment m c_x, link 4 [kg m] */
+#define PUMA560_FIXED_REG_MY4 32  /* first moment m c_y, link 4 [kg m] */
+#define PUMA560_FIXED_REG_MZ4 33  /* first moment m c_z, link 4 [kg m] */
+#define PUMA560_FIXED_REG_XX4 34  /* inertia I_xx about the frame origin, link 4 [kg m^2] */
+#define PUMA560_FIXED_REG_XY4 35  /* inertia I_xy about the frame origin, link 4 [kg m^2] */
+#define PUMA560_FIXED_REG_XZ4 36  /* inertia I_xz about the frame origin, link 4 [kg m^2] */
+#define PUMA560_FIXED_REG_YY4 37  /* inertia I_yy about the frame origin, link 4 [kg m^2] */
+#define PUMA560_FIXED_REG_YZ4 38  /* inertia I_yz about the frame origin, link 4 [kg m^2] */
+#define PUMA560_FIXED_REG_ZZ4 39  /* inertia I_zz about the frame origin, link 4 [kg m^2] */
+#define PUMA560_FIXED_REG_M5 40  /* mass, link 5 [kg] */
+#define PUMA560_FIXED_REG_MX5 41  /* first moment m c_x, link 5 [kg m] */
+#define PUMA560_FIXED_REG_MY5 42  /* first moment m c_y, link 5 [kg m] */
+#define PUMA560_FIXED_REG_MZ5 43  /* first moment m c_z, link 5 [kg m] */
+#define PUMA560_FIXED_REG_XX5 44  /* inertia I_xx about the frame origin, link 5 [kg m^2] */
+#define PUMA560_FIXED_REG_XY5 45  /* inertia I_xy about the frame origin, link 5 [kg m^2] */
+#define PUMA560_FIXED_REG_XZ5 46  /* inertia I_xz about the frame origin, link 5 [kg m^2] */
+#define PUMA560_FIXED_REG_YY5 47  /* inertia I_yy about the frame origin, link 5 [kg m^2] */
+#define PUMA560_FIXED_REG_YZ5 48  /* inertia I_yz about the frame origin, link 5 [kg m^2] */
+#define PUMA560_FIXED_REG_ZZ5 49  /* inertia I_zz about the frame origin, link 5 [kg m^2] */
+#define PUMA560_FIXED_REG_M6 50  /* mass, link 6 [kg] */
+#define PUMA560_FIXED_REG_MX6 51  /* first moment m c_x, link 6 [kg m] */
+#define PUMA560_FIXED_REG_MY6 52  /* first moment m c_y, link 6 [kg m] */
+#define PUMA560_FIXED_REG_MZ6 53  /* first moment m c_z, link 6 [kg m] */
+#define PUMA560_FIXED_REG_XX6 54  /* inertia I_xx about the frame origin, link 6 [kg m^2] */
+#define PUMA560_FIXED_REG_XY6 55  /* inertia I_xy about the frame origin, link 6 [kg m^2] */
+#define PUMA560_FIXED_REG_XZ6 56  /* inertia I_xz about the frame origin, link 6 [kg m^2] */
+#define PUMA560_FIXED_REG_YY6 57  /* inertia I_yy about the frame origin, link 6 [kg m^2] */
+#define PUMA560_FIXED_REG_YZ6 58  /* inertia I_yz about the frame origin, link 6 [kg m^2] */
+#define PUMA560_FIXED_REG_ZZ6 59  /* inertia I_zz about the frame origin, link 6 [kg m^2] */
+#define PUMA560_FIXED_REG_IA1 60  /* reflected rotor inertia Gr^2 Ma, joint 1 [kg m^2] */
+#define PUMA560_FIXED_REG_FV1 61  /* viscous friction V + Gr^2 Va, joint 1 [N m s/rad] */
+#define PUMA560_FIXED_REG_FC1 62  /* Coulomb friction (c+ + c-)/2, joint 1 [N m] */
+#define PUMA560_FIXED_REG_FO1 63  /* Coulomb asymmetry (c+ - c-)/2, joint 1 [N m] */
+#define PUMA560_FIXED_REG_IA2 64  /* reflected rotor inertia Gr^2 Ma, joint 2 [kg m^2] */
+#define PUMA560_FIXED_REG_FV2 65  /* viscous friction V + Gr^2 Va, joint 2 [N m s/rad] */
+#define PUMA560_FIXED_REG_FC2 66  /* Coulomb friction (c+ + c-)/2, joint 2 [N m] */
+#define PUMA560_FIXED_REG_FO2 67  /* Coulomb asymmetry (c+ - c-)/2, joint 2 [N m] */
+#define PUMA560_FIXED_REG_IA3 68  /* reflected rotor inertia Gr^2 Ma, joint 3 [kg m^2] */
+#define PUMA560_FIXED_REG_FV3 69  /* viscous friction V + Gr^2 Va, joint 3 [N m s/rad] */
+#define PUMA560_FIXED_REG_FC3 70  /* Coulomb friction (c+ + c-)/2, joint 3 [N m] */
+#define PUMA560_FIXED_REG_FO3 71  /* Coulomb asymmetry (c+ - c-)/2, joint 3 [N m] */
+#define PUMA560_FIXED_REG_IA4 72  /* reflected rotor inertia Gr^2 Ma, joint 4 [kg m^2] */
+#define PUMA560_FIXED_REG_FV4 73  /* viscous friction V + Gr^2 Va, joint 4 [N m s/rad] */
+#define PUMA560_FIXED_REG_FC4 74  /* Coulomb friction (c+ + c-)/2, joint 4 [N m] */
+#define PUMA560_FIXED_REG_FO4 75  /* Coulomb asymmetry (c+ - c-)/2, joint 4 [N m] */
+#define PUMA560_FIXED_REG_IA5 76  /* reflected rotor inertia Gr^2 Ma, joint 5 [kg m^2] */
+#define PUMA560_FIXED_REG_FV5 77  /* viscous friction V + Gr^2 Va, joint 5 [N m s/rad] */
+#define PUMA560_FIXED_REG_FC5 78  /* Coulomb friction (c+ + c-)/2, joint 5 [N m] */
+#define PUMA560_FIXED_REG_FO5 79  /* Coulomb asymmetry (c+ - c-)/2, joint 5 [N m] */
+#define PUMA560_FIXED_REG_IA6 80  /* reflected rotor inertia Gr^2 Ma, joint 6 [kg m^2] */
+#define PUMA560_FIXED_REG_FV6 81  /* viscous friction V + Gr^2 Va, joint 6 [N m s/rad] */
+#define PUMA560_FIXED_REG_FC6 82  /* Coulomb friction (c+ + c-)/2, joint 6 [N m] */
+#define PUMA560_FIXED_REG_FO6 83  /* Coulomb asymmetry (c+ - c-)/2, joint 6 [N m] */
+
+/* Columns of puma560_fixed_base_regressor (tau = Y_base pi_base): the base parameters,
+ * the regressor's columns that are independent at the robot file's parameters (Gautier's QR,
+ * in column order); each absorbs the dependent ones (numeric groupings, 12 digits, at the robot file's parameters):
+ *   zz1R = 1.0*ia1 + 0.05929225*m2 + 0.20898125*m3 + 0.20939334*m4 + 0.20939334*m5 +
+ *       0.20939334*m6 + 0.487*mz2 + 0.3002*mz3 + 1.0*yy2 + 1.0*yy3 + zz1
+ *   mx2R = 0.4318*m3 + 0.4318*m4 + 0.4318*m5 + 0.4318*m6 + mx2
+ *   xx2R = -0.18645124*m3 - 0.18645124*m4 - 0.18645124*m5 - 0.18645124*m6 + xx2 - 1.0*yy2
+ *   xz2R = 0.04033012*m3 + 0.04033012*m4 + 0.04033012*m5 + 0.04033012*m6 - 0.4318*mz3 + xz2
+ *   zz2R = 1.0*ia2 + 0.18645124*m3 + 0.18645124*m4 + 0.18645124*m5 + 0.18645124*m6 + zz2
+ *   mx3R = -0.0203*m4 - 0.0203*m5 - 0.0203*m6 + mx3
+ *   my3R = -0.4331*m4 - 0.4331*m5 - 0.4331*m6 + my3 - 1.0*mz4
+ *   xx3R = 0.18716352*m4 + 0.18716352*m5 + 0.18716352*m6 + 0.8662*mz4 + xx3 - 1.0*yy3 +
+ *       1.0*yy4
+ *   xy3R = -0.00879193*m4 - 0.00879193*m5 - 0.00879193*m6 - 0.0203*mz4 + xy3
+ *   zz3R = 0.1879877*m4 + 0.1879877*m5 + 0.1879877*m6 + 0.8662*mz4 + 1.0*yy4 + zz3
+ *   my4R = my4 + 1.0*mz5
+ *   xx4R = xx4 - 1.0*yy4 + 1.0*yy5
+ *   zz4R = 1.0*yy5 + zz4
+ *   my5R = my5 - 1.0*mz6
+ *   xx5R = xx5 - 1.0*yy5 + 1.0*yy6
+ *   zz5R = 1.0*yy6 + zz5
+ *   xx6R = xx6 - 1.0*yy6
+ * (`python -m generator base-parameters ROBOT.yaml` prints them with their values.) */
+#define PUMA560_FIXED_BASE_ZZ1R 0  /* column PUMA560_FIXED_REG_ZZ1 of the regressor */
+#define PUMA560_FIXED_BASE_MX2R 1  /* column PUMA560_FIXED_REG_MX2 of the regressor */
+#define PUMA560_FIXED_BASE_MY2 2  /* column PUMA560_FIXED_REG_MY2 of the regressor */
+#define PUMA560_FIXED_BASE_XX2R 3  /* column PUMA560_FIXED_REG_XX2 of the regressor */
+#define PUMA560_FIXED_BASE_XY2 4  /* column PUMA560_FIXED_REG_XY2 of the regressor */
+#define PUMA560_FIXED_BASE_XZ2R 5  /* column PUMA560_FIXED_REG_XZ2 of the regressor */
+#define PUMA560_FIXED_BASE_YZ2 6  /* column PUMA560_FIXED_REG_YZ2 of the regressor */
+#define PUMA560_FIXED_BASE_ZZ2R 7  /* column PUMA560_FIXED_REG_ZZ2 of the regressor */
+#define PUMA560_FIXED_BASE_MX3R 8  /* column PUMA560_FIXED_REG_MX3 of the regressor */
+#define PUMA560_FIXED_BASE_MY3R 9  /* column PUMA560_FIXED_REG_MY3 of the regressor */
+#define PUMA560_FIXED_BASE_XX3R 10  /* column PUMA560_FIXED_REG_XX3 of the regressor */
+#define PUMA560_FIXED_BASE_XY3R 11  /* column PUMA560_FIXED_REG_XY3 of the regressor */
+#define PUMA560_FIXED_BASE_XZ3 12  /* column PUMA560_FIXED_REG_XZ3 of the regressor */
+#define PUMA560_FIXED_BASE_YZ3 13  /* column PUMA560_FIXED_REG_YZ3 of the regressor */
+#define PUMA560_FIXED_BASE_ZZ3R 14  /* column PUMA560_FIXED_REG_ZZ3 of the regressor */
+#define PUMA560_FIXED_BASE_MX4 15  /* column PUMA560_FIXED_REG_MX4 of the regressor */
+#define PUMA560_FIXED_BASE_MY4R 16  /* column PUMA560_FIXED_REG_MY4 of the regressor */
+#define PUMA560_FIXED_BASE_XX4R 17  /* column PUMA560_FIXED_REG_XX4 of the regressor */
+#define PUMA560_FIXED_BASE_XY4 18  /* column PUMA560_FIXED_REG_XY4 of the regressor */
+#define PUMA560_FIXED_BASE_XZ4 19  /* column PUMA560_FIXED_REG_XZ4 of the regressor */
+#define PUMA560_FIXED_BASE_YZ4 20  /* column PUMA560_FIXED_REG_YZ4 of the regressor */
+#define PUMA560_FIXED_BASE_ZZ4R 21  /* column PUMA560_FIXED_REG_ZZ4 of the regressor */
+#define PUMA560_FIXED_BASE_MX5 22  /* column PUMA560_FIXED_REG_MX5 of the regressor */
+#define PUMA560_FIXED_BASE_MY5R 23  /* column PUMA560_FIXED_REG_MY5 of the regressor */
+#define PUMA560_FIXED_BASE_XX5R 24  /* column PUMA560_FIXED_REG_XX5 of the regressor */
+#define PUMA560_FIXED_BASE_XY5 25  /* column PUMA560_FIXED_REG_XY5 of the regressor */
+#define PUMA560_FIXED_BASE_XZ5 26  /* column PUMA560_FIXED_REG_XZ5 of the regressor */
+#define PUMA560_FIXED_BASE_YZ5 27  /* column PUMA560_FIXED_REG_YZ5 of the regressor */
+#define PUMA560_FIXED_BASE_ZZ5R 28  /* column PUMA560_FIXED_REG_ZZ5 of the regressor */
+#define PUMA560_FIXED_BASE_MX6 29  /* column PUMA560_FIXED_REG_MX6 of the regressor */
+#define PUMA560_FIXED_BASE_MY6 30  /* column PUMA560_FIXED_REG_MY6 of the regressor */
+#define PUMA560_FIXED_BASE_XX6R 31  /* column PUMA560_FIXED_REG_XX6 of the regressor */
+#define PUMA560_FIXED_BASE_XY6 32  /* column PUMA560_FIXED_REG_XY6 of the regressor */
+#define PUMA560_FIXED_BASE_XZ6 33  /* column PUMA560_FIXED_REG_XZ6 of the regressor */
+#define PUMA560_FIXED_BASE_YZ6 34  /* column PUMA560_FIXED_REG_YZ6 of the regressor */
+#define PUMA560_FIXED_BASE_ZZ6 35  /* column PUMA560_FIXED_REG_ZZ6 of the regressor */
+#define PUMA560_FIXED_BASE_FV1 36  /* column PUMA560_FIXED_REG_FV1 of the regressor */
+#define PUMA560_FIXED_BASE_FC1 37  /* column PUMA560_FIXED_REG_FC1 of the regressor */
+#define PUMA560_FIXED_BASE_FO1 38  /* column PUMA560_FIXED_REG_FO1 of the regressor */
+#define PUMA560_FIXED_BASE_FV2 39  /* column PUMA560_FIXED_REG_FV2 of the regressor */
+#define PUMA560_FIXED_BASE_FC2 40  /* column PUMA560_FIXED_REG_FC2 of the regressor */
+#define PUMA560_FIXED_BASE_FO2 41  /* column PUMA560_FIXED_REG_FO2 of the regressor */
+#define PUMA560_FIXED_BASE_IA3 42  /* column PUMA560_FIXED_REG_IA3 of the regressor */
+#define PUMA560_FIXED_BASE_FV3 43  /* column PUMA560_FIXED_REG_FV3 of the regressor */
+#define PUMA560_FIXED_BASE_FC3 44  /* column PUMA560_FIXED_REG_FC3 of the regressor */
+#define PUMA560_FIXED_BASE_FO3 45  /* column PUMA560_FIXED_REG_FO3 of the regressor */
+#define PUMA560_FIXED_BASE_IA4 46  /* column PUMA560_FIXED_REG_IA4 of the regressor */
+#define PUMA560_FIXED_BASE_FV4 47  /* column PUMA560_FIXED_REG_FV4 of the regressor */
+#define PUMA560_FIXED_BASE_FC4 48  /* column PUMA560_FIXED_REG_FC4 of the regressor */
+#define PUMA560_FIXED_BASE_FO4 49  /* column PUMA560_FIXED_REG_FO4 of the regressor */
+#define PUMA560_FIXED_BASE_IA5 50  /* column PUMA560_FIXED_REG_IA5 of the regressor */
+#define PUMA560_FIXED_BASE_FV5 51  /* column PUMA560_FIXED_REG_FV5 of the regressor */
+#define PUMA560_FIXED_BASE_FC5 52  /* column PUMA560_FIXED_REG_FC5 of the regressor */
+#define PUMA560_FIXED_BASE_FO5 53  /* column PUMA560_FIXED_REG_FO5 of the regressor */
+#define PUMA560_FIXED_BASE_IA6 54  /* column PUMA560_FIXED_REG_IA6 of the regressor */
+#define PUMA560_FIXED_BASE_FV6 55  /* column PUMA560_FIXED_REG_FV6 of the regressor */
+#define PUMA560_FIXED_BASE_FC6 56  /* column PUMA560_FIXED_REG_FC6 of the regressor */
+#define PUMA560_FIXED_BASE_FO6 57  /* column PUMA560_FIXED_REG_FO6 of the regressor */
+
+/* The column names, in column order ("m1", ..., "zz1R", ...). */
+extern const char *const puma560_fixed_regressor_names[PUMA560_FIXED_NR];
+extern const char *const puma560_fixed_base_regressor_names[PUMA560_FIXED_NB];
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -237,6 +416,39 @@ void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ],
  */
 void puma560_fixed_drive_constants(const double p[PUMA560_FIXED_NP],
                                    double out[PUMA560_FIXED_NQ*6]);
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter PUMA560_FIXED_REG_* = j (the table above)
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x84, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1498 (add 573, mul 909, div 0, calls 16)
+ */
+void puma560_fixed_regressor(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
+                             const double ddq[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                             double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NR]);
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter PUMA560_FIXED_BASE_* = j (the table above)
+ *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x58, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1072 (add 408, mul 648, div 0, calls 16)
+ */
+void puma560_fixed_base_regressor(const double q[PUMA560_FIXED_NQ],
+                                  const double dq[PUMA560_FIXED_NQ],
+                                  const double ddq[PUMA560_FIXED_NQ],
+                                  const double p[PUMA560_FIXED_NP],
+                                  double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NB]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38), by LU with

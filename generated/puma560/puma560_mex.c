@@ -27,6 +27,8 @@
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
  *   drive_constants      (p) -> 6x6
+ *   regressor            (q, dq, ddq, p) -> 6x84
+ *   base_regressor       (q, dq, ddq, p) -> 6x58
  *   manipulability       (q, p) -> 1x1
  *   jacobian_det         (q, p) -> 1x1
  *   forward_dynamics     (q, dq, tau, p) -> NQx1 (an error unless the status is OK)
@@ -200,6 +202,22 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(6, 6, mxREAL);
         out = mxGetPr(plhs[0]);
         puma560_drive_constants(params_arg(nrhs, prhs, 1), out);
+        return;
+    }
+    if (!strcmp(quantity, "regressor")) {
+        double *out;
+        expect_args(nrhs, 4, "regressor");
+        plhs[0] = mxCreateDoubleMatrix(6, 84, mxREAL);
+        out = mxGetPr(plhs[0]);
+        puma560_regressor(vector_arg(prhs[1], PUMA560_NQ, "q"), vector_arg(prhs[2], PUMA560_NQ, "dq"), vector_arg(prhs[3], PUMA560_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
+    if (!strcmp(quantity, "base_regressor")) {
+        double *out;
+        expect_args(nrhs, 4, "base_regressor");
+        plhs[0] = mxCreateDoubleMatrix(6, 58, mxREAL);
+        out = mxGetPr(plhs[0]);
+        puma560_base_regressor(vector_arg(prhs[1], PUMA560_NQ, "q"), vector_arg(prhs[2], PUMA560_NQ, "dq"), vector_arg(prhs[3], PUMA560_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
         return;
     }
     if (!strcmp(quantity, "manipulability") || !strcmp(quantity, "jacobian_det")) {

@@ -17,6 +17,8 @@ extern "C" {
 #define SCARA_FIXED_NQ 4      /* joints */
 #define SCARA_FIXED_NP 9     /* entries of the parameter vector p[] */
 #define SCARA_FIXED_NTASK 4   /* task-space rows (x, y, z, rz) for det J and manipulability */
+#define SCARA_FIXED_NR 49     /* columns of the regressor: the standard dynamic parameters pi */
+#define SCARA_FIXED_NB 17     /* columns of the base regressor: the base parameters pi_base */
 
 /* Storage order: every matrix is column-major (as MATLAB/Simulink):
  * element (i, j) of a matrix with R rows is stored at out[SCARA_FIXED_IDX(i, j, R)]. */
@@ -55,6 +57,93 @@ extern const double scara_fixed_q_upper[SCARA_FIXED_NQ];
 #define SCARA_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
 #define SCARA_FIXED_BAD_INPUT 6     /* an input (p[] too) is NaN or infinite, or a branch is out of range */
 #define SCARA_FIXED_NOT_FINITE 7    /* finite inputs, but the result overflowed (not finite) */
+
+/* Columns of scara_fixed_regressor (tau = Y pi): the standard dynamic parameters pi.
+ * Per link i, in its joint frame J_i (z the joint axis, the origin on it): the mass m, the
+ * first moment m c (mx, my, mz; c the centre of mass in J_i) and the inertia tensor about
+ * the origin of J_i, not about the centre of mass (xx, xy, xz, yy, yz, zz); then per joint
+ * the drive and friction terms the robot file gives it: ia (column ddq_j), fv (dq_j),
+ * fc (sign(dq_j)), fo (sign(dq_j)^2). Column j is out[SCARA_FIXED_NQ*j .. SCARA_FIXED_NQ*j + SCARA_FIXED_NQ - 1]. */
+#define SCARA_FIXED_REG_M1 0  /* mass, link 1 [kg] */
+#define SCARA_FIXED_REG_MX1 1  /* first moment m c_x, link 1 [kg m] */
+#define SCARA_FIXED_REG_MY1 2  /* first moment m c_y, link 1 [kg m] */
+#define SCARA_FIXED_REG_MZ1 3  /* first moment m c_z, link 1 [kg m] */
+#define SCARA_FIXED_REG_XX1 4  /* inertia I_xx about the frame origin, link 1 [kg m^2] */
+#define SCARA_FIXED_REG_XY1 5  /* inertia I_xy about the frame origin, link 1 [kg m^2] */
+#define SCARA_FIXED_REG_XZ1 6  /* inertia I_xz about the frame origin, link 1 [kg m^2] */
+#define SCARA_FIXED_REG_YY1 7  /* inertia I_yy about the frame origin, link 1 [kg m^2] */
+#define SCARA_FIXED_REG_YZ1 8  /* inertia I_yz about the frame origin, link 1 [kg m^2] */
+#define SCARA_FIXED_REG_ZZ1 9  /* inertia I_zz about the frame origin, link 1 [kg m^2] */
+#define SCARA_FIXED_REG_M2 10  /* mass, link 2 [kg] */
+#define SCARA_FIXED_REG_MX2 11  /* first moment m c_x, link 2 [kg m] */
+#define SCARA_FIXED_REG_MY2 12  /* first moment m c_y, link 2 [kg m] */
+#define SCARA_FIXED_REG_MZ2 13  /* first moment m c_z, link 2 [kg m] */
+#define SCARA_FIXED_REG_XX2 14  /* inertia I_xx about the frame origin, link 2 [kg m^2] */
+#define SCARA_FIXED_REG_XY2 15  /* inertia I_xy about the frame origin, link 2 [kg m^2] */
+#define SCARA_FIXED_REG_XZ2 16  /* inertia I_xz about the frame origin, link 2 [kg m^2] */
+#define SCARA_FIXED_REG_YY2 17  /* inertia I_yy about the frame origin, link 2 [kg m^2] */
+#define SCARA_FIXED_REG_YZ2 18  /* inertia I_yz about the frame origin, link 2 [kg m^2] */
+#define SCARA_FIXED_REG_ZZ2 19  /* inertia I_zz about the frame origin, link 2 [kg m^2] */
+#define SCARA_FIXED_REG_M3 20  /* mass, link 3 [kg] */
+#define SCARA_FIXED_REG_MX3 21  /* first moment m c_x, link 3 [kg m] */
+#define SCARA_FIXED_REG_MY3 22  /* first moment m c_y, link 3 [kg m] */
+#define SCARA_FIXED_REG_MZ3 23  /* first moment m c_z, link 3 [kg m] */
+#define SCARA_FIXED_REG_XX3 24  /* inertia I_xx about the frame origin, link 3 [kg m^2] */
+#define SCARA_FIXED_REG_XY3 25  /* inertia I_xy about the frame origin, link 3 [kg m^2] */
+#define SCARA_FIXED_REG_XZ3 26  /* inertia I_xz about the frame origin, link 3 [kg m^2] */
+#define SCARA_FIXED_REG_YY3 27  /* inertia I_yy about the frame origin, link 3 [kg m^2] */
+#define SCARA_FIXED_REG_YZ3 28  /* inertia I_yz about the frame origin, link 3 [kg m^2] */
+#define SCARA_FIXED_REG_ZZ3 29  /* inertia I_zz about the frame origin, link 3 [kg m^2] */
+#define SCARA_FIXED_REG_M4 30  /* mass, link 4 [kg] */
+#define SCARA_FIXED_REG_MX4 31  /* first moment m c_x, link 4 [kg m] */
+#define SCARA_FIXED_REG_MY4 32  /* first moment m c_y, link 4 [kg m] */
+#define SCARA_FIXED_REG_MZ4 33  /* first moment m c_z, link 4 [kg m] */
+#define SCARA_FIXED_REG_XX4 34  /* inertia I_xx about the frame origin, link 4 [kg m^2] */
+#define SCARA_FIXED_REG_XY4 35  /* inertia I_xy about the frame origin, link 4 [kg m^2] */
+#define SCARA_FIXED_REG_XZ4 36  /* inertia I_xz about the frame origin, link 4 [kg m^2] */
+#define SCARA_FIXED_REG_YY4 37  /* inertia I_yy about the frame origin, link 4 [kg m^2] */
+#define SCARA_FIXED_REG_YZ4 38  /* inertia I_yz about the frame origin, link 4 [kg m^2] */
+#define SCARA_FIXED_REG_ZZ4 39  /* inertia I_zz about the frame origin, link 4 [kg m^2] */
+#define SCARA_FIXED_REG_FV1 40  /* viscous friction V + Gr^2 Va, joint 1 [N m s/rad] */
+#define SCARA_FIXED_REG_FC1 41  /* Coulomb friction (c+ + c-)/2, joint 1 [N m] */
+#define SCARA_FIXED_REG_FO1 42  /* Coulomb asymmetry (c+ - c-)/2, joint 1 [N m] */
+#define SCARA_FIXED_REG_FV2 43  /* viscous friction V + Gr^2 Va, joint 2 [N m s/rad] */
+#define SCARA_FIXED_REG_FC2 44  /* Coulomb friction (c+ + c-)/2, joint 2 [N m] */
+#define SCARA_FIXED_REG_FV3 45  /* viscous friction V + Gr^2 Va, joint 3 [N s/m] */
+#define SCARA_FIXED_REG_FC3 46  /* Coulomb friction (c+ + c-)/2, joint 3 [N] */
+#define SCARA_FIXED_REG_FV4 47  /* viscous friction V + Gr^2 Va, joint 4 [N m s/rad] */
+#define SCARA_FIXED_REG_FC4 48  /* Coulomb friction (c+ + c-)/2, joint 4 [N m] */
+
+/* Columns of scara_fixed_base_regressor (tau = Y_base pi_base): the base parameters,
+ * the regressor's columns that are independent at the robot file's parameters (Gautier's QR,
+ * in column order); each absorbs the dependent ones (exact groupings):
+ *   zz1R = a1**2*m2 + zz1
+ *   mx2R = mx2 + mx3
+ *   my2R = my2 - my3
+ *   zz2R = 2*a2*mx3 + zz2 + zz3
+ *   m3R = m3 + m4
+ * (`python -m generator base-parameters ROBOT.yaml` prints them with their values.) */
+#define SCARA_FIXED_BASE_ZZ1R 0  /* column SCARA_FIXED_REG_ZZ1 of the regressor */
+#define SCARA_FIXED_BASE_MX2R 1  /* column SCARA_FIXED_REG_MX2 of the regressor */
+#define SCARA_FIXED_BASE_MY2R 2  /* column SCARA_FIXED_REG_MY2 of the regressor */
+#define SCARA_FIXED_BASE_ZZ2R 3  /* column SCARA_FIXED_REG_ZZ2 of the regressor */
+#define SCARA_FIXED_BASE_M3R 4  /* column SCARA_FIXED_REG_M3 of the regressor */
+#define SCARA_FIXED_BASE_MX4 5  /* column SCARA_FIXED_REG_MX4 of the regressor */
+#define SCARA_FIXED_BASE_MY4 6  /* column SCARA_FIXED_REG_MY4 of the regressor */
+#define SCARA_FIXED_BASE_ZZ4 7  /* column SCARA_FIXED_REG_ZZ4 of the regressor */
+#define SCARA_FIXED_BASE_FV1 8  /* column SCARA_FIXED_REG_FV1 of the regressor */
+#define SCARA_FIXED_BASE_FC1 9  /* column SCARA_FIXED_REG_FC1 of the regressor */
+#define SCARA_FIXED_BASE_FO1 10  /* column SCARA_FIXED_REG_FO1 of the regressor */
+#define SCARA_FIXED_BASE_FV2 11  /* column SCARA_FIXED_REG_FV2 of the regressor */
+#define SCARA_FIXED_BASE_FC2 12  /* column SCARA_FIXED_REG_FC2 of the regressor */
+#define SCARA_FIXED_BASE_FV3 13  /* column SCARA_FIXED_REG_FV3 of the regressor */
+#define SCARA_FIXED_BASE_FC3 14  /* column SCARA_FIXED_REG_FC3 of the regressor */
+#define SCARA_FIXED_BASE_FV4 15  /* column SCARA_FIXED_REG_FV4 of the regressor */
+#define SCARA_FIXED_BASE_FC4 16  /* column SCARA_FIXED_REG_FC4 of the regressor */
+
+/* The column names, in column order ("m1", ..., "zz1R", ...). */
+extern const char *const scara_fixed_regressor_names[SCARA_FIXED_NR];
+extern const char *const scara_fixed_base_regressor_names[SCARA_FIXED_NB];
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -238,6 +327,37 @@ void scara_fixed_potential_energy(const double q[SCARA_FIXED_NQ], const double p
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
 void scara_fixed_drive_constants(const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ*6]);
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter SCARA_FIXED_REG_* = j (the table above)
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x49, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 109 (add 39, mul 62, div 0, calls 8)
+ */
+void scara_fixed_regressor(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                           const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                           double out[SCARA_FIXED_NQ*SCARA_FIXED_NR]);
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter SCARA_FIXED_BASE_* = j (the table above)
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x17, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 80 (add 28, mul 44, div 0, calls 8)
+ */
+void scara_fixed_base_regressor(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                double out[SCARA_FIXED_NQ*SCARA_FIXED_NB]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows

@@ -28,6 +28,8 @@
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
  *   drive_constants      (p) -> 4x6
+ *   regressor            (q, dq, ddq, p) -> 4x49
+ *   base_regressor       (q, dq, ddq, p) -> 4x17
  *   manipulability       (q, p) -> 1x1
  *   forward_dynamics     (q, dq, tau, p) -> NQx1 (an error unless the status is OK)
  *   ik_numeric           (target, q0, p) -> [q, status, residual]
@@ -208,6 +210,22 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleMatrix(4, 6, mxREAL);
         out = mxGetPr(plhs[0]);
         scara_drive_constants(params_arg(nrhs, prhs, 1), out);
+        return;
+    }
+    if (!strcmp(quantity, "regressor")) {
+        double *out;
+        expect_args(nrhs, 4, "regressor");
+        plhs[0] = mxCreateDoubleMatrix(4, 49, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_regressor(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), vector_arg(prhs[3], SCARA_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
+    if (!strcmp(quantity, "base_regressor")) {
+        double *out;
+        expect_args(nrhs, 4, "base_regressor");
+        plhs[0] = mxCreateDoubleMatrix(4, 17, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_base_regressor(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), vector_arg(prhs[3], SCARA_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
         return;
     }
     if (!strcmp(quantity, "manipulability")) {

@@ -33,6 +33,78 @@ const char *const scara_param_names[SCARA_NP] = {
     "g0"
 };
 
+const char *const scara_regressor_names[SCARA_NR] = {
+    "m1",
+    "mx1",
+    "my1",
+    "mz1",
+    "xx1",
+    "xy1",
+    "xz1",
+    "yy1",
+    "yz1",
+    "zz1",
+    "m2",
+    "mx2",
+    "my2",
+    "mz2",
+    "xx2",
+    "xy2",
+    "xz2",
+    "yy2",
+    "yz2",
+    "zz2",
+    "m3",
+    "mx3",
+    "my3",
+    "mz3",
+    "xx3",
+    "xy3",
+    "xz3",
+    "yy3",
+    "yz3",
+    "zz3",
+    "m4",
+    "mx4",
+    "my4",
+    "mz4",
+    "xx4",
+    "xy4",
+    "xz4",
+    "yy4",
+    "yz4",
+    "zz4",
+    "fv1",
+    "fc1",
+    "fo1",
+    "fv2",
+    "fc2",
+    "fv3",
+    "fc3",
+    "fv4",
+    "fc4"
+};
+
+const char *const scara_base_regressor_names[SCARA_NB] = {
+    "zz1R",
+    "mx2R",
+    "my2R",
+    "zz2R",
+    "m3R",
+    "mx4",
+    "my4",
+    "zz4",
+    "fv1",
+    "fc1",
+    "fo1",
+    "fv2",
+    "fc2",
+    "fv3",
+    "fc3",
+    "fv4",
+    "fc4"
+};
+
 const double scara_q_lower[SCARA_NQ] = { -2.5, -2.5, 0.0, -6.28 };
 const double scara_q_upper[SCARA_NQ] = { 2.5, 2.5, 0.3, 6.28 };
 
@@ -658,6 +730,382 @@ void scara_drive_constants(const double p[SCARA_NP], double out[SCARA_NQ*6])
     out[21] = 0.0;
     out[22] = 0.0;
     out[23] = 0.0;
+}
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter SCARA_REG_* = j (the table above)
+ *   const double q[SCARA_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_NP]: robot parameters in declaration order, length np
+ *   out: 4x49, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 109 (add 39, mul 62, div 0, calls 8)
+ */
+void scara_regressor(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                     const double ddq[SCARA_NQ], const double p[SCARA_NP],
+                     double out[SCARA_NQ*SCARA_NR])
+{
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double g0 = p[SCARA_P_G0];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = a1*ddq[0];
+    const double x1 = a1*dq[0]*dq[0];
+    const double x2 = c2*x0 + s2*x1;
+    const double x3 = c2*x1 - s2*x0;
+    const double x4 = ddq[0] + ddq[1];
+    const double x5 = c2*x4;
+    const double x6 = dq[0] + dq[1];
+    const double x7 = x6*x6;
+    const double x8 = -x6;
+    const double x9 = x6*x8;
+    const double x10 = c2*x9;
+    const double x11 = a2*x4;
+    const double x12 = x11 + x2;
+    const double x13 = a2*x12;
+    const double x14 = a2*x7 + x3;
+    const double x15 = -x14;
+    const double x16 = ddq[2] - g0;
+    const double x17 = 2.0*x11 + x2;
+    const double x18 = a2*x9 + x14;
+    const double x19 = -x12;
+    const double x20 = c4*x15 + s4*x19;
+    const double x21 = c4*x19;
+    const double x22 = s4*x15;
+    const double x23 = x21 - x22;
+    const double x24 = -c4*x23 - s4*x20;
+    const double x25 = a2*x24;
+    const double x26 = -ddq[3] + x4;
+    const double x27 = -x26;
+    const double x28 = -dq[3] + x6;
+    const double x29 = -x28;
+    const double x30 = x29*x29;
+    const double x31 = -c4*x27 + s4*x30;
+    const double x32 = a2*x31 - x21 + x22;
+    const double x33 = x28*x29;
+    const double x34 = -c4*x33 - s4*x26;
+    const double x35 = a2*x34 + x20;
+    const double x36 = scara_sign(dq[0]);
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = ddq[0];
+    out[37] = 0.0;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = a1*(c2*x2 - s2*x3);
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = 0.0;
+    out[44] = a1*(-s2*x7 + x5) + x2;
+    out[45] = x2;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = a1*(-s2*x4 + x10) + x3;
+    out[49] = x3;
+    out[50] = 0.0;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = 0.0;
+    out[55] = 0.0;
+    out[56] = 0.0;
+    out[57] = 0.0;
+    out[58] = 0.0;
+    out[59] = 0.0;
+    out[60] = 0.0;
+    out[61] = 0.0;
+    out[62] = 0.0;
+    out[63] = 0.0;
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = 0.0;
+    out[67] = 0.0;
+    out[68] = 0.0;
+    out[69] = 0.0;
+    out[70] = 0.0;
+    out[71] = 0.0;
+    out[72] = 0.0;
+    out[73] = 0.0;
+    out[74] = 0.0;
+    out[75] = 0.0;
+    out[76] = x4;
+    out[77] = x4;
+    out[78] = 0.0;
+    out[79] = 0.0;
+    out[80] = a1*(c2*x12 + s2*x15) + x13;
+    out[81] = x13;
+    out[82] = x16;
+    out[83] = 0.0;
+    out[84] = a1*(-s2*x8*x8 + x5) + x17;
+    out[85] = x17;
+    out[86] = 0.0;
+    out[87] = 0.0;
+    out[88] = a1*(s2*x4 - x10) - x18;
+    out[89] = -x18;
+    out[90] = 0.0;
+    out[91] = 0.0;
+    out[92] = 0.0;
+    out[93] = 0.0;
+    out[94] = 0.0;
+    out[95] = 0.0;
+    out[96] = 0.0;
+    out[97] = 0.0;
+    out[98] = 0.0;
+    out[99] = 0.0;
+    out[100] = 0.0;
+    out[101] = 0.0;
+    out[102] = 0.0;
+    out[103] = 0.0;
+    out[104] = 0.0;
+    out[105] = 0.0;
+    out[106] = 0.0;
+    out[107] = 0.0;
+    out[108] = 0.0;
+    out[109] = 0.0;
+    out[110] = 0.0;
+    out[111] = 0.0;
+    out[112] = 0.0;
+    out[113] = 0.0;
+    out[114] = 0.0;
+    out[115] = 0.0;
+    out[116] = x4;
+    out[117] = x4;
+    out[118] = 0.0;
+    out[119] = 0.0;
+    out[120] = a1*(c2*x24 + s2*(c4*x20 - s4*x23)) + x25;
+    out[121] = x25;
+    out[122] = x16;
+    out[123] = 0.0;
+    out[124] = a1*(c2*x31 + s2*(-c4*x30 - s4*x27)) + x32;
+    out[125] = x32;
+    out[126] = 0.0;
+    out[127] = x23;
+    out[128] = a1*(c2*x34 + s2*(c4*x26 - s4*x33)) + x35;
+    out[129] = x35;
+    out[130] = 0.0;
+    out[131] = -x20;
+    out[132] = 0.0;
+    out[133] = 0.0;
+    out[134] = 0.0;
+    out[135] = 0.0;
+    out[136] = 0.0;
+    out[137] = 0.0;
+    out[138] = 0.0;
+    out[139] = 0.0;
+    out[140] = 0.0;
+    out[141] = 0.0;
+    out[142] = 0.0;
+    out[143] = 0.0;
+    out[144] = 0.0;
+    out[145] = 0.0;
+    out[146] = 0.0;
+    out[147] = 0.0;
+    out[148] = 0.0;
+    out[149] = 0.0;
+    out[150] = 0.0;
+    out[151] = 0.0;
+    out[152] = 0.0;
+    out[153] = 0.0;
+    out[154] = 0.0;
+    out[155] = 0.0;
+    out[156] = x26;
+    out[157] = x26;
+    out[158] = 0.0;
+    out[159] = x27;
+    out[160] = dq[0];
+    out[161] = 0.0;
+    out[162] = 0.0;
+    out[163] = 0.0;
+    out[164] = x36;
+    out[165] = 0.0;
+    out[166] = 0.0;
+    out[167] = 0.0;
+    out[168] = x36*x36;
+    out[169] = 0.0;
+    out[170] = 0.0;
+    out[171] = 0.0;
+    out[172] = 0.0;
+    out[173] = dq[1];
+    out[174] = 0.0;
+    out[175] = 0.0;
+    out[176] = 0.0;
+    out[177] = scara_sign(dq[1]);
+    out[178] = 0.0;
+    out[179] = 0.0;
+    out[180] = 0.0;
+    out[181] = 0.0;
+    out[182] = dq[2];
+    out[183] = 0.0;
+    out[184] = 0.0;
+    out[185] = 0.0;
+    out[186] = scara_sign(dq[2]);
+    out[187] = 0.0;
+    out[188] = 0.0;
+    out[189] = 0.0;
+    out[190] = 0.0;
+    out[191] = dq[3];
+    out[192] = 0.0;
+    out[193] = 0.0;
+    out[194] = 0.0;
+    out[195] = scara_sign(dq[3]);
+}
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter SCARA_BASE_* = j (the table above)
+ *   const double q[SCARA_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_NP]: robot parameters in declaration order, length np
+ *   out: 4x17, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 80 (add 28, mul 44, div 0, calls 8)
+ */
+void scara_base_regressor(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                          const double ddq[SCARA_NQ], const double p[SCARA_NP],
+                          double out[SCARA_NQ*SCARA_NB])
+{
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double g0 = p[SCARA_P_G0];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = ddq[0] + ddq[1];
+    const double x1 = dq[0] + dq[1];
+    const double x2 = x1*x1;
+    const double x3 = a1*c2;
+    const double x4 = dq[0]*dq[0];
+    const double x5 = a1*s2;
+    const double x6 = ddq[0]*x3 + x4*x5;
+    const double x7 = -ddq[0]*x5 + x3*x4;
+    const double x8 = a2*x0 + x6;
+    const double x9 = a2*x8;
+    const double x10 = -a2*x2 - x7;
+    const double x11 = -ddq[3] + x0;
+    const double x12 = -x11;
+    const double x13 = -dq[3] + x1;
+    const double x14 = -x13;
+    const double x15 = x14*x14;
+    const double x16 = -c4*x12 + s4*x15;
+    const double x17 = -x8;
+    const double x18 = c4*x17;
+    const double x19 = s4*x10;
+    const double x20 = a2*x16 - x18 + x19;
+    const double x21 = x13*x14;
+    const double x22 = -c4*x21 - s4*x11;
+    const double x23 = c4*x10 + s4*x17;
+    const double x24 = a2*x22 + x23;
+    const double x25 = scara_sign(dq[0]);
+    out[0] = ddq[0];
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = a1*(c2*x0 - s2*x2) + x6;
+    out[5] = x6;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = a1*(-c2*x1*x1 - s2*x0) + x7;
+    out[9] = x7;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = x0;
+    out[13] = x0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = a1*(c2*x8 + s2*x10) + x9;
+    out[17] = x9;
+    out[18] = ddq[2] - g0;
+    out[19] = 0.0;
+    out[20] = a1*(c2*x16 + s2*(-c4*x15 - s4*x12)) + x20;
+    out[21] = x20;
+    out[22] = 0.0;
+    out[23] = x18 - x19;
+    out[24] = a1*(c2*x22 + s2*(c4*x11 - s4*x21)) + x24;
+    out[25] = x24;
+    out[26] = 0.0;
+    out[27] = -x23;
+    out[28] = x11;
+    out[29] = x11;
+    out[30] = 0.0;
+    out[31] = x12;
+    out[32] = dq[0];
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = x25;
+    out[37] = 0.0;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = x25*x25;
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = 0.0;
+    out[44] = 0.0;
+    out[45] = dq[1];
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = 0.0;
+    out[49] = scara_sign(dq[1]);
+    out[50] = 0.0;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = dq[2];
+    out[55] = 0.0;
+    out[56] = 0.0;
+    out[57] = 0.0;
+    out[58] = scara_sign(dq[2]);
+    out[59] = 0.0;
+    out[60] = 0.0;
+    out[61] = 0.0;
+    out[62] = 0.0;
+    out[63] = dq[3];
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = 0.0;
+    out[67] = scara_sign(dq[3]);
 }
 
 void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], double out[1])

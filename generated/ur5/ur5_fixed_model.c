@@ -45,6 +45,108 @@ const char *const ur5_fixed_param_names[UR5_FIXED_NP] = {
     "tool_y"
 };
 
+const char *const ur5_fixed_regressor_names[UR5_FIXED_NR] = {
+    "m1",
+    "mx1",
+    "my1",
+    "mz1",
+    "xx1",
+    "xy1",
+    "xz1",
+    "yy1",
+    "yz1",
+    "zz1",
+    "m2",
+    "mx2",
+    "my2",
+    "mz2",
+    "xx2",
+    "xy2",
+    "xz2",
+    "yy2",
+    "yz2",
+    "zz2",
+    "m3",
+    "mx3",
+    "my3",
+    "mz3",
+    "xx3",
+    "xy3",
+    "xz3",
+    "yy3",
+    "yz3",
+    "zz3",
+    "m4",
+    "mx4",
+    "my4",
+    "mz4",
+    "xx4",
+    "xy4",
+    "xz4",
+    "yy4",
+    "yz4",
+    "zz4",
+    "m5",
+    "mx5",
+    "my5",
+    "mz5",
+    "xx5",
+    "xy5",
+    "xz5",
+    "yy5",
+    "yz5",
+    "zz5",
+    "m6",
+    "mx6",
+    "my6",
+    "mz6",
+    "xx6",
+    "xy6",
+    "xz6",
+    "yy6",
+    "yz6",
+    "zz6"
+};
+
+const char *const ur5_fixed_base_regressor_names[UR5_FIXED_NB] = {
+    "zz1R",
+    "mx2",
+    "my2R",
+    "xx2R",
+    "xy2",
+    "xz2",
+    "yz2R",
+    "zz2R",
+    "mx3",
+    "my3R",
+    "xx3R",
+    "xy3",
+    "xz3",
+    "yz3R",
+    "zz3R",
+    "mx4",
+    "my4R",
+    "xx4R",
+    "xy4",
+    "xz4",
+    "yz4R",
+    "zz4R",
+    "mx5",
+    "my5R",
+    "xx5R",
+    "xy5",
+    "xz5",
+    "yz5R",
+    "zz5R",
+    "mx6",
+    "my6",
+    "xx6R",
+    "xy6",
+    "xz6",
+    "yz6",
+    "zz6"
+};
+
 const double ur5_fixed_q_lower[UR5_FIXED_NQ] = { -6.28318530718, -6.28318530718, -3.14159265359, -6.28318530718, -6.28318530718, -6.28318530718 };
 const double ur5_fixed_q_upper[UR5_FIXED_NQ] = { 6.28318530718, 6.28318530718, 3.14159265359, 6.28318530718, 6.28318530718, 6.28318530718 };
 
@@ -1947,6 +2049,1453 @@ void ur5_fixed_drive_constants(const double p[UR5_FIXED_NP], double out[UR5_FIXE
     out[33] = 0.0;
     out[34] = 0.0;
     out[35] = 0.0;
+}
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter UR5_FIXED_REG_* = j (the table above)
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x60, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1518 (add 587, mul 921, div 0, calls 10)
+ */
+void ur5_fixed_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                         const double ddq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                         double out[UR5_FIXED_NQ*UR5_FIXED_NR])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = c2*ddq[0];
+    const double x1 = 9.81*s2 + 0.13585*x0;
+    const double x2 = ((981.0/100.0))*c2;
+    const double x3 = -0.13585*ddq[0]*s2 + x2;
+    const double x4 = -s2*x3;
+    const double x5 = dq[0]*dq[0];
+    const double x6 = 0.13585*x5;
+    const double x7 = c2*s2;
+    const double x8 = x5*x7;
+    const double x9 = c2*(ddq[1] - x8);
+    const double x10 = dq[1]*dq[1];
+    const double x11 = s2*s2;
+    const double x12 = x11*x5;
+    const double x13 = ddq[1] + x8;
+    const double x14 = c2*c2;
+    const double x15 = x14*x5;
+    const double x16 = dq[0]*dq[1];
+    const double x17 = x16*x7;
+    const double x18 = dq[0]*dq[1]*s2 - x0;
+    const double x19 = ddq[0]*s2;
+    const double x20 = c2*x16;
+    const double x21 = -x10;
+    const double x22 = x19 + x20;
+    const double x23 = 0.13585*x19 + 0.1197*x20 - 0.1197*x22 + 0.425*ddq[1] + 0.425*x8 - x2;
+    const double x24 = dq[0]*s2;
+    const double x25 = -0.1197*x24 + 0.425*dq[1];
+    const double x26 = 0.1197*x18 + 0.425*x15 + dq[1]*x25 + x1;
+    const double x27 = c3*x23 + s3*x26;
+    const double x28 = c3*x27;
+    const double x29 = c3*x26 - s3*x23;
+    const double x30 = -s3*x29 + x28;
+    const double x31 = -0.1197*x15 + 0.425*x18 + x24*x25 + x6;
+    const double x32 = -x31;
+    const double x33 = s3*x27;
+    const double x34 = c3*x29 + x33;
+    const double x35 = c2*dq[0];
+    const double x36 = c3*x35 - dq[0]*s3*s2;
+    const double x37 = -x36;
+    const double x38 = c3*x24 + s3*x35;
+    const double x39 = -x38;
+    const double x40 = ddq[1] + ddq[2];
+    const double x41 = -x37*x39 + x40;
+    const double x42 = dq[1] + dq[2];
+    const double x43 = x42*x42;
+    const double x44 = x38*x39 - x43;
+    const double x45 = c3*x44 - s3*x41;
+    const double x46 = c3*x41 + s3*x44;
+    const double x47 = x37*x42;
+    const double x48 = c3*x22;
+    const double x49 = s3*x18;
+    const double x50 = dq[2]*x37;
+    const double x51 = -x48 + x49 + x50;
+    const double x52 = x47 + x51;
+    const double x53 = x37*x38;
+    const double x54 = -x53;
+    const double x55 = x40 + x54;
+    const double x56 = -x55;
+    const double x57 = -x42;
+    const double x58 = x37*x37;
+    const double x59 = -x58;
+    const double x60 = x42*x57 + x59;
+    const double x61 = c3*x56 - s3*x60;
+    const double x62 = c3*x60 + s3*x56;
+    const double x63 = c3*x18 + dq[2]*x38 + s3*x22;
+    const double x64 = -x38*x42 + x63;
+    const double x65 = -x64;
+    const double x66 = -x36*x42 - x51;
+    const double x67 = c3*x65 + s3*x66;
+    const double x68 = c3*x66 - s3*x65;
+    const double x69 = -x29;
+    const double x70 = -x38*x38;
+    const double x71 = s3*x47;
+    const double x72 = c3*x47;
+    const double x73 = x38*x42;
+    const double x74 = x63 + x73;
+    const double x75 = -x52;
+    const double x76 = x58 + x70;
+    const double x77 = x43 + x59;
+    const double x78 = x40 + x53;
+    const double x79 = c3*x73;
+    const double x80 = -x51;
+    const double x81 = -s3*x73;
+    const double x82 = -x43 - x70;
+    const double x83 = x47 + x48 - x49 - x50;
+    const double x84 = 0.39225*x63 + 0.39225*x73 + x31;
+    const double x85 = -x84;
+    const double x86 = 0.39225*x85;
+    const double x87 = 0.39225*x43 + 0.39225*x58 + x29;
+    const double x88 = c4*x87;
+    const double x89 = 0.39225*x40 - 0.39225*x53 + x27;
+    const double x90 = s4*x89;
+    const double x91 = x88 - x90;
+    const double x92 = s4*x91;
+    const double x93 = c4*x89 + s4*x87;
+    const double x94 = -x93;
+    const double x95 = -c4*x94 - x92;
+    const double x96 = c4*x91;
+    const double x97 = -s4*x94 + x96;
+    const double x98 = c3*x95 - s3*x97;
+    const double x99 = c3*x97 + s3*x95;
+    const double x100 = 0.39225*x95;
+    const double x101 = c4*x37 + s4*x38;
+    const double x102 = c4*x38 - s4*x37;
+    const double x103 = ddq[3] + x40;
+    const double x104 = -x101*x102 + x103;
+    const double x105 = dq[3] + x42;
+    const double x106 = -x105*x105;
+    const double x107 = -x101;
+    const double x108 = x101*x107 + x106;
+    const double x109 = c4*x108 - s4*x104;
+    const double x110 = -c4*x104 - s4*x108;
+    const double x111 = c3*x109 + s3*x110;
+    const double x112 = c3*x110 - s3*x109;
+    const double x113 = s4*x84;
+    const double x114 = x102*x105;
+    const double x115 = c4*x63 + dq[3]*x102 + s4*x80;
+    const double x116 = x114 + x115;
+    const double x117 = -0.39225*x116 - c4*x84;
+    const double x118 = -0.39225*x110 + x93;
+    const double x119 = -x105;
+    const double x120 = x102*x102;
+    const double x121 = x105*x119 - x120;
+    const double x122 = x102*x107;
+    const double x123 = -x122;
+    const double x124 = x103 + x123;
+    const double x125 = -x124;
+    const double x126 = c4*x125 - s4*x121;
+    const double x127 = -c4*x121 - s4*x125;
+    const double x128 = c3*x126 + s3*x127;
+    const double x129 = c3*x127 - s3*x126;
+    const double x130 = c4*x85;
+    const double x131 = c4*x80 + dq[3]*x107 - s4*x63;
+    const double x132 = -x107*x119 + x131;
+    const double x133 = -0.39225*x132 - s4*x85;
+    const double x134 = 0.39225*x127 - x88 + x90;
+    const double x135 = -x102;
+    const double x136 = -x105*x135 - x115;
+    const double x137 = -x105*x107 + x131;
+    const double x138 = -x137;
+    const double x139 = c4*x136 - s4*x138;
+    const double x140 = -c4*x138 - s4*x136;
+    const double x141 = c3*x139 + s3*x140;
+    const double x142 = c3*x140 - s3*x139;
+    const double x143 = c4*x93 - x92;
+    const double x144 = x107*x107;
+    const double x145 = x102*x135 - x144;
+    const double x146 = -0.39225*x145 - s4*x93 - x96;
+    const double x147 = 0.39225*x140;
+    const double x148 = c4*x114;
+    const double x149 = -s4*x131 - x148;
+    const double x150 = s4*x114;
+    const double x151 = c4*x131 - x150;
+    const double x152 = x105*x107;
+    const double x153 = x131 + x152;
+    const double x154 = -x116;
+    const double x155 = -c4*x153 - s4*x154;
+    const double x156 = c4*x154 - s4*x153;
+    const double x157 = x120 - x144;
+    const double x158 = -x106 - x120;
+    const double x159 = x103 + x122;
+    const double x160 = -c4*x158 - s4*x159;
+    const double x161 = c4*x159 - s4*x158;
+    const double x162 = -s4*x152;
+    const double x163 = -x115;
+    const double x164 = -c4*x163 - x162;
+    const double x165 = c4*x152;
+    const double x166 = -s4*x163 - x165;
+    const double x167 = x106 + x144;
+    const double x168 = -c4*x124 - s4*x167;
+    const double x169 = c4*x167 - s4*x124;
+    const double x170 = x114 - x115;
+    const double x171 = x148 + x162;
+    const double x172 = x150 + x165;
+    const double x173 = 0.093*x131 - 0.093*x152 + x93;
+    const double x174 = -x173;
+    const double x175 = -0.093*x120 - 0.093*x144 - x84;
+    const double x176 = 0.093*x114 + 0.093*x163 + x91;
+    const double x177 = c5*x176 + s5*x175;
+    const double x178 = c5*x177;
+    const double x179 = c5*x175;
+    const double x180 = s5*x176;
+    const double x181 = x179 - x180;
+    const double x182 = -s5*x181 + x178;
+    const double x183 = c4*x182;
+    const double x184 = -s4*x174 + x183;
+    const double x185 = c4*x174;
+    const double x186 = s4*x182;
+    const double x187 = -x185 - x186;
+    const double x188 = c3*x184 + s3*x187;
+    const double x189 = c3*x187 - s3*x184;
+    const double x190 = -0.093*x185 - 0.093*x186;
+    const double x191 = s5*x177;
+    const double x192 = c5*x181 + x191;
+    const double x193 = -0.39225*x192 + 0.093*s4*x174 - 0.093*x183;
+    const double x194 = 0.39225*x187;
+    const double x195 = dq[4] + x101;
+    const double x196 = c5*x102 + s5*x105;
+    const double x197 = x195*x196;
+    const double x198 = c5*x103;
+    const double x199 = dq[4]*x196;
+    const double x200 = s5*x131;
+    const double x201 = -x198 + x199 + x200;
+    const double x202 = -x197 - x201;
+    const double x203 = -x195*x195;
+    const double x204 = c5*x105 - s5*x102;
+    const double x205 = -x204;
+    const double x206 = x203 + x204*x205;
+    const double x207 = ddq[4] + x115;
+    const double x208 = -x196*x205 + x207;
+    const double x209 = c5*x206 - s5*x208;
+    const double x210 = c4*x209 - s4*x202;
+    const double x211 = -c4*x202 - s4*x209;
+    const double x212 = c3*x210 + s3*x211;
+    const double x213 = c3*x211 - s3*x210;
+    const double x214 = -0.093*x202 - s5*x174;
+    const double x215 = 0.093*x209 - x179 + x180;
+    const double x216 = c4*x214 - s4*x215;
+    const double x217 = c5*x208 + s5*x206;
+    const double x218 = -0.39225*x217 - c4*x215 - s4*x214;
+    const double x219 = c5*x174;
+    const double x220 = 0.39225*x211 + x219;
+    const double x221 = -x195;
+    const double x222 = c5*x131 + dq[4]*x204 + s5*x103;
+    const double x223 = x204*x221 - x222;
+    const double x224 = x196*x196;
+    const double x225 = x195*x221 - x224;
+    const double x226 = x196*x204;
+    const double x227 = -x226;
+    const double x228 = x207 + x227;
+    const double x229 = -x228;
+    const double x230 = c5*x229 - s5*x225;
+    const double x231 = c4*x230 - s4*x223;
+    const double x232 = -c4*x223 - s4*x230;
+    const double x233 = c3*x231 + s3*x232;
+    const double x234 = c3*x232 - s3*x231;
+    const double x235 = -0.093*x223 + c5*x173;
+    const double x236 = 0.093*x230 + x177;
+    const double x237 = c4*x235 - s4*x236;
+    const double x238 = c5*x225 + s5*x229;
+    const double x239 = -0.39225*x238 - c4*x236 - s4*x235;
+    const double x240 = s5*x173;
+    const double x241 = 0.39225*x232 + x240;
+    const double x242 = x204*x204;
+    const double x243 = -x242;
+    const double x244 = -x196;
+    const double x245 = -x196*x244 - x243;
+    const double x246 = -x195*x244 - x201;
+    const double x247 = -x195*x204 + x222;
+    const double x248 = -x247;
+    const double x249 = c5*x246 - s5*x248;
+    const double x250 = c4*x249;
+    const double x251 = -s4*x245 + x250;
+    const double x252 = s4*x249;
+    const double x253 = -c4*x245 - x252;
+    const double x254 = c3*x251 + s3*x253;
+    const double x255 = c3*x253 - s3*x251;
+    const double x256 = -x181;
+    const double x257 = -0.093*x245 + c5*x256 - x191;
+    const double x258 = -0.093*x252 + c4*x257;
+    const double x259 = c5*x248 + s5*x246;
+    const double x260 = -0.39225*x259 - 0.093*x250 - s4*x257;
+    const double x261 = s5*x256 + x178;
+    const double x262 = 0.39225*x253 + x261;
+    const double x263 = c4*x226;
+    const double x264 = s5*x197;
+    const double x265 = c5*x222 - x264;
+    const double x266 = -s4*x265 - x263;
+    const double x267 = s4*x226;
+    const double x268 = c4*x265 - x267;
+    const double x269 = c5*x197;
+    const double x270 = s5*x222 + x269;
+    const double x271 = x224 + x243;
+    const double x272 = -x271;
+    const double x273 = x195*x204;
+    const double x274 = x222 + x273;
+    const double x275 = c5*x202 - s5*x274;
+    const double x276 = -c4*x272 - s4*x275;
+    const double x277 = c4*x275 - s4*x272;
+    const double x278 = c5*x274 + s5*x202;
+    const double x279 = -x203 - x224;
+    const double x280 = x207 + x226;
+    const double x281 = c5*x280 - s5*x279;
+    const double x282 = -c4*x248 - s4*x281;
+    const double x283 = c4*x281 - s4*x248;
+    const double x284 = c5*x279 + s5*x280;
+    const double x285 = c5*x273;
+    const double x286 = -x201;
+    const double x287 = -s5*x286 - x285;
+    const double x288 = -s4*x287 + x263;
+    const double x289 = c4*x287 + x267;
+    const double x290 = -s5*x273;
+    const double x291 = c5*x286 + x290;
+    const double x292 = x198 - x199 - x200;
+    const double x293 = x197 + x292;
+    const double x294 = -x293;
+    const double x295 = x203 + x242;
+    const double x296 = c5*x295 - s5*x228;
+    const double x297 = -c4*x294 - s4*x296;
+    const double x298 = c4*x296 - s4*x294;
+    const double x299 = c5*x228 + s5*x295;
+    const double x300 = -x207;
+    const double x301 = x264 + x285;
+    const double x302 = -c4*x300 - s4*x301;
+    const double x303 = c4*x301 - s4*x300;
+    const double x304 = -x269 - x290;
+    const double x305 = -0.09465*x224 - 0.09465*x242 + x173;
+    const double x306 = s6*x305;
+    const double x307 = 0.09465*x197 + 0.09465*x286 + x177;
+    const double x308 = c6*x307;
+    const double x309 = -x306 + x308;
+    const double x310 = s6*x309;
+    const double x311 = c6*x305 + s6*x307;
+    const double x312 = -x311;
+    const double x313 = c6*x312 + x310;
+    const double x314 = -0.09465*x222 + 0.09465*x273 + x181;
+    const double x315 = s5*x314;
+    const double x316 = c6*x309;
+    const double x317 = -s6*x312 + x316;
+    const double x318 = c5*x317;
+    const double x319 = -x315 + x318;
+    const double x320 = c4*x319;
+    const double x321 = -s4*x313 + x320;
+    const double x322 = s4*x319;
+    const double x323 = -c4*x313 - x322;
+    const double x324 = c3*x321 + s3*x323;
+    const double x325 = c3*x323 - s3*x321;
+    const double x326 = c5*x314;
+    const double x327 = s5*x317;
+    const double x328 = -0.093*x313 - 0.09465*x326 - 0.09465*x327;
+    const double x329 = -0.093*x322 + c4*x328;
+    const double x330 = x326 + x327;
+    const double x331 = -0.39225*x330 - 0.093*x320 - s4*x328;
+    const double x332 = -0.09465*x315 + 0.09465*x318;
+    const double x333 = 0.39225*x323 + x332;
+    const double x334 = dq[5] + x204;
+    const double x335 = -x334*x334;
+    const double x336 = c6*x195 + s6*x196;
+    const double x337 = -x336;
+    const double x338 = x335 + x336*x337;
+    const double x339 = c6*x196 - s6*x195;
+    const double x340 = -ddq[5] + x201;
+    const double x341 = -x336*x339 - x340;
+    const double x342 = c6*x341 + s6*x338;
+    const double x343 = x334*x339;
+    const double x344 = c6*x207 + dq[5]*x339 + s6*x222;
+    const double x345 = x343 + x344;
+    const double x346 = c6*x338 - s6*x341;
+    const double x347 = c5*x346 - s5*x345;
+    const double x348 = c4*x347 - s4*x342;
+    const double x349 = -c4*x342 - s4*x347;
+    const double x350 = c3*x348 + s3*x349;
+    const double x351 = c3*x349 - s3*x348;
+    const double x352 = -x314;
+    const double x353 = c6*x352;
+    const double x354 = 0.093*x347 + x353;
+    const double x355 = -0.09465*x345 - s6*x352;
+    const double x356 = 0.09465*x346 - x311;
+    const double x357 = -0.093*x342 + c5*x355 - s5*x356;
+    const double x358 = c4*x357 - s4*x354;
+    const double x359 = c5*x345 + s5*x346;
+    const double x360 = -0.39225*x359 - c4*x354 - s4*x357;
+    const double x361 = c5*x356 + s5*x355;
+    const double x362 = 0.39225*x349 + x361;
+    const double x363 = x339*x339;
+    const double x364 = -x334;
+    const double x365 = x334*x364 - x363;
+    const double x366 = x337*x339;
+    const double x367 = x340 + x366;
+    const double x368 = c6*x365 + s6*x367;
+    const double x369 = c6*x222 + dq[5]*x337 - s6*x207;
+    const double x370 = -x337*x364 + x369;
+    const double x371 = c6*x367 - s6*x365;
+    const double x372 = c5*x371 - s5*x370;
+    const double x373 = c4*x372 - s4*x368;
+    const double x374 = -c4*x368 - s4*x372;
+    const double x375 = c3*x373 + s3*x374;
+    const double x376 = c3*x374 - s3*x373;
+    const double x377 = s6*x314;
+    const double x378 = 0.093*x372 + x377;
+    const double x379 = -0.09465*x370 + c6*x314;
+    const double x380 = 0.09465*x371 + x306 - x308;
+    const double x381 = -0.093*x368 + c5*x379 - s5*x380;
+    const double x382 = c4*x381 - s4*x378;
+    const double x383 = c5*x370 + s5*x371;
+    const double x384 = -0.39225*x383 - c4*x378 - s4*x381;
+    const double x385 = c5*x380 + s5*x379;
+    const double x386 = 0.39225*x374 + x385;
+    const double x387 = -x334*x337 + x369;
+    const double x388 = -x387;
+    const double x389 = -x339;
+    const double x390 = -x334*x389 - x344;
+    const double x391 = c6*x388 + s6*x390;
+    const double x392 = x337*x337;
+    const double x393 = -x392;
+    const double x394 = x339*x389 + x393;
+    const double x395 = c6*x390 - s6*x388;
+    const double x396 = c5*x395;
+    const double x397 = -s5*x394 + x396;
+    const double x398 = c4*x397 - s4*x391;
+    const double x399 = -c4*x391 - s4*x397;
+    const double x400 = c3*x398 + s3*x399;
+    const double x401 = c3*x399 - s3*x398;
+    const double x402 = s6*x311 + x316;
+    const double x403 = 0.093*x397 + x402;
+    const double x404 = s5*x395;
+    const double x405 = -0.09465*x394 + c6*x311 - x310;
+    const double x406 = -0.093*x391 - 0.09465*x404 + c5*x405;
+    const double x407 = c4*x406 - s4*x403;
+    const double x408 = c5*x394 + x404;
+    const double x409 = -0.39225*x408 - c4*x403 - s4*x406;
+    const double x410 = 0.09465*x396 + s5*x405;
+    const double x411 = 0.39225*x399 + x410;
+    const double x412 = c6*x343;
+    const double x413 = s6*x369 + x412;
+    const double x414 = s5*x366;
+    const double x415 = s6*x343;
+    const double x416 = c6*x369 - x415;
+    const double x417 = c5*x416 + x414;
+    const double x418 = -c4*x413 - s4*x417;
+    const double x419 = c4*x417 - s4*x413;
+    const double x420 = c5*x366;
+    const double x421 = s5*x416 - x420;
+    const double x422 = x334*x337;
+    const double x423 = x369 + x422;
+    const double x424 = -x345;
+    const double x425 = c6*x423 + s6*x424;
+    const double x426 = x363 + x393;
+    const double x427 = c6*x424 - s6*x423;
+    const double x428 = c5*x427 - s5*x426;
+    const double x429 = -c4*x425 - s4*x428;
+    const double x430 = c4*x428 - s4*x425;
+    const double x431 = c5*x426 + s5*x427;
+    const double x432 = -x335 - x363;
+    const double x433 = ddq[5] + x292;
+    const double x434 = x366 + x433;
+    const double x435 = c6*x432 + s6*x434;
+    const double x436 = c6*x434 - s6*x432;
+    const double x437 = c5*x436 - s5*x387;
+    const double x438 = -c4*x435 - s4*x437;
+    const double x439 = c4*x437 - s4*x435;
+    const double x440 = c5*x387 + s5*x436;
+    const double x441 = -s6*x422;
+    const double x442 = -x344;
+    const double x443 = c6*x442 + x441;
+    const double x444 = c6*x422;
+    const double x445 = -s6*x442 - x444;
+    const double x446 = c5*x445 - x414;
+    const double x447 = -c4*x443 - s4*x446;
+    const double x448 = c4*x446 - s4*x443;
+    const double x449 = s5*x445 + x420;
+    const double x450 = x335 + x392;
+    const double x451 = -x367;
+    const double x452 = c6*x451 + s6*x450;
+    const double x453 = c6*x450 - s6*x451;
+    const double x454 = x343 - x344;
+    const double x455 = c5*x453 - s5*x454;
+    const double x456 = -c4*x452 - s4*x455;
+    const double x457 = c4*x455 - s4*x452;
+    const double x458 = c5*x454 + s5*x453;
+    const double x459 = x412 + x441;
+    const double x460 = -x459;
+    const double x461 = x415 + x444;
+    const double x462 = c5*x461 - s5*x433;
+    const double x463 = -c4*x460 - s4*x462;
+    const double x464 = c4*x462 - s4*x460;
+    const double x465 = c5*x433 + s5*x461;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = 0.0;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = 0.0;
+    out[37] = 0.0;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = 0.0;
+    out[44] = 0.0;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = 0.0;
+    out[49] = 0.0;
+    out[50] = 0.0;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = ddq[0];
+    out[55] = 0.0;
+    out[56] = 0.0;
+    out[57] = 0.0;
+    out[58] = 0.0;
+    out[59] = 0.0;
+    out[60] = -0.13585*(-c2*x1 - x4);
+    out[61] = 0.0;
+    out[62] = 0.0;
+    out[63] = 0.0;
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = -0.13585*(-s2*(-x10 - x12) - x9) + s2*x6;
+    out[67] = x1;
+    out[68] = 0.0;
+    out[69] = 0.0;
+    out[70] = 0.0;
+    out[71] = 0.0;
+    out[72] = -0.13585*(-c2*(-x10 - x15) + s2*x13) + c2*x6;
+    out[73] = x3;
+    out[74] = 0.0;
+    out[75] = 0.0;
+    out[76] = 0.0;
+    out[77] = 0.0;
+    out[78] = -0.13585*(-ddq[0]*x11 - ddq[0]*x14) + c2*x1 + x4;
+    out[79] = 0.0;
+    out[80] = 0.0;
+    out[81] = 0.0;
+    out[82] = 0.0;
+    out[83] = 0.0;
+    out[84] = -c2*x18 - x17;
+    out[85] = x8;
+    out[86] = 0.0;
+    out[87] = 0.0;
+    out[88] = 0.0;
+    out[89] = 0.0;
+    out[90] = -c2*(2.0*x20 + x19) + s2*(2.0*dq[0]*dq[1]*s2 - x0);
+    out[91] = -x12 + x15;
+    out[92] = 0.0;
+    out[93] = 0.0;
+    out[94] = 0.0;
+    out[95] = 0.0;
+    out[96] = s2*(-x15 - x21) - x9;
+    out[97] = -x0;
+    out[98] = 0.0;
+    out[99] = 0.0;
+    out[100] = 0.0;
+    out[101] = 0.0;
+    out[102] = s2*x22 + x17;
+    out[103] = -x8;
+    out[104] = 0.0;
+    out[105] = 0.0;
+    out[106] = 0.0;
+    out[107] = 0.0;
+    out[108] = -c2*(x12 + x21) + s2*x13;
+    out[109] = x19;
+    out[110] = 0.0;
+    out[111] = 0.0;
+    out[112] = 0.0;
+    out[113] = 0.0;
+    out[114] = 0.0;
+    out[115] = ddq[1];
+    out[116] = 0.0;
+    out[117] = 0.0;
+    out[118] = 0.0;
+    out[119] = 0.0;
+    out[120] = -0.13585*(-c2*x34 - s2*x30) - 0.1197*s2*x30 - c2*(0.1197*x34 - 0.425*x32);
+    out[121] = 0.425*x30;
+    out[122] = 0.0;
+    out[123] = 0.0;
+    out[124] = 0.0;
+    out[125] = 0.0;
+    out[126] = -0.13585*(-c2*x46 - s2*x45) - c2*(0.1197*x46 - 0.425*x52 - s3*x31) + s2*(-0.1197*x45
+        + c3*x31);
+    out[127] = 0.425*x45 + x29;
+    out[128] = x29;
+    out[129] = 0.0;
+    out[130] = 0.0;
+    out[131] = 0.0;
+    out[132] = -0.13585*(-c2*x62 - s2*x61) - c2*(0.1197*x62 - 0.425*(-x38*x57 + x63) + c3*x32)
+        + s2*(-0.1197*x61 + s3*x32);
+    out[133] = 0.425*x61 - x27;
+    out[134] = -x27;
+    out[135] = 0.0;
+    out[136] = 0.0;
+    out[137] = 0.0;
+    out[138] = -0.13585*(-c2*x67 - s2*x68) - c2*(0.1197*x67 - 0.425*(x36*x37 + x70) + c3*x69 - x33)
+        + s2*(-0.1197*x68 + s3*x69 + x28);
+    out[139] = 0.425*x68;
+    out[140] = 0.0;
+    out[141] = 0.0;
+    out[142] = 0.0;
+    out[143] = 0.0;
+    out[144] = -c2*(c3*x63 - x71) + s2*(s3*x63 + x72);
+    out[145] = x54;
+    out[146] = x54;
+    out[147] = 0.0;
+    out[148] = 0.0;
+    out[149] = 0.0;
+    out[150] = -c2*(c3*x75 - s3*x74) + s2*(c3*x74 + s3*x75);
+    out[151] = x76;
+    out[152] = x76;
+    out[153] = 0.0;
+    out[154] = 0.0;
+    out[155] = 0.0;
+    out[156] = -c2*(c3*x78 - s3*x77) + s2*(c3*x77 + s3*x78);
+    out[157] = x64;
+    out[158] = x64;
+    out[159] = 0.0;
+    out[160] = 0.0;
+    out[161] = 0.0;
+    out[162] = -c2*(-s3*x80 - x79) + s2*(c3*x80 + x81);
+    out[163] = x53;
+    out[164] = x53;
+    out[165] = 0.0;
+    out[166] = 0.0;
+    out[167] = 0.0;
+    out[168] = -c2*(c3*x82 - s3*x55) + s2*(c3*x55 + s3*x82);
+    out[169] = x83;
+    out[170] = x83;
+    out[171] = 0.0;
+    out[172] = 0.0;
+    out[173] = 0.0;
+    out[174] = -c2*(x71 + x79) + s2*(-x72 - x81);
+    out[175] = x40;
+    out[176] = x40;
+    out[177] = 0.0;
+    out[178] = 0.0;
+    out[179] = 0.0;
+    out[180] = -0.13585*(-c2*x99 - s2*x98) - c2*(0.1197*x99 - 0.425*x85 - c3*x86) + s2*(-0.1197*x98
+        - s3*x86);
+    out[181] = 0.425*x98 + x100;
+    out[182] = x100;
+    out[183] = 0.0;
+    out[184] = 0.0;
+    out[185] = 0.0;
+    out[186] = -0.13585*(-c2*x111 - s2*x112) - c2*(0.1197*x111 - 0.425*x116 + c3*x117 + s3*x113)
+        + s2*(-0.1197*x112 - c3*x113 + s3*x117);
+    out[187] = 0.425*x112 - x118;
+    out[188] = -x118;
+    out[189] = x94;
+    out[190] = 0.0;
+    out[191] = 0.0;
+    out[192] = -0.13585*(-c2*x128 - s2*x129) - c2*(0.1197*x128 - 0.425*x132 + c3*x133 - s3*x130)
+        + s2*(-0.1197*x129 + c3*x130 + s3*x133);
+    out[193] = 0.425*x129 + x134;
+    out[194] = x134;
+    out[195] = -x91;
+    out[196] = 0.0;
+    out[197] = 0.0;
+    out[198] = -0.13585*(-c2*x141 - s2*x142) - c2*(0.1197*x141 - 0.425*x145 + c3*x146 - s3*x143)
+        + s2*(-0.1197*x142 + c3*x143 + s3*x146);
+    out[199] = 0.425*x142 + x147;
+    out[200] = x147;
+    out[201] = 0.0;
+    out[202] = 0.0;
+    out[203] = 0.0;
+    out[204] = -c2*(c3*x149 - s3*x151) + s2*(c3*x151 + s3*x149);
+    out[205] = x123;
+    out[206] = x123;
+    out[207] = x123;
+    out[208] = 0.0;
+    out[209] = 0.0;
+    out[210] = -c2*(c3*x155 - s3*x156) + s2*(c3*x156 + s3*x155);
+    out[211] = x157;
+    out[212] = x157;
+    out[213] = x157;
+    out[214] = 0.0;
+    out[215] = 0.0;
+    out[216] = -c2*(c3*x160 - s3*x161) + s2*(c3*x161 + s3*x160);
+    out[217] = x137;
+    out[218] = x137;
+    out[219] = x137;
+    out[220] = 0.0;
+    out[221] = 0.0;
+    out[222] = -c2*(c3*x164 - s3*x166) + s2*(c3*x166 + s3*x164);
+    out[223] = x122;
+    out[224] = x122;
+    out[225] = x122;
+    out[226] = 0.0;
+    out[227] = 0.0;
+    out[228] = -c2*(c3*x168 - s3*x169) + s2*(c3*x169 + s3*x168);
+    out[229] = x170;
+    out[230] = x170;
+    out[231] = x170;
+    out[232] = 0.0;
+    out[233] = 0.0;
+    out[234] = -c2*(c3*x171 - s3*x172) + s2*(c3*x172 + s3*x171);
+    out[235] = x103;
+    out[236] = x103;
+    out[237] = x103;
+    out[238] = 0.0;
+    out[239] = 0.0;
+    out[240] = -0.13585*(-c2*x188 - s2*x189) - c2*(0.1197*x188 - 0.425*x192 + c3*x193 - s3*x190)
+        + s2*(-0.1197*x189 + c3*x190 + s3*x193);
+    out[241] = 0.425*x189 + x194;
+    out[242] = x194;
+    out[243] = 0.0;
+    out[244] = 0.0;
+    out[245] = 0.0;
+    out[246] = -0.13585*(-c2*x212 - s2*x213) - c2*(0.1197*x212 - 0.425*x217 + c3*x218 - s3*x216)
+        + s2*(-0.1197*x213 + c3*x216 + s3*x218);
+    out[247] = 0.425*x213 + x220;
+    out[248] = x220;
+    out[249] = x219;
+    out[250] = x181;
+    out[251] = 0.0;
+    out[252] = -0.13585*(-c2*x233 - s2*x234) - c2*(0.1197*x233 - 0.425*x238 + c3*x239 - s3*x237)
+        + s2*(-0.1197*x234 + c3*x237 + s3*x239);
+    out[253] = 0.425*x234 + x241;
+    out[254] = x241;
+    out[255] = x240;
+    out[256] = -x177;
+    out[257] = 0.0;
+    out[258] = -0.13585*(-c2*x254 - s2*x255) - c2*(0.1197*x254 - 0.425*x259 + c3*x260 - s3*x258)
+        + s2*(-0.1197*x255 + c3*x258 + s3*x260);
+    out[259] = 0.425*x255 + x262;
+    out[260] = x262;
+    out[261] = x261;
+    out[262] = 0.0;
+    out[263] = 0.0;
+    out[264] = -c2*(c3*x266 - s3*x268) + s2*(c3*x268 + s3*x266);
+    out[265] = x270;
+    out[266] = x270;
+    out[267] = x270;
+    out[268] = x227;
+    out[269] = 0.0;
+    out[270] = -c2*(c3*x276 - s3*x277) + s2*(c3*x277 + s3*x276);
+    out[271] = x278;
+    out[272] = x278;
+    out[273] = x278;
+    out[274] = x271;
+    out[275] = 0.0;
+    out[276] = -c2*(c3*x282 - s3*x283) + s2*(c3*x283 + s3*x282);
+    out[277] = x284;
+    out[278] = x284;
+    out[279] = x284;
+    out[280] = x247;
+    out[281] = 0.0;
+    out[282] = -c2*(c3*x288 - s3*x289) + s2*(c3*x289 + s3*x288);
+    out[283] = x291;
+    out[284] = x291;
+    out[285] = x291;
+    out[286] = x226;
+    out[287] = 0.0;
+    out[288] = -c2*(c3*x297 - s3*x298) + s2*(c3*x298 + s3*x297);
+    out[289] = x299;
+    out[290] = x299;
+    out[291] = x299;
+    out[292] = x293;
+    out[293] = 0.0;
+    out[294] = -c2*(c3*x302 - s3*x303) + s2*(c3*x303 + s3*x302);
+    out[295] = x304;
+    out[296] = x304;
+    out[297] = x304;
+    out[298] = x207;
+    out[299] = 0.0;
+    out[300] = -0.13585*(-c2*x324 - s2*x325) - c2*(0.1197*x324 - 0.425*x330 + c3*x331 - s3*x329)
+        + s2*(-0.1197*x325 + c3*x329 + s3*x331);
+    out[301] = 0.425*x325 + x333;
+    out[302] = x333;
+    out[303] = x332;
+    out[304] = 0.0;
+    out[305] = 0.0;
+    out[306] = -0.13585*(-c2*x350 - s2*x351) - c2*(0.1197*x350 - 0.425*x359 + c3*x360 - s3*x358)
+        + s2*(-0.1197*x351 + c3*x358 + s3*x360);
+    out[307] = 0.425*x351 + x362;
+    out[308] = x362;
+    out[309] = x361;
+    out[310] = -x353;
+    out[311] = x312;
+    out[312] = -0.13585*(-c2*x375 - s2*x376) - c2*(0.1197*x375 - 0.425*x383 + c3*x384 - s3*x382)
+        + s2*(-0.1197*x376 + c3*x382 + s3*x384);
+    out[313] = 0.425*x376 + x386;
+    out[314] = x386;
+    out[315] = x385;
+    out[316] = -x377;
+    out[317] = -x309;
+    out[318] = -0.13585*(-c2*x400 - s2*x401) - c2*(0.1197*x400 - 0.425*x408 + c3*x409 - s3*x407)
+        + s2*(-0.1197*x401 + c3*x407 + s3*x409);
+    out[319] = 0.425*x401 + x411;
+    out[320] = x411;
+    out[321] = x410;
+    out[322] = -x402;
+    out[323] = 0.0;
+    out[324] = -c2*(c3*x418 - s3*x419) + s2*(c3*x419 + s3*x418);
+    out[325] = x421;
+    out[326] = x421;
+    out[327] = x421;
+    out[328] = -x413;
+    out[329] = -x366;
+    out[330] = -c2*(c3*x429 - s3*x430) + s2*(c3*x430 + s3*x429);
+    out[331] = x431;
+    out[332] = x431;
+    out[333] = x431;
+    out[334] = -x425;
+    out[335] = x426;
+    out[336] = -c2*(c3*x438 - s3*x439) + s2*(c3*x439 + s3*x438);
+    out[337] = x440;
+    out[338] = x440;
+    out[339] = x440;
+    out[340] = -x435;
+    out[341] = x387;
+    out[342] = -c2*(c3*x447 - s3*x448) + s2*(c3*x448 + s3*x447);
+    out[343] = x449;
+    out[344] = x449;
+    out[345] = x449;
+    out[346] = -x443;
+    out[347] = x366;
+    out[348] = -c2*(c3*x456 - s3*x457) + s2*(c3*x457 + s3*x456);
+    out[349] = x458;
+    out[350] = x458;
+    out[351] = x458;
+    out[352] = -x452;
+    out[353] = x454;
+    out[354] = -c2*(c3*x463 - s3*x464) + s2*(c3*x464 + s3*x463);
+    out[355] = x465;
+    out[356] = x465;
+    out[357] = x465;
+    out[358] = x459;
+    out[359] = x433;
+}
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter UR5_FIXED_BASE_* = j (the table above)
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x36, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1069 (add 415, mul 644, div 0, calls 10)
+ */
+void ur5_fixed_base_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                              const double ddq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                              double out[UR5_FIXED_NQ*UR5_FIXED_NB])
+{
+    (void)p;
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = 0.13585*x0;
+    const double x2 = c2*s2;
+    const double x3 = x0*x2;
+    const double x4 = c2*(ddq[1] - x3);
+    const double x5 = dq[1]*dq[1];
+    const double x6 = s2*s2*x0;
+    const double x7 = c2*ddq[0];
+    const double x8 = 0.13585*x7 + 9.81*s2;
+    const double x9 = ddq[1] + x3;
+    const double x10 = c2*c2*x0;
+    const double x11 = ((981.0/100.0))*c2;
+    const double x12 = ddq[0]*s2;
+    const double x13 = 0.13585*x12;
+    const double x14 = dq[0]*dq[1]*s2 - x7;
+    const double x15 = c2*dq[0];
+    const double x16 = dq[1]*x15;
+    const double x17 = -x5;
+    const double x18 = dq[0]*s2;
+    const double x19 = -0.1197*x18 + 0.425*dq[1];
+    const double x20 = -0.1197*x10 + 0.425*x14 + x1 + x18*x19;
+    const double x21 = -c3*x15 + dq[0]*s3*s2;
+    const double x22 = c3*x18 + s3*x15;
+    const double x23 = -x22;
+    const double x24 = ddq[1] + ddq[2];
+    const double x25 = -x21*x23 + x24;
+    const double x26 = dq[1] + dq[2];
+    const double x27 = x26*x26;
+    const double x28 = x22*x23 - x27;
+    const double x29 = c3*x28 - s3*x25;
+    const double x30 = c3*x25 + s3*x28;
+    const double x31 = x21*x26;
+    const double x32 = x12 + x16;
+    const double x33 = c3*x32;
+    const double x34 = s3*x14;
+    const double x35 = dq[2]*x21;
+    const double x36 = -x33 + x34 + x35;
+    const double x37 = x31 + x36;
+    const double x38 = 0.1197*x16 - 0.1197*x32 + 0.425*ddq[1] + 0.425*x3 - x11 + x13;
+    const double x39 = 0.1197*x14 + 0.425*x10 + dq[1]*x19 + x8;
+    const double x40 = c3*x39 - s3*x38;
+    const double x41 = -x20;
+    const double x42 = x21*x22;
+    const double x43 = -x42;
+    const double x44 = x24 + x43;
+    const double x45 = -x44;
+    const double x46 = -x26;
+    const double x47 = x21*x21;
+    const double x48 = -x47;
+    const double x49 = x26*x46 + x48;
+    const double x50 = c3*x45 - s3*x49;
+    const double x51 = c3*x49 + s3*x45;
+    const double x52 = c3*x14 + dq[2]*x22 + s3*x32;
+    const double x53 = c3*x38 + s3*x39;
+    const double x54 = s3*x31;
+    const double x55 = c3*x31;
+    const double x56 = x22*x26;
+    const double x57 = x52 + x56;
+    const double x58 = -x37;
+    const double x59 = -x22*x22;
+    const double x60 = x47 + x59;
+    const double x61 = x27 + x48;
+    const double x62 = x24 + x42;
+    const double x63 = x52 - x56;
+    const double x64 = -x27 - x59;
+    const double x65 = x31 + x33 - x34 - x35;
+    const double x66 = c4*x21 + s4*x22;
+    const double x67 = c4*x22 - s4*x21;
+    const double x68 = ddq[3] + x24;
+    const double x69 = -x66*x67 + x68;
+    const double x70 = dq[3] + x26;
+    const double x71 = -x70*x70;
+    const double x72 = -x66;
+    const double x73 = x66*x72 + x71;
+    const double x74 = c4*x73 - s4*x69;
+    const double x75 = -c4*x69 - s4*x73;
+    const double x76 = c3*x74 + s3*x75;
+    const double x77 = c3*x75 - s3*x74;
+    const double x78 = 0.39225*x52 + 0.39225*x56 + x20;
+    const double x79 = s4*x78;
+    const double x80 = x67*x70;
+    const double x81 = -x36;
+    const double x82 = c4*x52 + dq[3]*x67 + s4*x81;
+    const double x83 = x80 + x82;
+    const double x84 = -0.39225*x83 - c4*x78;
+    const double x85 = 0.39225*x27 + 0.39225*x47 + x40;
+    const double x86 = 0.39225*x24 - 0.39225*x42 + x53;
+    const double x87 = c4*x86 + s4*x85;
+    const double x88 = -0.39225*x75 + x87;
+    const double x89 = -x70;
+    const double x90 = x67*x67;
+    const double x91 = x70*x89 - x90;
+    const double x92 = x67*x72;
+    const double x93 = -x92;
+    const double x94 = x68 + x93;
+    const double x95 = -x94;
+    const double x96 = c4*x95 - s4*x91;
+    const double x97 = -c4*x91 - s4*x95;
+    const double x98 = c3*x96 + s3*x97;
+    const double x99 = c3*x97 - s3*x96;
+    const double x100 = -x78;
+    const double x101 = c4*x100;
+    const double x102 = c4*x81 + dq[3]*x72 - s4*x52;
+    const double x103 = x102 - x72*x89;
+    const double x104 = -0.39225*x103 - s4*x100;
+    const double x105 = c4*x85;
+    const double x106 = s4*x86;
+    const double x107 = 0.39225*x97 - x105 + x106;
+    const double x108 = x105 - x106;
+    const double x109 = c4*x80;
+    const double x110 = -s4*x102 - x109;
+    const double x111 = s4*x80;
+    const double x112 = c4*x102 - x111;
+    const double x113 = x70*x72;
+    const double x114 = x102 + x113;
+    const double x115 = -x83;
+    const double x116 = -c4*x114 - s4*x115;
+    const double x117 = c4*x115 - s4*x114;
+    const double x118 = x72*x72;
+    const double x119 = -x118 + x90;
+    const double x120 = -x71 - x90;
+    const double x121 = x68 + x92;
+    const double x122 = -c4*x120 - s4*x121;
+    const double x123 = c4*x121 - s4*x120;
+    const double x124 = x102 - x113;
+    const double x125 = x118 + x71;
+    const double x126 = -c4*x94 - s4*x125;
+    const double x127 = c4*x125 - s4*x94;
+    const double x128 = x80 - x82;
+    const double x129 = -s4*x113 + x109;
+    const double x130 = c4*x113 + x111;
+    const double x131 = dq[4] + x66;
+    const double x132 = c5*x67 + s5*x70;
+    const double x133 = x131*x132;
+    const double x134 = c5*x68;
+    const double x135 = dq[4]*x132;
+    const double x136 = s5*x102;
+    const double x137 = -x134 + x135 + x136;
+    const double x138 = -x133 - x137;
+    const double x139 = -x131*x131;
+    const double x140 = c5*x70 - s5*x67;
+    const double x141 = -x140;
+    const double x142 = x139 + x140*x141;
+    const double x143 = ddq[4] + x82;
+    const double x144 = -x132*x141 + x143;
+    const double x145 = c5*x142 - s5*x144;
+    const double x146 = c4*x145 - s4*x138;
+    const double x147 = -c4*x138 - s4*x145;
+    const double x148 = c3*x146 + s3*x147;
+    const double x149 = c3*x147 - s3*x146;
+    const double x150 = 0.093*x102 - 0.093*x113 + x87;
+    const double x151 = -x150;
+    const double x152 = -0.093*x138 - s5*x151;
+    const double x153 = -0.093*x118 - 0.093*x90 - x78;
+    const double x154 = c5*x153;
+    const double x155 = 0.093*x80 - 0.093*x82 + x108;
+    const double x156 = s5*x155;
+    const double x157 = 0.093*x145 - x154 + x156;
+    const double x158 = c4*x152 - s4*x157;
+    const double x159 = c5*x144 + s5*x142;
+    const double x160 = -0.39225*x159 - c4*x157 - s4*x152;
+    const double x161 = c5*x151;
+    const double x162 = 0.39225*x147 + x161;
+    const double x163 = x154 - x156;
+    const double x164 = -x131;
+    const double x165 = c5*x102 + dq[4]*x140 + s5*x68;
+    const double x166 = x140*x164 - x165;
+    const double x167 = x132*x132;
+    const double x168 = x131*x164 - x167;
+    const double x169 = x132*x140;
+    const double x170 = -x169;
+    const double x171 = x143 + x170;
+    const double x172 = -x171;
+    const double x173 = c5*x172 - s5*x168;
+    const double x174 = c4*x173 - s4*x166;
+    const double x175 = -c4*x166 - s4*x173;
+    const double x176 = c3*x174 + s3*x175;
+    const double x177 = c3*x175 - s3*x174;
+    const double x178 = -0.093*x166 + c5*x150;
+    const double x179 = c5*x155 + s5*x153;
+    const double x180 = 0.093*x173 + x179;
+    const double x181 = c4*x178 - s4*x180;
+    const double x182 = c5*x168 + s5*x172;
+    const double x183 = -0.39225*x182 - c4*x180 - s4*x178;
+    const double x184 = s5*x150;
+    const double x185 = 0.39225*x175 + x184;
+    const double x186 = s5*x133;
+    const double x187 = c5*x165 - x186;
+    const double x188 = -c4*x169 - s4*x187;
+    const double x189 = c4*x187 - s4*x169;
+    const double x190 = c5*x133;
+    const double x191 = s5*x165 + x190;
+    const double x192 = x140*x140;
+    const double x193 = x167 - x192;
+    const double x194 = -x193;
+    const double x195 = x131*x140;
+    const double x196 = x165 + x195;
+    const double x197 = c5*x138 - s5*x196;
+    const double x198 = -c4*x194 - s4*x197;
+    const double x199 = c4*x197 - s4*x194;
+    const double x200 = c5*x196 + s5*x138;
+    const double x201 = -x131*x140 + x165;
+    const double x202 = -x201;
+    const double x203 = -x139 - x167;
+    const double x204 = x143 + x169;
+    const double x205 = c5*x204 - s5*x203;
+    const double x206 = -c4*x202 - s4*x205;
+    const double x207 = c4*x205 - s4*x202;
+    const double x208 = c5*x203 + s5*x204;
+    const double x209 = x134 - x135 - x136;
+    const double x210 = x133 + x209;
+    const double x211 = -x210;
+    const double x212 = x139 + x192;
+    const double x213 = c5*x212 - s5*x171;
+    const double x214 = -c4*x211 - s4*x213;
+    const double x215 = c4*x213 - s4*x211;
+    const double x216 = c5*x171 + s5*x212;
+    const double x217 = -x143;
+    const double x218 = c5*x195 + x186;
+    const double x219 = -c4*x217 - s4*x218;
+    const double x220 = c4*x218 - s4*x217;
+    const double x221 = s5*x131*x140 - x190;
+    const double x222 = dq[5] + x140;
+    const double x223 = -x222*x222;
+    const double x224 = c6*x131 + s6*x132;
+    const double x225 = -x224;
+    const double x226 = x223 + x224*x225;
+    const double x227 = c6*x132 - s6*x131;
+    const double x228 = -ddq[5] + x137;
+    const double x229 = -x224*x227 - x228;
+    const double x230 = c6*x229 + s6*x226;
+    const double x231 = x222*x227;
+    const double x232 = c6*x143 + dq[5]*x227 + s6*x165;
+    const double x233 = x231 + x232;
+    const double x234 = c6*x226 - s6*x229;
+    const double x235 = c5*x234 - s5*x233;
+    const double x236 = c4*x235 - s4*x230;
+    const double x237 = -c4*x230 - s4*x235;
+    const double x238 = c3*x236 + s3*x237;
+    const double x239 = c3*x237 - s3*x236;
+    const double x240 = -0.09465*x165 + 0.09465*x195 + x163;
+    const double x241 = -x240;
+    const double x242 = c6*x241;
+    const double x243 = 0.093*x235 + x242;
+    const double x244 = -0.09465*x233 - s6*x241;
+    const double x245 = -0.09465*x167 - 0.09465*x192 + x150;
+    const double x246 = 0.09465*x133 - 0.09465*x137 + x179;
+    const double x247 = c6*x245 + s6*x246;
+    const double x248 = 0.09465*x234 - x247;
+    const double x249 = -0.093*x230 + c5*x244 - s5*x248;
+    const double x250 = c4*x249 - s4*x243;
+    const double x251 = c5*x233 + s5*x234;
+    const double x252 = -0.39225*x251 - c4*x243 - s4*x249;
+    const double x253 = c5*x248 + s5*x244;
+    const double x254 = 0.39225*x237 + x253;
+    const double x255 = x227*x227;
+    const double x256 = -x222;
+    const double x257 = x222*x256 - x255;
+    const double x258 = x225*x227;
+    const double x259 = x228 + x258;
+    const double x260 = c6*x257 + s6*x259;
+    const double x261 = c6*x165 + dq[5]*x225 - s6*x143;
+    const double x262 = -x225*x256 + x261;
+    const double x263 = c6*x259 - s6*x257;
+    const double x264 = c5*x263 - s5*x262;
+    const double x265 = c4*x264 - s4*x260;
+    const double x266 = -c4*x260 - s4*x264;
+    const double x267 = c3*x265 + s3*x266;
+    const double x268 = c3*x266 - s3*x265;
+    const double x269 = s6*x240;
+    const double x270 = 0.093*x264 + x269;
+    const double x271 = -0.09465*x262 + c6*x240;
+    const double x272 = c6*x246;
+    const double x273 = 0.09465*x263 + s6*x245 - x272;
+    const double x274 = -0.093*x260 + c5*x271 - s5*x273;
+    const double x275 = c4*x274 - s4*x270;
+    const double x276 = c5*x262 + s5*x263;
+    const double x277 = -0.39225*x276 - c4*x270 - s4*x274;
+    const double x278 = c5*x273 + s5*x271;
+    const double x279 = 0.39225*x266 + x278;
+    const double x280 = c6*x231;
+    const double x281 = s6*x261 + x280;
+    const double x282 = s6*x231;
+    const double x283 = c6*x261 - x282;
+    const double x284 = c5*x283 + s5*x258;
+    const double x285 = -c4*x281 - s4*x284;
+    const double x286 = c4*x284 - s4*x281;
+    const double x287 = -c5*x258 + s5*x283;
+    const double x288 = x222*x225;
+    const double x289 = x261 + x288;
+    const double x290 = -x233;
+    const double x291 = c6*x289 + s6*x290;
+    const double x292 = x225*x225;
+    const double x293 = x255 - x292;
+    const double x294 = c6*x290 - s6*x289;
+    const double x295 = c5*x294 - s5*x293;
+    const double x296 = -c4*x291 - s4*x295;
+    const double x297 = c4*x295 - s4*x291;
+    const double x298 = c5*x293 + s5*x294;
+    const double x299 = -x223 - x255;
+    const double x300 = ddq[5] + x209;
+    const double x301 = x258 + x300;
+    const double x302 = c6*x299 + s6*x301;
+    const double x303 = c6*x301 - s6*x299;
+    const double x304 = x261 - x288;
+    const double x305 = c5*x303 - s5*x304;
+    const double x306 = -c4*x302 - s4*x305;
+    const double x307 = c4*x305 - s4*x302;
+    const double x308 = c5*x304 + s5*x303;
+    const double x309 = x223 + x292;
+    const double x310 = -x259;
+    const double x311 = c6*x310 + s6*x309;
+    const double x312 = c6*x309 - s6*x310;
+    const double x313 = x231 - x232;
+    const double x314 = c5*x312 - s5*x313;
+    const double x315 = -c4*x311 - s4*x314;
+    const double x316 = c4*x314 - s4*x311;
+    const double x317 = c5*x313 + s5*x312;
+    const double x318 = -s6*x222*x225 + x280;
+    const double x319 = -x318;
+    const double x320 = c6*x288 + x282;
+    const double x321 = c5*x320 - s5*x300;
+    const double x322 = -c4*x319 - s4*x321;
+    const double x323 = c4*x321 - s4*x319;
+    const double x324 = c5*x300 + s5*x320;
+    out[0] = ddq[0];
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = -0.13585*(-s2*(-x5 - x6) - x4) + s2*x1;
+    out[7] = x8;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = -0.13585*(-c2*(-x10 - x5) + s2*x9) + c2*x1;
+    out[13] = x11 - x13;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = -c2*x14 - dq[0]*dq[1]*x2;
+    out[19] = x3;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = -c2*(2.0*x16 + x12) + s2*(2.0*dq[0]*dq[1]*s2 - x7);
+    out[25] = x10 - x6;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = s2*(-x10 - x17) - x4;
+    out[31] = -x7;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = -c2*(x17 + x6) + s2*x9;
+    out[37] = x12;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = ddq[1];
+    out[44] = 0.0;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = -0.13585*(-c2*x30 - s2*x29) - c2*(0.1197*x30 - 0.425*x37 - s3*x20) + s2*(-0.1197*x29
+        + c3*x20);
+    out[49] = 0.425*x29 + x40;
+    out[50] = x40;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = -0.13585*(-c2*x51 - s2*x50) - c2*(0.1197*x51 - 0.425*(-x22*x46 + x52) + c3*x41)
+        + s2*(-0.1197*x50 + s3*x41);
+    out[55] = 0.425*x50 - x53;
+    out[56] = -x53;
+    out[57] = 0.0;
+    out[58] = 0.0;
+    out[59] = 0.0;
+    out[60] = -c2*(c3*x52 - x54) + s2*(s3*x52 + x55);
+    out[61] = x43;
+    out[62] = x43;
+    out[63] = 0.0;
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = -c2*(c3*x58 - s3*x57) + s2*(c3*x57 + s3*x58);
+    out[67] = x60;
+    out[68] = x60;
+    out[69] = 0.0;
+    out[70] = 0.0;
+    out[71] = 0.0;
+    out[72] = -c2*(c3*x62 - s3*x61) + s2*(c3*x61 + s3*x62);
+    out[73] = x63;
+    out[74] = x63;
+    out[75] = 0.0;
+    out[76] = 0.0;
+    out[77] = 0.0;
+    out[78] = -c2*(c3*x64 - s3*x44) + s2*(c3*x44 + s3*x64);
+    out[79] = x65;
+    out[80] = x65;
+    out[81] = 0.0;
+    out[82] = 0.0;
+    out[83] = 0.0;
+    out[84] = -c2*(c3*x56 + x54) + s2*(s3*x22*x26 - x55);
+    out[85] = x24;
+    out[86] = x24;
+    out[87] = 0.0;
+    out[88] = 0.0;
+    out[89] = 0.0;
+    out[90] = -0.13585*(-c2*x76 - s2*x77) - c2*(0.1197*x76 - 0.425*x83 + c3*x84 + s3*x79)
+        + s2*(-0.1197*x77 - c3*x79 + s3*x84);
+    out[91] = 0.425*x77 - x88;
+    out[92] = -x88;
+    out[93] = -x87;
+    out[94] = 0.0;
+    out[95] = 0.0;
+    out[96] = -0.13585*(-c2*x98 - s2*x99) - c2*(0.1197*x98 - 0.425*x103 + c3*x104 - s3*x101)
+        + s2*(-0.1197*x99 + c3*x101 + s3*x104);
+    out[97] = 0.425*x99 + x107;
+    out[98] = x107;
+    out[99] = -x108;
+    out[100] = 0.0;
+    out[101] = 0.0;
+    out[102] = -c2*(c3*x110 - s3*x112) + s2*(c3*x112 + s3*x110);
+    out[103] = x93;
+    out[104] = x93;
+    out[105] = x93;
+    out[106] = 0.0;
+    out[107] = 0.0;
+    out[108] = -c2*(c3*x116 - s3*x117) + s2*(c3*x117 + s3*x116);
+    out[109] = x119;
+    out[110] = x119;
+    out[111] = x119;
+    out[112] = 0.0;
+    out[113] = 0.0;
+    out[114] = -c2*(c3*x122 - s3*x123) + s2*(c3*x123 + s3*x122);
+    out[115] = x124;
+    out[116] = x124;
+    out[117] = x124;
+    out[118] = 0.0;
+    out[119] = 0.0;
+    out[120] = -c2*(c3*x126 - s3*x127) + s2*(c3*x127 + s3*x126);
+    out[121] = x128;
+    out[122] = x128;
+    out[123] = x128;
+    out[124] = 0.0;
+    out[125] = 0.0;
+    out[126] = -c2*(c3*x129 - s3*x130) + s2*(c3*x130 + s3*x129);
+    out[127] = x68;
+    out[128] = x68;
+    out[129] = x68;
+    out[130] = 0.0;
+    out[131] = 0.0;
+    out[132] = -0.13585*(-c2*x148 - s2*x149) - c2*(0.1197*x148 - 0.425*x159 + c3*x160 - s3*x158)
+        + s2*(-0.1197*x149 + c3*x158 + s3*x160);
+    out[133] = 0.425*x149 + x162;
+    out[134] = x162;
+    out[135] = x161;
+    out[136] = x163;
+    out[137] = 0.0;
+    out[138] = -0.13585*(-c2*x176 - s2*x177) - c2*(0.1197*x176 - 0.425*x182 + c3*x183 - s3*x181)
+        + s2*(-0.1197*x177 + c3*x181 + s3*x183);
+    out[139] = 0.425*x177 + x185;
+    out[140] = x185;
+    out[141] = x184;
+    out[142] = -x179;
+    out[143] = 0.0;
+    out[144] = -c2*(c3*x188 - s3*x189) + s2*(c3*x189 + s3*x188);
+    out[145] = x191;
+    out[146] = x191;
+    out[147] = x191;
+    out[148] = x170;
+    out[149] = 0.0;
+    out[150] = -c2*(c3*x198 - s3*x199) + s2*(c3*x199 + s3*x198);
+    out[151] = x200;
+    out[152] = x200;
+    out[153] = x200;
+    out[154] = x193;
+    out[155] = 0.0;
+    out[156] = -c2*(c3*x206 - s3*x207) + s2*(c3*x207 + s3*x206);
+    out[157] = x208;
+    out[158] = x208;
+    out[159] = x208;
+    out[160] = x201;
+    out[161] = 0.0;
+    out[162] = -c2*(c3*x214 - s3*x215) + s2*(c3*x215 + s3*x214);
+    out[163] = x216;
+    out[164] = x216;
+    out[165] = x216;
+    out[166] = x210;
+    out[167] = 0.0;
+    out[168] = -c2*(c3*x219 - s3*x220) + s2*(c3*x220 + s3*x219);
+    out[169] = x221;
+    out[170] = x221;
+    out[171] = x221;
+    out[172] = x143;
+    out[173] = 0.0;
+    out[174] = -0.13585*(-c2*x238 - s2*x239) - c2*(0.1197*x238 - 0.425*x251 + c3*x252 - s3*x250)
+        + s2*(-0.1197*x239 + c3*x250 + s3*x252);
+    out[175] = 0.425*x239 + x254;
+    out[176] = x254;
+    out[177] = x253;
+    out[178] = -x242;
+    out[179] = -x247;
+    out[180] = -0.13585*(-c2*x267 - s2*x268) - c2*(0.1197*x267 - 0.425*x276 + c3*x277 - s3*x275)
+        + s2*(-0.1197*x268 + c3*x275 + s3*x277);
+    out[181] = 0.425*x268 + x279;
+    out[182] = x279;
+    out[183] = x278;
+    out[184] = -x269;
+    out[185] = s6*x245 - x272;
+    out[186] = -c2*(c3*x285 - s3*x286) + s2*(c3*x286 + s3*x285);
+    out[187] = x287;
+    out[188] = x287;
+    out[189] = x287;
+    out[190] = -x281;
+    out[191] = -x258;
+    out[192] = -c2*(c3*x296 - s3*x297) + s2*(c3*x297 + s3*x296);
+    out[193] = x298;
+    out[194] = x298;
+    out[195] = x298;
+    out[196] = -x291;
+    out[197] = x293;
+    out[198] = -c2*(c3*x306 - s3*x307) + s2*(c3*x307 + s3*x306);
+    out[199] = x308;
+    out[200] = x308;
+    out[201] = x308;
+    out[202] = -x302;
+    out[203] = x304;
+    out[204] = -c2*(c3*x315 - s3*x316) + s2*(c3*x316 + s3*x315);
+    out[205] = x317;
+    out[206] = x317;
+    out[207] = x317;
+    out[208] = -x311;
+    out[209] = x313;
+    out[210] = -c2*(c3*x322 - s3*x323) + s2*(c3*x323 + s3*x322);
+    out[211] = x324;
+    out[212] = x324;
+    out[213] = x324;
+    out[214] = x318;
+    out[215] = x300;
 }
 
 void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1])

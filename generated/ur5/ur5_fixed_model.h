@@ -17,6 +17,8 @@ extern "C" {
 #define UR5_FIXED_NQ 6      /* joints */
 #define UR5_FIXED_NP 14     /* entries of the parameter vector p[] */
 #define UR5_FIXED_NTASK 6   /* task-space rows (x, y, z, rx, ry, rz) for det J and manipulability */
+#define UR5_FIXED_NR 60     /* columns of the regressor: the standard dynamic parameters pi */
+#define UR5_FIXED_NB 36     /* columns of the base regressor: the base parameters pi_base */
 
 /* Storage order: every matrix is column-major (as MATLAB/Simulink):
  * element (i, j) of a matrix with R rows is stored at out[UR5_FIXED_IDX(i, j, R)]. */
@@ -60,6 +62,139 @@ extern const double ur5_fixed_q_upper[UR5_FIXED_NQ];
 #define UR5_FIXED_NOT_POSITIVE 5  /* mass matrix not positive definite */
 #define UR5_FIXED_BAD_INPUT 6     /* an input (p[] too) is NaN or infinite, or a branch is out of range */
 #define UR5_FIXED_NOT_FINITE 7    /* finite inputs, but the result overflowed (not finite) */
+
+/* Columns of ur5_fixed_regressor (tau = Y pi): the standard dynamic parameters pi.
+ * Per link i, in its joint frame J_i (z the joint axis, the origin on it): the mass m, the
+ * first moment m c (mx, my, mz; c the centre of mass in J_i) and the inertia tensor about
+ * the origin of J_i, not about the centre of mass (xx, xy, xz, yy, yz, zz); then per joint
+ * the drive and friction terms the robot file gives it: ia (column ddq_j), fv (dq_j),
+ * fc (sign(dq_j)), fo (sign(dq_j)^2). Column j is out[UR5_FIXED_NQ*j .. UR5_FIXED_NQ*j + UR5_FIXED_NQ - 1]. */
+#define UR5_FIXED_REG_M1 0  /* mass, link 1 [kg] */
+#define UR5_FIXED_REG_MX1 1  /* first moment m c_x, link 1 [kg m] */
+#define UR5_FIXED_REG_MY1 2  /* first moment m c_y, link 1 [kg m] */
+#define UR5_FIXED_REG_MZ1 3  /* first moment m c_z, link 1 [kg m] */
+#define UR5_FIXED_REG_XX1 4  /* inertia I_xx about the frame origin, link 1 [kg m^2] */
+#define UR5_FIXED_REG_XY1 5  /* inertia I_xy about the frame origin, link 1 [kg m^2] */
+#define UR5_FIXED_REG_XZ1 6  /* inertia I_xz about the frame origin, link 1 [kg m^2] */
+#define UR5_FIXED_REG_YY1 7  /* inertia I_yy about the frame origin, link 1 [kg m^2] */
+#define UR5_FIXED_REG_YZ1 8  /* inertia I_yz about the frame origin, link 1 [kg m^2] */
+#define UR5_FIXED_REG_ZZ1 9  /* inertia I_zz about the frame origin, link 1 [kg m^2] */
+#define UR5_FIXED_REG_M2 10  /* mass, link 2 [kg] */
+#define UR5_FIXED_REG_MX2 11  /* first moment m c_x, link 2 [kg m] */
+#define UR5_FIXED_REG_MY2 12  /* first moment m c_y, link 2 [kg m] */
+#define UR5_FIXED_REG_MZ2 13  /* first moment m c_z, link 2 [kg m] */
+#define UR5_FIXED_REG_XX2 14  /* inertia I_xx about the frame origin, link 2 [kg m^2] */
+#define UR5_FIXED_REG_XY2 15  /* inertia I_xy about the frame origin, link 2 [kg m^2] */
+#define UR5_FIXED_REG_XZ2 16  /* inertia I_xz about the frame origin, link 2 [kg m^2] */
+#define UR5_FIXED_REG_YY2 17  /* inertia I_yy about the frame origin, link 2 [kg m^2] */
+#define UR5_FIXED_REG_YZ2 18  /* inertia I_yz about the frame origin, link 2 [kg m^2] */
+#define UR5_FIXED_REG_ZZ2 19  /* inertia I_zz about the frame origin, link 2 [kg m^2] */
+#define UR5_FIXED_REG_M3 20  /* mass, link 3 [kg] */
+#define UR5_FIXED_REG_MX3 21  /* first moment m c_x, link 3 [kg m] */
+#define UR5_FIXED_REG_MY3 22  /* first moment m c_y, link 3 [kg m] */
+#define UR5_FIXED_REG_MZ3 23  /* first moment m c_z, link 3 [kg m] */
+#define UR5_FIXED_REG_XX3 24  /* inertia I_xx about the frame origin, link 3 [kg m^2] */
+#define UR5_FIXED_REG_XY3 25  /* inertia I_xy about the frame origin, link 3 [kg m^2] */
+#define UR5_FIXED_REG_XZ3 26  /* inertia I_xz about the frame origin, link 3 [kg m^2] */
+#define UR5_FIXED_REG_YY3 27  /* inertia I_yy about the frame origin, link 3 [kg m^2] */
+#define UR5_FIXED_REG_YZ3 28  /* inertia I_yz about the frame origin, link 3 [kg m^2] */
+#define UR5_FIXED_REG_ZZ3 29  /* inertia I_zz about the frame origin, link 3 [kg m^2] */
+#define UR5_FIXED_REG_M4 30  /* mass, link 4 [kg] */
+#define UR5_FIXED_REG_MX4 31  /* first moment m c_x, link 4 [kg m] */
+#define UR5_FIXED_REG_MY4 32  /* first moment m c_y, link 4 [kg m] */
+#define UR5_FIXED_REG_MZ4 33  /* first moment m c_z, link 4 [kg m] */
+#define UR5_FIXED_REG_XX4 34  /* inertia I_xx about the frame origin, link 4 [kg m^2] */
+#define UR5_FIXED_REG_XY4 35  /* inertia I_xy about the frame origin, link 4 [kg m^2] */
+#define UR5_FIXED_REG_XZ4 36  /* inertia I_xz about the frame origin, link 4 [kg m^2] */
+#define UR5_FIXED_REG_YY4 37  /* inertia I_yy about the frame origin, link 4 [kg m^2] */
+#define UR5_FIXED_REG_YZ4 38  /* inertia I_yz about the frame origin, link 4 [kg m^2] */
+#define UR5_FIXED_REG_ZZ4 39  /* inertia I_zz about the frame origin, link 4 [kg m^2] */
+#define UR5_FIXED_REG_M5 40  /* mass, link 5 [kg] */
+#define UR5_FIXED_REG_MX5 41  /* first moment m c_x, link 5 [kg m] */
+#define UR5_FIXED_REG_MY5 42  /* first moment m c_y, link 5 [kg m] */
+#define UR5_FIXED_REG_MZ5 43  /* first moment m c_z, link 5 [kg m] */
+#define UR5_FIXED_REG_XX5 44  /* inertia I_xx about the frame origin, link 5 [kg m^2] */
+#define UR5_FIXED_REG_XY5 45  /* inertia I_xy about the frame origin, link 5 [kg m^2] */
+#define UR5_FIXED_REG_XZ5 46  /* inertia I_xz about the frame origin, link 5 [kg m^2] */
+#define UR5_FIXED_REG_YY5 47  /* inertia I_yy about the frame origin, link 5 [kg m^2] */
+#define UR5_FIXED_REG_YZ5 48  /* inertia I_yz about the frame origin, link 5 [kg m^2] */
+#define UR5_FIXED_REG_ZZ5 49  /* inertia I_zz about the frame origin, link 5 [kg m^2] */
+#define UR5_FIXED_REG_M6 50  /* mass, link 6 [kg] */
+#define UR5_FIXED_REG_MX6 51  /* first moment m c_x, link 6 [kg m] */
+#define UR5_FIXED_REG_MY6 52  /* first moment m c_y, link 6 [kg m] */
+#define UR5_FIXED_REG_MZ6 53  /* first moment m c_z, link 6 [kg m] */
+#define UR5_FIXED_REG_XX6 54  /* inertia I_xx about the frame origin, link 6 [kg m^2] */
+#define UR5_FIXED_REG_XY6 55  /* inertia I_xy about the frame origin, link 6 [kg m^2] */
+#define UR5_FIXED_REG_XZ6 56  /* inertia I_xz about the frame origin, link 6 [kg m^2] */
+#define UR5_FIXED_REG_YY6 57  /* inertia I_yy about the frame origin, link 6 [kg m^2] */
+#define UR5_FIXED_REG_YZ6 58  /* inertia I_yz about the frame origin, link 6 [kg m^2] */
+#define UR5_FIXED_REG_ZZ6 59  /* inertia I_zz about the frame origin, link 6 [kg m^2] */
+
+/* Columns of ur5_fixed_base_regressor (tau = Y_base pi_base): the base parameters,
+ * the regressor's columns that are independent at the robot file's parameters (Gautier's QR,
+ * in column order); each absorbs the dependent ones (numeric groupings, 12 digits, at the robot file's parameters):
+ *   zz1R = 0.0184552225*m2 + 0.0002608225*m3 + 0.0002608225*m4 + 0.0119137225*m5 +
+ *       0.0119137225*m6 + 0.2717*mz2 + 0.0323*mz3 + 0.0323*mz4 + 1.0*yy2 + 1.0*yy3 + 1.0*yy4
+ *       + zz1
+ *   my2R = -0.425*m3 - 0.425*m4 - 0.425*m5 - 0.425*m6 + my2
+ *   xx2R = 0.180625*m3 + 0.180625*m4 + 0.180625*m5 + 0.180625*m6 + xx2 - 1.0*yy2
+ *   yz2R = -0.0508725*m3 - 0.0508725*m4 - 0.0113475*m5 - 0.0113475*m6 + 0.425*mz3 +
+ *       0.425*mz4 + yz2
+ *   zz2R = 0.180625*m3 + 0.180625*m4 + 0.180625*m5 + 0.180625*m6 + zz2
+ *   my3R = -0.39225*m4 - 0.39225*m5 - 0.39225*m6 + my3
+ *   xx3R = 0.1538600625*m4 + 0.1538600625*m5 + 0.1538600625*m6 + xx3 - 1.0*yy3
+ *   yz3R = 0.03647925*m5 + 0.03647925*m6 + 0.39225*mz4 + yz3
+ *   zz3R = 0.1538600625*m4 + 0.1538600625*m5 + 0.1538600625*m6 + zz3
+ *   my4R = -0.09465*m6 + my4 - 1.0*mz5
+ *   xx4R = 0.0089586225*m6 + xx4 - 1.0*yy4 + 1.0*yy5
+ *   yz4R = 0.00880245*m6 + 0.093*mz5 + yz4
+ *   zz4R = 0.0089586225*m6 + 1.0*yy5 + zz4
+ *   my5R = my5 + 1.0*mz6
+ *   xx5R = xx5 - 1.0*yy5 + 1.0*yy6
+ *   yz5R = -0.09465*mz6 + yz5
+ *   zz5R = 1.0*yy6 + zz5
+ *   xx6R = xx6 - 1.0*yy6
+ * (`python -m generator base-parameters ROBOT.yaml` prints them with their values.) */
+#define UR5_FIXED_BASE_ZZ1R 0  /* column UR5_FIXED_REG_ZZ1 of the regressor */
+#define UR5_FIXED_BASE_MX2 1  /* column UR5_FIXED_REG_MX2 of the regressor */
+#define UR5_FIXED_BASE_MY2R 2  /* column UR5_FIXED_REG_MY2 of the regressor */
+#define UR5_FIXED_BASE_XX2R 3  /* column UR5_FIXED_REG_XX2 of the regressor */
+#define UR5_FIXED_BASE_XY2 4  /* column UR5_FIXED_REG_XY2 of the regressor */
+#define UR5_FIXED_BASE_XZ2 5  /* column UR5_FIXED_REG_XZ2 of the regressor */
+#define UR5_FIXED_BASE_YZ2R 6  /* column UR5_FIXED_REG_YZ2 of the regressor */
+#define UR5_FIXED_BASE_ZZ2R 7  /* column UR5_FIXED_REG_ZZ2 of the regressor */
+#define UR5_FIXED_BASE_MX3 8  /* column UR5_FIXED_REG_MX3 of the regressor */
+#define UR5_FIXED_BASE_MY3R 9  /* column UR5_FIXED_REG_MY3 of the regressor */
+#define UR5_FIXED_BASE_XX3R 10  /* column UR5_FIXED_REG_XX3 of the regressor */
+#define UR5_FIXED_BASE_XY3 11  /* column UR5_FIXED_REG_XY3 of the regressor */
+#define UR5_FIXED_BASE_XZ3 12  /* column UR5_FIXED_REG_XZ3 of the regressor */
+#define UR5_FIXED_BASE_YZ3R 13  /* column UR5_FIXED_REG_YZ3 of the regressor */
+#define UR5_FIXED_BASE_ZZ3R 14  /* column UR5_FIXED_REG_ZZ3 of the regressor */
+#define UR5_FIXED_BASE_MX4 15  /* column UR5_FIXED_REG_MX4 of the regressor */
+#define UR5_FIXED_BASE_MY4R 16  /* column UR5_FIXED_REG_MY4 of the regressor */
+#define UR5_FIXED_BASE_XX4R 17  /* column UR5_FIXED_REG_XX4 of the regressor */
+#define UR5_FIXED_BASE_XY4 18  /* column UR5_FIXED_REG_XY4 of the regressor */
+#define UR5_FIXED_BASE_XZ4 19  /* column UR5_FIXED_REG_XZ4 of the regressor */
+#define UR5_FIXED_BASE_YZ4R 20  /* column UR5_FIXED_REG_YZ4 of the regressor */
+#define UR5_FIXED_BASE_ZZ4R 21  /* column UR5_FIXED_REG_ZZ4 of the regressor */
+#define UR5_FIXED_BASE_MX5 22  /* column UR5_FIXED_REG_MX5 of the regressor */
+#define UR5_FIXED_BASE_MY5R 23  /* column UR5_FIXED_REG_MY5 of the regressor */
+#define UR5_FIXED_BASE_XX5R 24  /* column UR5_FIXED_REG_XX5 of the regressor */
+#define UR5_FIXED_BASE_XY5 25  /* column UR5_FIXED_REG_XY5 of the regressor */
+#define UR5_FIXED_BASE_XZ5 26  /* column UR5_FIXED_REG_XZ5 of the regressor */
+#define UR5_FIXED_BASE_YZ5R 27  /* column UR5_FIXED_REG_YZ5 of the regressor */
+#define UR5_FIXED_BASE_ZZ5R 28  /* column UR5_FIXED_REG_ZZ5 of the regressor */
+#define UR5_FIXED_BASE_MX6 29  /* column UR5_FIXED_REG_MX6 of the regressor */
+#define UR5_FIXED_BASE_MY6 30  /* column UR5_FIXED_REG_MY6 of the regressor */
+#define UR5_FIXED_BASE_XX6R 31  /* column UR5_FIXED_REG_XX6 of the regressor */
+#define UR5_FIXED_BASE_XY6 32  /* column UR5_FIXED_REG_XY6 of the regressor */
+#define UR5_FIXED_BASE_XZ6 33  /* column UR5_FIXED_REG_XZ6 of the regressor */
+#define UR5_FIXED_BASE_YZ6 34  /* column UR5_FIXED_REG_YZ6 of the regressor */
+#define UR5_FIXED_BASE_ZZ6 35  /* column UR5_FIXED_REG_ZZ6 of the regressor */
+
+/* The column names, in column order ("m1", ..., "zz1R", ...). */
+extern const char *const ur5_fixed_regressor_names[UR5_FIXED_NR];
+extern const char *const ur5_fixed_base_regressor_names[UR5_FIXED_NB];
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -231,6 +366,37 @@ void ur5_fixed_potential_energy(const double q[UR5_FIXED_NQ], const double p[UR5
  *   operations: 0 (add 0, mul 0, div 0, calls 0)
  */
 void ur5_fixed_drive_constants(const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ*6]);
+
+/**
+ * regressor: dynamic regressor Y(q, dq, ddq), tau = Y pi; columns (pi): per link m, mx, my, mz,
+ *   xx, xy, xz, yy, yz, zz in its joint frame (first moment m c, inertia about the frame origin),
+ *   then per joint ia, fv, fc, fo where the robot file has them [mixed: N m or N per unit of the
+ *   column's parameter]; column j is the parameter UR5_FIXED_REG_* = j (the table above)
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x60, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1518 (add 587, mul 921, div 0, calls 10)
+ */
+void ur5_fixed_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                         const double ddq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                         double out[UR5_FIXED_NQ*UR5_FIXED_NR]);
+
+/**
+ * base_regressor: base regressor Y_base, the regressor's independent columns (chosen at the robot
+ *   file's parameters): tau = Y_base pi_base [mixed: N m or N per unit of the column's parameter];
+ *   column j is the base parameter UR5_FIXED_BASE_* = j (the table above)
+ *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x36, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 1069 (add 415, mul 644, div 0, calls 10)
+ */
+void ur5_fixed_base_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                              const double ddq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                              double out[UR5_FIXED_NQ*UR5_FIXED_NB]);
 
 /**
  * jacobian_det: determinant of the square task Jacobian (I-38), by LU with
