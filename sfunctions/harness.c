@@ -105,6 +105,10 @@ typedef struct {
     double orientation[9]; /* ctc_pose: the desired tool rotation, 3 x 3 column-major */
     int has_orientation;
     double cascade_gain, cascade_kp_i, cascade_ki_i, cascade_ts_in;
+    int adapt_k;        /* the adaptive controller: estimates, their basis, gains and bounds */
+    double adapt_count;
+    double adapt_basis[10 * H_MAX_ADAPT], adapt_gamma[H_MAX_ADAPT];
+    double adapt_theta0[H_MAX_ADAPT], adapt_min[H_MAX_ADAPT], adapt_max[H_MAX_ADAPT];
     double i_max_override; /* > 0: replaces the drives' current limit */
     double max_steps;      /* most base steps: t_end / dt may not exceed it */
     double q_lower[H_NQ], q_upper[H_NQ]; /* joint position limits, watched each step */
@@ -270,6 +274,15 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "orientation")) { ok = read_vector(rest, c->orientation, 9); c->has_orientation = 1; }
         else if (!strcmp(key, "cascade")) { ok = read_vector(rest, tmp, 4); c->cascade_gain = tmp[0]; c->cascade_kp_i = tmp[1]; c->cascade_ki_i = tmp[2]; c->cascade_ts_in = tmp[3]; }
         else if (!strcmp(key, "current_limit")) ok = read_vector(rest, &c->i_max_override, 1);
+        else if (!strcmp(key, "adaptive")) {
+            ok = read_whole(rest, &c->adapt_k, 1, H_MAX_ADAPT);
+            c->adapt_count = c->adapt_k; /* the block's COUNT parameter */
+        }
+        else if (!strcmp(key, "adaptive_basis")) ok = read_vector(rest, c->adapt_basis, 10 * H_MAX_ADAPT);
+        else if (!strcmp(key, "adaptive_gamma")) ok = read_vector(rest, c->adapt_gamma, H_MAX_ADAPT);
+        else if (!strcmp(key, "adaptive_theta0")) ok = read_vector(rest, c->adapt_theta0, H_MAX_ADAPT);
+        else if (!strcmp(key, "adaptive_min")) ok = read_vector(rest, c->adapt_min, H_MAX_ADAPT);
+        else if (!strcmp(key, "adaptive_max")) ok = read_vector(rest, c->adapt_max, H_MAX_ADAPT);
         else if (!strcmp(key, "bounds")) { ok = read_vector(rest, tmp, 2); c->max_abs_q = tmp[0]; c->max_abs_dq = tmp[1]; }
         else if (!strcmp(key, "max_tracking_error")) ok = read_vector(rest, &c->max_tracking_error, 1) && c->max_tracking_error >= 0.0;
         else if (!strcmp(key, "q_lower")) { ok = read_vector(rest, c->q_lower, H_NQ); c->has_limits = 1; }
@@ -483,6 +496,7 @@ typedef struct {
     double cascade_imax[H_NQ], cascade_vmax[H_NQ], cascade_tpa[H_NQ];
     double quantum; /* encoder angle quantum (rad); 0: no encoder */
     int pose;       /* the ctc_pose controller: its orientation error is logged */
+    int adaptive;   /* the adaptive controller: its estimates are logged */
     int task;       /* ctc_task or ctc_pose: tracking is the tool's, |rd - r| (and the orientation) */
     double zero3[3]; /* the pose controller's desired angular velocity and acceleration */
     /* signals between the blocks */
@@ -638,6 +652,20 @@ static void setup_controller(simulation *s)
         set_param(b, H_CTC_P_P, c->ctrl_p, H_NP);
         set_param(b, H_CTC_P_TS, &s->ctrl_ts, 1);
         init_block(b, &h_ctc_methods, H_CTC_NPARAMS, c->dt);
+    } else if (!strcmp(c->controller, "adaptive")) {
+        set_param(b, H_ADAPTIVE_P_LAMBDA, c->kp, H_NQ);
+        set_param(b, H_ADAPTIVE_P_KD, c->kd, H_NQ);
+        set_param(b, H_ADAPTIVE_P_UMAX, c->umax, H_NQ);
+        set_param(b, H_ADAPTIVE_P_P, c->ctrl_p, H_NP);
+        set_param(b, H_ADAPTIVE_P_COUNT, &c->adapt_count, 1);
+        set_param(b, H_ADAPTIVE_P_BASIS, c->adapt_basis, 10 * H_MAX_ADAPT);
+        set_param(b, H_ADAPTIVE_P_GAMMA, c->adapt_gamma, H_MAX_ADAPT);
+        set_param(b, H_ADAPTIVE_P_THETA0, c->adapt_theta0, H_MAX_ADAPT);
+        set_param(b, H_ADAPTIVE_P_THETA_MIN, c->adapt_min, H_MAX_ADAPT);
+        set_param(b, H_ADAPTIVE_P_THETA_MAX, c->adapt_max, H_MAX_ADAPT);
+        set_param(b, H_ADAPTIVE_P_TS, &s->ctrl_ts, 1);
+        init_block(b, &h_adaptive_methods, H_ADAPTIVE_NPARAMS, c->dt);
+        s->adaptive = 1;
     } else if (!strcmp(c->controller, "dpid")) {
         set_param(b, H_DPID_P_KP, c->kp, H_NQ);
         set_param(b, H_DPID_P_KI, c->ki, H_NQ);
@@ -706,7 +734,7 @@ static void setup_controller(simulation *s)
         return;
     } else {
         fail(2, "controller must be pd, pid, dpid, ctc, ctc_task, ctc_pose (robots with orientation task rows), "
-                "cascade or none");
+                "cascade, adaptive or none");
     }
     if (!strcmp(c->controller, "dpid")) {
         connect(b, 0, s->traj.S.out[0]);
@@ -735,7 +763,7 @@ static void setup_controller(simulation *s)
         connect(b, 1, s->traj.S.out[1]);
         connect(b, 2, s->q_meas);
         connect(b, 3, s->dq_meas);
-        if (!strcmp(c->controller, "ctc")) {
+        if (!strcmp(c->controller, "ctc") || s->adaptive) {
             connect(b, 4, s->traj.S.out[2]);
         }
     }
@@ -759,6 +787,9 @@ static void open_log(simulation *s, const char *path)
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",i%d", i + 1);
     for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",v%d", i + 1);
     fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status%s", s->pose ? ",rot_err" : "");
+    if (s->adaptive) {
+        for (i = 0; i < s->c.adapt_k; ++i) fprintf(s->log, ",theta%d", i + 1);
+    }
     if (s->c.has_sensor) {
         for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",qm%d", i + 1);
         for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",im%d", i + 1);
@@ -815,6 +846,9 @@ static void log_row(simulation *s, double t)
             s->has_ctrl ? (int)s->ctrl.S.out[s->cascade ? 2 : 1][0] : 0);
     if (s->pose) {
         fprintf(log, ",%.9g", orientation_error(s));
+    }
+    if (s->adaptive) {
+        for (i = 0; i < s->c.adapt_k; ++i) fprintf(log, ",%.12g", s->ctrl.S.out[2][i]);
     }
     if (s->c.has_sensor) {
         for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", s->q_meas[i]);

@@ -42,7 +42,8 @@ def read_macros(robot: str) -> dict[str, float]:
     return macros
 
 
-def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: int | None = None) -> SimpleNamespace:
+def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: int | None = None,
+                 max_harmonics: int = 16, max_adapt: int = 10) -> SimpleNamespace:
     """ctypes mirrors of the block structs of ``<robot>_blocks.h`` (same field order and types);
     ``ctc_pose_params`` only when ``npose`` is given."""
 
@@ -99,6 +100,18 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: i
     class via_traj(ctypes.Structure):
         _fields_ = [("count", _I), ("t", vec(max_via)), ("c", ((_D * 6) * nq) * max_via), ("t0", _D)]
 
+    class adaptive_params(ctypes.Structure):
+        _fields_ = [("lambda", vec(nq)), ("kd", vec(nq)), ("u_max", vec(nq)), ("p", vec(np_)), ("count", _I),
+                    ("basis", vec(10 * max_adapt)), ("gamma", vec(max_adapt)), ("theta_min", vec(max_adapt)),
+                    ("theta_max", vec(max_adapt)), ("ts", _D)]
+
+    class adaptive_state(ctypes.Structure):
+        _fields_ = [("theta", vec(max_adapt))]
+
+    class fourier_traj(ctypes.Structure):
+        _fields_ = [("t0", _D), ("period", _D), ("harmonics", _I), ("q0", vec(nq)),
+                    ("a", vec(nq * max_harmonics)), ("b", vec(nq * max_harmonics))]
+
     class task_traj(ctypes.Structure):
         _fields_ = [("kind", _I), ("r0", vec(3)), ("rf", vec(3)), ("center", vec(3)), ("u", vec(3)),
                     ("v", vec(3)), ("radius", _D), ("angle0", _D), ("sweep", _D), ("s", blend), ("t0", _D),
@@ -107,7 +120,8 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: i
     classes = dict(pd_params=pd_params, pd_state=pd_state, pid_params=pid_params, pid_state=pid_state,
                    dpid_params=dpid_params, dpid_state=dpid_state, ctc_params=ctc_params,
                    ctc_task_params=ctc_task_params, cascade_params=cascade_params, cascade_state=cascade_state,
-                   blend=blend, joint_traj=joint_traj, via_traj=via_traj, task_traj=task_traj)
+                   blend=blend, joint_traj=joint_traj, via_traj=via_traj, task_traj=task_traj,
+                   adaptive_params=adaptive_params, adaptive_state=adaptive_state, fourier_traj=fourier_traj)
     if npose is not None:
         classes["ctc_pose_params"] = ctc_pose_params
     for name, cls in classes.items():
@@ -117,7 +131,7 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: i
 
 STRUCT_NAMES = ("pd_params", "pd_state", "pid_params", "pid_state", "dpid_params", "dpid_state", "ctc_params",
                 "ctc_task_params", "cascade_params", "cascade_state", "blend", "joint_traj", "via_traj",
-                "task_traj", "ctc_pose_params")
+                "task_traj", "ctc_pose_params", "adaptive_params", "adaptive_state", "fourier_traj")
 
 
 def layout_entries(robot: str, structs: SimpleNamespace) -> list[tuple[str, str, int]]:
@@ -205,6 +219,11 @@ class CompiledBlocks:
         "line_traj_start": (_I, ["S:task_traj", _D, _DP, _DP, _D, _D, _DP, _DP]),
         "circle_traj_start": (_I, ["S:task_traj", _D, _DP, _DP, _DP, _D, _D, _D, _DP, _DP]),
         "task_traj_step": (_I, ["S:task_traj", _D, _DP, _DP, _DP, _DP, _DP, _DP]),
+        "adaptive_defaults": (None, ["S:adaptive_params"]),
+        "adaptive_reset": (None, ["S:adaptive_params", "S:adaptive_state", _DP]),
+        "adaptive_step": (_I, ["S:adaptive_params", "S:adaptive_state", _DP, _DP, _DP, _DP, _DP, _DP]),
+        "fourier_traj_start": (_I, ["S:fourier_traj", _D, _D, _I, _DP, _DP, _DP]),
+        "fourier_traj_eval": (None, ["S:fourier_traj", _D, _DP, _DP, _DP]),
         # model kernels used by the tests
         "position": (None, [_DP, _DP, _DP]),
         "tool_pose": (None, [_DP, _DP, _DP]),
@@ -226,7 +245,8 @@ class CompiledBlocks:
         self.ntp = self.macros["NTP"]
         self.max_via = self.macros["MAX_VIA"]
         self.npose = self.macros.get("NPOSE")
-        self.S = make_structs(robot, self.nq, self.np, self.ntp, self.max_via, self.npose)
+        self.S = make_structs(robot, self.nq, self.np, self.ntp, self.max_via, self.npose,
+                              self.macros["MAX_HARMONICS"], self.macros["MAX_ADAPT"])
         out = build_dir / f"lib{robot}_blocks_{compiler}.so"
         compile_library([folder / f"{robot}_model.c", folder / f"{robot}_blocks.c"], [folder], out, compiler)
         self.lib = ctypes.CDLL(str(out))

@@ -22,6 +22,7 @@ Ki, Kd act on the joint torque G_r tau_m.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -29,7 +30,7 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import minimize
 
-from ..derive.model import RobotModel
+from ..derive.model import NumericModel, RobotModel
 from ..derive.numeric import lambdify_matrix
 
 
@@ -203,7 +204,8 @@ def controller_gains(
     at: Sequence[float] | None = None,
     region: Mapping[int, tuple[float, float]] | None = None,
 ) -> list[JointGains]:
-    """Gains of every joint for ``pd``, ``pid`` or ``ctc`` (computed torque).
+    """Gains of every joint for ``pd``, ``pid``, ``ctc`` (computed torque)
+    or ``adaptive`` (Slotine-Li: kp holds Lambda, kd holds K_D).
 
     Args:
         bounds: the joints' inertia bounds from :func:`inertia_bounds`
@@ -214,8 +216,8 @@ def controller_gains(
     Raises:
         ValueError: unknown controller, or omega/zeta not positive.
     """
-    if controller not in ("pd", "pid", "ctc"):
-        raise ValueError(f"unknown controller {controller!r} (pd, pid or ctc)")
+    if controller not in ("pd", "pid", "ctc", "adaptive"):
+        raise ValueError(f"unknown controller {controller!r} (pd, pid, ctc or adaptive)")
     if not omega > 0 or not zeta > 0:
         raise ValueError("omega and zeta must be positive")
     if bounds is not None and (at is not None or region is not None):
@@ -239,9 +241,49 @@ def controller_gains(
 def joint_gains(controller: str, inertia: float, damping: float, omega: float,
                 zeta: float = 1.0) -> tuple[float, float, float]:
     """(Kp, Ki, Kd) of one joint of inertia A = Gr^2 Ma + a_j and rotor
-    damping Gr^2 Va (the formulas of the module docstring)."""
+    damping Gr^2 Va (the formulas of the module docstring).
+
+    ``adaptive`` (Slotine and Li): with a model that is right, e' + Lambda e
+    = s and A s' + K_D s = 0 place the poles at -Lambda and -K_D / A, the
+    roots omega (zeta -+ sqrt(zeta^2 - 1)) of s^2 + 2 zeta omega s + omega^2
+    (real: zeta >= 1); returned as (Lambda, 0, K_D)."""
     if controller == "ctc":
         return omega**2, 0.0, 2 * zeta * omega
+    if controller == "adaptive":
+        if zeta < 1.0:
+            raise ValueError(f"the adaptive controller's poles are real: zeta >= 1, got {zeta:g}")
+        spread = math.sqrt(zeta**2 - 1.0)
+        return omega * (zeta - spread), 0.0, inertia * omega * (zeta + spread)
     if controller == "pd":
         return inertia * omega**2, 0.0, 2 * zeta * inertia * omega - damping
     return 3 * inertia * omega**2, inertia * omega**3, 3 * inertia * omega - damping
+
+
+#: The payload estimate's time constant, in closed-loop time constants 1/omega.
+ADAPTATION_SLOWDOWN = 10.0
+
+
+def payload_adaptation_gain(model: RobotModel, kd: Sequence[float], omega: float, *, samples: int = 50,
+                            seed: int = 0) -> float:
+    """Gamma (kg^2 / (J s)) of the payload mass estimate of the adaptive controller.
+
+    Near convergence K_D s balances the payload's torque error phi m~, so
+    m~' = -Gamma sum_j phi_j^2 / K_Dj m~: the estimate settles at the rate
+    Gamma sum_j phi_j^2 / K_Dj. phi is dominated by gravity, phi = -J_v^T g
+    per kg at the tool (J_v the position rows of the Jacobian); Gamma makes
+    that rate omega / ADAPTATION_SLOWDOWN on average over seeded
+    configurations in the joint limits (clipped to +-pi)."""
+    desc = model.desc
+    numeric = NumericModel(model)
+    gravity = np.array([float(v.subs(desc.default_substitutions())) for v in desc.gravity])
+    lower = np.array([max(j.limits.lower, -math.pi) for j in desc.joints])
+    upper = np.array([min(j.limits.upper, math.pi) for j in desc.joints])
+    rng = np.random.default_rng(seed)
+    rates = []
+    for _ in range(samples):
+        phi = -numeric.evaluate("jacobian", q=rng.uniform(lower, upper))[:3, :].T @ gravity
+        rates.append(float(np.sum(phi**2 / np.asarray(kd, float))))
+    mean = float(np.mean(rates))
+    if not mean > 0.0:
+        raise ValueError(f"{desc.name}: no joint feels a payload's weight: no adaptation gain")
+    return omega / ADAPTATION_SLOWDOWN / mean

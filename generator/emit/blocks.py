@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..verify.checks import CheckedModel
-from ..control.gains import controller_gains, inertia_bounds
+from ..control.gains import controller_gains, inertia_bounds, payload_adaptation_gain
+from ..derive.dynamics.regressor import LINK_PARAMETERS, point_mass_parameters
 from ..derive.kinematics import TASK_ROWS
 from ..derive.model import NumericModel
 from ..identify.fourier import MAX_HARMONICS
@@ -23,6 +24,8 @@ from .provenance import Provenance, provenance_of
 DEFAULT_OMEGA = 50.0
 #: largest damping factor of the task-space inverse (m)
 TASK_LAMBDA_MAX = 0.05
+#: most parameters the adaptive controller adapts: the last link's standard ones
+MAX_ADAPT = len(LINK_PARAMETERS)
 
 
 @dataclass(frozen=True)
@@ -56,7 +59,13 @@ class BlocksPlan:
     closed_form: bool
     gains_note: str
     revolute: str  #: C initialiser: 1 for each revolute joint, 0 for a prismatic one
+    adaptive_lambda: str  #: Slotine-Li Lambda per joint (1/s)
+    adaptive_kd: str  #: K_D per joint (N m s/rad)
+    adaptive_gamma: str  #: the payload mass estimate's gain
+    adaptive_theta_max: str  #: the largest payload estimate (kg): ten times the last link's mass
+    payload_basis: str  #: the last link's standard parameters of 1 kg at the tool origin
     max_harmonics: int = MAX_HARMONICS  #: size of the excitation trajectory's coefficient tables
+    max_adapt: int = MAX_ADAPT  #: size of the adaptive controller's estimate tables
 
 
 def task_position_rows(model) -> list[int]:
@@ -109,6 +118,10 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
     pd = controller_gains(model, "pd", DEFAULT_OMEGA, bounds=bounds)
     pid = controller_gains(model, "pid", DEFAULT_OMEGA, bounds=bounds)
     ctc = controller_gains(model, "ctc", DEFAULT_OMEGA)
+    adaptive = controller_gains(model, "adaptive", DEFAULT_OMEGA, bounds=bounds)
+    adaptive_kd = [g.kd for g in adaptive]
+    basis = [float(value.subs(subs)) for value in point_mass_parameters(desc)]
+    last_mass = float(desc.joints[-1].inertial.mass.subs(subs))
     i_max, v_max, per_amp, u_max = [], [], [], []
     for joint in desc.joints:
         drive = joint.drive
@@ -143,4 +156,7 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         closed_form=c_closed_form_name(desc) is not None,
         gains_note=f"IV.4 and Table 4.4 with omega = {DEFAULT_OMEGA:g} rad/s; computed torque I-82 with zeta = 1",
         revolute=", ".join("1" if j.type == "revolute" else "0" for j in desc.joints),
+        adaptive_lambda=_join([g.kp for g in adaptive]), adaptive_kd=_join(adaptive_kd),
+        adaptive_gamma=_join([payload_adaptation_gain(model, adaptive_kd, DEFAULT_OMEGA)]),
+        adaptive_theta_max=_join([10.0 * last_mass]), payload_basis=_join(basis),
     )

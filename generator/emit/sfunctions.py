@@ -133,6 +133,28 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         (*_CONTROLLER_INPUTS, Port("ddqd", "NQ", "desired joint accelerations")), _TORQUE_OUT, "TS",
     ),
     SFunctionBlock(
+        "adaptive", "sfunction/adaptive.c.jinja",
+        "adaptive computed torque (Slotine and Li 1987): the last link's parameters adapted online, "
+        "by default the mass of a payload at the tool",
+        (DialogParameter("LAMBDA", "NQ", "sliding-surface gains Lambda (1/s): s = (dqd - dq) + Lambda (qd - q)"),
+         DialogParameter("KD", "NQ", "K_D (N m s/rad or N s/m)"),
+         DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
+         DialogParameter("P", "NP", "the controller's nominal model parameters"),
+         DialogParameter("COUNT", "1", "adapted parameters k (1..MAX_ADAPT)"),
+         DialogParameter("BASIS", "10*MAX_ADAPT", "column j at [10 j]: the last link's standard parameters "
+                                                  "per unit of theta_j"),
+         DialogParameter("GAMMA", "MAX_ADAPT", "adaptation gains"),
+         DialogParameter("THETA0", "MAX_ADAPT", "initial estimates"),
+         DialogParameter("THETA_MIN", "MAX_ADAPT", "lower bounds of the estimates (projection)"),
+         DialogParameter("THETA_MAX", "MAX_ADAPT", "upper bounds of the estimates (projection)"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        (*_CONTROLLER_INPUTS, Port("ddqd", "NQ", "desired joint accelerations")),
+        (Port("u", "NQ", "joint torque command (N m or N)"),
+         Port("status", "1", "0 ok, 6 bad input (u = 0), 16 saturated, 18 bad timing, 19 an estimate at its bound"),
+         Port("theta", "MAX_ADAPT", "the estimates used for this output (the first COUNT)")),
+        "TS",
+    ),
+    SFunctionBlock(
         "dpid", "sfunction/dpid.c.jinja", "digital PID: difference equation (IV.11) or Tustin form (IV.17)",
         (DialogParameter("KP", "NQ", "proportional gains"), DialogParameter("KI", "NQ", "integral gains"),
          DialogParameter("KD", "NQ", "derivative gains"), DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
@@ -253,7 +275,7 @@ class SFunctionPlan:
 
 def c_size(size: str, upper: str) -> str:
     """``NQ``, ``NP``, ... in a size expression -> the robot's macros."""
-    return re.sub(r"\b(NQ|NP|NTP|NPOSE|MAX_HARMONICS)\b", lambda m: f"{upper}_{m.group(1)}", size)
+    return re.sub(r"\b(NQ|NP|NTP|NPOSE|MAX_HARMONICS|MAX_ADAPT)\b", lambda m: f"{upper}_{m.group(1)}", size)
 
 
 def _resolve(block: SFunctionBlock, upper: str) -> SFunctionBlock:

@@ -11,6 +11,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from ..derive.dynamics.regressor import LINK_PARAMETERS
 from ..identify.fourier import MAX_HARMONICS
 from .scenario import MAX_VIA_POINTS, Scenario, Trajectory
 
@@ -77,6 +78,17 @@ def harness_config(scenario: Scenario) -> list[str]:
         lines.append(f"ctc_task {c.task.manipulability_threshold!r} {c.task.lambda_max!r} {c.task.kd_null!r}")
     if c.orientation is not None:
         lines.append(f"orientation {_numbers(c.orientation)}")
+    if c.adaptation is not None:
+        a = c.adaptation
+        width = len(LINK_PARAMETERS)  # MAX_ADAPT: at most the last link's standard parameters
+
+        def padded(first: Iterable[float], size: int) -> str:
+            values = list(first)
+            return _numbers(values + [0.0] * (size - len(values)))
+
+        lines += ["adaptive 1", f"adaptive_basis {padded(a.basis, len(a.basis) * width)}",
+                  f"adaptive_gamma {padded([a.gain], width)}", f"adaptive_theta0 {padded([a.initial], width)}",
+                  f"adaptive_min {padded([0.0], width)}", f"adaptive_max {padded([a.upper], width)}"]
     if c.cascade is not None:
         k = c.cascade
         lines.append(f"cascade {k.gain!r} {k.kp_i!r} {k.ki_i!r} {k.inner_sample_time!r}")

@@ -100,4 +100,26 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
     fig.savefig(out / "manipulability.png", dpi=90)
     plt.close(fig)
     names.append("manipulability.png")
+    if "theta1" in log:
+        names.append(_estimates_figure(scenario, log, label, out))
     return names
+
+
+def _estimates_figure(scenario: "Scenario", log: dict[str, np.ndarray], label: str, out: Path) -> str:
+    """The adaptive controller's payload estimate over time, with the plant's
+    payload (its parameter events) as the reference."""
+    fig, ax = plt.subplots(figsize=(7, 2.6))
+    ax.plot(log["t"], log["theta1"], label="estimate")
+    truth = np.zeros_like(log["t"])
+    for event in scenario.payload_events:
+        truth[log["t"] >= event.time] = event.mass
+    ax.plot(log["t"], truth, "--", label="payload of the plant")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("payload (kg)")
+    ax.set_title(f"{label}: payload mass estimated by the adaptive controller", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "estimates.png", dpi=90)
+    plt.close(fig)
+    return "estimates.png"

@@ -139,6 +139,8 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
         task["max_task_error"] = float(np.max(np.linalg.norm(gap, axis=0))) if t.size else 0.0
     if "rot_err" in log:
         task["max_orientation_error"] = float(np.max(log["rot_err"])) if t.size else 0.0
+    if "theta1" in log and t.size:  # the adaptive controller's payload estimate (kg)
+        task["final_payload_estimate"] = float(log["theta1"][-1])
     return {
         "scenario": scenario.name,
         "title": scenario.title,

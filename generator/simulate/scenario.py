@@ -20,7 +20,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ..control.gains import controller_gains
+from ..control.gains import controller_gains, payload_adaptation_gain
+from ..derive.dynamics.regressor import point_mass_parameters
 from ..derive.ik import closed_form_for, nearest_solution, numeric_ik
 from ..derive.model import NumericModel, RobotModel, derive_model
 from ..describe.loader import load_description
@@ -32,7 +33,7 @@ from ..identify.fourier import MAX_HARMONICS, FourierTrajectory
 
 SOLVERS = ("ode1", "ode2", "ode4")
 DRIVES = ("torque", "current", "voltage")
-CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "ctc_pose", "cascade", "none")
+CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "ctc_pose", "cascade", "adaptive", "none")
 TRAJECTORIES = ("free", "line", "circle", "via", "excitation")
 DERIVATIVE_FORMS = ("difference", "tustin")
 #: Most via points of one trajectory (the size of the block's tables).
@@ -48,7 +49,7 @@ _TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
 _TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
                     "sweep", "times", "points", "period", "q0", "a", "b"}
 _CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time", "orientation",
-                    "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region"}
+                    "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region", "adaptation"}
 _PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
 _LIMIT_KEYS = {"max_steps", "max_log_bytes", "stop_at_joint_limits"}
 #: Default bounds of one run (override them under ``limits:``).
@@ -163,6 +164,17 @@ class CascadeSettings:
 
 
 @dataclass(frozen=True)
+class Adaptation:
+    """The adaptive controller's estimate: a payload of ``initial`` kg at
+    the tool origin, adapted with ``gain`` within [0, ``upper``] kg."""
+
+    basis: Vector  #: the last link's standard parameters of 1 kg at the tool origin
+    gain: float
+    initial: float  #: kg
+    upper: float  #: kg
+
+
+@dataclass(frozen=True)
 class Controller:
     kind: str
     kp: Vector
@@ -178,6 +190,7 @@ class Controller:
     omega: float | None = None  #: rad/s, when every gain is model-based (none given in the file)
     zeta: float = 1.0
     orientation: Vector | None = None  #: ctc_pose: desired tool rotation, 3 x 3 column-major
+    adaptation: Adaptation | None = None  #: adaptive: kp holds Lambda (1/s), kd K_D
 
 
 @dataclass(frozen=True)
@@ -220,6 +233,14 @@ class ParameterEvent:
 
 
 @dataclass(frozen=True)
+class PayloadEvent:
+    """A point mass (kg) at the tool origin from ``time`` (s) on."""
+
+    time: float
+    mass: float
+
+
+@dataclass(frozen=True)
 class Scenario:
     """A validated scenario: numbers resolved, gains computed, one record per section."""
 
@@ -243,6 +264,7 @@ class Scenario:
     max_tracking_error: float | None = None  #: rad; None: not checked (controller none)
     sensor: CurrentSensor | None = None
     plant_friction: PlantFriction | None = None
+    payload_events: tuple[PayloadEvent, ...] = ()  #: the payloads behind some parameter events
 
     @property
     def step(self) -> float:
@@ -318,7 +340,7 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
         enc = r.mapping(top["encoder"], "encoder", {"counts", "gear"}, {"counts", "gear"})
         encoder = Encoder(r.number(enc["counts"], "encoder.counts", positive=True),
                           r.number(enc["gear"], "encoder.gear", positive=True))
-    joint_events, parameter_events = _read_perturbations(r, top, desc, drive_mode, drive, plant)
+    joint_events, parameter_events, payload_events = _read_perturbations(r, top, desc, drive_mode, drive, plant)
     sensor = _read_sensor(r, top)
     plant_friction = _read_plant_friction(r, top, desc.dof)
     max_tracking_error = None if controller.kind == "none" else DEFAULT_MAX_TRACKING_ERROR
@@ -331,16 +353,16 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
         plant_parameters=tuple(float(v) for v in plant), controller_parameters=tuple(float(v) for v in nominal),
         controller=controller, drive=drive, encoder=encoder, joint_events=joint_events,
         parameter_events=parameter_events, limits=limits, max_tracking_error=max_tracking_error,
-        sensor=sensor, plant_friction=plant_friction)
+        sensor=sensor, plant_friction=plant_friction, payload_events=payload_events)
 
 
 def log_bytes(dof: int, steps: int, log_every: int) -> int:
     """Upper bound of the harness log's size (bytes): its header and
     ``steps // log_every + 1`` rows of the widest numbers its formats print
     (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11), with the optional
-    columns (the orientation error, the measured qm and im)."""
-    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 1
-    header = 2 + 9 * dof * 6 + 70
+    columns (the orientation error, the adaptive estimates, the measured qm and im)."""
+    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 10 * 20 + 1
+    header = 2 + 9 * dof * 6 + 70 + 10 * 8
     return header + (steps // log_every + 1) * widest_row
 
 
@@ -715,12 +737,14 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
     ki: Vector = ()
     kd: Vector = ()
     if kind != "none":
-        family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc", "ctc_pose": "ctc"}.get(kind, "pid")
+        family = {"pd": "pd", "ctc": "ctc", "ctc_task": "ctc", "ctc_pose": "ctc", "adaptive": "adaptive"}.get(kind, "pid")
         at, region = _design_region(r, ctrl, desc)
         try:
             gains = controller_gains(model, family, omega, zeta, at=at, region=region)
         except ArithmeticError:  # e.g. omega**3 beyond the doubles
             raise r.fail("controller.omega", f"the gains at omega = {omega:g}, zeta = {zeta:g} overflow") from None
+        except ValueError as exc:  # the adaptive controller's zeta < 1
+            raise r.fail("controller.zeta", str(exc)) from None
         chosen = {"kp": tuple(g.kp for g in gains), "ki": tuple(g.ki for g in gains),
                   "kd": tuple(g.kd for g in gains)}
         for name in chosen:
@@ -744,6 +768,9 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
                                                 "rows have no orientation row: use ctc_task")
             rows = task_pose_rows(model)
         task = TaskSettings(manipulability_threshold(model, rows=rows), TASK_LAMBDA_MAX, gains[0].kd)
+    adaptation = _read_adaptation(r, ctrl, model, kd, omega) if kind == "adaptive" else None
+    if "adaptation" in ctrl and kind != "adaptive":
+        raise r.fail("controller.adaptation", "only the adaptive controller adapts")
     if "orientation" in ctrl:
         if kind != "ctc_pose":
             raise r.fail("controller.orientation", "only the ctc_pose controller takes an orientation")
@@ -762,8 +789,29 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
         predictive=r.flag(ctrl.get("predictive", True), "controller.predictive"),
         filter_a=r.number(ctrl.get("filter_a", 0.0), "controller.filter_a", nonnegative=True),
         sample_time=r.number(ctrl.get("sample_time", 1e-3), "controller.sample_time", positive=True),
-        derivative_form=form, task=task, cascade=cascade, orientation=orientation,
+        derivative_form=form, task=task, cascade=cascade, orientation=orientation, adaptation=adaptation,
         omega=omega if kind != "none" and not {"kp", "ki", "kd"} & set(ctrl) else None, zeta=zeta)
+
+
+def _read_adaptation(r: Reader, ctrl: dict[str, Any], model: RobotModel, kd: Vector,
+                     omega: float) -> Adaptation:
+    """``adaptation: {gain, initial, max}`` of the adaptive controller; the
+    defaults: the gain that settles the estimate at omega / 10
+    (:func:`payload_adaptation_gain`), 0 kg, ten times the last link's mass."""
+    raw = r.optional_mapping(ctrl, "adaptation", "controller.adaptation", {"gain", "initial", "max"})
+    desc = model.desc
+    subs = desc.default_substitutions()
+    basis = tuple(float(v.subs(subs)) for v in point_mass_parameters(desc))
+    if "gain" in raw:
+        gain = r.number(raw["gain"], "controller.adaptation.gain", positive=True)
+    else:
+        gain = payload_adaptation_gain(model, kd, omega)
+    upper = r.number(raw.get("max", 10.0 * float(desc.joints[-1].inertial.mass.subs(subs))),
+                     "controller.adaptation.max", positive=True)
+    initial = r.number(raw.get("initial", 0.0), "controller.adaptation.initial", nonnegative=True)
+    if initial > upper:
+        raise r.fail("controller.adaptation.initial", f"{initial:g} kg is above the bound max = {upper:g} kg")
+    return Adaptation(basis=basis, gain=gain, initial=initial, upper=upper)
 
 
 def _rotation_rpy(rpy: Vector) -> Vector:
@@ -792,10 +840,12 @@ def _read_drive(r: Reader, drive: dict[str, Any], mode: str) -> Drive:
 
 
 def _read_perturbations(r: Reader, top: dict[str, Any], desc: RobotDescription, drive_mode: str,
-                        drive: Drive, plant: np.ndarray) -> tuple[tuple[JointEvent, ...], tuple[ParameterEvent, ...]]:
+                        drive: Drive, plant: np.ndarray
+                        ) -> tuple[tuple[JointEvent, ...], tuple[ParameterEvent, ...], tuple[PayloadEvent, ...]]:
     n = desc.dof
     joint_events: list[JointEvent] = []
     parameter_events: list[ParameterEvent] = []
+    payload_events: list[PayloadEvent] = []
     for k, item in enumerate(r.sequence(top.get("perturbations", []) or [], "perturbations")):
         key = join_key("perturbations", k)
         entry = r.mapping(item, key, _PERTURBATION_KEYS, {"kind"})
@@ -826,9 +876,10 @@ def _read_perturbations(r: Reader, top: dict[str, Any], desc: RobotDescription, 
             except GeneratorError as exc:
                 raise r.fail(key, str(exc)) from None
             parameter_events += [ParameterEvent(t, i, v) for i, v in sorted(changes.items())]
+            payload_events.append(PayloadEvent(t, mass))
         else:
             raise r.fail(f"{key}.kind", "must be 'torque', 'voltage' or 'payload'")
-    return tuple(joint_events), tuple(parameter_events)
+    return tuple(joint_events), tuple(parameter_events), tuple(payload_events)
 
 
 def payload_parameters(desc: RobotDescription, mass: float, p: np.ndarray) -> dict[int, float]:
