@@ -17,6 +17,10 @@ const double enp3dof_default_pid_kd[ENP3DOF_NQ] = { 33.305456625, 22.994906625, 
 const double enp3dof_default_ctc_kp = 2500.0;
 const double enp3dof_default_ctc_kd = 100.0;
 const double enp3dof_default_u_max[ENP3DOF_NQ] = { 4.49985, 4.49985, 4.49985 };
+const double enp3dof_default_adaptive_lambda[ENP3DOF_NQ] = { 50.0, 50.0, 50.0 };
+const double enp3dof_default_adaptive_kd[ENP3DOF_NQ] = { 11.1068241667, 7.66997416667, 2.07837208333 };
+const double enp3dof_default_adaptive_gamma = 2.05604646199;
+const double enp3dof_default_adaptive_theta_max = 4.25;
 
 static const int enp3dof_task_rows[ENP3DOF_NTP] = { 0, 1, 2 };
 
@@ -291,6 +295,144 @@ int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], con
     }
     enp3dof_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
     return enp3dof_clip_all(prm->u_max, tau) ? ENP3DOF_SATURATED : ENP3DOF_OK;
+}
+
+/* ------------------------------------------------------------ adaptive computed torque */
+static const double enp3dof_adaptive_default_basis[10] = { 1.0, 0.28, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0784, 0.0, 0.0784 };
+
+void enp3dof_adaptive_defaults(enp3dof_adaptive_params *prm)
+{
+    int i;
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        prm->lambda[i] = enp3dof_default_adaptive_lambda[i];
+        prm->kd[i] = enp3dof_default_adaptive_kd[i];
+        prm->u_max[i] = enp3dof_default_u_max[i];
+    }
+    for (i = 0; i < ENP3DOF_NP; ++i) {
+        prm->p[i] = enp3dof_default_params[i];
+    }
+    prm->count = 1;
+    for (i = 0; i < 10 * ENP3DOF_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? enp3dof_adaptive_default_basis[i] : 0.0;
+    }
+    for (i = 0; i < ENP3DOF_MAX_ADAPT; ++i) {
+        prm->gamma[i] = enp3dof_default_adaptive_gamma;
+        prm->theta_min[i] = 0.0;
+        prm->theta_max[i] = enp3dof_default_adaptive_theta_max;
+    }
+    prm->ts = 1e-3;
+}
+
+void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st, const double theta0[])
+{
+    int j;
+    for (j = 0; j < ENP3DOF_MAX_ADAPT; ++j) {
+        double t = j < prm->count ? theta0[j] : 0.0;
+        if (j < prm->count && t < prm->theta_min[j]) t = prm->theta_min[j];
+        if (j < prm->count && t > prm->theta_max[j]) t = prm->theta_max[j];
+        st->theta[j] = t;
+    }
+}
+
+static int enp3dof_adaptive_settings_ok(const enp3dof_adaptive_params *prm)
+{
+    int j;
+    if (prm->count < 1 || prm->count > ENP3DOF_MAX_ADAPT || !robogen_all_finite(ENP3DOF_NQ, prm->lambda)
+        || !robogen_all_finite(ENP3DOF_NQ, prm->kd) || !robogen_all_finite(ENP3DOF_NP, prm->p)
+        || !robogen_all_finite(10 * prm->count, prm->basis)) {
+        return 0;
+    }
+    for (j = 0; j < prm->count; ++j) {
+        if (!isfinite(prm->gamma[j]) || !isfinite(prm->theta_min[j]) || !isfinite(prm->theta_max[j])
+            || prm->theta_min[j] > prm->theta_max[j]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int enp3dof_adaptive_step(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    /* column-major n x NR regressors; the last link's columns start at 10 (n - 1) */
+    static const int first = 10 * (ENP3DOF_NQ - 1);
+    double ya[ENP3DOF_NQ * ENP3DOF_NR], yp[ENP3DOF_NQ * ENP3DOF_NR], ym[ENP3DOF_NQ * ENP3DOF_NR];
+    double mass[ENP3DOF_NQ * ENP3DOF_NQ], cor[ENP3DOF_NQ * ENP3DOF_NQ], grav[ENP3DOF_NQ], fric[ENP3DOF_NQ];
+    double v[ENP3DOF_NQ], a[ENP3DOF_NQ], s[ENP3DOF_NQ], plus[ENP3DOF_NQ], minus[ENP3DOF_NQ], zero[ENP3DOF_NQ];
+    double yn[ENP3DOF_NQ * 10], phi[ENP3DOF_NQ * ENP3DOF_MAX_ADAPT];
+    int i, j, k, projected = 0;
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        tau[i] = 0.0;
+    }
+    if (!(robogen_all_finite(ENP3DOF_NQ, qd) && robogen_all_finite(ENP3DOF_NQ, dqd)
+          && robogen_all_finite(ENP3DOF_NQ, ddqd) && robogen_all_finite(ENP3DOF_NQ, q)
+          && robogen_all_finite(ENP3DOF_NQ, dq) && enp3dof_adaptive_settings_ok(prm))) {
+        return ENP3DOF_BAD_INPUT;
+    }
+    if (!(prm->ts > 0.0) || !isfinite(prm->ts)) {
+        return ENP3DOF_BAD_TIMING;
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        const double e = qd[i] - q[i];
+        v[i] = dqd[i] + prm->lambda[i] * e;
+        a[i] = ddqd[i] + prm->lambda[i] * (dqd[i] - dq[i]);
+        s[i] = v[i] - dq[i];
+        plus[i] = dq[i] + v[i];
+        minus[i] = dq[i] - v[i];
+        zero[i] = 0.0;
+    }
+    /* the nominal model: M a + C(q, dq) v + g + friction(dq) */
+    enp3dof_mass_matrix(q, prm->p, mass);
+    enp3dof_coriolis_matrix(q, dq, prm->p, cor);
+    enp3dof_gravity(q, prm->p, grav);
+    enp3dof_friction(dq, prm->p, fric);
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        tau[i] = grav[i] + fric[i] + prm->kd[i] * s[i];
+        for (k = 0; k < ENP3DOF_NQ; ++k) {
+            tau[i] += mass[i + ENP3DOF_NQ * k] * a[k] + cor[i + ENP3DOF_NQ * k] * v[k];
+        }
+    }
+    /* the last link's Slotine-Li columns, then phi = Y_n basis (n x count) */
+    enp3dof_regressor(q, zero, a, prm->p, ya);
+    enp3dof_regressor(q, plus, zero, prm->p, yp);
+    enp3dof_regressor(q, minus, zero, prm->p, ym);
+    for (k = 0; k < 10; ++k) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            const int at = i + ENP3DOF_NQ * (first + k);
+            yn[i + ENP3DOF_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
+        }
+    }
+    for (j = 0; j < prm->count; ++j) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += yn[i + ENP3DOF_NQ * k] * prm->basis[10 * j + k];
+            }
+            phi[i + ENP3DOF_NQ * j] = sum;
+            tau[i] += sum * st->theta[j];
+        }
+    }
+    /* the gradient update, projected on the bounds */
+    for (j = 0; j < prm->count; ++j) {
+        double rate = 0.0, t;
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            rate += phi[i + ENP3DOF_NQ * j] * s[i];
+        }
+        t = st->theta[j] + prm->ts * prm->gamma[j] * rate;
+        if (t < prm->theta_min[j]) {
+            t = prm->theta_min[j];
+            projected = 1;
+        }
+        if (t > prm->theta_max[j]) {
+            t = prm->theta_max[j];
+            projected = 1;
+        }
+        st->theta[j] = t;
+    }
+    if (enp3dof_clip_all(prm->u_max, tau)) {
+        return ENP3DOF_SATURATED;
+    }
+    return projected ? ENP3DOF_PROJECTED : ENP3DOF_OK;
 }
 
 /* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */

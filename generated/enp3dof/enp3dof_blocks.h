@@ -26,6 +26,7 @@ extern "C" {
 #define ENP3DOF_SATURATED 16    /* a controller output was clipped */
 #define ENP3DOF_DAMPED 17       /* task-space inverse damped near a singular configuration */
 #define ENP3DOF_BAD_TIMING 18   /* trajectory: duration, blend or sample time not usable */
+#define ENP3DOF_PROJECTED 19    /* adaptive: an estimate is held at its bound */
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double enp3dof_default_pd_kp[ENP3DOF_NQ], enp3dof_default_pd_kd[ENP3DOF_NQ];
@@ -33,6 +34,10 @@ extern const double enp3dof_default_pid_kp[ENP3DOF_NQ], enp3dof_default_pid_ki[E
 extern const double enp3dof_default_ctc_kp, enp3dof_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double enp3dof_default_u_max[ENP3DOF_NQ];
+/* Adaptive computed torque (enp3dof_adaptive_params): Lambda (1/s) and K_D per joint placing the
+ * poles at -omega, the payload estimate's gain (settling at omega / 10) and its upper bound (kg). */
+extern const double enp3dof_default_adaptive_lambda[ENP3DOF_NQ], enp3dof_default_adaptive_kd[ENP3DOF_NQ];
+extern const double enp3dof_default_adaptive_gamma, enp3dof_default_adaptive_theta_max;
 
 /* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
 typedef struct {
@@ -108,6 +113,40 @@ typedef struct {
 void enp3dof_ctc_defaults(enp3dof_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
 int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+
+/* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
+/* The last link's ten standard parameters (pi_n, ENP3DOF_REG order: m, mx, my, mz, xx, xy, xz,
+ * yy, yz, zz in its joint frame) are the nominal ones plus basis * theta, theta adapted online:
+ *   e = qd - q, v = dqd + Lambda e, a = ddqd + Lambda (dqd - dq), s = v - dq,
+ *   tau = M a + C(q, dq) v + g + friction(dq)       (the nominal model, Christoffel C)
+ *       + Y_n(q, dq, v, a) basis theta + Kd s,
+ *   theta <- clip(theta + ts Gamma basis^T Y_n^T s, theta_min, theta_max),
+ * with Y_n the last link's columns of the Slotine-Li regressor, M a + C v + g = Y(q, dq, v, a) pi,
+ * from the dynamic regressor by polarisation: Y(q, 0, a) + (Y(q, dq + v, 0) - Y(q, dq - v, 0)) / 4.
+ * Default basis: one column, a point mass at the tool origin (theta = the payload, kg). */
+#define ENP3DOF_MAX_ADAPT 10  /* adapted parameters: at most the last link's ten */
+typedef struct {
+    double lambda[ENP3DOF_NQ];   /* 1/s */
+    double kd[ENP3DOF_NQ];       /* N m s/rad (N s/m) */
+    double u_max[ENP3DOF_NQ];
+    double p[ENP3DOF_NP];         /* the controller's nominal model parameters */
+    int count;                  /* adapted parameters, 1..MAX_ADAPT */
+    double basis[10 * ENP3DOF_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double gamma[ENP3DOF_MAX_ADAPT];       /* adaptation gains */
+    double theta_min[ENP3DOF_MAX_ADAPT], theta_max[ENP3DOF_MAX_ADAPT];
+    double ts;                  /* s, the sample time of the update */
+} enp3dof_adaptive_params;
+typedef struct {
+    double theta[ENP3DOF_MAX_ADAPT];
+} enp3dof_adaptive_state;
+void enp3dof_adaptive_defaults(enp3dof_adaptive_params *prm);
+/* theta = theta0 clipped to the bounds (the entries past count are 0) */
+void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st, const double theta0[]);
+/* returns ENP3DOF_OK, ENP3DOF_SATURATED (tau clipped), ENP3DOF_PROJECTED (an estimate at its bound; SATURATED
+ * has priority), ENP3DOF_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
+ * outside 1..MAX_ADAPT, theta_min above theta_max) or ENP3DOF_BAD_TIMING (ts not positive). */
+int enp3dof_adaptive_step(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ----------------------------------------- computed torque, task space (I-83..I-86) */
 typedef struct {

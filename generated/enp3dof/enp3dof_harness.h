@@ -16,6 +16,7 @@
 #define H_NP ENP3DOF_NP
 #define H_NTP ENP3DOF_NTP
 #define H_MAX_HARMONICS ENP3DOF_MAX_HARMONICS
+#define H_MAX_ADAPT ENP3DOF_MAX_ADAPT
 #define H_OK ENP3DOF_OK
 #define h_default_params enp3dof_default_params
 #define h_position enp3dof_position
@@ -63,6 +64,18 @@
 #define H_CTC_P_UMAX 2 /* UMAX [ENP3DOF_NQ] */
 #define H_CTC_P_P 3 /* P [ENP3DOF_NP] */
 #define H_CTC_P_TS 4 /* TS [1] */
+#define H_ADAPTIVE_NPARAMS 11
+#define H_ADAPTIVE_P_LAMBDA 0 /* LAMBDA [ENP3DOF_NQ] */
+#define H_ADAPTIVE_P_KD 1 /* KD [ENP3DOF_NQ] */
+#define H_ADAPTIVE_P_UMAX 2 /* UMAX [ENP3DOF_NQ] */
+#define H_ADAPTIVE_P_P 3 /* P [ENP3DOF_NP] */
+#define H_ADAPTIVE_P_COUNT 4 /* COUNT [1] */
+#define H_ADAPTIVE_P_BASIS 5 /* BASIS [10*ENP3DOF_MAX_ADAPT] */
+#define H_ADAPTIVE_P_GAMMA 6 /* GAMMA [ENP3DOF_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA0 7 /* THETA0 [ENP3DOF_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MIN 8 /* THETA_MIN [ENP3DOF_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MAX 9 /* THETA_MAX [ENP3DOF_MAX_ADAPT] */
+#define H_ADAPTIVE_P_TS 10 /* TS [1] */
 #define H_DPID_NPARAMS 7
 #define H_DPID_P_KP 0 /* KP [ENP3DOF_NQ] */
 #define H_DPID_P_KI 1 /* KI [ENP3DOF_NQ] */
@@ -135,11 +148,12 @@
 #define H_TRAJ_LINE_P_P 5 /* P [ENP3DOF_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
+extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_adaptive_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
 #define h_plant_methods sfun_enp3dof_plant_methods
 #define h_pd_methods sfun_enp3dof_pd_methods
 #define h_pid_methods sfun_enp3dof_pid_methods
 #define h_ctc_methods sfun_enp3dof_ctc_methods
+#define h_adaptive_methods sfun_enp3dof_adaptive_methods
 #define h_dpid_methods sfun_enp3dof_dpid_methods
 #define h_ctc_task_methods sfun_enp3dof_ctc_task_methods
 #define h_cascade_methods sfun_enp3dof_cascade_methods

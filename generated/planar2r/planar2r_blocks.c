@@ -17,6 +17,10 @@ const double planar2r_default_pid_kd[PLANAR2R_NQ] = { 377.0, 32.0 };
 const double planar2r_default_ctc_kp = 2500.0;
 const double planar2r_default_ctc_kd = 100.0;
 const double planar2r_default_u_max[PLANAR2R_NQ] = { 0.0, 0.0 };
+const double planar2r_default_adaptive_lambda[PLANAR2R_NQ] = { 50.0, 50.0 };
+const double planar2r_default_adaptive_kd[PLANAR2R_NQ] = { 125.666666667, 10.6666666667 };
+const double planar2r_default_adaptive_gamma = 1.45275724689;
+const double planar2r_default_adaptive_theta_max = 10.0;
 
 static const int planar2r_task_rows[PLANAR2R_NTP] = { 0, 1 };
 
@@ -291,6 +295,144 @@ int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], c
     }
     planar2r_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
     return planar2r_clip_all(prm->u_max, tau) ? PLANAR2R_SATURATED : PLANAR2R_OK;
+}
+
+/* ------------------------------------------------------------ adaptive computed torque */
+static const double planar2r_adaptive_default_basis[10] = { 1.0, 0.8, 0.0, 0.0, 0.0, 0.0, 0.0, 0.64, 0.0, 0.64 };
+
+void planar2r_adaptive_defaults(planar2r_adaptive_params *prm)
+{
+    int i;
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        prm->lambda[i] = planar2r_default_adaptive_lambda[i];
+        prm->kd[i] = planar2r_default_adaptive_kd[i];
+        prm->u_max[i] = planar2r_default_u_max[i];
+    }
+    for (i = 0; i < PLANAR2R_NP; ++i) {
+        prm->p[i] = planar2r_default_params[i];
+    }
+    prm->count = 1;
+    for (i = 0; i < 10 * PLANAR2R_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? planar2r_adaptive_default_basis[i] : 0.0;
+    }
+    for (i = 0; i < PLANAR2R_MAX_ADAPT; ++i) {
+        prm->gamma[i] = planar2r_default_adaptive_gamma;
+        prm->theta_min[i] = 0.0;
+        prm->theta_max[i] = planar2r_default_adaptive_theta_max;
+    }
+    prm->ts = 1e-3;
+}
+
+void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adaptive_state *st, const double theta0[])
+{
+    int j;
+    for (j = 0; j < PLANAR2R_MAX_ADAPT; ++j) {
+        double t = j < prm->count ? theta0[j] : 0.0;
+        if (j < prm->count && t < prm->theta_min[j]) t = prm->theta_min[j];
+        if (j < prm->count && t > prm->theta_max[j]) t = prm->theta_max[j];
+        st->theta[j] = t;
+    }
+}
+
+static int planar2r_adaptive_settings_ok(const planar2r_adaptive_params *prm)
+{
+    int j;
+    if (prm->count < 1 || prm->count > PLANAR2R_MAX_ADAPT || !robogen_all_finite(PLANAR2R_NQ, prm->lambda)
+        || !robogen_all_finite(PLANAR2R_NQ, prm->kd) || !robogen_all_finite(PLANAR2R_NP, prm->p)
+        || !robogen_all_finite(10 * prm->count, prm->basis)) {
+        return 0;
+    }
+    for (j = 0; j < prm->count; ++j) {
+        if (!isfinite(prm->gamma[j]) || !isfinite(prm->theta_min[j]) || !isfinite(prm->theta_max[j])
+            || prm->theta_min[j] > prm->theta_max[j]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int planar2r_adaptive_step(const planar2r_adaptive_params *prm, planar2r_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    /* column-major n x NR regressors; the last link's columns start at 10 (n - 1) */
+    static const int first = 10 * (PLANAR2R_NQ - 1);
+    double ya[PLANAR2R_NQ * PLANAR2R_NR], yp[PLANAR2R_NQ * PLANAR2R_NR], ym[PLANAR2R_NQ * PLANAR2R_NR];
+    double mass[PLANAR2R_NQ * PLANAR2R_NQ], cor[PLANAR2R_NQ * PLANAR2R_NQ], grav[PLANAR2R_NQ], fric[PLANAR2R_NQ];
+    double v[PLANAR2R_NQ], a[PLANAR2R_NQ], s[PLANAR2R_NQ], plus[PLANAR2R_NQ], minus[PLANAR2R_NQ], zero[PLANAR2R_NQ];
+    double yn[PLANAR2R_NQ * 10], phi[PLANAR2R_NQ * PLANAR2R_MAX_ADAPT];
+    int i, j, k, projected = 0;
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        tau[i] = 0.0;
+    }
+    if (!(robogen_all_finite(PLANAR2R_NQ, qd) && robogen_all_finite(PLANAR2R_NQ, dqd)
+          && robogen_all_finite(PLANAR2R_NQ, ddqd) && robogen_all_finite(PLANAR2R_NQ, q)
+          && robogen_all_finite(PLANAR2R_NQ, dq) && planar2r_adaptive_settings_ok(prm))) {
+        return PLANAR2R_BAD_INPUT;
+    }
+    if (!(prm->ts > 0.0) || !isfinite(prm->ts)) {
+        return PLANAR2R_BAD_TIMING;
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        const double e = qd[i] - q[i];
+        v[i] = dqd[i] + prm->lambda[i] * e;
+        a[i] = ddqd[i] + prm->lambda[i] * (dqd[i] - dq[i]);
+        s[i] = v[i] - dq[i];
+        plus[i] = dq[i] + v[i];
+        minus[i] = dq[i] - v[i];
+        zero[i] = 0.0;
+    }
+    /* the nominal model: M a + C(q, dq) v + g + friction(dq) */
+    planar2r_mass_matrix(q, prm->p, mass);
+    planar2r_coriolis_matrix(q, dq, prm->p, cor);
+    planar2r_gravity(q, prm->p, grav);
+    planar2r_friction(dq, prm->p, fric);
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        tau[i] = grav[i] + fric[i] + prm->kd[i] * s[i];
+        for (k = 0; k < PLANAR2R_NQ; ++k) {
+            tau[i] += mass[i + PLANAR2R_NQ * k] * a[k] + cor[i + PLANAR2R_NQ * k] * v[k];
+        }
+    }
+    /* the last link's Slotine-Li columns, then phi = Y_n basis (n x count) */
+    planar2r_regressor(q, zero, a, prm->p, ya);
+    planar2r_regressor(q, plus, zero, prm->p, yp);
+    planar2r_regressor(q, minus, zero, prm->p, ym);
+    for (k = 0; k < 10; ++k) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            const int at = i + PLANAR2R_NQ * (first + k);
+            yn[i + PLANAR2R_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
+        }
+    }
+    for (j = 0; j < prm->count; ++j) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += yn[i + PLANAR2R_NQ * k] * prm->basis[10 * j + k];
+            }
+            phi[i + PLANAR2R_NQ * j] = sum;
+            tau[i] += sum * st->theta[j];
+        }
+    }
+    /* the gradient update, projected on the bounds */
+    for (j = 0; j < prm->count; ++j) {
+        double rate = 0.0, t;
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            rate += phi[i + PLANAR2R_NQ * j] * s[i];
+        }
+        t = st->theta[j] + prm->ts * prm->gamma[j] * rate;
+        if (t < prm->theta_min[j]) {
+            t = prm->theta_min[j];
+            projected = 1;
+        }
+        if (t > prm->theta_max[j]) {
+            t = prm->theta_max[j];
+            projected = 1;
+        }
+        st->theta[j] = t;
+    }
+    if (planar2r_clip_all(prm->u_max, tau)) {
+        return PLANAR2R_SATURATED;
+    }
+    return projected ? PLANAR2R_PROJECTED : PLANAR2R_OK;
 }
 
 /* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */

@@ -16,6 +16,7 @@
 #define H_NP PLANAR2R_NP
 #define H_NTP PLANAR2R_NTP
 #define H_MAX_HARMONICS PLANAR2R_MAX_HARMONICS
+#define H_MAX_ADAPT PLANAR2R_MAX_ADAPT
 #define H_OK PLANAR2R_OK
 #define h_default_params planar2r_default_params
 #define h_position planar2r_position
@@ -63,6 +64,18 @@
 #define H_CTC_P_UMAX 2 /* UMAX [PLANAR2R_NQ] */
 #define H_CTC_P_P 3 /* P [PLANAR2R_NP] */
 #define H_CTC_P_TS 4 /* TS [1] */
+#define H_ADAPTIVE_NPARAMS 11
+#define H_ADAPTIVE_P_LAMBDA 0 /* LAMBDA [PLANAR2R_NQ] */
+#define H_ADAPTIVE_P_KD 1 /* KD [PLANAR2R_NQ] */
+#define H_ADAPTIVE_P_UMAX 2 /* UMAX [PLANAR2R_NQ] */
+#define H_ADAPTIVE_P_P 3 /* P [PLANAR2R_NP] */
+#define H_ADAPTIVE_P_COUNT 4 /* COUNT [1] */
+#define H_ADAPTIVE_P_BASIS 5 /* BASIS [10*PLANAR2R_MAX_ADAPT] */
+#define H_ADAPTIVE_P_GAMMA 6 /* GAMMA [PLANAR2R_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA0 7 /* THETA0 [PLANAR2R_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MIN 8 /* THETA_MIN [PLANAR2R_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MAX 9 /* THETA_MAX [PLANAR2R_MAX_ADAPT] */
+#define H_ADAPTIVE_P_TS 10 /* TS [1] */
 #define H_DPID_NPARAMS 7
 #define H_DPID_P_KP 0 /* KP [PLANAR2R_NQ] */
 #define H_DPID_P_KI 1 /* KI [PLANAR2R_NQ] */
@@ -135,11 +148,12 @@
 #define H_TRAJ_LINE_P_P 5 /* P [PLANAR2R_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_circle_methods, sfun_planar2r_traj_via_methods, sfun_planar2r_traj_excitation_methods, sfun_planar2r_traj_line_methods;
+extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_adaptive_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_circle_methods, sfun_planar2r_traj_via_methods, sfun_planar2r_traj_excitation_methods, sfun_planar2r_traj_line_methods;
 #define h_plant_methods sfun_planar2r_plant_methods
 #define h_pd_methods sfun_planar2r_pd_methods
 #define h_pid_methods sfun_planar2r_pid_methods
 #define h_ctc_methods sfun_planar2r_ctc_methods
+#define h_adaptive_methods sfun_planar2r_adaptive_methods
 #define h_dpid_methods sfun_planar2r_dpid_methods
 #define h_ctc_task_methods sfun_planar2r_ctc_task_methods
 #define h_cascade_methods sfun_planar2r_cascade_methods

@@ -17,6 +17,10 @@ const double puma560_default_pid_kd[PUMA560_NQ] = { 795.87157143, 1125.35225964,
 const double puma560_default_ctc_kp = 2500.0;
 const double puma560_default_ctc_kd = 100.0;
 const double puma560_default_u_max[PUMA560_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+const double puma560_default_adaptive_lambda[PUMA560_NQ] = { 50.0, 50.0, 50.0, 50.0, 50.0, 50.0 };
+const double puma560_default_adaptive_kd[PUMA560_NQ] = { 267.224464399, 378.283042759, 58.9335217508, 10.2097921586, 9.08471437575, 10.293299543 };
+const double puma560_default_adaptive_gamma = 21.881134201;
+const double puma560_default_adaptive_theta_max = 0.9;
 
 static const int puma560_task_rows[PUMA560_NTP] = { 0, 1, 2 };
 
@@ -294,6 +298,144 @@ int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], con
     }
     puma560_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
     return puma560_clip_all(prm->u_max, tau) ? PUMA560_SATURATED : PUMA560_OK;
+}
+
+/* ------------------------------------------------------------ adaptive computed torque */
+static const double puma560_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+
+void puma560_adaptive_defaults(puma560_adaptive_params *prm)
+{
+    int i;
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        prm->lambda[i] = puma560_default_adaptive_lambda[i];
+        prm->kd[i] = puma560_default_adaptive_kd[i];
+        prm->u_max[i] = puma560_default_u_max[i];
+    }
+    for (i = 0; i < PUMA560_NP; ++i) {
+        prm->p[i] = puma560_default_params[i];
+    }
+    prm->count = 1;
+    for (i = 0; i < 10 * PUMA560_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? puma560_adaptive_default_basis[i] : 0.0;
+    }
+    for (i = 0; i < PUMA560_MAX_ADAPT; ++i) {
+        prm->gamma[i] = puma560_default_adaptive_gamma;
+        prm->theta_min[i] = 0.0;
+        prm->theta_max[i] = puma560_default_adaptive_theta_max;
+    }
+    prm->ts = 1e-3;
+}
+
+void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive_state *st, const double theta0[])
+{
+    int j;
+    for (j = 0; j < PUMA560_MAX_ADAPT; ++j) {
+        double t = j < prm->count ? theta0[j] : 0.0;
+        if (j < prm->count && t < prm->theta_min[j]) t = prm->theta_min[j];
+        if (j < prm->count && t > prm->theta_max[j]) t = prm->theta_max[j];
+        st->theta[j] = t;
+    }
+}
+
+static int puma560_adaptive_settings_ok(const puma560_adaptive_params *prm)
+{
+    int j;
+    if (prm->count < 1 || prm->count > PUMA560_MAX_ADAPT || !robogen_all_finite(PUMA560_NQ, prm->lambda)
+        || !robogen_all_finite(PUMA560_NQ, prm->kd) || !robogen_all_finite(PUMA560_NP, prm->p)
+        || !robogen_all_finite(10 * prm->count, prm->basis)) {
+        return 0;
+    }
+    for (j = 0; j < prm->count; ++j) {
+        if (!isfinite(prm->gamma[j]) || !isfinite(prm->theta_min[j]) || !isfinite(prm->theta_max[j])
+            || prm->theta_min[j] > prm->theta_max[j]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int puma560_adaptive_step(const puma560_adaptive_params *prm, puma560_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    /* column-major n x NR regressors; the last link's columns start at 10 (n - 1) */
+    static const int first = 10 * (PUMA560_NQ - 1);
+    double ya[PUMA560_NQ * PUMA560_NR], yp[PUMA560_NQ * PUMA560_NR], ym[PUMA560_NQ * PUMA560_NR];
+    double mass[PUMA560_NQ * PUMA560_NQ], cor[PUMA560_NQ * PUMA560_NQ], grav[PUMA560_NQ], fric[PUMA560_NQ];
+    double v[PUMA560_NQ], a[PUMA560_NQ], s[PUMA560_NQ], plus[PUMA560_NQ], minus[PUMA560_NQ], zero[PUMA560_NQ];
+    double yn[PUMA560_NQ * 10], phi[PUMA560_NQ * PUMA560_MAX_ADAPT];
+    int i, j, k, projected = 0;
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        tau[i] = 0.0;
+    }
+    if (!(robogen_all_finite(PUMA560_NQ, qd) && robogen_all_finite(PUMA560_NQ, dqd)
+          && robogen_all_finite(PUMA560_NQ, ddqd) && robogen_all_finite(PUMA560_NQ, q)
+          && robogen_all_finite(PUMA560_NQ, dq) && puma560_adaptive_settings_ok(prm))) {
+        return PUMA560_BAD_INPUT;
+    }
+    if (!(prm->ts > 0.0) || !isfinite(prm->ts)) {
+        return PUMA560_BAD_TIMING;
+    }
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        const double e = qd[i] - q[i];
+        v[i] = dqd[i] + prm->lambda[i] * e;
+        a[i] = ddqd[i] + prm->lambda[i] * (dqd[i] - dq[i]);
+        s[i] = v[i] - dq[i];
+        plus[i] = dq[i] + v[i];
+        minus[i] = dq[i] - v[i];
+        zero[i] = 0.0;
+    }
+    /* the nominal model: M a + C(q, dq) v + g + friction(dq) */
+    puma560_mass_matrix(q, prm->p, mass);
+    puma560_coriolis_matrix(q, dq, prm->p, cor);
+    puma560_gravity(q, prm->p, grav);
+    puma560_friction(dq, prm->p, fric);
+    for (i = 0; i < PUMA560_NQ; ++i) {
+        tau[i] = grav[i] + fric[i] + prm->kd[i] * s[i];
+        for (k = 0; k < PUMA560_NQ; ++k) {
+            tau[i] += mass[i + PUMA560_NQ * k] * a[k] + cor[i + PUMA560_NQ * k] * v[k];
+        }
+    }
+    /* the last link's Slotine-Li columns, then phi = Y_n basis (n x count) */
+    puma560_regressor(q, zero, a, prm->p, ya);
+    puma560_regressor(q, plus, zero, prm->p, yp);
+    puma560_regressor(q, minus, zero, prm->p, ym);
+    for (k = 0; k < 10; ++k) {
+        for (i = 0; i < PUMA560_NQ; ++i) {
+            const int at = i + PUMA560_NQ * (first + k);
+            yn[i + PUMA560_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
+        }
+    }
+    for (j = 0; j < prm->count; ++j) {
+        for (i = 0; i < PUMA560_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += yn[i + PUMA560_NQ * k] * prm->basis[10 * j + k];
+            }
+            phi[i + PUMA560_NQ * j] = sum;
+            tau[i] += sum * st->theta[j];
+        }
+    }
+    /* the gradient update, projected on the bounds */
+    for (j = 0; j < prm->count; ++j) {
+        double rate = 0.0, t;
+        for (i = 0; i < PUMA560_NQ; ++i) {
+            rate += phi[i + PUMA560_NQ * j] * s[i];
+        }
+        t = st->theta[j] + prm->ts * prm->gamma[j] * rate;
+        if (t < prm->theta_min[j]) {
+            t = prm->theta_min[j];
+            projected = 1;
+        }
+        if (t > prm->theta_max[j]) {
+            t = prm->theta_max[j];
+            projected = 1;
+        }
+        st->theta[j] = t;
+    }
+    if (puma560_clip_all(prm->u_max, tau)) {
+        return PUMA560_SATURATED;
+    }
+    return projected ? PUMA560_PROJECTED : PUMA560_OK;
 }
 
 /* Null-space damping of a redundant arm under the m task rows: ddq += -kd_null (dq - J_t^+ J_t dq),

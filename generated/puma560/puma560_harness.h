@@ -16,6 +16,7 @@
 #define H_NP PUMA560_NP
 #define H_NTP PUMA560_NTP
 #define H_MAX_HARMONICS PUMA560_MAX_HARMONICS
+#define H_MAX_ADAPT PUMA560_MAX_ADAPT
 #define H_OK PUMA560_OK
 #define h_default_params puma560_default_params
 #define h_position puma560_position
@@ -67,6 +68,18 @@
 #define H_CTC_P_UMAX 2 /* UMAX [PUMA560_NQ] */
 #define H_CTC_P_P 3 /* P [PUMA560_NP] */
 #define H_CTC_P_TS 4 /* TS [1] */
+#define H_ADAPTIVE_NPARAMS 11
+#define H_ADAPTIVE_P_LAMBDA 0 /* LAMBDA [PUMA560_NQ] */
+#define H_ADAPTIVE_P_KD 1 /* KD [PUMA560_NQ] */
+#define H_ADAPTIVE_P_UMAX 2 /* UMAX [PUMA560_NQ] */
+#define H_ADAPTIVE_P_P 3 /* P [PUMA560_NP] */
+#define H_ADAPTIVE_P_COUNT 4 /* COUNT [1] */
+#define H_ADAPTIVE_P_BASIS 5 /* BASIS [10*PUMA560_MAX_ADAPT] */
+#define H_ADAPTIVE_P_GAMMA 6 /* GAMMA [PUMA560_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA0 7 /* THETA0 [PUMA560_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MIN 8 /* THETA_MIN [PUMA560_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MAX 9 /* THETA_MAX [PUMA560_MAX_ADAPT] */
+#define H_ADAPTIVE_P_TS 10 /* TS [1] */
 #define H_DPID_NPARAMS 7
 #define H_DPID_P_KP 0 /* KP [PUMA560_NQ] */
 #define H_DPID_P_KI 1 /* KI [PUMA560_NQ] */
@@ -148,11 +161,12 @@
 #define H_TRAJ_LINE_P_P 5 /* P [PUMA560_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods, sfun_puma560_ctc_pose_methods, sfun_puma560_cascade_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_circle_methods, sfun_puma560_traj_via_methods, sfun_puma560_traj_excitation_methods, sfun_puma560_traj_line_methods;
+extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_adaptive_methods, sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods, sfun_puma560_ctc_pose_methods, sfun_puma560_cascade_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_circle_methods, sfun_puma560_traj_via_methods, sfun_puma560_traj_excitation_methods, sfun_puma560_traj_line_methods;
 #define h_plant_methods sfun_puma560_plant_methods
 #define h_pd_methods sfun_puma560_pd_methods
 #define h_pid_methods sfun_puma560_pid_methods
 #define h_ctc_methods sfun_puma560_ctc_methods
+#define h_adaptive_methods sfun_puma560_adaptive_methods
 #define h_dpid_methods sfun_puma560_dpid_methods
 #define h_ctc_task_methods sfun_puma560_ctc_task_methods
 #define h_ctc_pose_methods sfun_puma560_ctc_pose_methods

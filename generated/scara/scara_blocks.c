@@ -17,6 +17,10 @@ const double scara_default_pid_kd[SCARA_NQ] = { 244.8725, 32.200625, 225.0, 0.03
 const double scara_default_ctc_kp = 2500.0;
 const double scara_default_ctc_kd = 100.0;
 const double scara_default_u_max[SCARA_NQ] = { 0.0, 0.0, 0.0, 0.0 };
+const double scara_default_adaptive_lambda[SCARA_NQ] = { 50.0, 50.0, 50.0, 50.0 };
+const double scara_default_adaptive_kd[SCARA_NQ] = { 81.6241666667, 10.7335416667, 75.0, 0.01 };
+const double scara_default_adaptive_gamma = 3.89666663549;
+const double scara_default_adaptive_theta_max = 5.0;
 
 static const int scara_task_rows[SCARA_NTP] = { 0, 1, 2 };
 
@@ -294,6 +298,144 @@ int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const d
     }
     scara_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
     return scara_clip_all(prm->u_max, tau) ? SCARA_SATURATED : SCARA_OK;
+}
+
+/* ------------------------------------------------------------ adaptive computed torque */
+static const double scara_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+
+void scara_adaptive_defaults(scara_adaptive_params *prm)
+{
+    int i;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        prm->lambda[i] = scara_default_adaptive_lambda[i];
+        prm->kd[i] = scara_default_adaptive_kd[i];
+        prm->u_max[i] = scara_default_u_max[i];
+    }
+    for (i = 0; i < SCARA_NP; ++i) {
+        prm->p[i] = scara_default_params[i];
+    }
+    prm->count = 1;
+    for (i = 0; i < 10 * SCARA_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? scara_adaptive_default_basis[i] : 0.0;
+    }
+    for (i = 0; i < SCARA_MAX_ADAPT; ++i) {
+        prm->gamma[i] = scara_default_adaptive_gamma;
+        prm->theta_min[i] = 0.0;
+        prm->theta_max[i] = scara_default_adaptive_theta_max;
+    }
+    prm->ts = 1e-3;
+}
+
+void scara_adaptive_reset(const scara_adaptive_params *prm, scara_adaptive_state *st, const double theta0[])
+{
+    int j;
+    for (j = 0; j < SCARA_MAX_ADAPT; ++j) {
+        double t = j < prm->count ? theta0[j] : 0.0;
+        if (j < prm->count && t < prm->theta_min[j]) t = prm->theta_min[j];
+        if (j < prm->count && t > prm->theta_max[j]) t = prm->theta_max[j];
+        st->theta[j] = t;
+    }
+}
+
+static int scara_adaptive_settings_ok(const scara_adaptive_params *prm)
+{
+    int j;
+    if (prm->count < 1 || prm->count > SCARA_MAX_ADAPT || !robogen_all_finite(SCARA_NQ, prm->lambda)
+        || !robogen_all_finite(SCARA_NQ, prm->kd) || !robogen_all_finite(SCARA_NP, prm->p)
+        || !robogen_all_finite(10 * prm->count, prm->basis)) {
+        return 0;
+    }
+    for (j = 0; j < prm->count; ++j) {
+        if (!isfinite(prm->gamma[j]) || !isfinite(prm->theta_min[j]) || !isfinite(prm->theta_max[j])
+            || prm->theta_min[j] > prm->theta_max[j]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int scara_adaptive_step(const scara_adaptive_params *prm, scara_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    /* column-major n x NR regressors; the last link's columns start at 10 (n - 1) */
+    static const int first = 10 * (SCARA_NQ - 1);
+    double ya[SCARA_NQ * SCARA_NR], yp[SCARA_NQ * SCARA_NR], ym[SCARA_NQ * SCARA_NR];
+    double mass[SCARA_NQ * SCARA_NQ], cor[SCARA_NQ * SCARA_NQ], grav[SCARA_NQ], fric[SCARA_NQ];
+    double v[SCARA_NQ], a[SCARA_NQ], s[SCARA_NQ], plus[SCARA_NQ], minus[SCARA_NQ], zero[SCARA_NQ];
+    double yn[SCARA_NQ * 10], phi[SCARA_NQ * SCARA_MAX_ADAPT];
+    int i, j, k, projected = 0;
+    for (i = 0; i < SCARA_NQ; ++i) {
+        tau[i] = 0.0;
+    }
+    if (!(robogen_all_finite(SCARA_NQ, qd) && robogen_all_finite(SCARA_NQ, dqd)
+          && robogen_all_finite(SCARA_NQ, ddqd) && robogen_all_finite(SCARA_NQ, q)
+          && robogen_all_finite(SCARA_NQ, dq) && scara_adaptive_settings_ok(prm))) {
+        return SCARA_BAD_INPUT;
+    }
+    if (!(prm->ts > 0.0) || !isfinite(prm->ts)) {
+        return SCARA_BAD_TIMING;
+    }
+    for (i = 0; i < SCARA_NQ; ++i) {
+        const double e = qd[i] - q[i];
+        v[i] = dqd[i] + prm->lambda[i] * e;
+        a[i] = ddqd[i] + prm->lambda[i] * (dqd[i] - dq[i]);
+        s[i] = v[i] - dq[i];
+        plus[i] = dq[i] + v[i];
+        minus[i] = dq[i] - v[i];
+        zero[i] = 0.0;
+    }
+    /* the nominal model: M a + C(q, dq) v + g + friction(dq) */
+    scara_mass_matrix(q, prm->p, mass);
+    scara_coriolis_matrix(q, dq, prm->p, cor);
+    scara_gravity(q, prm->p, grav);
+    scara_friction(dq, prm->p, fric);
+    for (i = 0; i < SCARA_NQ; ++i) {
+        tau[i] = grav[i] + fric[i] + prm->kd[i] * s[i];
+        for (k = 0; k < SCARA_NQ; ++k) {
+            tau[i] += mass[i + SCARA_NQ * k] * a[k] + cor[i + SCARA_NQ * k] * v[k];
+        }
+    }
+    /* the last link's Slotine-Li columns, then phi = Y_n basis (n x count) */
+    scara_regressor(q, zero, a, prm->p, ya);
+    scara_regressor(q, plus, zero, prm->p, yp);
+    scara_regressor(q, minus, zero, prm->p, ym);
+    for (k = 0; k < 10; ++k) {
+        for (i = 0; i < SCARA_NQ; ++i) {
+            const int at = i + SCARA_NQ * (first + k);
+            yn[i + SCARA_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
+        }
+    }
+    for (j = 0; j < prm->count; ++j) {
+        for (i = 0; i < SCARA_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += yn[i + SCARA_NQ * k] * prm->basis[10 * j + k];
+            }
+            phi[i + SCARA_NQ * j] = sum;
+            tau[i] += sum * st->theta[j];
+        }
+    }
+    /* the gradient update, projected on the bounds */
+    for (j = 0; j < prm->count; ++j) {
+        double rate = 0.0, t;
+        for (i = 0; i < SCARA_NQ; ++i) {
+            rate += phi[i + SCARA_NQ * j] * s[i];
+        }
+        t = st->theta[j] + prm->ts * prm->gamma[j] * rate;
+        if (t < prm->theta_min[j]) {
+            t = prm->theta_min[j];
+            projected = 1;
+        }
+        if (t > prm->theta_max[j]) {
+            t = prm->theta_max[j];
+            projected = 1;
+        }
+        st->theta[j] = t;
+    }
+    if (scara_clip_all(prm->u_max, tau)) {
+        return SCARA_SATURATED;
+    }
+    return projected ? SCARA_PROJECTED : SCARA_OK;
 }
 
 /* Null-space damping of a redundant arm under the m task rows: ddq += -kd_null (dq - J_t^+ J_t dq),

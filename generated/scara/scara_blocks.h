@@ -27,6 +27,7 @@ extern "C" {
 #define SCARA_SATURATED 16    /* a controller output was clipped */
 #define SCARA_DAMPED 17       /* task-space inverse damped near a singular configuration */
 #define SCARA_BAD_TIMING 18   /* trajectory: duration, blend or sample time not usable */
+#define SCARA_PROJECTED 19    /* adaptive: an estimate is held at its bound */
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double scara_default_pd_kp[SCARA_NQ], scara_default_pd_kd[SCARA_NQ];
@@ -34,6 +35,10 @@ extern const double scara_default_pid_kp[SCARA_NQ], scara_default_pid_ki[SCARA_N
 extern const double scara_default_ctc_kp, scara_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double scara_default_u_max[SCARA_NQ];
+/* Adaptive computed torque (scara_adaptive_params): Lambda (1/s) and K_D per joint placing the
+ * poles at -omega, the payload estimate's gain (settling at omega / 10) and its upper bound (kg). */
+extern const double scara_default_adaptive_lambda[SCARA_NQ], scara_default_adaptive_kd[SCARA_NQ];
+extern const double scara_default_adaptive_gamma, scara_default_adaptive_theta_max;
 
 /* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
 typedef struct {
@@ -109,6 +114,40 @@ typedef struct {
 void scara_ctc_defaults(scara_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
 int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+
+/* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
+/* The last link's ten standard parameters (pi_n, SCARA_REG order: m, mx, my, mz, xx, xy, xz,
+ * yy, yz, zz in its joint frame) are the nominal ones plus basis * theta, theta adapted online:
+ *   e = qd - q, v = dqd + Lambda e, a = ddqd + Lambda (dqd - dq), s = v - dq,
+ *   tau = M a + C(q, dq) v + g + friction(dq)       (the nominal model, Christoffel C)
+ *       + Y_n(q, dq, v, a) basis theta + Kd s,
+ *   theta <- clip(theta + ts Gamma basis^T Y_n^T s, theta_min, theta_max),
+ * with Y_n the last link's columns of the Slotine-Li regressor, M a + C v + g = Y(q, dq, v, a) pi,
+ * from the dynamic regressor by polarisation: Y(q, 0, a) + (Y(q, dq + v, 0) - Y(q, dq - v, 0)) / 4.
+ * Default basis: one column, a point mass at the tool origin (theta = the payload, kg). */
+#define SCARA_MAX_ADAPT 10  /* adapted parameters: at most the last link's ten */
+typedef struct {
+    double lambda[SCARA_NQ];   /* 1/s */
+    double kd[SCARA_NQ];       /* N m s/rad (N s/m) */
+    double u_max[SCARA_NQ];
+    double p[SCARA_NP];         /* the controller's nominal model parameters */
+    int count;                  /* adapted parameters, 1..MAX_ADAPT */
+    double basis[10 * SCARA_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double gamma[SCARA_MAX_ADAPT];       /* adaptation gains */
+    double theta_min[SCARA_MAX_ADAPT], theta_max[SCARA_MAX_ADAPT];
+    double ts;                  /* s, the sample time of the update */
+} scara_adaptive_params;
+typedef struct {
+    double theta[SCARA_MAX_ADAPT];
+} scara_adaptive_state;
+void scara_adaptive_defaults(scara_adaptive_params *prm);
+/* theta = theta0 clipped to the bounds (the entries past count are 0) */
+void scara_adaptive_reset(const scara_adaptive_params *prm, scara_adaptive_state *st, const double theta0[]);
+/* returns SCARA_OK, SCARA_SATURATED (tau clipped), SCARA_PROJECTED (an estimate at its bound; SATURATED
+ * has priority), SCARA_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
+ * outside 1..MAX_ADAPT, theta_min above theta_max) or SCARA_BAD_TIMING (ts not positive). */
+int scara_adaptive_step(const scara_adaptive_params *prm, scara_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ----------------------------------------- computed torque, task space (I-83..I-86) */
 typedef struct {

@@ -16,6 +16,7 @@
 #define H_NP SCARA_NP
 #define H_NTP SCARA_NTP
 #define H_MAX_HARMONICS SCARA_MAX_HARMONICS
+#define H_MAX_ADAPT SCARA_MAX_ADAPT
 #define H_OK SCARA_OK
 #define h_default_params scara_default_params
 #define h_position scara_position
@@ -67,6 +68,18 @@
 #define H_CTC_P_UMAX 2 /* UMAX [SCARA_NQ] */
 #define H_CTC_P_P 3 /* P [SCARA_NP] */
 #define H_CTC_P_TS 4 /* TS [1] */
+#define H_ADAPTIVE_NPARAMS 11
+#define H_ADAPTIVE_P_LAMBDA 0 /* LAMBDA [SCARA_NQ] */
+#define H_ADAPTIVE_P_KD 1 /* KD [SCARA_NQ] */
+#define H_ADAPTIVE_P_UMAX 2 /* UMAX [SCARA_NQ] */
+#define H_ADAPTIVE_P_P 3 /* P [SCARA_NP] */
+#define H_ADAPTIVE_P_COUNT 4 /* COUNT [1] */
+#define H_ADAPTIVE_P_BASIS 5 /* BASIS [10*SCARA_MAX_ADAPT] */
+#define H_ADAPTIVE_P_GAMMA 6 /* GAMMA [SCARA_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA0 7 /* THETA0 [SCARA_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MIN 8 /* THETA_MIN [SCARA_MAX_ADAPT] */
+#define H_ADAPTIVE_P_THETA_MAX 9 /* THETA_MAX [SCARA_MAX_ADAPT] */
+#define H_ADAPTIVE_P_TS 10 /* TS [1] */
 #define H_DPID_NPARAMS 7
 #define H_DPID_P_KP 0 /* KP [SCARA_NQ] */
 #define H_DPID_P_KI 1 /* KI [SCARA_NQ] */
@@ -148,11 +161,12 @@
 #define H_TRAJ_LINE_P_P 5 /* P [SCARA_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_dpid_methods, sfun_scara_ctc_task_methods, sfun_scara_ctc_pose_methods, sfun_scara_cascade_methods, sfun_scara_traj_free_methods, sfun_scara_traj_circle_methods, sfun_scara_traj_via_methods, sfun_scara_traj_excitation_methods, sfun_scara_traj_line_methods;
+extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_adaptive_methods, sfun_scara_dpid_methods, sfun_scara_ctc_task_methods, sfun_scara_ctc_pose_methods, sfun_scara_cascade_methods, sfun_scara_traj_free_methods, sfun_scara_traj_circle_methods, sfun_scara_traj_via_methods, sfun_scara_traj_excitation_methods, sfun_scara_traj_line_methods;
 #define h_plant_methods sfun_scara_plant_methods
 #define h_pd_methods sfun_scara_pd_methods
 #define h_pid_methods sfun_scara_pid_methods
 #define h_ctc_methods sfun_scara_ctc_methods
+#define h_adaptive_methods sfun_scara_adaptive_methods
 #define h_dpid_methods sfun_scara_dpid_methods
 #define h_ctc_task_methods sfun_scara_ctc_task_methods
 #define h_ctc_pose_methods sfun_scara_ctc_pose_methods

@@ -17,6 +17,10 @@ const double ur5_default_pid_kd[UR5_NQ] = { 656.634280309, 601.746638913, 130.11
 const double ur5_default_ctc_kp = 2500.0;
 const double ur5_default_ctc_kd = 100.0;
 const double ur5_default_u_max[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+const double ur5_default_adaptive_lambda[UR5_NQ] = { 50.0, 50.0, 50.0, 50.0, 50.0, 50.0 };
+const double ur5_default_adaptive_kd[UR5_NQ] = { 218.878093436, 200.582212971, 43.3727456255, 12.8925418115, 12.6621, 0.85682365727 };
+const double ur5_default_adaptive_gamma = 15.8615739878;
+const double ur5_default_adaptive_theta_max = 1.879;
 
 static const int ur5_task_rows[UR5_NTP] = { 0, 1, 2 };
 
@@ -294,6 +298,144 @@ int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const doubl
     }
     ur5_inverse_dynamics(q, dq, uq, prm->p, tau);                               /* I-80 */
     return ur5_clip_all(prm->u_max, tau) ? UR5_SATURATED : UR5_OK;
+}
+
+/* ------------------------------------------------------------ adaptive computed torque */
+static const double ur5_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0823, 0.00677329, 0.0, 0.0, 0.00677329, 0.0, 0.0 };
+
+void ur5_adaptive_defaults(ur5_adaptive_params *prm)
+{
+    int i;
+    for (i = 0; i < UR5_NQ; ++i) {
+        prm->lambda[i] = ur5_default_adaptive_lambda[i];
+        prm->kd[i] = ur5_default_adaptive_kd[i];
+        prm->u_max[i] = ur5_default_u_max[i];
+    }
+    for (i = 0; i < UR5_NP; ++i) {
+        prm->p[i] = ur5_default_params[i];
+    }
+    prm->count = 1;
+    for (i = 0; i < 10 * UR5_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? ur5_adaptive_default_basis[i] : 0.0;
+    }
+    for (i = 0; i < UR5_MAX_ADAPT; ++i) {
+        prm->gamma[i] = ur5_default_adaptive_gamma;
+        prm->theta_min[i] = 0.0;
+        prm->theta_max[i] = ur5_default_adaptive_theta_max;
+    }
+    prm->ts = 1e-3;
+}
+
+void ur5_adaptive_reset(const ur5_adaptive_params *prm, ur5_adaptive_state *st, const double theta0[])
+{
+    int j;
+    for (j = 0; j < UR5_MAX_ADAPT; ++j) {
+        double t = j < prm->count ? theta0[j] : 0.0;
+        if (j < prm->count && t < prm->theta_min[j]) t = prm->theta_min[j];
+        if (j < prm->count && t > prm->theta_max[j]) t = prm->theta_max[j];
+        st->theta[j] = t;
+    }
+}
+
+static int ur5_adaptive_settings_ok(const ur5_adaptive_params *prm)
+{
+    int j;
+    if (prm->count < 1 || prm->count > UR5_MAX_ADAPT || !robogen_all_finite(UR5_NQ, prm->lambda)
+        || !robogen_all_finite(UR5_NQ, prm->kd) || !robogen_all_finite(UR5_NP, prm->p)
+        || !robogen_all_finite(10 * prm->count, prm->basis)) {
+        return 0;
+    }
+    for (j = 0; j < prm->count; ++j) {
+        if (!isfinite(prm->gamma[j]) || !isfinite(prm->theta_min[j]) || !isfinite(prm->theta_max[j])
+            || prm->theta_min[j] > prm->theta_max[j]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int ur5_adaptive_step(const ur5_adaptive_params *prm, ur5_adaptive_state *st, const double qd[],
+                          const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+{
+    /* column-major n x NR regressors; the last link's columns start at 10 (n - 1) */
+    static const int first = 10 * (UR5_NQ - 1);
+    double ya[UR5_NQ * UR5_NR], yp[UR5_NQ * UR5_NR], ym[UR5_NQ * UR5_NR];
+    double mass[UR5_NQ * UR5_NQ], cor[UR5_NQ * UR5_NQ], grav[UR5_NQ], fric[UR5_NQ];
+    double v[UR5_NQ], a[UR5_NQ], s[UR5_NQ], plus[UR5_NQ], minus[UR5_NQ], zero[UR5_NQ];
+    double yn[UR5_NQ * 10], phi[UR5_NQ * UR5_MAX_ADAPT];
+    int i, j, k, projected = 0;
+    for (i = 0; i < UR5_NQ; ++i) {
+        tau[i] = 0.0;
+    }
+    if (!(robogen_all_finite(UR5_NQ, qd) && robogen_all_finite(UR5_NQ, dqd)
+          && robogen_all_finite(UR5_NQ, ddqd) && robogen_all_finite(UR5_NQ, q)
+          && robogen_all_finite(UR5_NQ, dq) && ur5_adaptive_settings_ok(prm))) {
+        return UR5_BAD_INPUT;
+    }
+    if (!(prm->ts > 0.0) || !isfinite(prm->ts)) {
+        return UR5_BAD_TIMING;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        const double e = qd[i] - q[i];
+        v[i] = dqd[i] + prm->lambda[i] * e;
+        a[i] = ddqd[i] + prm->lambda[i] * (dqd[i] - dq[i]);
+        s[i] = v[i] - dq[i];
+        plus[i] = dq[i] + v[i];
+        minus[i] = dq[i] - v[i];
+        zero[i] = 0.0;
+    }
+    /* the nominal model: M a + C(q, dq) v + g + friction(dq) */
+    ur5_mass_matrix(q, prm->p, mass);
+    ur5_coriolis_matrix(q, dq, prm->p, cor);
+    ur5_gravity(q, prm->p, grav);
+    ur5_friction(dq, prm->p, fric);
+    for (i = 0; i < UR5_NQ; ++i) {
+        tau[i] = grav[i] + fric[i] + prm->kd[i] * s[i];
+        for (k = 0; k < UR5_NQ; ++k) {
+            tau[i] += mass[i + UR5_NQ * k] * a[k] + cor[i + UR5_NQ * k] * v[k];
+        }
+    }
+    /* the last link's Slotine-Li columns, then phi = Y_n basis (n x count) */
+    ur5_regressor(q, zero, a, prm->p, ya);
+    ur5_regressor(q, plus, zero, prm->p, yp);
+    ur5_regressor(q, minus, zero, prm->p, ym);
+    for (k = 0; k < 10; ++k) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            const int at = i + UR5_NQ * (first + k);
+            yn[i + UR5_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
+        }
+    }
+    for (j = 0; j < prm->count; ++j) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += yn[i + UR5_NQ * k] * prm->basis[10 * j + k];
+            }
+            phi[i + UR5_NQ * j] = sum;
+            tau[i] += sum * st->theta[j];
+        }
+    }
+    /* the gradient update, projected on the bounds */
+    for (j = 0; j < prm->count; ++j) {
+        double rate = 0.0, t;
+        for (i = 0; i < UR5_NQ; ++i) {
+            rate += phi[i + UR5_NQ * j] * s[i];
+        }
+        t = st->theta[j] + prm->ts * prm->gamma[j] * rate;
+        if (t < prm->theta_min[j]) {
+            t = prm->theta_min[j];
+            projected = 1;
+        }
+        if (t > prm->theta_max[j]) {
+            t = prm->theta_max[j];
+            projected = 1;
+        }
+        st->theta[j] = t;
+    }
+    if (ur5_clip_all(prm->u_max, tau)) {
+        return UR5_SATURATED;
+    }
+    return projected ? UR5_PROJECTED : UR5_OK;
 }
 
 /* Null-space damping of a redundant arm under the m task rows: ddq += -kd_null (dq - J_t^+ J_t dq),
