@@ -31,8 +31,10 @@ demo: $(STAMP)  ## regenerate the thesis arm, build the harness, run the long fr
 	$(PY) -m generator sim scenarios/thesis/pid_long_free.yaml --out results/demo
 	@echo "figures and summary.json in results/demo/"
 
-sim: $(STAMP)  ## every scenario (thesis and UR5); results/summary.md lists them with their figures
+sim: $(STAMP)  ## every scenario; results/summary.md lists them with their figures; the thesis arm identified
 	$(PY) -m generator sim $(SCENARIOS) --out results --table
+	$(PY) -m generator identify robots/enp3dof.yaml --log results/enp3dof_excitation/log.csv \
+	  --validation results/enp3dof_validation/log.csv --out results/identified_enp3dof
 
 test: $(STAMP)  ## the whole test suite, slow symbolic checks included, on every core
 	$(PYTEST) tests

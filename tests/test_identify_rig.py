@@ -153,3 +153,19 @@ def test_physical_consistency_is_checked_and_a_consistent_estimate_offered(ident
             physical["unconstrained_links"][link - 1]["min_eigenvalue_J"], abs=1e-9)
     assert any(r["violations"] for r in physical["unconstrained_links"])
     assert 1.0 <= physical["residual_ratio"] < 1.01
+
+
+def test_the_identified_model_improves_computed_torque_on_the_plant(identified, tmp_path):
+    """Closing the loop: computed torque on the same plant along the
+    validation trajectory, with the nominal model and with the identified
+    one (sim --params): the largest tracking error falls by more than 3
+    times (measured: 2.0 mrad to 0.40 mrad; what remains is mostly the
+    Coulomb friction, which the robot file has no parameter for)."""
+    _, out, _ = identified
+    scenario = SCENARIOS / "enp3dof_ctc_check.yaml"
+    worst = {}
+    for name, extra in (("nominal", []), ("identified", ["--params", str(out / "params.yaml")])):
+        assert cli.main(["sim", str(scenario), "--out", str(tmp_path / name), "--no-plots", *extra]) == 0
+        summary = json.loads((tmp_path / name / "summary.json").read_text())
+        worst[name] = max(j["max_abs_error"] for j in summary["joints"])
+    assert worst["identified"] < worst["nominal"] / 3.0, worst
