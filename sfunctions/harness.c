@@ -537,7 +537,7 @@ static void setup_drive(simulation *s)
     }
     s->noise_state = (uint64_t)s->c.sensor_seed;
     if (s->c.encoder_counts > 0.0) {
-        s->quantum = 2.0 * 3.14159265358979323846 / (s->c.encoder_counts * s->c.encoder_gear);
+        s->quantum = 2.0 * ROBOGEN_PI / (s->c.encoder_counts * s->c.encoder_gear);
     }
 }
 
@@ -904,7 +904,7 @@ static double normal_sample(uint64_t *state)
 {
     const double u1 = ((double)(next_random(state) >> 11) + 0.5) / 9007199254740992.0;
     const double u2 = ((double)(next_random(state) >> 11) + 0.5) / 9007199254740992.0;
-    return sqrt(-2.0 * log(u1)) * cos(2.0 * 3.14159265358979323846 * u2);
+    return sqrt(-2.0 * log(u1)) * cos(2.0 * ROBOGEN_PI * u2);
 }
 
 /* the current sensor: the plant's present currents, plus noise, quantised */
