@@ -879,7 +879,7 @@ int puma560_fourier_traj_start(puma560_fourier_traj *tr, double t0, double perio
  * (one sin and one cos per sample; the recurrence loses about L ulps) */
 void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
 {
-    const double w = 2.0 * 3.14159265358979323846 / tr->period;
+    const double w = 2.0 * ROBOGEN_PI / tr->period;
     const double phase = w * fmod(t - tr->t0, tr->period);
     const double s1 = sin(phase), c1 = cos(phase);
     int i, l;
