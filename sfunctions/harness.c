@@ -19,6 +19,10 @@
  * of the control interrupt), adds seeded Gaussian noise and quantises them;
  * the log then carries the measured positions qm and currents im. Unmodelled
  * plant friction (`plant_friction`) acts as a joint torque on the plant only.
+ * An optional RLS estimator (the `rls` line) runs beside the controller at
+ * its rate on the measured q and dq and the torque held over the last sample
+ * (the command, or the sensed current times Kt Gr); the log then carries its
+ * estimates rls1..rlsk.
  *
  * Every block's dialog parameters are passed at the positions the binding
  * <robot>_harness.h defines (H_<BLOCK>_P_<PARAM>, H_<BLOCK>_NPARAMS), and
@@ -109,6 +113,10 @@ typedef struct {
     double adapt_count;
     double adapt_basis[10 * H_MAX_ADAPT], adapt_gamma[H_MAX_ADAPT];
     double adapt_theta0[H_MAX_ADAPT], adapt_min[H_MAX_ADAPT], adapt_max[H_MAX_ADAPT];
+    int rls_k;          /* the RLS estimator beside the controller: estimates (0: none), settings */
+    double rls_count, rls_lambda, rls_p0, rls_trace_max, rls_filter_a;
+    int rls_current;    /* 1: its torque is Kt Gr times the sensed current, 0: the held command */
+    double rls_basis[10 * H_MAX_ADAPT], rls_theta0[H_MAX_ADAPT];
     double i_max_override; /* > 0: replaces the drives' current limit */
     double max_steps;      /* most base steps: t_end / dt may not exceed it */
     double q_lower[H_NQ], q_upper[H_NQ]; /* joint position limits, watched each step */
@@ -283,6 +291,20 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "adaptive_theta0")) ok = read_vector(rest, c->adapt_theta0, H_MAX_ADAPT);
         else if (!strcmp(key, "adaptive_min")) ok = read_vector(rest, c->adapt_min, H_MAX_ADAPT);
         else if (!strcmp(key, "adaptive_max")) ok = read_vector(rest, c->adapt_max, H_MAX_ADAPT);
+        else if (!strcmp(key, "rls")) {  /* k lambda p0 trace_max filter_a torque (0 command, 1 current) */
+            double r[6];
+            ok = read_vector(rest, r, 6) && r[0] >= 1.0 && r[0] <= H_MAX_ADAPT && r[0] == floor(r[0]) &&
+                 (r[5] == 0.0 || r[5] == 1.0); /* the block checks the others */
+            c->rls_k = ok ? (int)r[0] : 0;
+            c->rls_count = r[0];
+            c->rls_lambda = r[1];
+            c->rls_p0 = r[2];
+            c->rls_trace_max = r[3];
+            c->rls_filter_a = r[4];
+            c->rls_current = r[5] == 1.0;
+        }
+        else if (!strcmp(key, "rls_basis")) ok = read_vector(rest, c->rls_basis, 10 * H_MAX_ADAPT);
+        else if (!strcmp(key, "rls_theta0")) ok = read_vector(rest, c->rls_theta0, H_MAX_ADAPT);
         else if (!strcmp(key, "bounds")) { ok = read_vector(rest, tmp, 2); c->max_abs_q = tmp[0]; c->max_abs_dq = tmp[1]; }
         else if (!strcmp(key, "max_tracking_error")) ok = read_vector(rest, &c->max_tracking_error, 1) && c->max_tracking_error >= 0.0;
         else if (!strcmp(key, "q_lower")) { ok = read_vector(rest, c->q_lower, H_NQ); c->has_limits = 1; }
@@ -488,6 +510,9 @@ static double carrier(double t, double frequency)
 typedef struct {
     config c;
     block plant, traj, ctrl;
+    block est;    /* the RLS estimator (rls line), at the controller's rate */
+    int has_rls;
+    double rls_tau[H_NQ]; /* its torque input: the one held over the last sample */
     int has_ctrl; /* 0: controller none, the plant runs open loop */
     int cascade;  /* the cascade controller: voltage out, its own status port */
     /* dialog parameters the configuration holds as integers or as defaults */
@@ -769,6 +794,49 @@ static void setup_controller(simulation *s)
     }
 }
 
+/* The estimator beside the controller: the measured q and dq, and the joint
+ * torque held over the last sample (see estimator_torque()). */
+static void setup_estimator(simulation *s)
+{
+    config *c = &s->c;
+    block *b = &s->est;
+    if (c->rls_k == 0) {
+        return;
+    }
+    if (!s->has_ctrl) {
+        fail(2, "the rls estimator runs at the controller's rate: it needs a controller");
+    }
+    if (c->rls_current && !c->has_sensor) {
+        fail(2, "the rls estimator's torque from the current needs a sensor line");
+    }
+    set_param(b, H_RLS_P_LAMBDA, &c->rls_lambda, 1);
+    set_param(b, H_RLS_P_P0, &c->rls_p0, 1);
+    set_param(b, H_RLS_P_TRACE_MAX, &c->rls_trace_max, 1);
+    set_param(b, H_RLS_P_COUNT, &c->rls_count, 1);
+    set_param(b, H_RLS_P_BASIS, c->rls_basis, 10 * H_MAX_ADAPT);
+    set_param(b, H_RLS_P_THETA0, c->rls_theta0, H_MAX_ADAPT);
+    set_param(b, H_RLS_P_FILTER_A, &c->rls_filter_a, 1);
+    set_param(b, H_RLS_P_P, c->ctrl_p, H_NP);
+    set_param(b, H_RLS_P_TS, &s->ctrl_ts, 1);
+    init_block(b, &h_rls_methods, H_RLS_NPARAMS, c->dt);
+    connect(b, 0, s->q_meas);
+    connect(b, 1, s->dq_meas);
+    connect(b, 2, s->rls_tau);
+    s->has_rls = 1;
+}
+
+/* The estimator's torque at a sample, before the controller's new command:
+ * the command held over the last sample, or the sensed currents times Kt Gr
+ * (sampled with q, so also the last sample's in torque and current drives). */
+static void estimator_torque(simulation *s)
+{
+    int i;
+    for (i = 0; i < H_NQ; ++i) {
+        const double per_amp = drive_constant(s, H_DRIVE_KT, i) * drive_constant(s, H_DRIVE_GR, i);
+        s->rls_tau[i] = s->c.rls_current ? s->i_meas[i] * per_amp : s->torque_cmd[i];
+    }
+}
+
 /* ---------------------------------------------------------------- logging */
 
 static void open_log(simulation *s, const char *path)
@@ -789,6 +857,9 @@ static void open_log(simulation *s, const char *path)
     fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status%s", s->pose ? ",rot_err" : "");
     if (s->adaptive) {
         for (i = 0; i < s->c.adapt_k; ++i) fprintf(s->log, ",theta%d", i + 1);
+    }
+    if (s->has_rls) {
+        for (i = 0; i < s->c.rls_k; ++i) fprintf(s->log, ",rls%d", i + 1);
     }
     if (s->c.has_sensor) {
         for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",qm%d", i + 1);
@@ -849,6 +920,9 @@ static void log_row(simulation *s, double t)
     }
     if (s->adaptive) {
         for (i = 0; i < s->c.adapt_k; ++i) fprintf(log, ",%.12g", s->ctrl.S.out[2][i]);
+    }
+    if (s->has_rls) {
+        for (i = 0; i < s->c.rls_k; ++i) fprintf(log, ",%.12g", s->est.S.out[0][i]);
     }
     if (s->c.has_sensor) {
         for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", s->q_meas[i]);
@@ -1074,6 +1148,7 @@ static int major_step(simulation *s, long step, long steps)
     const double t = step * s->c.dt;
     const int ctrl_hit = s->has_ctrl ? hits(&s->ctrl, step) : 1;
     const int traj_hit = hits(&s->traj, step);
+    const int est_hit = s->has_rls ? hits(&s->est, step) : 0;
     int i, bad, lost;
     if (step == 0 && watch_limits(s, t)) {
         return EXIT_JOINT_LIMIT;
@@ -1086,11 +1161,17 @@ static int major_step(simulation *s, long step, long steps)
     if (traj_hit) {
         outputs(&s->traj, t);
     }
+    if (est_hit) {
+        estimator_torque(s);
+    }
     if (s->has_ctrl && ctrl_hit) {
         outputs(&s->ctrl, t);
         for (i = 0; i < H_NQ; ++i) {
             s->torque_cmd[i] = s->cascade ? s->ctrl.S.out[1][i] * s->cascade_tpa[i] : s->ctrl.S.out[0][i];
         }
+    }
+    if (est_hit) {
+        outputs(&s->est, t);
     }
     drive_chain(s, t);
     lost = tracking_lost(s);
@@ -1125,6 +1206,9 @@ static int major_step(simulation *s, long step, long steps)
     if (s->has_ctrl && ctrl_hit) {
         update(&s->ctrl, t);
     }
+    if (est_hit) {
+        update(&s->est, t);
+    }
     integrate(&s->plant, s->c.solver, s->c.dt);
     bad = state_out_of_bounds(s);
     if (bad) {
@@ -1141,6 +1225,9 @@ static void start_blocks(simulation *s)
     start(&s->traj);
     if (s->has_ctrl) {
         start(&s->ctrl);
+    }
+    if (s->has_rls) {
+        start(&s->est);
     }
 }
 
@@ -1183,6 +1270,7 @@ int main(int argc, char **argv)
     setup_plant(&s);
     setup_trajectory(&s);
     setup_controller(&s);
+    setup_estimator(&s);
     open_log(&s, argv[2]);
     start_blocks(&s);
     steps = (long)floor(s.c.t_end / s.c.dt + 0.5);

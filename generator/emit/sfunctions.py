@@ -155,6 +155,28 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         "TS",
     ),
     SFunctionBlock(
+        "rls", "sfunction/rls.c.jinja",
+        "online identification: recursive least squares with a forgetting factor on the dynamic "
+        "regressor, the last link's parameters along a basis (by default a payload's mass at the tool)",
+        (DialogParameter("LAMBDA", "1", "forgetting factor in (0, 1]: memory TS / (1 - LAMBDA)"),
+         DialogParameter("P0", "1", "initial covariance P = P0 I (units of theta squared)"),
+         DialogParameter("TRACE_MAX", "1", "bound of trace(P): forgetting stops there (anti-windup)"),
+         DialogParameter("COUNT", "1", "estimated parameters k (1..MAX_ADAPT)"),
+         DialogParameter("BASIS", "10*MAX_ADAPT", "column j at [10 j]: the last link's standard parameters "
+                                                  "per unit of theta_j"),
+         DialogParameter("THETA0", "MAX_ADAPT", "initial estimates"),
+         DialogParameter("FILTER_A", "1", "low-pass a/(s+a) on q, dq and tau, rad/s (0: none)"),
+         DialogParameter("P", "NP", "the nominal model parameters"),
+         DialogParameter("TS", "1", "sample time (s)")),
+        (Port("q", "NQ", "measured joint positions"), Port("dq", "NQ", "measured joint velocities"),
+         Port("tau", "NQ", "joint torque held over the last sample (the previous command, or Kt Gr times a "
+                           "current sampled with q)")),
+        (Port("theta", "MAX_ADAPT", "the estimates after this sample (the first COUNT)"),
+         Port("status", "1", "0 ok, 5 P not positive, 6 bad input, 7 overflow, 18 bad timing, "
+                             "20 not excited (P at its trace bound)")),
+        "TS",
+    ),
+    SFunctionBlock(
         "dpid", "sfunction/dpid.c.jinja", "digital PID: difference equation (IV.11) or Tustin form (IV.17)",
         (DialogParameter("KP", "NQ", "proportional gains"), DialogParameter("KI", "NQ", "integral gains"),
          DialogParameter("KD", "NQ", "derivative gains"), DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),

@@ -89,6 +89,13 @@ def harness_config(scenario: Scenario) -> list[str]:
         lines += ["adaptive 1", f"adaptive_basis {padded(a.basis, len(a.basis) * width)}",
                   f"adaptive_gamma {padded([a.gain], width)}", f"adaptive_theta0 {padded([a.initial], width)}",
                   f"adaptive_min {padded([0.0], width)}", f"adaptive_max {padded([a.upper], width)}"]
+    if scenario.estimator is not None:
+        e = scenario.estimator
+        width = len(LINK_PARAMETERS)
+        source = 1 if e.torque == "current" else 0
+        lines += [f"rls 1 {e.forgetting!r} {e.covariance!r} {e.covariance!r} {e.filter_a!r} {source}",
+                  f"rls_basis {_numbers(list(e.basis) + [0.0] * (width * width - len(e.basis)))}",
+                  f"rls_theta0 {_numbers([e.initial] + [0.0] * (width - 1))}"]
     if c.cascade is not None:
         k = c.cascade
         lines.append(f"cascade {k.gain!r} {k.kp_i!r} {k.ki_i!r} {k.inner_sample_time!r}")

@@ -100,23 +100,27 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
     fig.savefig(out / "manipulability.png", dpi=90)
     plt.close(fig)
     names.append("manipulability.png")
-    if "theta1" in log:
+    if "theta1" in log or "rls1" in log:
         names.append(_estimates_figure(scenario, log, label, out))
     return names
 
 
 def _estimates_figure(scenario: "Scenario", log: dict[str, np.ndarray], label: str, out: Path) -> str:
-    """The adaptive controller's payload estimate over time, with the plant's
-    payload (its parameter events) as the reference."""
+    """The payload estimates over time (the adaptive controller's, the RLS
+    estimator's), with the plant's payload (its parameter events) as the reference."""
     fig, ax = plt.subplots(figsize=(7, 2.6))
-    ax.plot(log["t"], log["theta1"], label="estimate")
+    estimators = []
+    for column, name in (("theta1", "adaptive controller"), ("rls1", "RLS estimator")):
+        if column in log:
+            ax.plot(log["t"], log[column], label=f"{name}'s estimate")
+            estimators.append(name)
     truth = np.zeros_like(log["t"])
     for event in scenario.payload_events:
         truth[log["t"] >= event.time] = event.mass
     ax.plot(log["t"], truth, "--", label="payload of the plant")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("payload (kg)")
-    ax.set_title(f"{label}: payload mass estimated by the adaptive controller", fontsize=10)
+    ax.set_title(f"{label}: payload mass estimated by the {' and the '.join(estimators)}", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     fig.tight_layout()

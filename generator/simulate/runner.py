@@ -141,6 +141,8 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
         task["max_orientation_error"] = float(np.max(log["rot_err"])) if t.size else 0.0
     if "theta1" in log and t.size:  # the adaptive controller's payload estimate (kg)
         task["final_payload_estimate"] = float(log["theta1"][-1])
+    if "rls1" in log and t.size:  # the RLS estimator's payload estimate (kg)
+        task["final_rls_estimate"] = float(log["rls1"][-1])
     return {
         "scenario": scenario.name,
         "title": scenario.title,

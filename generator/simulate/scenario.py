@@ -44,7 +44,7 @@ DEFAULT_MAX_TRACKING_ERROR = 0.5
 
 _TOP_KEYS = {"name", "title", "figure", "robot", "trajectory", "controller", "drive", "encoder", "solver",
              "duration", "perturbations", "log_every", "notes", "plant_parameters", "initial",
-             "max_tracking_error", "limits", "sensor", "plant_friction"}
+             "max_tracking_error", "limits", "sensor", "plant_friction", "estimator"}
 _TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
 _TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
                     "sweep", "times", "points", "period", "q0", "a", "b"}
@@ -52,6 +52,9 @@ _CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "fi
                     "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region", "adaptation"}
 _PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
 _LIMIT_KEYS = {"max_steps", "max_log_bytes", "stop_at_joint_limits"}
+_ESTIMATOR_KEYS = {"kind", "forgetting", "filter_a", "torque", "initial", "covariance"}
+ESTIMATORS = ("rls",)
+ESTIMATOR_TORQUES = ("command", "current")
 #: Default bounds of one run (override them under ``limits:``).
 MAX_STEPS = 10**8
 MAX_LOG_BYTES = 1 << 30
@@ -175,6 +178,21 @@ class Adaptation:
 
 
 @dataclass(frozen=True)
+class Estimator:
+    """An online estimator beside the controller (``estimator:``): recursive
+    least squares with forgetting on the measured q, dq and a joint torque,
+    estimating a payload's mass at the tool origin (the adaptive basis)."""
+
+    kind: str  #: rls
+    basis: Vector  #: the last link's standard parameters of 1 kg at the tool origin
+    forgetting: float  #: lambda in (0, 1]
+    filter_a: float  #: rad/s, the low-pass on q, dq and tau; 0: none
+    torque: str  #: command (the held command) or current (Kt Gr times the sensed current)
+    initial: float  #: kg
+    covariance: float  #: kg^2, P0 (and the bound of trace(P))
+
+
+@dataclass(frozen=True)
 class Controller:
     kind: str
     kp: Vector
@@ -265,6 +283,7 @@ class Scenario:
     sensor: CurrentSensor | None = None
     plant_friction: PlantFriction | None = None
     payload_events: tuple[PayloadEvent, ...] = ()  #: the payloads behind some parameter events
+    estimator: Estimator | None = None
 
     @property
     def step(self) -> float:
@@ -342,6 +361,7 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
                           r.number(enc["gear"], "encoder.gear", positive=True))
     joint_events, parameter_events, payload_events = _read_perturbations(r, top, desc, drive_mode, drive, plant)
     sensor = _read_sensor(r, top)
+    estimator = _read_estimator(r, top, desc, controller, sensor)
     plant_friction = _read_plant_friction(r, top, desc.dof)
     max_tracking_error = None if controller.kind == "none" else DEFAULT_MAX_TRACKING_ERROR
     if "max_tracking_error" in top:
@@ -353,16 +373,16 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
         plant_parameters=tuple(float(v) for v in plant), controller_parameters=tuple(float(v) for v in nominal),
         controller=controller, drive=drive, encoder=encoder, joint_events=joint_events,
         parameter_events=parameter_events, limits=limits, max_tracking_error=max_tracking_error,
-        sensor=sensor, plant_friction=plant_friction, payload_events=payload_events)
+        sensor=sensor, plant_friction=plant_friction, payload_events=payload_events, estimator=estimator)
 
 
 def log_bytes(dof: int, steps: int, log_every: int) -> int:
     """Upper bound of the harness log's size (bytes): its header and
     ``steps // log_every + 1`` rows of the widest numbers its formats print
     (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11), with the optional
-    columns (the orientation error, the adaptive estimates, the measured qm and im)."""
-    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 10 * 20 + 1
-    header = 2 + 9 * dof * 6 + 70 + 10 * 8
+    columns (the orientation error, the adaptive and the RLS estimates, the measured qm and im)."""
+    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 2 * 10 * 20 + 1
+    header = 2 + 9 * dof * 6 + 70 + 2 * 10 * 8
     return header + (steps // log_every + 1) * widest_row
 
 
@@ -656,6 +676,33 @@ def _read_sensor(r: Reader, top: dict[str, Any]) -> CurrentSensor | None:
     return CurrentSensor(noise=r.number(raw["current_noise"], "sensor.current_noise", nonnegative=True),
                          quantum=r.number(raw.get("current_quantum", 0.0), "sensor.current_quantum", nonnegative=True),
                          seed=r.integer(raw.get("seed", 0), "sensor.seed", 0, 10**9))
+
+
+def _read_estimator(r: Reader, top: dict[str, Any], desc: RobotDescription, controller: Controller,
+                    sensor: CurrentSensor | None) -> Estimator | None:
+    """``estimator: {kind: rls, forgetting, filter_a, torque, initial, covariance}``; the
+    defaults: forgetting 0.995 (a memory of 200 samples), filter_a 50 rad/s, the commanded
+    torque, 0 kg, and P0 the square of ten times the last link's mass."""
+    if "estimator" not in top:
+        return None
+    raw = r.mapping(top["estimator"], "estimator", _ESTIMATOR_KEYS, {"kind"})
+    kind = r.choice(raw["kind"], "estimator.kind", ESTIMATORS)
+    if controller.kind == "none":
+        raise r.fail("estimator", "the estimator runs at the controller's rate: it needs a controller")
+    forgetting = r.number(raw.get("forgetting", 0.995), "estimator.forgetting", positive=True)
+    if forgetting > 1.0:
+        raise r.fail("estimator.forgetting", f"{forgetting:g} is above 1 (the factor is in (0, 1])")
+    torque = r.choice(raw.get("torque", "command"), "estimator.torque", ESTIMATOR_TORQUES)
+    if torque == "current" and sensor is None:
+        raise r.fail("estimator.torque", "'current' needs a current sensor (the sensor key)")
+    subs = desc.default_substitutions()
+    bound = 10.0 * float(desc.joints[-1].inertial.mass.subs(subs))
+    return Estimator(kind=kind, basis=tuple(float(v.subs(subs)) for v in point_mass_parameters(desc)),
+                     forgetting=forgetting,
+                     filter_a=r.number(raw.get("filter_a", 50.0), "estimator.filter_a", nonnegative=True),
+                     torque=torque, initial=r.number(raw.get("initial", 0.0), "estimator.initial"),
+                     covariance=r.number(raw.get("covariance", bound * bound), "estimator.covariance",
+                                         positive=True))
 
 
 def _read_plant_friction(r: Reader, top: dict[str, Any], n: int) -> PlantFriction | None:
