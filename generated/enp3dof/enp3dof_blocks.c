@@ -435,6 +435,179 @@ int enp3dof_adaptive_step(const enp3dof_adaptive_params *prm, enp3dof_adaptive_s
     return projected ? ENP3DOF_PROJECTED : ENP3DOF_OK;
 }
 
+/* ----------------------------------------- recursive least squares with forgetting */
+void enp3dof_rls_defaults(enp3dof_rls_params *prm)
+{
+    int i;
+    prm->lambda = 0.995;
+    prm->p0 = enp3dof_default_adaptive_theta_max * enp3dof_default_adaptive_theta_max;
+    prm->count = 1;
+    prm->trace_max = prm->p0;
+    for (i = 0; i < 10 * ENP3DOF_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? enp3dof_adaptive_default_basis[i] : 0.0;
+    }
+    prm->filter_a = 50.0;
+    prm->ts = 1e-3;
+    for (i = 0; i < ENP3DOF_NP; ++i) {
+        prm->p[i] = enp3dof_default_params[i];
+    }
+}
+
+void enp3dof_rls_reset(const enp3dof_rls_params *prm, enp3dof_rls_state *st, const double theta0[])
+{
+    const int n = prm->count >= 1 && prm->count <= ENP3DOF_MAX_ADAPT ? prm->count : 0;
+    int i, j;
+    for (j = 0; j < ENP3DOF_MAX_ADAPT; ++j) {
+        st->theta[j] = j < n ? theta0[j] : 0.0;
+    }
+    for (i = 0; i < ENP3DOF_MAX_ADAPT * ENP3DOF_MAX_ADAPT; ++i) {
+        st->P[i] = 0.0;
+    }
+    for (j = 0; j < n; ++j) {
+        st->P[j + n * j] = prm->p0;
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        st->qf[i] = st->dqf[i] = st->tauf[i] = 0.0;
+    }
+    st->samples = 0;
+}
+
+static int enp3dof_rls_settings_ok(const enp3dof_rls_params *prm)
+{
+    return prm->count >= 1 && prm->count <= ENP3DOF_MAX_ADAPT && prm->lambda > 0.0 && prm->lambda <= 1.0
+           && prm->p0 > 0.0 && isfinite(prm->p0) && prm->trace_max > 0.0 && isfinite(prm->trace_max)
+           && prm->filter_a >= 0.0 && isfinite(prm->filter_a) && robogen_all_finite(ENP3DOF_NP, prm->p)
+           && robogen_all_finite(10 * prm->count, prm->basis);
+}
+
+int enp3dof_rls_step(const enp3dof_rls_params *prm, enp3dof_rls_state *st, const double q[], const double dq[],
+                     const double tau[], double theta_out[])
+{
+    /* column-major NQ x NR regressor; the last link's columns start at 10 (NQ - 1) */
+    static const int first = 10 * (ENP3DOF_NQ - 1);
+    double reg[ENP3DOF_NQ * ENP3DOF_NR], nominal[ENP3DOF_NQ];
+    double qf[ENP3DOF_NQ], dqf[ENP3DOF_NQ], tauf[ENP3DOF_NQ], qm[ENP3DOF_NQ], dqm[ENP3DOF_NQ], ddqm[ENP3DOF_NQ];
+    double phi[ENP3DOF_NQ * ENP3DOF_MAX_ADAPT], pphi[ENP3DOF_MAX_ADAPT * ENP3DOF_NQ], gain[ENP3DOF_MAX_ADAPT * ENP3DOF_NQ];
+    double inno[ENP3DOF_NQ * ENP3DOF_NQ], e[ENP3DOF_NQ], w[ENP3DOF_NQ];
+    double theta[ENP3DOF_MAX_ADAPT], pn[ENP3DOF_MAX_ADAPT * ENP3DOF_MAX_ADAPT];
+    double alpha, trace = 0.0, forget;
+    int i, j, l, n = prm->count, status = ENP3DOF_OK;
+    for (j = 0; j < ENP3DOF_MAX_ADAPT; ++j) {
+        theta_out[j] = st->theta[j];
+    }
+    if (!(robogen_all_finite(ENP3DOF_NQ, q) && robogen_all_finite(ENP3DOF_NQ, dq) && robogen_all_finite(ENP3DOF_NQ, tau)
+          && enp3dof_rls_settings_ok(prm))) {
+        return ENP3DOF_BAD_INPUT;
+    }
+    if (!enp3dof_ts_ok(prm->ts)) {
+        return ENP3DOF_BAD_TIMING;
+    }
+    /* the low-pass a/(s + a), discretised exactly (a step response reaches 1 - exp(-a t)) */
+    alpha = prm->filter_a > 0.0 ? 1.0 - exp(-prm->filter_a * prm->ts) : 1.0;
+    if (st->samples == 0) {  /* the filters of q and dq start at the first sample */
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            st->qf[i] = q[i];
+            st->dqf[i] = dq[i];
+        }
+        st->samples = 1;
+        return ENP3DOF_OK;
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        qf[i] = st->qf[i] + alpha * (q[i] - st->qf[i]);
+        dqf[i] = st->dqf[i] + alpha * (dq[i] - st->dqf[i]);
+        tauf[i] = st->samples == 1 ? tau[i] : st->tauf[i] + alpha * (tau[i] - st->tauf[i]);
+        qm[i] = 0.5 * (qf[i] + st->qf[i]);     /* the last sample's midpoint */
+        dqm[i] = 0.5 * (dqf[i] + st->dqf[i]);
+        ddqm[i] = (dqf[i] - st->dqf[i]) / prm->ts;  /* its mean acceleration */
+    }
+    enp3dof_regressor(qm, dqm, ddqm, prm->p, reg);
+    enp3dof_inverse_dynamics(qm, dqm, ddqm, prm->p, nominal);
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        e[i] = tauf[i] - nominal[i];
+        for (j = 0; j < n; ++j) {
+            double sum = 0.0;
+            for (l = 0; l < 10; ++l) {
+                sum += reg[i + ENP3DOF_NQ * (first + l)] * prm->basis[10 * j + l];
+            }
+            phi[i + ENP3DOF_NQ * j] = sum;
+            e[i] -= sum * st->theta[j];  /* the prediction error y - phi theta */
+        }
+    }
+    /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            double sum = 0.0;
+            for (l = 0; l < n; ++l) {
+                sum += st->P[j + n * l] * phi[i + ENP3DOF_NQ * l];
+            }
+            pphi[j + n * i] = sum;
+        }
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        for (l = 0; l < ENP3DOF_NQ; ++l) {
+            double sum = i == l ? prm->lambda : 0.0;
+            for (j = 0; j < n; ++j) {
+                sum += phi[i + ENP3DOF_NQ * j] * pphi[j + n * l];
+            }
+            inno[i + ENP3DOF_NQ * l] = sum;
+        }
+    }
+    if (robogen_cholesky(ENP3DOF_NQ, inno) != 0) {
+        return ENP3DOF_NOT_POSITIVE;
+    }
+    /* K = P phi^T S^-1: row j of K solves S x = row j of P phi^T (S symmetric) */
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            w[i] = pphi[j + n * i];
+        }
+        robogen_cholesky_solve(ENP3DOF_NQ, inno, w);
+        theta[j] = st->theta[j];
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            gain[j + n * i] = w[i];
+            theta[j] += w[i] * e[i];
+        }
+    }
+    /* P - K phi P = P - K (P phi^T)^T, symmetrised */
+    for (j = 0; j < n; ++j) {
+        for (l = 0; l < n; ++l) {
+            double sum = st->P[j + n * l];
+            for (i = 0; i < ENP3DOF_NQ; ++i) {
+                sum -= gain[j + n * i] * pphi[l + n * i];
+            }
+            pn[j + n * l] = sum;
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        for (l = 0; l < j; ++l) {
+            const double mean = 0.5 * (pn[j + n * l] + pn[l + n * j]);
+            pn[j + n * l] = pn[l + n * j] = mean;
+        }
+        trace += pn[j + n * j];
+    }
+    /* bounded-trace forgetting: divide by lambda, unless trace(P) would pass trace_max */
+    forget = prm->lambda;
+    if (trace > prm->lambda * prm->trace_max) {
+        forget = trace / prm->trace_max;
+        status = ENP3DOF_NOT_EXCITED;
+    }
+    if (!(robogen_all_finite(n, theta) && robogen_all_finite(n * n, pn) && forget > 0.0)) {
+        return ENP3DOF_NOT_FINITE;
+    }
+    for (j = 0; j < n * n; ++j) {
+        st->P[j] = pn[j] / forget;
+    }
+    for (j = 0; j < n; ++j) {
+        st->theta[j] = theta_out[j] = theta[j];
+    }
+    for (i = 0; i < ENP3DOF_NQ; ++i) {
+        st->qf[i] = qf[i];
+        st->dqf[i] = dqf[i];
+        st->tauf[i] = tauf[i];
+    }
+    st->samples = 2;
+    return status;
+}
+
 /* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */
 static int enp3dof_task_status(const double u_max[], int damped, double tau[])
 {

@@ -76,6 +76,16 @@
 #define H_ADAPTIVE_P_THETA_MIN 8 /* THETA_MIN [ENP3DOF_MAX_ADAPT] */
 #define H_ADAPTIVE_P_THETA_MAX 9 /* THETA_MAX [ENP3DOF_MAX_ADAPT] */
 #define H_ADAPTIVE_P_TS 10 /* TS [1] */
+#define H_RLS_NPARAMS 9
+#define H_RLS_P_LAMBDA 0 /* LAMBDA [1] */
+#define H_RLS_P_P0 1 /* P0 [1] */
+#define H_RLS_P_TRACE_MAX 2 /* TRACE_MAX [1] */
+#define H_RLS_P_COUNT 3 /* COUNT [1] */
+#define H_RLS_P_BASIS 4 /* BASIS [10*ENP3DOF_MAX_ADAPT] */
+#define H_RLS_P_THETA0 5 /* THETA0 [ENP3DOF_MAX_ADAPT] */
+#define H_RLS_P_FILTER_A 6 /* FILTER_A [1] */
+#define H_RLS_P_P 7 /* P [ENP3DOF_NP] */
+#define H_RLS_P_TS 8 /* TS [1] */
 #define H_DPID_NPARAMS 7
 #define H_DPID_P_KP 0 /* KP [ENP3DOF_NQ] */
 #define H_DPID_P_KI 1 /* KI [ENP3DOF_NQ] */
@@ -148,12 +158,13 @@
 #define H_TRAJ_LINE_P_P 5 /* P [ENP3DOF_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_adaptive_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
+extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_adaptive_methods, sfun_enp3dof_rls_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
 #define h_plant_methods sfun_enp3dof_plant_methods
 #define h_pd_methods sfun_enp3dof_pd_methods
 #define h_pid_methods sfun_enp3dof_pid_methods
 #define h_ctc_methods sfun_enp3dof_ctc_methods
 #define h_adaptive_methods sfun_enp3dof_adaptive_methods
+#define h_rls_methods sfun_enp3dof_rls_methods
 #define h_dpid_methods sfun_enp3dof_dpid_methods
 #define h_ctc_task_methods sfun_enp3dof_ctc_task_methods
 #define h_cascade_methods sfun_enp3dof_cascade_methods

@@ -435,6 +435,179 @@ int planar2r_adaptive_step(const planar2r_adaptive_params *prm, planar2r_adaptiv
     return projected ? PLANAR2R_PROJECTED : PLANAR2R_OK;
 }
 
+/* ----------------------------------------- recursive least squares with forgetting */
+void planar2r_rls_defaults(planar2r_rls_params *prm)
+{
+    int i;
+    prm->lambda = 0.995;
+    prm->p0 = planar2r_default_adaptive_theta_max * planar2r_default_adaptive_theta_max;
+    prm->count = 1;
+    prm->trace_max = prm->p0;
+    for (i = 0; i < 10 * PLANAR2R_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? planar2r_adaptive_default_basis[i] : 0.0;
+    }
+    prm->filter_a = 50.0;
+    prm->ts = 1e-3;
+    for (i = 0; i < PLANAR2R_NP; ++i) {
+        prm->p[i] = planar2r_default_params[i];
+    }
+}
+
+void planar2r_rls_reset(const planar2r_rls_params *prm, planar2r_rls_state *st, const double theta0[])
+{
+    const int n = prm->count >= 1 && prm->count <= PLANAR2R_MAX_ADAPT ? prm->count : 0;
+    int i, j;
+    for (j = 0; j < PLANAR2R_MAX_ADAPT; ++j) {
+        st->theta[j] = j < n ? theta0[j] : 0.0;
+    }
+    for (i = 0; i < PLANAR2R_MAX_ADAPT * PLANAR2R_MAX_ADAPT; ++i) {
+        st->P[i] = 0.0;
+    }
+    for (j = 0; j < n; ++j) {
+        st->P[j + n * j] = prm->p0;
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        st->qf[i] = st->dqf[i] = st->tauf[i] = 0.0;
+    }
+    st->samples = 0;
+}
+
+static int planar2r_rls_settings_ok(const planar2r_rls_params *prm)
+{
+    return prm->count >= 1 && prm->count <= PLANAR2R_MAX_ADAPT && prm->lambda > 0.0 && prm->lambda <= 1.0
+           && prm->p0 > 0.0 && isfinite(prm->p0) && prm->trace_max > 0.0 && isfinite(prm->trace_max)
+           && prm->filter_a >= 0.0 && isfinite(prm->filter_a) && robogen_all_finite(PLANAR2R_NP, prm->p)
+           && robogen_all_finite(10 * prm->count, prm->basis);
+}
+
+int planar2r_rls_step(const planar2r_rls_params *prm, planar2r_rls_state *st, const double q[], const double dq[],
+                     const double tau[], double theta_out[])
+{
+    /* column-major NQ x NR regressor; the last link's columns start at 10 (NQ - 1) */
+    static const int first = 10 * (PLANAR2R_NQ - 1);
+    double reg[PLANAR2R_NQ * PLANAR2R_NR], nominal[PLANAR2R_NQ];
+    double qf[PLANAR2R_NQ], dqf[PLANAR2R_NQ], tauf[PLANAR2R_NQ], qm[PLANAR2R_NQ], dqm[PLANAR2R_NQ], ddqm[PLANAR2R_NQ];
+    double phi[PLANAR2R_NQ * PLANAR2R_MAX_ADAPT], pphi[PLANAR2R_MAX_ADAPT * PLANAR2R_NQ], gain[PLANAR2R_MAX_ADAPT * PLANAR2R_NQ];
+    double inno[PLANAR2R_NQ * PLANAR2R_NQ], e[PLANAR2R_NQ], w[PLANAR2R_NQ];
+    double theta[PLANAR2R_MAX_ADAPT], pn[PLANAR2R_MAX_ADAPT * PLANAR2R_MAX_ADAPT];
+    double alpha, trace = 0.0, forget;
+    int i, j, l, n = prm->count, status = PLANAR2R_OK;
+    for (j = 0; j < PLANAR2R_MAX_ADAPT; ++j) {
+        theta_out[j] = st->theta[j];
+    }
+    if (!(robogen_all_finite(PLANAR2R_NQ, q) && robogen_all_finite(PLANAR2R_NQ, dq) && robogen_all_finite(PLANAR2R_NQ, tau)
+          && planar2r_rls_settings_ok(prm))) {
+        return PLANAR2R_BAD_INPUT;
+    }
+    if (!planar2r_ts_ok(prm->ts)) {
+        return PLANAR2R_BAD_TIMING;
+    }
+    /* the low-pass a/(s + a), discretised exactly (a step response reaches 1 - exp(-a t)) */
+    alpha = prm->filter_a > 0.0 ? 1.0 - exp(-prm->filter_a * prm->ts) : 1.0;
+    if (st->samples == 0) {  /* the filters of q and dq start at the first sample */
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            st->qf[i] = q[i];
+            st->dqf[i] = dq[i];
+        }
+        st->samples = 1;
+        return PLANAR2R_OK;
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        qf[i] = st->qf[i] + alpha * (q[i] - st->qf[i]);
+        dqf[i] = st->dqf[i] + alpha * (dq[i] - st->dqf[i]);
+        tauf[i] = st->samples == 1 ? tau[i] : st->tauf[i] + alpha * (tau[i] - st->tauf[i]);
+        qm[i] = 0.5 * (qf[i] + st->qf[i]);     /* the last sample's midpoint */
+        dqm[i] = 0.5 * (dqf[i] + st->dqf[i]);
+        ddqm[i] = (dqf[i] - st->dqf[i]) / prm->ts;  /* its mean acceleration */
+    }
+    planar2r_regressor(qm, dqm, ddqm, prm->p, reg);
+    planar2r_inverse_dynamics(qm, dqm, ddqm, prm->p, nominal);
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        e[i] = tauf[i] - nominal[i];
+        for (j = 0; j < n; ++j) {
+            double sum = 0.0;
+            for (l = 0; l < 10; ++l) {
+                sum += reg[i + PLANAR2R_NQ * (first + l)] * prm->basis[10 * j + l];
+            }
+            phi[i + PLANAR2R_NQ * j] = sum;
+            e[i] -= sum * st->theta[j];  /* the prediction error y - phi theta */
+        }
+    }
+    /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            double sum = 0.0;
+            for (l = 0; l < n; ++l) {
+                sum += st->P[j + n * l] * phi[i + PLANAR2R_NQ * l];
+            }
+            pphi[j + n * i] = sum;
+        }
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        for (l = 0; l < PLANAR2R_NQ; ++l) {
+            double sum = i == l ? prm->lambda : 0.0;
+            for (j = 0; j < n; ++j) {
+                sum += phi[i + PLANAR2R_NQ * j] * pphi[j + n * l];
+            }
+            inno[i + PLANAR2R_NQ * l] = sum;
+        }
+    }
+    if (robogen_cholesky(PLANAR2R_NQ, inno) != 0) {
+        return PLANAR2R_NOT_POSITIVE;
+    }
+    /* K = P phi^T S^-1: row j of K solves S x = row j of P phi^T (S symmetric) */
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            w[i] = pphi[j + n * i];
+        }
+        robogen_cholesky_solve(PLANAR2R_NQ, inno, w);
+        theta[j] = st->theta[j];
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            gain[j + n * i] = w[i];
+            theta[j] += w[i] * e[i];
+        }
+    }
+    /* P - K phi P = P - K (P phi^T)^T, symmetrised */
+    for (j = 0; j < n; ++j) {
+        for (l = 0; l < n; ++l) {
+            double sum = st->P[j + n * l];
+            for (i = 0; i < PLANAR2R_NQ; ++i) {
+                sum -= gain[j + n * i] * pphi[l + n * i];
+            }
+            pn[j + n * l] = sum;
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        for (l = 0; l < j; ++l) {
+            const double mean = 0.5 * (pn[j + n * l] + pn[l + n * j]);
+            pn[j + n * l] = pn[l + n * j] = mean;
+        }
+        trace += pn[j + n * j];
+    }
+    /* bounded-trace forgetting: divide by lambda, unless trace(P) would pass trace_max */
+    forget = prm->lambda;
+    if (trace > prm->lambda * prm->trace_max) {
+        forget = trace / prm->trace_max;
+        status = PLANAR2R_NOT_EXCITED;
+    }
+    if (!(robogen_all_finite(n, theta) && robogen_all_finite(n * n, pn) && forget > 0.0)) {
+        return PLANAR2R_NOT_FINITE;
+    }
+    for (j = 0; j < n * n; ++j) {
+        st->P[j] = pn[j] / forget;
+    }
+    for (j = 0; j < n; ++j) {
+        st->theta[j] = theta_out[j] = theta[j];
+    }
+    for (i = 0; i < PLANAR2R_NQ; ++i) {
+        st->qf[i] = qf[i];
+        st->dqf[i] = dqf[i];
+        st->tauf[i] = tauf[i];
+    }
+    st->samples = 2;
+    return status;
+}
+
 /* The task-space computed torques' status: tau clipped to u_max; DAMPED has priority over SATURATED. */
 static int planar2r_task_status(const double u_max[], int damped, double tau[])
 {

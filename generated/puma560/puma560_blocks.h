@@ -28,6 +28,7 @@ extern "C" {
 #define PUMA560_DAMPED 17       /* task-space inverse damped near a singular configuration */
 #define PUMA560_BAD_TIMING 18   /* trajectory: duration, blend or sample time not usable */
 #define PUMA560_PROJECTED 19    /* adaptive: an estimate is held at its bound */
+#define PUMA560_NOT_EXCITED 20  /* rls: the covariance is held at its trace bound (the data do not excite) */
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double puma560_default_pd_kp[PUMA560_NQ], puma560_default_pd_kd[PUMA560_NQ];
@@ -148,6 +149,54 @@ void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive
  * outside 1..MAX_ADAPT, theta_min above theta_max) or PUMA560_BAD_TIMING (ts not positive). */
 int puma560_adaptive_step(const puma560_adaptive_params *prm, puma560_adaptive_state *st, const double qd[],
                           const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+
+/* --------------------------- online identification: recursive least squares with forgetting */
+/* The same parameters as the adaptive controller (the last link's pi_n = nominal + basis theta),
+ * estimated from the measured motion and torque instead of the tracking error. Per sample k:
+ *   conditioning: q, dq and tau through the same low-pass a/(s + a) (exact discretisation, so they
+ *     share its lag), q_f, dq_f, tau_f; the regression pairs the motion over the last sample [k-1, k]
+ *     with the torque held over it: at the midpoint q_m = (q_f(k) + q_f(k-1)) / 2, dq_m likewise,
+ *     ddq_m = (dq_f(k) - dq_f(k-1)) / ts, the sample's mean acceleration, which matches the torque
+ *     held over the sample to O(ts^2) (a point value at the midpoint: error ts^2 / 24 d3q/dt3);
+ *   phi = Y_n(q_m, dq_m, ddq_m) basis (NQ x count), y = tau_f - tau_nominal(q_m, dq_m, ddq_m);
+ *   K = P phi^T (lambda I + phi P phi^T)^-1 (Cholesky), theta += K (y - phi theta),
+ *   P = (P - K phi P) / lambda_k, symmetrised, with lambda_k = max(lambda, trace(P - K phi P) / trace_max):
+ *     forgetting stops where trace(P) would pass trace_max (bounded-trace RLS against wind-up when
+ *     the data do not excite; the step then returns NOT_EXCITED).
+ * tau is the joint torque applied over the last sample: the controller's previous command, or
+ * Kt Gr times a motor current sampled with q. The low-pass is the nonlinear model's only
+ * approximation (the model of filtered signals against the filtered torque): small while the
+ * motion is slow against the corner a. The first step only starts the filters of q and dq (its
+ * tau, held before that sample, is not used), the second the torque's; updates begin there. */
+typedef struct {
+    double lambda;              /* forgetting factor, (0, 1]; memory ts / (1 - lambda) */
+    double p0;                  /* initial covariance P = p0 I (theta's units squared) */
+    double trace_max;           /* bound of trace(P) */
+    int count;                  /* estimated parameters, 1..MAX_ADAPT */
+    double basis[10 * PUMA560_MAX_ADAPT];  /* as the adaptive controller's: column j at [10 * j] */
+    double filter_a;            /* low-pass corner, rad/s; 0: none */
+    double ts;                  /* s, the sample time */
+    double p[PUMA560_NP];         /* the nominal model parameters */
+} puma560_rls_params;
+typedef struct {
+    double theta[PUMA560_MAX_ADAPT];
+    double P[PUMA560_MAX_ADAPT * PUMA560_MAX_ADAPT];  /* count x count, column-major, leading dimension count */
+    double qf[PUMA560_NQ], dqf[PUMA560_NQ], tauf[PUMA560_NQ];  /* the filters' outputs at the last sample */
+    int samples;                /* samples seen since the reset, counted up to 2 */
+} puma560_rls_state;
+/* lambda 0.995, p0 = the square of the adaptive controller's bound, trace_max = count p0, the
+ * default basis (a payload's mass at the tool), filter_a 50 rad/s, ts 1e-3, the default p */
+void puma560_rls_defaults(puma560_rls_params *prm);
+/* theta = theta0 (entries past count 0), P = p0 I, the filters restart */
+void puma560_rls_reset(const puma560_rls_params *prm, puma560_rls_state *st, const double theta0[]);
+/* One sample: theta_out (MAX_ADAPT entries, past count 0) = the estimates after it.
+ * returns PUMA560_OK, PUMA560_NOT_EXCITED (the trace bound held P), PUMA560_BAD_INPUT (an input or a setting
+ * not finite, lambda outside (0, 1], p0 or trace_max not positive, count outside 1..MAX_ADAPT, filter_a
+ * negative), PUMA560_BAD_TIMING (ts not positive), PUMA560_NOT_POSITIVE (lambda I + phi P phi^T not positive
+ * definite: P lost its positivity) or PUMA560_NOT_FINITE (the update overflowed); but for OK and
+ * NOT_EXCITED the state is unchanged and theta_out holds its estimates. */
+int puma560_rls_step(const puma560_rls_params *prm, puma560_rls_state *st, const double q[], const double dq[],
+                     const double tau[], double theta_out[]);
 
 /* ----------------------------------------- computed torque, task space (I-83..I-86) */
 typedef struct {

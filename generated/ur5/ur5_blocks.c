@@ -438,6 +438,179 @@ int ur5_adaptive_step(const ur5_adaptive_params *prm, ur5_adaptive_state *st, co
     return projected ? UR5_PROJECTED : UR5_OK;
 }
 
+/* ----------------------------------------- recursive least squares with forgetting */
+void ur5_rls_defaults(ur5_rls_params *prm)
+{
+    int i;
+    prm->lambda = 0.995;
+    prm->p0 = ur5_default_adaptive_theta_max * ur5_default_adaptive_theta_max;
+    prm->count = 1;
+    prm->trace_max = prm->p0;
+    for (i = 0; i < 10 * UR5_MAX_ADAPT; ++i) {
+        prm->basis[i] = i < 10 ? ur5_adaptive_default_basis[i] : 0.0;
+    }
+    prm->filter_a = 50.0;
+    prm->ts = 1e-3;
+    for (i = 0; i < UR5_NP; ++i) {
+        prm->p[i] = ur5_default_params[i];
+    }
+}
+
+void ur5_rls_reset(const ur5_rls_params *prm, ur5_rls_state *st, const double theta0[])
+{
+    const int n = prm->count >= 1 && prm->count <= UR5_MAX_ADAPT ? prm->count : 0;
+    int i, j;
+    for (j = 0; j < UR5_MAX_ADAPT; ++j) {
+        st->theta[j] = j < n ? theta0[j] : 0.0;
+    }
+    for (i = 0; i < UR5_MAX_ADAPT * UR5_MAX_ADAPT; ++i) {
+        st->P[i] = 0.0;
+    }
+    for (j = 0; j < n; ++j) {
+        st->P[j + n * j] = prm->p0;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        st->qf[i] = st->dqf[i] = st->tauf[i] = 0.0;
+    }
+    st->samples = 0;
+}
+
+static int ur5_rls_settings_ok(const ur5_rls_params *prm)
+{
+    return prm->count >= 1 && prm->count <= UR5_MAX_ADAPT && prm->lambda > 0.0 && prm->lambda <= 1.0
+           && prm->p0 > 0.0 && isfinite(prm->p0) && prm->trace_max > 0.0 && isfinite(prm->trace_max)
+           && prm->filter_a >= 0.0 && isfinite(prm->filter_a) && robogen_all_finite(UR5_NP, prm->p)
+           && robogen_all_finite(10 * prm->count, prm->basis);
+}
+
+int ur5_rls_step(const ur5_rls_params *prm, ur5_rls_state *st, const double q[], const double dq[],
+                     const double tau[], double theta_out[])
+{
+    /* column-major NQ x NR regressor; the last link's columns start at 10 (NQ - 1) */
+    static const int first = 10 * (UR5_NQ - 1);
+    double reg[UR5_NQ * UR5_NR], nominal[UR5_NQ];
+    double qf[UR5_NQ], dqf[UR5_NQ], tauf[UR5_NQ], qm[UR5_NQ], dqm[UR5_NQ], ddqm[UR5_NQ];
+    double phi[UR5_NQ * UR5_MAX_ADAPT], pphi[UR5_MAX_ADAPT * UR5_NQ], gain[UR5_MAX_ADAPT * UR5_NQ];
+    double inno[UR5_NQ * UR5_NQ], e[UR5_NQ], w[UR5_NQ];
+    double theta[UR5_MAX_ADAPT], pn[UR5_MAX_ADAPT * UR5_MAX_ADAPT];
+    double alpha, trace = 0.0, forget;
+    int i, j, l, n = prm->count, status = UR5_OK;
+    for (j = 0; j < UR5_MAX_ADAPT; ++j) {
+        theta_out[j] = st->theta[j];
+    }
+    if (!(robogen_all_finite(UR5_NQ, q) && robogen_all_finite(UR5_NQ, dq) && robogen_all_finite(UR5_NQ, tau)
+          && ur5_rls_settings_ok(prm))) {
+        return UR5_BAD_INPUT;
+    }
+    if (!ur5_ts_ok(prm->ts)) {
+        return UR5_BAD_TIMING;
+    }
+    /* the low-pass a/(s + a), discretised exactly (a step response reaches 1 - exp(-a t)) */
+    alpha = prm->filter_a > 0.0 ? 1.0 - exp(-prm->filter_a * prm->ts) : 1.0;
+    if (st->samples == 0) {  /* the filters of q and dq start at the first sample */
+        for (i = 0; i < UR5_NQ; ++i) {
+            st->qf[i] = q[i];
+            st->dqf[i] = dq[i];
+        }
+        st->samples = 1;
+        return UR5_OK;
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        qf[i] = st->qf[i] + alpha * (q[i] - st->qf[i]);
+        dqf[i] = st->dqf[i] + alpha * (dq[i] - st->dqf[i]);
+        tauf[i] = st->samples == 1 ? tau[i] : st->tauf[i] + alpha * (tau[i] - st->tauf[i]);
+        qm[i] = 0.5 * (qf[i] + st->qf[i]);     /* the last sample's midpoint */
+        dqm[i] = 0.5 * (dqf[i] + st->dqf[i]);
+        ddqm[i] = (dqf[i] - st->dqf[i]) / prm->ts;  /* its mean acceleration */
+    }
+    ur5_regressor(qm, dqm, ddqm, prm->p, reg);
+    ur5_inverse_dynamics(qm, dqm, ddqm, prm->p, nominal);
+    for (i = 0; i < UR5_NQ; ++i) {
+        e[i] = tauf[i] - nominal[i];
+        for (j = 0; j < n; ++j) {
+            double sum = 0.0;
+            for (l = 0; l < 10; ++l) {
+                sum += reg[i + UR5_NQ * (first + l)] * prm->basis[10 * j + l];
+            }
+            phi[i + UR5_NQ * j] = sum;
+            e[i] -= sum * st->theta[j];  /* the prediction error y - phi theta */
+        }
+    }
+    /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            double sum = 0.0;
+            for (l = 0; l < n; ++l) {
+                sum += st->P[j + n * l] * phi[i + UR5_NQ * l];
+            }
+            pphi[j + n * i] = sum;
+        }
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        for (l = 0; l < UR5_NQ; ++l) {
+            double sum = i == l ? prm->lambda : 0.0;
+            for (j = 0; j < n; ++j) {
+                sum += phi[i + UR5_NQ * j] * pphi[j + n * l];
+            }
+            inno[i + UR5_NQ * l] = sum;
+        }
+    }
+    if (robogen_cholesky(UR5_NQ, inno) != 0) {
+        return UR5_NOT_POSITIVE;
+    }
+    /* K = P phi^T S^-1: row j of K solves S x = row j of P phi^T (S symmetric) */
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            w[i] = pphi[j + n * i];
+        }
+        robogen_cholesky_solve(UR5_NQ, inno, w);
+        theta[j] = st->theta[j];
+        for (i = 0; i < UR5_NQ; ++i) {
+            gain[j + n * i] = w[i];
+            theta[j] += w[i] * e[i];
+        }
+    }
+    /* P - K phi P = P - K (P phi^T)^T, symmetrised */
+    for (j = 0; j < n; ++j) {
+        for (l = 0; l < n; ++l) {
+            double sum = st->P[j + n * l];
+            for (i = 0; i < UR5_NQ; ++i) {
+                sum -= gain[j + n * i] * pphi[l + n * i];
+            }
+            pn[j + n * l] = sum;
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        for (l = 0; l < j; ++l) {
+            const double mean = 0.5 * (pn[j + n * l] + pn[l + n * j]);
+            pn[j + n * l] = pn[l + n * j] = mean;
+        }
+        trace += pn[j + n * j];
+    }
+    /* bounded-trace forgetting: divide by lambda, unless trace(P) would pass trace_max */
+    forget = prm->lambda;
+    if (trace > prm->lambda * prm->trace_max) {
+        forget = trace / prm->trace_max;
+        status = UR5_NOT_EXCITED;
+    }
+    if (!(robogen_all_finite(n, theta) && robogen_all_finite(n * n, pn) && forget > 0.0)) {
+        return UR5_NOT_FINITE;
+    }
+    for (j = 0; j < n * n; ++j) {
+        st->P[j] = pn[j] / forget;
+    }
+    for (j = 0; j < n; ++j) {
+        st->theta[j] = theta_out[j] = theta[j];
+    }
+    for (i = 0; i < UR5_NQ; ++i) {
+        st->qf[i] = qf[i];
+        st->dqf[i] = dqf[i];
+        st->tauf[i] = tauf[i];
+    }
+    st->samples = 2;
+    return status;
+}
+
 /* Null-space damping of a redundant arm under the m task rows: ddq += -kd_null (dq - J_t^+ J_t dq),
  * the joint motion those rows do not see, damped (I - J_t^+ J_t)(-kd_null dq). */
 static void ur5_null_space_damping(int m, const int rows[], const double jac[], const double dq[], double w0,
