@@ -108,6 +108,14 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: i
     class adaptive_state(ctypes.Structure):
         _fields_ = [("theta", vec(max_adapt))]
 
+    class rls_params(ctypes.Structure):
+        _fields_ = [("lambda", _D), ("p0", _D), ("trace_max", _D), ("count", _I), ("basis", vec(10 * max_adapt)),
+                    ("filter_a", _D), ("ts", _D), ("p", vec(np_))]
+
+    class rls_state(ctypes.Structure):
+        _fields_ = [("theta", vec(max_adapt)), ("P", vec(max_adapt * max_adapt)), ("qf", vec(nq)),
+                    ("dqf", vec(nq)), ("tauf", vec(nq)), ("samples", _I)]
+
     class fourier_traj(ctypes.Structure):
         _fields_ = [("t0", _D), ("period", _D), ("harmonics", _I), ("q0", vec(nq)),
                     ("a", vec(nq * max_harmonics)), ("b", vec(nq * max_harmonics))]
@@ -121,7 +129,8 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: i
                    dpid_params=dpid_params, dpid_state=dpid_state, ctc_params=ctc_params,
                    ctc_task_params=ctc_task_params, cascade_params=cascade_params, cascade_state=cascade_state,
                    blend=blend, joint_traj=joint_traj, via_traj=via_traj, task_traj=task_traj,
-                   adaptive_params=adaptive_params, adaptive_state=adaptive_state, fourier_traj=fourier_traj)
+                   adaptive_params=adaptive_params, adaptive_state=adaptive_state, fourier_traj=fourier_traj,
+                   rls_params=rls_params, rls_state=rls_state)
     if npose is not None:
         classes["ctc_pose_params"] = ctc_pose_params
     for name, cls in classes.items():
@@ -131,7 +140,8 @@ def make_structs(robot: str, nq: int, np_: int, ntp: int, max_via: int, npose: i
 
 STRUCT_NAMES = ("pd_params", "pd_state", "pid_params", "pid_state", "dpid_params", "dpid_state", "ctc_params",
                 "ctc_task_params", "cascade_params", "cascade_state", "blend", "joint_traj", "via_traj",
-                "task_traj", "ctc_pose_params", "adaptive_params", "adaptive_state", "fourier_traj")
+                "task_traj", "ctc_pose_params", "adaptive_params", "adaptive_state", "fourier_traj", "rls_params",
+                "rls_state")
 
 
 def layout_entries(robot: str, structs: SimpleNamespace) -> list[tuple[str, str, int]]:
@@ -222,6 +232,9 @@ class CompiledBlocks:
         "adaptive_defaults": (None, ["S:adaptive_params"]),
         "adaptive_reset": (None, ["S:adaptive_params", "S:adaptive_state", _DP]),
         "adaptive_step": (_I, ["S:adaptive_params", "S:adaptive_state", _DP, _DP, _DP, _DP, _DP, _DP]),
+        "rls_defaults": (None, ["S:rls_params"]),
+        "rls_reset": (None, ["S:rls_params", "S:rls_state", _DP]),
+        "rls_step": (_I, ["S:rls_params", "S:rls_state", _DP, _DP, _DP, _DP]),
         "fourier_traj_start": (_I, ["S:fourier_traj", _D, _D, _I, _DP, _DP, _DP]),
         "fourier_traj_eval": (None, ["S:fourier_traj", _D, _DP, _DP, _DP]),
         # model kernels used by the tests

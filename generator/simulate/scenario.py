@@ -380,9 +380,10 @@ def log_bytes(dof: int, steps: int, log_every: int) -> int:
     """Upper bound of the harness log's size (bytes): its header and
     ``steps // log_every + 1`` rows of the widest numbers its formats print
     (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11), with the optional
-    columns (the orientation error, the adaptive and the RLS estimates, the measured qm and im)."""
-    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 2 * 10 * 20 + 1
-    header = 2 + 9 * dof * 6 + 70 + 2 * 10 * 8
+    columns (the orientation error, the adaptive and the RLS estimates, one each, within ten
+    columns of 20 characters, the measured qm and im)."""
+    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 10 * 20 + 1
+    header = 2 + 9 * dof * 6 + 70 + 10 * 8
     return header + (steps // log_every + 1) * widest_row
 
 
