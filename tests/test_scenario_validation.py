@@ -160,3 +160,14 @@ def test_no_limit_is_reported_in_range(tmp_path):
     scenario = load_scenario(write(tmp_path, FREE + PID + "duration: 0.2\n"))
     result = run_scenario(scenario, tmp_path / "run", plots=False)
     assert result.summary["joint_limit"] is None
+
+
+def test_log_size_bound_covers_the_optional_columns(tmp_path):
+    """With the measured columns and an estimate (the RLS rig scenario), the
+    bound still covers the real log and stays within twice it."""
+    scenario = load_scenario(ROOT / "scenarios" / "adaptive" / "ctc_payload_rls_rig.yaml")
+    assert scenario.log_columns.measured and scenario.log_columns.estimates == 1
+    result = run_scenario(scenario, tmp_path / "run", plots=False)
+    real = result.log.stat().st_size
+    assert real <= scenario.expected_log_bytes <= 2 * real
+    assert scenario.expected_log_bytes > log_bytes(3, scenario.steps, scenario.solver.log_every)

@@ -295,9 +295,16 @@ class Scenario:
         return int(math.floor(self.duration / self.solver.step + 0.5))
 
     @property
+    def log_columns(self) -> LogColumns:
+        """The optional columns its log holds."""
+        return LogColumns(pose=self.controller.kind == "ctc_pose",
+                          estimates=int(self.controller.adaptation is not None) + int(self.estimator is not None),
+                          measured=self.sensor is not None)
+
+    @property
     def expected_log_bytes(self) -> int:
         """An upper bound of the size of ``log.csv``: rows times the widest row."""
-        return log_bytes(self.robot.dof, self.steps, self.solver.log_every)
+        return log_bytes(self.robot.dof, self.steps, self.solver.log_every, self.log_columns)
 
     @property
     def gains(self) -> dict[str, list[float]] | None:
@@ -367,30 +374,45 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
     if "max_tracking_error" in top:
         max_tracking_error = r.number(top["max_tracking_error"], "max_tracking_error", positive=True)
     _check_rates(r, solver.step, trajectory, controller, drive)
-    return Scenario(
+    scenario = Scenario(
         name=name, source=source, title=title, figure=figure,
         robot=desc, duration=duration, solver=solver, trajectory=trajectory, initial=initial,
         plant_parameters=tuple(float(v) for v in plant), controller_parameters=tuple(float(v) for v in nominal),
         controller=controller, drive=drive, encoder=encoder, joint_events=joint_events,
         parameter_events=parameter_events, limits=limits, max_tracking_error=max_tracking_error,
         sensor=sensor, plant_friction=plant_friction, payload_events=payload_events, estimator=estimator)
+    _check_log_size(r, scenario)
+    return scenario
 
 
-def log_bytes(dof: int, steps: int, log_every: int) -> int:
+@dataclass(frozen=True)
+class LogColumns:
+    """The optional columns of a harness log."""
+
+    pose: bool = False  #: rot_err (ctc_pose)
+    estimates: int = 0  #: theta1 (adaptive) and rls1 (estimator) columns
+    measured: bool = False  #: qm1..qmn and im1..imn (sensor)
+
+
+def log_bytes(dof: int, steps: int, log_every: int, columns: LogColumns = LogColumns()) -> int:
     """Upper bound of the harness log's size (bytes): its header and
     ``steps // log_every + 1`` rows of the widest numbers its formats print
-    (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11), with the optional
-    columns (the orientation error, the adaptive and the RLS estimates, one each, within ten
-    columns of 20 characters, the measured qm and im)."""
-    widest_row = 16 + 5 * dof * 19 + 4 * dof * 16 + 8 * 16 + 19 + 2 * 11 + (9 * dof + 11) + 10 * 20 + 1
-    header = 2 + 9 * dof * 6 + 70 + 10 * 8
+    (``%.12g``: 19 characters, ``%.9g``: 16, ``%d``: 11, each after a comma),
+    with the optional ``columns``."""
+    widest_row = 16 + 4 * dof * 20 + 3 * dof * 17 + 7 * 17 + 20 + 2 * 12 + 1
+    header = 2 + 7 * dof * 6 + 60
+    if columns.pose:
+        widest_row, header = widest_row + 17, header + 8
+    widest_row, header = widest_row + columns.estimates * 20, header + columns.estimates * 8
+    if columns.measured:
+        widest_row, header = widest_row + dof * (20 + 17), header + 2 * dof * 6
     return header + (steps // log_every + 1) * widest_row
 
 
 def _read_limits(r: Reader, top: dict[str, Any], desc: RobotDescription, duration: float,
                  solver: Solver) -> RunLimits:
     """The run's bounds (``limits:``), checked against the number of steps
-    and the log the run would write."""
+    (the log's size: :func:`_check_log_size`, once its columns are known)."""
     raw = r.optional_mapping(top, "limits", "limits", _LIMIT_KEYS)
     max_steps = r.integer(raw.get("max_steps", MAX_STEPS), "limits.max_steps", 1, 10**15)
     max_log = r.integer(raw.get("max_log_bytes", MAX_LOG_BYTES), "limits.max_log_bytes", 1, 1 << 50)
@@ -405,11 +427,14 @@ def _read_limits(r: Reader, top: dict[str, Any], desc: RobotDescription, duratio
     if solver.log_every > steps:
         raise r.fail("log_every", f"{solver.log_every} steps is more than the whole run ({steps} steps): "
                                   "the log would hold only t = 0")
-    size = log_bytes(desc.dof, steps, solver.log_every)
-    if size > max_log:
-        raise r.fail("log_every", f"the log would take up to {size / 1e6:.4g} MB, more than limits.max_log_bytes = "
-                                  f"{max_log} (log less often, or raise the limit under limits:)")
     return RunLimits(max_steps=max_steps, max_log_bytes=max_log, stop_at_joint_limits=stop)
+
+
+def _check_log_size(r: Reader, scenario: Scenario) -> None:
+    size = scenario.expected_log_bytes
+    if size > scenario.limits.max_log_bytes:
+        raise r.fail("log_every", f"the log would take up to {size / 1e6:.4g} MB, more than limits.max_log_bytes = "
+                                  f"{scenario.limits.max_log_bytes} (log less often, or raise the limit under limits:)")
 
 
 def _check_rate(r: Reader, period: float, key: str, step: float, what: str = "") -> None:
