@@ -58,6 +58,23 @@ def _matrix(values: list[ca.SX], rows: int, cols: int) -> ca.SX:
     return ca.reshape(ca.vertcat(*values), rows, cols)
 
 
+def sympy_function(name: str, matrix: sp.Matrix, groups: Sequence[Sequence[sp.Symbol]],
+                   names: Sequence[str]) -> ca.Function:
+    """One SymPy matrix as a ``casadi.Function`` of SX vectors, one input per
+    symbol group (named ``names``), output ``out`` of the matrix's shape.
+
+    The translation is the exporter's own (operation by operation, sign and
+    Abs routed to CasADi's), for callers that need one expression only, such
+    as the excitation optimiser (:mod:`generator.identify.excitation_casadi`).
+    """
+    matrix = sp.Matrix(matrix)
+    rows, cols = matrix.shape
+    symbols = [ca.SX.sym(label, len(group)) for label, group in zip(names, groups)]
+    flat = [matrix[i, j] for j in range(cols) for i in range(rows)]
+    values = _translate(flat, groups, symbols)
+    return ca.Function(name, symbols, [_matrix(values, rows, cols)], list(names), ["out"])
+
+
 def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
     """``casadi.Function`` s of the model's kinematics and dynamics.
 
