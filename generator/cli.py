@@ -630,6 +630,8 @@ MAX_EXCITATION_SAMPLES = 2000
 MAX_EXCITATION_ITERATIONS = 1000
 #: Random feasible series the optimum is compared with.
 EXCITATION_BASELINES = 10
+#: Optimisers of ``excitation``, the default first.
+EXCITATION_SOLVERS = ("ipopt", "slsqp")
 
 
 def _per_joint(text: str, n: int, option: str) -> np.ndarray:
@@ -676,36 +678,55 @@ def cmd_excitation(args: argparse.Namespace) -> int:
         raise UsageError(f"--period: expected a positive number of seconds, got {args.period:g}")
     if not (math.isfinite(args.margin) and 0 <= args.margin < 0.5):
         raise UsageError(f"--margin: expected a fraction in [0, 0.5), got {args.margin:g}")
+    if args.floor is not None and args.solver != "ipopt":
+        raise UsageError("--floor: needs --solver ipopt (the SLSQP route bounds the joints only)")
     desc = load_description(args.robot)
     n = desc.dof
     velocity = _per_joint(args.velocity, n, "--velocity")
     acceleration = _per_joint(args.acceleration, n, "--acceleration")
     p = _parameters(desc, args.param)
     model = derive_model(desc)
+    if args.floor is not None and 2 not in model.kin.task_rows:
+        from .derive.kinematics import TASK_ROWS
+        rows = ", ".join(TASK_ROWS[i] for i in model.kin.task_rows)
+        raise UsageError(f"{args.robot}: --floor: the robot's task space ({rows}) has no tool height z")
     reg = derive_regressor(desc, model.kin)
     y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
-    base = base_parameters(reg, y_of, p, Symbols(model.q, model.dq, model.ddq, model.p))
+    symbols = Symbols(model.q, model.dq, model.ddq, model.p)
+    base = base_parameters(reg, y_of, p, symbols)
     limits = ex.limits_of([max(j.limits.lower, -math.pi) for j in desc.joints],
                           [min(j.limits.upper, math.pi) for j in desc.joints], velocity, acceleration, args.margin)
     rest = not args.no_rest
     try:
         rng = np.random.default_rng(args.seed + 1)
-        baseline = float(np.median([ex.stacked_condition(base, y_of, p, ex.random_feasible(
-            limits, args.harmonics, args.period, rng, args.samples, rest), args.samples)
-            for _ in range(EXCITATION_BASELINES)]))
-        best = ex.optimise_excitation(base, y_of, p, limits, harmonics=args.harmonics, period=args.period,
-                                      samples=args.samples, seed=args.seed, iterations=args.iterations,
-                                      rest_start=rest)
+        if args.solver == "ipopt":
+            from .identify import excitation_casadi as ec
+            fns = ec.casadi_regressor(reg.matrix, base, symbols,
+                                      model.kin.position if args.floor is not None else None)
+            starts = [ec.random_above_floor(fns, p, limits, args.harmonics, args.period, rng, args.samples, rest,
+                                            args.floor) for _ in range(EXCITATION_BASELINES)]
+            best = ec.optimise_excitation_ipopt(base, y_of, p, limits, fns, harmonics=args.harmonics,
+                                                period=args.period, samples=args.samples, seed=args.seed,
+                                                iterations=args.iterations, rest_start=rest, floor=args.floor)
+        else:
+            starts = [ex.random_feasible(limits, args.harmonics, args.period, rng, args.samples, rest)
+                      for _ in range(EXCITATION_BASELINES)]
+            best = ex.optimise_excitation(base, y_of, p, limits, harmonics=args.harmonics, period=args.period,
+                                          samples=args.samples, seed=args.seed, iterations=args.iterations,
+                                          rest_start=rest)
+        baseline = float(np.median([ex.stacked_condition(base, y_of, p, tr, args.samples) for tr in starts]))
     except ValueError as exc:
         raise UsageError(f"{args.robot}: {exc}") from None
     note = (f"{args.harmonics} harmonics, period {args.period:g} s, |dq| <= {_numbers_text(velocity)}, "
-            f"|ddq| <= {_numbers_text(acceleration)}, seed {args.seed}" + (", from rest" if rest else ""))
+            f"|ddq| <= {_numbers_text(acceleration)}"
+            + (f", tool z >= {args.floor:g} m" if args.floor is not None else "")
+            + f", {args.solver}, seed {args.seed}" + (", from rest" if rest else ""))
     text = excitation_yaml(desc.name, best.trajectory, best.condition, baseline, note)
     if args.json:
         _print_json({"robot": desc.name, "condition": best.condition, "random_median_condition": baseline,
-                     "converged": best.converged, "period": best.trajectory.period,
-                     "q0": list(best.trajectory.q0), "a": best.trajectory.a.tolist(),
-                     "b": best.trajectory.b.tolist()})
+                     "converged": best.converged, "solver": args.solver, "floor": args.floor,
+                     "period": best.trajectory.period, "q0": list(best.trajectory.q0),
+                     "a": best.trajectory.a.tolist(), "b": best.trajectory.b.tolist()})
     elif out is None:
         print(text, end="")
     if out is not None:
@@ -1153,6 +1174,11 @@ def build_parser() -> argparse.ArgumentParser:
     p_exc.add_argument("--iterations", type=_count_type("--iterations", 1, MAX_EXCITATION_ITERATIONS), default=60,
                        numeric=True, help="optimiser iterations (default 60)")
     p_exc.add_argument("--seed", type=_count_type("--seed", 0, MAX_SEED), default=0, numeric=True)
+    p_exc.add_argument("--solver", choices=EXCITATION_SOLVERS, default=EXCITATION_SOLVERS[0],
+                       help=f"ipopt: CasADi, exact gradients; slsqp: SciPy, finite differences "
+                            f"(default {EXCITATION_SOLVERS[0]})")
+    p_exc.add_argument("--floor", type=_number_type("--floor"), numeric=True, metavar="Z",
+                       help="keep the tool's height z (m, base frame) at or above Z (ipopt only)")
     p_exc.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
     p_exc.add_argument("--out", help="write the trajectory section to this file (default: print it)")
     p_exc.add_argument("--json", action="store_true")

@@ -181,9 +181,9 @@ def _constraints(model: CasadiRegressor, p: np.ndarray, limits: ExcitationLimits
     grid = bound_grid(samples, harmonics)
     t = np.arange(grid) * period / grid
     q_map, dq_map, ddq_map = fourier_maps(n, harmonics, period, t)
-    rows, lower, upper = [q_map, dq_map, ddq_map], [np.tile(inner.lower, grid), np.tile(-inner.velocity, grid),
-                                                    np.tile(-inner.acceleration, grid)], \
-        [np.tile(inner.upper, grid), np.tile(inner.velocity, grid), np.tile(inner.acceleration, grid)]
+    rows = [q_map, dq_map, ddq_map]
+    lower = [np.tile(inner.lower, grid), np.tile(-inner.velocity, grid), np.tile(-inner.acceleration, grid)]
+    upper = [np.tile(inner.upper, grid), np.tile(inner.velocity, grid), np.tile(inner.acceleration, grid)]
     if rest_start:
         rest = fourier_maps(n, harmonics, period, np.zeros(1))
         rows += [rest[1], rest[2]]
