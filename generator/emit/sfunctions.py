@@ -57,6 +57,14 @@ def _task_inverse_parameters(w0: str) -> tuple[DialogParameter, ...]:
             DialogParameter("TS", "1", "sample time (s)"))
 
 
+def _basis_parameters(what: str) -> tuple[DialogParameter, ...]:
+    """The estimated parameters of the adaptive and RLS blocks: how many, and
+    how they map to the last link's standard ones."""
+    return (DialogParameter("COUNT", "1", f"{what} parameters k (1..MAX_ADAPT)"),
+            DialogParameter("BASIS", "10*MAX_ADAPT", "column j at [10 j]: the last link's standard parameters "
+                                                     "per unit of theta_j"))
+
+
 _CONTROLLER_INPUTS = (
     Port("qd", "NQ", "desired joint positions (rad or m)"),
     Port("dqd", "NQ", "desired joint velocities"),
@@ -140,9 +148,7 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
          DialogParameter("KD", "NQ", "K_D (N m s/rad or N s/m)"),
          DialogParameter("UMAX", "NQ", "output limits (<= 0: none)"),
          DialogParameter("P", "NP", "the controller's nominal model parameters"),
-         DialogParameter("COUNT", "1", "adapted parameters k (1..MAX_ADAPT)"),
-         DialogParameter("BASIS", "10*MAX_ADAPT", "column j at [10 j]: the last link's standard parameters "
-                                                  "per unit of theta_j"),
+         *_basis_parameters("adapted"),
          DialogParameter("GAMMA", "MAX_ADAPT", "adaptation gains"),
          DialogParameter("THETA0", "MAX_ADAPT", "initial estimates"),
          DialogParameter("THETA_MIN", "MAX_ADAPT", "lower bounds of the estimates (projection)"),
@@ -161,9 +167,7 @@ BLOCKS: tuple[SFunctionBlock, ...] = (
         (DialogParameter("LAMBDA", "1", "forgetting factor in (0, 1]: memory TS / (1 - LAMBDA)"),
          DialogParameter("P0", "1", "initial covariance P = P0 I (units of theta squared)"),
          DialogParameter("TRACE_MAX", "1", "bound of trace(P): forgetting stops there (anti-windup)"),
-         DialogParameter("COUNT", "1", "estimated parameters k (1..MAX_ADAPT)"),
-         DialogParameter("BASIS", "10*MAX_ADAPT", "column j at [10 j]: the last link's standard parameters "
-                                                  "per unit of theta_j"),
+         *_basis_parameters("estimated"),
          DialogParameter("THETA0", "MAX_ADAPT", "initial estimates"),
          DialogParameter("FILTER_A", "1", "low-pass a/(s+a) on q, dq and tau, rad/s (0: none)"),
          DialogParameter("P", "NP", "the nominal model parameters"),
