@@ -62,8 +62,9 @@ def test_regenerate_changes_exactly_the_defaults(regenerated):
                     assert (old.strip(), new.strip()) == ("1.37,  /* m2 */", "1.41,  /* m2 */")
                 elif "/* lg2 */" in old:
                     assert (old.strip(), new.strip()) == ("0.1475,  /* lg2 */", "0.151,  /* lg2 */")
-                else:  # the model-based default gains, designed at the defaults
-                    assert old.split("=")[0] == new.split("=")[0] and "_default_p" in old, (old, new)
+                else:  # the model-based default gains (and the adaptive ones), designed at the defaults
+                    assert old.split("=")[0] == new.split("=")[0], (old, new)
+                    assert "_default_p" in old or "_default_adaptive_" in old, (old, new)
     assert {"enp3dof_model.c", "enp3dof_fixed_model.c", "enp3dof_blocks.c"} <= changed
     manifest = json.loads((over / "MANIFEST.json").read_text())
     robot_sha = hashlib.sha256(ROBOT.read_bytes()).hexdigest()
