@@ -43,6 +43,7 @@
  * Build: cc -std=c99 -DSL_LITE -DH_BINDING='"<robot>_harness.h"' -Isfunctions
  *        -Igenerated/<robot> sfunctions/harness.c generated/<robot>/[s]*.c -lm
  */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime(CLOCK_MONOTONIC): the loop's wall time */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1245,10 +1246,17 @@ static int run(simulation *s, long steps)
 
 /* ---------------------------------------------------------------- summary */
 
-static void print_summary(const simulation *s, long steps, double wall_s)
+/* seconds on the monotonic clock (the loop's wall time; clock() is CPU time) */
+static double monotonic_s(void)
 {
-    printf("{\"robot\": \"%s\", \"steps\": %ld, \"simulated_s\": %.9g, \"wall_s\": %.6f, \"joint_limit\": ", H_ROBOT,
-           steps, steps * s->c.dt, wall_s);
+    struct timespec now;
+    return clock_gettime(CLOCK_MONOTONIC, &now) == 0 ? (double)now.tv_sec + 1e-9 * (double)now.tv_nsec : 0.0;
+}
+
+static void print_summary(const simulation *s, long steps, double wall_s, double cpu_s)
+{
+    printf("{\"robot\": \"%s\", \"steps\": %ld, \"simulated_s\": %.9g, \"wall_s\": %.6f, \"cpu_s\": %.6f, "
+           "\"joint_limit\": ", H_ROBOT, steps, steps * s->c.dt, wall_s, cpu_s);
     if (s->limit_joint == 0) {
         printf("null}\n");
     } else {
@@ -1261,7 +1269,8 @@ int main(int argc, char **argv)
     static simulation s;
     long steps;
     int status;
-    clock_t wall_start;
+    clock_t cpu_start;
+    double wall_start;
     if (argc != 3) {
         fail(2, "usage: harness CONFIG LOG");
     }
@@ -1274,7 +1283,8 @@ int main(int argc, char **argv)
     open_log(&s, argv[2]);
     start_blocks(&s);
     steps = (long)floor(s.c.t_end / s.c.dt + 0.5);
-    wall_start = clock();
+    cpu_start = clock();
+    wall_start = monotonic_s();
     status = run(&s, steps);
     fclose(s.log);
     if (status == EXIT_JOINT_LIMIT) {
@@ -1282,6 +1292,6 @@ int main(int argc, char **argv)
     } else if (status != 0) {
         return status;
     }
-    print_summary(&s, steps, (double)(clock() - wall_start) / CLOCKS_PER_SEC);
+    print_summary(&s, steps, monotonic_s() - wall_start, (double)(clock() - cpu_start) / CLOCKS_PER_SEC);
     return status;
 }

@@ -366,3 +366,33 @@ def test_cascade_and_pid_under_a_joint_torque_beyond_the_drive_capacity(tmp_path
     assert abs(log["qd2"][-1] - log["q2"][-1]) > 0.1
     # the current reference sits at its limit: Gr Kt 1.5 A = 4.5 N m of joint torque
     assert float(np.max(np.abs(log["u2"][log["t"] > 2.1]))) == pytest.approx(65.5 * 0.0458 * 1.5, rel=1e-6)
+
+
+def test_wall_time_is_the_monotonic_clock_and_cpu_time_is_reported_apart(tmp_path):
+    """The harness reports the loop's wall time (monotonic clock) and its CPU
+    time under their own names: stopped for 0.6 s in the middle of a run
+    (SIGSTOP, SIGCONT), its wall time grows by that much and its CPU time not."""
+    import json
+    import signal
+    import time
+
+    from generator.simulate.runner import build_harness
+
+    scenario = load_scenario(ROOT / "scenarios" / "identification" / "enp3dof_excitation.yaml")
+    config = tmp_path / "harness.cfg"
+    config.write_text("\n".join(harness_config(scenario)) + "\n")
+    binary = build_harness(scenario.robot)
+    process = subprocess.Popen([str(binary), str(config), str(tmp_path / "log.csv")], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    log = tmp_path / "log.csv"
+    deadline = time.monotonic() + 60.0
+    while (not log.is_file() or log.stat().st_size < 16384) and time.monotonic() < deadline:
+        time.sleep(0.002)  # until rows flow: the loop has started (the run writes about 6 MB)
+    process.send_signal(signal.SIGSTOP)
+    time.sleep(0.6)
+    process.send_signal(signal.SIGCONT)
+    out, err = process.communicate(timeout=120)
+    assert process.returncode == 0, err
+    summary = json.loads(out)
+    assert summary["wall_s"] - summary["cpu_s"] > 0.5, summary
+    assert 0.0 < summary["cpu_s"] < summary["wall_s"]

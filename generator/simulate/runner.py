@@ -245,6 +245,7 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
         wall = float(harness_summary.get("wall_s", 0.0)) or wall
         log = read_log(log_path)
         summary = summarise(scenario, log, wall, result.returncode, message or "ok")
+        summary["cpu_s"] = harness_summary.get("cpu_s")  # the loop's CPU time; wall_s is its monotonic wall time
         summary["joint_limit"] = harness_summary.get("joint_limit")
         if plots:
             from .plots import write_figures
