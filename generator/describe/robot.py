@@ -10,6 +10,8 @@ joint ``i`` is the symbol ``q<i>`` (1-based, as in DH tables).
 
 from __future__ import annotations
 
+import functools
+
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Literal
@@ -24,6 +26,14 @@ JointType = Literal["revolute", "prismatic"]
 
 #: Symbol marking the joint variable in a DH row of the robot file.
 JOINT_MARKER = "q"
+
+
+@functools.lru_cache(maxsize=4096)
+def exact_value(value: float) -> sp.Expr:
+    """The rational SymPy number of a float (``nsimplify(value, rational=True)``,
+    e.g. 0.0458 -> 229/5000), memoised: it takes about 8 ms a call, and a
+    scenario's gains ask for every parameter of the robot once per joint."""
+    return sp.nsimplify(value, rational=True)
 
 
 def joint_symbol(index: int) -> sp.Symbol:
@@ -243,7 +253,7 @@ class RobotDescription:
 
     def default_substitutions(self) -> dict[sp.Symbol, sp.Expr]:
         """Parameter symbol -> exact default value, for numeric evaluation."""
-        return {p.symbol: sp.nsimplify(p.default, rational=True) for p in self.parameters}
+        return {p.symbol: exact_value(p.default) for p in self.parameters}
 
     def parameter_vector(self, overrides: Mapping[str, float] | None = None) -> np.ndarray:
         """The parameter vector p in declaration order, defaults unless overridden.
