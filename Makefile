@@ -10,6 +10,8 @@ export PYTHONHASHSEED := 0
 ROBOTS    := $(sort $(wildcard robots/*.yaml))
 
 SCENARIOS := $(sort $(wildcard scenarios/*/*.yaml))
+# make sim runs this many scenarios at once (one process each)
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 # the test suite on every core (pytest-xdist); tests sharing one build stay on one worker
 PYTEST    := $(PY) -m pytest -q -n auto --dist loadgroup
 
@@ -32,7 +34,7 @@ demo: $(STAMP)  ## regenerate the thesis arm, build the harness, run the long fr
 	@echo "figures and summary.json in results/demo/"
 
 sim: $(STAMP)  ## every scenario; results/summary.md lists them with their figures; the thesis arm identified
-	$(PY) -m generator sim $(SCENARIOS) --out results --table
+	$(PY) -m generator sim $(SCENARIOS) --out results --table --jobs $(JOBS)
 	$(PY) -m generator identify robots/enp3dof.yaml --log results/enp3dof_excitation/log.csv \
 	  --validation results/enp3dof_validation/log.csv --out results/identified_enp3dof
 

@@ -625,6 +625,8 @@ def cmd_base_parameters(args: argparse.Namespace) -> int:
     return 0
 
 
+#: Most processes of ``sim --jobs``.
+MAX_JOBS = 64
 #: Most samples per period and optimiser iterations of ``excitation``.
 MAX_EXCITATION_SAMPLES = 2000
 MAX_EXCITATION_ITERATIONS = 1000
@@ -908,10 +910,39 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_sim(args: argparse.Namespace) -> int:
+class _Serial:
+    """The executor of ``sim --jobs 1``: the same map, in this process."""
+
+    def __enter__(self) -> "_Serial":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def map(self, fn: Any, *iterables: Any) -> Any:
+        return map(fn, *iterables)
+
+
+def _load_scenario(path: str, overlay: Any) -> Any:
+    from .simulate.scenario import load_scenario
+
+    return load_scenario(path, overlay)
+
+
+def _run_scenario(scenario: Any, out: Path, plots: bool) -> tuple[dict[str, Any], int, str, str | None]:
+    """One run of ``sim`` (in a worker process with ``--jobs``): its summary,
+    exit status, model origin and the loop check's warning, if any."""
     from .simulate.loopcheck import scenario_loop_check
     from .simulate.runner import run_scenario
-    from .simulate.scenario import LARGE_LOG_BYTES, load_scenario
+
+    loop = scenario_loop_check(scenario)  # warns only: the thesis runs some unstable cases on purpose
+    warning = loop.warning() if loop is not None else None
+    result = run_scenario(scenario, out, plots=plots)
+    return result.summary, result.returncode, result.model, warning
+
+
+def cmd_sim(args: argparse.Namespace) -> int:
+    from .simulate.scenario import LARGE_LOG_BYTES
 
     root = Path(args.out)
     if root.exists() and not root.is_dir():
@@ -921,43 +952,54 @@ def cmd_sim(args: argparse.Namespace) -> int:
         from .describe.overlay import load_overlay
 
         overlay = load_overlay(args.params)
-    scenarios = [load_scenario(path, overlay) for path in args.scenarios]
-    seen: dict[str, str] = {}
-    for path, scenario in zip(args.scenarios, scenarios):
-        if scenario.name in seen and len(scenarios) > 1:
-            raise UsageError(f"{path} and {seen[scenario.name]} both name their scenario "
-                             f"'{scenario.name}': both would be written to {root / scenario.name}")
-        seen[scenario.name] = path
-    if args.table:
-        from .simulate.report import check_summary_table
+    count = len(args.scenarios)
+    jobs = min(args.jobs, count)
+    if jobs > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
 
-        check_summary_table(root)
-    status = 0
-    for index, scenario in enumerate(scenarios, start=1):
-        if scenario.expected_log_bytes > LARGE_LOG_BYTES:
-            print(f"{scenario.name}: expected log size up to {scenario.expected_log_bytes / 1e6:.4g} MB",
-                  file=sys.stderr, flush=True)
-        out = root if len(scenarios) == 1 else root / scenario.name
-        if len(scenarios) > 1:
-            print(f"[{index}/{len(scenarios)}] {scenario.name} ...", flush=True)
-        loop = scenario_loop_check(scenario)  # warns only: the thesis runs some unstable cases on purpose
-        if loop is not None and loop.warning() is not None:
-            print(f"{scenario.name}: {loop.warning()}", file=sys.stderr, flush=True)
-        result = run_scenario(scenario, out, plots=not args.no_plots)
-        print(f"{scenario.name}: model {result.model}", file=sys.stderr, flush=True)
-        summary = result.summary
-        worst = max(j["max_abs_error"] for j in summary["joints"])
-        state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
-        speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
-        task = ""
-        if "max_task_error" in summary:
-            task = f"; max |rd - r| = {summary['max_task_error']:.3e} m"
-        if "max_orientation_error" in summary:
-            task += f", orientation {summary['max_orientation_error']:.3e} rad"
-        print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
-              f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
-        if not summary["completed"]:
-            status = status or result.returncode  # 3 diverged, 5 tracking lost, 6 a joint limit
+        executor: Any = ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("fork"))
+    else:
+        executor = _Serial()
+    with executor as pool:
+        # every file is checked before anything runs
+        scenarios = list(pool.map(_load_scenario, args.scenarios, [overlay] * count))
+        seen: dict[str, str] = {}
+        for path, scenario in zip(args.scenarios, scenarios):
+            if scenario.name in seen and count > 1:
+                raise UsageError(f"{path} and {seen[scenario.name]} both name their scenario "
+                                 f"'{scenario.name}': both would be written to {root / scenario.name}")
+            seen[scenario.name] = path
+        if args.table:
+            from .simulate.report import check_summary_table
+
+            check_summary_table(root)
+        for scenario in scenarios:
+            if scenario.expected_log_bytes > LARGE_LOG_BYTES:
+                print(f"{scenario.name}: expected log size up to {scenario.expected_log_bytes / 1e6:.4g} MB",
+                      file=sys.stderr, flush=True)
+        outs = [root if count == 1 else root / scenario.name for scenario in scenarios]
+        runs = pool.map(_run_scenario, scenarios, outs, [not args.no_plots] * count)
+        status = 0
+        for index, (scenario, out, (summary, returncode, model, warning)) in enumerate(
+                zip(scenarios, outs, runs), start=1):
+            if count > 1:
+                print(f"[{index}/{count}] {scenario.name} ...", flush=True)
+            if warning is not None:
+                print(f"{scenario.name}: {warning}", file=sys.stderr, flush=True)
+            print(f"{scenario.name}: model {model}", file=sys.stderr, flush=True)
+            worst = max(j["max_abs_error"] for j in summary["joints"])
+            state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
+            speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
+            task = ""
+            if "max_task_error" in summary:
+                task = f"; max |rd - r| = {summary['max_task_error']:.3e} m"
+            if "max_orientation_error" in summary:
+                task += f", orientation {summary['max_orientation_error']:.3e} rad"
+            print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
+                  f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
+            if not summary["completed"]:
+                status = status or returncode  # 3 diverged, 5 tracking lost, 6 a joint limit
     if args.table:
         from .simulate.report import write_summary_table
 
@@ -1127,6 +1169,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_sim.add_argument("--out", required=True)
     p_sim.add_argument("--no-plots", action="store_true")
     p_sim.add_argument("--table", action="store_true", help="also write OUT/summary.md")
+    p_sim.add_argument("--jobs", type=_count_type("--jobs", 1, MAX_JOBS), default=1, numeric=True,
+                       help="run this many scenarios at once, one process each (default 1)")
     p_sim.add_argument("--params", metavar="FILE.yaml", help="YAML parameter overlay {robot: NAME, parameters: "
                        "{NAME: VALUE, ...}}: replaces the robot file's defaults for the controller's model (its "
                        "parameters and model-based gains) and for the plant, except where the scenario's "

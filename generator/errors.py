@@ -27,6 +27,9 @@ class DescriptionError(GeneratorError):
         where = f"{source}: {key}" if key else source
         super().__init__(f"{where}: {message}")
 
+    def __reduce__(self) -> tuple[type, tuple[str, str, str]]:  # crosses process boundaries (sim --jobs)
+        return (type(self), (self.source, self.key, self.message))
+
 
 class ModelCheckError(GeneratorError):
     """A derived model failed one or more named checks."""
@@ -35,6 +38,9 @@ class ModelCheckError(GeneratorError):
         self.robot = robot
         self.failures = list(failures)
         super().__init__(f"{robot}: model checks failed: " + "; ".join(self.failures))
+
+    def __reduce__(self) -> tuple[type, tuple[str, list[str]]]:
+        return (type(self), (self.robot, self.failures))
 
 
 class UsageError(GeneratorError):
