@@ -25,6 +25,14 @@ def _numbers(values: Iterable[float]) -> str:
     return " ".join(repr(float(v)) for v in values)
 
 
+def _estimate_table(first: Iterable[float], per_estimate: int = 1) -> str:
+    """A table of the adaptive and RLS blocks, sized for their most estimates
+    (MAX_ADAPT, one per standard parameter of the last link): ``first`` (the
+    single estimate the scenarios use), padded with zeros."""
+    values = list(first)
+    return _numbers(values + [0.0] * (per_estimate * len(LINK_PARAMETERS) - len(values)))
+
+
 def _finite(value: float) -> float:
     """A joint limit for the harness, which reads finite numbers only."""
     return max(-1e300, min(1e300, float(value)))
@@ -80,22 +88,15 @@ def harness_config(scenario: Scenario) -> list[str]:
         lines.append(f"orientation {_numbers(c.orientation)}")
     if c.adaptation is not None:
         a = c.adaptation
-        width = len(LINK_PARAMETERS)  # MAX_ADAPT: at most the last link's standard parameters
-
-        def padded(first: Iterable[float], size: int) -> str:
-            values = list(first)
-            return _numbers(values + [0.0] * (size - len(values)))
-
-        lines += ["adaptive 1", f"adaptive_basis {padded(a.basis, len(a.basis) * width)}",
-                  f"adaptive_gamma {padded([a.gain], width)}", f"adaptive_theta0 {padded([a.initial], width)}",
-                  f"adaptive_min {padded([0.0], width)}", f"adaptive_max {padded([a.upper], width)}"]
+        lines += ["adaptive 1", f"adaptive_basis {_estimate_table(a.basis, len(LINK_PARAMETERS))}",
+                  f"adaptive_gamma {_estimate_table([a.gain])}", f"adaptive_theta0 {_estimate_table([a.initial])}",
+                  f"adaptive_min {_estimate_table([0.0])}", f"adaptive_max {_estimate_table([a.upper])}"]
     if scenario.estimator is not None:
         e = scenario.estimator
-        width = len(LINK_PARAMETERS)
         source = 1 if e.torque == "current" else 0
         lines += [f"rls 1 {e.forgetting!r} {e.covariance!r} {e.covariance!r} {e.filter_a!r} {source}",
-                  f"rls_basis {_numbers(list(e.basis) + [0.0] * (width * width - len(e.basis)))}",
-                  f"rls_theta0 {_numbers([e.initial] + [0.0] * (width - 1))}"]
+                  f"rls_basis {_estimate_table(e.basis, len(LINK_PARAMETERS))}",
+                  f"rls_theta0 {_estimate_table([e.initial])}"]
     if c.cascade is not None:
         k = c.cascade
         lines.append(f"cascade {k.gain!r} {k.kp_i!r} {k.ki_i!r} {k.inner_sample_time!r}")
