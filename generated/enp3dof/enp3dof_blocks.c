@@ -334,6 +334,22 @@ void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive
     }
 }
 
+/* phi = Y_n basis (NQ x count, column-major) from the last link's ten regressor columns
+ * y_n (NQ x 10, column-major): the estimates' regressor in the adaptive and RLS blocks */
+static void enp3dof_basis_regressor(const double y_n[], const double basis[], int count, double phi[])
+{
+    int i, j, k;
+    for (j = 0; j < count; ++j) {
+        for (i = 0; i < ENP3DOF_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += y_n[i + ENP3DOF_NQ * k] * basis[10 * j + k];
+            }
+            phi[i + ENP3DOF_NQ * j] = sum;
+        }
+    }
+}
+
 static int enp3dof_adaptive_settings_ok(const enp3dof_adaptive_params *prm)
 {
     int j;
@@ -402,14 +418,10 @@ int enp3dof_adaptive_step(const enp3dof_adaptive_params *prm, enp3dof_adaptive_s
             yn[i + ENP3DOF_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
         }
     }
+    enp3dof_basis_regressor(yn, prm->basis, prm->count, phi);
     for (j = 0; j < prm->count; ++j) {
         for (i = 0; i < ENP3DOF_NQ; ++i) {
-            double sum = 0.0;
-            for (k = 0; k < 10; ++k) {
-                sum += yn[i + ENP3DOF_NQ * k] * prm->basis[10 * j + k];
-            }
-            phi[i + ENP3DOF_NQ * j] = sum;
-            tau[i] += sum * st->theta[j];
+            tau[i] += phi[i + ENP3DOF_NQ * j] * st->theta[j];
         }
     }
     /* the gradient update, projected on the bounds */
@@ -522,15 +534,11 @@ int enp3dof_rls_step(const enp3dof_rls_params *prm, enp3dof_rls_state *st, const
     }
     enp3dof_regressor(qm, dqm, ddqm, prm->p, reg);
     enp3dof_inverse_dynamics(qm, dqm, ddqm, prm->p, nominal);
+    enp3dof_basis_regressor(reg + ENP3DOF_NQ * first, prm->basis, n, phi);
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         e[i] = tauf[i] - nominal[i];
         for (j = 0; j < n; ++j) {
-            double sum = 0.0;
-            for (l = 0; l < 10; ++l) {
-                sum += reg[i + ENP3DOF_NQ * (first + l)] * prm->basis[10 * j + l];
-            }
-            phi[i + ENP3DOF_NQ * j] = sum;
-            e[i] -= sum * st->theta[j];  /* the prediction error y - phi theta */
+            e[i] -= phi[i + ENP3DOF_NQ * j] * st->theta[j];  /* the prediction error y - phi theta */
         }
     }
     /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */

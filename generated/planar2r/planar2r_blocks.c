@@ -334,6 +334,22 @@ void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adapt
     }
 }
 
+/* phi = Y_n basis (NQ x count, column-major) from the last link's ten regressor columns
+ * y_n (NQ x 10, column-major): the estimates' regressor in the adaptive and RLS blocks */
+static void planar2r_basis_regressor(const double y_n[], const double basis[], int count, double phi[])
+{
+    int i, j, k;
+    for (j = 0; j < count; ++j) {
+        for (i = 0; i < PLANAR2R_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += y_n[i + PLANAR2R_NQ * k] * basis[10 * j + k];
+            }
+            phi[i + PLANAR2R_NQ * j] = sum;
+        }
+    }
+}
+
 static int planar2r_adaptive_settings_ok(const planar2r_adaptive_params *prm)
 {
     int j;
@@ -402,14 +418,10 @@ int planar2r_adaptive_step(const planar2r_adaptive_params *prm, planar2r_adaptiv
             yn[i + PLANAR2R_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
         }
     }
+    planar2r_basis_regressor(yn, prm->basis, prm->count, phi);
     for (j = 0; j < prm->count; ++j) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
-            double sum = 0.0;
-            for (k = 0; k < 10; ++k) {
-                sum += yn[i + PLANAR2R_NQ * k] * prm->basis[10 * j + k];
-            }
-            phi[i + PLANAR2R_NQ * j] = sum;
-            tau[i] += sum * st->theta[j];
+            tau[i] += phi[i + PLANAR2R_NQ * j] * st->theta[j];
         }
     }
     /* the gradient update, projected on the bounds */
@@ -522,15 +534,11 @@ int planar2r_rls_step(const planar2r_rls_params *prm, planar2r_rls_state *st, co
     }
     planar2r_regressor(qm, dqm, ddqm, prm->p, reg);
     planar2r_inverse_dynamics(qm, dqm, ddqm, prm->p, nominal);
+    planar2r_basis_regressor(reg + PLANAR2R_NQ * first, prm->basis, n, phi);
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         e[i] = tauf[i] - nominal[i];
         for (j = 0; j < n; ++j) {
-            double sum = 0.0;
-            for (l = 0; l < 10; ++l) {
-                sum += reg[i + PLANAR2R_NQ * (first + l)] * prm->basis[10 * j + l];
-            }
-            phi[i + PLANAR2R_NQ * j] = sum;
-            e[i] -= sum * st->theta[j];  /* the prediction error y - phi theta */
+            e[i] -= phi[i + PLANAR2R_NQ * j] * st->theta[j];  /* the prediction error y - phi theta */
         }
     }
     /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */

@@ -337,6 +337,22 @@ void ur5_adaptive_reset(const ur5_adaptive_params *prm, ur5_adaptive_state *st, 
     }
 }
 
+/* phi = Y_n basis (NQ x count, column-major) from the last link's ten regressor columns
+ * y_n (NQ x 10, column-major): the estimates' regressor in the adaptive and RLS blocks */
+static void ur5_basis_regressor(const double y_n[], const double basis[], int count, double phi[])
+{
+    int i, j, k;
+    for (j = 0; j < count; ++j) {
+        for (i = 0; i < UR5_NQ; ++i) {
+            double sum = 0.0;
+            for (k = 0; k < 10; ++k) {
+                sum += y_n[i + UR5_NQ * k] * basis[10 * j + k];
+            }
+            phi[i + UR5_NQ * j] = sum;
+        }
+    }
+}
+
 static int ur5_adaptive_settings_ok(const ur5_adaptive_params *prm)
 {
     int j;
@@ -405,14 +421,10 @@ int ur5_adaptive_step(const ur5_adaptive_params *prm, ur5_adaptive_state *st, co
             yn[i + UR5_NQ * k] = ya[at] + 0.25 * (yp[at] - ym[at]);
         }
     }
+    ur5_basis_regressor(yn, prm->basis, prm->count, phi);
     for (j = 0; j < prm->count; ++j) {
         for (i = 0; i < UR5_NQ; ++i) {
-            double sum = 0.0;
-            for (k = 0; k < 10; ++k) {
-                sum += yn[i + UR5_NQ * k] * prm->basis[10 * j + k];
-            }
-            phi[i + UR5_NQ * j] = sum;
-            tau[i] += sum * st->theta[j];
+            tau[i] += phi[i + UR5_NQ * j] * st->theta[j];
         }
     }
     /* the gradient update, projected on the bounds */
@@ -525,15 +537,11 @@ int ur5_rls_step(const ur5_rls_params *prm, ur5_rls_state *st, const double q[],
     }
     ur5_regressor(qm, dqm, ddqm, prm->p, reg);
     ur5_inverse_dynamics(qm, dqm, ddqm, prm->p, nominal);
+    ur5_basis_regressor(reg + UR5_NQ * first, prm->basis, n, phi);
     for (i = 0; i < UR5_NQ; ++i) {
         e[i] = tauf[i] - nominal[i];
         for (j = 0; j < n; ++j) {
-            double sum = 0.0;
-            for (l = 0; l < 10; ++l) {
-                sum += reg[i + UR5_NQ * (first + l)] * prm->basis[10 * j + l];
-            }
-            phi[i + UR5_NQ * j] = sum;
-            e[i] -= sum * st->theta[j];  /* the prediction error y - phi theta */
+            e[i] -= phi[i + UR5_NQ * j] * st->theta[j];  /* the prediction error y - phi theta */
         }
     }
     /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
