@@ -721,9 +721,8 @@ def _read_estimator(r: Reader, top: dict[str, Any], desc: RobotDescription, cont
     torque = r.choice(raw.get("torque", "command"), "estimator.torque", ESTIMATOR_TORQUES)
     if torque == "current" and sensor is None:
         raise r.fail("estimator.torque", "'current' needs a current sensor (the sensor key)")
-    subs = desc.default_substitutions()
-    bound = 10.0 * float(desc.joints[-1].inertial.mass.subs(subs))
-    return Estimator(kind=kind, basis=tuple(float(v.subs(subs)) for v in point_mass_parameters(desc)),
+    basis, bound = _payload_estimate(desc)
+    return Estimator(kind=kind, basis=basis,
                      forgetting=forgetting,
                      filter_a=r.number(raw.get("filter_a", 50.0), "estimator.filter_a", nonnegative=True),
                      torque=torque, initial=r.number(raw.get("initial", 0.0), "estimator.initial"),
@@ -866,6 +865,15 @@ def _read_controller(r: Reader, ctrl: dict[str, Any], model: RobotModel, drive_m
         omega=omega if kind != "none" and not {"kp", "ki", "kd"} & set(ctrl) else None, zeta=zeta)
 
 
+def _payload_estimate(desc: RobotDescription) -> tuple[Vector, float]:
+    """What the adaptive controller and the RLS estimator estimate by default:
+    the last link's standard parameters of 1 kg at the tool origin (their
+    basis), and the bound of the estimate, ten times the last link's mass (kg)."""
+    subs = desc.default_substitutions()
+    basis = tuple(float(v.subs(subs)) for v in point_mass_parameters(desc))
+    return basis, 10.0 * float(desc.joints[-1].inertial.mass.subs(subs))
+
+
 def _read_adaptation(r: Reader, ctrl: dict[str, Any], model: RobotModel, kd: Vector,
                      omega: float) -> Adaptation:
     """``adaptation: {gain, initial, max}`` of the adaptive controller; the
@@ -873,13 +881,12 @@ def _read_adaptation(r: Reader, ctrl: dict[str, Any], model: RobotModel, kd: Vec
     (:func:`payload_adaptation_gain`), 0 kg, ten times the last link's mass."""
     raw = r.optional_mapping(ctrl, "adaptation", "controller.adaptation", {"gain", "initial", "max"})
     desc = model.desc
-    subs = desc.default_substitutions()
-    basis = tuple(float(v.subs(subs)) for v in point_mass_parameters(desc))
+    basis, bound = _payload_estimate(desc)
     if "gain" in raw:
         gain = r.number(raw["gain"], "controller.adaptation.gain", positive=True)
     else:
         gain = payload_adaptation_gain(model, kd, omega)
-    upper = r.number(raw.get("max", 10.0 * float(desc.joints[-1].inertial.mass.subs(subs))),
+    upper = r.number(raw.get("max", bound),
                      "controller.adaptation.max", positive=True)
     initial = r.number(raw.get("initial", 0.0), "controller.adaptation.initial", nonnegative=True)
     if initial > upper:
