@@ -46,8 +46,9 @@ _STATE_SYMBOL = re.compile(r"(q|dq|ddq|tau)[0-9]+\Z")
 #: ``c23``, ``s1m2``, ``c1_10``, ``s1_o1``; see ``generator.emit.trig``).
 #: A kernel binds each parameter it uses to a local of the parameter's own
 #: name (``const double Gr = p[ENP3DOF_P_GR];``), so no parameter may take
-#: one of these forms.
-_KERNEL_LOCAL = re.compile(r"[xsc]m?[0-9][0-9mo_]*\Z")
+#: one of these forms. Forward dynamics names the entries of its L D L^T
+#: factorisation ``fd_...`` (``fd_m1_0``, ``fd_d2``; see ``generator.emit.ldlt``).
+_KERNEL_LOCAL = re.compile(r"[xsc]m?[0-9][0-9mo_]*\Z|fd_")
 
 #: Object-like macros of <math.h> (C99 and the POSIX/GNU extensions): a
 #: kernel local of such a name would be replaced by the preprocessor.
@@ -92,7 +93,7 @@ def parameter_name_problem(name: object, robot: str) -> str | None:
     assert isinstance(name, str)
     if _KERNEL_LOCAL.match(name):
         return (f"{show(name)} has the form of a temporary of the generated kernels"
-                " (x<digits>, s<digits>..., c<digits>...)")
+                " (x<digits>, s<digits>..., c<digits>..., fd_...)")
     if _MATH_MACRO.match(name):
         return f"{show(name)} collides with a <math.h> macro"
     if name.lower().startswith(f"{robot.lower()}_"):

@@ -29,6 +29,7 @@ from ..derive.dynamics.regressor import parameter_doc
 from ..derive.model import RegressorModel, RobotModel, derive_regressor_model, symbolic_quantity
 from ..describe.names import identifier_problem, prefix_problem
 from ..derive.quantities import INPUT_DOC, QUANTITY_BY_NAME
+from .ldlt import MassSolvePlan, mass_solve_plan
 from .plan import KernelPlan, plan_kernel, slot_map
 from .printer import LINE_WIDTH, KernelPrinter, c_double
 from .ctext import CText, c_text, require_c_text
@@ -145,6 +146,7 @@ class ModelPlan:
     closed_form: ClosedFormIK | None
     lagrange_inverse_dynamics_ops: int
     columns: RegressorColumns
+    mass_solve: MassSolvePlan  #: the body of forward dynamics (M, bias and L D L^T in one pass)
 
     @property
     def nr(self) -> int:
@@ -435,6 +437,7 @@ def plan_model(
     joints = tuple(JointRecord(i, j.name, j.type, c_double(j.limits.lower), c_double(j.limits.upper))
                    for i, j in enumerate(desc.joints))
     columns = regressor_columns(model, derive_regressor_model(model), upper)
+    mass_bias = next(k.plan for k in kernels if k.name == "mass_matrix_bias")
     return ModelPlan(
         provenance=provenance_of(desc, source, prefix=prefix, specialised=specialise),
         nq=desc.dof, np_=len(desc.parameters), ntask=ntask, task_rows=model.kin.task_rows,
@@ -442,6 +445,7 @@ def plan_model(
         params=params, joints=joints, kernels=tuple(kernels), symbolic_det=symbolic_det,
         uses_sign=uses_sign, closed_form=_closed_form(model, prefix, constants),
         lagrange_inverse_dynamics_ops=lagrange_ops, columns=columns,
+        mass_solve=mass_solve_plan(mass_bias, desc.dof),
     )
 
 
