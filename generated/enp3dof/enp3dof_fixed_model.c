@@ -1189,28 +1189,115 @@ void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, base to tip
+ * (3 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void enp3dof_fixed_forward_dynamics_unchecked(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
+                                                     const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
+                                                     double out[ENP3DOF_FIXED_NQ], double pivots[ENP3DOF_FIXED_NQ])
+{
+    (void)p;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x6 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
+    const double x8 = 0.0175525*c3;
+    const double x9 = 0.04692097916666666 + 2.0*x8;
+    const double x11 = 0.059500000000000004*c2*s3;
+    const double x13 = 0.059500000000000004*c3;
+    const double x14 = -0.1*(-s2*(0.32745 + x13) - x11) + 0.00606225*s2;
+    const double x15 = -0.1*(-s2*x13 - x11);
+    const double x17 = 0.011106666666666667 + x8;
+    const double x18 = -9.81*c2;
+    const double x19 = dq[0]*dq[0];
+    const double x20 = c2*s2*x19;
+    const double x21 = 0.1475*x20 + x18;
+    const double x22 = 1.37*x21;
+    const double x23 = dq[0]*s2;
+    const double x24 = c3*x23;
+    const double x25 = c2*dq[0];
+    const double x26 = s3*x25;
+    const double x27 = -x24 - x26;
+    const double x28 = dq[1] + dq[2];
+    const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
+    const double x30 = 0.1*x19;
+    const double x31 = 2.0*dq[1]*x23;
+    const double x32 = 0.14*x27*x28 - 0.14*x29 - 0.295*x31 - x30;
+    const double x33 = -0.002776666666666667*x27*x28 + 0.002776666666666667*x29
+        - 0.059500000000000004*x32;
+    const double x34 = 9.81*s2;
+    const double x35 = c2*c2*x19;
+    const double x36 = 0.1475*dq[1];
+    const double x37 = 0.03*x23 + x36;
+    const double x38 = 1.37*(0.03*dq[0]*dq[1]*s2 - 0.1475*x35 - dq[1]*x37 - x34);
+    const double x39 = 0.295*x20 + x18;
+    const double x40 = -c3*x25 + dq[0]*s3*s2;
+    const double x41 = -0.295*dq[1]*dq[1] - 0.295*x35 - x34;
+    const double x42 = -0.14*x28*x28 - 0.14*x40*x40 + c3*x41 + s3*x39;
+    const double x43 = 0.425*s3;
+    const double x44 = x27*x40;
+    const double x45 = 0.14*x44 + c3*x39 - s3*x41;
+    const double x46 = 0.425*c3;
+    const double x47 = x42*x43 + x45*x46;
+    const double x49 = 0.002776666666666667*x44 + 0.059500000000000004*x45;
+    const double fd_m0_0 = 0.097964775 - c2*(-c2*(0.011106666666666667*c3*c3 + 0.0310390625 + x9)
+        - s2*x6) - s2*(-c2*x6 - s2*(0.011106666666666667*s3*s3 + 0.001233));
+    const double fd_m1_0 = x14;
+    const double fd_m2_0 = x15;
+    const double fd_m1_1 = 0.07137350416666667 + x9;
+    const double fd_m2_1 = x17;
+    const double fd_m2_2 = 0.04156744166666667;
+    const double fd_h0 = 0.015015875*dq[0] - 0.1*(c2*(x38 + x42*x46 - x43*x45) - s2*(x22 + x47))
+        - c2*(0.03*x38 + 0.009935354166666667*x31 - 0.202075*(-0.03*x35 - x23*x36 - x23*x37 - x30)
+        - 0.125375*x32 + c3*x33) - s2*(-0.03*x22 - s3*x33);
+    const double fd_h1 = 0.295*x47 + 0.009935354166666667*x20 + 0.202075*x21 + 0.015015875*dq[1]
+        + x49;
+    const double fd_h2 = 0.015015875*dq[2] + x49;
+    const double fd_d0 = fd_m0_0;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_t1_0 = fd_m1_0;
+    const double fd_l1_0 = fd_t1_0*fd_r0;
+    const double fd_t2_0 = fd_m2_0;
+    const double fd_l2_0 = fd_t2_0*fd_r0;
+    const double fd_d1 = fd_m1_1 - fd_t1_0*fd_l1_0;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_t2_1 = fd_m2_1 - fd_t2_0*fd_l1_0;
+    const double fd_l2_1 = fd_t2_1*fd_r1;
+    const double fd_d2 = fd_m2_2 - fd_t2_0*fd_l2_0 - fd_t2_1*fd_l2_1;
+    const double fd_r2 = 1.0/fd_d2;
+    const double fd_y0 = tau[0] - fd_h0;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
+    const double fd_y2 = tau[2] - fd_h2 - fd_l2_0*fd_y0 - fd_l2_1*fd_y1;
+    const double ddq2 = fd_y2*fd_r2;
+    const double ddq1 = fd_y1*fd_r1 - fd_l2_1*ddq2;
+    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1 - fd_l2_0*ddq2;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    out[2] = ddq2;
+    pivots[0] = fd_d0;
+    pivots[1] = fd_d1;
+    pivots[2] = fd_d2;
+}
+
 int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
-    double mass_bias[ENP3DOF_FIXED_NQ * (ENP3DOF_FIXED_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ;
+    double pivots[ENP3DOF_FIXED_NQ];
     int i, status = ENP3DOF_FIXED_OK;
     if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq) || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
         status = ENP3DOF_FIXED_BAD_INPUT;
     } else {
-        enp3dof_fixed_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(ENP3DOF_FIXED_NQ * (ENP3DOF_FIXED_NQ + 1), mass_bias)) {
-            status = ENP3DOF_FIXED_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(ENP3DOF_FIXED_NQ, mass) != 0) {
+        enp3dof_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(ENP3DOF_FIXED_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = ENP3DOF_FIXED_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(ENP3DOF_FIXED_NQ, mass, out);
-            if (!robogen_all_finite(ENP3DOF_FIXED_NQ, out)) {
-                status = ENP3DOF_FIXED_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = ENP3DOF_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != ENP3DOF_FIXED_OK) {

@@ -381,7 +381,10 @@ void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (base to tip; no square root, one division per joint, no inverse).
+ *   operations: 200 (add 73, mul 120, div 3, calls 4), of which the
+ *   solve 32; and the checks of the inputs, the pivots and ddq
  *   tau[ENP3DOF_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[ENP3DOF_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns ENP3DOF_FIXED_OK, ENP3DOF_FIXED_NOT_POSITIVE, ENP3DOF_FIXED_BAD_INPUT (an entry of q, dq, tau

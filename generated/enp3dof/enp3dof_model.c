@@ -1321,28 +1321,137 @@ void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_N
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, base to tip
+ * (3 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void enp3dof_forward_dynamics_unchecked(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                                               const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                               double out[ENP3DOF_NQ], double pivots[ENP3DOF_NQ])
+{
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I1 = p[ENP3DOF_P_I1];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double Jm = p[ENP3DOF_P_JM];
+    const double Bm = p[ENP3DOF_P_BM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = Gr*Gr;
+    const double x1 = Jm*x0;
+    const double x2 = h*h;
+    const double x3 = I3 + lg3*lg3*m3;
+    const double x4 = l2*m3;
+    const double x5 = lg3*x4;
+    const double x6 = -c3*s3*x3 - s3*x5;
+    const double x7 = lg2*lg2;
+    const double x8 = c3*x5;
+    const double x9 = I2 + l2*l2*m3 + 2.0*x8;
+    const double x10 = lg3*m3;
+    const double x11 = c2*s3*x10;
+    const double x12 = lg2*m2;
+    const double x13 = c3*x10;
+    const double x14 = -d2*(-s2*(x12 + x13 + x4) - x11) + h*lg2*m2*s2;
+    const double x15 = -d2*(-s2*x13 - x11);
+    const double x16 = x1 + x3;
+    const double x17 = x3 + x8;
+    const double x18 = -c2*g0;
+    const double x19 = dq[0]*dq[0];
+    const double x20 = c2*s2*x19;
+    const double x21 = lg2*x20 + x18;
+    const double x22 = m2*x21;
+    const double x23 = dq[0]*s2;
+    const double x24 = c3*x23;
+    const double x25 = c2*dq[0];
+    const double x26 = s3*x25;
+    const double x27 = -x24 - x26;
+    const double x28 = dq[1] + dq[2];
+    const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
+    const double x30 = d2*x19;
+    const double x31 = 2.0*dq[1]*x23;
+    const double x32 = -l2*x31 + lg3*x27*x28 - lg3*x29 - x30;
+    const double x33 = -I3*x27*x28 + I3*x29 - x10*x32;
+    const double x34 = g0*s2;
+    const double x35 = c2*c2*x19;
+    const double x36 = dq[1]*lg2;
+    const double x37 = h*x23 + x36;
+    const double x38 = m2*(dq[0]*dq[1]*h*s2 - dq[1]*x37 - lg2*x35 - x34);
+    const double x39 = l2*x20 + x18;
+    const double x40 = -c3*x25 + dq[0]*s3*s2;
+    const double x41 = -dq[1]*dq[1]*l2 - l2*x35 - x34;
+    const double x42 = c3*x41 - lg3*x28*x28 - lg3*x40*x40 + s3*x39;
+    const double x43 = m3*s3;
+    const double x44 = x27*x40;
+    const double x45 = c3*x39 + lg3*x44 - s3*x41;
+    const double x46 = c3*m3;
+    const double x47 = x42*x43 + x45*x46;
+    const double x48 = Bm*x0;
+    const double x49 = I3*x44 + x10*x45;
+    const double fd_m0_0 = I1 - c2*(-c2*(c3*c3*x3 - m2*(-x2 - x7) + x9) - s2*x6) + d2*d2*(m2 + m3)
+        + 2.0*d2*h*m2 - s2*(-c2*x6 - s2*(m2*x2 + s3*s3*x3)) + x1;
+    const double fd_m1_0 = x14;
+    const double fd_m2_0 = x15;
+    const double fd_m1_1 = m2*x7 + x16 + x9;
+    const double fd_m2_1 = x17;
+    const double fd_m2_2 = x16;
+    const double fd_h0 = Bm*dq[0]*x0 - c2*(I2*x31 + c3*x33 + h*x38 - x12*(-h*x35 - x23*x36 - x23*x37
+        - x30) - x32*x4) - d2*(c2*(x38 + x42*x46 - x43*x45) - s2*(x22 + x47)) - s2*(-h*x22
+        - s3*x33);
+    const double fd_h1 = I2*x20 + dq[1]*x48 + l2*x47 + x12*x21 + x49;
+    const double fd_h2 = dq[2]*x48 + x49;
+    const double fd_d0 = fd_m0_0;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_t1_0 = fd_m1_0;
+    const double fd_l1_0 = fd_t1_0*fd_r0;
+    const double fd_t2_0 = fd_m2_0;
+    const double fd_l2_0 = fd_t2_0*fd_r0;
+    const double fd_d1 = fd_m1_1 - fd_t1_0*fd_l1_0;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_t2_1 = fd_m2_1 - fd_t2_0*fd_l1_0;
+    const double fd_l2_1 = fd_t2_1*fd_r1;
+    const double fd_d2 = fd_m2_2 - fd_t2_0*fd_l2_0 - fd_t2_1*fd_l2_1;
+    const double fd_r2 = 1.0/fd_d2;
+    const double fd_y0 = tau[0] - fd_h0;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
+    const double fd_y2 = tau[2] - fd_h2 - fd_l2_0*fd_y0 - fd_l2_1*fd_y1;
+    const double ddq2 = fd_y2*fd_r2;
+    const double ddq1 = fd_y1*fd_r1 - fd_l2_1*ddq2;
+    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1 - fd_l2_0*ddq2;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    out[2] = ddq2;
+    pivots[0] = fd_d0;
+    pivots[1] = fd_d1;
+    pivots[2] = fd_d2;
+}
+
 int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
 {
-    double mass_bias[ENP3DOF_NQ * (ENP3DOF_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + ENP3DOF_NQ * ENP3DOF_NQ;
+    double pivots[ENP3DOF_NQ];
     int i, status = ENP3DOF_OK;
     if (!robogen_all_finite(ENP3DOF_NQ, q) || !robogen_all_finite(ENP3DOF_NQ, dq) || !robogen_all_finite(ENP3DOF_NQ, tau) || !robogen_all_finite(ENP3DOF_NP, p)) {
         status = ENP3DOF_BAD_INPUT;
     } else {
-        enp3dof_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(ENP3DOF_NQ * (ENP3DOF_NQ + 1), mass_bias)) {
-            status = ENP3DOF_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(ENP3DOF_NQ, mass) != 0) {
+        enp3dof_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(ENP3DOF_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = ENP3DOF_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < ENP3DOF_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(ENP3DOF_NQ, mass, out);
-            if (!robogen_all_finite(ENP3DOF_NQ, out)) {
-                status = ENP3DOF_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = ENP3DOF_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != ENP3DOF_OK) {

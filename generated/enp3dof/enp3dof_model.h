@@ -365,7 +365,10 @@ void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_N
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (base to tip; no square root, one division per joint, no inverse).
+ *   operations: 234 (add 83, mul 144, div 3, calls 4), of which the
+ *   solve 32; and the checks of the inputs, the pivots and ddq
  *   tau[ENP3DOF_NQ]: joint torques/forces (N m or N)
  *   out[ENP3DOF_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns ENP3DOF_OK, ENP3DOF_NOT_POSITIVE, ENP3DOF_BAD_INPUT (an entry of q, dq, tau or p

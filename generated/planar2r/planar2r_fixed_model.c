@@ -660,28 +660,64 @@ void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const doub
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, base to tip
+ * (1 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void planar2r_fixed_forward_dynamics_unchecked(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
+                                                      const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP],
+                                                      double out[PLANAR2R_FIXED_NQ], double pivots[PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 0.4*c2;
+    const double x2 = 0.21333333333333335 + x0;
+    const double x3 = 9.81*c1;
+    const double x4 = 9.81*s1 - dq[0]*dq[0];
+    const double x5 = c2*x3 - s2*x4;
+    const double x6 = 0.4*x5;
+    const double fd_m0_0 = 1.7133333333333334 + 2.0*x0;
+    const double fd_m1_0 = x2;
+    const double fd_m1_1 = 0.21333333333333335;
+    const double fd_h0 = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x3 + c2*x5
+        + s2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c2*x4 + s2*x3) + x6;
+    const double fd_h1 = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x6;
+    const double fd_d0 = fd_m0_0;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_t1_0 = fd_m1_0;
+    const double fd_l1_0 = fd_t1_0*fd_r0;
+    const double fd_d1 = fd_m1_1 - fd_t1_0*fd_l1_0;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_y0 = tau[0] - fd_h0;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
+    const double ddq1 = fd_y1*fd_r1;
+    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    pivots[0] = fd_d0;
+    pivots[1] = fd_d1;
+}
+
 int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
-    double mass_bias[PLANAR2R_FIXED_NQ * (PLANAR2R_FIXED_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ;
+    double pivots[PLANAR2R_FIXED_NQ];
     int i, status = PLANAR2R_FIXED_OK;
     if (!robogen_all_finite(PLANAR2R_FIXED_NQ, q) || !robogen_all_finite(PLANAR2R_FIXED_NQ, dq) || !robogen_all_finite(PLANAR2R_FIXED_NQ, tau)) {
         status = PLANAR2R_FIXED_BAD_INPUT;
     } else {
-        planar2r_fixed_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(PLANAR2R_FIXED_NQ * (PLANAR2R_FIXED_NQ + 1), mass_bias)) {
-            status = PLANAR2R_FIXED_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(PLANAR2R_FIXED_NQ, mass) != 0) {
+        planar2r_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(PLANAR2R_FIXED_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = PLANAR2R_FIXED_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(PLANAR2R_FIXED_NQ, mass, out);
-            if (!robogen_all_finite(PLANAR2R_FIXED_NQ, out)) {
-                status = PLANAR2R_FIXED_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = PLANAR2R_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != PLANAR2R_FIXED_OK) {

@@ -345,7 +345,10 @@ void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const doub
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (base to tip; no square root, one division per joint, no inverse).
+ *   operations: 52 (add 19, mul 25, div 2, calls 6), of which the
+ *   solve 13; and the checks of the inputs, the pivots and ddq
  *   tau[PLANAR2R_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[PLANAR2R_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns PLANAR2R_FIXED_OK, PLANAR2R_FIXED_NOT_POSITIVE, PLANAR2R_FIXED_BAD_INPUT (an entry of q, dq, tau

@@ -699,28 +699,72 @@ void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, base to tip
+ * (1 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void planar2r_forward_dynamics_unchecked(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                                                const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                                                double out[PLANAR2R_NQ], double pivots[PLANAR2R_NQ])
+{
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double I1 = p[PLANAR2R_P_I1];
+    const double I2 = p[PLANAR2R_P_I2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = c2*l1*lc2*m2;
+    const double x1 = I2 + lc2*lc2*m2;
+    const double x2 = x0 + x1;
+    const double x3 = c1*g0;
+    const double x4 = -dq[0]*dq[0]*l1 + g0*s1;
+    const double x5 = m2*(c2*x3 - s2*x4);
+    const double x6 = lc2*x5;
+    const double fd_m0_0 = I1 + l1*l1*m2 + lc1*lc1*m1 + 2.0*x0 + x1;
+    const double fd_m1_0 = x2;
+    const double fd_m1_1 = x1;
+    const double fd_h0 = ((1.0/20.0))*dq[0] + l1*(c2*x5 + m2*s2*(c2*x4 - lc2*(dq[0] + dq[1])*(dq[0]
+        + dq[1]) + s2*x3)) + lc1*m1*x3 + x6 + ((1.0/10.0))*planar2r_sign(dq[0]);
+    const double fd_h1 = ((1.0/20.0))*dq[1] + x6 + ((1.0/10.0))*planar2r_sign(dq[1]);
+    const double fd_d0 = fd_m0_0;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_t1_0 = fd_m1_0;
+    const double fd_l1_0 = fd_t1_0*fd_r0;
+    const double fd_d1 = fd_m1_1 - fd_t1_0*fd_l1_0;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_y0 = tau[0] - fd_h0;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
+    const double ddq1 = fd_y1*fd_r1;
+    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    pivots[0] = fd_d0;
+    pivots[1] = fd_d1;
+}
+
 int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
 {
-    double mass_bias[PLANAR2R_NQ * (PLANAR2R_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + PLANAR2R_NQ * PLANAR2R_NQ;
+    double pivots[PLANAR2R_NQ];
     int i, status = PLANAR2R_OK;
     if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq) || !robogen_all_finite(PLANAR2R_NQ, tau) || !robogen_all_finite(PLANAR2R_NP, p)) {
         status = PLANAR2R_BAD_INPUT;
     } else {
-        planar2r_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(PLANAR2R_NQ * (PLANAR2R_NQ + 1), mass_bias)) {
-            status = PLANAR2R_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(PLANAR2R_NQ, mass) != 0) {
+        planar2r_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(PLANAR2R_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = PLANAR2R_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < PLANAR2R_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(PLANAR2R_NQ, mass, out);
-            if (!robogen_all_finite(PLANAR2R_NQ, out)) {
-                status = PLANAR2R_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = PLANAR2R_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != PLANAR2R_OK) {

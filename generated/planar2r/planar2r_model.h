@@ -327,7 +327,10 @@ void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (base to tip; no square root, one division per joint, no inverse).
+ *   operations: 69 (add 23, mul 38, div 2, calls 6), of which the
+ *   solve 13; and the checks of the inputs, the pivots and ddq
  *   tau[PLANAR2R_NQ]: joint torques/forces (N m or N)
  *   out[PLANAR2R_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns PLANAR2R_OK, PLANAR2R_NOT_POSITIVE, PLANAR2R_BAD_INPUT (an entry of q, dq, tau or p

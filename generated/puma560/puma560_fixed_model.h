@@ -467,7 +467,10 @@ void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (tip to base; no square root, one division per joint, no inverse).
+ *   operations: 853 (add 345, mul 486, div 6, calls 16), of which the
+ *   solve 135; and the checks of the inputs, the pivots and ddq
  *   tau[PUMA560_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[PUMA560_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns PUMA560_FIXED_OK, PUMA560_FIXED_NOT_POSITIVE, PUMA560_FIXED_BAD_INPUT (an entry of q, dq, tau

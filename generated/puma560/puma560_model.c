@@ -4031,28 +4031,361 @@ void puma560_manipulability(const double q[PUMA560_NQ], const double p[PUMA560_N
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, tip to base
+ * (13 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void puma560_forward_dynamics_unchecked(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                                               const double tau[PUMA560_NQ], const double p[PUMA560_NP],
+                                               double out[PUMA560_NQ], double pivots[PUMA560_NQ])
+{
+    const double d2 = p[PUMA560_P_D2];
+    const double d3 = p[PUMA560_P_D3];
+    const double a2 = p[PUMA560_P_A2];
+    const double a3 = p[PUMA560_P_A3];
+    const double d4 = p[PUMA560_P_D4];
+    const double m2 = p[PUMA560_P_M2];
+    const double m3 = p[PUMA560_P_M3];
+    const double m4 = p[PUMA560_P_M4];
+    const double m5 = p[PUMA560_P_M5];
+    const double m6 = p[PUMA560_P_M6];
+    const double g0 = p[PUMA560_P_G0];
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = m4 + m5 + m6;
+    const double x1 = m3 + x0;
+    const double x2 = -0.016*m2;
+    const double x3 = d3*x1;
+    const double x4 = 0.014*m3;
+    const double x5 = 0.032*m6;
+    const double x6 = s5*s4;
+    const double x7 = x5*x6;
+    const double x8 = x4 + x7;
+    const double x9 = d3*d3;
+    const double x10 = 2.0*d3*x8;
+    const double x14 = a3*a3;
+    const double x15 = s5*x5;
+    const double x16 = c4*x15;
+    const double x17 = a3*x16;
+    const double x18 = 2.0*x17;
+    const double x19 = c5*c5;
+    const double x21 = s5*s5;
+    const double x22 = 0.00015 + 0.001024*m6;
+    const double x23 = c6*c6*x22 + s6*s6*x22;
+    const double x24 = 0.0003 + x23;
+    const double x25 = 0.0013 + 0.00033999999999999997*x19 + x21*x24;
+    const double x26 = 0.0125 + 0.00019600000000000002*m3 + x0*x14 + x18 + x25;
+    const double x27 = -0.019*m4;
+    const double x28 = c5*x5;
+    const double x29 = x27 + x28;
+    const double x30 = -x29;
+    const double x31 = a3*x0;
+    const double x32 = c5*s5;
+    const double x33 = 0.00033999999999999997*x32 - x24*x32;
+    const double x34 = -c4*x33 + d4*x16;
+    const double x35 = -a3*x30 + d4*x31 + x34;
+    const double x36 = c3*x35;
+    const double x37 = -s3*x26 + x36;
+    const double x38 = s3*x35;
+    const double x39 = c4*c4;
+    const double x40 = 0.0018 + 0.000361*m4;
+    const double x41 = 0.00033999999999999997*x21 + x19*x24 + x40;
+    const double x42 = s4*s4;
+    const double x43 = 0.0004 + x23;
+    const double x44 = x40 + x43;
+    const double x45 = d4*d4;
+    const double x47 = 0.066 - 2.0*d4*x30;
+    const double x48 = 0.005096000000000001*m3 + x0*x45 + x39*x41 + x42*x44 + x47;
+    const double x49 = c3*x48 - x38;
+    const double x50 = 0.006*m2;
+    const double x51 = x16 + x31;
+    const double x52 = s3*x51;
+    const double x53 = 0.07*m3 + d4*x0 + x29;
+    const double x54 = -x53;
+    const double x55 = c3*x54 + x52;
+    const double x56 = -0.068*x50 - a2*x55 + c3*x37 + s3*x49;
+    const double x58 = a2*a2;
+    const double x59 = c3*x51;
+    const double x60 = -s3*x54 + x59;
+    const double x61 = 2.0*a2*x60;
+    const double x62 = 0.068*m2;
+    const double x63 = -0.07*m3;
+    const double x64 = d4*x7;
+    const double x65 = -0.014*x63 - s4*x33 + x64;
+    const double x66 = -a3*x7 + c4*s4*x41 - c4*s4*x44;
+    const double x67 = -c3*x66 + s3*x65;
+    const double x68 = -c2*(-0.006*x2 + c3*x65 - d3*x55 + s3*x66) - d2*(c2*(-x50 - x55) - s2*(a2*x1
+        + x60 + x62)) - s2*(-0.068*x2 - a2*x3 - a2*x8 - d3*x60 - x67);
+    const double x69 = c3*x53 - x52;
+    const double x70 = s3*x53 + x59;
+    const double x71 = -c2*(c3*x65 + d3*x69 + s3*x66) - d2*(c2*x69 - s2*x70) - s2*(-d3*x70 - x67);
+    const double x72 = d3*x7;
+    const double x73 = -x34;
+    const double x74 = -x17 - x25;
+    const double x75 = -c2*(-a2*x16 - c3*x72 + c3*x74 + s3*x73) - d2*(0.032*m6*s5*s4*s3*s2
+        - c3*c2*x7) - s2*(c3*x73 + s3*x72 - s3*x74);
+    const double x76 = c4*c3;
+    const double x77 = -s3*x15 + x28*x76;
+    const double x78 = c4*s3*x28 + c3*x15;
+    const double x79 = s4*x28;
+    const double x80 = a3*x79;
+    const double x81 = -d4*x79 - s4*x43;
+    const double x82 = -c2*(-a2*x79 - c3*x80 + d3*x77 + s3*x81) - d2*(c2*x77 - s2*x78) - s2*(c3*x81
+        - d3*x78 + s3*x80);
+    const double x83 = 4e-05*c5;
+    const double x84 = -c2*(4e-05*c4*s5*s3 - c3*x83) - s2*(4e-05*s5*x76 + s3*x83);
+    const double x85 = 0.004900000000000001*m3 - x0*(-x14 - x45) + x18 + x39*x44 + x41*x42 + x47;
+    const double x86 = a2*x70 + x85;
+    const double x87 = -s4*x33 + x64;
+    const double x88 = -a2*s3*x7 - x87;
+    const double x89 = a3*x15 + c4*d4*x28 + c4*x43;
+    const double x90 = a2*x78 + x89;
+    const double x91 = 4e-05*x6;
+    const double x92 = -x87;
+    const double x93 = puma560_sign(dq[0]);
+    const double x94 = g0*s2;
+    const double x95 = 0.068*dq[1];
+    const double x96 = dq[0]*s2;
+    const double x97 = -0.016*x96 + x95;
+    const double x98 = c2*dq[0];
+    const double x99 = -0.006*x96 + 0.068*x98;
+    const double x100 = -0.016*dq[0]*dq[1]*s2 - dq[1]*x97 - x94 - x98*x99;
+    const double x101 = c3*x96;
+    const double x102 = s3*x98;
+    const double x103 = -x101 - x102;
+    const double x104 = x103*x103;
+    const double x105 = -c2*g0;
+    const double x106 = dq[0]*dq[0];
+    const double x107 = c2*s2*x106;
+    const double x108 = a2*x107 + x105;
+    const double x109 = c3*x108;
+    const double x110 = dq[1] + dq[2];
+    const double x111 = c3*x98;
+    const double x112 = s3*x96;
+    const double x113 = x111 - x112;
+    const double x114 = -x113;
+    const double x115 = 0.014*x114 + 0.07*x110;
+    const double x116 = -dq[1]*x111 + dq[1]*x112 + dq[2]*x114;
+    const double x117 = c2*c2*x106;
+    const double x118 = a2*dq[1];
+    const double x119 = d3*x96 + x118;
+    const double x120 = -a2*x117 + d3*dq[0]*dq[1]*s2 - dq[1]*x119 - x94;
+    const double x121 = s3*x120;
+    const double x122 = -0.014*x116 + 0.07*x104 + x109 + x110*x115 - x121;
+    const double x123 = c4*x110 - s4*x103;
+    const double x124 = c4*x103 + s4*x110;
+    const double x125 = x110*x110;
+    const double x126 = -a3*x114 - d4*x103;
+    const double x127 = d4*x125 - x103*x126 + x109 - x121;
+    const double x128 = -x127;
+    const double x129 = c5*x128;
+    const double x130 = c3*x120 + s3*x108;
+    const double x131 = -a3*x125 + x114*x126 + x130;
+    const double x132 = dq[1]*x101 + dq[1]*x102 - dq[2]*x103;
+    const double x133 = x110*x114;
+    const double x134 = d2*x106;
+    const double x135 = d3*x117 + x118*x96 + x119*x96 + x134;
+    const double x136 = a3*x103*x110 - a3*x132 - d4*x116 - d4*x133 - x135;
+    const double x137 = c4*x131 + s4*x136;
+    const double x138 = s5*x137;
+    const double x139 = dq[4] + x123;
+    const double x140 = dq[3] + x113;
+    const double x141 = c5*x124 - s5*x140;
+    const double x142 = c6*x141 + s6*x139;
+    const double x143 = c6*x139 - s6*x141;
+    const double x144 = m5*(-x129 - x138) - m6*(-0.032*x142*x142 - 0.032*x143*x143 + x129 + x138);
+    const double x145 = c5*x137 - s5*x128;
+    const double x146 = c5*x140 + s5*x124;
+    const double x147 = dq[5] + x146;
+    const double x148 = x142*x147;
+    const double x149 = c4*x136 - s4*x131;
+    const double x150 = -dq[3]*x124 - s4*x116;
+    const double x151 = -x132;
+    const double x152 = -x146;
+    const double x153 = c4*x116 + dq[3]*x123;
+    const double x154 = c5*x153 + dq[4]*x152 - s5*x151;
+    const double x155 = c6*x150 - dq[5]*x142 - s6*x154;
+    const double x156 = 0.032*x148 + 0.032*x155 + c6*x145 + s6*x149;
+    const double x157 = c6*m6;
+    const double x158 = x143*x147;
+    const double x159 = c6*x154 + dq[5]*x143 + s6*x150;
+    const double x160 = 0.032*x158 - 0.032*x159 + c6*x149 - s6*x145;
+    const double x161 = m6*s6;
+    const double x162 = m5*x145 + x156*x157 - x160*x161;
+    const double x163 = c5*x144 - m4*(0.019*x123*x123 + 0.019*x124*x124 - x127) + s5*x162;
+    const double x164 = m3*x122 + x163;
+    const double x165 = x103*x114;
+    const double x166 = 0.014*x103*x110 + 0.014*x132 - 0.07*x165 + x130;
+    const double x167 = -0.019*x140;
+    const double x168 = 0.019*x153 + x123*x167 + x149;
+    const double x169 = m4*x168 + m5*x149 + x156*x161 + x157*x160;
+    const double x170 = -0.019*x150 + x124*x167 + x137;
+    const double x171 = c5*x162 + m4*x170 - s5*x144;
+    const double x172 = c4*x171 - s4*x169;
+    const double x173 = m3*x166 + x172;
+    const double x174 = c3*x173 - s3*x164;
+    const double x175 = -0.016*x98;
+    const double x176 = 0.006*dq[1];
+    const double x177 = -x175 - x176;
+    const double x178 = dq[1]*x175 + dq[1]*x177 + x105 + x96*x99;
+    const double x179 = c3*x164 + s3*x173;
+    const double x180 = dq[1]*x98;
+    const double x181 = c2*dq[0]*x177 - x134 - x176*x98 - x95*x96 - x96*x97;
+    const double x182 = 0.0013*x151;
+    const double x183 = x139*x141;
+    const double x184 = c5*x151 + dq[4]*x141 + s5*x153;
+    const double x185 = 4e-05*x184;
+    const double x186 = -0.00010000000000000005*x183 - 0.0003*x184 - x185;
+    const double x187 = c5*x186;
+    const double x188 = x139*x152;
+    const double x189 = 0.00010999999999999999*x148 + 0.00015*x155 + x156*x5;
+    const double x190 = 4e-05*x143*x147 - 0.00015*x158 + 0.00015*x159 - x160*x5;
+    const double x191 = 0.00010000000000000005*x188 + 0.0003*x154 + c6*x190 - s6*x189;
+    const double x192 = s5*x191;
+    const double x193 = c4*x169 + s4*x171;
+    const double x194 = 0.0125*x132 - a3*x193 + x166*x4 - x182 + x187 + x192;
+    const double x195 = -0.014*x104 - 0.07*x116 - x114*x115 - x135;
+    const double x196 = x124*x140;
+    const double x197 = 0.0004*x150 + c6*x189 + s6*x190;
+    const double x198 = 0.0018*x150 + 0.0005*x196 + x170*x27 + x197;
+    const double x199 = 0.0018*x153 - 0.0005*x123*x140 + c5*x191 - s5*x186 - x168*x27;
+    const double x200 = 0.066*x116 + 0.053500000000000006*x133 + c4*x199 - d4*x193 - s4*x198
+        - x122*x4 + x195*x63;
+    const double x201 = dq[1]*x96;
+    const double x202 = puma560_sign(dq[1]);
+    const double x203 = -0.053500000000000006*x165 + a3*x163 + c4*x198 + d4*x172 + s4*x199
+        - x166*x63;
+    const double x204 = puma560_sign(dq[2]);
+    const double x205 = puma560_sign(dq[3]);
+    const double x206 = puma560_sign(dq[4]);
+    const double x207 = puma560_sign(dq[5]);
+    const double fd_m0_0 = 2.0*d2*(x2 + x3 + x8) + 1.49076360437411 - c2*(-c2*(0.524
+        + 0.004880000000000001*m2 + c3*(c3*x26 + x38) + s3*(s3*x48 + x36) - x1*(-x58 - x9) + x10
+        + x61) - s2*x56) + d2*d2*(m2 + x1) - s2*(-c2*x56 - s2*(0.13 + 0.000292*m2 + c3*x49 - s3*x37
+        + x1*x9 + x10));
+    const double fd_m1_0 = x68;
+    const double fd_m2_0 = x71;
+    const double fd_m3_0 = x75;
+    const double fd_m4_0 = x82;
+    const double fd_m5_0 = x84;
+    const double fd_m1_1 = 5.293246358025 + 0.004660000000000001*m2 + x1*x58 + x61 + x85;
+    const double fd_m2_1 = x86;
+    const double fd_m3_1 = x88;
+    const double fd_m4_1 = x90;
+    const double fd_m5_1 = x91;
+    const double fd_m2_2 = 0.86242563124731 + x85;
+    const double fd_m3_2 = x92;
+    const double fd_m4_2 = x89;
+    const double fd_m5_2 = x91;
+    const double fd_m3_3 = 0.2023536943736 + x25;
+    const double fd_m5_3 = x83;
+    const double fd_m4_4 = 0.181052127515 + x43;
+    const double fd_m5_5 = 0.20586599086;
+    const double fd_h0 = -1.252222*x93*x93 + 25.9836065*x93 + 5.8018217679508*dq[0] - c2*(0.933*x201
+        - a2*(m3*x195 + x193) + c3*x194 + d3*x174 + s3*x200 + x100*x2 - x181*x62) - d2*(c2*(m2*x100
+        + x174) - s2*(m2*x178 + x179)) - s2*(0.006*m2*x181 + 0.524*c2*dq[0]*dq[1] - 0.669*x180
+        + c3*x200 - d3*x179 - s3*x194 - x178*x2);
+    const double fd_h1 = 2.9649125*x202*x202 + 10.6197775*x202 + 9.496868641825*dq[1] + 0.394*x107
+        + a2*x179 - x100*x50 + x178*x62 + x203;
+    const double fd_h2 = 0.72503505*x204*x204 + 6.36419655*x204 + 3.9804259903722*dq[2] + x203;
+    const double fd_h3 = -0.21670374*x205*x205 + 1.06831142*x205 + 0.411645229697152*dq[3] + x182
+        - x187 - x192;
+    const double fd_h4 = -0.18843826*x206*x206 + 0.85444524*x206 + 0.4272830209354*dq[4] + x197;
+    const double fd_h5 = -0.25076322*x207*x207 + 0.55443978*x207 + 0.2158232532732*dq[5] + x185;
+    const double fd_d5 = fd_m5_5;
+    const double fd_r5 = 1.0/fd_d5;
+    const double fd_t3_5 = fd_m5_3;
+    const double fd_l3_5 = fd_t3_5*fd_r5;
+    const double fd_t2_5 = fd_m5_2;
+    const double fd_l2_5 = fd_t2_5*fd_r5;
+    const double fd_t1_5 = fd_m5_1;
+    const double fd_l1_5 = fd_t1_5*fd_r5;
+    const double fd_t0_5 = fd_m5_0;
+    const double fd_l0_5 = fd_t0_5*fd_r5;
+    const double fd_d4 = fd_m4_4;
+    const double fd_r4 = 1.0/fd_d4;
+    const double fd_t2_4 = fd_m4_2;
+    const double fd_l2_4 = fd_t2_4*fd_r4;
+    const double fd_t1_4 = fd_m4_1;
+    const double fd_l1_4 = fd_t1_4*fd_r4;
+    const double fd_t0_4 = fd_m4_0;
+    const double fd_l0_4 = fd_t0_4*fd_r4;
+    const double fd_d3 = fd_m3_3 - fd_t3_5*fd_l3_5;
+    const double fd_r3 = 1.0/fd_d3;
+    const double fd_t2_3 = fd_m3_2 - fd_t2_5*fd_l3_5;
+    const double fd_l2_3 = fd_t2_3*fd_r3;
+    const double fd_t1_3 = fd_m3_1 - fd_t1_5*fd_l3_5;
+    const double fd_l1_3 = fd_t1_3*fd_r3;
+    const double fd_t0_3 = fd_m3_0 - fd_t0_5*fd_l3_5;
+    const double fd_l0_3 = fd_t0_3*fd_r3;
+    const double fd_d2 = fd_m2_2 - fd_t2_5*fd_l2_5 - fd_t2_4*fd_l2_4 - fd_t2_3*fd_l2_3;
+    const double fd_r2 = 1.0/fd_d2;
+    const double fd_t1_2 = fd_m2_1 - fd_t1_5*fd_l2_5 - fd_t1_4*fd_l2_4 - fd_t1_3*fd_l2_3;
+    const double fd_l1_2 = fd_t1_2*fd_r2;
+    const double fd_t0_2 = fd_m2_0 - fd_t0_5*fd_l2_5 - fd_t0_4*fd_l2_4 - fd_t0_3*fd_l2_3;
+    const double fd_l0_2 = fd_t0_2*fd_r2;
+    const double fd_d1 = fd_m1_1 - fd_t1_5*fd_l1_5 - fd_t1_4*fd_l1_4 - fd_t1_3*fd_l1_3
+        - fd_t1_2*fd_l1_2;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_t0_1 = fd_m1_0 - fd_t0_5*fd_l1_5 - fd_t0_4*fd_l1_4 - fd_t0_3*fd_l1_3
+        - fd_t0_2*fd_l1_2;
+    const double fd_l0_1 = fd_t0_1*fd_r1;
+    const double fd_d0 = fd_m0_0 - fd_t0_5*fd_l0_5 - fd_t0_4*fd_l0_4 - fd_t0_3*fd_l0_3
+        - fd_t0_2*fd_l0_2 - fd_t0_1*fd_l0_1;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_y5 = tau[5] - fd_h5;
+    const double fd_y4 = tau[4] - fd_h4;
+    const double fd_y3 = tau[3] - fd_h3 - fd_l3_5*fd_y5;
+    const double fd_y2 = tau[2] - fd_h2 - fd_l2_5*fd_y5 - fd_l2_4*fd_y4 - fd_l2_3*fd_y3;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_5*fd_y5 - fd_l1_4*fd_y4 - fd_l1_3*fd_y3
+        - fd_l1_2*fd_y2;
+    const double fd_y0 = tau[0] - fd_h0 - fd_l0_5*fd_y5 - fd_l0_4*fd_y4 - fd_l0_3*fd_y3
+        - fd_l0_2*fd_y2 - fd_l0_1*fd_y1;
+    const double ddq0 = fd_y0*fd_r0;
+    const double ddq1 = fd_y1*fd_r1 - fd_l0_1*ddq0;
+    const double ddq2 = fd_y2*fd_r2 - fd_l1_2*ddq1 - fd_l0_2*ddq0;
+    const double ddq3 = fd_y3*fd_r3 - fd_l2_3*ddq2 - fd_l1_3*ddq1 - fd_l0_3*ddq0;
+    const double ddq4 = fd_y4*fd_r4 - fd_l2_4*ddq2 - fd_l1_4*ddq1 - fd_l0_4*ddq0;
+    const double ddq5 = fd_y5*fd_r5 - fd_l3_5*ddq3 - fd_l2_5*ddq2 - fd_l1_5*ddq1 - fd_l0_5*ddq0;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    out[2] = ddq2;
+    out[3] = ddq3;
+    out[4] = ddq4;
+    out[5] = ddq5;
+    pivots[0] = fd_d5;
+    pivots[1] = fd_d4;
+    pivots[2] = fd_d3;
+    pivots[3] = fd_d2;
+    pivots[4] = fd_d1;
+    pivots[5] = fd_d0;
+}
+
 int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ])
 {
-    double mass_bias[PUMA560_NQ * (PUMA560_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + PUMA560_NQ * PUMA560_NQ;
+    double pivots[PUMA560_NQ];
     int i, status = PUMA560_OK;
     if (!robogen_all_finite(PUMA560_NQ, q) || !robogen_all_finite(PUMA560_NQ, dq) || !robogen_all_finite(PUMA560_NQ, tau) || !robogen_all_finite(PUMA560_NP, p)) {
         status = PUMA560_BAD_INPUT;
     } else {
-        puma560_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(PUMA560_NQ * (PUMA560_NQ + 1), mass_bias)) {
-            status = PUMA560_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(PUMA560_NQ, mass) != 0) {
+        puma560_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(PUMA560_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = PUMA560_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < PUMA560_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(PUMA560_NQ, mass, out);
-            if (!robogen_all_finite(PUMA560_NQ, out)) {
-                status = PUMA560_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = PUMA560_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != PUMA560_OK) {

@@ -452,7 +452,10 @@ void puma560_manipulability(const double q[PUMA560_NQ], const double p[PUMA560_N
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (tip to base; no square root, one division per joint, no inverse).
+ *   operations: 920 (add 368, mul 530, div 6, calls 16), of which the
+ *   solve 135; and the checks of the inputs, the pivots and ddq
  *   tau[PUMA560_NQ]: joint torques/forces (N m or N)
  *   out[PUMA560_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns PUMA560_OK, PUMA560_NOT_POSITIVE, PUMA560_BAD_INPUT (an entry of q, dq, tau or p

@@ -1071,28 +1071,96 @@ void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[S
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, base to tip
+ * (3 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void scara_fixed_forward_dynamics_unchecked(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                                   const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                                   double out[SCARA_FIXED_NQ], double pivots[SCARA_FIXED_NQ])
+{
+    (void)p;
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x3 = 0.325*c2;
+    const double x4 = 0.9625000000000001*x3;
+    const double x7 = 0.21467083333333337 + x4;
+    const double x9 = scara_fixed_sign(dq[0]);
+    const double x10 = dq[0]*dq[0];
+    const double x11 = 0.325*s2*x10;
+    const double x12 = x10*x3;
+    const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x14 = -x12 - x13;
+    const double x15 = c4*x14 - s4*x11;
+    const double x16 = 0.5*s4;
+    const double x17 = x15*x16;
+    const double x18 = -c4*x11 - s4*x14;
+    const double x19 = 0.5*c4;
+    const double x20 = x18*x19;
+    const double x21 = 0.275*(0.325*s2*x10 - x17 - x20) + 0.55*x11;
+    const double fd_m0_0 = 1.0068583333333334 + 2.0*x4;
+    const double fd_m1_0 = x7;
+    const double fd_m3_0 = -0.0002;
+    const double fd_m1_1 = 0.21467083333333337;
+    const double fd_m3_1 = -0.0002;
+    const double fd_m2_2 = 1.5;
+    const double fd_m3_3 = 0.0002;
+    const double fd_h0 = 0.325*(c2*(5.0*x11 - x17 - x20) + s2*(4.0*(-0.5*x13 - x12) + x14 + x15*x19
+        - x16*x18)) - 0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + x21;
+    const double fd_h1 = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x21;
+    const double fd_h2 = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
+    const double fd_h3 = 0.05*scara_fixed_sign(dq[3]) + 0.01*dq[3];
+    const double fd_d0 = fd_m0_0;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_t1_0 = fd_m1_0;
+    const double fd_l1_0 = fd_t1_0*fd_r0;
+    const double fd_t3_0 = fd_m3_0;
+    const double fd_l3_0 = fd_t3_0*fd_r0;
+    const double fd_d1 = fd_m1_1 - fd_t1_0*fd_l1_0;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_t3_1 = fd_m3_1 - fd_t3_0*fd_l1_0;
+    const double fd_l3_1 = fd_t3_1*fd_r1;
+    const double fd_d2 = fd_m2_2;
+    const double fd_r2 = 1.0/fd_d2;
+    const double fd_d3 = fd_m3_3 - fd_t3_0*fd_l3_0 - fd_t3_1*fd_l3_1;
+    const double fd_r3 = 1.0/fd_d3;
+    const double fd_y0 = tau[0] - fd_h0;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
+    const double fd_y2 = tau[2] - fd_h2;
+    const double fd_y3 = tau[3] - fd_h3 - fd_l3_0*fd_y0 - fd_l3_1*fd_y1;
+    const double ddq3 = fd_y3*fd_r3;
+    const double ddq2 = fd_y2*fd_r2;
+    const double ddq1 = fd_y1*fd_r1 - fd_l3_1*ddq3;
+    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1 - fd_l3_0*ddq3;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    out[2] = ddq2;
+    out[3] = ddq3;
+    pivots[0] = fd_d0;
+    pivots[1] = fd_d1;
+    pivots[2] = fd_d2;
+    pivots[3] = fd_d3;
+}
+
 int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
-    double mass_bias[SCARA_FIXED_NQ * (SCARA_FIXED_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + SCARA_FIXED_NQ * SCARA_FIXED_NQ;
+    double pivots[SCARA_FIXED_NQ];
     int i, status = SCARA_FIXED_OK;
     if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq) || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
         status = SCARA_FIXED_BAD_INPUT;
     } else {
-        scara_fixed_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(SCARA_FIXED_NQ * (SCARA_FIXED_NQ + 1), mass_bias)) {
-            status = SCARA_FIXED_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(SCARA_FIXED_NQ, mass) != 0) {
+        scara_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(SCARA_FIXED_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = SCARA_FIXED_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < SCARA_FIXED_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(SCARA_FIXED_NQ, mass, out);
-            if (!robogen_all_finite(SCARA_FIXED_NQ, out)) {
-                status = SCARA_FIXED_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = SCARA_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != SCARA_FIXED_OK) {

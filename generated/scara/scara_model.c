@@ -1127,28 +1127,107 @@ void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], do
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, base to tip
+ * (3 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void scara_forward_dynamics_unchecked(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                                             const double tau[SCARA_NQ], const double p[SCARA_NP],
+                                             double out[SCARA_NQ], double pivots[SCARA_NQ])
+{
+    const double a1 = p[SCARA_P_A1];
+    const double a2 = p[SCARA_P_A2];
+    const double m1 = p[SCARA_P_M1];
+    const double m2 = p[SCARA_P_M2];
+    const double m3 = p[SCARA_P_M3];
+    const double m4 = p[SCARA_P_M4];
+    const double g0 = p[SCARA_P_G0];
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = a1*a1;
+    const double x1 = m3 + m4;
+    const double x2 = ((1.0/2.0))*a2*m2;
+    const double x3 = a1*c2;
+    const double x4 = x3*(a2*x1 + x2);
+    const double x5 = a2*a2;
+    const double x6 = 0.0004 + 0.3333333333333333*m2*x5 + x1*x5;
+    const double x7 = x4 + x6;
+    const double x9 = scara_sign(dq[0]);
+    const double x10 = dq[0]*dq[0];
+    const double x11 = a1*s2*x10;
+    const double x12 = x10*x3;
+    const double x13 = a2*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x14 = -x12 - x13;
+    const double x15 = c4*x14 - s4*x11;
+    const double x16 = m4*s4;
+    const double x17 = x15*x16;
+    const double x18 = -c4*x11 - s4*x14;
+    const double x19 = c4*m4;
+    const double x20 = x18*x19;
+    const double x21 = a2*(a1*m3*s2*x10 - x17 - x20) + x11*x2;
+    const double fd_m0_0 = 0.3333333333333333*m1*x0 + 2.0*x4 + x0*(m2 + x1) + x6;
+    const double fd_m1_0 = x7;
+    const double fd_m3_0 = -0.0002;
+    const double fd_m1_1 = x6;
+    const double fd_m3_1 = -0.0002;
+    const double fd_m2_2 = x1;
+    const double fd_m3_3 = 0.0002;
+    const double fd_h0 = -0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + a1*(c2*(m2*x11 + m3*x11 - x17 - x20)
+        + s2*(m2*(-0.5*x13 - x12) + m3*x14 + x15*x19 - x16*x18)) + x21;
+    const double fd_h1 = 0.5*scara_sign(dq[1]) + 0.2*dq[1] + x21;
+    const double fd_h2 = 2.0*scara_sign(dq[2]) + 5.0*dq[2] - g0*m3 - g0*m4;
+    const double fd_h3 = 0.01*dq[3] + 0.05*scara_sign(dq[3]);
+    const double fd_d0 = fd_m0_0;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_t1_0 = fd_m1_0;
+    const double fd_l1_0 = fd_t1_0*fd_r0;
+    const double fd_t3_0 = fd_m3_0;
+    const double fd_l3_0 = fd_t3_0*fd_r0;
+    const double fd_d1 = fd_m1_1 - fd_t1_0*fd_l1_0;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_t3_1 = fd_m3_1 - fd_t3_0*fd_l1_0;
+    const double fd_l3_1 = fd_t3_1*fd_r1;
+    const double fd_d2 = fd_m2_2;
+    const double fd_r2 = 1.0/fd_d2;
+    const double fd_d3 = fd_m3_3 - fd_t3_0*fd_l3_0 - fd_t3_1*fd_l3_1;
+    const double fd_r3 = 1.0/fd_d3;
+    const double fd_y0 = tau[0] - fd_h0;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
+    const double fd_y2 = tau[2] - fd_h2;
+    const double fd_y3 = tau[3] - fd_h3 - fd_l3_0*fd_y0 - fd_l3_1*fd_y1;
+    const double ddq3 = fd_y3*fd_r3;
+    const double ddq2 = fd_y2*fd_r2;
+    const double ddq1 = fd_y1*fd_r1 - fd_l3_1*ddq3;
+    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1 - fd_l3_0*ddq3;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    out[2] = ddq2;
+    out[3] = ddq3;
+    pivots[0] = fd_d0;
+    pivots[1] = fd_d1;
+    pivots[2] = fd_d2;
+    pivots[3] = fd_d3;
+}
+
 int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double tau[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
 {
-    double mass_bias[SCARA_NQ * (SCARA_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + SCARA_NQ * SCARA_NQ;
+    double pivots[SCARA_NQ];
     int i, status = SCARA_OK;
     if (!robogen_all_finite(SCARA_NQ, q) || !robogen_all_finite(SCARA_NQ, dq) || !robogen_all_finite(SCARA_NQ, tau) || !robogen_all_finite(SCARA_NP, p)) {
         status = SCARA_BAD_INPUT;
     } else {
-        scara_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(SCARA_NQ * (SCARA_NQ + 1), mass_bias)) {
-            status = SCARA_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(SCARA_NQ, mass) != 0) {
+        scara_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(SCARA_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = SCARA_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < SCARA_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(SCARA_NQ, mass, out);
-            if (!robogen_all_finite(SCARA_NQ, out)) {
-                status = SCARA_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = SCARA_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != SCARA_OK) {

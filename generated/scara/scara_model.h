@@ -358,7 +358,10 @@ void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], do
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (base to tip; no square root, one division per joint, no inverse).
+ *   operations: 132 (add 48, mul 72, div 4, calls 8), of which the
+ *   solve 35; and the checks of the inputs, the pivots and ddq
  *   tau[SCARA_NQ]: joint torques/forces (N m or N)
  *   out[SCARA_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns SCARA_OK, SCARA_NOT_POSITIVE, SCARA_BAD_INPUT (an entry of q, dq, tau or p

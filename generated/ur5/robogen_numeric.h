@@ -219,6 +219,21 @@ static inline void robogen_cholesky_solve(int n, const double *l, double *b)
     }
 }
 
+/* Status of an L D L^T solve from its pivots (in elimination order) and its
+ * solution x: 0 if every pivot is finite and positive and x is finite; else 1
+ * (the first pivot that fails, or x, is not finite: M, bias or ddq overflowed
+ * or was NaN) or 2 (that pivot is finite but not positive). */
+static inline int robogen_ldlt_status(int n, const double *pivots, const double *x)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!(pivots[i] > 0.0) || !isfinite(pivots[i])) {
+            return isfinite(pivots[i]) ? 2 : 1;
+        }
+    }
+    return robogen_all_finite(n, x) ? 0 : 1;
+}
+
 /* Solve the symmetric positive definite system a x = b in place (a becomes
  * its Cholesky factor, b becomes x). Returns 0, or -1 (b untouched). */
 static inline int robogen_spd_solve(int n, double *a, double *b)

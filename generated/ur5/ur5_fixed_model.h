@@ -415,7 +415,10 @@ void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_F
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (tip to base; no square root, one division per joint, no inverse).
+ *   operations: 709 (add 280, mul 413, div 6, calls 10), of which the
+ *   solve 148; and the checks of the inputs, the pivots and ddq
  *   tau[UR5_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[UR5_FIXED_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns UR5_FIXED_OK, UR5_FIXED_NOT_POSITIVE, UR5_FIXED_BAD_INPUT (an entry of q, dq, tau

@@ -3699,28 +3699,336 @@ void ur5_manipulability(const double q[UR5_NQ], const double p[UR5_NP], double o
     out[0] = w;
 }
 
+/* Forward dynamics without the input checks: M + Gr^2 Ma and bias from one
+ * pass, then (M + Gr^2 Ma) ddq = tau - bias by L D L^T, unrolled, tip to base
+ * (14 entries of L below the diagonal; no square root, one division per joint).
+ * pivots[]: D in elimination order, for robogen_ldlt_status. */
+static void ur5_forward_dynamics_unchecked(const double q[UR5_NQ], const double dq[UR5_NQ],
+                                           const double tau[UR5_NQ], const double p[UR5_NP],
+                                           double out[UR5_NQ], double pivots[UR5_NQ])
+{
+    const double shoulder_lift_y = p[UR5_P_SHOULDER_LIFT_Y];
+    const double upper_arm_m = p[UR5_P_UPPER_ARM_M];
+    const double elbow_y = p[UR5_P_ELBOW_Y];
+    const double elbow_z = p[UR5_P_ELBOW_Z];
+    const double forearm_m = p[UR5_P_FOREARM_M];
+    const double wrist_1_z = p[UR5_P_WRIST_1_Z];
+    const double wrist_1_m = p[UR5_P_WRIST_1_M];
+    const double wrist_2_y = p[UR5_P_WRIST_2_Y];
+    const double wrist_2_m = p[UR5_P_WRIST_2_M];
+    const double wrist_3_z = p[UR5_P_WRIST_3_Z];
+    const double wrist_3_m = p[UR5_P_WRIST_3_M];
+    const double s6 = sin(q[5]);
+    const double c6 = cos(q[5]);
+    const double s5 = sin(q[4]);
+    const double c5 = cos(q[4]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = wrist_2_m + wrist_3_m;
+    const double x1 = wrist_1_m + x0;
+    const double x2 = forearm_m + x1;
+    const double x3 = wrist_2_y*x0;
+    const double x4 = elbow_y*x2;
+    const double x5 = 2.0*elbow_y*x3;
+    const double x6 = elbow_y*elbow_y;
+    const double x7 = -0.016685526854599998*c6*s6;
+    const double x8 = -x7;
+    const double x9 = c5*x8;
+    const double x10 = c4*x9;
+    const double x11 = wrist_2_y*wrist_2_y*x0;
+    const double x12 = s6*s6;
+    const double x13 = c6*c6;
+    const double x14 = 0.0171364731454*x12 + 0.033822*x13;
+    const double x15 = 0.43884 + x11 + x14;
+    const double x16 = s4*x9;
+    const double x17 = s5*s5;
+    const double x18 = 0.111172755531 + wrist_3_m*wrist_3_z*wrist_3_z;
+    const double x19 = 0.0171364731454 + x18;
+    const double x20 = c5*c5;
+    const double x21 = 0.0171364731454*x13 + 0.033822*x12 + x18;
+    const double x22 = 0.111172755531 + x11 + x17*x19 + x20*x21;
+    const double x23 = 0.004095 + c4*(c4*x22 + x16) - s4*(-s4*x15 - x10);
+    const double x24 = wrist_3_m*wrist_3_z;
+    const double x25 = c4*x24;
+    const double x26 = -c4*x15 + x16;
+    const double x27 = -s4*x22 + x10;
+    const double x28 = c4*x27 - s4*x26 + wrist_1_z*x25;
+    const double x29 = s3*x28;
+    const double x30 = c3*x28;
+    const double x31 = s4*x24;
+    const double x32 = wrist_1_z*x31;
+    const double x33 = 0.049443313556 - 2.0*x32 + 0.0625*forearm_m + wrist_1_z*wrist_1_z*x1;
+    const double x34 = -c4*x26 - s4*x27 + x33;
+    const double x35 = c3*x25;
+    const double x36 = -0.25*forearm_m;
+    const double x37 = -wrist_1_z*x1 + x31 + x36;
+    const double x38 = -s3*x37 + x35;
+    const double x39 = -s3*x23 + x30;
+    const double x40 = c3*x34 - x29;
+    const double x41 = c3*x39 + elbow_z*x38 + s3*x40;
+    const double x42 = elbow_z*elbow_z;
+    const double x43 = s3*x25;
+    const double x44 = c3*x37 + x43;
+    const double x45 = 0.22689067591 + 0.07840000000000001*upper_arm_m - 2.0*elbow_z*x44;
+    const double x46 = -0.28*upper_arm_m;
+    const double x47 = s5*x7 + wrist_2_y*x24;
+    const double x48 = -c5*s5*x19 + c5*s5*x21;
+    const double x49 = c4*x48 - s4*x47;
+    const double x50 = wrist_1_z*x3 + x49;
+    const double x51 = -c4*x47 - s4*x48;
+    const double x52 = -c3*x51;
+    const double x53 = s3*x50 + x52;
+    const double x54 = s3*x51;
+    const double x55 = c3*x50 + x54;
+    const double x56 = -c2*(-elbow_y*x38 - x53) + s2*(-elbow_y*x44 + elbow_z*x3 + elbow_z*x4 + x55)
+        - shoulder_lift_y*(-c2*x38 - s2*(elbow_z*x2 - x44 - x46));
+    const double x57 = -x37;
+    const double x58 = s3*x57 + x35;
+    const double x59 = c3*x57 - x43;
+    const double x60 = -c2*(-elbow_y*x58 - x53) + s2*(elbow_y*x59 + x55) - shoulder_lift_y*(-c2*x58
+        - s2*x59);
+    const double x61 = -s3*x31 + x35;
+    const double x62 = -c3*x31 - x43;
+    const double x63 = -c2*(-elbow_y*x61 - s3*x49 - x52) + s2*(c3*x49 + elbow_y*x62 + x54)
+        - shoulder_lift_y*(-c2*x61 - s2*x62);
+    const double x64 = 0.21942 + x14;
+    const double x65 = -x64;
+    const double x66 = -c4*x65 - x16;
+    const double x67 = -s4*x65 + x10;
+    const double x68 = -c2*(c3*x66 - s3*x67) + s2*(c3*x67 + s3*x66);
+    const double x69 = 0.0171364731454*s5;
+    const double x70 = c3*x69;
+    const double x71 = -c2*(c4*s3*x69 + s4*x70) + s2*(0.0171364731454*s5*s4*s3 - c4*x70);
+    const double x72 = 0.111172755531 + x17*x21 + x19*x20;
+    const double x73 = x33 + x72;
+    const double x74 = elbow_z*x59 + x73;
+    const double x75 = -x32 + x72;
+    const double x76 = elbow_z*x62 + x75;
+    const double x77 = s5*x8;
+    const double x78 = 0.0171364731454*c5;
+    const double x79 = -9.81*c2;
+    const double x80 = dq[0]*dq[0];
+    const double x81 = c2*s2*x80;
+    const double x82 = 0.28*x81 + x79;
+    const double x83 = c2*dq[0];
+    const double x84 = -c3*x83 + dq[0]*s3*s2;
+    const double x85 = dq[0]*s2;
+    const double x86 = c3*x85;
+    const double x87 = s3*x83;
+    const double x88 = x86 + x87;
+    const double x89 = x84*x88;
+    const double x90 = elbow_z*x81 + x79;
+    const double x91 = -9.81*s2;
+    const double x92 = elbow_y*x85;
+    const double x93 = c2*c2;
+    const double x94 = dq[1]*elbow_z;
+    const double x95 = x92 + x94;
+    const double x96 = -dq[1]*x92 + dq[1]*x95 + elbow_z*x80*x93 - x91;
+    const double x97 = c3*x90 + s3*x96;
+    const double x98 = -0.25*x89 + x97;
+    const double x99 = wrist_1_z*x88;
+    const double x100 = -x84*x99 + x97;
+    const double x101 = dq[1] + dq[2];
+    const double x102 = x101*x101;
+    const double x103 = s3*x90;
+    const double x104 = x84*x84;
+    const double x105 = c3*x96 + wrist_1_z*x102 + wrist_1_z*x104 - x103;
+    const double x106 = c4*x100 + s4*x105;
+    const double x107 = dq[1]*x86 + dq[1]*x87 + dq[2]*x88;
+    const double x108 = c3*c2*dq[0]*dq[1] - dq[1]*s3*x85 - dq[2]*x84;
+    const double x109 = c4*x84 + s4*x88;
+    const double x110 = -x109;
+    const double x111 = c4*x108 + dq[3]*x110 - s4*x107;
+    const double x112 = dq[3] + x101;
+    const double x113 = wrist_2_y*x112;
+    const double x114 = wrist_2_y*x111 + x106 - x110*x113;
+    const double x115 = c4*x88 - s4*x84;
+    const double x116 = c5*x115 + s5*x112;
+    const double x117 = c5*x112 - s5*x115;
+    const double x118 = -wrist_3_z*x116*x116 - wrist_3_z*x117*x117 + x114;
+    const double x119 = -dq[4]*x116 - s5*x111;
+    const double x120 = dq[4] + x109;
+    const double x121 = x116*x120;
+    const double x122 = shoulder_lift_y*x80;
+    const double x123 = x80*x93;
+    const double x124 = elbow_y*x123 + x122 + x85*x94 + x85*x95;
+    const double x125 = wrist_1_z*x107 + x101*x99 + x124;
+    const double x126 = -wrist_2_y*x110*x110 - wrist_2_y*x115*x115 - x125;
+    const double x127 = c4*x107 + dq[3]*x115 + s4*x108;
+    const double x128 = -x127;
+    const double x129 = c4*x105 - s4*x100;
+    const double x130 = wrist_2_y*x128 + x113*x115 + x129;
+    const double x131 = c5*x130 + s5*x126;
+    const double x132 = wrist_3_z*x119 + wrist_3_z*x121 + x131;
+    const double x133 = c6*x132 - s6*x118;
+    const double x134 = s6*wrist_3_m;
+    const double x135 = -c6*x118 - s6*x132;
+    const double x136 = c6*wrist_3_m;
+    const double x137 = -wrist_2_m*x114 + x133*x134 + x135*x136;
+    const double x138 = -wrist_1_m*x106 + x137;
+    const double x139 = c5*x126 - s5*x130;
+    const double x140 = c5*x111 + dq[4]*x117;
+    const double x141 = x117*x120;
+    const double x142 = wrist_3_m*(-wrist_3_z*x140 + wrist_3_z*x141 + x139);
+    const double x143 = wrist_2_m*x139 + x142;
+    const double x144 = x133*x136 - x134*x135;
+    const double x145 = wrist_2_m*x131 + x144;
+    const double x146 = c5*x145 - s5*x143;
+    const double x147 = wrist_1_m*x129 + x146;
+    const double x148 = c4*x138 + s4*x147;
+    const double x149 = forearm_m*x98 - x148;
+    const double x150 = c4*x147 + forearm_m*(0.25*x102 + 0.25*x104 + c3*x96 - x103) - s4*x138;
+    const double x151 = c3*x149 - s3*x150;
+    const double x152 = c3*x150 + s3*x149;
+    const double x153 = 0.0151074*dq[1];
+    const double x154 = c6*x116 - s6*x120;
+    const double x155 = 0.033822*(-c6*x127 - dq[5]*x154 - s6*x140);
+    const double x156 = -c6*x120 - s6*x116;
+    const double x157 = x156*(dq[5] + x117);
+    const double x158 = -0.016685526854599998*x157 + 0.0171364731454*(c6*x140 + dq[5]*x156
+        - s6*x127);
+    const double x159 = -0.21942*x127 + c6*x155 + s6*x158;
+    const double x160 = 0.21942*x128 + wrist_2_y*x146 + x159;
+    const double x161 = x110*x112;
+    const double x162 = 0.21942*x117*x120 + 0.111172755531*x140 - 0.111172755531*x141 + c6*x158
+        - s6*x155 - wrist_3_z*x142;
+    const double x163 = x154*x156;
+    const double x164 = 0.016685526854599998*x163 + 0.0171364731454*x119;
+    const double x165 = -0.108247244469*x121 + 0.111172755531*x119 + wrist_3_z*x144 + x164;
+    const double x166 = -0.108247244469*x161 + 0.111172755531*x111 + c5*x162 - s5*x165
+        - wrist_2_y*x137;
+    const double x167 = 0.004095*x108 + c4*x166 - s4*x160;
+    const double x168 = -0.25*x101*x88 - 0.25*x107 - x124;
+    const double x169 = c5*x143 + s5*x145 - wrist_1_m*x125;
+    const double x170 = 0.045348313556*x101*x88 + 0.049443313556*x107 - 0.25*forearm_m*x168
+        - c4*x160 - s4*x166 - wrist_1_z*x169;
+    const double x171 = x110*x115;
+    const double x172 = 0.108247244469*x171 + c5*x165 + s5*x162;
+    const double x173 = -0.045348313556*x89 - wrist_1_z*x148 + x172 - x36*x98;
+    const double fd_m0_0 = 0.00666 + 2.0*shoulder_lift_y*(x3 + x4) - c2*(-c2*(c3*x40 - s3*x39
+        - x2*(-x42 - x6) + x45 + x5) + s2*x41) + s2*(-c2*x41 + s2*(0.0151074 + c3*(c3*x23 + x29)
+        + s3*(s3*x34 + x30) + x2*x6 + x5)) + shoulder_lift_y*shoulder_lift_y*(upper_arm_m + x2);
+    const double fd_m1_0 = x56;
+    const double fd_m2_0 = x60;
+    const double fd_m3_0 = x63;
+    const double fd_m4_0 = x68;
+    const double fd_m5_0 = x71;
+    const double fd_m1_1 = x2*x42 + x45 + x73;
+    const double fd_m2_1 = x74;
+    const double fd_m3_1 = x76;
+    const double fd_m4_1 = x77;
+    const double fd_m5_1 = x78;
+    const double fd_m2_2 = x73;
+    const double fd_m3_2 = x75;
+    const double fd_m4_2 = x77;
+    const double fd_m5_2 = x78;
+    const double fd_m3_3 = x72;
+    const double fd_m4_3 = x77;
+    const double fd_m5_3 = x78;
+    const double fd_m4_4 = x64;
+    const double fd_m5_5 = 0.0171364731454;
+    const double fd_h0 = -c2*(-0.28*upper_arm_m*(-0.56*dq[1]*x85 - x122)
+        + 0.45378135182*dq[0]*dq[1]*s2 + c3*x170 - elbow_y*x152 - elbow_z*(forearm_m*x168 + x169)
+        - s3*x167 - x153*x85) + s2*(c3*x167 + elbow_y*x151 + s3*x170 + x153*x83)
+        - shoulder_lift_y*(-c2*(upper_arm_m*(0.28*dq[1]*dq[1] + 0.28*x123 - x91) + x152)
+        - s2*(upper_arm_m*x82 + x151));
+    const double fd_h1 = 0.21178327591*x81 + elbow_z*x151 + x173 - x46*x82;
+    const double fd_h2 = x173;
+    const double fd_h3 = x172;
+    const double fd_h4 = -x159;
+    const double fd_h5 = x164;
+    const double fd_d5 = fd_m5_5;
+    const double fd_r5 = 1.0/fd_d5;
+    const double fd_t3_5 = fd_m5_3;
+    const double fd_l3_5 = fd_t3_5*fd_r5;
+    const double fd_t2_5 = fd_m5_2;
+    const double fd_l2_5 = fd_t2_5*fd_r5;
+    const double fd_t1_5 = fd_m5_1;
+    const double fd_l1_5 = fd_t1_5*fd_r5;
+    const double fd_t0_5 = fd_m5_0;
+    const double fd_l0_5 = fd_t0_5*fd_r5;
+    const double fd_d4 = fd_m4_4;
+    const double fd_r4 = 1.0/fd_d4;
+    const double fd_t3_4 = fd_m4_3;
+    const double fd_l3_4 = fd_t3_4*fd_r4;
+    const double fd_t2_4 = fd_m4_2;
+    const double fd_l2_4 = fd_t2_4*fd_r4;
+    const double fd_t1_4 = fd_m4_1;
+    const double fd_l1_4 = fd_t1_4*fd_r4;
+    const double fd_t0_4 = fd_m4_0;
+    const double fd_l0_4 = fd_t0_4*fd_r4;
+    const double fd_d3 = fd_m3_3 - fd_t3_5*fd_l3_5 - fd_t3_4*fd_l3_4;
+    const double fd_r3 = 1.0/fd_d3;
+    const double fd_t2_3 = fd_m3_2 - fd_t2_5*fd_l3_5 - fd_t2_4*fd_l3_4;
+    const double fd_l2_3 = fd_t2_3*fd_r3;
+    const double fd_t1_3 = fd_m3_1 - fd_t1_5*fd_l3_5 - fd_t1_4*fd_l3_4;
+    const double fd_l1_3 = fd_t1_3*fd_r3;
+    const double fd_t0_3 = fd_m3_0 - fd_t0_5*fd_l3_5 - fd_t0_4*fd_l3_4;
+    const double fd_l0_3 = fd_t0_3*fd_r3;
+    const double fd_d2 = fd_m2_2 - fd_t2_5*fd_l2_5 - fd_t2_4*fd_l2_4 - fd_t2_3*fd_l2_3;
+    const double fd_r2 = 1.0/fd_d2;
+    const double fd_t1_2 = fd_m2_1 - fd_t1_5*fd_l2_5 - fd_t1_4*fd_l2_4 - fd_t1_3*fd_l2_3;
+    const double fd_l1_2 = fd_t1_2*fd_r2;
+    const double fd_t0_2 = fd_m2_0 - fd_t0_5*fd_l2_5 - fd_t0_4*fd_l2_4 - fd_t0_3*fd_l2_3;
+    const double fd_l0_2 = fd_t0_2*fd_r2;
+    const double fd_d1 = fd_m1_1 - fd_t1_5*fd_l1_5 - fd_t1_4*fd_l1_4 - fd_t1_3*fd_l1_3
+        - fd_t1_2*fd_l1_2;
+    const double fd_r1 = 1.0/fd_d1;
+    const double fd_t0_1 = fd_m1_0 - fd_t0_5*fd_l1_5 - fd_t0_4*fd_l1_4 - fd_t0_3*fd_l1_3
+        - fd_t0_2*fd_l1_2;
+    const double fd_l0_1 = fd_t0_1*fd_r1;
+    const double fd_d0 = fd_m0_0 - fd_t0_5*fd_l0_5 - fd_t0_4*fd_l0_4 - fd_t0_3*fd_l0_3
+        - fd_t0_2*fd_l0_2 - fd_t0_1*fd_l0_1;
+    const double fd_r0 = 1.0/fd_d0;
+    const double fd_y5 = tau[5] - fd_h5;
+    const double fd_y4 = tau[4] - fd_h4;
+    const double fd_y3 = tau[3] - fd_h3 - fd_l3_5*fd_y5 - fd_l3_4*fd_y4;
+    const double fd_y2 = tau[2] - fd_h2 - fd_l2_5*fd_y5 - fd_l2_4*fd_y4 - fd_l2_3*fd_y3;
+    const double fd_y1 = tau[1] - fd_h1 - fd_l1_5*fd_y5 - fd_l1_4*fd_y4 - fd_l1_3*fd_y3
+        - fd_l1_2*fd_y2;
+    const double fd_y0 = tau[0] - fd_h0 - fd_l0_5*fd_y5 - fd_l0_4*fd_y4 - fd_l0_3*fd_y3
+        - fd_l0_2*fd_y2 - fd_l0_1*fd_y1;
+    const double ddq0 = fd_y0*fd_r0;
+    const double ddq1 = fd_y1*fd_r1 - fd_l0_1*ddq0;
+    const double ddq2 = fd_y2*fd_r2 - fd_l1_2*ddq1 - fd_l0_2*ddq0;
+    const double ddq3 = fd_y3*fd_r3 - fd_l2_3*ddq2 - fd_l1_3*ddq1 - fd_l0_3*ddq0;
+    const double ddq4 = fd_y4*fd_r4 - fd_l3_4*ddq3 - fd_l2_4*ddq2 - fd_l1_4*ddq1 - fd_l0_4*ddq0;
+    const double ddq5 = fd_y5*fd_r5 - fd_l3_5*ddq3 - fd_l2_5*ddq2 - fd_l1_5*ddq1 - fd_l0_5*ddq0;
+    out[0] = ddq0;
+    out[1] = ddq1;
+    out[2] = ddq2;
+    out[3] = ddq3;
+    out[4] = ddq4;
+    out[5] = ddq5;
+    pivots[0] = fd_d5;
+    pivots[1] = fd_d4;
+    pivots[2] = fd_d3;
+    pivots[3] = fd_d2;
+    pivots[4] = fd_d1;
+    pivots[5] = fd_d0;
+}
+
 int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ])
 {
-    double mass_bias[UR5_NQ * (UR5_NQ + 1)];
-    double *mass = mass_bias;
-    const double *bias = mass_bias + UR5_NQ * UR5_NQ;
+    double pivots[UR5_NQ];
     int i, status = UR5_OK;
     if (!robogen_all_finite(UR5_NQ, q) || !robogen_all_finite(UR5_NQ, dq) || !robogen_all_finite(UR5_NQ, tau) || !robogen_all_finite(UR5_NP, p)) {
         status = UR5_BAD_INPUT;
     } else {
-        ur5_mass_matrix_bias(q, dq, p, mass_bias);
-        if (!robogen_all_finite(UR5_NQ * (UR5_NQ + 1), mass_bias)) {
-            status = UR5_NOT_FINITE;  /* finite inputs, overflowed M or bias (e.g. a huge dq) */
-        } else if (robogen_cholesky(UR5_NQ, mass) != 0) {
+        ur5_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
+        switch (robogen_ldlt_status(UR5_NQ, pivots, out)) {
+        case 0:
+            break;
+        case 2:
             status = UR5_NOT_POSITIVE;
-        } else {
-            for (i = 0; i < UR5_NQ; ++i) {
-                out[i] = tau[i] - bias[i];
-            }
-            robogen_cholesky_solve(UR5_NQ, mass, out);
-            if (!robogen_all_finite(UR5_NQ, out)) {
-                status = UR5_NOT_FINITE;  /* e.g. a denormal mass: ddq beyond the double range */
-            }
+            break;
+        default:
+            status = UR5_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            break;
         }
     }
     if (status != UR5_OK) {

@@ -402,7 +402,10 @@ void ur5_manipulability(const double q[UR5_NQ], const double p[UR5_NP], double o
 
 /**
  * forward_dynamics: joint accelerations solving
- * (M + Gr^2 Ma) ddq = tau - bias(q, dq) by Cholesky (no inverse).
+ * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
+ * unrolled (tip to base; no square root, one division per joint, no inverse).
+ *   operations: 763 (add 301, mul 446, div 6, calls 10), of which the
+ *   solve 148; and the checks of the inputs, the pivots and ddq
  *   tau[UR5_NQ]: joint torques/forces (N m or N)
  *   out[UR5_NQ]: ddq (rad/s^2 or m/s^2)
  *   returns UR5_OK, UR5_NOT_POSITIVE, UR5_BAD_INPUT (an entry of q, dq, tau or p
