@@ -32,7 +32,10 @@
  * Usage: harness CONFIG LOG  (run by `python -m generator sim`)
  * The config is one "key values..." per line; see read_config(). LOG is the
  * path of the CSV log, taken whole from the command line (never parsed, so
- * spaces, quotes and non-ASCII characters are kept). Exit status:
+ * spaces, quotes and non-ASCII characters are kept). The loop keeps the
+ * log's rows as doubles (csv_log.h) and their text is written when the
+ * buffer is full and when the run ends, on every exit path (atexit), with
+ * the bytes fprintf would have written. Exit status:
  * 0 done, 2 bad configuration, 3 the simulation diverged (log kept up to
  * that point), 4 a block reported an error, 5 a joint's tracking error
  * |qd - q| exceeded max_tracking_error (log kept up to that step), 6 a
@@ -53,6 +56,7 @@
 
 #include H_BINDING
 #include "robogen_numeric.h" /* beside the binding, in every robot folder */
+#include "csv_log.h"        /* the buffered log, beside this file */
 
 #define MAX_EVENTS 32
 #define MAX_LINE 4096
@@ -133,6 +137,7 @@ typedef struct {
     SimStruct S;
     mxArray arrays[SL_MAX_PARAMS];
     int ratio[SL_MAX_SAMPLE_TIMES]; /* sample periods in base steps (0: continuous) */
+    int phase[SL_MAX_SAMPLE_TIMES]; /* the step's place in each period: step % ratio (hits()) */
 } block;
 
 static void fail(int code, const char *message)
@@ -391,13 +396,18 @@ static void init_block(block *b, const sl_methods *m, int nparams, double dt)
     }
 }
 
-/* mark the sample hits of a block at a base step; returns whether any */
-static int hits(block *b, long step)
+/* Mark the sample hits of a block at the next base step (called once a
+ * step, from step 0 on: the phases count the steps, step % ratio without
+ * the division); returns whether any. */
+static int hits(block *b)
 {
     int k, any = 0;
     for (k = 0; k < b->S.num_sample_times; ++k) {
-        b->S.hit[k] = b->ratio[k] == 0 || step % b->ratio[k] == 0;
+        b->S.hit[k] = b->ratio[k] == 0 || b->phase[k] == 0;
         any |= b->S.hit[k];
+        if (++b->phase[k] >= b->ratio[k]) {
+            b->phase[k] = 0;
+        }
     }
     return any;
 }
@@ -457,14 +467,16 @@ static void integrate(block *plant, int solver, double dt)
     double x0[SL_MAX_STATES], k1[SL_MAX_STATES], k2[SL_MAX_STATES], k3[SL_MAX_STATES], k4[SL_MAX_STATES];
     double tmp[SL_MAX_STATES];
     int i;
-    memcpy(x0, plant->S.x, (size_t)n * sizeof(double));
-    derivative(plant, x0, k1, n);
-    if (solver == 1) {
+    if (solver == 1) { /* the derivative at the state itself: no copies */
+        plant->m->derivatives(&plant->S);
+        check(plant);
         for (i = 0; i < n; ++i) {
-            plant->S.x[i] = x0[i] + dt * k1[i];
+            plant->S.x[i] += dt * plant->S.dx[i];
         }
         return;
     }
+    memcpy(x0, plant->S.x, (size_t)n * sizeof(double));
+    derivative(plant, x0, k1, n);
     if (solver == 2) {
         for (i = 0; i < n; ++i) {
             tmp[i] = x0[i] + dt * k1[i];
@@ -533,10 +545,14 @@ typedef struct {
     double command[H_NQ], disturbance[H_NQ], v_disturbance[H_NQ], torque_cmd[H_NQ], voltage[H_NQ];
     double v_sum[H_NQ]; /* the bridge's output summed over the steps since the last log row */
     long v_count;
-    FILE *log;
+    csv_log log; /* its rows as doubles until the buffer is full or the run ends */
     /* the first time a joint left its position limits: 1 + its index (0: never) */
     int limit_joint;
     double limit_t, limit_value;
+    double state_bound[SL_MAX_STATES]; /* |x_i| beyond it (or a NaN): the run diverged */
+    int has_disturbance; /* plant friction or torque or voltage events: apply_events() works each step */
+    double per_amp[H_NQ], kb_gr[H_NQ]; /* the drive's Gr Kt (N m/A) and Kb Gr (V s/rad) per joint */
+    int log_phase; /* step % log_every, counted */
 } simulation;
 
 /* drive constant `column` (H_DRIVE_*) of joint i */
@@ -560,6 +576,13 @@ static void setup_drive(simulation *s)
     }
     for (i = 0; i < H_NQ; ++i) {
         s->command[i] = s->disturbance[i] = s->torque_cmd[i] = 0.0;
+    }
+    s->has_disturbance = s->c.n_torque > 0;
+    for (i = 0; i < H_NQ; ++i) {
+        s->v_disturbance[i] = 0.0;
+        s->has_disturbance |= s->c.friction_viscous[i] != 0.0 || s->c.friction_coulomb[i] != 0.0;
+        s->per_amp[i] = drive_constant(s, H_DRIVE_GR, i) * drive_constant(s, H_DRIVE_KT, i);
+        s->kb_gr[i] = drive_constant(s, H_DRIVE_KB, i) * drive_constant(s, H_DRIVE_GR, i);
     }
     s->noise_state = (uint64_t)s->c.sensor_seed;
     if (s->c.encoder_counts > 0.0) {
@@ -838,35 +861,82 @@ static void estimator_torque(simulation *s)
     }
 }
 
+/* the amplifier's current of joint i for the held torque command (A): tau / (Gr Kt), within the limit */
+static double drive_current(const simulation *s, int i)
+{
+    const double i_max = drive_constant(s, H_DRIVE_I_MAX, i);
+    double amps = s->per_amp[i] > 0.0 ? s->torque_cmd[i] / s->per_amp[i] : 0.0;
+    if (i_max > 0.0 && amps > i_max) amps = i_max;
+    if (i_max > 0.0 && amps < -i_max) amps = -i_max;
+    return amps;
+}
+
+/* the terminal voltage for a current (V): R i + Kb Gr dq, or the cascade controller's own */
+static double drive_voltage(const simulation *s, int i, double amps)
+{
+    return s->cascade ? s->ctrl.S.out[0][i] : drive_constant(s, H_DRIVE_R, i) * amps + s->kb_gr[i] * s->plant.S.out[1][i];
+}
+
 /* ---------------------------------------------------------------- logging */
 
+/* The log's one open log: written out by whatever ends the run (exit() included). */
+static csv_log *open_csv;
+
+static void close_log(void)
+{
+    if (open_csv != NULL) {
+        csv_log_close(open_csv);
+    }
+}
+
+/* one column of the header: its name (prefix, then 1 + index when index >= 0) and its format */
+static void add_column(FILE *f, unsigned char *digits, int *n, const char *prefix, int index, int format)
+{
+    if (*n >= CSV_MAX_COLUMNS) {
+        fail(2, "the log has too many columns");
+    }
+    if (index >= 0) {
+        fprintf(f, "%s%s%d", *n ? "," : "", prefix, index + 1);
+    } else {
+        fprintf(f, "%s%s", *n ? "," : "", prefix);
+    }
+    digits[(*n)++] = (unsigned char)format;
+}
+
+/* The header and the format of every column; log_row() fills them in this order. */
 static void open_log(simulation *s, const char *path)
 {
-    int i;
-    s->log = fopen(path, "w");
-    if (s->log == NULL) {
+    static const char *const joint_columns[7] = {"qd", "q", "dqd", "dq", "u", "i", "v"};
+    static const int joint_digits[7] = {CSV_G12, CSV_G12, CSV_G12, CSV_G12, CSV_G9, CSV_G9, CSV_G9};
+    static const char *const task_columns[8] = {"rdx", "rdy", "rdz", "rx", "ry", "rz", "w", "energy"};
+    unsigned char digits[CSV_MAX_COLUMNS];
+    int i, k, n = 0;
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
         fail(2, "cannot write the log file");
     }
-    fprintf(s->log, "t");
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",qd%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",q%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",dqd%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",dq%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",u%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",i%d", i + 1);
-    for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",v%d", i + 1);
-    fprintf(s->log, ",rdx,rdy,rdz,rx,ry,rz,w,energy,traj_status,ctrl_status%s", s->pose ? ",rot_err" : "");
+    add_column(f, digits, &n, "t", -1, CSV_G9);
+    for (k = 0; k < 7; ++k) {
+        for (i = 0; i < H_NQ; ++i) add_column(f, digits, &n, joint_columns[k], i, joint_digits[k]);
+    }
+    for (k = 0; k < 8; ++k) add_column(f, digits, &n, task_columns[k], -1, k == 7 ? CSV_G12 : CSV_G9);
+    add_column(f, digits, &n, "traj_status", -1, CSV_INT);
+    add_column(f, digits, &n, "ctrl_status", -1, CSV_INT);
+    if (s->pose) add_column(f, digits, &n, "rot_err", -1, CSV_G9);
     if (s->adaptive) {
-        for (i = 0; i < s->c.adapt_k; ++i) fprintf(s->log, ",theta%d", i + 1);
+        for (i = 0; i < s->c.adapt_k; ++i) add_column(f, digits, &n, "theta", i, CSV_G12);
     }
     if (s->has_rls) {
-        for (i = 0; i < s->c.rls_k; ++i) fprintf(s->log, ",rls%d", i + 1);
+        for (i = 0; i < s->c.rls_k; ++i) add_column(f, digits, &n, "rls", i, CSV_G12);
     }
     if (s->c.has_sensor) {
-        for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",qm%d", i + 1);
-        for (i = 0; i < H_NQ; ++i) fprintf(s->log, ",im%d", i + 1);
+        for (i = 0; i < H_NQ; ++i) add_column(f, digits, &n, "qm", i, CSV_G12);
+        for (i = 0; i < H_NQ; ++i) add_column(f, digits, &n, "im", i, CSV_G9);
     }
-    fputc('\n', s->log);
+    fputc('\n', f);
+    csv_log_open(&s->log, f, digits, n);
+    open_csv = &s->log;
+    atexit(close_log); /* a block's error or divergence exits: its rows so far are kept */
 }
 
 /* The voltage column: the terminal voltage of the step; behind a switching
@@ -877,8 +947,10 @@ static void open_log(simulation *s, const char *path)
  * log_every 1 both are the step's own voltage. */
 static double logged_voltage(const simulation *s, int i)
 {
-    return s->c.drive == 2 && s->c.pwm_frequency > 0.0 && s->v_count > 0 ? s->v_sum[i] / (double)s->v_count
-                                                                          : s->voltage[i];
+    if (s->c.drive != 2) {
+        return drive_voltage(s, i, drive_current(s, i)); /* the step's: log_row() follows drive_chain() */
+    }
+    return s->c.pwm_frequency > 0.0 && s->v_count > 0 ? s->v_sum[i] / (double)s->v_count : s->voltage[i];
 }
 
 /* The pose controller's orientation error: the angle of Rd R^T (rad), 0 for any other controller. */
@@ -895,41 +967,43 @@ static double orientation_error(const simulation *s)
     return 0.0;
 }
 
+/* One row of the log, in open_log()'s column order; the kinematics and
+ * energies of the log are computed here only, at the logged steps. */
 static void log_row(simulation *s, double t)
 {
     const block *plant = &s->plant, *traj = &s->traj;
-    double r[3], w, kin, pot;
-    int i;
-    FILE *log = s->log;
-    h_position(plant->S.out[0], s->c.plant_p, r);
-    h_manipulability(plant->S.out[0], s->c.plant_p, &w);
+    double kin, pot, *row = csv_log_row(&s->log);
+    int i, n = 0;
+    row[n++] = t;
+    for (i = 0; i < H_NQ; ++i) row[n++] = traj->S.out[0][i];
+    for (i = 0; i < H_NQ; ++i) row[n++] = plant->S.out[0][i];
+    for (i = 0; i < H_NQ; ++i) row[n++] = traj->S.out[1][i];
+    for (i = 0; i < H_NQ; ++i) row[n++] = plant->S.out[1][i];
+    for (i = 0; i < H_NQ; ++i) row[n++] = s->torque_cmd[i];
+    for (i = 0; i < H_NQ; ++i) row[n++] = plant->S.out[2][i];
+    for (i = 0; i < H_NQ; ++i) row[n++] = logged_voltage(s, i);
+    for (i = 0; i < 3; ++i) row[n++] = traj->S.out[3][i];
+    h_position(plant->S.out[0], s->c.plant_p, row + n);
+    n += 3;
+    h_manipulability(plant->S.out[0], s->c.plant_p, row + n++);
     h_kinetic_energy(plant->S.out[0], plant->S.out[1], s->c.plant_p, &kin);
     h_potential_energy(plant->S.out[0], s->c.plant_p, &pot);
-    fprintf(log, "%.9g", t);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj->S.out[0][i]);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant->S.out[0][i]);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", traj->S.out[1][i]);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", plant->S.out[1][i]);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", s->torque_cmd[i]);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", plant->S.out[2][i]);
-    for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", logged_voltage(s, i));
-    fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.12g,%d,%d", traj->S.out[3][0], traj->S.out[3][1],
-            traj->S.out[3][2], r[0], r[1], r[2], w, kin + pot, (int)traj->S.out[4][0],
-            s->has_ctrl ? (int)s->ctrl.S.out[s->cascade ? 2 : 1][0] : 0);
+    row[n++] = kin + pot;
+    row[n++] = (double)(int)traj->S.out[4][0];
+    row[n++] = s->has_ctrl ? (double)(int)s->ctrl.S.out[s->cascade ? 2 : 1][0] : 0.0;
     if (s->pose) {
-        fprintf(log, ",%.9g", orientation_error(s));
+        row[n++] = orientation_error(s);
     }
     if (s->adaptive) {
-        for (i = 0; i < s->c.adapt_k; ++i) fprintf(log, ",%.12g", s->ctrl.S.out[2][i]);
+        for (i = 0; i < s->c.adapt_k; ++i) row[n++] = s->ctrl.S.out[2][i];
     }
     if (s->has_rls) {
-        for (i = 0; i < s->c.rls_k; ++i) fprintf(log, ",%.12g", s->est.S.out[0][i]);
+        for (i = 0; i < s->c.rls_k; ++i) row[n++] = s->est.S.out[0][i];
     }
     if (s->c.has_sensor) {
-        for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.12g", s->q_meas[i]);
-        for (i = 0; i < H_NQ; ++i) fprintf(log, ",%.9g", s->i_meas[i]);
+        for (i = 0; i < H_NQ; ++i) row[n++] = s->q_meas[i];
+        for (i = 0; i < H_NQ; ++i) row[n++] = s->i_meas[i];
     }
-    fputc('\n', log);
     for (i = 0; i < H_NQ; ++i) s->v_sum[i] = 0.0;
     s->v_count = 0;
 }
@@ -945,6 +1019,9 @@ static void apply_events(simulation *s, double t)
         if (fabs(t - c->params[k].t) < 0.5 * c->dt) {
             c->plant_p[c->params[k].index] = c->params[k].value;
         }
+    }
+    if (!s->has_disturbance) {
+        return; /* both stay 0 */
     }
     for (i = 0; i < H_NQ; ++i) {
         const double dq = s->plant.S.x[H_NQ + i];
@@ -1013,52 +1090,46 @@ static void measure(simulation *s, long step)
     }
 }
 
-/* the drive chain: joint torque -> current -> voltage -> PWM -> plant command */
+/* The drive chain: joint torque -> current -> voltage -> PWM -> plant command.
+ * The torque and current drives' voltage is the log's only (logged_voltage()). */
 static void drive_chain(simulation *s, double t)
 {
     const config *c = &s->c;
     int i;
+    if (c->drive == 0) {
+        for (i = 0; i < H_NQ; ++i) s->command[i] = s->torque_cmd[i];
+        return;
+    }
+    if (c->drive == 1) {
+        for (i = 0; i < H_NQ; ++i) s->command[i] = drive_current(s, i);
+        return;
+    }
     for (i = 0; i < H_NQ; ++i) {
-        const double gr = drive_constant(s, H_DRIVE_GR, i), kt = drive_constant(s, H_DRIVE_KT, i);
-        const double kb = drive_constant(s, H_DRIVE_KB, i), r = drive_constant(s, H_DRIVE_R, i);
-        const double i_max = drive_constant(s, H_DRIVE_I_MAX, i);
-        double amps = gr * kt > 0.0 ? s->torque_cmd[i] / (gr * kt) : 0.0;
-        if (i_max > 0.0 && amps > i_max) amps = i_max;
-        if (i_max > 0.0 && amps < -i_max) amps = -i_max;
-        s->voltage[i] = s->cascade ? s->ctrl.S.out[0][i] : r * amps + kb * gr * s->plant.S.out[1][i];
-        if (c->drive == 0) {
-            s->command[i] = s->torque_cmd[i];
-        } else if (c->drive == 1) {
-            s->command[i] = amps;
-        } else {
-            double v = s->voltage[i];
-            if (c->pwm_voltage > 0.0) {
-                /* The H-bridge: the drive sets the duty from the rated supply,
-                 * which it does not measure; the bridge then connects the motor
-                 * to the actual supply (rated + the supply perturbation) with the
-                 * command's polarity during the on-time and shorts it (0 V) for
-                 * the rest of the carrier period. A supply change thus scales the
-                 * applied voltage by supply / rated, inside the current loop, and
-                 * can never reverse its sign; a supply cannot go below 0 V. */
-                const double sign = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
-                double supply = c->pwm_voltage + s->v_disturbance[i];
-                double duty = fabs(v) / c->pwm_voltage;
-                if (duty > 1.0) duty = 1.0;
-                if (supply < 0.0) supply = 0.0;
-                if (c->pwm_frequency > 0.0) {
-                    v = duty > carrier(t, c->pwm_frequency) ? sign * supply : 0.0;
-                } else {
-                    v = sign * duty * supply;
-                }
+        double v = drive_voltage(s, i, drive_current(s, i));
+        if (c->pwm_voltage > 0.0) {
+            /* The H-bridge: the drive sets the duty from the rated supply,
+             * which it does not measure; the bridge then connects the motor
+             * to the actual supply (rated + the supply perturbation) with the
+             * command's polarity during the on-time and shorts it (0 V) for
+             * the rest of the carrier period. A supply change thus scales the
+             * applied voltage by supply / rated, inside the current loop, and
+             * can never reverse its sign; a supply cannot go below 0 V. */
+            const double sign = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+            double supply = c->pwm_voltage + s->v_disturbance[i];
+            double duty = fabs(v) / c->pwm_voltage;
+            if (duty > 1.0) duty = 1.0;
+            if (supply < 0.0) supply = 0.0;
+            if (c->pwm_frequency > 0.0) {
+                v = duty > carrier(t, c->pwm_frequency) ? sign * supply : 0.0;
+            } else {
+                v = sign * duty * supply;
             }
-            s->command[i] = v;
-            s->voltage[i] = v;
-            s->v_sum[i] += v;
         }
+        s->command[i] = v;
+        s->voltage[i] = v;
+        s->v_sum[i] += v;
     }
-    if (c->drive == 2) {
-        ++s->v_count;
-    }
+    ++s->v_count;
 }
 
 /* 0, or 1 + the first joint whose tracking error exceeds the bound */
@@ -1099,13 +1170,21 @@ static int tracking_lost(const simulation *s)
     return 0;
 }
 
-/* 0, or 1 + the index of the first state outside its bound (the run diverged) */
+/* each state's bound: max_abs_q for the angles, max_abs_dq for the rates, 1e6 for the rest */
+static void setup_bounds(simulation *s)
+{
+    int i;
+    for (i = 0; i < s->plant.S.num_cont; ++i) {
+        s->state_bound[i] = i < H_NQ ? s->c.max_abs_q : (i < 2 * H_NQ ? s->c.max_abs_dq : 1e6);
+    }
+}
+
+/* 0, or 1 + the index of the first state outside its bound or not finite (the run diverged) */
 static int state_out_of_bounds(const simulation *s)
 {
     int i;
     for (i = 0; i < s->plant.S.num_cont; ++i) {
-        const double bound = i < H_NQ ? s->c.max_abs_q : (i < 2 * H_NQ ? s->c.max_abs_dq : 1e6);
-        if (!isfinite(s->plant.S.x[i]) || fabs(s->plant.S.x[i]) > bound) {
+        if (!(fabs(s->plant.S.x[i]) <= s->state_bound[i])) { /* a NaN fails it too */
             return i + 1;
         }
     }
@@ -1147,9 +1226,9 @@ static int watch_limits(simulation *s, double t)
 static int major_step(simulation *s, long step, long steps)
 {
     const double t = step * s->c.dt;
-    const int ctrl_hit = s->has_ctrl ? hits(&s->ctrl, step) : 1;
-    const int traj_hit = hits(&s->traj, step);
-    const int est_hit = s->has_rls ? hits(&s->est, step) : 0;
+    const int ctrl_hit = s->has_ctrl ? hits(&s->ctrl) : 1;
+    const int traj_hit = hits(&s->traj);
+    const int est_hit = s->has_rls ? hits(&s->est) : 0;
     int i, bad, lost;
     if (step == 0 && watch_limits(s, t)) {
         return EXIT_JOINT_LIMIT;
@@ -1176,8 +1255,11 @@ static int major_step(simulation *s, long step, long steps)
     }
     drive_chain(s, t);
     lost = tracking_lost(s);
-    if (step % s->c.log_every == 0 || lost) {
+    if (s->log_phase == 0 || lost) {
         log_row(s, t); /* the step that loses tracking is logged too */
+    }
+    if (++s->log_phase >= s->c.log_every) {
+        s->log_phase = 0; /* step % log_every */
     }
     if (lost > 0) {
         fprintf(stderr, "harness: joint %d lost tracking at t = %.6f s: |qd - q| = %.6g rad exceeds "
@@ -1270,7 +1352,7 @@ int main(int argc, char **argv)
     long steps;
     int status;
     clock_t cpu_start;
-    double wall_start;
+    double wall_start, loop_wall, loop_cpu;
     if (argc != 3) {
         fail(2, "usage: harness CONFIG LOG");
     }
@@ -1280,18 +1362,21 @@ int main(int argc, char **argv)
     setup_trajectory(&s);
     setup_controller(&s);
     setup_estimator(&s);
+    setup_bounds(&s);
     open_log(&s, argv[2]);
     start_blocks(&s);
     steps = (long)floor(s.c.t_end / s.c.dt + 0.5);
     cpu_start = clock();
     wall_start = monotonic_s();
     status = run(&s, steps);
-    fclose(s.log);
+    close_log(); /* the log's text is part of the run's time */
+    loop_wall = monotonic_s() - wall_start;
+    loop_cpu = (double)(clock() - cpu_start) / CLOCKS_PER_SEC;
     if (status == EXIT_JOINT_LIMIT) {
         steps = (long)floor(s.limit_t / s.c.dt + 0.5);
     } else if (status != 0) {
         return status;
     }
-    print_summary(&s, steps, monotonic_s() - wall_start, (double)(clock() - cpu_start) / CLOCKS_PER_SEC);
+    print_summary(&s, steps, loop_wall, loop_cpu);
     return status;
 }
