@@ -36,3 +36,25 @@ def instructions(command: list[str], function: str) -> int:
 def instructions_per_call(command: list[str], function: str, calls: int) -> float:
     """Instructions per call of a loop function that makes ``calls`` calls."""
     return instructions(command, function) / calls
+
+
+def inclusive_by_function(command: list[str]) -> dict[str, int]:
+    """Inclusive instructions of every function of a whole run of ``command``
+    (by bare name: the static functions of several files of one name, such as
+    the S-functions' ``mdlOutputs``, are summed; a recursive or doubly listed
+    name keeps its largest entry per object)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "callgrind.out"
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", *command],
+                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        listing = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", str(out)],
+                                 check=True, capture_output=True, text=True).stdout
+    totals: dict[str, int] = {}
+    for line in listing.splitlines():
+        fields = line.split()
+        if len(fields) < 2 or not fields[0].replace(",", "").isdigit() or ":" not in line:
+            continue
+        count = int(fields[0].replace(",", ""))
+        name = line.split(":", 1)[1].split(" [", 1)[0].split(".", 1)[0].strip()
+        totals[name] = totals.get(name, 0) + count
+    return totals

@@ -9,7 +9,8 @@
  * snprintf otherwise (a value within the scaling error of a rounding tie,
  * a value out of the exact powers of ten, a NaN or an infinity).
  *
- * Hand-written, included by harness.c only; C99, no allocation.
+ * Hand-written, included by harness.c only; C99, no allocation. Built with
+ * -DCSV_LOG_PRINTF every value goes through snprintf (the tests' reference).
  */
 #ifndef ROBOGEN_CSV_LOG_H
 #define ROBOGEN_CSV_LOG_H
@@ -56,6 +57,11 @@ static int csv_format_g(char *out, double x, int digits)
     long double y, frac;
     uint64_t n;
     int e10, k, i, len = 0, last, tries;
+#ifdef CSV_LOG_PRINTF /* the reference of the tests: every value by snprintf */
+    if (a >= 0.0) {
+        return snprintf(out, 32, "%.*g", digits, x);
+    }
+#endif
     if (!(a > 0.0) || a > 1e300 || a < 1e-300 || digits > 17 || digits < 1) {
         if (a == 0.0) {
             if (signbit(x)) {

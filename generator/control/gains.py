@@ -21,6 +21,7 @@ Ki, Kd act on the joint torque G_r tau_m.
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import math
 from collections.abc import Mapping, Sequence
@@ -28,8 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
-from scipy.optimize import minimize
 
+from ..cache import cached
 from ..derive.model import NumericModel, RobotModel
 from ..derive.numeric import lambdify_matrix
 
@@ -136,6 +137,8 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0,
         value, gradient = diagonal.value_and_gradient(joint, full(x), indices)
         return -value, -gradient
 
+    from scipy.optimize import minimize  # here only: 0.5 s of imports a cached `sim` never needs
+
     rng = np.random.default_rng(seed)
     per_axis = 5 if len(indices) <= 2 else (3 if len(indices) <= 4 else 2)
     grids = [np.linspace(lo, hi, per_axis) for lo, hi in bounds]
@@ -171,6 +174,17 @@ def check_region(model: RobotModel, at: Sequence[float] | None = None,
             raise ValueError(f"the region of q{index + 1} must be finite with lo <= hi, got {lo:g}:{hi:g}")
 
 
+def _bounds_key(model: RobotModel, region: Mapping[int, tuple[float, float]] | None) -> str:
+    """The sha256 of everything the inertia search reads: the robot's
+    derivation, its parameter values (an overlay's too), the joints' types
+    and limits and the region."""
+    desc = model.desc
+    parts = [desc.derivation_key, repr([float(v) for v in desc.parameter_vector()]),
+             repr([(j.type, float(j.limits.lower), float(j.limits.upper)) for j in desc.joints]),
+             repr(sorted((int(k), (float(lo), float(hi))) for k, (lo, hi) in (region or {}).items()))]
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()
+
+
 def inertia_bounds(model: RobotModel, *, at: Sequence[float] | None = None,
                    region: Mapping[int, tuple[float, float]] | None = None) -> list[InertiaBound]:
     """a_j of every joint (what the PD and PID gains share: compute it once
@@ -179,12 +193,18 @@ def inertia_bounds(model: RobotModel, *, at: Sequence[float] | None = None,
     that configuration; with ``region``, the max over the box whose named
     joints have the given ranges (see :func:`check_region`)."""
     check_region(model, at, region)
+    if at is None:  # a search of a few tenths of a second: kept in the model cache by what it reads
+        return cached("inertia-bounds", _bounds_key(model, region), lambda: _search_bounds(model, region))
     diagonal = DiagonalInertia(model)
-    if at is not None:
-        q = np.array([float(v) for v in at])
-        return [InertiaBound(j, diagonal.value(j, q), tuple(float(v) for v in q),
-                             tuple(str(diagonal.q[i]) for i in diagonal.variables(j)))
-                for j in range(model.desc.dof)]
+    q = np.array([float(v) for v in at])
+    return [InertiaBound(j, diagonal.value(j, q), tuple(float(v) for v in q),
+                         tuple(str(diagonal.q[i]) for i in diagonal.variables(j)))
+            for j in range(model.desc.dof)]
+
+
+def _search_bounds(model: RobotModel, region: Mapping[int, tuple[float, float]] | None) -> list[InertiaBound]:
+    """max M_jj of every joint over the box (one compiled diagonal for all)."""
+    diagonal = DiagonalInertia(model)
     return [max_diagonal_inertia(model, j, diagonal=diagonal, region=region) for j in range(model.desc.dof)]
 
 
