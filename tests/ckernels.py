@@ -84,7 +84,7 @@ class CompiledModel:
         args = [_array(values[i]) for i in quantity.inputs]
         status = fn(*args, out)
         result = np.array(out[:], dtype=float).reshape((rows, cols), order="F")
-        if name == "forward_dynamics" and status != 0:
+        if name in ("forward_dynamics", "forward_dynamics_derivatives") and status != 0:
             raise ValueError(f"forward dynamics status {status}")
         return result
 

@@ -17,6 +17,7 @@ import sympy as sp
 
 from ..cache import cached
 from ..describe.robot import RobotDescription
+from .derivatives import inverse_dynamics_derivatives_matrix, jacobian_derivatives_matrix
 from .dynamics.lagrange import derive_lagrange
 from .dynamics.model import DynamicModel
 from .dynamics.newton_euler import derive_newton_euler
@@ -162,7 +163,8 @@ def drive_constants(desc: RobotDescription) -> sp.Matrix:
 
 def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler") -> sp.Matrix | None:
     """The SymPy matrix of a quantity, or None when it only exists numerically
-    (det J of a large Jacobian, manipulability, forward dynamics)."""
+    (det J of a large Jacobian, manipulability, forward dynamics and its
+    derivatives)."""
     kin = model.kin
 
     def dyn() -> DynamicModel:
@@ -179,6 +181,7 @@ def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler"
         "jacobian": lambda: sp.Matrix(kin.jacobian),
         "analytic_jacobian": lambda: sp.Matrix(kin.analytic_jacobian),
         "jacobian_dot_dq": lambda: sp.Matrix(kin.jacobian_dot_dq),
+        "jacobian_derivatives": lambda: jacobian_derivatives_matrix(sp.Matrix(kin.jacobian), kin.q),
         "jacobian_det": lambda: None if kin.jacobian_det is None else sp.Matrix([[kin.jacobian_det]]),
         "manipulability": lambda: None,
         "mass_matrix": lambda: dyn().mass_matrix,
@@ -190,6 +193,9 @@ def symbolic_quantity(model: RobotModel, name: str, method: str = "newton-euler"
         "mass_matrix_bias": lambda: dyn().mass_matrix.row_join(sp.Matrix(dyn().h) + sp.Matrix(dyn().g) + dyn().friction),
         "inverse_dynamics": lambda: dyn().inverse_dynamics,
         "forward_dynamics": lambda: None,
+        "inverse_dynamics_derivatives": lambda: inverse_dynamics_derivatives_matrix(
+            dyn().inverse_dynamics, model.q, model.dq),
+        "forward_dynamics_derivatives": lambda: None,
         "kinetic_energy": kinetic,
         "potential_energy": lambda: sp.Matrix([[dyn().potential]]),
         "drive_constants": lambda: drive_constants(model.desc),
@@ -254,6 +260,8 @@ class NumericModel:
         }
         if name == "forward_dynamics":
             return self._forward_dynamics(values)
+        if name == "forward_dynamics_derivatives":
+            return self._forward_dynamics_derivatives(values)
         if name in ("jacobian_det", "manipulability"):
             return self._task_measure(name, values["q"], values["p"])
         fn = self._function(name)
@@ -273,6 +281,15 @@ class NumericModel:
         except np.linalg.LinAlgError:
             raise ValueError("the mass matrix is not positive definite at this state") from None
         return np.linalg.solve(factor.T, np.linalg.solve(factor, rhs))
+
+    def _forward_dynamics_derivatives(self, v: dict[str, np.ndarray]) -> np.ndarray:
+        """[d ddq / d q, d ddq / d dq, d ddq / d tau] = [-M^-1 d tau / d q,
+        -M^-1 d tau / d dq, M^-1] at ddq = forward dynamics, (n, 3 n)."""
+        ddq = self._forward_dynamics(v).ravel()
+        partial = self.evaluate("inverse_dynamics_derivatives", q=v["q"], dq=v["dq"], ddq=ddq, p=v["p"])
+        mass = self.evaluate("mass_matrix", q=v["q"], p=v["p"])
+        n = mass.shape[0]
+        return np.linalg.solve(mass, np.hstack([-partial, np.eye(n)]))
 
     def task_jacobian(self, q: Sequence[float], p: Sequence[float] | None = None) -> np.ndarray:
         jac = self.evaluate("jacobian", q=q, p=p)

@@ -34,7 +34,8 @@ class Quantity:
         name: identifier (CLI name, C kernel suffix).
         inputs: ordered subset of :data:`INPUT_ORDER`.
         rows, cols: output shape; the string ``"n"`` means the joint count
-            (``"n+1"`` one more), ``"m"`` the task-space rows, ``"r"`` the
+            (``"n+1"`` one more, ``"2n"``, ``"3n"`` and ``"n*n"`` multiples),
+            ``"m"`` the task-space rows, ``"r"`` the
             regressor's standard parameters and ``"b"`` its base parameters.
         unit: unit of the output entries.
         doc: one-line description (thesis equation where there is one).
@@ -64,6 +65,8 @@ class Quantity:
                 return dof
             if value == "n+1":
                 return dof + 1
+            if value in _MULTIPLES:
+                return _MULTIPLES[value](dof)
             if value == "m":
                 return task_dim
             if value in ("r", "b"):
@@ -77,6 +80,13 @@ class Quantity:
         return size(self.rows), size(self.cols)
 
 
+#: The sizes that are functions of the joint count n beyond n and n+1.
+_MULTIPLES = {"2n": lambda n: 2 * n, "3n": lambda n: 3 * n, "n*n": lambda n: n * n}
+
+#: Unit of the derivative kernels' entries.
+DERIVATIVE_UNIT = "mixed: the output's unit per unit of the column's input"
+
+
 QUANTITIES: tuple[Quantity, ...] = (
     Quantity("tool_pose", ("q", "p"), 4, 4, "m (translation), 1 (rotation)",
              "tool pose R T_E = base * 0T_n * tool (I-12)"),
@@ -87,6 +97,10 @@ QUANTITIES: tuple[Quantity, ...] = (
              "analytic Jacobian J_r = d r / d q^T of the position (I-17)"),
     Quantity("jacobian_dot_dq", ("q", "dq", "p"), 6, 1, "m/s^2, rad/s^2",
              "d/dt(J) * dq, the velocity-product acceleration term of I-83"),
+    Quantity("jacobian_derivatives", ("q", "p"), 6, "n*n", "m/rad^2, 1/rad or 1",
+             "d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n .. k n + n - 1) "
+             "= d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative d r / d q "
+             "is analytic_jacobian"),
     Quantity("jacobian_det", ("q", "p"), 1, 1, "depends on the task space",
              "determinant of the square task Jacobian (I-38)"),
     Quantity("manipulability", ("q", "p"), 1, 1, "depends on the task space",
@@ -109,6 +123,14 @@ QUANTITIES: tuple[Quantity, ...] = (
              "joint torques tau = (M + Gr^2 Ma) ddq + h + g + friction (I-75)", "dynamics"),
     Quantity("forward_dynamics", ("q", "dq", "tau", "p"), "n", 1, "rad/s^2, m/s^2",
              "joint accelerations ddq solving (M + Gr^2 Ma) ddq = tau - h - g - friction", "dynamics"),
+    Quantity("inverse_dynamics_derivatives", ("q", "dq", "ddq", "p"), "n", "2n", DERIVATIVE_UNIT,
+             "[d tau / d q, d tau / d dq] of inverse_dynamics, friction included (viscous in d tau / d dq; "
+             "Coulomb sign(dq) contributes 0, its derivative away from dq = 0); d tau / d ddq is "
+             "mass_matrix", "dynamics"),
+    Quantity("forward_dynamics_derivatives", ("q", "dq", "tau", "p"), "n", "3n", DERIVATIVE_UNIT,
+             "[d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics: -M^-1 d tau / d q, "
+             "-M^-1 d tau / d dq at ddq = forward_dynamics, and M^-1 (M + Gr^2 Ma factored once)",
+             "dynamics"),
     Quantity("kinetic_energy", ("q", "dq", "p"), 1, 1, "J",
              "kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2", "dynamics"),
     Quantity("potential_energy", ("q", "p"), 1, 1, "J", "gravitational potential energy", "dynamics"),

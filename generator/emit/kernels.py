@@ -23,6 +23,7 @@ from ..describe.robot import RobotDescription
 from ..derive.dynamics.chain import JointFrame, joint_frames
 from ..derive.dynamics.crba import crba_mass_matrix
 from ..derive.dynamics.newton_euler import newton_euler
+from ..derive.derivatives import inverse_dynamics_derivatives_matrix
 from ..derive.ik import closed_form_for
 from ..derive.kinematics import TASK_ROWS
 from ..derive.dynamics.regressor import parameter_doc
@@ -36,9 +37,9 @@ from .provenance import Provenance, provenance_of
 
 #: Kernels emitted from a SymPy matrix, in header order.
 SYMBOLIC_KERNELS = (
-    "tool_pose", "position", "jacobian", "analytic_jacobian", "jacobian_dot_dq", "jacobian_det",
-    "mass_matrix", "coriolis", "coriolis_matrix", "gravity", "friction", "bias",
-    "mass_matrix_bias", "inverse_dynamics", "kinetic_energy", "potential_energy", "drive_constants",
+    "tool_pose", "position", "jacobian", "analytic_jacobian", "jacobian_dot_dq", "jacobian_derivatives",
+    "jacobian_det", "mass_matrix", "coriolis", "coriolis_matrix", "gravity", "friction", "bias",
+    "mass_matrix_bias", "inverse_dynamics", "inverse_dynamics_derivatives", "kinetic_energy", "potential_energy", "drive_constants",
     "regressor", "base_regressor",
 )
 
@@ -392,14 +393,18 @@ def plan_model(
         model, chain, lambda m: plan_kernel("mass_matrix", m, mass_groups, prefix=prefix, doc=mass_quantity.doc,
                                             unit=mass_quantity.unit, constants=constants,
                                             bind=bind))
+    newton_euler_tau = newton_euler_inverse_dynamics(model, chain)
     for name in SYMBOLIC_KERNELS:
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
-            matrix = newton_euler_inverse_dynamics(model, chain)
+            matrix = newton_euler_tau
             if not specialise:  # the Lagrange form's count, for the record
                 lagrange = plan_kernel(name, symbolic_quantity(model, name, "lagrange"),
                                        _groups(model, quantity.inputs), prefix=prefix, doc="", unit="")
                 lagrange_ops = lagrange.operations.total
+        elif name == "inverse_dynamics_derivatives":
+            # forward mode over the Newton-Euler DAG (generator.derive.derivatives)
+            matrix = inverse_dynamics_derivatives_matrix(newton_euler_tau, model.q, model.dq)
         elif name == "bias":
             matrix = newton_euler_bias(model, chain)
         elif name == "mass_matrix":
@@ -454,7 +459,8 @@ _COLUMNS_DOC = {
 
 def _size_expr(rows: int | str, cols: int | str, upper: str) -> str:
     def one(v: int | str) -> str:
-        return {"n": f"{upper}_NQ", "n+1": f"({upper}_NQ+1)", "r": f"{upper}_NR",
+        return {"n": f"{upper}_NQ", "n+1": f"({upper}_NQ+1)", "2n": f"2*{upper}_NQ", "3n": f"3*{upper}_NQ",
+                "n*n": f"{upper}_NQ*{upper}_NQ", "r": f"{upper}_NR",
                 "b": f"{upper}_NB"}.get(str(v), str(v))
 
     r, c = one(rows), one(cols)

@@ -8,7 +8,7 @@ compiled to a temporary name and renamed into place, so a concurrent
 ``eval`` never loads half a file. Signatures follow the generated header:
 one ``const double *`` per input of the quantity (registry order: q, dq,
 ddq, tau, p), then ``double *out`` (column-major); ``forward_dynamics``
-returns a status.
+and ``forward_dynamics_derivatives`` return a status.
 """
 
 from __future__ import annotations
@@ -32,6 +32,8 @@ from .models import ModelSource
 _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
 #: Quantities whose C output is one number whatever the registry shape says.
 _SCALAR = ("jacobian_det", "manipulability")
+#: The kernels that return a status code.
+_STATUS_KERNELS = ("forward_dynamics", "forward_dynamics_derivatives")
 #: Status codes of ``<robot>_forward_dynamics`` (the generated header's).
 _STATUS = {5: "the mass matrix is not positive definite at this state",
            6: "an input (q, dq, tau or p) is NaN or infinite",
@@ -165,7 +167,7 @@ class NativeModel:
     def _function(self, name: str) -> ctypes._CFuncPtr:
         function = getattr(self._lib, f"{self.robot}_{name}")
         function.argtypes = [_DOUBLE_P] * (len(QUANTITY_BY_NAME[name].inputs) + 1)
-        function.restype = ctypes.c_int if name == "forward_dynamics" else None
+        function.restype = ctypes.c_int if name in _STATUS_KERNELS else None
         return function
 
     def evaluate_many(self, name: str, states: list[Mapping[str, np.ndarray]]) -> list[np.ndarray]:
@@ -190,7 +192,7 @@ class NativeModel:
                 arrays.append(vector if vector.size else np.zeros(1))
             out = np.zeros(rows * cols)
             status = function(*(a.ctypes.data_as(_DOUBLE_P) for a in arrays), out.ctypes.data_as(_DOUBLE_P))
-            if name == "forward_dynamics" and status != 0:
+            if name in _STATUS_KERNELS and status != 0:
                 raise ValueError(_STATUS.get(status, f"forward dynamics status {status}"))
             results.append(out.reshape((rows, cols), order="F"))
         return results
