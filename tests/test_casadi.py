@@ -97,8 +97,31 @@ class _PinocchioReference:
         coulomb = [plus if v > 0 else -minus if v < 0 else 0.0 for v, (plus, minus) in zip(dq, self.coulomb)]
         return self.viscous * dq + np.array(coulomb)
 
+    def _jacobian_rate(self, q, dq):
+        pin.computeJointJacobiansTimeVariation(self.model, self.data, q, dq)
+        pin.updateFramePlacements(self.model, self.data)
+        return pin.getFrameJacobianTimeVariation(self.model, self.data, self.tool, pin.LOCAL_WORLD_ALIGNED)
+
+    def derivative(self, name, q, dq, ddq, tau):
+        """The derivative quantities: Pinocchio's RNEA and ABA derivatives
+        with the viscous friction added (Coulomb's derivative is 0 away from
+        dq = 0), and d J / d q_k as the time variation of its tool Jacobian
+        at the unit velocity e_k."""
+        model, data = self.model, self.data
+        n = model.nv
+        if name == "jacobian_derivatives":
+            return np.hstack([self._jacobian_rate(q, e) for e in np.eye(n)])
+        if name == "inverse_dynamics_derivatives":
+            d_q, d_v, _ = pin.computeRNEADerivatives(model, data, q, dq, ddq)
+            return np.hstack([d_q, d_v + np.diag(self.viscous)])
+        d_q, d_v, inverse = pin.computeABADerivatives(model, data, q, dq, tau - self.friction(dq))
+        inverse = np.triu(inverse) + np.triu(inverse, 1).T
+        return np.hstack([d_q, d_v - inverse @ np.diag(self.viscous), inverse])
+
     def evaluate(self, name, q, dq, ddq, tau):
         model, data = self.model, self.data
+        if name.endswith("_derivatives"):
+            return self.derivative(name, q, dq, ddq, tau)
         if name in ("tool_pose", "position", "jacobian"):
             pin.forwardKinematics(model, data, q)
             pin.updateFramePlacements(model, data)

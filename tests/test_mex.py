@@ -63,6 +63,9 @@ def test_octave_calls_match_python(built):
         "inverse_dynamics": f"'inverse_dynamics', {vec(q)}, {vec(dq)}, {vec(ddq)}",
         "forward_dynamics": f"'forward_dynamics', {vec(q)}, {vec(dq)}, {vec(tau)}",
         "manipulability": f"'manipulability', {vec(q)}",
+        "jacobian_derivatives": f"'jacobian_derivatives', {vec(q)}",
+        "inverse_dynamics_derivatives": f"'inverse_dynamics_derivatives', {vec(q)}, {vec(dq)}, {vec(ddq)}",
+        "forward_dynamics_derivatives": f"'forward_dynamics_derivatives', {vec(q)}, {vec(dq)}, {vec(tau)}",
     }
     lines = [f"addpath('{folder}');", "r = struct();"]
     for key, args in quantities.items():

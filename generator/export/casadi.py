@@ -5,7 +5,13 @@ ordered inputs as the C kernels (``q``, ``dq``, ``ddq``, ``tau``, ``p``).
 The SymPy expressions are translated operation by operation (no numeric
 approximation), inverse dynamics comes from one recursive Newton-Euler pass
 (the compact form), and forward dynamics solves ``M ddq = tau - bias`` with
-CasADi's linear solver rather than inverting M symbolically. The regressors
+CasADi's linear solver rather than inverting M symbolically. The
+derivatives are CasADi's own (algorithmic) Jacobians of those exported
+expressions: ``inverse_dynamics_derivatives`` = jacobian(tau, [q; dq]) (CasADi
+differentiates sign as 0, as the C kernels do), ``forward_dynamics_derivatives``
+= [-M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1] at ddq = forward dynamics, and
+``jacobian_derivatives`` = jacobian(vec J, q) laid out as the C kernel's
+6 x n n (block k = d J / d q_k). The regressors
 (tau = Y pi, tau = Y_base pi_base) keep the C kernels' column order
 (:func:`generator.derive.model.derive_regressor_model` names the columns).
 """
@@ -39,9 +45,17 @@ EXPORTED = {
     "bias": ("q", "dq", "p"),
     "inverse_dynamics": ("q", "dq", "ddq", "p"),
     "forward_dynamics": ("q", "dq", "tau", "p"),
+    "jacobian_derivatives": ("q", "p"),
+    "inverse_dynamics_derivatives": ("q", "dq", "ddq", "p"),
+    "forward_dynamics_derivatives": ("q", "dq", "tau", "p"),
     "regressor": ("q", "dq", "ddq", "p"),
     "base_regressor": ("q", "dq", "ddq", "p"),
 }
+
+
+#: exported quantities built from other exported Functions, not translated from SymPy
+_BUILT_FROM_OTHERS = ("forward_dynamics", "jacobian_derivatives", "inverse_dynamics_derivatives",
+                      "forward_dynamics_derivatives")
 
 
 def _translate(expressions: Sequence[sp.Expr], groups: Sequence[Sequence[sp.Symbol]],
@@ -102,7 +116,7 @@ def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
         "bias": newton_euler_bias(model, chain).xreplace(values),
     }
     for name, inputs in EXPORTED.items():
-        if name == "forward_dynamics":
+        if name in _BUILT_FROM_OTHERS:
             continue
         matrix = matrices.get(name)
         if matrix is None:
@@ -120,7 +134,20 @@ def casadi_functions(model: RobotModel) -> dict[str, ca.Function]:
     functions["forward_dynamics"] = ca.Function(
         f"{desc.name}_forward_dynamics", [sym["q"], sym["dq"], sym["tau"], sym["p"]], [ddq],
         ["q", "dq", "tau", "p"], ["out"])
-    return functions
+    jac = functions["jacobian"](sym["q"], sym["p"])
+    functions["jacobian_derivatives"] = ca.Function(
+        f"{desc.name}_jacobian_derivatives", [sym["q"], sym["p"]],
+        [ca.reshape(ca.jacobian(ca.vec(jac), sym["q"]), 6, n * n)], ["q", "p"], ["out"])
+    tau = functions["inverse_dynamics"](sym["q"], sym["dq"], sym["ddq"], sym["p"])
+    partial = ca.jacobian(tau, ca.vertcat(sym["q"], sym["dq"]))
+    functions["inverse_dynamics_derivatives"] = ca.Function(
+        f"{desc.name}_inverse_dynamics_derivatives", [sym["q"], sym["dq"], sym["ddq"], sym["p"]], [partial],
+        ["q", "dq", "ddq", "p"], ["out"])
+    at_ddq = functions["inverse_dynamics_derivatives"](sym["q"], sym["dq"], ddq, sym["p"])
+    functions["forward_dynamics_derivatives"] = ca.Function(
+        f"{desc.name}_forward_dynamics_derivatives", [sym["q"], sym["dq"], sym["tau"], sym["p"]],
+        [ca.solve(mass, ca.horzcat(-at_ddq, ca.SX.eye(n)))], ["q", "dq", "tau", "p"], ["out"])
+    return {name: functions[name] for name in EXPORTED}
 
 
 def serialise(functions: Sequence[ca.Function], *, single: bool = False) -> str:
