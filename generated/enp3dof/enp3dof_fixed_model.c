@@ -324,6 +324,101 @@ void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ],
 }
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x9, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
+ */
+void enp3dof_fixed_jacobian_derivatives(const double q[ENP3DOF_FIXED_NQ],
+                                        const double p[ENP3DOF_FIXED_NP],
+                                        double out[6*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
+{
+    (void)p;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = 0.295*c2;
+    const double x1 = 0.28*c23;
+    const double x2 = c1*x1;
+    const double x3 = c1*x0 + x2;
+    const double x4 = s1*x1;
+    const double x5 = s1*x0 + x4;
+    const double x6 = 0.295*s2;
+    const double x7 = 0.28*s23;
+    const double x8 = s1*x7;
+    const double x9 = s1*x6 + x8;
+    const double x10 = c1*x7;
+    const double x11 = -c1*x6 - x10;
+    const double x12 = -c1;
+    const double x13 = -s1;
+    const double x14 = -x10;
+    const double x15 = -x2;
+    const double x16 = -x4;
+    out[0] = 0.1*s1 - x3;
+    out[1] = -0.1*c1 - x5;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = x9;
+    out[7] = x11;
+    out[8] = 0.0;
+    out[9] = x12;
+    out[10] = x13;
+    out[11] = 0.0;
+    out[12] = x8;
+    out[13] = x14;
+    out[14] = 0.0;
+    out[15] = x12;
+    out[16] = x13;
+    out[17] = 0.0;
+    out[18] = x9;
+    out[19] = x11;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = -x3;
+    out[25] = -x5;
+    out[26] = x6 + x7;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = x15;
+    out[31] = x16;
+    out[32] = x7;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = x8;
+    out[37] = x14;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = x15;
+    out[43] = x16;
+    out[44] = x7;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = x15;
+    out[49] = x16;
+    out[50] = x7;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+}
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
@@ -715,6 +810,173 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
     out[1] = 0.015015875*dq[1] + 0.009935354166666667*x8 + 0.04039612916666667*ddq[1] + 0.1475*x10
         + 0.295*x35 + x36;
     out[2] = 0.015015875*dq[2] + 0.030460775*ddq[2] + x36;
+}
+
+/**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 460 (add 169, mul 287, div 0, calls 4)
+ */
+void enp3dof_fixed_inverse_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
+                                                const double dq[ENP3DOF_FIXED_NQ],
+                                                const double ddq[ENP3DOF_FIXED_NQ],
+                                                const double p[ENP3DOF_FIXED_NP],
+                                                double out[ENP3DOF_FIXED_NQ*2*ENP3DOF_FIXED_NQ])
+{
+    (void)p;
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = s2*s2;
+    const double x2 = x0*x1;
+    const double x3 = dq[0]*dq[1];
+    const double x4 = s2*x3;
+    const double x5 = c2*ddq[0];
+    const double x6 = dq[0]*dq[1]*s2 - x5;
+    const double x7 = c2*c2;
+    const double x8 = x0*x7;
+    const double x9 = 9.81*s2 + 0.1*x5;
+    const double x10 = 0.1475*x8 - 0.03*x6 + x9;
+    const double x11 = 1.37*(-0.1475*x2 + 0.03*x4 + x10);
+    const double x12 = c3*c2;
+    const double x13 = dq[0]*x12;
+    const double x14 = dq[0]*s3*s2 - x13;
+    const double x15 = dq[1] + dq[2];
+    const double x16 = x14*x15;
+    const double x17 = 0.002776666666666667*x16;
+    const double x18 = ddq[0]*s2;
+    const double x19 = c2*x3;
+    const double x20 = x18 + x19;
+    const double x21 = dq[2]*x14 + s3*x6;
+    const double x22 = c3*x20 - x21;
+    const double x23 = 0.425*(-0.295*x19 - 0.295*x20 + 0.14*x14*x15 - 0.14*x22);
+    const double x24 = 0.002776666666666667*x22 - 0.14*x23 - x17;
+    const double x25 = -x20;
+    const double x26 = c2*s2*x0;
+    const double x27 = 0.1475*x26;
+    const double x28 = -9.81*c2 + 0.1*x18;
+    const double x29 = -0.03*x19 + x28;
+    const double x30 = 1.37*(0.1475*ddq[1] - 0.03*x25 + x27 + x29);
+    const double x31 = c3*s2;
+    const double x32 = dq[0]*x31;
+    const double x33 = c2*s3;
+    const double x34 = dq[0]*x33 + x32;
+    const double x35 = -x34;
+    const double x36 = 0.002776666666666667*x35;
+    const double x37 = c3*x6 - dq[2]*x35 - s3*x25;
+    const double x38 = 0.1*x0;
+    const double x39 = 0.425*(-0.295*x4 - 0.295*x6 + 0.14*x15*x35 - 0.14*x37 - x38);
+    const double x40 = 0.002776666666666667*x37 - 0.14*x39 - x15*x36;
+    const double x41 = s3*x40;
+    const double x42 = 0.1475*dq[1];
+    const double x43 = 0.03*dq[0];
+    const double x44 = s2*x43;
+    const double x45 = x42 + x44;
+    const double x46 = c2*dq[0];
+    const double x48 = 1.37*(0.03*x20 + 2.0*x27 + x29);
+    const double x49 = 1.37*(-dq[1]*x45 - x10);
+    const double x50 = s2*x45;
+    const double x51 = c3*x40;
+    const double x52 = 0.295*x26;
+    const double x53 = 0.295*ddq[1] + x28 + x52;
+    const double x54 = 0.14*x35;
+    const double x55 = 0.295*x8 + x9;
+    const double x56 = -0.295*dq[1]*dq[1] - x55;
+    const double x57 = s3*x56;
+    const double x58 = 0.14*(ddq[1] + ddq[2]) + c3*x53 + x14*x54 - x57;
+    const double x59 = 0.425*c3;
+    const double x60 = x14*x14;
+    const double x61 = 0.14*x60;
+    const double x62 = c3*x56 + s3*x53 - x61;
+    const double x63 = -0.14*x15*x15 + x62;
+    const double x64 = 0.425*s3;
+    const double x65 = x58*x59 + x63*x64;
+    const double x66 = 2.0*x52 + x28;
+    const double x67 = 2.0*dq[0]*s3*s2 - 2.0*x13;
+    const double x68 = 0.14*x34;
+    const double x69 = x67*x68;
+    const double x70 = -0.295*x2 + x55;
+    const double x71 = c3*x66 + s3*x70 - x69;
+    const double x72 = c3*x70 - s3*x66 + x34*x54 + x61;
+    const double x73 = -x58*x64 + x59*x63;
+    const double x74 = x59*x72 + x64*x71;
+    const double x76 = 0.002776666666666667*x34*x35 + 0.002776666666666667*x60;
+    const double x77 = 0.059500000000000004*x72 + x76;
+    const double x78 = -c3*x25 - x21;
+    const double x79 = 0.14*x16 - 0.14*x78;
+    const double x80 = -0.059500000000000004*x79 + 0.002776666666666667*x78 - x17;
+    const double x82 = 0.14*x34*x35 - x62;
+    const double x83 = c3*x53 - x57 - x69;
+    const double x84 = x59*x82 + x64*x83 + x73;
+    const double x85 = 0.059500000000000004*x82 + x76;
+    const double x87 = 2.0*c2;
+    const double x88 = -x31 - x33;
+    const double x89 = dq[1]*x31 + dq[1]*x33 - dq[2]*x88;
+    const double x90 = 2.0*dq[0];
+    const double x91 = 0.1*x90;
+    const double x92 = 2.0*dq[1];
+    const double x93 = -0.295*s2*x92 + 0.14*x15*x88 - 0.14*x89 - x91;
+    const double x94 = -0.059500000000000004*x93 - 0.002776666666666667*x15*x88
+        + 0.002776666666666667*x89;
+    const double x95 = 2.0*x43*x7;
+    const double x96 = 2.0*s2*x46;
+    const double x97 = 0.295*c3;
+    const double x98 = x7*x90;
+    const double x99 = s3*s2 - x12;
+    const double x100 = 0.59*c2*dq[0]*s3*s2 - 0.14*x67*x99 - x97*x98;
+    const double x101 = 0.295*s3;
+    const double x102 = x14*x88;
+    const double x103 = 0.295*x32*x87 + 0.14*x102 + x101*x98 + x54*x99;
+    const double x104 = x100*x64 + x103*x59;
+    const double x107 = 0.059500000000000004*x103 + 0.002776666666666667*x102 + x36*x99;
+    const double x108 = s2*x90;
+    const double x109 = -0.295*x108 + 0.14*x35 - x68;
+    const double x110 = -0.002776666666666667*x34 + x36;
+    const double x111 = -0.059500000000000004*x109 - x110;
+    const double x112 = 2.0*dq[2] + x92;
+    const double x113 = 0.14*x112;
+    const double x114 = -x113 - x92*x97;
+    const double x115 = x101*x59*x92 + x114*x64;
+    const double x116 = 2.74*x42;
+    const double x118 = 0.295*x64;
+    const double x119 = 0.14*x118*x92;
+    const double x120 = x54 - x68;
+    const double x121 = -0.059500000000000004*x120 - x110;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = -0.1*(-c2*(x30 + x65) + c2*(x48 + x59*x71 - x64*x72) - s2*(x11 + x74) - s2*(x49 + x73))
+        - c2*(-0.03*x30 - x41) - c2*(0.009935354166666667*x19 + 0.009935354166666667*x20
+        - 0.202075*(-0.1475*x20 + 0.03*c2*s2*x0 - x45*x46) + 0.03*x48 - 0.295*x23 + c3*x24)
+        - s2*(-0.03*x11 - s3*x24) + s2*(0.009935354166666667*x4 + 0.009935354166666667*x6
+        - 0.202075*(-0.1475*x6 - 0.03*x8 - dq[0]*x50 - x38) + 0.03*x49 - 0.295*x39 + x51);
+    out[4] = -0.009935354166666667*x2 + 0.009935354166666667*x8 + 0.1475*x11 + 0.295*x74 + x77;
+    out[5] = x77;
+    out[6] = -0.1*(c2*(0.425*c3*x83 - x64*x82 - x65) - s2*x84) - c2*(-0.125375*x79 + c3*x80 - x41)
+        - s2*(-s3*x80 - x51);
+    out[7] = 0.295*x84 + x85;
+    out[8] = x85;
+    out[9] = -0.1*(c2*(-0.202075*x98 + 0.425*c3*x100 - x103*x64) - s2*(0.202075*x96 + x104))
+        + 0.015015875 - c2*(-0.202075*x95 - 0.202075*(-s2*x42 - x1*x43 - x50 - x91 - x95)
+        - 0.125375*x93 + 0.019870708333333334*dq[1]*s2 + c3*x94) - s2*(-0.202075*x44*x87 - s3*x94);
+    out[10] = 0.009935354166666667*x96 + 0.059612124999999995*s2*x46 + 0.295*x104 + x107;
+    out[11] = x107;
+    out[12] = -0.1*(c2*(-0.125375*s3*s3*x92 + 0.425*c3*x114 - x116) - s2*x115) - c2*(-0.125375*x109
+        + 0.03974141666666667*x108 - 0.03*x116 + c3*x111) + s3*s2*x111;
+    out[13] = 0.015015875 + 0.295*x115 + x119;
+    out[14] = x119;
+    out[15] = -0.1*(0.059500000000000004*s3*s2*x112 - 0.425*x113*x12) - c2*(-0.125375*x120
+        + c3*x121) + s3*s2*x121;
+    out[16] = -x113*x118;
+    out[17] = 0.015015875;
 }
 
 /**
@@ -1215,6 +1477,54 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
     }
     if (status != ENP3DOF_FIXED_OK) {
         for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+    }
+    return status;
+}
+
+int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
+{
+    double mass_bias[ENP3DOF_FIXED_NQ * (ENP3DOF_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ;
+    double ddq[ENP3DOF_FIXED_NQ];
+    int i, k, status = ENP3DOF_FIXED_OK;
+    if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq) || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
+        status = ENP3DOF_FIXED_BAD_INPUT;
+    } else {
+        enp3dof_fixed_mass_matrix_bias(q, dq, p, mass_bias);
+        if (!robogen_all_finite(ENP3DOF_FIXED_NQ * (ENP3DOF_FIXED_NQ + 1), mass_bias)) {
+            status = ENP3DOF_FIXED_NOT_FINITE;
+        } else if (robogen_cholesky(ENP3DOF_FIXED_NQ, mass) != 0) {
+            status = ENP3DOF_FIXED_NOT_POSITIVE;
+        } else {
+            /* ddq = M^-1 (tau - bias), then the columns d tau / d q, d tau / d dq at (q, dq, ddq) */
+            for (i = 0; i < ENP3DOF_FIXED_NQ; ++i) {
+                ddq[i] = tau[i] - bias[i];
+            }
+            robogen_cholesky_solve(ENP3DOF_FIXED_NQ, mass, ddq);
+            enp3dof_fixed_inverse_dynamics_derivatives(q, dq, ddq, p, out);
+            for (i = 0; i < 2 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ; ++i) {
+                out[i] = -out[i];
+            }
+            for (i = 2 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ; i < 3 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ; ++i) {
+                out[i] = 0.0;
+            }
+            for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
+                out[2 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ + k * (ENP3DOF_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+            }
+            /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
+            for (k = 0; k < 3 * ENP3DOF_FIXED_NQ; ++k) {
+                robogen_cholesky_solve(ENP3DOF_FIXED_NQ, mass, out + ENP3DOF_FIXED_NQ * k);
+            }
+            if (!robogen_all_finite(3 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ, out)) {
+                status = ENP3DOF_FIXED_NOT_FINITE;
+            }
+        }
+    }
+    if (status != ENP3DOF_FIXED_OK) {
+        for (i = 0; i < 3 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
     }

@@ -16,6 +16,7 @@
  *   jacobian             (q, p) -> 6x3
  *   analytic_jacobian    (q, p) -> 3x3
  *   jacobian_dot_dq      (q, dq, p) -> 6x1
+ *   jacobian_derivatives (q, p) -> 6x9
  *   jacobian_det         (q, p) -> 1x1
  *   mass_matrix          (q, p) -> 3x3
  *   coriolis             (q, dq, p) -> 3x1
@@ -25,6 +26,7 @@
  *   bias                 (q, dq, p) -> 3x1
  *   mass_matrix_bias     (q, dq, p) -> 3x4
  *   inverse_dynamics     (q, dq, ddq, p) -> 3x1
+ *   inverse_dynamics_derivatives (q, dq, ddq, p) -> 3x6
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
  *   drive_constants      (p) -> 3x6
@@ -32,6 +34,7 @@
  *   base_regressor       (q, dq, ddq, p) -> 3x19
  *   manipulability       (q, p) -> 1x1
  *   forward_dynamics     (q, dq, tau, p) -> NQx1 (an error unless the status is OK)
+ *   forward_dynamics_derivatives (q, dq, tau, p) -> NQx(3 NQ) (an error unless the status is OK)
  *   ik_numeric           (target, q0, p) -> [q, status, residual]
  *   ik_pose              (target 4x4, q0, w_position, w_orientation, p) -> [q, status, residual]
  *   ik_closed_form       (target, branch, p) -> [q, status]
@@ -117,6 +120,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         enp3dof_jacobian_dot_dq(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
+    if (!strcmp(quantity, "jacobian_derivatives")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian_derivatives");
+        plhs[0] = mxCreateDoubleMatrix(6, 9, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_jacobian_derivatives(vector_arg(prhs[1], ENP3DOF_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
     if (!strcmp(quantity, "jacobian_det")) {
         double *out;
         expect_args(nrhs, 2, "jacobian_det");
@@ -189,6 +200,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         enp3dof_inverse_dynamics(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), vector_arg(prhs[3], ENP3DOF_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
         return;
     }
+    if (!strcmp(quantity, "inverse_dynamics_derivatives")) {
+        double *out;
+        expect_args(nrhs, 4, "inverse_dynamics_derivatives");
+        plhs[0] = mxCreateDoubleMatrix(3, 6, mxREAL);
+        out = mxGetPr(plhs[0]);
+        enp3dof_inverse_dynamics_derivatives(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"), vector_arg(prhs[3], ENP3DOF_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
     if (!strcmp(quantity, "kinetic_energy")) {
         double *out;
         expect_args(nrhs, 3, "kinetic_energy");
@@ -242,14 +261,30 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         expect_args(nrhs, 4, quantity);
         plhs[0] = mxCreateDoubleMatrix(ENP3DOF_NQ, 1, mxREAL);
         status = enp3dof_forward_dynamics(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"),
-                                         vector_arg(prhs[3], ENP3DOF_NQ, "tau"), params_arg(nrhs, prhs, 4),
-                                         mxGetPr(plhs[0]));
+                                          vector_arg(prhs[3], ENP3DOF_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                          mxGetPr(plhs[0]));
         if (status == ENP3DOF_BAD_INPUT) {
             mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics failed: q, dq, tau or p is not finite");
         } else if (status == ENP3DOF_NOT_FINITE) {
             mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics failed: the result overflowed (not finite)");
         } else if (status != ENP3DOF_OK) {
             mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics failed: M is not positive definite");
+        }
+        return;
+    }
+    if (!strcmp(quantity, "forward_dynamics_derivatives")) {
+        int status;
+        expect_args(nrhs, 4, quantity);
+        plhs[0] = mxCreateDoubleMatrix(ENP3DOF_NQ, 3 * ENP3DOF_NQ, mxREAL);
+        status = enp3dof_forward_dynamics_derivatives(vector_arg(prhs[1], ENP3DOF_NQ, "q"), vector_arg(prhs[2], ENP3DOF_NQ, "dq"),
+                                                      vector_arg(prhs[3], ENP3DOF_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                                      mxGetPr(plhs[0]));
+        if (status == ENP3DOF_BAD_INPUT) {
+            mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics derivatives failed: q, dq, tau or p is not finite");
+        } else if (status == ENP3DOF_NOT_FINITE) {
+            mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics derivatives failed: the result overflowed (not finite)");
+        } else if (status != ENP3DOF_OK) {
+            mexErrMsgIdAndTxt("enp3dof:dynamics", "forward dynamics derivatives failed: M is not positive definite");
         }
         return;
     }

@@ -332,6 +332,102 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
 }
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 6x9, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
+ */
+void enp3dof_jacobian_derivatives(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                  double out[6*ENP3DOF_NQ*ENP3DOF_NQ])
+{
+    const double l2 = p[ENP3DOF_P_L2];
+    const double l3 = p[ENP3DOF_P_L3];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s23 = c2*s3 + c3*s2;
+    const double c23 = c2*c3 - s2*s3;
+    const double x0 = c2*l2;
+    const double x1 = c23*l3;
+    const double x2 = c1*x1;
+    const double x3 = c1*x0 + x2;
+    const double x4 = s1*x1;
+    const double x5 = s1*x0 + x4;
+    const double x6 = l2*s2;
+    const double x7 = l3*s23;
+    const double x8 = s1*x7;
+    const double x9 = s1*x6 + x8;
+    const double x10 = c1*x7;
+    const double x11 = -c1*x6 - x10;
+    const double x12 = -c1;
+    const double x13 = -s1;
+    const double x14 = -x10;
+    const double x15 = -x2;
+    const double x16 = -x4;
+    out[0] = d2*s1 - x3;
+    out[1] = -c1*d2 - x5;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = x9;
+    out[7] = x11;
+    out[8] = 0.0;
+    out[9] = x12;
+    out[10] = x13;
+    out[11] = 0.0;
+    out[12] = x8;
+    out[13] = x14;
+    out[14] = 0.0;
+    out[15] = x12;
+    out[16] = x13;
+    out[17] = 0.0;
+    out[18] = x9;
+    out[19] = x11;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = -x3;
+    out[25] = -x5;
+    out[26] = x6 + x7;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = x15;
+    out[31] = x16;
+    out[32] = x7;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = x8;
+    out[37] = x14;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = x15;
+    out[43] = x16;
+    out[44] = x7;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = x15;
+    out[49] = x16;
+    out[50] = x7;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+}
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
@@ -814,6 +910,186 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
         + dq[0]*x1 - s2*(-h*x10 - s3*x21);
     out[1] = I2*ddq[1] + I2*x8 + ddq[1]*x2 + dq[1]*x1 + l2*x35 + lg2*x10 + x36;
     out[2] = ddq[2]*x2 + dq[2]*x1 + x36;
+}
+
+/**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 475 (add 170, mul 301, div 0, calls 4)
+ */
+void enp3dof_inverse_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                                          const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                          double out[ENP3DOF_NQ*2*ENP3DOF_NQ])
+{
+    const double l2 = p[ENP3DOF_P_L2];
+    const double d2 = p[ENP3DOF_P_D2];
+    const double h = p[ENP3DOF_P_H];
+    const double m2 = p[ENP3DOF_P_M2];
+    const double m3 = p[ENP3DOF_P_M3];
+    const double lg2 = p[ENP3DOF_P_LG2];
+    const double lg3 = p[ENP3DOF_P_LG3];
+    const double I2 = p[ENP3DOF_P_I2];
+    const double I3 = p[ENP3DOF_P_I3];
+    const double g0 = p[ENP3DOF_P_G0];
+    const double Bm = p[ENP3DOF_P_BM];
+    const double Gr = p[ENP3DOF_P_GR];
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = dq[0]*dq[0];
+    const double x1 = s2*s2;
+    const double x2 = x0*x1;
+    const double x3 = dq[0]*dq[1];
+    const double x4 = s2*x3;
+    const double x5 = c2*ddq[0];
+    const double x6 = dq[0]*dq[1]*s2 - x5;
+    const double x7 = c2*c2;
+    const double x8 = x0*x7;
+    const double x9 = d2*x5 + g0*s2;
+    const double x10 = -h*x6 + lg2*x8 + x9;
+    const double x11 = m2*(h*x4 - lg2*x2 + x10);
+    const double x12 = c3*c2;
+    const double x13 = dq[0]*x12;
+    const double x14 = dq[0]*s3*s2 - x13;
+    const double x15 = dq[1] + dq[2];
+    const double x16 = x14*x15;
+    const double x17 = I3*x16;
+    const double x18 = ddq[0]*s2;
+    const double x19 = c2*x3;
+    const double x20 = x18 + x19;
+    const double x21 = dq[2]*x14 + s3*x6;
+    const double x22 = c3*x20 - x21;
+    const double x23 = m3*(-l2*x19 - l2*x20 + lg3*x14*x15 - lg3*x22);
+    const double x24 = I3*x22 - lg3*x23 - x17;
+    const double x25 = -x20;
+    const double x26 = c2*s2*x0;
+    const double x27 = lg2*x26;
+    const double x28 = -c2*g0 + d2*x18;
+    const double x29 = -h*x19 + x28;
+    const double x30 = m2*(ddq[1]*lg2 - h*x25 + x27 + x29);
+    const double x31 = c3*s2;
+    const double x32 = dq[0]*x31;
+    const double x33 = c2*s3;
+    const double x34 = dq[0]*x33 + x32;
+    const double x35 = -x34;
+    const double x36 = I3*x35;
+    const double x37 = c3*x6 - dq[2]*x35 - s3*x25;
+    const double x38 = d2*x0;
+    const double x39 = m3*(-l2*x4 - l2*x6 + lg3*x15*x35 - lg3*x37 - x38);
+    const double x40 = I3*x37 - lg3*x39 - x15*x36;
+    const double x41 = s3*x40;
+    const double x42 = dq[1]*lg2;
+    const double x43 = dq[0]*h;
+    const double x44 = s2*x43;
+    const double x45 = x42 + x44;
+    const double x46 = c2*dq[0];
+    const double x47 = lg2*m2;
+    const double x48 = m2*(h*x20 + 2.0*x27 + x29);
+    const double x49 = m2*(-dq[1]*x45 - x10);
+    const double x50 = s2*x45;
+    const double x51 = c3*x40;
+    const double x52 = l2*x26;
+    const double x53 = ddq[1]*l2 + x28 + x52;
+    const double x54 = lg3*x35;
+    const double x55 = l2*x8 + x9;
+    const double x56 = -dq[1]*dq[1]*l2 - x55;
+    const double x57 = s3*x56;
+    const double x58 = c3*x53 + lg3*(ddq[1] + ddq[2]) + x14*x54 - x57;
+    const double x59 = c3*m3;
+    const double x60 = x14*x14;
+    const double x61 = lg3*x60;
+    const double x62 = c3*x56 + s3*x53 - x61;
+    const double x63 = -lg3*x15*x15 + x62;
+    const double x64 = m3*s3;
+    const double x65 = x58*x59 + x63*x64;
+    const double x66 = x28 + 2.0*x52;
+    const double x67 = 2.0*dq[0]*s3*s2 - 2.0*x13;
+    const double x68 = lg3*x34;
+    const double x69 = x67*x68;
+    const double x70 = -l2*x2 + x55;
+    const double x71 = c3*x66 + s3*x70 - x69;
+    const double x72 = c3*x70 - s3*x66 + x34*x54 + x61;
+    const double x73 = -x58*x64 + x59*x63;
+    const double x74 = x59*x72 + x64*x71;
+    const double x75 = lg3*m3;
+    const double x76 = I3*x34*x35 + I3*x60;
+    const double x77 = x72*x75 + x76;
+    const double x78 = -c3*x25 - x21;
+    const double x79 = lg3*x16 - lg3*x78;
+    const double x80 = I3*x78 - x17 - x75*x79;
+    const double x81 = l2*m3;
+    const double x82 = lg3*x34*x35 - x62;
+    const double x83 = c3*x53 - x57 - x69;
+    const double x84 = x59*x82 + x64*x83 + x73;
+    const double x85 = x75*x82 + x76;
+    const double x86 = Gr*Gr;
+    const double x87 = 2.0*c2;
+    const double x88 = -x31 - x33;
+    const double x89 = dq[1]*x31 + dq[1]*x33 - dq[2]*x88;
+    const double x90 = 2.0*dq[0];
+    const double x91 = d2*x90;
+    const double x92 = 2.0*dq[1];
+    const double x93 = -l2*s2*x92 + lg3*x15*x88 - lg3*x89 - x91;
+    const double x94 = -I3*x15*x88 + I3*x89 - x75*x93;
+    const double x95 = 2.0*x43*x7;
+    const double x96 = 2.0*s2*x46;
+    const double x97 = c3*l2;
+    const double x98 = x7*x90;
+    const double x99 = s3*s2 - x12;
+    const double x100 = 2.0*c2*dq[0]*l2*s3*s2 - lg3*x67*x99 - x97*x98;
+    const double x101 = l2*s3;
+    const double x102 = x14*x88;
+    const double x103 = l2*x32*x87 + lg3*x102 + x101*x98 + x54*x99;
+    const double x104 = x100*x64 + x103*x59;
+    const double x105 = lg2*lg2;
+    const double x106 = 2.0*m2;
+    const double x107 = I3*x102 + x103*x75 + x36*x99;
+    const double x108 = s2*x90;
+    const double x109 = -l2*x108 + lg3*x35 - x68;
+    const double x110 = -I3*x34 + x36;
+    const double x111 = -x109*x75 - x110;
+    const double x112 = 2.0*dq[2] + x92;
+    const double x113 = lg3*x112;
+    const double x114 = -x113 - x92*x97;
+    const double x115 = x101*x59*x92 + x114*x64;
+    const double x116 = x106*x42;
+    const double x117 = Bm*x86;
+    const double x118 = l2*x64;
+    const double x119 = lg3*x118*x92;
+    const double x120 = x54 - x68;
+    const double x121 = -x110 - x120*x75;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = -c2*(-h*x30 - x41) - c2*(I2*x19 + I2*x20 + c3*x24 + h*x48 - l2*x23 - x47*(c2*h*s2*x0
+        - lg2*x20 - x45*x46)) - d2*(-c2*(x30 + x65) + c2*(x48 + x59*x71 - x64*x72) - s2*(x11 + x74)
+        - s2*(x49 + x73)) - s2*(-h*x11 - s3*x24) + s2*(I2*x4 + I2*x6 + h*x49 - l2*x39
+        - x47*(-dq[0]*x50 - h*x8 - lg2*x6 - x38) + x51);
+    out[4] = -I2*x2 + I2*x8 + l2*x74 + lg2*x11 + x77;
+    out[5] = x77;
+    out[6] = -c2*(c3*x80 - x41 - x79*x81) - d2*(c2*(c3*m3*x83 - x64*x82 - x65) - s2*x84)
+        - s2*(-s3*x80 - x51);
+    out[7] = l2*x84 + x85;
+    out[8] = x85;
+    out[9] = Bm*x86 - c2*(2.0*I2*dq[1]*s2 + c3*x94 - x47*x95 - x47*(-s2*x42 - x1*x43 - x50 - x91
+        - x95) - x81*x93) - d2*(c2*(c3*m3*x100 - x103*x64 - x47*x98) - s2*(x104 + x47*x96))
+        - s2*(-s3*x94 - x44*x47*x87);
+    out[10] = I2*x96 + l2*x104 + s2*x105*x106*x46 + x107;
+    out[11] = x107;
+    out[12] = -c2*(I2*x108 + c3*x111 - h*x116 + m2*x105*x108 - x109*x81) - d2*(c2*(c3*m3*x114
+        - s3*s3*x81*x92 - x116) - s2*x115) + s3*s2*x111;
+    out[13] = l2*x115 + x117 + x119;
+    out[14] = x119;
+    out[15] = -c2*(c3*x121 - x120*x81) - d2*(lg3*m3*s3*s2*x112 - m3*x113*x12) + s3*s2*x121;
+    out[16] = -x113*x118;
+    out[17] = x117;
 }
 
 /**
@@ -1347,6 +1623,54 @@ int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
     }
     if (status != ENP3DOF_OK) {
         for (i = 0; i < ENP3DOF_NQ; ++i) {
+            out[i] = 0.0;
+        }
+    }
+    return status;
+}
+
+int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ*ENP3DOF_NQ])
+{
+    double mass_bias[ENP3DOF_NQ * (ENP3DOF_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + ENP3DOF_NQ * ENP3DOF_NQ;
+    double ddq[ENP3DOF_NQ];
+    int i, k, status = ENP3DOF_OK;
+    if (!robogen_all_finite(ENP3DOF_NQ, q) || !robogen_all_finite(ENP3DOF_NQ, dq) || !robogen_all_finite(ENP3DOF_NQ, tau) || !robogen_all_finite(ENP3DOF_NP, p)) {
+        status = ENP3DOF_BAD_INPUT;
+    } else {
+        enp3dof_mass_matrix_bias(q, dq, p, mass_bias);
+        if (!robogen_all_finite(ENP3DOF_NQ * (ENP3DOF_NQ + 1), mass_bias)) {
+            status = ENP3DOF_NOT_FINITE;
+        } else if (robogen_cholesky(ENP3DOF_NQ, mass) != 0) {
+            status = ENP3DOF_NOT_POSITIVE;
+        } else {
+            /* ddq = M^-1 (tau - bias), then the columns d tau / d q, d tau / d dq at (q, dq, ddq) */
+            for (i = 0; i < ENP3DOF_NQ; ++i) {
+                ddq[i] = tau[i] - bias[i];
+            }
+            robogen_cholesky_solve(ENP3DOF_NQ, mass, ddq);
+            enp3dof_inverse_dynamics_derivatives(q, dq, ddq, p, out);
+            for (i = 0; i < 2 * ENP3DOF_NQ * ENP3DOF_NQ; ++i) {
+                out[i] = -out[i];
+            }
+            for (i = 2 * ENP3DOF_NQ * ENP3DOF_NQ; i < 3 * ENP3DOF_NQ * ENP3DOF_NQ; ++i) {
+                out[i] = 0.0;
+            }
+            for (k = 0; k < ENP3DOF_NQ; ++k) {
+                out[2 * ENP3DOF_NQ * ENP3DOF_NQ + k * (ENP3DOF_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+            }
+            /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
+            for (k = 0; k < 3 * ENP3DOF_NQ; ++k) {
+                robogen_cholesky_solve(ENP3DOF_NQ, mass, out + ENP3DOF_NQ * k);
+            }
+            if (!robogen_all_finite(3 * ENP3DOF_NQ * ENP3DOF_NQ, out)) {
+                status = ENP3DOF_NOT_FINITE;
+            }
+        }
+    }
+    if (status != ENP3DOF_OK) {
+        for (i = 0; i < 3 * ENP3DOF_NQ * ENP3DOF_NQ; ++i) {
             out[i] = 0.0;
         }
     }

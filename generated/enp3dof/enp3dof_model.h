@@ -196,6 +196,18 @@ void enp3dof_jacobian_dot_dq(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
                              const double p[ENP3DOF_NP], double out[6]);
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 6x9, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 33 (add 9, mul 18, div 0, calls 6)
+ */
+void enp3dof_jacobian_derivatives(const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                  double out[6*ENP3DOF_NQ*ENP3DOF_NQ]);
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
@@ -295,6 +307,21 @@ void enp3dof_inverse_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DO
                               double out[ENP3DOF_NQ]);
 
 /**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
+ *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[ENP3DOF_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[ENP3DOF_NP]: robot parameters in declaration order, length np
+ *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
+ *   operations: 475 (add 170, mul 301, div 0, calls 4)
+ */
+void enp3dof_inverse_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                                          const double ddq[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                          double out[ENP3DOF_NQ*2*ENP3DOF_NQ]);
+
+/**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
  *   const double q[ENP3DOF_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_NQ]: joint velocities (rad/s or m/s), length n
@@ -372,6 +399,19 @@ void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_N
  *   not finite) or ENP3DOF_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
 int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+
+/**
+ * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
+ * ddq solved as there, then -M^-1 d tau / d q and -M^-1 d tau / d dq from
+ * enp3dof_inverse_dynamics_derivatives at (q, dq, ddq) (friction included, Coulomb
+ * contributing 0) and M^-1, M + Gr^2 Ma factored once (Cholesky).
+ *   tau[ENP3DOF_NQ]: joint torques/forces (N m or N)
+ *   out[3*ENP3DOF_NQ*ENP3DOF_NQ]: ENP3DOF_NQ x 3*ENP3DOF_NQ, column-major: columns 0..NQ-1 d ddq / d q (1/s^2),
+ *     NQ..2NQ-1 d ddq / d dq (1/s), 2NQ..3NQ-1 d ddq / d tau = M^-1 (1/(kg m^2) or 1/kg)
+ *   returns as forward_dynamics (ENP3DOF_OK, ENP3DOF_NOT_POSITIVE, ENP3DOF_BAD_INPUT, ENP3DOF_NOT_FINITE); out is
+ *   then zero.
+ */
+int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ*ENP3DOF_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,

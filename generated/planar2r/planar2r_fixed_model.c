@@ -235,6 +235,56 @@ void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ],
 }
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 14 (add 4, mul 6, div 0, calls 4)
+ */
+void planar2r_fixed_jacobian_derivatives(const double q[PLANAR2R_FIXED_NQ],
+                                         const double p[PLANAR2R_FIXED_NP],
+                                         double out[6*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 0.8*c12;
+    const double x1 = 0.8*s12;
+    const double x2 = -x0;
+    const double x3 = -x1;
+    out[0] = -c1 - x0;
+    out[1] = -s1 - x1;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = x2;
+    out[7] = x3;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = x2;
+    out[13] = x3;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = x2;
+    out[19] = x3;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+}
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
@@ -438,6 +488,56 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
     out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x1)
         + c2*x4 + s2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c2*x3 + s2*x2) + x5;
     out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x5;
+}
+
+/**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[PLANAR2R_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 2x4, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 59 (add 22, mul 33, div 0, calls 4)
+ */
+void planar2r_fixed_inverse_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ],
+                                                 const double dq[PLANAR2R_FIXED_NQ],
+                                                 const double ddq[PLANAR2R_FIXED_NQ],
+                                                 const double p[PLANAR2R_FIXED_NP],
+                                                 double out[PLANAR2R_FIXED_NQ*2*PLANAR2R_FIXED_NQ])
+{
+    (void)p;
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = 9.81*s1;
+    const double x1 = 9.81*c1;
+    const double x2 = -c2*x0 - s2*x1;
+    const double x3 = 0.4*x2;
+    const double x4 = s2;
+    const double x5 = ddq[0] + x1;
+    const double x6 = 9.81*s1 - dq[0]*dq[0];
+    const double x7 = c2*x6 + s2*x5;
+    const double x8 = -x7;
+    const double x9 = 0.4*x8;
+    const double x10 = c2*x5 - s2*x6;
+    const double x11 = c2;
+    const double x12 = 2.0*dq[0];
+    const double x13 = x12;
+    const double x14 = 0.4*x13*x4;
+    const double x15 = c2*x13;
+    const double x16 = 0.4*(2.0*dq[1] + x12);
+    out[0] = -0.75*x0 + c2*x2 + x3 + x4*(c2*x1 - s2*x0);
+    out[1] = x3;
+    out[2] = x10*x4 + x11*x8 + x11*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x7) - x4*(0.4*(ddq[0]
+        + ddq[1]) + x10) + x9;
+    out[3] = x9;
+    out[4] = 0.05 + x14 + x15*x4 + x4*(-x15 - x16);
+    out[5] = x14;
+    out[6] = -x16*x4;
+    out[7] = (1.0/20.0);
 }
 
 /**
@@ -686,6 +786,54 @@ int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const dou
     }
     if (status != PLANAR2R_FIXED_OK) {
         for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+    }
+    return status;
+}
+
+int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+{
+    double mass_bias[PLANAR2R_FIXED_NQ * (PLANAR2R_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ;
+    double ddq[PLANAR2R_FIXED_NQ];
+    int i, k, status = PLANAR2R_FIXED_OK;
+    if (!robogen_all_finite(PLANAR2R_FIXED_NQ, q) || !robogen_all_finite(PLANAR2R_FIXED_NQ, dq) || !robogen_all_finite(PLANAR2R_FIXED_NQ, tau)) {
+        status = PLANAR2R_FIXED_BAD_INPUT;
+    } else {
+        planar2r_fixed_mass_matrix_bias(q, dq, p, mass_bias);
+        if (!robogen_all_finite(PLANAR2R_FIXED_NQ * (PLANAR2R_FIXED_NQ + 1), mass_bias)) {
+            status = PLANAR2R_FIXED_NOT_FINITE;
+        } else if (robogen_cholesky(PLANAR2R_FIXED_NQ, mass) != 0) {
+            status = PLANAR2R_FIXED_NOT_POSITIVE;
+        } else {
+            /* ddq = M^-1 (tau - bias), then the columns d tau / d q, d tau / d dq at (q, dq, ddq) */
+            for (i = 0; i < PLANAR2R_FIXED_NQ; ++i) {
+                ddq[i] = tau[i] - bias[i];
+            }
+            robogen_cholesky_solve(PLANAR2R_FIXED_NQ, mass, ddq);
+            planar2r_fixed_inverse_dynamics_derivatives(q, dq, ddq, p, out);
+            for (i = 0; i < 2 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ; ++i) {
+                out[i] = -out[i];
+            }
+            for (i = 2 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ; i < 3 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ; ++i) {
+                out[i] = 0.0;
+            }
+            for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
+                out[2 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ + k * (PLANAR2R_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+            }
+            /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
+            for (k = 0; k < 3 * PLANAR2R_FIXED_NQ; ++k) {
+                robogen_cholesky_solve(PLANAR2R_FIXED_NQ, mass, out + PLANAR2R_FIXED_NQ * k);
+            }
+            if (!robogen_all_finite(3 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ, out)) {
+                status = PLANAR2R_FIXED_NOT_FINITE;
+            }
+        }
+    }
+    if (status != PLANAR2R_FIXED_OK) {
+        for (i = 0; i < 3 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
     }

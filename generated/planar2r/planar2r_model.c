@@ -234,6 +234,56 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
 }
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
+ */
+void planar2r_jacobian_derivatives(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                                   double out[6*PLANAR2R_NQ*PLANAR2R_NQ])
+{
+    const double l1 = p[PLANAR2R_P_L1];
+    const double l2 = p[PLANAR2R_P_L2];
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = c12*l2;
+    const double x1 = l2*s12;
+    const double x2 = -x0;
+    const double x3 = -x1;
+    out[0] = -c1*l1 - x0;
+    out[1] = -l1*s1 - x1;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = x2;
+    out[7] = x3;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = x2;
+    out[13] = x3;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = x2;
+    out[19] = x3;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+}
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
@@ -467,6 +517,61 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
     out[0] = I1*ddq[0] + ((1.0/20.0))*dq[0] + l1*(c2*x4 + m2*s2*(c2*x3 - lc2*(dq[0] + dq[1])*(dq[0]
         + dq[1]) + s2*x2)) + lc1*m1*(ddq[0]*lc1 + x1) + x5 + ((1.0/10.0))*planar2r_sign(dq[0]);
     out[1] = ((1.0/20.0))*dq[1] + x5 + ((1.0/10.0))*planar2r_sign(dq[1]);
+}
+
+/**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x4, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 71 (add 22, mul 45, div 0, calls 4)
+ */
+void planar2r_inverse_dynamics_derivatives(const double q[PLANAR2R_NQ],
+                                           const double dq[PLANAR2R_NQ],
+                                           const double ddq[PLANAR2R_NQ],
+                                           const double p[PLANAR2R_NP],
+                                           double out[PLANAR2R_NQ*2*PLANAR2R_NQ])
+{
+    const double l1 = p[PLANAR2R_P_L1];
+    const double lc1 = p[PLANAR2R_P_LC1];
+    const double lc2 = p[PLANAR2R_P_LC2];
+    const double m1 = p[PLANAR2R_P_M1];
+    const double m2 = p[PLANAR2R_P_M2];
+    const double g0 = p[PLANAR2R_P_G0];
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double x0 = g0*s1;
+    const double x1 = c1*g0;
+    const double x2 = m2*(-c2*x0 - s2*x1);
+    const double x3 = lc2*x2;
+    const double x4 = m2*s2;
+    const double x5 = ddq[0]*l1 + x1;
+    const double x6 = -dq[0]*dq[0]*l1 + g0*s1;
+    const double x7 = c2*x6 + s2*x5;
+    const double x8 = -x7;
+    const double x9 = lc2*m2*x8;
+    const double x10 = c2*x5 - s2*x6;
+    const double x11 = c2*m2;
+    const double x12 = 2.0*dq[0];
+    const double x13 = l1*x12;
+    const double x14 = lc2*x13*x4;
+    const double x15 = c2*x13;
+    const double x16 = lc2*(2.0*dq[1] + x12);
+    out[0] = l1*(c2*x2 + x4*(c2*x1 - s2*x0)) - lc1*m1*x0 + x3;
+    out[1] = x3;
+    out[2] = l1*(x10*x4 + x11*x8 + x11*(-lc2*(dq[0] + dq[1])*(dq[0] + dq[1]) + x7) - x4*(lc2*(ddq[0]
+        + ddq[1]) + x10)) + x9;
+    out[3] = x9;
+    out[4] = l1*(x15*x4 + x4*(-x15 - x16)) + x14 + (1.0/20.0);
+    out[5] = x14;
+    out[6] = -l1*x16*x4;
+    out[7] = (1.0/20.0);
 }
 
 /**
@@ -725,6 +830,54 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
     }
     if (status != PLANAR2R_OK) {
         for (i = 0; i < PLANAR2R_NQ; ++i) {
+            out[i] = 0.0;
+        }
+    }
+    return status;
+}
+
+int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ*PLANAR2R_NQ])
+{
+    double mass_bias[PLANAR2R_NQ * (PLANAR2R_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + PLANAR2R_NQ * PLANAR2R_NQ;
+    double ddq[PLANAR2R_NQ];
+    int i, k, status = PLANAR2R_OK;
+    if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq) || !robogen_all_finite(PLANAR2R_NQ, tau) || !robogen_all_finite(PLANAR2R_NP, p)) {
+        status = PLANAR2R_BAD_INPUT;
+    } else {
+        planar2r_mass_matrix_bias(q, dq, p, mass_bias);
+        if (!robogen_all_finite(PLANAR2R_NQ * (PLANAR2R_NQ + 1), mass_bias)) {
+            status = PLANAR2R_NOT_FINITE;
+        } else if (robogen_cholesky(PLANAR2R_NQ, mass) != 0) {
+            status = PLANAR2R_NOT_POSITIVE;
+        } else {
+            /* ddq = M^-1 (tau - bias), then the columns d tau / d q, d tau / d dq at (q, dq, ddq) */
+            for (i = 0; i < PLANAR2R_NQ; ++i) {
+                ddq[i] = tau[i] - bias[i];
+            }
+            robogen_cholesky_solve(PLANAR2R_NQ, mass, ddq);
+            planar2r_inverse_dynamics_derivatives(q, dq, ddq, p, out);
+            for (i = 0; i < 2 * PLANAR2R_NQ * PLANAR2R_NQ; ++i) {
+                out[i] = -out[i];
+            }
+            for (i = 2 * PLANAR2R_NQ * PLANAR2R_NQ; i < 3 * PLANAR2R_NQ * PLANAR2R_NQ; ++i) {
+                out[i] = 0.0;
+            }
+            for (k = 0; k < PLANAR2R_NQ; ++k) {
+                out[2 * PLANAR2R_NQ * PLANAR2R_NQ + k * (PLANAR2R_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+            }
+            /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
+            for (k = 0; k < 3 * PLANAR2R_NQ; ++k) {
+                robogen_cholesky_solve(PLANAR2R_NQ, mass, out + PLANAR2R_NQ * k);
+            }
+            if (!robogen_all_finite(3 * PLANAR2R_NQ * PLANAR2R_NQ, out)) {
+                status = PLANAR2R_NOT_FINITE;
+            }
+        }
+    }
+    if (status != PLANAR2R_OK) {
+        for (i = 0; i < 3 * PLANAR2R_NQ * PLANAR2R_NQ; ++i) {
             out[i] = 0.0;
         }
     }

@@ -158,6 +158,18 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
                               const double p[PLANAR2R_NP], double out[6]);
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 6x4, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
+ */
+void planar2r_jacobian_derivatives(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                                   double out[6*PLANAR2R_NQ*PLANAR2R_NQ]);
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
@@ -257,6 +269,23 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
                                double out[PLANAR2R_NQ]);
 
 /**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
+ *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PLANAR2R_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PLANAR2R_NP]: robot parameters in declaration order, length np
+ *   out: 2x4, column-major (element (i, j) at out[i + 2*j])
+ *   operations: 71 (add 22, mul 45, div 0, calls 4)
+ */
+void planar2r_inverse_dynamics_derivatives(const double q[PLANAR2R_NQ],
+                                           const double dq[PLANAR2R_NQ],
+                                           const double ddq[PLANAR2R_NQ],
+                                           const double p[PLANAR2R_NP],
+                                           double out[PLANAR2R_NQ*2*PLANAR2R_NQ]);
+
+/**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
  *   const double q[PLANAR2R_NQ]: joint positions (rad or m), length n
  *   const double dq[PLANAR2R_NQ]: joint velocities (rad/s or m/s), length n
@@ -334,6 +363,19 @@ void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2
  *   not finite) or PLANAR2R_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
 int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+
+/**
+ * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
+ * ddq solved as there, then -M^-1 d tau / d q and -M^-1 d tau / d dq from
+ * planar2r_inverse_dynamics_derivatives at (q, dq, ddq) (friction included, Coulomb
+ * contributing 0) and M^-1, M + Gr^2 Ma factored once (Cholesky).
+ *   tau[PLANAR2R_NQ]: joint torques/forces (N m or N)
+ *   out[3*PLANAR2R_NQ*PLANAR2R_NQ]: PLANAR2R_NQ x 3*PLANAR2R_NQ, column-major: columns 0..NQ-1 d ddq / d q (1/s^2),
+ *     NQ..2NQ-1 d ddq / d dq (1/s), 2NQ..3NQ-1 d ddq / d tau = M^-1 (1/(kg m^2) or 1/kg)
+ *   returns as forward_dynamics (PLANAR2R_OK, PLANAR2R_NOT_POSITIVE, PLANAR2R_BAD_INPUT, PLANAR2R_NOT_FINITE); out is
+ *   then zero.
+ */
+int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ*PLANAR2R_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,

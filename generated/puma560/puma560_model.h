@@ -285,6 +285,18 @@ void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560
                              const double p[PUMA560_NP], double out[6]);
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
+ *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
+ *   out: 6x36, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 150 (add 47, mul 93, div 0, calls 10)
+ */
+void puma560_jacobian_derivatives(const double q[PUMA560_NQ], const double p[PUMA560_NP],
+                                  double out[6*PUMA560_NQ*PUMA560_NQ]);
+
+/**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
  *   composite rigid body algorithm
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
@@ -375,6 +387,21 @@ void puma560_inverse_dynamics(const double q[PUMA560_NQ], const double dq[PUMA56
                               double out[PUMA560_NQ]);
 
 /**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
+ *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[PUMA560_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
+ *   out: 6x12, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 2784 (add 1152, mul 1622, div 0, calls 10)
+ */
+void puma560_inverse_dynamics_derivatives(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                                          const double ddq[PUMA560_NQ], const double p[PUMA560_NP],
+                                          double out[PUMA560_NQ*2*PUMA560_NQ]);
+
+/**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
  *   const double q[PUMA560_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
@@ -459,6 +486,19 @@ void puma560_manipulability(const double q[PUMA560_NQ], const double p[PUMA560_N
  *   not finite) or PUMA560_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
 int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+
+/**
+ * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
+ * ddq solved as there, then -M^-1 d tau / d q and -M^-1 d tau / d dq from
+ * puma560_inverse_dynamics_derivatives at (q, dq, ddq) (friction included, Coulomb
+ * contributing 0) and M^-1, M + Gr^2 Ma factored once (Cholesky).
+ *   tau[PUMA560_NQ]: joint torques/forces (N m or N)
+ *   out[3*PUMA560_NQ*PUMA560_NQ]: PUMA560_NQ x 3*PUMA560_NQ, column-major: columns 0..NQ-1 d ddq / d q (1/s^2),
+ *     NQ..2NQ-1 d ddq / d dq (1/s), 2NQ..3NQ-1 d ddq / d tau = M^-1 (1/(kg m^2) or 1/kg)
+ *   returns as forward_dynamics (PUMA560_OK, PUMA560_NOT_POSITIVE, PUMA560_BAD_INPUT, PUMA560_NOT_FINITE); out is
+ *   then zero.
+ */
+int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[3*PUMA560_NQ*PUMA560_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,

@@ -289,6 +289,128 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
 }
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x16, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
+ */
+void scara_fixed_jacobian_derivatives(const double q[SCARA_FIXED_NQ],
+                                      const double p[SCARA_FIXED_NP],
+                                      double out[6*SCARA_FIXED_NQ*SCARA_FIXED_NQ])
+{
+    (void)p;
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s12 = c1*s2 + c2*s1;
+    const double c12 = c1*c2 - s1*s2;
+    const double x0 = 0.275*c12;
+    const double x1 = 0.275*s12;
+    const double x2 = -x0;
+    const double x3 = -x1;
+    out[0] = -0.325*c1 - x0;
+    out[1] = -0.325*s1 - x1;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.0;
+    out[5] = 0.0;
+    out[6] = x2;
+    out[7] = x3;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.0;
+    out[13] = 0.0;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.0;
+    out[17] = 0.0;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = 0.0;
+    out[21] = 0.0;
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = x2;
+    out[25] = x3;
+    out[26] = 0.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = x2;
+    out[31] = x3;
+    out[32] = 0.0;
+    out[33] = 0.0;
+    out[34] = 0.0;
+    out[35] = 0.0;
+    out[36] = 0.0;
+    out[37] = 0.0;
+    out[38] = 0.0;
+    out[39] = 0.0;
+    out[40] = 0.0;
+    out[41] = 0.0;
+    out[42] = 0.0;
+    out[43] = 0.0;
+    out[44] = 0.0;
+    out[45] = 0.0;
+    out[46] = 0.0;
+    out[47] = 0.0;
+    out[48] = 0.0;
+    out[49] = 0.0;
+    out[50] = 0.0;
+    out[51] = 0.0;
+    out[52] = 0.0;
+    out[53] = 0.0;
+    out[54] = 0.0;
+    out[55] = 0.0;
+    out[56] = 0.0;
+    out[57] = 0.0;
+    out[58] = 0.0;
+    out[59] = 0.0;
+    out[60] = 0.0;
+    out[61] = 0.0;
+    out[62] = 0.0;
+    out[63] = 0.0;
+    out[64] = 0.0;
+    out[65] = 0.0;
+    out[66] = 0.0;
+    out[67] = 0.0;
+    out[68] = 0.0;
+    out[69] = 0.0;
+    out[70] = 0.0;
+    out[71] = 0.0;
+    out[72] = 0.0;
+    out[73] = 0.0;
+    out[74] = 0.0;
+    out[75] = 0.0;
+    out[76] = 0.0;
+    out[77] = 0.0;
+    out[78] = 0.0;
+    out[79] = 0.0;
+    out[80] = 0.0;
+    out[81] = 0.0;
+    out[82] = 0.0;
+    out[83] = 0.0;
+    out[84] = 0.0;
+    out[85] = 0.0;
+    out[86] = 0.0;
+    out[87] = 0.0;
+    out[88] = 0.0;
+    out[89] = 0.0;
+    out[90] = 0.0;
+    out[91] = 0.0;
+    out[92] = 0.0;
+    out[93] = 0.0;
+    out[94] = 0.0;
+    out[95] = 0.0;
+}
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
@@ -596,6 +718,99 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
     out[1] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x16;
     out[2] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] + 1.5*x17;
     out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]) + x15;
+}
+
+/**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x8, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 133 (add 51, mul 78, div 0, calls 4)
+ */
+void scara_fixed_inverse_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
+                                              const double dq[SCARA_FIXED_NQ],
+                                              const double ddq[SCARA_FIXED_NQ],
+                                              const double p[SCARA_FIXED_NP],
+                                              double out[SCARA_FIXED_NQ*2*SCARA_FIXED_NQ])
+{
+    (void)p;
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double x0 = 0.325*c2;
+    const double x1 = dq[0]*dq[0];
+    const double x2 = 0.325*s2;
+    const double x3 = ddq[0]*x0 + x1*x2;
+    const double x4 = -ddq[0]*x2 + x0*x1;
+    const double x5 = -x4;
+    const double x6 = c4*x3 + s4*x5;
+    const double x7 = 0.5*c4;
+    const double x8 = c4*x5 - s4*x3;
+    const double x9 = 0.5*s4;
+    const double x10 = x5 + x6*x9 + x7*x8;
+    const double x11 = 0.275*(ddq[0] + ddq[1]);
+    const double x12 = -x11 - x3;
+    const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x14 = -x13 - x4;
+    const double x15 = c4*x14 + s4*x12;
+    const double x16 = x15*x9;
+    const double x17 = c4*x12 - s4*x14;
+    const double x18 = x15*x7;
+    const double x19 = -0.275*x10 + 0.55*x4;
+    const double x20 = -x15;
+    const double x21 = -x18 - x20*x7;
+    const double x22 = 0.275*x21;
+    const double x23 = 2.0*dq[0];
+    const double x24 = x2*x23;
+    const double x25 = x0*x23;
+    const double x26 = 0.275*(2.0*dq[1] + x23);
+    const double x27 = -x25 - x26;
+    const double x28 = c4*x27 - s4*x24;
+    const double x29 = x28*x9;
+    const double x30 = -c4*x24 - s4*x27;
+    const double x31 = x30*x7;
+    const double x32 = ((1.0/2.0))*x26;
+    const double x33 = 0.275*(0.65*dq[0]*s2 - x29 - x31) + 1.1*dq[0]*x2;
+    const double x34 = 0.5*x26;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = 0.0;
+    out[3] = 0.0;
+    out[4] = 0.325*(c2*(4.0*x4 - x10) + c2*(4.0*(-0.5*x13 - x4) + x14 - x17*x9 + x18) + s2*(5.0*x3
+        + x6*x7 - x8*x9) - s2*(4.0*(0.5*x11 + x3) - x12 - x16 - x17*x7)) + x19;
+    out[5] = x19;
+    out[6] = 0.0;
+    out[7] = 0.0;
+    out[8] = 0.0;
+    out[9] = 0.0;
+    out[10] = 0.0;
+    out[11] = 0.0;
+    out[12] = 0.325*(c2*x21 + s2*(-x16 - x20*x9)) + x22;
+    out[13] = x22;
+    out[14] = 0.0;
+    out[15] = 0.0;
+    out[16] = 0.325*(c2*(5.0*x24 - x29 - x31) + s2*(4.0*(-x25 - x32) + x27 + x28*x7 - x30*x9)) + 0.3
+        + x33;
+    out[17] = x33;
+    out[18] = 0.0;
+    out[19] = 0.0;
+    out[20] = x2*(-4.0*x32 - c4*c4*x34 - s4*s4*x34 - x26);
+    out[21] = (1.0/5.0);
+    out[22] = 0.0;
+    out[23] = 0.0;
+    out[24] = 0.0;
+    out[25] = 0.0;
+    out[26] = 5.0;
+    out[27] = 0.0;
+    out[28] = 0.0;
+    out[29] = 0.0;
+    out[30] = 0.0;
+    out[31] = (1.0/100.0);
 }
 
 /**
@@ -1097,6 +1312,54 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
     }
     if (status != SCARA_FIXED_OK) {
         for (i = 0; i < SCARA_FIXED_NQ; ++i) {
+            out[i] = 0.0;
+        }
+    }
+    return status;
+}
+
+int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ])
+{
+    double mass_bias[SCARA_FIXED_NQ * (SCARA_FIXED_NQ + 1)];
+    double *mass = mass_bias;
+    const double *bias = mass_bias + SCARA_FIXED_NQ * SCARA_FIXED_NQ;
+    double ddq[SCARA_FIXED_NQ];
+    int i, k, status = SCARA_FIXED_OK;
+    if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq) || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
+        status = SCARA_FIXED_BAD_INPUT;
+    } else {
+        scara_fixed_mass_matrix_bias(q, dq, p, mass_bias);
+        if (!robogen_all_finite(SCARA_FIXED_NQ * (SCARA_FIXED_NQ + 1), mass_bias)) {
+            status = SCARA_FIXED_NOT_FINITE;
+        } else if (robogen_cholesky(SCARA_FIXED_NQ, mass) != 0) {
+            status = SCARA_FIXED_NOT_POSITIVE;
+        } else {
+            /* ddq = M^-1 (tau - bias), then the columns d tau / d q, d tau / d dq at (q, dq, ddq) */
+            for (i = 0; i < SCARA_FIXED_NQ; ++i) {
+                ddq[i] = tau[i] - bias[i];
+            }
+            robogen_cholesky_solve(SCARA_FIXED_NQ, mass, ddq);
+            scara_fixed_inverse_dynamics_derivatives(q, dq, ddq, p, out);
+            for (i = 0; i < 2 * SCARA_FIXED_NQ * SCARA_FIXED_NQ; ++i) {
+                out[i] = -out[i];
+            }
+            for (i = 2 * SCARA_FIXED_NQ * SCARA_FIXED_NQ; i < 3 * SCARA_FIXED_NQ * SCARA_FIXED_NQ; ++i) {
+                out[i] = 0.0;
+            }
+            for (k = 0; k < SCARA_FIXED_NQ; ++k) {
+                out[2 * SCARA_FIXED_NQ * SCARA_FIXED_NQ + k * (SCARA_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+            }
+            /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
+            for (k = 0; k < 3 * SCARA_FIXED_NQ; ++k) {
+                robogen_cholesky_solve(SCARA_FIXED_NQ, mass, out + SCARA_FIXED_NQ * k);
+            }
+            if (!robogen_all_finite(3 * SCARA_FIXED_NQ * SCARA_FIXED_NQ, out)) {
+                status = SCARA_FIXED_NOT_FINITE;
+            }
+        }
+    }
+    if (status != SCARA_FIXED_OK) {
+        for (i = 0; i < 3 * SCARA_FIXED_NQ * SCARA_FIXED_NQ; ++i) {
             out[i] = 0.0;
         }
     }

@@ -197,6 +197,19 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
                                  const double p[SCARA_FIXED_NP], double out[6]);
 
 /**
+ * jacobian_derivatives: d J / d q_k of the geometric Jacobian J (6 x n), block k (columns k n ..
+ *   k n + n - 1) = d J / d q_k: entry (i, j + n k) = d J_ij / d q_k; the tool position's derivative
+ *   d r / d q is analytic_jacobian [m/rad^2, 1/rad or 1]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 6x16, column-major (element (i, j) at out[i + 6*j])
+ *   operations: 16 (add 4, mul 8, div 0, calls 4)
+ */
+void scara_fixed_jacobian_derivatives(const double q[SCARA_FIXED_NQ],
+                                      const double p[SCARA_FIXED_NP],
+                                      double out[6*SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
+
+/**
  * jacobian_det: determinant of the square task Jacobian (I-38) [depends on the task space]
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
@@ -299,6 +312,23 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
                                   double out[SCARA_FIXED_NQ]);
 
 /**
+ * inverse_dynamics_derivatives: [d tau / d q, d tau / d dq] of inverse_dynamics, friction
+ *   included (viscous in d tau / d dq; Coulomb sign(dq) contributes 0, its derivative away from dq
+ *   = 0); d tau / d ddq is mass_matrix [mixed: the output's unit per unit of the column's input]
+ *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
+ *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
+ *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
+ *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
+ *   out: 4x8, column-major (element (i, j) at out[i + 4*j])
+ *   operations: 133 (add 51, mul 78, div 0, calls 4)
+ */
+void scara_fixed_inverse_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
+                                              const double dq[SCARA_FIXED_NQ],
+                                              const double ddq[SCARA_FIXED_NQ],
+                                              const double p[SCARA_FIXED_NP],
+                                              double out[SCARA_FIXED_NQ*2*SCARA_FIXED_NQ]);
+
+/**
  * kinetic_energy: kinetic energy of links and rotors, dq^T (M + Gr^2 Ma) dq / 2 [J]
  *   const double q[SCARA_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
@@ -376,6 +406,19 @@ void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[S
  *   not finite) or SCARA_FIXED_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
 int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+
+/**
+ * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
+ * ddq solved as there, then -M^-1 d tau / d q and -M^-1 d tau / d dq from
+ * scara_fixed_inverse_dynamics_derivatives at (q, dq, ddq) (friction included, Coulomb
+ * contributing 0) and M^-1, M + Gr^2 Ma factored once (Cholesky).
+ *   tau[SCARA_FIXED_NQ]: joint torques/forces (N m or N)
+ *   out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ]: SCARA_FIXED_NQ x 3*SCARA_FIXED_NQ, column-major: columns 0..NQ-1 d ddq / d q (1/s^2),
+ *     NQ..2NQ-1 d ddq / d dq (1/s), 2NQ..3NQ-1 d ddq / d tau = M^-1 (1/(kg m^2) or 1/kg)
+ *   returns as forward_dynamics (SCARA_FIXED_OK, SCARA_FIXED_NOT_POSITIVE, SCARA_FIXED_BAD_INPUT, SCARA_FIXED_NOT_FINITE); out is
+ *   then zero.
+ */
+int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,

@@ -16,6 +16,7 @@
  *   jacobian             (q, p) -> 6x4
  *   analytic_jacobian    (q, p) -> 3x4
  *   jacobian_dot_dq      (q, dq, p) -> 6x1
+ *   jacobian_derivatives (q, p) -> 6x16
  *   jacobian_det         (q, p) -> 1x1
  *   mass_matrix          (q, p) -> 4x4
  *   coriolis             (q, dq, p) -> 4x1
@@ -25,6 +26,7 @@
  *   bias                 (q, dq, p) -> 4x1
  *   mass_matrix_bias     (q, dq, p) -> 4x5
  *   inverse_dynamics     (q, dq, ddq, p) -> 4x1
+ *   inverse_dynamics_derivatives (q, dq, ddq, p) -> 4x8
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
  *   drive_constants      (p) -> 4x6
@@ -32,6 +34,7 @@
  *   base_regressor       (q, dq, ddq, p) -> 4x17
  *   manipulability       (q, p) -> 1x1
  *   forward_dynamics     (q, dq, tau, p) -> NQx1 (an error unless the status is OK)
+ *   forward_dynamics_derivatives (q, dq, tau, p) -> NQx(3 NQ) (an error unless the status is OK)
  *   ik_numeric           (target, q0, p) -> [q, status, residual]
  *   ik_pose              (target 4x4, q0, w_position, w_orientation, p) -> [q, status, residual]
  * status: the codes of scara_model.h: 0 OK, 1 SINGULAR, 2 UNREACHABLE, 3 LIMITS,
@@ -116,6 +119,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         scara_jacobian_dot_dq(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
+    if (!strcmp(quantity, "jacobian_derivatives")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian_derivatives");
+        plhs[0] = mxCreateDoubleMatrix(6, 16, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_jacobian_derivatives(vector_arg(prhs[1], SCARA_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
     if (!strcmp(quantity, "jacobian_det")) {
         double *out;
         expect_args(nrhs, 2, "jacobian_det");
@@ -188,6 +199,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         scara_inverse_dynamics(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), vector_arg(prhs[3], SCARA_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
         return;
     }
+    if (!strcmp(quantity, "inverse_dynamics_derivatives")) {
+        double *out;
+        expect_args(nrhs, 4, "inverse_dynamics_derivatives");
+        plhs[0] = mxCreateDoubleMatrix(4, 8, mxREAL);
+        out = mxGetPr(plhs[0]);
+        scara_inverse_dynamics_derivatives(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"), vector_arg(prhs[3], SCARA_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
     if (!strcmp(quantity, "kinetic_energy")) {
         double *out;
         expect_args(nrhs, 3, "kinetic_energy");
@@ -241,14 +260,30 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         expect_args(nrhs, 4, quantity);
         plhs[0] = mxCreateDoubleMatrix(SCARA_NQ, 1, mxREAL);
         status = scara_forward_dynamics(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"),
-                                         vector_arg(prhs[3], SCARA_NQ, "tau"), params_arg(nrhs, prhs, 4),
-                                         mxGetPr(plhs[0]));
+                                        vector_arg(prhs[3], SCARA_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                        mxGetPr(plhs[0]));
         if (status == SCARA_BAD_INPUT) {
             mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics failed: q, dq, tau or p is not finite");
         } else if (status == SCARA_NOT_FINITE) {
             mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics failed: the result overflowed (not finite)");
         } else if (status != SCARA_OK) {
             mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics failed: M is not positive definite");
+        }
+        return;
+    }
+    if (!strcmp(quantity, "forward_dynamics_derivatives")) {
+        int status;
+        expect_args(nrhs, 4, quantity);
+        plhs[0] = mxCreateDoubleMatrix(SCARA_NQ, 3 * SCARA_NQ, mxREAL);
+        status = scara_forward_dynamics_derivatives(vector_arg(prhs[1], SCARA_NQ, "q"), vector_arg(prhs[2], SCARA_NQ, "dq"),
+                                                    vector_arg(prhs[3], SCARA_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                                    mxGetPr(plhs[0]));
+        if (status == SCARA_BAD_INPUT) {
+            mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics derivatives failed: q, dq, tau or p is not finite");
+        } else if (status == SCARA_NOT_FINITE) {
+            mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics derivatives failed: the result overflowed (not finite)");
+        } else if (status != SCARA_OK) {
+            mexErrMsgIdAndTxt("scara:dynamics", "forward dynamics derivatives failed: M is not positive definite");
         }
         return;
     }

@@ -16,6 +16,7 @@
  *   jacobian             (q, p) -> 6x6
  *   analytic_jacobian    (q, p) -> 3x6
  *   jacobian_dot_dq      (q, dq, p) -> 6x1
+ *   jacobian_derivatives (q, p) -> 6x36
  *   mass_matrix          (q, p) -> 6x6
  *   coriolis             (q, dq, p) -> 6x1
  *   coriolis_matrix      (q, dq, p) -> 6x6
@@ -24,6 +25,7 @@
  *   bias                 (q, dq, p) -> 6x1
  *   mass_matrix_bias     (q, dq, p) -> 6x7
  *   inverse_dynamics     (q, dq, ddq, p) -> 6x1
+ *   inverse_dynamics_derivatives (q, dq, ddq, p) -> 6x12
  *   kinetic_energy       (q, dq, p) -> 1x1
  *   potential_energy     (q, p) -> 1x1
  *   drive_constants      (p) -> 6x6
@@ -32,6 +34,7 @@
  *   manipulability       (q, p) -> 1x1
  *   jacobian_det         (q, p) -> 1x1
  *   forward_dynamics     (q, dq, tau, p) -> NQx1 (an error unless the status is OK)
+ *   forward_dynamics_derivatives (q, dq, tau, p) -> NQx(3 NQ) (an error unless the status is OK)
  *   ik_numeric           (target, q0, p) -> [q, status, residual]
  *   ik_pose              (target 4x4, q0, w_position, w_orientation, p) -> [q, status, residual]
  * status: the codes of ur5_model.h: 0 OK, 1 SINGULAR, 2 UNREACHABLE, 3 LIMITS,
@@ -116,6 +119,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         ur5_jacobian_dot_dq(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), params_arg(nrhs, prhs, 3), out);
         return;
     }
+    if (!strcmp(quantity, "jacobian_derivatives")) {
+        double *out;
+        expect_args(nrhs, 2, "jacobian_derivatives");
+        plhs[0] = mxCreateDoubleMatrix(6, 36, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_jacobian_derivatives(vector_arg(prhs[1], UR5_NQ, "q"), params_arg(nrhs, prhs, 2), out);
+        return;
+    }
     if (!strcmp(quantity, "mass_matrix")) {
         double *out;
         expect_args(nrhs, 2, "mass_matrix");
@@ -180,6 +191,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         ur5_inverse_dynamics(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), vector_arg(prhs[3], UR5_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
         return;
     }
+    if (!strcmp(quantity, "inverse_dynamics_derivatives")) {
+        double *out;
+        expect_args(nrhs, 4, "inverse_dynamics_derivatives");
+        plhs[0] = mxCreateDoubleMatrix(6, 12, mxREAL);
+        out = mxGetPr(plhs[0]);
+        ur5_inverse_dynamics_derivatives(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"), vector_arg(prhs[3], UR5_NQ, "ddq"), params_arg(nrhs, prhs, 4), out);
+        return;
+    }
     if (!strcmp(quantity, "kinetic_energy")) {
         double *out;
         expect_args(nrhs, 3, "kinetic_energy");
@@ -237,14 +256,30 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         expect_args(nrhs, 4, quantity);
         plhs[0] = mxCreateDoubleMatrix(UR5_NQ, 1, mxREAL);
         status = ur5_forward_dynamics(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"),
-                                         vector_arg(prhs[3], UR5_NQ, "tau"), params_arg(nrhs, prhs, 4),
-                                         mxGetPr(plhs[0]));
+                                      vector_arg(prhs[3], UR5_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                      mxGetPr(plhs[0]));
         if (status == UR5_BAD_INPUT) {
             mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics failed: q, dq, tau or p is not finite");
         } else if (status == UR5_NOT_FINITE) {
             mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics failed: the result overflowed (not finite)");
         } else if (status != UR5_OK) {
             mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics failed: M is not positive definite");
+        }
+        return;
+    }
+    if (!strcmp(quantity, "forward_dynamics_derivatives")) {
+        int status;
+        expect_args(nrhs, 4, quantity);
+        plhs[0] = mxCreateDoubleMatrix(UR5_NQ, 3 * UR5_NQ, mxREAL);
+        status = ur5_forward_dynamics_derivatives(vector_arg(prhs[1], UR5_NQ, "q"), vector_arg(prhs[2], UR5_NQ, "dq"),
+                                                  vector_arg(prhs[3], UR5_NQ, "tau"), params_arg(nrhs, prhs, 4),
+                                                  mxGetPr(plhs[0]));
+        if (status == UR5_BAD_INPUT) {
+            mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics derivatives failed: q, dq, tau or p is not finite");
+        } else if (status == UR5_NOT_FINITE) {
+            mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics derivatives failed: the result overflowed (not finite)");
+        } else if (status != UR5_OK) {
+            mexErrMsgIdAndTxt("ur5:dynamics", "forward dynamics derivatives failed: M is not positive definite");
         }
         return;
     }
