@@ -7,18 +7,26 @@ states (1e-10), times inverse dynamics (RNEA), the mass matrix (CRBA) and
 forward dynamics (ABA) in interleaved rounds, and counts instructions per
 call with callgrind. Variants:
 
-* ``ours``: the generated model C (runtime parameter vector ``p``);
+* ``ours``: the generated model C with a truly runtime parameter vector:
+  ``p`` is a non-const buffer defined in a separately compiled translation
+  unit (``<tag>_params.c``), filled by ``<tag>_init`` before timing, so the
+  compiler cannot fold a parameter into the kernels;
 * ``ours_fixed``: the specialised variant (parameters folded in);
 * ``ours_fixed_nf``: the same, generated from a copy of the robot file
   without friction and rotor damping: the peers' semantics (our kernels
   otherwise compute friction too, which the peers do not);
-* ``pinocchio``: Pinocchio C++ (header-only, -O3) on the same model;
-* ``casadi``: CasADi-generated C of recursive RNEA/CRBA/ABA traced in SX;
-* ``symforce``: SymForce-generated C++ of the same recursions (if it
-  installs).
+* ``pinocchio``: Pinocchio C++ (header-only) on the same model;
+* ``casadi`` / ``casadi_3d``: CasADi-generated C, traced in SX from the
+  spatial recursions (RNEA, CRBA, ABA) / from the 3-D link-frame ones
+  (Newton-Euler RNEA, CRBA, M + LDL^T solve for forward dynamics);
+* ``symforce`` / ``symforce_3d``: SymForce-generated C++ of the same two
+  forms (if it installs);
+* ``sympy``: plain SymPy 3-D Newton-Euler, ``sympy.cse``, SymPy's C printer.
 
-Every C/C++ file is compiled with -O3 and no -march=native. Run with
-``make bench`` or ``python benchmarks/kernels.py [--robots ...]``.
+Every variant is built and measured with each flag set of ``FLAG_SETS``
+(``-O3``; ``-O3 -march=x86-64-v3 -ffp-contract=fast``, if this CPU has
+x86-64-v3), C and C++ alike. Run with ``make bench`` or
+``PYTHONPATH=. .venv/bin/python benchmarks/kernels.py [--robots ...] [--flags ...]``.
 """
 
 from __future__ import annotations
@@ -57,6 +65,30 @@ ROBOTS = {
 }
 CFLAGS = ["-O3", "-std=c99", "-fno-math-errno"]
 CXXFLAGS = ["-O3", "-std=c++17", "-fno-math-errno"]
+FLAG_SETS: dict[str, tuple[str, ...]] = {
+    "-O3": (),
+    "-O3 -march=x86-64-v3 -ffp-contract=fast": ("-march=x86-64-v3", "-ffp-contract=fast"),
+}
+"""Flags added to every C and C++ compile (driver, ours, peers), per set."""
+X86_64_V3 = ("avx", "avx2", "bmi1", "bmi2", "f16c", "fma", "abm", "movbe", "xsave")
+"""The /proc/cpuinfo flags x86-64-v3 needs (abm: lzcnt)."""
+
+
+def supported_flag_sets(cpuinfo: Path = Path("/proc/cpuinfo")) -> dict[str, tuple[str, ...]]:
+    """``FLAG_SETS`` without the x86-64-v3 set when this CPU lacks one of its features."""
+    try:
+        flags = next((line.split(":", 1)[1].split() for line in cpuinfo.read_text().splitlines()
+                      if line.startswith("flags")), [])
+    except OSError:
+        flags = []
+    has_v3 = all(f in flags for f in X86_64_V3)
+    return {name: extra for name, extra in FLAG_SETS.items()
+            if has_v3 or "-march=x86-64-v3" not in extra}
+
+
+def flag_dir(flags: str) -> str:
+    """A folder name for a flag set ('O3', 'O3_march_x86-64-v3_ffp-contract_fast')."""
+    return "_".join(part.lstrip("-").replace("=", "_") for part in flags.split())
 
 
 @dataclass(frozen=True)
@@ -78,6 +110,7 @@ class Variant:
 class Result:
     robot: str
     dof: int
+    flags: str = "-O3"
     verify: dict[tuple[str, str], float] = field(default_factory=dict)
     time: dict[tuple[str, str], tuple[float, float, float]] = field(default_factory=dict)
     instructions: dict[tuple[str, str], float] = field(default_factory=dict)
@@ -95,31 +128,41 @@ def generated_dir(robot: str, path: Path) -> Path:
     return out / robot
 
 
-def ours_adapter(robot: str, prefix: str, tag: str, out: Path) -> Path:
-    """A C file giving a generated model variant the uniform ABI."""
+def ours_adapter(robot: str, prefix: str, tag: str, out: Path, runtime_params: bool = False) -> Path:
+    """A C file giving a generated model variant the uniform ABI.
+
+    With ``runtime_params`` the kernels read ``p`` from ``<tag>_params``, a
+    non-const buffer defined in another translation unit
+    (``params_source``): nothing of it can be folded. Otherwise they get
+    the model's constant ``<prefix>_default_params`` (the specialised
+    variants, whose parameters are folded anyway).
+    """
     upper = prefix.upper()
+    params = f"{tag}_params" if runtime_params else f"{prefix}_default_params"
+    extern = (f"/* defined, non-const, in {tag}_params.c (compiled on its own) */\n"
+              f"extern double {tag}_params[{upper}_NP];\n") if runtime_params else ""
     text = f"""/* uniform benchmark ABI for {prefix}_model.c (written by benchmarks/kernels.py);
  * one translation unit with the model, as the peers' wrappers are with theirs */
 #include "{prefix}_model.c"
-
+{extern}
 void {tag}_rnea(const double *q, const double *dq, const double *ddq, double *tau)
 {{
-    {prefix}_inverse_dynamics(q, dq, ddq, {prefix}_default_params, tau);
+    {prefix}_inverse_dynamics(q, dq, ddq, {params}, tau);
 }}
 
 void {tag}_crba(const double *q, double *m)
 {{
-    {prefix}_mass_matrix(q, {prefix}_default_params, m);
+    {prefix}_mass_matrix(q, {params}, m);
 }}
 
 void {tag}_aba(const double *q, const double *dq, const double *tau, double *ddq)
 {{
-    (void){prefix}_forward_dynamics(q, dq, tau, {prefix}_default_params, ddq);
+    (void){prefix}_forward_dynamics(q, dq, tau, {params}, ddq);
 }}
 
 void {tag}_friction(const double *dq, double *out)
 {{
-    {prefix}_friction(dq, {prefix}_default_params, out);
+    {prefix}_friction(dq, {params}, out);
 }}
 
 typedef char {tag}_nq_check[{upper}_NQ > 0 ? 1 : -1];
@@ -129,14 +172,40 @@ typedef char {tag}_nq_check[{upper}_NQ > 0 ? 1 : -1];
     return path
 
 
+def params_source(prefix: str, tag: str, out: Path) -> Path:
+    """``<tag>_params.c``: the runtime parameter buffer and ``<tag>_init``, which fills it
+    with the model's defaults (its own translation unit: the kernels cannot see the values)."""
+    upper = prefix.upper()
+    text = f"""/* runtime parameters of {tag} (written by benchmarks/kernels.py): a non-const buffer,
+ * defined here and compiled apart from the kernels, so that none of it is folded */
+#include "{prefix}_model.h"
+
+double {tag}_params[{upper}_NP];
+
+void {tag}_init(void)
+{{
+    int i;
+    for (i = 0; i < {upper}_NP; ++i) {{
+        {tag}_params[i] = {prefix}_default_params[i];
+    }}
+}}
+"""
+    path = out / f"{tag}_params.c"
+    path.write_text(text)
+    return path
+
+
 def our_variants(robot: str, path: Path, out: Path) -> list[Variant]:
+    """``ours`` (runtime p in another translation unit) and ``ours_fixed`` (specialised)."""
     gen = generated_dir(robot, path)
-    variants = []
-    for name, prefix in (("ours", robot), ("ours_fixed", specialised_prefix(robot))):
-        tag = f"{name}_{robot}"
-        adapter = ours_adapter(robot, prefix, tag, out)
-        variants.append(Variant(name, tag, "c", (adapter,), (gen,), friction=True))
-    return variants
+    tag = f"ours_{robot}"
+    runtime = Variant("ours", tag, "c", (ours_adapter(robot, robot, tag, out, runtime_params=True),
+                                         params_source(robot, tag, out)), (gen,), needs_init=True,
+                      friction=True)
+    fixed_tag = f"ours_fixed_{robot}"
+    fixed = Variant("ours_fixed", fixed_tag, "c",
+                    (ours_adapter(robot, specialised_prefix(robot), fixed_tag, out),), (gen,), friction=True)
+    return [runtime, fixed]
 
 
 def frictionless_copy(path: Path, out: Path) -> Path | None:
@@ -169,6 +238,7 @@ def frictionless_copy(path: Path, out: Path) -> Path | None:
 
 def frictionless_variant(robot: str, out: Path) -> Variant | None:
     """``ours_fixed_nf``: the specialised kernels of the frictionless copy."""
+    out.mkdir(parents=True, exist_ok=True)
     copy = frictionless_copy(ROBOTS[robot], out)
     if copy is None:
         return None
@@ -238,7 +308,9 @@ def compile_cached(cmd: list[str], source: Path, obj: Path, includes: tuple[Path
     stamp.write_text(key)
 
 
-def build_binary(robot: str, variants: list[Variant], out: Path) -> Path:
+def build_binary(robot: str, variants: list[Variant], out: Path, extra: tuple[str, ...] = ()) -> Path:
+    """The driver linked with every variant, each source its own object, all with ``extra``."""
+    out.mkdir(parents=True, exist_ok=True)
     desc = load_description(ROBOTS[robot])
     lower = [j.limits.lower for j in desc.joints]
     upper = [j.limits.upper for j in desc.joints]
@@ -248,14 +320,15 @@ def build_binary(robot: str, variants: list[Variant], out: Path) -> Path:
         for source in v.sources:
             obj = out / f"{v.tag}_{source.stem}.o"
             compiler, flags = (["gcc"], CFLAGS) if v.language == "c" and source.suffix == ".c" else (["g++"], CXXFLAGS)
-            cmd = [*compiler, *flags, *v.flags, *[f"-I{d}" for d in v.include_dirs], "-c", str(source), "-o", str(obj)]
+            cmd = [*compiler, *flags, *v.flags, *extra, *[f"-I{d}" for d in v.include_dirs], "-c", str(source), "-o", str(obj)]
             compile_cached(cmd, source, obj, v.include_dirs)
             objects.append(obj)
     driver = out / "bench.o"
-    subprocess.run(["gcc", *CFLAGS, "-std=gnu99", f"-I{out}", "-c", str(DRIVER), "-o", str(driver)], check=True)
+    subprocess.run(["gcc", *CFLAGS, "-std=gnu99", *extra, f"-I{out}", "-c", str(DRIVER), "-o", str(driver)],
+                   check=True)
     binary = out / "bench"
     link_flags = sorted({f for v in variants for f in v.link_flags})
-    subprocess.run(["g++", "-O3", str(driver), *map(str, objects), "-o", str(binary), *link_flags, "-lm"],
+    subprocess.run(["g++", "-O3", *extra, str(driver), *map(str, objects), "-o", str(binary), *link_flags, "-lm"],
                    check=True)
     return binary
 
@@ -278,7 +351,8 @@ def peer_variants(robot: str, out: Path) -> tuple[list[Variant], dict[str, str]]
     return variants, skipped
 
 
-def run_robot(robot: str, repeats: int, count: bool) -> Result:
+def robot_variants(robot: str) -> tuple[list[Variant], dict[str, str]]:
+    """Every variant of a robot, Pinocchio first (sources under ``build/kernels/<robot>``)."""
     out = BUILD / robot
     out.mkdir(parents=True, exist_ok=True)
     peers, skipped = peer_variants(robot, out)
@@ -286,14 +360,20 @@ def run_robot(robot: str, repeats: int, count: bool) -> Result:
     frictionless = frictionless_variant(robot, out)
     if frictionless is not None:
         variants.append(frictionless)
-    binary = build_binary(robot, variants, out)
-    result = Result(robot, load_description(ROBOTS[robot]).dof, skipped=skipped)
+    return variants, skipped
+
+
+def measure(robot: str, variants: list[Variant], skipped: dict[str, str], flags: str,
+            extra: tuple[str, ...], repeats: int, count: bool) -> Result:
+    """Build with one flag set, verify against Pinocchio, time, count instructions."""
+    binary = build_binary(robot, variants, BUILD / flag_dir(flags) / robot, extra)
+    result = Result(robot, load_description(ROBOTS[robot]).dof, flags, skipped=skipped)
     verify = subprocess.run([str(binary), "verify"], capture_output=True, text=True)
     for line in verify.stdout.splitlines():
         _, name, function, err, _ = line.split()
         result.verify[(name, function)] = float(err)
     if verify.returncode != 0:
-        raise SystemExit(f"{robot}: a variant disagrees with Pinocchio:\n{verify.stdout}")
+        raise SystemExit(f"{robot} ({flags}): a variant disagrees with Pinocchio:\n{verify.stdout}")
     timing = subprocess.run([str(binary), "time", str(repeats)], capture_output=True, text=True, check=True)
     for line in timing.stdout.splitlines():
         _, name, function, median, low, high = line.split()
@@ -306,13 +386,21 @@ def run_robot(robot: str, repeats: int, count: bool) -> Result:
     return result
 
 
+def run_robot(robot: str, repeats: int, count: bool,
+              flag_sets: dict[str, tuple[str, ...]] | None = None) -> list[Result]:
+    """One ``Result`` per flag set (the variants generated once)."""
+    variants, skipped = robot_variants(robot)
+    sets = supported_flag_sets() if flag_sets is None else flag_sets
+    return [measure(robot, variants, skipped, flags, extra, repeats, count) for flags, extra in sets.items()]
+
+
 def table(results: list[Result]) -> str:
     """Plain-text table: ns/call (median [min-max]), instructions/call, ratios to ours_fixed."""
     lines = []
     for r in results:
         names = sorted({n for n, _ in r.time}, key=lambda n: (n != "pinocchio", n))
-        lines.append(f"{r.robot} ({r.dof} DOF): ns/call median [min-max] | instructions/call | "
-                     "ratio peer/ours_fixed in instructions")
+        lines.append(f"{r.robot} ({r.dof} DOF), {r.flags}: ns/call median [min-max] | instructions/call | "
+                     "ratio variant/ours_fixed in instructions")
         for function in FUNCTIONS:
             for name in names:
                 med, low, high = r.time[(name, function)]
@@ -322,63 +410,111 @@ def table(results: list[Result]) -> str:
                 ins_text = f"{ins:9.0f}" if ins else "        -"
                 err = r.verify.get((name, function))
                 err_text = "reference" if err is None else f"max err {err:.1e}"
-                lines.append(f"  {function:<5} {name:<12} {med:9.1f} [{low:8.1f}-{high:9.1f}] ns"
+                lines.append(f"  {function:<5} {name:<14} {med:9.1f} [{low:8.1f}-{high:9.1f}] ns"
                              f" {ins_text} instr {ratio}  {err_text}")
         for name, reason in r.skipped.items():
             lines.append(f"  {name}: not measured: {reason}")
     return "\n".join(lines)
 
 
-PEERS = ("pinocchio", "casadi", "symforce")
+PEERS = ("pinocchio", "casadi", "casadi_3d", "symforce", "symforce_3d", "sympy")
+COMPUTES = {
+    "rnea": ("inverse dynamics", {"ours": "closed-form tau", "pinocchio": "RNEA", "casadi": "spatial RNEA",
+                                  "symforce": "spatial RNEA", "casadi_3d": "3-D RNEA",
+                                  "symforce_3d": "3-D RNEA", "sympy": "3-D RNEA"}),
+    "crba": ("mass matrix", {"ours": "closed-form M", "pinocchio": "CRBA", "casadi": "CRBA",
+                             "symforce": "CRBA", "casadi_3d": "CRBA", "symforce_3d": "CRBA",
+                             "sympy": "CRBA"}),
+    "aba": ("forward dynamics", {"ours": "closed-form M + bias, Cholesky with checks",
+                                 "pinocchio": "ABA", "casadi": "spatial ABA", "symforce": "spatial ABA",
+                                 "casadi_3d": "M + LDL^T", "symforce_3d": "M + LDL^T",
+                                 "sympy": "M + LDL^T"}),
+}
+"""What each variant computes, per function (the labels of the results table)."""
+
+
+def _ours(r: Result) -> str:
+    """Our specialised variant with the peers' semantics (no friction)."""
+    return "ours_fixed_nf" if any(n == "ours_fixed_nf" for n, _ in r.time) else "ours_fixed"
+
+
+def best_peer(r: Result, function: str) -> str | None:
+    """The peer (any form, Pinocchio included) with the fewest instructions."""
+    peers = {n: r.instructions[(n, function)] for n in PEERS if (n, function) in r.instructions}
+    return min(peers, key=peers.get) if peers else None
 
 
 def targets(results: list[Result]) -> str:
-    """The issue's targets, per robot and function, as a markdown table.
+    """Markdown: per robot, function and flag set, instructions and ns side by side.
 
-    Instructions per call: ours_fixed_nf (same semantics as the peers) when
-    the robot has friction, else ours_fixed, against every peer; time per
-    call: the runtime-parameter form against Pinocchio.
+    ``ours`` specialised is ours_fixed_nf (same semantics as the peers) when
+    the robot has friction, else ours_fixed; the best peer is the one with
+    the fewest instructions over every peer and form; ratios are peer / ours.
+    A second table lists every peer in both forms.
     """
-    lines = ["| robot | function | ours specialised, instr | best peer, instr | ratio best peer / ours | "
-             "Pinocchio / ours (instr) | Pinocchio / ours runtime-p (ns) |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| robot | function | flags | ours specialised: instr | ns | ours runtime p: instr | ns | "
+             "best peer (computes) | instr | ns | peer/ours instr | peer/ours ns | "
+             "Pinocchio: instr | ns |",
+             "|---|---|---|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|"]
+    every = ["| robot | function | flags | " + " | ".join(PEERS) + " |",
+             "|---|---|---|" + "--:|" * len(PEERS)]
     for r in results:
-        ours = "ours_fixed_nf" if any(n == "ours_fixed_nf" for n, _ in r.time) else "ours_fixed"
+        ours = _ours(r)
         for function in FUNCTIONS:
-            mine = r.instructions.get((ours, function))
-            peers = {n: r.instructions[(n, function)] for n in PEERS if (n, function) in r.instructions}
-            if not mine or not peers:
+            title, computes = COMPUTES[function]
+            label = f"{title} (ours: {computes['ours']})" if function == "aba" else title
+            mine, ns = r.instructions.get((ours, function)), r.time[(ours, function)][0]
+            best = best_peer(r, function)
+            if not mine or best is None:
                 continue
-            best = min(peers, key=peers.get)
-            pin_ns = r.time[("pinocchio", function)][0] / r.time[("ours", function)][0]
-            lines.append(f"| {r.robot} | {function} | {mine:.0f} ({ours}) | {peers[best]:.0f} ({best}) | "
-                         f"{peers[best] / mine:.2f} | {peers['pinocchio'] / mine:.2f} | {pin_ns:.2f} |")
-    return "\n".join(lines)
+            runtime_i, runtime_ns = r.instructions[("ours", function)], r.time[("ours", function)][0]
+            peer_i, peer_ns = r.instructions[(best, function)], r.time[(best, function)][0]
+            pin_i, pin_ns = r.instructions[("pinocchio", function)], r.time[("pinocchio", function)][0]
+            lines.append(f"| {r.robot} | {label} | `{r.flags}` | {mine:.0f} | {ns:.1f} | {runtime_i:.0f} | "
+                         f"{runtime_ns:.1f} | {best} ({computes[best]}) | {peer_i:.0f} | {peer_ns:.1f} | "
+                         f"{peer_i / mine:.2f} | {peer_ns / ns:.2f} | {pin_i:.0f} | {pin_ns:.1f} |")
+            cells = []
+            for name in PEERS:
+                if (name, function) in r.instructions:
+                    cells.append(f"{r.instructions[(name, function)]:.0f} / {r.time[(name, function)][0]:.1f}")
+                else:
+                    cells.append("-")
+            every.append(f"| {r.robot} | {title} | `{r.flags}` | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n\nEvery peer and form, instructions / ns per call:\n\n" + "\n".join(every)
 
 
-def machine_line() -> str:
+def machine_line(flag_sets: dict[str, tuple[str, ...]]) -> str:
+    """CPU, compilers and the flag sets measured."""
     from benchmarks.run_all import cpu, first_line
 
-    return f"{cpu()}, {os.cpu_count()} cores; {first_line(['gcc', '--version'])}; -O3, no -march=native"
+    sets = "; ".join(f"[{name}]" for name in flag_sets)
+    missing = [name for name in FLAG_SETS if name not in flag_sets]
+    note = f" (not supported by this CPU: {', '.join(missing)})" if missing else ""
+    return (f"{cpu()}, {os.cpu_count()} cores; {first_line(['gcc', '--version'])}; "
+            f"{first_line(['g++', '--version'])}; flag sets, C and C++ alike: {sets}{note}")
 
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robots", nargs="*", default=list(ROBOTS), choices=list(ROBOTS))
+    parser.add_argument("--flags", nargs="*", choices=list(FLAG_SETS), default=None,
+                        help="flag sets to measure (default: every one this CPU supports)")
     parser.add_argument("--repeats", type=int, default=31, help="interleaved timing rounds")
     parser.add_argument("--no-count", action="store_true", help="skip callgrind instruction counts")
     parser.add_argument("--json", type=Path, help="write the raw results here")
-    parser.add_argument("--markdown", action="store_true", help="also print the targets table (markdown)")
+    parser.add_argument("--markdown", action="store_true", help="also print the results tables (markdown)")
     args = parser.parse_args(argv)
-    results = [run_robot(robot, args.repeats, not args.no_count) for robot in args.robots]
-    print(machine_line())
+    supported = supported_flag_sets()
+    flag_sets = supported if args.flags is None else {f: FLAG_SETS[f] for f in args.flags if f in supported}
+    results = [r for robot in args.robots for r in run_robot(robot, args.repeats, not args.no_count, flag_sets)]
+    print(machine_line(flag_sets))
     print(table(results))
     if args.markdown:
         print()
         print(targets(results))
     if args.json:
         args.json.write_text(json.dumps([
-            {"robot": r.robot, "dof": r.dof, "skipped": r.skipped,
+            {"robot": r.robot, "dof": r.dof, "flags": r.flags, "skipped": r.skipped,
              "verify": {f"{n}/{f}": e for (n, f), e in r.verify.items()},
              "time_ns": {f"{n}/{f}": t for (n, f), t in r.time.items()},
              "instructions": {f"{n}/{f}": i for (n, f), i in r.instructions.items()}}

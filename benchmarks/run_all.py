@@ -23,12 +23,24 @@ BENCH = ROOT / "benchmarks"
 #: (title, script and arguments, what it measures)
 SECTIONS = (
     ("Kernel speed against the peers", ["kernels.py", "--markdown"],
-     "Inverse dynamics (RNEA), mass matrix (CRBA) and forward dynamics (ABA): one driver "
-     "(`benchmarks/driver/bench.c`), 1000 seeded states, every variant verified against Pinocchio (1e-10) "
-     "first, 31 interleaved timing rounds (median [min-max] ns per call), callgrind instructions per call. "
-     "`ours` takes the runtime parameter vector, `ours_fixed` has the parameters folded in, `ours_fixed_nf` "
-     "is generated from the robot file without friction (the peers' semantics; our kernels otherwise also "
-     "compute friction). Ratios are peer / ours."),
+     "Inverse dynamics (RNEA), mass matrix (CRBA) and forward dynamics: one driver "
+     "(`benchmarks/driver/bench.c`), 1000 seeded states, every variant verified against Pinocchio C++ (1e-10) "
+     "first (and every peer against Pinocchio's Python API by `python -m benchmarks.peers.build`), 31 "
+     "interleaved timing rounds (ns per call: median [min-max] in the text, median in the tables), callgrind "
+     "instructions per call (deterministic). Two flag sets, each for every C and C++ file (driver, ours, "
+     "peers): `-O3` and `-O3 -march=x86-64-v3 -ffp-contract=fast` (FMA for C and C++). "
+     "`ours runtime p` reads the parameter vector from a non-const buffer defined in a separately compiled "
+     "translation unit (nothing folded); `ours specialised` has the parameters folded in, generated from "
+     "the robot file without friction where it has friction (`ours_fixed_nf`, the peers' semantics), else "
+     "`ours_fixed`. Peers: Pinocchio C++ (header-only); CasADi C and SymForce C++, each traced from the "
+     "spatial recursions (`casadi`, `symforce`: spatial RNEA, CRBA, spatial ABA) and from the 3-D link-frame "
+     "Newton-Euler (`casadi_3d`, `symforce_3d`: 3-D RNEA, CRBA, and forward dynamics as CRBA M + 3-D RNEA "
+     "bias + LDL^T solve, which needs fewer operations than their ABA and than M by RNEA columns); "
+     "`sympy`: plain SymPy 3-D Newton-Euler with `sympy.cse` and SymPy's C printer. Forward dynamics "
+     "computes different things: ours = closed-form M and bias, then Cholesky with finiteness and "
+     "positive-definiteness checks; Pinocchio = ABA; casadi/symforce = spatial ABA; *_3d/sympy = M + "
+     "LDL^T without checks. The best peer is the one with the fewest instructions over every peer and "
+     "form; ratios are peer / ours (above 1: we are ahead)."),
     ("Generation pipeline and scaling", ["generation.py", "--robots", "puma560", "panda", "--chains", "2-10", "--timeout", "300",
                                          "--plot", "benchmarks/scaling.png", "--markdown"],
      "Derive (kinematics, Lagrange, Newton-Euler), check, emit (plan and render every file) and compile, "
@@ -106,10 +118,11 @@ def main(argv: list[str]) -> int:
         "# Benchmark results",
         "",
         f"Measured on {date} by `make bench` on this project's machine: {cpu()}, {os.cpu_count()} cores; "
-        f"{first_line(['gcc', '--version'])}; {first_line(['valgrind', '--version'])}; "
-        f"Python {platform.python_version()}; {versions()}. All C/C++ is compiled with -O3 and without "
-        "-march=native. Wall-clock numbers come from a small shared machine: read the ratios and the "
-        "instruction counts (deterministic).",
+        f"{first_line(['gcc', '--version'])}; {first_line(['g++', '--version'])}; {first_line(['valgrind', '--version'])}; "
+        f"Python {platform.python_version()}; {versions()}. C/C++ is compiled with -O3 (the kernel "
+        "benchmark also with -O3 -march=x86-64-v3 -ffp-contract=fast); never -march=native. Wall-clock "
+        "numbers come from a small shared machine: read the ratios and the instruction counts "
+        "(deterministic).",
     ]
     body = []
     for title, arguments, about in SECTIONS:

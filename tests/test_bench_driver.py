@@ -1,7 +1,9 @@
 """The kernel benchmark's driver (benchmarks/driver/bench.c) on our own
 variants: it must build, verify one variant against another on its 1000
 seeded states, catch a wrong one, and time them. The peers (Pinocchio,
-CasADi, SymForce) take minutes to compile and run in `make bench` only."""
+CasADi, SymForce) take minutes to compile and run in `make bench` only;
+the 3-D recursions, the SymPy and CasADi 3-D peers of the thesis arm and
+the runtime-parameter layout are checked here."""
 
 from __future__ import annotations
 
@@ -51,3 +53,79 @@ def test_driver_catches_a_wrong_variant(tmp_path):
     assert "bad rnea" in verify.stdout and "FAIL" in verify.stdout.split("bad rnea")[1].splitlines()[0]
     crba = [line for line in verify.stdout.splitlines() if line.startswith("verify bad crba")]
     assert crba and crba[0].endswith(" ok")
+
+
+def test_runtime_parameters_live_in_another_translation_unit(tmp_path):
+    """``ours`` reads p[] from a non-const buffer that only another object defines."""
+    runtime = _variants(tmp_path)[0]
+    assert runtime.name == "ours" and runtime.needs_init
+    adapter, params = runtime.sources
+    assert adapter.name == "ours_enp3dof_adapter.c" and params.name == "ours_enp3dof_params.c"
+    text = adapter.read_text()
+    assert "extern double ours_enp3dof_params[ENP3DOF_NP];" in text
+    assert "default_params" not in text.split("extern double", 1)[1]  # no kernel gets the constants
+    assert '#include "enp3dof_model.c"' not in params.read_text()  # the buffer's TU has no kernels
+    kernels.build_binary("enp3dof", [runtime], tmp_path)
+    symbols = {}
+    for source in runtime.sources:
+        obj = tmp_path / f"{runtime.tag}_{source.stem}.o"
+        nm = subprocess.run(["nm", str(obj)], capture_output=True, text=True, check=True).stdout
+        symbols[source.name] = {line.split()[-1]: line.split()[-2] for line in nm.splitlines()}
+    assert symbols[adapter.name]["ours_enp3dof_params"] == "U"  # used, not defined, by the kernels
+    assert symbols[params.name]["ours_enp3dof_params"] in "BD"  # defined writable (bss/data) there
+    assert "ours_enp3dof_rnea" not in symbols[params.name]
+
+
+def test_flag_sets_and_x86_64_v3_detection(tmp_path):
+    cpuinfo = tmp_path / "cpuinfo"
+    cpuinfo.write_text("flags\t\t: fpu sse2 avx fma\n")
+    assert list(kernels.supported_flag_sets(cpuinfo)) == ["-O3"]
+    cpuinfo.write_text("flags\t\t: fpu sse2 " + " ".join(kernels.X86_64_V3) + "\n")
+    assert list(kernels.supported_flag_sets(cpuinfo)) == list(kernels.FLAG_SETS)
+    assert kernels.FLAG_SETS["-O3 -march=x86-64-v3 -ffp-contract=fast"] == (
+        "-march=x86-64-v3", "-ffp-contract=fast")
+
+
+def test_three_d_recursions_agree_with_pinocchio():
+    """The link-frame RNEA, the RNEA columns of M and M + LDL^T, on floats, against
+    Pinocchio's Python API at 1e-10 (the traced peers are these same functions)."""
+    import numpy as np
+    import pinocchio as pin
+
+    from benchmarks.peers import linkframe, spatial
+    from benchmarks.peers.reference import chain_from_model, reference_model
+
+    for path in (kernels.ROBOTS["puma560"], kernels.ROBOTS["panda"]):
+        model = reference_model(path)
+        chain, data = chain_from_model(model), model.createData()
+        rng = np.random.default_rng(3)
+        for _ in range(50):
+            q, dq, x = (rng.uniform(-1.5, 1.5, model.nv) for _ in range(3))
+            scale = lambda ref: np.maximum(1.0, np.abs(ref))  # noqa: E731
+            tau = pin.rnea(model, data, q, dq, x)
+            mine = np.array(linkframe.rnea(chain, spatial.FLOAT, list(q), list(dq), list(x)))
+            assert np.max(np.abs(mine - tau) / scale(tau)) < 1e-10
+            m = pin.crba(model, data, q)
+            m = np.triu(m) + np.triu(m, 1).T
+            columns = np.array(linkframe.crba_columns(chain, spatial.FLOAT, list(q)))
+            assert np.max(np.abs(columns - m) / scale(m)) < 1e-10
+            ddq = pin.aba(model, data, q, dq, x)
+            for form in linkframe.MASS_FORMS:
+                fd = np.array(linkframe.forward_dynamics(chain, spatial.FLOAT, list(q), list(dq), list(x), form))
+                assert np.max(np.abs(fd - ddq) / scale(ddq)) < 1e-10
+
+
+def test_sympy_and_casadi_3d_peers_compile_and_agree_with_pinocchio(tmp_path):
+    """The generated C of the SymPy peer and of CasADi's 3-D form, through ctypes,
+    against Pinocchio's Python API on 1000 seeded states (1e-10)."""
+    from benchmarks.peers import build, casadi_peer, sympy_peer
+    from benchmarks.peers.reference import chain_from_model, reference_model
+
+    path = kernels.ROBOTS["enp3dof"]
+    model = reference_model(path)
+    chain = chain_from_model(model)
+    ref = build.reference_states(path, model)
+    for variant in (sympy_peer.build(chain, "enp3dof", tmp_path), casadi_peer.build(chain, "enp3dof", tmp_path, "3d")):
+        library, _ = build.compile_cached(variant, tmp_path / f"lib{variant.tag}.so")
+        errors = build.verify(build.PeerLibrary.load(variant, library), ref)
+        assert all(errors[f] < 1e-10 for f in kernels.FUNCTIONS), (variant.tag, errors)

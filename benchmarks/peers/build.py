@@ -1,7 +1,8 @@
 """Build and verify the peer implementations of the C/C++ benchmark.
 
-``build_peers(robot_yaml, out_dir)`` writes the sources of the three peers
-(Pinocchio C++, CasADi C, SymForce C++) for one robot and returns their
+``build_peers(robot_yaml, out_dir)`` writes the sources of the peers
+(Pinocchio C++; CasADi C and SymForce C++, each traced from the spatial
+recursions and from the 3-D link-frame ones; plain SymPy C) for one robot and returns their
 ``PeerVariant``s. ``main()`` does it for the three benchmark robots,
 compiles every peer into a shared library, and compares it through ctypes
 with Pinocchio's Python API on 1000 seeded random states.
@@ -28,7 +29,8 @@ if __package__ in (None, ""):  # run as a script
 import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
-from . import casadi_peer, pinocchio_peer, symforce_peer  # noqa: E402
+from . import casadi_peer, pinocchio_peer, sympy_peer, symforce_peer  # noqa: E402
+from .linkframe import FORMS  # noqa: E402
 from .reference import chain_from_model, position_bounds, reference_model  # noqa: E402
 from .variant import FUNCTIONS, PeerVariant  # noqa: E402
 
@@ -58,7 +60,7 @@ def _failed(tag: str, peer: str, robot: str, nv: int, language: str, exc: Except
 
 
 def build_peers(robot_yaml: Path, out_dir: Path | None = None) -> list[PeerVariant]:
-    """Write the Pinocchio, CasADi and SymForce peers of one robot under ``out_dir``.
+    """Write the Pinocchio, CasADi (two forms), SymForce (two forms) and SymPy peers of one robot.
 
     The semantics of every peer are the oracle's ``pin.Model`` of
     ``robot_yaml``. Sources go to ``out_dir`` (default
@@ -70,18 +72,26 @@ def build_peers(robot_yaml: Path, out_dir: Path | None = None) -> list[PeerVaria
     chain = chain_from_model(model)
     robot = robot_tag(model)
     variants = [pinocchio_peer.build(model, robot, out_dir)]
-    try:
-        variants.append(casadi_peer.build(chain, robot, out_dir))
-    except Exception as exc:  # a peer that cannot be generated is reported, not fatal
-        variants.append(_failed(f"casadi_{robot}", "casadi", robot, model.nv, "c", exc))
+    for form in FORMS:
+        try:
+            variants.append(casadi_peer.build(chain, robot, out_dir, form))
+        except Exception as exc:  # a peer that cannot be generated is reported, not fatal
+            variants.append(_failed(f"casadi_{form}_{robot}", casadi_peer.peer_name(form), robot,
+                                    model.nv, "c", exc))
     try:
         eigen: Path | None = pinocchio_peer.include_dirs()[1]
     except (FileNotFoundError, ImportError):
         eigen = None
+    for form in FORMS:
+        try:
+            variants.append(symforce_peer.build(chain, robot, out_dir, eigen, form))
+        except Exception as exc:
+            variants.append(_failed(f"symforce_{form}_{robot}", symforce_peer.peer_name(form), robot,
+                                    model.nv, "c++", exc))
     try:
-        variants.append(symforce_peer.build(chain, robot, out_dir, eigen))
+        variants.append(sympy_peer.build(chain, robot, out_dir))
     except Exception as exc:
-        variants.append(_failed(f"symforce_{robot}", "symforce", robot, model.nv, "c++", exc))
+        variants.append(_failed(f"sympy_{robot}", "sympy", robot, model.nv, "c", exc))
     return variants
 
 

@@ -1,6 +1,8 @@
 """Peer 2: CasADi, as a Pinocchio + CasADi user would do it.
 
-The recursions of ``spatial.py`` are traced with ``casadi.SX`` symbols for
+The recursions of ``spatial.py`` (form ``spatial``) or of ``linkframe.py``
+(form ``3d``: link-frame RNEA, composite CRBA, M + LDL^T) are traced with
+``casadi.SX`` symbols for
 q, dq and ddq/tau (model numbers are constants, exact zeros skipped), made
 into ``casadi.Function``s (``cse`` on) and generated to one C file with
 ``casadi.CodeGenerator``. A small C wrapper exposes the uniform ABI and
@@ -15,7 +17,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from . import spatial
+from . import linkframe, spatial
 from .variant import FUNCTIONS, PeerVariant
 
 BACKEND = spatial.Backend("casadi", ca.sin, ca.cos)
@@ -27,12 +29,13 @@ def _elements(x: ca.SX) -> list[ca.SX]:
     return [x[i] for i in range(x.numel())]
 
 
-def trace(chain: spatial.Chain, function: str, name: str) -> ca.Function:
-    """The ``casadi.Function`` of one algorithm ('rnea', 'crba', 'aba')."""
+def trace(chain: spatial.Chain, function: str, name: str, form: str = "spatial") -> ca.Function:
+    """The ``casadi.Function`` of one algorithm ('rnea', 'crba', 'aba') in ``form``."""
     n = chain.nv
     q = ca.SX.sym("q", n)
+    algo = linkframe.algorithm(form, function)
     if function == "crba":
-        m = spatial.crba(chain, BACKEND, _elements(q))
+        m = algo(chain, BACKEND, _elements(q))
         out = ca.SX(n, n)
         for r in range(n):
             for c in range(n):
@@ -42,7 +45,6 @@ def trace(chain: spatial.Chain, function: str, name: str) -> ca.Function:
     else:
         dq = ca.SX.sym("dq", n)
         third = ca.SX.sym("ddq" if function == "rnea" else "tau", n)
-        algo = spatial.rnea if function == "rnea" else spatial.aba
         out = ca.vertcat(*algo(chain, BACKEND, _elements(q), _elements(dq), _elements(third)))
         inputs, names = [q, dq, third], ["q", "dq", "ddq" if function == "rnea" else "tau"]
         out_name = "tau" if function == "rnea" else "ddq"
@@ -90,11 +92,16 @@ void {tag}_{function}({signature}) {{
     return "".join(parts)
 
 
-def build(chain: spatial.Chain, robot: str, out_dir: Path) -> PeerVariant:
-    """Trace, generate ``casadi_<robot>_gen.c`` + wrapper, and describe the build."""
-    tag = f"casadi_{robot}"
+def peer_name(form: str) -> str:
+    """The benchmark's name of the peer in ``form``: 'casadi' or 'casadi_3d'."""
+    return "casadi" if form == "spatial" else f"casadi_{form}"
+
+
+def build(chain: spatial.Chain, robot: str, out_dir: Path, form: str = "spatial") -> PeerVariant:
+    """Trace, generate ``<tag>_gen.c`` + wrapper, and describe the build."""
+    tag = f"{peer_name(form).replace('_', '')}_{robot}"
     start = time.perf_counter()
-    functions = {fn: trace(chain, fn, f"{tag}_{fn}_cg") for fn in FUNCTIONS}
+    functions = {fn: trace(chain, fn, f"{tag}_{fn}_cg", form) for fn in FUNCTIONS}
     trace_seconds = time.perf_counter() - start
     out_dir.mkdir(parents=True, exist_ok=True)
     gen_name = f"{tag}_gen"
@@ -109,7 +116,8 @@ def build(chain: spatial.Chain, robot: str, out_dir: Path) -> PeerVariant:
         stats.append((f"{fn}_ops", operation_count(functions[fn])))
         stats.append((f"{fn}_sz_w", int(functions[fn].sz_w())))
     return PeerVariant(
-        tag=tag, peer="casadi", robot=robot, nv=chain.nv, language="c",
+        tag=tag, peer=peer_name(form), robot=robot, nv=chain.nv, language="c",
         sources=(out_dir / f"{gen_name}.c", wrapper), include_dirs=(out_dir,),
         compile_flags=C_FLAGS, link_flags=LINK_FLAGS,
-        generation_seconds=time.perf_counter() - start, stats=tuple(stats))
+        generation_seconds=time.perf_counter() - start, stats=tuple(stats),
+        notes=", ".join(f"{fn}: {linkframe.FORM_LABELS[form][fn]}" for fn in FUNCTIONS))

@@ -27,8 +27,8 @@ _KINDS = {"JointModelRZ": "revolute", "JointModelPZ": "prismatic"}
 
 
 def reference_model(robot_yaml: Path) -> pin.Model:
-    """The oracle's ``pin.Model`` for a robot description file."""
-    return build_pinocchio_model(load_description(Path(robot_yaml)))
+    """The oracle's ``pin.Model`` for a robot description file (the oracle reads the file)."""
+    return build_pinocchio_model(Path(robot_yaml))
 
 
 def joint_kind(model: pin.Model, index: int) -> str:

@@ -1,13 +1,14 @@
 """Peer 3: SymForce.
 
-The recursions of ``spatial.py`` are traced with SymForce symbols (the
+The recursions of ``spatial.py`` (form ``spatial``) or ``linkframe.py``
+(form ``3d``) are traced with SymForce symbols (the
 SymEngine backend) and generated to C++ headers with SymForce's
 ``Codegen`` and ``CppConfig`` (its CSE; no epsilon, no autoformat); a
 wrapper ``.cc`` exposes the uniform ABI with ``extern "C"``. The generated
 headers need only Eigen (``<Eigen/Core>``), taken from cmeel-eigen.
 
 Generation runs in a subprocess (``python -m benchmarks.peers.symforce_peer
-CHAIN.json TAG OUT_DIR``) of whichever interpreter has SymForce: this one
+CHAIN.json TAG OUT_DIR FORM``) of whichever interpreter has SymForce: this one
 if it can import ``symforce``, else ``.venv-symforce/bin/python`` beside
 the repository (for the case where SymForce would change pinned packages).
 The chain travels as JSON, so the subprocess needs neither NumPy nor
@@ -30,7 +31,7 @@ if __package__ in (None, ""):  # run as a script: make the package importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
     __package__ = "benchmarks.peers"
 
-from . import spatial  # noqa: E402
+from . import linkframe, spatial  # noqa: E402
 from .variant import FUNCTIONS, PeerVariant  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -55,7 +56,7 @@ def symforce_python() -> str | None:
 # ------------------------------------------------- in the SymForce interpreter
 
 
-def generate(chain: spatial.Chain, tag: str, out_dir: Path) -> dict:
+def generate(chain: spatial.Chain, tag: str, out_dir: Path, form: str = "spatial") -> dict:
     """Trace and generate ``<tag>_{rnea,crba,aba}.h``; returns timings and op counts."""
     import symforce
 
@@ -78,11 +79,11 @@ def generate(chain: spatial.Chain, tag: str, out_dir: Path) -> dict:
         start = time.perf_counter()
         if function == "crba":
             inputs = Values(q=q)
-            result = sf.Matrix(spatial.crba(chain, backend, list(q)))
+            result = sf.Matrix(linkframe.algorithm(form, function)(chain, backend, list(q)))
         else:
             third = sf.Matrix(n, 1).symbolic(_THIRD[function])
             inputs = Values(q=q, dq=dq, **{_THIRD[function]: third})
-            algo = spatial.rnea if function == "rnea" else spatial.aba
+            algo = linkframe.algorithm(form, function)
             result = sf.Matrix(algo(chain, backend, list(q), list(dq), list(third)))
         traced = time.perf_counter()
         codegen = Codegen(inputs=inputs, outputs=Values(**{_OUTPUT[function]: result}),
@@ -107,8 +108,8 @@ def generate(chain: spatial.Chain, tag: str, out_dir: Path) -> dict:
 
 
 def _main(argv: list[str]) -> int:
-    chain_json, tag, out_dir = argv
-    info = generate(spatial.chain_from_json(Path(chain_json).read_text()), tag, Path(out_dir))
+    chain_json, tag, out_dir, form = argv
+    info = generate(spatial.chain_from_json(Path(chain_json).read_text()), tag, Path(out_dir), form)
     print(json.dumps(info))
     return 0
 
@@ -149,13 +150,18 @@ void {tag}_aba(const double *q, const double *dq, const double *tau, double *ddq
 """
 
 
+def peer_name(form: str) -> str:
+    """The benchmark's name of the peer in ``form``: 'symforce' or 'symforce_3d'."""
+    return "symforce" if form == "spatial" else f"symforce_{form}"
+
+
 def build(chain: spatial.Chain, robot: str, out_dir: Path,
-          eigen_include: Path | None) -> PeerVariant:
+          eigen_include: Path | None, form: str = "spatial") -> PeerVariant:
     """Generate the SymForce headers and wrapper under ``out_dir``."""
-    tag = f"symforce_{robot}"
+    tag = f"{peer_name(form).replace('_', '')}_{robot}"
 
     def unavailable(reason: str) -> PeerVariant:
-        return PeerVariant(tag=tag, peer="symforce", robot=robot, nv=chain.nv, language="c++",
+        return PeerVariant(tag=tag, peer=peer_name(form), robot=robot, nv=chain.nv, language="c++",
                            sources=(), available=False, reason=reason)
 
     python = symforce_python()
@@ -169,7 +175,7 @@ def build(chain: spatial.Chain, robot: str, out_dir: Path,
     start = time.perf_counter()
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     result = subprocess.run([python, "-m", "benchmarks.peers.symforce_peer", str(chain_file), tag,
-                             str(out_dir)], capture_output=True, text=True, cwd=ROOT, env=env)
+                             str(out_dir), form], capture_output=True, text=True, cwd=ROOT, env=env)
     seconds = time.perf_counter() - start
     if result.returncode != 0:
         return unavailable(f"generation failed ({python}):\n{result.stderr[-3000:]}")
@@ -188,10 +194,11 @@ def build(chain: spatial.Chain, robot: str, out_dir: Path,
         stats.append((f"{f}_ops", details["ops"]))
         stats.append((f"{f}_codegen_ms", round(1000 * (details["trace_s"] + details["codegen_s"]))))
     return PeerVariant(
-        tag=tag, peer="symforce", robot=robot, nv=chain.nv, language="c++", sources=(wrapper,),
+        tag=tag, peer=peer_name(form), robot=robot, nv=chain.nv, language="c++", sources=(wrapper,),
         include_dirs=(out_dir, eigen_include), compile_flags=CXX_FLAGS,
         generation_seconds=seconds, stats=tuple(stats),
-        notes=f"symforce {info['symforce']} run by {python}")
+        notes=f"symforce {info['symforce']} run by {python}; "
+              + ", ".join(f"{fn}: {linkframe.FORM_LABELS[form][fn]}" for fn in FUNCTIONS))
 
 
 if __name__ == "__main__":
