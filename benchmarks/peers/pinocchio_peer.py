@@ -46,21 +46,13 @@ def cmeel_prefix() -> Path:
     raise FileNotFoundError(f"no {CMEEL_PREFIX}/include/pinocchio on sys.path")
 
 
-def eigen_candidates(prefix: Path) -> list[Path]:
-    """Where cmeel-eigen's headers may be: the pin prefix, else the ``.venv-symforce``
-    beside the repository (where ``make bench``'s SymForce may live)."""
-    root = Path(__file__).resolve().parents[2]
-    venv = sorted((root / ".venv-symforce" / "lib").glob("python*/site-packages/cmeel.prefix/include/eigen3"))
-    return [prefix / "include" / "eigen3", *venv]
-
-
 def include_dirs() -> tuple[Path, ...]:
-    """Pinocchio + Boost from the pin prefix, and Eigen from cmeel-eigen."""
+    """Pinocchio + Boost, and Eigen from cmeel-eigen, in the same prefix."""
     prefix = cmeel_prefix()
-    for eigen in eigen_candidates(prefix):
-        if (eigen / "Eigen" / "Core").is_file():
-            return (prefix / "include", eigen)
-    raise FileNotFoundError(f"{prefix}/include/eigen3/Eigen/Core missing: pip install cmeel-eigen")
+    eigen = prefix / "include" / "eigen3"
+    if not (eigen / "Eigen" / "Core").is_file():
+        raise FileNotFoundError(f"{eigen}/Eigen/Core missing: pip install cmeel-eigen")
+    return (prefix / "include", eigen)
 
 
 def _num(x: float) -> str:
