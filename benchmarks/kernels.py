@@ -425,7 +425,7 @@ COMPUTES = {
     "crba": ("mass matrix", {"ours": "closed-form M", "pinocchio": "CRBA", "casadi": "CRBA",
                              "symforce": "CRBA", "casadi_3d": "CRBA", "symforce_3d": "CRBA",
                              "sympy": "CRBA"}),
-    "aba": ("forward dynamics", {"ours": "closed-form M + bias, Cholesky with checks",
+    "aba": ("forward dynamics", {"ours": "closed-form M + bias, unrolled LDL^T with checks",
                                  "pinocchio": "ABA", "casadi": "spatial ABA", "symforce": "spatial ABA",
                                  "casadi_3d": "M + LDL^T", "symforce_3d": "M + LDL^T",
                                  "sympy": "M + LDL^T"}),

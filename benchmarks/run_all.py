@@ -37,7 +37,8 @@ SECTIONS = (
      "Newton-Euler (`casadi_3d`, `symforce_3d`: 3-D RNEA, CRBA, and forward dynamics as CRBA M + 3-D RNEA "
      "bias + LDL^T solve, which needs fewer operations than their ABA and than M by RNEA columns); "
      "`sympy`: plain SymPy 3-D Newton-Euler with `sympy.cse` and SymPy's C printer. Forward dynamics "
-     "computes different things: ours = closed-form M and bias, then Cholesky with finiteness and "
+     "computes different things: ours = closed-form M and bias, then an unrolled LDL^T (one division per "
+     "joint, no square root) with finiteness and "
      "positive-definiteness checks; Pinocchio = ABA; casadi/symforce = spatial ABA; *_3d/sympy = M + "
      "LDL^T without checks. The best peer is the one with the fewest instructions over every peer and "
      "form; ratios are peer / ours (above 1: we are ahead)."),
