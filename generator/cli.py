@@ -8,6 +8,7 @@ Verbs:
     check ROBOT.yaml --against-urdf F   the model against Pinocchio's of the URDF F; exit 0 iff equal
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
+    sweep SCENARIO.yaml --vary K=A:B:N --out DIR  a grid (or --samples N Monte Carlo) of runs on dask
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     base-parameters ROBOT.yaml          the identifiable (base) dynamic parameters and their groupings
     excitation ROBOT.yaml --velocity V --acceleration A  an exciting trajectory (scenario section)
@@ -923,25 +924,8 @@ class _Serial:
         return map(fn, *iterables)
 
 
-def _load_scenario(path: str, overlay: Any) -> Any:
-    from .simulate.scenario import load_scenario
-
-    return load_scenario(path, overlay)
-
-
-def _run_scenario(scenario: Any, out: Path, plots: bool) -> tuple[dict[str, Any], int, str, str | None]:
-    """One run of ``sim`` (in a worker process with ``--jobs``): its summary,
-    exit status, model origin and the loop check's warning, if any."""
-    from .simulate.loopcheck import scenario_loop_check
-    from .simulate.runner import run_scenario
-
-    loop = scenario_loop_check(scenario)  # warns only: the thesis runs some unstable cases on purpose
-    warning = loop.warning() if loop is not None else None
-    result = run_scenario(scenario, out, plots=plots)
-    return result.summary, result.returncode, result.model, warning
-
-
 def cmd_sim(args: argparse.Namespace) -> int:
+    from .simulate.jobs import load_job, run_job
     from .simulate.scenario import LARGE_LOG_BYTES
 
     root = Path(args.out)
@@ -963,7 +947,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
         executor = _Serial()
     with executor as pool:
         # every file is checked before anything runs
-        scenarios = list(pool.map(_load_scenario, args.scenarios, [overlay] * count))
+        scenarios = list(pool.map(load_job, args.scenarios, [overlay] * count))
         seen: dict[str, str] = {}
         for path, scenario in zip(args.scenarios, scenarios):
             if scenario.name in seen and count > 1:
@@ -979,7 +963,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
                 print(f"{scenario.name}: expected log size up to {scenario.expected_log_bytes / 1e6:.4g} MB",
                       file=sys.stderr, flush=True)
         outs = [root if count == 1 else root / scenario.name for scenario in scenarios]
-        runs = pool.map(_run_scenario, scenarios, outs, [not args.no_plots] * count)
+        runs = pool.map(run_job, scenarios, outs, [not args.no_plots] * count)
         status = 0
         for index, (scenario, out, (summary, returncode, model, warning)) in enumerate(
                 zip(scenarios, outs, runs), start=1):
@@ -1006,6 +990,59 @@ def cmd_sim(args: argparse.Namespace) -> int:
         table = write_summary_table(root)
         print(f"summary table: {table}")
     return status
+
+
+def _vary_axis(text: str) -> Any:
+    """``--vary KEY=START:STOP:COUNT``: COUNT values from START to STOP inclusive."""
+    from .simulate.sweep import axis_values
+
+    key, sep, span = text.partition("=")
+    fields = span.split(":")
+    if not sep or not key or len(fields) != 3:
+        raise UsageError(f"--vary {text[:80]}: expected KEY=START:STOP:COUNT, e.g. controller.omega=30:80:11")
+    option = f"--vary {key[:60]}"
+    start, stop = parse_number(fields[0], option), parse_number(fields[1], option)
+    return axis_values(key, start, stop, parse_count(fields[2], f"{option} (count)", 1, 10**9))
+
+
+def _progress(done: int, total: int) -> None:
+    """A counter on the terminal (``sweep`` shows it only when stdout is one)."""
+    print(f"\r{done}/{total} runs", end="\n" if done == total else "", flush=True)
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    import shlex
+    import time
+
+    from .simulate.sweep import dask_client, plan_sweep, run_sweep
+    from .simulate.sweep_output import check_out, write_sweep
+
+    if args.scheduler is not None and args.workers is not None:
+        raise UsageError("--workers: the cluster at --scheduler has its own workers")
+    out = Path(args.out)
+    check_out(out)  # in the way: said before anything runs
+    axes = [_vary_axis(text) for text in args.vary or []]
+    if args.samples is None and (args.seed is not None or args.spread is not None):
+        raise UsageError("--seed and --spread need --samples N (Monte Carlo draws)")
+    plan = plan_sweep(args.scenario, axes, samples=args.samples or 0, seed=args.seed or 0,
+                      spread=0.2 if args.spread is None else args.spread)
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    workers = args.workers or cores
+    where = f"the cluster at {args.scheduler}" if args.scheduler else f"{workers} local worker processes"
+    start = time.perf_counter()
+    with dask_client(args.scheduler, workers) as client:
+        if args.scheduler is not None:
+            where += f" ({len(client.scheduler_info().get('workers', {}))} workers)"
+        rows = run_sweep(plan, client, progress=_progress if sys.stdout.isatty() else None)
+    wall = time.perf_counter() - start
+    command = shlex.join(["python", "-m", "generator", *args.argv])
+    write_sweep(plan, rows, out, command, wall, where)
+    counts: dict[str, int] = {}
+    for row in rows:
+        counts[row["status"]] = counts.get(row["status"], 0) + 1
+    summary = ", ".join(f"{counts[s]} {s}" for s in sorted(counts))
+    print(f"{plan.base.name}: {len(rows)} runs ({summary}) in {wall:.1f} s on {where} -> {out}")
+    return 0
 
 
 def _writable_file(text: str, example: str = "model.casadi") -> Path:
@@ -1177,6 +1214,25 @@ def build_parser() -> argparse.ArgumentParser:
                        "plant_parameters set a plant value")
     p_sim.set_defaults(func=cmd_sim)
 
+    p_sweep = sub.add_parser("sweep", help="a grid or Monte Carlo runs of one scenario on a dask cluster")
+    p_sweep.add_argument("scenario")
+    p_sweep.add_argument("--vary", action="append", metavar="KEY=START:STOP:COUNT",
+                         help="an axis of the grid (repeatable): COUNT values from START to STOP inclusive; "
+                              "KEY: controller.omega|zeta|kp|ki|kd, payload.mass, robot.NAME (the plant's), "
+                              "perturbations[K].value|mass")
+    p_sweep.add_argument("--samples", type=_count_type("--samples", 1, MAX_SAMPLES), numeric=True,
+                         help="Monte Carlo: this many draws of the plant's inertial parameters")
+    p_sweep.add_argument("--seed", type=_count_type("--seed", 0, MAX_SEED), numeric=True,
+                         help="seed of the draws (default 0)")
+    p_sweep.add_argument("--spread", type=_number_type("--spread"), numeric=True,
+                         help="each inertial parameter times a factor in [1 - S, 1 + S] (default 0.2)")
+    p_sweep.add_argument("--scheduler", metavar="ADDRESS", help="run on the dask cluster at this address "
+                         "(default: a LocalCluster on this machine's cores)")
+    p_sweep.add_argument("--workers", type=_count_type("--workers", 1, MAX_JOBS), numeric=True,
+                         help="processes of the LocalCluster (default: one per core)")
+    p_sweep.add_argument("--out", required=True, metavar="DIR")
+    p_sweep.set_defaults(func=cmd_sweep)
+
     p_gains = sub.add_parser("gains", help="model-based controller gains")
     p_gains.add_argument("robot")
     p_gains.add_argument("--controller", choices=("pd", "pid", "ctc"), required=True)
@@ -1279,7 +1335,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit status."""
     try:
         parser = build_parser()
-        args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
+        words = sys.argv[1:] if argv is None else list(argv)
+        args = parser.parse_args(_join_negative_values(words))
+        args.argv = words
         return int(args.func(args))
     except GeneratorError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -179,13 +179,30 @@ def inertia_bounds(model: RobotModel, *, at: Sequence[float] | None = None,
     that configuration; with ``region``, the max over the box whose named
     joints have the given ranges (see :func:`check_region`)."""
     check_region(model, at, region)
+    # the search takes about a second and depends on the robot's identity
+    # (its file, overlay and so default values) and the design box only:
+    # the runs of a sweep share it (the bounds are frozen records)
+    key = (model.desc.sha256, None if at is None else tuple(float(v) for v in at),
+           None if region is None else tuple(sorted((i, tuple(map(float, r))) for i, r in region.items())))
+    if key in _INERTIA_BOUNDS:
+        return list(_INERTIA_BOUNDS[key])
     diagonal = DiagonalInertia(model)
     if at is not None:
         q = np.array([float(v) for v in at])
-        return [InertiaBound(j, diagonal.value(j, q), tuple(float(v) for v in q),
-                             tuple(str(diagonal.q[i]) for i in diagonal.variables(j)))
-                for j in range(model.desc.dof)]
-    return [max_diagonal_inertia(model, j, diagonal=diagonal, region=region) for j in range(model.desc.dof)]
+        bounds = [InertiaBound(j, diagonal.value(j, q), tuple(float(v) for v in q),
+                               tuple(str(diagonal.q[i]) for i in diagonal.variables(j)))
+                  for j in range(model.desc.dof)]
+    else:
+        bounds = [max_diagonal_inertia(model, j, diagonal=diagonal, region=region) for j in range(model.desc.dof)]
+    if len(_INERTIA_BOUNDS) >= _MAX_INERTIA_BOUNDS:
+        _INERTIA_BOUNDS.pop(next(iter(_INERTIA_BOUNDS)))
+    _INERTIA_BOUNDS[key] = tuple(bounds)
+    return bounds
+
+
+#: :func:`inertia_bounds` already found in this process, oldest first.
+_INERTIA_BOUNDS: dict[tuple[object, ...], tuple[InertiaBound, ...]] = {}
+_MAX_INERTIA_BOUNDS = 64
 
 
 def _drive_numbers(model: RobotModel, joint: int) -> tuple[float, float]:

@@ -209,6 +209,17 @@ def run_harness(binary: Path, config: Path, log: Path) -> subprocess.CompletedPr
     return subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr)
 
 
+def scenario_harness(scenario: Scenario) -> tuple[Path, ModelSource]:
+    """The harness binary of a scenario's robot (built when missing) and
+    the generated C it was built from. Every parameter reaches the harness
+    in its configuration, so an overlay's defaults or a plant's values need
+    no C of their own: the robot file's generated C serves, and every
+    variant of a scenario (a ``sweep``) shares one binary."""
+    plain = plain_description(scenario.robot)
+    source = model_source(plain)
+    return build_harness(plain, source), source
+
+
 def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunResult:
     """Build (if needed) and run the harness; write log, summary and figures.
 
@@ -224,11 +235,7 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
         generator.outputs.OutputError: ``out`` is in the way.
     """
     old = owned_files(out, "result folder", legacy=legacy_result_files)
-    # every parameter reaches the harness in its configuration: an overlay's
-    # defaults need no C of their own, the robot file's generated C serves
-    plain = plain_description(scenario.robot)
-    source = model_source(plain)
-    binary = build_harness(plain, source)
+    binary, source = scenario_harness(scenario)
     staging = staging_folder(out)
     try:
         log_path = staging / "log.csv"

@@ -328,8 +328,20 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
         DescriptionError: invalid scenario (file, key and problem named).
     """
     source = str(path)
+    return scenario_from_data(parse_yaml(read_bytes(path), source), source, Path(path).parent, overlay)
+
+
+def scenario_from_data(data: Any, source: str, folder: Path, overlay: ParameterOverlay | None = None) -> Scenario:
+    """:func:`load_scenario` of a parsed scenario file: ``data`` as
+    :func:`~generator.describe.reader.parse_yaml` returns it, ``source`` the
+    name errors give, ``folder`` the one its ``robot`` path is relative to
+    (``sweep`` loads its varied copies of one file this way).
+
+    Raises:
+        DescriptionError: invalid scenario (file, key and problem named).
+    """
     r = Reader(source)
-    top = r.mapping(parse_yaml(read_bytes(path), source), "", _TOP_KEYS, _TOP_REQUIRED)
+    top = r.mapping(data, "", _TOP_KEYS, _TOP_REQUIRED)
     name = top["name"]
     if not isinstance(name, str) or not name.replace("_", "").isalnum() or not name.isascii():
         raise r.fail("name", "a scenario name is letters, digits and '_'")
@@ -337,7 +349,7 @@ def load_scenario(path: str | Path, overlay: ParameterOverlay | None = None) -> 
     figure = r.free_text(top.get("figure", ""), "figure")
     r.free_text(top.get("notes", ""), "notes")
     robot_text = r.text(top["robot"], "robot")
-    robot_path = (Path(path).parent / robot_text).resolve()
+    robot_path = (folder / robot_text).resolve()
     if not robot_path.is_file():
         raise r.fail("robot", f"no robot file {robot_path}")
     desc = load_description(robot_path)
