@@ -127,8 +127,7 @@ def write_grid_figure(plan: SweepPlan, rows: Sequence[dict[str, Any]], out: Path
         fig, ax = plt.subplots(figsize=(1.2 + 0.55 * max(len(a1.values), 6), 1.2 + 0.45 * max(len(a0.values), 5)))
         finite = worst[np.isfinite(worst) & (worst > 0)]
         norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size and finite.min() < finite.max() else None
-        cmap = matplotlib.colormaps["viridis"].copy()
-        cmap.set_bad("lightgrey")
+        cmap = matplotlib.colormaps["viridis"].with_extremes(bad="lightgrey")
         image = ax.imshow(np.ma.masked_invalid(worst), origin="lower", aspect="auto", cmap=cmap, norm=norm)
         fig.colorbar(image, ax=ax, label="max |qd - q| (rad)")
         small = worst.size <= 225
