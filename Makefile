@@ -15,7 +15,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 # the test suite on every core (pytest-xdist); tests sharing one build stay on one worker
 PYTEST    := $(PY) -m pytest -q -n auto --dist loadgroup
 
-.PHONY: demo test test-fast venv clean regenerate check-generated bench sim
+.PHONY: demo test test-fast venv clean regenerate check-generated bench sim sweeps
 
 venv: $(STAMP)
 
@@ -37,6 +37,17 @@ sim: $(STAMP)  ## every scenario; results/summary.md lists them with their figur
 	$(PY) -m generator sim $(SCENARIOS) --out results --table --jobs $(JOBS)
 	$(PY) -m generator identify robots/enp3dof.yaml --log results/enp3dof_excitation/log.csv \
 	  --validation results/enp3dof_validation/log.csv --out results/identified_enp3dof
+
+# the robustness study of scenarios/sweeps/ (README, "Sweeps and Monte Carlo")
+SWEEP_CONTROLLERS := pd pid ctc
+
+sweeps: $(STAMP)  ## PD, PID and CTC against omega x payload and inertial errors: results/sweeps/
+	for c in $(SWEEP_CONTROLLERS); do \
+	  $(PY) -m generator sweep scenarios/sweeps/$${c}_payload.yaml --vary controller.omega=100:1500:8 \
+	    --vary payload.mass=0:1.2:3 --out results/sweeps/$${c}_omega_payload || exit 1; \
+	  $(PY) -m generator sweep scenarios/sweeps/$${c}_payload.yaml --samples 12 --seed 0 --spread 0.2 \
+	    --out results/sweeps/$${c}_inertia || exit 1; \
+	done
 
 test: $(STAMP)  ## the whole test suite, slow symbolic checks included, on every core
 	$(PYTEST) tests
