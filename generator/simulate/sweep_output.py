@@ -235,9 +235,29 @@ def report_md(plan: SweepPlan, rows: Sequence[dict[str, Any]], command: str, wal
                 lines.append(f"- ... and {len(bad) - 20} more (results.csv)")
             lines.append("")
         if len(plan.axes) <= 2:
-            lines += _grid_table(plan, rows)
+            lines += _first_failures(plan, rows) + _grid_table(plan, rows)
     lines += ["Files: results.csv" + "".join(f", {f}" for f in figures) + ".", ""]
     return "\n".join(lines)
+
+
+def _first_failures(plan: SweepPlan, rows: Sequence[dict[str, Any]]) -> list[str]:
+    """Where runs stop completing along the first axis (each value of the
+    second axis, if any): the first value of the first axis whose run did
+    not complete, e.g. the omega at which a controller degrades."""
+    first = plan.axes[0]
+    others = plan.axes[1].values if len(plan.axes) == 2 else (None,)
+    status = np.array([r["status"] for r in rows], dtype=object).reshape(len(first.values), len(others))
+    lines = []
+    for j, other in enumerate(others):
+        bad = [i for i in range(len(first.values)) if status[i, j] != "ok"]
+        where = f" at {plan.axes[1].key} = {other:.4g}" if other is not None else ""
+        if bad:
+            lines.append(f"- {where.strip() or 'all runs'}: the first {first.key} whose run did not complete is "
+                         f"{first.values[bad[0]]:.4g} ({status[bad[0], j]})")
+        else:
+            lines.append(f"- {where.strip() or 'all runs'}: every {first.key} from {first.values[0]:.4g} to "
+                         f"{first.values[-1]:.4g} completed")
+    return [f"Along {first.key}:", "", *lines, ""]
 
 
 def _grid_table(plan: SweepPlan, rows: Sequence[dict[str, Any]]) -> list[str]:
