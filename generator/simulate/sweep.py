@@ -32,11 +32,11 @@ import math
 import re
 import tempfile
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -351,9 +351,7 @@ def run_sweep(plan: SweepPlan, client: Any, *, task: Callable[..., dict[str, Any
     dof = plan.base.robot.dof
     futures = client.map(task, [plan.source] * count, [plan.folder] * count, [plan.data] * count,
                          list(plan.points), [dof] * count, retries=RETRIES, pure=False)
-    done = 0
-    for _ in as_completed(futures):
-        done += 1
+    for done, _ in enumerate(as_completed(futures), start=1):
         if progress is not None:
             progress(done, count)
     rows = []

@@ -213,16 +213,16 @@ def report_md(plan: SweepPlan, rows: Sequence[dict[str, Any]], command: str, wal
         lines.append("")
     if plan.monte_carlo:
         names = ", ".join(k.split(".", 1)[1] for k in plan.keys)
-        lines += [f"Monte Carlo: {plan.samples} samples, seed {plan.seed}; every inertial parameter of the "
-                  f"plant ({names}) times a factor uniform in [{1 - plan.spread:g}, {1 + plan.spread:g}]; "
-                  "the controller keeps the nominal model.", ""]
+        lines += [(f"Monte Carlo: {plan.samples} samples, seed {plan.seed}; every inertial parameter of the "
+                   f"plant ({names}) times a factor uniform in [{1 - plan.spread:g}, {1 + plan.spread:g}]; "
+                   "the controller keeps the nominal model."), ""]
         if ok:
             errors = np.array([r["max_error"] for _, r in ok])
             q = np.percentile(errors, PERCENTILES)
             lines += ["| percentile of max error over the completed runs | " + " | ".join(f"{p} %" for p in
                                                                                     PERCENTILES) + " |",
                       "|---|" + "---|" * len(PERCENTILES),
-                      "| max |qd - q| (rad) | " + " | ".join(f"{v:.4g}" for v in q) + " |", ""]
+                      "| max \\|qd - q\\| (rad) | " + " | ".join(f"{v:.4g}" for v in q) + " |", ""]
     else:
         bad = [(i, r) for i, r in enumerate(rows) if r["status"] != "ok"]
         if bad:
