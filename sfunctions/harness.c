@@ -65,6 +65,11 @@
 /* largest value a whole-number setting may have: far inside int and long */
 #define MAX_WHOLE 1e9
 #define EXIT_JOINT_LIMIT 6
+/* most carrier periods one event-stepped step spans (the scenario's MAX_PWM_PERIODS) */
+#define PWM_MAX_PERIODS 64
+/* most sub-intervals of one event-stepped step: two switching instants per
+ * joint and period, one more period for the step's phase, and the step's end */
+#define PWM_MAX_SUBS (2 * H_NQ * (PWM_MAX_PERIODS + 2) + 1)
 
 typedef struct {
     double t_on, t_off; /* the event acts for t_on <= t < t_off */
@@ -102,6 +107,7 @@ typedef struct {
     int drive; /* 0 ideal torque, 1 current amplifier, 2 voltage (+ PWM) */
     double q0[H_NQ], dq0[H_NQ];
     double pwm_frequency, pwm_voltage;
+    int pwm_events; /* 1: each step split at the carrier's switching instants (pwm_schedule()) */
     double encoder_counts, encoder_gear;
     int has_sensor;                         /* the current sensor and the measured columns of the log */
     double current_noise, current_quantum;  /* A: standard deviation, quantum (0: none) */
@@ -282,6 +288,7 @@ static void read_config(const char *path, config *c)
         else if (!strcmp(key, "q0")) ok = read_vector(rest, c->q0, H_NQ);
         else if (!strcmp(key, "dq0")) ok = read_vector(rest, c->dq0, H_NQ);
         else if (!strcmp(key, "pwm")) { ok = read_vector(rest, tmp, 2); c->pwm_frequency = tmp[0]; c->pwm_voltage = tmp[1]; }
+        else if (!strcmp(key, "pwm_events")) ok = read_whole(rest, &c->pwm_events, 0, 1);
         else if (!strcmp(key, "encoder")) { ok = read_vector(rest, tmp, 2); c->encoder_counts = tmp[0]; c->encoder_gear = tmp[1]; }
         else if (!strcmp(key, "dpid_form")) ok = read_vector(rest, &c->dpid_form, 1);
         else if (!strcmp(key, "ctc_task")) { ok = read_vector(rest, tmp, 3); c->ctc_w0 = tmp[0]; c->ctc_lambda = tmp[1]; c->ctc_kd_null = tmp[2]; }
@@ -344,6 +351,12 @@ static void read_config(const char *path, config *c)
     if (!(c->t_end / c->dt <= c->max_steps) || !(c->t_end / c->dt <= 1e15)) {
         fprintf(stderr, "harness: t_end / dt = %g steps exceeds max_steps %g\n", c->t_end / c->dt, c->max_steps);
         exit(2);
+    }
+    if (c->pwm_events && !(c->drive == 2 && c->pwm_voltage > 0.0 && c->pwm_frequency > 0.0)) {
+        fail(2, "pwm_events needs drive 2 and a switching pwm (frequency > 0)");
+    }
+    if (c->pwm_events && !(c->dt * c->pwm_frequency <= PWM_MAX_PERIODS)) {
+        fail(2, "an event-stepped PWM step may span at most 64 carrier periods");
     }
     for (i = 0; i < c->n_torque; ++i) {
         if (c->torque[i].voltage && !(c->drive == 2 && c->pwm_voltage > 0.0)) {
@@ -544,6 +557,11 @@ typedef struct {
     uint64_t noise_state; /* the sensor noise generator (splitmix64) */
     double command[H_NQ], disturbance[H_NQ], v_disturbance[H_NQ], torque_cmd[H_NQ], voltage[H_NQ];
     double v_sum[H_NQ]; /* the bridge's output summed over the steps since the last log row */
+    /* the event-stepped bridge (pwm_events): each joint's duty and on-level (V)
+     * of the step, and the step's sub-intervals (s) with their applied voltages */
+    double duty[H_NQ], level[H_NQ];
+    double sub_h[PWM_MAX_SUBS], sub_v[PWM_MAX_SUBS * H_NQ];
+    int n_sub;
     long v_count;
     csv_log log; /* its rows as doubles until the buffer is full or the run ends */
     /* the first time a joint left its position limits: 1 + its index (0: never) */
@@ -1090,6 +1108,76 @@ static void measure(simulation *s, long step)
     }
 }
 
+/* The event-stepped bridge over the step [t, t + dt): the duty is held over
+ * the step, so the instants where the triangular carrier crosses it are
+ * known exactly, (k + d/2)/f (off) and (k + 1 - d/2)/f (on) in period k.
+ * Every joint's instants inside the step, sorted, split it into
+ * sub-intervals on which every applied voltage is constant (on while the
+ * duty exceeds the carrier, judged at the sub-interval's midpoint, which is
+ * no switching instant; a full duty is on throughout, even where a midpoint
+ * meets a carrier peak); integrate_step() integrates each one. The
+ * voltage of the step is its exact mean, sum h_k v_k / dt. */
+static void pwm_schedule(simulation *s, double t)
+{
+    const double f = s->c.pwm_frequency, dt = s->c.dt, t1 = t + dt;
+    double edge[PWM_MAX_SUBS + 1], mean[H_NQ];
+    int i, j, k, n = 0;
+    edge[n++] = t;
+    for (i = 0; i < H_NQ; ++i) {
+        const double d = s->duty[i];
+        const double first = floor(t * f), last = floor(t1 * f);
+        double period;
+        mean[i] = 0.0;
+        if (!(d > 0.0 && d < 1.0)) {
+            continue; /* off or on for the whole step: no switching */
+        }
+        for (period = first; period <= last; period += 1.0) {
+            const double crossing[2] = {(period + 0.5 * d) / f, (period + 1.0 - 0.5 * d) / f};
+            for (k = 0; k < 2; ++k) {
+                if (crossing[k] > t && crossing[k] < t1) edge[n++] = crossing[k];
+            }
+        }
+    }
+    edge[n++] = t1;
+    for (k = 2; k < n - 1; ++k) { /* insertion sort of the inner instants (few) */
+        const double e = edge[k];
+        for (j = k; j > 1 && edge[j - 1] > e; --j) edge[j] = edge[j - 1];
+        edge[j] = e;
+    }
+    s->n_sub = 0;
+    for (k = 0; k + 1 < n; ++k) {
+        const double h = edge[k + 1] - edge[k], middle = carrier(0.5 * (edge[k] + edge[k + 1]), f);
+        double *v = s->sub_v + s->n_sub * H_NQ;
+        if (!(h > 0.0)) {
+            continue; /* two joints switching at the same instant */
+        }
+        for (i = 0; i < H_NQ; ++i) {
+            v[i] = s->duty[i] >= 1.0 || s->duty[i] > middle ? s->level[i] : 0.0; /* full: on at the peaks too */
+            mean[i] += h * v[i];
+        }
+        s->sub_h[s->n_sub++] = h;
+    }
+    for (i = 0; i < H_NQ; ++i) {
+        s->command[i] = s->sub_v[i]; /* the plant's input at t */
+        s->voltage[i] = mean[i] / dt;
+    }
+}
+
+/* The plant over one step: at once, or sub-interval by sub-interval of the
+ * event-stepped bridge, each with its applied voltages and the scenario's method. */
+static void integrate_step(simulation *s)
+{
+    int k, i;
+    if (!s->c.pwm_events) {
+        integrate(&s->plant, s->c.solver, s->c.dt);
+        return;
+    }
+    for (k = 0; k < s->n_sub; ++k) {
+        for (i = 0; i < H_NQ; ++i) s->command[i] = s->sub_v[k * H_NQ + i];
+        integrate(&s->plant, s->c.solver, s->sub_h[k]);
+    }
+}
+
 /* The drive chain: joint torque -> current -> voltage -> PWM -> plant command.
  * The torque and current drives' voltage is the log's only (logged_voltage()). */
 static void drive_chain(simulation *s, double t)
@@ -1119,7 +1207,11 @@ static void drive_chain(simulation *s, double t)
             double duty = fabs(v) / c->pwm_voltage;
             if (duty > 1.0) duty = 1.0;
             if (supply < 0.0) supply = 0.0;
-            if (c->pwm_frequency > 0.0) {
+            if (c->pwm_events) {
+                s->duty[i] = duty;
+                s->level[i] = sign * supply;
+                continue; /* pwm_schedule() below sets the command and the voltage */
+            } else if (c->pwm_frequency > 0.0) {
                 v = duty > carrier(t, c->pwm_frequency) ? sign * supply : 0.0;
             } else {
                 v = sign * duty * supply;
@@ -1128,6 +1220,10 @@ static void drive_chain(simulation *s, double t)
         s->command[i] = v;
         s->voltage[i] = v;
         s->v_sum[i] += v;
+    }
+    if (c->pwm_events) {
+        pwm_schedule(s, t);
+        for (i = 0; i < H_NQ; ++i) s->v_sum[i] += s->voltage[i];
     }
     ++s->v_count;
 }
@@ -1292,7 +1388,7 @@ static int major_step(simulation *s, long step, long steps)
     if (est_hit) {
         update(&s->est, t);
     }
-    integrate(&s->plant, s->c.solver, s->c.dt);
+    integrate_step(s);
     bad = state_out_of_bounds(s);
     if (bad) {
         fprintf(stderr, "harness: the simulation diverged at t = %.6f s (state %d = %g)\n", t + s->c.dt, bad - 1,

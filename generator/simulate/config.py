@@ -108,6 +108,8 @@ def harness_config(scenario: Scenario) -> list[str]:
     lines.append(f"drive {DRIVE_CODES[d.mode]}")
     if d.pwm is not None:
         lines.append(f"pwm {d.pwm.frequency!r} {d.pwm.voltage!r}")
+        if d.pwm.stepping == "events" and d.pwm.frequency > 0:
+            lines.append("pwm_events 1")
     if scenario.encoder is not None:
         lines.append(f"encoder {scenario.encoder.counts!r} {scenario.encoder.gear!r}")
     if scenario.sensor is not None:

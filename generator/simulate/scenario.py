@@ -36,6 +36,10 @@ DRIVES = ("torque", "current", "voltage")
 CONTROLLERS = ("pd", "pid", "dpid", "ctc", "ctc_task", "ctc_pose", "cascade", "adaptive", "none")
 TRAJECTORIES = ("free", "line", "circle", "via", "excitation")
 DERIVATIVE_FORMS = ("difference", "tustin")
+#: How the harness steps a switching PWM bridge (``drive.pwm.stepping``).
+PWM_STEPPINGS = ("sampled", "events")
+#: Most carrier periods one event-stepped solver step may span (the harness' switching table).
+MAX_PWM_PERIODS = 64
 #: Most via points of one trajectory (the size of the block's tables).
 MAX_VIA_POINTS = 16
 #: rad: the default bound on every joint's tracking error |qd - q|; a run
@@ -215,6 +219,9 @@ class Controller:
 class Pwm:
     frequency: float  #: Hz; 0: ideal averaging
     voltage: float  #: V, supply
+    #: ``sampled``: the carrier is compared with the duty at every solver step;
+    #: ``events``: each step is split at the carrier's exact switching instants
+    stepping: str = "sampled"
 
 
 @dataclass(frozen=True)
@@ -452,9 +459,12 @@ def _check_rates(r: Reader, step: float, trajectory: Trajectory, controller: Con
         _check_rate(r, controller.sample_time, "controller.sample_time", step)
     if controller.cascade is not None:
         _check_rate(r, controller.cascade.inner_sample_time, "controller.inner_sample_time", step)
-    if drive.pwm is not None and drive.pwm.frequency > 0:
+    if drive.pwm is not None and drive.pwm.frequency > 0 and drive.pwm.stepping == "sampled":
         period = 1.0 / drive.pwm.frequency
         _check_rate(r, period, "drive.pwm.frequency", step, f"the PWM period 1/{drive.pwm.frequency:g} Hz")
+    if drive.pwm is not None and drive.pwm.stepping == "events" and step * drive.pwm.frequency > MAX_PWM_PERIODS:
+        raise r.fail("solver.step", f"an event-stepped PWM step spans at most {MAX_PWM_PERIODS} carrier periods, "
+                     f"this one {step * drive.pwm.frequency:g}")
 
 
 def _read_solver(r: Reader, top: dict[str, Any]) -> Solver:
@@ -913,9 +923,10 @@ def _read_drive(r: Reader, drive: dict[str, Any], mode: str) -> Drive:
     if "pwm" in drive:
         if mode != "voltage":
             raise r.fail("drive.pwm", "PWM needs drive mode 'voltage'")
-        raw = r.mapping(drive["pwm"], "drive.pwm", {"frequency", "voltage"}, {"frequency", "voltage"})
+        raw = r.mapping(drive["pwm"], "drive.pwm", {"frequency", "voltage", "stepping"}, {"frequency", "voltage"})
         pwm = Pwm(frequency=r.number(raw["frequency"], "drive.pwm.frequency", nonnegative=True),
-                  voltage=r.number(raw["voltage"], "drive.pwm.voltage", positive=True))
+                  voltage=r.number(raw["voltage"], "drive.pwm.voltage", positive=True),
+                  stepping=r.choice(raw.get("stepping", "sampled"), "drive.pwm.stepping", PWM_STEPPINGS))
     return Drive(mode=mode, current_limit=current_limit, pwm=pwm)
 
 
