@@ -925,7 +925,7 @@ static void add_column(FILE *f, unsigned char *digits, int *n, const char *prefi
 static void open_log(simulation *s, const char *path)
 {
     static const char *const joint_columns[7] = {"qd", "q", "dqd", "dq", "u", "i", "v"};
-    static const int joint_digits[7] = {CSV_G12, CSV_G12, CSV_G12, CSV_G12, CSV_G9, CSV_G9, CSV_G9};
+    static const int joint_digits[7] = {CSV_G12, CSV_G12, CSV_G12, CSV_G12, CSV_G12, CSV_G9, CSV_G12};
     static const char *const task_columns[8] = {"rdx", "rdy", "rdz", "rx", "ry", "rz", "w", "energy"};
     unsigned char digits[CSV_MAX_COLUMNS];
     int i, k, n = 0;
