@@ -353,8 +353,10 @@ def test_cascade_rejects_a_perturbation_inside_its_current_loop(tmp_path):
         effect[kind] = max(float(np.max(np.abs(((logs[0][f"qd{i}"] - logs[0][f"q{i}"])
                                                 - (logs[1][f"qd{i}"] - logs[1][f"q{i}"]))[window])))
                            for i in (1, 2, 3))
-    # measured: PID 1.38e-3 rad, cascade 2.07e-4 rad (both on joint 3)
-    assert effect["pid"] > 5e-4, effect
+    # measured with the event-stepped bridge: PID 4.72e-4 rad, cascade 6.55e-5 rad (the
+    # same 4.72e-4 at ode1 2e-6 s; the sampled bridge's on-time, whole 2e-6 s steps of
+    # the 1e-4 s period, had made it 1.38e-3 and 2.07e-4)
+    assert effect["pid"] > 3e-4, effect
     assert effect["cascade"] < 0.25 * effect["pid"], effect
 
 
