@@ -5,7 +5,14 @@ builds one benchmark binary from ``benchmarks/driver/bench.c`` and every
 variant's sources, verifies every variant against Pinocchio on 1000 seeded
 states (1e-10), times inverse dynamics (RNEA), the mass matrix (CRBA) and
 forward dynamics (ABA) in interleaved rounds, and counts instructions per
-call with callgrind. Variants:
+call with callgrind. The same for the derivatives (``--functions``):
+``rnea_derivatives`` ([d tau / d q, d tau / d dq], n x 2n) and
+``aba_derivatives`` ([d ddq / d q, d ddq / d dq, M^-1], n x 3n): ours are
+the generated ``inverse_dynamics_derivatives`` / ``forward_dynamics_derivatives``
+kernels, Pinocchio's are ``computeRNEADerivatives`` / ``computeABADerivatives``,
+CasADi's ``casadi.jacobian`` of its traced recursions (both forms); each
+variant is verified in the binary against Pinocchio's C++ (1e-9) and, from a
+dump of its outputs, against Pinocchio's Python API (1e-9). Variants:
 
 * ``ours``: the generated model C with a truly runtime parameter vector:
   ``p`` is a non-const buffer defined in a separately compiled translation
@@ -23,10 +30,13 @@ call with callgrind. Variants:
   forms (if it installs);
 * ``sympy``: plain SymPy 3-D Newton-Euler, ``sympy.cse``, SymPy's C printer.
 
+SymForce and SymPy have no derivative functions (their rows are absent).
+
 Every variant is built and measured with each flag set of ``FLAG_SETS``
 (``-O3``; ``-O3 -march=x86-64-v3 -ffp-contract=fast``, if this CPU has
 x86-64-v3), C and C++ alike. Run with ``make bench`` or
-``PYTHONPATH=. .venv/bin/python benchmarks/kernels.py [--robots ...] [--flags ...]``.
+``PYTHONPATH=. .venv/bin/python benchmarks/kernels.py [--robots ...] [--flags ...]
+[--functions ...]``.
 """
 
 from __future__ import annotations
@@ -44,6 +54,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from benchmarks import callgrind  # noqa: E402
+from benchmarks.peers.variant import ALL_FUNCTIONS, DERIVATIVES, output_columns  # noqa: E402
 
 import yaml  # noqa: E402
 
@@ -57,7 +68,10 @@ from generator.derive.model import derive_model  # noqa: E402
 
 BUILD = ROOT / "build" / "kernels"
 DRIVER = ROOT / "benchmarks" / "driver" / "bench.c"
-FUNCTIONS = ("rnea", "crba", "aba")
+FUNCTIONS = ALL_FUNCTIONS
+"""rnea, crba, aba, rnea_derivatives, aba_derivatives (``benchmarks.peers.variant``)."""
+DERIVATIVE_TOLERANCE = 1e-9
+"""Largest relative error of a derivative variant against Pinocchio's Python API."""
 ROBOTS = {
     "enp3dof": ROOT / "robots" / "enp3dof.yaml",
     "puma560": ROOT / "robots" / "puma560.yaml",
@@ -104,6 +118,7 @@ class Variant:
     needs_init: bool = False
     friction: bool = False  # our kernels include friction: the driver removes it
     link_flags: tuple[str, ...] = ()
+    functions: tuple[str, ...] = FUNCTIONS  # those of FUNCTIONS it has
 
 
 @dataclass
@@ -115,6 +130,7 @@ class Result:
     time: dict[tuple[str, str], tuple[float, float, float]] = field(default_factory=dict)
     instructions: dict[tuple[str, str], float] = field(default_factory=dict)
     skipped: dict[str, str] = field(default_factory=dict)
+    verify_python: dict[tuple[str, str], float] = field(default_factory=dict)
 
 
 def generated_dir(robot: str, path: Path) -> Path:
@@ -163,6 +179,16 @@ void {tag}_aba(const double *q, const double *dq, const double *tau, double *ddq
 void {tag}_friction(const double *dq, double *out)
 {{
     {prefix}_friction(dq, {params}, out);
+}}
+
+void {tag}_rnea_derivatives(const double *q, const double *dq, const double *ddq, double *out)
+{{
+    {prefix}_inverse_dynamics_derivatives(q, dq, ddq, {params}, out);
+}}
+
+void {tag}_aba_derivatives(const double *q, const double *dq, const double *tau, double *out)
+{{
+    (void){prefix}_forward_dynamics_derivatives(q, dq, tau, {params}, out);
 }}
 
 typedef char {tag}_nq_check[{upper}_NQ > 0 ? 1 : -1];
@@ -252,29 +278,35 @@ def frictionless_variant(robot: str, out: Path) -> Variant | None:
     return Variant("ours_fixed_nf", tag, "c", (adapter,), (folder,))
 
 
+_SIGNATURES = {
+    "rnea": "const double *q, const double *dq, const double *ddq, double *tau",
+    "crba": "const double *q, double *m",
+    "aba": "const double *q, const double *dq, const double *tau, double *ddq",
+    "rnea_derivatives": "const double *q, const double *dq, const double *ddq, double *out",
+    "aba_derivatives": "const double *q, const double *dq, const double *tau, double *out",
+}
+"""The C prototype of each function of ``FUNCTIONS`` (after ``<tag>_<function>(``)."""
+
+
 def variants_header(variants: list[Variant], nq: int, lower: list[float], upper: list[float]) -> str:
-    """``variants.h``: declarations, uniform adapters and the variant table."""
+    """``variants.h``: declarations, uniform adapters and the variant table (a function a
+    variant does not have is NULL)."""
     lines = ["/* written by benchmarks/kernels.py */", "#ifndef BENCH_VARIANTS_H", "#define BENCH_VARIANTS_H",
              f"#define BENCH_NQ {nq}", f"#define BENCH_NVARIANTS {len(variants)}",
              "#define M_PI_BOUND 3.141592653589793",
              "typedef void (*kernel_fn)(const double *a, const double *b, const double *c, double *out);",
-             "struct bench_variant { const char *name; void (*init)(void); kernel_fn rnea, crba, aba;"
+             f"struct bench_variant {{ const char *name; void (*init)(void); kernel_fn fn[{len(FUNCTIONS)}];"
              " void (*friction)(const double *dq, double *out); };",
              "static const double bench_q_lower[BENCH_NQ] = {" + ", ".join(repr(v) for v in lower) + "};",
              "static const double bench_q_upper[BENCH_NQ] = {" + ", ".join(repr(v) for v in upper) + "};"]
     for v in variants:
         t = v.tag
-        lines += [
-            f"void {t}_rnea(const double *q, const double *dq, const double *ddq, double *tau);",
-            f"void {t}_crba(const double *q, double *m);",
-            f"void {t}_aba(const double *q, const double *dq, const double *tau, double *ddq);",
-            f"static void a_{t}_rnea(const double *a, const double *b, const double *c, double *o)"
-            f" {{ {t}_rnea(a, b, c, o); }}",
-            f"static void a_{t}_crba(const double *a, const double *b, const double *c, double *o)"
-            f" {{ (void)b; (void)c; {t}_crba(a, o); }}",
-            f"static void a_{t}_aba(const double *a, const double *b, const double *c, double *o)"
-            f" {{ {t}_aba(a, b, c, o); }}",
-        ]
+        for function in v.functions:
+            lines.append(f"void {t}_{function}({_SIGNATURES[function]});")
+            call = f"{t}_crba(a, o);" if function == "crba" else f"{t}_{function}(a, b, c, o);"
+            unused = "(void)b; (void)c; " if function == "crba" else ""
+            lines.append(f"static void a_{t}_{function}(const double *a, const double *b, const double *c,"
+                         f" double *o) {{ {unused}{call} }}")
         if v.needs_init:
             lines.append(f"void {t}_init(void);")
         if v.friction:
@@ -284,7 +316,8 @@ def variants_header(variants: list[Variant], nq: int, lower: list[float], upper:
         t = v.tag
         init = f"{t}_init" if v.needs_init else "0"
         friction = f"{t}_friction" if v.friction else "0"
-        rows.append(f'    {{"{v.name}", {init}, a_{t}_rnea, a_{t}_crba, a_{t}_aba, {friction}}}')
+        fns = ", ".join(f"a_{t}_{f}" if f in v.functions else "0" for f in FUNCTIONS)
+        rows.append(f'    {{"{v.name}", {init}, {{{fns}}}, {friction}}}')
     lines += ["static const struct bench_variant bench_variants[BENCH_NVARIANTS] = {", ",\n".join(rows), "};",
               "#endif"]
     return "\n".join(lines) + "\n"
@@ -333,29 +366,32 @@ def build_binary(robot: str, variants: list[Variant], out: Path, extra: tuple[st
     return binary
 
 
-def peer_variants(robot: str, out: Path) -> tuple[list[Variant], dict[str, str]]:
-    """The peers built by ``benchmarks/peers`` (Pinocchio first: the reference)."""
+def peer_variants(robot: str, out: Path, functions: tuple[str, ...] = FUNCTIONS
+                  ) -> tuple[list[Variant], dict[str, str]]:
+    """The peers built by ``benchmarks/peers`` that have one of ``functions``
+    (Pinocchio first: the reference)."""
     from benchmarks.peers import build_peers
 
     variants, skipped = [], {}
-    peers = sorted(build_peers(ROBOTS[robot], out / "peers"), key=lambda v: v.peer != "pinocchio")
+    peers = sorted(build_peers(ROBOTS[robot], out / "peers", functions), key=lambda v: v.peer != "pinocchio")
     for peer in peers:
         if not peer.available:
             skipped[peer.peer] = peer.reason
             continue
         variants.append(Variant(peer.peer, peer.tag, peer.language, tuple(peer.sources),
                                 tuple(peer.include_dirs), tuple(peer.compile_flags), peer.needs_init,
-                                link_flags=tuple(peer.link_flags)))
+                                link_flags=tuple(peer.link_flags), functions=tuple(peer.functions)))
     if not variants or variants[0].name != "pinocchio":
         raise SystemExit(f"{robot}: the Pinocchio reference could not be built: {skipped.get('pinocchio')}")
     return variants, skipped
 
 
-def robot_variants(robot: str) -> tuple[list[Variant], dict[str, str]]:
-    """Every variant of a robot, Pinocchio first (sources under ``build/kernels/<robot>``)."""
+def robot_variants(robot: str, functions: tuple[str, ...] = FUNCTIONS) -> tuple[list[Variant], dict[str, str]]:
+    """Every variant of a robot with one of ``functions``, Pinocchio first (sources under
+    ``build/kernels/<robot>``)."""
     out = BUILD / robot
     out.mkdir(parents=True, exist_ok=True)
-    peers, skipped = peer_variants(robot, out)
+    peers, skipped = peer_variants(robot, out, functions)
     variants = peers + our_variants(robot, ROBOTS[robot], out)
     frictionless = frictionless_variant(robot, out)
     if frictionless is not None:
@@ -363,39 +399,100 @@ def robot_variants(robot: str) -> tuple[list[Variant], dict[str, str]]:
     return variants, skipped
 
 
+def python_reference(model, function: str, q, dq, x):
+    """Pinocchio's Python API on one state: the n x 2n or n x 3n derivative block, flattened
+    column-major (``pin.computeRNEADerivatives`` / ``pin.computeABADerivatives``)."""
+    import numpy as np
+    import pinocchio as pin
+
+    data = model.createData()
+    if function == "rnea_derivatives":
+        dtau_dq, dtau_dv, _ = pin.computeRNEADerivatives(model, data, q, dq, x)
+        blocks = [dtau_dq, dtau_dv]
+    else:
+        ddq_dq, ddq_dv, minv = pin.computeABADerivatives(model, data, q, dq, x)
+        blocks = [ddq_dq, ddq_dv, minv]
+    return np.hstack(blocks).flatten(order="F")
+
+
+def verify_with_python(binary: Path, robot: str, variants: list[Variant], functions: tuple[str, ...]
+                       ) -> dict[tuple[str, str], float]:
+    """Each variant's derivative outputs on the driver's 1000 states (``bench dump``) against
+    Pinocchio's Python API: max |err| / max(1, |ref|) per (variant, function)."""
+    import numpy as np
+
+    from benchmarks.peers.reference import reference_model
+
+    model = reference_model(ROBOTS[robot])
+    n = model.nv
+    errors, references = {}, {}
+    for function in functions:
+        for v in variants:
+            if function not in v.functions:
+                continue
+            text = subprocess.run([str(binary), "dump", v.name, function], capture_output=True, text=True,
+                                  check=True).stdout
+            rows = np.array([[float(x) for x in line.split()[1:]] for line in text.splitlines()])
+            if rows.shape[1] != 3 * n + n * output_columns(function, n):
+                raise SystemExit(f"{robot}: bench dump {v.name} {function}: {rows.shape[1]} columns")
+            states, values = rows[:, :3 * n], rows[:, 3 * n:]
+            if function not in references:
+                references[function] = (states, np.array([
+                    python_reference(model, function, s[:n], s[n:2 * n], s[2 * n:]) for s in states]))
+            ref_states, ref = references[function]
+            if not np.array_equal(states, ref_states):
+                raise SystemExit(f"{robot}: bench dump {v.name} {function}: other states")
+            errors[(v.name, function)] = float(np.max(np.abs(values - ref) / np.maximum(1.0, np.abs(ref))))
+    return errors
+
+
 def measure(robot: str, variants: list[Variant], skipped: dict[str, str], flags: str,
-            extra: tuple[str, ...], repeats: int, count: bool) -> Result:
-    """Build with one flag set, verify against Pinocchio, time, count instructions."""
+            extra: tuple[str, ...], repeats: int, count: bool,
+            functions: tuple[str, ...] = FUNCTIONS) -> Result:
+    """Build with one flag set, verify against Pinocchio (C++ in the binary; the derivatives
+    also against its Python API), time, count instructions."""
     binary = build_binary(robot, variants, BUILD / flag_dir(flags) / robot, extra)
     result = Result(robot, load_description(ROBOTS[robot]).dof, flags, skipped=skipped)
-    verify = subprocess.run([str(binary), "verify"], capture_output=True, text=True)
+    verify = subprocess.run([str(binary), "verify", *functions], capture_output=True, text=True)
     for line in verify.stdout.splitlines():
         _, name, function, err, _ = line.split()
         result.verify[(name, function)] = float(err)
     if verify.returncode != 0:
         raise SystemExit(f"{robot} ({flags}): a variant disagrees with Pinocchio:\n{verify.stdout}")
-    timing = subprocess.run([str(binary), "time", str(repeats)], capture_output=True, text=True, check=True)
+    derivatives = tuple(f for f in functions if f in DERIVATIVES)
+    result.verify_python = verify_with_python(binary, robot, variants, derivatives)
+    bad = {k: e for k, e in result.verify_python.items() if not e <= DERIVATIVE_TOLERANCE}
+    if bad:
+        raise SystemExit(f"{robot} ({flags}): disagrees with Pinocchio's Python API "
+                         f"(> {DERIVATIVE_TOLERANCE:g}): {bad}")
+    timing = subprocess.run([str(binary), "time", str(repeats), *functions], capture_output=True, text=True,
+                            check=True)
     for line in timing.stdout.splitlines():
         _, name, function, median, low, high = line.split()
         result.time[(name, function)] = (float(median), float(low), float(high))
     if count and callgrind.available():
         for v in variants:
-            for function in FUNCTIONS:
-                result.instructions[(v.name, function)] = callgrind.instructions_per_call(
-                    [str(binary), "count", v.name, function], "bench_loop", 1000)
+            for function in functions:
+                if function in v.functions:
+                    result.instructions[(v.name, function)] = callgrind.instructions_per_call(
+                        [str(binary), "count", v.name, function], "bench_loop", 1000)
     return result
 
 
 def run_robot(robot: str, repeats: int, count: bool,
-              flag_sets: dict[str, tuple[str, ...]] | None = None) -> list[Result]:
+              flag_sets: dict[str, tuple[str, ...]] | None = None,
+              functions: tuple[str, ...] = FUNCTIONS) -> list[Result]:
     """One ``Result`` per flag set (the variants generated once)."""
-    variants, skipped = robot_variants(robot)
+    variants, skipped = robot_variants(robot, functions)
+    variants = [v for v in variants if set(v.functions) & set(functions)]
     sets = supported_flag_sets() if flag_sets is None else flag_sets
-    return [measure(robot, variants, skipped, flags, extra, repeats, count) for flags, extra in sets.items()]
+    return [measure(robot, variants, skipped, flags, extra, repeats, count, functions)
+            for flags, extra in sets.items()]
 
 
 def table(results: list[Result]) -> str:
-    """Plain-text table: ns/call (median [min-max]), instructions/call, ratios to ours_fixed."""
+    """Plain-text table: ns/call (median [min-max]), instructions/call, ratios to ours_fixed,
+    errors against Pinocchio (C++ in the binary; Python API for the derivatives)."""
     lines = []
     for r in results:
         names = sorted({n for n, _ in r.time}, key=lambda n: (n != "pinocchio", n))
@@ -403,6 +500,8 @@ def table(results: list[Result]) -> str:
                      "ratio variant/ours_fixed in instructions")
         for function in FUNCTIONS:
             for name in names:
+                if (name, function) not in r.time:
+                    continue
                 med, low, high = r.time[(name, function)]
                 ins = r.instructions.get((name, function))
                 base = r.instructions.get(("ours_fixed", function))
@@ -410,7 +509,9 @@ def table(results: list[Result]) -> str:
                 ins_text = f"{ins:9.0f}" if ins else "        -"
                 err = r.verify.get((name, function))
                 err_text = "reference" if err is None else f"max err {err:.1e}"
-                lines.append(f"  {function:<5} {name:<14} {med:9.1f} [{low:8.1f}-{high:9.1f}] ns"
+                if (name, function) in r.verify_python:
+                    err_text += f", vs Python API {r.verify_python[(name, function)]:.1e}"
+                lines.append(f"  {function:<16} {name:<14} {med:9.1f} [{low:8.1f}-{high:9.1f}] ns"
                              f" {ins_text} instr {ratio}  {err_text}")
         for name, reason in r.skipped.items():
             lines.append(f"  {name}: not measured: {reason}")
@@ -429,6 +530,13 @@ COMPUTES = {
                                  "pinocchio": "ABA", "casadi": "spatial ABA", "symforce": "spatial ABA",
                                  "casadi_3d": "M + LDL^T", "symforce_3d": "M + LDL^T",
                                  "sympy": "M + LDL^T"}),
+    "rnea_derivatives": ("inverse dynamics derivatives", {
+        "ours": "closed-form d tau / d (q, dq), friction included", "pinocchio": "computeRNEADerivatives",
+        "casadi": "AD jacobian of spatial RNEA", "casadi_3d": "AD jacobian of 3-D RNEA"}),
+    "aba_derivatives": ("forward dynamics derivatives", {
+        "ours": "-M^-1 d tau / d (q, dq) and M^-1, Cholesky with checks",
+        "pinocchio": "computeABADerivatives", "casadi": "AD jacobian of spatial ABA",
+        "casadi_3d": "AD jacobian of M + LDL^T"}),
 }
 """What each variant computes, per function (the labels of the results table)."""
 
@@ -463,6 +571,8 @@ def targets(results: list[Result]) -> str:
         for function in FUNCTIONS:
             title, computes = COMPUTES[function]
             label = f"{title} (ours: {computes['ours']})" if function == "aba" else title
+            if (ours, function) not in r.time:
+                continue
             mine, ns = r.instructions.get((ours, function)), r.time[(ours, function)][0]
             best = best_peer(r, function)
             if not mine or best is None:
@@ -483,6 +593,34 @@ def targets(results: list[Result]) -> str:
     return "\n".join(lines) + "\n\nEvery peer and form, instructions / ns per call:\n\n" + "\n".join(every)
 
 
+def derivative_table(results: list[Result]) -> str:
+    """Markdown: the derivative functions, ours (specialised without friction, specialised,
+    runtime p) against CasADi (the better of its two forms, in instructions) and Pinocchio;
+    ratios peer / ours specialised (ours_fixed_nf where the robot has friction)."""
+    lines = ["| robot | function | flags | ours spec. nf: instr | ns | ours spec.: instr | ns | "
+             "ours runtime p: instr | ns | CasADi AD (form): instr | ns | Pinocchio: instr | ns | "
+             "Pinocchio/ours instr | ns | CasADi/ours instr | ns |",
+             "|---|---|---|--:|--:|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|"]
+    for r in results:
+        ours = _ours(r)
+        for function in DERIVATIVES:
+            if (ours, function) not in r.instructions:
+                continue
+
+            def cell(name: str) -> tuple[float, float]:
+                return r.instructions.get((name, function), float("nan")), r.time[(name, function)][0]
+
+            casadis = [n for n in ("casadi", "casadi_3d") if (n, function) in r.instructions]
+            best = min(casadis, key=lambda n: r.instructions[(n, function)])
+            (mi, mn), (fi, fn), (ri, rn) = cell(ours), cell("ours_fixed"), cell("ours")
+            (ci, cn), (pi, pn) = cell(best), cell("pinocchio")
+            form = "spatial" if best == "casadi" else "3-D"
+            lines.append(f"| {r.robot} | {COMPUTES[function][0]} | `{r.flags}` | {mi:.0f} | {mn:.1f} | "
+                         f"{fi:.0f} | {fn:.1f} | {ri:.0f} | {rn:.1f} | {ci:.0f} ({form}) | {cn:.1f} | "
+                         f"{pi:.0f} | {pn:.1f} | {pi / mi:.2f} | {pn / mn:.2f} | {ci / mi:.2f} | {cn / mn:.2f} |")
+    return "\n".join(lines)
+
+
 def machine_line(flag_sets: dict[str, tuple[str, ...]]) -> str:
     """CPU, compilers and the flag sets measured."""
     from benchmarks.run_all import cpu, first_line
@@ -499,23 +637,33 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--robots", nargs="*", default=list(ROBOTS), choices=list(ROBOTS))
     parser.add_argument("--flags", nargs="*", choices=list(FLAG_SETS), default=None,
                         help="flag sets to measure (default: every one this CPU supports)")
+    parser.add_argument("--functions", nargs="+", choices=list(FUNCTIONS), default=list(FUNCTIONS),
+                        help="functions to measure (default all; e.g. rnea_derivatives aba_derivatives)")
     parser.add_argument("--repeats", type=int, default=31, help="interleaved timing rounds")
     parser.add_argument("--no-count", action="store_true", help="skip callgrind instruction counts")
     parser.add_argument("--json", type=Path, help="write the raw results here")
     parser.add_argument("--markdown", action="store_true", help="also print the results tables (markdown)")
     args = parser.parse_args(argv)
+    if not 1 <= args.repeats <= 1000:
+        parser.error("--repeats must be in 1..1000")
     supported = supported_flag_sets()
     flag_sets = supported if args.flags is None else {f: FLAG_SETS[f] for f in args.flags if f in supported}
-    results = [r for robot in args.robots for r in run_robot(robot, args.repeats, not args.no_count, flag_sets)]
+    functions = tuple(f for f in FUNCTIONS if f in args.functions)
+    results = [r for robot in args.robots
+               for r in run_robot(robot, args.repeats, not args.no_count, flag_sets, functions)]
     print(machine_line(flag_sets))
     print(table(results))
     if args.markdown:
         print()
         print(targets(results))
+        if any(f in DERIVATIVES for f in functions):
+            print()
+            print(derivative_table(results))
     if args.json:
         args.json.write_text(json.dumps([
             {"robot": r.robot, "dof": r.dof, "flags": r.flags, "skipped": r.skipped,
              "verify": {f"{n}/{f}": e for (n, f), e in r.verify.items()},
+             "verify_python": {f"{n}/{f}": e for (n, f), e in r.verify_python.items()},
              "time_ns": {f"{n}/{f}": t for (n, f), t in r.time.items()},
              "instructions": {f"{n}/{f}": i for (n, f), i in r.instructions.items()}}
             for r in results], indent=2))

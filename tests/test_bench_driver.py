@@ -30,8 +30,12 @@ def test_driver_verifies_and_times_our_variants(tmp_path):
     assert all(float(line.split()[3]) < 1e-13 for line in lines)
     timing = subprocess.run([str(binary), "time", "3"], capture_output=True, text=True, check=True)
     rows = [line.split() for line in timing.stdout.splitlines()]
-    assert len(rows) == 6 and all(float(r[3]) > 0 for r in rows)
+    assert len(rows) == 2 * len(kernels.FUNCTIONS) and all(float(r[3]) > 0 for r in rows)
+    only = subprocess.run([str(binary), "time", "2", "aba_derivatives"], capture_output=True, text=True, check=True)
+    assert [line.split()[1:3] for line in only.stdout.splitlines()] == [
+        ["ours", "aba_derivatives"], ["ours_fixed", "aba_derivatives"]]
     assert subprocess.run([str(binary), "count", "ours", "aba"]).returncode == 0
+    assert subprocess.run([str(binary), "count", "ours", "rnea_derivatives"]).returncode == 0
     assert subprocess.run([str(binary), "count", "nobody", "aba"], capture_output=True).returncode == 2
 
 
@@ -46,13 +50,15 @@ def test_driver_catches_a_wrong_variant(tmp_path):
         "void bad_aba(const double *q, const double *dq, const double *tau, double *ddq)\n"
         "{ (void)enp3dof_fixed_forward_dynamics(q, dq, tau, enp3dof_fixed_default_params, ddq); }\n"
         "void bad_friction(const double *dq, double *out) { enp3dof_fixed_friction(dq, enp3dof_fixed_default_params, out); }\n")
-    bad = kernels.Variant("bad", "bad", "c", (wrong,), variants[0].include_dirs, friction=True)
+    bad = kernels.Variant("bad", "bad", "c", (wrong,), variants[0].include_dirs, friction=True,
+                          functions=("rnea", "crba", "aba"))  # no derivatives: their rows are skipped
     binary = kernels.build_binary("enp3dof", [variants[0], bad], tmp_path)
     verify = subprocess.run([str(binary), "verify"], capture_output=True, text=True)
     assert verify.returncode == 1
     assert "bad rnea" in verify.stdout and "FAIL" in verify.stdout.split("bad rnea")[1].splitlines()[0]
     crba = [line for line in verify.stdout.splitlines() if line.startswith("verify bad crba")]
     assert crba and crba[0].endswith(" ok")
+    assert "derivatives" not in verify.stdout
 
 
 def test_runtime_parameters_live_in_another_translation_unit(tmp_path):
@@ -128,4 +134,61 @@ def test_sympy_and_casadi_3d_peers_compile_and_agree_with_pinocchio(tmp_path):
     for variant in (sympy_peer.build(chain, "enp3dof", tmp_path), casadi_peer.build(chain, "enp3dof", tmp_path, "3d")):
         library, _ = build.compile_cached(variant, tmp_path / f"lib{variant.tag}.so")
         errors = build.verify(build.PeerLibrary.load(variant, library), ref)
-        assert all(errors[f] < 1e-10 for f in kernels.FUNCTIONS), (variant.tag, errors)
+        assert all(errors[f] < 1e-10 for f in build.FUNCTIONS), (variant.tag, errors)
+
+
+def _pinocchio_derivatives(model, function, q, dq, x):
+    """The oracle: Pinocchio's Python API, the ABI's column-major n x 2n / n x 3n block."""
+    import numpy as np
+    import pinocchio as pin
+
+    data = model.createData()
+    if function == "rnea_derivatives":
+        blocks = pin.computeRNEADerivatives(model, data, q, dq, x)[:2]
+    else:
+        blocks = pin.computeABADerivatives(model, data, q, dq, x)
+    return np.hstack(blocks).flatten(order="F")
+
+
+def test_derivative_rows_agree_with_pinocchio_python_api(tmp_path):
+    """The CasADi AD peers (both forms, through ctypes, 1000 seeded states) and our kernels
+    (through the driver's dump, friction removed as for the timing rows) against
+    pinocchio.computeRNEADerivatives / computeABADerivatives at 1e-9."""
+    import ctypes
+
+    import numpy as np
+
+    from benchmarks.peers import build, casadi_peer
+    from benchmarks.peers.reference import chain_from_model, reference_model
+    from benchmarks.peers.variant import DERIVATIVES, output_columns
+
+    path = kernels.ROBOTS["enp3dof"]
+    model = reference_model(path)
+    n, chain = model.nv, chain_from_model(model)
+    ref = build.reference_states(path, model)
+    pointer = ctypes.POINTER(ctypes.c_double)
+    for form in ("spatial", "3d"):
+        variant = casadi_peer.build(chain, "enp3dof", tmp_path, form)
+        assert set(DERIVATIVES) <= set(variant.functions)
+        library, _ = build.compile_cached(variant, tmp_path / f"lib{variant.tag}.so")
+        handle = ctypes.CDLL(str(library))
+        for function, third in (("rnea_derivatives", ref.ddq), ("aba_derivatives", ref.tau_in)):
+            fn = getattr(handle, variant.symbol(function))
+            fn.argtypes, fn.restype = [pointer] * 4, None
+            worst = 0.0
+            for k in range(len(ref.q)):
+                args = [np.ascontiguousarray(a[k]) for a in (ref.q, ref.dq, third)]
+                out = np.zeros(n * output_columns(function, n))
+                fn(*(a.ctypes.data_as(pointer) for a in args), out.ctypes.data_as(pointer))
+                want = _pinocchio_derivatives(model, function, *args)
+                worst = max(worst, float(np.max(np.abs(out - want) / np.maximum(1.0, np.abs(want)))))
+            assert worst < 1e-9, (variant.tag, function, worst)
+
+    variants = _variants(tmp_path)
+    binary = kernels.build_binary("enp3dof", variants, tmp_path)
+    errors = kernels.verify_with_python(binary, "enp3dof", variants, DERIVATIVES)
+    assert sorted(errors) == sorted((v.name, f) for v in variants for f in DERIVATIVES)
+    assert all(e < 1e-9 for e in errors.values()), errors
+    states = subprocess.run([str(binary), "dump", "ours", "aba_derivatives"], capture_output=True, text=True,
+                            check=True).stdout.splitlines()
+    assert len(states) == 1000 and len(states[0].split()) == 1 + 3 * n + 3 * n * n

@@ -21,6 +21,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 if __package__ in (None, ""):  # run as a script
     sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
@@ -59,12 +60,15 @@ def _failed(tag: str, peer: str, robot: str, nv: int, language: str, exc: Except
                        available=False, reason=f"{type(exc).__name__}: {exc}")
 
 
-def build_peers(robot_yaml: Path, out_dir: Path | None = None) -> list[PeerVariant]:
+def build_peers(robot_yaml: Path, out_dir: Path | None = None,
+                functions: Sequence[str] = FUNCTIONS) -> list[PeerVariant]:
     """Write the Pinocchio, CasADi (two forms), SymForce (two forms) and SymPy peers of one robot.
 
     The semantics of every peer are the oracle's ``pin.Model`` of
     ``robot_yaml``. Sources go to ``out_dir`` (default
-    ``build/bench/<robot>/peers``); nothing is compiled here.
+    ``build/bench/<robot>/peers``); nothing is compiled here. SymForce and
+    SymPy (which have no derivative functions) are left out when none of
+    ``functions`` is one of ``FUNCTIONS``.
     """
     robot_yaml = Path(robot_yaml)
     out_dir = Path(out_dir) if out_dir is not None else default_out_dir(robot_yaml)
@@ -82,6 +86,8 @@ def build_peers(robot_yaml: Path, out_dir: Path | None = None) -> list[PeerVaria
         eigen: Path | None = pinocchio_peer.include_dirs()[1]
     except (FileNotFoundError, ImportError):
         eigen = None
+    if set(functions).isdisjoint(FUNCTIONS):
+        return variants
     for form in FORMS:
         try:
             variants.append(symforce_peer.build(chain, robot, out_dir, eigen, form))

@@ -6,7 +6,12 @@ joint, with every number printed to round-trip (``repr``), once, in
 and then calls ``pinocchio::rnea``, ``pinocchio::crba`` (whose upper
 triangle is mirrored on output) and ``pinocchio::aba`` on a preallocated
 ``pinocchio::Data``. Pinocchio's ABA (4.1) includes the armature; see
-``build.check_pinocchio_aba_armature``.
+``build.check_pinocchio_aba_armature``. The derivative functions call
+``pinocchio::computeRNEADerivatives`` (copying ``dtau_dq``, ``dtau_dv``)
+and ``pinocchio::computeABADerivatives`` (copying ``ddq_dq``, ``ddq_dv``
+and ``Minv``, whose upper triangle only the C++ fills: mirrored on output,
+as the Python API does). All functions of one robot are one translation
+unit (one slow compile).
 
 Headers: the pin wheel's cmeel prefix (Pinocchio, Boost) and
 ``cmeel-eigen`` (Eigen 3.4). Nothing is linked: the explicit template
@@ -23,7 +28,7 @@ from pathlib import Path
 
 import pinocchio as pin
 
-from .variant import PeerVariant
+from .variant import ALL_FUNCTIONS, PeerVariant
 
 PINOCCHIO_DEFINES = (
     # what pinocchio::pinocchio_headers' CMake target adds (pinocchioTargets.cmake)
@@ -111,6 +116,8 @@ def emit_source(model: pin.Model, tag: str) -> str:
 #include "pinocchio/algorithm/rnea.hpp"
 #include "pinocchio/algorithm/crba.hpp"
 #include "pinocchio/algorithm/aba.hpp"
+#include "pinocchio/algorithm/rnea-derivatives.hpp"
+#include "pinocchio/algorithm/aba-derivatives.hpp"
 
 namespace {{
 
@@ -164,6 +171,30 @@ void {tag}_aba(const double *q, const double *dq, const double *tau, double *ddq
                        Eigen::Map<const Vec>(tau), pinocchio::Convention::LOCAL);
 }}
 
+// out: NV x 2 NV, column-major: [d tau / d q, d tau / d dq]
+void {tag}_rnea_derivatives(const double *q, const double *dq, const double *ddq, double *out) {{
+  Peer &p = get();
+  pinocchio::computeRNEADerivatives(p.model, p.data, Eigen::Map<const Vec>(q),
+                                    Eigen::Map<const Vec>(dq), Eigen::Map<const Vec>(ddq));
+  Eigen::Map<Eigen::Matrix<double, NV, 2 * NV>> o(out);
+  o.leftCols<NV>() = p.data.dtau_dq;
+  o.rightCols<NV>() = p.data.dtau_dv;
+}}
+
+// out: NV x 3 NV, column-major: [d ddq / d q, d ddq / d dq, M^-1]
+void {tag}_aba_derivatives(const double *q, const double *dq, const double *tau, double *out) {{
+  Peer &p = get();
+  pinocchio::computeABADerivatives(p.model, p.data, Eigen::Map<const Vec>(q),
+                                   Eigen::Map<const Vec>(dq), Eigen::Map<const Vec>(tau));
+  Eigen::Map<Eigen::Matrix<double, NV, 3 * NV>> o(out);
+  o.leftCols<NV>() = p.data.ddq_dq;
+  o.middleCols<NV>(NV) = p.data.ddq_dv;
+  // computeABADerivatives fills the upper triangle of Minv only
+  const auto &minv = p.data.Minv;
+  for (int c = 0; c < NV; ++c)
+    for (int r = 0; r < NV; ++r) out[r + NV * (2 * NV + c)] = r <= c ? minv(r, c) : minv(c, r);
+}}
+
 }}  // extern "C"
 """
 
@@ -183,5 +214,5 @@ def build(model: pin.Model, robot: str, out_dir: Path) -> PeerVariant:
     return PeerVariant(
         tag=tag, peer="pinocchio", robot=robot, nv=model.nv, language="c++",
         sources=(source,), include_dirs=dirs, compile_flags=CXX_FLAGS,
-        needs_init=True, init_symbol=f"{tag}_init",
+        needs_init=True, init_symbol=f"{tag}_init", functions=ALL_FUNCTIONS,
         generation_seconds=time.perf_counter() - start)

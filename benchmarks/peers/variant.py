@@ -14,6 +14,20 @@ FUNCTIONS = ("rnea", "crba", "aba")
     void <tag>_crba(const double *q, double *M);  /* full n x n, column-major */
     void <tag>_aba(const double *q, const double *dq, const double *tau, double *ddq);
 """
+DERIVATIVES = ("rnea_derivatives", "aba_derivatives")
+"""The derivative functions of the uniform ABI (where a peer has them):
+
+    /* out: n x 2n, column-major: [d tau / d q, d tau / d dq] */
+    void <tag>_rnea_derivatives(const double *q, const double *dq, const double *ddq, double *out);
+    /* out: n x 3n, column-major: [d ddq / d q, d ddq / d dq, d ddq / d tau = M^-1 (full)] */
+    void <tag>_aba_derivatives(const double *q, const double *dq, const double *tau, double *out);
+"""
+ALL_FUNCTIONS = FUNCTIONS + DERIVATIVES
+
+
+def output_columns(function: str, n: int) -> int:
+    """Columns of the n-row, column-major output of ``function`` for ``n`` joints."""
+    return {"rnea": 1, "crba": n, "aba": 1, "rnea_derivatives": 2 * n, "aba_derivatives": 3 * n}[function]
 
 
 @dataclass(frozen=True)
@@ -46,10 +60,12 @@ class PeerVariant:
     notes: str = ""
     generation_seconds: float = 0.0
     stats: tuple[tuple[str, int], ...] = field(default=())
+    functions: tuple[str, ...] = FUNCTIONS
+    """The functions of ``ALL_FUNCTIONS`` the peer exports."""
 
     def symbol(self, function: str) -> str:
-        """The exported name of ``function`` ('rnea', 'crba' or 'aba')."""
-        if function not in FUNCTIONS:
+        """The exported name of ``function`` (one of ``functions``)."""
+        if function not in self.functions:
             raise ValueError(function)
         return f"{self.tag}_{function}"
 
