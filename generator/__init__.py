@@ -7,3 +7,11 @@ derivation), checks (symbolic, numeric, independent oracle), emission
 """
 
 __version__ = "0.1.0"
+
+import os as _os
+
+# One BLAS thread unless the caller says otherwise (set before NumPy loads OpenBLAS):
+# every matrix here is tiny, and OpenBLAS' worker threads spin-wait against each
+# other on a busy machine (SciPy's L-BFGS-B in the gains search ran ten times
+# slower on 2 shared cores). No effect when NumPy was imported first.
+_os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")

@@ -32,7 +32,7 @@ import sympy as sp
 
 from ..cache import cached
 from ..derive.model import NumericModel, RobotModel
-from ..derive.numeric import lambdify_matrix
+from ..derive.numeric import CompiledMatrix, lambdify_matrix
 
 
 @dataclass(frozen=True)
@@ -59,38 +59,93 @@ class JointGains:
 
 
 class DiagonalInertia:
-    """The diagonal of the rigid-body mass matrix at the default parameters,
-    compiled once (with CSE) as ``f(q) -> (M_00, ..., M_nn)``; its gradient
-    is taken by complex steps through the same compiled code, exact to
-    rounding, with no symbolic derivative (differentiating M_jj symbolically
-    took most of the generation time of a 7-DOF arm)."""
+    """The diagonal of the rigid-body mass matrix at the default parameters:
+    each entry M_jj compiled once (with CSE) on its own, evaluated on a batch
+    of configurations at once. Its gradient is taken by complex steps through
+    the same compiled code (one batched call: the point and one step per
+    variable), exact to rounding, with no symbolic derivative (differentiating
+    M_jj symbolically took most of the generation time of a 7-DOF arm)."""
 
     #: complex-step size: the derivative's error is O(h^2), the value's none
     STEP = 1e-30
 
     def __init__(self, model: RobotModel) -> None:
         desc = model.desc
-        mass = sp.Matrix(model.dynamics("lagrange").M)
-        numbers = {k: sp.Float(v) for k, v in zip(desc.parameter_symbols, desc.parameter_vector())}
-        self.entries = [mass[j, j].xreplace(numbers) for j in range(desc.dof)]
+        mass = model.dynamics("lagrange").M
+        self.entries = [mass[j, j] for j in range(desc.dof)]
         self.q = model.q
-        self._f = lambdify_matrix([model.q], sp.Matrix(self.entries))
+        # the parameters stay symbols, bound at evaluation (substituting them into the
+        # expanded entries cost seconds on a 7-DOF arm)
+        self._p = list(desc.parameter_symbols)
+        self._values = np.asarray(desc.parameter_vector(), float)
+        self._compiled: dict[int, CompiledMatrix] = {}
+
+    def _entry(self, joint: int) -> CompiledMatrix:
+        if joint not in self._compiled:
+            self._compiled[joint] = lambdify_matrix([self.q, self._p], self.entries[joint])
+        return self._compiled[joint]
 
     def variables(self, joint: int) -> list[int]:
-        """Indices of the joint angles M_jj depends on."""
+        """Indices of the joint angles M_jj depends on (symbolically)."""
         free = self.entries[joint].free_symbols
         return [i for i, s in enumerate(self.q) if s in free]
 
     def value(self, joint: int, q: np.ndarray) -> float:
-        return float(self._f(q).reshape(-1)[joint])
+        return float(self._entry(joint)(np.asarray(q, float), self._values))
+
+    def _batch(self, joint: int, states: np.ndarray) -> np.ndarray:
+        return np.asarray(self._entry(joint).batch(states, np.tile(self._values, (len(states), 1)))).reshape(-1)
+
+    def values(self, joint: int, states: np.ndarray) -> np.ndarray:
+        """M_jj at each row of ``states`` (shape (count, dof))."""
+        return self._batch(joint, np.asarray(states, float)).real
 
     def value_and_gradient(self, joint: int, q: np.ndarray, variables: Sequence[int]) -> tuple[float, np.ndarray]:
-        gradient = np.empty(len(variables))
-        for k, index in enumerate(variables):
-            stepped = q.astype(complex)
-            stepped[index] += 1j * self.STEP
-            gradient[k] = self._f(stepped).reshape(-1)[joint].imag / self.STEP
-        return self.value(joint, q), gradient
+        """M_jj at ``q`` and its gradient in the joints ``variables``."""
+        rows = np.tile(np.asarray(q, float).astype(complex), (len(variables) + 1, 1))
+        rows[np.arange(1, len(variables) + 1), list(variables)] += 1j * self.STEP
+        out = self._batch(joint, rows)
+        return float(out[0].real), out[1:].imag / self.STEP
+
+
+#: extra seeded random configurations of the vectorised screen, per joint
+SCREEN = 512
+#: starts of the local refinement: the best screened configurations
+STARTS = 12
+
+
+def _box(desc, index: int, region: Mapping[int, tuple[float, float]]) -> tuple[float, float]:
+    """Search interval of one joint: the region's range, else its limits
+    (revolute limits cut to [-pi, pi]: M is 2 pi periodic in revolute angles)."""
+    if index in region:
+        return region[index]
+    lim = desc.joints[index].limits
+    lo, hi = lim.lower, lim.upper
+    if desc.joints[index].type == "revolute":
+        lo, hi = max(lo, -np.pi), min(hi, np.pi)
+    return lo, hi
+
+
+def _relevant(diagonal: DiagonalInertia, joint: int, indices: list[int], boxes: list[tuple[float, float]],
+              q_default: np.ndarray, rng: np.random.Generator) -> list[int]:
+    """The variables M_jj really depends on. In a serial chain M_jj does not
+    depend on q_0..q_j (the kinetic energy does not see where the base of
+    link j points, nor a rotation about joint j's own axis), but the expanded
+    expression keeps them in terms that cancel (sin^2 + cos^2); they are
+    dropped when moving them at random changes M_jj by no more than rounding
+    at 16 seeded configurations, else every symbolic variable is kept."""
+    later = [k for k, i in enumerate(indices) if i > joint]
+    if len(later) == len(indices):
+        return indices
+    lo, hi = np.array(boxes).T
+    states = np.tile(q_default, (32, 1))
+    states[:, indices] = rng.uniform(lo, hi, (32, len(indices)))
+    states[16:, [indices[k] for k in later]] = states[:16, [indices[k] for k in later]]
+    values = diagonal.values(joint, states)
+    scale = max(float(np.max(np.abs(values))), 1e-300)
+    if np.max(np.abs(values[:16] - values[16:])) <= 1e-11 * scale:
+        return [indices[k] for k in later]
+    return indices
 
 
 def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0,
@@ -98,13 +153,15 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0,
                          region: Mapping[int, tuple[float, float]] | None = None) -> InertiaBound:
     """Global maximum of M_jj over the joint-limit box.
 
-    M_jj is smooth; its maximum is sought from the best points of a grid
-    (5 points per variable up to 2 variables, 3 up to 4, 2 beyond) plus 16
-    random points: the 12 best are refined by bounded L-BFGS-B with the
-    exact (complex-step) gradient. Revolute limits wider than one turn are
-    cut to [-pi, pi] (M is 2 pi periodic in revolute angles). ``diagonal``
-    shares one compiled diagonal between the joints. ``region`` (joint index
-    -> (lo, hi), see :func:`check_region`) replaces those joints' limits; a
+    M_jj is smooth; its maximum is sought from a vectorised screen of a grid
+    (5 points per variable up to 2 variables, 3 up to 4, 2 beyond) plus
+    16 + SCREEN seeded random points: the STARTS best are refined by bounded
+    L-BFGS-B with the exact (complex-step) gradient, and the best of those is
+    polished to rounding. Only the variables M_jj depends on are searched
+    (see :func:`_relevant`). Revolute limits wider than one turn are cut to
+    [-pi, pi] (M is 2 pi periodic in revolute angles). ``diagonal`` shares
+    the compiled diagonal between the joints. ``region`` (joint index ->
+    (lo, hi), see :func:`check_region`) replaces those joints' limits; a
     range with lo == hi fixes the angle.
     """
     desc = model.desc
@@ -115,18 +172,14 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0,
         if lo == hi:
             q_default[index] = lo
     indices = [i for i in diagonal.variables(joint) if not (i in region and region[i][0] == region[i][1])]
+    rng = np.random.default_rng(seed)
+    if indices:
+        indices = _relevant(diagonal, joint, indices, [_box(desc, i, region) for i in indices], q_default,
+                            np.random.default_rng(seed + 1))
     if not indices:
         return InertiaBound(joint, diagonal.value(joint, q_default), tuple(float(v) for v in q_default), ())
-    bounds = []
-    for index in indices:
-        if index in region:
-            bounds.append(region[index])
-            continue
-        lim = desc.joints[index].limits
-        lo, hi = lim.lower, lim.upper
-        if desc.joints[index].type == "revolute":
-            lo, hi = max(lo, -np.pi), min(hi, np.pi)
-        bounds.append((lo, hi))
+    bounds = [_box(desc, i, region) for i in indices]
+    lo, hi = np.array(bounds).T
 
     def full(x: np.ndarray) -> np.ndarray:
         q = q_default.copy()
@@ -139,19 +192,23 @@ def max_diagonal_inertia(model: RobotModel, joint: int, *, seed: int = 0,
 
     from scipy.optimize import minimize  # here only: 0.5 s of imports a cached `sim` never needs
 
-    rng = np.random.default_rng(seed)
     per_axis = 5 if len(indices) <= 2 else (3 if len(indices) <= 4 else 2)
-    grids = [np.linspace(lo, hi, per_axis) for lo, hi in bounds]
-    candidates = [np.array(c) for c in itertools.product(*grids)]
-    candidates += [np.array([rng.uniform(lo, hi) for lo, hi in bounds]) for _ in range(16)]
-    candidates.sort(key=lambda x: -diagonal.value(joint, full(x)))
-    starts = candidates[:12]
-    best_x, best_v = starts[0], -np.inf
-    for x0 in starts:
+    grid = np.array(list(itertools.product(*[np.linspace(a, b, per_axis) for a, b in bounds])))
+    candidates = np.vstack([grid, rng.uniform(lo, hi, (16 + SCREEN, len(indices)))])
+    states = np.tile(q_default, (len(candidates), 1))
+    states[:, indices] = candidates
+    order = np.argsort(-diagonal.values(joint, states), kind="stable")
+    best_x, best_v = candidates[order[0]], -np.inf
+    for x0 in candidates[order[:STARTS]]:
         res = minimize(objective, x0, jac=True, method="L-BFGS-B", bounds=bounds)
         if -res.fun > best_v:
             best_v, best_x = -float(res.fun), res.x
-    return InertiaBound(joint, best_v, tuple(float(v) for v in full(best_x)),
+    polished = minimize(objective, best_x, jac=True, method="L-BFGS-B", bounds=bounds,
+                        options={"ftol": 1e-15, "gtol": 1e-13, "maxiter": 200})
+    if -polished.fun >= best_v:
+        best_x = polished.x
+    q = full(np.clip(best_x, lo, hi))
+    return InertiaBound(joint, diagonal.value(joint, q), tuple(float(v) for v in q),
                         tuple(str(diagonal.q[i]) for i in indices))
 
 
