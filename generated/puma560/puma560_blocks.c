@@ -9,17 +9,17 @@
 #include "puma560_blocks.h"
 #include "robogen_numeric.h"
 
-const double puma560_default_pd_kp[PUMA560_NQ] = { 13361.22322, 18914.152138, 2946.67608754, 510.489607931, 454.235718787, 514.66497715 };
-const double puma560_default_pd_kd[PUMA560_NQ] = { 528.647107031, 747.069216876, 113.886617511, 20.0079390875, 17.7421457306, 20.3707758327 };
-const double puma560_default_pid_kp[PUMA560_NQ] = { 40083.6696599, 56742.4564139, 8840.02826262, 1531.46882379, 1362.70715636, 1543.99493145 };
-const double puma560_default_pid_ki[PUMA560_NQ] = { 668061.160999, 945707.606898, 147333.804377, 25524.4803965, 22711.7859394, 25733.2488575 };
-const double puma560_default_pid_kd[PUMA560_NQ] = { 795.87157143, 1125.35225964, 172.820139262, 30.2177312461, 26.8268601063, 30.6640753757 };
+const double puma560_default_pd_kp[PUMA560_NQ] = { 13361.22322, 18914.152138, 2946.67608758, 510.489635934, 454.235718787, 514.66497715 };
+const double puma560_default_pd_kd[PUMA560_NQ] = { 528.647107031, 747.069216876, 113.886617513, 20.0079402077, 17.7421457306, 20.3707758327 };
+const double puma560_default_pid_kp[PUMA560_NQ] = { 40083.6696599, 56742.4564139, 8840.02826275, 1531.4689078, 1362.70715636, 1543.99493145 };
+const double puma560_default_pid_ki[PUMA560_NQ] = { 668061.160999, 945707.606898, 147333.804379, 25524.4817967, 22711.7859394, 25733.2488575 };
+const double puma560_default_pid_kd[PUMA560_NQ] = { 795.87157143, 1125.35225964, 172.820139265, 30.2177329263, 26.8268601063, 30.6640753757 };
 const double puma560_default_ctc_kp = 2500.0;
 const double puma560_default_ctc_kd = 100.0;
 const double puma560_default_u_max[PUMA560_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const double puma560_default_adaptive_lambda[PUMA560_NQ] = { 50.0, 50.0, 50.0, 50.0, 50.0, 50.0 };
-const double puma560_default_adaptive_kd[PUMA560_NQ] = { 267.224464399, 378.283042759, 58.9335217508, 10.2097921586, 9.08471437575, 10.293299543 };
-const double puma560_default_adaptive_gamma = 21.881134201;
+const double puma560_default_adaptive_kd[PUMA560_NQ] = { 267.224464399, 378.283042759, 58.9335217516, 10.2097927187, 9.08471437575, 10.293299543 };
+const double puma560_default_adaptive_gamma = 21.8811342012;
 const double puma560_default_adaptive_theta_max = 0.9;
 
 static const int puma560_task_rows[PUMA560_NTP] = { 0, 1, 2 };

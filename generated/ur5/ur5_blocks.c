@@ -9,16 +9,16 @@
 #include "ur5_blocks.h"
 #include "robogen_numeric.h"
 
-const double ur5_default_pd_kp[UR5_NQ] = { 10943.9046718, 10029.1106486, 2168.63728128, 644.627090574, 633.105, 42.8411828635 };
-const double ur5_default_pd_kd[UR5_NQ] = { 437.756186873, 401.164425942, 86.745491251, 25.785083623, 25.3242, 1.71364731454 };
-const double ur5_default_pid_kp[UR5_NQ] = { 32831.7140155, 30087.3319457, 6505.91184383, 1933.88127172, 1899.315, 128.523548591 };
-const double ur5_default_pid_ki[UR5_NQ] = { 547195.233591, 501455.532428, 108431.864064, 32231.3545287, 31655.25, 2142.05914318 };
-const double ur5_default_pid_kd[UR5_NQ] = { 656.634280309, 601.746638913, 130.118236877, 38.6776254344, 37.9863, 2.57047097181 };
+const double ur5_default_pd_kp[UR5_NQ] = { 10943.9928153, 10029.1106486, 2168.63728128, 644.627090574, 633.105, 42.8411828635 };
+const double ur5_default_pd_kd[UR5_NQ] = { 437.759712614, 401.164425942, 86.7454912512, 25.785083623, 25.3242, 1.71364731454 };
+const double ur5_default_pid_kp[UR5_NQ] = { 32831.978446, 30087.3319457, 6505.91184384, 1933.88127172, 1899.315, 128.523548591 };
+const double ur5_default_pid_ki[UR5_NQ] = { 547199.640767, 501455.532428, 108431.864064, 32231.3545287, 31655.25, 2142.05914317 };
+const double ur5_default_pid_kd[UR5_NQ] = { 656.639568921, 601.746638913, 130.118236877, 38.6776254345, 37.9863, 2.57047097181 };
 const double ur5_default_ctc_kp = 2500.0;
 const double ur5_default_ctc_kd = 100.0;
 const double ur5_default_u_max[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const double ur5_default_adaptive_lambda[UR5_NQ] = { 50.0, 50.0, 50.0, 50.0, 50.0, 50.0 };
-const double ur5_default_adaptive_kd[UR5_NQ] = { 218.878093436, 200.582212971, 43.3727456255, 12.8925418115, 12.6621, 0.85682365727 };
+const double ur5_default_adaptive_kd[UR5_NQ] = { 218.879856307, 200.582212971, 43.3727456256, 12.8925418115, 12.6621, 0.85682365727 };
 const double ur5_default_adaptive_gamma = 15.8615739878;
 const double ur5_default_adaptive_theta_max = 1.879;
 
