@@ -35,7 +35,7 @@ def _run(n, zero, order, m, b):
     env = {"M": _Guard(m, zero), "B": b}
     for target, expression in statements:  # the guard raises if a zero entry is read
         env[target] = eval(expression, {"__builtins__": {}}, env)  # noqa: S307
-    return np.array([env[f"ddq{a}"] for a in range(n)]), ops, fill, env
+    return np.array([env[f"fd_ddq{a}"] for a in range(n)]), ops, fill, env
 
 
 class _Guard:

@@ -82,7 +82,7 @@ def factor_statements(n: int, zero: frozenset[tuple[int, int]], order: Sequence[
             ) -> tuple[list[tuple[str, str]], OperationCount, int]:
     """``(local, expression)`` statements of L D L^T and the solve, in
     elimination ``order``; ``entry(a, b)`` is M's entry (joint indices),
-    ``rhs(a)`` tau - bias of joint a. The solution is in ``ddq<a>``."""
+    ``rhs(a)`` tau - bias of joint a. The solution is in ``fd_ddq<a>``."""
     pattern = lower_pattern(n, zero, order)
     statements: list[tuple[str, str]] = []
     add = mul = div = 0
@@ -108,8 +108,8 @@ def factor_statements(n: int, zero: frozenset[tuple[int, int]], order: Sequence[
         statements.append((f"fd_y{name[i]}", _sum(rhs(order[i]), terms)))
         add, mul = add + len(terms) + 1, mul + len(terms)
     for i in reversed(range(n)):  # D L^T x = y
-        terms = [f"fd_l{name[k]}_{name[i]}*ddq{name[k]}" for k in range(i + 1, n) if pattern[k][i]]
-        statements.append((f"ddq{name[i]}", _sum(f"fd_y{name[i]}*fd_r{name[i]}", terms)))
+        terms = [f"fd_l{name[k]}_{name[i]}*fd_ddq{name[k]}" for k in range(i + 1, n) if pattern[k][i]]
+        statements.append((f"fd_ddq{name[i]}", _sum(f"fd_y{name[i]}*fd_r{name[i]}", terms)))
         add, mul = add + len(terms), mul + len(terms) + 1
     fill = sum(pattern[i][j] for i in range(n) for j in range(i))
     return statements, OperationCount(add=add, mul=mul, div=div), fill
@@ -152,7 +152,7 @@ def mass_solve_plan(mass_bias: KernelPlan, n: int) -> MassSolvePlan:
     for target, expression in head + factor:
         lines += wrap_statement(f"    const double {target} = ", expression)
     for a in range(n):
-        lines.append(f"    out[{a}] = ddq{a};")
+        lines.append(f"    out[{a}] = fd_ddq{a};")
     for k, a in enumerate(order):
         lines.append(f"    pivots[{k}] = fd_d{a};")
     operations = mass_bias.operations + factor_ops
