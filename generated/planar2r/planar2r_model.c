@@ -845,10 +845,10 @@ static void planar2r_forward_dynamics_unchecked(const double q[PLANAR2R_NQ], con
     const double fd_r1 = 1.0/fd_d1;
     const double fd_y0 = tau[0] - fd_h0;
     const double fd_y1 = tau[1] - fd_h1 - fd_l1_0*fd_y0;
-    const double ddq1 = fd_y1*fd_r1;
-    const double ddq0 = fd_y0*fd_r0 - fd_l1_0*ddq1;
-    out[0] = ddq0;
-    out[1] = ddq1;
+    const double fd_ddq1 = fd_y1*fd_r1;
+    const double fd_ddq0 = fd_y0*fd_r0 - fd_l1_0*fd_ddq1;
+    out[0] = fd_ddq0;
+    out[1] = fd_ddq1;
     pivots[0] = fd_d0;
     pivots[1] = fd_d1;
 }

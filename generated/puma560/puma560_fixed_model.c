@@ -5376,18 +5376,19 @@ static void puma560_fixed_forward_dynamics_unchecked(const double q[PUMA560_FIXE
         - fd_l1_2*fd_y2;
     const double fd_y0 = tau[0] - fd_h0 - fd_l0_5*fd_y5 - fd_l0_4*fd_y4 - fd_l0_3*fd_y3
         - fd_l0_2*fd_y2 - fd_l0_1*fd_y1;
-    const double ddq0 = fd_y0*fd_r0;
-    const double ddq1 = fd_y1*fd_r1 - fd_l0_1*ddq0;
-    const double ddq2 = fd_y2*fd_r2 - fd_l1_2*ddq1 - fd_l0_2*ddq0;
-    const double ddq3 = fd_y3*fd_r3 - fd_l2_3*ddq2 - fd_l1_3*ddq1 - fd_l0_3*ddq0;
-    const double ddq4 = fd_y4*fd_r4 - fd_l2_4*ddq2 - fd_l1_4*ddq1 - fd_l0_4*ddq0;
-    const double ddq5 = fd_y5*fd_r5 - fd_l3_5*ddq3 - fd_l2_5*ddq2 - fd_l1_5*ddq1 - fd_l0_5*ddq0;
-    out[0] = ddq0;
-    out[1] = ddq1;
-    out[2] = ddq2;
-    out[3] = ddq3;
-    out[4] = ddq4;
-    out[5] = ddq5;
+    const double fd_ddq0 = fd_y0*fd_r0;
+    const double fd_ddq1 = fd_y1*fd_r1 - fd_l0_1*fd_ddq0;
+    const double fd_ddq2 = fd_y2*fd_r2 - fd_l1_2*fd_ddq1 - fd_l0_2*fd_ddq0;
+    const double fd_ddq3 = fd_y3*fd_r3 - fd_l2_3*fd_ddq2 - fd_l1_3*fd_ddq1 - fd_l0_3*fd_ddq0;
+    const double fd_ddq4 = fd_y4*fd_r4 - fd_l2_4*fd_ddq2 - fd_l1_4*fd_ddq1 - fd_l0_4*fd_ddq0;
+    const double fd_ddq5 = fd_y5*fd_r5 - fd_l3_5*fd_ddq3 - fd_l2_5*fd_ddq2 - fd_l1_5*fd_ddq1
+        - fd_l0_5*fd_ddq0;
+    out[0] = fd_ddq0;
+    out[1] = fd_ddq1;
+    out[2] = fd_ddq2;
+    out[3] = fd_ddq3;
+    out[4] = fd_ddq4;
+    out[5] = fd_ddq5;
     pivots[0] = fd_d5;
     pivots[1] = fd_d4;
     pivots[2] = fd_d3;
