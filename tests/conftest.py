@@ -98,6 +98,21 @@ def models(robogen_cache: Path, desc: Callable[[str], RobotDescription]) -> dict
     return _Lazy(lambda name: derive_kinematic_model(desc(name)))
 
 
+@pytest.fixture(scope="session")
+def dynamic_models(robogen_cache: Path, desc: Callable[[str], RobotDescription]) -> Callable[[str], Any]:
+    """name -> RobotModel with both dynamic formulations (``derive_model``), derived once."""
+    from generator.derive.model import derive_model
+
+    cache: dict[str, Any] = {}
+
+    def get(name: str) -> Any:
+        if name not in cache:
+            cache[name] = derive_model(desc(name))
+        return cache[name]
+
+    return get
+
+
 def derive_kinematic_model(description: RobotDescription):
     """``derive_model`` without the dynamic formulations where it allows that."""
     import inspect

@@ -13,13 +13,13 @@ import pytest
 import sympy as sp
 
 from generator.verify.checks import CheckReport, require_checked, run_checks
-from generator.describe import load_description, parse_description
+from generator.describe import parse_description
 from generator.derive.dynamics.chain import pseudo_inertia
 from generator.derive.dynamics.lagrange import derive_lagrange
 from generator.derive.dynamics.newton_euler import derive_newton_euler
 from generator.errors import DescriptionError, ModelCheckError
 from generator.control.gains import controller_gains, max_diagonal_inertia
-from generator.derive.model import NumericModel, derive_model
+from generator.derive.model import NumericModel
 from generator.derive.simplify import is_trig_zero
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
@@ -27,15 +27,8 @@ ALL = ("planar2r", "enp3dof", "scara", "puma560")
 
 
 @pytest.fixture(scope="module")
-def models():
-    cache: dict = {}
-
-    def get(name: str):
-        if name not in cache:
-            cache[name] = derive_model(load_description(ROBOTS / f"{name}.yaml"))
-        return cache[name]
-
-    return get
+def models(dynamic_models):
+    return dynamic_models
 
 
 @pytest.fixture(scope="module")

@@ -6,29 +6,18 @@ successive finer grids around the best point (no optimiser, no gradient)."""
 from __future__ import annotations
 
 import itertools
-from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
 
 from generator.control.gains import _relevant, max_diagonal_inertia
-from generator.derive.model import derive_model
-from generator.describe import load_description
 
-ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 
 
 @pytest.fixture(scope="module")
-def models():
-    cache: dict = {}
-
-    def get(name: str):
-        if name not in cache:
-            cache[name] = derive_model(load_description(ROBOTS / f"{name}.yaml"))
-        return cache[name]
-
-    return get
+def models(dynamic_models):
+    return dynamic_models
 
 
 def brute_force_max(model, joint: int, drop: int = 0) -> tuple[float, list[str]]:
