@@ -9,6 +9,10 @@
  * snprintf otherwise (a value within the scaling error of a rounding tie,
  * a value out of the exact powers of ten, a NaN or an infinity).
  *
+ * A binary log (csv_log_open's binary = 1) keeps the header line as text and
+ * writes each row as its doubles in the machine's byte order, unrounded: the
+ * Python API reads it with numpy.frombuffer, with no text in between.
+ *
  * Hand-written, included by harness.c only; C99, no allocation. Built with
  * -DCSV_LOG_PRINTF every value goes through snprintf (the tests' reference).
  */
@@ -32,6 +36,7 @@
 typedef struct {
     FILE *file;
     int columns;
+    int binary;                            /* 1: rows as raw doubles after the header line */
     unsigned char digits[CSV_MAX_COLUMNS]; /* CSV_G9, CSV_G12 or CSV_INT per column */
     long used;                             /* doubles in the buffer */
     double values[CSV_BUFFER_VALUES];
@@ -148,11 +153,13 @@ static int csv_format_g(char *out, double x, int digits)
     return len;
 }
 
-/* Start a log on an open file, its header already written; digits[] holds each column's format. */
-static void csv_log_open(csv_log *log, FILE *file, const unsigned char *digits, int columns)
+/* Start a log on an open file, its header already written; digits[] holds each column's format
+ * (binary: rows written as raw doubles, digits unused). */
+static void csv_log_open(csv_log *log, FILE *file, const unsigned char *digits, int columns, int binary)
 {
     log->file = file;
     log->columns = columns;
+    log->binary = binary;
     log->used = 0;
     memcpy(log->digits, digits, (size_t)columns);
 }
@@ -164,6 +171,11 @@ static void csv_log_flush(csv_log *log)
     long r;
     int j;
     if (log->file == NULL) {
+        return;
+    }
+    if (log->binary) {
+        fwrite(log->values, sizeof(double), (size_t)log->used, log->file);
+        log->used = 0;
         return;
     }
     for (r = 0; r < log->used; r += log->columns) {

@@ -922,14 +922,14 @@ static void add_column(FILE *f, unsigned char *digits, int *n, const char *prefi
 }
 
 /* The header and the format of every column; log_row() fills them in this order. */
-static void open_log(simulation *s, const char *path)
+static void open_log(simulation *s, const char *path, int binary)
 {
     static const char *const joint_columns[7] = {"qd", "q", "dqd", "dq", "u", "i", "v"};
     static const int joint_digits[7] = {CSV_G12, CSV_G12, CSV_G12, CSV_G12, CSV_G12, CSV_G9, CSV_G12};
     static const char *const task_columns[8] = {"rdx", "rdy", "rdz", "rx", "ry", "rz", "w", "energy"};
     unsigned char digits[CSV_MAX_COLUMNS];
     int i, k, n = 0;
-    FILE *f = fopen(path, "w");
+    FILE *f = fopen(path, binary ? "wb" : "w");
     if (f == NULL) {
         fail(2, "cannot write the log file");
     }
@@ -952,7 +952,7 @@ static void open_log(simulation *s, const char *path)
         for (i = 0; i < H_NQ; ++i) add_column(f, digits, &n, "im", i, CSV_G9);
     }
     fputc('\n', f);
-    csv_log_open(&s->log, f, digits, n);
+    csv_log_open(&s->log, f, digits, n, binary);
     open_csv = &s->log;
     atexit(close_log); /* a block's error or divergence exits: its rows so far are kept */
 }
@@ -1449,8 +1449,9 @@ int main(int argc, char **argv)
     int status;
     clock_t cpu_start;
     double wall_start, loop_wall, loop_cpu;
-    if (argc != 3) {
-        fail(2, "usage: harness CONFIG LOG");
+    int binary = argc == 4 && strcmp(argv[3], "--binary") == 0;
+    if (argc != 3 && !binary) {
+        fail(2, "usage: harness CONFIG LOG [--binary]");
     }
     read_config(argv[1], &s.c);
     setup_drive(&s);
@@ -1459,7 +1460,7 @@ int main(int argc, char **argv)
     setup_controller(&s);
     setup_estimator(&s);
     setup_bounds(&s);
-    open_log(&s, argv[2]);
+    open_log(&s, argv[2], binary);
     start_blocks(&s);
     steps = (long)floor(s.c.t_end / s.c.dt + 0.5);
     cpu_start = clock();

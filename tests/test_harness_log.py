@@ -41,7 +41,7 @@ int main(int argc, char **argv)
     char ours[64], theirs[64];
     long i, bad = 0;
     FILE *f = fopen(argv[2], "w"), *g = fopen(argv[3], "w");
-    csv_log_open(&table, f, digits, 3);
+    csv_log_open(&table, f, digits, 3, 0);
     for (i = 0; i < n; ++i) {
         uint64_t u = next();
         double x, *row;

@@ -114,6 +114,23 @@ def read_log(path: Path) -> dict[str, np.ndarray]:
     return {name: data[:, k] for k, name in enumerate(header)}
 
 
+def read_binary_log(path: Path) -> dict[str, np.ndarray]:
+    """A binary harness log (``harness CONFIG LOG --binary``) as columns:
+    the CSV's header line, then the rows as native-endian doubles, unrounded.
+
+    Raises:
+        SimulationError: the file is not a whole number of rows.
+    """
+    data = path.read_bytes()
+    end = data.find(b"\n")
+    header = data[:end].decode("ascii").split(",") if end >= 0 else []
+    body = data[end + 1:] if end >= 0 else b""
+    if not header or len(body) % (8 * len(header)):
+        raise SimulationError(f"{path}: not a binary harness log ({len(body)} bytes after the header)")
+    rows = np.frombuffer(body, dtype=np.float64).reshape(-1, len(header))
+    return {name: rows[:, k].copy() for k, name in enumerate(header)}
+
+
 def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, returncode: int,
               message: str) -> dict[str, Any]:
     """The key numbers of a run (``summary.json``)."""
@@ -195,11 +212,14 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child, between
 _PR_SET_PDEATHSIG = 1
 
 
-def run_harness(binary: Path, config: Path, log: Path) -> subprocess.CompletedProcess[str]:
+def run_harness(binary: Path, config: Path, log: Path, *,
+                binary_log: bool = False) -> subprocess.CompletedProcess[str]:
     """Run the harness; it dies with this process (Linux) and is killed if
-    this process is interrupted. Paths go to it as whole arguments."""
+    this process is interrupted. Paths go to it as whole arguments.
+    ``binary_log``: the log's rows as raw doubles (:func:`read_binary_log`)."""
     preexec = _die_with_parent if sys.platform.startswith("linux") else None
-    with subprocess.Popen([str(binary), str(config), str(log)], stdout=subprocess.PIPE,
+    arguments = [str(binary), str(config), str(log)] + (["--binary"] if binary_log else [])
+    with subprocess.Popen(arguments, stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, text=True, preexec_fn=preexec) as process:
         try:
             stdout, stderr = process.communicate()
@@ -220,6 +240,45 @@ def scenario_harness(scenario: Scenario) -> tuple[Path, ModelSource]:
     return build_harness(plain, source), source
 
 
+@dataclass(frozen=True)
+class Execution:
+    """One harness run of a scenario: its log as columns and its summary."""
+
+    log: dict[str, np.ndarray]
+    summary: dict[str, Any]
+    returncode: int
+    message: str
+    source: ModelSource
+
+
+def execute_scenario(scenario: Scenario, folder: Path, *, binary_log: bool = False) -> Execution:
+    """Build (if needed) and run the harness of ``scenario`` in ``folder``
+    (a folder of the caller's own: ``harness.cfg`` and the log go there, as
+    ``log.csv``, or ``log.f64`` with ``binary_log``), and summarise the run.
+
+    Raises:
+        SimulationError: the harness could not be built or configured.
+    """
+    binary, source = scenario_harness(scenario)
+    log_path = folder / ("log.f64" if binary_log else "log.csv")
+    config = folder / "harness.cfg"
+    config.write_text("\n".join(harness_config(scenario)) + "\n")
+    start = time.perf_counter()
+    result = run_harness(binary, config, log_path, binary_log=binary_log)
+    wall = time.perf_counter() - start
+    message = result.stderr.strip()
+    # 3 diverged, 5 tracking lost, 6 stopped at a joint limit
+    if result.returncode not in (0, 3, 5, EXIT_JOINT_LIMIT) or not log_path.is_file():
+        raise SimulationError(message or f"harness exited with status {result.returncode}")
+    harness_summary = json.loads(result.stdout) if result.returncode in (0, EXIT_JOINT_LIMIT) else {}
+    wall = float(harness_summary.get("wall_s", 0.0)) or wall
+    log = read_binary_log(log_path) if binary_log else read_log(log_path)
+    summary = summarise(scenario, log, wall, result.returncode, message or "ok")
+    summary["cpu_s"] = harness_summary.get("cpu_s")  # the loop's CPU time; wall_s is its monotonic wall time
+    summary["joint_limit"] = harness_summary.get("joint_limit")
+    return Execution(log, summary, result.returncode, message, source)
+
+
 def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunResult:
     """Build (if needed) and run the harness; write log, summary and figures.
 
@@ -235,25 +294,10 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
         generator.outputs.OutputError: ``out`` is in the way.
     """
     old = owned_files(out, "result folder", legacy=legacy_result_files)
-    binary, source = scenario_harness(scenario)
     staging = staging_folder(out)
     try:
-        log_path = staging / "log.csv"
-        config = staging / "harness.cfg"
-        config.write_text("\n".join(harness_config(scenario)) + "\n")
-        start = time.perf_counter()
-        result = run_harness(binary, config, log_path)
-        wall = time.perf_counter() - start
-        message = result.stderr.strip()
-        # 3 diverged, 5 tracking lost, 6 stopped at a joint limit
-        if result.returncode not in (0, 3, 5, EXIT_JOINT_LIMIT) or not log_path.is_file():
-            raise SimulationError(message or f"harness exited with status {result.returncode}")
-        harness_summary = json.loads(result.stdout) if result.returncode in (0, EXIT_JOINT_LIMIT) else {}
-        wall = float(harness_summary.get("wall_s", 0.0)) or wall
-        log = read_log(log_path)
-        summary = summarise(scenario, log, wall, result.returncode, message or "ok")
-        summary["cpu_s"] = harness_summary.get("cpu_s")  # the loop's CPU time; wall_s is its monotonic wall time
-        summary["joint_limit"] = harness_summary.get("joint_limit")
+        execution = execute_scenario(scenario, staging)
+        log, summary, source = execution.log, execution.summary, execution.source
         if plots:
             from .plots import write_figures
 
@@ -265,4 +309,4 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)
-    return RunResult(scenario, out / "log.csv", summary, result.returncode, message, source.origin)
+    return RunResult(scenario, out / "log.csv", summary, execution.returncode, execution.message, source.origin)
