@@ -14,6 +14,9 @@ import shutil
 STRICT_FLAGS = ("-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror")
 #: Optimisation of the harness and test builds.
 OPTIMISE_FLAGS = ("-O2",)
+#: Optimisation of the model libraries that ``eval`` and the Python API load
+#: (portable: no -march, as a cache entry may be shared between machines).
+LIBRARY_FLAGS = ("-O3",)
 #: The sanitizer build of the harness and the kernels (gcc): out-of-bounds
 #: access and undefined behaviour abort the run instead of going unnoticed
 #: (float-cast-overflow: gcc leaves it out of -fsanitize=undefined).

@@ -20,20 +20,18 @@ import re
 import subprocess
 import tempfile
 from collections.abc import Mapping
+from typing import Any
 from pathlib import Path
 
 import numpy as np
 
 from ..derive.quantities import QUANTITY_BY_NAME
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
+from ..emit.toolchain import LIBRARY_FLAGS, STRICT_FLAGS, c_compiler
 from ..errors import GeneratorError
+from .batch import SCALAR_KERNELS, STATUS_KERNELS, batch_kernels, batch_source
 from .models import ModelSource
 
 _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
-#: Quantities whose C output is one number whatever the registry shape says.
-_SCALAR = ("jacobian_det", "manipulability")
-#: The kernels that return a status code.
-_STATUS_KERNELS = ("forward_dynamics", "forward_dynamics_derivatives")
 #: Status codes of ``<robot>_forward_dynamics`` (the generated header's).
 _STATUS = {5: "the mass matrix is not positive definite at this state",
            6: "an input (q, dq, tau or p) is NaN or infinite",
@@ -50,25 +48,36 @@ def _model_files(source: ModelSource) -> list[Path]:
     return [folder / f"{source.robot}_model.c", folder / f"{source.robot}_model.h", folder / "robogen_numeric.h"]
 
 
-def compile_command(compiler: str, source: ModelSource, out: str) -> list[str]:
-    """The compile command of the shared library of ``source``."""
-    return [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-fPIC", "-shared", f"-I{source.folder}",
-            str(source.folder / f"{source.robot}_model.c"), "-o", out, "-lm"]
+def _batch_text(source: ModelSource) -> str:
+    """The batch loops of the library (:mod:`.batch`), from the model header."""
+    header = source.folder / f"{source.robot}_model.h"
+    return batch_source(source.robot, batch_kernels(header.read_text(), source.robot,
+                                                    header_sizes(header, source.robot)))
 
 
-def library_digest(compiler: str, source: ModelSource) -> str:
+def compile_command(compiler: str, source: ModelSource, out: str, batch: str) -> list[str]:
+    """The compile command of the shared library of ``source`` (``batch``:
+    the path of its ``<robot>_batch.c``)."""
+    return [compiler, *STRICT_FLAGS, *LIBRARY_FLAGS, "-fPIC", "-shared", f"-I{source.folder}",
+            str(source.folder / f"{source.robot}_model.c"), batch, "-o", out, "-lm"]
+
+
+def library_digest(compiler: str, source: ModelSource, batch: str) -> str:
     """Hash of the compile command (the folder left out: equal bytes give the
-    same library wherever they are) and of the bytes it compiles."""
-    command = " ".join(compile_command(compiler, source, "OUT")).replace(str(source.folder), "<folder>")
+    same library wherever they are) and of the bytes it compiles (``batch``:
+    the text of the batch loops)."""
+    command = " ".join(compile_command(compiler, source, "OUT", "BATCH")).replace(str(source.folder), "<folder>")
     digest = hashlib.sha256(command.encode())
     for path in _model_files(source):
         digest.update(path.name.encode() + b"\0")
         digest.update(path.read_bytes())
+    digest.update(b"batch\0" + batch.encode())
     return digest.hexdigest()[:20]
 
 
 def shared_library(source: ModelSource) -> Path:
-    """The compiled ``lib<robot>_model.so`` of ``source`` (built now when missing).
+    """The compiled ``lib<robot>_model.so`` of ``source`` with its batch
+    loops (built now when missing).
 
     Raises:
         NativeUnavailable: no C compiler, or it rejected the source.
@@ -76,21 +85,27 @@ def shared_library(source: ModelSource) -> Path:
     compiler = c_compiler()
     if compiler is None:
         raise NativeUnavailable("no C compiler found (install gcc)")
-    library = source.entry / f"lib-{library_digest(compiler, source)}" / f"lib{source.robot}_model.so"
+    batch = _batch_text(source)
+    library = source.entry / f"lib-{library_digest(compiler, source, batch)}" / f"lib{source.robot}_model.so"
     if library.is_file():
         return library
     library.parent.mkdir(parents=True, exist_ok=True)
     fd, temporary = tempfile.mkstemp(dir=library.parent, prefix=f".{library.name}.", suffix=".tmp")
     os.close(fd)
+    batch_fd, batch_path = tempfile.mkstemp(dir=library.parent, prefix=f".{source.robot}_batch.", suffix=".c")
+    with os.fdopen(batch_fd, "w") as handle:
+        handle.write(batch)
     try:
-        result = subprocess.run(compile_command(compiler, source, temporary), capture_output=True, text=True)
+        result = subprocess.run(compile_command(compiler, source, temporary, batch_path),
+                                capture_output=True, text=True)
         if result.returncode != 0:
             last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
             raise NativeUnavailable(f"compiling {source.folder / (source.robot + '_model.c')} failed: {last}")
         os.replace(temporary, library)
     finally:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
+        for path in (temporary, batch_path):
+            if os.path.exists(path):
+                os.unlink(path)
     return library
 
 
@@ -134,6 +149,8 @@ class NativeModel:
         sizes = header_sizes(source.folder / f"{self.robot}_model.h", self.robot)
         self.nq, self.np_, self.ntask = sizes["NQ"], sizes["NP"], sizes["NTASK"]
         self.nr, self.nb = sizes["NR"], sizes["NB"]
+        self._lengths = {"q": self.nq, "dq": self.nq, "ddq": self.nq, "tau": self.nq, "p": self.np_}
+        self._batch: dict[str, ctypes._CFuncPtr] = {}
         try:
             self._lib = ctypes.CDLL(str(shared_library(source)))
         except OSError as exc:
@@ -155,7 +172,7 @@ class NativeModel:
         return name != "jacobian_det" or self.ntask == self.nq
 
     def shape(self, name: str) -> tuple[int, int]:
-        if name in _SCALAR:
+        if name in SCALAR_KERNELS:
             return (1, 1)
         return QUANTITY_BY_NAME[name].shape(self.nq, self.ntask, standard=self.nr, base=self.nb)
 
@@ -164,38 +181,87 @@ class NativeModel:
         regressors', read from the library's tables), else None."""
         return self._column_names.get(name)
 
-    def _function(self, name: str) -> ctypes._CFuncPtr:
-        function = getattr(self._lib, f"{self.robot}_{name}")
-        function.argtypes = [_DOUBLE_P] * (len(QUANTITY_BY_NAME[name].inputs) + 1)
-        function.restype = ctypes.c_int if name in _STATUS_KERNELS else None
+    def symbol(self, name: str) -> Any:
+        """The library's function ``<robot>_<name>`` (untyped), or None."""
+        return getattr(self._lib, f"{self.robot}_{name}", None)
+
+    def lengths(self) -> dict[str, int]:
+        """The length of every kernel input (``p`` too)."""
+        return dict(self._lengths)
+
+    def _batch_function(self, name: str) -> ctypes._CFuncPtr:
+        """The typed C loop of quantity ``name`` (pointers passed as addresses)."""
+        function = self._batch.get(name)
+        if function is None:
+            function = getattr(self._lib, f"{self.robot}_{name}_batch")
+            function.argtypes = ([ctypes.c_long] + [ctypes.c_void_p, ctypes.c_long] * len(QUANTITY_BY_NAME[name].inputs)
+                                 + [ctypes.c_void_p, ctypes.c_void_p])
+            function.restype = ctypes.c_long
+            self._batch[name] = function
         return function
+
+    def evaluate_batch(self, name: str, inputs: Mapping[str, np.ndarray], count: int
+                       ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Quantity ``name`` at ``count`` states in one call of its C loop.
+
+        Args:
+            inputs: every input of the quantity (registry order; ``p``
+                included): an array of shape ``(count, length)``, one vector
+                per state, or ``(length,)``, one vector for every state.
+
+        Returns:
+            The results, shape ``(count, rows, cols)``, and the status of
+            each state for the kernels that return one (else None).
+
+        Raises:
+            ValueError: an input is missing or has the wrong shape.
+        """
+        quantity = QUANTITY_BY_NAME[name]
+        rows, cols = self.shape(name)
+        lengths = self._lengths
+        arguments: list[Any] = [count]
+        keep = []
+        for key in quantity.inputs:
+            if key not in inputs:
+                raise ValueError(f"{name} needs {key}")
+            array = np.ascontiguousarray(inputs[key], dtype=np.float64)
+            shared = array.ndim == 1
+            if array.shape[-1:] != (lengths[key],) or (not shared and array.shape != (count, lengths[key])):
+                want = f"({lengths[key]},) or ({count}, {lengths[key]})"
+                raise ValueError(f"{key}: expected shape {want}, got {array.shape}")
+            if array.size == 0:  # p of a robot without parameters: a pointer to something
+                array = np.zeros(1)
+            keep.append(array)
+            arguments += [array.ctypes.data, 0 if shared else lengths[key]]
+        out = np.empty((count, rows * cols))
+        status = np.zeros(max(count, 1), dtype=np.intc)
+        arguments += [out.ctypes.data, status.ctypes.data]
+        self._batch_function(name)(*arguments)
+        values = out.reshape(count, cols, rows).transpose(0, 2, 1)
+        return values, (status[:count] if name in STATUS_KERNELS else None)
 
     def evaluate_many(self, name: str, states: list[Mapping[str, np.ndarray]]) -> list[np.ndarray]:
         """Evaluate quantity ``name`` at each state (input name -> vector;
-        ``p`` included), one library call per state.
+        ``p`` included), in one call of the kernel's C loop.
 
         Raises:
             ValueError: an input has the wrong length, or forward dynamics
                 failed at a state (the message says why).
         """
         quantity = QUANTITY_BY_NAME[name]
-        function = self._function(name)
-        rows, cols = self.shape(name)
-        lengths = {"q": self.nq, "dq": self.nq, "ddq": self.nq, "tau": self.nq, "p": self.np_}
-        results = []
-        for state in states:
-            arrays = []
-            for key in quantity.inputs:
-                vector = np.ascontiguousarray(state[key], dtype=np.float64).reshape(-1)
+        lengths = self.lengths()
+        stacked = {}
+        for key in quantity.inputs:
+            vectors = [np.asarray(state[key], dtype=np.float64).reshape(-1) for state in states]
+            for vector in vectors:
                 if vector.size != lengths[key]:
                     raise ValueError(f"{key}: expected {lengths[key]} values, got {vector.size}")
-                arrays.append(vector if vector.size else np.zeros(1))
-            out = np.zeros(rows * cols)
-            status = function(*(a.ctypes.data_as(_DOUBLE_P) for a in arrays), out.ctypes.data_as(_DOUBLE_P))
-            if name in _STATUS_KERNELS and status != 0:
-                raise ValueError(_STATUS.get(status, f"forward dynamics status {status}"))
-            results.append(out.reshape((rows, cols), order="F"))
-        return results
+            stacked[key] = np.array(vectors).reshape(len(states), lengths[key])
+        values, status = self.evaluate_batch(name, stacked, len(states))
+        if status is not None and np.any(status != 0):
+            code = int(status[np.flatnonzero(status)[0]])
+            raise ValueError(_STATUS.get(code, f"forward dynamics status {code}"))
+        return list(values)
 
     def evaluate(self, name: str, state: Mapping[str, np.ndarray]) -> np.ndarray:
         """Evaluate quantity ``name`` at one state (see :meth:`evaluate_many`)."""
