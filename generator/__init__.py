@@ -15,3 +15,13 @@ import os as _os
 # other on a busy machine (SciPy's L-BFGS-B in the gains search ran ten times
 # slower on 2 shared cores). No effect when NumPy was imported first.
 _os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+
+def __getattr__(name: str) -> object:
+    """``from generator import Robot``: the Python API, imported on first use
+    (the command line does not pay for it)."""
+    if name in ("Robot", "RobotError", "IKResult", "SimulationLog"):
+        from . import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'generator' has no attribute {name!r}")
