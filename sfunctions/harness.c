@@ -58,6 +58,16 @@
 #include "robogen_numeric.h" /* beside the binding, in every robot folder */
 #include "csv_log.h"        /* the buffered log, beside this file */
 
+/* Built with -DHARNESS_LIBRARY the file is the simulation core of another
+ * translation unit (sfunctions/fmu_fmi2.c includes it): no main, no log, and
+ * an error ends the call through harness_exit(), which the includer defines
+ * (it returns to the caller instead of ending the process). */
+#ifdef HARNESS_LIBRARY
+static void harness_exit(int code);
+#else
+#define harness_exit exit
+#endif
+
 #define MAX_EVENTS 32
 #define MAX_LINE 4096
 /* default bound of the number of base steps (the config's max_steps) */
@@ -149,7 +159,7 @@ typedef struct {
 static void fail(int code, const char *message)
 {
     fprintf(stderr, "harness: %s\n", message);
-    exit(code);
+    harness_exit(code);
 }
 
 static int read_vector(char *rest, double *out, int n)
@@ -341,7 +351,7 @@ static void read_config(const char *path, config *c)
         if (!ok) {
             fprintf(stderr, "harness: %s line %d: bad value for '%s'\n", path, number, key);
             fclose(f);
-            exit(2);
+            harness_exit(2);
         }
     }
     fclose(f);
@@ -350,7 +360,7 @@ static void read_config(const char *path, config *c)
     }
     if (!(c->t_end / c->dt <= c->max_steps) || !(c->t_end / c->dt <= 1e15)) {
         fprintf(stderr, "harness: t_end / dt = %g steps exceeds max_steps %g\n", c->t_end / c->dt, c->max_steps);
-        exit(2);
+        harness_exit(2);
     }
     if (c->pwm_events && !(c->drive == 2 && c->pwm_voltage > 0.0 && c->pwm_frequency > 0.0)) {
         fail(2, "pwm_events needs drive 2 and a switching pwm (frequency > 0)");
@@ -378,7 +388,7 @@ static int period_ratio(double period, double dt, const char *what)
     int k = r >= 0.5 && r <= MAX_WHOLE ? (int)floor(r + 0.5) : 0; /* never an out-of-range cast */
     if (k < 1 || fabs(r - k) > 1e-9 * r) {
         fprintf(stderr, "harness: the %s sample time %g is not a multiple of dt %g\n", what, period, dt);
-        exit(2);
+        harness_exit(2);
     }
     return k;
 }
@@ -390,7 +400,7 @@ static void init_block(block *b, const sl_methods *m, int nparams, double dt)
     for (k = 0; k < nparams; ++k) {
         if (b->S.params[k] == NULL) {
             fprintf(stderr, "harness: %s: dialog parameter %d was not set\n", m->name, k);
-            exit(4);
+            harness_exit(4);
         }
     }
     b->m = m;
@@ -402,7 +412,7 @@ static void init_block(block *b, const sl_methods *m, int nparams, double dt)
     }
     if (b->S.error != NULL) {
         fprintf(stderr, "harness: %s: %s\n", m->name, b->S.error);
-        exit(4);
+        harness_exit(4);
     }
     for (k = 0; k < b->S.num_sample_times; ++k) {
         b->ratio[k] = b->S.period[k] > 0.0 ? period_ratio(b->S.period[k], dt, m->name) : 0;
@@ -437,7 +447,7 @@ static void check(const block *b)
 {
     if (b->S.error != NULL) {
         fprintf(stderr, "harness: %s at t = %.6f s: %s\n", b->m->name, b->S.t, b->S.error);
-        exit(b->S.error && strstr(b->S.error, "diverged") ? 3 : 4);
+        harness_exit(b->S.error && strstr(b->S.error, "diverged") ? 3 : 4);
     }
 }
 
@@ -571,6 +581,7 @@ typedef struct {
     int has_disturbance; /* plant friction or torque or voltage events: apply_events() works each step */
     double per_amp[H_NQ], kb_gr[H_NQ]; /* the drive's Gr Kt (N m/A) and Kb Gr (V s/rad) per joint */
     int log_phase; /* step % log_every, counted */
+    int ctrl_hit, traj_hit, est_hit; /* the sample hits of the present step (step_outputs()) */
 } simulation;
 
 /* drive constant `column` (H_DRIVE_*) of joint i */
@@ -896,6 +907,7 @@ static double drive_voltage(const simulation *s, int i, double amps)
 }
 
 /* ---------------------------------------------------------------- logging */
+#ifndef HARNESS_LIBRARY
 
 /* The log's one open log: written out by whatever ends the run (exit() included). */
 static csv_log *open_csv;
@@ -971,6 +983,8 @@ static double logged_voltage(const simulation *s, int i)
     return s->c.pwm_frequency > 0.0 && s->v_count > 0 ? s->v_sum[i] / (double)s->v_count : s->voltage[i];
 }
 
+#endif /* HARNESS_LIBRARY */
+
 /* The pose controller's orientation error: the angle of Rd R^T (rad), 0 for any other controller. */
 static double orientation_error(const simulation *s)
 {
@@ -985,6 +999,7 @@ static double orientation_error(const simulation *s)
     return 0.0;
 }
 
+#ifndef HARNESS_LIBRARY
 /* One row of the log, in open_log()'s column order; the kinematics and
  * energies of the log are computed here only, at the logged steps. */
 static void log_row(simulation *s, double t)
@@ -1025,6 +1040,7 @@ static void log_row(simulation *s, double t)
     for (i = 0; i < H_NQ; ++i) s->v_sum[i] = 0.0;
     s->v_count = 0;
 }
+#endif /* HARNESS_LIBRARY */
 
 /* -------------------------------------------------------------- the loop */
 
@@ -1312,48 +1328,54 @@ static int watch_limits(simulation *s, double t)
     return 0;
 }
 
-/* One major step, as Simulink's fixed-step single-tasking loop: the outputs
- * of every block in order (plant, trajectory, controller; discrete blocks
- * at their sample hits), the drive chain and the log; then, unless it is
- * the last step, the updates of every block in the same order and the
- * integration of the plant. Returns 0 or the exit status 3 (diverged) or
- * 5 (a joint's tracking error beyond max_tracking_error) or EXIT_JOINT_LIMIT
- * (a joint left its limits and the run stops there). */
-static int major_step(simulation *s, long step, long steps)
+/* One major step, as Simulink's fixed-step single-tasking loop, in two
+ * halves. step_outputs(): the outputs of every block in order (plant,
+ * trajectory, controller; discrete blocks at their sample hits), the drive
+ * chain and the log row of the step. step_advance(): the updates of every
+ * block in the same order and the integration of the plant to the next
+ * step. The harness runs both halves of every step but the last (outputs
+ * only, major_step()); the FMU (fmu_fmi2.c) advances and then takes the
+ * outputs of the next step, so both step the same code. Each returns 0 or
+ * the exit status 3 (diverged) or 5 (a joint's tracking error beyond
+ * max_tracking_error) or EXIT_JOINT_LIMIT (a joint left its limits and the
+ * run stops there). */
+static int step_outputs(simulation *s, long step)
 {
     const double t = step * s->c.dt;
-    const int ctrl_hit = s->has_ctrl ? hits(&s->ctrl) : 1;
-    const int traj_hit = hits(&s->traj);
-    const int est_hit = s->has_rls ? hits(&s->est) : 0;
-    int i, bad, lost;
+    int i, lost;
+    s->ctrl_hit = s->has_ctrl ? hits(&s->ctrl) : 1;
+    s->traj_hit = hits(&s->traj);
+    s->est_hit = s->has_rls ? hits(&s->est) : 0;
     if (step == 0 && watch_limits(s, t)) {
         return EXIT_JOINT_LIMIT;
     }
     apply_events(s, t);
     outputs(&s->plant, t);
-    if (ctrl_hit) {
+    if (s->ctrl_hit) {
         measure(s, step);
     }
-    if (traj_hit) {
+    if (s->traj_hit) {
         outputs(&s->traj, t);
     }
-    if (est_hit) {
+    if (s->est_hit) {
         estimator_torque(s);
     }
-    if (s->has_ctrl && ctrl_hit) {
+    if (s->has_ctrl && s->ctrl_hit) {
         outputs(&s->ctrl, t);
         for (i = 0; i < H_NQ; ++i) {
             s->torque_cmd[i] = s->cascade ? s->ctrl.S.out[1][i] * s->cascade_tpa[i] : s->ctrl.S.out[0][i];
         }
     }
-    if (est_hit) {
+    if (s->est_hit) {
         outputs(&s->est, t);
     }
     drive_chain(s, t);
     lost = tracking_lost(s);
+#ifndef HARNESS_LIBRARY
     if (s->log_phase == 0 || lost) {
         log_row(s, t); /* the step that loses tracking is logged too */
     }
+#endif
     if (++s->log_phase >= s->c.log_every) {
         s->log_phase = 0; /* step % log_every */
     }
@@ -1375,17 +1397,21 @@ static int major_step(simulation *s, long step, long steps)
         }
         return 5;
     }
-    if (step == steps) {
-        return 0;
-    }
+    return 0;
+}
+
+static int step_advance(simulation *s, long step)
+{
+    const double t = step * s->c.dt;
+    int bad;
     update(&s->plant, t);
-    if (traj_hit) {
+    if (s->traj_hit) {
         update(&s->traj, t);
     }
-    if (s->has_ctrl && ctrl_hit) {
+    if (s->has_ctrl && s->ctrl_hit) {
         update(&s->ctrl, t);
     }
-    if (est_hit) {
+    if (s->est_hit) {
         update(&s->est, t);
     }
     integrate_step(s);
@@ -1397,6 +1423,18 @@ static int major_step(simulation *s, long step, long steps)
     }
     return watch_limits(s, t + s->c.dt);
 }
+
+#ifndef HARNESS_LIBRARY
+/* step's both halves; the last step (steps) its outputs only */
+static int major_step(simulation *s, long step, long steps)
+{
+    const int status = step_outputs(s, step);
+    if (status != 0 || step == steps) {
+        return status;
+    }
+    return step_advance(s, step);
+}
+#endif
 
 static void start_blocks(simulation *s)
 {
@@ -1410,6 +1448,7 @@ static void start_blocks(simulation *s)
     }
 }
 
+#ifndef HARNESS_LIBRARY
 static int run(simulation *s, long steps)
 {
     long step;
@@ -1476,3 +1515,4 @@ int main(int argc, char **argv)
     print_summary(&s, steps, loop_wall, loop_cpu);
     return status;
 }
+#endif /* HARNESS_LIBRARY */
