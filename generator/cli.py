@@ -1116,6 +1116,21 @@ def cmd_export_urdf(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_fmu(args: argparse.Namespace) -> int:
+    from .export.fmu import write_fmu
+    from .simulate.scenario import load_scenario
+
+    out = _writable_file(args.out, example="scenario.fmu")
+    if out.suffix != ".fmu":
+        raise UsageError(f"--out {args.out}: an FMU's name ends in .fmu, e.g. {out.with_suffix('.fmu')}")
+    scenario = load_scenario(args.scenario)
+    build = write_fmu(scenario, out)
+    counts = {kind: sum(v.causality == kind for v in build.variables) for kind in ("parameter", "input", "output")}
+    print(f"{scenario.name}: FMI 2.0 co-simulation FMU in {out} ({build.bytes} bytes; {counts['parameter']} "
+          f"parameters, {counts['input']} inputs, {counts['output']} outputs; compiled in {build.build_s:.1f} s)")
+    return 0
+
+
 def cmd_import(args: argparse.Namespace) -> int:
     import shlex
 
@@ -1317,6 +1332,12 @@ def build_parser() -> argparse.ArgumentParser:
     p_urdf.add_argument("--param", action="append", metavar="NAME=VALUE", help="override a parameter's default")
     p_urdf.add_argument("--params", metavar="FILE.yaml", help=PARAMS_HELP)
     p_urdf.set_defaults(func=cmd_export_urdf)
+
+    p_fmu = sub.add_parser("fmu", help="an FMI 2.0 co-simulation FMU of a scenario (for FMPy, OpenModelica, "
+                                       "Simulink's FMU Import)")
+    p_fmu.add_argument("scenario")
+    p_fmu.add_argument("--out", required=True, help="file to write, e.g. pid_long_free.fmu")
+    p_fmu.set_defaults(func=cmd_fmu)
 
     p_import = sub.add_parser("import", help="write a robot file (origin joint form) from a URDF")
     p_import.add_argument("urdf")

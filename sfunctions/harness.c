@@ -56,7 +56,9 @@
 
 #include H_BINDING
 #include "robogen_numeric.h" /* beside the binding, in every robot folder */
+#ifndef HARNESS_LIBRARY
 #include "csv_log.h"        /* the buffered log, beside this file */
+#endif
 
 /* Built with -DHARNESS_LIBRARY the file is the simulation core of another
  * translation unit (sfunctions/fmu_fmi2.c includes it): no main, no log, and
@@ -573,7 +575,9 @@ typedef struct {
     double sub_h[PWM_MAX_SUBS], sub_v[PWM_MAX_SUBS * H_NQ];
     int n_sub;
     long v_count;
+#ifndef HARNESS_LIBRARY
     csv_log log; /* its rows as doubles until the buffer is full or the run ends */
+#endif
     /* the first time a joint left its position limits: 1 + its index (0: never) */
     int limit_joint;
     double limit_t, limit_value;
