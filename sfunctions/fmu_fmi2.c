@@ -8,7 +8,9 @@
  * generator/simulate/config.py) and is read at instantiation; the FMI
  * parameters (gains, step, perturbation amplitudes) are the configuration's
  * own numbers, so setting one before the end of initialisation is setting
- * that number of the configuration.
+ * that number of the configuration. The payload parameter (kg) changes the
+ * plant's parameters of the last link before the blocks are set up, as the
+ * scenario's payload perturbation at t = 0 does.
  *
  * Time: the FMU's state after initialisation and after every doStep is the
  * outputs of a base step, the row the harness logs at that instant. A doStep
@@ -48,6 +50,7 @@ typedef struct {
     simulation s; /* the blocks' parameters and ports point into it: it never moves */
     double tau_in[H_NQ];    /* the torque inputs (N m), held over a communication step */
     double tau_plant[H_NQ]; /* the plant's disturbance input: the core's disturbance + tau_in */
+    double payload;         /* kg at the tool from t = 0 (fmu_apply_payload()) */
     long step;              /* the base step whose outputs the instance holds */
     int state;
     fmi2CallbackFunctions functions;
@@ -221,8 +224,11 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c)
         fmu_log(w, fmi2Error, "robogen FMU: the blocks could not be set up (see stderr)");
         return fmi2Error;
     }
-    if (!(s->c.dt > 0.0)) {
-        fail(2, "dt must be positive");
+    if (!(s->c.dt > 0.0) || !(w->payload >= 0.0)) {
+        fail(2, "dt must be positive and the payload not negative");
+    }
+    if (w->payload > 0.0) {
+        fmu_apply_payload(s->c.plant_p, w->payload); /* the plant's only: the controller does not know it */
     }
     setup_drive(s);
     setup_plant(s);

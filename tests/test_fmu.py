@@ -23,7 +23,7 @@ from fmpy.validation import validate_fmu  # noqa: E402
 from generator.emit.toolchain import STRICT_FLAGS, c_compiler  # noqa: E402
 from generator.export.fmu import write_fmu  # noqa: E402
 from generator.simulate.runner import read_log, run_scenario  # noqa: E402
-from generator.simulate.scenario import JointEvent, load_scenario  # noqa: E402
+from generator.simulate.scenario import JointEvent, ParameterEvent, load_scenario, payload_parameters  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "thesis" / "pid_long_free.yaml"
@@ -80,7 +80,7 @@ def test_one_table_for_the_xml_and_the_c(fmu):
     described = {int(v.get("valueReference")): v.get("name") for v in xml.iter("ScalarVariable")}
     cases = {int(vr): name for vr, name in re.findall(r"case (\d+): /\* (\w+) \(", table)}
     assert described == cases
-    assert {"dt", "kp2", "ki2", "kd2", "tau2", "q2", "dq2", "qd2", "u2"} <= set(described.values())
+    assert {"dt", "payload", "kp2", "ki2", "kd2", "tau2", "q2", "dq2", "qd2", "u2"} <= set(described.values())
 
 
 def test_fmu_equals_the_harness_log(fmu, scenario, tmp_path):
@@ -100,6 +100,17 @@ def test_a_gain_set_through_fmpy_acts_as_in_the_scenario(fmu, scenario, tmp_path
     assert max_difference(result, log, scenario.robot.dof) < 1e-9
     nominal = simulate(fmu, scenario)
     assert np.max(np.abs(result["q2"] - nominal["q2"])) > 1e-4  # the gain did change the run
+
+
+def test_the_payload_parameter_acts_as_a_payload_at_t0(fmu, scenario, tmp_path):
+    """payload = 0.4 kg through FMPy equals the harness with the scenario's
+    payload perturbation of 0.4 kg at t = 0 (the plant's parameters only)."""
+    changes = payload_parameters(scenario.robot, 0.4, scenario.plant_parameters)
+    loaded = replace(scenario, parameter_events=tuple(ParameterEvent(0.0, k, v) for k, v in sorted(changes.items())))
+    log = harness_log(loaded, tmp_path / "sim")
+    result = simulate(fmu, scenario, start_values={"payload": 0.4})
+    assert max_difference(result, log, scenario.robot.dof) < 1e-9
+    assert np.max(np.abs(result["u2"] - simulate(fmu, scenario)["u2"])) > 1e-3  # the payload did change the run
 
 
 def test_a_torque_input_acts_as_the_harness_torque_event(fmu, scenario, tmp_path):

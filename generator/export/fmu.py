@@ -13,7 +13,10 @@ reference, causality, unit, the C number it is); it renders both the
 ``modelDescription.xml`` and the C value-reference table ``fmu_variables.h``
 (templates/fmu/). Variables, with SI units (joint i: rad or m):
 
-* parameters: ``dt`` (s, the base step, fixed); per joint ``kp<i>``,
+* parameters: ``dt`` (s, the base step, fixed); ``payload`` (kg, fixed: a
+  point mass at the tool origin from t = 0, the scenario format's payload
+  perturbation at time 0; robots whose last link's inertial entries are
+  plain parameters); per joint ``kp<i>``,
   ``ki<i>``, ``kd<i>`` of the joint-space controllers (pd, pid, dpid, ctc,
   cascade; fixed: set before the end of initialisation); per perturbation of
   the scenario ``perturbation<k>`` (N m or V, its amplitude; tunable);
@@ -44,7 +47,7 @@ from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
 from ..errors import GeneratorError, UsageError
 from ..native.models import model_source
 from ..simulate.config import harness_config
-from ..simulate.scenario import Scenario
+from ..simulate.scenario import Scenario, payload_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 SFUNCTIONS = ROOT / "sfunctions"
@@ -88,6 +91,41 @@ class FmuVariable:
         return "FMU_TUNABLE" if self.variability == "tunable" else "FMU_FIXED"
 
 
+@dataclass(frozen=True)
+class PayloadTable:
+    """What the C needs to put a point mass at the tool (``payload_parameters``'
+    formula at the scenario's plant parameters): the last link's mass (kg),
+    COM (m), inertia about the COM (kg m^2, row-major), the tool point (m),
+    and the plant-parameter index of each of mass, com x y z, Ixx Iyy Izz Ixy
+    Ixz Iyz (-1: a constant the payload leaves unchanged). Numbers as repr."""
+
+    mass: str
+    com: list[str]
+    inertia: list[str]
+    tool: list[str]
+    targets: list[int]
+
+
+def payload_table(scenario: Scenario) -> PayloadTable | None:
+    """The payload data of a scenario's robot; None when a payload cannot be added."""
+    desc = scenario.robot
+    try:
+        payload_parameters(desc, 1.0, scenario.plant_parameters)
+    except GeneratorError:
+        return None
+    subs = dict(zip(desc.parameter_symbols, scenario.plant_parameters))
+    link = desc.joints[-1].inertial
+    index = {symbol: k for k, symbol in enumerate(desc.parameter_symbols)}
+
+    def number(expr) -> str:
+        return repr(float(expr.subs(subs)))
+
+    exprs = [link.mass, *link.com, *link.inertia]
+    return PayloadTable(number(link.mass), [number(v) for v in link.com],
+                        [number(v) for v in link.inertia_matrix()], [number(v) for v in desc.tool[:3, 3]],
+                        [index.get(e, -1) for e in exprs])
+
+
 def _gain_units(joint_type: str) -> dict[str, str]:
     """Units of the gains of a joint: force or torque per position error, its integral and rate."""
     if joint_type == "prismatic":
@@ -102,6 +140,10 @@ def fmu_variables(scenario: Scenario) -> list[FmuVariable]:
     c = scenario.controller
     out: list[FmuVariable] = [FmuVariable("dt", "parameter", "fixed", "s", "base step of the fixed-step solver",
                                           "s->c.dt", repr(scenario.step))]
+    if payload_table(scenario) is not None:
+        out.append(FmuVariable("payload", "parameter", "fixed", "kg",
+                               "point mass at the tool origin from t = 0 (the plant's, unknown to the controller)",
+                               "w->payload", "0.0"))
     gains = JOINT_GAIN_CONTROLLERS.get(c.kind, "").split()
     names = {"kp": "proportional", "ki": "integral", "kd": "derivative"}
     for gain in gains:
@@ -160,7 +202,7 @@ def model_description(scenario: Scenario, variables: list[FmuVariable], guid: st
 def variable_table(scenario: Scenario, variables: list[FmuVariable], guid: str) -> str:
     """``fmu_variables.h``: the C value-reference table."""
     return render_template("fmu/fmu_variables.h.jinja", version=__version__, source=Path(scenario.source).name,
-                           guid=guid, variables=variables)
+                           guid=guid, variables=variables, payload=payload_table(scenario))
 
 
 def fmu_guid(config: str, variables: list[FmuVariable]) -> str:
