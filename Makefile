@@ -15,7 +15,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 # the test suite on every core (pytest-xdist); tests sharing one build stay on one worker
 PYTEST    := $(PY) -m pytest -q -n auto --dist loadgroup
 
-.PHONY: demo test test-fast venv clean regenerate check-generated bench sim sweeps
+.PHONY: demo test test-fast venv clean regenerate check-generated bench sim sweeps fmu
 
 venv: $(STAMP)
 
@@ -32,6 +32,9 @@ demo: $(STAMP)  ## regenerate the thesis arm, build the harness, run the long fr
 	$(PY) -m generator regenerate robots/enp3dof.yaml --out generated
 	$(PY) -m generator sim scenarios/thesis/pid_long_free.yaml --out results/demo
 	@echo "figures and summary.json in results/demo/"
+
+fmu: $(STAMP)  ## an FMI 2.0 co-simulation FMU of the long free PID scenario: results/pid_long_free.fmu
+	$(PY) -m generator fmu scenarios/thesis/pid_long_free.yaml --out results/pid_long_free.fmu
 
 sim: $(STAMP)  ## every scenario; results/summary.md lists them with their figures; the thesis arm identified
 	$(PY) -m generator sim $(SCENARIOS) --out results --table --jobs $(JOBS)
