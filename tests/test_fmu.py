@@ -7,6 +7,7 @@ the harness' torque event of the same size."""
 from __future__ import annotations
 
 import re
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -18,12 +19,12 @@ import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
-from fmpy.validation import validate_fmu  # noqa: E402
+from fmpy.validation import validate_fmu
 
-from generator.emit.toolchain import STRICT_FLAGS, c_compiler  # noqa: E402
-from generator.export.fmu import write_fmu  # noqa: E402
-from generator.simulate.runner import read_log, run_scenario  # noqa: E402
-from generator.simulate.scenario import JointEvent, ParameterEvent, load_scenario, payload_parameters  # noqa: E402
+from generator.emit.toolchain import STRICT_FLAGS, c_compiler
+from generator.export.fmu import write_fmu
+from generator.simulate.runner import read_log, run_scenario
+from generator.simulate.scenario import JointEvent, ParameterEvent, load_scenario, payload_parameters
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "thesis" / "pid_long_free.yaml"
@@ -138,12 +139,13 @@ def test_wrapper_compiles_strict_with_gcc_and_clang(fmu, tmp_path):
     with zipfile.ZipFile(fmu) as archive:
         archive.extractall(tmp_path)
     sources = tmp_path / "sources"
-    compilers = [c for c in (c_compiler(), "clang") if c and subprocess.run(["which", c], capture_output=True).returncode == 0]
+    compilers = [c for c in (c_compiler(), "clang") if c and shutil.which(c)]
     assert compilers
     for compiler in compilers:
-        result = subprocess.run([compiler, *STRICT_FLAGS, "-fsyntax-only", "-DSL_LITE", '-DH_BINDING="enp3dof_harness.h"',
-                                 '-DFMU_VARIABLES="fmu_variables.h"', f"-I{sources}", str(sources / "fmu_fmi2.c")],
-                                capture_output=True, text=True)
+        result = subprocess.run([compiler, *STRICT_FLAGS, "-fsyntax-only", "-DSL_LITE",
+                                 '-DH_BINDING="enp3dof_harness.h"', '-DFMU_VARIABLES="fmu_variables.h"',
+                                 f"-I{sources}", str(sources / "fmu_fmi2.c")],
+                                capture_output=True, text=True, check=False)
         assert result.returncode == 0, (compiler, result.stderr)
 
 
@@ -154,7 +156,7 @@ def test_wrapper_compiles_strict_with_gcc_and_clang(fmu, tmp_path):
 ], ids=["bad-scenario", "out-folder", "out-suffix"])
 def test_bad_input_is_one_line_exit_2(arguments, message, tmp_path):
     command = [sys.executable, "-m", "generator", "fmu", *(a.format(tmp=tmp_path) for a in arguments)]
-    result = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
+    result = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, check=False)
     assert result.returncode == 2, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and message in result.stderr
     assert not list(tmp_path.glob("*.fmu")) and not list(tmp_path.glob(".*"))

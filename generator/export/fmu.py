@@ -260,7 +260,7 @@ def write_fmu(scenario: Scenario, out: Path) -> FmuBuild:
         (sources / "fmu_variables.h").write_text(variable_table(scenario, variables, guid))
         command = compile_command(compiler, sources, robot, str(Path(work) / f"{identifier}.so"))
         start = time.perf_counter()
-        result = subprocess.run(command, capture_output=True, text=True)
+        result = subprocess.run(command, capture_output=True, text=True, check=False)
         build_s = time.perf_counter() - start
         if result.returncode != 0:
             last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
