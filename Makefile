@@ -30,8 +30,8 @@ demo: $(STAMP)  ## regenerate the thesis arm, build the harness, run the long fr
 	$(PY) -m generator ik robots/enp3dof.yaml --xyz=0.2,0.4,0.7 --all
 	$(PY) -m generator gains robots/enp3dof.yaml --controller pid --omega 50
 	$(PY) -m generator regenerate robots/enp3dof.yaml --out generated
-	$(PY) -m generator sim scenarios/thesis/pid_long_free.yaml --out results/demo
-	@echo "figures and summary.json in results/demo/"
+	$(PY) -m generator sim scenarios/thesis/pid_long_free.yaml --out results/demo --animate
+	@echo "figures, arm.gif and summary.json in results/demo/"
 
 sim: $(STAMP)  ## every scenario; results/summary.md lists them with their figures; the thesis arm identified
 	$(PY) -m generator sim $(SCENARIOS) --out results --table --jobs $(JOBS)

@@ -8,6 +8,7 @@ Verbs:
     check ROBOT.yaml --against-urdf F   the model against Pinocchio's of the URDF F; exit 0 iff equal
     regenerate ROBOT.yaml... --out DIR  derive, check and emit C for each robot
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
+                                        (--animate: also arm.gif)
     sweep SCENARIO.yaml --vary K=A:B:N --out DIR  a grid (or --samples N Monte Carlo) of runs on dask
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     base-parameters ROBOT.yaml          the identifiable (base) dynamic parameters and their groupings
@@ -963,7 +964,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
                 print(f"{scenario.name}: expected log size up to {scenario.expected_log_bytes / 1e6:.4g} MB",
                       file=sys.stderr, flush=True)
         outs = [root if count == 1 else root / scenario.name for scenario in scenarios]
-        runs = pool.map(run_job, scenarios, outs, [not args.no_plots] * count)
+        runs = pool.map(run_job, scenarios, outs, [not args.no_plots] * count, [args.animate] * count)
         status = 0
         for index, (scenario, out, (summary, returncode, model, warning)) in enumerate(
                 zip(scenarios, outs, runs), start=1):
@@ -1205,6 +1206,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_sim.add_argument("scenarios", nargs="+")
     p_sim.add_argument("--out", required=True)
     p_sim.add_argument("--no-plots", action="store_true")
+    p_sim.add_argument("--animate", action="store_true",
+                       help="also write OUT/arm.gif: the arm from its forward kinematics, with the desired and "
+                            "actual tool paths (at most 150 frames)")
     p_sim.add_argument("--table", action="store_true", help="also write OUT/summary.md")
     p_sim.add_argument("--jobs", type=_count_type("--jobs", 1, MAX_JOBS), default=1, numeric=True,
                        help="run this many scenarios at once, one process each (default 1)")

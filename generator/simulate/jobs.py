@@ -20,7 +20,7 @@ def load_job(path: str, overlay: ParameterOverlay | None) -> Scenario:
     return load_scenario(path, overlay)
 
 
-def run_job(scenario: Scenario, out: Path, plots: bool) -> tuple[dict[str, Any], int, str, str | None]:
+def run_job(scenario: Scenario, out: Path, plots: bool, animate: bool = False) -> tuple[dict[str, Any], int, str, str | None]:
     """Run one scenario into the result folder ``out``: its summary, the
     harness' exit status, the model origin and the sampled loop check's
     warning, if any (the check only warns: the thesis runs some unstable
@@ -30,5 +30,5 @@ def run_job(scenario: Scenario, out: Path, plots: bool) -> tuple[dict[str, Any],
 
     loop = scenario_loop_check(scenario)
     warning = loop.warning() if loop is not None else None
-    result = run_scenario(scenario, out, plots=plots)
+    result = run_scenario(scenario, out, plots=plots, animate=animate)
     return result.summary, result.returncode, result.model, warning

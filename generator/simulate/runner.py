@@ -220,8 +220,10 @@ def scenario_harness(scenario: Scenario) -> tuple[Path, ModelSource]:
     return build_harness(plain, source), source
 
 
-def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunResult:
-    """Build (if needed) and run the harness; write log, summary and figures.
+def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True, animate: bool = False) -> RunResult:
+    """Build (if needed) and run the harness; write log, summary and figures
+    (and with ``animate`` the arm's animation ``arm.gif``, see
+    :mod:`generator.simulate.animation`).
 
     The result folder ``out`` is written whole in a staging folder beside it
     and renamed into place when complete (:mod:`generator.outputs`): a killed
@@ -258,6 +260,14 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True) -> RunRes
             from .plots import write_figures
 
             summary["figures"] = write_figures(scenario, log, staging)
+        if animate:
+            from .animation import write_animation
+
+            written = write_animation(scenario, log, staging)
+            summary.setdefault("figures", []).append(written.name)
+            summary["animation"] = {"file": written.name, "frames": written.frames, "fps": written.fps,
+                                    "bytes": written.bytes, "seconds": written.seconds,
+                                    "last_tool_point": [float(v) for v in written.drawn_tip]}
         (staging / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
         manifest = {"robogen": "sim result", "scenario": scenario.name, **folder_manifest_fields(staging)}
         (staging / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
