@@ -58,7 +58,7 @@ def _trajectory_lines(t: Trajectory, n: int) -> list[str]:
     if t.circle is not None:
         lines += [f"center {_numbers(t.circle.center)}", f"axis {_numbers(t.circle.axis)}",
                   f"sweep {t.circle.sweep!r}"]
-    return lines + [f"trajectory {t.kind}", f"start {_numbers(t.start)}", f"goal {_numbers(t.goal)}",
+    return lines + [f"trajectory {t.block}", f"start {_numbers(t.start)}", f"goal {_numbers(t.goal)}",
                     f"tf {t.duration!r}", f"delta {t.delta!r}", f"branch {t.branch}",
                     f"traj_ts {t.sample_time!r}", f"q_start {_numbers(t.q_start)}"]
 

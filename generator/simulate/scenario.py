@@ -50,7 +50,7 @@ _TOP_KEYS = {"name", "title", "figure", "robot", "trajectory", "controller", "dr
              "duration", "perturbations", "log_every", "notes", "plant_parameters", "initial",
              "max_tracking_error", "limits", "sensor", "plant_friction", "estimator"}
 _TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
-_TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
+_TRAJECTORY_KEYS = {"kind", "start", "goal", "goal_q", "duration", "delta", "branch", "sample_time", "center", "axis",
                     "sweep", "times", "points", "period", "q0", "a", "b"}
 _CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time", "orientation",
                     "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region", "adaptation"}
@@ -124,6 +124,14 @@ class Trajectory:
     circle: Circle | None = None
     via: ViaPoints | None = None
     fourier: FourierTrajectory | None = None  #: the excitation's series (kind excitation)
+    #: rad or m: a free trajectory's joint-space goal (``goal_q``); ``goal`` is then its tool position
+    goal_q: Vector | None = None
+
+    @property
+    def block(self) -> str:
+        """The harness' trajectory block: a free motion to a joint-space goal
+        is the via block on its two points (``via``), else ``kind``."""
+        return "via" if self.goal_q is not None else self.kind
 
 
 @dataclass(frozen=True)
@@ -490,7 +498,9 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
                      numeric: NumericModel) -> Trajectory:
     kind = r.choice(traj["kind"], "trajectory.kind", TRAJECTORIES)
     n = desc.dof
-    via = circle = fourier = None
+    via = circle = fourier = goal_q = None
+    if "goal_q" in traj and kind != "free":
+        raise r.fail("trajectory.goal_q", f"only a free trajectory takes a joint-space goal, not a {kind} one")
     if kind == "excitation":
         fourier = _read_fourier(r, traj, n)
         q, _, _ = fourier.evaluate(np.array([0.0]))
@@ -502,7 +512,7 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
         span = via.times[-1] or 1.0
         start, goal, duration, delta = first, first, span, span / 4
     else:
-        for required in ("start", "duration", "delta"):
+        for required in ("start", "duration") if "goal_q" in traj else ("start", "duration", "delta"):
             if required not in traj:
                 raise r.fail(f"trajectory.{required}", "missing required key")
         start = r.vector(traj["start"], "trajectory.start", 3)
@@ -514,12 +524,16 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
                             axis=r.vector(traj["axis"], "trajectory.axis", 3),
                             sweep=r.number(traj["sweep"], "trajectory.sweep"))
             goal = start
+        elif "goal_q" in traj:
+            goal_q = _read_goal_q(r, traj, desc)
+            goal = tuple(float(v) for v in numeric.evaluate("position", q=np.array(goal_q)).ravel())
         elif "goal" not in traj:
-            raise r.fail("trajectory.goal", "missing required key")
+            raise r.fail("trajectory.goal", "missing required key (or goal_q, a joint-space goal)")
         else:
             goal = r.vector(traj["goal"], "trajectory.goal", 3)
         duration = r.number(traj["duration"], "trajectory.duration", positive=True)
-        delta = r.number(traj["delta"], "trajectory.delta", positive=True)
+        # a joint-space goal is one quintic from rest to rest: no blend
+        delta = duration / 4 if goal_q is not None else r.number(traj["delta"], "trajectory.delta", positive=True)
     if 4 * delta > duration:
         raise r.fail("trajectory.delta", f"4 delta = {4 * delta:g} s exceeds the duration {duration:g} s (I.4.1)")
     branch = r.integer(traj.get("branch", -1), "trajectory.branch", -1, 1000)
@@ -535,9 +549,27 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
             q_start = _initial_configuration(desc, numeric, start, branch)
         except GeneratorError as exc:
             raise r.fail("trajectory.start", str(exc)) from None
-        _check_path(r, desc, numeric, kind, start, goal, circle, q_start, branch)
+        if goal_q is None:
+            _check_path(r, desc, numeric, kind, start, goal, circle, q_start, branch)
+        else:
+            via = ViaPoints(times=(0.0, duration), points=(q_start, goal_q))
     return Trajectory(kind=kind, start=start, goal=goal, duration=duration, delta=delta, branch=branch,
-                      sample_time=sample_time, q_start=q_start, circle=circle, via=via, fourier=fourier)
+                      sample_time=sample_time, q_start=q_start, circle=circle, via=via, fourier=fourier,
+                      goal_q=goal_q)
+
+
+def _read_goal_q(r: Reader, traj: dict[str, Any], desc: RobotDescription) -> Vector:
+    """A free trajectory's joint-space goal ``goal_q`` (rad or m, one value
+    per joint, inside the joint limits), given instead of ``goal``."""
+    if "goal" in traj:
+        raise r.fail("trajectory.goal_q", "give trajectory.goal (a tool position, m) or trajectory.goal_q "
+                                          "(joint positions, rad or m), not both")
+    if "delta" in traj:
+        raise r.fail("trajectory.delta", "a joint-space goal (goal_q) is reached on one quintic from rest to "
+                                         "rest, without a blend: leave delta out")
+    goal_q = r.vector(traj["goal_q"], "trajectory.goal_q", desc.dof)
+    _check_joint_limits(r, desc, goal_q, "trajectory.goal_q")
+    return goal_q
 
 
 def _read_fourier(r: Reader, traj: dict[str, Any], n: int) -> FourierTrajectory:
