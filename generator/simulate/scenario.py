@@ -57,6 +57,25 @@ _CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "fi
 _PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
 _LIMIT_KEYS = {"max_steps", "max_log_bytes", "stop_at_joint_limits"}
 _ESTIMATOR_KEYS = {"kind", "forgetting", "filter_a", "torque", "initial", "covariance"}
+_DRIVE_KEYS = {"mode", "pwm", "current_limit"}
+_PWM_KEYS = {"frequency", "voltage", "stepping"}
+_ENCODER_KEYS = {"counts", "gear"}
+_SOLVER_KEYS = {"method", "step"}
+_INITIAL_KEYS = {"q", "dq"}
+_SENSOR_KEYS = {"current_noise", "current_quantum", "seed"}
+_FRICTION_KEYS = {"viscous", "coulomb"}
+_ADAPTATION_KEYS = {"gain", "initial", "max"}
+#: Every fixed key the reader accepts, by section (``perturbations[]``: each
+#: list item); ``plant_parameters`` and ``controller.region`` take robot
+#: parameter and joint names instead. scenarios/README.md documents each one.
+SECTION_KEYS: dict[str, frozenset[str]] = {
+    "": frozenset(_TOP_KEYS), "trajectory": frozenset(_TRAJECTORY_KEYS), "controller": frozenset(_CONTROLLER_KEYS),
+    "controller.adaptation": frozenset(_ADAPTATION_KEYS), "drive": frozenset(_DRIVE_KEYS),
+    "drive.pwm": frozenset(_PWM_KEYS), "encoder": frozenset(_ENCODER_KEYS), "solver": frozenset(_SOLVER_KEYS),
+    "initial": frozenset(_INITIAL_KEYS), "limits": frozenset(_LIMIT_KEYS), "sensor": frozenset(_SENSOR_KEYS),
+    "plant_friction": frozenset(_FRICTION_KEYS), "estimator": frozenset(_ESTIMATOR_KEYS),
+    "perturbations[]": frozenset(_PERTURBATION_KEYS),
+}
 ESTIMATORS = ("rls",)
 ESTIMATOR_TORQUES = ("command", "current")
 #: Default bounds of one run (override them under ``limits:``).
@@ -375,7 +394,7 @@ def scenario_from_data(data: Any, source: str, folder: Path, overlay: ParameterO
     duration = r.number(top["duration"], "duration", positive=True)
     solver = _read_solver(r, top)
     limits = _read_limits(r, top, desc, duration, solver)
-    drive_raw = r.optional_mapping(top, "drive", "drive", {"mode", "pwm", "current_limit"})
+    drive_raw = r.optional_mapping(top, "drive", "drive", _DRIVE_KEYS)
     drive_mode = r.choice(drive_raw.get("mode", "torque"), "drive.mode", DRIVES)
     trajectory = _read_trajectory(r, r.mapping(top["trajectory"], "trajectory", _TRAJECTORY_KEYS, {"kind"}),
                                   desc, numeric)
@@ -390,7 +409,7 @@ def scenario_from_data(data: Any, source: str, folder: Path, overlay: ParameterO
     drive = _read_drive(r, drive_raw, drive_mode)
     encoder = None
     if "encoder" in top:
-        enc = r.mapping(top["encoder"], "encoder", {"counts", "gear"}, {"counts", "gear"})
+        enc = r.mapping(top["encoder"], "encoder", _ENCODER_KEYS, _ENCODER_KEYS)
         encoder = Encoder(r.number(enc["counts"], "encoder.counts", positive=True),
                           r.number(enc["gear"], "encoder.gear", positive=True))
     joint_events, parameter_events, payload_events = _read_perturbations(r, top, desc, drive_mode, drive, plant)
@@ -488,7 +507,7 @@ def _check_rates(r: Reader, step: float, trajectory: Trajectory, controller: Con
 
 
 def _read_solver(r: Reader, top: dict[str, Any]) -> Solver:
-    raw = r.optional_mapping(top, "solver", "solver", {"method", "step"})
+    raw = r.optional_mapping(top, "solver", "solver", _SOLVER_KEYS)
     return Solver(method=r.choice(raw.get("method", "ode1"), "solver.method", SOLVERS),
                   step=r.number(raw.get("step", 1e-4), "solver.step", positive=True),
                   log_every=r.integer(top.get("log_every", 10), "log_every", 1, 10**9))
@@ -741,7 +760,7 @@ def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> Ini
     if trajectory.fourier is not None:
         dq = tuple(float(v) for v in trajectory.fourier.evaluate(np.array([0.0]))[1][0])
     if "initial" in top:
-        init = r.mapping(top["initial"], "initial", {"q", "dq"})
+        init = r.mapping(top["initial"], "initial", _INITIAL_KEYS)
         if "q" in init:
             q = r.vector(init["q"], "initial.q", n)
         if "dq" in init:
@@ -752,7 +771,7 @@ def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> Ini
 def _read_sensor(r: Reader, top: dict[str, Any]) -> CurrentSensor | None:
     if "sensor" not in top:
         return None
-    raw = r.mapping(top["sensor"], "sensor", {"current_noise", "current_quantum", "seed"}, {"current_noise"})
+    raw = r.mapping(top["sensor"], "sensor", _SENSOR_KEYS, {"current_noise"})
     return CurrentSensor(noise=r.number(raw["current_noise"], "sensor.current_noise", nonnegative=True),
                          quantum=r.number(raw.get("current_quantum", 0.0), "sensor.current_quantum", nonnegative=True),
                          seed=r.integer(raw.get("seed", 0), "sensor.seed", 0, 10**9))
@@ -787,7 +806,7 @@ def _read_estimator(r: Reader, top: dict[str, Any], desc: RobotDescription, cont
 def _read_plant_friction(r: Reader, top: dict[str, Any], n: int) -> PlantFriction | None:
     if "plant_friction" not in top:
         return None
-    raw = r.mapping(top["plant_friction"], "plant_friction", {"viscous", "coulomb"})
+    raw = r.mapping(top["plant_friction"], "plant_friction", _FRICTION_KEYS)
     zeros = (0.0,) * n
     viscous = r.vector(raw["viscous"], "plant_friction.viscous", n) if "viscous" in raw else zeros
     coulomb = r.vector(raw["coulomb"], "plant_friction.coulomb", n) if "coulomb" in raw else zeros
@@ -933,7 +952,7 @@ def _read_adaptation(r: Reader, ctrl: dict[str, Any], model: RobotModel, kd: Vec
     """``adaptation: {gain, initial, max}`` of the adaptive controller; the
     defaults: the gain that settles the estimate at omega / 10
     (:func:`payload_adaptation_gain`), 0 kg, ten times the last link's mass."""
-    raw = r.optional_mapping(ctrl, "adaptation", "controller.adaptation", {"gain", "initial", "max"})
+    raw = r.optional_mapping(ctrl, "adaptation", "controller.adaptation", _ADAPTATION_KEYS)
     desc = model.desc
     basis, bound = _payload_estimate(desc)
     if "gain" in raw:
@@ -967,7 +986,7 @@ def _read_drive(r: Reader, drive: dict[str, Any], mode: str) -> Drive:
     if "pwm" in drive:
         if mode != "voltage":
             raise r.fail("drive.pwm", "PWM needs drive mode 'voltage'")
-        raw = r.mapping(drive["pwm"], "drive.pwm", {"frequency", "voltage", "stepping"}, {"frequency", "voltage"})
+        raw = r.mapping(drive["pwm"], "drive.pwm", _PWM_KEYS, {"frequency", "voltage"})
         pwm = Pwm(frequency=r.number(raw["frequency"], "drive.pwm.frequency", nonnegative=True),
                   voltage=r.number(raw["voltage"], "drive.pwm.voltage", positive=True),
                   stepping=r.choice(raw.get("stepping", "sampled"), "drive.pwm.stepping", PWM_STEPPINGS))
