@@ -29,6 +29,8 @@ from generator.native.models import find_kernel_source
 from generator.simulate.animation import MAX_FRAMES, arm_points, frame_rows
 from generator.simulate.runner import read_log
 
+pytestmark = pytest.mark.xdist_group("animation")  # one sim run (module fixture) per file
+
 ROOT = Path(__file__).resolve().parents[1]
 ROBOTS = ROOT / "robots"
 #: The largest GIF the short run may write (bytes).

@@ -22,6 +22,8 @@ from generator.simulate.config import harness_config
 from generator.simulate.runner import read_log
 from generator.simulate.scenario import load_scenario
 
+pytestmark = pytest.mark.xdist_group("goal_q")  # one sim run (module fixture) per file
+
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = ROOT / "robots" / "enp3dof.yaml"
 GOAL_Q = (0.5, -0.8, 1.2)
