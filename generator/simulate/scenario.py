@@ -50,13 +50,32 @@ _TOP_KEYS = {"name", "title", "figure", "robot", "trajectory", "controller", "dr
              "duration", "perturbations", "log_every", "notes", "plant_parameters", "initial",
              "max_tracking_error", "limits", "sensor", "plant_friction", "estimator"}
 _TOP_REQUIRED = {"name", "robot", "trajectory", "controller", "duration"}
-_TRAJECTORY_KEYS = {"kind", "start", "goal", "duration", "delta", "branch", "sample_time", "center", "axis",
+_TRAJECTORY_KEYS = {"kind", "start", "goal", "goal_q", "duration", "delta", "branch", "sample_time", "center", "axis",
                     "sweep", "times", "points", "period", "q0", "a", "b"}
 _CONTROLLER_KEYS = {"kind", "omega", "zeta", "kp", "ki", "kd", "predictive", "filter_a", "sample_time", "orientation",
                     "saturation", "form", "gain", "kp_i", "ki_i", "inner_sample_time", "at", "region", "adaptation"}
 _PERTURBATION_KEYS = {"kind", "start", "end", "joint", "value", "time", "mass"}
 _LIMIT_KEYS = {"max_steps", "max_log_bytes", "stop_at_joint_limits"}
 _ESTIMATOR_KEYS = {"kind", "forgetting", "filter_a", "torque", "initial", "covariance"}
+_DRIVE_KEYS = {"mode", "pwm", "current_limit"}
+_PWM_KEYS = {"frequency", "voltage", "stepping"}
+_ENCODER_KEYS = {"counts", "gear"}
+_SOLVER_KEYS = {"method", "step"}
+_INITIAL_KEYS = {"q", "dq"}
+_SENSOR_KEYS = {"current_noise", "current_quantum", "seed"}
+_FRICTION_KEYS = {"viscous", "coulomb"}
+_ADAPTATION_KEYS = {"gain", "initial", "max"}
+#: Every fixed key the reader accepts, by section (``perturbations[]``: each
+#: list item); ``plant_parameters`` and ``controller.region`` take robot
+#: parameter and joint names instead. scenarios/README.md documents each one.
+SECTION_KEYS: dict[str, frozenset[str]] = {
+    "": frozenset(_TOP_KEYS), "trajectory": frozenset(_TRAJECTORY_KEYS), "controller": frozenset(_CONTROLLER_KEYS),
+    "controller.adaptation": frozenset(_ADAPTATION_KEYS), "drive": frozenset(_DRIVE_KEYS),
+    "drive.pwm": frozenset(_PWM_KEYS), "encoder": frozenset(_ENCODER_KEYS), "solver": frozenset(_SOLVER_KEYS),
+    "initial": frozenset(_INITIAL_KEYS), "limits": frozenset(_LIMIT_KEYS), "sensor": frozenset(_SENSOR_KEYS),
+    "plant_friction": frozenset(_FRICTION_KEYS), "estimator": frozenset(_ESTIMATOR_KEYS),
+    "perturbations[]": frozenset(_PERTURBATION_KEYS),
+}
 ESTIMATORS = ("rls",)
 ESTIMATOR_TORQUES = ("command", "current")
 #: Default bounds of one run (override them under ``limits:``).
@@ -124,6 +143,14 @@ class Trajectory:
     circle: Circle | None = None
     via: ViaPoints | None = None
     fourier: FourierTrajectory | None = None  #: the excitation's series (kind excitation)
+    #: rad or m: a free trajectory's joint-space goal (``goal_q``); ``goal`` is then its tool position
+    goal_q: Vector | None = None
+
+    @property
+    def block(self) -> str:
+        """The harness' trajectory block: a free motion to a joint-space goal
+        is the via block on its two points (``via``), else ``kind``."""
+        return "via" if self.goal_q is not None else self.kind
 
 
 @dataclass(frozen=True)
@@ -367,7 +394,7 @@ def scenario_from_data(data: Any, source: str, folder: Path, overlay: ParameterO
     duration = r.number(top["duration"], "duration", positive=True)
     solver = _read_solver(r, top)
     limits = _read_limits(r, top, desc, duration, solver)
-    drive_raw = r.optional_mapping(top, "drive", "drive", {"mode", "pwm", "current_limit"})
+    drive_raw = r.optional_mapping(top, "drive", "drive", _DRIVE_KEYS)
     drive_mode = r.choice(drive_raw.get("mode", "torque"), "drive.mode", DRIVES)
     trajectory = _read_trajectory(r, r.mapping(top["trajectory"], "trajectory", _TRAJECTORY_KEYS, {"kind"}),
                                   desc, numeric)
@@ -382,7 +409,7 @@ def scenario_from_data(data: Any, source: str, folder: Path, overlay: ParameterO
     drive = _read_drive(r, drive_raw, drive_mode)
     encoder = None
     if "encoder" in top:
-        enc = r.mapping(top["encoder"], "encoder", {"counts", "gear"}, {"counts", "gear"})
+        enc = r.mapping(top["encoder"], "encoder", _ENCODER_KEYS, _ENCODER_KEYS)
         encoder = Encoder(r.number(enc["counts"], "encoder.counts", positive=True),
                           r.number(enc["gear"], "encoder.gear", positive=True))
     joint_events, parameter_events, payload_events = _read_perturbations(r, top, desc, drive_mode, drive, plant)
@@ -480,7 +507,7 @@ def _check_rates(r: Reader, step: float, trajectory: Trajectory, controller: Con
 
 
 def _read_solver(r: Reader, top: dict[str, Any]) -> Solver:
-    raw = r.optional_mapping(top, "solver", "solver", {"method", "step"})
+    raw = r.optional_mapping(top, "solver", "solver", _SOLVER_KEYS)
     return Solver(method=r.choice(raw.get("method", "ode1"), "solver.method", SOLVERS),
                   step=r.number(raw.get("step", 1e-4), "solver.step", positive=True),
                   log_every=r.integer(top.get("log_every", 10), "log_every", 1, 10**9))
@@ -490,7 +517,9 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
                      numeric: NumericModel) -> Trajectory:
     kind = r.choice(traj["kind"], "trajectory.kind", TRAJECTORIES)
     n = desc.dof
-    via = circle = fourier = None
+    via = circle = fourier = goal_q = None
+    if "goal_q" in traj and kind != "free":
+        raise r.fail("trajectory.goal_q", f"only a free trajectory takes a joint-space goal, not a {kind} one")
     if kind == "excitation":
         fourier = _read_fourier(r, traj, n)
         q, _, _ = fourier.evaluate(np.array([0.0]))
@@ -502,7 +531,7 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
         span = via.times[-1] or 1.0
         start, goal, duration, delta = first, first, span, span / 4
     else:
-        for required in ("start", "duration", "delta"):
+        for required in ("start", "duration") if "goal_q" in traj else ("start", "duration", "delta"):
             if required not in traj:
                 raise r.fail(f"trajectory.{required}", "missing required key")
         start = r.vector(traj["start"], "trajectory.start", 3)
@@ -514,12 +543,16 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
                             axis=r.vector(traj["axis"], "trajectory.axis", 3),
                             sweep=r.number(traj["sweep"], "trajectory.sweep"))
             goal = start
+        elif "goal_q" in traj:
+            goal_q = _read_goal_q(r, traj, desc)
+            goal = tuple(float(v) for v in numeric.evaluate("position", q=np.array(goal_q)).ravel())
         elif "goal" not in traj:
-            raise r.fail("trajectory.goal", "missing required key")
+            raise r.fail("trajectory.goal", "missing required key (or goal_q, a joint-space goal)")
         else:
             goal = r.vector(traj["goal"], "trajectory.goal", 3)
         duration = r.number(traj["duration"], "trajectory.duration", positive=True)
-        delta = r.number(traj["delta"], "trajectory.delta", positive=True)
+        # a joint-space goal is one quintic from rest to rest: no blend
+        delta = duration / 4 if goal_q is not None else r.number(traj["delta"], "trajectory.delta", positive=True)
     if 4 * delta > duration:
         raise r.fail("trajectory.delta", f"4 delta = {4 * delta:g} s exceeds the duration {duration:g} s (I.4.1)")
     branch = r.integer(traj.get("branch", -1), "trajectory.branch", -1, 1000)
@@ -535,9 +568,27 @@ def _read_trajectory(r: Reader, traj: dict[str, Any], desc: RobotDescription,
             q_start = _initial_configuration(desc, numeric, start, branch)
         except GeneratorError as exc:
             raise r.fail("trajectory.start", str(exc)) from None
-        _check_path(r, desc, numeric, kind, start, goal, circle, q_start, branch)
+        if goal_q is None:
+            _check_path(r, desc, numeric, kind, start, goal, circle, q_start, branch)
+        else:
+            via = ViaPoints(times=(0.0, duration), points=(q_start, goal_q))
     return Trajectory(kind=kind, start=start, goal=goal, duration=duration, delta=delta, branch=branch,
-                      sample_time=sample_time, q_start=q_start, circle=circle, via=via, fourier=fourier)
+                      sample_time=sample_time, q_start=q_start, circle=circle, via=via, fourier=fourier,
+                      goal_q=goal_q)
+
+
+def _read_goal_q(r: Reader, traj: dict[str, Any], desc: RobotDescription) -> Vector:
+    """A free trajectory's joint-space goal ``goal_q`` (rad or m, one value
+    per joint, inside the joint limits), given instead of ``goal``."""
+    if "goal" in traj:
+        raise r.fail("trajectory.goal_q", "give trajectory.goal (a tool position, m) or trajectory.goal_q "
+                                          "(joint positions, rad or m), not both")
+    if "delta" in traj:
+        raise r.fail("trajectory.delta", "a joint-space goal (goal_q) is reached on one quintic from rest to "
+                                         "rest, without a blend: leave delta out")
+    goal_q = r.vector(traj["goal_q"], "trajectory.goal_q", desc.dof)
+    _check_joint_limits(r, desc, goal_q, "trajectory.goal_q")
+    return goal_q
 
 
 def _read_fourier(r: Reader, traj: dict[str, Any], n: int) -> FourierTrajectory:
@@ -709,7 +760,7 @@ def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> Ini
     if trajectory.fourier is not None:
         dq = tuple(float(v) for v in trajectory.fourier.evaluate(np.array([0.0]))[1][0])
     if "initial" in top:
-        init = r.mapping(top["initial"], "initial", {"q", "dq"})
+        init = r.mapping(top["initial"], "initial", _INITIAL_KEYS)
         if "q" in init:
             q = r.vector(init["q"], "initial.q", n)
         if "dq" in init:
@@ -720,7 +771,7 @@ def _read_initial(r: Reader, top: dict[str, Any], trajectory: Trajectory) -> Ini
 def _read_sensor(r: Reader, top: dict[str, Any]) -> CurrentSensor | None:
     if "sensor" not in top:
         return None
-    raw = r.mapping(top["sensor"], "sensor", {"current_noise", "current_quantum", "seed"}, {"current_noise"})
+    raw = r.mapping(top["sensor"], "sensor", _SENSOR_KEYS, {"current_noise"})
     return CurrentSensor(noise=r.number(raw["current_noise"], "sensor.current_noise", nonnegative=True),
                          quantum=r.number(raw.get("current_quantum", 0.0), "sensor.current_quantum", nonnegative=True),
                          seed=r.integer(raw.get("seed", 0), "sensor.seed", 0, 10**9))
@@ -755,7 +806,7 @@ def _read_estimator(r: Reader, top: dict[str, Any], desc: RobotDescription, cont
 def _read_plant_friction(r: Reader, top: dict[str, Any], n: int) -> PlantFriction | None:
     if "plant_friction" not in top:
         return None
-    raw = r.mapping(top["plant_friction"], "plant_friction", {"viscous", "coulomb"})
+    raw = r.mapping(top["plant_friction"], "plant_friction", _FRICTION_KEYS)
     zeros = (0.0,) * n
     viscous = r.vector(raw["viscous"], "plant_friction.viscous", n) if "viscous" in raw else zeros
     coulomb = r.vector(raw["coulomb"], "plant_friction.coulomb", n) if "coulomb" in raw else zeros
@@ -901,7 +952,7 @@ def _read_adaptation(r: Reader, ctrl: dict[str, Any], model: RobotModel, kd: Vec
     """``adaptation: {gain, initial, max}`` of the adaptive controller; the
     defaults: the gain that settles the estimate at omega / 10
     (:func:`payload_adaptation_gain`), 0 kg, ten times the last link's mass."""
-    raw = r.optional_mapping(ctrl, "adaptation", "controller.adaptation", {"gain", "initial", "max"})
+    raw = r.optional_mapping(ctrl, "adaptation", "controller.adaptation", _ADAPTATION_KEYS)
     desc = model.desc
     basis, bound = _payload_estimate(desc)
     if "gain" in raw:
@@ -935,7 +986,7 @@ def _read_drive(r: Reader, drive: dict[str, Any], mode: str) -> Drive:
     if "pwm" in drive:
         if mode != "voltage":
             raise r.fail("drive.pwm", "PWM needs drive mode 'voltage'")
-        raw = r.mapping(drive["pwm"], "drive.pwm", {"frequency", "voltage", "stepping"}, {"frequency", "voltage"})
+        raw = r.mapping(drive["pwm"], "drive.pwm", _PWM_KEYS, {"frequency", "voltage"})
         pwm = Pwm(frequency=r.number(raw["frequency"], "drive.pwm.frequency", nonnegative=True),
                   voltage=r.number(raw["voltage"], "drive.pwm.voltage", positive=True),
                   stepping=r.choice(raw.get("stepping", "sampled"), "drive.pwm.stepping", PWM_STEPPINGS))
