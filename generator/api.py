@@ -33,6 +33,8 @@ from __future__ import annotations
 
 import ctypes
 import inspect
+import math
+import os
 import re
 import tempfile
 from collections.abc import Mapping, Sequence
@@ -44,6 +46,7 @@ import numpy as np
 
 from .derive.quantities import QUANTITIES, QUANTITY_BY_NAME, Quantity
 from .errors import GeneratorError
+from .native.batch import STATUS_KERNELS
 from .native.binding import NativeModel
 
 #: Parameter values: a mapping of names to values (overlaid on the robot
@@ -127,8 +130,11 @@ _DOUBLE_P = ctypes.POINTER(ctypes.c_double)
 class Robot:
     """A robot's compiled model kernels. Create with :meth:`load`."""
 
-    def __init__(self, native: NativeModel, path: Path) -> None:
+    def __init__(self, native: NativeModel, path: Path, threads: int | None = None) -> None:
         self._native = native
+        #: Threads of a large batch (each takes a slice of the states; the C
+        #: loops run without the GIL); default: the machine's cores.
+        self.threads = max(1, threads if threads is not None else (os.cpu_count() or 1))
         self.path = path
         self.name = native.robot
         self.dof = native.nq
@@ -139,10 +145,14 @@ class Robot:
         codes = dict((int(v), k.lower()) for k, v in re.findall(
             _STATUS_MACRO.format(upper=self.name.upper()), header, re.M) if k in _IK_STATUS)
         self._status_names = codes
+        self._vector_type = ctypes.c_double * self.dof
+        self._default_p = (ctypes.c_double * max(len(self.parameter_names), 1))(*self.default_parameters)
+        self._shapes: dict[str, tuple[int, int]] = {}
 
     @classmethod
-    def load(cls, path: str | Path) -> Robot:
-        """The compiled model of a robot file (YAML description).
+    def load(cls, path: str | Path, *, threads: int | None = None) -> Robot:
+        """The compiled model of a robot file (YAML description); ``threads``:
+        of a large batch (default: the machine's cores; 1: one loop).
 
         The first load of a robot file derives and compiles its model (as
         ``eval`` does: a minute for 7 joints), later ones find it in the
@@ -160,7 +170,7 @@ class Robot:
             from .describe.loader import load_description
 
             source = kernel_source(load_description(path))
-        return cls(NativeModel(source), path)
+        return cls(NativeModel(source), path, threads)
 
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, dof={self.dof}, from {str(self.path)!r})"
@@ -212,7 +222,10 @@ class Robot:
         inputs: dict[str, np.ndarray] = {}
         count: int | None = None
         for key, value in zip(quantity.inputs, arguments):  # the state inputs come first
-            array = np.asarray(value, dtype=np.float64)
+            try:
+                array = np.asarray(value, dtype=np.float64)
+            except (TypeError, ValueError):
+                raise RobotError(f"{quantity.name}: {key} is not an array of numbers") from None
             if array.ndim not in (1, 2) or array.shape[-1] != n:
                 raise RobotError(f"{quantity.name}: {key} must have shape ({n},) or (N, {n}), got {array.shape}")
             if array.ndim == 2:
@@ -232,7 +245,7 @@ class Robot:
             count = pv.shape[0]
         inputs["p"] = pv
         single = count is None
-        values, status = self._native.evaluate_batch(quantity.name, inputs, 1 if single else count)
+        values, status = self._native.evaluate_batch(quantity.name, inputs, 1 if single else count, self.threads)
         if status is not None and status.any():
             row = int(np.flatnonzero(status)[0])
             reason = self._status_names.get(int(status[row]), f"status {int(status[row])}").replace("_", " ")
@@ -249,6 +262,39 @@ class Robot:
         else:
             shaped = values
         return shaped[0] if single else shaped
+
+    def _single_call(self, name: str, arguments: Sequence[Any], status_kernel: bool) -> Any:
+        """Quantity ``name`` at one state with the default parameters, or
+        None when an input is not a finite vector of n values (or the
+        kernel fails): the general path then raises the error."""
+        n = self.dof
+        buffers = []
+        for value in arguments:
+            values = value.tolist() if isinstance(value, np.ndarray) else value
+            if not isinstance(values, (list, tuple)) or len(values) != n:
+                return None
+            try:
+                if not all(map(math.isfinite, values)):
+                    return None
+            except TypeError:
+                return None
+            buffers.append(self._vector_type(*values))
+        shape = self._shapes.get(name)
+        if shape is None:
+            if not self._native.has(name):
+                return None
+            shape = self._shapes[name] = self._native.shape(name)
+        rows, cols = shape
+        out = (ctypes.c_double * (rows * cols))()
+        code = self._native.single_function(name)(*buffers, self._default_p, out)
+        if status_kernel and code != 0:
+            return None
+        result = np.array(out)
+        if not np.isfinite(result).all():
+            return None
+        if rows * cols == 1:
+            return result[0]
+        return result if cols == 1 else result.reshape((rows, cols), order="F")
 
     # ------------------------------------------------------------------- IK
 
@@ -347,22 +393,33 @@ def _pointer(array: np.ndarray) -> Any:
 
 
 def _kernel_method(quantity: Quantity) -> Any:
-    """The method of quantity ``quantity``: its state inputs, then ``p``."""
-    state = [k for k in quantity.inputs if k != "p"]
+    """The method of quantity ``quantity``: its state inputs, then ``p``.
 
-    def method(self: Robot, *arguments: Any, p: Parameters = None) -> np.ndarray:
-        if not self._native.has(quantity.name):
-            raise RobotError(f"{quantity.name}: {self.name}'s library does not compute it")
+    One state with the default parameters takes a short path (plain lists
+    into ctypes arrays, the kernel called directly: a few microseconds);
+    anything else, or any input that path cannot take as it is, goes
+    through :meth:`Robot._evaluate`, which also words the errors."""
+    state = [k for k in quantity.inputs if k != "p"]
+    name = quantity.name
+    status_kernel = name in STATUS_KERNELS
+
+    def method(self: Robot, *arguments: Any, p: Parameters = None) -> Any:
         if len(arguments) != len(state):
-            raise RobotError(f"{quantity.name} takes {', '.join(state) or 'no state'} "
+            raise RobotError(f"{name} takes {', '.join(state) or 'no state'} "
                              f"({len(state)} arrays), got {len(arguments)}")
+        if p is None:
+            fast = self._single_call(name, arguments, status_kernel)
+            if fast is not None:
+                return fast
+        if not self._native.has(name):
+            raise RobotError(f"{name}: {self.name}'s library does not compute it")
         return self._evaluate(quantity, arguments, p)
 
     parameters = [inspect.Parameter("self", inspect.Parameter.POSITIONAL_ONLY)]
     parameters += [inspect.Parameter(k, inspect.Parameter.POSITIONAL_ONLY) for k in state]
     parameters.append(inspect.Parameter("p", inspect.Parameter.KEYWORD_ONLY, default=None))
     method.__signature__ = inspect.Signature(parameters)  # type: ignore[attr-defined]
-    method.__name__ = method.__qualname__ = quantity.name
+    method.__name__ = method.__qualname__ = name
     method.__doc__ = (f"{quantity.doc} [{quantity.unit}].\n\n"
                       f"Inputs: {', '.join(state) or 'none'} (one state: (n,); a batch: (N, n)), "
                       f"p (mapping or vector, default the robot file's).")

@@ -194,6 +194,10 @@ def test_parameters_as_a_mapping_or_a_vector(enp):
                                                           "Jm": -1.0}), (3, 1))),
      r"forward_dynamics: not positive at state 0"),
     (lambda r: r.ik([1.0, 2.0]), r"target: expected 3 values"),
+    (lambda r: r.mass_matrix(["a", "b", "c"]), r"mass_matrix: q is not an array of numbers"),
+    (lambda r: r.forward_dynamics([0, 0, 0], [0, 0, 0], [0, 0, 0], p={"m1": -50.0, "m2": -50.0, "m3": -50.0,
+                                                                      "Jm": -1.0}),
+     r"forward_dynamics: not positive$"),
 ])
 def test_bad_calls_raise_one_line_errors(enp, call, message):
     with pytest.raises(RobotError, match=message) as caught:
@@ -246,3 +250,17 @@ def test_importing_generator_does_not_load_sympy():
     code = "import sys, generator; assert 'sympy' not in sys.modules; from generator import Robot; print(Robot)"
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert result.returncode == 0, result.stderr
+
+
+def test_a_batch_split_over_threads_equals_one_loop():
+    one, two = Robot.load(PUMA, threads=1), Robot.load(PUMA, threads=2)
+    states = _states(one, 5001, seed=8)  # an odd count: the slices differ in size
+    q, dq, tau = states["q"], states["dq"], states["tau"] * 10
+    assert np.array_equal(one.forward_dynamics(q, dq, tau), two.forward_dynamics(q, dq, tau))
+    assert np.array_equal(one.jacobian(q), two.jacobian(q))
+    bad = q.copy()
+    masses = {"m2": -80.0, "m3": -80.0}
+    table = np.tile(one.parameters(), (5001, 1))
+    table[4000] = one.parameters(masses)  # one state in the second slice fails
+    with pytest.raises(RobotError, match="at state 4000"):
+        two.forward_dynamics(bad, dq, tau, p=table)

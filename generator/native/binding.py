@@ -19,6 +19,7 @@ import os
 import re
 import subprocess
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Mapping
 from typing import Any
 from pathlib import Path
@@ -109,6 +110,10 @@ def shared_library(source: ModelSource) -> Path:
     return library
 
 
+#: Fewest states a thread of :meth:`NativeModel.evaluate_batch` is given
+#: (below that, starting the thread costs more than it saves).
+PARALLEL_CHUNK = 1024
+
 #: The size macros of a model header: joints, parameters, task rows, regressor and base columns.
 SIZE_MACROS = ("NQ", "NP", "NTASK", "NR", "NB")
 #: Quantities whose columns are named by a table of the library (``<robot>_<name>_names``).
@@ -151,6 +156,7 @@ class NativeModel:
         self.nr, self.nb = sizes["NR"], sizes["NB"]
         self._lengths = {"q": self.nq, "dq": self.nq, "ddq": self.nq, "tau": self.nq, "p": self.np_}
         self._batch: dict[str, ctypes._CFuncPtr] = {}
+        self._single: dict[str, ctypes._CFuncPtr] = {}
         try:
             self._lib = ctypes.CDLL(str(shared_library(source)))
         except OSError as exc:
@@ -189,6 +195,18 @@ class NativeModel:
         """The length of every kernel input (``p`` too)."""
         return dict(self._lengths)
 
+    def single_function(self, name: str) -> ctypes._CFuncPtr:
+        """The typed C kernel of quantity ``name`` itself (one state; its
+        inputs, then ``out``, as ``double *``; an int status for the
+        kernels that return one)."""
+        function = self._single.get(name)
+        if function is None:
+            function = getattr(self._lib, f"{self.robot}_{name}")
+            function.argtypes = [_DOUBLE_P] * (len(QUANTITY_BY_NAME[name].inputs) + 1)
+            function.restype = ctypes.c_int if name in STATUS_KERNELS else None
+            self._single[name] = function
+        return function
+
     def _batch_function(self, name: str) -> ctypes._CFuncPtr:
         """The typed C loop of quantity ``name`` (pointers passed as addresses)."""
         function = self._batch.get(name)
@@ -200,9 +218,11 @@ class NativeModel:
             self._batch[name] = function
         return function
 
-    def evaluate_batch(self, name: str, inputs: Mapping[str, np.ndarray], count: int
+    def evaluate_batch(self, name: str, inputs: Mapping[str, np.ndarray], count: int, threads: int = 1
                        ) -> tuple[np.ndarray, np.ndarray | None]:
-        """Quantity ``name`` at ``count`` states in one call of its C loop.
+        """Quantity ``name`` at ``count`` states in one call of its C loop
+        (or, with ``threads`` > 1 and at least :data:`PARALLEL_CHUNK`
+        states per thread, one call per thread on its slice of the states).
 
         Args:
             inputs: every input of the quantity (registry order; ``p``
@@ -219,7 +239,7 @@ class NativeModel:
         quantity = QUANTITY_BY_NAME[name]
         rows, cols = self.shape(name)
         lengths = self._lengths
-        arguments: list[Any] = [count]
+        pointers: list[tuple[int, int]] = []  # (address, stride in doubles) of each input
         keep = []
         for key in quantity.inputs:
             if key not in inputs:
@@ -232,11 +252,27 @@ class NativeModel:
             if array.size == 0:  # p of a robot without parameters: a pointer to something
                 array = np.zeros(1)
             keep.append(array)
-            arguments += [array.ctypes.data, 0 if shared else lengths[key]]
+            pointers.append((array.ctypes.data, 0 if shared else lengths[key]))
         out = np.empty((count, rows * cols))
         status = np.zeros(max(count, 1), dtype=np.intc)
-        arguments += [out.ctypes.data, status.ctypes.data]
-        self._batch_function(name)(*arguments)
+        function = self._batch_function(name)
+
+        def run(start: int, stop: int) -> None:
+            """The loop over states start..stop-1 (ctypes releases the GIL in it)."""
+            arguments: list[Any] = [stop - start]
+            for address, stride in pointers:
+                arguments += [address + 8 * start * stride, stride]
+            arguments += [out.ctypes.data + 8 * start * rows * cols, status.ctypes.data + status.itemsize * start]
+            function(*arguments)
+
+        chunks = min(threads, count // PARALLEL_CHUNK) if threads > 1 else 1
+        if chunks > 1:
+            edges = [count * k // chunks for k in range(chunks + 1)]
+            with ThreadPoolExecutor(max_workers=chunks) as pool:
+                for done in [pool.submit(run, a, b) for a, b in zip(edges, edges[1:])]:
+                    done.result()
+        else:
+            run(0, count)
         values = out.reshape(count, cols, rows).transpose(0, 2, 1)
         return values, (status[:count] if name in STATUS_KERNELS else None)
 
