@@ -50,6 +50,12 @@ SECTIONS = (
      "Plot: `benchmarks/scaling.png`."),
     ("Derivation (cache off): seconds per stage, peak memory", ["derivation.py"], ""),
     ("Simulation speed", ["harness_speed.py"], ""),
+    ("Python API: batch forward dynamics against Pinocchio from Python",
+     ["python_api.py", "--robots", "enp3dof", "puma560", "ur5", "panda", "--markdown"],
+     "`Robot.forward_dynamics` on (N, n) arrays (the loop in C, a slice per core) and called per state, "
+     "against `pin.aba` in a Python loop and `pin.abaInParallel` (Pinocchio's batched C++, 1 thread and "
+     "every core), 10 000 seeded states, ns per state (best of 9 runs); our batch is checked against "
+     "`pin.aba` at every state first (1e-10). Ours is the runtime-parameter kernel with its checks."),
     ("Bring your own robot: a URDF to C, cold", ["bring_your_own.py", "--markdown"],
      "Wall seconds of `import`, `regenerate` and two `eval`s of example-robot-data arms, each command a "
      "fresh process, the cache empty at the start."),
