@@ -115,3 +115,43 @@ def test_join_negative_values():
     assert _join_negative_values(["--", "--q", "-1"]) == ["--", "--q", "-1"]
     # only numeric options join a value
     assert _join_negative_values(["sim", "s.yaml", "--out", "-1"]) == ["sim", "s.yaml", "--out", "-1"]
+
+
+@pytest.mark.parametrize("args", [
+    ("eval", ENP, "position", "--q", "-0.5,0.2,0.1"),
+    ("eval", ENP, "inverse_dynamics", "--q", "-0.5,0.2,0.1", "--dq", "-0.1,-0.2,0.3", "--ddq", "-1,0.5,-0.25"),
+    ("eval", ENP, "forward_dynamics", "--q", "-0.5,0.2,0.1", "--dq", "-0.1,-0.2,0.3", "--tau", "-1,-2,0.5"),
+    ("ik", ENP, "--xyz", "-0.4,-0.1,1", "--near", "-0.5,-2,-1"),
+    ("ik", PLANAR, "--xyz", "-0.3,-0.2,0", "--near", "-1,-1"),
+    ("gains", ENP, "--controller", "pd", "--omega", "50", "--at", "-0.5,-0.2,-0.1"),
+])
+def test_every_vector_option_takes_a_negative_value_as_typed(capsys, args):
+    """Each vector option (--q, --dq, --ddq, --tau, --xyz, --near, --at)
+    gives the same output with ``--opt -v,...`` as with ``--opt=-v,...``."""
+    joined: list[str] = []
+    for index, word in enumerate(args):
+        if index > 0 and args[index - 1].startswith("--") and word.startswith("-") and word[1:2].isdigit():
+            joined[-1] = f"{args[index - 1]}={word}"
+        else:
+            joined.append(word)
+    assert len(joined) < len(args)
+    spaced = run(capsys, *args, "--json")
+    equal = run(capsys, *joined, "--json")
+    assert spaced[0] == 0, spaced
+    assert spaced == equal
+
+
+def test_excitation_bounds_take_a_negative_looking_value(capsys):
+    """``--velocity -1`` is joined as ``--velocity=-1`` and then rejected as
+    not positive (a clear message), not taken for an option."""
+    assert_usage(capsys, ("excitation", ENP, "--velocity", "-1,1,1", "--acceleration", "2"),
+                 "--velocity", "positive")
+
+
+def test_version(capsys):
+    from generator import __version__
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out.strip() == f"robogen {__version__}"
