@@ -65,6 +65,7 @@ from generator.emit.kernels import plan_model  # noqa: E402
 from generator.emit.pipeline import regenerate, specialised_prefix  # noqa: E402
 from generator.emit.render import numeric_header, render_model, write_into  # noqa: E402
 from generator.derive.model import derive_model  # noqa: E402
+from generator import progress  # noqa: E402
 
 BUILD = ROOT / "build" / "kernels"
 DRIVER = ROOT / "benchmarks" / "driver" / "bench.c"
@@ -643,13 +644,16 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--no-count", action="store_true", help="skip callgrind instruction counts")
     parser.add_argument("--json", type=Path, help="write the raw results here")
     parser.add_argument("--markdown", action="store_true", help="also print the results tables (markdown)")
+    parser.add_argument("--quiet", action="store_true", help="no progress display on stderr")
     args = parser.parse_args(argv)
     if not 1 <= args.repeats <= 1000:
         parser.error("--repeats must be in 1..1000")
     supported = supported_flag_sets()
     flag_sets = supported if args.flags is None else {f: FLAG_SETS[f] for f in args.flags if f in supported}
     functions = tuple(f for f in FUNCTIONS if f in args.functions)
-    results = [r for robot in args.robots
+    if args.quiet:
+        progress.set_quiet(True)
+    results = [r for robot in progress.track(args.robots, "kernels", unit="robot")
                for r in run_robot(robot, args.repeats, not args.no_count, flag_sets, functions)]
     print(machine_line(flag_sets))
     print(table(results))

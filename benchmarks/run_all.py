@@ -19,6 +19,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 BENCH = ROOT / "benchmarks"
+sys.path.insert(0, str(ROOT))
+
+from generator import progress  # noqa: E402
 
 #: (title, script and arguments, what it measures)
 SECTIONS = (
@@ -88,7 +91,9 @@ def run(arguments: list[str]) -> str:
     """Run one benchmark script, echoing its output; raise if it fails."""
     command = [sys.executable, str(BENCH / arguments[0]), *arguments[1:]]
     print(f"\n$ {' '.join(command[1:])}", flush=True)
-    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    # the child's stdout is this pipe: it draws its progress (stderr) when ours would be drawn
+    env = {**os.environ, progress.FORCE_ENV: "1" if progress.enabled() else "0"}
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, text=True, env=env)
     lines = []
     assert process.stdout is not None
     for line in process.stdout:
@@ -113,7 +118,9 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--reuse-generation", type=Path, metavar="JSON",
                         help="report this earlier `generation.py --json` run instead of measuring the "
                              "generation again (it takes about 20 minutes)")
+    parser.add_argument("--quiet", action="store_true", help="no progress display (kernels.py's)")
     args = parser.parse_args(argv)
+    progress.set_quiet(args.quiet)
     date = datetime.date.today().isoformat()
     header = [
         "# Benchmark results",

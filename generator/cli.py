@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
 
-from . import __version__
+from . import __version__, progress
 from .errors import GeneratorError, UsageError
 from .derive.quantities import QUANTITIES, QUANTITY_BY_NAME, Quantity
 
@@ -746,13 +746,9 @@ def _numbers_text(values: np.ndarray) -> str:
 def cmd_identify(args: argparse.Namespace) -> int:
     import time
 
-    from .derive.dynamics.regressor import derive_regressor
-    from .derive.model import derive_model
-    from .derive.numeric import lambdify_matrix
     from .describe.loader import load_description
-    from .identify import offline, report
-    from .identify.base import Symbols, base_parameters
-    from .outputs import MANIFEST, OutputError, manifest_fields, read_manifest, replace_folder
+    from .identify import offline
+    from .outputs import OutputError, read_manifest
 
     start = time.perf_counter()
     out = Path(args.out)
@@ -766,12 +762,35 @@ def cmd_identify(args: argparse.Namespace) -> int:
     desc = load_description(args.robot)
     p = _parameters(desc, None)
     gains = offline.torque_gains(desc, p)  # before any work: a joint without Kt or Gr is an error
+    with progress.stages(IDENTIFY_STAGES, f"identify {desc.name}") as stage:
+        return _identify(args, desc, p, gains, out, start, stage)
+
+
+#: The stages of ``identify`` (its progress display).
+IDENTIFY_STAGES = ("read", "derive", "base parameters", "estimate", "report", "write")
+
+
+def _identify(args: argparse.Namespace, desc: RobotDescription, p: np.ndarray, gains: Any, out: Path,
+              start: float, stage: Any) -> int:
+    """``identify`` once its inputs are checked; ``stage(name)`` marks each of IDENTIFY_STAGES."""
+    import time
+
+    from .derive.dynamics.regressor import derive_regressor
+    from .derive.model import derive_model
+    from .derive.numeric import lambdify_matrix
+    from .identify import offline, report
+    from .identify.base import Symbols, base_parameters
+    from .outputs import MANIFEST, manifest_fields, replace_folder
+
+    stage("read")
     log = offline.read_log(args.log, desc.dof)
     validation = offline.read_log(args.validation, desc.dof) if args.validation else None
+    stage("derive")
     model = derive_model(desc)
     reg = derive_regressor(desc, model.kin, friction=args.friction)
     y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
     symbols = Symbols(model.q, model.dq, model.ddq, model.p)
+    stage("base parameters")
     # the numeric base (fast) first: a log too short for it fails before the exact groupings are solved
     quick = base_parameters(reg, y_of, p, symbols, seed=args.seed, symbolic=False)
     offline.prepare(log, validation, args.cutoff, quick.count, desc.dof)
@@ -781,10 +800,12 @@ def cmd_identify(args: argparse.Namespace) -> int:
     def pi_of(pv: np.ndarray) -> np.ndarray:
         return np.asarray(values_of(pv), float).ravel()
 
+    stage("estimate")
     result = offline.identify(desc, reg, y_of.batch, base, pi_of, p, log, validation=validation,
                               cutoff=args.cutoff, weighted=not args.ordinary)
     e = result.estimate
     overlay = offline.fit_overlay(desc, pi_of, base, p, e.values, e.sigma)
+    stage("report")
     units = ["N m" if j.type == "revolute" else "N" for j in desc.joints]
     inputs = {"robot": args.robot, "log": args.log, "validation": args.validation, "seed": args.seed,
               "cutoff": args.cutoff, "friction": args.friction, "estimate": result.chosen, "torque_gains": [float(g) for g in gains]}
@@ -801,11 +822,12 @@ def cmd_identify(args: argparse.Namespace) -> int:
              report.FIGURE: report.validation_figure(result, desc.name, units)}
     manifest = {"command": "identify", "robot": desc.name, **manifest_fields(files)}
     files[MANIFEST] = (json.dumps(manifest, indent=1, sort_keys=True) + "\n").encode()
+    stage("write")
     if out.is_dir() and not any(out.iterdir()):
         out.rmdir()  # an empty folder given as --out: ours to fill
     replace_folder(out, files, what="identification folder")
     seen = int(np.sum(e.relative_sigma < 5.0))
-    print(f"{desc.name}: {base.count} base parameters from {result.samples.count} samples "
+    progress.say(f"{desc.name}: {base.count} base parameters from {result.samples.count} samples "
           f"(cutoff {result.conditioning.cutoff:.3g} Hz), cond {result.identification.condition:.3g}, "
           f"{seen} with sigma < 5 %; validation RMS {', '.join(f'{v:.3g}' for v in result.rms)} "
           f"({result.validation_source}); {out} in {time.perf_counter() - start:.1f} s")
@@ -873,7 +895,7 @@ def cmd_gains(args: argparse.Namespace) -> int:
 def cmd_regenerate(args: argparse.Namespace) -> int:
     from .describe.loader import load_description
     from .describe.overlay import apply_overlay, load_overlay
-    from .emit.pipeline import prune, regenerate
+    from .emit.pipeline import STAGES, prune, regenerate
     from .outputs import owned_files, prunable
 
     out = Path(args.out)
@@ -901,8 +923,10 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
     if args.prune:
         prunable(out, set(names))
     for robot in args.robots:
-        mine = overlay if overlay is not None and overlay.robot == load_description(robot).name else None
-        result = regenerate(Path(robot), out, samples=args.samples, overlay=mine)
+        desc = load_description(robot)
+        mine = overlay if overlay is not None and overlay.robot == desc.name else None
+        with progress.stages(STAGES, desc.name, show=desc.dof >= progress.REGENERATE_MIN_DOF) as stage:
+            result = regenerate(Path(robot), out, samples=args.samples, overlay=mine, stage=stage)
         changed = ", ".join(p.name for p in result.touched) or "unchanged"
         print(f"{result.robot}: {len(result.files)} files in {out / result.robot} ({changed})")
     if args.prune:
@@ -964,14 +988,16 @@ def cmd_sim(args: argparse.Namespace) -> int:
                       file=sys.stderr, flush=True)
         outs = [root if count == 1 else root / scenario.name for scenario in scenarios]
         runs = pool.map(run_job, scenarios, outs, [not args.no_plots] * count)
+        if count > 1:
+            runs = progress.track(runs, "sim", total=count, unit="scenario")
         status = 0
         for index, (scenario, out, (summary, returncode, model, warning)) in enumerate(
                 zip(scenarios, outs, runs), start=1):
             if count > 1:
-                print(f"[{index}/{count}] {scenario.name} ...", flush=True)
+                progress.say(f"[{index}/{count}] {scenario.name} ...", flush=True)
             if warning is not None:
-                print(f"{scenario.name}: {warning}", file=sys.stderr, flush=True)
-            print(f"{scenario.name}: model {model}", file=sys.stderr, flush=True)
+                progress.say(f"{scenario.name}: {warning}", file=sys.stderr, flush=True)
+            progress.say(f"{scenario.name}: model {model}", file=sys.stderr, flush=True)
             worst = max(j["max_abs_error"] for j in summary["joints"])
             state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
             speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
@@ -980,7 +1006,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
                 task = f"; max |rd - r| = {summary['max_task_error']:.3e} m"
             if "max_orientation_error" in summary:
                 task += f", orientation {summary['max_orientation_error']:.3e} rad"
-            print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
+            progress.say(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
                   f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
             if not summary["completed"]:
                 status = status or returncode  # 3 diverged, 5 tracking lost, 6 a joint limit
@@ -1003,11 +1029,6 @@ def _vary_axis(text: str) -> Any:
     option = f"--vary {key[:60]}"
     start, stop = parse_number(fields[0], option), parse_number(fields[1], option)
     return axis_values(key, start, stop, parse_count(fields[2], f"{option} (count)", 1, 10**9))
-
-
-def _progress(done: int, total: int) -> None:
-    """A counter on the terminal (``sweep`` shows it only when stdout is one)."""
-    print(f"\r{done}/{total} runs", end="\n" if done == total else "", flush=True)
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -1033,9 +1054,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     with dask_client(args.scheduler, workers) as client:
         if args.scheduler is not None:
             where += f" ({len(client.scheduler_info().get('workers', {}))} workers)"
-        rows = run_sweep(plan, client, progress=_progress if sys.stdout.isatty() else None)
+        counter = progress.Counter("sweep", unit="run")
+        try:
+            rows = run_sweep(plan, client, progress=counter)
+        finally:
+            counter.close()
     wall = time.perf_counter() - start
-    command = shlex.join(["python", "-m", "generator", *args.argv])
+    # the command as recorded: --quiet changes no output, so it is not part of it
+    command = shlex.join(["python", "-m", "generator", *(w for w in args.argv if w != "--quiet")])
     write_sweep(plan, rows, out, command, wall, where)
     counts: dict[str, int] = {}
     for row in rows:
@@ -1138,9 +1164,14 @@ def cmd_import(args: argparse.Namespace) -> int:
     return 0
 
 
+#: help of ``--quiet`` (global, also accepted after the verb)
+QUIET_HELP = "no progress display (it is drawn on stderr only when stdout and stderr are terminals)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
+    parser.add_argument("--quiet", action="store_true", help=QUIET_HELP)
     sub = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
 
     p_desc = sub.add_parser("describe", help="show the DH table, parameters and derived summary")
@@ -1328,6 +1359,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_import.add_argument("--out", required=True, help="robot file to write, e.g. robots/ur5.yaml")
     p_import.add_argument("--force", action="store_true", help="overwrite --out if it exists")
     p_import.set_defaults(func=cmd_import)
+    for verb in sub.choices.values():  # `robogen --quiet VERB` or `robogen VERB ... --quiet`
+        verb.add_argument("--quiet", action="store_true", default=argparse.SUPPRESS, help=QUIET_HELP)
     return parser
 
 
@@ -1338,6 +1371,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         words = sys.argv[1:] if argv is None else list(argv)
         args = parser.parse_args(_join_negative_values(words))
         args.argv = words
+        progress.set_quiet(args.quiet)
         return int(args.func(args))
     except GeneratorError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -33,6 +33,7 @@ import sympy as sp
 from ..cache import cached
 from ..derive.model import NumericModel, RobotModel
 from ..derive.numeric import CompiledMatrix, lambdify_matrix
+from ..progress import track
 
 
 @dataclass(frozen=True)
@@ -262,7 +263,8 @@ def inertia_bounds(model: RobotModel, *, at: Sequence[float] | None = None,
 def _search_bounds(model: RobotModel, region: Mapping[int, tuple[float, float]] | None) -> list[InertiaBound]:
     """max M_jj of every joint over the box (one compiled diagonal for all)."""
     diagonal = DiagonalInertia(model)
-    return [max_diagonal_inertia(model, j, diagonal=diagonal, region=region) for j in range(model.desc.dof)]
+    joints = track(range(model.desc.dof), "inertia search", unit="joint")
+    return [max_diagonal_inertia(model, j, diagonal=diagonal, region=region) for j in joints]
 
 
 def _drive_numbers(model: RobotModel, joint: int) -> tuple[float, float]:

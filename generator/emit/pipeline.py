@@ -7,6 +7,7 @@ the final write.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -46,25 +47,36 @@ def specialised_prefix(robot: str) -> str:
     return f"{robot}_fixed"
 
 
-def render_robot(path: Path, *, samples: int = 50,
-                 overlay: ParameterOverlay | None = None) -> tuple[str, list[RenderedFile]]:
+#: The stages of :func:`regenerate`, in order (the names ``stage`` is called with).
+STAGES = ("derive", "check", "plan", "render", "write")
+
+
+def render_robot(path: Path, *, samples: int = 50, overlay: ParameterOverlay | None = None,
+                 stage: Callable[[str], None] | None = None) -> tuple[str, list[RenderedFile]]:
     """Derive, check, plan and render one robot (no file is written); with
-    ``overlay``, its values are the emitted defaults (and the headers say so)."""
+    ``overlay``, its values are the emitted defaults (and the headers say so).
+    ``stage(name)`` is called as each of :data:`STAGES` but ``write`` starts."""
+    step = stage if stage is not None else (lambda name: None)
     desc = load_description(path)
     if overlay is not None:
         desc = apply_overlay(desc, overlay)
     try:
-        checked = check_model(derive_model(desc), samples=samples)
+        step("derive")
+        model = derive_model(desc)
+        step("check")
+        checked = check_model(model, samples=samples)
     except ModelCheckError as exc:  # the file is what is wrong: name it
         raise DescriptionError(str(path), "", "; ".join(exc.failures) + " (the model checks fail; see `check`)") \
             from None
     source = provenance_path(path)
+    step("plan")
     plan = plan_model(checked, source=source)
     fixed = plan_model(checked, source=source, specialise=True, prefix=specialised_prefix(desc.name))
     files = [numeric_header()]
     files += render_model(plan)
     files += render_model(fixed)
     blocks = plan_blocks(checked, source=source)
+    step("render")
     files += render_blocks(blocks)
     sfunction_plans = plan_sfunctions(provenance_of(desc, source),
                                       orientation_rows=blocks.has_pose)
@@ -75,9 +87,12 @@ def render_robot(path: Path, *, samples: int = 50,
 
 
 def regenerate(path: Path, out: Path, *, samples: int = 50,
-               overlay: ParameterOverlay | None = None) -> Regenerated:
+               overlay: ParameterOverlay | None = None,
+               stage: Callable[[str], None] | None = None) -> Regenerated:
     """Write ``out/<robot>/`` for the robot file ``path`` (see :func:`render_robot`)."""
-    name, files = render_robot(path, samples=samples, overlay=overlay)
+    name, files = render_robot(path, samples=samples, overlay=overlay, stage=stage)
+    if stage is not None:
+        stage("write")
     touched = write_files(out / name, files)
     return Regenerated(robot=name, files=tuple(files), touched=tuple(touched))
 
