@@ -270,20 +270,36 @@ def cmd_describe(args: argparse.Namespace) -> int:
         })
         return 0
     a_name, alpha_name = ("a_{i-1}", "alpha_{i-1}") if desc.convention == "modified" else ("a_i", "alpha_i")
+    width = None if args.full else _text_width()
+    cut: list[bool] = []
+
+    def show(line: str) -> None:
+        """A line of expressions: cut at ``width`` columns (``...``) unless --full."""
+        if width is not None and len(line) > width:
+            line = line[:width - 3] + "..."
+            cut.append(True)
+        print(line)
+
     print(f"{desc.name}: {desc.title}")
     print(f"  source {desc.source} (sha256 {desc.sha256[:16]}), {desc.dof} joints, "
           f"{desc.convention + ' DH' if desc.convention != 'urdf' else 'origin joint form'}, generator {__version__}")
+    name_width = max([10] + [len(j.name) for j in desc.joints])
+    type_width = max([9] + [len(j.type) for j in desc.joints])
     if desc.convention == "urdf":
-        print(f"  {'i':>2} {'joint':<10} {'type':<9} origin xyz; rpy; axis")
+        print(f"  {'i':>2} {'joint':<{name_width}} {'type':<{type_width}} origin xyz; rpy; axis")
         for i, j in enumerate(desc.joints, start=1):
             place = j.placement
-            print(f"  {i:>2} {j.name:<10} {j.type:<9} [{', '.join(map(str, place.xyz))}];"
-                  f" [{', '.join(map(str, place.rpy))}]; [{', '.join(map(str, place.axis))}]")
+            show(f"  {i:>2} {j.name:<{name_width}} {j.type:<{type_width}} [{', '.join(map(str, place.xyz))}];"
+                 f" [{', '.join(map(str, place.rpy))}]; [{', '.join(map(str, place.axis))}]")
     else:
-        print(f"  {'i':>2} {'joint':<10} {'type':<9} {a_name:>12} {alpha_name:>12} {'d_i':>12} {'theta_i':>12}")
-        for i, j in enumerate(desc.joints, start=1):
-            print(f"  {i:>2} {j.name:<10} {j.type:<9} {str(j.dh.a):>12} {str(j.dh.alpha):>12} "
-                  f"{str(j.dh.d):>12} {str(j.dh.theta):>12}")
+        cells = [[str(j.dh.a), str(j.dh.alpha), str(j.dh.d), str(j.dh.theta)] for j in desc.joints]
+        heads = [a_name, alpha_name, "d_i", "theta_i"]
+        widths = [max([12, len(h)] + [len(row[k]) for row in cells]) for k, h in enumerate(heads)]
+        print(f"  {'i':>2} {'joint':<{name_width}} {'type':<{type_width}} "
+              + " ".join(f"{h:>{w}}" for h, w in zip(heads, widths)))
+        for i, (j, row) in enumerate(zip(desc.joints, cells), start=1):
+            show(f"  {i:>2} {j.name:<{name_width}} {j.type:<{type_width}} "
+                 + " ".join(f"{c:>{w}}" for c, w in zip(row, widths)))
     if desc.parameters:
         print("  parameters (order of p[]):")
         for k, p in enumerate(desc.parameters):
@@ -292,16 +308,63 @@ def cmd_describe(args: argparse.Namespace) -> int:
             print(f"    p[{k}] {p.name} = {p.default:g}{unit}{doc}")
     print("  tool position r(q):")
     for axis, e in zip("xyz", kin.position):
-        print(f"    r{axis} = {e}")
+        show(f"    r{axis} = {e}")
     print(f"  task space: {', '.join(TASK_ROWS[i] for i in kin.task_rows)}")
     if kin.jacobian_det is not None:
-        print(f"  det J = {kin.jacobian_det}")
+        show(f"  det J = {kin.jacobian_det}")
         for factor in singular_configurations(kin):
             sols = ", ".join(f"{v} = {s}" for v, s in factor.solutions)
-            print(f"    singular where {factor.factor} = 0" + (f"  ({sols})" if sols else ""))
+            show(f"    singular where {factor.factor} = 0" + (f"  ({sols})" if sols else ""))
+    else:
+        _describe_numeric_singularities(model)
     closed = closed_form_for(desc)
     print(f"  inverse kinematics: {'closed form ' + closed.name + ' (' + ', '.join(closed.branches) + ')' if closed else 'numeric (damped least squares)'}")
+    if cut:
+        print(f"  (expressions cut at {width} columns; --full prints them whole)")
     return 0
+
+
+#: Columns of ``describe`` when stdout is not a terminal.
+DESCRIBE_WIDTH = 100
+
+
+def _text_width() -> int:
+    """The terminal's width when stdout is one, else DESCRIBE_WIDTH (at least 40)."""
+    if sys.stdout.isatty():
+        try:
+            return max(40, os.get_terminal_size(sys.stdout.fileno()).columns)
+        except (OSError, ValueError):
+            pass
+    return DESCRIBE_WIDTH
+
+
+def _fixed4(value: float) -> str:
+    """``value`` to 4 decimals, never ``-0.0000``."""
+    text = f"{value:.4f}"
+    return "0.0000" if text == "-0.0000" else text
+
+
+def _describe_numeric_singularities(model: Any) -> None:
+    """``describe``'s singular configurations when det J is not symbolic:
+    found by a seeded search of the manipulability (:mod:`generator.derive.singular`)."""
+    from .derive.model import NumericModel
+    from .derive.singular import SAMPLES, STARTS, find_singularities
+
+    desc = model.desc
+    numeric = NumericModel(model)
+    p = numeric.default_p()
+    rows = list(model.kin.task_rows)
+    found = find_singularities(lambda q: numeric.evaluate("jacobian", q=q, p=p)[rows],
+                               [j.limits.lower for j in desc.joints], [j.limits.upper for j in desc.joints],
+                               [j.type == "revolute" for j in desc.joints])
+    print("  singular configurations, found numerically (det J is not symbolic): the least manipulability")
+    print(f"  w = sqrt(det J J^T) of {SAMPLES} seeded samples, {STARTS} minimum searches; the joints that decide it")
+    if not found:
+        print("    none found")
+    for s in found:
+        joints = ", ".join(f"q{j + 1}" for j in s.joints) or "several"
+        print(f"    q = [{', '.join(_fixed4(v) for v in s.q)}]  w {s.manipulability:.1e}, "
+              f"s_min/s_max {s.sigma_ratio:.0e}: {joints}")
 
 
 def _joint_json(joint: Any) -> dict[str, Any]:
@@ -1177,6 +1240,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_desc = sub.add_parser("describe", help="show the DH table, parameters and derived summary")
     p_desc.add_argument("robot")
     p_desc.add_argument("--json", action="store_true")
+    p_desc.add_argument("--full", action="store_true", help="print long expressions whole (default: cut at "
+                        f"the terminal's width, {DESCRIBE_WIDTH} columns when stdout is not a terminal)")
     p_desc.set_defaults(func=cmd_describe)
 
     p_eval = sub.add_parser("eval", help="evaluate one quantity at one state")
