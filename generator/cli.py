@@ -531,13 +531,17 @@ def _numeric_values(args: argparse.Namespace, quantity: Quantity, desc: RobotDes
 
 def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np.ndarray,
                        p: np.ndarray, near: np.ndarray, want_all: bool) -> list[dict[str, Any]]:
-    from .derive.ik import numeric_ik
+    """Damped least squares from ``near`` and seeded starts: the first
+    solution, or with ``want_all`` every distinct one (wrapped to the joint
+    limits, duplicates to DISTINCT_TOLERANCE modulo 2 pi merged, as
+    :func:`generator.derive.ik.distinct_solutions`)."""
+    from .derive.ik import numeric_ik, same_configuration, wrap_to_limits
 
     lower = [j.limits.lower for j in desc.joints]
     upper = [j.limits.upper for j in desc.joints]
     rng = np.random.default_rng(0)
     starts = [near] + [rng.uniform(lower, upper) for _ in range(24 if want_all else 8)]
-    found: list[dict[str, Any]] = []
+    found: list[Any] = []
     for start in starts:
         result = numeric_ik(
             lambda qv: numeric.evaluate("tool_pose", q=qv, p=p),
@@ -546,16 +550,20 @@ def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np
         )
         if result.status != "ok":
             continue
-        if all(np.linalg.norm(np.subtract(result.q, s["q"])) > 1e-6 for s in found):
-            found.append({"branch": "numeric", "status": "ok", "q": list(result.q),
-                          "iterations": result.iterations, "error": result.error})
+        found.append(result)
         if not want_all:
             break
-    return found
+    kept: list[tuple[tuple[float, ...], Any]] = []
+    for r in found:
+        wrapped = wrap_to_limits(desc, r.q) if want_all else r.q
+        if wrapped is not None and not any(same_configuration(desc, wrapped, q) for q, _ in kept):
+            kept.append((wrapped, r))
+    return [{"branch": "numeric", "status": "ok", "q": list(q), "iterations": r.iterations, "error": r.error}
+            for q, r in kept]
 
 
 def cmd_ik(args: argparse.Namespace) -> int:
-    from .derive.ik import closed_form_for, nearest_solution
+    from .derive.ik import closed_form_for, nearest_solution, outside_reach
     from .derive.model import NumericModel, derive_model
     from .describe.loader import load_description
 
@@ -580,8 +588,11 @@ def cmd_ik(args: argparse.Namespace) -> int:
                           "q": None if best.q is None else list(best.q)}]
         method = f"closed form ({closed.name})"
     else:
-        numeric = NumericModel(derive_model(desc))
-        solutions = _numeric_solutions(desc, numeric, target, p, near, args.all)
+        if outside_reach(desc, p, target):  # farther than the arm reaches: no search
+            solutions = [{"branch": "numeric", "status": "unreachable", "q": None}]
+        else:
+            numeric = NumericModel(derive_model(desc))
+            solutions = _numeric_solutions(desc, numeric, target, p, near, args.all)
         if not solutions:
             solutions = [{"branch": "numeric", "status": "not_converged", "q": None}]
         method = "numeric (damped least squares)"

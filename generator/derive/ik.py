@@ -429,3 +429,94 @@ def numeric_ik(
             lam = min(lam * 4.0, 1e3)
     status = "ok" if norm <= tolerance else "not_converged"
     return NumericIKResult(status, tuple(q), max_iterations, norm)
+
+
+# --------------------------------------------------------------------------
+# the numeric solutions of ``ik --all``: reach and distinct solutions
+
+#: Two numeric solutions are one when every joint agrees to this (rad or m,
+#: revolute angles compared modulo 2 pi): the solver meets 1e-10 m in the
+#: task, which fixes the joints far better than this.
+DISTINCT_TOLERANCE = 1e-6
+
+
+def _value(expr: sp.Expr, names: dict[str, float], joint_value: float) -> float:
+    """``expr`` with parameters by name and any joint variable at ``joint_value``."""
+    subs = {s: names.get(s.name, joint_value) for s in expr.free_symbols}
+    return float(sp.sympify(expr).subs(subs))
+
+
+def reach(desc: RobotDescription, p: Sequence[float]) -> tuple[np.ndarray, float]:
+    """A ball that holds every tool position: its centre (the base frame's
+    origin, m) and radius (m): the sum of the distances between successive
+    frame origins (sqrt(a^2 + d^2) of a DH row; |xyz| of an origin, plus the
+    farther limit of a prismatic joint) and the tool offset's length. A
+    target farther from the centre cannot be reached."""
+    names = {par.name: float(v) for par, v in zip(desc.parameters, p)}
+    radius = 0.0
+    for joint in desc.joints:
+        ends = (joint.limits.lower, joint.limits.upper) if joint.type == "prismatic" else (0.0,)
+        if joint.dh is not None:
+            a = abs(_value(joint.dh.a, names, 0.0))
+            d = max(abs(_value(joint.dh.d, names, v)) for v in ends)
+            radius += math.hypot(a, d)
+        else:
+            place = joint.placement
+            radius += math.sqrt(sum(_value(c, names, 0.0) ** 2 for c in place.xyz))
+            if joint.type == "prismatic":
+                radius += max(abs(v) for v in ends)
+    tool = np.array([[_value(desc.tool[i, 3], names, 0.0)] for i in range(3)]).ravel()
+    radius += float(np.linalg.norm(tool))
+    centre = np.array([_value(desc.base[i, 3], names, 0.0) for i in range(3)])
+    return centre, radius
+
+
+def outside_reach(desc: RobotDescription, p: Sequence[float], target: Sequence[float]) -> bool:
+    """Whether ``target`` (m) lies outside :func:`reach`'s ball (beyond
+    rounding: 1e-9 of the radius)."""
+    centre, radius = reach(desc, p)
+    return float(np.linalg.norm(np.asarray(target, float) - centre)) > radius * (1.0 + 1e-9) + 1e-12
+
+
+def wrap_to_limits(desc: RobotDescription, q: Sequence[float]) -> tuple[float, ...] | None:
+    """``q`` with each revolute angle moved by a multiple of 2 pi into its
+    limits (into (-pi, pi] where the limits allow, else the shift nearest
+    it); None when a joint cannot be placed inside its limits."""
+    out = []
+    for joint, value in zip(desc.joints, q):
+        lo, hi = joint.limits.lower - 1e-9, joint.limits.upper + 1e-9
+        if joint.type != "revolute":
+            if not lo <= value <= hi:
+                return None
+            out.append(float(value))
+            continue
+        base = _wrap(float(value))
+        choice = next((base + TWO_PI * k for k in (0, -1, 1, -2, 2) if lo <= base + TWO_PI * k <= hi), None)
+        if choice is None:
+            return None
+        out.append(choice)
+    return tuple(out)
+
+
+def same_configuration(desc: RobotDescription, a: Sequence[float], b: Sequence[float],
+                       tol: float = DISTINCT_TOLERANCE) -> bool:
+    """Whether ``a`` and ``b`` agree in every joint to ``tol`` (revolute
+    angles modulo 2 pi)."""
+    for joint, x, y in zip(desc.joints, a, b):
+        gap = abs(math.remainder(x - y, TWO_PI)) if joint.type == "revolute" else abs(x - y)
+        if gap > tol:
+            return False
+    return True
+
+
+def distinct_solutions(desc: RobotDescription, solutions: Sequence[Sequence[float]],
+                       tol: float = DISTINCT_TOLERANCE) -> list[tuple[float, ...]]:
+    """The solutions wrapped to the joint limits (:func:`wrap_to_limits`),
+    those outside dropped, duplicates (to ``tol``, modulo 2 pi) merged; in
+    the order first found."""
+    kept: list[tuple[float, ...]] = []
+    for q in solutions:
+        wrapped = wrap_to_limits(desc, q)
+        if wrapped is not None and not any(same_configuration(desc, wrapped, k, tol) for k in kept):
+            kept.append(wrapped)
+    return kept
