@@ -89,7 +89,7 @@ def find_singularities(
     """
     from scipy.optimize import minimize
 
-    lo = np.array([max(l, -math.pi) if r else l for l, r in zip(lower, revolute)], float)
+    lo = np.array([max(low, -math.pi) if r else low for low, r in zip(lower, revolute)], float)
     hi = np.array([min(u, math.pi) if r else u for u, r in zip(upper, revolute)], float)
     rng = np.random.default_rng(seed)
     points = rng.uniform(lo, hi, size=(samples, len(lo)))
