@@ -40,7 +40,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
 
-from . import __version__
+from . import __version__, progress
 from .errors import GeneratorError, UsageError
 from .derive.quantities import QUANTITIES, QUANTITY_BY_NAME, Quantity
 
@@ -271,20 +271,36 @@ def cmd_describe(args: argparse.Namespace) -> int:
         })
         return 0
     a_name, alpha_name = ("a_{i-1}", "alpha_{i-1}") if desc.convention == "modified" else ("a_i", "alpha_i")
+    width = None if args.full else _text_width()
+    cut: list[bool] = []
+
+    def show(line: str) -> None:
+        """A line of expressions: cut at ``width`` columns (``...``) unless --full."""
+        if width is not None and len(line) > width:
+            line = line[:width - 3] + "..."
+            cut.append(True)
+        print(line)
+
     print(f"{desc.name}: {desc.title}")
     print(f"  source {desc.source} (sha256 {desc.sha256[:16]}), {desc.dof} joints, "
           f"{desc.convention + ' DH' if desc.convention != 'urdf' else 'origin joint form'}, generator {__version__}")
+    name_width = max([10] + [len(j.name) for j in desc.joints])
+    type_width = max([9] + [len(j.type) for j in desc.joints])
     if desc.convention == "urdf":
-        print(f"  {'i':>2} {'joint':<10} {'type':<9} origin xyz; rpy; axis")
+        print(f"  {'i':>2} {'joint':<{name_width}} {'type':<{type_width}} origin xyz; rpy; axis")
         for i, j in enumerate(desc.joints, start=1):
             place = j.placement
-            print(f"  {i:>2} {j.name:<10} {j.type:<9} [{', '.join(map(str, place.xyz))}];"
-                  f" [{', '.join(map(str, place.rpy))}]; [{', '.join(map(str, place.axis))}]")
+            show(f"  {i:>2} {j.name:<{name_width}} {j.type:<{type_width}} [{', '.join(map(str, place.xyz))}];"
+                 f" [{', '.join(map(str, place.rpy))}]; [{', '.join(map(str, place.axis))}]")
     else:
-        print(f"  {'i':>2} {'joint':<10} {'type':<9} {a_name:>12} {alpha_name:>12} {'d_i':>12} {'theta_i':>12}")
-        for i, j in enumerate(desc.joints, start=1):
-            print(f"  {i:>2} {j.name:<10} {j.type:<9} {str(j.dh.a):>12} {str(j.dh.alpha):>12} "
-                  f"{str(j.dh.d):>12} {str(j.dh.theta):>12}")
+        cells = [[str(j.dh.a), str(j.dh.alpha), str(j.dh.d), str(j.dh.theta)] for j in desc.joints]
+        heads = [a_name, alpha_name, "d_i", "theta_i"]
+        widths = [max([12, len(h)] + [len(row[k]) for row in cells]) for k, h in enumerate(heads)]
+        print(f"  {'i':>2} {'joint':<{name_width}} {'type':<{type_width}} "
+              + " ".join(f"{h:>{w}}" for h, w in zip(heads, widths)))
+        for i, (j, row) in enumerate(zip(desc.joints, cells), start=1):
+            show(f"  {i:>2} {j.name:<{name_width}} {j.type:<{type_width}} "
+                 + " ".join(f"{c:>{w}}" for c, w in zip(row, widths)))
     if desc.parameters:
         print("  parameters (order of p[]):")
         for k, p in enumerate(desc.parameters):
@@ -293,16 +309,63 @@ def cmd_describe(args: argparse.Namespace) -> int:
             print(f"    p[{k}] {p.name} = {p.default:g}{unit}{doc}")
     print("  tool position r(q):")
     for axis, e in zip("xyz", kin.position):
-        print(f"    r{axis} = {e}")
+        show(f"    r{axis} = {e}")
     print(f"  task space: {', '.join(TASK_ROWS[i] for i in kin.task_rows)}")
     if kin.jacobian_det is not None:
-        print(f"  det J = {kin.jacobian_det}")
+        show(f"  det J = {kin.jacobian_det}")
         for factor in singular_configurations(kin):
             sols = ", ".join(f"{v} = {s}" for v, s in factor.solutions)
-            print(f"    singular where {factor.factor} = 0" + (f"  ({sols})" if sols else ""))
+            show(f"    singular where {factor.factor} = 0" + (f"  ({sols})" if sols else ""))
+    else:
+        _describe_numeric_singularities(model)
     closed = closed_form_for(desc)
     print(f"  inverse kinematics: {'closed form ' + closed.name + ' (' + ', '.join(closed.branches) + ')' if closed else 'numeric (damped least squares)'}")
+    if cut:
+        print(f"  (expressions cut at {width} columns; --full prints them whole)")
     return 0
+
+
+#: Columns of ``describe`` when stdout is not a terminal.
+DESCRIBE_WIDTH = 100
+
+
+def _text_width() -> int:
+    """The terminal's width when stdout is one, else DESCRIBE_WIDTH (at least 40)."""
+    if sys.stdout.isatty():
+        try:
+            return max(40, os.get_terminal_size(sys.stdout.fileno()).columns)
+        except (OSError, ValueError):
+            pass
+    return DESCRIBE_WIDTH
+
+
+def _fixed4(value: float) -> str:
+    """``value`` to 4 decimals, never ``-0.0000``."""
+    text = f"{value:.4f}"
+    return "0.0000" if text == "-0.0000" else text
+
+
+def _describe_numeric_singularities(model: Any) -> None:
+    """``describe``'s singular configurations when det J is not symbolic:
+    found by a seeded search of the manipulability (:mod:`generator.derive.singular`)."""
+    from .derive.model import NumericModel
+    from .derive.singular import SAMPLES, STARTS, find_singularities
+
+    desc = model.desc
+    numeric = NumericModel(model)
+    p = numeric.default_p()
+    rows = list(model.kin.task_rows)
+    found = find_singularities(lambda q: numeric.evaluate("jacobian", q=q, p=p)[rows],
+                               [j.limits.lower for j in desc.joints], [j.limits.upper for j in desc.joints],
+                               [j.type == "revolute" for j in desc.joints])
+    print("  singular configurations, found numerically (det J is not symbolic): the least manipulability")
+    print(f"  w = sqrt(det J J^T) of {SAMPLES} seeded samples, {STARTS} minimum searches; the joints that decide it")
+    if not found:
+        print("    none found")
+    for s in found:
+        joints = ", ".join(f"q{j + 1}" for j in s.joints) or "several"
+        print(f"    q = [{', '.join(_fixed4(v) for v in s.q)}]  w {s.manipulability:.1e}, "
+              f"s_min/s_max {s.sigma_ratio:.0e}: {joints}")
 
 
 def _joint_json(joint: Any) -> dict[str, Any]:
@@ -469,13 +532,17 @@ def _numeric_values(args: argparse.Namespace, quantity: Quantity, desc: RobotDes
 
 def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np.ndarray,
                        p: np.ndarray, near: np.ndarray, want_all: bool) -> list[dict[str, Any]]:
-    from .derive.ik import numeric_ik
+    """Damped least squares from ``near`` and seeded starts: the first
+    solution, or with ``want_all`` every distinct one (wrapped to the joint
+    limits, duplicates to DISTINCT_TOLERANCE modulo 2 pi merged, as
+    :func:`generator.derive.ik.distinct_solutions`)."""
+    from .derive.ik import numeric_ik, same_configuration, wrap_to_limits
 
     lower = [j.limits.lower for j in desc.joints]
     upper = [j.limits.upper for j in desc.joints]
     rng = np.random.default_rng(0)
     starts = [near] + [rng.uniform(lower, upper) for _ in range(24 if want_all else 8)]
-    found: list[dict[str, Any]] = []
+    found: list[Any] = []
     for start in starts:
         result = numeric_ik(
             lambda qv: numeric.evaluate("tool_pose", q=qv, p=p),
@@ -484,16 +551,20 @@ def _numeric_solutions(desc: RobotDescription, numeric: NumericModel, target: np
         )
         if result.status != "ok":
             continue
-        if all(np.linalg.norm(np.subtract(result.q, s["q"])) > 1e-6 for s in found):
-            found.append({"branch": "numeric", "status": "ok", "q": list(result.q),
-                          "iterations": result.iterations, "error": result.error})
+        found.append(result)
         if not want_all:
             break
-    return found
+    kept: list[tuple[tuple[float, ...], Any]] = []
+    for r in found:
+        wrapped = wrap_to_limits(desc, r.q) if want_all else r.q
+        if wrapped is not None and not any(same_configuration(desc, wrapped, q) for q, _ in kept):
+            kept.append((wrapped, r))
+    return [{"branch": "numeric", "status": "ok", "q": list(q), "iterations": r.iterations, "error": r.error}
+            for q, r in kept]
 
 
 def cmd_ik(args: argparse.Namespace) -> int:
-    from .derive.ik import closed_form_for, nearest_solution
+    from .derive.ik import closed_form_for, nearest_solution, outside_reach
     from .derive.model import NumericModel, derive_model
     from .describe.loader import load_description
 
@@ -518,8 +589,11 @@ def cmd_ik(args: argparse.Namespace) -> int:
                           "q": None if best.q is None else list(best.q)}]
         method = f"closed form ({closed.name})"
     else:
-        numeric = NumericModel(derive_model(desc))
-        solutions = _numeric_solutions(desc, numeric, target, p, near, args.all)
+        if outside_reach(desc, p, target):  # farther than the arm reaches: no search
+            solutions = [{"branch": "numeric", "status": "unreachable", "q": None}]
+        else:
+            numeric = NumericModel(derive_model(desc))
+            solutions = _numeric_solutions(desc, numeric, target, p, near, args.all)
         if not solutions:
             solutions = [{"branch": "numeric", "status": "not_converged", "q": None}]
         method = "numeric (damped least squares)"
@@ -747,13 +821,9 @@ def _numbers_text(values: np.ndarray) -> str:
 def cmd_identify(args: argparse.Namespace) -> int:
     import time
 
-    from .derive.dynamics.regressor import derive_regressor
-    from .derive.model import derive_model
-    from .derive.numeric import lambdify_matrix
     from .describe.loader import load_description
-    from .identify import offline, report
-    from .identify.base import Symbols, base_parameters
-    from .outputs import MANIFEST, OutputError, manifest_fields, read_manifest, replace_folder
+    from .identify import offline
+    from .outputs import OutputError, read_manifest
 
     start = time.perf_counter()
     out = Path(args.out)
@@ -767,12 +837,35 @@ def cmd_identify(args: argparse.Namespace) -> int:
     desc = load_description(args.robot)
     p = _parameters(desc, None)
     gains = offline.torque_gains(desc, p)  # before any work: a joint without Kt or Gr is an error
+    with progress.stages(IDENTIFY_STAGES, f"identify {desc.name}") as stage:
+        return _identify(args, desc, p, gains, out, start, stage)
+
+
+#: The stages of ``identify`` (its progress display).
+IDENTIFY_STAGES = ("read", "derive", "base parameters", "estimate", "report", "write")
+
+
+def _identify(args: argparse.Namespace, desc: RobotDescription, p: np.ndarray, gains: Any, out: Path,
+              start: float, stage: Any) -> int:
+    """``identify`` once its inputs are checked; ``stage(name)`` marks each of IDENTIFY_STAGES."""
+    import time
+
+    from .derive.dynamics.regressor import derive_regressor
+    from .derive.model import derive_model
+    from .derive.numeric import lambdify_matrix
+    from .identify import offline, report
+    from .identify.base import Symbols, base_parameters
+    from .outputs import MANIFEST, manifest_fields, replace_folder
+
+    stage("read")
     log = offline.read_log(args.log, desc.dof)
     validation = offline.read_log(args.validation, desc.dof) if args.validation else None
+    stage("derive")
     model = derive_model(desc)
     reg = derive_regressor(desc, model.kin, friction=args.friction)
     y_of = lambdify_matrix([model.q, model.dq, model.ddq, model.p], reg.matrix)
     symbols = Symbols(model.q, model.dq, model.ddq, model.p)
+    stage("base parameters")
     # the numeric base (fast) first: a log too short for it fails before the exact groupings are solved
     quick = base_parameters(reg, y_of, p, symbols, seed=args.seed, symbolic=False)
     offline.prepare(log, validation, args.cutoff, quick.count, desc.dof)
@@ -782,10 +875,12 @@ def cmd_identify(args: argparse.Namespace) -> int:
     def pi_of(pv: np.ndarray) -> np.ndarray:
         return np.asarray(values_of(pv), float).ravel()
 
+    stage("estimate")
     result = offline.identify(desc, reg, y_of.batch, base, pi_of, p, log, validation=validation,
                               cutoff=args.cutoff, weighted=not args.ordinary)
     e = result.estimate
     overlay = offline.fit_overlay(desc, pi_of, base, p, e.values, e.sigma)
+    stage("report")
     units = ["N m" if j.type == "revolute" else "N" for j in desc.joints]
     inputs = {"robot": args.robot, "log": args.log, "validation": args.validation, "seed": args.seed,
               "cutoff": args.cutoff, "friction": args.friction, "estimate": result.chosen, "torque_gains": [float(g) for g in gains]}
@@ -802,11 +897,12 @@ def cmd_identify(args: argparse.Namespace) -> int:
              report.FIGURE: report.validation_figure(result, desc.name, units)}
     manifest = {"command": "identify", "robot": desc.name, **manifest_fields(files)}
     files[MANIFEST] = (json.dumps(manifest, indent=1, sort_keys=True) + "\n").encode()
+    stage("write")
     if out.is_dir() and not any(out.iterdir()):
         out.rmdir()  # an empty folder given as --out: ours to fill
     replace_folder(out, files, what="identification folder")
     seen = int(np.sum(e.relative_sigma < 5.0))
-    print(f"{desc.name}: {base.count} base parameters from {result.samples.count} samples "
+    progress.say(f"{desc.name}: {base.count} base parameters from {result.samples.count} samples "
           f"(cutoff {result.conditioning.cutoff:.3g} Hz), cond {result.identification.condition:.3g}, "
           f"{seen} with sigma < 5 %; validation RMS {', '.join(f'{v:.3g}' for v in result.rms)} "
           f"({result.validation_source}); {out} in {time.perf_counter() - start:.1f} s")
@@ -874,7 +970,7 @@ def cmd_gains(args: argparse.Namespace) -> int:
 def cmd_regenerate(args: argparse.Namespace) -> int:
     from .describe.loader import load_description
     from .describe.overlay import apply_overlay, load_overlay
-    from .emit.pipeline import prune, regenerate
+    from .emit.pipeline import STAGES, prune, regenerate
     from .outputs import owned_files, prunable
 
     out = Path(args.out)
@@ -902,8 +998,10 @@ def cmd_regenerate(args: argparse.Namespace) -> int:
     if args.prune:
         prunable(out, set(names))
     for robot in args.robots:
-        mine = overlay if overlay is not None and overlay.robot == load_description(robot).name else None
-        result = regenerate(Path(robot), out, samples=args.samples, overlay=mine)
+        desc = load_description(robot)
+        mine = overlay if overlay is not None and overlay.robot == desc.name else None
+        with progress.stages(STAGES, desc.name, show=desc.dof >= progress.REGENERATE_MIN_DOF) as stage:
+            result = regenerate(Path(robot), out, samples=args.samples, overlay=mine, stage=stage)
         changed = ", ".join(p.name for p in result.touched) or "unchanged"
         print(f"{result.robot}: {len(result.files)} files in {out / result.robot} ({changed})")
     if args.prune:
@@ -965,14 +1063,16 @@ def cmd_sim(args: argparse.Namespace) -> int:
                       file=sys.stderr, flush=True)
         outs = [root if count == 1 else root / scenario.name for scenario in scenarios]
         runs = pool.map(run_job, scenarios, outs, [not args.no_plots] * count, [args.animate] * count)
+        if count > 1:
+            runs = progress.track(runs, "sim", total=count, unit="scenario")
         status = 0
         for index, (scenario, out, (summary, returncode, model, warning)) in enumerate(
                 zip(scenarios, outs, runs), start=1):
             if count > 1:
-                print(f"[{index}/{count}] {scenario.name} ...", flush=True)
+                progress.say(f"[{index}/{count}] {scenario.name} ...", flush=True)
             if warning is not None:
-                print(f"{scenario.name}: {warning}", file=sys.stderr, flush=True)
-            print(f"{scenario.name}: model {model}", file=sys.stderr, flush=True)
+                progress.say(f"{scenario.name}: {warning}", file=sys.stderr, flush=True)
+            progress.say(f"{scenario.name}: model {model}", file=sys.stderr, flush=True)
             worst = max(j["max_abs_error"] for j in summary["joints"])
             state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
             speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
@@ -981,7 +1081,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
                 task = f"; max |rd - r| = {summary['max_task_error']:.3e} m"
             if "max_orientation_error" in summary:
                 task += f", orientation {summary['max_orientation_error']:.3e} rad"
-            print(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
+            progress.say(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
                   f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
             if not summary["completed"]:
                 status = status or returncode  # 3 diverged, 5 tracking lost, 6 a joint limit
@@ -1004,11 +1104,6 @@ def _vary_axis(text: str) -> Any:
     option = f"--vary {key[:60]}"
     start, stop = parse_number(fields[0], option), parse_number(fields[1], option)
     return axis_values(key, start, stop, parse_count(fields[2], f"{option} (count)", 1, 10**9))
-
-
-def _progress(done: int, total: int) -> None:
-    """A counter on the terminal (``sweep`` shows it only when stdout is one)."""
-    print(f"\r{done}/{total} runs", end="\n" if done == total else "", flush=True)
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -1034,9 +1129,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     with dask_client(args.scheduler, workers) as client:
         if args.scheduler is not None:
             where += f" ({len(client.scheduler_info().get('workers', {}))} workers)"
-        rows = run_sweep(plan, client, progress=_progress if sys.stdout.isatty() else None)
+        counter = progress.Counter("sweep", unit="run")
+        try:
+            rows = run_sweep(plan, client, progress=counter)
+        finally:
+            counter.close()
     wall = time.perf_counter() - start
-    command = shlex.join(["python", "-m", "generator", *args.argv])
+    # the command as recorded: --quiet changes no output, so it is not part of it
+    command = shlex.join(["python", "-m", "generator", *(w for w in args.argv if w != "--quiet")])
     write_sweep(plan, rows, out, command, wall, where)
     counts: dict[str, int] = {}
     for row in rows:
@@ -1154,14 +1254,21 @@ def cmd_import(args: argparse.Namespace) -> int:
     return 0
 
 
+#: help of ``--quiet`` (global, also accepted after the verb)
+QUIET_HELP = "no progress display (it is drawn on stderr only when stdout and stderr are terminals)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="robogen", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"robogen {__version__}")
+    parser.add_argument("--quiet", action="store_true", help=QUIET_HELP)
     sub = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
 
     p_desc = sub.add_parser("describe", help="show the DH table, parameters and derived summary")
     p_desc.add_argument("robot")
     p_desc.add_argument("--json", action="store_true")
+    p_desc.add_argument("--full", action="store_true", help="print long expressions whole (default: cut at "
+                        f"the terminal's width, {DESCRIBE_WIDTH} columns when stdout is not a terminal)")
     p_desc.set_defaults(func=cmd_describe)
 
     p_eval = sub.add_parser("eval", help="evaluate one quantity at one state")
@@ -1353,6 +1460,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_import.add_argument("--out", required=True, help="robot file to write, e.g. robots/ur5.yaml")
     p_import.add_argument("--force", action="store_true", help="overwrite --out if it exists")
     p_import.set_defaults(func=cmd_import)
+    for verb in sub.choices.values():  # `robogen --quiet VERB` or `robogen VERB ... --quiet`
+        verb.add_argument("--quiet", action="store_true", default=argparse.SUPPRESS, help=QUIET_HELP)
     return parser
 
 
@@ -1363,6 +1472,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         words = sys.argv[1:] if argv is None else list(argv)
         args = parser.parse_args(_join_negative_values(words))
         args.argv = words
+        progress.set_quiet(args.quiet)
         return int(args.func(args))
     except GeneratorError as exc:
         print(f"error: {exc}", file=sys.stderr)
