@@ -266,19 +266,26 @@ class Robot:
     def _single_call(self, name: str, arguments: Sequence[Any], status_kernel: bool) -> Any:
         """Quantity ``name`` at one state with the default parameters, or
         None when an input is not a finite vector of n values (or the
-        kernel fails): the general path then raises the error."""
+        kernel fails): the general path then raises the error. A kernel
+        with a status checks its inputs and result itself (BAD_INPUT,
+        NOT_FINITE), so they are not checked twice."""
         n = self.dof
         buffers = []
         for value in arguments:
-            values = value.tolist() if isinstance(value, np.ndarray) else value
+            if isinstance(value, np.ndarray):
+                if value.ndim != 1:  # a batch
+                    return None
+                values = value.tolist()
+            else:
+                values = value
             if not isinstance(values, (list, tuple)) or len(values) != n:
                 return None
             try:
-                if not all(map(math.isfinite, values)):
+                if not status_kernel and not all(map(math.isfinite, values)):
                     return None
+                buffers.append(self._vector_type(*values))
             except TypeError:
                 return None
-            buffers.append(self._vector_type(*values))
         shape = self._shapes.get(name)
         if shape is None:
             if not self._native.has(name):
@@ -287,13 +294,14 @@ class Robot:
         rows, cols = shape
         out = (ctypes.c_double * (rows * cols))()
         code = self._native.single_function(name)(*buffers, self._default_p, out)
-        if status_kernel and code != 0:
-            return None
-        result = np.array(out)
-        if not np.isfinite(result).all():
+        if status_kernel:
+            if code != 0:
+                return None
+        elif not all(map(math.isfinite, out)):
             return None
         if rows * cols == 1:
-            return result[0]
+            return np.float64(out[0])
+        result = np.array(out)
         return result if cols == 1 else result.reshape((rows, cols), order="F")
 
     # ------------------------------------------------------------------- IK

@@ -196,13 +196,13 @@ class NativeModel:
         return dict(self._lengths)
 
     def single_function(self, name: str) -> ctypes._CFuncPtr:
-        """The typed C kernel of quantity ``name`` itself (one state; its
-        inputs, then ``out``, as ``double *``; an int status for the
-        kernels that return one)."""
+        """The C kernel of quantity ``name`` itself (one state), untyped for
+        speed (its own function object, not the library attribute): pass
+        it ctypes arrays, its inputs and then ``out``; it returns an int
+        status for the kernels that have one."""
         function = self._single.get(name)
         if function is None:
-            function = getattr(self._lib, f"{self.robot}_{name}")
-            function.argtypes = [_DOUBLE_P] * (len(QUANTITY_BY_NAME[name].inputs) + 1)
+            function = self._lib[f"{self.robot}_{name}"]
             function.restype = ctypes.c_int if name in STATUS_KERNELS else None
             self._single[name] = function
         return function
