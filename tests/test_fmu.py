@@ -160,3 +160,20 @@ def test_bad_input_is_one_line_exit_2(arguments, message, tmp_path):
     assert result.returncode == 2, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and message in result.stderr
     assert not list(tmp_path.glob("*.fmu")) and not list(tmp_path.glob(".*"))
+
+
+def test_file_names_reach_the_c_only_escaped(tmp_path):
+    """A scenario's file name is the only input text in the FMU's C (a comment): it goes through
+    generator.emit.ctext's one escaping function, so no quote, trigraph or comment end survives."""
+    from generator.export.fmu import fmu_guid, fmu_variables, variable_table
+    from generator.simulate.config import harness_config
+
+    text = SCENARIO.read_text().replace("../../robots/enp3dof.yaml", str(ROOT / "robots" / "enp3dof.yaml"))
+    odd = tmp_path / 'pid "x" ??= *\\ \u00e9.yaml'
+    odd.write_text(text)
+    loaded = load_scenario(odd)
+    variables = fmu_variables(loaded)
+    table = variable_table(loaded, variables, fmu_guid("\n".join(harness_config(loaded)), variables))
+    first = table.splitlines()[0]
+    assert "pid" in first and '"' not in first and "??" not in first and "\\" not in first
+    assert all(ord(c) < 128 for c in table)

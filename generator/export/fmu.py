@@ -42,6 +42,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..describe.overlay import plain_description
+from ..emit.ctext import c_text
 from ..emit.render import render_template
 from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
 from ..errors import GeneratorError, UsageError
@@ -201,8 +202,12 @@ def model_description(scenario: Scenario, variables: list[FmuVariable], guid: st
 
 def variable_table(scenario: Scenario, variables: list[FmuVariable], guid: str) -> str:
     """``fmu_variables.h``: the C value-reference table."""
-    return render_template("fmu/fmu_variables.h.jinja", version=__version__, source=Path(scenario.source).name,
-                           guid=guid, variables=variables, payload=payload_table(scenario))
+    # the only text in the C that is not the generator's own: the scenario's file name, and the
+    # variables' names and units, through the one escaping function
+    commented = [replace(v, name=c_text(v.name), unit=c_text(v.unit)) for v in variables]
+    return render_template("fmu/fmu_variables.h.jinja", version=__version__,
+                           source=c_text(Path(scenario.source).name), guid=guid, variables=commented,
+                           payload=payload_table(scenario))
 
 
 def fmu_guid(config: str, variables: list[FmuVariable]) -> str:
