@@ -157,6 +157,7 @@ class NativeModel:
         self._lengths = {"q": self.nq, "dq": self.nq, "ddq": self.nq, "tau": self.nq, "p": self.np_}
         self._batch: dict[str, ctypes._CFuncPtr] = {}
         self._single: dict[str, ctypes._CFuncPtr] = {}
+        self._threads: tuple[int, ThreadPoolExecutor] | None = None
         try:
             self._lib = ctypes.CDLL(str(shared_library(source)))
         except OSError as exc:
@@ -206,6 +207,14 @@ class NativeModel:
             function.restype = ctypes.c_int if name in STATUS_KERNELS else None
             self._single[name] = function
         return function
+
+    def _pool(self, threads: int) -> ThreadPoolExecutor:
+        """The model's worker threads for split batches (made on first use, kept)."""
+        if self._threads is None or self._threads[0] < threads:
+            if self._threads is not None:
+                self._threads[1].shutdown(wait=False)
+            self._threads = (threads, ThreadPoolExecutor(max_workers=threads, thread_name_prefix=self.robot))
+        return self._threads[1]
 
     def _batch_function(self, name: str) -> ctypes._CFuncPtr:
         """The typed C loop of quantity ``name`` (pointers passed as addresses)."""
@@ -268,9 +277,9 @@ class NativeModel:
         chunks = min(threads, count // PARALLEL_CHUNK) if threads > 1 else 1
         if chunks > 1:
             edges = [count * k // chunks for k in range(chunks + 1)]
-            with ThreadPoolExecutor(max_workers=chunks) as pool:
-                for done in [pool.submit(run, a, b) for a, b in zip(edges, edges[1:])]:
-                    done.result()
+            pool = self._pool(chunks)
+            for done in [pool.submit(run, a, b) for a, b in zip(edges, edges[1:])]:
+                done.result()
         else:
             run(0, count)
         values = out.reshape(count, cols, rows).transpose(0, 2, 1)
