@@ -203,9 +203,15 @@ class Robot:
                 if name not in index:
                     raise RobotError(f"p: {self.name} has no parameter {name!r} "
                                      f"(parameters: {', '.join(self.parameter_names) or 'none'})")
-                values[index[name]] = float(value)
+                try:
+                    values[index[name]] = float(value)
+                except (TypeError, ValueError):
+                    raise RobotError(f"p: {name} is {value!r}, not a number") from None
         else:
-            values = np.asarray(p, dtype=np.float64)
+            try:
+                values = np.asarray(p, dtype=np.float64)
+            except (TypeError, ValueError):
+                raise RobotError("p: not an array of numbers") from None
             if values.shape != (len(self.parameter_names),) and values.ndim != 2:
                 raise RobotError(f"p: expected {len(self.parameter_names)} values, got shape {values.shape}")
         bad = ~np.isfinite(values)

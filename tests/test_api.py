@@ -195,6 +195,7 @@ def test_parameters_as_a_mapping_or_a_vector(enp):
      r"forward_dynamics: not positive at state 0"),
     (lambda r: r.ik([1.0, 2.0]), r"target: expected 3 values"),
     (lambda r: r.mass_matrix(["a", "b", "c"]), r"mass_matrix: q is not an array of numbers"),
+    (lambda r: r.mass_matrix([0, 0, 0], p={"m3": "heavy"}), r"p: m3 is 'heavy', not a number"),
     (lambda r: r.forward_dynamics([0, 0, 0], [0, 0, 0], [0, 0, 0], p={"m1": -50.0, "m2": -50.0, "m3": -50.0,
                                                                       "Jm": -1.0}),
      r"forward_dynamics: not positive$"),
