@@ -41,8 +41,6 @@
 
 /* the states of an instance (FMI 2.0 section 4.2.4) */
 enum { FMU_INSTANTIATED, FMU_INITIALISING, FMU_STEPPING, FMU_TERMINATED, FMU_FAILED };
-/* what a variable allows (the table's third column) */
-enum { FMU_FIXED, FMU_TUNABLE, FMU_INPUT, FMU_OUTPUT };
 
 #define FMU_MAX_PATH 4096
 

@@ -46,7 +46,9 @@
  * Build: cc -std=c99 -DSL_LITE -DH_BINDING='"<robot>_harness.h"' -Isfunctions
  *        -Igenerated/<robot> sfunctions/harness.c generated/<robot>/[s]*.c -lm
  */
+#ifndef _POSIX_C_SOURCE /* an includer (rt_runner.c) may ask for more */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime(CLOCK_MONOTONIC): the loop's wall time */
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,7 +58,11 @@
 
 #include H_BINDING
 #include "robogen_numeric.h" /* beside the binding, in every robot folder */
-#ifndef HARNESS_LIBRARY
+
+/* The log (open_log(), log_row()) is the harness' own, and a library's that
+ * defines HARNESS_LIBRARY_LOG too (sfunctions/rt_runner.c records its runs). */
+#if !defined(HARNESS_LIBRARY) || defined(HARNESS_LIBRARY_LOG)
+#define HARNESS_LOG 1
 #include "csv_log.h"        /* the buffered log, beside this file */
 #endif
 
@@ -575,7 +581,7 @@ typedef struct {
     double sub_h[PWM_MAX_SUBS], sub_v[PWM_MAX_SUBS * H_NQ];
     int n_sub;
     long v_count;
-#ifndef HARNESS_LIBRARY
+#ifdef HARNESS_LOG
     csv_log log; /* its rows as doubles until the buffer is full or the run ends */
 #endif
     /* the first time a joint left its position limits: 1 + its index (0: never) */
@@ -911,7 +917,7 @@ static double drive_voltage(const simulation *s, int i, double amps)
 }
 
 /* ---------------------------------------------------------------- logging */
-#ifndef HARNESS_LIBRARY
+#ifdef HARNESS_LOG
 
 /* The log's one open log: written out by whatever ends the run (exit() included). */
 static csv_log *open_csv;
@@ -987,7 +993,7 @@ static double logged_voltage(const simulation *s, int i)
     return s->c.pwm_frequency > 0.0 && s->v_count > 0 ? s->v_sum[i] / (double)s->v_count : s->voltage[i];
 }
 
-#endif /* HARNESS_LIBRARY */
+#endif /* HARNESS_LOG */
 
 /* The pose controller's orientation error: the angle of Rd R^T (rad), 0 for any other controller. */
 static double orientation_error(const simulation *s)
@@ -1003,7 +1009,7 @@ static double orientation_error(const simulation *s)
     return 0.0;
 }
 
-#ifndef HARNESS_LIBRARY
+#ifdef HARNESS_LOG
 /* One row of the log, in open_log()'s column order; the kinematics and
  * energies of the log are computed here only, at the logged steps. */
 static void log_row(simulation *s, double t)
@@ -1044,7 +1050,7 @@ static void log_row(simulation *s, double t)
     for (i = 0; i < H_NQ; ++i) s->v_sum[i] = 0.0;
     s->v_count = 0;
 }
-#endif /* HARNESS_LIBRARY */
+#endif /* HARNESS_LOG */
 
 /* -------------------------------------------------------------- the loop */
 
@@ -1375,7 +1381,7 @@ static int step_outputs(simulation *s, long step)
     }
     drive_chain(s, t);
     lost = tracking_lost(s);
-#ifndef HARNESS_LIBRARY
+#ifdef HARNESS_LOG
     if (s->log_phase == 0 || lost) {
         log_row(s, t); /* the step that loses tracking is logged too */
     }

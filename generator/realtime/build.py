@@ -1,0 +1,80 @@
+"""Compile the real-time runner of a scenario (``sfunctions/rt_runner.c``).
+
+The runner is the harness' simulation core (``harness.c``, included) with a
+paced loop around it, and the FMU's value-reference table
+(:func:`generator.export.fmu.variable_table`, from the one registry
+:func:`~generator.export.fmu.fmu_variables`) names the parameters it may
+set. The binary sits in ``build/rt/<robot>-<digest>/rt_runner``, its folder
+named by the hash of everything compiled into it, and is compiled to a
+temporary name and renamed into place, as :func:`generator.simulate.runner.build_harness` does.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+
+from ..describe.overlay import plain_description
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
+from ..export.fmu import fmu_guid, fmu_variables, variable_table
+from ..native.models import model_source
+from ..simulate.config import harness_config
+from ..simulate.runner import SimulationError
+from ..simulate.scenario import Scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+SFUNCTIONS = ROOT / "sfunctions"
+RUNNER_SOURCE = SFUNCTIONS / "rt_runner.c"
+
+
+def build_runner(scenario: Scenario) -> Path:
+    """The runner binary of a scenario (built when missing; cached by content hash).
+
+    Raises:
+        SimulationError: no C compiler, or the compilation failed.
+    """
+    plain = plain_description(scenario.robot)
+    folder = model_source(plain).folder
+    sources = sorted(p for p in folder.glob("*.c") if not p.name.endswith("_mex.c")) + [RUNNER_SOURCE]
+    headers = sorted(folder.glob("*.h")) + sorted(SFUNCTIONS.glob("*.h")) + [SFUNCTIONS / "harness.c"]
+    variables = fmu_variables(scenario)
+    table = variable_table(scenario, variables, fmu_guid("\n".join(harness_config(scenario)), variables))
+    compiler = c_compiler()
+    if compiler is None:
+        raise SimulationError("no C compiler found (install gcc)")
+
+    def command(include: str, out: str) -> list[str]:
+        return [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-DSL_LITE", f'-DH_BINDING="{plain.name}_harness.h"',
+                '-DFMU_VARIABLES="fmu_variables.h"', f"-I{include}", f"-I{SFUNCTIONS}", f"-I{folder}",
+                *map(str, sources), "-o", out, "-lm"]
+
+    digest = hashlib.sha256(" ".join(command("<table>", "OUT")).replace(str(folder), "<generated>").encode())
+    digest.update(table.encode())
+    for path in sources + headers:
+        digest.update(path.name.encode() + b"\0")
+        digest.update(path.read_bytes())
+    target = ROOT / "build" / "rt" / f"{plain.name}-{digest.hexdigest()[:20]}"
+    binary = target / "rt_runner"
+    if binary.is_file():
+        return binary
+    target.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=target, prefix=".table-") as include:
+        (Path(include) / "fmu_variables.h").write_text(table)
+        fd, temporary = tempfile.mkstemp(dir=target, prefix=".rt_runner.", suffix=".tmp")
+        os.close(fd)
+        try:
+            result = subprocess.run(command(include, temporary), capture_output=True, text=True)
+            if result.returncode != 0:
+                last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
+                raise SimulationError(f"building the real-time runner failed: {last}")
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(temporary, 0o777 & ~umask)
+            os.replace(temporary, binary)
+        finally:
+            if os.path.exists(temporary):
+                os.unlink(temporary)
+    return binary
