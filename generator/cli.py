@@ -1232,6 +1232,50 @@ def cmd_fmu(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_rt(args: argparse.Namespace) -> int:
+    import asyncio
+    import secrets
+    import signal
+
+    from .realtime.server import loopback, serve
+    from .realtime.session import MAX_DURATION, Session, run_headless
+    from .simulate.scenario import load_scenario
+
+    duration = None
+    if args.duration is not None:
+        duration = parse_number(args.duration, "--duration")
+        if not (math.isfinite(duration) and 0.0 < duration <= MAX_DURATION):
+            raise UsageError(f"--duration: must be in (0, {MAX_DURATION:g}] s, got {args.duration}")
+    if args.headless and duration is None:
+        raise UsageError("--headless needs --duration S (the run's length, simulated seconds)")
+    scenario = load_scenario(args.scenario)
+    out = Path(args.out) if args.out is not None else Path(f"rt-{scenario.name}")
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out}: is a file, not a folder")
+    if args.headless:
+        session = asyncio.run(run_headless(scenario, out, duration))
+        r = session.summary["realtime"]
+        print(f"{scenario.name}: real-time run of {session.summary['simulated_s']:.6g} s "
+              f"(scheduler {r['scheduler']}): {r['samples']} samples, {r['overruns']} overruns, "
+              f"jitter p99 {r['latency_p99_us']:.1f} us max {r['latency_max_us']:.1f} us, turnaround mean "
+              f"{r['turnaround_mean_us']:.1f} us max {r['turnaround_max_us']:.1f} us -> {out}")
+        return 0
+    token = None if loopback(args.host) else secrets.token_urlsafe(18)
+
+    async def main() -> None:
+        stop = asyncio.Event()
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            loop.add_signal_handler(sig, stop.set)
+        session = Session(scenario, out, duration)
+        await serve(session, args.host, args.port, token, stop, lambda text: print(text, flush=True))
+        if session.saved is not None:
+            print(f"{scenario.name}: recorded to {session.saved}", flush=True)
+
+    asyncio.run(main())
+    return 0
+
+
 def cmd_import(args: argparse.Namespace) -> int:
     import shlex
 
@@ -1449,6 +1493,27 @@ def build_parser() -> argparse.ArgumentParser:
     p_fmu.add_argument("scenario")
     p_fmu.add_argument("--out", required=True, help="file to write, e.g. pid_long_free.fmu")
     p_fmu.set_defaults(func=cmd_fmu)
+
+    p_rt = sub.add_parser(
+        "rt", help="run a scenario on a real-time clock (1 kHz controller) with a live dashboard in the browser",
+        description="Builds the real-time runner of the scenario's generated blocks (sfunctions/rt_runner.c), "
+                    "runs the controller and trajectory at their sample time on an absolute clock "
+                    "(SCHED_FIFO when permitted) and serves a dashboard (live plots; gains, payload, "
+                    "perturbation pulses, start/stop/record). The run is recorded to OUT/log.csv, "
+                    "events.csv and summary.json, as sim does. The dashboard listens on 127.0.0.1; with "
+                    "--host ADDR (not loopback) it is reachable from elsewhere, and then only with the "
+                    "random token printed at start-up (?token=...), checked on every request and on the "
+                    "WebSocket.")
+    p_rt.add_argument("scenario")
+    p_rt.add_argument("--port", type=_count_type("--port", 0, 65535), default=8050,
+                      help="TCP port of the dashboard (default 8050; 0: any free port, printed)")
+    p_rt.add_argument("--host", default="127.0.0.1",
+                      help="address to listen on (default 127.0.0.1); any other needs the printed token")
+    p_rt.add_argument("--out", help="result folder (default rt-<scenario name>)")
+    p_rt.add_argument("--duration", metavar="S", help="simulated seconds of the run (default the scenario's)")
+    p_rt.add_argument("--headless", action="store_true",
+                      help="no dashboard: start at once, run --duration S, write the recording and exit")
+    p_rt.set_defaults(func=cmd_rt)
 
     p_import = sub.add_parser("import", help="write a robot file (origin joint form) from a URDF")
     p_import.add_argument("urdf")
