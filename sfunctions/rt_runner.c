@@ -411,13 +411,13 @@ int main(int argc, char **argv)
             }
         }
         wake = now_ns();
-        add_sample(&latency, wake - deadline);
         action = read_commands(t, running, 0, &eof);
         if (action == 3) break;
         if (action == 2) {
             running = 0;
             continue;
         }
+        add_sample(&latency, wake - deadline); /* a sample computed: its wake-up's lateness */
         for (k = 0; k < per; ++k, ++step) {
             const double tk = step * s->c.dt;
             begin = k == 0 ? now_ns() : 0.0;

@@ -29,8 +29,8 @@ from ..simulate.runner import _die_with_parent, read_log, summarise
 from ..simulate.scenario import Scenario
 from .build import build_runner
 
-#: Seconds between two batches of samples sent to the listeners (25 Hz).
-BATCH_S = 0.04
+#: Seconds between two batches of samples sent to the listeners (50 Hz).
+BATCH_S = 0.02
 #: Samples of the runner's report stream per controller sample (1 in DECIMATE).
 DECIMATE = 5
 #: Longest run (s) and its default when the scenario's own is not wanted.
@@ -214,6 +214,10 @@ class Session:
         assert staging is not None
         if status is None or not (staging / "log.csv").is_file():
             raise RealtimeError(f"the runner ended without its recording: {stderr or 'no end report'}")
+        if len((staging / "log.csv").read_bytes().splitlines()) < 2:
+            self._emit({"type": "error", "message": "nothing was recorded: the run was never started"})
+            self.errors.append("nothing was recorded: the run was never started")
+            return
         log = read_log(staging / "log.csv")
         final = self.final or {}
         message = {0: "ok", END_QUIT: f"ended by the user at t = {final.get('t', 0.0):.6g} s"}.get(

@@ -1,0 +1,322 @@
+"""``python -m generator rt``: the real-time runner and its dashboard, end to end.
+
+The browser tests drive the page in a headless Chromium (Debian's
+``chromium`` and ``chromium-driver``, Selenium pointed at
+``/usr/bin/chromedriver``: nothing is downloaded) through one scripted
+session of the thesis PID scenario, recorded once (module fixture), and
+check what it recorded against oracles nobody here wrote into the runner:
+
+* the harness (``sim``'s own binary): a run without changes logs exactly
+  its bytes, and the rows before a change equal its rows;
+* the PID law by hand: at the sample a Kp change applies, the torque command
+  of that joint moves by exactly delta Kp times the joint's error there.
+
+The headless test (no browser) runs 10 s at 1 kHz and reports the measured
+jitter and overruns; it asserts the recording, not an overrun count (the
+machine is shared).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+import urllib.error
+import urllib.request
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from generator.realtime.controls import ControlError, runner_command
+from generator.realtime.session import run_headless
+from generator.simulate.runner import execute_scenario, read_log
+from generator.simulate.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = ROOT / "scenarios" / "thesis" / "pid_long_free.yaml"
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMEDRIVER = Path("/usr/bin/chromedriver")
+SCREENSHOT = ROOT / "docs" / "rt_dashboard.png"
+DURATION = 5.0  # s of the browser's run (the trajectory's 3 s, then holding still)
+LOG_PERIOD = 1e-3  # the scenario's log period (step 0.1 ms, log_every 10)
+KP_FACTOR = 0.1  # joint 2's Kp is cut to a tenth: its tracking error grows
+
+pytestmark = pytest.mark.xdist_group("rt_dashboard")
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+    return env
+
+
+def _rows(path: Path) -> list[str]:
+    return path.read_text().splitlines()
+
+
+def _events(path: Path) -> list[tuple[float, str, float]]:
+    lines = _rows(path)
+    assert lines[0] == "t,name,value"
+    return [(float(t), name, float(v)) for t, name, v in (line.split(",") for line in lines[1:])]
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return load_scenario(SCENARIO)
+
+
+@pytest.fixture(scope="module")
+def reference(scenario, tmp_path_factory) -> Path:
+    """The harness' log (``sim``'s binary) of the browser run's length, no changes."""
+    folder = tmp_path_factory.mktemp("rt_reference")
+    execute_scenario(replace(scenario, duration=DURATION), folder)
+    return folder / "log.csv"
+
+
+class _Server:
+    """``python -m generator rt`` in a child process; its first line names the URL."""
+
+    def __init__(self, *arguments: str):
+        self.process = subprocess.Popen([sys.executable, "-m", "generator", "rt", str(SCENARIO), "--port", "0",
+                                         *arguments], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                        env=_env(), cwd=ROOT)
+        self.lines: list[str] = []
+        self.url = ""
+        ready = threading.Event()
+
+        def read() -> None:
+            assert self.process.stdout is not None
+            for line in self.process.stdout:
+                self.lines.append(line)
+                match = re.search(r"dashboard at (\S+)", line)
+                if match:
+                    self.url = match.group(1)
+                    ready.set()
+            ready.set()
+
+        threading.Thread(target=read, daemon=True).start()
+        if not ready.wait(120) or not self.url:
+            self.stop()
+            raise AssertionError(f"rt did not start: {self.lines} {self.process.stderr.read()}")
+
+    def stop(self) -> str:
+        if self.process.poll() is None:
+            self.process.terminate()
+        try:
+            _, err = self.process.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            _, err = self.process.communicate()
+        return err
+
+
+def _driver():
+    if not CHROMIUM.is_file() or not CHROMEDRIVER.is_file():
+        pytest.skip(f"headless browser tests need {CHROMIUM} and {CHROMEDRIVER} "
+                    "(apt-get install chromium chromium-driver)")
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        pytest.skip("headless browser tests need selenium (pip install selenium==4.55.0)")
+    options = webdriver.ChromeOptions()
+    options.binary_location = str(CHROMIUM)
+    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                 "--window-size=1200,900"):
+        options.add_argument(flag)
+    return webdriver.Chrome(service=Service(executable_path=str(CHROMEDRIVER)), options=options)
+
+
+def _wait(driver, script: str, timeout: float = 20.0) -> Any:
+    """Poll a JavaScript expression until it is truthy; its value."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = driver.execute_script("return " + script)
+        if value:
+            return value
+        time.sleep(0.02)
+    shown = driver.execute_script("return document.querySelector('#messages').innerText")
+    raise AssertionError(f"timed out waiting for {script}; the page's messages: {shown!r}")
+
+
+@pytest.fixture(scope="module")
+def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
+    """One scripted session in the browser; what the page and the recording showed."""
+    driver = _driver()
+    out = tmp_path_factory.mktemp("rt_dashboard") / "run"
+    server = _Server("--out", str(out), "--duration", str(DURATION))
+    facts: dict[str, Any] = {"out": out}
+    try:
+        driver.get(server.url)
+        _wait(driver, "window.rtState.config !== null")
+        kp2 = float(scenario.controller.kp[1])
+        facts["kp2_old"] = kp2
+        # a bad value is refused with a message and never applied (by the server: before the start too)
+        field = driver.find_element("id", "ctl-kp2")
+        for bad in ("-5", "abc"):
+            field.clear()
+            field.send_keys(bad)
+            driver.find_element("id", "apply-kp2").click()
+        _wait(driver, "document.querySelectorAll('#messages li.error').length >= 2")
+        facts["errors"] = [e.text for e in driver.find_elements("css selector", "#messages li.error")]
+        field.clear()
+        field.send_keys(repr(KP_FACTOR * kp2))
+        driver.find_element("id", "start").click()
+        _wait(driver, "window.rtState.samples >= 40")  # 0.2 s of samples at 200 Hz
+        driver.find_element("id", "apply-kp2").click()  # the good change
+        _wait(driver, "document.querySelector('#events').textContent.includes('kp2')")
+        time.sleep(0.3)
+        driver.find_element("id", "pulse-torque").clear()
+        driver.find_element("id", "pulse-torque").send_keys("2")
+        driver.find_element("id", "pulse-duration").clear()
+        driver.find_element("id", "pulse-duration").send_keys("0.05")
+        driver.find_element("id", "pulse").click()
+        _wait(driver, "document.querySelector('#events').textContent.includes('pulse1')")
+        facts["refresh_hz"] = driver.execute_script("return window.rtState.refreshHz")
+        facts["draws"] = driver.execute_script("return window.rtState.draws")
+        driver.find_element("id", "stop").click()
+        _wait(driver, "document.querySelector('#events').textContent.includes('stop')")
+        time.sleep(0.1)
+        SCREENSHOT.parent.mkdir(exist_ok=True)
+        driver.save_screenshot(str(SCREENSHOT))
+        paused_t = driver.execute_script("return window.rtState.lastT")
+        time.sleep(0.4)
+        facts["paused_progress"] = driver.execute_script("return window.rtState.lastT") - paused_t
+        facts["state_text"] = driver.find_element("id", "state").text
+        driver.find_element("id", "start").click()
+        _wait(driver, "window.rtState.saved !== null", timeout=30)
+        facts["samples"] = driver.execute_script("return window.rtState.samples")
+        facts["page_stats"] = {k: driver.find_element("id", k).text for k in ("lat-p99", "lat-max", "overruns")}
+    finally:
+        driver.quit()
+        facts["stderr"] = server.stop()
+    return facts
+
+
+# ------------------------------------------------------------ browser tests
+
+def test_plot_receives_data(dashboard):
+    assert dashboard["samples"] >= 0.9 * DURATION / 1e-3 / 5  # 1 in 5 controller samples is plotted
+    assert dashboard["refresh_hz"] >= 20.0, dashboard["refresh_hz"]
+    assert dashboard["draws"] > 20
+
+
+def test_kp_change_recorded_at_its_sample_and_changes_the_response(dashboard, reference):
+    out = dashboard["out"]
+    events = _events(out / "events.csv")
+    kp = [e for e in events if e[1] == "kp2"]
+    assert len(kp) == 1 and kp[0][2] == pytest.approx(KP_FACTOR * dashboard["kp2_old"], rel=1e-15)
+    t_kp = kp[0][0]
+    assert 0.0 < t_kp < DURATION and abs(t_kp / 1e-3 - round(t_kp / 1e-3)) < 1e-6  # a controller sample
+    ours, theirs = _rows(out / "log.csv"), _rows(reference)
+    k = round(t_kp / LOG_PERIOD) + 1  # the row of t_kp (after the header)
+    assert ours[:k] == theirs[:k]  # nothing changed before the change
+    header = ours[0].split(",")
+    row, ref = (np.array(x[k].split(","), dtype=float) for x in (ours, theirs))
+    assert row[0] == pytest.approx(t_kp, abs=1e-12)
+    # the PID's proportional term by hand: u2 moves by (Kp_new - Kp_old) * (qd2 - q2) at that sample
+    e2 = row[header.index("qd2")] - row[header.index("q2")]
+    du = row[header.index("u2")] - ref[header.index("u2")]
+    assert abs(e2) > 1e-6
+    assert du == pytest.approx((KP_FACTOR - 1.0) * dashboard["kp2_old"] * e2, rel=1e-6)
+    # the closed loop: a softer joint 2 tracks worse until the pulse
+    t_pulse = next(e[0] for e in events if e[1] == "pulse1")
+    a, b = read_log(out / "log.csv"), read_log(reference)
+    window = (a["t"] > t_kp) & (a["t"] < t_pulse)
+    rms = [float(np.sqrt(np.mean((x["qd2"] - x["q2"])[window] ** 2))) for x in (a, b)]
+    assert rms[0] > 1.3 * rms[1], rms
+
+
+def test_pulse_is_an_event(dashboard):
+    events = _events(dashboard["out"] / "events.csv")
+    pulse = [e for e in events if e[1].startswith("pulse1")]
+    assert [e[1] for e in pulse] == ["pulse1", "pulse1_duration"]
+    assert pulse[0][0] == pulse[1][0] and pulse[0][2] == 2.0 and pulse[1][2] == 0.05
+    assert pulse[0][0] > next(e[0] for e in events if e[1] == "kp2")
+
+
+def test_stop_pauses_and_the_log_is_complete(dashboard, scenario):
+    out = dashboard["out"]
+    assert dashboard["paused_progress"] == 0.0 and dashboard["state_text"] == "paused"
+    names = [e[1] for e in _events(out / "events.csv")]
+    assert names[0] == "start" and "stop" in names and names.count("start") == 2
+    log = read_log(out / "log.csv")
+    n = round(DURATION / LOG_PERIOD) + 1
+    assert log["t"].size == n
+    np.testing.assert_allclose(log["t"], np.arange(n) * LOG_PERIOD, rtol=0, atol=1e-9)
+    assert all(np.isfinite(v).all() for v in log.values())
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["completed"] and summary["simulated_s"] == pytest.approx(DURATION)
+    assert summary["realtime"]["samples"] == round(DURATION / 1e-3) + 1
+    assert summary["realtime"]["ended"] == "duration"
+    assert json.loads((out / "MANIFEST.json").read_text())["robogen"] == "rt result"
+
+
+def test_bad_kp_is_refused_with_a_message(dashboard):
+    errors = dashboard["errors"]
+    assert any("kp2" in e and "outside" in e for e in errors), errors  # -5
+    assert any("kp2" in e and "not a number" in e for e in errors), errors  # abc
+    values = [e[2] for e in _events(dashboard["out"] / "events.csv") if e[1] == "kp2"]
+    assert values == [KP_FACTOR * dashboard["kp2_old"]]
+
+
+def test_screenshot_written(dashboard):
+    data = SCREENSHOT.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
+
+
+# -------------------------------------------------------- no browser needed
+
+def test_headless_10s_at_1khz_is_complete_and_equals_the_harness(scenario, tmp_path):
+    session = asyncio.run(run_headless(scenario, tmp_path / "rt", 10.0))
+    r = session.summary["realtime"]
+    print(f"\nrt 10 s at 1 kHz (scheduler {r['scheduler']}): {r['samples']} samples, {r['overruns']} overruns, "
+          f"wake-up jitter p99 {r['latency_p99_us']:.1f} us, max {r['latency_max_us']:.1f} us; turnaround "
+          f"mean {r['turnaround_mean_us']:.1f} us, p99 {r['turnaround_p99_us']:.1f} us, max "
+          f"{r['turnaround_max_us']:.1f} us; controller step mean {r['ctrl_mean_us']:.1f} us, max "
+          f"{r['ctrl_max_us']:.1f} us")
+    assert r["samples"] == 10001 and r["ended"] == "duration" and r["overruns"] >= 0
+    assert r["latency_max_us"] >= r["latency_p99_us"] >= 0.0
+    ref = tmp_path / "sim"
+    ref.mkdir()
+    execute_scenario(replace(scenario, duration=10.0), ref)
+    assert (tmp_path / "rt" / "log.csv").read_bytes() == (ref / "log.csv").read_bytes()
+    assert _events(tmp_path / "rt" / "events.csv") == [(0.0, "start", 1.0)]
+
+
+def test_controls_are_validated_server_side(scenario):
+    kp2 = {"cmd": "set", "name": "kp2"}
+    assert runner_command({**kp2, "value": "12.5"}, scenario, False) == "set kp2 12.5"
+    for bad in ({**kp2, "value": "nan"}, {**kp2, "value": "1e400"}, {**kp2, "value": True},
+                {**kp2, "value": -1}, {"cmd": "set", "name": "dt", "value": 1}, {"cmd": "set", "name": "q1", "value": 0},
+                {"cmd": "pulse", "joint": 4, "torque": 1, "duration": 0.1},
+                {"cmd": "pulse", "joint": 1.5, "torque": 1, "duration": 0.1},
+                {"cmd": "pulse", "joint": 1, "torque": 1, "duration": 0},
+                {"cmd": "saturation", "on": True}, {"cmd": "payload", "on": "yes"}, {"cmd": "rm"}, ["start"]):
+        with pytest.raises(ControlError):
+            runner_command(bad, scenario, False)
+
+
+def test_non_loopback_host_needs_the_token(tmp_path):
+    server = _Server("--host", "127.0.0.2", "--out", str(tmp_path / "run"), "--duration", "0.5")
+    try:
+        token = re.search(r"token=([\w-]+)", server.url).group(1)
+        base = server.url.split("?")[0]
+        with urllib.request.urlopen(f"{base}?token={token}", timeout=10) as reply:
+            assert reply.status == 200 and b"robogen rt" in reply.read()
+        for url in (base, f"{base}?token=wrong", f"{base}ws", f"{base}api/config?token={token[:-1]}"):
+            with pytest.raises(urllib.error.HTTPError) as refused:
+                urllib.request.urlopen(url, timeout=10)
+            assert refused.value.code == 403
+    finally:
+        server.stop()
+    assert not (tmp_path / "run").exists()  # never started: nothing recorded, no staging left
+    assert not list(tmp_path.glob(".run*"))
