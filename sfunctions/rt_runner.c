@@ -24,6 +24,8 @@
  *   set NAME VALUE                    a variable of the FMU's registry (fmu_variables.h): a
  *                                     parameter, known by name, finite; not dt
  *   pulse JOINT TORQUE DURATION       a torque (N m) on joint JOINT (1..n) for DURATION s
+ *   goal X Y Z DURATION               a new motion of the free or line trajectory from its
+ *                                     present point to the tool point (m) in DURATION s
  *   payload on|off                    the registry's payload mass (kg) at the tool, plant only
  *   saturation on|off                 the configuration's umax, or none (when it has one)
  *   record on|off                     marks in the events (the whole run is always logged)
@@ -85,7 +87,7 @@ static rt_pulse pulses[RT_MAX_PULSES];
 static rt_histogram latency, turnaround, ctrl_time;
 static double plant_p0[H_NP], umax0[H_NQ];
 static FILE *events;
-static int payload_on, saturation_on = 1, has_saturation;
+static int payload_on, saturation_on = 1, has_saturation, has_goal;
 
 static void harness_exit(int code)
 {
@@ -175,9 +177,10 @@ static void apply_payload(void)
 /* one command at the sample of time t; returns 0, 1 (start), 2 (stop) or 3 (quit) */
 static int command(char *line, double t, int running)
 {
+    simulation *s = &rt.s;
     char *verb = strtok(line, " \t\r\n"), *a = strtok(NULL, " \t\r\n"), *b = strtok(NULL, " \t\r\n");
-    char *c = strtok(NULL, " \t\r\n"), *extra = strtok(NULL, " \t\r\n");
-    double x, y, z;
+    char *c = strtok(NULL, " \t\r\n"), *d = strtok(NULL, " \t\r\n"), *extra = strtok(NULL, " \t\r\n");
+    double x, y, z, w;
     int flag;
     if (verb == NULL) {
         return 0;
@@ -209,7 +212,25 @@ static int command(char *line, double t, int running)
         }
         return 0;
     }
-    if (!strcmp(verb, "pulse") && extra == NULL) {
+    if (!strcmp(verb, "goal") && extra == NULL) {
+        if (!has_goal) {
+            printf("error goal: the scenario's trajectory takes no goal (free and line do)\n");
+        } else if (!number(a, &x) || !number(b, &y) || !number(c, &z) || !number(d, &w) || !(w > 0.0)) {
+            printf("error goal: expected X Y Z (m) DURATION (> 0 s)\n");
+        } else {
+            s->goal[0] = x;
+            s->goal[1] = y;
+            s->goal[2] = z;
+            s->duration = w;
+            s->trigger = 1.0; /* a rising edge at this sample: the block starts the motion */
+            event(t, "goal_x", x);
+            event(t, "goal_y", y);
+            event(t, "goal_z", z);
+            event(t, "goal_duration", w);
+        }
+        return 0;
+    }
+    if (!strcmp(verb, "pulse") && d == NULL) {
         int k;
         if (!number(a, &x) || x != floor(x) || x < 1 || x > H_NQ || !number(b, &y) || !number(c, &z) ||
             !(z > 0.0)) {
@@ -361,6 +382,7 @@ int main(int argc, char **argv)
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
     read_config(argv[1], &s->c);
     memcpy(plant_p0, s->c.plant_p, sizeof plant_p0);
+    has_goal = !strcmp(s->c.trajectory, "free") || !strcmp(s->c.trajectory, "line");
     for (i = 0; i < H_NQ; ++i) {
         umax0[i] = s->c.umax[i];
         has_saturation |= umax0[i] != 0.0;
@@ -386,8 +408,8 @@ int main(int argc, char **argv)
         per = s->traj.ratio[0];
     }
     period_ns = floor((double)per * s->c.dt * 1e9 + 0.5);
-    printf("ready dt=%.9g period=%.9g steps=%ld nq=%d scheduler=%s saturation=%d\n", s->c.dt,
-           (double)per * s->c.dt, steps, H_NQ, realtime_priority(), has_saturation);
+    printf("ready dt=%.9g period=%.9g steps=%ld nq=%d scheduler=%s saturation=%d goal=%d\n", s->c.dt,
+           (double)per * s->c.dt, steps, H_NQ, realtime_priority(), has_saturation, has_goal);
     fflush(stdout);
     while (!finished) {
         const double t = step * s->c.dt;
@@ -423,6 +445,9 @@ int main(int argc, char **argv)
             begin = k == 0 ? now_ns() : 0.0;
             status = step_outputs(s, step);
             if (k == 0) add_sample(&ctrl_time, now_ns() - begin);
+            if (s->traj_hit) {
+                s->trigger = 0.0; /* the edge was seen */
+            }
             if (status != 0 || step == steps) {
                 finished = step == steps; /* its outputs (and log row) are the run's last */
                 break;

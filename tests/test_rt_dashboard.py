@@ -47,7 +47,7 @@ CHROMEDRIVER = Path("/usr/bin/chromedriver")
 SCREENSHOT = ROOT / "docs" / "rt_dashboard.png"
 DURATION = 5.0  # s of the browser's run (the trajectory's 3 s, then holding still)
 LOG_PERIOD = 1e-3  # the scenario's log period (step 0.1 ms, log_every 10)
-KP_FACTOR = 0.1  # joint 2's Kp is cut to a tenth: its tracking error grows
+KP_FACTOR = 0.25  # joint 2's Kp to a quarter (Routh: 3 x 0.25 > 1 at ki = w^3 J, kd = 3 w J, still stable)
 
 pytestmark = pytest.mark.xdist_group("rt_dashboard")
 
@@ -174,6 +174,10 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
         driver.find_element("id", "apply-kp2").click()  # the good change
         _wait(driver, "document.querySelector('#events').textContent.includes('kp2')")
         time.sleep(0.3)
+        driver.find_element("id", "goal-duration").clear()
+        driver.find_element("id", "goal-duration").send_keys("1")
+        driver.find_element("id", "goal").click()  # a new motion to the scenario's goal, in 1 s
+        _wait(driver, "document.querySelector('#events').textContent.includes('goal_duration')")
         driver.find_element("id", "pulse-torque").clear()
         driver.find_element("id", "pulse-torque").send_keys("2")
         driver.find_element("id", "pulse-duration").clear()
@@ -227,12 +231,13 @@ def test_kp_change_recorded_at_its_sample_and_changes_the_response(dashboard, re
     du = row[header.index("u2")] - ref[header.index("u2")]
     assert abs(e2) > 1e-6
     assert du == pytest.approx((KP_FACTOR - 1.0) * dashboard["kp2_old"] * e2, rel=1e-6)
-    # the closed loop: a softer joint 2 tracks worse until the pulse
-    t_pulse = next(e[0] for e in events if e[1] == "pulse1")
+    # the closed loop, until the next change (the goal): joint 2's own loop changed, so its motion
+    # leaves the reference's, and the other joints follow only through the coupling
+    t_goal = next(e[0] for e in events if e[1] == "goal_x")
     a, b = read_log(out / "log.csv"), read_log(reference)
-    window = (a["t"] > t_kp) & (a["t"] < t_pulse)
-    rms = [float(np.sqrt(np.mean((x["qd2"] - x["q2"])[window] ** 2))) for x in (a, b)]
-    assert rms[0] > 1.3 * rms[1], rms
+    window = (a["t"] > t_kp) & (a["t"] < t_goal)
+    moved = [float(np.max(np.abs(a[f"q{j}"] - b[f"q{j}"])[window])) for j in (1, 2, 3)]
+    assert moved[1] > 1e-6 and moved[1] > 10.0 * max(moved[0], moved[2]), moved
 
 
 def test_pulse_is_an_event(dashboard):
@@ -241,6 +246,23 @@ def test_pulse_is_an_event(dashboard):
     assert [e[1] for e in pulse] == ["pulse1", "pulse1_duration"]
     assert pulse[0][0] == pulse[1][0] and pulse[0][2] == 2.0 and pulse[1][2] == 0.05
     assert pulse[0][0] > next(e[0] for e in events if e[1] == "kp2")
+
+
+def test_goal_starts_a_new_motion(dashboard, scenario):
+    events = _events(dashboard["out"] / "events.csv")
+    goal = {e[1]: e for e in events if e[1].startswith("goal_")}
+    assert sorted(goal) == ["goal_duration", "goal_x", "goal_y", "goal_z"]
+    t_goal = goal["goal_x"][0]
+    assert all(e[0] == t_goal for e in goal.values()) and goal["goal_duration"][2] == 1.0
+    assert t_goal + 1.0 < DURATION, "the goal came too late to finish within the run"
+    log = read_log(dashboard["out"] / "log.csv")
+    before = log["t"] < t_goal
+    assert np.all(log["traj_status"] == 0)
+    # the motion ends on the goal, one second after it was asked for, and holds it
+    end = log["t"] >= t_goal + 1.0 + 1e-9
+    for axis, value in zip("xyz", scenario.trajectory.goal):
+        assert np.allclose(log[f"rd{axis}"][end], value, atol=1e-9)
+        assert not np.allclose(log[f"rd{axis}"][~before & ~end], value, atol=1e-6)
 
 
 def test_stop_pauses_and_the_log_is_complete(dashboard, scenario):
@@ -294,15 +316,23 @@ def test_headless_10s_at_1khz_is_complete_and_equals_the_harness(scenario, tmp_p
 
 def test_controls_are_validated_server_side(scenario):
     kp2 = {"cmd": "set", "name": "kp2"}
-    assert runner_command({**kp2, "value": "12.5"}, scenario, False) == "set kp2 12.5"
+    ready = {"saturation": 0, "goal": 1}
+    assert runner_command({**kp2, "value": "12.5"}, scenario, ready) == "set kp2 12.5"
+    goal = {"cmd": "goal", "x": "0.1", "y": -0.2, "z": 0.5, "duration": "1"}
+    assert runner_command(goal, scenario, ready) == "goal 0.1 -0.2 0.5 1.0"
     for bad in ({**kp2, "value": "nan"}, {**kp2, "value": "1e400"}, {**kp2, "value": True},
                 {**kp2, "value": -1}, {"cmd": "set", "name": "dt", "value": 1}, {"cmd": "set", "name": "q1", "value": 0},
                 {"cmd": "pulse", "joint": 4, "torque": 1, "duration": 0.1},
                 {"cmd": "pulse", "joint": 1.5, "torque": 1, "duration": 0.1},
                 {"cmd": "pulse", "joint": 1, "torque": 1, "duration": 0},
-                {"cmd": "saturation", "on": True}, {"cmd": "payload", "on": "yes"}, {"cmd": "rm"}, ["start"]):
+                {"cmd": "saturation", "on": True}, {"cmd": "payload", "on": "yes"}, {"cmd": "rm"}, ["start"],
+                {**goal, "x": 11}, {**goal, "duration": 0}, {**goal, "z": None}):
         with pytest.raises(ControlError):
-            runner_command(bad, scenario, False)
+            runner_command(bad, scenario, ready)
+    with pytest.raises(ControlError):
+        runner_command(goal, scenario, {"goal": 0})
+    with pytest.raises(ControlError, match="blend"):
+        runner_command({**goal, "duration": 0.5}, scenario, ready)
 
 
 def test_non_loopback_host_needs_the_token(tmp_path):

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from collections.abc import Mapping
 from typing import Any
 
 from ..errors import GeneratorError
@@ -28,6 +29,9 @@ MAX_PERTURBATION = 1e3
 MAX_PULSE_TORQUE = 100.0
 #: Longest pulse (s).
 MAX_PULSE_DURATION = 5.0
+#: Largest |coordinate| of a trajectory goal (m) and the longest motion to it (s).
+MAX_GOAL = 10.0
+MAX_MOTION = 60.0
 #: Longest text of a value the page may send.
 MAX_VALUE_TEXT = 64
 
@@ -98,12 +102,14 @@ def _flag(message: dict[str, Any]) -> str:
     return "on" if on else "off"
 
 
-def runner_command(message: object, scenario: Scenario, saturation: bool) -> str:
+def runner_command(message: object, scenario: Scenario, ready: Mapping[str, Any]) -> str:
     """The runner's command line of a page message, validated.
 
     Messages: ``{"cmd": "start" | "stop" | "finish"}``, ``{"cmd": "set", "name", "value"}``,
     ``{"cmd": "pulse", "joint", "torque", "duration"}``, ``{"cmd": "payload" | "saturation" |
-    "record", "on": bool}``. ``saturation``: whether the scenario's controller has one.
+    "record", "on": bool}``, ``{"cmd": "goal", "x", "y", "z", "duration"}`` (a new motion of the
+    free or line trajectory to a tool point, m, in duration s). ``ready``: the runner's ready
+    report, whose ``saturation`` and ``goal`` say whether the run has those controls.
 
     Raises:
         ControlError: the message is malformed, unknown or out of range.
@@ -135,9 +141,18 @@ def runner_command(message: object, scenario: Scenario, saturation: bool) -> str
     if cmd == "payload":
         return f"payload {_flag(message)}"
     if cmd == "saturation":
-        if not saturation:
+        if not ready.get("saturation"):
             raise ControlError("saturation: the scenario's controller has no saturation")
         return f"saturation {_flag(message)}"
+    if cmd == "goal":
+        if not ready.get("goal"):
+            raise ControlError("goal: the scenario's trajectory takes no goal (free and line do)")
+        point = [_number(message.get(a), f"goal {a}", -MAX_GOAL, MAX_GOAL) for a in "xyz"]
+        duration = _number(message.get("duration"), "goal duration", 0.0, MAX_MOTION)
+        delta = scenario.trajectory.delta  # the blend block's own rule: 4 blend times fit in a motion
+        if duration < 4.0 * delta:
+            raise ControlError(f"goal duration: must be at least 4 x the blend time {delta:g} s")
+        return "goal " + " ".join(repr(v) for v in [*point, duration])
     if cmd == "record":
         return f"record {_flag(message)}"
     raise ControlError(f"unknown command '{cmd[:MAX_VALUE_TEXT]}'")

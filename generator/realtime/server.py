@@ -23,7 +23,8 @@ from typing import Any
 
 from aiohttp import WSMsgType, web
 
-from .controls import ControlError, MAX_PULSE_DURATION, MAX_PULSE_TORQUE, control_table, runner_command
+from .controls import (MAX_GOAL, MAX_MOTION, MAX_PULSE_DURATION, MAX_PULSE_TORQUE, ControlError, control_table,
+                       runner_command)
 from .session import RealtimeError, Session
 
 #: The page's files (package data).
@@ -75,8 +76,10 @@ def make_app(session: Session, token: str | None) -> web.Application:
                 "log_period": s.step * s.solver.log_every, "period": session.ready.get("period"),
                 "scheduler": session.ready.get("scheduler"), "saturation": bool(session.ready.get("saturation")),
                 "controls": control_table(s), "pulse": {"torque": MAX_PULSE_TORQUE, "duration": MAX_PULSE_DURATION},
+                "goal_limits": {"coordinate": MAX_GOAL, "duration": MAX_MOTION},
                 "out": str(session.out), "running": session.running, "saved": session.saved is not None,
-                "trajectory_controls": "not live: the goal and duration are the scenario's"}
+                "goal": bool(session.ready.get("goal")), "goal_point": [float(v) for v in s.trajectory.goal],
+                "goal_duration": s.trajectory.duration}
 
     async def config(_: web.Request) -> web.Response:
         return web.json_response(description())
@@ -109,7 +112,7 @@ def make_app(session: Session, token: str | None) -> web.Application:
                         message = json.loads(msg.data)
                     except ValueError:
                         raise ControlError("a message must be JSON") from None
-                    line = runner_command(message, session.scenario, bool(session.ready.get("saturation")))
+                    line = runner_command(message, session.scenario, session.ready)
                     await session.send(line)
                 except (ControlError, RealtimeError) as exc:
                     await ws.send_str(json.dumps({"type": "error", "message": str(exc), "refused": True}))

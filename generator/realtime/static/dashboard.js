@@ -90,7 +90,12 @@ function buildControls(config) {
   }
   $("saturation").disabled = !config.saturation;
   $("saturation-note").textContent = config.saturation ? "" : "the scenario's controller has no saturation";
-  $("trajectory-note").textContent = config.trajectory_controls;
+  ["x", "y", "z"].forEach((a, k) => { $("goal-" + a).value = String(config.goal_point[k]); });
+  $("goal-duration").value = String(config.goal_duration);
+  $("goal").disabled = !config.goal;
+  $("trajectory-note").textContent = config.goal
+    ? "a new motion from the present reference to the tool point (m), at the next sample"
+    : "this trajectory takes no goal: it stays the scenario's";
 }
 
 function setState(text) {
@@ -268,6 +273,10 @@ $("saturation").addEventListener("click", () => send({ cmd: "saturation", on: !s
 $("pulse").addEventListener("click", () => send({
   cmd: "pulse", joint: $("pulse-joint").value, torque: $("pulse-torque").value,
   duration: $("pulse-duration").value,
+}));
+$("goal").addEventListener("click", () => send({
+  cmd: "goal", x: $("goal-x").value, y: $("goal-y").value, z: $("goal-z").value,
+  duration: $("goal-duration").value,
 }));
 $("window").addEventListener("change", (e) => { state.windowS = Number(e.target.value); state.dirty = true; });
 connect();
