@@ -10,6 +10,8 @@ Verbs:
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
                                         (--animate: also arm.gif)
     sweep SCENARIO.yaml --vary K=A:B:N --out DIR  a grid (or --samples N Monte Carlo) of runs on dask
+    rt SCENARIO.yaml [--port P] [--host A] [--out DIR] [--duration S] [--headless]
+                                        the scenario on a real-time clock with a live dashboard
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     base-parameters ROBOT.yaml          the identifiable (base) dynamic parameters and their groupings
     excitation ROBOT.yaml --velocity V --acceleration A  an exciting trajectory (scenario section)

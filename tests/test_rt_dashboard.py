@@ -130,7 +130,7 @@ def _driver():
     options = webdriver.ChromeOptions()
     options.binary_location = str(CHROMIUM)
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--window-size=1200,900"):
+                 "--window-size=1200,1000"):
         options.add_argument(flag)
     return webdriver.Chrome(service=Service(executable_path=str(CHROMEDRIVER)), options=options)
 
@@ -155,6 +155,13 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
     server = _Server("--out", str(out), "--duration", str(DURATION))
     facts: dict[str, Any] = {"out": out}
     try:
+        # on localhost, a request naming another host (DNS rebinding) is refused
+        request = urllib.request.Request(server.url + "api/config", headers={"Host": "attacker.example"})
+        try:
+            urllib.request.urlopen(request, timeout=10)
+            facts["foreign_host"] = 200
+        except urllib.error.HTTPError as exc:
+            facts["foreign_host"] = exc.code
         driver.get(server.url)
         _wait(driver, "window.rtState.config !== null")
         kp2 = float(scenario.controller.kp[1])
@@ -186,6 +193,9 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
         _wait(driver, "document.querySelector('#events').textContent.includes('pulse1')")
         facts["refresh_hz"] = driver.execute_script("return window.rtState.refreshHz")
         facts["draws"] = driver.execute_script("return window.rtState.draws")
+        driver.find_element("id", "apply-payload").click()  # 0.5 kg, then on
+        driver.find_element("id", "payload").click()
+        _wait(driver, "document.querySelector('#events').textContent.includes('payload_on')")
         driver.find_element("id", "stop").click()
         _wait(driver, "document.querySelector('#events').textContent.includes('stop')")
         time.sleep(0.1)
@@ -208,6 +218,9 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
 # ------------------------------------------------------------ browser tests
 
 def test_plot_receives_data(dashboard):
+    print(f"\nrt dashboard: {dashboard['samples']} samples plotted, redrawn at {dashboard['refresh_hz']:.1f} Hz; "
+          f"page: jitter p99 {dashboard['page_stats']['lat-p99']} us, max {dashboard['page_stats']['lat-max']} us, "
+          f"overruns {dashboard['page_stats']['overruns']}")
     assert dashboard["samples"] >= 0.9 * DURATION / 1e-3 / 5  # 1 in 5 controller samples is plotted
     assert dashboard["refresh_hz"] >= 20.0, dashboard["refresh_hz"]
     assert dashboard["draws"] > 20
@@ -280,6 +293,16 @@ def test_stop_pauses_and_the_log_is_complete(dashboard, scenario):
     assert summary["realtime"]["samples"] == round(DURATION / 1e-3) + 1
     assert summary["realtime"]["ended"] == "duration"
     assert json.loads((out / "MANIFEST.json").read_text())["robogen"] == "rt result"
+
+
+def test_payload_on_is_an_event(dashboard):
+    events = _events(dashboard["out"] / "events.csv")
+    payload = [(e[1], e[2]) for e in events if e[1].startswith("payload")]
+    assert payload == [("payload", 0.5), ("payload_on", 1.0)]
+
+
+def test_localhost_refuses_a_foreign_host(dashboard):
+    assert dashboard["foreign_host"] == 403
 
 
 def test_bad_kp_is_refused_with_a_message(dashboard):
