@@ -373,3 +373,18 @@ def test_non_loopback_host_needs_the_token(tmp_path):
         server.stop()
     assert not (tmp_path / "run").exists()  # never started: nothing recorded, no staging left
     assert not list(tmp_path.glob(".run*"))
+
+
+def test_saturation_off_and_on_apply_at_their_samples(tmp_path):
+    scenario = load_scenario(ROOT / "scenarios" / "thesis" / "pid_long_free_fast_saturated.yaml")
+    u_max = np.array(scenario.controller.u_max)
+    asyncio.run(run_headless(scenario, tmp_path / "rt", 1.0, [(0.3, "saturation off"), (0.6, "saturation on")]))
+    events = [e for e in _events(tmp_path / "rt" / "events.csv") if e[1] == "saturation"]
+    assert [e[2] for e in events] == [0.0, 1.0]
+    (t_off, _, _), (t_on, _, _) = events
+    log = read_log(tmp_path / "rt" / "log.csv")
+    u = np.stack([log[f"u{i}"] for i in (1, 2, 3)], axis=1)
+    off = (log["t"] >= t_off - 1e-9) & (log["t"] < t_on - 1e-9)
+    assert np.all(np.abs(u[~off]) <= u_max * (1 + 1e-11))  # the limit held whenever it was on
+    assert np.max(np.abs(u[off]) / u_max) > 1.05  # and the command went past it while off
+    assert log["t"].size == 1001
