@@ -1256,8 +1256,10 @@ def cmd_rt(args: argparse.Namespace) -> int:
         raise UsageError(f"--out {out}: is a file, not a folder")
     if args.headless:
         session = asyncio.run(run_headless(scenario, out, duration))
-        r = session.summary["realtime"]
-        print(f"{scenario.name}: real-time run of {session.summary['simulated_s']:.6g} s "
+        summary = session.summary
+        assert summary is not None  # run_headless raises when nothing was recorded
+        r = summary["realtime"]
+        print(f"{scenario.name}: real-time run of {summary['simulated_s']:.6g} s "
               f"(scheduler {r['scheduler']}): {r['samples']} samples, {r['overruns']} overruns, "
               f"jitter p99 {r['latency_p99_us']:.1f} us max {r['latency_max_us']:.1f} us, turnaround mean "
               f"{r['turnaround_mean_us']:.1f} us max {r['turnaround_max_us']:.1f} us -> {out}")

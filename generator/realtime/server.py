@@ -137,7 +137,7 @@ async def serve(session: Session, host: str, port: int, token: str | None,
     await runner.setup()
     site = web.TCPSite(runner, host, port)
     await site.start()
-    bound = site._server.sockets[0].getsockname()[1] if site._server and site._server.sockets else port
+    bound = runner.addresses[0][1] if runner.addresses else port  # --port 0: the one the system chose
     shown = f"[{host}]" if ":" in host else host
     announce(f"rt: {session.scenario.name}: dashboard at http://{shown}:{bound}/"
              + (f"?token={token}" if token else "") + f" (scheduler {session.ready.get('scheduler')}; "

@@ -92,6 +92,7 @@ class Session:
         self.last_stat: dict[str, Any] = {}
         self.final: dict[str, Any] | None = None
         self.saved: Path | None = None
+        self.summary: dict[str, Any] | None = None  #: summary.json's record, once saved
         self.events: list[dict[str, Any]] = []
         self.errors: list[str] = []
         self.running = False
