@@ -24,6 +24,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 import urllib.error
@@ -44,7 +45,11 @@ ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "thesis" / "pid_long_free.yaml"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMEDRIVER = Path("/usr/bin/chromedriver")
-SCREENSHOT = ROOT / "docs" / "rt_dashboard.png"
+#: The README's picture: the test writes it there only when asked (ROBOGEN_SCREENSHOT=1), so a test run
+#: never changes a tracked file; otherwise into the session's temporary folder.
+README_SCREENSHOT = ROOT / "docs" / "rt_dashboard.png"
+SCREENSHOT = (README_SCREENSHOT if os.environ.get("ROBOGEN_SCREENSHOT") == "1"
+              else Path(tempfile.gettempdir()) / f"robogen-rt-dashboard-{os.getpid()}.png")
 DURATION = 5.0  # s of the browser's run (the trajectory's 3 s, then holding still)
 LOG_PERIOD = 1e-3  # the scenario's log period (step 0.1 ms, log_every 10)
 KP_FACTOR = 0.25  # joint 2's Kp to a quarter (Routh: 3 x 0.25 > 1 at ki = w^3 J, kd = 3 w J, still stable)
