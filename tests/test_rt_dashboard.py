@@ -131,7 +131,7 @@ def _driver():
         from selenium import webdriver
         from selenium.webdriver.chrome.service import Service
     except ImportError:
-        pytest.skip("headless browser tests need selenium (pip install selenium==4.55.0)")
+        pytest.skip("headless browser tests need selenium (pip install selenium==4.40.0)")
     options = webdriver.ChromeOptions()
     options.binary_location = str(CHROMIUM)
     for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
