@@ -10,7 +10,7 @@ Verbs:
     sim SCENARIO.yaml --out DIR         run a scenario in the C harness: log, summary, figures
                                         (--animate: also arm.gif)
     sweep SCENARIO.yaml --vary K=A:B:N --out DIR  a grid (or --samples N Monte Carlo) of runs on dask
-    rt SCENARIO.yaml [--port P] [--host A] [--out DIR] [--duration S] [--headless]
+    rt SCENARIO.yaml [--port P] [--host A] [--out DIR] [--duration S] [--headless] [--plant-process]
                                         the scenario on a real-time clock with a live dashboard
     gains ROBOT.yaml --controller C     model-based PD / PID / computed-torque gains
     base-parameters ROBOT.yaml          the identifiable (base) dynamic parameters and their groupings
@@ -1255,14 +1255,16 @@ def cmd_rt(args: argparse.Namespace) -> int:
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out {out}: is a file, not a folder")
     if args.headless:
-        session = asyncio.run(run_headless(scenario, out, duration))
+        session = asyncio.run(run_headless(scenario, out, duration, plant_process=args.plant_process))
         summary = session.summary
         assert summary is not None  # run_headless raises when nothing was recorded
         r = summary["realtime"]
         print(f"{scenario.name}: real-time run of {summary['simulated_s']:.6g} s "
               f"(scheduler {r['scheduler']}): {r['samples']} samples, {r['overruns']} overruns, "
               f"jitter p99 {r['latency_p99_us']:.1f} us max {r['latency_max_us']:.1f} us, turnaround mean "
-              f"{r['turnaround_mean_us']:.1f} us max {r['turnaround_max_us']:.1f} us -> {out}")
+              f"{r['turnaround_mean_us']:.1f} us max {r['turnaround_max_us']:.1f} us"
+              + (f", plant round trips per sample mean {r['plant_rtt_mean_us']:.1f} us p99 "
+                 f"{r['plant_rtt_p99_us']:.1f} us" if r.get("plant") == "process" else "") + f" -> {out}")
         return 0
     token = None if loopback(args.host) else secrets.token_urlsafe(18)
 
@@ -1271,7 +1273,7 @@ def cmd_rt(args: argparse.Namespace) -> int:
         loop = asyncio.get_running_loop()
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.add_signal_handler(sig, stop.set)
-        session = Session(scenario, out, duration)
+        session = Session(scenario, out, duration, plant_process=args.plant_process)
         await serve(session, args.host, args.port, token, stop, lambda text: print(text, flush=True))
         if session.saved is not None:
             print(f"{scenario.name}: recorded to {session.saved}", flush=True)
@@ -1517,6 +1519,10 @@ def build_parser() -> argparse.ArgumentParser:
     p_rt.add_argument("--duration", metavar="S", help="simulated seconds of the run (default the scenario's)")
     p_rt.add_argument("--headless", action="store_true",
                       help="no dashboard: start at once, run --duration S, write the recording and exit")
+    p_rt.add_argument("--plant-process", action="store_true",
+                      help="run the plant in a separate process (as a board would be separate), exchanging "
+                           "its outputs and the commands over POSIX shared memory each step; the recording "
+                           "is the same, the round trips are measured")
     p_rt.set_defaults(func=cmd_rt)
 
     p_import = sub.add_parser("import", help="write a robot file (origin joint form) from a URDF")

@@ -1338,6 +1338,35 @@ static int watch_limits(simulation *s, double t)
     return 0;
 }
 
+/* The plant's half of step_advance(): its update, its integration to the next
+ * step and the checks of its state; 0, 3 (diverged) or EXIT_JOINT_LIMIT. */
+static int plant_advance(simulation *s, long step)
+{
+    const double t = step * s->c.dt;
+    int bad;
+    update(&s->plant, t);
+    integrate_step(s);
+    bad = state_out_of_bounds(s);
+    if (bad) {
+        fprintf(stderr, "harness: the simulation diverged at t = %.6f s (state %d = %g)\n", t + s->c.dt, bad - 1,
+                s->plant.S.x[bad - 1]);
+        return 3;
+    }
+    return watch_limits(s, t + s->c.dt);
+}
+
+/* The plant block's outputs and advance: here, or, with HARNESS_PLANT_HOOKS,
+ * the includer's (rt_runner.c's plant process over shared memory). */
+#ifdef HARNESS_PLANT_HOOKS
+static void plant_outputs_hook(simulation *s, double t);
+static int plant_advance_hook(simulation *s, long step);
+#define PLANT_OUTPUTS(s, t) plant_outputs_hook(s, t)
+#define PLANT_ADVANCE(s, step) plant_advance_hook(s, step)
+#else
+#define PLANT_OUTPUTS(s, t) outputs(&(s)->plant, t)
+#define PLANT_ADVANCE(s, step) plant_advance(s, step)
+#endif
+
 /* One major step, as Simulink's fixed-step single-tasking loop, in two
  * halves. step_outputs(): the outputs of every block in order (plant,
  * trajectory, controller; discrete blocks at their sample hits), the drive
@@ -1360,7 +1389,7 @@ static int step_outputs(simulation *s, long step)
         return EXIT_JOINT_LIMIT;
     }
     apply_events(s, t);
-    outputs(&s->plant, t);
+    PLANT_OUTPUTS(s, t);
     if (s->ctrl_hit) {
         measure(s, step);
     }
@@ -1413,8 +1442,6 @@ static int step_outputs(simulation *s, long step)
 static int step_advance(simulation *s, long step)
 {
     const double t = step * s->c.dt;
-    int bad;
-    update(&s->plant, t);
     if (s->traj_hit) {
         update(&s->traj, t);
     }
@@ -1424,14 +1451,7 @@ static int step_advance(simulation *s, long step)
     if (s->est_hit) {
         update(&s->est, t);
     }
-    integrate_step(s);
-    bad = state_out_of_bounds(s);
-    if (bad) {
-        fprintf(stderr, "harness: the simulation diverged at t = %.6f s (state %d = %g)\n", t + s->c.dt, bad - 1,
-                s->plant.S.x[bad - 1]);
-        return 3;
-    }
-    return watch_limits(s, t + s->c.dt);
+    return PLANT_ADVANCE(s, step); /* the plant's update last: it reads none of the others' states */
 }
 
 #ifndef HARNESS_LIBRARY

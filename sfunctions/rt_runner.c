@@ -37,18 +37,27 @@
  * second, then "stats ..." and "end STATUS" (0 done, 3 diverged, 5 tracking
  * lost, 6 a joint limit, or 7 quit before the end).
  *
- * Usage: rt_runner CONFIG LOG EVENTS [DECIMATE]
+ * Usage: rt_runner CONFIG LOG EVENTS [DECIMATE [plant-process]]   (the plant in its own process)
+ *        rt_runner --plant SHM_NAME CONFIG                          (that process: started by the first)
  * Build (generator/realtime/build.py): cc -std=c99 ... -DSL_LITE -DH_BINDING='"<robot>_harness.h"'
  *   -DFMU_VARIABLES='"fmu_variables.h"' sfunctions/rt_runner.c generated/<robot>/[s]*.c -lm
  */
-#define _POSIX_C_SOURCE 200112L /* clock_nanosleep, poll, sched_setscheduler */
+#define _POSIX_C_SOURCE 200112L /* clock_nanosleep, poll, sched_setscheduler, shm_open, sem_timedwait */
 #define HARNESS_LIBRARY
 #define HARNESS_LIBRARY_LOG
+#define HARNESS_PLANT_HOOKS
 #include "harness.c"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <sched.h>
+#include <semaphore.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "fmi2_lite.h"
@@ -84,13 +93,59 @@ typedef struct {
 
 static fmu_instance rt;
 static rt_pulse pulses[RT_MAX_PULSES];
-static rt_histogram latency, turnaround, ctrl_time;
+static rt_histogram latency, turnaround, ctrl_time, exchange;
 static double plant_p0[H_NP], umax0[H_NQ];
 static FILE *events;
+static long sample_steps; /* base steps per controller sample */
 static int payload_on, saturation_on = 1, has_saturation, has_goal;
+
+/* ------------------------------------------------- the plant process (--plant-process)
+ *
+ * The controller process (this loop, paced) and the plant process (this
+ * binary in plant mode, "rt_runner --plant NAME CONFIG", started by it) share
+ * one segment of POSIX shared memory, named per run (pid and random bits),
+ * unlinked as soon as both have mapped it. Each base step the controller
+ * process asks twice, and the plant process answers: "outputs" (the plant's
+ * parameters in, its output ports and state out: plant_outputs_hook()) and
+ * "advance" (the drive's commands and the disturbance in, the new state and a
+ * status out: plant_advance_hook()). The plant process runs the core's own
+ * outputs() and plant_advance() on its copy of the simulation; the controller
+ * process runs everything else of step_outputs()/step_advance() on the
+ * segment's values, so the log is the single process' to the byte. Two
+ * process-shared semaphores hand the segment over (a post and a wait
+ * synchronise memory); every wait has a timeout and checks the other side. */
+#define RT_REQ_OUTPUTS 1
+#define RT_REQ_ADVANCE 2
+#define RT_REQ_QUIT 3
+#define RT_WAIT_NS 100000000L /* one slice of a wait (0.1 s) */
+#define RT_ANSWER_SLICES 50   /* the controller waits 5 s for an answer */
+#define RT_SPIN_NS 50000.0    /* before blocking, a wait polls for 50 us */
+
+typedef struct {
+    sem_t request, answer;
+    int kind, status, mapped;
+    long step;
+    double t;
+    double plant_p[H_NP];
+    double command[H_NQ], tau_plant[H_NQ];
+    int n_sub;
+    double sub_h[PWM_MAX_SUBS], sub_v[PWM_MAX_SUBS * H_NQ];
+    int num_out;
+    double out[SL_MAX_PORTS][SL_MAX_WIDTH];
+    double x[SL_MAX_STATES];
+} rt_segment;
+
+static double exchange_ns; /* the present sample's round trips to the plant process so far */
+static rt_segment *shared;  /* NULL: the plant runs here */
+static int plant_mode;      /* this process is the plant process */
+static pid_t plant_pid;     /* the plant process (controller side) */
+static char shared_name[64];
 
 static void harness_exit(int code)
 {
+    if (plant_mode) {
+        exit(code); /* the controller process sees it and reports */
+    }
     printf("end %d\n", code);
     exit(code);
 }
@@ -100,6 +155,93 @@ static double now_ns(void)
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return 1e9 * (double)t.tv_sec + (double)t.tv_nsec;
+}
+
+/* wait on a semaphore for one slice; 1 posted, 0 timed out */
+static int wait_slice(sem_t *sem)
+{
+    struct timespec at;
+    const double spin_until = now_ns() + RT_SPIN_NS;
+    do { /* a short spin first: the other side usually answers within microseconds */
+        if (sem_trywait(sem) == 0) return 1;
+    } while (now_ns() < spin_until);
+    clock_gettime(CLOCK_REALTIME, &at);
+    at.tv_nsec += RT_WAIT_NS;
+    if (at.tv_nsec >= 1000000000L) {
+        at.tv_nsec -= 1000000000L;
+        ++at.tv_sec;
+    }
+    for (;;) {
+        if (sem_timedwait(sem, &at) == 0) return 1;
+        if (errno == ETIMEDOUT) return 0;
+        if (errno != EINTR) {
+            fprintf(stderr, "rt_runner: sem_timedwait failed (errno %d)\n", errno);
+            return 0;
+        }
+    }
+}
+
+/* the controller side: the plant process' answer, or the end of the run with a message */
+static void await_plant(void)
+{
+    int k, wstatus;
+    for (k = 0; k < RT_ANSWER_SLICES; ++k) {
+        if (wait_slice(&shared->answer)) return;
+        if (waitpid(plant_pid, &wstatus, WNOHANG) == plant_pid) {
+            plant_pid = 0;
+            if (WIFEXITED(wstatus)) {
+                fprintf(stderr, "rt_runner: the plant process ended (status %d)\n", WEXITSTATUS(wstatus));
+                harness_exit(WEXITSTATUS(wstatus) ? WEXITSTATUS(wstatus) : 4);
+            }
+            fprintf(stderr, "rt_runner: the plant process died (signal %d)\n",
+                    WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : 0);
+            harness_exit(4);
+        }
+    }
+    fprintf(stderr, "rt_runner: the plant process did not answer within %.1f s\n", RT_ANSWER_SLICES * 0.1);
+    harness_exit(4);
+}
+
+static void ask_plant(int kind)
+{
+    const double begin = now_ns();
+    shared->kind = kind;
+    sem_post(&shared->request);
+    await_plant();
+    exchange_ns += now_ns() - begin;
+}
+
+static void plant_outputs_hook(simulation *s, double t)
+{
+    int p;
+    if (shared == NULL) {
+        outputs(&s->plant, t);
+        return;
+    }
+    shared->t = t;
+    memcpy(shared->plant_p, s->c.plant_p, sizeof shared->plant_p);
+    ask_plant(RT_REQ_OUTPUTS);
+    for (p = 0; p < s->plant.S.num_out; ++p) {
+        memcpy(s->plant.S.out[p], shared->out[p], sizeof s->plant.S.out[p]);
+    }
+    s->plant.S.t = t;
+}
+
+static int plant_advance_hook(simulation *s, long step)
+{
+    if (shared == NULL) {
+        return plant_advance(s, step);
+    }
+    shared->step = step;
+    memcpy(shared->command, s->command, sizeof shared->command);
+    memcpy(shared->tau_plant, s->plant.S.in_ptrs[1][0], sizeof shared->tau_plant);
+    memcpy(shared->plant_p, s->c.plant_p, sizeof shared->plant_p);
+    shared->n_sub = s->c.pwm_events ? s->n_sub : 0;
+    memcpy(shared->sub_h, s->sub_h, (size_t)shared->n_sub * sizeof(double));
+    memcpy(shared->sub_v, s->sub_v, (size_t)shared->n_sub * H_NQ * sizeof(double));
+    ask_plant(RT_REQ_ADVANCE);
+    memcpy(s->plant.S.x, shared->x, sizeof s->plant.S.x);
+    return shared->status;
 }
 
 static void add_sample(rt_histogram *h, double ns)
@@ -346,6 +488,12 @@ static void print_sample(const simulation *s, double t)
 
 static void print_stats(const char *tag, double t, unsigned long overruns)
 {
+    if (shared != NULL) {
+        printf("%s plant=process plant_rtt_mean_us=%.3f plant_rtt_p99_us=%.3f plant_rtt_max_us=%.3f "
+               "plant_exchanges=%ld ", tag, mean_us(&exchange), quantile_us(&exchange, 0.99),
+               exchange.max_ns * 1e-3, 2 * sample_steps);
+        tag = "";
+    }
     printf("%s t=%.6f samples=%lu overruns=%lu latency_max_us=%.3f latency_p99_us=%.3f "
            "turnaround_mean_us=%.3f turnaround_max_us=%.3f turnaround_p99_us=%.3f "
            "ctrl_mean_us=%.3f ctrl_max_us=%.3f\n", tag, t, latency.count, overruns, latency.max_ns * 1e-3,
@@ -364,6 +512,133 @@ static const char *realtime_priority(void)
     return errno == EPERM ? "other(EPERM)" : "other";
 }
 
+/* the plant process: serves the controller process' requests until quit or its end */
+static int plant_main(const char *name, const char *config_path)
+{
+    simulation *s = &rt.s;
+    const pid_t parent = getppid();
+    int fd, p;
+    plant_mode = 1;
+    read_config(config_path, &s->c);
+    setup_drive(s);
+    setup_plant(s);
+    connect(&s->plant, 1, rt.tau_plant);
+    setup_trajectory(s);
+    setup_controller(s);
+    setup_estimator(s);
+    setup_bounds(s);
+    start(&s->plant);
+    fd = shm_open(name, O_RDWR, 0600);
+    if (fd < 0) {
+        fprintf(stderr, "rt_runner plant: cannot open the shared memory %s (errno %d)\n", name, errno);
+        return 4;
+    }
+    shared = mmap(NULL, sizeof *shared, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+    close(fd);
+    if (shared == MAP_FAILED) {
+        fprintf(stderr, "rt_runner plant: cannot map the shared memory (errno %d)\n", errno);
+        return 4;
+    }
+    shared->mapped = 1;
+    sem_post(&shared->answer);
+    for (;;) {
+        if (!wait_slice(&shared->request)) {
+            if (getppid() != parent) {
+                fprintf(stderr, "rt_runner plant: the controller process is gone; the plant stops\n");
+                return 4;
+            }
+            continue;
+        }
+        if (shared->kind == RT_REQ_OUTPUTS) {
+            memcpy(s->c.plant_p, shared->plant_p, sizeof shared->plant_p);
+            outputs(&s->plant, shared->t);
+            shared->num_out = s->plant.S.num_out;
+            for (p = 0; p < s->plant.S.num_out; ++p) {
+                memcpy(shared->out[p], s->plant.S.out[p], sizeof shared->out[p]);
+            }
+        } else if (shared->kind == RT_REQ_ADVANCE) {
+            memcpy(s->command, shared->command, sizeof s->command);
+            memcpy(rt.tau_plant, shared->tau_plant, sizeof rt.tau_plant);
+            memcpy(s->c.plant_p, shared->plant_p, sizeof shared->plant_p);
+            s->n_sub = shared->n_sub;
+            memcpy(s->sub_h, shared->sub_h, (size_t)s->n_sub * sizeof(double));
+            memcpy(s->sub_v, shared->sub_v, (size_t)s->n_sub * H_NQ * sizeof(double));
+            shared->status = plant_advance(s, shared->step);
+            memcpy(shared->x, s->plant.S.x, sizeof shared->x);
+        } else {
+            sem_post(&shared->answer);
+            return 0;
+        }
+        sem_post(&shared->answer);
+    }
+}
+
+static void unlink_segment(void)
+{
+    if (shared_name[0] != '\0') {
+        shm_unlink(shared_name);
+        shared_name[0] = '\0';
+    }
+}
+
+/* the controller side: the segment (a name of this run's own), the plant process, its ready */
+static void start_plant(const char *self, const char *config_path)
+{
+    unsigned long bits = (unsigned long)now_ns();
+    FILE *random = fopen("/dev/urandom", "rb");
+    int fd;
+    if (random != NULL) {
+        if (fread(&bits, sizeof bits, 1, random) != 1) bits ^= (unsigned long)clock();
+        fclose(random);
+    }
+    sprintf(shared_name, "/robogen-rt-%ld-%08lx", (long)getpid(), bits & 0xffffffffUL);
+    fd = shm_open(shared_name, O_RDWR | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) {
+        shared_name[0] = '\0';
+        fail(4, "cannot create the shared memory of the plant process");
+    }
+    atexit(unlink_segment);
+    if (ftruncate(fd, (off_t)sizeof *shared) != 0) {
+        close(fd);
+        fail(4, "cannot size the shared memory of the plant process");
+    }
+    shared = mmap(NULL, sizeof *shared, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+    close(fd);
+    if (shared == MAP_FAILED) {
+        shared = NULL;
+        fail(4, "cannot map the shared memory of the plant process");
+    }
+    if (sem_init(&shared->request, 1, 0) != 0 || sem_init(&shared->answer, 1, 0) != 0) {
+        fail(4, "cannot set up the semaphores of the plant process");
+    }
+    fflush(stdout);
+    plant_pid = fork();
+    if (plant_pid < 0) {
+        fail(4, "cannot start the plant process");
+    }
+    if (plant_pid == 0) {
+        execl(self, self, "--plant", shared_name, config_path, (char *)NULL);
+        _exit(127);
+    }
+    await_plant(); /* mapped on both sides: the name goes */
+    unlink_segment();
+}
+
+static void stop_plant(void)
+{
+    if (shared != NULL && plant_pid > 0) {
+        shared->kind = RT_REQ_QUIT;
+        sem_post(&shared->request);
+        if (wait_slice(&shared->answer)) {
+            waitpid(plant_pid, NULL, 0);
+        } else {
+            kill(plant_pid, SIGKILL);
+            waitpid(plant_pid, NULL, 0);
+        }
+        plant_pid = 0;
+    }
+}
+
 int main(int argc, char **argv)
 {
     simulation *s = &rt.s;
@@ -371,11 +646,15 @@ int main(int argc, char **argv)
     unsigned long overruns = 0, sample = 0;
     int status = 0, running = 0, eof = 0, finished = 0, decimate = 5, i;
     double deadline = 0.0, period_ns, last_stat = 0.0;
-    if (argc != 4 && argc != 5) {
-        fprintf(stderr, "usage: rt_runner CONFIG LOG EVENTS [DECIMATE]\n");
+    const char *scheduler;
+    if (argc == 4 && !strcmp(argv[1], "--plant")) {
+        return plant_main(argv[2], argv[3]);
+    }
+    if (argc < 4 || argc > 6 || (argc == 6 && strcmp(argv[5], "plant-process") != 0)) {
+        fprintf(stderr, "usage: rt_runner CONFIG LOG EVENTS [DECIMATE [plant-process]]\n");
         return 2;
     }
-    if (argc == 5 && (sscanf(argv[4], "%d", &decimate) != 1 || decimate < 1 || decimate > 100000)) {
+    if (argc >= 5 && (sscanf(argv[4], "%d", &decimate) != 1 || decimate < 1 || decimate > 100000)) {
         fprintf(stderr, "rt_runner: DECIMATE must be a whole number in 1..100000\n");
         return 2;
     }
@@ -408,8 +687,14 @@ int main(int argc, char **argv)
         per = s->traj.ratio[0];
     }
     period_ns = floor((double)per * s->c.dt * 1e9 + 0.5);
-    printf("ready dt=%.9g period=%.9g steps=%ld nq=%d scheduler=%s saturation=%d goal=%d\n", s->c.dt,
-           (double)per * s->c.dt, steps, H_NQ, realtime_priority(), has_saturation, has_goal);
+    sample_steps = per;
+    scheduler = realtime_priority();
+    if (argc == 6) {
+        start_plant(argv[0], argv[1]); /* after the scheduler: the plant process inherits it */
+    }
+    printf("ready dt=%.9g period=%.9g steps=%ld nq=%d scheduler=%s saturation=%d goal=%d plant=%s\n",
+           s->c.dt, (double)per * s->c.dt, steps, H_NQ, scheduler, has_saturation, has_goal,
+           shared != NULL ? "process" : "inline");
     fflush(stdout);
     while (!finished) {
         const double t = step * s->c.dt;
@@ -461,6 +746,10 @@ int main(int argc, char **argv)
         }
         end = now_ns();
         add_sample(&turnaround, end - wake);
+        if (shared != NULL) {
+            add_sample(&exchange, exchange_ns);
+            exchange_ns = 0.0;
+        }
         deadline += period_ns;
         if (end > deadline) {
             ++overruns;
@@ -477,6 +766,7 @@ int main(int argc, char **argv)
             break;
         }
     }
+    stop_plant();
     close_log();
     fclose(events);
     if (status == 0 && !finished) {

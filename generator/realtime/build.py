@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import os
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -28,6 +29,9 @@ from ..simulate.scenario import Scenario
 ROOT = Path(__file__).resolve().parents[2]
 SFUNCTIONS = ROOT / "sfunctions"
 RUNNER_SOURCE = SFUNCTIONS / "rt_runner.c"
+#: shm_open and the process-shared semaphores of the plant process: -lrt and -pthread on Linux
+#: (part of libc since glibc 2.34; harmless there).
+LINK_REALTIME = ("-pthread", "-lrt") if sys.platform.startswith("linux") else ("-pthread",)
 
 
 def build_runner(scenario: Scenario) -> Path:
@@ -49,7 +53,7 @@ def build_runner(scenario: Scenario) -> Path:
     def command(include: str, out: str) -> list[str]:
         return [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-DSL_LITE", f'-DH_BINDING="{plain.name}_harness.h"',
                 '-DFMU_VARIABLES="fmu_variables.h"', f"-I{include}", f"-I{SFUNCTIONS}", f"-I{folder}",
-                *map(str, sources), "-o", out, "-lm"]
+                *map(str, sources), "-o", out, "-lm", *LINK_REALTIME]
 
     digest = hashlib.sha256(" ".join(command("<table>", "OUT")).replace(str(folder), "<generated>").encode())
     digest.update(table.encode())

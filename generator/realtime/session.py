@@ -83,7 +83,9 @@ def parse_report(line: str, nq: int) -> dict[str, Any] | None:
 class Session:
     """A run of a scenario on the real-time runner, recorded into ``out``."""
 
-    def __init__(self, scenario: Scenario, out: Path, duration: float | None = None):
+    def __init__(self, scenario: Scenario, out: Path, duration: float | None = None,
+                 plant_process: bool = False):
+        self.plant_process = plant_process  #: the plant in its own process, over shared memory
         self.scenario = scenario if duration is None else replace(scenario, duration=float(duration))
         self.out = out
         self.nq = scenario.robot.dof
@@ -120,7 +122,7 @@ class Session:
         preexec = _die_with_parent if sys.platform.startswith("linux") else None
         self._process = await asyncio.create_subprocess_exec(
             str(binary), str(config), str(self._staging / "log.csv"), str(self._staging / "events.csv"),
-            str(DECIMATE), stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE,
+            str(DECIMATE), *(["plant-process"] if self.plant_process else []), stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE,
             stderr=asyncio.subprocess.PIPE, preexec_fn=preexec)
         assert self._process.stdout is not None
         line = await self._process.stdout.readline()
@@ -227,6 +229,7 @@ class Session:
         summary = summarise(self.scenario, log, wall, 0 if status in (0, END_QUIT) else status, message)
         summary["realtime"] = {
             "scheduler": self.ready.get("scheduler"), "period_s": self.ready.get("period"),
+            "plant": self.ready.get("plant"),
             "ended": "duration" if status == 0 else ("user" if status == END_QUIT else "error"),
             "events": len(self.events), **{k: v for k, v in final.items() if k != "type"}}
         (staging / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
@@ -239,14 +242,14 @@ class Session:
 
 
 async def run_headless(scenario: Scenario, out: Path, duration: float | None,
-                       commands: list[tuple[float, str]] | None = None) -> Session:
+                       commands: list[tuple[float, str]] | None = None, plant_process: bool = False) -> Session:
     """A run without the dashboard: start, the ``commands`` (simulated time s,
     validated command line) as the run passes them, to the run's end.
 
     Raises:
         RealtimeError: the runner failed or the recording could not be written.
     """
-    session = Session(scenario, out, duration)
+    session = Session(scenario, out, duration, plant_process)
     queue = sorted(commands or [])
 
     def on_report(record: dict[str, Any]) -> None:
