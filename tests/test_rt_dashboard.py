@@ -36,6 +36,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from generator.api import Robot
 from generator.realtime.controls import ControlError, runner_command
 from generator.realtime.session import run_headless
 from generator.simulate.runner import execute_scenario, read_log
@@ -206,6 +207,12 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
         time.sleep(0.1)
         SCREENSHOT.parent.mkdir(exist_ok=True)
         driver.save_screenshot(str(SCREENSHOT))
+        facts["arm"] = driver.execute_script(
+            "const s = window.rtState; return {tip: s.armTip, q: s.armQ, t: s.arm.t, draws: s.armDraws,"
+            " last: s.rows[s.rows.length - 1], azimuth: s.view.azimuth}")
+        from selenium.webdriver.common.action_chains import ActionChains
+        ActionChains(driver).drag_and_drop_by_offset(driver.find_element("id", "arm"), 60, 0).perform()
+        facts["arm_turned"] = driver.execute_script("return window.rtState.view.azimuth")
         paused_t = driver.execute_script("return window.rtState.lastT")
         time.sleep(0.4)
         facts["paused_progress"] = driver.execute_script("return window.rtState.lastT") - paused_t
@@ -229,6 +236,18 @@ def test_plot_receives_data(dashboard):
     assert dashboard["samples"] >= 0.9 * DURATION / 1e-3 / 5  # 1 in 5 controller samples is plotted
     assert dashboard["refresh_hz"] >= 20.0, dashboard["refresh_hz"]
     assert dashboard["draws"] > 20
+
+
+def test_arm_view_draws_the_tool_at_the_last_sample(dashboard, scenario):
+    """The 3-D view's last drawn tool point is the native position(q) (the generated C kernel,
+    through the API, with the plant's parameters) of the last sample's q, to 1e-9 m."""
+    arm, n = dashboard["arm"], scenario.robot.dof
+    assert arm["draws"] > 10
+    assert arm["t"] == arm["last"][0] and arm["q"] == arm["last"][1 + n:1 + 2 * n]
+    robot = Robot.load(ROOT / "robots" / f"{scenario.robot.name}.yaml")
+    expected = robot.position(np.asarray(arm["q"]), p=np.asarray(scenario.plant_parameters))
+    assert np.max(np.abs(np.asarray(arm["tip"]) - expected)) <= 1e-9
+    assert abs(dashboard["arm_turned"] - arm["azimuth"] - 0.6) < 0.05  # dragged 60 px: 0.6 rad
 
 
 def test_kp_change_recorded_at_its_sample_and_changes_the_response(dashboard, reference):

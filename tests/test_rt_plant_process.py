@@ -93,8 +93,8 @@ def test_the_controller_stops_when_the_plant_process_dies(tmp_path):
         await asyncio.wait_for(session.done.wait(), 10.0)
         return session
 
-    session = main_result = asyncio.run(main())
-    assert main_result.summary is not None
+    session = asyncio.run(main())
+    assert session.summary is not None  # the rows so far are recorded
     text = json.dumps(session.summary)
     assert "the plant process died (signal 9)" in text
     assert session.summary["realtime"]["ended"] == "error"

@@ -22,8 +22,11 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..errors import GeneratorError
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
+from ..simulate.animation import arm_points_function
 from ..simulate.config import harness_config
 from ..simulate.runner import _die_with_parent, read_log, summarise
 from ..simulate.scenario import Scenario
@@ -105,6 +108,8 @@ class Session:
         self._staging: Path | None = None
         self._tasks: list[asyncio.Task[None]] = []
         self._started = 0.0
+        self._arm: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None
+        self._arm_p = np.zeros(0)
 
     # ------------------------------------------------------------ lifetime
     async def open(self) -> None:
@@ -116,6 +121,9 @@ class Session:
         """
         self._old = owned_files(self.out, "result folder")
         binary = build_runner(self.scenario)
+        # the 3-D view: the model's frames (the animation's function), with the plant's parameters
+        self._arm = await asyncio.to_thread(arm_points_function, self.scenario.robot)
+        self._arm_p = np.asarray(self.scenario.plant_parameters, dtype=float)
         self._staging = staging_folder(self.out)
         config = self._staging / "harness.cfg"
         config.write_text("\n".join(harness_config(self.scenario)) + "\n")
@@ -169,7 +177,16 @@ class Session:
             await asyncio.sleep(BATCH_S)
             if self._pending:
                 rows, self._pending = self._pending, []
-                self._emit({"type": "samples", "rows": rows})
+                self._emit({"type": "samples", "rows": rows, **self._arm_record(rows[-1])})
+
+    def _arm_record(self, row: list[float]) -> dict[str, Any]:
+        """The 3-D view's stick figure at a sample row (t, qd.., q.., ...): ``arm``
+        with its time, its q and the frame origins R T_0 .. R T_n and the tool point (m)."""
+        if self._arm is None:
+            return {}
+        q = row[1 + self.nq:1 + 2 * self.nq]
+        points = self._arm(self._arm_p, np.asarray(q))[0]
+        return {"arm": {"t": row[0], "q": q, "points": points.tolist()}}
 
     async def _read(self) -> None:
         assert self._process is not None and self._process.stdout is not None
@@ -202,7 +219,7 @@ class Session:
             self.running = False
             if self._pending:
                 rows, self._pending = self._pending, []
-                self._emit({"type": "samples", "rows": rows})
+                self._emit({"type": "samples", "rows": rows, **self._arm_record(rows[-1])})
             self._save(status, stderr)
         except Exception as exc:  # noqa: BLE001 - reported to the page and the CLI, never swallowed
             self.errors.append(f"recording failed: {exc}")

@@ -22,6 +22,7 @@ around 1 MB.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -99,17 +100,28 @@ def frame_rows(count: int, max_frames: int = MAX_FRAMES) -> np.ndarray:
     return np.unique(np.rint(np.linspace(0, count - 1, min(count, max_frames))).astype(int))
 
 
+def arm_points_function(desc: "RobotDescription") -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
+    """The stick figure's function of robot ``desc``, compiled once:
+    ``(p, q)`` -> :func:`arm_points` (for a caller that evaluates it often,
+    the ``rt`` dashboard at its plot rate)."""
+    kin = derive_model(desc, dynamics=False).kin
+    columns = [frame[:3, 3] for frame in kin.frames] + [kin.tool_pose[:3, 3]]
+    function = lambdify_matrix((kin.q, desc.parameter_symbols), sp.Matrix.hstack(*columns))
+
+    def points(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+        q = np.atleast_2d(np.asarray(q, dtype=float))
+        p = np.tile(np.asarray(p, dtype=float).reshape(1, -1), (q.shape[0], 1))
+        return np.transpose(function.batch(q, p), (0, 2, 1))
+
+    return points
+
+
 def arm_points(desc: "RobotDescription", p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """The stick figure of robot ``desc`` with parameters ``p`` (declaration
     order) at the joint positions ``q`` (rad or m), shape (states, n): an
     array (states, n + 2, 3) in m, the origins of the model's frames
     ``R T_0 .. R T_n`` and the tool point of ``R T_E``."""
-    kin = derive_model(desc, dynamics=False).kin
-    columns = [frame[:3, 3] for frame in kin.frames] + [kin.tool_pose[:3, 3]]
-    function = lambdify_matrix((kin.q, desc.parameter_symbols), sp.Matrix.hstack(*columns))
-    q = np.atleast_2d(np.asarray(q, dtype=float))
-    p = np.tile(np.asarray(p, dtype=float).reshape(1, -1), (q.shape[0], 1))
-    return np.transpose(function.batch(q, p), (0, 2, 1))
+    return arm_points_function(desc)(p, q)
 
 
 def arm_frames(scenario: "Scenario", log: dict[str, np.ndarray], max_frames: int = MAX_FRAMES) -> ArmFrames:

@@ -8,6 +8,7 @@ const COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"
 const state = {
   config: null, rows: [], nq: 0, windowS: 5, dirty: false, draws: 0, refreshHz: 0,
   samples: 0, lastT: 0, running: false, record: false, payload: false, saturation: true, saved: null,
+  arm: null, armTip: null, armDraws: 0, view: { azimuth: -0.6, elevation: 0.35 }, armReach: 0,
 };
 window.rtState = state; // read by the browser tests
 
@@ -118,6 +119,7 @@ function onRecord(r) {
       for (const row of r.rows) state.rows.push(row);
       state.samples += r.rows.length;
       state.lastT = r.rows[r.rows.length - 1][0];
+      if (r.arm) state.arm = r.arm;
       trim();
       state.dirty = true;
       break;
@@ -219,7 +221,51 @@ function drawPlot(canvas, series) {
   }
 }
 
+// the 3-D view: the frame origins (server side, from the model's frames) projected orthographically,
+// the view turned by an azimuth about the base's z axis and an elevation above its xy plane
+function project(p) {
+  const { azimuth: a, elevation: e } = state.view;
+  const x = Math.cos(a) * p[0] - Math.sin(a) * p[1];
+  const y = Math.sin(a) * p[0] + Math.cos(a) * p[1];
+  return [x, Math.cos(e) * p[2] - Math.sin(e) * y]; // screen right, screen up (m)
+}
+
+function drawArm() {
+  const canvas = $("arm"), arm = state.arm;
+  if (!canvas || !arm) return;
+  const ctx = canvas.getContext("2d"), w = canvas.width, h = canvas.height;
+  ctx.clearRect(0, 0, w, h);
+  for (const p of arm.points) state.armReach = Math.max(state.armReach, Math.hypot(p[0], p[1], p[2]));
+  const scale = 0.5 * Math.min(w, h) / Math.max(state.armReach, 1e-6);
+  const px = (p) => { const [x, y] = project(p); return [w / 2 + scale * x, 0.62 * h - scale * y]; };
+  const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], names = ["x", "y", "z"];
+  ctx.lineWidth = 1;
+  ctx.font = "10px sans-serif";
+  const o = px([0, 0, 0]);
+  axes.forEach((u, k) => {
+    const e = px(u.map((c) => 0.25 * state.armReach * c));
+    ctx.strokeStyle = ["#d62728", "#2ca02c", "#1f77b4"][k];
+    ctx.beginPath(); ctx.moveTo(o[0], o[1]); ctx.lineTo(e[0], e[1]); ctx.stroke();
+    ctx.fillStyle = ctx.strokeStyle;
+    ctx.fillText(names[k], e[0] + 2, e[1] - 2);
+  });
+  ctx.strokeStyle = "#333";
+  ctx.lineWidth = 4;
+  ctx.beginPath();
+  arm.points.forEach((p, k) => { const [x, y] = px(p); if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y); });
+  ctx.stroke();
+  ctx.fillStyle = "#1f3a5f";
+  for (const p of arm.points) { const [x, y] = px(p); ctx.beginPath(); ctx.arc(x, y, 4, 0, 2 * Math.PI); ctx.fill(); }
+  const tip = arm.points[arm.points.length - 1];
+  ctx.fillStyle = "#555";
+  ctx.fillText(`t = ${arm.t.toFixed(3)} s  tool (${tip.map((c) => c.toFixed(3)).join(", ")}) m`, 6, h - 6);
+  state.armTip = tip.slice(); // the tool point just drawn, and the q it belongs to (the browser test)
+  state.armQ = arm.q.slice();
+  ++state.armDraws;
+}
+
 function draw() {
+  drawArm();
   const n = state.nq;
   if (n === 0) return;
   const qd = (i) => (r) => r[1 + i], q = (i) => (r) => r[1 + n + i];
@@ -279,5 +325,17 @@ $("goal").addEventListener("click", () => send({
   duration: $("goal-duration").value,
 }));
 $("window").addEventListener("change", (e) => { state.windowS = Number(e.target.value); state.dirty = true; });
+{ // drag on the 3-D view to turn it
+  let from = null;
+  $("arm").addEventListener("mousedown", (e) => { from = [e.clientX, e.clientY]; });
+  window.addEventListener("mouseup", () => { from = null; });
+  window.addEventListener("mousemove", (e) => {
+    if (!from) return;
+    state.view.azimuth += 0.01 * (e.clientX - from[0]);
+    state.view.elevation = Math.max(-1.5, Math.min(1.5, state.view.elevation + 0.01 * (e.clientY - from[1])));
+    from = [e.clientX, e.clientY];
+    drawArm();
+  });
+}
 connect();
 requestAnimationFrame(frame);
