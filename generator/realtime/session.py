@@ -22,8 +22,11 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..errors import GeneratorError
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
+from ..simulate.animation import arm_points_function
 from ..simulate.config import harness_config
 from ..simulate.runner import _die_with_parent, read_log, summarise
 from ..simulate.scenario import Scenario
@@ -83,7 +86,9 @@ def parse_report(line: str, nq: int) -> dict[str, Any] | None:
 class Session:
     """A run of a scenario on the real-time runner, recorded into ``out``."""
 
-    def __init__(self, scenario: Scenario, out: Path, duration: float | None = None):
+    def __init__(self, scenario: Scenario, out: Path, duration: float | None = None,
+                 plant_process: bool = False):
+        self.plant_process = plant_process  #: the plant in its own process, over shared memory
         self.scenario = scenario if duration is None else replace(scenario, duration=float(duration))
         self.out = out
         self.nq = scenario.robot.dof
@@ -103,6 +108,8 @@ class Session:
         self._staging: Path | None = None
         self._tasks: list[asyncio.Task[None]] = []
         self._started = 0.0
+        self._arm: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None
+        self._arm_p = np.zeros(0)
 
     # ------------------------------------------------------------ lifetime
     async def open(self) -> None:
@@ -114,13 +121,16 @@ class Session:
         """
         self._old = owned_files(self.out, "result folder")
         binary = build_runner(self.scenario)
+        # the 3-D view: the model's frames (the animation's function), with the plant's parameters
+        self._arm = await asyncio.to_thread(arm_points_function, self.scenario.robot)
+        self._arm_p = np.asarray(self.scenario.plant_parameters, dtype=float)
         self._staging = staging_folder(self.out)
         config = self._staging / "harness.cfg"
         config.write_text("\n".join(harness_config(self.scenario)) + "\n")
         preexec = _die_with_parent if sys.platform.startswith("linux") else None
         self._process = await asyncio.create_subprocess_exec(
             str(binary), str(config), str(self._staging / "log.csv"), str(self._staging / "events.csv"),
-            str(DECIMATE), stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE,
+            str(DECIMATE), *(["plant-process"] if self.plant_process else []), stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE,
             stderr=asyncio.subprocess.PIPE, preexec_fn=preexec)
         assert self._process.stdout is not None
         line = await self._process.stdout.readline()
@@ -167,7 +177,16 @@ class Session:
             await asyncio.sleep(BATCH_S)
             if self._pending:
                 rows, self._pending = self._pending, []
-                self._emit({"type": "samples", "rows": rows})
+                self._emit({"type": "samples", "rows": rows, **self._arm_record(rows[-1])})
+
+    def _arm_record(self, row: list[float]) -> dict[str, Any]:
+        """The 3-D view's stick figure at a sample row (t, qd.., q.., ...): ``arm``
+        with its time, its q and the frame origins R T_0 .. R T_n and the tool point (m)."""
+        if self._arm is None:
+            return {}
+        q = row[1 + self.nq:1 + 2 * self.nq]
+        points = self._arm(self._arm_p, np.asarray(q))[0]
+        return {"arm": {"t": row[0], "q": q, "points": points.tolist()}}
 
     async def _read(self) -> None:
         assert self._process is not None and self._process.stdout is not None
@@ -200,7 +219,7 @@ class Session:
             self.running = False
             if self._pending:
                 rows, self._pending = self._pending, []
-                self._emit({"type": "samples", "rows": rows})
+                self._emit({"type": "samples", "rows": rows, **self._arm_record(rows[-1])})
             self._save(status, stderr)
         except Exception as exc:  # noqa: BLE001 - reported to the page and the CLI, never swallowed
             self.errors.append(f"recording failed: {exc}")
@@ -227,6 +246,7 @@ class Session:
         summary = summarise(self.scenario, log, wall, 0 if status in (0, END_QUIT) else status, message)
         summary["realtime"] = {
             "scheduler": self.ready.get("scheduler"), "period_s": self.ready.get("period"),
+            "plant": self.ready.get("plant"),
             "ended": "duration" if status == 0 else ("user" if status == END_QUIT else "error"),
             "events": len(self.events), **{k: v for k, v in final.items() if k != "type"}}
         (staging / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
@@ -239,14 +259,14 @@ class Session:
 
 
 async def run_headless(scenario: Scenario, out: Path, duration: float | None,
-                       commands: list[tuple[float, str]] | None = None) -> Session:
+                       commands: list[tuple[float, str]] | None = None, plant_process: bool = False) -> Session:
     """A run without the dashboard: start, the ``commands`` (simulated time s,
     validated command line) as the run passes them, to the run's end.
 
     Raises:
         RealtimeError: the runner failed or the recording could not be written.
     """
-    session = Session(scenario, out, duration)
+    session = Session(scenario, out, duration, plant_process)
     queue = sorted(commands or [])
 
     def on_report(record: dict[str, Any]) -> None:
