@@ -51,7 +51,11 @@ CHROMEDRIVER = Path("/usr/bin/chromedriver")
 README_SCREENSHOT = ROOT / "docs" / "rt_dashboard.png"
 SCREENSHOT = (README_SCREENSHOT if os.environ.get("ROBOGEN_SCREENSHOT") == "1"
               else Path(tempfile.gettempdir()) / f"robogen-rt-dashboard-{os.getpid()}.png")
-DURATION = 5.0  # s of the browser's run (the trajectory's 3 s, then holding still)
+DURATION = 5.0  # s of the browser's run at least (the trajectory's 3 s, then holding still)
+#: The browser run's --duration: far more than the script needs, so that a slow browser (a loaded CI
+#: machine) never sees the run end under it; the script ends it with "finish" once it has run DURATION
+#: simulated seconds, and every check uses the length the run had.
+RUN_LIMIT = 120.0
 LOG_PERIOD = 1e-3  # the scenario's log period (step 0.1 ms, log_every 10)
 KP_FACTOR = 0.25  # joint 2's Kp to a quarter (Routh: 3 x 0.25 > 1 at ki = w^3 J, kd = 3 w J, still stable)
 
@@ -158,7 +162,7 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
     """One scripted session in the browser; what the page and the recording showed."""
     driver = _driver()
     out = tmp_path_factory.mktemp("rt_dashboard") / "run"
-    server = _Server("--out", str(out), "--duration", str(DURATION))
+    server = _Server("--out", str(out), "--duration", str(RUN_LIMIT))
     facts: dict[str, Any] = {"out": out}
     try:
         # on localhost, a request naming another host (DNS rebinding) is refused
@@ -218,6 +222,8 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
         facts["paused_progress"] = driver.execute_script("return window.rtState.lastT") - paused_t
         facts["state_text"] = driver.find_element("id", "state").text
         driver.find_element("id", "start").click()
+        _wait(driver, f"window.rtState.lastT >= {DURATION}", timeout=60)
+        driver.find_element("id", "finish").click()
         _wait(driver, "window.rtState.saved !== null", timeout=30)
         facts["samples"] = driver.execute_script("return window.rtState.samples")
         facts["page_stats"] = {k: driver.find_element("id", k).text for k in ("lat-p99", "lat-max", "overruns")}
@@ -272,8 +278,9 @@ def test_kp_change_recorded_at_its_sample_and_changes_the_response(dashboard, re
     # leaves the reference's, and the other joints follow only through the coupling
     t_goal = next(e[0] for e in events if e[1] == "goal_x")
     a, b = read_log(out / "log.csv"), read_log(reference)
-    window = (a["t"] > t_kp) & (a["t"] < t_goal)
-    moved = [float(np.max(np.abs(a[f"q{j}"] - b[f"q{j}"])[window])) for j in (1, 2, 3)]
+    m = min(a["t"].size, b["t"].size)
+    window = (a["t"][:m] > t_kp) & (a["t"][:m] < t_goal)
+    moved = [float(np.max(np.abs(a[f"q{j}"][:m] - b[f"q{j}"][:m])[window])) for j in (1, 2, 3)]
     assert moved[1] > 1e-6 and moved[1] > 10.0 * max(moved[0], moved[2]), moved
 
 
@@ -291,8 +298,8 @@ def test_goal_starts_a_new_motion(dashboard, scenario):
     assert sorted(goal) == ["goal_duration", "goal_x", "goal_y", "goal_z"]
     t_goal = goal["goal_x"][0]
     assert all(e[0] == t_goal for e in goal.values()) and goal["goal_duration"][2] == 1.0
-    assert t_goal + 1.0 < DURATION, "the goal came too late to finish within the run"
     log = read_log(dashboard["out"] / "log.csv")
+    assert t_goal + 1.0 < log["t"][-1], "the goal came too late to finish within the run"
     before = log["t"] < t_goal
     assert np.all(log["traj_status"] == 0)
     # the motion ends on the goal, one second after it was asked for, and holds it
@@ -308,14 +315,15 @@ def test_stop_pauses_and_the_log_is_complete(dashboard, scenario):
     names = [e[1] for e in _events(out / "events.csv")]
     assert names[0] == "start" and "stop" in names and names.count("start") == 2
     log = read_log(out / "log.csv")
-    n = round(DURATION / LOG_PERIOD) + 1
+    summary = json.loads((out / "summary.json").read_text())
+    length = summary["simulated_s"]
+    assert DURATION <= length < RUN_LIMIT and log["t"][-1] == pytest.approx(length, abs=1e-12)
+    n = round(length / LOG_PERIOD) + 1
     assert log["t"].size == n
     np.testing.assert_allclose(log["t"], np.arange(n) * LOG_PERIOD, rtol=0, atol=1e-9)
     assert all(np.isfinite(v).all() for v in log.values())
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["completed"] and summary["simulated_s"] == pytest.approx(DURATION)
-    assert summary["realtime"]["samples"] == round(DURATION / 1e-3) + 1
-    assert summary["realtime"]["ended"] == "duration"
+    assert summary["completed"] and summary["realtime"]["ended"] == "user"
+    assert summary["realtime"]["samples"] == pytest.approx(length / 1e-3, abs=2)
     assert json.loads((out / "MANIFEST.json").read_text())["robogen"] == "rt result"
 
 
