@@ -9,6 +9,10 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
 
 #: Strict ISO C99: generated code compiles without a single warning.
 STRICT_FLAGS = ("-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror")
@@ -30,3 +34,34 @@ SANITIZE_ENV = {"ASAN_OPTIONS": "detect_leaks=0:abort_on_error=0:exitcode=86",
 def c_compiler() -> str | None:
     """The C compiler to use: ``$CC``, else gcc, else cc; None when there is none."""
     return os.environ.get("CC") or shutil.which("gcc") or shutil.which("cc")
+
+
+class BuildFailed(Exception):
+    """The compiler rejected a build (the message: its last line of output)."""
+
+
+def compile_executable(command: Callable[[str], list[str]], binary: Path) -> Path:
+    """Run ``command(out)`` to link an executable to a temporary name beside
+    ``binary``, give it the mode the linker would have (0777 less the umask,
+    not mkstemp's 0600) and rename it into place: a concurrent run never
+    executes a half-written file. The caller checks first whether ``binary``
+    exists (its name holds the hash of what it compiles).
+
+    Raises:
+        BuildFailed: the compiler failed.
+    """
+    binary.parent.mkdir(parents=True, exist_ok=True)
+    fd, temporary = tempfile.mkstemp(dir=binary.parent, prefix=f".{binary.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        result = subprocess.run(command(temporary), capture_output=True, text=True)
+        if result.returncode != 0:
+            raise BuildFailed((result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1])
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o777 & ~umask)
+        os.replace(temporary, binary)
+    finally:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+    return binary

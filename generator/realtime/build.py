@@ -12,14 +12,12 @@ temporary name and renamed into place, as :func:`generator.simulate.runner.build
 from __future__ import annotations
 
 import hashlib
-import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 from ..describe.overlay import plain_description
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, c_compiler, compile_executable
 from ..export.fmu import fmu_guid, fmu_variables, variable_table
 from ..native.models import model_source
 from ..simulate.config import harness_config
@@ -67,18 +65,7 @@ def build_runner(scenario: Scenario) -> Path:
     target.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target, prefix=".table-") as include:
         (Path(include) / "fmu_variables.h").write_text(table)
-        fd, temporary = tempfile.mkstemp(dir=target, prefix=".rt_runner.", suffix=".tmp")
-        os.close(fd)
         try:
-            result = subprocess.run(command(include, temporary), capture_output=True, text=True)
-            if result.returncode != 0:
-                last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
-                raise SimulationError(f"building the real-time runner failed: {last}")
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(temporary, 0o777 & ~umask)
-            os.replace(temporary, binary)
-        finally:
-            if os.path.exists(temporary):
-                os.unlink(temporary)
-    return binary
+            return compile_executable(lambda out: command(include, out), binary)
+        except BuildFailed as exc:
+            raise SimulationError(f"building the real-time runner failed: {exc}") from None

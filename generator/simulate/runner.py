@@ -22,7 +22,6 @@ import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +31,7 @@ import numpy as np
 
 from ..describe.overlay import plain_description
 from ..describe.robot import RobotDescription
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, c_compiler, compile_executable
 from ..errors import GeneratorError
 from ..native.models import ModelSource, model_source
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
@@ -78,22 +77,10 @@ def build_harness(desc: RobotDescription, source: ModelSource | None = None,
     binary = target_dir / "harness"
     if binary.is_file():
         return binary
-    target_dir.mkdir(parents=True, exist_ok=True)
-    fd, temporary = tempfile.mkstemp(dir=target_dir, prefix=".harness.", suffix=".tmp")
-    os.close(fd)
     try:
-        result = subprocess.run(command(temporary), capture_output=True, text=True)
-        if result.returncode != 0:
-            last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
-            raise SimulationError(f"building the harness failed: {last}")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o777 & ~umask)  # mkstemp's 0600 -> what the linker would have given
-        os.replace(temporary, binary)
-    finally:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-    return binary
+        return compile_executable(command, binary)
+    except BuildFailed as exc:
+        raise SimulationError(f"building the harness failed: {exc}") from None
 
 
 @dataclass(frozen=True)
