@@ -7,11 +7,12 @@ flags from here, so there is one definition.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 #: Strict ISO C99: generated code compiles without a single warning.
@@ -34,6 +35,19 @@ SANITIZE_ENV = {"ASAN_OPTIONS": "detect_leaks=0:abort_on_error=0:exitcode=86",
 def c_compiler() -> str | None:
     """The C compiler to use: ``$CC``, else gcc, else cc; None when there is none."""
     return os.environ.get("CC") or shutil.which("gcc") or shutil.which("cc")
+
+
+def build_digest(command: list[str], folder: Path, files: Iterable[Path], extra: bytes = b"") -> str:
+    """The name of a build (20 hex digits): the hash of its compile command,
+    with the generated ``folder``'s place left out (equal bytes make one
+    binary wherever they are), then of ``extra`` (text compiled that is in
+    no file), then of each file's name and bytes."""
+    digest = hashlib.sha256(" ".join(command).replace(str(folder), "<generated>").encode())
+    digest.update(extra)
+    for path in files:
+        digest.update(path.name.encode() + b"\0")
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:20]
 
 
 class BuildFailed(Exception):

@@ -11,13 +11,12 @@ temporary name and renamed into place, as :func:`generator.simulate.runner.build
 
 from __future__ import annotations
 
-import hashlib
 import sys
 import tempfile
 from pathlib import Path
 
 from ..describe.overlay import plain_description
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, c_compiler, compile_executable
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_executable
 from ..export.fmu import fmu_guid, fmu_variables, variable_table
 from ..native.models import model_source
 from ..simulate.config import harness_config
@@ -53,12 +52,8 @@ def build_runner(scenario: Scenario) -> Path:
                 '-DFMU_VARIABLES="fmu_variables.h"', f"-I{include}", f"-I{SFUNCTIONS}", f"-I{folder}",
                 *map(str, sources), "-o", out, "-lm", *LINK_REALTIME]
 
-    digest = hashlib.sha256(" ".join(command("<table>", "OUT")).replace(str(folder), "<generated>").encode())
-    digest.update(table.encode())
-    for path in sources + headers:
-        digest.update(path.name.encode() + b"\0")
-        digest.update(path.read_bytes())
-    target = ROOT / "build" / "rt" / f"{plain.name}-{digest.hexdigest()[:20]}"
+    digest = build_digest(command("<table>", "OUT"), folder, sources + headers, table.encode())
+    target = ROOT / "build" / "rt" / f"{plain.name}-{digest}"
     binary = target / "rt_runner"
     if binary.is_file():
         return binary

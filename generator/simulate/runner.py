@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
-import hashlib
 import json
 import os
 import shutil
@@ -31,7 +30,7 @@ import numpy as np
 
 from ..describe.overlay import plain_description
 from ..describe.robot import RobotDescription
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, c_compiler, compile_executable
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_executable
 from ..errors import GeneratorError
 from ..native.models import ModelSource, model_source
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
@@ -68,12 +67,7 @@ def build_harness(desc: RobotDescription, source: ModelSource | None = None,
         return [compiler, *STRICT_FLAGS, *flags, "-DSL_LITE", f'-DH_BINDING="{desc.name}_harness.h"',
                 f"-I{ROOT / 'sfunctions'}", f"-I{folder}", *map(str, sources), "-o", out, "-lm"]
 
-    # the generated folder's place is left out: equal bytes make one binary wherever they are
-    digest = hashlib.sha256(" ".join(command("OUT")).replace(str(folder), "<generated>").encode())
-    for path in sources + headers:
-        digest.update(path.name.encode() + b"\0")
-        digest.update(path.read_bytes())
-    target_dir = ROOT / "build" / "harness" / f"{desc.name}-{digest.hexdigest()[:20]}"
+    target_dir = ROOT / "build" / "harness" / f"{desc.name}-{build_digest(command('OUT'), folder, sources + headers)}"
     binary = target_dir / "harness"
     if binary.is_file():
         return binary
