@@ -6,6 +6,7 @@ successive finer grids around the best point (no optimiser, no gradient)."""
 from __future__ import annotations
 
 import itertools
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -65,11 +66,12 @@ def test_search_finds_the_brute_force_maximum_enp3dof(models, joint):
 
 
 def test_search_finds_the_brute_force_maximum_puma560_wrist(models):
-    """M_44 of the Puma (q5 and q6 once the angles it does not depend on are
-    dropped): the search before this one stopped 6e-6 short of it."""
+    """M_44 of the Puma: the search before this one stopped 6e-6 short of it.
+    Its expanded expression names q5 and q6, but link 6 is symmetric about
+    its axis, so the search moves q5 alone (q6 is checked not to matter)."""
     model = models("puma560")
     bound = max_diagonal_inertia(model, 3)
-    assert bound.variables == ("q5", "q6")
+    assert bound.variables == ("q5",)
     entry = sp.Matrix(model.dynamics("lagrange").M)[3, 3]
     values = dict(zip(model.desc.parameter_symbols, model.desc.parameter_vector()))
     # the angles dropped do not matter: M_44 at the maximiser with q1..q4 moved at random
@@ -78,6 +80,7 @@ def test_search_finds_the_brute_force_maximum_puma560_wrist(models):
     for _ in range(5):
         q = np.array(bound.q)
         q[:4] = rng.uniform(-2.0, 2.0, 4)
+        q[5] = rng.uniform(-2.0, 2.0)
         assert f(*q) == pytest.approx(bound.value, rel=1e-12)
     dense, names = brute_force_max(model, 3, drop=4)
     assert names == ["q5", "q6"]
@@ -104,3 +107,24 @@ def test_angles_that_cancel_are_dropped():
 
     rng = np.random.default_rng(0)
     assert _relevant(Cancelling(), 1, [0, 2], [(-3.0, 3.0), (-3.0, 3.0)], np.zeros(3), rng) == [2]
+
+
+@pytest.mark.parametrize("robot", ["enp3dof", "puma560", "ur5"])
+def test_numeric_diagonal_equals_pinocchio_crba(models, robot):
+    """The search's M_jj (the composite recursion in NumPy) against Pinocchio's
+    CRBA on a model the test builds from the robot file, at seeded states."""
+    import pinocchio as pin
+
+    from generator.control.gains import DiagonalInertia
+
+    from .pinocchio_oracle import build_pinocchio_model
+
+    model = models(robot)
+    reference = build_pinocchio_model(Path(__file__).resolve().parents[1] / "robots" / f"{robot}.yaml")
+    reference.armature = np.zeros(reference.nv)
+    data = reference.createData()
+    diagonal = DiagonalInertia(model)
+    states = np.random.default_rng(11).uniform(-np.pi, np.pi, (25, model.desc.dof))
+    expected = np.array([np.diag(pin.crba(reference, data, q)) for q in states])
+    got = np.array([diagonal.values(j, states) for j in range(model.desc.dof)]).T
+    assert np.max(np.abs(got - expected)) <= 1e-12 * max(1.0, float(np.max(np.abs(expected))))

@@ -32,7 +32,7 @@ import sympy as sp
 
 from ..cache import cached
 from ..derive.model import NumericModel, RobotModel
-from ..derive.numeric import CompiledMatrix, lambdify_matrix
+from ..derive.numeric import lambdify_matrix
 from ..progress import track
 
 
@@ -60,42 +60,93 @@ class JointGains:
 
 
 class DiagonalInertia:
-    """The diagonal of the rigid-body mass matrix at the default parameters:
-    each entry M_jj compiled once (with CSE) on its own, evaluated on a batch
-    of configurations at once. Its gradient is taken by complex steps through
-    the same compiled code (one batched call: the point and one step per
-    variable), exact to rounding, with no symbolic derivative (differentiating
-    M_jj symbolically took most of the generation time of a 7-DOF arm)."""
+    """The diagonal of the rigid-body mass matrix at the default parameters,
+    evaluated numerically by the composite rigid body recursion (the CRBA of
+    :mod:`generator.derive.dynamics.crba`, in NumPy) on a batch of
+    configurations at once: M_jj is the joint-axis inertia of the composite
+    of links j..n (revolute) or its mass (prismatic), about joint frame j.
+
+    No symbolic entry is expanded or compiled: the joint transforms are
+    compiled one joint at a time (small expressions of one angle), the rest
+    is a few NumPy operations per link, so the cost grows linearly with the
+    number of joints (the expanded Lagrange entries this replaced took most
+    of the generation time of a 7- to 10-DOF arm). The gradient is taken by
+    complex steps through the same arithmetic (one batched call: the point
+    and one step per variable), exact to rounding."""
 
     #: complex-step size: the derivative's error is O(h^2), the value's none
     STEP = 1e-30
+    #: seeded configurations of the test of which later angles M_jj depends on
+    PROBES = 16
 
     def __init__(self, model: RobotModel) -> None:
+        from ..derive.dynamics.chain import joint_frames
+
         desc = model.desc
-        mass = model.dynamics("lagrange").M
-        self.entries = [mass[j, j] for j in range(desc.dof)]
         self.q = model.q
-        # the parameters stay symbols, bound at evaluation (substituting them into the
-        # expanded entries cost seconds on a 7-DOF arm)
-        self._p = list(desc.parameter_symbols)
-        self._values = np.asarray(desc.parameter_vector(), float)
-        self._compiled: dict[int, CompiledMatrix] = {}
-
-    def _entry(self, joint: int) -> CompiledMatrix:
-        if joint not in self._compiled:
-            self._compiled[joint] = lambdify_matrix([self.q, self._p], self.entries[joint])
-        return self._compiled[joint]
-
-    def variables(self, joint: int) -> list[int]:
-        """Indices of the joint angles M_jj depends on (symbolically)."""
-        free = self.entries[joint].free_symbols
-        return [i for i, s in enumerate(self.q) if s in free]
-
-    def value(self, joint: int, q: np.ndarray) -> float:
-        return float(self._entry(joint)(np.asarray(q, float), self._values))
+        values = desc.default_substitutions()
+        frames = joint_frames(desc)
+        self._types = [f.type for f in frames]
+        self._poses = [lambdify_matrix([[q]], sp.Matrix(f.pre * f.motion).xreplace(values))
+                       for q, f in zip(self.q, frames)]
+        self._bodies = []
+        for f in frames:
+            m = float(sp.sympify(f.mass).xreplace(values))
+            c = np.array(sp.Matrix(f.com).xreplace(values).tolist(), dtype=float).reshape(3)
+            inertia = np.array(sp.Matrix(f.inertia).xreplace(values).tolist(), dtype=float)
+            about_origin = inertia + m * (c @ c * np.eye(3) - np.outer(c, c))
+            self._bodies.append((m, m * c, about_origin))
+        self._variables: dict[int, list[int]] = {}
 
     def _batch(self, joint: int, states: np.ndarray) -> np.ndarray:
-        return np.asarray(self._entry(joint).batch(states, np.tile(self._values, (len(states), 1)))).reshape(-1)
+        """M_jj at each row of ``states`` (real or complex), by the composite recursion."""
+        count = len(states)
+        mass, moment, inertia = self._bodies[-1]
+        moment = np.broadcast_to(moment, (count, 3)).astype(states.dtype)
+        inertia = np.broadcast_to(inertia, (count, 3, 3)).astype(states.dtype)
+        for i in range(len(self._bodies) - 1, joint, -1):
+            pose = self._poses[i].batch(states[:, i:i + 1])
+            rotation, offset = pose[:, :3, :3], pose[:, :3, 3]
+            carried = np.einsum("nij,nj->ni", rotation, moment)
+            turned = np.einsum("nij,njk,nlk->nil", rotation, inertia, rotation)
+            # I - m S(p)^2 - S(p) S(R h) - S(R h) S(p), with S(a) S(b) = b a^T - (a . b) 1
+            eye = np.eye(3)
+            pp = np.einsum("ni,ni->n", offset, offset)[:, None, None]
+            ph = np.einsum("ni,ni->n", offset, carried)[:, None, None]
+            turned = (turned - mass * (np.einsum("ni,nj->nij", offset, offset) - pp * eye)
+                      - (np.einsum("ni,nj->nij", carried, offset) - ph * eye)
+                      - (np.einsum("ni,nj->nij", offset, carried) - ph * eye))
+            parent_mass, parent_moment, parent_inertia = self._bodies[i - 1]
+            moment = parent_moment + mass * offset + carried
+            inertia = parent_inertia + turned
+            mass = parent_mass + mass
+        if self._types[joint] == "revolute":
+            return inertia[:, 2, 2]
+        return np.full(count, mass, dtype=states.dtype)
+
+    def variables(self, joint: int) -> list[int]:
+        """Indices of the joint angles M_jj depends on: in a serial chain
+        only angles after joint j can; of those, the ones whose moving alone
+        changes M_jj by more than rounding at PROBES seeded configurations
+        (a link symmetric about its joint axis, say, drops that angle)."""
+        if joint not in self._variables:
+            dof = len(self.q)
+            later = list(range(joint + 1, dof))
+            rng = np.random.default_rng(joint)
+            base = rng.uniform(-np.pi, np.pi, (self.PROBES, dof))
+            reference = self.values(joint, base)
+            scale = max(float(np.max(np.abs(reference))), 1e-300)
+            kept = []
+            for k in later:
+                moved = base.copy()
+                moved[:, k] = rng.uniform(-np.pi, np.pi, self.PROBES)
+                if np.max(np.abs(self.values(joint, moved) - reference)) > 1e-11 * scale:
+                    kept.append(k)
+            self._variables[joint] = kept
+        return self._variables[joint]
+
+    def value(self, joint: int, q: np.ndarray) -> float:
+        return float(self.values(joint, np.asarray(q, float).reshape(1, -1))[0])
 
     def values(self, joint: int, states: np.ndarray) -> np.ndarray:
         """M_jj at each row of ``states`` (shape (count, dof))."""
