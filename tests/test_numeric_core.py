@@ -26,6 +26,7 @@ double t_clamp(double v, double lo, double hi) { return robogen_clamp(v, lo, hi)
 double t_wrap_to_pi(double a) { return robogen_wrap_to_pi(a); }
 double t_unwrap_near(double a, double reference) { return robogen_unwrap_near(a, reference); }
 int t_all_finite(int n, const double *v) { return robogen_all_finite(n, v); }
+int t_ldlt_status(int n, const double *pivots, const double *x) { return robogen_ldlt_status(n, pivots, x); }
 double t_rotation_error(const double *rd, int ldd, const double *r, int ldr, double *e)
 { return robogen_rotation_error(rd, ldd, r, ldr, e); }
 double t_norm(int n, const double *v) { return robogen_norm(n, v); }
@@ -39,6 +40,7 @@ SIGNATURES = {
     "t_lu_det": (_D, [_I, _DP]), "t_row_gram": (None, [_I, _IP, _I, _DP, _D, _DP]),
     "t_saturate": (_D, [_D, _D, _IP]), "t_clamp": (_D, [_D, _D, _D]), "t_wrap_to_pi": (_D, [_D]),
     "t_unwrap_near": (_D, [_D, _D]), "t_all_finite": (_I, [_I, _DP]),
+    "t_ldlt_status": (_I, [_I, _DP, _DP]),
     "t_rotation_error": (_D, [_DP, _I, _DP, _I, _DP]),
     "t_norm": (_D, [_I, _DP]), "t_defect": (_D, [_DP, _I, _DP]),
 }
@@ -122,6 +124,21 @@ def test_saturate_clamp_and_finite(core):
     assert core.t_all_finite(3, (_D * 3)(1.0, -2.0, 0.0)) == 1
     assert core.t_all_finite(3, (_D * 3)(1.0, math.nan, 0.0)) == 0
     assert core.t_all_finite(2, (_D * 2)(-math.inf, 0.0)) == 0
+    assert core.t_all_finite(3, (_D * 3)(-0.0, 1e308, 5e-324)) == 1
+    assert core.t_all_finite(1, (_D * 1)(math.inf)) == 0 and core.t_all_finite(0, (_D * 1)(math.nan)) == 1
+
+
+def test_ldlt_status(core):
+    def status(pivots, x):
+        return core.t_ldlt_status(len(pivots), (_D * len(pivots))(*pivots), (_D * len(x))(*x))
+
+    assert status([1.0, 2.0, 1e-300], [0.0, -1.0, 1e300]) == 0
+    assert status([1.0, 0.0, 2.0], [0.0, 0.0, 0.0]) == 2  # a zero pivot: not positive
+    assert status([1.0, -3.0, math.nan], [0.0, 0.0, 0.0]) == 2  # the first failing pivot decides
+    assert status([1.0, math.inf, -3.0], [0.0, 0.0, 0.0]) == 1
+    assert status([1.0, math.nan, 2.0], [0.0, 0.0, 0.0]) == 1
+    assert status([1.0, 2.0, 3.0], [0.0, math.nan, 0.0]) == 1
+    assert status([1.0, 2.0, 3.0], [-math.inf, 0.0, 0.0]) == 1
 
 
 def test_wrap_to_pi_and_unwrap_near(core):

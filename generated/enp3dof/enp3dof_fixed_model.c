@@ -136,12 +136,12 @@ void enp3dof_fixed_tool_pose(const double q[ENP3DOF_FIXED_NQ], const double p[EN
                              double out[4*4])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double c23 = c2*c3 - s2*s3;
     const double x0 = c1*c23;
@@ -176,12 +176,12 @@ void enp3dof_fixed_position(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
                             double out[3])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double c23 = c2*c3 - s2*s3;
     const double x0 = 0.295*c2;
@@ -202,12 +202,12 @@ void enp3dof_fixed_jacobian(const double q[ENP3DOF_FIXED_NQ], const double p[ENP
                             double out[6*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double c23 = c2*c3 - s2*s3;
     const double x0 = 0.295*c2;
@@ -249,12 +249,12 @@ void enp3dof_fixed_analytic_jacobian(const double q[ENP3DOF_FIXED_NQ],
                                      double out[3*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double c23 = c2*c3 - s2*s3;
     const double x0 = 0.295*c2;
@@ -287,12 +287,12 @@ void enp3dof_fixed_jacobian_dot_dq(const double q[ENP3DOF_FIXED_NQ],
                                    const double p[ENP3DOF_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double c23 = c2*c3 - s2*s3;
     const double x0 = dq[0]*dq[0];
@@ -337,12 +337,12 @@ void enp3dof_fixed_jacobian_derivatives(const double q[ENP3DOF_FIXED_NQ],
                                         double out[6*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double c23 = c2*c3 - s2*s3;
     const double x0 = 0.295*c2;
@@ -429,10 +429,10 @@ void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p
                                 double out[1])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double c23 = c3*c2 - s3*s2;
     out[0] = 0.0826*s3*(0.295*c2 + 0.28*c23);
 }
@@ -449,10 +449,10 @@ void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[
                                double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x5 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
     const double x7 = 0.0175525*c3;
     const double x8 = 0.04692097916666666 + 2.0*x7;
@@ -485,10 +485,10 @@ void enp3dof_fixed_coriolis(const double q[ENP3DOF_FIXED_NQ], const double dq[EN
                             const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s23 = c3*s2 + c2*s3;
     const double c23 = c3*c2 - s3*s2;
     const double s22 = 2.0*c2*s2;
@@ -536,10 +536,10 @@ void enp3dof_fixed_coriolis_matrix(const double q[ENP3DOF_FIXED_NQ],
                                    double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s23 = c3*s2 + c2*s3;
     const double c23 = c3*c2 - s3*s2;
     const double s22 = 2.0*c2*s2;
@@ -591,10 +591,10 @@ void enp3dof_fixed_gravity(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3
                            double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double c23 = c2*c3 - s2*s3;
     const double x0 = 9.81*c2;
     const double x1 = 0.5836950000000001*c23;
@@ -631,10 +631,10 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
                         const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x1 = -9.81*c2;
     const double x2 = dq[0]*dq[0];
     const double x3 = c2*s2*x2;
@@ -688,10 +688,10 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
                                     double out[ENP3DOF_FIXED_NQ*(ENP3DOF_FIXED_NQ+1)])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x6 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
     const double x8 = 0.0175525*c3;
     const double x9 = 0.04692097916666666 + 2.0*x8;
@@ -764,10 +764,10 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
                                     const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x3 = ddq[0]*s2;
     const double x4 = dq[0]*dq[1];
     const double x5 = c2*x4;
@@ -830,10 +830,10 @@ void enp3dof_fixed_inverse_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ]
                                                 double out[ENP3DOF_FIXED_NQ*2*ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = s2*s2;
     const double x2 = x0*x1;
@@ -992,10 +992,10 @@ void enp3dof_fixed_kinetic_energy(const double q[ENP3DOF_FIXED_NQ],
                                   const double p[ENP3DOF_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s23 = c3*s2 + c2*s3;
     const double c23 = c3*c2 - s3*s2;
     const double c22 = c2*c2 - s2*s2;
@@ -1037,10 +1037,10 @@ void enp3dof_fixed_potential_energy(const double q[ENP3DOF_FIXED_NQ],
                                     const double p[ENP3DOF_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
     const double s23 = c2*s3 + c3*s2;
     const double x2 = 9.81*s2;
     out[0] = 19.909100700000003 - 0.32745*x2 - 0.5836950000000001*s23;
@@ -1094,10 +1094,10 @@ void enp3dof_fixed_regressor(const double q[ENP3DOF_FIXED_NQ], const double dq[E
                              double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NR])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = c2*ddq[0];
     const double x1 = 9.81*s2 + 0.1*x0;
     const double x2 = -c2*x1;
@@ -1307,10 +1307,10 @@ void enp3dof_fixed_base_regressor(const double q[ENP3DOF_FIXED_NQ],
                                   double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NB])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.1*x0;
     const double x2 = c2*s2;
@@ -1460,10 +1460,10 @@ static void enp3dof_fixed_forward_dynamics_unchecked(const double q[ENP3DOF_FIXE
                                                      double out[ENP3DOF_FIXED_NQ], double pivots[ENP3DOF_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x6 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
     const double x8 = 0.0175525*c3;
     const double x9 = 0.04692097916666666 + 2.0*x8;

@@ -94,10 +94,10 @@ void planar2r_fixed_tool_pose(const double q[PLANAR2R_FIXED_NQ], const double p[
                               double out[4*4])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     out[0] = c12;
@@ -129,10 +129,10 @@ void planar2r_fixed_position(const double q[PLANAR2R_FIXED_NQ], const double p[P
                              double out[3])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     out[0] = 0.8*c12 + c1;
@@ -151,10 +151,10 @@ void planar2r_fixed_jacobian(const double q[PLANAR2R_FIXED_NQ], const double p[P
                              double out[6*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 0.8*s12;
@@ -185,10 +185,10 @@ void planar2r_fixed_analytic_jacobian(const double q[PLANAR2R_FIXED_NQ],
                                       double out[3*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 0.8*s12;
@@ -214,10 +214,10 @@ void planar2r_fixed_jacobian_dot_dq(const double q[PLANAR2R_FIXED_NQ],
                                     const double p[PLANAR2R_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
@@ -248,10 +248,10 @@ void planar2r_fixed_jacobian_derivatives(const double q[PLANAR2R_FIXED_NQ],
                                          double out[6*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 0.8*c12;
@@ -295,7 +295,7 @@ void planar2r_fixed_jacobian_det(const double q[PLANAR2R_FIXED_NQ],
                                  const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     out[0] = 0.8*s2;
 }
 
@@ -312,7 +312,7 @@ void planar2r_fixed_mass_matrix(const double q[PLANAR2R_FIXED_NQ],
                                 double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double c2 = cos(q[1]);
+    const double c2 = robogen_cos(q[1]);
     const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     out[0] = 1.7133333333333334 + 2.0*x0;
@@ -333,7 +333,7 @@ void planar2r_fixed_coriolis(const double q[PLANAR2R_FIXED_NQ], const double dq[
                              const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     const double x0 = 0.4*s2;
     out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
@@ -353,7 +353,7 @@ void planar2r_fixed_coriolis_matrix(const double q[PLANAR2R_FIXED_NQ],
                                     double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     const double x0 = 0.4*s2;
     const double x1 = dq[1]*x0;
     const double x2 = dq[0]*x0;
@@ -374,10 +374,10 @@ void planar2r_fixed_gravity(const double q[PLANAR2R_FIXED_NQ], const double p[PL
                             double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 9.81*c1;
     const double x1 = 3.9240000000000004*c12;
@@ -412,10 +412,10 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
                          const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 9.81*c1;
     const double x1 = 9.81*s1 - dq[0]*dq[0];
     const double x2 = c2*x0 - s2*x1;
@@ -440,10 +440,10 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
                                      double out[PLANAR2R_FIXED_NQ*(PLANAR2R_FIXED_NQ+1)])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     const double x3 = 9.81*c1;
@@ -475,10 +475,10 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
                                      double out[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = ddq[0] + ddq[1];
     const double x1 = 9.81*c1;
     const double x2 = ddq[0] + x1;
@@ -508,10 +508,10 @@ void planar2r_fixed_inverse_dynamics_derivatives(const double q[PLANAR2R_FIXED_N
                                                  double out[PLANAR2R_FIXED_NQ*2*PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 9.81*s1;
     const double x1 = 9.81*c1;
     const double x2 = -c2*x0 - s2*x1;
@@ -553,7 +553,7 @@ void planar2r_fixed_kinetic_energy(const double q[PLANAR2R_FIXED_NQ],
                                    const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double c2 = cos(q[1]);
+    const double c2 = robogen_cos(q[1]);
     const double x0 = dq[0]*dq[1];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
@@ -575,10 +575,10 @@ void planar2r_fixed_potential_energy(const double q[PLANAR2R_FIXED_NQ],
                                      const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double x0 = 9.81*s1;
     out[0] = 1.75*x0 + 3.9240000000000004*s12;
@@ -627,10 +627,10 @@ void planar2r_fixed_regressor(const double q[PLANAR2R_FIXED_NQ], const double dq
                               double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NR])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 9.81*c1;
     const double x1 = -9.81*s1;
     const double x2 = ddq[0] + x0;
@@ -707,10 +707,10 @@ void planar2r_fixed_base_regressor(const double q[PLANAR2R_FIXED_NQ],
                                    double out[PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NB])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 9.81*c1;
     const double x1 = -9.81*s1;
     const double x2 = ddq[0] + ddq[1];
@@ -769,10 +769,10 @@ static void planar2r_fixed_forward_dynamics_unchecked(const double q[PLANAR2R_FI
                                                       double out[PLANAR2R_FIXED_NQ], double pivots[PLANAR2R_FIXED_NQ])
 {
     (void)p;
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     const double x3 = 9.81*c1;

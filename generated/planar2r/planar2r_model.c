@@ -92,10 +92,10 @@ void planar2r_tool_pose(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP]
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     out[0] = c12;
@@ -127,10 +127,10 @@ void planar2r_position(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     out[0] = c1*l1 + c12*l2;
@@ -150,10 +150,10 @@ void planar2r_jacobian(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = l2*s12;
@@ -184,10 +184,10 @@ void planar2r_analytic_jacobian(const double q[PLANAR2R_NQ], const double p[PLAN
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = l2*s12;
@@ -213,10 +213,10 @@ void planar2r_jacobian_dot_dq(const double q[PLANAR2R_NQ], const double dq[PLANA
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
@@ -247,10 +247,10 @@ void planar2r_jacobian_derivatives(const double q[PLANAR2R_NQ], const double p[P
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = c12*l2;
@@ -294,7 +294,7 @@ void planar2r_jacobian_det(const double q[PLANAR2R_NQ], const double p[PLANAR2R_
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double l2 = p[PLANAR2R_P_L2];
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     out[0] = l1*l2*s2;
 }
 
@@ -316,7 +316,7 @@ void planar2r_mass_matrix(const double q[PLANAR2R_NQ], const double p[PLANAR2R_N
     const double m2 = p[PLANAR2R_P_M2];
     const double I1 = p[PLANAR2R_P_I1];
     const double I2 = p[PLANAR2R_P_I2];
-    const double c2 = cos(q[1]);
+    const double c2 = robogen_cos(q[1]);
     const double x0 = c2*l1*lc2*m2;
     const double x1 = I2 + lc2*lc2*m2;
     const double x2 = x0 + x1;
@@ -340,7 +340,7 @@ void planar2r_coriolis(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ]
     const double l1 = p[PLANAR2R_P_L1];
     const double lc2 = p[PLANAR2R_P_LC2];
     const double m2 = p[PLANAR2R_P_M2];
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     const double x0 = l1*lc2*m2*s2;
     out[0] = -2.0*dq[0]*dq[1]*x0 - dq[1]*dq[1]*x0;
     out[1] = dq[0]*dq[0]*x0;
@@ -360,7 +360,7 @@ void planar2r_coriolis_matrix(const double q[PLANAR2R_NQ], const double dq[PLANA
     const double l1 = p[PLANAR2R_P_L1];
     const double lc2 = p[PLANAR2R_P_LC2];
     const double m2 = p[PLANAR2R_P_M2];
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     const double x0 = l1*lc2*m2*s2;
     const double x1 = dq[1]*x0;
     const double x2 = dq[0]*x0;
@@ -386,10 +386,10 @@ void planar2r_gravity(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
     const double m1 = p[PLANAR2R_P_M1];
     const double m2 = p[PLANAR2R_P_M2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double c12 = c1*c2 - s1*s2;
     const double x0 = c1*g0;
     const double x1 = c12*g0*lc2*m2;
@@ -429,10 +429,10 @@ void planar2r_bias(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
     const double m1 = p[PLANAR2R_P_M1];
     const double m2 = p[PLANAR2R_P_M2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c1*g0;
     const double x1 = -dq[0]*dq[0]*l1 + g0*s1;
     const double x2 = m2*(c2*x0 - s2*x1);
@@ -463,10 +463,10 @@ void planar2r_mass_matrix_bias(const double q[PLANAR2R_NQ], const double dq[PLAN
     const double I1 = p[PLANAR2R_P_I1];
     const double I2 = p[PLANAR2R_P_I2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c2*l1*lc2*m2;
     const double x1 = I2 + lc2*lc2*m2;
     const double x2 = x0 + x1;
@@ -504,10 +504,10 @@ void planar2r_inverse_dynamics(const double q[PLANAR2R_NQ], const double dq[PLAN
     const double I1 = p[PLANAR2R_P_I1];
     const double I2 = p[PLANAR2R_P_I2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = ddq[0] + ddq[1];
     const double x1 = c1*g0;
     const double x2 = ddq[0]*l1 + x1;
@@ -542,10 +542,10 @@ void planar2r_inverse_dynamics_derivatives(const double q[PLANAR2R_NQ],
     const double m1 = p[PLANAR2R_P_M1];
     const double m2 = p[PLANAR2R_P_M2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = g0*s1;
     const double x1 = c1*g0;
     const double x2 = m2*(-c2*x0 - s2*x1);
@@ -592,7 +592,7 @@ void planar2r_kinetic_energy(const double q[PLANAR2R_NQ], const double dq[PLANAR
     const double m2 = p[PLANAR2R_P_M2];
     const double I1 = p[PLANAR2R_P_I1];
     const double I2 = p[PLANAR2R_P_I2];
-    const double c2 = cos(q[1]);
+    const double c2 = robogen_cos(q[1]);
     const double x0 = dq[0]*dq[1];
     const double x1 = dq[0]*dq[0];
     const double x2 = ((1.0/2.0))*x1;
@@ -621,10 +621,10 @@ void planar2r_potential_energy(const double q[PLANAR2R_NQ], const double p[PLANA
     const double m1 = p[PLANAR2R_P_M1];
     const double m2 = p[PLANAR2R_P_M2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double x0 = g0*s1;
     out[0] = g0*lc2*m2*s12 + l1*m2*x0 + lc1*m1*x0;
@@ -672,10 +672,10 @@ void planar2r_regressor(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c1*g0;
     const double x1 = -g0*s1;
     const double x2 = ddq[0]*l1 + x0;
@@ -751,10 +751,10 @@ void planar2r_base_regressor(const double q[PLANAR2R_NQ], const double dq[PLANAR
 {
     const double l1 = p[PLANAR2R_P_L1];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c1*g0;
     const double x1 = -g0*s1;
     const double x2 = ddq[0] + ddq[1];
@@ -820,10 +820,10 @@ static void planar2r_forward_dynamics_unchecked(const double q[PLANAR2R_NQ], con
     const double I1 = p[PLANAR2R_P_I1];
     const double I2 = p[PLANAR2R_P_I2];
     const double g0 = p[PLANAR2R_P_G0];
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c2*l1*lc2*m2;
     const double x1 = I2 + lc2*lc2*m2;
     const double x2 = x0 + x1;

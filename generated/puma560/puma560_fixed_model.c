@@ -206,18 +206,18 @@ void puma560_fixed_tool_pose(const double q[PUMA560_FIXED_NQ], const double p[PU
                              double out[4*4])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c3*c2;
     const double x1 = s3*s2;
     const double x2 = c1*x0 - c1*x1;
@@ -266,12 +266,12 @@ void puma560_fixed_position(const double q[PUMA560_FIXED_NQ], const double p[PUM
                             double out[3])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c3*c2;
     const double x1 = s3*s2;
     const double x2 = c3*s2;
@@ -292,16 +292,16 @@ void puma560_fixed_jacobian(const double q[PUMA560_FIXED_NQ], const double p[PUM
                             double out[6*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.4318*c2;
     const double x1 = c3*c2;
     const double x2 = s3*s2;
@@ -372,12 +372,12 @@ void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ],
                                      double out[3*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.4318*c2;
     const double x1 = c3*s2;
     const double x2 = c2*s3;
@@ -425,16 +425,16 @@ void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ],
                                    const double p[PUMA560_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c3*c2;
     const double x1 = -s3*s2 + x0;
     const double x2 = -x1;
@@ -516,16 +516,16 @@ void puma560_fixed_jacobian_derivatives(const double q[PUMA560_FIXED_NQ],
                                         double out[6*PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.4318*c2;
     const double x1 = c3*c2;
     const double x2 = -c1*s3*s2 + c1*x1;
@@ -807,16 +807,16 @@ void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[
                                double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x5 = s5*s4;
     const double x6 = 0.0028799999999999997*x5;
     const double x7 = 0.0672 + x6;
@@ -944,16 +944,16 @@ void puma560_fixed_coriolis(const double q[PUMA560_FIXED_NQ], const double dq[PU
                             const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = c2*dq[0];
     const double x1 = ((2.0/125.0))*x0;
     const double x2 = ((3.0/500.0))*dq[1];
@@ -1132,16 +1132,16 @@ void puma560_fixed_coriolis_matrix(const double q[PUMA560_FIXED_NQ],
                                    double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = ((1.0/2.0))*c2;
     const double x1 = ((17.0/250.0))*c2;
     const double x2 = ((3.0/500.0))*s2;
@@ -1635,16 +1635,16 @@ void puma560_fixed_gravity(const double q[PUMA560_FIXED_NQ], const double p[PUMA
                            double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x1 = 170.694*s2;
     const double x2 = 9.81*c3;
     const double x3 = 9.81*s3;
@@ -1732,16 +1732,16 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
                         const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = puma560_fixed_sign(dq[0]);
     const double x1 = 9.81*s2;
     const double x2 = 0.068*dq[1];
@@ -1887,16 +1887,16 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
                                     double out[PUMA560_FIXED_NQ*(PUMA560_FIXED_NQ+1)])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x6 = s5*s4;
     const double x7 = 0.0028799999999999997*x6;
     const double x8 = 0.0672 + x7;
@@ -2158,16 +2158,16 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
                                     const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = puma560_fixed_sign(dq[0]);
     const double x1 = dq[0]*s2;
     const double x2 = 0.068*dq[1] - 0.016*x1;
@@ -2322,16 +2322,16 @@ void puma560_fixed_inverse_dynamics_derivatives(const double q[PUMA560_FIXED_NQ]
                                                 double out[PUMA560_FIXED_NQ*2*PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = ddq[0]*s2;
     const double x1 = dq[0]*dq[1];
     const double x2 = c2*x1;
@@ -3193,16 +3193,16 @@ void puma560_fixed_kinetic_energy(const double q[PUMA560_FIXED_NQ],
                                   const double p[PUMA560_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = dq[1] + dq[2];
     const double x2 = c2*dq[0];
@@ -3276,13 +3276,13 @@ void puma560_fixed_potential_energy(const double q[PUMA560_FIXED_NQ],
                                     const double p[PUMA560_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    const double c4 = robogen_cos(q[3]);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = 0.4318*s2;
     const double x1 = c3*c2 - s3*s2;
     const double x2 = -x1;
@@ -3360,16 +3360,16 @@ void puma560_fixed_regressor(const double q[PUMA560_FIXED_NQ], const double dq[P
                              double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NR])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = c2*ddq[0];
     const double x1 = 9.81*s2 + 0.2435*x0;
     const double x2 = -c2*x1;
@@ -4358,16 +4358,16 @@ void puma560_fixed_base_regressor(const double q[PUMA560_FIXED_NQ],
                                   double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NB])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.2435*x0;
     const double x2 = c2*s2;
@@ -5090,16 +5090,16 @@ static void puma560_fixed_forward_dynamics_unchecked(const double q[PUMA560_FIXE
                                                      double out[PUMA560_FIXED_NQ], double pivots[PUMA560_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x6 = s5*s4;
     const double x7 = 0.0028799999999999997*x6;
     const double x8 = 0.0672 + x7;

@@ -16,16 +16,90 @@
 
 #define ROBOGEN_PI 3.14159265358979323846
 
-/* 1 if the n entries of v are all finite, else 0. */
+/* sin x and cos x from one argument reduction (the kernels' trigonometry).
+ *
+ * A pair of libm calls costs some 170 instructions (gcc 12, glibc 2.36,
+ * x86-64); this costs about 90, and both values are within 1.05 ulp of the
+ * exact ones (libm: 0.5 ulp), within 0.75 ulp for |x| < 100.
+ *
+ * x = k pi/2 + r + t with k the nearest integer to x 2/pi: pi/2 is split in
+ * three (33 + 33 + 53 bits), so k P1 and k P2 are exact for |k| < 2^20, and
+ * t is the rounding error of r carried on (Cody and Waite). On
+ * |r| <= pi/4, sin r = r + r^3 S(r^2) and cos r = 1 - r^2/2 + r^4 C(r^2)
+ * with S, C of degree 5, fitted to the relative error on Chebyshev nodes at
+ * 60 digits (tests/test_trig.py derives the coefficients again and measures
+ * the error in ulps against mpmath); their own error is below 1e-17. The
+ * quadrant k mod 4 swaps and negates the pair.
+ *
+ * |x| >= 2^19, infinities and NaN go to libm's sin and cos. Define
+ * ROBOGEN_LIBM_TRIG to use libm everywhere (the benchmark's
+ * like-for-like rows). */
+#define ROBOGEN_TRIG_LIMIT 524288.0
+
+static inline void robogen_sincos(double x, double *sine, double *cosine)
+{
+#ifdef ROBOGEN_LIBM_TRIG
+    *sine = sin(x);
+    *cosine = cos(x);
+#else
+    const double shift = 0x1.8p52; /* adding and taking it back rounds to an integer */
+    double k, a, b, r, t, z, h, w, s, c, sm, cm;
+    unsigned int n;
+    if (!(fabs(x) < ROBOGEN_TRIG_LIMIT)) {
+        *sine = sin(x);
+        *cosine = cos(x);
+        return;
+    }
+    k = x * 0x1.45f306dc9c883p-1 + shift; /* 2/pi */
+    k -= shift;
+    n = (unsigned int)(int)k;
+    a = x - k * 0x1.921fb54400000p+0; /* exact */
+    b = k * 0x1.0b4611a600000p-34;    /* exact */
+    r = a - b;
+    t = ((a - r) - b) - k * 0x1.3198a2e037073p-69;
+    z = r * r;
+    s = r + (r * (z * (-0x1.555555555554ap-3 + z * (0x1.111111110f99cp-7
+            + z * (-0x1.a01a019c2fa37p-13 + z * (0x1.71de358e24f1fp-19
+            + z * (-0x1.ae5e75bd10884p-26 + z * 0x1.5d970c741d1c1p-33))))))
+            + t * (1.0 - 0.5 * z));
+    h = 0.5 * z;
+    w = 1.0 - h;
+    c = w + (((1.0 - w) - h) + (z * z * (0x1.555555555554bp-5 + z * (-0x1.6c16c16c14ffcp-10
+            + z * (0x1.a01a019c8e410p-16 + z * (-0x1.27e4f7f198affp-22
+            + z * (0x1.1ee9dc20106bfp-29 + z * -0x1.8fa6c8fd5959fp-37))))) - r * t));
+    sm = (n & 1u) ? c : s; /* quadrant n: sin x = +-sin r or +-cos r */
+    cm = (n & 1u) ? s : c;
+    *sine = (n & 2u) ? -sm : sm;
+    *cosine = ((n + 1u) & 2u) ? -cm : cm;
+#endif
+}
+
+/* sin x alone, as robogen_sincos computes it. */
+static inline double robogen_sin(double x)
+{
+    double s, c;
+    robogen_sincos(x, &s, &c);
+    return s;
+}
+
+/* cos x alone, as robogen_sincos computes it. */
+static inline double robogen_cos(double x)
+{
+    double s, c;
+    robogen_sincos(x, &s, &c);
+    return c;
+}
+
+/* 1 if the n entries of v are all finite, else 0: without a branch per
+ * entry, as 0 v is 0 for a finite v and NaN for an infinite or NaN one. */
 static inline int robogen_all_finite(int n, const double *v)
 {
+    double zero = 0.0;
     int i;
     for (i = 0; i < n; ++i) {
-        if (!isfinite(v[i])) {
-            return 0;
-        }
+        zero += 0.0 * v[i];
     }
-    return 1;
+    return zero == 0.0;
 }
 
 /* v limited to [lo, hi]. */
@@ -225,7 +299,13 @@ static inline void robogen_cholesky_solve(int n, const double *l, double *b)
  * or was NaN) or 2 (that pivot is finite but not positive). */
 static inline int robogen_ldlt_status(int n, const double *pivots, const double *x)
 {
-    int i;
+    int i, positive = 1;
+    for (i = 0; i < n; ++i) { /* the common case, without a branch per pivot */
+        positive &= (pivots[i] > 0.0) & (pivots[i] < HUGE_VAL);
+    }
+    if (positive && robogen_all_finite(n, x)) {
+        return 0;
+    }
     for (i = 0; i < n; ++i) {
         if (!(pivots[i] > 0.0) || !isfinite(pivots[i])) {
             return isfinite(pivots[i]) ? 2 : 1;

@@ -126,14 +126,14 @@ void scara_fixed_tool_pose(const double q[SCARA_FIXED_NQ], const double p[SCARA_
                            double out[4*4])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
     const double s2m4 = -c2*s4 + c4*s2;
     const double c2m4 = c2*c4 + s2*s4;
     const double s12m4 = c1*s2m4 + c2m4*s1;
@@ -167,10 +167,10 @@ void scara_fixed_position(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
                           double out[3])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     out[0] = 0.325*c1 + 0.275*c12;
@@ -189,10 +189,10 @@ void scara_fixed_jacobian(const double q[SCARA_FIXED_NQ], const double p[SCARA_F
                           double out[6*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 0.275*s12;
@@ -234,10 +234,10 @@ void scara_fixed_analytic_jacobian(const double q[SCARA_FIXED_NQ], const double 
                                    double out[3*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 0.275*s12;
@@ -268,10 +268,10 @@ void scara_fixed_jacobian_dot_dq(const double q[SCARA_FIXED_NQ], const double dq
                                  const double p[SCARA_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = dq[0]*dq[0];
@@ -302,10 +302,10 @@ void scara_fixed_jacobian_derivatives(const double q[SCARA_FIXED_NQ],
                                       double out[6*SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double s12 = c1*s2 + c2*s1;
     const double c12 = c1*c2 - s1*s2;
     const double x0 = 0.275*c12;
@@ -421,7 +421,7 @@ void scara_fixed_jacobian_det(const double q[SCARA_FIXED_NQ], const double p[SCA
                               double out[1])
 {
     (void)p;
-    const double s2 = sin(q[1]);
+    const double s2 = robogen_sin(q[1]);
     out[0] = 0.08937500000000001*s2;
 }
 
@@ -437,7 +437,7 @@ void scara_fixed_mass_matrix(const double q[SCARA_FIXED_NQ], const double p[SCAR
                              double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double c2 = cos(q[1]);
+    const double c2 = robogen_cos(q[1]);
     const double x2 = 0.31281250000000005*c2;
     const double x5 = 0.21467083333333337 + x2;
     out[0] = 1.0068583333333334 + 2.0*x2;
@@ -470,10 +470,10 @@ void scara_fixed_coriolis(const double q[SCARA_FIXED_NQ], const double dq[SCARA_
                           const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.325*x0;
     const double x2 = s2*x1;
@@ -508,10 +508,10 @@ void scara_fixed_coriolis_matrix(const double q[SCARA_FIXED_NQ], const double dq
                                  double out[SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = 0.325*dq[0];
     const double x1 = s2*x0;
     const double x2 = 4.0*x1;
@@ -593,10 +593,10 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
                       const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = scara_fixed_sign(dq[0]);
     const double x1 = dq[0]*dq[0];
     const double x2 = 0.325*x1;
@@ -634,10 +634,10 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
                                   double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x3 = 0.325*c2;
     const double x4 = 0.9625000000000001*x3;
     const double x7 = 0.21467083333333337 + x4;
@@ -691,10 +691,10 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
                                   double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = scara_fixed_sign(dq[0]);
     const double x1 = ddq[0] + ddq[1];
     const double x2 = 0.275*x1;
@@ -738,10 +738,10 @@ void scara_fixed_inverse_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
                                               double out[SCARA_FIXED_NQ*2*SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = 0.325*c2;
     const double x1 = dq[0]*dq[0];
     const double x2 = 0.325*s2;
@@ -825,10 +825,10 @@ void scara_fixed_kinetic_energy(const double q[SCARA_FIXED_NQ], const double dq[
                                 const double p[SCARA_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = 0.10562500000000001*dq[0]*dq[0];
     const double x1 = dq[0] + dq[1];
     const double x2 = 0.0002*dq[0] + 0.0002*dq[1];
@@ -912,10 +912,10 @@ void scara_fixed_regressor(const double q[SCARA_FIXED_NQ], const double dq[SCARA
                            double out[SCARA_FIXED_NQ*SCARA_FIXED_NR])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = 0.325*ddq[0];
     const double x1 = 0.325*dq[0]*dq[0];
     const double x2 = c2*x0 + s2*x1;
@@ -1167,10 +1167,10 @@ void scara_fixed_base_regressor(const double q[SCARA_FIXED_NQ], const double dq[
                                 double out[SCARA_FIXED_NQ*SCARA_FIXED_NB])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = ddq[0] + ddq[1];
     const double x1 = dq[0] + dq[1];
     const double x2 = x1*x1;
@@ -1295,10 +1295,10 @@ static void scara_fixed_forward_dynamics_unchecked(const double q[SCARA_FIXED_NQ
                                                    double out[SCARA_FIXED_NQ], double pivots[SCARA_FIXED_NQ])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x3 = 0.325*c2;
     const double x4 = 0.9625000000000001*x3;
     const double x7 = 0.21467083333333337 + x4;

@@ -161,18 +161,18 @@ void ur5_fixed_tool_pose(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_
                          double out[4*4])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c3*s2;
     const double x1 = c2*s3;
     const double x2 = -c1*x0 - c1*x1;
@@ -224,16 +224,16 @@ void ur5_fixed_tool_pose(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_
 void ur5_fixed_position(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[3])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.425*c2;
     const double x1 = c3*c2;
     const double x2 = s3*s2;
@@ -264,16 +264,16 @@ void ur5_fixed_jacobian(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_N
                         double out[6*UR5_FIXED_NQ])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.425*c2;
     const double x1 = c3*c2;
     const double x2 = s3*s2;
@@ -354,16 +354,16 @@ void ur5_fixed_analytic_jacobian(const double q[UR5_FIXED_NQ], const double p[UR
                                  double out[3*UR5_FIXED_NQ])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = 0.425*c2;
     const double x1 = c3*c2;
     const double x2 = -s3*s2*s1 + s1*x1;
@@ -431,16 +431,16 @@ void ur5_fixed_jacobian_dot_dq(const double q[UR5_FIXED_NQ], const double dq[UR5
                                const double p[UR5_FIXED_NP], double out[6])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c5*c1;
     const double x1 = c3*c2;
     const double x2 = s3*s2 - x1;
@@ -582,16 +582,16 @@ void ur5_fixed_jacobian_derivatives(const double q[UR5_FIXED_NQ], const double p
                                     double out[6*UR5_FIXED_NQ*UR5_FIXED_NQ])
 {
     (void)p;
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
+    double s1, c1;
+    robogen_sincos(q[0], &s1, &c1);
     const double x0 = c3*c2;
     const double x1 = -c1*s3*s2 + c1*x0;
     const double x2 = 0.425*c2;
@@ -927,16 +927,16 @@ void ur5_fixed_mass_matrix(const double q[UR5_FIXED_NQ], const double p[UR5_FIXE
                            double out[UR5_FIXED_NQ*UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x7 = -0.016685526854599998*c6*s6;
     const double x8 = -x7;
     const double x9 = c5*x8;
@@ -1055,16 +1055,16 @@ void ur5_fixed_coriolis(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_
                         const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x1 = dq[0]*dq[0];
     const double x2 = c2*s2*x1;
     const double x3 = dq[0]*s2;
@@ -1225,16 +1225,16 @@ void ur5_fixed_coriolis_matrix(const double q[UR5_FIXED_NQ], const double dq[UR5
                                const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ*UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x1 = c2*c2;
     const double x2 = dq[0]*x1;
     const double x3 = c3*c2;
@@ -1663,16 +1663,16 @@ void ur5_fixed_gravity(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP
                        double out[UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x1 = ((981.0/100.0))*c3;
     const double x2 = 9.81*c2*s3 + s2*x1;
     const double x3 = 9.81*s3*s2 - c2*x1;
@@ -1746,16 +1746,16 @@ void ur5_fixed_bias(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
                     const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = -9.81*c2;
     const double x1 = dq[0]*dq[0];
     const double x2 = c2*s2*x1;
@@ -1879,16 +1879,16 @@ void ur5_fixed_mass_matrix_bias(const double q[UR5_FIXED_NQ], const double dq[UR
                                 double out[UR5_FIXED_NQ*(UR5_FIXED_NQ+1)])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x7 = -0.016685526854599998*c6*s6;
     const double x8 = -x7;
     const double x9 = c5*x8;
@@ -2116,16 +2116,16 @@ void ur5_fixed_inverse_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR
                                 double out[UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = c2*s2*x0;
     const double x2 = ddq[0]*s2;
@@ -2258,16 +2258,16 @@ void ur5_fixed_inverse_dynamics_derivatives(const double q[UR5_FIXED_NQ],
                                             double out[UR5_FIXED_NQ*2*UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = ddq[0]*s2;
     const double x1 = dq[0]*dq[1];
     const double x2 = c2*x1;
@@ -3072,16 +3072,16 @@ void ur5_fixed_kinetic_energy(const double q[UR5_FIXED_NQ], const double dq[UR5_
                               const double p[UR5_FIXED_NP], double out[1])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = c2*c2*x0;
     const double x2 = dq[1] + dq[2];
@@ -3154,12 +3154,12 @@ void ur5_fixed_potential_energy(const double q[UR5_FIXED_NQ], const double p[UR5
                                 double out[1])
 {
     (void)p;
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x2 = c3*s2;
     const double x3 = c2*s3;
     const double x4 = -x2 - x3;
@@ -3234,16 +3234,16 @@ void ur5_fixed_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED
                          double out[UR5_FIXED_NQ*UR5_FIXED_NR])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = c2*ddq[0];
     const double x1 = 9.81*s2 + 0.13585*x0;
     const double x2 = ((981.0/100.0))*c2;
@@ -4103,16 +4103,16 @@ void ur5_fixed_base_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_
                               double out[UR5_FIXED_NQ*UR5_FIXED_NB])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
     const double x1 = 0.13585*x0;
     const double x2 = c2*s2;
@@ -4707,16 +4707,16 @@ static void ur5_fixed_forward_dynamics_unchecked(const double q[UR5_FIXED_NQ], c
                                                  double out[UR5_FIXED_NQ], double pivots[UR5_FIXED_NQ])
 {
     (void)p;
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
+    double s6, c6;
+    robogen_sincos(q[5], &s6, &c6);
+    double s5, c5;
+    robogen_sincos(q[4], &s5, &c5);
+    double s4, c4;
+    robogen_sincos(q[3], &s4, &c4);
+    double s3, c3;
+    robogen_sincos(q[2], &s3, &c3);
+    double s2, c2;
+    robogen_sincos(q[1], &s2, &c2);
     const double x7 = -0.016685526854599998*c6*s6;
     const double x8 = -x7;
     const double x9 = c5*x8;

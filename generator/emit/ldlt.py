@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .plan import KernelPlan
-from .printer import OperationCount, wrap_statement
+from .printer import OperationCount, declaration_lines, wrap_statement
 
 #: Printed C of an entry that is exactly zero.
 _ZERO = ("0", "0.0", "(0.0)", "-0.0", "(-0.0)")
@@ -148,9 +148,7 @@ def mass_solve_plan(mass_bias: KernelPlan, n: int) -> MassSolvePlan:
     used = {t for _, e in factor for t in _IDENTIFIER.findall(e)}
     inputs = [(a.target, a.expression) for a in (*mass_bias.bindings, *mass_bias.temporaries)]
     head = _needed([*inputs, *entries], used)
-    lines: list[str] = []
-    for target, expression in head + factor:
-        lines += wrap_statement(f"    const double {target} = ", expression)
+    lines = declaration_lines(head + factor)
     for a in range(n):
         lines.append(f"    out[{a}] = fd_ddq{a};")
     for k, a in enumerate(order):

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..derive.fastsym import memoised_node_count
-from .printer import KernelPrinter, OperationCount, c_double, count_operations, wrap_statement
+from .printer import KernelPrinter, OperationCount, c_double, count_operations, declaration_lines, wrap_statement
 from .trig import reduce_trig
 
 #: C array name and SymPy symbols of each kernel input.
@@ -65,9 +65,7 @@ class KernelPlan:
     def body(self) -> tuple[str, ...]:
         """The statements of the function body as lines of C (indented
         four columns, wrapped at :data:`~.printer.LINE_WIDTH`)."""
-        lines: list[str] = []
-        for a in (*self.bindings, *self.temporaries):
-            lines += wrap_statement(f"    const double {a.target} = ", a.expression)
+        lines = declaration_lines([(a.target, a.expression) for a in (*self.bindings, *self.temporaries)])
         for a in self.outputs:
             lines += wrap_statement(f"    {a.target} = ", a.expression)
         return tuple(lines)

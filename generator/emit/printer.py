@@ -10,6 +10,10 @@ Turns a SymPy expression into a C expression string:
 * ``pi`` becomes a literal (``M_PI`` is not in strict C99);
 * ``sign(x)`` becomes ``PREFIX_sign(x)``, a static inline helper of the
   generated file;
+* ``sin``/``cos`` become ``robogen_sin``/``robogen_cos`` of the shared header
+  (one argument reduction for both, half the cost of libm's pair), and
+  :func:`declaration_lines` computes the sine and cosine of one argument
+  by one ``robogen_sincos`` call;
 * floats print with 17 significant digits (round-trip exact).
 
 An operation counter that mirrors the printed form is included, so that the
@@ -19,7 +23,7 @@ and :func:`wrap_statement`, which breaks a long statement into lines.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import sympy as sp
@@ -61,6 +65,12 @@ class KernelPrinter(C99CodePrinter):
 
     def _print_Rational(self, expr: sp.Rational) -> str:
         return f"({int(expr.p)}.0/{int(expr.q)}.0)"
+
+    def _print_sin(self, expr: sp.Expr) -> str:
+        return f"robogen_sin({self._print(expr.args[0])})"
+
+    def _print_cos(self, expr: sp.Expr) -> str:
+        return f"robogen_cos({self._print(expr.args[0])})"
 
     def _print_sign(self, expr: sp.Expr) -> str:
         return f"{self._prefix}_sign({self._print(expr.args[0])})"
@@ -125,6 +135,44 @@ def wrap_statement(lead: str, expression: str, end: str = ";", width: int = LINE
         lines.append(prefix + expression[start:stop])
         start, prefix = resume, indent
     lines.append(prefix + expression[start:] + end)
+    return lines
+
+
+def _call_argument(function: str, expression: str) -> str | None:
+    """``E`` if ``expression`` is the single call ``function(E)``, else None."""
+    lead = function + "("
+    if not (expression.startswith(lead) and expression.endswith(")")):
+        return None
+    depth = 0
+    for position, char in enumerate(expression[len(function):]):
+        depth += {"(": 1, ")": -1}.get(char, 0)
+        if depth == 0 and position < len(expression) - len(function) - 1:
+            return None  # the first call closes before the end: robogen_sin(a)*robogen_sin(b)
+    return expression[len(lead):-1]
+
+
+def declaration_lines(assignments: Sequence[tuple[str, str]], indent: str = "    ") -> list[str]:
+    """``const double target = expression;`` for each (target, expression),
+    wrapped; a sine directly followed by the cosine of the same argument
+    (the kernels' trigonometric prelude) becomes one call::
+
+        double s2, c2;
+        robogen_sincos(q[1], &s2, &c2);
+    """
+    lines: list[str] = []
+    k = 0
+    while k < len(assignments):
+        target, expression = assignments[k]
+        argument = _call_argument("robogen_sin", expression)
+        if argument is not None and k + 1 < len(assignments):
+            cosine, other = assignments[k + 1]
+            if _call_argument("robogen_cos", other) == argument:
+                lines.append(f"{indent}double {target}, {cosine};")
+                lines += wrap_statement(f"{indent}robogen_sincos(", f"{argument}, &{target}, &{cosine}", ");")
+                k += 2
+                continue
+        lines += wrap_statement(f"{indent}const double {target} = ", expression)
+        k += 1
     return lines
 
 

@@ -4,9 +4,10 @@ A call of ``sin``/``cos`` costs some 50-100 instructions, an arithmetic
 operation one or two. The derived expressions contain sines and cosines of
 joint angles and of their integer combinations (``cos(q2 + q3)``,
 ``cos(2 q1)`` from the Fourier tidying of small arms). Each pair
-(sin, cos) of one angle is computed once (compilers merge the two calls
-into one ``sincos``), and the pair of every combination is built from
-smaller ones by the addition formulas
+(sin, cos) of one angle is computed once, by one ``robogen_sincos`` call
+of the shared header (gcc and clang do not merge libm's two calls; see
+:func:`.printer.declaration_lines`), and the pair of every combination is
+built from smaller ones by the addition formulas
 
     sin(a + b) = sin a cos b + cos a sin b,  cos(a + b) = cos a cos b - sin a sin b,
 
