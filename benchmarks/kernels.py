@@ -22,6 +22,10 @@ dump of its outputs, against Pinocchio's Python API (1e-9). Variants:
 * ``ours_fixed_nf``: the same, generated from a copy of the robot file
   without friction and rotor damping: the peers' semantics (our kernels
   otherwise compute friction too, which the peers do not);
+* ``ours_libm``: that specialised C again, with libm's ``sin`` and ``cos``
+  in place of ``robogen_sincos`` (``-DROBOGEN_LIBM_TRIG``): the part of
+  our lead that is the trigonometry (about 170 instructions a pair with
+  libm, 90 with ours) is the difference of the two rows;
 * ``pinocchio``: Pinocchio C++ (header-only) on the same model;
 * ``casadi`` / ``casadi_3d``: CasADi-generated C, traced in SX from the
   spatial recursions (RNEA, CRBA, ABA) / from the 3-D link-frame ones
@@ -120,6 +124,7 @@ class Variant:
     friction: bool = False  # our kernels include friction: the driver removes it
     link_flags: tuple[str, ...] = ()
     functions: tuple[str, ...] = FUNCTIONS  # those of FUNCTIONS it has
+    private: str = ""  # symbols <private>_* of its objects made local (a second build of one model)
 
 
 @dataclass
@@ -263,6 +268,21 @@ def frictionless_copy(path: Path, out: Path) -> Path | None:
     return copy
 
 
+def libm_variant(robot: str, specialised: Variant, out: Path) -> Variant:
+    """``ours_libm``: ``specialised`` (the peers' semantics) with libm's sin and cos for
+    ``robogen_sincos`` (``-DROBOGEN_LIBM_TRIG``): what the kernels cost without our
+    trigonometry. Its copy of the model's symbols is made local, so that it links beside
+    ``specialised``."""
+    source = specialised.sources[0]
+    text = source.read_text().replace(specialised.tag, f"ours_libm_{robot}")
+    included = next(line for line in text.splitlines() if line.startswith('#include "'))
+    prefix = included.split('"')[1].removesuffix("_model.c")
+    adapter = out / f"ours_libm_{robot}_adapter.c"
+    adapter.write_text(text)
+    return Variant("ours_libm", f"ours_libm_{robot}", "c", (adapter,), specialised.include_dirs,
+                   flags=("-DROBOGEN_LIBM_TRIG",), friction=specialised.friction, private=prefix)
+
+
 def frictionless_variant(robot: str, out: Path) -> Variant | None:
     """``ours_fixed_nf``: the specialised kernels of the frictionless copy."""
     out.mkdir(parents=True, exist_ok=True)
@@ -356,6 +376,8 @@ def build_binary(robot: str, variants: list[Variant], out: Path, extra: tuple[st
             compiler, flags = (["gcc"], CFLAGS) if v.language == "c" and source.suffix == ".c" else (["g++"], CXXFLAGS)
             cmd = [*compiler, *flags, *v.flags, *extra, *[f"-I{d}" for d in v.include_dirs], "-c", str(source), "-o", str(obj)]
             compile_cached(cmd, source, obj, v.include_dirs)
+            if v.private:
+                subprocess.run(["objcopy", "--wildcard", f"--localize-symbol={v.private}_*", str(obj)], check=True)
             objects.append(obj)
     driver = out / "bench.o"
     subprocess.run(["gcc", *CFLAGS, "-std=gnu99", *extra, f"-I{out}", "-c", str(DRIVER), "-o", str(driver)],
@@ -397,6 +419,7 @@ def robot_variants(robot: str, functions: tuple[str, ...] = FUNCTIONS) -> tuple[
     frictionless = frictionless_variant(robot, out)
     if frictionless is not None:
         variants.append(frictionless)
+    variants.append(libm_variant(robot, variants[-1], out))
     return variants, skipped
 
 
@@ -563,8 +586,8 @@ def targets(results: list[Result]) -> str:
     """
     lines = ["| robot | function | flags | ours specialised: instr | ns | ours runtime p: instr | ns | "
              "best peer (computes) | instr | ns | peer/ours instr | peer/ours ns | "
-             "Pinocchio: instr | ns |",
-             "|---|---|---|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|"]
+             "ours with libm's sin, cos: instr | ns | peer/that instr | ns | Pinocchio: instr | ns |",
+             "|---|---|---|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|"]
     every = ["| robot | function | flags | " + " | ".join(PEERS) + " |",
              "|---|---|---|" + "--:|" * len(PEERS)]
     for r in results:
@@ -581,9 +604,12 @@ def targets(results: list[Result]) -> str:
             runtime_i, runtime_ns = r.instructions[("ours", function)], r.time[("ours", function)][0]
             peer_i, peer_ns = r.instructions[(best, function)], r.time[(best, function)][0]
             pin_i, pin_ns = r.instructions[("pinocchio", function)], r.time[("pinocchio", function)][0]
+            libm_i = r.instructions.get(("ours_libm", function), float("nan"))
+            libm_ns = r.time.get(("ours_libm", function), (float("nan"),))[0]
             lines.append(f"| {r.robot} | {label} | `{r.flags}` | {mine:.0f} | {ns:.1f} | {runtime_i:.0f} | "
                          f"{runtime_ns:.1f} | {best} ({computes[best]}) | {peer_i:.0f} | {peer_ns:.1f} | "
-                         f"{peer_i / mine:.2f} | {peer_ns / ns:.2f} | {pin_i:.0f} | {pin_ns:.1f} |")
+                         f"{peer_i / mine:.2f} | {peer_ns / ns:.2f} | {libm_i:.0f} | {libm_ns:.1f} | "
+                         f"{peer_i / libm_i:.2f} | {peer_ns / libm_ns:.2f} | {pin_i:.0f} | {pin_ns:.1f} |")
             cells = []
             for name in PEERS:
                 if (name, function) in r.instructions:
