@@ -58,6 +58,9 @@ DURATION = 5.0  # s of the browser's run at least (the trajectory's 3 s, then ho
 RUN_LIMIT = 120.0
 LOG_PERIOD = 1e-3  # the scenario's log period (step 0.1 ms, log_every 10)
 KP_FACTOR = 0.25  # joint 2's Kp to a quarter (Routh: 3 x 0.25 > 1 at ki = w^3 J, kd = 3 w J, still stable)
+#: the goal of the new motion: off the scenario's goal in every axis, so the motion moves every axis
+#: however late the click comes (after the scenario's own motion ended, on a loaded machine)
+NEW_GOAL = (-0.35, -0.15, 0.95)
 
 pytestmark = pytest.mark.xdist_group("rt_dashboard")
 
@@ -191,9 +194,12 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
         driver.find_element("id", "apply-kp2").click()  # the good change
         _wait(driver, "document.querySelector('#events').textContent.includes('kp2')")
         time.sleep(0.3)
+        for axis, value in zip("xyz", NEW_GOAL):
+            driver.find_element("id", f"goal-{axis}").clear()
+            driver.find_element("id", f"goal-{axis}").send_keys(repr(value))
         driver.find_element("id", "goal-duration").clear()
         driver.find_element("id", "goal-duration").send_keys("1")
-        driver.find_element("id", "goal").click()  # a new motion to the scenario's goal, in 1 s
+        driver.find_element("id", "goal").click()  # a new motion to NEW_GOAL, in 1 s
         _wait(driver, "document.querySelector('#events').textContent.includes('goal_duration')")
         driver.find_element("id", "pulse-torque").clear()
         driver.find_element("id", "pulse-torque").send_keys("2")
@@ -292,10 +298,11 @@ def test_pulse_is_an_event(dashboard):
     assert pulse[0][0] > next(e[0] for e in events if e[1] == "kp2")
 
 
-def test_goal_starts_a_new_motion(dashboard, scenario):
+def test_goal_starts_a_new_motion(dashboard):
     events = _events(dashboard["out"] / "events.csv")
     goal = {e[1]: e for e in events if e[1].startswith("goal_")}
     assert sorted(goal) == ["goal_duration", "goal_x", "goal_y", "goal_z"]
+    assert [goal[f"goal_{axis}"][2] for axis in "xyz"] == list(NEW_GOAL)
     t_goal = goal["goal_x"][0]
     assert all(e[0] == t_goal for e in goal.values()) and goal["goal_duration"][2] == 1.0
     log = read_log(dashboard["out"] / "log.csv")
@@ -304,7 +311,7 @@ def test_goal_starts_a_new_motion(dashboard, scenario):
     assert np.all(log["traj_status"] == 0)
     # the motion ends on the goal, one second after it was asked for, and holds it
     end = log["t"] >= t_goal + 1.0 + 1e-9
-    for axis, value in zip("xyz", scenario.trajectory.goal):
+    for axis, value in zip("xyz", NEW_GOAL):
         assert np.allclose(log[f"rd{axis}"][end], value, atol=1e-9)
         assert not np.allclose(log[f"rd{axis}"][~before & ~end], value, atol=1e-6)
 
