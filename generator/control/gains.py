@@ -323,9 +323,10 @@ def _drive_numbers(model: RobotModel, joint: int) -> tuple[float, float]:
     drive = model.desc.joints[joint].drive
     if drive is None:
         return 0.0, 0.0
-    subs = model.desc.default_substitutions()
     ratio2 = drive.gear_ratio**2
-    return float((ratio2 * drive.rotor_inertia).subs(subs)), float((ratio2 * drive.rotor_damping).subs(subs))
+    armature, damping = ratio2 * drive.rotor_inertia, ratio2 * drive.rotor_damping
+    subs = model.desc.defaults_of(armature, damping)
+    return float(sp.sympify(armature).subs(subs)), float(sp.sympify(damping).subs(subs))
 
 
 def controller_gains(

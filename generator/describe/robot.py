@@ -255,6 +255,12 @@ class RobotDescription:
         """Parameter symbol -> exact default value, for numeric evaluation."""
         return {p.symbol: exact_value(p.default) for p in self.parameters}
 
+    def defaults_of(self, *expressions: sp.Expr) -> dict[sp.Symbol, sp.Expr]:
+        """:meth:`default_substitutions` of the parameters ``expressions`` name
+        only (each exact value costs milliseconds: a scenario needs a few)."""
+        named = set().union(*(sp.sympify(e).free_symbols for e in expressions))
+        return {p.symbol: exact_value(p.default) for p in self.parameters if p.symbol in named}
+
     def parameter_vector(self, overrides: Mapping[str, float] | None = None) -> np.ndarray:
         """The parameter vector p in declaration order, defaults unless overridden.
 

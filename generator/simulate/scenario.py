@@ -838,7 +838,8 @@ def _saturation(r: Reader, value: Any, desc: RobotDescription) -> Vector:
             d = joint.drive
             if d is None or d.torque_constant is None or d.current_limit is None:
                 raise r.fail("controller.saturation", f"joint {joint.name} has no torque constant and current limit")
-            torque_per_amp = float((d.gear_ratio * d.torque_constant).subs(desc.default_substitutions()))
+            torque = d.gear_ratio * d.torque_constant
+            torque_per_amp = float(sp.sympify(torque).subs(desc.defaults_of(torque)))
             limits.append(torque_per_amp * d.current_limit)
         return tuple(limits)
     if value is False:
