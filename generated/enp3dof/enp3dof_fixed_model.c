@@ -439,11 +439,11 @@ void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
- *   composite rigid body algorithm
+ *   composite rigid body algorithm in base parameters
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 42 (add 15, mul 23, div 0, calls 4)
+ *   operations: 40 (add 13, mul 23, div 0, calls 4)
  */
 void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
                                double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
@@ -453,23 +453,24 @@ void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x5 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
-    const double x7 = 0.0175525*c3;
-    const double x8 = 0.04692097916666666 + 2.0*x7;
-    const double x10 = 0.059500000000000004*c2*s3;
-    const double x11 = 0.059500000000000004*c3;
-    const double x12 = -0.1*(-s2*(0.32745 + x11) - x10) + 0.00606225*s2;
-    const double x13 = -0.1*(-s2*x11 - x10);
-    const double x15 = 0.011106666666666667 + x7;
-    out[0] = 0.097964775 - c2*(-c2*(0.011106666666666667*c3*c3 + 0.0310390625 + x8) - s2*x5)
-        - s2*(-c2*x5 - s2*(0.011106666666666667*s3*s3 + 0.001233));
-    out[1] = x12;
-    out[2] = x13;
-    out[3] = x12;
-    out[4] = 0.07137350416666667 + x8;
-    out[5] = x15;
-    out[6] = x13;
-    out[7] = x15;
+    const double x1 = 0.059500000000000004*s3;
+    const double x2 = -0.295*x1 - 0.011106666666666678*c3*s3;
+    const double x3 = 0.059500000000000004*c3;
+    const double x4 = 0.295*x3;
+    const double x5 = 2.0*x4;
+    const double x6 = c2*x1;
+    const double x7 = 0.006062249999999999*s2 - 0.1*(-s2*(0.3274499999999997 + x3) - x6);
+    const double x8 = -0.1*(-s2*x3 - x6);
+    const double x10 = 0.011106666666666667 + x4;
+    out[0] = 0.18703148333333333 - c2*(-c2*(-0.011106666666666678*s3*s3 + x5) - s2*x2) - s2*(-c2*x2
+        - s2*(-0.011106666666666678*c3*c3 - 0.07672704166666662));
+    out[1] = x7;
+    out[2] = x8;
+    out[3] = x7;
+    out[4] = 0.11829448333333346 + x5;
+    out[5] = x10;
+    out[6] = x8;
+    out[7] = x10;
     out[8] = 0.04156744166666667;
 }
 
@@ -625,7 +626,7 @@ void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[EN
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 131 (add 45, mul 82, div 0, calls 4)
+ *   operations: 130 (add 43, mul 83, div 0, calls 4)
  */
 void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
                         const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
@@ -635,52 +636,52 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x1 = -9.81*c2;
-    const double x2 = dq[0]*dq[0];
-    const double x3 = c2*s2*x2;
-    const double x4 = 1.37*(0.1475*x3 + x1);
-    const double x5 = dq[0]*s2;
-    const double x6 = c3*x5;
-    const double x7 = c2*dq[0];
-    const double x8 = s3*x7;
-    const double x9 = -x6 - x8;
-    const double x10 = dq[1] + dq[2];
-    const double x11 = dq[1]*x6 + dq[1]*x8 - dq[2]*x9;
-    const double x12 = 0.1*x2;
-    const double x13 = 2.0*dq[1]*x5;
-    const double x14 = 0.425*(0.14*x10*x9 - 0.14*x11 - 0.295*x13 - x12);
-    const double x15 = -0.14*x14 - 0.002776666666666667*x10*x9 + 0.002776666666666667*x11;
-    const double x16 = 9.81*s2;
-    const double x17 = c2*c2*x2;
-    const double x18 = 0.1475*dq[1];
-    const double x19 = 0.03*x5 + x18;
-    const double x20 = 1.37*(-0.1475*x17 + 0.03*dq[0]*dq[1]*s2 - dq[1]*x19 - x16);
-    const double x21 = 0.295*x3 + x1;
-    const double x22 = -c3*x7 + dq[0]*s3*s2;
-    const double x23 = -0.295*dq[1]*dq[1] - 0.295*x17 - x16;
-    const double x24 = -0.14*x10*x10 - 0.14*x22*x22 + c3*x23 + s3*x21;
-    const double x25 = 0.425*s3;
-    const double x26 = x22*x9;
-    const double x27 = 0.14*x26 + c3*x21 - s3*x23;
-    const double x28 = 0.425*c3;
-    const double x29 = x24*x25 + x27*x28;
-    const double x31 = 0.002776666666666667*x26 + 0.059500000000000004*x27;
-    out[0] = 0.015015875*dq[0] - 0.1*(c2*(x20 + x24*x28 - x25*x27) - s2*(x29 + x4))
-        - c2*(0.009935354166666667*x13 - 0.202075*(-0.03*x17 - x12 - x18*x5 - x19*x5) - 0.295*x14
-        + 0.03*x20 + c3*x15) - s2*(-0.03*x4 - s3*x15);
-    out[1] = 0.009935354166666667*x3 + 0.015015875*dq[1] + 0.1475*x4 + 0.295*x29 + x31;
-    out[2] = 0.015015875*dq[2] + x31;
+    const double x1 = c2*dq[0];
+    const double x2 = dq[0]*s2;
+    const double x3 = 0.0767270416666668*dq[1] + 0.006062249999999999*x2;
+    const double x4 = dq[1] + dq[2];
+    const double x5 = c3*x1;
+    const double x6 = dq[0]*s3*s2 - x5;
+    const double x7 = -0.011106666666666678*(dq[1]*s3*x2 - dq[1]*x5 + dq[2]*x6)
+        + 0.011106666666666667*x4*x6;
+    const double x8 = dq[0]*dq[0];
+    const double x9 = 0.1*x8;
+    const double x10 = c3*x2;
+    const double x11 = s3*x1;
+    const double x12 = -x10 - x11;
+    const double x13 = x12*x4;
+    const double x14 = -0.011106666666666678*x12*x4 - 0.011106666666666667*x13
+        - 0.059500000000000004*(-0.59*dq[1]*x2 - x9);
+    const double x15 = c2*s2*x8;
+    const double x16 = x12*x6;
+    const double x17 = 0.059500000000000004*x16;
+    const double x18 = -0.059500000000000004*x4*x4 - 0.059500000000000004*x6*x6;
+    const double x19 = c3*x17 + s3*x18;
+    const double x20 = dq[1]*dq[1];
+    const double x21 = c2*c2*x8;
+    const double x22 = -0.006062249999999999*dq[1] + 0.07672704166666662*x2;
+    const double x24 = 9.81*c2;
+    const double x25 = 0.011106666666666678*x16 + 0.059500000000000004*(c3*(0.295*x15 - x24)
+        - s3*(-9.81*s2 - 0.295*x20 - 0.295*x21));
+    out[0] = 0.015015875*dq[0] - 0.1*(c2*(-0.3274499999999997*x20 - 0.3274499999999997*x21 + c3*x18
+        - s3*x17) - s2*(0.3274499999999997*x15 + x19)) - c2*(0.3274499999999997*x9
+        - 0.295*(0.059500000000000004*x13 - 0.059500000000000004*(dq[1]*x10 + dq[1]*x11
+        - dq[2]*x12)) + c3*x14 + dq[1]*x22 + s3*x7 + x2*x3) - s2*(0.07672704166666662*dq[1]*x1
+        + c3*x7 - s3*x14 - x1*x3);
+    out[1] = 0.006062249999999999*dq[1]*x1 - 0.3274499999999997*x24 + 0.015015875*dq[1] + 0.295*x19
+        + x1*x22 + x25;
+    out[2] = 0.015015875*dq[2] + x25;
 }
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
  *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
- *   algorithm
+ *   algorithm in base parameters
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 168 (add 60, mul 104, div 0, calls 4)
+ *   operations: 165 (add 56, mul 105, div 0, calls 4)
  */
 void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
                                     const double dq[ENP3DOF_FIXED_NQ],
@@ -692,61 +693,60 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x6 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
-    const double x8 = 0.0175525*c3;
-    const double x9 = 0.04692097916666666 + 2.0*x8;
-    const double x11 = 0.059500000000000004*c2*s3;
-    const double x13 = 0.059500000000000004*c3;
-    const double x14 = -0.1*(-s2*(0.32745 + x13) - x11) + 0.00606225*s2;
-    const double x15 = -0.1*(-s2*x13 - x11);
-    const double x17 = 0.011106666666666667 + x8;
-    const double x18 = -9.81*c2;
-    const double x19 = dq[0]*dq[0];
-    const double x20 = c2*s2*x19;
-    const double x21 = 0.1475*x20 + x18;
-    const double x22 = 1.37*x21;
-    const double x23 = dq[0]*s2;
-    const double x24 = c3*x23;
-    const double x25 = c2*dq[0];
-    const double x26 = s3*x25;
-    const double x27 = -x24 - x26;
-    const double x28 = dq[1] + dq[2];
-    const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
-    const double x30 = 0.1*x19;
-    const double x31 = 2.0*dq[1]*x23;
-    const double x32 = 0.14*x27*x28 - 0.14*x29 - 0.295*x31 - x30;
-    const double x33 = -0.002776666666666667*x27*x28 + 0.002776666666666667*x29
-        - 0.059500000000000004*x32;
-    const double x34 = 9.81*s2;
-    const double x35 = c2*c2*x19;
-    const double x36 = 0.1475*dq[1];
-    const double x37 = 0.03*x23 + x36;
-    const double x38 = 1.37*(0.03*dq[0]*dq[1]*s2 - 0.1475*x35 - dq[1]*x37 - x34);
-    const double x39 = 0.295*x20 + x18;
-    const double x40 = -c3*x25 + dq[0]*s3*s2;
-    const double x41 = -0.295*dq[1]*dq[1] - 0.295*x35 - x34;
-    const double x42 = -0.14*x28*x28 - 0.14*x40*x40 + c3*x41 + s3*x39;
-    const double x43 = 0.425*s3;
-    const double x44 = x27*x40;
-    const double x45 = 0.14*x44 + c3*x39 - s3*x41;
-    const double x46 = 0.425*c3;
-    const double x47 = x42*x43 + x45*x46;
-    const double x49 = 0.002776666666666667*x44 + 0.059500000000000004*x45;
-    out[0] = 0.097964775 - c2*(-c2*(0.011106666666666667*c3*c3 + 0.0310390625 + x9) - s2*x6)
-        - s2*(-c2*x6 - s2*(0.011106666666666667*s3*s3 + 0.001233));
-    out[1] = x14;
-    out[2] = x15;
-    out[3] = x14;
-    out[4] = 0.07137350416666667 + x9;
-    out[5] = x17;
-    out[6] = x15;
-    out[7] = x17;
+    const double x2 = 0.059500000000000004*s3;
+    const double x3 = -0.295*x2 - 0.011106666666666678*c3*s3;
+    const double x4 = 0.059500000000000004*c3;
+    const double x5 = 0.295*x4;
+    const double x6 = 2.0*x5;
+    const double x7 = -0.006062249999999999*s2;
+    const double x8 = c2*x2;
+    const double x9 = -0.1*(-s2*(0.3274499999999997 + x4) - x8) - x7;
+    const double x10 = -0.1*(-s2*x4 - x8);
+    const double x12 = 0.011106666666666667 + x5;
+    const double x13 = c2*dq[0];
+    const double x14 = 0.0767270416666668*dq[1] - dq[0]*x7;
+    const double x15 = dq[1] + dq[2];
+    const double x16 = c3*x13;
+    const double x17 = dq[0]*s3*s2 - x16;
+    const double x18 = dq[0]*s2;
+    const double x19 = -0.011106666666666678*(dq[1]*s3*x18 - dq[1]*x16 + dq[2]*x17)
+        + 0.011106666666666667*x15*x17;
+    const double x20 = dq[0]*dq[0];
+    const double x21 = 0.1*x20;
+    const double x22 = c3*x18;
+    const double x23 = s3*x13;
+    const double x24 = -x22 - x23;
+    const double x25 = x15*x24;
+    const double x26 = -0.059500000000000004*(-0.59*dq[1]*x18 - x21) - 0.011106666666666678*x15*x24
+        - 0.011106666666666667*x25;
+    const double x27 = c2*s2*x20;
+    const double x28 = x17*x24;
+    const double x29 = -0.059500000000000004*x15*x15 - 0.059500000000000004*x17*x17;
+    const double x30 = s3*x29 + x28*x4;
+    const double x31 = dq[1]*dq[1];
+    const double x32 = c2*c2*x20;
+    const double x33 = -0.006062249999999999*dq[1] + 0.07672704166666662*x18;
+    const double x35 = 9.81*c2;
+    const double x36 = 0.059500000000000004*(c3*(0.295*x27 - x35) - s3*(-0.295*x31 - 0.295*x32
+        - 9.81*s2)) + 0.011106666666666678*x28;
+    out[0] = 0.18703148333333333 - c2*(-c2*(-0.011106666666666678*s3*s3 + x6) - s2*x3) - s2*(-c2*x3
+        - s2*(-0.011106666666666678*c3*c3 - 0.07672704166666662));
+    out[1] = x9;
+    out[2] = x10;
+    out[3] = x9;
+    out[4] = 0.11829448333333346 + x6;
+    out[5] = x12;
+    out[6] = x10;
+    out[7] = x12;
     out[8] = 0.04156744166666667;
-    out[9] = 0.015015875*dq[0] - 0.1*(c2*(x38 + x42*x46 - x43*x45) - s2*(x22 + x47)) - c2*(0.03*x38
-        + 0.009935354166666667*x31 - 0.202075*(-0.03*x35 - x23*x36 - x23*x37 - x30) - 0.125375*x32
-        + c3*x33) - s2*(-0.03*x22 - s3*x33);
-    out[10] = 0.295*x47 + 0.009935354166666667*x20 + 0.202075*x21 + 0.015015875*dq[1] + x49;
-    out[11] = 0.015015875*dq[2] + x49;
+    out[9] = 0.015015875*dq[0] - 0.1*(c2*(-0.3274499999999997*x31 - 0.3274499999999997*x32 + c3*x29
+        - x2*x28) - s2*(0.3274499999999997*x27 + x30)) - c2*(-0.295*(0.059500000000000004*x25
+        - 0.059500000000000004*(dq[1]*x22 + dq[1]*x23 - dq[2]*x24)) + 0.3274499999999997*x21
+        + c3*x26 + dq[1]*x33 + s3*x19 + x14*x18) - s2*(0.07672704166666662*dq[1]*x13 + c3*x19
+        - s3*x26 - x13*x14);
+    out[10] = 0.295*x30 + 0.015015875*dq[1] + 0.006062249999999999*dq[1]*x13
+        - 0.3274499999999997*x35 + x13*x33 + x36;
+    out[11] = 0.015015875*dq[2] + x36;
 }
 
 /**
@@ -756,7 +756,7 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
  *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 163 (add 61, mul 98, div 0, calls 4)
+ *   operations: 160 (add 58, mul 98, div 0, calls 4)
  */
 void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
                                     const double dq[ENP3DOF_FIXED_NQ],
@@ -768,48 +768,45 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x3 = ddq[0]*s2;
-    const double x4 = dq[0]*dq[1];
-    const double x5 = c2*x4;
-    const double x6 = -x3 - x5;
-    const double x7 = dq[0]*dq[0];
-    const double x8 = c2*s2*x7;
-    const double x9 = 0.1*x3 - 9.81*c2;
-    const double x10 = 1.37*(0.1475*ddq[1] + 0.1475*x8 - 0.03*x5 - 0.03*x6 + x9);
-    const double x11 = dq[0]*s2;
-    const double x12 = c2*dq[0];
-    const double x13 = -c3*x11 - s3*x12;
-    const double x14 = dq[1] + dq[2];
-    const double x15 = c2*ddq[0];
-    const double x16 = dq[0]*dq[1]*s2 - x15;
-    const double x17 = c3*x16 - dq[2]*x13 - s3*x6;
-    const double x18 = 0.1*x7;
-    const double x19 = s2*x4;
-    const double x20 = 0.425*(-0.295*x16 - 0.295*x19 + 0.14*x13*x14 - 0.14*x17 - x18);
-    const double x21 = -0.14*x20 - 0.002776666666666667*x13*x14 + 0.002776666666666667*x17;
-    const double x22 = 0.1475*dq[1] + 0.03*x11;
-    const double x23 = c2*c2*x7;
-    const double x24 = 0.1*x15 + 9.81*s2;
-    const double x25 = 1.37*(-0.1475*x23 + 0.03*x16 - dq[1]*x22 - x24);
-    const double x26 = -c3*x12 + dq[0]*s3*s2;
-    const double x27 = 0.295*ddq[1] + 0.295*x8 + x9;
-    const double x28 = -0.295*dq[1]*dq[1] - 0.295*x23 - x24;
-    const double x29 = -0.14*x14*x14 - 0.14*x26*x26 + c3*x28 + s3*x27;
-    const double x30 = 0.425*s3;
-    const double x31 = ddq[1] + ddq[2];
-    const double x32 = x13*x26;
-    const double x33 = 0.14*x31 + 0.14*x32 + c3*x27 - s3*x28;
-    const double x34 = 0.425*c3;
-    const double x35 = x29*x30 + x33*x34;
-    const double x36 = 0.002776666666666667*x31 + 0.002776666666666667*x32
-        + 0.059500000000000004*x33;
-    out[0] = -0.1*(c2*(x25 + x29*x34 - x30*x33) - s2*(x10 + x35)) + 0.015015875*dq[0]
-        + 0.071794775*ddq[0] - c2*(0.009935354166666667*x16 + 0.009935354166666667*x19
-        - 0.202075*(-0.1475*x16 - 0.03*x23 - x11*x22 - x18) + 0.03*x25 - 0.295*x20 + c3*x21)
-        - s2*(-0.03*x10 - s3*x21);
-    out[1] = 0.015015875*dq[1] + 0.009935354166666667*x8 + 0.04039612916666667*ddq[1] + 0.1475*x10
-        + 0.295*x35 + x36;
-    out[2] = 0.015015875*dq[2] + 0.030460775*ddq[2] + x36;
+    const double x3 = dq[0]*dq[0];
+    const double x4 = c2*s2*x3;
+    const double x5 = dq[1] + dq[2];
+    const double x6 = c2*dq[0];
+    const double x7 = -c3*x6 + dq[0]*s3*s2;
+    const double x8 = -0.059500000000000004*x5*x5 - 0.059500000000000004*x7*x7;
+    const double x9 = ddq[1] + ddq[2];
+    const double x10 = dq[0]*s2;
+    const double x11 = -c3*x10 - s3*x6;
+    const double x12 = x11*x7;
+    const double x13 = 0.059500000000000004*x12 + 0.059500000000000004*x9;
+    const double x14 = c3*x13 + s3*x8;
+    const double x15 = dq[1]*dq[1];
+    const double x16 = c2*c2*x3;
+    const double x17 = ddq[0]*s2;
+    const double x18 = -dq[1]*x6 - x17;
+    const double x19 = 0.0767270416666668*dq[1] + 0.006062249999999999*x10;
+    const double x20 = c2*ddq[0];
+    const double x21 = dq[0]*dq[1]*s2 - x20;
+    const double x22 = -0.011106666666666678*(c3*x18 + dq[2]*x7 + s3*x21)
+        + 0.011106666666666667*x5*x7;
+    const double x23 = x11*x5;
+    const double x24 = 0.1*x3;
+    const double x25 = -0.059500000000000004*(-0.295*dq[1]*x10 - 0.295*x21 - x24)
+        - 0.011106666666666678*x11*x5 - 0.011106666666666667*x23;
+    const double x26 = -0.006062249999999999*dq[1] + 0.07672704166666662*x10;
+    const double x27 = 9.81*c2;
+    const double x28 = 0.059500000000000004*(c3*(0.1*x17 + 0.295*ddq[1] + 0.295*x4 - x27)
+        - s3*(-0.1*x20 - 0.295*x15 - 0.295*x16 - 9.81*s2)) + 0.011106666666666678*x12
+        + 0.011106666666666667*x9;
+    out[0] = 0.015015875*dq[0] - 0.1*(c2*(-0.3274499999999997*x15 - 0.3274499999999997*x16 + c3*x8
+        - s3*x13) - s2*(0.3274499999999997*ddq[1] + 0.3274499999999997*x4 + x14))
+        + 0.18703148333333333*ddq[0] - c2*(0.3274499999999997*x24 - 0.295*(0.059500000000000004*x23
+        - 0.059500000000000004*(c3*x21 - dq[2]*x11 - s3*x18)) + c3*x25 + dq[1]*x26 + s3*x22
+        + x10*x19) - s2*(-0.006062249999999999*ddq[1] - 0.07672704166666662*x18 + c3*x22 - s3*x25
+        - x19*x6);
+    out[1] = 0.015015875*dq[1] + 0.3274499999999997*(0.1*ddq[0]*s2 - x27)
+        + 0.1071878166666668*ddq[1] - 0.006062249999999999*x18 + 0.295*x14 + x26*x6 + x28;
+    out[2] = 0.015015875*dq[2] + 0.030460775*ddq[2] + x28;
 }
 
 /**
@@ -821,7 +818,7 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
  *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
- *   operations: 460 (add 169, mul 287, div 0, calls 4)
+ *   operations: 433 (add 164, mul 265, div 0, calls 4)
  */
 void enp3dof_fixed_inverse_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
                                                 const double dq[ENP3DOF_FIXED_NQ],
@@ -835,147 +832,147 @@ void enp3dof_fixed_inverse_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ]
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
     const double x0 = dq[0]*dq[0];
-    const double x1 = s2*s2;
+    const double x1 = c2*c2;
     const double x2 = x0*x1;
-    const double x3 = dq[0]*dq[1];
-    const double x4 = s2*x3;
-    const double x5 = c2*ddq[0];
-    const double x6 = dq[0]*dq[1]*s2 - x5;
-    const double x7 = c2*c2;
-    const double x8 = x0*x7;
-    const double x9 = 9.81*s2 + 0.1*x5;
-    const double x10 = 0.1475*x8 - 0.03*x6 + x9;
-    const double x11 = 1.37*(-0.1475*x2 + 0.03*x4 + x10);
-    const double x12 = c3*c2;
-    const double x13 = dq[0]*x12;
-    const double x14 = dq[0]*s3*s2 - x13;
-    const double x15 = dq[1] + dq[2];
-    const double x16 = x14*x15;
-    const double x17 = 0.002776666666666667*x16;
-    const double x18 = ddq[0]*s2;
-    const double x19 = c2*x3;
-    const double x20 = x18 + x19;
-    const double x21 = dq[2]*x14 + s3*x6;
-    const double x22 = c3*x20 - x21;
-    const double x23 = 0.425*(-0.295*x19 - 0.295*x20 + 0.14*x14*x15 - 0.14*x22);
-    const double x24 = 0.002776666666666667*x22 - 0.14*x23 - x17;
-    const double x25 = -x20;
-    const double x26 = c2*s2*x0;
-    const double x27 = 0.1475*x26;
-    const double x28 = -9.81*c2 + 0.1*x18;
-    const double x29 = -0.03*x19 + x28;
-    const double x30 = 1.37*(0.1475*ddq[1] - 0.03*x25 + x27 + x29);
-    const double x31 = c3*s2;
-    const double x32 = dq[0]*x31;
-    const double x33 = c2*s3;
-    const double x34 = dq[0]*x33 + x32;
-    const double x35 = -x34;
-    const double x36 = 0.002776666666666667*x35;
-    const double x37 = c3*x6 - dq[2]*x35 - s3*x25;
-    const double x38 = 0.1*x0;
-    const double x39 = 0.425*(-0.295*x4 - 0.295*x6 + 0.14*x15*x35 - 0.14*x37 - x38);
-    const double x40 = 0.002776666666666667*x37 - 0.14*x39 - x15*x36;
-    const double x41 = s3*x40;
-    const double x42 = 0.1475*dq[1];
-    const double x43 = 0.03*dq[0];
-    const double x44 = s2*x43;
-    const double x45 = x42 + x44;
-    const double x46 = c2*dq[0];
-    const double x48 = 1.37*(0.03*x20 + 2.0*x27 + x29);
-    const double x49 = 1.37*(-dq[1]*x45 - x10);
-    const double x50 = s2*x45;
-    const double x51 = c3*x40;
-    const double x52 = 0.295*x26;
-    const double x53 = 0.295*ddq[1] + x28 + x52;
-    const double x54 = 0.14*x35;
-    const double x55 = 0.295*x8 + x9;
-    const double x56 = -0.295*dq[1]*dq[1] - x55;
-    const double x57 = s3*x56;
-    const double x58 = 0.14*(ddq[1] + ddq[2]) + c3*x53 + x14*x54 - x57;
-    const double x59 = 0.425*c3;
-    const double x60 = x14*x14;
-    const double x61 = 0.14*x60;
-    const double x62 = c3*x56 + s3*x53 - x61;
-    const double x63 = -0.14*x15*x15 + x62;
-    const double x64 = 0.425*s3;
-    const double x65 = x58*x59 + x63*x64;
-    const double x66 = 2.0*x52 + x28;
-    const double x67 = 2.0*dq[0]*s3*s2 - 2.0*x13;
-    const double x68 = 0.14*x34;
-    const double x69 = x67*x68;
-    const double x70 = -0.295*x2 + x55;
-    const double x71 = c3*x66 + s3*x70 - x69;
-    const double x72 = c3*x70 - s3*x66 + x34*x54 + x61;
-    const double x73 = -x58*x64 + x59*x63;
-    const double x74 = x59*x72 + x64*x71;
-    const double x76 = 0.002776666666666667*x34*x35 + 0.002776666666666667*x60;
-    const double x77 = 0.059500000000000004*x72 + x76;
-    const double x78 = -c3*x25 - x21;
-    const double x79 = 0.14*x16 - 0.14*x78;
-    const double x80 = -0.059500000000000004*x79 + 0.002776666666666667*x78 - x17;
-    const double x82 = 0.14*x34*x35 - x62;
-    const double x83 = c3*x53 - x57 - x69;
-    const double x84 = x59*x82 + x64*x83 + x73;
-    const double x85 = 0.059500000000000004*x82 + x76;
-    const double x87 = 2.0*c2;
-    const double x88 = -x31 - x33;
-    const double x89 = dq[1]*x31 + dq[1]*x33 - dq[2]*x88;
-    const double x90 = 2.0*dq[0];
-    const double x91 = 0.1*x90;
-    const double x92 = 2.0*dq[1];
-    const double x93 = -0.295*s2*x92 + 0.14*x15*x88 - 0.14*x89 - x91;
-    const double x94 = -0.059500000000000004*x93 - 0.002776666666666667*x15*x88
-        + 0.002776666666666667*x89;
-    const double x95 = 2.0*x43*x7;
-    const double x96 = 2.0*s2*x46;
-    const double x97 = 0.295*c3;
-    const double x98 = x7*x90;
-    const double x99 = s3*s2 - x12;
-    const double x100 = 0.59*c2*dq[0]*s3*s2 - 0.14*x67*x99 - x97*x98;
-    const double x101 = 0.295*s3;
-    const double x102 = x14*x88;
-    const double x103 = 0.295*x32*x87 + 0.14*x102 + x101*x98 + x54*x99;
-    const double x104 = x100*x64 + x103*x59;
-    const double x107 = 0.059500000000000004*x103 + 0.002776666666666667*x102 + x36*x99;
-    const double x108 = s2*x90;
-    const double x109 = -0.295*x108 + 0.14*x35 - x68;
-    const double x110 = -0.002776666666666667*x34 + x36;
-    const double x111 = -0.059500000000000004*x109 - x110;
-    const double x112 = 2.0*dq[2] + x92;
-    const double x113 = 0.14*x112;
-    const double x114 = -x113 - x92*x97;
-    const double x115 = x101*x59*x92 + x114*x64;
-    const double x116 = 2.74*x42;
-    const double x118 = 0.295*x64;
-    const double x119 = 0.14*x118*x92;
-    const double x120 = x54 - x68;
-    const double x121 = -0.059500000000000004*x120 - x110;
+    const double x3 = c2*ddq[0];
+    const double x4 = dq[0]*dq[1]*s2 - x3;
+    const double x5 = dq[0]*s2;
+    const double x6 = 0.0767270416666668*dq[1] + 0.006062249999999999*x5;
+    const double x7 = s2*x6;
+    const double x8 = dq[0]*x7;
+    const double x9 = c3*s2;
+    const double x10 = dq[0]*x9;
+    const double x11 = c2*s3;
+    const double x12 = dq[0]*x11 + x10;
+    const double x13 = dq[1] + dq[2];
+    const double x14 = 0.011106666666666667*x13;
+    const double x15 = x12*x14;
+    const double x16 = ddq[0]*s2;
+    const double x17 = dq[0]*dq[1];
+    const double x18 = c2*x17;
+    const double x19 = x16 + x18;
+    const double x20 = c3*x4 + dq[2]*x12;
+    const double x21 = -0.011106666666666678*(s3*x19 + x20) + x15;
+    const double x22 = c3*c2;
+    const double x23 = dq[0]*x22;
+    const double x24 = dq[0]*s3*s2 - x23;
+    const double x25 = 0.011106666666666667*x24;
+    const double x26 = x13*x25;
+    const double x27 = -0.011106666666666678*x13*x24 - 0.059500000000000004*(-0.295*x18 - 0.295*x19)
+        - x26;
+    const double x28 = -x19;
+    const double x29 = c2*x6;
+    const double x30 = -dq[0]*x29;
+    const double x31 = dq[2]*x24 + s3*x4;
+    const double x32 = c3*x28 + x31;
+    const double x33 = -0.011106666666666678*x32 + x26;
+    const double x34 = -x12;
+    const double x35 = 0.011106666666666667*x34;
+    const double x36 = 0.1*x0;
+    const double x37 = -0.011106666666666678*x13*x34 - 0.059500000000000004*(-0.295*s2*x17
+        - 0.295*x4 - x36) - x13*x35;
+    const double x38 = c3*x33 - s3*x37;
+    const double x39 = c2*s2*x0;
+    const double x40 = 0.059500000000000004*x13;
+    const double x41 = x24*x40;
+    const double x42 = -0.07672704166666662*x5;
+    const double x43 = -0.006062249999999999*dq[1] - x42;
+    const double x44 = 0.059500000000000004*x34;
+    const double x45 = s3*x28;
+    const double x46 = c3*x37 + s3*x33;
+    const double x47 = 0.059500000000000004*(ddq[1] + ddq[2]) + x24*x44;
+    const double x48 = x24*x24;
+    const double x49 = 0.059500000000000004*x48;
+    const double x50 = -0.059500000000000004*x13*x13 - x49;
+    const double x51 = c3*x47 + s3*x50;
+    const double x52 = x12*x44 + x49;
+    const double x53 = 2.0*dq[0]*s3*s2 - 2.0*x23;
+    const double x54 = 0.059500000000000004*x12;
+    const double x55 = x53*x54;
+    const double x56 = c3*x55 + s3*x52;
+    const double x57 = 0.3274499999999997*x2;
+    const double x58 = dq[1]*dq[1];
+    const double x59 = -c3*x50 + s3*x47;
+    const double x60 = s2*s2;
+    const double x61 = x0*x60;
+    const double x62 = s3*x55;
+    const double x63 = 9.81*s2 + 0.1*x3;
+    const double x64 = 0.295*x39;
+    const double x65 = -9.81*c2 + 0.1*x16;
+    const double x66 = 0.295*x2 + x63;
+    const double x67 = c3*(-0.295*x61 + x66) - s3*(2.0*x64 + x65);
+    const double x68 = -c3*x52 + x62;
+    const double x69 = -0.011106666666666678*x48;
+    const double x70 = -0.011106666666666678*x34;
+    const double x71 = x12*x70;
+    const double x72 = -x69 - x71;
+    const double x73 = x69 + x71;
+    const double x74 = -0.011106666666666678*x24;
+    const double x75 = x13*x74 - x26;
+    const double x76 = -0.011106666666666678*(x20 - x45) + x15;
+    const double x77 = -x59 - x68;
+    const double x78 = -c3*(-0.295*x58 - x66) - s3*(0.295*ddq[1] + x64 + x65);
+    const double x80 = -0.07672704166666662*dq[1];
+    const double x81 = s3*s2 - x22;
+    const double x82 = s3*s2;
+    const double x83 = -0.011106666666666678*(-dq[1]*x22 + dq[1]*x82 + dq[2]*x81) + x14*x81;
+    const double x84 = 2.0*dq[0];
+    const double x85 = 0.1*x84;
+    const double x86 = 2.0*dq[1];
+    const double x87 = 0.295*x86;
+    const double x88 = -x11 - x9;
+    const double x89 = -0.011106666666666678*x13*x88 - 0.059500000000000004*(-s2*x87 - x85)
+        - x14*x88;
+    const double x90 = 2.0*x5;
+    const double x91 = x53*x81;
+    const double x92 = 0.059500000000000004*s3;
+    const double x93 = x91*x92;
+    const double x94 = 0.059500000000000004*x24*x88 + x44*x81;
+    const double x95 = x1*x84;
+    const double x96 = 0.059500000000000004*c3;
+    const double x97 = -0.006062249999999999*dq[1];
+    const double x98 = -0.059500000000000004*(0.59*c2*x10 + 0.295*s3*x95) + x70*x81 + x74*x88;
+    const double x99 = 2.0*dq[2] + x86;
+    const double x100 = 0.059500000000000004*x99;
+    const double x101 = c2*dq[0];
+    const double x102 = x25 + x74;
+    const double x103 = -x35 + x70;
+    const double x104 = 0.0175525*x90 + x103;
+    const double x105 = -0.295*(x44 - x54) + s3*x102;
+    const double x107 = x87*x92;
+    const double x108 = -0.295*x92*x99;
     out[0] = 0.0;
     out[1] = 0.0;
     out[2] = 0.0;
-    out[3] = -0.1*(-c2*(x30 + x65) + c2*(x48 + x59*x71 - x64*x72) - s2*(x11 + x74) - s2*(x49 + x73))
-        - c2*(-0.03*x30 - x41) - c2*(0.009935354166666667*x19 + 0.009935354166666667*x20
-        - 0.202075*(-0.1475*x20 + 0.03*c2*s2*x0 - x45*x46) + 0.03*x48 - 0.295*x23 + c3*x24)
-        - s2*(-0.03*x11 - s3*x24) + s2*(0.009935354166666667*x4 + 0.009935354166666667*x6
-        - 0.202075*(-0.1475*x6 - 0.03*x8 - dq[0]*x50 - x38) + 0.03*x49 - 0.295*x39 + x51);
-    out[4] = -0.009935354166666667*x2 + 0.009935354166666667*x8 + 0.1475*x11 + 0.295*x74 + x77;
-    out[5] = x77;
-    out[6] = -0.1*(c2*(0.425*c3*x83 - x64*x82 - x65) - s2*x84) - c2*(-0.125375*x79 + c3*x80 - x41)
-        - s2*(-s3*x80 - x51);
-    out[7] = 0.295*x84 + x85;
-    out[8] = x85;
-    out[9] = -0.1*(c2*(-0.202075*x98 + 0.425*c3*x100 - x103*x64) - s2*(0.202075*x96 + x104))
-        + 0.015015875 - c2*(-0.202075*x95 - 0.202075*(-s2*x42 - x1*x43 - x50 - x91 - x95)
-        - 0.125375*x93 + 0.019870708333333334*dq[1]*s2 + c3*x94) - s2*(-0.202075*x44*x87 - s3*x94);
-    out[10] = 0.009935354166666667*x96 + 0.059612124999999995*s2*x46 + 0.295*x104 + x107;
-    out[11] = x107;
-    out[12] = -0.1*(c2*(-0.125375*s3*s3*x92 + 0.425*c3*x114 - x116) - s2*x115) - c2*(-0.125375*x109
-        + 0.03974141666666667*x108 - 0.03*x116 + c3*x111) + s3*s2*x111;
-    out[13] = 0.015015875 + 0.295*x115 + x119;
-    out[14] = x119;
-    out[15] = -0.1*(0.059500000000000004*s3*s2*x112 - 0.425*x113*x12) - c2*(-0.125375*x120
-        + c3*x121) + s3*s2*x121;
-    out[16] = -x113*x118;
+    out[3] = -0.1*(c2*(0.6548999999999994*c2*s2*x0 - x56) - c2*(0.3274499999999997*ddq[1]
+        + 0.3274499999999997*x39 + x51) - s2*(-0.3274499999999997*x58 - x57 - x59)
+        - s2*(-0.3274499999999997*x61 + c3*x52 + x57 - x62)) - c2*(-0.006062249999999999*ddq[1]
+        - 0.07672704166666662*x28 + x30 + x38) - c2*(0.006062249999999999*x39
+        - 0.295*(-0.059500000000000004*(c3*x19 - x31) + x41) + 0.07672704166666662*x18 + c3*x27
+        + s3*x21 - x30) - s2*(-0.006062249999999999*x2 - 0.07672704166666662*x4 + c3*x21 - s3*x27
+        + x8) + s2*(-0.295*(-0.059500000000000004*(c3*x4 - dq[2]*x34 - x45) + x13*x44)
+        + 0.3274499999999997*x36 + dq[1]*x43 + x46 + x8);
+    out[4] = -0.006062249999999999*x4 - 0.295*x68 + 0.059500000000000004*x67
+        + 0.07672704166666662*x2 + 0.3274499999999997*x63 - x43*x5 + x72;
+    out[5] = 0.059500000000000004*x67 - x73;
+    out[6] = -0.1*(c2*(-x51 - x56) - s2*x77) - c2*(-0.295*(0.059500000000000004*x32 + x41) + c3*x75
+        + s3*x76 + x38) - s2*(c3*x76 - s3*x75 - x46);
+    out[7] = 0.295*x77 + 0.059500000000000004*x78 + x72;
+    out[8] = 0.059500000000000004*x78 - x73;
+    out[9] = 0.015015875 - 0.1*(c2*(-0.3274499999999997*x95 - s3*x94 - x91*x96)
+        - s2*(0.3274499999999997*c2*x90 + c3*x94 - x93)) - c2*(0.006062249999999999*dq[0]*x60
+        - 0.295*(-0.059500000000000004*(dq[1]*x11 + dq[1]*x9 - dq[2]*x88) + x40*x88)
+        + 0.3274499999999997*x85 + c3*x89 + s3*x83 - s2*x80 + x7)
+        - s2*(-0.006062249999999999*c2*dq[0]*s2 + c3*x83 - c2*x80 - s3*x89 - x29);
+    out[10] = 0.295*(c3*x94 - x93) - c2*x42 + c2*x43 - c2*x97 - x98;
+    out[11] = -x98;
+    out[12] = -0.1*(c2*(-0.3274499999999997*x86 - x96*x99) + x100*x82) - c2*(0.0767270416666668*x5
+        + 2.0*x97 + c3*x104 + x105 - x42) - s2*(-1.8041124150158794e-16*x101 + c3*x102 - s3*x104);
+    out[13] = 0.015015875 + x107 + x108;
+    out[14] = x107;
+    out[15] = -0.1*(0.059500000000000004*s3*s2*x99 - x100*x22) - c2*(c3*x103 + x105) - s2*(c3*x102
+        - s3*x103);
+    out[16] = x108;
     out[17] = 0.015015875;
 }
 
@@ -1464,59 +1461,57 @@ static void enp3dof_fixed_forward_dynamics_unchecked(const double q[ENP3DOF_FIXE
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x6 = -0.0175525*s3 - 0.011106666666666667*c3*s3;
-    const double x8 = 0.0175525*c3;
-    const double x9 = 0.04692097916666666 + 2.0*x8;
-    const double x11 = 0.059500000000000004*c2*s3;
-    const double x13 = 0.059500000000000004*c3;
-    const double x14 = -0.1*(-s2*(0.32745 + x13) - x11) + 0.00606225*s2;
-    const double x15 = -0.1*(-s2*x13 - x11);
-    const double x17 = 0.011106666666666667 + x8;
-    const double x18 = -9.81*c2;
-    const double x19 = dq[0]*dq[0];
-    const double x20 = c2*s2*x19;
-    const double x21 = 0.1475*x20 + x18;
-    const double x22 = 1.37*x21;
-    const double x23 = dq[0]*s2;
-    const double x24 = c3*x23;
-    const double x25 = c2*dq[0];
-    const double x26 = s3*x25;
-    const double x27 = -x24 - x26;
-    const double x28 = dq[1] + dq[2];
-    const double x29 = dq[1]*x24 + dq[1]*x26 - dq[2]*x27;
-    const double x30 = 0.1*x19;
-    const double x31 = 2.0*dq[1]*x23;
-    const double x32 = 0.14*x27*x28 - 0.14*x29 - 0.295*x31 - x30;
-    const double x33 = -0.002776666666666667*x27*x28 + 0.002776666666666667*x29
-        - 0.059500000000000004*x32;
-    const double x34 = 9.81*s2;
-    const double x35 = c2*c2*x19;
-    const double x36 = 0.1475*dq[1];
-    const double x37 = 0.03*x23 + x36;
-    const double x38 = 1.37*(0.03*dq[0]*dq[1]*s2 - 0.1475*x35 - dq[1]*x37 - x34);
-    const double x39 = 0.295*x20 + x18;
-    const double x40 = -c3*x25 + dq[0]*s3*s2;
-    const double x41 = -0.295*dq[1]*dq[1] - 0.295*x35 - x34;
-    const double x42 = -0.14*x28*x28 - 0.14*x40*x40 + c3*x41 + s3*x39;
-    const double x43 = 0.425*s3;
-    const double x44 = x27*x40;
-    const double x45 = 0.14*x44 + c3*x39 - s3*x41;
-    const double x46 = 0.425*c3;
-    const double x47 = x42*x43 + x45*x46;
-    const double x49 = 0.002776666666666667*x44 + 0.059500000000000004*x45;
-    const double fd_m0_0 = 0.097964775 - c2*(-c2*(0.011106666666666667*c3*c3 + 0.0310390625 + x9)
-        - s2*x6) - s2*(-c2*x6 - s2*(0.011106666666666667*s3*s3 + 0.001233));
-    const double fd_m1_0 = x14;
-    const double fd_m2_0 = x15;
-    const double fd_m1_1 = 0.07137350416666667 + x9;
-    const double fd_m2_1 = x17;
+    const double x2 = 0.059500000000000004*s3;
+    const double x3 = -0.295*x2 - 0.011106666666666678*c3*s3;
+    const double x4 = 0.059500000000000004*c3;
+    const double x5 = 0.295*x4;
+    const double x6 = 2.0*x5;
+    const double x7 = -0.006062249999999999*s2;
+    const double x8 = c2*x2;
+    const double x9 = -0.1*(-s2*(0.3274499999999997 + x4) - x8) - x7;
+    const double x10 = -0.1*(-s2*x4 - x8);
+    const double x12 = 0.011106666666666667 + x5;
+    const double x13 = c2*dq[0];
+    const double x14 = 0.0767270416666668*dq[1] - dq[0]*x7;
+    const double x15 = dq[1] + dq[2];
+    const double x16 = c3*x13;
+    const double x17 = dq[0]*s3*s2 - x16;
+    const double x18 = dq[0]*s2;
+    const double x19 = -0.011106666666666678*(dq[1]*s3*x18 - dq[1]*x16 + dq[2]*x17)
+        + 0.011106666666666667*x15*x17;
+    const double x20 = dq[0]*dq[0];
+    const double x21 = 0.1*x20;
+    const double x22 = c3*x18;
+    const double x23 = s3*x13;
+    const double x24 = -x22 - x23;
+    const double x25 = x15*x24;
+    const double x26 = -0.059500000000000004*(-0.59*dq[1]*x18 - x21) - 0.011106666666666678*x15*x24
+        - 0.011106666666666667*x25;
+    const double x27 = c2*s2*x20;
+    const double x28 = x17*x24;
+    const double x29 = -0.059500000000000004*x15*x15 - 0.059500000000000004*x17*x17;
+    const double x30 = s3*x29 + x28*x4;
+    const double x31 = dq[1]*dq[1];
+    const double x32 = c2*c2*x20;
+    const double x33 = -0.006062249999999999*dq[1] + 0.07672704166666662*x18;
+    const double x35 = 9.81*c2;
+    const double x36 = 0.059500000000000004*(c3*(0.295*x27 - x35) - s3*(-0.295*x31 - 0.295*x32
+        - 9.81*s2)) + 0.011106666666666678*x28;
+    const double fd_m0_0 = 0.18703148333333333 - c2*(-c2*(-0.011106666666666678*s3*s3 + x6) - s2*x3)
+        - s2*(-c2*x3 - s2*(-0.011106666666666678*c3*c3 - 0.07672704166666662));
+    const double fd_m1_0 = x9;
+    const double fd_m2_0 = x10;
+    const double fd_m1_1 = 0.11829448333333346 + x6;
+    const double fd_m2_1 = x12;
     const double fd_m2_2 = 0.04156744166666667;
-    const double fd_h0 = 0.015015875*dq[0] - 0.1*(c2*(x38 + x42*x46 - x43*x45) - s2*(x22 + x47))
-        - c2*(0.03*x38 + 0.009935354166666667*x31 - 0.202075*(-0.03*x35 - x23*x36 - x23*x37 - x30)
-        - 0.125375*x32 + c3*x33) - s2*(-0.03*x22 - s3*x33);
-    const double fd_h1 = 0.295*x47 + 0.009935354166666667*x20 + 0.202075*x21 + 0.015015875*dq[1]
-        + x49;
-    const double fd_h2 = 0.015015875*dq[2] + x49;
+    const double fd_h0 = 0.015015875*dq[0] - 0.1*(c2*(-0.3274499999999997*x31
+        - 0.3274499999999997*x32 + c3*x29 - x2*x28) - s2*(0.3274499999999997*x27 + x30))
+        - c2*(-0.295*(0.059500000000000004*x25 - 0.059500000000000004*(dq[1]*x22 + dq[1]*x23
+        - dq[2]*x24)) + 0.3274499999999997*x21 + c3*x26 + dq[1]*x33 + s3*x19 + x14*x18)
+        - s2*(0.07672704166666662*dq[1]*x13 + c3*x19 - s3*x26 - x13*x14);
+    const double fd_h1 = 0.295*x30 + 0.015015875*dq[1] + 0.006062249999999999*dq[1]*x13
+        - 0.3274499999999997*x35 + x13*x33 + x36;
+    const double fd_h2 = 0.015015875*dq[2] + x36;
     const double fd_d0 = fd_m0_0;
     const double fd_r0 = 1.0/fd_d0;
     const double fd_t1_0 = fd_m1_0;

@@ -226,11 +226,11 @@ void enp3dof_fixed_jacobian_det(const double q[ENP3DOF_FIXED_NQ], const double p
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
- *   composite rigid body algorithm
+ *   composite rigid body algorithm in base parameters
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x3, column-major (element (i, j) at out[i + 3*j])
- *   operations: 42 (add 15, mul 23, div 0, calls 4)
+ *   operations: 40 (add 13, mul 23, div 0, calls 4)
  */
 void enp3dof_fixed_mass_matrix(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP],
                                double out[ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
@@ -285,7 +285,7 @@ void enp3dof_fixed_friction(const double dq[ENP3DOF_FIXED_NQ], const double p[EN
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 131 (add 45, mul 82, div 0, calls 4)
+ *   operations: 130 (add 43, mul 83, div 0, calls 4)
  */
 void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ],
                         const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
@@ -293,12 +293,12 @@ void enp3dof_fixed_bias(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DO
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
  *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
- *   algorithm
+ *   algorithm in base parameters
  *   const double q[ENP3DOF_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[ENP3DOF_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x4, column-major (element (i, j) at out[i + 3*j])
- *   operations: 168 (add 60, mul 104, div 0, calls 4)
+ *   operations: 165 (add 56, mul 105, div 0, calls 4)
  */
 void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
                                     const double dq[ENP3DOF_FIXED_NQ],
@@ -312,7 +312,7 @@ void enp3dof_fixed_mass_matrix_bias(const double q[ENP3DOF_FIXED_NQ],
  *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x1
- *   operations: 163 (add 61, mul 98, div 0, calls 4)
+ *   operations: 160 (add 58, mul 98, div 0, calls 4)
  */
 void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
                                     const double dq[ENP3DOF_FIXED_NQ],
@@ -328,7 +328,7 @@ void enp3dof_fixed_inverse_dynamics(const double q[ENP3DOF_FIXED_NQ],
  *   const double ddq[ENP3DOF_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[ENP3DOF_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 3x6, column-major (element (i, j) at out[i + 3*j])
- *   operations: 460 (add 169, mul 287, div 0, calls 4)
+ *   operations: 433 (add 164, mul 265, div 0, calls 4)
  */
 void enp3dof_fixed_inverse_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
                                                 const double dq[ENP3DOF_FIXED_NQ],
@@ -413,7 +413,7 @@ void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double
  * forward_dynamics: joint accelerations solving
  * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
  * unrolled (base to tip; no square root, one division per joint, no inverse).
- *   operations: 200 (add 73, mul 120, div 3, calls 4), of which the
+ *   operations: 197 (add 69, mul 121, div 3, calls 4), of which the
  *   solve 32; and the checks of the inputs, the pivots and ddq
  *   tau[ENP3DOF_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[ENP3DOF_FIXED_NQ]: ddq (rad/s^2 or m/s^2)

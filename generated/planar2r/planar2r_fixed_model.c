@@ -406,7 +406,7 @@ void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 35 (add 12, mul 17, div 0, calls 6)
+ *   operations: 29 (add 9, mul 14, div 0, calls 6)
  */
 void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
                          const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
@@ -417,12 +417,10 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
     double s1, c1;
     robogen_sincos(q[0], &s1, &c1);
     const double x0 = 9.81*c1;
-    const double x1 = 9.81*s1 - dq[0]*dq[0];
-    const double x2 = c2*x0 - s2*x1;
-    const double x3 = 0.4*x2;
-    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x0 + c2*x2 + s2*(-0.4*(dq[0]
-        + dq[1])*(dq[0] + dq[1]) + c2*x1 + s2*x0) + x3;
-    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x3;
+    const double x1 = 0.4*(c2*x0 - s2*(9.81*s1 - dq[0]*dq[0]));
+    out[0] = -0.4*s2*(dq[0] + dq[1])*(dq[0] + dq[1]) + 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0]
+        + 1.7500000000000004*x0 + x1;
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x1;
 }
 
 /**
@@ -432,7 +430,7 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
- *   operations: 39 (add 14, mul 19, div 0, calls 6)
+ *   operations: 33 (add 11, mul 16, div 0, calls 6)
  */
 void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
                                      const double dq[PLANAR2R_FIXED_NQ],
@@ -447,16 +445,14 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
     const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     const double x3 = 9.81*c1;
-    const double x4 = 9.81*s1 - dq[0]*dq[0];
-    const double x5 = c2*x3 - s2*x4;
-    const double x6 = 0.4*x5;
+    const double x4 = 0.4*(c2*x3 - s2*(9.81*s1 - dq[0]*dq[0]));
     out[0] = 1.7133333333333334 + 2.0*x0;
     out[1] = x2;
     out[2] = x2;
     out[3] = 0.21333333333333335;
-    out[4] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x3 + c2*x5 + s2*(-0.4*(dq[0]
-        + dq[1])*(dq[0] + dq[1]) + c2*x4 + s2*x3) + x6;
-    out[5] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x6;
+    out[4] = -0.4*s2*(dq[0] + dq[1])*(dq[0] + dq[1]) + 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0]
+        + 1.7500000000000004*x3 + x4;
+    out[5] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x4;
 }
 
 /**
@@ -466,7 +462,7 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
  *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 45 (add 18, mul 21, div 0, calls 6)
+ *   operations: 38 (add 14, mul 18, div 0, calls 6)
  */
 void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
                                      const double dq[PLANAR2R_FIXED_NQ],
@@ -481,13 +477,10 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
     robogen_sincos(q[0], &s1, &c1);
     const double x0 = ddq[0] + ddq[1];
     const double x1 = 9.81*c1;
-    const double x2 = ddq[0] + x1;
-    const double x3 = 9.81*s1 - dq[0]*dq[0];
-    const double x4 = 0.4*x0 + c2*x2 - s2*x3;
-    const double x5 = 0.4*x4 + 0.05333333333333334*x0;
-    out[0] = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.125*ddq[0] + 0.75*(0.5*ddq[0] + x1)
-        + c2*x4 + s2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c2*x3 + s2*x2) + x5;
-    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x5;
+    const double x2 = 0.4*(c2*(ddq[0] + x1) - s2*(9.81*s1 - dq[0]*dq[0])) + 0.21333333333333337*x0;
+    out[0] = 0.4*c2*x0 - 0.4*s2*(dq[0] + dq[1])*(dq[0] + dq[1]) + 0.1*planar2r_fixed_sign(dq[0])
+        + 0.05*dq[0] + 1.7500000000000004*x1 + 1.4999999999999987*ddq[0] + x2;
+    out[1] = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x2;
 }
 
 /**
@@ -499,7 +492,7 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
  *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x4, column-major (element (i, j) at out[i + 2*j])
- *   operations: 59 (add 22, mul 33, div 0, calls 4)
+ *   operations: 37 (add 12, mul 21, div 0, calls 4)
  */
 void planar2r_fixed_inverse_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ],
                                                  const double dq[PLANAR2R_FIXED_NQ],
@@ -515,28 +508,19 @@ void planar2r_fixed_inverse_dynamics_derivatives(const double q[PLANAR2R_FIXED_N
     const double x0 = 9.81*s1;
     const double x1 = 9.81*c1;
     const double x2 = -c2*x0 - s2*x1;
-    const double x3 = 0.4*x2;
-    const double x4 = s2;
-    const double x5 = ddq[0] + x1;
-    const double x6 = 9.81*s1 - dq[0]*dq[0];
-    const double x7 = c2*x6 + s2*x5;
-    const double x8 = -x7;
-    const double x9 = 0.4*x8;
-    const double x10 = c2*x5 - s2*x6;
-    const double x11 = c2;
-    const double x12 = 2.0*dq[0];
-    const double x13 = x12;
-    const double x14 = 0.4*x13*x4;
-    const double x15 = c2*x13;
-    const double x16 = 0.4*(2.0*dq[1] + x12);
-    out[0] = -0.75*x0 + c2*x2 + x3 + x4*(c2*x1 - s2*x0);
-    out[1] = x3;
-    out[2] = x10*x4 + x11*x8 + x11*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + x7) - x4*(0.4*(ddq[0]
-        + ddq[1]) + x10) + x9;
-    out[3] = x9;
-    out[4] = 0.05 + x14 + x15*x4 + x4*(-x15 - x16);
-    out[5] = x14;
-    out[6] = -x16*x4;
+    const double x3 = 0.4*s2;
+    const double x4 = 0.4*(-c2*(9.81*s1 - dq[0]*dq[0]) - s2*(ddq[0] + x1));
+    const double x5 = 2.0*dq[0];
+    const double x6 = x3;
+    const double x7 = x5*x6;
+    const double x8 = -x6*(2.0*dq[1] + x5);
+    out[0] = 0.4*x2 - 1.7500000000000004*x0;
+    out[1] = 0.4*x2;
+    out[2] = -0.4*c2*(dq[0] + dq[1])*(dq[0] + dq[1]) - x3*(ddq[0] + ddq[1]) + x4;
+    out[3] = x4;
+    out[4] = 0.05 + x7 + x8;
+    out[5] = x7;
+    out[6] = x8;
     out[7] = (1.0/20.0);
 }
 
@@ -776,15 +760,13 @@ static void planar2r_fixed_forward_dynamics_unchecked(const double q[PLANAR2R_FI
     const double x0 = 0.4*c2;
     const double x2 = 0.21333333333333335 + x0;
     const double x3 = 9.81*c1;
-    const double x4 = 9.81*s1 - dq[0]*dq[0];
-    const double x5 = c2*x3 - s2*x4;
-    const double x6 = 0.4*x5;
+    const double x4 = 0.4*(c2*x3 - s2*(9.81*s1 - dq[0]*dq[0]));
     const double fd_m0_0 = 1.7133333333333334 + 2.0*x0;
     const double fd_m1_0 = x2;
     const double fd_m1_1 = 0.21333333333333335;
-    const double fd_h0 = 0.1*planar2r_fixed_sign(dq[0]) + 0.05*dq[0] + 0.75*x3 + c2*x5
-        + s2*(-0.4*(dq[0] + dq[1])*(dq[0] + dq[1]) + c2*x4 + s2*x3) + x6;
-    const double fd_h1 = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x6;
+    const double fd_h0 = -0.4*s2*(dq[0] + dq[1])*(dq[0] + dq[1]) + 0.1*planar2r_fixed_sign(dq[0])
+        + 0.05*dq[0] + 1.7500000000000004*x3 + x4;
+    const double fd_h1 = 0.1*planar2r_fixed_sign(dq[1]) + 0.05*dq[1] + x4;
     const double fd_d0 = fd_m0_0;
     const double fd_r0 = 1.0/fd_d0;
     const double fd_t1_0 = fd_m1_0;

@@ -248,7 +248,7 @@ void planar2r_fixed_friction(const double dq[PLANAR2R_FIXED_NQ], const double p[
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 35 (add 12, mul 17, div 0, calls 6)
+ *   operations: 29 (add 9, mul 14, div 0, calls 6)
  */
 void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ],
                          const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
@@ -260,7 +260,7 @@ void planar2r_fixed_bias(const double q[PLANAR2R_FIXED_NQ], const double dq[PLAN
  *   const double dq[PLANAR2R_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x3, column-major (element (i, j) at out[i + 2*j])
- *   operations: 39 (add 14, mul 19, div 0, calls 6)
+ *   operations: 33 (add 11, mul 16, div 0, calls 6)
  */
 void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
                                      const double dq[PLANAR2R_FIXED_NQ],
@@ -274,7 +274,7 @@ void planar2r_fixed_mass_matrix_bias(const double q[PLANAR2R_FIXED_NQ],
  *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x1
- *   operations: 45 (add 18, mul 21, div 0, calls 6)
+ *   operations: 38 (add 14, mul 18, div 0, calls 6)
  */
 void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
                                      const double dq[PLANAR2R_FIXED_NQ],
@@ -291,7 +291,7 @@ void planar2r_fixed_inverse_dynamics(const double q[PLANAR2R_FIXED_NQ],
  *   const double ddq[PLANAR2R_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PLANAR2R_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 2x4, column-major (element (i, j) at out[i + 2*j])
- *   operations: 59 (add 22, mul 33, div 0, calls 4)
+ *   operations: 37 (add 12, mul 21, div 0, calls 4)
  */
 void planar2r_fixed_inverse_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ],
                                                  const double dq[PLANAR2R_FIXED_NQ],
@@ -377,7 +377,7 @@ void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const doub
  * forward_dynamics: joint accelerations solving
  * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
  * unrolled (base to tip; no square root, one division per joint, no inverse).
- *   operations: 52 (add 19, mul 25, div 2, calls 6), of which the
+ *   operations: 46 (add 16, mul 22, div 2, calls 6), of which the
  *   solve 13; and the checks of the inputs, the pivots and ddq
  *   tau[PLANAR2R_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[PLANAR2R_FIXED_NQ]: ddq (rad/s^2 or m/s^2)

@@ -797,18 +797,16 @@ void puma560_fixed_jacobian_derivatives(const double q[PUMA560_FIXED_NQ],
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
- *   composite rigid body algorithm
+ *   composite rigid body algorithm in base parameters
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 261 (add 106, mul 145, div 0, calls 10)
+ *   operations: 240 (add 94, mul 138, div 0, calls 8)
  */
 void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
                                double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     (void)p;
-    double s6, c6;
-    robogen_sincos(q[5], &s6, &c6);
     double s5, c5;
     robogen_sincos(q[4], &s5, &c5);
     double s4, c4;
@@ -817,117 +815,115 @@ void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x5 = s5*s4;
-    const double x6 = 0.0028799999999999997*x5;
-    const double x7 = 0.0672 + x6;
-    const double x9 = -0.1868*x7;
-    const double x14 = 0.0028799999999999997*s5;
-    const double x15 = c4*x14;
-    const double x16 = -0.0203*x15;
-    const double x17 = 2.0*x16;
-    const double x18 = c5*c5;
-    const double x20 = s5*s5;
-    const double x22 = 0.00024216*c6*c6 + 0.00024216*s6*s6;
-    const double x23 = 0.0003 + x22;
-    const double x24 = 0.0013 + 0.00033999999999999997*x18 + x20*x23;
-    const double x25 = 0.0139559125 + x17 + x24;
-    const double x26 = 0.0028799999999999997*c5;
-    const double x27 = -0.015579999999999998 + x26;
-    const double x28 = -x27;
-    const double x30 = c5*s5;
-    const double x31 = 0.00033999999999999997*x30 - x23*x30;
-    const double x32 = 0.4331*x15 - c4*x31;
-    const double x33 = -0.010989912499999999 + 0.0203*x28 + x32;
-    const double x34 = c3*x33;
-    const double x35 = -s3*x25 + x34;
-    const double x36 = s3*x33;
-    const double x37 = c4*c4;
-    const double x39 = 0.00209602 + 0.00033999999999999997*x20 + x18*x23;
-    const double x40 = s4*s4;
-    const double x41 = 0.0004 + x22;
-    const double x42 = 0.00209602 + x41;
-    const double x45 = 0.066 - 0.8662*x28;
-    const double x46 = 0.2589303125 + x37*x39 + x40*x42 + x45;
-    const double x47 = c3*x46 - x36;
-    const double x49 = -0.025374999999999998 + x15;
-    const double x50 = s3*x49;
-    const double x51 = 0.877375 + x27;
-    const double x52 = -x51;
-    const double x53 = c3*x52 + x50;
-    const double x54 = -0.0070992 - 0.4318*x53 + c3*x35 + s3*x47;
-    const double x57 = c3*x49;
-    const double x58 = -s3*x52 + x57;
-    const double x59 = 0.8636*x58;
-    const double x60 = 0.4331*x6;
-    const double x61 = 0.004704000000000001 - s4*x31 + x60;
-    const double x62 = 0.0203*x6 + c4*s4*x39 - c4*s4*x42;
-    const double x63 = -c3*x62 + s3*x61;
-    const double x64 = -0.2435*(c2*(-0.10439999999999999 - x53) - s2*(3.79559 + x58))
-        - c2*(0.0934*x53 + 0.0016703999999999998 + c3*x61 + s3*x62) - s2*(0.0934*x58 - 0.4318*x7
-        + 0.262928426 - x63);
-    const double x65 = c3*x51 - x50;
-    const double x66 = s3*x51 + x57;
-    const double x67 = -0.2435*(c2*x65 - s2*x66) - c2*(-0.0934*x65 + c3*x61 + s3*x62)
-        - s2*(0.0934*x66 - x63);
-    const double x68 = -0.0934*x6;
-    const double x69 = -x32;
-    const double x70 = -x16 - x24;
-    const double x71 = -0.2435*(0.0028799999999999997*s5*s4*s3*s2 - c3*c2*x6) - c2*(-0.4318*x15
-        - c3*x68 + c3*x70 + s3*x69) - s2*(c3*x69 + s3*x68 - s3*x70);
-    const double x72 = c4*c3;
-    const double x73 = -s3*x14 + x26*x72;
-    const double x74 = c4*s3*x26 + c3*x14;
-    const double x75 = s4*x26;
-    const double x76 = -0.0203*x75;
-    const double x77 = -0.4331*x75 - s4*x41;
-    const double x78 = -0.2435*(c2*x73 - s2*x74) - c2*(-0.0934*x73 - 0.4318*x75 - c3*x76 + s3*x77)
-        - s2*(0.0934*x74 + c3*x77 + s3*x76);
-    const double x79 = 4e-05*c5;
-    const double x80 = -c2*(4e-05*c4*s5*s3 - c3*x79) - s2*(4e-05*s5*x72 + s3*x79);
-    const double x81 = 0.258504625 + x17 + x37*x42 + x39*x40 + x45;
-    const double x82 = 0.4318*x66 + x81;
-    const double x83 = -s4*x31 + x60;
-    const double x84 = -0.4318*s3*x6 - x83;
-    const double x85 = 0.4331*c4*x26 - 0.0203*x14 + c4*x41;
-    const double x86 = 0.4318*x74 + x85;
-    const double x87 = 4e-05*x5;
-    const double x88 = -x83;
-    out[0] = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x7) - c2*(-c2*(1.78971954
-        + c3*(c3*x25 + x36) + s3*(s3*x46 + x34) + x59 + x9) - s2*x54) - s2*(-c2*x54
-        - s2*(0.18785833799999999 + c3*x47 - s3*x35 + x9));
-    out[1] = x64;
-    out[2] = x67;
-    out[3] = x71;
-    out[4] = x78;
-    out[5] = x80;
-    out[6] = x64;
-    out[7] = 6.502360360025 + x59 + x81;
-    out[8] = x82;
-    out[9] = x84;
-    out[10] = x86;
-    out[11] = x87;
-    out[12] = x67;
-    out[13] = x82;
-    out[14] = 0.86242563124731 + x81;
-    out[15] = x88;
-    out[16] = x85;
-    out[17] = x87;
-    out[18] = x71;
-    out[19] = x84;
-    out[20] = x88;
-    out[21] = 0.2023536943736 + x24;
+    const double x0 = -0.002880000000000001*s5;
+    const double x1 = s4*x0;
+    const double x2 = 2.0*x1;
+    const double x3 = 0.0934*x2;
+    const double x4 = c4*x0;
+    const double x5 = 0.0406*x4;
+    const double x6 = s5*s5;
+    const double x7 = c5*c5;
+    const double x8 = 0.0015999999999999999 + 0.00024215999999999994*x6 + 4e-05*x7;
+    const double x9 = x5 + x8;
+    const double x10 = -0.002880000000000001*c5;
+    const double x11 = -0.0203*x10;
+    const double x12 = 0.00020215999999999995*c5*s5;
+    const double x13 = -x12;
+    const double x14 = 0.4331*x4 + c4*x13;
+    const double x15 = -0.010673638500000165 - x11 - x14;
+    const double x16 = c3*x15;
+    const double x17 = -s3*x9 + x16;
+    const double x18 = s3*x15;
+    const double x19 = s4*s4;
+    const double x20 = 0.4331*x10;
+    const double x21 = -2.0*x20;
+    const double x22 = c4*c4;
+    const double x23 = 0.00030000000000000035 + 0.00024215999999999994*x7 + 4e-05*x6;
+    const double x24 = 0.29957502400000086 + 0.0006421600000000001*x19 + x21 + x22*x23;
+    const double x25 = c3*x24 - x18;
+    const double x26 = -0.8617949999999996 + x10;
+    const double x27 = -0.025375000000000317 - x4;
+    const double x28 = s3*x27;
+    const double x29 = c3*x26 + x28;
+    const double x30 = -0.007099199999999999 - 0.4318*x29 + c3*x17 + s3*x25;
+    const double x31 = c3*x27;
+    const double x32 = -s3*x26 + x31;
+    const double x33 = 0.8636*x32;
+    const double x34 = 0.4331*x1;
+    const double x35 = 0.004704 + s4*x12 - x34;
+    const double x36 = 0.0006421600000000001*s4;
+    const double x37 = -0.0203*x0;
+    const double x38 = c4*s4*x23 - c4*x36 + s4*x37;
+    const double x39 = c3*x35 + s3*x38;
+    const double x40 = s3*x35;
+    const double x41 = -0.2435*(c2*(-0.10439999999999999 - x29) - s2*(3.795589999999999 + x32))
+        - c2*(0.0934*x29 + 0.0016703999999999998 + x39) - s2*(0.0934*x32 + 0.4318*x1
+        + 0.23391146599999968 + c3*x38 - x40);
+    const double x42 = -x26;
+    const double x43 = c3*x42 - x28;
+    const double x44 = s3*x42 + x31;
+    const double x45 = -0.2435*(c2*x43 - s2*x44) - c2*(-0.0934*x43 + x39) - s2*(0.0934*x44 + c3*x38
+        - x40);
+    const double x46 = c3*x0;
+    const double x47 = s3*x0;
+    const double x48 = -0.0934*s4;
+    const double x49 = 5.8464000000000015e-05*c4*s5 - x8;
+    const double x50 = -0.2435*(c2*s4*x46 - s4*s2*x47) - c2*(0.4318*x4 + c3*x49 + s3*x14 + x46*x48)
+        - s2*(c3*x14 - s3*x49 - x47*x48);
+    const double x51 = c4*x10;
+    const double x52 = -0.002880000000000001*s5*s3 - c3*x51;
+    const double x53 = -s3*x51 - x46;
+    const double x54 = s4*x11;
+    const double x55 = s4*x20 - x36;
+    const double x56 = 0.4318*s4;
+    const double x57 = -0.2435*(c2*x52 - s2*x53) - c2*(-0.0934*x52 + c3*x54 + s3*x55 + x10*x56)
+        - s2*(0.0934*x53 + c3*x55 - s3*x54);
+    const double x58 = 4e-05*c5;
+    const double x59 = 4e-05*s5;
+    const double x60 = -c2*(4e-05*c4*s5*s3 - c3*x58) - s2*(c4*c3*x59 + s3*x58);
+    const double x61 = 0.0006421600000000001*x22 + 0.313105249 + x19*x23 + x21 + x5;
+    const double x62 = 0.4318*x44 + x61;
+    const double x63 = s4*x13 + x34;
+    const double x64 = x47*x56 + x63;
+    const double x65 = -0.0006421600000000001*c4 + c4*x20 + x37;
+    const double x66 = 0.4318*x53 - x65;
+    const double x67 = s4*x59;
+    const double x68 = -x65;
+    out[0] = -0.2435*x2 + 4.294245869374112 - c2*(-c2*(c3*(c3*x9 + x18) + s3*(s3*x24 + x16) + x3
+        + x33) - s2*x30) - s2*(-c2*x30 - s2*(-1.6018612020000011 + c3*x25 - s3*x17 + x3));
+    out[1] = x41;
+    out[2] = x45;
+    out[3] = x50;
+    out[4] = x57;
+    out[5] = x60;
+    out[6] = x41;
+    out[7] = 6.502360360024999 + x33 + x61;
+    out[8] = x62;
+    out[9] = x64;
+    out[10] = x66;
+    out[11] = x67;
+    out[12] = x45;
+    out[13] = x62;
+    out[14] = 0.86242563124731 + x61;
+    out[15] = x63;
+    out[16] = x68;
+    out[17] = x67;
+    out[18] = x50;
+    out[19] = x64;
+    out[20] = x63;
+    out[21] = 0.2023536943736 + x8;
     out[22] = 0.0;
-    out[23] = x79;
-    out[24] = x78;
-    out[25] = x86;
-    out[26] = x85;
+    out[23] = x58;
+    out[24] = x57;
+    out[25] = x66;
+    out[26] = x68;
     out[27] = 0.0;
-    out[28] = 0.181052127515 + x41;
+    out[28] = 0.181694287515;
     out[29] = 0.0;
-    out[30] = x80;
-    out[31] = x87;
-    out[32] = x87;
-    out[33] = x79;
+    out[30] = x60;
+    out[31] = x67;
+    out[32] = x67;
+    out[33] = x58;
     out[34] = 0.0;
     out[35] = 0.20586599086;
 }
@@ -1726,7 +1722,7 @@ void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PU
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 467 (add 181, mul 270, div 0, calls 16)
+ *   operations: 417 (add 157, mul 244, div 0, calls 16)
  */
 void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
                         const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
@@ -1743,143 +1739,120 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
     const double x0 = puma560_fixed_sign(dq[0]);
-    const double x1 = 9.81*s2;
-    const double x2 = 0.068*dq[1];
+    const double x1 = dq[1]*dq[1];
+    const double x2 = c2*dq[0];
     const double x3 = dq[0]*s2;
-    const double x4 = -0.016*x3 + x2;
-    const double x5 = c2*dq[0];
-    const double x6 = 0.068*x5 - 0.006*x3;
-    const double x7 = 17.4*(-0.016*dq[0]*dq[1]*s2 - dq[1]*x4 - x1 - x5*x6);
-    const double x8 = c3*x3;
-    const double x9 = s3*x5;
-    const double x10 = -x8 - x9;
-    const double x11 = x10*x10;
-    const double x12 = -9.81*c2;
-    const double x13 = dq[0]*dq[0];
-    const double x14 = c2*s2*x13;
-    const double x15 = 0.4318*x14 + x12;
-    const double x16 = c3*x15;
-    const double x17 = dq[1] + dq[2];
-    const double x18 = c3*x5;
-    const double x19 = s3*x3;
-    const double x20 = x18 - x19;
-    const double x21 = -x20;
-    const double x22 = 0.014*x21 + 0.07*x17;
-    const double x23 = -dq[1]*x18 + dq[1]*x19 + dq[2]*x21;
-    const double x24 = c2*c2*x13;
-    const double x25 = 0.4318*dq[1];
-    const double x26 = -0.0934*x3 + x25;
-    const double x27 = -0.4318*x24 - 0.0934*dq[0]*dq[1]*s2 - dq[1]*x26 - x1;
-    const double x28 = s3*x27;
-    const double x29 = 4.8*(-0.014*x23 + 0.07*x11 + x16 + x17*x22 - x28);
-    const double x30 = c4*x17 - s4*x10;
-    const double x31 = c4*x10 + s4*x17;
-    const double x32 = x17*x17;
-    const double x33 = -0.4331*x10 + 0.0203*x21;
-    const double x34 = 0.4331*x32 - x10*x33 + x16 - x28;
-    const double x35 = -x34;
-    const double x36 = c5*x35;
-    const double x37 = c3*x27 + s3*x15;
-    const double x38 = 0.0203*x32 + x21*x33 + x37;
-    const double x39 = dq[1]*x8 + dq[1]*x9 - dq[2]*x10;
-    const double x40 = x17*x21;
-    const double x41 = 0.2435*x13;
-    const double x42 = -0.0934*x24 + x25*x3 + x26*x3 + x41;
-    const double x43 = -0.4331*x23 - 0.4331*x40 - 0.0203*x10*x17 + 0.0203*x39 - x42;
-    const double x44 = c4*x38 + s4*x43;
-    const double x45 = s5*x44;
-    const double x46 = dq[4] + x30;
-    const double x47 = dq[3] + x20;
-    const double x48 = c5*x31 - s5*x47;
-    const double x49 = c6*x48 + s6*x46;
-    const double x50 = c6*x46 - s6*x48;
-    const double x51 = 0.34*(-x36 - x45) - 0.09*(-0.032*x49*x49 - 0.032*x50*x50 + x36 + x45);
-    const double x52 = c5*x44 - s5*x35;
-    const double x53 = c5*x47 + s5*x31;
-    const double x54 = dq[5] + x53;
-    const double x55 = x49*x54;
-    const double x56 = c4*x43 - s4*x38;
-    const double x57 = -dq[3]*x31 - s4*x23;
-    const double x58 = -x39;
-    const double x59 = -x53;
-    const double x60 = c4*x23 + dq[3]*x30;
-    const double x61 = c5*x60 + dq[4]*x59 - s5*x58;
-    const double x62 = c6*x57 - dq[5]*x49 - s6*x61;
-    const double x63 = 0.032*x55 + 0.032*x62 + c6*x52 + s6*x56;
-    const double x64 = 0.09*c6;
-    const double x65 = x50*x54;
-    const double x66 = c6*x61 + dq[5]*x50 + s6*x57;
-    const double x67 = 0.032*x65 - 0.032*x66 + c6*x56 - s6*x52;
-    const double x68 = 0.09*s6;
-    const double x69 = 0.34*x52 + x63*x64 - x67*x68;
-    const double x70 = -0.82*(0.019*x30*x30 + 0.019*x31*x31 - x34) + c5*x51 + s5*x69;
-    const double x71 = x29 + x70;
-    const double x72 = x10*x21;
-    const double x73 = 4.8*(0.014*x10*x17 + 0.014*x39 - 0.07*x72 + x37);
-    const double x74 = -0.019*x47;
-    const double x75 = 0.82*(0.019*x60 + x30*x74 + x56);
-    const double x76 = 0.34*x56 + x63*x68 + x64*x67 + x75;
-    const double x77 = 0.82*(-0.019*x57 + x31*x74 + x44);
-    const double x78 = c5*x69 - s5*x51 + x77;
-    const double x79 = c4*x78 - s4*x76;
-    const double x80 = x73 + x79;
-    const double x81 = c3*x80 - s3*x71;
-    const double x82 = -0.016*x5;
-    const double x83 = 0.006*dq[1];
-    const double x84 = -x82 - x83;
-    const double x85 = 17.4*(dq[1]*x82 + dq[1]*x84 + x12 + x3*x6);
-    const double x86 = c3*x71 + s3*x80;
-    const double x87 = dq[1]*x5;
-    const double x88 = c2*dq[0]*x84 - x2*x3 - x3*x4 - x41 - x5*x83;
-    const double x89 = 0.0013*x58;
-    const double x90 = x46*x48;
-    const double x91 = c5*x58 + dq[4]*x48 + s5*x60;
-    const double x92 = 4e-05*x91;
-    const double x93 = -0.00010000000000000005*x90 - 0.0003*x91 - x92;
-    const double x94 = c5*x93;
-    const double x95 = x46*x59;
-    const double x97 = 0.00010999999999999999*x55 + 0.00015*x62 + 0.0028799999999999997*x63;
-    const double x98 = 4e-05*x50*x54 - 0.00015*x65 + 0.00015*x66 - 0.0028799999999999997*x67;
-    const double x99 = 0.00010000000000000005*x95 + 0.0003*x61 + c6*x98 - s6*x97;
-    const double x100 = s5*x99;
-    const double x101 = c4*x76 + s4*x78;
-    const double x102 = 0.0203*x101 + 0.0125*x39 + 0.014*x73 + x100 - x89 + x94;
-    const double x103 = 4.8*(-0.014*x11 - 0.07*x23 - x21*x22 - x42);
-    const double x104 = x31*x47;
-    const double x105 = 0.0004*x57 + c6*x97 + s6*x98;
-    const double x106 = -0.019*x77 + 0.0005*x104 + 0.0018*x57 + x105;
-    const double x107 = 0.019*x75 - 0.0005*x30*x47 + 0.0018*x60 + c5*x99 - s5*x93;
-    const double x108 = -0.4331*x101 + 0.066*x23 + 0.053500000000000006*x40 - 0.014*x29 - 0.07*x103
-        + c4*x107 - s4*x106;
-    const double x109 = dq[1]*x3;
-    const double x110 = puma560_fixed_sign(dq[1]);
-    const double x111 = 0.4331*x79 - 0.0203*x70 - 0.053500000000000006*x72 + 0.07*x73 + c4*x106
-        + s4*x107;
-    const double x112 = puma560_fixed_sign(dq[2]);
-    const double x113 = puma560_fixed_sign(dq[3]);
-    const double x114 = puma560_fixed_sign(dq[4]);
-    const double x115 = puma560_fixed_sign(dq[5]);
-    out[0] = -0.2435*(c2*(x7 + x81) - s2*(x85 + x86)) - 1.252222*x0*x0 + 25.9836065*x0
-        + 5.8018217679508*dq[0] - c2*(-0.016*x7 + 0.933*x109 - 1.1832*x88 - 0.4318*(x101 + x103)
-        - 0.0934*x81 + c3*x102 + s3*x108) - s2*(0.016*x85 - 0.669*x87 + 0.10439999999999999*x88
-        + 0.524*c2*dq[0]*dq[1] + 0.0934*x86 + c3*x108 - s3*x102);
-    out[1] = 0.068*x85 - 0.006*x7 + 2.9649125*x110*x110 + 10.6197775*x110 + 9.496868641825*dq[1]
-        + 0.394*x14 + 0.4318*x86 + x111;
-    out[2] = 0.72503505*x112*x112 + 6.36419655*x112 + 3.9804259903722*dq[2] + x111;
-    out[3] = -0.21670374*x113*x113 + 1.06831142*x113 + 0.411645229697152*dq[3] - x100 + x89 - x94;
-    out[4] = -0.18843826*x114*x114 + 0.85444524*x114 + 0.4272830209354*dq[4] + x105;
-    out[5] = -0.25076322*x115*x115 + 0.55443978*x115 + 0.2158232532732*dq[5] + x92;
+    const double x4 = 3.795589999999999*x2 - 0.10439999999999999*x3;
+    const double x5 = dq[1] + dq[2];
+    const double x6 = x5*x5;
+    const double x7 = c3*x3;
+    const double x8 = s3*x2;
+    const double x9 = -x7 - x8;
+    const double x10 = c3*x2;
+    const double x11 = s3*x3;
+    const double x12 = x10 - x11;
+    const double x13 = -x12;
+    const double x14 = -0.8617949999999996*x9 + 0.025375000000000317*x13;
+    const double x15 = c4*x5 - s4*x9;
+    const double x16 = dq[4] + x15;
+    const double x17 = dq[3] + x12;
+    const double x18 = c4*x9 + s4*x5;
+    const double x19 = c5*x18 - s5*x17;
+    const double x20 = 0.002880000000000001*x16*x16 + 0.002880000000000001*x19*x19;
+    const double x21 = -dq[1]*x10 + dq[1]*x11 + dq[2]*x13;
+    const double x22 = -dq[3]*x18 - s4*x21;
+    const double x23 = c5*x17 + s5*x18;
+    const double x24 = -x23;
+    const double x25 = x19*x24;
+    const double x26 = 0.002880000000000001*x22 - 0.002880000000000001*x25;
+    const double x27 = 0.8617949999999996*x6 + c5*x20 + s5*x26 - x14*x9;
+    const double x28 = x16*x24;
+    const double x29 = dq[1]*x7 + dq[1]*x8 - dq[2]*x9;
+    const double x30 = -x29;
+    const double x31 = c4*x21 + dq[3]*x15;
+    const double x32 = c5*x31 + dq[4]*x24 - s5*x30;
+    const double x33 = -0.002880000000000001*x28 - 0.002880000000000001*x32;
+    const double x34 = s4*x33;
+    const double x35 = c5*x26 - s5*x20;
+    const double x36 = 0.025375000000000317*x6 + c4*x35 + x13*x14 - x34;
+    const double x37 = c3*x27 + s3*x36;
+    const double x38 = s3*x27;
+    const double x39 = dq[0]*dq[0];
+    const double x40 = 0.2435*x39;
+    const double x41 = 0.0016703999999999998*dq[1] + 0.007099199999999999*x3;
+    const double x42 = -0.0016703999999999998*x2 + 1.748114001999999*dq[1] - 0.23391146599999968*x3;
+    const double x43 = 0.29957502400000086*x9 - 0.010673638500000165*x13;
+    const double x44 = 0.4318*dq[1];
+    const double x45 = c2*c2*x39;
+    const double x46 = -0.0934*x3 + x44;
+    const double x47 = -0.0934*x45 + x3*x44 + x3*x46 + x40;
+    const double x48 = -x47;
+    const double x49 = c4*x33 + s4*x35;
+    const double x50 = 0.004704*x13 + 0.313105249*x5;
+    const double x51 = 4e-05*(c5*x30 + dq[4]*x19 + s5*x31);
+    const double x52 = -0.0004000000000000002*x16*x19 - x51;
+    const double x53 = dq[5] + x23;
+    const double x54 = 4e-05*x53;
+    const double x55 = x54*(c6*x19 + s6*x16);
+    const double x56 = c6*x16 - s6*x19;
+    const double x57 = 0.0203*x13 - 0.4331*x9;
+    const double x58 = 9.81*c2;
+    const double x59 = 0.4318*c2*s2*x39 - x58;
+    const double x60 = 9.81*s2;
+    const double x61 = -0.4318*x45 - 0.0934*dq[0]*dq[1]*s2 - dq[1]*x46 - x60;
+    const double x62 = c3*x61 + s3*x59;
+    const double x63 = 0.0203*x6 + x13*x57 + x62;
+    const double x64 = x13*x5;
+    const double x65 = 0.0203*x29 - 0.0203*x5*x9 - 0.4331*x21 - 0.4331*x64 - x47;
+    const double x66 = 0.00024215999999999994*x32 + 0.0006421600000000001*x28
+        - 0.002880000000000001*(c4*x65 - s4*x63) + c6*x54*x56 + s6*x55;
+    const double x67 = -0.0015999999999999999*x30 + 0.00030000000000000035*x15*x18 + c5*x52
+        + s5*x66;
+    const double x68 = -0.010673638500000165*x21 + 0.0203*x49 + 0.025375000000000317*x48 + x43*x5
+        - x50*x9 + x67;
+    const double x69 = -0.010673638500000165*x9 + 0.004704*x5;
+    const double x70 = 0.0015999999999999999*x17;
+    const double x71 = c3*x59 - s3*x61;
+    const double x72 = -4e-05*s6*x53*x56 + 0.00024215999999999994*x25 - 0.0006421600000000001*x22
+        - 0.002880000000000001*(c5*(c4*x63 + s4*x65) - s5*(-0.4331*x6 + x57*x9 - x71)) + c6*x55;
+    const double x73 = 0.00030000000000000035*x17*x18 - x18*x70 - x72;
+    const double x74 = 0.00030000000000000035*x31 + c5*x66 - s5*x52 + x15*x70;
+    const double x75 = 0.29957502400000086*x21 - 0.010673638500000165*x29 - 0.4331*x49
+        - 0.8617949999999996*x48 + c4*x74 - s4*x73 + x13*x50 - x5*x69;
+    const double x76 = -0.007099199999999999*x2;
+    const double x77 = 1.6018612020000011*x3 + 0.23391146599999968*dq[1] - x76;
+    const double x78 = puma560_fixed_sign(dq[1]);
+    const double x79 = 0.004704*x29 - 0.0203*(c5*x20 + s5*x26) + 0.4331*(c4*x35 - x34)
+        + 0.8617949999999996*x62 - 0.025375000000000317*x71 + c4*x73 + s4*x74 - x13*x43 + x69*x9;
+    const double x80 = puma560_fixed_sign(dq[2]);
+    const double x81 = puma560_fixed_sign(dq[3]);
+    const double x82 = puma560_fixed_sign(dq[4]);
+    const double x83 = puma560_fixed_sign(dq[5]);
+    out[0] = -1.252222*x0*x0 + 25.9836065*x0 + 5.8018217679508*dq[0]
+        - 0.2435*(c2*(-3.795589999999999*x1 + c3*x36 - x2*x4 - x38) - s2*(-0.10439999999999999*x1
+        + x3*x4 + x37)) - c2*(3.795589999999999*x40 - 0.4318*(-0.8617949999999996*x21
+        - 0.8617949999999996*x64 + 0.025375000000000317*x29 - 0.025375000000000317*x5*x9 + x49)
+        - 0.0934*(c3*x36 - x38) + c3*x68 - dq[1]*x76 + dq[1]*x77 + s3*x75 + x3*x42)
+        - s2*(-0.10439999999999999*x40 + 0.0934*x37 + 1.6018612020000011*dq[1]*x2
+        - 0.007099199999999999*dq[0]*dq[1]*s2 + c3*x75 - dq[1]*x41 - s3*x68 - x2*x42);
+    out[1] = -3.795589999999999*x58 + 0.10439999999999999*x60 + 0.4318*x37 + 2.9649125*x78*x78
+        + 10.6197775*x78 + 9.496868641825*dq[1] + 0.0016703999999999998*dq[1]*x3
+        - 0.23391146599999968*dq[1]*x2 + x2*x77 - x3*x41 + x79;
+    out[2] = 0.72503505*x80*x80 + 6.36419655*x80 + 3.9804259903722*dq[2] + x79;
+    out[3] = -0.21670374*x81*x81 + 1.06831142*x81 + 0.411645229697152*dq[3] - x67;
+    out[4] = -0.18843826*x82*x82 + 0.85444524*x82 + 0.4272830209354*dq[4] - x72;
+    out[5] = -0.25076322*x83*x83 + 0.55443978*x83 + 0.2158232532732*dq[5] + x51;
 }
 
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
  *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
- *   algorithm
+ *   algorithm in base parameters
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
- *   operations: 718 (add 287, mul 415, div 0, calls 16)
+ *   operations: 649 (add 251, mul 382, div 0, calls 16)
  */
 void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
                                     const double dq[PUMA560_FIXED_NQ],
@@ -1897,250 +1870,224 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x6 = s5*s4;
-    const double x7 = 0.0028799999999999997*x6;
-    const double x8 = 0.0672 + x7;
-    const double x10 = -0.1868*x8;
-    const double x15 = 0.0028799999999999997*s5;
-    const double x16 = c4*x15;
-    const double x17 = -0.0203*x16;
-    const double x18 = 2.0*x17;
-    const double x19 = c5*c5;
-    const double x21 = s5*s5;
-    const double x23 = 0.00024216*c6*c6 + 0.00024216*s6*s6;
-    const double x24 = 0.0003 + x23;
-    const double x25 = 0.0013 + 0.00033999999999999997*x19 + x21*x24;
-    const double x26 = 0.0139559125 + x18 + x25;
-    const double x28 = 0.0028799999999999997*c5;
-    const double x29 = -0.015579999999999998 + x28;
-    const double x30 = -x29;
-    const double x32 = c5*s5;
-    const double x33 = 0.00033999999999999997*x32 - x24*x32;
-    const double x34 = 0.4331*x16 - c4*x33;
-    const double x35 = -0.010989912499999999 + 0.0203*x30 + x34;
-    const double x36 = c3*x35;
-    const double x37 = -s3*x26 + x36;
-    const double x38 = s3*x35;
-    const double x39 = c4*c4;
-    const double x41 = 0.00209602 + 0.00033999999999999997*x21 + x19*x24;
-    const double x42 = s4*s4;
-    const double x43 = 0.0004 + x23;
-    const double x44 = 0.00209602 + x43;
-    const double x47 = 0.066 - 0.8662*x30;
-    const double x48 = 0.2589303125 + x39*x41 + x42*x44 + x47;
-    const double x49 = c3*x48 - x38;
-    const double x51 = -0.025374999999999998 + x16;
-    const double x52 = s3*x51;
-    const double x53 = 0.877375 + x29;
-    const double x54 = -x53;
-    const double x55 = c3*x54 + x52;
-    const double x56 = -0.0070992 - 0.4318*x55 + c3*x37 + s3*x49;
-    const double x59 = c3*x51;
-    const double x60 = -s3*x54 + x59;
-    const double x61 = 0.8636*x60;
-    const double x64 = 0.4331*x7;
-    const double x65 = 0.004704000000000001 - s4*x33 + x64;
-    const double x66 = 0.0203*x7 + c4*s4*x41 - c4*s4*x44;
-    const double x67 = -c3*x66 + s3*x65;
-    const double x68 = -0.2435*(c2*(-0.10439999999999999 - x55) - s2*(3.79559 + x60))
-        - c2*(0.0934*x55 + 0.0016703999999999998 + c3*x65 + s3*x66) - s2*(0.0934*x60 - 0.4318*x8
-        + 0.262928426 - x67);
-    const double x69 = c3*x53 - x52;
-    const double x70 = s3*x53 + x59;
-    const double x71 = -0.2435*(c2*x69 - s2*x70) - c2*(-0.0934*x69 + c3*x65 + s3*x66)
-        - s2*(0.0934*x70 - x67);
-    const double x72 = -0.0934*x7;
-    const double x73 = -x34;
-    const double x74 = -x17 - x25;
-    const double x75 = -0.2435*(0.0028799999999999997*s5*s4*s3*s2 - c3*c2*x7) - c2*(-0.4318*x16
-        - c3*x72 + c3*x74 + s3*x73) - s2*(c3*x73 + s3*x72 - s3*x74);
-    const double x76 = c4*c3;
-    const double x77 = -s3*x15 + x28*x76;
-    const double x78 = c4*s3*x28 + c3*x15;
-    const double x79 = s4*x28;
-    const double x80 = -0.0203*x79;
-    const double x81 = -0.4331*x79 - s4*x43;
-    const double x82 = -0.2435*(c2*x77 - s2*x78) - c2*(-0.0934*x77 - 0.4318*x79 - c3*x80 + s3*x81)
-        - s2*(0.0934*x78 + c3*x81 + s3*x80);
-    const double x83 = 4e-05*c5;
-    const double x84 = -c2*(4e-05*c4*s5*s3 - c3*x83) - s2*(4e-05*s5*x76 + s3*x83);
-    const double x85 = 0.258504625 + x18 + x39*x44 + x41*x42 + x47;
-    const double x86 = 0.4318*x70 + x85;
-    const double x87 = -s4*x33 + x64;
-    const double x88 = -0.4318*s3*x7 - x87;
-    const double x89 = 0.4331*c4*x28 - 0.0203*x15 + c4*x43;
-    const double x90 = 0.4318*x78 + x89;
-    const double x91 = 4e-05*x6;
-    const double x92 = -x87;
-    const double x93 = puma560_fixed_sign(dq[0]);
-    const double x94 = 9.81*s2;
-    const double x95 = 0.068*dq[1];
-    const double x96 = dq[0]*s2;
-    const double x97 = -0.016*x96 + x95;
-    const double x98 = c2*dq[0];
-    const double x99 = 0.068*x98 - 0.006*x96;
-    const double x100 = -0.016*dq[0]*dq[1]*s2 - dq[1]*x97 - x94 - x98*x99;
-    const double x101 = c3*x96;
-    const double x102 = s3*x98;
-    const double x103 = -x101 - x102;
-    const double x104 = x103*x103;
-    const double x105 = -9.81*c2;
-    const double x106 = dq[0]*dq[0];
-    const double x107 = c2*s2*x106;
-    const double x108 = 0.4318*x107 + x105;
-    const double x109 = c3*x108;
-    const double x110 = dq[1] + dq[2];
-    const double x111 = c3*x98;
-    const double x112 = s3*x96;
-    const double x113 = x111 - x112;
-    const double x114 = -x113;
-    const double x115 = 0.014*x114 + 0.07*x110;
-    const double x116 = -dq[1]*x111 + dq[1]*x112 + dq[2]*x114;
-    const double x117 = c2*c2*x106;
-    const double x118 = 0.4318*dq[1];
-    const double x119 = -0.0934*x96 + x118;
-    const double x120 = -0.0934*dq[0]*dq[1]*s2 - 0.4318*x117 - dq[1]*x119 - x94;
-    const double x121 = s3*x120;
-    const double x122 = -0.014*x116 + 0.07*x104 + x109 + x110*x115 - x121;
-    const double x123 = c4*x110 - s4*x103;
-    const double x124 = c4*x103 + s4*x110;
-    const double x125 = x110*x110;
-    const double x126 = -0.4331*x103 + 0.0203*x114;
-    const double x127 = 0.4331*x125 - x103*x126 + x109 - x121;
-    const double x128 = -x127;
-    const double x129 = c5*x128;
-    const double x130 = c3*x120 + s3*x108;
-    const double x131 = 0.0203*x125 + x114*x126 + x130;
-    const double x132 = dq[1]*x101 + dq[1]*x102 - dq[2]*x103;
-    const double x133 = x110*x114;
-    const double x134 = 0.2435*x106;
-    const double x135 = -0.0934*x117 + x118*x96 + x119*x96 + x134;
-    const double x136 = -0.4331*x116 - 0.4331*x133 - 0.0203*x103*x110 + 0.0203*x132 - x135;
-    const double x137 = c4*x131 + s4*x136;
-    const double x138 = s5*x137;
-    const double x139 = dq[4] + x123;
-    const double x140 = dq[3] + x113;
-    const double x141 = c5*x124 - s5*x140;
-    const double x142 = c6*x141 + s6*x139;
-    const double x143 = c6*x139 - s6*x141;
-    const double x144 = 0.34*(-x129 - x138) - 0.09*(-0.032*x142*x142 - 0.032*x143*x143 + x129
-        + x138);
-    const double x145 = c5*x137 - s5*x128;
-    const double x146 = c5*x140 + s5*x124;
-    const double x147 = dq[5] + x146;
-    const double x148 = x142*x147;
-    const double x149 = c4*x136 - s4*x131;
-    const double x150 = -dq[3]*x124 - s4*x116;
-    const double x151 = -x132;
-    const double x152 = -x146;
-    const double x153 = c4*x116 + dq[3]*x123;
-    const double x154 = c5*x153 + dq[4]*x152 - s5*x151;
-    const double x155 = c6*x150 - dq[5]*x142 - s6*x154;
-    const double x156 = 0.032*x148 + 0.032*x155 + c6*x145 + s6*x149;
-    const double x157 = 0.09*c6;
-    const double x158 = x143*x147;
-    const double x159 = c6*x154 + dq[5]*x143 + s6*x150;
-    const double x160 = 0.032*x158 - 0.032*x159 + c6*x149 - s6*x145;
-    const double x161 = 0.09*s6;
-    const double x162 = 0.34*x145 + x156*x157 - x160*x161;
-    const double x163 = -0.82*(0.019*x123*x123 + 0.019*x124*x124 - x127) + c5*x144 + s5*x162;
-    const double x164 = 4.8*x122 + x163;
-    const double x165 = x103*x114;
-    const double x166 = 0.014*x103*x110 + 0.014*x132 - 0.07*x165 + x130;
-    const double x167 = -0.019*x140;
-    const double x168 = 0.019*x153 + x123*x167 + x149;
-    const double x169 = 0.34*x149 + 0.82*x168 + x156*x161 + x157*x160;
-    const double x170 = -0.019*x150 + x124*x167 + x137;
-    const double x171 = 0.82*x170 + c5*x162 - s5*x144;
-    const double x172 = c4*x171 - s4*x169;
-    const double x173 = 4.8*x166 + x172;
-    const double x174 = c3*x173 - s3*x164;
-    const double x175 = -0.016*x98;
-    const double x176 = 0.006*dq[1];
-    const double x177 = -x175 - x176;
-    const double x178 = dq[1]*x175 + dq[1]*x177 + x105 + x96*x99;
-    const double x179 = c3*x164 + s3*x173;
-    const double x180 = dq[1]*x98;
-    const double x181 = c2*dq[0]*x177 - x134 - x176*x98 - x95*x96 - x96*x97;
-    const double x182 = 0.0013*x151;
-    const double x183 = x139*x141;
-    const double x184 = c5*x151 + dq[4]*x141 + s5*x153;
-    const double x185 = 4e-05*x184;
-    const double x186 = -0.00010000000000000005*x183 - 0.0003*x184 - x185;
-    const double x187 = c5*x186;
-    const double x188 = x139*x152;
-    const double x189 = 0.0028799999999999997*x156 + 0.00010999999999999999*x148 + 0.00015*x155;
-    const double x190 = -0.0028799999999999997*x160 + 4e-05*x143*x147 - 0.00015*x158 + 0.00015*x159;
-    const double x191 = 0.00010000000000000005*x188 + 0.0003*x154 + c6*x190 - s6*x189;
-    const double x192 = s5*x191;
-    const double x193 = c4*x169 + s4*x171;
-    const double x194 = 0.0672*x166 + 0.0203*x193 + 0.0125*x132 - x182 + x187 + x192;
-    const double x195 = -0.014*x104 - 0.07*x116 - x114*x115 - x135;
-    const double x196 = x124*x140;
-    const double x197 = 0.0004*x150 + c6*x189 + s6*x190;
-    const double x198 = -0.015579999999999998*x170 + 0.0018*x150 + 0.0005*x196 + x197;
-    const double x199 = 0.015579999999999998*x168 + 0.0018*x153 - 0.0005*x123*x140 + c5*x191
-        - s5*x186;
-    const double x200 = -0.0672*x122 - 0.4331*x193 + 0.066*x116 + 0.053500000000000006*x133
-        - 0.336*x195 + c4*x199 - s4*x198;
-    const double x201 = dq[1]*x96;
-    const double x202 = puma560_fixed_sign(dq[1]);
-    const double x203 = 0.4331*x172 - 0.0203*x163 - 0.053500000000000006*x165 + 0.336*x166 + c4*x198
-        + s4*x199;
-    const double x204 = puma560_fixed_sign(dq[2]);
-    const double x205 = puma560_fixed_sign(dq[3]);
-    const double x206 = puma560_fixed_sign(dq[4]);
-    const double x207 = puma560_fixed_sign(dq[5]);
-    out[0] = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x8) - c2*(-c2*(1.78971954
-        + c3*(c3*x26 + x38) + s3*(s3*x48 + x36) + x10 + x61) - s2*x56) - s2*(-c2*x56
-        - s2*(0.18785833799999999 + c3*x49 - s3*x37 + x10));
-    out[1] = x68;
-    out[2] = x71;
-    out[3] = x75;
-    out[4] = x82;
-    out[5] = x84;
-    out[6] = x68;
-    out[7] = 6.502360360025 + x61 + x85;
-    out[8] = x86;
-    out[9] = x88;
-    out[10] = x90;
-    out[11] = x91;
-    out[12] = x71;
-    out[13] = x86;
-    out[14] = 0.86242563124731 + x85;
-    out[15] = x92;
-    out[16] = x89;
-    out[17] = x91;
-    out[18] = x75;
-    out[19] = x88;
-    out[20] = x92;
-    out[21] = 0.2023536943736 + x25;
+    const double x0 = -0.002880000000000001*s5;
+    const double x1 = s4*x0;
+    const double x2 = 2.0*x1;
+    const double x3 = 0.0934*x2;
+    const double x4 = c4*x0;
+    const double x5 = 0.0406*x4;
+    const double x6 = s5*s5;
+    const double x7 = c5*c5;
+    const double x8 = 0.0015999999999999999 + 0.00024215999999999994*x6 + 4e-05*x7;
+    const double x9 = x5 + x8;
+    const double x10 = -0.002880000000000001*c5;
+    const double x11 = -0.0203*x10;
+    const double x12 = 0.00020215999999999995*c5*s5;
+    const double x13 = -x12;
+    const double x14 = 0.4331*x4 + c4*x13;
+    const double x15 = -0.010673638500000165 - x11 - x14;
+    const double x16 = c3*x15;
+    const double x17 = -s3*x9 + x16;
+    const double x18 = s3*x15;
+    const double x19 = s4*s4;
+    const double x20 = 0.4331*x10;
+    const double x21 = -2.0*x20;
+    const double x22 = c4*c4;
+    const double x23 = 0.00030000000000000035 + 0.00024215999999999994*x7 + 4e-05*x6;
+    const double x24 = 0.29957502400000086 + 0.0006421600000000001*x19 + x21 + x22*x23;
+    const double x25 = c3*x24 - x18;
+    const double x26 = -0.8617949999999996 + x10;
+    const double x27 = -0.025375000000000317 - x4;
+    const double x28 = s3*x27;
+    const double x29 = c3*x26 + x28;
+    const double x30 = -0.007099199999999999 - 0.4318*x29 + c3*x17 + s3*x25;
+    const double x31 = c3*x27;
+    const double x32 = -s3*x26 + x31;
+    const double x33 = 0.8636*x32;
+    const double x34 = 0.4331*x1;
+    const double x35 = 0.004704 + s4*x12 - x34;
+    const double x36 = 0.0006421600000000001*s4;
+    const double x37 = -0.0203*x0;
+    const double x38 = c4*s4*x23 - c4*x36 + s4*x37;
+    const double x39 = c3*x35 + s3*x38;
+    const double x40 = s3*x35;
+    const double x41 = -0.2435*(c2*(-0.10439999999999999 - x29) - s2*(3.795589999999999 + x32))
+        - c2*(0.0934*x29 + 0.0016703999999999998 + x39) - s2*(0.0934*x32 + 0.4318*x1
+        + 0.23391146599999968 + c3*x38 - x40);
+    const double x42 = -x26;
+    const double x43 = c3*x42 - x28;
+    const double x44 = s3*x42 + x31;
+    const double x45 = -0.2435*(c2*x43 - s2*x44) - c2*(-0.0934*x43 + x39) - s2*(0.0934*x44 + c3*x38
+        - x40);
+    const double x46 = c3*x0;
+    const double x47 = s3*x0;
+    const double x48 = -0.0934*s4;
+    const double x49 = 5.8464000000000015e-05*c4*s5 - x8;
+    const double x50 = -0.2435*(c2*s4*x46 - s4*s2*x47) - c2*(0.4318*x4 + c3*x49 + s3*x14 + x46*x48)
+        - s2*(c3*x14 - s3*x49 - x47*x48);
+    const double x51 = c4*x10;
+    const double x52 = -0.002880000000000001*s5*s3 - c3*x51;
+    const double x53 = -s3*x51 - x46;
+    const double x54 = s4*x11;
+    const double x55 = s4*x20 - x36;
+    const double x56 = 0.4318*s4;
+    const double x57 = -0.2435*(c2*x52 - s2*x53) - c2*(-0.0934*x52 + c3*x54 + s3*x55 + x10*x56)
+        - s2*(0.0934*x53 + c3*x55 - s3*x54);
+    const double x58 = 4e-05*c5;
+    const double x59 = 4e-05*s5;
+    const double x60 = -c2*(4e-05*c4*s5*s3 - c3*x58) - s2*(c4*c3*x59 + s3*x58);
+    const double x61 = 0.0006421600000000001*x22 + 0.313105249 + x19*x23 + x21 + x5;
+    const double x62 = 0.4318*x44 + x61;
+    const double x63 = s4*x13 + x34;
+    const double x64 = x47*x56 + x63;
+    const double x65 = -0.0006421600000000001*c4 + c4*x20 + x37;
+    const double x66 = 0.4318*x53 - x65;
+    const double x67 = s4*x59;
+    const double x68 = -x65;
+    const double x69 = puma560_fixed_sign(dq[0]);
+    const double x70 = dq[1]*dq[1];
+    const double x71 = c2*dq[0];
+    const double x72 = dq[0]*s2;
+    const double x73 = -0.10439999999999999*x72 + 3.795589999999999*x71;
+    const double x74 = dq[1] + dq[2];
+    const double x75 = x74*x74;
+    const double x76 = c3*x72;
+    const double x77 = s3*x71;
+    const double x78 = -x76 - x77;
+    const double x79 = c3*x71;
+    const double x80 = s3*x72;
+    const double x81 = x79 - x80;
+    const double x82 = -x81;
+    const double x83 = -0.8617949999999996*x78 + 0.025375000000000317*x82;
+    const double x84 = c4*x74 - s4*x78;
+    const double x85 = dq[4] + x84;
+    const double x86 = dq[3] + x81;
+    const double x87 = c4*x78 + s4*x74;
+    const double x88 = c5*x87 - s5*x86;
+    const double x89 = 0.002880000000000001*x85*x85 + 0.002880000000000001*x88*x88;
+    const double x90 = -dq[1]*x79 + dq[1]*x80 + dq[2]*x82;
+    const double x91 = -dq[3]*x87 - s4*x90;
+    const double x92 = c5*x86 + s5*x87;
+    const double x93 = -x92;
+    const double x94 = x88*x93;
+    const double x95 = 0.002880000000000001*x91 - 0.002880000000000001*x94;
+    const double x96 = 0.8617949999999996*x75 + c5*x89 + s5*x95 - x78*x83;
+    const double x97 = x85*x93;
+    const double x98 = dq[1]*x76 + dq[1]*x77 - dq[2]*x78;
+    const double x99 = -x98;
+    const double x100 = c4*x90 + dq[3]*x84;
+    const double x101 = c5*x100 + dq[4]*x93 - s5*x99;
+    const double x102 = -0.002880000000000001*x101 - 0.002880000000000001*x97;
+    const double x103 = s4*x102;
+    const double x104 = c5*x95 - s5*x89;
+    const double x105 = 0.025375000000000317*x75 + c4*x104 - x103 + x82*x83;
+    const double x106 = c3*x96 + s3*x105;
+    const double x107 = s3*x96;
+    const double x108 = dq[0]*dq[0];
+    const double x109 = 0.2435*x108;
+    const double x110 = 0.007099199999999999*x72 + 0.0016703999999999998*dq[1];
+    const double x111 = -0.0016703999999999998*x71 - 0.23391146599999968*x72
+        + 1.748114001999999*dq[1];
+    const double x112 = 0.29957502400000086*x78 - 0.010673638500000165*x82;
+    const double x113 = 0.4318*dq[1];
+    const double x114 = c2*c2*x108;
+    const double x115 = -0.0934*x72 + x113;
+    const double x116 = -0.0934*x114 + x109 + x113*x72 + x115*x72;
+    const double x117 = -x116;
+    const double x118 = c4*x102 + s4*x104;
+    const double x119 = 0.004704*x82 + 0.313105249*x74;
+    const double x120 = 4e-05*(c5*x99 + dq[4]*x88 + s5*x100);
+    const double x121 = -0.0004000000000000002*x85*x88 - x120;
+    const double x122 = dq[5] + x92;
+    const double x123 = 4e-05*x122;
+    const double x124 = x123*(c6*x88 + s6*x85);
+    const double x125 = c6*x85 - s6*x88;
+    const double x126 = 0.0203*x82 - 0.4331*x78;
+    const double x127 = 9.81*c2;
+    const double x128 = 0.4318*c2*s2*x108 - x127;
+    const double x129 = 9.81*s2;
+    const double x130 = -0.0934*dq[0]*dq[1]*s2 - 0.4318*x114 - dq[1]*x115 - x129;
+    const double x131 = c3*x130 + s3*x128;
+    const double x132 = 0.0203*x75 + x126*x82 + x131;
+    const double x133 = x74*x82;
+    const double x134 = -0.0203*x74*x78 + 0.0203*x98 - 0.4331*x133 - 0.4331*x90 - x116;
+    const double x135 = -0.002880000000000001*(c4*x134 - s4*x132) + 0.0006421600000000001*x97
+        + 0.00024215999999999994*x101 + c6*x123*x125 + s6*x124;
+    const double x136 = 0.00030000000000000035*x84*x87 - 0.0015999999999999999*x99 + c5*x121
+        + s5*x135;
+    const double x137 = 0.025375000000000317*x117 + 0.0203*x118 - 0.010673638500000165*x90
+        + x112*x74 - x119*x78 + x136;
+    const double x138 = 0.004704*x74 - 0.010673638500000165*x78;
+    const double x139 = 0.0015999999999999999*x86;
+    const double x140 = c3*x128 - s3*x130;
+    const double x141 = -0.002880000000000001*(c5*(c4*x132 + s4*x134) - s5*(-0.4331*x75 + x126*x78
+        - x140)) - 0.0006421600000000001*x91 + 0.00024215999999999994*x94 - 4e-05*s6*x122*x125
+        + c6*x124;
+    const double x142 = 0.00030000000000000035*x86*x87 - x139*x87 - x141;
+    const double x143 = 0.00030000000000000035*x100 + c5*x135 - s5*x121 + x139*x84;
+    const double x144 = 0.29957502400000086*x90 - 0.8617949999999996*x117 - 0.4331*x118
+        - 0.010673638500000165*x98 + c4*x143 - s4*x142 + x119*x82 - x138*x74;
+    const double x145 = -0.007099199999999999*x71;
+    const double x146 = 0.23391146599999968*dq[1] + 1.6018612020000011*x72 - x145;
+    const double x147 = puma560_fixed_sign(dq[1]);
+    const double x148 = 0.8617949999999996*x131 - 0.025375000000000317*x140 + 0.004704*x98
+        - 0.0203*(c5*x89 + s5*x95) + 0.4331*(c4*x104 - x103) + c4*x142 + s4*x143 - x112*x82
+        + x138*x78;
+    const double x149 = puma560_fixed_sign(dq[2]);
+    const double x150 = puma560_fixed_sign(dq[3]);
+    const double x151 = puma560_fixed_sign(dq[4]);
+    const double x152 = puma560_fixed_sign(dq[5]);
+    out[0] = -0.2435*x2 + 4.294245869374112 - c2*(-c2*(c3*(c3*x9 + x18) + s3*(s3*x24 + x16) + x3
+        + x33) - s2*x30) - s2*(-c2*x30 - s2*(-1.6018612020000011 + c3*x25 - s3*x17 + x3));
+    out[1] = x41;
+    out[2] = x45;
+    out[3] = x50;
+    out[4] = x57;
+    out[5] = x60;
+    out[6] = x41;
+    out[7] = 6.502360360024999 + x33 + x61;
+    out[8] = x62;
+    out[9] = x64;
+    out[10] = x66;
+    out[11] = x67;
+    out[12] = x45;
+    out[13] = x62;
+    out[14] = 0.86242563124731 + x61;
+    out[15] = x63;
+    out[16] = x68;
+    out[17] = x67;
+    out[18] = x50;
+    out[19] = x64;
+    out[20] = x63;
+    out[21] = 0.2023536943736 + x8;
     out[22] = 0.0;
-    out[23] = x83;
-    out[24] = x82;
-    out[25] = x90;
-    out[26] = x89;
+    out[23] = x58;
+    out[24] = x57;
+    out[25] = x66;
+    out[26] = x68;
     out[27] = 0.0;
-    out[28] = 0.181052127515 + x43;
+    out[28] = 0.181694287515;
     out[29] = 0.0;
-    out[30] = x84;
-    out[31] = x91;
-    out[32] = x91;
-    out[33] = x83;
+    out[30] = x60;
+    out[31] = x67;
+    out[32] = x67;
+    out[33] = x58;
     out[34] = 0.0;
     out[35] = 0.20586599086;
-    out[36] = -0.2435*(c2*(17.4*x100 + x174) - s2*(17.4*x178 + x179)) - 1.252222*x93*x93
-        + 25.9836065*x93 + 5.8018217679508*dq[0] - c2*(-0.0934*x174 - 0.4318*(4.8*x195 + x193)
-        + 0.933*x201 - 0.2784*x100 - 1.1832*x181 + c3*x194 + s3*x200) - s2*(0.0934*x179
-        + 0.10439999999999999*x181 + 0.2784*x178 - 0.669*x180 + 0.524*c2*dq[0]*dq[1] + c3*x200
-        - s3*x194);
-    out[37] = 0.4318*x179 - 0.10439999999999999*x100 + 1.1832*x178 + 2.9649125*x202*x202
-        + 10.6197775*x202 + 9.496868641825*dq[1] + 0.394*x107 + x203;
-    out[38] = 0.72503505*x204*x204 + 6.36419655*x204 + 3.9804259903722*dq[2] + x203;
-    out[39] = -0.21670374*x205*x205 + 1.06831142*x205 + 0.411645229697152*dq[3] + x182 - x187
-        - x192;
-    out[40] = -0.18843826*x206*x206 + 0.85444524*x206 + 0.4272830209354*dq[4] + x197;
-    out[41] = -0.25076322*x207*x207 + 0.55443978*x207 + 0.2158232532732*dq[5] + x185;
+    out[36] = -0.2435*(c2*(-3.795589999999999*x70 + c3*x105 - x107 - x71*x73)
+        - s2*(-0.10439999999999999*x70 + x106 + x72*x73)) - 1.252222*x69*x69 + 25.9836065*x69
+        + 5.8018217679508*dq[0] - c2*(-0.0934*(c3*x105 - x107) - 0.4318*(-0.8617949999999996*x133
+        - 0.8617949999999996*x90 - 0.025375000000000317*x74*x78 + 0.025375000000000317*x98 + x118)
+        + 3.795589999999999*x109 + c3*x137 - dq[1]*x145 + dq[1]*x146 + s3*x144 + x111*x72)
+        - s2*(0.0934*x106 - 0.007099199999999999*dq[0]*dq[1]*s2 - 0.10439999999999999*x109
+        + 1.6018612020000011*dq[1]*x71 + c3*x144 - dq[1]*x110 - s3*x137 - x111*x71);
+    out[37] = 0.4318*x106 + 0.0016703999999999998*dq[1]*x72 - 0.23391146599999968*dq[1]*x71
+        + 0.10439999999999999*x129 - 3.795589999999999*x127 + 2.9649125*x147*x147 + 10.6197775*x147
+        + 9.496868641825*dq[1] - x110*x72 + x146*x71 + x148;
+    out[38] = 0.72503505*x149*x149 + 6.36419655*x149 + 3.9804259903722*dq[2] + x148;
+    out[39] = -0.21670374*x150*x150 + 1.06831142*x150 + 0.411645229697152*dq[3] - x136;
+    out[40] = -0.18843826*x151*x151 + 0.85444524*x151 + 0.4272830209354*dq[4] - x141;
+    out[41] = -0.25076322*x152*x152 + 0.55443978*x152 + 0.2158232532732*dq[5] + x120;
 }
 
 /**
@@ -2150,7 +2097,7 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
  *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 516 (add 209, mul 291, div 0, calls 16)
+ *   operations: 474 (add 190, mul 268, div 0, calls 16)
  */
 void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
                                     const double dq[PUMA560_FIXED_NQ],
@@ -2169,139 +2116,122 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
     const double x0 = puma560_fixed_sign(dq[0]);
-    const double x1 = dq[0]*s2;
-    const double x2 = 0.068*dq[1] - 0.016*x1;
-    const double x3 = c2*ddq[0];
-    const double x4 = dq[0]*dq[1]*s2 - x3;
-    const double x5 = c2*dq[0];
-    const double x6 = 0.068*x5 - 0.006*x1;
-    const double x7 = 9.81*s2 + 0.2435*x3;
-    const double x8 = 17.4*(-0.016*x4 - 0.006*ddq[1] - dq[1]*x2 - x5*x6 - x7);
-    const double x9 = -c3*x1 - s3*x5;
-    const double x10 = x9*x9;
-    const double x11 = dq[1] + dq[2];
-    const double x12 = c3*x5 - s3*x1;
-    const double x13 = -x12;
-    const double x14 = 0.014*x13 + 0.07*x11;
-    const double x15 = ddq[0]*s2;
-    const double x16 = dq[0]*dq[1];
-    const double x17 = c2*x16;
-    const double x18 = -x15 - x17;
-    const double x19 = c3*x18 + dq[2]*x13 + s3*x4;
-    const double x20 = dq[0]*dq[0];
-    const double x21 = c2*s2*x20;
-    const double x22 = -9.81*c2 + 0.2435*x15;
-    const double x23 = 0.4318*ddq[1] + 0.4318*x21 + 0.0934*x17 + 0.0934*x18 + x22;
-    const double x24 = c3*x23;
-    const double x25 = 0.4318*dq[1] - 0.0934*x1;
-    const double x26 = c2*c2*x20;
-    const double x27 = -0.4318*x26 - 0.0934*x4 - dq[1]*x25 - x7;
-    const double x28 = s3*x27;
-    const double x29 = 4.8*(-0.014*x19 + 0.07*x10 + x11*x14 + x24 - x28);
-    const double x30 = c4*x11 - s4*x9;
-    const double x31 = c4*x9 + s4*x11;
-    const double x32 = ddq[1] + ddq[2];
-    const double x33 = x11*x11;
-    const double x34 = 0.0203*x13 - 0.4331*x9;
-    const double x35 = -0.0203*x32 + 0.4331*x33 + x24 - x28 - x34*x9;
-    const double x36 = -x35;
-    const double x37 = c5*x36;
-    const double x38 = c3*x27 + s3*x23;
-    const double x39 = 0.0203*x33 + 0.4331*x32 + x13*x34 + x38;
-    const double x40 = -c3*x4 + dq[2]*x9 + s3*x18;
-    const double x41 = -x40;
-    const double x42 = x11*x13;
-    const double x43 = 0.2435*x20;
-    const double x44 = 0.4318*x4 - 0.0934*x26 + x1*x25 + x43;
-    const double x45 = -0.0203*x11*x9 + 0.0203*x41 - 0.4331*x19 - 0.4331*x42 - x44;
-    const double x46 = c4*x39 + s4*x45;
-    const double x47 = s5*x46;
-    const double x48 = dq[4] + x30;
-    const double x49 = dq[3] + x12;
-    const double x50 = c5*x31 - s5*x49;
-    const double x51 = c6*x50 + s6*x48;
-    const double x52 = c6*x48 - s6*x50;
-    const double x53 = 0.34*(-x37 - x47) - 0.09*(-0.032*x51*x51 - 0.032*x52*x52 + x37 + x47);
-    const double x54 = c5*x46 - s5*x36;
-    const double x55 = c5*x49 + s5*x31;
-    const double x56 = dq[5] + x55;
-    const double x57 = x51*x56;
-    const double x58 = dq[3]*x31;
-    const double x59 = s4*x19;
-    const double x60 = c4*x32 + ddq[4] - x58 - x59;
-    const double x61 = -x55;
-    const double x62 = ddq[3] + x40;
-    const double x63 = c4*x19 + dq[3]*x30 + s4*x32;
-    const double x64 = c5*x63 + dq[4]*x61 - s5*x62;
-    const double x65 = c6*x60 - dq[5]*x51 - s6*x64;
-    const double x66 = c4*x45 - s4*x39;
-    const double x67 = 0.032*x57 + 0.032*x65 + c6*x54 + s6*x66;
-    const double x68 = 0.09*c6;
-    const double x69 = x52*x56;
-    const double x70 = c6*x64 + dq[5]*x52 + s6*x60;
-    const double x71 = 0.032*x69 - 0.032*x70 + c6*x66 - s6*x54;
-    const double x72 = 0.09*s6;
-    const double x73 = 0.34*x54 + x67*x68 - x71*x72;
-    const double x74 = -0.82*(0.019*x30*x30 + 0.019*x31*x31 - x35) + c5*x53 + s5*x73;
-    const double x75 = x29 + x74;
-    const double x76 = x13*x9;
-    const double x77 = 4.8*(0.014*x11*x9 + 0.014*x41 + 0.07*x32 - 0.07*x76 + x38);
-    const double x78 = -0.019*x49;
-    const double x79 = 0.82*(0.019*x63 + x30*x78 + x66);
-    const double x80 = 0.34*x66 + x67*x72 + x68*x71 + x79;
-    const double x81 = c4*x32 - x58 - x59;
-    const double x82 = 0.82*(-0.019*x81 + x31*x78 + x46);
-    const double x83 = c5*x73 - s5*x53 + x82;
-    const double x84 = c4*x83 - s4*x80;
-    const double x85 = x77 + x84;
-    const double x86 = c3*x85 - s3*x75;
-    const double x87 = 0.016*x5 - 0.006*dq[1];
-    const double x88 = 17.4*(0.068*ddq[1] + 0.016*x18 + dq[1]*x87 + x1*x6 + x22);
-    const double x89 = c3*x75 + s3*x85;
-    const double x90 = 17.4*(-0.068*x4 + 0.006*x18 + c2*dq[0]*x87 - x1*x2 - x43);
-    const double x91 = 0.0013*x62;
-    const double x92 = x48*x50;
-    const double x93 = c5*x62 + dq[4]*x50 + s5*x63;
-    const double x94 = 4e-05*(ddq[5] + x93);
-    const double x95 = -0.00010000000000000005*x92 - 0.0003*x93 - x94;
-    const double x96 = c5*x95;
-    const double x97 = x48*x61;
-    const double x99 = 0.00010999999999999999*x57 + 0.00015*x65 + 0.0028799999999999997*x67;
-    const double x100 = 4e-05*x52*x56 - 0.00015*x69 + 0.00015*x70 - 0.0028799999999999997*x71;
-    const double x101 = 0.00010000000000000005*x97 + 0.0003*x64 + c6*x100 - s6*x99;
-    const double x102 = s5*x101;
-    const double x103 = c4*x80 + s4*x83;
-    const double x104 = 0.0203*x103 + 0.0125*x41 + 0.014*x77 + x102 - x91 + x96;
-    const double x105 = 4.8*(-0.014*x10 - 0.07*x19 - x13*x14 - x44);
-    const double x106 = x31*x49;
-    const double x107 = 0.0004*x60 + c6*x99 + s6*x100;
-    const double x108 = -0.019*x82 + 0.0005*x106 + 0.0018*x81 + x107;
-    const double x109 = 0.019*x79 - 0.0005*x30*x49 + 0.0018*x63 + c5*x101 - s5*x95;
-    const double x110 = -0.4331*x103 + 0.066*x19 + 0.053500000000000006*x42 - 0.014*x29 - 0.07*x105
-        + c4*x109 - s4*x108;
-    const double x111 = s2*x16;
-    const double x112 = puma560_fixed_sign(dq[1]);
-    const double x113 = -0.0203*x74 + 0.4331*x84 + 0.066*x32 - 0.053500000000000006*x76 + 0.07*x77
-        + c4*x108 + s4*x109;
-    const double x114 = puma560_fixed_sign(dq[2]);
-    const double x115 = puma560_fixed_sign(dq[3]);
-    const double x116 = puma560_fixed_sign(dq[4]);
-    const double x117 = puma560_fixed_sign(dq[5]);
-    out[0] = -1.252222*x0*x0 + 25.9836065*x0 + 5.8018217679508*dq[0] + 1.49076360437411*ddq[0]
-        - 0.2435*(c2*(x8 + x86) - s2*(x88 + x89)) - c2*(-0.068*x90 - 0.016*x8 + 0.524*x4
-        + 0.40900000000000003*x111 - 0.4318*(x103 + x105) - 0.0934*x86 + c3*x104 + s3*x110)
-        - s2*(0.016*x88 + 0.006*x90 + 0.13*x18 - 0.015000000000000013*x17 + 0.0934*x89 + c3*x110
-        - s3*x104);
-    out[1] = 0.068*x88 - 0.006*x8 + 2.9649125*x112*x112 + 10.6197775*x112 + 5.293246358025*ddq[1]
-        + 9.496868641825*dq[1] + 0.394*x21 + 0.4318*x89 + x113;
-    out[2] = 0.72503505*x114*x114 + 6.36419655*x114 + 3.9804259903722*dq[2]
-        + 0.86242563124731*ddq[2] + x113;
-    out[3] = -0.21670374*x115*x115 + 1.06831142*x115 + 0.2023536943736*ddq[3]
-        + 0.411645229697152*dq[3] - x102 + x91 - x96;
-    out[4] = -0.18843826*x116*x116 + 0.85444524*x116 + 0.181052127515*ddq[4] + 0.4272830209354*dq[4]
-        + x107;
-    out[5] = -0.25076322*x117*x117 + 0.55443978*x117 + 0.20582599086*ddq[5] + 0.2158232532732*dq[5]
-        + x94;
+    const double x1 = dq[1]*dq[1];
+    const double x2 = c2*dq[0];
+    const double x3 = dq[0]*s2;
+    const double x4 = 3.795589999999999*x2 - 0.10439999999999999*x3;
+    const double x5 = ddq[1] + ddq[2];
+    const double x6 = dq[1] + dq[2];
+    const double x7 = x6*x6;
+    const double x8 = -c3*x3 - s3*x2;
+    const double x9 = c3*x2 - s3*x3;
+    const double x10 = -x9;
+    const double x11 = -0.8617949999999996*x8 + 0.025375000000000317*x10;
+    const double x12 = c4*x6 - s4*x8;
+    const double x13 = dq[4] + x12;
+    const double x14 = dq[3] + x9;
+    const double x15 = c4*x8 + s4*x6;
+    const double x16 = c5*x15 - s5*x14;
+    const double x17 = 0.002880000000000001*x13*x13 + 0.002880000000000001*x16*x16;
+    const double x18 = c2*ddq[0];
+    const double x19 = dq[0]*dq[1]*s2 - x18;
+    const double x20 = ddq[0]*s2;
+    const double x21 = c2*dq[0]*dq[1];
+    const double x22 = -x20 - x21;
+    const double x23 = c3*x22 + dq[2]*x10 + s3*x19;
+    const double x24 = c4*x5 + ddq[4] - dq[3]*x15 - s4*x23;
+    const double x25 = c5*x14 + s5*x15;
+    const double x26 = -x25;
+    const double x27 = x16*x26;
+    const double x28 = 0.002880000000000001*x24 - 0.002880000000000001*x27;
+    const double x29 = c5*x17 + s5*x28;
+    const double x30 = 0.8617949999999996*x7 - 0.025375000000000317*x5 - x11*x8 + x29;
+    const double x31 = x13*x26;
+    const double x32 = -c3*x19 + dq[2]*x8 + s3*x22;
+    const double x33 = ddq[3] + x32;
+    const double x34 = c4*x23 + dq[3]*x12 + s4*x5;
+    const double x35 = c5*x34 + dq[4]*x26 - s5*x33;
+    const double x36 = -0.002880000000000001*x31 - 0.002880000000000001*x35;
+    const double x37 = s4*x36;
+    const double x38 = c5*x28 - s5*x17;
+    const double x39 = 0.8617949999999996*x5 + 0.025375000000000317*x7 + c4*x38 + x10*x11 - x37;
+    const double x40 = c3*x30 + s3*x39;
+    const double x41 = s3*x30;
+    const double x42 = dq[0]*dq[0];
+    const double x43 = 0.2435*x42;
+    const double x44 = 0.0016703999999999998*dq[1] + 0.007099199999999999*x3;
+    const double x45 = -0.0016703999999999998*x2 + 1.748114001999999*dq[1] - 0.23391146599999968*x3;
+    const double x46 = 0.29957502400000086*x8 - 0.010673638500000165*x10;
+    const double x47 = c2*c2*x42;
+    const double x48 = -0.0934*x3 + 0.4318*dq[1];
+    const double x49 = -0.0934*x47 + 0.4318*x19 + x3*x48 + x43;
+    const double x50 = -x49;
+    const double x51 = c4*x36 + s4*x38;
+    const double x52 = 0.004704*x10 + 0.313105249*x6;
+    const double x53 = 4e-05*(c5*x33 + ddq[5] + dq[4]*x16 + s5*x34);
+    const double x54 = -0.0004000000000000002*x13*x16 - x53;
+    const double x55 = dq[5] + x25;
+    const double x56 = 4e-05*x55;
+    const double x57 = x56*(c6*x16 + s6*x13);
+    const double x58 = c6*x13 - s6*x16;
+    const double x59 = x56*x58;
+    const double x60 = 0.0203*x10 - 0.4331*x8;
+    const double x61 = 9.81*c2;
+    const double x62 = 0.0934*x21 + 0.0934*x22 + 0.4318*c2*s2*x42 + 0.4318*ddq[1] + 0.2435*x20
+        - x61;
+    const double x63 = 9.81*s2 + 0.2435*x18;
+    const double x64 = -0.0934*x19 - 0.4318*x47 - dq[1]*x48 - x63;
+    const double x65 = c3*x64 + s3*x62;
+    const double x66 = 0.0203*x7 + 0.4331*x5 + x10*x60 + x65;
+    const double x67 = -x32;
+    const double x68 = x10*x6;
+    const double x69 = -0.0203*x6*x8 + 0.0203*x67 - 0.4331*x23 - 0.4331*x68 - x49;
+    const double x70 = 0.00024215999999999994*x35 + 0.0006421600000000001*x31
+        - 0.002880000000000001*(c4*x69 - s4*x66) + c6*x59 + s6*x57;
+    const double x71 = -0.0015999999999999999*x33 + 0.00030000000000000035*x12*x15 + c5*x54
+        + s5*x70;
+    const double x72 = -0.010673638500000165*x23 + 0.004704*x5 + 0.0203*x51
+        + 0.025375000000000317*x50 + x46*x6 - x52*x8 + x71;
+    const double x73 = -0.010673638500000165*x8 + 0.004704*x6;
+    const double x74 = 0.0015999999999999999*x14;
+    const double x75 = 0.00024215999999999994*x27;
+    const double x76 = c6*x57;
+    const double x77 = c3*x62 - s3*x64;
+    const double x78 = -0.002880000000000001*(c5*(c4*x66 + s4*x69) - s5*(0.0203*x5 - 0.4331*x7
+        + x60*x8 - x77));
+    const double x79 = 4e-05*s6*x55*x58 + 0.0006421600000000001*x24 + 0.00030000000000000035*x14*x15
+        - x15*x74 - x75 - x76 - x78;
+    const double x80 = 0.00030000000000000035*x34 + c5*x70 - s5*x54 + x12*x74;
+    const double x81 = 0.29957502400000086*x23 - 0.010673638500000165*x67 - 0.4331*x51
+        - 0.8617949999999996*x50 + c4*x80 - s4*x79 + x10*x52 - x6*x73;
+    const double x82 = 1.6018612020000011*x3 + 0.007099199999999999*x2 + 0.23391146599999968*dq[1];
+    const double x83 = puma560_fixed_sign(dq[1]);
+    const double x84 = 0.004704*x67 + 0.313105249*x5 - 0.0203*x29 + 0.4331*(c4*x38 - x37)
+        + 0.8617949999999996*x65 - 0.025375000000000317*x77 + c4*x79 + s4*x80 - x10*x46 + x73*x8;
+    const double x85 = puma560_fixed_sign(dq[2]);
+    const double x86 = puma560_fixed_sign(dq[3]);
+    const double x87 = puma560_fixed_sign(dq[4]);
+    const double x88 = puma560_fixed_sign(dq[5]);
+    out[0] = -1.252222*x0*x0 + 25.9836065*x0 + 5.8018217679508*dq[0] + 4.294245869374112*ddq[0]
+        - 0.2435*(c2*(-3.795589999999999*x1 - 0.10439999999999999*ddq[1] + c3*x39 - x2*x4 - x41)
+        - s2*(3.795589999999999*ddq[1] - 0.10439999999999999*x1 + x3*x4 + x40))
+        - c2*(3.795589999999999*x43 - 0.0934*(c3*x39 - x41) - 0.4318*(-0.8617949999999996*x23
+        - 0.8617949999999996*x68 - 0.025375000000000317*x6*x8 + 0.025375000000000317*x67 + x51)
+        + 0.0016703999999999998*ddq[1] - 0.007099199999999999*x22 + c3*x72 + dq[1]*x82 + s3*x81
+        + x3*x45) - s2*(-0.10439999999999999*x43 + 0.0934*x40 - 1.6018612020000011*x22
+        - 0.007099199999999999*x19 + 0.23391146599999968*ddq[1] + c3*x81 - dq[1]*x44 - s3*x72
+        - x2*x45);
+    out[1] = 3.795589999999999*(0.2435*ddq[0]*s2 - x61) + 0.10439999999999999*x63 + 0.4318*x40
+        + 2.9649125*x83*x83 + 10.6197775*x83 + 6.502360360024999*ddq[1] + 9.496868641825*dq[1]
+        + 0.0016703999999999998*x19 + 0.23391146599999968*x22 + x2*x82 - x3*x44 + x84;
+    out[2] = 0.72503505*x85*x85 + 6.36419655*x85 + 3.9804259903722*dq[2] + 0.86242563124731*ddq[2]
+        + x84;
+    out[3] = -0.21670374*x86*x86 + 1.06831142*x86 + 0.2023536943736*ddq[3] + 0.411645229697152*dq[3]
+        - x71;
+    out[4] = 0.0006421600000000001*x24 - 0.18843826*x87*x87 + 0.85444524*x87 + 0.181052127515*ddq[4]
+        + 0.4272830209354*dq[4] + s6*x59 - x75 - x76 - x78;
+    out[5] = -0.25076322*x88*x88 + 0.55443978*x88 + 0.20582599086*ddq[5] + 0.2158232532732*dq[5]
+        + x53;
 }
 
 /**
@@ -2313,7 +2243,7 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
  *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x12, column-major (element (i, j) at out[i + 6*j])
- *   operations: 2777 (add 1152, mul 1615, div 0, calls 10)
+ *   operations: 2047 (add 843, mul 1194, div 0, calls 10)
  */
 void puma560_fixed_inverse_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
                                                 const double dq[PUMA560_FIXED_NQ],
@@ -2332,851 +2262,664 @@ void puma560_fixed_inverse_dynamics_derivatives(const double q[PUMA560_FIXED_NQ]
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x0 = ddq[0]*s2;
-    const double x1 = dq[0]*dq[1];
-    const double x2 = c2*x1;
-    const double x3 = x0 + x2;
-    const double x4 = -x3;
-    const double x5 = c3*s2;
-    const double x6 = dq[0]*x5;
-    const double x7 = c2*s3;
-    const double x8 = dq[0]*x7;
-    const double x9 = x6 + x8;
-    const double x10 = -x9;
-    const double x11 = x10*x10;
-    const double x12 = dq[1] + dq[2];
-    const double x13 = -0.07*x12;
-    const double x14 = c3*c2;
+    const double x0 = 3.795589999999999*c2;
+    const double x1 = 0.10439999999999999*s2;
+    const double x2 = dq[0]*x0 - dq[0]*x1;
+    const double x3 = s2*x2;
+    const double x4 = dq[0]*x3;
+    const double x5 = dq[1]*dq[1];
+    const double x6 = ddq[1] + ddq[2];
+    const double x7 = dq[1] + dq[2];
+    const double x8 = x7*x7;
+    const double x9 = c3*s2;
+    const double x10 = c2*s3;
+    const double x11 = dq[0]*x10 + dq[0]*x9;
+    const double x12 = -x11;
+    const double x13 = c3*c2;
+    const double x14 = dq[0]*x13;
     const double x15 = s3*s2;
-    const double x16 = dq[0]*x14 - dq[0]*x15;
-    const double x17 = -x16;
-    const double x18 = 0.014*x17 - x13;
-    const double x19 = c2*ddq[0];
-    const double x20 = dq[0]*dq[1]*s2 - x19;
-    const double x21 = dq[2]*x17 + s3*x20;
-    const double x22 = c3*x4 + x21;
-    const double x23 = 0.4318*s2;
-    const double x24 = dq[0]*dq[0];
-    const double x25 = c2*x23*x24;
-    const double x26 = 9.81*c2;
-    const double x27 = 0.2435*x0 - x26;
-    const double x28 = 0.0934*x2 + x27;
-    const double x29 = 0.4318*ddq[1] + 0.0934*x4 + x25 + x28;
-    const double x30 = c3*x29;
-    const double x31 = 0.4318*dq[1];
-    const double x32 = dq[0]*s2;
-    const double x33 = -0.0934*x32 + x31;
-    const double x34 = c2*c2;
-    const double x35 = x24*x34;
-    const double x36 = 9.81*s2 + 0.2435*x19;
-    const double x37 = 0.4318*x35 + 0.0934*x20 + x36;
-    const double x38 = -dq[1]*x33 - x37;
-    const double x39 = s3*x38;
-    const double x40 = 4.8*(0.07*x11 - 0.014*x22 + x12*x18 + x30 - x39);
-    const double x41 = c4*x12;
-    const double x42 = s4*x10;
-    const double x43 = x41 - x42;
-    const double x44 = s4*x12;
-    const double x45 = c4*x10;
-    const double x46 = x44 + x45;
-    const double x47 = ddq[1] + ddq[2];
-    const double x48 = x12*x12;
-    const double x49 = -0.4331*x10 + 0.0203*x17;
-    const double x50 = x30 - x39;
-    const double x51 = 0.4331*x48 - 0.0203*x47 - x10*x49 + x50;
-    const double x52 = -x51;
-    const double x53 = c5*x52;
-    const double x54 = x17*x49;
-    const double x55 = c3*x38 + s3*x29;
-    const double x56 = 0.4331*x47 + 0.0203*x48 + x54 + x55;
-    const double x57 = c3*x20;
-    const double x58 = s3*x4;
-    const double x59 = dq[2]*x10 - x57 + x58;
-    const double x60 = -x59;
-    const double x61 = 0.4331*x17;
-    const double x62 = 0.2435*x24;
-    const double x63 = s2*x33;
-    const double x64 = 0.4318*x20 - 0.0934*x35 + dq[0]*x63 + x62;
-    const double x65 = -0.4331*x22 - 0.0203*x10*x12 + 0.0203*x60 - x12*x61 - x64;
-    const double x66 = c4*x56 + s4*x65;
-    const double x67 = s5*x66;
-    const double x68 = -x53 - x67;
-    const double x69 = 0.34*x68;
-    const double x70 = dq[4] + x43;
-    const double x71 = s6*x70;
-    const double x72 = dq[3] + x16;
-    const double x73 = c5*x46 - s5*x72;
-    const double x74 = c6*x73;
-    const double x75 = x71 + x74;
-    const double x76 = c6*x70;
-    const double x77 = s6*x73;
-    const double x78 = x76 - x77;
-    const double x79 = -0.09*(-0.032*x75*x75 - 0.032*x78*x78 + x53 + x67) + x69;
-    const double x80 = s5*x52;
-    const double x81 = c5*x66;
-    const double x82 = -x80 + x81;
-    const double x83 = dq[3]*x46;
-    const double x84 = s4*x22;
-    const double x85 = c4*x47 - x84;
-    const double x86 = ddq[4] - x83 + x85;
-    const double x87 = c5*x72 + s5*x46;
-    const double x88 = -x87;
-    const double x89 = ddq[3] + x59;
-    const double x90 = c4*x22 + dq[3]*x43 + s4*x47;
-    const double x91 = c5*x90 + dq[4]*x88 - s5*x89;
-    const double x92 = s6*x91;
-    const double x93 = c6*x86 - dq[5]*x75 - x92;
-    const double x94 = dq[5] + x87;
-    const double x95 = 0.032*x75;
-    const double x96 = c4*x65 - s4*x56;
-    const double x97 = s6*x96;
-    const double x98 = c6*x82 + x97;
-    const double x99 = 0.032*x93 + x94*x95 + x98;
-    const double x100 = 0.09*c6;
-    const double x101 = c6*x91 + dq[5]*x78 + s6*x86;
-    const double x102 = c6*x96;
-    const double x103 = x78*x94;
-    const double x104 = 0.032*x103 - s6*x82 + x102;
-    const double x105 = -0.032*x101 + x104;
-    const double x106 = 0.09*s6;
-    const double x107 = x100*x99 - x105*x106;
-    const double x108 = 0.34*x82 + x107;
-    const double x109 = c5*x79 + s5*x108;
-    const double x110 = -0.82*(0.019*x43*x43 + 0.019*x46*x46 - x51) + x109 + x40;
-    const double x111 = -0.07*x10;
-    const double x112 = 0.014*x10;
-    const double x113 = 4.8*(0.07*x47 + 0.014*x60 + x111*x17 + x112*x12 + x55);
-    const double x114 = c4*x47 - x83 - x84;
-    const double x115 = -0.019*x46;
-    const double x116 = 0.82*(-0.019*x114 + x115*x72 + x66);
-    const double x117 = c5*x108 - s5*x79;
-    const double x118 = x116 + x117;
-    const double x119 = x43*x72;
-    const double x120 = -0.019*x119 + x96;
-    const double x121 = 0.82*(0.019*x90 + x120);
-    const double x122 = 0.34*x96;
-    const double x123 = x100*x105 + x106*x99;
-    const double x124 = x121 + x122 + x123;
-    const double x125 = c4*x118 - s4*x124;
-    const double x126 = x113 + x125;
-    const double x127 = c3*x110 + s3*x126;
-    const double x128 = 0.068*dq[1];
-    const double x129 = -0.016*x32 + x128;
-    const double x130 = s2*x129;
-    const double x131 = 0.006*dq[1];
-    const double x132 = c2*dq[0];
-    const double x133 = 0.016*x132 - x131;
-    const double x134 = 17.4*(-0.068*x20 + 0.006*x4 + c2*dq[0]*x133 - dq[0]*x130 - x62);
-    const double x135 = 0.068*c2;
-    const double x136 = 0.006*s2;
-    const double x137 = dq[0]*x135 - dq[0]*x136;
-    const double x138 = s2*x137;
-    const double x139 = 17.4*(0.068*ddq[1] + 0.016*x4 + dq[0]*x138 + dq[1]*x133 + x27);
-    const double x140 = 0.539*x2;
-    const double x141 = c4*x124 + s4*x118;
-    const double x142 = 0.066*x12;
-    const double x143 = 4.8*(-0.07*x22 - 0.014*x11 - x17*x18 - x64);
-    const double x144 = 0.0125*x17;
-    const double x145 = 0.0003*x73;
-    const double x146 = 0.0004*x73;
-    const double x147 = c5*x89 + s5*x90;
-    const double x148 = dq[4]*x73 + x147;
-    const double x149 = -0.0003*x148 - 4e-05*(ddq[5] + x148) + x145*x70 - x146*x70;
-    const double x150 = s5*x149;
-    const double x151 = 0.0004*x88;
-    const double x152 = x151*x70;
-    const double x153 = 0.0003*x70;
-    const double x154 = x153*x88;
-    const double x156 = 0.00010999999999999999*x103;
-    const double x157 = 0.00015*x101 - 0.0028799999999999997*x105 - x156;
-    const double x158 = 0.00015*x75;
-    const double x159 = 4e-05*x75;
-    const double x160 = 0.00015*x93 + 0.0028799999999999997*x99 + x158*x94 - x159*x94;
-    const double x161 = c6*x157 - s6*x160;
-    const double x162 = 0.0003*x91 + x152 - x154 + x161;
-    const double x163 = c5*x162;
-    const double x164 = 0.0013*x43;
-    const double x165 = 0.0018*x119 - x164*x72;
-    const double x166 = 0.019*x121 + 0.0018*x90 - x150 + x163 - x165;
-    const double x167 = 0.0018*x46;
-    const double x168 = 0.0013*x46;
-    const double x169 = c6*x160 + s6*x157;
-    const double x170 = -0.019*x116 + 0.0004*x86 + 0.0018*x114 + x167*x72 - x168*x72 + x169;
-    const double x171 = c4*x166 - s4*x170;
-    const double x172 = -0.07*x143 - 0.014*x40 + 0.066*x22 - 0.4331*x141 - x12*x144 + x142*x17
-        + x171;
-    const double x173 = c5*x149 + s5*x162;
-    const double x174 = 0.014*x113 + 0.0125*x60 - 0.0013*x89 + 0.0203*x141 + x173;
-    const double x175 = c3*x172 - s3*x174;
-    const double x176 = s2*x1;
-    const double x177 = 0.539*x176;
-    const double x178 = 17.4*(-0.068*x3 + 0.006*x20 - x129*x132 - x133*x32);
-    const double x179 = 0.068*x32;
-    const double x180 = 0.006*x132;
-    const double x181 = -x179 - x180;
-    const double x182 = c2*x137;
-    const double x183 = 0.016*x20 + dq[0]*x182 + x36;
-    const double x184 = 17.4*(-0.016*x176 + x181*x32 + x183);
-    const double x185 = dq[2]*x9 + x57;
-    const double x186 = s3*x3 + x185;
-    const double x187 = 2.0*x25 - 0.0934*x3 + x28;
-    const double x188 = s2*s2;
-    const double x189 = x188*x24;
-    const double x190 = -0.4318*x189 - 0.0934*x176 + x37;
-    const double x191 = -c3*x190 + s3*x187;
-    const double x192 = 2.0*x6;
-    const double x193 = 2.0*x8;
-    const double x194 = -x192 - x193;
-    const double x195 = -0.07*x17;
-    const double x196 = -0.014*x12*x9 + x194*x195;
-    const double x197 = 4.8*(-0.014*x186 - x191 - x196);
-    const double x198 = -0.0203*x9;
-    const double x199 = -x198 - x61;
-    const double x200 = x10*x199 + x54;
-    const double x201 = x191 + x200;
-    const double x202 = s4*x17;
-    const double x203 = 2.0*x41 - 2.0*x42;
-    const double x204 = -0.019*x203;
-    const double x205 = c4*x17;
-    const double x206 = 2.0*x44 + 2.0*x45;
-    const double x207 = -0.019*x206;
-    const double x208 = x202*x204 - x205*x207;
-    const double x209 = c5*x201;
-    const double x210 = -c3*x3 + x21;
-    const double x211 = -x210;
-    const double x212 = 0.4331*x12;
-    const double x213 = 0.0203*x12*x17 + x212*x9;
-    const double x214 = 0.4318*x3 + 0.0934*c2*s2*x24 + x132*x33;
-    const double x215 = -0.4331*x186 + 0.0203*x211 - x213 - x214;
-    const double x216 = x17*x199 + x49*x9;
-    const double x217 = c3*x187 + s3*x190;
-    const double x218 = x216 + x217;
-    const double x219 = c4*x218 + s4*x215;
-    const double x220 = s5*x219;
-    const double x221 = s5*x10;
-    const double x222 = c5*x205 - x221;
-    const double x223 = c6*x222 - s6*x202;
-    const double x224 = 0.032*(2.0*x71 + 2.0*x74);
-    const double x225 = -c6*x202 - s6*x222;
-    const double x226 = 2.0*x76 - 2.0*x77;
-    const double x227 = 0.032*x226;
-    const double x228 = x223*x224 + x225*x227;
-    const double x229 = -0.09*(x209 + x220 - x228) + 0.34*(-x209 - x220);
-    const double x230 = c5*x219 - s5*x201;
-    const double x231 = dq[5]*x223;
-    const double x232 = c4*dq[3];
-    const double x233 = x17*x232;
-    const double x234 = -s4*x186 - x233;
-    const double x235 = c5*x10;
-    const double x236 = s5*x205 + x235;
-    const double x237 = -x236;
-    const double x238 = dq[4]*x237;
-    const double x239 = dq[3]*s4;
-    const double x240 = -x17*x239;
-    const double x241 = c4*x186 + x240;
-    const double x242 = c5*x241 - s5*x210 + x238;
-    const double x243 = c6*x234 - s6*x242 - x231;
-    const double x244 = s4*x218;
-    const double x245 = c4*x215 - x244;
-    const double x246 = x223*x94;
-    const double x247 = 0.032*x246 + x236*x95;
-    const double x248 = 0.032*x243 + c6*x230 + s6*x245 + x247;
-    const double x249 = dq[5]*x225;
-    const double x250 = c6*x242 + s6*x234 + x249;
-    const double x251 = x236*x78;
-    const double x252 = x225*x94;
-    const double x253 = 0.032*x251 + 0.032*x252;
-    const double x254 = -0.032*x250 + c6*x245 - s6*x230 + x253;
-    const double x255 = 0.34*x230 + x100*x248 - x106*x254;
-    const double x256 = -0.82*(x201 + x208) + c5*x229 + s5*x255;
-    const double x257 = x197 + x256;
-    const double x258 = x17*x17;
-    const double x259 = 0.014*x17;
-    const double x260 = -0.07*x258 + x111*x9 + x12*x259;
-    const double x261 = 4.8*(0.014*x211 + x217 + x260);
-    const double x262 = -0.019*x72;
-    const double x263 = 0.019*x10*x43 + x202*x262;
-    const double x264 = 0.82*(0.019*x241 + c4*x215 - x244 - x263);
-    const double x265 = 0.34*x245 + x100*x254 + x106*x248 + x264;
-    const double x266 = x10*x115 + x205*x262;
-    const double x267 = 0.82*(-0.019*x234 + x219 + x266);
-    const double x268 = c5*x255 - s5*x229 + x267;
-    const double x269 = c4*x268 - s4*x265;
-    const double x270 = x261 + x269;
-    const double x271 = c3*x257 + s3*x270;
-    const double x272 = c4*x265 + s4*x268;
-    const double x273 = dq[4]*x222;
-    const double x274 = c5*x210 + s5*x241 + x273;
-    const double x275 = 4e-05*x274;
-    const double x276 = 0.0004*x70;
-    const double x277 = -0.0003*x222*x70 - 0.0004*s4*x17*x73 + x145*x202 + x222*x276;
-    const double x278 = -0.0003*x274 - x275 - x277;
-    const double x279 = -4e-05*x225*x94 - 4e-05*x236*x78 + 0.00015*x251 + 0.00015*x252;
-    const double x280 = 0.00015*x250 - 0.0028799999999999997*x254 - x279;
-    const double x281 = 0.00010999999999999999*x246 + x158*x236 - x159*x236;
-    const double x282 = 0.00015*x243 + 0.0028799999999999997*x248 + x281;
-    const double x283 = 0.0003*x88;
-    const double x284 = -x151*x202 - x153*x237 + x202*x283 + x237*x276;
-    const double x285 = 0.0003*x242 + c6*x280 - s6*x282 + x284;
-    const double x286 = -0.0013*x210 + c5*x278 + s5*x285;
-    const double x287 = 0.014*x261 + 0.0125*x211 + 0.0203*x272 + x286;
-    const double x288 = 0.0013*x72;
-    const double x289 = -0.0018*s4*x17*x72 + 0.0005*x10*x43 + x202*x288;
-    const double x290 = 0.019*x264 + 0.0018*x241 + c5*x285 - s5*x278 - x289;
-    const double x291 = 0.0004*x234 + c6*x282 + s6*x280;
-    const double x292 = 0.0013*x10;
-    const double x293 = 0.0018*x72;
-    const double x294 = x10*x167 - x205*x288 + x205*x293 - x292*x46;
-    const double x295 = -0.019*x267 + 0.0018*x234 + x291 + x294;
-    const double x296 = x18*x9 + x194*x259 + x259*x9;
-    const double x297 = 4.8*(-0.07*x186 - x214 - x296);
-    const double x298 = 0.0125*x9;
-    const double x299 = -x12*x298 + x142*x9;
-    const double x300 = -0.07*x297 - 0.014*x197 + 0.066*x186 - 0.4331*x272 + c4*x290 - s4*x295
-        + x299;
-    const double x301 = c3*x126 - s3*x110;
-    const double x302 = 17.4*(-0.006*ddq[1] - dq[1]*x129 - x183);
-    const double x303 = c3*x174 + s3*x172;
-    const double x304 = 17.4*(0.016*x2 - 0.016*x3 + 0.2435*ddq[0]*s2 + dq[0]*s2*x137 - x132*x181
-        - x26);
-    const double x305 = c3*x270 - s3*x257;
-    const double x306 = 0.066*x10;
-    const double x307 = -0.053500000000000006*x258 + x10*x298 - x306*x9;
-    const double x308 = 0.07*x261 + 0.4331*x269 - 0.0203*x256 + c4*x295 + s4*x290 + x307;
-    const double x309 = x185 - x58;
-    const double x310 = 4.8*(-0.014*x309 - x196 - x55);
-    const double x311 = x200 + x55;
-    const double x312 = c5*x311;
-    const double x313 = -x22;
-    const double x314 = -0.4331*x309 + 0.0203*x313 - x213;
-    const double x315 = x216 + x50;
-    const double x316 = c4*x315 + s4*x314;
-    const double x317 = s5*x316;
-    const double x318 = -0.09*(-x228 + x312 + x317) + 0.34*(-x312 - x317);
-    const double x319 = c5*x316 - s5*x311;
-    const double x320 = -s4*x309 - x233;
-    const double x321 = c4*x309 + x240;
-    const double x322 = c5*x321 - s5*x22 + x238;
-    const double x323 = c6*x320 - s6*x322 - x231;
-    const double x324 = s4*x315;
-    const double x325 = c4*x314 - x324;
-    const double x326 = 0.032*x323 + c6*x319 + s6*x325 + x247;
-    const double x327 = c6*x322 + s6*x320 + x249;
-    const double x328 = -0.032*x327 + c6*x325 - s6*x319 + x253;
-    const double x329 = 0.34*x319 + x100*x326 - x106*x328;
-    const double x330 = -0.82*(x208 + x311) + c5*x318 + s5*x329;
-    const double x331 = x310 + x330;
-    const double x332 = 4.8*(0.014*x313 + x260 + x50);
-    const double x333 = 0.82*(0.019*x321 + c4*x314 - x263 - x324);
-    const double x334 = 0.34*x325 + x100*x328 + x106*x326 + x333;
-    const double x335 = 0.82*(-0.019*x320 + x266 + x316);
-    const double x336 = c5*x329 - s5*x318 + x335;
-    const double x337 = c4*x336 - s4*x334;
-    const double x338 = x332 + x337;
-    const double x339 = c3*x331 + s3*x338 + x301;
-    const double x340 = c3*x338 - s3*x331 - x127;
-    const double x341 = c4*x334 + s4*x336;
-    const double x342 = c5*x22 + s5*x321 + x273;
-    const double x343 = 4e-05*x342;
-    const double x344 = -0.0003*x342 - x277 - x343;
-    const double x345 = 0.00015*x327 - 0.0028799999999999997*x328 - x279;
-    const double x346 = 0.00015*x323 + 0.0028799999999999997*x326 + x281;
-    const double x347 = 0.0003*x322 + c6*x345 - s6*x346 + x284;
-    const double x348 = -0.0013*x22 + c5*x344 + s5*x347;
-    const double x349 = 0.014*x332 + 0.0125*x313 + 0.0203*x341 + x348;
-    const double x350 = 0.019*x333 + 0.0018*x321 + c5*x347 - s5*x344 - x289;
-    const double x351 = 0.0004*x320 + c6*x346 + s6*x345;
-    const double x352 = -0.019*x335 + 0.0018*x320 + x294 + x351;
-    const double x353 = 4.8*(-0.07*x309 - x296);
-    const double x354 = -0.07*x353 - 0.014*x310 + 0.066*x309 - 0.4331*x341 + c4*x350 - s4*x352
-        + x299;
-    const double x355 = 0.07*x332 + 0.4331*x337 - 0.0203*x330 + c4*x352 + s4*x350 + x307;
-    const double x356 = -x46;
-    const double x357 = -0.019*x356;
-    const double x358 = s6*x356;
-    const double x359 = c5*x43;
-    const double x360 = c6*x359 + x358;
-    const double x361 = c6*x356;
-    const double x362 = -s6*x359 + x361;
-    const double x363 = -0.09*(s5*x96 - x224*x360 - x227*x362) - s5*x122;
-    const double x364 = x360*x94;
-    const double x365 = s5*x43;
-    const double x366 = -x90;
-    const double x367 = dq[4]*s5;
-    const double x368 = dq[3]*x356 + x85;
-    const double x369 = c5*x368 - x367*x43;
-    const double x370 = c6*x366 - dq[5]*x360 - s6*x369;
-    const double x371 = -x66;
-    const double x372 = 0.032*x364 + 0.032*x370 + c5*x102 + s6*x371 + x365*x95;
-    const double x373 = x362*x94;
-    const double x374 = x365*x78;
-    const double x375 = c6*x369 + dq[5]*x362 + s6*x366;
-    const double x376 = 0.032*x373 + 0.032*x374 - 0.032*x375 + c6*x371 - c5*x97;
-    const double x377 = c5*x122 + x100*x372 - x106*x376;
-    const double x378 = -0.82*(0.019*x206*x43 - x203*x357) + c5*x363 + s5*x377;
-    const double x379 = 0.82*(-0.019*x356*x72 + 0.019*x368 - x66);
-    const double x380 = 0.34*x371 + x100*x376 + x106*x372 + x379;
-    const double x381 = 0.82*(-0.019*x366 + x120);
-    const double x382 = c5*x377 - s5*x363 + x381;
-    const double x383 = c4*x382 - s4*x380 - x141;
-    const double x384 = c3*x383 - s3*x378;
-    const double x385 = c3*x378 + s3*x383;
-    const double x386 = c4*x380 + s4*x382 + x125;
-    const double x387 = 0.0004*x356;
-    const double x388 = dq[4]*x359 + s5*x368;
-    const double x389 = 4e-05*x388;
-    const double x390 = -0.0003*x388 + x145*x356 + x153*x359 - x276*x359 - x387*x73 - x389;
-    const double x391 = 0.00010999999999999999*x364 + 0.00015*x370 + 0.0028799999999999997*x372
-        + x158*x365 - x159*x365;
-    const double x392 = 4e-05*s5*x43*x78 + 4e-05*x362*x94 - 0.00015*x373 - 0.00015*x374
-        + 0.00015*x375 - 0.0028799999999999997*x376;
-    const double x393 = 0.0003*x369 + c6*x392 - s6*x391 + x153*x365 - x276*x365 - x283*x356
-        + x387*x88;
-    const double x394 = c5*x390 + s5*x393;
-    const double x395 = 0.0203*x386 + x394;
-    const double x396 = 0.0004*x366 + c6*x391 + s6*x392;
-    const double x397 = -0.019*x381 + 0.0018*x366 + x165 + x396;
-    const double x398 = 0.0018*x356;
-    const double x399 = 0.019*x379 + 0.0013*x356*x72 + 0.0018*x368 + c5*x393 - s5*x390 - x398*x72;
-    const double x400 = -0.4331*x386 - c4*x170 + c4*x399 - s4*x166 - s4*x397;
-    const double x401 = 0.4331*x383 - 0.0203*x378 + c4*x397 + s4*x399 + x171;
-    const double x402 = c6*x88;
-    const double x403 = -0.09*(0.032*s6*x226*x88 - x224*x402 - x80 + x81) - 0.34*x82;
-    const double x404 = x402*x94;
-    const double x405 = c6*dq[5];
-    const double x406 = -x73;
-    const double x407 = dq[4]*x406 - x147;
-    const double x408 = -s6*x407 - x405*x88;
-    const double x409 = 0.032*x404 + 0.032*x408 + c6*x68 + x73*x95;
-    const double x410 = s6*x88;
-    const double x411 = dq[5]*s6;
-    const double x412 = c6*x407 - x411*x88;
-    const double x413 = -0.032*x410*x94 - 0.032*x412 + 0.032*x73*x78 - s6*x68;
-    const double x414 = x100*x409 - x106*x413 + x69;
-    const double x415 = c5*x403 + s5*x414 + x117;
-    const double x416 = x100*x413 + x106*x409;
-    const double x417 = c5*x414 - s5*x403 - x109;
-    const double x418 = c4*x417 - s4*x416;
-    const double x419 = c3*x418 - s3*x415;
-    const double x420 = c3*x415 + s3*x418;
-    const double x421 = c4*x416 + s4*x417;
-    const double x422 = 4e-05*x91;
-    const double x423 = -0.0003*x91 - x152 + x154 - x422;
-    const double x424 = 0.0003*x406;
-    const double x425 = 4e-05*x94;
-    const double x426 = 4e-05*x73;
-    const double x427 = 0.00015*x404 + 0.00015*x408 + 0.0028799999999999997*x409 + x158*x73
-        - x402*x425 - x426*x75;
-    const double x428 = -0.00010999999999999999*x73*x78 + 0.00015*s6*x88*x94 + 0.00015*x412
-        - 0.0028799999999999997*x413 - x410*x425;
-    const double x429 = 0.0003*x407 + c6*x428 - s6*x427 + x276*x406 - x424*x70;
-    const double x430 = c5*x423 + s5*x429 - x150 + x163;
-    const double x431 = 0.0203*x421 + x430;
-    const double x432 = c6*x427 + s6*x428;
-    const double x433 = c5*x429 - s5*x423 - x173;
-    const double x434 = -0.4331*x421 + c4*x433 - s4*x432;
-    const double x435 = 0.4331*x418 - 0.0203*x415 + c4*x432 + s4*x433;
-    const double x436 = -x75;
-    const double x437 = 0.032*x436;
-    const double x438 = 0.09*(-x224*x78 - x226*x437);
-    const double x439 = c6*x86 + dq[5]*x436 - x92;
-    const double x440 = 0.032*x436*x94 - 0.032*x439 - x98;
-    const double x441 = -x101;
-    const double x442 = 0.032*x441 + x104;
-    const double x443 = 0.09*c6*x442 - x106*x440 - x123;
-    const double x444 = -c5*x438 + s5*x443;
-    const double x445 = x100*x440 + x106*x442 + x107;
-    const double x446 = c5*x443 + s5*x438;
-    const double x447 = c4*x446 - s4*x445;
-    const double x448 = c3*x447 - s3*x444;
-    const double x449 = c3*x444 + s3*x447;
-    const double x450 = 0.00015*x441 + 0.0028799999999999997*x442 + x156;
-    const double x451 = 0.00015*x436;
-    const double x452 = 4e-05*x436*x94 + 0.00015*x439 - 0.0028799999999999997*x440 - x451*x94;
-    const double x453 = c6*x452 - s6*x450 - x169;
-    const double x454 = -s5*x453;
-    const double x455 = c4*x445 + s4*x446;
-    const double x456 = 0.0203*x455 - x454;
-    const double x457 = c6*x450 + s6*x452 + x161;
-    const double x458 = -0.4331*x455 + c5*c4*x453 - s4*x457;
-    const double x459 = 0.4331*x447 - 0.0203*x444 + c5*s4*x453 + c4*x457;
-    const double x460 = x135 - x136;
-    const double x461 = 17.4*(x138 + x32*x460);
-    const double x462 = -s3*s2 + x14;
-    const double x463 = -x462;
-    const double x464 = -dq[1]*x14 + dq[1]*x15 + dq[2]*x463;
-    const double x465 = x12*x463;
-    const double x466 = -x5 - x7;
-    const double x467 = x194*x466;
-    const double x468 = 2.0*dq[0];
-    const double x469 = x34*x468;
-    const double x470 = 0.4318*x469;
-    const double x471 = 0.4318*c2*x192 + s3*x470;
-    const double x472 = 4.8*(0.07*x467 - 0.014*x464 + 0.014*x465 + x471);
-    const double x473 = c4*x466;
-    const double x474 = -0.4331*x466 + 0.0203*x463;
-    const double x475 = -x10*x474 - x466*x49 + x471;
-    const double x476 = -x475;
-    const double x477 = c5*x476;
-    const double x478 = -c3*x470 + x193*x23;
-    const double x479 = x17*x474 + x463*x49 + x478;
-    const double x480 = dq[1]*x5 + dq[1]*x7 - dq[2]*x466;
-    const double x481 = 0.2435*x468;
-    const double x482 = dq[0]*x188;
-    const double x483 = -0.0934*x469 - 0.0934*x482 + s2*x31 + x481 + x63;
-    const double x484 = -0.4331*x464 - 0.0203*x12*x466 + 0.0203*x480 - x212*x463 - x483;
-    const double x485 = c4*x479 + s4*x484;
-    const double x486 = s5*x485;
-    const double x487 = s4*x466;
-    const double x488 = c5*x473 - s5*x462;
-    const double x489 = c6*x488 - s6*x487;
-    const double x490 = -c6*x487 - s6*x488;
-    const double x491 = -0.09*(-x224*x489 - x227*x490 + x477 + x486) + 0.34*(-x477 - x486);
-    const double x492 = c5*x485 - s5*x476;
-    const double x493 = x489*x94;
-    const double x494 = c5*x462 + s5*x473;
-    const double x495 = -s4*x464 - x232*x466;
-    const double x496 = -x480;
-    const double x497 = -x494;
-    const double x498 = c4*x464 - x239*x466;
-    const double x499 = c5*x498 + dq[4]*x497 - s5*x496;
-    const double x500 = c6*x495 - dq[5]*x489 - s6*x499;
-    const double x501 = s4*x479;
-    const double x502 = c4*x484 - x501;
-    const double x503 = 0.032*x493 + 0.032*x500 + c6*x492 + s6*x502 + x494*x95;
-    const double x504 = x490*x94;
-    const double x505 = x494*x78;
-    const double x506 = c6*x499 + dq[5]*x490 + s6*x495;
-    const double x507 = 0.032*x504 + 0.032*x505 - 0.032*x506 + c6*x502 - s6*x492;
-    const double x508 = 0.34*x492 + x100*x503 - x106*x507;
-    const double x509 = -0.82*(-0.019*s4*x203*x466 - x207*x473 - x475) + c5*x491 + s5*x508;
-    const double x510 = x472 + x509;
-    const double x511 = 4.8*(0.014*x12*x466 + 0.014*x480 + x111*x463 + x195*x466 + x478);
-    const double x512 = 0.82*(-0.019*x43*x462 + 0.019*x498 + c4*x484 - x262*x487 - x501);
-    const double x513 = 0.34*x502 + x100*x507 + x106*x503 + x512;
-    const double x514 = 0.82*(-0.019*x495 + x115*x462 + x262*x473 + x485);
-    const double x515 = c5*x508 - s5*x491 + x514;
-    const double x516 = c4*x515 - s4*x513;
-    const double x517 = x511 + x516;
-    const double x518 = c3*x510 + s3*x517;
-    const double x519 = 17.4*(-x132*x460 - x182);
-    const double x520 = c3*x517 - s3*x510;
-    const double x521 = c2*dq[1];
-    const double x522 = 0.016*dq[0]*x34 + 0.016*x482 - c2*x131 + c2*x133 - s2*x128 - x130 - x481;
-    const double x523 = c4*x513 + s4*x515;
-    const double x524 = c5*x496 + dq[4]*x488 + s5*x498;
-    const double x525 = 4e-05*x524;
-    const double x526 = 0.0003*x488*x70 - 0.0003*x524 + 0.0004*s4*x466*x73 - x145*x487 - x276*x488
-        - x525;
-    const double x527 = 0.00015*x493 + 0.00015*x500 + 0.0028799999999999997*x503 + x158*x494
-        - x159*x494 - x425*x489;
-    const double x528 = 4e-05*x490*x94 + 4e-05*x494*x78 - 0.00015*x504 - 0.00015*x505 + 0.00015*x506
-        - 0.0028799999999999997*x507;
-    const double x529 = 0.0003*x499 + c6*x528 - s6*x527 - x151*x487 - x153*x497 + x276*x497
-        + x283*x487;
-    const double x530 = -0.0013*x496 + c5*x526 + s5*x529;
-    const double x531 = 0.014*x511 + 0.0125*x480 + 0.0203*x523 + x530;
-    const double x532 = 4.8*(-0.07*x464 - 0.014*x467 - x18*x463 - x259*x463 - x483);
-    const double x533 = 0.0004*x495 + c6*x527 + s6*x528;
-    const double x534 = -0.019*x514 + 0.0018*x495 + x167*x462 - x168*x462 - x288*x473 + x293*x473
-        + x533;
-    const double x535 = 0.019*x512 + 0.0018*s4*x466*x72 + 0.0018*x498 - 0.0005*x43*x462 + c5*x529
-        - s5*x526 - x288*x487;
-    const double x536 = -0.07*x532 - 0.014*x472 + 0.066*x464 - 0.0125*x465 - 0.4331*x523 + c4*x535
-        - s4*x534 + x142*x463;
-    const double x537 = dq[1]*s2;
-    const double x538 = 0.13*x32;
-    const double x539 = 2.0*c2;
-    const double x540 = 0.524*x32;
-    const double x541 = 0.066*x17;
-    const double x542 = 0.07*x511 + 0.0125*x10*x463 + 0.4331*x516 - 0.0203*x509 + c4*x534 + s4*x535
-        + x144*x466 - x306*x463 - x466*x541;
-    const double x544 = 34.8*x128;
-    const double x545 = 2.0*x31;
-    const double x546 = s3*x545;
-    const double x547 = 2.0*x13;
-    const double x548 = 4.8*(x546 - x547);
-    const double x549 = 2.0*dq[1] + 2.0*dq[2];
-    const double x550 = 0.4331*x549;
-    const double x551 = x546 + x550;
-    const double x552 = c4*x204 + s4*x207;
-    const double x553 = -x551;
-    const double x554 = c5*x553;
-    const double x555 = c3*x545;
-    const double x556 = -0.0203*x549;
-    const double x557 = -x555 - x556;
-    const double x558 = 0.8636*x32;
-    const double x559 = 2.0*x61 + 0.0203*x10 + x198;
-    const double x560 = -x558 - x559;
-    const double x561 = c4*x557 + s4*x560;
-    const double x562 = s5*x561;
-    const double x563 = c6*c4;
-    const double x564 = c5*s4;
-    const double x565 = -s6*x564 + x563;
-    const double x566 = c4*s6;
-    const double x567 = c6*x564 + x566;
-    const double x568 = x224*x567 + x227*x565;
-    const double x569 = -0.09*(x554 + x562 - x568) + 0.34*(-x554 - x562);
-    const double x570 = c5*x561 - s5*x553;
-    const double x571 = c4*x560 - s4*x557;
-    const double x572 = -x202 - x239;
-    const double x573 = x205 + x232;
-    const double x574 = c5*x573 - s4*x367 - x221;
-    const double x575 = c6*x572 - dq[5]*x567 - s6*x574;
-    const double x576 = x567*x94;
-    const double x577 = s5*s4;
-    const double x578 = 0.032*x575 + 0.032*x576 + x577*x95;
-    const double x579 = c6*x570 + s6*x571 + x578;
-    const double x580 = c6*x574 + dq[5]*x565 + s6*x572;
-    const double x581 = x565*x94;
-    const double x582 = x577*x78;
-    const double x583 = -0.032*x580 + 0.032*x581 + 0.032*x582;
-    const double x584 = c6*x571 - s6*x570 + x583;
-    const double x585 = 0.34*x570 + x100*x579 - x106*x584;
-    const double x586 = -0.82*(-x551 - x552) + c5*x569 + s5*x585;
-    const double x587 = x548 + x586;
-    const double x588 = s3*x587;
-    const double x589 = 0.014*x9 + x112;
-    const double x590 = 4.8*(-x555 + x589);
-    const double x591 = 0.019*x573 + c4*x262;
-    const double x592 = 0.82*(x571 + x591);
-    const double x593 = 0.34*x571 + x100*x584 + x106*x579 + x592;
-    const double x594 = -0.019*x572 + s4*x262;
-    const double x595 = 0.82*(x561 + x594);
-    const double x596 = c5*x585 - s5*x569 + x595;
-    const double x597 = c4*x596 - s4*x593;
-    const double x598 = x590 + x597;
-    const double x599 = 34.8*x131;
-    const double x600 = c3*x587 + s3*x598;
-    const double x601 = 17.4*(-2.0*x179 - 2.0*x180);
-    const double x602 = c4*x593 + s4*x596;
-    const double x603 = -4e-05*s5*s4*x78 - 4e-05*x565*x94 - 0.00015*x580 + 0.00015*x581
-        + 0.00015*x582;
-    const double x604 = -0.0028799999999999997*x584 - x603;
-    const double x605 = 0.00015*x575 + 0.00015*x576 + x158*x577 - x159*x577 - x425*x567;
-    const double x606 = 0.0028799999999999997*x579 + x605;
-    const double x607 = s5*x153;
-    const double x608 = 0.0003*x574 + c4*x151 - c4*x283 - s5*s4*x276 + s4*x607;
-    const double x609 = c6*x604 - s6*x606 + x608;
-    const double x610 = c5*dq[4];
-    const double x611 = s5*x573 + s4*x610 + x235;
-    const double x612 = 4e-05*x611;
-    const double x613 = -0.0003*x611 + c4*x145 - c4*x146 + x153*x564 - x276*x564 - x612;
-    const double x614 = c5*x613 - x292;
-    const double x615 = s5*x609 + x614;
-    const double x616 = 0.014*x590 + 0.0203*x602 + x298 + x615;
-    const double x617 = 2.0*x195;
-    const double x618 = -x558 + x617;
-    const double x619 = 0.0004*x572;
-    const double x620 = c6*x606 + s6*x604 + x619;
-    const double x621 = 0.0018*x572 - s4*x288 + s4*x293;
-    const double x622 = -0.019*x595 + x620 + x621;
-    const double x623 = -0.0013*c4*x72 - 0.0018*x573 + c4*x293 + s5*x613;
-    const double x624 = 0.019*x592 + c5*x609 - x623;
-    const double x625 = -0.014*x548 + 0.132*x17 - 0.336*x618 - 0.4331*x602 + c4*x624 - s4*x622
-        - x144;
-    const double x626 = 0.07*x590 + 0.4331*x597 - 0.0203*x586 + c4*x622 + s4*x624;
-    const double x627 = 4.8*x547;
-    const double x628 = 0.82*(-x550 - x552);
-    const double x629 = c4*x556;
-    const double x630 = -x559;
-    const double x631 = s4*x630 - x629;
-    const double x632 = c5*x550 - s5*x631;
-    const double x633 = -0.09*(-x568 - x632) + 0.34*x632;
-    const double x634 = c5*x631 + s5*x550;
-    const double x635 = c4*x630 + s4*x556;
-    const double x636 = c6*x634 + s6*x635 + x578;
-    const double x637 = c6*x635 - s6*x634 + x583;
-    const double x638 = 0.34*x634 + x100*x636 - x106*x637;
-    const double x639 = c5*x633 + s5*x638 - x627 - x628;
-    const double x640 = 4.8*x589;
-    const double x641 = 0.82*(x591 + x635);
-    const double x642 = 0.34*x635 + x100*x637 + x106*x636 + x641;
-    const double x643 = 0.82*(s4*x630 + x594 - x629);
-    const double x644 = c5*x638 - s5*x633 + x643;
-    const double x645 = c4*x644 - s4*x642;
-    const double x646 = x640 + x645;
-    const double x647 = c3*x646 - s3*x639;
-    const double x648 = c3*x639 + s3*x646;
-    const double x649 = c4*x642 + s4*x644;
-    const double x650 = -0.0028799999999999997*x637 - x603;
-    const double x651 = 0.0028799999999999997*x636 + x605;
-    const double x652 = c6*x650 - s6*x651 + x608;
-    const double x653 = s5*x652 + x614;
-    const double x654 = 0.014*x640 + 0.0203*x649 + x298 + x653;
-    const double x655 = c6*x651 + s6*x650 + x619;
-    const double x656 = -0.019*x643 + x621 + x655;
-    const double x657 = 0.019*x641 + c5*x652 - x623;
-    const double x658 = 0.014*x627 + 2.0*x541 + 0.047040000000000005*x17 - 0.4331*x649 + c4*x657
-        - s4*x656 - x144;
-    const double x659 = 0.07*x640 + 0.4331*x645 - 0.0203*(c5*x633 + s5*x638 - x628) + c4*x656
-        + s4*x657;
-    const double x660 = 0.09*(c6*s5*x224 - s6*s5*x227);
-    const double x661 = c6*x94;
-    const double x662 = 0.032*x661;
-    const double x663 = c5*x43 - x610;
-    const double x664 = -s6*x663 + s5*x405 + x361;
-    const double x665 = 0.032*x664 + c5*x95 - s5*x662;
-    const double x666 = s6*x94;
-    const double x667 = 0.032*x666;
-    const double x668 = c6*x663 + s5*x411 + x358;
-    const double x669 = c5*x78;
-    const double x670 = -0.032*x668 + 0.032*x669 + s5*x667;
-    const double x671 = x100*x665 - x106*x670;
-    const double x672 = -c5*x660 + s5*x671;
-    const double x673 = x100*x670 + x106*x665;
-    const double x674 = 0.82*(x115 + x357);
-    const double x675 = c5*x671 + s5*x660 + x674;
-    const double x676 = c4*x675 - s4*x673;
-    const double x677 = c3*x676 - s3*x672;
-    const double x678 = c3*x672 + s3*x676;
-    const double x679 = c4*x673 + s4*x675;
-    const double x680 = -x365 + x367;
-    const double x681 = -4e-05*x680;
-    const double x682 = 0.0003*x680 + 0.0004*s5*x70 - x607 - x681;
-    const double x683 = 0.00015*x661;
-    const double x684 = 0.00015*x664 + 0.0028799999999999997*x665 + c6*s5*x425 + c5*x158 - c5*x159
-        - s5*x683;
-    const double x685 = 0.00015*x666;
-    const double x686 = 4e-05*c5*x78 + 4e-05*s6*s5*x94 + 0.00015*x668 - 0.00015*x669
-        - 0.0028799999999999997*x670 - s5*x685;
-    const double x687 = 0.0003*x663 + c6*x686 + c5*x153 - c5*x276 - s6*x684;
-    const double x688 = c5*x682 + s5*x687;
-    const double x689 = 0.0203*x679 + x688;
-    const double x690 = c6*x684 + s6*x686 + x387;
-    const double x691 = -0.019*x674 + x167 - x168 + x398 + x690;
-    const double x692 = c5*x687 - s5*x682 + x164;
-    const double x693 = -0.4331*x679 + c4*x692 - s4*x691;
-    const double x694 = 0.4331*x676 - 0.0203*x672 + c4*x691 + s4*x692;
-    const double x695 = 0.09*(-c6*x227 - s6*x224);
-    const double x696 = -x410 - x411;
-    const double x697 = 0.032*x696 + x667;
-    const double x698 = x402 + x405;
-    const double x699 = -0.032*x698 + x662;
-    const double x700 = x100*x697 - x106*x699;
-    const double x701 = -c5*x695 + s5*x700;
-    const double x702 = x100*x699 + x106*x697;
-    const double x703 = c5*x700 + s5*x695;
-    const double x704 = c4*x703 - s4*x702;
-    const double x705 = c3*x704 - s3*x701;
-    const double x706 = c3*x701 + s3*x704;
-    const double x707 = c4*x702 + s4*x703;
-    const double x708 = x145 - x146 + x424 - x426;
-    const double x709 = 4e-05*c6*x94 + 0.00015*x698 - 0.0028799999999999997*x699 - x683;
-    const double x710 = 0.00015*x696 + 0.0028799999999999997*x697 - s6*x425 + x685;
-    const double x711 = c6*x709 - s6*x710 + x151;
-    const double x712 = c5*x708 + s5*x711;
-    const double x713 = 0.0203*x707 + x712;
-    const double x714 = c6*x710 + s6*x709;
-    const double x715 = c5*x711 - s5*x708;
-    const double x716 = -0.4331*x707 + c4*x715 - s4*x714;
-    const double x717 = 0.4331*x704 - 0.0203*x701 + c4*x714 + s4*x715;
-    const double x718 = x437 + x95;
-    const double x719 = x100*x718;
-    const double x720 = s5*x719;
-    const double x721 = 0.09*x718;
-    const double x722 = c5*x563*x721 - s4*x106*x718;
-    const double x723 = c3*x722 - s3*x720;
-    const double x724 = c3*x720 + s3*x722;
-    const double x725 = x564*x719 + x566*x721;
-    const double x726 = 4e-05*x78;
-    const double x727 = 0.0028799999999999997*x718 + x158 - x159 + x451;
-    const double x728 = c6*x726 - s6*x727;
-    const double x729 = -s5*x728;
-    const double x730 = 0.0203*x725 - x729;
-    const double x731 = c6*x727 + s6*x726;
-    const double x732 = -0.4331*x725 + c5*c4*x728 - s4*x731;
-    const double x733 = 0.4331*x722 - 0.0203*x720 + c4*x731 + x564*x728;
+    const double x16 = dq[0]*x15;
+    const double x17 = x14 - x16;
+    const double x18 = -x17;
+    const double x19 = -0.025375000000000317*x18;
+    const double x20 = -0.8617949999999996*x12 - x19;
+    const double x21 = c4*x7;
+    const double x22 = s4*x12;
+    const double x23 = x21 - x22;
+    const double x24 = dq[4] + x23;
+    const double x25 = dq[3] + x17;
+    const double x26 = s5*x25;
+    const double x27 = c4*x12 + s4*x7;
+    const double x28 = c5*x27;
+    const double x29 = -x26 + x28;
+    const double x30 = 0.002880000000000001*x24*x24 + 0.002880000000000001*x29*x29;
+    const double x31 = c5*x30;
+    const double x32 = ddq[0]*s2;
+    const double x33 = dq[0]*dq[1];
+    const double x34 = c2*x33;
+    const double x35 = x32 + x34;
+    const double x36 = -x35;
+    const double x37 = c2*ddq[0];
+    const double x38 = dq[0]*dq[1]*s2 - x37;
+    const double x39 = dq[2]*x18 + s3*x38;
+    const double x40 = c3*x36 + x39;
+    const double x41 = c4*x6 - s4*x40;
+    const double x42 = ddq[4] - dq[3]*x27 + x41;
+    const double x43 = c5*x25 + s5*x27;
+    const double x44 = -x43;
+    const double x45 = -0.002880000000000001*x44;
+    const double x46 = 0.002880000000000001*x42 + x29*x45;
+    const double x47 = s5*x46;
+    const double x48 = -0.025375000000000317*x6 + 0.8617949999999996*x8 - x12*x20 + x31 + x47;
+    const double x49 = -x18*x20;
+    const double x50 = c3*x38;
+    const double x51 = s3*x36;
+    const double x52 = dq[2]*x12 - x50 + x51;
+    const double x53 = ddq[3] + x52;
+    const double x54 = c4*x40 + dq[3]*x23 + s4*x6;
+    const double x55 = c5*x54 + dq[4]*x44 - s5*x53;
+    const double x56 = -0.002880000000000001*x55 + x24*x45;
+    const double x57 = s4*x56;
+    const double x58 = s5*x30;
+    const double x59 = c5*x46 - x58;
+    const double x60 = 0.025375000000000317*x8 + 0.8617949999999996*x6 + c4*x59 - x49 - x57;
+    const double x61 = c3*x48 + s3*x60;
+    const double x62 = c2*x2;
+    const double x63 = dq[0]*x62;
+    const double x64 = s3*x48;
+    const double x65 = dq[0]*s2;
+    const double x66 = c2*dq[0];
+    const double x67 = -3.795589999999999*x65 - 0.10439999999999999*x66;
+    const double x68 = s4*x18;
+    const double x69 = 2.0*dq[4] + 2.0*x21 - 2.0*x22;
+    const double x70 = -0.002880000000000001*x69;
+    const double x71 = c4*x18;
+    const double x72 = s5*x12;
+    const double x73 = c5*x71 - x72;
+    const double x74 = -2.0*x26 + 2.0*x28;
+    const double x75 = -0.002880000000000001*x74;
+    const double x76 = x68*x70 - x73*x75;
+    const double x77 = c5*x76;
+    const double x78 = c4*dq[3];
+    const double x79 = x18*x78;
+    const double x80 = dq[2]*x11 + x50;
+    const double x81 = s3*x35 + x80;
+    const double x82 = -s4*x81 - x79;
+    const double x83 = c5*x12;
+    const double x84 = s5*x71 + x83;
+    const double x85 = -x84;
+    const double x86 = -0.002880000000000001*x29;
+    const double x87 = x45*x73 + x85*x86;
+    const double x88 = 0.002880000000000001*x82 + x87;
+    const double x89 = s5*x88 + x77;
+    const double x90 = -0.025375000000000317*x11;
+    const double x91 = -0.8617949999999996*x18 - x90;
+    const double x92 = -x12*x91 + x49;
+    const double x93 = x89 + x92;
+    const double x94 = dq[4]*x85;
+    const double x95 = -c3*x35 + x39;
+    const double x96 = dq[3]*s4;
+    const double x97 = -x18*x96;
+    const double x98 = c4*x81 + x97;
+    const double x99 = c5*x98 - s5*x95 + x94;
+    const double x100 = x24*x85;
+    const double x101 = -0.002880000000000001*x100 - x45*x68;
+    const double x102 = -0.002880000000000001*x99 + x101;
+    const double x103 = -s5*x76;
+    const double x104 = c5*x88 + x103;
+    const double x105 = c4*x104 - s4*x102;
+    const double x106 = x11*x20 + x18*x91;
+    const double x107 = x105 + x106;
+    const double x108 = c3*x93 + s3*x107;
+    const double x109 = c3*x107 - s3*x93;
+    const double x110 = dq[0]*dq[0];
+    const double x111 = 0.2435*x110;
+    const double x112 = -0.007099199999999999*x65;
+    const double x113 = 0.0016703999999999998*dq[1] - x112;
+    const double x114 = 0.23391146599999968*s2;
+    const double x115 = 0.0016703999999999998*c2;
+    const double x116 = 1.748114001999999*dq[1] - dq[0]*x114 - dq[0]*x115;
+    const double x117 = c2*x116;
+    const double x118 = dq[0]*x117;
+    const double x119 = -0.010673638500000165*x18;
+    const double x120 = 0.29957502400000086*x12;
+    const double x121 = x119 + x120;
+    const double x122 = c2*c2;
+    const double x123 = x110*x122;
+    const double x124 = 0.4318*dq[1];
+    const double x125 = -0.0934*x65 + x124;
+    const double x126 = s2*x125;
+    const double x127 = 0.4318*x38 - 0.0934*x123 + dq[0]*x126 + x111;
+    const double x128 = -x127;
+    const double x129 = c4*x56 + s4*x59;
+    const double x130 = 0.004704*x18;
+    const double x131 = 0.313105249*x7 + x130;
+    const double x132 = 0.00030000000000000035*x23;
+    const double x133 = 0.0006421600000000001*x29;
+    const double x134 = c5*x53 + s5*x54;
+    const double x135 = -4e-05*(ddq[5] + dq[4]*x29 + x134) + 0.00024215999999999994*x24*x29
+        - x133*x24;
+    const double x136 = 0.0006421600000000001*x44;
+    const double x137 = x136*x24;
+    const double x138 = c6*x29;
+    const double x139 = s6*x24 + x138;
+    const double x140 = dq[5] + x43;
+    const double x141 = 4e-05*x140;
+    const double x142 = x139*x141;
+    const double x143 = s6*x142;
+    const double x144 = s6*x29;
+    const double x145 = c6*x24 - x144;
+    const double x146 = -0.4331*x12 + 0.0203*x18;
+    const double x147 = x146*x18;
+    const double x148 = 0.4318*x110;
+    const double x149 = c2*s2*x148;
+    const double x150 = 9.81*c2;
+    const double x151 = 0.0934*x34 + 0.2435*x32 - x150;
+    const double x152 = 0.4318*ddq[1] + 0.0934*x36 + x149 + x151;
+    const double x153 = 9.81*s2 + 0.2435*x37;
+    const double x154 = 0.4318*x123 + 0.0934*x38 + x153;
+    const double x155 = -dq[1]*x125 - x154;
+    const double x156 = c3*x155 + s3*x152;
+    const double x157 = 0.4331*x6 + 0.0203*x8 + x147 + x156;
+    const double x158 = -x52;
+    const double x159 = 0.4331*x18;
+    const double x160 = -0.4331*x40 - 0.0203*x12*x7 + 0.0203*x158 - x127 - x159*x7;
+    const double x161 = -0.002880000000000001*(c4*x160 - s4*x157);
+    const double x162 = 0.00024215999999999994*x55 + c6*x141*x145 + x137 + x143 + x161;
+    const double x163 = c5*x135 + s5*x162;
+    const double x164 = -0.010673638500000165*x40 + 0.004704*x6 + 0.025375000000000317*x128
+        + 0.0203*x129 - 0.0015999999999999999*x53 - x12*x131 + x121*x7 + x132*x27 + x163;
+    const double x165 = s3*x164;
+    const double x166 = x131*x18;
+    const double x167 = 0.004704*x7;
+    const double x168 = -0.010673638500000165*x12;
+    const double x169 = x167 + x168;
+    const double x170 = 0.0015999999999999999*x23;
+    const double x171 = x170*x25;
+    const double x172 = c5*x162 - s5*x135;
+    const double x173 = 0.00030000000000000035*x54 + x171 + x172;
+    const double x174 = 0.0015999999999999999*x27;
+    const double x175 = 0.00024215999999999994*x29;
+    const double x176 = c6*x142;
+    const double x177 = c3*x152 - s3*x155;
+    const double x178 = -0.4331*x8 + 0.0203*x6 + x12*x146 - x177;
+    const double x179 = c4*x157 + s4*x160;
+    const double x180 = 0.00030000000000000035*x25*x27 + 0.0006421600000000001*x42
+        + 4e-05*s6*x140*x145 + 0.002880000000000001*(c5*x179 - s5*x178) - x174*x25 - x175*x44
+        - x176;
+    const double x181 = c4*x173 - s4*x180;
+    const double x182 = -0.010673638500000165*x158 + 0.29957502400000086*x40 - 0.4331*x129
+        - 0.8617949999999996*x128 + x166 - x169*x7 + x181;
+    const double x183 = s2*x116;
+    const double x184 = dq[0]*x183;
+    const double x185 = c3*x60 - x64;
+    const double x186 = -1.6018612020000011*s2;
+    const double x187 = dq[0]*x186;
+    const double x188 = -0.007099199999999999*c2;
+    const double x189 = dq[0]*x188;
+    const double x190 = 0.23391146599999968*dq[1] - x187 - x189;
+    const double x191 = -0.025375000000000317*x12;
+    const double x192 = -0.8617949999999996*x18;
+    const double x193 = c3*x164 + s3*x182;
+    const double x194 = 0.0016703999999999998*dq[0]*s2 - 0.23391146599999968*x66;
+    const double x195 = 0.004704*x11;
+    const double x196 = x12*x195;
+    const double x197 = -0.010673638500000165*x11 + 0.29957502400000086*x18;
+    const double x198 = 0.00030000000000000035*x27;
+    const double x199 = x198*x68;
+    const double x200 = 0.4318*x35 + 0.0934*c2*s2*x110 + x125*x66;
+    const double x201 = -x200;
+    const double x202 = x132*x71;
+    const double x203 = 0.0015999999999999999*x95;
+    const double x204 = dq[4]*x73;
+    const double x205 = 4e-05*(c5*x95 + s5*x98 + x204);
+    const double x206 = -0.0006421600000000001*s4*x18*x29 + 0.0004000000000000002*x24*x73
+        + x175*x68;
+    const double x207 = -x205 - x206;
+    const double x208 = c5*x207;
+    const double x209 = c4*x102 + s4*x104;
+    const double x210 = -x95;
+    const double x211 = x11*x7;
+    const double x212 = 0.4331*x211 + 0.0203*x18*x7;
+    const double x213 = -0.4331*x81 + 0.0203*x210 - x200 - x212;
+    const double x214 = -0.0934*x35 + 2.0*x149 + x151;
+    const double x215 = s2*s2;
+    const double x216 = -0.0934*s2*x33 - x148*x215 + x154;
+    const double x217 = c3*x214 + s3*x216;
+    const double x218 = -0.0203*x11;
+    const double x219 = -x159 - x218;
+    const double x220 = x11*x146 + x18*x219;
+    const double x221 = x217 + x220;
+    const double x222 = 4e-05*x145;
+    const double x223 = c6*x222;
+    const double x224 = -c6*x68 - s6*x73;
+    const double x225 = 4e-05*x139;
+    const double x226 = s6*x225;
+    const double x227 = x141*(c6*x73 - s6*x68);
+    const double x228 = 0.0006421600000000001*x100 + c6*x141*x224 + s6*x227 - x136*x68 + x223*x84
+        + x226*x84;
+    const double x229 = 0.00024215999999999994*x99 - 0.002880000000000001*(c4*x213 - s4*x221)
+        + x228;
+    const double x230 = s5*x229;
+    const double x231 = -0.010673638500000165*x81 + 0.025375000000000317*x201 + 0.0203*x209 - x166
+        - x196 + x197*x7 - x199 + x202 - x203 + x208 + x230;
+    const double x232 = 0.0015999999999999999*x12;
+    const double x233 = 0.0015999999999999999*x25;
+    const double x234 = x23*x232 - x233*x68;
+    const double x235 = 0.00030000000000000035*x98 + c5*x229 - s5*x207 + x234;
+    const double x236 = s3*x214;
+    const double x237 = c3*x216;
+    const double x238 = x12*x219 + x147;
+    const double x239 = 0.00024215999999999994*x44;
+    const double x240 = c6*x225;
+    const double x241 = -4e-05*s6*x140*x224 - 4e-05*s6*x145*x84 + c6*x227 + x175*x85 + x239*x73
+        + x240*x84;
+    const double x242 = -0.0006421600000000001*x82 - 0.002880000000000001*(c5*(c4*x221 + s4*x213)
+        - s5*(x236 - x237 + x238)) + x241;
+    const double x243 = -0.00030000000000000035*c4*x18*x25 - 0.00030000000000000035*x12*x27
+        + x232*x27 + x233*x71;
+    const double x244 = -x242 - x243;
+    const double x245 = x11*x130 + x11*x131 - x119*x7;
+    const double x246 = -0.010673638500000165*x210 + 0.29957502400000086*x81 - 0.4331*x209
+        - 0.8617949999999996*x201 + c4*x235 - s4*x244 + x245;
+    const double x247 = -1.6018612020000011*x66;
+    const double x248 = x112 - x247;
+    const double x249 = -0.8617949999999996*x211 + x19*x7;
+    const double x250 = -x11*x121 + x119*x12 + x169*x18 - x18*x197;
+    const double x251 = 0.004704*x210 - 0.025375000000000317*(-x236 + x237) + 0.4331*x105
+        - 0.0203*x89 + 0.8617949999999996*x217 + c4*x244 + s4*x235 + x250;
+    const double x252 = -x199 + x202;
+    const double x253 = -x51 + x80;
+    const double x254 = -s4*x253 - x79;
+    const double x255 = 0.002880000000000001*x254 + x87;
+    const double x256 = s5*x255 + x77;
+    const double x257 = x256 + x92;
+    const double x258 = c4*x253 + x97;
+    const double x259 = c5*x258 - s5*x40 + x94;
+    const double x260 = -0.002880000000000001*x259 + x101;
+    const double x261 = c5*x255 + x103;
+    const double x262 = c4*x261 - s4*x260;
+    const double x263 = x106 + x262;
+    const double x264 = c3*x257 + s3*x263 + x185;
+    const double x265 = c3*x263 - s3*x257 - x61;
+    const double x266 = c4*x260 + s4*x261;
+    const double x267 = 4e-05*(c5*x40 + s5*x258 + x204);
+    const double x268 = -x206 - x267;
+    const double x269 = -x40;
+    const double x270 = -0.4331*x253 + 0.0203*x269 - x212;
+    const double x271 = x177 + x220;
+    const double x272 = 0.00024215999999999994*x259 - 0.002880000000000001*(c4*x270 - s4*x271)
+        + x228;
+    const double x273 = -0.0015999999999999999*x40 + c5*x268 + s5*x272 + x252;
+    const double x274 = -0.010673638500000165*x253 + 0.0203*x266 - x166 - x196 + x197*x7 + x273;
+    const double x275 = 0.00030000000000000035*x258 + c5*x272 - s5*x268 + x234;
+    const double x276 = -0.0006421600000000001*x254 - 0.002880000000000001*(c5*(c4*x271 + s4*x270)
+        - s5*(x156 + x238)) + x241;
+    const double x277 = -x243 - x276;
+    const double x278 = -0.010673638500000165*x269 + 0.29957502400000086*x253 - 0.4331*x266
+        + c4*x275 - s4*x277 + x245;
+    const double x279 = 0.004704*x269 + 0.025375000000000317*x156 + 0.4331*x262 - 0.0203*x256
+        + 0.8617949999999996*x177 + c4*x277 + s4*x275 + x250;
+    const double x280 = -x27;
+    const double x281 = -0.002880000000000001*x280;
+    const double x282 = c5*x23;
+    const double x283 = -x281*x69 - x282*x75;
+    const double x284 = s5*x23;
+    const double x285 = -x54;
+    const double x286 = -0.002880000000000001*c5*x23*x44 + 0.002880000000000001*x285 - x284*x86;
+    const double x287 = c5*x283 + s5*x286;
+    const double x288 = x24*x284;
+    const double x289 = dq[3]*x280 + x41;
+    const double x290 = c5*x289 - dq[4]*x284;
+    const double x291 = 0.002880000000000001*x288 - 0.002880000000000001*x290 + x281*x44;
+    const double x292 = c5*x286 - s5*x283;
+    const double x293 = c4*x292 - s4*x291 - x129;
+    const double x294 = c3*x293 - s3*x287;
+    const double x295 = c3*x287 + s3*x293;
+    const double x296 = c4*x291 + c4*x59 + s4*x292 - x57;
+    const double x297 = 0.0006421600000000001*x280;
+    const double x298 = 4e-05*(dq[4]*x282 + s5*x289);
+    const double x299 = -0.0006421600000000001*x24*x282 + 0.00024215999999999994*c5*x23*x24
+        + 0.00024215999999999994*x280*x29 - x29*x297 - x298;
+    const double x300 = x141*(c6*x282 + s6*x280);
+    const double x301 = c6*x280 - s6*x282;
+    const double x302 = x141*x301;
+    const double x303 = -0.0006421600000000001*x288 + 0.00024215999999999994*x290
+        + 0.002880000000000001*x179 + c6*x302 + s6*x300 + x223*x284 + x226*x284 + x297*x44;
+    const double x304 = 0.00030000000000000035*x23*x23 + c5*x299 + s5*x303 + x198*x280;
+    const double x305 = 0.0203*x296 + x304;
+    const double x306 = x239*x282;
+    const double x307 = c6*x300;
+    const double x308 = x240*x284;
+    const double x309 = s6*x222;
+    const double x310 = c5*x161;
+    const double x311 = 0.0006421600000000001*x285 + s6*x302 + x132*x25 - x171 + x175*x284
+        + x284*x309 - x306 - x307 - x308 - x310;
+    const double x312 = 0.00030000000000000035*x289 + c5*x303 - s5*x299 + x233*x280;
+    const double x313 = -0.4331*x296 - c4*x180 + c4*x312 - s4*x173 - s4*x311;
+    const double x314 = 0.4331*x293 - 0.0203*x287 + c4*x311 + s4*x312 + x181;
+    const double x315 = x44*x44;
+    const double x316 = -x29;
+    const double x317 = -0.002880000000000001*x315 + x316*x86;
+    const double x318 = -c5*x45*x74 + c5*x46 + s5*x317 - x58;
+    const double x319 = x24*x316;
+    const double x320 = dq[4]*x316 - x134;
+    const double x321 = -0.002880000000000001*x319 - 0.002880000000000001*x320;
+    const double x322 = s5*x45;
+    const double x323 = c5*x317 - x31 + x322*x74 - x47;
+    const double x324 = c4*x323 - s4*x321;
+    const double x325 = c3*x324 - s3*x318;
+    const double x326 = c3*x318 + s3*x324;
+    const double x327 = c4*x321 + s4*x323;
+    const double x328 = 4e-05*x55;
+    const double x329 = 0.00024215999999999994*x24*x44 - x137 - x328;
+    const double x330 = 0.0006421600000000001*x319 + 0.00024215999999999994*x320 + x138*x222
+        + x144*x225;
+    const double x331 = c5*x329 + s5*x330 + x172;
+    const double x332 = 0.0203*x327 + x331;
+    const double x333 = c6*c6*x141;
+    const double x334 = s6*s6*x141;
+    const double x335 = 4e-05*s6*x145*x29 - 0.00024215999999999994*x315
+        + 0.002880000000000001*(-c5*x178 - s5*x179) - x138*x225 - x175*x316 - x333*x44 - x334*x44;
+    const double x336 = c5*x330 - s5*x329 - x163;
+    const double x337 = -0.4331*x327 + c4*x336 - s4*x335;
+    const double x338 = 0.4331*x324 - 0.0203*x318 + c4*x335 + s4*x336;
+    const double x339 = -x139*x141;
+    const double x340 = c6*x339 + x176;
+    const double x341 = s5*x340;
+    const double x342 = s6*x339 + x143;
+    const double x343 = c5*x340;
+    const double x344 = c4*x343 - s4*x342;
+    const double x345 = c4*x342 + s4*x343;
+    const double x346 = x0 - x1;
+    const double x347 = -s3*s2 + x13;
+    const double x348 = -x347;
+    const double x349 = -x10 - x9;
+    const double x350 = 0.025375000000000317*x348 - 0.8617949999999996*x349;
+    const double x351 = s4*x349;
+    const double x352 = c4*x349;
+    const double x353 = c5*x352 - s5*x347;
+    const double x354 = x351*x70 - x353*x75;
+    const double x355 = -dq[1]*x13 + dq[1]*x15 + dq[2]*x348;
+    const double x356 = -s4*x355 - x349*x78;
+    const double x357 = c5*x347 + s5*x352;
+    const double x358 = -x357;
+    const double x359 = 0.002880000000000001*x356 + x353*x45 + x358*x86;
+    const double x360 = c5*x354 + s5*x359;
+    const double x361 = -x12*x350 - x20*x349 + x360;
+    const double x362 = x24*x358;
+    const double x363 = dq[1]*x10 + dq[1]*x9 - dq[2]*x349;
+    const double x364 = -x363;
+    const double x365 = c4*x355 - x349*x96;
+    const double x366 = c5*x365 + dq[4]*x358 - s5*x364;
+    const double x367 = -0.002880000000000001*x362 - 0.002880000000000001*x366 - x351*x45;
+    const double x368 = c5*x359 - s5*x354;
+    const double x369 = c4*x368 - s4*x367;
+    const double x370 = x18*x350 + x20*x348 + x369;
+    const double x371 = c3*x361 + s3*x370;
+    const double x372 = s3*x361;
+    const double x373 = 2.0*dq[0];
+    const double x374 = 0.2435*x373;
+    const double x375 = -x114 - x115;
+    const double x376 = 0.004704*x12;
+    const double x377 = 0.0015999999999999999*x364;
+    const double x378 = -0.010673638500000165*x348 + 0.29957502400000086*x349;
+    const double x379 = x198*x351;
+    const double x380 = x132*x352;
+    const double x381 = dq[0]*x215;
+    const double x382 = x122*x373;
+    const double x383 = -0.0934*x381 - 0.0934*x382 + s2*x124 + x126 + x374;
+    const double x384 = -x383;
+    const double x385 = 4e-05*(c5*x364 + dq[4]*x353 + s5*x365);
+    const double x386 = 0.0006421600000000001*s4*x29*x349 - 0.0004000000000000002*x24*x353
+        - x175*x351 - x385;
+    const double x387 = c5*x386;
+    const double x388 = c4*x367 + s4*x368;
+    const double x389 = x141*(c6*x353 - s6*x351);
+    const double x390 = -c6*x351 - s6*x353;
+    const double x392 = 0.4318*x382;
+    const double x393 = c3*x392;
+    const double x394 = -0.4331*x349 + 0.0203*x348;
+    const double x395 = 0.8636*c2*x16 + x146*x348 + x18*x394 - x393;
+    const double x396 = x348*x7;
+    const double x397 = -0.4331*x355 - 0.4331*x396 - 0.0203*x349*x7 + 0.0203*x363 - x383;
+    const double x398 = 0.0006421600000000001*x362 + 0.00024215999999999994*x366
+        - 0.002880000000000001*(c4*x397 - s4*x395) + c6*x141*x390 + s6*x389 - x136*x351 + x223*x357
+        + x226*x357;
+    const double x399 = s5*x398;
+    const double x400 = -0.010673638500000165*x355 + 0.025375000000000317*x384 + 0.0203*x388
+        - x131*x349 - x348*x376 - x377 + x378*x7 - x379 + x380 + x387 + x399;
+    const double x401 = x349*x7;
+    const double x402 = 0.8636*s2*x14 + s3*x392;
+    const double x403 = -0.0006421600000000001*x356 - 4e-05*s6*x140*x390 - 4e-05*s6*x145*x357
+        - 0.002880000000000001*(c5*(c4*x395 + s4*x397) - s5*(x12*x394 + x146*x349 - x402)) + c6*x389
+        + x175*x358 + x239*x353 + x240*x357;
+    const double x404 = 0.00030000000000000035*c4*x25*x349 + 0.00030000000000000035*x27*x347
+        - x174*x347 - x233*x352 - x403;
+    const double x405 = 0.00030000000000000035*x365 + c5*x398 - s5*x386 + x170*x347 - x233*x351;
+    const double x406 = -0.010673638500000165*x363 + 0.010673638500000165*x401
+        + 0.29957502400000086*x355 - 0.4331*x388 - 0.8617949999999996*x384 + c4*x405 - s4*x404
+        + x130*x348 + x131*x348;
+    const double x407 = -x186 - x188;
+    const double x408 = 0.0016703999999999998*dq[1];
+    const double x409 = 0.23391146599999968*dq[1];
+    const double x410 = 0.004704*x363 - 0.025375000000000317*x402 + 0.4331*x369 - 0.0203*x360
+        + 0.8617949999999996*(0.8636*c2*dq[0]*s3*s2 - x393) + c4*x404 + s4*x405 - x121*x348
+        + x168*x349 + x169*x349 - x18*x378;
+    const double x411 = 2.0*dq[1];
+    const double x412 = 2.0*dq[2] + x411;
+    const double x413 = c4*x70;
+    const double x414 = c5*s4;
+    const double x415 = -x413 - x414*x75;
+    const double x416 = -x68 - x96;
+    const double x417 = s5*s4;
+    const double x418 = -0.002880000000000001*c5*s4*x44 + 0.002880000000000001*x416 - x417*x86;
+    const double x419 = c5*x415 + s5*x418;
+    const double x420 = 0.8617949999999996*x412 + x419;
+    const double x421 = s3*x420;
+    const double x422 = s5*x24;
+    const double x423 = dq[4]*s5;
+    const double x424 = x71 + x78;
+    const double x425 = c5*x424 - s4*x423 - x72;
+    const double x426 = c4*x45;
+    const double x427 = 0.002880000000000001*s4*x422 - 0.002880000000000001*x425 + x426;
+    const double x428 = s4*x427;
+    const double x429 = c5*x418 - s5*x415;
+    const double x430 = 0.025375000000000317*x412 + c4*x429 - x428;
+    const double x431 = c3*x420 + s3*x430;
+    const double x432 = -0.0934*x431;
+    const double x433 = 0.8636*x65;
+    const double x434 = 2.0*x124;
+    const double x435 = c3*x434;
+    const double x436 = -0.0203*x412;
+    const double x437 = -x435 - x436;
+    const double x438 = 0.0203*x12 + 2.0*x159 + x218;
+    const double x439 = -x433 - x438;
+    const double x440 = c6*c4 - s6*x414;
+    const double x441 = x141*x440;
+    const double x442 = x141*(c6*x414 + c4*s6);
+    const double x443 = -0.0006421600000000001*s4*x422 + 0.00024215999999999994*x425 + c6*x441
+        + c4*x136 + s6*x442 + x223*x417 + x226*x417;
+    const double x444 = -0.002880000000000001*(c4*x439 - s4*x437) + x443;
+    const double x445 = c5*dq[4];
+    const double x446 = 4e-05*(s5*x424 + s4*x445 + x83);
+    const double x447 = -0.0006421600000000001*x24*x414 + 0.00024215999999999994*c5*s4*x24
+        + 0.00024215999999999994*c4*x29 - c4*x133 - x446;
+    const double x448 = c5*x447 + c4*x198 + s4*x132 - x232;
+    const double x449 = s5*x444 + x448;
+    const double x450 = c4*x427 + s4*x429;
+    const double x451 = -0.313105249*x12 + 0.0203*x450 + 2.0*x119 + x120;
+    const double x452 = -0.025375000000000317*x433 + x449 + x451;
+    const double x453 = 2.0*x167;
+    const double x454 = 0.4331*x450;
+    const double x455 = s3*x434;
+    const double x456 = 0.4331*x412;
+    const double x457 = -0.002880000000000001*(c5*(c4*x437 + s4*x439) - s5*(-x455 - x456));
+    const double x458 = x239*x414;
+    const double x459 = c6*x442;
+    const double x460 = x240*x417;
+    const double x461 = 0.00030000000000000035*s4*x25 + 0.0006421600000000001*x416 + s6*x441
+        - s4*x233 + x175*x417 + x309*x417 - x458 - x459 - x460;
+    const double x462 = -x457 + x461;
+    const double x463 = 0.00030000000000000035*x424 + c4*x233 - s5*x447;
+    const double x464 = c5*x444 + x463;
+    const double x465 = -0.010673638500000165*x11 + 0.6126802730000008*x18 + 0.8617949999999996*x433
+        + c4*x464 - s4*x462 - x168 - x453 - x454;
+    const double x466 = c3*x430 - x421;
+    const double x467 = -0.4318*(2.0*x192 + x191 + x450 - x90) - 0.0934*x466;
+    const double x468 = 0.4331*(c4*x429 - x428) - 0.0203*x419 + x195 + x376;
+    const double x469 = 0.4318*x431 + x468;
+    const double x470 = -0.025375000000000317*x455 - 0.8617949999999996*x435 + c4*x462 + s4*x464;
+    const double x471 = -0.0006421600000000001*x416 - 4e-05*s6*s5*s4*x145 - 4e-05*s6*x140*x440
+        - 0.00024215999999999994*s5*s4*x29 + x458 + x459 + x460;
+    const double x472 = -x438;
+    const double x473 = -0.002880000000000001*(c4*x472 + s4*x436) + x443;
+    const double x474 = s5*x473 + x448;
+    const double x475 = x451 + x474;
+    const double x476 = c5*x473 + x463;
+    const double x477 = -0.002880000000000001*(c5*(-c4*x436 + s4*x472) + s5*x456);
+    const double x478 = x461 - x477;
+    const double x479 = 0.313105249*x18 + c4*x476 - s4*x478 - x168 + x197 - x453 - x454;
+    const double x480 = c4*x478 + s4*x476;
+    const double x481 = -c5*x86 - x281 - x322;
+    const double x482 = c5*s5*x75 + s5*x481;
+    const double x483 = c5*x24;
+    const double x484 = c5*x23 - x445;
+    const double x485 = 0.002880000000000001*x483 - 0.002880000000000001*x484;
+    const double x486 = c5*x481 - s5*s5*x75;
+    const double x487 = c4*x486 - s4*x485;
+    const double x488 = c3*x487 - s3*x482;
+    const double x489 = c3*x482 + s3*x487;
+    const double x490 = c4*x485 + s4*x486;
+    const double x491 = 4e-05*(s5*x23 - x423);
+    const double x492 = 0.0006421600000000001*s5*x24 - 0.00024215999999999994*x422 - x491;
+    const double x493 = -0.0006421600000000001*x483 + 0.00024215999999999994*x484 + c5*x223
+        + c5*x226;
+    const double x494 = c5*x492 + s5*x493;
+    const double x495 = 0.0203*x490 + x494;
+    const double x496 = c5*x493 - s5*x492 + x132 + x170;
+    const double x497 = c5*x175 - c5*x240 + c5*x309 + s5*x239 + s5*x333 + s5*x334 + x297;
+    const double x498 = -x174 + x198 + x497;
+    const double x499 = -0.4331*x490 + c4*x496 - s4*x498;
+    const double x500 = 0.4331*x487 - 0.0203*x482 + c4*x498 + s4*x496;
+    const double x501 = c5*x70;
+    const double x502 = -2.0*s4*x45 + s5*x413;
+    const double x503 = c3*x502 + s3*x501;
+    const double x504 = -c3*x501 + s3*x502;
+    const double x505 = 2.0*x426 + x417*x70;
+    const double x506 = 4e-05*x29;
+    const double x507 = 0.00024215999999999994*x29 - x133 - x506;
+    const double x508 = x136 + x239 + x333 + x334;
+    const double x509 = c5*x507 + s5*x508;
+    const double x510 = 0.0203*x505 + x509;
+    const double x511 = c5*x508 - s5*x507;
+    const double x512 = -0.4331*x505 + c4*x511;
+    const double x513 = 0.4331*x502 + 0.0203*x501 + s4*x511;
+    const double x514 = x223 + x226;
+    const double x515 = s5*x514;
+    const double x516 = 4e-05*s6*x145 - x240;
+    const double x517 = c5*c4*x514 - s4*x516;
+    const double x518 = c4*x516 + x414*x514;
     out[0] = 0.0;
     out[1] = 0.0;
     out[2] = 0.0;
     out[3] = 0.0;
     out[4] = 0.0;
     out[5] = 0.0;
-    out[6] = -0.2435*(-c2*(x127 + x139) + c2*(x304 + x305) - s2*(x184 + x271) - s2*(x301 + x302))
-        - c2*(0.016*x139 + 0.006*x134 + 0.13*x4 + 0.524*x2 + 0.0934*x127 - x140 + x175)
-        - c2*(-0.068*x178 - 0.016*x304 - 0.4318*(x272 + x297) - 0.13*x2 + 0.524*x3 - 0.0934*x305
-        + c3*x287 + s3*x300 + x140) + s2*(-0.068*x134 - 0.016*x302 - 0.4318*(x141 + x143)
-        - 0.13*x176 + 0.524*x20 - 0.0934*x301 + x177 + x303) - s2*(0.016*x184 + 0.006*x178
-        + 0.13*x20 - 0.524*x176 + 0.0934*x271 + c3*x300 - s3*x287 + x177);
-    out[7] = 0.068*x184 - 0.006*x304 + 0.4318*x271 - 0.394*x189 + 0.394*x35 + x308;
-    out[8] = x308;
-    out[9] = -x286;
-    out[10] = x291;
-    out[11] = x275;
-    out[12] = -0.2435*(c2*x340 - s2*x339) - c2*(-0.4318*(x341 + x353) - 0.0934*x340 + c3*x349
-        + s3*x354 + x175) - s2*(0.0934*x339 + c3*x354 - s3*x349 - x303);
-    out[13] = 0.4318*x339 + x355;
-    out[14] = x355;
-    out[15] = -x348;
-    out[16] = x351;
-    out[17] = x343;
-    out[18] = -0.2435*(c2*x384 - s2*x385) - c2*(-0.4318*x386 - 0.0934*x384 + c3*x395 + s3*x400)
-        - s2*(0.0934*x385 + c3*x400 - s3*x395);
-    out[19] = 0.4318*x385 + x401;
-    out[20] = x401;
-    out[21] = -x394;
-    out[22] = x396;
-    out[23] = x389;
-    out[24] = -0.2435*(c2*x419 - s2*x420) - c2*(-0.4318*x421 - 0.0934*x419 + c3*x431 + s3*x434)
-        - s2*(0.0934*x420 + c3*x434 - s3*x431);
-    out[25] = 0.4318*x420 + x435;
-    out[26] = x435;
-    out[27] = -x430;
-    out[28] = x432;
-    out[29] = x422;
-    out[30] = -0.2435*(c2*x448 - s2*x449) - c2*(-0.4318*x455 - 0.0934*x448 + c3*x456 + s3*x458)
-        - s2*(0.0934*x449 + c3*x458 - s3*x456);
-    out[31] = 0.4318*x449 + x459;
-    out[32] = x459;
-    out[33] = x454;
-    out[34] = x457;
+    out[6] = -0.2435*(c2*(x109 + x4 - x66*x67) - c2*(3.795589999999999*ddq[1]
+        - 0.10439999999999999*x5 + x4 + x61) - s2*(x108 + x63 + x65*x67) - s2*(-3.795589999999999*x5
+        - 0.10439999999999999*ddq[1] + c3*x60 - x63 - x64)) - c2*(-0.4318*(0.025375000000000317*x210
+        - 0.8617949999999996*x81 + x209 + x249) - 0.0934*x109 - 0.007099199999999999*x38 + c3*x231
+        + dq[1]*x248 + s3*x246 + x118 + x194*x65) - c2*(-0.10439999999999999*x111 + 0.0934*x61
+        - 1.6018612020000011*x36 - 0.007099199999999999*x38 + 0.23391146599999968*ddq[1] + c3*x182
+        - dq[1]*x113 - x118 - x165) + s2*(3.795589999999999*x111 - 0.4318*(0.025375000000000317*x158
+        - 0.8617949999999996*x40 + x129 + x191*x7 + x192*x7) - 0.0934*x185
+        - 0.007099199999999999*x36 + 0.0016703999999999998*ddq[1] + dq[1]*x190 + x184 + x193)
+        - s2*(0.0934*x108 - 1.6018612020000011*x38 - 0.007099199999999999*x35 + c3*x246 - s3*x231
+        + x184 + x188*x33 - x194*x66);
+    out[7] = 3.795589999999999*x153 - 0.10439999999999999*(0.2435*ddq[0]*s2 - x150) + 0.4318*x108
+        + 0.0016703999999999998*x35 + 0.23391146599999968*x38 + s2*x110*x188 - x113*x66 - x190*x65
+        + x248*x66 + x251;
+    out[8] = x251;
+    out[9] = x203 - x208 - x230 - x252;
+    out[10] = -x242;
+    out[11] = x205;
+    out[12] = -0.2435*(c2*x265 - s2*x264) - c2*(-0.4318*(0.025375000000000317*x269
+        - 0.8617949999999996*x253 + x249 + x266) - 0.0934*x265 + c3*x182 + c3*x274 + s3*x278 - x165)
+        - s2*(0.0934*x264 + c3*x278 - s3*x274 - x193);
+    out[13] = 0.4318*x264 + x279;
+    out[14] = x279;
+    out[15] = -x273;
+    out[16] = -x276;
+    out[17] = x267;
+    out[18] = -0.2435*(c2*x294 - s2*x295) - c2*(-0.4318*x296 - 0.0934*x294 + c3*x305 + s3*x313)
+        - s2*(0.0934*x295 + c3*x313 - s3*x305);
+    out[19] = 0.4318*x295 + x314;
+    out[20] = x314;
+    out[21] = -x304;
+    out[22] = 0.0006421600000000001*x285 + 4e-05*s6*s5*x145*x23 + 4e-05*s6*x140*x301
+        + 0.00024215999999999994*s5*x23*x29 - x306 - x307 - x308 - x310;
+    out[23] = x298;
+    out[24] = -0.2435*(c2*x325 - s2*x326) - c2*(-0.4318*x327 - 0.0934*x325 + c3*x332 + s3*x337)
+        - s2*(0.0934*x326 + c3*x337 - s3*x332);
+    out[25] = 0.4318*x326 + x338;
+    out[26] = x338;
+    out[27] = -x331;
+    out[28] = x335;
+    out[29] = x328;
+    out[30] = -c2*(c3*x341 + s3*x344) - s2*(c3*x344 - s3*x341);
+    out[31] = x345;
+    out[32] = x345;
+    out[33] = -x341;
+    out[34] = x342;
     out[35] = 0.0;
-    out[36] = -0.2435*(c2*(x519 + x520) - s2*(x461 + x518)) + 5.8018217679508 - c2*(-0.016*x519
-        - 0.4318*(x523 + x532) + 0.933*x537 - 1.1832*x522 - 0.0934*x520 + c3*x531 + s3*x536)
-        - s2*(0.016*x461 + 0.524*c2*dq[1] - 0.669*x521 + 0.10439999999999999*x522 + 0.0934*x518
-        + c3*x536 - s3*x531);
-    out[37] = 0.068*x461 - 0.006*x519 + 0.4318*x518 - x538*x539 + x539*x540 + x542;
-    out[38] = x542;
-    out[39] = -x530;
-    out[40] = x533;
-    out[41] = x525;
-    out[42] = -0.2435*(c2*(c3*x598 - x544 - x588) - s2*(-x599 + x600)) - c2*(-0.068*x601
-        + 0.016*x544 + 0.539*x32 - 0.4318*(4.8*x618 + x602) - 0.0934*(c3*x598 - x588) + c3*x616
-        + s3*x625 - x538 + x540) - s2*(-0.016*x599 + 0.006*x601 - 0.14500000000000002*x132
-        + 0.0934*x600 + c3*x625 - s3*x616);
-    out[43] = 0.4318*x600 + 9.496868641825 + x626;
-    out[44] = x626;
-    out[45] = -x615;
-    out[46] = x620;
-    out[47] = x612;
-    out[48] = -0.2435*(c2*x647 - s2*x648) - c2*(-0.4318*(4.8*x617 + x649) - 0.0934*x647 + c3*x654
-        + s3*x658) - s2*(0.0934*x648 + c3*x658 - s3*x654);
-    out[49] = 0.4318*x648 + x659;
-    out[50] = 3.9804259903722 + x659;
-    out[51] = -x653;
-    out[52] = x655;
-    out[53] = x612;
-    out[54] = -0.2435*(c2*x677 - s2*x678) - c2*(-0.4318*x679 - 0.0934*x677 + c3*x689 + s3*x693)
-        - s2*(0.0934*x678 + c3*x693 - s3*x689);
-    out[55] = 0.4318*x678 + x694;
-    out[56] = x694;
-    out[57] = 0.411645229697152 - x688;
-    out[58] = x690;
-    out[59] = x681;
-    out[60] = -0.2435*(c2*x705 - s2*x706) - c2*(-0.4318*x707 - 0.0934*x705 + c3*x713 + s3*x716)
-        - s2*(0.0934*x706 + c3*x716 - s3*x713);
-    out[61] = 0.4318*x706 + x717;
-    out[62] = x717;
-    out[63] = -x712;
-    out[64] = 0.4272830209354 + x714;
-    out[65] = x426;
-    out[66] = -0.2435*(c2*x723 - s2*x724) - c2*(-0.4318*x725 - 0.0934*x723 + c3*x730 + s3*x732)
-        - s2*(0.0934*x724 + c3*x732 - s3*x730);
-    out[67] = 0.4318*x724 + x733;
-    out[68] = x733;
-    out[69] = x729;
-    out[70] = x731;
+    out[36] = 5.8018217679508 - 0.2435*(c2*(c3*x370 - x346*x66 - x372 - x62) - s2*(x3 + x346*x65
+        + x371)) - c2*(3.795589999999999*x374 - 0.4318*(0.025375000000000317*x363
+        - 0.025375000000000317*x401 - 0.8617949999999996*x355 - 0.8617949999999996*x396 + x388)
+        - 0.0934*(c3*x370 - x372) + c3*x400 - dq[1]*x188 + dq[1]*x407 + s3*x406 + x183 + x375*x65)
+        - s2*(-0.10439999999999999*x374 + 0.0934*x371 + 1.6018612020000011*c2*dq[1]
+        - 0.014198399999999998*dq[1]*s2 + c3*x406 - s3*x400 - x117 - x375*x66);
+    out[37] = 0.4318*x371 - 0.007099199999999999*x381 + c2*x190 - c2*x409 - s2*x113 + s2*x408
+        + x407*x66 + x410;
+    out[38] = x410;
+    out[39] = x377 + x379 - x380 - x387 - x399;
+    out[40] = -x403;
+    out[41] = x385;
+    out[42] = -0.2435*(c2*(-3.795589999999999*x411 + c3*x430 - x421) - s2*(-0.10439999999999999*x411
+        + x431)) - c2*(1.748114001999999*x65 - 2.0*x189 + 2.0*x409 + c3*x452 + s3*x465 - x187
+        + x467) - s2*(-1.748114001999999*x66 - 0.014198399999999998*dq[0]*s2 - 2.0*x408 + c3*x465
+        - s3*x452 - x247 - x432);
+    out[43] = 9.496868641825 + x469 + x470;
+    out[44] = x468 + x470;
+    out[45] = -x449;
+    out[46] = -x457 - x471;
+    out[47] = x446;
+    out[48] = -0.2435*(c2*x466 - s2*x431) - c2*(c3*x475 + s3*x479 + x467) - s2*(c3*x479 - s3*x475
+        - x432);
+    out[49] = x469 + x480;
+    out[50] = 3.9804259903722 + x468 + x480;
+    out[51] = -x474;
+    out[52] = -x471 - x477;
+    out[53] = x446;
+    out[54] = -0.2435*(c2*x488 - s2*x489) - c2*(-0.4318*x490 - 0.0934*x488 + c3*x495 + s3*x499)
+        - s2*(0.0934*x489 + c3*x499 - s3*x495);
+    out[55] = 0.4318*x489 + x500;
+    out[56] = x500;
+    out[57] = 0.411645229697152 - x494;
+    out[58] = x497;
+    out[59] = x491;
+    out[60] = -0.2435*(c2*x503 - s2*x504) - c2*(-0.4318*x505 - 0.0934*x503 + c3*x510 + s3*x512)
+        - s2*(0.0934*x504 + c3*x512 - s3*x510);
+    out[61] = 0.4318*x504 + x513;
+    out[62] = x513;
+    out[63] = -x509;
+    out[64] = (2136415104677.0/5000000000000.0);
+    out[65] = x506;
+    out[66] = -c2*(c3*x515 + s3*x517) - s2*(c3*x517 - s3*x515);
+    out[67] = x518;
+    out[68] = x518;
+    out[69] = -x515;
+    out[70] = x516;
     out[71] = (539558133183.0/2500000000000.0);
 }
 
@@ -5100,233 +4843,208 @@ static void puma560_fixed_forward_dynamics_unchecked(const double q[PUMA560_FIXE
     robogen_sincos(q[2], &s3, &c3);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x6 = s5*s4;
-    const double x7 = 0.0028799999999999997*x6;
-    const double x8 = 0.0672 + x7;
-    const double x10 = -0.1868*x8;
-    const double x15 = 0.0028799999999999997*s5;
-    const double x16 = c4*x15;
-    const double x17 = -0.0203*x16;
-    const double x18 = 2.0*x17;
-    const double x19 = c5*c5;
-    const double x21 = s5*s5;
-    const double x23 = 0.00024216*c6*c6 + 0.00024216*s6*s6;
-    const double x24 = 0.0003 + x23;
-    const double x25 = 0.0013 + 0.00033999999999999997*x19 + x21*x24;
-    const double x26 = 0.0139559125 + x18 + x25;
-    const double x28 = 0.0028799999999999997*c5;
-    const double x29 = -0.015579999999999998 + x28;
-    const double x30 = -x29;
-    const double x32 = c5*s5;
-    const double x33 = 0.00033999999999999997*x32 - x24*x32;
-    const double x34 = 0.4331*x16 - c4*x33;
-    const double x35 = -0.010989912499999999 + 0.0203*x30 + x34;
-    const double x36 = c3*x35;
-    const double x37 = -s3*x26 + x36;
-    const double x38 = s3*x35;
-    const double x39 = c4*c4;
-    const double x41 = 0.00209602 + 0.00033999999999999997*x21 + x19*x24;
-    const double x42 = s4*s4;
-    const double x43 = 0.0004 + x23;
-    const double x44 = 0.00209602 + x43;
-    const double x47 = 0.066 - 0.8662*x30;
-    const double x48 = 0.2589303125 + x39*x41 + x42*x44 + x47;
-    const double x49 = c3*x48 - x38;
-    const double x51 = -0.025374999999999998 + x16;
-    const double x52 = s3*x51;
-    const double x53 = 0.877375 + x29;
-    const double x54 = -x53;
-    const double x55 = c3*x54 + x52;
-    const double x56 = -0.0070992 - 0.4318*x55 + c3*x37 + s3*x49;
-    const double x59 = c3*x51;
-    const double x60 = -s3*x54 + x59;
-    const double x61 = 0.8636*x60;
-    const double x64 = 0.4331*x7;
-    const double x65 = 0.004704000000000001 - s4*x33 + x64;
-    const double x66 = 0.0203*x7 + c4*s4*x41 - c4*s4*x44;
-    const double x67 = -c3*x66 + s3*x65;
-    const double x68 = -0.2435*(c2*(-0.10439999999999999 - x55) - s2*(3.79559 + x60))
-        - c2*(0.0934*x55 + 0.0016703999999999998 + c3*x65 + s3*x66) - s2*(0.0934*x60 - 0.4318*x8
-        + 0.262928426 - x67);
-    const double x69 = c3*x53 - x52;
-    const double x70 = s3*x53 + x59;
-    const double x71 = -0.2435*(c2*x69 - s2*x70) - c2*(-0.0934*x69 + c3*x65 + s3*x66)
-        - s2*(0.0934*x70 - x67);
-    const double x72 = -0.0934*x7;
-    const double x73 = -x34;
-    const double x74 = -x17 - x25;
-    const double x75 = -0.2435*(0.0028799999999999997*s5*s4*s3*s2 - c3*c2*x7) - c2*(-0.4318*x16
-        - c3*x72 + c3*x74 + s3*x73) - s2*(c3*x73 + s3*x72 - s3*x74);
-    const double x76 = c4*c3;
-    const double x77 = -s3*x15 + x28*x76;
-    const double x78 = c4*s3*x28 + c3*x15;
-    const double x79 = s4*x28;
-    const double x80 = -0.0203*x79;
-    const double x81 = -0.4331*x79 - s4*x43;
-    const double x82 = -0.2435*(c2*x77 - s2*x78) - c2*(-0.0934*x77 - 0.4318*x79 - c3*x80 + s3*x81)
-        - s2*(0.0934*x78 + c3*x81 + s3*x80);
-    const double x83 = 4e-05*c5;
-    const double x84 = -c2*(4e-05*c4*s5*s3 - c3*x83) - s2*(4e-05*s5*x76 + s3*x83);
-    const double x85 = 0.258504625 + x18 + x39*x44 + x41*x42 + x47;
-    const double x86 = 0.4318*x70 + x85;
-    const double x87 = -s4*x33 + x64;
-    const double x88 = -0.4318*s3*x7 - x87;
-    const double x89 = 0.4331*c4*x28 - 0.0203*x15 + c4*x43;
-    const double x90 = 0.4318*x78 + x89;
-    const double x91 = 4e-05*x6;
-    const double x92 = -x87;
-    const double x93 = puma560_fixed_sign(dq[0]);
-    const double x94 = 9.81*s2;
-    const double x95 = 0.068*dq[1];
-    const double x96 = dq[0]*s2;
-    const double x97 = -0.016*x96 + x95;
-    const double x98 = c2*dq[0];
-    const double x99 = 0.068*x98 - 0.006*x96;
-    const double x100 = -0.016*dq[0]*dq[1]*s2 - dq[1]*x97 - x94 - x98*x99;
-    const double x101 = c3*x96;
-    const double x102 = s3*x98;
-    const double x103 = -x101 - x102;
-    const double x104 = x103*x103;
-    const double x105 = -9.81*c2;
-    const double x106 = dq[0]*dq[0];
-    const double x107 = c2*s2*x106;
-    const double x108 = 0.4318*x107 + x105;
-    const double x109 = c3*x108;
-    const double x110 = dq[1] + dq[2];
-    const double x111 = c3*x98;
-    const double x112 = s3*x96;
-    const double x113 = x111 - x112;
-    const double x114 = -x113;
-    const double x115 = 0.014*x114 + 0.07*x110;
-    const double x116 = -dq[1]*x111 + dq[1]*x112 + dq[2]*x114;
-    const double x117 = c2*c2*x106;
-    const double x118 = 0.4318*dq[1];
-    const double x119 = -0.0934*x96 + x118;
-    const double x120 = -0.0934*dq[0]*dq[1]*s2 - 0.4318*x117 - dq[1]*x119 - x94;
-    const double x121 = s3*x120;
-    const double x122 = -0.014*x116 + 0.07*x104 + x109 + x110*x115 - x121;
-    const double x123 = c4*x110 - s4*x103;
-    const double x124 = c4*x103 + s4*x110;
-    const double x125 = x110*x110;
-    const double x126 = -0.4331*x103 + 0.0203*x114;
-    const double x127 = 0.4331*x125 - x103*x126 + x109 - x121;
-    const double x128 = -x127;
-    const double x129 = c5*x128;
-    const double x130 = c3*x120 + s3*x108;
-    const double x131 = 0.0203*x125 + x114*x126 + x130;
-    const double x132 = dq[1]*x101 + dq[1]*x102 - dq[2]*x103;
-    const double x133 = x110*x114;
-    const double x134 = 0.2435*x106;
-    const double x135 = -0.0934*x117 + x118*x96 + x119*x96 + x134;
-    const double x136 = -0.4331*x116 - 0.4331*x133 - 0.0203*x103*x110 + 0.0203*x132 - x135;
-    const double x137 = c4*x131 + s4*x136;
-    const double x138 = s5*x137;
-    const double x139 = dq[4] + x123;
-    const double x140 = dq[3] + x113;
-    const double x141 = c5*x124 - s5*x140;
-    const double x142 = c6*x141 + s6*x139;
-    const double x143 = c6*x139 - s6*x141;
-    const double x144 = 0.34*(-x129 - x138) - 0.09*(-0.032*x142*x142 - 0.032*x143*x143 + x129
-        + x138);
-    const double x145 = c5*x137 - s5*x128;
-    const double x146 = c5*x140 + s5*x124;
-    const double x147 = dq[5] + x146;
-    const double x148 = x142*x147;
-    const double x149 = c4*x136 - s4*x131;
-    const double x150 = -dq[3]*x124 - s4*x116;
-    const double x151 = -x132;
-    const double x152 = -x146;
-    const double x153 = c4*x116 + dq[3]*x123;
-    const double x154 = c5*x153 + dq[4]*x152 - s5*x151;
-    const double x155 = c6*x150 - dq[5]*x142 - s6*x154;
-    const double x156 = 0.032*x148 + 0.032*x155 + c6*x145 + s6*x149;
-    const double x157 = 0.09*c6;
-    const double x158 = x143*x147;
-    const double x159 = c6*x154 + dq[5]*x143 + s6*x150;
-    const double x160 = 0.032*x158 - 0.032*x159 + c6*x149 - s6*x145;
-    const double x161 = 0.09*s6;
-    const double x162 = 0.34*x145 + x156*x157 - x160*x161;
-    const double x163 = -0.82*(0.019*x123*x123 + 0.019*x124*x124 - x127) + c5*x144 + s5*x162;
-    const double x164 = 4.8*x122 + x163;
-    const double x165 = x103*x114;
-    const double x166 = 0.014*x103*x110 + 0.014*x132 - 0.07*x165 + x130;
-    const double x167 = -0.019*x140;
-    const double x168 = 0.019*x153 + x123*x167 + x149;
-    const double x169 = 0.34*x149 + 0.82*x168 + x156*x161 + x157*x160;
-    const double x170 = -0.019*x150 + x124*x167 + x137;
-    const double x171 = 0.82*x170 + c5*x162 - s5*x144;
-    const double x172 = c4*x171 - s4*x169;
-    const double x173 = 4.8*x166 + x172;
-    const double x174 = c3*x173 - s3*x164;
-    const double x175 = -0.016*x98;
-    const double x176 = 0.006*dq[1];
-    const double x177 = -x175 - x176;
-    const double x178 = dq[1]*x175 + dq[1]*x177 + x105 + x96*x99;
-    const double x179 = c3*x164 + s3*x173;
-    const double x180 = dq[1]*x98;
-    const double x181 = c2*dq[0]*x177 - x134 - x176*x98 - x95*x96 - x96*x97;
-    const double x182 = 0.0013*x151;
-    const double x183 = x139*x141;
-    const double x184 = c5*x151 + dq[4]*x141 + s5*x153;
-    const double x185 = 4e-05*x184;
-    const double x186 = -0.00010000000000000005*x183 - 0.0003*x184 - x185;
-    const double x187 = c5*x186;
-    const double x188 = x139*x152;
-    const double x189 = 0.0028799999999999997*x156 + 0.00010999999999999999*x148 + 0.00015*x155;
-    const double x190 = -0.0028799999999999997*x160 + 4e-05*x143*x147 - 0.00015*x158 + 0.00015*x159;
-    const double x191 = 0.00010000000000000005*x188 + 0.0003*x154 + c6*x190 - s6*x189;
-    const double x192 = s5*x191;
-    const double x193 = c4*x169 + s4*x171;
-    const double x194 = 0.0672*x166 + 0.0203*x193 + 0.0125*x132 - x182 + x187 + x192;
-    const double x195 = -0.014*x104 - 0.07*x116 - x114*x115 - x135;
-    const double x196 = x124*x140;
-    const double x197 = 0.0004*x150 + c6*x189 + s6*x190;
-    const double x198 = -0.015579999999999998*x170 + 0.0018*x150 + 0.0005*x196 + x197;
-    const double x199 = 0.015579999999999998*x168 + 0.0018*x153 - 0.0005*x123*x140 + c5*x191
-        - s5*x186;
-    const double x200 = -0.0672*x122 - 0.4331*x193 + 0.066*x116 + 0.053500000000000006*x133
-        - 0.336*x195 + c4*x199 - s4*x198;
-    const double x201 = dq[1]*x96;
-    const double x202 = puma560_fixed_sign(dq[1]);
-    const double x203 = 0.4331*x172 - 0.0203*x163 - 0.053500000000000006*x165 + 0.336*x166 + c4*x198
-        + s4*x199;
-    const double x204 = puma560_fixed_sign(dq[2]);
-    const double x205 = puma560_fixed_sign(dq[3]);
-    const double x206 = puma560_fixed_sign(dq[4]);
-    const double x207 = puma560_fixed_sign(dq[5]);
-    const double fd_m0_0 = 2.8811668668741097 + 0.487*(-0.8434699999999999 + x8)
-        - c2*(-c2*(1.78971954 + c3*(c3*x26 + x38) + s3*(s3*x48 + x36) + x10 + x61) - s2*x56)
-        - s2*(-c2*x56 - s2*(0.18785833799999999 + c3*x49 - s3*x37 + x10));
-    const double fd_m1_0 = x68;
-    const double fd_m2_0 = x71;
-    const double fd_m3_0 = x75;
-    const double fd_m4_0 = x82;
-    const double fd_m5_0 = x84;
-    const double fd_m1_1 = 6.502360360025 + x61 + x85;
-    const double fd_m2_1 = x86;
-    const double fd_m3_1 = x88;
-    const double fd_m4_1 = x90;
-    const double fd_m5_1 = x91;
-    const double fd_m2_2 = 0.86242563124731 + x85;
-    const double fd_m3_2 = x92;
-    const double fd_m4_2 = x89;
-    const double fd_m5_2 = x91;
-    const double fd_m3_3 = 0.2023536943736 + x25;
-    const double fd_m5_3 = x83;
-    const double fd_m4_4 = 0.181052127515 + x43;
+    const double x0 = -0.002880000000000001*s5;
+    const double x1 = s4*x0;
+    const double x2 = 2.0*x1;
+    const double x3 = 0.0934*x2;
+    const double x4 = c4*x0;
+    const double x5 = 0.0406*x4;
+    const double x6 = s5*s5;
+    const double x7 = c5*c5;
+    const double x8 = 0.0015999999999999999 + 0.00024215999999999994*x6 + 4e-05*x7;
+    const double x9 = x5 + x8;
+    const double x10 = -0.002880000000000001*c5;
+    const double x11 = -0.0203*x10;
+    const double x12 = 0.00020215999999999995*c5*s5;
+    const double x13 = -x12;
+    const double x14 = 0.4331*x4 + c4*x13;
+    const double x15 = -0.010673638500000165 - x11 - x14;
+    const double x16 = c3*x15;
+    const double x17 = -s3*x9 + x16;
+    const double x18 = s3*x15;
+    const double x19 = s4*s4;
+    const double x20 = 0.4331*x10;
+    const double x21 = -2.0*x20;
+    const double x22 = c4*c4;
+    const double x23 = 0.00030000000000000035 + 0.00024215999999999994*x7 + 4e-05*x6;
+    const double x24 = 0.29957502400000086 + 0.0006421600000000001*x19 + x21 + x22*x23;
+    const double x25 = c3*x24 - x18;
+    const double x26 = -0.8617949999999996 + x10;
+    const double x27 = -0.025375000000000317 - x4;
+    const double x28 = s3*x27;
+    const double x29 = c3*x26 + x28;
+    const double x30 = -0.007099199999999999 - 0.4318*x29 + c3*x17 + s3*x25;
+    const double x31 = c3*x27;
+    const double x32 = -s3*x26 + x31;
+    const double x33 = 0.8636*x32;
+    const double x34 = 0.4331*x1;
+    const double x35 = 0.004704 + s4*x12 - x34;
+    const double x36 = 0.0006421600000000001*s4;
+    const double x37 = -0.0203*x0;
+    const double x38 = c4*s4*x23 - c4*x36 + s4*x37;
+    const double x39 = c3*x35 + s3*x38;
+    const double x40 = s3*x35;
+    const double x41 = -0.2435*(c2*(-0.10439999999999999 - x29) - s2*(3.795589999999999 + x32))
+        - c2*(0.0934*x29 + 0.0016703999999999998 + x39) - s2*(0.0934*x32 + 0.4318*x1
+        + 0.23391146599999968 + c3*x38 - x40);
+    const double x42 = -x26;
+    const double x43 = c3*x42 - x28;
+    const double x44 = s3*x42 + x31;
+    const double x45 = -0.2435*(c2*x43 - s2*x44) - c2*(-0.0934*x43 + x39) - s2*(0.0934*x44 + c3*x38
+        - x40);
+    const double x46 = c3*x0;
+    const double x47 = s3*x0;
+    const double x48 = -0.0934*s4;
+    const double x49 = 5.8464000000000015e-05*c4*s5 - x8;
+    const double x50 = -0.2435*(c2*s4*x46 - s4*s2*x47) - c2*(0.4318*x4 + c3*x49 + s3*x14 + x46*x48)
+        - s2*(c3*x14 - s3*x49 - x47*x48);
+    const double x51 = c4*x10;
+    const double x52 = -0.002880000000000001*s5*s3 - c3*x51;
+    const double x53 = -s3*x51 - x46;
+    const double x54 = s4*x11;
+    const double x55 = s4*x20 - x36;
+    const double x56 = 0.4318*s4;
+    const double x57 = -0.2435*(c2*x52 - s2*x53) - c2*(-0.0934*x52 + c3*x54 + s3*x55 + x10*x56)
+        - s2*(0.0934*x53 + c3*x55 - s3*x54);
+    const double x58 = 4e-05*c5;
+    const double x59 = 4e-05*s5;
+    const double x60 = -c2*(4e-05*c4*s5*s3 - c3*x58) - s2*(c4*c3*x59 + s3*x58);
+    const double x61 = 0.0006421600000000001*x22 + 0.313105249 + x19*x23 + x21 + x5;
+    const double x62 = 0.4318*x44 + x61;
+    const double x63 = s4*x13 + x34;
+    const double x64 = x47*x56 + x63;
+    const double x65 = -0.0006421600000000001*c4 + c4*x20 + x37;
+    const double x66 = 0.4318*x53 - x65;
+    const double x67 = s4*x59;
+    const double x68 = -x65;
+    const double x69 = puma560_fixed_sign(dq[0]);
+    const double x70 = dq[1]*dq[1];
+    const double x71 = c2*dq[0];
+    const double x72 = dq[0]*s2;
+    const double x73 = -0.10439999999999999*x72 + 3.795589999999999*x71;
+    const double x74 = dq[1] + dq[2];
+    const double x75 = x74*x74;
+    const double x76 = c3*x72;
+    const double x77 = s3*x71;
+    const double x78 = -x76 - x77;
+    const double x79 = c3*x71;
+    const double x80 = s3*x72;
+    const double x81 = x79 - x80;
+    const double x82 = -x81;
+    const double x83 = -0.8617949999999996*x78 + 0.025375000000000317*x82;
+    const double x84 = c4*x74 - s4*x78;
+    const double x85 = dq[4] + x84;
+    const double x86 = dq[3] + x81;
+    const double x87 = c4*x78 + s4*x74;
+    const double x88 = c5*x87 - s5*x86;
+    const double x89 = 0.002880000000000001*x85*x85 + 0.002880000000000001*x88*x88;
+    const double x90 = -dq[1]*x79 + dq[1]*x80 + dq[2]*x82;
+    const double x91 = -dq[3]*x87 - s4*x90;
+    const double x92 = c5*x86 + s5*x87;
+    const double x93 = -x92;
+    const double x94 = x88*x93;
+    const double x95 = 0.002880000000000001*x91 - 0.002880000000000001*x94;
+    const double x96 = 0.8617949999999996*x75 + c5*x89 + s5*x95 - x78*x83;
+    const double x97 = x85*x93;
+    const double x98 = dq[1]*x76 + dq[1]*x77 - dq[2]*x78;
+    const double x99 = -x98;
+    const double x100 = c4*x90 + dq[3]*x84;
+    const double x101 = c5*x100 + dq[4]*x93 - s5*x99;
+    const double x102 = -0.002880000000000001*x101 - 0.002880000000000001*x97;
+    const double x103 = s4*x102;
+    const double x104 = c5*x95 - s5*x89;
+    const double x105 = 0.025375000000000317*x75 + c4*x104 - x103 + x82*x83;
+    const double x106 = c3*x96 + s3*x105;
+    const double x107 = s3*x96;
+    const double x108 = dq[0]*dq[0];
+    const double x109 = 0.2435*x108;
+    const double x110 = 0.007099199999999999*x72 + 0.0016703999999999998*dq[1];
+    const double x111 = -0.0016703999999999998*x71 - 0.23391146599999968*x72
+        + 1.748114001999999*dq[1];
+    const double x112 = 0.29957502400000086*x78 - 0.010673638500000165*x82;
+    const double x113 = 0.4318*dq[1];
+    const double x114 = c2*c2*x108;
+    const double x115 = -0.0934*x72 + x113;
+    const double x116 = -0.0934*x114 + x109 + x113*x72 + x115*x72;
+    const double x117 = -x116;
+    const double x118 = c4*x102 + s4*x104;
+    const double x119 = 0.004704*x82 + 0.313105249*x74;
+    const double x120 = 4e-05*(c5*x99 + dq[4]*x88 + s5*x100);
+    const double x121 = -0.0004000000000000002*x85*x88 - x120;
+    const double x122 = dq[5] + x92;
+    const double x123 = 4e-05*x122;
+    const double x124 = x123*(c6*x88 + s6*x85);
+    const double x125 = c6*x85 - s6*x88;
+    const double x126 = 0.0203*x82 - 0.4331*x78;
+    const double x127 = 9.81*c2;
+    const double x128 = 0.4318*c2*s2*x108 - x127;
+    const double x129 = 9.81*s2;
+    const double x130 = -0.0934*dq[0]*dq[1]*s2 - 0.4318*x114 - dq[1]*x115 - x129;
+    const double x131 = c3*x130 + s3*x128;
+    const double x132 = 0.0203*x75 + x126*x82 + x131;
+    const double x133 = x74*x82;
+    const double x134 = -0.0203*x74*x78 + 0.0203*x98 - 0.4331*x133 - 0.4331*x90 - x116;
+    const double x135 = -0.002880000000000001*(c4*x134 - s4*x132) + 0.0006421600000000001*x97
+        + 0.00024215999999999994*x101 + c6*x123*x125 + s6*x124;
+    const double x136 = 0.00030000000000000035*x84*x87 - 0.0015999999999999999*x99 + c5*x121
+        + s5*x135;
+    const double x137 = 0.025375000000000317*x117 + 0.0203*x118 - 0.010673638500000165*x90
+        + x112*x74 - x119*x78 + x136;
+    const double x138 = 0.004704*x74 - 0.010673638500000165*x78;
+    const double x139 = 0.0015999999999999999*x86;
+    const double x140 = c3*x128 - s3*x130;
+    const double x141 = -0.002880000000000001*(c5*(c4*x132 + s4*x134) - s5*(-0.4331*x75 + x126*x78
+        - x140)) - 0.0006421600000000001*x91 + 0.00024215999999999994*x94 - 4e-05*s6*x122*x125
+        + c6*x124;
+    const double x142 = 0.00030000000000000035*x86*x87 - x139*x87 - x141;
+    const double x143 = 0.00030000000000000035*x100 + c5*x135 - s5*x121 + x139*x84;
+    const double x144 = 0.29957502400000086*x90 - 0.8617949999999996*x117 - 0.4331*x118
+        - 0.010673638500000165*x98 + c4*x143 - s4*x142 + x119*x82 - x138*x74;
+    const double x145 = -0.007099199999999999*x71;
+    const double x146 = 0.23391146599999968*dq[1] + 1.6018612020000011*x72 - x145;
+    const double x147 = puma560_fixed_sign(dq[1]);
+    const double x148 = 0.8617949999999996*x131 - 0.025375000000000317*x140 + 0.004704*x98
+        - 0.0203*(c5*x89 + s5*x95) + 0.4331*(c4*x104 - x103) + c4*x142 + s4*x143 - x112*x82
+        + x138*x78;
+    const double x149 = puma560_fixed_sign(dq[2]);
+    const double x150 = puma560_fixed_sign(dq[3]);
+    const double x151 = puma560_fixed_sign(dq[4]);
+    const double x152 = puma560_fixed_sign(dq[5]);
+    const double fd_m0_0 = -0.2435*x2 + 4.294245869374112 - c2*(-c2*(c3*(c3*x9 + x18) + s3*(s3*x24
+        + x16) + x3 + x33) - s2*x30) - s2*(-c2*x30 - s2*(-1.6018612020000011 + c3*x25 - s3*x17
+        + x3));
+    const double fd_m1_0 = x41;
+    const double fd_m2_0 = x45;
+    const double fd_m3_0 = x50;
+    const double fd_m4_0 = x57;
+    const double fd_m5_0 = x60;
+    const double fd_m1_1 = 6.502360360024999 + x33 + x61;
+    const double fd_m2_1 = x62;
+    const double fd_m3_1 = x64;
+    const double fd_m4_1 = x66;
+    const double fd_m5_1 = x67;
+    const double fd_m2_2 = 0.86242563124731 + x61;
+    const double fd_m3_2 = x63;
+    const double fd_m4_2 = x68;
+    const double fd_m5_2 = x67;
+    const double fd_m3_3 = 0.2023536943736 + x8;
+    const double fd_m5_3 = x58;
+    const double fd_m4_4 = 0.181694287515;
     const double fd_m5_5 = 0.20586599086;
-    const double fd_h0 = -0.2435*(c2*(17.4*x100 + x174) - s2*(17.4*x178 + x179)) - 1.252222*x93*x93
-        + 25.9836065*x93 + 5.8018217679508*dq[0] - c2*(-0.0934*x174 - 0.4318*(4.8*x195 + x193)
-        + 0.933*x201 - 0.2784*x100 - 1.1832*x181 + c3*x194 + s3*x200) - s2*(0.0934*x179
-        + 0.10439999999999999*x181 + 0.2784*x178 - 0.669*x180 + 0.524*c2*dq[0]*dq[1] + c3*x200
-        - s3*x194);
-    const double fd_h1 = 0.4318*x179 - 0.10439999999999999*x100 + 1.1832*x178 + 2.9649125*x202*x202
-        + 10.6197775*x202 + 9.496868641825*dq[1] + 0.394*x107 + x203;
-    const double fd_h2 = 0.72503505*x204*x204 + 6.36419655*x204 + 3.9804259903722*dq[2] + x203;
-    const double fd_h3 = -0.21670374*x205*x205 + 1.06831142*x205 + 0.411645229697152*dq[3] + x182
-        - x187 - x192;
-    const double fd_h4 = -0.18843826*x206*x206 + 0.85444524*x206 + 0.4272830209354*dq[4] + x197;
-    const double fd_h5 = -0.25076322*x207*x207 + 0.55443978*x207 + 0.2158232532732*dq[5] + x185;
+    const double fd_h0 = -0.2435*(c2*(-3.795589999999999*x70 + c3*x105 - x107 - x71*x73)
+        - s2*(-0.10439999999999999*x70 + x106 + x72*x73)) - 1.252222*x69*x69 + 25.9836065*x69
+        + 5.8018217679508*dq[0] - c2*(-0.0934*(c3*x105 - x107) - 0.4318*(-0.8617949999999996*x133
+        - 0.8617949999999996*x90 - 0.025375000000000317*x74*x78 + 0.025375000000000317*x98 + x118)
+        + 3.795589999999999*x109 + c3*x137 - dq[1]*x145 + dq[1]*x146 + s3*x144 + x111*x72)
+        - s2*(0.0934*x106 - 0.007099199999999999*dq[0]*dq[1]*s2 - 0.10439999999999999*x109
+        + 1.6018612020000011*dq[1]*x71 + c3*x144 - dq[1]*x110 - s3*x137 - x111*x71);
+    const double fd_h1 = 0.4318*x106 + 0.0016703999999999998*dq[1]*x72
+        - 0.23391146599999968*dq[1]*x71 + 0.10439999999999999*x129 - 3.795589999999999*x127
+        + 2.9649125*x147*x147 + 10.6197775*x147 + 9.496868641825*dq[1] - x110*x72 + x146*x71 + x148;
+    const double fd_h2 = 0.72503505*x149*x149 + 6.36419655*x149 + 3.9804259903722*dq[2] + x148;
+    const double fd_h3 = -0.21670374*x150*x150 + 1.06831142*x150 + 0.411645229697152*dq[3] - x136;
+    const double fd_h4 = -0.18843826*x151*x151 + 0.85444524*x151 + 0.4272830209354*dq[4] - x141;
+    const double fd_h5 = -0.25076322*x152*x152 + 0.55443978*x152 + 0.2158232532732*dq[5] + x120;
     const double fd_d5 = fd_m5_5;
     const double fd_r5 = 1.0/fd_d5;
     const double fd_t3_5 = fd_m5_3;

@@ -305,11 +305,11 @@ void puma560_fixed_jacobian_derivatives(const double q[PUMA560_FIXED_NQ],
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
- *   composite rigid body algorithm
+ *   composite rigid body algorithm in base parameters
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 261 (add 106, mul 145, div 0, calls 10)
+ *   operations: 240 (add 94, mul 138, div 0, calls 8)
  */
 void puma560_fixed_mass_matrix(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
                                double out[PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
@@ -364,7 +364,7 @@ void puma560_fixed_friction(const double dq[PUMA560_FIXED_NQ], const double p[PU
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 467 (add 181, mul 270, div 0, calls 16)
+ *   operations: 417 (add 157, mul 244, div 0, calls 16)
  */
 void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ],
                         const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
@@ -372,12 +372,12 @@ void puma560_fixed_bias(const double q[PUMA560_FIXED_NQ], const double dq[PUMA56
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
  *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
- *   algorithm
+ *   algorithm in base parameters
  *   const double q[PUMA560_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
- *   operations: 718 (add 287, mul 415, div 0, calls 16)
+ *   operations: 649 (add 251, mul 382, div 0, calls 16)
  */
 void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
                                     const double dq[PUMA560_FIXED_NQ],
@@ -391,7 +391,7 @@ void puma560_fixed_mass_matrix_bias(const double q[PUMA560_FIXED_NQ],
  *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 516 (add 209, mul 291, div 0, calls 16)
+ *   operations: 474 (add 190, mul 268, div 0, calls 16)
  */
 void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
                                     const double dq[PUMA560_FIXED_NQ],
@@ -407,7 +407,7 @@ void puma560_fixed_inverse_dynamics(const double q[PUMA560_FIXED_NQ],
  *   const double ddq[PUMA560_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x12, column-major (element (i, j) at out[i + 6*j])
- *   operations: 2777 (add 1152, mul 1615, div 0, calls 10)
+ *   operations: 2047 (add 843, mul 1194, div 0, calls 10)
  */
 void puma560_fixed_inverse_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
                                                 const double dq[PUMA560_FIXED_NQ],
@@ -499,7 +499,7 @@ void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double
  * forward_dynamics: joint accelerations solving
  * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
  * unrolled (tip to base; no square root, one division per joint, no inverse).
- *   operations: 853 (add 345, mul 486, div 6, calls 16), of which the
+ *   operations: 784 (add 309, mul 453, div 6, calls 16), of which the
  *   solve 135; and the checks of the inputs, the pivots and ddq
  *   tau[PUMA560_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[PUMA560_FIXED_NQ]: ddq (rad/s^2 or m/s^2)

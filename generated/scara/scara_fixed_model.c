@@ -587,35 +587,24 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 68 (add 24, mul 36, div 0, calls 8)
+ *   operations: 42 (add 13, mul 23, div 0, calls 6)
  */
 void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
                       const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    double s4, c4;
-    robogen_sincos(q[3], &s4, &c4);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
     const double x0 = scara_fixed_sign(dq[0]);
-    const double x1 = dq[0]*dq[0];
-    const double x2 = 0.325*x1;
-    const double x3 = s2*x2;
-    const double x4 = 4.0*x3;
-    const double x5 = c2*x2;
-    const double x6 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x7 = -x5 - x6;
-    const double x8 = c4*x7 - s4*x3;
-    const double x9 = 0.5*s4;
-    const double x10 = x8*x9;
-    const double x11 = -c4*x3 - s4*x7;
-    const double x12 = 0.5*c4;
-    const double x13 = x11*x12;
-    const double x14 = 0.275*(0.325*s2*x1 - x10 - x13) + 0.1375*x4;
-    out[0] = 0.325*(c2*(-x10 - x13 + x3 + x4) + s2*(4.0*(-0.5*x6 - x5) - x11*x9 + x12*x8 + x7))
-        - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x14;
-    out[1] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x14;
-    out[2] = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
+    const double x1 = 0.325*dq[0]*dq[0];
+    const double x2 = c2*x1;
+    const double x3 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x4 = s2*x1;
+    const double x5 = 0.9625000000000001*x4;
+    out[0] = 0.325*(1.5*s2*x2 + s2*(1.5*(-0.275*x3 - x2) - 0.55*x3)) - 0.05*x0*x0 + 0.3*dq[0]
+        + 0.85*x0 + x5;
+    out[1] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x5;
+    out[2] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] - 14.715;
     out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]);
 }
 
@@ -627,38 +616,29 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
- *   operations: 72 (add 25, mul 39, div 0, calls 8)
+ *   operations: 47 (add 15, mul 26, div 0, calls 6)
  */
 void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
                                   const double p[SCARA_FIXED_NP],
                                   double out[SCARA_FIXED_NQ*(SCARA_FIXED_NQ+1)])
 {
     (void)p;
-    double s4, c4;
-    robogen_sincos(q[3], &s4, &c4);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x3 = 0.325*c2;
-    const double x4 = 0.9625000000000001*x3;
-    const double x7 = 0.21467083333333337 + x4;
-    const double x9 = scara_fixed_sign(dq[0]);
-    const double x10 = dq[0]*dq[0];
-    const double x11 = 0.325*s2*x10;
-    const double x12 = x10*x3;
-    const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x14 = -x12 - x13;
-    const double x15 = c4*x14 - s4*x11;
-    const double x16 = 0.5*s4;
-    const double x17 = x15*x16;
-    const double x18 = -c4*x11 - s4*x14;
-    const double x19 = 0.5*c4;
-    const double x20 = x18*x19;
-    const double x21 = 0.275*(0.325*s2*x10 - x17 - x20) + 0.55*x11;
-    out[0] = 1.0068583333333334 + 2.0*x4;
-    out[1] = x7;
+    const double x2 = 0.325*c2;
+    const double x3 = 0.9625000000000001*x2;
+    const double x6 = 0.21467083333333337 + x3;
+    const double x8 = scara_fixed_sign(dq[0]);
+    const double x9 = dq[0]*dq[0];
+    const double x10 = x2*x9;
+    const double x11 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x12 = 0.325*s2*x9;
+    const double x13 = 0.9625000000000001*x12;
+    out[0] = 1.0068583333333334 + 2.0*x3;
+    out[1] = x6;
     out[2] = 0.0;
     out[3] = -0.0002;
-    out[4] = x7;
+    out[4] = x6;
     out[5] = 0.21467083333333337;
     out[6] = 0.0;
     out[7] = -0.0002;
@@ -670,11 +650,11 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
     out[13] = -0.0002;
     out[14] = 0.0;
     out[15] = 0.0002;
-    out[16] = 0.325*(c2*(5.0*x11 - x17 - x20) + s2*(4.0*(-0.5*x13 - x12) + x14 + x15*x19 - x16*x18))
-        - 0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + x21;
-    out[17] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x21;
+    out[16] = 0.325*(1.5*s2*x10 + s2*(-0.55*x11 + 1.5*(-0.275*x11 - x10))) - 0.05*x8*x8 + 0.3*dq[0]
+        + 0.85*x8 + x13;
+    out[17] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x13;
     out[18] = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
-    out[19] = 0.05*scara_fixed_sign(dq[3]) + 0.01*dq[3];
+    out[19] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]);
 }
 
 /**
@@ -684,40 +664,28 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
  *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 85 (add 33, mul 44, div 0, calls 8)
+ *   operations: 65 (add 25, mul 34, div 0, calls 6)
  */
 void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
                                   const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
                                   double out[SCARA_FIXED_NQ])
 {
     (void)p;
-    double s4, c4;
-    robogen_sincos(q[3], &s4, &c4);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
     const double x0 = scara_fixed_sign(dq[0]);
     const double x1 = ddq[0] + ddq[1];
-    const double x2 = 0.275*x1;
-    const double x3 = 0.325*dq[0]*dq[0];
-    const double x4 = 0.325*c2*ddq[0] + s2*x3;
-    const double x5 = 0.5*x2 + x4;
-    const double x6 = -x2 - x4;
-    const double x7 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x8 = -0.325*ddq[0]*s2 + c2*x3;
-    const double x9 = -x7 - x8;
-    const double x10 = c4*x9 + s4*x6;
-    const double x11 = 0.5*s4;
-    const double x12 = c4*x6 - s4*x9;
-    const double x13 = 0.5*c4;
-    const double x14 = x10*x11 + x12*x13 + x6;
-    const double x15 = 0.0002*(ddq[3] - x1);
-    const double x16 = -0.275*x14 + 0.02540833333333334*x1 + 0.55*x5 - x15;
-    const double x17 = -9.81 + ddq[2];
-    out[0] = 0.325*(c2*(4.0*x5 - x14) + s2*(4.0*(-0.5*x7 - x8) + x10*x13 - x11*x12 + x9))
-        + 0.21125000000000002*ddq[0] - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + x16;
-    out[1] = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x16;
-    out[2] = 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2] + 1.5*x17;
-    out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]) + x15;
+    const double x2 = 0.325*dq[0]*dq[0];
+    const double x3 = 0.325*c2*ddq[0] + s2*x2;
+    const double x4 = 1.5*(-0.275*x1 - x3);
+    const double x5 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x6 = 0.0002*(ddq[3] - x1);
+    const double x7 = -0.275*x4 + 0.55*x3 + 0.10103333333333335*x1 - x6;
+    out[0] = 0.325*(c2*(0.55*x1 - x4) + s2*(1.5*(0.325*ddq[0]*s2 - 0.275*x5 - c2*x2) - 0.55*x5))
+        - 0.05*x0*x0 + 0.3*dq[0] + 0.85*x0 + 0.63375*ddq[0] + x7;
+    out[1] = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x7;
+    out[2] = 1.5*(-9.81 + ddq[2]) + 2.0*scara_fixed_sign(dq[2]) + 5.0*dq[2];
+    out[3] = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]) + x6;
 }
 
 /**
@@ -729,7 +697,7 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
  *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x8, column-major (element (i, j) at out[i + 4*j])
- *   operations: 133 (add 51, mul 78, div 0, calls 4)
+ *   operations: 59 (add 20, mul 37, div 0, calls 2)
  */
 void scara_fixed_inverse_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
                                               const double dq[SCARA_FIXED_NQ],
@@ -738,68 +706,46 @@ void scara_fixed_inverse_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
                                               double out[SCARA_FIXED_NQ*2*SCARA_FIXED_NQ])
 {
     (void)p;
-    double s4, c4;
-    robogen_sincos(q[3], &s4, &c4);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x0 = 0.325*c2;
+    const double x0 = 0.325*s2;
     const double x1 = dq[0]*dq[0];
-    const double x2 = 0.325*s2;
-    const double x3 = ddq[0]*x0 + x1*x2;
-    const double x4 = -ddq[0]*x2 + x0*x1;
-    const double x5 = -x4;
-    const double x6 = c4*x3 + s4*x5;
-    const double x7 = 0.5*c4;
-    const double x8 = c4*x5 - s4*x3;
-    const double x9 = 0.5*s4;
-    const double x10 = x5 + x6*x9 + x7*x8;
-    const double x11 = 0.275*(ddq[0] + ddq[1]);
-    const double x12 = -x11 - x3;
-    const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x14 = -x13 - x4;
-    const double x15 = c4*x14 + s4*x12;
-    const double x16 = x15*x9;
-    const double x17 = c4*x12 - s4*x14;
-    const double x18 = x15*x7;
-    const double x19 = -0.275*x10 + 0.55*x4;
-    const double x20 = -x15;
-    const double x21 = -x18 - x20*x7;
-    const double x22 = 0.275*x21;
-    const double x23 = 2.0*dq[0];
-    const double x24 = x2*x23;
-    const double x25 = x0*x23;
-    const double x26 = 0.275*(2.0*dq[1] + x23);
-    const double x27 = -x25 - x26;
-    const double x28 = c4*x27 - s4*x24;
-    const double x29 = x28*x9;
-    const double x30 = -c4*x24 - s4*x27;
-    const double x31 = x30*x7;
-    const double x32 = ((1.0/2.0))*x26;
-    const double x33 = 0.275*(0.65*dq[0]*s2 - x29 - x31) + 1.1*dq[0]*x2;
-    const double x34 = 0.5*x26;
+    const double x2 = 0.325*c2;
+    const double x3 = -ddq[0]*x0 + x1*x2;
+    const double x4 = -1.5*x3;
+    const double x5 = ddq[0]*x2 + x0*x1;
+    const double x6 = ddq[0] + ddq[1];
+    const double x7 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x8 = 0.55*x3 - 0.275*x4;
+    const double x9 = 2.0*dq[0];
+    const double x10 = x2*x9;
+    const double x11 = 2.0*dq[1] + x9;
+    const double x12 = 0.55*x11;
+    const double x13 = 0.275*x11;
+    const double x14 = x0*x9;
+    const double x15 = 0.9625000000000001*x14;
     out[0] = 0.0;
     out[1] = 0.0;
     out[2] = 0.0;
     out[3] = 0.0;
-    out[4] = 0.325*(c2*(4.0*x4 - x10) + c2*(4.0*(-0.5*x13 - x4) + x14 - x17*x9 + x18) + s2*(5.0*x3
-        + x6*x7 - x8*x9) - s2*(4.0*(0.5*x11 + x3) - x12 - x16 - x17*x7)) + x19;
-    out[5] = x19;
+    out[4] = 0.325*(1.5*s2*x5 - c2*x4 + c2*(1.5*(-0.275*x7 - x3) - 0.55*x7) - s2*(-1.5*(-0.275*x6
+        - x5) + 0.55*x6)) + x8;
+    out[5] = x8;
     out[6] = 0.0;
     out[7] = 0.0;
     out[8] = 0.0;
     out[9] = 0.0;
     out[10] = 0.0;
     out[11] = 0.0;
-    out[12] = 0.325*(c2*x21 + s2*(-x16 - x20*x9)) + x22;
-    out[13] = x22;
+    out[12] = 0.0;
+    out[13] = 0.0;
     out[14] = 0.0;
     out[15] = 0.0;
-    out[16] = 0.325*(c2*(5.0*x24 - x29 - x31) + s2*(4.0*(-x25 - x32) + x27 + x28*x7 - x30*x9)) + 0.3
-        + x33;
-    out[17] = x33;
+    out[16] = 0.325*(1.5*s2*x10 + s2*(1.5*(-x10 - x13) - x12)) + 0.3 + x15;
+    out[17] = x15;
     out[18] = 0.0;
     out[19] = 0.0;
-    out[20] = x2*(-4.0*x32 - c4*c4*x34 - s4*s4*x34 - x26);
+    out[20] = x0*(-1.5*x13 - x12);
     out[21] = (1.0/5.0);
     out[22] = 0.0;
     out[23] = 0.0;
@@ -1295,38 +1241,29 @@ static void scara_fixed_forward_dynamics_unchecked(const double q[SCARA_FIXED_NQ
                                                    double out[SCARA_FIXED_NQ], double pivots[SCARA_FIXED_NQ])
 {
     (void)p;
-    double s4, c4;
-    robogen_sincos(q[3], &s4, &c4);
     double s2, c2;
     robogen_sincos(q[1], &s2, &c2);
-    const double x3 = 0.325*c2;
-    const double x4 = 0.9625000000000001*x3;
-    const double x7 = 0.21467083333333337 + x4;
-    const double x9 = scara_fixed_sign(dq[0]);
-    const double x10 = dq[0]*dq[0];
-    const double x11 = 0.325*s2*x10;
-    const double x12 = x10*x3;
-    const double x13 = 0.275*(dq[0] + dq[1])*(dq[0] + dq[1]);
-    const double x14 = -x12 - x13;
-    const double x15 = c4*x14 - s4*x11;
-    const double x16 = 0.5*s4;
-    const double x17 = x15*x16;
-    const double x18 = -c4*x11 - s4*x14;
-    const double x19 = 0.5*c4;
-    const double x20 = x18*x19;
-    const double x21 = 0.275*(0.325*s2*x10 - x17 - x20) + 0.55*x11;
-    const double fd_m0_0 = 1.0068583333333334 + 2.0*x4;
-    const double fd_m1_0 = x7;
+    const double x2 = 0.325*c2;
+    const double x3 = 0.9625000000000001*x2;
+    const double x6 = 0.21467083333333337 + x3;
+    const double x8 = scara_fixed_sign(dq[0]);
+    const double x9 = dq[0]*dq[0];
+    const double x10 = x2*x9;
+    const double x11 = (dq[0] + dq[1])*(dq[0] + dq[1]);
+    const double x12 = 0.325*s2*x9;
+    const double x13 = 0.9625000000000001*x12;
+    const double fd_m0_0 = 1.0068583333333334 + 2.0*x3;
+    const double fd_m1_0 = x6;
     const double fd_m3_0 = -0.0002;
     const double fd_m1_1 = 0.21467083333333337;
     const double fd_m3_1 = -0.0002;
     const double fd_m2_2 = 1.5;
     const double fd_m3_3 = 0.0002;
-    const double fd_h0 = 0.325*(c2*(5.0*x11 - x17 - x20) + s2*(4.0*(-0.5*x13 - x12) + x14 + x15*x19
-        - x16*x18)) - 0.05*x9*x9 + 0.3*dq[0] + 0.85*x9 + x21;
-    const double fd_h1 = 0.2*dq[1] + 0.5*scara_fixed_sign(dq[1]) + x21;
+    const double fd_h0 = 0.325*(1.5*s2*x10 + s2*(-0.55*x11 + 1.5*(-0.275*x11 - x10))) - 0.05*x8*x8
+        + 0.3*dq[0] + 0.85*x8 + x13;
+    const double fd_h1 = 0.5*scara_fixed_sign(dq[1]) + 0.2*dq[1] + x13;
     const double fd_h2 = 5.0*dq[2] - 14.715 + 2.0*scara_fixed_sign(dq[2]);
-    const double fd_h3 = 0.05*scara_fixed_sign(dq[3]) + 0.01*dq[3];
+    const double fd_h3 = 0.01*dq[3] + 0.05*scara_fixed_sign(dq[3]);
     const double fd_d0 = fd_m0_0;
     const double fd_r0 = 1.0/fd_d0;
     const double fd_t1_0 = fd_m1_0;

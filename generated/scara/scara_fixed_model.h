@@ -279,7 +279,7 @@ void scara_fixed_friction(const double dq[SCARA_FIXED_NQ], const double p[SCARA_
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 68 (add 24, mul 36, div 0, calls 8)
+ *   operations: 42 (add 13, mul 23, div 0, calls 6)
  */
 void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
                       const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
@@ -292,7 +292,7 @@ void scara_fixed_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXE
  *   const double dq[SCARA_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x5, column-major (element (i, j) at out[i + 4*j])
- *   operations: 72 (add 25, mul 39, div 0, calls 8)
+ *   operations: 47 (add 15, mul 26, div 0, calls 6)
  */
 void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
                                   const double p[SCARA_FIXED_NP],
@@ -305,7 +305,7 @@ void scara_fixed_mass_matrix_bias(const double q[SCARA_FIXED_NQ], const double d
  *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x1
- *   operations: 85 (add 33, mul 44, div 0, calls 8)
+ *   operations: 65 (add 25, mul 34, div 0, calls 6)
  */
 void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
                                   const double ddq[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
@@ -320,7 +320,7 @@ void scara_fixed_inverse_dynamics(const double q[SCARA_FIXED_NQ], const double d
  *   const double ddq[SCARA_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[SCARA_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 4x8, column-major (element (i, j) at out[i + 4*j])
- *   operations: 133 (add 51, mul 78, div 0, calls 4)
+ *   operations: 59 (add 20, mul 37, div 0, calls 2)
  */
 void scara_fixed_inverse_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
                                               const double dq[SCARA_FIXED_NQ],
@@ -401,7 +401,7 @@ void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[S
  * forward_dynamics: joint accelerations solving
  * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
  * unrolled (base to tip; no square root, one division per joint, no inverse).
- *   operations: 107 (add 39, mul 56, div 4, calls 8), of which the
+ *   operations: 82 (add 29, mul 43, div 4, calls 6), of which the
  *   solve 35; and the checks of the inputs, the pivots and ddq
  *   tau[SCARA_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[SCARA_FIXED_NQ]: ddq (rad/s^2 or m/s^2)

@@ -260,11 +260,11 @@ void ur5_fixed_jacobian_derivatives(const double q[UR5_FIXED_NQ], const double p
 
 /**
  * mass_matrix: joint-space mass matrix M(q) + Gr^2 Ma (I-52, I-75) [kg m^2, kg]; M by the
- *   composite rigid body algorithm
+ *   composite rigid body algorithm in base parameters
  *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
  *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x6, column-major (element (i, j) at out[i + 6*j])
- *   operations: 212 (add 83, mul 119, div 0, calls 10)
+ *   operations: 205 (add 79, mul 116, div 0, calls 10)
  */
 void ur5_fixed_mass_matrix(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
                            double out[UR5_FIXED_NQ*UR5_FIXED_NQ]);
@@ -317,7 +317,7 @@ void ur5_fixed_friction(const double dq[UR5_FIXED_NQ], const double p[UR5_FIXED_
  *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 359 (add 133, mul 216, div 0, calls 10)
+ *   operations: 314 (add 114, mul 190, div 0, calls 10)
  */
 void ur5_fixed_bias(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
                     const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ]);
@@ -325,12 +325,12 @@ void ur5_fixed_bias(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
 /**
  * mass_matrix_bias: [M(q) + Gr^2 Ma, bias(q, dq)] from one shared pass: what forward dynamics and
  *   computed torque need [kg m^2 (columns 1..n), N m (column n+1)]; M by the composite rigid body
- *   algorithm
+ *   algorithm in base parameters
  *   const double q[UR5_FIXED_NQ]: joint positions (rad or m), length n
  *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x7, column-major (element (i, j) at out[i + 6*j])
- *   operations: 561 (add 216, mul 335, div 0, calls 10)
+ *   operations: 508 (add 193, mul 305, div 0, calls 10)
  */
 void ur5_fixed_mass_matrix_bias(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
                                 const double p[UR5_FIXED_NP],
@@ -343,7 +343,7 @@ void ur5_fixed_mass_matrix_bias(const double q[UR5_FIXED_NQ], const double dq[UR
  *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 400 (add 157, mul 233, div 0, calls 10)
+ *   operations: 357 (add 140, mul 207, div 0, calls 10)
  */
 void ur5_fixed_inverse_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
                                 const double ddq[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
@@ -358,7 +358,7 @@ void ur5_fixed_inverse_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR
  *   const double ddq[UR5_FIXED_NQ]: joint accelerations (rad/s^2 or m/s^2), length n
  *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x12, column-major (element (i, j) at out[i + 6*j])
- *   operations: 2339 (add 951, mul 1378, div 0, calls 10)
+ *   operations: 1598 (add 653, mul 935, div 0, calls 10)
  */
 void ur5_fixed_inverse_dynamics_derivatives(const double q[UR5_FIXED_NQ],
                                             const double dq[UR5_FIXED_NQ],
@@ -446,7 +446,7 @@ void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_F
  * forward_dynamics: joint accelerations solving
  * (M + Gr^2 Ma) ddq = tau - bias(q, dq): M and bias from one pass, then L D L^T,
  * unrolled (tip to base; no square root, one division per joint, no inverse).
- *   operations: 709 (add 280, mul 413, div 6, calls 10), of which the
+ *   operations: 656 (add 257, mul 383, div 6, calls 10), of which the
  *   solve 148; and the checks of the inputs, the pivots and ddq
  *   tau[UR5_FIXED_NQ]: joint torques/forces (N m or N)
  *   out[UR5_FIXED_NQ]: ddq (rad/s^2 or m/s^2)

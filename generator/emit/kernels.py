@@ -21,7 +21,8 @@ import sympy as sp
 from ..verify.checks import CheckedModel
 from ..describe.robot import RobotDescription
 from ..derive.dynamics.chain import JointFrame, joint_frames
-from ..derive.dynamics.crba import crba_mass_matrix
+from ..derive.dynamics.base_form import link_bodies, regrouped_values
+from ..derive.dynamics.crba import Composite, crba_mass_matrix
 from ..derive.dynamics.newton_euler import newton_euler
 from ..derive.derivatives import inverse_dynamics_derivatives_matrix
 from ..derive.ik import closed_form_for
@@ -246,6 +247,9 @@ class DynamicsChain:
     frames: tuple[JointFrame, ...]
     gravity: sp.Matrix
     constants: dict[sp.Symbol, float]
+    #: the links in base parameters (:mod:`generator.derive.dynamics.base_form`), for
+    #: tau, bias and M of the specialised form; None: the frames' own inertial data
+    bodies: tuple[Composite, ...] | None = None
 
 
 def dynamics_chain(desc: RobotDescription) -> DynamicsChain:
@@ -272,10 +276,32 @@ def dynamics_chain(desc: RobotDescription) -> DynamicsChain:
     return DynamicsChain(frames, hide_all(sp.Matrix(desc.gravity)), constants)
 
 
+def regrouped_chain(model: RobotModel, chain: DynamicsChain) -> DynamicsChain:
+    """``chain`` with its links in base parameters at the default parameter
+    values, each non-zero value a constant symbol (``_b<k>``) like the
+    chain's own: for the specialised form. ``chain`` itself when the
+    regrouping does not reproduce the torques (it is checked on seeded states)."""
+    regressors = derive_regressor_model(model)
+    values = regrouped_values(regressors.regressor, (model.q, model.dq, model.ddq, model.p),
+                              model.desc.parameter_vector())
+    if values is None:
+        return chain
+    constants = dict(chain.constants)
+    hidden: list[sp.Expr] = []
+    for k, value in enumerate(values):
+        if value == 0.0:
+            hidden.append(sp.Integer(0))
+            continue
+        symbol = sp.Symbol(f"_b{k}")
+        constants[symbol] = float(value)
+        hidden.append(symbol)
+    return replace(chain, constants=constants, bodies=link_bodies(hidden))
+
+
 def newton_euler_inverse_dynamics(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
     """tau from one Newton-Euler pass plus reflected rotor inertia and friction."""
     dyn = model.dynamics("newton-euler")
-    rigid = newton_euler(chain.frames, model.q, model.dq, model.ddq, chain.gravity).tau
+    rigid = newton_euler(chain.frames, model.q, model.dq, model.ddq, chain.gravity, bodies=chain.bodies).tau
     armature = sp.Matrix([a * d for a, d in zip(dyn.armature, model.ddq)])
     return rigid + armature + dyn.friction
 
@@ -284,13 +310,13 @@ def newton_euler_bias(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
     """h + g + friction from one Newton-Euler pass at zero acceleration."""
     dyn = model.dynamics("newton-euler")
     zeros = [sp.Integer(0)] * model.desc.dof
-    rigid = newton_euler(chain.frames, model.q, model.dq, zeros, chain.gravity).tau
+    rigid = newton_euler(chain.frames, model.q, model.dq, zeros, chain.gravity, bodies=chain.bodies).tau
     return rigid + dyn.friction
 
 
 def crba_mass_matrix_of(model: RobotModel, chain: DynamicsChain) -> sp.Matrix:
     """M + Gr^2 Ma by the composite rigid body algorithm."""
-    return crba_mass_matrix(chain.frames, model.dynamics("newton-euler").armature)
+    return crba_mass_matrix(chain.frames, model.dynamics("newton-euler").armature, bodies=chain.bodies)
 
 
 def _mass_matrix_form(model: RobotModel, chain: DynamicsChain,
@@ -300,7 +326,9 @@ def _mass_matrix_form(model: RobotModel, chain: DynamicsChain,
     call (sin, cos, sqrt) weighs as much as 50 arithmetic operations, about
     its cost in instructions."""
     forms = [("the derived model", symbolic_quantity(model, "mass_matrix", "newton-euler")),
-             ("the composite rigid body algorithm", crba_mass_matrix_of(model, chain))]
+             ("the composite rigid body algorithm", crba_mass_matrix_of(model, replace(chain, bodies=None)))]
+    if chain.bodies is not None:
+        forms.append(("the composite rigid body algorithm in base parameters", crba_mass_matrix_of(model, chain)))
     plans = [plan(matrix) for _, matrix in forms]
     costs = [p.operations.total + 50 * p.operations.call for p in plans]
     best = costs.index(min(costs))
@@ -386,6 +414,8 @@ def plan_model(
     ntask = len(model.kin.task_rows)
     lagrange_ops = 0
     chain = dynamics_chain(desc)
+    if specialise:
+        chain = regrouped_chain(model, chain)
     constants = {**chain.constants, **(constants or {})}
     # each kernel binds the parameters it uses by name: const double Gr = p[ENP3DOF_P_GR];
     bind = {"p": [(p.name, parameter_macro(upper, p.name)) for p in desc.parameters]}
@@ -396,6 +426,12 @@ def plan_model(
                                             unit=mass_quantity.unit, constants=constants,
                                             bind=bind))
     newton_euler_tau = newton_euler_inverse_dynamics(model, chain)
+    if chain.bodies is not None:  # the cheaper of the regrouped and the standard pass
+        tau_quantity = QUANTITY_BY_NAME["inverse_dynamics"]
+        candidates = [newton_euler_tau, newton_euler_inverse_dynamics(model, replace(chain, bodies=None))]
+        costs = [plan_kernel("inverse_dynamics", t, _groups(model, tau_quantity.inputs), prefix=prefix, doc="",
+                             unit="", constants=constants, bind=bind).operations.total for t in candidates]
+        newton_euler_tau = candidates[costs.index(min(costs))]
     for name in SYMBOLIC_KERNELS:
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":

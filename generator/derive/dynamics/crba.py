@@ -72,13 +72,19 @@ def _add(a: Composite, b: Composite) -> Composite:
     return Composite(a.mass + b.mass, a.moment + b.moment, a.inertia + b.inertia)
 
 
-def crba_mass_matrix(frames: Sequence[JointFrame], armature: Sequence[sp.Expr] | None = None) -> sp.Matrix:
-    """M(q) (+ reflected rotor inertia on the diagonal) by the CRBA."""
+def crba_mass_matrix(frames: Sequence[JointFrame], armature: Sequence[sp.Expr] | None = None,
+                     bodies: Sequence[Composite] | None = None) -> sp.Matrix:
+    """M(q) (+ reflected rotor inertia on the diagonal) by the CRBA.
+
+    ``bodies`` replaces the links' inertial data of ``frames`` (each link's
+    mass, first moment and inertia about its joint frame's origin): the
+    base-parameter form of :mod:`.base_form`."""
     n = len(frames)
     poses = [matmul(f.pre, f.motion) for f in frames]
     rotations = [T[:3, :3] for T in poses]
     offsets = [T[:3, 3] for T in poses]
-    composites: list[Composite] = [_body(f) for f in frames]
+    composites: list[Composite] = ([_body(f) for f in frames] if bodies is None
+                                   else [Composite(b.mass, b.moment, _mirror(b.inertia)) for b in bodies])
     for i in range(n - 2, -1, -1):
         composites[i] = _add(composites[i], _carry(composites[i + 1], rotations[i + 1], offsets[i + 1]))
     M = sp.zeros(n, n)

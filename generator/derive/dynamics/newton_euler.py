@@ -28,7 +28,7 @@ the drives are added by :class:`DynamicModel`.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
@@ -122,6 +122,7 @@ def newton_euler(
     tool: sp.Matrix | None = None,
     f_load: sp.Matrix | None = None,
     n_load: sp.Matrix | None = None,
+    bodies: Sequence[object] | None = None,
 ) -> RecursionResult:
     """One recursive Newton-Euler pass (I-55..I-63).
 
@@ -135,13 +136,27 @@ def newton_euler(
         f_load, n_load: force and moment exerted by the tool on the
             environment, in the tool frame, moment about the tool origin.
 
+        bodies: per link, its mass, first moment m c and inertia about the
+            joint frame's origin (``.crba.Composite`` records), in place of
+            the frames' inertial data: the link wrench is then taken about the
+            origin, f^ = m ddp + dw x h + w x (w x h), n^ = I_o dw + w x (I_o w)
+            + h x ddp (the base-parameter form of :mod:`.base_form`; tau only).
+
     Returns:
         Joint torques/forces, and link angular and COM velocities (in the
-        joint frames) for the kinetic energy.
+        joint frames) for the kinetic energy (not with ``bodies``).
     """
     links = forward_pass(frames, dq, ddq, gravity)
     f_hat, n_hat, com_velocities = [], [], []
-    for frame, link in zip(frames, links):
+    if bodies is not None:
+        for body, link in zip(bodies, links):
+            w, dw, h = link.omega, link.domega, body.moment
+            f_hat.append(body.mass * link.ddp + _zero_aware_cross(dw, h)
+                         + _zero_aware_cross(w, _zero_aware_cross(w, h)))
+            n_hat.append(matmul(body.inertia, dw) + _zero_aware_cross(w, matmul(body.inertia, w))
+                         + _zero_aware_cross(h, link.ddp))
+        frames = [replace(frame, com=sp.zeros(3, 1)) for frame in frames]  # wrenches about the origins
+    for frame, link in zip(frames if bodies is None else (), links):
         s = frame.com
         omega, domega = link.omega, link.domega
         dds = link.ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
