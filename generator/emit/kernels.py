@@ -276,12 +276,11 @@ def dynamics_chain(desc: RobotDescription) -> DynamicsChain:
     return DynamicsChain(frames, hide_all(sp.Matrix(desc.gravity)), constants)
 
 
-def regrouped_chain(model: RobotModel, chain: DynamicsChain) -> DynamicsChain:
+def regrouped_chain(model: RobotModel, chain: DynamicsChain, regressors: RegressorModel) -> DynamicsChain:
     """``chain`` with its links in base parameters at the default parameter
     values, each non-zero value a constant symbol (``_b<k>``) like the
     chain's own: for the specialised form. ``chain`` itself when the
     regrouping does not reproduce the torques (it is checked on seeded states)."""
-    regressors = derive_regressor_model(model)
     values = regrouped_values(regressors.regressor, (model.q, model.dq, model.ddq, model.p),
                               model.desc.parameter_vector())
     if values is None:
@@ -414,8 +413,9 @@ def plan_model(
     ntask = len(model.kin.task_rows)
     lagrange_ops = 0
     chain = dynamics_chain(desc)
+    regressors = derive_regressor_model(model)  # once: without the cache it is derived again per call
     if specialise:
-        chain = regrouped_chain(model, chain)
+        chain = regrouped_chain(model, chain, regressors)
     constants = {**chain.constants, **(constants or {})}
     # each kernel binds the parameters it uses by name: const double Gr = p[ENP3DOF_P_GR];
     bind = {"p": [(p.name, parameter_macro(upper, p.name)) for p in desc.parameters]}
@@ -477,7 +477,7 @@ def plan_model(
     )
     joints = tuple(JointRecord(i, j.name, j.type, c_double(j.limits.lower), c_double(j.limits.upper))
                    for i, j in enumerate(desc.joints))
-    columns = regressor_columns(model, derive_regressor_model(model), upper)
+    columns = regressor_columns(model, regressors, upper)
     mass_bias = next(k.plan for k in kernels if k.name == "mass_matrix_bias")
     return ModelPlan(
         provenance=provenance_of(desc, source, prefix=prefix, specialised=specialise),
