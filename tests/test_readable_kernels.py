@@ -3,7 +3,7 @@
 On the committed files of every robot: each kernel binds the parameters it
 uses by name at its top (``const double Gr = p[ENP3DOF_P_GR];``, in
 declaration order) and never indexes ``p`` after that; sines and cosines are
-named after their joints (``s1 = sin(q[0])``, ``c23`` = cos(q2 + q3)) and
+named after their joints (``robogen_sincos(q[0], &s1, &c1)``, ``c23`` = cos(q2 + q3)) and
 each name is checked against its definition numerically; no kernel line
 passes 100 columns; and no operation count has grown past the committed
 baseline (tests/operation_baseline.json). The naming rules themselves are
@@ -136,16 +136,24 @@ def test_trigonometric_temporaries_are_named_after_their_joints(name):
         checked = 0
         for kernel, (_, body) in _kernels(source, prefix).items():
             values: dict[str, float] = {}
+            namespace = {"__builtins__": {}, "robogen_sin": math.sin, "robogen_cos": math.cos, "q": q}
             for statement in _statements(body):
+                pair = re.fullmatch(r"robogen_sincos\(q\[([0-9]+)\], &(\w+), &(\w+)\)", statement)
+                if pair:  # one call per joint angle: robogen_sincos(q[j-1], &s<j>, &c<j>)
+                    joint = int(pair.group(1)) + 1
+                    assert pair.group(2, 3) == (f"s{joint}", f"c{joint}"), (kernel, statement)
+                    values[f"s{joint}"], values[f"c{joint}"] = math.sin(q[joint - 1]), math.cos(q[joint - 1])
+                    checked += 1
+                    continue
                 match = re.match(r"const double (\w+) = (.*)\Z", statement)
                 if not match or not (match.group(1)[0] in "sc" and _TRIG.match(match.group(1))):
                     continue
                 local, definition = match.groups()
                 assert re.fullmatch(r"[-+*/ ().0-9a-z_\[\]]*", definition), definition
-                value = eval(definition, {"__builtins__": {}, "sin": math.sin, "cos": math.cos, "q": q}, values)
+                value = eval(definition, namespace, values)
                 values[local] = value
-                single = re.fullmatch(r"(sin|cos)\(q\[([0-9]+)\]\)", definition)
-                if single:  # the direct calls: s<j> = sin(q[j-1])
+                single = re.fullmatch(r"robogen_(sin|cos)\(q\[([0-9]+)\]\)", definition)
+                if single:  # a lone direct call: s<j> = robogen_sin(q[j-1])
                     assert local == f"{single.group(1)[0]}{int(single.group(2)) + 1}", (kernel, statement)
                 coefficients = _angle(local, desc.dof)
                 if coefficients is None:
