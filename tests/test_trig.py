@@ -43,8 +43,9 @@ def _header_constants() -> dict[str, list[float]]:
     text = HEADER.read_text()
     body = text[text.index("static inline void robogen_sincos"):text.index("/* sin x alone")]
     values = [float.fromhex(h) for h in re.findall(r"-?0x1\.[0-9a-f]+p[-+]?\d+", body)]
-    # shift, 2/pi, P1, P2, P3, then S (6) and C (6)
-    return {"reduction": values[1:5], "sin": values[5:11], "cos": values[11:17]}
+    # 2/pi, P1, P2, P3, then S (6) and C (6)
+    assert len(values) == 16
+    return {"reduction": values[0:4], "sin": values[4:10], "cos": values[10:16]}
 
 
 def _fit(target, weight, degree: int) -> list[float]:

@@ -42,16 +42,17 @@ static inline void robogen_sincos(double x, double *sine, double *cosine)
     *sine = sin(x);
     *cosine = cos(x);
 #else
-    const double shift = 0x1.8p52; /* adding and taking it back rounds to an integer */
-    double k, a, b, r, t, z, h, w, s, c, sm, cm;
+    double y, k, a, b, r, t, z, h, w, s, c, sm, cm;
     unsigned int n;
     if (!(fabs(x) < ROBOGEN_TRIG_LIMIT)) {
         *sine = sin(x);
         *cosine = cos(x);
         return;
     }
-    k = x * 0x1.45f306dc9c883p-1 + shift; /* 2/pi */
-    k -= shift;
+    y = x * 0x1.45f306dc9c883p-1; /* x 2/pi, |y| < 2^19 */
+    /* k: y rounded to an integer through int, exact whatever precision the
+     * compiler evaluates double expressions in (FLT_EVAL_METHOD) */
+    k = (double)(int)(y + (y < 0.0 ? -0.5 : 0.5));
     n = (unsigned int)(int)k;
     a = x - k * 0x1.921fb54400000p+0; /* exact */
     b = k * 0x1.0b4611a600000p-34;    /* exact */
