@@ -425,13 +425,19 @@ def plan_model(
         model, chain, lambda m: plan_kernel("mass_matrix", m, mass_groups, prefix=prefix, doc=mass_quantity.doc,
                                             unit=mass_quantity.unit, constants=constants,
                                             bind=bind))
+    tau_quantity = QUANTITY_BY_NAME["inverse_dynamics"]
+
+    def plan_tau(matrix: sp.Matrix) -> KernelPlan:
+        return plan_kernel("inverse_dynamics", matrix, _groups(model, tau_quantity.inputs), prefix=prefix,
+                           doc=tau_quantity.doc, unit=tau_quantity.unit, constants=constants, bind=bind)
+
     newton_euler_tau = newton_euler_inverse_dynamics(model, chain)
-    if chain.bodies is not None:  # the cheaper of the regrouped and the standard pass
-        tau_quantity = QUANTITY_BY_NAME["inverse_dynamics"]
+    tau_plan = None
+    if chain.bodies is not None:  # the cheaper of the regrouped and the standard pass, planned once each
         candidates = [newton_euler_tau, newton_euler_inverse_dynamics(model, replace(chain, bodies=None))]
-        costs = [plan_kernel("inverse_dynamics", t, _groups(model, tau_quantity.inputs), prefix=prefix, doc="",
-                             unit="", constants=constants, bind=bind).operations.total for t in candidates]
-        newton_euler_tau = candidates[costs.index(min(costs))]
+        plans = [plan_tau(t) for t in candidates]
+        best = min(range(len(plans)), key=lambda k: plans[k].operations.total)
+        newton_euler_tau, tau_plan = candidates[best], plans[best]
     for name in SYMBOLIC_KERNELS:
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
@@ -454,9 +460,13 @@ def plan_model(
         if matrix is None:
             continue
         rows, cols = sp.Matrix(matrix).shape
-        plan = mass_plan if name == "mass_matrix" else plan_kernel(
-            name, matrix, _groups(model, quantity.inputs), prefix=prefix, doc=quantity.doc, unit=quantity.unit,
-            constants=constants, bind=bind)
+        if name == "mass_matrix":
+            plan = mass_plan
+        elif name == "inverse_dynamics" and tau_plan is not None:
+            plan = tau_plan
+        else:
+            plan = plan_kernel(name, matrix, _groups(model, quantity.inputs), prefix=prefix, doc=quantity.doc,
+                               unit=quantity.unit, constants=constants, bind=bind)
         out_size = _size_expr(quantity.rows, quantity.cols, upper)
         c_name = f"{prefix}_{name}"
         kernels.append(KernelRecord(

@@ -156,13 +156,14 @@ def newton_euler(
             n_hat.append(matmul(body.inertia, dw) + _zero_aware_cross(w, matmul(body.inertia, w))
                          + _zero_aware_cross(h, link.ddp))
         frames = [replace(frame, com=sp.zeros(3, 1)) for frame in frames]  # wrenches about the origins
-    for frame, link in zip(frames if bodies is None else (), links):
-        s = frame.com
-        omega, domega = link.omega, link.domega
-        dds = link.ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
-        f_hat.append(frame.mass * dds)
-        n_hat.append(matmul(frame.inertia, domega) + _zero_aware_cross(omega, matmul(frame.inertia, omega)))
-        com_velocities.append(link.velocity + _zero_aware_cross(omega, s))
+    else:
+        for frame, link in zip(frames, links):
+            s = frame.com
+            omega, domega = link.omega, link.domega
+            dds = link.ddp + _zero_aware_cross(domega, s) + _zero_aware_cross(omega, _zero_aware_cross(omega, s))
+            f_hat.append(frame.mass * dds)
+            n_hat.append(matmul(frame.inertia, domega) + _zero_aware_cross(omega, matmul(frame.inertia, omega)))
+            com_velocities.append(link.velocity + _zero_aware_cross(omega, s))
 
     if f_load is not None or n_load is not None:
         if tool is None:
