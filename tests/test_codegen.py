@@ -460,9 +460,9 @@ def test_negative_constants_print_as_valid_c(tmp_path):
     body = "\n".join(f"    const double {a.target} = {a.expression};" for a in plan.temporaries)
     body += "\n" + "\n".join(f"    {a.target} = {a.expression};" for a in plan.outputs)
     source = tmp_path / "k.c"
-    source.write_text("#include <math.h>\nvoid k(const double q[1], double out[2]);\n"
+    source.write_text('#include "robogen_numeric.h"\nvoid k(const double q[1], double out[2]);\n'
                       f"void k(const double q[1], double out[2])\n{{\n{body}\n}}\n")
-    lib = compile_library([source], [], tmp_path / "libk.so")
+    lib = compile_library([source], [ROOT / "templates" / "common"], tmp_path / "libk.so")
     out = (ctypes.c_double * 2)()
     ctypes.CDLL(str(lib)).k((ctypes.c_double * 1)(0.7), out)
     assert out[0] == pytest.approx(0.95, abs=1e-15)
