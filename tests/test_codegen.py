@@ -377,24 +377,22 @@ def test_generated_folder_is_current(name):
 
 @pytest.mark.slow
 def test_regeneration_is_deterministic_under_hash_seeds(tmp_path):
+    """Every robot regenerated from scratch (no model cache) under hash seed 1 is
+    byte for byte the committed generated/, which `make regenerate` writes under
+    hash seed 0 (the Makefile's): the output does not depend on the seed. The
+    file sets are equal too, so this is also `make check-generated` (which CI
+    therefore does not run a second time)."""
     robots = [str(ROBOTS / f"{n}.yaml") for n in NAMES]
-    procs = []
-    for seed in ("1", "2"):
-        env = dict(os.environ, PYTHONHASHSEED=seed, ROBOGEN_CACHE="off")
-        procs.append(subprocess.Popen(
-            [sys.executable, "-m", "generator", "regenerate", *robots, "--out", str(tmp_path / seed),
-             "--samples", "5"],
-            cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE))
-    for proc in procs:
-        _, err = proc.communicate(timeout=900)
-        assert proc.returncode == 0, err.decode()
-    files_1 = sorted(p.relative_to(tmp_path / "1") for p in (tmp_path / "1").rglob("*") if p.is_file())
-    files_2 = sorted(p.relative_to(tmp_path / "2") for p in (tmp_path / "2").rglob("*") if p.is_file())
-    assert files_1 == files_2 and files_1
-    for rel in files_1:
-        assert (tmp_path / "1" / rel).read_bytes() == (tmp_path / "2" / rel).read_bytes(), rel
-        # and both equal the committed output (samples only change the MANIFEST's nothing)
-        assert (tmp_path / "1" / rel).read_bytes() == (GENERATED / rel).read_bytes(), rel
+    env = dict(os.environ, PYTHONHASHSEED="1", ROBOGEN_CACHE="off")
+    proc = subprocess.run([sys.executable, "-m", "generator", "regenerate", *robots, "--out", str(tmp_path),
+                           "--samples", "5"], cwd=ROOT, env=env, capture_output=True, text=True, timeout=1200)
+    assert proc.returncode == 0, proc.stderr
+    written = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*") if p.is_file())
+    committed = sorted(p.relative_to(GENERATED) for p in GENERATED.rglob("*") if p.is_file())
+    assert written == committed and written
+    for rel in written:
+        # (the sample count is not part of the output)
+        assert (tmp_path / rel).read_bytes() == (GENERATED / rel).read_bytes(), f"generated/{rel} differs"
 
 
 @pytest.mark.parametrize(

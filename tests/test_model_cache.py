@@ -201,9 +201,10 @@ def test_concurrent_cold_sims_all_succeed_and_share_one_build(tmp_path, monkeypa
     cache = tmp_path / "cache"
     robot = user_robot(tmp_path / "robot", tag=f"cold {uuid.uuid4().hex}")  # a new binary too
     path = scenario(tmp_path, robot)
-    with ThreadPoolExecutor(max_workers=8) as pool:
+    runs_at_once = 4  # twice the cores of the CI machine: they must wait for each other
+    with ThreadPoolExecutor(max_workers=runs_at_once) as pool:
         runs = list(pool.map(lambda k: run_cli("sim", str(path), "--out", str(tmp_path / f"out{k}"), "--no-plots",
-                                               cache=cache), range(8)))
+                                               cache=cache), range(runs_at_once)))
     for run in runs:
         assert run.returncode == 0, run.stderr
         assert "hold: completed" in run.stdout
@@ -211,7 +212,7 @@ def test_concurrent_cold_sims_all_succeed_and_share_one_build(tmp_path, monkeypa
     entries = list((cache / "models").iterdir())
     assert len(entries) == 1
     assert sorted(p.name for p in entries[0].iterdir()) == ["planar2r"]  # no half-built folder left
-    logs = {(tmp_path / f"out{k}" / "log.csv").read_bytes() for k in range(8)}
+    logs = {(tmp_path / f"out{k}" / "log.csv").read_bytes() for k in range(runs_at_once)}
     assert len(logs) == 1
     again = run_cli("sim", str(path), "--out", str(tmp_path / "again"), "--no-plots", cache=cache)
     assert again.returncode == 0, again.stderr

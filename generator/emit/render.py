@@ -10,6 +10,7 @@ always exactly the output of the current generator.
 
 from __future__ import annotations
 
+import functools
 import json
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -31,7 +32,11 @@ TEMPLATES = ROOT / "templates"
 NUMERIC_HEADER = TEMPLATES / "common" / "robogen_numeric.h"
 
 
+@functools.lru_cache(maxsize=None)
 def environment() -> jinja2.Environment:
+    """The one Jinja environment of a process: it compiles each template once
+    (a fresh environment per file compiled 65 templates a robot, a third of the
+    regeneration of a small arm)."""
     return jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
         undefined=jinja2.StrictUndefined,

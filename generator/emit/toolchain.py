@@ -24,8 +24,10 @@ OPTIMISE_FLAGS = ("-O2",)
 LIBRARY_FLAGS = ("-O3",)
 #: The sanitizer build of the harness and the kernels (gcc): out-of-bounds
 #: access and undefined behaviour abort the run instead of going unnoticed
-#: (float-cast-overflow: gcc leaves it out of -fsanitize=undefined).
-SANITIZE_FLAGS = ("-O1", "-g", "-fno-omit-frame-pointer", "-fsanitize=address,undefined,float-cast-overflow",
+#: (float-cast-overflow: gcc leaves it out of -fsanitize=undefined). -O0: every
+#: access stays in the code the sanitizers instrument, and gcc compiles a 200 kB
+#: model in 5 s instead of 21 s at -O1.
+SANITIZE_FLAGS = ("-O0", "-g", "-fno-omit-frame-pointer", "-fsanitize=address,undefined,float-cast-overflow",
                   "-fno-sanitize-recover=all")
 #: Environment of a sanitized run (no allocation to leak; report, then exit 1).
 SANITIZE_ENV = {"ASAN_OPTIONS": "detect_leaks=0:abort_on_error=0:exitcode=86",
