@@ -111,9 +111,11 @@ def test_exported_symbols_are_prefixed(tmp_path, name):
 @pytest.mark.parametrize("compiler", compilers())
 @pytest.mark.parametrize("name", NAMES)
 def test_sfunctions_and_blocks_compile_strictly(tmp_path, name, compiler):
+    """Every other C file of the folder (the models: the test above; the MEX
+    gateway needs mex.h, tests/test_mex.py builds it with Octave)."""
     folder = GENERATED / name
     for source in sorted(folder.glob("*.c")):
-        if source.name.endswith("_mex.c"):
+        if source.name.endswith(("_mex.c", "_model.c")):
             continue
         cmd = [compiler, *STRICT, *OPTIMISE_FLAGS, "-DSL_LITE", "-c", str(source), "-I", str(folder),
                "-I", str(ROOT / "sfunctions"), "-o", str(tmp_path / "x.o")]

@@ -10,7 +10,8 @@ generated into C, compiled and simulated, and its model equals Pinocchio's
 
 in four forms: the two symbolic formulations (Newton-Euler and Lagrange,
 evaluated numerically), the compiled C with runtime parameters, and the
-compiled specialised C (parameters folded in).
+compiled specialised C (parameters folded in). The UR10 (the UR5's structure
+with other numbers) is compared in the two symbolic forms only.
 
 The oracle side reads the URDF file only (Pinocchio's own parser); joints
 the import drops (a gripper's fingers beyond the chosen tip) are cut from
@@ -26,6 +27,7 @@ import writes today.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import xml.etree.ElementTree as ET
@@ -59,11 +61,15 @@ class Arm:
     urdf: str   #: path inside example-robot-data
     tip: str
     shipped: bool = False  #: robots/<name>.yaml, with its C in generated/
+    #: generated into C, compiled and simulated too; the UR10 is the UR5's
+    #: structure (one xacro macro) with other numbers: its symbolic model is
+    #: compared with Pinocchio, and the UR5 covers the rest of the pipeline
+    pipeline: bool = True
 
 
 ARMS = {
     "ur5": Arm("ur5", "ur_description/urdf/ur5_robot.urdf", "tool0", shipped=True),
-    "ur10": Arm("ur10", "ur_description/urdf/ur10_robot.urdf", "tool0"),
+    "ur10": Arm("ur10", "ur_description/urdf/ur10_robot.urdf", "tool0", pipeline=False),
     "panda": Arm("panda", "panda_description/urdf/panda.urdf", "panda_link8"),
     "z1": Arm("z1", "z1_description/urdf/z1.urdf", "gripperStator"),
 }
@@ -75,8 +81,10 @@ def _on_one_worker(*values):
     return pytest.param(*values, marks=pytest.mark.xdist_group(f"example-robot-data-{values[0]}"))
 
 
-CASES = [_on_one_worker(arm, form) for arm in sorted(ARMS) for form in FORMS]
+CASES = [_on_one_worker(arm, form) for arm in sorted(ARMS) for form in FORMS
+         if ARMS[arm].pipeline or form in ("newton-euler", "lagrange")]
 EACH_ARM = [_on_one_worker(arm) for arm in sorted(ARMS)]
+PIPELINE_ARMS = [_on_one_worker(arm) for arm in sorted(ARMS) if ARMS[arm].pipeline]
 
 
 def _pinocchio_urdf(urdf: Path, keep: set[str], folder: Path) -> Path:
@@ -113,9 +121,19 @@ class Imported:
     robot: Path
     desc: object
     model: object
-    folder: Path    #: the generated C (read only: generated/ur5 for the shipped arm)
     scratch: Path   #: this test run's own folder (compiled libraries)
     pinocchio: pin.Model
+
+    @functools.cached_property
+    def folder(self) -> Path:
+        """The generated C (read only: generated/ur5 for the shipped arm), the
+        committed folder or else built once into the model cache (the whole
+        folder, as `regenerate` writes it)."""
+        source = model_source(self.desc)
+        assert source.folder.is_dir()
+        if self.arm.shipped:
+            assert source.folder == ROOT / "generated" / self.arm.name
+        return source.folder
 
 
 _BUILT: dict[str, Imported] = {}
@@ -144,14 +162,8 @@ def _build(arm: Arm, tmp_path_factory) -> Imported:
             f"robots/{arm.name}.yaml is not what the import writes now: re-import it"
         robot = shipped
     desc = load_description(robot)
-    # the committed generated/ur5, else built once into the model cache (the whole folder, as
-    # `regenerate` writes it)
-    source = model_source(desc)
-    assert source.folder.is_dir()
-    if arm.shipped:
-        assert source.folder == ROOT / "generated" / arm.name
     pinocchio = pin.buildModelFromUrdf(str(_pinocchio_urdf(urdf, {j.name for j in desc.joints}, folder)))
-    return Imported(arm, robot, desc, derive_model(desc), source.folder, folder, pinocchio)
+    return Imported(arm, robot, desc, derive_model(desc), folder, pinocchio)
 
 
 def _states(n: int, seed: int):
@@ -226,7 +238,7 @@ def _via_points(desc, count: int = 4) -> list[list[float]]:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("imported", EACH_ARM, indirect=True)
+@pytest.mark.parametrize("imported", PIPELINE_ARMS, indirect=True)
 def test_imported_arm_runs_pid_and_computed_torque(imported, tmp_path):
     """The UR5 runs its shipped scenarios (scenarios/ur5/, 1 kHz controller).
     The others run both controllers at 10 kHz: the decentralised PID of IV.7
