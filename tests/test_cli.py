@@ -22,6 +22,8 @@ import pytest
 from generator.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
+#: its module fixtures are built once: its tests stay on one pytest-xdist worker
+pytestmark = pytest.mark.xdist_group("test_cli")
 ENP = "robots/enp3dof.yaml"
 
 

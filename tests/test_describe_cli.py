@@ -23,6 +23,8 @@ from generator.describe.loader import load_description
 from tests import pinocchio_oracle as oracle
 
 ROOT = Path(__file__).resolve().parents[1]
+#: its module fixtures are built once: its tests stay on one pytest-xdist worker
+pytestmark = pytest.mark.xdist_group("test_describe_cli")
 PLANAR = ROOT / "robots" / "planar2r.yaml"
 UR5 = str(ROOT / "robots" / "ur5.yaml")
 PUMA = str(ROOT / "robots" / "puma560.yaml")

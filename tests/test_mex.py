@@ -16,6 +16,8 @@ from generator.describe import load_description
 from generator.derive.model import NumericModel, derive_model
 
 ROOT = Path(__file__).resolve().parents[1]
+#: its module fixtures are built once: its tests stay on one pytest-xdist worker
+pytestmark = pytest.mark.xdist_group("test_mex")
 NAMES = ["enp3dof", "puma560"]
 
 needs_octave = pytest.mark.skipif(

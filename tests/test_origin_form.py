@@ -18,6 +18,9 @@ from generator.derive.model import NumericModel, derive_model
 from generator.errors import DescriptionError
 from generator.verify.checks import run_checks
 
+#: its module fixtures are built once: its tests stay on one pytest-xdist worker
+pytestmark = pytest.mark.xdist_group("test_origin_form")
+
 # (name, type, origin xyz, origin rpy, axis, mass, inertial xyz, inertial rpy, (ixx iyy izz ixy ixz iyz))
 ARM = (
     ("j1", "revolute", (0.0, 0.0, 0.3), (0.0, 0.0, 0.4), (0, 0, 1), 2.0, (0.01, 0.02, 0.1), (0.1, 0.0, 0.0),

@@ -21,6 +21,8 @@ from generator.cli import main
 from . import pinocchio_oracle as oracle
 
 ROOT = Path(__file__).resolve().parents[1]
+#: its module fixtures are built once: its tests stay on one pytest-xdist worker
+pytestmark = pytest.mark.xdist_group("test_params_overlay")
 ROBOT = ROOT / "robots" / "enp3dof.yaml"
 OVERLAY = "# identified on the bench (synthetic)\nrobot: enp3dof\nparameters: {m2: 1.41, lg2: 0.151}\n"
 START = [0.2, 0.4, 0.7]

@@ -24,6 +24,8 @@ from generator.cli import main
 from generator.describe.urdf import import_urdf, snap_angle
 
 ROOT = Path(__file__).resolve().parents[1]
+#: its module fixtures are built once: its tests stay on one pytest-xdist worker
+pytestmark = pytest.mark.xdist_group("test_urdf_import")
 
 # --------------------------------------------------------------------------
 # the test arm: world -fixed-> base_link -continuous j1-> link1 (+ camera, fixed)
