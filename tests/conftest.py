@@ -31,21 +31,6 @@ ROBOT_NAMES = tuple(sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml")))
 SHIPPED = ("enp3dof", "planar2r", "puma560", "scara")
 
 
-#: The modules with the longest tests (a regeneration from scratch, the 7-joint
-#: arms' builds, the real-time dashboard session), longest first: run first,
-#: so that the workers of ``make test`` do not end with one of them alone.
-LONG_MODULES = ("test_codegen", "test_erd_arms", "test_derivatives", "test_rt_dashboard", "test_model_cache")
-
-
-def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """The modules of :data:`LONG_MODULES` first (each module kept whole, in its
-    own order, so that its module fixtures are set up once)."""
-    rank = {name: k for k, name in enumerate(LONG_MODULES)}
-    order = {id(item): k for k, item in enumerate(items)}
-    items.sort(key=lambda item: (rank.get(item.module.__name__.rsplit(".", 1)[-1], len(rank))
-                                 if item.module is not None else len(rank), order[id(item)]))
-
-
 @pytest.fixture(scope="session", autouse=True)
 def robogen_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Session cache folder for derived models (set before any derivation)."""

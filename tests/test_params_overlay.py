@@ -33,9 +33,9 @@ def regenerated(tmp_path_factory):
     root = tmp_path_factory.mktemp("overlay")
     overlay = root / "bench.yaml"
     overlay.write_text(OVERLAY)
-    assert main(["regenerate", str(ROBOT), "--out", str(root / "plain")]) == 0
+    # without the overlay: the committed folder (test_codegen proves it is what regenerate writes)
     assert main(["regenerate", str(ROBOT), "--out", str(root / "over"), "--params", str(overlay)]) == 0
-    return root / "plain" / "enp3dof", root / "over" / "enp3dof", hashlib.sha256(OVERLAY.encode()).hexdigest()
+    return ROOT / "generated" / "enp3dof", root / "over" / "enp3dof", hashlib.sha256(OVERLAY.encode()).hexdigest()
 
 
 def test_regenerate_changes_exactly_the_defaults(regenerated):
