@@ -1026,17 +1026,13 @@ class _Serial:
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
-    from .simulate.jobs import load_job, run_job
-    from .simulate.scenario import LARGE_LOG_BYTES
+    from .simulate.jobs import load_job, load_scenario_job, run_job
+    from .simulate.plan import LARGE_LOG_BYTES
 
     root = Path(args.out)
     if root.exists() and not root.is_dir():
         raise UsageError(f"--out {args.out}: is a file, not a folder")
-    overlay = None
-    if args.params is not None:
-        from .describe.overlay import load_overlay
-
-        overlay = load_overlay(args.params)
+    overlay = args.params
     count = len(args.scenarios)
     jobs = min(args.jobs, count)
     if jobs > 1:
@@ -1048,33 +1044,37 @@ def cmd_sim(args: argparse.Namespace) -> int:
         executor = _Serial()
     with executor as pool:
         # every file is checked before anything runs
-        scenarios = list(pool.map(load_job, args.scenarios, [overlay] * count))
+        plans = list(pool.map(load_job, args.scenarios, [overlay] * count))
+        # the arm's animation draws the validated scenario's robot (its forward kinematics)
+        validated = (list(pool.map(load_scenario_job, args.scenarios, [overlay] * count)) if args.animate
+                     else [None] * count)
+        names = [plan.info.name for plan in plans]
         seen: dict[str, str] = {}
-        for path, scenario in zip(args.scenarios, scenarios):
-            if scenario.name in seen and count > 1:
-                raise UsageError(f"{path} and {seen[scenario.name]} both name their scenario "
-                                 f"'{scenario.name}': both would be written to {root / scenario.name}")
-            seen[scenario.name] = path
+        for path, name in zip(args.scenarios, names):
+            if name in seen and count > 1:
+                raise UsageError(f"{path} and {seen[name]} both name their scenario "
+                                 f"'{name}': both would be written to {root / name}")
+            seen[name] = path
         if args.table:
             from .simulate.report import check_summary_table
 
             check_summary_table(root)
-        for scenario in scenarios:
-            if scenario.expected_log_bytes > LARGE_LOG_BYTES:
-                print(f"{scenario.name}: expected log size up to {scenario.expected_log_bytes / 1e6:.4g} MB",
+        for plan in plans:
+            if plan.expected_log_bytes > LARGE_LOG_BYTES:
+                print(f"{plan.info.name}: expected log size up to {plan.expected_log_bytes / 1e6:.4g} MB",
                       file=sys.stderr, flush=True)
-        outs = [root if count == 1 else root / scenario.name for scenario in scenarios]
-        runs = pool.map(run_job, scenarios, outs, [not args.no_plots] * count, [args.animate] * count)
+        outs = [root if count == 1 else root / name for name in names]
+        runs = pool.map(run_job, plans, outs, [not args.no_plots] * count, validated)
         if count > 1:
             runs = progress.track(runs, "sim", total=count, unit="scenario")
         status = 0
-        for index, (scenario, out, (summary, returncode, model, warning)) in enumerate(
-                zip(scenarios, outs, runs), start=1):
+        for index, (name, out, (summary, returncode, model, warning)) in enumerate(
+                zip(names, outs, runs), start=1):
             if count > 1:
-                progress.say(f"[{index}/{count}] {scenario.name} ...", flush=True)
+                progress.say(f"[{index}/{count}] {name} ...", flush=True)
             if warning is not None:
-                progress.say(f"{scenario.name}: {warning}", file=sys.stderr, flush=True)
-            progress.say(f"{scenario.name}: model {model}", file=sys.stderr, flush=True)
+                progress.say(f"{name}: {warning}", file=sys.stderr, flush=True)
+            progress.say(f"{name}: model {model}", file=sys.stderr, flush=True)
             worst = max(j["max_abs_error"] for j in summary["joints"])
             state = "completed" if summary["completed"] else f"STOPPED: {summary['message']}"
             speed = f", {summary['steps_per_second']:.3g} steps/s" if summary["steps_per_second"] else ""
@@ -1083,7 +1083,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
                 task = f"; max |rd - r| = {summary['max_task_error']:.3e} m"
             if "max_orientation_error" in summary:
                 task += f", orientation {summary['max_orientation_error']:.3e} rad"
-            progress.say(f"{scenario.name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
+            progress.say(f"{name}: {state}; max |qd - q| = {worst:.3e} rad{task}; "
                   f"{summary['simulated_s']:.3f} s simulated in {summary['wall_s']:.3f} s{speed} -> {out}")
             if not summary["completed"]:
                 status = status or returncode  # 3 diverged, 5 tracking lost, 6 a joint limit

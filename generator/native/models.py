@@ -87,12 +87,14 @@ class ModelSource:
         robot: the robot's name (the C prefix).
         entry: the cache entry the folder belongs to (where its shared
             libraries go), also for a committed folder.
+        found: ``origin`` when the folder is used again (no "built now").
     """
 
     folder: Path
     origin: str
     robot: str
     entry: Path
+    found: str = ""
 
 
 # ---------------------------------------------------------------- keys
@@ -195,12 +197,13 @@ def committed_folder(file_sha256: str, name: str | None = None) -> Path | None:
 
 
 def _committed_source(folder: Path, file_sha256: str) -> ModelSource:
-    return ModelSource(folder, f"{_display(folder)} (committed)", folder.name, entry_folder(file_sha256))
+    origin = f"{_display(folder)} (committed)"
+    return ModelSource(folder, origin, folder.name, entry_folder(file_sha256), origin)
 
 
 def _cached_source(folder: Path, robot: str, built: float | None) -> ModelSource:
     origin = f"cache {folder}" + ("" if built is None else f" (built now in {built:.1f} s)")
-    return ModelSource(folder, origin, robot, folder.parent)
+    return ModelSource(folder, origin, robot, folder.parent, f"cache {folder}")
 
 
 def find_kernel_source(path: Path) -> ModelSource | None:

@@ -28,7 +28,7 @@ from ..errors import GeneratorError
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
 from ..simulate.animation import arm_points_function
 from ..simulate.config import harness_config
-from ..simulate.runner import _die_with_parent, read_log, summarise
+from ..simulate.runner import _die_with_parent, read_log, run_info, summarise
 from ..simulate.scenario import Scenario
 from .build import build_runner
 
@@ -243,7 +243,7 @@ class Session:
         message = {0: "ok", END_QUIT: f"ended by the user at t = {final.get('t', 0.0):.6g} s"}.get(
             status, stderr or f"runner status {status}")
         wall = time.perf_counter() - self._started if self._started else 0.0
-        summary = summarise(self.scenario, log, wall, 0 if status in (0, END_QUIT) else status, message)
+        summary = summarise(run_info(self.scenario), log, wall, 0 if status in (0, END_QUIT) else status, message)
         summary["realtime"] = {
             "scheduler": self.ready.get("scheduler"), "period_s": self.ready.get("period"),
             "plant": self.ready.get("plant"),

@@ -6,7 +6,6 @@ path (the measure the thesis' trajectory tool plots, Fig. 4.1)."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -14,21 +13,37 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-if TYPE_CHECKING:
-    from .scenario import Scenario
+from .plan import RunInfo  # noqa: E402
+
+
+#: Figure margins in inches (left, right, bottom, top: title and axis labels),
+#: set once rather than measured from the drawn text by tight_layout, which
+#: took more time than drawing the figures.
+_MARGINS = (1.0, 0.2, 0.55, 0.5)
+
+
+def _fixed_margins(fig, *, hspace: float = 0.0) -> None:
+    """The axes of ``fig`` placed within :data:`_MARGINS`."""
+    width, height = fig.get_size_inches()
+    left, right, bottom, top = _MARGINS
+    fig.subplots_adjust(left=left / width, right=1 - right / width, bottom=bottom / height,
+                        top=1 - top / height, hspace=hspace)
 
 
 def _joint_grid(n: int, title: str):
     fig, axes = plt.subplots(n, 1, figsize=(7, 1.9 * n + 0.8), sharex=True, squeeze=False)
     fig.suptitle(title, fontsize=10)
+    _fixed_margins(fig, hspace=0.22)
+    for ax in axes[:, 0]:  # short tick labels, the power of ten above the axis: the margin holds them
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
     return fig, axes[:, 0]
 
 
-def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -> list[str]:
-    """Write the PNG figures; return their file names."""
-    n = scenario.robot.dof
+def write_figures(info: RunInfo, log: dict[str, np.ndarray], out: Path) -> list[str]:
+    """Write the PNG figures of the run ``info``; return their file names."""
+    n = info.dof
     t = log["t"]
-    label = f"{scenario.name} ({scenario.figure})" if scenario.figure else scenario.name
+    label = f"{info.name} ({info.figure})" if info.figure else info.name
     names = []
 
     fig, axes = _joint_grid(n, f"{label}: desired and actual joint positions")
@@ -39,7 +54,6 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    fig.tight_layout()
     fig.savefig(out / "joints.png", dpi=90)
     plt.close(fig)
     names.append("joints.png")
@@ -50,7 +64,6 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
         ax.set_ylabel(f"e{i} (rad)")
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("t (s)")
-    fig.tight_layout()
     fig.savefig(out / "errors.png", dpi=90)
     plt.close(fig)
     names.append("errors.png")
@@ -64,7 +77,6 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    fig.tight_layout()
     fig.savefig(out / "control.png", dpi=90)
     plt.close(fig)
     names.append("control.png")
@@ -85,7 +97,7 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
     ax.set_zlabel("z (m)")
     ax.legend(fontsize=8)
     ax.set_title(f"{label}: end-effector path", fontsize=10)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.0, right=0.95, bottom=0.03, top=0.93)
     fig.savefig(out / "path.png", dpi=90)
     plt.close(fig)
     names.append("path.png")
@@ -96,16 +108,16 @@ def write_figures(scenario: "Scenario", log: dict[str, np.ndarray], out: Path) -
     ax.set_ylabel("w")
     ax.set_title(f"{label}: manipulability w = sqrt(det(J J^T)) along the path", fontsize=10)
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
+    _fixed_margins(fig)
     fig.savefig(out / "manipulability.png", dpi=90)
     plt.close(fig)
     names.append("manipulability.png")
     if "theta1" in log or "rls1" in log:
-        names.append(_estimates_figure(scenario, log, label, out))
+        names.append(_estimates_figure(info, log, label, out))
     return names
 
 
-def _estimates_figure(scenario: "Scenario", log: dict[str, np.ndarray], label: str, out: Path) -> str:
+def _estimates_figure(info: RunInfo, log: dict[str, np.ndarray], label: str, out: Path) -> str:
     """The payload estimates over time (the adaptive controller's, the RLS
     estimator's), with the plant's payload (its parameter events) as the reference."""
     fig, ax = plt.subplots(figsize=(7, 2.6))
@@ -115,15 +127,15 @@ def _estimates_figure(scenario: "Scenario", log: dict[str, np.ndarray], label: s
             ax.plot(log["t"], log[column], label=f"{name}'s estimate")
             estimators.append(name)
     truth = np.zeros_like(log["t"])
-    for event in scenario.payload_events:
-        truth[log["t"] >= event.time] = event.mass
+    for time, mass in info.payload_events:
+        truth[log["t"] >= time] = mass
     ax.plot(log["t"], truth, "--", label="payload of the plant")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("payload (kg)")
     ax.set_title(f"{label}: payload mass estimated by the {' and the '.join(estimators)}", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
+    _fixed_margins(fig)
     fig.savefig(out / "estimates.png", dpi=90)
     plt.close(fig)
     return "estimates.png"

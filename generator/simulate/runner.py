@@ -28,14 +28,17 @@ from typing import Any
 
 import numpy as np
 
-from ..describe.overlay import plain_description
-from ..describe.robot import RobotDescription
+from typing import TYPE_CHECKING
+
 from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_executable
 from ..errors import GeneratorError
-from ..native.models import ModelSource, model_source
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
-from .config import harness_config
-from .scenario import Scenario
+from .plan import RunInfo, RunPlan
+
+if TYPE_CHECKING:  # the scenario's records import SymPy: a plan runs without them
+    from ..describe.robot import RobotDescription
+    from ..native.models import ModelSource
+    from .scenario import Scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -55,7 +58,16 @@ def build_harness(desc: RobotDescription, source: ModelSource | None = None,
     and of the compile command); ``source`` defaults to
     :func:`generator.native.models.model_source`; ``flags`` replace the
     optimisation flags (e.g. :data:`~generator.emit.toolchain.SANITIZE_FLAGS`)."""
-    folder = (source or model_source(desc)).folder
+    if source is None:
+        from ..native.models import model_source
+
+        source = model_source(desc)
+    return compile_harness(desc.name, source.folder, flags)
+
+
+def compile_harness(robot: str, folder: Path, flags: tuple[str, ...] = OPTIMISE_FLAGS) -> Path:
+    """The harness of the generated C in ``folder`` (robot name ``robot``, its C
+    prefix), compiled when no binary of these sources and flags exists."""
     sources = sorted(p for p in folder.glob("*.c") if not p.name.endswith("_mex.c"))
     sources.append(ROOT / "sfunctions" / "harness.c")
     headers = sorted(folder.glob("*.h")) + sorted((ROOT / "sfunctions").glob("*.h"))
@@ -64,10 +76,10 @@ def build_harness(desc: RobotDescription, source: ModelSource | None = None,
         raise SimulationError("no C compiler found (install gcc)")
 
     def command(out: str) -> list[str]:
-        return [compiler, *STRICT_FLAGS, *flags, "-DSL_LITE", f'-DH_BINDING="{desc.name}_harness.h"',
+        return [compiler, *STRICT_FLAGS, *flags, "-DSL_LITE", f'-DH_BINDING="{robot}_harness.h"',
                 f"-I{ROOT / 'sfunctions'}", f"-I{folder}", *map(str, sources), "-o", out, "-lm"]
 
-    target_dir = ROOT / "build" / "harness" / f"{desc.name}-{build_digest(command('OUT'), folder, sources + headers)}"
+    target_dir = ROOT / "build" / "harness" / f"{robot}-{build_digest(command('OUT'), folder, sources + headers)}"
     binary = target_dir / "harness"
     if binary.is_file():
         return binary
@@ -79,7 +91,7 @@ def build_harness(desc: RobotDescription, source: ModelSource | None = None,
 
 @dataclass(frozen=True)
 class RunResult:
-    scenario: Scenario
+    info: RunInfo
     log: Path
     summary: dict[str, Any]
     returncode: int
@@ -112,10 +124,18 @@ def read_binary_log(path: Path) -> dict[str, np.ndarray]:
     return {name: rows[:, k].copy() for k, name in enumerate(header)}
 
 
-def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, returncode: int,
+def run_info(scenario: Scenario) -> RunInfo:
+    """The names and numbers of ``scenario`` that its summary and figures print."""
+    return RunInfo(name=scenario.name, title=scenario.title, figure=scenario.figure, robot=scenario.robot.name,
+                   dof=scenario.robot.dof, controller=scenario.controller.kind, step=scenario.step,
+                   max_tracking_error=scenario.max_tracking_error, gains=scenario.gains,
+                   payload_events=tuple((e.time, e.mass) for e in scenario.payload_events))
+
+
+def summarise(info: RunInfo, log: dict[str, np.ndarray], wall: float, returncode: int,
               message: str) -> dict[str, Any]:
     """The key numbers of a run (``summary.json``)."""
-    n = scenario.robot.dof
+    n = info.dof
     t = log["t"]
     joints = []
     for i in range(1, n + 1):
@@ -130,9 +150,9 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
             "peak_voltage": float(np.max(np.abs(log[f"v{i}"]))),
         })
     simulated = float(t[-1]) if t.size else 0.0
-    steps = int(round(simulated / scenario.step))
+    steps = int(round(simulated / info.step))
     task: dict[str, float] = {}
-    if scenario.controller.kind in ("ctc_task", "ctc_pose"):  # the task-space controllers' own error
+    if info.controller in ("ctc_task", "ctc_pose"):  # the task-space controllers' own error
         gap = np.stack([log[f"rd{a}"] - log[f"r{a}"] for a in "xyz"])
         task["max_task_error"] = float(np.max(np.linalg.norm(gap, axis=0))) if t.size else 0.0
     if "rot_err" in log:
@@ -142,14 +162,14 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
     if "rls1" in log and t.size:  # the RLS estimator's payload estimate (kg)
         task["final_rls_estimate"] = float(log["rls1"][-1])
     return {
-        "scenario": scenario.name,
-        "title": scenario.title,
-        "figure": scenario.figure,
-        "robot": scenario.robot.name,
-        "controller": scenario.controller.kind,
+        "scenario": info.name,
+        "title": info.title,
+        "figure": info.figure,
+        "robot": info.robot,
+        "controller": info.controller,
         "completed": returncode == 0,
         "message": message,
-        "max_tracking_error": scenario.max_tracking_error,
+        "max_tracking_error": info.max_tracking_error,
         "joints": joints,
         "saturation_engaged": bool(np.any(log["ctrl_status"] == 16)),
         "trajectory_status_max": int(np.max(log["traj_status"])),
@@ -157,7 +177,7 @@ def summarise(scenario: Scenario, log: dict[str, np.ndarray], wall: float, retur
         "wall_s": wall,
         "steps": steps,
         "steps_per_second": steps / wall if wall > 0 else None,
-        "gains": scenario.gains,
+        "gains": info.gains,
         **task,
     }
 
@@ -216,9 +236,37 @@ def scenario_harness(scenario: Scenario) -> tuple[Path, ModelSource]:
     in its configuration, so an overlay's defaults or a plant's values need
     no C of their own: the robot file's generated C serves, and every
     variant of a scenario (a ``sweep``) shares one binary."""
+    from ..describe.overlay import plain_description
+    from ..native.models import model_source
+
     plain = plain_description(scenario.robot)
     source = model_source(plain)
     return build_harness(plain, source), source
+
+
+def model_found(scenario: Scenario) -> str:
+    """How ``sim`` names the scenario's generated C when it uses it again."""
+    return scenario_harness(scenario)[1].found
+
+
+def plan_of(scenario: Scenario, *, loop_check: bool = True) -> RunPlan:
+    """The plan of a validated scenario: its harness configuration, its
+    robot's generated C (generated now when missing, the harness built),
+    and with ``loop_check`` the sampled loop check's warning (the check
+    only warns: the thesis runs some unstable cases on purpose, and a
+    sweep looks for them)."""
+    from .config import harness_config
+
+    warning = None
+    if loop_check:
+        from .loopcheck import scenario_loop_check
+
+        loop = scenario_loop_check(scenario)
+        warning = loop.warning() if loop is not None else None
+    _, source = scenario_harness(scenario)
+    return RunPlan(info=run_info(scenario), config=tuple(harness_config(scenario)), model_folder=str(source.folder),
+                   model_origin=source.origin, loop_warning=warning,
+                   expected_log_bytes=scenario.expected_log_bytes)
 
 
 @dataclass(frozen=True)
@@ -229,21 +277,21 @@ class Execution:
     summary: dict[str, Any]
     returncode: int
     message: str
-    source: ModelSource
+    origin: str  #: which generated C the harness was built from (ModelSource.origin)
 
 
-def execute_scenario(scenario: Scenario, folder: Path, *, binary_log: bool = False) -> Execution:
-    """Build (if needed) and run the harness of ``scenario`` in ``folder``
+def execute_plan(plan: RunPlan, folder: Path, *, binary_log: bool = False) -> Execution:
+    """Build (if needed) and run the harness of ``plan`` in ``folder``
     (a folder of the caller's own: ``harness.cfg`` and the log go there, as
     ``log.csv``, or ``log.f64`` with ``binary_log``), and summarise the run.
 
     Raises:
         SimulationError: the harness could not be built or configured.
     """
-    binary, source = scenario_harness(scenario)
+    binary = compile_harness(plan.info.robot, Path(plan.model_folder))
     log_path = folder / ("log.f64" if binary_log else "log.csv")
     config = folder / "harness.cfg"
-    config.write_text("\n".join(harness_config(scenario)) + "\n")
+    config.write_text("\n".join(plan.config) + "\n")
     start = time.perf_counter()
     result = run_harness(binary, config, log_path, binary_log=binary_log)
     wall = time.perf_counter() - start
@@ -254,16 +302,23 @@ def execute_scenario(scenario: Scenario, folder: Path, *, binary_log: bool = Fal
     harness_summary = json.loads(result.stdout) if result.returncode in (0, EXIT_JOINT_LIMIT) else {}
     wall = float(harness_summary.get("wall_s", 0.0)) or wall
     log = read_binary_log(log_path) if binary_log else read_log(log_path)
-    summary = summarise(scenario, log, wall, result.returncode, message or "ok")
+    summary = summarise(plan.info, log, wall, result.returncode, message or "ok")
     summary["cpu_s"] = harness_summary.get("cpu_s")  # the loop's CPU time; wall_s is its monotonic wall time
     summary["joint_limit"] = harness_summary.get("joint_limit")
-    return Execution(log, summary, result.returncode, message, source)
+    return Execution(log, summary, result.returncode, message, plan.model_origin)
 
 
-def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True, animate: bool = False) -> RunResult:
+def execute_scenario(scenario: Scenario, folder: Path, *, binary_log: bool = False) -> Execution:
+    """:func:`execute_plan` of the scenario's plan (without its loop check)."""
+    return execute_plan(plan_of(scenario, loop_check=False), folder, binary_log=binary_log)
+
+
+def run_plan(plan: RunPlan, out: Path, *, plots: bool = True, scenario: Scenario | None = None,
+             animate: bool = False) -> RunResult:
     """Build (if needed) and run the harness; write log, summary and figures
     (and with ``animate`` the arm's animation ``arm.gif``, see
-    :mod:`generator.simulate.animation`).
+    :mod:`generator.simulate.animation`, which draws the arm of ``scenario``,
+    the validated scenario of ``plan``).
 
     The result folder ``out`` is written whole in a staging folder beside it
     and renamed into place when complete (:mod:`generator.outputs`): a killed
@@ -276,16 +331,18 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True, animate: 
             (``completed: false``) and the log is kept.
         generator.outputs.OutputError: ``out`` is in the way.
     """
+    if animate and scenario is None:
+        raise ValueError("an animation needs the validated scenario")
     old = owned_files(out, "result folder", legacy=legacy_result_files)
     staging = staging_folder(out)
     try:
-        execution = execute_scenario(scenario, staging)
-        log, summary, source = execution.log, execution.summary, execution.source
+        execution = execute_plan(plan, staging)
+        log, summary = execution.log, execution.summary
         if plots:
             from .plots import write_figures
 
-            summary["figures"] = write_figures(scenario, log, staging)
-        if animate:
+            summary["figures"] = write_figures(plan.info, log, staging)
+        if animate and scenario is not None:
             from .animation import write_animation
 
             written = write_animation(scenario, log, staging)
@@ -294,10 +351,16 @@ def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True, animate: 
                                     "bytes": written.bytes, "seconds": written.seconds,
                                     "last_tool_point": [float(v) for v in written.drawn_tip]}
         (staging / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
-        manifest = {"robogen": "sim result", "scenario": scenario.name, **folder_manifest_fields(staging)}
+        manifest = {"robogen": "sim result", "scenario": plan.info.name, **folder_manifest_fields(staging)}
         (staging / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
         commit_folder(staging, out, old)
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)
-    return RunResult(scenario, out / "log.csv", summary, execution.returncode, execution.message, source.origin)
+    return RunResult(plan.info, out / "log.csv", summary, execution.returncode, execution.message,
+                     execution.origin)
+
+
+def run_scenario(scenario: Scenario, out: Path, *, plots: bool = True, animate: bool = False) -> RunResult:
+    """:func:`run_plan` of a validated scenario (without its loop check)."""
+    return run_plan(plan_of(scenario, loop_check=False), out, plots=plots, scenario=scenario, animate=animate)

@@ -81,8 +81,6 @@ ESTIMATOR_TORQUES = ("command", "current")
 #: Default bounds of one run (override them under ``limits:``).
 MAX_STEPS = 10**8
 MAX_LOG_BYTES = 1 << 30
-#: Above this expected log size (bytes), ``sim`` says how large the log will be.
-LARGE_LOG_BYTES = 100 * 10**6
 #: A rate is an integer multiple of the step within this relative tolerance.
 RATE_TOLERANCE = 1e-9
 #: Points of a task path checked by IK at load time (besides its ends).

@@ -6,7 +6,7 @@ axes, last axis fastest) or Monte Carlo draws (every inertial parameter of the
 plant scaled by a seeded factor in [1 - spread, 1 + spread]). The runs are
 tasks of a ``dask.distributed`` cluster; each one edits the parsed file
 (:func:`varied_data`), validates it with the scenario reader and runs it with
-the same function as ``sim --jobs`` (:func:`generator.simulate.jobs.run_job`).
+the same function as ``sim --jobs`` (:func:`generator.simulate.jobs.run_job`, by :func:`~generator.simulate.jobs.run_scenario_job`).
 A run that the reader rejects, that diverges, loses tracking or fails is a
 row with its status; the rows come back in run order, whatever order the
 workers finish in.
@@ -273,7 +273,7 @@ def run_point(source: str, folder: str, data: Any, values: dict[str, float], dof
     ``joint_limit``, ``invalid``: the reader rejected the values, ``failed``:
     the harness did), ``message``, the summary's numbers (rad, N m, s) and
     ``t``, ``error`` (s, rad): max over the joints of |qd - q| at each log row."""
-    from .jobs import run_job
+    from .jobs import run_scenario_job
     from .runner import read_log
 
     start = time.perf_counter()
@@ -287,7 +287,7 @@ def run_point(source: str, folder: str, data: Any, values: dict[str, float], dof
     with tempfile.TemporaryDirectory(prefix="robogen-sweep-") as tmp:
         out = Path(tmp) / "run"
         try:
-            summary, returncode, _, warning = run_job(scenario, out, False)
+            summary, returncode, _, warning = run_scenario_job(scenario, out, False)
         except GeneratorError as exc:
             row.update(status="failed", message=str(exc), task_s=time.perf_counter() - start)
             return row
