@@ -120,7 +120,7 @@ Q0 = np.array([0.8816353119, -0.7627530318, 1.4144029123])  # IK of the scenario
 def python_model():
     """The thesis arm's lambdified model and the scenario's PID gains."""
     numeric = NumericModel(derive_model(load_description(ROOT / "robots" / "enp3dof.yaml")))
-    gains = load_scenario(SCENARIO).notes["gains"]
+    gains = load_scenario(SCENARIO).gains
     return numeric, tuple(np.array(gains[k]) for k in ("kp", "ki", "kd"))
 
 

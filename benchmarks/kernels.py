@@ -51,6 +51,7 @@ import json
 import os
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -495,11 +496,13 @@ def measure(robot: str, variants: list[Variant], skipped: dict[str, str], flags:
         _, name, function, median, low, high = line.split()
         result.time[(name, function)] = (float(median), float(low), float(high))
     if count and callgrind.available():
-        for v in variants:
-            for function in functions:
-                if function in v.functions:
-                    result.instructions[(v.name, function)] = callgrind.instructions_per_call(
-                        [str(binary), "count", v.name, function], "bench_loop", 1000)
+        # callgrind counts are deterministic whatever else runs: one per core at once
+        # (the timing above ran alone)
+        cells = [(v.name, function) for v in variants for function in functions if function in v.functions]
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            counts = pool.map(lambda cell: callgrind.instructions_per_call(
+                [str(binary), "count", *cell], "bench_loop", 1000), cells)
+            result.instructions.update(zip(cells, counts))
     return result
 
 
