@@ -192,3 +192,14 @@ def test_derivative_rows_agree_with_pinocchio_python_api(tmp_path):
     states = subprocess.run([str(binary), "dump", "ours", "aba_derivatives"], capture_output=True, text=True,
                             check=True).stdout.splitlines()
     assert len(states) == 1000 and len(states[0].split()) == 1 + 3 * n + 3 * n * n
+
+
+def test_harness_speed_benchmark_reads_its_scenario():
+    """benchmarks/harness_speed.py's Python peers take the scenario's own gains
+    (the benchmark once crashed there, after its first lines, in `make bench` only)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import harness_speed
+
+    numeric, gains = harness_speed.python_model()
+    assert [g.shape for g in gains] == [(3,)] * 3 and all(float(g.min()) > 0.0 for g in gains)
+    assert harness_speed.numpy_loop(20, 1e-4) > 0.0
