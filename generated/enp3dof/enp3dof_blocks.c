@@ -18,7 +18,8 @@ const double enp3dof_default_ctc_kp = 2500.0;
 const double enp3dof_default_ctc_kd = 100.0;
 const double enp3dof_default_u_max[ENP3DOF_NQ] = { 4.49985, 4.49985, 4.49985 };
 const double enp3dof_default_adaptive_lambda[ENP3DOF_NQ] = { 50.0, 50.0, 50.0 };
-const double enp3dof_default_adaptive_kd[ENP3DOF_NQ] = { 11.1068241667, 7.66997416667, 2.07837208333 };
+const double enp3dof_default_adaptive_kd[ENP3DOF_NQ] = { 11.1068241667, 7.66997416667,
+                                                         2.07837208333 };
 const double enp3dof_default_adaptive_gamma = 2.05604646199;
 const double enp3dof_default_adaptive_theta_max = 4.25;
 
@@ -132,7 +133,8 @@ static double enp3dof_derivative(double raw, double *state, int started, double 
     return *state;
 }
 
-int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const double qd[],
+                    const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
     if (prm->filter_a > 0.0 && !enp3dof_ts_ok(prm->ts)) {
@@ -140,7 +142,8 @@ int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const do
     }
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                      prm->ts);
         u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
@@ -173,7 +176,8 @@ void enp3dof_pid_reset(enp3dof_pid_state *st)
     st->started = 0;
 }
 
-int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const double qd[],
+                     const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
     if (!enp3dof_ts_ok(prm->ts)) {
@@ -183,7 +187,8 @@ int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const
         int clipped = 0;
         double e = qd[i] - q[i];
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = enp3dof_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                      prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
         u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
@@ -214,7 +219,8 @@ void enp3dof_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
     b[2] = -kp + ki * ts / 2.0 + 2.0 * kd / ts;
 }
 
-int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, const double e[], double u[])
+int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, const double e[],
+                      double u[])
 {
     const double a = prm->filter_a;
     const int filtered = a > 0.0 && isfinite(a);
@@ -286,7 +292,8 @@ static int enp3dof_clip_all(const double u_max[], double tau[])
     return clipped;
 }
 
-int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], const double dqd[],
+                           const double ddqd[], const double q[], const double dq[], double tau[])
 {
     double uq[ENP3DOF_NQ];
     int i;
@@ -298,7 +305,8 @@ int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], con
 }
 
 /* ------------------------------------------------------------ adaptive computed torque */
-static const double enp3dof_adaptive_default_basis[10] = { 1.0, 0.28, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0784, 0.0, 0.0784 };
+static const double enp3dof_adaptive_default_basis[10] = { 1.0, 0.28, 0.0, 0.0, 0.0, 0.0, 0.0,
+                                                           0.0784, 0.0, 0.0784 };
 
 void enp3dof_adaptive_defaults(enp3dof_adaptive_params *prm)
 {
@@ -323,7 +331,8 @@ void enp3dof_adaptive_defaults(enp3dof_adaptive_params *prm)
     prm->ts = 1e-3;
 }
 
-void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st, const double theta0[])
+void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st,
+                            const double theta0[])
 {
     int j;
     for (j = 0; j < ENP3DOF_MAX_ADAPT; ++j) {
@@ -336,7 +345,8 @@ void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive
 
 /* phi = Y_n basis (NQ x count, column-major) from the last link's ten regressor columns
  * y_n (NQ x 10, column-major): the estimates' regressor in the adaptive and RLS blocks */
-static void enp3dof_basis_regressor(const double y_n[], const double basis[], int count, double phi[])
+static void enp3dof_basis_regressor(const double y_n[], const double basis[], int count,
+                                    double phi[])
 {
     int i, j, k;
     for (j = 0; j < count; ++j) {
@@ -374,7 +384,8 @@ int enp3dof_adaptive_step(const enp3dof_adaptive_params *prm, enp3dof_adaptive_s
     static const int first = 10 * (ENP3DOF_NQ - 1);
     double ya[ENP3DOF_NQ * ENP3DOF_NR], yp[ENP3DOF_NQ * ENP3DOF_NR], ym[ENP3DOF_NQ * ENP3DOF_NR];
     double mass[ENP3DOF_NQ * ENP3DOF_NQ], cor[ENP3DOF_NQ * ENP3DOF_NQ], grav[ENP3DOF_NQ], fric[ENP3DOF_NQ];
-    double v[ENP3DOF_NQ], a[ENP3DOF_NQ], s[ENP3DOF_NQ], plus[ENP3DOF_NQ], minus[ENP3DOF_NQ], zero[ENP3DOF_NQ];
+    double v[ENP3DOF_NQ], a[ENP3DOF_NQ], s[ENP3DOF_NQ], plus[ENP3DOF_NQ], minus[ENP3DOF_NQ],
+           zero[ENP3DOF_NQ];
     double yn[ENP3DOF_NQ * 10], phi[ENP3DOF_NQ * ENP3DOF_MAX_ADAPT];
     int i, j, k, projected = 0;
     for (i = 0; i < ENP3DOF_NQ; ++i) {
@@ -498,7 +509,8 @@ int enp3dof_rls_step(const enp3dof_rls_params *prm, enp3dof_rls_state *st, const
     /* column-major NQ x NR regressor; the last link's columns start at 10 (NQ - 1) */
     static const int first = 10 * (ENP3DOF_NQ - 1);
     double reg[ENP3DOF_NQ * ENP3DOF_NR], nominal[ENP3DOF_NQ];
-    double qf[ENP3DOF_NQ], dqf[ENP3DOF_NQ], tauf[ENP3DOF_NQ], qm[ENP3DOF_NQ], dqm[ENP3DOF_NQ], ddqm[ENP3DOF_NQ];
+    double qf[ENP3DOF_NQ], dqf[ENP3DOF_NQ], tauf[ENP3DOF_NQ], qm[ENP3DOF_NQ], dqm[ENP3DOF_NQ],
+           ddqm[ENP3DOF_NQ];
     double phi[ENP3DOF_NQ * ENP3DOF_MAX_ADAPT], pphi[ENP3DOF_MAX_ADAPT * ENP3DOF_NQ], gain[ENP3DOF_MAX_ADAPT * ENP3DOF_NQ];
     double inno[ENP3DOF_NQ * ENP3DOF_NQ], e[ENP3DOF_NQ], w[ENP3DOF_NQ];
     double theta[ENP3DOF_MAX_ADAPT], pn[ENP3DOF_MAX_ADAPT * ENP3DOF_MAX_ADAPT];
@@ -538,7 +550,8 @@ int enp3dof_rls_step(const enp3dof_rls_params *prm, enp3dof_rls_state *st, const
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         e[i] = tauf[i] - nominal[i];
         for (j = 0; j < n; ++j) {
-            e[i] -= phi[i + ENP3DOF_NQ * j] * st->theta[j];  /* the prediction error y - phi theta */
+            /* the prediction error y - phi theta */
+            e[i] -= phi[i + ENP3DOF_NQ * j] * st->theta[j];
         }
     }
     /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
@@ -643,7 +656,8 @@ void enp3dof_ctc_task_defaults(enp3dof_ctc_task_params *prm)
     prm->kd_null = enp3dof_default_ctc_kd;
 }
 
-int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[], const double drd[],
+                          const double ddrd[], const double q[], const double dq[], double tau[])
 {
     double jac[6 * ENP3DOF_NQ], r[3], jdot[6], rhs[ENP3DOF_NTP], ddq[ENP3DOF_NQ];
     int i, k, damped = 0;
@@ -659,7 +673,8 @@ int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[],
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq,
+                         &damped);
     enp3dof_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
     return enp3dof_task_status(prm->u_max, damped, tau);
 }
@@ -673,7 +688,8 @@ void enp3dof_cascade_defaults(enp3dof_cascade_params *prm)
         prm->outer.kp[i] = enp3dof_default_pid_kp[i];
         prm->outer.ki[i] = enp3dof_default_pid_ki[i];
         prm->outer.kd[i] = enp3dof_default_pid_kd[i];
-        prm->outer.u_max[i] = enp3dof_drive_i_max[i] * enp3dof_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
+        /* gain 1: the torque the current limit allows */
+        prm->outer.u_max[i] = enp3dof_drive_i_max[i] * enp3dof_drive_torque_per_amp[i];
         prm->i_max[i] = enp3dof_drive_i_max[i];
         prm->v_max[i] = enp3dof_drive_v_max[i];
         prm->torque_per_amp[i] = enp3dof_drive_torque_per_amp[i];
@@ -697,7 +713,8 @@ void enp3dof_cascade_reset(enp3dof_cascade_state *st)
     }
 }
 
-int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double e[])
+int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st,
+                               const double e[])
 {
     double torque[ENP3DOF_NQ];
     int i, clipped = 0;
@@ -708,7 +725,8 @@ int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascad
         }
         return ENP3DOF_BAD_TIMING;
     }
-    clipped = outer == ENP3DOF_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
+    /* the outer PID met its torque limit: anti-windup engaged */
+    clipped = outer == ENP3DOF_SATURATED;
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
@@ -716,7 +734,8 @@ int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascad
     return clipped ? ENP3DOF_SATURATED : ENP3DOF_OK;
 }
 
-int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double current[], double voltage[])
+int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st,
+                               const double current[], double voltage[])
 {
     int i, any = 0;
     if (!enp3dof_ts_ok(prm->ts_inner)) {
@@ -738,15 +757,19 @@ int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascad
 
 /* ------------------------------------------------------- trajectories */
 
-void enp3dof_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+void enp3dof_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                  double tf, double c[6])
 {
     double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
     c[0] = x0;                                                                         /* I-69a */
     c[1] = v0;                                                                         /* I-69b */
     c[2] = a0 / 2.0;                                                                   /* I-69c */
-    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
-    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
-    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+    /* I-69d */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);
+    /* I-69e */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4);
+    /* I-69f */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);
 }
 
 void enp3dof_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
@@ -769,7 +792,8 @@ int enp3dof_blend_init(enp3dof_blend *b, double x0, double xf, double tf, double
     b->xf = xf;
     b->tf = tf;
     b->delta = delta;
-    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    /* line through (delta, x0) and (tf - delta, xf) */
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);
     x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
     xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
     /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
@@ -797,14 +821,16 @@ void enp3dof_blend_eval(const enp3dof_blend *b, double t, double *x, double *v, 
     }
 }
 
-int enp3dof_joint_traj_start(enp3dof_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+int enp3dof_joint_traj_start(enp3dof_joint_traj *tr, double t0, const double q_start[],
+                             const double q_goal[], double tf, double delta)
 {
     enp3dof_blend staged[ENP3DOF_NQ];
     int i, s;
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         s = enp3dof_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != ENP3DOF_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            tr->status = s;
             return tr->status;
         }
     }
@@ -816,7 +842,8 @@ int enp3dof_joint_traj_start(enp3dof_joint_traj *tr, double t0, const double q_s
     return tr->status;
 }
 
-void enp3dof_joint_traj_eval(const enp3dof_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void enp3dof_joint_traj_eval(const enp3dof_joint_traj *tr, double t, double qd[], double dqd[],
+                             double ddqd[])
 {
     int i;
     for (i = 0; i < ENP3DOF_NQ; ++i) {
@@ -840,7 +867,8 @@ static double enp3dof_wrap_within(int i, double angle, double reference)
     near = robogen_unwrap_near(angle, reference);
     for (k = -1; k <= 1; ++k) {
         const double c = near + turn * k;
-        if (c >= enp3dof_q_lower[i] - slack && c <= enp3dof_q_upper[i] + slack && fabs(c - reference) < best_distance) {
+        if (c >= enp3dof_q_lower[i] - slack && c <= enp3dof_q_upper[i] + slack
+            && fabs(c - reference) < best_distance) {
             best = c;
             best_distance = fabs(c - reference);
         }
@@ -853,11 +881,13 @@ static double enp3dof_wrap_within(int i, double angle, double reference)
  * squares from q_ref (branch ignored); revolute angles are then shifted by
  * 2 pi k to lie nearest q_ref inside the joint limits. BAD_INPUT for a bad
  * branch or a non-finite r, q_ref or p; UNREACHABLE when no branch reaches r. */
-static int enp3dof_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+static int enp3dof_ik_near(const double r[3], const double q_ref[], const double p[], int branch,
+                           double q[])
 {
     double best = INFINITY;
     int b, i, status = ENP3DOF_UNREACHABLE;
-    if (branch < -1 || branch > 3 || !robogen_all_finite(3, r) || !robogen_all_finite(ENP3DOF_NQ, q_ref)) {
+    if (branch < -1 || branch > 3 || !robogen_all_finite(3, r)
+        || !robogen_all_finite(ENP3DOF_NQ, q_ref)) {
         return ENP3DOF_BAD_INPUT;
     }
     for (b = 0; b < 4; ++b) {
@@ -890,7 +920,9 @@ static int enp3dof_ik_near(const double r[3], const double q_ref[], const double
     return status;
 }
 
-int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_start[3],
+                            const double r_goal[3], double tf, double delta, int branch,
+                            const double q_hint[], const double p[])
 {
     double qa[ENP3DOF_NQ], qb[ENP3DOF_NQ];
     int s;
@@ -905,7 +937,8 @@ int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_st
     return enp3dof_joint_traj_start(tr, t0, qa, qb, tf, delta);
 }
 
-int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const double t[], const double q[])
+int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const double t[],
+                           const double q[])
 {
     double vel[ENP3DOF_MAX_VIA][ENP3DOF_NQ];
     int k, i;
@@ -944,7 +977,8 @@ int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const dou
     return ENP3DOF_OK;
 }
 
-void enp3dof_via_traj_eval(const enp3dof_via_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void enp3dof_via_traj_eval(const enp3dof_via_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[])
 {
     double local = t - tr->t0;
     int k = 0, i;
@@ -998,7 +1032,8 @@ int enp3dof_fourier_traj_start(enp3dof_fourier_traj *tr, double t0, double perio
 
 /* sin and cos of w l t for l = 1..L by the angle-addition recurrence from those of w t
  * (one sin and one cos per sample; the recurrence loses about L ulps) */
-void enp3dof_fourier_traj_eval(const enp3dof_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void enp3dof_fourier_traj_eval(const enp3dof_fourier_traj *tr, double t, double qd[], double dqd[],
+                               double ddqd[])
 {
     const double w = 2.0 * ROBOGEN_PI / tr->period;
     const double phase = w * fmod(t - tr->t0, tr->period);
@@ -1020,7 +1055,8 @@ void enp3dof_fourier_traj_eval(const enp3dof_fourier_traj *tr, double t, double 
     }
 }
 
-static void enp3dof_path_point(const enp3dof_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+static void enp3dof_path_point(const enp3dof_task_traj *tr, double s, double ds, double dds,
+                               double r[3], double dr[3], double ddr[3])
 {
     int i;
     if (tr->kind == ENP3DOF_PATH_LINE) {
@@ -1046,7 +1082,8 @@ static void enp3dof_path_point(const enp3dof_task_traj *tr, double s, double ds,
 
 /* The state a task trajectory holds from its start, also when the start
  * fails: the joints q_start, the start point r_start (in r0), p. */
-static void enp3dof_task_traj_hold(enp3dof_task_traj *tr, const double r_start[3], const double q_start[], const double p[])
+static void enp3dof_task_traj_hold(enp3dof_task_traj *tr, const double r_start[3],
+                                   const double q_start[], const double p[])
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -1075,7 +1112,9 @@ static int enp3dof_task_traj_common(enp3dof_task_traj *tr, double t0, double tf,
     return tr->status;
 }
 
-int enp3dof_line_traj_start(enp3dof_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+int enp3dof_line_traj_start(enp3dof_task_traj *tr, double t0, const double r0[3],
+                            const double rf[3], double tf, double delta, const double q_start[],
+                            const double p[])
 {
     int i;
     tr->kind = ENP3DOF_PATH_LINE;
@@ -1090,7 +1129,9 @@ int enp3dof_line_traj_start(enp3dof_task_traj *tr, double t0, const double r0[3]
     return enp3dof_task_traj_common(tr, t0, tf, delta);
 }
 
-int enp3dof_circle_traj_start(enp3dof_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+int enp3dof_circle_traj_start(enp3dof_task_traj *tr, double t0, const double center[3],
+                              const double axis[3], const double r_start[3], double sweep,
+                              double tf, double delta, const double q_start[], const double p[])
 {
     double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
     int i;
@@ -1129,7 +1170,8 @@ int enp3dof_circle_traj_start(enp3dof_task_traj *tr, double t0, const double cen
     return enp3dof_task_traj_common(tr, t0, tf, delta);
 }
 
-int enp3dof_task_traj_step(enp3dof_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+int enp3dof_task_traj_step(enp3dof_task_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[], double rd[3], double drd[3], double ddrd[3])
 {
     double s, ds, dds, jac[6 * ENP3DOF_NQ], jdot[6], rhs[ENP3DOF_NTP], q[ENP3DOF_NQ];
     int i, status, damped = 0, flag = 0;
@@ -1160,12 +1202,14 @@ int enp3dof_task_traj_step(enp3dof_task_traj *tr, double t, double qd[], double 
     for (i = 0; i < ENP3DOF_NTP; ++i) {
         rhs[i] = drd[enp3dof_task_rows[i]];
     }
-    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, 0.00181484, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    /* dq = J^-1 dr */
+    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, 0.00181484, 0.05, dqd, &damped);
     enp3dof_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < ENP3DOF_NTP; ++i) {
         rhs[i] = ddrd[enp3dof_task_rows[i]] - jdot[enp3dof_task_rows[i]];
     }
-    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, 0.00181484, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    /* ddq = J^-1 (ddr - dJ dq) */
+    enp3dof_task_inverse(ENP3DOF_NTP, enp3dof_task_rows, jac, rhs, 0.00181484, 0.05, ddqd, &flag);
     for (i = 0; i < ENP3DOF_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

@@ -31,13 +31,15 @@ extern "C" {
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double enp3dof_default_pd_kp[ENP3DOF_NQ], enp3dof_default_pd_kd[ENP3DOF_NQ];
-extern const double enp3dof_default_pid_kp[ENP3DOF_NQ], enp3dof_default_pid_ki[ENP3DOF_NQ], enp3dof_default_pid_kd[ENP3DOF_NQ];
+extern const double enp3dof_default_pid_kp[ENP3DOF_NQ], enp3dof_default_pid_ki[ENP3DOF_NQ],
+                    enp3dof_default_pid_kd[ENP3DOF_NQ];
 extern const double enp3dof_default_ctc_kp, enp3dof_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double enp3dof_default_u_max[ENP3DOF_NQ];
 /* Adaptive computed torque (enp3dof_adaptive_params): Lambda (1/s) and K_D per joint placing the
  * poles at -omega, the payload estimate's gain (settling at omega / 10) and its upper bound (kg). */
-extern const double enp3dof_default_adaptive_lambda[ENP3DOF_NQ], enp3dof_default_adaptive_kd[ENP3DOF_NQ];
+extern const double enp3dof_default_adaptive_lambda[ENP3DOF_NQ],
+                    enp3dof_default_adaptive_kd[ENP3DOF_NQ];
 extern const double enp3dof_default_adaptive_gamma, enp3dof_default_adaptive_theta_max;
 
 /* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
@@ -53,7 +55,8 @@ void enp3dof_pd_defaults(enp3dof_pd_params *prm, double ts);
 void enp3dof_pd_reset(enp3dof_pd_state *st);
 /* returns ENP3DOF_OK or ENP3DOF_SATURATED; ENP3DOF_BAD_TIMING (u = 0, state unchanged)
  * when the filter is on and ts is not positive and finite */
-int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int enp3dof_pd_step(const enp3dof_pd_params *prm, enp3dof_pd_state *st, const double qd[],
+                    const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
 typedef struct {
@@ -70,7 +73,8 @@ void enp3dof_pid_reset(enp3dof_pid_state *st);
  * integral does not grow in the direction that deepens the saturation.
  * returns ENP3DOF_OK, ENP3DOF_SATURATED, or ENP3DOF_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int enp3dof_pid_step(const enp3dof_pid_params *prm, enp3dof_pid_state *st, const double qd[],
+                     const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
 /* Both forms discretise C(s) = kp + ki/s + kd s a/(s + a), the derivative
@@ -103,7 +107,8 @@ void enp3dof_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
 /* e[] = qd - q; stores the clipped output in its history (anti-windup).
  * returns ENP3DOF_OK, ENP3DOF_SATURATED, or ENP3DOF_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, const double e[], double u[]);
+int enp3dof_dpid_step(const enp3dof_dpid_params *prm, enp3dof_dpid_state *st, const double e[],
+                      double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
 typedef struct {
@@ -113,7 +118,8 @@ typedef struct {
 } enp3dof_ctc_params;
 void enp3dof_ctc_defaults(enp3dof_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
-int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+int enp3dof_ctc_joint_step(const enp3dof_ctc_params *prm, const double qd[], const double dqd[],
+                           const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
 /* The last link's ten standard parameters (pi_n, ENP3DOF_REG order: m, mx, my, mz, xx, xy, xz,
@@ -132,7 +138,8 @@ typedef struct {
     double u_max[ENP3DOF_NQ];
     double p[ENP3DOF_NP];         /* the controller's nominal model parameters */
     int count;                  /* adapted parameters, 1..MAX_ADAPT */
-    double basis[10 * ENP3DOF_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double basis[10 * ENP3DOF_MAX_ADAPT];
     double gamma[ENP3DOF_MAX_ADAPT];       /* adaptation gains */
     double theta_min[ENP3DOF_MAX_ADAPT], theta_max[ENP3DOF_MAX_ADAPT];
     double ts;                  /* s, the sample time of the update */
@@ -142,7 +149,8 @@ typedef struct {
 } enp3dof_adaptive_state;
 void enp3dof_adaptive_defaults(enp3dof_adaptive_params *prm);
 /* theta = theta0 clipped to the bounds (the entries past count are 0) */
-void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st, const double theta0[]);
+void enp3dof_adaptive_reset(const enp3dof_adaptive_params *prm, enp3dof_adaptive_state *st,
+                            const double theta0[]);
 /* returns ENP3DOF_OK, ENP3DOF_SATURATED (tau clipped), ENP3DOF_PROJECTED (an estimate at its bound; SATURATED
  * has priority), ENP3DOF_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
  * outside 1..MAX_ADAPT, theta_min above theta_max) or ENP3DOF_BAD_TIMING (ts not positive). */
@@ -179,7 +187,8 @@ typedef struct {
 } enp3dof_rls_params;
 typedef struct {
     double theta[ENP3DOF_MAX_ADAPT];
-    double P[ENP3DOF_MAX_ADAPT * ENP3DOF_MAX_ADAPT];  /* count x count, column-major, leading dimension count */
+    /* count x count, column-major, leading dimension count */
+    double P[ENP3DOF_MAX_ADAPT * ENP3DOF_MAX_ADAPT];
     double qf[ENP3DOF_NQ], dqf[ENP3DOF_NQ], tauf[ENP3DOF_NQ];  /* the filters' outputs at the last sample */
     int samples;                /* samples seen since the reset, counted up to 2 */
 } enp3dof_rls_state;
@@ -211,7 +220,8 @@ void enp3dof_ctc_task_defaults(enp3dof_ctc_task_params *prm);
  * (x, y, z; the rows x, y, z are controlled).
  * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
  * returns ENP3DOF_OK, ENP3DOF_DAMPED or ENP3DOF_SATURATED (DAMPED has priority). */
-int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+int enp3dof_ctc_task_step(const enp3dof_ctc_task_params *prm, const double rd[], const double drd[],
+                          const double ddrd[], const double q[], const double dq[], double tau[]);
 
 /* ----------------------------------------------- cascade: outer PID, inner current PI (IV.8.6) */
 typedef struct {
@@ -228,14 +238,17 @@ void enp3dof_cascade_defaults(enp3dof_cascade_params *prm);
 void enp3dof_cascade_reset(enp3dof_cascade_state *st);
 /* at the outer rate: current references from the position error
  * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
-int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double e[]);
+int enp3dof_cascade_outer_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st,
+                               const double e[]);
 /* at the inner rate: voltages from the measured currents
  * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
-int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st, const double current[], double voltage[]);
+int enp3dof_cascade_inner_step(const enp3dof_cascade_params *prm, enp3dof_cascade_state *st,
+                               const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
 /* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
-void enp3dof_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void enp3dof_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                  double tf, double c[6]);
 void enp3dof_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
 
 /* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
@@ -250,14 +263,18 @@ void enp3dof_blend_eval(const enp3dof_blend *b, double t, double *x, double *v, 
  * changes the motion only when it returns OK (all joints or none), else only status.
  * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { enp3dof_blend joint[ENP3DOF_NQ]; double t0; int status; } enp3dof_joint_traj;
-int enp3dof_joint_traj_start(enp3dof_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
-void enp3dof_joint_traj_eval(const enp3dof_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int enp3dof_joint_traj_start(enp3dof_joint_traj *tr, double t0, const double q_start[],
+                             const double q_goal[], double tf, double delta);
+void enp3dof_joint_traj_eval(const enp3dof_joint_traj *tr, double t, double qd[], double dqd[],
+                             double ddqd[]);
 
 /* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
  * positions (branch as in enp3dof_ik_closed_form or -1 for the nearest, or numeric IK
  * from q_hint). Returns OK, UNREACHABLE, BAD_INPUT (a bad branch, a non-finite
  * position, hint or p), NOT_FINITE or BAD_TIMING. */
-int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_start[3],
+                            const double r_goal[3], double tf, double delta, int branch,
+                            const double q_hint[], const double p[]);
 
 /* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
@@ -265,8 +282,10 @@ int enp3dof_free_traj_start(enp3dof_joint_traj *tr, double t0, const double r_st
 typedef struct { int count; double t[ENP3DOF_MAX_VIA]; double c[ENP3DOF_MAX_VIA][ENP3DOF_NQ][6]; double t0; } enp3dof_via_traj;
 /* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
  * BAD_TIMING (times not finite and strictly increasing). */
-int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const double t[], const double q[]);
-void enp3dof_via_traj_eval(const enp3dof_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int enp3dof_via_traj_start(enp3dof_via_traj *tr, double t0, int count, const double t[],
+                           const double q[]);
+void enp3dof_via_traj_eval(const enp3dof_via_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[]);
 
 /* Excitation trajectory (identification; Swevers et al. 1997): per joint a finite Fourier
  * series of period T, w = 2 pi / T, harmonics l = 1..L,
@@ -279,11 +298,13 @@ void enp3dof_via_traj_eval(const enp3dof_via_traj *tr, double t, double qd[], do
 typedef struct {
     double t0, period;
     int harmonics;
-    double q0[ENP3DOF_NQ], a[ENP3DOF_NQ * ENP3DOF_MAX_HARMONICS], b[ENP3DOF_NQ * ENP3DOF_MAX_HARMONICS];
+    double q0[ENP3DOF_NQ], a[ENP3DOF_NQ * ENP3DOF_MAX_HARMONICS],
+           b[ENP3DOF_NQ * ENP3DOF_MAX_HARMONICS];
 } enp3dof_fourier_traj;
 int enp3dof_fourier_traj_start(enp3dof_fourier_traj *tr, double t0, double period, int harmonics,
                                const double q0[], const double a[], const double b[]);
-void enp3dof_fourier_traj_eval(const enp3dof_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+void enp3dof_fourier_traj_eval(const enp3dof_fourier_traj *tr, double t, double qd[], double dqd[],
+                               double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous
@@ -301,14 +322,19 @@ typedef struct {
     double p[ENP3DOF_NP];
     int status;
 } enp3dof_task_traj;
-int enp3dof_line_traj_start(enp3dof_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
-int enp3dof_circle_traj_start(enp3dof_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+int enp3dof_line_traj_start(enp3dof_task_traj *tr, double t0, const double r0[3],
+                            const double rf[3], double tf, double delta, const double q_start[],
+                            const double p[]);
+int enp3dof_circle_traj_start(enp3dof_task_traj *tr, double t0, const double center[3],
+                              const double axis[3], const double r_start[3], double sweep,
+                              double tf, double delta, const double q_start[], const double p[]);
 /* The starts return OK, BAD_INPUT (a non-finite point, q_start or p; a zero axis or a
  * start on it) or BAD_TIMING. task_traj_step advances the IK state; returns ENP3DOF_OK,
  * ENP3DOF_DAMPED (near-singular inverse) or an IK status (qd holds the last solution, at
  * rest). After a failed start it returns that status and holds the start: qd = q_start,
  * rd = the start point, velocities and accelerations 0. */
-int enp3dof_task_traj_step(enp3dof_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+int enp3dof_task_traj_step(enp3dof_task_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[], double rd[3], double drd[3], double ddrd[3]);
 
 #ifdef __cplusplus
 }

@@ -122,8 +122,10 @@ const char *const enp3dof_fixed_base_regressor_names[ENP3DOF_FIXED_NB] = {
     "fv3"
 };
 
-const double enp3dof_fixed_q_lower[ENP3DOF_FIXED_NQ] = { -3.141592653589793, -3.141592653589793, -3.141592653589793 };
-const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ] = { 3.141592653589793, 3.141592653589793, 3.141592653589793 };
+const double enp3dof_fixed_q_lower[ENP3DOF_FIXED_NQ] = { -3.141592653589793, -3.141592653589793,
+                                                         -3.141592653589793 };
+const double enp3dof_fixed_q_upper[ENP3DOF_FIXED_NQ] = { 3.141592653589793, 3.141592653589793,
+                                                         3.141592653589793 };
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -1429,7 +1431,8 @@ void enp3dof_fixed_base_regressor(const double q[ENP3DOF_FIXED_NQ],
     out[56] = dq[2];
 }
 
-void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1])
+void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ],
+                                  const double p[ENP3DOF_FIXED_NP], double out[1])
 {
     static const int rows[ENP3DOF_FIXED_NTASK] = { 0, 1, 2 };
     double jac[6 * ENP3DOF_FIXED_NQ];
@@ -1538,11 +1541,15 @@ static void enp3dof_fixed_forward_dynamics_unchecked(const double q[ENP3DOF_FIXE
     pivots[2] = fd_d2;
 }
 
-int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
+int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ],
+                                   const double dq[ENP3DOF_FIXED_NQ],
+                                   const double tau[ENP3DOF_FIXED_NQ],
+                                   const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ])
 {
     double pivots[ENP3DOF_FIXED_NQ];
     int i, status = ENP3DOF_FIXED_OK;
-    if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq) || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq)
+        || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
         status = ENP3DOF_FIXED_BAD_INPUT;
     } else {
         enp3dof_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -1553,7 +1560,8 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
             status = ENP3DOF_FIXED_NOT_POSITIVE;
             break;
         default:
-            status = ENP3DOF_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = ENP3DOF_FIXED_NOT_FINITE;
             break;
         }
     }
@@ -1565,14 +1573,19 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
     return status;
 }
 
-int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
+int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
+                                               const double dq[ENP3DOF_FIXED_NQ],
+                                               const double tau[ENP3DOF_FIXED_NQ],
+                                               const double p[ENP3DOF_FIXED_NP],
+                                               double out[3*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ])
 {
     double mass_bias[ENP3DOF_FIXED_NQ * (ENP3DOF_FIXED_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ;
     double ddq[ENP3DOF_FIXED_NQ];
     int i, k, status = ENP3DOF_FIXED_OK;
-    if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq) || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(ENP3DOF_FIXED_NQ, q) || !robogen_all_finite(ENP3DOF_FIXED_NQ, dq)
+        || !robogen_all_finite(ENP3DOF_FIXED_NQ, tau)) {
         status = ENP3DOF_FIXED_BAD_INPUT;
     } else {
         enp3dof_fixed_mass_matrix_bias(q, dq, p, mass_bias);
@@ -1594,7 +1607,8 @@ int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
                 out[i] = 0.0;
             }
             for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
-                out[2 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ + k * (ENP3DOF_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ + k * (ENP3DOF_FIXED_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * ENP3DOF_FIXED_NQ; ++k) {
@@ -1613,7 +1627,8 @@ int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
     return status;
 }
 
-static double enp3dof_fixed_position_error(const double target[3], const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double e[3])
+static double enp3dof_fixed_position_error(const double target[3], const double q[ENP3DOF_FIXED_NQ],
+                                           const double p[ENP3DOF_FIXED_NP], double e[3])
 {
     double r[3];
     enp3dof_fixed_position(q, p, r);
@@ -1623,7 +1638,9 @@ static double enp3dof_fixed_position_error(const double target[3], const double 
     return robogen_norm(3, e);
 }
 
-int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], int max_iterations, double tolerance, double q[ENP3DOF_FIXED_NQ], double *residual)
+int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIXED_NQ],
+                             const double p[ENP3DOF_FIXED_NP], int max_iterations, double tolerance,
+                             double q[ENP3DOF_FIXED_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[ENP3DOF_FIXED_NQ];
@@ -1631,7 +1648,8 @@ int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIX
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(ENP3DOF_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(ENP3DOF_FIXED_NQ, q0)
+        || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return ENP3DOF_FIXED_BAD_INPUT;
     }
@@ -1651,7 +1669,8 @@ int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIX
         }
         for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = robogen_clamp(q[k] + step, enp3dof_fixed_q_lower[k], enp3dof_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, enp3dof_fixed_q_lower[k],
+                                    enp3dof_fixed_q_upper[k]);
         }
         norm_new = enp3dof_fixed_position_error(target, cand, p, e_new);
         if (norm_new < norm) {
@@ -1669,7 +1688,8 @@ int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIX
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(ENP3DOF_FIXED_NQ, q)) {
-        return ENP3DOF_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return ENP3DOF_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? ENP3DOF_FIXED_OK : ENP3DOF_FIXED_NOT_CONVERGED;
 }
@@ -1707,7 +1727,8 @@ int enp3dof_fixed_ik_pose(const double target[16], const double q0[ENP3DOF_FIXED
                    double w_position, double w_orientation, int max_iterations, double tolerance,
                    double q[ENP3DOF_FIXED_NQ], double *residual)
 {
-    double e[6], e_new[6], b[ENP3DOF_FIXED_NQ], a[ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ], cand[ENP3DOF_FIXED_NQ];
+    double e[6], e_new[6], b[ENP3DOF_FIXED_NQ], a[ENP3DOF_FIXED_NQ * ENP3DOF_FIXED_NQ],
+           cand[ENP3DOF_FIXED_NQ];
     double jac[6 * ENP3DOF_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
@@ -1750,7 +1771,8 @@ int enp3dof_fixed_ik_pose(const double target[16], const double q0[ENP3DOF_FIXED
             continue;
         }
         for (k = 0; k < ENP3DOF_FIXED_NQ; ++k) {
-            cand[k] = robogen_clamp(q[k] + b[k], enp3dof_fixed_q_lower[k], enp3dof_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + b[k], enp3dof_fixed_q_lower[k],
+                                    enp3dof_fixed_q_upper[k]);
         }
         norm_new = enp3dof_fixed_pose_error(target, w_position, w_orientation, cand, p, e_new);
         if (norm_new < norm) {
@@ -1768,12 +1790,14 @@ int enp3dof_fixed_ik_pose(const double target[16], const double q0[ENP3DOF_FIXED
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(ENP3DOF_FIXED_NQ, q)) {
-        return ENP3DOF_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return ENP3DOF_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? ENP3DOF_FIXED_OK : ENP3DOF_FIXED_NOT_CONVERGED;
 }
 
-int enp3dof_fixed_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_FIXED_NP], double q[3])
+int enp3dof_fixed_ik_closed_form(const double target[3], int branch,
+                                 const double p[ENP3DOF_FIXED_NP], double q[3])
 {
     const double l01 = 0.666;
     const double d2 = 0.1;

@@ -407,7 +407,8 @@ void enp3dof_fixed_base_regressor(const double q[ENP3DOF_FIXED_NQ],
  * factor of J J^T; 0 at a singular configuration.
  *   out: 1x1
  */
-void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[1]);
+void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ],
+                                  const double p[ENP3DOF_FIXED_NP], double out[1]);
 
 /**
  * forward_dynamics: joint accelerations solving
@@ -420,7 +421,10 @@ void enp3dof_fixed_manipulability(const double q[ENP3DOF_FIXED_NQ], const double
  *   returns ENP3DOF_FIXED_OK, ENP3DOF_FIXED_NOT_POSITIVE, ENP3DOF_FIXED_BAD_INPUT (an entry of q, dq, tau
  *   not finite) or ENP3DOF_FIXED_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
+int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ],
+                                   const double dq[ENP3DOF_FIXED_NQ],
+                                   const double tau[ENP3DOF_FIXED_NQ],
+                                   const double p[ENP3DOF_FIXED_NP], double out[ENP3DOF_FIXED_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -433,7 +437,11 @@ int enp3dof_fixed_forward_dynamics(const double q[ENP3DOF_FIXED_NQ], const doubl
  *   returns as forward_dynamics (ENP3DOF_FIXED_OK, ENP3DOF_FIXED_NOT_POSITIVE, ENP3DOF_FIXED_BAD_INPUT, ENP3DOF_FIXED_NOT_FINITE); out is
  *   then zero.
  */
-int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ], const double dq[ENP3DOF_FIXED_NQ], const double tau[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double out[3*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
+int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
+                                               const double dq[ENP3DOF_FIXED_NQ],
+                                               const double tau[ENP3DOF_FIXED_NQ],
+                                               const double p[ENP3DOF_FIXED_NP],
+                                               double out[3*ENP3DOF_FIXED_NQ*ENP3DOF_FIXED_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -446,7 +454,9 @@ int enp3dof_fixed_forward_dynamics_derivatives(const double q[ENP3DOF_FIXED_NQ],
  *   returns ENP3DOF_FIXED_OK, ENP3DOF_FIXED_NOT_CONVERGED, ENP3DOF_FIXED_BAD_INPUT (an entry of target, q0
  *   not finite; residual = inf) or ENP3DOF_FIXED_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], int max_iterations, double tolerance, double q[ENP3DOF_FIXED_NQ], double *residual);
+int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIXED_NQ],
+                             const double p[ENP3DOF_FIXED_NP], int max_iterations, double tolerance,
+                             double q[ENP3DOF_FIXED_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -469,7 +479,10 @@ int enp3dof_fixed_ik_numeric(const double target[3], const double q0[ENP3DOF_FIX
  *   entry of q0 not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or ENP3DOF_FIXED_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int enp3dof_fixed_ik_pose(const double target[16], const double q0[ENP3DOF_FIXED_NQ], const double p[ENP3DOF_FIXED_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[ENP3DOF_FIXED_NQ], double *residual);
+int enp3dof_fixed_ik_pose(const double target[16], const double q0[ENP3DOF_FIXED_NQ],
+                          const double p[ENP3DOF_FIXED_NP], double w_position, double w_orientation,
+                          int max_iterations, double tolerance, double q[ENP3DOF_FIXED_NQ],
+                          double *residual);
 
 /**
  * ik_closed_form: the thesis' closed-form IK (III-7, III-9, III-10, III-11).
@@ -482,7 +495,8 @@ int enp3dof_fixed_ik_pose(const double target[16], const double q0[ENP3DOF_FIXED
  *   solution misses the target), ENP3DOF_FIXED_BAD_INPUT (a bad branch, a non-finite target)
  *   or ENP3DOF_FIXED_NOT_FINITE (overflow); q is then untouched.
  */
-int enp3dof_fixed_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_FIXED_NP], double q[3]);
+int enp3dof_fixed_ik_closed_form(const double target[3], int branch,
+                                 const double p[ENP3DOF_FIXED_NP], double q[3]);
 
 #ifdef __cplusplus
 }

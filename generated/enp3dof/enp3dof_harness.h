@@ -158,7 +158,13 @@
 #define H_TRAJ_LINE_P_P 5 /* P [ENP3DOF_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods, sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods, sfun_enp3dof_adaptive_methods, sfun_enp3dof_rls_methods, sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods, sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods, sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods, sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
+extern const sl_methods sfun_enp3dof_plant_methods, sfun_enp3dof_pd_methods,
+                        sfun_enp3dof_pid_methods, sfun_enp3dof_ctc_methods,
+                        sfun_enp3dof_adaptive_methods, sfun_enp3dof_rls_methods,
+                        sfun_enp3dof_dpid_methods, sfun_enp3dof_ctc_task_methods,
+                        sfun_enp3dof_cascade_methods, sfun_enp3dof_traj_free_methods,
+                        sfun_enp3dof_traj_circle_methods, sfun_enp3dof_traj_via_methods,
+                        sfun_enp3dof_traj_excitation_methods, sfun_enp3dof_traj_line_methods;
 #define h_plant_methods sfun_enp3dof_plant_methods
 #define h_pd_methods sfun_enp3dof_pd_methods
 #define h_pid_methods sfun_enp3dof_pid_methods

@@ -310,7 +310,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         w_orientation = vector_arg(prhs[4], 1, "w_orientation")[0];
         p = params_arg(nrhs, prhs, 5);
         plhs[0] = mxCreateDoubleMatrix(ENP3DOF_NQ, 1, mxREAL);
-        status = enp3dof_ik_pose(target, q0, p, w_position, w_orientation, 200, 1e-10, mxGetPr(plhs[0]), &residual);
+        status = enp3dof_ik_pose(target, q0, p, w_position, w_orientation, 200, 1e-10,
+                                 mxGetPr(plhs[0]), &residual);
         plhs[1] = mxCreateDoubleScalar((double)status);
         plhs[2] = mxCreateDoubleScalar(residual);
         return;

@@ -120,8 +120,10 @@ const char *const enp3dof_base_regressor_names[ENP3DOF_NB] = {
     "fv3"
 };
 
-const double enp3dof_q_lower[ENP3DOF_NQ] = { -3.141592653589793, -3.141592653589793, -3.141592653589793 };
-const double enp3dof_q_upper[ENP3DOF_NQ] = { 3.141592653589793, 3.141592653589793, 3.141592653589793 };
+const double enp3dof_q_lower[ENP3DOF_NQ] = { -3.141592653589793, -3.141592653589793,
+                                             -3.141592653589793 };
+const double enp3dof_q_upper[ENP3DOF_NQ] = { 3.141592653589793, 3.141592653589793,
+                                             3.141592653589793 };
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -1711,11 +1713,14 @@ static void enp3dof_forward_dynamics_unchecked(const double q[ENP3DOF_NQ], const
     pivots[2] = fd_d2;
 }
 
-int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ])
+int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                             const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                             double out[ENP3DOF_NQ])
 {
     double pivots[ENP3DOF_NQ];
     int i, status = ENP3DOF_OK;
-    if (!robogen_all_finite(ENP3DOF_NQ, q) || !robogen_all_finite(ENP3DOF_NQ, dq) || !robogen_all_finite(ENP3DOF_NQ, tau) || !robogen_all_finite(ENP3DOF_NP, p)) {
+    if (!robogen_all_finite(ENP3DOF_NQ, q) || !robogen_all_finite(ENP3DOF_NQ, dq)
+        || !robogen_all_finite(ENP3DOF_NQ, tau) || !robogen_all_finite(ENP3DOF_NP, p)) {
         status = ENP3DOF_BAD_INPUT;
     } else {
         enp3dof_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -1726,7 +1731,8 @@ int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
             status = ENP3DOF_NOT_POSITIVE;
             break;
         default:
-            status = ENP3DOF_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = ENP3DOF_NOT_FINITE;
             break;
         }
     }
@@ -1738,14 +1744,17 @@ int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
     return status;
 }
 
-int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ*ENP3DOF_NQ])
+int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                                         const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                         double out[3*ENP3DOF_NQ*ENP3DOF_NQ])
 {
     double mass_bias[ENP3DOF_NQ * (ENP3DOF_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + ENP3DOF_NQ * ENP3DOF_NQ;
     double ddq[ENP3DOF_NQ];
     int i, k, status = ENP3DOF_OK;
-    if (!robogen_all_finite(ENP3DOF_NQ, q) || !robogen_all_finite(ENP3DOF_NQ, dq) || !robogen_all_finite(ENP3DOF_NQ, tau) || !robogen_all_finite(ENP3DOF_NP, p)) {
+    if (!robogen_all_finite(ENP3DOF_NQ, q) || !robogen_all_finite(ENP3DOF_NQ, dq)
+        || !robogen_all_finite(ENP3DOF_NQ, tau) || !robogen_all_finite(ENP3DOF_NP, p)) {
         status = ENP3DOF_BAD_INPUT;
     } else {
         enp3dof_mass_matrix_bias(q, dq, p, mass_bias);
@@ -1767,7 +1776,8 @@ int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const doubl
                 out[i] = 0.0;
             }
             for (k = 0; k < ENP3DOF_NQ; ++k) {
-                out[2 * ENP3DOF_NQ * ENP3DOF_NQ + k * (ENP3DOF_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * ENP3DOF_NQ * ENP3DOF_NQ + k * (ENP3DOF_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * ENP3DOF_NQ; ++k) {
@@ -1786,7 +1796,8 @@ int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const doubl
     return status;
 }
 
-static double enp3dof_position_error(const double target[3], const double q[ENP3DOF_NQ], const double p[ENP3DOF_NP], double e[3])
+static double enp3dof_position_error(const double target[3], const double q[ENP3DOF_NQ],
+                                     const double p[ENP3DOF_NP], double e[3])
 {
     double r[3];
     enp3dof_position(q, p, r);
@@ -1796,7 +1807,9 @@ static double enp3dof_position_error(const double target[3], const double q[ENP3
     return robogen_norm(3, e);
 }
 
-int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], const double p[ENP3DOF_NP], int max_iterations, double tolerance, double q[ENP3DOF_NQ], double *residual)
+int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ],
+                       const double p[ENP3DOF_NP], int max_iterations, double tolerance,
+                       double q[ENP3DOF_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[ENP3DOF_NQ];
@@ -1804,7 +1817,8 @@ int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], cons
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(ENP3DOF_NQ, q0) || !robogen_all_finite(ENP3DOF_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(ENP3DOF_NQ, q0)
+        || !robogen_all_finite(ENP3DOF_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return ENP3DOF_BAD_INPUT;
     }
@@ -1842,7 +1856,8 @@ int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], cons
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(ENP3DOF_NQ, q)) {
-        return ENP3DOF_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return ENP3DOF_NOT_FINITE;
     }
     return norm <= tolerance ? ENP3DOF_OK : ENP3DOF_NOT_CONVERGED;
 }
@@ -1941,12 +1956,14 @@ int enp3dof_ik_pose(const double target[16], const double q0[ENP3DOF_NQ], const 
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(ENP3DOF_NQ, q)) {
-        return ENP3DOF_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return ENP3DOF_NOT_FINITE;
     }
     return norm <= tolerance ? ENP3DOF_OK : ENP3DOF_NOT_CONVERGED;
 }
 
-int enp3dof_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_NP], double q[3])
+int enp3dof_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_NP],
+                           double q[3])
 {
     const double l01 = p[ENP3DOF_P_L0] + p[ENP3DOF_P_L1];
     const double d2 = p[ENP3DOF_P_D2];
@@ -1957,7 +1974,8 @@ int enp3dof_ik_closed_form(const double target[3], int branch, const double p[EN
     double rx, ry, rz, rho2, scale, s_sq, w, r2, l2l3_twice, c3_num, k_sq, s, k, reach, tol;
     double q1, q2, q3, u, a, b, sol[3], r[3];
     int singular, i;
-    if (branch < 0 || branch > 3 || !robogen_all_finite(3, target) || !robogen_all_finite(ENP3DOF_NP, p)) {
+    if (branch < 0 || branch > 3 || !robogen_all_finite(3, target)
+        || !robogen_all_finite(ENP3DOF_NP, p)) {
         return ENP3DOF_BAD_INPUT;
     }
     rx = target[0];

@@ -401,7 +401,9 @@ void enp3dof_manipulability(const double q[ENP3DOF_NQ], const double p[ENP3DOF_N
  *   returns ENP3DOF_OK, ENP3DOF_NOT_POSITIVE, ENP3DOF_BAD_INPUT (an entry of q, dq, tau or p
  *   not finite) or ENP3DOF_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[ENP3DOF_NQ]);
+int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                             const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                             double out[ENP3DOF_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -414,7 +416,9 @@ int enp3dof_forward_dynamics(const double q[ENP3DOF_NQ], const double dq[ENP3DOF
  *   returns as forward_dynamics (ENP3DOF_OK, ENP3DOF_NOT_POSITIVE, ENP3DOF_BAD_INPUT, ENP3DOF_NOT_FINITE); out is
  *   then zero.
  */
-int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ], const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP], double out[3*ENP3DOF_NQ*ENP3DOF_NQ]);
+int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const double dq[ENP3DOF_NQ],
+                                         const double tau[ENP3DOF_NQ], const double p[ENP3DOF_NP],
+                                         double out[3*ENP3DOF_NQ*ENP3DOF_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -427,7 +431,9 @@ int enp3dof_forward_dynamics_derivatives(const double q[ENP3DOF_NQ], const doubl
  *   returns ENP3DOF_OK, ENP3DOF_NOT_CONVERGED, ENP3DOF_BAD_INPUT (an entry of target, q0 or p
  *   not finite; residual = inf) or ENP3DOF_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], const double p[ENP3DOF_NP], int max_iterations, double tolerance, double q[ENP3DOF_NQ], double *residual);
+int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ],
+                       const double p[ENP3DOF_NP], int max_iterations, double tolerance,
+                       double q[ENP3DOF_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -450,7 +456,9 @@ int enp3dof_ik_numeric(const double target[3], const double q0[ENP3DOF_NQ], cons
  *   entry of q0 or p not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or ENP3DOF_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int enp3dof_ik_pose(const double target[16], const double q0[ENP3DOF_NQ], const double p[ENP3DOF_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[ENP3DOF_NQ], double *residual);
+int enp3dof_ik_pose(const double target[16], const double q0[ENP3DOF_NQ],
+                    const double p[ENP3DOF_NP], double w_position, double w_orientation,
+                    int max_iterations, double tolerance, double q[ENP3DOF_NQ], double *residual);
 
 /**
  * ik_closed_form: the thesis' closed-form IK (III-7, III-9, III-10, III-11).
@@ -463,7 +471,8 @@ int enp3dof_ik_pose(const double target[16], const double q0[ENP3DOF_NQ], const 
  *   solution misses the target), ENP3DOF_BAD_INPUT (a bad branch, a non-finite target or p[] entry)
  *   or ENP3DOF_NOT_FINITE (overflow); q is then untouched.
  */
-int enp3dof_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_NP], double q[3]);
+int enp3dof_ik_closed_form(const double target[3], int branch, const double p[ENP3DOF_NP],
+                           double q[3]);
 
 #ifdef __cplusplus
 }

@@ -233,7 +233,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
         theta[j] = pending->theta[j];  /* the estimates this output uses */
     }
     ssGetOutputPortRealSignal(S, 1)[0] =
-        (real_T)enp3dof_adaptive_step(&parameters, pending, qd, dqd, ddqd, q, dq, ssGetOutputPortRealSignal(S, 0));
+        (real_T)enp3dof_adaptive_step(&parameters, pending, qd, dqd, ddqd, q, dq,
+                                      ssGetOutputPortRealSignal(S, 0));
 }
 
 #define MDL_UPDATE

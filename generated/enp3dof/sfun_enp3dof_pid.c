@@ -174,7 +174,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
     read_input(S, 2, ENP3DOF_NQ, q);
     read_input(S, 3, ENP3DOF_NQ, dq);
     *pending = *state_of(S, 0);
-    ssGetOutputPortRealSignal(S, 1)[0] = (real_T)enp3dof_pid_step(&parameters, pending, qd, dqd, q, dq, u);
+    ssGetOutputPortRealSignal(S, 1)[0] = (real_T)enp3dof_pid_step(&parameters, pending, qd, dqd, q,
+                                                                  dq, u);
 }
 
 #define MDL_UPDATE

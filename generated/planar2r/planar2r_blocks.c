@@ -132,7 +132,8 @@ static double planar2r_derivative(double raw, double *state, int started, double
     return *state;
 }
 
-int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const double qd[],
+                     const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
     if (prm->filter_a > 0.0 && !planar2r_ts_ok(prm->ts)) {
@@ -140,7 +141,8 @@ int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const
     }
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = planar2r_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = planar2r_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                       prm->ts);
         u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
@@ -173,7 +175,8 @@ void planar2r_pid_reset(planar2r_pid_state *st)
     st->started = 0;
 }
 
-int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, const double qd[],
+                      const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
     if (!planar2r_ts_ok(prm->ts)) {
@@ -183,7 +186,8 @@ int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, co
         int clipped = 0;
         double e = qd[i] - q[i];
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = planar2r_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = planar2r_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                       prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
         u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
@@ -214,7 +218,8 @@ void planar2r_tustin_pid_coefficients(double kp, double ki, double kd, double ts
     b[2] = -kp + ki * ts / 2.0 + 2.0 * kd / ts;
 }
 
-int planar2r_dpid_step(const planar2r_dpid_params *prm, planar2r_dpid_state *st, const double e[], double u[])
+int planar2r_dpid_step(const planar2r_dpid_params *prm, planar2r_dpid_state *st, const double e[],
+                       double u[])
 {
     const double a = prm->filter_a;
     const int filtered = a > 0.0 && isfinite(a);
@@ -286,7 +291,8 @@ static int planar2r_clip_all(const double u_max[], double tau[])
     return clipped;
 }
 
-int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], const double dqd[],
+                            const double ddqd[], const double q[], const double dq[], double tau[])
 {
     double uq[PLANAR2R_NQ];
     int i;
@@ -298,7 +304,8 @@ int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], c
 }
 
 /* ------------------------------------------------------------ adaptive computed torque */
-static const double planar2r_adaptive_default_basis[10] = { 1.0, 0.8, 0.0, 0.0, 0.0, 0.0, 0.0, 0.64, 0.0, 0.64 };
+static const double planar2r_adaptive_default_basis[10] = { 1.0, 0.8, 0.0, 0.0, 0.0, 0.0, 0.0, 0.64,
+                                                            0.0, 0.64 };
 
 void planar2r_adaptive_defaults(planar2r_adaptive_params *prm)
 {
@@ -323,7 +330,8 @@ void planar2r_adaptive_defaults(planar2r_adaptive_params *prm)
     prm->ts = 1e-3;
 }
 
-void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adaptive_state *st, const double theta0[])
+void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adaptive_state *st,
+                             const double theta0[])
 {
     int j;
     for (j = 0; j < PLANAR2R_MAX_ADAPT; ++j) {
@@ -336,7 +344,8 @@ void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adapt
 
 /* phi = Y_n basis (NQ x count, column-major) from the last link's ten regressor columns
  * y_n (NQ x 10, column-major): the estimates' regressor in the adaptive and RLS blocks */
-static void planar2r_basis_regressor(const double y_n[], const double basis[], int count, double phi[])
+static void planar2r_basis_regressor(const double y_n[], const double basis[], int count,
+                                     double phi[])
 {
     int i, j, k;
     for (j = 0; j < count; ++j) {
@@ -374,7 +383,8 @@ int planar2r_adaptive_step(const planar2r_adaptive_params *prm, planar2r_adaptiv
     static const int first = 10 * (PLANAR2R_NQ - 1);
     double ya[PLANAR2R_NQ * PLANAR2R_NR], yp[PLANAR2R_NQ * PLANAR2R_NR], ym[PLANAR2R_NQ * PLANAR2R_NR];
     double mass[PLANAR2R_NQ * PLANAR2R_NQ], cor[PLANAR2R_NQ * PLANAR2R_NQ], grav[PLANAR2R_NQ], fric[PLANAR2R_NQ];
-    double v[PLANAR2R_NQ], a[PLANAR2R_NQ], s[PLANAR2R_NQ], plus[PLANAR2R_NQ], minus[PLANAR2R_NQ], zero[PLANAR2R_NQ];
+    double v[PLANAR2R_NQ], a[PLANAR2R_NQ], s[PLANAR2R_NQ], plus[PLANAR2R_NQ], minus[PLANAR2R_NQ],
+           zero[PLANAR2R_NQ];
     double yn[PLANAR2R_NQ * 10], phi[PLANAR2R_NQ * PLANAR2R_MAX_ADAPT];
     int i, j, k, projected = 0;
     for (i = 0; i < PLANAR2R_NQ; ++i) {
@@ -465,7 +475,8 @@ void planar2r_rls_defaults(planar2r_rls_params *prm)
     }
 }
 
-void planar2r_rls_reset(const planar2r_rls_params *prm, planar2r_rls_state *st, const double theta0[])
+void planar2r_rls_reset(const planar2r_rls_params *prm, planar2r_rls_state *st,
+                        const double theta0[])
 {
     const int n = prm->count >= 1 && prm->count <= PLANAR2R_MAX_ADAPT ? prm->count : 0;
     int i, j;
@@ -498,7 +509,8 @@ int planar2r_rls_step(const planar2r_rls_params *prm, planar2r_rls_state *st, co
     /* column-major NQ x NR regressor; the last link's columns start at 10 (NQ - 1) */
     static const int first = 10 * (PLANAR2R_NQ - 1);
     double reg[PLANAR2R_NQ * PLANAR2R_NR], nominal[PLANAR2R_NQ];
-    double qf[PLANAR2R_NQ], dqf[PLANAR2R_NQ], tauf[PLANAR2R_NQ], qm[PLANAR2R_NQ], dqm[PLANAR2R_NQ], ddqm[PLANAR2R_NQ];
+    double qf[PLANAR2R_NQ], dqf[PLANAR2R_NQ], tauf[PLANAR2R_NQ], qm[PLANAR2R_NQ], dqm[PLANAR2R_NQ],
+           ddqm[PLANAR2R_NQ];
     double phi[PLANAR2R_NQ * PLANAR2R_MAX_ADAPT], pphi[PLANAR2R_MAX_ADAPT * PLANAR2R_NQ], gain[PLANAR2R_MAX_ADAPT * PLANAR2R_NQ];
     double inno[PLANAR2R_NQ * PLANAR2R_NQ], e[PLANAR2R_NQ], w[PLANAR2R_NQ];
     double theta[PLANAR2R_MAX_ADAPT], pn[PLANAR2R_MAX_ADAPT * PLANAR2R_MAX_ADAPT];
@@ -538,7 +550,8 @@ int planar2r_rls_step(const planar2r_rls_params *prm, planar2r_rls_state *st, co
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         e[i] = tauf[i] - nominal[i];
         for (j = 0; j < n; ++j) {
-            e[i] -= phi[i + PLANAR2R_NQ * j] * st->theta[j];  /* the prediction error y - phi theta */
+            /* the prediction error y - phi theta */
+            e[i] -= phi[i + PLANAR2R_NQ * j] * st->theta[j];
         }
     }
     /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
@@ -643,7 +656,9 @@ void planar2r_ctc_task_defaults(planar2r_ctc_task_params *prm)
     prm->kd_null = planar2r_default_ctc_kd;
 }
 
-int planar2r_ctc_task_step(const planar2r_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+int planar2r_ctc_task_step(const planar2r_ctc_task_params *prm, const double rd[],
+                           const double drd[], const double ddrd[], const double q[],
+                           const double dq[], double tau[])
 {
     double jac[6 * PLANAR2R_NQ], r[3], jdot[6], rhs[PLANAR2R_NTP], ddq[PLANAR2R_NQ];
     int i, k, damped = 0;
@@ -659,7 +674,8 @@ int planar2r_ctc_task_step(const planar2r_ctc_task_params *prm, const double rd[
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq,
+                          &damped);
     planar2r_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
     return planar2r_task_status(prm->u_max, damped, tau);
 }
@@ -673,7 +689,8 @@ void planar2r_cascade_defaults(planar2r_cascade_params *prm)
         prm->outer.kp[i] = planar2r_default_pid_kp[i];
         prm->outer.ki[i] = planar2r_default_pid_ki[i];
         prm->outer.kd[i] = planar2r_default_pid_kd[i];
-        prm->outer.u_max[i] = planar2r_drive_i_max[i] * planar2r_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
+        /* gain 1: the torque the current limit allows */
+        prm->outer.u_max[i] = planar2r_drive_i_max[i] * planar2r_drive_torque_per_amp[i];
         prm->i_max[i] = planar2r_drive_i_max[i];
         prm->v_max[i] = planar2r_drive_v_max[i];
         prm->torque_per_amp[i] = planar2r_drive_torque_per_amp[i];
@@ -697,7 +714,8 @@ void planar2r_cascade_reset(planar2r_cascade_state *st)
     }
 }
 
-int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double e[])
+int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st,
+                                const double e[])
 {
     double torque[PLANAR2R_NQ];
     int i, clipped = 0;
@@ -708,7 +726,8 @@ int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cas
         }
         return PLANAR2R_BAD_TIMING;
     }
-    clipped = outer == PLANAR2R_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
+    /* the outer PID met its torque limit: anti-windup engaged */
+    clipped = outer == PLANAR2R_SATURATED;
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
@@ -716,7 +735,8 @@ int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cas
     return clipped ? PLANAR2R_SATURATED : PLANAR2R_OK;
 }
 
-int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double current[], double voltage[])
+int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st,
+                                const double current[], double voltage[])
 {
     int i, any = 0;
     if (!planar2r_ts_ok(prm->ts_inner)) {
@@ -738,15 +758,19 @@ int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cas
 
 /* ------------------------------------------------------- trajectories */
 
-void planar2r_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+void planar2r_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                   double tf, double c[6])
 {
     double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
     c[0] = x0;                                                                         /* I-69a */
     c[1] = v0;                                                                         /* I-69b */
     c[2] = a0 / 2.0;                                                                   /* I-69c */
-    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
-    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
-    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+    /* I-69d */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);
+    /* I-69e */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4);
+    /* I-69f */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);
 }
 
 void planar2r_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
@@ -769,7 +793,8 @@ int planar2r_blend_init(planar2r_blend *b, double x0, double xf, double tf, doub
     b->xf = xf;
     b->tf = tf;
     b->delta = delta;
-    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    /* line through (delta, x0) and (tf - delta, xf) */
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);
     x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
     xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
     /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
@@ -797,14 +822,16 @@ void planar2r_blend_eval(const planar2r_blend *b, double t, double *x, double *v
     }
 }
 
-int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q_start[],
+                              const double q_goal[], double tf, double delta)
 {
     planar2r_blend staged[PLANAR2R_NQ];
     int i, s;
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         s = planar2r_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != PLANAR2R_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            tr->status = s;
             return tr->status;
         }
     }
@@ -816,7 +843,8 @@ int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q
     return tr->status;
 }
 
-void planar2r_joint_traj_eval(const planar2r_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void planar2r_joint_traj_eval(const planar2r_joint_traj *tr, double t, double qd[], double dqd[],
+                              double ddqd[])
 {
     int i;
     for (i = 0; i < PLANAR2R_NQ; ++i) {
@@ -840,7 +868,8 @@ static double planar2r_wrap_within(int i, double angle, double reference)
     near = robogen_unwrap_near(angle, reference);
     for (k = -1; k <= 1; ++k) {
         const double c = near + turn * k;
-        if (c >= planar2r_q_lower[i] - slack && c <= planar2r_q_upper[i] + slack && fabs(c - reference) < best_distance) {
+        if (c >= planar2r_q_lower[i] - slack && c <= planar2r_q_upper[i] + slack
+            && fabs(c - reference) < best_distance) {
             best = c;
             best_distance = fabs(c - reference);
         }
@@ -853,7 +882,8 @@ static double planar2r_wrap_within(int i, double angle, double reference)
  * squares from q_ref (branch ignored); revolute angles are then shifted by
  * 2 pi k to lie nearest q_ref inside the joint limits. BAD_INPUT for a bad
  * branch or a non-finite r, q_ref or p; UNREACHABLE when no branch reaches r. */
-static int planar2r_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+static int planar2r_ik_near(const double r[3], const double q_ref[], const double p[], int branch,
+                            double q[])
 {
     double residual;
     int i, s;
@@ -868,7 +898,9 @@ static int planar2r_ik_near(const double r[3], const double q_ref[], const doubl
     return PLANAR2R_OK;
 }
 
-int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_start[3],
+                             const double r_goal[3], double tf, double delta, int branch,
+                             const double q_hint[], const double p[])
 {
     double qa[PLANAR2R_NQ], qb[PLANAR2R_NQ];
     int s;
@@ -883,7 +915,8 @@ int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_
     return planar2r_joint_traj_start(tr, t0, qa, qb, tf, delta);
 }
 
-int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const double t[], const double q[])
+int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const double t[],
+                            const double q[])
 {
     double vel[PLANAR2R_MAX_VIA][PLANAR2R_NQ];
     int k, i;
@@ -922,7 +955,8 @@ int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const d
     return PLANAR2R_OK;
 }
 
-void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], double dqd[],
+                            double ddqd[])
 {
     double local = t - tr->t0;
     int k = 0, i;
@@ -976,7 +1010,8 @@ int planar2r_fourier_traj_start(planar2r_fourier_traj *tr, double t0, double per
 
 /* sin and cos of w l t for l = 1..L by the angle-addition recurrence from those of w t
  * (one sin and one cos per sample; the recurrence loses about L ulps) */
-void planar2r_fourier_traj_eval(const planar2r_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void planar2r_fourier_traj_eval(const planar2r_fourier_traj *tr, double t, double qd[],
+                                double dqd[], double ddqd[])
 {
     const double w = 2.0 * ROBOGEN_PI / tr->period;
     const double phase = w * fmod(t - tr->t0, tr->period);
@@ -998,7 +1033,8 @@ void planar2r_fourier_traj_eval(const planar2r_fourier_traj *tr, double t, doubl
     }
 }
 
-static void planar2r_path_point(const planar2r_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+static void planar2r_path_point(const planar2r_task_traj *tr, double s, double ds, double dds,
+                                double r[3], double dr[3], double ddr[3])
 {
     int i;
     if (tr->kind == PLANAR2R_PATH_LINE) {
@@ -1024,7 +1060,8 @@ static void planar2r_path_point(const planar2r_task_traj *tr, double s, double d
 
 /* The state a task trajectory holds from its start, also when the start
  * fails: the joints q_start, the start point r_start (in r0), p. */
-static void planar2r_task_traj_hold(planar2r_task_traj *tr, const double r_start[3], const double q_start[], const double p[])
+static void planar2r_task_traj_hold(planar2r_task_traj *tr, const double r_start[3],
+                                    const double q_start[], const double p[])
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -1053,7 +1090,9 @@ static int planar2r_task_traj_common(planar2r_task_traj *tr, double t0, double t
     return tr->status;
 }
 
-int planar2r_line_traj_start(planar2r_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+int planar2r_line_traj_start(planar2r_task_traj *tr, double t0, const double r0[3],
+                             const double rf[3], double tf, double delta, const double q_start[],
+                             const double p[])
 {
     int i;
     tr->kind = PLANAR2R_PATH_LINE;
@@ -1068,7 +1107,9 @@ int planar2r_line_traj_start(planar2r_task_traj *tr, double t0, const double r0[
     return planar2r_task_traj_common(tr, t0, tf, delta);
 }
 
-int planar2r_circle_traj_start(planar2r_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+int planar2r_circle_traj_start(planar2r_task_traj *tr, double t0, const double center[3],
+                               const double axis[3], const double r_start[3], double sweep,
+                               double tf, double delta, const double q_start[], const double p[])
 {
     double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
     int i;
@@ -1107,7 +1148,8 @@ int planar2r_circle_traj_start(planar2r_task_traj *tr, double t0, const double c
     return planar2r_task_traj_common(tr, t0, tf, delta);
 }
 
-int planar2r_task_traj_step(planar2r_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+int planar2r_task_traj_step(planar2r_task_traj *tr, double t, double qd[], double dqd[],
+                            double ddqd[], double rd[3], double drd[3], double ddrd[3])
 {
     double s, ds, dds, jac[6 * PLANAR2R_NQ], jdot[6], rhs[PLANAR2R_NTP], q[PLANAR2R_NQ];
     int i, status, damped = 0, flag = 0;
@@ -1138,12 +1180,15 @@ int planar2r_task_traj_step(planar2r_task_traj *tr, double t, double qd[], doubl
     for (i = 0; i < PLANAR2R_NTP; ++i) {
         rhs[i] = drd[planar2r_task_rows[i]];
     }
-    planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, 0.0399988, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    /* dq = J^-1 dr */
+    planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, 0.0399988, 0.05, dqd,
+                          &damped);
     planar2r_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < PLANAR2R_NTP; ++i) {
         rhs[i] = ddrd[planar2r_task_rows[i]] - jdot[planar2r_task_rows[i]];
     }
-    planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, 0.0399988, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    /* ddq = J^-1 (ddr - dJ dq) */
+    planar2r_task_inverse(PLANAR2R_NTP, planar2r_task_rows, jac, rhs, 0.0399988, 0.05, ddqd, &flag);
     for (i = 0; i < PLANAR2R_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

@@ -31,13 +31,15 @@ extern "C" {
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double planar2r_default_pd_kp[PLANAR2R_NQ], planar2r_default_pd_kd[PLANAR2R_NQ];
-extern const double planar2r_default_pid_kp[PLANAR2R_NQ], planar2r_default_pid_ki[PLANAR2R_NQ], planar2r_default_pid_kd[PLANAR2R_NQ];
+extern const double planar2r_default_pid_kp[PLANAR2R_NQ], planar2r_default_pid_ki[PLANAR2R_NQ],
+                    planar2r_default_pid_kd[PLANAR2R_NQ];
 extern const double planar2r_default_ctc_kp, planar2r_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double planar2r_default_u_max[PLANAR2R_NQ];
 /* Adaptive computed torque (planar2r_adaptive_params): Lambda (1/s) and K_D per joint placing the
  * poles at -omega, the payload estimate's gain (settling at omega / 10) and its upper bound (kg). */
-extern const double planar2r_default_adaptive_lambda[PLANAR2R_NQ], planar2r_default_adaptive_kd[PLANAR2R_NQ];
+extern const double planar2r_default_adaptive_lambda[PLANAR2R_NQ],
+                    planar2r_default_adaptive_kd[PLANAR2R_NQ];
 extern const double planar2r_default_adaptive_gamma, planar2r_default_adaptive_theta_max;
 
 /* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
@@ -53,7 +55,8 @@ void planar2r_pd_defaults(planar2r_pd_params *prm, double ts);
 void planar2r_pd_reset(planar2r_pd_state *st);
 /* returns PLANAR2R_OK or PLANAR2R_SATURATED; PLANAR2R_BAD_TIMING (u = 0, state unchanged)
  * when the filter is on and ts is not positive and finite */
-int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int planar2r_pd_step(const planar2r_pd_params *prm, planar2r_pd_state *st, const double qd[],
+                     const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
 typedef struct {
@@ -70,7 +73,8 @@ void planar2r_pid_reset(planar2r_pid_state *st);
  * integral does not grow in the direction that deepens the saturation.
  * returns PLANAR2R_OK, PLANAR2R_SATURATED, or PLANAR2R_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int planar2r_pid_step(const planar2r_pid_params *prm, planar2r_pid_state *st, const double qd[],
+                      const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
 /* Both forms discretise C(s) = kp + ki/s + kd s a/(s + a), the derivative
@@ -103,7 +107,8 @@ void planar2r_tustin_pid_coefficients(double kp, double ki, double kd, double ts
 /* e[] = qd - q; stores the clipped output in its history (anti-windup).
  * returns PLANAR2R_OK, PLANAR2R_SATURATED, or PLANAR2R_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int planar2r_dpid_step(const planar2r_dpid_params *prm, planar2r_dpid_state *st, const double e[], double u[]);
+int planar2r_dpid_step(const planar2r_dpid_params *prm, planar2r_dpid_state *st, const double e[],
+                       double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
 typedef struct {
@@ -113,7 +118,8 @@ typedef struct {
 } planar2r_ctc_params;
 void planar2r_ctc_defaults(planar2r_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
-int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+int planar2r_ctc_joint_step(const planar2r_ctc_params *prm, const double qd[], const double dqd[],
+                            const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
 /* The last link's ten standard parameters (pi_n, PLANAR2R_REG order: m, mx, my, mz, xx, xy, xz,
@@ -132,7 +138,8 @@ typedef struct {
     double u_max[PLANAR2R_NQ];
     double p[PLANAR2R_NP];         /* the controller's nominal model parameters */
     int count;                  /* adapted parameters, 1..MAX_ADAPT */
-    double basis[10 * PLANAR2R_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double basis[10 * PLANAR2R_MAX_ADAPT];
     double gamma[PLANAR2R_MAX_ADAPT];       /* adaptation gains */
     double theta_min[PLANAR2R_MAX_ADAPT], theta_max[PLANAR2R_MAX_ADAPT];
     double ts;                  /* s, the sample time of the update */
@@ -142,7 +149,8 @@ typedef struct {
 } planar2r_adaptive_state;
 void planar2r_adaptive_defaults(planar2r_adaptive_params *prm);
 /* theta = theta0 clipped to the bounds (the entries past count are 0) */
-void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adaptive_state *st, const double theta0[]);
+void planar2r_adaptive_reset(const planar2r_adaptive_params *prm, planar2r_adaptive_state *st,
+                             const double theta0[]);
 /* returns PLANAR2R_OK, PLANAR2R_SATURATED (tau clipped), PLANAR2R_PROJECTED (an estimate at its bound; SATURATED
  * has priority), PLANAR2R_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
  * outside 1..MAX_ADAPT, theta_min above theta_max) or PLANAR2R_BAD_TIMING (ts not positive). */
@@ -179,7 +187,8 @@ typedef struct {
 } planar2r_rls_params;
 typedef struct {
     double theta[PLANAR2R_MAX_ADAPT];
-    double P[PLANAR2R_MAX_ADAPT * PLANAR2R_MAX_ADAPT];  /* count x count, column-major, leading dimension count */
+    /* count x count, column-major, leading dimension count */
+    double P[PLANAR2R_MAX_ADAPT * PLANAR2R_MAX_ADAPT];
     double qf[PLANAR2R_NQ], dqf[PLANAR2R_NQ], tauf[PLANAR2R_NQ];  /* the filters' outputs at the last sample */
     int samples;                /* samples seen since the reset, counted up to 2 */
 } planar2r_rls_state;
@@ -187,7 +196,8 @@ typedef struct {
  * default basis (a payload's mass at the tool), filter_a 50 rad/s, ts 1e-3, the default p */
 void planar2r_rls_defaults(planar2r_rls_params *prm);
 /* theta = theta0 (entries past count 0), P = p0 I, the filters restart */
-void planar2r_rls_reset(const planar2r_rls_params *prm, planar2r_rls_state *st, const double theta0[]);
+void planar2r_rls_reset(const planar2r_rls_params *prm, planar2r_rls_state *st,
+                        const double theta0[]);
 /* One sample: theta_out (MAX_ADAPT entries, past count 0) = the estimates after it.
  * returns PLANAR2R_OK, PLANAR2R_NOT_EXCITED (the trace bound held P), PLANAR2R_BAD_INPUT (an input or a setting
  * not finite, lambda outside (0, 1], p0 or trace_max not positive, count outside 1..MAX_ADAPT, filter_a
@@ -211,7 +221,9 @@ void planar2r_ctc_task_defaults(planar2r_ctc_task_params *prm);
  * (x, y, z; the rows x, y are controlled).
  * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
  * returns PLANAR2R_OK, PLANAR2R_DAMPED or PLANAR2R_SATURATED (DAMPED has priority). */
-int planar2r_ctc_task_step(const planar2r_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+int planar2r_ctc_task_step(const planar2r_ctc_task_params *prm, const double rd[],
+                           const double drd[], const double ddrd[], const double q[],
+                           const double dq[], double tau[]);
 
 /* ----------------------------------------------- cascade: outer PID, inner current PI (IV.8.6) */
 typedef struct {
@@ -228,14 +240,17 @@ void planar2r_cascade_defaults(planar2r_cascade_params *prm);
 void planar2r_cascade_reset(planar2r_cascade_state *st);
 /* at the outer rate: current references from the position error
  * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
-int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double e[]);
+int planar2r_cascade_outer_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st,
+                                const double e[]);
 /* at the inner rate: voltages from the measured currents
  * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
-int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st, const double current[], double voltage[]);
+int planar2r_cascade_inner_step(const planar2r_cascade_params *prm, planar2r_cascade_state *st,
+                                const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
 /* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
-void planar2r_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void planar2r_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                   double tf, double c[6]);
 void planar2r_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
 
 /* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
@@ -250,14 +265,18 @@ void planar2r_blend_eval(const planar2r_blend *b, double t, double *x, double *v
  * changes the motion only when it returns OK (all joints or none), else only status.
  * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { planar2r_blend joint[PLANAR2R_NQ]; double t0; int status; } planar2r_joint_traj;
-int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
-void planar2r_joint_traj_eval(const planar2r_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int planar2r_joint_traj_start(planar2r_joint_traj *tr, double t0, const double q_start[],
+                              const double q_goal[], double tf, double delta);
+void planar2r_joint_traj_eval(const planar2r_joint_traj *tr, double t, double qd[], double dqd[],
+                              double ddqd[]);
 
 /* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
  * positions (branch as in planar2r_ik_closed_form or -1 for the nearest, or numeric IK
  * from q_hint). Returns OK, UNREACHABLE, BAD_INPUT (a bad branch, a non-finite
  * position, hint or p), NOT_FINITE or BAD_TIMING. */
-int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_start[3],
+                             const double r_goal[3], double tf, double delta, int branch,
+                             const double q_hint[], const double p[]);
 
 /* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
@@ -265,8 +284,10 @@ int planar2r_free_traj_start(planar2r_joint_traj *tr, double t0, const double r_
 typedef struct { int count; double t[PLANAR2R_MAX_VIA]; double c[PLANAR2R_MAX_VIA][PLANAR2R_NQ][6]; double t0; } planar2r_via_traj;
 /* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
  * BAD_TIMING (times not finite and strictly increasing). */
-int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const double t[], const double q[]);
-void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int planar2r_via_traj_start(planar2r_via_traj *tr, double t0, int count, const double t[],
+                            const double q[]);
+void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], double dqd[],
+                            double ddqd[]);
 
 /* Excitation trajectory (identification; Swevers et al. 1997): per joint a finite Fourier
  * series of period T, w = 2 pi / T, harmonics l = 1..L,
@@ -279,11 +300,13 @@ void planar2r_via_traj_eval(const planar2r_via_traj *tr, double t, double qd[], 
 typedef struct {
     double t0, period;
     int harmonics;
-    double q0[PLANAR2R_NQ], a[PLANAR2R_NQ * PLANAR2R_MAX_HARMONICS], b[PLANAR2R_NQ * PLANAR2R_MAX_HARMONICS];
+    double q0[PLANAR2R_NQ], a[PLANAR2R_NQ * PLANAR2R_MAX_HARMONICS],
+           b[PLANAR2R_NQ * PLANAR2R_MAX_HARMONICS];
 } planar2r_fourier_traj;
 int planar2r_fourier_traj_start(planar2r_fourier_traj *tr, double t0, double period, int harmonics,
                                const double q0[], const double a[], const double b[]);
-void planar2r_fourier_traj_eval(const planar2r_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+void planar2r_fourier_traj_eval(const planar2r_fourier_traj *tr, double t, double qd[],
+                                double dqd[], double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous
@@ -301,14 +324,19 @@ typedef struct {
     double p[PLANAR2R_NP];
     int status;
 } planar2r_task_traj;
-int planar2r_line_traj_start(planar2r_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
-int planar2r_circle_traj_start(planar2r_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+int planar2r_line_traj_start(planar2r_task_traj *tr, double t0, const double r0[3],
+                             const double rf[3], double tf, double delta, const double q_start[],
+                             const double p[]);
+int planar2r_circle_traj_start(planar2r_task_traj *tr, double t0, const double center[3],
+                               const double axis[3], const double r_start[3], double sweep,
+                               double tf, double delta, const double q_start[], const double p[]);
 /* The starts return OK, BAD_INPUT (a non-finite point, q_start or p; a zero axis or a
  * start on it) or BAD_TIMING. task_traj_step advances the IK state; returns PLANAR2R_OK,
  * PLANAR2R_DAMPED (near-singular inverse) or an IK status (qd holds the last solution, at
  * rest). After a failed start it returns that status and holds the start: qd = q_start,
  * rd = the start point, velocities and accelerations 0. */
-int planar2r_task_traj_step(planar2r_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+int planar2r_task_traj_step(planar2r_task_traj *tr, double t, double qd[], double dqd[],
+                            double ddqd[], double rd[3], double drd[3], double ddrd[3]);
 
 #ifdef __cplusplus
 }

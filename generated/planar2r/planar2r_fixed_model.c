@@ -725,7 +725,8 @@ void planar2r_fixed_base_regressor(const double q[PLANAR2R_FIXED_NQ],
     out[19] = planar2r_fixed_sign(dq[1]);
 }
 
-void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1])
+void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ],
+                                   const double p[PLANAR2R_FIXED_NP], double out[1])
 {
     static const int rows[PLANAR2R_FIXED_NTASK] = { 0, 1 };
     double jac[6 * PLANAR2R_FIXED_NQ];
@@ -783,11 +784,16 @@ static void planar2r_fixed_forward_dynamics_unchecked(const double q[PLANAR2R_FI
     pivots[1] = fd_d1;
 }
 
-int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ])
+int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ],
+                                    const double dq[PLANAR2R_FIXED_NQ],
+                                    const double tau[PLANAR2R_FIXED_NQ],
+                                    const double p[PLANAR2R_FIXED_NP],
+                                    double out[PLANAR2R_FIXED_NQ])
 {
     double pivots[PLANAR2R_FIXED_NQ];
     int i, status = PLANAR2R_FIXED_OK;
-    if (!robogen_all_finite(PLANAR2R_FIXED_NQ, q) || !robogen_all_finite(PLANAR2R_FIXED_NQ, dq) || !robogen_all_finite(PLANAR2R_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(PLANAR2R_FIXED_NQ, q) || !robogen_all_finite(PLANAR2R_FIXED_NQ, dq)
+        || !robogen_all_finite(PLANAR2R_FIXED_NQ, tau)) {
         status = PLANAR2R_FIXED_BAD_INPUT;
     } else {
         planar2r_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -798,7 +804,8 @@ int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const dou
             status = PLANAR2R_FIXED_NOT_POSITIVE;
             break;
         default:
-            status = PLANAR2R_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = PLANAR2R_FIXED_NOT_FINITE;
             break;
         }
     }
@@ -810,14 +817,19 @@ int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const dou
     return status;
 }
 
-int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
+int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ],
+                                                const double dq[PLANAR2R_FIXED_NQ],
+                                                const double tau[PLANAR2R_FIXED_NQ],
+                                                const double p[PLANAR2R_FIXED_NP],
+                                                double out[3*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ])
 {
     double mass_bias[PLANAR2R_FIXED_NQ * (PLANAR2R_FIXED_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ;
     double ddq[PLANAR2R_FIXED_NQ];
     int i, k, status = PLANAR2R_FIXED_OK;
-    if (!robogen_all_finite(PLANAR2R_FIXED_NQ, q) || !robogen_all_finite(PLANAR2R_FIXED_NQ, dq) || !robogen_all_finite(PLANAR2R_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(PLANAR2R_FIXED_NQ, q) || !robogen_all_finite(PLANAR2R_FIXED_NQ, dq)
+        || !robogen_all_finite(PLANAR2R_FIXED_NQ, tau)) {
         status = PLANAR2R_FIXED_BAD_INPUT;
     } else {
         planar2r_fixed_mass_matrix_bias(q, dq, p, mass_bias);
@@ -839,7 +851,8 @@ int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ
                 out[i] = 0.0;
             }
             for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
-                out[2 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ + k * (PLANAR2R_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ + k * (PLANAR2R_FIXED_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * PLANAR2R_FIXED_NQ; ++k) {
@@ -858,7 +871,9 @@ int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ
     return status;
 }
 
-static double planar2r_fixed_position_error(const double target[3], const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double e[3])
+static double planar2r_fixed_position_error(const double target[3],
+                                            const double q[PLANAR2R_FIXED_NQ],
+                                            const double p[PLANAR2R_FIXED_NP], double e[3])
 {
     double r[3];
     planar2r_fixed_position(q, p, r);
@@ -868,7 +883,9 @@ static double planar2r_fixed_position_error(const double target[3], const double
     return robogen_norm(3, e);
 }
 
-int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], int max_iterations, double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual)
+int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_FIXED_NQ],
+                              const double p[PLANAR2R_FIXED_NP], int max_iterations,
+                              double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[PLANAR2R_FIXED_NQ];
@@ -876,7 +893,8 @@ int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_F
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(PLANAR2R_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(PLANAR2R_FIXED_NQ, q0)
+        || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return PLANAR2R_FIXED_BAD_INPUT;
     }
@@ -896,7 +914,8 @@ int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_F
         }
         for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = robogen_clamp(q[k] + step, planar2r_fixed_q_lower[k], planar2r_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, planar2r_fixed_q_lower[k],
+                                    planar2r_fixed_q_upper[k]);
         }
         norm_new = planar2r_fixed_position_error(target, cand, p, e_new);
         if (norm_new < norm) {
@@ -914,7 +933,8 @@ int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_F
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PLANAR2R_FIXED_NQ, q)) {
-        return PLANAR2R_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PLANAR2R_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? PLANAR2R_FIXED_OK : PLANAR2R_FIXED_NOT_CONVERGED;
 }
@@ -952,7 +972,8 @@ int planar2r_fixed_ik_pose(const double target[16], const double q0[PLANAR2R_FIX
                    double w_position, double w_orientation, int max_iterations, double tolerance,
                    double q[PLANAR2R_FIXED_NQ], double *residual)
 {
-    double e[6], e_new[6], b[PLANAR2R_FIXED_NQ], a[PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ], cand[PLANAR2R_FIXED_NQ];
+    double e[6], e_new[6], b[PLANAR2R_FIXED_NQ], a[PLANAR2R_FIXED_NQ * PLANAR2R_FIXED_NQ],
+           cand[PLANAR2R_FIXED_NQ];
     double jac[6 * PLANAR2R_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
@@ -995,7 +1016,8 @@ int planar2r_fixed_ik_pose(const double target[16], const double q0[PLANAR2R_FIX
             continue;
         }
         for (k = 0; k < PLANAR2R_FIXED_NQ; ++k) {
-            cand[k] = robogen_clamp(q[k] + b[k], planar2r_fixed_q_lower[k], planar2r_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + b[k], planar2r_fixed_q_lower[k],
+                                    planar2r_fixed_q_upper[k]);
         }
         norm_new = planar2r_fixed_pose_error(target, w_position, w_orientation, cand, p, e_new);
         if (norm_new < norm) {
@@ -1013,7 +1035,8 @@ int planar2r_fixed_ik_pose(const double target[16], const double q0[PLANAR2R_FIX
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PLANAR2R_FIXED_NQ, q)) {
-        return PLANAR2R_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PLANAR2R_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? PLANAR2R_FIXED_OK : PLANAR2R_FIXED_NOT_CONVERGED;
 }

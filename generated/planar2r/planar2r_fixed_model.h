@@ -371,7 +371,8 @@ void planar2r_fixed_base_regressor(const double q[PLANAR2R_FIXED_NQ],
  * factor of J J^T; 0 at a singular configuration.
  *   out: 1x1
  */
-void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[1]);
+void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ],
+                                   const double p[PLANAR2R_FIXED_NP], double out[1]);
 
 /**
  * forward_dynamics: joint accelerations solving
@@ -384,7 +385,11 @@ void planar2r_fixed_manipulability(const double q[PLANAR2R_FIXED_NQ], const doub
  *   returns PLANAR2R_FIXED_OK, PLANAR2R_FIXED_NOT_POSITIVE, PLANAR2R_FIXED_BAD_INPUT (an entry of q, dq, tau
  *   not finite) or PLANAR2R_FIXED_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[PLANAR2R_FIXED_NQ]);
+int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ],
+                                    const double dq[PLANAR2R_FIXED_NQ],
+                                    const double tau[PLANAR2R_FIXED_NQ],
+                                    const double p[PLANAR2R_FIXED_NP],
+                                    double out[PLANAR2R_FIXED_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -397,7 +402,11 @@ int planar2r_fixed_forward_dynamics(const double q[PLANAR2R_FIXED_NQ], const dou
  *   returns as forward_dynamics (PLANAR2R_FIXED_OK, PLANAR2R_FIXED_NOT_POSITIVE, PLANAR2R_FIXED_BAD_INPUT, PLANAR2R_FIXED_NOT_FINITE); out is
  *   then zero.
  */
-int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ], const double dq[PLANAR2R_FIXED_NQ], const double tau[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double out[3*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
+int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ],
+                                                const double dq[PLANAR2R_FIXED_NQ],
+                                                const double tau[PLANAR2R_FIXED_NQ],
+                                                const double p[PLANAR2R_FIXED_NP],
+                                                double out[3*PLANAR2R_FIXED_NQ*PLANAR2R_FIXED_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -410,7 +419,9 @@ int planar2r_fixed_forward_dynamics_derivatives(const double q[PLANAR2R_FIXED_NQ
  *   returns PLANAR2R_FIXED_OK, PLANAR2R_FIXED_NOT_CONVERGED, PLANAR2R_FIXED_BAD_INPUT (an entry of target, q0
  *   not finite; residual = inf) or PLANAR2R_FIXED_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], int max_iterations, double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual);
+int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_FIXED_NQ],
+                              const double p[PLANAR2R_FIXED_NP], int max_iterations,
+                              double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -433,7 +444,10 @@ int planar2r_fixed_ik_numeric(const double target[3], const double q0[PLANAR2R_F
  *   entry of q0 not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or PLANAR2R_FIXED_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int planar2r_fixed_ik_pose(const double target[16], const double q0[PLANAR2R_FIXED_NQ], const double p[PLANAR2R_FIXED_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[PLANAR2R_FIXED_NQ], double *residual);
+int planar2r_fixed_ik_pose(const double target[16], const double q0[PLANAR2R_FIXED_NQ],
+                           const double p[PLANAR2R_FIXED_NP], double w_position,
+                           double w_orientation, int max_iterations, double tolerance,
+                           double q[PLANAR2R_FIXED_NQ], double *residual);
 
 #ifdef __cplusplus
 }

@@ -158,7 +158,13 @@
 #define H_TRAJ_LINE_P_P 5 /* P [PLANAR2R_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods, sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods, sfun_planar2r_adaptive_methods, sfun_planar2r_rls_methods, sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods, sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods, sfun_planar2r_traj_circle_methods, sfun_planar2r_traj_via_methods, sfun_planar2r_traj_excitation_methods, sfun_planar2r_traj_line_methods;
+extern const sl_methods sfun_planar2r_plant_methods, sfun_planar2r_pd_methods,
+                        sfun_planar2r_pid_methods, sfun_planar2r_ctc_methods,
+                        sfun_planar2r_adaptive_methods, sfun_planar2r_rls_methods,
+                        sfun_planar2r_dpid_methods, sfun_planar2r_ctc_task_methods,
+                        sfun_planar2r_cascade_methods, sfun_planar2r_traj_free_methods,
+                        sfun_planar2r_traj_circle_methods, sfun_planar2r_traj_via_methods,
+                        sfun_planar2r_traj_excitation_methods, sfun_planar2r_traj_line_methods;
 #define h_plant_methods sfun_planar2r_plant_methods
 #define h_pd_methods sfun_planar2r_pd_methods
 #define h_pid_methods sfun_planar2r_pid_methods

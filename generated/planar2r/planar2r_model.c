@@ -785,7 +785,8 @@ void planar2r_base_regressor(const double q[PLANAR2R_NQ], const double dq[PLANAR
     out[19] = planar2r_sign(dq[1]);
 }
 
-void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1])
+void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                             double out[1])
 {
     static const int rows[PLANAR2R_NTASK] = { 0, 1 };
     double jac[6 * PLANAR2R_NQ];
@@ -853,11 +854,14 @@ static void planar2r_forward_dynamics_unchecked(const double q[PLANAR2R_NQ], con
     pivots[1] = fd_d1;
 }
 
-int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ])
+int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                              const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                              double out[PLANAR2R_NQ])
 {
     double pivots[PLANAR2R_NQ];
     int i, status = PLANAR2R_OK;
-    if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq) || !robogen_all_finite(PLANAR2R_NQ, tau) || !robogen_all_finite(PLANAR2R_NP, p)) {
+    if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq)
+        || !robogen_all_finite(PLANAR2R_NQ, tau) || !robogen_all_finite(PLANAR2R_NP, p)) {
         status = PLANAR2R_BAD_INPUT;
     } else {
         planar2r_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -868,7 +872,8 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
             status = PLANAR2R_NOT_POSITIVE;
             break;
         default:
-            status = PLANAR2R_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = PLANAR2R_NOT_FINITE;
             break;
         }
     }
@@ -880,14 +885,18 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
     return status;
 }
 
-int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ*PLANAR2R_NQ])
+int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                                          const double tau[PLANAR2R_NQ],
+                                          const double p[PLANAR2R_NP],
+                                          double out[3*PLANAR2R_NQ*PLANAR2R_NQ])
 {
     double mass_bias[PLANAR2R_NQ * (PLANAR2R_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + PLANAR2R_NQ * PLANAR2R_NQ;
     double ddq[PLANAR2R_NQ];
     int i, k, status = PLANAR2R_OK;
-    if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq) || !robogen_all_finite(PLANAR2R_NQ, tau) || !robogen_all_finite(PLANAR2R_NP, p)) {
+    if (!robogen_all_finite(PLANAR2R_NQ, q) || !robogen_all_finite(PLANAR2R_NQ, dq)
+        || !robogen_all_finite(PLANAR2R_NQ, tau) || !robogen_all_finite(PLANAR2R_NP, p)) {
         status = PLANAR2R_BAD_INPUT;
     } else {
         planar2r_mass_matrix_bias(q, dq, p, mass_bias);
@@ -909,7 +918,8 @@ int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const dou
                 out[i] = 0.0;
             }
             for (k = 0; k < PLANAR2R_NQ; ++k) {
-                out[2 * PLANAR2R_NQ * PLANAR2R_NQ + k * (PLANAR2R_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * PLANAR2R_NQ * PLANAR2R_NQ + k * (PLANAR2R_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * PLANAR2R_NQ; ++k) {
@@ -928,7 +938,8 @@ int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const dou
     return status;
 }
 
-static double planar2r_position_error(const double target[3], const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double e[3])
+static double planar2r_position_error(const double target[3], const double q[PLANAR2R_NQ],
+                                      const double p[PLANAR2R_NP], double e[3])
 {
     double r[3];
     planar2r_position(q, p, r);
@@ -938,7 +949,9 @@ static double planar2r_position_error(const double target[3], const double q[PLA
     return robogen_norm(3, e);
 }
 
-int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ], const double p[PLANAR2R_NP], int max_iterations, double tolerance, double q[PLANAR2R_NQ], double *residual)
+int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ],
+                        const double p[PLANAR2R_NP], int max_iterations, double tolerance,
+                        double q[PLANAR2R_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[PLANAR2R_NQ];
@@ -946,7 +959,8 @@ int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ], co
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(PLANAR2R_NQ, q0) || !robogen_all_finite(PLANAR2R_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(PLANAR2R_NQ, q0)
+        || !robogen_all_finite(PLANAR2R_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return PLANAR2R_BAD_INPUT;
     }
@@ -984,7 +998,8 @@ int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ], co
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PLANAR2R_NQ, q)) {
-        return PLANAR2R_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PLANAR2R_NOT_FINITE;
     }
     return norm <= tolerance ? PLANAR2R_OK : PLANAR2R_NOT_CONVERGED;
 }
@@ -1083,7 +1098,8 @@ int planar2r_ik_pose(const double target[16], const double q0[PLANAR2R_NQ], cons
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PLANAR2R_NQ, q)) {
-        return PLANAR2R_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PLANAR2R_NOT_FINITE;
     }
     return norm <= tolerance ? PLANAR2R_OK : PLANAR2R_NOT_CONVERGED;
 }

@@ -352,7 +352,8 @@ void planar2r_base_regressor(const double q[PLANAR2R_NQ], const double dq[PLANAR
  * factor of J J^T; 0 at a singular configuration.
  *   out: 1x1
  */
-void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[1]);
+void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                             double out[1]);
 
 /**
  * forward_dynamics: joint accelerations solving
@@ -365,7 +366,9 @@ void planar2r_manipulability(const double q[PLANAR2R_NQ], const double p[PLANAR2
  *   returns PLANAR2R_OK, PLANAR2R_NOT_POSITIVE, PLANAR2R_BAD_INPUT (an entry of q, dq, tau or p
  *   not finite) or PLANAR2R_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[PLANAR2R_NQ]);
+int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                              const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP],
+                              double out[PLANAR2R_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -378,7 +381,10 @@ int planar2r_forward_dynamics(const double q[PLANAR2R_NQ], const double dq[PLANA
  *   returns as forward_dynamics (PLANAR2R_OK, PLANAR2R_NOT_POSITIVE, PLANAR2R_BAD_INPUT, PLANAR2R_NOT_FINITE); out is
  *   then zero.
  */
-int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ], const double tau[PLANAR2R_NQ], const double p[PLANAR2R_NP], double out[3*PLANAR2R_NQ*PLANAR2R_NQ]);
+int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const double dq[PLANAR2R_NQ],
+                                          const double tau[PLANAR2R_NQ],
+                                          const double p[PLANAR2R_NP],
+                                          double out[3*PLANAR2R_NQ*PLANAR2R_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -391,7 +397,9 @@ int planar2r_forward_dynamics_derivatives(const double q[PLANAR2R_NQ], const dou
  *   returns PLANAR2R_OK, PLANAR2R_NOT_CONVERGED, PLANAR2R_BAD_INPUT (an entry of target, q0 or p
  *   not finite; residual = inf) or PLANAR2R_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ], const double p[PLANAR2R_NP], int max_iterations, double tolerance, double q[PLANAR2R_NQ], double *residual);
+int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ],
+                        const double p[PLANAR2R_NP], int max_iterations, double tolerance,
+                        double q[PLANAR2R_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -414,7 +422,9 @@ int planar2r_ik_numeric(const double target[3], const double q0[PLANAR2R_NQ], co
  *   entry of q0 or p not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or PLANAR2R_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int planar2r_ik_pose(const double target[16], const double q0[PLANAR2R_NQ], const double p[PLANAR2R_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[PLANAR2R_NQ], double *residual);
+int planar2r_ik_pose(const double target[16], const double q0[PLANAR2R_NQ],
+                     const double p[PLANAR2R_NP], double w_position, double w_orientation,
+                     int max_iterations, double tolerance, double q[PLANAR2R_NQ], double *residual);
 
 #ifdef __cplusplus
 }

@@ -200,7 +200,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
     read_input(S, 2, PLANAR2R_NQ, tau);
     *pending = *state_of(S, 0);
     ssGetOutputPortRealSignal(S, 1)[0] =
-        (real_T)planar2r_rls_step(&parameters, pending, q, dq, tau, ssGetOutputPortRealSignal(S, 0));
+        (real_T)planar2r_rls_step(&parameters, pending, q, dq, tau,
+                                  ssGetOutputPortRealSignal(S, 0));
 }
 
 #define MDL_UPDATE

@@ -163,7 +163,8 @@ static int_T branch_of(SimStruct *S)
     return branch < 0.0 ? -1 : (branch <= 1000.0 ? (int_T)branch : 1001);
 }
 
-static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T *from, const real_T *to, real_T tf, int_T first)
+static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T *from,
+                          const real_T *to, real_T tf, int_T first)
 {
     real_T hint[PLANAR2R_NQ], qd[PLANAR2R_NQ], dqd[PLANAR2R_NQ], ddqd[PLANAR2R_NQ];
     int_T i;
@@ -177,7 +178,8 @@ static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T 
             hint[i] = qd[i];
         }
     }
-    return planar2r_free_traj_start(&st->traj, t, from, to, tf, prm(S, PRM_DELTA)[0], branch_of(S), hint, prm(S, PRM_P));
+    return planar2r_free_traj_start(&st->traj, t, from, to, tf, prm(S, PRM_DELTA)[0], branch_of(S),
+                                    hint, prm(S, PRM_P));
 }
 
 #define MDL_START
@@ -190,7 +192,8 @@ static void mdlStart(SimStruct *S)
         st->current_goal[i] = prm(S, PRM_GOAL)[i];
         st->rd[i] = prm(S, PRM_START)[i];
     }
-    st->status = (real_T)start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_GOAL), prm(S, PRM_TF)[0], 1);
+    st->status = (real_T)start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_GOAL),
+                                      prm(S, PRM_TF)[0], 1);
     *state_of(S, 1) = *st;
 }
 
@@ -241,7 +244,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
             from[i] = st->rd[i];
             st->current_goal[i] = goal[i];
         }
-        st->status = (real_T)start_motion(S, st, ssGetT(S), from, goal, duration > 0.0 ? duration : prm(S, PRM_TF)[0], 0);
+        st->status = (real_T)start_motion(S, st, ssGetT(S), from, goal,
+                                          duration > 0.0 ? duration : prm(S, PRM_TF)[0], 0);
     }
     st->trigger_previous = trigger;
     evaluate(S, st, ssGetT(S));

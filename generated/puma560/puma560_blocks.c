@@ -9,16 +9,23 @@
 #include "puma560_blocks.h"
 #include "robogen_numeric.h"
 
-const double puma560_default_pd_kp[PUMA560_NQ] = { 13361.22322, 18914.152138, 2946.67608758, 510.489635934, 454.235718787, 514.66497715 };
-const double puma560_default_pd_kd[PUMA560_NQ] = { 528.647107031, 747.069216876, 113.886617513, 20.0079402077, 17.7421457306, 20.3707758327 };
-const double puma560_default_pid_kp[PUMA560_NQ] = { 40083.6696599, 56742.4564139, 8840.02826275, 1531.4689078, 1362.70715636, 1543.99493145 };
-const double puma560_default_pid_ki[PUMA560_NQ] = { 668061.160999, 945707.606898, 147333.804379, 25524.4817967, 22711.7859394, 25733.2488575 };
-const double puma560_default_pid_kd[PUMA560_NQ] = { 795.87157143, 1125.35225964, 172.820139265, 30.2177329263, 26.8268601063, 30.6640753757 };
+const double puma560_default_pd_kp[PUMA560_NQ] = { 13361.22322, 18914.152138, 2946.67608758,
+                                                   510.489635934, 454.235718787, 514.66497715 };
+const double puma560_default_pd_kd[PUMA560_NQ] = { 528.647107031, 747.069216876, 113.886617513,
+                                                   20.0079402077, 17.7421457306, 20.3707758327 };
+const double puma560_default_pid_kp[PUMA560_NQ] = { 40083.6696599, 56742.4564139, 8840.02826275,
+                                                    1531.4689078, 1362.70715636, 1543.99493145 };
+const double puma560_default_pid_ki[PUMA560_NQ] = { 668061.160999, 945707.606898, 147333.804379,
+                                                    25524.4817967, 22711.7859394, 25733.2488575 };
+const double puma560_default_pid_kd[PUMA560_NQ] = { 795.87157143, 1125.35225964, 172.820139265,
+                                                    30.2177329263, 26.8268601063, 30.6640753757 };
 const double puma560_default_ctc_kp = 2500.0;
 const double puma560_default_ctc_kd = 100.0;
 const double puma560_default_u_max[PUMA560_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const double puma560_default_adaptive_lambda[PUMA560_NQ] = { 50.0, 50.0, 50.0, 50.0, 50.0, 50.0 };
-const double puma560_default_adaptive_kd[PUMA560_NQ] = { 267.224464399, 378.283042759, 58.9335217516, 10.2097927187, 9.08471437575, 10.293299543 };
+const double puma560_default_adaptive_kd[PUMA560_NQ] = { 267.224464399, 378.283042759,
+                                                         58.9335217516, 10.2097927187,
+                                                         9.08471437575, 10.293299543 };
 const double puma560_default_adaptive_gamma = 21.8811342012;
 const double puma560_default_adaptive_theta_max = 0.9;
 
@@ -135,7 +142,8 @@ static double puma560_derivative(double raw, double *state, int started, double 
     return *state;
 }
 
-int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[],
+                    const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
     if (prm->filter_a > 0.0 && !puma560_ts_ok(prm->ts)) {
@@ -143,7 +151,8 @@ int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const do
     }
     for (i = 0; i < PUMA560_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                      prm->ts);
         u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
@@ -176,7 +185,8 @@ void puma560_pid_reset(puma560_pid_state *st)
     st->started = 0;
 }
 
-int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[],
+                     const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
     if (!puma560_ts_ok(prm->ts)) {
@@ -186,7 +196,8 @@ int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const
         int clipped = 0;
         double e = qd[i] - q[i];
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = puma560_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                      prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
         u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
@@ -217,7 +228,8 @@ void puma560_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
     b[2] = -kp + ki * ts / 2.0 + 2.0 * kd / ts;
 }
 
-int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[], double u[])
+int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[],
+                      double u[])
 {
     const double a = prm->filter_a;
     const int filtered = a > 0.0 && isfinite(a);
@@ -289,7 +301,8 @@ static int puma560_clip_all(const double u_max[], double tau[])
     return clipped;
 }
 
-int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], const double dqd[],
+                           const double ddqd[], const double q[], const double dq[], double tau[])
 {
     double uq[PUMA560_NQ];
     int i;
@@ -301,7 +314,8 @@ int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], con
 }
 
 /* ------------------------------------------------------------ adaptive computed torque */
-static const double puma560_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+static const double puma560_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                                                           0.0, 0.0 };
 
 void puma560_adaptive_defaults(puma560_adaptive_params *prm)
 {
@@ -326,7 +340,8 @@ void puma560_adaptive_defaults(puma560_adaptive_params *prm)
     prm->ts = 1e-3;
 }
 
-void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive_state *st, const double theta0[])
+void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive_state *st,
+                            const double theta0[])
 {
     int j;
     for (j = 0; j < PUMA560_MAX_ADAPT; ++j) {
@@ -339,7 +354,8 @@ void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive
 
 /* phi = Y_n basis (NQ x count, column-major) from the last link's ten regressor columns
  * y_n (NQ x 10, column-major): the estimates' regressor in the adaptive and RLS blocks */
-static void puma560_basis_regressor(const double y_n[], const double basis[], int count, double phi[])
+static void puma560_basis_regressor(const double y_n[], const double basis[], int count,
+                                    double phi[])
 {
     int i, j, k;
     for (j = 0; j < count; ++j) {
@@ -377,7 +393,8 @@ int puma560_adaptive_step(const puma560_adaptive_params *prm, puma560_adaptive_s
     static const int first = 10 * (PUMA560_NQ - 1);
     double ya[PUMA560_NQ * PUMA560_NR], yp[PUMA560_NQ * PUMA560_NR], ym[PUMA560_NQ * PUMA560_NR];
     double mass[PUMA560_NQ * PUMA560_NQ], cor[PUMA560_NQ * PUMA560_NQ], grav[PUMA560_NQ], fric[PUMA560_NQ];
-    double v[PUMA560_NQ], a[PUMA560_NQ], s[PUMA560_NQ], plus[PUMA560_NQ], minus[PUMA560_NQ], zero[PUMA560_NQ];
+    double v[PUMA560_NQ], a[PUMA560_NQ], s[PUMA560_NQ], plus[PUMA560_NQ], minus[PUMA560_NQ],
+           zero[PUMA560_NQ];
     double yn[PUMA560_NQ * 10], phi[PUMA560_NQ * PUMA560_MAX_ADAPT];
     int i, j, k, projected = 0;
     for (i = 0; i < PUMA560_NQ; ++i) {
@@ -501,7 +518,8 @@ int puma560_rls_step(const puma560_rls_params *prm, puma560_rls_state *st, const
     /* column-major NQ x NR regressor; the last link's columns start at 10 (NQ - 1) */
     static const int first = 10 * (PUMA560_NQ - 1);
     double reg[PUMA560_NQ * PUMA560_NR], nominal[PUMA560_NQ];
-    double qf[PUMA560_NQ], dqf[PUMA560_NQ], tauf[PUMA560_NQ], qm[PUMA560_NQ], dqm[PUMA560_NQ], ddqm[PUMA560_NQ];
+    double qf[PUMA560_NQ], dqf[PUMA560_NQ], tauf[PUMA560_NQ], qm[PUMA560_NQ], dqm[PUMA560_NQ],
+           ddqm[PUMA560_NQ];
     double phi[PUMA560_NQ * PUMA560_MAX_ADAPT], pphi[PUMA560_MAX_ADAPT * PUMA560_NQ], gain[PUMA560_MAX_ADAPT * PUMA560_NQ];
     double inno[PUMA560_NQ * PUMA560_NQ], e[PUMA560_NQ], w[PUMA560_NQ];
     double theta[PUMA560_MAX_ADAPT], pn[PUMA560_MAX_ADAPT * PUMA560_MAX_ADAPT];
@@ -541,7 +559,8 @@ int puma560_rls_step(const puma560_rls_params *prm, puma560_rls_state *st, const
     for (i = 0; i < PUMA560_NQ; ++i) {
         e[i] = tauf[i] - nominal[i];
         for (j = 0; j < n; ++j) {
-            e[i] -= phi[i + PUMA560_NQ * j] * st->theta[j];  /* the prediction error y - phi theta */
+            /* the prediction error y - phi theta */
+            e[i] -= phi[i + PUMA560_NQ * j] * st->theta[j];
         }
     }
     /* P phi^T (n x NQ), then the innovation matrix lambda I + phi P phi^T (NQ x NQ) */
@@ -665,7 +684,8 @@ void puma560_ctc_task_defaults(puma560_ctc_task_params *prm)
     prm->kd_null = puma560_default_ctc_kd;
 }
 
-int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[], const double drd[],
+                          const double ddrd[], const double q[], const double dq[], double tau[])
 {
     double jac[6 * PUMA560_NQ], r[3], jdot[6], rhs[PUMA560_NTP], ddq[PUMA560_NQ];
     int i, k, damped = 0;
@@ -681,8 +701,10 @@ int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[],
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
-    puma560_null_space_damping(PUMA560_NTP, puma560_task_rows, jac, dq, prm->w0, prm->lambda_max, prm->kd_null, ddq);
+    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq,
+                         &damped);
+    puma560_null_space_damping(PUMA560_NTP, puma560_task_rows, jac, dq, prm->w0, prm->lambda_max,
+                               prm->kd_null, ddq);
     puma560_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
     return puma560_task_status(prm->u_max, damped, tau);
 }
@@ -741,7 +763,8 @@ int puma560_ctc_pose_step(const puma560_ctc_pose_params *prm, const double rd[],
             rhs[i] = dwd[row - 3] + prm->kd[i] * (wd[row - 3] - rate) + prm->kp[i] * eo[row - 3] - jdot[row];
         }
     }
-    puma560_task_inverse(PUMA560_NPOSE, puma560_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    puma560_task_inverse(PUMA560_NPOSE, puma560_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq,
+                         &damped);
     puma560_inverse_dynamics(q, dq, ddq, prm->p, tau);
     return puma560_task_status(prm->u_max, damped, tau);
 }
@@ -755,7 +778,8 @@ void puma560_cascade_defaults(puma560_cascade_params *prm)
         prm->outer.kp[i] = puma560_default_pid_kp[i];
         prm->outer.ki[i] = puma560_default_pid_ki[i];
         prm->outer.kd[i] = puma560_default_pid_kd[i];
-        prm->outer.u_max[i] = puma560_drive_i_max[i] * puma560_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
+        /* gain 1: the torque the current limit allows */
+        prm->outer.u_max[i] = puma560_drive_i_max[i] * puma560_drive_torque_per_amp[i];
         prm->i_max[i] = puma560_drive_i_max[i];
         prm->v_max[i] = puma560_drive_v_max[i];
         prm->torque_per_amp[i] = puma560_drive_torque_per_amp[i];
@@ -779,7 +803,8 @@ void puma560_cascade_reset(puma560_cascade_state *st)
     }
 }
 
-int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double e[])
+int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascade_state *st,
+                               const double e[])
 {
     double torque[PUMA560_NQ];
     int i, clipped = 0;
@@ -790,7 +815,8 @@ int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascad
         }
         return PUMA560_BAD_TIMING;
     }
-    clipped = outer == PUMA560_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
+    /* the outer PID met its torque limit: anti-windup engaged */
+    clipped = outer == PUMA560_SATURATED;
     for (i = 0; i < PUMA560_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
@@ -798,7 +824,8 @@ int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascad
     return clipped ? PUMA560_SATURATED : PUMA560_OK;
 }
 
-int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double current[], double voltage[])
+int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st,
+                               const double current[], double voltage[])
 {
     int i, any = 0;
     if (!puma560_ts_ok(prm->ts_inner)) {
@@ -820,15 +847,19 @@ int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascad
 
 /* ------------------------------------------------------- trajectories */
 
-void puma560_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+void puma560_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                  double tf, double c[6])
 {
     double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
     c[0] = x0;                                                                         /* I-69a */
     c[1] = v0;                                                                         /* I-69b */
     c[2] = a0 / 2.0;                                                                   /* I-69c */
-    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
-    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
-    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+    /* I-69d */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);
+    /* I-69e */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4);
+    /* I-69f */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);
 }
 
 void puma560_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
@@ -851,7 +882,8 @@ int puma560_blend_init(puma560_blend *b, double x0, double xf, double tf, double
     b->xf = xf;
     b->tf = tf;
     b->delta = delta;
-    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    /* line through (delta, x0) and (tf - delta, xf) */
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);
     x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
     xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
     /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
@@ -879,14 +911,16 @@ void puma560_blend_eval(const puma560_blend *b, double t, double *x, double *v, 
     }
 }
 
-int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_start[],
+                             const double q_goal[], double tf, double delta)
 {
     puma560_blend staged[PUMA560_NQ];
     int i, s;
     for (i = 0; i < PUMA560_NQ; ++i) {
         s = puma560_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != PUMA560_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            tr->status = s;
             return tr->status;
         }
     }
@@ -898,7 +932,8 @@ int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_s
     return tr->status;
 }
 
-void puma560_joint_traj_eval(const puma560_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void puma560_joint_traj_eval(const puma560_joint_traj *tr, double t, double qd[], double dqd[],
+                             double ddqd[])
 {
     int i;
     for (i = 0; i < PUMA560_NQ; ++i) {
@@ -922,7 +957,8 @@ static double puma560_wrap_within(int i, double angle, double reference)
     near = robogen_unwrap_near(angle, reference);
     for (k = -1; k <= 1; ++k) {
         const double c = near + turn * k;
-        if (c >= puma560_q_lower[i] - slack && c <= puma560_q_upper[i] + slack && fabs(c - reference) < best_distance) {
+        if (c >= puma560_q_lower[i] - slack && c <= puma560_q_upper[i] + slack
+            && fabs(c - reference) < best_distance) {
             best = c;
             best_distance = fabs(c - reference);
         }
@@ -935,7 +971,8 @@ static double puma560_wrap_within(int i, double angle, double reference)
  * squares from q_ref (branch ignored); revolute angles are then shifted by
  * 2 pi k to lie nearest q_ref inside the joint limits. BAD_INPUT for a bad
  * branch or a non-finite r, q_ref or p; UNREACHABLE when no branch reaches r. */
-static int puma560_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+static int puma560_ik_near(const double r[3], const double q_ref[], const double p[], int branch,
+                           double q[])
 {
     double residual;
     int i, s;
@@ -950,7 +987,9 @@ static int puma560_ik_near(const double r[3], const double q_ref[], const double
     return PUMA560_OK;
 }
 
-int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_start[3],
+                            const double r_goal[3], double tf, double delta, int branch,
+                            const double q_hint[], const double p[])
 {
     double qa[PUMA560_NQ], qb[PUMA560_NQ];
     int s;
@@ -965,7 +1004,8 @@ int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_st
     return puma560_joint_traj_start(tr, t0, qa, qb, tf, delta);
 }
 
-int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[], const double q[])
+int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[],
+                           const double q[])
 {
     double vel[PUMA560_MAX_VIA][PUMA560_NQ];
     int k, i;
@@ -1004,7 +1044,8 @@ int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const dou
     return PUMA560_OK;
 }
 
-void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[])
 {
     double local = t - tr->t0;
     int k = 0, i;
@@ -1058,7 +1099,8 @@ int puma560_fourier_traj_start(puma560_fourier_traj *tr, double t0, double perio
 
 /* sin and cos of w l t for l = 1..L by the angle-addition recurrence from those of w t
  * (one sin and one cos per sample; the recurrence loses about L ulps) */
-void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double qd[], double dqd[],
+                               double ddqd[])
 {
     const double w = 2.0 * ROBOGEN_PI / tr->period;
     const double phase = w * fmod(t - tr->t0, tr->period);
@@ -1080,7 +1122,8 @@ void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double 
     }
 }
 
-static void puma560_path_point(const puma560_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+static void puma560_path_point(const puma560_task_traj *tr, double s, double ds, double dds,
+                               double r[3], double dr[3], double ddr[3])
 {
     int i;
     if (tr->kind == PUMA560_PATH_LINE) {
@@ -1106,7 +1149,8 @@ static void puma560_path_point(const puma560_task_traj *tr, double s, double ds,
 
 /* The state a task trajectory holds from its start, also when the start
  * fails: the joints q_start, the start point r_start (in r0), p. */
-static void puma560_task_traj_hold(puma560_task_traj *tr, const double r_start[3], const double q_start[], const double p[])
+static void puma560_task_traj_hold(puma560_task_traj *tr, const double r_start[3],
+                                   const double q_start[], const double p[])
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -1135,7 +1179,9 @@ static int puma560_task_traj_common(puma560_task_traj *tr, double t0, double tf,
     return tr->status;
 }
 
-int puma560_line_traj_start(puma560_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+int puma560_line_traj_start(puma560_task_traj *tr, double t0, const double r0[3],
+                            const double rf[3], double tf, double delta, const double q_start[],
+                            const double p[])
 {
     int i;
     tr->kind = PUMA560_PATH_LINE;
@@ -1150,7 +1196,9 @@ int puma560_line_traj_start(puma560_task_traj *tr, double t0, const double r0[3]
     return puma560_task_traj_common(tr, t0, tf, delta);
 }
 
-int puma560_circle_traj_start(puma560_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+int puma560_circle_traj_start(puma560_task_traj *tr, double t0, const double center[3],
+                              const double axis[3], const double r_start[3], double sweep,
+                              double tf, double delta, const double q_start[], const double p[])
 {
     double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
     int i;
@@ -1189,7 +1237,8 @@ int puma560_circle_traj_start(puma560_task_traj *tr, double t0, const double cen
     return puma560_task_traj_common(tr, t0, tf, delta);
 }
 
-int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[], double rd[3], double drd[3], double ddrd[3])
 {
     double s, ds, dds, jac[6 * PUMA560_NQ], jdot[6], rhs[PUMA560_NTP], q[PUMA560_NQ];
     int i, status, damped = 0, flag = 0;
@@ -1220,12 +1269,14 @@ int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double 
     for (i = 0; i < PUMA560_NTP; ++i) {
         rhs[i] = drd[puma560_task_rows[i]];
     }
-    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, 0.00616472, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    /* dq = J^-1 dr */
+    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, 0.00616472, 0.05, dqd, &damped);
     puma560_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < PUMA560_NTP; ++i) {
         rhs[i] = ddrd[puma560_task_rows[i]] - jdot[puma560_task_rows[i]];
     }
-    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, 0.00616472, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    /* ddq = J^-1 (ddr - dJ dq) */
+    puma560_task_inverse(PUMA560_NTP, puma560_task_rows, jac, rhs, 0.00616472, 0.05, ddqd, &flag);
     for (i = 0; i < PUMA560_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

@@ -32,13 +32,15 @@ extern "C" {
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double puma560_default_pd_kp[PUMA560_NQ], puma560_default_pd_kd[PUMA560_NQ];
-extern const double puma560_default_pid_kp[PUMA560_NQ], puma560_default_pid_ki[PUMA560_NQ], puma560_default_pid_kd[PUMA560_NQ];
+extern const double puma560_default_pid_kp[PUMA560_NQ], puma560_default_pid_ki[PUMA560_NQ],
+                    puma560_default_pid_kd[PUMA560_NQ];
 extern const double puma560_default_ctc_kp, puma560_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double puma560_default_u_max[PUMA560_NQ];
 /* Adaptive computed torque (puma560_adaptive_params): Lambda (1/s) and K_D per joint placing the
  * poles at -omega, the payload estimate's gain (settling at omega / 10) and its upper bound (kg). */
-extern const double puma560_default_adaptive_lambda[PUMA560_NQ], puma560_default_adaptive_kd[PUMA560_NQ];
+extern const double puma560_default_adaptive_lambda[PUMA560_NQ],
+                    puma560_default_adaptive_kd[PUMA560_NQ];
 extern const double puma560_default_adaptive_gamma, puma560_default_adaptive_theta_max;
 
 /* ---------------------------------------------------------------- PD (I-76, IV.4, IV.8) */
@@ -54,7 +56,8 @@ void puma560_pd_defaults(puma560_pd_params *prm, double ts);
 void puma560_pd_reset(puma560_pd_state *st);
 /* returns PUMA560_OK or PUMA560_SATURATED; PUMA560_BAD_TIMING (u = 0, state unchanged)
  * when the filter is on and ts is not positive and finite */
-int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int puma560_pd_step(const puma560_pd_params *prm, puma560_pd_state *st, const double qd[],
+                    const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
 typedef struct {
@@ -71,7 +74,8 @@ void puma560_pid_reset(puma560_pid_state *st);
  * integral does not grow in the direction that deepens the saturation.
  * returns PUMA560_OK, PUMA560_SATURATED, or PUMA560_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int puma560_pid_step(const puma560_pid_params *prm, puma560_pid_state *st, const double qd[],
+                     const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
 /* Both forms discretise C(s) = kp + ki/s + kd s a/(s + a), the derivative
@@ -104,7 +108,8 @@ void puma560_tustin_pid_coefficients(double kp, double ki, double kd, double ts,
 /* e[] = qd - q; stores the clipped output in its history (anti-windup).
  * returns PUMA560_OK, PUMA560_SATURATED, or PUMA560_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[], double u[]);
+int puma560_dpid_step(const puma560_dpid_params *prm, puma560_dpid_state *st, const double e[],
+                      double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
 typedef struct {
@@ -114,7 +119,8 @@ typedef struct {
 } puma560_ctc_params;
 void puma560_ctc_defaults(puma560_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
-int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+int puma560_ctc_joint_step(const puma560_ctc_params *prm, const double qd[], const double dqd[],
+                           const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
 /* The last link's ten standard parameters (pi_n, PUMA560_REG order: m, mx, my, mz, xx, xy, xz,
@@ -133,7 +139,8 @@ typedef struct {
     double u_max[PUMA560_NQ];
     double p[PUMA560_NP];         /* the controller's nominal model parameters */
     int count;                  /* adapted parameters, 1..MAX_ADAPT */
-    double basis[10 * PUMA560_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double basis[10 * PUMA560_MAX_ADAPT];
     double gamma[PUMA560_MAX_ADAPT];       /* adaptation gains */
     double theta_min[PUMA560_MAX_ADAPT], theta_max[PUMA560_MAX_ADAPT];
     double ts;                  /* s, the sample time of the update */
@@ -143,7 +150,8 @@ typedef struct {
 } puma560_adaptive_state;
 void puma560_adaptive_defaults(puma560_adaptive_params *prm);
 /* theta = theta0 clipped to the bounds (the entries past count are 0) */
-void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive_state *st, const double theta0[]);
+void puma560_adaptive_reset(const puma560_adaptive_params *prm, puma560_adaptive_state *st,
+                            const double theta0[]);
 /* returns PUMA560_OK, PUMA560_SATURATED (tau clipped), PUMA560_PROJECTED (an estimate at its bound; SATURATED
  * has priority), PUMA560_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
  * outside 1..MAX_ADAPT, theta_min above theta_max) or PUMA560_BAD_TIMING (ts not positive). */
@@ -180,7 +188,8 @@ typedef struct {
 } puma560_rls_params;
 typedef struct {
     double theta[PUMA560_MAX_ADAPT];
-    double P[PUMA560_MAX_ADAPT * PUMA560_MAX_ADAPT];  /* count x count, column-major, leading dimension count */
+    /* count x count, column-major, leading dimension count */
+    double P[PUMA560_MAX_ADAPT * PUMA560_MAX_ADAPT];
     double qf[PUMA560_NQ], dqf[PUMA560_NQ], tauf[PUMA560_NQ];  /* the filters' outputs at the last sample */
     int samples;                /* samples seen since the reset, counted up to 2 */
 } puma560_rls_state;
@@ -212,7 +221,8 @@ void puma560_ctc_task_defaults(puma560_ctc_task_params *prm);
  * (x, y, z; the rows x, y, z are controlled).
  * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
  * returns PUMA560_OK, PUMA560_DAMPED or PUMA560_SATURATED (DAMPED has priority). */
-int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+int puma560_ctc_task_step(const puma560_ctc_task_params *prm, const double rd[], const double drd[],
+                          const double ddrd[], const double q[], const double dq[], double tau[]);
 
 /* ---------------------------------- computed torque, task pose (I-83..I-86 with orientation rows) */
 typedef struct {
@@ -260,14 +270,17 @@ void puma560_cascade_defaults(puma560_cascade_params *prm);
 void puma560_cascade_reset(puma560_cascade_state *st);
 /* at the outer rate: current references from the position error
  * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
-int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double e[]);
+int puma560_cascade_outer_step(const puma560_cascade_params *prm, puma560_cascade_state *st,
+                               const double e[]);
 /* at the inner rate: voltages from the measured currents
  * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
-int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st, const double current[], double voltage[]);
+int puma560_cascade_inner_step(const puma560_cascade_params *prm, puma560_cascade_state *st,
+                               const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
 /* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
-void puma560_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void puma560_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                  double tf, double c[6]);
 void puma560_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
 
 /* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
@@ -282,14 +295,18 @@ void puma560_blend_eval(const puma560_blend *b, double t, double *x, double *v, 
  * changes the motion only when it returns OK (all joints or none), else only status.
  * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { puma560_blend joint[PUMA560_NQ]; double t0; int status; } puma560_joint_traj;
-int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
-void puma560_joint_traj_eval(const puma560_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int puma560_joint_traj_start(puma560_joint_traj *tr, double t0, const double q_start[],
+                             const double q_goal[], double tf, double delta);
+void puma560_joint_traj_eval(const puma560_joint_traj *tr, double t, double qd[], double dqd[],
+                             double ddqd[]);
 
 /* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
  * positions (branch as in puma560_ik_closed_form or -1 for the nearest, or numeric IK
  * from q_hint). Returns OK, UNREACHABLE, BAD_INPUT (a bad branch, a non-finite
  * position, hint or p), NOT_FINITE or BAD_TIMING. */
-int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_start[3],
+                            const double r_goal[3], double tf, double delta, int branch,
+                            const double q_hint[], const double p[]);
 
 /* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
@@ -297,8 +314,10 @@ int puma560_free_traj_start(puma560_joint_traj *tr, double t0, const double r_st
 typedef struct { int count; double t[PUMA560_MAX_VIA]; double c[PUMA560_MAX_VIA][PUMA560_NQ][6]; double t0; } puma560_via_traj;
 /* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
  * BAD_TIMING (times not finite and strictly increasing). */
-int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[], const double q[]);
-void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int puma560_via_traj_start(puma560_via_traj *tr, double t0, int count, const double t[],
+                           const double q[]);
+void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[]);
 
 /* Excitation trajectory (identification; Swevers et al. 1997): per joint a finite Fourier
  * series of period T, w = 2 pi / T, harmonics l = 1..L,
@@ -311,11 +330,13 @@ void puma560_via_traj_eval(const puma560_via_traj *tr, double t, double qd[], do
 typedef struct {
     double t0, period;
     int harmonics;
-    double q0[PUMA560_NQ], a[PUMA560_NQ * PUMA560_MAX_HARMONICS], b[PUMA560_NQ * PUMA560_MAX_HARMONICS];
+    double q0[PUMA560_NQ], a[PUMA560_NQ * PUMA560_MAX_HARMONICS],
+           b[PUMA560_NQ * PUMA560_MAX_HARMONICS];
 } puma560_fourier_traj;
 int puma560_fourier_traj_start(puma560_fourier_traj *tr, double t0, double period, int harmonics,
                                const double q0[], const double a[], const double b[]);
-void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+void puma560_fourier_traj_eval(const puma560_fourier_traj *tr, double t, double qd[], double dqd[],
+                               double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous
@@ -333,14 +354,19 @@ typedef struct {
     double p[PUMA560_NP];
     int status;
 } puma560_task_traj;
-int puma560_line_traj_start(puma560_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
-int puma560_circle_traj_start(puma560_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+int puma560_line_traj_start(puma560_task_traj *tr, double t0, const double r0[3],
+                            const double rf[3], double tf, double delta, const double q_start[],
+                            const double p[]);
+int puma560_circle_traj_start(puma560_task_traj *tr, double t0, const double center[3],
+                              const double axis[3], const double r_start[3], double sweep,
+                              double tf, double delta, const double q_start[], const double p[]);
 /* The starts return OK, BAD_INPUT (a non-finite point, q_start or p; a zero axis or a
  * start on it) or BAD_TIMING. task_traj_step advances the IK state; returns PUMA560_OK,
  * PUMA560_DAMPED (near-singular inverse) or an IK status (qd holds the last solution, at
  * rest). After a failed start it returns that status and holds the start: qd = q_start,
  * rd = the start point, velocities and accelerations 0. */
-int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+int puma560_task_traj_step(puma560_task_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[], double rd[3], double drd[3], double ddrd[3]);
 
 #ifdef __cplusplus
 }

@@ -187,8 +187,10 @@ const char *const puma560_fixed_base_regressor_names[PUMA560_FIXED_NB] = {
     "fo6"
 };
 
-const double puma560_fixed_q_lower[PUMA560_FIXED_NQ] = { -2.7925, -3.927, -0.7854, -1.9199, -1.7453, -4.6426 };
-const double puma560_fixed_q_upper[PUMA560_FIXED_NQ] = { 2.7925, 0.7854, 3.927, 2.9671, 1.7453, 4.6426 };
+const double puma560_fixed_q_lower[PUMA560_FIXED_NQ] = { -2.7925, -3.927, -0.7854, -1.9199, -1.7453,
+                                                         -4.6426 };
+const double puma560_fixed_q_upper[PUMA560_FIXED_NQ] = { 2.7925, 0.7854, 3.927, 2.9671, 1.7453,
+                                                         4.6426 };
 
 static double puma560_fixed_sign(double x)
 {
@@ -4790,7 +4792,8 @@ void puma560_fixed_base_regressor(const double q[PUMA560_FIXED_NQ],
     out[347] = x320*x320;
 }
 
-void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1])
+void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                                double out[1])
 {
     static const int rows[PUMA560_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
     double jac[6 * PUMA560_FIXED_NQ];
@@ -4805,7 +4808,8 @@ void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p
     out[0] = robogen_lu_det(PUMA560_FIXED_NTASK, a);
 }
 
-void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1])
+void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ],
+                                  const double p[PUMA560_FIXED_NP], double out[1])
 {
     static const int rows[PUMA560_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
     double jac[6 * PUMA560_FIXED_NQ];
@@ -5115,11 +5119,15 @@ static void puma560_fixed_forward_dynamics_unchecked(const double q[PUMA560_FIXE
     pivots[5] = fd_d0;
 }
 
-int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double tau[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
+int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ],
+                                   const double dq[PUMA560_FIXED_NQ],
+                                   const double tau[PUMA560_FIXED_NQ],
+                                   const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ])
 {
     double pivots[PUMA560_FIXED_NQ];
     int i, status = PUMA560_FIXED_OK;
-    if (!robogen_all_finite(PUMA560_FIXED_NQ, q) || !robogen_all_finite(PUMA560_FIXED_NQ, dq) || !robogen_all_finite(PUMA560_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(PUMA560_FIXED_NQ, q) || !robogen_all_finite(PUMA560_FIXED_NQ, dq)
+        || !robogen_all_finite(PUMA560_FIXED_NQ, tau)) {
         status = PUMA560_FIXED_BAD_INPUT;
     } else {
         puma560_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -5130,7 +5138,8 @@ int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const doubl
             status = PUMA560_FIXED_NOT_POSITIVE;
             break;
         default:
-            status = PUMA560_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = PUMA560_FIXED_NOT_FINITE;
             break;
         }
     }
@@ -5142,14 +5151,19 @@ int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const doubl
     return status;
 }
 
-int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double tau[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3*PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
+int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
+                                               const double dq[PUMA560_FIXED_NQ],
+                                               const double tau[PUMA560_FIXED_NQ],
+                                               const double p[PUMA560_FIXED_NP],
+                                               double out[3*PUMA560_FIXED_NQ*PUMA560_FIXED_NQ])
 {
     double mass_bias[PUMA560_FIXED_NQ * (PUMA560_FIXED_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + PUMA560_FIXED_NQ * PUMA560_FIXED_NQ;
     double ddq[PUMA560_FIXED_NQ];
     int i, k, status = PUMA560_FIXED_OK;
-    if (!robogen_all_finite(PUMA560_FIXED_NQ, q) || !robogen_all_finite(PUMA560_FIXED_NQ, dq) || !robogen_all_finite(PUMA560_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(PUMA560_FIXED_NQ, q) || !robogen_all_finite(PUMA560_FIXED_NQ, dq)
+        || !robogen_all_finite(PUMA560_FIXED_NQ, tau)) {
         status = PUMA560_FIXED_BAD_INPUT;
     } else {
         puma560_fixed_mass_matrix_bias(q, dq, p, mass_bias);
@@ -5171,7 +5185,8 @@ int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
                 out[i] = 0.0;
             }
             for (k = 0; k < PUMA560_FIXED_NQ; ++k) {
-                out[2 * PUMA560_FIXED_NQ * PUMA560_FIXED_NQ + k * (PUMA560_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * PUMA560_FIXED_NQ * PUMA560_FIXED_NQ + k * (PUMA560_FIXED_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * PUMA560_FIXED_NQ; ++k) {
@@ -5190,7 +5205,8 @@ int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
     return status;
 }
 
-static double puma560_fixed_position_error(const double target[3], const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double e[3])
+static double puma560_fixed_position_error(const double target[3], const double q[PUMA560_FIXED_NQ],
+                                           const double p[PUMA560_FIXED_NP], double e[3])
 {
     double r[3];
     puma560_fixed_position(q, p, r);
@@ -5200,7 +5216,9 @@ static double puma560_fixed_position_error(const double target[3], const double 
     return robogen_norm(3, e);
 }
 
-int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], int max_iterations, double tolerance, double q[PUMA560_FIXED_NQ], double *residual)
+int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIXED_NQ],
+                             const double p[PUMA560_FIXED_NP], int max_iterations, double tolerance,
+                             double q[PUMA560_FIXED_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[PUMA560_FIXED_NQ];
@@ -5208,7 +5226,8 @@ int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIX
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(PUMA560_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(PUMA560_FIXED_NQ, q0)
+        || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return PUMA560_FIXED_BAD_INPUT;
     }
@@ -5228,7 +5247,8 @@ int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIX
         }
         for (k = 0; k < PUMA560_FIXED_NQ; ++k) {
             double step = jac[0 + 6 * k] * y[0] + jac[1 + 6 * k] * y[1] + jac[2 + 6 * k] * y[2];
-            cand[k] = robogen_clamp(q[k] + step, puma560_fixed_q_lower[k], puma560_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + step, puma560_fixed_q_lower[k],
+                                    puma560_fixed_q_upper[k]);
         }
         norm_new = puma560_fixed_position_error(target, cand, p, e_new);
         if (norm_new < norm) {
@@ -5246,7 +5266,8 @@ int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIX
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PUMA560_FIXED_NQ, q)) {
-        return PUMA560_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PUMA560_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? PUMA560_FIXED_OK : PUMA560_FIXED_NOT_CONVERGED;
 }
@@ -5284,7 +5305,8 @@ int puma560_fixed_ik_pose(const double target[16], const double q0[PUMA560_FIXED
                    double w_position, double w_orientation, int max_iterations, double tolerance,
                    double q[PUMA560_FIXED_NQ], double *residual)
 {
-    double e[6], e_new[6], b[PUMA560_FIXED_NQ], a[PUMA560_FIXED_NQ * PUMA560_FIXED_NQ], cand[PUMA560_FIXED_NQ];
+    double e[6], e_new[6], b[PUMA560_FIXED_NQ], a[PUMA560_FIXED_NQ * PUMA560_FIXED_NQ],
+           cand[PUMA560_FIXED_NQ];
     double jac[6 * PUMA560_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
@@ -5327,7 +5349,8 @@ int puma560_fixed_ik_pose(const double target[16], const double q0[PUMA560_FIXED
             continue;
         }
         for (k = 0; k < PUMA560_FIXED_NQ; ++k) {
-            cand[k] = robogen_clamp(q[k] + b[k], puma560_fixed_q_lower[k], puma560_fixed_q_upper[k]);
+            cand[k] = robogen_clamp(q[k] + b[k], puma560_fixed_q_lower[k],
+                                    puma560_fixed_q_upper[k]);
         }
         norm_new = puma560_fixed_pose_error(target, w_position, w_orientation, cand, p, e_new);
         if (norm_new < norm) {
@@ -5345,7 +5368,8 @@ int puma560_fixed_ik_pose(const double target[16], const double q0[PUMA560_FIXED
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PUMA560_FIXED_NQ, q)) {
-        return PUMA560_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PUMA560_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? PUMA560_FIXED_OK : PUMA560_FIXED_NOT_CONVERGED;
 }

@@ -485,7 +485,8 @@ void puma560_fixed_base_regressor(const double q[PUMA560_FIXED_NQ],
  * partial pivoting of rows (x, y, z, rx, ry, rz) of the geometric Jacobian.
  *   out: 1x1
  */
-void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP],
+                                double out[1]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
@@ -493,7 +494,8 @@ void puma560_fixed_jacobian_det(const double q[PUMA560_FIXED_NQ], const double p
  * factor of J J^T; 0 at a singular configuration.
  *   out: 1x1
  */
-void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[1]);
+void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ],
+                                  const double p[PUMA560_FIXED_NP], double out[1]);
 
 /**
  * forward_dynamics: joint accelerations solving
@@ -506,7 +508,10 @@ void puma560_fixed_manipulability(const double q[PUMA560_FIXED_NQ], const double
  *   returns PUMA560_FIXED_OK, PUMA560_FIXED_NOT_POSITIVE, PUMA560_FIXED_BAD_INPUT (an entry of q, dq, tau
  *   not finite) or PUMA560_FIXED_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double tau[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
+int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ],
+                                   const double dq[PUMA560_FIXED_NQ],
+                                   const double tau[PUMA560_FIXED_NQ],
+                                   const double p[PUMA560_FIXED_NP], double out[PUMA560_FIXED_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -519,7 +524,11 @@ int puma560_fixed_forward_dynamics(const double q[PUMA560_FIXED_NQ], const doubl
  *   returns as forward_dynamics (PUMA560_FIXED_OK, PUMA560_FIXED_NOT_POSITIVE, PUMA560_FIXED_BAD_INPUT, PUMA560_FIXED_NOT_FINITE); out is
  *   then zero.
  */
-int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ], const double dq[PUMA560_FIXED_NQ], const double tau[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double out[3*PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
+int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
+                                               const double dq[PUMA560_FIXED_NQ],
+                                               const double tau[PUMA560_FIXED_NQ],
+                                               const double p[PUMA560_FIXED_NP],
+                                               double out[3*PUMA560_FIXED_NQ*PUMA560_FIXED_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -532,7 +541,9 @@ int puma560_fixed_forward_dynamics_derivatives(const double q[PUMA560_FIXED_NQ],
  *   returns PUMA560_FIXED_OK, PUMA560_FIXED_NOT_CONVERGED, PUMA560_FIXED_BAD_INPUT (an entry of target, q0
  *   not finite; residual = inf) or PUMA560_FIXED_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], int max_iterations, double tolerance, double q[PUMA560_FIXED_NQ], double *residual);
+int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIXED_NQ],
+                             const double p[PUMA560_FIXED_NP], int max_iterations, double tolerance,
+                             double q[PUMA560_FIXED_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -555,7 +566,10 @@ int puma560_fixed_ik_numeric(const double target[3], const double q0[PUMA560_FIX
  *   entry of q0 not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or PUMA560_FIXED_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int puma560_fixed_ik_pose(const double target[16], const double q0[PUMA560_FIXED_NQ], const double p[PUMA560_FIXED_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[PUMA560_FIXED_NQ], double *residual);
+int puma560_fixed_ik_pose(const double target[16], const double q0[PUMA560_FIXED_NQ],
+                          const double p[PUMA560_FIXED_NP], double w_position, double w_orientation,
+                          int max_iterations, double tolerance, double q[PUMA560_FIXED_NQ],
+                          double *residual);
 
 #ifdef __cplusplus
 }

@@ -171,7 +171,14 @@
 #define H_TRAJ_LINE_P_P 5 /* P [PUMA560_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods, sfun_puma560_pid_methods, sfun_puma560_ctc_methods, sfun_puma560_adaptive_methods, sfun_puma560_rls_methods, sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods, sfun_puma560_ctc_pose_methods, sfun_puma560_cascade_methods, sfun_puma560_traj_free_methods, sfun_puma560_traj_circle_methods, sfun_puma560_traj_via_methods, sfun_puma560_traj_excitation_methods, sfun_puma560_traj_line_methods;
+extern const sl_methods sfun_puma560_plant_methods, sfun_puma560_pd_methods,
+                        sfun_puma560_pid_methods, sfun_puma560_ctc_methods,
+                        sfun_puma560_adaptive_methods, sfun_puma560_rls_methods,
+                        sfun_puma560_dpid_methods, sfun_puma560_ctc_task_methods,
+                        sfun_puma560_ctc_pose_methods, sfun_puma560_cascade_methods,
+                        sfun_puma560_traj_free_methods, sfun_puma560_traj_circle_methods,
+                        sfun_puma560_traj_via_methods, sfun_puma560_traj_excitation_methods,
+                        sfun_puma560_traj_line_methods;
 #define h_plant_methods sfun_puma560_plant_methods
 #define h_pd_methods sfun_puma560_pd_methods
 #define h_pid_methods sfun_puma560_pid_methods

@@ -5543,11 +5543,14 @@ static void puma560_forward_dynamics_unchecked(const double q[PUMA560_NQ], const
     pivots[5] = fd_d0;
 }
 
-int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ])
+int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                             const double tau[PUMA560_NQ], const double p[PUMA560_NP],
+                             double out[PUMA560_NQ])
 {
     double pivots[PUMA560_NQ];
     int i, status = PUMA560_OK;
-    if (!robogen_all_finite(PUMA560_NQ, q) || !robogen_all_finite(PUMA560_NQ, dq) || !robogen_all_finite(PUMA560_NQ, tau) || !robogen_all_finite(PUMA560_NP, p)) {
+    if (!robogen_all_finite(PUMA560_NQ, q) || !robogen_all_finite(PUMA560_NQ, dq)
+        || !robogen_all_finite(PUMA560_NQ, tau) || !robogen_all_finite(PUMA560_NP, p)) {
         status = PUMA560_BAD_INPUT;
     } else {
         puma560_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -5558,7 +5561,8 @@ int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560
             status = PUMA560_NOT_POSITIVE;
             break;
         default:
-            status = PUMA560_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = PUMA560_NOT_FINITE;
             break;
         }
     }
@@ -5570,14 +5574,17 @@ int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560
     return status;
 }
 
-int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[3*PUMA560_NQ*PUMA560_NQ])
+int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                                         const double tau[PUMA560_NQ], const double p[PUMA560_NP],
+                                         double out[3*PUMA560_NQ*PUMA560_NQ])
 {
     double mass_bias[PUMA560_NQ * (PUMA560_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + PUMA560_NQ * PUMA560_NQ;
     double ddq[PUMA560_NQ];
     int i, k, status = PUMA560_OK;
-    if (!robogen_all_finite(PUMA560_NQ, q) || !robogen_all_finite(PUMA560_NQ, dq) || !robogen_all_finite(PUMA560_NQ, tau) || !robogen_all_finite(PUMA560_NP, p)) {
+    if (!robogen_all_finite(PUMA560_NQ, q) || !robogen_all_finite(PUMA560_NQ, dq)
+        || !robogen_all_finite(PUMA560_NQ, tau) || !robogen_all_finite(PUMA560_NP, p)) {
         status = PUMA560_BAD_INPUT;
     } else {
         puma560_mass_matrix_bias(q, dq, p, mass_bias);
@@ -5599,7 +5606,8 @@ int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const doubl
                 out[i] = 0.0;
             }
             for (k = 0; k < PUMA560_NQ; ++k) {
-                out[2 * PUMA560_NQ * PUMA560_NQ + k * (PUMA560_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * PUMA560_NQ * PUMA560_NQ + k * (PUMA560_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * PUMA560_NQ; ++k) {
@@ -5618,7 +5626,8 @@ int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const doubl
     return status;
 }
 
-static double puma560_position_error(const double target[3], const double q[PUMA560_NQ], const double p[PUMA560_NP], double e[3])
+static double puma560_position_error(const double target[3], const double q[PUMA560_NQ],
+                                     const double p[PUMA560_NP], double e[3])
 {
     double r[3];
     puma560_position(q, p, r);
@@ -5628,7 +5637,9 @@ static double puma560_position_error(const double target[3], const double q[PUMA
     return robogen_norm(3, e);
 }
 
-int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ], const double p[PUMA560_NP], int max_iterations, double tolerance, double q[PUMA560_NQ], double *residual)
+int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ],
+                       const double p[PUMA560_NP], int max_iterations, double tolerance,
+                       double q[PUMA560_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[PUMA560_NQ];
@@ -5636,7 +5647,8 @@ int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ], cons
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(PUMA560_NQ, q0) || !robogen_all_finite(PUMA560_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(PUMA560_NQ, q0)
+        || !robogen_all_finite(PUMA560_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return PUMA560_BAD_INPUT;
     }
@@ -5674,7 +5686,8 @@ int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ], cons
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PUMA560_NQ, q)) {
-        return PUMA560_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PUMA560_NOT_FINITE;
     }
     return norm <= tolerance ? PUMA560_OK : PUMA560_NOT_CONVERGED;
 }
@@ -5773,7 +5786,8 @@ int puma560_ik_pose(const double target[16], const double q0[PUMA560_NQ], const 
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(PUMA560_NQ, q)) {
-        return PUMA560_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return PUMA560_NOT_FINITE;
     }
     return norm <= tolerance ? PUMA560_OK : PUMA560_NOT_CONVERGED;
 }

@@ -488,7 +488,9 @@ void puma560_manipulability(const double q[PUMA560_NQ], const double p[PUMA560_N
  *   returns PUMA560_OK, PUMA560_NOT_POSITIVE, PUMA560_BAD_INPUT (an entry of q, dq, tau or p
  *   not finite) or PUMA560_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[PUMA560_NQ]);
+int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                             const double tau[PUMA560_NQ], const double p[PUMA560_NP],
+                             double out[PUMA560_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -501,7 +503,9 @@ int puma560_forward_dynamics(const double q[PUMA560_NQ], const double dq[PUMA560
  *   returns as forward_dynamics (PUMA560_OK, PUMA560_NOT_POSITIVE, PUMA560_BAD_INPUT, PUMA560_NOT_FINITE); out is
  *   then zero.
  */
-int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const double dq[PUMA560_NQ], const double tau[PUMA560_NQ], const double p[PUMA560_NP], double out[3*PUMA560_NQ*PUMA560_NQ]);
+int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
+                                         const double tau[PUMA560_NQ], const double p[PUMA560_NP],
+                                         double out[3*PUMA560_NQ*PUMA560_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -514,7 +518,9 @@ int puma560_forward_dynamics_derivatives(const double q[PUMA560_NQ], const doubl
  *   returns PUMA560_OK, PUMA560_NOT_CONVERGED, PUMA560_BAD_INPUT (an entry of target, q0 or p
  *   not finite; residual = inf) or PUMA560_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ], const double p[PUMA560_NP], int max_iterations, double tolerance, double q[PUMA560_NQ], double *residual);
+int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ],
+                       const double p[PUMA560_NP], int max_iterations, double tolerance,
+                       double q[PUMA560_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -537,7 +543,9 @@ int puma560_ik_numeric(const double target[3], const double q0[PUMA560_NQ], cons
  *   entry of q0 or p not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or PUMA560_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int puma560_ik_pose(const double target[16], const double q0[PUMA560_NQ], const double p[PUMA560_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[PUMA560_NQ], double *residual);
+int puma560_ik_pose(const double target[16], const double q0[PUMA560_NQ],
+                    const double p[PUMA560_NP], double w_position, double w_orientation,
+                    int max_iterations, double tolerance, double q[PUMA560_NQ], double *residual);
 
 #ifdef __cplusplus
 }

@@ -146,7 +146,8 @@ static inline double robogen_unwrap_near(double angle, double reference)
  * near pi, where the axis-from-skew-part formula divides 0 by 0. At exactly
  * pi either sign of the axis is a valid answer; this one is deterministic.
  * Returns the angle. Non-finite input gives non-finite e. */
-static inline double robogen_rotation_error(const double *rd, int ldd, const double *r, int ldr, double e[3])
+static inline double robogen_rotation_error(const double *rd, int ldd, const double *r, int ldr,
+                                            double e[3])
 {
     double m[9], w, x, y, z, s, angle, factor;
     int i, j, k;

@@ -145,7 +145,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
     read_input(S, 3, PUMA560_NQ, dq);
     read_input(S, 4, PUMA560_NQ, ddqd);
     ssGetOutputPortRealSignal(S, 1)[0] =
-        (real_T)puma560_ctc_joint_step(&parameters, qd, dqd, ddqd, q, dq, ssGetOutputPortRealSignal(S, 0));
+        (real_T)puma560_ctc_joint_step(&parameters, qd, dqd, ddqd, q, dq,
+                                       ssGetOutputPortRealSignal(S, 0));
 }
 
 static void mdlTerminate(SimStruct *S)

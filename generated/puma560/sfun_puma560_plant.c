@@ -146,7 +146,8 @@ static void mdlStart(SimStruct *S)
 }
 
 /* joint torque of the drives and, in voltage mode, the current derivatives */
-static void drive_torque(SimStruct *S, const real_T *x, const real_T *command, real_T *tau, real_T *current, real_T *di)
+static void drive_torque(SimStruct *S, const real_T *x, const real_T *command, real_T *tau,
+                         real_T *current, real_T *di)
 {
     real_T constants[PUMA560_NQ * DRIVE_COLUMNS];
     const int_T mode = (int_T)prm(S, PRM_MODE)[0];
@@ -159,7 +160,8 @@ static void drive_torque(SimStruct *S, const real_T *x, const real_T *command, r
         di[i] = 0.0;
         if (mode == 0) {
             tau[i] = command[i];
-            current[i] = gr * kt > 0.0 ? command[i] / (gr * kt) : 0.0;  /* the equivalent motor current */
+            /* the equivalent motor current */
+            current[i] = gr * kt > 0.0 ? command[i] / (gr * kt) : 0.0;
         } else if (mode == 1) {
             real_T amps = command[i];
             if (i_max > 0.0 && amps > i_max) {
@@ -198,7 +200,8 @@ static void mdlDerivatives(SimStruct *S)
 {
     const real_T *x = ssGetContStates(S);
     real_T *dx = ssGetdX(S);
-    real_T command[PUMA560_NQ], disturbance[PUMA560_NQ], tau[PUMA560_NQ], current[PUMA560_NQ], di[PUMA560_NQ], ddq[PUMA560_NQ];
+    real_T command[PUMA560_NQ], disturbance[PUMA560_NQ], tau[PUMA560_NQ], current[PUMA560_NQ],
+           di[PUMA560_NQ], ddq[PUMA560_NQ];
     int_T i, status;
     read_input(S, 0, PUMA560_NQ, command);
     read_input(S, 1, PUMA560_NQ, disturbance);

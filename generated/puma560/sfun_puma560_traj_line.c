@@ -155,14 +155,16 @@ static block_state *state_of(SimStruct *S, int_T which)
     return (block_state *)(void *)(ssGetRWork(S) + which * STATE_DOUBLES);
 }
 
-static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T *from, const real_T *to, real_T tf, int_T first)
+static int_T start_motion(SimStruct *S, block_state *st, real_T t, const real_T *from,
+                          const real_T *to, real_T tf, int_T first)
 {
     real_T q_start[PUMA560_NQ];
     int_T i;
     for (i = 0; i < PUMA560_NQ; ++i) {
         q_start[i] = first ? prm(S, PRM_Q_START)[i] : st->traj.q_prev[i];
     }
-    return puma560_line_traj_start(&st->traj, t, from, to, tf, prm(S, PRM_DELTA)[0], q_start, prm(S, PRM_P));
+    return puma560_line_traj_start(&st->traj, t, from, to, tf, prm(S, PRM_DELTA)[0], q_start,
+                                   prm(S, PRM_P));
 }
 
 #define MDL_START
@@ -175,7 +177,8 @@ static void mdlStart(SimStruct *S)
         st->current_goal[i] = prm(S, PRM_GOAL)[i];
         st->rd[i] = prm(S, PRM_START)[i];
     }
-    st->status = (real_T)start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_GOAL), prm(S, PRM_TF)[0], 1);
+    st->status = (real_T)start_motion(S, st, ssGetT(S), prm(S, PRM_START), prm(S, PRM_GOAL),
+                                      prm(S, PRM_TF)[0], 1);
     *state_of(S, 1) = *st;
 }
 
@@ -209,7 +212,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
             from[i] = st->rd[i];
             st->current_goal[i] = goal[i];
         }
-        st->status = (real_T)start_motion(S, st, ssGetT(S), from, goal, duration > 0.0 ? duration : prm(S, PRM_TF)[0], 0);
+        st->status = (real_T)start_motion(S, st, ssGetT(S), from, goal,
+                                          duration > 0.0 ? duration : prm(S, PRM_TF)[0], 0);
     }
     st->trigger_previous = trigger;
     evaluate(S, st, ssGetT(S));

@@ -135,7 +135,8 @@ static double scara_derivative(double raw, double *state, int started, double a,
     return *state;
 }
 
-int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[],
+                  const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
     if (prm->filter_a > 0.0 && !scara_ts_ok(prm->ts)) {
@@ -143,7 +144,8 @@ int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double q
     }
     for (i = 0; i < SCARA_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                    prm->ts);
         u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
@@ -176,7 +178,8 @@ void scara_pid_reset(scara_pid_state *st)
     st->started = 0;
 }
 
-int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[],
+                   const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
     if (!scara_ts_ok(prm->ts)) {
@@ -186,7 +189,8 @@ int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const doubl
         int clipped = 0;
         double e = qd[i] - q[i];
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = scara_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                    prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
         u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
@@ -217,7 +221,8 @@ void scara_tustin_pid_coefficients(double kp, double ki, double kd, double ts, d
     b[2] = -kp + ki * ts / 2.0 + 2.0 * kd / ts;
 }
 
-int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[], double u[])
+int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[],
+                    double u[])
 {
     const double a = prm->filter_a;
     const int filtered = a > 0.0 && isfinite(a);
@@ -289,7 +294,8 @@ static int scara_clip_all(const double u_max[], double tau[])
     return clipped;
 }
 
-int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const double dqd[],
+                         const double ddqd[], const double q[], const double dq[], double tau[])
 {
     double uq[SCARA_NQ];
     int i;
@@ -301,7 +307,8 @@ int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const d
 }
 
 /* ------------------------------------------------------------ adaptive computed torque */
-static const double scara_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+static const double scara_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                                                         0.0, 0.0 };
 
 void scara_adaptive_defaults(scara_adaptive_params *prm)
 {
@@ -326,7 +333,8 @@ void scara_adaptive_defaults(scara_adaptive_params *prm)
     prm->ts = 1e-3;
 }
 
-void scara_adaptive_reset(const scara_adaptive_params *prm, scara_adaptive_state *st, const double theta0[])
+void scara_adaptive_reset(const scara_adaptive_params *prm, scara_adaptive_state *st,
+                          const double theta0[])
 {
     int j;
     for (j = 0; j < SCARA_MAX_ADAPT; ++j) {
@@ -665,7 +673,8 @@ void scara_ctc_task_defaults(scara_ctc_task_params *prm)
     prm->kd_null = scara_default_ctc_kd;
 }
 
-int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], const double drd[],
+                        const double ddrd[], const double q[], const double dq[], double tau[])
 {
     double jac[6 * SCARA_NQ], r[3], jdot[6], rhs[SCARA_NTP], ddq[SCARA_NQ];
     int i, k, damped = 0;
@@ -681,8 +690,10 @@ int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], con
         /* I-86 servo, then I-84: u_r - dJ dq */
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
-    scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
-    scara_null_space_damping(SCARA_NTP, scara_task_rows, jac, dq, prm->w0, prm->lambda_max, prm->kd_null, ddq);
+    scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq,
+                       &damped);
+    scara_null_space_damping(SCARA_NTP, scara_task_rows, jac, dq, prm->w0, prm->lambda_max,
+                             prm->kd_null, ddq);
     scara_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
     return scara_task_status(prm->u_max, damped, tau);
 }
@@ -741,7 +752,8 @@ int scara_ctc_pose_step(const scara_ctc_pose_params *prm, const double rd[], con
             rhs[i] = dwd[row - 3] + prm->kd[i] * (wd[row - 3] - rate) + prm->kp[i] * eo[row - 3] - jdot[row];
         }
     }
-    scara_task_inverse(SCARA_NPOSE, scara_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
+    scara_task_inverse(SCARA_NPOSE, scara_pose_rows, jac, rhs, prm->w0, prm->lambda_max, ddq,
+                       &damped);
     scara_inverse_dynamics(q, dq, ddq, prm->p, tau);
     return scara_task_status(prm->u_max, damped, tau);
 }
@@ -755,7 +767,8 @@ void scara_cascade_defaults(scara_cascade_params *prm)
         prm->outer.kp[i] = scara_default_pid_kp[i];
         prm->outer.ki[i] = scara_default_pid_ki[i];
         prm->outer.kd[i] = scara_default_pid_kd[i];
-        prm->outer.u_max[i] = scara_drive_i_max[i] * scara_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
+        /* gain 1: the torque the current limit allows */
+        prm->outer.u_max[i] = scara_drive_i_max[i] * scara_drive_torque_per_amp[i];
         prm->i_max[i] = scara_drive_i_max[i];
         prm->v_max[i] = scara_drive_v_max[i];
         prm->torque_per_amp[i] = scara_drive_torque_per_amp[i];
@@ -779,7 +792,8 @@ void scara_cascade_reset(scara_cascade_state *st)
     }
 }
 
-int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_state *st, const double e[])
+int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_state *st,
+                             const double e[])
 {
     double torque[SCARA_NQ];
     int i, clipped = 0;
@@ -790,7 +804,8 @@ int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_stat
         }
         return SCARA_BAD_TIMING;
     }
-    clipped = outer == SCARA_SATURATED;  /* the outer PID met its torque limit: anti-windup engaged */
+    /* the outer PID met its torque limit: anti-windup engaged */
+    clipped = outer == SCARA_SATURATED;
     for (i = 0; i < SCARA_NQ; ++i) {
         double amps = prm->torque_per_amp[i] > 0.0 ? prm->gain * torque[i] / prm->torque_per_amp[i] : 0.0;
         st->i_ref[i] = robogen_saturate(amps, prm->i_max[i], &clipped);
@@ -798,7 +813,8 @@ int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_stat
     return clipped ? SCARA_SATURATED : SCARA_OK;
 }
 
-int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st, const double current[], double voltage[])
+int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st,
+                             const double current[], double voltage[])
 {
     int i, any = 0;
     if (!scara_ts_ok(prm->ts_inner)) {
@@ -820,15 +836,19 @@ int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_stat
 
 /* ------------------------------------------------------- trajectories */
 
-void scara_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+void scara_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                double tf, double c[6])
 {
     double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
     c[0] = x0;                                                                         /* I-69a */
     c[1] = v0;                                                                         /* I-69b */
     c[2] = a0 / 2.0;                                                                   /* I-69c */
-    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
-    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
-    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+    /* I-69d */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);
+    /* I-69e */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4);
+    /* I-69f */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);
 }
 
 void scara_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
@@ -851,7 +871,8 @@ int scara_blend_init(scara_blend *b, double x0, double xf, double tf, double del
     b->xf = xf;
     b->tf = tf;
     b->delta = delta;
-    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    /* line through (delta, x0) and (tf - delta, xf) */
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);
     x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
     xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
     /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
@@ -879,14 +900,16 @@ void scara_blend_eval(const scara_blend *b, double t, double *x, double *v, doub
     }
 }
 
-int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[],
+                           const double q_goal[], double tf, double delta)
 {
     scara_blend staged[SCARA_NQ];
     int i, s;
     for (i = 0; i < SCARA_NQ; ++i) {
         s = scara_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != SCARA_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            tr->status = s;
             return tr->status;
         }
     }
@@ -898,7 +921,8 @@ int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start
     return tr->status;
 }
 
-void scara_joint_traj_eval(const scara_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void scara_joint_traj_eval(const scara_joint_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[])
 {
     int i;
     for (i = 0; i < SCARA_NQ; ++i) {
@@ -922,7 +946,8 @@ static double scara_wrap_within(int i, double angle, double reference)
     near = robogen_unwrap_near(angle, reference);
     for (k = -1; k <= 1; ++k) {
         const double c = near + turn * k;
-        if (c >= scara_q_lower[i] - slack && c <= scara_q_upper[i] + slack && fabs(c - reference) < best_distance) {
+        if (c >= scara_q_lower[i] - slack && c <= scara_q_upper[i] + slack
+            && fabs(c - reference) < best_distance) {
             best = c;
             best_distance = fabs(c - reference);
         }
@@ -935,7 +960,8 @@ static double scara_wrap_within(int i, double angle, double reference)
  * squares from q_ref (branch ignored); revolute angles are then shifted by
  * 2 pi k to lie nearest q_ref inside the joint limits. BAD_INPUT for a bad
  * branch or a non-finite r, q_ref or p; UNREACHABLE when no branch reaches r. */
-static int scara_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+static int scara_ik_near(const double r[3], const double q_ref[], const double p[], int branch,
+                         double q[])
 {
     double residual;
     int i, s;
@@ -950,7 +976,9 @@ static int scara_ik_near(const double r[3], const double q_ref[], const double p
     return SCARA_OK;
 }
 
-int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[3],
+                          const double r_goal[3], double tf, double delta, int branch,
+                          const double q_hint[], const double p[])
 {
     double qa[SCARA_NQ], qb[SCARA_NQ];
     int s;
@@ -965,7 +993,8 @@ int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[
     return scara_joint_traj_start(tr, t0, qa, qb, tf, delta);
 }
 
-int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double t[], const double q[])
+int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double t[],
+                         const double q[])
 {
     double vel[SCARA_MAX_VIA][SCARA_NQ];
     int k, i;
@@ -1004,7 +1033,8 @@ int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double 
     return SCARA_OK;
 }
 
-void scara_via_traj_eval(const scara_via_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void scara_via_traj_eval(const scara_via_traj *tr, double t, double qd[], double dqd[],
+                         double ddqd[])
 {
     double local = t - tr->t0;
     int k = 0, i;
@@ -1058,7 +1088,8 @@ int scara_fourier_traj_start(scara_fourier_traj *tr, double t0, double period, i
 
 /* sin and cos of w l t for l = 1..L by the angle-addition recurrence from those of w t
  * (one sin and one cos per sample; the recurrence loses about L ulps) */
-void scara_fourier_traj_eval(const scara_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void scara_fourier_traj_eval(const scara_fourier_traj *tr, double t, double qd[], double dqd[],
+                             double ddqd[])
 {
     const double w = 2.0 * ROBOGEN_PI / tr->period;
     const double phase = w * fmod(t - tr->t0, tr->period);
@@ -1080,7 +1111,8 @@ void scara_fourier_traj_eval(const scara_fourier_traj *tr, double t, double qd[]
     }
 }
 
-static void scara_path_point(const scara_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+static void scara_path_point(const scara_task_traj *tr, double s, double ds, double dds,
+                             double r[3], double dr[3], double ddr[3])
 {
     int i;
     if (tr->kind == SCARA_PATH_LINE) {
@@ -1106,7 +1138,8 @@ static void scara_path_point(const scara_task_traj *tr, double s, double ds, dou
 
 /* The state a task trajectory holds from its start, also when the start
  * fails: the joints q_start, the start point r_start (in r0), p. */
-static void scara_task_traj_hold(scara_task_traj *tr, const double r_start[3], const double q_start[], const double p[])
+static void scara_task_traj_hold(scara_task_traj *tr, const double r_start[3],
+                                 const double q_start[], const double p[])
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -1135,7 +1168,8 @@ static int scara_task_traj_common(scara_task_traj *tr, double t0, double tf, dou
     return tr->status;
 }
 
-int scara_line_traj_start(scara_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+int scara_line_traj_start(scara_task_traj *tr, double t0, const double r0[3], const double rf[3],
+                          double tf, double delta, const double q_start[], const double p[])
 {
     int i;
     tr->kind = SCARA_PATH_LINE;
@@ -1150,7 +1184,9 @@ int scara_line_traj_start(scara_task_traj *tr, double t0, const double r0[3], co
     return scara_task_traj_common(tr, t0, tf, delta);
 }
 
-int scara_circle_traj_start(scara_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+int scara_circle_traj_start(scara_task_traj *tr, double t0, const double center[3],
+                            const double axis[3], const double r_start[3], double sweep, double tf,
+                            double delta, const double q_start[], const double p[])
 {
     double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
     int i;
@@ -1189,7 +1225,8 @@ int scara_circle_traj_start(scara_task_traj *tr, double t0, const double center[
     return scara_task_traj_common(tr, t0, tf, delta);
 }
 
-int scara_task_traj_step(scara_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+int scara_task_traj_step(scara_task_traj *tr, double t, double qd[], double dqd[], double ddqd[],
+                         double rd[3], double drd[3], double ddrd[3])
 {
     double s, ds, dds, jac[6 * SCARA_NQ], jdot[6], rhs[SCARA_NTP], q[SCARA_NQ];
     int i, status, damped = 0, flag = 0;
@@ -1220,12 +1257,14 @@ int scara_task_traj_step(scara_task_traj *tr, double t, double qd[], double dqd[
     for (i = 0; i < SCARA_NTP; ++i) {
         rhs[i] = drd[scara_task_rows[i]];
     }
-    scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, 0.00446875, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    /* dq = J^-1 dr */
+    scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, 0.00446875, 0.05, dqd, &damped);
     scara_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < SCARA_NTP; ++i) {
         rhs[i] = ddrd[scara_task_rows[i]] - jdot[scara_task_rows[i]];
     }
-    scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, 0.00446875, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    /* ddq = J^-1 (ddr - dJ dq) */
+    scara_task_inverse(SCARA_NTP, scara_task_rows, jac, rhs, 0.00446875, 0.05, ddqd, &flag);
     for (i = 0; i < SCARA_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

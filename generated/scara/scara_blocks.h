@@ -32,7 +32,8 @@ extern "C" {
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double scara_default_pd_kp[SCARA_NQ], scara_default_pd_kd[SCARA_NQ];
-extern const double scara_default_pid_kp[SCARA_NQ], scara_default_pid_ki[SCARA_NQ], scara_default_pid_kd[SCARA_NQ];
+extern const double scara_default_pid_kp[SCARA_NQ], scara_default_pid_ki[SCARA_NQ],
+                    scara_default_pid_kd[SCARA_NQ];
 extern const double scara_default_ctc_kp, scara_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double scara_default_u_max[SCARA_NQ];
@@ -54,7 +55,8 @@ void scara_pd_defaults(scara_pd_params *prm, double ts);
 void scara_pd_reset(scara_pd_state *st);
 /* returns SCARA_OK or SCARA_SATURATED; SCARA_BAD_TIMING (u = 0, state unchanged)
  * when the filter is on and ts is not positive and finite */
-int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int scara_pd_step(const scara_pd_params *prm, scara_pd_state *st, const double qd[],
+                  const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
 typedef struct {
@@ -71,7 +73,8 @@ void scara_pid_reset(scara_pid_state *st);
  * integral does not grow in the direction that deepens the saturation.
  * returns SCARA_OK, SCARA_SATURATED, or SCARA_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int scara_pid_step(const scara_pid_params *prm, scara_pid_state *st, const double qd[],
+                   const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
 /* Both forms discretise C(s) = kp + ki/s + kd s a/(s + a), the derivative
@@ -104,7 +107,8 @@ void scara_tustin_pid_coefficients(double kp, double ki, double kd, double ts, d
 /* e[] = qd - q; stores the clipped output in its history (anti-windup).
  * returns SCARA_OK, SCARA_SATURATED, or SCARA_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[], double u[]);
+int scara_dpid_step(const scara_dpid_params *prm, scara_dpid_state *st, const double e[],
+                    double u[]);
 
 /* ------------------------------------------------- computed torque, joint space (I-80, I-81) */
 typedef struct {
@@ -114,7 +118,8 @@ typedef struct {
 } scara_ctc_params;
 void scara_ctc_defaults(scara_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
-int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+int scara_ctc_joint_step(const scara_ctc_params *prm, const double qd[], const double dqd[],
+                         const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
 /* The last link's ten standard parameters (pi_n, SCARA_REG order: m, mx, my, mz, xx, xy, xz,
@@ -133,7 +138,8 @@ typedef struct {
     double u_max[SCARA_NQ];
     double p[SCARA_NP];         /* the controller's nominal model parameters */
     int count;                  /* adapted parameters, 1..MAX_ADAPT */
-    double basis[10 * SCARA_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double basis[10 * SCARA_MAX_ADAPT];
     double gamma[SCARA_MAX_ADAPT];       /* adaptation gains */
     double theta_min[SCARA_MAX_ADAPT], theta_max[SCARA_MAX_ADAPT];
     double ts;                  /* s, the sample time of the update */
@@ -143,7 +149,8 @@ typedef struct {
 } scara_adaptive_state;
 void scara_adaptive_defaults(scara_adaptive_params *prm);
 /* theta = theta0 clipped to the bounds (the entries past count are 0) */
-void scara_adaptive_reset(const scara_adaptive_params *prm, scara_adaptive_state *st, const double theta0[]);
+void scara_adaptive_reset(const scara_adaptive_params *prm, scara_adaptive_state *st,
+                          const double theta0[]);
 /* returns SCARA_OK, SCARA_SATURATED (tau clipped), SCARA_PROJECTED (an estimate at its bound; SATURATED
  * has priority), SCARA_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
  * outside 1..MAX_ADAPT, theta_min above theta_max) or SCARA_BAD_TIMING (ts not positive). */
@@ -180,7 +187,8 @@ typedef struct {
 } scara_rls_params;
 typedef struct {
     double theta[SCARA_MAX_ADAPT];
-    double P[SCARA_MAX_ADAPT * SCARA_MAX_ADAPT];  /* count x count, column-major, leading dimension count */
+    /* count x count, column-major, leading dimension count */
+    double P[SCARA_MAX_ADAPT * SCARA_MAX_ADAPT];
     double qf[SCARA_NQ], dqf[SCARA_NQ], tauf[SCARA_NQ];  /* the filters' outputs at the last sample */
     int samples;                /* samples seen since the reset, counted up to 2 */
 } scara_rls_state;
@@ -212,7 +220,8 @@ void scara_ctc_task_defaults(scara_ctc_task_params *prm);
  * (x, y, z; the rows x, y, z are controlled).
  * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
  * returns SCARA_OK, SCARA_DAMPED or SCARA_SATURATED (DAMPED has priority). */
-int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+int scara_ctc_task_step(const scara_ctc_task_params *prm, const double rd[], const double drd[],
+                        const double ddrd[], const double q[], const double dq[], double tau[]);
 
 /* ---------------------------------- computed torque, task pose (I-83..I-86 with orientation rows) */
 typedef struct {
@@ -260,14 +269,17 @@ void scara_cascade_defaults(scara_cascade_params *prm);
 void scara_cascade_reset(scara_cascade_state *st);
 /* at the outer rate: current references from the position error
  * (OK, SATURATED, or BAD_TIMING with i_ref = 0 when outer.ts is unusable) */
-int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_state *st, const double e[]);
+int scara_cascade_outer_step(const scara_cascade_params *prm, scara_cascade_state *st,
+                             const double e[]);
 /* at the inner rate: voltages from the measured currents
  * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
-int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st, const double current[], double voltage[]);
+int scara_cascade_inner_step(const scara_cascade_params *prm, scara_cascade_state *st,
+                             const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
 /* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
-void scara_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void scara_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                                double tf, double c[6]);
 void scara_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
 
 /* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
@@ -282,14 +294,18 @@ void scara_blend_eval(const scara_blend *b, double t, double *x, double *v, doub
  * changes the motion only when it returns OK (all joints or none), else only status.
  * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { scara_blend joint[SCARA_NQ]; double t0; int status; } scara_joint_traj;
-int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
-void scara_joint_traj_eval(const scara_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int scara_joint_traj_start(scara_joint_traj *tr, double t0, const double q_start[],
+                           const double q_goal[], double tf, double delta);
+void scara_joint_traj_eval(const scara_joint_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[]);
 
 /* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
  * positions (branch as in scara_ik_closed_form or -1 for the nearest, or numeric IK
  * from q_hint). Returns OK, UNREACHABLE, BAD_INPUT (a bad branch, a non-finite
  * position, hint or p), NOT_FINITE or BAD_TIMING. */
-int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[3],
+                          const double r_goal[3], double tf, double delta, int branch,
+                          const double q_hint[], const double p[]);
 
 /* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
@@ -297,8 +313,10 @@ int scara_free_traj_start(scara_joint_traj *tr, double t0, const double r_start[
 typedef struct { int count; double t[SCARA_MAX_VIA]; double c[SCARA_MAX_VIA][SCARA_NQ][6]; double t0; } scara_via_traj;
 /* returns OK; BAD_INPUT (count outside 2..MAX_VIA, a non-finite position) or
  * BAD_TIMING (times not finite and strictly increasing). */
-int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double t[], const double q[]);
-void scara_via_traj_eval(const scara_via_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int scara_via_traj_start(scara_via_traj *tr, double t0, int count, const double t[],
+                         const double q[]);
+void scara_via_traj_eval(const scara_via_traj *tr, double t, double qd[], double dqd[],
+                         double ddqd[]);
 
 /* Excitation trajectory (identification; Swevers et al. 1997): per joint a finite Fourier
  * series of period T, w = 2 pi / T, harmonics l = 1..L,
@@ -315,7 +333,8 @@ typedef struct {
 } scara_fourier_traj;
 int scara_fourier_traj_start(scara_fourier_traj *tr, double t0, double period, int harmonics,
                                const double q0[], const double a[], const double b[]);
-void scara_fourier_traj_eval(const scara_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+void scara_fourier_traj_eval(const scara_fourier_traj *tr, double t, double qd[], double dqd[],
+                             double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous
@@ -333,14 +352,18 @@ typedef struct {
     double p[SCARA_NP];
     int status;
 } scara_task_traj;
-int scara_line_traj_start(scara_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
-int scara_circle_traj_start(scara_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+int scara_line_traj_start(scara_task_traj *tr, double t0, const double r0[3], const double rf[3],
+                          double tf, double delta, const double q_start[], const double p[]);
+int scara_circle_traj_start(scara_task_traj *tr, double t0, const double center[3],
+                            const double axis[3], const double r_start[3], double sweep, double tf,
+                            double delta, const double q_start[], const double p[]);
 /* The starts return OK, BAD_INPUT (a non-finite point, q_start or p; a zero axis or a
  * start on it) or BAD_TIMING. task_traj_step advances the IK state; returns SCARA_OK,
  * SCARA_DAMPED (near-singular inverse) or an IK status (qd holds the last solution, at
  * rest). After a failed start it returns that status and holds the start: qd = q_start,
  * rd = the start point, velocities and accelerations 0. */
-int scara_task_traj_step(scara_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+int scara_task_traj_step(scara_task_traj *tr, double t, double qd[], double dqd[], double ddqd[],
+                         double rd[3], double drd[3], double ddrd[3]);
 
 #ifdef __cplusplus
 }

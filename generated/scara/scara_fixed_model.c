@@ -1213,7 +1213,8 @@ void scara_fixed_base_regressor(const double q[SCARA_FIXED_NQ], const double dq[
     out[67] = scara_fixed_sign(dq[3]);
 }
 
-void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1])
+void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                double out[1])
 {
     static const int rows[SCARA_FIXED_NTASK] = { 0, 1, 2, 5 };
     double jac[6 * SCARA_FIXED_NQ];
@@ -1296,11 +1297,14 @@ static void scara_fixed_forward_dynamics_unchecked(const double q[SCARA_FIXED_NQ
     pivots[3] = fd_d3;
 }
 
-int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ])
+int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                 const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                 double out[SCARA_FIXED_NQ])
 {
     double pivots[SCARA_FIXED_NQ];
     int i, status = SCARA_FIXED_OK;
-    if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq) || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq)
+        || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
         status = SCARA_FIXED_BAD_INPUT;
     } else {
         scara_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -1311,7 +1315,8 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
             status = SCARA_FIXED_NOT_POSITIVE;
             break;
         default:
-            status = SCARA_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = SCARA_FIXED_NOT_FINITE;
             break;
         }
     }
@@ -1323,14 +1328,19 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
     return status;
 }
 
-int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ])
+int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
+                                             const double dq[SCARA_FIXED_NQ],
+                                             const double tau[SCARA_FIXED_NQ],
+                                             const double p[SCARA_FIXED_NP],
+                                             double out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ])
 {
     double mass_bias[SCARA_FIXED_NQ * (SCARA_FIXED_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + SCARA_FIXED_NQ * SCARA_FIXED_NQ;
     double ddq[SCARA_FIXED_NQ];
     int i, k, status = SCARA_FIXED_OK;
-    if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq) || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(SCARA_FIXED_NQ, q) || !robogen_all_finite(SCARA_FIXED_NQ, dq)
+        || !robogen_all_finite(SCARA_FIXED_NQ, tau)) {
         status = SCARA_FIXED_BAD_INPUT;
     } else {
         scara_fixed_mass_matrix_bias(q, dq, p, mass_bias);
@@ -1352,7 +1362,8 @@ int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], con
                 out[i] = 0.0;
             }
             for (k = 0; k < SCARA_FIXED_NQ; ++k) {
-                out[2 * SCARA_FIXED_NQ * SCARA_FIXED_NQ + k * (SCARA_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * SCARA_FIXED_NQ * SCARA_FIXED_NQ + k * (SCARA_FIXED_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * SCARA_FIXED_NQ; ++k) {
@@ -1371,7 +1382,8 @@ int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], con
     return status;
 }
 
-static double scara_fixed_position_error(const double target[3], const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double e[3])
+static double scara_fixed_position_error(const double target[3], const double q[SCARA_FIXED_NQ],
+                                         const double p[SCARA_FIXED_NP], double e[3])
 {
     double r[3];
     scara_fixed_position(q, p, r);
@@ -1381,7 +1393,9 @@ static double scara_fixed_position_error(const double target[3], const double q[
     return robogen_norm(3, e);
 }
 
-int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], int max_iterations, double tolerance, double q[SCARA_FIXED_NQ], double *residual)
+int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ],
+                           const double p[SCARA_FIXED_NP], int max_iterations, double tolerance,
+                           double q[SCARA_FIXED_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[SCARA_FIXED_NQ];
@@ -1389,7 +1403,8 @@ int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_N
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(SCARA_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(SCARA_FIXED_NQ, q0)
+        || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return SCARA_FIXED_BAD_INPUT;
     }
@@ -1427,7 +1442,8 @@ int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_N
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(SCARA_FIXED_NQ, q)) {
-        return SCARA_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return SCARA_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? SCARA_FIXED_OK : SCARA_FIXED_NOT_CONVERGED;
 }
@@ -1465,7 +1481,8 @@ int scara_fixed_ik_pose(const double target[16], const double q0[SCARA_FIXED_NQ]
                    double w_position, double w_orientation, int max_iterations, double tolerance,
                    double q[SCARA_FIXED_NQ], double *residual)
 {
-    double e[6], e_new[6], b[SCARA_FIXED_NQ], a[SCARA_FIXED_NQ * SCARA_FIXED_NQ], cand[SCARA_FIXED_NQ];
+    double e[6], e_new[6], b[SCARA_FIXED_NQ], a[SCARA_FIXED_NQ * SCARA_FIXED_NQ],
+           cand[SCARA_FIXED_NQ];
     double jac[6 * SCARA_FIXED_NQ];
     double lambda = 1e-3;
     double norm, norm_new;
@@ -1526,7 +1543,8 @@ int scara_fixed_ik_pose(const double target[16], const double q0[SCARA_FIXED_NQ]
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(SCARA_FIXED_NQ, q)) {
-        return SCARA_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return SCARA_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? SCARA_FIXED_OK : SCARA_FIXED_NOT_CONVERGED;
 }

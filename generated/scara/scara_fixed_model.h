@@ -395,7 +395,8 @@ void scara_fixed_base_regressor(const double q[SCARA_FIXED_NQ], const double dq[
  * factor of J J^T; 0 at a singular configuration.
  *   out: 1x1
  */
-void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[1]);
+void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                double out[1]);
 
 /**
  * forward_dynamics: joint accelerations solving
@@ -408,7 +409,9 @@ void scara_fixed_manipulability(const double q[SCARA_FIXED_NQ], const double p[S
  *   returns SCARA_FIXED_OK, SCARA_FIXED_NOT_POSITIVE, SCARA_FIXED_BAD_INPUT (an entry of q, dq, tau
  *   not finite) or SCARA_FIXED_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[SCARA_FIXED_NQ]);
+int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ],
+                                 const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP],
+                                 double out[SCARA_FIXED_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -421,7 +424,11 @@ int scara_fixed_forward_dynamics(const double q[SCARA_FIXED_NQ], const double dq
  *   returns as forward_dynamics (SCARA_FIXED_OK, SCARA_FIXED_NOT_POSITIVE, SCARA_FIXED_BAD_INPUT, SCARA_FIXED_NOT_FINITE); out is
  *   then zero.
  */
-int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], const double dq[SCARA_FIXED_NQ], const double tau[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
+int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ],
+                                             const double dq[SCARA_FIXED_NQ],
+                                             const double tau[SCARA_FIXED_NQ],
+                                             const double p[SCARA_FIXED_NP],
+                                             double out[3*SCARA_FIXED_NQ*SCARA_FIXED_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -434,7 +441,9 @@ int scara_fixed_forward_dynamics_derivatives(const double q[SCARA_FIXED_NQ], con
  *   returns SCARA_FIXED_OK, SCARA_FIXED_NOT_CONVERGED, SCARA_FIXED_BAD_INPUT (an entry of target, q0
  *   not finite; residual = inf) or SCARA_FIXED_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], int max_iterations, double tolerance, double q[SCARA_FIXED_NQ], double *residual);
+int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_NQ],
+                           const double p[SCARA_FIXED_NP], int max_iterations, double tolerance,
+                           double q[SCARA_FIXED_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -457,7 +466,10 @@ int scara_fixed_ik_numeric(const double target[3], const double q0[SCARA_FIXED_N
  *   entry of q0 not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or SCARA_FIXED_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int scara_fixed_ik_pose(const double target[16], const double q0[SCARA_FIXED_NQ], const double p[SCARA_FIXED_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[SCARA_FIXED_NQ], double *residual);
+int scara_fixed_ik_pose(const double target[16], const double q0[SCARA_FIXED_NQ],
+                        const double p[SCARA_FIXED_NP], double w_position, double w_orientation,
+                        int max_iterations, double tolerance, double q[SCARA_FIXED_NQ],
+                        double *residual);
 
 #ifdef __cplusplus
 }

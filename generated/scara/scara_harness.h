@@ -171,7 +171,13 @@
 #define H_TRAJ_LINE_P_P 5 /* P [SCARA_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods, sfun_scara_ctc_methods, sfun_scara_adaptive_methods, sfun_scara_rls_methods, sfun_scara_dpid_methods, sfun_scara_ctc_task_methods, sfun_scara_ctc_pose_methods, sfun_scara_cascade_methods, sfun_scara_traj_free_methods, sfun_scara_traj_circle_methods, sfun_scara_traj_via_methods, sfun_scara_traj_excitation_methods, sfun_scara_traj_line_methods;
+extern const sl_methods sfun_scara_plant_methods, sfun_scara_pd_methods, sfun_scara_pid_methods,
+                        sfun_scara_ctc_methods, sfun_scara_adaptive_methods, sfun_scara_rls_methods,
+                        sfun_scara_dpid_methods, sfun_scara_ctc_task_methods,
+                        sfun_scara_ctc_pose_methods, sfun_scara_cascade_methods,
+                        sfun_scara_traj_free_methods, sfun_scara_traj_circle_methods,
+                        sfun_scara_traj_via_methods, sfun_scara_traj_excitation_methods,
+                        sfun_scara_traj_line_methods;
 #define h_plant_methods sfun_scara_plant_methods
 #define h_pd_methods sfun_scara_pd_methods
 #define h_pid_methods sfun_scara_pid_methods

@@ -1428,11 +1428,14 @@ static void scara_forward_dynamics_unchecked(const double q[SCARA_NQ], const dou
     pivots[3] = fd_d3;
 }
 
-int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double tau[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ])
+int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                           const double tau[SCARA_NQ], const double p[SCARA_NP],
+                           double out[SCARA_NQ])
 {
     double pivots[SCARA_NQ];
     int i, status = SCARA_OK;
-    if (!robogen_all_finite(SCARA_NQ, q) || !robogen_all_finite(SCARA_NQ, dq) || !robogen_all_finite(SCARA_NQ, tau) || !robogen_all_finite(SCARA_NP, p)) {
+    if (!robogen_all_finite(SCARA_NQ, q) || !robogen_all_finite(SCARA_NQ, dq)
+        || !robogen_all_finite(SCARA_NQ, tau) || !robogen_all_finite(SCARA_NP, p)) {
         status = SCARA_BAD_INPUT;
     } else {
         scara_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -1455,14 +1458,17 @@ int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
     return status;
 }
 
-int scara_forward_dynamics_derivatives(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double tau[SCARA_NQ], const double p[SCARA_NP], double out[3*SCARA_NQ*SCARA_NQ])
+int scara_forward_dynamics_derivatives(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                                       const double tau[SCARA_NQ], const double p[SCARA_NP],
+                                       double out[3*SCARA_NQ*SCARA_NQ])
 {
     double mass_bias[SCARA_NQ * (SCARA_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + SCARA_NQ * SCARA_NQ;
     double ddq[SCARA_NQ];
     int i, k, status = SCARA_OK;
-    if (!robogen_all_finite(SCARA_NQ, q) || !robogen_all_finite(SCARA_NQ, dq) || !robogen_all_finite(SCARA_NQ, tau) || !robogen_all_finite(SCARA_NP, p)) {
+    if (!robogen_all_finite(SCARA_NQ, q) || !robogen_all_finite(SCARA_NQ, dq)
+        || !robogen_all_finite(SCARA_NQ, tau) || !robogen_all_finite(SCARA_NP, p)) {
         status = SCARA_BAD_INPUT;
     } else {
         scara_mass_matrix_bias(q, dq, p, mass_bias);
@@ -1503,7 +1509,8 @@ int scara_forward_dynamics_derivatives(const double q[SCARA_NQ], const double dq
     return status;
 }
 
-static double scara_position_error(const double target[3], const double q[SCARA_NQ], const double p[SCARA_NP], double e[3])
+static double scara_position_error(const double target[3], const double q[SCARA_NQ],
+                                   const double p[SCARA_NP], double e[3])
 {
     double r[3];
     scara_position(q, p, r);
@@ -1513,7 +1520,8 @@ static double scara_position_error(const double target[3], const double q[SCARA_
     return robogen_norm(3, e);
 }
 
-int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const double p[SCARA_NP], int max_iterations, double tolerance, double q[SCARA_NQ], double *residual)
+int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const double p[SCARA_NP],
+                     int max_iterations, double tolerance, double q[SCARA_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[SCARA_NQ];
@@ -1521,7 +1529,8 @@ int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const do
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(SCARA_NQ, q0) || !robogen_all_finite(SCARA_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(SCARA_NQ, q0)
+        || !robogen_all_finite(SCARA_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return SCARA_BAD_INPUT;
     }
@@ -1559,7 +1568,8 @@ int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const do
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(SCARA_NQ, q)) {
-        return SCARA_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return SCARA_NOT_FINITE;
     }
     return norm <= tolerance ? SCARA_OK : SCARA_NOT_CONVERGED;
 }
@@ -1658,7 +1668,8 @@ int scara_ik_pose(const double target[16], const double q0[SCARA_NQ], const doub
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(SCARA_NQ, q)) {
-        return SCARA_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return SCARA_NOT_FINITE;
     }
     return norm <= tolerance ? SCARA_OK : SCARA_NOT_CONVERGED;
 }

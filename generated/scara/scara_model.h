@@ -394,7 +394,9 @@ void scara_manipulability(const double q[SCARA_NQ], const double p[SCARA_NP], do
  *   returns SCARA_OK, SCARA_NOT_POSITIVE, SCARA_BAD_INPUT (an entry of q, dq, tau or p
  *   not finite) or SCARA_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double tau[SCARA_NQ], const double p[SCARA_NP], double out[SCARA_NQ]);
+int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                           const double tau[SCARA_NQ], const double p[SCARA_NP],
+                           double out[SCARA_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -407,7 +409,9 @@ int scara_forward_dynamics(const double q[SCARA_NQ], const double dq[SCARA_NQ], 
  *   returns as forward_dynamics (SCARA_OK, SCARA_NOT_POSITIVE, SCARA_BAD_INPUT, SCARA_NOT_FINITE); out is
  *   then zero.
  */
-int scara_forward_dynamics_derivatives(const double q[SCARA_NQ], const double dq[SCARA_NQ], const double tau[SCARA_NQ], const double p[SCARA_NP], double out[3*SCARA_NQ*SCARA_NQ]);
+int scara_forward_dynamics_derivatives(const double q[SCARA_NQ], const double dq[SCARA_NQ],
+                                       const double tau[SCARA_NQ], const double p[SCARA_NP],
+                                       double out[3*SCARA_NQ*SCARA_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -420,7 +424,8 @@ int scara_forward_dynamics_derivatives(const double q[SCARA_NQ], const double dq
  *   returns SCARA_OK, SCARA_NOT_CONVERGED, SCARA_BAD_INPUT (an entry of target, q0 or p
  *   not finite; residual = inf) or SCARA_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const double p[SCARA_NP], int max_iterations, double tolerance, double q[SCARA_NQ], double *residual);
+int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const double p[SCARA_NP],
+                     int max_iterations, double tolerance, double q[SCARA_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -443,7 +448,9 @@ int scara_ik_numeric(const double target[3], const double q0[SCARA_NQ], const do
  *   entry of q0 or p not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or SCARA_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int scara_ik_pose(const double target[16], const double q0[SCARA_NQ], const double p[SCARA_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[SCARA_NQ], double *residual);
+int scara_ik_pose(const double target[16], const double q0[SCARA_NQ], const double p[SCARA_NP],
+                  double w_position, double w_orientation, int max_iterations, double tolerance,
+                  double q[SCARA_NQ], double *residual);
 
 #ifdef __cplusplus
 }

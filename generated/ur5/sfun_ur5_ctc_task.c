@@ -168,7 +168,8 @@ static void mdlOutputs(SimStruct *S, int_T tid)
     read_input(S, 3, UR5_NQ, q);
     read_input(S, 4, UR5_NQ, dq);
     ssGetOutputPortRealSignal(S, 1)[0] =
-        (real_T)ur5_ctc_task_step(&parameters, rd, drd, ddrd, q, dq, ssGetOutputPortRealSignal(S, 0));
+        (real_T)ur5_ctc_task_step(&parameters, rd, drd, ddrd, q, dq,
+                                  ssGetOutputPortRealSignal(S, 0));
 }
 
 static void mdlTerminate(SimStruct *S)

@@ -149,7 +149,8 @@ static int via_count(SimStruct *S)
 
 static void start_motion(SimStruct *S, block_state *st, real_T t0)
 {
-    st->status = (real_T)ur5_via_traj_start(&st->traj, t0, via_count(S), prm(S, PRM_TIMES), prm(S, PRM_POINTS));
+    st->status = (real_T)ur5_via_traj_start(&st->traj, t0, via_count(S), prm(S, PRM_TIMES),
+                                            prm(S, PRM_POINTS));
 }
 
 #define MDL_START

@@ -9,16 +9,22 @@
 #include "ur5_blocks.h"
 #include "robogen_numeric.h"
 
-const double ur5_default_pd_kp[UR5_NQ] = { 10943.9928153, 10029.1106486, 2168.63728128, 644.627090574, 633.105, 42.8411828635 };
-const double ur5_default_pd_kd[UR5_NQ] = { 437.759712614, 401.164425942, 86.7454912512, 25.785083623, 25.3242, 1.71364731454 };
-const double ur5_default_pid_kp[UR5_NQ] = { 32831.978446, 30087.3319457, 6505.91184384, 1933.88127172, 1899.315, 128.523548591 };
-const double ur5_default_pid_ki[UR5_NQ] = { 547199.640767, 501455.532428, 108431.864064, 32231.3545287, 31655.25, 2142.05914317 };
-const double ur5_default_pid_kd[UR5_NQ] = { 656.639568921, 601.746638913, 130.118236877, 38.6776254345, 37.9863, 2.57047097181 };
+const double ur5_default_pd_kp[UR5_NQ] = { 10943.9928153, 10029.1106486, 2168.63728128,
+                                           644.627090574, 633.105, 42.8411828635 };
+const double ur5_default_pd_kd[UR5_NQ] = { 437.759712614, 401.164425942, 86.7454912512,
+                                           25.785083623, 25.3242, 1.71364731454 };
+const double ur5_default_pid_kp[UR5_NQ] = { 32831.978446, 30087.3319457, 6505.91184384,
+                                            1933.88127172, 1899.315, 128.523548591 };
+const double ur5_default_pid_ki[UR5_NQ] = { 547199.640767, 501455.532428, 108431.864064,
+                                            32231.3545287, 31655.25, 2142.05914317 };
+const double ur5_default_pid_kd[UR5_NQ] = { 656.639568921, 601.746638913, 130.118236877,
+                                            38.6776254345, 37.9863, 2.57047097181 };
 const double ur5_default_ctc_kp = 2500.0;
 const double ur5_default_ctc_kd = 100.0;
 const double ur5_default_u_max[UR5_NQ] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 const double ur5_default_adaptive_lambda[UR5_NQ] = { 50.0, 50.0, 50.0, 50.0, 50.0, 50.0 };
-const double ur5_default_adaptive_kd[UR5_NQ] = { 218.879856307, 200.582212971, 43.3727456256, 12.8925418115, 12.6621, 0.85682365727 };
+const double ur5_default_adaptive_kd[UR5_NQ] = { 218.879856307, 200.582212971, 43.3727456256,
+                                                 12.8925418115, 12.6621, 0.85682365727 };
 const double ur5_default_adaptive_gamma = 15.8615739878;
 const double ur5_default_adaptive_theta_max = 1.879;
 
@@ -135,7 +141,8 @@ static double ur5_derivative(double raw, double *state, int started, double a, d
     return *state;
 }
 
-int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], const double dqd[],
+                const double q[], const double dq[], double u[])
 {
     int i, clipped = 0;
     if (prm->filter_a > 0.0 && !ur5_ts_ok(prm->ts)) {
@@ -143,7 +150,8 @@ int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], c
     }
     for (i = 0; i < UR5_NQ; ++i) {
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = ur5_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = ur5_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                  prm->ts);
         u[i] = robogen_saturate(prm->kp[i] * (qd[i] - q[i]) + d, prm->u_max[i], &clipped);
     }
     st->started = 1;
@@ -176,7 +184,8 @@ void ur5_pid_reset(ur5_pid_state *st)
     st->started = 0;
 }
 
-int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[])
+int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[],
+                 const double dqd[], const double q[], const double dq[], double u[])
 {
     int i, any = 0;
     if (!ur5_ts_ok(prm->ts)) {
@@ -186,7 +195,8 @@ int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[]
         int clipped = 0;
         double e = qd[i] - q[i];
         double rate = prm->predictive ? dqd[i] - dq[i] : -dq[i];
-        double d = ur5_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a, prm->ts);
+        double d = ur5_derivative(prm->kd[i] * rate, &st->d[i], st->started, prm->filter_a,
+                                  prm->ts);
         double trial = st->integral[i] + e * prm->ts;
         double raw = prm->kp[i] * e + prm->ki[i] * trial + d;
         u[i] = robogen_saturate(raw, prm->u_max[i], &clipped);
@@ -289,7 +299,8 @@ static int ur5_clip_all(const double u_max[], double tau[])
     return clipped;
 }
 
-int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[])
+int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const double dqd[],
+                       const double ddqd[], const double q[], const double dq[], double tau[])
 {
     double uq[UR5_NQ];
     int i;
@@ -301,7 +312,8 @@ int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const doubl
 }
 
 /* ------------------------------------------------------------ adaptive computed torque */
-static const double ur5_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0823, 0.00677329, 0.0, 0.0, 0.00677329, 0.0, 0.0 };
+static const double ur5_adaptive_default_basis[10] = { 1.0, 0.0, 0.0, 0.0823, 0.00677329, 0.0, 0.0,
+                                                       0.00677329, 0.0, 0.0 };
 
 void ur5_adaptive_defaults(ur5_adaptive_params *prm)
 {
@@ -326,7 +338,8 @@ void ur5_adaptive_defaults(ur5_adaptive_params *prm)
     prm->ts = 1e-3;
 }
 
-void ur5_adaptive_reset(const ur5_adaptive_params *prm, ur5_adaptive_state *st, const double theta0[])
+void ur5_adaptive_reset(const ur5_adaptive_params *prm, ur5_adaptive_state *st,
+                        const double theta0[])
 {
     int j;
     for (j = 0; j < UR5_MAX_ADAPT; ++j) {
@@ -665,7 +678,8 @@ void ur5_ctc_task_defaults(ur5_ctc_task_params *prm)
     prm->kd_null = ur5_default_ctc_kd;
 }
 
-int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[])
+int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[],
+                      const double ddrd[], const double q[], const double dq[], double tau[])
 {
     double jac[6 * UR5_NQ], r[3], jdot[6], rhs[UR5_NTP], ddq[UR5_NQ];
     int i, k, damped = 0;
@@ -682,7 +696,8 @@ int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const d
         rhs[i] = ddrd[row] + prm->kd[i] * (drd[row] - rate) + prm->kp[i] * (rd[row] - r[row]) - jdot[row];
     }
     ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, prm->w0, prm->lambda_max, ddq, &damped);
-    ur5_null_space_damping(UR5_NTP, ur5_task_rows, jac, dq, prm->w0, prm->lambda_max, prm->kd_null, ddq);
+    ur5_null_space_damping(UR5_NTP, ur5_task_rows, jac, dq, prm->w0, prm->lambda_max, prm->kd_null,
+                           ddq);
     ur5_inverse_dynamics(q, dq, ddq, prm->p, tau);  /* I-85 */
     return ur5_task_status(prm->u_max, damped, tau);
 }
@@ -755,7 +770,8 @@ void ur5_cascade_defaults(ur5_cascade_params *prm)
         prm->outer.kp[i] = ur5_default_pid_kp[i];
         prm->outer.ki[i] = ur5_default_pid_ki[i];
         prm->outer.kd[i] = ur5_default_pid_kd[i];
-        prm->outer.u_max[i] = ur5_drive_i_max[i] * ur5_drive_torque_per_amp[i];  /* gain 1: the torque the current limit allows */
+        /* gain 1: the torque the current limit allows */
+        prm->outer.u_max[i] = ur5_drive_i_max[i] * ur5_drive_torque_per_amp[i];
         prm->i_max[i] = ur5_drive_i_max[i];
         prm->v_max[i] = ur5_drive_v_max[i];
         prm->torque_per_amp[i] = ur5_drive_torque_per_amp[i];
@@ -798,7 +814,8 @@ int ur5_cascade_outer_step(const ur5_cascade_params *prm, ur5_cascade_state *st,
     return clipped ? UR5_SATURATED : UR5_OK;
 }
 
-int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double current[], double voltage[])
+int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st,
+                           const double current[], double voltage[])
 {
     int i, any = 0;
     if (!ur5_ts_ok(prm->ts_inner)) {
@@ -820,15 +837,19 @@ int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st,
 
 /* ------------------------------------------------------- trajectories */
 
-void ur5_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6])
+void ur5_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                              double tf, double c[6])
 {
     double t2 = tf * tf, t3 = t2 * tf, t4 = t3 * tf, t5 = t4 * tf;
     c[0] = x0;                                                                         /* I-69a */
     c[1] = v0;                                                                         /* I-69b */
     c[2] = a0 / 2.0;                                                                   /* I-69c */
-    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);   /* I-69d */
-    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4); /* I-69e */
-    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);       /* I-69f */
+    /* I-69d */
+    c[3] = (20.0 * xf - 20.0 * x0 - (8.0 * vf + 12.0 * v0) * tf - (3.0 * a0 - af) * t2) / (2.0 * t3);
+    /* I-69e */
+    c[4] = (30.0 * x0 - 30.0 * xf + (14.0 * vf + 16.0 * v0) * tf + (3.0 * a0 - 2.0 * af) * t2) / (2.0 * t4);
+    /* I-69f */
+    c[5] = (12.0 * xf - 12.0 * x0 - (6.0 * vf + 6.0 * v0) * tf - (a0 - af) * t2) / (2.0 * t5);
 }
 
 void ur5_polynomial_eval(const double c[6], double t, double *x, double *v, double *a)
@@ -851,7 +872,8 @@ int ur5_blend_init(ur5_blend *b, double x0, double xf, double tf, double delta)
     b->xf = xf;
     b->tf = tf;
     b->delta = delta;
-    b->velocity = (xf - x0) / (tf - 2.0 * delta);  /* line through (delta, x0) and (tf - delta, xf) */
+    /* line through (delta, x0) and (tf - delta, xf) */
+    b->velocity = (xf - x0) / (tf - 2.0 * delta);
     x02 = x0 + b->velocity * delta;                 /* on the line at t = 2 delta */
     xf1 = xf - b->velocity * delta;                 /* on the line at t = tf - 2 delta */
     /* fourth-order blends: zero acceleration at both ends; I-70 holds, so a5 = 0 */
@@ -879,14 +901,16 @@ void ur5_blend_eval(const ur5_blend *b, double t, double *x, double *v, double *
     }
 }
 
-int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta)
+int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[],
+                         const double q_goal[], double tf, double delta)
 {
     ur5_blend staged[UR5_NQ];
     int i, s;
     for (i = 0; i < UR5_NQ; ++i) {
         s = ur5_blend_init(&staged[i], q_start[i], q_goal[i], tf, delta);
         if (s != UR5_OK) {
-            tr->status = s;  /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            /* BAD_INPUT (a non-finite position) or BAD_TIMING; the motion is kept */
+            tr->status = s;
             return tr->status;
         }
     }
@@ -898,7 +922,8 @@ int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], 
     return tr->status;
 }
 
-void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[],
+                         double ddqd[])
 {
     int i;
     for (i = 0; i < UR5_NQ; ++i) {
@@ -922,7 +947,8 @@ static double ur5_wrap_within(int i, double angle, double reference)
     near = robogen_unwrap_near(angle, reference);
     for (k = -1; k <= 1; ++k) {
         const double c = near + turn * k;
-        if (c >= ur5_q_lower[i] - slack && c <= ur5_q_upper[i] + slack && fabs(c - reference) < best_distance) {
+        if (c >= ur5_q_lower[i] - slack && c <= ur5_q_upper[i] + slack
+            && fabs(c - reference) < best_distance) {
             best = c;
             best_distance = fabs(c - reference);
         }
@@ -935,7 +961,8 @@ static double ur5_wrap_within(int i, double angle, double reference)
  * squares from q_ref (branch ignored); revolute angles are then shifted by
  * 2 pi k to lie nearest q_ref inside the joint limits. BAD_INPUT for a bad
  * branch or a non-finite r, q_ref or p; UNREACHABLE when no branch reaches r. */
-static int ur5_ik_near(const double r[3], const double q_ref[], const double p[], int branch, double q[])
+static int ur5_ik_near(const double r[3], const double q_ref[], const double p[], int branch,
+                       double q[])
 {
     double residual;
     int i, s;
@@ -950,7 +977,9 @@ static int ur5_ik_near(const double r[3], const double q_ref[], const double p[]
     return UR5_OK;
 }
 
-int ur5_free_traj_start(ur5_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[])
+int ur5_free_traj_start(ur5_joint_traj *tr, double t0, const double r_start[3],
+                        const double r_goal[3], double tf, double delta, int branch,
+                        const double q_hint[], const double p[])
 {
     double qa[UR5_NQ], qb[UR5_NQ];
     int s;
@@ -1058,7 +1087,8 @@ int ur5_fourier_traj_start(ur5_fourier_traj *tr, double t0, double period, int h
 
 /* sin and cos of w l t for l = 1..L by the angle-addition recurrence from those of w t
  * (one sin and one cos per sample; the recurrence loses about L ulps) */
-void ur5_fourier_traj_eval(const ur5_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[])
+void ur5_fourier_traj_eval(const ur5_fourier_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[])
 {
     const double w = 2.0 * ROBOGEN_PI / tr->period;
     const double phase = w * fmod(t - tr->t0, tr->period);
@@ -1080,7 +1110,8 @@ void ur5_fourier_traj_eval(const ur5_fourier_traj *tr, double t, double qd[], do
     }
 }
 
-static void ur5_path_point(const ur5_task_traj *tr, double s, double ds, double dds, double r[3], double dr[3], double ddr[3])
+static void ur5_path_point(const ur5_task_traj *tr, double s, double ds, double dds, double r[3],
+                           double dr[3], double ddr[3])
 {
     int i;
     if (tr->kind == UR5_PATH_LINE) {
@@ -1106,7 +1137,8 @@ static void ur5_path_point(const ur5_task_traj *tr, double s, double ds, double 
 
 /* The state a task trajectory holds from its start, also when the start
  * fails: the joints q_start, the start point r_start (in r0), p. */
-static void ur5_task_traj_hold(ur5_task_traj *tr, const double r_start[3], const double q_start[], const double p[])
+static void ur5_task_traj_hold(ur5_task_traj *tr, const double r_start[3], const double q_start[],
+                               const double p[])
 {
     int i;
     for (i = 0; i < 3; ++i) {
@@ -1135,7 +1167,8 @@ static int ur5_task_traj_common(ur5_task_traj *tr, double t0, double tf, double 
     return tr->status;
 }
 
-int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[])
+int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const double rf[3],
+                        double tf, double delta, const double q_start[], const double p[])
 {
     int i;
     tr->kind = UR5_PATH_LINE;
@@ -1150,7 +1183,9 @@ int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const 
     return ur5_task_traj_common(tr, t0, tf, delta);
 }
 
-int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[])
+int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3],
+                          const double axis[3], const double r_start[3], double sweep, double tf,
+                          double delta, const double q_start[], const double p[])
 {
     double n[3], d[3], norm_n, dot = 0.0, radius = 0.0;
     int i;
@@ -1189,7 +1224,8 @@ int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3], 
     return ur5_task_traj_common(tr, t0, tf, delta);
 }
 
-int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3])
+int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], double ddqd[],
+                       double rd[3], double drd[3], double ddrd[3])
 {
     double s, ds, dds, jac[6 * UR5_NQ], jdot[6], rhs[UR5_NTP], q[UR5_NQ];
     int i, status, damped = 0, flag = 0;
@@ -1220,12 +1256,14 @@ int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], d
     for (i = 0; i < UR5_NTP; ++i) {
         rhs[i] = drd[ur5_task_rows[i]];
     }
-    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, 0.00755446, 0.05, dqd, &damped);   /* dq = J^-1 dr */
+    /* dq = J^-1 dr */
+    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, 0.00755446, 0.05, dqd, &damped);
     ur5_jacobian_dot_dq(q, dqd, tr->p, jdot);
     for (i = 0; i < UR5_NTP; ++i) {
         rhs[i] = ddrd[ur5_task_rows[i]] - jdot[ur5_task_rows[i]];
     }
-    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, 0.00755446, 0.05, ddqd, &flag); /* ddq = J^-1 (ddr - dJ dq) */
+    /* ddq = J^-1 (ddr - dJ dq) */
+    ur5_task_inverse(UR5_NTP, ur5_task_rows, jac, rhs, 0.00755446, 0.05, ddqd, &flag);
     for (i = 0; i < UR5_NQ; ++i) {
         qd[i] = q[i];
         tr->q_prev[i] = q[i];

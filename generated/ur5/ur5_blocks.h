@@ -32,7 +32,8 @@ extern "C" {
 
 /* Model-based default gains (IV.4 and Table 4.4 with omega = 50 rad/s; computed torque I-82 with zeta = 1). */
 extern const double ur5_default_pd_kp[UR5_NQ], ur5_default_pd_kd[UR5_NQ];
-extern const double ur5_default_pid_kp[UR5_NQ], ur5_default_pid_ki[UR5_NQ], ur5_default_pid_kd[UR5_NQ];
+extern const double ur5_default_pid_kp[UR5_NQ], ur5_default_pid_ki[UR5_NQ],
+                    ur5_default_pid_kd[UR5_NQ];
 extern const double ur5_default_ctc_kp, ur5_default_ctc_kd;
 /* Default output limit per joint (N m or N): current limit x torque constant x gear ratio, 0 if unknown. */
 extern const double ur5_default_u_max[UR5_NQ];
@@ -54,7 +55,8 @@ void ur5_pd_defaults(ur5_pd_params *prm, double ts);
 void ur5_pd_reset(ur5_pd_state *st);
 /* returns UR5_OK or UR5_SATURATED; UR5_BAD_TIMING (u = 0, state unchanged)
  * when the filter is on and ts is not positive and finite */
-int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int ur5_pd_step(const ur5_pd_params *prm, ur5_pd_state *st, const double qd[], const double dqd[],
+                const double q[], const double dq[], double u[]);
 
 /* ---------------------------------------------------------------- PID (IV.5..IV.7, Table 4.4) */
 typedef struct {
@@ -71,7 +73,8 @@ void ur5_pid_reset(ur5_pid_state *st);
  * integral does not grow in the direction that deepens the saturation.
  * returns UR5_OK, UR5_SATURATED, or UR5_BAD_TIMING (u = 0, state unchanged)
  * when ts is not positive and finite. */
-int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[], const double dqd[], const double q[], const double dq[], double u[]);
+int ur5_pid_step(const ur5_pid_params *prm, ur5_pid_state *st, const double qd[],
+                 const double dqd[], const double q[], const double dq[], double u[]);
 
 /* ------------------------------------------- digital PID (IV.11, Tustin IV.14..IV.17) */
 /* Both forms discretise C(s) = kp + ki/s + kd s a/(s + a), the derivative
@@ -114,7 +117,8 @@ typedef struct {
 } ur5_ctc_params;
 void ur5_ctc_defaults(ur5_ctc_params *prm);
 /* tau = M(q) u_q + h + g + friction, u_q = ddqd + Kd (dqd - dq) + Kp (qd - q) */
-int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const double dqd[], const double ddqd[], const double q[], const double dq[], double tau[]);
+int ur5_ctc_joint_step(const ur5_ctc_params *prm, const double qd[], const double dqd[],
+                       const double ddqd[], const double q[], const double dq[], double tau[]);
 
 /* ------------------------------- adaptive computed torque (Slotine and Li 1987) */
 /* The last link's ten standard parameters (pi_n, UR5_REG order: m, mx, my, mz, xx, xy, xz,
@@ -133,7 +137,8 @@ typedef struct {
     double u_max[UR5_NQ];
     double p[UR5_NP];         /* the controller's nominal model parameters */
     int count;                  /* adapted parameters, 1..MAX_ADAPT */
-    double basis[10 * UR5_MAX_ADAPT];  /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    /* column j (10 entries, pi_n per unit of theta_j) at [10 * j] */
+    double basis[10 * UR5_MAX_ADAPT];
     double gamma[UR5_MAX_ADAPT];       /* adaptation gains */
     double theta_min[UR5_MAX_ADAPT], theta_max[UR5_MAX_ADAPT];
     double ts;                  /* s, the sample time of the update */
@@ -143,7 +148,8 @@ typedef struct {
 } ur5_adaptive_state;
 void ur5_adaptive_defaults(ur5_adaptive_params *prm);
 /* theta = theta0 clipped to the bounds (the entries past count are 0) */
-void ur5_adaptive_reset(const ur5_adaptive_params *prm, ur5_adaptive_state *st, const double theta0[]);
+void ur5_adaptive_reset(const ur5_adaptive_params *prm, ur5_adaptive_state *st,
+                        const double theta0[]);
 /* returns UR5_OK, UR5_SATURATED (tau clipped), UR5_PROJECTED (an estimate at its bound; SATURATED
  * has priority), UR5_BAD_INPUT (tau = 0, state unchanged: an input, p or a setting not finite, count
  * outside 1..MAX_ADAPT, theta_min above theta_max) or UR5_BAD_TIMING (ts not positive). */
@@ -180,7 +186,8 @@ typedef struct {
 } ur5_rls_params;
 typedef struct {
     double theta[UR5_MAX_ADAPT];
-    double P[UR5_MAX_ADAPT * UR5_MAX_ADAPT];  /* count x count, column-major, leading dimension count */
+    /* count x count, column-major, leading dimension count */
+    double P[UR5_MAX_ADAPT * UR5_MAX_ADAPT];
     double qf[UR5_NQ], dqf[UR5_NQ], tauf[UR5_NQ];  /* the filters' outputs at the last sample */
     int samples;                /* samples seen since the reset, counted up to 2 */
 } ur5_rls_state;
@@ -212,7 +219,8 @@ void ur5_ctc_task_defaults(ur5_ctc_task_params *prm);
  * (x, y, z; the rows x, y, z are controlled).
  * ddq = J^T (J J^T + lambda^2 I)^-1 (u_r - dJ dq) (+ null-space damping), tau = ID(q, dq, ddq).
  * returns UR5_OK, UR5_DAMPED or UR5_SATURATED (DAMPED has priority). */
-int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[], const double ddrd[], const double q[], const double dq[], double tau[]);
+int ur5_ctc_task_step(const ur5_ctc_task_params *prm, const double rd[], const double drd[],
+                      const double ddrd[], const double q[], const double dq[], double tau[]);
 
 /* ---------------------------------- computed torque, task pose (I-83..I-86 with orientation rows) */
 typedef struct {
@@ -263,11 +271,13 @@ void ur5_cascade_reset(ur5_cascade_state *st);
 int ur5_cascade_outer_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double e[]);
 /* at the inner rate: voltages from the measured currents
  * (OK, SATURATED, or BAD_TIMING with voltage = 0 when ts_inner is unusable) */
-int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st, const double current[], double voltage[]);
+int ur5_cascade_inner_step(const ur5_cascade_params *prm, ur5_cascade_state *st,
+                           const double current[], double voltage[]);
 
 /* -------------------------------------------------------------- trajectories (I.4) */
 /* Quintic with six boundary conditions (I-68, I-69): c[0] + c[1] t + ... + c[5] t^5. */
-void ur5_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af, double tf, double c[6]);
+void ur5_quintic_coefficients(double x0, double v0, double a0, double xf, double vf, double af,
+                              double tf, double c[6]);
 void ur5_polynomial_eval(const double c[6], double t, double *x, double *v, double *a);
 
 /* Fourth-order blends and a straight line (I.4.1, Fig. 1.12): from rest at x0
@@ -282,14 +292,18 @@ void ur5_blend_eval(const ur5_blend *b, double t, double *x, double *v, double *
  * changes the motion only when it returns OK (all joints or none), else only status.
  * joint_traj_eval reads the last motion started with OK: do not call it before one. */
 typedef struct { ur5_blend joint[UR5_NQ]; double t0; int status; } ur5_joint_traj;
-int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[], const double q_goal[], double tf, double delta);
-void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+int ur5_joint_traj_start(ur5_joint_traj *tr, double t0, const double q_start[],
+                         const double q_goal[], double tf, double delta);
+void ur5_joint_traj_eval(const ur5_joint_traj *tr, double t, double qd[], double dqd[],
+                         double ddqd[]);
 
 /* Free trajectory (IV.4 a): joint-space motion between the IK solutions of two tool
  * positions (branch as in ur5_ik_closed_form or -1 for the nearest, or numeric IK
  * from q_hint). Returns OK, UNREACHABLE, BAD_INPUT (a bad branch, a non-finite
  * position, hint or p), NOT_FINITE or BAD_TIMING. */
-int ur5_free_traj_start(ur5_joint_traj *tr, double t0, const double r_start[3], const double r_goal[3], double tf, double delta, int branch, const double q_hint[], const double p[]);
+int ur5_free_traj_start(ur5_joint_traj *tr, double t0, const double r_start[3],
+                        const double r_goal[3], double tf, double delta, int branch,
+                        const double q_hint[], const double p[]);
 
 /* Via points: quintic segments through n points (q[k*NQ + i] at times t[k]), velocities
  * at inner points by the average-slope rule (0 where the slope changes sign), zero
@@ -315,7 +329,8 @@ typedef struct {
 } ur5_fourier_traj;
 int ur5_fourier_traj_start(ur5_fourier_traj *tr, double t0, double period, int harmonics,
                                const double q0[], const double a[], const double b[]);
-void ur5_fourier_traj_eval(const ur5_fourier_traj *tr, double t, double qd[], double dqd[], double ddqd[]);
+void ur5_fourier_traj_eval(const ur5_fourier_traj *tr, double t, double qd[], double dqd[],
+                           double ddqd[]);
 
 /* Imposed trajectory (IV.4 b): the tool follows a straight line or a circular arc with
  * the blend profile on its path parameter; IK at every sample, nearest to the previous
@@ -333,14 +348,18 @@ typedef struct {
     double p[UR5_NP];
     int status;
 } ur5_task_traj;
-int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const double rf[3], double tf, double delta, const double q_start[], const double p[]);
-int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3], const double axis[3], const double r_start[3], double sweep, double tf, double delta, const double q_start[], const double p[]);
+int ur5_line_traj_start(ur5_task_traj *tr, double t0, const double r0[3], const double rf[3],
+                        double tf, double delta, const double q_start[], const double p[]);
+int ur5_circle_traj_start(ur5_task_traj *tr, double t0, const double center[3],
+                          const double axis[3], const double r_start[3], double sweep, double tf,
+                          double delta, const double q_start[], const double p[]);
 /* The starts return OK, BAD_INPUT (a non-finite point, q_start or p; a zero axis or a
  * start on it) or BAD_TIMING. task_traj_step advances the IK state; returns UR5_OK,
  * UR5_DAMPED (near-singular inverse) or an IK status (qd holds the last solution, at
  * rest). After a failed start it returns that status and holds the start: qd = q_start,
  * rd = the start point, velocities and accelerations 0. */
-int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], double ddqd[], double rd[3], double drd[3], double ddrd[3]);
+int ur5_task_traj_step(ur5_task_traj *tr, double t, double qd[], double dqd[], double ddqd[],
+                       double rd[3], double drd[3], double ddrd[3]);
 
 #ifdef __cplusplus
 }

@@ -147,8 +147,10 @@ const char *const ur5_fixed_base_regressor_names[UR5_FIXED_NB] = {
     "zz6"
 };
 
-const double ur5_fixed_q_lower[UR5_FIXED_NQ] = { -6.28318530718, -6.28318530718, -3.14159265359, -6.28318530718, -6.28318530718, -6.28318530718 };
-const double ur5_fixed_q_upper[UR5_FIXED_NQ] = { 6.28318530718, 6.28318530718, 3.14159265359, 6.28318530718, 6.28318530718, 6.28318530718 };
+const double ur5_fixed_q_lower[UR5_FIXED_NQ] = { -6.28318530718, -6.28318530718, -3.14159265359,
+                                                 -6.28318530718, -6.28318530718, -6.28318530718 };
+const double ur5_fixed_q_upper[UR5_FIXED_NQ] = { 6.28318530718, 6.28318530718, 3.14159265359,
+                                                 6.28318530718, 6.28318530718, 6.28318530718 };
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -4343,7 +4345,8 @@ void ur5_fixed_base_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_
     out[215] = x300;
 }
 
-void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1])
+void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                            double out[1])
 {
     static const int rows[UR5_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
     double jac[6 * UR5_FIXED_NQ];
@@ -4358,7 +4361,8 @@ void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIX
     out[0] = robogen_lu_det(UR5_FIXED_NTASK, a);
 }
 
-void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1])
+void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                              double out[1])
 {
     static const int rows[UR5_FIXED_NTASK] = { 0, 1, 2, 3, 4, 5 };
     double jac[6 * UR5_FIXED_NQ];
@@ -4641,11 +4645,14 @@ static void ur5_fixed_forward_dynamics_unchecked(const double q[UR5_FIXED_NQ], c
     pivots[5] = fd_d0;
 }
 
-int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ], const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ])
+int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                               const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                               double out[UR5_FIXED_NQ])
 {
     double pivots[UR5_FIXED_NQ];
     int i, status = UR5_FIXED_OK;
-    if (!robogen_all_finite(UR5_FIXED_NQ, q) || !robogen_all_finite(UR5_FIXED_NQ, dq) || !robogen_all_finite(UR5_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(UR5_FIXED_NQ, q) || !robogen_all_finite(UR5_FIXED_NQ, dq)
+        || !robogen_all_finite(UR5_FIXED_NQ, tau)) {
         status = UR5_FIXED_BAD_INPUT;
     } else {
         ur5_fixed_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -4656,7 +4663,8 @@ int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5
             status = UR5_FIXED_NOT_POSITIVE;
             break;
         default:
-            status = UR5_FIXED_NOT_FINITE;  /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            /* M, bias or ddq overflowed (a huge dq, a denormal mass) */
+            status = UR5_FIXED_NOT_FINITE;
             break;
         }
     }
@@ -4668,14 +4676,19 @@ int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5
     return status;
 }
 
-int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ], const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[3*UR5_FIXED_NQ*UR5_FIXED_NQ])
+int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ],
+                                           const double dq[UR5_FIXED_NQ],
+                                           const double tau[UR5_FIXED_NQ],
+                                           const double p[UR5_FIXED_NP],
+                                           double out[3*UR5_FIXED_NQ*UR5_FIXED_NQ])
 {
     double mass_bias[UR5_FIXED_NQ * (UR5_FIXED_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + UR5_FIXED_NQ * UR5_FIXED_NQ;
     double ddq[UR5_FIXED_NQ];
     int i, k, status = UR5_FIXED_OK;
-    if (!robogen_all_finite(UR5_FIXED_NQ, q) || !robogen_all_finite(UR5_FIXED_NQ, dq) || !robogen_all_finite(UR5_FIXED_NQ, tau)) {
+    if (!robogen_all_finite(UR5_FIXED_NQ, q) || !robogen_all_finite(UR5_FIXED_NQ, dq)
+        || !robogen_all_finite(UR5_FIXED_NQ, tau)) {
         status = UR5_FIXED_BAD_INPUT;
     } else {
         ur5_fixed_mass_matrix_bias(q, dq, p, mass_bias);
@@ -4697,7 +4710,8 @@ int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ], const d
                 out[i] = 0.0;
             }
             for (k = 0; k < UR5_FIXED_NQ; ++k) {
-                out[2 * UR5_FIXED_NQ * UR5_FIXED_NQ + k * (UR5_FIXED_NQ + 1)] = 1.0;  /* the identity: M^-1 */
+                /* the identity: M^-1 */
+                out[2 * UR5_FIXED_NQ * UR5_FIXED_NQ + k * (UR5_FIXED_NQ + 1)] = 1.0;
             }
             /* one solve with the factor per column: -M^-1 d tau / d q, -M^-1 d tau / d dq, M^-1 */
             for (k = 0; k < 3 * UR5_FIXED_NQ; ++k) {
@@ -4716,7 +4730,8 @@ int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ], const d
     return status;
 }
 
-static double ur5_fixed_position_error(const double target[3], const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double e[3])
+static double ur5_fixed_position_error(const double target[3], const double q[UR5_FIXED_NQ],
+                                       const double p[UR5_FIXED_NP], double e[3])
 {
     double r[3];
     ur5_fixed_position(q, p, r);
@@ -4726,7 +4741,9 @@ static double ur5_fixed_position_error(const double target[3], const double q[UR
     return robogen_norm(3, e);
 }
 
-int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], int max_iterations, double tolerance, double q[UR5_FIXED_NQ], double *residual)
+int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ],
+                         const double p[UR5_FIXED_NP], int max_iterations, double tolerance,
+                         double q[UR5_FIXED_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[UR5_FIXED_NQ];
@@ -4734,7 +4751,8 @@ int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ], 
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(UR5_FIXED_NQ, q0) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(UR5_FIXED_NQ, q0)
+        || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return UR5_FIXED_BAD_INPUT;
     }
@@ -4772,7 +4790,8 @@ int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ], 
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(UR5_FIXED_NQ, q)) {
-        return UR5_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return UR5_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? UR5_FIXED_OK : UR5_FIXED_NOT_CONVERGED;
 }
@@ -4871,7 +4890,8 @@ int ur5_fixed_ik_pose(const double target[16], const double q0[UR5_FIXED_NQ], co
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(UR5_FIXED_NQ, q)) {
-        return UR5_FIXED_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return UR5_FIXED_NOT_FINITE;
     }
     return norm <= tolerance ? UR5_FIXED_OK : UR5_FIXED_NOT_CONVERGED;
 }

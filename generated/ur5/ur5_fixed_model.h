@@ -432,7 +432,8 @@ void ur5_fixed_base_regressor(const double q[UR5_FIXED_NQ], const double dq[UR5_
  * partial pivoting of rows (x, y, z, rx, ry, rz) of the geometric Jacobian.
  *   out: 1x1
  */
-void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1]);
+void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                            double out[1]);
 
 /**
  * manipulability: w = sqrt(det(J J^T)) of the task Jacobian (I-47), rows
@@ -440,7 +441,8 @@ void ur5_fixed_jacobian_det(const double q[UR5_FIXED_NQ], const double p[UR5_FIX
  * factor of J J^T; 0 at a singular configuration.
  *   out: 1x1
  */
-void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[1]);
+void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                              double out[1]);
 
 /**
  * forward_dynamics: joint accelerations solving
@@ -453,7 +455,9 @@ void ur5_fixed_manipulability(const double q[UR5_FIXED_NQ], const double p[UR5_F
  *   returns UR5_FIXED_OK, UR5_FIXED_NOT_POSITIVE, UR5_FIXED_BAD_INPUT (an entry of q, dq, tau
  *   not finite) or UR5_FIXED_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ], const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[UR5_FIXED_NQ]);
+int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
+                               const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP],
+                               double out[UR5_FIXED_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -466,7 +470,11 @@ int ur5_fixed_forward_dynamics(const double q[UR5_FIXED_NQ], const double dq[UR5
  *   returns as forward_dynamics (UR5_FIXED_OK, UR5_FIXED_NOT_POSITIVE, UR5_FIXED_BAD_INPUT, UR5_FIXED_NOT_FINITE); out is
  *   then zero.
  */
-int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ], const double tau[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double out[3*UR5_FIXED_NQ*UR5_FIXED_NQ]);
+int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ],
+                                           const double dq[UR5_FIXED_NQ],
+                                           const double tau[UR5_FIXED_NQ],
+                                           const double p[UR5_FIXED_NP],
+                                           double out[3*UR5_FIXED_NQ*UR5_FIXED_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -479,7 +487,9 @@ int ur5_fixed_forward_dynamics_derivatives(const double q[UR5_FIXED_NQ], const d
  *   returns UR5_FIXED_OK, UR5_FIXED_NOT_CONVERGED, UR5_FIXED_BAD_INPUT (an entry of target, q0
  *   not finite; residual = inf) or UR5_FIXED_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], int max_iterations, double tolerance, double q[UR5_FIXED_NQ], double *residual);
+int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ],
+                         const double p[UR5_FIXED_NP], int max_iterations, double tolerance,
+                         double q[UR5_FIXED_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -502,7 +512,10 @@ int ur5_fixed_ik_numeric(const double target[3], const double q0[UR5_FIXED_NQ], 
  *   entry of q0 not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or UR5_FIXED_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int ur5_fixed_ik_pose(const double target[16], const double q0[UR5_FIXED_NQ], const double p[UR5_FIXED_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[UR5_FIXED_NQ], double *residual);
+int ur5_fixed_ik_pose(const double target[16], const double q0[UR5_FIXED_NQ],
+                      const double p[UR5_FIXED_NP], double w_position, double w_orientation,
+                      int max_iterations, double tolerance, double q[UR5_FIXED_NQ],
+                      double *residual);
 
 #ifdef __cplusplus
 }

@@ -171,7 +171,12 @@
 #define H_TRAJ_LINE_P_P 5 /* P [UR5_NP] */
 #define H_TRAJ_LINE_P_TS 6 /* TS [1] */
 
-extern const sl_methods sfun_ur5_plant_methods, sfun_ur5_pd_methods, sfun_ur5_pid_methods, sfun_ur5_ctc_methods, sfun_ur5_adaptive_methods, sfun_ur5_rls_methods, sfun_ur5_dpid_methods, sfun_ur5_ctc_task_methods, sfun_ur5_ctc_pose_methods, sfun_ur5_cascade_methods, sfun_ur5_traj_free_methods, sfun_ur5_traj_circle_methods, sfun_ur5_traj_via_methods, sfun_ur5_traj_excitation_methods, sfun_ur5_traj_line_methods;
+extern const sl_methods sfun_ur5_plant_methods, sfun_ur5_pd_methods, sfun_ur5_pid_methods,
+                        sfun_ur5_ctc_methods, sfun_ur5_adaptive_methods, sfun_ur5_rls_methods,
+                        sfun_ur5_dpid_methods, sfun_ur5_ctc_task_methods, sfun_ur5_ctc_pose_methods,
+                        sfun_ur5_cascade_methods, sfun_ur5_traj_free_methods,
+                        sfun_ur5_traj_circle_methods, sfun_ur5_traj_via_methods,
+                        sfun_ur5_traj_excitation_methods, sfun_ur5_traj_line_methods;
 #define h_plant_methods sfun_ur5_plant_methods
 #define h_pd_methods sfun_ur5_pd_methods
 #define h_pid_methods sfun_ur5_pid_methods

@@ -145,8 +145,10 @@ const char *const ur5_base_regressor_names[UR5_NB] = {
     "zz6"
 };
 
-const double ur5_q_lower[UR5_NQ] = { -6.28318530718, -6.28318530718, -3.14159265359, -6.28318530718, -6.28318530718, -6.28318530718 };
-const double ur5_q_upper[UR5_NQ] = { 6.28318530718, 6.28318530718, 3.14159265359, 6.28318530718, 6.28318530718, 6.28318530718 };
+const double ur5_q_lower[UR5_NQ] = { -6.28318530718, -6.28318530718, -3.14159265359, -6.28318530718,
+                                     -6.28318530718, -6.28318530718 };
+const double ur5_q_upper[UR5_NQ] = { 6.28318530718, 6.28318530718, 3.14159265359, 6.28318530718,
+                                     6.28318530718, 6.28318530718 };
 
 /**
  * tool_pose: tool pose R T_E = base * 0T_n * tool (I-12) [m (translation), 1 (rotation)]
@@ -5199,11 +5201,13 @@ static void ur5_forward_dynamics_unchecked(const double q[UR5_NQ], const double 
     pivots[5] = fd_d0;
 }
 
-int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ])
+int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ],
+                         const double p[UR5_NP], double out[UR5_NQ])
 {
     double pivots[UR5_NQ];
     int i, status = UR5_OK;
-    if (!robogen_all_finite(UR5_NQ, q) || !robogen_all_finite(UR5_NQ, dq) || !robogen_all_finite(UR5_NQ, tau) || !robogen_all_finite(UR5_NP, p)) {
+    if (!robogen_all_finite(UR5_NQ, q) || !robogen_all_finite(UR5_NQ, dq)
+        || !robogen_all_finite(UR5_NQ, tau) || !robogen_all_finite(UR5_NP, p)) {
         status = UR5_BAD_INPUT;
     } else {
         ur5_forward_dynamics_unchecked(q, dq, tau, p, out, pivots);
@@ -5226,14 +5230,17 @@ int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const 
     return status;
 }
 
-int ur5_forward_dynamics_derivatives(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ], const double p[UR5_NP], double out[3*UR5_NQ*UR5_NQ])
+int ur5_forward_dynamics_derivatives(const double q[UR5_NQ], const double dq[UR5_NQ],
+                                     const double tau[UR5_NQ], const double p[UR5_NP],
+                                     double out[3*UR5_NQ*UR5_NQ])
 {
     double mass_bias[UR5_NQ * (UR5_NQ + 1)];
     double *mass = mass_bias;
     const double *bias = mass_bias + UR5_NQ * UR5_NQ;
     double ddq[UR5_NQ];
     int i, k, status = UR5_OK;
-    if (!robogen_all_finite(UR5_NQ, q) || !robogen_all_finite(UR5_NQ, dq) || !robogen_all_finite(UR5_NQ, tau) || !robogen_all_finite(UR5_NP, p)) {
+    if (!robogen_all_finite(UR5_NQ, q) || !robogen_all_finite(UR5_NQ, dq)
+        || !robogen_all_finite(UR5_NQ, tau) || !robogen_all_finite(UR5_NP, p)) {
         status = UR5_BAD_INPUT;
     } else {
         ur5_mass_matrix_bias(q, dq, p, mass_bias);
@@ -5274,7 +5281,8 @@ int ur5_forward_dynamics_derivatives(const double q[UR5_NQ], const double dq[UR5
     return status;
 }
 
-static double ur5_position_error(const double target[3], const double q[UR5_NQ], const double p[UR5_NP], double e[3])
+static double ur5_position_error(const double target[3], const double q[UR5_NQ],
+                                 const double p[UR5_NP], double e[3])
 {
     double r[3];
     ur5_position(q, p, r);
@@ -5284,7 +5292,8 @@ static double ur5_position_error(const double target[3], const double q[UR5_NQ],
     return robogen_norm(3, e);
 }
 
-int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double p[UR5_NP], int max_iterations, double tolerance, double q[UR5_NQ], double *residual)
+int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double p[UR5_NP],
+                   int max_iterations, double tolerance, double q[UR5_NQ], double *residual)
 {
     static const int position_rows[3] = { 0, 1, 2 };
     double e[3], e_new[3], y[3], a[9], cand[UR5_NQ];
@@ -5292,7 +5301,8 @@ int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double
     double lambda = 1e-3;
     double norm, norm_new;
     int i, k, iteration;
-    if (!robogen_all_finite(3, target) || !robogen_all_finite(UR5_NQ, q0) || !robogen_all_finite(UR5_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
+    if (!robogen_all_finite(3, target) || !robogen_all_finite(UR5_NQ, q0)
+        || !robogen_all_finite(UR5_NP, p) || max_iterations < 0 || !(tolerance > 0.0)) {
         *residual = INFINITY;
         return UR5_BAD_INPUT;
     }
@@ -5330,7 +5340,8 @@ int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(UR5_NQ, q)) {
-        return UR5_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return UR5_NOT_FINITE;
     }
     return norm <= tolerance ? UR5_OK : UR5_NOT_CONVERGED;
 }
@@ -5429,7 +5440,8 @@ int ur5_ik_pose(const double target[16], const double q0[UR5_NQ], const double p
     }
     *residual = norm;
     if (!isfinite(norm) || !robogen_all_finite(UR5_NQ, q)) {
-        return UR5_NOT_FINITE;  /* the kinematics overflowed, or the error is beyond the double range */
+        /* the kinematics overflowed, or the error is beyond the double range */
+        return UR5_NOT_FINITE;
     }
     return norm <= tolerance ? UR5_OK : UR5_NOT_CONVERGED;
 }

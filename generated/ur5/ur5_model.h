@@ -438,7 +438,8 @@ void ur5_manipulability(const double q[UR5_NQ], const double p[UR5_NP], double o
  *   returns UR5_OK, UR5_NOT_POSITIVE, UR5_BAD_INPUT (an entry of q, dq, tau or p
  *   not finite) or UR5_NOT_FINITE (M, bias or ddq overflowed); out is then zero.
  */
-int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ], const double p[UR5_NP], double out[UR5_NQ]);
+int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ],
+                         const double p[UR5_NP], double out[UR5_NQ]);
 
 /**
  * forward_dynamics_derivatives: [d ddq / d q, d ddq / d dq, d ddq / d tau] of forward_dynamics:
@@ -451,7 +452,9 @@ int ur5_forward_dynamics(const double q[UR5_NQ], const double dq[UR5_NQ], const 
  *   returns as forward_dynamics (UR5_OK, UR5_NOT_POSITIVE, UR5_BAD_INPUT, UR5_NOT_FINITE); out is
  *   then zero.
  */
-int ur5_forward_dynamics_derivatives(const double q[UR5_NQ], const double dq[UR5_NQ], const double tau[UR5_NQ], const double p[UR5_NP], double out[3*UR5_NQ*UR5_NQ]);
+int ur5_forward_dynamics_derivatives(const double q[UR5_NQ], const double dq[UR5_NQ],
+                                     const double tau[UR5_NQ], const double p[UR5_NP],
+                                     double out[3*UR5_NQ*UR5_NQ]);
 
 /**
  * ik_numeric: position inverse kinematics by damped least squares from q0,
@@ -464,7 +467,8 @@ int ur5_forward_dynamics_derivatives(const double q[UR5_NQ], const double dq[UR5
  *   returns UR5_OK, UR5_NOT_CONVERGED, UR5_BAD_INPUT (an entry of target, q0 or p
  *   not finite; residual = inf) or UR5_NOT_FINITE (the kinematics or |error| overflowed).
  */
-int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double p[UR5_NP], int max_iterations, double tolerance, double q[UR5_NQ], double *residual);
+int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double p[UR5_NP],
+                   int max_iterations, double tolerance, double q[UR5_NQ], double *residual);
 
 /**
  * ik_pose: full pose inverse kinematics by damped least squares (Levenberg-Marquardt,
@@ -487,7 +491,9 @@ int ur5_ik_numeric(const double target[3], const double q0[UR5_NQ], const double
  *   entry of q0 or p not finite, a bad weight, max_iterations < 0 or tolerance <= 0; residual = inf,
  *   q untouched) or UR5_NOT_FINITE (the kinematics or |e| overflowed).
  */
-int ur5_ik_pose(const double target[16], const double q0[UR5_NQ], const double p[UR5_NP], double w_position, double w_orientation, int max_iterations, double tolerance, double q[UR5_NQ], double *residual);
+int ur5_ik_pose(const double target[16], const double q0[UR5_NQ], const double p[UR5_NP],
+                double w_position, double w_orientation, int max_iterations, double tolerance,
+                double q[UR5_NQ], double *residual);
 
 #ifdef __cplusplus
 }

@@ -22,6 +22,7 @@ from ..derive.model import DRIVE_COLUMNS
 from ..outputs import manifest_fields, replace_folder
 from .blocks import BlocksPlan
 from .kernels import ModelPlan
+from .layout import wrap_c_lines
 from .sfunctions import InterfaceMacro, SFunctionPlan, parameter_macros
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -56,9 +57,12 @@ class RenderedFile:
 
 
 def render_template(template: str, **context: object) -> str:
-    """Render ``templates/<template>`` with ``context`` (strings and records)."""
+    """Render ``templates/<template>`` with ``context`` (strings and records);
+    C (``*.c.jinja``, ``*.h.jinja``) with its long lines broken
+    (:func:`~generator.emit.layout.wrap_c_lines`)."""
     env = environment()
-    return env.get_template(template).render(template=f"templates/{template}", **context)
+    text = env.get_template(template).render(template=f"templates/{template}", **context)
+    return wrap_c_lines(text) if template.endswith((".c.jinja", ".h.jinja")) else text
 
 
 def numeric_header() -> RenderedFile:

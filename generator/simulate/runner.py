@@ -32,12 +32,12 @@ from typing import TYPE_CHECKING
 
 from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_executable
 from ..errors import GeneratorError
+from ..native.models import ModelSource, model_source
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
 from .plan import RunInfo, RunPlan
 
 if TYPE_CHECKING:  # the scenario's records import SymPy: a plan runs without them
     from ..describe.robot import RobotDescription
-    from ..native.models import ModelSource
     from .scenario import Scenario
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -59,8 +59,6 @@ def build_harness(desc: RobotDescription, source: ModelSource | None = None,
     :func:`generator.native.models.model_source`; ``flags`` replace the
     optimisation flags (e.g. :data:`~generator.emit.toolchain.SANITIZE_FLAGS`)."""
     if source is None:
-        from ..native.models import model_source
-
         source = model_source(desc)
     return compile_harness(desc.name, source.folder, flags)
 
@@ -237,7 +235,6 @@ def scenario_harness(scenario: Scenario) -> tuple[Path, ModelSource]:
     no C of their own: the robot file's generated C serves, and every
     variant of a scenario (a ``sweep``) shares one binary."""
     from ..describe.overlay import plain_description
-    from ..native.models import model_source
 
     plain = plain_description(scenario.robot)
     source = model_source(plain)
