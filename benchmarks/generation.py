@@ -92,14 +92,15 @@ class _Progress:
 def _render_with(path: Path, model, checked):
     """``render_robot(path)`` with the derivation and the checks already
     done: the pipeline's own planning and rendering, timed apart. Returns
-    (files, the runtime model plan, {"plan": seconds in plan_model (both
-    variants), "blocks": seconds in plan_blocks (controller gains)})."""
+    (files, the runtime model plan, {"plan": wall seconds in plan_variants (both
+    variants, at once on two cores), "blocks": seconds in plan_blocks (controller gains)})."""
     import generator.emit.pipeline as pipeline
 
-    for name in ("derive_model", "check_model", "plan_model", "render_robot"):
+    for name in ("derive_model", "check_model", "plan_variants", "render_robot"):
         if not hasattr(pipeline, name):
             raise RuntimeError(f"generator.emit.pipeline has no {name}: update benchmarks/generation.py")
-    saved = {name: getattr(pipeline, name) for name in ("derive_model", "check_model", "plan_model", "plan_blocks")
+    saved = {name: getattr(pipeline, name) for name in ("derive_model", "check_model", "plan_variants",
+                                                        "plan_blocks")
              if hasattr(pipeline, name)}
     plans: list[tuple[dict, object]] = []
     seconds = {"plan": 0.0, "blocks": 0.0}
@@ -116,7 +117,7 @@ def _render_with(path: Path, model, checked):
 
     pipeline.derive_model = lambda desc, **kwargs: model
     pipeline.check_model = lambda derived, **kwargs: checked
-    pipeline.plan_model = timed("plan", saved["plan_model"], plans)
+    pipeline.plan_variants = timed("plan", saved["plan_variants"], plans)
     if "plan_blocks" in saved:
         pipeline.plan_blocks = timed("blocks", saved["plan_blocks"])
     try:
@@ -124,7 +125,7 @@ def _render_with(path: Path, model, checked):
     finally:
         for name, value in saved.items():
             setattr(pipeline, name, value)
-    runtime = next(plan for kwargs, plan in plans if not kwargs.get("specialise"))
+    runtime = plans[0][1][0]  # plan_variants returns (runtime, specialised)
     return files, runtime, seconds
 
 

@@ -7,17 +7,21 @@ the final write.
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import DescriptionError, ModelCheckError
-from ..verify.checks import check_model
+from ..verify.checks import CheckedModel, check_model
 from ..describe.loader import load_description
 from ..describe.overlay import ParameterOverlay, apply_overlay
 from ..derive.model import derive_model
 from .blocks import plan_blocks
-from .kernels import plan_model
+from .kernels import ModelPlan, plan_model
 from .render import (ROOT, RenderedFile, manifest, numeric_header, render_blocks, render_harness_binding,
                      render_model, render_sfunctions, write_files)
 from ..outputs import prune_folders
@@ -49,6 +53,52 @@ def specialised_prefix(robot: str) -> str:
 
 #: The stages of :func:`regenerate`, in order (the names ``stage`` is called with).
 STAGES = ("derive", "check", "plan", "render", "write")
+#: ``ROBOGEN_JOBS=1`` plans the two model variants one after the other in this process.
+JOBS_ENV = "ROBOGEN_JOBS"
+
+#: The specialised variant's arguments, read by the forked planning process (a fork
+#: inherits them: the checked model is never pickled).
+_FORKED: tuple[CheckedModel, str, str] | None = None
+
+
+def _plan_forked() -> ModelPlan:
+    assert _FORKED is not None
+    checked, source, prefix = _FORKED
+    return plan_model(checked, source=source, specialise=True, prefix=prefix)
+
+
+def _second_core() -> bool:
+    """Whether a second process may plan: a second core, fork, no daemon process
+    (a pool's or a dask worker, which may not have children), ``ROBOGEN_JOBS`` not 1."""
+    if os.environ.get(JOBS_ENV, "").strip() == "1" or multiprocessing.current_process().daemon:
+        return False
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return False
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return cores >= 2
+
+
+def plan_variants(checked: CheckedModel, *, source: str) -> tuple[ModelPlan, ModelPlan]:
+    """The runtime-parameter plan and the specialised one (:func:`plan_model`),
+    the second in a forked process while this one plans the first when the
+    machine has a second core (each plan a pure function of the model: the
+    same plans either way; a plan is small, strings and records)."""
+    global _FORKED
+    prefix = specialised_prefix(checked.model.desc.name)
+    if not _second_core():
+        return (plan_model(checked, source=source),
+                plan_model(checked, source=source, specialise=True, prefix=prefix))
+    _FORKED = (checked, source, prefix)
+    try:
+        with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork")) as pool:
+            fixed = pool.submit(_plan_forked)
+            plan = plan_model(checked, source=source)
+            try:
+                return plan, fixed.result()
+            except BrokenProcessPool:  # the child died (killed, out of memory): plan it here
+                return plan, plan_model(checked, source=source, specialise=True, prefix=prefix)
+    finally:
+        _FORKED = None
 
 
 def render_robot(path: Path, *, samples: int = 50, overlay: ParameterOverlay | None = None,
@@ -70,8 +120,7 @@ def render_robot(path: Path, *, samples: int = 50, overlay: ParameterOverlay | N
             from None
     source = provenance_path(path)
     step("plan")
-    plan = plan_model(checked, source=source)
-    fixed = plan_model(checked, source=source, specialise=True, prefix=specialised_prefix(desc.name))
+    plan, fixed = plan_variants(checked, source=source)
     files = [numeric_header()]
     files += render_model(plan)
     files += render_model(fixed)
