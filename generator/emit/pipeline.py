@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import threading
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -69,8 +70,12 @@ def _plan_forked() -> ModelPlan:
 
 def _second_core() -> bool:
     """Whether a second process may plan: a second core, fork, no daemon process
-    (a pool's or a dask worker, which may not have children), ``ROBOGEN_JOBS`` not 1."""
+    (a pool's or a dask worker, which may not have children), the main thread
+    (a fork from another thread could inherit a lock some thread holds),
+    ``ROBOGEN_JOBS`` not 1."""
     if os.environ.get(JOBS_ENV, "").strip() == "1" or multiprocessing.current_process().daemon:
+        return False
+    if threading.current_thread() is not threading.main_thread():
         return False
     if "fork" not in multiprocessing.get_all_start_methods():
         return False
