@@ -5,7 +5,11 @@ path (the measure the thesis' trajectory tool plots, Fig. 4.1)."""
 
 from __future__ import annotations
 
+import os
+import threading
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -39,48 +43,42 @@ def _joint_grid(n: int, title: str):
     return fig, axes[:, 0]
 
 
-def write_figures(info: RunInfo, log: dict[str, np.ndarray], out: Path) -> list[str]:
-    """Write the PNG figures of the run ``info``; return their file names."""
-    n = info.dof
-    t = log["t"]
-    label = f"{info.name} ({info.figure})" if info.figure else info.name
-    names = []
-
-    fig, axes = _joint_grid(n, f"{label}: desired and actual joint positions")
+def _joints(info: RunInfo, log: dict[str, np.ndarray], label: str):
+    fig, axes = _joint_grid(info.dof, f"{label}: desired and actual joint positions")
     for i, ax in enumerate(axes, start=1):
-        ax.plot(t, log[f"qd{i}"], "--", label="desired")
-        ax.plot(t, log[f"q{i}"], label="actual")
+        ax.plot(log["t"], log[f"qd{i}"], "--", label="desired")
+        ax.plot(log["t"], log[f"q{i}"], label="actual")
         ax.set_ylabel(f"q{i} (rad)")
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    fig.savefig(out / "joints.png", dpi=90)
-    plt.close(fig)
-    names.append("joints.png")
+    return fig
 
-    fig, axes = _joint_grid(n, f"{label}: tracking errors qd - q")
+
+def _errors(info: RunInfo, log: dict[str, np.ndarray], label: str):
+    fig, axes = _joint_grid(info.dof, f"{label}: tracking errors qd - q")
     for i, ax in enumerate(axes, start=1):
-        ax.plot(t, log[f"qd{i}"] - log[f"q{i}"])
+        ax.plot(log["t"], log[f"qd{i}"] - log[f"q{i}"])
         ax.set_ylabel(f"e{i} (rad)")
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("t (s)")
-    fig.savefig(out / "errors.png", dpi=90)
-    plt.close(fig)
-    names.append("errors.png")
+    return fig
 
-    fig, axes = _joint_grid(n, f"{label}: control torque and motor current")
+
+def _control(info: RunInfo, log: dict[str, np.ndarray], label: str):
+    fig, axes = _joint_grid(info.dof, f"{label}: control torque and motor current")
     for i, ax in enumerate(axes, start=1):
-        ax.plot(t, log[f"u{i}"], label="torque command (N m)")
+        ax.plot(log["t"], log[f"u{i}"], label="torque command (N m)")
         if np.any(log[f"i{i}"]):
-            ax.plot(t, log[f"i{i}"], label="current (A)")
+            ax.plot(log["t"], log[f"i{i}"], label="current (A)")
         ax.set_ylabel(f"joint {i}")
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    fig.savefig(out / "control.png", dpi=90)
-    plt.close(fig)
-    names.append("control.png")
+    return fig
 
+
+def _path(info: RunInfo, log: dict[str, np.ndarray], label: str):
     fig = plt.figure(figsize=(6, 5))
     ax = fig.add_subplot(projection="3d")
     ax.plot(log["rdx"], log["rdy"], log["rdz"], "--", label="desired")
@@ -98,26 +96,73 @@ def write_figures(info: RunInfo, log: dict[str, np.ndarray], out: Path) -> list[
     ax.legend(fontsize=8)
     ax.set_title(f"{label}: end-effector path", fontsize=10)
     fig.subplots_adjust(left=0.0, right=0.95, bottom=0.03, top=0.93)
-    fig.savefig(out / "path.png", dpi=90)
-    plt.close(fig)
-    names.append("path.png")
+    return fig
 
+
+def _manipulability(info: RunInfo, log: dict[str, np.ndarray], label: str):
     fig, ax = plt.subplots(figsize=(7, 2.6))
-    ax.plot(t, log["w"])
+    ax.plot(log["t"], log["w"])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("w")
     ax.set_title(f"{label}: manipulability w = sqrt(det(J J^T)) along the path", fontsize=10)
     ax.grid(True, alpha=0.3)
     _fixed_margins(fig)
-    fig.savefig(out / "manipulability.png", dpi=90)
-    plt.close(fig)
-    names.append("manipulability.png")
+    return fig
+
+
+#: A figure: its file name and the function that draws it from (run, log, label).
+Figure = tuple[str, Callable[[RunInfo, dict[str, np.ndarray], str], Any]]
+
+
+def _figures(log: dict[str, np.ndarray]) -> list[Figure]:
+    """The figures of a log, in the order ``summary.json`` lists them."""
+    figures: list[Figure] = [("joints.png", _joints), ("errors.png", _errors), ("control.png", _control),
+                             ("path.png", _path), ("manipulability.png", _manipulability)]
     if "theta1" in log or "rls1" in log:
-        names.append(_estimates_figure(info, log, label, out))
-    return names
+        figures.append(("estimates.png", _estimates))
+    return figures
 
 
-def _estimates_figure(info: RunInfo, log: dict[str, np.ndarray], label: str, out: Path) -> str:
+def _write(figures: list[Figure], info: RunInfo, log: dict[str, np.ndarray], label: str, out: Path) -> None:
+    for name, draw in figures:
+        fig = draw(info, log, label)
+        fig.savefig(out / name, dpi=90)
+        plt.close(fig)
+
+
+def _second_process() -> bool:
+    """Whether a forked process may draw half the figures: fork, a second core, the main thread."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return hasattr(os, "fork") and cores >= 2 and threading.current_thread() is threading.main_thread()
+
+
+def write_figures(info: RunInfo, log: dict[str, np.ndarray], out: Path, *, fork: bool | None = None) -> list[str]:
+    """Write the PNG figures of the run ``info`` into ``out``; return their file
+    names. With a second core (``fork`` None) a forked process draws every
+    other figure meanwhile (Agg draws the same bytes in either process); if it
+    fails, this process draws its figures too."""
+    label = f"{info.name} ({info.figure})" if info.figure else info.name
+    figures = _figures(log)
+    mine, theirs = figures[0::2], figures[1::2]
+    child = os.fork() if (_second_process() if fork is None else fork) and theirs else -1
+    if child == 0:  # pragma: no cover - the forked process, which leaves by os._exit
+        status = 1
+        try:
+            _write(theirs, info, log, label, out)
+            status = 0
+        finally:
+            os._exit(status)
+    if child < 0:
+        mine, theirs = figures, []
+    _write(mine, info, log, label, out)
+    if child > 0:
+        _, status = os.waitpid(child, 0)
+        if status != 0:
+            _write(theirs, info, log, label, out)
+    return [name for name, _ in figures]
+
+
+def _estimates(info: RunInfo, log: dict[str, np.ndarray], label: str):
     """The payload estimates over time (the adaptive controller's, the RLS
     estimator's), with the plant's payload (its parameter events) as the reference."""
     fig, ax = plt.subplots(figsize=(7, 2.6))
@@ -136,6 +181,4 @@ def _estimates_figure(info: RunInfo, log: dict[str, np.ndarray], label: str, out
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     _fixed_margins(fig)
-    fig.savefig(out / "estimates.png", dpi=90)
-    plt.close(fig)
-    return "estimates.png"
+    return fig
