@@ -12,7 +12,8 @@ import os
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 #: Strict ISO C99: generated code compiles without a single warning.
@@ -53,7 +54,44 @@ def build_digest(command: list[str], folder: Path, files: Iterable[Path], extra:
 
 
 class BuildFailed(Exception):
-    """The compiler rejected a build (the message: its last line of output)."""
+    """The compiler rejected a build (the message: its first error line, else its last line of output)."""
+
+
+def _failure(result: subprocess.CompletedProcess[str]) -> BuildFailed:
+    lines = result.stderr.strip().splitlines()
+    first_error = next((line for line in lines if "error" in line), None)
+    return BuildFailed(first_error or (lines[-1] if lines else f"exit status {result.returncode}"))
+
+
+def compile_and_link(compiler: str, flags: Sequence[str], sources: Sequence[Path], libraries: Sequence[str],
+                     binary: Path) -> Path:
+    """``compiler flags sources -o binary libraries``, with each source compiled
+    to its object at once on every core (``-c``, threads waiting on the
+    compilers) and the objects then linked with the same flags, into place as
+    :func:`compile_executable` does; the objects live in a temporary folder
+    beside ``binary``, removed after.
+
+    Raises:
+        BuildFailed: the compiler failed (the first failing source's message).
+    """
+    binary.parent.mkdir(parents=True, exist_ok=True)
+    objects = Path(tempfile.mkdtemp(dir=binary.parent, prefix=f".{binary.name}.", suffix=".objects"))
+    try:
+        outputs = [objects / f"{k}_{source.stem}.o" for k, source in enumerate(sources)]
+
+        def compile_one(k: int) -> subprocess.CompletedProcess[str]:
+            return subprocess.run([compiler, *flags, "-c", str(sources[k]), "-o", str(outputs[k])],
+                                  capture_output=True, text=True)
+
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+        with ThreadPoolExecutor(max_workers=max(1, min(cores, len(sources)))) as pool:
+            results = list(pool.map(compile_one, range(len(sources))))
+        for result in results:
+            if result.returncode != 0:
+                raise _failure(result)
+        return compile_executable(lambda out: [compiler, *flags, *map(str, outputs), "-o", out, *libraries], binary)
+    finally:
+        shutil.rmtree(objects, ignore_errors=True)
 
 
 def compile_executable(command: Callable[[str], list[str]], binary: Path) -> Path:
@@ -72,7 +110,7 @@ def compile_executable(command: Callable[[str], list[str]], binary: Path) -> Pat
     try:
         result = subprocess.run(command(temporary), capture_output=True, text=True)
         if result.returncode != 0:
-            raise BuildFailed((result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1])
+            raise _failure(result)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(temporary, 0o777 & ~umask)

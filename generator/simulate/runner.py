@@ -30,7 +30,7 @@ import numpy as np
 
 from typing import TYPE_CHECKING
 
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_executable
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_and_link
 from ..errors import GeneratorError
 from ..native.models import ModelSource, model_source
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
@@ -73,16 +73,16 @@ def compile_harness(robot: str, folder: Path, flags: tuple[str, ...] = OPTIMISE_
     if compiler is None:
         raise SimulationError("no C compiler found (install gcc)")
 
-    def command(out: str) -> list[str]:
-        return [compiler, *STRICT_FLAGS, *flags, "-DSL_LITE", f'-DH_BINDING="{robot}_harness.h"',
-                f"-I{ROOT / 'sfunctions'}", f"-I{folder}", *map(str, sources), "-o", out, "-lm"]
-
-    target_dir = ROOT / "build" / "harness" / f"{robot}-{build_digest(command('OUT'), folder, sources + headers)}"
+    cflags = [*STRICT_FLAGS, *flags, "-DSL_LITE", f'-DH_BINDING="{robot}_harness.h"', f"-I{ROOT / 'sfunctions'}",
+              f"-I{folder}"]
+    # the build's name: the hash of the one command that compiles it all, and of the files
+    command = [compiler, *cflags, *map(str, sources), "-o", "OUT", "-lm"]
+    target_dir = ROOT / "build" / "harness" / f"{robot}-{build_digest(command, folder, sources + headers)}"
     binary = target_dir / "harness"
     if binary.is_file():
         return binary
     try:
-        return compile_executable(command, binary)
+        return compile_and_link(compiler, cflags, sources, ["-lm"], binary)
     except BuildFailed as exc:
         raise SimulationError(f"building the harness failed: {exc}") from None
 
