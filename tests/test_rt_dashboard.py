@@ -276,10 +276,14 @@ def test_kp_change_recorded_at_its_sample_and_changes_the_response(dashboard, re
     row, ref = (np.array(x[k].split(","), dtype=float) for x in (ours, theirs))
     assert row[0] == pytest.approx(t_kp, abs=1e-12)
     # the PID's proportional term by hand: u2 moves by (Kp_new - Kp_old) * (qd2 - q2) at that sample
-    e2 = row[header.index("qd2")] - row[header.index("q2")]
-    du = row[header.index("u2")] - ref[header.index("u2")]
-    assert abs(e2) > 1e-6
-    assert du == pytest.approx((KP_FACTOR - 1.0) * dashboard["kp2_old"] * e2, rel=1e-6)
+    qd2, q2, u2, u2_ref = row[header.index("qd2")], row[header.index("q2")], row[header.index("u2")], \
+        ref[header.index("u2")]
+    e2, du, dkp = qd2 - q2, u2 - u2_ref, (KP_FACTOR - 1.0) * dashboard["kp2_old"]
+    # the log holds these columns to 12 significant digits: the check's tolerance is their rounding (the
+    # change may come late in the motion, where the tracking error is small, as the browser's click lands)
+    rounding = 1e-11 * (abs(dkp) * (abs(qd2) + abs(q2)) + abs(u2) + abs(u2_ref))
+    assert abs(dkp * e2) > 100.0 * rounding, (t_kp, e2)  # a tracking error the log resolves
+    assert du == pytest.approx(dkp * e2, rel=1e-9, abs=rounding)
     # the closed loop, until the next change (the goal): joint 2's own loop changed, so its motion
     # leaves the reference's, and the other joints follow only through the coupling
     t_goal = next(e[0] for e in events if e[1] == "goal_x")
