@@ -1124,7 +1124,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise UsageError("--seed and --spread need --samples N (Monte Carlo draws)")
     plan = plan_sweep(args.scenario, axes, samples=args.samples or 0, seed=args.seed or 0,
                       spread=0.2 if args.spread is None else args.spread)
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    from .machine import usable_cores
+
+    cores = usable_cores()
     workers = args.workers or cores
     where = f"the cluster at {args.scheduler}" if args.scheduler else f"{workers} local worker processes"
     start = time.perf_counter()

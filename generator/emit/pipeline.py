@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import DescriptionError, ModelCheckError
+from ..machine import usable_cores
 from ..verify.checks import CheckedModel, check_model
 from ..describe.loader import load_description
 from ..describe.overlay import ParameterOverlay, apply_overlay
@@ -79,7 +80,7 @@ def _second_core() -> bool:
         return False
     if "fork" not in multiprocessing.get_all_start_methods():
         return False
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    cores = usable_cores()
     return cores >= 2
 
 

@@ -16,6 +16,8 @@ from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from ..machine import usable_cores
+
 #: Strict ISO C99: generated code compiles without a single warning.
 STRICT_FLAGS = ("-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror")
 #: Optimisation of the harness and test builds.
@@ -83,7 +85,7 @@ def compile_and_link(compiler: str, flags: Sequence[str], sources: Sequence[Path
             return subprocess.run([compiler, *flags, "-c", str(sources[k]), "-o", str(outputs[k])],
                                   capture_output=True, text=True)
 
-        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+        cores = usable_cores()
         with ThreadPoolExecutor(max_workers=max(1, min(cores, len(sources)))) as pool:
             results = list(pool.map(compile_one, range(len(sources))))
         for result in results:

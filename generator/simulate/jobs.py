@@ -31,11 +31,11 @@ def load_job(path: str, overlay: str | None) -> RunPlan:
     plan = load_plan(stored)
     if plan is None:
         scenario = load_scenario_job(path, overlay)
-        from .runner import model_found, plan_of
+        from .runner import plan_and_source
 
-        plan, found = plan_of(scenario), model_found(scenario)
+        plan, source = plan_and_source(scenario)
         inputs = [Path(path), Path(scenario.robot.source)] + ([Path(overlay)] if overlay is not None else [])
-        store_plan(stored, replace(plan, model_origin=found), inputs)
+        store_plan(stored, replace(plan, model_origin=source.found), inputs)
     return plan
 
 

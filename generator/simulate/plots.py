@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from ..machine import usable_cores  # noqa: E402
 from .plan import RunInfo  # noqa: E402
 
 
@@ -132,7 +133,7 @@ def _write(figures: list[Figure], info: RunInfo, log: dict[str, np.ndarray], lab
 
 def _second_process() -> bool:
     """Whether a forked process may draw half the figures: fork, a second core, the main thread."""
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    cores = usable_cores()
     return hasattr(os, "fork") and cores >= 2 and threading.current_thread() is threading.main_thread()
 
 

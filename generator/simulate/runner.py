@@ -24,11 +24,9 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-
-from typing import TYPE_CHECKING
 
 from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_and_link
 from ..errors import GeneratorError
@@ -241,17 +239,18 @@ def scenario_harness(scenario: Scenario) -> tuple[Path, ModelSource]:
     return build_harness(plain, source), source
 
 
-def model_found(scenario: Scenario) -> str:
-    """How ``sim`` names the scenario's generated C when it uses it again."""
-    return scenario_harness(scenario)[1].found
-
-
 def plan_of(scenario: Scenario, *, loop_check: bool = True) -> RunPlan:
+    """The plan of a validated scenario (:func:`plan_and_source`)."""
+    return plan_and_source(scenario, loop_check=loop_check)[0]
+
+
+def plan_and_source(scenario: Scenario, *, loop_check: bool = True) -> tuple[RunPlan, ModelSource]:
     """The plan of a validated scenario: its harness configuration, its
     robot's generated C (generated now when missing, the harness built),
     and with ``loop_check`` the sampled loop check's warning (the check
     only warns: the thesis runs some unstable cases on purpose, and a
-    sweep looks for them)."""
+    sweep looks for them); and where that C is (``found`` names it when
+    a stored plan uses it again)."""
     from .config import harness_config
 
     warning = None
@@ -261,9 +260,10 @@ def plan_of(scenario: Scenario, *, loop_check: bool = True) -> RunPlan:
         loop = scenario_loop_check(scenario)
         warning = loop.warning() if loop is not None else None
     _, source = scenario_harness(scenario)
-    return RunPlan(info=run_info(scenario), config=tuple(harness_config(scenario)), model_folder=str(source.folder),
+    plan = RunPlan(info=run_info(scenario), config=tuple(harness_config(scenario)), model_folder=str(source.folder),
                    model_origin=source.origin, loop_warning=warning,
                    expected_log_bytes=scenario.expected_log_bytes)
+    return plan, source
 
 
 @dataclass(frozen=True)
