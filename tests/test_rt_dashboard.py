@@ -209,6 +209,7 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
         _wait(driver, "document.querySelector('#events').textContent.includes('pulse1')")
         facts["refresh_hz"] = driver.execute_script("return window.rtState.refreshHz")
         facts["draws"] = driver.execute_script("return window.rtState.draws")
+        facts["draw_ms"] = driver.execute_script("return window.rtState.drawMs / window.rtState.draws")
         driver.find_element("id", "apply-payload").click()  # 0.5 kg, then on
         driver.find_element("id", "payload").click()
         _wait(driver, "document.querySelector('#events').textContent.includes('payload_on')")
@@ -242,7 +243,8 @@ def dashboard(tmp_path_factory, scenario) -> dict[str, Any]:
 # ------------------------------------------------------------ browser tests
 
 def test_plot_receives_data(dashboard):
-    print(f"\nrt dashboard: {dashboard['samples']} samples plotted, redrawn at {dashboard['refresh_hz']:.1f} Hz; "
+    print(f"\nrt dashboard: {dashboard['samples']} samples plotted, redrawn at {dashboard['refresh_hz']:.1f} Hz "
+          f"({dashboard['draw_ms']:.1f} ms a redraw); "
           f"page: jitter p99 {dashboard['page_stats']['lat-p99']} us, max {dashboard['page_stats']['lat-max']} us, "
           f"overruns {dashboard['page_stats']['overruns']}")
     assert dashboard["samples"] >= 0.9 * DURATION / 1e-3 / 5  # 1 in 5 controller samples is plotted
