@@ -6,9 +6,11 @@ ROBOGEN_JOBS=1 plans serially."""
 from __future__ import annotations
 
 import os
+import threading
 
 import pytest
 
+from generator import machine
 from generator.emit import pipeline
 from generator.emit.render import render_model
 from generator.verify.checks import check_model
@@ -24,12 +26,11 @@ def _texts(plans) -> list[str]:
 
 
 def test_forked_plans_equal_serial_ones(checked, monkeypatch):
-    second_core = pipeline._second_core
-    monkeypatch.setattr(pipeline, "_second_core", lambda: True)
+    monkeypatch.setattr(pipeline, "may_fork_helper", lambda **kwargs: True)
     forked = pipeline.plan_variants(checked, source="robots/planar2r.yaml")
-    monkeypatch.setattr(pipeline, "_second_core", second_core)
-    monkeypatch.setenv(pipeline.JOBS_ENV, "1")
-    assert not pipeline._second_core()
+    monkeypatch.setattr(pipeline, "may_fork_helper", machine.may_fork_helper)
+    monkeypatch.setenv(machine.JOBS_ENV, "1")
+    assert not machine.may_fork_helper(pool=True)
     serial = pipeline.plan_variants(checked, source="robots/planar2r.yaml")
     assert _texts(forked) == _texts(serial)
     assert [plan.provenance.robot for plan in forked] == ["planar2r", "planar2r_fixed"]
@@ -44,9 +45,25 @@ def test_a_dead_planning_process_is_replaced_by_this_one(checked, monkeypatch):
             os._exit(9)
         return real(model, **kwargs)
 
-    monkeypatch.setattr(pipeline, "_second_core", lambda: True)
+    monkeypatch.setattr(pipeline, "may_fork_helper", lambda **kwargs: True)
     monkeypatch.setattr(pipeline, "plan_model", dies_in_the_child)
     plan, fixed = pipeline.plan_variants(checked, source="robots/planar2r.yaml")
     monkeypatch.setattr(pipeline, "plan_model", real)
-    monkeypatch.setenv(pipeline.JOBS_ENV, "1")
+    monkeypatch.setenv(machine.JOBS_ENV, "1")
     assert _texts((plan, fixed)) == _texts(pipeline.plan_variants(checked, source="robots/planar2r.yaml"))
+
+
+def test_no_forked_helper_off_the_main_thread_or_with_one_job(monkeypatch):
+    monkeypatch.setattr(machine, "usable_cores", lambda: 2)
+    monkeypatch.delenv(machine.JOBS_ENV, raising=False)
+    assert machine.may_fork_helper() and machine.may_fork_helper(pool=True)
+    seen = []
+    thread = threading.Thread(target=lambda: seen.append(machine.may_fork_helper()))
+    thread.start()
+    thread.join()
+    assert seen == [False]
+    monkeypatch.setenv(machine.JOBS_ENV, "1")
+    assert not machine.may_fork_helper()
+    monkeypatch.delenv(machine.JOBS_ENV)
+    monkeypatch.setattr(machine, "usable_cores", lambda: 1)
+    assert not machine.may_fork_helper()

@@ -8,8 +8,6 @@ the final write.
 from __future__ import annotations
 
 import multiprocessing
-import os
-import threading
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -17,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import DescriptionError, ModelCheckError
-from ..machine import usable_cores
+from ..machine import may_fork_helper
 from ..verify.checks import CheckedModel, check_model
 from ..describe.loader import load_description
 from ..describe.overlay import ParameterOverlay, apply_overlay
@@ -55,8 +53,6 @@ def specialised_prefix(robot: str) -> str:
 
 #: The stages of :func:`regenerate`, in order (the names ``stage`` is called with).
 STAGES = ("derive", "check", "plan", "render", "write")
-#: ``ROBOGEN_JOBS=1`` plans the two model variants one after the other in this process.
-JOBS_ENV = "ROBOGEN_JOBS"
 
 #: The specialised variant's arguments, read by the forked planning process (a fork
 #: inherits them: the checked model is never pickled).
@@ -69,21 +65,6 @@ def _plan_forked() -> ModelPlan:
     return plan_model(checked, source=source, specialise=True, prefix=prefix)
 
 
-def _second_core() -> bool:
-    """Whether a second process may plan: a second core, fork, no daemon process
-    (a pool's or a dask worker, which may not have children), the main thread
-    (a fork from another thread could inherit a lock some thread holds),
-    ``ROBOGEN_JOBS`` not 1."""
-    if os.environ.get(JOBS_ENV, "").strip() == "1" or multiprocessing.current_process().daemon:
-        return False
-    if threading.current_thread() is not threading.main_thread():
-        return False
-    if "fork" not in multiprocessing.get_all_start_methods():
-        return False
-    cores = usable_cores()
-    return cores >= 2
-
-
 def plan_variants(checked: CheckedModel, *, source: str) -> tuple[ModelPlan, ModelPlan]:
     """The runtime-parameter plan and the specialised one (:func:`plan_model`),
     the second in a forked process while this one plans the first when the
@@ -91,7 +72,7 @@ def plan_variants(checked: CheckedModel, *, source: str) -> tuple[ModelPlan, Mod
     same plans either way; a plan is small, strings and records)."""
     global _FORKED
     prefix = specialised_prefix(checked.model.desc.name)
-    if not _second_core():
+    if not may_fork_helper(pool=True):
         return (plan_model(checked, source=source),
                 plan_model(checked, source=source, specialise=True, prefix=prefix))
     _FORKED = (checked, source, prefix)

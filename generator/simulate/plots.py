@@ -6,7 +6,6 @@ path (the measure the thesis' trajectory tool plots, Fig. 4.1)."""
 from __future__ import annotations
 
 import os
-import threading
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -17,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..machine import usable_cores  # noqa: E402
+from ..machine import may_fork_helper  # noqa: E402
 from .plan import RunInfo  # noqa: E402
 
 
@@ -131,12 +130,6 @@ def _write(figures: list[Figure], info: RunInfo, log: dict[str, np.ndarray], lab
         plt.close(fig)
 
 
-def _second_process() -> bool:
-    """Whether a forked process may draw half the figures: fork, a second core, the main thread."""
-    cores = usable_cores()
-    return hasattr(os, "fork") and cores >= 2 and threading.current_thread() is threading.main_thread()
-
-
 def write_figures(info: RunInfo, log: dict[str, np.ndarray], out: Path, *, fork: bool | None = None) -> list[str]:
     """Write the PNG figures of the run ``info`` into ``out``; return their file
     names. With a second core (``fork`` None) a forked process draws every
@@ -145,7 +138,7 @@ def write_figures(info: RunInfo, log: dict[str, np.ndarray], out: Path, *, fork:
     label = f"{info.name} ({info.figure})" if info.figure else info.name
     figures = _figures(log)
     mine, theirs = figures[0::2], figures[1::2]
-    child = os.fork() if (_second_process() if fork is None else fork) and theirs else -1
+    child = os.fork() if (may_fork_helper() if fork is None else fork) and theirs else -1
     if child == 0:  # pragma: no cover - the forked process, which leaves by os._exit
         status = 1
         try:
