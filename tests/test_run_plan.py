@@ -143,3 +143,19 @@ def test_no_plan_is_kept_with_the_cache_off(tmp_path, monkeypatch):
     monkeypatch.setenv("ROBOGEN_CACHE", "off")
     scenario = _scenario_copy(tmp_path)
     assert plan_path(scenario, None) is None
+
+
+def test_a_plan_that_cannot_be_renamed_leaves_no_temporary_file(tmp_path, monkeypatch):
+    """store_plan writes a temporary file, then renames it; when the rename fails
+    (the target is a folder here), its temporary file goes and nothing else does."""
+    scenario = load_scenario(THESIS / "pid_long_free.yaml")
+    plan = plan_of(scenario)
+    folder = tmp_path / "plans"
+    target = folder / "a.json"
+    target.mkdir(parents=True)
+    (folder / "someone_elses.tmp").write_text("not ours")
+    store_plan(target, plan, [THESIS / "pid_long_free.yaml"])
+    assert sorted(p.name for p in folder.iterdir()) == ["a.json", "someone_elses.tmp"]
+    assert target.is_dir() and not any(target.iterdir())
+    store_plan(folder / "b.json", plan, [THESIS / "pid_long_free.yaml"])
+    assert load_plan(folder / "b.json") is not None

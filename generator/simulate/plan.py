@@ -20,6 +20,7 @@ This module imports neither SymPy nor the scenario reader.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.metadata
 import json
@@ -155,10 +156,14 @@ def store_plan(path: Path | None, plan: RunPlan, inputs: list[Path]) -> None:
     if any(sha is None for sha in shas.values()):
         return
     text = json.dumps({"inputs": shas, "plan": plan_to_json(plan)}, indent=1, sort_keys=True)
+    temporary: str | None = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as handle:
+            temporary = handle.name
             handle.write(text)
-        os.replace(handle.name, path)
+        os.replace(temporary, path)
     except OSError:
-        pass
+        if temporary is not None:  # the file this call made, never another's
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
