@@ -11,7 +11,9 @@ Stages, each timed on its own (``total`` is their sum):
                   kernels, the specialised variant, blocks, S-functions,
                   harness binding, manifest), nothing written to generated/
     compile       gcc -std=c99 -O2 -c of every emitted model .c and the
-                  blocks .c (written to a temporary folder)
+                  blocks .c (written to a temporary folder), one gcc per
+                  file on every core as ``make -j`` would (each file's own
+                  seconds are in the JSON's ``compile_files``)
 
 Every robot runs in a fresh Python process, so its peak resident memory
 (``ru_maxrss`` of that process; gcc's, by GNU time, is reported apart) is its own. A stage
@@ -240,14 +242,25 @@ def run_worker(path: Path, progress_file: Path, workdir: Path, calls: int, use_c
     # process would report this process' memory as its own before exec)
     timer = ["/usr/bin/time", "-f", "%M", "-o", "gcc.maxrss"] if Path("/usr/bin/time").is_file() else []
 
+    def compile_one(name: str) -> None:
+        start = time.perf_counter()
+        rss = f"{name}.maxrss"
+        measure = [*timer[:-1], rss] if timer else []
+        subprocess.run([*measure, "gcc", *CFLAGS, "-c", name, "-o", name[:-2] + ".o"], cwd=folder,
+                       check=True, capture_output=True)
+        compile_seconds[name] = time.perf_counter() - start
+        if timer:
+            gcc_peaks.append(float((folder / rss).read_text().split()[-1]) / 1024.0)
+
     def compile_all():
-        for name in sources:
-            start = time.perf_counter()
-            subprocess.run([*timer, "gcc", *CFLAGS, "-c", name, "-o", name[:-2] + ".o"], cwd=folder,
-                           check=True, capture_output=True)
-            compile_seconds[name] = time.perf_counter() - start
-            if timer:
-                gcc_peaks.append(float((folder / "gcc.maxrss").read_text().split()[-1]) / 1024.0)
+        from concurrent.futures import ThreadPoolExecutor
+
+        from generator.machine import usable_cores
+
+        # one gcc per file on every core, as `make -j` builds them (the stage's time is the wall
+        # time of all; each file's own time is in compile_files)
+        with ThreadPoolExecutor(max_workers=usable_cores()) as pool:
+            list(pool.map(compile_one, sources))
 
     stage("compile", compile_all)
     gcc_peak = max(gcc_peaks) if gcc_peaks else None

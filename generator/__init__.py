@@ -15,6 +15,12 @@ import os as _os
 # other on a busy machine (SciPy's L-BFGS-B in the gains search ran ten times
 # slower on 2 shared cores). No effect when NumPy was imported first.
 _os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+# SymPy's cache keeps 1000 results by default (an LRU): planning a 6- or 7-joint arm's
+# kernels asks again and again for the sort keys, products and sums of far more
+# subexpressions, which the small cache keeps evicting. 100000 entries: the PUMA 560's
+# kernels are planned in 14.1 s instead of 18.2 s, a 7-joint chain's in 45.9 s instead of
+# 53.6 s (the same plans), for 80 MB more memory. No effect when SymPy was imported first.
+_os.environ.setdefault("SYMPY_CACHE_SIZE", "100000")
 
 
 def __getattr__(name: str) -> object:
