@@ -12,6 +12,7 @@ import pytest
 
 from generator import machine
 from generator.emit import pipeline
+from generator.emit.kernels import lagrange_inverse_dynamics_operations
 from generator.emit.render import render_model
 from generator.verify.checks import check_model
 
@@ -33,6 +34,10 @@ def test_forked_plans_equal_serial_ones(checked, monkeypatch):
     assert not machine.may_fork_helper(pool=True)
     serial = pipeline.plan_variants(checked, source="robots/planar2r.yaml")
     assert _texts(forked) == _texts(serial)
+    # the Lagrange form's count comes from the second process (with the specialised plan)
+    count = forked[0].lagrange_inverse_dynamics_ops
+    assert count == serial[0].lagrange_inverse_dynamics_ops == lagrange_inverse_dynamics_operations(checked)
+    assert count > forked[0].kernel("inverse_dynamics").plan.operations.total > 0
     assert [plan.provenance.robot for plan in forked] == ["planar2r", "planar2r_fixed"]
 
 

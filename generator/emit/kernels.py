@@ -146,7 +146,9 @@ class ModelPlan:
     symbolic_det: bool
     uses_sign: bool
     closed_form: ClosedFormIK | None
-    lagrange_inverse_dynamics_ops: int
+    #: the Lagrange (trace) form's operations after CSE, for the record (the manifest); set by
+    #: :func:`lagrange_inverse_dynamics_operations` where asked for, else None
+    lagrange_inverse_dynamics_ops: int | None
     columns: RegressorColumns
     mass_solve: MassSolvePlan  #: the body of forward dynamics (M, bias and L D L^T in one pass)
 
@@ -380,6 +382,19 @@ def _closed_form(model: RobotModel, prefix: str,
     return ClosedFormIK(name, solver.template, solver.header_template, texts, uses_p=uses_p)
 
 
+def lagrange_inverse_dynamics_operations(checked: CheckedModel) -> int:
+    """The operations of inverse dynamics in the Lagrange (trace) form after the
+    same CSE as the emitted kernels: the record beside the emitted Newton-Euler
+    form (the manifest's ``inverse_dynamics_lagrange_form_operations``). Planned
+    and discarded: a quarter of a 7-joint arm's planning, so apart from
+    :func:`plan_model` (the Python API's library does not need it)."""
+    model = checked.model
+    quantity = QUANTITY_BY_NAME["inverse_dynamics"]
+    plan = plan_kernel("inverse_dynamics", symbolic_quantity(model, "inverse_dynamics", "lagrange"),
+                       _groups(model, quantity.inputs), prefix=model.desc.name, doc="", unit="")
+    return plan.operations.total
+
+
 def plan_model(
     checked: CheckedModel,
     *,
@@ -411,7 +426,6 @@ def plan_model(
     kernels = []
     symbolic_det = model.kin.jacobian_det is not None
     ntask = len(model.kin.task_rows)
-    lagrange_ops = 0
     chain = dynamics_chain(desc)
     regressors = derive_regressor_model(model)  # once: without the cache it is derived again per call
     if specialise:
@@ -442,10 +456,6 @@ def plan_model(
         quantity = QUANTITY_BY_NAME[name]
         if name == "inverse_dynamics":
             matrix = newton_euler_tau
-            if not specialise:  # the Lagrange form's count, for the record
-                lagrange = plan_kernel(name, symbolic_quantity(model, name, "lagrange"),
-                                       _groups(model, quantity.inputs), prefix=prefix, doc="", unit="")
-                lagrange_ops = lagrange.operations.total
         elif name == "inverse_dynamics_derivatives":
             # forward mode over the Newton-Euler DAG (generator.derive.derivatives)
             matrix = inverse_dynamics_derivatives_matrix(newton_euler_tau, model.q, model.dq)
@@ -495,7 +505,7 @@ def plan_model(
         task_names=", ".join(TASK_ROWS[i] for i in model.kin.task_rows),
         params=params, joints=joints, kernels=tuple(kernels), symbolic_det=symbolic_det,
         uses_sign=uses_sign, closed_form=_closed_form(model, prefix, constants),
-        lagrange_inverse_dynamics_ops=lagrange_ops, columns=columns,
+        lagrange_inverse_dynamics_ops=None, columns=columns,
         mass_solve=mass_solve_plan(mass_bias, desc.dof),
     )
 

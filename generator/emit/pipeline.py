@@ -11,7 +11,7 @@ import multiprocessing
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..errors import DescriptionError, ModelCheckError
@@ -21,7 +21,7 @@ from ..describe.loader import load_description
 from ..describe.overlay import ParameterOverlay, apply_overlay
 from ..derive.model import derive_model
 from .blocks import plan_blocks
-from .kernels import ModelPlan, plan_model
+from .kernels import ModelPlan, lagrange_inverse_dynamics_operations, plan_model
 from .render import (ROOT, RenderedFile, manifest, numeric_header, render_blocks, render_harness_binding,
                      render_model, render_sfunctions, write_files)
 from ..outputs import prune_folders
@@ -59,31 +59,41 @@ STAGES = ("derive", "check", "plan", "render", "write")
 _FORKED: tuple[CheckedModel, str, str] | None = None
 
 
-def _plan_forked() -> ModelPlan:
+def _specialised_half(checked: CheckedModel, source: str, prefix: str) -> tuple[ModelPlan, int]:
+    """The specialised plan and the Lagrange form's operation count: the half of
+    :func:`plan_variants` that a second process takes (the runtime plan is the
+    longer one; with the count beside the specialised plan the halves are closer)."""
+    return (plan_model(checked, source=source, specialise=True, prefix=prefix),
+            lagrange_inverse_dynamics_operations(checked))
+
+
+def _plan_forked() -> tuple[ModelPlan, int]:
     assert _FORKED is not None
-    checked, source, prefix = _FORKED
-    return plan_model(checked, source=source, specialise=True, prefix=prefix)
+    return _specialised_half(*_FORKED)
 
 
 def plan_variants(checked: CheckedModel, *, source: str) -> tuple[ModelPlan, ModelPlan]:
-    """The runtime-parameter plan and the specialised one (:func:`plan_model`),
-    the second in a forked process while this one plans the first when the
-    machine has a second core (each plan a pure function of the model: the
-    same plans either way; a plan is small, strings and records)."""
+    """The runtime-parameter plan (with the Lagrange form's operation count, for
+    the manifest) and the specialised one (:func:`plan_model`), the second in a
+    forked process while this one plans the first when the machine has a second
+    core (each plan a pure function of the model: the same plans either way; a
+    plan is small, strings and records)."""
     global _FORKED
     prefix = specialised_prefix(checked.model.desc.name)
     if not may_fork_helper(pool=True):
-        return (plan_model(checked, source=source),
-                plan_model(checked, source=source, specialise=True, prefix=prefix))
+        plan = plan_model(checked, source=source)
+        fixed, count = _specialised_half(checked, source, prefix)
+        return replace(plan, lagrange_inverse_dynamics_ops=count), fixed
     _FORKED = (checked, source, prefix)
     try:
         with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork")) as pool:
-            fixed = pool.submit(_plan_forked)
+            future = pool.submit(_plan_forked)
             plan = plan_model(checked, source=source)
             try:
-                return plan, fixed.result()
+                fixed, count = future.result()
             except BrokenProcessPool:  # the child died (killed, out of memory): plan it here
-                return plan, plan_model(checked, source=source, specialise=True, prefix=prefix)
+                fixed, count = _specialised_half(checked, source, prefix)
+            return replace(plan, lagrange_inverse_dynamics_ops=count), fixed
     finally:
         _FORKED = None
 
