@@ -33,7 +33,6 @@ import hashlib
 import os
 import re
 import shutil
-import subprocess
 import tempfile
 import time
 import zipfile
@@ -44,7 +43,7 @@ from .. import __version__
 from ..describe.overlay import plain_description
 from ..emit.ctext import c_text
 from ..emit.render import render_template
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, c_compiler
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, c_compiler, compile_and_link
 from ..errors import GeneratorError, UsageError
 from ..native.models import model_source
 from ..simulate.config import harness_config
@@ -229,12 +228,24 @@ class FmuBuild:
     build_s: float  #: the compilation's wall time
 
 
+def _sources(sources: Path) -> list[Path]:
+    return sorted(p for p in sources.glob("*.c") if p.name != "harness.c")
+
+
+def _compile_flags(sources: Path, robot: str) -> list[str]:
+    return [*STRICT_FLAGS, *OPTIMISE_FLAGS, "-fPIC", "-DSL_LITE", f'-DH_BINDING="{robot}_harness.h"',
+            '-DFMU_VARIABLES="fmu_variables.h"', f"-I{sources}"]
+
+
+#: what links the objects into the FMU's shared library
+LINK_FLAGS = ("-shared", "-lm")
+
+
 def compile_command(compiler: str, sources: Path, robot: str, out: str) -> list[str]:
-    """The compilation of the FMU's binary from its sources/ folder."""
-    files = sorted(str(p) for p in sources.glob("*.c") if p.name != "harness.c")
-    return [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-fPIC", "-shared", "-DSL_LITE",
-            f'-DH_BINDING="{robot}_harness.h"', '-DFMU_VARIABLES="fmu_variables.h"',
-            f"-I{sources}", *files, "-o", out, "-lm"]
+    """The compilation of the FMU's binary from its sources/ folder in one
+    command (BUILD.txt's; :func:`write_fmu` compiles the same files with the
+    same flags one object per core, then links them with :data:`LINK_FLAGS`)."""
+    return [compiler, *_compile_flags(sources, robot), *map(str, _sources(sources)), "-o", out, *LINK_FLAGS]
 
 
 def write_fmu(scenario: Scenario, out: Path) -> FmuBuild:
@@ -263,13 +274,14 @@ def write_fmu(scenario: Scenario, out: Path) -> FmuBuild:
         for name in CORE_FILES:
             shutil.copyfile(SFUNCTIONS / name, sources / name)
         (sources / "fmu_variables.h").write_text(variable_table(scenario, variables, guid))
-        command = compile_command(compiler, sources, robot, str(Path(work) / f"{identifier}.so"))
+        binary = Path(work) / f"{identifier}.so"
+        command = compile_command(compiler, sources, robot, str(binary))
         start = time.perf_counter()
-        result = subprocess.run(command, capture_output=True, text=True, check=False)
+        try:
+            compile_and_link(compiler, _compile_flags(sources, robot), _sources(sources), LINK_FLAGS, binary)
+        except BuildFailed as exc:
+            raise FmuError(f"compiling the FMU failed: {exc}") from None
         build_s = time.perf_counter() - start
-        if result.returncode != 0:
-            last = (result.stderr.strip().splitlines() or [f"exit status {result.returncode}"])[-1]
-            raise FmuError(f"compiling the FMU failed: {last}")
         (sources / "BUILD.txt").write_text(
             "Built on Linux x86-64 with (from this folder):\n  "
             + " ".join(a.replace(str(sources), ".").replace(work, "..") for a in command) + "\n")

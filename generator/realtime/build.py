@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from ..describe.overlay import plain_description
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_executable
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_and_link
 from ..export.fmu import fmu_guid, fmu_variables, variable_table
 from ..native.models import model_source
 from ..simulate.config import harness_config
@@ -47,10 +47,12 @@ def build_runner(scenario: Scenario) -> Path:
     if compiler is None:
         raise SimulationError("no C compiler found (install gcc)")
 
-    def command(include: str, out: str) -> list[str]:
-        return [compiler, *STRICT_FLAGS, *OPTIMISE_FLAGS, "-DSL_LITE", f'-DH_BINDING="{plain.name}_harness.h"',
-                '-DFMU_VARIABLES="fmu_variables.h"', f"-I{include}", f"-I{SFUNCTIONS}", f"-I{folder}",
-                *map(str, sources), "-o", out, "-lm", *LINK_REALTIME]
+    def flags(include: str) -> list[str]:
+        return [*STRICT_FLAGS, *OPTIMISE_FLAGS, "-DSL_LITE", f'-DH_BINDING="{plain.name}_harness.h"',
+                '-DFMU_VARIABLES="fmu_variables.h"', f"-I{include}", f"-I{SFUNCTIONS}", f"-I{folder}"]
+
+    def command(include: str, out: str) -> list[str]:  # the build in one command (its name's hash)
+        return [compiler, *flags(include), *map(str, sources), "-o", out, "-lm", *LINK_REALTIME]
 
     digest = build_digest(command("<table>", "OUT"), folder, sources + headers, table.encode())
     target = ROOT / "build" / "rt" / f"{plain.name}-{digest}"
@@ -61,6 +63,7 @@ def build_runner(scenario: Scenario) -> Path:
     with tempfile.TemporaryDirectory(dir=target, prefix=".table-") as include:
         (Path(include) / "fmu_variables.h").write_text(table)
         try:
-            return compile_executable(lambda out: command(include, out), binary)
+            # the same compilation one object per core, then linked
+            return compile_and_link(compiler, flags(include), sources, ["-lm", *LINK_REALTIME], binary)
         except BuildFailed as exc:
             raise SimulationError(f"building the real-time runner failed: {exc}") from None
