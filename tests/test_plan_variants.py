@@ -34,10 +34,11 @@ def test_forked_plans_equal_serial_ones(checked, monkeypatch):
     assert not machine.may_fork_helper(pool=True)
     serial = pipeline.plan_variants(checked, source="robots/planar2r.yaml")
     assert _texts(forked) == _texts(serial)
-    # the Lagrange form's count comes from the second process (with the specialised plan)
+    # the runtime plan carries the Lagrange form's count (plan_model alone does not count it)
     count = forked[0].lagrange_inverse_dynamics_ops
     assert count == serial[0].lagrange_inverse_dynamics_ops == lagrange_inverse_dynamics_operations(checked)
     assert count > forked[0].kernel("inverse_dynamics").plan.operations.total > 0
+    assert pipeline.plan_model(checked, source="robots/planar2r.yaml").lagrange_inverse_dynamics_ops is None
     assert [plan.provenance.robot for plan in forked] == ["planar2r", "planar2r_fixed"]
 
 

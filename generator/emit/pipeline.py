@@ -59,17 +59,19 @@ STAGES = ("derive", "check", "plan", "render", "write")
 _FORKED: tuple[CheckedModel, str, str] | None = None
 
 
-def _specialised_half(checked: CheckedModel, source: str, prefix: str) -> tuple[ModelPlan, int]:
-    """The specialised plan and the Lagrange form's operation count: the half of
-    :func:`plan_variants` that a second process takes (the runtime plan is the
-    longer one; with the count beside the specialised plan the halves are closer)."""
-    return (plan_model(checked, source=source, specialise=True, prefix=prefix),
-            lagrange_inverse_dynamics_operations(checked))
-
-
-def _plan_forked() -> tuple[ModelPlan, int]:
+def _plan_forked() -> ModelPlan:
     assert _FORKED is not None
-    return _specialised_half(*_FORKED)
+    checked, source, prefix = _FORKED
+    return plan_model(checked, source=source, specialise=True, prefix=prefix)
+
+
+def _runtime_half(checked: CheckedModel, source: str) -> ModelPlan:
+    """The runtime-parameter plan with the Lagrange form's operation count (for
+    the manifest), counted after the plan: SymPy's cache then holds much of
+    what the count needs (a 7-joint chain's plan_variants took 44 s so, 52 s
+    with the count beside the specialised plan in the other process)."""
+    plan = plan_model(checked, source=source)
+    return replace(plan, lagrange_inverse_dynamics_ops=lagrange_inverse_dynamics_operations(checked))
 
 
 def plan_variants(checked: CheckedModel, *, source: str) -> tuple[ModelPlan, ModelPlan]:
@@ -81,19 +83,17 @@ def plan_variants(checked: CheckedModel, *, source: str) -> tuple[ModelPlan, Mod
     global _FORKED
     prefix = specialised_prefix(checked.model.desc.name)
     if not may_fork_helper(pool=True):
-        plan = plan_model(checked, source=source)
-        fixed, count = _specialised_half(checked, source, prefix)
-        return replace(plan, lagrange_inverse_dynamics_ops=count), fixed
+        return (_runtime_half(checked, source),
+                plan_model(checked, source=source, specialise=True, prefix=prefix))
     _FORKED = (checked, source, prefix)
     try:
         with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork")) as pool:
-            future = pool.submit(_plan_forked)
-            plan = plan_model(checked, source=source)
+            fixed = pool.submit(_plan_forked)
+            plan = _runtime_half(checked, source)
             try:
-                fixed, count = future.result()
+                return plan, fixed.result()
             except BrokenProcessPool:  # the child died (killed, out of memory): plan it here
-                fixed, count = _specialised_half(checked, source, prefix)
-            return replace(plan, lagrange_inverse_dynamics_ops=count), fixed
+                return plan, plan_model(checked, source=source, specialise=True, prefix=prefix)
     finally:
         _FORKED = None
 
