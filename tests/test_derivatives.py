@@ -9,7 +9,8 @@ and against finite differences of our own C.
 * ``forward_dynamics_derivatives`` = [d ddq / d q, d ddq / d dq, M^-1]
   against ``pinocchio.computeABADerivatives`` at tau minus our friction;
 * ``jacobian_derivatives`` against Pinocchio's Jacobian time variation at
-  the unit velocities e_k (d J / dt at dq = e_k is d J / d q_k);
+  the unit velocities e_k (d J / dt at dq = e_k is d J / d q_k), and
+  ``jacobian_dot_dq`` against that time variation at dq, times dq;
 * the friction parts (viscous and Coulomb, which Pinocchio lacks) against
   central differences of our own C inverse and forward dynamics;
 * the CasADi export's derivatives against the C.
@@ -128,6 +129,21 @@ def test_jacobian_derivatives_equal_pinocchio_time_variation(arms, name):
             blocks.append(pin.getFrameJacobianTimeVariation(arm.model, arm.data, arm.tool,
                                                             pin.LOCAL_WORLD_ALIGNED))
         worst = max(worst, _relative_error(got, np.hstack(blocks)))
+    assert worst <= TOL, f"{name}: {worst:.2e}"
+
+
+@pytest.mark.parametrize("name", ROBOT_PARAMS)
+def test_jacobian_dot_dq_equals_pinocchio_time_variation(arms, name):
+    """J-dot dq (one forward-mode pass along dq, generator.derive.derivatives) is Pinocchio's
+    Jacobian time variation at (q, dq) times dq, in the world-aligned frame at the tool."""
+    arm = arms(name)
+    worst = 0.0
+    for q, dq, _, _ in arm.states(seed=5, count=200):
+        got = arm.c.evaluate("jacobian_dot_dq", q=q, dq=dq)
+        pin.computeJointJacobiansTimeVariation(arm.model, arm.data, q, dq)
+        pin.updateFramePlacements(arm.model, arm.data)
+        expected = pin.getFrameJacobianTimeVariation(arm.model, arm.data, arm.tool, pin.LOCAL_WORLD_ALIGNED) @ dq
+        worst = max(worst, _relative_error(got[:, 0], expected))
     assert worst <= TOL, f"{name}: {worst:.2e}"
 
 

@@ -420,7 +420,7 @@ void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ],
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 255 (add 95, mul 150, div 0, calls 10)
+ *   operations: 288 (add 106, mul 172, div 0, calls 10)
  */
 void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ],
                                    const double dq[PUMA560_FIXED_NQ],
@@ -437,71 +437,77 @@ void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ],
     robogen_sincos(q[1], &s2, &c2);
     double s1, c1;
     robogen_sincos(q[0], &s1, &c1);
-    const double x0 = c3*c2;
-    const double x1 = -s3*s2 + x0;
-    const double x2 = -x1;
-    const double x3 = c3*s2;
-    const double x4 = c2*s3;
-    const double x5 = x3 + x4;
-    const double x6 = 0.4331*x5;
-    const double x7 = -0.0203*x2 - x6;
-    const double x8 = c1*dq[1];
-    const double x9 = c1*dq[2];
-    const double x10 = x7*x9;
-    const double x11 = s1*x3 + s1*x4;
-    const double x12 = -x11;
-    const double x13 = -0.0203*x12;
-    const double x14 = -s3*s2*s1 + s1*x0;
-    const double x15 = -x14;
-    const double x16 = 0.4331*x15;
-    const double x17 = x13 - x16;
-    const double x18 = 0.4318*c2;
-    const double x19 = -0.0203*x2 - x18 - x6;
-    const double x20 = 0.4318*s2;
-    const double x21 = s1*x20 - x13 + x16;
-    const double x22 = -x5;
-    const double x23 = 0.4331*x2;
-    const double x24 = -0.0203*x22 - x23;
-    const double x25 = dq[2]*s1;
-    const double x26 = -0.0203*x22 - x20 - x23;
-    const double x27 = dq[1]*s1;
-    const double x28 = -c1*s3*s2 + c1*x0;
-    const double x29 = c1*x3 + c1*x4;
-    const double x30 = -x29;
-    const double x31 = x25*x7;
-    const double x32 = -0.4331*x28;
-    const double x33 = -0.0203*x30 - x32;
-    const double x34 = -0.0203*x30 - c1*x20 - x32;
-    const double x35 = 0.4331*x11;
-    const double x36 = -0.0934*c1 + s1*x18;
-    const double x37 = 0.0203*x15 + x35 + x36;
-    const double x38 = -c1*x33 - s1*x17;
-    const double x39 = dq[2]*x38;
-    const double x40 = -0.4331*x12 - 0.0203*x14;
-    const double x41 = c4*x28 - s4*s1;
-    const double x42 = dq[4]*dq[5];
-    const double x43 = -c4*s1 - s4*x28;
-    const double x44 = dq[5]*s5;
-    const double x45 = dq[4]*s4;
-    const double x46 = c4*s5;
-    const double x47 = dq[3]*x28 + dq[5]*(c5*x28 + x30*x46) - x30*x45;
-    const double x48 = c4*c1;
-    const double x49 = c1*s4;
-    const double x50 = c4*x14 + x49;
-    const double x51 = dq[3]*x14 + dq[5]*(c5*x14 + x12*x46) - x12*x45;
-    const double x52 = c5*x22;
-    const double x53 = dq[3]*x22 + dq[5]*(x2*x46 + x52) - x2*x45;
-    out[0] = dq[0]*(dq[0]*(0.4331*x30 + 0.0203*x28 + 0.1501*s1 - c1*x18) - x24*x25 - x26*x27)
-        + dq[1]*(dq[0]*x21 + x10 + x19*x8) + dq[2]*(-dq[0]*x17 + x10 + x7*x8);
-    out[1] = dq[0]*(dq[0]*(-0.2435*c1 - x37) + x24*x9 + x26*x8) + dq[1]*(dq[0]*x34 + x19*x27 + x31)
-        + dq[2]*(dq[0]*x33 + x27*x7 + x31);
-    out[2] = dq[0]*(dq[1]*(c1*x37 - c1*(x36 + x40)) + dq[2]*(-c1*x40 - c1*(-0.0203*x15 - x35)))
-        + dq[1]*(dq[1]*(-c1*x34 + s1*x21) + x39) + dq[2]*(dq[1]*x38 + x39);
-    out[3] = dq[0]*(dq[3]*x12 + dq[4]*(-s4*x15 - x48) + dq[5]*(c5*x12 + s5*(c4*x15 - x49)) - x8
-        - x9) + dq[1]*x47 + dq[2]*x47 + dq[3]*(-dq[4]*x41 + x43*x44) + x42*(c5*x41 - s5*x29);
-    out[4] = dq[0]*(dq[3]*x29 + dq[4]*x43 + dq[5]*(c5*x29 + s5*x41) - x25 - x27) + dq[1]*x51
-        + dq[2]*x51 + dq[3]*(-dq[4]*x50 + x44*(-s4*x14 + x48)) + x42*(c5*x50 - s5*x11);
-    out[5] = dq[1]*x53 + dq[2]*x53 + dq[3]*(-c4*dq[4]*x22 - s4*x22*x44) + x42*(c4*x52 - s5*x1);
+    const double x0 = c3*s2;
+    const double x1 = c2*s3;
+    const double x2 = -x0 - x1;
+    const double x3 = c3*c2;
+    const double x4 = -s3*s2 + x3;
+    const double x5 = -0.4331*x4;
+    const double x6 = -0.0203*x2 - x5;
+    const double x7 = dq[0]*s1;
+    const double x8 = dq[2]*x7;
+    const double x9 = 0.4318*s2;
+    const double x10 = -0.0203*x2 - x5 - x9;
+    const double x11 = dq[1]*x7;
+    const double x12 = dq[1]*x0;
+    const double x13 = dq[2]*x0;
+    const double x14 = dq[1]*x1;
+    const double x15 = dq[2]*x1;
+    const double x16 = x12 + x13 + x14 + x15;
+    const double x17 = 0.4331*x16;
+    const double x18 = dq[1]*x3;
+    const double x19 = dq[2]*x3;
+    const double x20 = dq[1]*s3*s2 + dq[2]*s3*s2 - x18 - x19;
+    const double x21 = dq[2]*(-0.0203*x20 - x17);
+    const double x22 = 0.4318*c2;
+    const double x23 = dq[1]*(-0.0203*x20 - dq[1]*x22 - x17);
+    const double x24 = 0.2435*dq[0];
+    const double x25 = -0.0934*s1;
+    const double x26 = dq[1]*x9;
+    const double x27 = c1*x22;
+    const double x28 = c1*x0;
+    const double x29 = c1*x1;
+    const double x30 = dq[0]*x28 + dq[0]*x29 - dq[1]*s3*s2*s1 - dq[2]*s3*s2*s1 + s1*x18 + s1*x19;
+    const double x31 = -0.4331*x30;
+    const double x32 = s3*s2;
+    const double x33 = c1*x32;
+    const double x34 = c3*c2*c1*dq[0] - dq[0]*x33 - s1*x12 - s1*x13 - s1*x14 - s1*x15;
+    const double x35 = -0.0203*x34;
+    const double x36 = dq[0]*x25 - dq[0]*x27 + s1*x26 + x31 - x35;
+    const double x37 = c1*dq[0];
+    const double x38 = dq[2]*x37;
+    const double x39 = dq[1]*x37;
+    const double x40 = -0.0934*c1;
+    const double x41 = c1*dq[1]*x32 + c1*dq[2]*x32 - c1*x18 - c1*x19 + x0*x7 + x1*x7;
+    const double x42 = 0.4331*x41;
+    const double x43 = -c1*x12 - c1*x13 - c1*x14 - c1*x15 + dq[0]*s3*s2*s1 - x3*x7;
+    const double x44 = 0.0203*x43 + c1*x26 + dq[0]*x40 + x22*x7 + x42;
+    const double x45 = s1*x3 - s1*x32;
+    const double x46 = s1*x0 + s1*x1;
+    const double x47 = 0.4331*x46 - 0.0203*x45;
+    const double x48 = c1*x3 - x33;
+    const double x49 = x28 + x29;
+    const double x50 = 0.4331*x49 - 0.0203*x48;
+    const double x51 = -x41;
+    const double x52 = c4*x48;
+    const double x53 = dq[4]*s5;
+    const double x54 = s4*s1;
+    const double x55 = c5*dq[4];
+    const double x56 = c4*dq[3];
+    const double x57 = c1*s4;
+    const double x58 = dq[3]*s4;
+    const double x59 = c4*x45;
+    const double x60 = -x16;
+    out[0] = c1*x21 + c1*x23 + dq[0]*(s1*x24 + x36) - x10*x11 - x6*x8;
+    out[1] = dq[0]*(-c1*x24 - x44) + s1*x21 + s1*x23 + x10*x39 + x38*x6;
+    out[2] = dq[1]*(c1*x44 + dq[0]*s1*(-x25 + x27 + x50) + s1*x36 - x37*(s1*x22 + x40 + x47))
+        + dq[2]*(-c1*(-0.0203*x43 - x42) + dq[0]*s1*x50 - s1*(-x31 + x35) - x37*x47);
+    out[3] = dq[3]*x51 + dq[4]*(-c4*x37 + dq[3]*s4*s1 - dq[3]*x52 - s4*x43) + dq[5]*(c5*x51
+        + s5*(c4*x43 - dq[0]*x57 - s1*x56 - x48*x58) - x49*x53 + x55*(x52 - x54)) - x38 - x39;
+    out[4] = dq[3]*x30 + dq[4]*(-c4*x7 - dq[3]*x57 - dq[3]*x59 - s4*x34) + dq[5]*(c5*x30
+        + s5*(c4*x34 + c1*x56 - dq[0]*x54 - x45*x58) - x46*x53 + x55*(x57 + x59)) - x11 - x8;
+    out[5] = dq[3]*x60 - dq[4]*s4*x20 - dq[4]*x2*x56 + dq[5]*(c5*x60 + c4*s5*x20 + c4*x2*x55
+        - s5*x2*x58 - x4*x53);
 }
 
 /**

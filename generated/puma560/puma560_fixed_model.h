@@ -284,7 +284,7 @@ void puma560_fixed_analytic_jacobian(const double q[PUMA560_FIXED_NQ],
  *   const double dq[PUMA560_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 255 (add 95, mul 150, div 0, calls 10)
+ *   operations: 288 (add 106, mul 172, div 0, calls 10)
  */
 void puma560_fixed_jacobian_dot_dq(const double q[PUMA560_FIXED_NQ],
                                    const double dq[PUMA560_FIXED_NQ],

@@ -279,7 +279,7 @@ void puma560_analytic_jacobian(const double q[PUMA560_NQ], const double p[PUMA56
  *   const double dq[PUMA560_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[PUMA560_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 257 (add 96, mul 151, div 0, calls 10)
+ *   operations: 288 (add 106, mul 172, div 0, calls 10)
  */
 void puma560_jacobian_dot_dq(const double q[PUMA560_NQ], const double dq[PUMA560_NQ],
                              const double p[PUMA560_NP], double out[6]);

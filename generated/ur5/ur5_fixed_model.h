@@ -241,7 +241,7 @@ void ur5_fixed_analytic_jacobian(const double q[UR5_FIXED_NQ], const double p[UR
  *   const double dq[UR5_FIXED_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[UR5_FIXED_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 458 (add 183, mul 265, div 0, calls 10)
+ *   operations: 380 (add 145, mul 225, div 0, calls 10)
  */
 void ur5_fixed_jacobian_dot_dq(const double q[UR5_FIXED_NQ], const double dq[UR5_FIXED_NQ],
                                const double p[UR5_FIXED_NP], double out[6]);

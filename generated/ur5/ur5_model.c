@@ -451,7 +451,7 @@ void ur5_analytic_jacobian(const double q[UR5_NQ], const double p[UR5_NP], doubl
  *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[UR5_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 462 (add 185, mul 267, div 0, calls 10)
+ *   operations: 380 (add 145, mul 225, div 0, calls 10)
  */
 void ur5_jacobian_dot_dq(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
                          double out[6])
@@ -473,132 +473,115 @@ void ur5_jacobian_dot_dq(const double q[UR5_NQ], const double dq[UR5_NQ], const 
     robogen_sincos(q[1], &s2, &c2);
     double s1, c1;
     robogen_sincos(q[0], &s1, &c1);
-    const double x0 = c5*c1;
-    const double x1 = c3*c2;
-    const double x2 = s3*s2 - x1;
-    const double x3 = s4*x2;
-    const double x4 = c3*s2;
-    const double x5 = c2*s3;
-    const double x6 = x4 + x5;
-    const double x7 = -x6;
-    const double x8 = -c4*x7 - x3;
-    const double x9 = tool_y*x8;
-    const double x10 = x0*x9;
-    const double x11 = -s3*s2*s1 + s1*x1;
-    const double x12 = s1*x4 + s1*x5;
+    const double x0 = c3*c2;
+    const double x1 = s3*s2 - x0;
+    const double x2 = c4*x1;
+    const double x3 = c3*s2;
+    const double x4 = c2*s3;
+    const double x5 = -x3 - x4;
+    const double x6 = -s4*x5 + x2;
+    const double x7 = s4*x1;
+    const double x8 = c4*x5;
+    const double x9 = -x7 - x8;
+    const double x10 = s5*tool_y;
+    const double x11 = x10*x9;
+    const double x12 = -wrist_3_z*x6 + x11;
     const double x13 = -x12;
-    const double x14 = s4*x13;
-    const double x15 = -c4*x11 - x14;
-    const double x16 = -c5*x15 - c1*s5;
-    const double x17 = tool_y*x16;
-    const double x18 = c4*x13;
-    const double x19 = -s4*x11 + x18;
-    const double x20 = c5*x9;
-    const double x21 = c4*x2;
-    const double x22 = -s4*x7 + x21;
-    const double x23 = s5*tool_y;
-    const double x24 = x23*x8;
-    const double x25 = -wrist_3_z*x22 + x24;
-    const double x26 = -x25;
-    const double x27 = dq[3]*s1;
-    const double x28 = wrist_1_z*x7 + wrist_3_z*x22 - x24;
-    const double x29 = dq[2]*s1;
-    const double x30 = elbow_z*s2;
-    const double x31 = wrist_1_z*x7 - x25 - x30;
-    const double x32 = dq[1]*s1;
-    const double x33 = -c1*s3*s2 + c1*x1;
-    const double x34 = c2*elbow_z;
-    const double x35 = -c1*x4 - c1*x5;
-    const double x36 = c4*x35;
-    const double x37 = -s4*x33 + x36;
-    const double x38 = c5*s1;
-    const double x39 = s4*x35;
-    const double x40 = -c4*x33 - x39;
-    const double x41 = -s5*x40 - x38;
-    const double x42 = tool_y*x41 + wrist_3_z*x37;
-    const double x43 = -x22;
-    const double x44 = wrist_3_z*x8 - x23*x43;
-    const double x45 = c1*dq[1];
-    const double x46 = c1*dq[2];
-    const double x47 = c1*dq[3];
-    const double x48 = -x19;
-    const double x49 = -wrist_3_z*x15 + x23*x48;
-    const double x50 = -x49;
-    const double x51 = tool_y*(-s5*x15 + x0) + wrist_3_z*x19;
-    const double x52 = wrist_1_z*x13;
-    const double x53 = -x11;
-    const double x54 = c4*x53;
-    const double x55 = -x14 + x54;
-    const double x56 = wrist_3_z*x55;
-    const double x57 = s4*x53;
-    const double x58 = -x18 - x57;
-    const double x59 = x23*x58;
-    const double x60 = x52 + x56 - x59;
-    const double x61 = c4*x6 - x3;
-    const double x62 = -s4*x6 - x21;
-    const double x63 = x23*x62;
-    const double x64 = wrist_1_z*x2 + wrist_3_z*x61 - x63;
-    const double x65 = -wrist_3_z*x61 + x63;
-    const double x66 = -x65;
-    const double x67 = -x56 + x59;
-    const double x68 = -x67;
-    const double x69 = dq[4]*(x19*x66 - x22*x68 + x26*x55 - x51*x61) + x46*x64 + x47*x66;
-    const double x70 = s1*x30 - x52 + x67;
-    const double x71 = wrist_1_z*x2 - x34 - x65;
-    const double x72 = x38*x9;
-    const double x73 = -c5*x40 + s5*s1;
-    const double x74 = tool_y*x73;
-    const double x75 = c1*wrist_2_y;
-    const double x76 = -s5*(-s4*x12 - x54) - x0;
-    const double x77 = c4*x12 - x57;
-    const double x78 = c1*elbow_y + s1*x34;
-    const double x79 = -tool_y*x76 - wrist_1_z*x53 - wrist_3_z*x77 + x75 + x78;
-    const double x80 = tool_y*x76 + wrist_3_z*x77;
-    const double x81 = -x37;
-    const double x82 = wrist_3_z*x40 - x23*x81;
-    const double x83 = -x33;
-    const double x84 = c4*x83 - x39;
-    const double x85 = -s4*x83 - x36;
-    const double x86 = x23*x85;
-    const double x87 = wrist_1_z*x35 + wrist_3_z*x84 - x86;
-    const double x88 = -wrist_3_z*x84 + x86;
-    const double x89 = -x88;
-    const double x90 = dq[4]*(x22*x89 - x26*x84 - x37*x66 + x42*x61) + x27*x66 + x29*x64;
-    const double x91 = -c1*x30 + wrist_1_z*x35 - x88;
-    const double x92 = -c1*x74 - s1*x17;
-    const double x93 = -x75 + x80;
-    const double x94 = x51 + x75;
-    const double x95 = wrist_1_z*x11 + x94;
-    const double x96 = -c1*x82 - s1*x50;
-    const double x97 = -c1*x87 - s1*x60;
-    const double x98 = dq[2]*x97 + dq[3]*(-c1*x89 - s1*x68) + dq[4]*(-x19*x89 + x37*x68 - x42*x55
-        + x51*x84);
-    const double x99 = dq[4]*dq[5];
-    const double x100 = dq[5]*s5;
-    const double x101 = dq[4]*x84 - x100*x85;
-    const double x102 = dq[4]*x55 - x100*x58;
-    const double x103 = dq[4]*x8;
-    const double x104 = dq[4]*x61 - x100*x62;
-    out[0] = dq[0]*(dq[0]*(-c1*x34 + elbow_y*s1 + s1*shoulder_lift_y + s1*wrist_2_y - wrist_1_z*x33
-        - x42) + dq[4]*(-x22*x42 + x26*x37) - x26*x27 - x28*x29 - x31*x32) + dq[1]*(dq[0]*x70
-        + x45*x71 + x69) + dq[2]*(-dq[0]*x60 + x45*x64 + x69) + dq[3]*(dq[0]*x49 + dq[4]*(x15*x26
-        + x19*x44 - x22*x50 - x51*x8) + x44*x45 + x44*x46 + x44*x47) + dq[4]*(-dq[0]*x17 - dq[1]*x10
-        - dq[2]*x10 - dq[3]*x10 + dq[4]*(-x17*x22 - x19*x20));
-    out[1] = dq[0]*(dq[0]*(-c1*shoulder_lift_y - x79) + dq[4]*(x22*x80 - x26*x77) + x26*x47
-        + x28*x46 + x31*x45) + dq[1]*(dq[0]*x91 + x32*x71 + x90) + dq[2]*(dq[0]*x87 + x32*x64 + x90)
-        + dq[3]*(dq[0]*x82 + dq[4]*(x22*x82 - x26*x40 - x37*x44 + x42*x8) + x27*x44 + x29*x44
-        + x32*x44) + dq[4]*(dq[0]*tool_y*x73 - dq[1]*x72 - dq[2]*x72 - dq[3]*x72 + dq[4]*(x20*x37
-        + x22*x74));
-    out[2] = dq[0]*(dq[1]*(c1*x79 - c1*(x78 + x95)) + dq[2]*(-c1*x95 - c1*(wrist_1_z*x53 + x93))
-        + dq[3]*(-c1*x93 - c1*x94) + dq[4]*(-x19*x80 + x51*x77)) + dq[1]*(dq[1]*(-c1*x91 + s1*x70)
-        + x98) + dq[2]*(dq[1]*x97 + x98) + dq[3]*(dq[1]*x96 + dq[2]*x96 + dq[3]*x96
-        + dq[4]*(-x15*x42 - x19*x82 + x37*x50 + x40*x51)) + dq[4]*(dq[1]*x92 + dq[2]*x92 + dq[3]*x92
-        + dq[4]*(tool_y*x16*x37 - x19*x74));
-    out[3] = dq[0]*(dq[4]*x77 + dq[5]*x76 - x45 - x46 - x47) + dq[1]*x101 + dq[2]*x101
-        + dq[3]*(dq[4]*x40 - x100*x81) + x73*x99;
-    out[4] = dq[0]*(dq[4]*x37 + dq[5]*x41 - x27 - x29 - x32) + dq[1]*x102 + dq[2]*x102
-        + dq[3]*(dq[4]*x15 - x100*x48) + x16*x99;
-    out[5] = -c5*dq[5]*x103 + dq[1]*x104 + dq[2]*x104 + dq[3]*(-x100*x43 + x103);
+    const double x14 = dq[0]*s1;
+    const double x15 = dq[3]*x14;
+    const double x16 = wrist_1_z*x5 + wrist_3_z*x6 - x11;
+    const double x17 = dq[2]*x14;
+    const double x18 = elbow_z*s2;
+    const double x19 = wrist_1_z*x5 - x12 - x18;
+    const double x20 = dq[1]*x14;
+    const double x21 = c5*dq[4];
+    const double x22 = x21*x9;
+    const double x23 = dq[1]*x3;
+    const double x24 = dq[2]*x3;
+    const double x25 = dq[1]*x4;
+    const double x26 = dq[2]*x4;
+    const double x27 = x23 + x24 + x25 + x26;
+    const double x28 = dq[1]*x0;
+    const double x29 = dq[2]*x0;
+    const double x30 = dq[1]*s3*s2 + dq[2]*s3*s2 - x28 - x29;
+    const double x31 = c4*x27 - dq[3]*x7 - dq[3]*x8 - s4*x30;
+    const double x32 = -c4*x30 + dq[3]*s4*x5 - dq[3]*x2 - s4*x27;
+    const double x33 = tool_y*x22 - wrist_3_z*x31 + x10*x32;
+    const double x34 = -x33;
+    const double x35 = dq[3]*x34;
+    const double x36 = -wrist_1_z*x30 + x33;
+    const double x37 = -dq[2]*x36;
+    const double x38 = c2*elbow_z;
+    const double x39 = dq[1]*(-dq[1]*x38 - x36);
+    const double x40 = elbow_y*s1;
+    const double x41 = c1*x38;
+    const double x42 = dq[1]*x18;
+    const double x43 = s1*x3;
+    const double x44 = s1*x4;
+    const double x45 = s3*s2;
+    const double x46 = c1*x45;
+    const double x47 = c3*c2*c1*dq[0] - dq[0]*x46 - dq[1]*x43 - dq[1]*x44 - dq[2]*x43 - dq[2]*x44;
+    const double x48 = s1*wrist_2_y;
+    const double x49 = s1*x0;
+    const double x50 = -s1*x45 + x49;
+    const double x51 = c4*x50;
+    const double x52 = -x43 - x44;
+    const double x53 = s4*x52;
+    const double x54 = c1*x3;
+    const double x55 = c1*x4;
+    const double x56 = -dq[0]*x54 - dq[0]*x55 + dq[1]*s3*s2*s1 - dq[1]*x49 + dq[2]*s3*s2*s1
+        - dq[2]*x49;
+    const double x57 = c4*x56 - dq[3]*x51 - dq[3]*x53 - s4*x47;
+    const double x58 = c5*s1;
+    const double x59 = -x51 - x53;
+    const double x60 = c4*x52;
+    const double x61 = -c1*dq[4]*s5 - dq[0]*x58 - s5*(-c4*x47 + dq[3]*s4*x50 - dq[3]*x60 - s4*x56)
+        - x21*x59;
+    const double x62 = tool_y*x61 + wrist_3_z*x57;
+    const double x63 = -dq[0]*x48 + x62;
+    const double x64 = wrist_1_z*x47 + x63;
+    const double x65 = -dq[0]*x40 + dq[0]*x41 - s1*x42 + x64;
+    const double x66 = -s4*x50 + x60;
+    const double x67 = c5*c1;
+    const double x68 = tool_y*(-s5*x59 + x67) + wrist_3_z*x66;
+    const double x69 = c1*dq[0];
+    const double x70 = dq[3]*x69;
+    const double x71 = dq[2]*x69;
+    const double x72 = dq[1]*x69;
+    const double x73 = c1*elbow_y;
+    const double x74 = c1*wrist_2_y;
+    const double x75 = dq[0]*x74;
+    const double x76 = -c1*x23 - c1*x24 - c1*x25 - c1*x26 + dq[0]*s3*s2*s1 - dq[0]*x49;
+    const double x77 = c1*x0 - x46;
+    const double x78 = c4*x77;
+    const double x79 = -x54 - x55;
+    const double x80 = s4*x79;
+    const double x81 = c1*dq[1]*x45 + c1*dq[2]*x45 - c1*x28 - c1*x29 + dq[0]*x43 + dq[0]*x44;
+    const double x82 = c4*x81 - dq[3]*x78 - dq[3]*x80 - s4*x76;
+    const double x83 = -x78 - x80;
+    const double x84 = c4*x79;
+    const double x85 = -dq[0]*x67 + dq[4]*s5*s1 - s5*(-c4*x76 + dq[3]*s4*x77 - dq[3]*x84 - s4*x81)
+        - x21*x83;
+    const double x86 = c1*x42 + dq[0]*x73 - tool_y*x85 - wrist_1_z*x76 - wrist_3_z*x82 + x14*x38
+        + x75;
+    const double x87 = -s4*x77 + x84;
+    const double x88 = tool_y*(-s5*x83 - x58) + wrist_3_z*x87;
+    const double x89 = tool_y*x85 + wrist_3_z*x82;
+    const double x90 = x68 + x74;
+    const double x91 = -x48 + x88;
+    const double x92 = -x75 + x89;
+    const double x93 = wrist_1_z*x50 + x90;
+    const double x94 = wrist_1_z*x77 + x91;
+    out[0] = c1*x35 + c1*x37 + c1*x39 + dq[0]*(dq[0]*s1*shoulder_lift_y - x65) + dq[4]*(x13*x57
+        - x31*x68 + x34*x66 - x6*x62) - x13*x15 - x16*x17 - x19*x20;
+    out[1] = dq[0]*(-c1*dq[0]*shoulder_lift_y - x86) + dq[4]*(-x13*x82 + x31*x88 - x34*x87 + x6*x89)
+        + s1*x35 + s1*x37 + s1*x39 + x13*x70 + x16*x71 + x19*x72;
+    out[2] = dq[1]*(c1*x86 + dq[0]*s1*(-x40 + x41 + x94) - s1*x65 - x69*(s1*x38 + x73 + x93))
+        + dq[2]*(-c1*(wrist_1_z*x76 + x92) + dq[0]*s1*x94 - s1*x64 - x69*x93) + dq[3]*(-c1*x92
+        + dq[0]*s1*x91 - s1*x63 - x69*x90) + dq[4]*(-x57*x88 + x62*x87 - x66*x89 + x68*x82);
+    out[3] = dq[4]*x82 + dq[5]*x85 - x70 - x71 - x72;
+    out[4] = dq[4]*x57 + dq[5]*x61 - x15 - x17 - x20;
+    out[5] = dq[4]*x31 - dq[5]*s5*x32 - dq[5]*x22;
 }
 
 /**

@@ -236,7 +236,7 @@ void ur5_analytic_jacobian(const double q[UR5_NQ], const double p[UR5_NP], doubl
  *   const double dq[UR5_NQ]: joint velocities (rad/s or m/s), length n
  *   const double p[UR5_NP]: robot parameters in declaration order, length np
  *   out: 6x1
- *   operations: 462 (add 185, mul 267, div 0, calls 10)
+ *   operations: 380 (add 145, mul 225, div 0, calls 10)
  */
 void ur5_jacobian_dot_dq(const double q[UR5_NQ], const double dq[UR5_NQ], const double p[UR5_NP],
                          double out[6]);

@@ -19,22 +19,24 @@ differentiable and the kernels return 0 there too.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import sympy as sp
 
 _ZERO = sp.S.Zero
 
 
-def _derivative(expr: sp.Expr, variable: sp.Symbol, memo: dict[sp.Basic, sp.Expr]) -> sp.Expr:
-    """d expr / d variable, each distinct node once (iterative post-order)."""
+def _derivative(expr: sp.Expr, seeds: Mapping[sp.Basic, sp.Expr], memo: dict[sp.Basic, sp.Expr]) -> sp.Expr:
+    """The derivative of ``expr`` along ``seeds`` (the derivative of each
+    variable; any other atom's is 0), each distinct node once (iterative
+    post-order): d/dq_k with seeds {q_k: 1}, d/dt along dq with {q_k: dq_k}."""
     stack: list[tuple[sp.Basic, bool]] = [(expr, False)]
     while stack:
         node, ready = stack.pop()
         if node in memo:
             continue
         if node.is_Atom:
-            memo[node] = sp.S.One if node == variable else _ZERO
+            memo[node] = seeds.get(node, _ZERO)
             continue
         if not ready:
             stack.append((node, True))
@@ -80,8 +82,22 @@ def jacobian_of(entries: Sequence[sp.Expr], variables: Sequence[sp.Symbol]) -> l
     columns = []
     for variable in variables:
         memo: dict[sp.Basic, sp.Expr] = {}
-        columns.append([_derivative(e, variable, memo) for e in exprs])
+        columns.append([_derivative(e, {variable: sp.S.One}, memo) for e in exprs])
     return [[columns[k][i] for k in range(len(variables))] for i in range(len(exprs))]
+
+
+def time_derivative_of(entries: Sequence[sp.Expr], q: Sequence[sp.Symbol], dq: Sequence[sp.Symbol]
+                       ) -> list[sp.Expr]:
+    """``[sum_k d entries[i] / d q[k] * dq[k] for i]``: the time derivative along
+    ``dq``, in one forward-mode pass over the DAG (the tangent of every node
+    once, not one derivative per joint).
+
+    Raises:
+        ValueError: as :func:`jacobian_of`.
+    """
+    seeds: dict[sp.Basic, sp.Expr] = dict(zip(q, dq, strict=True))
+    memo: dict[sp.Basic, sp.Expr] = {}
+    return [_derivative(sp.sympify(e), seeds, memo) for e in entries]
 
 
 def jacobian_derivatives_matrix(jacobian: sp.MatrixBase, q: Sequence[sp.Symbol]) -> sp.Matrix:

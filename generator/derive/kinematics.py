@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..describe.robot import DHRow, Joint, RobotDescription, joint_symbol
+from .derivatives import time_derivative_of
 from .simplify import grouped_trigsimp
 
 TASK_ROWS = ("x", "y", "z", "rx", "ry", "rz")
@@ -186,11 +187,12 @@ def geometric_jacobian(
 
 
 def time_derivative(expr: sp.Matrix, q: Sequence[sp.Symbol], dq: Sequence[sp.Symbol]) -> sp.Matrix:
-    """d/dt of an expression in q along dq: sum_k d(expr)/dq_k * dq_k."""
-    result = sp.zeros(*expr.shape)
-    for qk, dqk in zip(q, dq):
-        result += expr.diff(qk) * dqk
-    return result
+    """d/dt of an expression in q along dq: sum_k d(expr)/dq_k * dq_k, by one
+    forward-mode pass over the expression DAG (``sympy.diff`` per joint walked the
+    10-joint chain's J dq as a tree: 32 s)."""
+    rows, cols = expr.shape
+    flat = time_derivative_of([expr[i, j] for i in range(rows) for j in range(cols)], q, dq)
+    return sp.Matrix(rows, cols, flat)
 
 
 def derive_kinematics(
