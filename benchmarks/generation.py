@@ -240,16 +240,16 @@ def run_worker(path: Path, progress_file: Path, workdir: Path, calls: int, use_c
     gcc_peaks: list[float] = []
     # gcc's own peak memory, measured by GNU time (a child forked from this
     # process would report this process' memory as its own before exec)
-    timer = ["/usr/bin/time", "-f", "%M", "-o", "gcc.maxrss"] if Path("/usr/bin/time").is_file() else []
+    gnu_time = Path("/usr/bin/time").is_file()
 
     def compile_one(name: str) -> None:
         start = time.perf_counter()
-        rss = f"{name}.maxrss"
-        measure = [*timer[:-1], rss] if timer else []
+        rss = f"{name}.maxrss"  # one file per gcc: they run at once
+        measure = ["/usr/bin/time", "-f", "%M", "-o", rss] if gnu_time else []
         subprocess.run([*measure, "gcc", *CFLAGS, "-c", name, "-o", name[:-2] + ".o"], cwd=folder,
                        check=True, capture_output=True)
         compile_seconds[name] = time.perf_counter() - start
-        if timer:
+        if gnu_time:
             gcc_peaks.append(float((folder / rss).read_text().split()[-1]) / 1024.0)
 
     def compile_all():

@@ -55,6 +55,14 @@ def build_digest(command: list[str], folder: Path, files: Iterable[Path], extra:
     return digest.hexdigest()[:20]
 
 
+def build_command(compiler: str, flags: Sequence[str], inputs: Iterable[Path | str], out: str,
+                  libraries: Sequence[str]) -> list[str]:
+    """``compiler flags inputs -o out libraries``: the one command that builds
+    ``out`` from sources or objects (the form a build's name is hashed from, and
+    the link step of :func:`compile_and_link`)."""
+    return [compiler, *flags, *map(str, inputs), "-o", out, *libraries]
+
+
 class BuildFailed(Exception):
     """The compiler rejected a build (the message: its first error line, else its last line of output)."""
 
@@ -67,7 +75,7 @@ def _failure(result: subprocess.CompletedProcess[str]) -> BuildFailed:
 
 def compile_and_link(compiler: str, flags: Sequence[str], sources: Sequence[Path], libraries: Sequence[str],
                      binary: Path) -> Path:
-    """``compiler flags sources -o binary libraries``, with each source compiled
+    """:func:`build_command` of ``sources`` into ``binary``, with each source compiled
     to its object at once on every core (``-c``, threads waiting on the
     compilers) and the objects then linked with the same flags, into place as
     :func:`compile_executable` does; the objects live in a temporary folder
@@ -91,7 +99,7 @@ def compile_and_link(compiler: str, flags: Sequence[str], sources: Sequence[Path
         for result in results:
             if result.returncode != 0:
                 raise _failure(result)
-        return compile_executable(lambda out: [compiler, *flags, *map(str, outputs), "-o", out, *libraries], binary)
+        return compile_executable(lambda out: build_command(compiler, flags, outputs, out, libraries), binary)
     finally:
         shutil.rmtree(objects, ignore_errors=True)
 

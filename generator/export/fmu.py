@@ -43,7 +43,7 @@ from .. import __version__
 from ..describe.overlay import plain_description
 from ..emit.ctext import c_text
 from ..emit.render import render_template
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, c_compiler, compile_and_link
+from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_command, c_compiler, compile_and_link
 from ..errors import GeneratorError, UsageError
 from ..native.models import model_source
 from ..simulate.config import harness_config
@@ -245,7 +245,7 @@ def compile_command(compiler: str, sources: Path, robot: str, out: str) -> list[
     """The compilation of the FMU's binary from its sources/ folder in one
     command (BUILD.txt's; :func:`write_fmu` compiles the same files with the
     same flags one object per core, then links them with :data:`LINK_FLAGS`)."""
-    return [compiler, *_compile_flags(sources, robot), *map(str, _sources(sources)), "-o", out, *LINK_FLAGS]
+    return build_command(compiler, _compile_flags(sources, robot), _sources(sources), out, LINK_FLAGS)
 
 
 def write_fmu(scenario: Scenario, out: Path) -> FmuBuild:

@@ -16,7 +16,8 @@ import tempfile
 from pathlib import Path
 
 from ..describe.overlay import plain_description
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_and_link
+from ..emit.toolchain import (OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_command, build_digest, c_compiler,
+                              compile_and_link)
 from ..export.fmu import fmu_guid, fmu_variables, variable_table
 from ..native.models import model_source
 from ..simulate.config import harness_config
@@ -29,6 +30,8 @@ RUNNER_SOURCE = SFUNCTIONS / "rt_runner.c"
 #: shm_open and the process-shared semaphores of the plant process: -lrt and -pthread on Linux
 #: (part of libc since glibc 2.34; harmless there).
 LINK_REALTIME = ("-pthread", "-lrt") if sys.platform.startswith("linux") else ("-pthread",)
+#: what the runner is linked with
+LIBRARIES = ("-lm", *LINK_REALTIME)
 
 
 def build_runner(scenario: Scenario) -> Path:
@@ -52,7 +55,7 @@ def build_runner(scenario: Scenario) -> Path:
                 '-DFMU_VARIABLES="fmu_variables.h"', f"-I{include}", f"-I{SFUNCTIONS}", f"-I{folder}"]
 
     def command(include: str, out: str) -> list[str]:  # the build in one command (its name's hash)
-        return [compiler, *flags(include), *map(str, sources), "-o", out, "-lm", *LINK_REALTIME]
+        return build_command(compiler, flags(include), sources, out, LIBRARIES)
 
     digest = build_digest(command("<table>", "OUT"), folder, sources + headers, table.encode())
     target = ROOT / "build" / "rt" / f"{plain.name}-{digest}"
@@ -64,6 +67,6 @@ def build_runner(scenario: Scenario) -> Path:
         (Path(include) / "fmu_variables.h").write_text(table)
         try:
             # the same compilation one object per core, then linked
-            return compile_and_link(compiler, flags(include), sources, ["-lm", *LINK_REALTIME], binary)
+            return compile_and_link(compiler, flags(include), sources, LIBRARIES, binary)
         except BuildFailed as exc:
             raise SimulationError(f"building the real-time runner failed: {exc}") from None

@@ -28,7 +28,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..emit.toolchain import OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_digest, c_compiler, compile_and_link
+from ..emit.toolchain import (OPTIMISE_FLAGS, STRICT_FLAGS, BuildFailed, build_command, build_digest, c_compiler,
+                              compile_and_link)
 from ..errors import GeneratorError
 from ..native.models import ModelSource, model_source
 from ..outputs import MANIFEST, commit_folder, folder_manifest_fields, owned_files, staging_folder
@@ -74,7 +75,7 @@ def compile_harness(robot: str, folder: Path, flags: tuple[str, ...] = OPTIMISE_
     cflags = [*STRICT_FLAGS, *flags, "-DSL_LITE", f'-DH_BINDING="{robot}_harness.h"', f"-I{ROOT / 'sfunctions'}",
               f"-I{folder}"]
     # the build's name: the hash of the one command that compiles it all, and of the files
-    command = [compiler, *cflags, *map(str, sources), "-o", "OUT", "-lm"]
+    command = build_command(compiler, cflags, sources, "OUT", ["-lm"])
     target_dir = ROOT / "build" / "harness" / f"{robot}-{build_digest(command, folder, sources + headers)}"
     binary = target_dir / "harness"
     if binary.is_file():
