@@ -394,27 +394,46 @@ def joint_gains(controller: str, inertia: float, damping: float, omega: float,
 ADAPTATION_SLOWDOWN = 10.0
 
 
-def payload_adaptation_gain(model: RobotModel, kd: Sequence[float], omega: float, *, samples: int = 50,
-                            seed: int = 0) -> float:
-    """Gamma (kg^2 / (J s)) of the payload mass estimate of the adaptive controller.
+#: A payload whose gravity lever arm is below this (m) at every sampled
+#: configuration loads no joint: its weight cannot drive the estimate.
+PAYLOAD_LEVER_FLOOR = 1e-9
 
-    Near convergence K_D s balances the payload's torque error phi m~, so
-    m~' = -Gamma sum_j phi_j^2 / K_Dj m~: the estimate settles at the rate
-    Gamma sum_j phi_j^2 / K_Dj. phi is dominated by gravity, phi = -J_v^T g
-    per kg at the tool (J_v the position rows of the Jacobian); Gamma makes
-    that rate omega / ADAPTATION_SLOWDOWN on average over seeded
-    configurations in the joint limits (clipped to +-pi)."""
+
+def payload_adaptation_rate(model: RobotModel, kd: Sequence[float], *, samples: int = 50,
+                            seed: int = 0) -> float:
+    """Mean of sum_j phi_j^2 / K_Dj (kg^-2 J s^-1 per unit Gamma) over seeded
+    configurations in the joint limits (clipped to +-pi), phi = -J_v^T g the
+    gravity torque per kg at the tool (J_v the position rows of the Jacobian);
+    0 when the payload's lever arm stays below PAYLOAD_LEVER_FLOOR (a tool on
+    the axes of every joint that gravity loads, or gravity along every axis)."""
     desc = model.desc
     numeric = NumericModel(model)
     gravity = np.array([float(v.subs(desc.default_substitutions())) for v in desc.gravity])
     lower = np.array([max(j.limits.lower, -math.pi) for j in desc.joints])
     upper = np.array([min(j.limits.upper, math.pi) for j in desc.joints])
     rng = np.random.default_rng(seed)
-    rates = []
+    rates, largest = [], 0.0
     for _ in range(samples):
         phi = -numeric.evaluate("jacobian", q=rng.uniform(lower, upper))[:3, :].T @ gravity
+        largest = max(largest, float(np.max(np.abs(phi))))
         rates.append(float(np.sum(phi**2 / np.asarray(kd, float))))
-    mean = float(np.mean(rates))
+    if not largest > PAYLOAD_LEVER_FLOOR * float(np.linalg.norm(gravity)):
+        return 0.0
+    return float(np.mean(rates))
+
+
+def payload_adaptation_gain(model: RobotModel, kd: Sequence[float], omega: float, *, samples: int = 50,
+                            seed: int = 0) -> float:
+    """Gamma (kg^2 / (J s)) of the payload mass estimate of the adaptive controller.
+
+    Near convergence K_D s balances the payload's torque error phi m~, so
+    m~' = -Gamma sum_j phi_j^2 / K_Dj m~: the estimate settles at the rate
+    Gamma sum_j phi_j^2 / K_Dj. phi is dominated by gravity
+    (:func:`payload_adaptation_rate`); Gamma makes that rate
+    omega / ADAPTATION_SLOWDOWN on average. Raises ValueError when the payload's
+    weight loads no joint (its rate is 0): no gain settles the estimate then."""
+    mean = payload_adaptation_rate(model, kd, samples=samples, seed=seed)
     if not mean > 0.0:
-        raise ValueError(f"{desc.name}: no joint feels a payload's weight: no adaptation gain")
+        raise ValueError(f"{model.desc.name}: no joint feels a payload's weight at the tool, so no gain "
+                         f"settles the estimate at omega / {ADAPTATION_SLOWDOWN:g}")
     return omega / ADAPTATION_SLOWDOWN / mean

@@ -62,6 +62,7 @@ class BlocksPlan:
     adaptive_lambda: str  #: Slotine-Li Lambda per joint (1/s)
     adaptive_kd: str  #: K_D per joint (N m s/rad)
     adaptive_gamma: str  #: the payload mass estimate's gain
+    adaptation_off: bool  #: the default gain is 0: the payload's weight loads no joint
     adaptive_theta_max: str  #: the largest payload estimate (kg): ten times the last link's mass
     payload_basis: str  #: the last link's standard parameters of 1 kg at the tool origin
     max_harmonics: int = MAX_HARMONICS  #: size of the excitation trajectory's coefficient tables
@@ -122,6 +123,10 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
     adaptive_kd = [g.kd for g in adaptive]
     basis = [float(value.subs(subs)) for value in point_mass_parameters(desc)]
     last_mass = float(desc.joints[-1].inertial.mass.subs(subs))
+    try:
+        gamma = payload_adaptation_gain(model, adaptive_kd, DEFAULT_OMEGA)
+    except ValueError:  # the payload's weight loads no joint: the default adapts nothing
+        gamma = 0.0
     i_max, v_max, per_amp, u_max = [], [], [], []
     for joint in desc.joints:
         drive = joint.drive
@@ -157,6 +162,6 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         gains_note=f"IV.4 and Table 4.4 with omega = {DEFAULT_OMEGA:g} rad/s; computed torque I-82 with zeta = 1",
         revolute=", ".join("1" if j.type == "revolute" else "0" for j in desc.joints),
         adaptive_lambda=_join([g.kp for g in adaptive]), adaptive_kd=_join(adaptive_kd),
-        adaptive_gamma=_join([payload_adaptation_gain(model, adaptive_kd, DEFAULT_OMEGA)]),
+        adaptive_gamma=_join([gamma]), adaptation_off=gamma == 0.0,
         adaptive_theta_max=_join([10.0 * last_mass]), payload_basis=_join(basis),
     )

@@ -957,7 +957,10 @@ def _read_adaptation(r: Reader, ctrl: dict[str, Any], model: RobotModel, kd: Vec
     if "gain" in raw:
         gain = r.number(raw["gain"], "controller.adaptation.gain", positive=True)
     else:
-        gain = payload_adaptation_gain(model, kd, omega)
+        try:
+            gain = payload_adaptation_gain(model, kd, omega)
+        except ValueError as exc:
+            raise r.fail("controller.adaptation.gain", f"{exc}: give the gain") from None
     upper = r.number(raw.get("max", bound),
                      "controller.adaptation.max", positive=True)
     initial = r.number(raw.get("initial", 0.0), "controller.adaptation.initial", nonnegative=True)
