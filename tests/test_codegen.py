@@ -475,3 +475,25 @@ def test_folding_rejects_non_finite_constants():
     m, x = sp.symbols("m x")
     with pytest.raises(ValueError, match="non-finite"):
         plan_kernel("k", sp.Matrix([x / m + 1 / m]), {"q": [x]}, prefix="r", doc="", unit="", constants={m: 0.0})
+
+
+def test_folding_keeps_what_has_nothing_to_fold_and_adds_coefficients_exactly():
+    """The folder returns a subtree with no constant in it as the same object
+    (no rebuild), and sums the coefficients of equal terms as 30-digit Floats:
+    written here with mpmath (not the folder's arithmetic), 1/3 + 1/7 - 1 + 1
+    of x y, and 1 - 1 of y, which vanishes."""
+    import mpmath
+
+    from generator.emit.plan import _Folder
+
+    a, b, x, y, z = sp.symbols("a b x y z")
+    folder = _Folder({a: 1.0 / 3.0, b: 1.0 / 7.0})
+    plain = sp.sin(x * y) + x * (y + z) - z**2
+    assert folder.fold(plain, "t") is plain
+    total = sp.Add(a * x * y, b * x * y, -x * y, x * y, evaluate=False)
+    folded = folder.fold(total, "t")
+    (symbol, value), = folder.literals.items()
+    with mpmath.workdps(30):
+        expected = float(mpmath.mpf(1.0 / 3.0) + mpmath.mpf(1.0 / 7.0) - 1 + 1)
+    assert value == expected and folded == symbol * x * y
+    assert folder.fold(sp.Add(y, -y, x, evaluate=False), "t") == x

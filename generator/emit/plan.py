@@ -92,6 +92,15 @@ def _literal(value: float) -> str:
     return f"({text})" if text.startswith("-") else text
 
 
+def _as_float(value: int | sp.Float) -> sp.Float:
+    """A coefficient as a 30-digit Float."""
+    return sp.Float(value, 30) if isinstance(value, int) else value
+
+
+#: :class:`_Folder`'s memo of an expression that folds to itself.
+_UNCHANGED = sp.Symbol("_unchanged")
+
+
 class _Folder:
     """Constant folding of CSE output for the specialised form.
 
@@ -107,9 +116,21 @@ class _Folder:
         self.values: dict[sp.Symbol, sp.Float] = {s: sp.Float(v, 30) for s, v in constants.items()}
         self.literals: dict[sp.Symbol, float] = {}
         self._by_value: dict[float, sp.Symbol] = {}
+        # Memos by expression. A symbol becomes known (a constant temporary, a
+        # placeholder) before any expression that contains it is seen, so an
+        # entry never goes stale.
+        self._constness: dict[sp.Basic, bool] = {}
+        self._folded: dict[sp.Basic, sp.Expr] = {}
 
-    def _constant(self, expr: sp.Expr) -> bool:
-        return expr.free_symbols <= self.values.keys()
+    def _constant(self, expr: sp.Basic) -> bool:
+        """Whether every free symbol of ``expr`` has a known value (a number
+        is constant); the free symbols of a node are those of its arguments."""
+        if expr.is_Atom:
+            return expr.free_symbols <= self.values.keys()
+        known = self._constness.get(expr)
+        if known is None:
+            known = self._constness[expr] = all(self._constant(a) for a in expr.args)
+        return known
 
     def _evaluate(self, expr: sp.Expr, what: str) -> sp.Float:
         value = sp.sympify(expr).xreplace(self.values).evalf(30)
@@ -134,10 +155,18 @@ class _Folder:
         return self._by_value[number]
 
     def fold(self, expr: sp.Expr, what: str) -> sp.Expr:
-        """``expr`` with its constant parts evaluated."""
+        """``expr`` with its constant parts evaluated (the same object when
+        nothing in it folds: a rebuilt tree would cost SymPy's constructors)."""
         expr = sp.sympify(expr)
         if expr.is_Atom:
             return expr if expr.is_Number or not self._constant(expr) else self.placeholder(self.values[expr])
+        done = self._folded.get(expr)
+        if done is None:
+            folded = self._fold_node(expr, what)
+            done = self._folded[expr] = _UNCHANGED if folded is expr else folded
+        return expr if done is _UNCHANGED else done
+
+    def _fold_node(self, expr: sp.Expr, what: str) -> sp.Expr:
         if self._constant(expr):
             return self.placeholder(self._evaluate(expr, what))
         if isinstance(expr, sp.Add):
@@ -145,32 +174,69 @@ class _Folder:
         args = [self.fold(a, what) for a in expr.args]
         if isinstance(expr, sp.Mul):
             const = [a for a in args if self._constant(a)]
+            if len(const) <= 1 and all(f is a for f, a in zip(args, expr.args)):
+                return expr
             rest = [a for a in args if not self._constant(a)]
             if len(const) > 1:
                 const = [self.placeholder(self._evaluate(sp.Mul(*const), what))]
             return sp.Mul(*const, *rest)
+        if all(f is a for f, a in zip(args, expr.args)):
+            return expr
         return expr.func(*args)
 
+    def _coefficient(self, const: list[sp.Expr], what: str) -> int | sp.Float:
+        """The value of a term's constant factors: 1 or -1 as ints (most terms),
+        a known symbol's value as it is, else evaluated (30 digits)."""
+        if not const:
+            return 1
+        if len(const) == 1:
+            if const[0] is sp.S.NegativeOne:
+                return -1
+            if const[0] in self.values:
+                return self.values[const[0]]
+        return self._evaluate(sp.Mul(*const), what)
+
     def _fold_sum(self, expr: sp.Add, what: str) -> sp.Expr:
-        """A sum with the coefficients of equal terms added (``a*x + b*x -> (a+b)*x``)."""
-        coefficients: dict[sp.Expr, sp.Float] = {}
+        """A sum with the coefficients of equal terms added (``a*x + b*x -> (a+b)*x``).
+
+        Coefficients are 30-digit Floats; 1 and -1 and their integer sums stay
+        ints (an int is turned into a Float before it meets one, so the sums
+        are those of Floats throughout, without SymPy's constructors for the
+        terms with no constant factor)."""
+        coefficients: dict[sp.Expr, int | sp.Float] = {}
         order: list[sp.Expr] = []
+        same = True  # no constant factor but -1: only the terms' bodies can change
         for term in expr.args:
-            const = [f for f in sp.Mul.make_args(term) if self._constant(f)]
-            rest = sp.Mul(*[f for f in sp.Mul.make_args(term) if not self._constant(f)])
-            value = self._evaluate(sp.Mul(*const), what) if const else sp.Float(1, 30)
+            factors = sp.Mul.make_args(term)
+            const = [f for f in factors if self._constant(f)]
+            if not const:
+                rest = term
+            else:
+                same = same and len(const) == 1 and const[0] is sp.S.NegativeOne
+                rest = sp.Mul(*[f for f in factors if not self._constant(f)])
+            value = self._coefficient(const, what)
             if rest not in coefficients:
-                coefficients[rest] = sp.Float(0, 30)
+                coefficients[rest] = value
                 order.append(rest)
-            coefficients[rest] = sp.Float(coefficients[rest] + value, 30)
+                continue
+            total = coefficients[rest]
+            if isinstance(total, int) and isinstance(value, int):
+                coefficients[rest] = total + value
+            else:
+                coefficients[rest] = sp.Float(_as_float(total) + _as_float(value), 30)
+        same = same and len(order) == len(expr.args)
         terms = []
         for rest in order:
             value = coefficients[rest]
             if float(value) == 0.0:
+                same = False
                 continue
             body = sp.Integer(1) if rest == 1 else self.fold(rest, what)
-            terms.append(self.placeholder(value) * body)
-        return sp.Add(*terms)
+            same = same and body is rest
+            factor = self.placeholder(_as_float(value)) if not isinstance(value, int) or abs(value) > 1 \
+                else sp.Integer(value)
+            terms.append(body if factor is sp.S.One else factor * body)
+        return expr if same else sp.Add(*terms)
 
     def temporary(self, tmp: sp.Symbol, rhs: sp.Expr) -> sp.Expr | None:
         """Fold one temporary; None when it is a constant (then known)."""
