@@ -11,7 +11,8 @@ from generator.derive import fastsym
 from generator.describe import load_description
 from generator.derive.dynamics.lagrange import derive_lagrange
 from generator.derive.dynamics.newton_euler import derive_newton_euler
-from generator.derive.fastsym import atoms, cross, matmul, memoised_diff, memoised_node_count, xreplace
+from generator.derive.fastsym import (atoms, cross, matmul, memoised_complex, memoised_diff, memoised_node_count,
+                                      xreplace)
 from generator.derive.kinematics import derive_kinematics
 from generator.derive.numeric import lambdify_matrix
 
@@ -57,6 +58,21 @@ def test_memoised_node_count_keeps_the_canonical_cse():
     assert plain == memoised
     assert sp.core.sorting._node_count is not None  # restored
     assert sp.core.sorting._node_count.__module__ == "sympy.core.sorting"
+
+
+def test_memoised_complex_gives_sympys_values_and_term_order():
+    """complex() of numbers (equal ones share an entry: Float(0.5) and 1/2) and
+    the printer's term order of sums with such coefficients, with and without
+    the memo; SymPy's method is back afterwards."""
+    numbers = [sp.Integer(2), sp.Rational(1, 3), sp.Float(0.5), sp.Rational(1, 2), sp.Float("0.1", 30), -sp.pi,
+               sp.sqrt(2), sp.Integer(-1)]
+    expr = sum(n * v for n, v in zip(numbers, (x, y, z, w, x * y, y * z, z * w, x * w))) + 3 * x**2
+    plain = ([complex(n) for n in numbers], expr.as_ordered_terms(), sp.ccode(expr))
+    with memoised_complex():
+        memoised = ([complex(n) for n in numbers], expr.as_ordered_terms(), sp.ccode(expr))
+        again = [complex(n) for n in numbers]
+    assert sp.Expr.__complex__.__module__ == "sympy.core.expr"  # restored
+    assert plain == memoised and again == plain[0]
 
 
 def test_memoised_diff_gives_the_same_derivatives():

@@ -20,6 +20,9 @@ Memoised pure functions (context managers, for the duration of one call):
   of every Add and Mul it rebuilds. SymPy recounts the whole subtree at
   each level, which is quadratic in the depth of the recursive
   Newton-Euler trees.
+* :func:`memoised_complex`: ``complex(expr)``, which SymPy's term ordering
+  (``as_terms``, used by the printer and by ``sort_key``) calls on every
+  term's coefficient, each time through ``evalf``.
 * :func:`memoised_diff`: ``Expr.diff``. The unsimplified expressions of a
   6- or 7-DOF model are trees with much repetition; SymPy differentiates
   every repeated subtree again.
@@ -113,6 +116,31 @@ def memoised_node_count() -> Iterator[None]:
         yield
     finally:
         _sorting._node_count = original
+
+
+@contextmanager
+def memoised_complex() -> Iterator[None]:
+    """Memoise ``complex(expr)`` (``Expr.__complex__``: evalf, then the real
+    and imaginary parts) inside the block. The printer orders the terms of
+    every sum by SymPy's ``as_terms``, which converts each term's numeric
+    coefficient so, and there are few distinct coefficients. Keyed by the
+    expression: equal numbers (``Float(0.5) == Rational(1, 2)``) are equal
+    values, so the same complex."""
+    original = sp.Expr.__complex__
+    memo: dict[sp.Expr, complex] = {}
+
+    def to_complex(self: sp.Expr) -> complex:
+        try:
+            return memo[self]
+        except KeyError:
+            value = memo[self] = original(self)
+            return value
+
+    sp.Expr.__complex__ = to_complex  # type: ignore[method-assign]
+    try:
+        yield
+    finally:
+        sp.Expr.__complex__ = original  # type: ignore[method-assign]
 
 
 @contextmanager

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..derive.fastsym import memoised_node_count
+from ..derive.fastsym import memoised_complex, memoised_node_count
 from .printer import KernelPrinter, OperationCount, c_double, count_operations, declaration_lines, wrap_statement
 from .trig import reduce_trig
 
@@ -304,7 +304,8 @@ def plan_kernel(
     prelude, entries, trig_names = reduce_trig(entries, groups.get("q", ()))
     # SymPy's canonical ordering recounts subtrees at every level; the
     # memoised count is the same number (fastsym), so the CSE is unchanged
-    with memoised_node_count():
+    # (sort keys also order terms by their coefficients: memoised_complex)
+    with memoised_node_count(), memoised_complex():
         replacements, reduced = sp.cse(
             entries, symbols=sp.numbered_symbols("x"), order="canonical", optimizations=None
         )
@@ -340,8 +341,9 @@ def plan_kernel(
     if clashes:
         raise ValueError(f"kernel {name}: the local name(s) {', '.join(clashes)} would be defined twice")
     printer = KernelPrinter(slots, prefix)
-    temporaries = tuple(Assignment(slots[tmp], printer.doprint(rhs)) for tmp, rhs in replacements)
-    outputs = tuple(Assignment(f"{output}[{k}]", printer.doprint(e)) for k, e in enumerate(reduced))
+    with memoised_complex():  # the printer orders every sum's terms by their coefficients
+        temporaries = tuple(Assignment(slots[tmp], printer.doprint(rhs)) for tmp, rhs in replacements)
+        outputs = tuple(Assignment(f"{output}[{k}]", printer.doprint(e)) for k, e in enumerate(reduced))
     ops = OperationCount()
     for _, rhs in replacements:
         ops = ops + count_operations(rhs)
