@@ -98,7 +98,7 @@ def _as_float(value: int | sp.Float) -> sp.Float:
 
 
 #: :class:`_Folder`'s memo of an expression that folds to itself.
-_UNCHANGED = sp.Symbol("_unchanged")
+_UNCHANGED = object()
 
 
 class _Folder:
@@ -120,7 +120,7 @@ class _Folder:
         # placeholder) before any expression that contains it is seen, so an
         # entry never goes stale.
         self._constness: dict[sp.Basic, bool] = {}
-        self._folded: dict[sp.Basic, sp.Expr] = {}
+        self._folded: dict[sp.Basic, object] = {}  # the folded expression, or _UNCHANGED
 
     def _constant(self, expr: sp.Basic) -> bool:
         """Whether every free symbol of ``expr`` has a known value (a number
@@ -164,7 +164,7 @@ class _Folder:
         if done is None:
             folded = self._fold_node(expr, what)
             done = self._folded[expr] = _UNCHANGED if folded is expr else folded
-        return expr if done is _UNCHANGED else done
+        return expr if done is _UNCHANGED else done  # type: ignore[return-value]
 
     def _fold_node(self, expr: sp.Expr, what: str) -> sp.Expr:
         if self._constant(expr):
