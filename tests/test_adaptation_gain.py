@@ -64,6 +64,11 @@ def test_blocks_of_the_horizontal_arm_adapt_nothing_by_default(horizontal):
                        source="flat2r.yaml")
     assert plan.adaptation_off
     assert float(plan.adaptive_gamma) == 0.0
+    from generator.emit.render import render_blocks
+
+    source = next(f.text for f in render_blocks(plan) if f.name.endswith("_blocks.c"))
+    assert "loads no joint through its weight" in source and "at omega / 10; set prm->gamma" in source
+    assert "const double flat2r_default_adaptive_gamma = 0.0;" in source
 
 
 def test_scenario_asks_for_the_gain(horizontal):

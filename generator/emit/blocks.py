@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..verify.checks import CheckedModel
-from ..control.gains import controller_gains, inertia_bounds, payload_adaptation_gain
+from ..control.gains import ADAPTATION_SLOWDOWN, controller_gains, inertia_bounds, payload_adaptation_gain
 from ..derive.dynamics.regressor import LINK_PARAMETERS, point_mass_parameters
 from ..derive.kinematics import TASK_ROWS
 from ..derive.model import NumericModel
@@ -63,6 +63,7 @@ class BlocksPlan:
     adaptive_kd: str  #: K_D per joint (N m s/rad)
     adaptive_gamma: str  #: the payload mass estimate's gain
     adaptation_off: bool  #: the default gain is 0: the payload's weight loads no joint
+    adaptation_slowdown: str  #: the estimate settles at omega / this (gains.ADAPTATION_SLOWDOWN)
     adaptive_theta_max: str  #: the largest payload estimate (kg): ten times the last link's mass
     payload_basis: str  #: the last link's standard parameters of 1 kg at the tool origin
     max_harmonics: int = MAX_HARMONICS  #: size of the excitation trajectory's coefficient tables
@@ -163,5 +164,6 @@ def plan_blocks(checked: CheckedModel, *, source: str) -> BlocksPlan:
         revolute=", ".join("1" if j.type == "revolute" else "0" for j in desc.joints),
         adaptive_lambda=_join([g.kp for g in adaptive]), adaptive_kd=_join(adaptive_kd),
         adaptive_gamma=_join([gamma]), adaptation_off=gamma == 0.0,
+        adaptation_slowdown=f"{ADAPTATION_SLOWDOWN:g}",
         adaptive_theta_max=_join([10.0 * last_mass]), payload_basis=_join(basis),
     )
