@@ -92,11 +92,6 @@ def _literal(value: float) -> str:
     return f"({text})" if text.startswith("-") else text
 
 
-def _as_float(value: int | sp.Float) -> sp.Float:
-    """A coefficient as a 30-digit Float."""
-    return sp.Float(value, 30) if isinstance(value, int) else value
-
-
 #: :class:`_Folder`'s memo of an expression that folds to itself.
 _UNCHANGED = object()
 
@@ -138,7 +133,7 @@ class _Folder:
             raise ValueError(f"folding the parameters gives a non-finite value in {what}")
         return sp.Float(value, 30)
 
-    def placeholder(self, value: sp.Float) -> sp.Expr:
+    def placeholder(self, value: int | sp.Float) -> sp.Expr:
         """A symbol standing for ``value`` (0 and +-1 stay numbers: they cost
         no multiplication, while any other number SymPy would distribute
         over a sum)."""
@@ -200,9 +195,9 @@ class _Folder:
         """A sum with the coefficients of equal terms added (``a*x + b*x -> (a+b)*x``).
 
         Coefficients are 30-digit Floats; 1 and -1 and their integer sums stay
-        ints (an int is turned into a Float before it meets one, so the sums
-        are those of Floats throughout, without SymPy's constructors for the
-        terms with no constant factor)."""
+        ints (an int added to a Float is exact, so the sums are those of Floats
+        throughout, without SymPy's constructors for the terms with no constant
+        factor)."""
         coefficients: dict[sp.Expr, int | sp.Float] = {}
         order: list[sp.Expr] = []
         same = True  # no constant factor but -1: only the terms' bodies can change
@@ -219,11 +214,8 @@ class _Folder:
                 coefficients[rest] = value
                 order.append(rest)
                 continue
-            total = coefficients[rest]
-            if isinstance(total, int) and isinstance(value, int):
-                coefficients[rest] = total + value
-            else:
-                coefficients[rest] = sp.Float(_as_float(total) + _as_float(value), 30)
+            total = coefficients[rest] + value  # ints add as ints, a Float with anything as Floats
+            coefficients[rest] = total if isinstance(total, int) else sp.Float(total, 30)
         same = same and len(order) == len(expr.args)
         terms = []
         for rest in order:
@@ -233,8 +225,7 @@ class _Folder:
                 continue
             body = sp.Integer(1) if rest == 1 else self.fold(rest, what)
             same = same and body is rest
-            factor = self.placeholder(_as_float(value)) if not isinstance(value, int) or abs(value) > 1 \
-                else sp.Integer(value)
+            factor = self.placeholder(value)
             terms.append(body if factor is sp.S.One else factor * body)
         return expr if same else sp.Add(*terms)
 
